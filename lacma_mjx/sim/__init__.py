@@ -1,0 +1,1 @@
+"""Simulation: scenes, physics stepping and in-graph rendering."""

@@ -1,0 +1,597 @@
+"""The batched household environment: ALFRED's actions on MJX physics, egocentric camera.
+
+One ``HouseEnv`` holds a ``SceneBatch`` (many different floorplans as one batched mjx.Model).
+``reset`` / ``step`` work on a single env, following ``brax.envs.Env``; ``jax.vmap`` (or brax's
+``VmapWrapper``) batches them, and because the scene index lives in the state, one batch holds
+envs of different houses. Everything (physics, interaction rules, rendering) is one jit-able
+JAX function.
+
+Semantics follow ALFRED / AI2-THOR:
+- MoveAhead moves 0.25 m by MJX physics: the agent's planar joints get a velocity for
+  ``substeps`` physics steps; furniture and walls stop it by contact. A move that falls short
+  fails (``BLOCKED``) and leaves the agent where physics left it; a full move is snapped to
+  the exact grid target (removing float drift).
+- RotateLeft / RotateRight turn by 90 degrees; LookUp / LookDown change the camera pitch by 15
+  degrees within ALFRED's horizon range [-30, 60] (positive looks down).
+- Interaction actions carry a target class; the env picks the visible instance of that class
+  (most pixels in the current frame) within 1.5 m of the camera, as ALFRED/E.T. do with masks.
+- Object states (held, parent receptacle, sliced, clean/dirty, hot, cold, toggled, open) live
+  in ``WorldState``. Clean = in a SinkBasin/BathtubBasin while a Faucet runs; Heat = in a
+  closed, switched-on Microwave (or in a pan/pot on a burner that is on); Cool = in a closed
+  Fridge.
+- Objects are kinematic (mocap bodies placed on receptacle spots or in the hand); doors and
+  drawers are driven by position actuators, so they swing open over a few steps.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+from typing import Any
+
+import jax
+import jax.numpy as jnp
+import numpy as np
+from brax.envs.base import Env, State
+from flax import struct
+from mujoco import mjx
+
+from lacma_mjx.scenes import catalog
+from lacma_mjx.scenes import topology as topo
+from lacma_mjx.scenes.loader import SceneBatch
+from lacma_mjx.sim import raycast
+from lacma_mjx.sim.actions import NUM_ACTIONS, Action, Failure, check_action
+
+HAND = -2  # parent value of a held object
+WORLD = -1  # parent value of an object standing on the floor / of non-objects
+E = topo.N_ENTITIES
+OBJ0 = topo.OBJECT_SLOTS.start
+DRAWER0 = topo.DRAWER_SLOTS.start
+
+
+@dataclasses.dataclass(frozen=True)
+class EnvConfig:
+    """Environment settings (hashable: part of the compiled program).
+
+    Attributes:
+      substeps: physics steps per action; MoveAhead's speed is set so that it covers 0.25 m in
+        this many steps. More substeps: finer contact resolution, higher cost.
+      camera: egocentric camera (resolution, field of view).
+      render: render the camera each step. Without it, visibility for interactions falls back
+        to a geometric test (centre in the view cone and not behind the camera).
+      max_steps / max_failures: episode limits (ALFRED evaluation: 1000 and 10).
+      reach: interaction distance (m), from the camera to the nearest point of the target.
+      start_pitch: camera pitch at reset (ALFRED starts at 30 degrees down).
+      dirty_prob: probability that a cleanable dish starts dirty.
+    """
+
+    substeps: int = 2
+    camera: raycast.CameraConfig = raycast.CameraConfig()
+    render: bool = True
+    max_steps: int = 1000
+    max_failures: int = 10
+    reach: float = 1.5
+    start_pitch: float = 30.0
+    pitch_min: float = -30.0
+    pitch_max: float = 60.0
+    pitch_step: float = 15.0
+    rotate_deg: float = 90.0
+    move_tolerance: float = 1e-3
+    dirty_prob: float = 0.5
+
+
+@struct.dataclass
+class WorldState:
+    """ALFRED object state and agent bookkeeping of one env (entity arrays have length E).
+
+    parent: objects: receptacle entity they rest on/in, ``HAND``, or ``WORLD``; others WORLD.
+    spot: placement spot on the parent. held: entity in hand or -1. pitch: camera pitch (deg,
+    positive down). vis_pixels: pixels of each entity in the current frame (drives which
+    instance an interaction targets). last_*: the outcome of the last action.
+    """
+
+    scene: jax.Array
+    parent: jax.Array
+    spot: jax.Array
+    is_open: jax.Array
+    is_on: jax.Array
+    is_sliced: jax.Array
+    is_dirty: jax.Array
+    is_clean: jax.Array
+    is_hot: jax.Array
+    is_cold: jax.Array
+    held: jax.Array
+    pitch: jax.Array
+    steps: jax.Array
+    failures: jax.Array
+    stopped: jax.Array
+    last_action: jax.Array
+    last_target: jax.Array
+    last_failure: jax.Array
+    vis_pixels: jax.Array
+
+
+@struct.dataclass
+class SimState:
+    """What brax calls the pipeline state: MJX data plus the world state."""
+
+    data: mjx.Data
+    world: WorldState
+
+
+def _class_table(pred) -> jnp.ndarray:
+    """Boolean table over class ids (index 0: background, False)."""
+    return jnp.asarray([False] + [bool(pred(c)) for c in catalog.CATEGORIES])
+
+
+PICKUPABLE = _class_table(lambda c: c.pickupable)
+RECEPTACLE = _class_table(lambda c: c.receptacle)
+OPENABLE = _class_table(lambda c: c.openable)
+TOGGLEABLE = _class_table(lambda c: c.toggleable)
+SLICEABLE = _class_table(lambda c: c.sliceable)
+CLEANABLE = _class_table(lambda c: c.cleanable)
+HEATABLE = _class_table(lambda c: c.heatable)
+COOLABLE = _class_table(lambda c: c.coolable)
+MOVABLE_RECEPTACLE = _class_table(lambda c: c.name in catalog.MOVABLE_RECEPTACLES)
+SLICING_TOOL = _class_table(lambda c: c.name in catalog.SLICING_TOOLS)
+INTERIOR = _class_table(lambda c: c.name in catalog.INTERIOR_RECEPTACLES)
+STARTS_DIRTY = _class_table(lambda c: c.name in ("Mug", "Cup", "Bowl", "Plate", "Pan", "Pot"))
+_CID = catalog.class_id
+SINKS = jnp.asarray([_CID("SinkBasin"), _CID("BathtubBasin")])
+
+
+def _is_class(cls: jax.Array, ids: jax.Array) -> jax.Array:
+    return jnp.any(cls[..., None] == ids, axis=-1)
+
+
+def _rot(yaw: jax.Array) -> jax.Array:
+    c, s = jnp.cos(yaw), jnp.sin(yaw)
+    return jnp.stack([jnp.stack([c, -s]), jnp.stack([s, c])])
+
+
+def _yaw_quat(yaw: jax.Array) -> jax.Array:
+    return jnp.stack([jnp.cos(yaw / 2), jnp.zeros_like(yaw), jnp.zeros_like(yaw),
+                      jnp.sin(yaw / 2)], -1)
+
+
+def camera_pose(qpos: jax.Array, pitch_deg: jax.Array) -> tuple[jax.Array, jax.Array]:
+    """Camera position and frame (columns: camera x right, y up, z backwards) of the agent."""
+    x, y, yaw = qpos[0], qpos[1], qpos[2]
+    p = jnp.deg2rad(pitch_deg)
+    fwd = jnp.stack([jnp.cos(yaw) * jnp.cos(p), jnp.sin(yaw) * jnp.cos(p), -jnp.sin(p)])
+    right = jnp.stack([jnp.sin(yaw), -jnp.cos(yaw), 0.0 * yaw])
+    up = jnp.cross(right, fwd)
+    pos = jnp.stack([x, y, jnp.asarray(topo.CAMERA_HEIGHT, qpos.dtype)])
+    return pos, jnp.stack([right, up, -fwd], axis=1)
+
+
+class HouseEnv(Env):
+    """ALFRED-style household env over a batch of scenes (brax ``Env`` API).
+
+    Args:
+      scenes: the scenes envs are drawn from.
+      config: settings; see ``EnvConfig``.
+
+    Actions are int32 pairs ``(action_id, target_class)``; the class is ignored by navigation
+    actions and Stop. Observations are a dict: ``rgb`` (H,W,3) uint8, ``depth`` (H,W) float32 in
+    metres along the view axis, ``instance`` (H,W) uint8 (entity index + 1, 0 background) and
+    ``class`` (H,W) uint8 (catalog class id, 0 background).
+    """
+
+    def __init__(self, scenes: SceneBatch, config: EnvConfig = EnvConfig()):
+        if config.substeps < 1:
+            raise ValueError(f"EnvConfig.substeps must be >= 1, got {config.substeps}")
+        self.scenes = scenes
+        self.config = config
+        layout = scenes.layout
+        self._render_ids = jnp.asarray(layout.render_ids)
+        self._render_kind = np.asarray(layout.render_kind)
+        self._render_entity = jnp.asarray(layout.render_entity)
+        self._mocap = jnp.asarray(layout.mocap_of_object)
+        self._door_q = jnp.asarray(layout.door_qpos)
+        self._dt = float(scenes.scenes[0].model.opt.timestep)
+        self._speed = topo.GRID / (config.substeps * self._dt)
+        self._data0 = mjx.make_data(scenes.base_model)
+        self._rays = jnp.asarray(raycast.camera_rays(config.camera))
+
+    # ------------------------------------------------------------------ brax Env API
+    @property
+    def observation_size(self) -> dict[str, tuple[int, ...]]:
+        h, w = self.config.camera.height, self.config.camera.width
+        return {"rgb": (h, w, 3), "depth": (h, w), "instance": (h, w), "class": (h, w)}
+
+    @property
+    def action_size(self) -> int:
+        return NUM_ACTIONS
+
+    @property
+    def backend(self) -> str:
+        return "mjx"
+
+    def reset(self, rng: jax.Array) -> State:
+        """A new episode in a random scene of the batch, from a random free grid cell."""
+        k_scene, k = jax.random.split(rng)
+        scene = jax.random.randint(k_scene, (), 0, self.scenes.num_scenes)
+        return self.reset_to(scene, k)
+
+    def reset_to(self, scene: jax.Array, rng: jax.Array, pose: jax.Array | None = None) -> State:
+        """A new episode in scene ``scene``.
+
+        Args:
+          scene: scene index into the batch.
+          rng: randomness for the start pose and dirty dishes.
+          pose: optional (x, y, yaw_deg) start pose; default a random reachable grid cell and
+            a random multiple of 90 degrees.
+        """
+        scene = jnp.asarray(scene, jnp.int32)
+        tab = self.scenes.tables.take(scene)
+        k_cell, k_yaw, k_dirty = jax.random.split(rng, 3)
+        if pose is None:
+            cell = jax.random.randint(k_cell, (), 0, tab.n_start)
+            xy = tab.start_xy[cell]
+            yaw = jnp.deg2rad(90.0 * jax.random.randint(k_yaw, (), 0, 4).astype(jnp.float32))
+        else:
+            pose = jnp.asarray(pose, jnp.float32)
+            xy, yaw = pose[:2], jnp.deg2rad(pose[2])
+        cls = tab.ent_class
+        used = cls > 0
+        dirty = (STARTS_DIRTY[cls] & used
+                 & (jax.random.uniform(k_dirty, (E,)) < self.config.dirty_prob))
+        false = jnp.zeros(E, bool)
+        world = WorldState(
+            scene=scene, parent=tab.obj_parent0, spot=tab.obj_spot0, is_open=false,
+            is_on=false, is_sliced=false, is_dirty=dirty, is_clean=false, is_hot=false,
+            is_cold=false, held=jnp.int32(-1), pitch=jnp.float32(self.config.start_pitch),
+            steps=jnp.int32(0), failures=jnp.int32(0), stopped=jnp.bool_(False),
+            last_action=jnp.int32(-1), last_target=jnp.int32(-1),
+            last_failure=jnp.int32(0), vis_pixels=jnp.zeros(E, jnp.int32))
+        model = self.scenes.model_for(scene)
+        qpos = self.scenes.key_qpos[scene].at[0:2].set(xy).at[2].set(yaw)
+        data = self._data0.replace(qpos=qpos, qvel=jnp.zeros_like(self._data0.qvel),
+                                   ctrl=jnp.zeros_like(self._data0.ctrl))
+        data = self._place_objects(data, world, tab)
+        data = mjx.kinematics(model, data)
+        obs, world = self._observe(model, data, world, tab)
+        zero = jnp.float32(0.0)
+        metrics = {"success": jnp.float32(1.0), "failures": zero}
+        return State(SimState(data, world), obs, zero, zero, metrics, {})
+
+    def step(self, state: State, action: jax.Array) -> State:
+        """Applies one (action_id, target_class) pair.
+
+        From Python with concrete values, an out-of-range action raises ValueError; inside jit
+        it is a failed no-op with ``Failure.INVALID_ACTION`` / ``INVALID_TARGET``.
+        """
+        try:
+            concrete = np.asarray(action)
+        except jax.errors.TracerArrayConversionError:
+            concrete = None
+        if concrete is not None:
+            check_action(concrete, catalog.NUM_CLASSES)
+        return self._step(state, jnp.asarray(action, jnp.int32))
+
+    # ------------------------------------------------------------------ the step
+    def _step(self, state: State, action: jax.Array) -> State:
+        cfg = self.config
+        sim: SimState = state.pipeline_state
+        world, data = sim.world, sim.data
+        tab = self.scenes.tables.take(world.scene)
+        model = self.scenes.model_for(world.scene)
+        act, target_cls = action[0], action[1]
+        over = state.done > 0
+        valid_act = (act >= 0) & (act < NUM_ACTIONS)
+        valid_cls = (target_cls > 0) & (target_cls < catalog.NUM_CLASSES)
+        is_interaction = (act >= Action.PICKUP) & (act <= Action.SLICE)
+        failure = jnp.where(over, Failure.EPISODE_OVER,
+                            jnp.where(~valid_act, Failure.INVALID_ACTION,
+                                      jnp.where(is_interaction & ~valid_cls,
+                                                Failure.INVALID_TARGET, Failure.NONE)))
+        ok = failure == Failure.NONE
+        act = jnp.where(ok, act, -1)  # a failed check turns the action into a no-op
+
+        # ---- camera pitch and rotations (kinematic, exact)
+        up = act == Action.LOOK_UP
+        down = act == Action.LOOK_DOWN
+        new_pitch = world.pitch + cfg.pitch_step * (down.astype(jnp.float32) - up)
+        pitch_bad = (up | down) & ((new_pitch < cfg.pitch_min - 1e-3)
+                                   | (new_pitch > cfg.pitch_max + 1e-3))
+        failure = jnp.where(pitch_bad, Failure.PITCH_LIMIT, failure)
+        pitch = jnp.where(pitch_bad, world.pitch, new_pitch)
+        turn = ((act == Action.ROTATE_LEFT).astype(jnp.float32)
+                - (act == Action.ROTATE_RIGHT).astype(jnp.float32))
+        quarter = jnp.deg2rad(cfg.rotate_deg)
+        yaw = data.qpos[2] + turn * quarter
+        yaw = jnp.mod(jnp.round(yaw / quarter) * quarter, 2 * jnp.pi)
+
+        # ---- interactions (chosen against the frame the agent saw)
+        target, target_failure = self._choose_target(data, world, tab, target_cls)
+        world, inter_failure = self._interact(world, tab, act, target)
+        failure = jnp.where(is_interaction & ok,
+                            jnp.where(target_failure != Failure.NONE, target_failure,
+                                      inter_failure), failure)
+        world = jax.tree_util.tree_map(
+            lambda new, old: jnp.where(is_interaction & ok & (target_failure == 0), new, old),
+            world, sim.world)
+
+        # ---- physics: MoveAhead by velocity over the substeps; doors follow their servos
+        move = act == Action.MOVE_AHEAD
+        fwd = jnp.stack([jnp.cos(yaw), jnp.sin(yaw)])
+        start_xy = data.qpos[0:2]
+        open_amount = jnp.where(jnp.arange(topo.N_ARTICULATED) < topo.N_HINGED,
+                                topo.HINGE_OPEN_RAD,
+                                topo.DRAWER_OPEN_FRACTION * tab.ent_size[topo.ARTICULATED_SLOTS.start:
+                                                                         topo.OBJECT_SLOTS.start, 1])
+        ctrl = jnp.where(world.is_open[topo.ARTICULATED_SLOTS.start:OBJ0], open_amount, 0.0)
+        qvel = data.qvel.at[0:2].set(jnp.where(move, self._speed, 0.0) * fwd).at[2].set(0.0)
+        data = data.replace(qpos=data.qpos.at[2].set(yaw), qvel=qvel, ctrl=ctrl)
+
+        def substep(_, d):
+            return mjx.step(model, d)
+
+        data = jax.lax.fori_loop(0, cfg.substeps, substep, data)
+        moved = jnp.dot(data.qpos[0:2] - start_xy, fwd)
+        reached = moved >= topo.GRID - cfg.move_tolerance
+        xy = jnp.where(move, jnp.where(reached, start_xy + topo.GRID * fwd, data.qpos[0:2]),
+                       start_xy)
+        failure = jnp.where(move & ~reached, Failure.BLOCKED, failure)
+        data = data.replace(qpos=data.qpos.at[0:2].set(xy).at[2].set(yaw),
+                            qvel=data.qvel.at[0:3].set(0.0))
+
+        # ---- state changes that follow from where things are
+        world = world.replace(pitch=pitch)
+        world = self._update_object_states(world, tab)
+        stop = act == Action.STOP
+        failed = (failure != Failure.NONE) & ~over
+        world = world.replace(
+            steps=world.steps + (~over).astype(jnp.int32),
+            failures=world.failures + failed.astype(jnp.int32),
+            stopped=world.stopped | stop,
+            last_action=action[0], last_target=jnp.where(is_interaction, target, -1),
+            last_failure=failure)
+        if not cfg.render:
+            world = world.replace(vis_pixels=jnp.zeros(E, jnp.int32))
+        data = self._place_objects(data, world, tab)
+        data = mjx.kinematics(model, data)
+        obs, world = self._observe(model, data, world, tab)
+        done = (world.stopped | (world.steps >= cfg.max_steps)
+                | (world.failures >= cfg.max_failures))
+        # a finished episode is frozen: stepping it changes nothing
+        new = State(SimState(data, world), obs, jnp.float32(0.0), done.astype(jnp.float32),
+                    {"success": (failure == Failure.NONE).astype(jnp.float32),
+                     "failures": world.failures.astype(jnp.float32)}, state.info)
+        frozen = state.replace(pipeline_state=sim.replace(
+            world=sim.world.replace(last_failure=jnp.int32(Failure.EPISODE_OVER))),
+            metrics={"success": jnp.float32(0.0), "failures": state.metrics["failures"]})
+        return jax.tree_util.tree_map(lambda a, b: jnp.where(over, a, b), frozen, new)
+
+    # ------------------------------------------------------------------ helpers
+    def _entity_world_boxes(self, data: mjx.Data, world: WorldState, tab) -> tuple:
+        """World AABB (lo, hi) of every entity at the current state."""
+        obj_pos = self._object_positions(data, world, tab)
+        half = tab.ent_size / 2
+        is_obj = jnp.arange(E) >= OBJ0
+        lo = jnp.where(is_obj[:, None], obj_pos - half, tab.ent_lo)
+        hi = jnp.where(is_obj[:, None], obj_pos + half, tab.ent_hi)
+        return lo, hi
+
+    def _choose_target(self, data, world: WorldState, tab, target_cls):
+        """The instance an interaction acts on: visible, in reach, most pixels."""
+        cam, _ = camera_pose(data.qpos, world.pitch)
+        lo, hi = self._entity_world_boxes(data, world, tab)
+        dist = jnp.linalg.norm(jnp.maximum(jnp.maximum(lo - cam, 0.0), cam - hi), axis=-1)
+        in_hand = (jnp.arange(E) == world.held) | self._carried(world)
+        if self.config.render:
+            visible = world.vis_pixels > 0
+            score = world.vis_pixels.astype(jnp.float32)
+        else:  # geometric fallback: centre inside the view cone
+            _, mat = camera_pose(data.qpos, world.pitch)
+            centre = (lo + hi) / 2 - cam
+            fwd = -mat[:, 2]
+            cosang = centre @ fwd / (jnp.linalg.norm(centre, axis=-1) + 1e-6)
+            visible = cosang > math.cos(math.radians(self.config.camera.fovy_deg / 2))
+            score = cosang
+        cand = (tab.ent_class == target_cls) & visible & ~in_hand & (tab.ent_class > 0)
+        near = cand & (dist <= self.config.reach)
+        target = jnp.argmax(jnp.where(near, score, -1.0))
+        failure = jnp.where(jnp.any(near), Failure.NONE,
+                            jnp.where(jnp.any(cand), Failure.OUT_OF_REACH, Failure.NOT_VISIBLE))
+        return target.astype(jnp.int32), failure
+
+    def _carried(self, world: WorldState) -> jax.Array:
+        """Entities resting in/on the held object (they travel with it)."""
+        held = world.held
+        return (held >= 0) & (world.parent == held)
+
+    def _interact(self, world: WorldState, tab, act, t) -> tuple[WorldState, jax.Array]:
+        """Outcome of an interaction on entity ``t`` (assumed visible and in reach)."""
+        cls = tab.ent_class
+        c = cls[t]
+        held = world.held
+        has = held >= 0
+        hcls = jnp.where(has, cls[jnp.maximum(held, 0)], 0)
+        F = Failure
+        ar = jnp.arange(E)
+
+        # Pickup
+        f_pick = jnp.where(has, F.HANDS_FULL, jnp.where(~PICKUPABLE[c], F.NOT_PICKUPABLE, F.NONE))
+        # Put: first free usable spot of the receptacle
+        occupied = jnp.any((world.parent[:, None] == t) & (world.spot[:, None] == jnp.arange(
+            topo.N_SPOTS)[None, :]) & (ar[:, None] != held), axis=0)
+        free = tab.spot_ok[t] & ~occupied
+        spot = jnp.argmax(free).astype(jnp.int32)
+        hsize = tab.ent_size[jnp.maximum(held, 0)]
+        tsize = tab.ent_size[t]
+        is_obj_target = t >= OBJ0
+        fits_object = (~MOVABLE_RECEPTACLE[hcls]) & (jnp.max(hsize[:2]) <= 1.25 * jnp.max(tsize[:2]))
+        fits_interior = (hsize[2] <= tsize[2] - 3 * topo.PANEL) & (
+            jnp.max(hsize[:2]) <= jnp.min(tsize[:2]) - 2 * topo.PANEL)
+        fits = jnp.where(is_obj_target, fits_object, jnp.where(INTERIOR[c], fits_interior, True))
+        f_put = jnp.where(
+            ~has, F.HANDS_EMPTY,
+            jnp.where(~RECEPTACLE[c], F.NOT_RECEPTACLE,
+                      jnp.where(OPENABLE[c] & ~world.is_open[t], F.RECEPTACLE_CLOSED,
+                                jnp.where(~fits, F.DOES_NOT_FIT,
+                                          jnp.where(~jnp.any(free), F.RECEPTACLE_FULL,
+                                                    F.NONE)))))
+        f_open = jnp.where(~OPENABLE[c], F.NOT_OPENABLE,
+                           jnp.where(world.is_open[t], F.ALREADY_OPEN, F.NONE))
+        f_close = jnp.where(~OPENABLE[c], F.NOT_OPENABLE,
+                            jnp.where(~world.is_open[t], F.ALREADY_CLOSED, F.NONE))
+        f_on = jnp.where(~TOGGLEABLE[c], F.NOT_TOGGLEABLE,
+                         jnp.where(world.is_on[t], F.ALREADY_ON, F.NONE))
+        f_off = jnp.where(~TOGGLEABLE[c], F.NOT_TOGGLEABLE,
+                          jnp.where(~world.is_on[t], F.ALREADY_OFF, F.NONE))
+        f_slice = jnp.where(~SLICEABLE[c], F.NOT_SLICEABLE,
+                            jnp.where(world.is_sliced[t], F.ALREADY_SLICED,
+                                      jnp.where(~SLICING_TOOL[hcls], F.NO_KNIFE_IN_HAND, F.NONE)))
+        failures = jnp.stack([f_pick, f_put, f_open, f_close, f_on, f_off, f_slice])
+        k = jnp.clip(act - Action.PICKUP, 0, 6)
+        failure = failures[k]
+        good = failure == F.NONE
+        at_t = ar == t
+
+        def do(a):
+            return good & (act == a)
+
+        parent = jnp.where(do(Action.PICKUP) & at_t, HAND, world.parent)
+        parent = jnp.where(do(Action.PUT) & (ar == held), t, parent)
+        spot_arr = jnp.where(do(Action.PUT) & (ar == held), spot, world.spot)
+        new_held = jnp.where(do(Action.PICKUP), t, jnp.where(do(Action.PUT), -1, held))
+        is_open = jnp.where(at_t & do(Action.OPEN), True,
+                            jnp.where(at_t & do(Action.CLOSE), False, world.is_open))
+        is_on = jnp.where(at_t & do(Action.TOGGLE_ON), True,
+                          jnp.where(at_t & do(Action.TOGGLE_OFF), False, world.is_on))
+        is_sliced = jnp.where(at_t & do(Action.SLICE), True, world.is_sliced)
+        world = world.replace(parent=parent, spot=spot_arr, held=new_held.astype(jnp.int32),
+                              is_open=is_open, is_on=is_on, is_sliced=is_sliced)
+        return world, failure
+
+    def _update_object_states(self, world: WorldState, tab) -> WorldState:
+        """Clean / heat / cool objects by where they are (ALFRED / AI2-THOR rules)."""
+        cls = tab.ent_class
+        p = world.parent
+        pc = jnp.where(p >= 0, cls[jnp.maximum(p, 0)], 0)
+        gp = jnp.where((p >= OBJ0), world.parent[jnp.maximum(p, 0)], -1)
+        gpc = jnp.where(gp >= 0, cls[jnp.maximum(gp, 0)], 0)
+        container = jnp.where(p >= OBJ0, gp, p)  # the furniture/appliance it is in, via a dish
+
+        def inside(cid):
+            return (pc == cid) | (gpc == cid)
+
+        faucet_on = jnp.any((cls == _CID("Faucet")) & world.is_on)
+        in_sink = _is_class(pc, SINKS) | _is_class(gpc, SINKS)
+        cont = jnp.maximum(container, 0)
+        appliance_on = (container >= 0) & world.is_on[cont]
+        appliance_closed = (container >= 0) & ~world.is_open[cont]
+        clean = CLEANABLE[cls] & in_sink & faucet_on
+        heat = HEATABLE[cls] & ((inside(_CID("Microwave")) & appliance_on & appliance_closed)
+                                | (inside(_CID("StoveBurner")) & appliance_on))
+        cool = COOLABLE[cls] & inside(_CID("Fridge")) & appliance_closed
+        return world.replace(
+            is_dirty=world.is_dirty & ~clean, is_clean=world.is_clean | clean,
+            is_hot=(world.is_hot | heat) & ~cool, is_cold=(world.is_cold | cool) & ~heat)
+
+    def _frames(self, data: mjx.Data, tab) -> tuple[jax.Array, jax.Array]:
+        """Position and yaw of every receptacle frame (drawers move with their joint)."""
+        pos = tab.ent_pos
+        yaw = tab.ent_yaw
+        q = data.qpos[self._door_q[topo.N_HINGED:]]  # drawer slide positions
+        d_idx = jnp.arange(DRAWER0, DRAWER0 + topo.N_DRAWER)
+        offs = jax.vmap(lambda y, s: _rot(y) @ jnp.stack([0.0 * s, s]))(yaw[d_idx], q)
+        pos = pos.at[d_idx, 0:2].add(offs)
+        return pos, yaw
+
+    def _hand_position(self, data: mjx.Data, world: WorldState) -> jax.Array:
+        cam, mat = camera_pose(data.qpos, world.pitch)
+        return cam - 0.5 * mat[:, 2] - 0.2 * mat[:, 1]
+
+    def _object_positions(self, data: mjx.Data, world: WorldState, tab) -> jax.Array:
+        """World centre of every entity slot (non-objects: their frame origin)."""
+        fpos, fyaw = self._frames(data, tab)
+        p = world.parent
+        pp = jnp.maximum(p, 0)
+        half_h = tab.ent_size[:, 2] / 2
+        spot_local = tab.spots[pp, world.spot]  # (E, 3)
+        on_recep = jax.vmap(lambda fp, fy, s: fp + jnp.concatenate([_rot(fy) @ s[:2], s[2:]]))(
+            fpos[pp], fyaw[pp], spot_local)
+        on_recep = on_recep.at[:, 2].add(half_h)
+        hand = self._hand_position(data, world)
+        pos1 = jnp.where((p == WORLD)[:, None], tab.ent_pos,
+                         jnp.where((p == HAND)[:, None], hand[None, :], on_recep))
+        # objects in/on a movable receptacle: their bottom at the receptacle's centre height
+        in_obj = p >= OBJ0
+        on_obj = pos1[pp] + jnp.stack([0.0 * half_h, 0.0 * half_h, half_h], -1)
+        pos = jnp.where(in_obj[:, None], on_obj, pos1)
+        is_obj = (jnp.arange(E) >= OBJ0) & (tab.ent_class > 0)
+        hidden = jnp.asarray([0.0, 0.0, topo.HIDDEN_Z])
+        return jnp.where(is_obj[:, None], pos, jnp.where((jnp.arange(E) >= OBJ0)[:, None],
+                                                         hidden, fpos))
+
+    def _object_yaws(self, data: mjx.Data, world: WorldState, tab) -> jax.Array:
+        p = world.parent
+        pp = jnp.maximum(p, 0)
+        _, fyaw = self._frames(data, tab)
+        gp = jnp.where(p >= OBJ0, world.parent[pp], p)
+        gpp = jnp.maximum(gp, 0)
+        base = jnp.where(p >= OBJ0, jnp.where(gp == HAND, data.qpos[2], fyaw[gpp]), fyaw[pp])
+        return jnp.where(p == HAND, data.qpos[2], jnp.where(p == WORLD, tab.ent_yaw, base))
+
+    def _place_objects(self, data: mjx.Data, world: WorldState, tab) -> mjx.Data:
+        pos = self._object_positions(data, world, tab)[OBJ0:]
+        yaw = self._object_yaws(data, world, tab)[OBJ0:]
+        mocap_pos = data.mocap_pos.at[self._mocap].set(pos)
+        mocap_quat = data.mocap_quat.at[self._mocap].set(_yaw_quat(yaw))
+        return data.replace(mocap_pos=mocap_pos, mocap_quat=mocap_quat)
+
+    def geom_colors(self, model: mjx.Model, world: WorldState, tab) -> jax.Array:
+        """Colours of the rendered geoms, tinted by object state (sliced, cooked, dirty, on)."""
+        rgb = model.geom_rgba[self._render_ids, :3]
+        ent = self._render_entity
+        e = jnp.maximum(ent, 0)
+        is_ent = ent >= 0
+
+        def mix(c, target, w, mask):
+            return jnp.where((mask & is_ent)[:, None], (1 - w) * c + w * jnp.asarray(target), c)
+
+        rgb = mix(rgb, (1.0, 0.92, 0.7), 0.55, world.is_sliced[e])
+        rgb = mix(rgb, (0.35, 0.2, 0.08), 0.5, world.is_hot[e] & (e >= OBJ0))
+        rgb = mix(rgb, (0.7, 0.85, 1.0), 0.35, world.is_cold[e] & (e >= OBJ0))
+        rgb = mix(rgb, (0.4, 0.3, 0.15), 0.45, world.is_dirty[e])
+        rgb = mix(rgb, (1.0, 0.95, 0.55), 0.6, world.is_on[e])
+        return rgb
+
+    def _observe(self, model, data: mjx.Data, world: WorldState, tab):
+        cfg = self.config
+        if not cfg.render:
+            h, w = cfg.camera.height, cfg.camera.width
+            obs = {"rgb": jnp.zeros((h, w, 3), jnp.uint8), "depth": jnp.zeros((h, w)),
+                   "instance": jnp.zeros((h, w), jnp.uint8), "class": jnp.zeros((h, w), jnp.uint8)}
+            return obs, world
+        ids = self._render_ids
+        ent = self._render_entity
+        cls = jnp.where(ent >= 0, tab.ent_class[jnp.maximum(ent, 0)], 0)
+        cam_pos, cam_mat = camera_pose(data.qpos, world.pitch)
+        out = raycast.render(
+            self._render_kind, data.geom_xpos[ids], data.geom_xmat[ids].reshape(-1, 3, 3),
+            model.geom_size[ids], self.geom_colors(model, world, tab),
+            jnp.where(ent >= 0, ent + 1, 0).astype(jnp.int32), cls.astype(jnp.int32),
+            jnp.ones(ids.shape, bool), cam_pos, cam_mat, cfg.camera)
+        inst = out["instance"]
+        counts = jnp.zeros(E + 1, jnp.int32).at[inst.reshape(-1)].add(1)[1:]
+        obs = {"rgb": out["rgb"], "depth": out["depth"], "instance": inst.astype(jnp.uint8),
+               "class": out["class"].astype(jnp.uint8)}
+        return obs, world.replace(vis_pixels=counts)
+
+    # ------------------------------------------------------------------ conveniences
+    def entity_positions(self, state: State) -> jax.Array:
+        """(E, 3) world centre of every entity (objects where they are now)."""
+        sim = state.pipeline_state
+        tab = self.scenes.tables.take(sim.world.scene)
+        return self._object_positions(sim.data, sim.world, tab)
+
+
+def make_batched(env: HouseEnv) -> tuple[Any, Any]:
+    """Jitted, vmapped ``reset_to(scene, rng)`` and ``step(state, action)`` over envs."""
+    reset = jax.jit(jax.vmap(env.reset_to))
+    step = jax.jit(jax.vmap(env._step))
+    return reset, step

@@ -1,0 +1,287 @@
+<mujoco model="bathroom_047">
+  <compiler angle="radian" autolimits="true"/>
+  <option timestep="0.05" iterations="6" ls_iterations="6" integrator="Euler" cone="pyramidal" jacobian="dense">
+    <flag gravity="disable"/>
+  </option>
+  <visual>
+    <global fovy="60" offwidth="640" offheight="480"/>
+    <map znear="0.002" zfar="10"/>
+    <headlight ambient="0.35 0.35 0.35" diffuse="0.45 0.45 0.45" specular="0 0 0"/>
+  </visual>
+  <asset>
+    <material name="lacma_default" specular="0" shininess="0"/>
+  </asset>
+  <default>
+    <geom contype="0" conaffinity="0" condim="1" material="lacma_default"/>
+  </default>
+  <worldbody>
+    <light name="sun" directional="true" pos="1.875 1.875 5" dir="-0.3 -0.2 -1" diffuse="0.5 0.5 0.5" castshadow="false"/>
+    <geom name="floor" type="plane" pos="1.875 1.875 0" size="0 0 0.05" rgba="0.8161 0.8069 0.7801 1"/>
+    <geom name="wall_s" type="box" pos="1.875 -0.05 1.3" size="1.975 0.05 1.3" contype="0" conaffinity="1" rgba="0.8524 0.8888 0.8013 1"/>
+    <geom name="wall_n" type="box" pos="1.875 3.8 1.3" size="1.975 0.05 1.3" contype="0" conaffinity="1" rgba="0.8524 0.8888 0.8013 1"/>
+    <geom name="wall_w" type="box" pos="-0.05 1.875 1.3" size="0.05 1.875 1.3" contype="0" conaffinity="1" rgba="0.8524 0.8888 0.8013 1"/>
+    <geom name="wall_e" type="box" pos="3.8 1.875 1.3" size="0.05 1.875 1.3" contype="0" conaffinity="1" rgba="0.8524 0.8888 0.8013 1"/>
+    <geom name="ceiling" type="box" pos="1.875 1.875 2.65" size="1.975 1.975 0.05" group="1" rgba="0.895 0.9332 0.8413 1"/>
+    <body name="agent" pos="0 0 0.3">
+      <joint name="agent_x" type="slide" axis="1 0 0"/>
+      <joint name="agent_y" type="slide" axis="0 1 0"/>
+      <joint name="agent_yaw" type="hinge" axis="0 0 1"/>
+      <geom name="agent_col" type="sphere" size="0.12" mass="40" contype="1" conaffinity="0" margin="0.1" group="3"/>
+      <geom name="agent_body" type="capsule" fromto="0 0 -0.15 0 0 0.95" size="0.12" group="2" rgba="0.2 0.6 0.9 1"/>
+      <camera name="ego" pos="0 0 1.2" xyaxes="0 -1 0 0 0 1" fovy="60"/>
+    </body>
+    <body name="ent00" pos="0.3075 2.35 0" euler="0 0 -1.5708">
+      <geom name="ent00_v0" type="box" pos="0 0.1 0.21" size="0.1188 0.2075 0.21" rgba="0.98 0.9643 0.894 1"/>
+      <geom name="ent00_v1" type="box" pos="0 -0.2075 0.375" size="0.198 0.1 0.375" rgba="0.784 0.7715 0.7152 1"/>
+      <geom name="ent00_col" type="box" pos="0 0 0.375" size="0.198 0.3075 0.375" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+    </body>
+    <body name="ent01" pos="3.4245 0.95 0" euler="0 0 1.5708">
+      <geom name="ent01_v0" type="box" pos="0 0 0.4" size="0.4725 0.3255 0.4" rgba="0.7774 0.8421 0.9029 1"/>
+      <geom name="ent01_v1" type="box" pos="0 -0.2655 0.46" size="0.4725 0.06 0.46" rgba="0.6219 0.6737 0.7223 1"/>
+      <geom name="ent01_col" type="box" pos="0 0 0.46" size="0.4725 0.3255 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+    </body>
+    <body name="ent02" pos="3.3765 2.3 0" euler="0 0 1.5708">
+      <geom name="ent02_v0" type="box" pos="0 0 0.075" size="0.7475 0.3735 0.075" rgba="0.9051 0.891 0.98 1"/>
+      <geom name="ent02_v1" type="box" pos="0 -0.3235 0.275" size="0.7475 0.05 0.275" rgba="0.7241 0.7128 0.784 1"/>
+      <geom name="ent02_col" type="box" pos="0 0 0.275" size="0.7475 0.3735 0.275" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+    </body>
+    <body name="ent03" pos="2.65 3.482 0" euler="0 0 3.1416">
+      <geom name="ent03_v0" type="box" pos="0 0 0.44" size="0.687 0.268 0.44" rgba="0.7586 0.7677 0.7892 1"/>
+      <geom name="ent03_v1" type="box" pos="0 0 0.9" size="0.687 0.268 0.02" rgba="0.6069 0.6142 0.6314 1"/>
+      <geom name="ent03_col" type="box" pos="0 0 0.46" size="0.687 0.268 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+    </body>
+    <body name="ent04" pos="3.1 0.191 0" euler="0 0 0">
+      <geom name="ent04_v0" type="box" pos="0 0 0.26" size="0.191 0.191 0.26" rgba="0.2308 0.4095 0.2998 1"/>
+      <geom name="ent04_v1" type="box" pos="0 0 0.535" size="0.1719 0.1719 0.015" rgba="0.1847 0.3276 0.2398 1"/>
+      <geom name="ent04_col" type="box" pos="0 0 0.275" size="0.191 0.191 0.275" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+    </body>
+    <body name="ent05" pos="2.65 0.053 0" euler="0 0 0">
+      <geom name="ent05_v0" type="box" pos="0 -0.033 0.85" size="0.177 0.02 0.25" rgba="0.6625 0.6561 0.7766 1"/>
+      <geom name="ent05_v1" type="box" pos="0 0 1.05" size="0.177 0.053 0.02" rgba="0.53 0.5249 0.6213 1"/>
+      <geom name="ent05_col" type="box" pos="0 0 0.55" size="0.177 0.053 0.55" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+    </body>
+    <body name="ent06" pos="1.2 3.587 0" euler="0 0 3.1416">
+      <geom name="ent06_v0" type="box" pos="0 0 0.58" size="0.4195 0.163 0.58" rgba="0.6427 0.4762 0.3564 1"/>
+      <geom name="ent06_v1" type="box" pos="0 0 1.18" size="0.4195 0.163 0.02" rgba="0.5142 0.381 0.2852 1"/>
+      <geom name="ent06_col" type="box" pos="0 0 0.6" size="0.4195 0.163 0.6" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+    </body>
+    <body name="ent07" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent07_v0" type="box" pos="0 0 0.13" size="0.15 0.15 0.13" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent07_v1" type="box" pos="0 0 0.28" size="0.15 0.15 0.02" rgba="0.4 0.4 0.4 1"/>
+      <geom name="ent07_col" type="box" pos="0 0 0.15" size="0.15 0.15 0.15" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+    </body>
+    <body name="ent08" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent08_v0" type="box" pos="0 0 0.13" size="0.15 0.15 0.13" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent08_v1" type="box" pos="0 0 0.28" size="0.15 0.15 0.02" rgba="0.4 0.4 0.4 1"/>
+      <geom name="ent08_col" type="box" pos="0 0 0.15" size="0.15 0.15 0.15" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+    </body>
+    <body name="ent09" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent09_v0" type="box" pos="0 0 0.13" size="0.15 0.15 0.13" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent09_v1" type="box" pos="0 0 0.28" size="0.15 0.15 0.02" rgba="0.4 0.4 0.4 1"/>
+      <geom name="ent09_col" type="box" pos="0 0 0.15" size="0.15 0.15 0.15" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+    </body>
+    <body name="ent10" pos="0.258 3.15 0" euler="0 0 -1.5708">
+      <geom name="ent10_back" type="box" pos="0 -0.243 0.425" size="0.3095 0.015 0.425" rgba="0.6741 0.55 0.3929 1"/>
+      <geom name="ent10_left" type="box" pos="-0.2945 0 0.425" size="0.015 0.258 0.425" rgba="0.6741 0.55 0.3929 1"/>
+      <geom name="ent10_right" type="box" pos="0.2945 0 0.425" size="0.015 0.258 0.425" rgba="0.6741 0.55 0.3929 1"/>
+      <geom name="ent10_top" type="box" pos="0 0 0.835" size="0.2795 0.228 0.015" rgba="0.6741 0.55 0.3929 1"/>
+      <geom name="ent10_bottom" type="box" pos="0 0 0.015" size="0.2795 0.228 0.015" rgba="0.6741 0.55 0.3929 1"/>
+      <geom name="ent10_col" type="box" pos="0 0 0.425" size="0.3095 0.258 0.425" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+      <body name="ent10_door" pos="-0.3095 0.258 0">
+        <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
+        <geom name="ent10_door" type="box" pos="0.3095 0.015 0.425" size="0.3095 0.015 0.425" rgba="0.573 0.4675 0.334 1"/>
+      </body>
+    </body>
+    <body name="ent11" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent11_back" type="box" pos="0 -0.135 0.15" size="0.15 0.015 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent11_left" type="box" pos="-0.135 0 0.15" size="0.015 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent11_right" type="box" pos="0.135 0 0.15" size="0.015 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent11_top" type="box" pos="0 0 0.285" size="0.12 0.12 0.015" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent11_bottom" type="box" pos="0 0 0.015" size="0.12 0.12 0.015" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent11_col" type="box" pos="0 0 0.15" size="0.15 0.15 0.15" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+      <body name="ent11_door" pos="-0.15 0.15 0">
+        <joint name="ent11_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
+        <geom name="ent11_door" type="box" pos="0.15 0.015 0.15" size="0.15 0.015 0.15" rgba="0.425 0.425 0.425 1"/>
+      </body>
+    </body>
+    <body name="ent12" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent12_back" type="box" pos="0 -0.135 0.15" size="0.15 0.015 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent12_left" type="box" pos="-0.135 0 0.15" size="0.015 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent12_right" type="box" pos="0.135 0 0.15" size="0.015 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent12_top" type="box" pos="0 0 0.285" size="0.12 0.12 0.015" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent12_bottom" type="box" pos="0 0 0.015" size="0.12 0.12 0.015" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent12_col" type="box" pos="0 0 0.15" size="0.15 0.15 0.15" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+      <body name="ent12_door" pos="-0.15 0.15 0">
+        <joint name="ent12_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
+        <geom name="ent12_door" type="box" pos="0.15 0.015 0.15" size="0.15 0.015 0.15" rgba="0.425 0.425 0.425 1"/>
+      </body>
+    </body>
+    <body name="ent13" pos="1.7 0.2445 0" euler="0 0 0">
+      <geom name="ent13_back" type="box" pos="0 -0.2295 0.35" size="0.269 0.015 0.35" rgba="0.5239 0.4882 0.3347 1"/>
+      <geom name="ent13_left" type="box" pos="-0.254 0 0.35" size="0.015 0.2445 0.35" rgba="0.5239 0.4882 0.3347 1"/>
+      <geom name="ent13_right" type="box" pos="0.254 0 0.35" size="0.015 0.2445 0.35" rgba="0.5239 0.4882 0.3347 1"/>
+      <geom name="ent13_top" type="box" pos="0 0 0.685" size="0.239 0.2145 0.015" rgba="0.5239 0.4882 0.3347 1"/>
+      <geom name="ent13_bottom" type="box" pos="0 0 0.015" size="0.239 0.2145 0.015" rgba="0.5239 0.4882 0.3347 1"/>
+      <geom name="ent13_col" type="box" pos="0 0 0.35" size="0.269 0.2445 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+      <body name="ent13_door" pos="0 0 0">
+        <joint name="ent13_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
+        <geom name="ent13_front" type="box" pos="0 0.2595 0.35" size="0.269 0.015 0.35" rgba="0.4453 0.415 0.2845 1"/>
+        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.209 0.2145 0.015" rgba="0.3667 0.3417 0.2343 1"/>
+      </body>
+    </body>
+    <body name="ent14" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent14_back" type="box" pos="0 -0.135 0.15" size="0.15 0.015 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent14_left" type="box" pos="-0.135 0 0.15" size="0.015 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent14_right" type="box" pos="0.135 0 0.15" size="0.015 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent14_top" type="box" pos="0 0 0.285" size="0.12 0.12 0.015" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent14_bottom" type="box" pos="0 0 0.015" size="0.12 0.12 0.015" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent14_col" type="box" pos="0 0 0.15" size="0.15 0.15 0.15" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+      <body name="ent14_door" pos="0 0 0">
+        <joint name="ent14_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
+        <geom name="ent14_front" type="box" pos="0 0.165 0.15" size="0.15 0.015 0.15" rgba="0.425 0.425 0.425 1"/>
+        <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.09 0.12 0.015" rgba="0.35 0.35 0.35 1"/>
+      </body>
+    </body>
+    <body name="ent15" mocap="true" pos="3.63 0.5975 0.954" euler="0 0 1.5708">
+      <geom name="ent15_box" type="box" pos="0 0 0" size="0.041 0.1025 0.154" rgba="0.788 0.8246 0.7494 1"/>
+      <geom name="ent15_ell" type="ellipsoid" pos="0 0 -50" size="0.041 0.1025 0.154" rgba="0.788 0.8246 0.7494 1"/>
+    </body>
+    <body name="ent16" mocap="true" pos="3.63 2.9275 0.165" euler="0 0 1.5708">
+      <geom name="ent16_box" type="box" pos="0 0 0" size="0.045 0.03 0.015" rgba="0.9237 0.6402 0.785 1"/>
+      <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.045 0.03 0.015" rgba="0.9237 0.6402 0.785 1"/>
+    </body>
+    <body name="ent17" mocap="true" pos="1.2 3.63 1.21" euler="0 0 3.1416">
+      <geom name="ent17_box" type="box" pos="0 0 0" size="0.1255 0.1255 0.01" rgba="0.517 0.3164 0.6634 1"/>
+      <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.1255 0.1255 0.01" rgba="0.517 0.3164 0.6634 1"/>
+    </body>
+    <body name="ent18" mocap="true" pos="2.083 3.334 0.975" euler="0 0 3.1416">
+      <geom name="ent18_box" type="box" pos="0 0 -50" size="0.055 0.055 0.055" rgba="0.98 0.9299 0.98 1"/>
+      <geom name="ent18_ell" type="ellipsoid" pos="0 0 0" size="0.055 0.055 0.055" rgba="0.98 0.9299 0.98 1"/>
+    </body>
+    <body name="ent19" mocap="true" pos="0.15 2.35 0.557" euler="0 0 -1.5708">
+      <geom name="ent19_box" type="box" pos="0 0 -50" size="0.044 0.044 0.137" rgba="0.1405 0.517 0.9717 1"/>
+      <geom name="ent19_ell" type="ellipsoid" pos="0 0 0" size="0.044 0.044 0.137" rgba="0.1405 0.517 0.9717 1"/>
+    </body>
+    <body name="ent20" mocap="true" pos="2.777 0.05 1.253" euler="0 0 0">
+      <geom name="ent20_box" type="box" pos="0 0 0" size="0.1375 0.023 0.183" rgba="0.2907 0.5437 0.8548 1"/>
+      <geom name="ent20_ell" type="ellipsoid" pos="0 0 -50" size="0.1375 0.023 0.183" rgba="0.2907 0.5437 0.8548 1"/>
+    </body>
+    <body name="ent21" mocap="true" pos="0.15 2.2812 0.55" euler="0 0 -1.5708">
+      <geom name="ent21_box" type="box" pos="0 0 -50" size="0.0415 0.0415 0.13" rgba="0.2153 0.437 0.8409 1"/>
+      <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.0415 0.0415 0.13" rgba="0.2153 0.437 0.8409 1"/>
+    </body>
+    <body name="ent22" mocap="true" pos="3.123 2.3 0.3745" euler="0 0 1.5708">
+      <geom name="ent22_box" type="box" pos="0 0 -50" size="0.075 0.075 0.2245" rgba="0.5711 0.2715 0.1616 1"/>
+      <geom name="ent22_ell" type="ellipsoid" pos="0 0 0" size="0.075 0.075 0.2245" rgba="0.5711 0.2715 0.1616 1"/>
+    </body>
+    <body name="ent23" mocap="true" pos="2.083 3.63 0.969" euler="0 0 3.1416">
+      <geom name="ent23_box" type="box" pos="0 0 0" size="0.098 0.059 0.049" rgba="0.6783 0.7019 0.9232 1"/>
+      <geom name="ent23_ell" type="ellipsoid" pos="0 0 -50" size="0.098 0.059 0.049" rgba="0.6783 0.7019 0.9232 1"/>
+    </body>
+    <body name="ent24" mocap="true" pos="3.219 0.5975 0.821" euler="0 0 1.5708">
+      <geom name="ent24_box" type="box" pos="0 0 0" size="0.0525 0.0365 0.021" rgba="0.98 0.8859 0.2778 1"/>
+      <geom name="ent24_ell" type="ellipsoid" pos="0 0 -50" size="0.0525 0.0365 0.021" rgba="0.98 0.8859 0.2778 1"/>
+    </body>
+    <body name="ent25" mocap="true" pos="3.219 0.95 0.8195" euler="0 0 1.5708">
+      <geom name="ent25_box" type="box" pos="0 0 0" size="0.0485 0.034 0.0195" rgba="0.8713 0.9148 0.1461 1"/>
+      <geom name="ent25_ell" type="ellipsoid" pos="0 0 -50" size="0.0485 0.034 0.0195" rgba="0.8713 0.9148 0.1461 1"/>
+    </body>
+    <body name="ent26" mocap="true" pos="3.217 3.334 0.969" euler="0 0 3.1416">
+      <geom name="ent26_box" type="box" pos="0 0 0" size="0.098 0.059 0.049" rgba="0.5961 0.72 0.8785 1"/>
+      <geom name="ent26_ell" type="ellipsoid" pos="0 0 -50" size="0.098 0.059 0.049" rgba="0.5961 0.72 0.8785 1"/>
+    </body>
+    <body name="ent27" mocap="true" pos="2.523 0.05 1.2745" euler="0 0 0">
+      <geom name="ent27_box" type="box" pos="0 0 0" size="0.1535 0.0255 0.2045" rgba="0.3227 0.6108 0.9203 1"/>
+      <geom name="ent27_ell" type="ellipsoid" pos="0 0 -50" size="0.1535 0.0255 0.2045" rgba="0.3227 0.6108 0.9203 1"/>
+    </body>
+    <body name="ent28" mocap="true" pos="2.65 3.334 1.035" euler="0 0 3.1416">
+      <geom name="ent28_box" type="box" pos="0 0 -50" size="0.037 0.037 0.115" rgba="0.1643 0.4501 0.8407 1"/>
+      <geom name="ent28_ell" type="ellipsoid" pos="0 0 0" size="0.037 0.037 0.115" rgba="0.1643 0.4501 0.8407 1"/>
+    </body>
+    <body name="ent29" mocap="true" pos="3.123 2.9275 0.221" euler="0 0 1.5708">
+      <geom name="ent29_box" type="box" pos="0 0 -50" size="0.0355 0.0355 0.071" rgba="0.9089 0.9106 0.7063 1"/>
+      <geom name="ent29_ell" type="ellipsoid" pos="0 0 0" size="0.0355 0.0355 0.071" rgba="0.9089 0.9106 0.7063 1"/>
+    </body>
+    <body name="ent30" mocap="true" pos="0.465 2.2812 0.518" euler="0 0 -1.5708">
+      <geom name="ent30_box" type="box" pos="0 0 -50" size="0.038 0.038 0.098" rgba="0.4503 0.6764 0.4476 1"/>
+      <geom name="ent30_ell" type="ellipsoid" pos="0 0 0" size="0.038 0.038 0.098" rgba="0.4503 0.6764 0.4476 1"/>
+    </body>
+    <body name="ent31" mocap="true" pos="0.9005 3.63 1.2585" euler="0 0 3.1416">
+      <geom name="ent31_box" type="box" pos="0 0 -50" size="0.0585 0.0585 0.0585" rgba="0.98 0.98 0.9355 1"/>
+      <geom name="ent31_ell" type="ellipsoid" pos="0 0 0" size="0.0585 0.0585 0.0585" rgba="0.98 0.98 0.9355 1"/>
+    </body>
+    <body name="ent32" mocap="true" pos="3.219 1.3025 0.8185" euler="0 0 1.5708">
+      <geom name="ent32_box" type="box" pos="0 0 0" size="0.0465 0.0325 0.0185" rgba="0.98 0.8176 0.2401 1"/>
+      <geom name="ent32_ell" type="ellipsoid" pos="0 0 -50" size="0.0465 0.0325 0.0185" rgba="0.98 0.8176 0.2401 1"/>
+    </body>
+    <body name="ent33" mocap="true" pos="1.4995 3.63 1.2105" euler="0 0 3.1416">
+      <geom name="ent33_box" type="box" pos="0 0 0" size="0.134 0.134 0.0105" rgba="0.6254 0.3761 0.5492 1"/>
+      <geom name="ent33_ell" type="ellipsoid" pos="0 0 -50" size="0.134 0.134 0.0105" rgba="0.6254 0.3761 0.5492 1"/>
+    </body>
+    <body name="ent34" mocap="true" pos="1.4995 3.544 1.335" euler="0 0 3.1416">
+      <geom name="ent34_box" type="box" pos="0 0 -50" size="0.0435 0.0435 0.135" rgba="0.2725 0.5031 0.9702 1"/>
+      <geom name="ent34_ell" type="ellipsoid" pos="0 0 0" size="0.0435 0.0435 0.135" rgba="0.2725 0.5031 0.9702 1"/>
+    </body>
+    <body name="ent35" mocap="true" pos="3.63 1.6725 0.222" euler="0 0 1.5708">
+      <geom name="ent35_box" type="box" pos="0 0 -50" size="0.036 0.036 0.072" rgba="0.98 0.8409 0.6761 1"/>
+      <geom name="ent35_ell" type="ellipsoid" pos="0 0 0" size="0.036 0.036 0.072" rgba="0.98 0.8409 0.6761 1"/>
+    </body>
+    <body name="ent36" mocap="true" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent36_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent36_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+    </body>
+    <body name="ent37" mocap="true" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent37_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent37_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+    </body>
+    <body name="ent38" mocap="true" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent38_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent38_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+    </body>
+  </worldbody>
+  <actuator>
+    <position name="ent10_act" joint="ent10_joint" kp="400.0"/>
+    <position name="ent11_act" joint="ent11_joint" kp="400.0"/>
+    <position name="ent12_act" joint="ent12_joint" kp="400.0"/>
+    <position name="ent13_act" joint="ent13_joint" kp="400.0"/>
+    <position name="ent14_act" joint="ent14_joint" kp="400.0"/>
+  </actuator>
+  <custom>
+    <text name="lacma.room_type" data="bathroom"/>
+    <text name="lacma.seed" data="47"/>
+    <text name="lacma.size" data="3.75 3.75"/>
+    <text name="lacma.ent00" data="Toilet"/>
+    <text name="lacma.ent01" data="SinkBasin"/>
+    <text name="lacma.ent02" data="BathtubBasin"/>
+    <text name="lacma.ent03" data="CounterTop"/>
+    <text name="lacma.ent04" data="GarbageCan"/>
+    <text name="lacma.ent05" data="HandTowelHolder"/>
+    <text name="lacma.ent06" data="Shelf"/>
+    <text name="lacma.ent10" data="Cabinet"/>
+    <text name="lacma.ent13" data="Drawer"/>
+    <text name="lacma.ent15" data="Faucet on=ent01 spot=4"/>
+    <text name="lacma.ent16" data="SoapBar on=ent02 spot=5"/>
+    <text name="lacma.ent17" data="Cloth on=ent06 spot=3"/>
+    <text name="lacma.ent18" data="ToiletPaper on=ent03 spot=2"/>
+    <text name="lacma.ent19" data="SprayBottle on=ent00 spot=3"/>
+    <text name="lacma.ent20" data="HandTowel on=ent05 spot=5"/>
+    <text name="lacma.ent21" data="SprayBottle on=ent00 spot=5"/>
+    <text name="lacma.ent22" data="Plunger on=ent02 spot=0"/>
+    <text name="lacma.ent23" data="TissueBox on=ent03 spot=5"/>
+    <text name="lacma.ent24" data="DishSponge on=ent01 spot=1"/>
+    <text name="lacma.ent25" data="DishSponge on=ent01 spot=0"/>
+    <text name="lacma.ent26" data="TissueBox on=ent03 spot=1"/>
+    <text name="lacma.ent27" data="HandTowel on=ent05 spot=4"/>
+    <text name="lacma.ent28" data="SprayBottle on=ent03 spot=0"/>
+    <text name="lacma.ent29" data="Candle on=ent02 spot=2"/>
+    <text name="lacma.ent30" data="SoapBottle on=ent00 spot=2"/>
+    <text name="lacma.ent31" data="ToiletPaper on=ent06 spot=5"/>
+    <text name="lacma.ent32" data="DishSponge on=ent01 spot=2"/>
+    <text name="lacma.ent33" data="Cloth on=ent06 spot=4"/>
+    <text name="lacma.ent34" data="SprayBottle on=ent06 spot=1"/>
+    <text name="lacma.ent35" data="Candle on=ent02 spot=4"/>
+  </custom>
+  <keyframe>
+    <key name="start" qpos="2.5 2 4.7124 0 0 0 0 0"/>
+  </keyframe>
+</mujoco>

@@ -1,0 +1,284 @@
+<mujoco model="living_room_019">
+  <compiler angle="radian" autolimits="true"/>
+  <option timestep="0.05" iterations="6" ls_iterations="6" integrator="Euler" cone="pyramidal" jacobian="dense">
+    <flag gravity="disable"/>
+  </option>
+  <visual>
+    <global fovy="60" offwidth="640" offheight="480"/>
+    <map znear="0.002" zfar="10"/>
+    <headlight ambient="0.35 0.35 0.35" diffuse="0.45 0.45 0.45" specular="0 0 0"/>
+  </visual>
+  <asset>
+    <material name="lacma_default" specular="0" shininess="0"/>
+  </asset>
+  <default>
+    <geom contype="0" conaffinity="0" condim="1" material="lacma_default"/>
+  </default>
+  <worldbody>
+    <light name="sun" directional="true" pos="3.25 2.625 5" dir="-0.3 -0.2 -1" diffuse="0.5 0.5 0.5" castshadow="false"/>
+    <geom name="floor" type="plane" pos="3.25 2.625 0" size="0 0 0.05" rgba="0.5383 0.4117 0.3275 1"/>
+    <geom name="wall_s" type="box" pos="3.25 -0.05 1.3" size="3.35 0.05 1.3" contype="0" conaffinity="1" rgba="0.8867 0.8772 0.7896 1"/>
+    <geom name="wall_n" type="box" pos="3.25 5.3 1.3" size="3.35 0.05 1.3" contype="0" conaffinity="1" rgba="0.8867 0.8772 0.7896 1"/>
+    <geom name="wall_w" type="box" pos="-0.05 2.625 1.3" size="0.05 2.625 1.3" contype="0" conaffinity="1" rgba="0.8867 0.8772 0.7896 1"/>
+    <geom name="wall_e" type="box" pos="6.55 2.625 1.3" size="0.05 2.625 1.3" contype="0" conaffinity="1" rgba="0.8867 0.8772 0.7896 1"/>
+    <geom name="ceiling" type="box" pos="3.25 2.625 2.65" size="3.35 2.725 0.05" group="1" rgba="0.9311 0.921 0.8291 1"/>
+    <body name="agent" pos="0 0 0.3">
+      <joint name="agent_x" type="slide" axis="1 0 0"/>
+      <joint name="agent_y" type="slide" axis="0 1 0"/>
+      <joint name="agent_yaw" type="hinge" axis="0 0 1"/>
+      <geom name="agent_col" type="sphere" size="0.12" mass="40" contype="1" conaffinity="0" margin="0.1" group="3"/>
+      <geom name="agent_body" type="capsule" fromto="0 0 -0.15 0 0 0.95" size="0.12" group="2" rgba="0.2 0.6 0.9 1"/>
+      <camera name="ego" pos="0 0 1.2" xyaxes="0 -1 0 0 0 1" fovy="60"/>
+    </body>
+    <body name="ent00" pos="5.4 0.428 0" euler="0 0 0">
+      <geom name="ent00_v0" type="box" pos="0 0.1 0.225" size="0.951 0.328 0.225" rgba="0.3039 0.3698 0.541 1"/>
+      <geom name="ent00_v1" type="box" pos="0 -0.328 0.4" size="0.951 0.1 0.4" rgba="0.2431 0.2958 0.4328 1"/>
+      <geom name="ent00_col" type="box" pos="0 0 0.4" size="0.951 0.428 0.4" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+    </body>
+    <body name="ent01" pos="3.55 0.257 0" euler="0 0 0">
+      <geom name="ent01_v0" type="box" pos="0 0 0.255" size="0.8005 0.257 0.255" rgba="0.2469 0.2168 0.3361 1"/>
+      <geom name="ent01_v1" type="box" pos="0 0 0.53" size="0.8005 0.257 0.02" rgba="0.1976 0.1734 0.2689 1"/>
+      <geom name="ent01_col" type="box" pos="0 0 0.275" size="0.8005 0.257 0.275" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+    </body>
+    <body name="ent02" pos="4.5 3.15 0" euler="0 0 0">
+      <geom name="ent02_v0" type="box" pos="0 0 0.425" size="0.543 0.3255 0.025" rgba="0.3737 0.2905 0.1838 1"/>
+      <geom name="ent02_v1" type="box" pos="0 0 0.2" size="0.3258 0.1953 0.2" rgba="0.299 0.2324 0.147 1"/>
+      <geom name="ent02_col" type="box" pos="0 0 0.225" size="0.543 0.3255 0.225" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+    </body>
+    <body name="ent03" pos="0.231 2.2 0" euler="0 0 -1.5708">
+      <geom name="ent03_v0" type="box" pos="0 0 0.575" size="0.231 0.231 0.025" rgba="0.6783 0.4107 0.2745 1"/>
+      <geom name="ent03_v1" type="box" pos="0 0 0.275" size="0.1386 0.1386 0.275" rgba="0.5426 0.3285 0.2196 1"/>
+      <geom name="ent03_col" type="box" pos="0 0 0.3" size="0.231 0.231 0.3" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+    </body>
+    <body name="ent04" pos="0.401 1.1 0" euler="0 0 -1.5708">
+      <geom name="ent04_v0" type="box" pos="0 0.1 0.225" size="0.401 0.301 0.225" rgba="0.565 0.3329 0.3785 1"/>
+      <geom name="ent04_v1" type="box" pos="0 -0.301 0.4" size="0.401 0.1 0.4" rgba="0.452 0.2663 0.3028 1"/>
+      <geom name="ent04_col" type="box" pos="0 0 0.4" size="0.401 0.401 0.4" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+    </body>
+    <body name="ent05" pos="6.3085 4.25 0" euler="0 0 1.5708">
+      <geom name="ent05_v0" type="box" pos="0 0 0.26" size="0.1915 0.1915 0.26" rgba="0.3628 0.3887 0.3014 1"/>
+      <geom name="ent05_v1" type="box" pos="0 0 0.535" size="0.1724 0.1724 0.015" rgba="0.2902 0.311 0.2411 1"/>
+      <geom name="ent05_col" type="box" pos="0 0 0.275" size="0.1915 0.1915 0.275" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+    </body>
+    <body name="ent06" pos="2.2 4.989 0" euler="0 0 3.1416">
+      <geom name="ent06_v0" type="box" pos="0 0 0.575" size="0.261 0.261 0.025" rgba="0.5535 0.5148 0.2406 1"/>
+      <geom name="ent06_v1" type="box" pos="0 0 0.275" size="0.1566 0.1566 0.275" rgba="0.4428 0.4118 0.1924 1"/>
+      <geom name="ent06_col" type="box" pos="0 0 0.3" size="0.261 0.261 0.3" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+    </body>
+    <body name="ent07" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent07_v0" type="box" pos="0 0 0.13" size="0.15 0.15 0.13" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent07_v1" type="box" pos="0 0 0.28" size="0.15 0.15 0.02" rgba="0.4 0.4 0.4 1"/>
+      <geom name="ent07_col" type="box" pos="0 0 0.15" size="0.15 0.15 0.15" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+    </body>
+    <body name="ent08" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent08_v0" type="box" pos="0 0 0.13" size="0.15 0.15 0.13" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent08_v1" type="box" pos="0 0 0.28" size="0.15 0.15 0.02" rgba="0.4 0.4 0.4 1"/>
+      <geom name="ent08_col" type="box" pos="0 0 0.15" size="0.15 0.15 0.15" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+    </body>
+    <body name="ent09" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent09_v0" type="box" pos="0 0 0.13" size="0.15 0.15 0.13" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent09_v1" type="box" pos="0 0 0.28" size="0.15 0.15 0.02" rgba="0.4 0.4 0.4 1"/>
+      <geom name="ent09_col" type="box" pos="0 0 0.15" size="0.15 0.15 0.15" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+    </body>
+    <body name="ent10" pos="0.2795 4.5 0" euler="0 0 -1.5708">
+      <geom name="ent10_back" type="box" pos="0 -0.2645 0.425" size="0.3355 0.015 0.425" rgba="0.613 0.4325 0.3434 1"/>
+      <geom name="ent10_left" type="box" pos="-0.3205 0 0.425" size="0.015 0.2795 0.425" rgba="0.613 0.4325 0.3434 1"/>
+      <geom name="ent10_right" type="box" pos="0.3205 0 0.425" size="0.015 0.2795 0.425" rgba="0.613 0.4325 0.3434 1"/>
+      <geom name="ent10_top" type="box" pos="0 0 0.835" size="0.3055 0.2495 0.015" rgba="0.613 0.4325 0.3434 1"/>
+      <geom name="ent10_bottom" type="box" pos="0 0 0.015" size="0.3055 0.2495 0.015" rgba="0.613 0.4325 0.3434 1"/>
+      <geom name="ent10_col" type="box" pos="0 0 0.425" size="0.3355 0.2795 0.425" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+      <body name="ent10_door" pos="-0.3355 0.2795 0">
+        <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
+        <geom name="ent10_door" type="box" pos="0.3355 0.015 0.425" size="0.3355 0.015 0.425" rgba="0.521 0.3676 0.2919 1"/>
+      </body>
+    </body>
+    <body name="ent11" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent11_back" type="box" pos="0 -0.135 0.15" size="0.15 0.015 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent11_left" type="box" pos="-0.135 0 0.15" size="0.015 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent11_right" type="box" pos="0.135 0 0.15" size="0.015 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent11_top" type="box" pos="0 0 0.285" size="0.12 0.12 0.015" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent11_bottom" type="box" pos="0 0 0.015" size="0.12 0.12 0.015" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent11_col" type="box" pos="0 0 0.15" size="0.15 0.15 0.15" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+      <body name="ent11_door" pos="-0.15 0.15 0">
+        <joint name="ent11_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
+        <geom name="ent11_door" type="box" pos="0.15 0.015 0.15" size="0.15 0.015 0.15" rgba="0.425 0.425 0.425 1"/>
+      </body>
+    </body>
+    <body name="ent12" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent12_back" type="box" pos="0 -0.135 0.15" size="0.15 0.015 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent12_left" type="box" pos="-0.135 0 0.15" size="0.015 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent12_right" type="box" pos="0.135 0 0.15" size="0.015 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent12_top" type="box" pos="0 0 0.285" size="0.12 0.12 0.015" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent12_bottom" type="box" pos="0 0 0.015" size="0.12 0.12 0.015" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent12_col" type="box" pos="0 0 0.15" size="0.15 0.15 0.15" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+      <body name="ent12_door" pos="-0.15 0.15 0">
+        <joint name="ent12_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
+        <geom name="ent12_door" type="box" pos="0.15 0.015 0.15" size="0.15 0.015 0.15" rgba="0.425 0.425 0.425 1"/>
+      </body>
+    </body>
+    <body name="ent13" pos="6.2405 2.1 0" euler="0 0 1.5708">
+      <geom name="ent13_back" type="box" pos="0 -0.2445 0.35" size="0.2855 0.015 0.35" rgba="0.6222 0.4122 0.3515 1"/>
+      <geom name="ent13_left" type="box" pos="-0.2705 0 0.35" size="0.015 0.2595 0.35" rgba="0.6222 0.4122 0.3515 1"/>
+      <geom name="ent13_right" type="box" pos="0.2705 0 0.35" size="0.015 0.2595 0.35" rgba="0.6222 0.4122 0.3515 1"/>
+      <geom name="ent13_top" type="box" pos="0 0 0.685" size="0.2555 0.2295 0.015" rgba="0.6222 0.4122 0.3515 1"/>
+      <geom name="ent13_bottom" type="box" pos="0 0 0.015" size="0.2555 0.2295 0.015" rgba="0.6222 0.4122 0.3515 1"/>
+      <geom name="ent13_col" type="box" pos="0 0 0.35" size="0.2855 0.2595 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+      <body name="ent13_door" pos="0 0 0">
+        <joint name="ent13_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
+        <geom name="ent13_front" type="box" pos="0 0.2745 0.35" size="0.2855 0.015 0.35" rgba="0.5289 0.3504 0.2988 1"/>
+        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.2255 0.2295 0.015" rgba="0.4356 0.2885 0.2461 1"/>
+      </body>
+    </body>
+    <body name="ent14" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent14_back" type="box" pos="0 -0.135 0.15" size="0.15 0.015 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent14_left" type="box" pos="-0.135 0 0.15" size="0.015 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent14_right" type="box" pos="0.135 0 0.15" size="0.015 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent14_top" type="box" pos="0 0 0.285" size="0.12 0.12 0.015" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent14_bottom" type="box" pos="0 0 0.015" size="0.12 0.12 0.015" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent14_col" type="box" pos="0 0 0.15" size="0.15 0.15 0.15" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+      <body name="ent14_door" pos="0 0 0">
+        <joint name="ent14_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
+        <geom name="ent14_front" type="box" pos="0 0.165 0.15" size="0.15 0.015 0.15" rgba="0.425 0.425 0.425 1"/>
+        <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.09 0.12 0.015" rgba="0.35 0.35 0.35 1"/>
+      </body>
+    </body>
+    <body name="ent15" mocap="true" pos="0.2345 0.2345 0.751" euler="0 0 0">
+      <geom name="ent15_box" type="box" pos="0 0 -50" size="0.1645 0.1645 0.751" rgba="0.8893 0.8016 0.5709 1"/>
+      <geom name="ent15_ell" type="ellipsoid" pos="0 0 0" size="0.1645 0.1645 0.751" rgba="0.8893 0.8016 0.5709 1"/>
+    </body>
+    <body name="ent16" mocap="true" pos="4.569 0.636 0.5745" euler="0 0 0">
+      <geom name="ent16_box" type="box" pos="0 0 0" size="0.1745 0.1495 0.1245" rgba="0.794 0.6014 0.4489 1"/>
+      <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.1745 0.1495 0.1245" rgba="0.794 0.6014 0.4489 1"/>
+    </body>
+    <body name="ent17" mocap="true" pos="2.059 5.13 0.6115" euler="0 0 3.1416">
+      <geom name="ent17_box" type="box" pos="0 0 0" size="0.023 0.083 0.0115" rgba="0.0687 0.1081 0.1741 1"/>
+      <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.023 0.083 0.0115" rgba="0.0687 0.1081 0.1741 1"/>
+    </body>
+    <body name="ent18" mocap="true" pos="6.131 1.9945 0.1005" euler="0 0 1.5708">
+      <geom name="ent18_box" type="box" pos="0 0 0" size="0.0375 0.0215 0.0105" rgba="0.8322 0.6802 0.351 1"/>
+      <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.0375 0.0215 0.0105" rgba="0.8322 0.6802 0.351 1"/>
+    </body>
+    <body name="ent19" mocap="true" pos="6.131 2.1 0.095" euler="0 0 1.5708">
+      <geom name="ent19_box" type="box" pos="0 0 0" size="0.044 0.0285 0.005" rgba="0.261 0.4298 0.724 1"/>
+      <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.044 0.0285 0.005" rgba="0.261 0.4298 0.724 1"/>
+    </body>
+    <body name="ent20" mocap="true" pos="4.077 3.3555 0.595" euler="0 0 0">
+      <geom name="ent20_box" type="box" pos="0 0 -50" size="0.0725 0.0725 0.145" rgba="0.2226 0.6521 0.5364 1"/>
+      <geom name="ent20_ell" type="ellipsoid" pos="0 0 0" size="0.0725 0.0725 0.145" rgba="0.2226 0.6521 0.5364 1"/>
+    </body>
+    <body name="ent21" mocap="true" pos="0.342 2.2 0.6055" euler="0 0 -1.5708">
+      <geom name="ent21_box" type="box" pos="0 0 0" size="0.093 0.0055 0.0055" rgba="0.98 0.742 0.0756 1"/>
+      <geom name="ent21_ell" type="ellipsoid" pos="0 0 -50" size="0.093 0.0055 0.0055" rgba="0.98 0.742 0.0756 1"/>
+    </body>
+    <body name="ent22" mocap="true" pos="6.231 0.636 0.4595" euler="0 0 0">
+      <geom name="ent22_box" type="box" pos="0 0 0" size="0.1405 0.094 0.0095" rgba="0.8841 0.8796 0.8715 1"/>
+      <geom name="ent22_ell" type="ellipsoid" pos="0 0 -50" size="0.1405 0.094 0.0095" rgba="0.8841 0.8796 0.8715 1"/>
+    </body>
+    <body name="ent23" mocap="true" pos="0.12 2.2 0.717" euler="0 0 -1.5708">
+      <geom name="ent23_box" type="box" pos="0 0 0" size="0.056 0.056 0.117" rgba="0.7136 0.7691 0.5717 1"/>
+      <geom name="ent23_ell" type="ellipsoid" pos="0 0 -50" size="0.056 0.056 0.117" rgba="0.7136 0.7691 0.5717 1"/>
+    </body>
+    <body name="ent24" mocap="true" pos="4.923 2.9445 0.458" euler="0 0 0">
+      <geom name="ent24_box" type="box" pos="0 0 -50" size="0.0275 0.0275 0.008" rgba="0.6876 0.6402 0.2556 1"/>
+      <geom name="ent24_ell" type="ellipsoid" pos="0 0 0" size="0.0275 0.0275 0.008" rgba="0.6876 0.6402 0.2556 1"/>
+    </body>
+    <body name="ent25" mocap="true" pos="0.22 1.381 0.51" euler="0 0 -1.5708">
+      <geom name="ent25_box" type="box" pos="0 0 -50" size="0.2245 0.1745 0.06" rgba="0.9334 0.7554 0.6769 1"/>
+      <geom name="ent25_ell" type="ellipsoid" pos="0 0 0" size="0.2245 0.1745 0.06" rgba="0.9334 0.7554 0.6769 1"/>
+    </body>
+    <body name="ent26" mocap="true" pos="0.12 2.311 0.608" euler="0 0 -1.5708">
+      <geom name="ent26_box" type="box" pos="0 0 -50" size="0.027 0.027 0.008" rgba="0.679 0.6182 0.2457 1"/>
+      <geom name="ent26_ell" type="ellipsoid" pos="0 0 0" size="0.027 0.027 0.008" rgba="0.679 0.6182 0.2457 1"/>
+    </body>
+    <body name="ent27" mocap="true" pos="0.342 2.311 0.7355" euler="0 0 -1.5708">
+      <geom name="ent27_box" type="box" pos="0 0 0" size="0.065 0.065 0.1355" rgba="0.7149 0.7479 0.5343 1"/>
+      <geom name="ent27_ell" type="ellipsoid" pos="0 0 -50" size="0.065 0.065 0.1355" rgba="0.7149 0.7479 0.5343 1"/>
+    </body>
+    <body name="ent28" mocap="true" pos="6.35 2.1 0.095" euler="0 0 1.5708">
+      <geom name="ent28_box" type="box" pos="0 0 0" size="0.0435 0.028 0.005" rgba="0.1851 0.4855 0.8747 1"/>
+      <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.0435 0.028 0.005" rgba="0.1851 0.4855 0.8747 1"/>
+    </body>
+    <body name="ent29" mocap="true" pos="4.5 2.9445 0.46" euler="0 0 0">
+      <geom name="ent29_box" type="box" pos="0 0 0" size="0.1475 0.0985 0.01" rgba="0.9079 0.8657 0.752 1"/>
+      <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.1475 0.0985 0.01" rgba="0.9079 0.8657 0.752 1"/>
+    </body>
+    <body name="ent30" mocap="true" pos="4.5 3.3555 0.573" euler="0 0 0">
+      <geom name="ent30_box" type="box" pos="0 0 0" size="0.172 0.1475 0.123" rgba="0.6911 0.5453 0.4023 1"/>
+      <geom name="ent30_ell" type="ellipsoid" pos="0 0 -50" size="0.172 0.1475 0.123" rgba="0.6911 0.5453 0.4023 1"/>
+    </body>
+    <body name="ent31" mocap="true" pos="3.55 0.12 0.5575" euler="0 0 0">
+      <geom name="ent31_box" type="box" pos="0 0 -50" size="0.024 0.024 0.0075" rgba="0.6643 0.5897 0.1539 1"/>
+      <geom name="ent31_ell" type="ellipsoid" pos="0 0 0" size="0.024 0.024 0.0075" rgba="0.6643 0.5897 0.1539 1"/>
+    </body>
+    <body name="ent32" mocap="true" pos="4.923 3.3555 0.581" euler="0 0 0">
+      <geom name="ent32_box" type="box" pos="0 0 0" size="0.1835 0.1575 0.131" rgba="0.7771 0.606 0.3672 1"/>
+      <geom name="ent32_ell" type="ellipsoid" pos="0 0 -50" size="0.1835 0.1575 0.131" rgba="0.7771 0.606 0.3672 1"/>
+    </body>
+    <body name="ent33" mocap="true" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent33_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent33_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+    </body>
+    <body name="ent34" mocap="true" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent34_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent34_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+    </body>
+    <body name="ent35" mocap="true" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent35_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent35_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+    </body>
+    <body name="ent36" mocap="true" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent36_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent36_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+    </body>
+    <body name="ent37" mocap="true" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent37_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent37_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+    </body>
+    <body name="ent38" mocap="true" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent38_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent38_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+    </body>
+  </worldbody>
+  <actuator>
+    <position name="ent10_act" joint="ent10_joint" kp="400.0"/>
+    <position name="ent11_act" joint="ent11_joint" kp="400.0"/>
+    <position name="ent12_act" joint="ent12_joint" kp="400.0"/>
+    <position name="ent13_act" joint="ent13_joint" kp="400.0"/>
+    <position name="ent14_act" joint="ent14_joint" kp="400.0"/>
+  </actuator>
+  <custom>
+    <text name="lacma.room_type" data="living_room"/>
+    <text name="lacma.seed" data="19"/>
+    <text name="lacma.size" data="6.5 5.25"/>
+    <text name="lacma.ent00" data="Sofa"/>
+    <text name="lacma.ent01" data="TVStand"/>
+    <text name="lacma.ent02" data="CoffeeTable"/>
+    <text name="lacma.ent03" data="SideTable"/>
+    <text name="lacma.ent04" data="ArmChair"/>
+    <text name="lacma.ent05" data="GarbageCan"/>
+    <text name="lacma.ent06" data="SideTable"/>
+    <text name="lacma.ent10" data="Cabinet"/>
+    <text name="lacma.ent13" data="Drawer"/>
+    <text name="lacma.ent15" data="FloorLamp on=world spot=0"/>
+    <text name="lacma.ent16" data="Box on=ent00 spot=1"/>
+    <text name="lacma.ent17" data="RemoteControl on=ent06 spot=5"/>
+    <text name="lacma.ent18" data="KeyChain on=ent13 spot=1"/>
+    <text name="lacma.ent19" data="CreditCard on=ent13 spot=0"/>
+    <text name="lacma.ent20" data="Vase on=ent02 spot=1"/>
+    <text name="lacma.ent21" data="Pencil on=ent03 spot=0"/>
+    <text name="lacma.ent22" data="Newspaper on=ent00 spot=2"/>
+    <text name="lacma.ent23" data="Statue on=ent03 spot=3"/>
+    <text name="lacma.ent24" data="Watch on=ent02 spot=5"/>
+    <text name="lacma.ent25" data="Pillow on=ent04 spot=4"/>
+    <text name="lacma.ent26" data="Watch on=ent03 spot=4"/>
+    <text name="lacma.ent27" data="Statue on=ent03 spot=1"/>
+    <text name="lacma.ent28" data="CreditCard on=ent13 spot=3"/>
+    <text name="lacma.ent29" data="Newspaper on=ent02 spot=3"/>
+    <text name="lacma.ent30" data="Box on=ent02 spot=0"/>
+    <text name="lacma.ent31" data="Watch on=ent01 spot=3"/>
+    <text name="lacma.ent32" data="Box on=ent02 spot=2"/>
+  </custom>
+  <keyframe>
+    <key name="start" qpos="5.75 3 4.7124 0 0 0 0 0"/>
+  </keyframe>
+</mujoco>

@@ -1,0 +1,1 @@
+"""Entry points (``python -m train.<name>``): imitation, PPO fine-tuning and evaluation land here."""
