@@ -39,7 +39,8 @@ import resource
 import statistics
 import sys
 import time
-from typing import Any, Callable
+from collections.abc import Callable
+from typing import Any
 
 
 def parse_args(argv: list[str] | None = None) -> argparse.Namespace:
@@ -76,6 +77,12 @@ def parse_args(argv: list[str] | None = None) -> argparse.Namespace:
                         "(or the estimate for the next size) exceeds this")
     p.add_argument("--profile-parts", action="store_true",
                    help="also time physics substeps / kinematics / render / full step alone")
+    p.add_argument("--parts-only", action="store_true",
+                   help="skip the table: only --profile-parts (implies it)")
+    p.add_argument("--profile-gather", action="store_true",
+                   help="with --profile-parts, also time the physics on a model gathered once "
+                        "before the scan (shows the cost of the per-step model gather; one "
+                        "more compile)")
     p.add_argument("--profile-batch", type=int, default=None,
                    help="batch size of --profile-parts (default: the largest batch size)")
     p.add_argument("--compile-cache", default=None,
@@ -84,6 +91,8 @@ def parse_args(argv: list[str] | None = None) -> argparse.Namespace:
     p.add_argument("--no-preallocate", action="store_true",
                    help="set XLA_PYTHON_CLIENT_PREALLOCATE=false (GPU: allocate on demand)")
     a = p.parse_args(argv)
+    if a.parts_only:
+        a.profile_parts = True
     a.batch_list = [int(x) for x in a.batch_sizes.split(",") if x.strip()]
     a.mode_list = [m.strip() for m in a.modes.split(",") if m.strip()]
     bad = set(a.mode_list) - {"physics", "render"}
@@ -115,7 +124,7 @@ def memory_now() -> dict[str, float | None]:
     stats = None
     try:
         stats = jax.devices()[0].memory_stats()
-    except Exception:  # pylint: disable=broad-except
+    except Exception:  # noqa: BLE001  (best effort: backends differ)
         stats = None
     rss_mb = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0  # KB on Linux
     if stats and "peak_bytes_in_use" in stats:
@@ -129,7 +138,7 @@ def memory_now() -> dict[str, float | None]:
 def _temp_mb(compiled) -> float | None:
     try:
         return compiled.memory_analysis().temp_size_in_bytes / 2**20
-    except Exception:  # pylint: disable=broad-except
+    except Exception:  # noqa: BLE001  (best effort: backends differ)
         return None
 
 
@@ -168,6 +177,7 @@ def random_actions(rng, steps: int, batch: int, move_prob: float, num_classes: i
     freezes), with a uniform target class in 1..num_classes-1."""
     import jax
     import jax.numpy as jnp
+
     from lacma_mjx.sim.actions import Action
     k1, k2, k3 = jax.random.split(rng, 3)
     move = jax.random.uniform(k1, (steps, batch)) < move_prob
@@ -208,6 +218,7 @@ class Bench:
     def __init__(self, args: argparse.Namespace):
         import jax
         import mujoco
+
         from lacma_mjx.scenes import catalog
         from lacma_mjx.scenes.loader import SceneBatch, scene_paths
         from lacma_mjx.sim.env import EnvConfig
@@ -255,6 +266,7 @@ class Bench:
     def env(self, mode: str):
         if mode not in self._envs:
             import dataclasses
+
             from lacma_mjx.sim import raycast
             from lacma_mjx.sim.env import EnvConfig, HouseEnv
             r = self.args.resolution
@@ -279,7 +291,7 @@ class Bench:
         self.meta.update({
             "contacts_per_env": ncon,
             "efc_rows_per_env": int(efc.shape[0]) if efc is not None else None,
-            "render_geoms": int(len(self.scenes.layout.render_ids)),
+            "render_geoms": len(self.scenes.layout.render_ids),
             "render_geoms_plane_box_ellipsoid": [int(k) for k in kinds[:3]],
             "ngeom": int(m.ngeom), "nbody": int(m.nbody), "nv": int(m.nv),
             "nmocap": int(m.nmocap),
@@ -293,7 +305,7 @@ class Bench:
         """Compiles the vmapped reset and returns (state, compile_s, compiled)."""
         import jax
         env = self.env(mode)
-        keys = jax.random.split(jax.random.PRNGKey(self.args.seed), batch)
+        keys = jax.random.split(jax.random.key(self.args.seed), batch)
         scene = self.scene_idx(batch)
         compiled, c_s = aot_compile(jax.vmap(env.reset_to), scene, keys)
         state = _block(compiled(scene, keys))
@@ -321,15 +333,18 @@ class Bench:
                     + jnp.mean(s.metrics["success"]))
         return self.rollout_fn(vstep, checksum)
 
-    def time_rollout(self, rollout: Callable, carry, xs_full):
-        """Compiles ``rollout`` for K-step chunks of ``xs_full`` and times all --steps."""
+    def time_rollout(self, rollout: Callable, carry, xs_full, donate: bool = True):
+        """Compiles ``rollout`` for K-step chunks of ``xs_full`` and times all --steps.
+
+        ``donate``: let XLA reuse the carry's buffers (the caller must not use ``carry``
+        again; off where the carry shares buffers with arrays used later)."""
         k = self.args.unroll or self.args.steps
         chunks = _chunks(xs_full.shape[0], k)
         xs_list = [xs_full[s:s + n] for s, n in chunks]
         # a last short chunk would need a second compile: only allow full chunks
         if len({n for _, n in chunks}) > 1:
             raise SystemExit(f"--steps {self.args.steps} must be a multiple of --unroll {k}")
-        compiled, c_s = aot_compile(rollout, carry, xs_list[0], donate=(0,))
+        compiled, c_s = aot_compile(rollout, carry, xs_list[0], donate=(0,) if donate else ())
         med, times, carry, chk = time_chained(compiled, carry, xs_list, self.args.warmup,
                                               self.args.repeats)
         return c_s, med, times, carry, chk, compiled
@@ -342,7 +357,7 @@ class Bench:
         t0 = time.perf_counter()
         state, reset_c, _ = self.reset_batch(mode, batch)
         t_reset = time.perf_counter() - t0
-        acts = random_actions(jax.random.PRNGKey(a.seed + 1), a.steps, batch, a.move_prob,
+        acts = random_actions(jax.random.key(a.seed + 1), a.steps, batch, a.move_prob,
                               self.num_classes)
         c_s, med, times, state, chk, compiled = self.time_rollout(
             self.env_step_rollout(mode), state, acts)
@@ -352,7 +367,8 @@ class Bench:
         row = {
             "mode": mode, "batch": batch, "compile_s": c_s, "reset_compile_s": reset_c,
             "steps_per_s": batch * a.steps / med, "us_per_env_step": med / (batch * a.steps) * 1e6,
-            "step_call_s": med, "times_s": times, "step_temp_MB": _temp_mb(compiled),
+            "step_call_s": med, "times_s": times,
+            "best_steps_per_s": batch * a.steps / min(times), "step_temp_MB": _temp_mb(compiled),
             "checksum_finite": bool(np.all(np.isfinite(chk))),
             "last_success_frac": float(np.mean(fails == 0)),
             "held_frac": float(np.mean(np.asarray(world.held) >= 0)),
@@ -369,6 +385,7 @@ class Bench:
         import jax
         import jax.numpy as jnp
         from mujoco import mjx
+
         from lacma_mjx.sim import env as env_mod
 
         a = self.args
@@ -384,50 +401,55 @@ class Bench:
         speed = env._speed  # pylint: disable=protected-access
         substeps = self.substeps
 
-        def add(part, c_s, med, note):
+        def add(part, c_s, med, times, note):
             self.parts.append({"part": part, "batch": batch, "compile_s": c_s,
                                "calls_per_s": batch * t_steps / med,
                                "us_per_env_step": med / (batch * t_steps) * 1e6,
-                               "note": note})
-            self._report_progress(f"part {part}: {self.parts[-1]['us_per_env_step']:.2f} us/env")
+                               "times_s": times, "note": note})
+            self._report_progress(f"part {part}: {self.parts[-1]['us_per_env_step']:.2f} us/env"
+                                  f" (compile {c_s:.1f}s)")
+            self.save()
 
-        # 1. physics: the substeps of one MoveAhead on the per-env gathered model
-        def phys_one(d, sc):
-            m = scenes.model_for(sc)
+        # 1. physics: the substeps of one MoveAhead (all agents walk; walls stop them)
+        def move_and_step(m, d):
             yaw = d.qpos[2]
             fwd = jnp.stack([jnp.cos(yaw), jnp.sin(yaw)])
             d = d.replace(qvel=d.qvel.at[0:2].set(speed * fwd).at[2].set(0.0))
             d = jax.lax.fori_loop(0, substeps, lambda _, x: mjx.step(m, x), d)
             return d.replace(qvel=d.qvel.at[0:3].set(0.0))
 
-        def phys_step(c, _):
+        def phys_step(c, _):  # the model gathered per env inside every step, as the env does
             d, sc = c
-            return (jax.vmap(phys_one)(d, sc), sc)
+            return (jax.vmap(lambda d1, s1: move_and_step(scenes.model_for(s1), d1))(d, sc),
+                    sc)
 
         def phys_chk(c):
             return jnp.mean(c[0].qpos[:, :2])
-        c_s, med, *_ = self.time_rollout(self.rollout_fn(phys_step, phys_chk),
-                                         (data, scene), steps_idx)
-        add("physics", c_s, med, f"{substeps} x mjx.step, model gathered per env")
+        c_s, med, times, *_ = self.time_rollout(self.rollout_fn(phys_step, phys_chk),
+                                         (data, scene), steps_idx, donate=False)
+        add("physics", c_s, med, times,
+            f"{substeps} x mjx.step, model gathered per env and step")
 
-        # 1b. physics on a model gathered once outside the scan (cost of the per-step gather)
-        models = jax.vmap(scenes.model_for)(scene)
+        # 1b. the same on a batched model gathered once before the scan: the difference is
+        # the cost of the per-step model gather
+        if a.profile_gather:
+            # stacked (per-scene) fields gathered to (B, ...), shared fields left unbatched,
+            # exactly what model_for gives under vmap, but done once outside the loop
+            # pylint: disable=protected-access
+            treedef = scenes._treedef
+            models = jax.tree_util.tree_unflatten(treedef, [
+                x[scene] if st else x for x, st in zip(scenes._leaves, scenes._stacked)])
+            axes = jax.tree_util.tree_unflatten(treedef, [
+                0 if st else None for st in scenes._stacked])
 
-        def phys_pre_one(d, m):
-            yaw = d.qpos[2]
-            fwd = jnp.stack([jnp.cos(yaw), jnp.sin(yaw)])
-            d = d.replace(qvel=d.qvel.at[0:2].set(speed * fwd).at[2].set(0.0))
-            d = jax.lax.fori_loop(0, substeps, lambda _, x: mjx.step(m, x), d)
-            return d.replace(qvel=d.qvel.at[0:3].set(0.0))
-
-        def phys_pre_step(c, _):
-            d, m = c
-            return (jax.vmap(phys_pre_one)(d, m), m)
-        c_s, med, *_ = self.time_rollout(self.rollout_fn(phys_pre_step, phys_chk),
-                                         (data, models), steps_idx)
-        add("physics_pregathered", c_s, med,
-            "same, batched model gathered once before the scan")
-        del models
+            def phys_pre_step(c, _):
+                d, m = c
+                return (jax.vmap(move_and_step, in_axes=(axes, 0))(m, d), m)
+            c_s, med, times, *_ = self.time_rollout(self.rollout_fn(phys_pre_step, phys_chk),
+                                             (data, models), steps_idx, donate=False)
+            add("physics_pregathered", c_s, med, times,
+                "same, batched model gathered once before the scan")
+            del models
 
         # 2. kinematics: object placement + mjx.kinematics (run after every step)
         def kin_one(d, w, sc, t):
@@ -443,9 +465,9 @@ class Bench:
 
         def kin_chk(c):
             return jnp.mean(c[0].geom_xpos)
-        c_s, med, *_ = self.time_rollout(self.rollout_fn(kin_step, kin_chk), (data, world),
-                                         steps_idx)
-        add("kinematics", c_s, med, "_place_objects + mjx.kinematics")
+        c_s, med, times, *_ = self.time_rollout(self.rollout_fn(kin_step, kin_chk), (data, world),
+                                         steps_idx, donate=False)
+        add("kinematics", c_s, med, times, "_place_objects + mjx.kinematics")
 
         # 3. render alone (the camera turns a little every step so nothing is loop-invariant)
         if renv is not None:
@@ -462,9 +484,10 @@ class Bench:
 
             def ren_chk(c):
                 return jnp.mean(c[0]["depth"]) + jnp.mean(c[2].vis_pixels)
-            c_s, med, *_ = self.time_rollout(self.rollout_fn(ren_step, ren_chk),
-                                             (state.obs, data, world), steps_idx)
-            add("render", c_s, med,
+            c_s, med, times, *_ = self.time_rollout(self.rollout_fn(ren_step, ren_chk),
+                                             (state.obs, data, world), steps_idx,
+                                             donate=False)
+            add("render", c_s, med, times,
                 f"HouseEnv._observe: {a.resolution}x{a.resolution} RGB-D + segmentation")
         del data, world
 
@@ -476,19 +499,28 @@ class Bench:
                                "us_per_env_step": full_row["us_per_env_step"],
                                "note": "from the table"})
         else:
-            acts = random_actions(jax.random.PRNGKey(a.seed + 1), t_steps, batch,
+            acts = random_actions(jax.random.key(a.seed + 1), t_steps, batch,
                                   a.move_prob, self.num_classes)
-            c_s, med, *_ = self.time_rollout(self.env_step_rollout(mode), state, acts)
-            add(f"full_step_{mode}", c_s, med, "HouseEnv.step, random actions")
+            c_s, med, times, *_ = self.time_rollout(self.env_step_rollout(mode), state, acts)
+            add(f"full_step_{mode}", c_s, med, times, "HouseEnv.step, random actions")
         full = self.parts[-1]["us_per_env_step"]
+        phys_row = next((r for r in self.rows if r["batch"] == batch
+                         and r["mode"] == "physics"), None)
+        if mode == "render" and phys_row is not None:
+            self.parts.append({"part": "full_step_physics", "batch": batch,
+                               "compile_s": phys_row["compile_s"],
+                               "calls_per_s": phys_row["steps_per_s"],
+                               "us_per_env_step": phys_row["us_per_env_step"],
+                               "note": "from the table (render=False)"})
         for p in self.parts:
             p["share_of_step"] = p["us_per_env_step"] / full if full else None
         named = {p["part"]: p["us_per_env_step"] for p in self.parts}
         rest = full - named["physics"] - named["kinematics"] - named.get("render", 0.0)
-        self.parts.append({"part": "rest (rules, gathers, freeze select)", "batch": batch,
+        self.parts.append({"part": f"rest of full_step_{mode}", "batch": batch,
                            "compile_s": None, "calls_per_s": None, "us_per_env_step": rest,
                            "share_of_step": rest / full if full else None,
-                           "note": "full - physics - kinematics - render"})
+                           "note": "full step - physics - kinematics - render: rules, "
+                                   "table/model gathers, the frozen-episode select"})
         del env_mod
 
     # ---------------------------------------------------------------- output
@@ -526,24 +558,45 @@ class Bench:
         return "\n".join(parts)
 
 
+def run_profile(bench: Bench, args: argparse.Namespace) -> None:
+    pb = args.profile_batch or max(args.batch_list)
+    mode = "render" if "render" in args.mode_list else args.mode_list[0]
+    full = next((r for r in bench.rows if r["batch"] == pb and r["mode"] == mode), None)
+    try:
+        bench.profile_parts(pb, full)
+    except Exception as e:  # noqa: BLE001  (note the failure, go on)
+        msg = f"profile-parts batch {pb}: failed: {type(e).__name__}: {str(e)[:300]}"
+        bench.skipped.append(msg)
+        bench._report_progress(msg)
+    bench.save()
+
+
 def main(argv: list[str] | None = None) -> None:
     args = parse_args(argv)
     _set_env(args)
     import jax  # pylint: disable=import-outside-toplevel
+    cache_entries = None
     if args.compile_cache:
         os.makedirs(args.compile_cache, exist_ok=True)
+        cache_entries = len(os.listdir(args.compile_cache))
         jax.config.update("jax_compilation_cache_dir", args.compile_cache)
         jax.config.update("jax_persistent_cache_min_compile_time_secs", 1.0)
         jax.config.update("jax_persistent_cache_min_entry_size_bytes", -1)
 
     bench = Bench(args)
+    bench.meta["compile_cache_entries_at_start"] = cache_entries
     bench.describe()
+    if cache_entries:
+        bench._report_progress(f"note: compile cache {args.compile_cache} already holds "
+                               f"{cache_entries} entries: compile_s of a hit is a cache load")
     bench._report_progress(bench.header())
     bench._report_progress(f"loaded {bench.meta['num_scenes']} scenes in {bench.load_s:.1f}s")
     bench.save()
     budget = args.time_budget_s
+    profile_batch = args.profile_batch or max(args.batch_list)
+    profiled = False
     prev = None  # (batch, compile seconds, run seconds) of the last batch size
-    for batch in args.batch_list:
+    for batch in ([] if args.parts_only else args.batch_list):
         elapsed = time.perf_counter() - bench.t_start
         if budget is not None and prev is not None:
             pb, pc, pr = prev
@@ -558,7 +611,7 @@ def main(argv: list[str] | None = None) -> None:
         for mode in args.mode_list:
             try:
                 row = bench.measure(mode, batch)
-            except Exception as e:  # pylint: disable=broad-except
+            except Exception as e:  # noqa: BLE001  (note the failure, go on)
                 # e.g. out of device memory at a large batch: note it and go on
                 msg = f"{mode} batch {batch}: failed: {type(e).__name__}: {str(e)[:300]}"
                 bench.skipped.append(msg)
@@ -575,18 +628,14 @@ def main(argv: list[str] | None = None) -> None:
                 f"{row['peak_mem_MB']:,.0f} MB")
             bench.save()
         prev = (batch, comp, run)
+        # the profile right after its own batch size (reusing its rows), so that a run cut
+        # short by the budget or a timeout still has it (its time counts in `elapsed`)
+        if args.profile_parts and not profiled and batch == profile_batch:
+            run_profile(bench, args)
+            profiled = True
 
-    if args.profile_parts:
-        pb = args.profile_batch or max(args.batch_list)
-        mode = "render" if "render" in args.mode_list else args.mode_list[0]
-        full = next((r for r in bench.rows if r["batch"] == pb and r["mode"] == mode), None)
-        try:
-            bench.profile_parts(pb, full)
-        except Exception as e:  # pylint: disable=broad-except
-            msg = f"profile-parts batch {pb}: failed: {type(e).__name__}: {str(e)[:300]}"
-            bench.skipped.append(msg)
-            bench._report_progress(msg)
-        bench.save()
+    if args.profile_parts and not profiled:
+        run_profile(bench, args)
 
     bench.meta["elapsed_s"] = round(time.perf_counter() - bench.t_start, 1)
     bench.save()

@@ -15,13 +15,13 @@
     <geom contype="0" conaffinity="0" condim="1" material="lacma_default"/>
   </default>
   <worldbody>
-    <light name="sun" directional="true" pos="2 1.625 5" dir="-0.3 -0.2 -1" diffuse="0.5 0.5 0.5" castshadow="false"/>
-    <geom name="floor" type="plane" pos="2 1.625 0" size="0 0 0.05" rgba="0.7852 0.8362 0.7809 1"/>
-    <geom name="wall_s" type="box" pos="2 -0.05 1.3" size="2.1 0.05 1.3" contype="0" conaffinity="1" rgba="0.9171 0.7897 0.8129 1"/>
-    <geom name="wall_n" type="box" pos="2 3.3 1.3" size="2.1 0.05 1.3" contype="0" conaffinity="1" rgba="0.9171 0.7897 0.8129 1"/>
-    <geom name="wall_w" type="box" pos="-0.05 1.625 1.3" size="0.05 1.625 1.3" contype="0" conaffinity="1" rgba="0.9171 0.7897 0.8129 1"/>
-    <geom name="wall_e" type="box" pos="4.05 1.625 1.3" size="0.05 1.625 1.3" contype="0" conaffinity="1" rgba="0.9171 0.7897 0.8129 1"/>
-    <geom name="ceiling" type="box" pos="2 1.625 2.65" size="2.1 1.725 0.05" group="1" rgba="0.963 0.8292 0.8535 1"/>
+    <light name="sun" directional="true" pos="1.875 1.75 5" dir="-0.3 -0.2 -1" diffuse="0.5 0.5 0.5" castshadow="false"/>
+    <geom name="floor" type="plane" pos="1.875 1.75 0" size="0 0 0.05" rgba="0.8384 0.8295 0.7911 1"/>
+    <geom name="wall_s" type="box" pos="1.875 -0.05 1.3" size="1.975 0.05 1.3" contype="0" conaffinity="1" rgba="0.8368 0.8965 0.7924 1"/>
+    <geom name="wall_n" type="box" pos="1.875 3.55 1.3" size="1.975 0.05 1.3" contype="0" conaffinity="1" rgba="0.8368 0.8965 0.7924 1"/>
+    <geom name="wall_w" type="box" pos="-0.05 1.75 1.3" size="0.05 1.75 1.3" contype="0" conaffinity="1" rgba="0.8368 0.8965 0.7924 1"/>
+    <geom name="wall_e" type="box" pos="3.8 1.75 1.3" size="0.05 1.75 1.3" contype="0" conaffinity="1" rgba="0.8368 0.8965 0.7924 1"/>
+    <geom name="ceiling" type="box" pos="1.875 1.75 2.65" size="1.975 1.85 0.05" group="1" rgba="0.8786 0.9414 0.832 1"/>
     <body name="agent" pos="0 0 0.3">
       <joint name="agent_x" type="slide" axis="1 0 0"/>
       <joint name="agent_y" type="slide" axis="0 1 0"/>
@@ -30,35 +30,35 @@
       <geom name="agent_body" type="capsule" fromto="0 0 -0.15 0 0 0.95" size="0.12" group="2" rgba="0.2 0.6 0.9 1"/>
       <camera name="ego" pos="0 0 1.2" xyaxes="0 -1 0 0 0 1" fovy="60"/>
     </body>
-    <body name="ent00" pos="3.5 2.8885 0" euler="0 0 3.1416">
-      <geom name="ent00_v0" type="box" pos="0 0.1 0.21" size="0.1395 0.2615 0.21" rgba="0.9765 0.8913 0.9697 1"/>
-      <geom name="ent00_v1" type="box" pos="0 -0.2615 0.375" size="0.2325 0.1 0.375" rgba="0.7812 0.7131 0.7757 1"/>
-      <geom name="ent00_col" type="box" pos="0 0 0.375" size="0.2325 0.3615 0.375" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+    <body name="ent00" pos="0.332 0.95 0" euler="0 0 -1.5708">
+      <geom name="ent00_v0" type="box" pos="0 0.1 0.21" size="0.1281 0.232 0.21" rgba="0.98 0.9046 0.9451 1"/>
+      <geom name="ent00_v1" type="box" pos="0 -0.232 0.375" size="0.2135 0.1 0.375" rgba="0.784 0.7237 0.7561 1"/>
+      <geom name="ent00_col" type="box" pos="0 0 0.375" size="0.2135 0.332 0.375" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
-    <body name="ent01" pos="1.55 2.9405 0" euler="0 0 3.1416">
-      <geom name="ent01_v0" type="box" pos="0 0 0.4" size="0.449 0.3095 0.4" rgba="0.8058 0.8735 0.9226 1"/>
-      <geom name="ent01_v1" type="box" pos="0 -0.2495 0.46" size="0.449 0.06 0.46" rgba="0.6446 0.6988 0.7381 1"/>
-      <geom name="ent01_col" type="box" pos="0 0 0.46" size="0.449 0.3095 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+    <body name="ent01" pos="0.298 2.25 0" euler="0 0 -1.5708">
+      <geom name="ent01_v0" type="box" pos="0 0 0.4" size="0.4325 0.298 0.4" rgba="0.8117 0.8533 0.956 1"/>
+      <geom name="ent01_v1" type="box" pos="0 -0.238 0.46" size="0.4325 0.06 0.46" rgba="0.6494 0.6827 0.7648 1"/>
+      <geom name="ent01_col" type="box" pos="0 0 0.46" size="0.4325 0.298 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
-    <body name="ent02" pos="1.85 0.4525 0" euler="0 0 0">
-      <geom name="ent02_v0" type="box" pos="0 0 0.075" size="0.9055 0.4525 0.075" rgba="0.93 0.98 0.98 1"/>
-      <geom name="ent02_v1" type="box" pos="0 -0.4025 0.275" size="0.9055 0.05 0.275" rgba="0.744 0.784 0.784 1"/>
-      <geom name="ent02_col" type="box" pos="0 0 0.275" size="0.9055 0.4525 0.275" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+    <body name="ent02" pos="1.75 3.1155 0" euler="0 0 3.1416">
+      <geom name="ent02_v0" type="box" pos="0 0 0.075" size="0.769 0.3845 0.075" rgba="0.9574 0.9002 0.8999 1"/>
+      <geom name="ent02_v1" type="box" pos="0 -0.3345 0.275" size="0.769 0.05 0.275" rgba="0.7659 0.7202 0.7199 1"/>
+      <geom name="ent02_col" type="box" pos="0 0 0.275" size="0.769 0.3845 0.275" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
-    <body name="ent03" pos="3.708 1.45 0" euler="0 0 1.5708">
-      <geom name="ent03_v0" type="box" pos="0 0 0.44" size="0.826 0.292 0.44" rgba="0.777 0.698 0.7468 1"/>
-      <geom name="ent03_v1" type="box" pos="0 0 0.9" size="0.826 0.292 0.02" rgba="0.6216 0.5584 0.5975 1"/>
-      <geom name="ent03_col" type="box" pos="0 0 0.46" size="0.826 0.292 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+    <body name="ent03" pos="3.4585 2.1 0" euler="0 0 1.5708">
+      <geom name="ent03_v0" type="box" pos="0 0 0.44" size="0.693 0.2915 0.44" rgba="0.8058 0.8242 0.6774 1"/>
+      <geom name="ent03_v1" type="box" pos="0 0 0.9" size="0.693 0.2915 0.02" rgba="0.6446 0.6594 0.5419 1"/>
+      <geom name="ent03_col" type="box" pos="0 0 0.46" size="0.693 0.2915 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
-    <body name="ent04" pos="0.1745 2.85 0" euler="0 0 -1.5708">
-      <geom name="ent04_v0" type="box" pos="0 0 0.26" size="0.1745 0.1745 0.26" rgba="0.3142 0.285 0.2434 1"/>
-      <geom name="ent04_v1" type="box" pos="0 0 0.535" size="0.157 0.157 0.015" rgba="0.2514 0.228 0.1947 1"/>
-      <geom name="ent04_col" type="box" pos="0 0 0.275" size="0.1745 0.1745 0.275" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+    <body name="ent04" pos="0.25 0.1805 0" euler="0 0 0">
+      <geom name="ent04_v0" type="box" pos="0 0 0.26" size="0.1805 0.1805 0.26" rgba="0.2458 0.3145 0.2419 1"/>
+      <geom name="ent04_v1" type="box" pos="0 0 0.535" size="0.1625 0.1625 0.015" rgba="0.1967 0.2516 0.1935 1"/>
+      <geom name="ent04_col" type="box" pos="0 0 0.275" size="0.1805 0.1805 0.275" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
-    <body name="ent05" pos="0.0635 2 0" euler="0 0 -1.5708">
-      <geom name="ent05_v0" type="box" pos="0 -0.0435 0.85" size="0.2115 0.02 0.25" rgba="0.6976 0.6381 0.7835 1"/>
-      <geom name="ent05_v1" type="box" pos="0 0 1.05" size="0.2115 0.0635 0.02" rgba="0.5581 0.5105 0.6268 1"/>
-      <geom name="ent05_col" type="box" pos="0 0 0.55" size="0.2115 0.0635 0.55" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+    <body name="ent05" pos="3.25 3.4415 0" euler="0 0 3.1416">
+      <geom name="ent05_v0" type="box" pos="0 -0.0385 0.85" size="0.1945 0.02 0.25" rgba="0.753 0.6588 0.7169 1"/>
+      <geom name="ent05_v1" type="box" pos="0 0 1.05" size="0.1945 0.0585 0.02" rgba="0.6024 0.527 0.5735 1"/>
+      <geom name="ent05_col" type="box" pos="0 0 0.55" size="0.1945 0.0585 0.55" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
     <body name="ent06" pos="0 0 -50" euler="0 0 0">
       <geom name="ent06_v0" type="box" pos="0 0 0.13" size="0.15 0.15 0.13" rgba="0.5 0.5 0.5 1"/>
@@ -80,16 +80,16 @@
       <geom name="ent09_v1" type="box" pos="0 0 0.28" size="0.15 0.15 0.02" rgba="0.4 0.4 0.4 1"/>
       <geom name="ent09_col" type="box" pos="0 0 0.15" size="0.15 0.15 0.15" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
-    <body name="ent10" pos="3.3 0.278 0" euler="0 0 0">
-      <geom name="ent10_back" type="box" pos="0 -0.263 0.425" size="0.3335 0.015 0.425" rgba="0.6163 0.4889 0.4062 1"/>
-      <geom name="ent10_left" type="box" pos="-0.3185 0 0.425" size="0.015 0.278 0.425" rgba="0.6163 0.4889 0.4062 1"/>
-      <geom name="ent10_right" type="box" pos="0.3185 0 0.425" size="0.015 0.278 0.425" rgba="0.6163 0.4889 0.4062 1"/>
-      <geom name="ent10_top" type="box" pos="0 0 0.835" size="0.3035 0.248 0.015" rgba="0.6163 0.4889 0.4062 1"/>
-      <geom name="ent10_bottom" type="box" pos="0 0 0.015" size="0.3035 0.248 0.015" rgba="0.6163 0.4889 0.4062 1"/>
-      <geom name="ent10_col" type="box" pos="0 0 0.425" size="0.3335 0.278 0.425" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
-      <body name="ent10_door" pos="-0.3335 0.278 0">
+    <body name="ent10" pos="3.4765 0.85 0" euler="0 0 1.5708">
+      <geom name="ent10_back" type="box" pos="0 -0.2585 0.425" size="0.328 0.015 0.425" rgba="0.5913 0.5382 0.3264 1"/>
+      <geom name="ent10_left" type="box" pos="-0.313 0 0.425" size="0.015 0.2735 0.425" rgba="0.5913 0.5382 0.3264 1"/>
+      <geom name="ent10_right" type="box" pos="0.313 0 0.425" size="0.015 0.2735 0.425" rgba="0.5913 0.5382 0.3264 1"/>
+      <geom name="ent10_top" type="box" pos="0 0 0.835" size="0.298 0.2435 0.015" rgba="0.5913 0.5382 0.3264 1"/>
+      <geom name="ent10_bottom" type="box" pos="0 0 0.015" size="0.298 0.2435 0.015" rgba="0.5913 0.5382 0.3264 1"/>
+      <geom name="ent10_col" type="box" pos="0 0 0.425" size="0.328 0.2735 0.425" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+      <body name="ent10_door" pos="-0.328 0.2735 0">
         <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent10_door" type="box" pos="0.3335 0.015 0.425" size="0.3335 0.015 0.425" rgba="0.5239 0.4155 0.3453 1"/>
+        <geom name="ent10_door" type="box" pos="0.328 0.015 0.425" size="0.328 0.015 0.425" rgba="0.5026 0.4575 0.2775 1"/>
       </body>
     </body>
     <body name="ent11" pos="0 0 -50" euler="0 0 0">
@@ -116,17 +116,17 @@
         <geom name="ent12_door" type="box" pos="0.15 0.015 0.15" size="0.15 0.015 0.15" rgba="0.425 0.425 0.425 1"/>
       </body>
     </body>
-    <body name="ent13" pos="0.2865 1.3 0" euler="0 0 -1.5708">
-      <geom name="ent13_back" type="box" pos="0 -0.2715 0.35" size="0.315 0.015 0.35" rgba="0.625 0.4886 0.2484 1"/>
-      <geom name="ent13_left" type="box" pos="-0.3 0 0.35" size="0.015 0.2865 0.35" rgba="0.625 0.4886 0.2484 1"/>
-      <geom name="ent13_right" type="box" pos="0.3 0 0.35" size="0.015 0.2865 0.35" rgba="0.625 0.4886 0.2484 1"/>
-      <geom name="ent13_top" type="box" pos="0 0 0.685" size="0.285 0.2565 0.015" rgba="0.625 0.4886 0.2484 1"/>
-      <geom name="ent13_bottom" type="box" pos="0 0 0.015" size="0.285 0.2565 0.015" rgba="0.625 0.4886 0.2484 1"/>
-      <geom name="ent13_col" type="box" pos="0 0 0.35" size="0.315 0.2865 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+    <body name="ent13" pos="2.65 0.227 0" euler="0 0 0">
+      <geom name="ent13_back" type="box" pos="0 -0.212 0.35" size="0.2495 0.015 0.35" rgba="0.5078 0.4892 0.2561 1"/>
+      <geom name="ent13_left" type="box" pos="-0.2345 0 0.35" size="0.015 0.227 0.35" rgba="0.5078 0.4892 0.2561 1"/>
+      <geom name="ent13_right" type="box" pos="0.2345 0 0.35" size="0.015 0.227 0.35" rgba="0.5078 0.4892 0.2561 1"/>
+      <geom name="ent13_top" type="box" pos="0 0 0.685" size="0.2195 0.197 0.015" rgba="0.5078 0.4892 0.2561 1"/>
+      <geom name="ent13_bottom" type="box" pos="0 0 0.015" size="0.2195 0.197 0.015" rgba="0.5078 0.4892 0.2561 1"/>
+      <geom name="ent13_col" type="box" pos="0 0 0.35" size="0.2495 0.227 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent13_door" pos="0 0 0">
         <joint name="ent13_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent13_front" type="box" pos="0 0.3015 0.35" size="0.315 0.015 0.35" rgba="0.5313 0.4153 0.2112 1"/>
-        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.255 0.2565 0.015" rgba="0.4375 0.3421 0.1739 1"/>
+        <geom name="ent13_front" type="box" pos="0 0.242 0.35" size="0.2495 0.015 0.35" rgba="0.4317 0.4158 0.2177 1"/>
+        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.1895 0.197 0.015" rgba="0.3555 0.3424 0.1793 1"/>
       </body>
     </body>
     <body name="ent14" pos="0 0 -50" euler="0 0 0">
@@ -142,81 +142,81 @@
         <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.09 0.12 0.015" rgba="0.35 0.35 0.35 1"/>
       </body>
     </body>
-    <body name="ent15" mocap="true" pos="1.221 3.13 0.942" euler="0 0 3.1416">
-      <geom name="ent15_box" type="box" pos="0 0 0" size="0.038 0.095 0.142" rgba="0.8241 0.7071 0.8057 1"/>
-      <geom name="ent15_ell" type="ellipsoid" pos="0 0 -50" size="0.038 0.095 0.142" rgba="0.8241 0.7071 0.8057 1"/>
+    <body name="ent15" mocap="true" pos="0.477 2.25 0.94" euler="0 0 -1.5708">
+      <geom name="ent15_box" type="box" pos="0 0 0" size="0.0375 0.0935 0.14" rgba="0.6927 0.7689 0.8206 1"/>
+      <geom name="ent15_ell" type="ellipsoid" pos="0 0 -50" size="0.0375 0.0935 0.14" rgba="0.6927 0.7689 0.8206 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="3.5 3.1 0.436" euler="0 0 3.1416">
-      <geom name="ent16_box" type="box" pos="0 0 0" size="0.048 0.032 0.016" rgba="0.98 0.7536 0.7827 1"/>
-      <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.048 0.032 0.016" rgba="0.98 0.7536 0.7827 1"/>
+    <body name="ent16" mocap="true" pos="3.6043 2.1 0.9355" euler="0 0 1.5708">
+      <geom name="ent16_box" type="box" pos="0 0 0" size="0.046 0.031 0.0155" rgba="0.9009 0.6904 0.8297 1"/>
+      <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.046 0.031 0.0155" rgba="0.9009 0.6904 0.8297 1"/>
     </body>
-    <body name="ent17" mocap="true" pos="3.88 2.156 0.9305" euler="0 0 1.5708">
-      <geom name="ent17_box" type="box" pos="0 0 0" size="0.1315 0.1315 0.0105" rgba="0.5315 0.3688 0.6438 1"/>
-      <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.1315 0.1315 0.0105" rgba="0.5315 0.3688 0.6438 1"/>
+    <body name="ent17" mocap="true" pos="1.2373 2.8982 0.1605" euler="0 0 3.1416">
+      <geom name="ent17_box" type="box" pos="0 0 0" size="0.132 0.132 0.0105" rgba="0.5297 0.2847 0.6784 1"/>
+      <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.132 0.132 0.0105" rgba="0.5297 0.2847 0.6784 1"/>
     </body>
-    <body name="ent18" mocap="true" pos="3.4105 3.1 0.4735" euler="0 0 3.1416">
-      <geom name="ent18_box" type="box" pos="0 0 -50" size="0.0535 0.0535 0.0535" rgba="0.9006 0.98 0.98 1"/>
-      <geom name="ent18_ell" type="ellipsoid" pos="0 0 0" size="0.0535 0.0535 0.0535" rgba="0.9006 0.98 0.98 1"/>
+    <body name="ent18" mocap="true" pos="3.6043 2.562 0.975" euler="0 0 1.5708">
+      <geom name="ent18_box" type="box" pos="0 0 -50" size="0.055 0.055 0.055" rgba="0.98 0.98 0.98 1"/>
+      <geom name="ent18_ell" type="ellipsoid" pos="0 0 0" size="0.055 0.055 0.055" rgba="0.98 0.98 0.98 1"/>
     </body>
-    <body name="ent19" mocap="true" pos="3.88 1.45 1.0405" euler="0 0 1.5708">
-      <geom name="ent19_box" type="box" pos="0 0 -50" size="0.0385 0.0385 0.1205" rgba="0.2235 0.5455 0.9205 1"/>
-      <geom name="ent19_ell" type="ellipsoid" pos="0 0 0" size="0.0385 0.0385 0.1205" rgba="0.2235 0.5455 0.9205 1"/>
+    <body name="ent19" mocap="true" pos="3.3127 1.638 1.043" euler="0 0 1.5708">
+      <geom name="ent19_box" type="box" pos="0 0 -50" size="0.0395 0.0395 0.123" rgba="0.2295 0.4995 0.9004 1"/>
+      <geom name="ent19_ell" type="ellipsoid" pos="0 0 0" size="0.0395 0.0395 0.123" rgba="0.2295 0.4995 0.9004 1"/>
     </body>
-    <body name="ent20" mocap="true" pos="0.077 2.1615 1.2855" euler="0 0 -1.5708">
-      <geom name="ent20_box" type="box" pos="0 0 0" size="0.1615 0.027 0.2155" rgba="0.2712 0.5794 0.8151 1"/>
-      <geom name="ent20_ell" type="ellipsoid" pos="0 0 -50" size="0.1615 0.027 0.2155" rgba="0.2712 0.5794 0.8151 1"/>
+    <body name="ent20" mocap="true" pos="3.2176 3.4415 1.268" euler="0 0 3.1416">
+      <geom name="ent20_box" type="box" pos="0 0 0" size="0.1485 0.0245 0.198" rgba="0.3277 0.5619 0.8595 1"/>
+      <geom name="ent20_ell" type="ellipsoid" pos="0 0 -50" size="0.1485 0.0245 0.198" rgba="0.3277 0.5619 0.8595 1"/>
     </body>
-    <body name="ent21" mocap="true" pos="1.85 0.785 0.374" euler="0 0 0">
-      <geom name="ent21_box" type="box" pos="0 0 -50" size="0.0745 0.0745 0.224" rgba="0.5412 0.2599 0.1212 1"/>
-      <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.0745 0.0745 0.224" rgba="0.5412 0.2599 0.1212 1"/>
+    <body name="ent21" mocap="true" pos="3.3127 2.562 0.97" euler="0 0 1.5708">
+      <geom name="ent21_box" type="box" pos="0 0 0" size="0.1 0.06 0.05" rgba="0.6348 0.8178 0.8068 1"/>
+      <geom name="ent21_ell" type="ellipsoid" pos="0 0 -50" size="0.1 0.06 0.05" rgba="0.6348 0.8178 0.8068 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="1.0645 0.785 0.388" euler="0 0 0">
-      <geom name="ent22_box" type="box" pos="0 0 -50" size="0.0795 0.0795 0.238" rgba="0.5256 0.1335 0.1201 1"/>
-      <geom name="ent22_ell" type="ellipsoid" pos="0 0 0" size="0.0795 0.0795 0.238" rgba="0.5256 0.1335 0.1201 1"/>
+    <body name="ent22" mocap="true" pos="3.3127 2.1 0.9755" euler="0 0 1.5708">
+      <geom name="ent22_box" type="box" pos="0 0 -50" size="0.0555 0.0555 0.0555" rgba="0.98 0.98 0.98 1"/>
+      <geom name="ent22_ell" type="ellipsoid" pos="0 0 0" size="0.0555 0.0555 0.0555" rgba="0.98 0.98 0.98 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="3.88 0.744 0.9335" euler="0 0 1.5708">
-      <geom name="ent23_box" type="box" pos="0 0 0" size="0.0405 0.027 0.0135" rgba="0.9784 0.7797 0.7982 1"/>
-      <geom name="ent23_ell" type="ellipsoid" pos="0 0 -50" size="0.0405 0.027 0.0135" rgba="0.9784 0.7797 0.7982 1"/>
+    <body name="ent23" mocap="true" pos="0.5867 0.886 0.557" euler="0 0 -1.5708">
+      <geom name="ent23_box" type="box" pos="0 0 -50" size="0.044 0.044 0.137" rgba="0.1412 0.4446 0.8435 1"/>
+      <geom name="ent23_ell" type="ellipsoid" pos="0 0 0" size="0.044 0.044 0.137" rgba="0.1412 0.4446 0.8435 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="1.55 3.13 0.8215" euler="0 0 3.1416">
-      <geom name="ent24_box" type="box" pos="0 0 0" size="0.0545 0.038 0.0215" rgba="0.98 0.7969 0.2543 1"/>
-      <geom name="ent24_ell" type="ellipsoid" pos="0 0 -50" size="0.0545 0.038 0.0215" rgba="0.98 0.7969 0.2543 1"/>
+    <body name="ent24" mocap="true" pos="1.2373 3.2328 0.159" euler="0 0 3.1416">
+      <geom name="ent24_box" type="box" pos="0 0 0" size="0.1145 0.1145 0.009" rgba="0.5259 0.307 0.6425 1"/>
+      <geom name="ent24_ell" type="ellipsoid" pos="0 0 -50" size="0.1145 0.1145 0.009" rgba="0.5259 0.307 0.6425 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="0.077 2 1.262" euler="0 0 -1.5708">
-      <geom name="ent25_box" type="box" pos="0 0 0" size="0.144 0.024 0.192" rgba="0.2829 0.5412 0.776 1"/>
-      <geom name="ent25_ell" type="ellipsoid" pos="0 0 -50" size="0.144 0.024 0.192" rgba="0.2829 0.5412 0.776 1"/>
+    <body name="ent25" mocap="true" pos="1.75 2.8982 0.2225" euler="0 0 3.1416">
+      <geom name="ent25_box" type="box" pos="0 0 -50" size="0.036 0.036 0.0725" rgba="0.9467 0.8332 0.8269 1"/>
+      <geom name="ent25_ell" type="ellipsoid" pos="0 0 0" size="0.036 0.036 0.0725" rgba="0.9467 0.8332 0.8269 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="3.536 0.744 1.0775" euler="0 0 1.5708">
-      <geom name="ent26_box" type="box" pos="0 0 0" size="0.063 0.063 0.1575" rgba="0.1398 0.6196 0.2612 1"/>
-      <geom name="ent26_ell" type="ellipsoid" pos="0 0 -50" size="0.063 0.063 0.1575" rgba="0.1398 0.6196 0.2612 1"/>
+    <body name="ent26" mocap="true" pos="3.6043 1.638 1.037" euler="0 0 1.5708">
+      <geom name="ent26_box" type="box" pos="0 0 -50" size="0.0375 0.0375 0.117" rgba="0.2153 0.4529 0.8927 1"/>
+      <geom name="ent26_ell" type="ellipsoid" pos="0 0 0" size="0.0375 0.0375 0.117" rgba="0.2153 0.4529 0.8927 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="3.536 1.45 1.055" euler="0 0 1.5708">
-      <geom name="ent27_box" type="box" pos="0 0 -50" size="0.043 0.043 0.135" rgba="0.1415 0.514 0.9624 1"/>
-      <geom name="ent27_ell" type="ellipsoid" pos="0 0 0" size="0.043 0.043 0.135" rgba="0.1415 0.514 0.9624 1"/>
+    <body name="ent27" mocap="true" pos="2.2627 3.2328 0.16" euler="0 0 3.1416">
+      <geom name="ent27_box" type="box" pos="0 0 0" size="0.1235 0.1235 0.01" rgba="0.5654 0.3128 0.5747 1"/>
+      <geom name="ent27_ell" type="ellipsoid" pos="0 0 -50" size="0.1235 0.1235 0.01" rgba="0.5654 0.3128 0.5747 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="3.536 2.156 0.9755" euler="0 0 1.5708">
-      <geom name="ent28_box" type="box" pos="0 0 -50" size="0.0555 0.0555 0.0555" rgba="0.98 0.98 0.98 1"/>
-      <geom name="ent28_ell" type="ellipsoid" pos="0 0 0" size="0.0555 0.0555 0.0555" rgba="0.98 0.98 0.98 1"/>
+    <body name="ent28" mocap="true" pos="0.239 2.25 0.8155" euler="0 0 -1.5708">
+      <geom name="ent28_box" type="box" pos="0 0 0" size="0.0465 0.031 0.0155" rgba="0.8987 0.7117 0.8688 1"/>
+      <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.0465 0.031 0.0155" rgba="0.8987 0.7117 0.8688 1"/>
     </body>
-    <body name="ent29" mocap="true" pos="1.221 2.751 0.819" euler="0 0 3.1416">
-      <geom name="ent29_box" type="box" pos="0 0 0" size="0.047 0.033 0.019" rgba="0.98 0.8506 0.2665 1"/>
-      <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.047 0.033 0.019" rgba="0.98 0.8506 0.2665 1"/>
+    <body name="ent29" mocap="true" pos="0.5867 1.014 0.5635" euler="0 0 -1.5708">
+      <geom name="ent29_box" type="box" pos="0 0 0" size="0.0575 0.0575 0.1435" rgba="0.1599 0.6369 0.3779 1"/>
+      <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.0575 0.0575 0.1435" rgba="0.1599 0.6369 0.3779 1"/>
     </body>
-    <body name="ent30" mocap="true" pos="3.5 2.677 0.551" euler="0 0 3.1416">
-      <geom name="ent30_box" type="box" pos="0 0 -50" size="0.042 0.042 0.131" rgba="0.1369 0.5593 0.8668 1"/>
-      <geom name="ent30_ell" type="ellipsoid" pos="0 0 0" size="0.042 0.042 0.131" rgba="0.1369 0.5593 0.8668 1"/>
+    <body name="ent30" mocap="true" pos="0.2773 0.886 0.4345" euler="0 0 -1.5708">
+      <geom name="ent30_box" type="box" pos="0 0 0" size="0.044 0.0295 0.0145" rgba="0.8746 0.6994 0.7931 1"/>
+      <geom name="ent30_ell" type="ellipsoid" pos="0 0 -50" size="0.044 0.0295 0.0145" rgba="0.8746 0.6994 0.7931 1"/>
     </body>
-    <body name="ent31" mocap="true" pos="3.5895 3.1 0.516" euler="0 0 3.1416">
-      <geom name="ent31_box" type="box" pos="0 0 -50" size="0.037 0.037 0.096" rgba="0.3558 0.695 0.3423 1"/>
-      <geom name="ent31_ell" type="ellipsoid" pos="0 0 0" size="0.037 0.037 0.096" rgba="0.3558 0.695 0.3423 1"/>
+    <body name="ent31" mocap="true" pos="0.432 1.014 0.4775" euler="0 0 -1.5708">
+      <geom name="ent31_box" type="box" pos="0 0 -50" size="0.0575 0.0575 0.0575" rgba="0.98 0.98 0.9486 1"/>
+      <geom name="ent31_ell" type="ellipsoid" pos="0 0 0" size="0.0575 0.0575 0.0575" rgba="0.98 0.98 0.9486 1"/>
     </body>
-    <body name="ent32" mocap="true" pos="1.879 3.13 0.821" euler="0 0 3.1416">
-      <geom name="ent32_box" type="box" pos="0 0 0" size="0.053 0.037 0.021" rgba="0.9457 0.8973 0.1794 1"/>
-      <geom name="ent32_ell" type="ellipsoid" pos="0 0 -50" size="0.053 0.037 0.021" rgba="0.9457 0.8973 0.1794 1"/>
+    <body name="ent32" mocap="true" pos="0.432 0.886 0.5415" euler="0 0 -1.5708">
+      <geom name="ent32_box" type="box" pos="0 0 -50" size="0.039 0.039 0.1215" rgba="0.1251 0.4643 0.9365 1"/>
+      <geom name="ent32_ell" type="ellipsoid" pos="0 0 0" size="0.039 0.039 0.1215" rgba="0.1251 0.4643 0.9365 1"/>
     </body>
-    <body name="ent33" mocap="true" pos="3.5895 2.677 0.479" euler="0 0 3.1416">
-      <geom name="ent33_box" type="box" pos="0 0 -50" size="0.059 0.059 0.059" rgba="0.9717 0.98 0.98 1"/>
-      <geom name="ent33_ell" type="ellipsoid" pos="0 0 0" size="0.059 0.059 0.059" rgba="0.9717 0.98 0.98 1"/>
+    <body name="ent33" mocap="true" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent33_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent33_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
     </body>
     <body name="ent34" mocap="true" pos="0 0 -50" euler="0 0 0">
       <geom name="ent34_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
@@ -249,7 +249,7 @@
   <custom>
     <text name="lacma.room_type" data="bathroom"/>
     <text name="lacma.seed" data="0"/>
-    <text name="lacma.size" data="4 3.25"/>
+    <text name="lacma.size" data="3.75 3.5"/>
     <text name="lacma.ent00" data="Toilet"/>
     <text name="lacma.ent01" data="SinkBasin"/>
     <text name="lacma.ent02" data="BathtubBasin"/>
@@ -258,27 +258,26 @@
     <text name="lacma.ent05" data="HandTowelHolder"/>
     <text name="lacma.ent10" data="Cabinet"/>
     <text name="lacma.ent13" data="Drawer"/>
-    <text name="lacma.ent15" data="Faucet on=ent01 spot=5"/>
-    <text name="lacma.ent16" data="SoapBar on=ent00 spot=3"/>
-    <text name="lacma.ent17" data="Cloth on=ent03 spot=5"/>
-    <text name="lacma.ent18" data="ToiletPaper on=ent00 spot=5"/>
-    <text name="lacma.ent19" data="SprayBottle on=ent03 spot=3"/>
+    <text name="lacma.ent15" data="Faucet on=ent01 spot=0"/>
+    <text name="lacma.ent16" data="SoapBar on=ent03 spot=3"/>
+    <text name="lacma.ent17" data="Cloth on=ent02 spot=2"/>
+    <text name="lacma.ent18" data="ToiletPaper on=ent03 spot=5"/>
+    <text name="lacma.ent19" data="SprayBottle on=ent03 spot=1"/>
     <text name="lacma.ent20" data="HandTowel on=ent05 spot=1"/>
-    <text name="lacma.ent21" data="Plunger on=ent02 spot=0"/>
-    <text name="lacma.ent22" data="Plunger on=ent02 spot=1"/>
-    <text name="lacma.ent23" data="SoapBar on=ent03 spot=4"/>
-    <text name="lacma.ent24" data="DishSponge on=ent01 spot=3"/>
-    <text name="lacma.ent25" data="HandTowel on=ent05 spot=0"/>
-    <text name="lacma.ent26" data="ScrubBrush on=ent03 spot=1"/>
-    <text name="lacma.ent27" data="SprayBottle on=ent03 spot=0"/>
-    <text name="lacma.ent28" data="ToiletPaper on=ent03 spot=2"/>
-    <text name="lacma.ent29" data="DishSponge on=ent01 spot=2"/>
-    <text name="lacma.ent30" data="SprayBottle on=ent00 spot=0"/>
-    <text name="lacma.ent31" data="SoapBottle on=ent00 spot=4"/>
-    <text name="lacma.ent32" data="DishSponge on=ent01 spot=4"/>
-    <text name="lacma.ent33" data="ToiletPaper on=ent00 spot=1"/>
+    <text name="lacma.ent21" data="TissueBox on=ent03 spot=2"/>
+    <text name="lacma.ent22" data="ToiletPaper on=ent03 spot=0"/>
+    <text name="lacma.ent23" data="SprayBottle on=ent00 spot=1"/>
+    <text name="lacma.ent24" data="Cloth on=ent02 spot=5"/>
+    <text name="lacma.ent25" data="Candle on=ent02 spot=0"/>
+    <text name="lacma.ent26" data="SprayBottle on=ent03 spot=4"/>
+    <text name="lacma.ent27" data="Cloth on=ent02 spot=4"/>
+    <text name="lacma.ent28" data="SoapBar on=ent01 spot=3"/>
+    <text name="lacma.ent29" data="ScrubBrush on=ent00 spot=0"/>
+    <text name="lacma.ent30" data="SoapBar on=ent00 spot=5"/>
+    <text name="lacma.ent31" data="ToiletPaper on=ent00 spot=2"/>
+    <text name="lacma.ent32" data="SprayBottle on=ent00 spot=3"/>
   </custom>
   <keyframe>
-    <key name="start" qpos="2.25 1.25 4.7124 0 0 0 0 0"/>
+    <key name="start" qpos="1.75 2.25 1.5708 0 0 0 0 0"/>
   </keyframe>
 </mujoco>

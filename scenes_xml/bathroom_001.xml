@@ -15,13 +15,13 @@
     <geom contype="0" conaffinity="0" condim="1" material="lacma_default"/>
   </default>
   <worldbody>
-    <light name="sun" directional="true" pos="2 1.625 5" dir="-0.3 -0.2 -1" diffuse="0.5 0.5 0.5" castshadow="false"/>
-    <geom name="floor" type="plane" pos="2 1.625 0" size="0 0 0.05" rgba="0.7448 0.8278 0.8137 1"/>
-    <geom name="wall_s" type="box" pos="2 -0.05 1.3" size="2.1 0.05 1.3" contype="0" conaffinity="1" rgba="0.8174 0.7874 0.828 1"/>
-    <geom name="wall_n" type="box" pos="2 3.3 1.3" size="2.1 0.05 1.3" contype="0" conaffinity="1" rgba="0.8174 0.7874 0.828 1"/>
-    <geom name="wall_w" type="box" pos="-0.05 1.625 1.3" size="0.05 1.625 1.3" contype="0" conaffinity="1" rgba="0.8174 0.7874 0.828 1"/>
-    <geom name="wall_e" type="box" pos="4.05 1.625 1.3" size="0.05 1.625 1.3" contype="0" conaffinity="1" rgba="0.8174 0.7874 0.828 1"/>
-    <geom name="ceiling" type="box" pos="2 1.625 2.65" size="2.1 1.725 0.05" group="1" rgba="0.8583 0.8267 0.8695 1"/>
+    <light name="sun" directional="true" pos="1.875 1.5 5" dir="-0.3 -0.2 -1" diffuse="0.5 0.5 0.5" castshadow="false"/>
+    <geom name="floor" type="plane" pos="1.875 1.5 0" size="0 0 0.05" rgba="0.7966 0.7439 0.7843 1"/>
+    <geom name="wall_s" type="box" pos="1.875 -0.05 1.3" size="1.975 0.05 1.3" contype="0" conaffinity="1" rgba="0.8208 0.8676 0.7802 1"/>
+    <geom name="wall_n" type="box" pos="1.875 3.05 1.3" size="1.975 0.05 1.3" contype="0" conaffinity="1" rgba="0.8208 0.8676 0.7802 1"/>
+    <geom name="wall_w" type="box" pos="-0.05 1.5 1.3" size="0.05 1.5 1.3" contype="0" conaffinity="1" rgba="0.8208 0.8676 0.7802 1"/>
+    <geom name="wall_e" type="box" pos="3.8 1.5 1.3" size="0.05 1.5 1.3" contype="0" conaffinity="1" rgba="0.8208 0.8676 0.7802 1"/>
+    <geom name="ceiling" type="box" pos="1.875 1.5 2.65" size="1.975 1.6 0.05" group="1" rgba="0.8618 0.9109 0.8192 1"/>
     <body name="agent" pos="0 0 0.3">
       <joint name="agent_x" type="slide" axis="1 0 0"/>
       <joint name="agent_y" type="slide" axis="0 1 0"/>
@@ -30,35 +30,35 @@
       <geom name="agent_body" type="capsule" fromto="0 0 -0.15 0 0 0.95" size="0.12" group="2" rgba="0.2 0.6 0.9 1"/>
       <camera name="ego" pos="0 0 1.2" xyaxes="0 -1 0 0 0 1" fovy="60"/>
     </body>
-    <body name="ent00" pos="3.6815 0.75 0" euler="0 0 1.5708">
-      <geom name="ent00_v0" type="box" pos="0 0.1 0.21" size="0.123 0.2185 0.21" rgba="0.9098 0.98 0.979 1"/>
-      <geom name="ent00_v1" type="box" pos="0 -0.2185 0.375" size="0.205 0.1 0.375" rgba="0.7279 0.784 0.7832 1"/>
-      <geom name="ent00_col" type="box" pos="0 0 0.375" size="0.205 0.3185 0.375" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+    <body name="ent00" pos="1.4 2.696 0" euler="0 0 3.1416">
+      <geom name="ent00_v0" type="box" pos="0 0.1 0.21" size="0.1173 0.204 0.21" rgba="0.9442 0.9435 0.9185 1"/>
+      <geom name="ent00_v1" type="box" pos="0 -0.204 0.375" size="0.1955 0.1 0.375" rgba="0.7553 0.7548 0.7348 1"/>
+      <geom name="ent00_col" type="box" pos="0 0 0.375" size="0.1955 0.304 0.375" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
-    <body name="ent01" pos="2.2 2.936 0" euler="0 0 3.1416">
-      <geom name="ent01_v0" type="box" pos="0 0 0.4" size="0.456 0.314 0.4" rgba="0.8233 0.8926 0.8487 1"/>
-      <geom name="ent01_v1" type="box" pos="0 -0.254 0.46" size="0.456 0.06 0.46" rgba="0.6587 0.7141 0.679 1"/>
-      <geom name="ent01_col" type="box" pos="0 0 0.46" size="0.456 0.314 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+    <body name="ent01" pos="3.1 2.6735 0" euler="0 0 3.1416">
+      <geom name="ent01_v0" type="box" pos="0 0 0.4" size="0.474 0.3265 0.4" rgba="0.8796 0.9087 0.8733 1"/>
+      <geom name="ent01_v1" type="box" pos="0 -0.2665 0.46" size="0.474 0.06 0.46" rgba="0.7037 0.727 0.6986 1"/>
+      <geom name="ent01_col" type="box" pos="0 0 0.46" size="0.474 0.3265 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
-    <body name="ent02" pos="3.636 1.9 0" euler="0 0 1.5708">
-      <geom name="ent02_v0" type="box" pos="0 0 0.075" size="0.7275 0.364 0.075" rgba="0.9479 0.9612 0.9144 1"/>
-      <geom name="ent02_v1" type="box" pos="0 -0.314 0.275" size="0.7275 0.05 0.275" rgba="0.7583 0.7689 0.7315 1"/>
-      <geom name="ent02_col" type="box" pos="0 0 0.275" size="0.7275 0.364 0.275" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+    <body name="ent02" pos="3.3415 1.2 0" euler="0 0 1.5708">
+      <geom name="ent02_v0" type="box" pos="0 0 0.075" size="0.817 0.4085 0.075" rgba="0.98 0.98 0.9698 1"/>
+      <geom name="ent02_v1" type="box" pos="0 -0.3585 0.275" size="0.817 0.05 0.275" rgba="0.784 0.784 0.7758 1"/>
+      <geom name="ent02_col" type="box" pos="0 0 0.275" size="0.817 0.4085 0.275" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
-    <body name="ent03" pos="2.05 0.346 0" euler="0 0 0">
-      <geom name="ent03_v0" type="box" pos="0 0 0.44" size="1.073 0.346 0.44" rgba="0.8502 0.7962 0.7968 1"/>
-      <geom name="ent03_v1" type="box" pos="0 0 0.9" size="1.073 0.346 0.02" rgba="0.6802 0.6369 0.6375 1"/>
-      <geom name="ent03_col" type="box" pos="0 0 0.46" size="1.073 0.346 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+    <body name="ent03" pos="0.277 2 0" euler="0 0 -1.5708">
+      <geom name="ent03_v0" type="box" pos="0 0 0.44" size="0.9505 0.277 0.44" rgba="0.7167 0.7354 0.6431 1"/>
+      <geom name="ent03_v1" type="box" pos="0 0 0.9" size="0.9505 0.277 0.02" rgba="0.5734 0.5883 0.5145 1"/>
+      <geom name="ent03_col" type="box" pos="0 0 0.46" size="0.9505 0.277 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
-    <body name="ent04" pos="3.6 3.088 0" euler="0 0 3.1416">
-      <geom name="ent04_v0" type="box" pos="0 0 0.26" size="0.162 0.162 0.26" rgba="0.3694 0.3078 0.2477 1"/>
-      <geom name="ent04_v1" type="box" pos="0 0 0.535" size="0.1458 0.1458 0.015" rgba="0.2955 0.2462 0.1982 1"/>
-      <geom name="ent04_col" type="box" pos="0 0 0.275" size="0.162 0.162 0.275" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+    <body name="ent04" pos="0.4 0.1855 0" euler="0 0 0">
+      <geom name="ent04_v0" type="box" pos="0 0 0.26" size="0.1855 0.1855 0.26" rgba="0.2469 0.4255 0.2334 1"/>
+      <geom name="ent04_v1" type="box" pos="0 0 0.535" size="0.167 0.167 0.015" rgba="0.1975 0.3404 0.1867 1"/>
+      <geom name="ent04_col" type="box" pos="0 0 0.275" size="0.1855 0.1855 0.275" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
-    <body name="ent05" pos="0.0665 1.2 0" euler="0 0 -1.5708">
-      <geom name="ent05_v0" type="box" pos="0 -0.0465 0.85" size="0.222 0.02 0.25" rgba="0.7368 0.6939 0.648 1"/>
-      <geom name="ent05_v1" type="box" pos="0 0 1.05" size="0.222 0.0665 0.02" rgba="0.5894 0.5551 0.5184 1"/>
-      <geom name="ent05_col" type="box" pos="0 0 0.55" size="0.222 0.0665 0.55" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+    <body name="ent05" pos="0.068 0.55 0" euler="0 0 -1.5708">
+      <geom name="ent05_v0" type="box" pos="0 -0.048 0.85" size="0.227 0.02 0.25" rgba="0.761 0.7757 0.7384 1"/>
+      <geom name="ent05_v1" type="box" pos="0 0 1.05" size="0.227 0.068 0.02" rgba="0.6088 0.6206 0.5907 1"/>
+      <geom name="ent05_col" type="box" pos="0 0 0.55" size="0.227 0.068 0.55" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
     <body name="ent06" pos="0 0 -50" euler="0 0 0">
       <geom name="ent06_v0" type="box" pos="0 0 0.13" size="0.15 0.15 0.13" rgba="0.5 0.5 0.5 1"/>
@@ -80,16 +80,16 @@
       <geom name="ent09_v1" type="box" pos="0 0 0.28" size="0.15 0.15 0.02" rgba="0.4 0.4 0.4 1"/>
       <geom name="ent09_col" type="box" pos="0 0 0.15" size="0.15 0.15 0.15" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
-    <body name="ent10" pos="0.251 0.6 0" euler="0 0 -1.5708">
-      <geom name="ent10_back" type="box" pos="0 -0.236 0.425" size="0.3015 0.015 0.425" rgba="0.6425 0.5469 0.4117 1"/>
-      <geom name="ent10_left" type="box" pos="-0.2865 0 0.425" size="0.015 0.251 0.425" rgba="0.6425 0.5469 0.4117 1"/>
-      <geom name="ent10_right" type="box" pos="0.2865 0 0.425" size="0.015 0.251 0.425" rgba="0.6425 0.5469 0.4117 1"/>
-      <geom name="ent10_top" type="box" pos="0 0 0.835" size="0.2715 0.221 0.015" rgba="0.6425 0.5469 0.4117 1"/>
-      <geom name="ent10_bottom" type="box" pos="0 0 0.015" size="0.2715 0.221 0.015" rgba="0.6425 0.5469 0.4117 1"/>
-      <geom name="ent10_col" type="box" pos="0 0 0.425" size="0.3015 0.251 0.425" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
-      <body name="ent10_door" pos="-0.3015 0.251 0">
+    <body name="ent10" pos="1.25 0.282 0" euler="0 0 0">
+      <geom name="ent10_back" type="box" pos="0 -0.267 0.425" size="0.338 0.015 0.425" rgba="0.6774 0.5542 0.4363 1"/>
+      <geom name="ent10_left" type="box" pos="-0.323 0 0.425" size="0.015 0.282 0.425" rgba="0.6774 0.5542 0.4363 1"/>
+      <geom name="ent10_right" type="box" pos="0.323 0 0.425" size="0.015 0.282 0.425" rgba="0.6774 0.5542 0.4363 1"/>
+      <geom name="ent10_top" type="box" pos="0 0 0.835" size="0.308 0.252 0.015" rgba="0.6774 0.5542 0.4363 1"/>
+      <geom name="ent10_bottom" type="box" pos="0 0 0.015" size="0.308 0.252 0.015" rgba="0.6774 0.5542 0.4363 1"/>
+      <geom name="ent10_col" type="box" pos="0 0 0.425" size="0.338 0.282 0.425" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+      <body name="ent10_door" pos="-0.338 0.282 0">
         <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent10_door" type="box" pos="0.3015 0.015 0.425" size="0.3015 0.015 0.425" rgba="0.5461 0.4648 0.3499 1"/>
+        <geom name="ent10_door" type="box" pos="0.338 0.015 0.425" size="0.338 0.015 0.425" rgba="0.5758 0.4711 0.3708 1"/>
       </body>
     </body>
     <body name="ent11" pos="0 0 -50" euler="0 0 0">
@@ -116,17 +116,17 @@
         <geom name="ent12_door" type="box" pos="0.15 0.015 0.15" size="0.15 0.015 0.15" rgba="0.425 0.425 0.425 1"/>
       </body>
     </body>
-    <body name="ent13" pos="0.233 1.75 0" euler="0 0 -1.5708">
-      <geom name="ent13_back" type="box" pos="0 -0.218 0.35" size="0.2565 0.015 0.35" rgba="0.5697 0.4565 0.2581 1"/>
-      <geom name="ent13_left" type="box" pos="-0.2415 0 0.35" size="0.015 0.233 0.35" rgba="0.5697 0.4565 0.2581 1"/>
-      <geom name="ent13_right" type="box" pos="0.2415 0 0.35" size="0.015 0.233 0.35" rgba="0.5697 0.4565 0.2581 1"/>
-      <geom name="ent13_top" type="box" pos="0 0 0.685" size="0.2265 0.203 0.015" rgba="0.5697 0.4565 0.2581 1"/>
-      <geom name="ent13_bottom" type="box" pos="0 0 0.015" size="0.2265 0.203 0.015" rgba="0.5697 0.4565 0.2581 1"/>
-      <geom name="ent13_col" type="box" pos="0 0 0.35" size="0.2565 0.233 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+    <body name="ent13" pos="2.5 0.273 0" euler="0 0 0">
+      <geom name="ent13_back" type="box" pos="0 -0.258 0.35" size="0.3 0.015 0.35" rgba="0.5785 0.3893 0.3175 1"/>
+      <geom name="ent13_left" type="box" pos="-0.285 0 0.35" size="0.015 0.273 0.35" rgba="0.5785 0.3893 0.3175 1"/>
+      <geom name="ent13_right" type="box" pos="0.285 0 0.35" size="0.015 0.273 0.35" rgba="0.5785 0.3893 0.3175 1"/>
+      <geom name="ent13_top" type="box" pos="0 0 0.685" size="0.27 0.243 0.015" rgba="0.5785 0.3893 0.3175 1"/>
+      <geom name="ent13_bottom" type="box" pos="0 0 0.015" size="0.27 0.243 0.015" rgba="0.5785 0.3893 0.3175 1"/>
+      <geom name="ent13_col" type="box" pos="0 0 0.35" size="0.3 0.273 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent13_door" pos="0 0 0">
         <joint name="ent13_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent13_front" type="box" pos="0 0.248 0.35" size="0.2565 0.015 0.35" rgba="0.4842 0.388 0.2193 1"/>
-        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.1965 0.203 0.015" rgba="0.3988 0.3196 0.1806 1"/>
+        <geom name="ent13_front" type="box" pos="0 0.288 0.35" size="0.3 0.015 0.35" rgba="0.4917 0.3309 0.2698 1"/>
+        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.24 0.243 0.015" rgba="0.4049 0.2725 0.2222 1"/>
       </body>
     </body>
     <body name="ent14" pos="0 0 -50" euler="0 0 0">
@@ -142,89 +142,89 @@
         <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.09 0.12 0.015" rgba="0.35 0.35 0.35 1"/>
       </body>
     </body>
-    <body name="ent15" mocap="true" pos="1.864 2.742 0.9395" euler="0 0 3.1416">
-      <geom name="ent15_box" type="box" pos="0 0 0" size="0.037 0.093 0.1395" rgba="0.783 0.6713 0.8161 1"/>
-      <geom name="ent15_ell" type="ellipsoid" pos="0 0 -50" size="0.037 0.093 0.1395" rgba="0.783 0.6713 0.8161 1"/>
+    <body name="ent15" mocap="true" pos="3.1 2.7467 0.9635" euler="0 0 3.1416">
+      <geom name="ent15_box" type="box" pos="0 0 0" size="0.0435 0.109 0.1635" rgba="0.7788 0.7753 0.7965 1"/>
+      <geom name="ent15_ell" type="ellipsoid" pos="0 0 -50" size="0.0435 0.109 0.1635" rgba="0.7788 0.7753 0.7965 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="1.864 3.13 0.8165" euler="0 0 3.1416">
-      <geom name="ent16_box" type="box" pos="0 0 0" size="0.049 0.0325 0.0165" rgba="0.98 0.631 0.8689 1"/>
-      <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.049 0.0325 0.0165" rgba="0.98 0.631 0.8689 1"/>
+    <body name="ent16" mocap="true" pos="0.277 2.7921 0.9335" euler="0 0 -1.5708">
+      <geom name="ent16_box" type="box" pos="0 0 0" size="0.041 0.0275 0.0135" rgba="0.9677 0.7331 0.8654 1"/>
+      <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.041 0.0275 0.0135" rgba="0.9677 0.7331 0.8654 1"/>
     </body>
-    <body name="ent17" mocap="true" pos="3.88 1.2925 0.16" euler="0 0 1.5708">
-      <geom name="ent17_box" type="box" pos="0 0 0" size="0.1255 0.1255 0.01" rgba="0.4874 0.2312 0.6457 1"/>
-      <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.1255 0.1255 0.01" rgba="0.4874 0.2312 0.6457 1"/>
+    <body name="ent17" mocap="true" pos="3.1123 1.7447 0.16" euler="0 0 1.5708">
+      <geom name="ent17_box" type="box" pos="0 0 0" size="0.1235 0.1235 0.01" rgba="0.5216 0.2711 0.5203 1"/>
+      <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.1235 0.1235 0.01" rgba="0.5216 0.2711 0.5203 1"/>
     </body>
-    <body name="ent18" mocap="true" pos="3.513 0.677 0.473" euler="0 0 1.5708">
-      <geom name="ent18_box" type="box" pos="0 0 -50" size="0.053 0.053 0.053" rgba="0.9267 0.9605 0.932 1"/>
-      <geom name="ent18_ell" type="ellipsoid" pos="0 0 0" size="0.053 0.053 0.053" rgba="0.9267 0.9605 0.932 1"/>
+    <body name="ent18" mocap="true" pos="1.4586 2.596 0.4775" euler="0 0 3.1416">
+      <geom name="ent18_box" type="box" pos="0 0 -50" size="0.0575 0.0575 0.0575" rgba="0.98 0.9085 0.98 1"/>
+      <geom name="ent18_ell" type="ellipsoid" pos="0 0 0" size="0.0575 0.0575 0.0575" rgba="0.98 0.9085 0.98 1"/>
     </body>
-    <body name="ent19" mocap="true" pos="3.513 0.75 0.546" euler="0 0 1.5708">
-      <geom name="ent19_box" type="box" pos="0 0 -50" size="0.0405 0.0405 0.126" rgba="0.2769 0.5706 0.8608 1"/>
-      <geom name="ent19_ell" type="ellipsoid" pos="0 0 0" size="0.0405 0.0405 0.126" rgba="0.2769 0.5706 0.8608 1"/>
+    <body name="ent19" mocap="true" pos="1.4586 2.732 0.533" euler="0 0 3.1416">
+      <geom name="ent19_box" type="box" pos="0 0 -50" size="0.036 0.036 0.113" rgba="0.2407 0.5389 0.8977 1"/>
+      <geom name="ent19_ell" type="ellipsoid" pos="0 0 0" size="0.036 0.036 0.113" rgba="0.2407 0.5389 0.8977 1"/>
     </body>
-    <body name="ent20" mocap="true" pos="0.05 1.028 1.2555" euler="0 0 -1.5708">
-      <geom name="ent20_box" type="box" pos="0 0 0" size="0.139 0.023 0.1855" rgba="0.2973 0.5679 0.8772 1"/>
-      <geom name="ent20_ell" type="ellipsoid" pos="0 0 -50" size="0.139 0.023 0.1855" rgba="0.2973 0.5679 0.8772 1"/>
+    <body name="ent20" mocap="true" pos="0.068 0.5878 1.2615" euler="0 0 -1.5708">
+      <geom name="ent20_box" type="box" pos="0 0 0" size="0.1435 0.024 0.1915" rgba="0.267 0.5525 0.8388 1"/>
+      <geom name="ent20_ell" type="ellipsoid" pos="0 0 -50" size="0.1435 0.024 0.1915" rgba="0.267 0.5525 0.8388 1"/>
     </body>
-    <body name="ent21" mocap="true" pos="3.392 1.9 0.2215" euler="0 0 1.5708">
-      <geom name="ent21_box" type="box" pos="0 0 -50" size="0.0355 0.0355 0.0715" rgba="0.98 0.8424 0.7602 1"/>
-      <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.0355 0.0355 0.0715" rgba="0.98 0.8424 0.7602 1"/>
+    <body name="ent21" mocap="true" pos="3.1123 0.6553 0.3615" euler="0 0 1.5708">
+      <geom name="ent21_box" type="box" pos="0 0 -50" size="0.0705 0.0705 0.2115" rgba="0.4246 0.1379 0.0465 1"/>
+      <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.0705 0.0705 0.2115" rgba="0.4246 0.1379 0.0465 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="1.097 0.12 1.067" euler="0 0 0">
-      <geom name="ent22_box" type="box" pos="0 0 0" size="0.0585 0.0585 0.147" rgba="0.1573 0.6599 0.2685 1"/>
-      <geom name="ent22_ell" type="ellipsoid" pos="0 0 -50" size="0.0585 0.0585 0.147" rgba="0.1573 0.6599 0.2685 1"/>
+    <body name="ent22" mocap="true" pos="0.277 1.5247 1.0105" euler="0 0 -1.5708">
+      <geom name="ent22_box" type="box" pos="0 0 -50" size="0.035 0.035 0.0905" rgba="0.3686 0.6356 0.3815 1"/>
+      <geom name="ent22_ell" type="ellipsoid" pos="0 0 0" size="0.035 0.035 0.0905" rgba="0.3686 0.6356 0.3815 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="3.85 0.677 0.4705" euler="0 0 1.5708">
-      <geom name="ent23_box" type="box" pos="0 0 -50" size="0.0505 0.0505 0.0505" rgba="0.9262 0.98 0.894 1"/>
-      <geom name="ent23_ell" type="ellipsoid" pos="0 0 0" size="0.0505 0.0505 0.0505" rgba="0.9262 0.98 0.894 1"/>
+    <body name="ent23" mocap="true" pos="0.277 1.2079 0.939" euler="0 0 -1.5708">
+      <geom name="ent23_box" type="box" pos="0 0 0" size="0.048 0.0335 0.019" rgba="0.9226 0.8247 0.2612 1"/>
+      <geom name="ent23_ell" type="ellipsoid" pos="0 0 -50" size="0.048 0.0335 0.019" rgba="0.9226 0.8247 0.2612 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="2.05 0.12 0.995" euler="0 0 0">
-      <geom name="ent24_box" type="box" pos="0 0 -50" size="0.0375 0.0375 0.075" rgba="0.9616 0.9199 0.7666 1"/>
-      <geom name="ent24_ell" type="ellipsoid" pos="0 0 0" size="0.0375 0.0375 0.075" rgba="0.9616 0.9199 0.7666 1"/>
+    <body name="ent24" mocap="true" pos="1.3414 2.732 0.5645" euler="0 0 3.1416">
+      <geom name="ent24_box" type="box" pos="0 0 0" size="0.058 0.058 0.1445" rgba="0.1539 0.588 0.2519 1"/>
+      <geom name="ent24_ell" type="ellipsoid" pos="0 0 -50" size="0.058 0.058 0.1445" rgba="0.1539 0.588 0.2519 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="0.083 1.2 1.258" euler="0 0 -1.5708">
-      <geom name="ent25_box" type="box" pos="0 0 0" size="0.141 0.0235 0.188" rgba="0.3547 0.5922 0.8408 1"/>
-      <geom name="ent25_ell" type="ellipsoid" pos="0 0 -50" size="0.141 0.0235 0.188" rgba="0.3547 0.5922 0.8408 1"/>
+    <body name="ent25" mocap="true" pos="1.4586 2.46 0.473" euler="0 0 3.1416">
+      <geom name="ent25_box" type="box" pos="0 0 -50" size="0.053 0.053 0.053" rgba="0.98 0.98 0.9099 1"/>
+      <geom name="ent25_ell" type="ellipsoid" pos="0 0 0" size="0.053 0.053 0.053" rgba="0.98 0.98 0.9099 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="2.05 0.572 0.995" euler="0 0 0">
-      <geom name="ent26_box" type="box" pos="0 0 -50" size="0.0375 0.0375 0.075" rgba="0.9373 0.8456 0.7953 1"/>
-      <geom name="ent26_ell" type="ellipsoid" pos="0 0 0" size="0.0375 0.0375 0.075" rgba="0.9373 0.8456 0.7953 1"/>
+    <body name="ent26" mocap="true" pos="0.277 2.1584 0.975" euler="0 0 -1.5708">
+      <geom name="ent26_box" type="box" pos="0 0 0" size="0.11 0.066 0.055" rgba="0.5258 0.6957 0.7832 1"/>
+      <geom name="ent26_ell" type="ellipsoid" pos="0 0 -50" size="0.11 0.066 0.055" rgba="0.5258 0.6957 0.7832 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="3.003 0.572 0.972" euler="0 0 0">
-      <geom name="ent27_box" type="box" pos="0 0 0" size="0.1035 0.062 0.052" rgba="0.5516 0.7949 0.9196 1"/>
-      <geom name="ent27_ell" type="ellipsoid" pos="0 0 -50" size="0.1035 0.062 0.052" rgba="0.5516 0.7949 0.9196 1"/>
+    <body name="ent27" mocap="true" pos="3.4708 0.6553 0.382" euler="0 0 1.5708">
+      <geom name="ent27_box" type="box" pos="0 0 -50" size="0.0775 0.0775 0.232" rgba="0.4989 0.2157 0.1031 1"/>
+      <geom name="ent27_ell" type="ellipsoid" pos="0 0 0" size="0.0775 0.0775 0.232" rgba="0.4989 0.2157 0.1031 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="3.85 0.823 0.436" euler="0 0 1.5708">
-      <geom name="ent28_box" type="box" pos="0 0 0" size="0.048 0.032 0.016" rgba="0.9675 0.741 0.7988 1"/>
-      <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.048 0.032 0.016" rgba="0.9675 0.741 0.7988 1"/>
+    <body name="ent28" mocap="true" pos="0.277 1.8416 1.0045" euler="0 0 -1.5708">
+      <geom name="ent28_box" type="box" pos="0 0 -50" size="0.033 0.033 0.0845" rgba="0.3463 0.6391 0.4206 1"/>
+      <geom name="ent28_ell" type="ellipsoid" pos="0 0 0" size="0.033 0.033 0.0845" rgba="0.3463 0.6391 0.4206 1"/>
     </body>
-    <body name="ent29" mocap="true" pos="3.85 0.75 0.5355" euler="0 0 1.5708">
-      <geom name="ent29_box" type="box" pos="0 0 -50" size="0.037 0.037 0.1155" rgba="0.2326 0.5225 0.8987 1"/>
-      <geom name="ent29_ell" type="ellipsoid" pos="0 0 0" size="0.037 0.037 0.1155" rgba="0.2326 0.5225 0.8987 1"/>
+    <body name="ent29" mocap="true" pos="0.277 2.4753 0.9305" euler="0 0 -1.5708">
+      <geom name="ent29_box" type="box" pos="0 0 0" size="0.132 0.132 0.0105" rgba="0.5977 0.2974 0.619 1"/>
+      <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.132 0.132 0.0105" rgba="0.5977 0.2974 0.619 1"/>
     </body>
-    <body name="ent30" mocap="true" pos="0.083 1.372 1.281" euler="0 0 -1.5708">
-      <geom name="ent30_box" type="box" pos="0 0 0" size="0.1585 0.0265 0.211" rgba="0.23 0.6459 0.7909 1"/>
-      <geom name="ent30_ell" type="ellipsoid" pos="0 0 -50" size="0.1585 0.0265 0.211" rgba="0.23 0.6459 0.7909 1"/>
+    <body name="ent30" mocap="true" pos="3.416 2.7467 0.8195" euler="0 0 3.1416">
+      <geom name="ent30_box" type="box" pos="0 0 0" size="0.049 0.0345 0.0195" rgba="0.98 0.7828 0.1785 1"/>
+      <geom name="ent30_ell" type="ellipsoid" pos="0 0 -50" size="0.049 0.0345 0.0195" rgba="0.98 0.7828 0.1785 1"/>
     </body>
-    <body name="ent31" mocap="true" pos="2.536 3.13 0.82" euler="0 0 3.1416">
-      <geom name="ent31_box" type="box" pos="0 0 0" size="0.0505 0.035 0.02" rgba="0.9609 0.8727 0.1722 1"/>
-      <geom name="ent31_ell" type="ellipsoid" pos="0 0 -50" size="0.0505 0.035 0.02" rgba="0.9609 0.8727 0.1722 1"/>
+    <body name="ent31" mocap="true" pos="3.1123 1.2 0.1595" euler="0 0 1.5708">
+      <geom name="ent31_box" type="box" pos="0 0 0" size="0.119 0.119 0.0095" rgba="0.6158 0.333 0.5268 1"/>
+      <geom name="ent31_ell" type="ellipsoid" pos="0 0 -50" size="0.119 0.119 0.0095" rgba="0.6158 0.333 0.5268 1"/>
     </body>
-    <body name="ent32" mocap="true" pos="3.003 0.12 1.0175" euler="0 0 0">
-      <geom name="ent32_box" type="box" pos="0 0 -50" size="0.038 0.038 0.0975" rgba="0.4346 0.7436 0.3298 1"/>
-      <geom name="ent32_ell" type="ellipsoid" pos="0 0 0" size="0.038 0.038 0.0975" rgba="0.4346 0.7436 0.3298 1"/>
+    <body name="ent32" mocap="true" pos="1.3414 2.46 0.5185" euler="0 0 3.1416">
+      <geom name="ent32_box" type="box" pos="0 0 -50" size="0.0385 0.0385 0.0985" rgba="0.4684 0.7426 0.3979 1"/>
+      <geom name="ent32_ell" type="ellipsoid" pos="0 0 0" size="0.0385 0.0385 0.0985" rgba="0.4684 0.7426 0.3979 1"/>
     </body>
-    <body name="ent33" mocap="true" pos="1.097 0.572 1.009" euler="0 0 0">
-      <geom name="ent33_box" type="box" pos="0 0 -50" size="0.0345 0.0345 0.089" rgba="0.4341 0.6959 0.4105 1"/>
-      <geom name="ent33_ell" type="ellipsoid" pos="0 0 0" size="0.0345 0.0345 0.089" rgba="0.4341 0.6959 0.4105 1"/>
+    <body name="ent33" mocap="true" pos="3.416 2.4802 0.822" euler="0 0 3.1416">
+      <geom name="ent33_box" type="box" pos="0 0 0" size="0.0545 0.038 0.022" rgba="0.877 0.9096 0.1847 1"/>
+      <geom name="ent33_ell" type="ellipsoid" pos="0 0 -50" size="0.0545 0.038 0.022" rgba="0.877 0.9096 0.1847 1"/>
     </body>
-    <body name="ent34" mocap="true" pos="3.513 0.823 0.518" euler="0 0 1.5708">
-      <geom name="ent34_box" type="box" pos="0 0 -50" size="0.038 0.038 0.098" rgba="0.3958 0.6789 0.4089 1"/>
-      <geom name="ent34_ell" type="ellipsoid" pos="0 0 0" size="0.038 0.038 0.098" rgba="0.3958 0.6789 0.4089 1"/>
+    <body name="ent34" mocap="true" pos="3.4708 1.2 0.354" euler="0 0 1.5708">
+      <geom name="ent34_box" type="box" pos="0 0 -50" size="0.068 0.068 0.204" rgba="0.5674 0.1449 0.091 1"/>
+      <geom name="ent34_ell" type="ellipsoid" pos="0 0 0" size="0.068 0.068 0.204" rgba="0.5674 0.1449 0.091 1"/>
     </body>
-    <body name="ent35" mocap="true" pos="0 0 -50" euler="0 0 0">
-      <geom name="ent35_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
-      <geom name="ent35_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+    <body name="ent35" mocap="true" pos="1.3414 2.596 0.5055" euler="0 0 3.1416">
+      <geom name="ent35_box" type="box" pos="0 0 -50" size="0.0335 0.0335 0.0855" rgba="0.3436 0.6784 0.4584 1"/>
+      <geom name="ent35_ell" type="ellipsoid" pos="0 0 0" size="0.0335 0.0335 0.0855" rgba="0.3436 0.6784 0.4584 1"/>
     </body>
     <body name="ent36" mocap="true" pos="0 0 -50" euler="0 0 0">
       <geom name="ent36_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
@@ -249,7 +249,7 @@
   <custom>
     <text name="lacma.room_type" data="bathroom"/>
     <text name="lacma.seed" data="1"/>
-    <text name="lacma.size" data="4 3.25"/>
+    <text name="lacma.size" data="3.75 3"/>
     <text name="lacma.ent00" data="Toilet"/>
     <text name="lacma.ent01" data="SinkBasin"/>
     <text name="lacma.ent02" data="BathtubBasin"/>
@@ -258,28 +258,29 @@
     <text name="lacma.ent05" data="HandTowelHolder"/>
     <text name="lacma.ent10" data="Cabinet"/>
     <text name="lacma.ent13" data="Drawer"/>
-    <text name="lacma.ent15" data="Faucet on=ent01 spot=2"/>
-    <text name="lacma.ent16" data="SoapBar on=ent01 spot=5"/>
-    <text name="lacma.ent17" data="Cloth on=ent02 spot=4"/>
-    <text name="lacma.ent18" data="ToiletPaper on=ent00 spot=1"/>
-    <text name="lacma.ent19" data="SprayBottle on=ent00 spot=0"/>
-    <text name="lacma.ent20" data="HandTowel on=ent05 spot=5"/>
-    <text name="lacma.ent21" data="Candle on=ent02 spot=0"/>
-    <text name="lacma.ent22" data="ScrubBrush on=ent03 spot=4"/>
-    <text name="lacma.ent23" data="ToiletPaper on=ent00 spot=4"/>
-    <text name="lacma.ent24" data="Candle on=ent03 spot=3"/>
-    <text name="lacma.ent25" data="HandTowel on=ent05 spot=0"/>
-    <text name="lacma.ent26" data="Candle on=ent03 spot=0"/>
-    <text name="lacma.ent27" data="TissueBox on=ent03 spot=2"/>
-    <text name="lacma.ent28" data="SoapBar on=ent00 spot=5"/>
-    <text name="lacma.ent29" data="SprayBottle on=ent00 spot=3"/>
-    <text name="lacma.ent30" data="HandTowel on=ent05 spot=1"/>
-    <text name="lacma.ent31" data="DishSponge on=ent01 spot=4"/>
-    <text name="lacma.ent32" data="SoapBottle on=ent03 spot=5"/>
-    <text name="lacma.ent33" data="SoapBottle on=ent03 spot=1"/>
-    <text name="lacma.ent34" data="SoapBottle on=ent00 spot=2"/>
+    <text name="lacma.ent15" data="Faucet on=ent01 spot=3"/>
+    <text name="lacma.ent16" data="SoapBar on=ent03 spot=4"/>
+    <text name="lacma.ent17" data="Cloth on=ent02 spot=2"/>
+    <text name="lacma.ent18" data="ToiletPaper on=ent00 spot=2"/>
+    <text name="lacma.ent19" data="SprayBottle on=ent00 spot=4"/>
+    <text name="lacma.ent20" data="HandTowel on=ent05 spot=0"/>
+    <text name="lacma.ent21" data="Plunger on=ent02 spot=1"/>
+    <text name="lacma.ent22" data="SoapBottle on=ent03 spot=3"/>
+    <text name="lacma.ent23" data="DishSponge on=ent03 spot=5"/>
+    <text name="lacma.ent24" data="ScrubBrush on=ent00 spot=5"/>
+    <text name="lacma.ent25" data="ToiletPaper on=ent00 spot=0"/>
+    <text name="lacma.ent26" data="TissueBox on=ent03 spot=0"/>
+    <text name="lacma.ent27" data="Plunger on=ent02 spot=4"/>
+    <text name="lacma.ent28" data="SoapBottle on=ent03 spot=1"/>
+    <text name="lacma.ent29" data="Cloth on=ent03 spot=2"/>
+    <text name="lacma.ent30" data="DishSponge on=ent01 spot=4"/>
+    <text name="lacma.ent31" data="Cloth on=ent02 spot=0"/>
+    <text name="lacma.ent32" data="SoapBottle on=ent00 spot=1"/>
+    <text name="lacma.ent33" data="DishSponge on=ent01 spot=1"/>
+    <text name="lacma.ent34" data="Plunger on=ent02 spot=3"/>
+    <text name="lacma.ent35" data="SoapBottle on=ent00 spot=3"/>
   </custom>
   <keyframe>
-    <key name="start" qpos="2.5 1.75 1.5708 0 0 0 0 0"/>
+    <key name="start" qpos="2.5 1.25 0 0 0 0 0 0"/>
   </keyframe>
 </mujoco>

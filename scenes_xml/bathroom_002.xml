@@ -30,40 +30,40 @@
       <geom name="agent_body" type="capsule" fromto="0 0 -0.15 0 0 0.95" size="0.12" group="2" rgba="0.2 0.6 0.9 1"/>
       <camera name="ego" pos="0 0 1.2" xyaxes="0 -1 0 0 0 1" fovy="60"/>
     </body>
-    <body name="ent00" pos="0.3945 1.8 0" euler="0 0 -1.5708">
-      <geom name="ent00_v0" type="box" pos="0 0.1 0.21" size="0.1521 0.2945 0.21" rgba="0.9063 0.8731 0.98 1"/>
-      <geom name="ent00_v1" type="box" pos="0 -0.2945 0.375" size="0.2535 0.1 0.375" rgba="0.7251 0.6985 0.784 1"/>
+    <body name="ent00" pos="3.1055 0.8 0" euler="0 0 1.5708">
+      <geom name="ent00_v0" type="box" pos="0 0.1 0.21" size="0.1521 0.2945 0.21" rgba="0.8731 0.98 0.9617 1"/>
+      <geom name="ent00_v1" type="box" pos="0 -0.2945 0.375" size="0.2535 0.1 0.375" rgba="0.6985 0.784 0.7694 1"/>
       <geom name="ent00_col" type="box" pos="0 0 0.375" size="0.2535 0.3945 0.375" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
-    <body name="ent01" pos="3.195 0.65 0" euler="0 0 1.5708">
-      <geom name="ent01_v0" type="box" pos="0 0 0.4" size="0.443 0.305 0.4" rgba="0.8587 0.8664 0.888 1"/>
-      <geom name="ent01_v1" type="box" pos="0 -0.245 0.46" size="0.443 0.06 0.46" rgba="0.6869 0.6931 0.7104 1"/>
-      <geom name="ent01_col" type="box" pos="0 0 0.46" size="0.443 0.305 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+    <body name="ent01" pos="1.9 0.336 0" euler="0 0 0">
+      <geom name="ent01_v0" type="box" pos="0 0 0.4" size="0.488 0.336 0.4" rgba="0.8464 0.858 0.9514 1"/>
+      <geom name="ent01_v1" type="box" pos="0 -0.276 0.46" size="0.488 0.06 0.46" rgba="0.6771 0.6864 0.7611 1"/>
+      <geom name="ent01_col" type="box" pos="0 0 0.46" size="0.488 0.336 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
-    <body name="ent02" pos="1.45 0.4385 0" euler="0 0 0">
-      <geom name="ent02_v0" type="box" pos="0 0 0.075" size="0.877 0.4385 0.075" rgba="0.98 0.8774 0.98 1"/>
-      <geom name="ent02_v1" type="box" pos="0 -0.3885 0.275" size="0.877 0.05 0.275" rgba="0.784 0.7019 0.784 1"/>
-      <geom name="ent02_col" type="box" pos="0 0 0.275" size="0.877 0.4385 0.275" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+    <body name="ent02" pos="0.378 1 0" euler="0 0 -1.5708">
+      <geom name="ent02_v0" type="box" pos="0 0 0.075" size="0.7565 0.378 0.075" rgba="0.979 0.9443 0.9459 1"/>
+      <geom name="ent02_v1" type="box" pos="0 -0.328 0.275" size="0.7565 0.05 0.275" rgba="0.7832 0.7554 0.7567 1"/>
+      <geom name="ent02_col" type="box" pos="0 0 0.275" size="0.7565 0.378 0.275" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
-    <body name="ent03" pos="2.05 2.4425 0" euler="0 0 3.1416">
-      <geom name="ent03_v0" type="box" pos="0 0 0.44" size="1.005 0.3075 0.44" rgba="0.8013 0.7225 0.7051 1"/>
-      <geom name="ent03_v1" type="box" pos="0 0 0.9" size="1.005 0.3075 0.02" rgba="0.641 0.578 0.5641 1"/>
-      <geom name="ent03_col" type="box" pos="0 0 0.46" size="1.005 0.3075 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+    <body name="ent03" pos="2.15 2.472 0" euler="0 0 3.1416">
+      <geom name="ent03_v0" type="box" pos="0 0 0.44" size="0.8455 0.278 0.44" rgba="0.8013 0.7225 0.7051 1"/>
+      <geom name="ent03_v1" type="box" pos="0 0 0.9" size="0.8455 0.278 0.02" rgba="0.641 0.578 0.5641 1"/>
+      <geom name="ent03_col" type="box" pos="0 0 0.46" size="0.8455 0.278 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
-    <body name="ent04" pos="0.3 0.1855 0" euler="0 0 0">
-      <geom name="ent04_v0" type="box" pos="0 0 0.26" size="0.1855 0.1855 0.26" rgba="0.223 0.3358 0.3112 1"/>
-      <geom name="ent04_v1" type="box" pos="0 0 0.535" size="0.167 0.167 0.015" rgba="0.1784 0.2687 0.249 1"/>
+    <body name="ent04" pos="2.65 0.1855 0" euler="0 0 0">
+      <geom name="ent04_v0" type="box" pos="0 0 0.26" size="0.1855 0.1855 0.26" rgba="0.2901 0.3428 0.2777 1"/>
+      <geom name="ent04_v1" type="box" pos="0 0 0.535" size="0.167 0.167 0.015" rgba="0.2321 0.2742 0.2222 1"/>
       <geom name="ent04_col" type="box" pos="0 0 0.275" size="0.1855 0.1855 0.275" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
-    <body name="ent05" pos="3.433 2.45 0" euler="0 0 1.5708">
-      <geom name="ent05_v0" type="box" pos="0 -0.047 0.85" size="0.2225 0.02 0.25" rgba="0.6304 0.7465 0.7101 1"/>
-      <geom name="ent05_v1" type="box" pos="0 0 1.05" size="0.2225 0.067 0.02" rgba="0.5044 0.5972 0.5681 1"/>
-      <geom name="ent05_col" type="box" pos="0 0 0.55" size="0.2225 0.067 0.55" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+    <body name="ent05" pos="0.55 0.054 0" euler="0 0 0">
+      <geom name="ent05_v0" type="box" pos="0 -0.034 0.85" size="0.1795 0.02 0.25" rgba="0.6895 0.6794 0.667 1"/>
+      <geom name="ent05_v1" type="box" pos="0 0 1.05" size="0.1795 0.054 0.02" rgba="0.5516 0.5435 0.5336 1"/>
+      <geom name="ent05_col" type="box" pos="0 0 0.55" size="0.1795 0.054 0.55" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
-    <body name="ent06" pos="0.1675 1.05 0" euler="0 0 -1.5708">
-      <geom name="ent06_v0" type="box" pos="0 0 0.58" size="0.431 0.1675 0.58" rgba="0.6549 0.5019 0.4118 1"/>
-      <geom name="ent06_v1" type="box" pos="0 0 1.18" size="0.431 0.1675 0.02" rgba="0.5239 0.4015 0.3294 1"/>
-      <geom name="ent06_col" type="box" pos="0 0 0.6" size="0.431 0.1675 0.6" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+    <body name="ent06" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent06_v0" type="box" pos="0 0 0.13" size="0.15 0.15 0.13" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent06_v1" type="box" pos="0 0 0.28" size="0.15 0.15 0.02" rgba="0.4 0.4 0.4 1"/>
+      <geom name="ent06_col" type="box" pos="0 0 0.15" size="0.15 0.15 0.15" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
     <body name="ent07" pos="0 0 -50" euler="0 0 0">
       <geom name="ent07_v0" type="box" pos="0 0 0.13" size="0.15 0.15 0.13" rgba="0.5 0.5 0.5 1"/>
@@ -142,81 +142,81 @@
         <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.09 0.12 0.015" rgba="0.35 0.35 0.35 1"/>
       </body>
     </body>
-    <body name="ent15" mocap="true" pos="3.01 0.973 0.9545" euler="0 0 1.5708">
-      <geom name="ent15_box" type="box" pos="0 0 0" size="0.041 0.103 0.1545" rgba="0.8105 0.6721 0.8349 1"/>
-      <geom name="ent15_ell" type="ellipsoid" pos="0 0 -50" size="0.041 0.103 0.1545" rgba="0.8105 0.6721 0.8349 1"/>
+    <body name="ent15" mocap="true" pos="1.5747 0.534 0.94" euler="0 0 0">
+      <geom name="ent15_box" type="box" pos="0 0 0" size="0.0375 0.093 0.14" rgba="0.8124 0.7922 0.818 1"/>
+      <geom name="ent15_ell" type="ellipsoid" pos="0 0 -50" size="0.0375 0.093 0.14" rgba="0.8124 0.7922 0.818 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="1.165 2.255 0.9345" euler="0 0 3.1416">
-      <geom name="ent16_box" type="box" pos="0 0 0" size="0.0435 0.029 0.0145" rgba="0.8747 0.6222 0.7239 1"/>
-      <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.0435 0.029 0.0145" rgba="0.8747 0.6222 0.7239 1"/>
+    <body name="ent16" mocap="true" pos="3.2018 0.724 0.436" euler="0 0 1.5708">
+      <geom name="ent16_box" type="box" pos="0 0 0" size="0.0485 0.0325 0.016" rgba="0.98 0.7006 0.7774 1"/>
+      <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.0485 0.0325 0.016" rgba="0.98 0.7006 0.7774 1"/>
     </body>
-    <body name="ent17" mocap="true" pos="0.693 0.757 0.1595" euler="0 0 0">
-      <geom name="ent17_box" type="box" pos="0 0 0" size="0.121 0.121 0.0095" rgba="0.5628 0.2573 0.551 1"/>
-      <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.121 0.121 0.0095" rgba="0.5628 0.2573 0.551 1"/>
+    <body name="ent17" mocap="true" pos="0.592 1 0.1605" euler="0 0 -1.5708">
+      <geom name="ent17_box" type="box" pos="0 0 0" size="0.1295 0.1295 0.0105" rgba="0.6205 0.3678 0.5495 1"/>
+      <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.1295 0.1295 0.0105" rgba="0.6205 0.3678 0.5495 1"/>
     </body>
-    <body name="ent18" mocap="true" pos="0.22 1.7679 0.477" euler="0 0 -1.5708">
-      <geom name="ent18_box" type="box" pos="0 0 -50" size="0.057 0.057 0.057" rgba="0.9741 0.9151 0.9211 1"/>
-      <geom name="ent18_ell" type="ellipsoid" pos="0 0 0" size="0.057 0.057 0.057" rgba="0.9741 0.9151 0.9211 1"/>
+    <body name="ent18" mocap="true" pos="2.8546 2.472 0.97" euler="0 0 3.1416">
+      <geom name="ent18_box" type="box" pos="0 0 -50" size="0.05 0.05 0.05" rgba="0.98 0.9054 0.98 1"/>
+      <geom name="ent18_ell" type="ellipsoid" pos="0 0 0" size="0.05 0.05 0.05" rgba="0.98 0.9054 0.98 1"/>
     </body>
-    <body name="ent19" mocap="true" pos="2.05 2.63 1.052" euler="0 0 3.1416">
-      <geom name="ent19_box" type="box" pos="0 0 -50" size="0.042 0.042 0.132" rgba="0.2692 0.5473 0.8419 1"/>
-      <geom name="ent19_ell" type="ellipsoid" pos="0 0 0" size="0.042 0.042 0.132" rgba="0.2692 0.5473 0.8419 1"/>
+    <body name="ent19" mocap="true" pos="1.7273 2.472 1.0515" euler="0 0 3.1416">
+      <geom name="ent19_box" type="box" pos="0 0 -50" size="0.042 0.042 0.1315" rgba="0.1588 0.4484 0.8965 1"/>
+      <geom name="ent19_ell" type="ellipsoid" pos="0 0 0" size="0.042 0.042 0.1315" rgba="0.1588 0.4484 0.8965 1"/>
     </body>
-    <body name="ent20" mocap="true" pos="3.416 2.45 1.267" euler="0 0 1.5708">
-      <geom name="ent20_box" type="box" pos="0 0 0" size="0.1475 0.0245 0.197" rgba="0.2971 0.6394 0.7941 1"/>
-      <geom name="ent20_ell" type="ellipsoid" pos="0 0 -50" size="0.1475 0.0245 0.197" rgba="0.2971 0.6394 0.7941 1"/>
+    <body name="ent20" mocap="true" pos="0.5201 0.054 1.253" euler="0 0 0">
+      <geom name="ent20_box" type="box" pos="0 0 0" size="0.1375 0.023 0.183" rgba="0.2946 0.5688 0.8549 1"/>
+      <geom name="ent20_ell" type="ellipsoid" pos="0 0 -50" size="0.1375 0.023 0.183" rgba="0.2946 0.5688 0.8549 1"/>
     </body>
-    <body name="ent21" mocap="true" pos="0.569 1.7679 0.434" euler="0 0 -1.5708">
-      <geom name="ent21_box" type="box" pos="0 0 0" size="0.0415 0.0275 0.014" rgba="0.98 0.7147 0.7672 1"/>
-      <geom name="ent21_ell" type="ellipsoid" pos="0 0 -50" size="0.0415 0.0275 0.014" rgba="0.98 0.7147 0.7672 1"/>
+    <body name="ent21" mocap="true" pos="2.5727 2.472 1.0045" euler="0 0 3.1416">
+      <geom name="ent21_box" type="box" pos="0 0 -50" size="0.033 0.033 0.0845" rgba="0.3568 0.6608 0.3889 1"/>
+      <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.033 0.033 0.0845" rgba="0.3568 0.6608 0.3889 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="2.935 2.255 0.986" euler="0 0 3.1416">
-      <geom name="ent22_box" type="box" pos="0 0 -50" size="0.033 0.033 0.066" rgba="0.9365 0.8909 0.7673 1"/>
-      <geom name="ent22_ell" type="ellipsoid" pos="0 0 0" size="0.033 0.033 0.066" rgba="0.9365 0.8909 0.7673 1"/>
+    <body name="ent22" mocap="true" pos="2.0091 2.472 0.972" euler="0 0 3.1416">
+      <geom name="ent22_box" type="box" pos="0 0 0" size="0.1035 0.062 0.052" rgba="0.5738 0.7234 0.8746 1"/>
+      <geom name="ent22_ell" type="ellipsoid" pos="0 0 -50" size="0.1035 0.062 0.052" rgba="0.5738 0.7234 0.8746 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="0.215 0.739 1.255" euler="0 0 -1.5708">
-      <geom name="ent23_box" type="box" pos="0 0 0" size="0.11 0.066 0.055" rgba="0.6092 0.7263 0.8685 1"/>
-      <geom name="ent23_ell" type="ellipsoid" pos="0 0 -50" size="0.11 0.066 0.055" rgba="0.6092 0.7263 0.8685 1"/>
+    <body name="ent23" mocap="true" pos="3.2018 0.876 0.517" euler="0 0 1.5708">
+      <geom name="ent23_box" type="box" pos="0 0 -50" size="0.0375 0.0375 0.097" rgba="0.4349 0.6713 0.3735 1"/>
+      <geom name="ent23_ell" type="ellipsoid" pos="0 0 0" size="0.0375 0.0375 0.097" rgba="0.4349 0.6713 0.3735 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="1.165 2.63 0.9835" euler="0 0 3.1416">
-      <geom name="ent24_box" type="box" pos="0 0 -50" size="0.0315 0.0315 0.0635" rgba="0.9744 0.8715 0.7861 1"/>
-      <geom name="ent24_ell" type="ellipsoid" pos="0 0 0" size="0.0315 0.0315 0.0635" rgba="0.9744 0.8715 0.7861 1"/>
+    <body name="ent24" mocap="true" pos="0.592 1.5043 0.2135" euler="0 0 -1.5708">
+      <geom name="ent24_box" type="box" pos="0 0 -50" size="0.0315 0.0315 0.0635" rgba="0.8722 0.8239 0.7247 1"/>
+      <geom name="ent24_ell" type="ellipsoid" pos="0 0 0" size="0.0315 0.0315 0.0635" rgba="0.8722 0.8239 0.7247 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="2.207 0.12 0.16" euler="0 0 0">
-      <geom name="ent25_box" type="box" pos="0 0 0" size="0.1275 0.1275 0.01" rgba="0.5142 0.2977 0.5921 1"/>
-      <geom name="ent25_ell" type="ellipsoid" pos="0 0 -50" size="0.1275 0.1275 0.01" rgba="0.5142 0.2977 0.5921 1"/>
+    <body name="ent25" mocap="true" pos="2.2909 2.472 0.971" euler="0 0 3.1416">
+      <geom name="ent25_box" type="box" pos="0 0 0" size="0.1015 0.061 0.051" rgba="0.551 0.7777 0.8419 1"/>
+      <geom name="ent25_ell" type="ellipsoid" pos="0 0 -50" size="0.1015 0.061 0.051" rgba="0.551 0.7777 0.8419 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="0.22 1.8321 0.515" euler="0 0 -1.5708">
-      <geom name="ent26_box" type="box" pos="0 0 -50" size="0.037 0.037 0.095" rgba="0.4704 0.7522 0.4127 1"/>
-      <geom name="ent26_ell" type="ellipsoid" pos="0 0 0" size="0.037 0.037 0.095" rgba="0.4704 0.7522 0.4127 1"/>
+    <body name="ent26" mocap="true" pos="2.8092 0.876 0.571" euler="0 0 1.5708">
+      <geom name="ent26_box" type="box" pos="0 0 0" size="0.0605 0.0605 0.151" rgba="0.1451 0.5511 0.3445 1"/>
+      <geom name="ent26_ell" type="ellipsoid" pos="0 0 -50" size="0.0605 0.0605 0.151" rgba="0.1451 0.5511 0.3445 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="2.935 2.63 1.0035" euler="0 0 3.1416">
-      <geom name="ent27_box" type="box" pos="0 0 -50" size="0.0325 0.0325 0.0835" rgba="0.3626 0.7178 0.4551 1"/>
-      <geom name="ent27_ell" type="ellipsoid" pos="0 0 0" size="0.0325 0.0325 0.0835" rgba="0.3626 0.7178 0.4551 1"/>
+    <body name="ent27" mocap="true" pos="3.0055 0.876 0.48" euler="0 0 1.5708">
+      <geom name="ent27_box" type="box" pos="0 0 -50" size="0.06 0.06 0.06" rgba="0.9119 0.9576 0.9072 1"/>
+      <geom name="ent27_ell" type="ellipsoid" pos="0 0 0" size="0.06 0.06 0.06" rgba="0.9119 0.9576 0.9072 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="3.38 0.65 0.8185" euler="0 0 1.5708">
-      <geom name="ent28_box" type="box" pos="0 0 0" size="0.0465 0.0325 0.0185" rgba="0.98 0.8798 0.2332 1"/>
-      <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.0465 0.0325 0.0185" rgba="0.98 0.8798 0.2332 1"/>
+    <body name="ent28" mocap="true" pos="1.4454 2.472 1.0445" euler="0 0 3.1416">
+      <geom name="ent28_box" type="box" pos="0 0 -50" size="0.04 0.04 0.1245" rgba="0.2394 0.4441 0.8346 1"/>
+      <geom name="ent28_ell" type="ellipsoid" pos="0 0 0" size="0.04 0.04 0.1245" rgba="0.2394 0.4441 0.8346 1"/>
     </body>
-    <body name="ent29" mocap="true" pos="0.569 1.8321 0.5755" euler="0 0 -1.5708">
-      <geom name="ent29_box" type="box" pos="0 0 0" size="0.062 0.062 0.1555" rgba="0.2472 0.5887 0.3624 1"/>
-      <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.062 0.062 0.1555" rgba="0.2472 0.5887 0.3624 1"/>
+    <body name="ent29" mocap="true" pos="2.2253 0.534 0.8215" euler="0 0 0">
+      <geom name="ent29_box" type="box" pos="0 0 0" size="0.0545 0.038 0.0215" rgba="0.9172 0.8017 0.2121 1"/>
+      <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.0545 0.038 0.0215" rgba="0.9172 0.8017 0.2121 1"/>
     </body>
-    <body name="ent30" mocap="true" pos="0.12 0.739 1.259" euler="0 0 -1.5708">
-      <geom name="ent30_box" type="box" pos="0 0 -50" size="0.059 0.059 0.059" rgba="0.9299 0.98 0.98 1"/>
-      <geom name="ent30_ell" type="ellipsoid" pos="0 0 0" size="0.059 0.059 0.059" rgba="0.9299 0.98 0.98 1"/>
+    <body name="ent30" mocap="true" pos="3.0055 0.724 0.474" euler="0 0 1.5708">
+      <geom name="ent30_box" type="box" pos="0 0 -50" size="0.054 0.054 0.054" rgba="0.9609 0.98 0.98 1"/>
+      <geom name="ent30_ell" type="ellipsoid" pos="0 0 0" size="0.054 0.054 0.054" rgba="0.9609 0.98 0.98 1"/>
     </body>
-    <body name="ent31" mocap="true" pos="0.215 1.05 1.2105" euler="0 0 -1.5708">
-      <geom name="ent31_box" type="box" pos="0 0 0" size="0.1295 0.1295 0.0105" rgba="0.4876 0.3157 0.548 1"/>
-      <geom name="ent31_ell" type="ellipsoid" pos="0 0 -50" size="0.1295 0.1295 0.0105" rgba="0.4876 0.3157 0.548 1"/>
+    <body name="ent31" mocap="true" pos="0.264 1.5043 0.221" euler="0 0 -1.5708">
+      <geom name="ent31_box" type="box" pos="0 0 -50" size="0.0355 0.0355 0.071" rgba="0.9685 0.8239 0.7517 1"/>
+      <geom name="ent31_ell" type="ellipsoid" pos="0 0 0" size="0.0355 0.0355 0.071" rgba="0.9685 0.8239 0.7517 1"/>
     </body>
-    <body name="ent32" mocap="true" pos="3.38 0.327 0.816" euler="0 0 1.5708">
-      <geom name="ent32_box" type="box" pos="0 0 0" size="0.0485 0.032 0.016" rgba="0.98 0.6554 0.7478 1"/>
-      <geom name="ent32_ell" type="ellipsoid" pos="0 0 -50" size="0.0485 0.032 0.016" rgba="0.98 0.6554 0.7478 1"/>
+    <body name="ent32" mocap="true" pos="1.9 0.258 0.8155" euler="0 0 0">
+      <geom name="ent32_box" type="box" pos="0 0 0" size="0.0465 0.031 0.0155" rgba="0.9215 0.7361 0.8146 1"/>
+      <geom name="ent32_ell" type="ellipsoid" pos="0 0 -50" size="0.0465 0.031 0.0155" rgba="0.9215 0.7361 0.8146 1"/>
     </body>
-    <body name="ent33" mocap="true" pos="0.569 1.8 0.582" euler="0 0 -1.5708">
-      <geom name="ent33_box" type="box" pos="0 0 0" size="0.065 0.065 0.162" rgba="0.2027 0.6458 0.3643 1"/>
-      <geom name="ent33_ell" type="ellipsoid" pos="0 0 -50" size="0.065 0.065 0.162" rgba="0.2027 0.6458 0.3643 1"/>
+    <body name="ent33" mocap="true" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent33_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent33_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
     </body>
     <body name="ent34" mocap="true" pos="0 0 -50" euler="0 0 0">
       <geom name="ent34_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
@@ -256,30 +256,28 @@
     <text name="lacma.ent03" data="CounterTop"/>
     <text name="lacma.ent04" data="GarbageCan"/>
     <text name="lacma.ent05" data="HandTowelHolder"/>
-    <text name="lacma.ent06" data="Shelf"/>
     <text name="lacma.ent10" data="Cabinet"/>
     <text name="lacma.ent13" data="Drawer"/>
-    <text name="lacma.ent15" data="Faucet on=ent01 spot=2"/>
-    <text name="lacma.ent16" data="SoapBar on=ent03 spot=2"/>
-    <text name="lacma.ent17" data="Cloth on=ent02 spot=1"/>
-    <text name="lacma.ent18" data="ToiletPaper on=ent00 spot=5"/>
+    <text name="lacma.ent15" data="Faucet on=ent01 spot=1"/>
+    <text name="lacma.ent16" data="SoapBar on=ent00 spot=4"/>
+    <text name="lacma.ent17" data="Cloth on=ent02 spot=0"/>
+    <text name="lacma.ent18" data="ToiletPaper on=ent03 spot=4"/>
     <text name="lacma.ent19" data="SprayBottle on=ent03 spot=3"/>
     <text name="lacma.ent20" data="HandTowel on=ent05 spot=0"/>
-    <text name="lacma.ent21" data="SoapBar on=ent00 spot=2"/>
-    <text name="lacma.ent22" data="Candle on=ent03 spot=1"/>
-    <text name="lacma.ent23" data="TissueBox on=ent06 spot=2"/>
-    <text name="lacma.ent24" data="Candle on=ent03 spot=5"/>
-    <text name="lacma.ent25" data="Cloth on=ent02 spot=5"/>
-    <text name="lacma.ent26" data="SoapBottle on=ent00 spot=4"/>
-    <text name="lacma.ent27" data="SoapBottle on=ent03 spot=4"/>
-    <text name="lacma.ent28" data="DishSponge on=ent01 spot=3"/>
-    <text name="lacma.ent29" data="ScrubBrush on=ent00 spot=1"/>
-    <text name="lacma.ent30" data="ToiletPaper on=ent06 spot=5"/>
-    <text name="lacma.ent31" data="Cloth on=ent06 spot=0"/>
-    <text name="lacma.ent32" data="SoapBar on=ent01 spot=4"/>
-    <text name="lacma.ent33" data="ScrubBrush on=ent00 spot=0"/>
+    <text name="lacma.ent21" data="SoapBottle on=ent03 spot=2"/>
+    <text name="lacma.ent22" data="TissueBox on=ent03 spot=1"/>
+    <text name="lacma.ent23" data="SoapBottle on=ent00 spot=5"/>
+    <text name="lacma.ent24" data="Candle on=ent02 spot=1"/>
+    <text name="lacma.ent25" data="TissueBox on=ent03 spot=0"/>
+    <text name="lacma.ent26" data="ScrubBrush on=ent00 spot=1"/>
+    <text name="lacma.ent27" data="ToiletPaper on=ent00 spot=3"/>
+    <text name="lacma.ent28" data="SprayBottle on=ent03 spot=5"/>
+    <text name="lacma.ent29" data="DishSponge on=ent01 spot=2"/>
+    <text name="lacma.ent30" data="ToiletPaper on=ent00 spot=2"/>
+    <text name="lacma.ent31" data="Candle on=ent02 spot=4"/>
+    <text name="lacma.ent32" data="SoapBar on=ent01 spot=3"/>
   </custom>
   <keyframe>
-    <key name="start" qpos="1.25 1.75 1.5708 0 0 0 0 0"/>
+    <key name="start" qpos="1 1.5 1.5708 0 0 0 0 0"/>
   </keyframe>
 </mujoco>

@@ -142,81 +142,81 @@
         <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.09 0.12 0.015" rgba="0.35 0.35 0.35 1"/>
       </body>
     </body>
-    <body name="ent15" mocap="true" pos="3.38 0.422 0.9385" euler="0 0 1.5708">
+    <body name="ent15" mocap="true" pos="3.2558 0.4513 0.9385" euler="0 0 1.5708">
       <geom name="ent15_box" type="box" pos="0 0 0" size="0.037 0.0925 0.1385" rgba="0.7834 0.7995 0.8645 1"/>
       <geom name="ent15_ell" type="ellipsoid" pos="0 0 -50" size="0.037 0.0925 0.1385" rgba="0.7834 0.7995 0.8645 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="0.85 2.88 0.166" euler="0 0 3.1416">
+    <body name="ent16" mocap="true" pos="0.85 2.3833 0.166" euler="0 0 3.1416">
       <geom name="ent16_box" type="box" pos="0 0 0" size="0.0485 0.0325 0.016" rgba="0.98 0.7532 0.8668 1"/>
       <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.0485 0.0325 0.016" rgba="0.98 0.7532 0.8668 1"/>
     </body>
-    <body name="ent17" mocap="true" pos="1.916 0.506 0.9295" euler="0 0 0">
+    <body name="ent17" mocap="true" pos="0.5593 0.1565 0.9295" euler="0 0 0">
       <geom name="ent17_box" type="box" pos="0 0 0" size="0.1165 0.1165 0.0095" rgba="0.511 0.2538 0.6383 1"/>
       <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.1165 0.1165 0.0095" rgba="0.511 0.2538 0.6383 1"/>
     </body>
-    <body name="ent18" mocap="true" pos="0.384 0.12 0.9695" euler="0 0 0">
+    <body name="ent18" mocap="true" pos="1.15 0.1565 0.9695" euler="0 0 0">
       <geom name="ent18_box" type="box" pos="0 0 -50" size="0.0495 0.0495 0.0495" rgba="0.9556 0.9639 0.98 1"/>
       <geom name="ent18_ell" type="ellipsoid" pos="0 0 0" size="0.0495 0.0495 0.0495" rgba="0.9556 0.9639 0.98 1"/>
     </body>
-    <body name="ent19" mocap="true" pos="1.15 0.506 1.0415" euler="0 0 0">
+    <body name="ent19" mocap="true" pos="1.15 0.4695 1.0415" euler="0 0 0">
       <geom name="ent19_box" type="box" pos="0 0 -50" size="0.039 0.039 0.1215" rgba="0.1499 0.5568 0.833 1"/>
       <geom name="ent19_ell" type="ellipsoid" pos="0 0 0" size="0.039 0.039 0.1215" rgba="0.1499 0.5568 0.833 1"/>
     </body>
-    <body name="ent20" mocap="true" pos="3.0395 2.936 1.2635" euler="0 0 3.1416">
+    <body name="ent20" mocap="true" pos="2.9316 2.943 1.2635" euler="0 0 3.1416">
       <geom name="ent20_box" type="box" pos="0 0 0" size="0.145 0.024 0.1935" rgba="0.3617 0.5973 0.8378 1"/>
       <geom name="ent20_ell" type="ellipsoid" pos="0 0 -50" size="0.145 0.024 0.1935" rgba="0.3617 0.5973 0.8378 1"/>
     </body>
-    <body name="ent21" mocap="true" pos="0.619 1.2518 0.4345" euler="0 0 -1.5708">
+    <body name="ent21" mocap="true" pos="0.4845 1.4241 0.4345" euler="0 0 -1.5708">
       <geom name="ent21_box" type="box" pos="0 0 0" size="0.044 0.029 0.0145" rgba="0.98 0.7723 0.8522 1"/>
       <geom name="ent21_ell" type="ellipsoid" pos="0 0 -50" size="0.044 0.029 0.0145" rgba="0.98 0.7723 0.8522 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="1.519 2.88 0.3705" euler="0 0 3.1416">
+    <body name="ent22" mocap="true" pos="1.376 2.7278 0.3705" euler="0 0 3.1416">
       <geom name="ent22_box" type="box" pos="0 0 -50" size="0.0735 0.0735 0.2205" rgba="0.451 0.1321 0.1109 1"/>
       <geom name="ent22_ell" type="ellipsoid" pos="0 0 0" size="0.0735 0.0735 0.2205" rgba="0.451 0.1321 0.1109 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="0.619 1.35 0.556" euler="0 0 -1.5708">
+    <body name="ent23" mocap="true" pos="0.6742 1.4241 0.556" euler="0 0 -1.5708">
       <geom name="ent23_box" type="box" pos="0 0 -50" size="0.0435 0.0435 0.136" rgba="0.254 0.4639 0.8395 1"/>
       <geom name="ent23_ell" type="ellipsoid" pos="0 0 0" size="0.0435 0.0435 0.136" rgba="0.254 0.4639 0.8395 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="0.15 1.35 0.5465" euler="0 0 -1.5708">
+    <body name="ent24" mocap="true" pos="0.4845 1.2759 0.5465" euler="0 0 -1.5708">
       <geom name="ent24_box" type="box" pos="0 0 -50" size="0.0405 0.0405 0.1265" rgba="0.1301 0.5422 0.8769 1"/>
       <geom name="ent24_ell" type="ellipsoid" pos="0 0 0" size="0.0405 0.0405 0.1265" rgba="0.1301 0.5422 0.8769 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="1.15 0.12 0.939" euler="0 0 0">
+    <body name="ent25" mocap="true" pos="1.7407 0.4695 0.939" euler="0 0 0">
       <geom name="ent25_box" type="box" pos="0 0 0" size="0.048 0.0335 0.019" rgba="0.9127 0.7972 0.1751 1"/>
       <geom name="ent25_ell" type="ellipsoid" pos="0 0 -50" size="0.048 0.0335 0.019" rgba="0.9127 0.7972 0.1751 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="1.916 0.12 1.045" euler="0 0 0">
+    <body name="ent26" mocap="true" pos="1.7407 0.1565 1.045" euler="0 0 0">
       <geom name="ent26_box" type="box" pos="0 0 -50" size="0.04 0.04 0.125" rgba="0.1344 0.5722 0.956 1"/>
       <geom name="ent26_ell" type="ellipsoid" pos="0 0 0" size="0.04 0.04 0.125" rgba="0.1344 0.5722 0.956 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="0.15 1.4482 0.567" euler="0 0 -1.5708">
+    <body name="ent27" mocap="true" pos="0.2948 1.4241 0.567" euler="0 0 -1.5708">
       <geom name="ent27_box" type="box" pos="0 0 0" size="0.059 0.059 0.147" rgba="0.1931 0.5767 0.3457 1"/>
       <geom name="ent27_ell" type="ellipsoid" pos="0 0 -50" size="0.059 0.059 0.147" rgba="0.1931 0.5767 0.3457 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="0.384 0.506 0.978" euler="0 0 0">
+    <body name="ent28" mocap="true" pos="0.5593 0.4695 0.978" euler="0 0 0">
       <geom name="ent28_box" type="box" pos="0 0 -50" size="0.058 0.058 0.058" rgba="0.9006 0.98 0.9291 1"/>
       <geom name="ent28_ell" type="ellipsoid" pos="0 0 0" size="0.058 0.058 0.058" rgba="0.9006 0.98 0.9291 1"/>
     </body>
-    <body name="ent29" mocap="true" pos="0.85 2.331 0.1655" euler="0 0 3.1416">
+    <body name="ent29" mocap="true" pos="3.2558 0.75 0.8155" euler="0 0 1.5708">
       <geom name="ent29_box" type="box" pos="0 0 0" size="0.0465 0.031 0.0155" rgba="0.98 0.64 0.8167 1"/>
       <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.0465 0.031 0.0155" rgba="0.98 0.64 0.8167 1"/>
     </body>
-    <body name="ent30" mocap="true" pos="0.619 1.4482 0.4725" euler="0 0 -1.5708">
+    <body name="ent30" mocap="true" pos="0.6742 1.2759 0.4725" euler="0 0 -1.5708">
       <geom name="ent30_box" type="box" pos="0 0 -50" size="0.0525 0.0525 0.0525" rgba="0.98 0.98 0.9557 1"/>
       <geom name="ent30_ell" type="ellipsoid" pos="0 0 0" size="0.0525 0.0525 0.0525" rgba="0.98 0.98 0.9557 1"/>
     </body>
-    <body name="ent31" mocap="true" pos="0.181 2.88 0.2195" euler="0 0 3.1416">
+    <body name="ent31" mocap="true" pos="1.376 2.3833 0.2195" euler="0 0 3.1416">
       <geom name="ent31_box" type="box" pos="0 0 -50" size="0.0345 0.0345 0.0695" rgba="0.9671 0.9691 0.7712 1"/>
       <geom name="ent31_ell" type="ellipsoid" pos="0 0 0" size="0.0345 0.0345 0.0695" rgba="0.9671 0.9691 0.7712 1"/>
     </body>
-    <body name="ent32" mocap="true" pos="3.003 0.75 0.8185" euler="0 0 1.5708">
-      <geom name="ent32_box" type="box" pos="0 0 0" size="0.046 0.032 0.0185" rgba="0.8963 0.9038 0.2296 1"/>
-      <geom name="ent32_ell" type="ellipsoid" pos="0 0 -50" size="0.046 0.032 0.0185" rgba="0.8963 0.9038 0.2296 1"/>
+    <body name="ent32" mocap="true" pos="3.2558 1.0487 0.8185" euler="0 0 1.5708">
+      <geom name="ent32_box" type="box" pos="0 0 0" size="0.046 0.032 0.0185" rgba="0.98 0.7963 0.2538 1"/>
+      <geom name="ent32_ell" type="ellipsoid" pos="0 0 -50" size="0.046 0.032 0.0185" rgba="0.98 0.7963 0.2538 1"/>
     </body>
-    <body name="ent33" mocap="true" pos="0.181 2.331 0.159" euler="0 0 3.1416">
-      <geom name="ent33_box" type="box" pos="0 0 0" size="0.1135 0.1135 0.009" rgba="0.5299 0.3193 0.5358 1"/>
-      <geom name="ent33_ell" type="ellipsoid" pos="0 0 -50" size="0.1135 0.1135 0.009" rgba="0.5299 0.3193 0.5358 1"/>
+    <body name="ent33" mocap="true" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent33_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent33_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
     </body>
     <body name="ent34" mocap="true" pos="0 0 -50" euler="0 0 0">
       <geom name="ent34_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
@@ -259,26 +259,25 @@
     <text name="lacma.ent10" data="Cabinet"/>
     <text name="lacma.ent13" data="Drawer"/>
     <text name="lacma.ent15" data="Faucet on=ent01 spot=4"/>
-    <text name="lacma.ent16" data="SoapBar on=ent02 spot=3"/>
-    <text name="lacma.ent17" data="Cloth on=ent03 spot=2"/>
-    <text name="lacma.ent18" data="ToiletPaper on=ent03 spot=4"/>
+    <text name="lacma.ent16" data="SoapBar on=ent02 spot=0"/>
+    <text name="lacma.ent17" data="Cloth on=ent03 spot=4"/>
+    <text name="lacma.ent18" data="ToiletPaper on=ent03 spot=3"/>
     <text name="lacma.ent19" data="SprayBottle on=ent03 spot=0"/>
-    <text name="lacma.ent20" data="HandTowel on=ent05 spot=1"/>
+    <text name="lacma.ent20" data="HandTowel on=ent05 spot=0"/>
     <text name="lacma.ent21" data="SoapBar on=ent00 spot=2"/>
     <text name="lacma.ent22" data="Plunger on=ent02 spot=4"/>
     <text name="lacma.ent23" data="SprayBottle on=ent00 spot=0"/>
     <text name="lacma.ent24" data="SprayBottle on=ent00 spot=3"/>
-    <text name="lacma.ent25" data="DishSponge on=ent03 spot=3"/>
+    <text name="lacma.ent25" data="DishSponge on=ent03 spot=2"/>
     <text name="lacma.ent26" data="SprayBottle on=ent03 spot=5"/>
     <text name="lacma.ent27" data="ScrubBrush on=ent00 spot=4"/>
     <text name="lacma.ent28" data="ToiletPaper on=ent03 spot=1"/>
-    <text name="lacma.ent29" data="SoapBar on=ent02 spot=0"/>
+    <text name="lacma.ent29" data="SoapBar on=ent01 spot=3"/>
     <text name="lacma.ent30" data="ToiletPaper on=ent00 spot=1"/>
-    <text name="lacma.ent31" data="Candle on=ent02 spot=5"/>
-    <text name="lacma.ent32" data="DishSponge on=ent01 spot=0"/>
-    <text name="lacma.ent33" data="Cloth on=ent02 spot=2"/>
+    <text name="lacma.ent31" data="Candle on=ent02 spot=1"/>
+    <text name="lacma.ent32" data="DishSponge on=ent01 spot=5"/>
   </custom>
   <keyframe>
-    <key name="start" qpos="1.75 1.5 4.7124 0 0 0 0 0"/>
+    <key name="start" qpos="3 1.5 0 0 0 0 0 0"/>
   </keyframe>
 </mujoco>

@@ -142,75 +142,75 @@
         <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.09 0.12 0.015" rgba="0.35 0.35 0.35 1"/>
       </body>
     </body>
-    <body name="ent15" mocap="true" pos="2.1 0.12 0.9555" euler="0 0 0">
+    <body name="ent15" mocap="true" pos="2.1 0.2638 0.9555" euler="0 0 0">
       <geom name="ent15_box" type="box" pos="0 0 0" size="0.0415 0.104 0.1555" rgba="0.79 0.6907 0.7813 1"/>
       <geom name="ent15_ell" type="ellipsoid" pos="0 0 -50" size="0.0415 0.104 0.1555" rgba="0.79 0.6907 0.7813 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="1.05 2.446 0.934" euler="0 0 3.1416">
+    <body name="ent16" mocap="true" pos="1.6527 2.4945 0.934" euler="0 0 3.1416">
       <geom name="ent16_box" type="box" pos="0 0 0" size="0.042 0.028 0.014" rgba="0.9568 0.7423 0.777 1"/>
       <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.042 0.028 0.014" rgba="0.9568 0.7423 0.777 1"/>
     </body>
-    <body name="ent17" mocap="true" pos="0.12 0.9 0.159" euler="0 0 -1.5708">
+    <body name="ent17" mocap="true" pos="1.05 2.4945 0.929" euler="0 0 3.1416">
       <geom name="ent17_box" type="box" pos="0 0 0" size="0.114 0.114 0.009" rgba="0.6077 0.2436 0.5633 1"/>
       <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.114 0.114 0.009" rgba="0.6077 0.2436 0.5633 1"/>
     </body>
-    <body name="ent18" mocap="true" pos="0.266 2.88 0.9785" euler="0 0 3.1416">
+    <body name="ent18" mocap="true" pos="0.4473 2.8315 0.9785" euler="0 0 3.1416">
       <geom name="ent18_box" type="box" pos="0 0 -50" size="0.0585 0.0585 0.0585" rgba="0.98 0.98 0.9434 1"/>
       <geom name="ent18_ell" type="ellipsoid" pos="0 0 0" size="0.0585 0.0585 0.0585" rgba="0.98 0.98 0.9434 1"/>
     </body>
-    <body name="ent19" mocap="true" pos="2.5 2.422 0.5355" euler="0 0 3.1416">
+    <body name="ent19" mocap="true" pos="2.5702 2.36 0.5355" euler="0 0 3.1416">
       <geom name="ent19_box" type="box" pos="0 0 -50" size="0.037 0.037 0.1155" rgba="0.2366 0.4217 0.8405 1"/>
       <geom name="ent19_ell" type="ellipsoid" pos="0 0 0" size="0.037 0.037 0.1155" rgba="0.2366 0.4217 0.8405 1"/>
     </body>
-    <body name="ent20" mocap="true" pos="1.079 0.05 1.2785" euler="0 0 0">
+    <body name="ent20" mocap="true" pos="1.2868 0.0665 1.2785" euler="0 0 0">
       <geom name="ent20_box" type="box" pos="0 0 0" size="0.1565 0.026 0.2085" rgba="0.3341 0.5405 0.8761 1"/>
       <geom name="ent20_ell" type="ellipsoid" pos="0 0 -50" size="0.1565 0.026 0.2085" rgba="0.3341 0.5405 0.8761 1"/>
     </body>
-    <body name="ent21" mocap="true" pos="2.5904 2.85 0.5465" euler="0 0 3.1416">
+    <body name="ent21" mocap="true" pos="2.5702 2.712 0.5465" euler="0 0 3.1416">
       <geom name="ent21_box" type="box" pos="0 0 -50" size="0.0405 0.0405 0.1265" rgba="0.2513 0.5711 0.8396 1"/>
       <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.0405 0.0405 0.1265" rgba="0.2513 0.5711 0.8396 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="1.834 2.88 0.9675" euler="0 0 3.1416">
+    <body name="ent22" mocap="true" pos="1.6527 2.8315 0.9675" euler="0 0 3.1416">
       <geom name="ent22_box" type="box" pos="0 0 0" size="0.095 0.057 0.0475" rgba="0.5384 0.815 0.8221 1"/>
       <geom name="ent22_ell" type="ellipsoid" pos="0 0 -50" size="0.095 0.057 0.0475" rgba="0.5384 0.815 0.8221 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="2.5 2.85 0.4295" euler="0 0 3.1416">
+    <body name="ent23" mocap="true" pos="0.5673 1.382 0.1595" euler="0 0 -1.5708">
       <geom name="ent23_box" type="box" pos="0 0 0" size="0.117 0.117 0.0095" rgba="0.5163 0.2353 0.6078 1"/>
       <geom name="ent23_ell" type="ellipsoid" pos="0 0 -50" size="0.117 0.117 0.0095" rgba="0.5163 0.2353 0.6078 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="0.603 0.9 0.16" euler="0 0 -1.5708">
+    <body name="ent24" mocap="true" pos="0.2557 0.9 0.16" euler="0 0 -1.5708">
       <geom name="ent24_box" type="box" pos="0 0 0" size="0.122 0.122 0.01" rgba="0.595 0.2829 0.5861 1"/>
       <geom name="ent24_ell" type="ellipsoid" pos="0 0 -50" size="0.122 0.122 0.01" rgba="0.595 0.2829 0.5861 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="1.7155 0.575 0.8165" euler="0 0 0">
+    <body name="ent25" mocap="true" pos="2.4298 2.712 0.4365" euler="0 0 3.1416">
       <geom name="ent25_box" type="box" pos="0 0 0" size="0.049 0.0325 0.0165" rgba="0.98 0.7368 0.7283 1"/>
       <geom name="ent25_ell" type="ellipsoid" pos="0 0 -50" size="0.049 0.0325 0.0165" rgba="0.98 0.7368 0.7283 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="0.266 2.446 1.002" euler="0 0 3.1416">
+    <body name="ent26" mocap="true" pos="0.4473 2.4945 1.002" euler="0 0 3.1416">
       <geom name="ent26_box" type="box" pos="0 0 -50" size="0.032 0.032 0.082" rgba="0.4731 0.7523 0.4486 1"/>
       <geom name="ent26_ell" type="ellipsoid" pos="0 0 0" size="0.032 0.032 0.082" rgba="0.4731 0.7523 0.4486 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="2.4096 2.85 0.5425" euler="0 0 3.1416">
+    <body name="ent27" mocap="true" pos="2.4298 2.536 0.5425" euler="0 0 3.1416">
       <geom name="ent27_box" type="box" pos="0 0 -50" size="0.039 0.039 0.1225" rgba="0.238 0.522 0.9751 1"/>
       <geom name="ent27_ell" type="ellipsoid" pos="0 0 0" size="0.039 0.039 0.1225" rgba="0.238 0.522 0.9751 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="1.7155 0.12 0.8185" euler="0 0 0">
+    <body name="ent28" mocap="true" pos="2.4363 0.5512 0.8185" euler="0 0 0">
       <geom name="ent28_box" type="box" pos="0 0 0" size="0.046 0.032 0.0185" rgba="0.98 0.8716 0.1365 1"/>
       <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.046 0.032 0.0185" rgba="0.98 0.8716 0.1365 1"/>
     </body>
-    <body name="ent29" mocap="true" pos="2.5904 2.422 0.429" euler="0 0 3.1416">
+    <body name="ent29" mocap="true" pos="0.5673 0.9 0.159" euler="0 0 -1.5708">
       <geom name="ent29_box" type="box" pos="0 0 0" size="0.115 0.115 0.009" rgba="0.5554 0.3699 0.5887 1"/>
       <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.115 0.115 0.009" rgba="0.5554 0.3699 0.5887 1"/>
     </body>
-    <body name="ent30" mocap="true" pos="2.4096 2.422 0.4775" euler="0 0 3.1416">
+    <body name="ent30" mocap="true" pos="2.4298 2.36 0.4775" euler="0 0 3.1416">
       <geom name="ent30_box" type="box" pos="0 0 -50" size="0.0575 0.0575 0.0575" rgba="0.98 0.98 0.9467 1"/>
       <geom name="ent30_ell" type="ellipsoid" pos="0 0 0" size="0.0575 0.0575 0.0575" rgba="0.98 0.98 0.9467 1"/>
     </body>
-    <body name="ent31" mocap="true" pos="0.603 1.503 0.1645" euler="0 0 -1.5708">
+    <body name="ent31" mocap="true" pos="1.7637 0.2638 0.8145" euler="0 0 0">
       <geom name="ent31_box" type="box" pos="0 0 0" size="0.0435 0.029 0.0145" rgba="0.9508 0.6716 0.7243 1"/>
       <geom name="ent31_ell" type="ellipsoid" pos="0 0 -50" size="0.0435 0.029 0.0145" rgba="0.9508 0.6716 0.7243 1"/>
     </body>
-    <body name="ent32" mocap="true" pos="2.4845 0.12 0.821" euler="0 0 0">
+    <body name="ent32" mocap="true" pos="1.7637 0.5512 0.821" euler="0 0 0">
       <geom name="ent32_box" type="box" pos="0 0 0" size="0.052 0.0365 0.021" rgba="0.9771 0.9068 0.1415 1"/>
       <geom name="ent32_ell" type="ellipsoid" pos="0 0 -50" size="0.052 0.0365 0.021" rgba="0.9771 0.9068 0.1415 1"/>
     </body>
@@ -259,23 +259,23 @@
     <text name="lacma.ent10" data="Cabinet"/>
     <text name="lacma.ent13" data="Drawer"/>
     <text name="lacma.ent15" data="Faucet on=ent01 spot=3"/>
-    <text name="lacma.ent16" data="SoapBar on=ent03 spot=0"/>
-    <text name="lacma.ent17" data="Cloth on=ent02 spot=3"/>
+    <text name="lacma.ent16" data="SoapBar on=ent03 spot=1"/>
+    <text name="lacma.ent17" data="Cloth on=ent03 spot=0"/>
     <text name="lacma.ent18" data="ToiletPaper on=ent03 spot=5"/>
     <text name="lacma.ent19" data="SprayBottle on=ent00 spot=0"/>
-    <text name="lacma.ent20" data="HandTowel on=ent05 spot=4"/>
+    <text name="lacma.ent20" data="HandTowel on=ent05 spot=1"/>
     <text name="lacma.ent21" data="SprayBottle on=ent00 spot=4"/>
     <text name="lacma.ent22" data="TissueBox on=ent03 spot=4"/>
-    <text name="lacma.ent23" data="Cloth on=ent00 spot=3"/>
-    <text name="lacma.ent24" data="Cloth on=ent02 spot=0"/>
-    <text name="lacma.ent25" data="SoapBar on=ent01 spot=1"/>
+    <text name="lacma.ent23" data="Cloth on=ent02 spot=1"/>
+    <text name="lacma.ent24" data="Cloth on=ent02 spot=3"/>
+    <text name="lacma.ent25" data="SoapBar on=ent00 spot=5"/>
     <text name="lacma.ent26" data="SoapBottle on=ent03 spot=2"/>
-    <text name="lacma.ent27" data="SprayBottle on=ent00 spot=5"/>
-    <text name="lacma.ent28" data="DishSponge on=ent01 spot=4"/>
-    <text name="lacma.ent29" data="Cloth on=ent00 spot=1"/>
-    <text name="lacma.ent30" data="ToiletPaper on=ent00 spot=2"/>
-    <text name="lacma.ent31" data="SoapBar on=ent02 spot=1"/>
-    <text name="lacma.ent32" data="DishSponge on=ent01 spot=5"/>
+    <text name="lacma.ent27" data="SprayBottle on=ent00 spot=3"/>
+    <text name="lacma.ent28" data="DishSponge on=ent01 spot=2"/>
+    <text name="lacma.ent29" data="Cloth on=ent02 spot=0"/>
+    <text name="lacma.ent30" data="ToiletPaper on=ent00 spot=1"/>
+    <text name="lacma.ent31" data="SoapBar on=ent01 spot=4"/>
+    <text name="lacma.ent32" data="DishSponge on=ent01 spot=1"/>
   </custom>
   <keyframe>
     <key name="start" qpos="1.25 1.5 4.7124 0 0 0 0 0"/>

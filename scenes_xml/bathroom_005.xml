@@ -142,101 +142,101 @@
         <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.09 0.12 0.015" rgba="0.35 0.35 0.35 1"/>
       </body>
     </body>
-    <body name="ent15" mocap="true" pos="2.893 0.12 0.943" euler="0 0 0">
+    <body name="ent15" mocap="true" pos="2.842 0.2667 0.943" euler="0 0 0">
       <geom name="ent15_box" type="box" pos="0 0 0" size="0.038 0.095 0.143" rgba="0.75 0.6871 0.8121 1"/>
       <geom name="ent15_ell" type="ellipsoid" pos="0 0 -50" size="0.038 0.095 0.143" rgba="0.75 0.6871 0.8121 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="3.88 1.3 0.936" euler="0 0 1.5708">
+    <body name="ent16" mocap="true" pos="3.8243 1.3 0.936" euler="0 0 1.5708">
       <geom name="ent16_box" type="box" pos="0 0 0" size="0.0475 0.032 0.016" rgba="0.98 0.6747 0.7899 1"/>
       <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.0475 0.032 0.016" rgba="0.98 0.6747 0.7899 1"/>
     </body>
-    <body name="ent17" mocap="true" pos="0.9605 0.12 1.209" euler="0 0 0">
+    <body name="ent17" mocap="true" pos="3.8243 1.9327 0.929" euler="0 0 1.5708">
       <geom name="ent17_box" type="box" pos="0 0 0" size="0.114 0.114 0.009" rgba="0.5055 0.3756 0.6694 1"/>
       <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.114 0.114 0.009" rgba="0.5055 0.3756 0.6694 1"/>
     </body>
-    <body name="ent18" mocap="true" pos="3.88 0.471 0.972" euler="0 0 1.5708">
+    <body name="ent18" mocap="true" pos="3.8243 0.6673 0.972" euler="0 0 1.5708">
       <geom name="ent18_box" type="box" pos="0 0 -50" size="0.052 0.052 0.052" rgba="0.9215 0.9375 0.9116 1"/>
       <geom name="ent18_ell" type="ellipsoid" pos="0 0 0" size="0.052 0.052 0.052" rgba="0.9215 0.9375 0.9116 1"/>
     </body>
-    <body name="ent19" mocap="true" pos="3.417 0.471 1.044" euler="0 0 1.5708">
+    <body name="ent19" mocap="true" pos="3.4727 0.6673 1.044" euler="0 0 1.5708">
       <geom name="ent19_box" type="box" pos="0 0 -50" size="0.0395 0.0395 0.124" rgba="0.2248 0.4674 0.836 1"/>
       <geom name="ent19_ell" type="ellipsoid" pos="0 0 0" size="0.0395 0.0395 0.124" rgba="0.2248 0.4674 0.836 1"/>
     </body>
-    <body name="ent20" mocap="true" pos="3.35 2.932 1.275" euler="0 0 3.1416">
+    <body name="ent20" mocap="true" pos="3.3827 2.941 1.275" euler="0 0 3.1416">
       <geom name="ent20_box" type="box" pos="0 0 0" size="0.1535 0.0255 0.205" rgba="0.2836 0.5619 0.8242 1"/>
       <geom name="ent20_ell" type="ellipsoid" pos="0 0 -50" size="0.1535 0.0255 0.205" rgba="0.2836 0.5619 0.8242 1"/>
     </body>
-    <body name="ent21" mocap="true" pos="3.536 2.55 0.5775" euler="0 0 1.5708">
+    <body name="ent21" mocap="true" pos="3.4727 1.3 1.0775" euler="0 0 1.5708">
       <geom name="ent21_box" type="box" pos="0 0 0" size="0.063 0.063 0.1575" rgba="0.2305 0.5213 0.3536 1"/>
       <geom name="ent21_ell" type="ellipsoid" pos="0 0 -50" size="0.063 0.063 0.1575" rgba="0.2305 0.5213 0.3536 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="3.88 2.129 0.97" euler="0 0 1.5708">
+    <body name="ent22" mocap="true" pos="1.35 0.297 1.25" euler="0 0 0">
       <geom name="ent22_box" type="box" pos="0 0 -50" size="0.05 0.05 0.05" rgba="0.941 0.98 0.9592 1"/>
       <geom name="ent22_ell" type="ellipsoid" pos="0 0 0" size="0.05 0.05 0.05" rgba="0.941 0.98 0.9592 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="3.417 1.3 0.968" euler="0 0 1.5708">
+    <body name="ent23" mocap="true" pos="3.4727 1.9327 0.968" euler="0 0 1.5708">
       <geom name="ent23_box" type="box" pos="0 0 0" size="0.0965 0.058 0.048" rgba="0.5444 0.7777 0.8093 1"/>
       <geom name="ent23_ell" type="ellipsoid" pos="0 0 -50" size="0.0965 0.058 0.048" rgba="0.5444 0.7777 0.8093 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="3.536 2.4815 0.5365" euler="0 0 1.5708">
+    <body name="ent24" mocap="true" pos="3.455 2.4907 0.5365" euler="0 0 1.5708">
       <geom name="ent24_box" type="box" pos="0 0 -50" size="0.0375 0.0375 0.1165" rgba="0.2377 0.5742 0.9793 1"/>
       <geom name="ent24_ell" type="ellipsoid" pos="0 0 0" size="0.0375 0.0375 0.1165" rgba="0.2377 0.5742 0.9793 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="1.35 0.12 1.2545" euler="0 0 0">
+    <body name="ent25" mocap="true" pos="1.0103 0.099 1.2545" euler="0 0 0">
       <geom name="ent25_box" type="box" pos="0 0 0" size="0.1085 0.065 0.0545" rgba="0.5638 0.7964 0.8962 1"/>
       <geom name="ent25_ell" type="ellipsoid" pos="0 0 -50" size="0.1085 0.065 0.0545" rgba="0.5638 0.7964 0.8962 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="3.85 2.55 0.477" euler="0 0 1.5708">
+    <body name="ent26" mocap="true" pos="3.593 2.4907 0.477" euler="0 0 1.5708">
       <geom name="ent26_box" type="box" pos="0 0 -50" size="0.057 0.057 0.057" rgba="0.98 0.9661 0.98 1"/>
       <geom name="ent26_ell" type="ellipsoid" pos="0 0 0" size="0.057 0.057 0.057" rgba="0.98 0.9661 0.98 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="0.615 1.5845 0.2135" euler="0 0 -1.5708">
+    <body name="ent27" mocap="true" pos="0.5762 1.7097 0.2135" euler="0 0 -1.5708">
       <geom name="ent27_box" type="box" pos="0 0 -50" size="0.032 0.032 0.0635" rgba="0.98 0.9555 0.8052 1"/>
       <geom name="ent27_ell" type="ellipsoid" pos="0 0 0" size="0.032 0.032 0.0635" rgba="0.98 0.9555 0.8052 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="0.615 2.8155 0.367" euler="0 0 -1.5708">
+    <body name="ent28" mocap="true" pos="0.2587 2.2 0.367" euler="0 0 -1.5708">
       <geom name="ent28_box" type="box" pos="0 0 -50" size="0.0725 0.0725 0.217" rgba="0.5206 0.1772 0.0836 1"/>
       <geom name="ent28_ell" type="ellipsoid" pos="0 0 0" size="0.0725 0.0725 0.217" rgba="0.5206 0.1772 0.0836 1"/>
     </body>
-    <body name="ent29" mocap="true" pos="0.9605 0.276 1.3315" euler="0 0 0">
+    <body name="ent29" mocap="true" pos="1.6897 0.297 1.3315" euler="0 0 0">
       <geom name="ent29_box" type="box" pos="0 0 -50" size="0.042 0.042 0.1315" rgba="0.1249 0.5436 0.8349 1"/>
       <geom name="ent29_ell" type="ellipsoid" pos="0 0 0" size="0.042 0.042 0.1315" rgba="0.1249 0.5436 0.8349 1"/>
     </body>
-    <body name="ent30" mocap="true" pos="0.12 2.8155 0.165" euler="0 0 -1.5708">
+    <body name="ent30" mocap="true" pos="0.5762 2.2 0.165" euler="0 0 -1.5708">
       <geom name="ent30_box" type="box" pos="0 0 0" size="0.0445 0.0295 0.015" rgba="0.9636 0.7596 0.769 1"/>
       <geom name="ent30_ell" type="ellipsoid" pos="0 0 -50" size="0.0445 0.0295 0.015" rgba="0.9636 0.7596 0.769 1"/>
     </body>
-    <body name="ent31" mocap="true" pos="1.7395 0.276 1.21" euler="0 0 0">
+    <body name="ent31" mocap="true" pos="0.2587 1.7097 0.16" euler="0 0 -1.5708">
       <geom name="ent31_box" type="box" pos="0 0 0" size="0.126 0.126 0.01" rgba="0.6002 0.3679 0.6396 1"/>
       <geom name="ent31_ell" type="ellipsoid" pos="0 0 -50" size="0.126 0.126 0.01" rgba="0.6002 0.3679 0.6396 1"/>
     </body>
-    <body name="ent32" mocap="true" pos="2.5 0.587 0.8185" euler="0 0 0">
+    <body name="ent32" mocap="true" pos="2.5 0.5603 0.8185" euler="0 0 0">
       <geom name="ent32_box" type="box" pos="0 0 0" size="0.0465 0.0325 0.0185" rgba="0.98 0.9158 0.2581 1"/>
       <geom name="ent32_ell" type="ellipsoid" pos="0 0 -50" size="0.0465 0.0325 0.0185" rgba="0.98 0.9158 0.2581 1"/>
     </body>
-    <body name="ent33" mocap="true" pos="0.12 1.5845 0.159" euler="0 0 -1.5708">
-      <geom name="ent33_box" type="box" pos="0 0 0" size="0.1155 0.1155 0.009" rgba="0.515 0.3378 0.6367 1"/>
-      <geom name="ent33_ell" type="ellipsoid" pos="0 0 -50" size="0.1155 0.1155 0.009" rgba="0.515 0.3378 0.6367 1"/>
+    <body name="ent33" mocap="true" pos="0.5762 2.6903 0.159" euler="0 0 -1.5708">
+      <geom name="ent33_box" type="box" pos="0 0 0" size="0.1155 0.1155 0.009" rgba="0.5711 0.265 0.6378 1"/>
+      <geom name="ent33_ell" type="ellipsoid" pos="0 0 -50" size="0.1155 0.1155 0.009" rgba="0.5711 0.265 0.6378 1"/>
     </body>
-    <body name="ent34" mocap="true" pos="3.417 2.129 1.0485" euler="0 0 1.5708">
-      <geom name="ent34_box" type="box" pos="0 0 -50" size="0.041 0.041 0.1285" rgba="0.152 0.4208 0.9479 1"/>
-      <geom name="ent34_ell" type="ellipsoid" pos="0 0 0" size="0.041 0.041 0.1285" rgba="0.152 0.4208 0.9479 1"/>
+    <body name="ent34" mocap="true" pos="3.593 2.6093 0.5505" euler="0 0 1.5708">
+      <geom name="ent34_box" type="box" pos="0 0 -50" size="0.042 0.042 0.1305" rgba="0.152 0.4208 0.9479 1"/>
+      <geom name="ent34_ell" type="ellipsoid" pos="0 0 0" size="0.042 0.042 0.1305" rgba="0.152 0.4208 0.9479 1"/>
     </body>
-    <body name="ent35" mocap="true" pos="3.85 2.4815 0.473" euler="0 0 1.5708">
-      <geom name="ent35_box" type="box" pos="0 0 -50" size="0.053 0.053 0.053" rgba="0.98 0.98 0.9782 1"/>
-      <geom name="ent35_ell" type="ellipsoid" pos="0 0 0" size="0.053 0.053 0.053" rgba="0.98 0.98 0.9782 1"/>
+    <body name="ent35" mocap="true" pos="1.0103 0.297 1.253" euler="0 0 0">
+      <geom name="ent35_box" type="box" pos="0 0 -50" size="0.053 0.053 0.053" rgba="0.9166 0.98 0.98 1"/>
+      <geom name="ent35_ell" type="ellipsoid" pos="0 0 0" size="0.053 0.053 0.053" rgba="0.9166 0.98 0.98 1"/>
     </body>
-    <body name="ent36" mocap="true" pos="3.536 2.6185 0.56" euler="0 0 1.5708">
-      <geom name="ent36_box" type="box" pos="0 0 0" size="0.056 0.056 0.14" rgba="0.1635 0.5485 0.2498 1"/>
-      <geom name="ent36_ell" type="ellipsoid" pos="0 0 -50" size="0.056 0.056 0.14" rgba="0.1635 0.5485 0.2498 1"/>
+    <body name="ent36" mocap="true" pos="3.455 2.6093 0.56" euler="0 0 1.5708">
+      <geom name="ent36_box" type="box" pos="0 0 0" size="0.056 0.056 0.14" rgba="0.1485 0.5498 0.305 1"/>
+      <geom name="ent36_ell" type="ellipsoid" pos="0 0 -50" size="0.056 0.056 0.14" rgba="0.1485 0.5498 0.305 1"/>
     </body>
-    <body name="ent37" mocap="true" pos="3.85 2.6185 0.571" euler="0 0 1.5708">
-      <geom name="ent37_box" type="box" pos="0 0 0" size="0.0605 0.0605 0.151" rgba="0.2137 0.5677 0.2515 1"/>
-      <geom name="ent37_ell" type="ellipsoid" pos="0 0 -50" size="0.0605 0.0605 0.151" rgba="0.2137 0.5677 0.2515 1"/>
+    <body name="ent37" mocap="true" pos="1.35 0.099 1.251" euler="0 0 0">
+      <geom name="ent37_box" type="box" pos="0 0 0" size="0.1015 0.061 0.051" rgba="0.5677 0.7015 0.8632 1"/>
+      <geom name="ent37_ell" type="ellipsoid" pos="0 0 -50" size="0.1015 0.061 0.051" rgba="0.5677 0.7015 0.8632 1"/>
     </body>
-    <body name="ent38" mocap="true" pos="1.7395 0.12 1.251" euler="0 0 0">
-      <geom name="ent38_box" type="box" pos="0 0 0" size="0.1015 0.061 0.051" rgba="0.5962 0.7073 0.8054 1"/>
-      <geom name="ent38_ell" type="ellipsoid" pos="0 0 -50" size="0.1015 0.061 0.051" rgba="0.5962 0.7073 0.8054 1"/>
+    <body name="ent38" mocap="true" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent38_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent38_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
     </body>
   </worldbody>
   <actuator>
@@ -261,30 +261,29 @@
     <text name="lacma.ent13" data="Drawer"/>
     <text name="lacma.ent15" data="Faucet on=ent01 spot=5"/>
     <text name="lacma.ent16" data="SoapBar on=ent03 spot=3"/>
-    <text name="lacma.ent17" data="Cloth on=ent06 spot=4"/>
+    <text name="lacma.ent17" data="Cloth on=ent03 spot=5"/>
     <text name="lacma.ent18" data="ToiletPaper on=ent03 spot=4"/>
     <text name="lacma.ent19" data="SprayBottle on=ent03 spot=1"/>
     <text name="lacma.ent20" data="HandTowel on=ent05 spot=0"/>
-    <text name="lacma.ent21" data="ScrubBrush on=ent00 spot=0"/>
-    <text name="lacma.ent22" data="ToiletPaper on=ent03 spot=5"/>
-    <text name="lacma.ent23" data="TissueBox on=ent03 spot=0"/>
-    <text name="lacma.ent24" data="SprayBottle on=ent00 spot=1"/>
-    <text name="lacma.ent25" data="TissueBox on=ent06 spot=3"/>
-    <text name="lacma.ent26" data="ToiletPaper on=ent00 spot=3"/>
+    <text name="lacma.ent21" data="ScrubBrush on=ent03 spot=0"/>
+    <text name="lacma.ent22" data="ToiletPaper on=ent06 spot=0"/>
+    <text name="lacma.ent23" data="TissueBox on=ent03 spot=2"/>
+    <text name="lacma.ent24" data="SprayBottle on=ent00 spot=0"/>
+    <text name="lacma.ent25" data="TissueBox on=ent06 spot=4"/>
+    <text name="lacma.ent26" data="ToiletPaper on=ent00 spot=2"/>
     <text name="lacma.ent27" data="Candle on=ent02 spot=2"/>
-    <text name="lacma.ent28" data="Plunger on=ent02 spot=1"/>
-    <text name="lacma.ent29" data="SprayBottle on=ent06 spot=1"/>
-    <text name="lacma.ent30" data="SoapBar on=ent02 spot=4"/>
-    <text name="lacma.ent31" data="Cloth on=ent06 spot=2"/>
+    <text name="lacma.ent28" data="Plunger on=ent02 spot=3"/>
+    <text name="lacma.ent29" data="SprayBottle on=ent06 spot=2"/>
+    <text name="lacma.ent30" data="SoapBar on=ent02 spot=0"/>
+    <text name="lacma.ent31" data="Cloth on=ent02 spot=5"/>
     <text name="lacma.ent32" data="DishSponge on=ent01 spot=0"/>
-    <text name="lacma.ent33" data="Cloth on=ent02 spot=5"/>
-    <text name="lacma.ent34" data="SprayBottle on=ent03 spot=2"/>
-    <text name="lacma.ent35" data="ToiletPaper on=ent00 spot=4"/>
-    <text name="lacma.ent36" data="ScrubBrush on=ent00 spot=2"/>
-    <text name="lacma.ent37" data="ScrubBrush on=ent00 spot=5"/>
-    <text name="lacma.ent38" data="TissueBox on=ent06 spot=5"/>
+    <text name="lacma.ent33" data="Cloth on=ent02 spot=1"/>
+    <text name="lacma.ent34" data="SprayBottle on=ent00 spot=3"/>
+    <text name="lacma.ent35" data="ToiletPaper on=ent06 spot=1"/>
+    <text name="lacma.ent36" data="ScrubBrush on=ent00 spot=1"/>
+    <text name="lacma.ent37" data="TissueBox on=ent06 spot=3"/>
   </custom>
   <keyframe>
-    <key name="start" qpos="1.25 2 1.5708 0 0 0 0 0"/>
+    <key name="start" qpos="2.25 1 1.5708 0 0 0 0 0"/>
   </keyframe>
 </mujoco>

@@ -35,35 +35,35 @@
       <geom name="ent00_v1" type="box" pos="0 -0.199 0.375" size="0.192 0.1 0.375" rgba="0.7558 0.7539 0.7488 1"/>
       <geom name="ent00_col" type="box" pos="0 0 0.375" size="0.192 0.299 0.375" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
-    <body name="ent01" pos="3.6485 1.2 0" euler="0 0 1.5708">
-      <geom name="ent01_v0" type="box" pos="0 0 0.4" size="0.51 0.3515 0.4" rgba="0.7889 0.8841 0.8326 1"/>
-      <geom name="ent01_v1" type="box" pos="0 -0.2915 0.46" size="0.51 0.06 0.46" rgba="0.6311 0.7073 0.6661 1"/>
+    <body name="ent01" pos="0.9 0.3515 0" euler="0 0 0">
+      <geom name="ent01_v0" type="box" pos="0 0 0.4" size="0.51 0.3515 0.4" rgba="0.8641 0.8026 0.9116 1"/>
+      <geom name="ent01_v1" type="box" pos="0 -0.2915 0.46" size="0.51 0.06 0.46" rgba="0.6913 0.6421 0.7292 1"/>
       <geom name="ent01_col" type="box" pos="0 0 0.46" size="0.51 0.3515 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
-    <body name="ent02" pos="1 0.4085 0" euler="0 0 0">
-      <geom name="ent02_v0" type="box" pos="0 0 0.075" size="0.8175 0.4085 0.075" rgba="0.8735 0.98 0.8856 1"/>
-      <geom name="ent02_v1" type="box" pos="0 -0.3585 0.275" size="0.8175 0.05 0.275" rgba="0.6988 0.784 0.7085 1"/>
-      <geom name="ent02_col" type="box" pos="0 0 0.275" size="0.8175 0.4085 0.275" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+    <body name="ent02" pos="1.65 3.4035 0" euler="0 0 3.1416">
+      <geom name="ent02_v0" type="box" pos="0 0 0.075" size="0.6925 0.3465 0.075" rgba="0.924 0.8653 0.98 1"/>
+      <geom name="ent02_v1" type="box" pos="0 -0.2965 0.275" size="0.6925 0.05 0.275" rgba="0.7392 0.6922 0.784 1"/>
+      <geom name="ent02_col" type="box" pos="0 0 0.275" size="0.6925 0.3465 0.275" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
-    <body name="ent03" pos="1.65 3.475 0" euler="0 0 3.1416">
-      <geom name="ent03_v0" type="box" pos="0 0 0.44" size="1.107 0.275 0.44" rgba="0.7469 0.7392 0.714 1"/>
-      <geom name="ent03_v1" type="box" pos="0 0 0.9" size="1.107 0.275 0.02" rgba="0.5975 0.5913 0.5712 1"/>
-      <geom name="ent03_col" type="box" pos="0 0 0.46" size="1.107 0.275 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+    <body name="ent03" pos="3.6695 2.1 0" euler="0 0 1.5708">
+      <geom name="ent03_v0" type="box" pos="0 0 0.44" size="0.827 0.3305 0.44" rgba="0.7961 0.7194 0.6803 1"/>
+      <geom name="ent03_v1" type="box" pos="0 0 0.9" size="0.827 0.3305 0.02" rgba="0.6369 0.5755 0.5443 1"/>
+      <geom name="ent03_col" type="box" pos="0 0 0.46" size="0.827 0.3305 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
-    <body name="ent04" pos="3.846 2.6 0" euler="0 0 1.5708">
-      <geom name="ent04_v0" type="box" pos="0 0 0.26" size="0.154 0.154 0.26" rgba="0.2302 0.3026 0.3521 1"/>
-      <geom name="ent04_v1" type="box" pos="0 0 0.535" size="0.1386 0.1386 0.015" rgba="0.1842 0.2421 0.2817 1"/>
-      <geom name="ent04_col" type="box" pos="0 0 0.275" size="0.154 0.154 0.275" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+    <body name="ent04" pos="2.6 3.5785 0" euler="0 0 3.1416">
+      <geom name="ent04_v0" type="box" pos="0 0 0.26" size="0.1715 0.1715 0.26" rgba="0.2565 0.3286 0.3532 1"/>
+      <geom name="ent04_v1" type="box" pos="0 0 0.535" size="0.1544 0.1544 0.015" rgba="0.2052 0.2629 0.2826 1"/>
+      <geom name="ent04_col" type="box" pos="0 0 0.275" size="0.1715 0.1715 0.275" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
-    <body name="ent05" pos="0.061 0.65 0" euler="0 0 -1.5708">
-      <geom name="ent05_v0" type="box" pos="0 -0.041 0.85" size="0.204 0.02 0.25" rgba="0.7438 0.6854 0.7388 1"/>
-      <geom name="ent05_v1" type="box" pos="0 0 1.05" size="0.204 0.061 0.02" rgba="0.5951 0.5483 0.5911 1"/>
-      <geom name="ent05_col" type="box" pos="0 0 0.55" size="0.204 0.061 0.55" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+    <body name="ent05" pos="0.0615 0.35 0" euler="0 0 -1.5708">
+      <geom name="ent05_v0" type="box" pos="0 -0.0415 0.85" size="0.2045 0.02 0.25" rgba="0.6381 0.7205 0.7335 1"/>
+      <geom name="ent05_v1" type="box" pos="0 0 1.05" size="0.2045 0.0615 0.02" rgba="0.5105 0.5764 0.5868 1"/>
+      <geom name="ent05_col" type="box" pos="0 0 0.55" size="0.2045 0.0615 0.55" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
-    <body name="ent06" pos="0 0 -50" euler="0 0 0">
-      <geom name="ent06_v0" type="box" pos="0 0 0.13" size="0.15 0.15 0.13" rgba="0.5 0.5 0.5 1"/>
-      <geom name="ent06_v1" type="box" pos="0 0 0.28" size="0.15 0.15 0.02" rgba="0.4 0.4 0.4 1"/>
-      <geom name="ent06_col" type="box" pos="0 0 0.15" size="0.15 0.15 0.15" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+    <body name="ent06" pos="2.25 0.1875 0" euler="0 0 0">
+      <geom name="ent06_v0" type="box" pos="0 0 0.58" size="0.482 0.1875 0.58" rgba="0.7193 0.4916 0.37 1"/>
+      <geom name="ent06_v1" type="box" pos="0 0 1.18" size="0.482 0.1875 0.02" rgba="0.5755 0.3932 0.296 1"/>
+      <geom name="ent06_col" type="box" pos="0 0 0.6" size="0.482 0.1875 0.6" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
     <body name="ent07" pos="0 0 -50" euler="0 0 0">
       <geom name="ent07_v0" type="box" pos="0 0 0.13" size="0.15 0.15 0.13" rgba="0.5 0.5 0.5 1"/>
@@ -142,89 +142,89 @@
         <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.09 0.12 0.015" rgba="0.35 0.35 0.35 1"/>
       </body>
     </body>
-    <body name="ent15" mocap="true" pos="3.417 0.81 0.936" euler="0 0 1.5708">
-      <geom name="ent15_box" type="box" pos="0 0 0" size="0.0365 0.0905 0.136" rgba="0.6881 0.7705 0.8135 1"/>
-      <geom name="ent15_ell" type="ellipsoid" pos="0 0 -50" size="0.0365 0.0905 0.136" rgba="0.6881 0.7705 0.8135 1"/>
+    <body name="ent15" mocap="true" pos="0.56 0.2658 0.9385" euler="0 0 0">
+      <geom name="ent15_box" type="box" pos="0 0 0" size="0.037 0.0925 0.1385" rgba="0.7152 0.7143 0.7525 1"/>
+      <geom name="ent15_ell" type="ellipsoid" pos="0 0 -50" size="0.037 0.0925 0.1385" rgba="0.7152 0.7143 0.7525 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="2.637 3.63 0.935" euler="0 0 3.1416">
-      <geom name="ent16_box" type="box" pos="0 0 0" size="0.0455 0.0305 0.015" rgba="0.98 0.698 0.7486 1"/>
-      <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.0455 0.0305 0.015" rgba="0.98 0.698 0.7486 1"/>
+    <body name="ent16" mocap="true" pos="3.3576 3.4837 0.435" euler="0 0 3.1416">
+      <geom name="ent16_box" type="box" pos="0 0 0" size="0.0445 0.03 0.015" rgba="0.965 0.6748 0.7824 1"/>
+      <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.0445 0.03 0.015" rgba="0.965 0.6748 0.7824 1"/>
     </body>
-    <body name="ent17" mocap="true" pos="1.65 3.32 0.929" euler="0 0 3.1416">
-      <geom name="ent17_box" type="box" pos="0 0 0" size="0.1135 0.1135 0.009" rgba="0.6151 0.2487 0.5959 1"/>
-      <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.1135 0.1135 0.009" rgba="0.6151 0.2487 0.5959 1"/>
+    <body name="ent17" mocap="true" pos="1.1883 3.2053 0.16" euler="0 0 3.1416">
+      <geom name="ent17_box" type="box" pos="0 0 0" size="0.1275 0.1275 0.01" rgba="0.591 0.261 0.583 1"/>
+      <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.1275 0.1275 0.01" rgba="0.591 0.261 0.583 1"/>
     </body>
-    <body name="ent18" mocap="true" pos="0.663 3.63 0.9705" euler="0 0 3.1416">
-      <geom name="ent18_box" type="box" pos="0 0 -50" size="0.0505 0.0505 0.0505" rgba="0.98 0.98 0.9116 1"/>
-      <geom name="ent18_ell" type="ellipsoid" pos="0 0 0" size="0.0505 0.0505 0.0505" rgba="0.98 0.98 0.9116 1"/>
+    <body name="ent18" mocap="true" pos="3.8348 2.1 0.9725" euler="0 0 1.5708">
+      <geom name="ent18_box" type="box" pos="0 0 -50" size="0.0525 0.0525 0.0525" rgba="0.98 0.98 0.98 1"/>
+      <geom name="ent18_ell" type="ellipsoid" pos="0 0 0" size="0.0525 0.0525 0.0525" rgba="0.98 0.98 0.98 1"/>
     </body>
-    <body name="ent19" mocap="true" pos="3.3 3.6 0.537" euler="0 0 3.1416">
-      <geom name="ent19_box" type="box" pos="0 0 -50" size="0.0375 0.0375 0.117" rgba="0.2448 0.4445 0.9559 1"/>
-      <geom name="ent19_ell" type="ellipsoid" pos="0 0 0" size="0.0375 0.0375 0.117" rgba="0.2448 0.4445 0.9559 1"/>
+    <body name="ent19" mocap="true" pos="3.2424 3.351 0.555" euler="0 0 3.1416">
+      <geom name="ent19_box" type="box" pos="0 0 -50" size="0.043 0.043 0.135" rgba="0.2077 0.4277 0.8782 1"/>
+      <geom name="ent19_ell" type="ellipsoid" pos="0 0 0" size="0.043 0.043 0.135" rgba="0.2077 0.4277 0.8782 1"/>
     </body>
-    <body name="ent20" mocap="true" pos="0.05 0.65 1.2865" euler="0 0 -1.5708">
-      <geom name="ent20_box" type="box" pos="0 0 0" size="0.1625 0.027 0.2165" rgba="0.2492 0.5311 0.797 1"/>
-      <geom name="ent20_ell" type="ellipsoid" pos="0 0 -50" size="0.1625 0.027 0.2165" rgba="0.2492 0.5311 0.797 1"/>
+    <body name="ent20" mocap="true" pos="0.0615 0.3841 1.2635" euler="0 0 -1.5708">
+      <geom name="ent20_box" type="box" pos="0 0 0" size="0.145 0.024 0.1935" rgba="0.3022 0.6119 0.9035 1"/>
+      <geom name="ent20_ell" type="ellipsoid" pos="0 0 -50" size="0.145 0.024 0.1935" rgba="0.3022 0.6119 0.9035 1"/>
     </body>
-    <body name="ent21" mocap="true" pos="0.3025 0.12 0.2145" euler="0 0 0">
-      <geom name="ent21_box" type="box" pos="0 0 -50" size="0.0325 0.0325 0.0645" rgba="0.9058 0.8652 0.7143 1"/>
-      <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.0325 0.0325 0.0645" rgba="0.9058 0.8652 0.7143 1"/>
+    <body name="ent21" mocap="true" pos="3.8348 2.6513 1.045" euler="0 0 1.5708">
+      <geom name="ent21_box" type="box" pos="0 0 -50" size="0.04 0.04 0.125" rgba="0.2656 0.4907 0.9327 1"/>
+      <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.04 0.04 0.125" rgba="0.2656 0.4907 0.9327 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="3.2348 3.6 0.5045" euler="0 0 3.1416">
-      <geom name="ent22_box" type="box" pos="0 0 -50" size="0.033 0.033 0.0845" rgba="0.415 0.6748 0.3824 1"/>
-      <geom name="ent22_ell" type="ellipsoid" pos="0 0 0" size="0.033 0.033 0.0845" rgba="0.415 0.6748 0.3824 1"/>
+    <body name="ent22" mocap="true" pos="3.5042 2.6513 0.972" euler="0 0 1.5708">
+      <geom name="ent22_box" type="box" pos="0 0 0" size="0.1035 0.062 0.052" rgba="0.6087 0.7767 0.8852 1"/>
+      <geom name="ent22_ell" type="ellipsoid" pos="0 0 -50" size="0.1035 0.062 0.052" rgba="0.6087 0.7767 0.8852 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="1 0.12 0.2215" euler="0 0 0">
-      <geom name="ent23_box" type="box" pos="0 0 -50" size="0.0355 0.0355 0.0715" rgba="0.9487 0.941 0.711 1"/>
-      <geom name="ent23_ell" type="ellipsoid" pos="0 0 0" size="0.0355 0.0355 0.0715" rgba="0.9487 0.941 0.711 1"/>
+    <body name="ent23" mocap="true" pos="1.9287 0.2812 1.252" euler="0 0 0">
+      <geom name="ent23_box" type="box" pos="0 0 0" size="0.1035 0.062 0.052" rgba="0.547 0.7177 0.7972 1"/>
+      <geom name="ent23_ell" type="ellipsoid" pos="0 0 -50" size="0.1035 0.062 0.052" rgba="0.547 0.7177 0.7972 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="0.663 3.32 0.9395" euler="0 0 3.1416">
-      <geom name="ent24_box" type="box" pos="0 0 0" size="0.049 0.0345 0.0195" rgba="0.98 0.9238 0.2224 1"/>
-      <geom name="ent24_ell" type="ellipsoid" pos="0 0 -50" size="0.049 0.0345 0.0195" rgba="0.98 0.9238 0.2224 1"/>
+    <body name="ent24" mocap="true" pos="1.24 0.2658 0.8155" euler="0 0 0">
+      <geom name="ent24_box" type="box" pos="0 0 0" size="0.047 0.0315 0.0155" rgba="0.9286 0.6633 0.8659 1"/>
+      <geom name="ent24_ell" type="ellipsoid" pos="0 0 -50" size="0.047 0.0315 0.0155" rgba="0.9286 0.6633 0.8659 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="3.3652 3.302 0.517" euler="0 0 3.1416">
-      <geom name="ent25_box" type="box" pos="0 0 -50" size="0.038 0.038 0.097" rgba="0.353 0.7077 0.3277 1"/>
-      <geom name="ent25_ell" type="ellipsoid" pos="0 0 0" size="0.038 0.038 0.097" rgba="0.353 0.7077 0.3277 1"/>
+    <body name="ent25" mocap="true" pos="2.1117 3.5018 0.3735" euler="0 0 3.1416">
+      <geom name="ent25_box" type="box" pos="0 0 -50" size="0.0745 0.0745 0.2235" rgba="0.5638 0.2266 0.151 1"/>
+      <geom name="ent25_ell" type="ellipsoid" pos="0 0 0" size="0.0745 0.0745 0.2235" rgba="0.5638 0.2266 0.151 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="3.417 1.2 0.8195" euler="0 0 1.5708">
-      <geom name="ent26_box" type="box" pos="0 0 0" size="0.0485 0.034 0.0195" rgba="0.9522 0.8619 0.2535 1"/>
-      <geom name="ent26_ell" type="ellipsoid" pos="0 0 -50" size="0.0485 0.034 0.0195" rgba="0.9522 0.8619 0.2535 1"/>
+    <body name="ent26" mocap="true" pos="2.25 0.0938 1.299" euler="0 0 0">
+      <geom name="ent26_box" type="box" pos="0 0 -50" size="0.0385 0.0385 0.099" rgba="0.3847 0.6558 0.4009 1"/>
+      <geom name="ent26_ell" type="ellipsoid" pos="0 0 0" size="0.0385 0.0385 0.099" rgba="0.3847 0.6558 0.4009 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="3.2348 3.302 0.475" euler="0 0 3.1416">
-      <geom name="ent27_box" type="box" pos="0 0 -50" size="0.055 0.055 0.055" rgba="0.9311 0.98 0.9607 1"/>
-      <geom name="ent27_ell" type="ellipsoid" pos="0 0 0" size="0.055 0.055 0.055" rgba="0.9311 0.98 0.9607 1"/>
+    <body name="ent27" mocap="true" pos="3.3576 3.2183 0.563" euler="0 0 3.1416">
+      <geom name="ent27_box" type="box" pos="0 0 0" size="0.0575 0.0575 0.143" rgba="0.2239 0.6711 0.3426 1"/>
+      <geom name="ent27_ell" type="ellipsoid" pos="0 0 -50" size="0.0575 0.0575 0.143" rgba="0.2239 0.6711 0.3426 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="3.3 3.302 0.4355" euler="0 0 3.1416">
-      <geom name="ent28_box" type="box" pos="0 0 0" size="0.047 0.031 0.0155" rgba="0.9587 0.7267 0.8352 1"/>
-      <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.047 0.031 0.0155" rgba="0.9587 0.7267 0.8352 1"/>
+    <body name="ent28" mocap="true" pos="1.65 3.5018 0.159" euler="0 0 3.1416">
+      <geom name="ent28_box" type="box" pos="0 0 0" size="0.114 0.114 0.009" rgba="0.586 0.3066 0.6365 1"/>
+      <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.114 0.114 0.009" rgba="0.586 0.3066 0.6365 1"/>
     </body>
-    <body name="ent29" mocap="true" pos="2.637 3.32 0.9925" euler="0 0 3.1416">
-      <geom name="ent29_box" type="box" pos="0 0 -50" size="0.0365 0.0365 0.0725" rgba="0.965 0.847 0.7177 1"/>
-      <geom name="ent29_ell" type="ellipsoid" pos="0 0 0" size="0.0365 0.0365 0.0725" rgba="0.965 0.847 0.7177 1"/>
+    <body name="ent29" mocap="true" pos="2.25 0.2812 1.2465" euler="0 0 0">
+      <geom name="ent29_box" type="box" pos="0 0 0" size="0.093 0.056 0.0465" rgba="0.5966 0.7662 0.8155 1"/>
+      <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.093 0.056 0.0465" rgba="0.5966 0.7662 0.8155 1"/>
     </body>
-    <body name="ent30" mocap="true" pos="3.3652 3.6 0.4715" euler="0 0 3.1416">
-      <geom name="ent30_box" type="box" pos="0 0 -50" size="0.0515 0.0515 0.0515" rgba="0.9486 0.9333 0.98 1"/>
-      <geom name="ent30_ell" type="ellipsoid" pos="0 0 0" size="0.0515 0.0515 0.0515" rgba="0.9486 0.9333 0.98 1"/>
+    <body name="ent30" mocap="true" pos="2.5713 0.0938 1.2715" euler="0 0 0">
+      <geom name="ent30_box" type="box" pos="0 0 -50" size="0.036 0.036 0.0715" rgba="0.9285 0.955 0.694 1"/>
+      <geom name="ent30_ell" type="ellipsoid" pos="0 0 0" size="0.036 0.036 0.0715" rgba="0.9285 0.955 0.694 1"/>
     </body>
-    <body name="ent31" mocap="true" pos="1.65 3.63 1.0095" euler="0 0 3.1416">
-      <geom name="ent31_box" type="box" pos="0 0 -50" size="0.035 0.035 0.0895" rgba="0.4501 0.7638 0.4266 1"/>
-      <geom name="ent31_ell" type="ellipsoid" pos="0 0 0" size="0.035 0.035 0.0895" rgba="0.4501 0.7638 0.4266 1"/>
+    <body name="ent31" mocap="true" pos="3.5042 2.1 0.9295" euler="0 0 1.5708">
+      <geom name="ent31_box" type="box" pos="0 0 0" size="0.12 0.12 0.0095" rgba="0.5465 0.3368 0.6659 1"/>
+      <geom name="ent31_ell" type="ellipsoid" pos="0 0 -50" size="0.12 0.12 0.0095" rgba="0.5465 0.3368 0.6659 1"/>
     </body>
-    <body name="ent32" mocap="true" pos="1.6975 0.697 0.3975" euler="0 0 0">
-      <geom name="ent32_box" type="box" pos="0 0 -50" size="0.0825 0.0825 0.2475" rgba="0.4847 0.1558 0.1009 1"/>
-      <geom name="ent32_ell" type="ellipsoid" pos="0 0 0" size="0.0825 0.0825 0.2475" rgba="0.4847 0.1558 0.1009 1"/>
+    <body name="ent32" mocap="true" pos="0.56 0.5573 0.819" euler="0 0 0">
+      <geom name="ent32_box" type="box" pos="0 0 0" size="0.047 0.033 0.019" rgba="0.98 0.8042 0.1572 1"/>
+      <geom name="ent32_ell" type="ellipsoid" pos="0 0 -50" size="0.047 0.033 0.019" rgba="0.98 0.8042 0.1572 1"/>
     </body>
-    <body name="ent33" mocap="true" pos="1 0.697 0.365" euler="0 0 0">
-      <geom name="ent33_box" type="box" pos="0 0 -50" size="0.0715 0.0715 0.215" rgba="0.5239 0.2711 0.1426 1"/>
-      <geom name="ent33_ell" type="ellipsoid" pos="0 0 0" size="0.0715 0.0715 0.215" rgba="0.5239 0.2711 0.1426 1"/>
+    <body name="ent33" mocap="true" pos="1.9287 0.0938 1.247" euler="0 0 0">
+      <geom name="ent33_box" type="box" pos="0 0 0" size="0.094 0.0565 0.047" rgba="0.6698 0.7449 0.8099 1"/>
+      <geom name="ent33_ell" type="ellipsoid" pos="0 0 -50" size="0.094 0.0565 0.047" rgba="0.6698 0.7449 0.8099 1"/>
     </body>
-    <body name="ent34" mocap="true" pos="0.072 0.496 1.27" euler="0 0 -1.5708">
-      <geom name="ent34_box" type="box" pos="0 0 0" size="0.15 0.025 0.2" rgba="0.2289 0.636 0.8566 1"/>
-      <geom name="ent34_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.025 0.2" rgba="0.2289 0.636 0.8566 1"/>
+    <body name="ent34" mocap="true" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent34_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent34_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
     </body>
-    <body name="ent35" mocap="true" pos="0.072 0.65 1.279" euler="0 0 -1.5708">
-      <geom name="ent35_box" type="box" pos="0 0 0" size="0.157 0.026 0.209" rgba="0.379 0.5966 0.8662 1"/>
-      <geom name="ent35_ell" type="ellipsoid" pos="0 0 -50" size="0.157 0.026 0.209" rgba="0.379 0.5966 0.8662 1"/>
+    <body name="ent35" mocap="true" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent35_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent35_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
     </body>
     <body name="ent36" mocap="true" pos="0 0 -50" euler="0 0 0">
       <geom name="ent36_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
@@ -256,31 +256,30 @@
     <text name="lacma.ent03" data="CounterTop"/>
     <text name="lacma.ent04" data="GarbageCan"/>
     <text name="lacma.ent05" data="HandTowelHolder"/>
+    <text name="lacma.ent06" data="Shelf"/>
     <text name="lacma.ent10" data="Cabinet"/>
     <text name="lacma.ent13" data="Drawer"/>
-    <text name="lacma.ent15" data="Faucet on=ent01 spot=1"/>
-    <text name="lacma.ent16" data="SoapBar on=ent03 spot=4"/>
-    <text name="lacma.ent17" data="Cloth on=ent03 spot=0"/>
-    <text name="lacma.ent18" data="ToiletPaper on=ent03 spot=5"/>
+    <text name="lacma.ent15" data="Faucet on=ent01 spot=4"/>
+    <text name="lacma.ent16" data="SoapBar on=ent00 spot=4"/>
+    <text name="lacma.ent17" data="Cloth on=ent02 spot=2"/>
+    <text name="lacma.ent18" data="ToiletPaper on=ent03 spot=3"/>
     <text name="lacma.ent19" data="SprayBottle on=ent00 spot=3"/>
-    <text name="lacma.ent20" data="HandTowel on=ent05 spot=3"/>
-    <text name="lacma.ent21" data="Candle on=ent02 spot=4"/>
-    <text name="lacma.ent22" data="SoapBottle on=ent00 spot=5"/>
-    <text name="lacma.ent23" data="Candle on=ent02 spot=3"/>
-    <text name="lacma.ent24" data="DishSponge on=ent03 spot=2"/>
-    <text name="lacma.ent25" data="SoapBottle on=ent00 spot=1"/>
-    <text name="lacma.ent26" data="DishSponge on=ent01 spot=0"/>
-    <text name="lacma.ent27" data="ToiletPaper on=ent00 spot=2"/>
-    <text name="lacma.ent28" data="SoapBar on=ent00 spot=0"/>
-    <text name="lacma.ent29" data="Candle on=ent03 spot=1"/>
-    <text name="lacma.ent30" data="ToiletPaper on=ent00 spot=4"/>
-    <text name="lacma.ent31" data="SoapBottle on=ent03 spot=3"/>
-    <text name="lacma.ent32" data="Plunger on=ent02 spot=2"/>
-    <text name="lacma.ent33" data="Plunger on=ent02 spot=0"/>
-    <text name="lacma.ent34" data="HandTowel on=ent05 spot=2"/>
-    <text name="lacma.ent35" data="HandTowel on=ent05 spot=0"/>
+    <text name="lacma.ent20" data="HandTowel on=ent05 spot=0"/>
+    <text name="lacma.ent21" data="SprayBottle on=ent03 spot=5"/>
+    <text name="lacma.ent22" data="TissueBox on=ent03 spot=2"/>
+    <text name="lacma.ent23" data="TissueBox on=ent06 spot=1"/>
+    <text name="lacma.ent24" data="SoapBar on=ent01 spot=5"/>
+    <text name="lacma.ent25" data="Plunger on=ent02 spot=4"/>
+    <text name="lacma.ent26" data="SoapBottle on=ent06 spot=3"/>
+    <text name="lacma.ent27" data="ScrubBrush on=ent00 spot=0"/>
+    <text name="lacma.ent28" data="Cloth on=ent02 spot=3"/>
+    <text name="lacma.ent29" data="TissueBox on=ent06 spot=0"/>
+    <text name="lacma.ent30" data="Candle on=ent06 spot=5"/>
+    <text name="lacma.ent31" data="Cloth on=ent03 spot=0"/>
+    <text name="lacma.ent32" data="DishSponge on=ent01 spot=1"/>
+    <text name="lacma.ent33" data="TissueBox on=ent06 spot=4"/>
   </custom>
   <keyframe>
-    <key name="start" qpos="1 1.75 4.7124 0 0 0 0 0"/>
+    <key name="start" qpos="2 0.75 1.5708 0 0 0 0 0"/>
   </keyframe>
 </mujoco>

@@ -142,89 +142,89 @@
         <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.09 0.12 0.015" rgba="0.35 0.35 0.35 1"/>
       </body>
     </body>
-    <body name="ent15" mocap="true" pos="2.55 0.12 0.9475" euler="0 0 0">
+    <body name="ent15" mocap="true" pos="2.55 0.2335 0.9475" euler="0 0 0">
       <geom name="ent15_box" type="box" pos="0 0 0" size="0.0395 0.0985 0.1475" rgba="0.7997 0.7682 0.7395 1"/>
       <geom name="ent15_ell" type="ellipsoid" pos="0 0 -50" size="0.0395 0.0985 0.1475" rgba="0.7997 0.7682 0.7395 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="2.2535 0.12 0.8165" euler="0 0 0">
+    <body name="ent16" mocap="true" pos="2.8277 0.4605 0.8165" euler="0 0 0">
       <geom name="ent16_box" type="box" pos="0 0 0" size="0.0495 0.033 0.0165" rgba="0.8999 0.7625 0.7656 1"/>
       <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.0495 0.033 0.0165" rgba="0.8999 0.7625 0.7656 1"/>
     </body>
-    <body name="ent17" mocap="true" pos="0.619 0.7018 0.4295" euler="0 0 -1.5708">
+    <body name="ent17" mocap="true" pos="0.5387 2.5567 0.1595" euler="0 0 -1.5708">
       <geom name="ent17_box" type="box" pos="0 0 0" size="0.1165 0.1165 0.0095" rgba="0.473 0.2394 0.6197 1"/>
       <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.1165 0.1165 0.0095" rgba="0.473 0.2394 0.6197 1"/>
     </body>
-    <body name="ent18" mocap="true" pos="3.767 2.15 1.26" euler="0 0 1.5708">
+    <body name="ent18" mocap="true" pos="1.1873 2.8502 0.98" euler="0 0 3.1416">
       <geom name="ent18_box" type="box" pos="0 0 -50" size="0.06 0.06 0.06" rgba="0.9154 0.9304 0.98 1"/>
       <geom name="ent18_ell" type="ellipsoid" pos="0 0 0" size="0.06 0.06 0.06" rgba="0.9154 0.9304 0.98 1"/>
     </body>
-    <body name="ent19" mocap="true" pos="3.767 1.8165 1.3225" euler="0 0 1.5708">
+    <body name="ent19" mocap="true" pos="3.7353 2.15 1.3225" euler="0 0 1.5708">
       <geom name="ent19_box" type="box" pos="0 0 -50" size="0.039 0.039 0.1225" rgba="0.1311 0.5575 0.9424 1"/>
       <geom name="ent19_ell" type="ellipsoid" pos="0 0 0" size="0.039 0.039 0.1225" rgba="0.1311 0.5575 0.9424 1"/>
     </body>
-    <body name="ent20" mocap="true" pos="0.98 0.05 1.271" euler="0 0 0">
+    <body name="ent20" mocap="true" pos="0.8383 0.069 1.271" euler="0 0 0">
       <geom name="ent20_box" type="box" pos="0 0 0" size="0.1505 0.025 0.201" rgba="0.2702 0.5588 0.8016 1"/>
       <geom name="ent20_ell" type="ellipsoid" pos="0 0 -50" size="0.1505 0.025 0.201" rgba="0.2702 0.5588 0.8016 1"/>
     </body>
-    <body name="ent21" mocap="true" pos="0.565 2.1 0.1655" euler="0 0 -1.5708">
+    <body name="ent21" mocap="true" pos="2.2723 0.4605 0.8155" euler="0 0 0">
       <geom name="ent21_box" type="box" pos="0 0 0" size="0.047 0.031 0.0155" rgba="0.98 0.7021 0.79 1"/>
       <geom name="ent21_ell" type="ellipsoid" pos="0 0 -50" size="0.047 0.031 0.0155" rgba="0.98 0.7021 0.79 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="0.62 0.05 1.282" euler="0 0 0">
-      <geom name="ent22_box" type="box" pos="0 0 0" size="0.159 0.0265 0.212" rgba="0.3717 0.6449 0.7978 1"/>
-      <geom name="ent22_ell" type="ellipsoid" pos="0 0 -50" size="0.159 0.0265 0.212" rgba="0.3717 0.6449 0.7978 1"/>
+    <body name="ent22" mocap="true" pos="2.3127 2.8502 0.942" euler="0 0 3.1416">
+      <geom name="ent22_box" type="box" pos="0 0 0" size="0.0545 0.038 0.022" rgba="0.98 0.7978 0.156 1"/>
+      <geom name="ent22_ell" type="ellipsoid" pos="0 0 -50" size="0.0545 0.038 0.022" rgba="0.98 0.7978 0.156 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="2.474 2.521 0.939" euler="0 0 3.1416">
-      <geom name="ent23_box" type="box" pos="0 0 0" size="0.0475 0.033 0.019" rgba="0.9126 0.7894 0.2711 1"/>
-      <geom name="ent23_ell" type="ellipsoid" pos="0 0 -50" size="0.0475 0.033 0.019" rgba="0.9126 0.7894 0.2711 1"/>
+    <body name="ent23" mocap="true" pos="0.2463 2.5567 0.374" euler="0 0 -1.5708">
+      <geom name="ent23_box" type="box" pos="0 0 -50" size="0.0745 0.0745 0.224" rgba="0.4394 0.2711 0.0399 1"/>
+      <geom name="ent23_ell" type="ellipsoid" pos="0 0 0" size="0.0745 0.0745 0.224" rgba="0.4394 0.2711 0.0399 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="0.15 0.7018 0.628" euler="0 0 -1.5708">
-      <geom name="ent24_box" type="box" pos="0 0 -50" size="0.0695 0.0695 0.208" rgba="0.4507 0.165 0.1758 1"/>
-      <geom name="ent24_ell" type="ellipsoid" pos="0 0 0" size="0.0695 0.0695 0.208" rgba="0.4507 0.165 0.1758 1"/>
+    <body name="ent24" mocap="true" pos="0.2463 2.1 0.1595" euler="0 0 -1.5708">
+      <geom name="ent24_box" type="box" pos="0 0 0" size="0.1175 0.1175 0.0095" rgba="0.515 0.3758 0.6511 1"/>
+      <geom name="ent24_ell" type="ellipsoid" pos="0 0 -50" size="0.1175 0.1175 0.0095" rgba="0.515 0.3758 0.6511 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="0.619 0.8982 0.4305" euler="0 0 -1.5708">
-      <geom name="ent25_box" type="box" pos="0 0 0" size="0.133 0.133 0.0105" rgba="0.4904 0.2628 0.537 1"/>
-      <geom name="ent25_ell" type="ellipsoid" pos="0 0 -50" size="0.133 0.133 0.0105" rgba="0.4904 0.2628 0.537 1"/>
+    <body name="ent25" mocap="true" pos="3.9117 2.4523 1.274" euler="0 0 1.5708">
+      <geom name="ent25_box" type="box" pos="0 0 -50" size="0.037 0.037 0.074" rgba="0.9128 0.837 0.7956 1"/>
+      <geom name="ent25_ell" type="ellipsoid" pos="0 0 0" size="0.037 0.037 0.074" rgba="0.9128 0.837 0.7956 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="3.88 2.15 1.274" euler="0 0 1.5708">
-      <geom name="ent26_box" type="box" pos="0 0 -50" size="0.037 0.037 0.074" rgba="0.9241 0.9537 0.737 1"/>
-      <geom name="ent26_ell" type="ellipsoid" pos="0 0 0" size="0.037 0.037 0.074" rgba="0.9241 0.9537 0.737 1"/>
+    <body name="ent26" mocap="true" pos="0.6742 0.7259 0.6375" euler="0 0 -1.5708">
+      <geom name="ent26_box" type="box" pos="0 0 -50" size="0.0725 0.0725 0.2175" rgba="0.5537 0.187 0.0229 1"/>
+      <geom name="ent26_ell" type="ellipsoid" pos="0 0 0" size="0.0725 0.0725 0.2175" rgba="0.5537 0.187 0.0229 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="0.15 0.8982 0.6235" euler="0 0 -1.5708">
-      <geom name="ent27_box" type="box" pos="0 0 -50" size="0.068 0.068 0.2035" rgba="0.4883 0.1469 0.1285 1"/>
-      <geom name="ent27_ell" type="ellipsoid" pos="0 0 0" size="0.068 0.068 0.2035" rgba="0.4883 0.1469 0.1285 1"/>
+    <body name="ent27" mocap="true" pos="0.2948 0.7259 0.435" euler="0 0 -1.5708">
+      <geom name="ent27_box" type="box" pos="0 0 0" size="0.0455 0.0305 0.015" rgba="0.8969 0.7285 0.7479 1"/>
+      <geom name="ent27_ell" type="ellipsoid" pos="0 0 -50" size="0.0455 0.0305 0.015" rgba="0.8969 0.7285 0.7479 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="0.12 2.665 0.164" euler="0 0 -1.5708">
-      <geom name="ent28_box" type="box" pos="0 0 0" size="0.042 0.028 0.014" rgba="0.9515 0.6671 0.8697 1"/>
-      <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.042 0.028 0.014" rgba="0.9515 0.6671 0.8697 1"/>
+    <body name="ent28" mocap="true" pos="0.2463 1.6433 0.16" euler="0 0 -1.5708">
+      <geom name="ent28_box" type="box" pos="0 0 0" size="0.125 0.125 0.01" rgba="0.5171 0.3697 0.6163 1"/>
+      <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.125 0.125 0.01" rgba="0.5171 0.3697 0.6163 1"/>
     </body>
-    <body name="ent29" mocap="true" pos="0.619 0.8 0.43" euler="0 0 -1.5708">
-      <geom name="ent29_box" type="box" pos="0 0 0" size="0.1275 0.1275 0.01" rgba="0.6293 0.2959 0.6143 1"/>
-      <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.1275 0.1275 0.01" rgba="0.6293 0.2959 0.6143 1"/>
+    <body name="ent29" mocap="true" pos="1.75 2.8502 0.969" euler="0 0 3.1416">
+      <geom name="ent29_box" type="box" pos="0 0 0" size="0.098 0.059 0.049" rgba="0.5959 0.7643 0.784 1"/>
+      <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.098 0.059 0.049" rgba="0.5959 0.7643 0.784 1"/>
     </body>
-    <body name="ent30" mocap="true" pos="2.474 2.88 0.966" euler="0 0 3.1416">
-      <geom name="ent30_box" type="box" pos="0 0 0" size="0.092 0.055 0.046" rgba="0.6361 0.7267 0.8682 1"/>
-      <geom name="ent30_ell" type="ellipsoid" pos="0 0 -50" size="0.092 0.055 0.046" rgba="0.6361 0.7267 0.8682 1"/>
+    <body name="ent30" mocap="true" pos="3.9117 1.8477 1.3305" euler="0 0 1.5708">
+      <geom name="ent30_box" type="box" pos="0 0 -50" size="0.042 0.042 0.1305" rgba="0.1767 0.5182 0.8932 1"/>
+      <geom name="ent30_ell" type="ellipsoid" pos="0 0 0" size="0.042 0.042 0.1305" rgba="0.1767 0.5182 0.8932 1"/>
     </body>
-    <body name="ent31" mocap="true" pos="3.767 2.4835 1.324" euler="0 0 1.5708">
-      <geom name="ent31_box" type="box" pos="0 0 -50" size="0.0395 0.0395 0.124" rgba="0.1588 0.5051 0.9592 1"/>
-      <geom name="ent31_ell" type="ellipsoid" pos="0 0 0" size="0.0395 0.0395 0.124" rgba="0.1588 0.5051 0.9592 1"/>
+    <body name="ent31" mocap="true" pos="0.4845 0.8741 0.502" euler="0 0 -1.5708">
+      <geom name="ent31_box" type="box" pos="0 0 -50" size="0.032 0.032 0.082" rgba="0.4051 0.7592 0.359 1"/>
+      <geom name="ent31_ell" type="ellipsoid" pos="0 0 0" size="0.032 0.032 0.082" rgba="0.4051 0.7592 0.359 1"/>
     </body>
-    <body name="ent32" mocap="true" pos="0.15 0.8 0.5055" euler="0 0 -1.5708">
-      <geom name="ent32_box" type="box" pos="0 0 -50" size="0.033 0.033 0.0855" rgba="0.3689 0.6286 0.3904 1"/>
-      <geom name="ent32_ell" type="ellipsoid" pos="0 0 0" size="0.033 0.033 0.0855" rgba="0.3689 0.6286 0.3904 1"/>
+    <body name="ent32" mocap="true" pos="0.4845 0.7259 0.6365" euler="0 0 -1.5708">
+      <geom name="ent32_box" type="box" pos="0 0 -50" size="0.072 0.072 0.2165" rgba="0.4286 0.1904 0.0733 1"/>
+      <geom name="ent32_ell" type="ellipsoid" pos="0 0 0" size="0.072 0.072 0.2165" rgba="0.4286 0.1904 0.0733 1"/>
     </body>
-    <body name="ent33" mocap="true" pos="0.12 2.1 0.3675" euler="0 0 -1.5708">
-      <geom name="ent33_box" type="box" pos="0 0 -50" size="0.0725 0.0725 0.2175" rgba="0.5619 0.1425 0.0733 1"/>
-      <geom name="ent33_ell" type="ellipsoid" pos="0 0 0" size="0.0725 0.0725 0.2175" rgba="0.5619 0.1425 0.0733 1"/>
+    <body name="ent33" mocap="true" pos="3.9117 2.15 1.3285" euler="0 0 1.5708">
+      <geom name="ent33_box" type="box" pos="0 0 -50" size="0.041 0.041 0.1285" rgba="0.1425 0.4733 0.8744 1"/>
+      <geom name="ent33_ell" type="ellipsoid" pos="0 0 0" size="0.041 0.041 0.1285" rgba="0.1425 0.4733 0.8744 1"/>
     </body>
-    <body name="ent34" mocap="true" pos="1.026 2.88 1.041" euler="0 0 3.1416">
-      <geom name="ent34_box" type="box" pos="0 0 -50" size="0.0385 0.0385 0.121" rgba="0.2125 0.4938 0.8859 1"/>
-      <geom name="ent34_ell" type="ellipsoid" pos="0 0 0" size="0.0385 0.0385 0.121" rgba="0.2125 0.4938 0.8859 1"/>
+    <body name="ent34" mocap="true" pos="3.7353 2.4523 1.2915" euler="0 0 1.5708">
+      <geom name="ent34_box" type="box" pos="0 0 -50" size="0.0355 0.0355 0.0915" rgba="0.3938 0.6859 0.3267 1"/>
+      <geom name="ent34_ell" type="ellipsoid" pos="0 0 0" size="0.0355 0.0355 0.0915" rgba="0.3938 0.6859 0.3267 1"/>
     </body>
-    <body name="ent35" mocap="true" pos="1.026 2.521 1.002" euler="0 0 3.1416">
-      <geom name="ent35_box" type="box" pos="0 0 -50" size="0.032 0.032 0.082" rgba="0.4684 0.6432 0.3573 1"/>
-      <geom name="ent35_ell" type="ellipsoid" pos="0 0 0" size="0.032 0.032 0.082" rgba="0.4684 0.6432 0.3573 1"/>
+    <body name="ent35" mocap="true" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent35_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent35_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
     </body>
     <body name="ent36" mocap="true" pos="0 0 -50" euler="0 0 0">
       <geom name="ent36_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
@@ -260,28 +260,27 @@
     <text name="lacma.ent10" data="Cabinet"/>
     <text name="lacma.ent13" data="Drawer"/>
     <text name="lacma.ent15" data="Faucet on=ent01 spot=3"/>
-    <text name="lacma.ent16" data="SoapBar on=ent01 spot=4"/>
-    <text name="lacma.ent17" data="Cloth on=ent00 spot=2"/>
-    <text name="lacma.ent18" data="ToiletPaper on=ent06 spot=0"/>
-    <text name="lacma.ent19" data="SprayBottle on=ent06 spot=1"/>
-    <text name="lacma.ent20" data="HandTowel on=ent05 spot=5"/>
-    <text name="lacma.ent21" data="SoapBar on=ent02 spot=0"/>
-    <text name="lacma.ent22" data="HandTowel on=ent05 spot=4"/>
-    <text name="lacma.ent23" data="DishSponge on=ent03 spot=1"/>
-    <text name="lacma.ent24" data="Plunger on=ent00 spot=5"/>
-    <text name="lacma.ent25" data="Cloth on=ent00 spot=1"/>
-    <text name="lacma.ent26" data="Candle on=ent06 spot=3"/>
-    <text name="lacma.ent27" data="Plunger on=ent00 spot=4"/>
-    <text name="lacma.ent28" data="SoapBar on=ent02 spot=4"/>
-    <text name="lacma.ent29" data="Cloth on=ent00 spot=0"/>
-    <text name="lacma.ent30" data="TissueBox on=ent03 spot=4"/>
-    <text name="lacma.ent31" data="SprayBottle on=ent06 spot=2"/>
-    <text name="lacma.ent32" data="SoapBottle on=ent00 spot=3"/>
-    <text name="lacma.ent33" data="Plunger on=ent02 spot=3"/>
-    <text name="lacma.ent34" data="SprayBottle on=ent03 spot=5"/>
-    <text name="lacma.ent35" data="SoapBottle on=ent03 spot=2"/>
+    <text name="lacma.ent16" data="SoapBar on=ent01 spot=2"/>
+    <text name="lacma.ent17" data="Cloth on=ent02 spot=1"/>
+    <text name="lacma.ent18" data="ToiletPaper on=ent03 spot=5"/>
+    <text name="lacma.ent19" data="SprayBottle on=ent06 spot=0"/>
+    <text name="lacma.ent20" data="HandTowel on=ent05 spot=1"/>
+    <text name="lacma.ent21" data="SoapBar on=ent01 spot=1"/>
+    <text name="lacma.ent22" data="DishSponge on=ent03 spot=4"/>
+    <text name="lacma.ent23" data="Plunger on=ent02 spot=4"/>
+    <text name="lacma.ent24" data="Cloth on=ent02 spot=3"/>
+    <text name="lacma.ent25" data="Candle on=ent06 spot=5"/>
+    <text name="lacma.ent26" data="Plunger on=ent00 spot=1"/>
+    <text name="lacma.ent27" data="SoapBar on=ent00 spot=5"/>
+    <text name="lacma.ent28" data="Cloth on=ent02 spot=5"/>
+    <text name="lacma.ent29" data="TissueBox on=ent03 spot=3"/>
+    <text name="lacma.ent30" data="SprayBottle on=ent06 spot=4"/>
+    <text name="lacma.ent31" data="SoapBottle on=ent00 spot=2"/>
+    <text name="lacma.ent32" data="Plunger on=ent00 spot=3"/>
+    <text name="lacma.ent33" data="SprayBottle on=ent06 spot=3"/>
+    <text name="lacma.ent34" data="SoapBottle on=ent06 spot=2"/>
   </custom>
   <keyframe>
-    <key name="start" qpos="1 2 0 0 0 0 0 0"/>
+    <key name="start" qpos="1.5 0.75 0 0 0 0 0 0"/>
   </keyframe>
 </mujoco>

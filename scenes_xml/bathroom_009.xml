@@ -30,35 +30,35 @@
       <geom name="agent_body" type="capsule" fromto="0 0 -0.15 0 0 0.95" size="0.12" group="2" rgba="0.2 0.6 0.9 1"/>
       <camera name="ego" pos="0 0 1.2" xyaxes="0 -1 0 0 0 1" fovy="60"/>
     </body>
-    <body name="ent00" pos="0.328 3.05 0" euler="0 0 -1.5708">
-      <geom name="ent00_v0" type="box" pos="0 0.1 0.21" size="0.1266 0.228 0.21" rgba="0.9141 0.933 0.98 1"/>
-      <geom name="ent00_v1" type="box" pos="0 -0.228 0.375" size="0.211 0.1 0.375" rgba="0.7313 0.7464 0.784 1"/>
-      <geom name="ent00_col" type="box" pos="0 0 0.375" size="0.211 0.328 0.375" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+    <body name="ent00" pos="1.05 3.1045 0" euler="0 0 3.1416">
+      <geom name="ent00_v0" type="box" pos="0 0.1 0.21" size="0.1524 0.2955 0.21" rgba="0.933 0.98 0.98 1"/>
+      <geom name="ent00_v1" type="box" pos="0 -0.2955 0.375" size="0.254 0.1 0.375" rgba="0.7464 0.784 0.784 1"/>
+      <geom name="ent00_col" type="box" pos="0 0 0.375" size="0.254 0.3955 0.375" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
-    <body name="ent01" pos="2.05 3.1485 0" euler="0 0 3.1416">
-      <geom name="ent01_v0" type="box" pos="0 0 0.4" size="0.5105 0.3515 0.4" rgba="0.7756 0.8052 0.9146 1"/>
-      <geom name="ent01_v1" type="box" pos="0 -0.2915 0.46" size="0.5105 0.06 0.46" rgba="0.6205 0.6441 0.7317 1"/>
-      <geom name="ent01_col" type="box" pos="0 0 0.46" size="0.5105 0.3515 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+    <body name="ent01" pos="1.8 0.329 0" euler="0 0 0">
+      <geom name="ent01_v0" type="box" pos="0 0 0.4" size="0.4775 0.329 0.4" rgba="0.8291 0.8527 0.9176 1"/>
+      <geom name="ent01_v1" type="box" pos="0 -0.269 0.46" size="0.4775 0.06 0.46" rgba="0.6633 0.6822 0.7341 1"/>
+      <geom name="ent01_col" type="box" pos="0 0 0.46" size="0.4775 0.329 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
-    <body name="ent02" pos="2.8655 1.95 0" euler="0 0 1.5708">
-      <geom name="ent02_v0" type="box" pos="0 0 0.075" size="0.7685 0.3845 0.075" rgba="0.8525 0.9223 0.98 1"/>
-      <geom name="ent02_v1" type="box" pos="0 -0.3345 0.275" size="0.7685 0.05 0.275" rgba="0.682 0.7378 0.784 1"/>
-      <geom name="ent02_col" type="box" pos="0 0 0.275" size="0.7685 0.3845 0.275" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+    <body name="ent02" pos="2.5 3.158 0" euler="0 0 3.1416">
+      <geom name="ent02_v0" type="box" pos="0 0 0.075" size="0.684 0.342 0.075" rgba="0.8945 0.9074 0.98 1"/>
+      <geom name="ent02_v1" type="box" pos="0 -0.292 0.275" size="0.684 0.05 0.275" rgba="0.7156 0.7259 0.784 1"/>
+      <geom name="ent02_col" type="box" pos="0 0 0.275" size="0.684 0.342 0.275" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
-    <body name="ent03" pos="2 0.272 0" euler="0 0 0">
-      <geom name="ent03_v0" type="box" pos="0 0 0.44" size="0.8745 0.272 0.44" rgba="0.7212 0.7211 0.7851 1"/>
-      <geom name="ent03_v1" type="box" pos="0 0 0.9" size="0.8745 0.272 0.02" rgba="0.577 0.5768 0.6281 1"/>
-      <geom name="ent03_col" type="box" pos="0 0 0.46" size="0.8745 0.272 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+    <body name="ent03" pos="0.3135 2.25 0" euler="0 0 -1.5708">
+      <geom name="ent03_v0" type="box" pos="0 0 0.44" size="1.1505 0.3135 0.44" rgba="0.8374 0.7355 0.7419 1"/>
+      <geom name="ent03_v1" type="box" pos="0 0 0.9" size="1.1505 0.3135 0.02" rgba="0.6699 0.5884 0.5935 1"/>
+      <geom name="ent03_col" type="box" pos="0 0 0.46" size="1.1505 0.3135 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
-    <body name="ent04" pos="0.194 1.55 0" euler="0 0 -1.5708">
-      <geom name="ent04_v0" type="box" pos="0 0 0.26" size="0.194 0.194 0.26" rgba="0.3504 0.2918 0.305 1"/>
-      <geom name="ent04_v1" type="box" pos="0 0 0.535" size="0.1746 0.1746 0.015" rgba="0.2803 0.2335 0.244 1"/>
-      <geom name="ent04_col" type="box" pos="0 0 0.275" size="0.194 0.194 0.275" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+    <body name="ent04" pos="1.55 3.32 0" euler="0 0 3.1416">
+      <geom name="ent04_v0" type="box" pos="0 0 0.26" size="0.18 0.18 0.26" rgba="0.2335 0.4184 0.3265 1"/>
+      <geom name="ent04_v1" type="box" pos="0 0 0.535" size="0.162 0.162 0.015" rgba="0.1868 0.3347 0.2612 1"/>
+      <geom name="ent04_col" type="box" pos="0 0 0.275" size="0.18 0.18 0.275" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
-    <body name="ent05" pos="3.182 0.55 0" euler="0 0 1.5708">
-      <geom name="ent05_v0" type="box" pos="0 -0.048 0.85" size="0.2265 0.02 0.25" rgba="0.7684 0.7265 0.7883 1"/>
-      <geom name="ent05_v1" type="box" pos="0 0 1.05" size="0.2265 0.068 0.02" rgba="0.6147 0.5812 0.6306 1"/>
-      <geom name="ent05_col" type="box" pos="0 0 0.55" size="0.2265 0.068 0.55" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+    <body name="ent05" pos="3.1825 1.4 0" euler="0 0 1.5708">
+      <geom name="ent05_v0" type="box" pos="0 -0.0475 0.85" size="0.2255 0.02 0.25" rgba="0.6668 0.6533 0.799 1"/>
+      <geom name="ent05_v1" type="box" pos="0 0 1.05" size="0.2255 0.0675 0.02" rgba="0.5334 0.5226 0.6392 1"/>
+      <geom name="ent05_col" type="box" pos="0 0 0.55" size="0.2255 0.0675 0.55" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
     <body name="ent06" pos="0 0 -50" euler="0 0 0">
       <geom name="ent06_v0" type="box" pos="0 0 0.13" size="0.15 0.15 0.13" rgba="0.5 0.5 0.5 1"/>
@@ -116,17 +116,17 @@
         <geom name="ent12_door" type="box" pos="0.15 0.015 0.15" size="0.15 0.015 0.15" rgba="0.425 0.425 0.425 1"/>
       </body>
     </body>
-    <body name="ent13" pos="0.2205 0.85 0" euler="0 0 -1.5708">
-      <geom name="ent13_back" type="box" pos="0 -0.2055 0.35" size="0.2425 0.015 0.35" rgba="0.5163 0.4457 0.2694 1"/>
-      <geom name="ent13_left" type="box" pos="-0.2275 0 0.35" size="0.015 0.2205 0.35" rgba="0.5163 0.4457 0.2694 1"/>
-      <geom name="ent13_right" type="box" pos="0.2275 0 0.35" size="0.015 0.2205 0.35" rgba="0.5163 0.4457 0.2694 1"/>
-      <geom name="ent13_top" type="box" pos="0 0 0.685" size="0.2125 0.1905 0.015" rgba="0.5163 0.4457 0.2694 1"/>
-      <geom name="ent13_bottom" type="box" pos="0 0 0.015" size="0.2125 0.1905 0.015" rgba="0.5163 0.4457 0.2694 1"/>
+    <body name="ent13" pos="3.0295 2.2 0" euler="0 0 1.5708">
+      <geom name="ent13_back" type="box" pos="0 -0.2055 0.35" size="0.2425 0.015 0.35" rgba="0.5194 0.3865 0.2854 1"/>
+      <geom name="ent13_left" type="box" pos="-0.2275 0 0.35" size="0.015 0.2205 0.35" rgba="0.5194 0.3865 0.2854 1"/>
+      <geom name="ent13_right" type="box" pos="0.2275 0 0.35" size="0.015 0.2205 0.35" rgba="0.5194 0.3865 0.2854 1"/>
+      <geom name="ent13_top" type="box" pos="0 0 0.685" size="0.2125 0.1905 0.015" rgba="0.5194 0.3865 0.2854 1"/>
+      <geom name="ent13_bottom" type="box" pos="0 0 0.015" size="0.2125 0.1905 0.015" rgba="0.5194 0.3865 0.2854 1"/>
       <geom name="ent13_col" type="box" pos="0 0 0.35" size="0.2425 0.2205 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent13_door" pos="0 0 0">
         <joint name="ent13_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent13_front" type="box" pos="0 0.2355 0.35" size="0.2425 0.015 0.35" rgba="0.4389 0.3789 0.229 1"/>
-        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.1825 0.1905 0.015" rgba="0.3614 0.312 0.1886 1"/>
+        <geom name="ent13_front" type="box" pos="0 0.2355 0.35" size="0.2425 0.015 0.35" rgba="0.4415 0.3285 0.2426 1"/>
+        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.1825 0.1905 0.015" rgba="0.3636 0.2705 0.1998 1"/>
       </body>
     </body>
     <body name="ent14" pos="0 0 -50" euler="0 0 0">
@@ -142,81 +142,81 @@
         <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.09 0.12 0.015" rgba="0.35 0.35 0.35 1"/>
       </body>
     </body>
-    <body name="ent15" mocap="true" pos="2.4405 2.917 0.965" euler="0 0 3.1416">
-      <geom name="ent15_box" type="box" pos="0 0 0" size="0.044 0.11 0.165" rgba="0.7616 0.8067 0.7937 1"/>
-      <geom name="ent15_ell" type="ellipsoid" pos="0 0 -50" size="0.044 0.11 0.165" rgba="0.7616 0.8067 0.7937 1"/>
+    <body name="ent15" mocap="true" pos="2.1183 0.5235 0.936" euler="0 0 0">
+      <geom name="ent15_box" type="box" pos="0 0 0" size="0.036 0.0905 0.136" rgba="0.8296 0.762 0.7266 1"/>
+      <geom name="ent15_ell" type="ellipsoid" pos="0 0 -50" size="0.036 0.0905 0.136" rgba="0.8296 0.762 0.7266 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="3.13 2.5985 0.1645" euler="0 0 1.5708">
-      <geom name="ent16_box" type="box" pos="0 0 0" size="0.044 0.029 0.0145" rgba="0.9033 0.779 0.861 1"/>
-      <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.044 0.029 0.0145" rgba="0.9033 0.779 0.861 1"/>
+    <body name="ent16" mocap="true" pos="0.3135 1.2912 0.935" euler="0 0 -1.5708">
+      <geom name="ent16_box" type="box" pos="0 0 0" size="0.045 0.03 0.015" rgba="0.9568 0.7613 0.7494 1"/>
+      <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.045 0.03 0.015" rgba="0.9568 0.7613 0.7494 1"/>
     </body>
-    <body name="ent17" mocap="true" pos="0.15 3.1266 0.429" euler="0 0 -1.5708">
-      <geom name="ent17_box" type="box" pos="0 0 0" size="0.113 0.113 0.009" rgba="0.5704 0.2961 0.6075 1"/>
-      <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.113 0.113 0.009" rgba="0.5704 0.2961 0.6075 1"/>
+    <body name="ent17" mocap="true" pos="0.3135 2.4418 0.93" euler="0 0 -1.5708">
+      <geom name="ent17_box" type="box" pos="0 0 0" size="0.1275 0.1275 0.01" rgba="0.5959 0.3327 0.5761 1"/>
+      <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.1275 0.1275 0.01" rgba="0.5959 0.3327 0.5761 1"/>
     </body>
-    <body name="ent18" mocap="true" pos="2.7545 0.424 0.977" euler="0 0 0">
-      <geom name="ent18_box" type="box" pos="0 0 -50" size="0.057 0.057 0.057" rgba="0.9624 0.98 0.8948 1"/>
-      <geom name="ent18_ell" type="ellipsoid" pos="0 0 0" size="0.057 0.057 0.057" rgba="0.9624 0.98 0.8948 1"/>
+    <body name="ent18" mocap="true" pos="0.9738 2.8075 0.474" euler="0 0 3.1416">
+      <geom name="ent18_box" type="box" pos="0 0 -50" size="0.054 0.054 0.054" rgba="0.8945 0.9445 0.9212 1"/>
+      <geom name="ent18_ell" type="ellipsoid" pos="0 0 0" size="0.054 0.054 0.054" rgba="0.8945 0.9445 0.9212 1"/>
     </body>
-    <body name="ent19" mocap="true" pos="0.15 3.05 0.5565" euler="0 0 -1.5708">
-      <geom name="ent19_box" type="box" pos="0 0 -50" size="0.0435 0.0435 0.1365" rgba="0.2796 0.512 0.8266 1"/>
-      <geom name="ent19_ell" type="ellipsoid" pos="0 0 0" size="0.0435 0.0435 0.1365" rgba="0.2796 0.512 0.8266 1"/>
+    <body name="ent19" mocap="true" pos="0.9738 3.0045 0.5565" euler="0 0 3.1416">
+      <geom name="ent19_box" type="box" pos="0 0 -50" size="0.0435 0.0435 0.1365" rgba="0.2106 0.4414 0.8865 1"/>
+      <geom name="ent19_ell" type="ellipsoid" pos="0 0 0" size="0.0435 0.0435 0.1365" rgba="0.2106 0.4414 0.8865 1"/>
     </body>
-    <body name="ent20" mocap="true" pos="3.2 0.3735 1.27" euler="0 0 1.5708">
-      <geom name="ent20_box" type="box" pos="0 0 0" size="0.15 0.025 0.2" rgba="0.3613 0.5494 0.8676 1"/>
-      <geom name="ent20_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.025 0.2" rgba="0.3613 0.5494 0.8676 1"/>
+    <body name="ent20" mocap="true" pos="3.1825 1.3624 1.2515" euler="0 0 1.5708">
+      <geom name="ent20_box" type="box" pos="0 0 0" size="0.136 0.0225 0.1815" rgba="0.3075 0.5216 0.8059 1"/>
+      <geom name="ent20_ell" type="ellipsoid" pos="0 0 -50" size="0.136 0.0225 0.1815" rgba="0.3075 0.5216 0.8059 1"/>
     </body>
-    <body name="ent21" mocap="true" pos="2 0.12 0.967" euler="0 0 0">
-      <geom name="ent21_box" type="box" pos="0 0 0" size="0.094 0.0565 0.047" rgba="0.6459 0.7827 0.8261 1"/>
-      <geom name="ent21_ell" type="ellipsoid" pos="0 0 -50" size="0.094 0.0565 0.047" rgba="0.6459 0.7827 0.8261 1"/>
+    <body name="ent21" mocap="true" pos="2.1183 0.2545 0.82" euler="0 0 0">
+      <geom name="ent21_box" type="box" pos="0 0 0" size="0.05 0.035 0.02" rgba="0.8841 0.807 0.2653 1"/>
+      <geom name="ent21_ell" type="ellipsoid" pos="0 0 -50" size="0.05 0.035 0.02" rgba="0.8841 0.807 0.2653 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="0.506 3.1266 0.43" euler="0 0 -1.5708">
-      <geom name="ent22_box" type="box" pos="0 0 0" size="0.123 0.123 0.01" rgba="0.5245 0.2512 0.6742 1"/>
-      <geom name="ent22_ell" type="ellipsoid" pos="0 0 -50" size="0.123 0.123 0.01" rgba="0.5245 0.2512 0.6742 1"/>
+    <body name="ent22" mocap="true" pos="0.3135 1.6747 0.93" euler="0 0 -1.5708">
+      <geom name="ent22_box" type="box" pos="0 0 0" size="0.123 0.123 0.01" rgba="0.5673 0.3243 0.5613 1"/>
+      <geom name="ent22_ell" type="ellipsoid" pos="0 0 -50" size="0.123 0.123 0.01" rgba="0.5673 0.3243 0.5613 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="3.164 0.55 1.262" euler="0 0 1.5708">
-      <geom name="ent23_box" type="box" pos="0 0 0" size="0.144 0.024 0.192" rgba="0.3106 0.5414 0.8365 1"/>
-      <geom name="ent23_ell" type="ellipsoid" pos="0 0 -50" size="0.144 0.024 0.192" rgba="0.3106 0.5414 0.8365 1"/>
+    <body name="ent23" mocap="true" pos="2.956 3.254 0.3895" euler="0 0 3.1416">
+      <geom name="ent23_box" type="box" pos="0 0 -50" size="0.08 0.08 0.2395" rgba="0.4224 0.1867 0.1185 1"/>
+      <geom name="ent23_ell" type="ellipsoid" pos="0 0 0" size="0.08 0.08 0.2395" rgba="0.4224 0.1867 0.1185 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="0.15 2.9734 0.47" euler="0 0 -1.5708">
-      <geom name="ent24_box" type="box" pos="0 0 -50" size="0.05 0.05 0.05" rgba="0.8916 0.9259 0.9739 1"/>
-      <geom name="ent24_ell" type="ellipsoid" pos="0 0 0" size="0.05 0.05 0.05" rgba="0.8916 0.9259 0.9739 1"/>
+    <body name="ent24" mocap="true" pos="2.044 3.254 0.16" euler="0 0 3.1416">
+      <geom name="ent24_box" type="box" pos="0 0 0" size="0.125 0.125 0.01" rgba="0.4952 0.3701 0.646 1"/>
+      <geom name="ent24_ell" type="ellipsoid" pos="0 0 -50" size="0.125 0.125 0.01" rgba="0.4952 0.3701 0.646 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="1.6595 3.38 0.8215" euler="0 0 3.1416">
-      <geom name="ent25_box" type="box" pos="0 0 0" size="0.0535 0.0375 0.0215" rgba="0.8841 0.807 0.2653 1"/>
-      <geom name="ent25_ell" type="ellipsoid" pos="0 0 -50" size="0.0535 0.0375 0.0215" rgba="0.8841 0.807 0.2653 1"/>
+    <body name="ent25" mocap="true" pos="0.3135 2.0582 0.9305" euler="0 0 -1.5708">
+      <geom name="ent25_box" type="box" pos="0 0 0" size="0.1315 0.1315 0.0105" rgba="0.5945 0.3254 0.529 1"/>
+      <geom name="ent25_ell" type="ellipsoid" pos="0 0 -50" size="0.1315 0.1315 0.0105" rgba="0.5945 0.3254 0.529 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="0.506 3.05 0.43" euler="0 0 -1.5708">
-      <geom name="ent26_box" type="box" pos="0 0 0" size="0.123 0.123 0.01" rgba="0.5743 0.2613 0.5604 1"/>
-      <geom name="ent26_ell" type="ellipsoid" pos="0 0 -50" size="0.123 0.123 0.01" rgba="0.5743 0.2613 0.5604 1"/>
+    <body name="ent26" mocap="true" pos="0.9738 3.2015 0.5335" euler="0 0 3.1416">
+      <geom name="ent26_box" type="box" pos="0 0 -50" size="0.0365 0.0365 0.1135" rgba="0.1524 0.5457 0.9429 1"/>
+      <geom name="ent26_ell" type="ellipsoid" pos="0 0 0" size="0.0365 0.0365 0.1135" rgba="0.1524 0.5457 0.9429 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="2.601 2.5985 0.3895" euler="0 0 1.5708">
-      <geom name="ent27_box" type="box" pos="0 0 -50" size="0.08 0.08 0.2395" rgba="0.5134 0.1224 0.0867 1"/>
-      <geom name="ent27_ell" type="ellipsoid" pos="0 0 0" size="0.08 0.08 0.2395" rgba="0.5134 0.1224 0.0867 1"/>
+    <body name="ent27" mocap="true" pos="0.3135 2.8253 0.9785" euler="0 0 -1.5708">
+      <geom name="ent27_box" type="box" pos="0 0 -50" size="0.0585 0.0585 0.0585" rgba="0.9515 0.9109 0.9739 1"/>
+      <geom name="ent27_ell" type="ellipsoid" pos="0 0 0" size="0.0585 0.0585 0.0585" rgba="0.9515 0.9109 0.9739 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="2.4405 3.38 0.8205" euler="0 0 3.1416">
-      <geom name="ent28_box" type="box" pos="0 0 0" size="0.051 0.036 0.0205" rgba="0.8952 0.9201 0.246 1"/>
-      <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.051 0.036 0.0205" rgba="0.8952 0.9201 0.246 1"/>
+    <body name="ent28" mocap="true" pos="1.1262 3.2015 0.476" euler="0 0 3.1416">
+      <geom name="ent28_box" type="box" pos="0 0 -50" size="0.056 0.056 0.056" rgba="0.964 0.948 0.98 1"/>
+      <geom name="ent28_ell" type="ellipsoid" pos="0 0 0" size="0.056 0.056 0.056" rgba="0.964 0.948 0.98 1"/>
     </body>
-    <body name="ent29" mocap="true" pos="2 0.424 0.941" euler="0 0 0">
-      <geom name="ent29_box" type="box" pos="0 0 0" size="0.0525 0.037 0.021" rgba="0.9742 0.8945 0.2254 1"/>
-      <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.0525 0.037 0.021" rgba="0.9742 0.8945 0.2254 1"/>
+    <body name="ent29" mocap="true" pos="1.1262 2.8075 0.5135" euler="0 0 3.1416">
+      <geom name="ent29_box" type="box" pos="0 0 -50" size="0.0365 0.0365 0.0935" rgba="0.3504 0.6532 0.3552 1"/>
+      <geom name="ent29_ell" type="ellipsoid" pos="0 0 0" size="0.0365 0.0365 0.0935" rgba="0.3504 0.6532 0.3552 1"/>
     </body>
-    <body name="ent30" mocap="true" pos="3.13 1.95 0.355" euler="0 0 1.5708">
-      <geom name="ent30_box" type="box" pos="0 0 -50" size="0.0685 0.0685 0.205" rgba="0.4257 0.1524 0.1457 1"/>
-      <geom name="ent30_ell" type="ellipsoid" pos="0 0 0" size="0.0685 0.0685 0.205" rgba="0.4257 0.1524 0.1457 1"/>
+    <body name="ent30" mocap="true" pos="1.1262 3.0045 0.5785" euler="0 0 3.1416">
+      <geom name="ent30_box" type="box" pos="0 0 0" size="0.0635 0.0635 0.1585" rgba="0.2221 0.6347 0.2897 1"/>
+      <geom name="ent30_ell" type="ellipsoid" pos="0 0 -50" size="0.0635 0.0635 0.1585" rgba="0.2221 0.6347 0.2897 1"/>
     </body>
-    <body name="ent31" mocap="true" pos="0.506 2.9734 0.578" euler="0 0 -1.5708">
-      <geom name="ent31_box" type="box" pos="0 0 0" size="0.063 0.063 0.158" rgba="0.2513 0.6035 0.2815 1"/>
-      <geom name="ent31_ell" type="ellipsoid" pos="0 0 -50" size="0.063 0.063 0.158" rgba="0.2513 0.6035 0.2815 1"/>
+    <body name="ent31" mocap="true" pos="0.3135 3.2088 1.0135" euler="0 0 -1.5708">
+      <geom name="ent31_box" type="box" pos="0 0 -50" size="0.0365 0.0365 0.0935" rgba="0.3656 0.7046 0.469 1"/>
+      <geom name="ent31_ell" type="ellipsoid" pos="0 0 0" size="0.0365 0.0365 0.0935" rgba="0.3656 0.7046 0.469 1"/>
     </body>
-    <body name="ent32" mocap="true" pos="1.2455 0.424 1.036" euler="0 0 0">
-      <geom name="ent32_box" type="box" pos="0 0 -50" size="0.037 0.037 0.116" rgba="0.2138 0.494 0.878 1"/>
-      <geom name="ent32_ell" type="ellipsoid" pos="0 0 0" size="0.037 0.037 0.116" rgba="0.2138 0.494 0.878 1"/>
+    <body name="ent32" mocap="true" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent32_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent32_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
     </body>
-    <body name="ent33" mocap="true" pos="2.601 1.3015 0.3855" euler="0 0 1.5708">
-      <geom name="ent33_box" type="box" pos="0 0 -50" size="0.0785 0.0785 0.2355" rgba="0.5314 0.1708 0.0504 1"/>
-      <geom name="ent33_ell" type="ellipsoid" pos="0 0 0" size="0.0785 0.0785 0.2355" rgba="0.5314 0.1708 0.0504 1"/>
+    <body name="ent33" mocap="true" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent33_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent33_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
     </body>
     <body name="ent34" mocap="true" pos="0 0 -50" euler="0 0 0">
       <geom name="ent34_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
@@ -258,27 +258,25 @@
     <text name="lacma.ent05" data="HandTowelHolder"/>
     <text name="lacma.ent10" data="Cabinet"/>
     <text name="lacma.ent13" data="Drawer"/>
-    <text name="lacma.ent15" data="Faucet on=ent01 spot=1"/>
-    <text name="lacma.ent16" data="SoapBar on=ent02 spot=5"/>
-    <text name="lacma.ent17" data="Cloth on=ent00 spot=4"/>
-    <text name="lacma.ent18" data="ToiletPaper on=ent03 spot=2"/>
+    <text name="lacma.ent15" data="Faucet on=ent01 spot=2"/>
+    <text name="lacma.ent16" data="SoapBar on=ent03 spot=5"/>
+    <text name="lacma.ent17" data="Cloth on=ent03 spot=0"/>
+    <text name="lacma.ent18" data="ToiletPaper on=ent00 spot=1"/>
     <text name="lacma.ent19" data="SprayBottle on=ent00 spot=3"/>
-    <text name="lacma.ent20" data="HandTowel on=ent05 spot=4"/>
-    <text name="lacma.ent21" data="TissueBox on=ent03 spot=3"/>
-    <text name="lacma.ent22" data="Cloth on=ent00 spot=1"/>
-    <text name="lacma.ent23" data="HandTowel on=ent05 spot=0"/>
-    <text name="lacma.ent24" data="ToiletPaper on=ent00 spot=5"/>
-    <text name="lacma.ent25" data="DishSponge on=ent01 spot=5"/>
-    <text name="lacma.ent26" data="Cloth on=ent00 spot=0"/>
-    <text name="lacma.ent27" data="Plunger on=ent02 spot=2"/>
-    <text name="lacma.ent28" data="DishSponge on=ent01 spot=4"/>
-    <text name="lacma.ent29" data="DishSponge on=ent03 spot=0"/>
-    <text name="lacma.ent30" data="Plunger on=ent02 spot=3"/>
-    <text name="lacma.ent31" data="ScrubBrush on=ent00 spot=2"/>
-    <text name="lacma.ent32" data="SprayBottle on=ent03 spot=1"/>
-    <text name="lacma.ent33" data="Plunger on=ent02 spot=1"/>
+    <text name="lacma.ent20" data="HandTowel on=ent05 spot=0"/>
+    <text name="lacma.ent21" data="DishSponge on=ent01 spot=5"/>
+    <text name="lacma.ent22" data="Cloth on=ent03 spot=3"/>
+    <text name="lacma.ent23" data="Plunger on=ent02 spot=4"/>
+    <text name="lacma.ent24" data="Cloth on=ent02 spot=5"/>
+    <text name="lacma.ent25" data="Cloth on=ent03 spot=1"/>
+    <text name="lacma.ent26" data="SprayBottle on=ent00 spot=5"/>
+    <text name="lacma.ent27" data="ToiletPaper on=ent03 spot=2"/>
+    <text name="lacma.ent28" data="ToiletPaper on=ent00 spot=4"/>
+    <text name="lacma.ent29" data="SoapBottle on=ent00 spot=0"/>
+    <text name="lacma.ent30" data="ScrubBrush on=ent00 spot=2"/>
+    <text name="lacma.ent31" data="SoapBottle on=ent03 spot=4"/>
   </custom>
   <keyframe>
-    <key name="start" qpos="1 2 0 0 0 0 0 0"/>
+    <key name="start" qpos="2.25 2.5 3.1416 0 0 0 0 0"/>
   </keyframe>
 </mujoco>

@@ -142,77 +142,77 @@
         <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.09 0.12 0.015" rgba="0.35 0.35 0.35 1"/>
       </body>
     </body>
-    <body name="ent15" mocap="true" pos="0.886 2.311 0.944" euler="0 0 3.1416">
+    <body name="ent15" mocap="true" pos="0.8707 2.3007 0.944" euler="0 0 3.1416">
       <geom name="ent15_box" type="box" pos="0 0 0" size="0.0385 0.096 0.144" rgba="0.7002 0.7639 0.7825 1"/>
       <geom name="ent15_ell" type="ellipsoid" pos="0 0 -50" size="0.0385 0.096 0.144" rgba="0.7002 0.7639 0.7825 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="0.314 2.311 0.8135" euler="0 0 3.1416">
+    <body name="ent16" mocap="true" pos="0.6 2.3007 0.8135" euler="0 0 3.1416">
       <geom name="ent16_box" type="box" pos="0 0 0" size="0.041 0.0275 0.0135" rgba="0.9263 0.744 0.78 1"/>
       <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.041 0.0275 0.0135" rgba="0.9263 0.744 0.78 1"/>
     </body>
-    <body name="ent17" mocap="true" pos="1.645 0.605 0.161" euler="0 0 0">
+    <body name="ent17" mocap="true" pos="2.25 0.2562 0.161" euler="0 0 0">
       <geom name="ent17_box" type="box" pos="0 0 0" size="0.1355 0.1355 0.011" rgba="0.6075 0.3598 0.5776 1"/>
       <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.1355 0.1355 0.011" rgba="0.6075 0.3598 0.5776 1"/>
     </body>
-    <body name="ent18" mocap="true" pos="3.3975 2.507 1.2505" euler="0 0 3.1416">
+    <body name="ent18" mocap="true" pos="3.3617 2.4777 1.2505" euler="0 0 3.1416">
       <geom name="ent18_box" type="box" pos="0 0 -50" size="0.0505 0.0505 0.0505" rgba="0.98 0.98 0.8985 1"/>
       <geom name="ent18_ell" type="ellipsoid" pos="0 0 0" size="0.0505 0.0505 0.0505" rgba="0.98 0.98 0.8985 1"/>
     </body>
-    <body name="ent19" mocap="true" pos="2.7025 2.507 1.333" euler="0 0 3.1416">
+    <body name="ent19" mocap="true" pos="2.7383 2.4777 1.333" euler="0 0 3.1416">
       <geom name="ent19_box" type="box" pos="0 0 -50" size="0.0425 0.0425 0.133" rgba="0.2246 0.4438 0.8757 1"/>
       <geom name="ent19_ell" type="ellipsoid" pos="0 0 0" size="0.0425 0.0425 0.133" rgba="0.2246 0.4438 0.8757 1"/>
     </body>
-    <body name="ent20" mocap="true" pos="0.3175 0.06 1.2705" euler="0 0 0">
+    <body name="ent20" mocap="true" pos="0.4196 0.055 1.2705" euler="0 0 0">
       <geom name="ent20_box" type="box" pos="0 0 0" size="0.1505 0.025 0.2005" rgba="0.3731 0.5226 0.8714 1"/>
       <geom name="ent20_ell" type="ellipsoid" pos="0 0 -50" size="0.1505 0.025 0.2005" rgba="0.3731 0.5226 0.8714 1"/>
     </body>
-    <body name="ent21" mocap="true" pos="2.1 2.289 0.4295" euler="0 0 3.1416">
+    <body name="ent21" mocap="true" pos="2.25 0.5687 0.1595" euler="0 0 0">
       <geom name="ent21_box" type="box" pos="0 0 0" size="0.118 0.118 0.0095" rgba="0.5057 0.3067 0.5813 1"/>
       <geom name="ent21_ell" type="ellipsoid" pos="0 0 -50" size="0.118 0.118 0.0095" rgba="0.5057 0.3067 0.5813 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="2.855 0.12 0.215" euler="0 0 0">
+    <body name="ent22" mocap="true" pos="3.3345 0.9 0.985" euler="0 0 1.5708">
       <geom name="ent22_box" type="box" pos="0 0 -50" size="0.0325 0.0325 0.065" rgba="0.98 0.8381 0.8048 1"/>
       <geom name="ent22_ell" type="ellipsoid" pos="0 0 0" size="0.0325 0.0325 0.065" rgba="0.98 0.8381 0.8048 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="0.3175 0.05 1.2795" euler="0 0 0">
-      <geom name="ent23_box" type="box" pos="0 0 0" size="0.157 0.026 0.2095" rgba="0.2325 0.5352 0.7718 1"/>
-      <geom name="ent23_ell" type="ellipsoid" pos="0 0 -50" size="0.157 0.026 0.2095" rgba="0.2325 0.5352 0.7718 1"/>
+    <body name="ent23" mocap="true" pos="3.6115 0.3703 0.9305" euler="0 0 1.5708">
+      <geom name="ent23_box" type="box" pos="0 0 0" size="0.1315 0.1315 0.0105" rgba="0.4852 0.2218 0.6558 1"/>
+      <geom name="ent23_ell" type="ellipsoid" pos="0 0 -50" size="0.1315 0.1315 0.0105" rgba="0.4852 0.2218 0.6558 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="3.63 1.5745 0.9305" euler="0 0 1.5708">
-      <geom name="ent24_box" type="box" pos="0 0 0" size="0.1335 0.1335 0.0105" rgba="0.6287 0.3605 0.5698 1"/>
-      <geom name="ent24_ell" type="ellipsoid" pos="0 0 -50" size="0.1335 0.1335 0.0105" rgba="0.6287 0.3605 0.5698 1"/>
+    <body name="ent24" mocap="true" pos="3.3345 0.3703 0.975" euler="0 0 1.5708">
+      <geom name="ent24_box" type="box" pos="0 0 0" size="0.11 0.066 0.055" rgba="0.6605 0.7198 0.9177 1"/>
+      <geom name="ent24_ell" type="ellipsoid" pos="0 0 -50" size="0.11 0.066 0.055" rgba="0.6605 0.7198 0.9177 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="3.63 0.9 0.974" euler="0 0 1.5708">
-      <geom name="ent25_box" type="box" pos="0 0 0" size="0.1085 0.065 0.054" rgba="0.5909 0.741 0.8979 1"/>
-      <geom name="ent25_ell" type="ellipsoid" pos="0 0 -50" size="0.1085 0.065 0.054" rgba="0.5909 0.741 0.8979 1"/>
+    <body name="ent25" mocap="true" pos="2.7333 0.2562 0.3725" euler="0 0 0">
+      <geom name="ent25_box" type="box" pos="0 0 -50" size="0.074 0.074 0.2225" rgba="0.5479 0.1744 0.0793 1"/>
+      <geom name="ent25_ell" type="ellipsoid" pos="0 0 0" size="0.074 0.074 0.2225" rgba="0.5479 0.1744 0.0793 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="0.5825 0.05 1.2635" euler="0 0 0">
-      <geom name="ent26_box" type="box" pos="0 0 0" size="0.145 0.024 0.1935" rgba="0.2793 0.6162 0.8952 1"/>
-      <geom name="ent26_ell" type="ellipsoid" pos="0 0 -50" size="0.145 0.024 0.1935" rgba="0.2793 0.6162 0.8952 1"/>
+    <body name="ent26" mocap="true" pos="2.0411 2.4815 0.552" euler="0 0 3.1416">
+      <geom name="ent26_box" type="box" pos="0 0 -50" size="0.0425 0.0425 0.132" rgba="0.2575 0.5526 0.8314 1"/>
+      <geom name="ent26_ell" type="ellipsoid" pos="0 0 0" size="0.0425 0.0425 0.132" rgba="0.2575 0.5526 0.8314 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="2.0321 2.289 0.661" euler="0 0 3.1416">
-      <geom name="ent27_box" type="box" pos="0 0 -50" size="0.0805 0.0805 0.241" rgba="0.4314 0.1622 0.036 1"/>
-      <geom name="ent27_ell" type="ellipsoid" pos="0 0 0" size="0.0805 0.0805 0.241" rgba="0.4314 0.1622 0.036 1"/>
+    <body name="ent27" mocap="true" pos="0.3293 2.5203 0.819" euler="0 0 3.1416">
+      <geom name="ent27_box" type="box" pos="0 0 0" size="0.0475 0.0335 0.019" rgba="0.9363 0.8324 0.2123 1"/>
+      <geom name="ent27_ell" type="ellipsoid" pos="0 0 -50" size="0.0475 0.0335 0.019" rgba="0.9363 0.8324 0.2123 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="0.45 0.05 1.2665" euler="0 0 0">
-      <geom name="ent28_box" type="box" pos="0 0 0" size="0.1475 0.0245 0.1965" rgba="0.2824 0.6123 0.8698 1"/>
-      <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.1475 0.0245 0.1965" rgba="0.2824 0.6123 0.8698 1"/>
+    <body name="ent28" mocap="true" pos="3.3345 1.4297 1.0735" euler="0 0 1.5708">
+      <geom name="ent28_box" type="box" pos="0 0 0" size="0.0615 0.0615 0.1535" rgba="0.126 0.5788 0.2985 1"/>
+      <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.0615 0.0615 0.1535" rgba="0.126 0.5788 0.2985 1"/>
     </body>
-    <body name="ent29" mocap="true" pos="2.0321 2.6 0.5335" euler="0 0 3.1416">
-      <geom name="ent29_box" type="box" pos="0 0 -50" size="0.0365 0.0365 0.1135" rgba="0.1985 0.4406 0.8427 1"/>
-      <geom name="ent29_ell" type="ellipsoid" pos="0 0 0" size="0.0365 0.0365 0.1135" rgba="0.1985 0.4406 0.8427 1"/>
+    <body name="ent29" mocap="true" pos="3.6115 0.9 0.9295" euler="0 0 1.5708">
+      <geom name="ent29_box" type="box" pos="0 0 0" size="0.1155 0.1155 0.0095" rgba="0.6122 0.353 0.6677 1"/>
+      <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.1155 0.1155 0.0095" rgba="0.6122 0.353 0.6677 1"/>
     </body>
-    <body name="ent30" mocap="true" pos="0.886 2.63 0.8215" euler="0 0 3.1416">
-      <geom name="ent30_box" type="box" pos="0 0 0" size="0.054 0.0375 0.0215" rgba="0.98 0.9177 0.1966 1"/>
-      <geom name="ent30_ell" type="ellipsoid" pos="0 0 -50" size="0.054 0.0375 0.0215" rgba="0.98 0.9177 0.1966 1"/>
+    <body name="ent30" mocap="true" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent30_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent30_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
     </body>
-    <body name="ent31" mocap="true" pos="3.316 0.9 1.07" euler="0 0 1.5708">
-      <geom name="ent31_box" type="box" pos="0 0 0" size="0.06 0.06 0.15" rgba="0.2447 0.5413 0.2634 1"/>
-      <geom name="ent31_ell" type="ellipsoid" pos="0 0 -50" size="0.06 0.06 0.15" rgba="0.2447 0.5413 0.2634 1"/>
+    <body name="ent31" mocap="true" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent31_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent31_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
     </body>
-    <body name="ent32" mocap="true" pos="3.3975 2.63 1.2095" euler="0 0 3.1416">
-      <geom name="ent32_box" type="box" pos="0 0 0" size="0.1175 0.1175 0.0095" rgba="0.5375 0.3499 0.662 1"/>
-      <geom name="ent32_ell" type="ellipsoid" pos="0 0 -50" size="0.1175 0.1175 0.0095" rgba="0.5375 0.3499 0.662 1"/>
+    <body name="ent32" mocap="true" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent32_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent32_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
     </body>
     <body name="ent33" mocap="true" pos="0 0 -50" euler="0 0 0">
       <geom name="ent33_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
@@ -260,25 +260,22 @@
     <text name="lacma.ent10" data="Cabinet"/>
     <text name="lacma.ent13" data="Drawer"/>
     <text name="lacma.ent15" data="Faucet on=ent01 spot=1"/>
-    <text name="lacma.ent16" data="SoapBar on=ent01 spot=2"/>
-    <text name="lacma.ent17" data="Cloth on=ent02 spot=1"/>
+    <text name="lacma.ent16" data="SoapBar on=ent01 spot=0"/>
+    <text name="lacma.ent17" data="Cloth on=ent02 spot=3"/>
     <text name="lacma.ent18" data="ToiletPaper on=ent06 spot=1"/>
     <text name="lacma.ent19" data="SprayBottle on=ent06 spot=2"/>
-    <text name="lacma.ent20" data="HandTowel on=ent05 spot=1"/>
-    <text name="lacma.ent21" data="Cloth on=ent00 spot=0"/>
-    <text name="lacma.ent22" data="Candle on=ent02 spot=5"/>
-    <text name="lacma.ent23" data="HandTowel on=ent05 spot=4"/>
-    <text name="lacma.ent24" data="Cloth on=ent03 spot=5"/>
-    <text name="lacma.ent25" data="TissueBox on=ent03 spot=3"/>
-    <text name="lacma.ent26" data="HandTowel on=ent05 spot=5"/>
-    <text name="lacma.ent27" data="Plunger on=ent00 spot=2"/>
-    <text name="lacma.ent28" data="HandTowel on=ent05 spot=3"/>
-    <text name="lacma.ent29" data="SprayBottle on=ent00 spot=5"/>
-    <text name="lacma.ent30" data="DishSponge on=ent01 spot=4"/>
-    <text name="lacma.ent31" data="ScrubBrush on=ent03 spot=0"/>
-    <text name="lacma.ent32" data="Cloth on=ent06 spot=4"/>
+    <text name="lacma.ent20" data="HandTowel on=ent05 spot=0"/>
+    <text name="lacma.ent21" data="Cloth on=ent02 spot=0"/>
+    <text name="lacma.ent22" data="Candle on=ent03 spot=0"/>
+    <text name="lacma.ent23" data="Cloth on=ent03 spot=4"/>
+    <text name="lacma.ent24" data="TissueBox on=ent03 spot=1"/>
+    <text name="lacma.ent25" data="Plunger on=ent02 spot=5"/>
+    <text name="lacma.ent26" data="SprayBottle on=ent00 spot=5"/>
+    <text name="lacma.ent27" data="DishSponge on=ent01 spot=5"/>
+    <text name="lacma.ent28" data="ScrubBrush on=ent03 spot=2"/>
+    <text name="lacma.ent29" data="Cloth on=ent03 spot=3"/>
   </custom>
   <keyframe>
-    <key name="start" qpos="2.75 2 3.1416 0 0 0 0 0"/>
+    <key name="start" qpos="0.75 1.75 4.7124 0 0 0 0 0"/>
   </keyframe>
 </mujoco>

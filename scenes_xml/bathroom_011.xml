@@ -142,77 +142,77 @@
         <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.09 0.12 0.015" rgba="0.35 0.35 0.35 1"/>
       </body>
     </body>
-    <body name="ent15" mocap="true" pos="1.989 3.63 0.9605" euler="0 0 3.1416">
+    <body name="ent15" mocap="true" pos="2.0127 3.5115 0.9605" euler="0 0 3.1416">
       <geom name="ent15_box" type="box" pos="0 0 0" size="0.043 0.107 0.1605" rgba="0.7016 0.7121 0.8115 1"/>
       <geom name="ent15_ell" type="ellipsoid" pos="0 0 -50" size="0.043 0.107 0.1605" rgba="0.7016 0.7121 0.8115 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="0.4215 3.63 0.9345" euler="0 0 3.1416">
+    <body name="ent16" mocap="true" pos="0.5343 3.5855 0.9345" euler="0 0 3.1416">
       <geom name="ent16_box" type="box" pos="0 0 0" size="0.044 0.0295 0.0145" rgba="0.98 0.7741 0.7456 1"/>
       <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.044 0.0295 0.0145" rgba="0.98 0.7741 0.7456 1"/>
     </body>
-    <body name="ent17" mocap="true" pos="3.35 1.4647 0.4295" euler="0 0 1.5708">
+    <body name="ent17" mocap="true" pos="1.919 0.6648 0.1595" euler="0 0 0">
       <geom name="ent17_box" type="box" pos="0 0 0" size="0.12 0.12 0.0095" rgba="0.4932 0.3525 0.5382 1"/>
       <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.12 0.12 0.0095" rgba="0.4932 0.3525 0.5382 1"/>
     </body>
-    <body name="ent18" mocap="true" pos="1.5785 3.63 0.9725" euler="0 0 3.1416">
+    <body name="ent18" mocap="true" pos="1.4657 3.5855 0.9725" euler="0 0 3.1416">
       <geom name="ent18_box" type="box" pos="0 0 -50" size="0.0525 0.0525 0.0525" rgba="0.91 0.98 0.9275 1"/>
       <geom name="ent18_ell" type="ellipsoid" pos="0 0 0" size="0.0525 0.0525 0.0525" rgba="0.91 0.98 0.9275 1"/>
     </body>
-    <body name="ent19" mocap="true" pos="0.4215 3.212 1.0425" euler="0 0 3.1416">
+    <body name="ent19" mocap="true" pos="0.5343 3.2565 1.0425" euler="0 0 3.1416">
       <geom name="ent19_box" type="box" pos="0 0 -50" size="0.039 0.039 0.1225" rgba="0.1559 0.5597 0.9614 1"/>
       <geom name="ent19_ell" type="ellipsoid" pos="0 0 0" size="0.039 0.039 0.1225" rgba="0.1559 0.5597 0.9614 1"/>
     </body>
-    <body name="ent20" mocap="true" pos="3.1 3.7 1.273" euler="0 0 3.1416">
+    <body name="ent20" mocap="true" pos="3.0633 3.684 1.273" euler="0 0 3.1416">
       <geom name="ent20_box" type="box" pos="0 0 0" size="0.1525 0.0255 0.203" rgba="0.2837 0.5709 0.8547 1"/>
       <geom name="ent20_ell" type="ellipsoid" pos="0 0 -50" size="0.1525 0.0255 0.203" rgba="0.2837 0.5709 0.8547 1"/>
     </body>
-    <body name="ent21" mocap="true" pos="1.5785 3.212 1.009" euler="0 0 3.1416">
+    <body name="ent21" mocap="true" pos="1 3.2565 1.009" euler="0 0 3.1416">
       <geom name="ent21_box" type="box" pos="0 0 -50" size="0.0345 0.0345 0.089" rgba="0.4747 0.7154 0.4012 1"/>
       <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.0345 0.0345 0.089" rgba="0.4747 0.7154 0.4012 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="2.0835 0.733 0.2165" euler="0 0 0">
+    <body name="ent22" mocap="true" pos="0.781 0.2882 0.2165" euler="0 0 0">
       <geom name="ent22_box" type="box" pos="0 0 -50" size="0.0335 0.0335 0.0665" rgba="0.9714 0.9698 0.7063 1"/>
       <geom name="ent22_ell" type="ellipsoid" pos="0 0 0" size="0.0335 0.0335 0.0665" rgba="0.9714 0.9698 0.7063 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="3.35 1.6353 0.476" euler="0 0 1.5708">
+    <body name="ent23" mocap="true" pos="3.2163 1.6176 0.476" euler="0 0 1.5708">
       <geom name="ent23_box" type="box" pos="0 0 -50" size="0.056 0.056 0.056" rgba="0.98 0.98 0.9093 1"/>
       <geom name="ent23_ell" type="ellipsoid" pos="0 0 0" size="0.056 0.056 0.056" rgba="0.98 0.98 0.9093 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="2.948 1.55 0.504" euler="0 0 1.5708">
+    <body name="ent24" mocap="true" pos="2.8817 1.4824 0.504" euler="0 0 1.5708">
       <geom name="ent24_box" type="box" pos="0 0 -50" size="0.0325 0.0325 0.084" rgba="0.3483 0.7383 0.4424 1"/>
       <geom name="ent24_ell" type="ellipsoid" pos="0 0 0" size="0.0325 0.0325 0.084" rgba="0.3483 0.7383 0.4424 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="2.948 1.6353 0.475" euler="0 0 1.5708">
+    <body name="ent25" mocap="true" pos="3.049 1.4824 0.475" euler="0 0 1.5708">
       <geom name="ent25_box" type="box" pos="0 0 -50" size="0.055 0.055 0.055" rgba="0.9325 0.8905 0.9341 1"/>
       <geom name="ent25_ell" type="ellipsoid" pos="0 0 0" size="0.055 0.055 0.055" rgba="0.9325 0.8905 0.9341 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="1 3.63 1.0185" euler="0 0 3.1416">
+    <body name="ent26" mocap="true" pos="1 3.5855 1.0185" euler="0 0 3.1416">
       <geom name="ent26_box" type="box" pos="0 0 -50" size="0.0385 0.0385 0.0985" rgba="0.4033 0.6768 0.3305 1"/>
       <geom name="ent26_ell" type="ellipsoid" pos="0 0 0" size="0.0385 0.0385 0.0985" rgba="0.4033 0.6768 0.3305 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="3.35 1.55 0.567" euler="0 0 1.5708">
+    <body name="ent27" mocap="true" pos="3.2163 1.4824 0.567" euler="0 0 1.5708">
       <geom name="ent27_box" type="box" pos="0 0 0" size="0.0585 0.0585 0.147" rgba="0.2165 0.6274 0.3734 1"/>
       <geom name="ent27_ell" type="ellipsoid" pos="0 0 -50" size="0.0585 0.0585 0.147" rgba="0.2165 0.6274 0.3734 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="0.6165 0.12 0.2245" euler="0 0 0">
+    <body name="ent28" mocap="true" pos="1.919 0.2882 0.2245" euler="0 0 0">
       <geom name="ent28_box" type="box" pos="0 0 -50" size="0.037 0.037 0.0745" rgba="0.9091 0.9371 0.7346 1"/>
       <geom name="ent28_ell" type="ellipsoid" pos="0 0 0" size="0.037 0.037 0.0745" rgba="0.9091 0.9371 0.7346 1"/>
     </body>
-    <body name="ent29" mocap="true" pos="2.948 1.4647 0.5355" euler="0 0 1.5708">
+    <body name="ent29" mocap="true" pos="3.049 1.6176 0.5355" euler="0 0 1.5708">
       <geom name="ent29_box" type="box" pos="0 0 -50" size="0.037 0.037 0.1155" rgba="0.1444 0.4246 0.8841 1"/>
       <geom name="ent29_ell" type="ellipsoid" pos="0 0 0" size="0.037 0.037 0.1155" rgba="0.1444 0.4246 0.8841 1"/>
     </body>
-    <body name="ent30" mocap="true" pos="1 3.212 1.0175" euler="0 0 3.1416">
-      <geom name="ent30_box" type="box" pos="0 0 -50" size="0.038 0.038 0.0975" rgba="0.4575 0.6927 0.4145 1"/>
-      <geom name="ent30_ell" type="ellipsoid" pos="0 0 0" size="0.038 0.038 0.0975" rgba="0.4575 0.6927 0.4145 1"/>
+    <body name="ent30" mocap="true" pos="1.4657 3.2565 1.0175" euler="0 0 3.1416">
+      <geom name="ent30_box" type="box" pos="0 0 -50" size="0.038 0.038 0.0975" rgba="0.3927 0.7145 0.3864 1"/>
+      <geom name="ent30_ell" type="ellipsoid" pos="0 0 0" size="0.038 0.038 0.0975" rgba="0.3927 0.7145 0.3864 1"/>
     </body>
-    <body name="ent31" mocap="true" pos="1.35 0.12 0.1605" euler="0 0 0">
-      <geom name="ent31_box" type="box" pos="0 0 0" size="0.132 0.132 0.0105" rgba="0.6005 0.3313 0.6377 1"/>
-      <geom name="ent31_ell" type="ellipsoid" pos="0 0 -50" size="0.132 0.132 0.0105" rgba="0.6005 0.3313 0.6377 1"/>
+    <body name="ent31" mocap="true" pos="2.8817 1.6176 0.5015" euler="0 0 1.5708">
+      <geom name="ent31_box" type="box" pos="0 0 -50" size="0.0315 0.0315 0.0815" rgba="0.4462 0.7662 0.4505 1"/>
+      <geom name="ent31_ell" type="ellipsoid" pos="0 0 0" size="0.0315 0.0315 0.0815" rgba="0.4462 0.7662 0.4505 1"/>
     </body>
-    <body name="ent32" mocap="true" pos="0 0 -50" euler="0 0 0">
-      <geom name="ent32_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
-      <geom name="ent32_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+    <body name="ent32" mocap="true" pos="0.781 0.6648 0.1605" euler="0 0 0">
+      <geom name="ent32_box" type="box" pos="0 0 0" size="0.131 0.131 0.0105" rgba="0.4741 0.3291 0.5879 1"/>
+      <geom name="ent32_ell" type="ellipsoid" pos="0 0 -50" size="0.131 0.131 0.0105" rgba="0.4741 0.3291 0.5879 1"/>
     </body>
     <body name="ent33" mocap="true" pos="0 0 -50" euler="0 0 0">
       <geom name="ent33_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
@@ -260,23 +260,24 @@
     <text name="lacma.ent13" data="Drawer"/>
     <text name="lacma.ent15" data="Faucet on=ent01 spot=5"/>
     <text name="lacma.ent16" data="SoapBar on=ent03 spot=5"/>
-    <text name="lacma.ent17" data="Cloth on=ent00 spot=4"/>
+    <text name="lacma.ent17" data="Cloth on=ent02 spot=2"/>
     <text name="lacma.ent18" data="ToiletPaper on=ent03 spot=4"/>
     <text name="lacma.ent19" data="SprayBottle on=ent03 spot=2"/>
-    <text name="lacma.ent20" data="HandTowel on=ent05 spot=3"/>
-    <text name="lacma.ent21" data="SoapBottle on=ent03 spot=1"/>
-    <text name="lacma.ent22" data="Candle on=ent02 spot=2"/>
+    <text name="lacma.ent20" data="HandTowel on=ent05 spot=1"/>
+    <text name="lacma.ent21" data="SoapBottle on=ent03 spot=0"/>
+    <text name="lacma.ent22" data="Candle on=ent02 spot=4"/>
     <text name="lacma.ent23" data="ToiletPaper on=ent00 spot=5"/>
     <text name="lacma.ent24" data="SoapBottle on=ent00 spot=0"/>
     <text name="lacma.ent25" data="ToiletPaper on=ent00 spot=2"/>
     <text name="lacma.ent26" data="SoapBottle on=ent03 spot=3"/>
-    <text name="lacma.ent27" data="ScrubBrush on=ent00 spot=3"/>
-    <text name="lacma.ent28" data="Candle on=ent02 spot=4"/>
-    <text name="lacma.ent29" data="SprayBottle on=ent00 spot=1"/>
-    <text name="lacma.ent30" data="SoapBottle on=ent03 spot=0"/>
-    <text name="lacma.ent31" data="Cloth on=ent02 spot=3"/>
+    <text name="lacma.ent27" data="ScrubBrush on=ent00 spot=4"/>
+    <text name="lacma.ent28" data="Candle on=ent02 spot=5"/>
+    <text name="lacma.ent29" data="SprayBottle on=ent00 spot=3"/>
+    <text name="lacma.ent30" data="SoapBottle on=ent03 spot=1"/>
+    <text name="lacma.ent31" data="SoapBottle on=ent00 spot=1"/>
+    <text name="lacma.ent32" data="Cloth on=ent02 spot=1"/>
   </custom>
   <keyframe>
-    <key name="start" qpos="3 3 4.7124 0 0 0 0 0"/>
+    <key name="start" qpos="0.25 1.5 3.1416 0 0 0 0 0"/>
   </keyframe>
 </mujoco>

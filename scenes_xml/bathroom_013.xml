@@ -15,13 +15,13 @@
     <geom contype="0" conaffinity="0" condim="1" material="lacma_default"/>
   </default>
   <worldbody>
-    <light name="sun" directional="true" pos="2 1.5 5" dir="-0.3 -0.2 -1" diffuse="0.5 0.5 0.5" castshadow="false"/>
-    <geom name="floor" type="plane" pos="2 1.5 0" size="0 0 0.05" rgba="0.7842 0.7935 0.8238 1"/>
-    <geom name="wall_s" type="box" pos="2 -0.05 1.3" size="2.1 0.05 1.3" contype="0" conaffinity="1" rgba="0.8452 0.8643 0.8209 1"/>
-    <geom name="wall_n" type="box" pos="2 3.05 1.3" size="2.1 0.05 1.3" contype="0" conaffinity="1" rgba="0.8452 0.8643 0.8209 1"/>
-    <geom name="wall_w" type="box" pos="-0.05 1.5 1.3" size="0.05 1.5 1.3" contype="0" conaffinity="1" rgba="0.8452 0.8643 0.8209 1"/>
-    <geom name="wall_e" type="box" pos="4.05 1.5 1.3" size="0.05 1.5 1.3" contype="0" conaffinity="1" rgba="0.8452 0.8643 0.8209 1"/>
-    <geom name="ceiling" type="box" pos="2 1.5 2.65" size="2.1 1.6 0.05" group="1" rgba="0.8874 0.9075 0.8619 1"/>
+    <light name="sun" directional="true" pos="1.5 1.875 5" dir="-0.3 -0.2 -1" diffuse="0.5 0.5 0.5" castshadow="false"/>
+    <geom name="floor" type="plane" pos="1.5 1.875 0" size="0 0 0.05" rgba="0.7896 0.8483 0.8764 1"/>
+    <geom name="wall_s" type="box" pos="1.5 -0.05 1.3" size="1.6 0.05 1.3" contype="0" conaffinity="1" rgba="0.8423 0.8208 0.8374 1"/>
+    <geom name="wall_n" type="box" pos="1.5 3.8 1.3" size="1.6 0.05 1.3" contype="0" conaffinity="1" rgba="0.8423 0.8208 0.8374 1"/>
+    <geom name="wall_w" type="box" pos="-0.05 1.875 1.3" size="0.05 1.875 1.3" contype="0" conaffinity="1" rgba="0.8423 0.8208 0.8374 1"/>
+    <geom name="wall_e" type="box" pos="3.05 1.875 1.3" size="0.05 1.875 1.3" contype="0" conaffinity="1" rgba="0.8423 0.8208 0.8374 1"/>
+    <geom name="ceiling" type="box" pos="1.5 1.875 2.65" size="1.6 1.975 0.05" group="1" rgba="0.8844 0.8618 0.8792 1"/>
     <body name="agent" pos="0 0 0.3">
       <joint name="agent_x" type="slide" axis="1 0 0"/>
       <joint name="agent_y" type="slide" axis="0 1 0"/>
@@ -30,40 +30,40 @@
       <geom name="agent_body" type="capsule" fromto="0 0 -0.15 0 0 0.95" size="0.12" group="2" rgba="0.2 0.6 0.9 1"/>
       <camera name="ego" pos="0 0 1.2" xyaxes="0 -1 0 0 0 1" fovy="60"/>
     </body>
-    <body name="ent00" pos="1.7 0.321 0" euler="0 0 0">
-      <geom name="ent00_v0" type="box" pos="0 0.1 0.21" size="0.1239 0.221 0.21" rgba="0.98 0.98 0.98 1"/>
-      <geom name="ent00_v1" type="box" pos="0 -0.221 0.375" size="0.2065 0.1 0.375" rgba="0.784 0.784 0.784 1"/>
-      <geom name="ent00_col" type="box" pos="0 0 0.375" size="0.2065 0.321 0.375" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+    <body name="ent00" pos="0.341 1.6 0" euler="0 0 -1.5708">
+      <geom name="ent00_v0" type="box" pos="0 0.1 0.21" size="0.1314 0.241 0.21" rgba="0.98 0.98 0.98 1"/>
+      <geom name="ent00_v1" type="box" pos="0 -0.241 0.375" size="0.219 0.1 0.375" rgba="0.784 0.784 0.784 1"/>
+      <geom name="ent00_col" type="box" pos="0 0 0.375" size="0.219 0.341 0.375" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
-    <body name="ent01" pos="3.45 0.3285 0" euler="0 0 0">
-      <geom name="ent01_v0" type="box" pos="0 0 0.4" size="0.4765 0.3285 0.4" rgba="0.8769 0.8426 0.9316 1"/>
-      <geom name="ent01_v1" type="box" pos="0 -0.2685 0.46" size="0.4765 0.06 0.46" rgba="0.7015 0.6741 0.7453 1"/>
-      <geom name="ent01_col" type="box" pos="0 0 0.46" size="0.4765 0.3285 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+    <body name="ent01" pos="1.45 0.3045 0" euler="0 0 0">
+      <geom name="ent01_v0" type="box" pos="0 0 0.4" size="0.442 0.3045 0.4" rgba="0.7911 0.8911 0.9655 1"/>
+      <geom name="ent01_v1" type="box" pos="0 -0.2445 0.46" size="0.442 0.06 0.46" rgba="0.6329 0.7129 0.7724 1"/>
+      <geom name="ent01_col" type="box" pos="0 0 0.46" size="0.442 0.3045 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
-    <body name="ent02" pos="0.419 1.8 0" euler="0 0 -1.5708">
-      <geom name="ent02_v0" type="box" pos="0 0 0.075" size="0.838 0.419 0.075" rgba="0.908 0.8957 0.9509 1"/>
-      <geom name="ent02_v1" type="box" pos="0 -0.369 0.275" size="0.838 0.05 0.275" rgba="0.7264 0.7166 0.7607 1"/>
-      <geom name="ent02_col" type="box" pos="0 0 0.275" size="0.838 0.419 0.275" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+    <body name="ent02" pos="2.6285 1.5 0" euler="0 0 1.5708">
+      <geom name="ent02_v0" type="box" pos="0 0 0.075" size="0.743 0.3715 0.075" rgba="0.9067 0.98 0.9744 1"/>
+      <geom name="ent02_v1" type="box" pos="0 -0.3215 0.275" size="0.743 0.05 0.275" rgba="0.7254 0.784 0.7796 1"/>
+      <geom name="ent02_col" type="box" pos="0 0 0.275" size="0.743 0.3715 0.275" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
-    <body name="ent03" pos="3.7005 1.8 0" euler="0 0 1.5708">
-      <geom name="ent03_v0" type="box" pos="0 0 0.44" size="1.0535 0.2995 0.44" rgba="0.84 0.7627 0.7426 1"/>
-      <geom name="ent03_v1" type="box" pos="0 0 0.9" size="1.0535 0.2995 0.02" rgba="0.672 0.6102 0.5941 1"/>
-      <geom name="ent03_col" type="box" pos="0 0 0.46" size="1.0535 0.2995 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+    <body name="ent03" pos="0.8 3.4745 0" euler="0 0 3.1416">
+      <geom name="ent03_v0" type="box" pos="0 0 0.44" size="0.6485 0.2755 0.44" rgba="0.7632 0.6825 0.7979 1"/>
+      <geom name="ent03_v1" type="box" pos="0 0 0.9" size="0.6485 0.2755 0.02" rgba="0.6106 0.546 0.6383 1"/>
+      <geom name="ent03_col" type="box" pos="0 0 0.46" size="0.6485 0.2755 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
-    <body name="ent04" pos="2.45 0.186 0" euler="0 0 0">
-      <geom name="ent04_v0" type="box" pos="0 0 0.26" size="0.186 0.186 0.26" rgba="0.3793 0.3083 0.3313 1"/>
-      <geom name="ent04_v1" type="box" pos="0 0 0.535" size="0.1674 0.1674 0.015" rgba="0.3034 0.2466 0.265 1"/>
-      <geom name="ent04_col" type="box" pos="0 0 0.275" size="0.186 0.186 0.275" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+    <body name="ent04" pos="0.1635 2.15 0" euler="0 0 -1.5708">
+      <geom name="ent04_v0" type="box" pos="0 0 0.26" size="0.1635 0.1635 0.26" rgba="0.3745 0.3668 0.3777 1"/>
+      <geom name="ent04_v1" type="box" pos="0 0 0.535" size="0.1472 0.1472 0.015" rgba="0.2996 0.2934 0.3022 1"/>
+      <geom name="ent04_col" type="box" pos="0 0 0.275" size="0.1635 0.1635 0.275" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
-    <body name="ent05" pos="1.85 2.935 0" euler="0 0 3.1416">
-      <geom name="ent05_v0" type="box" pos="0 -0.045 0.85" size="0.2165 0.02 0.25" rgba="0.7195 0.6925 0.6838 1"/>
-      <geom name="ent05_v1" type="box" pos="0 0 1.05" size="0.2165 0.065 0.02" rgba="0.5756 0.554 0.5471 1"/>
-      <geom name="ent05_col" type="box" pos="0 0 0.55" size="0.2165 0.065 0.55" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+    <body name="ent05" pos="2.5 0.0685 0" euler="0 0 0">
+      <geom name="ent05_v0" type="box" pos="0 -0.0485 0.85" size="0.229 0.02 0.25" rgba="0.6441 0.638 0.7368 1"/>
+      <geom name="ent05_v1" type="box" pos="0 0 1.05" size="0.229 0.0685 0.02" rgba="0.5153 0.5104 0.5894 1"/>
+      <geom name="ent05_col" type="box" pos="0 0 0.55" size="0.229 0.0685 0.55" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
-    <body name="ent06" pos="0 0 -50" euler="0 0 0">
-      <geom name="ent06_v0" type="box" pos="0 0 0.13" size="0.15 0.15 0.13" rgba="0.5 0.5 0.5 1"/>
-      <geom name="ent06_v1" type="box" pos="0 0 0.28" size="0.15 0.15 0.02" rgba="0.4 0.4 0.4 1"/>
-      <geom name="ent06_col" type="box" pos="0 0 0.15" size="0.15 0.15 0.15" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+    <body name="ent06" pos="2.8285 3.05 0" euler="0 0 1.5708">
+      <geom name="ent06_v0" type="box" pos="0 0 0.58" size="0.4405 0.1715 0.58" rgba="0.7074 0.5331 0.4743 1"/>
+      <geom name="ent06_v1" type="box" pos="0 0 1.18" size="0.4405 0.1715 0.02" rgba="0.5659 0.4265 0.3795 1"/>
+      <geom name="ent06_col" type="box" pos="0 0 0.6" size="0.4405 0.1715 0.6" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
     <body name="ent07" pos="0 0 -50" euler="0 0 0">
       <geom name="ent07_v0" type="box" pos="0 0 0.13" size="0.15 0.15 0.13" rgba="0.5 0.5 0.5 1"/>
@@ -80,16 +80,16 @@
       <geom name="ent09_v1" type="box" pos="0 0 0.28" size="0.15 0.15 0.02" rgba="0.4 0.4 0.4 1"/>
       <geom name="ent09_col" type="box" pos="0 0 0.15" size="0.15 0.15 0.15" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
-    <body name="ent10" pos="0.45 0.232 0" euler="0 0 0">
-      <geom name="ent10_back" type="box" pos="0 -0.217 0.425" size="0.2785 0.015 0.425" rgba="0.5914 0.464 0.3334 1"/>
-      <geom name="ent10_left" type="box" pos="-0.2635 0 0.425" size="0.015 0.232 0.425" rgba="0.5914 0.464 0.3334 1"/>
-      <geom name="ent10_right" type="box" pos="0.2635 0 0.425" size="0.015 0.232 0.425" rgba="0.5914 0.464 0.3334 1"/>
-      <geom name="ent10_top" type="box" pos="0 0 0.835" size="0.2485 0.202 0.015" rgba="0.5914 0.464 0.3334 1"/>
-      <geom name="ent10_bottom" type="box" pos="0 0 0.015" size="0.2485 0.202 0.015" rgba="0.5914 0.464 0.3334 1"/>
-      <geom name="ent10_col" type="box" pos="0 0 0.425" size="0.2785 0.232 0.425" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
-      <body name="ent10_door" pos="-0.2785 0.232 0">
+    <body name="ent10" pos="2.05 3.488 0" euler="0 0 3.1416">
+      <geom name="ent10_back" type="box" pos="0 -0.247 0.425" size="0.3145 0.015 0.425" rgba="0.5689 0.5137 0.4235 1"/>
+      <geom name="ent10_left" type="box" pos="-0.2995 0 0.425" size="0.015 0.262 0.425" rgba="0.5689 0.5137 0.4235 1"/>
+      <geom name="ent10_right" type="box" pos="0.2995 0 0.425" size="0.015 0.262 0.425" rgba="0.5689 0.5137 0.4235 1"/>
+      <geom name="ent10_top" type="box" pos="0 0 0.835" size="0.2845 0.232 0.015" rgba="0.5689 0.5137 0.4235 1"/>
+      <geom name="ent10_bottom" type="box" pos="0 0 0.015" size="0.2845 0.232 0.015" rgba="0.5689 0.5137 0.4235 1"/>
+      <geom name="ent10_col" type="box" pos="0 0 0.425" size="0.3145 0.262 0.425" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+      <body name="ent10_door" pos="-0.3145 0.262 0">
         <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent10_door" type="box" pos="0.2785 0.015 0.425" size="0.2785 0.015 0.425" rgba="0.5027 0.3944 0.2834 1"/>
+        <geom name="ent10_door" type="box" pos="0.3145 0.015 0.425" size="0.3145 0.015 0.425" rgba="0.4836 0.4366 0.36 1"/>
       </body>
     </body>
     <body name="ent11" pos="0 0 -50" euler="0 0 0">
@@ -116,17 +116,17 @@
         <geom name="ent12_door" type="box" pos="0.15 0.015 0.15" size="0.15 0.015 0.15" rgba="0.425 0.425 0.425 1"/>
       </body>
     </body>
-    <body name="ent13" pos="2.95 2.757 0" euler="0 0 3.1416">
-      <geom name="ent13_back" type="box" pos="0 -0.228 0.35" size="0.267 0.015 0.35" rgba="0.6087 0.4513 0.2556 1"/>
-      <geom name="ent13_left" type="box" pos="-0.252 0 0.35" size="0.015 0.243 0.35" rgba="0.6087 0.4513 0.2556 1"/>
-      <geom name="ent13_right" type="box" pos="0.252 0 0.35" size="0.015 0.243 0.35" rgba="0.6087 0.4513 0.2556 1"/>
-      <geom name="ent13_top" type="box" pos="0 0 0.685" size="0.237 0.213 0.015" rgba="0.6087 0.4513 0.2556 1"/>
-      <geom name="ent13_bottom" type="box" pos="0 0 0.015" size="0.237 0.213 0.015" rgba="0.6087 0.4513 0.2556 1"/>
-      <geom name="ent13_col" type="box" pos="0 0 0.35" size="0.267 0.243 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+    <body name="ent13" pos="0.2225 2.9 0" euler="0 0 -1.5708">
+      <geom name="ent13_back" type="box" pos="0 -0.2075 0.35" size="0.2445 0.015 0.35" rgba="0.6153 0.3673 0.2319 1"/>
+      <geom name="ent13_left" type="box" pos="-0.2295 0 0.35" size="0.015 0.2225 0.35" rgba="0.6153 0.3673 0.2319 1"/>
+      <geom name="ent13_right" type="box" pos="0.2295 0 0.35" size="0.015 0.2225 0.35" rgba="0.6153 0.3673 0.2319 1"/>
+      <geom name="ent13_top" type="box" pos="0 0 0.685" size="0.2145 0.1925 0.015" rgba="0.6153 0.3673 0.2319 1"/>
+      <geom name="ent13_bottom" type="box" pos="0 0 0.015" size="0.2145 0.1925 0.015" rgba="0.6153 0.3673 0.2319 1"/>
+      <geom name="ent13_col" type="box" pos="0 0 0.35" size="0.2445 0.2225 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent13_door" pos="0 0 0">
         <joint name="ent13_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent13_front" type="box" pos="0 0.258 0.35" size="0.267 0.015 0.35" rgba="0.5174 0.3836 0.2173 1"/>
-        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.207 0.213 0.015" rgba="0.4261 0.3159 0.1789 1"/>
+        <geom name="ent13_front" type="box" pos="0 0.2375 0.35" size="0.2445 0.015 0.35" rgba="0.523 0.3122 0.1971 1"/>
+        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.1845 0.1925 0.015" rgba="0.4307 0.2571 0.1623 1"/>
       </body>
     </body>
     <body name="ent14" pos="0 0 -50" euler="0 0 0">
@@ -142,89 +142,89 @@
         <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.09 0.12 0.015" rgba="0.35 0.35 0.35 1"/>
       </body>
     </body>
-    <body name="ent15" mocap="true" pos="3.0935 0.12 0.9605" euler="0 0 0">
-      <geom name="ent15_box" type="box" pos="0 0 0" size="0.043 0.107 0.1605" rgba="0.7778 0.6871 0.8582 1"/>
-      <geom name="ent15_ell" type="ellipsoid" pos="0 0 -50" size="0.043 0.107 0.1605" rgba="0.7778 0.6871 0.8582 1"/>
+    <body name="ent15" mocap="true" pos="1.45 0.2423 0.961" euler="0 0 0">
+      <geom name="ent15_box" type="box" pos="0 0 0" size="0.043 0.107 0.161" rgba="0.7284 0.7383 0.7362 1"/>
+      <geom name="ent15_ell" type="ellipsoid" pos="0 0 -50" size="0.043 0.107 0.161" rgba="0.7284 0.7383 0.7362 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="1.6261 0.492 0.4335" euler="0 0 0">
-      <geom name="ent16_box" type="box" pos="0 0 0" size="0.041 0.0275 0.0135" rgba="0.98 0.6393 0.8765 1"/>
-      <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.041 0.0275 0.0135" rgba="0.98 0.6393 0.8765 1"/>
+    <body name="ent16" mocap="true" pos="2.4178 1.0047 0.165" euler="0 0 1.5708">
+      <geom name="ent16_box" type="box" pos="0 0 0" size="0.045 0.03 0.015" rgba="0.9324 0.7678 0.7816 1"/>
+      <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.045 0.03 0.015" rgba="0.9324 0.7678 0.7816 1"/>
     </body>
-    <body name="ent17" mocap="true" pos="1.6261 0.15 0.43" euler="0 0 0">
-      <geom name="ent17_box" type="box" pos="0 0 0" size="0.125 0.125 0.01" rgba="0.4884 0.3115 0.6073 1"/>
-      <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.125 0.125 0.01" rgba="0.4884 0.3115 0.6073 1"/>
+    <body name="ent17" mocap="true" pos="2.4178 1.9953 0.16" euler="0 0 1.5708">
+      <geom name="ent17_box" type="box" pos="0 0 0" size="0.124 0.124 0.01" rgba="0.6217 0.3074 0.6035 1"/>
+      <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.124 0.124 0.01" rgba="0.6217 0.3074 0.6035 1"/>
     </body>
-    <body name="ent18" mocap="true" pos="3.88 1.8 0.9795" euler="0 0 1.5708">
-      <geom name="ent18_box" type="box" pos="0 0 -50" size="0.0595 0.0595 0.0595" rgba="0.98 0.9417 0.8915 1"/>
-      <geom name="ent18_ell" type="ellipsoid" pos="0 0 0" size="0.0595 0.0595 0.0595" rgba="0.98 0.9417 0.8915 1"/>
+    <body name="ent18" mocap="true" pos="1.2323 3.6122 0.9705" euler="0 0 3.1416">
+      <geom name="ent18_box" type="box" pos="0 0 -50" size="0.0505 0.0505 0.0505" rgba="0.98 0.921 0.98 1"/>
+      <geom name="ent18_ell" type="ellipsoid" pos="0 0 0" size="0.0505 0.0505 0.0505" rgba="0.98 0.921 0.98 1"/>
     </body>
-    <body name="ent19" mocap="true" pos="1.7 0.492 0.5535" euler="0 0 0">
-      <geom name="ent19_box" type="box" pos="0 0 -50" size="0.0425 0.0425 0.1335" rgba="0.2329 0.4824 0.9532 1"/>
-      <geom name="ent19_ell" type="ellipsoid" pos="0 0 0" size="0.0425 0.0425 0.1335" rgba="0.2329 0.4824 0.9532 1"/>
+    <body name="ent19" mocap="true" pos="0.6017 1.6657 0.538" euler="0 0 -1.5708">
+      <geom name="ent19_box" type="box" pos="0 0 -50" size="0.038 0.038 0.118" rgba="0.1637 0.5377 0.8408 1"/>
+      <geom name="ent19_ell" type="ellipsoid" pos="0 0 0" size="0.038 0.038 0.118" rgba="0.1637 0.5377 0.8408 1"/>
     </body>
-    <body name="ent20" mocap="true" pos="1.85 2.95 1.2525" euler="0 0 3.1416">
-      <geom name="ent20_box" type="box" pos="0 0 0" size="0.1365 0.023 0.1825" rgba="0.3619 0.6133 0.8508 1"/>
-      <geom name="ent20_ell" type="ellipsoid" pos="0 0 -50" size="0.1365 0.023 0.1825" rgba="0.3619 0.6133 0.8508 1"/>
+    <body name="ent20" mocap="true" pos="2.4618 0.0685 1.274" euler="0 0 0">
+      <geom name="ent20_box" type="box" pos="0 0 0" size="0.153 0.0255 0.204" rgba="0.3569 0.6049 0.9078 1"/>
+      <geom name="ent20_ell" type="ellipsoid" pos="0 0 -50" size="0.153 0.0255 0.204" rgba="0.3569 0.6049 0.9078 1"/>
     </body>
-    <body name="ent21" mocap="true" pos="3.8065 0.12 0.8155" euler="0 0 0">
-      <geom name="ent21_box" type="box" pos="0 0 0" size="0.046 0.031 0.0155" rgba="0.88 0.6442 0.7865 1"/>
-      <geom name="ent21_ell" type="ellipsoid" pos="0 0 -50" size="0.046 0.031 0.0155" rgba="0.88 0.6442 0.7865 1"/>
+    <body name="ent21" mocap="true" pos="0.2803 1.5343 0.5825" euler="0 0 -1.5708">
+      <geom name="ent21_box" type="box" pos="0 0 0" size="0.065 0.065 0.1625" rgba="0.1987 0.5528 0.3541 1"/>
+      <geom name="ent21_ell" type="ellipsoid" pos="0 0 -50" size="0.065 0.065 0.1625" rgba="0.1987 0.5528 0.3541 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="3.45 0.12 0.822" euler="0 0 0">
-      <geom name="ent22_box" type="box" pos="0 0 0" size="0.055 0.0385 0.022" rgba="0.98 0.82 0.1203 1"/>
-      <geom name="ent22_ell" type="ellipsoid" pos="0 0 -50" size="0.055 0.0385 0.022" rgba="0.98 0.82 0.1203 1"/>
+    <body name="ent22" mocap="true" pos="2.7428 2.7563 1.323" euler="0 0 1.5708">
+      <geom name="ent22_box" type="box" pos="0 0 -50" size="0.0395 0.0395 0.123" rgba="0.1977 0.4958 0.9123 1"/>
+      <geom name="ent22_ell" type="ellipsoid" pos="0 0 0" size="0.0395 0.0395 0.123" rgba="0.1977 0.4958 0.9123 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="1.7 0.15 0.575" euler="0 0 0">
-      <geom name="ent23_box" type="box" pos="0 0 0" size="0.062 0.062 0.155" rgba="0.1916 0.5972 0.3355 1"/>
-      <geom name="ent23_ell" type="ellipsoid" pos="0 0 -50" size="0.062 0.062 0.155" rgba="0.1916 0.5972 0.3355 1"/>
+    <body name="ent23" mocap="true" pos="1.2323 3.3368 1.017" euler="0 0 3.1416">
+      <geom name="ent23_box" type="box" pos="0 0 -50" size="0.0375 0.0375 0.097" rgba="0.3472 0.6326 0.3511 1"/>
+      <geom name="ent23_ell" type="ellipsoid" pos="0 0 0" size="0.0375 0.0375 0.097" rgba="0.3472 0.6326 0.3511 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="1.6835 2.92 1.2855" euler="0 0 3.1416">
-      <geom name="ent24_box" type="box" pos="0 0 0" size="0.162 0.027 0.2155" rgba="0.2414 0.5916 0.77 1"/>
-      <geom name="ent24_ell" type="ellipsoid" pos="0 0 -50" size="0.162 0.027 0.2155" rgba="0.2414 0.5916 0.77 1"/>
+    <body name="ent24" mocap="true" pos="0.3677 3.3368 0.936" euler="0 0 3.1416">
+      <geom name="ent24_box" type="box" pos="0 0 0" size="0.048 0.032 0.016" rgba="0.9701 0.7185 0.8539 1"/>
+      <geom name="ent24_ell" type="ellipsoid" pos="0 0 -50" size="0.048 0.032 0.016" rgba="0.9701 0.7185 0.8539 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="0.12 1.8 0.1665" euler="0 0 -1.5708">
-      <geom name="ent25_box" type="box" pos="0 0 0" size="0.049 0.0325 0.0165" rgba="0.9441 0.6852 0.7293 1"/>
-      <geom name="ent25_ell" type="ellipsoid" pos="0 0 -50" size="0.049 0.0325 0.0165" rgba="0.9441 0.6852 0.7293 1"/>
+    <body name="ent25" mocap="true" pos="0.8 3.6122 0.967" euler="0 0 3.1416">
+      <geom name="ent25_box" type="box" pos="0 0 0" size="0.094 0.0565 0.047" rgba="0.6151 0.8111 0.824 1"/>
+      <geom name="ent25_ell" type="ellipsoid" pos="0 0 -50" size="0.094 0.0565 0.047" rgba="0.6151 0.8111 0.824 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="0.718 1.8 0.3635" euler="0 0 -1.5708">
-      <geom name="ent26_box" type="box" pos="0 0 -50" size="0.071 0.071 0.2135" rgba="0.4448 0.1903 0.1618 1"/>
-      <geom name="ent26_ell" type="ellipsoid" pos="0 0 0" size="0.071 0.071 0.2135" rgba="0.4448 0.1903 0.1618 1"/>
+    <body name="ent26" mocap="true" pos="0.2803 1.6657 0.5395" euler="0 0 -1.5708">
+      <geom name="ent26_box" type="box" pos="0 0 -50" size="0.038 0.038 0.1195" rgba="0.2078 0.4318 0.8685 1"/>
+      <geom name="ent26_ell" type="ellipsoid" pos="0 0 0" size="0.038 0.038 0.1195" rgba="0.2078 0.4318 0.8685 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="0.12 2.518 0.3825" euler="0 0 -1.5708">
-      <geom name="ent27_box" type="box" pos="0 0 -50" size="0.0775 0.0775 0.2325" rgba="0.5289 0.1286 0.1586 1"/>
-      <geom name="ent27_ell" type="ellipsoid" pos="0 0 0" size="0.0775 0.0775 0.2325" rgba="0.5289 0.1286 0.1586 1"/>
+    <body name="ent27" mocap="true" pos="0.8 3.3368 0.931" euler="0 0 3.1416">
+      <geom name="ent27_box" type="box" pos="0 0 0" size="0.136 0.136 0.011" rgba="0.4703 0.2845 0.5963 1"/>
+      <geom name="ent27_ell" type="ellipsoid" pos="0 0 -50" size="0.136 0.136 0.011" rgba="0.4703 0.2845 0.5963 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="3.521 2.7335 0.971" euler="0 0 1.5708">
-      <geom name="ent28_box" type="box" pos="0 0 -50" size="0.051 0.051 0.051" rgba="0.9527 0.957 0.98 1"/>
-      <geom name="ent28_ell" type="ellipsoid" pos="0 0 0" size="0.051 0.051 0.051" rgba="0.9527 0.957 0.98 1"/>
+    <body name="ent28" mocap="true" pos="2.9142 3.3437 1.254" euler="0 0 1.5708">
+      <geom name="ent28_box" type="box" pos="0 0 0" size="0.1075 0.0645 0.054" rgba="0.6056 0.7528 0.7975 1"/>
+      <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.1075 0.0645 0.054" rgba="0.6056 0.7528 0.7975 1"/>
     </body>
-    <body name="ent29" mocap="true" pos="3.0935 0.537 0.818" euler="0 0 0">
-      <geom name="ent29_box" type="box" pos="0 0 0" size="0.0455 0.032 0.018" rgba="0.98 0.9036 0.1775 1"/>
-      <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.0455 0.032 0.018" rgba="0.98 0.9036 0.1775 1"/>
+    <body name="ent29" mocap="true" pos="2.7428 3.3437 1.3255" euler="0 0 1.5708">
+      <geom name="ent29_box" type="box" pos="0 0 -50" size="0.04 0.04 0.1255" rgba="0.1412 0.516 0.8455 1"/>
+      <geom name="ent29_ell" type="ellipsoid" pos="0 0 0" size="0.04 0.04 0.1255" rgba="0.1412 0.516 0.8455 1"/>
     </body>
-    <body name="ent30" mocap="true" pos="3.88 0.8665 0.986" euler="0 0 1.5708">
-      <geom name="ent30_box" type="box" pos="0 0 -50" size="0.033 0.033 0.066" rgba="0.9719 0.9388 0.6747 1"/>
-      <geom name="ent30_ell" type="ellipsoid" pos="0 0 0" size="0.033 0.033 0.066" rgba="0.9719 0.9388 0.6747 1"/>
+    <body name="ent30" mocap="true" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent30_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent30_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
     </body>
-    <body name="ent31" mocap="true" pos="3.521 1.8 1.054" euler="0 0 1.5708">
-      <geom name="ent31_box" type="box" pos="0 0 -50" size="0.043 0.043 0.134" rgba="0.1524 0.4745 0.887 1"/>
-      <geom name="ent31_ell" type="ellipsoid" pos="0 0 0" size="0.043 0.043 0.134" rgba="0.1524 0.4745 0.887 1"/>
+    <body name="ent31" mocap="true" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent31_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent31_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
     </body>
-    <body name="ent32" mocap="true" pos="3.521 0.8665 0.9675" euler="0 0 1.5708">
-      <geom name="ent32_box" type="box" pos="0 0 0" size="0.0955 0.0575 0.0475" rgba="0.6506 0.7284 0.8143 1"/>
-      <geom name="ent32_ell" type="ellipsoid" pos="0 0 -50" size="0.0955 0.0575 0.0475" rgba="0.6506 0.7284 0.8143 1"/>
+    <body name="ent32" mocap="true" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent32_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent32_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
     </body>
-    <body name="ent33" mocap="true" pos="1.7739 0.15 0.436" euler="0 0 0">
-      <geom name="ent33_box" type="box" pos="0 0 0" size="0.0485 0.0325 0.016" rgba="0.9446 0.6644 0.792 1"/>
-      <geom name="ent33_ell" type="ellipsoid" pos="0 0 -50" size="0.0485 0.0325 0.016" rgba="0.9446 0.6644 0.792 1"/>
+    <body name="ent33" mocap="true" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent33_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent33_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
     </body>
-    <body name="ent34" mocap="true" pos="3.8065 0.537 0.814" euler="0 0 0">
-      <geom name="ent34_box" type="box" pos="0 0 0" size="0.0425 0.0285 0.014" rgba="0.9691 0.6988 0.8717 1"/>
-      <geom name="ent34_ell" type="ellipsoid" pos="0 0 -50" size="0.0425 0.0285 0.014" rgba="0.9691 0.6988 0.8717 1"/>
+    <body name="ent34" mocap="true" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent34_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent34_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
     </body>
-    <body name="ent35" mocap="true" pos="3.88 2.7335 0.9715" euler="0 0 1.5708">
-      <geom name="ent35_box" type="box" pos="0 0 0" size="0.103 0.062 0.0515" rgba="0.6152 0.7872 0.9096 1"/>
-      <geom name="ent35_ell" type="ellipsoid" pos="0 0 -50" size="0.103 0.062 0.0515" rgba="0.6152 0.7872 0.9096 1"/>
+    <body name="ent35" mocap="true" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent35_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent35_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
     </body>
     <body name="ent36" mocap="true" pos="0 0 -50" euler="0 0 0">
       <geom name="ent36_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
@@ -249,38 +249,33 @@
   <custom>
     <text name="lacma.room_type" data="bathroom"/>
     <text name="lacma.seed" data="13"/>
-    <text name="lacma.size" data="4 3"/>
+    <text name="lacma.size" data="3 3.75"/>
     <text name="lacma.ent00" data="Toilet"/>
     <text name="lacma.ent01" data="SinkBasin"/>
     <text name="lacma.ent02" data="BathtubBasin"/>
     <text name="lacma.ent03" data="CounterTop"/>
     <text name="lacma.ent04" data="GarbageCan"/>
     <text name="lacma.ent05" data="HandTowelHolder"/>
+    <text name="lacma.ent06" data="Shelf"/>
     <text name="lacma.ent10" data="Cabinet"/>
     <text name="lacma.ent13" data="Drawer"/>
-    <text name="lacma.ent15" data="Faucet on=ent01 spot=4"/>
-    <text name="lacma.ent16" data="SoapBar on=ent00 spot=1"/>
-    <text name="lacma.ent17" data="Cloth on=ent00 spot=4"/>
-    <text name="lacma.ent18" data="ToiletPaper on=ent03 spot=3"/>
+    <text name="lacma.ent15" data="Faucet on=ent01 spot=3"/>
+    <text name="lacma.ent16" data="SoapBar on=ent02 spot=1"/>
+    <text name="lacma.ent17" data="Cloth on=ent02 spot=2"/>
+    <text name="lacma.ent18" data="ToiletPaper on=ent03 spot=4"/>
     <text name="lacma.ent19" data="SprayBottle on=ent00 spot=0"/>
-    <text name="lacma.ent20" data="HandTowel on=ent05 spot=3"/>
-    <text name="lacma.ent21" data="SoapBar on=ent01 spot=5"/>
-    <text name="lacma.ent22" data="DishSponge on=ent01 spot=3"/>
-    <text name="lacma.ent23" data="ScrubBrush on=ent00 spot=3"/>
-    <text name="lacma.ent24" data="HandTowel on=ent05 spot=2"/>
-    <text name="lacma.ent25" data="SoapBar on=ent02 spot=3"/>
-    <text name="lacma.ent26" data="Plunger on=ent02 spot=0"/>
-    <text name="lacma.ent27" data="Plunger on=ent02 spot=4"/>
-    <text name="lacma.ent28" data="ToiletPaper on=ent03 spot=2"/>
-    <text name="lacma.ent29" data="DishSponge on=ent01 spot=1"/>
-    <text name="lacma.ent30" data="Candle on=ent03 spot=4"/>
-    <text name="lacma.ent31" data="SprayBottle on=ent03 spot=0"/>
-    <text name="lacma.ent32" data="TissueBox on=ent03 spot=1"/>
-    <text name="lacma.ent33" data="SoapBar on=ent00 spot=5"/>
-    <text name="lacma.ent34" data="SoapBar on=ent01 spot=2"/>
-    <text name="lacma.ent35" data="TissueBox on=ent03 spot=5"/>
+    <text name="lacma.ent20" data="HandTowel on=ent05 spot=0"/>
+    <text name="lacma.ent21" data="ScrubBrush on=ent00 spot=5"/>
+    <text name="lacma.ent22" data="SprayBottle on=ent06 spot=1"/>
+    <text name="lacma.ent23" data="SoapBottle on=ent03 spot=1"/>
+    <text name="lacma.ent24" data="SoapBar on=ent03 spot=2"/>
+    <text name="lacma.ent25" data="TissueBox on=ent03 spot=3"/>
+    <text name="lacma.ent26" data="SprayBottle on=ent00 spot=4"/>
+    <text name="lacma.ent27" data="Cloth on=ent03 spot=0"/>
+    <text name="lacma.ent28" data="TissueBox on=ent06 spot=5"/>
+    <text name="lacma.ent29" data="SprayBottle on=ent06 spot=2"/>
   </custom>
   <keyframe>
-    <key name="start" qpos="2.5 1.75 3.1416 0 0 0 0 0"/>
+    <key name="start" qpos="2 2.5 0 0 0 0 0 0"/>
   </keyframe>
 </mujoco>

@@ -45,25 +45,25 @@
       <geom name="ent02_v1" type="box" pos="0 -0.4085 0.275" size="0.9175 0.05 0.275" rgba="0.7727 0.6809 0.7744 1"/>
       <geom name="ent02_col" type="box" pos="0 0 0.275" size="0.9175 0.4585 0.275" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
-    <body name="ent03" pos="2.4 0.276 0" euler="0 0 0">
-      <geom name="ent03_v0" type="box" pos="0 0 0.44" size="0.584 0.276 0.44" rgba="0.7893 0.7681 0.7434 1"/>
-      <geom name="ent03_v1" type="box" pos="0 0 0.9" size="0.584 0.276 0.02" rgba="0.6315 0.6145 0.5947 1"/>
+    <body name="ent03" pos="1.75 0.276 0" euler="0 0 0">
+      <geom name="ent03_v0" type="box" pos="0 0 0.44" size="0.584 0.276 0.44" rgba="0.7356 0.7895 0.7248 1"/>
+      <geom name="ent03_v1" type="box" pos="0 0 0.9" size="0.584 0.276 0.02" rgba="0.5885 0.6316 0.5798 1"/>
       <geom name="ent03_col" type="box" pos="0 0 0.46" size="0.584 0.276 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
-    <body name="ent04" pos="0.192 2.35 0" euler="0 0 -1.5708">
-      <geom name="ent04_v0" type="box" pos="0 0 0.26" size="0.192 0.192 0.26" rgba="0.3217 0.3684 0.2524 1"/>
-      <geom name="ent04_v1" type="box" pos="0 0 0.535" size="0.1728 0.1728 0.015" rgba="0.2573 0.2947 0.202 1"/>
-      <geom name="ent04_col" type="box" pos="0 0 0.275" size="0.192 0.192 0.275" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+    <body name="ent04" pos="3.557 1.55 0" euler="0 0 1.5708">
+      <geom name="ent04_v0" type="box" pos="0 0 0.26" size="0.193 0.193 0.26" rgba="0.28 0.2966 0.3248 1"/>
+      <geom name="ent04_v1" type="box" pos="0 0 0.535" size="0.1737 0.1737 0.015" rgba="0.224 0.2373 0.2599 1"/>
+      <geom name="ent04_col" type="box" pos="0 0 0.275" size="0.193 0.193 0.275" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
-    <body name="ent05" pos="0.55 0.069 0" euler="0 0 0">
-      <geom name="ent05_v0" type="box" pos="0 -0.049 0.85" size="0.23 0.02 0.25" rgba="0.6327 0.7042 0.7 1"/>
-      <geom name="ent05_v1" type="box" pos="0 0 1.05" size="0.23 0.069 0.02" rgba="0.5062 0.5634 0.56 1"/>
-      <geom name="ent05_col" type="box" pos="0 0 0.55" size="0.23 0.069 0.55" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+    <body name="ent05" pos="0.8 0.0685 0" euler="0 0 0">
+      <geom name="ent05_v0" type="box" pos="0 -0.0485 0.85" size="0.229 0.02 0.25" rgba="0.6219 0.6494 0.7065 1"/>
+      <geom name="ent05_v1" type="box" pos="0 0 1.05" size="0.229 0.0685 0.02" rgba="0.4975 0.5195 0.5652 1"/>
+      <geom name="ent05_col" type="box" pos="0 0 0.55" size="0.229 0.0685 0.55" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
-    <body name="ent06" pos="3.567 2.4 0" euler="0 0 1.5708">
-      <geom name="ent06_v0" type="box" pos="0 0 0.58" size="0.471 0.183 0.58" rgba="0.6672 0.4715 0.4458 1"/>
-      <geom name="ent06_v1" type="box" pos="0 0 1.18" size="0.471 0.183 0.02" rgba="0.5338 0.3772 0.3567 1"/>
-      <geom name="ent06_col" type="box" pos="0 0 0.6" size="0.471 0.183 0.6" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+    <body name="ent06" pos="3.562 2.4 0" euler="0 0 1.5708">
+      <geom name="ent06_v0" type="box" pos="0 0 0.58" size="0.484 0.188 0.58" rgba="0.6672 0.4715 0.4458 1"/>
+      <geom name="ent06_v1" type="box" pos="0 0 1.18" size="0.484 0.188 0.02" rgba="0.5338 0.3772 0.3567 1"/>
+      <geom name="ent06_col" type="box" pos="0 0 0.6" size="0.484 0.188 0.6" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
     <body name="ent07" pos="0 0 -50" euler="0 0 0">
       <geom name="ent07_v0" type="box" pos="0 0 0.13" size="0.15 0.15 0.13" rgba="0.5 0.5 0.5 1"/>
@@ -142,91 +142,91 @@
         <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.09 0.12 0.015" rgba="0.35 0.35 0.35 1"/>
       </body>
     </body>
-    <body name="ent15" mocap="true" pos="0.467 1.244 0.955" euler="0 0 -1.5708">
+    <body name="ent15" mocap="true" pos="0.4703 1.266 0.955" euler="0 0 -1.5708">
       <geom name="ent15_box" type="box" pos="0 0 0" size="0.0415 0.1035 0.155" rgba="0.7377 0.7702 0.8034 1"/>
       <geom name="ent15_ell" type="ellipsoid" pos="0 0 -50" size="0.0415 0.1035 0.155" rgba="0.7377 0.7702 0.8034 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="0.7 2.425 0.4355" euler="0 0 3.1416">
+    <body name="ent16" mocap="true" pos="0.7699 2.3625 0.4355" euler="0 0 3.1416">
       <geom name="ent16_box" type="box" pos="0 0 0" size="0.047 0.031 0.0155" rgba="0.98 0.686 0.7563 1"/>
       <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.047 0.031 0.0155" rgba="0.98 0.686 0.7563 1"/>
     </body>
-    <body name="ent17" mocap="true" pos="3.1975 2.203 0.159" euler="0 0 3.1416">
+    <body name="ent17" mocap="true" pos="1.7883 2.2873 0.159" euler="0 0 3.1416">
       <geom name="ent17_box" type="box" pos="0 0 0" size="0.113 0.113 0.009" rgba="0.5168 0.2563 0.5422 1"/>
       <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.113 0.113 0.009" rgba="0.5168 0.2563 0.5422 1"/>
     </body>
-    <body name="ent18" mocap="true" pos="0.6102 2.85 0.475" euler="0 0 3.1416">
+    <body name="ent18" mocap="true" pos="0.6301 2.7125 0.475" euler="0 0 3.1416">
       <geom name="ent18_box" type="box" pos="0 0 -50" size="0.055 0.055 0.055" rgba="0.9712 0.98 0.8915 1"/>
       <geom name="ent18_ell" type="ellipsoid" pos="0 0 0" size="0.055 0.055 0.055" rgba="0.9712 0.98 0.8915 1"/>
     </body>
-    <body name="ent19" mocap="true" pos="2.4 0.432 1.0505" euler="0 0 0">
+    <body name="ent19" mocap="true" pos="1.75 0.414 1.0505" euler="0 0 0">
       <geom name="ent19_box" type="box" pos="0 0 -50" size="0.042 0.042 0.1305" rgba="0.1382 0.4666 0.8452 1"/>
       <geom name="ent19_ell" type="ellipsoid" pos="0 0 0" size="0.042 0.042 0.1305" rgba="0.1382 0.4666 0.8452 1"/>
     </body>
-    <body name="ent20" mocap="true" pos="0.73 0.05 1.283" euler="0 0 0">
+    <body name="ent20" mocap="true" pos="0.8382 0.0685 1.283" euler="0 0 0">
       <geom name="ent20_box" type="box" pos="0 0 0" size="0.16 0.0265 0.213" rgba="0.2713 0.6212 0.9236 1"/>
       <geom name="ent20_ell" type="ellipsoid" pos="0 0 -50" size="0.16 0.0265 0.213" rgba="0.2713 0.6212 0.9236 1"/>
     </body>
-    <body name="ent21" mocap="true" pos="2.4 2.88 0.214" euler="0 0 3.1416">
+    <body name="ent21" mocap="true" pos="1.7883 2.6957 0.214" euler="0 0 3.1416">
       <geom name="ent21_box" type="box" pos="0 0 -50" size="0.032 0.032 0.064" rgba="0.8848 0.964 0.7082 1"/>
       <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.032 0.032 0.064" rgba="0.8848 0.964 0.7082 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="3.504 2.751 1.282" euler="0 0 1.5708">
+    <body name="ent22" mocap="true" pos="3.468 2.7227 1.282" euler="0 0 1.5708">
       <geom name="ent22_box" type="box" pos="0 0 -50" size="0.032 0.032 0.082" rgba="0.3744 0.7638 0.3954 1"/>
       <geom name="ent22_ell" type="ellipsoid" pos="0 0 0" size="0.032 0.032 0.082" rgba="0.3744 0.7638 0.3954 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="3.504 2.4 1.2895" euler="0 0 1.5708">
+    <body name="ent23" mocap="true" pos="3.468 2.4 1.2895" euler="0 0 1.5708">
       <geom name="ent23_box" type="box" pos="0 0 -50" size="0.035 0.035 0.0895" rgba="0.4582 0.7694 0.3759 1"/>
       <geom name="ent23_ell" type="ellipsoid" pos="0 0 0" size="0.035 0.035 0.0895" rgba="0.4582 0.7694 0.3759 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="3.63 2.049 1.2915" euler="0 0 1.5708">
+    <body name="ent24" mocap="true" pos="3.656 2.0773 1.2915" euler="0 0 1.5708">
       <geom name="ent24_box" type="box" pos="0 0 -50" size="0.0355 0.0355 0.0915" rgba="0.3897 0.7196 0.4401 1"/>
       <geom name="ent24_ell" type="ellipsoid" pos="0 0 0" size="0.0355 0.0355 0.0915" rgba="0.3897 0.7196 0.4401 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="1.6025 2.203 0.1645" euler="0 0 3.1416">
+    <body name="ent25" mocap="true" pos="2.4 2.2873 0.1645" euler="0 0 3.1416">
       <geom name="ent25_box" type="box" pos="0 0 0" size="0.043 0.0285 0.0145" rgba="0.98 0.7148 0.7974 1"/>
       <geom name="ent25_ell" type="ellipsoid" pos="0 0 -50" size="0.043 0.0285 0.0145" rgba="0.98 0.7148 0.7974 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="0.6102 2.425 0.5105" euler="0 0 3.1416">
+    <body name="ent26" mocap="true" pos="0.7699 2.5375 0.5105" euler="0 0 3.1416">
       <geom name="ent26_box" type="box" pos="0 0 -50" size="0.035 0.035 0.0905" rgba="0.3825 0.7084 0.3632 1"/>
       <geom name="ent26_ell" type="ellipsoid" pos="0 0 0" size="0.035 0.035 0.0905" rgba="0.3825 0.7084 0.3632 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="0.467 1.856 0.8215" euler="0 0 -1.5708">
+    <body name="ent27" mocap="true" pos="0.4703 1.834 0.8215" euler="0 0 -1.5708">
       <geom name="ent27_box" type="box" pos="0 0 0" size="0.0545 0.038 0.0215" rgba="0.9769 0.9049 0.1981 1"/>
       <geom name="ent27_ell" type="ellipsoid" pos="0 0 -50" size="0.0545 0.038 0.0215" rgba="0.9769 0.9049 0.1981 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="3.1975 2.88 0.1605" euler="0 0 3.1416">
+    <body name="ent28" mocap="true" pos="1.3607 0.414 0.9305" euler="0 0 0">
       <geom name="ent28_box" type="box" pos="0 0 0" size="0.131 0.131 0.0105" rgba="0.5678 0.3418 0.5393 1"/>
       <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.131 0.131 0.0105" rgba="0.5678 0.3418 0.5393 1"/>
     </body>
-    <body name="ent29" mocap="true" pos="3.63 2.751 1.2745" euler="0 0 1.5708">
+    <body name="ent29" mocap="true" pos="3.656 2.7227 1.2745" euler="0 0 1.5708">
       <geom name="ent29_box" type="box" pos="0 0 -50" size="0.0375 0.0375 0.0745" rgba="0.9335 0.9618 0.8197 1"/>
       <geom name="ent29_ell" type="ellipsoid" pos="0 0 0" size="0.0375 0.0375 0.0745" rgba="0.9335 0.9618 0.8197 1"/>
     </body>
-    <body name="ent30" mocap="true" pos="2.4 0.12 1.046" euler="0 0 0">
+    <body name="ent30" mocap="true" pos="1.3607 0.138 1.046" euler="0 0 0">
       <geom name="ent30_box" type="box" pos="0 0 -50" size="0.0405 0.0405 0.126" rgba="0.2637 0.5207 0.8503 1"/>
       <geom name="ent30_ell" type="ellipsoid" pos="0 0 0" size="0.0405 0.0405 0.126" rgba="0.2637 0.5207 0.8503 1"/>
     </body>
-    <body name="ent31" mocap="true" pos="2.864 0.432 0.9745" euler="0 0 0">
+    <body name="ent31" mocap="true" pos="1.75 0.138 0.9745" euler="0 0 0">
       <geom name="ent31_box" type="box" pos="0 0 -50" size="0.0545 0.0545 0.0545" rgba="0.98 0.98 0.8991 1"/>
       <geom name="ent31_ell" type="ellipsoid" pos="0 0 0" size="0.0545 0.0545 0.0545" rgba="0.98 0.98 0.8991 1"/>
     </body>
-    <body name="ent32" mocap="true" pos="1.936 0.432 1.0105" euler="0 0 0">
+    <body name="ent32" mocap="true" pos="2.1393 0.414 1.0105" euler="0 0 0">
       <geom name="ent32_box" type="box" pos="0 0 -50" size="0.035 0.035 0.0905" rgba="0.4097 0.6828 0.3316 1"/>
       <geom name="ent32_ell" type="ellipsoid" pos="0 0 0" size="0.035 0.035 0.0905" rgba="0.4097 0.6828 0.3316 1"/>
     </body>
-    <body name="ent33" mocap="true" pos="1.936 0.12 0.995" euler="0 0 0">
+    <body name="ent33" mocap="true" pos="2.1393 0.138 0.995" euler="0 0 0">
       <geom name="ent33_box" type="box" pos="0 0 -50" size="0.0375 0.0375 0.075" rgba="0.8869 0.977 0.6826 1"/>
       <geom name="ent33_ell" type="ellipsoid" pos="0 0 0" size="0.0375 0.0375 0.075" rgba="0.8869 0.977 0.6826 1"/>
     </body>
-    <body name="ent34" mocap="true" pos="1.6025 2.88 0.215" euler="0 0 3.1416">
+    <body name="ent34" mocap="true" pos="3.0117 2.2873 0.215" euler="0 0 3.1416">
       <geom name="ent34_box" type="box" pos="0 0 -50" size="0.0325 0.0325 0.065" rgba="0.971 0.9569 0.725 1"/>
       <geom name="ent34_ell" type="ellipsoid" pos="0 0 0" size="0.0325 0.0325 0.065" rgba="0.971 0.9569 0.725 1"/>
     </body>
-    <body name="ent35" mocap="true" pos="0.467 1.55 0.82" euler="0 0 -1.5708">
+    <body name="ent35" mocap="true" pos="0.4703 1.55 0.82" euler="0 0 -1.5708">
       <geom name="ent35_box" type="box" pos="0 0 0" size="0.0505 0.035 0.02" rgba="0.9558 0.9099 0.1216 1"/>
       <geom name="ent35_ell" type="ellipsoid" pos="0 0 -50" size="0.0505 0.035 0.02" rgba="0.9558 0.9099 0.1216 1"/>
     </body>
-    <body name="ent36" mocap="true" pos="3.63 2.4 1.2705" euler="0 0 1.5708">
+    <body name="ent36" mocap="true" pos="3.656 2.4 1.2705" euler="0 0 1.5708">
       <geom name="ent36_box" type="box" pos="0 0 -50" size="0.035 0.035 0.0705" rgba="0.98 0.9662 0.7678 1"/>
       <geom name="ent36_ell" type="ellipsoid" pos="0 0 0" size="0.035 0.035 0.0705" rgba="0.98 0.9662 0.7678 1"/>
     </body>
@@ -261,28 +261,28 @@
     <text name="lacma.ent13" data="Drawer"/>
     <text name="lacma.ent15" data="Faucet on=ent01 spot=2"/>
     <text name="lacma.ent16" data="SoapBar on=ent00 spot=0"/>
-    <text name="lacma.ent17" data="Cloth on=ent02 spot=1"/>
+    <text name="lacma.ent17" data="Cloth on=ent02 spot=2"/>
     <text name="lacma.ent18" data="ToiletPaper on=ent00 spot=5"/>
     <text name="lacma.ent19" data="SprayBottle on=ent03 spot=0"/>
-    <text name="lacma.ent20" data="HandTowel on=ent05 spot=5"/>
-    <text name="lacma.ent21" data="Candle on=ent02 spot=3"/>
+    <text name="lacma.ent20" data="HandTowel on=ent05 spot=1"/>
+    <text name="lacma.ent21" data="Candle on=ent02 spot=5"/>
     <text name="lacma.ent22" data="SoapBottle on=ent06 spot=2"/>
     <text name="lacma.ent23" data="SoapBottle on=ent06 spot=0"/>
     <text name="lacma.ent24" data="SoapBottle on=ent06 spot=4"/>
-    <text name="lacma.ent25" data="SoapBar on=ent02 spot=2"/>
+    <text name="lacma.ent25" data="SoapBar on=ent02 spot=0"/>
     <text name="lacma.ent26" data="SoapBottle on=ent00 spot=2"/>
     <text name="lacma.ent27" data="DishSponge on=ent01 spot=1"/>
-    <text name="lacma.ent28" data="Cloth on=ent02 spot=4"/>
+    <text name="lacma.ent28" data="Cloth on=ent03 spot=1"/>
     <text name="lacma.ent29" data="Candle on=ent06 spot=5"/>
-    <text name="lacma.ent30" data="SprayBottle on=ent03 spot=3"/>
-    <text name="lacma.ent31" data="ToiletPaper on=ent03 spot=2"/>
-    <text name="lacma.ent32" data="SoapBottle on=ent03 spot=1"/>
-    <text name="lacma.ent33" data="Candle on=ent03 spot=4"/>
-    <text name="lacma.ent34" data="Candle on=ent02 spot=5"/>
+    <text name="lacma.ent30" data="SprayBottle on=ent03 spot=4"/>
+    <text name="lacma.ent31" data="ToiletPaper on=ent03 spot=3"/>
+    <text name="lacma.ent32" data="SoapBottle on=ent03 spot=2"/>
+    <text name="lacma.ent33" data="Candle on=ent03 spot=5"/>
+    <text name="lacma.ent34" data="Candle on=ent02 spot=1"/>
     <text name="lacma.ent35" data="DishSponge on=ent01 spot=0"/>
     <text name="lacma.ent36" data="Candle on=ent06 spot=3"/>
   </custom>
   <keyframe>
-    <key name="start" qpos="1.75 1.5 4.7124 0 0 0 0 0"/>
+    <key name="start" qpos="2 1.5 4.7124 0 0 0 0 0"/>
   </keyframe>
 </mujoco>

@@ -142,73 +142,73 @@
         <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.09 0.12 0.015" rgba="0.35 0.35 0.35 1"/>
       </body>
     </body>
-    <body name="ent15" mocap="true" pos="0.12 2.513 0.955" euler="0 0 -1.5708">
+    <body name="ent15" mocap="true" pos="0.2562 2.472 0.955" euler="0 0 -1.5708">
       <geom name="ent15_box" type="box" pos="0 0 0" size="0.0415 0.1035 0.155" rgba="0.764 0.7195 0.7648 1"/>
       <geom name="ent15_ell" type="ellipsoid" pos="0 0 -50" size="0.0415 0.1035 0.155" rgba="0.764 0.7195 0.7648 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="1.3845 3.63 0.165" euler="0 0 3.1416">
+    <body name="ent16" mocap="true" pos="1.2697 3.499 0.165" euler="0 0 3.1416">
       <geom name="ent16_box" type="box" pos="0 0 0" size="0.045 0.03 0.015" rgba="0.9366 0.7363 0.8518 1"/>
       <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.045 0.03 0.015" rgba="0.9366 0.7363 0.8518 1"/>
     </body>
-    <body name="ent17" mocap="true" pos="0.8 3.166 0.1605" euler="0 0 3.1416">
+    <body name="ent17" mocap="true" pos="0.8 3.499 0.1605" euler="0 0 3.1416">
       <geom name="ent17_box" type="box" pos="0 0 0" size="0.131 0.131 0.0105" rgba="0.5752 0.2782 0.5596 1"/>
       <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.131 0.131 0.0105" rgba="0.5752 0.2782 0.5596 1"/>
     </body>
-    <body name="ent18" mocap="true" pos="3.417 1.9 0.9795" euler="0 0 1.5708">
+    <body name="ent18" mocap="true" pos="3.4727 1.9 0.9795" euler="0 0 1.5708">
       <geom name="ent18_box" type="box" pos="0 0 -50" size="0.0595 0.0595 0.0595" rgba="0.98 0.9558 0.9697 1"/>
       <geom name="ent18_ell" type="ellipsoid" pos="0 0 0" size="0.0595 0.0595 0.0595" rgba="0.98 0.9558 0.9697 1"/>
     </body>
-    <body name="ent19" mocap="true" pos="3.5306 0.469 0.538" euler="0 0 0">
+    <body name="ent19" mocap="true" pos="3.6597 0.5492 0.538" euler="0 0 0">
       <geom name="ent19_box" type="box" pos="0 0 -50" size="0.038 0.038 0.118" rgba="0.1632 0.5186 0.8308 1"/>
       <geom name="ent19_ell" type="ellipsoid" pos="0 0 0" size="0.038 0.038 0.118" rgba="0.1632 0.5186 0.8308 1"/>
     </body>
-    <body name="ent20" mocap="true" pos="0.05 0.65 1.257" euler="0 0 -1.5708">
+    <body name="ent20" mocap="true" pos="0.0675 0.6126 1.257" euler="0 0 -1.5708">
       <geom name="ent20_box" type="box" pos="0 0 0" size="0.1405 0.0235 0.187" rgba="0.3282 0.5501 0.7828 1"/>
       <geom name="ent20_ell" type="ellipsoid" pos="0 0 -50" size="0.1405 0.0235 0.187" rgba="0.3282 0.5501 0.7828 1"/>
     </body>
-    <body name="ent21" mocap="true" pos="3.6694 0.15 0.5365" euler="0 0 0">
+    <body name="ent21" mocap="true" pos="3.6597 0.2698 0.5365" euler="0 0 0">
       <geom name="ent21_box" type="box" pos="0 0 -50" size="0.037 0.037 0.1165" rgba="0.2078 0.5373 0.9046 1"/>
       <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.037 0.037 0.1165" rgba="0.2078 0.5373 0.9046 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="0.545 2.15 0.814" euler="0 0 -1.5708">
+    <body name="ent22" mocap="true" pos="0.5288 2.15 0.814" euler="0 0 -1.5708">
       <geom name="ent22_box" type="box" pos="0 0 0" size="0.0415 0.0275 0.014" rgba="0.9031 0.7565 0.8715 1"/>
       <geom name="ent22_ell" type="ellipsoid" pos="0 0 -50" size="0.0415 0.0275 0.014" rgba="0.9031 0.7565 0.8715 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="3.417 1.2215 0.9395" euler="0 0 1.5708">
+    <body name="ent23" mocap="true" pos="3.4727 1.3677 0.9395" euler="0 0 1.5708">
       <geom name="ent23_box" type="box" pos="0 0 0" size="0.049 0.034 0.0195" rgba="0.98 0.8863 0.2484 1"/>
       <geom name="ent23_ell" type="ellipsoid" pos="0 0 -50" size="0.049 0.034 0.0195" rgba="0.98 0.8863 0.2484 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="0.545 2.513 0.816" euler="0 0 -1.5708">
+    <body name="ent24" mocap="true" pos="0.5288 2.472 0.816" euler="0 0 -1.5708">
       <geom name="ent24_box" type="box" pos="0 0 0" size="0.0485 0.0325 0.016" rgba="0.9162 0.6329 0.7542 1"/>
       <geom name="ent24_ell" type="ellipsoid" pos="0 0 -50" size="0.0485 0.0325 0.016" rgba="0.9162 0.6329 0.7542 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="3.88 1.2215 0.977" euler="0 0 1.5708">
+    <body name="ent25" mocap="true" pos="3.8243 1.3677 0.977" euler="0 0 1.5708">
       <geom name="ent25_box" type="box" pos="0 0 -50" size="0.057 0.057 0.057" rgba="0.9686 0.98 0.9274 1"/>
       <geom name="ent25_ell" type="ellipsoid" pos="0 0 0" size="0.057 0.057 0.057" rgba="0.9686 0.98 0.9274 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="3.6694 0.469 0.4295" euler="0 0 0">
+    <body name="ent26" mocap="true" pos="0.8 3.197 0.1595" euler="0 0 3.1416">
       <geom name="ent26_box" type="box" pos="0 0 0" size="0.1205 0.1205 0.0095" rgba="0.6237 0.2317 0.6621 1"/>
       <geom name="ent26_ell" type="ellipsoid" pos="0 0 -50" size="0.1205 0.1205 0.0095" rgba="0.6237 0.2317 0.6621 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="0.12 1.787 0.8145" euler="0 0 -1.5708">
+    <body name="ent27" mocap="true" pos="0.5288 1.828 0.8145" euler="0 0 -1.5708">
       <geom name="ent27_box" type="box" pos="0 0 0" size="0.044 0.0295 0.0145" rgba="0.8895 0.6619 0.8206 1"/>
       <geom name="ent27_ell" type="ellipsoid" pos="0 0 -50" size="0.044 0.0295 0.0145" rgba="0.8895 0.6619 0.8206 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="3.5306 0.15 0.434" euler="0 0 0">
+    <body name="ent28" mocap="true" pos="3.5403 0.4095 0.434" euler="0 0 0">
       <geom name="ent28_box" type="box" pos="0 0 0" size="0.0425 0.0285 0.014" rgba="0.98 0.7043 0.8786 1"/>
       <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.0425 0.0285 0.014" rgba="0.98 0.7043 0.8786 1"/>
     </body>
-    <body name="ent29" mocap="true" pos="0.085 0.8245 1.2745" euler="0 0 -1.5708">
-      <geom name="ent29_box" type="box" pos="0 0 0" size="0.1535 0.0255 0.2045" rgba="0.3023 0.6568 0.8782 1"/>
-      <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.1535 0.0255 0.2045" rgba="0.3023 0.6568 0.8782 1"/>
+    <body name="ent29" mocap="true" pos="3.8243 1.9 0.97" euler="0 0 1.5708">
+      <geom name="ent29_box" type="box" pos="0 0 0" size="0.1005 0.06 0.05" rgba="0.6568 0.7782 0.8936 1"/>
+      <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.1005 0.06 0.05" rgba="0.6568 0.7782 0.8936 1"/>
     </body>
-    <body name="ent30" mocap="true" pos="3.417 2.5785 0.9725" euler="0 0 1.5708">
-      <geom name="ent30_box" type="box" pos="0 0 0" size="0.1055 0.0635 0.0525" rgba="0.6759 0.7985 0.8289 1"/>
-      <geom name="ent30_ell" type="ellipsoid" pos="0 0 -50" size="0.1055 0.0635 0.0525" rgba="0.6759 0.7985 0.8289 1"/>
+    <body name="ent30" mocap="true" pos="3.8243 2.4323 0.9925" euler="0 0 1.5708">
+      <geom name="ent30_box" type="box" pos="0 0 -50" size="0.036 0.036 0.0725" rgba="0.98 0.8789 0.7865 1"/>
+      <geom name="ent30_ell" type="ellipsoid" pos="0 0 0" size="0.036 0.036 0.0725" rgba="0.98 0.8789 0.7865 1"/>
     </body>
-    <body name="ent31" mocap="true" pos="3.88 1.9 0.993" euler="0 0 1.5708">
-      <geom name="ent31_box" type="box" pos="0 0 -50" size="0.0365 0.0365 0.073" rgba="0.98 0.9766 0.7171 1"/>
-      <geom name="ent31_ell" type="ellipsoid" pos="0 0 0" size="0.0365 0.0365 0.073" rgba="0.98 0.9766 0.7171 1"/>
+    <body name="ent31" mocap="true" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent31_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent31_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
     </body>
     <body name="ent32" mocap="true" pos="0 0 -50" euler="0 0 0">
       <geom name="ent32_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
@@ -260,23 +260,22 @@
     <text name="lacma.ent13" data="Drawer"/>
     <text name="lacma.ent15" data="Faucet on=ent01 spot=4"/>
     <text name="lacma.ent16" data="SoapBar on=ent02 spot=4"/>
-    <text name="lacma.ent17" data="Cloth on=ent02 spot=0"/>
+    <text name="lacma.ent17" data="Cloth on=ent02 spot=3"/>
     <text name="lacma.ent18" data="ToiletPaper on=ent03 spot=0"/>
     <text name="lacma.ent19" data="SprayBottle on=ent00 spot=1"/>
-    <text name="lacma.ent20" data="HandTowel on=ent05 spot=3"/>
+    <text name="lacma.ent20" data="HandTowel on=ent05 spot=1"/>
     <text name="lacma.ent21" data="SprayBottle on=ent00 spot=5"/>
     <text name="lacma.ent22" data="SoapBar on=ent01 spot=0"/>
     <text name="lacma.ent23" data="DishSponge on=ent03 spot=1"/>
     <text name="lacma.ent24" data="SoapBar on=ent01 spot=1"/>
     <text name="lacma.ent25" data="ToiletPaper on=ent03 spot=4"/>
-    <text name="lacma.ent26" data="Cloth on=ent00 spot=2"/>
-    <text name="lacma.ent27" data="SoapBar on=ent01 spot=5"/>
-    <text name="lacma.ent28" data="SoapBar on=ent00 spot=4"/>
-    <text name="lacma.ent29" data="HandTowel on=ent05 spot=1"/>
-    <text name="lacma.ent30" data="TissueBox on=ent03 spot=2"/>
-    <text name="lacma.ent31" data="Candle on=ent03 spot=3"/>
+    <text name="lacma.ent26" data="Cloth on=ent02 spot=0"/>
+    <text name="lacma.ent27" data="SoapBar on=ent01 spot=2"/>
+    <text name="lacma.ent28" data="SoapBar on=ent00 spot=2"/>
+    <text name="lacma.ent29" data="TissueBox on=ent03 spot=3"/>
+    <text name="lacma.ent30" data="Candle on=ent03 spot=5"/>
   </custom>
   <keyframe>
-    <key name="start" qpos="1.5 1.25 0 0 0 0 0 0"/>
+    <key name="start" qpos="3.75 3 3.1416 0 0 0 0 0"/>
   </keyframe>
 </mujoco>

@@ -142,85 +142,85 @@
         <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.09 0.12 0.015" rgba="0.35 0.35 0.35 1"/>
       </body>
     </body>
-    <body name="ent15" mocap="true" pos="3.424 2.4 0.9555" euler="0 0 1.5708">
+    <body name="ent15" mocap="true" pos="3.448 2.4 0.9555" euler="0 0 1.5708">
       <geom name="ent15_box" type="box" pos="0 0 0" size="0.0415 0.1035 0.1555" rgba="0.7651 0.775 0.777 1"/>
       <geom name="ent15_ell" type="ellipsoid" pos="0 0 -50" size="0.0415 0.1035 0.1555" rgba="0.7651 0.775 0.777 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="3.424 2.0145 0.8155" euler="0 0 1.5708">
+    <body name="ent16" mocap="true" pos="3.448 2.063 0.8155" euler="0 0 1.5708">
       <geom name="ent16_box" type="box" pos="0 0 0" size="0.046 0.0305 0.0155" rgba="0.9525 0.6701 0.7955 1"/>
       <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.046 0.0305 0.0155" rgba="0.9525 0.6701 0.7955 1"/>
     </body>
-    <body name="ent17" mocap="true" pos="1.658 3.63 0.93" euler="0 0 3.1416">
+    <body name="ent17" mocap="true" pos="0.398 3.2962 0.93" euler="0 0 3.1416">
       <geom name="ent17_box" type="box" pos="0 0 0" size="0.1245 0.1245 0.01" rgba="0.6296 0.2572 0.5998 1"/>
       <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.1245 0.1245 0.01" rgba="0.6296 0.2572 0.5998 1"/>
     </body>
-    <body name="ent18" mocap="true" pos="1.515 0.218 1.2505" euler="0 0 0">
+    <body name="ent18" mocap="true" pos="1.49 0.2535 1.2505" euler="0 0 0">
       <geom name="ent18_box" type="box" pos="0 0 -50" size="0.0505 0.0505 0.0505" rgba="0.8966 0.9459 0.9541 1"/>
       <geom name="ent18_ell" type="ellipsoid" pos="0 0 0" size="0.0505 0.0505 0.0505" rgba="0.8966 0.9459 0.9541 1"/>
     </body>
-    <body name="ent19" mocap="true" pos="0.528 2.1808 0.537" euler="0 0 -1.5708">
+    <body name="ent19" mocap="true" pos="0.5983 2.0346 0.537" euler="0 0 -1.5708">
       <geom name="ent19_box" type="box" pos="0 0 -50" size="0.0375 0.0375 0.117" rgba="0.1219 0.4235 0.9068 1"/>
       <geom name="ent19_ell" type="ellipsoid" pos="0 0 0" size="0.0375 0.0375 0.117" rgba="0.1219 0.4235 0.9068 1"/>
     </body>
-    <body name="ent20" mocap="true" pos="0.081 2.7 1.2655" euler="0 0 -1.5708">
+    <body name="ent20" mocap="true" pos="0.0655 2.7363 1.2655" euler="0 0 -1.5708">
       <geom name="ent20_box" type="box" pos="0 0 0" size="0.1465 0.0245 0.1955" rgba="0.2345 0.6167 0.8368 1"/>
       <geom name="ent20_ell" type="ellipsoid" pos="0 0 -50" size="0.1465 0.0245 0.1955" rgba="0.2345 0.6167 0.8368 1"/>
     </body>
-    <body name="ent21" mocap="true" pos="0.12 0.85 0.2165" euler="0 0 -1.5708">
+    <body name="ent21" mocap="true" pos="0.2485 0.85 0.2165" euler="0 0 -1.5708">
       <geom name="ent21_box" type="box" pos="0 0 -50" size="0.0335 0.0335 0.0665" rgba="0.8814 0.9314 0.6964 1"/>
       <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.0335 0.0335 0.0665" rgba="0.8814 0.9314 0.6964 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="0.574 0.85 0.219" euler="0 0 -1.5708">
+    <body name="ent22" mocap="true" pos="0.5455 0.85 0.219" euler="0 0 -1.5708">
       <geom name="ent22_box" type="box" pos="0 0 -50" size="0.0345 0.0345 0.069" rgba="0.9667 0.8224 0.7201 1"/>
       <geom name="ent22_ell" type="ellipsoid" pos="0 0 0" size="0.0345 0.0345 0.069" rgba="0.9667 0.8224 0.7201 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="0.15 2.1 0.4735" euler="0 0 -1.5708">
+    <body name="ent23" mocap="true" pos="0.439 2.0346 0.4735" euler="0 0 -1.5708">
       <geom name="ent23_box" type="box" pos="0 0 -50" size="0.0535 0.0535 0.0535" rgba="0.9255 0.9379 0.98 1"/>
       <geom name="ent23_ell" type="ellipsoid" pos="0 0 0" size="0.0535 0.0535 0.0535" rgba="0.9255 0.9379 0.98 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="0.05 2.868 1.2505" euler="0 0 -1.5708">
-      <geom name="ent24_box" type="box" pos="0 0 0" size="0.1355 0.0225 0.1805" rgba="0.3754 0.6332 0.7803 1"/>
-      <geom name="ent24_ell" type="ellipsoid" pos="0 0 -50" size="0.1355 0.0225 0.1805" rgba="0.3754 0.6332 0.7803 1"/>
+    <body name="ent24" mocap="true" pos="1.502 3.2962 0.931" euler="0 0 3.1416">
+      <geom name="ent24_box" type="box" pos="0 0 0" size="0.137 0.137 0.011" rgba="0.5832 0.2303 0.54 1"/>
+      <geom name="ent24_ell" type="ellipsoid" pos="0 0 -50" size="0.137 0.137 0.011" rgba="0.5832 0.2303 0.54 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="0.95 3.63 0.9295" euler="0 0 3.1416">
-      <geom name="ent25_box" type="box" pos="0 0 0" size="0.1155 0.1155 0.0095" rgba="0.6155 0.3133 0.5884 1"/>
-      <geom name="ent25_ell" type="ellipsoid" pos="0 0 -50" size="0.1155 0.1155 0.0095" rgba="0.6155 0.3133 0.5884 1"/>
+    <body name="ent25" mocap="true" pos="0.95 3.5988 0.9395" euler="0 0 3.1416">
+      <geom name="ent25_box" type="box" pos="0 0 0" size="0.0495 0.0345 0.0195" rgba="0.9633 0.8384 0.1904 1"/>
+      <geom name="ent25_ell" type="ellipsoid" pos="0 0 -50" size="0.0495 0.0345 0.0195" rgba="0.9633 0.8384 0.1904 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="3.88 2.7855 0.82" euler="0 0 1.5708">
-      <geom name="ent26_box" type="box" pos="0 0 0" size="0.0495 0.0345 0.02" rgba="0.8924 0.799 0.253 1"/>
-      <geom name="ent26_ell" type="ellipsoid" pos="0 0 -50" size="0.0495 0.0345 0.02" rgba="0.8924 0.799 0.253 1"/>
+    <body name="ent26" mocap="true" pos="0.2485 0.387 0.3605" euler="0 0 -1.5708">
+      <geom name="ent26_box" type="box" pos="0 0 -50" size="0.07 0.07 0.2105" rgba="0.553 0.1611 0.1356 1"/>
+      <geom name="ent26_ell" type="ellipsoid" pos="0 0 0" size="0.07 0.07 0.2105" rgba="0.553 0.1611 0.1356 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="0.05 2.532 1.2605" euler="0 0 -1.5708">
-      <geom name="ent27_box" type="box" pos="0 0 0" size="0.1425 0.024 0.1905" rgba="0.2211 0.5896 0.8518 1"/>
-      <geom name="ent27_ell" type="ellipsoid" pos="0 0 -50" size="0.1425 0.024 0.1905" rgba="0.2211 0.5896 0.8518 1"/>
+    <body name="ent27" mocap="true" pos="1.502 3.5988 1.0325" euler="0 0 3.1416">
+      <geom name="ent27_box" type="box" pos="0 0 -50" size="0.036 0.036 0.1125" rgba="0.2018 0.5137 0.8951 1"/>
+      <geom name="ent27_ell" type="ellipsoid" pos="0 0 0" size="0.036 0.036 0.1125" rgba="0.2018 0.5137 0.8951 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="0.574 0.2755 0.379" euler="0 0 -1.5708">
-      <geom name="ent28_box" type="box" pos="0 0 -50" size="0.0765 0.0765 0.229" rgba="0.4951 0.1708 0.1602 1"/>
-      <geom name="ent28_ell" type="ellipsoid" pos="0 0 0" size="0.0765 0.0765 0.229" rgba="0.4951 0.1708 0.1602 1"/>
+    <body name="ent28" mocap="true" pos="0.5455 0.387 0.367" euler="0 0 -1.5708">
+      <geom name="ent28_box" type="box" pos="0 0 -50" size="0.0725 0.0725 0.217" rgba="0.5602 0.2064 0.1076 1"/>
+      <geom name="ent28_ell" type="ellipsoid" pos="0 0 0" size="0.0725 0.0725 0.217" rgba="0.5602 0.2064 0.1076 1"/>
     </body>
-    <body name="ent29" mocap="true" pos="1.2 0.218 1.326" euler="0 0 0">
-      <geom name="ent29_box" type="box" pos="0 0 -50" size="0.0405 0.0405 0.126" rgba="0.1264 0.4516 0.9669 1"/>
-      <geom name="ent29_ell" type="ellipsoid" pos="0 0 0" size="0.0405 0.0405 0.126" rgba="0.1264 0.4516 0.9669 1"/>
+    <body name="ent29" mocap="true" pos="0.2797 2.0346 0.556" euler="0 0 -1.5708">
+      <geom name="ent29_box" type="box" pos="0 0 0" size="0.0545 0.0545 0.136" rgba="0.2669 0.5788 0.355 1"/>
+      <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.0545 0.0545 0.136" rgba="0.2669 0.5788 0.355 1"/>
     </body>
-    <body name="ent30" mocap="true" pos="0.15 2.0192 0.639" euler="0 0 -1.5708">
-      <geom name="ent30_box" type="box" pos="0 0 -50" size="0.073 0.073 0.219" rgba="0.555 0.1431 0.15 1"/>
-      <geom name="ent30_ell" type="ellipsoid" pos="0 0 0" size="0.073 0.073 0.219" rgba="0.555 0.1431 0.15 1"/>
+    <body name="ent30" mocap="true" pos="0.398 3.5988 0.9665" euler="0 0 3.1416">
+      <geom name="ent30_box" type="box" pos="0 0 0" size="0.093 0.0555 0.0465" rgba="0.65 0.8178 0.9126 1"/>
+      <geom name="ent30_ell" type="ellipsoid" pos="0 0 -50" size="0.093 0.0555 0.0465" rgba="0.65 0.8178 0.9126 1"/>
     </body>
-    <body name="ent31" mocap="true" pos="0.242 3.63 1.0825" euler="0 0 3.1416">
-      <geom name="ent31_box" type="box" pos="0 0 0" size="0.065 0.065 0.1625" rgba="0.2647 0.5341 0.3112 1"/>
-      <geom name="ent31_ell" type="ellipsoid" pos="0 0 -50" size="0.065 0.065 0.1625" rgba="0.2647 0.5341 0.3112 1"/>
+    <body name="ent31" mocap="true" pos="1.2 0.0845 1.254" euler="0 0 0">
+      <geom name="ent31_box" type="box" pos="0 0 0" size="0.108 0.065 0.054" rgba="0.6112 0.7038 0.8547 1"/>
+      <geom name="ent31_ell" type="ellipsoid" pos="0 0 -50" size="0.108 0.065 0.054" rgba="0.6112 0.7038 0.8547 1"/>
     </body>
-    <body name="ent32" mocap="true" pos="1.515 0.12 1.247" euler="0 0 0">
-      <geom name="ent32_box" type="box" pos="0 0 0" size="0.094 0.0565 0.047" rgba="0.6047 0.7146 0.8615 1"/>
-      <geom name="ent32_ell" type="ellipsoid" pos="0 0 -50" size="0.094 0.0565 0.047" rgba="0.6047 0.7146 0.8615 1"/>
+    <body name="ent32" mocap="true" pos="0.95 3.2962 0.968" euler="0 0 3.1416">
+      <geom name="ent32_box" type="box" pos="0 0 0" size="0.0955 0.0575 0.048" rgba="0.6115 0.7597 0.8189 1"/>
+      <geom name="ent32_ell" type="ellipsoid" pos="0 0 -50" size="0.0955 0.0575 0.048" rgba="0.6115 0.7597 0.8189 1"/>
     </body>
-    <body name="ent33" mocap="true" pos="0.885 0.12 1.2505" euler="0 0 0">
-      <geom name="ent33_box" type="box" pos="0 0 0" size="0.101 0.0605 0.0505" rgba="0.632 0.6805 0.9038 1"/>
-      <geom name="ent33_ell" type="ellipsoid" pos="0 0 -50" size="0.101 0.0605 0.0505" rgba="0.632 0.6805 0.9038 1"/>
+    <body name="ent33" mocap="true" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent33_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent33_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
     </body>
-    <body name="ent34" mocap="true" pos="1.658 3.265 0.973" euler="0 0 3.1416">
-      <geom name="ent34_box" type="box" pos="0 0 0" size="0.1065 0.064 0.053" rgba="0.5688 0.7192 0.8578 1"/>
-      <geom name="ent34_ell" type="ellipsoid" pos="0 0 -50" size="0.1065 0.064 0.053" rgba="0.5688 0.7192 0.8578 1"/>
+    <body name="ent34" mocap="true" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent34_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent34_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
     </body>
     <body name="ent35" mocap="true" pos="0 0 -50" euler="0 0 0">
       <geom name="ent35_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
@@ -261,26 +261,24 @@
     <text name="lacma.ent13" data="Drawer"/>
     <text name="lacma.ent15" data="Faucet on=ent01 spot=0"/>
     <text name="lacma.ent16" data="SoapBar on=ent01 spot=1"/>
-    <text name="lacma.ent17" data="Cloth on=ent03 spot=4"/>
+    <text name="lacma.ent17" data="Cloth on=ent03 spot=2"/>
     <text name="lacma.ent18" data="ToiletPaper on=ent06 spot=2"/>
     <text name="lacma.ent19" data="SprayBottle on=ent00 spot=1"/>
     <text name="lacma.ent20" data="HandTowel on=ent05 spot=0"/>
     <text name="lacma.ent21" data="Candle on=ent02 spot=3"/>
     <text name="lacma.ent22" data="Candle on=ent02 spot=0"/>
     <text name="lacma.ent23" data="ToiletPaper on=ent00 spot=3"/>
-    <text name="lacma.ent24" data="HandTowel on=ent05 spot=4"/>
-    <text name="lacma.ent25" data="Cloth on=ent03 spot=3"/>
-    <text name="lacma.ent26" data="DishSponge on=ent01 spot=5"/>
-    <text name="lacma.ent27" data="HandTowel on=ent05 spot=5"/>
+    <text name="lacma.ent24" data="Cloth on=ent03 spot=1"/>
+    <text name="lacma.ent25" data="DishSponge on=ent03 spot=3"/>
+    <text name="lacma.ent26" data="Plunger on=ent02 spot=5"/>
+    <text name="lacma.ent27" data="SprayBottle on=ent03 spot=4"/>
     <text name="lacma.ent28" data="Plunger on=ent02 spot=2"/>
-    <text name="lacma.ent29" data="SprayBottle on=ent06 spot=0"/>
-    <text name="lacma.ent30" data="Plunger on=ent00 spot=5"/>
-    <text name="lacma.ent31" data="ScrubBrush on=ent03 spot=5"/>
-    <text name="lacma.ent32" data="TissueBox on=ent06 spot=5"/>
-    <text name="lacma.ent33" data="TissueBox on=ent06 spot=4"/>
-    <text name="lacma.ent34" data="TissueBox on=ent03 spot=1"/>
+    <text name="lacma.ent29" data="ScrubBrush on=ent00 spot=5"/>
+    <text name="lacma.ent30" data="TissueBox on=ent03 spot=5"/>
+    <text name="lacma.ent31" data="TissueBox on=ent06 spot=3"/>
+    <text name="lacma.ent32" data="TissueBox on=ent03 spot=0"/>
   </custom>
   <keyframe>
-    <key name="start" qpos="2.5 2.5 1.5708 0 0 0 0 0"/>
+    <key name="start" qpos="1.75 2 3.1416 0 0 0 0 0"/>
   </keyframe>
 </mujoco>

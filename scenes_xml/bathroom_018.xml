@@ -60,10 +60,10 @@
       <geom name="ent05_v1" type="box" pos="0 0 1.05" size="0.2095 0.063 0.02" rgba="0.5632 0.4987 0.5577 1"/>
       <geom name="ent05_col" type="box" pos="0 0 0.55" size="0.2095 0.063 0.55" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
-    <body name="ent06" pos="3.34 1 0" euler="0 0 1.5708">
-      <geom name="ent06_v0" type="box" pos="0 0 0.58" size="0.411 0.16 0.58" rgba="0.6356 0.5412 0.3481 1"/>
-      <geom name="ent06_v1" type="box" pos="0 0 1.18" size="0.411 0.16 0.02" rgba="0.5085 0.433 0.2785 1"/>
-      <geom name="ent06_col" type="box" pos="0 0 0.6" size="0.411 0.16 0.6" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+    <body name="ent06" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent06_v0" type="box" pos="0 0 0.13" size="0.15 0.15 0.13" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent06_v1" type="box" pos="0 0 0.28" size="0.15 0.15 0.02" rgba="0.4 0.4 0.4 1"/>
+      <geom name="ent06_col" type="box" pos="0 0 0.15" size="0.15 0.15 0.15" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
     <body name="ent07" pos="0 0 -50" euler="0 0 0">
       <geom name="ent07_v0" type="box" pos="0 0 0.13" size="0.15 0.15 0.13" rgba="0.5 0.5 0.5 1"/>
@@ -142,73 +142,73 @@
         <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.09 0.12 0.015" rgba="0.35 0.35 0.35 1"/>
       </body>
     </body>
-    <body name="ent15" mocap="true" pos="0.548 1.9645 0.942" euler="0 0 -1.5708">
-      <geom name="ent15_box" type="box" pos="0 0 0" size="0.038 0.0945 0.142" rgba="0.74 0.8018 0.878 1"/>
-      <geom name="ent15_ell" type="ellipsoid" pos="0 0 -50" size="0.038 0.0945 0.142" rgba="0.74 0.8018 0.878 1"/>
+    <body name="ent15" mocap="true" pos="0.531 1.6 0.9495" euler="0 0 -1.5708">
+      <geom name="ent15_box" type="box" pos="0 0 0" size="0.04 0.0995 0.1495" rgba="0.688 0.784 0.8168 1"/>
+      <geom name="ent15_ell" type="ellipsoid" pos="0 0 -50" size="0.04 0.0995 0.1495" rgba="0.688 0.784 0.8168 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="0.12 1.9645 0.8145" euler="0 0 -1.5708">
-      <geom name="ent16_box" type="box" pos="0 0 0" size="0.0435 0.029 0.0145" rgba="0.98 0.7666 0.8317 1"/>
-      <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.0435 0.029 0.0145" rgba="0.98 0.7666 0.8317 1"/>
+    <body name="ent16" mocap="true" pos="2.5367 0.355 0.936" euler="0 0 0">
+      <geom name="ent16_box" type="box" pos="0 0 0" size="0.0475 0.0315 0.016" rgba="0.8932 0.6624 0.7363 1"/>
+      <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.0475 0.0315 0.016" rgba="0.8932 0.6624 0.7363 1"/>
     </body>
-    <body name="ent17" mocap="true" pos="0.15 3.0683 0.429" euler="0 0 -1.5708">
-      <geom name="ent17_box" type="box" pos="0 0 0" size="0.113 0.113 0.009" rgba="0.5875 0.3717 0.6784 1"/>
-      <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.113 0.113 0.009" rgba="0.5875 0.3717 0.6784 1"/>
+    <body name="ent17" mocap="true" pos="3.2045 1.8117 0.1595" euler="0 0 1.5708">
+      <geom name="ent17_box" type="box" pos="0 0 0" size="0.12 0.12 0.0095" rgba="0.6212 0.3287 0.5397 1"/>
+      <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.12 0.12 0.0095" rgba="0.6212 0.3287 0.5397 1"/>
     </body>
-    <body name="ent18" mocap="true" pos="1.4 0.59 0.9745" euler="0 0 0">
-      <geom name="ent18_box" type="box" pos="0 0 -50" size="0.0545 0.0545 0.0545" rgba="0.9648 0.9239 0.98 1"/>
-      <geom name="ent18_ell" type="ellipsoid" pos="0 0 0" size="0.0545 0.0545 0.0545" rgba="0.9648 0.9239 0.98 1"/>
+    <body name="ent18" mocap="true" pos="0.2805 3.0842 0.478" euler="0 0 -1.5708">
+      <geom name="ent18_box" type="box" pos="0 0 -50" size="0.058 0.058 0.058" rgba="0.98 0.98 0.98 1"/>
+      <geom name="ent18_ell" type="ellipsoid" pos="0 0 0" size="0.058 0.058 0.058" rgba="0.98 0.98 0.98 1"/>
     </body>
-    <body name="ent19" mocap="true" pos="0.533 3.2317 0.5475" euler="0 0 -1.5708">
-      <geom name="ent19_box" type="box" pos="0 0 -50" size="0.041 0.041 0.1275" rgba="0.1717 0.5706 0.9605 1"/>
-      <geom name="ent19_ell" type="ellipsoid" pos="0 0 0" size="0.041 0.041 0.1275" rgba="0.1717 0.5706 0.9605 1"/>
+    <body name="ent19" mocap="true" pos="2.082 0.355 1.034" euler="0 0 0">
+      <geom name="ent19_box" type="box" pos="0 0 -50" size="0.0365 0.0365 0.114" rgba="0.24 0.5161 0.8381 1"/>
+      <geom name="ent19_ell" type="ellipsoid" pos="0 0 0" size="0.0365 0.0365 0.114" rgba="0.24 0.5161 0.8381 1"/>
     </body>
-    <body name="ent20" mocap="true" pos="1.1595 3.45 1.274" euler="0 0 3.1416">
-      <geom name="ent20_box" type="box" pos="0 0 0" size="0.153 0.0255 0.204" rgba="0.3069 0.525 0.7767 1"/>
-      <geom name="ent20_ell" type="ellipsoid" pos="0 0 -50" size="0.153 0.0255 0.204" rgba="0.3069 0.525 0.7767 1"/>
+    <body name="ent20" mocap="true" pos="1.0349 3.437 1.2865" euler="0 0 3.1416">
+      <geom name="ent20_box" type="box" pos="0 0 0" size="0.1625 0.027 0.2165" rgba="0.2548 0.5902 0.9276 1"/>
+      <geom name="ent20_ell" type="ellipsoid" pos="0 0 -50" size="0.1625 0.027 0.2165" rgba="0.2548 0.5902 0.9276 1"/>
     </body>
-    <body name="ent21" mocap="true" pos="2.644 0.12 0.9925" euler="0 0 0">
-      <geom name="ent21_box" type="box" pos="0 0 -50" size="0.036 0.036 0.0725" rgba="0.9492 0.8783 0.8216 1"/>
-      <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.036 0.036 0.0725" rgba="0.9492 0.8783 0.8216 1"/>
+    <body name="ent21" mocap="true" pos="1.6273 0.355 1.0075" euler="0 0 0">
+      <geom name="ent21_box" type="box" pos="0 0 -50" size="0.034 0.034 0.0875" rgba="0.3754 0.7536 0.3382 1"/>
+      <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.034 0.034 0.0875" rgba="0.3754 0.7536 0.3382 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="3.38 1.6375 0.3625" euler="0 0 1.5708">
-      <geom name="ent22_box" type="box" pos="0 0 -50" size="0.071 0.071 0.2125" rgba="0.4839 0.2146 0.1203 1"/>
-      <geom name="ent22_ell" type="ellipsoid" pos="0 0 0" size="0.071 0.071 0.2125" rgba="0.4839 0.2146 0.1203 1"/>
+    <body name="ent22" mocap="true" pos="2.8135 2.9883 0.375" euler="0 0 1.5708">
+      <geom name="ent22_box" type="box" pos="0 0 -50" size="0.075 0.075 0.225" rgba="0.4445 0.2613 0.1244 1"/>
+      <geom name="ent22_ell" type="ellipsoid" pos="0 0 0" size="0.075 0.075 0.225" rgba="0.4445 0.2613 0.1244 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="3.3 1 1.327" euler="0 0 1.5708">
-      <geom name="ent23_box" type="box" pos="0 0 -50" size="0.0405 0.0405 0.127" rgba="0.266 0.5102 0.9051 1"/>
-      <geom name="ent23_ell" type="ellipsoid" pos="0 0 0" size="0.0405 0.0405 0.127" rgba="0.266 0.5102 0.9051 1"/>
+    <body name="ent23" mocap="true" pos="0.718 0.355 0.941" euler="0 0 0">
+      <geom name="ent23_box" type="box" pos="0 0 0" size="0.052 0.0365 0.021" rgba="0.9627 0.8883 0.2419 1"/>
+      <geom name="ent23_ell" type="ellipsoid" pos="0 0 -50" size="0.052 0.0365 0.021" rgba="0.9627 0.8883 0.2419 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="0.533 3.0683 0.435" euler="0 0 -1.5708">
-      <geom name="ent24_box" type="box" pos="0 0 0" size="0.045 0.03 0.015" rgba="0.98 0.7618 0.7799 1"/>
-      <geom name="ent24_ell" type="ellipsoid" pos="0 0 -50" size="0.045 0.03 0.015" rgba="0.98 0.7618 0.7799 1"/>
+    <body name="ent24" mocap="true" pos="0.6025 3.2158 0.534" euler="0 0 -1.5708">
+      <geom name="ent24_box" type="box" pos="0 0 -50" size="0.0365 0.0365 0.114" rgba="0.1748 0.5265 0.9689 1"/>
+      <geom name="ent24_ell" type="ellipsoid" pos="0 0 0" size="0.0365 0.0365 0.114" rgba="0.1748 0.5265 0.9689 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="1.4 0.12 1.0055" euler="0 0 0">
-      <geom name="ent25_box" type="box" pos="0 0 -50" size="0.033 0.033 0.0855" rgba="0.4506 0.6507 0.3847 1"/>
-      <geom name="ent25_ell" type="ellipsoid" pos="0 0 0" size="0.033 0.033 0.0855" rgba="0.4506 0.6507 0.3847 1"/>
+    <body name="ent25" mocap="true" pos="1.1727 0.355 0.9855" euler="0 0 0">
+      <geom name="ent25_box" type="box" pos="0 0 -50" size="0.033 0.033 0.0655" rgba="0.888 0.8235 0.7879 1"/>
+      <geom name="ent25_ell" type="ellipsoid" pos="0 0 0" size="0.033 0.033 0.0655" rgba="0.888 0.8235 0.7879 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="3.38 1.291 1.3325" euler="0 0 1.5708">
-      <geom name="ent26_box" type="box" pos="0 0 -50" size="0.0425 0.0425 0.1325" rgba="0.2759 0.5208 0.8392 1"/>
-      <geom name="ent26_ell" type="ellipsoid" pos="0 0 0" size="0.0425 0.0425 0.1325" rgba="0.2759 0.5208 0.8392 1"/>
+    <body name="ent26" mocap="true" pos="2.8135 2.4 0.1595" euler="0 0 1.5708">
+      <geom name="ent26_box" type="box" pos="0 0 0" size="0.116 0.116 0.0095" rgba="0.5823 0.3312 0.6131 1"/>
+      <geom name="ent26_ell" type="ellipsoid" pos="0 0 -50" size="0.116 0.116 0.0095" rgba="0.5823 0.3312 0.6131 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="3.38 1 1.336" euler="0 0 1.5708">
-      <geom name="ent27_box" type="box" pos="0 0 -50" size="0.0435 0.0435 0.136" rgba="0.2492 0.4682 0.8783 1"/>
-      <geom name="ent27_ell" type="ellipsoid" pos="0 0 0" size="0.0435 0.0435 0.136" rgba="0.2492 0.4682 0.8783 1"/>
+    <body name="ent27" mocap="true" pos="0.4415 3.2158 0.5145" euler="0 0 -1.5708">
+      <geom name="ent27_box" type="box" pos="0 0 -50" size="0.0365 0.0365 0.0945" rgba="0.4026 0.6868 0.4158 1"/>
+      <geom name="ent27_ell" type="ellipsoid" pos="0 0 0" size="0.0365 0.0365 0.0945" rgba="0.4026 0.6868 0.4158 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="0.156 0.12 0.941" euler="0 0 0">
-      <geom name="ent28_box" type="box" pos="0 0 0" size="0.052 0.0365 0.021" rgba="0.9674 0.906 0.2467 1"/>
-      <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.052 0.0365 0.021" rgba="0.9674 0.906 0.2467 1"/>
+    <body name="ent28" mocap="true" pos="0.2805 3.2158 0.5495" euler="0 0 -1.5708">
+      <geom name="ent28_box" type="box" pos="0 0 -50" size="0.0415 0.0415 0.1295" rgba="0.1658 0.5016 0.8696 1"/>
+      <geom name="ent28_ell" type="ellipsoid" pos="0 0 0" size="0.0415 0.0415 0.1295" rgba="0.1658 0.5016 0.8696 1"/>
     </body>
-    <body name="ent29" mocap="true" pos="2.644 0.59 0.93" euler="0 0 0">
-      <geom name="ent29_box" type="box" pos="0 0 0" size="0.126 0.126 0.01" rgba="0.5504 0.267 0.5594 1"/>
-      <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.126 0.126 0.01" rgba="0.5504 0.267 0.5594 1"/>
+    <body name="ent29" mocap="true" pos="0.2633 0.355 0.935" euler="0 0 0">
+      <geom name="ent29_box" type="box" pos="0 0 0" size="0.0455 0.0305 0.015" rgba="0.98 0.7694 0.7663 1"/>
+      <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.0455 0.0305 0.015" rgba="0.98 0.7694 0.7663 1"/>
     </body>
-    <body name="ent30" mocap="true" pos="3.38 3.1625 0.2245" euler="0 0 1.5708">
-      <geom name="ent30_box" type="box" pos="0 0 -50" size="0.037 0.037 0.0745" rgba="0.9384 0.9582 0.7966 1"/>
-      <geom name="ent30_ell" type="ellipsoid" pos="0 0 0" size="0.037 0.037 0.0745" rgba="0.9384 0.9582 0.7966 1"/>
+    <body name="ent30" mocap="true" pos="0.4415 3.0842 0.436" euler="0 0 -1.5708">
+      <geom name="ent30_box" type="box" pos="0 0 0" size="0.048 0.032 0.016" rgba="0.8847 0.6977 0.8323 1"/>
+      <geom name="ent30_ell" type="ellipsoid" pos="0 0 -50" size="0.048 0.032 0.016" rgba="0.8847 0.6977 0.8323 1"/>
     </body>
-    <body name="ent31" mocap="true" pos="2.738 2.4 0.3735" euler="0 0 1.5708">
-      <geom name="ent31_box" type="box" pos="0 0 -50" size="0.0745 0.0745 0.2235" rgba="0.4758 0.1697 0.1101 1"/>
-      <geom name="ent31_ell" type="ellipsoid" pos="0 0 0" size="0.0745 0.0745 0.2235" rgba="0.4758 0.1697 0.1101 1"/>
+    <body name="ent31" mocap="true" pos="0.6025 3.0842 0.515" euler="0 0 -1.5708">
+      <geom name="ent31_box" type="box" pos="0 0 -50" size="0.037 0.037 0.095" rgba="0.3554 0.6366 0.4589 1"/>
+      <geom name="ent31_ell" type="ellipsoid" pos="0 0 0" size="0.037 0.037 0.095" rgba="0.3554 0.6366 0.4589 1"/>
     </body>
     <body name="ent32" mocap="true" pos="0 0 -50" euler="0 0 0">
       <geom name="ent32_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
@@ -256,28 +256,27 @@
     <text name="lacma.ent03" data="CounterTop"/>
     <text name="lacma.ent04" data="GarbageCan"/>
     <text name="lacma.ent05" data="HandTowelHolder"/>
-    <text name="lacma.ent06" data="Shelf"/>
     <text name="lacma.ent10" data="Cabinet"/>
     <text name="lacma.ent13" data="Drawer"/>
-    <text name="lacma.ent15" data="Faucet on=ent01 spot=1"/>
-    <text name="lacma.ent16" data="SoapBar on=ent01 spot=4"/>
-    <text name="lacma.ent17" data="Cloth on=ent00 spot=5"/>
-    <text name="lacma.ent18" data="ToiletPaper on=ent03 spot=0"/>
-    <text name="lacma.ent19" data="SprayBottle on=ent00 spot=1"/>
-    <text name="lacma.ent20" data="HandTowel on=ent05 spot=4"/>
-    <text name="lacma.ent21" data="Candle on=ent03 spot=5"/>
-    <text name="lacma.ent22" data="Plunger on=ent02 spot=4"/>
-    <text name="lacma.ent23" data="SprayBottle on=ent06 spot=0"/>
-    <text name="lacma.ent24" data="SoapBar on=ent00 spot=2"/>
-    <text name="lacma.ent25" data="SoapBottle on=ent03 spot=3"/>
-    <text name="lacma.ent26" data="SprayBottle on=ent06 spot=5"/>
-    <text name="lacma.ent27" data="SprayBottle on=ent06 spot=3"/>
-    <text name="lacma.ent28" data="DishSponge on=ent03 spot=4"/>
-    <text name="lacma.ent29" data="Cloth on=ent03 spot=2"/>
-    <text name="lacma.ent30" data="Candle on=ent02 spot=5"/>
-    <text name="lacma.ent31" data="Plunger on=ent02 spot=0"/>
+    <text name="lacma.ent15" data="Faucet on=ent01 spot=0"/>
+    <text name="lacma.ent16" data="SoapBar on=ent03 spot=5"/>
+    <text name="lacma.ent17" data="Cloth on=ent02 spot=4"/>
+    <text name="lacma.ent18" data="ToiletPaper on=ent00 spot=5"/>
+    <text name="lacma.ent19" data="SprayBottle on=ent03 spot=3"/>
+    <text name="lacma.ent20" data="HandTowel on=ent05 spot=0"/>
+    <text name="lacma.ent21" data="SoapBottle on=ent03 spot=1"/>
+    <text name="lacma.ent22" data="Plunger on=ent02 spot=2"/>
+    <text name="lacma.ent23" data="DishSponge on=ent03 spot=2"/>
+    <text name="lacma.ent24" data="SprayBottle on=ent00 spot=0"/>
+    <text name="lacma.ent25" data="Candle on=ent03 spot=0"/>
+    <text name="lacma.ent26" data="Cloth on=ent02 spot=0"/>
+    <text name="lacma.ent27" data="SoapBottle on=ent00 spot=2"/>
+    <text name="lacma.ent28" data="SprayBottle on=ent00 spot=4"/>
+    <text name="lacma.ent29" data="SoapBar on=ent03 spot=4"/>
+    <text name="lacma.ent30" data="SoapBar on=ent00 spot=3"/>
+    <text name="lacma.ent31" data="SoapBottle on=ent00 spot=1"/>
   </custom>
   <keyframe>
-    <key name="start" qpos="2.25 1.25 0 0 0 0 0 0"/>
+    <key name="start" qpos="2 2 0 0 0 0 0 0"/>
   </keyframe>
 </mujoco>

@@ -15,13 +15,13 @@
     <geom contype="0" conaffinity="0" condim="1" material="lacma_default"/>
   </default>
   <worldbody>
-    <light name="sun" directional="true" pos="1.625 1.75 5" dir="-0.3 -0.2 -1" diffuse="0.5 0.5 0.5" castshadow="false"/>
-    <geom name="floor" type="plane" pos="1.625 1.75 0" size="0 0 0.05" rgba="0.7691 0.7486 0.8525 1"/>
-    <geom name="wall_s" type="box" pos="1.625 -0.05 1.3" size="1.725 0.05 1.3" contype="0" conaffinity="1" rgba="0.8277 0.8377 0.802 1"/>
-    <geom name="wall_n" type="box" pos="1.625 3.55 1.3" size="1.725 0.05 1.3" contype="0" conaffinity="1" rgba="0.8277 0.8377 0.802 1"/>
-    <geom name="wall_w" type="box" pos="-0.05 1.75 1.3" size="0.05 1.75 1.3" contype="0" conaffinity="1" rgba="0.8277 0.8377 0.802 1"/>
-    <geom name="wall_e" type="box" pos="3.3 1.75 1.3" size="0.05 1.75 1.3" contype="0" conaffinity="1" rgba="0.8277 0.8377 0.802 1"/>
-    <geom name="ceiling" type="box" pos="1.625 1.75 2.65" size="1.725 1.85 0.05" group="1" rgba="0.869 0.8796 0.8421 1"/>
+    <light name="sun" directional="true" pos="1.875 1.5 5" dir="-0.3 -0.2 -1" diffuse="0.5 0.5 0.5" castshadow="false"/>
+    <geom name="floor" type="plane" pos="1.875 1.5 0" size="0 0 0.05" rgba="0.7596 0.8059 0.7695 1"/>
+    <geom name="wall_s" type="box" pos="1.875 -0.05 1.3" size="1.975 0.05 1.3" contype="0" conaffinity="1" rgba="0.8711 0.7997 0.826 1"/>
+    <geom name="wall_n" type="box" pos="1.875 3.05 1.3" size="1.975 0.05 1.3" contype="0" conaffinity="1" rgba="0.8711 0.7997 0.826 1"/>
+    <geom name="wall_w" type="box" pos="-0.05 1.5 1.3" size="0.05 1.5 1.3" contype="0" conaffinity="1" rgba="0.8711 0.7997 0.826 1"/>
+    <geom name="wall_e" type="box" pos="3.8 1.5 1.3" size="0.05 1.5 1.3" contype="0" conaffinity="1" rgba="0.8711 0.7997 0.826 1"/>
+    <geom name="ceiling" type="box" pos="1.875 1.5 2.65" size="1.975 1.6 0.05" group="1" rgba="0.9146 0.8397 0.8673 1"/>
     <body name="agent" pos="0 0 0.3">
       <joint name="agent_x" type="slide" axis="1 0 0"/>
       <joint name="agent_y" type="slide" axis="0 1 0"/>
@@ -30,40 +30,40 @@
       <geom name="agent_body" type="capsule" fromto="0 0 -0.15 0 0 0.95" size="0.12" group="2" rgba="0.2 0.6 0.9 1"/>
       <camera name="ego" pos="0 0 1.2" xyaxes="0 -1 0 0 0 1" fovy="60"/>
     </body>
-    <body name="ent00" pos="2.8545 0.5 0" euler="0 0 1.5708">
-      <geom name="ent00_v0" type="box" pos="0 0.1 0.21" size="0.1527 0.2955 0.21" rgba="0.9379 0.9213 0.9293 1"/>
-      <geom name="ent00_v1" type="box" pos="0 -0.2955 0.375" size="0.2545 0.1 0.375" rgba="0.7503 0.7371 0.7435 1"/>
-      <geom name="ent00_col" type="box" pos="0 0 0.375" size="0.2545 0.3955 0.375" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+    <body name="ent00" pos="0.7 2.666 0" euler="0 0 3.1416">
+      <geom name="ent00_v0" type="box" pos="0 0.1 0.21" size="0.1287 0.234 0.21" rgba="0.927 0.98 0.949 1"/>
+      <geom name="ent00_v1" type="box" pos="0 -0.234 0.375" size="0.2145 0.1 0.375" rgba="0.7416 0.784 0.7592 1"/>
+      <geom name="ent00_col" type="box" pos="0 0 0.375" size="0.2145 0.334 0.375" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
-    <body name="ent01" pos="1.1 0.3195 0" euler="0 0 0">
-      <geom name="ent01_v0" type="box" pos="0 0 0.4" size="0.4635 0.3195 0.4" rgba="0.8179 0.8345 0.9596 1"/>
-      <geom name="ent01_v1" type="box" pos="0 -0.2595 0.46" size="0.4635 0.06 0.46" rgba="0.6543 0.6676 0.7677 1"/>
-      <geom name="ent01_col" type="box" pos="0 0 0.46" size="0.4635 0.3195 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+    <body name="ent01" pos="3.2 2.7125 0" euler="0 0 3.1416">
+      <geom name="ent01_v0" type="box" pos="0 0 0.4" size="0.4175 0.2875 0.4" rgba="0.7903 0.9257 0.9774 1"/>
+      <geom name="ent01_v1" type="box" pos="0 -0.2275 0.46" size="0.4175 0.06 0.46" rgba="0.6322 0.7406 0.7819 1"/>
+      <geom name="ent01_col" type="box" pos="0 0 0.46" size="0.4175 0.2875 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
-    <body name="ent02" pos="2.8355 1.9 0" euler="0 0 1.5708">
-      <geom name="ent02_v0" type="box" pos="0 0 0.075" size="0.829 0.4145 0.075" rgba="0.98 0.98 0.9133 1"/>
-      <geom name="ent02_v1" type="box" pos="0 -0.3645 0.275" size="0.829 0.05 0.275" rgba="0.784 0.784 0.7306 1"/>
-      <geom name="ent02_col" type="box" pos="0 0 0.275" size="0.829 0.4145 0.275" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+    <body name="ent02" pos="0.367 1.45 0" euler="0 0 -1.5708">
+      <geom name="ent02_v0" type="box" pos="0 0 0.075" size="0.734 0.367 0.075" rgba="0.9486 0.98 0.8947 1"/>
+      <geom name="ent02_v1" type="box" pos="0 -0.317 0.275" size="0.734 0.05 0.275" rgba="0.7589 0.784 0.7158 1"/>
+      <geom name="ent02_col" type="box" pos="0 0 0.275" size="0.734 0.367 0.275" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
-    <body name="ent03" pos="0.3015 2 0" euler="0 0 -1.5708">
-      <geom name="ent03_v0" type="box" pos="0 0 0.44" size="0.7555 0.3015 0.44" rgba="0.838 0.7745 0.6932 1"/>
-      <geom name="ent03_v1" type="box" pos="0 0 0.9" size="0.7555 0.3015 0.02" rgba="0.6704 0.6196 0.5546 1"/>
-      <geom name="ent03_col" type="box" pos="0 0 0.46" size="0.7555 0.3015 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+    <body name="ent03" pos="1.95 2.655 0" euler="0 0 3.1416">
+      <geom name="ent03_v0" type="box" pos="0 0 0.44" size="0.709 0.345 0.44" rgba="0.7101 0.7786 0.6828 1"/>
+      <geom name="ent03_v1" type="box" pos="0 0 0.9" size="0.709 0.345 0.02" rgba="0.5681 0.6229 0.5462 1"/>
+      <geom name="ent03_col" type="box" pos="0 0 0.46" size="0.709 0.345 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
-    <body name="ent04" pos="0.178 0.65 0" euler="0 0 -1.5708">
-      <geom name="ent04_v0" type="box" pos="0 0 0.26" size="0.178 0.178 0.26" rgba="0.3206 0.3954 0.2358 1"/>
-      <geom name="ent04_v1" type="box" pos="0 0 0.535" size="0.1602 0.1602 0.015" rgba="0.2565 0.3163 0.1887 1"/>
-      <geom name="ent04_col" type="box" pos="0 0 0.275" size="0.178 0.178 0.275" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+    <body name="ent04" pos="3.5635 1 0" euler="0 0 1.5708">
+      <geom name="ent04_v0" type="box" pos="0 0 0.26" size="0.1865 0.1865 0.26" rgba="0.2799 0.3747 0.3447 1"/>
+      <geom name="ent04_v1" type="box" pos="0 0 0.535" size="0.1678 0.1678 0.015" rgba="0.224 0.2997 0.2757 1"/>
+      <geom name="ent04_col" type="box" pos="0 0 0.275" size="0.1865 0.1865 0.275" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
-    <body name="ent05" pos="2.05 0.059 0" euler="0 0 0">
-      <geom name="ent05_v0" type="box" pos="0 -0.039 0.85" size="0.197 0.02 0.25" rgba="0.6872 0.7706 0.6602 1"/>
-      <geom name="ent05_v1" type="box" pos="0 0 1.05" size="0.197 0.059 0.02" rgba="0.5498 0.6165 0.5281 1"/>
-      <geom name="ent05_col" type="box" pos="0 0 0.55" size="0.197 0.059 0.55" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+    <body name="ent05" pos="0.35 0.057 0" euler="0 0 0">
+      <geom name="ent05_v0" type="box" pos="0 -0.037 0.85" size="0.1895 0.02 0.25" rgba="0.6725 0.6939 0.7963 1"/>
+      <geom name="ent05_v1" type="box" pos="0 0 1.05" size="0.1895 0.057 0.02" rgba="0.538 0.5552 0.637 1"/>
+      <geom name="ent05_col" type="box" pos="0 0 0.55" size="0.1895 0.057 0.55" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
-    <body name="ent06" pos="0 0 -50" euler="0 0 0">
-      <geom name="ent06_v0" type="box" pos="0 0 0.13" size="0.15 0.15 0.13" rgba="0.5 0.5 0.5 1"/>
-      <geom name="ent06_v1" type="box" pos="0 0 0.28" size="0.15 0.15 0.02" rgba="0.4 0.4 0.4 1"/>
-      <geom name="ent06_col" type="box" pos="0 0 0.15" size="0.15 0.15 0.15" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+    <body name="ent06" pos="1.3 0.157 0" euler="0 0 0">
+      <geom name="ent06_v0" type="box" pos="0 0 0.58" size="0.4035 0.157 0.58" rgba="0.713 0.5602 0.4616 1"/>
+      <geom name="ent06_v1" type="box" pos="0 0 1.18" size="0.4035 0.157 0.02" rgba="0.5704 0.4482 0.3693 1"/>
+      <geom name="ent06_col" type="box" pos="0 0 0.6" size="0.4035 0.157 0.6" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
     <body name="ent07" pos="0 0 -50" euler="0 0 0">
       <geom name="ent07_v0" type="box" pos="0 0 0.13" size="0.15 0.15 0.13" rgba="0.5 0.5 0.5 1"/>
@@ -80,16 +80,16 @@
       <geom name="ent09_v1" type="box" pos="0 0 0.28" size="0.15 0.15 0.02" rgba="0.4 0.4 0.4 1"/>
       <geom name="ent09_col" type="box" pos="0 0 0.15" size="0.15 0.15 0.15" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
-    <body name="ent10" pos="1.5 3.2545 0" euler="0 0 3.1416">
-      <geom name="ent10_back" type="box" pos="0 -0.2305 0.425" size="0.2945 0.015 0.425" rgba="0.6175 0.5286 0.289 1"/>
-      <geom name="ent10_left" type="box" pos="-0.2795 0 0.425" size="0.015 0.2455 0.425" rgba="0.6175 0.5286 0.289 1"/>
-      <geom name="ent10_right" type="box" pos="0.2795 0 0.425" size="0.015 0.2455 0.425" rgba="0.6175 0.5286 0.289 1"/>
-      <geom name="ent10_top" type="box" pos="0 0 0.835" size="0.2645 0.2155 0.015" rgba="0.6175 0.5286 0.289 1"/>
-      <geom name="ent10_bottom" type="box" pos="0 0 0.015" size="0.2645 0.2155 0.015" rgba="0.6175 0.5286 0.289 1"/>
-      <geom name="ent10_col" type="box" pos="0 0 0.425" size="0.2945 0.2455 0.425" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
-      <body name="ent10_door" pos="-0.2945 0.2455 0">
+    <body name="ent10" pos="3.4725 0.4 0" euler="0 0 1.5708">
+      <geom name="ent10_back" type="box" pos="0 -0.2625 0.425" size="0.333 0.015 0.425" rgba="0.6671 0.4824 0.3524 1"/>
+      <geom name="ent10_left" type="box" pos="-0.318 0 0.425" size="0.015 0.2775 0.425" rgba="0.6671 0.4824 0.3524 1"/>
+      <geom name="ent10_right" type="box" pos="0.318 0 0.425" size="0.015 0.2775 0.425" rgba="0.6671 0.4824 0.3524 1"/>
+      <geom name="ent10_top" type="box" pos="0 0 0.835" size="0.303 0.2475 0.015" rgba="0.6671 0.4824 0.3524 1"/>
+      <geom name="ent10_bottom" type="box" pos="0 0 0.015" size="0.303 0.2475 0.015" rgba="0.6671 0.4824 0.3524 1"/>
+      <geom name="ent10_col" type="box" pos="0 0 0.425" size="0.333 0.2775 0.425" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+      <body name="ent10_door" pos="-0.333 0.2775 0">
         <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent10_door" type="box" pos="0.2945 0.015 0.425" size="0.2945 0.015 0.425" rgba="0.5249 0.4493 0.2457 1"/>
+        <geom name="ent10_door" type="box" pos="0.333 0.015 0.425" size="0.333 0.015 0.425" rgba="0.567 0.4101 0.2995 1"/>
       </body>
     </body>
     <body name="ent11" pos="0 0 -50" euler="0 0 0">
@@ -116,17 +116,17 @@
         <geom name="ent12_door" type="box" pos="0.15 0.015 0.15" size="0.15 0.015 0.15" rgba="0.425 0.425 0.425 1"/>
       </body>
     </body>
-    <body name="ent13" pos="2.5 3.239 0" euler="0 0 3.1416">
-      <geom name="ent13_back" type="box" pos="0 -0.246 0.35" size="0.2875 0.015 0.35" rgba="0.5471 0.4294 0.3701 1"/>
-      <geom name="ent13_left" type="box" pos="-0.2725 0 0.35" size="0.015 0.261 0.35" rgba="0.5471 0.4294 0.3701 1"/>
-      <geom name="ent13_right" type="box" pos="0.2725 0 0.35" size="0.015 0.261 0.35" rgba="0.5471 0.4294 0.3701 1"/>
-      <geom name="ent13_top" type="box" pos="0 0 0.685" size="0.2575 0.231 0.015" rgba="0.5471 0.4294 0.3701 1"/>
-      <geom name="ent13_bottom" type="box" pos="0 0 0.015" size="0.2575 0.231 0.015" rgba="0.5471 0.4294 0.3701 1"/>
-      <geom name="ent13_col" type="box" pos="0 0 0.35" size="0.2875 0.261 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+    <body name="ent13" pos="3.509 1.8 0" euler="0 0 1.5708">
+      <geom name="ent13_back" type="box" pos="0 -0.226 0.35" size="0.265 0.015 0.35" rgba="0.5161 0.3454 0.2775 1"/>
+      <geom name="ent13_left" type="box" pos="-0.25 0 0.35" size="0.015 0.241 0.35" rgba="0.5161 0.3454 0.2775 1"/>
+      <geom name="ent13_right" type="box" pos="0.25 0 0.35" size="0.015 0.241 0.35" rgba="0.5161 0.3454 0.2775 1"/>
+      <geom name="ent13_top" type="box" pos="0 0 0.685" size="0.235 0.211 0.015" rgba="0.5161 0.3454 0.2775 1"/>
+      <geom name="ent13_bottom" type="box" pos="0 0 0.015" size="0.235 0.211 0.015" rgba="0.5161 0.3454 0.2775 1"/>
+      <geom name="ent13_col" type="box" pos="0 0 0.35" size="0.265 0.241 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent13_door" pos="0 0 0">
         <joint name="ent13_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent13_front" type="box" pos="0 0.276 0.35" size="0.2875 0.015 0.35" rgba="0.465 0.365 0.3146 1"/>
-        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.2275 0.231 0.015" rgba="0.383 0.3006 0.2591 1"/>
+        <geom name="ent13_front" type="box" pos="0 0.256 0.35" size="0.265 0.015 0.35" rgba="0.4387 0.2936 0.2359 1"/>
+        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.205 0.211 0.015" rgba="0.3613 0.2418 0.1943 1"/>
       </body>
     </body>
     <body name="ent14" pos="0 0 -50" euler="0 0 0">
@@ -142,81 +142,81 @@
         <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.09 0.12 0.015" rgba="0.35 0.35 0.35 1"/>
       </body>
     </body>
-    <body name="ent15" mocap="true" pos="1.1 0.12 0.959" euler="0 0 0">
-      <geom name="ent15_box" type="box" pos="0 0 0" size="0.0425 0.106 0.159" rgba="0.7748 0.6845 0.7558 1"/>
-      <geom name="ent15_ell" type="ellipsoid" pos="0 0 -50" size="0.0425 0.106 0.159" rgba="0.7748 0.6845 0.7558 1"/>
+    <body name="ent15" mocap="true" pos="3.2 2.5388 0.946" euler="0 0 3.1416">
+      <geom name="ent15_box" type="box" pos="0 0 0" size="0.039 0.0975 0.146" rgba="0.727 0.7701 0.7216 1"/>
+      <geom name="ent15_ell" type="ellipsoid" pos="0 0 -50" size="0.039 0.0975 0.146" rgba="0.727 0.7701 0.7216 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="3.03 0.5327 0.436" euler="0 0 1.5708">
-      <geom name="ent16_box" type="box" pos="0 0 0" size="0.0485 0.0325 0.016" rgba="0.9563 0.7492 0.7437 1"/>
-      <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.0485 0.0325 0.016" rgba="0.9563 0.7492 0.7437 1"/>
+    <body name="ent16" mocap="true" pos="1.4773 2.8275 0.9345" euler="0 0 3.1416">
+      <geom name="ent16_box" type="box" pos="0 0 0" size="0.0435 0.029 0.0145" rgba="0.8777 0.7616 0.7977 1"/>
+      <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.0435 0.029 0.0145" rgba="0.8777 0.7616 0.7977 1"/>
     </body>
-    <body name="ent17" mocap="true" pos="0.12 2 0.931" euler="0 0 -1.5708">
-      <geom name="ent17_box" type="box" pos="0 0 0" size="0.1355 0.1355 0.011" rgba="0.6035 0.2337 0.6491 1"/>
-      <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.1355 0.1355 0.011" rgba="0.6035 0.2337 0.6491 1"/>
+    <body name="ent17" mocap="true" pos="0.5755 1.9393 0.1605" euler="0 0 -1.5708">
+      <geom name="ent17_box" type="box" pos="0 0 0" size="0.133 0.133 0.0105" rgba="0.5536 0.3543 0.6518 1"/>
+      <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.133 0.133 0.0105" rgba="0.5536 0.3543 0.6518 1"/>
     </body>
-    <body name="ent18" mocap="true" pos="3.03 0.5 0.4735" euler="0 0 1.5708">
-      <geom name="ent18_box" type="box" pos="0 0 -50" size="0.0535 0.0535 0.0535" rgba="0.98 0.9401 0.98 1"/>
-      <geom name="ent18_ell" type="ellipsoid" pos="0 0 0" size="0.0535 0.0535 0.0535" rgba="0.98 0.9401 0.98 1"/>
+    <body name="ent18" mocap="true" pos="0.7644 2.722 0.477" euler="0 0 3.1416">
+      <geom name="ent18_box" type="box" pos="0 0 -50" size="0.057 0.057 0.057" rgba="0.9381 0.98 0.9383 1"/>
+      <geom name="ent18_ell" type="ellipsoid" pos="0 0 0" size="0.057 0.057 0.057" rgba="0.9381 0.98 0.9383 1"/>
     </body>
-    <body name="ent19" mocap="true" pos="0.12 2.6355 1.0465" euler="0 0 -1.5708">
-      <geom name="ent19_box" type="box" pos="0 0 -50" size="0.0405 0.0405 0.1265" rgba="0.1476 0.5745 0.9352 1"/>
-      <geom name="ent19_ell" type="ellipsoid" pos="0 0 0" size="0.0405 0.0405 0.1265" rgba="0.1476 0.5745 0.9352 1"/>
+    <body name="ent19" mocap="true" pos="1.3 0.2355 1.3365" euler="0 0 0">
+      <geom name="ent19_box" type="box" pos="0 0 -50" size="0.0435 0.0435 0.1365" rgba="0.1693 0.5594 0.8232 1"/>
+      <geom name="ent19_ell" type="ellipsoid" pos="0 0 0" size="0.0435 0.0435 0.1365" rgba="0.1693 0.5594 0.8232 1"/>
     </body>
-    <body name="ent20" mocap="true" pos="1.903 0.068 1.284" euler="0 0 0">
-      <geom name="ent20_box" type="box" pos="0 0 0" size="0.1605 0.027 0.214" rgba="0.2445 0.6641 0.7953 1"/>
-      <geom name="ent20_ell" type="ellipsoid" pos="0 0 -50" size="0.1605 0.027 0.214" rgba="0.2445 0.6641 0.7953 1"/>
+    <body name="ent20" mocap="true" pos="0.3816 0.057 1.266" euler="0 0 0">
+      <geom name="ent20_box" type="box" pos="0 0 0" size="0.147 0.0245 0.196" rgba="0.3167 0.5433 0.8682 1"/>
+      <geom name="ent20_ell" type="ellipsoid" pos="0 0 -50" size="0.147 0.0245 0.196" rgba="0.3167 0.5433 0.8682 1"/>
     </body>
-    <body name="ent21" mocap="true" pos="2.541 1.9 0.159" euler="0 0 1.5708">
-      <geom name="ent21_box" type="box" pos="0 0 0" size="0.1155 0.1155 0.009" rgba="0.5665 0.2886 0.624 1"/>
-      <geom name="ent21_ell" type="ellipsoid" pos="0 0 -50" size="0.1155 0.1155 0.009" rgba="0.5665 0.2886 0.624 1"/>
+    <body name="ent21" mocap="true" pos="1.4773 2.4825 1.073" euler="0 0 3.1416">
+      <geom name="ent21_box" type="box" pos="0 0 0" size="0.061 0.061 0.153" rgba="0.2782 0.5851 0.2453 1"/>
+      <geom name="ent21_ell" type="ellipsoid" pos="0 0 -50" size="0.061 0.061 0.153" rgba="0.2782 0.5851 0.2453 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="1.4435 0.12 0.819" euler="0 0 0">
-      <geom name="ent22_box" type="box" pos="0 0 0" size="0.048 0.0335 0.019" rgba="0.9316 0.8216 0.2075 1"/>
-      <geom name="ent22_ell" type="ellipsoid" pos="0 0 -50" size="0.048 0.0335 0.019" rgba="0.9316 0.8216 0.2075 1"/>
+    <body name="ent22" mocap="true" pos="0.2585 1.45 0.3885" euler="0 0 -1.5708">
+      <geom name="ent22_box" type="box" pos="0 0 -50" size="0.0795 0.0795 0.2385" rgba="0.467 0.1581 0.1085 1"/>
+      <geom name="ent22_ell" type="ellipsoid" pos="0 0 0" size="0.0795 0.0795 0.2385" rgba="0.467 0.1581 0.1085 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="0.483 1.3645 0.9705" euler="0 0 -1.5708">
-      <geom name="ent23_box" type="box" pos="0 0 0" size="0.101 0.0605 0.0505" rgba="0.6337 0.6812 0.8973 1"/>
-      <geom name="ent23_ell" type="ellipsoid" pos="0 0 -50" size="0.101 0.0605 0.0505" rgba="0.6337 0.6812 0.8973 1"/>
+    <body name="ent23" mocap="true" pos="1.3 0.0785 1.298" euler="0 0 0">
+      <geom name="ent23_box" type="box" pos="0 0 -50" size="0.038 0.038 0.098" rgba="0.3363 0.7796 0.4285 1"/>
+      <geom name="ent23_ell" type="ellipsoid" pos="0 0 0" size="0.038 0.038 0.098" rgba="0.3363 0.7796 0.4285 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="2.541 1.191 0.1605" euler="0 0 1.5708">
-      <geom name="ent24_box" type="box" pos="0 0 0" size="0.129 0.129 0.0105" rgba="0.471 0.2503 0.577 1"/>
-      <geom name="ent24_ell" type="ellipsoid" pos="0 0 -50" size="0.129 0.129 0.0105" rgba="0.471 0.2503 0.577 1"/>
+    <body name="ent24" mocap="true" pos="0.2585 1.9393 0.369" euler="0 0 -1.5708">
+      <geom name="ent24_box" type="box" pos="0 0 -50" size="0.073 0.073 0.219" rgba="0.4829 0.1358 0.1735 1"/>
+      <geom name="ent24_ell" type="ellipsoid" pos="0 0 0" size="0.073 0.073 0.219" rgba="0.4829 0.1358 0.1735 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="3.03 0.4673 0.4295" euler="0 0 1.5708">
-      <geom name="ent25_box" type="box" pos="0 0 0" size="0.1205 0.1205 0.0095" rgba="0.5017 0.3595 0.5493 1"/>
-      <geom name="ent25_ell" type="ellipsoid" pos="0 0 -50" size="0.1205 0.1205 0.0095" rgba="0.5017 0.3595 0.5493 1"/>
+    <body name="ent25" mocap="true" pos="1.95 2.8275 0.9305" euler="0 0 3.1416">
+      <geom name="ent25_box" type="box" pos="0 0 0" size="0.13 0.13 0.0105" rgba="0.5081 0.2397 0.5579 1"/>
+      <geom name="ent25_ell" type="ellipsoid" pos="0 0 -50" size="0.13 0.13 0.0105" rgba="0.5081 0.2397 0.5579 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="2.05 0.068 1.277" euler="0 0 0">
-      <geom name="ent26_box" type="box" pos="0 0 0" size="0.1555 0.026 0.207" rgba="0.3592 0.5654 0.8502 1"/>
-      <geom name="ent26_ell" type="ellipsoid" pos="0 0 -50" size="0.1555 0.026 0.207" rgba="0.3592 0.5654 0.8502 1"/>
+    <body name="ent26" mocap="true" pos="0.6356 2.566 0.5775" euler="0 0 3.1416">
+      <geom name="ent26_box" type="box" pos="0 0 0" size="0.063 0.063 0.1575" rgba="0.2231 0.573 0.3238 1"/>
+      <geom name="ent26_ell" type="ellipsoid" pos="0 0 -50" size="0.063 0.063 0.1575" rgba="0.2231 0.573 0.3238 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="0.483 2.6355 1.053" euler="0 0 -1.5708">
-      <geom name="ent27_box" type="box" pos="0 0 -50" size="0.0425 0.0425 0.133" rgba="0.168 0.5682 0.8942 1"/>
-      <geom name="ent27_ell" type="ellipsoid" pos="0 0 0" size="0.0425 0.0425 0.133" rgba="0.168 0.5682 0.8942 1"/>
+    <body name="ent27" mocap="true" pos="1.569 0.2355 1.3345" euler="0 0 0">
+      <geom name="ent27_box" type="box" pos="0 0 -50" size="0.043 0.043 0.1345" rgba="0.2168 0.4708 0.8322 1"/>
+      <geom name="ent27_ell" type="ellipsoid" pos="0 0 0" size="0.043 0.043 0.1345" rgba="0.2168 0.4708 0.8322 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="2.679 0.5 0.666" euler="0 0 1.5708">
-      <geom name="ent28_box" type="box" pos="0 0 -50" size="0.082 0.082 0.246" rgba="0.5761 0.249 0.0836 1"/>
-      <geom name="ent28_ell" type="ellipsoid" pos="0 0 0" size="0.082 0.082 0.246" rgba="0.5761 0.249 0.0836 1"/>
+    <body name="ent28" mocap="true" pos="0.7644 2.41 0.4355" euler="0 0 3.1416">
+      <geom name="ent28_box" type="box" pos="0 0 0" size="0.047 0.0315 0.0155" rgba="0.8933 0.6387 0.7616 1"/>
+      <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.047 0.0315 0.0155" rgba="0.8933 0.6387 0.7616 1"/>
     </body>
-    <body name="ent29" mocap="true" pos="2.679 0.4673 0.5565" euler="0 0 1.5708">
-      <geom name="ent29_box" type="box" pos="0 0 -50" size="0.044 0.044 0.1365" rgba="0.2028 0.4525 0.8743 1"/>
-      <geom name="ent29_ell" type="ellipsoid" pos="0 0 0" size="0.044 0.044 0.1365" rgba="0.2028 0.4525 0.8743 1"/>
+    <body name="ent29" mocap="true" pos="2.4227 2.8275 0.9305" euler="0 0 3.1416">
+      <geom name="ent29_box" type="box" pos="0 0 0" size="0.128 0.128 0.0105" rgba="0.4801 0.2606 0.6695 1"/>
+      <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.128 0.128 0.0105" rgba="0.4801 0.2606 0.6695 1"/>
     </body>
-    <body name="ent30" mocap="true" pos="2.679 0.5327 0.548" euler="0 0 1.5708">
-      <geom name="ent30_box" type="box" pos="0 0 -50" size="0.041 0.041 0.128" rgba="0.1914 0.4858 0.9107 1"/>
-      <geom name="ent30_ell" type="ellipsoid" pos="0 0 0" size="0.041 0.041 0.128" rgba="0.1914 0.4858 0.9107 1"/>
+    <body name="ent30" mocap="true" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent30_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent30_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
     </body>
-    <body name="ent31" mocap="true" pos="0.483 2 1.081" euler="0 0 -1.5708">
-      <geom name="ent31_box" type="box" pos="0 0 0" size="0.0645 0.0645 0.161" rgba="0.2238 0.5231 0.2773 1"/>
-      <geom name="ent31_ell" type="ellipsoid" pos="0 0 -50" size="0.0645 0.0645 0.161" rgba="0.2238 0.5231 0.2773 1"/>
+    <body name="ent31" mocap="true" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent31_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent31_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
     </body>
-    <body name="ent32" mocap="true" pos="2.541 2.609 0.216" euler="0 0 1.5708">
-      <geom name="ent32_box" type="box" pos="0 0 -50" size="0.033 0.033 0.066" rgba="0.98 0.8493 0.7956 1"/>
-      <geom name="ent32_ell" type="ellipsoid" pos="0 0 0" size="0.033 0.033 0.066" rgba="0.98 0.8493 0.7956 1"/>
+    <body name="ent32" mocap="true" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent32_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent32_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
     </body>
-    <body name="ent33" mocap="true" pos="3.13 2.609 0.1605" euler="0 0 1.5708">
-      <geom name="ent33_box" type="box" pos="0 0 0" size="0.132 0.132 0.0105" rgba="0.5346 0.2988 0.5554 1"/>
-      <geom name="ent33_ell" type="ellipsoid" pos="0 0 -50" size="0.132 0.132 0.0105" rgba="0.5346 0.2988 0.5554 1"/>
+    <body name="ent33" mocap="true" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent33_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent33_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
     </body>
     <body name="ent34" mocap="true" pos="0 0 -50" euler="0 0 0">
       <geom name="ent34_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
@@ -249,36 +249,33 @@
   <custom>
     <text name="lacma.room_type" data="bathroom"/>
     <text name="lacma.seed" data="20"/>
-    <text name="lacma.size" data="3.25 3.5"/>
+    <text name="lacma.size" data="3.75 3"/>
     <text name="lacma.ent00" data="Toilet"/>
     <text name="lacma.ent01" data="SinkBasin"/>
     <text name="lacma.ent02" data="BathtubBasin"/>
     <text name="lacma.ent03" data="CounterTop"/>
     <text name="lacma.ent04" data="GarbageCan"/>
     <text name="lacma.ent05" data="HandTowelHolder"/>
+    <text name="lacma.ent06" data="Shelf"/>
     <text name="lacma.ent10" data="Cabinet"/>
     <text name="lacma.ent13" data="Drawer"/>
-    <text name="lacma.ent15" data="Faucet on=ent01 spot=3"/>
-    <text name="lacma.ent16" data="SoapBar on=ent00 spot=5"/>
-    <text name="lacma.ent17" data="Cloth on=ent03 spot=3"/>
-    <text name="lacma.ent18" data="ToiletPaper on=ent00 spot=3"/>
-    <text name="lacma.ent19" data="SprayBottle on=ent03 spot=4"/>
+    <text name="lacma.ent15" data="Faucet on=ent01 spot=0"/>
+    <text name="lacma.ent16" data="SoapBar on=ent03 spot=5"/>
+    <text name="lacma.ent17" data="Cloth on=ent02 spot=1"/>
+    <text name="lacma.ent18" data="ToiletPaper on=ent00 spot=4"/>
+    <text name="lacma.ent19" data="SprayBottle on=ent06 spot=0"/>
     <text name="lacma.ent20" data="HandTowel on=ent05 spot=1"/>
-    <text name="lacma.ent21" data="Cloth on=ent02 spot=0"/>
-    <text name="lacma.ent22" data="DishSponge on=ent01 spot=5"/>
-    <text name="lacma.ent23" data="TissueBox on=ent03 spot=2"/>
-    <text name="lacma.ent24" data="Cloth on=ent02 spot=1"/>
-    <text name="lacma.ent25" data="Cloth on=ent00 spot=4"/>
-    <text name="lacma.ent26" data="HandTowel on=ent05 spot=0"/>
-    <text name="lacma.ent27" data="SprayBottle on=ent03 spot=1"/>
-    <text name="lacma.ent28" data="Plunger on=ent00 spot=0"/>
-    <text name="lacma.ent29" data="SprayBottle on=ent00 spot=1"/>
-    <text name="lacma.ent30" data="SprayBottle on=ent00 spot=2"/>
-    <text name="lacma.ent31" data="ScrubBrush on=ent03 spot=0"/>
-    <text name="lacma.ent32" data="Candle on=ent02 spot=2"/>
-    <text name="lacma.ent33" data="Cloth on=ent02 spot=5"/>
+    <text name="lacma.ent21" data="ScrubBrush on=ent03 spot=2"/>
+    <text name="lacma.ent22" data="Plunger on=ent02 spot=3"/>
+    <text name="lacma.ent23" data="SoapBottle on=ent06 spot=3"/>
+    <text name="lacma.ent24" data="Plunger on=ent02 spot=4"/>
+    <text name="lacma.ent25" data="Cloth on=ent03 spot=3"/>
+    <text name="lacma.ent26" data="ScrubBrush on=ent00 spot=3"/>
+    <text name="lacma.ent27" data="SprayBottle on=ent06 spot=2"/>
+    <text name="lacma.ent28" data="SoapBar on=ent00 spot=0"/>
+    <text name="lacma.ent29" data="Cloth on=ent03 spot=4"/>
   </custom>
   <keyframe>
-    <key name="start" qpos="1.75 1.25 0 0 0 0 0 0"/>
+    <key name="start" qpos="2.5 0.5 1.5708 0 0 0 0 0"/>
   </keyframe>
 </mujoco>

@@ -45,25 +45,25 @@
       <geom name="ent02_v1" type="box" pos="0 -0.3285 0.275" size="0.757 0.05 0.275" rgba="0.7165 0.6969 0.7332 1"/>
       <geom name="ent02_col" type="box" pos="0 0 0.275" size="0.757 0.3785 0.275" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
-    <body name="ent03" pos="0.2955 2 0" euler="0 0 -1.5708">
-      <geom name="ent03_v0" type="box" pos="0 0 0.44" size="1.032 0.2955 0.44" rgba="0.7092 0.8028 0.7435 1"/>
-      <geom name="ent03_v1" type="box" pos="0 0 0.9" size="1.032 0.2955 0.02" rgba="0.5673 0.6422 0.5948 1"/>
+    <body name="ent03" pos="0.2955 1.85 0" euler="0 0 -1.5708">
+      <geom name="ent03_v0" type="box" pos="0 0 0.44" size="1.032 0.2955 0.44" rgba="0.7973 0.7561 0.7069 1"/>
+      <geom name="ent03_v1" type="box" pos="0 0 0.9" size="1.032 0.2955 0.02" rgba="0.6378 0.6049 0.5655 1"/>
       <geom name="ent03_col" type="box" pos="0 0 0.46" size="1.032 0.2955 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
-    <body name="ent04" pos="2.2 0.1575 0" euler="0 0 0">
-      <geom name="ent04_v0" type="box" pos="0 0 0.26" size="0.1575 0.1575 0.26" rgba="0.3137 0.3089 0.2558 1"/>
-      <geom name="ent04_v1" type="box" pos="0 0 0.535" size="0.1418 0.1418 0.015" rgba="0.2509 0.2471 0.2046 1"/>
+    <body name="ent04" pos="3.3425 3.3 0" euler="0 0 1.5708">
+      <geom name="ent04_v0" type="box" pos="0 0 0.26" size="0.1575 0.1575 0.26" rgba="0.3269 0.3184 0.3585 1"/>
+      <geom name="ent04_v1" type="box" pos="0 0 0.535" size="0.1418 0.1418 0.015" rgba="0.2615 0.2548 0.2868 1"/>
       <geom name="ent04_col" type="box" pos="0 0 0.275" size="0.1575 0.1575 0.275" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
-    <body name="ent05" pos="2.85 0.069 0" euler="0 0 0">
-      <geom name="ent05_v0" type="box" pos="0 -0.049 0.85" size="0.23 0.02 0.25" rgba="0.628 0.7673 0.7469 1"/>
-      <geom name="ent05_v1" type="box" pos="0 0 1.05" size="0.23 0.069 0.02" rgba="0.5024 0.6138 0.5975 1"/>
-      <geom name="ent05_col" type="box" pos="0 0 0.55" size="0.23 0.069 0.55" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+    <body name="ent05" pos="1.1 3.681 0" euler="0 0 3.1416">
+      <geom name="ent05_v0" type="box" pos="0 -0.049 0.85" size="0.2295 0.02 0.25" rgba="0.6694 0.6336 0.6437 1"/>
+      <geom name="ent05_v1" type="box" pos="0 0 1.05" size="0.2295 0.069 0.02" rgba="0.5355 0.5069 0.5149 1"/>
+      <geom name="ent05_col" type="box" pos="0 0 0.55" size="0.2295 0.069 0.55" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
-    <body name="ent06" pos="3.306 2.8 0" euler="0 0 1.5708">
-      <geom name="ent06_v0" type="box" pos="0 0 0.58" size="0.4995 0.194 0.58" rgba="0.6283 0.5011 0.4872 1"/>
-      <geom name="ent06_v1" type="box" pos="0 0 1.18" size="0.4995 0.194 0.02" rgba="0.5026 0.4009 0.3898 1"/>
-      <geom name="ent06_col" type="box" pos="0 0 0.6" size="0.4995 0.194 0.6" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+    <body name="ent06" pos="3.314 2.35 0" euler="0 0 1.5708">
+      <geom name="ent06_v0" type="box" pos="0 0 0.58" size="0.478 0.186 0.58" rgba="0.647 0.5915 0.4937 1"/>
+      <geom name="ent06_v1" type="box" pos="0 0 1.18" size="0.478 0.186 0.02" rgba="0.5176 0.4732 0.395 1"/>
+      <geom name="ent06_col" type="box" pos="0 0 0.6" size="0.478 0.186 0.6" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
     <body name="ent07" pos="0 0 -50" euler="0 0 0">
       <geom name="ent07_v0" type="box" pos="0 0 0.13" size="0.15 0.15 0.13" rgba="0.5 0.5 0.5 1"/>
@@ -142,77 +142,77 @@
         <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.09 0.12 0.015" rgba="0.35 0.35 0.35 1"/>
       </body>
     </body>
-    <body name="ent15" mocap="true" pos="1.85 3.63 0.951" euler="0 0 3.1416">
-      <geom name="ent15_box" type="box" pos="0 0 0" size="0.04 0.1005 0.151" rgba="0.7288 0.818 0.7434 1"/>
-      <geom name="ent15_ell" type="ellipsoid" pos="0 0 -50" size="0.04 0.1005 0.151" rgba="0.7288 0.818 0.7434 1"/>
+    <body name="ent15" mocap="true" pos="2.1157 3.3083 0.9385" euler="0 0 3.1416">
+      <geom name="ent15_box" type="box" pos="0 0 0" size="0.037 0.0925 0.1385" rgba="0.7189 0.6823 0.7777 1"/>
+      <geom name="ent15_ell" type="ellipsoid" pos="0 0 -50" size="0.037 0.0925 0.1385" rgba="0.7189 0.6823 0.7777 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="2.932 0.7386 0.4355" euler="0 0 1.5708">
-      <geom name="ent16_box" type="box" pos="0 0 0" size="0.0465 0.031 0.0155" rgba="0.98 0.7737 0.8588 1"/>
-      <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.0465 0.031 0.0155" rgba="0.98 0.7737 0.8588 1"/>
+    <body name="ent16" mocap="true" pos="0.2955 2.366 0.936" euler="0 0 -1.5708">
+      <geom name="ent16_box" type="box" pos="0 0 0" size="0.048 0.032 0.016" rgba="0.9522 0.6712 0.7531 1"/>
+      <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.048 0.032 0.016" rgba="0.9522 0.6712 0.7531 1"/>
     </body>
-    <body name="ent17" mocap="true" pos="0.471 2 0.931" euler="0 0 -1.5708">
-      <geom name="ent17_box" type="box" pos="0 0 0" size="0.1375 0.1375 0.011" rgba="0.5202 0.2384 0.5232 1"/>
-      <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.1375 0.1375 0.011" rgba="0.5202 0.2384 0.5232 1"/>
+    <body name="ent17" mocap="true" pos="1.05 0.2642 0.1595" euler="0 0 0">
+      <geom name="ent17_box" type="box" pos="0 0 0" size="0.117 0.117 0.0095" rgba="0.4871 0.3508 0.6614 1"/>
+      <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.117 0.117 0.0095" rgba="0.4871 0.3508 0.6614 1"/>
     </body>
-    <body name="ent18" mocap="true" pos="0.12 2.912 0.9745" euler="0 0 -1.5708">
-      <geom name="ent18_box" type="box" pos="0 0 -50" size="0.0545 0.0545 0.0545" rgba="0.98 0.9389 0.9023 1"/>
-      <geom name="ent18_ell" type="ellipsoid" pos="0 0 0" size="0.0545 0.0545 0.0545" rgba="0.98 0.9389 0.9023 1"/>
+    <body name="ent18" mocap="true" pos="2.8683 0.7193 0.4695" euler="0 0 1.5708">
+      <geom name="ent18_box" type="box" pos="0 0 -50" size="0.0495 0.0495 0.0495" rgba="0.9499 0.9034 0.9233 1"/>
+      <geom name="ent18_ell" type="ellipsoid" pos="0 0 0" size="0.0495 0.0495 0.0495" rgba="0.9499 0.9034 0.9233 1"/>
     </body>
-    <body name="ent19" mocap="true" pos="2.932 0.5614 0.5415" euler="0 0 1.5708">
-      <geom name="ent19_box" type="box" pos="0 0 -50" size="0.039 0.039 0.1215" rgba="0.2547 0.5022 0.8712 1"/>
-      <geom name="ent19_ell" type="ellipsoid" pos="0 0 0" size="0.039 0.039 0.1215" rgba="0.2547 0.5022 0.8712 1"/>
+    <body name="ent19" mocap="true" pos="0.2955 2.022 1.051" euler="0 0 -1.5708">
+      <geom name="ent19_box" type="box" pos="0 0 -50" size="0.042 0.042 0.131" rgba="0.2036 0.4499 0.9162 1"/>
+      <geom name="ent19_ell" type="ellipsoid" pos="0 0 0" size="0.042 0.042 0.131" rgba="0.2036 0.4499 0.9162 1"/>
     </body>
-    <body name="ent20" mocap="true" pos="2.85 0.088 1.2585" euler="0 0 0">
-      <geom name="ent20_box" type="box" pos="0 0 0" size="0.141 0.0235 0.1885" rgba="0.2318 0.5371 0.9008 1"/>
-      <geom name="ent20_ell" type="ellipsoid" pos="0 0 -50" size="0.141 0.0235 0.1885" rgba="0.2318 0.5371 0.9008 1"/>
+    <body name="ent20" mocap="true" pos="1.1382 3.681 1.253" euler="0 0 3.1416">
+      <geom name="ent20_box" type="box" pos="0 0 0" size="0.1375 0.023 0.183" rgba="0.3664 0.6102 0.7859 1"/>
+      <geom name="ent20_ell" type="ellipsoid" pos="0 0 -50" size="0.1375 0.023 0.183" rgba="0.3664 0.6102 0.7859 1"/>
     </body>
-    <body name="ent21" mocap="true" pos="3.35 0.5614 0.5545" euler="0 0 1.5708">
-      <geom name="ent21_box" type="box" pos="0 0 -50" size="0.043 0.043 0.1345" rgba="0.1228 0.4799 0.8334 1"/>
-      <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.043 0.043 0.1345" rgba="0.1228 0.4799 0.8334 1"/>
+    <body name="ent21" mocap="true" pos="1.05 0.5927 0.385" euler="0 0 0">
+      <geom name="ent21_box" type="box" pos="0 0 -50" size="0.0785 0.0785 0.235" rgba="0.5632 0.1918 0.0696 1"/>
+      <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.0785 0.0785 0.235" rgba="0.5632 0.1918 0.0696 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="3.232 2.8 1.2095" euler="0 0 1.5708">
-      <geom name="ent22_box" type="box" pos="0 0 0" size="0.1175 0.1175 0.0095" rgba="0.5387 0.3036 0.5499 1"/>
-      <geom name="ent22_ell" type="ellipsoid" pos="0 0 -50" size="0.1175 0.1175 0.0095" rgba="0.5387 0.3036 0.5499 1"/>
+    <body name="ent22" mocap="true" pos="1.5547 0.2642 0.3695" euler="0 0 0">
+      <geom name="ent22_box" type="box" pos="0 0 -50" size="0.073 0.073 0.2195" rgba="0.4568 0.2127 0.1507 1"/>
+      <geom name="ent22_ell" type="ellipsoid" pos="0 0 0" size="0.073 0.073 0.2195" rgba="0.4568 0.2127 0.1507 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="1.687 0.12 0.1655" euler="0 0 0">
-      <geom name="ent23_box" type="box" pos="0 0 0" size="0.046 0.0305 0.0155" rgba="0.882 0.7664 0.8102 1"/>
-      <geom name="ent23_ell" type="ellipsoid" pos="0 0 -50" size="0.046 0.0305 0.0155" rgba="0.882 0.7664 0.8102 1"/>
+    <body name="ent23" mocap="true" pos="3.2137 0.5807 0.556" euler="0 0 1.5708">
+      <geom name="ent23_box" type="box" pos="0 0 0" size="0.0545 0.0545 0.136" rgba="0.2583 0.6452 0.2445 1"/>
+      <geom name="ent23_ell" type="ellipsoid" pos="0 0 -50" size="0.0545 0.0545 0.136" rgba="0.2583 0.6452 0.2445 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="0.12 2 0.9385" euler="0 0 -1.5708">
-      <geom name="ent24_box" type="box" pos="0 0 0" size="0.046 0.032 0.0185" rgba="0.98 0.9132 0.1918 1"/>
-      <geom name="ent24_ell" type="ellipsoid" pos="0 0 -50" size="0.046 0.032 0.0185" rgba="0.98 0.9132 0.1918 1"/>
+    <body name="ent24" mocap="true" pos="3.2137 0.7193 0.5565" euler="0 0 1.5708">
+      <geom name="ent24_box" type="box" pos="0 0 0" size="0.0545 0.0545 0.1365" rgba="0.2075 0.6709 0.3024 1"/>
+      <geom name="ent24_ell" type="ellipsoid" pos="0 0 -50" size="0.0545 0.0545 0.1365" rgba="0.2075 0.6709 0.3024 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="1.687 0.637 0.3665" euler="0 0 0">
-      <geom name="ent25_box" type="box" pos="0 0 -50" size="0.072 0.072 0.2165" rgba="0.481 0.1568 0.1127 1"/>
-      <geom name="ent25_ell" type="ellipsoid" pos="0 0 0" size="0.072 0.072 0.2165" rgba="0.481 0.1568 0.1127 1"/>
+    <body name="ent25" mocap="true" pos="1.85 3.3083 0.8145" euler="0 0 3.1416">
+      <geom name="ent25_box" type="box" pos="0 0 0" size="0.0435 0.029 0.0145" rgba="0.9223 0.6414 0.745 1"/>
+      <geom name="ent25_ell" type="ellipsoid" pos="0 0 -50" size="0.0435 0.029 0.0145" rgba="0.9223 0.6414 0.745 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="0.471 2.912 1.053" euler="0 0 -1.5708">
-      <geom name="ent26_box" type="box" pos="0 0 -50" size="0.0425 0.0425 0.133" rgba="0.1809 0.5583 0.9452 1"/>
-      <geom name="ent26_ell" type="ellipsoid" pos="0 0 0" size="0.0425 0.0425 0.133" rgba="0.1809 0.5583 0.9452 1"/>
+    <body name="ent26" mocap="true" pos="1.5547 0.5927 0.164" euler="0 0 0">
+      <geom name="ent26_box" type="box" pos="0 0 0" size="0.042 0.028 0.014" rgba="0.8751 0.6812 0.8236 1"/>
+      <geom name="ent26_ell" type="ellipsoid" pos="0 0 -50" size="0.042 0.028 0.014" rgba="0.8751 0.6812 0.8236 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="2.67 0.088 1.256" euler="0 0 0">
-      <geom name="ent27_box" type="box" pos="0 0 0" size="0.1395 0.0235 0.186" rgba="0.2273 0.6075 0.9209 1"/>
-      <geom name="ent27_ell" type="ellipsoid" pos="0 0 -50" size="0.1395 0.0235 0.186" rgba="0.2273 0.6075 0.9209 1"/>
+    <body name="ent27" mocap="true" pos="0.2955 1.334 0.966" euler="0 0 -1.5708">
+      <geom name="ent27_box" type="box" pos="0 0 0" size="0.0925 0.0555 0.046" rgba="0.5615 0.6974 0.8896 1"/>
+      <geom name="ent27_ell" type="ellipsoid" pos="0 0 -50" size="0.0925 0.0555 0.046" rgba="0.5615 0.6974 0.8896 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="2.1285 3.321 0.815" euler="0 0 3.1416">
-      <geom name="ent28_box" type="box" pos="0 0 0" size="0.045 0.03 0.015" rgba="0.9788 0.6723 0.7414 1"/>
-      <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.045 0.03 0.015" rgba="0.9788 0.6723 0.7414 1"/>
+    <body name="ent28" mocap="true" pos="0.2955 2.71 0.979" euler="0 0 -1.5708">
+      <geom name="ent28_box" type="box" pos="0 0 -50" size="0.059 0.059 0.059" rgba="0.98 0.98 0.9051 1"/>
+      <geom name="ent28_ell" type="ellipsoid" pos="0 0 0" size="0.059 0.059 0.059" rgba="0.98 0.98 0.9051 1"/>
     </body>
-    <body name="ent29" mocap="true" pos="3.232 2.4205 1.2465" euler="0 0 1.5708">
-      <geom name="ent29_box" type="box" pos="0 0 0" size="0.093 0.056 0.0465" rgba="0.5491 0.6751 0.8312 1"/>
-      <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.093 0.056 0.0465" rgba="0.5491 0.6751 0.8312 1"/>
+    <body name="ent29" mocap="true" pos="2.1157 3.5227 0.822" euler="0 0 3.1416">
+      <geom name="ent29_box" type="box" pos="0 0 0" size="0.0545 0.0385 0.022" rgba="0.98 0.8268 0.1624 1"/>
+      <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.0545 0.0385 0.022" rgba="0.98 0.8268 0.1624 1"/>
     </body>
-    <body name="ent30" mocap="true" pos="3.35 0.65 0.5125" euler="0 0 1.5708">
-      <geom name="ent30_box" type="box" pos="0 0 -50" size="0.036 0.036 0.0925" rgba="0.3847 0.6615 0.3474 1"/>
-      <geom name="ent30_ell" type="ellipsoid" pos="0 0 0" size="0.036 0.036 0.0925" rgba="0.3847 0.6615 0.3474 1"/>
+    <body name="ent30" mocap="true" pos="0.5453 0.5927 0.3615" euler="0 0 0">
+      <geom name="ent30_box" type="box" pos="0 0 -50" size="0.0705 0.0705 0.2115" rgba="0.4724 0.2199 0.1515 1"/>
+      <geom name="ent30_ell" type="ellipsoid" pos="0 0 0" size="0.0705 0.0705 0.2115" rgba="0.4724 0.2199 0.1515 1"/>
     </body>
-    <body name="ent31" mocap="true" pos="2.932 0.65 0.656" euler="0 0 1.5708">
-      <geom name="ent31_box" type="box" pos="0 0 -50" size="0.0785 0.0785 0.236" rgba="0.56 0.241 0.1667 1"/>
-      <geom name="ent31_ell" type="ellipsoid" pos="0 0 0" size="0.0785 0.0785 0.236" rgba="0.56 0.241 0.1667 1"/>
+    <body name="ent31" mocap="true" pos="0.2955 0.99 0.9295" euler="0 0 -1.5708">
+      <geom name="ent31_box" type="box" pos="0 0 0" size="0.1155 0.1155 0.0095" rgba="0.603 0.2481 0.5955 1"/>
+      <geom name="ent31_ell" type="ellipsoid" pos="0 0 -50" size="0.1155 0.1155 0.0095" rgba="0.603 0.2481 0.5955 1"/>
     </body>
-    <body name="ent32" mocap="true" pos="0.12 1.088 0.966" euler="0 0 -1.5708">
-      <geom name="ent32_box" type="box" pos="0 0 0" size="0.092 0.055 0.046" rgba="0.5906 0.8101 0.8268 1"/>
-      <geom name="ent32_ell" type="ellipsoid" pos="0 0 -50" size="0.092 0.055 0.046" rgba="0.5906 0.8101 0.8268 1"/>
+    <body name="ent32" mocap="true" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent32_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent32_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
     </body>
     <body name="ent33" mocap="true" pos="0 0 -50" euler="0 0 0">
       <geom name="ent33_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
@@ -259,26 +259,25 @@
     <text name="lacma.ent06" data="Shelf"/>
     <text name="lacma.ent10" data="Cabinet"/>
     <text name="lacma.ent13" data="Drawer"/>
-    <text name="lacma.ent15" data="Faucet on=ent01 spot=3"/>
-    <text name="lacma.ent16" data="SoapBar on=ent00 spot=2"/>
-    <text name="lacma.ent17" data="Cloth on=ent03 spot=0"/>
-    <text name="lacma.ent18" data="ToiletPaper on=ent03 spot=4"/>
-    <text name="lacma.ent19" data="SprayBottle on=ent00 spot=1"/>
+    <text name="lacma.ent15" data="Faucet on=ent01 spot=1"/>
+    <text name="lacma.ent16" data="SoapBar on=ent03 spot=2"/>
+    <text name="lacma.ent17" data="Cloth on=ent02 spot=3"/>
+    <text name="lacma.ent18" data="ToiletPaper on=ent00 spot=1"/>
+    <text name="lacma.ent19" data="SprayBottle on=ent03 spot=0"/>
     <text name="lacma.ent20" data="HandTowel on=ent05 spot=0"/>
-    <text name="lacma.ent21" data="SprayBottle on=ent00 spot=4"/>
-    <text name="lacma.ent22" data="Cloth on=ent06 spot=0"/>
-    <text name="lacma.ent23" data="SoapBar on=ent02 spot=5"/>
-    <text name="lacma.ent24" data="DishSponge on=ent03 spot=3"/>
-    <text name="lacma.ent25" data="Plunger on=ent02 spot=2"/>
-    <text name="lacma.ent26" data="SprayBottle on=ent03 spot=1"/>
-    <text name="lacma.ent27" data="HandTowel on=ent05 spot=1"/>
-    <text name="lacma.ent28" data="SoapBar on=ent01 spot=1"/>
-    <text name="lacma.ent29" data="TissueBox on=ent06 spot=1"/>
-    <text name="lacma.ent30" data="SoapBottle on=ent00 spot=3"/>
-    <text name="lacma.ent31" data="Plunger on=ent00 spot=0"/>
-    <text name="lacma.ent32" data="TissueBox on=ent03 spot=5"/>
+    <text name="lacma.ent21" data="Plunger on=ent02 spot=0"/>
+    <text name="lacma.ent22" data="Plunger on=ent02 spot=5"/>
+    <text name="lacma.ent23" data="ScrubBrush on=ent00 spot=4"/>
+    <text name="lacma.ent24" data="ScrubBrush on=ent00 spot=5"/>
+    <text name="lacma.ent25" data="SoapBar on=ent01 spot=0"/>
+    <text name="lacma.ent26" data="SoapBar on=ent02 spot=2"/>
+    <text name="lacma.ent27" data="TissueBox on=ent03 spot=3"/>
+    <text name="lacma.ent28" data="ToiletPaper on=ent03 spot=4"/>
+    <text name="lacma.ent29" data="DishSponge on=ent01 spot=4"/>
+    <text name="lacma.ent30" data="Plunger on=ent02 spot=1"/>
+    <text name="lacma.ent31" data="Cloth on=ent03 spot=5"/>
   </custom>
   <keyframe>
-    <key name="start" qpos="3 2 4.7124 0 0 0 0 0"/>
+    <key name="start" qpos="2.75 2 3.1416 0 0 0 0 0"/>
   </keyframe>
 </mujoco>

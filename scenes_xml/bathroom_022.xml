@@ -142,85 +142,85 @@
         <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.09 0.12 0.015" rgba="0.35 0.35 0.35 1"/>
       </body>
     </body>
-    <body name="ent15" mocap="true" pos="0.5485 0.53 0.9355" euler="0 0 0">
+    <body name="ent15" mocap="true" pos="0.5857 0.5175 0.9355" euler="0 0 0">
       <geom name="ent15_box" type="box" pos="0 0 0" size="0.036 0.0905 0.1355" rgba="0.8238 0.6846 0.7264 1"/>
       <geom name="ent15_ell" type="ellipsoid" pos="0 0 -50" size="0.036 0.0905 0.1355" rgba="0.8238 0.6846 0.7264 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="2.0175 2.63 0.9355" euler="0 0 3.1416">
+    <body name="ent16" mocap="true" pos="1.9646 2.478 0.9355" euler="0 0 3.1416">
       <geom name="ent16_box" type="box" pos="0 0 0" size="0.0465 0.031 0.0155" rgba="0.9568 0.7485 0.8044 1"/>
       <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.0465 0.031 0.0155" rgba="0.9568 0.7485 0.8044 1"/>
     </body>
-    <body name="ent17" mocap="true" pos="1.85 0.15 0.4305" euler="0 0 0">
+    <body name="ent17" mocap="true" pos="2.6722 1.3913 0.1605" euler="0 0 1.5708">
       <geom name="ent17_box" type="box" pos="0 0 0" size="0.131 0.131 0.0105" rgba="0.571 0.3338 0.595 1"/>
       <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.131 0.131 0.0105" rgba="0.571 0.3338 0.595 1"/>
     </body>
-    <body name="ent18" mocap="true" pos="0.1825 2.63 0.9785" euler="0 0 3.1416">
+    <body name="ent18" mocap="true" pos="0.2354 2.478 0.9785" euler="0 0 3.1416">
       <geom name="ent18_box" type="box" pos="0 0 -50" size="0.0585 0.0585 0.0585" rgba="0.98 0.9449 0.911 1"/>
       <geom name="ent18_ell" type="ellipsoid" pos="0 0 0" size="0.0585 0.0585 0.0585" rgba="0.98 0.9449 0.911 1"/>
     </body>
-    <body name="ent19" mocap="true" pos="1.9383 0.566 0.537" euler="0 0 0">
+    <body name="ent19" mocap="true" pos="1.7808 0.458 0.537" euler="0 0 0">
       <geom name="ent19_box" type="box" pos="0 0 -50" size="0.0375 0.0375 0.117" rgba="0.1548 0.4901 0.8722 1"/>
       <geom name="ent19_ell" type="ellipsoid" pos="0 0 0" size="0.0375 0.0375 0.117" rgba="0.1548 0.4901 0.8722 1"/>
     </body>
-    <body name="ent20" mocap="true" pos="0.08 1.1 1.286" euler="0 0 -1.5708">
+    <body name="ent20" mocap="true" pos="0.065 1.1362 1.286" euler="0 0 -1.5708">
       <geom name="ent20_box" type="box" pos="0 0 0" size="0.162 0.027 0.216" rgba="0.2974 0.6514 0.8943 1"/>
       <geom name="ent20_ell" type="ellipsoid" pos="0 0 -50" size="0.162 0.027 0.216" rgba="0.2974 0.6514 0.8943 1"/>
     </body>
-    <body name="ent21" mocap="true" pos="1.7617 0.15 0.5695" euler="0 0 0">
+    <body name="ent21" mocap="true" pos="1.7808 0.286 0.5695" euler="0 0 0">
       <geom name="ent21_box" type="box" pos="0 0 0" size="0.06 0.06 0.1495" rgba="0.131 0.5919 0.2318 1"/>
       <geom name="ent21_ell" type="ellipsoid" pos="0 0 -50" size="0.06 0.06 0.1495" rgba="0.131 0.5919 0.2318 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="2.633 0.9 0.3595" euler="0 0 1.5708">
+    <body name="ent22" mocap="true" pos="2.9908 0.9 0.3595" euler="0 0 1.5708">
       <geom name="ent22_box" type="box" pos="0 0 -50" size="0.07 0.07 0.2095" rgba="0.4911 0.2534 0.0835 1"/>
       <geom name="ent22_ell" type="ellipsoid" pos="0 0 0" size="0.07 0.07 0.2095" rgba="0.4911 0.2534 0.0835 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="1.85 0.566 0.518" euler="0 0 0">
+    <body name="ent23" mocap="true" pos="1.7808 0.63 0.518" euler="0 0 0">
       <geom name="ent23_box" type="box" pos="0 0 -50" size="0.038 0.038 0.098" rgba="0.4258 0.7705 0.4115 1"/>
       <geom name="ent23_ell" type="ellipsoid" pos="0 0 0" size="0.038 0.038 0.098" rgba="0.4258 0.7705 0.4115 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="3.13 0.9 0.3725" euler="0 0 1.5708">
+    <body name="ent24" mocap="true" pos="2.9908 0.4087 0.3725" euler="0 0 1.5708">
       <geom name="ent24_box" type="box" pos="0 0 -50" size="0.074 0.074 0.2225" rgba="0.5024 0.1832 0.139 1"/>
       <geom name="ent24_ell" type="ellipsoid" pos="0 0 0" size="0.074 0.074 0.2225" rgba="0.5024 0.1832 0.139 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="2.633 1.517 0.373" euler="0 0 1.5708">
+    <body name="ent25" mocap="true" pos="2.6722 0.4087 0.373" euler="0 0 1.5708">
       <geom name="ent25_box" type="box" pos="0 0 -50" size="0.0745 0.0745 0.223" rgba="0.5612 0.2372 0.1353 1"/>
       <geom name="ent25_ell" type="ellipsoid" pos="0 0 0" size="0.0745 0.0745 0.223" rgba="0.5612 0.2372 0.1353 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="0.9 0.53 0.8215" euler="0 0 0">
+    <body name="ent26" mocap="true" pos="0.9 0.5175 0.8215" euler="0 0 0">
       <geom name="ent26_box" type="box" pos="0 0 0" size="0.054 0.038 0.0215" rgba="0.8736 0.8242 0.22 1"/>
       <geom name="ent26_ell" type="ellipsoid" pos="0 0 -50" size="0.054 0.038 0.0215" rgba="0.8736 0.8242 0.22 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="1.1 2.326 0.93" euler="0 0 3.1416">
+    <body name="ent27" mocap="true" pos="0.9271 2.478 0.93" euler="0 0 3.1416">
       <geom name="ent27_box" type="box" pos="0 0 0" size="0.126 0.126 0.01" rgba="0.6121 0.2366 0.5378 1"/>
       <geom name="ent27_ell" type="ellipsoid" pos="0 0 -50" size="0.126 0.126 0.01" rgba="0.6121 0.2366 0.5378 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="1.9383 0.15 0.64" euler="0 0 0">
+    <body name="ent28" mocap="true" pos="2.6722 0.9 0.37" euler="0 0 1.5708">
       <geom name="ent28_box" type="box" pos="0 0 -50" size="0.0735 0.0735 0.22" rgba="0.5522 0.2119 0.0545 1"/>
       <geom name="ent28_ell" type="ellipsoid" pos="0 0 0" size="0.0735 0.0735 0.22" rgba="0.5522 0.2119 0.0545 1"/>
     </body>
-    <body name="ent29" mocap="true" pos="1.2515 0.12 0.814" euler="0 0 0">
+    <body name="ent29" mocap="true" pos="0.9 0.2525 0.814" euler="0 0 0">
       <geom name="ent29_box" type="box" pos="0 0 0" size="0.0425 0.0285 0.014" rgba="0.8898 0.6683 0.8798 1"/>
       <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.0425 0.0285 0.014" rgba="0.8898 0.6683 0.8798 1"/>
     </body>
-    <body name="ent30" mocap="true" pos="0.9 0.12 0.821" euler="0 0 0">
+    <body name="ent30" mocap="true" pos="0.5857 0.2525 0.821" euler="0 0 0">
       <geom name="ent30_box" type="box" pos="0 0 0" size="0.052 0.0365 0.021" rgba="0.98 0.9165 0.1664 1"/>
       <geom name="ent30_ell" type="ellipsoid" pos="0 0 -50" size="0.052 0.0365 0.021" rgba="0.98 0.9165 0.1664 1"/>
     </body>
-    <body name="ent31" mocap="true" pos="0.5485 0.12 0.82" euler="0 0 0">
+    <body name="ent31" mocap="true" pos="1.2143 0.2525 0.82" euler="0 0 0">
       <geom name="ent31_box" type="box" pos="0 0 0" size="0.0505 0.035 0.02" rgba="0.905 0.8708 0.2211 1"/>
       <geom name="ent31_ell" type="ellipsoid" pos="0 0 -50" size="0.0505 0.035 0.02" rgba="0.905 0.8708 0.2211 1"/>
     </body>
-    <body name="ent32" mocap="true" pos="1.7617 0.566 0.4765" euler="0 0 0">
+    <body name="ent32" mocap="true" pos="1.9192 0.458 0.4765" euler="0 0 0">
       <geom name="ent32_box" type="box" pos="0 0 -50" size="0.0565 0.0565 0.0565" rgba="0.98 0.98 0.8982 1"/>
       <geom name="ent32_ell" type="ellipsoid" pos="0 0 0" size="0.0565 0.0565 0.0565" rgba="0.98 0.98 0.8982 1"/>
     </body>
-    <body name="ent33" mocap="true" pos="0.08 0.933 1.28" euler="0 0 -1.5708">
-      <geom name="ent33_box" type="box" pos="0 0 0" size="0.1575 0.0265 0.21" rgba="0.2327 0.6721 0.871 1"/>
-      <geom name="ent33_ell" type="ellipsoid" pos="0 0 -50" size="0.1575 0.0265 0.21" rgba="0.2327 0.6721 0.871 1"/>
+    <body name="ent33" mocap="true" pos="1.9192 0.63 0.556" euler="0 0 0">
+      <geom name="ent33_box" type="box" pos="0 0 0" size="0.0545 0.0545 0.136" rgba="0.2721 0.621 0.2699 1"/>
+      <geom name="ent33_ell" type="ellipsoid" pos="0 0 -50" size="0.0545 0.0545 0.136" rgba="0.2721 0.621 0.2699 1"/>
     </body>
-    <body name="ent34" mocap="true" pos="2.0175 2.326 1.0645" euler="0 0 3.1416">
-      <geom name="ent34_box" type="box" pos="0 0 0" size="0.0575 0.0575 0.1445" rgba="0.1784 0.595 0.2957 1"/>
-      <geom name="ent34_ell" type="ellipsoid" pos="0 0 -50" size="0.0575 0.0575 0.1445" rgba="0.1784 0.595 0.2957 1"/>
+    <body name="ent34" mocap="true" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent34_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent34_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
     </body>
     <body name="ent35" mocap="true" pos="0 0 -50" euler="0 0 0">
       <geom name="ent35_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
@@ -260,26 +260,25 @@
     <text name="lacma.ent13" data="Drawer"/>
     <text name="lacma.ent15" data="Faucet on=ent01 spot=1"/>
     <text name="lacma.ent16" data="SoapBar on=ent03 spot=4"/>
-    <text name="lacma.ent17" data="Cloth on=ent00 spot=3"/>
+    <text name="lacma.ent17" data="Cloth on=ent02 spot=2"/>
     <text name="lacma.ent18" data="ToiletPaper on=ent03 spot=5"/>
     <text name="lacma.ent19" data="SprayBottle on=ent00 spot=2"/>
     <text name="lacma.ent20" data="HandTowel on=ent05 spot=0"/>
     <text name="lacma.ent21" data="ScrubBrush on=ent00 spot=4"/>
-    <text name="lacma.ent22" data="Plunger on=ent02 spot=0"/>
+    <text name="lacma.ent22" data="Plunger on=ent02 spot=3"/>
     <text name="lacma.ent23" data="SoapBottle on=ent00 spot=0"/>
-    <text name="lacma.ent24" data="Plunger on=ent02 spot=3"/>
-    <text name="lacma.ent25" data="Plunger on=ent02 spot=2"/>
+    <text name="lacma.ent24" data="Plunger on=ent02 spot=4"/>
+    <text name="lacma.ent25" data="Plunger on=ent02 spot=1"/>
     <text name="lacma.ent26" data="DishSponge on=ent01 spot=0"/>
-    <text name="lacma.ent27" data="Cloth on=ent03 spot=0"/>
-    <text name="lacma.ent28" data="Plunger on=ent00 spot=5"/>
-    <text name="lacma.ent29" data="SoapBar on=ent01 spot=5"/>
-    <text name="lacma.ent30" data="DishSponge on=ent01 spot=3"/>
-    <text name="lacma.ent31" data="DishSponge on=ent01 spot=4"/>
-    <text name="lacma.ent32" data="ToiletPaper on=ent00 spot=1"/>
-    <text name="lacma.ent33" data="HandTowel on=ent05 spot=2"/>
-    <text name="lacma.ent34" data="ScrubBrush on=ent03 spot=1"/>
+    <text name="lacma.ent27" data="Cloth on=ent03 spot=1"/>
+    <text name="lacma.ent28" data="Plunger on=ent02 spot=0"/>
+    <text name="lacma.ent29" data="SoapBar on=ent01 spot=3"/>
+    <text name="lacma.ent30" data="DishSponge on=ent01 spot=4"/>
+    <text name="lacma.ent31" data="DishSponge on=ent01 spot=5"/>
+    <text name="lacma.ent32" data="ToiletPaper on=ent00 spot=3"/>
+    <text name="lacma.ent33" data="ScrubBrush on=ent00 spot=1"/>
   </custom>
   <keyframe>
-    <key name="start" qpos="2.25 1.25 3.1416 0 0 0 0 0"/>
+    <key name="start" qpos="0.75 1.25 1.5708 0 0 0 0 0"/>
   </keyframe>
 </mujoco>

@@ -142,97 +142,97 @@
         <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.09 0.12 0.015" rgba="0.35 0.35 0.35 1"/>
       </body>
     </body>
-    <body name="ent15" mocap="true" pos="3.07 2.721 0.956" euler="0 0 1.5708">
+    <body name="ent15" mocap="true" pos="3.0575 2.734 0.956" euler="0 0 1.5708">
       <geom name="ent15_box" type="box" pos="0 0 0" size="0.0415 0.104 0.156" rgba="0.673 0.7665 0.7317 1"/>
       <geom name="ent15_ell" type="ellipsoid" pos="0 0 -50" size="0.0415 0.104 0.156" rgba="0.673 0.7665 0.7317 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="3.38 3 0.816" euler="0 0 1.5708">
+    <body name="ent16" mocap="true" pos="3.0575 3.266 0.816" euler="0 0 1.5708">
       <geom name="ent16_box" type="box" pos="0 0 0" size="0.0475 0.032 0.016" rgba="0.8855 0.7442 0.7937 1"/>
       <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.0475 0.032 0.016" rgba="0.8855 0.7442 0.7937 1"/>
     </body>
-    <body name="ent17" mocap="true" pos="0.1885 3.38 0.1595" euler="0 0 3.1416">
+    <body name="ent17" mocap="true" pos="2.1483 0.4072 0.9295" euler="0 0 0">
       <geom name="ent17_box" type="box" pos="0 0 0" size="0.118 0.118 0.0095" rgba="0.595 0.24 0.6375 1"/>
       <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.118 0.118 0.0095" rgba="0.595 0.24 0.6375 1"/>
     </body>
-    <body name="ent18" mocap="true" pos="1.0225 0.423 0.98" euler="0 0 0">
+    <body name="ent18" mocap="true" pos="1.1517 0.4072 0.98" euler="0 0 0">
       <geom name="ent18_box" type="box" pos="0 0 -50" size="0.06 0.06 0.06" rgba="0.9198 0.98 0.9555 1"/>
       <geom name="ent18_ell" type="ellipsoid" pos="0 0 0" size="0.06 0.06 0.06" rgba="0.9198 0.98 0.9555 1"/>
     </body>
-    <body name="ent19" mocap="true" pos="2.2775 0.12 1.04" euler="0 0 0">
+    <body name="ent19" mocap="true" pos="2.1483 0.1358 1.04" euler="0 0 0">
       <geom name="ent19_box" type="box" pos="0 0 -50" size="0.0385 0.0385 0.12" rgba="0.2105 0.4312 0.8623 1"/>
       <geom name="ent19_ell" type="ellipsoid" pos="0 0 0" size="0.0385 0.0385 0.12" rgba="0.2105 0.4312 0.8623 1"/>
     </body>
-    <body name="ent20" mocap="true" pos="0.05 1.339 1.258" euler="0 0 -1.5708">
+    <body name="ent20" mocap="true" pos="0.0635 1.4648 1.258" euler="0 0 -1.5708">
       <geom name="ent20_box" type="box" pos="0 0 0" size="0.141 0.0235 0.188" rgba="0.2284 0.6355 0.8181 1"/>
       <geom name="ent20_ell" type="ellipsoid" pos="0 0 -50" size="0.141 0.0235 0.188" rgba="0.2284 0.6355 0.8181 1"/>
     </body>
-    <body name="ent21" mocap="true" pos="0.15 0.4269 0.5785" euler="0 0 -1.5708">
+    <body name="ent21" mocap="true" pos="1.65 0.1358 1.0785" euler="0 0 0">
       <geom name="ent21_box" type="box" pos="0 0 0" size="0.0635 0.0635 0.1585" rgba="0.2479 0.6042 0.3354 1"/>
       <geom name="ent21_ell" type="ellipsoid" pos="0 0 -50" size="0.0635 0.0635 0.1585" rgba="0.2479 0.6042 0.3354 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="2.2775 0.423 1.0545" euler="0 0 0">
+    <body name="ent22" mocap="true" pos="0.2763 0.2865 0.5545" euler="0 0 -1.5708">
       <geom name="ent22_box" type="box" pos="0 0 -50" size="0.043 0.043 0.1345" rgba="0.2495 0.5441 0.9039 1"/>
       <geom name="ent22_ell" type="ellipsoid" pos="0 0 0" size="0.043 0.043 0.1345" rgba="0.2495 0.5441 0.9039 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="0.077 1.5 1.259" euler="0 0 -1.5708">
-      <geom name="ent23_box" type="box" pos="0 0 0" size="0.1415 0.0235 0.189" rgba="0.3311 0.6036 0.8416 1"/>
-      <geom name="ent23_ell" type="ellipsoid" pos="0 0 -50" size="0.1415 0.0235 0.189" rgba="0.3311 0.6036 0.8416 1"/>
+    <body name="ent23" mocap="true" pos="0.95 3.2048 0.3795" euler="0 0 3.1416">
+      <geom name="ent23_box" type="box" pos="0 0 -50" size="0.0765 0.0765 0.2295" rgba="0.5036 0.1916 0.0429 1"/>
+      <geom name="ent23_ell" type="ellipsoid" pos="0 0 0" size="0.0765 0.0765 0.2295" rgba="0.5036 0.1916 0.0429 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="0.95 2.739 0.359" euler="0 0 3.1416">
-      <geom name="ent24_box" type="box" pos="0 0 -50" size="0.0695 0.0695 0.209" rgba="0.5127 0.2476 0.0955 1"/>
-      <geom name="ent24_ell" type="ellipsoid" pos="0 0 0" size="0.0695 0.0695 0.209" rgba="0.5127 0.2476 0.0955 1"/>
+    <body name="ent24" mocap="true" pos="1.65 0.4072 0.93" euler="0 0 0">
+      <geom name="ent24_box" type="box" pos="0 0 0" size="0.127 0.127 0.01" rgba="0.5976 0.2955 0.6608 1"/>
+      <geom name="ent24_ell" type="ellipsoid" pos="0 0 -50" size="0.127 0.127 0.01" rgba="0.5976 0.2955 0.6608 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="1.65 0.12 0.931" euler="0 0 0">
-      <geom name="ent25_box" type="box" pos="0 0 0" size="0.1345 0.1345 0.011" rgba="0.6095 0.3576 0.5798 1"/>
-      <geom name="ent25_ell" type="ellipsoid" pos="0 0 -50" size="0.1345 0.1345 0.011" rgba="0.6095 0.3576 0.5798 1"/>
+    <body name="ent25" mocap="true" pos="0.95 2.8142 0.2145" euler="0 0 3.1416">
+      <geom name="ent25_box" type="box" pos="0 0 -50" size="0.0325 0.0325 0.0645" rgba="0.98 0.8798 0.7538 1"/>
+      <geom name="ent25_ell" type="ellipsoid" pos="0 0 0" size="0.0325 0.0325 0.0645" rgba="0.98 0.8798 0.7538 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="1.7115 2.739 0.2205" euler="0 0 3.1416">
-      <geom name="ent26_box" type="box" pos="0 0 -50" size="0.035 0.035 0.0705" rgba="0.9559 0.8636 0.7681 1"/>
-      <geom name="ent26_ell" type="ellipsoid" pos="0 0 0" size="0.035 0.035 0.0705" rgba="0.9559 0.8636 0.7681 1"/>
+    <body name="ent26" mocap="true" pos="1.1517 0.1358 0.9905" euler="0 0 0">
+      <geom name="ent26_box" type="box" pos="0 0 -50" size="0.0355 0.0355 0.0705" rgba="0.9136 0.9181 0.7273 1"/>
+      <geom name="ent26_ell" type="ellipsoid" pos="0 0 0" size="0.0355 0.0355 0.0705" rgba="0.9136 0.9181 0.7273 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="1.0225 0.12 0.988" euler="0 0 0">
-      <geom name="ent27_box" type="box" pos="0 0 -50" size="0.034 0.034 0.068" rgba="0.8914 0.9783 0.7909 1"/>
-      <geom name="ent27_ell" type="ellipsoid" pos="0 0 0" size="0.034 0.034 0.068" rgba="0.8914 0.9783 0.7909 1"/>
+    <body name="ent27" mocap="true" pos="0.5817 0.4135 0.47" euler="0 0 -1.5708">
+      <geom name="ent27_box" type="box" pos="0 0 -50" size="0.05 0.05 0.05" rgba="0.98 0.98 0.98 1"/>
+      <geom name="ent27_ell" type="ellipsoid" pos="0 0 0" size="0.05 0.05 0.05" rgba="0.98 0.98 0.98 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="0.508 0.35 0.477" euler="0 0 -1.5708">
-      <geom name="ent28_box" type="box" pos="0 0 -50" size="0.057 0.057 0.057" rgba="0.98 0.98 0.98 1"/>
-      <geom name="ent28_ell" type="ellipsoid" pos="0 0 0" size="0.057 0.057 0.057" rgba="0.98 0.98 0.98 1"/>
+    <body name="ent28" mocap="true" pos="0.5817 0.2865 0.478" euler="0 0 -1.5708">
+      <geom name="ent28_box" type="box" pos="0 0 -50" size="0.058 0.058 0.058" rgba="0.98 0.98 0.9132 1"/>
+      <geom name="ent28_ell" type="ellipsoid" pos="0 0 0" size="0.058 0.058 0.058" rgba="0.98 0.98 0.9132 1"/>
     </body>
-    <body name="ent29" mocap="true" pos="0.508 0.4269 0.471" euler="0 0 -1.5708">
-      <geom name="ent29_box" type="box" pos="0 0 -50" size="0.051 0.051 0.051" rgba="0.98 0.98 0.9628 1"/>
-      <geom name="ent29_ell" type="ellipsoid" pos="0 0 0" size="0.051 0.051 0.051" rgba="0.98 0.98 0.9628 1"/>
+    <body name="ent29" mocap="true" pos="1.5377 2.8142 0.2175" euler="0 0 3.1416">
+      <geom name="ent29_box" type="box" pos="0 0 -50" size="0.0335 0.0335 0.0675" rgba="0.98 0.8928 0.8115 1"/>
+      <geom name="ent29_ell" type="ellipsoid" pos="0 0 0" size="0.0335 0.0335 0.0675" rgba="0.98 0.8928 0.8115 1"/>
     </body>
-    <body name="ent30" mocap="true" pos="0.95 3.38 0.2255" euler="0 0 3.1416">
-      <geom name="ent30_box" type="box" pos="0 0 -50" size="0.0375 0.0375 0.0755" rgba="0.98 0.9759 0.7675 1"/>
-      <geom name="ent30_ell" type="ellipsoid" pos="0 0 0" size="0.0375 0.0375 0.0755" rgba="0.98 0.9759 0.7675 1"/>
+    <body name="ent30" mocap="true" pos="0.3623 2.8142 0.16" euler="0 0 3.1416">
+      <geom name="ent30_box" type="box" pos="0 0 0" size="0.1275 0.1275 0.01" rgba="0.5272 0.2968 0.5231 1"/>
+      <geom name="ent30_ell" type="ellipsoid" pos="0 0 -50" size="0.1275 0.1275 0.01" rgba="0.5272 0.2968 0.5231 1"/>
     </body>
-    <body name="ent31" mocap="true" pos="0.077 1.661 1.2645" euler="0 0 -1.5708">
-      <geom name="ent31_box" type="box" pos="0 0 0" size="0.1455 0.0245 0.1945" rgba="0.2231 0.5486 0.9128 1"/>
-      <geom name="ent31_ell" type="ellipsoid" pos="0 0 -50" size="0.1455 0.0245 0.1945" rgba="0.2231 0.5486 0.9128 1"/>
+    <body name="ent31" mocap="true" pos="0.2763 0.4135 0.504" euler="0 0 -1.5708">
+      <geom name="ent31_box" type="box" pos="0 0 -50" size="0.033 0.033 0.084" rgba="0.4628 0.6614 0.3963 1"/>
+      <geom name="ent31_ell" type="ellipsoid" pos="0 0 0" size="0.033 0.033 0.084" rgba="0.4628 0.6614 0.3963 1"/>
     </body>
-    <body name="ent32" mocap="true" pos="0.15 0.35 0.563" euler="0 0 -1.5708">
-      <geom name="ent32_box" type="box" pos="0 0 0" size="0.057 0.057 0.143" rgba="0.1963 0.6457 0.2971 1"/>
-      <geom name="ent32_ell" type="ellipsoid" pos="0 0 -50" size="0.057 0.057 0.143" rgba="0.1963 0.6457 0.2971 1"/>
+    <body name="ent32" mocap="true" pos="3.0575 3 0.816" euler="0 0 1.5708">
+      <geom name="ent32_box" type="box" pos="0 0 0" size="0.0475 0.0315 0.016" rgba="0.9653 0.7358 0.7363 1"/>
+      <geom name="ent32_ell" type="ellipsoid" pos="0 0 -50" size="0.0475 0.0315 0.016" rgba="0.9653 0.7358 0.7363 1"/>
     </body>
-    <body name="ent33" mocap="true" pos="0.1885 2.739 0.16" euler="0 0 3.1416">
-      <geom name="ent33_box" type="box" pos="0 0 0" size="0.1275 0.1275 0.01" rgba="0.4863 0.2626 0.5451 1"/>
-      <geom name="ent33_ell" type="ellipsoid" pos="0 0 -50" size="0.1275 0.1275 0.01" rgba="0.4863 0.2626 0.5451 1"/>
+    <body name="ent33" mocap="true" pos="3.2725 3 0.8145" euler="0 0 1.5708">
+      <geom name="ent33_box" type="box" pos="0 0 0" size="0.043 0.0285 0.0145" rgba="0.8951 0.7484 0.7252 1"/>
+      <geom name="ent33_ell" type="ellipsoid" pos="0 0 -50" size="0.043 0.0285 0.0145" rgba="0.8951 0.7484 0.7252 1"/>
     </body>
-    <body name="ent34" mocap="true" pos="1.65 0.423 1.0155" euler="0 0 0">
-      <geom name="ent34_box" type="box" pos="0 0 -50" size="0.037 0.037 0.0955" rgba="0.3252 0.7769 0.3413 1"/>
-      <geom name="ent34_ell" type="ellipsoid" pos="0 0 0" size="0.037 0.037 0.0955" rgba="0.3252 0.7769 0.3413 1"/>
+    <body name="ent34" mocap="true" pos="0.429 0.2865 0.4805" euler="0 0 -1.5708">
+      <geom name="ent34_box" type="box" pos="0 0 -50" size="0.0605 0.0605 0.0605" rgba="0.9397 0.8936 0.98 1"/>
+      <geom name="ent34_ell" type="ellipsoid" pos="0 0 0" size="0.0605 0.0605 0.0605" rgba="0.9397 0.8936 0.98 1"/>
     </body>
-    <body name="ent35" mocap="true" pos="3.38 3.279 0.8145" euler="0 0 1.5708">
-      <geom name="ent35_box" type="box" pos="0 0 0" size="0.0435 0.029 0.0145" rgba="0.9719 0.7187 0.8563 1"/>
-      <geom name="ent35_ell" type="ellipsoid" pos="0 0 -50" size="0.0435 0.029 0.0145" rgba="0.9719 0.7187 0.8563 1"/>
+    <body name="ent35" mocap="true" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent35_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent35_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
     </body>
-    <body name="ent36" mocap="true" pos="0.508 0.2731 0.4345" euler="0 0 -1.5708">
-      <geom name="ent36_box" type="box" pos="0 0 0" size="0.044 0.0295 0.0145" rgba="0.9573 0.7271 0.8307 1"/>
-      <geom name="ent36_ell" type="ellipsoid" pos="0 0 -50" size="0.044 0.0295 0.0145" rgba="0.9573 0.7271 0.8307 1"/>
+    <body name="ent36" mocap="true" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent36_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent36_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
     </body>
-    <body name="ent37" mocap="true" pos="0.15 0.2731 0.4705" euler="0 0 -1.5708">
-      <geom name="ent37_box" type="box" pos="0 0 -50" size="0.0505 0.0505 0.0505" rgba="0.9185 0.98 0.9188 1"/>
-      <geom name="ent37_ell" type="ellipsoid" pos="0 0 0" size="0.0505 0.0505 0.0505" rgba="0.9185 0.98 0.9188 1"/>
+    <body name="ent37" mocap="true" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent37_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent37_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
     </body>
     <body name="ent38" mocap="true" pos="0 0 -50" euler="0 0 0">
       <geom name="ent38_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
@@ -259,30 +259,27 @@
     <text name="lacma.ent10" data="Cabinet"/>
     <text name="lacma.ent13" data="Drawer"/>
     <text name="lacma.ent15" data="Faucet on=ent01 spot=1"/>
-    <text name="lacma.ent16" data="SoapBar on=ent01 spot=3"/>
-    <text name="lacma.ent17" data="Cloth on=ent02 spot=5"/>
+    <text name="lacma.ent16" data="SoapBar on=ent01 spot=2"/>
+    <text name="lacma.ent17" data="Cloth on=ent03 spot=2"/>
     <text name="lacma.ent18" data="ToiletPaper on=ent03 spot=1"/>
     <text name="lacma.ent19" data="SprayBottle on=ent03 spot=5"/>
-    <text name="lacma.ent20" data="HandTowel on=ent05 spot=5"/>
-    <text name="lacma.ent21" data="ScrubBrush on=ent00 spot=4"/>
-    <text name="lacma.ent22" data="SprayBottle on=ent03 spot=2"/>
-    <text name="lacma.ent23" data="HandTowel on=ent05 spot=0"/>
-    <text name="lacma.ent24" data="Plunger on=ent02 spot=0"/>
-    <text name="lacma.ent25" data="Cloth on=ent03 spot=3"/>
-    <text name="lacma.ent26" data="Candle on=ent02 spot=1"/>
-    <text name="lacma.ent27" data="Candle on=ent03 spot=4"/>
-    <text name="lacma.ent28" data="ToiletPaper on=ent00 spot=0"/>
-    <text name="lacma.ent29" data="ToiletPaper on=ent00 spot=1"/>
-    <text name="lacma.ent30" data="Candle on=ent02 spot=3"/>
-    <text name="lacma.ent31" data="HandTowel on=ent05 spot=1"/>
-    <text name="lacma.ent32" data="ScrubBrush on=ent00 spot=3"/>
-    <text name="lacma.ent33" data="Cloth on=ent02 spot=2"/>
-    <text name="lacma.ent34" data="SoapBottle on=ent03 spot=0"/>
-    <text name="lacma.ent35" data="SoapBar on=ent01 spot=5"/>
-    <text name="lacma.ent36" data="SoapBar on=ent00 spot=2"/>
-    <text name="lacma.ent37" data="ToiletPaper on=ent00 spot=5"/>
+    <text name="lacma.ent20" data="HandTowel on=ent05 spot=1"/>
+    <text name="lacma.ent21" data="ScrubBrush on=ent03 spot=3"/>
+    <text name="lacma.ent22" data="SprayBottle on=ent00 spot=5"/>
+    <text name="lacma.ent23" data="Plunger on=ent02 spot=3"/>
+    <text name="lacma.ent24" data="Cloth on=ent03 spot=0"/>
+    <text name="lacma.ent25" data="Candle on=ent02 spot=0"/>
+    <text name="lacma.ent26" data="Candle on=ent03 spot=4"/>
+    <text name="lacma.ent27" data="ToiletPaper on=ent00 spot=0"/>
+    <text name="lacma.ent28" data="ToiletPaper on=ent00 spot=1"/>
+    <text name="lacma.ent29" data="Candle on=ent02 spot=1"/>
+    <text name="lacma.ent30" data="Cloth on=ent02 spot=2"/>
+    <text name="lacma.ent31" data="SoapBottle on=ent00 spot=4"/>
+    <text name="lacma.ent32" data="SoapBar on=ent01 spot=0"/>
+    <text name="lacma.ent33" data="SoapBar on=ent01 spot=3"/>
+    <text name="lacma.ent34" data="ToiletPaper on=ent00 spot=3"/>
   </custom>
   <keyframe>
-    <key name="start" qpos="1.5 1.75 3.1416 0 0 0 0 0"/>
+    <key name="start" qpos="0.75 2 4.7124 0 0 0 0 0"/>
   </keyframe>
 </mujoco>

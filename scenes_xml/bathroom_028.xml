@@ -142,85 +142,85 @@
         <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.09 0.12 0.015" rgba="0.35 0.35 0.35 1"/>
       </body>
     </body>
-    <body name="ent15" mocap="true" pos="1.5255 0.12 0.9445" euler="0 0 0">
+    <body name="ent15" mocap="true" pos="1.5137 0.2262 0.9445" euler="0 0 0">
       <geom name="ent15_box" type="box" pos="0 0 0" size="0.0385 0.0965 0.1445" rgba="0.7238 0.7893 0.8009 1"/>
       <geom name="ent15_ell" type="ellipsoid" pos="0 0 -50" size="0.0385 0.0965 0.1445" rgba="0.7238 0.7893 0.8009 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="3.38 2.2 0.165" euler="0 0 1.5708">
+    <body name="ent16" mocap="true" pos="2.8953 2.7153 0.165" euler="0 0 1.5708">
       <geom name="ent16_box" type="box" pos="0 0 0" size="0.045 0.03 0.015" rgba="0.98 0.6598 0.8468 1"/>
       <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.045 0.03 0.015" rgba="0.98 0.6598 0.8468 1"/>
     </body>
-    <body name="ent17" mocap="true" pos="0.55 0.15 0.4305" euler="0 0 0">
+    <body name="ent17" mocap="true" pos="3.2317 2.2 0.1605" euler="0 0 1.5708">
       <geom name="ent17_box" type="box" pos="0 0 0" size="0.131 0.131 0.0105" rgba="0.5106 0.2459 0.5355 1"/>
       <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.131 0.131 0.0105" rgba="0.5106 0.2459 0.5355 1"/>
     </body>
-    <body name="ent18" mocap="true" pos="0.875 3.38 0.9755" euler="0 0 3.1416">
+    <body name="ent18" mocap="true" pos="0.9125 3.1875 0.9755" euler="0 0 3.1416">
       <geom name="ent18_box" type="box" pos="0 0 -50" size="0.0555 0.0555 0.0555" rgba="0.98 0.9126 0.958 1"/>
       <geom name="ent18_ell" type="ellipsoid" pos="0 0 0" size="0.0555 0.0555 0.0555" rgba="0.98 0.9126 0.958 1"/>
     </body>
-    <body name="ent19" mocap="true" pos="1.7 2.995 1.0535" euler="0 0 3.1416">
+    <body name="ent19" mocap="true" pos="1.8575 3.1875 1.0535" euler="0 0 3.1416">
       <geom name="ent19_box" type="box" pos="0 0 -50" size="0.043 0.043 0.1335" rgba="0.2045 0.5626 0.915 1"/>
       <geom name="ent19_ell" type="ellipsoid" pos="0 0 0" size="0.043 0.043 0.1335" rgba="0.2045 0.5626 0.915 1"/>
     </body>
-    <body name="ent20" mocap="true" pos="0.05 2.35 1.2545" euler="0 0 -1.5708">
+    <body name="ent20" mocap="true" pos="0.051 2.3216 1.2545" euler="0 0 -1.5708">
       <geom name="ent20_box" type="box" pos="0 0 0" size="0.1385 0.023 0.1845" rgba="0.3472 0.53 0.7868 1"/>
       <geom name="ent20_ell" type="ellipsoid" pos="0 0 -50" size="0.1385 0.023 0.1845" rgba="0.3472 0.53 0.7868 1"/>
     </body>
-    <body name="ent21" mocap="true" pos="2.525 3.38 0.968" euler="0 0 3.1416">
+    <body name="ent21" mocap="true" pos="2.4875 3.1875 0.968" euler="0 0 3.1416">
       <geom name="ent21_box" type="box" pos="0 0 0" size="0.0955 0.0575 0.048" rgba="0.6691 0.6877 0.8599 1"/>
       <geom name="ent21_ell" type="ellipsoid" pos="0 0 -50" size="0.0955 0.0575 0.048" rgba="0.6691 0.6877 0.8599 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="2.525 2.995 0.939" euler="0 0 3.1416">
+    <body name="ent22" mocap="true" pos="1.5425 3.1875 0.939" euler="0 0 3.1416">
       <geom name="ent22_box" type="box" pos="0 0 0" size="0.0475 0.0335 0.019" rgba="0.98 0.7839 0.1352 1"/>
       <geom name="ent22_ell" type="ellipsoid" pos="0 0 -50" size="0.0475 0.0335 0.019" rgba="0.98 0.7839 0.1352 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="1.7 3.38 0.94" euler="0 0 3.1416">
+    <body name="ent23" mocap="true" pos="1.2275 3.1875 0.94" euler="0 0 3.1416">
       <geom name="ent23_box" type="box" pos="0 0 0" size="0.05 0.035 0.02" rgba="0.8876 0.9208 0.1567 1"/>
       <geom name="ent23_ell" type="ellipsoid" pos="0 0 -50" size="0.05 0.035 0.02" rgba="0.8876 0.9208 0.1567 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="3.38 1.547 0.2185" euler="0 0 1.5708">
+    <body name="ent24" mocap="true" pos="3.2317 1.6847 0.2185" euler="0 0 1.5708">
       <geom name="ent24_box" type="box" pos="0 0 -50" size="0.034 0.034 0.0685" rgba="0.9715 0.9335 0.791 1"/>
       <geom name="ent24_ell" type="ellipsoid" pos="0 0 0" size="0.034 0.034 0.0685" rgba="0.9715 0.9335 0.791 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="0.875 2.995 0.972" euler="0 0 3.1416">
+    <body name="ent25" mocap="true" pos="2.1725 3.1875 0.972" euler="0 0 3.1416">
       <geom name="ent25_box" type="box" pos="0 0 0" size="0.104 0.0625 0.052" rgba="0.6451 0.7348 0.826 1"/>
       <geom name="ent25_ell" type="ellipsoid" pos="0 0 -50" size="0.104 0.0625 0.052" rgba="0.6451 0.7348 0.826 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="2.847 1.547 0.3815" euler="0 0 1.5708">
+    <body name="ent26" mocap="true" pos="3.2317 2.7153 0.3815" euler="0 0 1.5708">
       <geom name="ent26_box" type="box" pos="0 0 -50" size="0.077 0.077 0.2315" rgba="0.4894 0.1677 0.0523 1"/>
       <geom name="ent26_ell" type="ellipsoid" pos="0 0 0" size="0.077 0.077 0.2315" rgba="0.4894 0.1677 0.0523 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="0.05 2.4705 1.2575" euler="0 0 -1.5708">
-      <geom name="ent27_box" type="box" pos="0 0 0" size="0.141 0.0235 0.1875" rgba="0.3245 0.5949 0.8489 1"/>
-      <geom name="ent27_ell" type="ellipsoid" pos="0 0 -50" size="0.141 0.0235 0.1875" rgba="0.3245 0.5949 0.8489 1"/>
+    <body name="ent27" mocap="true" pos="2.8953 1.6847 0.1605" euler="0 0 1.5708">
+      <geom name="ent27_box" type="box" pos="0 0 0" size="0.129 0.129 0.0105" rgba="0.5449 0.2989 0.5812 1"/>
+      <geom name="ent27_ell" type="ellipsoid" pos="0 0 -50" size="0.129 0.129 0.0105" rgba="0.5449 0.2989 0.5812 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="0.4584 0.15 0.43" euler="0 0 0">
-      <geom name="ent28_box" type="box" pos="0 0 0" size="0.122 0.122 0.01" rgba="0.4839 0.372 0.5672 1"/>
-      <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.122 0.122 0.01" rgba="0.4839 0.372 0.5672 1"/>
+    <body name="ent28" mocap="true" pos="2.8953 2.2 0.1605" euler="0 0 1.5708">
+      <geom name="ent28_box" type="box" pos="0 0 0" size="0.1325 0.1325 0.0105" rgba="0.4839 0.372 0.5672 1"/>
+      <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.1325 0.1325 0.0105" rgba="0.4839 0.372 0.5672 1"/>
     </body>
-    <body name="ent29" mocap="true" pos="2.847 2.853 0.1595" euler="0 0 1.5708">
-      <geom name="ent29_box" type="box" pos="0 0 0" size="0.121 0.121 0.0095" rgba="0.5887 0.2519 0.6152 1"/>
-      <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.121 0.121 0.0095" rgba="0.5887 0.2519 0.6152 1"/>
+    <body name="ent29" mocap="true" pos="0.4792 0.289 0.4735" euler="0 0 0">
+      <geom name="ent29_box" type="box" pos="0 0 -50" size="0.0535 0.0535 0.0535" rgba="0.9219 0.98 0.98 1"/>
+      <geom name="ent29_ell" type="ellipsoid" pos="0 0 0" size="0.0535 0.0535 0.0535" rgba="0.9219 0.98 0.98 1"/>
     </body>
-    <body name="ent30" mocap="true" pos="0.55 0.584 0.4785" euler="0 0 0">
-      <geom name="ent30_box" type="box" pos="0 0 -50" size="0.0585 0.0585 0.0585" rgba="0.9776 0.9542 0.98 1"/>
-      <geom name="ent30_ell" type="ellipsoid" pos="0 0 0" size="0.0585 0.0585 0.0585" rgba="0.9776 0.9542 0.98 1"/>
+    <body name="ent30" mocap="true" pos="1.25 0.2262 0.822" euler="0 0 0">
+      <geom name="ent30_box" type="box" pos="0 0 0" size="0.0545 0.038 0.022" rgba="0.9576 0.8342 0.2672 1"/>
+      <geom name="ent30_ell" type="ellipsoid" pos="0 0 -50" size="0.0545 0.038 0.022" rgba="0.9576 0.8342 0.2672 1"/>
     </body>
-    <body name="ent31" mocap="true" pos="0.9745 0.12 0.82" euler="0 0 0">
-      <geom name="ent31_box" type="box" pos="0 0 0" size="0.0495 0.0345 0.02" rgba="0.98 0.8897 0.229 1"/>
-      <geom name="ent31_ell" type="ellipsoid" pos="0 0 -50" size="0.0495 0.0345 0.02" rgba="0.98 0.8897 0.229 1"/>
+    <body name="ent31" mocap="true" pos="0.6208 0.645 0.5435" euler="0 0 0">
+      <geom name="ent31_box" type="box" pos="0 0 -50" size="0.0395 0.0395 0.1235" rgba="0.2397 0.529 0.9303 1"/>
+      <geom name="ent31_ell" type="ellipsoid" pos="0 0 0" size="0.0395 0.0395 0.1235" rgba="0.2397 0.529 0.9303 1"/>
     </body>
-    <body name="ent32" mocap="true" pos="0.6416 0.15 0.5495" euler="0 0 0">
-      <geom name="ent32_box" type="box" pos="0 0 -50" size="0.0415 0.0415 0.1295" rgba="0.1338 0.5359 0.8686 1"/>
-      <geom name="ent32_ell" type="ellipsoid" pos="0 0 0" size="0.0415 0.0415 0.1295" rgba="0.1338 0.5359 0.8686 1"/>
+    <body name="ent32" mocap="true" pos="0.9863 0.2262 0.8185" euler="0 0 0">
+      <geom name="ent32_box" type="box" pos="0 0 0" size="0.046 0.032 0.0185" rgba="0.98 0.8186 0.2436 1"/>
+      <geom name="ent32_ell" type="ellipsoid" pos="0 0 -50" size="0.046 0.032 0.0185" rgba="0.98 0.8186 0.2436 1"/>
     </body>
-    <body name="ent33" mocap="true" pos="0.052 2.35 1.281" euler="0 0 -1.5708">
-      <geom name="ent33_box" type="box" pos="0 0 0" size="0.158 0.0265 0.211" rgba="0.3593 0.5716 0.7853 1"/>
-      <geom name="ent33_ell" type="ellipsoid" pos="0 0 -50" size="0.158 0.0265 0.211" rgba="0.3593 0.5716 0.7853 1"/>
+    <body name="ent33" mocap="true" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent33_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent33_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
     </body>
-    <body name="ent34" mocap="true" pos="0.9745 0.425 0.8195" euler="0 0 0">
-      <geom name="ent34_box" type="box" pos="0 0 0" size="0.0485 0.034 0.0195" rgba="0.9507 0.7877 0.1209 1"/>
-      <geom name="ent34_ell" type="ellipsoid" pos="0 0 -50" size="0.0485 0.034 0.0195" rgba="0.9507 0.7877 0.1209 1"/>
+    <body name="ent34" mocap="true" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent34_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent34_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
     </body>
     <body name="ent35" mocap="true" pos="0 0 -50" euler="0 0 0">
       <geom name="ent35_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
@@ -259,27 +259,25 @@
     <text name="lacma.ent10" data="Cabinet"/>
     <text name="lacma.ent13" data="Drawer"/>
     <text name="lacma.ent15" data="Faucet on=ent01 spot=5"/>
-    <text name="lacma.ent16" data="SoapBar on=ent02 spot=3"/>
-    <text name="lacma.ent17" data="Cloth on=ent00 spot=3"/>
+    <text name="lacma.ent16" data="SoapBar on=ent02 spot=2"/>
+    <text name="lacma.ent17" data="Cloth on=ent02 spot=3"/>
     <text name="lacma.ent18" data="ToiletPaper on=ent03 spot=5"/>
     <text name="lacma.ent19" data="SprayBottle on=ent03 spot=0"/>
-    <text name="lacma.ent20" data="HandTowel on=ent05 spot=3"/>
+    <text name="lacma.ent20" data="HandTowel on=ent05 spot=1"/>
     <text name="lacma.ent21" data="TissueBox on=ent03 spot=4"/>
     <text name="lacma.ent22" data="DishSponge on=ent03 spot=1"/>
     <text name="lacma.ent23" data="DishSponge on=ent03 spot=3"/>
     <text name="lacma.ent24" data="Candle on=ent02 spot=4"/>
     <text name="lacma.ent25" data="TissueBox on=ent03 spot=2"/>
-    <text name="lacma.ent26" data="Plunger on=ent02 spot=1"/>
-    <text name="lacma.ent27" data="HandTowel on=ent05 spot=4"/>
-    <text name="lacma.ent28" data="Cloth on=ent00 spot=4"/>
-    <text name="lacma.ent29" data="Cloth on=ent02 spot=2"/>
-    <text name="lacma.ent30" data="ToiletPaper on=ent00 spot=0"/>
-    <text name="lacma.ent31" data="DishSponge on=ent01 spot=4"/>
-    <text name="lacma.ent32" data="SprayBottle on=ent00 spot=5"/>
-    <text name="lacma.ent33" data="HandTowel on=ent05 spot=0"/>
-    <text name="lacma.ent34" data="DishSponge on=ent01 spot=1"/>
+    <text name="lacma.ent26" data="Plunger on=ent02 spot=5"/>
+    <text name="lacma.ent27" data="Cloth on=ent02 spot=1"/>
+    <text name="lacma.ent28" data="Cloth on=ent02 spot=0"/>
+    <text name="lacma.ent29" data="ToiletPaper on=ent00 spot=4"/>
+    <text name="lacma.ent30" data="DishSponge on=ent01 spot=3"/>
+    <text name="lacma.ent31" data="SprayBottle on=ent00 spot=1"/>
+    <text name="lacma.ent32" data="DishSponge on=ent01 spot=4"/>
   </custom>
   <keyframe>
-    <key name="start" qpos="1.25 2.5 4.7124 0 0 0 0 0"/>
+    <key name="start" qpos="1.75 2.25 4.7124 0 0 0 0 0"/>
   </keyframe>
 </mujoco>

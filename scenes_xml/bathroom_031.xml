@@ -40,25 +40,25 @@
       <geom name="ent01_v1" type="box" pos="0 -0.253 0.46" size="0.4545 0.06 0.46" rgba="0.6768 0.7206 0.7329 1"/>
       <geom name="ent01_col" type="box" pos="0 0 0.46" size="0.4545 0.313 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
-    <body name="ent02" pos="0.452 1.55 0" euler="0 0 -1.5708">
-      <geom name="ent02_v0" type="box" pos="0 0 0.075" size="0.904 0.452 0.075" rgba="0.98 0.8661 0.9555 1"/>
-      <geom name="ent02_v1" type="box" pos="0 -0.402 0.275" size="0.904 0.05 0.275" rgba="0.784 0.6929 0.7644 1"/>
+    <body name="ent02" pos="0.452 1 0" euler="0 0 -1.5708">
+      <geom name="ent02_v0" type="box" pos="0 0 0.075" size="0.904 0.452 0.075" rgba="0.8602 0.98 0.9441 1"/>
+      <geom name="ent02_v1" type="box" pos="0 -0.402 0.275" size="0.904 0.05 0.275" rgba="0.6881 0.784 0.7553 1"/>
       <geom name="ent02_col" type="box" pos="0 0 0.275" size="0.904 0.452 0.275" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
-    <body name="ent03" pos="1.8 2.9275 0" euler="0 0 3.1416">
-      <geom name="ent03_v0" type="box" pos="0 0 0.44" size="0.9075 0.3225 0.44" rgba="0.745 0.8225 0.7661 1"/>
-      <geom name="ent03_v1" type="box" pos="0 0 0.9" size="0.9075 0.3225 0.02" rgba="0.596 0.658 0.6129 1"/>
-      <geom name="ent03_col" type="box" pos="0 0 0.46" size="0.9075 0.3225 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+    <body name="ent03" pos="2.25 2.93 0" euler="0 0 3.1416">
+      <geom name="ent03_v0" type="box" pos="0 0 0.44" size="1.192 0.32 0.44" rgba="0.7137 0.7215 0.6551 1"/>
+      <geom name="ent03_v1" type="box" pos="0 0 0.9" size="1.192 0.32 0.02" rgba="0.571 0.5772 0.5241 1"/>
+      <geom name="ent03_col" type="box" pos="0 0 0.46" size="1.192 0.32 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
-    <body name="ent04" pos="0.158 0.3 0" euler="0 0 -1.5708">
-      <geom name="ent04_v0" type="box" pos="0 0 0.26" size="0.158 0.158 0.26" rgba="0.2302 0.4282 0.2941 1"/>
-      <geom name="ent04_v1" type="box" pos="0 0 0.535" size="0.1422 0.1422 0.015" rgba="0.1841 0.3425 0.2353 1"/>
-      <geom name="ent04_col" type="box" pos="0 0 0.275" size="0.158 0.158 0.275" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+    <body name="ent04" pos="1.4 0.18 0" euler="0 0 0">
+      <geom name="ent04_v0" type="box" pos="0 0 0.26" size="0.18 0.18 0.26" rgba="0.2959 0.3663 0.247 1"/>
+      <geom name="ent04_v1" type="box" pos="0 0 0.535" size="0.162 0.162 0.015" rgba="0.2368 0.293 0.1976 1"/>
+      <geom name="ent04_col" type="box" pos="0 0 0.275" size="0.18 0.18 0.275" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
-    <body name="ent05" pos="3.4345 2.9 0" euler="0 0 1.5708">
-      <geom name="ent05_v0" type="box" pos="0 -0.0455 0.85" size="0.2175 0.02 0.25" rgba="0.7362 0.7443 0.6947 1"/>
-      <geom name="ent05_v1" type="box" pos="0 0 1.05" size="0.2175 0.0655 0.02" rgba="0.5889 0.5955 0.5558 1"/>
-      <geom name="ent05_col" type="box" pos="0 0 0.55" size="0.2175 0.0655 0.55" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+    <body name="ent05" pos="0.064 2.75 0" euler="0 0 -1.5708">
+      <geom name="ent05_v0" type="box" pos="0 -0.044 0.85" size="0.213 0.02 0.25" rgba="0.6925 0.6268 0.7561 1"/>
+      <geom name="ent05_v1" type="box" pos="0 0 1.05" size="0.213 0.064 0.02" rgba="0.554 0.5014 0.6049 1"/>
+      <geom name="ent05_col" type="box" pos="0 0 0.55" size="0.213 0.064 0.55" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
     <body name="ent06" pos="0 0 -50" euler="0 0 0">
       <geom name="ent06_v0" type="box" pos="0 0 0.13" size="0.15 0.15 0.13" rgba="0.5 0.5 0.5 1"/>
@@ -142,69 +142,69 @@
         <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.09 0.12 0.015" rgba="0.35 0.35 0.35 1"/>
       </body>
     </body>
-    <body name="ent15" mocap="true" pos="2.35 0.12 0.951" euler="0 0 0">
-      <geom name="ent15_box" type="box" pos="0 0 0" size="0.0405 0.101 0.151" rgba="0.79 0.7832 0.7629 1"/>
-      <geom name="ent15_ell" type="ellipsoid" pos="0 0 -50" size="0.0405 0.101 0.151" rgba="0.79 0.7832 0.7629 1"/>
+    <body name="ent15" mocap="true" pos="2.35 0.2465 0.9455" euler="0 0 0">
+      <geom name="ent15_box" type="box" pos="0 0 0" size="0.039 0.097 0.1455" rgba="0.7833 0.6905 0.7859 1"/>
+      <geom name="ent15_ell" type="ellipsoid" pos="0 0 -50" size="0.039 0.097 0.1455" rgba="0.7833 0.6905 0.7859 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="3.35 1.3661 0.436" euler="0 0 1.5708">
-      <geom name="ent16_box" type="box" pos="0 0 0" size="0.0475 0.0315 0.016" rgba="0.98 0.6786 0.7364 1"/>
-      <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.0475 0.0315 0.016" rgba="0.98 0.6786 0.7364 1"/>
+    <body name="ent16" mocap="true" pos="3.233 1.242 0.4355" euler="0 0 1.5708">
+      <geom name="ent16_box" type="box" pos="0 0 0" size="0.046 0.0305 0.0155" rgba="0.9136 0.7571 0.8196 1"/>
+      <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.046 0.0305 0.0155" rgba="0.9136 0.7571 0.8196 1"/>
     </body>
-    <body name="ent17" mocap="true" pos="3.048 1.2339 0.43" euler="0 0 1.5708">
-      <geom name="ent17_box" type="box" pos="0 0 0" size="0.1245 0.1245 0.01" rgba="0.6264 0.2337 0.5615 1"/>
-      <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.1245 0.1245 0.01" rgba="0.6264 0.2337 0.5615 1"/>
+    <body name="ent17" mocap="true" pos="3.2433 2.93 0.93" euler="0 0 3.1416">
+      <geom name="ent17_box" type="box" pos="0 0 0" size="0.126 0.126 0.01" rgba="0.4916 0.2626 0.5945 1"/>
+      <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.126 0.126 0.01" rgba="0.4916 0.2626 0.5945 1"/>
     </body>
-    <body name="ent18" mocap="true" pos="1.8 2.725 0.9705" euler="0 0 3.1416">
-      <geom name="ent18_box" type="box" pos="0 0 -50" size="0.0505 0.0505 0.0505" rgba="0.9318 0.922 0.98 1"/>
-      <geom name="ent18_ell" type="ellipsoid" pos="0 0 0" size="0.0505 0.0505 0.0505" rgba="0.9318 0.922 0.98 1"/>
+    <body name="ent18" mocap="true" pos="2.4487 2.93 0.97" euler="0 0 3.1416">
+      <geom name="ent18_box" type="box" pos="0 0 -50" size="0.05 0.05 0.05" rgba="0.9456 0.98 0.8903 1"/>
+      <geom name="ent18_ell" type="ellipsoid" pos="0 0 0" size="0.05 0.05 0.05" rgba="0.9456 0.98 0.8903 1"/>
     </body>
-    <body name="ent19" mocap="true" pos="1.0125 2.725 1.054" euler="0 0 3.1416">
-      <geom name="ent19_box" type="box" pos="0 0 -50" size="0.043 0.043 0.134" rgba="0.271 0.5739 0.9288 1"/>
-      <geom name="ent19_ell" type="ellipsoid" pos="0 0 0" size="0.043 0.043 0.134" rgba="0.271 0.5739 0.9288 1"/>
+    <body name="ent19" mocap="true" pos="3.099 1.358 0.5545" euler="0 0 1.5708">
+      <geom name="ent19_box" type="box" pos="0 0 -50" size="0.043 0.043 0.1345" rgba="0.2115 0.4279 0.8379 1"/>
+      <geom name="ent19_ell" type="ellipsoid" pos="0 0 0" size="0.043 0.043 0.1345" rgba="0.2115 0.4279 0.8379 1"/>
     </body>
-    <body name="ent20" mocap="true" pos="3.45 2.7325 1.2735" euler="0 0 1.5708">
-      <geom name="ent20_box" type="box" pos="0 0 0" size="0.1525 0.0255 0.2035" rgba="0.3271 0.5386 0.8314 1"/>
-      <geom name="ent20_ell" type="ellipsoid" pos="0 0 -50" size="0.1525 0.0255 0.2035" rgba="0.3271 0.5386 0.8314 1"/>
+    <body name="ent20" mocap="true" pos="0.064 2.7855 1.2565" euler="0 0 -1.5708">
+      <geom name="ent20_box" type="box" pos="0 0 0" size="0.14 0.0235 0.1865" rgba="0.3171 0.6455 0.7893 1"/>
+      <geom name="ent20_ell" type="ellipsoid" pos="0 0 -50" size="0.14 0.0235 0.1865" rgba="0.3171 0.6455 0.7893 1"/>
     </body>
-    <body name="ent21" mocap="true" pos="2.5875 3.13 0.94" euler="0 0 3.1416">
-      <geom name="ent21_box" type="box" pos="0 0 0" size="0.0495 0.035 0.02" rgba="0.9663 0.797 0.2351 1"/>
-      <geom name="ent21_ell" type="ellipsoid" pos="0 0 -50" size="0.0495 0.035 0.02" rgba="0.9663 0.797 0.2351 1"/>
+    <body name="ent21" mocap="true" pos="2.846 2.93 0.984" euler="0 0 3.1416">
+      <geom name="ent21_box" type="box" pos="0 0 -50" size="0.032 0.032 0.064" rgba="0.8868 0.9387 0.7288 1"/>
+      <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.032 0.032 0.064" rgba="0.8868 0.9387 0.7288 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="2.35 0.506 0.822" euler="0 0 0">
-      <geom name="ent22_box" type="box" pos="0 0 0" size="0.0545 0.038 0.022" rgba="0.8954 0.8713 0.1755 1"/>
-      <geom name="ent22_ell" type="ellipsoid" pos="0 0 -50" size="0.0545 0.038 0.022" rgba="0.8954 0.8713 0.1755 1"/>
+    <body name="ent22" mocap="true" pos="1.654 2.93 1.0775" euler="0 0 3.1416">
+      <geom name="ent22_box" type="box" pos="0 0 0" size="0.063 0.063 0.1575" rgba="0.2555 0.653 0.3197 1"/>
+      <geom name="ent22_ell" type="ellipsoid" pos="0 0 -50" size="0.063 0.063 0.1575" rgba="0.2555 0.653 0.3197 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="3.35 1.3 0.515" euler="0 0 1.5708">
-      <geom name="ent23_box" type="box" pos="0 0 -50" size="0.037 0.037 0.095" rgba="0.4155 0.736 0.4262 1"/>
-      <geom name="ent23_ell" type="ellipsoid" pos="0 0 0" size="0.037 0.037 0.095" rgba="0.4155 0.736 0.4262 1"/>
+    <body name="ent23" mocap="true" pos="2.653 0.2465 0.814" euler="0 0 0">
+      <geom name="ent23_box" type="box" pos="0 0 0" size="0.0415 0.0275 0.014" rgba="0.9744 0.7356 0.795 1"/>
+      <geom name="ent23_ell" type="ellipsoid" pos="0 0 -50" size="0.0415 0.0275 0.014" rgba="0.9744 0.7356 0.795 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="3.35 1.2339 0.546" euler="0 0 1.5708">
-      <geom name="ent24_box" type="box" pos="0 0 -50" size="0.0405 0.0405 0.126" rgba="0.2789 0.5297 0.9213 1"/>
-      <geom name="ent24_ell" type="ellipsoid" pos="0 0 0" size="0.0405 0.0405 0.126" rgba="0.2789 0.5297 0.9213 1"/>
+    <body name="ent24" mocap="true" pos="0.703 0.3973 0.1655" euler="0 0 -1.5708">
+      <geom name="ent24_box" type="box" pos="0 0 0" size="0.0465 0.031 0.0155" rgba="0.98 0.7119 0.8051 1"/>
+      <geom name="ent24_ell" type="ellipsoid" pos="0 0 -50" size="0.0465 0.031 0.0155" rgba="0.98 0.7119 0.8051 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="1.8 3.13 0.9295" euler="0 0 3.1416">
-      <geom name="ent25_box" type="box" pos="0 0 0" size="0.121 0.121 0.0095" rgba="0.5352 0.2302 0.5478 1"/>
-      <geom name="ent25_ell" type="ellipsoid" pos="0 0 -50" size="0.121 0.121 0.0095" rgba="0.5352 0.2302 0.5478 1"/>
+    <body name="ent25" mocap="true" pos="3.099 1.242 0.54" euler="0 0 1.5708">
+      <geom name="ent25_box" type="box" pos="0 0 -50" size="0.0385 0.0385 0.12" rgba="0.1428 0.4964 0.9566 1"/>
+      <geom name="ent25_ell" type="ellipsoid" pos="0 0 0" size="0.0385 0.0385 0.12" rgba="0.1428 0.4964 0.9566 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="1.0125 3.13 0.9705" euler="0 0 3.1416">
-      <geom name="ent26_box" type="box" pos="0 0 0" size="0.1005 0.0605 0.0505" rgba="0.6212 0.7645 0.8755 1"/>
-      <geom name="ent26_ell" type="ellipsoid" pos="0 0 -50" size="0.1005 0.0605 0.0505" rgba="0.6212 0.7645 0.8755 1"/>
+    <body name="ent26" mocap="true" pos="3.233 1.358 0.476" euler="0 0 1.5708">
+      <geom name="ent26_box" type="box" pos="0 0 -50" size="0.056 0.056 0.056" rgba="0.9134 0.98 0.918 1"/>
+      <geom name="ent26_ell" type="ellipsoid" pos="0 0 0" size="0.056 0.056 0.056" rgba="0.9134 0.98 0.918 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="0.12 0.766 0.3555" euler="0 0 -1.5708">
-      <geom name="ent27_box" type="box" pos="0 0 -50" size="0.0685 0.0685 0.2055" rgba="0.5673 0.1925 0.0268 1"/>
-      <geom name="ent27_ell" type="ellipsoid" pos="0 0 0" size="0.0685 0.0685 0.2055" rgba="0.5673 0.1925 0.0268 1"/>
+    <body name="ent27" mocap="true" pos="0.703 1 0.1605" euler="0 0 -1.5708">
+      <geom name="ent27_box" type="box" pos="0 0 0" size="0.1305 0.1305 0.0105" rgba="0.4972 0.2637 0.5812 1"/>
+      <geom name="ent27_ell" type="ellipsoid" pos="0 0 -50" size="0.1305 0.1305 0.0105" rgba="0.4972 0.2637 0.5812 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="0.12 2.334 0.1605" euler="0 0 -1.5708">
-      <geom name="ent28_box" type="box" pos="0 0 0" size="0.1305 0.1305 0.0105" rgba="0.5361 0.3714 0.5975 1"/>
-      <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.1305 0.1305 0.0105" rgba="0.5361 0.3714 0.5975 1"/>
+    <body name="ent28" mocap="true" pos="2.965 1.242 0.5385" euler="0 0 1.5708">
+      <geom name="ent28_box" type="box" pos="0 0 -50" size="0.038 0.038 0.1185" rgba="0.2692 0.5265 0.9171 1"/>
+      <geom name="ent28_ell" type="ellipsoid" pos="0 0 0" size="0.038 0.038 0.1185" rgba="0.2692 0.5265 0.9171 1"/>
     </body>
-    <body name="ent29" mocap="true" pos="2.6845 0.12 0.814" euler="0 0 0">
-      <geom name="ent29_box" type="box" pos="0 0 0" size="0.0415 0.028 0.014" rgba="0.9573 0.6445 0.7624 1"/>
-      <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.0415 0.028 0.014" rgba="0.9573 0.6445 0.7624 1"/>
+    <body name="ent29" mocap="true" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent29_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
     </body>
-    <body name="ent30" mocap="true" pos="2.5875 2.725 1.013" euler="0 0 3.1416">
-      <geom name="ent30_box" type="box" pos="0 0 -50" size="0.036 0.036 0.093" rgba="0.3934 0.7524 0.3275 1"/>
-      <geom name="ent30_ell" type="ellipsoid" pos="0 0 0" size="0.036 0.036 0.093" rgba="0.3934 0.7524 0.3275 1"/>
+    <body name="ent30" mocap="true" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent30_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent30_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
     </body>
     <body name="ent31" mocap="true" pos="0 0 -50" euler="0 0 0">
       <geom name="ent31_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
@@ -259,23 +259,21 @@
     <text name="lacma.ent10" data="Cabinet"/>
     <text name="lacma.ent13" data="Drawer"/>
     <text name="lacma.ent15" data="Faucet on=ent01 spot=3"/>
-    <text name="lacma.ent16" data="SoapBar on=ent00 spot=5"/>
-    <text name="lacma.ent17" data="Cloth on=ent00 spot=1"/>
+    <text name="lacma.ent16" data="SoapBar on=ent00 spot=4"/>
+    <text name="lacma.ent17" data="Cloth on=ent03 spot=4"/>
     <text name="lacma.ent18" data="ToiletPaper on=ent03 spot=0"/>
-    <text name="lacma.ent19" data="SprayBottle on=ent03 spot=2"/>
-    <text name="lacma.ent20" data="HandTowel on=ent05 spot=4"/>
-    <text name="lacma.ent21" data="DishSponge on=ent03 spot=4"/>
-    <text name="lacma.ent22" data="DishSponge on=ent01 spot=0"/>
-    <text name="lacma.ent23" data="SoapBottle on=ent00 spot=3"/>
-    <text name="lacma.ent24" data="SprayBottle on=ent00 spot=4"/>
-    <text name="lacma.ent25" data="Cloth on=ent03 spot=3"/>
-    <text name="lacma.ent26" data="TissueBox on=ent03 spot=5"/>
-    <text name="lacma.ent27" data="Plunger on=ent02 spot=5"/>
-    <text name="lacma.ent28" data="Cloth on=ent02 spot=4"/>
-    <text name="lacma.ent29" data="SoapBar on=ent01 spot=5"/>
-    <text name="lacma.ent30" data="SoapBottle on=ent03 spot=1"/>
+    <text name="lacma.ent19" data="SprayBottle on=ent00 spot=3"/>
+    <text name="lacma.ent20" data="HandTowel on=ent05 spot=0"/>
+    <text name="lacma.ent21" data="Candle on=ent03 spot=2"/>
+    <text name="lacma.ent22" data="ScrubBrush on=ent03 spot=3"/>
+    <text name="lacma.ent23" data="SoapBar on=ent01 spot=5"/>
+    <text name="lacma.ent24" data="SoapBar on=ent02 spot=2"/>
+    <text name="lacma.ent25" data="SprayBottle on=ent00 spot=2"/>
+    <text name="lacma.ent26" data="ToiletPaper on=ent00 spot=5"/>
+    <text name="lacma.ent27" data="Cloth on=ent02 spot=0"/>
+    <text name="lacma.ent28" data="SprayBottle on=ent00 spot=0"/>
   </custom>
   <keyframe>
-    <key name="start" qpos="2.75 2.25 3.1416 0 0 0 0 0"/>
+    <key name="start" qpos="1.25 1.5 0 0 0 0 0 0"/>
   </keyframe>
 </mujoco>

@@ -142,69 +142,69 @@
         <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.09 0.12 0.015" rgba="0.35 0.35 0.35 1"/>
       </body>
     </body>
-    <body name="ent15" mocap="true" pos="3.63 0.5 0.9385" euler="0 0 1.5708">
+    <body name="ent15" mocap="true" pos="3.5163 0.5 0.9385" euler="0 0 1.5708">
       <geom name="ent15_box" type="box" pos="0 0 0" size="0.037 0.0925 0.1385" rgba="0.67 0.7098 0.7569 1"/>
       <geom name="ent15_ell" type="ellipsoid" pos="0 0 -50" size="0.037 0.0925 0.1385" rgba="0.67 0.7098 0.7569 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="2.618 0.12 0.935" euler="0 0 0">
+    <body name="ent16" mocap="true" pos="2.5253 0.154 0.935" euler="0 0 0">
       <geom name="ent16_box" type="box" pos="0 0 0" size="0.045 0.03 0.015" rgba="0.98 0.6368 0.7485 1"/>
       <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.045 0.03 0.015" rgba="0.98 0.6368 0.7485 1"/>
     </body>
-    <body name="ent17" mocap="true" pos="1.582 0.12 0.9305" euler="0 0 0">
+    <body name="ent17" mocap="true" pos="1.6747 0.154 0.9305" euler="0 0 0">
       <geom name="ent17_box" type="box" pos="0 0 0" size="0.1335 0.1335 0.0105" rgba="0.479 0.2529 0.5527 1"/>
       <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.1335 0.1335 0.0105" rgba="0.479 0.2529 0.5527 1"/>
     </body>
-    <body name="ent18" mocap="true" pos="2.618 0.496 0.9735" euler="0 0 0">
+    <body name="ent18" mocap="true" pos="2.5253 0.462 0.9735" euler="0 0 0">
       <geom name="ent18_box" type="box" pos="0 0 -50" size="0.0535 0.0535 0.0535" rgba="0.98 0.9795 0.98 1"/>
       <geom name="ent18_ell" type="ellipsoid" pos="0 0 0" size="0.0535 0.0535 0.0535" rgba="0.98 0.9795 0.98 1"/>
     </body>
-    <body name="ent19" mocap="true" pos="0.465 0.4 0.5365" euler="0 0 -1.5708">
+    <body name="ent19" mocap="true" pos="0.5458 0.4594 0.5365" euler="0 0 -1.5708">
       <geom name="ent19_box" type="box" pos="0 0 -50" size="0.0375 0.0375 0.1165" rgba="0.2076 0.5739 0.8675 1"/>
       <geom name="ent19_ell" type="ellipsoid" pos="0 0 0" size="0.0375 0.0375 0.1165" rgba="0.2076 0.5739 0.8675 1"/>
     </body>
-    <body name="ent20" mocap="true" pos="0.073 2.245 1.2775" euler="0 0 -1.5708">
+    <body name="ent20" mocap="true" pos="0.0615 2.4342 1.2775" euler="0 0 -1.5708">
       <geom name="ent20_box" type="box" pos="0 0 0" size="0.1555 0.026 0.2075" rgba="0.2309 0.5549 0.8413 1"/>
       <geom name="ent20_ell" type="ellipsoid" pos="0 0 -50" size="0.1555 0.026 0.2075" rgba="0.2309 0.5549 0.8413 1"/>
     </body>
-    <body name="ent21" mocap="true" pos="2.1 0.12 0.975" euler="0 0 0">
+    <body name="ent21" mocap="true" pos="2.1 0.154 0.975" euler="0 0 0">
       <geom name="ent21_box" type="box" pos="0 0 0" size="0.11 0.066 0.055" rgba="0.5743 0.7272 0.7887 1"/>
       <geom name="ent21_ell" type="ellipsoid" pos="0 0 -50" size="0.11 0.066 0.055" rgba="0.5743 0.7272 0.7887 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="2.1 0.496 0.9695" euler="0 0 0">
+    <body name="ent22" mocap="true" pos="2.1 0.462 0.9695" euler="0 0 0">
       <geom name="ent22_box" type="box" pos="0 0 -50" size="0.0495 0.0495 0.0495" rgba="0.98 0.9535 0.98 1"/>
       <geom name="ent22_ell" type="ellipsoid" pos="0 0 0" size="0.0495 0.0495 0.0495" rgba="0.98 0.9535 0.98 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="1.582 0.496 0.9715" euler="0 0 0">
+    <body name="ent23" mocap="true" pos="1.6747 0.462 0.9715" euler="0 0 0">
       <geom name="ent23_box" type="box" pos="0 0 0" size="0.103 0.062 0.0515" rgba="0.5673 0.7917 0.8031 1"/>
       <geom name="ent23_ell" type="ellipsoid" pos="0 0 -50" size="0.103 0.062 0.0515" rgba="0.5673 0.7917 0.8031 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="0.15 0.3312 0.566" euler="0 0 -1.5708">
+    <body name="ent24" mocap="true" pos="0.2692 0.3406 0.566" euler="0 0 -1.5708">
       <geom name="ent24_box" type="box" pos="0 0 0" size="0.0585 0.0585 0.146" rgba="0.1571 0.6539 0.3218 1"/>
       <geom name="ent24_ell" type="ellipsoid" pos="0 0 -50" size="0.0585 0.0585 0.146" rgba="0.1571 0.6539 0.3218 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="0.15 0.4688 0.5575" euler="0 0 -1.5708">
+    <body name="ent25" mocap="true" pos="0.4075 0.3406 0.5575" euler="0 0 -1.5708">
       <geom name="ent25_box" type="box" pos="0 0 0" size="0.055 0.055 0.1375" rgba="0.1853 0.6761 0.2742 1"/>
       <geom name="ent25_ell" type="ellipsoid" pos="0 0 -50" size="0.055 0.055 0.1375" rgba="0.1853 0.6761 0.2742 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="0.15 0.4 0.546" euler="0 0 -1.5708">
+    <body name="ent26" mocap="true" pos="0.2692 0.4594 0.546" euler="0 0 -1.5708">
       <geom name="ent26_box" type="box" pos="0 0 -50" size="0.0405 0.0405 0.126" rgba="0.2488 0.5052 0.8474 1"/>
       <geom name="ent26_ell" type="ellipsoid" pos="0 0 0" size="0.0405 0.0405 0.126" rgba="0.2488 0.5052 0.8474 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="1.95 2.88 0.2185" euler="0 0 3.1416">
+    <body name="ent27" mocap="true" pos="2.54 2.3112 0.2185" euler="0 0 3.1416">
       <geom name="ent27_box" type="box" pos="0 0 -50" size="0.034 0.034 0.0685" rgba="0.98 0.965 0.7825 1"/>
       <geom name="ent27_ell" type="ellipsoid" pos="0 0 0" size="0.034 0.034 0.0685" rgba="0.98 0.965 0.7825 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="0.465 0.4688 0.543" euler="0 0 -1.5708">
+    <body name="ent28" mocap="true" pos="0.5458 0.3406 0.543" euler="0 0 -1.5708">
       <geom name="ent28_box" type="box" pos="0 0 -50" size="0.0395 0.0395 0.123" rgba="0.2549 0.4513 0.9068 1"/>
       <geom name="ent28_ell" type="ellipsoid" pos="0 0 0" size="0.0395 0.0395 0.123" rgba="0.2549 0.4513 0.9068 1"/>
     </body>
-    <body name="ent29" mocap="true" pos="0.465 0.3312 0.43" euler="0 0 -1.5708">
+    <body name="ent29" mocap="true" pos="1.95 2.3112 0.16" euler="0 0 3.1416">
       <geom name="ent29_box" type="box" pos="0 0 0" size="0.1225 0.1225 0.01" rgba="0.5438 0.276 0.6689 1"/>
       <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.1225 0.1225 0.01" rgba="0.5438 0.276 0.6689 1"/>
     </body>
-    <body name="ent30" mocap="true" pos="0 0 -50" euler="0 0 0">
-      <geom name="ent30_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
-      <geom name="ent30_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+    <body name="ent30" mocap="true" pos="0.4075 0.4594 0.4715" euler="0 0 -1.5708">
+      <geom name="ent30_box" type="box" pos="0 0 -50" size="0.0515 0.0515 0.0515" rgba="0.957 0.9144 0.98 1"/>
+      <geom name="ent30_ell" type="ellipsoid" pos="0 0 0" size="0.0515 0.0515 0.0515" rgba="0.957 0.9144 0.98 1"/>
     </body>
     <body name="ent31" mocap="true" pos="0 0 -50" euler="0 0 0">
       <geom name="ent31_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
@@ -263,18 +263,19 @@
     <text name="lacma.ent17" data="Cloth on=ent03 spot=4"/>
     <text name="lacma.ent18" data="ToiletPaper on=ent03 spot=2"/>
     <text name="lacma.ent19" data="SprayBottle on=ent00 spot=0"/>
-    <text name="lacma.ent20" data="HandTowel on=ent05 spot=2"/>
+    <text name="lacma.ent20" data="HandTowel on=ent05 spot=0"/>
     <text name="lacma.ent21" data="TissueBox on=ent03 spot=3"/>
     <text name="lacma.ent22" data="ToiletPaper on=ent03 spot=0"/>
     <text name="lacma.ent23" data="TissueBox on=ent03 spot=1"/>
     <text name="lacma.ent24" data="ScrubBrush on=ent00 spot=5"/>
-    <text name="lacma.ent25" data="ScrubBrush on=ent00 spot=4"/>
-    <text name="lacma.ent26" data="SprayBottle on=ent00 spot=3"/>
-    <text name="lacma.ent27" data="Candle on=ent02 spot=3"/>
+    <text name="lacma.ent25" data="ScrubBrush on=ent00 spot=3"/>
+    <text name="lacma.ent26" data="SprayBottle on=ent00 spot=4"/>
+    <text name="lacma.ent27" data="Candle on=ent02 spot=1"/>
     <text name="lacma.ent28" data="SprayBottle on=ent00 spot=1"/>
-    <text name="lacma.ent29" data="Cloth on=ent00 spot=2"/>
+    <text name="lacma.ent29" data="Cloth on=ent02 spot=0"/>
+    <text name="lacma.ent30" data="ToiletPaper on=ent00 spot=2"/>
   </custom>
   <keyframe>
-    <key name="start" qpos="1 1.25 4.7124 0 0 0 0 0"/>
+    <key name="start" qpos="1 1.25 1.5708 0 0 0 0 0"/>
   </keyframe>
 </mujoco>

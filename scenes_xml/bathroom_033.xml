@@ -142,93 +142,93 @@
         <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.09 0.12 0.015" rgba="0.35 0.35 0.35 1"/>
       </body>
     </body>
-    <body name="ent15" mocap="true" pos="3.25 2.33 0.958" euler="0 0 1.5708">
+    <body name="ent15" mocap="true" pos="3.255 2.3 0.958" euler="0 0 1.5708">
       <geom name="ent15_box" type="box" pos="0 0 0" size="0.042 0.1055 0.158" rgba="0.6756 0.773 0.8141 1"/>
       <geom name="ent15_ell" type="ellipsoid" pos="0 0 -50" size="0.042 0.1055 0.158" rgba="0.6756 0.773 0.8141 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="0.4745 0.775 0.1655" euler="0 0 0">
+    <body name="ent16" mocap="true" pos="3.505 2.3 0.8155" euler="0 0 1.5708">
       <geom name="ent16_box" type="box" pos="0 0 0" size="0.046 0.031 0.0155" rgba="0.9138 0.7452 0.8402 1"/>
       <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.046 0.031 0.0155" rgba="0.9138 0.7452 0.8402 1"/>
     </body>
-    <body name="ent17" mocap="true" pos="1.25 0.775 0.1605" euler="0 0 0">
+    <body name="ent17" mocap="true" pos="1.4316 2.905 0.9305" euler="0 0 3.1416">
       <geom name="ent17_box" type="box" pos="0 0 0" size="0.134 0.134 0.0105" rgba="0.4806 0.3481 0.5772 1"/>
       <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.134 0.134 0.0105" rgba="0.4806 0.3481 0.5772 1"/>
     </body>
-    <body name="ent18" mocap="true" pos="3.179 0.3 0.48" euler="0 0 1.5708">
+    <body name="ent18" mocap="true" pos="3.0575 0.2236 0.48" euler="0 0 1.5708">
       <geom name="ent18_box" type="box" pos="0 0 -50" size="0.06 0.06 0.06" rgba="0.9337 0.8964 0.9543 1"/>
       <geom name="ent18_ell" type="ellipsoid" pos="0 0 0" size="0.06 0.06 0.06" rgba="0.9337 0.8964 0.9543 1"/>
     </body>
-    <body name="ent19" mocap="true" pos="3.179 0.2673 0.5495" euler="0 0 1.5708">
+    <body name="ent19" mocap="true" pos="3.0575 0.3764 0.5495" euler="0 0 1.5708">
       <geom name="ent19_box" type="box" pos="0 0 -50" size="0.0415 0.0415 0.1295" rgba="0.1417 0.4248 0.9039 1"/>
       <geom name="ent19_ell" type="ellipsoid" pos="0 0 0" size="0.0415 0.0415 0.1295" rgba="0.1417 0.4248 0.9039 1"/>
     </body>
-    <body name="ent20" mocap="true" pos="0.05 0.6 1.252" euler="0 0 -1.5708">
+    <body name="ent20" mocap="true" pos="0.06 0.7167 1.252" euler="0 0 -1.5708">
       <geom name="ent20_box" type="box" pos="0 0 0" size="0.1365 0.0225 0.182" rgba="0.2489 0.5801 0.9033 1"/>
       <geom name="ent20_ell" type="ellipsoid" pos="0 0 -50" size="0.1365 0.0225 0.182" rgba="0.2489 0.5801 0.9033 1"/>
     </body>
-    <body name="ent21" mocap="true" pos="0.05 0.9 1.2505" euler="0 0 -1.5708">
-      <geom name="ent21_box" type="box" pos="0 0 0" size="0.135 0.0225 0.1805" rgba="0.3482 0.5918 0.8268 1"/>
-      <geom name="ent21_ell" type="ellipsoid" pos="0 0 -50" size="0.135 0.0225 0.1805" rgba="0.3482 0.5918 0.8268 1"/>
+    <body name="ent21" mocap="true" pos="0.3421 2.905 0.9755" euler="0 0 3.1416">
+      <geom name="ent21_box" type="box" pos="0 0 -50" size="0.0555 0.0555 0.0555" rgba="0.9618 0.9468 0.9721 1"/>
+      <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.0555 0.0555 0.0555" rgba="0.9618 0.9468 0.9721 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="2.2195 2.68 0.975" euler="0 0 3.1416">
-      <geom name="ent22_box" type="box" pos="0 0 -50" size="0.055 0.055 0.055" rgba="0.9556 0.9763 0.98 1"/>
-      <geom name="ent22_ell" type="ellipsoid" pos="0 0 0" size="0.055 0.055 0.055" rgba="0.9556 0.9763 0.98 1"/>
+    <body name="ent22" mocap="true" pos="0.7053 2.905 0.9905" euler="0 0 3.1416">
+      <geom name="ent22_box" type="box" pos="0 0 -50" size="0.0355 0.0355 0.0705" rgba="0.98 0.9572 0.6841 1"/>
+      <geom name="ent22_ell" type="ellipsoid" pos="0 0 0" size="0.0355 0.0355 0.0705" rgba="0.98 0.9572 0.6841 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="0.07 0.9 1.2845" euler="0 0 -1.5708">
-      <geom name="ent23_box" type="box" pos="0 0 0" size="0.1605 0.027 0.2145" rgba="0.275 0.6508 0.8233 1"/>
-      <geom name="ent23_ell" type="ellipsoid" pos="0 0 -50" size="0.1605 0.027 0.2145" rgba="0.275 0.6508 0.8233 1"/>
+    <body name="ent23" mocap="true" pos="1.0684 2.905 1.041" euler="0 0 3.1416">
+      <geom name="ent23_box" type="box" pos="0 0 -50" size="0.0385 0.0385 0.121" rgba="0.1733 0.4818 0.9371 1"/>
+      <geom name="ent23_ell" type="ellipsoid" pos="0 0 0" size="0.0385 0.0385 0.121" rgba="0.1733 0.4818 0.9371 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="2.0255 0.775 0.2185" euler="0 0 0">
-      <geom name="ent24_box" type="box" pos="0 0 -50" size="0.034 0.034 0.0685" rgba="0.98 0.8558 0.7562 1"/>
-      <geom name="ent24_ell" type="ellipsoid" pos="0 0 0" size="0.034 0.034 0.0685" rgba="0.98 0.8558 0.7562 1"/>
+    <body name="ent24" mocap="true" pos="1.7947 2.905 0.972" euler="0 0 3.1416">
+      <geom name="ent24_box" type="box" pos="0 0 -50" size="0.052 0.052 0.052" rgba="0.9762 0.98 0.98 1"/>
+      <geom name="ent24_ell" type="ellipsoid" pos="0 0 0" size="0.052 0.052 0.052" rgba="0.9762 0.98 0.98 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="0.2805 3.13 1.0515" euler="0 0 3.1416">
-      <geom name="ent25_box" type="box" pos="0 0 -50" size="0.042 0.042 0.1315" rgba="0.1622 0.5297 0.884 1"/>
-      <geom name="ent25_ell" type="ellipsoid" pos="0 0 0" size="0.042 0.042 0.1315" rgba="0.1622 0.5297 0.884 1"/>
+    <body name="ent25" mocap="true" pos="2.1579 2.905 0.939" euler="0 0 3.1416">
+      <geom name="ent25_box" type="box" pos="0 0 0" size="0.0475 0.0335 0.019" rgba="0.934 0.7899 0.1316 1"/>
+      <geom name="ent25_ell" type="ellipsoid" pos="0 0 -50" size="0.0475 0.0335 0.019" rgba="0.934 0.7899 0.1316 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="1.25 2.68 0.971" euler="0 0 3.1416">
-      <geom name="ent26_box" type="box" pos="0 0 -50" size="0.051 0.051 0.051" rgba="0.9016 0.9191 0.98 1"/>
-      <geom name="ent26_ell" type="ellipsoid" pos="0 0 0" size="0.051 0.051 0.051" rgba="0.9016 0.9191 0.98 1"/>
+    <body name="ent26" mocap="true" pos="3.505 2 0.8185" euler="0 0 1.5708">
+      <geom name="ent26_box" type="box" pos="0 0 0" size="0.047 0.033 0.0185" rgba="0.98 0.7785 0.2419 1"/>
+      <geom name="ent26_ell" type="ellipsoid" pos="0 0 -50" size="0.047 0.033 0.0185" rgba="0.98 0.7785 0.2419 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="3.25 1.67 0.818" euler="0 0 1.5708">
-      <geom name="ent27_box" type="box" pos="0 0 0" size="0.0455 0.032 0.018" rgba="0.9476 0.8659 0.2217 1"/>
-      <geom name="ent27_ell" type="ellipsoid" pos="0 0 -50" size="0.0455 0.032 0.018" rgba="0.9476 0.8659 0.2217 1"/>
+    <body name="ent27" mocap="true" pos="3.255 1.7 0.815" euler="0 0 1.5708">
+      <geom name="ent27_box" type="box" pos="0 0 0" size="0.045 0.03 0.015" rgba="0.9717 0.7643 0.7464 1"/>
+      <geom name="ent27_ell" type="ellipsoid" pos="0 0 -50" size="0.045 0.03 0.015" rgba="0.9717 0.7643 0.7464 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="1.25 3.13 0.9415" euler="0 0 3.1416">
-      <geom name="ent28_box" type="box" pos="0 0 0" size="0.054 0.038 0.0215" rgba="0.8964 0.8498 0.1658 1"/>
-      <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.054 0.038 0.0215" rgba="0.8964 0.8498 0.1658 1"/>
+    <body name="ent28" mocap="true" pos="1.847 0.6963 0.22" euler="0 0 0">
+      <geom name="ent28_box" type="box" pos="0 0 -50" size="0.035 0.035 0.07" rgba="0.9158 0.9106 0.7377 1"/>
+      <geom name="ent28_ell" type="ellipsoid" pos="0 0 0" size="0.035 0.035 0.07" rgba="0.9158 0.9106 0.7377 1"/>
     </body>
-    <body name="ent29" mocap="true" pos="3.53 0.2673 0.435" euler="0 0 1.5708">
-      <geom name="ent29_box" type="box" pos="0 0 0" size="0.0455 0.0305 0.015" rgba="0.98 0.7256 0.8057 1"/>
-      <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.0455 0.0305 0.015" rgba="0.98 0.7256 0.8057 1"/>
+    <body name="ent29" mocap="true" pos="3.2545 0.2236 0.582" euler="0 0 1.5708">
+      <geom name="ent29_box" type="box" pos="0 0 0" size="0.0645 0.0645 0.162" rgba="0.2057 0.5726 0.294 1"/>
+      <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.0645 0.0645 0.162" rgba="0.2057 0.5726 0.294 1"/>
     </body>
-    <body name="ent30" mocap="true" pos="2.0255 0.12 0.2175" euler="0 0 0">
-      <geom name="ent30_box" type="box" pos="0 0 -50" size="0.034 0.034 0.0675" rgba="0.944 0.845 0.6731 1"/>
-      <geom name="ent30_ell" type="ellipsoid" pos="0 0 0" size="0.034 0.034 0.0675" rgba="0.944 0.845 0.6731 1"/>
+    <body name="ent30" mocap="true" pos="3.4515 0.2236 0.4735" euler="0 0 1.5708">
+      <geom name="ent30_box" type="box" pos="0 0 -50" size="0.0535 0.0535 0.0535" rgba="0.98 0.98 0.98 1"/>
+      <geom name="ent30_ell" type="ellipsoid" pos="0 0 0" size="0.0535 0.0535 0.0535" rgba="0.98 0.98 0.98 1"/>
     </body>
-    <body name="ent31" mocap="true" pos="3.179 0.3327 0.566" euler="0 0 1.5708">
-      <geom name="ent31_box" type="box" pos="0 0 0" size="0.0585 0.0585 0.146" rgba="0.2378 0.6354 0.2562 1"/>
-      <geom name="ent31_ell" type="ellipsoid" pos="0 0 -50" size="0.0585 0.0585 0.146" rgba="0.2378 0.6354 0.2562 1"/>
+    <body name="ent31" mocap="true" pos="1.25 0.6963 0.1595" euler="0 0 0">
+      <geom name="ent31_box" type="box" pos="0 0 0" size="0.118 0.118 0.0095" rgba="0.6249 0.3398 0.5992 1"/>
+      <geom name="ent31_ell" type="ellipsoid" pos="0 0 -50" size="0.118 0.118 0.0095" rgba="0.6249 0.3398 0.5992 1"/>
     </body>
-    <body name="ent32" mocap="true" pos="0.05 0.75 1.2815" euler="0 0 -1.5708">
-      <geom name="ent32_box" type="box" pos="0 0 0" size="0.1585 0.0265 0.2115" rgba="0.3749 0.6398 0.8492 1"/>
-      <geom name="ent32_ell" type="ellipsoid" pos="0 0 -50" size="0.1585 0.0265 0.2115" rgba="0.3749 0.6398 0.8492 1"/>
+    <body name="ent32" mocap="true" pos="3.4515 0.3764 0.513" euler="0 0 1.5708">
+      <geom name="ent32_box" type="box" pos="0 0 -50" size="0.0365 0.0365 0.093" rgba="0.4491 0.7138 0.3817 1"/>
+      <geom name="ent32_ell" type="ellipsoid" pos="0 0 0" size="0.0365 0.0365 0.093" rgba="0.4491 0.7138 0.3817 1"/>
     </body>
-    <body name="ent33" mocap="true" pos="0.2805 2.68 0.972" euler="0 0 3.1416">
-      <geom name="ent33_box" type="box" pos="0 0 0" size="0.1035 0.062 0.052" rgba="0.6138 0.7317 0.8774 1"/>
-      <geom name="ent33_ell" type="ellipsoid" pos="0 0 -50" size="0.1035 0.062 0.052" rgba="0.6138 0.7317 0.8774 1"/>
+    <body name="ent33" mocap="true" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent33_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent33_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
     </body>
-    <body name="ent34" mocap="true" pos="2.2195 3.13 0.976" euler="0 0 3.1416">
-      <geom name="ent34_box" type="box" pos="0 0 -50" size="0.056 0.056 0.056" rgba="0.9725 0.9166 0.98 1"/>
-      <geom name="ent34_ell" type="ellipsoid" pos="0 0 0" size="0.056 0.056 0.056" rgba="0.9725 0.9166 0.98 1"/>
+    <body name="ent34" mocap="true" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent34_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent34_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
     </body>
-    <body name="ent35" mocap="true" pos="0.4745 0.12 0.16" euler="0 0 0">
-      <geom name="ent35_box" type="box" pos="0 0 0" size="0.1275 0.1275 0.01" rgba="0.5881 0.3388 0.6405 1"/>
-      <geom name="ent35_ell" type="ellipsoid" pos="0 0 -50" size="0.1275 0.1275 0.01" rgba="0.5881 0.3388 0.6405 1"/>
+    <body name="ent35" mocap="true" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent35_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent35_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
     </body>
-    <body name="ent36" mocap="true" pos="3.53 0.3 0.503" euler="0 0 1.5708">
-      <geom name="ent36_box" type="box" pos="0 0 -50" size="0.0325 0.0325 0.083" rgba="0.3697 0.7197 0.408 1"/>
-      <geom name="ent36_ell" type="ellipsoid" pos="0 0 0" size="0.0325 0.0325 0.083" rgba="0.3697 0.7197 0.408 1"/>
+    <body name="ent36" mocap="true" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent36_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent36_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
     </body>
     <body name="ent37" mocap="true" pos="0 0 -50" euler="0 0 0">
       <geom name="ent37_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
@@ -259,29 +259,25 @@
     <text name="lacma.ent10" data="Cabinet"/>
     <text name="lacma.ent13" data="Drawer"/>
     <text name="lacma.ent15" data="Faucet on=ent01 spot=2"/>
-    <text name="lacma.ent16" data="SoapBar on=ent02 spot=1"/>
-    <text name="lacma.ent17" data="Cloth on=ent02 spot=0"/>
+    <text name="lacma.ent16" data="SoapBar on=ent01 spot=5"/>
+    <text name="lacma.ent17" data="Cloth on=ent03 spot=0"/>
     <text name="lacma.ent18" data="ToiletPaper on=ent00 spot=0"/>
     <text name="lacma.ent19" data="SprayBottle on=ent00 spot=1"/>
-    <text name="lacma.ent20" data="HandTowel on=ent05 spot=5"/>
-    <text name="lacma.ent21" data="HandTowel on=ent05 spot=4"/>
-    <text name="lacma.ent22" data="ToiletPaper on=ent03 spot=1"/>
-    <text name="lacma.ent23" data="HandTowel on=ent05 spot=1"/>
-    <text name="lacma.ent24" data="Candle on=ent02 spot=2"/>
-    <text name="lacma.ent25" data="SprayBottle on=ent03 spot=5"/>
-    <text name="lacma.ent26" data="ToiletPaper on=ent03 spot=0"/>
-    <text name="lacma.ent27" data="DishSponge on=ent01 spot=1"/>
-    <text name="lacma.ent28" data="DishSponge on=ent03 spot=3"/>
-    <text name="lacma.ent29" data="SoapBar on=ent00 spot=4"/>
-    <text name="lacma.ent30" data="Candle on=ent02 spot=5"/>
-    <text name="lacma.ent31" data="ScrubBrush on=ent00 spot=2"/>
-    <text name="lacma.ent32" data="HandTowel on=ent05 spot=3"/>
-    <text name="lacma.ent33" data="TissueBox on=ent03 spot=2"/>
-    <text name="lacma.ent34" data="ToiletPaper on=ent03 spot=4"/>
-    <text name="lacma.ent35" data="Cloth on=ent02 spot=4"/>
-    <text name="lacma.ent36" data="SoapBottle on=ent00 spot=3"/>
+    <text name="lacma.ent20" data="HandTowel on=ent05 spot=1"/>
+    <text name="lacma.ent21" data="ToiletPaper on=ent03 spot=5"/>
+    <text name="lacma.ent22" data="Candle on=ent03 spot=3"/>
+    <text name="lacma.ent23" data="SprayBottle on=ent03 spot=1"/>
+    <text name="lacma.ent24" data="ToiletPaper on=ent03 spot=2"/>
+    <text name="lacma.ent25" data="DishSponge on=ent03 spot=4"/>
+    <text name="lacma.ent26" data="DishSponge on=ent01 spot=3"/>
+    <text name="lacma.ent27" data="SoapBar on=ent01 spot=1"/>
+    <text name="lacma.ent28" data="Candle on=ent02 spot=2"/>
+    <text name="lacma.ent29" data="ScrubBrush on=ent00 spot=2"/>
+    <text name="lacma.ent30" data="ToiletPaper on=ent00 spot=4"/>
+    <text name="lacma.ent31" data="Cloth on=ent02 spot=0"/>
+    <text name="lacma.ent32" data="SoapBottle on=ent00 spot=5"/>
   </custom>
   <keyframe>
-    <key name="start" qpos="1.5 1.75 1.5708 0 0 0 0 0"/>
+    <key name="start" qpos="2 1.25 3.1416 0 0 0 0 0"/>
   </keyframe>
 </mujoco>

@@ -142,65 +142,65 @@
         <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.09 0.12 0.015" rgba="0.35 0.35 0.35 1"/>
       </body>
     </body>
-    <body name="ent15" mocap="true" pos="1.0745 3.63 0.9525" euler="0 0 3.1416">
+    <body name="ent15" mocap="true" pos="1.0297 3.4897 0.9525" euler="0 0 3.1416">
       <geom name="ent15_box" type="box" pos="0 0 0" size="0.0405 0.102 0.1525" rgba="0.7846 0.7572 0.8443 1"/>
       <geom name="ent15_ell" type="ellipsoid" pos="0 0 -50" size="0.0405 0.102 0.1525" rgba="0.7846 0.7572 0.8443 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="0.3255 3.189 0.8135" euler="0 0 3.1416">
+    <body name="ent16" mocap="true" pos="1.0297 3.2093 0.8135" euler="0 0 3.1416">
       <geom name="ent16_box" type="box" pos="0 0 0" size="0.041 0.027 0.0135" rgba="0.98 0.7563 0.7589 1"/>
       <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.041 0.027 0.0135" rgba="0.98 0.7563 0.7589 1"/>
     </body>
-    <body name="ent17" mocap="true" pos="0.623 2.6509 0.4295" euler="0 0 -1.5708">
+    <body name="ent17" mocap="true" pos="0.7907 0.7105 0.1595" euler="0 0 0">
       <geom name="ent17_box" type="box" pos="0 0 0" size="0.119 0.119 0.0095" rgba="0.5284 0.2984 0.5319 1"/>
       <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.119 0.119 0.0095" rgba="0.5284 0.2984 0.5319 1"/>
     </body>
-    <body name="ent18" mocap="true" pos="1.85 3.303 0.9765" euler="0 0 3.1416">
+    <body name="ent18" mocap="true" pos="1.9867 3.3248 0.9765" euler="0 0 3.1416">
       <geom name="ent18_box" type="box" pos="0 0 -50" size="0.0565 0.0565 0.0565" rgba="0.965 0.9043 0.98 1"/>
       <geom name="ent18_ell" type="ellipsoid" pos="0 0 0" size="0.0565 0.0565 0.0565" rgba="0.965 0.9043 0.98 1"/>
     </body>
-    <body name="ent19" mocap="true" pos="0.15 2.6509 0.5455" euler="0 0 -1.5708">
+    <body name="ent19" mocap="true" pos="0.2955 2.6754 0.5455" euler="0 0 -1.5708">
       <geom name="ent19_box" type="box" pos="0 0 -50" size="0.04 0.04 0.1255" rgba="0.1659 0.4868 0.9372 1"/>
       <geom name="ent19_ell" type="ellipsoid" pos="0 0 0" size="0.04 0.04 0.1255" rgba="0.1659 0.4868 0.9372 1"/>
     </body>
-    <body name="ent20" mocap="true" pos="3.45 1.35 1.2515" euler="0 0 1.5708">
+    <body name="ent20" mocap="true" pos="3.437 1.385 1.2515" euler="0 0 1.5708">
       <geom name="ent20_box" type="box" pos="0 0 0" size="0.136 0.0225 0.1815" rgba="0.2757 0.606 0.8575 1"/>
       <geom name="ent20_ell" type="ellipsoid" pos="0 0 -50" size="0.136 0.0225 0.1815" rgba="0.2757 0.606 0.8575 1"/>
     </body>
-    <body name="ent21" mocap="true" pos="3.15 3.63 0.9685" euler="0 0 3.1416">
+    <body name="ent21" mocap="true" pos="3.0133 3.6082 0.9685" euler="0 0 3.1416">
       <geom name="ent21_box" type="box" pos="0 0 0" size="0.097 0.058 0.0485" rgba="0.5768 0.815 0.9121 1"/>
       <geom name="ent21_ell" type="ellipsoid" pos="0 0 -50" size="0.097 0.058 0.0485" rgba="0.5768 0.815 0.9121 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="0.7 3.63 0.82" euler="0 0 3.1416">
+    <body name="ent22" mocap="true" pos="0.7 3.4897 0.82" euler="0 0 3.1416">
       <geom name="ent22_box" type="box" pos="0 0 0" size="0.05 0.035 0.02" rgba="0.9713 0.819 0.2754 1"/>
       <geom name="ent22_ell" type="ellipsoid" pos="0 0 -50" size="0.05 0.035 0.02" rgba="0.9713 0.819 0.2754 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="0.3255 3.63 0.8165" euler="0 0 3.1416">
+    <body name="ent23" mocap="true" pos="0.7 3.2093 0.8165" euler="0 0 3.1416">
       <geom name="ent23_box" type="box" pos="0 0 0" size="0.049 0.033 0.0165" rgba="0.8764 0.7521 0.8738 1"/>
       <geom name="ent23_ell" type="ellipsoid" pos="0 0 -50" size="0.049 0.033 0.0165" rgba="0.8764 0.7521 0.8738 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="1.4 0.794 0.381" euler="0 0 0">
+    <body name="ent24" mocap="true" pos="1.4 0.3035 0.381" euler="0 0 0">
       <geom name="ent24_box" type="box" pos="0 0 -50" size="0.077 0.077 0.231" rgba="0.5227 0.229 0.1606 1"/>
       <geom name="ent24_ell" type="ellipsoid" pos="0 0 0" size="0.077 0.077 0.231" rgba="0.5227 0.229 0.1606 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="2.5 3.63 1.0325" euler="0 0 3.1416">
+    <body name="ent25" mocap="true" pos="2.5 3.6082 1.0325" euler="0 0 3.1416">
       <geom name="ent25_box" type="box" pos="0 0 -50" size="0.036 0.036 0.1125" rgba="0.1432 0.4327 0.919 1"/>
       <geom name="ent25_ell" type="ellipsoid" pos="0 0 0" size="0.036 0.036 0.1125" rgba="0.1432 0.4327 0.919 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="0.623 2.8491 0.542" euler="0 0 -1.5708">
+    <body name="ent26" mocap="true" pos="0.6775 2.6754 0.542" euler="0 0 -1.5708">
       <geom name="ent26_box" type="box" pos="0 0 -50" size="0.039 0.039 0.122" rgba="0.2328 0.4957 0.8904 1"/>
       <geom name="ent26_ell" type="ellipsoid" pos="0 0 0" size="0.039 0.039 0.122" rgba="0.2328 0.4957 0.8904 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="3.424 1.35 1.2535" euler="0 0 1.5708">
-      <geom name="ent27_box" type="box" pos="0 0 0" size="0.1375 0.023 0.1835" rgba="0.3361 0.6304 0.8439 1"/>
-      <geom name="ent27_ell" type="ellipsoid" pos="0 0 -50" size="0.1375 0.023 0.1835" rgba="0.3361 0.6304 0.8439 1"/>
+    <body name="ent27" mocap="true" pos="1.4 0.7105 0.389" euler="0 0 0">
+      <geom name="ent27_box" type="box" pos="0 0 -50" size="0.0795 0.0795 0.239" rgba="0.5304 0.1939 0.1733 1"/>
+      <geom name="ent27_ell" type="ellipsoid" pos="0 0 0" size="0.0795 0.0795 0.239" rgba="0.5304 0.1939 0.1733 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="0.606 0.12 0.3955" euler="0 0 0">
-      <geom name="ent28_box" type="box" pos="0 0 -50" size="0.082 0.082 0.2455" rgba="0.5652 0.1218 0.1717 1"/>
-      <geom name="ent28_ell" type="ellipsoid" pos="0 0 0" size="0.082 0.082 0.2455" rgba="0.5652 0.1218 0.1717 1"/>
+    <body name="ent28" mocap="true" pos="3.0133 3.3248 0.9955" euler="0 0 3.1416">
+      <geom name="ent28_box" type="box" pos="0 0 -50" size="0.038 0.038 0.0755" rgba="0.8718 0.9717 0.7783 1"/>
+      <geom name="ent28_ell" type="ellipsoid" pos="0 0 0" size="0.038 0.038 0.0755" rgba="0.8718 0.9717 0.7783 1"/>
     </body>
-    <body name="ent29" mocap="true" pos="2.5 3.303 0.9925" euler="0 0 3.1416">
-      <geom name="ent29_box" type="box" pos="0 0 -50" size="0.036 0.036 0.0725" rgba="0.98 0.9045 0.6779 1"/>
-      <geom name="ent29_ell" type="ellipsoid" pos="0 0 0" size="0.036 0.036 0.0725" rgba="0.98 0.9045 0.6779 1"/>
+    <body name="ent29" mocap="true" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent29_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
     </body>
     <body name="ent30" mocap="true" pos="0 0 -50" euler="0 0 0">
       <geom name="ent30_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
@@ -259,22 +259,21 @@
     <text name="lacma.ent10" data="Cabinet"/>
     <text name="lacma.ent13" data="Drawer"/>
     <text name="lacma.ent15" data="Faucet on=ent01 spot=4"/>
-    <text name="lacma.ent16" data="SoapBar on=ent01 spot=2"/>
-    <text name="lacma.ent17" data="Cloth on=ent00 spot=2"/>
+    <text name="lacma.ent16" data="SoapBar on=ent01 spot=1"/>
+    <text name="lacma.ent17" data="Cloth on=ent02 spot=1"/>
     <text name="lacma.ent18" data="ToiletPaper on=ent03 spot=2"/>
     <text name="lacma.ent19" data="SprayBottle on=ent00 spot=5"/>
-    <text name="lacma.ent20" data="HandTowel on=ent05 spot=3"/>
+    <text name="lacma.ent20" data="HandTowel on=ent05 spot=1"/>
     <text name="lacma.ent21" data="TissueBox on=ent03 spot=4"/>
     <text name="lacma.ent22" data="DishSponge on=ent01 spot=3"/>
-    <text name="lacma.ent23" data="SoapBar on=ent01 spot=5"/>
-    <text name="lacma.ent24" data="Plunger on=ent02 spot=0"/>
+    <text name="lacma.ent23" data="SoapBar on=ent01 spot=0"/>
+    <text name="lacma.ent24" data="Plunger on=ent02 spot=3"/>
     <text name="lacma.ent25" data="SprayBottle on=ent03 spot=3"/>
     <text name="lacma.ent26" data="SprayBottle on=ent00 spot=1"/>
-    <text name="lacma.ent27" data="HandTowel on=ent05 spot=0"/>
-    <text name="lacma.ent28" data="Plunger on=ent02 spot=4"/>
-    <text name="lacma.ent29" data="Candle on=ent03 spot=0"/>
+    <text name="lacma.ent27" data="Plunger on=ent02 spot=0"/>
+    <text name="lacma.ent28" data="Candle on=ent03 spot=1"/>
   </custom>
   <keyframe>
-    <key name="start" qpos="1.25 2.75 3.1416 0 0 0 0 0"/>
+    <key name="start" qpos="2.5 1.75 0 0 0 0 0 0"/>
   </keyframe>
 </mujoco>

@@ -142,81 +142,81 @@
         <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.09 0.12 0.015" rgba="0.35 0.35 0.35 1"/>
       </body>
     </body>
-    <body name="ent15" mocap="true" pos="3.261 2.95 0.9625" euler="0 0 1.5708">
+    <body name="ent15" mocap="true" pos="3.2633 2.95 0.9625" euler="0 0 1.5708">
       <geom name="ent15_box" type="box" pos="0 0 0" size="0.0435 0.1085 0.1625" rgba="0.6807 0.793 0.7812 1"/>
       <geom name="ent15_ell" type="ellipsoid" pos="0 0 -50" size="0.0435 0.1085 0.1625" rgba="0.6807 0.793 0.7812 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="0.568 0.7617 0.4355" euler="0 0 -1.5708">
+    <body name="ent16" mocap="true" pos="0.459 0.9192 0.4355" euler="0 0 -1.5708">
       <geom name="ent16_box" type="box" pos="0 0 0" size="0.047 0.0315 0.0155" rgba="0.98 0.6281 0.7716 1"/>
       <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.047 0.0315 0.0155" rgba="0.98 0.6281 0.7716 1"/>
     </body>
-    <body name="ent17" mocap="true" pos="0.8955 0.12 0.9295" euler="0 0 0">
+    <body name="ent17" mocap="true" pos="0.9379 0.286 0.9295" euler="0 0 0">
       <geom name="ent17_box" type="box" pos="0 0 0" size="0.1165 0.1165 0.0095" rgba="0.5643 0.3464 0.659 1"/>
       <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.1165 0.1165 0.0095" rgba="0.5643 0.3464 0.659 1"/>
     </body>
-    <body name="ent18" mocap="true" pos="0.15 0.7617 0.473" euler="0 0 -1.5708">
+    <body name="ent18" mocap="true" pos="0.2863 0.7808 0.473" euler="0 0 -1.5708">
       <geom name="ent18_box" type="box" pos="0 0 -50" size="0.053 0.053 0.053" rgba="0.9522 0.98 0.98 1"/>
       <geom name="ent18_ell" type="ellipsoid" pos="0 0 0" size="0.053 0.053 0.053" rgba="0.9522 0.98 0.98 1"/>
     </body>
-    <body name="ent19" mocap="true" pos="0.15 0.9383 0.547" euler="0 0 -1.5708">
+    <body name="ent19" mocap="true" pos="0.2863 0.9192 0.547" euler="0 0 -1.5708">
       <geom name="ent19_box" type="box" pos="0 0 -50" size="0.0405 0.0405 0.127" rgba="0.1459 0.5055 0.8779 1"/>
       <geom name="ent19_ell" type="ellipsoid" pos="0 0 0" size="0.0405 0.0405 0.127" rgba="0.1459 0.5055 0.8779 1"/>
     </body>
-    <body name="ent20" mocap="true" pos="3.0495 3.68 1.2745" euler="0 0 3.1416">
+    <body name="ent20" mocap="true" pos="2.9333 3.69 1.2745" euler="0 0 3.1416">
       <geom name="ent20_box" type="box" pos="0 0 0" size="0.153 0.0255 0.2045" rgba="0.3306 0.5563 0.9297 1"/>
       <geom name="ent20_ell" type="ellipsoid" pos="0 0 -50" size="0.153 0.0255 0.2045" rgba="0.3306 0.5563 0.9297 1"/>
     </body>
-    <body name="ent21" mocap="true" pos="0.8955 0.452 0.9905" euler="0 0 0">
+    <body name="ent21" mocap="true" pos="1.9124 0.286 0.9905" euler="0 0 0">
       <geom name="ent21_box" type="box" pos="0 0 -50" size="0.0355 0.0355 0.0705" rgba="0.9542 0.8602 0.7669 1"/>
       <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.0355 0.0355 0.0705" rgba="0.9542 0.8602 0.7669 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="3.099 1.651 0.392" euler="0 0 1.5708">
+    <body name="ent22" mocap="true" pos="3.4823 1 0.392" euler="0 0 1.5708">
       <geom name="ent22_box" type="box" pos="0 0 -50" size="0.0805 0.0805 0.242" rgba="0.5164 0.2705 0.0495 1"/>
       <geom name="ent22_ell" type="ellipsoid" pos="0 0 0" size="0.0805 0.0805 0.242" rgba="0.5164 0.2705 0.0495 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="3.0495 3.7 1.2555" euler="0 0 3.1416">
-      <geom name="ent23_box" type="box" pos="0 0 0" size="0.139 0.023 0.1855" rgba="0.2682 0.5258 0.8153 1"/>
-      <geom name="ent23_ell" type="ellipsoid" pos="0 0 -50" size="0.139 0.023 0.1855" rgba="0.2682 0.5258 0.8153 1"/>
+    <body name="ent23" mocap="true" pos="3.4823 1.514 0.1645" euler="0 0 1.5708">
+      <geom name="ent23_box" type="box" pos="0 0 0" size="0.043 0.029 0.0145" rgba="0.8758 0.6653 0.7847 1"/>
+      <geom name="ent23_ell" type="ellipsoid" pos="0 0 -50" size="0.043 0.029 0.0145" rgba="0.8758 0.6653 0.7847 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="0.568 0.85 0.4345" euler="0 0 -1.5708">
-      <geom name="ent24_box" type="box" pos="0 0 0" size="0.044 0.0295 0.0145" rgba="0.924 0.7735 0.7936 1"/>
-      <geom name="ent24_ell" type="ellipsoid" pos="0 0 -50" size="0.044 0.0295 0.0145" rgba="0.924 0.7735 0.7936 1"/>
+    <body name="ent24" mocap="true" pos="3.2633 3.245 0.8195" euler="0 0 1.5708">
+      <geom name="ent24_box" type="box" pos="0 0 0" size="0.0485 0.034 0.0195" rgba="0.9436 0.8497 0.2212 1"/>
+      <geom name="ent24_ell" type="ellipsoid" pos="0 0 -50" size="0.0485 0.034 0.0195" rgba="0.9436 0.8497 0.2212 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="2.7505 3.68 1.27" euler="0 0 3.1416">
-      <geom name="ent25_box" type="box" pos="0 0 0" size="0.15 0.025 0.2" rgba="0.3212 0.5268 0.8908 1"/>
-      <geom name="ent25_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.025 0.2" rgba="0.3212 0.5268 0.8908 1"/>
+    <body name="ent25" mocap="true" pos="2.5621 0.286 0.938" euler="0 0 0">
+      <geom name="ent25_box" type="box" pos="0 0 0" size="0.0455 0.032 0.018" rgba="0.98 0.8097 0.271 1"/>
+      <geom name="ent25_ell" type="ellipsoid" pos="0 0 -50" size="0.0455 0.032 0.018" rgba="0.98 0.8097 0.271 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="3.63 2.6275 0.819" euler="0 0 1.5708">
-      <geom name="ent26_box" type="box" pos="0 0 0" size="0.0475 0.033 0.019" rgba="0.8754 0.7785 0.1714 1"/>
-      <geom name="ent26_ell" type="ellipsoid" pos="0 0 -50" size="0.0475 0.033 0.019" rgba="0.8754 0.7785 0.1714 1"/>
+    <body name="ent26" mocap="true" pos="0.6317 0.9192 0.47" euler="0 0 -1.5708">
+      <geom name="ent26_box" type="box" pos="0 0 -50" size="0.05 0.05 0.05" rgba="0.9414 0.98 0.98 1"/>
+      <geom name="ent26_ell" type="ellipsoid" pos="0 0 0" size="0.05 0.05 0.05" rgba="0.9414 0.98 0.98 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="2.6045 0.12 0.941" euler="0 0 0">
-      <geom name="ent27_box" type="box" pos="0 0 0" size="0.053 0.037 0.021" rgba="0.98 0.8821 0.178 1"/>
-      <geom name="ent27_ell" type="ellipsoid" pos="0 0 -50" size="0.053 0.037 0.021" rgba="0.98 0.8821 0.178 1"/>
+    <body name="ent27" mocap="true" pos="1.5876 0.286 0.972" euler="0 0 0">
+      <geom name="ent27_box" type="box" pos="0 0 0" size="0.104 0.0625 0.052" rgba="0.578 0.778 0.8986 1"/>
+      <geom name="ent27_ell" type="ellipsoid" pos="0 0 -50" size="0.104 0.0625 0.052" rgba="0.578 0.778 0.8986 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="0.568 0.9383 0.477" euler="0 0 -1.5708">
-      <geom name="ent28_box" type="box" pos="0 0 -50" size="0.057 0.057 0.057" rgba="0.98 0.98 0.9618 1"/>
-      <geom name="ent28_ell" type="ellipsoid" pos="0 0 0" size="0.057 0.057 0.057" rgba="0.98 0.98 0.9618 1"/>
+    <body name="ent28" mocap="true" pos="2.2373 0.286 1.0565" euler="0 0 0">
+      <geom name="ent28_box" type="box" pos="0 0 -50" size="0.0435 0.0435 0.1365" rgba="0.1918 0.5343 0.8923 1"/>
+      <geom name="ent28_ell" type="ellipsoid" pos="0 0 0" size="0.0435 0.0435 0.1365" rgba="0.1918 0.5343 0.8923 1"/>
     </body>
-    <body name="ent29" mocap="true" pos="1.75 0.12 0.972" euler="0 0 0">
-      <geom name="ent29_box" type="box" pos="0 0 0" size="0.1045 0.0625 0.052" rgba="0.5923 0.6923 0.8993 1"/>
-      <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.1045 0.0625 0.052" rgba="0.5923 0.6923 0.8993 1"/>
+    <body name="ent29" mocap="true" pos="3.5077 3.245 0.8185" euler="0 0 1.5708">
+      <geom name="ent29_box" type="box" pos="0 0 0" size="0.0465 0.0325 0.0185" rgba="0.98 0.7787 0.1228 1"/>
+      <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.0465 0.0325 0.0185" rgba="0.98 0.7787 0.1228 1"/>
     </body>
-    <body name="ent30" mocap="true" pos="2.6045 0.452 1.034" euler="0 0 0">
-      <geom name="ent30_box" type="box" pos="0 0 -50" size="0.0365 0.0365 0.114" rgba="0.1536 0.4323 0.822 1"/>
-      <geom name="ent30_ell" type="ellipsoid" pos="0 0 0" size="0.0365 0.0365 0.114" rgba="0.1536 0.4323 0.822 1"/>
+    <body name="ent30" mocap="true" pos="3.1468 1.514 0.1595" euler="0 0 1.5708">
+      <geom name="ent30_box" type="box" pos="0 0 0" size="0.1175 0.1175 0.0095" rgba="0.472 0.3386 0.5611 1"/>
+      <geom name="ent30_ell" type="ellipsoid" pos="0 0 -50" size="0.1175 0.1175 0.0095" rgba="0.472 0.3386 0.5611 1"/>
     </body>
-    <body name="ent31" mocap="true" pos="3.261 2.6275 0.821" euler="0 0 1.5708">
-      <geom name="ent31_box" type="box" pos="0 0 0" size="0.0525 0.0365 0.021" rgba="0.9111 0.8587 0.1246 1"/>
-      <geom name="ent31_ell" type="ellipsoid" pos="0 0 -50" size="0.0525 0.0365 0.021" rgba="0.9111 0.8587 0.1246 1"/>
+    <body name="ent31" mocap="true" pos="0.6317 0.7808 0.5715" euler="0 0 -1.5708">
+      <geom name="ent31_box" type="box" pos="0 0 0" size="0.0605 0.0605 0.1515" rgba="0.1246 0.5727 0.2561 1"/>
+      <geom name="ent31_ell" type="ellipsoid" pos="0 0 -50" size="0.0605 0.0605 0.1515" rgba="0.1246 0.5727 0.2561 1"/>
     </body>
-    <body name="ent32" mocap="true" pos="1.75 0.452 0.9295" euler="0 0 0">
-      <geom name="ent32_box" type="box" pos="0 0 0" size="0.1205 0.1205 0.0095" rgba="0.5733 0.2383 0.6414 1"/>
-      <geom name="ent32_ell" type="ellipsoid" pos="0 0 -50" size="0.1205 0.1205 0.0095" rgba="0.5733 0.2383 0.6414 1"/>
+    <body name="ent32" mocap="true" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent32_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent32_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
     </body>
-    <body name="ent33" mocap="true" pos="0.15 0.85 0.5745" euler="0 0 -1.5708">
-      <geom name="ent33_box" type="box" pos="0 0 0" size="0.062 0.062 0.1545" rgba="0.2426 0.5892 0.3718 1"/>
-      <geom name="ent33_ell" type="ellipsoid" pos="0 0 -50" size="0.062 0.062 0.1545" rgba="0.2426 0.5892 0.3718 1"/>
+    <body name="ent33" mocap="true" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent33_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent33_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
     </body>
     <body name="ent34" mocap="true" pos="0 0 -50" euler="0 0 0">
       <geom name="ent34_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
@@ -263,22 +263,20 @@
     <text name="lacma.ent17" data="Cloth on=ent03 spot=4"/>
     <text name="lacma.ent18" data="ToiletPaper on=ent00 spot=5"/>
     <text name="lacma.ent19" data="SprayBottle on=ent00 spot=4"/>
-    <text name="lacma.ent20" data="HandTowel on=ent05 spot=1"/>
+    <text name="lacma.ent20" data="HandTowel on=ent05 spot=0"/>
     <text name="lacma.ent21" data="Candle on=ent03 spot=1"/>
-    <text name="lacma.ent22" data="Plunger on=ent02 spot=2"/>
-    <text name="lacma.ent23" data="HandTowel on=ent05 spot=4"/>
-    <text name="lacma.ent24" data="SoapBar on=ent00 spot=0"/>
-    <text name="lacma.ent25" data="HandTowel on=ent05 spot=2"/>
-    <text name="lacma.ent26" data="DishSponge on=ent01 spot=4"/>
-    <text name="lacma.ent27" data="DishSponge on=ent03 spot=5"/>
-    <text name="lacma.ent28" data="ToiletPaper on=ent00 spot=1"/>
-    <text name="lacma.ent29" data="TissueBox on=ent03 spot=3"/>
-    <text name="lacma.ent30" data="SprayBottle on=ent03 spot=2"/>
-    <text name="lacma.ent31" data="DishSponge on=ent01 spot=1"/>
-    <text name="lacma.ent32" data="Cloth on=ent03 spot=0"/>
-    <text name="lacma.ent33" data="ScrubBrush on=ent00 spot=3"/>
+    <text name="lacma.ent22" data="Plunger on=ent02 spot=3"/>
+    <text name="lacma.ent23" data="SoapBar on=ent02 spot=5"/>
+    <text name="lacma.ent24" data="DishSponge on=ent01 spot=2"/>
+    <text name="lacma.ent25" data="DishSponge on=ent03 spot=5"/>
+    <text name="lacma.ent26" data="ToiletPaper on=ent00 spot=0"/>
+    <text name="lacma.ent27" data="TissueBox on=ent03 spot=0"/>
+    <text name="lacma.ent28" data="SprayBottle on=ent03 spot=3"/>
+    <text name="lacma.ent29" data="DishSponge on=ent01 spot=5"/>
+    <text name="lacma.ent30" data="Cloth on=ent02 spot=2"/>
+    <text name="lacma.ent31" data="ScrubBrush on=ent00 spot=1"/>
   </custom>
   <keyframe>
-    <key name="start" qpos="1 2.75 3.1416 0 0 0 0 0"/>
+    <key name="start" qpos="0.75 3 3.1416 0 0 0 0 0"/>
   </keyframe>
 </mujoco>

@@ -142,69 +142,69 @@
         <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.09 0.12 0.015" rgba="0.35 0.35 0.35 1"/>
       </body>
     </body>
-    <body name="ent15" mocap="true" pos="0.12 2.2 0.9415" euler="0 0 -1.5708">
+    <body name="ent15" mocap="true" pos="0.2635 2.2 0.9415" euler="0 0 -1.5708">
       <geom name="ent15_box" type="box" pos="0 0 0" size="0.0375 0.0945 0.1415" rgba="0.7841 0.7822 0.8533 1"/>
       <geom name="ent15_ell" type="ellipsoid" pos="0 0 -50" size="0.0375 0.0945 0.1415" rgba="0.7841 0.7822 0.8533 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="3.6 2.4689 0.4365" euler="0 0 1.5708">
+    <body name="ent16" mocap="true" pos="3.3105 2.6155 0.4365" euler="0 0 1.5708">
       <geom name="ent16_box" type="box" pos="0 0 0" size="0.049 0.033 0.0165" rgba="0.94 0.7448 0.8733 1"/>
       <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.049 0.033 0.0165" rgba="0.94 0.7448 0.8733 1"/>
     </body>
-    <body name="ent17" mocap="true" pos="2.417 2.743 0.9295" euler="0 0 3.1416">
+    <body name="ent17" mocap="true" pos="1.65 3.0932 0.9295" euler="0 0 3.1416">
       <geom name="ent17_box" type="box" pos="0 0 0" size="0.118 0.118 0.0095" rgba="0.5801 0.3707 0.6235 1"/>
       <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.118 0.118 0.0095" rgba="0.5801 0.3707 0.6235 1"/>
     </body>
-    <body name="ent18" mocap="true" pos="1.65 3.13 0.973" euler="0 0 3.1416">
+    <body name="ent18" mocap="true" pos="1.0587 2.7798 0.973" euler="0 0 3.1416">
       <geom name="ent18_box" type="box" pos="0 0 -50" size="0.053 0.053 0.053" rgba="0.9654 0.9634 0.98 1"/>
       <geom name="ent18_ell" type="ellipsoid" pos="0 0 0" size="0.053 0.053 0.053" rgba="0.9654 0.9634 0.98 1"/>
     </body>
-    <body name="ent19" mocap="true" pos="1.65 2.743 1.033" euler="0 0 3.1416">
+    <body name="ent19" mocap="true" pos="1.65 2.7798 1.033" euler="0 0 3.1416">
       <geom name="ent19_box" type="box" pos="0 0 -50" size="0.036 0.036 0.113" rgba="0.1266 0.5453 0.8265 1"/>
       <geom name="ent19_ell" type="ellipsoid" pos="0 0 0" size="0.036 0.036 0.113" rgba="0.1266 0.5453 0.8265 1"/>
     </body>
-    <body name="ent20" mocap="true" pos="0.3035 0.068 1.2635" euler="0 0 0">
+    <body name="ent20" mocap="true" pos="0.4173 0.059 1.2635" euler="0 0 0">
       <geom name="ent20_box" type="box" pos="0 0 0" size="0.1455 0.024 0.1935" rgba="0.2653 0.5795 0.8444 1"/>
       <geom name="ent20_ell" type="ellipsoid" pos="0 0 -50" size="0.1455 0.024 0.1935" rgba="0.2653 0.5795 0.8444 1"/>
     </body>
-    <body name="ent21" mocap="true" pos="0.883 2.743 0.9355" euler="0 0 3.1416">
+    <body name="ent21" mocap="true" pos="2.2413 2.7798 0.9355" euler="0 0 3.1416">
       <geom name="ent21_box" type="box" pos="0 0 0" size="0.046 0.0305 0.0155" rgba="0.98 0.7772 0.7241 1"/>
       <geom name="ent21_ell" type="ellipsoid" pos="0 0 -50" size="0.046 0.0305 0.0155" rgba="0.98 0.7772 0.7241 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="0.883 3.13 0.9685" euler="0 0 3.1416">
+    <body name="ent22" mocap="true" pos="1.0587 3.0932 0.9685" euler="0 0 3.1416">
       <geom name="ent22_box" type="box" pos="0 0 0" size="0.097 0.0585 0.0485" rgba="0.6313 0.7337 0.7849 1"/>
       <geom name="ent22_ell" type="ellipsoid" pos="0 0 -50" size="0.097 0.0585 0.0485" rgba="0.6313 0.7337 0.7849 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="2.417 3.13 1.04" euler="0 0 3.1416">
+    <body name="ent23" mocap="true" pos="2.2413 3.0932 1.04" euler="0 0 3.1416">
       <geom name="ent23_box" type="box" pos="0 0 -50" size="0.0385 0.0385 0.12" rgba="0.2505 0.5657 0.8564 1"/>
       <geom name="ent23_ell" type="ellipsoid" pos="0 0 0" size="0.0385 0.0385 0.12" rgba="0.2505 0.5657 0.8564 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="3.221 2.55 0.4305" euler="0 0 1.5708">
+    <body name="ent24" mocap="true" pos="1.95 0.6767 0.1605" euler="0 0 0">
       <geom name="ent24_box" type="box" pos="0 0 0" size="0.132 0.132 0.0105" rgba="0.5341 0.3576 0.603 1"/>
       <geom name="ent24_ell" type="ellipsoid" pos="0 0 -50" size="0.132 0.132 0.0105" rgba="0.5341 0.3576 0.603 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="3.6 2.55 0.6665" euler="0 0 1.5708">
+    <body name="ent25" mocap="true" pos="2.529 0.6767 0.3965" euler="0 0 0">
       <geom name="ent25_box" type="box" pos="0 0 -50" size="0.082 0.082 0.2465" rgba="0.4781 0.1748 0.1253 1"/>
       <geom name="ent25_ell" type="ellipsoid" pos="0 0 0" size="0.082 0.082 0.2465" rgba="0.4781 0.1748 0.1253 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="3.6 2.6311 0.5455" euler="0 0 1.5708">
+    <body name="ent26" mocap="true" pos="3.4702 2.6155 0.5455" euler="0 0 1.5708">
       <geom name="ent26_box" type="box" pos="0 0 -50" size="0.04 0.04 0.1255" rgba="0.2558 0.5718 0.8974 1"/>
       <geom name="ent26_ell" type="ellipsoid" pos="0 0 0" size="0.04 0.04 0.1255" rgba="0.2558 0.5718 0.8974 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="3.221 2.6311 0.479" euler="0 0 1.5708">
+    <body name="ent27" mocap="true" pos="3.4702 2.4845 0.479" euler="0 0 1.5708">
       <geom name="ent27_box" type="box" pos="0 0 -50" size="0.059 0.059 0.059" rgba="0.98 0.9784 0.957 1"/>
       <geom name="ent27_ell" type="ellipsoid" pos="0 0 0" size="0.059 0.059 0.059" rgba="0.98 0.9784 0.957 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="0.574 2.2 0.8215" euler="0 0 -1.5708">
+    <body name="ent28" mocap="true" pos="0.5505 2.2 0.8215" euler="0 0 -1.5708">
       <geom name="ent28_box" type="box" pos="0 0 0" size="0.054 0.0375 0.0215" rgba="0.8901 0.8249 0.2073 1"/>
       <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.054 0.0375 0.0215" rgba="0.8901 0.8249 0.2073 1"/>
     </body>
-    <body name="ent29" mocap="true" pos="3.221 2.4689 0.5675" euler="0 0 1.5708">
+    <body name="ent29" mocap="true" pos="3.1508 2.6155 0.5675" euler="0 0 1.5708">
       <geom name="ent29_box" type="box" pos="0 0 0" size="0.059 0.059 0.1475" rgba="0.1706 0.5646 0.34 1"/>
       <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.059 0.059 0.1475" rgba="0.1706 0.5646 0.34 1"/>
     </body>
-    <body name="ent30" mocap="true" pos="1.95 0.12 0.379" euler="0 0 0">
-      <geom name="ent30_box" type="box" pos="0 0 -50" size="0.0765 0.0765 0.229" rgba="0.4981 0.2356 0.068 1"/>
-      <geom name="ent30_ell" type="ellipsoid" pos="0 0 0" size="0.0765 0.0765 0.229" rgba="0.4981 0.2356 0.068 1"/>
+    <body name="ent30" mocap="true" pos="1.371 0.6767 0.379" euler="0 0 0">
+      <geom name="ent30_box" type="box" pos="0 0 -50" size="0.0765 0.0765 0.229" rgba="0.5356 0.168 0.0772 1"/>
+      <geom name="ent30_ell" type="ellipsoid" pos="0 0 0" size="0.0765 0.0765 0.229" rgba="0.5356 0.168 0.0772 1"/>
     </body>
     <body name="ent31" mocap="true" pos="0 0 -50" euler="0 0 0">
       <geom name="ent31_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
@@ -259,23 +259,23 @@
     <text name="lacma.ent10" data="Cabinet"/>
     <text name="lacma.ent13" data="Drawer"/>
     <text name="lacma.ent15" data="Faucet on=ent01 spot=3"/>
-    <text name="lacma.ent16" data="SoapBar on=ent00 spot=4"/>
-    <text name="lacma.ent17" data="Cloth on=ent03 spot=1"/>
-    <text name="lacma.ent18" data="ToiletPaper on=ent03 spot=3"/>
+    <text name="lacma.ent16" data="SoapBar on=ent00 spot=3"/>
+    <text name="lacma.ent17" data="Cloth on=ent03 spot=3"/>
+    <text name="lacma.ent18" data="ToiletPaper on=ent03 spot=2"/>
     <text name="lacma.ent19" data="SprayBottle on=ent03 spot=0"/>
-    <text name="lacma.ent20" data="HandTowel on=ent05 spot=1"/>
-    <text name="lacma.ent21" data="SoapBar on=ent03 spot=2"/>
+    <text name="lacma.ent20" data="HandTowel on=ent05 spot=0"/>
+    <text name="lacma.ent21" data="SoapBar on=ent03 spot=1"/>
     <text name="lacma.ent22" data="TissueBox on=ent03 spot=5"/>
     <text name="lacma.ent23" data="SprayBottle on=ent03 spot=4"/>
-    <text name="lacma.ent24" data="Cloth on=ent00 spot=0"/>
-    <text name="lacma.ent25" data="Plunger on=ent00 spot=3"/>
+    <text name="lacma.ent24" data="Cloth on=ent02 spot=0"/>
+    <text name="lacma.ent25" data="Plunger on=ent02 spot=2"/>
     <text name="lacma.ent26" data="SprayBottle on=ent00 spot=5"/>
-    <text name="lacma.ent27" data="ToiletPaper on=ent00 spot=2"/>
+    <text name="lacma.ent27" data="ToiletPaper on=ent00 spot=4"/>
     <text name="lacma.ent28" data="DishSponge on=ent01 spot=0"/>
     <text name="lacma.ent29" data="ScrubBrush on=ent00 spot=1"/>
-    <text name="lacma.ent30" data="Plunger on=ent02 spot=3"/>
+    <text name="lacma.ent30" data="Plunger on=ent02 spot=1"/>
   </custom>
   <keyframe>
-    <key name="start" qpos="1.5 2 1.5708 0 0 0 0 0"/>
+    <key name="start" qpos="1.75 2 3.1416 0 0 0 0 0"/>
   </keyframe>
 </mujoco>

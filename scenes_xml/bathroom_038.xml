@@ -142,85 +142,85 @@
         <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.09 0.12 0.015" rgba="0.35 0.35 0.35 1"/>
       </body>
     </body>
-    <body name="ent15" mocap="true" pos="3.38 0.8975 0.957" euler="0 0 1.5708">
+    <body name="ent15" mocap="true" pos="3.266 0.8783 0.957" euler="0 0 1.5708">
       <geom name="ent15_box" type="box" pos="0 0 0" size="0.042 0.1045 0.157" rgba="0.7406 0.6879 0.8439 1"/>
       <geom name="ent15_ell" type="ellipsoid" pos="0 0 -50" size="0.042 0.1045 0.157" rgba="0.7406 0.6879 0.8439 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="1.0495 0.12 0.164" euler="0 0 0">
+    <body name="ent16" mocap="true" pos="2.1303 0.5657 0.164" euler="0 0 0">
       <geom name="ent16_box" type="box" pos="0 0 0" size="0.042 0.028 0.014" rgba="0.98 0.6946 0.7773 1"/>
       <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.042 0.028 0.014" rgba="0.98 0.6946 0.7773 1"/>
     </body>
-    <body name="ent17" mocap="true" pos="3.244 2.3365 1.211" euler="0 0 1.5708">
+    <body name="ent17" mocap="true" pos="0.28 0.8298 0.931" euler="0 0 -1.5708">
       <geom name="ent17_box" type="box" pos="0 0 0" size="0.1375 0.1375 0.011" rgba="0.5911 0.3552 0.6152 1"/>
       <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.1375 0.1375 0.011" rgba="0.5911 0.3552 0.6152 1"/>
     </body>
-    <body name="ent18" mocap="true" pos="0.12 0.3795 0.978" euler="0 0 -1.5708">
+    <body name="ent18" mocap="true" pos="3.218 2.7 1.258" euler="0 0 1.5708">
       <geom name="ent18_box" type="box" pos="0 0 -50" size="0.058 0.058 0.058" rgba="0.98 0.9737 0.9457 1"/>
       <geom name="ent18_ell" type="ellipsoid" pos="0 0 0" size="0.058 0.058 0.058" rgba="0.98 0.9737 0.9457 1"/>
     </body>
-    <body name="ent19" mocap="true" pos="2.5931 3.1 0.544" euler="0 0 3.1416">
+    <body name="ent19" mocap="true" pos="2.5715 2.9597 0.544" euler="0 0 3.1416">
       <geom name="ent19_box" type="box" pos="0 0 -50" size="0.0395 0.0395 0.124" rgba="0.1498 0.5627 0.9526 1"/>
       <geom name="ent19_ell" type="ellipsoid" pos="0 0 0" size="0.0395 0.0395 0.124" rgba="0.1498 0.5627 0.9526 1"/>
     </body>
-    <body name="ent20" mocap="true" pos="2.7445 0.05 1.2615" euler="0 0 0">
+    <body name="ent20" mocap="true" pos="2.9342 0.0615 1.2615" euler="0 0 0">
       <geom name="ent20_box" type="box" pos="0 0 0" size="0.1435 0.024 0.1915" rgba="0.2886 0.6729 0.8408 1"/>
       <geom name="ent20_ell" type="ellipsoid" pos="0 0 -50" size="0.1435 0.024 0.1915" rgba="0.2886 0.6729 0.8408 1"/>
     </body>
-    <body name="ent21" mocap="true" pos="2.4069 3.1 0.557" euler="0 0 3.1416">
+    <body name="ent21" mocap="true" pos="2.4285 2.9597 0.557" euler="0 0 3.1416">
       <geom name="ent21_box" type="box" pos="0 0 0" size="0.055 0.055 0.137" rgba="0.2073 0.537 0.3492 1"/>
       <geom name="ent21_ell" type="ellipsoid" pos="0 0 -50" size="0.055 0.055 0.137" rgba="0.2073 0.537 0.3492 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="0.44 0.3795 0.967" euler="0 0 -1.5708">
+    <body name="ent22" mocap="true" pos="0.28 1.9702 0.967" euler="0 0 -1.5708">
       <geom name="ent22_box" type="box" pos="0 0 0" size="0.0935 0.056 0.047" rgba="0.5226 0.7268 0.9146 1"/>
       <geom name="ent22_ell" type="ellipsoid" pos="0 0 -50" size="0.0935 0.056 0.047" rgba="0.5226 0.7268 0.9146 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="0.44 1.4 0.9725" euler="0 0 -1.5708">
+    <body name="ent23" mocap="true" pos="0.28 1.5901 0.9725" euler="0 0 -1.5708">
       <geom name="ent23_box" type="box" pos="0 0 0" size="0.105 0.063 0.0525" rgba="0.6262 0.6766 0.8099 1"/>
       <geom name="ent23_ell" type="ellipsoid" pos="0 0 -50" size="0.105 0.063 0.0525" rgba="0.6262 0.6766 0.8099 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="3.244 3.0635 1.2815" euler="0 0 1.5708">
+    <body name="ent24" mocap="true" pos="3.218 3.0223 1.2815" euler="0 0 1.5708">
       <geom name="ent24_box" type="box" pos="0 0 -50" size="0.032 0.032 0.0815" rgba="0.4025 0.7255 0.3837 1"/>
       <geom name="ent24_ell" type="ellipsoid" pos="0 0 0" size="0.032 0.032 0.0815" rgba="0.4025 0.7255 0.3837 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="2.2505 0.12 0.3795" euler="0 0 0">
+    <body name="ent25" mocap="true" pos="2.1303 0.2552 0.3795" euler="0 0 0">
       <geom name="ent25_box" type="box" pos="0 0 -50" size="0.0765 0.0765 0.2295" rgba="0.5468 0.1265 0.1087 1"/>
       <geom name="ent25_ell" type="ellipsoid" pos="0 0 0" size="0.0765 0.0765 0.2295" rgba="0.5468 0.1265 0.1087 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="3.044 0.3025 0.821" euler="0 0 1.5708">
+    <body name="ent26" mocap="true" pos="3.038 0.3217 0.821" euler="0 0 1.5708">
       <geom name="ent26_box" type="box" pos="0 0 0" size="0.053 0.037 0.021" rgba="0.98 0.8701 0.2695 1"/>
       <geom name="ent26_ell" type="ellipsoid" pos="0 0 -50" size="0.053 0.037 0.021" rgba="0.98 0.8701 0.2695 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="2.2505 0.601 0.371" euler="0 0 0">
+    <body name="ent27" mocap="true" pos="1.1697 0.2552 0.371" euler="0 0 0">
       <geom name="ent27_box" type="box" pos="0 0 -50" size="0.0735 0.0735 0.221" rgba="0.5426 0.1547 0.1229 1"/>
       <geom name="ent27_ell" type="ellipsoid" pos="0 0 0" size="0.0735 0.0735 0.221" rgba="0.5426 0.1547 0.1229 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="3.38 3.0635 1.2895" euler="0 0 1.5708">
+    <body name="ent28" mocap="true" pos="3.406 3.0223 1.2895" euler="0 0 1.5708">
       <geom name="ent28_box" type="box" pos="0 0 -50" size="0.035 0.035 0.0895" rgba="0.346 0.6742 0.3207 1"/>
       <geom name="ent28_ell" type="ellipsoid" pos="0 0 0" size="0.035 0.035 0.0895" rgba="0.346 0.6742 0.3207 1"/>
     </body>
-    <body name="ent29" mocap="true" pos="3.044 0.8975 0.82" euler="0 0 1.5708">
+    <body name="ent29" mocap="true" pos="3.038 0.8783 0.82" euler="0 0 1.5708">
       <geom name="ent29_box" type="box" pos="0 0 0" size="0.05 0.035 0.02" rgba="0.9554 0.897 0.2519 1"/>
       <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.05 0.035 0.02" rgba="0.9554 0.897 0.2519 1"/>
     </body>
-    <body name="ent30" mocap="true" pos="3.38 2.3365 1.258" euler="0 0 1.5708">
+    <body name="ent30" mocap="true" pos="3.406 2.3777 1.258" euler="0 0 1.5708">
       <geom name="ent30_box" type="box" pos="0 0 -50" size="0.058 0.058 0.058" rgba="0.98 0.9414 0.98 1"/>
       <geom name="ent30_ell" type="ellipsoid" pos="0 0 0" size="0.058 0.058 0.058" rgba="0.98 0.9414 0.98 1"/>
     </body>
-    <body name="ent31" mocap="true" pos="3.38 0.3025 0.816" euler="0 0 1.5708">
+    <body name="ent31" mocap="true" pos="3.266 0.6 0.816" euler="0 0 1.5708">
       <geom name="ent31_box" type="box" pos="0 0 0" size="0.0485 0.032 0.016" rgba="0.98 0.7403 0.8747 1"/>
       <geom name="ent31_ell" type="ellipsoid" pos="0 0 -50" size="0.0485 0.032 0.016" rgba="0.98 0.7403 0.8747 1"/>
     </body>
-    <body name="ent32" mocap="true" pos="0.44 2.4205 0.9745" euler="0 0 -1.5708">
+    <body name="ent32" mocap="true" pos="0.28 1.2099 0.9745" euler="0 0 -1.5708">
       <geom name="ent32_box" type="box" pos="0 0 -50" size="0.0545 0.0545 0.0545" rgba="0.9308 0.98 0.98 1"/>
       <geom name="ent32_ell" type="ellipsoid" pos="0 0 0" size="0.0545 0.0545 0.0545" rgba="0.9308 0.98 0.98 1"/>
     </body>
-    <body name="ent33" mocap="true" pos="2.5 2.658 0.58" euler="0 0 3.1416">
+    <body name="ent33" mocap="true" pos="2.5715 2.5983 0.58" euler="0 0 3.1416">
       <geom name="ent33_box" type="box" pos="0 0 0" size="0.064 0.064 0.16" rgba="0.2404 0.6784 0.3529 1"/>
       <geom name="ent33_ell" type="ellipsoid" pos="0 0 -50" size="0.064 0.064 0.16" rgba="0.2404 0.6784 0.3529 1"/>
     </body>
-    <body name="ent34" mocap="true" pos="2.9 0.05 1.267" euler="0 0 0">
-      <geom name="ent34_box" type="box" pos="0 0 0" size="0.148 0.0245 0.197" rgba="0.2855 0.6411 0.8641 1"/>
-      <geom name="ent34_ell" type="ellipsoid" pos="0 0 -50" size="0.148 0.0245 0.197" rgba="0.2855 0.6411 0.8641 1"/>
+    <body name="ent34" mocap="true" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent34_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent34_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
     </body>
     <body name="ent35" mocap="true" pos="0 0 -50" euler="0 0 0">
       <geom name="ent35_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
@@ -260,27 +260,26 @@
     <text name="lacma.ent10" data="Cabinet"/>
     <text name="lacma.ent13" data="Drawer"/>
     <text name="lacma.ent15" data="Faucet on=ent01 spot=5"/>
-    <text name="lacma.ent16" data="SoapBar on=ent02 spot=4"/>
-    <text name="lacma.ent17" data="Cloth on=ent06 spot=1"/>
-    <text name="lacma.ent18" data="ToiletPaper on=ent03 spot=5"/>
+    <text name="lacma.ent16" data="SoapBar on=ent02 spot=2"/>
+    <text name="lacma.ent17" data="Cloth on=ent03 spot=3"/>
+    <text name="lacma.ent18" data="ToiletPaper on=ent06 spot=0"/>
     <text name="lacma.ent19" data="SprayBottle on=ent00 spot=4"/>
-    <text name="lacma.ent20" data="HandTowel on=ent05 spot=4"/>
+    <text name="lacma.ent20" data="HandTowel on=ent05 spot=1"/>
     <text name="lacma.ent21" data="ScrubBrush on=ent00 spot=5"/>
     <text name="lacma.ent22" data="TissueBox on=ent03 spot=2"/>
     <text name="lacma.ent23" data="TissueBox on=ent03 spot=0"/>
     <text name="lacma.ent24" data="SoapBottle on=ent06 spot=2"/>
     <text name="lacma.ent25" data="Plunger on=ent02 spot=5"/>
     <text name="lacma.ent26" data="DishSponge on=ent01 spot=1"/>
-    <text name="lacma.ent27" data="Plunger on=ent02 spot=2"/>
+    <text name="lacma.ent27" data="Plunger on=ent02 spot=4"/>
     <text name="lacma.ent28" data="SoapBottle on=ent06 spot=5"/>
     <text name="lacma.ent29" data="DishSponge on=ent01 spot=2"/>
     <text name="lacma.ent30" data="ToiletPaper on=ent06 spot=4"/>
-    <text name="lacma.ent31" data="SoapBar on=ent01 spot=4"/>
+    <text name="lacma.ent31" data="SoapBar on=ent01 spot=3"/>
     <text name="lacma.ent32" data="ToiletPaper on=ent03 spot=1"/>
     <text name="lacma.ent33" data="ScrubBrush on=ent00 spot=0"/>
-    <text name="lacma.ent34" data="HandTowel on=ent05 spot=3"/>
   </custom>
   <keyframe>
-    <key name="start" qpos="1.75 1 3.1416 0 0 0 0 0"/>
+    <key name="start" qpos="2.25 1.75 1.5708 0 0 0 0 0"/>
   </keyframe>
 </mujoco>

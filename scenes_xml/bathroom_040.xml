@@ -142,97 +142,97 @@
         <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.09 0.12 0.015" rgba="0.35 0.35 0.35 1"/>
       </body>
     </body>
-    <body name="ent15" mocap="true" pos="0.501 1.45 0.965" euler="0 0 -1.5708">
+    <body name="ent15" mocap="true" pos="0.4957 1.45 0.965" euler="0 0 -1.5708">
       <geom name="ent15_box" type="box" pos="0 0 0" size="0.044 0.11 0.165" rgba="0.7975 0.7593 0.8465 1"/>
       <geom name="ent15_ell" type="ellipsoid" pos="0 0 -50" size="0.044 0.11 0.165" rgba="0.7975 0.7593 0.8465 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="2.3 0.12 0.934" euler="0 0 0">
+    <body name="ent16" mocap="true" pos="1.5742 0.2725 0.934" euler="0 0 0">
       <geom name="ent16_box" type="box" pos="0 0 0" size="0.0425 0.0285 0.014" rgba="0.8985 0.698 0.7789 1"/>
       <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.0425 0.0285 0.014" rgba="0.8985 0.698 0.7789 1"/>
     </body>
-    <body name="ent17" mocap="true" pos="1.549 0.12 0.9305" euler="0 0 0">
+    <body name="ent17" mocap="true" pos="2.4452 0.2725 0.9305" euler="0 0 0">
       <geom name="ent17_box" type="box" pos="0 0 0" size="0.1315 0.1315 0.0105" rgba="0.4949 0.2817 0.6077 1"/>
       <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.1315 0.1315 0.0105" rgba="0.4949 0.2817 0.6077 1"/>
     </body>
-    <body name="ent18" mocap="true" pos="2.6389 3.6 0.4785" euler="0 0 3.1416">
+    <body name="ent18" mocap="true" pos="2.6194 3.4633 0.4785" euler="0 0 3.1416">
       <geom name="ent18_box" type="box" pos="0 0 -50" size="0.0585 0.0585 0.0585" rgba="0.98 0.98 0.98 1"/>
       <geom name="ent18_ell" type="ellipsoid" pos="0 0 0" size="0.0585 0.0585 0.0585" rgba="0.98 0.98 0.98 1"/>
     </body>
-    <body name="ent19" mocap="true" pos="2.3 0.425 1.0425" euler="0 0 0">
+    <body name="ent19" mocap="true" pos="2.1548 0.2725 1.0425" euler="0 0 0">
       <geom name="ent19_box" type="box" pos="0 0 -50" size="0.039 0.039 0.1225" rgba="0.1294 0.4296 0.9374 1"/>
       <geom name="ent19_ell" type="ellipsoid" pos="0 0 0" size="0.039 0.039 0.1225" rgba="0.1294 0.4296 0.9374 1"/>
     </body>
-    <body name="ent20" mocap="true" pos="0.05 0.45 1.264" euler="0 0 -1.5708">
+    <body name="ent20" mocap="true" pos="0.053 0.4206 1.264" euler="0 0 -1.5708">
       <geom name="ent20_box" type="box" pos="0 0 0" size="0.1455 0.024 0.194" rgba="0.326 0.5566 0.9216 1"/>
       <geom name="ent20_ell" type="ellipsoid" pos="0 0 -50" size="0.1455 0.024 0.194" rgba="0.326 0.5566 0.9216 1"/>
     </body>
-    <body name="ent21" mocap="true" pos="0.227 2.777 1.265" euler="0 0 -1.5708">
+    <body name="ent21" mocap="true" pos="0.2603 2.748 1.265" euler="0 0 -1.5708">
       <geom name="ent21_box" type="box" pos="0 0 -50" size="0.0325 0.0325 0.065" rgba="0.98 0.8458 0.7845 1"/>
       <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.0325 0.0325 0.065" rgba="0.98 0.8458 0.7845 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="0.05 0.3235 1.28" euler="0 0 -1.5708">
-      <geom name="ent22_box" type="box" pos="0 0 0" size="0.1575 0.026 0.21" rgba="0.2979 0.5823 0.881 1"/>
-      <geom name="ent22_ell" type="ellipsoid" pos="0 0 -50" size="0.1575 0.026 0.21" rgba="0.2979 0.5823 0.881 1"/>
+    <body name="ent22" mocap="true" pos="2.7355 0.2725 1.0615" euler="0 0 0">
+      <geom name="ent22_box" type="box" pos="0 0 0" size="0.0565 0.0565 0.1415" rgba="0.1823 0.631 0.3013 1"/>
+      <geom name="ent22_ell" type="ellipsoid" pos="0 0 -50" size="0.0565 0.0565 0.1415" rgba="0.1823 0.631 0.3013 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="2.6389 3.18 0.57" euler="0 0 3.1416">
-      <geom name="ent23_box" type="box" pos="0 0 0" size="0.06 0.06 0.15" rgba="0.2508 0.5755 0.2706 1"/>
-      <geom name="ent23_ell" type="ellipsoid" pos="0 0 -50" size="0.06 0.06 0.15" rgba="0.2508 0.5755 0.2706 1"/>
+    <body name="ent23" mocap="true" pos="2.4806 3.29 0.5795" euler="0 0 3.1416">
+      <geom name="ent23_box" type="box" pos="0 0 0" size="0.064 0.064 0.1595" rgba="0.1755 0.5706 0.2213 1"/>
+      <geom name="ent23_ell" type="ellipsoid" pos="0 0 -50" size="0.064 0.064 0.1595" rgba="0.1755 0.5706 0.2213 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="2.55 3.18 0.555" euler="0 0 3.1416">
-      <geom name="ent24_box" type="box" pos="0 0 0" size="0.054 0.054 0.135" rgba="0.1953 0.6302 0.3674 1"/>
-      <geom name="ent24_ell" type="ellipsoid" pos="0 0 -50" size="0.054 0.054 0.135" rgba="0.1953 0.6302 0.3674 1"/>
+    <body name="ent24" mocap="true" pos="0.0867 2.152 1.2535" euler="0 0 -1.5708">
+      <geom name="ent24_box" type="box" pos="0 0 0" size="0.1075 0.0645 0.0535" rgba="0.6302 0.8174 0.8876 1"/>
+      <geom name="ent24_ell" type="ellipsoid" pos="0 0 -50" size="0.1075 0.0645 0.0535" rgba="0.6302 0.8174 0.8876 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="0.12 2.777 1.2525" euler="0 0 -1.5708">
-      <geom name="ent25_box" type="box" pos="0 0 0" size="0.1045 0.063 0.0525" rgba="0.6288 0.693 0.8203 1"/>
-      <geom name="ent25_ell" type="ellipsoid" pos="0 0 -50" size="0.1045 0.063 0.0525" rgba="0.6288 0.693 0.8203 1"/>
+    <body name="ent25" mocap="true" pos="1.8645 0.2725 1.013" euler="0 0 0">
+      <geom name="ent25_box" type="box" pos="0 0 -50" size="0.0365 0.0365 0.093" rgba="0.343 0.6703 0.3679 1"/>
+      <geom name="ent25_ell" type="ellipsoid" pos="0 0 0" size="0.0365 0.0365 0.093" rgba="0.343 0.6703 0.3679 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="3.051 0.425 1.0065" euler="0 0 0">
-      <geom name="ent26_box" type="box" pos="0 0 -50" size="0.0335 0.0335 0.0865" rgba="0.4095 0.7749 0.3993 1"/>
-      <geom name="ent26_ell" type="ellipsoid" pos="0 0 0" size="0.0335 0.0335 0.0865" rgba="0.4095 0.7749 0.3993 1"/>
+    <body name="ent26" mocap="true" pos="3.0258 0.2725 1.076" euler="0 0 0">
+      <geom name="ent26_box" type="box" pos="0 0 0" size="0.0625 0.0625 0.156" rgba="0.2749 0.5993 0.3226 1"/>
+      <geom name="ent26_ell" type="ellipsoid" pos="0 0 -50" size="0.0625 0.0625 0.156" rgba="0.2749 0.5993 0.3226 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="1.549 0.425 1.074" euler="0 0 0">
-      <geom name="ent27_box" type="box" pos="0 0 0" size="0.0615 0.0615 0.154" rgba="0.2559 0.6253 0.3391 1"/>
-      <geom name="ent27_ell" type="ellipsoid" pos="0 0 -50" size="0.0615 0.0615 0.154" rgba="0.2559 0.6253 0.3391 1"/>
+    <body name="ent27" mocap="true" pos="0.2603 2.45 1.3335" euler="0 0 -1.5708">
+      <geom name="ent27_box" type="box" pos="0 0 -50" size="0.043 0.043 0.1335" rgba="0.2253 0.5391 0.849 1"/>
+      <geom name="ent27_ell" type="ellipsoid" pos="0 0 0" size="0.043 0.043 0.1335" rgba="0.2253 0.5391 0.849 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="2.4611 3.6 0.537" euler="0 0 3.1416">
-      <geom name="ent28_box" type="box" pos="0 0 -50" size="0.0375 0.0375 0.117" rgba="0.1607 0.4386 0.9035 1"/>
-      <geom name="ent28_ell" type="ellipsoid" pos="0 0 0" size="0.0375 0.0375 0.117" rgba="0.1607 0.4386 0.9035 1"/>
+    <body name="ent28" mocap="true" pos="1.4527 3.4865 0.1595" euler="0 0 3.1416">
+      <geom name="ent28_box" type="box" pos="0 0 0" size="0.12 0.12 0.0095" rgba="0.4886 0.3035 0.611 1"/>
+      <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.12 0.12 0.0095" rgba="0.4886 0.3035 0.611 1"/>
     </body>
-    <body name="ent29" mocap="true" pos="1.584 3.116 0.16" euler="0 0 3.1416">
-      <geom name="ent29_box" type="box" pos="0 0 0" size="0.1265 0.1265 0.01" rgba="0.5695 0.2489 0.565 1"/>
-      <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.1265 0.1265 0.01" rgba="0.5695 0.2489 0.565 1"/>
+    <body name="ent29" mocap="true" pos="2.4806 3.1167 0.548" euler="0 0 3.1416">
+      <geom name="ent29_box" type="box" pos="0 0 -50" size="0.041 0.041 0.128" rgba="0.1489 0.465 0.8661 1"/>
+      <geom name="ent29_ell" type="ellipsoid" pos="0 0 0" size="0.041 0.041 0.128" rgba="0.1489 0.465 0.8661 1"/>
     </body>
-    <body name="ent30" mocap="true" pos="0.227 2.45 1.3195" euler="0 0 -1.5708">
-      <geom name="ent30_box" type="box" pos="0 0 -50" size="0.0385 0.0385 0.1195" rgba="0.2776 0.4254 0.9698 1"/>
-      <geom name="ent30_ell" type="ellipsoid" pos="0 0 0" size="0.0385 0.0385 0.1195" rgba="0.2776 0.4254 0.9698 1"/>
+    <body name="ent30" mocap="true" pos="2.4806 3.4633 0.5105" euler="0 0 3.1416">
+      <geom name="ent30_box" type="box" pos="0 0 -50" size="0.0355 0.0355 0.0905" rgba="0.3254 0.7698 0.3656 1"/>
+      <geom name="ent30_ell" type="ellipsoid" pos="0 0 0" size="0.0355 0.0355 0.0905" rgba="0.3254 0.7698 0.3656 1"/>
     </body>
-    <body name="ent31" mocap="true" pos="0.227 2.123 1.286" euler="0 0 -1.5708">
-      <geom name="ent31_box" type="box" pos="0 0 -50" size="0.0335 0.0335 0.086" rgba="0.4317 0.6395 0.3442 1"/>
-      <geom name="ent31_ell" type="ellipsoid" pos="0 0 0" size="0.0335 0.0335 0.086" rgba="0.4317 0.6395 0.3442 1"/>
+    <body name="ent31" mocap="true" pos="0.4473 3.1595 0.1655" euler="0 0 3.1416">
+      <geom name="ent31_box" type="box" pos="0 0 0" size="0.047 0.031 0.0155" rgba="0.8895 0.6442 0.802 1"/>
+      <geom name="ent31_ell" type="ellipsoid" pos="0 0 -50" size="0.047 0.031 0.0155" rgba="0.8895 0.6442 0.802 1"/>
     </body>
-    <body name="ent32" mocap="true" pos="0.12 1.781 0.815" euler="0 0 -1.5708">
-      <geom name="ent32_box" type="box" pos="0 0 0" size="0.045 0.03 0.015" rgba="0.98 0.697 0.7737 1"/>
-      <geom name="ent32_ell" type="ellipsoid" pos="0 0 -50" size="0.045 0.03 0.015" rgba="0.98 0.697 0.7737 1"/>
+    <body name="ent32" mocap="true" pos="0.2453 1.7507 0.816" euler="0 0 -1.5708">
+      <geom name="ent32_box" type="box" pos="0 0 0" size="0.0475 0.0315 0.016" rgba="0.9237 0.6924 0.7662 1"/>
+      <geom name="ent32_ell" type="ellipsoid" pos="0 0 -50" size="0.0475 0.0315 0.016" rgba="0.9237 0.6924 0.7662 1"/>
     </body>
-    <body name="ent33" mocap="true" pos="0.056 0.45 1.268" euler="0 0 -1.5708">
-      <geom name="ent33_box" type="box" pos="0 0 0" size="0.1485 0.025 0.198" rgba="0.2662 0.5529 0.8494 1"/>
-      <geom name="ent33_ell" type="ellipsoid" pos="0 0 -50" size="0.1485 0.025 0.198" rgba="0.2662 0.5529 0.8494 1"/>
+    <body name="ent33" mocap="true" pos="0.2603 2.152 1.255" euler="0 0 -1.5708">
+      <geom name="ent33_box" type="box" pos="0 0 -50" size="0.055 0.055 0.055" rgba="0.98 0.9302 0.9135 1"/>
+      <geom name="ent33_ell" type="ellipsoid" pos="0 0 0" size="0.055 0.055 0.055" rgba="0.98 0.9302 0.9135 1"/>
     </body>
-    <body name="ent34" mocap="true" pos="1.584 3.63 0.165" euler="0 0 3.1416">
-      <geom name="ent34_box" type="box" pos="0 0 0" size="0.0455 0.0305 0.015" rgba="0.8935 0.7598 0.7452 1"/>
-      <geom name="ent34_ell" type="ellipsoid" pos="0 0 -50" size="0.0455 0.0305 0.015" rgba="0.8935 0.7598 0.7452 1"/>
+    <body name="ent34" mocap="true" pos="2.6194 3.29 0.581" euler="0 0 3.1416">
+      <geom name="ent34_box" type="box" pos="0 0 0" size="0.0645 0.0645 0.161" rgba="0.2158 0.5821 0.2777 1"/>
+      <geom name="ent34_ell" type="ellipsoid" pos="0 0 -50" size="0.0645 0.0645 0.161" rgba="0.2158 0.5821 0.2777 1"/>
     </body>
-    <body name="ent35" mocap="true" pos="0.056 0.5765 1.274" euler="0 0 -1.5708">
-      <geom name="ent35_box" type="box" pos="0 0 0" size="0.153 0.0255 0.204" rgba="0.2821 0.5777 0.7752 1"/>
-      <geom name="ent35_ell" type="ellipsoid" pos="0 0 -50" size="0.153 0.0255 0.204" rgba="0.2821 0.5777 0.7752 1"/>
+    <body name="ent35" mocap="true" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent35_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent35_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
     </body>
-    <body name="ent36" mocap="true" pos="0.12 2.45 1.2565" euler="0 0 -1.5708">
-      <geom name="ent36_box" type="box" pos="0 0 -50" size="0.0565 0.0565 0.0565" rgba="0.9797 0.98 0.9019 1"/>
-      <geom name="ent36_ell" type="ellipsoid" pos="0 0 0" size="0.0565 0.0565 0.0565" rgba="0.9797 0.98 0.9019 1"/>
+    <body name="ent36" mocap="true" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent36_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent36_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
     </body>
-    <body name="ent37" mocap="true" pos="2.55 3.6 0.574" euler="0 0 3.1416">
-      <geom name="ent37_box" type="box" pos="0 0 0" size="0.0615 0.0615 0.154" rgba="0.1729 0.5774 0.2924 1"/>
-      <geom name="ent37_ell" type="ellipsoid" pos="0 0 -50" size="0.0615 0.0615 0.154" rgba="0.1729 0.5774 0.2924 1"/>
+    <body name="ent37" mocap="true" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent37_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent37_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
     </body>
     <body name="ent38" mocap="true" pos="0 0 -50" euler="0 0 0">
       <geom name="ent38_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
@@ -260,30 +260,27 @@
     <text name="lacma.ent10" data="Cabinet"/>
     <text name="lacma.ent13" data="Drawer"/>
     <text name="lacma.ent15" data="Faucet on=ent01 spot=0"/>
-    <text name="lacma.ent16" data="SoapBar on=ent03 spot=3"/>
-    <text name="lacma.ent17" data="Cloth on=ent03 spot=4"/>
+    <text name="lacma.ent16" data="SoapBar on=ent03 spot=4"/>
+    <text name="lacma.ent17" data="Cloth on=ent03 spot=1"/>
     <text name="lacma.ent18" data="ToiletPaper on=ent00 spot=4"/>
     <text name="lacma.ent19" data="SprayBottle on=ent03 spot=0"/>
-    <text name="lacma.ent20" data="HandTowel on=ent05 spot=3"/>
+    <text name="lacma.ent20" data="HandTowel on=ent05 spot=1"/>
     <text name="lacma.ent21" data="Candle on=ent06 spot=1"/>
-    <text name="lacma.ent22" data="HandTowel on=ent05 spot=5"/>
-    <text name="lacma.ent23" data="ScrubBrush on=ent00 spot=1"/>
-    <text name="lacma.ent24" data="ScrubBrush on=ent00 spot=0"/>
-    <text name="lacma.ent25" data="TissueBox on=ent06 spot=4"/>
-    <text name="lacma.ent26" data="SoapBottle on=ent03 spot=2"/>
-    <text name="lacma.ent27" data="ScrubBrush on=ent03 spot=1"/>
-    <text name="lacma.ent28" data="SprayBottle on=ent00 spot=5"/>
-    <text name="lacma.ent29" data="Cloth on=ent02 spot=1"/>
-    <text name="lacma.ent30" data="SprayBottle on=ent06 spot=0"/>
-    <text name="lacma.ent31" data="SoapBottle on=ent06 spot=2"/>
+    <text name="lacma.ent22" data="ScrubBrush on=ent03 spot=3"/>
+    <text name="lacma.ent23" data="ScrubBrush on=ent00 spot=3"/>
+    <text name="lacma.ent24" data="TissueBox on=ent06 spot=5"/>
+    <text name="lacma.ent25" data="SoapBottle on=ent03 spot=2"/>
+    <text name="lacma.ent26" data="ScrubBrush on=ent03 spot=5"/>
+    <text name="lacma.ent27" data="SprayBottle on=ent06 spot=0"/>
+    <text name="lacma.ent28" data="Cloth on=ent02 spot=4"/>
+    <text name="lacma.ent29" data="SprayBottle on=ent00 spot=1"/>
+    <text name="lacma.ent30" data="SoapBottle on=ent00 spot=5"/>
+    <text name="lacma.ent31" data="SoapBar on=ent02 spot=2"/>
     <text name="lacma.ent32" data="SoapBar on=ent01 spot=4"/>
-    <text name="lacma.ent33" data="HandTowel on=ent05 spot=0"/>
-    <text name="lacma.ent34" data="SoapBar on=ent02 spot=4"/>
-    <text name="lacma.ent35" data="HandTowel on=ent05 spot=1"/>
-    <text name="lacma.ent36" data="ToiletPaper on=ent06 spot=3"/>
-    <text name="lacma.ent37" data="ScrubBrush on=ent00 spot=3"/>
+    <text name="lacma.ent33" data="ToiletPaper on=ent06 spot=2"/>
+    <text name="lacma.ent34" data="ScrubBrush on=ent00 spot=2"/>
   </custom>
   <keyframe>
-    <key name="start" qpos="2.75 2.5 1.5708 0 0 0 0 0"/>
+    <key name="start" qpos="1 2.5 4.7124 0 0 0 0 0"/>
   </keyframe>
 </mujoco>

@@ -30,35 +30,35 @@
       <geom name="agent_body" type="capsule" fromto="0 0 -0.15 0 0 0.95" size="0.12" group="2" rgba="0.2 0.6 0.9 1"/>
       <camera name="ego" pos="0 0 1.2" xyaxes="0 -1 0 0 0 1" fovy="60"/>
     </body>
-    <body name="ent00" pos="2.45 0.3585 0" euler="0 0 0">
-      <geom name="ent00_v0" type="box" pos="0 0.1 0.21" size="0.1383 0.2585 0.21" rgba="0.8796 0.8858 0.9257 1"/>
-      <geom name="ent00_v1" type="box" pos="0 -0.2585 0.375" size="0.2305 0.1 0.375" rgba="0.7037 0.7086 0.7406 1"/>
+    <body name="ent00" pos="0.45 2.8915 0" euler="0 0 3.1416">
+      <geom name="ent00_v0" type="box" pos="0 0.1 0.21" size="0.1383 0.2585 0.21" rgba="0.8858 0.9057 0.98 1"/>
+      <geom name="ent00_v1" type="box" pos="0 -0.2585 0.375" size="0.2305 0.1 0.375" rgba="0.7086 0.7246 0.784 1"/>
       <geom name="ent00_col" type="box" pos="0 0 0.375" size="0.2305 0.3585 0.375" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
-    <body name="ent01" pos="1.55 2.9125 0" euler="0 0 3.1416">
-      <geom name="ent01_v0" type="box" pos="0 0 0.4" size="0.49 0.3375 0.4" rgba="0.9235 0.9375 0.8717 1"/>
-      <geom name="ent01_v1" type="box" pos="0 -0.2775 0.46" size="0.49 0.06 0.46" rgba="0.7388 0.75 0.6974 1"/>
-      <geom name="ent01_col" type="box" pos="0 0 0.46" size="0.49 0.3375 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+    <body name="ent01" pos="2.8 0.302 0" euler="0 0 0">
+      <geom name="ent01_v0" type="box" pos="0 0 0.4" size="0.4385 0.302 0.4" rgba="0.8217 0.7935 0.8318 1"/>
+      <geom name="ent01_v1" type="box" pos="0 -0.242 0.46" size="0.4385 0.06 0.46" rgba="0.6574 0.6348 0.6655 1"/>
+      <geom name="ent01_col" type="box" pos="0 0 0.46" size="0.4385 0.302 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
-    <body name="ent02" pos="0.3425 1.15 0" euler="0 0 -1.5708">
-      <geom name="ent02_v0" type="box" pos="0 0 0.075" size="0.685 0.3425 0.075" rgba="0.8954 0.9252 0.98 1"/>
-      <geom name="ent02_v1" type="box" pos="0 -0.2925 0.275" size="0.685 0.05 0.275" rgba="0.7163 0.7402 0.784 1"/>
-      <geom name="ent02_col" type="box" pos="0 0 0.275" size="0.685 0.3425 0.275" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+    <body name="ent02" pos="3.14 2.2 0" euler="0 0 1.5708">
+      <geom name="ent02_v0" type="box" pos="0 0 0.075" size="0.7205 0.36 0.075" rgba="0.98 0.9636 0.9529 1"/>
+      <geom name="ent02_v1" type="box" pos="0 -0.31 0.275" size="0.7205 0.05 0.275" rgba="0.784 0.7709 0.7624 1"/>
+      <geom name="ent02_col" type="box" pos="0 0 0.275" size="0.7205 0.36 0.275" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
-    <body name="ent03" pos="3.193 2.45 0" euler="0 0 1.5708">
-      <geom name="ent03_v0" type="box" pos="0 0 0.44" size="0.6545 0.307 0.44" rgba="0.7145 0.8169 0.6847 1"/>
-      <geom name="ent03_v1" type="box" pos="0 0 0.9" size="0.6545 0.307 0.02" rgba="0.5716 0.6535 0.5478 1"/>
-      <geom name="ent03_col" type="box" pos="0 0 0.46" size="0.6545 0.307 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+    <body name="ent03" pos="0.2655 1.55 0" euler="0 0 -1.5708">
+      <geom name="ent03_v0" type="box" pos="0 0 0.44" size="0.8245 0.2655 0.44" rgba="0.729 0.7455 0.7468 1"/>
+      <geom name="ent03_v1" type="box" pos="0 0 0.9" size="0.8245 0.2655 0.02" rgba="0.5832 0.5964 0.5974 1"/>
+      <geom name="ent03_col" type="box" pos="0 0 0.46" size="0.8245 0.2655 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
-    <body name="ent04" pos="0.8 0.1775 0" euler="0 0 0">
-      <geom name="ent04_v0" type="box" pos="0 0 0.26" size="0.1775 0.1775 0.26" rgba="0.2855 0.3768 0.2428 1"/>
-      <geom name="ent04_v1" type="box" pos="0 0 0.535" size="0.1598 0.1598 0.015" rgba="0.2284 0.3014 0.1943 1"/>
-      <geom name="ent04_col" type="box" pos="0 0 0.275" size="0.1775 0.1775 0.275" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+    <body name="ent04" pos="1 3.094 0" euler="0 0 3.1416">
+      <geom name="ent04_v0" type="box" pos="0 0 0.26" size="0.156 0.156 0.26" rgba="0.3299 0.2863 0.2291 1"/>
+      <geom name="ent04_v1" type="box" pos="0 0 0.535" size="0.1404 0.1404 0.015" rgba="0.2639 0.2291 0.1833 1"/>
+      <geom name="ent04_col" type="box" pos="0 0 0.275" size="0.156 0.156 0.275" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
-    <body name="ent05" pos="0.0675 2.8 0" euler="0 0 -1.5708">
-      <geom name="ent05_v0" type="box" pos="0 -0.0475 0.85" size="0.2245 0.02 0.25" rgba="0.7672 0.7065 0.7678 1"/>
-      <geom name="ent05_v1" type="box" pos="0 0 1.05" size="0.2245 0.0675 0.02" rgba="0.6138 0.5652 0.6143 1"/>
-      <geom name="ent05_col" type="box" pos="0 0 0.55" size="0.2245 0.0675 0.55" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+    <body name="ent05" pos="1.8 3.1885 0" euler="0 0 3.1416">
+      <geom name="ent05_v0" type="box" pos="0 -0.0415 0.85" size="0.205 0.02 0.25" rgba="0.632 0.7052 0.7911 1"/>
+      <geom name="ent05_v1" type="box" pos="0 0 1.05" size="0.205 0.0615 0.02" rgba="0.5056 0.5641 0.6328 1"/>
+      <geom name="ent05_col" type="box" pos="0 0 0.55" size="0.205 0.0615 0.55" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
     <body name="ent06" pos="0 0 -50" euler="0 0 0">
       <geom name="ent06_v0" type="box" pos="0 0 0.13" size="0.15 0.15 0.13" rgba="0.5 0.5 0.5 1"/>
@@ -142,81 +142,81 @@
         <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.09 0.12 0.015" rgba="0.35 0.35 0.35 1"/>
       </body>
     </body>
-    <body name="ent15" mocap="true" pos="1.92 3.13 0.9435" euler="0 0 3.1416">
-      <geom name="ent15_box" type="box" pos="0 0 0" size="0.0385 0.0955 0.1435" rgba="0.7155 0.8256 0.8456 1"/>
-      <geom name="ent15_ell" type="ellipsoid" pos="0 0 -50" size="0.0385 0.0955 0.1435" rgba="0.7155 0.8256 0.8456 1"/>
+    <body name="ent15" mocap="true" pos="3.0923 0.483 0.953" euler="0 0 0">
+      <geom name="ent15_box" type="box" pos="0 0 0" size="0.041 0.102 0.153" rgba="0.7462 0.8284 0.7353 1"/>
+      <geom name="ent15_ell" type="ellipsoid" pos="0 0 -50" size="0.041 0.102 0.153" rgba="0.7462 0.8284 0.7353 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="2.45 0.567 0.434" euler="0 0 0">
-      <geom name="ent16_box" type="box" pos="0 0 0" size="0.0425 0.0285 0.014" rgba="0.98 0.6636 0.7769 1"/>
-      <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.0425 0.0285 0.014" rgba="0.98 0.6636 0.7769 1"/>
+    <body name="ent16" mocap="true" pos="0.3808 2.9638 0.436" euler="0 0 3.1416">
+      <geom name="ent16_box" type="box" pos="0 0 0" size="0.048 0.032 0.016" rgba="0.98 0.7536 0.8521 1"/>
+      <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.048 0.032 0.016" rgba="0.98 0.7536 0.8521 1"/>
     </body>
-    <body name="ent17" mocap="true" pos="3.006 2.45 0.931" euler="0 0 1.5708">
-      <geom name="ent17_box" type="box" pos="0 0 0" size="0.1345 0.1345 0.011" rgba="0.617 0.2678 0.6324 1"/>
-      <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.1345 0.1345 0.011" rgba="0.617 0.2678 0.6324 1"/>
+    <body name="ent17" mocap="true" pos="2.935 2.2 0.161" euler="0 0 1.5708">
+      <geom name="ent17_box" type="box" pos="0 0 0" size="0.1355 0.1355 0.011" rgba="0.4965 0.2214 0.6448 1"/>
+      <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.1355 0.1355 0.011" rgba="0.4965 0.2214 0.6448 1"/>
     </body>
-    <body name="ent18" mocap="true" pos="2.3617 0.15 0.4735" euler="0 0 0">
-      <geom name="ent18_box" type="box" pos="0 0 -50" size="0.0535 0.0535 0.0535" rgba="0.9474 0.98 0.8939 1"/>
-      <geom name="ent18_ell" type="ellipsoid" pos="0 0 0" size="0.0535 0.0535 0.0535" rgba="0.9474 0.98 0.8939 1"/>
+    <body name="ent18" mocap="true" pos="0.2655 1.9623 0.976" euler="0 0 -1.5708">
+      <geom name="ent18_box" type="box" pos="0 0 -50" size="0.056 0.056 0.056" rgba="0.9341 0.9354 0.98 1"/>
+      <geom name="ent18_ell" type="ellipsoid" pos="0 0 0" size="0.056 0.056 0.056" rgba="0.9341 0.9354 0.98 1"/>
     </body>
-    <body name="ent19" mocap="true" pos="3.38 1.9155 1.047" euler="0 0 1.5708">
-      <geom name="ent19_box" type="box" pos="0 0 -50" size="0.0405 0.0405 0.127" rgba="0.2089 0.4286 0.9259 1"/>
-      <geom name="ent19_ell" type="ellipsoid" pos="0 0 0" size="0.0405 0.0405 0.127" rgba="0.2089 0.4286 0.9259 1"/>
+    <body name="ent19" mocap="true" pos="0.2655 0.8629 1.0575" euler="0 0 -1.5708">
+      <geom name="ent19_box" type="box" pos="0 0 -50" size="0.044 0.044 0.1375" rgba="0.1281 0.484 0.8928 1"/>
+      <geom name="ent19_ell" type="ellipsoid" pos="0 0 0" size="0.044 0.044 0.1375" rgba="0.1281 0.484 0.8928 1"/>
     </body>
-    <body name="ent20" mocap="true" pos="0.085 2.6255 1.269" euler="0 0 -1.5708">
-      <geom name="ent20_box" type="box" pos="0 0 0" size="0.149 0.025 0.199" rgba="0.3564 0.6723 0.9114 1"/>
-      <geom name="ent20_ell" type="ellipsoid" pos="0 0 -50" size="0.149 0.025 0.199" rgba="0.3564 0.6723 0.9114 1"/>
+    <body name="ent20" mocap="true" pos="1.7658 3.1885 1.2875" euler="0 0 3.1416">
+      <geom name="ent20_box" type="box" pos="0 0 0" size="0.163 0.027 0.2175" rgba="0.245 0.6432 0.8485 1"/>
+      <geom name="ent20_ell" type="ellipsoid" pos="0 0 -50" size="0.163 0.027 0.2175" rgba="0.245 0.6432 0.8485 1"/>
     </body>
-    <body name="ent21" mocap="true" pos="2.45 0.15 0.47" euler="0 0 0">
-      <geom name="ent21_box" type="box" pos="0 0 -50" size="0.05 0.05 0.05" rgba="0.98 0.98 0.98 1"/>
-      <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.05 0.05 0.05" rgba="0.98 0.98 0.98 1"/>
+    <body name="ent21" mocap="true" pos="2.8 0.241 0.8215" euler="0 0 0">
+      <geom name="ent21_box" type="box" pos="0 0 0" size="0.0535 0.0375 0.0215" rgba="0.98 0.8866 0.1308 1"/>
+      <geom name="ent21_ell" type="ellipsoid" pos="0 0 -50" size="0.0535 0.0375 0.0215" rgba="0.98 0.8866 0.1308 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="2.5383 0.15 0.6335" euler="0 0 0">
-      <geom name="ent22_box" type="box" pos="0 0 -50" size="0.071 0.071 0.2135" rgba="0.5607 0.1698 0.0755 1"/>
-      <geom name="ent22_ell" type="ellipsoid" pos="0 0 0" size="0.071 0.071 0.2135" rgba="0.5607 0.1698 0.0755 1"/>
+    <body name="ent22" mocap="true" pos="0.2655 1.4126 0.931" euler="0 0 -1.5708">
+      <geom name="ent22_box" type="box" pos="0 0 0" size="0.1345 0.1345 0.011" rgba="0.5764 0.2964 0.6022 1"/>
+      <geom name="ent22_ell" type="ellipsoid" pos="0 0 -50" size="0.1345 0.1345 0.011" rgba="0.5764 0.2964 0.6022 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="3.38 2.45 0.929" euler="0 0 1.5708">
-      <geom name="ent23_box" type="box" pos="0 0 0" size="0.113 0.113 0.009" rgba="0.596 0.3724 0.5657 1"/>
-      <geom name="ent23_ell" type="ellipsoid" pos="0 0 -50" size="0.113 0.113 0.009" rgba="0.596 0.3724 0.5657 1"/>
+    <body name="ent23" mocap="true" pos="2.5077 0.483 0.814" euler="0 0 0">
+      <geom name="ent23_box" type="box" pos="0 0 0" size="0.042 0.028 0.014" rgba="0.8845 0.7103 0.8036 1"/>
+      <geom name="ent23_ell" type="ellipsoid" pos="0 0 -50" size="0.042 0.028 0.014" rgba="0.8845 0.7103 0.8036 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="3.006 2.9845 0.9745" euler="0 0 1.5708">
-      <geom name="ent24_box" type="box" pos="0 0 0" size="0.1095 0.0655 0.0545" rgba="0.548 0.7485 0.8711 1"/>
-      <geom name="ent24_ell" type="ellipsoid" pos="0 0 -50" size="0.1095 0.0655 0.0545" rgba="0.548 0.7485 0.8711 1"/>
+    <body name="ent24" mocap="true" pos="0.2655 2.2371 1.034" euler="0 0 -1.5708">
+      <geom name="ent24_box" type="box" pos="0 0 -50" size="0.0365 0.0365 0.114" rgba="0.1881 0.4491 0.9605 1"/>
+      <geom name="ent24_ell" type="ellipsoid" pos="0 0 0" size="0.0365 0.0365 0.114" rgba="0.1881 0.4491 0.9605 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="3.006 1.9155 1.0815" euler="0 0 1.5708">
-      <geom name="ent25_box" type="box" pos="0 0 0" size="0.0645 0.0645 0.1615" rgba="0.2617 0.5675 0.3468 1"/>
-      <geom name="ent25_ell" type="ellipsoid" pos="0 0 -50" size="0.0645 0.0645 0.1615" rgba="0.2617 0.5675 0.3468 1"/>
+    <body name="ent25" mocap="true" pos="0.3808 2.7915 0.567" euler="0 0 3.1416">
+      <geom name="ent25_box" type="box" pos="0 0 0" size="0.059 0.059 0.147" rgba="0.247 0.5461 0.2933 1"/>
+      <geom name="ent25_ell" type="ellipsoid" pos="0 0 -50" size="0.059 0.059 0.147" rgba="0.247 0.5461 0.2933 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="1.55 2.695 0.8205" euler="0 0 3.1416">
-      <geom name="ent26_box" type="box" pos="0 0 0" size="0.0515 0.036 0.0205" rgba="0.98 0.9081 0.1313 1"/>
-      <geom name="ent26_ell" type="ellipsoid" pos="0 0 -50" size="0.0515 0.036 0.0205" rgba="0.98 0.9081 0.1313 1"/>
+    <body name="ent26" mocap="true" pos="0.2655 1.1377 0.938" euler="0 0 -1.5708">
+      <geom name="ent26_box" type="box" pos="0 0 0" size="0.045 0.0315 0.018" rgba="0.9199 0.9166 0.1899 1"/>
+      <geom name="ent26_ell" type="ellipsoid" pos="0 0 -50" size="0.045 0.0315 0.018" rgba="0.9199 0.9166 0.1899 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="3.38 2.9845 0.972" euler="0 0 1.5708">
-      <geom name="ent27_box" type="box" pos="0 0 0" size="0.1045 0.0625 0.052" rgba="0.5929 0.8052 0.8473 1"/>
-      <geom name="ent27_ell" type="ellipsoid" pos="0 0 -50" size="0.1045 0.0625 0.052" rgba="0.5929 0.8052 0.8473 1"/>
+    <body name="ent27" mocap="true" pos="2.935 2.6803 0.2235" euler="0 0 1.5708">
+      <geom name="ent27_box" type="box" pos="0 0 -50" size="0.0365 0.0365 0.0735" rgba="0.9667 0.872 0.7547 1"/>
+      <geom name="ent27_ell" type="ellipsoid" pos="0 0 0" size="0.0365 0.0365 0.0735" rgba="0.9667 0.872 0.7547 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="2.3617 0.567 0.629" euler="0 0 0">
-      <geom name="ent28_box" type="box" pos="0 0 -50" size="0.0695 0.0695 0.209" rgba="0.4241 0.2251 0.0493 1"/>
-      <geom name="ent28_ell" type="ellipsoid" pos="0 0 0" size="0.0695 0.0695 0.209" rgba="0.4241 0.2251 0.0493 1"/>
+    <body name="ent28" mocap="true" pos="0.5192 2.9638 0.54" euler="0 0 3.1416">
+      <geom name="ent28_box" type="box" pos="0 0 -50" size="0.0385 0.0385 0.12" rgba="0.1465 0.4469 0.8573 1"/>
+      <geom name="ent28_ell" type="ellipsoid" pos="0 0 0" size="0.0385 0.0385 0.12" rgba="0.1465 0.4469 0.8573 1"/>
     </body>
-    <body name="ent29" mocap="true" pos="2.5383 0.567 0.473" euler="0 0 0">
-      <geom name="ent29_box" type="box" pos="0 0 -50" size="0.053 0.053 0.053" rgba="0.8918 0.9299 0.9033 1"/>
-      <geom name="ent29_ell" type="ellipsoid" pos="0 0 0" size="0.053 0.053 0.053" rgba="0.8918 0.9299 0.9033 1"/>
+    <body name="ent29" mocap="true" pos="2.5077 0.241 0.8185" euler="0 0 0">
+      <geom name="ent29_box" type="box" pos="0 0 0" size="0.046 0.0325 0.0185" rgba="0.8861 0.8178 0.163 1"/>
+      <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.046 0.0325 0.0185" rgba="0.8861 0.8178 0.163 1"/>
     </body>
-    <body name="ent30" mocap="true" pos="1.55 3.13 0.8215" euler="0 0 3.1416">
-      <geom name="ent30_box" type="box" pos="0 0 0" size="0.054 0.038 0.0215" rgba="0.9046 0.8761 0.2034 1"/>
-      <geom name="ent30_ell" type="ellipsoid" pos="0 0 -50" size="0.054 0.038 0.0215" rgba="0.9046 0.8761 0.2034 1"/>
+    <body name="ent30" mocap="true" pos="0.2655 1.6874 0.938" euler="0 0 -1.5708">
+      <geom name="ent30_box" type="box" pos="0 0 0" size="0.0455 0.032 0.018" rgba="0.98 0.7898 0.132 1"/>
+      <geom name="ent30_ell" type="ellipsoid" pos="0 0 -50" size="0.0455 0.032 0.018" rgba="0.98 0.7898 0.132 1"/>
     </body>
-    <body name="ent31" mocap="true" pos="0.12 1.715 0.1595" euler="0 0 -1.5708">
-      <geom name="ent31_box" type="box" pos="0 0 0" size="0.12 0.12 0.0095" rgba="0.6156 0.2862 0.545 1"/>
-      <geom name="ent31_ell" type="ellipsoid" pos="0 0 -50" size="0.12 0.12 0.0095" rgba="0.6156 0.2862 0.545 1"/>
+    <body name="ent31" mocap="true" pos="3.245 2.6803 0.365" euler="0 0 1.5708">
+      <geom name="ent31_box" type="box" pos="0 0 -50" size="0.0715 0.0715 0.215" rgba="0.4213 0.1588 0.1014 1"/>
+      <geom name="ent31_ell" type="ellipsoid" pos="0 0 0" size="0.0715 0.0715 0.215" rgba="0.4213 0.1588 0.1014 1"/>
     </body>
-    <body name="ent32" mocap="true" pos="1.92 2.695 0.8205" euler="0 0 3.1416">
-      <geom name="ent32_box" type="box" pos="0 0 0" size="0.051 0.036 0.0205" rgba="0.9579 0.8651 0.2099 1"/>
-      <geom name="ent32_ell" type="ellipsoid" pos="0 0 -50" size="0.051 0.036 0.0205" rgba="0.9579 0.8651 0.2099 1"/>
+    <body name="ent32" mocap="true" pos="3.245 1.7197 0.3895" euler="0 0 1.5708">
+      <geom name="ent32_box" type="box" pos="0 0 -50" size="0.08 0.08 0.2395" rgba="0.499 0.1554 0.0555 1"/>
+      <geom name="ent32_ell" type="ellipsoid" pos="0 0 0" size="0.08 0.08 0.2395" rgba="0.499 0.1554 0.0555 1"/>
     </body>
-    <body name="ent33" mocap="true" pos="0 0 -50" euler="0 0 0">
-      <geom name="ent33_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
-      <geom name="ent33_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+    <body name="ent33" mocap="true" pos="2.935 1.7197 0.161" euler="0 0 1.5708">
+      <geom name="ent33_box" type="box" pos="0 0 0" size="0.1355 0.1355 0.011" rgba="0.5042 0.3023 0.5248 1"/>
+      <geom name="ent33_ell" type="ellipsoid" pos="0 0 -50" size="0.1355 0.1355 0.011" rgba="0.5042 0.3023 0.5248 1"/>
     </body>
     <body name="ent34" mocap="true" pos="0 0 -50" euler="0 0 0">
       <geom name="ent34_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
@@ -258,26 +258,27 @@
     <text name="lacma.ent05" data="HandTowelHolder"/>
     <text name="lacma.ent10" data="Cabinet"/>
     <text name="lacma.ent13" data="Drawer"/>
-    <text name="lacma.ent15" data="Faucet on=ent01 spot=4"/>
-    <text name="lacma.ent16" data="SoapBar on=ent00 spot=0"/>
-    <text name="lacma.ent17" data="Cloth on=ent03 spot=0"/>
-    <text name="lacma.ent18" data="ToiletPaper on=ent00 spot=4"/>
-    <text name="lacma.ent19" data="SprayBottle on=ent03 spot=4"/>
-    <text name="lacma.ent20" data="HandTowel on=ent05 spot=2"/>
-    <text name="lacma.ent21" data="ToiletPaper on=ent00 spot=3"/>
-    <text name="lacma.ent22" data="Plunger on=ent00 spot=5"/>
-    <text name="lacma.ent23" data="Cloth on=ent03 spot=3"/>
-    <text name="lacma.ent24" data="TissueBox on=ent03 spot=2"/>
-    <text name="lacma.ent25" data="ScrubBrush on=ent03 spot=1"/>
-    <text name="lacma.ent26" data="DishSponge on=ent01 spot=0"/>
-    <text name="lacma.ent27" data="TissueBox on=ent03 spot=5"/>
-    <text name="lacma.ent28" data="Plunger on=ent00 spot=1"/>
-    <text name="lacma.ent29" data="ToiletPaper on=ent00 spot=2"/>
-    <text name="lacma.ent30" data="DishSponge on=ent01 spot=3"/>
-    <text name="lacma.ent31" data="Cloth on=ent02 spot=4"/>
-    <text name="lacma.ent32" data="DishSponge on=ent01 spot=1"/>
+    <text name="lacma.ent15" data="Faucet on=ent01 spot=2"/>
+    <text name="lacma.ent16" data="SoapBar on=ent00 spot=5"/>
+    <text name="lacma.ent17" data="Cloth on=ent02 spot=0"/>
+    <text name="lacma.ent18" data="ToiletPaper on=ent03 spot=2"/>
+    <text name="lacma.ent19" data="SprayBottle on=ent03 spot=5"/>
+    <text name="lacma.ent20" data="HandTowel on=ent05 spot=1"/>
+    <text name="lacma.ent21" data="DishSponge on=ent01 spot=3"/>
+    <text name="lacma.ent22" data="Cloth on=ent03 spot=1"/>
+    <text name="lacma.ent23" data="SoapBar on=ent01 spot=1"/>
+    <text name="lacma.ent24" data="SprayBottle on=ent03 spot=4"/>
+    <text name="lacma.ent25" data="ScrubBrush on=ent00 spot=3"/>
+    <text name="lacma.ent26" data="DishSponge on=ent03 spot=3"/>
+    <text name="lacma.ent27" data="Candle on=ent02 spot=2"/>
+    <text name="lacma.ent28" data="SprayBottle on=ent00 spot=4"/>
+    <text name="lacma.ent29" data="DishSponge on=ent01 spot=4"/>
+    <text name="lacma.ent30" data="DishSponge on=ent03 spot=0"/>
+    <text name="lacma.ent31" data="Plunger on=ent02 spot=5"/>
+    <text name="lacma.ent32" data="Plunger on=ent02 spot=4"/>
+    <text name="lacma.ent33" data="Cloth on=ent02 spot=1"/>
   </custom>
   <keyframe>
-    <key name="start" qpos="0.5 2.75 4.7124 0 0 0 0 0"/>
+    <key name="start" qpos="1.25 1.75 3.1416 0 0 0 0 0"/>
   </keyframe>
 </mujoco>

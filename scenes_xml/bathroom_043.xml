@@ -15,13 +15,13 @@
     <geom contype="0" conaffinity="0" condim="1" material="lacma_default"/>
   </default>
   <worldbody>
-    <light name="sun" directional="true" pos="1.75 1.75 5" dir="-0.3 -0.2 -1" diffuse="0.5 0.5 0.5" castshadow="false"/>
-    <geom name="floor" type="plane" pos="1.75 1.75 0" size="0 0 0.05" rgba="0.8345 0.842 0.7685 1"/>
-    <geom name="wall_s" type="box" pos="1.75 -0.05 1.3" size="1.85 0.05 1.3" contype="0" conaffinity="1" rgba="0.8433 0.8069 0.8181 1"/>
-    <geom name="wall_n" type="box" pos="1.75 3.55 1.3" size="1.85 0.05 1.3" contype="0" conaffinity="1" rgba="0.8433 0.8069 0.8181 1"/>
-    <geom name="wall_w" type="box" pos="-0.05 1.75 1.3" size="0.05 1.75 1.3" contype="0" conaffinity="1" rgba="0.8433 0.8069 0.8181 1"/>
-    <geom name="wall_e" type="box" pos="3.55 1.75 1.3" size="0.05 1.75 1.3" contype="0" conaffinity="1" rgba="0.8433 0.8069 0.8181 1"/>
-    <geom name="ceiling" type="box" pos="1.75 1.75 2.65" size="1.85 1.85 0.05" group="1" rgba="0.8854 0.8473 0.859 1"/>
+    <light name="sun" directional="true" pos="1.875 1.75 5" dir="-0.3 -0.2 -1" diffuse="0.5 0.5 0.5" castshadow="false"/>
+    <geom name="floor" type="plane" pos="1.875 1.75 0" size="0 0 0.05" rgba="0.768 0.8262 0.8199 1"/>
+    <geom name="wall_s" type="box" pos="1.875 -0.05 1.3" size="1.975 0.05 1.3" contype="0" conaffinity="1" rgba="0.8753 0.8583 0.815 1"/>
+    <geom name="wall_n" type="box" pos="1.875 3.55 1.3" size="1.975 0.05 1.3" contype="0" conaffinity="1" rgba="0.8753 0.8583 0.815 1"/>
+    <geom name="wall_w" type="box" pos="-0.05 1.75 1.3" size="0.05 1.75 1.3" contype="0" conaffinity="1" rgba="0.8753 0.8583 0.815 1"/>
+    <geom name="wall_e" type="box" pos="3.8 1.75 1.3" size="0.05 1.75 1.3" contype="0" conaffinity="1" rgba="0.8753 0.8583 0.815 1"/>
+    <geom name="ceiling" type="box" pos="1.875 1.75 2.65" size="1.975 1.85 0.05" group="1" rgba="0.9191 0.9012 0.8558 1"/>
     <body name="agent" pos="0 0 0.3">
       <joint name="agent_x" type="slide" axis="1 0 0"/>
       <joint name="agent_y" type="slide" axis="0 1 0"/>
@@ -30,35 +30,35 @@
       <geom name="agent_body" type="capsule" fromto="0 0 -0.15 0 0 0.95" size="0.12" group="2" rgba="0.2 0.6 0.9 1"/>
       <camera name="ego" pos="0 0 1.2" xyaxes="0 -1 0 0 0 1" fovy="60"/>
     </body>
-    <body name="ent00" pos="3.18 2.8 0" euler="0 0 1.5708">
-      <geom name="ent00_v0" type="box" pos="0 0.1 0.21" size="0.1233 0.22 0.21" rgba="0.9346 0.98 0.98 1"/>
-      <geom name="ent00_v1" type="box" pos="0 -0.22 0.375" size="0.2055 0.1 0.375" rgba="0.7477 0.784 0.784 1"/>
-      <geom name="ent00_col" type="box" pos="0 0 0.375" size="0.2055 0.32 0.375" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+    <body name="ent00" pos="0.31 1.05 0" euler="0 0 -1.5708">
+      <geom name="ent00_v0" type="box" pos="0 0.1 0.21" size="0.1197 0.21 0.21" rgba="0.9096 0.98 0.98 1"/>
+      <geom name="ent00_v1" type="box" pos="0 -0.21 0.375" size="0.1995 0.1 0.375" rgba="0.7276 0.784 0.784 1"/>
+      <geom name="ent00_col" type="box" pos="0 0 0.375" size="0.1995 0.31 0.375" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
-    <body name="ent01" pos="0.289 2.1 0" euler="0 0 -1.5708">
-      <geom name="ent01_v0" type="box" pos="0 0 0.4" size="0.42 0.289 0.4" rgba="0.871 0.9078 0.8842 1"/>
-      <geom name="ent01_v1" type="box" pos="0 -0.229 0.46" size="0.42 0.06 0.46" rgba="0.6968 0.7263 0.7073 1"/>
-      <geom name="ent01_col" type="box" pos="0 0 0.46" size="0.42 0.289 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+    <body name="ent01" pos="3.4835 0.6 0" euler="0 0 1.5708">
+      <geom name="ent01_v0" type="box" pos="0 0 0.4" size="0.387 0.2665 0.4" rgba="0.7754 0.823 0.8252 1"/>
+      <geom name="ent01_v1" type="box" pos="0 -0.2065 0.46" size="0.387 0.06 0.46" rgba="0.6203 0.6584 0.6602 1"/>
+      <geom name="ent01_col" type="box" pos="0 0 0.46" size="0.387 0.2665 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
-    <body name="ent02" pos="1.8 3.145 0" euler="0 0 3.1416">
-      <geom name="ent02_v0" type="box" pos="0 0 0.075" size="0.7105 0.355 0.075" rgba="0.9009 0.9616 0.9066 1"/>
-      <geom name="ent02_v1" type="box" pos="0 -0.305 0.275" size="0.7105 0.05 0.275" rgba="0.7207 0.7693 0.7253 1"/>
-      <geom name="ent02_col" type="box" pos="0 0 0.275" size="0.7105 0.355 0.275" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+    <body name="ent02" pos="3.3085 2.05 0" euler="0 0 1.5708">
+      <geom name="ent02_v0" type="box" pos="0 0 0.075" size="0.883 0.4415 0.075" rgba="0.98 0.98 0.9493 1"/>
+      <geom name="ent02_v1" type="box" pos="0 -0.3915 0.275" size="0.883 0.05 0.275" rgba="0.784 0.784 0.7594 1"/>
+      <geom name="ent02_col" type="box" pos="0 0 0.275" size="0.883 0.4415 0.275" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
-    <body name="ent03" pos="2 0.3445 0" euler="0 0 0">
-      <geom name="ent03_v0" type="box" pos="0 0 0.44" size="1.341 0.3445 0.44" rgba="0.7873 0.793 0.6824 1"/>
-      <geom name="ent03_v1" type="box" pos="0 0 0.9" size="1.341 0.3445 0.02" rgba="0.6299 0.6344 0.5459 1"/>
-      <geom name="ent03_col" type="box" pos="0 0 0.46" size="1.341 0.3445 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+    <body name="ent03" pos="1.65 0.3545 0" euler="0 0 0">
+      <geom name="ent03_v0" type="box" pos="0 0 0.44" size="1.2345 0.3545 0.44" rgba="0.7251 0.7794 0.6789 1"/>
+      <geom name="ent03_v1" type="box" pos="0 0 0.9" size="1.2345 0.3545 0.02" rgba="0.5801 0.6235 0.5432 1"/>
+      <geom name="ent03_col" type="box" pos="0 0 0.46" size="1.2345 0.3545 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
-    <body name="ent04" pos="3.2 3.3035 0" euler="0 0 3.1416">
-      <geom name="ent04_v0" type="box" pos="0 0 0.26" size="0.1965 0.1965 0.26" rgba="0.2305 0.4205 0.3744 1"/>
-      <geom name="ent04_v1" type="box" pos="0 0 0.535" size="0.1769 0.1769 0.015" rgba="0.1844 0.3364 0.2995 1"/>
-      <geom name="ent04_col" type="box" pos="0 0 0.275" size="0.1965 0.1965 0.275" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+    <body name="ent04" pos="3.1 3.345 0" euler="0 0 3.1416">
+      <geom name="ent04_v0" type="box" pos="0 0 0.26" size="0.155 0.155 0.26" rgba="0.3558 0.299 0.2368 1"/>
+      <geom name="ent04_v1" type="box" pos="0 0 0.535" size="0.1395 0.1395 0.015" rgba="0.2846 0.2392 0.1894 1"/>
+      <geom name="ent04_col" type="box" pos="0 0 0.275" size="0.155 0.155 0.275" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
-    <body name="ent05" pos="3.4425 2.1 0" euler="0 0 1.5708">
-      <geom name="ent05_v0" type="box" pos="0 -0.0375 0.85" size="0.1925 0.02 0.25" rgba="0.6401 0.6825 0.7065 1"/>
-      <geom name="ent05_v1" type="box" pos="0 0 1.05" size="0.1925 0.0575 0.02" rgba="0.5121 0.546 0.5652 1"/>
-      <geom name="ent05_col" type="box" pos="0 0 0.55" size="0.1925 0.0575 0.55" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+    <body name="ent05" pos="1.85 3.433 0" euler="0 0 3.1416">
+      <geom name="ent05_v0" type="box" pos="0 -0.047 0.85" size="0.224 0.02 0.25" rgba="0.6311 0.7184 0.6523 1"/>
+      <geom name="ent05_v1" type="box" pos="0 0 1.05" size="0.224 0.067 0.02" rgba="0.5049 0.5747 0.5218 1"/>
+      <geom name="ent05_col" type="box" pos="0 0 0.55" size="0.224 0.067 0.55" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
     <body name="ent06" pos="0 0 -50" euler="0 0 0">
       <geom name="ent06_v0" type="box" pos="0 0 0.13" size="0.15 0.15 0.13" rgba="0.5 0.5 0.5 1"/>
@@ -80,16 +80,16 @@
       <geom name="ent09_v1" type="box" pos="0 0 0.28" size="0.15 0.15 0.02" rgba="0.4 0.4 0.4 1"/>
       <geom name="ent09_col" type="box" pos="0 0 0.15" size="0.15 0.15 0.15" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
-    <body name="ent10" pos="0.234 0.8 0" euler="0 0 -1.5708">
-      <geom name="ent10_back" type="box" pos="0 -0.219 0.425" size="0.281 0.015 0.425" rgba="0.6181 0.474 0.3762 1"/>
-      <geom name="ent10_left" type="box" pos="-0.266 0 0.425" size="0.015 0.234 0.425" rgba="0.6181 0.474 0.3762 1"/>
-      <geom name="ent10_right" type="box" pos="0.266 0 0.425" size="0.015 0.234 0.425" rgba="0.6181 0.474 0.3762 1"/>
-      <geom name="ent10_top" type="box" pos="0 0 0.835" size="0.251 0.204 0.015" rgba="0.6181 0.474 0.3762 1"/>
-      <geom name="ent10_bottom" type="box" pos="0 0 0.015" size="0.251 0.204 0.015" rgba="0.6181 0.474 0.3762 1"/>
-      <geom name="ent10_col" type="box" pos="0 0 0.425" size="0.281 0.234 0.425" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
-      <body name="ent10_door" pos="-0.281 0.234 0">
+    <body name="ent10" pos="0.6 3.2435 0" euler="0 0 3.1416">
+      <geom name="ent10_back" type="box" pos="0 -0.2415 0.425" size="0.308 0.015 0.425" rgba="0.596 0.5144 0.3305 1"/>
+      <geom name="ent10_left" type="box" pos="-0.293 0 0.425" size="0.015 0.2565 0.425" rgba="0.596 0.5144 0.3305 1"/>
+      <geom name="ent10_right" type="box" pos="0.293 0 0.425" size="0.015 0.2565 0.425" rgba="0.596 0.5144 0.3305 1"/>
+      <geom name="ent10_top" type="box" pos="0 0 0.835" size="0.278 0.2265 0.015" rgba="0.596 0.5144 0.3305 1"/>
+      <geom name="ent10_bottom" type="box" pos="0 0 0.015" size="0.278 0.2265 0.015" rgba="0.596 0.5144 0.3305 1"/>
+      <geom name="ent10_col" type="box" pos="0 0 0.425" size="0.308 0.2565 0.425" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+      <body name="ent10_door" pos="-0.308 0.2565 0">
         <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent10_door" type="box" pos="0.281 0.015 0.425" size="0.281 0.015 0.425" rgba="0.5254 0.4029 0.3198 1"/>
+        <geom name="ent10_door" type="box" pos="0.308 0.015 0.425" size="0.308 0.015 0.425" rgba="0.5066 0.4372 0.281 1"/>
       </body>
     </body>
     <body name="ent11" pos="0 0 -50" euler="0 0 0">
@@ -116,17 +116,17 @@
         <geom name="ent12_door" type="box" pos="0.15 0.015 0.15" size="0.15 0.015 0.15" rgba="0.425 0.425 0.425 1"/>
       </body>
     </body>
-    <body name="ent13" pos="3.2445 1.35 0" euler="0 0 1.5708">
-      <geom name="ent13_back" type="box" pos="0 -0.2405 0.35" size="0.281 0.015 0.35" rgba="0.5724 0.3708 0.2652 1"/>
-      <geom name="ent13_left" type="box" pos="-0.266 0 0.35" size="0.015 0.2555 0.35" rgba="0.5724 0.3708 0.2652 1"/>
-      <geom name="ent13_right" type="box" pos="0.266 0 0.35" size="0.015 0.2555 0.35" rgba="0.5724 0.3708 0.2652 1"/>
-      <geom name="ent13_top" type="box" pos="0 0 0.685" size="0.251 0.2255 0.015" rgba="0.5724 0.3708 0.2652 1"/>
-      <geom name="ent13_bottom" type="box" pos="0 0 0.015" size="0.251 0.2255 0.015" rgba="0.5724 0.3708 0.2652 1"/>
-      <geom name="ent13_col" type="box" pos="0 0 0.35" size="0.281 0.2555 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+    <body name="ent13" pos="2.4 3.276 0" euler="0 0 3.1416">
+      <geom name="ent13_back" type="box" pos="0 -0.209 0.35" size="0.2465 0.015 0.35" rgba="0.5973 0.3714 0.3414 1"/>
+      <geom name="ent13_left" type="box" pos="-0.2315 0 0.35" size="0.015 0.224 0.35" rgba="0.5973 0.3714 0.3414 1"/>
+      <geom name="ent13_right" type="box" pos="0.2315 0 0.35" size="0.015 0.224 0.35" rgba="0.5973 0.3714 0.3414 1"/>
+      <geom name="ent13_top" type="box" pos="0 0 0.685" size="0.2165 0.194 0.015" rgba="0.5973 0.3714 0.3414 1"/>
+      <geom name="ent13_bottom" type="box" pos="0 0 0.015" size="0.2165 0.194 0.015" rgba="0.5973 0.3714 0.3414 1"/>
+      <geom name="ent13_col" type="box" pos="0 0 0.35" size="0.2465 0.224 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent13_door" pos="0 0 0">
         <joint name="ent13_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent13_front" type="box" pos="0 0.2705 0.35" size="0.281 0.015 0.35" rgba="0.4866 0.3151 0.2254 1"/>
-        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.221 0.2255 0.015" rgba="0.4007 0.2595 0.1856 1"/>
+        <geom name="ent13_front" type="box" pos="0 0.239 0.35" size="0.2465 0.015 0.35" rgba="0.5077 0.3157 0.2902 1"/>
+        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.1865 0.194 0.015" rgba="0.4181 0.26 0.239 1"/>
       </body>
     </body>
     <body name="ent14" pos="0 0 -50" euler="0 0 0">
@@ -142,77 +142,77 @@
         <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.09 0.12 0.015" rgba="0.35 0.35 0.35 1"/>
       </body>
     </body>
-    <body name="ent15" mocap="true" pos="0.12 2.1 0.939" euler="0 0 -1.5708">
-      <geom name="ent15_box" type="box" pos="0 0 0" size="0.037 0.093 0.139" rgba="0.7168 0.7235 0.8678 1"/>
-      <geom name="ent15_ell" type="ellipsoid" pos="0 0 -50" size="0.037 0.093 0.139" rgba="0.7168 0.7235 0.8678 1"/>
+    <body name="ent15" mocap="true" pos="3.3203 0.858 0.9395" euler="0 0 1.5708">
+      <geom name="ent15_box" type="box" pos="0 0 0" size="0.037 0.093 0.1395" rgba="0.7221 0.8103 0.7666 1"/>
+      <geom name="ent15_ell" type="ellipsoid" pos="0 0 -50" size="0.037 0.093 0.1395" rgba="0.7221 0.8103 0.7666 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="2.3905 2.91 0.164" euler="0 0 3.1416">
-      <geom name="ent16_box" type="box" pos="0 0 0" size="0.0425 0.0285 0.014" rgba="0.98 0.7436 0.8615 1"/>
-      <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.0425 0.0285 0.014" rgba="0.98 0.7436 0.8615 1"/>
+    <body name="ent16" mocap="true" pos="1.8558 0.3545 0.934" euler="0 0 0">
+      <geom name="ent16_box" type="box" pos="0 0 0" size="0.0425 0.0285 0.014" rgba="0.9387 0.6764 0.8534 1"/>
+      <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.0425 0.0285 0.014" rgba="0.9387 0.6764 0.8534 1"/>
     </body>
-    <body name="ent17" mocap="true" pos="2.3905 3.38 0.161" euler="0 0 3.1416">
-      <geom name="ent17_box" type="box" pos="0 0 0" size="0.1345 0.1345 0.011" rgba="0.5475 0.2393 0.5945 1"/>
-      <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.1345 0.1345 0.011" rgba="0.5475 0.2393 0.5945 1"/>
+    <body name="ent17" mocap="true" pos="0.6213 0.3545 0.9305" euler="0 0 0">
+      <geom name="ent17_box" type="box" pos="0 0 0" size="0.1305 0.1305 0.0105" rgba="0.5631 0.2308 0.5304 1"/>
+      <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.1305 0.1305 0.0105" rgba="0.5631 0.2308 0.5304 1"/>
     </body>
-    <body name="ent18" mocap="true" pos="3.01 2.8733 0.478" euler="0 0 1.5708">
-      <geom name="ent18_box" type="box" pos="0 0 -50" size="0.058 0.058 0.058" rgba="0.98 0.98 0.98 1"/>
-      <geom name="ent18_ell" type="ellipsoid" pos="0 0 0" size="0.058 0.058 0.058" rgba="0.98 0.98 0.98 1"/>
+    <body name="ent18" mocap="true" pos="1.4442 0.3545 0.9735" euler="0 0 0">
+      <geom name="ent18_box" type="box" pos="0 0 -50" size="0.0535 0.0535 0.0535" rgba="0.98 0.959 0.9607 1"/>
+      <geom name="ent18_ell" type="ellipsoid" pos="0 0 0" size="0.0535 0.0535 0.0535" rgba="0.98 0.959 0.9607 1"/>
     </body>
-    <body name="ent19" mocap="true" pos="3.221 0.12 1.0435" euler="0 0 0">
-      <geom name="ent19_box" type="box" pos="0 0 -50" size="0.0395 0.0395 0.1235" rgba="0.1691 0.4777 0.9687 1"/>
-      <geom name="ent19_ell" type="ellipsoid" pos="0 0 0" size="0.0395 0.0395 0.1235" rgba="0.1691 0.4777 0.9687 1"/>
+    <body name="ent19" mocap="true" pos="0.55 1.1098 0.541" euler="0 0 -1.5708">
+      <geom name="ent19_box" type="box" pos="0 0 -50" size="0.039 0.039 0.121" rgba="0.1241 0.5788 0.8706 1"/>
+      <geom name="ent19_ell" type="ellipsoid" pos="0 0 0" size="0.039 0.039 0.121" rgba="0.1241 0.5788 0.8706 1"/>
     </body>
-    <body name="ent20" mocap="true" pos="3.45 1.9575 1.2595" euler="0 0 1.5708">
-      <geom name="ent20_box" type="box" pos="0 0 0" size="0.142 0.0235 0.1895" rgba="0.2672 0.6299 0.831 1"/>
-      <geom name="ent20_ell" type="ellipsoid" pos="0 0 -50" size="0.142 0.0235 0.1895" rgba="0.2672 0.6299 0.831 1"/>
+    <body name="ent20" mocap="true" pos="1.8873 3.433 1.272" euler="0 0 3.1416">
+      <geom name="ent20_box" type="box" pos="0 0 0" size="0.1515 0.0255 0.202" rgba="0.3217 0.6149 0.9004 1"/>
+      <geom name="ent20_ell" type="ellipsoid" pos="0 0 -50" size="0.1515 0.0255 0.202" rgba="0.3217 0.6149 0.9004 1"/>
     </body>
-    <body name="ent21" mocap="true" pos="2 0.569 0.98" euler="0 0 0">
-      <geom name="ent21_box" type="box" pos="0 0 -50" size="0.06 0.06 0.06" rgba="0.9441 0.98 0.8928 1"/>
-      <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.06 0.06 0.06" rgba="0.9441 0.98 0.8928 1"/>
+    <body name="ent21" mocap="true" pos="2.2673 0.3545 0.971" euler="0 0 0">
+      <geom name="ent21_box" type="box" pos="0 0 0" size="0.102 0.061 0.051" rgba="0.5848 0.737 0.9021 1"/>
+      <geom name="ent21_ell" type="ellipsoid" pos="0 0 -50" size="0.102 0.061 0.051" rgba="0.5848 0.737 0.9021 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="3.221 0.569 0.976" euler="0 0 0">
-      <geom name="ent22_box" type="box" pos="0 0 -50" size="0.056 0.056 0.056" rgba="0.98 0.98 0.9044 1"/>
-      <geom name="ent22_ell" type="ellipsoid" pos="0 0 0" size="0.056 0.056 0.056" rgba="0.98 0.98 0.9044 1"/>
+    <body name="ent22" mocap="true" pos="2.6787 0.3545 1.073" euler="0 0 0">
+      <geom name="ent22_box" type="box" pos="0 0 0" size="0.061 0.061 0.153" rgba="0.1515 0.5978 0.3292 1"/>
+      <geom name="ent22_ell" type="ellipsoid" pos="0 0 -50" size="0.061 0.061 0.153" rgba="0.1515 0.5978 0.3292 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="3.45 2.1 1.267" euler="0 0 1.5708">
-      <geom name="ent23_box" type="box" pos="0 0 0" size="0.1475 0.0245 0.197" rgba="0.2589 0.5418 0.8525 1"/>
-      <geom name="ent23_ell" type="ellipsoid" pos="0 0 -50" size="0.1475 0.0245 0.197" rgba="0.2589 0.5418 0.8525 1"/>
+    <body name="ent23" mocap="true" pos="0.27 0.9902 0.4755" euler="0 0 -1.5708">
+      <geom name="ent23_box" type="box" pos="0 0 -50" size="0.0555 0.0555 0.0555" rgba="0.9057 0.9003 0.9196 1"/>
+      <geom name="ent23_ell" type="ellipsoid" pos="0 0 0" size="0.0555 0.0555 0.0555" rgba="0.9057 0.9003 0.9196 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="3.35 2.7267 0.54" euler="0 0 1.5708">
-      <geom name="ent24_box" type="box" pos="0 0 -50" size="0.0385 0.0385 0.12" rgba="0.2241 0.529 0.9048 1"/>
-      <geom name="ent24_ell" type="ellipsoid" pos="0 0 0" size="0.0385 0.0385 0.12" rgba="0.2241 0.529 0.9048 1"/>
+    <body name="ent24" mocap="true" pos="0.27 1.1098 0.473" euler="0 0 -1.5708">
+      <geom name="ent24_box" type="box" pos="0 0 -50" size="0.053 0.053 0.053" rgba="0.9653 0.98 0.9641 1"/>
+      <geom name="ent24_ell" type="ellipsoid" pos="0 0 0" size="0.053 0.053 0.053" rgba="0.9653 0.98 0.9641 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="1.8 3.38 0.358" euler="0 0 3.1416">
-      <geom name="ent25_box" type="box" pos="0 0 -50" size="0.0695 0.0695 0.208" rgba="0.4697 0.2147 0.138 1"/>
-      <geom name="ent25_ell" type="ellipsoid" pos="0 0 0" size="0.0695 0.0695 0.208" rgba="0.4697 0.2147 0.138 1"/>
+    <body name="ent25" mocap="true" pos="0.41 1.1098 0.556" euler="0 0 -1.5708">
+      <geom name="ent25_box" type="box" pos="0 0 -50" size="0.0435 0.0435 0.136" rgba="0.2328 0.529 0.8241 1"/>
+      <geom name="ent25_ell" type="ellipsoid" pos="0 0 0" size="0.0435 0.0435 0.136" rgba="0.2328 0.529 0.8241 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="0.779 0.569 1.01" euler="0 0 0">
-      <geom name="ent26_box" type="box" pos="0 0 -50" size="0.035 0.035 0.09" rgba="0.4373 0.7534 0.4405 1"/>
-      <geom name="ent26_ell" type="ellipsoid" pos="0 0 0" size="0.035 0.035 0.09" rgba="0.4373 0.7534 0.4405 1"/>
+    <body name="ent26" mocap="true" pos="1.0327 0.3545 1.076" euler="0 0 0">
+      <geom name="ent26_box" type="box" pos="0 0 0" size="0.0625 0.0625 0.156" rgba="0.239 0.6587 0.3118 1"/>
+      <geom name="ent26_ell" type="ellipsoid" pos="0 0 -50" size="0.0625 0.0625 0.156" rgba="0.239 0.6587 0.3118 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="3.35 2.8 0.4795" euler="0 0 1.5708">
-      <geom name="ent27_box" type="box" pos="0 0 -50" size="0.0595 0.0595 0.0595" rgba="0.9622 0.98 0.9343 1"/>
-      <geom name="ent27_ell" type="ellipsoid" pos="0 0 0" size="0.0595 0.0595 0.0595" rgba="0.9622 0.98 0.9343 1"/>
+    <body name="ent27" mocap="true" pos="3.0628 2.6387 0.1595" euler="0 0 1.5708">
+      <geom name="ent27_box" type="box" pos="0 0 0" size="0.1205 0.1205 0.0095" rgba="0.6159 0.313 0.6107 1"/>
+      <geom name="ent27_ell" type="ellipsoid" pos="0 0 -50" size="0.1205 0.1205 0.0095" rgba="0.6159 0.313 0.6107 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="0.12 1.8 0.8185" euler="0 0 -1.5708">
-      <geom name="ent28_box" type="box" pos="0 0 0" size="0.046 0.032 0.0185" rgba="0.98 0.9215 0.239 1"/>
-      <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.046 0.032 0.0185" rgba="0.98 0.9215 0.239 1"/>
+    <body name="ent28" mocap="true" pos="3.3203 0.342 0.819" euler="0 0 1.5708">
+      <geom name="ent28_box" type="box" pos="0 0 0" size="0.047 0.033 0.019" rgba="0.9 0.9045 0.1527 1"/>
+      <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.047 0.033 0.019" rgba="0.9 0.9045 0.1527 1"/>
     </body>
-    <body name="ent29" mocap="true" pos="2 0.12 0.9405" euler="0 0 0">
-      <geom name="ent29_box" type="box" pos="0 0 0" size="0.051 0.0355 0.0205" rgba="0.8913 0.8256 0.2741 1"/>
-      <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.051 0.0355 0.0205" rgba="0.8913 0.8256 0.2741 1"/>
+    <body name="ent29" mocap="true" pos="0.55 0.9902 0.4755" euler="0 0 -1.5708">
+      <geom name="ent29_box" type="box" pos="0 0 -50" size="0.0555 0.0555 0.0555" rgba="0.9188 0.9309 0.9175 1"/>
+      <geom name="ent29_ell" type="ellipsoid" pos="0 0 0" size="0.0555 0.0555 0.0555" rgba="0.9188 0.9309 0.9175 1"/>
     </body>
-    <body name="ent30" mocap="true" pos="1.8 2.91 0.221" euler="0 0 3.1416">
-      <geom name="ent30_box" type="box" pos="0 0 -50" size="0.0355 0.0355 0.071" rgba="0.98 0.8591 0.7194 1"/>
-      <geom name="ent30_ell" type="ellipsoid" pos="0 0 0" size="0.0355 0.0355 0.071" rgba="0.98 0.8591 0.7194 1"/>
+    <body name="ent30" mocap="true" pos="3.0628 1.4613 0.161" euler="0 0 1.5708">
+      <geom name="ent30_box" type="box" pos="0 0 0" size="0.1375 0.1375 0.011" rgba="0.5216 0.3629 0.6635 1"/>
+      <geom name="ent30_ell" type="ellipsoid" pos="0 0 -50" size="0.1375 0.1375 0.011" rgba="0.5216 0.3629 0.6635 1"/>
     </body>
-    <body name="ent31" mocap="true" pos="0.779 0.12 0.966" euler="0 0 0">
-      <geom name="ent31_box" type="box" pos="0 0 0" size="0.0915 0.055 0.046" rgba="0.5616 0.7083 0.8886 1"/>
-      <geom name="ent31_ell" type="ellipsoid" pos="0 0 -50" size="0.0915 0.055 0.046" rgba="0.5616 0.7083 0.8886 1"/>
+    <body name="ent31" mocap="true" pos="3.5267 0.6 0.8215" euler="0 0 1.5708">
+      <geom name="ent31_box" type="box" pos="0 0 0" size="0.054 0.0375 0.0215" rgba="0.9492 0.8591 0.2297 1"/>
+      <geom name="ent31_ell" type="ellipsoid" pos="0 0 -50" size="0.054 0.0375 0.0215" rgba="0.9492 0.8591 0.2297 1"/>
     </body>
-    <body name="ent32" mocap="true" pos="3.01 2.7267 0.5095" euler="0 0 1.5708">
-      <geom name="ent32_box" type="box" pos="0 0 -50" size="0.0345 0.0345 0.0895" rgba="0.3243 0.6872 0.4414 1"/>
-      <geom name="ent32_ell" type="ellipsoid" pos="0 0 0" size="0.0345 0.0345 0.0895" rgba="0.3243 0.6872 0.4414 1"/>
+    <body name="ent32" mocap="true" pos="0.41 0.9902 0.547" euler="0 0 -1.5708">
+      <geom name="ent32_box" type="box" pos="0 0 -50" size="0.0405 0.0405 0.127" rgba="0.1452 0.5097 0.9039 1"/>
+      <geom name="ent32_ell" type="ellipsoid" pos="0 0 0" size="0.0405 0.0405 0.127" rgba="0.1452 0.5097 0.9039 1"/>
     </body>
     <body name="ent33" mocap="true" pos="0 0 -50" euler="0 0 0">
       <geom name="ent33_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
@@ -249,7 +249,7 @@
   <custom>
     <text name="lacma.room_type" data="bathroom"/>
     <text name="lacma.seed" data="43"/>
-    <text name="lacma.size" data="3.5 3.5"/>
+    <text name="lacma.size" data="3.75 3.5"/>
     <text name="lacma.ent00" data="Toilet"/>
     <text name="lacma.ent01" data="SinkBasin"/>
     <text name="lacma.ent02" data="BathtubBasin"/>
@@ -258,26 +258,26 @@
     <text name="lacma.ent05" data="HandTowelHolder"/>
     <text name="lacma.ent10" data="Cabinet"/>
     <text name="lacma.ent13" data="Drawer"/>
-    <text name="lacma.ent15" data="Faucet on=ent01 spot=3"/>
-    <text name="lacma.ent16" data="SoapBar on=ent02 spot=1"/>
-    <text name="lacma.ent17" data="Cloth on=ent02 spot=4"/>
-    <text name="lacma.ent18" data="ToiletPaper on=ent00 spot=2"/>
-    <text name="lacma.ent19" data="SprayBottle on=ent03 spot=5"/>
-    <text name="lacma.ent20" data="HandTowel on=ent05 spot=4"/>
-    <text name="lacma.ent21" data="ToiletPaper on=ent03 spot=0"/>
-    <text name="lacma.ent22" data="ToiletPaper on=ent03 spot=2"/>
-    <text name="lacma.ent23" data="HandTowel on=ent05 spot=3"/>
-    <text name="lacma.ent24" data="SprayBottle on=ent00 spot=4"/>
-    <text name="lacma.ent25" data="Plunger on=ent02 spot=3"/>
-    <text name="lacma.ent26" data="SoapBottle on=ent03 spot=1"/>
-    <text name="lacma.ent27" data="ToiletPaper on=ent00 spot=3"/>
-    <text name="lacma.ent28" data="DishSponge on=ent01 spot=5"/>
-    <text name="lacma.ent29" data="DishSponge on=ent03 spot=3"/>
-    <text name="lacma.ent30" data="Candle on=ent02 spot=0"/>
-    <text name="lacma.ent31" data="TissueBox on=ent03 spot=4"/>
-    <text name="lacma.ent32" data="SoapBottle on=ent00 spot=1"/>
+    <text name="lacma.ent15" data="Faucet on=ent01 spot=2"/>
+    <text name="lacma.ent16" data="SoapBar on=ent03 spot=1"/>
+    <text name="lacma.ent17" data="Cloth on=ent03 spot=4"/>
+    <text name="lacma.ent18" data="ToiletPaper on=ent03 spot=0"/>
+    <text name="lacma.ent19" data="SprayBottle on=ent00 spot=0"/>
+    <text name="lacma.ent20" data="HandTowel on=ent05 spot=0"/>
+    <text name="lacma.ent21" data="TissueBox on=ent03 spot=3"/>
+    <text name="lacma.ent22" data="ScrubBrush on=ent03 spot=5"/>
+    <text name="lacma.ent23" data="ToiletPaper on=ent00 spot=5"/>
+    <text name="lacma.ent24" data="ToiletPaper on=ent00 spot=4"/>
+    <text name="lacma.ent25" data="SprayBottle on=ent00 spot=2"/>
+    <text name="lacma.ent26" data="ScrubBrush on=ent03 spot=2"/>
+    <text name="lacma.ent27" data="Cloth on=ent02 spot=2"/>
+    <text name="lacma.ent28" data="DishSponge on=ent01 spot=1"/>
+    <text name="lacma.ent29" data="ToiletPaper on=ent00 spot=1"/>
+    <text name="lacma.ent30" data="Cloth on=ent02 spot=1"/>
+    <text name="lacma.ent31" data="DishSponge on=ent01 spot=3"/>
+    <text name="lacma.ent32" data="SprayBottle on=ent00 spot=3"/>
   </custom>
   <keyframe>
-    <key name="start" qpos="1.75 1.5 1.5708 0 0 0 0 0"/>
+    <key name="start" qpos="2 2.25 1.5708 0 0 0 0 0"/>
   </keyframe>
 </mujoco>

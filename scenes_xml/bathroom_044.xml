@@ -142,67 +142,67 @@
         <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.09 0.12 0.015" rgba="0.35 0.35 0.35 1"/>
       </body>
     </body>
-    <body name="ent15" mocap="true" pos="0.12 0.786 0.9435" euler="0 0 -1.5708">
+    <body name="ent15" mocap="true" pos="0.2297 0.7707 0.9435" euler="0 0 -1.5708">
       <geom name="ent15_box" type="box" pos="0 0 0" size="0.0385 0.0955 0.1435" rgba="0.7703 0.8155 0.755 1"/>
       <geom name="ent15_ell" type="ellipsoid" pos="0 0 -50" size="0.0385 0.0955 0.1435" rgba="0.7703 0.8155 0.755 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="0.12 0.5 0.814" euler="0 0 -1.5708">
+    <body name="ent16" mocap="true" pos="0.4493 0.7707 0.814" euler="0 0 -1.5708">
       <geom name="ent16_box" type="box" pos="0 0 0" size="0.0415 0.0275 0.014" rgba="0.8801 0.7712 0.862 1"/>
       <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.0415 0.0275 0.014" rgba="0.8801 0.7712 0.862 1"/>
     </body>
-    <body name="ent17" mocap="true" pos="1.923 0.12 1.21" euler="0 0 0">
+    <body name="ent17" mocap="true" pos="0.157 2.1747 0.93" euler="0 0 -1.5708">
       <geom name="ent17_box" type="box" pos="0 0 0" size="0.126 0.126 0.01" rgba="0.6267 0.316 0.6741 1"/>
       <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.126 0.126 0.01" rgba="0.6267 0.316 0.6741 1"/>
     </body>
-    <body name="ent18" mocap="true" pos="1.277 0.225 1.2505" euler="0 0 0">
+    <body name="ent18" mocap="true" pos="1.8953 0.2587 1.2505" euler="0 0 0">
       <geom name="ent18_box" type="box" pos="0 0 -50" size="0.0505 0.0505 0.0505" rgba="0.9156 0.98 0.98 1"/>
       <geom name="ent18_ell" type="ellipsoid" pos="0 0 0" size="0.0505 0.0505 0.0505" rgba="0.9156 0.98 0.98 1"/>
     </body>
-    <body name="ent19" mocap="true" pos="1.6 0.225 1.3235" euler="0 0 0">
+    <body name="ent19" mocap="true" pos="1.3047 0.2587 1.3235" euler="0 0 0">
       <geom name="ent19_box" type="box" pos="0 0 -50" size="0.0395 0.0395 0.1235" rgba="0.1255 0.4302 0.943 1"/>
       <geom name="ent19_ell" type="ellipsoid" pos="0 0 0" size="0.0395 0.0395 0.1235" rgba="0.1255 0.4302 0.943 1"/>
     </body>
-    <body name="ent20" mocap="true" pos="2.1925 3.45 1.2635" euler="0 0 3.1416">
+    <body name="ent20" mocap="true" pos="2.3154 3.4375 1.2635" euler="0 0 3.1416">
       <geom name="ent20_box" type="box" pos="0 0 0" size="0.145 0.024 0.1935" rgba="0.3099 0.5217 0.7801 1"/>
       <geom name="ent20_ell" type="ellipsoid" pos="0 0 -50" size="0.145 0.024 0.1935" rgba="0.3099 0.5217 0.7801 1"/>
     </body>
-    <body name="ent21" mocap="true" pos="0.508 2.65 0.929" euler="0 0 -1.5708">
+    <body name="ent21" mocap="true" pos="0.471 3.1253 0.929" euler="0 0 -1.5708">
       <geom name="ent21_box" type="box" pos="0 0 0" size="0.114 0.114 0.009" rgba="0.533 0.3053 0.6698 1"/>
       <geom name="ent21_ell" type="ellipsoid" pos="0 0 -50" size="0.114 0.114 0.009" rgba="0.533 0.3053 0.6698 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="3.236 2.764 0.215" euler="0 0 1.5708">
+    <body name="ent22" mocap="true" pos="3.312 2.5893 0.215" euler="0 0 1.5708">
       <geom name="ent22_box" type="box" pos="0 0 -50" size="0.0325 0.0325 0.065" rgba="0.8933 0.8324 0.7098 1"/>
       <geom name="ent22_ell" type="ellipsoid" pos="0 0 0" size="0.0325 0.0325 0.065" rgba="0.8933 0.8324 0.7098 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="1.6 0.12 1.289" euler="0 0 0">
+    <body name="ent23" mocap="true" pos="1.3047 0.0863 1.289" euler="0 0 0">
       <geom name="ent23_box" type="box" pos="0 0 -50" size="0.0345 0.0345 0.089" rgba="0.3438 0.7432 0.4316 1"/>
       <geom name="ent23_ell" type="ellipsoid" pos="0 0 0" size="0.0345 0.0345 0.089" rgba="0.3438 0.7432 0.4316 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="0.12 2.65 0.9405" euler="0 0 -1.5708">
+    <body name="ent24" mocap="true" pos="0.157 2.65 0.9405" euler="0 0 -1.5708">
       <geom name="ent24_box" type="box" pos="0 0 0" size="0.051 0.036 0.0205" rgba="0.9593 0.9201 0.1487 1"/>
       <geom name="ent24_ell" type="ellipsoid" pos="0 0 -50" size="0.051 0.036 0.0205" rgba="0.9593 0.9201 0.1487 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="0.439 0.5 0.8145" euler="0 0 -1.5708">
+    <body name="ent25" mocap="true" pos="2.5259 0.298 0.4345" euler="0 0 0">
       <geom name="ent25_box" type="box" pos="0 0 0" size="0.0435 0.029 0.0145" rgba="0.98 0.7598 0.872 1"/>
       <geom name="ent25_ell" type="ellipsoid" pos="0 0 -50" size="0.0435 0.029 0.0145" rgba="0.98 0.7598 0.872 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="0.439 0.786 0.82" euler="0 0 -1.5708">
+    <body name="ent26" mocap="true" pos="0.4493 0.5 0.82" euler="0 0 -1.5708">
       <geom name="ent26_box" type="box" pos="0 0 0" size="0.0495 0.035 0.02" rgba="0.98 0.862 0.2383 1"/>
       <geom name="ent26_ell" type="ellipsoid" pos="0 0 -50" size="0.0495 0.035 0.02" rgba="0.98 0.862 0.2383 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="0.12 0.214 0.816" euler="0 0 -1.5708">
+    <body name="ent27" mocap="true" pos="0.4493 0.2293 0.816" euler="0 0 -1.5708">
       <geom name="ent27_box" type="box" pos="0 0 0" size="0.0485 0.0325 0.016" rgba="0.9391 0.6524 0.764 1"/>
       <geom name="ent27_ell" type="ellipsoid" pos="0 0 -50" size="0.0485 0.0325 0.016" rgba="0.9391 0.6524 0.764 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="3.236 1.236 0.217" euler="0 0 1.5708">
+    <body name="ent28" mocap="true" pos="3.312 2 0.217" euler="0 0 1.5708">
       <geom name="ent28_box" type="box" pos="0 0 -50" size="0.0335 0.0335 0.067" rgba="0.9074 0.8613 0.7476 1"/>
       <geom name="ent28_ell" type="ellipsoid" pos="0 0 0" size="0.0335 0.0335 0.067" rgba="0.9074 0.8613 0.7476 1"/>
     </body>
-    <body name="ent29" mocap="true" pos="0.508 2.057 1.049" euler="0 0 -1.5708">
+    <body name="ent29" mocap="true" pos="0.471 2.1747 1.049" euler="0 0 -1.5708">
       <geom name="ent29_box" type="box" pos="0 0 -50" size="0.0415 0.0415 0.129" rgba="0.185 0.4453 0.8816 1"/>
       <geom name="ent29_ell" type="ellipsoid" pos="0 0 0" size="0.0415 0.0415 0.129" rgba="0.185 0.4453 0.8816 1"/>
     </body>
-    <body name="ent30" mocap="true" pos="2.4182 0.22 0.434" euler="0 0 0">
+    <body name="ent30" mocap="true" pos="2.5259 0.494 0.434" euler="0 0 0">
       <geom name="ent30_box" type="box" pos="0 0 0" size="0.0415 0.0275 0.014" rgba="0.98 0.747 0.745 1"/>
       <geom name="ent30_ell" type="ellipsoid" pos="0 0 -50" size="0.0415 0.0275 0.014" rgba="0.98 0.747 0.745 1"/>
     </body>
@@ -260,21 +260,21 @@
     <text name="lacma.ent10" data="Cabinet"/>
     <text name="lacma.ent13" data="Drawer"/>
     <text name="lacma.ent15" data="Faucet on=ent01 spot=4"/>
-    <text name="lacma.ent16" data="SoapBar on=ent01 spot=3"/>
-    <text name="lacma.ent17" data="Cloth on=ent06 spot=5"/>
-    <text name="lacma.ent18" data="ToiletPaper on=ent06 spot=1"/>
-    <text name="lacma.ent19" data="SprayBottle on=ent06 spot=0"/>
-    <text name="lacma.ent20" data="HandTowel on=ent05 spot=5"/>
-    <text name="lacma.ent21" data="Cloth on=ent03 spot=0"/>
+    <text name="lacma.ent16" data="SoapBar on=ent01 spot=1"/>
+    <text name="lacma.ent17" data="Cloth on=ent03 spot=5"/>
+    <text name="lacma.ent18" data="ToiletPaper on=ent06 spot=2"/>
+    <text name="lacma.ent19" data="SprayBottle on=ent06 spot=1"/>
+    <text name="lacma.ent20" data="HandTowel on=ent05 spot=1"/>
+    <text name="lacma.ent21" data="Cloth on=ent03 spot=1"/>
     <text name="lacma.ent22" data="Candle on=ent02 spot=2"/>
-    <text name="lacma.ent23" data="SoapBottle on=ent06 spot=3"/>
+    <text name="lacma.ent23" data="SoapBottle on=ent06 spot=4"/>
     <text name="lacma.ent24" data="DishSponge on=ent03 spot=3"/>
-    <text name="lacma.ent25" data="SoapBar on=ent01 spot=0"/>
-    <text name="lacma.ent26" data="DishSponge on=ent01 spot=1"/>
-    <text name="lacma.ent27" data="SoapBar on=ent01 spot=5"/>
-    <text name="lacma.ent28" data="Candle on=ent02 spot=1"/>
+    <text name="lacma.ent25" data="SoapBar on=ent00 spot=5"/>
+    <text name="lacma.ent26" data="DishSponge on=ent01 spot=0"/>
+    <text name="lacma.ent27" data="SoapBar on=ent01 spot=2"/>
+    <text name="lacma.ent28" data="Candle on=ent02 spot=0"/>
     <text name="lacma.ent29" data="SprayBottle on=ent03 spot=2"/>
-    <text name="lacma.ent30" data="SoapBar on=ent00 spot=4"/>
+    <text name="lacma.ent30" data="SoapBar on=ent00 spot=3"/>
   </custom>
   <keyframe>
     <key name="start" qpos="2.75 1.75 1.5708 0 0 0 0 0"/>

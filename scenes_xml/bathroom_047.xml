@@ -60,9 +60,9 @@
       <geom name="ent05_v1" type="box" pos="0 0 1.05" size="0.177 0.053 0.02" rgba="0.53 0.5249 0.6213 1"/>
       <geom name="ent05_col" type="box" pos="0 0 0.55" size="0.177 0.053 0.55" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
-    <body name="ent06" pos="1.2 3.587 0" euler="0 0 3.1416">
-      <geom name="ent06_v0" type="box" pos="0 0 0.58" size="0.4195 0.163 0.58" rgba="0.6427 0.4762 0.3564 1"/>
-      <geom name="ent06_v1" type="box" pos="0 0 1.18" size="0.4195 0.163 0.02" rgba="0.5142 0.381 0.2852 1"/>
+    <body name="ent06" pos="0.6 0.163 0" euler="0 0 0">
+      <geom name="ent06_v0" type="box" pos="0 0 0.58" size="0.4195 0.163 0.58" rgba="0.5864 0.5875 0.3579 1"/>
+      <geom name="ent06_v1" type="box" pos="0 0 1.18" size="0.4195 0.163 0.02" rgba="0.4692 0.47 0.2863 1"/>
       <geom name="ent06_col" type="box" pos="0 0 0.6" size="0.4195 0.163 0.6" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
     <body name="ent07" pos="0 0 -50" euler="0 0 0">
@@ -142,89 +142,89 @@
         <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.09 0.12 0.015" rgba="0.35 0.35 0.35 1"/>
       </body>
     </body>
-    <body name="ent15" mocap="true" pos="3.63 0.5975 0.954" euler="0 0 1.5708">
+    <body name="ent15" mocap="true" pos="3.4973 0.635 0.954" euler="0 0 1.5708">
       <geom name="ent15_box" type="box" pos="0 0 0" size="0.041 0.1025 0.154" rgba="0.788 0.8246 0.7494 1"/>
       <geom name="ent15_ell" type="ellipsoid" pos="0 0 -50" size="0.041 0.1025 0.154" rgba="0.788 0.8246 0.7494 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="3.63 2.9275 0.165" euler="0 0 1.5708">
+    <body name="ent16" mocap="true" pos="2.65 3.348 0.935" euler="0 0 3.1416">
       <geom name="ent16_box" type="box" pos="0 0 0" size="0.045 0.03 0.015" rgba="0.9237 0.6402 0.785 1"/>
       <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.045 0.03 0.015" rgba="0.9237 0.6402 0.785 1"/>
     </body>
-    <body name="ent17" mocap="true" pos="1.2 3.63 1.21" euler="0 0 3.1416">
+    <body name="ent17" mocap="true" pos="3.108 3.616 0.93" euler="0 0 3.1416">
       <geom name="ent17_box" type="box" pos="0 0 0" size="0.1255 0.1255 0.01" rgba="0.517 0.3164 0.6634 1"/>
       <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.1255 0.1255 0.01" rgba="0.517 0.3164 0.6634 1"/>
     </body>
-    <body name="ent18" mocap="true" pos="2.083 3.334 0.975" euler="0 0 3.1416">
+    <body name="ent18" mocap="true" pos="2.192 3.348 0.975" euler="0 0 3.1416">
       <geom name="ent18_box" type="box" pos="0 0 -50" size="0.055 0.055 0.055" rgba="0.98 0.9299 0.98 1"/>
       <geom name="ent18_ell" type="ellipsoid" pos="0 0 0" size="0.055 0.055 0.055" rgba="0.98 0.9299 0.98 1"/>
     </body>
-    <body name="ent19" mocap="true" pos="0.15 2.35 0.557" euler="0 0 -1.5708">
+    <body name="ent19" mocap="true" pos="0.4075 2.2906 0.557" euler="0 0 -1.5708">
       <geom name="ent19_box" type="box" pos="0 0 -50" size="0.044 0.044 0.137" rgba="0.1405 0.517 0.9717 1"/>
       <geom name="ent19_ell" type="ellipsoid" pos="0 0 0" size="0.044 0.044 0.137" rgba="0.1405 0.517 0.9717 1"/>
     </body>
-    <body name="ent20" mocap="true" pos="2.777 0.05 1.253" euler="0 0 0">
+    <body name="ent20" mocap="true" pos="2.6795 0.053 1.253" euler="0 0 0">
       <geom name="ent20_box" type="box" pos="0 0 0" size="0.1375 0.023 0.183" rgba="0.2907 0.5437 0.8548 1"/>
       <geom name="ent20_ell" type="ellipsoid" pos="0 0 -50" size="0.1375 0.023 0.183" rgba="0.2907 0.5437 0.8548 1"/>
     </body>
-    <body name="ent21" mocap="true" pos="0.15 2.2812 0.55" euler="0 0 -1.5708">
-      <geom name="ent21_box" type="box" pos="0 0 -50" size="0.0415 0.0415 0.13" rgba="0.2153 0.437 0.8409 1"/>
-      <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.0415 0.0415 0.13" rgba="0.2153 0.437 0.8409 1"/>
+    <body name="ent21" mocap="true" pos="3.2317 1.265 0.821" euler="0 0 1.5708">
+      <geom name="ent21_box" type="box" pos="0 0 0" size="0.052 0.0365 0.021" rgba="0.9653 0.787 0.1409 1"/>
+      <geom name="ent21_ell" type="ellipsoid" pos="0 0 -50" size="0.052 0.0365 0.021" rgba="0.9653 0.787 0.1409 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="3.123 2.3 0.3745" euler="0 0 1.5708">
-      <geom name="ent22_box" type="box" pos="0 0 -50" size="0.075 0.075 0.2245" rgba="0.5711 0.2715 0.1616 1"/>
-      <geom name="ent22_ell" type="ellipsoid" pos="0 0 0" size="0.075 0.075 0.2245" rgba="0.5711 0.2715 0.1616 1"/>
+    <body name="ent22" mocap="true" pos="3.4973 1.265 0.82" euler="0 0 1.5708">
+      <geom name="ent22_box" type="box" pos="0 0 0" size="0.05 0.035 0.02" rgba="0.98 0.9215 0.2616 1"/>
+      <geom name="ent22_ell" type="ellipsoid" pos="0 0 -50" size="0.05 0.035 0.02" rgba="0.98 0.9215 0.2616 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="2.083 3.63 0.969" euler="0 0 3.1416">
+    <body name="ent23" mocap="true" pos="0.3203 0.2445 1.249" euler="0 0 0">
       <geom name="ent23_box" type="box" pos="0 0 0" size="0.098 0.059 0.049" rgba="0.6783 0.7019 0.9232 1"/>
       <geom name="ent23_ell" type="ellipsoid" pos="0 0 -50" size="0.098 0.059 0.049" rgba="0.6783 0.7019 0.9232 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="3.219 0.5975 0.821" euler="0 0 1.5708">
-      <geom name="ent24_box" type="box" pos="0 0 0" size="0.0525 0.0365 0.021" rgba="0.98 0.8859 0.2778 1"/>
-      <geom name="ent24_ell" type="ellipsoid" pos="0 0 -50" size="0.0525 0.0365 0.021" rgba="0.98 0.8859 0.2778 1"/>
+    <body name="ent24" mocap="true" pos="0.4075 2.4094 0.5515" euler="0 0 -1.5708">
+      <geom name="ent24_box" type="box" pos="0 0 -50" size="0.042 0.042 0.1315" rgba="0.2359 0.5778 0.8774 1"/>
+      <geom name="ent24_ell" type="ellipsoid" pos="0 0 0" size="0.042 0.042 0.1315" rgba="0.2359 0.5778 0.8774 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="3.219 0.95 0.8195" euler="0 0 1.5708">
-      <geom name="ent25_box" type="box" pos="0 0 0" size="0.0485 0.034 0.0195" rgba="0.8713 0.9148 0.1461 1"/>
-      <geom name="ent25_ell" type="ellipsoid" pos="0 0 -50" size="0.0485 0.034 0.0195" rgba="0.8713 0.9148 0.1461 1"/>
+    <body name="ent25" mocap="true" pos="3.4883 2.7983 0.215" euler="0 0 1.5708">
+      <geom name="ent25_box" type="box" pos="0 0 -50" size="0.0325 0.0325 0.065" rgba="0.98 0.8461 0.7338 1"/>
+      <geom name="ent25_ell" type="ellipsoid" pos="0 0 0" size="0.0325 0.0325 0.065" rgba="0.98 0.8461 0.7338 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="3.217 3.334 0.969" euler="0 0 3.1416">
-      <geom name="ent26_box" type="box" pos="0 0 0" size="0.098 0.059 0.049" rgba="0.5961 0.72 0.8785 1"/>
-      <geom name="ent26_ell" type="ellipsoid" pos="0 0 -50" size="0.098 0.059 0.049" rgba="0.5961 0.72 0.8785 1"/>
+    <body name="ent26" mocap="true" pos="0.5458 2.4094 0.5095" euler="0 0 -1.5708">
+      <geom name="ent26_box" type="box" pos="0 0 -50" size="0.035 0.035 0.0895" rgba="0.37 0.7285 0.4183 1"/>
+      <geom name="ent26_ell" type="ellipsoid" pos="0 0 0" size="0.035 0.035 0.0895" rgba="0.37 0.7285 0.4183 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="2.523 0.05 1.2745" euler="0 0 0">
-      <geom name="ent27_box" type="box" pos="0 0 0" size="0.1535 0.0255 0.2045" rgba="0.3227 0.6108 0.9203 1"/>
-      <geom name="ent27_ell" type="ellipsoid" pos="0 0 -50" size="0.1535 0.0255 0.2045" rgba="0.3227 0.6108 0.9203 1"/>
+    <body name="ent27" mocap="true" pos="0.8797 0.0815 1.253" euler="0 0 0">
+      <geom name="ent27_box" type="box" pos="0 0 -50" size="0.053 0.053 0.053" rgba="0.98 0.98 0.9053 1"/>
+      <geom name="ent27_ell" type="ellipsoid" pos="0 0 0" size="0.053 0.053 0.053" rgba="0.98 0.98 0.9053 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="2.65 3.334 1.035" euler="0 0 3.1416">
-      <geom name="ent28_box" type="box" pos="0 0 -50" size="0.037 0.037 0.115" rgba="0.1643 0.4501 0.8407 1"/>
-      <geom name="ent28_ell" type="ellipsoid" pos="0 0 0" size="0.037 0.037 0.115" rgba="0.1643 0.4501 0.8407 1"/>
+    <body name="ent28" mocap="true" pos="3.108 3.348 0.939" euler="0 0 3.1416">
+      <geom name="ent28_box" type="box" pos="0 0 0" size="0.048 0.0335 0.019" rgba="0.9001 0.7907 0.2118 1"/>
+      <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.048 0.0335 0.019" rgba="0.9001 0.7907 0.2118 1"/>
     </body>
-    <body name="ent29" mocap="true" pos="3.123 2.9275 0.221" euler="0 0 1.5708">
-      <geom name="ent29_box" type="box" pos="0 0 -50" size="0.0355 0.0355 0.071" rgba="0.9089 0.9106 0.7063 1"/>
-      <geom name="ent29_ell" type="ellipsoid" pos="0 0 0" size="0.0355 0.0355 0.071" rgba="0.9089 0.9106 0.7063 1"/>
+    <body name="ent29" mocap="true" pos="3.1647 2.3 0.1595" euler="0 0 1.5708">
+      <geom name="ent29_box" type="box" pos="0 0 0" size="0.118 0.118 0.0095" rgba="0.5606 0.2563 0.6721 1"/>
+      <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.118 0.118 0.0095" rgba="0.5606 0.2563 0.6721 1"/>
     </body>
-    <body name="ent30" mocap="true" pos="0.465 2.2812 0.518" euler="0 0 -1.5708">
-      <geom name="ent30_box" type="box" pos="0 0 -50" size="0.038 0.038 0.098" rgba="0.4503 0.6764 0.4476 1"/>
-      <geom name="ent30_ell" type="ellipsoid" pos="0 0 0" size="0.038 0.038 0.098" rgba="0.4503 0.6764 0.4476 1"/>
+    <body name="ent30" mocap="true" pos="0.2692 2.2906 0.553" euler="0 0 -1.5708">
+      <geom name="ent30_box" type="box" pos="0 0 -50" size="0.0425 0.0425 0.133" rgba="0.1764 0.5476 0.951 1"/>
+      <geom name="ent30_ell" type="ellipsoid" pos="0 0 0" size="0.0425 0.0425 0.133" rgba="0.1764 0.5476 0.951 1"/>
     </body>
-    <body name="ent31" mocap="true" pos="0.9005 3.63 1.2585" euler="0 0 3.1416">
-      <geom name="ent31_box" type="box" pos="0 0 -50" size="0.0585 0.0585 0.0585" rgba="0.98 0.98 0.9355 1"/>
-      <geom name="ent31_ell" type="ellipsoid" pos="0 0 0" size="0.0585 0.0585 0.0585" rgba="0.98 0.98 0.9355 1"/>
+    <body name="ent31" mocap="true" pos="3.4883 1.8017 0.215" euler="0 0 1.5708">
+      <geom name="ent31_box" type="box" pos="0 0 -50" size="0.0325 0.0325 0.065" rgba="0.98 0.8655 0.6961 1"/>
+      <geom name="ent31_ell" type="ellipsoid" pos="0 0 0" size="0.0325 0.0325 0.065" rgba="0.98 0.8655 0.6961 1"/>
     </body>
-    <body name="ent32" mocap="true" pos="3.219 1.3025 0.8185" euler="0 0 1.5708">
-      <geom name="ent32_box" type="box" pos="0 0 0" size="0.0465 0.0325 0.0185" rgba="0.98 0.8176 0.2401 1"/>
-      <geom name="ent32_ell" type="ellipsoid" pos="0 0 -50" size="0.0465 0.0325 0.0185" rgba="0.98 0.8176 0.2401 1"/>
+    <body name="ent32" mocap="true" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent32_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent32_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
     </body>
-    <body name="ent33" mocap="true" pos="1.4995 3.63 1.2105" euler="0 0 3.1416">
-      <geom name="ent33_box" type="box" pos="0 0 0" size="0.134 0.134 0.0105" rgba="0.6254 0.3761 0.5492 1"/>
-      <geom name="ent33_ell" type="ellipsoid" pos="0 0 -50" size="0.134 0.134 0.0105" rgba="0.6254 0.3761 0.5492 1"/>
+    <body name="ent33" mocap="true" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent33_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent33_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
     </body>
-    <body name="ent34" mocap="true" pos="1.4995 3.544 1.335" euler="0 0 3.1416">
-      <geom name="ent34_box" type="box" pos="0 0 -50" size="0.0435 0.0435 0.135" rgba="0.2725 0.5031 0.9702 1"/>
-      <geom name="ent34_ell" type="ellipsoid" pos="0 0 0" size="0.0435 0.0435 0.135" rgba="0.2725 0.5031 0.9702 1"/>
+    <body name="ent34" mocap="true" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent34_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent34_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
     </body>
-    <body name="ent35" mocap="true" pos="3.63 1.6725 0.222" euler="0 0 1.5708">
-      <geom name="ent35_box" type="box" pos="0 0 -50" size="0.036 0.036 0.072" rgba="0.98 0.8409 0.6761 1"/>
-      <geom name="ent35_ell" type="ellipsoid" pos="0 0 0" size="0.036 0.036 0.072" rgba="0.98 0.8409 0.6761 1"/>
+    <body name="ent35" mocap="true" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent35_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent35_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
     </body>
     <body name="ent36" mocap="true" pos="0 0 -50" euler="0 0 0">
       <geom name="ent36_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
@@ -260,28 +260,24 @@
     <text name="lacma.ent10" data="Cabinet"/>
     <text name="lacma.ent13" data="Drawer"/>
     <text name="lacma.ent15" data="Faucet on=ent01 spot=4"/>
-    <text name="lacma.ent16" data="SoapBar on=ent02 spot=5"/>
-    <text name="lacma.ent17" data="Cloth on=ent06 spot=3"/>
+    <text name="lacma.ent16" data="SoapBar on=ent03 spot=0"/>
+    <text name="lacma.ent17" data="Cloth on=ent03 spot=4"/>
     <text name="lacma.ent18" data="ToiletPaper on=ent03 spot=2"/>
     <text name="lacma.ent19" data="SprayBottle on=ent00 spot=3"/>
-    <text name="lacma.ent20" data="HandTowel on=ent05 spot=5"/>
-    <text name="lacma.ent21" data="SprayBottle on=ent00 spot=5"/>
-    <text name="lacma.ent22" data="Plunger on=ent02 spot=0"/>
-    <text name="lacma.ent23" data="TissueBox on=ent03 spot=5"/>
-    <text name="lacma.ent24" data="DishSponge on=ent01 spot=1"/>
-    <text name="lacma.ent25" data="DishSponge on=ent01 spot=0"/>
-    <text name="lacma.ent26" data="TissueBox on=ent03 spot=1"/>
-    <text name="lacma.ent27" data="HandTowel on=ent05 spot=4"/>
-    <text name="lacma.ent28" data="SprayBottle on=ent03 spot=0"/>
-    <text name="lacma.ent29" data="Candle on=ent02 spot=2"/>
-    <text name="lacma.ent30" data="SoapBottle on=ent00 spot=2"/>
-    <text name="lacma.ent31" data="ToiletPaper on=ent06 spot=5"/>
-    <text name="lacma.ent32" data="DishSponge on=ent01 spot=2"/>
-    <text name="lacma.ent33" data="Cloth on=ent06 spot=4"/>
-    <text name="lacma.ent34" data="SprayBottle on=ent06 spot=1"/>
-    <text name="lacma.ent35" data="Candle on=ent02 spot=4"/>
+    <text name="lacma.ent20" data="HandTowel on=ent05 spot=1"/>
+    <text name="lacma.ent21" data="DishSponge on=ent01 spot=2"/>
+    <text name="lacma.ent22" data="DishSponge on=ent01 spot=5"/>
+    <text name="lacma.ent23" data="TissueBox on=ent06 spot=1"/>
+    <text name="lacma.ent24" data="SprayBottle on=ent00 spot=2"/>
+    <text name="lacma.ent25" data="Candle on=ent02 spot=5"/>
+    <text name="lacma.ent26" data="SoapBottle on=ent00 spot=0"/>
+    <text name="lacma.ent27" data="ToiletPaper on=ent06 spot=5"/>
+    <text name="lacma.ent28" data="DishSponge on=ent03 spot=1"/>
+    <text name="lacma.ent29" data="Cloth on=ent02 spot=0"/>
+    <text name="lacma.ent30" data="SprayBottle on=ent00 spot=5"/>
+    <text name="lacma.ent31" data="Candle on=ent02 spot=4"/>
   </custom>
   <keyframe>
-    <key name="start" qpos="2.5 2 4.7124 0 0 0 0 0"/>
+    <key name="start" qpos="2.25 2.75 0 0 0 0 0 0"/>
   </keyframe>
 </mujoco>

@@ -15,13 +15,13 @@
     <geom contype="0" conaffinity="0" condim="1" material="lacma_default"/>
   </default>
   <worldbody>
-    <light name="sun" directional="true" pos="1.5 1.625 5" dir="-0.3 -0.2 -1" diffuse="0.5 0.5 0.5" castshadow="false"/>
-    <geom name="floor" type="plane" pos="1.5 1.625 0" size="0 0 0.05" rgba="0.819 0.7622 0.7656 1"/>
-    <geom name="wall_s" type="box" pos="1.5 -0.05 1.3" size="1.6 0.05 1.3" contype="0" conaffinity="1" rgba="0.8062 0.8214 0.8506 1"/>
-    <geom name="wall_n" type="box" pos="1.5 3.3 1.3" size="1.6 0.05 1.3" contype="0" conaffinity="1" rgba="0.8062 0.8214 0.8506 1"/>
-    <geom name="wall_w" type="box" pos="-0.05 1.625 1.3" size="0.05 1.625 1.3" contype="0" conaffinity="1" rgba="0.8062 0.8214 0.8506 1"/>
-    <geom name="wall_e" type="box" pos="3.05 1.625 1.3" size="0.05 1.625 1.3" contype="0" conaffinity="1" rgba="0.8062 0.8214 0.8506 1"/>
-    <geom name="ceiling" type="box" pos="1.5 1.625 2.65" size="1.6 1.725 0.05" group="1" rgba="0.8465 0.8624 0.8931 1"/>
+    <light name="sun" directional="true" pos="1.5 1.875 5" dir="-0.3 -0.2 -1" diffuse="0.5 0.5 0.5" castshadow="false"/>
+    <geom name="floor" type="plane" pos="1.5 1.875 0" size="0 0 0.05" rgba="0.8584 0.7726 0.7668 1"/>
+    <geom name="wall_s" type="box" pos="1.5 -0.05 1.3" size="1.6 0.05 1.3" contype="0" conaffinity="1" rgba="0.8366 0.8533 0.7661 1"/>
+    <geom name="wall_n" type="box" pos="1.5 3.8 1.3" size="1.6 0.05 1.3" contype="0" conaffinity="1" rgba="0.8366 0.8533 0.7661 1"/>
+    <geom name="wall_w" type="box" pos="-0.05 1.875 1.3" size="0.05 1.875 1.3" contype="0" conaffinity="1" rgba="0.8366 0.8533 0.7661 1"/>
+    <geom name="wall_e" type="box" pos="3.05 1.875 1.3" size="0.05 1.875 1.3" contype="0" conaffinity="1" rgba="0.8366 0.8533 0.7661 1"/>
+    <geom name="ceiling" type="box" pos="1.5 1.875 2.65" size="1.6 1.975 0.05" group="1" rgba="0.8784 0.8959 0.8044 1"/>
     <body name="agent" pos="0 0 0.3">
       <joint name="agent_x" type="slide" axis="1 0 0"/>
       <joint name="agent_y" type="slide" axis="0 1 0"/>
@@ -30,35 +30,35 @@
       <geom name="agent_body" type="capsule" fromto="0 0 -0.15 0 0 0.95" size="0.12" group="2" rgba="0.2 0.6 0.9 1"/>
       <camera name="ego" pos="0 0 1.2" xyaxes="0 -1 0 0 0 1" fovy="60"/>
     </body>
-    <body name="ent00" pos="2.687 1.6 0" euler="0 0 1.5708">
-      <geom name="ent00_v0" type="box" pos="0 0.1 0.21" size="0.1206 0.213 0.21" rgba="0.98 0.8872 0.9078 1"/>
-      <geom name="ent00_v1" type="box" pos="0 -0.213 0.375" size="0.201 0.1 0.375" rgba="0.784 0.7097 0.7262 1"/>
-      <geom name="ent00_col" type="box" pos="0 0 0.375" size="0.201 0.313 0.375" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+    <body name="ent00" pos="2.6045 1.05 0" euler="0 0 1.5708">
+      <geom name="ent00_v0" type="box" pos="0 0.1 0.21" size="0.1527 0.2955 0.21" rgba="0.98 0.8933 0.98 1"/>
+      <geom name="ent00_v1" type="box" pos="0 -0.2955 0.375" size="0.2545 0.1 0.375" rgba="0.784 0.7146 0.784 1"/>
+      <geom name="ent00_col" type="box" pos="0 0 0.375" size="0.2545 0.3955 0.375" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
-    <body name="ent01" pos="1.15 0.2855 0" euler="0 0 0">
-      <geom name="ent01_v0" type="box" pos="0 0 0.4" size="0.414 0.2855 0.4" rgba="0.783 0.9313 0.8235 1"/>
-      <geom name="ent01_v1" type="box" pos="0 -0.2255 0.46" size="0.414 0.06 0.46" rgba="0.6264 0.7451 0.6588 1"/>
-      <geom name="ent01_col" type="box" pos="0 0 0.46" size="0.414 0.2855 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+    <body name="ent01" pos="2.656 2.85 0" euler="0 0 1.5708">
+      <geom name="ent01_v0" type="box" pos="0 0 0.4" size="0.4995 0.344 0.4" rgba="0.8705 0.878 0.9019 1"/>
+      <geom name="ent01_v1" type="box" pos="0 -0.284 0.46" size="0.4995 0.06 0.46" rgba="0.6964 0.7024 0.7215 1"/>
+      <geom name="ent01_col" type="box" pos="0 0 0.46" size="0.4995 0.344 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
-    <body name="ent02" pos="0.8 2.882 0" euler="0 0 3.1416">
-      <geom name="ent02_v0" type="box" pos="0 0 0.075" size="0.736 0.368 0.075" rgba="0.8606 0.9685 0.9199 1"/>
-      <geom name="ent02_v1" type="box" pos="0 -0.318 0.275" size="0.736 0.05 0.275" rgba="0.6885 0.7748 0.7359 1"/>
-      <geom name="ent02_col" type="box" pos="0 0 0.275" size="0.736 0.368 0.275" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+    <body name="ent02" pos="1.1 3.334 0" euler="0 0 3.1416">
+      <geom name="ent02_v0" type="box" pos="0 0 0.075" size="0.832 0.416 0.075" rgba="0.8917 0.98 0.9026 1"/>
+      <geom name="ent02_v1" type="box" pos="0 -0.366 0.275" size="0.832 0.05 0.275" rgba="0.7133 0.784 0.7221 1"/>
+      <geom name="ent02_col" type="box" pos="0 0 0.275" size="0.832 0.416 0.275" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
-    <body name="ent03" pos="0.3215 1.2 0" euler="0 0 -1.5708">
-      <geom name="ent03_v0" type="box" pos="0 0 0.44" size="1.117 0.3215 0.44" rgba="0.8155 0.7833 0.6485 1"/>
-      <geom name="ent03_v1" type="box" pos="0 0 0.9" size="1.117 0.3215 0.02" rgba="0.6524 0.6267 0.5188 1"/>
-      <geom name="ent03_col" type="box" pos="0 0 0.46" size="1.117 0.3215 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+    <body name="ent03" pos="0.2885 1.15 0" euler="0 0 -1.5708">
+      <geom name="ent03_v0" type="box" pos="0 0 0.44" size="0.6805 0.2885 0.44" rgba="0.7603 0.7124 0.7414 1"/>
+      <geom name="ent03_v1" type="box" pos="0 0 0.9" size="0.6805 0.2885 0.02" rgba="0.6082 0.5699 0.5931 1"/>
+      <geom name="ent03_col" type="box" pos="0 0 0.46" size="0.6805 0.2885 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
-    <body name="ent04" pos="1.8 3.0855 0" euler="0 0 3.1416">
-      <geom name="ent04_v0" type="box" pos="0 0 0.26" size="0.1645 0.1645 0.26" rgba="0.2834 0.38 0.3251 1"/>
-      <geom name="ent04_v1" type="box" pos="0 0 0.535" size="0.1481 0.1481 0.015" rgba="0.2267 0.304 0.2601 1"/>
-      <geom name="ent04_col" type="box" pos="0 0 0.275" size="0.1645 0.1645 0.275" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+    <body name="ent04" pos="2.4 0.161 0" euler="0 0 0">
+      <geom name="ent04_v0" type="box" pos="0 0 0.26" size="0.161 0.161 0.26" rgba="0.3054 0.3759 0.2604 1"/>
+      <geom name="ent04_v1" type="box" pos="0 0 0.535" size="0.1449 0.1449 0.015" rgba="0.2443 0.3007 0.2083 1"/>
+      <geom name="ent04_col" type="box" pos="0 0 0.275" size="0.161 0.161 0.275" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
-    <body name="ent05" pos="2.45 0.0515 0" euler="0 0 0">
-      <geom name="ent05_v0" type="box" pos="0 -0.0315 0.85" size="0.171 0.02 0.25" rgba="0.6398 0.6408 0.6827 1"/>
-      <geom name="ent05_v1" type="box" pos="0 0 1.05" size="0.171 0.0515 0.02" rgba="0.5118 0.5127 0.5462 1"/>
-      <geom name="ent05_col" type="box" pos="0 0 0.55" size="0.171 0.0515 0.55" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+    <body name="ent05" pos="2.9315 1.7 0" euler="0 0 1.5708">
+      <geom name="ent05_v0" type="box" pos="0 -0.0485 0.85" size="0.228 0.02 0.25" rgba="0.7364 0.6214 0.7078 1"/>
+      <geom name="ent05_v1" type="box" pos="0 0 1.05" size="0.228 0.0685 0.02" rgba="0.5891 0.4971 0.5662 1"/>
+      <geom name="ent05_col" type="box" pos="0 0 0.55" size="0.228 0.0685 0.55" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
     <body name="ent06" pos="0 0 -50" euler="0 0 0">
       <geom name="ent06_v0" type="box" pos="0 0 0.13" size="0.15 0.15 0.13" rgba="0.5 0.5 0.5 1"/>
@@ -80,16 +80,16 @@
       <geom name="ent09_v1" type="box" pos="0 0 0.28" size="0.15 0.15 0.02" rgba="0.4 0.4 0.4 1"/>
       <geom name="ent09_col" type="box" pos="0 0 0.15" size="0.15 0.15 0.15" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
-    <body name="ent10" pos="2.72 0.65 0" euler="0 0 1.5708">
-      <geom name="ent10_back" type="box" pos="0 -0.265 0.425" size="0.336 0.015 0.425" rgba="0.6 0.4294 0.3843 1"/>
-      <geom name="ent10_left" type="box" pos="-0.321 0 0.425" size="0.015 0.28 0.425" rgba="0.6 0.4294 0.3843 1"/>
-      <geom name="ent10_right" type="box" pos="0.321 0 0.425" size="0.015 0.28 0.425" rgba="0.6 0.4294 0.3843 1"/>
-      <geom name="ent10_top" type="box" pos="0 0 0.835" size="0.306 0.25 0.015" rgba="0.6 0.4294 0.3843 1"/>
-      <geom name="ent10_bottom" type="box" pos="0 0 0.015" size="0.306 0.25 0.015" rgba="0.6 0.4294 0.3843 1"/>
-      <geom name="ent10_col" type="box" pos="0 0 0.425" size="0.336 0.28 0.425" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
-      <body name="ent10_door" pos="-0.336 0.28 0">
+    <body name="ent10" pos="0.215 2.5 0" euler="0 0 -1.5708">
+      <geom name="ent10_back" type="box" pos="0 -0.2 0.425" size="0.2585 0.015 0.425" rgba="0.6616 0.5249 0.4075 1"/>
+      <geom name="ent10_left" type="box" pos="-0.2435 0 0.425" size="0.015 0.215 0.425" rgba="0.6616 0.5249 0.4075 1"/>
+      <geom name="ent10_right" type="box" pos="0.2435 0 0.425" size="0.015 0.215 0.425" rgba="0.6616 0.5249 0.4075 1"/>
+      <geom name="ent10_top" type="box" pos="0 0 0.835" size="0.2285 0.185 0.015" rgba="0.6616 0.5249 0.4075 1"/>
+      <geom name="ent10_bottom" type="box" pos="0 0 0.015" size="0.2285 0.185 0.015" rgba="0.6616 0.5249 0.4075 1"/>
+      <geom name="ent10_col" type="box" pos="0 0 0.425" size="0.2585 0.215 0.425" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+      <body name="ent10_door" pos="-0.2585 0.215 0">
         <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent10_door" type="box" pos="0.336 0.015 0.425" size="0.336 0.015 0.425" rgba="0.51 0.365 0.3266 1"/>
+        <geom name="ent10_door" type="box" pos="0.2585 0.015 0.425" size="0.2585 0.015 0.425" rgba="0.5624 0.4461 0.3464 1"/>
       </body>
     </body>
     <body name="ent11" pos="0 0 -50" euler="0 0 0">
@@ -116,17 +116,17 @@
         <geom name="ent12_door" type="box" pos="0.15 0.015 0.15" size="0.15 0.015 0.15" rgba="0.425 0.425 0.425 1"/>
       </body>
     </body>
-    <body name="ent13" pos="2.45 3.022 0" euler="0 0 3.1416">
-      <geom name="ent13_back" type="box" pos="0 -0.213 0.35" size="0.251 0.015 0.35" rgba="0.5049 0.4078 0.2591 1"/>
-      <geom name="ent13_left" type="box" pos="-0.236 0 0.35" size="0.015 0.228 0.35" rgba="0.5049 0.4078 0.2591 1"/>
-      <geom name="ent13_right" type="box" pos="0.236 0 0.35" size="0.015 0.228 0.35" rgba="0.5049 0.4078 0.2591 1"/>
-      <geom name="ent13_top" type="box" pos="0 0 0.685" size="0.221 0.198 0.015" rgba="0.5049 0.4078 0.2591 1"/>
-      <geom name="ent13_bottom" type="box" pos="0 0 0.015" size="0.221 0.198 0.015" rgba="0.5049 0.4078 0.2591 1"/>
-      <geom name="ent13_col" type="box" pos="0 0 0.35" size="0.251 0.228 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+    <body name="ent13" pos="1.05 0.254 0" euler="0 0 0">
+      <geom name="ent13_back" type="box" pos="0 -0.239 0.35" size="0.279 0.015 0.35" rgba="0.5053 0.3608 0.3391 1"/>
+      <geom name="ent13_left" type="box" pos="-0.264 0 0.35" size="0.015 0.254 0.35" rgba="0.5053 0.3608 0.3391 1"/>
+      <geom name="ent13_right" type="box" pos="0.264 0 0.35" size="0.015 0.254 0.35" rgba="0.5053 0.3608 0.3391 1"/>
+      <geom name="ent13_top" type="box" pos="0 0 0.685" size="0.249 0.224 0.015" rgba="0.5053 0.3608 0.3391 1"/>
+      <geom name="ent13_bottom" type="box" pos="0 0 0.015" size="0.249 0.224 0.015" rgba="0.5053 0.3608 0.3391 1"/>
+      <geom name="ent13_col" type="box" pos="0 0 0.35" size="0.279 0.254 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent13_door" pos="0 0 0">
         <joint name="ent13_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent13_front" type="box" pos="0 0.243 0.35" size="0.251 0.015 0.35" rgba="0.4292 0.3467 0.2203 1"/>
-        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.191 0.198 0.015" rgba="0.3534 0.2855 0.1814 1"/>
+        <geom name="ent13_front" type="box" pos="0 0.269 0.35" size="0.279 0.015 0.35" rgba="0.4295 0.3067 0.2883 1"/>
+        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.219 0.224 0.015" rgba="0.3537 0.2525 0.2374 1"/>
       </body>
     </body>
     <body name="ent14" pos="0 0 -50" euler="0 0 0">
@@ -142,97 +142,97 @@
         <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.09 0.12 0.015" rgba="0.35 0.35 0.35 1"/>
       </body>
     </body>
-    <body name="ent15" mocap="true" pos="1.15 0.451 0.9495" euler="0 0 0">
-      <geom name="ent15_box" type="box" pos="0 0 0" size="0.04 0.0995 0.1495" rgba="0.6895 0.8047 0.7544 1"/>
-      <geom name="ent15_ell" type="ellipsoid" pos="0 0 -50" size="0.04 0.0995 0.1495" rgba="0.6895 0.8047 0.7544 1"/>
+    <body name="ent15" mocap="true" pos="2.738 3.183 0.946" euler="0 0 1.5708">
+      <geom name="ent15_box" type="box" pos="0 0 0" size="0.039 0.0975 0.146" rgba="0.7752 0.7118 0.7761 1"/>
+      <geom name="ent15_ell" type="ellipsoid" pos="0 0 -50" size="0.039 0.0975 0.146" rgba="0.7752 0.7118 0.7761 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="1.416 3.13 0.1645" euler="0 0 3.1416">
-      <geom name="ent16_box" type="box" pos="0 0 0" size="0.044 0.0295 0.0145" rgba="0.8815 0.6819 0.8187 1"/>
-      <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.044 0.0295 0.0145" rgba="0.8815 0.6819 0.8187 1"/>
+    <body name="ent16" mocap="true" pos="2.7015 0.9736 0.4335" euler="0 0 1.5708">
+      <geom name="ent16_box" type="box" pos="0 0 0" size="0.041 0.0275 0.0135" rgba="0.922 0.7321 0.8253 1"/>
+      <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.041 0.0275 0.0135" rgba="0.922 0.7321 0.8253 1"/>
     </body>
-    <body name="ent17" mocap="true" pos="2.85 1.6706 0.4295" euler="0 0 1.5708">
-      <geom name="ent17_box" type="box" pos="0 0 0" size="0.1205 0.1205 0.0095" rgba="0.5027 0.2785 0.539 1"/>
-      <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.1205 0.1205 0.0095" rgba="0.5027 0.2785 0.539 1"/>
+    <body name="ent17" mocap="true" pos="1.1 3.101 0.16" euler="0 0 3.1416">
+      <geom name="ent17_box" type="box" pos="0 0 0" size="0.126 0.126 0.01" rgba="0.6103 0.3304 0.5439 1"/>
+      <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.126 0.126 0.01" rgba="0.6103 0.3304 0.5439 1"/>
     </body>
-    <body name="ent18" mocap="true" pos="0.12 2.197 0.9735" euler="0 0 -1.5708">
-      <geom name="ent18_box" type="box" pos="0 0 -50" size="0.0535 0.0535 0.0535" rgba="0.9255 0.9475 0.9039 1"/>
-      <geom name="ent18_ell" type="ellipsoid" pos="0 0 0" size="0.0535 0.0535 0.0535" rgba="0.9255 0.9475 0.9039 1"/>
+    <body name="ent18" mocap="true" pos="2.7015 1.1264 0.475" euler="0 0 1.5708">
+      <geom name="ent18_box" type="box" pos="0 0 -50" size="0.055 0.055 0.055" rgba="0.98 0.9782 0.9668 1"/>
+      <geom name="ent18_ell" type="ellipsoid" pos="0 0 0" size="0.055 0.055 0.055" rgba="0.98 0.9782 0.9668 1"/>
     </body>
-    <body name="ent19" mocap="true" pos="0.523 1.2 1.046" euler="0 0 -1.5708">
-      <geom name="ent19_box" type="box" pos="0 0 -50" size="0.0405 0.0405 0.126" rgba="0.1715 0.4405 0.8787 1"/>
-      <geom name="ent19_ell" type="ellipsoid" pos="0 0 0" size="0.0405 0.0405 0.126" rgba="0.1715 0.4405 0.8787 1"/>
+    <body name="ent19" mocap="true" pos="2.3075 0.9736 0.5475" euler="0 0 1.5708">
+      <geom name="ent19_box" type="box" pos="0 0 -50" size="0.041 0.041 0.1275" rgba="0.1576 0.4968 0.8649 1"/>
+      <geom name="ent19_ell" type="ellipsoid" pos="0 0 0" size="0.041 0.041 0.1275" rgba="0.1576 0.4968 0.8649 1"/>
     </body>
-    <body name="ent20" mocap="true" pos="2.571 0.05 1.2825" euler="0 0 0">
-      <geom name="ent20_box" type="box" pos="0 0 0" size="0.1595 0.0265 0.2125" rgba="0.3704 0.5804 0.9121 1"/>
-      <geom name="ent20_ell" type="ellipsoid" pos="0 0 -50" size="0.1595 0.0265 0.2125" rgba="0.3704 0.5804 0.9121 1"/>
+    <body name="ent20" mocap="true" pos="2.9315 1.738 1.2695" euler="0 0 1.5708">
+      <geom name="ent20_box" type="box" pos="0 0 0" size="0.1495 0.025 0.1995" rgba="0.2803 0.5538 0.8388 1"/>
+      <geom name="ent20_ell" type="ellipsoid" pos="0 0 -50" size="0.1495 0.025 0.1995" rgba="0.2803 0.5538 0.8388 1"/>
     </body>
-    <body name="ent21" mocap="true" pos="2.45 0.05 1.2525" euler="0 0 0">
-      <geom name="ent21_box" type="box" pos="0 0 0" size="0.137 0.023 0.1825" rgba="0.3635 0.6015 0.8489 1"/>
-      <geom name="ent21_ell" type="ellipsoid" pos="0 0 -50" size="0.137 0.023 0.1825" rgba="0.3635 0.6015 0.8489 1"/>
+    <body name="ent21" mocap="true" pos="2.738 2.85 0.819" euler="0 0 1.5708">
+      <geom name="ent21_box" type="box" pos="0 0 0" size="0.047 0.033 0.019" rgba="0.9661 0.8109 0.2227 1"/>
+      <geom name="ent21_ell" type="ellipsoid" pos="0 0 -50" size="0.047 0.033 0.019" rgba="0.9661 0.8109 0.2227 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="0.523 0.203 1.012" euler="0 0 -1.5708">
-      <geom name="ent22_box" type="box" pos="0 0 -50" size="0.036 0.036 0.092" rgba="0.3637 0.7153 0.4798 1"/>
-      <geom name="ent22_ell" type="ellipsoid" pos="0 0 0" size="0.036 0.036 0.092" rgba="0.3637 0.7153 0.4798 1"/>
+    <body name="ent22" mocap="true" pos="2.3075 1.1264 0.4355" euler="0 0 1.5708">
+      <geom name="ent22_box" type="box" pos="0 0 0" size="0.047 0.0315 0.0155" rgba="0.98 0.7657 0.758 1"/>
+      <geom name="ent22_ell" type="ellipsoid" pos="0 0 -50" size="0.047 0.0315 0.0155" rgba="0.98 0.7657 0.758 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="2.45 0.053 1.2505" euler="0 0 0">
-      <geom name="ent23_box" type="box" pos="0 0 0" size="0.1355 0.0225 0.1805" rgba="0.3395 0.53 0.8283 1"/>
-      <geom name="ent23_ell" type="ellipsoid" pos="0 0 -50" size="0.1355 0.0225 0.1805" rgba="0.3395 0.53 0.8283 1"/>
+    <body name="ent23" mocap="true" pos="0.4328 1.6037 0.9695" euler="0 0 -1.5708">
+      <geom name="ent23_box" type="box" pos="0 0 0" size="0.0995 0.0595 0.0495" rgba="0.5662 0.8142 0.8366 1"/>
+      <geom name="ent23_ell" type="ellipsoid" pos="0 0 -50" size="0.0995 0.0595 0.0495" rgba="0.5662 0.8142 0.8366 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="2.524 1.6 0.541" euler="0 0 1.5708">
-      <geom name="ent24_box" type="box" pos="0 0 -50" size="0.0385 0.0385 0.121" rgba="0.1681 0.424 0.9525 1"/>
-      <geom name="ent24_ell" type="ellipsoid" pos="0 0 0" size="0.0385 0.0385 0.121" rgba="0.1681 0.424 0.9525 1"/>
+    <body name="ent24" mocap="true" pos="0.1442 1.6037 1.049" euler="0 0 -1.5708">
+      <geom name="ent24_box" type="box" pos="0 0 -50" size="0.0415 0.0415 0.129" rgba="0.1854 0.4942 0.9751 1"/>
+      <geom name="ent24_ell" type="ellipsoid" pos="0 0 0" size="0.0415 0.0415 0.129" rgba="0.1854 0.4942 0.9751 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="2.524 1.6706 0.474" euler="0 0 1.5708">
-      <geom name="ent25_box" type="box" pos="0 0 -50" size="0.054 0.054 0.054" rgba="0.9641 0.98 0.8947 1"/>
-      <geom name="ent25_ell" type="ellipsoid" pos="0 0 0" size="0.054 0.054 0.054" rgba="0.9641 0.98 0.8947 1"/>
+    <body name="ent25" mocap="true" pos="0.1442 1.15 0.941" euler="0 0 -1.5708">
+      <geom name="ent25_box" type="box" pos="0 0 0" size="0.0525 0.0365 0.021" rgba="0.9477 0.8457 0.1626 1"/>
+      <geom name="ent25_ell" type="ellipsoid" pos="0 0 -50" size="0.0525 0.0365 0.021" rgba="0.9477 0.8457 0.1626 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="0.8 3.13 0.1605" euler="0 0 3.1416">
-      <geom name="ent26_box" type="box" pos="0 0 0" size="0.1285 0.1285 0.0105" rgba="0.5634 0.2289 0.6285 1"/>
-      <geom name="ent26_ell" type="ellipsoid" pos="0 0 -50" size="0.1285 0.1285 0.0105" rgba="0.5634 0.2289 0.6285 1"/>
+    <body name="ent26" mocap="true" pos="2.454 3.183 0.8165" euler="0 0 1.5708">
+      <geom name="ent26_box" type="box" pos="0 0 0" size="0.0495 0.033 0.0165" rgba="0.98 0.7116 0.7499 1"/>
+      <geom name="ent26_ell" type="ellipsoid" pos="0 0 -50" size="0.0495 0.033 0.0165" rgba="0.98 0.7116 0.7499 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="2.85 1.5294 0.5745" euler="0 0 1.5708">
-      <geom name="ent27_box" type="box" pos="0 0 0" size="0.062 0.062 0.1545" rgba="0.2197 0.6388 0.3652 1"/>
-      <geom name="ent27_ell" type="ellipsoid" pos="0 0 -50" size="0.062 0.062 0.1545" rgba="0.2197 0.6388 0.3652 1"/>
+    <body name="ent27" mocap="true" pos="1.6547 3.467 0.392" euler="0 0 3.1416">
+      <geom name="ent27_box" type="box" pos="0 0 -50" size="0.0805 0.0805 0.242" rgba="0.5243 0.1551 0.1471 1"/>
+      <geom name="ent27_ell" type="ellipsoid" pos="0 0 0" size="0.0805 0.0805 0.242" rgba="0.5243 0.1551 0.1471 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="0.12 0.203 0.9415" euler="0 0 -1.5708">
-      <geom name="ent28_box" type="box" pos="0 0 0" size="0.054 0.038 0.0215" rgba="0.9192 0.8316 0.1532 1"/>
-      <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.054 0.038 0.0215" rgba="0.9192 0.8316 0.1532 1"/>
+    <body name="ent28" mocap="true" pos="0.1442 0.6963 0.9395" euler="0 0 -1.5708">
+      <geom name="ent28_box" type="box" pos="0 0 0" size="0.0485 0.034 0.0195" rgba="0.8836 0.8351 0.1987 1"/>
+      <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.0485 0.034 0.0195" rgba="0.8836 0.8351 0.1987 1"/>
     </body>
-    <body name="ent29" mocap="true" pos="0.523 2.197 0.9745" euler="0 0 -1.5708">
-      <geom name="ent29_box" type="box" pos="0 0 -50" size="0.0545 0.0545 0.0545" rgba="0.98 0.9138 0.98 1"/>
-      <geom name="ent29_ell" type="ellipsoid" pos="0 0 0" size="0.0545 0.0545 0.0545" rgba="0.98 0.9138 0.98 1"/>
+    <body name="ent29" mocap="true" pos="2.5045 0.9736 0.5365" euler="0 0 1.5708">
+      <geom name="ent29_box" type="box" pos="0 0 -50" size="0.0375 0.0375 0.1165" rgba="0.2765 0.5469 0.8437 1"/>
+      <geom name="ent29_ell" type="ellipsoid" pos="0 0 0" size="0.0375 0.0375 0.1165" rgba="0.2765 0.5469 0.8437 1"/>
     </body>
-    <body name="ent30" mocap="true" pos="0.856 0.12 0.814" euler="0 0 0">
-      <geom name="ent30_box" type="box" pos="0 0 0" size="0.0425 0.0285 0.014" rgba="0.9369 0.7117 0.8381 1"/>
-      <geom name="ent30_ell" type="ellipsoid" pos="0 0 -50" size="0.0425 0.0285 0.014" rgba="0.9369 0.7117 0.8381 1"/>
+    <body name="ent30" mocap="true" pos="0.5453 3.467 0.381" euler="0 0 3.1416">
+      <geom name="ent30_box" type="box" pos="0 0 -50" size="0.077 0.077 0.231" rgba="0.4513 0.2597 0.1361 1"/>
+      <geom name="ent30_ell" type="ellipsoid" pos="0 0 0" size="0.077 0.077 0.231" rgba="0.4513 0.2597 0.1361 1"/>
     </body>
-    <body name="ent31" mocap="true" pos="2.524 1.5294 0.639" euler="0 0 1.5708">
-      <geom name="ent31_box" type="box" pos="0 0 -50" size="0.073 0.073 0.219" rgba="0.5797 0.1551 0.1131 1"/>
-      <geom name="ent31_ell" type="ellipsoid" pos="0 0 0" size="0.073 0.073 0.219" rgba="0.5797 0.1551 0.1131 1"/>
+    <body name="ent31" mocap="true" pos="0.4328 1.15 0.9405" euler="0 0 -1.5708">
+      <geom name="ent31_box" type="box" pos="0 0 0" size="0.0505 0.0355 0.0205" rgba="0.9655 0.8553 0.2362 1"/>
+      <geom name="ent31_ell" type="ellipsoid" pos="0 0 -50" size="0.0505 0.0355 0.0205" rgba="0.9655 0.8553 0.2362 1"/>
     </body>
-    <body name="ent32" mocap="true" pos="0.8 2.634 0.16" euler="0 0 3.1416">
-      <geom name="ent32_box" type="box" pos="0 0 0" size="0.1255 0.1255 0.01" rgba="0.5662 0.2471 0.6224 1"/>
-      <geom name="ent32_ell" type="ellipsoid" pos="0 0 -50" size="0.1255 0.1255 0.01" rgba="0.5662 0.2471 0.6224 1"/>
+    <body name="ent32" mocap="true" pos="0.4328 0.6963 1.048" euler="0 0 -1.5708">
+      <geom name="ent32_box" type="box" pos="0 0 -50" size="0.041 0.041 0.128" rgba="0.1216 0.5039 0.9532 1"/>
+      <geom name="ent32_ell" type="ellipsoid" pos="0 0 0" size="0.041 0.041 0.128" rgba="0.1216 0.5039 0.9532 1"/>
     </body>
-    <body name="ent33" mocap="true" pos="0.184 3.13 0.159" euler="0 0 3.1416">
-      <geom name="ent33_box" type="box" pos="0 0 0" size="0.115 0.115 0.009" rgba="0.5085 0.3504 0.636 1"/>
-      <geom name="ent33_ell" type="ellipsoid" pos="0 0 -50" size="0.115 0.115 0.009" rgba="0.5085 0.3504 0.636 1"/>
+    <body name="ent33" mocap="true" pos="1.6547 3.101 0.2135" euler="0 0 3.1416">
+      <geom name="ent33_box" type="box" pos="0 0 -50" size="0.0315 0.0315 0.0635" rgba="0.881 0.9083 0.7483 1"/>
+      <geom name="ent33_ell" type="ellipsoid" pos="0 0 0" size="0.0315 0.0315 0.0635" rgba="0.881 0.9083 0.7483 1"/>
     </body>
-    <body name="ent34" mocap="true" pos="2.329 0.05 1.2815" euler="0 0 0">
-      <geom name="ent34_box" type="box" pos="0 0 0" size="0.159 0.0265 0.2115" rgba="0.2802 0.595 0.7907 1"/>
-      <geom name="ent34_ell" type="ellipsoid" pos="0 0 -50" size="0.159 0.0265 0.2115" rgba="0.2802 0.595 0.7907 1"/>
+    <body name="ent34" mocap="true" pos="0.5453 3.101 0.1595" euler="0 0 3.1416">
+      <geom name="ent34_box" type="box" pos="0 0 0" size="0.1175 0.1175 0.0095" rgba="0.473 0.2734 0.5438 1"/>
+      <geom name="ent34_ell" type="ellipsoid" pos="0 0 -50" size="0.1175 0.1175 0.0095" rgba="0.473 0.2734 0.5438 1"/>
     </body>
-    <body name="ent35" mocap="true" pos="0.12 1.2 0.978" euler="0 0 -1.5708">
-      <geom name="ent35_box" type="box" pos="0 0 -50" size="0.058 0.058 0.058" rgba="0.9173 0.9119 0.9181 1"/>
-      <geom name="ent35_ell" type="ellipsoid" pos="0 0 0" size="0.058 0.058 0.058" rgba="0.9173 0.9119 0.9181 1"/>
+    <body name="ent35" mocap="true" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent35_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent35_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
     </body>
-    <body name="ent36" mocap="true" pos="2.329 0.053 1.2515" euler="0 0 0">
-      <geom name="ent36_box" type="box" pos="0 0 0" size="0.136 0.0225 0.1815" rgba="0.2612 0.571 0.8884 1"/>
-      <geom name="ent36_ell" type="ellipsoid" pos="0 0 -50" size="0.136 0.0225 0.1815" rgba="0.2612 0.571 0.8884 1"/>
+    <body name="ent36" mocap="true" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent36_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent36_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
     </body>
-    <body name="ent37" mocap="true" pos="2.85 1.6 0.472" euler="0 0 1.5708">
-      <geom name="ent37_box" type="box" pos="0 0 -50" size="0.052 0.052 0.052" rgba="0.9076 0.98 0.98 1"/>
-      <geom name="ent37_ell" type="ellipsoid" pos="0 0 0" size="0.052 0.052 0.052" rgba="0.9076 0.98 0.98 1"/>
+    <body name="ent37" mocap="true" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent37_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent37_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
     </body>
     <body name="ent38" mocap="true" pos="0 0 -50" euler="0 0 0">
       <geom name="ent38_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
@@ -249,7 +249,7 @@
   <custom>
     <text name="lacma.room_type" data="bathroom"/>
     <text name="lacma.seed" data="49"/>
-    <text name="lacma.size" data="3 3.25"/>
+    <text name="lacma.size" data="3 3.75"/>
     <text name="lacma.ent00" data="Toilet"/>
     <text name="lacma.ent01" data="SinkBasin"/>
     <text name="lacma.ent02" data="BathtubBasin"/>
@@ -258,31 +258,28 @@
     <text name="lacma.ent05" data="HandTowelHolder"/>
     <text name="lacma.ent10" data="Cabinet"/>
     <text name="lacma.ent13" data="Drawer"/>
-    <text name="lacma.ent15" data="Faucet on=ent01 spot=0"/>
-    <text name="lacma.ent16" data="SoapBar on=ent02 spot=4"/>
-    <text name="lacma.ent17" data="Cloth on=ent00 spot=5"/>
-    <text name="lacma.ent18" data="ToiletPaper on=ent03 spot=4"/>
-    <text name="lacma.ent19" data="SprayBottle on=ent03 spot=0"/>
-    <text name="lacma.ent20" data="HandTowel on=ent05 spot=5"/>
-    <text name="lacma.ent21" data="HandTowel on=ent05 spot=3"/>
-    <text name="lacma.ent22" data="SoapBottle on=ent03 spot=2"/>
-    <text name="lacma.ent23" data="HandTowel on=ent05 spot=0"/>
-    <text name="lacma.ent24" data="SprayBottle on=ent00 spot=0"/>
-    <text name="lacma.ent25" data="ToiletPaper on=ent00 spot=2"/>
-    <text name="lacma.ent26" data="Cloth on=ent02 spot=3"/>
-    <text name="lacma.ent27" data="ScrubBrush on=ent00 spot=4"/>
+    <text name="lacma.ent15" data="Faucet on=ent01 spot=5"/>
+    <text name="lacma.ent16" data="SoapBar on=ent00 spot=4"/>
+    <text name="lacma.ent17" data="Cloth on=ent02 spot=0"/>
+    <text name="lacma.ent18" data="ToiletPaper on=ent00 spot=5"/>
+    <text name="lacma.ent19" data="SprayBottle on=ent00 spot=0"/>
+    <text name="lacma.ent20" data="HandTowel on=ent05 spot=1"/>
+    <text name="lacma.ent21" data="DishSponge on=ent01 spot=3"/>
+    <text name="lacma.ent22" data="SoapBar on=ent00 spot=1"/>
+    <text name="lacma.ent23" data="TissueBox on=ent03 spot=1"/>
+    <text name="lacma.ent24" data="SprayBottle on=ent03 spot=4"/>
+    <text name="lacma.ent25" data="DishSponge on=ent03 spot=3"/>
+    <text name="lacma.ent26" data="SoapBar on=ent01 spot=2"/>
+    <text name="lacma.ent27" data="Plunger on=ent02 spot=4"/>
     <text name="lacma.ent28" data="DishSponge on=ent03 spot=5"/>
-    <text name="lacma.ent29" data="ToiletPaper on=ent03 spot=1"/>
-    <text name="lacma.ent30" data="SoapBar on=ent01 spot=4"/>
-    <text name="lacma.ent31" data="Plunger on=ent00 spot=1"/>
-    <text name="lacma.ent32" data="Cloth on=ent02 spot=0"/>
-    <text name="lacma.ent33" data="Cloth on=ent02 spot=5"/>
-    <text name="lacma.ent34" data="HandTowel on=ent05 spot=4"/>
-    <text name="lacma.ent35" data="ToiletPaper on=ent03 spot=3"/>
-    <text name="lacma.ent36" data="HandTowel on=ent05 spot=1"/>
-    <text name="lacma.ent37" data="ToiletPaper on=ent00 spot=3"/>
+    <text name="lacma.ent29" data="SprayBottle on=ent00 spot=2"/>
+    <text name="lacma.ent30" data="Plunger on=ent02 spot=5"/>
+    <text name="lacma.ent31" data="DishSponge on=ent03 spot=0"/>
+    <text name="lacma.ent32" data="SprayBottle on=ent03 spot=2"/>
+    <text name="lacma.ent33" data="Candle on=ent02 spot=1"/>
+    <text name="lacma.ent34" data="Cloth on=ent02 spot=2"/>
   </custom>
   <keyframe>
-    <key name="start" qpos="1 1 0 0 0 0 0 0"/>
+    <key name="start" qpos="2 1.75 1.5708 0 0 0 0 0"/>
   </keyframe>
 </mujoco>

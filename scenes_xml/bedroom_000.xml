@@ -142,79 +142,79 @@
         <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.09 0.12 0.015" rgba="0.35 0.35 0.35 1"/>
       </body>
     </body>
-    <body name="ent15" mocap="true" pos="3.521 4.13 0.8405" euler="0 0 3.1416">
+    <body name="ent15" mocap="true" pos="3.2795 4.009 0.8405" euler="0 0 3.1416">
       <geom name="ent15_box" type="box" pos="0 0 -50" size="0.1175 0.1175 0.2405" rgba="0.939 0.9001 0.6512 1"/>
       <geom name="ent15_ell" type="ellipsoid" pos="0 0 0" size="0.1175 0.1175 0.2405" rgba="0.939 0.9001 0.6512 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="3.568 0.694 0.619" euler="0 0 1.5708">
+    <body name="ent16" mocap="true" pos="1.419 0.13 0.919" euler="0 0 0">
       <geom name="ent16_box" type="box" pos="0 0 0" size="0.1045 0.076 0.019" rgba="0.5748 0.1619 0.2614 1"/>
       <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.1045 0.076 0.019" rgba="0.5748 0.1619 0.2614 1"/>
     </body>
-    <body name="ent17" mocap="true" pos="1.3485 0.12 0.907" euler="0 0 0">
+    <body name="ent17" mocap="true" pos="1.8 0.13 0.907" euler="0 0 0">
       <geom name="ent17_box" type="box" pos="0 0 0" size="0.0385 0.0725 0.007" rgba="0.119 0.1132 0.0567 1"/>
       <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.0385 0.0725 0.007" rgba="0.119 0.1132 0.0567 1"/>
     </body>
-    <body name="ent18" mocap="true" pos="3.4 4.13 0.6545" euler="0 0 3.1416">
+    <body name="ent18" mocap="true" pos="3.5205 4.009 0.6545" euler="0 0 3.1416">
       <geom name="ent18_box" type="box" pos="0 0 0" size="0.0495 0.0495 0.0545" rgba="0.9331 0.8341 0.797 1"/>
       <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.0495 0.0495 0.0545" rgba="0.9331 0.8341 0.797 1"/>
     </body>
-    <body name="ent19" mocap="true" pos="2.2515 0.12 0.95" euler="0 0 0">
+    <body name="ent19" mocap="true" pos="2.181 0.13 0.95" euler="0 0 0">
       <geom name="ent19_box" type="box" pos="0 0 0" size="0.06 0.035 0.05" rgba="0.7847 0.3265 0.1733 1"/>
       <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.06 0.035 0.05" rgba="0.7847 0.3265 0.1733 1"/>
     </body>
-    <body name="ent20" mocap="true" pos="3.4 3.888 0.6045" euler="0 0 3.1416">
+    <body name="ent20" mocap="true" pos="3.5205 3.8483 0.6045" euler="0 0 3.1416">
       <geom name="ent20_box" type="box" pos="0 0 0" size="0.08 0.0045 0.0045" rgba="0.909 0.7435 0.0648 1"/>
       <geom name="ent20_ell" type="ellipsoid" pos="0 0 -50" size="0.08 0.0045 0.0045" rgba="0.909 0.7435 0.0648 1"/>
     </body>
-    <body name="ent21" mocap="true" pos="3.88 2.9115 1.205" euler="0 0 1.5708">
+    <body name="ent21" mocap="true" pos="3.911 2.9443 1.205" euler="0 0 1.5708">
       <geom name="ent21_box" type="box" pos="0 0 -50" size="0.058 0.058 0.005" rgba="0.806 0.8558 0.9699 1"/>
       <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.058 0.058 0.005" rgba="0.806 0.8558 0.9699 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="3.88 3.5885 1.2045" euler="0 0 1.5708">
+    <body name="ent22" mocap="true" pos="3.911 3.25 1.2045" euler="0 0 1.5708">
       <geom name="ent22_box" type="box" pos="0 0 0" size="0.0785 0.0045 0.0045" rgba="0.9769 0.8616 0.18 1"/>
       <geom name="ent22_ell" type="ellipsoid" pos="0 0 -50" size="0.0785 0.0045 0.0045" rgba="0.9769 0.8616 0.18 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="0.57 0.4295 0.7825" euler="0 0 -1.5708">
+    <body name="ent23" mocap="true" pos="0.1725 1 0.7825" euler="0 0 -1.5708">
       <geom name="ent23_box" type="box" pos="0 0 -50" size="0.0835 0.0835 0.0325" rgba="0.306 0.561 0.7785 1"/>
       <geom name="ent23_ell" type="ellipsoid" pos="0 0 0" size="0.0835 0.0835 0.0325" rgba="0.306 0.561 0.7785 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="3.666 1.9 0.0655" euler="0 0 1.5708">
+    <body name="ent24" mocap="true" pos="3.652 1.9 0.0655" euler="0 0 1.5708">
       <geom name="ent24_box" type="box" pos="0 0 -50" size="0.0915 0.0915 0.0355" rgba="0.3429 0.57 0.8561 1"/>
       <geom name="ent24_ell" type="ellipsoid" pos="0 0 0" size="0.0915 0.0915 0.0355" rgba="0.3429 0.57 0.8561 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="0.15 2.573 0.099" euler="0 0 -1.5708">
+    <body name="ent25" mocap="true" pos="1.8242 2.6675 0.609" euler="0 0 3.1416">
       <geom name="ent25_box" type="box" pos="0 0 0" size="0.0315 0.018 0.009" rgba="0.7803 0.7365 0.3556 1"/>
       <geom name="ent25_ell" type="ellipsoid" pos="0 0 -50" size="0.0315 0.018 0.009" rgba="0.7803 0.7365 0.3556 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="0.12 1 0.7555" euler="0 0 -1.5708">
+    <body name="ent26" mocap="true" pos="0.5175 0.5397 0.7555" euler="0 0 -1.5708">
       <geom name="ent26_box" type="box" pos="0 0 0" size="0.071 0.0055 0.0055" rgba="0.0848 0.1624 0.7326 1"/>
       <geom name="ent26_ell" type="ellipsoid" pos="0 0 -50" size="0.071 0.0055 0.0055" rgba="0.0848 0.1624 0.7326 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="2.2515 0.4 0.9335" euler="0 0 0">
+    <body name="ent27" mocap="true" pos="3.733 3.25 1.2335" euler="0 0 1.5708">
       <geom name="ent27_box" type="box" pos="0 0 -50" size="0.0865 0.0865 0.0335" rgba="0.2795 0.5424 0.8492 1"/>
       <geom name="ent27_ell" type="ellipsoid" pos="0 0 0" size="0.0865 0.0865 0.0335" rgba="0.2795 0.5424 0.8492 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="0.15 2.65 0.0955" euler="0 0 -1.5708">
+    <body name="ent28" mocap="true" pos="0.234 2.5515 0.0955" euler="0 0 -1.5708">
       <geom name="ent28_box" type="box" pos="0 0 -50" size="0.0635 0.0635 0.0055" rgba="0.7956 0.841 0.9596 1"/>
       <geom name="ent28_ell" type="ellipsoid" pos="0 0 0" size="0.0635 0.0635 0.0055" rgba="0.7956 0.841 0.9596 1"/>
     </body>
-    <body name="ent29" mocap="true" pos="1.5685 4.08 0.615" euler="0 0 3.1416">
+    <body name="ent29" mocap="true" pos="1.8242 3.8535 0.615" euler="0 0 3.1416">
       <geom name="ent29_box" type="box" pos="0 0 0" size="0.172 0.1215 0.015" rgba="0.4244 0.2702 0.3545 1"/>
       <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.172 0.1215 0.015" rgba="0.4244 0.2702 0.3545 1"/>
     </body>
-    <body name="ent30" mocap="true" pos="3.279 4.13 0.6065" euler="0 0 3.1416">
+    <body name="ent30" mocap="true" pos="3.2795 4.1697 0.6065" euler="0 0 3.1416">
       <geom name="ent30_box" type="box" pos="0 0 0" size="0.079 0.0065 0.0065" rgba="0.1098 0.2262 0.7602 1"/>
       <geom name="ent30_ell" type="ellipsoid" pos="0 0 -50" size="0.079 0.0065 0.0065" rgba="0.1098 0.2262 0.7602 1"/>
     </body>
-    <body name="ent31" mocap="true" pos="3.88 0.694 0.7295" euler="0 0 1.5708">
+    <body name="ent31" mocap="true" pos="3.862 0.85 0.7295" euler="0 0 1.5708">
       <geom name="ent31_box" type="box" pos="0 0 0" size="0.062 0.062 0.1295" rgba="0.7576 0.71 0.6266 1"/>
       <geom name="ent31_ell" type="ellipsoid" pos="0 0 -50" size="0.062 0.062 0.1295" rgba="0.7576 0.71 0.6266 1"/>
     </body>
-    <body name="ent32" mocap="true" pos="1.8 0.12 1.0205" euler="0 0 0">
+    <body name="ent32" mocap="true" pos="2.181 0.39 1.0205" euler="0 0 0">
       <geom name="ent32_box" type="box" pos="0 0 0" size="0.058 0.058 0.1205" rgba="0.7684 0.7457 0.5968 1"/>
       <geom name="ent32_ell" type="ellipsoid" pos="0 0 -50" size="0.058 0.058 0.1205" rgba="0.7684 0.7457 0.5968 1"/>
     </body>
-    <body name="ent33" mocap="true" pos="3.88 1.006 0.65" euler="0 0 1.5708">
+    <body name="ent33" mocap="true" pos="3.862 0.666 0.65" euler="0 0 1.5708">
       <geom name="ent33_box" type="box" pos="0 0 0" size="0.0455 0.0455 0.05" rgba="0.9059 0.9572 0.8724 1"/>
       <geom name="ent33_ell" type="ellipsoid" pos="0 0 -50" size="0.0455 0.0455 0.05" rgba="0.9059 0.9572 0.8724 1"/>
     </body>
@@ -260,25 +260,25 @@
     <text name="lacma.ent07" data="SideTable"/>
     <text name="lacma.ent10" data="Cabinet"/>
     <text name="lacma.ent13" data="Drawer"/>
-    <text name="lacma.ent15" data="DeskLamp on=ent07 spot=4"/>
-    <text name="lacma.ent16" data="Book on=ent03 spot=1"/>
-    <text name="lacma.ent17" data="CellPhone on=ent02 spot=4"/>
-    <text name="lacma.ent18" data="Mug on=ent07 spot=3"/>
+    <text name="lacma.ent15" data="DeskLamp on=ent07 spot=3"/>
+    <text name="lacma.ent16" data="Book on=ent02 spot=4"/>
+    <text name="lacma.ent17" data="CellPhone on=ent02 spot=3"/>
+    <text name="lacma.ent18" data="Mug on=ent07 spot=2"/>
     <text name="lacma.ent19" data="AlarmClock on=ent02 spot=5"/>
     <text name="lacma.ent20" data="Pencil on=ent07 spot=0"/>
     <text name="lacma.ent21" data="CD on=ent04 spot=4"/>
-    <text name="lacma.ent22" data="Pencil on=ent04 spot=5"/>
-    <text name="lacma.ent23" data="Bowl on=ent01 spot=2"/>
+    <text name="lacma.ent22" data="Pencil on=ent04 spot=3"/>
+    <text name="lacma.ent23" data="Bowl on=ent01 spot=3"/>
     <text name="lacma.ent24" data="Bowl on=ent10 spot=0"/>
-    <text name="lacma.ent25" data="KeyChain on=ent13 spot=5"/>
-    <text name="lacma.ent26" data="Pen on=ent01 spot=3"/>
-    <text name="lacma.ent27" data="Bowl on=ent02 spot=2"/>
+    <text name="lacma.ent25" data="KeyChain on=ent00 spot=1"/>
+    <text name="lacma.ent26" data="Pen on=ent01 spot=2"/>
+    <text name="lacma.ent27" data="Bowl on=ent04 spot=0"/>
     <text name="lacma.ent28" data="CD on=ent13 spot=3"/>
     <text name="lacma.ent29" data="Laptop on=ent00 spot=5"/>
     <text name="lacma.ent30" data="Pen on=ent07 spot=5"/>
-    <text name="lacma.ent31" data="Statue on=ent03 spot=4"/>
-    <text name="lacma.ent32" data="Statue on=ent02 spot=3"/>
-    <text name="lacma.ent33" data="Mug on=ent03 spot=5"/>
+    <text name="lacma.ent31" data="Statue on=ent03 spot=3"/>
+    <text name="lacma.ent32" data="Statue on=ent02 spot=2"/>
+    <text name="lacma.ent33" data="Mug on=ent03 spot=4"/>
   </custom>
   <keyframe>
     <key name="start" qpos="1.75 0.75 3.1416 0 0 0 0 0"/>

@@ -142,99 +142,99 @@
         <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.09 0.12 0.015" rgba="0.35 0.35 0.35 1"/>
       </body>
     </body>
-    <body name="ent15" mocap="true" pos="3.6 4.63 0.8295" euler="0 0 3.1416">
+    <body name="ent15" mocap="true" pos="3.7175 4.515 0.8295" euler="0 0 3.1416">
       <geom name="ent15_box" type="box" pos="0 0 -50" size="0.1125 0.1125 0.2295" rgba="0.8374 0.8097 0.5775 1"/>
       <geom name="ent15_ell" type="ellipsoid" pos="0 0 0" size="0.1125 0.1125 0.2295" rgba="0.8374 0.8097 0.5775 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="0.9035 4.58 0.6185" euler="0 0 3.1416">
+    <body name="ent16" mocap="true" pos="3.9435 1 0.7685" euler="0 0 1.5708">
       <geom name="ent16_box" type="box" pos="0 0 0" size="0.103 0.075 0.0185" rgba="0.6032 0.1579 0.3255 1"/>
       <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.103 0.075 0.0185" rgba="0.6032 0.1579 0.3255 1"/>
     </body>
-    <body name="ent17" mocap="true" pos="1.3 0.231 1.2075" euler="0 0 0">
+    <body name="ent17" mocap="true" pos="0.0782 2.7327 0.6075" euler="0 0 -1.5708">
       <geom name="ent17_box" type="box" pos="0 0 0" size="0.039 0.073 0.0075" rgba="0.0524 0.0325 0.044 1"/>
       <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.039 0.073 0.0075" rgba="0.0524 0.0325 0.044 1"/>
     </body>
-    <body name="ent18" mocap="true" pos="0.968 0.231 1.2555" euler="0 0 0">
+    <body name="ent18" mocap="true" pos="0.9987 0.2633 1.2555" euler="0 0 0">
       <geom name="ent18_box" type="box" pos="0 0 0" size="0.0505 0.0505 0.0555" rgba="0.9505 0.9764 0.7831 1"/>
       <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.0505 0.0505 0.0555" rgba="0.9505 0.9764 0.7831 1"/>
     </body>
-    <body name="ent19" mocap="true" pos="0.12 0.65 0.945" euler="0 0 -1.5708">
+    <body name="ent19" mocap="true" pos="0.1275 0.65 0.945" euler="0 0 -1.5708">
       <geom name="ent19_box" type="box" pos="0 0 0" size="0.054 0.0315 0.045" rgba="0.8787 0.2225 0.2775 1"/>
       <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.054 0.0315 0.045" rgba="0.8787 0.2225 0.2775 1"/>
     </body>
-    <body name="ent20" mocap="true" pos="3.878 1 0.7545" euler="0 0 1.5708">
+    <body name="ent20" mocap="true" pos="3.9435 0.5057 0.7545" euler="0 0 1.5708">
       <geom name="ent20_box" type="box" pos="0 0 0" size="0.0805 0.0045 0.0045" rgba="0.979 0.7699 0.0405 1"/>
       <geom name="ent20_ell" type="ellipsoid" pos="0 0 -50" size="0.0805 0.0045 0.0045" rgba="0.979 0.7699 0.0405 1"/>
     </body>
-    <body name="ent21" mocap="true" pos="1.632 0.12 1.2055" euler="0 0 0">
+    <body name="ent21" mocap="true" pos="1.6013 0.0877 1.2055" euler="0 0 0">
       <geom name="ent21_box" type="box" pos="0 0 -50" size="0.0655 0.0655 0.0055" rgba="0.771 0.8017 0.9654 1"/>
       <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.0655 0.0655 0.0055" rgba="0.771 0.8017 0.9654 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="4.38 1.6215 0.7575" euler="0 0 1.5708">
+    <body name="ent22" mocap="true" pos="0.3825 1.024 0.9075" euler="0 0 -1.5708">
       <geom name="ent22_box" type="box" pos="0 0 -50" size="0.0245 0.0245 0.0075" rgba="0.7664 0.6148 0.2514 1"/>
       <geom name="ent22_ell" type="ellipsoid" pos="0 0 0" size="0.0245 0.0245 0.0075" rgba="0.7664 0.6148 0.2514 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="0.12 1.091 0.9355" euler="0 0 -1.5708">
+    <body name="ent23" mocap="true" pos="0.3825 0.65 0.9355" euler="0 0 -1.5708">
       <geom name="ent23_box" type="box" pos="0 0 -50" size="0.0915 0.0915 0.0355" rgba="0.2725 0.5182 0.8087 1"/>
       <geom name="ent23_ell" type="ellipsoid" pos="0 0 0" size="0.0915 0.0915 0.0355" rgba="0.2725 0.5182 0.8087 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="4.28 3.7145 0.509" euler="0 0 1.5708">
+    <body name="ent24" mocap="true" pos="4.1077 3.35 0.509" euler="0 0 1.5708">
       <geom name="ent24_box" type="box" pos="0 0 -50" size="0.222 0.1725 0.059" rgba="0.9147 0.759 0.6197 1"/>
       <geom name="ent24_ell" type="ellipsoid" pos="0 0 0" size="0.222 0.1725 0.059" rgba="0.9147 0.759 0.6197 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="0.968 0.12 1.2075" euler="0 0 0">
+    <body name="ent25" mocap="true" pos="1.6013 0.2633 1.2075" euler="0 0 0">
       <geom name="ent25_box" type="box" pos="0 0 0" size="0.0385 0.0725 0.0075" rgba="0.0896 0.126 0.1124 1"/>
       <geom name="ent25_ell" type="ellipsoid" pos="0 0 -50" size="0.0385 0.0725 0.0075" rgba="0.0896 0.126 0.1124 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="4.38 1 0.782" euler="0 0 1.5708">
+    <body name="ent26" mocap="true" pos="4.3145 0.5057 0.782" euler="0 0 1.5708">
       <geom name="ent26_box" type="box" pos="0 0 -50" size="0.082 0.082 0.032" rgba="0.294 0.5067 0.8198 1"/>
       <geom name="ent26_ell" type="ellipsoid" pos="0 0 0" size="0.082 0.082 0.032" rgba="0.294 0.5067 0.8198 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="0.349 2.9645 0.621" euler="0 0 -1.5708">
+    <body name="ent27" mocap="true" pos="0.3825 0.276 0.921" euler="0 0 -1.5708">
       <geom name="ent27_box" type="box" pos="0 0 0" size="0.1145 0.083 0.021" rgba="0.5997 0.1465 0.3213 1"/>
       <geom name="ent27_ell" type="ellipsoid" pos="0 0 -50" size="0.1145 0.083 0.021" rgba="0.5997 0.1465 0.3213 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="0.39 0.65 0.946" euler="0 0 -1.5708">
+    <body name="ent28" mocap="true" pos="0.1275 1.024 0.946" euler="0 0 -1.5708">
       <geom name="ent28_box" type="box" pos="0 0 0" size="0.055 0.032 0.046" rgba="0.7702 0.2411 0.1663 1"/>
       <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.055 0.032 0.046" rgba="0.7702 0.2411 0.1663 1"/>
     </body>
-    <body name="ent29" mocap="true" pos="2.2965 2.879 0.6155" euler="0 0 3.1416">
+    <body name="ent29" mocap="true" pos="1.1917 3.0325 0.6155" euler="0 0 3.1416">
       <geom name="ent29_box" type="box" pos="0 0 0" size="0.176 0.124 0.0155" rgba="0.3422 0.3853 0.4304 1"/>
       <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.176 0.124 0.0155" rgba="0.3422 0.3853 0.4304 1"/>
     </body>
-    <body name="ent30" mocap="true" pos="1.632 0.231 1.205" euler="0 0 0">
+    <body name="ent30" mocap="true" pos="1.3 0.2633 1.205" euler="0 0 0">
       <geom name="ent30_box" type="box" pos="0 0 0" size="0.0835 0.005 0.005" rgba="0.98 0.8288 0.0817 1"/>
       <geom name="ent30_ell" type="ellipsoid" pos="0 0 -50" size="0.0835 0.005 0.005" rgba="0.98 0.8288 0.0817 1"/>
     </body>
-    <body name="ent31" mocap="true" pos="3.878 1.6215 0.872" euler="0 0 1.5708">
+    <body name="ent31" mocap="true" pos="3.9435 1.4943 0.872" euler="0 0 1.5708">
       <geom name="ent31_box" type="box" pos="0 0 0" size="0.1705 0.1465 0.122" rgba="0.6883 0.6047 0.4363 1"/>
       <geom name="ent31_ell" type="ellipsoid" pos="0 0 -50" size="0.1705 0.1465 0.122" rgba="0.6883 0.6047 0.4363 1"/>
     </body>
-    <body name="ent32" mocap="true" pos="1.6 4.58 0.615" euler="0 0 3.1416">
+    <body name="ent32" mocap="true" pos="2.0083 4.3265 0.615" euler="0 0 3.1416">
       <geom name="ent32_box" type="box" pos="0 0 0" size="0.1705 0.12 0.015" rgba="0.3842 0.4127 0.3641 1"/>
       <geom name="ent32_ell" type="ellipsoid" pos="0 0 -50" size="0.1705 0.12 0.015" rgba="0.3842 0.4127 0.3641 1"/>
     </body>
-    <body name="ent33" mocap="true" pos="0.349 2.7355 0.605" euler="0 0 -1.5708">
+    <body name="ent33" mocap="true" pos="0.2345 2.7327 0.605" euler="0 0 -1.5708">
       <geom name="ent33_box" type="box" pos="0 0 0" size="0.041 0.0265 0.005" rgba="0.2061 0.5686 0.7416 1"/>
       <geom name="ent33_ell" type="ellipsoid" pos="0 0 -50" size="0.041 0.0265 0.005" rgba="0.2061 0.5686 0.7416 1"/>
     </body>
-    <body name="ent34" mocap="true" pos="0.9035 2.879 0.6155" euler="0 0 3.1416">
+    <body name="ent34" mocap="true" pos="2.0083 3.6795 0.6155" euler="0 0 3.1416">
       <geom name="ent34_box" type="box" pos="0 0 0" size="0.1735 0.1225 0.0155" rgba="0.3616 0.3324 0.3106 1"/>
       <geom name="ent34_ell" type="ellipsoid" pos="0 0 -50" size="0.1735 0.1225 0.0155" rgba="0.3616 0.3324 0.3106 1"/>
     </body>
-    <body name="ent35" mocap="true" pos="0.39 1.091 0.9515" euler="0 0 -1.5708">
+    <body name="ent35" mocap="true" pos="0.1275 0.276 0.9515" euler="0 0 -1.5708">
       <geom name="ent35_box" type="box" pos="0 0 0" size="0.103 0.062 0.0515" rgba="0.6281 0.6767 0.832 1"/>
       <geom name="ent35_ell" type="ellipsoid" pos="0 0 -50" size="0.103 0.062 0.0515" rgba="0.6281 0.6767 0.832 1"/>
     </body>
-    <body name="ent36" mocap="true" pos="0.363 1.802 0.098" euler="0 0 -1.5708">
+    <body name="ent36" mocap="true" pos="0.4075 1.589 0.098" euler="0 0 -1.5708">
       <geom name="ent36_box" type="box" pos="0 0 -50" size="0.0265 0.0265 0.008" rgba="0.6883 0.6021 0.1813 1"/>
       <geom name="ent36_ell" type="ellipsoid" pos="0 0 0" size="0.0265 0.0265 0.008" rgba="0.6883 0.6021 0.1813 1"/>
     </body>
-    <body name="ent37" mocap="true" pos="3.878 0.3785 0.805" euler="0 0 1.5708">
+    <body name="ent37" mocap="true" pos="4.3145 1 0.805" euler="0 0 1.5708">
       <geom name="ent37_box" type="box" pos="0 0 0" size="0.05 0.05 0.055" rgba="0.8447 0.8332 0.8048 1"/>
       <geom name="ent37_ell" type="ellipsoid" pos="0 0 -50" size="0.05 0.05 0.055" rgba="0.8447 0.8332 0.8048 1"/>
     </body>
-    <body name="ent38" mocap="true" pos="0.15 1.598 0.0955" euler="0 0 -1.5708">
+    <body name="ent38" mocap="true" pos="4.3145 1.4943 0.7555" euler="0 0 1.5708">
       <geom name="ent38_box" type="box" pos="0 0 -50" size="0.065 0.065 0.0055" rgba="0.8001 0.899 0.8817 1"/>
       <geom name="ent38_ell" type="ellipsoid" pos="0 0 0" size="0.065 0.065 0.0055" rgba="0.8001 0.899 0.8817 1"/>
     </body>
@@ -259,30 +259,30 @@
     <text name="lacma.ent06" data="ArmChair"/>
     <text name="lacma.ent07" data="SideTable"/>
     <text name="lacma.ent13" data="Drawer"/>
-    <text name="lacma.ent15" data="DeskLamp on=ent07 spot=3"/>
-    <text name="lacma.ent16" data="Book on=ent00 spot=5"/>
-    <text name="lacma.ent17" data="CellPhone on=ent04 spot=0"/>
+    <text name="lacma.ent15" data="DeskLamp on=ent07 spot=2"/>
+    <text name="lacma.ent16" data="Book on=ent01 spot=0"/>
+    <text name="lacma.ent17" data="CellPhone on=ent03 spot=5"/>
     <text name="lacma.ent18" data="Mug on=ent04 spot=1"/>
     <text name="lacma.ent19" data="AlarmClock on=ent02 spot=3"/>
-    <text name="lacma.ent20" data="Pencil on=ent01 spot=0"/>
+    <text name="lacma.ent20" data="Pencil on=ent01 spot=1"/>
     <text name="lacma.ent21" data="CD on=ent04 spot=5"/>
-    <text name="lacma.ent22" data="Watch on=ent01 spot=5"/>
-    <text name="lacma.ent23" data="Bowl on=ent02 spot=4"/>
-    <text name="lacma.ent24" data="Pillow on=ent06 spot=5"/>
-    <text name="lacma.ent25" data="CellPhone on=ent04 spot=4"/>
-    <text name="lacma.ent26" data="Bowl on=ent01 spot=3"/>
-    <text name="lacma.ent27" data="Book on=ent03 spot=1"/>
-    <text name="lacma.ent28" data="AlarmClock on=ent02 spot=0"/>
+    <text name="lacma.ent22" data="Watch on=ent02 spot=1"/>
+    <text name="lacma.ent23" data="Bowl on=ent02 spot=0"/>
+    <text name="lacma.ent24" data="Pillow on=ent06 spot=3"/>
+    <text name="lacma.ent25" data="CellPhone on=ent04 spot=2"/>
+    <text name="lacma.ent26" data="Bowl on=ent01 spot=4"/>
+    <text name="lacma.ent27" data="Book on=ent02 spot=2"/>
+    <text name="lacma.ent28" data="AlarmClock on=ent02 spot=4"/>
     <text name="lacma.ent29" data="Laptop on=ent00 spot=1"/>
-    <text name="lacma.ent30" data="Pencil on=ent04 spot=2"/>
+    <text name="lacma.ent30" data="Pencil on=ent04 spot=0"/>
     <text name="lacma.ent31" data="Box on=ent01 spot=2"/>
-    <text name="lacma.ent32" data="Laptop on=ent00 spot=3"/>
-    <text name="lacma.ent33" data="CreditCard on=ent03 spot=2"/>
+    <text name="lacma.ent32" data="Laptop on=ent00 spot=4"/>
+    <text name="lacma.ent33" data="CreditCard on=ent03 spot=3"/>
     <text name="lacma.ent34" data="Laptop on=ent00 spot=2"/>
-    <text name="lacma.ent35" data="TissueBox on=ent02 spot=1"/>
+    <text name="lacma.ent35" data="TissueBox on=ent02 spot=5"/>
     <text name="lacma.ent36" data="Watch on=ent13 spot=1"/>
-    <text name="lacma.ent37" data="Mug on=ent01 spot=1"/>
-    <text name="lacma.ent38" data="CD on=ent13 spot=5"/>
+    <text name="lacma.ent37" data="Mug on=ent01 spot=3"/>
+    <text name="lacma.ent38" data="CD on=ent01 spot=5"/>
   </custom>
   <keyframe>
     <key name="start" qpos="3 3.75 0 0 0 0 0 0"/>

@@ -142,89 +142,89 @@
         <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.2005 0.207 0.015" rgba="0.3501 0.3493 0.1639 1"/>
       </body>
     </body>
-    <body name="ent15" mocap="true" pos="3.612 2.4895 1.112" euler="0 0 1.5708">
+    <body name="ent15" mocap="true" pos="3.619 2.05 1.112" euler="0 0 1.5708">
       <geom name="ent15_box" type="box" pos="0 0 -50" size="0.1035 0.1035 0.212" rgba="0.8999 0.7785 0.557 1"/>
       <geom name="ent15_ell" type="ellipsoid" pos="0 0 0" size="0.1035 0.1035 0.212" rgba="0.8999 0.7785 0.557 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="3.6415 4.38 0.7685" euler="0 0 3.1416">
+    <body name="ent16" mocap="true" pos="3.5743 4.3597 0.7685" euler="0 0 3.1416">
       <geom name="ent16_box" type="box" pos="0 0 0" size="0.103 0.075 0.0185" rgba="0.5245 0.1418 0.3221 1"/>
       <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.103 0.075 0.0185" rgba="0.5245 0.1418 0.3221 1"/>
     </body>
-    <body name="ent17" mocap="true" pos="3.6415 4.059 0.757" euler="0 0 3.1416">
+    <body name="ent17" mocap="true" pos="3.5743 4.0793 0.757" euler="0 0 3.1416">
       <geom name="ent17_box" type="box" pos="0 0 0" size="0.0375 0.07 0.007" rgba="0.0441 0.132 0.0945 1"/>
       <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.0375 0.07 0.007" rgba="0.0441 0.132 0.0945 1"/>
     </body>
-    <body name="ent18" mocap="true" pos="3.2 4.38 0.8085" euler="0 0 3.1416">
+    <body name="ent18" mocap="true" pos="3.2 4.3597 0.8085" euler="0 0 3.1416">
       <geom name="ent18_box" type="box" pos="0 0 0" size="0.0535 0.0535 0.0585" rgba="0.834 0.8862 0.8488 1"/>
       <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.0535 0.0535 0.0585" rgba="0.834 0.8862 0.8488 1"/>
     </body>
-    <body name="ent19" mocap="true" pos="3.88 2.05 0.95" euler="0 0 1.5708">
+    <body name="ent19" mocap="true" pos="3.873 2.05 0.95" euler="0 0 1.5708">
       <geom name="ent19_box" type="box" pos="0 0 0" size="0.06 0.035 0.05" rgba="0.8513 0.3153 0.2206 1"/>
       <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.06 0.035 0.05" rgba="0.8513 0.3153 0.2206 1"/>
     </body>
-    <body name="ent20" mocap="true" pos="2.7585 4.059 0.7545" euler="0 0 3.1416">
+    <body name="ent20" mocap="true" pos="2.8257 4.0793 0.7545" euler="0 0 3.1416">
       <geom name="ent20_box" type="box" pos="0 0 0" size="0.0805 0.0045 0.0045" rgba="0.8741 0.8275 0.0687 1"/>
       <geom name="ent20_ell" type="ellipsoid" pos="0 0 -50" size="0.0805 0.0045 0.0045" rgba="0.8741 0.8275 0.0687 1"/>
     </body>
-    <body name="ent21" mocap="true" pos="0.8305 0.324 0.0955" euler="0 0 0">
+    <body name="ent21" mocap="true" pos="0.6498 0.099 0.0955" euler="0 0 0">
       <geom name="ent21_box" type="box" pos="0 0 -50" size="0.0655 0.0655 0.0055" rgba="0.8178 0.7916 0.9416 1"/>
       <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.0655 0.0655 0.0055" rgba="0.8178 0.7916 0.9416 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="3.88 1.6105 0.9455" euler="0 0 1.5708">
+    <body name="ent22" mocap="true" pos="3.873 1.677 0.9455" euler="0 0 1.5708">
       <geom name="ent22_box" type="box" pos="0 0 0" size="0.055 0.032 0.0455" rgba="0.8296 0.2416 0.2091 1"/>
       <geom name="ent22_ell" type="ellipsoid" pos="0 0 -50" size="0.055 0.032 0.0455" rgba="0.8296 0.2416 0.2091 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="2.7585 4.38 0.7655" euler="0 0 3.1416">
+    <body name="ent23" mocap="true" pos="2.8257 4.3597 0.7655" euler="0 0 3.1416">
       <geom name="ent23_box" type="box" pos="0 0 0" size="0.178 0.1255 0.0155" rgba="0.4178 0.3451 0.403 1"/>
       <geom name="ent23_ell" type="ellipsoid" pos="0 0 -50" size="0.178 0.1255 0.0155" rgba="0.4178 0.3451 0.403 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="3.85 3.174 0.0955" euler="0 0 1.5708">
+    <body name="ent24" mocap="true" pos="0.8502 0.375 0.0955" euler="0 0 0">
       <geom name="ent24_box" type="box" pos="0 0 -50" size="0.0635 0.0635 0.0055" rgba="0.818 0.8393 0.9479 1"/>
       <geom name="ent24_ell" type="ellipsoid" pos="0 0 0" size="0.0635 0.0635 0.0055" rgba="0.818 0.8393 0.9479 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="0.17 2.8565 0.608" euler="0 0 -1.5708">
+    <body name="ent25" mocap="true" pos="3.619 2.423 0.908" euler="0 0 1.5708">
       <geom name="ent25_box" type="box" pos="0 0 -50" size="0.0265 0.0265 0.008" rgba="0.6927 0.5425 0.2312 1"/>
       <geom name="ent25_ell" type="ellipsoid" pos="0 0 0" size="0.0265 0.0265 0.008" rgba="0.6927 0.5425 0.2312 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="0.397 3.7615 0.6045" euler="0 0 -1.5708">
+    <body name="ent26" mocap="true" pos="0.2585 4.0293 0.6045" euler="0 0 -1.5708">
       <geom name="ent26_box" type="box" pos="0 0 0" size="0.0785 0.0045 0.0045" rgba="0.8844 0.8737 0.1379 1"/>
       <geom name="ent26_ell" type="ellipsoid" pos="0 0 -50" size="0.0785 0.0045 0.0045" rgba="0.8844 0.8737 0.1379 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="3.88 2.4895 0.953" euler="0 0 1.5708">
+    <body name="ent27" mocap="true" pos="0.4308 4.0293 0.653" euler="0 0 -1.5708">
       <geom name="ent27_box" type="box" pos="0 0 0" size="0.1065 0.064 0.053" rgba="0.6203 0.7015 0.8003 1"/>
       <geom name="ent27_ell" type="ellipsoid" pos="0 0 -50" size="0.1065 0.064 0.053" rgba="0.6203 0.7015 0.8003 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="3.612 2.05 1.019" euler="0 0 1.5708">
-      <geom name="ent28_box" type="box" pos="0 0 0" size="0.1665 0.1425 0.119" rgba="0.7791 0.6304 0.3817 1"/>
-      <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.1665 0.1425 0.119" rgba="0.7791 0.6304 0.3817 1"/>
+    <body name="ent28" mocap="true" pos="0.4068 1.8118 0.6205" euler="0 0 -1.5708">
+      <geom name="ent28_box" type="box" pos="0 0 0" size="0.114 0.083 0.0205" rgba="0.6304 0.1817 0.2343 1"/>
+      <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.114 0.083 0.0205" rgba="0.6304 0.1817 0.2343 1"/>
     </body>
-    <body name="ent29" mocap="true" pos="3.612 1.6105 0.9195" euler="0 0 1.5708">
-      <geom name="ent29_box" type="box" pos="0 0 0" size="0.108 0.0785 0.0195" rgba="0.5686 0.1405 0.171 1"/>
-      <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.108 0.0785 0.0195" rgba="0.5686 0.1405 0.171 1"/>
+    <body name="ent29" mocap="true" pos="1.0205 1.8118 0.6095" euler="0 0 -1.5708">
+      <geom name="ent29_box" type="box" pos="0 0 0" size="0.034 0.0195 0.0095" rgba="0.7905 0.671 0.2874 1"/>
+      <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.034 0.0195 0.0095" rgba="0.7905 0.671 0.2874 1"/>
     </body>
-    <body name="ent30" mocap="true" pos="3.85 3.05 0.1" euler="0 0 1.5708">
-      <geom name="ent30_box" type="box" pos="0 0 0" size="0.0345 0.0195 0.01" rgba="0.8419 0.7301 0.2224 1"/>
-      <geom name="ent30_ell" type="ellipsoid" pos="0 0 -50" size="0.0345 0.0195 0.01" rgba="0.8419 0.7301 0.2224 1"/>
+    <body name="ent30" mocap="true" pos="3.873 2.423 0.9495" euler="0 0 1.5708">
+      <geom name="ent30_box" type="box" pos="0 0 0" size="0.0595 0.0345 0.0495" rgba="0.7801 0.2224 0.197 1"/>
+      <geom name="ent30_ell" type="ellipsoid" pos="0 0 -50" size="0.0595 0.0345 0.0495" rgba="0.7801 0.2224 0.197 1"/>
     </body>
-    <body name="ent31" mocap="true" pos="0.397 3.9 0.65" euler="0 0 -1.5708">
-      <geom name="ent31_box" type="box" pos="0 0 0" size="0.06 0.035 0.05" rgba="0.763 0.2825 0.2137 1"/>
-      <geom name="ent31_ell" type="ellipsoid" pos="0 0 -50" size="0.06 0.035 0.05" rgba="0.763 0.2825 0.2137 1"/>
+    <body name="ent31" mocap="true" pos="3.2 4.0793 0.787" euler="0 0 3.1416">
+      <geom name="ent31_box" type="box" pos="0 0 -50" size="0.095 0.095 0.037" rgba="0.2825 0.5137 0.8449 1"/>
+      <geom name="ent31_ell" type="ellipsoid" pos="0 0 0" size="0.095 0.095 0.037" rgba="0.2825 0.5137 0.8449 1"/>
     </body>
-    <body name="ent32" mocap="true" pos="3.2 4.059 0.785" euler="0 0 3.1416">
-      <geom name="ent32_box" type="box" pos="0 0 -50" size="0.0895 0.0895 0.035" rgba="0.255 0.4309 0.8967 1"/>
-      <geom name="ent32_ell" type="ellipsoid" pos="0 0 0" size="0.0895 0.0895 0.035" rgba="0.255 0.4309 0.8967 1"/>
+    <body name="ent32" mocap="true" pos="1.6342 1.8118 0.614" euler="0 0 -1.5708">
+      <geom name="ent32_box" type="box" pos="0 0 0" size="0.1605 0.1135 0.014" rgba="0.2809 0.3967 0.4146 1"/>
+      <geom name="ent32_ell" type="ellipsoid" pos="0 0 -50" size="0.1605 0.1135 0.014" rgba="0.2809 0.3967 0.4146 1"/>
     </body>
-    <body name="ent33" mocap="true" pos="0.17 2.2 0.6155" euler="0 0 -1.5708">
-      <geom name="ent33_box" type="box" pos="0 0 0" size="0.1775 0.125 0.0155" rgba="0.2817 0.4167 0.335 1"/>
-      <geom name="ent33_ell" type="ellipsoid" pos="0 0 -50" size="0.1775 0.125 0.0155" rgba="0.2817 0.4167 0.335 1"/>
+    <body name="ent33" mocap="true" pos="0.4308 3.7707 0.6045" euler="0 0 -1.5708">
+      <geom name="ent33_box" type="box" pos="0 0 0" size="0.0775 0.0045 0.0045" rgba="0.905 0.8192 0.0607 1"/>
+      <geom name="ent33_ell" type="ellipsoid" pos="0 0 -50" size="0.0775 0.0045 0.0045" rgba="0.905 0.8192 0.0607 1"/>
     </body>
-    <body name="ent34" mocap="true" pos="0.12 3.7615 0.605" euler="0 0 -1.5708">
-      <geom name="ent34_box" type="box" pos="0 0 0" size="0.087 0.005 0.005" rgba="0.98 0.7533 0.0907 1"/>
-      <geom name="ent34_ell" type="ellipsoid" pos="0 0 -50" size="0.087 0.005 0.005" rgba="0.98 0.7533 0.0907 1"/>
+    <body name="ent34" mocap="true" pos="0.4068 2.5882 0.6645" euler="0 0 -1.5708">
+      <geom name="ent34_box" type="box" pos="0 0 -50" size="0.2415 0.1875 0.0645" rgba="0.8533 0.7907 0.5765 1"/>
+      <geom name="ent34_ell" type="ellipsoid" pos="0 0 0" size="0.2415 0.1875 0.0645" rgba="0.8533 0.7907 0.5765 1"/>
     </body>
-    <body name="ent35" mocap="true" pos="1.771 1.5435 0.658" euler="0 0 -1.5708">
-      <geom name="ent35_box" type="box" pos="0 0 -50" size="0.2185 0.17 0.058" rgba="0.8421 0.7902 0.5277 1"/>
-      <geom name="ent35_ell" type="ellipsoid" pos="0 0 0" size="0.2185 0.17 0.058" rgba="0.8421 0.7902 0.5277 1"/>
+    <body name="ent35" mocap="true" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent35_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent35_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
     </body>
     <body name="ent36" mocap="true" pos="0 0 -50" euler="0 0 0">
       <geom name="ent36_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
@@ -259,29 +259,28 @@
     <text name="lacma.ent10" data="Safe"/>
     <text name="lacma.ent13" data="Drawer"/>
     <text name="lacma.ent14" data="Drawer"/>
-    <text name="lacma.ent15" data="DeskLamp on=ent02 spot=2"/>
+    <text name="lacma.ent15" data="DeskLamp on=ent02 spot=0"/>
     <text name="lacma.ent16" data="Book on=ent01 spot=4"/>
     <text name="lacma.ent17" data="CellPhone on=ent01 spot=1"/>
     <text name="lacma.ent18" data="Mug on=ent01 spot=3"/>
     <text name="lacma.ent19" data="AlarmClock on=ent02 spot=3"/>
     <text name="lacma.ent20" data="Pencil on=ent01 spot=2"/>
-    <text name="lacma.ent21" data="CD on=ent14 spot=2"/>
+    <text name="lacma.ent21" data="CD on=ent14 spot=4"/>
     <text name="lacma.ent22" data="AlarmClock on=ent02 spot=4"/>
     <text name="lacma.ent23" data="Laptop on=ent01 spot=5"/>
-    <text name="lacma.ent24" data="CD on=ent13 spot=5"/>
-    <text name="lacma.ent25" data="Watch on=ent00 spot=4"/>
+    <text name="lacma.ent24" data="CD on=ent14 spot=1"/>
+    <text name="lacma.ent25" data="Watch on=ent02 spot=2"/>
     <text name="lacma.ent26" data="Pencil on=ent03 spot=2"/>
-    <text name="lacma.ent27" data="TissueBox on=ent02 spot=5"/>
-    <text name="lacma.ent28" data="Box on=ent02 spot=0"/>
-    <text name="lacma.ent29" data="Book on=ent02 spot=1"/>
-    <text name="lacma.ent30" data="KeyChain on=ent13 spot=3"/>
-    <text name="lacma.ent31" data="AlarmClock on=ent03 spot=0"/>
-    <text name="lacma.ent32" data="Bowl on=ent01 spot=0"/>
-    <text name="lacma.ent33" data="Laptop on=ent00 spot=3"/>
-    <text name="lacma.ent34" data="Pencil on=ent03 spot=5"/>
-    <text name="lacma.ent35" data="Pillow on=ent00 spot=2"/>
+    <text name="lacma.ent27" data="TissueBox on=ent03 spot=0"/>
+    <text name="lacma.ent28" data="Book on=ent00 spot=5"/>
+    <text name="lacma.ent29" data="KeyChain on=ent00 spot=3"/>
+    <text name="lacma.ent30" data="AlarmClock on=ent02 spot=5"/>
+    <text name="lacma.ent31" data="Bowl on=ent01 spot=0"/>
+    <text name="lacma.ent32" data="Laptop on=ent00 spot=1"/>
+    <text name="lacma.ent33" data="Pencil on=ent03 spot=1"/>
+    <text name="lacma.ent34" data="Pillow on=ent00 spot=4"/>
   </custom>
   <keyframe>
-    <key name="start" qpos="2.25 0.25 0 0 0 0 0 0"/>
+    <key name="start" qpos="0.75 3.75 0 0 0 0 0 0"/>
   </keyframe>
 </mujoco>

@@ -142,99 +142,99 @@
         <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.09 0.12 0.015" rgba="0.35 0.35 0.35 1"/>
       </body>
     </body>
-    <body name="ent15" mocap="true" pos="5.7845 4.32 1.1095" euler="0 0 3.1416">
+    <body name="ent15" mocap="true" pos="6.0743 1.5183 0.9595" euler="0 0 1.5708">
       <geom name="ent15_box" type="box" pos="0 0 -50" size="0.1025 0.1025 0.2095" rgba="0.8874 0.8972 0.635 1"/>
       <geom name="ent15_ell" type="ellipsoid" pos="0 0 0" size="0.1025 0.1025 0.2095" rgba="0.8874 0.8972 0.635 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="1.7 4.58 0.6185" euler="0 0 3.1416">
+    <body name="ent16" mocap="true" pos="1.2897 3.6745 0.6185" euler="0 0 3.1416">
       <geom name="ent16_box" type="box" pos="0 0 0" size="0.1005 0.0735 0.0185" rgba="0.6573 0.1555 0.2254 1"/>
       <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.1005 0.0735 0.0185" rgba="0.6573 0.1555 0.2254 1"/>
     </body>
-    <body name="ent17" mocap="true" pos="4.8155 4.63 0.907" euler="0 0 3.1416">
+    <body name="ent17" mocap="true" pos="4.897 4.6125 0.907" euler="0 0 3.1416">
       <geom name="ent17_box" type="box" pos="0 0 0" size="0.038 0.071 0.007" rgba="0.1135 0.0213 0.1284 1"/>
       <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.038 0.071 0.007" rgba="0.1135 0.0213 0.1284 1"/>
     </body>
-    <body name="ent18" mocap="true" pos="6.13 3.1405 0.656" euler="0 0 1.5708">
+    <body name="ent18" mocap="true" pos="6.1632 3.1303 0.656" euler="0 0 1.5708">
       <geom name="ent18_box" type="box" pos="0 0 0" size="0.051 0.051 0.056" rgba="0.9459 0.8353 0.8596 1"/>
       <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.051 0.051 0.056" rgba="0.9459 0.8353 0.8596 1"/>
     </body>
-    <body name="ent19" mocap="true" pos="5.7845 4.63 0.9525" euler="0 0 3.1416">
+    <body name="ent19" mocap="true" pos="5.703 4.6125 0.9525" euler="0 0 3.1416">
       <geom name="ent19_box" type="box" pos="0 0 0" size="0.063 0.037 0.0525" rgba="0.8035 0.3455 0.2522 1"/>
       <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.063 0.037 0.0525" rgba="0.8035 0.3455 0.2522 1"/>
     </body>
-    <body name="ent20" mocap="true" pos="6.13 1.6325 0.755" euler="0 0 1.5708">
+    <body name="ent20" mocap="true" pos="5.8158 2.8697 0.605" euler="0 0 1.5708">
       <geom name="ent20_box" type="box" pos="0 0 0" size="0.089 0.005 0.005" rgba="0.98 0.7274 0.054 1"/>
       <geom name="ent20_ell" type="ellipsoid" pos="0 0 -50" size="0.089 0.005 0.005" rgba="0.98 0.7274 0.054 1"/>
     </body>
-    <body name="ent21" mocap="true" pos="3.21 4.373 0.095" euler="0 0 3.1416">
+    <body name="ent21" mocap="true" pos="3.215 4.3308 0.095" euler="0 0 3.1416">
       <geom name="ent21_box" type="box" pos="0 0 -50" size="0.059 0.059 0.005" rgba="0.9076 0.796 0.8915 1"/>
       <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.059 0.059 0.005" rgba="0.9076 0.796 0.8915 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="5.849 3.1405 0.6535" euler="0 0 1.5708">
+    <body name="ent22" mocap="true" pos="5.9895 3.1303 0.6535" euler="0 0 1.5708">
       <geom name="ent22_box" type="box" pos="0 0 0" size="0.0485 0.0485 0.0535" rgba="0.8891 0.8782 0.8865 1"/>
       <geom name="ent22_ell" type="ellipsoid" pos="0 0 -50" size="0.0485 0.0485 0.0535" rgba="0.8891 0.8782 0.8865 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="6.13 0.4675 0.755" euler="0 0 1.5708">
+    <body name="ent23" mocap="true" pos="6.0743 0.5817 0.755" euler="0 0 1.5708">
       <geom name="ent23_box" type="box" pos="0 0 -50" size="0.0595 0.0595 0.005" rgba="0.8672 0.8281 0.8227 1"/>
       <geom name="ent23_ell" type="ellipsoid" pos="0 0 0" size="0.0595 0.0595 0.005" rgba="0.8672 0.8281 0.8227 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="5.667 0.4675 0.8765" euler="0 0 1.5708">
+    <body name="ent24" mocap="true" pos="5.7227 1.05 0.8765" euler="0 0 1.5708">
       <geom name="ent24_box" type="box" pos="0 0 0" size="0.1775 0.152 0.1265" rgba="0.7902 0.653 0.333 1"/>
       <geom name="ent24_ell" type="ellipsoid" pos="0 0 -50" size="0.1775 0.152 0.1265" rgba="0.7902 0.653 0.333 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="5.667 1.6325 0.76" euler="0 0 1.5708">
+    <body name="ent25" mocap="true" pos="6.0743 1.05 0.76" euler="0 0 1.5708">
       <geom name="ent25_box" type="box" pos="0 0 0" size="0.0345 0.0195 0.01" rgba="0.9066 0.722 0.3592 1"/>
       <geom name="ent25_ell" type="ellipsoid" pos="0 0 -50" size="0.0345 0.0195 0.01" rgba="0.9066 0.722 0.3592 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="6.13 1.05 0.8" euler="0 0 1.5708">
+    <body name="ent26" mocap="true" pos="5.7227 1.5183 0.8" euler="0 0 1.5708">
       <geom name="ent26_box" type="box" pos="0 0 0" size="0.0455 0.0455 0.05" rgba="0.8627 0.8891 0.9088 1"/>
       <geom name="ent26_ell" type="ellipsoid" pos="0 0 -50" size="0.0455 0.0455 0.05" rgba="0.8627 0.8891 0.9088 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="5.3 4.32 0.9315" euler="0 0 3.1416">
+    <body name="ent27" mocap="true" pos="5.703 4.3375 0.9315" euler="0 0 3.1416">
       <geom name="ent27_box" type="box" pos="0 0 -50" size="0.0815 0.0815 0.0315" rgba="0.2244 0.4737 0.836 1"/>
       <geom name="ent27_ell" type="ellipsoid" pos="0 0 0" size="0.0815 0.0815 0.0315" rgba="0.2244 0.4737 0.836 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="6.13 3 0.6495" euler="0 0 1.5708">
+    <body name="ent28" mocap="true" pos="6.1632 2.8697 0.6495" euler="0 0 1.5708">
       <geom name="ent28_box" type="box" pos="0 0 0" size="0.045 0.045 0.0495" rgba="0.8941 0.8388 0.839 1"/>
       <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.045 0.045 0.0495" rgba="0.8941 0.8388 0.839 1"/>
     </body>
-    <body name="ent29" mocap="true" pos="5.3 4.63 0.9195" euler="0 0 3.1416">
+    <body name="ent29" mocap="true" pos="4.897 4.3375 0.9195" euler="0 0 3.1416">
       <geom name="ent29_box" type="box" pos="0 0 0" size="0.1085 0.079 0.0195" rgba="0.6136 0.1931 0.1812 1"/>
       <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.1085 0.079 0.0195" rgba="0.6136 0.1931 0.1812 1"/>
     </body>
-    <body name="ent30" mocap="true" pos="5.849 2.8595 0.605" euler="0 0 1.5708">
+    <body name="ent30" mocap="true" pos="5.8158 3.1303 0.605" euler="0 0 1.5708">
       <geom name="ent30_box" type="box" pos="0 0 0" size="0.087 0.005 0.005" rgba="0.921 0.7771 0.1646 1"/>
       <geom name="ent30_ell" type="ellipsoid" pos="0 0 -50" size="0.087 0.005 0.005" rgba="0.921 0.7771 0.1646 1"/>
     </body>
-    <body name="ent31" mocap="true" pos="5.849 3 0.6535" euler="0 0 1.5708">
+    <body name="ent31" mocap="true" pos="5.3 4.6125 0.9535" euler="0 0 3.1416">
       <geom name="ent31_box" type="box" pos="0 0 0" size="0.0645 0.0375 0.0535" rgba="0.779 0.2861 0.1222 1"/>
       <geom name="ent31_ell" type="ellipsoid" pos="0 0 -50" size="0.0645 0.0375 0.0535" rgba="0.779 0.2861 0.1222 1"/>
     </body>
-    <body name="ent32" mocap="true" pos="6.13 2.8595 0.6055" euler="0 0 1.5708">
+    <body name="ent32" mocap="true" pos="5.9895 2.8697 0.6055" euler="0 0 1.5708">
       <geom name="ent32_box" type="box" pos="0 0 0" size="0.0925 0.0055 0.0055" rgba="0.9413 0.844 0.1315 1"/>
       <geom name="ent32_ell" type="ellipsoid" pos="0 0 -50" size="0.0925 0.0055 0.0055" rgba="0.9413 0.844 0.1315 1"/>
     </body>
-    <body name="ent33" mocap="true" pos="2.99 4.6 0.097" euler="0 0 3.1416">
+    <body name="ent33" mocap="true" pos="2.1103 3.6745 0.607" euler="0 0 3.1416">
       <geom name="ent33_box" type="box" pos="0 0 -50" size="0.0235 0.0235 0.007" rgba="0.6219 0.5778 0.1935 1"/>
       <geom name="ent33_ell" type="ellipsoid" pos="0 0 0" size="0.0235 0.0235 0.007" rgba="0.6219 0.5778 0.1935 1"/>
     </body>
-    <body name="ent34" mocap="true" pos="3.21 4.6 0.0945" euler="0 0 3.1416">
+    <body name="ent34" mocap="true" pos="2.985 4.4865 0.0945" euler="0 0 3.1416">
       <geom name="ent34_box" type="box" pos="0 0 -50" size="0.0555 0.0555 0.0045" rgba="0.8159 0.8707 0.8246 1"/>
       <geom name="ent34_ell" type="ellipsoid" pos="0 0 0" size="0.0555 0.0555 0.0045" rgba="0.8159 0.8707 0.8246 1"/>
     </body>
-    <body name="ent35" mocap="true" pos="1.7 2.869 0.7265" euler="0 0 3.1416">
+    <body name="ent35" mocap="true" pos="2.1103 3.0242 0.7265" euler="0 0 3.1416">
       <geom name="ent35_box" type="box" pos="0 0 0" size="0.061 0.061 0.1265" rgba="0.6846 0.766 0.6768 1"/>
       <geom name="ent35_ell" type="ellipsoid" pos="0 0 -50" size="0.061 0.061 0.1265" rgba="0.6846 0.766 0.6768 1"/>
     </body>
-    <body name="ent36" mocap="true" pos="2.4005 4.58 0.607" euler="0 0 3.1416">
+    <body name="ent36" mocap="true" pos="1.2897 4.3248 0.607" euler="0 0 3.1416">
       <geom name="ent36_box" type="box" pos="0 0 -50" size="0.023 0.023 0.007" rgba="0.7645 0.6295 0.2654 1"/>
       <geom name="ent36_ell" type="ellipsoid" pos="0 0 0" size="0.023 0.023 0.007" rgba="0.7645 0.6295 0.2654 1"/>
     </body>
-    <body name="ent37" mocap="true" pos="2.99 4.373 0.098" euler="0 0 3.1416">
+    <body name="ent37" mocap="true" pos="1.2897 3.0242 0.608" euler="0 0 3.1416">
       <geom name="ent37_box" type="box" pos="0 0 -50" size="0.0265 0.0265 0.008" rgba="0.667 0.5698 0.124 1"/>
       <geom name="ent37_ell" type="ellipsoid" pos="0 0 0" size="0.0265 0.0265 0.008" rgba="0.667 0.5698 0.124 1"/>
     </body>
-    <body name="ent38" mocap="true" pos="5.667 1.05 0.7545" euler="0 0 1.5708">
+    <body name="ent38" mocap="true" pos="5.7227 0.5817 0.7545" euler="0 0 1.5708">
       <geom name="ent38_box" type="box" pos="0 0 0" size="0.0765 0.0045 0.0045" rgba="0.9679 0.7574 0.1485 1"/>
       <geom name="ent38_ell" type="ellipsoid" pos="0 0 -50" size="0.0765 0.0045 0.0045" rgba="0.9679 0.7574 0.1485 1"/>
     </body>
@@ -256,30 +256,30 @@
     <text name="lacma.ent03" data="SideTable"/>
     <text name="lacma.ent04" data="GarbageCan"/>
     <text name="lacma.ent13" data="Drawer"/>
-    <text name="lacma.ent15" data="DeskLamp on=ent02 spot=1"/>
+    <text name="lacma.ent15" data="DeskLamp on=ent01 spot=5"/>
     <text name="lacma.ent16" data="Book on=ent00 spot=3"/>
     <text name="lacma.ent17" data="CellPhone on=ent02 spot=5"/>
     <text name="lacma.ent18" data="Mug on=ent03 spot=5"/>
     <text name="lacma.ent19" data="AlarmClock on=ent02 spot=4"/>
-    <text name="lacma.ent20" data="Pencil on=ent01 spot=5"/>
-    <text name="lacma.ent21" data="CD on=ent13 spot=1"/>
-    <text name="lacma.ent22" data="Mug on=ent03 spot=2"/>
+    <text name="lacma.ent20" data="Pencil on=ent03 spot=0"/>
+    <text name="lacma.ent21" data="CD on=ent13 spot=0"/>
+    <text name="lacma.ent22" data="Mug on=ent03 spot=3"/>
     <text name="lacma.ent23" data="CD on=ent01 spot=4"/>
-    <text name="lacma.ent24" data="Box on=ent01 spot=1"/>
-    <text name="lacma.ent25" data="KeyChain on=ent01 spot=2"/>
-    <text name="lacma.ent26" data="Mug on=ent01 spot=3"/>
-    <text name="lacma.ent27" data="Bowl on=ent02 spot=0"/>
-    <text name="lacma.ent28" data="Mug on=ent03 spot=3"/>
-    <text name="lacma.ent29" data="Book on=ent02 spot=3"/>
+    <text name="lacma.ent24" data="Box on=ent01 spot=0"/>
+    <text name="lacma.ent25" data="KeyChain on=ent01 spot=3"/>
+    <text name="lacma.ent26" data="Mug on=ent01 spot=2"/>
+    <text name="lacma.ent27" data="Bowl on=ent02 spot=1"/>
+    <text name="lacma.ent28" data="Mug on=ent03 spot=4"/>
+    <text name="lacma.ent29" data="Book on=ent02 spot=2"/>
     <text name="lacma.ent30" data="Pencil on=ent03 spot=1"/>
-    <text name="lacma.ent31" data="AlarmClock on=ent03 spot=0"/>
-    <text name="lacma.ent32" data="Pencil on=ent03 spot=4"/>
-    <text name="lacma.ent33" data="Watch on=ent13 spot=5"/>
-    <text name="lacma.ent34" data="CD on=ent13 spot=4"/>
+    <text name="lacma.ent31" data="AlarmClock on=ent02 spot=3"/>
+    <text name="lacma.ent32" data="Pencil on=ent03 spot=2"/>
+    <text name="lacma.ent33" data="Watch on=ent00 spot=2"/>
+    <text name="lacma.ent34" data="CD on=ent13 spot=3"/>
     <text name="lacma.ent35" data="Statue on=ent00 spot=0"/>
-    <text name="lacma.ent36" data="Watch on=ent00 spot=4"/>
-    <text name="lacma.ent37" data="Watch on=ent13 spot=2"/>
-    <text name="lacma.ent38" data="Pencil on=ent01 spot=0"/>
+    <text name="lacma.ent36" data="Watch on=ent00 spot=5"/>
+    <text name="lacma.ent37" data="Watch on=ent00 spot=1"/>
+    <text name="lacma.ent38" data="Pencil on=ent01 spot=1"/>
   </custom>
   <keyframe>
     <key name="start" qpos="1.25 2 0 0 0 0 0 0"/>

@@ -142,79 +142,79 @@
         <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.09 0.12 0.015" rgba="0.35 0.35 0.35 1"/>
       </body>
     </body>
-    <body name="ent15" mocap="true" pos="2 0.582 0.9675" euler="0 0 0">
+    <body name="ent15" mocap="true" pos="2 0.5265 0.9675" euler="0 0 0">
       <geom name="ent15_box" type="box" pos="0 0 -50" size="0.1065 0.1065 0.2175" rgba="0.9217 0.8275 0.6358 1"/>
       <geom name="ent15_ell" type="ellipsoid" pos="0 0 0" size="0.1065 0.1065 0.2175" rgba="0.9217 0.8275 0.6358 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="3.1 3.629 0.618" euler="0 0 3.1416">
+    <body name="ent16" mocap="true" pos="3.5582 3.8242 0.618" euler="0 0 3.1416">
       <geom name="ent16_box" type="box" pos="0 0 0" size="0.1 0.073 0.018" rgba="0.5549 0.2212 0.2387 1"/>
       <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.1 0.073 0.018" rgba="0.5549 0.2212 0.2387 1"/>
     </body>
-    <body name="ent17" mocap="true" pos="0.245 1.6485 1.207" euler="0 0 -1.5708">
+    <body name="ent17" mocap="true" pos="0.2738 1.6123 1.207" euler="0 0 -1.5708">
       <geom name="ent17_box" type="box" pos="0 0 0" size="0.038 0.0715 0.007" rgba="0.0785 0.1026 0.1946 1"/>
       <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.038 0.0715 0.007" rgba="0.0785 0.1026 0.1946 1"/>
     </body>
-    <body name="ent18" mocap="true" pos="0.412 2.687 0.0825" euler="0 0 -1.5708">
+    <body name="ent18" mocap="true" pos="0.4065 2.7047 0.0825" euler="0 0 -1.5708">
       <geom name="ent18_box" type="box" pos="0 0 0" size="0.048 0.048 0.0525" rgba="0.8641 0.93 0.9138 1"/>
       <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.048 0.048 0.0525" rgba="0.8641 0.93 0.9138 1"/>
     </body>
-    <body name="ent19" mocap="true" pos="0.7295 0.379 0.648" euler="0 0 0">
+    <body name="ent19" mocap="true" pos="0.4752 0.2495 0.648" euler="0 0 0">
       <geom name="ent19_box" type="box" pos="0 0 0" size="0.0575 0.0335 0.048" rgba="0.8663 0.3019 0.2481 1"/>
       <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.0575 0.0335 0.048" rgba="0.8663 0.3019 0.2481 1"/>
     </body>
-    <body name="ent20" mocap="true" pos="2.582 0.582 0.755" euler="0 0 0">
+    <body name="ent20" mocap="true" pos="2.468 0.5265 0.755" euler="0 0 0">
       <geom name="ent20_box" type="box" pos="0 0 0" size="0.085 0.005 0.005" rgba="0.9669 0.7751 0.0619 1"/>
       <geom name="ent20_ell" type="ellipsoid" pos="0 0 -50" size="0.085 0.005 0.005" rgba="0.9669 0.7751 0.0619 1"/>
     </body>
-    <body name="ent21" mocap="true" pos="0.15 5.095 0.095" euler="0 0 -1.5708">
+    <body name="ent21" mocap="true" pos="2 0.1755 0.755" euler="0 0 0">
       <geom name="ent21_box" type="box" pos="0 0 -50" size="0.058 0.058 0.005" rgba="0.9012 0.843 0.938 1"/>
       <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.058 0.058 0.005" rgba="0.9012 0.843 0.938 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="0.7295 0.12 0.606" euler="0 0 0">
+    <body name="ent22" mocap="true" pos="0.2738 1.3 1.206" euler="0 0 -1.5708">
       <geom name="ent22_box" type="box" pos="0 0 0" size="0.0755 0.006 0.006" rgba="0.0534 0.2635 0.6613 1"/>
       <geom name="ent22_ell" type="ellipsoid" pos="0 0 -50" size="0.0755 0.006 0.006" rgba="0.0534 0.2635 0.6613 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="0.446 4 0.936" euler="0 0 -1.5708">
+    <body name="ent23" mocap="true" pos="0.4245 4 0.936" euler="0 0 -1.5708">
       <geom name="ent23_box" type="box" pos="0 0 -50" size="0.092 0.092 0.036" rgba="0.2534 0.5087 0.7886 1"/>
       <geom name="ent23_ell" type="ellipsoid" pos="0 0 0" size="0.092 0.092 0.036" rgba="0.2534 0.5087 0.7886 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="1.418 0.12 0.7575" euler="0 0 0">
+    <body name="ent24" mocap="true" pos="0.4245 4.415 0.9075" euler="0 0 -1.5708">
       <geom name="ent24_box" type="box" pos="0 0 0" size="0.0405 0.0765 0.0075" rgba="0.0235 0.0401 0.1913 1"/>
       <geom name="ent24_ell" type="ellipsoid" pos="0 0 -50" size="0.0405 0.0765 0.0075" rgba="0.0235 0.0401 0.1913 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="0.6 0.379 0.607" euler="0 0 0">
+    <body name="ent25" mocap="true" pos="0.7248 0.4158 0.607" euler="0 0 0">
       <geom name="ent25_box" type="box" pos="0 0 0" size="0.037 0.0695 0.007" rgba="0.1369 0.0383 0.1661 1"/>
       <geom name="ent25_ell" type="ellipsoid" pos="0 0 -50" size="0.037 0.0695 0.007" rgba="0.1369 0.0383 0.1661 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="0.245 1.3 1.314" euler="0 0 -1.5708">
+    <body name="ent26" mocap="true" pos="0.7248 0.0832 0.714" euler="0 0 0">
       <geom name="ent26_box" type="box" pos="0 0 0" size="0.055 0.055 0.114" rgba="0.7726 0.6536 0.6222 1"/>
       <geom name="ent26_ell" type="ellipsoid" pos="0 0 -50" size="0.055 0.055 0.114" rgba="0.7726 0.6536 0.6222 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="2.3035 3.629 0.607" euler="0 0 3.1416">
+    <body name="ent27" mocap="true" pos="2.6418 4.5545 0.607" euler="0 0 3.1416">
       <geom name="ent27_box" type="box" pos="0 0 0" size="0.0365 0.068 0.007" rgba="0.0232 0.063 0.106 1"/>
       <geom name="ent27_ell" type="ellipsoid" pos="0 0 -50" size="0.0365 0.068 0.007" rgba="0.0232 0.063 0.106 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="3.902 1.75 0.0405" euler="0 0 1.5708">
+    <body name="ent28" mocap="true" pos="0.3358 5.2375 0.1005" euler="0 0 -1.5708">
       <geom name="ent28_box" type="box" pos="0 0 0" size="0.037 0.021 0.0105" rgba="0.7961 0.8187 0.3021 1"/>
       <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.037 0.021 0.0105" rgba="0.7961 0.8187 0.3021 1"/>
     </body>
-    <body name="ent29" mocap="true" pos="0.12 4.5025 0.907" euler="0 0 -1.5708">
+    <body name="ent29" mocap="true" pos="0.1415 3.585 0.907" euler="0 0 -1.5708">
       <geom name="ent29_box" type="box" pos="0 0 0" size="0.0365 0.069 0.007" rgba="0.1382 0.0412 0.0967 1"/>
       <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.0365 0.069 0.007" rgba="0.1382 0.0412 0.0967 1"/>
     </body>
-    <body name="ent30" mocap="true" pos="0.446 4.5025 0.9045" euler="0 0 -1.5708">
+    <body name="ent30" mocap="true" pos="0.1415 4.415 0.9045" euler="0 0 -1.5708">
       <geom name="ent30_box" type="box" pos="0 0 0" size="0.04 0.026 0.0045" rgba="0.2442 0.5448 0.7502 1"/>
       <geom name="ent30_ell" type="ellipsoid" pos="0 0 -50" size="0.04 0.026 0.0045" rgba="0.2442 0.5448 0.7502 1"/>
     </body>
-    <body name="ent31" mocap="true" pos="0.4705 0.379 0.66" euler="0 0 0">
+    <body name="ent31" mocap="true" pos="0.4752 0.4158 0.66" euler="0 0 0">
       <geom name="ent31_box" type="box" pos="0 0 0" size="0.0545 0.0545 0.06" rgba="0.872 0.935 0.7847 1"/>
       <geom name="ent31_ell" type="ellipsoid" pos="0 0 -50" size="0.0545 0.0545 0.06" rgba="0.872 0.935 0.7847 1"/>
     </body>
-    <body name="ent32" mocap="true" pos="1.418 0.582 0.88" euler="0 0 0">
+    <body name="ent32" mocap="true" pos="1.532 0.5265 0.88" euler="0 0 0">
       <geom name="ent32_box" type="box" pos="0 0 0" size="0.1815 0.1555 0.13" rgba="0.7603 0.6477 0.3236 1"/>
       <geom name="ent32_ell" type="ellipsoid" pos="0 0 -50" size="0.1815 0.1555 0.13" rgba="0.7603 0.6477 0.3236 1"/>
     </body>
-    <body name="ent33" mocap="true" pos="0.12 0.9515 1.2065" euler="0 0 -1.5708">
+    <body name="ent33" mocap="true" pos="0.0912 0.9877 1.2065" euler="0 0 -1.5708">
       <geom name="ent33_box" type="box" pos="0 0 0" size="0.079 0.0065 0.0065" rgba="0.0275 0.2286 0.6986 1"/>
       <geom name="ent33_ell" type="ellipsoid" pos="0 0 -50" size="0.079 0.0065 0.0065" rgba="0.0275 0.2286 0.6986 1"/>
     </body>
@@ -266,17 +266,17 @@
     <text name="lacma.ent18" data="Mug on=ent11 spot=1"/>
     <text name="lacma.ent19" data="AlarmClock on=ent03 spot=2"/>
     <text name="lacma.ent20" data="Pencil on=ent01 spot=2"/>
-    <text name="lacma.ent21" data="CD on=ent13 spot=5"/>
-    <text name="lacma.ent22" data="Pen on=ent03 spot=5"/>
+    <text name="lacma.ent21" data="CD on=ent01 spot=3"/>
+    <text name="lacma.ent22" data="Pen on=ent04 spot=0"/>
     <text name="lacma.ent23" data="Bowl on=ent02 spot=0"/>
-    <text name="lacma.ent24" data="CellPhone on=ent01 spot=4"/>
-    <text name="lacma.ent25" data="CellPhone on=ent03 spot=0"/>
-    <text name="lacma.ent26" data="Statue on=ent04 spot=0"/>
-    <text name="lacma.ent27" data="CellPhone on=ent00 spot=2"/>
-    <text name="lacma.ent28" data="KeyChain on=ent10 spot=0"/>
-    <text name="lacma.ent29" data="CellPhone on=ent02 spot=4"/>
-    <text name="lacma.ent30" data="CreditCard on=ent02 spot=1"/>
-    <text name="lacma.ent31" data="Mug on=ent03 spot=1"/>
+    <text name="lacma.ent24" data="CellPhone on=ent02 spot=1"/>
+    <text name="lacma.ent25" data="CellPhone on=ent03 spot=1"/>
+    <text name="lacma.ent26" data="Statue on=ent03 spot=5"/>
+    <text name="lacma.ent27" data="CellPhone on=ent00 spot=3"/>
+    <text name="lacma.ent28" data="KeyChain on=ent13 spot=0"/>
+    <text name="lacma.ent29" data="CellPhone on=ent02 spot=5"/>
+    <text name="lacma.ent30" data="CreditCard on=ent02 spot=4"/>
+    <text name="lacma.ent31" data="Mug on=ent03 spot=0"/>
     <text name="lacma.ent32" data="Box on=ent01 spot=1"/>
     <text name="lacma.ent33" data="Pen on=ent04 spot=5"/>
   </custom>

@@ -65,9 +65,9 @@
       <geom name="ent06_v1" type="box" pos="0 -0.352 0.4" size="0.452 0.1 0.4" rgba="0.4936 0.2464 0.2412 1"/>
       <geom name="ent06_col" type="box" pos="0 0 0.4" size="0.452 0.452 0.4" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
-    <body name="ent07" pos="4.7655 4.3 0" euler="0 0 1.5708">
-      <geom name="ent07_v0" type="box" pos="0 0 0.575" size="0.2345 0.2345 0.025" rgba="0.6337 0.4334 0.3106 1"/>
-      <geom name="ent07_v1" type="box" pos="0 0 0.275" size="0.1407 0.1407 0.275" rgba="0.5069 0.3467 0.2485 1"/>
+    <body name="ent07" pos="4.7655 3.8 0" euler="0 0 1.5708">
+      <geom name="ent07_v0" type="box" pos="0 0 0.575" size="0.2345 0.2345 0.025" rgba="0.5834 0.4606 0.2705 1"/>
+      <geom name="ent07_v1" type="box" pos="0 0 0.275" size="0.1407 0.1407 0.275" rgba="0.4667 0.3685 0.2164 1"/>
       <geom name="ent07_col" type="box" pos="0 0 0.3" size="0.2345 0.2345 0.3" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
     <body name="ent08" pos="0 0 -50" euler="0 0 0">
@@ -142,97 +142,97 @@
         <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.09 0.12 0.015" rgba="0.35 0.35 0.35 1"/>
       </body>
     </body>
-    <body name="ent15" mocap="true" pos="0.12 1.05 0.9725" euler="0 0 -1.5708">
-      <geom name="ent15_box" type="box" pos="0 0 -50" size="0.109 0.109 0.2225" rgba="0.8472 0.8506 0.5419 1"/>
-      <geom name="ent15_ell" type="ellipsoid" pos="0 0 0" size="0.109 0.109 0.2225" rgba="0.8472 0.8506 0.5419 1"/>
+    <body name="ent15" mocap="true" pos="0.18 0.5703 0.96" euler="0 0 -1.5708">
+      <geom name="ent15_box" type="box" pos="0 0 -50" size="0.1025 0.1025 0.21" rgba="0.9006 0.7919 0.5954 1"/>
+      <geom name="ent15_ell" type="ellipsoid" pos="0 0 0" size="0.1025 0.1025 0.21" rgba="0.9006 0.7919 0.5954 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="3.15 5.131 0.92" euler="0 0 3.1416">
-      <geom name="ent16_box" type="box" pos="0 0 0" size="0.1095 0.0795 0.02" rgba="0.5458 0.2708 0.2051 1"/>
-      <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.1095 0.0795 0.02" rgba="0.5458 0.2708 0.2051 1"/>
+    <body name="ent16" mocap="true" pos="3.8455 2.0583 0.6185" euler="0 0 1.5708">
+      <geom name="ent16_box" type="box" pos="0 0 0" size="0.1025 0.0745 0.0185" rgba="0.5551 0.192 0.2873 1"/>
+      <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.1025 0.0745 0.0185" rgba="0.5551 0.192 0.2873 1"/>
     </body>
-    <body name="ent17" mocap="true" pos="2.732 5.131 0.9075" euler="0 0 3.1416">
-      <geom name="ent17_box" type="box" pos="0 0 0" size="0.0395 0.0745 0.0075" rgba="0.113 0.1328 0.0419 1"/>
-      <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.0395 0.0745 0.0075" rgba="0.113 0.1328 0.0419 1"/>
+    <body name="ent17" mocap="true" pos="4.9218 3.6827 0.6075" euler="0 0 1.5708">
+      <geom name="ent17_box" type="box" pos="0 0 0" size="0.0405 0.076 0.0075" rgba="0.1328 0.0219 0.1744 1"/>
+      <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.0405 0.076 0.0075" rgba="0.1328 0.0219 0.1744 1"/>
     </body>
-    <body name="ent18" mocap="true" pos="1.003 0.12 1.2585" euler="0 0 0">
-      <geom name="ent18_box" type="box" pos="0 0 0" size="0.0535 0.0535 0.0585" rgba="0.8236 0.9602 0.911 1"/>
-      <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.0535 0.0535 0.0585" rgba="0.8236 0.9602 0.911 1"/>
+    <body name="ent18" mocap="true" pos="4.787 0.5065 0.6495" euler="0 0 1.5708">
+      <geom name="ent18_box" type="box" pos="0 0 0" size="0.045 0.045 0.0495" rgba="0.961 0.9236 0.8314 1"/>
+      <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.045 0.045 0.0495" rgba="0.961 0.9236 0.8314 1"/>
     </body>
-    <body name="ent19" mocap="true" pos="3.568 5.38 0.9515" euler="0 0 3.1416">
-      <geom name="ent19_box" type="box" pos="0 0 0" size="0.062 0.036 0.0515" rgba="0.8106 0.2969 0.1241 1"/>
-      <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.062 0.036 0.0515" rgba="0.8106 0.2969 0.1241 1"/>
+    <body name="ent19" mocap="true" pos="4.6092 3.9173 0.6505" euler="0 0 1.5708">
+      <geom name="ent19_box" type="box" pos="0 0 0" size="0.061 0.0355 0.0505" rgba="0.7969 0.2241 0.2323 1"/>
+      <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.061 0.0355 0.0505" rgba="0.7969 0.2241 0.2323 1"/>
     </body>
-    <body name="ent20" mocap="true" pos="4.88 0.4 0.605" euler="0 0 1.5708">
-      <geom name="ent20_box" type="box" pos="0 0 0" size="0.0885 0.005 0.005" rgba="0.9036 0.8113 0.0202 1"/>
-      <geom name="ent20_ell" type="ellipsoid" pos="0 0 -50" size="0.0885 0.005 0.005" rgba="0.9036 0.8113 0.0202 1"/>
+    <body name="ent20" mocap="true" pos="1.35 0.0907 1.2045" euler="0 0 0">
+      <geom name="ent20_box" type="box" pos="0 0 0" size="0.08 0.0045 0.0045" rgba="0.8702 0.7861 0.0717 1"/>
+      <geom name="ent20_ell" type="ellipsoid" pos="0 0 -50" size="0.08 0.0045 0.0045" rgba="0.8702 0.7861 0.0717 1"/>
     </body>
-    <body name="ent21" mocap="true" pos="4.169 0.394 0.095" euler="0 0 0">
-      <geom name="ent21_box" type="box" pos="0 0 -50" size="0.059 0.059 0.005" rgba="0.8275 0.9214 0.9184 1"/>
-      <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.059 0.059 0.005" rgba="0.8275 0.9214 0.9184 1"/>
+    <body name="ent21" mocap="true" pos="0.18 1.5297 0.755" euler="0 0 -1.5708">
+      <geom name="ent21_box" type="box" pos="0 0 -50" size="0.0585 0.0585 0.005" rgba="0.9214 0.8684 0.9435 1"/>
+      <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.0585 0.0585 0.005" rgba="0.9214 0.8684 0.9435 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="0.6 1.05 0.758" euler="0 0 -1.5708">
-      <geom name="ent22_box" type="box" pos="0 0 -50" size="0.0265 0.0265 0.008" rgba="0.6924 0.5516 0.1604 1"/>
-      <geom name="ent22_ell" type="ellipsoid" pos="0 0 0" size="0.0265 0.0265 0.008" rgba="0.6924 0.5516 0.1604 1"/>
+    <body name="ent22" mocap="true" pos="2.7913 5.1333 0.9495" euler="0 0 3.1416">
+      <geom name="ent22_box" type="box" pos="0 0 0" size="0.0595 0.0345 0.0495" rgba="0.7604 0.3322 0.1478 1"/>
+      <geom name="ent22_ell" type="ellipsoid" pos="0 0 -50" size="0.0595 0.0345 0.0495" rgba="0.7604 0.3322 0.1478 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="4.05 0.15 0.1005" euler="0 0 0">
-      <geom name="ent23_box" type="box" pos="0 0 0" size="0.0365 0.021 0.0105" rgba="0.7906 0.6838 0.265 1"/>
-      <geom name="ent23_ell" type="ellipsoid" pos="0 0 -50" size="0.0365 0.021 0.0105" rgba="0.7906 0.6838 0.265 1"/>
+    <body name="ent23" mocap="true" pos="0.54 1.05 0.8655" euler="0 0 -1.5708">
+      <geom name="ent23_box" type="box" pos="0 0 0" size="0.0555 0.0555 0.1155" rgba="0.6838 0.665 0.5837 1"/>
+      <geom name="ent23_ell" type="ellipsoid" pos="0 0 -50" size="0.0555 0.0555 0.1155" rgba="0.6838 0.665 0.5837 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="2.961 1.7365 0.6145" euler="0 0 1.5708">
-      <geom name="ent24_box" type="box" pos="0 0 0" size="0.1665 0.1175 0.0145" rgba="0.4026 0.3223 0.344 1"/>
-      <geom name="ent24_ell" type="ellipsoid" pos="0 0 -50" size="0.1665 0.1175 0.0145" rgba="0.4026 0.3223 0.344 1"/>
+    <body name="ent24" mocap="true" pos="4.9218 3.9173 0.733" euler="0 0 1.5708">
+      <geom name="ent24_box" type="box" pos="0 0 0" size="0.064 0.064 0.133" rgba="0.714 0.6249 0.6408 1"/>
+      <geom name="ent24_ell" type="ellipsoid" pos="0 0 -50" size="0.064 0.064 0.133" rgba="0.714 0.6249 0.6408 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="0.6 1.6495 0.7955" euler="0 0 -1.5708">
-      <geom name="ent25_box" type="box" pos="0 0 0" size="0.0545 0.0315 0.0455" rgba="0.8283 0.271 0.2512 1"/>
-      <geom name="ent25_ell" type="ellipsoid" pos="0 0 -50" size="0.0545 0.0315 0.0455" rgba="0.8283 0.271 0.2512 1"/>
+    <body name="ent25" mocap="true" pos="0.54 1.5297 0.8795" euler="0 0 -1.5708">
+      <geom name="ent25_box" type="box" pos="0 0 0" size="0.181 0.1555 0.1295" rgba="0.721 0.6512 0.3311 1"/>
+      <geom name="ent25_ell" type="ellipsoid" pos="0 0 -50" size="0.181 0.1555 0.1295" rgba="0.721 0.6512 0.3311 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="1.697 0.12 1.314" euler="0 0 0">
-      <geom name="ent26_box" type="box" pos="0 0 0" size="0.055 0.055 0.114" rgba="0.7113 0.6308 0.6524 1"/>
-      <geom name="ent26_ell" type="ellipsoid" pos="0 0 -50" size="0.055 0.055 0.114" rgba="0.7113 0.6308 0.6524 1"/>
+    <body name="ent26" mocap="true" pos="3.9305 0.4333 0.0995" euler="0 0 0">
+      <geom name="ent26_box" type="box" pos="0 0 0" size="0.0335 0.019 0.0095" rgba="0.9024 0.8119 0.3666 1"/>
+      <geom name="ent26_ell" type="ellipsoid" pos="0 0 -50" size="0.0335 0.019 0.0095" rgba="0.9024 0.8119 0.3666 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="2.961 2.5 0.7345" euler="0 0 1.5708">
-      <geom name="ent27_box" type="box" pos="0 0 0" size="0.0645 0.0645 0.1345" rgba="0.6745 0.6402 0.5536 1"/>
-      <geom name="ent27_ell" type="ellipsoid" pos="0 0 -50" size="0.0645 0.0645 0.1345" rgba="0.6745 0.6402 0.5536 1"/>
+    <body name="ent27" mocap="true" pos="4.4343 5.1317 0.0615" euler="0 0 3.1416">
+      <geom name="ent27_box" type="box" pos="0 0 -50" size="0.0815 0.0815 0.0315" rgba="0.2402 0.4536 0.9257 1"/>
+      <geom name="ent27_ell" type="ellipsoid" pos="0 0 0" size="0.0815 0.0815 0.0315" rgba="0.2402 0.4536 0.9257 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="2.732 5.38 1.037" euler="0 0 3.1416">
-      <geom name="ent28_box" type="box" pos="0 0 0" size="0.1915 0.164 0.137" rgba="0.6745 0.6296 0.3819 1"/>
-      <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.1915 0.164 0.137" rgba="0.6745 0.6296 0.3819 1"/>
+    <body name="ent28" mocap="true" pos="4.5485 2.0583 0.6135" euler="0 0 1.5708">
+      <geom name="ent28_box" type="box" pos="0 0 0" size="0.154 0.1085 0.0135" rgba="0.3319 0.3005 0.3807 1"/>
+      <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.154 0.1085 0.0135" rgba="0.3319 0.3005 0.3807 1"/>
     </body>
-    <body name="ent29" mocap="true" pos="4.88 0.307 0.6095" euler="0 0 1.5708">
-      <geom name="ent29_box" type="box" pos="0 0 0" size="0.033 0.019 0.0095" rgba="0.9039 0.7904 0.2405 1"/>
-      <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.033 0.019 0.0095" rgba="0.9039 0.7904 0.2405 1"/>
+    <body name="ent29" mocap="true" pos="1.6613 0.2723 1.3495" euler="0 0 0">
+      <geom name="ent29_box" type="box" pos="0 0 -50" size="0.0745 0.0745 0.1495" rgba="0.3404 0.5405 0.6219 1"/>
+      <geom name="ent29_ell" type="ellipsoid" pos="0 0 0" size="0.0745 0.0745 0.1495" rgba="0.3404 0.5405 0.6219 1"/>
     </body>
-    <body name="ent30" mocap="true" pos="0.12 1.6495 0.786" euler="0 0 -1.5708">
-      <geom name="ent30_box" type="box" pos="0 0 -50" size="0.0925 0.0925 0.036" rgba="0.295 0.4381 0.9031 1"/>
-      <geom name="ent30_ell" type="ellipsoid" pos="0 0 0" size="0.0925 0.0925 0.036" rgba="0.295 0.4381 0.9031 1"/>
+    <body name="ent30" mocap="true" pos="1.0387 0.2723 1.2495" euler="0 0 0">
+      <geom name="ent30_box" type="box" pos="0 0 0" size="0.0595 0.035 0.0495" rgba="0.8531 0.3758 0.2454 1"/>
+      <geom name="ent30_ell" type="ellipsoid" pos="0 0 -50" size="0.0595 0.035 0.0495" rgba="0.8531 0.3758 0.2454 1"/>
     </body>
-    <body name="ent31" mocap="true" pos="0.6 0.4505 0.7665" euler="0 0 -1.5708">
-      <geom name="ent31_box" type="box" pos="0 0 0" size="0.186 0.1315 0.0165" rgba="0.2929 0.4133 0.316 1"/>
-      <geom name="ent31_ell" type="ellipsoid" pos="0 0 -50" size="0.186 0.1315 0.0165" rgba="0.2929 0.4133 0.316 1"/>
+    <body name="ent31" mocap="true" pos="3.8455 2.9417 0.716" euler="0 0 1.5708">
+      <geom name="ent31_box" type="box" pos="0 0 0" size="0.0555 0.0555 0.116" rgba="0.8133 0.636 0.552 1"/>
+      <geom name="ent31_ell" type="ellipsoid" pos="0 0 -50" size="0.0555 0.0555 0.116" rgba="0.8133 0.636 0.552 1"/>
     </body>
-    <body name="ent32" mocap="true" pos="4.651 4.4145 0.7315" euler="0 0 1.5708">
-      <geom name="ent32_box" type="box" pos="0 0 -50" size="0.066 0.066 0.1315" rgba="0.3209 0.5564 0.5811 1"/>
-      <geom name="ent32_ell" type="ellipsoid" pos="0 0 0" size="0.066 0.066 0.1315" rgba="0.3209 0.5564 0.5811 1"/>
+    <body name="ent32" mocap="true" pos="3.15 5.3777 0.936" euler="0 0 3.1416">
+      <geom name="ent32_box" type="box" pos="0 0 -50" size="0.0925 0.0925 0.036" rgba="0.2811 0.5004 0.9126 1"/>
+      <geom name="ent32_ell" type="ellipsoid" pos="0 0 0" size="0.0925 0.0925 0.036" rgba="0.2811 0.5004 0.9126 1"/>
     </body>
-    <body name="ent33" mocap="true" pos="4.651 4.1855 0.65" euler="0 0 1.5708">
-      <geom name="ent33_box" type="box" pos="0 0 0" size="0.06 0.035 0.05" rgba="0.7618 0.3735 0.1509 1"/>
-      <geom name="ent33_ell" type="ellipsoid" pos="0 0 -50" size="0.06 0.035 0.05" rgba="0.7618 0.3735 0.1509 1"/>
+    <body name="ent33" mocap="true" pos="2.7913 5.3777 0.9475" euler="0 0 3.1416">
+      <geom name="ent33_box" type="box" pos="0 0 0" size="0.095 0.057 0.0475" rgba="0.6735 0.7009 0.783 1"/>
+      <geom name="ent33_ell" type="ellipsoid" pos="0 0 -50" size="0.095 0.057 0.0475" rgba="0.6735 0.7009 0.783 1"/>
     </body>
-    <body name="ent34" mocap="true" pos="4.88 4.3 0.7145" euler="0 0 1.5708">
-      <geom name="ent34_box" type="box" pos="0 0 0" size="0.055 0.055 0.1145" rgba="0.6992 0.7444 0.63 1"/>
-      <geom name="ent34_ell" type="ellipsoid" pos="0 0 -50" size="0.055 0.055 0.1145" rgba="0.6992 0.7444 0.63 1"/>
+    <body name="ent34" mocap="true" pos="4.0657 5.3573 0.0815" euler="0 0 3.1416">
+      <geom name="ent34_box" type="box" pos="0 0 0" size="0.047 0.047 0.0515" rgba="0.93 0.8794 0.8147 1"/>
+      <geom name="ent34_ell" type="ellipsoid" pos="0 0 -50" size="0.047 0.047 0.0515" rgba="0.93 0.8794 0.8147 1"/>
     </body>
-    <body name="ent35" mocap="true" pos="4.25 5.35 0.064" euler="0 0 3.1416">
-      <geom name="ent35_box" type="box" pos="0 0 -50" size="0.0875 0.0875 0.034" rgba="0.2596 0.5459 0.881 1"/>
-      <geom name="ent35_ell" type="ellipsoid" pos="0 0 0" size="0.0875 0.0875 0.034" rgba="0.2596 0.5459 0.881 1"/>
+    <body name="ent35" mocap="true" pos="1.0387 0.0907 1.3185" euler="0 0 0">
+      <geom name="ent35_box" type="box" pos="0 0 0" size="0.057 0.057 0.1185" rgba="0.7959 0.731 0.5942 1"/>
+      <geom name="ent35_ell" type="ellipsoid" pos="0 0 -50" size="0.057 0.057 0.1185" rgba="0.7959 0.731 0.5942 1"/>
     </body>
-    <body name="ent36" mocap="true" pos="4.694 0.307 0.6495" euler="0 0 1.5708">
-      <geom name="ent36_box" type="box" pos="0 0 0" size="0.0995 0.0595 0.0495" rgba="0.6548 0.8267 0.8945 1"/>
-      <geom name="ent36_ell" type="ellipsoid" pos="0 0 -50" size="0.0995 0.0595 0.0495" rgba="0.6548 0.8267 0.8945 1"/>
+    <body name="ent36" mocap="true" pos="1.35 0.2723 1.2535" euler="0 0 0">
+      <geom name="ent36_box" type="box" pos="0 0 0" size="0.064 0.0375 0.0535" rgba="0.8445 0.3389 0.1714 1"/>
+      <geom name="ent36_ell" type="ellipsoid" pos="0 0 -50" size="0.064 0.0375 0.0535" rgba="0.8445 0.3389 0.1714 1"/>
     </body>
-    <body name="ent37" mocap="true" pos="1.003 0.243 1.2575" euler="0 0 0">
-      <geom name="ent37_box" type="box" pos="0 0 0" size="0.0525 0.0525 0.0575" rgba="0.9024 0.9762 0.8409 1"/>
-      <geom name="ent37_ell" type="ellipsoid" pos="0 0 -50" size="0.0525 0.0525 0.0575" rgba="0.9024 0.9762 0.8409 1"/>
+    <body name="ent37" mocap="true" pos="4.7655 3.9173 0.62" euler="0 0 1.5708">
+      <geom name="ent37_box" type="box" pos="0 0 0" size="0.1105 0.08 0.02" rgba="0.6762 0.1909 0.2748 1"/>
+      <geom name="ent37_ell" type="ellipsoid" pos="0 0 -50" size="0.1105 0.08 0.02" rgba="0.6762 0.1909 0.2748 1"/>
     </body>
     <body name="ent38" mocap="true" pos="0 0 -50" euler="0 0 0">
       <geom name="ent38_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
@@ -260,31 +260,31 @@
     <text name="lacma.ent07" data="SideTable"/>
     <text name="lacma.ent10" data="Cabinet"/>
     <text name="lacma.ent13" data="Drawer"/>
-    <text name="lacma.ent15" data="DeskLamp on=ent01 spot=3"/>
-    <text name="lacma.ent16" data="Book on=ent02 spot=0"/>
-    <text name="lacma.ent17" data="CellPhone on=ent02 spot=2"/>
-    <text name="lacma.ent18" data="Mug on=ent04 spot=4"/>
-    <text name="lacma.ent19" data="AlarmClock on=ent02 spot=4"/>
-    <text name="lacma.ent20" data="Pencil on=ent03 spot=3"/>
-    <text name="lacma.ent21" data="CD on=ent13 spot=2"/>
-    <text name="lacma.ent22" data="Watch on=ent01 spot=0"/>
-    <text name="lacma.ent23" data="KeyChain on=ent13 spot=3"/>
-    <text name="lacma.ent24" data="Laptop on=ent00 spot=1"/>
-    <text name="lacma.ent25" data="AlarmClock on=ent01 spot=1"/>
-    <text name="lacma.ent26" data="Statue on=ent04 spot=5"/>
-    <text name="lacma.ent27" data="Statue on=ent00 spot=0"/>
-    <text name="lacma.ent28" data="Box on=ent02 spot=5"/>
-    <text name="lacma.ent29" data="KeyChain on=ent03 spot=4"/>
-    <text name="lacma.ent30" data="Bowl on=ent01 spot=4"/>
-    <text name="lacma.ent31" data="Laptop on=ent01 spot=2"/>
-    <text name="lacma.ent32" data="Vase on=ent07 spot=2"/>
-    <text name="lacma.ent33" data="AlarmClock on=ent07 spot=1"/>
-    <text name="lacma.ent34" data="Statue on=ent07 spot=3"/>
-    <text name="lacma.ent35" data="Bowl on=ent10 spot=3"/>
-    <text name="lacma.ent36" data="TissueBox on=ent03 spot=1"/>
-    <text name="lacma.ent37" data="Mug on=ent04 spot=1"/>
+    <text name="lacma.ent15" data="DeskLamp on=ent01 spot=5"/>
+    <text name="lacma.ent16" data="Book on=ent00 spot=2"/>
+    <text name="lacma.ent17" data="CellPhone on=ent07 spot=4"/>
+    <text name="lacma.ent18" data="Mug on=ent03 spot=3"/>
+    <text name="lacma.ent19" data="AlarmClock on=ent07 spot=1"/>
+    <text name="lacma.ent20" data="Pencil on=ent04 spot=3"/>
+    <text name="lacma.ent21" data="CD on=ent01 spot=4"/>
+    <text name="lacma.ent22" data="AlarmClock on=ent02 spot=2"/>
+    <text name="lacma.ent23" data="Statue on=ent01 spot=0"/>
+    <text name="lacma.ent24" data="Statue on=ent07 spot=5"/>
+    <text name="lacma.ent25" data="Box on=ent01 spot=1"/>
+    <text name="lacma.ent26" data="KeyChain on=ent13 spot=0"/>
+    <text name="lacma.ent27" data="Bowl on=ent10 spot=1"/>
+    <text name="lacma.ent28" data="Laptop on=ent00 spot=4"/>
+    <text name="lacma.ent29" data="Vase on=ent04 spot=2"/>
+    <text name="lacma.ent30" data="AlarmClock on=ent04 spot=1"/>
+    <text name="lacma.ent31" data="Statue on=ent00 spot=3"/>
+    <text name="lacma.ent32" data="Bowl on=ent02 spot=3"/>
+    <text name="lacma.ent33" data="TissueBox on=ent02 spot=5"/>
+    <text name="lacma.ent34" data="Mug on=ent10 spot=5"/>
+    <text name="lacma.ent35" data="Statue on=ent04 spot=4"/>
+    <text name="lacma.ent36" data="AlarmClock on=ent04 spot=0"/>
+    <text name="lacma.ent37" data="Book on=ent07 spot=3"/>
   </custom>
   <keyframe>
-    <key name="start" qpos="1.5 3.5 3.1416 0 0 0 0 0"/>
+    <key name="start" qpos="3.5 0.25 4.7124 0 0 0 0 0"/>
   </keyframe>
 </mujoco>

@@ -142,91 +142,91 @@
         <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.18 0.188 0.015" rgba="0.3994 0.2578 0.1565 1"/>
       </body>
     </body>
-    <body name="ent15" mocap="true" pos="1.426 0.12 1.131" euler="0 0 0">
+    <body name="ent15" mocap="true" pos="2.2127 0.3705 1.131" euler="0 0 0">
       <geom name="ent15_box" type="box" pos="0 0 -50" size="0.113 0.113 0.231" rgba="0.9552 0.7764 0.623 1"/>
       <geom name="ent15_ell" type="ellipsoid" pos="0 0 0" size="0.113 0.113 0.231" rgba="0.9552 0.7764 0.623 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="2.274 0.374 0.9205" euler="0 0 0">
+    <body name="ent16" mocap="true" pos="1.4873 0.1235 0.9205" euler="0 0 0">
       <geom name="ent16_box" type="box" pos="0 0 0" size="0.112 0.0815 0.0205" rgba="0.6006 0.1246 0.2246 1"/>
       <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.112 0.0815 0.0205" rgba="0.6006 0.1246 0.2246 1"/>
     </body>
-    <body name="ent17" mocap="true" pos="3.857 4.7555 0.607" euler="0 0 1.5708">
+    <body name="ent17" mocap="true" pos="4.6685 3.6372 0.607" euler="0 0 1.5708">
       <geom name="ent17_box" type="box" pos="0 0 0" size="0.0375 0.071 0.007" rgba="0.0349 0.1081 0.1075 1"/>
       <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.0375 0.071 0.007" rgba="0.0349 0.1081 0.1075 1"/>
     </body>
-    <body name="ent18" mocap="true" pos="4.123 0.374 0.658" euler="0 0 0">
+    <body name="ent18" mocap="true" pos="4.1265 0.247 0.658" euler="0 0 0">
       <geom name="ent18_box" type="box" pos="0 0 0" size="0.0525 0.0525 0.058" rgba="0.8523 0.9494 0.8212 1"/>
       <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.0525 0.0525 0.058" rgba="0.8523 0.9494 0.8212 1"/>
     </body>
-    <body name="ent19" mocap="true" pos="0.85 4.444 0.798" euler="0 0 3.1416">
+    <body name="ent19" mocap="true" pos="0.85 4.493 0.798" euler="0 0 3.1416">
       <geom name="ent19_box" type="box" pos="0 0 0" size="0.0575 0.0335 0.048" rgba="0.8487 0.3155 0.2247 1"/>
       <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.0575 0.0335 0.048" rgba="0.8487 0.3155 0.2247 1"/>
     </body>
-    <body name="ent20" mocap="true" pos="0.85 4.88 0.755" euler="0 0 3.1416">
+    <body name="ent20" mocap="true" pos="0.85 4.831 0.755" euler="0 0 3.1416">
       <geom name="ent20_box" type="box" pos="0 0 0" size="0.0885 0.005 0.005" rgba="0.98 0.8265 0.1051 1"/>
       <geom name="ent20_ell" type="ellipsoid" pos="0 0 -50" size="0.0885 0.005 0.005" rgba="0.98 0.8265 0.1051 1"/>
     </body>
-    <body name="ent21" mocap="true" pos="5.36 0.286 0.095" euler="0 0 0">
+    <body name="ent21" mocap="true" pos="5.21 0.218 0.095" euler="0 0 0">
       <geom name="ent21_box" type="box" pos="0 0 -50" size="0.0595 0.0595 0.005" rgba="0.8205 0.9106 0.8611 1"/>
       <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.0595 0.0595 0.005" rgba="0.8205 0.9106 0.8611 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="0.238 3.45 1.2045" euler="0 0 -1.5708">
+    <body name="ent22" mocap="true" pos="0.2685 3.7567 1.2045" euler="0 0 -1.5708">
       <geom name="ent22_box" type="box" pos="0 0 -50" size="0.055 0.055 0.0045" rgba="0.7927 0.8565 0.821 1"/>
       <geom name="ent22_ell" type="ellipsoid" pos="0 0 0" size="0.055 0.055 0.0045" rgba="0.7927 0.8565 0.821 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="0.12 3.45 1.206" euler="0 0 -1.5708">
+    <body name="ent23" mocap="true" pos="0.0895 3.45 1.206" euler="0 0 -1.5708">
       <geom name="ent23_box" type="box" pos="0 0 0" size="0.0775 0.006 0.006" rgba="0.1289 0.1751 0.6976 1"/>
       <geom name="ent23_ell" type="ellipsoid" pos="0 0 -50" size="0.0775 0.006 0.006" rgba="0.1289 0.1751 0.6976 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="0.238 3.11 1.2455" euler="0 0 -1.5708">
+    <body name="ent24" mocap="true" pos="0.2685 3.1433 1.2455" euler="0 0 -1.5708">
       <geom name="ent24_box" type="box" pos="0 0 0" size="0.0905 0.0545 0.0455" rgba="0.6341 0.7046 0.885 1"/>
       <geom name="ent24_ell" type="ellipsoid" pos="0 0 -50" size="0.0905 0.0545 0.0455" rgba="0.6341 0.7046 0.885 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="3.155 0.425 0.0805" euler="0 0 0">
+    <body name="ent25" mocap="true" pos="3.14 0.4162 0.0805" euler="0 0 0">
       <geom name="ent25_box" type="box" pos="0 0 0" size="0.046 0.046 0.0505" rgba="0.8235 0.8295 0.7734 1"/>
       <geom name="ent25_ell" type="ellipsoid" pos="0 0 -50" size="0.046 0.046 0.0505" rgba="0.8235 0.8295 0.7734 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="1.85 0.12 0.9075" euler="0 0 0">
+    <body name="ent26" mocap="true" pos="2.2127 0.1235 0.9075" euler="0 0 0">
       <geom name="ent26_box" type="box" pos="0 0 0" size="0.041 0.077 0.0075" rgba="0.1553 0.1315 0.1928 1"/>
       <geom name="ent26_ell" type="ellipsoid" pos="0 0 -50" size="0.041 0.077 0.0075" rgba="0.1553 0.1315 0.1928 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="1.4065 4.444 0.8695" euler="0 0 3.1416">
+    <body name="ent27" mocap="true" pos="1.301 4.493 0.8695" euler="0 0 3.1416">
       <geom name="ent27_box" type="box" pos="0 0 0" size="0.167 0.1435 0.1195" rgba="0.8193 0.5601 0.4495 1"/>
       <geom name="ent27_ell" type="ellipsoid" pos="0 0 -50" size="0.167 0.1435 0.1195" rgba="0.8193 0.5601 0.4495 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="0.15 0.7 0.0975" euler="0 0 -1.5708">
+    <body name="ent28" mocap="true" pos="0.2345 0.799 0.0975" euler="0 0 -1.5708">
       <geom name="ent28_box" type="box" pos="0 0 -50" size="0.025 0.025 0.0075" rgba="0.6993 0.5882 0.2066 1"/>
       <geom name="ent28_ell" type="ellipsoid" pos="0 0 0" size="0.025 0.025 0.0075" rgba="0.6993 0.5882 0.2066 1"/>
     </body>
-    <body name="ent29" mocap="true" pos="5.53 2.3485 0.5075" euler="0 0 1.5708">
+    <body name="ent29" mocap="true" pos="5.3228 3.6372 0.6575" euler="0 0 1.5708">
       <geom name="ent29_box" type="box" pos="0 0 -50" size="0.2165 0.168 0.0575" rgba="0.8331 0.7881 0.5386 1"/>
       <geom name="ent29_ell" type="ellipsoid" pos="0 0 0" size="0.2165 0.168 0.0575" rgba="0.8331 0.7881 0.5386 1"/>
     </body>
-    <body name="ent30" mocap="true" pos="5.3 0.15 0.0955" euler="0 0 0">
+    <body name="ent30" mocap="true" pos="5.21 0.0927 0.0955" euler="0 0 0">
       <geom name="ent30_box" type="box" pos="0 0 0" size="0.0465 0.03 0.0055" rgba="0.1379 0.4841 0.7296 1"/>
       <geom name="ent30_ell" type="ellipsoid" pos="0 0 -50" size="0.0465 0.03 0.0055" rgba="0.1379 0.4841 0.7296 1"/>
     </body>
-    <body name="ent31" mocap="true" pos="0.238 3.79 1.248" euler="0 0 -1.5708">
+    <body name="ent31" mocap="true" pos="0.2685 3.45 1.248" euler="0 0 -1.5708">
       <geom name="ent31_box" type="box" pos="0 0 0" size="0.0965 0.058 0.048" rgba="0.6348 0.6989 0.8022 1"/>
       <geom name="ent31_ell" type="ellipsoid" pos="0 0 -50" size="0.0965 0.058 0.048" rgba="0.6348 0.6989 0.8022 1"/>
     </body>
-    <body name="ent32" mocap="true" pos="5.24 0.15 0.101" euler="0 0 0">
+    <body name="ent32" mocap="true" pos="5.39 0.3433 0.101" euler="0 0 0">
       <geom name="ent32_box" type="box" pos="0 0 0" size="0.038 0.0215 0.011" rgba="0.9142 0.8273 0.3791 1"/>
       <geom name="ent32_ell" type="ellipsoid" pos="0 0 -50" size="0.038 0.0215 0.011" rgba="0.9142 0.8273 0.3791 1"/>
     </body>
-    <body name="ent33" mocap="true" pos="1.426 0.374 1.0275" euler="0 0 0">
+    <body name="ent33" mocap="true" pos="1.4873 0.3705 1.0275" euler="0 0 0">
       <geom name="ent33_box" type="box" pos="0 0 -50" size="0.0635 0.0635 0.1275" rgba="0.2962 0.55 0.6686 1"/>
       <geom name="ent33_ell" type="ellipsoid" pos="0 0 0" size="0.0635 0.0635 0.1275" rgba="0.2962 0.55 0.6686 1"/>
     </body>
-    <body name="ent34" mocap="true" pos="0.2935 4.88 0.755" euler="0 0 3.1416">
+    <body name="ent34" mocap="true" pos="1.85 0.1235 0.905" euler="0 0 0">
       <geom name="ent34_box" type="box" pos="0 0 0" size="0.0405 0.026 0.005" rgba="0.1758 0.5436 0.8236 1"/>
       <geom name="ent34_ell" type="ellipsoid" pos="0 0 -50" size="0.0405 0.026 0.005" rgba="0.1758 0.5436 0.8236 1"/>
     </body>
-    <body name="ent35" mocap="true" pos="0.15 0.622 0.095" euler="0 0 -1.5708">
+    <body name="ent35" mocap="true" pos="5.21 0.3433 0.095" euler="0 0 0">
       <geom name="ent35_box" type="box" pos="0 0 0" size="0.0425 0.0275 0.005" rgba="0.1938 0.4854 0.8545 1"/>
       <geom name="ent35_ell" type="ellipsoid" pos="0 0 -50" size="0.0425 0.0275 0.005" rgba="0.1938 0.4854 0.8545 1"/>
     </body>
-    <body name="ent36" mocap="true" pos="4.377 0.374 0.6045" euler="0 0 0">
+    <body name="ent36" mocap="true" pos="4.1265 0.4117 0.6045" euler="0 0 0">
       <geom name="ent36_box" type="box" pos="0 0 0" size="0.0775 0.0045 0.0045" rgba="0.98 0.7934 0.1328 1"/>
       <geom name="ent36_ell" type="ellipsoid" pos="0 0 -50" size="0.0775 0.0045 0.0045" rgba="0.98 0.7934 0.1328 1"/>
     </body>
@@ -260,28 +260,28 @@
     <text name="lacma.ent10" data="Cabinet"/>
     <text name="lacma.ent13" data="Drawer"/>
     <text name="lacma.ent14" data="Drawer"/>
-    <text name="lacma.ent15" data="DeskLamp on=ent02 spot=4"/>
-    <text name="lacma.ent16" data="Book on=ent02 spot=2"/>
+    <text name="lacma.ent15" data="DeskLamp on=ent02 spot=2"/>
+    <text name="lacma.ent16" data="Book on=ent02 spot=4"/>
     <text name="lacma.ent17" data="CellPhone on=ent00 spot=2"/>
-    <text name="lacma.ent18" data="Mug on=ent03 spot=1"/>
+    <text name="lacma.ent18" data="Mug on=ent03 spot=2"/>
     <text name="lacma.ent19" data="AlarmClock on=ent01 spot=0"/>
     <text name="lacma.ent20" data="Pencil on=ent01 spot=3"/>
     <text name="lacma.ent21" data="CD on=ent14 spot=2"/>
-    <text name="lacma.ent22" data="CD on=ent04 spot=0"/>
+    <text name="lacma.ent22" data="CD on=ent04 spot=1"/>
     <text name="lacma.ent23" data="Pen on=ent04 spot=3"/>
     <text name="lacma.ent24" data="TissueBox on=ent04 spot=2"/>
     <text name="lacma.ent25" data="Mug on=ent10 spot=1"/>
-    <text name="lacma.ent26" data="CellPhone on=ent02 spot=3"/>
+    <text name="lacma.ent26" data="CellPhone on=ent02 spot=5"/>
     <text name="lacma.ent27" data="Box on=ent01 spot=1"/>
-    <text name="lacma.ent28" data="Watch on=ent13 spot=3"/>
-    <text name="lacma.ent29" data="Pillow on=ent06 spot=5"/>
-    <text name="lacma.ent30" data="CreditCard on=ent14 spot=3"/>
-    <text name="lacma.ent31" data="TissueBox on=ent04 spot=1"/>
-    <text name="lacma.ent32" data="KeyChain on=ent14 spot=4"/>
+    <text name="lacma.ent28" data="Watch on=ent13 spot=2"/>
+    <text name="lacma.ent29" data="Pillow on=ent00 spot=4"/>
+    <text name="lacma.ent30" data="CreditCard on=ent14 spot=4"/>
+    <text name="lacma.ent31" data="TissueBox on=ent04 spot=0"/>
+    <text name="lacma.ent32" data="KeyChain on=ent14 spot=1"/>
     <text name="lacma.ent33" data="Vase on=ent02 spot=1"/>
-    <text name="lacma.ent34" data="CreditCard on=ent01 spot=5"/>
-    <text name="lacma.ent35" data="CreditCard on=ent13 spot=5"/>
-    <text name="lacma.ent36" data="Pencil on=ent03 spot=2"/>
+    <text name="lacma.ent34" data="CreditCard on=ent02 spot=3"/>
+    <text name="lacma.ent35" data="CreditCard on=ent14 spot=0"/>
+    <text name="lacma.ent36" data="Pencil on=ent03 spot=0"/>
   </custom>
   <keyframe>
     <key name="start" qpos="5 1.5 4.7124 0 0 0 0 0"/>

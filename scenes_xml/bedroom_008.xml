@@ -142,99 +142,99 @@
         <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.226 0.23 0.015" rgba="0.386 0.2624 0.1845 1"/>
       </body>
     </body>
-    <body name="ent15" mocap="true" pos="0.12 2.3135 0.953" euler="0 0 -1.5708">
+    <body name="ent15" mocap="true" pos="0.1515 3.2043 0.953" euler="0 0 -1.5708">
       <geom name="ent15_box" type="box" pos="0 0 -50" size="0.099 0.099 0.203" rgba="0.9063 0.8425 0.5775 1"/>
       <geom name="ent15_ell" type="ellipsoid" pos="0 0 0" size="0.099 0.099 0.203" rgba="0.9063 0.8425 0.5775 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="3.749 3.872 0.619" euler="0 0 3.1416">
+    <body name="ent16" mocap="true" pos="2.6405 4.0267 0.619" euler="0 0 3.1416">
       <geom name="ent16_box" type="box" pos="0 0 0" size="0.105 0.0765 0.019" rgba="0.527 0.1426 0.1807 1"/>
       <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.105 0.0765 0.019" rgba="0.527 0.1426 0.1807 1"/>
     </body>
-    <body name="ent17" mocap="true" pos="0.95 5.63 0.608" euler="0 0 3.1416">
+    <body name="ent17" mocap="true" pos="1.0898 5.6568 0.608" euler="0 0 3.1416">
       <geom name="ent17_box" type="box" pos="0 0 0" size="0.043 0.081 0.008" rgba="0.152 0.1077 0.0499 1"/>
       <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.043 0.081 0.008" rgba="0.152 0.1077 0.0499 1"/>
     </body>
-    <body name="ent18" mocap="true" pos="0.12 3.2865 0.8085" euler="0 0 -1.5708">
+    <body name="ent18" mocap="true" pos="0.1515 2.3957 0.8085" euler="0 0 -1.5708">
       <geom name="ent18_box" type="box" pos="0 0 0" size="0.053 0.053 0.0585" rgba="0.9483 0.9203 0.9011 1"/>
       <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.053 0.053 0.0585" rgba="0.9483 0.9203 0.9011 1"/>
     </body>
-    <body name="ent19" mocap="true" pos="2.25 0.427 0.95" euler="0 0 0">
+    <body name="ent19" mocap="true" pos="2.25 0.4102 0.95" euler="0 0 0">
       <geom name="ent19_box" type="box" pos="0 0 0" size="0.06 0.035 0.05" rgba="0.79 0.315 0.2554 1"/>
       <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.06 0.035 0.05" rgba="0.79 0.315 0.2554 1"/>
     </body>
-    <body name="ent20" mocap="true" pos="0.95 5.311 0.605" euler="0 0 3.1416">
+    <body name="ent20" mocap="true" pos="1.0898 5.2842 0.605" euler="0 0 3.1416">
       <geom name="ent20_box" type="box" pos="0 0 0" size="0.089 0.005 0.005" rgba="0.8788 0.7397 0.128 1"/>
       <geom name="ent20_ell" type="ellipsoid" pos="0 0 -50" size="0.089 0.005 0.005" rgba="0.8788 0.7397 0.128 1"/>
     </body>
-    <body name="ent21" mocap="true" pos="4.409 3.41 0.095" euler="0 0 1.5708">
+    <body name="ent21" mocap="true" pos="4.3608 3.605 0.095" euler="0 0 1.5708">
       <geom name="ent21_box" type="box" pos="0 0 -50" size="0.0615 0.0615 0.005" rgba="0.8143 0.859 0.9101 1"/>
       <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.0615 0.0615 0.005" rgba="0.8143 0.859 0.9101 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="4.541 0.45 1.2535" euler="0 0 1.5708">
+    <body name="ent22" mocap="true" pos="4.5033 0.45 1.2535" euler="0 0 1.5708">
       <geom name="ent22_box" type="box" pos="0 0 0" size="0.049 0.049 0.0535" rgba="0.8579 0.8816 0.7721 1"/>
       <geom name="ent22_ell" type="ellipsoid" pos="0 0 -50" size="0.049 0.049 0.0535" rgba="0.8579 0.8816 0.7721 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="3.749 5.58 0.6645" euler="0 0 3.1416">
+    <body name="ent23" mocap="true" pos="3.4595 5.3253 0.6645" euler="0 0 3.1416">
       <geom name="ent23_box" type="box" pos="0 0 -50" size="0.242 0.188 0.0645" rgba="0.9701 0.8063 0.6122 1"/>
       <geom name="ent23_ell" type="ellipsoid" pos="0 0 0" size="0.242 0.188 0.0645" rgba="0.9701 0.8063 0.6122 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="1.1095 5.63 0.608" euler="0 0 3.1416">
+    <body name="ent24" mocap="true" pos="0.8102 5.6568 0.608" euler="0 0 3.1416">
       <geom name="ent24_box" type="box" pos="0 0 -50" size="0.027 0.027 0.008" rgba="0.7044 0.5298 0.208 1"/>
       <geom name="ent24_ell" type="ellipsoid" pos="0 0 0" size="0.027 0.027 0.008" rgba="0.7044 0.5298 0.208 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="1.768 0.12 0.9505" euler="0 0 0">
+    <body name="ent25" mocap="true" pos="1.8487 0.1368 0.9505" euler="0 0 0">
       <geom name="ent25_box" type="box" pos="0 0 0" size="0.0605 0.0355 0.0505" rgba="0.8233 0.2714 0.264 1"/>
       <geom name="ent25_ell" type="ellipsoid" pos="0 0 -50" size="0.0605 0.0355 0.0505" rgba="0.8233 0.2714 0.264 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="4.541 0.147 1.2355" euler="0 0 1.5708">
+    <body name="ent26" mocap="true" pos="2.6513 0.4102 0.9355" euler="0 0 0">
       <geom name="ent26_box" type="box" pos="0 0 -50" size="0.091 0.091 0.0355" rgba="0.3183 0.4269 0.9168 1"/>
       <geom name="ent26_ell" type="ellipsoid" pos="0 0 0" size="0.091 0.091 0.0355" rgba="0.3183 0.4269 0.9168 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="0.486 3.2865 0.7655" euler="0 0 -1.5708">
+    <body name="ent27" mocap="true" pos="0.4545 3.2043 0.7655" euler="0 0 -1.5708">
       <geom name="ent27_box" type="box" pos="0 0 0" size="0.1765 0.1245 0.0155" rgba="0.2735 0.2986 0.3926 1"/>
       <geom name="ent27_ell" type="ellipsoid" pos="0 0 -50" size="0.1765 0.1245 0.0155" rgba="0.2735 0.2986 0.3926 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="2.732 0.427 0.9075" euler="0 0 0">
+    <body name="ent28" mocap="true" pos="2.25 0.1368 0.9075" euler="0 0 0">
       <geom name="ent28_box" type="box" pos="0 0 0" size="0.0415 0.0775 0.0075" rgba="0.0461 0.0486 0.1809 1"/>
       <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.0415 0.0775 0.0075" rgba="0.0461 0.0486 0.1809 1"/>
     </body>
-    <body name="ent29" mocap="true" pos="0.651 0.15 0.0405" euler="0 0 0">
+    <body name="ent29" mocap="true" pos="4.6482 3.395 0.1005" euler="0 0 1.5708">
       <geom name="ent29_box" type="box" pos="0 0 0" size="0.037 0.021 0.0105" rgba="0.925 0.7619 0.247 1"/>
       <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.037 0.021 0.0105" rgba="0.925 0.7619 0.247 1"/>
     </body>
-    <body name="ent30" mocap="true" pos="0.7905 5.311 0.6535" euler="0 0 3.1416">
+    <body name="ent30" mocap="true" pos="0.8102 5.4705 0.6535" euler="0 0 3.1416">
       <geom name="ent30_box" type="box" pos="0 0 0" size="0.064 0.0375 0.0535" rgba="0.8133 0.3191 0.2464 1"/>
       <geom name="ent30_ell" type="ellipsoid" pos="0 0 -50" size="0.064 0.0375 0.0535" rgba="0.8133 0.3191 0.2464 1"/>
     </body>
-    <body name="ent31" mocap="true" pos="0.15 4.656 0.0975" euler="0 0 -1.5708">
+    <body name="ent31" mocap="true" pos="2.6405 5.3253 0.6075" euler="0 0 3.1416">
       <geom name="ent31_box" type="box" pos="0 0 -50" size="0.0245 0.0245 0.0075" rgba="0.7638 0.5712 0.1227 1"/>
       <geom name="ent31_ell" type="ellipsoid" pos="0 0 0" size="0.0245 0.0245 0.0075" rgba="0.7638 0.5712 0.1227 1"/>
     </body>
-    <body name="ent32" mocap="true" pos="4.63 0.45 1.2495" euler="0 0 1.5708">
+    <body name="ent32" mocap="true" pos="4.6677 0.45 1.2495" euler="0 0 1.5708">
       <geom name="ent32_box" type="box" pos="0 0 0" size="0.099 0.0595 0.0495" rgba="0.6206 0.7539 0.857 1"/>
       <geom name="ent32_ell" type="ellipsoid" pos="0 0 -50" size="0.099 0.0595 0.0495" rgba="0.6206 0.7539 0.857 1"/>
     </body>
-    <body name="ent33" mocap="true" pos="0.7905 5.63 0.75" euler="0 0 3.1416">
+    <body name="ent33" mocap="true" pos="4.5033 0.168 1.35" euler="0 0 1.5708">
       <geom name="ent33_box" type="box" pos="0 0 -50" size="0.075 0.075 0.15" rgba="0.2739 0.5446 0.6762 1"/>
       <geom name="ent33_ell" type="ellipsoid" pos="0 0 0" size="0.075 0.075 0.15" rgba="0.2739 0.5446 0.6762 1"/>
     </body>
-    <body name="ent34" mocap="true" pos="2.732 0.12 0.952" euler="0 0 0">
+    <body name="ent34" mocap="true" pos="0.8102 5.2842 0.652" euler="0 0 3.1416">
       <geom name="ent34_box" type="box" pos="0 0 0" size="0.104 0.0625 0.052" rgba="0.6113 0.7557 0.8954 1"/>
       <geom name="ent34_ell" type="ellipsoid" pos="0 0 -50" size="0.104 0.0625 0.052" rgba="0.6113 0.7557 0.8954 1"/>
     </body>
-    <body name="ent35" mocap="true" pos="0.486 2.8 0.8035" euler="0 0 -1.5708">
+    <body name="ent35" mocap="true" pos="0.4545 2.8 0.8035" euler="0 0 -1.5708">
       <geom name="ent35_box" type="box" pos="0 0 0" size="0.0485 0.0485 0.0535" rgba="0.9793 0.8439 0.8412 1"/>
       <geom name="ent35_ell" type="ellipsoid" pos="0 0 -50" size="0.0485 0.0485 0.0535" rgba="0.9793 0.8439 0.8412 1"/>
     </body>
-    <body name="ent36" mocap="true" pos="4.409 3.59 0.1005" euler="0 0 1.5708">
+    <body name="ent36" mocap="true" pos="0.4133 4.437 0.1005" euler="0 0 -1.5708">
       <geom name="ent36_box" type="box" pos="0 0 0" size="0.037 0.0215 0.0105" rgba="0.8143 0.7727 0.3581 1"/>
       <geom name="ent36_ell" type="ellipsoid" pos="0 0 -50" size="0.037 0.0215 0.0105" rgba="0.8143 0.7727 0.3581 1"/>
     </body>
-    <body name="ent37" mocap="true" pos="0.12 2.8 0.7545" euler="0 0 -1.5708">
+    <body name="ent37" mocap="true" pos="0.1515 2.8 0.7545" euler="0 0 -1.5708">
       <geom name="ent37_box" type="box" pos="0 0 -50" size="0.0545 0.0545 0.0045" rgba="0.9034 0.8659 0.8952 1"/>
       <geom name="ent37_ell" type="ellipsoid" pos="0 0 0" size="0.0545 0.0545 0.0045" rgba="0.9034 0.8659 0.8952 1"/>
     </body>
-    <body name="ent38" mocap="true" pos="4.63 0.753 1.2055" euler="0 0 1.5708">
+    <body name="ent38" mocap="true" pos="4.6677 0.732 1.2055" euler="0 0 1.5708">
       <geom name="ent38_box" type="box" pos="0 0 0" size="0.068 0.0055 0.0055" rgba="0.1619 0.131 0.72 1"/>
       <geom name="ent38_ell" type="ellipsoid" pos="0 0 -50" size="0.068 0.0055 0.0055" rgba="0.1619 0.131 0.72 1"/>
     </body>
@@ -259,28 +259,28 @@
     <text name="lacma.ent10" data="Safe"/>
     <text name="lacma.ent13" data="Drawer"/>
     <text name="lacma.ent14" data="Drawer"/>
-    <text name="lacma.ent15" data="DeskLamp on=ent01 spot=5"/>
+    <text name="lacma.ent15" data="DeskLamp on=ent01 spot=4"/>
     <text name="lacma.ent16" data="Book on=ent00 spot=1"/>
-    <text name="lacma.ent17" data="CellPhone on=ent03 spot=3"/>
-    <text name="lacma.ent18" data="Mug on=ent01 spot=4"/>
+    <text name="lacma.ent17" data="CellPhone on=ent03 spot=4"/>
+    <text name="lacma.ent18" data="Mug on=ent01 spot=5"/>
     <text name="lacma.ent19" data="AlarmClock on=ent02 spot=0"/>
     <text name="lacma.ent20" data="Pencil on=ent03 spot=0"/>
     <text name="lacma.ent21" data="CD on=ent13 spot=1"/>
     <text name="lacma.ent22" data="Mug on=ent04 spot=0"/>
     <text name="lacma.ent23" data="Pillow on=ent00 spot=4"/>
-    <text name="lacma.ent24" data="Watch on=ent03 spot=4"/>
+    <text name="lacma.ent24" data="Watch on=ent03 spot=5"/>
     <text name="lacma.ent25" data="AlarmClock on=ent02 spot=4"/>
-    <text name="lacma.ent26" data="Bowl on=ent04 spot=1"/>
+    <text name="lacma.ent26" data="Bowl on=ent02 spot=2"/>
     <text name="lacma.ent27" data="Laptop on=ent01 spot=1"/>
-    <text name="lacma.ent28" data="CellPhone on=ent02 spot=2"/>
-    <text name="lacma.ent29" data="KeyChain on=ent10 spot=4"/>
-    <text name="lacma.ent30" data="AlarmClock on=ent03 spot=2"/>
-    <text name="lacma.ent31" data="Watch on=ent14 spot=4"/>
+    <text name="lacma.ent28" data="CellPhone on=ent02 spot=3"/>
+    <text name="lacma.ent29" data="KeyChain on=ent13 spot=4"/>
+    <text name="lacma.ent30" data="AlarmClock on=ent03 spot=3"/>
+    <text name="lacma.ent31" data="Watch on=ent00 spot=5"/>
     <text name="lacma.ent32" data="TissueBox on=ent04 spot=3"/>
-    <text name="lacma.ent33" data="Vase on=ent03 spot=5"/>
-    <text name="lacma.ent34" data="TissueBox on=ent02 spot=5"/>
+    <text name="lacma.ent33" data="Vase on=ent04 spot=1"/>
+    <text name="lacma.ent34" data="TissueBox on=ent03 spot=1"/>
     <text name="lacma.ent35" data="Mug on=ent01 spot=0"/>
-    <text name="lacma.ent36" data="KeyChain on=ent13 spot=2"/>
+    <text name="lacma.ent36" data="KeyChain on=ent14 spot=1"/>
     <text name="lacma.ent37" data="CD on=ent01 spot=3"/>
     <text name="lacma.ent38" data="Pen on=ent04 spot=5"/>
   </custom>

@@ -142,91 +142,91 @@
         <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.09 0.12 0.015" rgba="0.35 0.35 0.35 1"/>
       </body>
     </body>
-    <body name="ent15" mocap="true" pos="1.15 4.63 1.1055" euler="0 0 3.1416">
+    <body name="ent15" mocap="true" pos="1.467 4.426 1.1055" euler="0 0 3.1416">
       <geom name="ent15_box" type="box" pos="0 0 -50" size="0.1005 0.1005 0.2055" rgba="0.8898 0.927 0.6612 1"/>
       <geom name="ent15_ell" type="ellipsoid" pos="0 0 0" size="0.1005 0.1005 0.2055" rgba="0.8898 0.927 0.6612 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="5.885 3.6 0.7715" euler="0 0 1.5708">
+    <body name="ent16" mocap="true" pos="5.9487 3.6 0.7715" euler="0 0 1.5708">
       <geom name="ent16_box" type="box" pos="0 0 0" size="0.1185 0.086 0.0215" rgba="0.535 0.2175 0.2874 1"/>
       <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.1185 0.086 0.0215" rgba="0.535 0.2175 0.2874 1"/>
     </body>
-    <body name="ent17" mocap="true" pos="5.145 4.34 0.607" euler="0 0 3.1416">
+    <body name="ent17" mocap="true" pos="4.8675 4.3083 0.607" euler="0 0 3.1416">
       <geom name="ent17_box" type="box" pos="0 0 0" size="0.037 0.069 0.007" rgba="0.0502 0.1594 0.0725 1"/>
       <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.037 0.069 0.007" rgba="0.0502 0.1594 0.0725 1"/>
     </body>
-    <body name="ent18" mocap="true" pos="4.855 4.34 0.6585" euler="0 0 3.1416">
+    <body name="ent18" mocap="true" pos="5.1325 4.485 0.6585" euler="0 0 3.1416">
       <geom name="ent18_box" type="box" pos="0 0 0" size="0.053 0.053 0.0585" rgba="0.8553 0.8454 0.9279 1"/>
       <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.053 0.053 0.0585" rgba="0.8553 0.8454 0.9279 1"/>
     </body>
-    <body name="ent19" mocap="true" pos="0.7945 4.63 0.951" euler="0 0 3.1416">
+    <body name="ent19" mocap="true" pos="0.833 4.642 0.951" euler="0 0 3.1416">
       <geom name="ent19_box" type="box" pos="0 0 0" size="0.0615 0.036 0.051" rgba="0.7544 0.2233 0.2038 1"/>
       <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.0615 0.036 0.051" rgba="0.7544 0.2233 0.2038 1"/>
     </body>
-    <body name="ent20" mocap="true" pos="6.38 3.6 0.7555" euler="0 0 1.5708">
+    <body name="ent20" mocap="true" pos="6.3163 3.6 0.7555" euler="0 0 1.5708">
       <geom name="ent20_box" type="box" pos="0 0 0" size="0.0915 0.0055 0.0055" rgba="0.98 0.7864 0.0879 1"/>
       <geom name="ent20_ell" type="ellipsoid" pos="0 0 -50" size="0.0915 0.0055 0.0055" rgba="0.98 0.7864 0.0879 1"/>
     </body>
-    <body name="ent21" mocap="true" pos="2.966 0.388 0.0955" euler="0 0 0">
+    <body name="ent21" mocap="true" pos="2.732 0.269 0.0955" euler="0 0 0">
       <geom name="ent21_box" type="box" pos="0 0 -50" size="0.065 0.065 0.0055" rgba="0.7928 0.8719 0.8467 1"/>
       <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.065 0.065 0.0055" rgba="0.7928 0.8719 0.8467 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="5.885 4.2155 0.766" euler="0 0 1.5708">
+    <body name="ent22" mocap="true" pos="5.9487 4.0903 0.766" euler="0 0 1.5708">
       <geom name="ent22_box" type="box" pos="0 0 0" size="0.184 0.13 0.016" rgba="0.4176 0.3804 0.3671 1"/>
       <geom name="ent22_ell" type="ellipsoid" pos="0 0 -50" size="0.184 0.13 0.016" rgba="0.4176 0.3804 0.3671 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="3.4135 0.235 1.348" euler="0 0 0">
+    <body name="ent23" mocap="true" pos="3.4457 0.2662 1.348" euler="0 0 0">
       <geom name="ent23_box" type="box" pos="0 0 -50" size="0.074 0.074 0.148" rgba="0.3639 0.5441 0.6296 1"/>
       <geom name="ent23_ell" type="ellipsoid" pos="0 0 0" size="0.074 0.074 0.148" rgba="0.3639 0.5441 0.6296 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="6.35 2.4 0.039" euler="0 0 1.5708">
+    <body name="ent24" mocap="true" pos="2.732 0.1097 0.099" euler="0 0 0">
       <geom name="ent24_box" type="box" pos="0 0 0" size="0.0325 0.0185 0.009" rgba="0.8958 0.7387 0.2318 1"/>
       <geom name="ent24_ell" type="ellipsoid" pos="0 0 -50" size="0.0325 0.0185 0.009" rgba="0.8958 0.7387 0.2318 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="1.855 1.11 0.6615" euler="0 0 -1.5708">
+    <body name="ent25" mocap="true" pos="1.0625 2.205 0.6615" euler="0 0 -1.5708">
       <geom name="ent25_box" type="box" pos="0 0 -50" size="0.231 0.18 0.0615" rgba="0.9701 0.8308 0.5666 1"/>
       <geom name="ent25_ell" type="ellipsoid" pos="0 0 0" size="0.231 0.18 0.0615" rgba="0.9701 0.8308 0.5666 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="6.38 4.2155 0.7555" euler="0 0 1.5708">
+    <body name="ent26" mocap="true" pos="3.75 0.2662 1.2055" euler="0 0 0">
       <geom name="ent26_box" type="box" pos="0 0 -50" size="0.0635 0.0635 0.0055" rgba="0.9046 0.8796 0.953 1"/>
       <geom name="ent26_ell" type="ellipsoid" pos="0 0 0" size="0.0635 0.0635 0.0055" rgba="0.9046 0.8796 0.953 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="4.0865 0.12 1.2475" euler="0 0 0">
+    <body name="ent27" mocap="true" pos="4.0543 0.0888 1.2475" euler="0 0 0">
       <geom name="ent27_box" type="box" pos="0 0 0" size="0.095 0.057 0.0475" rgba="0.5849 0.7274 0.8039 1"/>
       <geom name="ent27_ell" type="ellipsoid" pos="0 0 -50" size="0.095 0.057 0.0475" rgba="0.5849 0.7274 0.8039 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="6.2 2.325 0.0375" euler="0 0 1.5708">
+    <body name="ent28" mocap="true" pos="2.968 0.4283 0.0975" euler="0 0 0">
       <geom name="ent28_box" type="box" pos="0 0 -50" size="0.026 0.026 0.0075" rgba="0.6204 0.6015 0.1212 1"/>
       <geom name="ent28_ell" type="ellipsoid" pos="0 0 0" size="0.026 0.026 0.0075" rgba="0.6204 0.6015 0.1212 1"/>
     </body>
-    <body name="ent29" mocap="true" pos="4.855 4.63 0.6075" euler="0 0 3.1416">
+    <body name="ent29" mocap="true" pos="5.1325 4.6617 0.6075" euler="0 0 3.1416">
       <geom name="ent29_box" type="box" pos="0 0 0" size="0.0395 0.074 0.0075" rgba="0.1197 0.1391 0.0851 1"/>
       <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.0395 0.074 0.0075" rgba="0.1197 0.1391 0.0851 1"/>
     </body>
-    <body name="ent30" mocap="true" pos="5 4.63 0.6075" euler="0 0 3.1416">
+    <body name="ent30" mocap="true" pos="4.8675 4.6617 0.6075" euler="0 0 3.1416">
       <geom name="ent30_box" type="box" pos="0 0 -50" size="0.025 0.025 0.0075" rgba="0.7025 0.6376 0.1774 1"/>
       <geom name="ent30_ell" type="ellipsoid" pos="0 0 0" size="0.025 0.025 0.0075" rgba="0.7025 0.6376 0.1774 1"/>
     </body>
-    <body name="ent31" mocap="true" pos="4.0865 0.235 1.205" euler="0 0 0">
+    <body name="ent31" mocap="true" pos="3.75 0.0888 1.205" euler="0 0 0">
       <geom name="ent31_box" type="box" pos="0 0 0" size="0.0415 0.027 0.005" rgba="0.1857 0.4623 0.7932 1"/>
       <geom name="ent31_ell" type="ellipsoid" pos="0 0 -50" size="0.0415 0.027 0.005" rgba="0.1857 0.4623 0.7932 1"/>
     </body>
-    <body name="ent32" mocap="true" pos="2.85 0.15 0.097" euler="0 0 0">
+    <body name="ent32" mocap="true" pos="0.4208 2.205 0.607" euler="0 0 -1.5708">
       <geom name="ent32_box" type="box" pos="0 0 -50" size="0.023 0.023 0.007" rgba="0.7395 0.561 0.2476 1"/>
       <geom name="ent32_ell" type="ellipsoid" pos="0 0 0" size="0.023 0.023 0.007" rgba="0.7395 0.561 0.2476 1"/>
     </body>
-    <body name="ent33" mocap="true" pos="1.15 4.438 0.947" euler="0 0 3.1416">
+    <body name="ent33" mocap="true" pos="6.3163 4.0903 0.797" euler="0 0 1.5708">
       <geom name="ent33_box" type="box" pos="0 0 0" size="0.056 0.0325 0.047" rgba="0.8146 0.3741 0.2527 1"/>
       <geom name="ent33_ell" type="ellipsoid" pos="0 0 -50" size="0.056 0.0325 0.047" rgba="0.8146 0.3741 0.2527 1"/>
     </body>
-    <body name="ent34" mocap="true" pos="1.5055 4.438 1.0145" euler="0 0 3.1416">
+    <body name="ent34" mocap="true" pos="0.833 4.426 1.0145" euler="0 0 3.1416">
       <geom name="ent34_box" type="box" pos="0 0 0" size="0.055 0.055 0.1145" rgba="0.7041 0.7079 0.6166 1"/>
       <geom name="ent34_ell" type="ellipsoid" pos="0 0 -50" size="0.055 0.055 0.1145" rgba="0.7041 0.7079 0.6166 1"/>
     </body>
-    <body name="ent35" mocap="true" pos="6.38 2.9845 0.788" euler="0 0 1.5708">
+    <body name="ent35" mocap="true" pos="6.3163 3.1097 0.788" euler="0 0 1.5708">
       <geom name="ent35_box" type="box" pos="0 0 -50" size="0.0975 0.0975 0.038" rgba="0.3536 0.5645 0.8253 1"/>
       <geom name="ent35_ell" type="ellipsoid" pos="0 0 0" size="0.0975 0.0975 0.038" rgba="0.3536 0.5645 0.8253 1"/>
     </body>
-    <body name="ent36" mocap="true" pos="3.75 0.235 1.205" euler="0 0 0">
+    <body name="ent36" mocap="true" pos="4.0543 0.2662 1.205" euler="0 0 0">
       <geom name="ent36_box" type="box" pos="0 0 0" size="0.088 0.005 0.005" rgba="0.8759 0.8093 0.1014 1"/>
       <geom name="ent36_ell" type="ellipsoid" pos="0 0 -50" size="0.088 0.005 0.005" rgba="0.8759 0.8093 0.1014 1"/>
     </body>
@@ -258,7 +258,7 @@
     <text name="lacma.ent05" data="GarbageCan"/>
     <text name="lacma.ent10" data="Safe"/>
     <text name="lacma.ent13" data="Drawer"/>
-    <text name="lacma.ent15" data="DeskLamp on=ent02 spot=3"/>
+    <text name="lacma.ent15" data="DeskLamp on=ent02 spot=1"/>
     <text name="lacma.ent16" data="Book on=ent01 spot=0"/>
     <text name="lacma.ent17" data="CellPhone on=ent03 spot=1"/>
     <text name="lacma.ent18" data="Mug on=ent03 spot=2"/>
@@ -267,19 +267,19 @@
     <text name="lacma.ent21" data="CD on=ent13 spot=2"/>
     <text name="lacma.ent22" data="Laptop on=ent01 spot=2"/>
     <text name="lacma.ent23" data="Vase on=ent04 spot=1"/>
-    <text name="lacma.ent24" data="KeyChain on=ent10 spot=3"/>
+    <text name="lacma.ent24" data="KeyChain on=ent13 spot=4"/>
     <text name="lacma.ent25" data="Pillow on=ent00 spot=2"/>
-    <text name="lacma.ent26" data="CD on=ent01 spot=5"/>
+    <text name="lacma.ent26" data="CD on=ent04 spot=0"/>
     <text name="lacma.ent27" data="TissueBox on=ent04 spot=5"/>
-    <text name="lacma.ent28" data="Watch on=ent10 spot=1"/>
-    <text name="lacma.ent29" data="CellPhone on=ent03 spot=5"/>
-    <text name="lacma.ent30" data="Watch on=ent03 spot=3"/>
-    <text name="lacma.ent31" data="CreditCard on=ent04 spot=2"/>
-    <text name="lacma.ent32" data="Watch on=ent13 spot=3"/>
-    <text name="lacma.ent33" data="AlarmClock on=ent02 spot=0"/>
-    <text name="lacma.ent34" data="Statue on=ent02 spot=1"/>
+    <text name="lacma.ent28" data="Watch on=ent13 spot=1"/>
+    <text name="lacma.ent29" data="CellPhone on=ent03 spot=4"/>
+    <text name="lacma.ent30" data="Watch on=ent03 spot=5"/>
+    <text name="lacma.ent31" data="CreditCard on=ent04 spot=3"/>
+    <text name="lacma.ent32" data="Watch on=ent00 spot=4"/>
+    <text name="lacma.ent33" data="AlarmClock on=ent01 spot=5"/>
+    <text name="lacma.ent34" data="Statue on=ent02 spot=2"/>
     <text name="lacma.ent35" data="Bowl on=ent01 spot=4"/>
-    <text name="lacma.ent36" data="Pencil on=ent04 spot=0"/>
+    <text name="lacma.ent36" data="Pencil on=ent04 spot=2"/>
   </custom>
   <keyframe>
     <key name="start" qpos="5 0.25 1.5708 0 0 0 0 0"/>

@@ -142,93 +142,93 @@
         <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.2335 0.2365 0.015" rgba="0.3345 0.2914 0.179 1"/>
       </body>
     </body>
-    <body name="ent15" mocap="true" pos="0.3105 3.88 0.954" euler="0 0 3.1416">
+    <body name="ent15" mocap="true" pos="0.85 3.835 0.954" euler="0 0 3.1416">
       <geom name="ent15_box" type="box" pos="0 0 -50" size="0.1 0.1 0.204" rgba="0.8647 0.9224 0.5517 1"/>
       <geom name="ent15_ell" type="ellipsoid" pos="0 0 0" size="0.1 0.1 0.204" rgba="0.8647 0.9224 0.5517 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="0.12 1.5 0.92" euler="0 0 -1.5708">
+    <body name="ent16" mocap="true" pos="1.2897 3.835 0.77" euler="0 0 3.1416">
       <geom name="ent16_box" type="box" pos="0 0 0" size="0.111 0.0805 0.02" rgba="0.6102 0.2508 0.2089 1"/>
       <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.111 0.0805 0.02" rgba="0.6102 0.2508 0.2089 1"/>
     </body>
-    <body name="ent17" mocap="true" pos="4.041 3.83 0.608" euler="0 0 3.1416">
+    <body name="ent17" mocap="true" pos="3.0945 3.061 0.608" euler="0 0 3.1416">
       <geom name="ent17_box" type="box" pos="0 0 0" size="0.0425 0.08 0.008" rgba="0.1185 0.1532 0.1911 1"/>
       <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.0425 0.08 0.008" rgba="0.1185 0.1532 0.1911 1"/>
     </body>
-    <body name="ent18" mocap="true" pos="2.25 0.32 0.6575" euler="0 0 0">
+    <body name="ent18" mocap="true" pos="2.36 0.3667 0.6575" euler="0 0 0">
       <geom name="ent18_box" type="box" pos="0 0 0" size="0.0525 0.0525 0.0575" rgba="0.9518 0.865 0.9171 1"/>
       <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.0525 0.0525 0.0575" rgba="0.9518 0.865 0.9171 1"/>
     </body>
-    <body name="ent19" mocap="true" pos="0.85 3.88 0.7965" euler="0 0 3.1416">
+    <body name="ent19" mocap="true" pos="0.4103 3.835 0.7965" euler="0 0 3.1416">
       <geom name="ent19_box" type="box" pos="0 0 0" size="0.056 0.0325 0.0465" rgba="0.8394 0.3494 0.1638 1"/>
       <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.056 0.0325 0.0465" rgba="0.8394 0.3494 0.1638 1"/>
     </body>
-    <body name="ent20" mocap="true" pos="0.85 3.46 0.755" euler="0 0 3.1416">
+    <body name="ent20" mocap="true" pos="0.85 3.505 0.755" euler="0 0 3.1416">
       <geom name="ent20_box" type="box" pos="0 0 0" size="0.0815 0.005 0.005" rgba="0.9428 0.8734 0.0256 1"/>
       <geom name="ent20_ell" type="ellipsoid" pos="0 0 -50" size="0.0815 0.005 0.005" rgba="0.9428 0.8734 0.0256 1"/>
     </body>
-    <body name="ent21" mocap="true" pos="5.6 0.8 0.0945" euler="0 0 1.5708">
+    <body name="ent21" mocap="true" pos="5.4835 0.6832 0.0945" euler="0 0 1.5708">
       <geom name="ent21_box" type="box" pos="0 0 -50" size="0.055 0.055 0.0045" rgba="0.8564 0.7817 0.9611 1"/>
       <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.055 0.055 0.0045" rgba="0.8564 0.7817 0.9611 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="2.15 0.32 0.605" euler="0 0 0">
+    <body name="ent22" mocap="true" pos="2.14 0.3667 0.605" euler="0 0 0">
       <geom name="ent22_box" type="box" pos="0 0 0" size="0.082 0.005 0.005" rgba="0.9614 0.8584 0.1488 1"/>
       <geom name="ent22_ell" type="ellipsoid" pos="0 0 -50" size="0.082 0.005 0.005" rgba="0.9614 0.8584 0.1488 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="3.45 3.83 0.6205" euler="0 0 3.1416">
+    <body name="ent23" mocap="true" pos="3.8055 3.061 0.6205" euler="0 0 3.1416">
       <geom name="ent23_box" type="box" pos="0 0 0" size="0.113 0.0825 0.0205" rgba="0.523 0.2679 0.2923 1"/>
       <geom name="ent23_ell" type="ellipsoid" pos="0 0 -50" size="0.113 0.0825 0.0205" rgba="0.523 0.2679 0.2923 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="0.393 2.4135 0.607" euler="0 0 -1.5708">
+    <body name="ent24" mocap="true" pos="0.3848 2.379 0.607" euler="0 0 -1.5708">
       <geom name="ent24_box" type="box" pos="0 0 0" size="0.0385 0.072 0.007" rgba="0.0862 0.0973 0.1825 1"/>
       <geom name="ent24_ell" type="ellipsoid" pos="0 0 -50" size="0.0385 0.072 0.007" rgba="0.0862 0.0973 0.1825 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="3.45 2.392 0.608" euler="0 0 3.1416">
+    <body name="ent25" mocap="true" pos="3.8055 2.5017 0.608" euler="0 0 3.1416">
       <geom name="ent25_box" type="box" pos="0 0 0" size="0.043 0.081 0.008" rgba="0.0881 0.0988 0.1872 1"/>
       <geom name="ent25_ell" type="ellipsoid" pos="0 0 -50" size="0.043 0.081 0.008" rgba="0.0881 0.0988 0.1872 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="1.3895 3.88 0.8045" euler="0 0 3.1416">
+    <body name="ent26" mocap="true" pos="0.348 1.5 0.9545" euler="0 0 -1.5708">
       <geom name="ent26_box" type="box" pos="0 0 0" size="0.0655 0.0385 0.0545" rgba="0.8544 0.3116 0.2396 1"/>
       <geom name="ent26_ell" type="ellipsoid" pos="0 0 -50" size="0.0655 0.0385 0.0545" rgba="0.8544 0.3116 0.2396 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="2.859 3.83 0.6195" euler="0 0 3.1416">
+    <body name="ent27" mocap="true" pos="3.8055 3.6203 0.6195" euler="0 0 3.1416">
       <geom name="ent27_box" type="box" pos="0 0 0" size="0.1075 0.0785 0.0195" rgba="0.6602 0.2542 0.299 1"/>
       <geom name="ent27_ell" type="ellipsoid" pos="0 0 -50" size="0.1075 0.0785 0.0195" rgba="0.6602 0.2542 0.299 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="0.12 1.109 1.0345" euler="0 0 -1.5708">
+    <body name="ent28" mocap="true" pos="0.116 1.1593 1.0345" euler="0 0 -1.5708">
       <geom name="ent28_box" type="box" pos="0 0 0" size="0.0645 0.0645 0.1345" rgba="0.7898 0.7788 0.6482 1"/>
       <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.0645 0.0645 0.1345" rgba="0.7898 0.7788 0.6482 1"/>
     </body>
-    <body name="ent29" mocap="true" pos="2.25 0.12 0.6055" euler="0 0 0">
+    <body name="ent29" mocap="true" pos="2.36 0.22 0.6055" euler="0 0 0">
       <geom name="ent29_box" type="box" pos="0 0 0" size="0.0705 0.0055 0.0055" rgba="0.0312 0.2561 0.6432 1"/>
       <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.0705 0.0055 0.0055" rgba="0.0312 0.2561 0.6432 1"/>
     </body>
-    <body name="ent30" mocap="true" pos="5.6 0.9135 0.0995" euler="0 0 1.5708">
+    <body name="ent30" mocap="true" pos="3.0945 3.6203 0.6095" euler="0 0 3.1416">
       <geom name="ent30_box" type="box" pos="0 0 0" size="0.033 0.019 0.0095" rgba="0.898 0.7309 0.2681 1"/>
       <geom name="ent30_ell" type="ellipsoid" pos="0 0 -50" size="0.033 0.019 0.0095" rgba="0.898 0.7309 0.2681 1"/>
     </body>
-    <body name="ent31" mocap="true" pos="5.391 2.4 0.098" euler="0 0 1.5708">
+    <body name="ent31" mocap="true" pos="5.3458 2.61 0.098" euler="0 0 1.5708">
       <geom name="ent31_box" type="box" pos="0 0 -50" size="0.026 0.026 0.008" rgba="0.6998 0.5619 0.1853 1"/>
       <geom name="ent31_ell" type="ellipsoid" pos="0 0 0" size="0.026 0.026 0.008" rgba="0.6998 0.5619 0.1853 1"/>
     </body>
-    <body name="ent32" mocap="true" pos="1.3895 3.46 0.7555" euler="0 0 3.1416">
+    <body name="ent32" mocap="true" pos="1.2897 3.505 0.7555" euler="0 0 3.1416">
       <geom name="ent32_box" type="box" pos="0 0 0" size="0.069 0.0055 0.0055" rgba="0.0857 0.2003 0.6705 1"/>
       <geom name="ent32_ell" type="ellipsoid" pos="0 0 -50" size="0.069 0.0055 0.0055" rgba="0.0857 0.2003 0.6705 1"/>
     </body>
-    <body name="ent33" mocap="true" pos="0.344 1.891 1.0275" euler="0 0 -1.5708">
-      <geom name="ent33_box" type="box" pos="0 0 0" size="0.1785 0.153 0.1275" rgba="0.7705 0.5511 0.3931 1"/>
-      <geom name="ent33_ell" type="ellipsoid" pos="0 0 -50" size="0.1785 0.153 0.1275" rgba="0.7705 0.5511 0.3931 1"/>
+    <body name="ent33" mocap="true" pos="0.4103 3.505 0.8775" euler="0 0 3.1416">
+      <geom name="ent33_box" type="box" pos="0 0 0" size="0.1785 0.153 0.1275" rgba="0.6828 0.6205 0.3511 1"/>
+      <geom name="ent33_ell" type="ellipsoid" pos="0 0 -50" size="0.1785 0.153 0.1275" rgba="0.6828 0.6205 0.3511 1"/>
     </body>
-    <body name="ent34" mocap="true" pos="2.15 3.671 0.062" euler="0 0 3.1416">
-      <geom name="ent34_box" type="box" pos="0 0 -50" size="0.0825 0.0825 0.032" rgba="0.3693 0.5144 0.8796 1"/>
-      <geom name="ent34_ell" type="ellipsoid" pos="0 0 0" size="0.0825 0.0825 0.032" rgba="0.3693 0.5144 0.8796 1"/>
+    <body name="ent34" mocap="true" pos="0.348 1.8407 0.9345" euler="0 0 -1.5708">
+      <geom name="ent34_box" type="box" pos="0 0 -50" size="0.089 0.089 0.0345" rgba="0.3693 0.5144 0.8796 1"/>
+      <geom name="ent34_ell" type="ellipsoid" pos="0 0 0" size="0.089 0.089 0.0345" rgba="0.3693 0.5144 0.8796 1"/>
     </body>
-    <body name="ent35" mocap="true" pos="0.12 2.55 0.6055" euler="0 0 -1.5708">
-      <geom name="ent35_box" type="box" pos="0 0 0" size="0.0905 0.0055 0.0055" rgba="0.8961 0.8247 0.0462 1"/>
-      <geom name="ent35_ell" type="ellipsoid" pos="0 0 -50" size="0.0905 0.0055 0.0055" rgba="0.8961 0.8247 0.0462 1"/>
+    <body name="ent35" mocap="true" pos="0.3848 2.55 0.6055" euler="0 0 -1.5708">
+      <geom name="ent35_box" type="box" pos="0 0 0" size="0.0905 0.0055 0.0055" rgba="0.8856 0.7461 0.1247 1"/>
+      <geom name="ent35_ell" type="ellipsoid" pos="0 0 -50" size="0.0905 0.0055 0.0055" rgba="0.8856 0.7461 0.1247 1"/>
     </body>
-    <body name="ent36" mocap="true" pos="0.344 1.5 0.9465" euler="0 0 -1.5708">
-      <geom name="ent36_box" type="box" pos="0 0 0" size="0.093 0.056 0.0465" rgba="0.5664 0.7449 0.8753 1"/>
-      <geom name="ent36_ell" type="ellipsoid" pos="0 0 -50" size="0.093 0.056 0.0465" rgba="0.5664 0.7449 0.8753 1"/>
+    <body name="ent36" mocap="true" pos="0.116 1.8407 0.9465" euler="0 0 -1.5708">
+      <geom name="ent36_box" type="box" pos="0 0 0" size="0.0935 0.056 0.0465" rgba="0.5664 0.7449 0.8753 1"/>
+      <geom name="ent36_ell" type="ellipsoid" pos="0 0 -50" size="0.0935 0.056 0.0465" rgba="0.5664 0.7449 0.8753 1"/>
     </body>
     <body name="ent37" mocap="true" pos="0 0 -50" euler="0 0 0">
       <geom name="ent37_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
@@ -260,30 +260,30 @@
     <text name="lacma.ent10" data="Cabinet"/>
     <text name="lacma.ent13" data="Drawer"/>
     <text name="lacma.ent14" data="Drawer"/>
-    <text name="lacma.ent15" data="DeskLamp on=ent01 spot=5"/>
-    <text name="lacma.ent16" data="Book on=ent02 spot=3"/>
-    <text name="lacma.ent17" data="CellPhone on=ent00 spot=4"/>
-    <text name="lacma.ent18" data="Mug on=ent06 spot=0"/>
-    <text name="lacma.ent19" data="AlarmClock on=ent01 spot=3"/>
+    <text name="lacma.ent15" data="DeskLamp on=ent01 spot=3"/>
+    <text name="lacma.ent16" data="Book on=ent01 spot=4"/>
+    <text name="lacma.ent17" data="CellPhone on=ent00 spot=3"/>
+    <text name="lacma.ent18" data="Mug on=ent06 spot=1"/>
+    <text name="lacma.ent19" data="AlarmClock on=ent01 spot=5"/>
     <text name="lacma.ent20" data="Pencil on=ent01 spot=0"/>
-    <text name="lacma.ent21" data="CD on=ent14 spot=3"/>
-    <text name="lacma.ent22" data="Pencil on=ent06 spot=1"/>
-    <text name="lacma.ent23" data="Book on=ent00 spot=3"/>
+    <text name="lacma.ent21" data="CD on=ent14 spot=2"/>
+    <text name="lacma.ent22" data="Pencil on=ent06 spot=0"/>
+    <text name="lacma.ent23" data="Book on=ent00 spot=2"/>
     <text name="lacma.ent24" data="CellPhone on=ent03 spot=2"/>
     <text name="lacma.ent25" data="CellPhone on=ent00 spot=0"/>
-    <text name="lacma.ent26" data="AlarmClock on=ent01 spot=4"/>
-    <text name="lacma.ent27" data="Book on=ent00 spot=5"/>
+    <text name="lacma.ent26" data="AlarmClock on=ent02 spot=0"/>
+    <text name="lacma.ent27" data="Book on=ent00 spot=4"/>
     <text name="lacma.ent28" data="Statue on=ent02 spot=5"/>
     <text name="lacma.ent29" data="Pen on=ent06 spot=3"/>
-    <text name="lacma.ent30" data="KeyChain on=ent14 spot=5"/>
+    <text name="lacma.ent30" data="KeyChain on=ent00 spot=5"/>
     <text name="lacma.ent31" data="Watch on=ent13 spot=1"/>
     <text name="lacma.ent32" data="Pen on=ent01 spot=1"/>
-    <text name="lacma.ent33" data="Box on=ent02 spot=1"/>
-    <text name="lacma.ent34" data="Bowl on=ent10 spot=0"/>
-    <text name="lacma.ent35" data="Pencil on=ent03 spot=3"/>
-    <text name="lacma.ent36" data="TissueBox on=ent02 spot=0"/>
+    <text name="lacma.ent33" data="Box on=ent01 spot=2"/>
+    <text name="lacma.ent34" data="Bowl on=ent02 spot=1"/>
+    <text name="lacma.ent35" data="Pencil on=ent03 spot=0"/>
+    <text name="lacma.ent36" data="TissueBox on=ent02 spot=4"/>
   </custom>
   <keyframe>
-    <key name="start" qpos="1.5 0.25 1.5708 0 0 0 0 0"/>
+    <key name="start" qpos="1.5 1.25 0 0 0 0 0 0"/>
   </keyframe>
 </mujoco>

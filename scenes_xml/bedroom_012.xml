@@ -142,65 +142,65 @@
         <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.195 0.202 0.015" rgba="0.3496 0.3435 0.237 1"/>
       </body>
     </body>
-    <body name="ent15" mocap="true" pos="3.15 0.466 0.968" euler="0 0 0">
+    <body name="ent15" mocap="true" pos="3.15 0.4395 0.968" euler="0 0 0">
       <geom name="ent15_box" type="box" pos="0 0 -50" size="0.1065 0.1065 0.218" rgba="0.9477 0.8162 0.6383 1"/>
       <geom name="ent15_ell" type="ellipsoid" pos="0 0 0" size="0.1065 0.1065 0.218" rgba="0.9477 0.8162 0.6383 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="1.986 5.13 0.6195" euler="0 0 3.1416">
+    <body name="ent16" mocap="true" pos="1.978 5.1647 0.6195" euler="0 0 3.1416">
       <geom name="ent16_box" type="box" pos="0 0 0" size="0.1065 0.0775 0.0195" rgba="0.6557 0.254 0.1957 1"/>
       <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.1065 0.0775 0.0195" rgba="0.6557 0.254 0.1957 1"/>
     </body>
-    <body name="ent17" mocap="true" pos="2.6845 0.466 0.758" euler="0 0 0">
+    <body name="ent17" mocap="true" pos="2.7597 0.4395 0.758" euler="0 0 0">
       <geom name="ent17_box" type="box" pos="0 0 0" size="0.0415 0.0785 0.008" rgba="0.0472 0.0827 0.189 1"/>
       <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.0415 0.0785 0.008" rgba="0.0472 0.0827 0.189 1"/>
     </body>
-    <body name="ent18" mocap="true" pos="1.85 4.858 0.657" euler="0 0 3.1416">
+    <body name="ent18" mocap="true" pos="1.978 4.8233 0.657" euler="0 0 3.1416">
       <geom name="ent18_box" type="box" pos="0 0 0" size="0.052 0.052 0.057" rgba="0.9417 0.9337 0.8176 1"/>
       <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.052 0.052 0.057" rgba="0.9417 0.9337 0.8176 1"/>
     </body>
-    <body name="ent19" mocap="true" pos="3.05 4.859 0.9475" euler="0 0 3.1416">
+    <body name="ent19" mocap="true" pos="3.05 4.8668 0.9475" euler="0 0 3.1416">
       <geom name="ent19_box" type="box" pos="0 0 0" size="0.0565 0.033 0.0475" rgba="0.7419 0.2523 0.2155 1"/>
       <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.0565 0.033 0.0475" rgba="0.7419 0.2523 0.2155 1"/>
     </body>
-    <body name="ent20" mocap="true" pos="1.986 4.858 0.6045" euler="0 0 3.1416">
+    <body name="ent20" mocap="true" pos="1.722 4.8233 0.6045" euler="0 0 3.1416">
       <geom name="ent20_box" type="box" pos="0 0 0" size="0.078 0.0045 0.0045" rgba="0.9795 0.734 0.109 1"/>
       <geom name="ent20_ell" type="ellipsoid" pos="0 0 -50" size="0.078 0.0045 0.0045" rgba="0.9795 0.734 0.109 1"/>
     </body>
-    <body name="ent21" mocap="true" pos="1.6495 0.15 0.095" euler="0 0 0">
+    <body name="ent21" mocap="true" pos="0.3667 3.5475 0.095" euler="0 0 -1.5708">
       <geom name="ent21_box" type="box" pos="0 0 -50" size="0.0575 0.0575 0.005" rgba="0.8622 0.8452 0.9011 1"/>
       <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.0575 0.0575 0.005" rgba="0.8622 0.8452 0.9011 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="4.08 1.951 0.614" euler="0 0 1.5708">
+    <body name="ent22" mocap="true" pos="3.867 2.1905 0.614" euler="0 0 1.5708">
       <geom name="ent22_box" type="box" pos="0 0 0" size="0.1585 0.112 0.014" rgba="0.3548 0.3907 0.4137 1"/>
       <geom name="ent22_ell" type="ellipsoid" pos="0 0 -50" size="0.1585 0.112 0.014" rgba="0.3548 0.3907 0.4137 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="3.05 5.13 0.9335" euler="0 0 3.1416">
+    <body name="ent23" mocap="true" pos="3.05 5.1222 0.9335" euler="0 0 3.1416">
       <geom name="ent23_box" type="box" pos="0 0 -50" size="0.086 0.086 0.0335" rgba="0.3212 0.4369 0.8811 1"/>
       <geom name="ent23_ell" type="ellipsoid" pos="0 0 0" size="0.086 0.086 0.0335" rgba="0.3212 0.4369 0.8811 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="2.6845 0.12 0.7575" euler="0 0 0">
+    <body name="ent24" mocap="true" pos="3.5403 0.1465 0.7575" euler="0 0 0">
       <geom name="ent24_box" type="box" pos="0 0 -50" size="0.0255 0.0255 0.0075" rgba="0.6692 0.6504 0.2116 1"/>
       <geom name="ent24_ell" type="ellipsoid" pos="0 0 0" size="0.0255 0.0255 0.0075" rgba="0.6692 0.6504 0.2116 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="2.6085 4.859 1.034" euler="0 0 3.1416">
-      <geom name="ent25_box" type="box" pos="0 0 0" size="0.188 0.161 0.134" rgba="0.7486 0.602 0.3732 1"/>
-      <geom name="ent25_ell" type="ellipsoid" pos="0 0 -50" size="0.188 0.161 0.134" rgba="0.7486 0.602 0.3732 1"/>
+    <body name="ent25" mocap="true" pos="1.978 4.994 0.6075" euler="0 0 3.1416">
+      <geom name="ent25_box" type="box" pos="0 0 0" size="0.04 0.075 0.0075" rgba="0.102 0.0732 0.0925 1"/>
+      <geom name="ent25_ell" type="ellipsoid" pos="0 0 -50" size="0.04 0.075 0.0075" rgba="0.102 0.0732 0.0925 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="1.048 0.12 0.607" euler="0 0 0">
-      <geom name="ent26_box" type="box" pos="0 0 0" size="0.0385 0.0725 0.007" rgba="0.0705 0.1391 0.1366 1"/>
-      <geom name="ent26_ell" type="ellipsoid" pos="0 0 -50" size="0.0385 0.0725 0.007" rgba="0.0705 0.1391 0.1366 1"/>
+    <body name="ent26" mocap="true" pos="3.301 2.9095 0.605" euler="0 0 1.5708">
+      <geom name="ent26_box" type="box" pos="0 0 0" size="0.042 0.027 0.005" rgba="0.2391 0.5166 0.8444 1"/>
+      <geom name="ent26_ell" type="ellipsoid" pos="0 0 -50" size="0.042 0.027 0.005" rgba="0.2391 0.5166 0.8444 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="2.622 3.149 0.6055" euler="0 0 1.5708">
-      <geom name="ent27_box" type="box" pos="0 0 0" size="0.045 0.029 0.0055" rgba="0.1624 0.422 0.8264 1"/>
-      <geom name="ent27_ell" type="ellipsoid" pos="0 0 -50" size="0.045 0.029 0.0055" rgba="0.1624 0.422 0.8264 1"/>
+    <body name="ent27" mocap="true" pos="2.735 2.9095 0.657" euler="0 0 1.5708">
+      <geom name="ent27_box" type="box" pos="0 0 -50" size="0.2145 0.167 0.057" rgba="0.822 0.8264 0.5809 1"/>
+      <geom name="ent27_ell" type="ellipsoid" pos="0 0 0" size="0.2145 0.167 0.057" rgba="0.822 0.8264 0.5809 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="2.622 2.55 0.6585" euler="0 0 1.5708">
-      <geom name="ent28_box" type="box" pos="0 0 -50" size="0.2195 0.171 0.0585" rgba="0.9658 0.8474 0.6491 1"/>
-      <geom name="ent28_ell" type="ellipsoid" pos="0 0 0" size="0.2195 0.171 0.0585" rgba="0.9658 0.8474 0.6491 1"/>
+    <body name="ent28" mocap="true" pos="3.4243 4.8668 1.04" euler="0 0 3.1416">
+      <geom name="ent28_box" type="box" pos="0 0 -50" size="0.07 0.07 0.14" rgba="0.3474 0.6491 0.5586 1"/>
+      <geom name="ent28_ell" type="ellipsoid" pos="0 0 0" size="0.07 0.07 0.14" rgba="0.3474 0.6491 0.5586 1"/>
     </body>
-    <body name="ent29" mocap="true" pos="1.714 5.13 0.733" euler="0 0 3.1416">
-      <geom name="ent29_box" type="box" pos="0 0 -50" size="0.0665 0.0665 0.133" rgba="0.2631 0.5823 0.5985 1"/>
-      <geom name="ent29_ell" type="ellipsoid" pos="0 0 0" size="0.0665 0.0665 0.133" rgba="0.2631 0.5823 0.5985 1"/>
+    <body name="ent29" mocap="true" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent29_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
     </body>
     <body name="ent30" mocap="true" pos="0 0 -50" euler="0 0 0">
       <geom name="ent30_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
@@ -264,17 +264,16 @@
     <text name="lacma.ent18" data="Mug on=ent03 spot=0"/>
     <text name="lacma.ent19" data="AlarmClock on=ent02 spot=0"/>
     <text name="lacma.ent20" data="Pencil on=ent03 spot=1"/>
-    <text name="lacma.ent21" data="CD on=ent13 spot=5"/>
+    <text name="lacma.ent21" data="CD on=ent14 spot=0"/>
     <text name="lacma.ent22" data="Laptop on=ent00 spot=4"/>
     <text name="lacma.ent23" data="Bowl on=ent02 spot=3"/>
-    <text name="lacma.ent24" data="Watch on=ent01 spot=4"/>
-    <text name="lacma.ent25" data="Box on=ent02 spot=2"/>
-    <text name="lacma.ent26" data="CellPhone on=ent05 spot=5"/>
-    <text name="lacma.ent27" data="CreditCard on=ent00 spot=2"/>
-    <text name="lacma.ent28" data="Pillow on=ent00 spot=0"/>
-    <text name="lacma.ent29" data="Vase on=ent03 spot=5"/>
+    <text name="lacma.ent24" data="Watch on=ent01 spot=5"/>
+    <text name="lacma.ent25" data="CellPhone on=ent03 spot=2"/>
+    <text name="lacma.ent26" data="CreditCard on=ent00 spot=3"/>
+    <text name="lacma.ent27" data="Pillow on=ent00 spot=1"/>
+    <text name="lacma.ent28" data="Vase on=ent02 spot=1"/>
   </custom>
   <keyframe>
-    <key name="start" qpos="1.75 2.25 4.7124 0 0 0 0 0"/>
+    <key name="start" qpos="3.75 3.5 4.7124 0 0 0 0 0"/>
   </keyframe>
 </mujoco>

@@ -35,40 +35,40 @@
       <geom name="ent00_v1" type="box" pos="0 -0.8605 0.5" size="0.7285 0.05 0.5" rgba="0.65 0.6947 0.7438 1"/>
       <geom name="ent00_col" type="box" pos="0 0 0.3" size="0.7285 0.9105 0.3" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
-    <body name="ent01" pos="1.35 3.944 0" euler="0 0 3.1416">
-      <geom name="ent01_v0" type="box" pos="0 0 0.725" size="0.6115 0.306 0.025" rgba="0.4644 0.3698 0.2456 1"/>
-      <geom name="ent01_v1" type="box" pos="0 0 0.35" size="0.3669 0.1836 0.35" rgba="0.3715 0.2959 0.1965 1"/>
+    <body name="ent01" pos="2.15 3.944 0" euler="0 0 3.1416">
+      <geom name="ent01_v0" type="box" pos="0 0 0.725" size="0.6115 0.306 0.025" rgba="0.5435 0.3355 0.215 1"/>
+      <geom name="ent01_v1" type="box" pos="0 0 0.35" size="0.3669 0.1836 0.35" rgba="0.4348 0.2684 0.172 1"/>
       <geom name="ent01_col" type="box" pos="0 0 0.375" size="0.6115 0.306 0.375" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
-    <body name="ent02" pos="0.2705 1.3 0" euler="0 0 -1.5708">
-      <geom name="ent02_v0" type="box" pos="0 0 0.43" size="0.595 0.2705 0.43" rgba="0.4303 0.2232 0.1191 1"/>
-      <geom name="ent02_v1" type="box" pos="0 0 0.88" size="0.595 0.2705 0.02" rgba="0.3442 0.1786 0.0953 1"/>
-      <geom name="ent02_col" type="box" pos="0 0 0.45" size="0.595 0.2705 0.45" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+    <body name="ent02" pos="0.255 0.95 0" euler="0 0 -1.5708">
+      <geom name="ent02_v0" type="box" pos="0 0 0.43" size="0.5605 0.255 0.43" rgba="0.3549 0.2609 0.1454 1"/>
+      <geom name="ent02_v1" type="box" pos="0 0 0.88" size="0.5605 0.255 0.02" rgba="0.284 0.2087 0.1163 1"/>
+      <geom name="ent02_col" type="box" pos="0 0 0.45" size="0.5605 0.255 0.45" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
-    <body name="ent03" pos="4.7805 0.8 0" euler="0 0 1.5708">
-      <geom name="ent03_v0" type="box" pos="0 0 0.575" size="0.2195 0.2195 0.025" rgba="0.5662 0.452 0.2965 1"/>
-      <geom name="ent03_v1" type="box" pos="0 0 0.275" size="0.1317 0.1317 0.275" rgba="0.453 0.3616 0.2372 1"/>
-      <geom name="ent03_col" type="box" pos="0 0 0.3" size="0.2195 0.2195 0.3" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+    <body name="ent03" pos="4.7765 2.85 0" euler="0 0 1.5708">
+      <geom name="ent03_v0" type="box" pos="0 0 0.575" size="0.2235 0.2235 0.025" rgba="0.5942 0.4473 0.3123 1"/>
+      <geom name="ent03_v1" type="box" pos="0 0 0.275" size="0.1341 0.1341 0.275" rgba="0.4754 0.3578 0.2499 1"/>
+      <geom name="ent03_col" type="box" pos="0 0 0.3" size="0.2235 0.2235 0.3" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
-    <body name="ent04" pos="3.85 4.071 0" euler="0 0 3.1416">
-      <geom name="ent04_v0" type="box" pos="0 0 0.58" size="0.4605 0.179 0.58" rgba="0.6495 0.6088 0.419 1"/>
-      <geom name="ent04_v1" type="box" pos="0 0 1.18" size="0.4605 0.179 0.02" rgba="0.5196 0.4871 0.3352 1"/>
-      <geom name="ent04_col" type="box" pos="0 0 0.6" size="0.4605 0.179 0.6" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+    <body name="ent04" pos="0.75 0.185 0" euler="0 0 0">
+      <geom name="ent04_v0" type="box" pos="0 0 0.26" size="0.185 0.185 0.26" rgba="0.2646 0.3508 0.2478 1"/>
+      <geom name="ent04_v1" type="box" pos="0 0 0.535" size="0.1665 0.1665 0.015" rgba="0.2117 0.2806 0.1982 1"/>
+      <geom name="ent04_col" type="box" pos="0 0 0.275" size="0.185 0.185 0.275" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
-    <body name="ent05" pos="2.85 4.0645 0" euler="0 0 3.1416">
-      <geom name="ent05_v0" type="box" pos="0 0 0.26" size="0.1855 0.1855 0.26" rgba="0.3374 0.381 0.2337 1"/>
-      <geom name="ent05_v1" type="box" pos="0 0 0.535" size="0.167 0.167 0.015" rgba="0.27 0.3048 0.187 1"/>
-      <geom name="ent05_col" type="box" pos="0 0 0.275" size="0.1855 0.1855 0.275" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+    <body name="ent05" pos="1.1 4.001 0" euler="0 0 3.1416">
+      <geom name="ent05_v0" type="box" pos="0 0 0.575" size="0.249 0.249 0.025" rgba="0.5848 0.3933 0.3509 1"/>
+      <geom name="ent05_v1" type="box" pos="0 0 0.275" size="0.1494 0.1494 0.275" rgba="0.4678 0.3147 0.2807 1"/>
+      <geom name="ent05_col" type="box" pos="0 0 0.3" size="0.249 0.249 0.3" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
-    <body name="ent06" pos="3.7 0.376 0" euler="0 0 0">
-      <geom name="ent06_v0" type="box" pos="0 0.1 0.225" size="0.376 0.276 0.225" rgba="0.6099 0.3573 0.3677 1"/>
-      <geom name="ent06_v1" type="box" pos="0 -0.276 0.4" size="0.376 0.1 0.4" rgba="0.488 0.2859 0.2942 1"/>
-      <geom name="ent06_col" type="box" pos="0 0 0.4" size="0.376 0.376 0.4" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+    <body name="ent06" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent06_v0" type="box" pos="0 0 0.13" size="0.15 0.15 0.13" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent06_v1" type="box" pos="0 0 0.28" size="0.15 0.15 0.02" rgba="0.4 0.4 0.4 1"/>
+      <geom name="ent06_col" type="box" pos="0 0 0.15" size="0.15 0.15 0.15" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
-    <body name="ent07" pos="4.7805 2.9 0" euler="0 0 1.5708">
-      <geom name="ent07_v0" type="box" pos="0 0 0.575" size="0.2195 0.2195 0.025" rgba="0.5239 0.408 0.3301 1"/>
-      <geom name="ent07_v1" type="box" pos="0 0 0.275" size="0.1317 0.1317 0.275" rgba="0.4191 0.3264 0.2641 1"/>
-      <geom name="ent07_col" type="box" pos="0 0 0.3" size="0.2195 0.2195 0.3" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+    <body name="ent07" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent07_v0" type="box" pos="0 0 0.13" size="0.15 0.15 0.13" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent07_v1" type="box" pos="0 0 0.28" size="0.15 0.15 0.02" rgba="0.4 0.4 0.4 1"/>
+      <geom name="ent07_col" type="box" pos="0 0 0.15" size="0.15 0.15 0.15" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
     <body name="ent08" pos="0 0 -50" euler="0 0 0">
       <geom name="ent08_v0" type="box" pos="0 0 0.13" size="0.15 0.15 0.13" rgba="0.5 0.5 0.5 1"/>
@@ -142,101 +142,101 @@
         <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.246 0.248 0.015" rgba="0.4035 0.283 0.247 1"/>
       </body>
     </body>
-    <body name="ent15" mocap="true" pos="4.88 0.8995 0.83" euler="0 0 1.5708">
-      <geom name="ent15_box" type="box" pos="0 0 -50" size="0.1125 0.1125 0.23" rgba="0.9064 0.8527 0.6205 1"/>
-      <geom name="ent15_ell" type="ellipsoid" pos="0 0 0" size="0.1125 0.1125 0.23" rgba="0.9064 0.8527 0.6205 1"/>
+    <body name="ent15" mocap="true" pos="1.1 4.1255 0.826" euler="0 0 3.1416">
+      <geom name="ent15_box" type="box" pos="0 0 -50" size="0.1105 0.1105 0.226" rgba="0.9343 0.9054 0.5413 1"/>
+      <geom name="ent15_ell" type="ellipsoid" pos="0 0 0" size="0.1105 0.1105 0.226" rgba="0.9343 0.9054 0.5413 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="1.8415 4.13 0.7705" euler="0 0 3.1416">
-      <geom name="ent16_box" type="box" pos="0 0 0" size="0.1115 0.081 0.0205" rgba="0.6716 0.1772 0.2534 1"/>
-      <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.1115 0.081 0.0205" rgba="0.6716 0.1772 0.2534 1"/>
+    <body name="ent16" mocap="true" pos="4.7765 2.9617 0.62" euler="0 0 1.5708">
+      <geom name="ent16_box" type="box" pos="0 0 0" size="0.1105 0.0805 0.02" rgba="0.6572 0.2685 0.2071 1"/>
+      <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.1105 0.0805 0.02" rgba="0.6572 0.2685 0.2071 1"/>
     </body>
-    <body name="ent17" mocap="true" pos="1.5915 0.17 0.608" euler="0 0 0">
-      <geom name="ent17_box" type="box" pos="0 0 0" size="0.0415 0.0775 0.008" rgba="0.1648 0.1093 0.1374 1"/>
-      <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.0415 0.0775 0.008" rgba="0.1648 0.1093 0.1374 1"/>
+    <body name="ent17" mocap="true" pos="1.8357 0.3868 0.607" euler="0 0 0">
+      <geom name="ent17_box" type="box" pos="0 0 0" size="0.037 0.069 0.007" rgba="0.096 0.1664 0.0777 1"/>
+      <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.037 0.069 0.007" rgba="0.096 0.1664 0.0777 1"/>
     </body>
-    <body name="ent18" mocap="true" pos="0.394 3.1735 0.0895" euler="0 0 -1.5708">
-      <geom name="ent18_box" type="box" pos="0 0 0" size="0.054 0.054 0.0595" rgba="0.85 0.9583 0.7923 1"/>
-      <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.054 0.054 0.0595" rgba="0.85 0.9583 0.7923 1"/>
+    <body name="ent18" mocap="true" pos="2.5577 4.097 0.81" euler="0 0 3.1416">
+      <geom name="ent18_box" type="box" pos="0 0 0" size="0.0545 0.0545 0.06" rgba="0.8376 0.976 0.8305 1"/>
+      <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.0545 0.0545 0.06" rgba="0.8376 0.976 0.8305 1"/>
     </body>
-    <body name="ent19" mocap="true" pos="4.681 2.9995 0.6465" euler="0 0 1.5708">
-      <geom name="ent19_box" type="box" pos="0 0 0" size="0.056 0.0325 0.0465" rgba="0.8646 0.3564 0.2304 1"/>
-      <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.056 0.0325 0.0465" rgba="0.8646 0.3564 0.2304 1"/>
+    <body name="ent19" mocap="true" pos="0.934 3.8765 0.6525" euler="0 0 3.1416">
+      <geom name="ent19_box" type="box" pos="0 0 0" size="0.063 0.037 0.0525" rgba="0.8468 0.3099 0.2573 1"/>
+      <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.063 0.037 0.0525" rgba="0.8468 0.3099 0.2573 1"/>
     </body>
-    <body name="ent20" mocap="true" pos="4.681 0.7005 0.605" euler="0 0 1.5708">
-      <geom name="ent20_box" type="box" pos="0 0 0" size="0.0845 0.005 0.005" rgba="0.9455 0.8367 0.089 1"/>
-      <geom name="ent20_ell" type="ellipsoid" pos="0 0 -50" size="0.0845 0.005 0.005" rgba="0.9455 0.8367 0.089 1"/>
+    <body name="ent20" mocap="true" pos="1.1 3.8765 0.6055" euler="0 0 3.1416">
+      <geom name="ent20_box" type="box" pos="0 0 0" size="0.092 0.0055 0.0055" rgba="0.8849 0.8713 0.1714 1"/>
+      <geom name="ent20_ell" type="ellipsoid" pos="0 0 -50" size="0.092 0.0055 0.0055" rgba="0.8849 0.8713 0.1714 1"/>
     </body>
-    <body name="ent21" mocap="true" pos="3.5095 4.012 1.2055" euler="0 0 3.1416">
-      <geom name="ent21_box" type="box" pos="0 0 -50" size="0.0635 0.0635 0.0055" rgba="0.8874 0.8028 0.8424 1"/>
-      <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.0635 0.0635 0.0055" rgba="0.8874 0.8028 0.8424 1"/>
+    <body name="ent21" mocap="true" pos="0.4442 2.423 0.095" euler="0 0 -1.5708">
+      <geom name="ent21_box" type="box" pos="0 0 -50" size="0.0625 0.0625 0.005" rgba="0.7739 0.808 0.9301 1"/>
+      <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.0625 0.0625 0.005" rgba="0.7739 0.808 0.9301 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="1.35 4.13 0.7555" euler="0 0 3.1416">
-      <geom name="ent22_box" type="box" pos="0 0 -50" size="0.064 0.064 0.0055" rgba="0.8609 0.8829 0.8591 1"/>
-      <geom name="ent22_ell" type="ellipsoid" pos="0 0 0" size="0.064 0.064 0.0055" rgba="0.8609 0.8829 0.8591 1"/>
+    <body name="ent22" mocap="true" pos="4.6275 2.7383 0.611" euler="0 0 1.5708">
+      <geom name="ent22_box" type="box" pos="0 0 0" size="0.038 0.0215 0.011" rgba="0.8703 0.7762 0.2712 1"/>
+      <geom name="ent22_ell" type="ellipsoid" pos="0 0 -50" size="0.038 0.0215 0.011" rgba="0.8703 0.7762 0.2712 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="0.15 2.3 0.0955" euler="0 0 -1.5708">
-      <geom name="ent23_box" type="box" pos="0 0 -50" size="0.063 0.063 0.0055" rgba="0.9023 0.8891 0.9604 1"/>
-      <geom name="ent23_ell" type="ellipsoid" pos="0 0 0" size="0.063 0.063 0.0055" rgba="0.9023 0.8891 0.9604 1"/>
+    <body name="ent23" mocap="true" pos="2.15 3.791 0.8755" euler="0 0 3.1416">
+      <geom name="ent23_box" type="box" pos="0 0 0" size="0.06 0.06 0.1255" rgba="0.7315 0.656 0.6385 1"/>
+      <geom name="ent23_ell" type="ellipsoid" pos="0 0 -50" size="0.06 0.06 0.1255" rgba="0.7315 0.656 0.6385 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="4.1905 4.13 1.3335" euler="0 0 3.1416">
-      <geom name="ent24_box" type="box" pos="0 0 0" size="0.064 0.064 0.1335" rgba="0.7186 0.6371 0.6588 1"/>
-      <geom name="ent24_ell" type="ellipsoid" pos="0 0 -50" size="0.064 0.064 0.1335" rgba="0.7186 0.6371 0.6588 1"/>
+    <body name="ent24" mocap="true" pos="4.7765 2.7383 0.728" euler="0 0 1.5708">
+      <geom name="ent24_box" type="box" pos="0 0 0" size="0.0615 0.0615 0.128" rgba="0.7527 0.7205 0.6115 1"/>
+      <geom name="ent24_ell" type="ellipsoid" pos="0 0 -50" size="0.0615 0.0615 0.128" rgba="0.7527 0.7205 0.6115 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="0.12 1.775 0.91" euler="0 0 -1.5708">
-      <geom name="ent25_box" type="box" pos="0 0 0" size="0.034 0.0195 0.01" rgba="0.7834 0.8162 0.2677 1"/>
-      <geom name="ent25_ell" type="ellipsoid" pos="0 0 -50" size="0.034 0.0195 0.01" rgba="0.7834 0.8162 0.2677 1"/>
+    <body name="ent25" mocap="true" pos="1.8357 0.9605 0.6555" euler="0 0 0">
+      <geom name="ent25_box" type="box" pos="0 0 -50" size="0.2085 0.162 0.0555" rgba="0.9716 0.7772 0.6034 1"/>
+      <geom name="ent25_ell" type="ellipsoid" pos="0 0 0" size="0.2085 0.162 0.0555" rgba="0.9716 0.7772 0.6034 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="0.421 1.3 0.9485" euler="0 0 -1.5708">
-      <geom name="ent26_box" type="box" pos="0 0 0" size="0.058 0.034 0.0485" rgba="0.7962 0.3222 0.2496 1"/>
-      <geom name="ent26_ell" type="ellipsoid" pos="0 0 -50" size="0.058 0.034 0.0485" rgba="0.7962 0.3222 0.2496 1"/>
+    <body name="ent26" mocap="true" pos="1.266 3.8765 0.6515" euler="0 0 3.1416">
+      <geom name="ent26_box" type="box" pos="0 0 0" size="0.062 0.036 0.0515" rgba="0.8093 0.3174 0.2625 1"/>
+      <geom name="ent26_ell" type="ellipsoid" pos="0 0 -50" size="0.062 0.036 0.0515" rgba="0.8093 0.3174 0.2625 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="0.421 0.825 1.0305" euler="0 0 -1.5708">
-      <geom name="ent27_box" type="box" pos="0 0 -50" size="0.065 0.065 0.1305" rgba="0.3218 0.5402 0.5717 1"/>
-      <geom name="ent27_ell" type="ellipsoid" pos="0 0 0" size="0.065 0.065 0.1305" rgba="0.3218 0.5402 0.5717 1"/>
+    <body name="ent27" mocap="true" pos="1.7423 4.097 0.7555" euler="0 0 3.1416">
+      <geom name="ent27_box" type="box" pos="0 0 -50" size="0.0645 0.0645 0.0055" rgba="0.8 0.9083 0.8423 1"/>
+      <geom name="ent27_ell" type="ellipsoid" pos="0 0 0" size="0.0645 0.0645 0.0055" rgba="0.8 0.9083 0.8423 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="0.8585 4.13 0.866" euler="0 0 3.1416">
-      <geom name="ent28_box" type="box" pos="0 0 0" size="0.1625 0.139 0.116" rgba="0.7472 0.5303 0.3564 1"/>
-      <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.1625 0.139 0.116" rgba="0.7472 0.5303 0.3564 1"/>
+    <body name="ent28" mocap="true" pos="4.6275 2.9617 0.6055" euler="0 0 1.5708">
+      <geom name="ent28_box" type="box" pos="0 0 0" size="0.07 0.0055 0.0055" rgba="0.1564 0.2304 0.6974 1"/>
+      <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.07 0.0055 0.0055" rgba="0.1564 0.2304 0.6974 1"/>
     </body>
-    <body name="ent29" mocap="true" pos="0.8585 3.758 0.866" euler="0 0 3.1416">
-      <geom name="ent29_box" type="box" pos="0 0 0" size="0.162 0.139 0.116" rgba="0.7805 0.5666 0.4402 1"/>
-      <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.162 0.139 0.116" rgba="0.7805 0.5666 0.4402 1"/>
+    <body name="ent29" mocap="true" pos="4.9255 2.7383 0.6055" euler="0 0 1.5708">
+      <geom name="ent29_box" type="box" pos="0 0 0" size="0.0455 0.0295 0.0055" rgba="0.1955 0.5367 0.789 1"/>
+      <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.0455 0.0295 0.0055" rgba="0.1955 0.5367 0.789 1"/>
     </body>
-    <body name="ent30" mocap="true" pos="3.444 0.22 0.516" euler="0 0 0">
-      <geom name="ent30_box" type="box" pos="0 0 -50" size="0.2465 0.192 0.066" rgba="0.8984 0.8506 0.5928 1"/>
-      <geom name="ent30_ell" type="ellipsoid" pos="0 0 0" size="0.2465 0.192 0.066" rgba="0.8984 0.8506 0.5928 1"/>
+    <body name="ent30" mocap="true" pos="2.5577 3.791 0.7565" euler="0 0 3.1416">
+      <geom name="ent30_box" type="box" pos="0 0 0" size="0.0795 0.0065 0.0065" rgba="0.0528 0.1424 0.7508 1"/>
+      <geom name="ent30_ell" type="ellipsoid" pos="0 0 -50" size="0.0795 0.0065 0.0065" rgba="0.0528 0.1424 0.7508 1"/>
     </body>
-    <body name="ent31" mocap="true" pos="4.85 3.722 0.041" euler="0 0 1.5708">
-      <geom name="ent31_box" type="box" pos="0 0 0" size="0.038 0.022 0.011" rgba="0.9036 0.7645 0.3183 1"/>
-      <geom name="ent31_ell" type="ellipsoid" pos="0 0 -50" size="0.038 0.022 0.011" rgba="0.9036 0.7645 0.3183 1"/>
+    <body name="ent31" mocap="true" pos="4.9255 2.9617 0.6055" euler="0 0 1.5708">
+      <geom name="ent31_box" type="box" pos="0 0 0" size="0.0705 0.0055 0.0055" rgba="0.1109 0.2329 0.6591 1"/>
+      <geom name="ent31_ell" type="ellipsoid" pos="0 0 -50" size="0.0705 0.0055 0.0055" rgba="0.1109 0.2329 0.6591 1"/>
     </body>
-    <body name="ent32" mocap="true" pos="0.421 1.775 1.017" euler="0 0 -1.5708">
-      <geom name="ent32_box" type="box" pos="0 0 0" size="0.1635 0.1405 0.117" rgba="0.7573 0.5894 0.4104 1"/>
-      <geom name="ent32_ell" type="ellipsoid" pos="0 0 -50" size="0.1635 0.1405 0.117" rgba="0.7573 0.5894 0.4104 1"/>
+    <body name="ent32" mocap="true" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent32_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent32_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
     </body>
-    <body name="ent33" mocap="true" pos="4.681 2.8005 0.6045" euler="0 0 1.5708">
-      <geom name="ent33_box" type="box" pos="0 0 0" size="0.08 0.0045 0.0045" rgba="0.9041 0.8458 0.135 1"/>
-      <geom name="ent33_ell" type="ellipsoid" pos="0 0 -50" size="0.08 0.0045 0.0045" rgba="0.9041 0.8458 0.135 1"/>
+    <body name="ent33" mocap="true" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent33_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent33_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
     </body>
-    <body name="ent34" mocap="true" pos="0.12 0.825 0.9545" euler="0 0 -1.5708">
-      <geom name="ent34_box" type="box" pos="0 0 0" size="0.0655 0.038 0.0545" rgba="0.8696 0.2758 0.1404 1"/>
-      <geom name="ent34_ell" type="ellipsoid" pos="0 0 -50" size="0.0655 0.038 0.0545" rgba="0.8696 0.2758 0.1404 1"/>
+    <body name="ent34" mocap="true" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent34_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent34_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
     </body>
-    <body name="ent35" mocap="true" pos="2.2 0.17 0.664" euler="0 0 0">
-      <geom name="ent35_box" type="box" pos="0 0 -50" size="0.24 0.1865 0.064" rgba="0.9059 0.7981 0.5214 1"/>
-      <geom name="ent35_ell" type="ellipsoid" pos="0 0 0" size="0.24 0.1865 0.064" rgba="0.9059 0.7981 0.5214 1"/>
+    <body name="ent35" mocap="true" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent35_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent35_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
     </body>
-    <body name="ent36" mocap="true" pos="3.444 0.532 0.5105" euler="0 0 0">
-      <geom name="ent36_box" type="box" pos="0 0 -50" size="0.2275 0.177 0.0605" rgba="0.8786 0.8596 0.678 1"/>
-      <geom name="ent36_ell" type="ellipsoid" pos="0 0 0" size="0.2275 0.177 0.0605" rgba="0.8786 0.8596 0.678 1"/>
+    <body name="ent36" mocap="true" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent36_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent36_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
     </body>
-    <body name="ent37" mocap="true" pos="4.681 2.9 0.607" euler="0 0 1.5708">
-      <geom name="ent37_box" type="box" pos="0 0 0" size="0.0385 0.072 0.007" rgba="0.0562 0.0816 0.1714 1"/>
-      <geom name="ent37_ell" type="ellipsoid" pos="0 0 -50" size="0.0385 0.072 0.007" rgba="0.0562 0.0816 0.1714 1"/>
+    <body name="ent37" mocap="true" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent37_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent37_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
     </body>
-    <body name="ent38" mocap="true" pos="1.35 3.758 0.7965" euler="0 0 3.1416">
-      <geom name="ent38_box" type="box" pos="0 0 0" size="0.056 0.0325 0.0465" rgba="0.7766 0.3261 0.2544 1"/>
-      <geom name="ent38_ell" type="ellipsoid" pos="0 0 -50" size="0.056 0.0325 0.0465" rgba="0.7766 0.3261 0.2544 1"/>
+    <body name="ent38" mocap="true" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent38_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent38_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
     </body>
   </worldbody>
   <actuator>
@@ -254,40 +254,31 @@
     <text name="lacma.ent01" data="Desk"/>
     <text name="lacma.ent02" data="Dresser"/>
     <text name="lacma.ent03" data="SideTable"/>
-    <text name="lacma.ent04" data="Shelf"/>
-    <text name="lacma.ent05" data="GarbageCan"/>
-    <text name="lacma.ent06" data="ArmChair"/>
-    <text name="lacma.ent07" data="SideTable"/>
+    <text name="lacma.ent04" data="GarbageCan"/>
+    <text name="lacma.ent05" data="SideTable"/>
     <text name="lacma.ent10" data="Safe"/>
     <text name="lacma.ent11" data="Cabinet"/>
     <text name="lacma.ent13" data="Drawer"/>
     <text name="lacma.ent14" data="Drawer"/>
-    <text name="lacma.ent15" data="DeskLamp on=ent03 spot=5"/>
-    <text name="lacma.ent16" data="Book on=ent01 spot=4"/>
+    <text name="lacma.ent15" data="DeskLamp on=ent05 spot=3"/>
+    <text name="lacma.ent16" data="Book on=ent03 spot=3"/>
     <text name="lacma.ent17" data="CellPhone on=ent00 spot=4"/>
-    <text name="lacma.ent18" data="Mug on=ent11 spot=2"/>
-    <text name="lacma.ent19" data="AlarmClock on=ent07 spot=2"/>
-    <text name="lacma.ent20" data="Pencil on=ent03 spot=1"/>
-    <text name="lacma.ent21" data="CD on=ent04 spot=2"/>
-    <text name="lacma.ent22" data="CD on=ent01 spot=3"/>
-    <text name="lacma.ent23" data="CD on=ent13 spot=3"/>
-    <text name="lacma.ent24" data="Statue on=ent04 spot=4"/>
-    <text name="lacma.ent25" data="KeyChain on=ent02 spot=4"/>
-    <text name="lacma.ent26" data="AlarmClock on=ent02 spot=0"/>
-    <text name="lacma.ent27" data="Vase on=ent02 spot=2"/>
-    <text name="lacma.ent28" data="Box on=ent01 spot=5"/>
-    <text name="lacma.ent29" data="Box on=ent01 spot=2"/>
-    <text name="lacma.ent30" data="Pillow on=ent06 spot=4"/>
-    <text name="lacma.ent31" data="KeyChain on=ent10 spot=5"/>
-    <text name="lacma.ent32" data="Box on=ent02 spot=1"/>
-    <text name="lacma.ent33" data="Pencil on=ent07 spot=1"/>
-    <text name="lacma.ent34" data="AlarmClock on=ent02 spot=5"/>
-    <text name="lacma.ent35" data="Pillow on=ent00 spot=3"/>
-    <text name="lacma.ent36" data="Pillow on=ent06 spot=1"/>
-    <text name="lacma.ent37" data="CellPhone on=ent07 spot=0"/>
-    <text name="lacma.ent38" data="AlarmClock on=ent01 spot=0"/>
+    <text name="lacma.ent18" data="Mug on=ent01 spot=4"/>
+    <text name="lacma.ent19" data="AlarmClock on=ent05 spot=2"/>
+    <text name="lacma.ent20" data="Pencil on=ent05 spot=0"/>
+    <text name="lacma.ent21" data="CD on=ent13 spot=0"/>
+    <text name="lacma.ent22" data="KeyChain on=ent03 spot=0"/>
+    <text name="lacma.ent23" data="Statue on=ent01 spot=0"/>
+    <text name="lacma.ent24" data="Statue on=ent03 spot=2"/>
+    <text name="lacma.ent25" data="Pillow on=ent00 spot=2"/>
+    <text name="lacma.ent26" data="AlarmClock on=ent05 spot=1"/>
+    <text name="lacma.ent27" data="CD on=ent01 spot=5"/>
+    <text name="lacma.ent28" data="Pen on=ent03 spot=1"/>
+    <text name="lacma.ent29" data="CreditCard on=ent03 spot=4"/>
+    <text name="lacma.ent30" data="Pen on=ent01 spot=1"/>
+    <text name="lacma.ent31" data="Pen on=ent03 spot=5"/>
   </custom>
   <keyframe>
-    <key name="start" qpos="2.25 4 0 0 0 0 0 0"/>
+    <key name="start" qpos="3.25 2.25 4.7124 0 0 0 0 0"/>
   </keyframe>
 </mujoco>

@@ -142,101 +142,101 @@
         <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.2275 0.2315 0.015" rgba="0.33 0.2416 0.2262 1"/>
       </body>
     </body>
-    <body name="ent15" mocap="true" pos="5.79 1.39 0.987" euler="0 0 1.5708">
+    <body name="ent15" mocap="true" pos="5.815 1.85 0.987" euler="0 0 1.5708">
       <geom name="ent15_box" type="box" pos="0 0 -50" size="0.116 0.116 0.237" rgba="0.9308 0.8784 0.5922 1"/>
       <geom name="ent15_ell" type="ellipsoid" pos="0 0 0" size="0.116 0.116 0.237" rgba="0.9308 0.8784 0.5922 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="2.4 0.314 0.622" euler="0 0 0">
+    <body name="ent16" mocap="true" pos="0.2507 3.643 0.922" euler="0 0 3.1416">
       <geom name="ent16_box" type="box" pos="0 0 0" size="0.12 0.087 0.022" rgba="0.6009 0.2622 0.2354 1"/>
       <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.12 0.087 0.022" rgba="0.6009 0.2622 0.2354 1"/>
     </body>
-    <body name="ent17" mocap="true" pos="6.13 1.39 0.758" euler="0 0 1.5708">
+    <body name="ent17" mocap="true" pos="6.105 1.85 0.758" euler="0 0 1.5708">
       <geom name="ent17_box" type="box" pos="0 0 0" size="0.042 0.079 0.008" rgba="0.113 0.1314 0.0461 1"/>
       <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.042 0.079 0.008" rgba="0.113 0.1314 0.0461 1"/>
     </body>
-    <body name="ent18" mocap="true" pos="4.737 3.726 1.2525" euler="0 0 3.1416">
+    <body name="ent18" mocap="true" pos="4.688 3.7045 1.2525" euler="0 0 3.1416">
       <geom name="ent18_box" type="box" pos="0 0 0" size="0.0475 0.0475 0.0525" rgba="0.8776 0.88 0.915 1"/>
       <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.0475 0.0475 0.0525" rgba="0.8776 0.88 0.915 1"/>
     </body>
-    <body name="ent19" mocap="true" pos="4.737 3.88 1.2545" euler="0 0 3.1416">
+    <body name="ent19" mocap="true" pos="4.688 3.9015 1.2545" euler="0 0 3.1416">
       <geom name="ent19_box" type="box" pos="0 0 0" size="0.065 0.038 0.0545" rgba="0.8061 0.3364 0.2065 1"/>
       <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.065 0.038 0.0545" rgba="0.8061 0.3364 0.2065 1"/>
     </body>
-    <body name="ent20" mocap="true" pos="4.35 3.88 1.2055" euler="0 0 3.1416">
+    <body name="ent20" mocap="true" pos="4.35 3.9015 1.2055" euler="0 0 3.1416">
       <geom name="ent20_box" type="box" pos="0 0 0" size="0.09 0.0055 0.0055" rgba="0.9746 0.8551 0.1414 1"/>
       <geom name="ent20_ell" type="ellipsoid" pos="0 0 -50" size="0.09 0.0055 0.0055" rgba="0.9746 0.8551 0.1414 1"/>
     </body>
-    <body name="ent21" mocap="true" pos="4.3575 0.15 0.0945" euler="0 0 0">
+    <body name="ent21" mocap="true" pos="5.815 1.4633 0.7545" euler="0 0 1.5708">
       <geom name="ent21_box" type="box" pos="0 0 -50" size="0.056 0.056 0.0045" rgba="0.8403 0.9008 0.9432 1"/>
       <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.056 0.056 0.0045" rgba="0.8403 0.9008 0.9432 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="0.6 3.88 0.935" euler="0 0 3.1416">
+    <body name="ent22" mocap="true" pos="0.6 3.881 0.935" euler="0 0 3.1416">
       <geom name="ent22_box" type="box" pos="0 0 -50" size="0.0895 0.0895 0.035" rgba="0.27 0.4918 0.8654 1"/>
       <geom name="ent22_ell" type="ellipsoid" pos="0 0 0" size="0.0895 0.0895 0.035" rgba="0.27 0.4918 0.8654 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="2.497 0.12 0.6495" euler="0 0 0">
+    <body name="ent23" mocap="true" pos="2.5085 0.0723 0.6495" euler="0 0 0">
       <geom name="ent23_box" type="box" pos="0 0 0" size="0.0595 0.0345 0.0495" rgba="0.754 0.2829 0.1622 1"/>
       <geom name="ent23_ell" type="ellipsoid" pos="0 0 -50" size="0.0595 0.0345 0.0495" rgba="0.754 0.2829 0.1622 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="1.004 3.644 1.0185" euler="0 0 3.1416">
+    <body name="ent24" mocap="true" pos="6.105 1.4633 0.8685" euler="0 0 1.5708">
       <geom name="ent24_box" type="box" pos="0 0 0" size="0.1655 0.142 0.1185" rgba="0.7058 0.6396 0.3929 1"/>
       <geom name="ent24_ell" type="ellipsoid" pos="0 0 -50" size="0.1655 0.142 0.1185" rgba="0.7058 0.6396 0.3929 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="5.5 3.78 0.5135" euler="0 0 3.1416">
+    <body name="ent25" mocap="true" pos="0.413 2.6957 0.6635" euler="0 0 -1.5708">
       <geom name="ent25_box" type="box" pos="0 0 -50" size="0.238 0.185 0.0635" rgba="0.849 0.7464 0.6197 1"/>
       <geom name="ent25_ell" type="ellipsoid" pos="0 0 0" size="0.238 0.185 0.0635" rgba="0.849 0.7464 0.6197 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="2.4 0.12 0.61" euler="0 0 0">
+    <body name="ent26" mocap="true" pos="2.5085 0.217 0.61" euler="0 0 0">
       <geom name="ent26_box" type="box" pos="0 0 0" size="0.035 0.02 0.01" rgba="0.861 0.71 0.2843 1"/>
       <geom name="ent26_ell" type="ellipsoid" pos="0 0 -50" size="0.035 0.02 0.01" rgba="0.861 0.71 0.2843 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="6.13 2.31 0.7685" euler="0 0 1.5708">
+    <body name="ent27" mocap="true" pos="6.105 2.2367 0.7685" euler="0 0 1.5708">
       <geom name="ent27_box" type="box" pos="0 0 0" size="0.103 0.075 0.0185" rgba="0.5959 0.2025 0.2685 1"/>
       <geom name="ent27_ell" type="ellipsoid" pos="0 0 -50" size="0.103 0.075 0.0185" rgba="0.5959 0.2025 0.2685 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="1.808 2.9715 0.6165" euler="0 0 -1.5708">
+    <body name="ent28" mocap="true" pos="1.665 2.6957 0.6165" euler="0 0 -1.5708">
       <geom name="ent28_box" type="box" pos="0 0 0" size="0.187 0.132 0.0165" rgba="0.3957 0.2872 0.4149 1"/>
       <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.187 0.132 0.0165" rgba="0.3957 0.2872 0.4149 1"/>
     </body>
-    <body name="ent29" mocap="true" pos="0.6 3.644 0.9325" euler="0 0 3.1416">
+    <body name="ent29" mocap="true" pos="0.9493 3.881 0.9325" euler="0 0 3.1416">
       <geom name="ent29_box" type="box" pos="0 0 -50" size="0.0835 0.0835 0.0325" rgba="0.2305 0.4739 0.8615 1"/>
       <geom name="ent29_ell" type="ellipsoid" pos="0 0 0" size="0.0835 0.0835 0.0325" rgba="0.2305 0.4739 0.8615 1"/>
     </body>
-    <body name="ent30" mocap="true" pos="0.17 2.3 0.611" euler="0 0 -1.5708">
+    <body name="ent30" mocap="true" pos="1.039 1.9043 0.611" euler="0 0 -1.5708">
       <geom name="ent30_box" type="box" pos="0 0 0" size="0.038 0.022 0.011" rgba="0.8685 0.6874 0.2481 1"/>
       <geom name="ent30_ell" type="ellipsoid" pos="0 0 -50" size="0.038 0.022 0.011" rgba="0.8685 0.6874 0.2481 1"/>
     </body>
-    <body name="ent31" mocap="true" pos="1.808 2.3 0.608" euler="0 0 -1.5708">
+    <body name="ent31" mocap="true" pos="1.665 1.9043 0.608" euler="0 0 -1.5708">
       <geom name="ent31_box" type="box" pos="0 0 -50" size="0.0275 0.0275 0.008" rgba="0.6271 0.6279 0.1614 1"/>
       <geom name="ent31_ell" type="ellipsoid" pos="0 0 0" size="0.0275 0.0275 0.008" rgba="0.6271 0.6279 0.1614 1"/>
     </body>
-    <body name="ent32" mocap="true" pos="1.808 1.6285 0.605" euler="0 0 -1.5708">
+    <body name="ent32" mocap="true" pos="1.039 2.6957 0.605" euler="0 0 -1.5708">
       <geom name="ent32_box" type="box" pos="0 0 0" size="0.044 0.0285 0.005" rgba="0.2491 0.5404 0.812 1"/>
       <geom name="ent32_ell" type="ellipsoid" pos="0 0 -50" size="0.044 0.0285 0.005" rgba="0.2491 0.5404 0.812 1"/>
     </body>
-    <body name="ent33" mocap="true" pos="0.17 2.9715 0.6135" euler="0 0 -1.5708">
+    <body name="ent33" mocap="true" pos="0.413 1.9043 0.6135" euler="0 0 -1.5708">
       <geom name="ent33_box" type="box" pos="0 0 0" size="0.155 0.1095 0.0135" rgba="0.3132 0.2838 0.3299 1"/>
       <geom name="ent33_ell" type="ellipsoid" pos="0 0 -50" size="0.155 0.1095 0.0135" rgba="0.3132 0.2838 0.3299 1"/>
     </body>
-    <body name="ent34" mocap="true" pos="1.4065 0.371 0.1" euler="0 0 0">
+    <body name="ent34" mocap="true" pos="1.1867 0.2605 0.1" euler="0 0 0">
       <geom name="ent34_box" type="box" pos="0 0 0" size="0.035 0.02 0.01" rgba="0.8431 0.754 0.3507 1"/>
       <geom name="ent34_ell" type="ellipsoid" pos="0 0 -50" size="0.035 0.02 0.01" rgba="0.8431 0.754 0.3507 1"/>
     </body>
-    <body name="ent35" mocap="true" pos="6.13 1.85 0.755" euler="0 0 1.5708">
+    <body name="ent35" mocap="true" pos="2.5085 0.3617 0.605" euler="0 0 0">
       <geom name="ent35_box" type="box" pos="0 0 0" size="0.089 0.005 0.005" rgba="0.8732 0.7539 0.1544 1"/>
       <geom name="ent35_ell" type="ellipsoid" pos="0 0 -50" size="0.089 0.005 0.005" rgba="0.8732 0.7539 0.1544 1"/>
     </body>
-    <body name="ent36" mocap="true" pos="0.17 1.6285 0.6155" euler="0 0 -1.5708">
-      <geom name="ent36_box" type="box" pos="0 0 0" size="0.177 0.125 0.0155" rgba="0.3642 0.3736 0.3818 1"/>
-      <geom name="ent36_ell" type="ellipsoid" pos="0 0 -50" size="0.177 0.125 0.0155" rgba="0.3642 0.3736 0.3818 1"/>
+    <body name="ent36" mocap="true" pos="5.815 2.2367 0.7655" euler="0 0 1.5708">
+      <geom name="ent36_box" type="box" pos="0 0 0" size="0.177 0.125 0.0155" rgba="0.3104 0.3642 0.4036 1"/>
+      <geom name="ent36_ell" type="ellipsoid" pos="0 0 -50" size="0.177 0.125 0.0155" rgba="0.3104 0.3642 0.4036 1"/>
     </body>
-    <body name="ent37" mocap="true" pos="2.303 0.314 0.605" euler="0 0 0">
-      <geom name="ent37_box" type="box" pos="0 0 0" size="0.083 0.005 0.005" rgba="0.8926 0.7866 0.0276 1"/>
-      <geom name="ent37_ell" type="ellipsoid" pos="0 0 -50" size="0.083 0.005 0.005" rgba="0.8926 0.7866 0.0276 1"/>
+    <body name="ent37" mocap="true" pos="2.2915 0.3617 0.605" euler="0 0 0">
+      <geom name="ent37_box" type="box" pos="0 0 0" size="0.085 0.005 0.005" rgba="0.8926 0.7866 0.0276 1"/>
+      <geom name="ent37_ell" type="ellipsoid" pos="0 0 -50" size="0.085 0.005 0.005" rgba="0.8926 0.7866 0.0276 1"/>
     </body>
-    <body name="ent38" mocap="true" pos="2.497 0.314 0.605" euler="0 0 0">
-      <geom name="ent38_box" type="box" pos="0 0 0" size="0.085 0.005 0.005" rgba="0.9419 0.7517 0.1418 1"/>
-      <geom name="ent38_ell" type="ellipsoid" pos="0 0 -50" size="0.085 0.005 0.005" rgba="0.9419 0.7517 0.1418 1"/>
+    <body name="ent38" mocap="true" pos="2.2915 0.0723 0.605" euler="0 0 0">
+      <geom name="ent38_box" type="box" pos="0 0 0" size="0.085 0.005 0.005" rgba="0.9591 0.7919 0.0517 1"/>
+      <geom name="ent38_ell" type="ellipsoid" pos="0 0 -50" size="0.085 0.005 0.005" rgba="0.9591 0.7919 0.0517 1"/>
     </body>
   </worldbody>
   <actuator>
@@ -259,32 +259,32 @@
     <text name="lacma.ent06" data="ArmChair"/>
     <text name="lacma.ent13" data="Drawer"/>
     <text name="lacma.ent14" data="Drawer"/>
-    <text name="lacma.ent15" data="DeskLamp on=ent01 spot=1"/>
-    <text name="lacma.ent16" data="Book on=ent03 spot=0"/>
-    <text name="lacma.ent17" data="CellPhone on=ent01 spot=4"/>
+    <text name="lacma.ent15" data="DeskLamp on=ent01 spot=0"/>
+    <text name="lacma.ent16" data="Book on=ent02 spot=2"/>
+    <text name="lacma.ent17" data="CellPhone on=ent01 spot=3"/>
     <text name="lacma.ent18" data="Mug on=ent04 spot=1"/>
     <text name="lacma.ent19" data="AlarmClock on=ent04 spot=4"/>
     <text name="lacma.ent20" data="Pencil on=ent04 spot=3"/>
-    <text name="lacma.ent21" data="CD on=ent14 spot=5"/>
+    <text name="lacma.ent21" data="CD on=ent01 spot=1"/>
     <text name="lacma.ent22" data="Bowl on=ent02 spot=3"/>
     <text name="lacma.ent23" data="AlarmClock on=ent03 spot=5"/>
-    <text name="lacma.ent24" data="Box on=ent02 spot=1"/>
-    <text name="lacma.ent25" data="Pillow on=ent06 spot=3"/>
+    <text name="lacma.ent24" data="Box on=ent01 spot=4"/>
+    <text name="lacma.ent25" data="Pillow on=ent00 spot=4"/>
     <text name="lacma.ent26" data="KeyChain on=ent03 spot=3"/>
     <text name="lacma.ent27" data="Book on=ent01 spot=5"/>
-    <text name="lacma.ent28" data="Laptop on=ent00 spot=1"/>
-    <text name="lacma.ent29" data="Bowl on=ent02 spot=0"/>
+    <text name="lacma.ent28" data="Laptop on=ent00 spot=0"/>
+    <text name="lacma.ent29" data="Bowl on=ent02 spot=4"/>
     <text name="lacma.ent30" data="KeyChain on=ent00 spot=3"/>
-    <text name="lacma.ent31" data="Watch on=ent00 spot=0"/>
+    <text name="lacma.ent31" data="Watch on=ent00 spot=1"/>
     <text name="lacma.ent32" data="CreditCard on=ent00 spot=2"/>
-    <text name="lacma.ent33" data="Laptop on=ent00 spot=4"/>
+    <text name="lacma.ent33" data="Laptop on=ent00 spot=5"/>
     <text name="lacma.ent34" data="KeyChain on=ent13 spot=2"/>
-    <text name="lacma.ent35" data="Pencil on=ent01 spot=3"/>
-    <text name="lacma.ent36" data="Laptop on=ent00 spot=5"/>
-    <text name="lacma.ent37" data="Pencil on=ent03 spot=1"/>
-    <text name="lacma.ent38" data="Pencil on=ent03 spot=2"/>
+    <text name="lacma.ent35" data="Pencil on=ent03 spot=1"/>
+    <text name="lacma.ent36" data="Laptop on=ent01 spot=2"/>
+    <text name="lacma.ent37" data="Pencil on=ent03 spot=0"/>
+    <text name="lacma.ent38" data="Pencil on=ent03 spot=4"/>
   </custom>
   <keyframe>
-    <key name="start" qpos="3.75 1 3.1416 0 0 0 0 0"/>
+    <key name="start" qpos="6 0.75 4.7124 0 0 0 0 0"/>
   </keyframe>
 </mujoco>

@@ -142,81 +142,81 @@
         <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.09 0.12 0.015" rgba="0.35 0.35 0.35 1"/>
       </body>
     </body>
-    <body name="ent15" mocap="true" pos="4.38 1.6695 0.8405" euler="0 0 1.5708">
+    <body name="ent15" mocap="true" pos="4.2605 1.6698 0.8405" euler="0 0 1.5708">
       <geom name="ent15_box" type="box" pos="0 0 -50" size="0.1175 0.1175 0.2405" rgba="0.9092 0.87 0.6313 1"/>
       <geom name="ent15_ell" type="ellipsoid" pos="0 0 0" size="0.1175 0.1175 0.2405" rgba="0.9092 0.87 0.6313 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="4.33 3.417 0.619" euler="0 0 1.5708">
+    <body name="ent16" mocap="true" pos="4.0887 2.3565 0.619" euler="0 0 1.5708">
       <geom name="ent16_box" type="box" pos="0 0 0" size="0.104 0.0755 0.019" rgba="0.5732 0.1258 0.3224 1"/>
       <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.104 0.0755 0.019" rgba="0.5732 0.1258 0.3224 1"/>
     </body>
-    <body name="ent17" mocap="true" pos="4.38 1.55 0.608" euler="0 0 1.5708">
+    <body name="ent17" mocap="true" pos="2.443 5.6282 0.908" euler="0 0 3.1416">
       <geom name="ent17_box" type="box" pos="0 0 0" size="0.0425 0.08 0.008" rgba="0.104 0.1172 0.0497 1"/>
       <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.0425 0.08 0.008" rgba="0.104 0.1172 0.0497 1"/>
     </body>
-    <body name="ent18" mocap="true" pos="0.9 0.15 0.085" euler="0 0 0">
+    <body name="ent18" mocap="true" pos="0.9 0.1478 0.085" euler="0 0 0">
       <geom name="ent18_box" type="box" pos="0 0 0" size="0.05 0.05 0.055" rgba="0.8986 0.8994 0.7899 1"/>
       <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.05 0.05 0.055" rgba="0.8986 0.8994 0.7899 1"/>
     </body>
-    <body name="ent19" mocap="true" pos="4.38 1.4305 0.6485" euler="0 0 1.5708">
+    <body name="ent19" mocap="true" pos="4.4202 1.4302 0.6485" euler="0 0 1.5708">
       <geom name="ent19_box" type="box" pos="0 0 0" size="0.058 0.034 0.0485" rgba="0.791 0.2356 0.2557 1"/>
       <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.058 0.034 0.0485" rgba="0.791 0.2356 0.2557 1"/>
     </body>
-    <body name="ent20" mocap="true" pos="2.1095 0.12 0.755" euler="0 0 0">
+    <body name="ent20" mocap="true" pos="2.9237 0.14 0.755" euler="0 0 0">
       <geom name="ent20_box" type="box" pos="0 0 0" size="0.0875 0.005 0.005" rgba="0.8745 0.79 0.1198 1"/>
       <geom name="ent20_ell" type="ellipsoid" pos="0 0 -50" size="0.0875 0.005 0.005" rgba="0.8745 0.79 0.1198 1"/>
     </body>
-    <body name="ent21" mocap="true" pos="0.15 4.9965 0.095" euler="0 0 -1.5708">
+    <body name="ent21" mocap="true" pos="0.2515 4.7918 0.095" euler="0 0 -1.5708">
       <geom name="ent21_box" type="box" pos="0 0 -50" size="0.0585 0.0585 0.005" rgba="0.8768 0.9283 0.9226 1"/>
       <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.0585 0.0585 0.005" rgba="0.8768 0.9283 0.9226 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="4.141 1.6695 0.6055" euler="0 0 1.5708">
+    <body name="ent22" mocap="true" pos="4.4202 1.6698 0.6055" euler="0 0 1.5708">
       <geom name="ent22_box" type="box" pos="0 0 0" size="0.0695 0.0055 0.0055" rgba="0.0818 0.1416 0.6751 1"/>
       <geom name="ent22_ell" type="ellipsoid" pos="0 0 -50" size="0.0695 0.0055 0.0055" rgba="0.0818 0.1416 0.6751 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="4.141 1.4305 0.61" euler="0 0 1.5708">
+    <body name="ent23" mocap="true" pos="4.2605 1.4302 0.61" euler="0 0 1.5708">
       <geom name="ent23_box" type="box" pos="0 0 0" size="0.036 0.0205 0.01" rgba="0.8108 0.7186 0.2685 1"/>
       <geom name="ent23_ell" type="ellipsoid" pos="0 0 -50" size="0.036 0.0205 0.01" rgba="0.8108 0.7186 0.2685 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="2.8 5.63 1.028" euler="0 0 3.1416">
+    <body name="ent24" mocap="true" pos="2.8 5.6282 1.028" euler="0 0 3.1416">
       <geom name="ent24_box" type="box" pos="0 0 -50" size="0.064 0.064 0.128" rgba="0.2399 0.6301 0.5252 1"/>
       <geom name="ent24_ell" type="ellipsoid" pos="0 0 0" size="0.064 0.064 0.128" rgba="0.2399 0.6301 0.5252 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="4.141 1.55 0.7295" euler="0 0 1.5708">
+    <body name="ent25" mocap="true" pos="4.1008 1.4302 0.7295" euler="0 0 1.5708">
       <geom name="ent25_box" type="box" pos="0 0 -50" size="0.0645 0.0645 0.1295" rgba="0.3326 0.6449 0.5457 1"/>
       <geom name="ent25_ell" type="ellipsoid" pos="0 0 0" size="0.0645 0.0645 0.1295" rgba="0.3326 0.6449 0.5457 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="0.15 3.667 0.041" euler="0 0 -1.5708">
+    <body name="ent26" mocap="true" pos="0.2515 5.0082 0.101" euler="0 0 -1.5708">
       <geom name="ent26_box" type="box" pos="0 0 0" size="0.038 0.0215 0.011" rgba="0.871 0.7365 0.3592 1"/>
       <geom name="ent26_ell" type="ellipsoid" pos="0 0 -50" size="0.038 0.0215 0.011" rgba="0.871 0.7365 0.3592 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="0.15 4.8035 0.0995" euler="0 0 -1.5708">
+    <body name="ent27" mocap="true" pos="4.0887 3.1435 0.6095" euler="0 0 1.5708">
       <geom name="ent27_box" type="box" pos="0 0 0" size="0.034 0.0195 0.0095" rgba="0.7853 0.7788 0.2487 1"/>
       <geom name="ent27_ell" type="ellipsoid" pos="0 0 -50" size="0.034 0.0195 0.0095" rgba="0.7853 0.7788 0.2487 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="3.2155 5.63 1.037" euler="0 0 3.1416">
-      <geom name="ent28_box" type="box" pos="0 0 0" size="0.192 0.1645 0.137" rgba="0.7587 0.6091 0.3493 1"/>
-      <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.192 0.1645 0.137" rgba="0.7587 0.6091 0.3493 1"/>
+    <body name="ent28" mocap="true" pos="2.443 5.3848 0.9075" euler="0 0 3.1416">
+      <geom name="ent28_box" type="box" pos="0 0 -50" size="0.0255 0.0255 0.0075" rgba="0.7091 0.5493 0.1504 1"/>
+      <geom name="ent28_ell" type="ellipsoid" pos="0 0 0" size="0.0255 0.0255 0.0075" rgba="0.7091 0.5493 0.1504 1"/>
     </body>
-    <body name="ent29" mocap="true" pos="0.284 3.533 0.037" euler="0 0 -1.5708">
-      <geom name="ent29_box" type="box" pos="0 0 -50" size="0.0235 0.0235 0.007" rgba="0.6442 0.5539 0.2302 1"/>
-      <geom name="ent29_ell" type="ellipsoid" pos="0 0 0" size="0.0235 0.0235 0.007" rgba="0.6442 0.5539 0.2302 1"/>
+    <body name="ent29" mocap="true" pos="3.157 5.3848 1.0165" euler="0 0 3.1416">
+      <geom name="ent29_box" type="box" pos="0 0 0" size="0.056 0.056 0.1165" rgba="0.7039 0.7302 0.5882 1"/>
+      <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.056 0.056 0.1165" rgba="0.7039 0.7302 0.5882 1"/>
     </body>
-    <body name="ent30" mocap="true" pos="2.702 3.417 0.723" euler="0 0 1.5708">
-      <geom name="ent30_box" type="box" pos="0 0 0" size="0.059 0.059 0.123" rgba="0.7506 0.6831 0.6537 1"/>
-      <geom name="ent30_ell" type="ellipsoid" pos="0 0 -50" size="0.059 0.059 0.123" rgba="0.7506 0.6831 0.6537 1"/>
+    <body name="ent30" mocap="true" pos="2.8433 3.1435 0.725" euler="0 0 1.5708">
+      <geom name="ent30_box" type="box" pos="0 0 0" size="0.06 0.06 0.125" rgba="0.7331 0.7537 0.593 1"/>
+      <geom name="ent30_ell" type="ellipsoid" pos="0 0 -50" size="0.06 0.06 0.125" rgba="0.7331 0.7537 0.593 1"/>
     </body>
-    <body name="ent31" mocap="true" pos="2.702 2.75 0.724" euler="0 0 1.5708">
-      <geom name="ent31_box" type="box" pos="0 0 0" size="0.0595 0.0595 0.124" rgba="0.6971 0.6455 0.5815 1"/>
-      <geom name="ent31_ell" type="ellipsoid" pos="0 0 -50" size="0.0595 0.0595 0.124" rgba="0.6971 0.6455 0.5815 1"/>
+    <body name="ent31" mocap="true" pos="2.9237 0.42 0.756" euler="0 0 0">
+      <geom name="ent31_box" type="box" pos="0 0 0" size="0.0745 0.006 0.006" rgba="0.0455 0.1815 0.7002 1"/>
+      <geom name="ent31_ell" type="ellipsoid" pos="0 0 -50" size="0.0745 0.006 0.006" rgba="0.0455 0.1815 0.7002 1"/>
     </body>
-    <body name="ent32" mocap="true" pos="2.9905 0.44 0.756" euler="0 0 0">
-      <geom name="ent32_box" type="box" pos="0 0 0" size="0.075 0.006 0.006" rgba="0.1125 0.1696 0.662 1"/>
-      <geom name="ent32_ell" type="ellipsoid" pos="0 0 -50" size="0.075 0.006 0.006" rgba="0.1125 0.1696 0.662 1"/>
+    <body name="ent32" mocap="true" pos="2.1763 0.42 0.801" euler="0 0 0">
+      <geom name="ent32_box" type="box" pos="0 0 0" size="0.061 0.0355 0.051" rgba="0.7696 0.262 0.2068 1"/>
+      <geom name="ent32_ell" type="ellipsoid" pos="0 0 -50" size="0.061 0.0355 0.051" rgba="0.7696 0.262 0.2068 1"/>
     </body>
-    <body name="ent33" mocap="true" pos="2.3845 5.63 0.9505" euler="0 0 3.1416">
-      <geom name="ent33_box" type="box" pos="0 0 0" size="0.0605 0.0355 0.0505" rgba="0.8228 0.368 0.1231 1"/>
-      <geom name="ent33_ell" type="ellipsoid" pos="0 0 -50" size="0.0605 0.0355 0.0505" rgba="0.8228 0.368 0.1231 1"/>
+    <body name="ent33" mocap="true" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent33_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent33_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
     </body>
     <body name="ent34" mocap="true" pos="0 0 -50" euler="0 0 0">
       <geom name="ent34_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
@@ -259,27 +259,26 @@
     <text name="lacma.ent10" data="Safe"/>
     <text name="lacma.ent11" data="Cabinet"/>
     <text name="lacma.ent13" data="Drawer"/>
-    <text name="lacma.ent15" data="DeskLamp on=ent03 spot=5"/>
-    <text name="lacma.ent16" data="Book on=ent00 spot=5"/>
-    <text name="lacma.ent17" data="CellPhone on=ent03 spot=3"/>
+    <text name="lacma.ent15" data="DeskLamp on=ent03 spot=3"/>
+    <text name="lacma.ent16" data="Book on=ent00 spot=4"/>
+    <text name="lacma.ent17" data="CellPhone on=ent02 spot=5"/>
     <text name="lacma.ent18" data="Mug on=ent11 spot=3"/>
     <text name="lacma.ent19" data="AlarmClock on=ent03 spot=4"/>
-    <text name="lacma.ent20" data="Pencil on=ent01 spot=4"/>
-    <text name="lacma.ent21" data="CD on=ent13 spot=4"/>
-    <text name="lacma.ent22" data="Pen on=ent03 spot=2"/>
-    <text name="lacma.ent23" data="KeyChain on=ent03 spot=1"/>
+    <text name="lacma.ent20" data="Pencil on=ent01 spot=5"/>
+    <text name="lacma.ent21" data="CD on=ent13 spot=3"/>
+    <text name="lacma.ent22" data="Pen on=ent03 spot=5"/>
+    <text name="lacma.ent23" data="KeyChain on=ent03 spot=2"/>
     <text name="lacma.ent24" data="Vase on=ent02 spot=3"/>
     <text name="lacma.ent25" data="Vase on=ent03 spot=0"/>
-    <text name="lacma.ent26" data="KeyChain on=ent10 spot=4"/>
-    <text name="lacma.ent27" data="KeyChain on=ent13 spot=5"/>
-    <text name="lacma.ent28" data="Box on=ent02 spot=4"/>
-    <text name="lacma.ent29" data="Watch on=ent10 spot=2"/>
-    <text name="lacma.ent30" data="Statue on=ent00 spot=2"/>
-    <text name="lacma.ent31" data="Statue on=ent00 spot=0"/>
-    <text name="lacma.ent32" data="Pen on=ent01 spot=2"/>
-    <text name="lacma.ent33" data="AlarmClock on=ent02 spot=5"/>
+    <text name="lacma.ent26" data="KeyChain on=ent13 spot=2"/>
+    <text name="lacma.ent27" data="KeyChain on=ent00 spot=5"/>
+    <text name="lacma.ent28" data="Watch on=ent02 spot=2"/>
+    <text name="lacma.ent29" data="Statue on=ent02 spot=1"/>
+    <text name="lacma.ent30" data="Statue on=ent00 spot=1"/>
+    <text name="lacma.ent31" data="Pen on=ent01 spot=2"/>
+    <text name="lacma.ent32" data="AlarmClock on=ent01 spot=1"/>
   </custom>
   <keyframe>
-    <key name="start" qpos="2 5.5 4.7124 0 0 0 0 0"/>
+    <key name="start" qpos="3.75 5.5 3.1416 0 0 0 0 0"/>
   </keyframe>
 </mujoco>

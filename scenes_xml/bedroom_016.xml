@@ -142,75 +142,75 @@
         <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.2435 0.246 0.015" rgba="0.3988 0.3097 0.2293 1"/>
       </body>
     </body>
-    <body name="ent15" mocap="true" pos="2.2905 4.661 0.82" euler="0 0 3.1416">
+    <body name="ent15" mocap="true" pos="0.1267 2.4283 1.12" euler="0 0 -1.5708">
       <geom name="ent15_box" type="box" pos="0 0 -50" size="0.1075 0.1075 0.22" rgba="0.9427 0.7739 0.6217 1"/>
       <geom name="ent15_ell" type="ellipsoid" pos="0 0 0" size="0.1075 0.1075 0.22" rgba="0.9427 0.7739 0.6217 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="4.9655 0.12 1.219" euler="0 0 0">
+    <body name="ent16" mocap="true" pos="4.9403 0.0848 1.219" euler="0 0 0">
       <geom name="ent16_box" type="box" pos="0 0 0" size="0.1035 0.0755 0.019" rgba="0.6488 0.2681 0.222 1"/>
       <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.1035 0.0755 0.019" rgba="0.6488 0.2681 0.222 1"/>
     </body>
-    <body name="ent17" mocap="true" pos="2.4 4.661 0.608" euler="0 0 3.1416">
+    <body name="ent17" mocap="true" pos="0.1267 3.1717 0.908" euler="0 0 -1.5708">
       <geom name="ent17_box" type="box" pos="0 0 0" size="0.044 0.0825 0.008" rgba="0.053 0.1279 0.1215 1"/>
       <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.044 0.0825 0.008" rgba="0.053 0.1279 0.1215 1"/>
     </body>
-    <body name="ent18" mocap="true" pos="2.2905 4.88 0.6515" euler="0 0 3.1416">
+    <body name="ent18" mocap="true" pos="2.5147 4.9235 0.6515" euler="0 0 3.1416">
       <geom name="ent18_box" type="box" pos="0 0 0" size="0.047 0.047 0.0515" rgba="0.837 0.8998 0.8919 1"/>
       <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.047 0.047 0.0515" rgba="0.837 0.8998 0.8919 1"/>
     </body>
-    <body name="ent19" mocap="true" pos="0.513 1.963 0.799" euler="0 0 -1.5708">
+    <body name="ent19" mocap="true" pos="0.4748 1.872 0.799" euler="0 0 -1.5708">
       <geom name="ent19_box" type="box" pos="0 0 0" size="0.059 0.0345 0.049" rgba="0.8082 0.3452 0.2023 1"/>
       <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.059 0.0345 0.049" rgba="0.8082 0.3452 0.2023 1"/>
     </body>
-    <body name="ent20" mocap="true" pos="4.9655 0.219 1.205" euler="0 0 0">
+    <body name="ent20" mocap="true" pos="4.9403 0.2542 1.205" euler="0 0 0">
       <geom name="ent20_box" type="box" pos="0 0 0" size="0.089 0.005 0.005" rgba="0.98 0.7685 0.0746 1"/>
       <geom name="ent20_ell" type="ellipsoid" pos="0 0 -50" size="0.089 0.005 0.005" rgba="0.98 0.7685 0.0746 1"/>
     </body>
-    <body name="ent21" mocap="true" pos="0.12 0.937 0.7555" euler="0 0 -1.5708">
+    <body name="ent21" mocap="true" pos="4.65 0.2542 1.2055" euler="0 0 0">
       <geom name="ent21_box" type="box" pos="0 0 -50" size="0.0655 0.0655 0.0055" rgba="0.8088 0.8707 0.8626 1"/>
       <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.0655 0.0655 0.0055" rgba="0.8088 0.8707 0.8626 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="0.12 3.2375 1.0175" euler="0 0 -1.5708">
+    <body name="ent22" mocap="true" pos="0.1582 1.028 0.8675" euler="0 0 -1.5708">
       <geom name="ent22_box" type="box" pos="0 0 0" size="0.1645 0.141 0.1175" rgba="0.6775 0.6167 0.4096 1"/>
       <geom name="ent22_ell" type="ellipsoid" pos="0 0 -50" size="0.1645 0.141 0.1175" rgba="0.6775 0.6167 0.4096 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="0.387 3.2375 1.025" euler="0 0 -1.5708">
+    <body name="ent23" mocap="true" pos="0.1582 1.45 0.875" euler="0 0 -1.5708">
       <geom name="ent23_box" type="box" pos="0 0 0" size="0.175 0.15 0.125" rgba="0.7626 0.6667 0.3838 1"/>
       <geom name="ent23_ell" type="ellipsoid" pos="0 0 -50" size="0.175 0.15 0.125" rgba="0.7626 0.6667 0.3838 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="0.12 2.3625 0.935" euler="0 0 -1.5708">
+    <body name="ent24" mocap="true" pos="0.3803 3.1717 0.935" euler="0 0 -1.5708">
       <geom name="ent24_box" type="box" pos="0 0 -50" size="0.09 0.09 0.035" rgba="0.2295 0.4249 0.8223 1"/>
       <geom name="ent24_ell" type="ellipsoid" pos="0 0 0" size="0.09 0.09 0.035" rgba="0.2295 0.4249 0.8223 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="0.387 2.3625 1.0475" euler="0 0 -1.5708">
+    <body name="ent25" mocap="true" pos="0.1267 2.8 1.0475" euler="0 0 -1.5708">
       <geom name="ent25_box" type="box" pos="0 0 -50" size="0.0735 0.0735 0.1475" rgba="0.2862 0.551 0.5428 1"/>
       <geom name="ent25_ell" type="ellipsoid" pos="0 0 0" size="0.0735 0.0735 0.1475" rgba="0.2862 0.551 0.5428 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="2.5095 4.88 0.605" euler="0 0 3.1416">
+    <body name="ent26" mocap="true" pos="2.2853 4.7705 0.605" euler="0 0 3.1416">
       <geom name="ent26_box" type="box" pos="0 0 0" size="0.0865 0.005 0.005" rgba="0.8871 0.7728 0.1732 1"/>
       <geom name="ent26_ell" type="ellipsoid" pos="0 0 -50" size="0.0865 0.005 0.005" rgba="0.8871 0.7728 0.1732 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="0.513 1.45 0.801" euler="0 0 -1.5708">
+    <body name="ent27" mocap="true" pos="0.4748 1.45 0.801" euler="0 0 -1.5708">
       <geom name="ent27_box" type="box" pos="0 0 0" size="0.061 0.0355 0.051" rgba="0.8003 0.2242 0.1825 1"/>
       <geom name="ent27_ell" type="ellipsoid" pos="0 0 -50" size="0.061 0.0355 0.051" rgba="0.8003 0.2242 0.1825 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="4.65 0.219 1.2545" euler="0 0 0">
+    <body name="ent28" mocap="true" pos="2.5147 4.7705 0.6545" euler="0 0 3.1416">
       <geom name="ent28_box" type="box" pos="0 0 0" size="0.109 0.0655 0.0545" rgba="0.6548 0.7966 0.8805 1"/>
       <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.109 0.0655 0.0545" rgba="0.6548 0.7966 0.8805 1"/>
     </body>
-    <body name="ent29" mocap="true" pos="4.65 0.12 1.234" euler="0 0 0">
+    <body name="ent29" mocap="true" pos="0.3803 2.4283 0.934" euler="0 0 -1.5708">
       <geom name="ent29_box" type="box" pos="0 0 -50" size="0.087 0.087 0.034" rgba="0.2309 0.4433 0.9237 1"/>
       <geom name="ent29_ell" type="ellipsoid" pos="0 0 0" size="0.087 0.087 0.034" rgba="0.2309 0.4433 0.9237 1"/>
     </body>
-    <body name="ent30" mocap="true" pos="0.12 1.963 0.8035" euler="0 0 -1.5708">
+    <body name="ent30" mocap="true" pos="0.3803 2.8 0.9535" euler="0 0 -1.5708">
       <geom name="ent30_box" type="box" pos="0 0 0" size="0.0645 0.0375 0.0535" rgba="0.8573 0.3446 0.2251 1"/>
       <geom name="ent30_ell" type="ellipsoid" pos="0 0 -50" size="0.0645 0.0375 0.0535" rgba="0.8573 0.3446 0.2251 1"/>
     </body>
-    <body name="ent31" mocap="true" pos="4.416 0.6685 0.6645" euler="0 0 1.5708">
+    <body name="ent31" mocap="true" pos="4.5633 1.7508 0.6645" euler="0 0 1.5708">
       <geom name="ent31_box" type="box" pos="0 0 -50" size="0.242 0.1885 0.0645" rgba="0.9599 0.7555 0.5587 1"/>
       <geom name="ent31_ell" type="ellipsoid" pos="0 0 0" size="0.242 0.1885 0.0645" rgba="0.9599 0.7555 0.5587 1"/>
     </body>
-    <body name="ent32" mocap="true" pos="2.4 4.88 0.6065" euler="0 0 3.1416">
+    <body name="ent32" mocap="true" pos="2.2853 4.9235 0.6065" euler="0 0 3.1416">
       <geom name="ent32_box" type="box" pos="0 0 0" size="0.0825 0.0065 0.0065" rgba="0.0277 0.1667 0.6798 1"/>
       <geom name="ent32_ell" type="ellipsoid" pos="0 0 -50" size="0.0825 0.0065 0.0065" rgba="0.0277 0.1667 0.6798 1"/>
     </body>
@@ -259,24 +259,24 @@
     <text name="lacma.ent10" data="Safe"/>
     <text name="lacma.ent13" data="Drawer"/>
     <text name="lacma.ent14" data="Drawer"/>
-    <text name="lacma.ent15" data="DeskLamp on=ent03 spot=2"/>
+    <text name="lacma.ent15" data="DeskLamp on=ent02 spot=5"/>
     <text name="lacma.ent16" data="Book on=ent04 spot=5"/>
-    <text name="lacma.ent17" data="CellPhone on=ent03 spot=0"/>
-    <text name="lacma.ent18" data="Mug on=ent03 spot=5"/>
+    <text name="lacma.ent17" data="CellPhone on=ent02 spot=4"/>
+    <text name="lacma.ent18" data="Mug on=ent03 spot=4"/>
     <text name="lacma.ent19" data="AlarmClock on=ent01 spot=1"/>
     <text name="lacma.ent20" data="Pencil on=ent04 spot=2"/>
-    <text name="lacma.ent21" data="CD on=ent01 spot=5"/>
-    <text name="lacma.ent22" data="Box on=ent02 spot=4"/>
-    <text name="lacma.ent23" data="Box on=ent02 spot=1"/>
-    <text name="lacma.ent24" data="Bowl on=ent02 spot=5"/>
-    <text name="lacma.ent25" data="Vase on=ent02 spot=2"/>
-    <text name="lacma.ent26" data="Pencil on=ent03 spot=4"/>
+    <text name="lacma.ent21" data="CD on=ent04 spot=0"/>
+    <text name="lacma.ent22" data="Box on=ent01 spot=5"/>
+    <text name="lacma.ent23" data="Box on=ent01 spot=3"/>
+    <text name="lacma.ent24" data="Bowl on=ent02 spot=1"/>
+    <text name="lacma.ent25" data="Vase on=ent02 spot=3"/>
+    <text name="lacma.ent26" data="Pencil on=ent03 spot=3"/>
     <text name="lacma.ent27" data="AlarmClock on=ent01 spot=0"/>
-    <text name="lacma.ent28" data="TissueBox on=ent04 spot=0"/>
-    <text name="lacma.ent29" data="Bowl on=ent04 spot=3"/>
-    <text name="lacma.ent30" data="AlarmClock on=ent01 spot=4"/>
+    <text name="lacma.ent28" data="TissueBox on=ent03 spot=2"/>
+    <text name="lacma.ent29" data="Bowl on=ent02 spot=2"/>
+    <text name="lacma.ent30" data="AlarmClock on=ent02 spot=0"/>
     <text name="lacma.ent31" data="Pillow on=ent00 spot=1"/>
-    <text name="lacma.ent32" data="Pen on=ent03 spot=3"/>
+    <text name="lacma.ent32" data="Pen on=ent03 spot=5"/>
   </custom>
   <keyframe>
     <key name="start" qpos="0.75 2.75 4.7124 0 0 0 0 0"/>

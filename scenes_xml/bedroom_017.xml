@@ -142,59 +142,59 @@
         <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.09 0.12 0.015" rgba="0.35 0.35 0.35 1"/>
       </body>
     </body>
-    <body name="ent15" mocap="true" pos="0.45 0.12 0.823" euler="0 0 0">
+    <body name="ent15" mocap="true" pos="4.3857 3.65 1.123" euler="0 0 1.5708">
       <geom name="ent15_box" type="box" pos="0 0 -50" size="0.109 0.109 0.223" rgba="0.9567 0.8807 0.5564 1"/>
       <geom name="ent15_ell" type="ellipsoid" pos="0 0 0" size="0.109 0.109 0.223" rgba="0.9567 0.8807 0.5564 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="0.12 2.1795 1.22" euler="0 0 -1.5708">
+    <body name="ent16" mocap="true" pos="0.45 0.3225 0.62" euler="0 0 0">
       <geom name="ent16_box" type="box" pos="0 0 0" size="0.1105 0.0805 0.02" rgba="0.6287 0.1359 0.2765 1"/>
       <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.1105 0.0805 0.02" rgba="0.6287 0.1359 0.2765 1"/>
     </body>
-    <body name="ent17" mocap="true" pos="0.184 2.45 1.2075" euler="0 0 -1.5708">
+    <body name="ent17" mocap="true" pos="0.228 2.7103 1.2075" euler="0 0 -1.5708">
       <geom name="ent17_box" type="box" pos="0 0 0" size="0.039 0.073 0.0075" rgba="0.0225 0.0305 0.1018 1"/>
       <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.039 0.073 0.0075" rgba="0.0225 0.0305 0.1018 1"/>
     </body>
-    <body name="ent18" mocap="true" pos="1.118 0.12 0.656" euler="0 0 0">
+    <body name="ent18" mocap="true" pos="1.119 0.0793 0.656" euler="0 0 0">
       <geom name="ent18_box" type="box" pos="0 0 0" size="0.051 0.051 0.056" rgba="0.8687 0.9643 0.8531 1"/>
       <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.051 0.051 0.056" rgba="0.8687 0.9643 0.8531 1"/>
     </body>
-    <body name="ent19" mocap="true" pos="4.38 4.0325 0.9515" euler="0 0 1.5708">
+    <body name="ent19" mocap="true" pos="4.3857 3.985 0.9515" euler="0 0 1.5708">
       <geom name="ent19_box" type="box" pos="0 0 0" size="0.0615 0.036 0.0515" rgba="0.876 0.3085 0.2675 1"/>
       <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.0615 0.036 0.0515" rgba="0.876 0.3085 0.2675 1"/>
     </body>
-    <body name="ent20" mocap="true" pos="0.474 3.1265 0.7545" euler="0 0 -1.5708">
+    <body name="ent20" mocap="true" pos="0.4455 3.2043 0.7545" euler="0 0 -1.5708">
       <geom name="ent20_box" type="box" pos="0 0 0" size="0.077 0.0045 0.0045" rgba="0.98 0.7841 0.0852 1"/>
       <geom name="ent20_ell" type="ellipsoid" pos="0 0 -50" size="0.077 0.0045 0.0045" rgba="0.98 0.7841 0.0852 1"/>
     </body>
-    <body name="ent21" mocap="true" pos="0.474 3.6 0.7555" euler="0 0 -1.5708">
+    <body name="ent21" mocap="true" pos="0.1485 3.6 0.7555" euler="0 0 -1.5708">
       <geom name="ent21_box" type="box" pos="0 0 -50" size="0.063 0.063 0.0055" rgba="0.7833 0.7935 0.9316 1"/>
       <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.063 0.063 0.0055" rgba="0.7833 0.7935 0.9316 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="0.545 0.12 0.7125" euler="0 0 0">
+    <body name="ent22" mocap="true" pos="0.228 2.45 1.3125" euler="0 0 -1.5708">
       <geom name="ent22_box" type="box" pos="0 0 0" size="0.054 0.054 0.1125" rgba="0.7878 0.6884 0.5376 1"/>
       <geom name="ent22_ell" type="ellipsoid" pos="0 0 -50" size="0.054 0.054 0.1125" rgba="0.7878 0.6884 0.5376 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="0.12 3.6 0.8725" euler="0 0 -1.5708">
+    <body name="ent23" mocap="true" pos="0.4455 3.6 0.8725" euler="0 0 -1.5708">
       <geom name="ent23_box" type="box" pos="0 0 0" size="0.172 0.1475 0.1225" rgba="0.7603 0.6638 0.391 1"/>
       <geom name="ent23_ell" type="ellipsoid" pos="0 0 -50" size="0.172 0.1475 0.1225" rgba="0.7603 0.6638 0.391 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="0.882 0.356 0.7415" euler="0 0 0">
+    <body name="ent24" mocap="true" pos="0.881 0.238 0.7415" euler="0 0 0">
       <geom name="ent24_box" type="box" pos="0 0 -50" size="0.071 0.071 0.1415" rgba="0.3035 0.6586 0.5412 1"/>
       <geom name="ent24_ell" type="ellipsoid" pos="0 0 0" size="0.071 0.071 0.1415" rgba="0.3035 0.6586 0.5412 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="2.481 0.22 0.5085" euler="0 0 0">
+    <body name="ent25" mocap="true" pos="2.224 5.0617 0.6585" euler="0 0 3.1416">
       <geom name="ent25_box" type="box" pos="0 0 -50" size="0.2195 0.1705 0.0585" rgba="0.8849 0.7981 0.672 1"/>
       <geom name="ent25_ell" type="ellipsoid" pos="0 0 0" size="0.2195 0.1705 0.0585" rgba="0.8849 0.7981 0.672 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="4.38 3.65 0.908" euler="0 0 1.5708">
+    <body name="ent26" mocap="true" pos="4.1573 3.65 0.908" euler="0 0 1.5708">
       <geom name="ent26_box" type="box" pos="0 0 0" size="0.042 0.079 0.008" rgba="0.1025 0.0399 0.0446 1"/>
       <geom name="ent26_ell" type="ellipsoid" pos="0 0 -50" size="0.042 0.079 0.008" rgba="0.1025 0.0399 0.0446 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="0.355 0.31 0.605" euler="0 0 0">
+    <body name="ent27" mocap="true" pos="0.45 0.1075 0.605" euler="0 0 0">
       <geom name="ent27_box" type="box" pos="0 0 0" size="0.086 0.005 0.005" rgba="0.9675 0.7222 0.086 1"/>
       <geom name="ent27_ell" type="ellipsoid" pos="0 0 -50" size="0.086 0.005 0.005" rgba="0.9675 0.7222 0.086 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="1.918 3.54 0.6155" euler="0 0 3.1416">
+    <body name="ent28" mocap="true" pos="3.076 4.385 0.6155" euler="0 0 3.1416">
       <geom name="ent28_box" type="box" pos="0 0 0" size="0.175 0.1235 0.0155" rgba="0.3679 0.3683 0.3874 1"/>
       <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.175 0.1235 0.0155" rgba="0.3679 0.3683 0.3874 1"/>
     </body>
@@ -260,19 +260,19 @@
     <text name="lacma.ent07" data="SideTable"/>
     <text name="lacma.ent10" data="Cabinet"/>
     <text name="lacma.ent13" data="Drawer"/>
-    <text name="lacma.ent15" data="DeskLamp on=ent03 spot=3"/>
-    <text name="lacma.ent16" data="Book on=ent04 spot=5"/>
-    <text name="lacma.ent17" data="CellPhone on=ent04 spot=0"/>
+    <text name="lacma.ent15" data="DeskLamp on=ent02 spot=3"/>
+    <text name="lacma.ent16" data="Book on=ent03 spot=0"/>
+    <text name="lacma.ent17" data="CellPhone on=ent04 spot=1"/>
     <text name="lacma.ent18" data="Mug on=ent07 spot=5"/>
     <text name="lacma.ent19" data="AlarmClock on=ent02 spot=5"/>
     <text name="lacma.ent20" data="Pencil on=ent01 spot=2"/>
-    <text name="lacma.ent21" data="CD on=ent01 spot=0"/>
-    <text name="lacma.ent22" data="Statue on=ent03 spot=5"/>
-    <text name="lacma.ent23" data="Box on=ent01 spot=3"/>
-    <text name="lacma.ent24" data="Vase on=ent07 spot=1"/>
-    <text name="lacma.ent25" data="Pillow on=ent06 spot=4"/>
-    <text name="lacma.ent26" data="CellPhone on=ent02 spot=3"/>
-    <text name="lacma.ent27" data="Pencil on=ent03 spot=1"/>
+    <text name="lacma.ent21" data="CD on=ent01 spot=3"/>
+    <text name="lacma.ent22" data="Statue on=ent04 spot=0"/>
+    <text name="lacma.ent23" data="Box on=ent01 spot=0"/>
+    <text name="lacma.ent24" data="Vase on=ent07 spot=2"/>
+    <text name="lacma.ent25" data="Pillow on=ent00 spot=5"/>
+    <text name="lacma.ent26" data="CellPhone on=ent02 spot=0"/>
+    <text name="lacma.ent27" data="Pencil on=ent03 spot=3"/>
     <text name="lacma.ent28" data="Laptop on=ent00 spot=2"/>
   </custom>
   <keyframe>

@@ -142,87 +142,87 @@
         <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.2555 0.2565 0.015" rgba="0.3778 0.2477 0.1929 1"/>
       </body>
     </body>
-    <body name="ent15" mocap="true" pos="1.7975 4.63 0.8285" euler="0 0 3.1416">
+    <body name="ent15" mocap="true" pos="1.7838 4.4825 0.8285" euler="0 0 3.1416">
       <geom name="ent15_box" type="box" pos="0 0 -50" size="0.1115 0.1115 0.2285" rgba="0.9079 0.8928 0.664 1"/>
       <geom name="ent15_ell" type="ellipsoid" pos="0 0 0" size="0.1115 0.1115 0.2285" rgba="0.9079 0.8928 0.664 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="0.12 0.9 0.9185" euler="0 0 -1.5708">
+    <body name="ent16" mocap="true" pos="0.402 0.5073 0.9185" euler="0 0 -1.5708">
       <geom name="ent16_box" type="box" pos="0 0 0" size="0.102 0.074 0.0185" rgba="0.6211 0.1935 0.2574 1"/>
       <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.102 0.074 0.0185" rgba="0.6211 0.1935 0.2574 1"/>
     </body>
-    <body name="ent17" mocap="true" pos="0.553 3.0975 0.757" euler="0 0 -1.5708">
+    <body name="ent17" mocap="true" pos="0.5047 4.0983 0.757" euler="0 0 -1.5708">
       <geom name="ent17_box" type="box" pos="0 0 0" size="0.037 0.0695 0.007" rgba="0.1653 0.124 0.0596 1"/>
       <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.037 0.0695 0.007" rgba="0.1653 0.124 0.0596 1"/>
     </body>
-    <body name="ent18" mocap="true" pos="1.5025 4.335 0.659" euler="0 0 3.1416">
+    <body name="ent18" mocap="true" pos="1.5162 4.4825 0.659" euler="0 0 3.1416">
       <geom name="ent18_box" type="box" pos="0 0 0" size="0.0535 0.0535 0.059" rgba="0.8587 0.9639 0.8908 1"/>
       <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.0535 0.0535 0.059" rgba="0.8587 0.9639 0.8908 1"/>
     </body>
-    <body name="ent19" mocap="true" pos="0.12 3.0975 0.803" euler="0 0 -1.5708">
+    <body name="ent19" mocap="true" pos="0.1683 3.2017 0.803" euler="0 0 -1.5708">
       <geom name="ent19_box" type="box" pos="0 0 0" size="0.0635 0.037 0.053" rgba="0.8665 0.2593 0.1946 1"/>
       <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.0635 0.037 0.053" rgba="0.8665 0.2593 0.1946 1"/>
     </body>
-    <body name="ent20" mocap="true" pos="1.3 0.184 1.205" euler="0 0 0">
+    <body name="ent20" mocap="true" pos="1.3 0.228 1.205" euler="0 0 0">
       <geom name="ent20_box" type="box" pos="0 0 0" size="0.087 0.005 0.005" rgba="0.8894 0.7396 0.1178 1"/>
       <geom name="ent20_ell" type="ellipsoid" pos="0 0 -50" size="0.087 0.005 0.005" rgba="0.8894 0.7396 0.1178 1"/>
     </body>
-    <body name="ent21" mocap="true" pos="1.571 0.12 1.2045" euler="0 0 0">
+    <body name="ent21" mocap="true" pos="1.5607 0.076 1.2045" euler="0 0 0">
       <geom name="ent21_box" type="box" pos="0 0 -50" size="0.0555 0.0555 0.0045" rgba="0.8298 0.7866 0.8909 1"/>
       <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.0555 0.0555 0.0045" rgba="0.8298 0.7866 0.8909 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="1.65 4.63 0.607" euler="0 0 3.1416">
+    <body name="ent22" mocap="true" pos="1.5162 4.6608 0.607" euler="0 0 3.1416">
       <geom name="ent22_box" type="box" pos="0 0 0" size="0.0375 0.0705 0.007" rgba="0.0943 0.1484 0.1391 1"/>
       <geom name="ent22_ell" type="ellipsoid" pos="0 0 -50" size="0.0375 0.0705 0.007" rgba="0.0943 0.1484 0.1391 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="0.12 3.65 0.8845" euler="0 0 -1.5708">
+    <body name="ent23" mocap="true" pos="0.5047 3.2017 0.8845" euler="0 0 -1.5708">
       <geom name="ent23_box" type="box" pos="0 0 0" size="0.188 0.1615 0.1345" rgba="0.7552 0.5315 0.4361 1"/>
       <geom name="ent23_ell" type="ellipsoid" pos="0 0 -50" size="0.188 0.1615 0.1345" rgba="0.7552 0.5315 0.4361 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="1.65 4.335 0.6065" euler="0 0 3.1416">
+    <body name="ent24" mocap="true" pos="1.7838 4.3042 0.6065" euler="0 0 3.1416">
       <geom name="ent24_box" type="box" pos="0 0 0" size="0.0785 0.0065 0.0065" rgba="0.0659 0.2198 0.6932 1"/>
       <geom name="ent24_ell" type="ellipsoid" pos="0 0 -50" size="0.0785 0.0065 0.0065" rgba="0.0659 0.2198 0.6932 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="1.7975 4.335 0.605" euler="0 0 3.1416">
+    <body name="ent25" mocap="true" pos="1.5162 4.3042 0.605" euler="0 0 3.1416">
       <geom name="ent25_box" type="box" pos="0 0 0" size="0.084 0.005 0.005" rgba="0.9191 0.7235 0.1383 1"/>
       <geom name="ent25_ell" type="ellipsoid" pos="0 0 -50" size="0.084 0.005 0.005" rgba="0.9191 0.7235 0.1383 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="1.029 0.184 1.208" euler="0 0 0">
+    <body name="ent26" mocap="true" pos="0.134 0.9 0.908" euler="0 0 -1.5708">
       <geom name="ent26_box" type="box" pos="0 0 0" size="0.043 0.0805 0.008" rgba="0.098 0.1685 0.0839 1"/>
       <geom name="ent26_ell" type="ellipsoid" pos="0 0 -50" size="0.043 0.0805 0.008" rgba="0.098 0.1685 0.0839 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="1.5025 4.63 0.749" euler="0 0 3.1416">
+    <body name="ent27" mocap="true" pos="1.0393 0.228 1.349" euler="0 0 0">
       <geom name="ent27_box" type="box" pos="0 0 -50" size="0.0745 0.0745 0.149" rgba="0.225 0.5495 0.6184 1"/>
       <geom name="ent27_ell" type="ellipsoid" pos="0 0 0" size="0.0745 0.0745 0.149" rgba="0.225 0.5495 0.6184 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="0.553 4.2025 0.805" euler="0 0 -1.5708">
+    <body name="ent28" mocap="true" pos="0.1683 3.65 0.805" euler="0 0 -1.5708">
       <geom name="ent28_box" type="box" pos="0 0 0" size="0.05 0.05 0.055" rgba="0.8731 0.8792 0.9141 1"/>
       <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.05 0.05 0.055" rgba="0.8731 0.8792 0.9141 1"/>
     </body>
-    <body name="ent29" mocap="true" pos="1.571 0.184 1.205" euler="0 0 0">
+    <body name="ent29" mocap="true" pos="1.5607 0.228 1.205" euler="0 0 0">
       <geom name="ent29_box" type="box" pos="0 0 0" size="0.0885 0.005 0.005" rgba="0.9645 0.8363 0.0365 1"/>
       <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.0885 0.005 0.005" rgba="0.9645 0.8363 0.0365 1"/>
     </body>
-    <body name="ent30" mocap="true" pos="3.16 1.95 0.714" euler="0 0 1.5708">
+    <body name="ent30" mocap="true" pos="3.2667 1.598 0.714" euler="0 0 1.5708">
       <geom name="ent30_box" type="box" pos="0 0 0" size="0.055 0.055 0.114" rgba="0.8203 0.6639 0.59 1"/>
       <geom name="ent30_ell" type="ellipsoid" pos="0 0 -50" size="0.055 0.055 0.114" rgba="0.8203 0.6639 0.59 1"/>
     </body>
-    <body name="ent31" mocap="true" pos="0.553 3.65 0.8655" euler="0 0 -1.5708">
+    <body name="ent31" mocap="true" pos="0.5047 3.65 0.8655" euler="0 0 -1.5708">
       <geom name="ent31_box" type="box" pos="0 0 0" size="0.0555 0.0555 0.1155" rgba="0.78 0.7204 0.5771 1"/>
       <geom name="ent31_ell" type="ellipsoid" pos="0 0 -50" size="0.0555 0.0555 0.1155" rgba="0.78 0.7204 0.5771 1"/>
     </body>
-    <body name="ent32" mocap="true" pos="0.416 0.9 0.9495" euler="0 0 -1.5708">
+    <body name="ent32" mocap="true" pos="0.402 0.9 0.9495" euler="0 0 -1.5708">
       <geom name="ent32_box" type="box" pos="0 0 0" size="0.099 0.0595 0.0495" rgba="0.6497 0.7083 0.8119 1"/>
       <geom name="ent32_ell" type="ellipsoid" pos="0 0 -50" size="0.099 0.0595 0.0495" rgba="0.6497 0.7083 0.8119 1"/>
     </body>
-    <body name="ent33" mocap="true" pos="4.58 1.95 0.611" euler="0 0 1.5708">
+    <body name="ent33" mocap="true" pos="0.134 1.2927 0.911" euler="0 0 -1.5708">
       <geom name="ent33_box" type="box" pos="0 0 0" size="0.038 0.022 0.011" rgba="0.8248 0.7226 0.3464 1"/>
       <geom name="ent33_ell" type="ellipsoid" pos="0 0 -50" size="0.038 0.022 0.011" rgba="0.8248 0.7226 0.3464 1"/>
     </body>
-    <body name="ent34" mocap="true" pos="1.3 0.12 1.2055" euler="0 0 0">
+    <body name="ent34" mocap="true" pos="1.0393 0.076 1.2055" euler="0 0 0">
       <geom name="ent34_box" type="box" pos="0 0 -50" size="0.0635 0.0635 0.0055" rgba="0.9265 0.8022 0.9529 1"/>
       <geom name="ent34_ell" type="ellipsoid" pos="0 0 0" size="0.0635 0.0635 0.0055" rgba="0.9265 0.8022 0.9529 1"/>
     </body>
-    <body name="ent35" mocap="true" pos="1.029 0.12 1.248" euler="0 0 0">
+    <body name="ent35" mocap="true" pos="1.3 0.076 1.248" euler="0 0 0">
       <geom name="ent35_box" type="box" pos="0 0 0" size="0.0955 0.0575 0.048" rgba="0.5675 0.6895 0.8202 1"/>
       <geom name="ent35_ell" type="ellipsoid" pos="0 0 -50" size="0.0955 0.0575 0.048" rgba="0.5675 0.6895 0.8202 1"/>
     </body>
@@ -260,27 +260,27 @@
     <text name="lacma.ent10" data="Safe"/>
     <text name="lacma.ent13" data="Drawer"/>
     <text name="lacma.ent14" data="Drawer"/>
-    <text name="lacma.ent15" data="DeskLamp on=ent03 spot=4"/>
-    <text name="lacma.ent16" data="Book on=ent02 spot=3"/>
-    <text name="lacma.ent17" data="CellPhone on=ent01 spot=2"/>
-    <text name="lacma.ent18" data="Mug on=ent03 spot=2"/>
+    <text name="lacma.ent15" data="DeskLamp on=ent03 spot=2"/>
+    <text name="lacma.ent16" data="Book on=ent02 spot=2"/>
+    <text name="lacma.ent17" data="CellPhone on=ent01 spot=1"/>
+    <text name="lacma.ent18" data="Mug on=ent03 spot=3"/>
     <text name="lacma.ent19" data="AlarmClock on=ent01 spot=5"/>
     <text name="lacma.ent20" data="Pencil on=ent04 spot=0"/>
     <text name="lacma.ent21" data="CD on=ent04 spot=5"/>
-    <text name="lacma.ent22" data="CellPhone on=ent03 spot=3"/>
-    <text name="lacma.ent23" data="Box on=ent01 spot=3"/>
+    <text name="lacma.ent22" data="CellPhone on=ent03 spot=5"/>
+    <text name="lacma.ent23" data="Box on=ent01 spot=2"/>
     <text name="lacma.ent24" data="Pen on=ent03 spot=0"/>
     <text name="lacma.ent25" data="Pencil on=ent03 spot=1"/>
-    <text name="lacma.ent26" data="CellPhone on=ent04 spot=1"/>
-    <text name="lacma.ent27" data="Vase on=ent03 spot=5"/>
-    <text name="lacma.ent28" data="Mug on=ent01 spot=1"/>
+    <text name="lacma.ent26" data="CellPhone on=ent02 spot=3"/>
+    <text name="lacma.ent27" data="Vase on=ent04 spot=1"/>
+    <text name="lacma.ent28" data="Mug on=ent01 spot=3"/>
     <text name="lacma.ent29" data="Pencil on=ent04 spot=2"/>
     <text name="lacma.ent30" data="Statue on=ent00 spot=0"/>
     <text name="lacma.ent31" data="Statue on=ent01 spot=0"/>
     <text name="lacma.ent32" data="TissueBox on=ent02 spot=0"/>
-    <text name="lacma.ent33" data="KeyChain on=ent00 spot=3"/>
-    <text name="lacma.ent34" data="CD on=ent04 spot=3"/>
-    <text name="lacma.ent35" data="TissueBox on=ent04 spot=4"/>
+    <text name="lacma.ent33" data="KeyChain on=ent02 spot=4"/>
+    <text name="lacma.ent34" data="CD on=ent04 spot=4"/>
+    <text name="lacma.ent35" data="TissueBox on=ent04 spot=3"/>
   </custom>
   <keyframe>
     <key name="start" qpos="2.75 4 3.1416 0 0 0 0 0"/>

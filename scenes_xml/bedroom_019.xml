@@ -142,99 +142,99 @@
         <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.236 0.239 0.015" rgba="0.4031 0.3285 0.2133 1"/>
       </body>
     </body>
-    <body name="ent15" mocap="true" pos="1.95 0.12 0.8165" euler="0 0 0">
+    <body name="ent15" mocap="true" pos="1.8415 0.217 0.8165" euler="0 0 0">
       <geom name="ent15_box" type="box" pos="0 0 -50" size="0.1055 0.1055 0.2165" rgba="0.8364 0.7795 0.582 1"/>
       <geom name="ent15_ell" type="ellipsoid" pos="0 0 0" size="0.1055 0.1055 0.2165" rgba="0.8364 0.7795 0.582 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="2.85 5.333 0.92" euler="0 0 3.1416">
+    <body name="ent16" mocap="true" pos="1.2743 0.159 0.77" euler="0 0 0">
       <geom name="ent16_box" type="box" pos="0 0 0" size="0.1095 0.0795 0.02" rgba="0.6562 0.2171 0.2175 1"/>
       <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.1095 0.0795 0.02" rgba="0.6562 0.2171 0.2175 1"/>
     </body>
-    <body name="ent17" mocap="true" pos="3.321 5.63 0.908" euler="0 0 3.1416">
+    <body name="ent17" mocap="true" pos="2.85 5.6158 0.908" euler="0 0 3.1416">
       <geom name="ent17_box" type="box" pos="0 0 0" size="0.043 0.08 0.008" rgba="0.0587 0.0379 0.0718 1"/>
       <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.043 0.08 0.008" rgba="0.0587 0.0379 0.0718 1"/>
     </body>
-    <body name="ent18" mocap="true" pos="3.98 0.12 0.654" euler="0 0 0">
+    <body name="ent18" mocap="true" pos="3.725 0.0833 0.654" euler="0 0 0">
       <geom name="ent18_box" type="box" pos="0 0 0" size="0.049 0.049 0.054" rgba="0.9689 0.8477 0.8868 1"/>
       <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.049 0.049 0.054" rgba="0.9689 0.8477 0.8868 1"/>
     </body>
-    <body name="ent19" mocap="true" pos="3.72 0.38 0.653" euler="0 0 0">
+    <body name="ent19" mocap="true" pos="3.725 0.4167 0.653" euler="0 0 0">
       <geom name="ent19_box" type="box" pos="0 0 0" size="0.0635 0.037 0.053" rgba="0.7433 0.2857 0.1962 1"/>
       <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.0635 0.037 0.053" rgba="0.7433 0.2857 0.1962 1"/>
     </body>
-    <body name="ent20" mocap="true" pos="1.853 0.12 0.605" euler="0 0 0">
+    <body name="ent20" mocap="true" pos="1.8415 0.0723 0.605" euler="0 0 0">
       <geom name="ent20_box" type="box" pos="0 0 0" size="0.085 0.005 0.005" rgba="0.9306 0.8165 0.0979 1"/>
       <geom name="ent20_ell" type="ellipsoid" pos="0 0 -50" size="0.085 0.005 0.005" rgba="0.9306 0.8165 0.0979 1"/>
     </body>
-    <body name="ent21" mocap="true" pos="2.911 0.15 0.095" euler="0 0 0">
+    <body name="ent21" mocap="true" pos="3.8217 1.168 0.095" euler="0 0 1.5708">
       <geom name="ent21_box" type="box" pos="0 0 -50" size="0.0575 0.0575 0.005" rgba="0.8037 0.8033 0.8274 1"/>
       <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.0575 0.0575 0.005" rgba="0.8037 0.8033 0.8274 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="3.664 4.217 0.509" euler="0 0 1.5708">
+    <body name="ent22" mocap="true" pos="1.141 2.6635 0.659" euler="0 0 -1.5708">
       <geom name="ent22_box" type="box" pos="0 0 -50" size="0.2205 0.1715 0.059" rgba="0.8747 0.7419 0.6042 1"/>
       <geom name="ent22_ell" type="ellipsoid" pos="0 0 0" size="0.2205 0.1715 0.059" rgba="0.8747 0.7419 0.6042 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="3.321 5.333 0.9505" euler="0 0 3.1416">
+    <body name="ent23" mocap="true" pos="2.85 5.3472 0.9505" euler="0 0 3.1416">
       <geom name="ent23_box" type="box" pos="0 0 0" size="0.061 0.0355 0.0505" rgba="0.7911 0.239 0.2687 1"/>
       <geom name="ent23_ell" type="ellipsoid" pos="0 0 -50" size="0.061 0.0355 0.0505" rgba="0.7911 0.239 0.2687 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="0.85 0.516 0.8055" euler="0 0 0">
+    <body name="ent24" mocap="true" pos="0.85 0.477 0.8055" euler="0 0 0">
       <geom name="ent24_box" type="box" pos="0 0 0" size="0.0505 0.0505 0.0555" rgba="0.8717 0.8792 0.8318 1"/>
       <geom name="ent24_ell" type="ellipsoid" pos="0 0 -50" size="0.0505 0.0505 0.0555" rgba="0.8717 0.8792 0.8318 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="0.17 3.853 0.6165" euler="0 0 -1.5708">
+    <body name="ent25" mocap="true" pos="0.447 3.5365 0.6165" euler="0 0 -1.5708">
       <geom name="ent25_box" type="box" pos="0 0 0" size="0.186 0.131 0.0165" rgba="0.3223 0.3789 0.448 1"/>
       <geom name="ent25_ell" type="ellipsoid" pos="0 0 -50" size="0.186 0.131 0.0165" rgba="0.3223 0.3789 0.448 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="0.3335 0.516 0.757" euler="0 0 0">
+    <body name="ent26" mocap="true" pos="0.4257 0.477 0.757" euler="0 0 0">
       <geom name="ent26_box" type="box" pos="0 0 0" size="0.0375 0.0705 0.007" rgba="0.1519 0.1306 0.1382 1"/>
       <geom name="ent26_ell" type="ellipsoid" pos="0 0 -50" size="0.0375 0.0705 0.007" rgba="0.1519 0.1306 0.1382 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="2.012 3.853 0.713" euler="0 0 -1.5708">
+    <body name="ent27" mocap="true" pos="1.835 2.6635 0.713" euler="0 0 -1.5708">
       <geom name="ent27_box" type="box" pos="0 0 0" size="0.054 0.054 0.113" rgba="0.6792 0.6361 0.6606 1"/>
       <geom name="ent27_ell" type="ellipsoid" pos="0 0 -50" size="0.054 0.054 0.113" rgba="0.6792 0.6361 0.6606 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="2.689 0.379 0.1" euler="0 0 0">
+    <body name="ent28" mocap="true" pos="2.9155 0.4208 0.1" euler="0 0 0">
       <geom name="ent28_box" type="box" pos="0 0 0" size="0.035 0.02 0.01" rgba="0.8296 0.7871 0.3701 1"/>
       <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.035 0.02 0.01" rgba="0.8296 0.7871 0.3701 1"/>
     </body>
-    <body name="ent29" mocap="true" pos="1.3665 0.12 0.7595" euler="0 0 0">
+    <body name="ent29" mocap="true" pos="3.975 0.25 0.6095" euler="0 0 0">
       <geom name="ent29_box" type="box" pos="0 0 0" size="0.0335 0.019 0.0095" rgba="0.7958 0.6991 0.3441 1"/>
       <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.0335 0.019 0.0095" rgba="0.7958 0.6991 0.3441 1"/>
     </body>
-    <body name="ent30" mocap="true" pos="2.012 3.1 0.608" euler="0 0 -1.5708">
+    <body name="ent30" mocap="true" pos="1.835 3.5365 0.608" euler="0 0 -1.5708">
       <geom name="ent30_box" type="box" pos="0 0 0" size="0.043 0.0805 0.008" rgba="0.024 0.1297 0.1121 1"/>
       <geom name="ent30_ell" type="ellipsoid" pos="0 0 -50" size="0.043 0.0805 0.008" rgba="0.024 0.1297 0.1121 1"/>
     </body>
-    <body name="ent31" mocap="true" pos="2.85 5.63 1.0535" euler="0 0 3.1416">
+    <body name="ent31" mocap="true" pos="3.244 5.3472 1.0535" euler="0 0 3.1416">
       <geom name="ent31_box" type="box" pos="0 0 -50" size="0.0765 0.0765 0.1535" rgba="0.3322 0.5912 0.6068 1"/>
       <geom name="ent31_ell" type="ellipsoid" pos="0 0 0" size="0.0765 0.0765 0.1535" rgba="0.3322 0.5912 0.6068 1"/>
     </body>
-    <body name="ent32" mocap="true" pos="2.379 5.333 1.0315" euler="0 0 3.1416">
+    <body name="ent32" mocap="true" pos="0.4257 0.159 0.8815" euler="0 0 0">
       <geom name="ent32_box" type="box" pos="0 0 0" size="0.1845 0.158 0.1315" rgba="0.7899 0.5299 0.4248 1"/>
       <geom name="ent32_ell" type="ellipsoid" pos="0 0 -50" size="0.1845 0.158 0.1315" rgba="0.7899 0.5299 0.4248 1"/>
     </body>
-    <body name="ent33" mocap="true" pos="4.03 4.5 0.504" euler="0 0 1.5708">
+    <body name="ent33" mocap="true" pos="0.447 2.6635 0.654" euler="0 0 -1.5708">
       <geom name="ent33_box" type="box" pos="0 0 -50" size="0.203 0.158 0.054" rgba="0.9168 0.8712 0.5521 1"/>
       <geom name="ent33_ell" type="ellipsoid" pos="0 0 0" size="0.203 0.158 0.054" rgba="0.9168 0.8712 0.5521 1"/>
     </body>
-    <body name="ent34" mocap="true" pos="3.85 0.12 0.7165" euler="0 0 0">
+    <body name="ent34" mocap="true" pos="3.725 0.25 0.7165" euler="0 0 0">
       <geom name="ent34_box" type="box" pos="0 0 0" size="0.056 0.056 0.1165" rgba="0.8267 0.6965 0.5304 1"/>
       <geom name="ent34_ell" type="ellipsoid" pos="0 0 -50" size="0.056 0.056 0.1165" rgba="0.8267 0.6965 0.5304 1"/>
     </body>
-    <body name="ent35" mocap="true" pos="0.253 5.05 1.205" euler="0 0 -1.5708">
+    <body name="ent35" mocap="true" pos="0.0933 5.05 1.205" euler="0 0 -1.5708">
       <geom name="ent35_box" type="box" pos="0 0 -50" size="0.061 0.061 0.005" rgba="0.9288 0.8986 0.833 1"/>
       <geom name="ent35_ell" type="ellipsoid" pos="0 0 0" size="0.061 0.061 0.005" rgba="0.9288 0.8986 0.833 1"/>
     </body>
-    <body name="ent36" mocap="true" pos="3.72 0.12 0.654" euler="0 0 0">
+    <body name="ent36" mocap="true" pos="2.456 5.6158 0.954" euler="0 0 3.1416">
       <geom name="ent36_box" type="box" pos="0 0 0" size="0.1075 0.0645 0.054" rgba="0.661 0.6851 0.7823 1"/>
       <geom name="ent36_ell" type="ellipsoid" pos="0 0 -50" size="0.1075 0.0645 0.054" rgba="0.661 0.6851 0.7823 1"/>
     </body>
-    <body name="ent37" mocap="true" pos="1.95 0.314 0.607" euler="0 0 0">
+    <body name="ent37" mocap="true" pos="2.0585 0.3617 0.607" euler="0 0 0">
       <geom name="ent37_box" type="box" pos="0 0 0" size="0.037 0.069 0.007" rgba="0.0345 0.1779 0.0645 1"/>
       <geom name="ent37_ell" type="ellipsoid" pos="0 0 -50" size="0.037 0.069 0.007" rgba="0.0345 0.1779 0.0645 1"/>
     </body>
-    <body name="ent38" mocap="true" pos="0.12 5.05 1.33" euler="0 0 -1.5708">
+    <body name="ent38" mocap="true" pos="0.2797 4.73 1.33" euler="0 0 -1.5708">
       <geom name="ent38_box" type="box" pos="0 0 0" size="0.0625 0.0625 0.13" rgba="0.7443 0.6674 0.5601 1"/>
       <geom name="ent38_ell" type="ellipsoid" pos="0 0 -50" size="0.0625 0.0625 0.13" rgba="0.7443 0.6674 0.5601 1"/>
     </body>
@@ -260,30 +260,30 @@
     <text name="lacma.ent07" data="SideTable"/>
     <text name="lacma.ent13" data="Drawer"/>
     <text name="lacma.ent14" data="Drawer"/>
-    <text name="lacma.ent15" data="DeskLamp on=ent07 spot=3"/>
-    <text name="lacma.ent16" data="Book on=ent02 spot=0"/>
-    <text name="lacma.ent17" data="CellPhone on=ent02 spot=4"/>
-    <text name="lacma.ent18" data="Mug on=ent03 spot=5"/>
-    <text name="lacma.ent19" data="AlarmClock on=ent03 spot=1"/>
+    <text name="lacma.ent15" data="DeskLamp on=ent07 spot=2"/>
+    <text name="lacma.ent16" data="Book on=ent01 spot=5"/>
+    <text name="lacma.ent17" data="CellPhone on=ent02 spot=3"/>
+    <text name="lacma.ent18" data="Mug on=ent03 spot=4"/>
+    <text name="lacma.ent19" data="AlarmClock on=ent03 spot=0"/>
     <text name="lacma.ent20" data="Pencil on=ent07 spot=4"/>
-    <text name="lacma.ent21" data="CD on=ent13 spot=5"/>
-    <text name="lacma.ent22" data="Pillow on=ent06 spot=1"/>
-    <text name="lacma.ent23" data="AlarmClock on=ent02 spot=1"/>
+    <text name="lacma.ent21" data="CD on=ent14 spot=1"/>
+    <text name="lacma.ent22" data="Pillow on=ent00 spot=3"/>
+    <text name="lacma.ent23" data="AlarmClock on=ent02 spot=0"/>
     <text name="lacma.ent24" data="Mug on=ent01 spot=0"/>
     <text name="lacma.ent25" data="Laptop on=ent00 spot=4"/>
     <text name="lacma.ent26" data="CellPhone on=ent01 spot=1"/>
     <text name="lacma.ent27" data="Statue on=ent00 spot=1"/>
     <text name="lacma.ent28" data="KeyChain on=ent13 spot=1"/>
-    <text name="lacma.ent29" data="KeyChain on=ent01 spot=5"/>
+    <text name="lacma.ent29" data="KeyChain on=ent03 spot=3"/>
     <text name="lacma.ent30" data="CellPhone on=ent00 spot=0"/>
-    <text name="lacma.ent31" data="Vase on=ent02 spot=3"/>
-    <text name="lacma.ent32" data="Box on=ent02 spot=2"/>
-    <text name="lacma.ent33" data="Pillow on=ent06 spot=3"/>
-    <text name="lacma.ent34" data="Statue on=ent03 spot=3"/>
-    <text name="lacma.ent35" data="CD on=ent04 spot=0"/>
-    <text name="lacma.ent36" data="TissueBox on=ent03 spot=4"/>
-    <text name="lacma.ent37" data="CellPhone on=ent07 spot=0"/>
-    <text name="lacma.ent38" data="Statue on=ent04 spot=3"/>
+    <text name="lacma.ent31" data="Vase on=ent02 spot=1"/>
+    <text name="lacma.ent32" data="Box on=ent01 spot=4"/>
+    <text name="lacma.ent33" data="Pillow on=ent00 spot=5"/>
+    <text name="lacma.ent34" data="Statue on=ent03 spot=2"/>
+    <text name="lacma.ent35" data="CD on=ent04 spot=3"/>
+    <text name="lacma.ent36" data="TissueBox on=ent02 spot=5"/>
+    <text name="lacma.ent37" data="CellPhone on=ent07 spot=1"/>
+    <text name="lacma.ent38" data="Statue on=ent04 spot=2"/>
   </custom>
   <keyframe>
     <key name="start" qpos="3 1.25 0 0 0 0 0 0"/>

@@ -30,40 +30,40 @@
       <geom name="agent_body" type="capsule" fromto="0 0 -0.15 0 0 0.95" size="0.12" group="2" rgba="0.2 0.6 0.9 1"/>
       <camera name="ego" pos="0 0 1.2" xyaxes="0 -1 0 0 0 1" fovy="60"/>
     </body>
-    <body name="ent00" pos="3.566 1.45 0" euler="0 0 1.5708">
-      <geom name="ent00_v0" type="box" pos="0 0.05 0.3" size="0.747 0.884 0.3" rgba="0.8459 0.8738 0.945 1"/>
-      <geom name="ent00_v1" type="box" pos="0 -0.884 0.5" size="0.747 0.05 0.5" rgba="0.6767 0.6991 0.756 1"/>
+    <body name="ent00" pos="0.934 2.4 0" euler="0 0 -1.5708">
+      <geom name="ent00_v0" type="box" pos="0 0.05 0.3" size="0.747 0.884 0.3" rgba="0.8738 0.845 0.8833 1"/>
+      <geom name="ent00_v1" type="box" pos="0 -0.884 0.5" size="0.747 0.05 0.5" rgba="0.6991 0.676 0.7066 1"/>
       <geom name="ent00_col" type="box" pos="0 0 0.3" size="0.747 0.934 0.3" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
-    <body name="ent01" pos="0.2845 2.9 0" euler="0 0 -1.5708">
-      <geom name="ent01_v0" type="box" pos="0 0 0.725" size="0.5685 0.2845 0.025" rgba="0.4569 0.3756 0.3069 1"/>
-      <geom name="ent01_v1" type="box" pos="0 0 0.35" size="0.3411 0.1707 0.35" rgba="0.3655 0.3005 0.2455 1"/>
-      <geom name="ent01_col" type="box" pos="0 0 0.375" size="0.5685 0.2845 0.375" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+    <body name="ent01" pos="4.1645 0.95 0" euler="0 0 1.5708">
+      <geom name="ent01_v0" type="box" pos="0 0 0.725" size="0.6715 0.3355 0.025" rgba="0.5316 0.3599 0.1985 1"/>
+      <geom name="ent01_v1" type="box" pos="0 0 0.35" size="0.4029 0.2013 0.35" rgba="0.4253 0.2879 0.1588 1"/>
+      <geom name="ent01_col" type="box" pos="0 0 0.375" size="0.6715 0.3355 0.375" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
-    <body name="ent02" pos="1.8 0.228 0" euler="0 0 0">
-      <geom name="ent02_v0" type="box" pos="0 0 0.43" size="0.501 0.228 0.43" rgba="0.3585 0.2096 0.1646 1"/>
-      <geom name="ent02_v1" type="box" pos="0 0 0.88" size="0.501 0.228 0.02" rgba="0.2868 0.1677 0.1317 1"/>
-      <geom name="ent02_col" type="box" pos="0 0 0.45" size="0.501 0.228 0.45" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+    <body name="ent02" pos="1.9 0.217 0" euler="0 0 0">
+      <geom name="ent02_v0" type="box" pos="0 0 0.43" size="0.4775 0.217 0.43" rgba="0.3716 0.2598 0.179 1"/>
+      <geom name="ent02_v1" type="box" pos="0 0 0.88" size="0.4775 0.217 0.02" rgba="0.2973 0.2078 0.1432 1"/>
+      <geom name="ent02_col" type="box" pos="0 0 0.45" size="0.4775 0.217 0.45" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
-    <body name="ent03" pos="0.8 4.7725 0" euler="0 0 3.1416">
-      <geom name="ent03_v0" type="box" pos="0 0 0.575" size="0.2275 0.2275 0.025" rgba="0.6792 0.525 0.2607 1"/>
-      <geom name="ent03_v1" type="box" pos="0 0 0.275" size="0.1365 0.1365 0.275" rgba="0.5433 0.42 0.2085 1"/>
-      <geom name="ent03_col" type="box" pos="0 0 0.3" size="0.2275 0.2275 0.3" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+    <body name="ent03" pos="4.278 4.6 0" euler="0 0 1.5708">
+      <geom name="ent03_v0" type="box" pos="0 0 0.575" size="0.222 0.222 0.025" rgba="0.5607 0.3963 0.2729 1"/>
+      <geom name="ent03_v1" type="box" pos="0 0 0.275" size="0.1332 0.1332 0.275" rgba="0.4485 0.317 0.2183 1"/>
+      <geom name="ent03_col" type="box" pos="0 0 0.3" size="0.222 0.222 0.3" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
-    <body name="ent04" pos="4.334 3.15 0" euler="0 0 1.5708">
-      <geom name="ent04_v0" type="box" pos="0 0 0.58" size="0.427 0.166 0.58" rgba="0.7228 0.5828 0.4733 1"/>
-      <geom name="ent04_v1" type="box" pos="0 0 1.18" size="0.427 0.166 0.02" rgba="0.5782 0.4663 0.3787 1"/>
-      <geom name="ent04_col" type="box" pos="0 0 0.6" size="0.427 0.166 0.6" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+    <body name="ent04" pos="4.321 2.3 0" euler="0 0 1.5708">
+      <geom name="ent04_v0" type="box" pos="0 0 0.58" size="0.4605 0.179 0.58" rgba="0.6137 0.5765 0.4928 1"/>
+      <geom name="ent04_v1" type="box" pos="0 0 1.18" size="0.4605 0.179 0.02" rgba="0.491 0.4612 0.3942 1"/>
+      <geom name="ent04_col" type="box" pos="0 0 0.6" size="0.4605 0.179 0.6" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
-    <body name="ent05" pos="0.85 0.172 0" euler="0 0 0">
-      <geom name="ent05_v0" type="box" pos="0 0 0.26" size="0.172 0.172 0.26" rgba="0.2749 0.3082 0.3675 1"/>
-      <geom name="ent05_v1" type="box" pos="0 0 0.535" size="0.1548 0.1548 0.015" rgba="0.2199 0.2465 0.294 1"/>
-      <geom name="ent05_col" type="box" pos="0 0 0.275" size="0.172 0.172 0.275" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+    <body name="ent05" pos="2.85 0.186 0" euler="0 0 0">
+      <geom name="ent05_v0" type="box" pos="0 0 0.26" size="0.186 0.186 0.26" rgba="0.351 0.3831 0.2927 1"/>
+      <geom name="ent05_v1" type="box" pos="0 0 0.535" size="0.1674 0.1674 0.015" rgba="0.2808 0.3064 0.2342 1"/>
+      <geom name="ent05_col" type="box" pos="0 0 0.275" size="0.186 0.186 0.275" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
-    <body name="ent06" pos="0 0 -50" euler="0 0 0">
-      <geom name="ent06_v0" type="box" pos="0 0 0.13" size="0.15 0.15 0.13" rgba="0.5 0.5 0.5 1"/>
-      <geom name="ent06_v1" type="box" pos="0 0 0.28" size="0.15 0.15 0.02" rgba="0.4 0.4 0.4 1"/>
-      <geom name="ent06_col" type="box" pos="0 0 0.15" size="0.15 0.15 0.15" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+    <body name="ent06" pos="0.55 4.5235 0" euler="0 0 3.1416">
+      <geom name="ent06_v0" type="box" pos="0 0.1 0.225" size="0.4765 0.3765 0.225" rgba="0.6192 0.2337 0.3412 1"/>
+      <geom name="ent06_v1" type="box" pos="0 -0.3765 0.4" size="0.4765 0.1 0.4" rgba="0.4954 0.187 0.2729 1"/>
+      <geom name="ent06_col" type="box" pos="0 0 0.4" size="0.4765 0.4765 0.4" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
     <body name="ent07" pos="0 0 -50" euler="0 0 0">
       <geom name="ent07_v0" type="box" pos="0 0 0.13" size="0.15 0.15 0.13" rgba="0.5 0.5 0.5 1"/>
@@ -142,89 +142,89 @@
         <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.2195 0.224 0.015" rgba="0.4372 0.3276 0.2171 1"/>
       </body>
     </body>
-    <body name="ent15" mocap="true" pos="1.8 0.336 1.1025" euler="0 0 0">
-      <geom name="ent15_box" type="box" pos="0 0 -50" size="0.099 0.099 0.2025" rgba="0.9192 0.7837 0.6412 1"/>
-      <geom name="ent15_ell" type="ellipsoid" pos="0 0 0" size="0.099 0.099 0.2025" rgba="0.9192 0.7837 0.6412 1"/>
+    <body name="ent15" mocap="true" pos="4.278 4.489 0.8085" euler="0 0 1.5708">
+      <geom name="ent15_box" type="box" pos="0 0 -50" size="0.102 0.102 0.2085" rgba="0.975 0.9087 0.576 1"/>
+      <geom name="ent15_ell" type="ellipsoid" pos="0 0 0" size="0.102 0.102 0.2085" rgba="0.975 0.9087 0.576 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="0.8 4.88 0.621" euler="0 0 3.1416">
-      <geom name="ent16_box" type="box" pos="0 0 0" size="0.1165 0.0845 0.021" rgba="0.5784 0.2562 0.3069 1"/>
-      <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.1165 0.0845 0.021" rgba="0.5784 0.2562 0.3069 1"/>
+    <body name="ent16" mocap="true" pos="3.9967 0.95 0.769" euler="0 0 1.5708">
+      <geom name="ent16_box" type="box" pos="0 0 0" size="0.105 0.0765 0.019" rgba="0.6468 0.2089 0.3105 1"/>
+      <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.105 0.0765 0.019" rgba="0.6468 0.2089 0.3105 1"/>
     </body>
-    <body name="ent17" mocap="true" pos="0.9075 4.88 0.608" euler="0 0 3.1416">
-      <geom name="ent17_box" type="box" pos="0 0 0" size="0.042 0.0785 0.008" rgba="0.0833 0.0677 0.1861 1"/>
-      <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.042 0.0785 0.008" rgba="0.0833 0.0677 0.1861 1"/>
+    <body name="ent17" mocap="true" pos="1.5817 0.3255 0.9075" euler="0 0 0">
+      <geom name="ent17_box" type="box" pos="0 0 0" size="0.0395 0.074 0.0075" rgba="0.0844 0.0341 0.1201 1"/>
+      <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.0395 0.074 0.0075" rgba="0.0844 0.0341 0.1201 1"/>
     </body>
-    <body name="ent18" mocap="true" pos="0.449 3.3485 0.801" euler="0 0 -1.5708">
-      <geom name="ent18_box" type="box" pos="0 0 0" size="0.0465 0.0465 0.051" rgba="0.9587 0.876 0.8125 1"/>
-      <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.0465 0.0465 0.051" rgba="0.9587 0.876 0.8125 1"/>
+    <body name="ent18" mocap="true" pos="4.4105 2.3 1.259" euler="0 0 1.5708">
+      <geom name="ent18_box" type="box" pos="0 0 0" size="0.0535 0.0535 0.059" rgba="0.8878 0.8779 0.8844 1"/>
+      <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.0535 0.0535 0.059" rgba="0.8878 0.8779 0.8844 1"/>
     </body>
-    <body name="ent19" mocap="true" pos="4.38 3.457 1.2495" euler="0 0 1.5708">
-      <geom name="ent19_box" type="box" pos="0 0 0" size="0.0595 0.035 0.0495" rgba="0.8468 0.3089 0.2605 1"/>
-      <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.0595 0.035 0.0495" rgba="0.8468 0.3089 0.2605 1"/>
+    <body name="ent19" mocap="true" pos="4.2315 1.993 1.249" euler="0 0 1.5708">
+      <geom name="ent19_box" type="box" pos="0 0 0" size="0.059 0.0345 0.049" rgba="0.8586 0.2211 0.1278 1"/>
+      <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.059 0.0345 0.049" rgba="0.8586 0.2211 0.1278 1"/>
     </body>
-    <body name="ent20" mocap="true" pos="0.6925 4.88 0.605" euler="0 0 3.1416">
-      <geom name="ent20_box" type="box" pos="0 0 0" size="0.0835 0.005 0.005" rgba="0.8841 0.8001 0.1553 1"/>
-      <geom name="ent20_ell" type="ellipsoid" pos="0 0 -50" size="0.0835 0.005 0.005" rgba="0.8841 0.8001 0.1553 1"/>
+    <body name="ent20" mocap="true" pos="4.3323 0.95 0.7545" euler="0 0 1.5708">
+      <geom name="ent20_box" type="box" pos="0 0 0" size="0.0805 0.0045 0.0045" rgba="0.9492 0.8621 0.1371 1"/>
+      <geom name="ent20_ell" type="ellipsoid" pos="0 0 -50" size="0.0805 0.0045 0.0045" rgba="0.9492 0.8621 0.1371 1"/>
     </body>
-    <body name="ent21" mocap="true" pos="2.3505 4.642 0.0955" euler="0 0 3.1416">
-      <geom name="ent21_box" type="box" pos="0 0 -50" size="0.064 0.064 0.0055" rgba="0.8378 0.8279 0.9344 1"/>
-      <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.064 0.064 0.0055" rgba="0.8378 0.8279 0.9344 1"/>
+    <body name="ent21" mocap="true" pos="2.3402 4.5967 0.095" euler="0 0 3.1416">
+      <geom name="ent21_box" type="box" pos="0 0 -50" size="0.061 0.061 0.005" rgba="0.824 0.8273 0.9077 1"/>
+      <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.061 0.061 0.005" rgba="0.824 0.8273 0.9077 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="0.12 3.3485 0.8725" euler="0 0 -1.5708">
-      <geom name="ent22_box" type="box" pos="0 0 0" size="0.1715 0.147 0.1225" rgba="0.6711 0.5278 0.36 1"/>
-      <geom name="ent22_ell" type="ellipsoid" pos="0 0 -50" size="0.1715 0.147 0.1225" rgba="0.6711 0.5278 0.36 1"/>
+    <body name="ent22" mocap="true" pos="3.9967 1.3977 0.883" euler="0 0 1.5708">
+      <geom name="ent22_box" type="box" pos="0 0 0" size="0.064 0.064 0.133" rgba="0.6828 0.6374 0.5452 1"/>
+      <geom name="ent22_ell" type="ellipsoid" pos="0 0 -50" size="0.064 0.064 0.133" rgba="0.6828 0.6374 0.5452 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="4.288 2.843 1.3165" euler="0 0 1.5708">
-      <geom name="ent23_box" type="box" pos="0 0 0" size="0.056 0.056 0.1165" rgba="0.7492 0.7621 0.6371 1"/>
-      <geom name="ent23_ell" type="ellipsoid" pos="0 0 -50" size="0.056 0.056 0.1165" rgba="0.7492 0.7621 0.6371 1"/>
+    <body name="ent23" mocap="true" pos="4.3323 1.3977 0.88" euler="0 0 1.5708">
+      <geom name="ent23_box" type="box" pos="0 0 0" size="0.182 0.156 0.13" rgba="0.8121 0.5602 0.4676 1"/>
+      <geom name="ent23_ell" type="ellipsoid" pos="0 0 -50" size="0.182 0.156 0.13" rgba="0.8121 0.5602 0.4676 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="4.38 3.15 1.206" euler="0 0 1.5708">
-      <geom name="ent24_box" type="box" pos="0 0 0" size="0.076 0.006 0.006" rgba="0.0773 0.2077 0.7508 1"/>
-      <geom name="ent24_ell" type="ellipsoid" pos="0 0 -50" size="0.076 0.006 0.006" rgba="0.0773 0.2077 0.7508 1"/>
+    <body name="ent24" mocap="true" pos="0.3947 2.0265 0.66" euler="0 0 -1.5708">
+      <geom name="ent24_box" type="box" pos="0 0 -50" size="0.225 0.175 0.06" rgba="0.8981 0.8538 0.5289 1"/>
+      <geom name="ent24_ell" type="ellipsoid" pos="0 0 0" size="0.225 0.175 0.06" rgba="0.8981 0.8538 0.5289 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="2.181 0.336 0.953" euler="0 0 0">
-      <geom name="ent25_box" type="box" pos="0 0 0" size="0.0635 0.037 0.053" rgba="0.7328 0.2374 0.1452 1"/>
-      <geom name="ent25_ell" type="ellipsoid" pos="0 0 -50" size="0.0635 0.037 0.053" rgba="0.7328 0.2374 0.1452 1"/>
+    <body name="ent25" mocap="true" pos="4.4105 2.607 1.2055" euler="0 0 1.5708">
+      <geom name="ent25_box" type="box" pos="0 0 0" size="0.045 0.029 0.0055" rgba="0.2695 0.5365 0.7406 1"/>
+      <geom name="ent25_ell" type="ellipsoid" pos="0 0 -50" size="0.045 0.029 0.0055" rgba="0.2695 0.5365 0.7406 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="2.181 0.12 1.03" euler="0 0 0">
-      <geom name="ent26_box" type="box" pos="0 0 0" size="0.182 0.156 0.13" rgba="0.7102 0.6676 0.3998 1"/>
-      <geom name="ent26_ell" type="ellipsoid" pos="0 0 -50" size="0.182 0.156 0.13" rgba="0.7102 0.6676 0.3998 1"/>
+    <body name="ent26" mocap="true" pos="0.3947 2.7735 0.6155" euler="0 0 -1.5708">
+      <geom name="ent26_box" type="box" pos="0 0 0" size="0.1755 0.124 0.0155" rgba="0.3612 0.3549 0.3261 1"/>
+      <geom name="ent26_ell" type="ellipsoid" pos="0 0 -50" size="0.1755 0.124 0.0155" rgba="0.3612 0.3549 0.3261 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="4.33 2.077 0.666" euler="0 0 1.5708">
-      <geom name="ent27_box" type="box" pos="0 0 -50" size="0.247 0.192 0.066" rgba="0.8981 0.8538 0.5289 1"/>
-      <geom name="ent27_ell" type="ellipsoid" pos="0 0 0" size="0.247 0.192 0.066" rgba="0.8981 0.8538 0.5289 1"/>
+    <body name="ent27" mocap="true" pos="4.2315 2.3 1.253" euler="0 0 1.5708">
+      <geom name="ent27_box" type="box" pos="0 0 0" size="0.106 0.0635 0.053" rgba="0.5924 0.8195 0.7791 1"/>
+      <geom name="ent27_ell" type="ellipsoid" pos="0 0 -50" size="0.106 0.0635 0.053" rgba="0.5924 0.8195 0.7791 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="2.802 2.077 0.616" euler="0 0 1.5708">
-      <geom name="ent28_box" type="box" pos="0 0 0" size="0.18 0.127 0.016" rgba="0.3865 0.2906 0.4062 1"/>
-      <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.18 0.127 0.016" rgba="0.3865 0.2906 0.4062 1"/>
+    <body name="ent28" mocap="true" pos="0.984 2.7735 0.615" euler="0 0 -1.5708">
+      <geom name="ent28_box" type="box" pos="0 0 0" size="0.1725 0.1215 0.015" rgba="0.3378 0.3942 0.4443 1"/>
+      <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.1725 0.1215 0.015" rgba="0.3378 0.3942 0.4443 1"/>
     </body>
-    <body name="ent29" mocap="true" pos="4.288 3.457 1.205" euler="0 0 1.5708">
-      <geom name="ent29_box" type="box" pos="0 0 -50" size="0.063 0.063 0.005" rgba="0.8612 0.8549 0.8461 1"/>
-      <geom name="ent29_ell" type="ellipsoid" pos="0 0 0" size="0.063 0.063 0.005" rgba="0.8612 0.8549 0.8461 1"/>
+    <body name="ent29" mocap="true" pos="0.984 2.0265 0.6155" euler="0 0 -1.5708">
+      <geom name="ent29_box" type="box" pos="0 0 0" size="0.1735 0.1225 0.0155" rgba="0.2833 0.383 0.342 1"/>
+      <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.1735 0.1225 0.0155" rgba="0.2833 0.383 0.342 1"/>
     </body>
-    <body name="ent30" mocap="true" pos="0.8 4.665 0.653" euler="0 0 3.1416">
-      <geom name="ent30_box" type="box" pos="0 0 0" size="0.0635 0.037 0.053" rgba="0.8695 0.2291 0.2114 1"/>
-      <geom name="ent30_ell" type="ellipsoid" pos="0 0 -50" size="0.0635 0.037 0.053" rgba="0.8695 0.2291 0.2114 1"/>
+    <body name="ent30" mocap="true" pos="4.2315 2.607 1.3255" euler="0 0 1.5708">
+      <geom name="ent30_box" type="box" pos="0 0 0" size="0.0605 0.0605 0.1255" rgba="0.6975 0.6277 0.6001 1"/>
+      <geom name="ent30_ell" type="ellipsoid" pos="0 0 -50" size="0.0605 0.0605 0.1255" rgba="0.6975 0.6277 0.6001 1"/>
     </body>
-    <body name="ent31" mocap="true" pos="1.419 0.336 0.951" euler="0 0 0">
-      <geom name="ent31_box" type="box" pos="0 0 0" size="0.061 0.0355 0.051" rgba="0.7878 0.3442 0.2643 1"/>
-      <geom name="ent31_ell" type="ellipsoid" pos="0 0 -50" size="0.061 0.0355 0.051" rgba="0.7878 0.3442 0.2643 1"/>
+    <body name="ent31" mocap="true" pos="4.426 4.711 0.743" euler="0 0 1.5708">
+      <geom name="ent31_box" type="box" pos="0 0 -50" size="0.0715 0.0715 0.143" rgba="0.3195 0.6622 0.6051 1"/>
+      <geom name="ent31_ell" type="ellipsoid" pos="0 0 0" size="0.0715 0.0715 0.143" rgba="0.3195 0.6622 0.6051 1"/>
     </body>
-    <body name="ent32" mocap="true" pos="0.449 2.9 0.755" euler="0 0 -1.5708">
-      <geom name="ent32_box" type="box" pos="0 0 0" size="0.087 0.005 0.005" rgba="0.98 0.762 0.1045 1"/>
-      <geom name="ent32_ell" type="ellipsoid" pos="0 0 -50" size="0.087 0.005 0.005" rgba="0.98 0.762 0.1045 1"/>
+    <body name="ent32" mocap="true" pos="1.5733 2.7735 0.657" euler="0 0 -1.5708">
+      <geom name="ent32_box" type="box" pos="0 0 -50" size="0.214 0.1665 0.057" rgba="0.9454 0.8606 0.6493 1"/>
+      <geom name="ent32_ell" type="ellipsoid" pos="0 0 0" size="0.214 0.1665 0.057" rgba="0.9454 0.8606 0.6493 1"/>
     </body>
-    <body name="ent33" mocap="true" pos="0 0 -50" euler="0 0 0">
-      <geom name="ent33_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
-      <geom name="ent33_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+    <body name="ent33" mocap="true" pos="2.5598 4.746 0.095" euler="0 0 3.1416">
+      <geom name="ent33_box" type="box" pos="0 0 -50" size="0.0625 0.0625 0.005" rgba="0.8533 0.8535 0.9439 1"/>
+      <geom name="ent33_ell" type="ellipsoid" pos="0 0 0" size="0.0625 0.0625 0.005" rgba="0.8533 0.8535 0.9439 1"/>
     </body>
-    <body name="ent34" mocap="true" pos="0 0 -50" euler="0 0 0">
-      <geom name="ent34_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
-      <geom name="ent34_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+    <body name="ent34" mocap="true" pos="4.278 4.711 0.6105" euler="0 0 1.5708">
+      <geom name="ent34_box" type="box" pos="0 0 0" size="0.0375 0.0215 0.0105" rgba="0.8992 0.7069 0.3009 1"/>
+      <geom name="ent34_ell" type="ellipsoid" pos="0 0 -50" size="0.0375 0.0215 0.0105" rgba="0.8992 0.7069 0.3009 1"/>
     </body>
-    <body name="ent35" mocap="true" pos="0 0 -50" euler="0 0 0">
-      <geom name="ent35_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
-      <geom name="ent35_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+    <body name="ent35" mocap="true" pos="3.9967 0.5023 0.7555" euler="0 0 1.5708">
+      <geom name="ent35_box" type="box" pos="0 0 0" size="0.069 0.0055 0.0055" rgba="0.0245 0.2631 0.7783 1"/>
+      <geom name="ent35_ell" type="ellipsoid" pos="0 0 -50" size="0.069 0.0055 0.0055" rgba="0.0245 0.2631 0.7783 1"/>
     </body>
     <body name="ent36" mocap="true" pos="0 0 -50" euler="0 0 0">
       <geom name="ent36_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
@@ -256,30 +256,34 @@
     <text name="lacma.ent03" data="SideTable"/>
     <text name="lacma.ent04" data="Shelf"/>
     <text name="lacma.ent05" data="GarbageCan"/>
+    <text name="lacma.ent06" data="ArmChair"/>
     <text name="lacma.ent10" data="Safe"/>
     <text name="lacma.ent11" data="Cabinet"/>
     <text name="lacma.ent13" data="Drawer"/>
     <text name="lacma.ent14" data="Drawer"/>
-    <text name="lacma.ent15" data="DeskLamp on=ent02 spot=0"/>
-    <text name="lacma.ent16" data="Book on=ent03 spot=3"/>
-    <text name="lacma.ent17" data="CellPhone on=ent03 spot=4"/>
-    <text name="lacma.ent18" data="Mug on=ent01 spot=1"/>
-    <text name="lacma.ent19" data="AlarmClock on=ent04 spot=5"/>
-    <text name="lacma.ent20" data="Pencil on=ent03 spot=5"/>
-    <text name="lacma.ent21" data="CD on=ent14 spot=2"/>
-    <text name="lacma.ent22" data="Box on=ent01 spot=4"/>
-    <text name="lacma.ent23" data="Statue on=ent04 spot=1"/>
-    <text name="lacma.ent24" data="Pen on=ent04 spot=3"/>
-    <text name="lacma.ent25" data="AlarmClock on=ent02 spot=2"/>
-    <text name="lacma.ent26" data="Box on=ent02 spot=5"/>
-    <text name="lacma.ent27" data="Pillow on=ent00 spot=5"/>
+    <text name="lacma.ent15" data="DeskLamp on=ent03 spot=2"/>
+    <text name="lacma.ent16" data="Book on=ent01 spot=0"/>
+    <text name="lacma.ent17" data="CellPhone on=ent02 spot=1"/>
+    <text name="lacma.ent18" data="Mug on=ent04 spot=3"/>
+    <text name="lacma.ent19" data="AlarmClock on=ent04 spot=1"/>
+    <text name="lacma.ent20" data="Pencil on=ent01 spot=3"/>
+    <text name="lacma.ent21" data="CD on=ent14 spot=1"/>
+    <text name="lacma.ent22" data="Statue on=ent01 spot=2"/>
+    <text name="lacma.ent23" data="Box on=ent01 spot=5"/>
+    <text name="lacma.ent24" data="Pillow on=ent00 spot=5"/>
+    <text name="lacma.ent25" data="CreditCard on=ent04 spot=5"/>
+    <text name="lacma.ent26" data="Laptop on=ent00 spot=4"/>
+    <text name="lacma.ent27" data="TissueBox on=ent04 spot=0"/>
     <text name="lacma.ent28" data="Laptop on=ent00 spot=2"/>
-    <text name="lacma.ent29" data="CD on=ent04 spot=2"/>
-    <text name="lacma.ent30" data="AlarmClock on=ent03 spot=0"/>
-    <text name="lacma.ent31" data="AlarmClock on=ent02 spot=1"/>
-    <text name="lacma.ent32" data="Pencil on=ent01 spot=0"/>
+    <text name="lacma.ent29" data="Laptop on=ent00 spot=3"/>
+    <text name="lacma.ent30" data="Statue on=ent04 spot=2"/>
+    <text name="lacma.ent31" data="Vase on=ent03 spot=5"/>
+    <text name="lacma.ent32" data="Pillow on=ent00 spot=0"/>
+    <text name="lacma.ent33" data="CD on=ent14 spot=2"/>
+    <text name="lacma.ent34" data="KeyChain on=ent03 spot=3"/>
+    <text name="lacma.ent35" data="Pen on=ent01 spot=1"/>
   </custom>
   <keyframe>
-    <key name="start" qpos="0.5 4 4.7124 0 0 0 0 0"/>
+    <key name="start" qpos="3.25 3.75 4.7124 0 0 0 0 0"/>
   </keyframe>
 </mujoco>

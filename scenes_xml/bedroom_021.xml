@@ -142,59 +142,59 @@
         <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.2535 0.255 0.015" rgba="0.4013 0.3369 0.2464 1"/>
       </body>
     </body>
-    <body name="ent15" mocap="true" pos="0.399 5.1 1.1155" euler="0 0 -1.5708">
+    <body name="ent15" mocap="true" pos="5.8545 2.712 0.9655" euler="0 0 1.5708">
       <geom name="ent15_box" type="box" pos="0 0 -50" size="0.1055 0.1055 0.2155" rgba="0.9151 0.825 0.6543 1"/>
       <geom name="ent15_ell" type="ellipsoid" pos="0 0 0" size="0.1055 0.1055 0.2155" rgba="0.9151 0.825 0.6543 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="1.056 0.12 0.621" euler="0 0 0">
+    <body name="ent16" mocap="true" pos="1.2 0.396 0.621" euler="0 0 0">
       <geom name="ent16_box" type="box" pos="0 0 0" size="0.116 0.0845 0.021" rgba="0.6791 0.2279 0.2347 1"/>
       <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.116 0.0845 0.021" rgba="0.6791 0.2279 0.2347 1"/>
     </body>
-    <body name="ent17" mocap="true" pos="1.811 3.7225 0.608" euler="0 0 -1.5708">
+    <body name="ent17" mocap="true" pos="1.6675 2.6537 0.608" euler="0 0 -1.5708">
       <geom name="ent17_box" type="box" pos="0 0 0" size="0.0425 0.08 0.008" rgba="0.152 0.0942 0.0564 1"/>
       <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.0425 0.08 0.008" rgba="0.152 0.0942 0.0564 1"/>
     </body>
-    <body name="ent18" mocap="true" pos="5.88 2.638 0.7995" euler="0 0 1.5708">
+    <body name="ent18" mocap="true" pos="5.8545 3.488 0.7995" euler="0 0 1.5708">
       <geom name="ent18_box" type="box" pos="0 0 0" size="0.045 0.045 0.0495" rgba="0.9043 0.975 0.78 1"/>
       <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.045 0.045 0.0495" rgba="0.9043 0.975 0.78 1"/>
     </body>
-    <body name="ent19" mocap="true" pos="5.538 3.562 0.8035" euler="0 0 1.5708">
+    <body name="ent19" mocap="true" pos="5.5635 2.712 0.8035" euler="0 0 1.5708">
       <geom name="ent19_box" type="box" pos="0 0 0" size="0.064 0.0375 0.0535" rgba="0.7893 0.3233 0.1578 1"/>
       <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.064 0.0375 0.0535" rgba="0.7893 0.3233 0.1578 1"/>
     </body>
-    <body name="ent20" mocap="true" pos="5.88 3.562 0.755" euler="0 0 1.5708">
+    <body name="ent20" mocap="true" pos="5.8545 3.1 0.755" euler="0 0 1.5708">
       <geom name="ent20_box" type="box" pos="0 0 0" size="0.082 0.005 0.005" rgba="0.9432 0.8003 0.145 1"/>
       <geom name="ent20_ell" type="ellipsoid" pos="0 0 -50" size="0.082 0.005 0.005" rgba="0.9432 0.8003 0.145 1"/>
     </body>
-    <body name="ent21" mocap="true" pos="1.8 5.401 0.0945" euler="0 0 3.1416">
+    <body name="ent21" mocap="true" pos="1.9072 5.3542 0.0945" euler="0 0 3.1416">
       <geom name="ent21_box" type="box" pos="0 0 -50" size="0.056 0.056 0.0045" rgba="0.7848 0.9079 0.9221 1"/>
       <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.056 0.056 0.0045" rgba="0.7848 0.9079 0.9221 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="1.056 0.408 0.6505" euler="0 0 0">
+    <body name="ent22" mocap="true" pos="1.376 0.396 0.6505" euler="0 0 0">
       <geom name="ent22_box" type="box" pos="0 0 0" size="0.046 0.046 0.0505" rgba="0.863 0.9145 0.8891 1"/>
       <geom name="ent22_ell" type="ellipsoid" pos="0 0 -50" size="0.046 0.046 0.0505" rgba="0.863 0.9145 0.8891 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="0.12 1.3355 0.7335" euler="0 0 -1.5708">
+    <body name="ent23" mocap="true" pos="0.0948 1.3577 0.7335" euler="0 0 -1.5708">
       <geom name="ent23_box" type="box" pos="0 0 0" size="0.064 0.064 0.1335" rgba="0.8149 0.713 0.5401 1"/>
       <geom name="ent23_ell" type="ellipsoid" pos="0 0 -50" size="0.064 0.064 0.1335" rgba="0.8149 0.713 0.5401 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="0.12 4.649 0.9195" euler="0 0 -1.5708">
+    <body name="ent24" mocap="true" pos="0.1298 5.4807 0.9195" euler="0 0 -1.5708">
       <geom name="ent24_box" type="box" pos="0 0 0" size="0.108 0.0785 0.0195" rgba="0.553 0.1866 0.2928 1"/>
       <geom name="ent24_ell" type="ellipsoid" pos="0 0 -50" size="0.108 0.0785 0.0195" rgba="0.553 0.1866 0.2928 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="0.17 3.05 0.615" euler="0 0 -1.5708">
+    <body name="ent25" mocap="true" pos="1.0405 3.4463 0.615" euler="0 0 -1.5708">
       <geom name="ent25_box" type="box" pos="0 0 0" size="0.169 0.1195 0.015" rgba="0.3964 0.3379 0.3169 1"/>
       <geom name="ent25_ell" type="ellipsoid" pos="0 0 -50" size="0.169 0.1195 0.015" rgba="0.3964 0.3379 0.3169 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="4.2 5.33 0.095" euler="0 0 3.1416">
+    <body name="ent26" mocap="true" pos="4.0732 5.295 0.095" euler="0 0 3.1416">
       <geom name="ent26_box" type="box" pos="0 0 0" size="0.0435 0.028 0.005" rgba="0.2124 0.4845 0.8354 1"/>
       <geom name="ent26_ell" type="ellipsoid" pos="0 0 -50" size="0.0435 0.028 0.005" rgba="0.2124 0.4845 0.8354 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="1.811 2.3775 0.608" euler="0 0 -1.5708">
+    <body name="ent27" mocap="true" pos="1.0405 2.6537 0.608" euler="0 0 -1.5708">
       <geom name="ent27_box" type="box" pos="0 0 0" size="0.042 0.0785 0.008" rgba="0.0843 0.1149 0.1047 1"/>
       <geom name="ent27_ell" type="ellipsoid" pos="0 0 -50" size="0.042 0.0785 0.008" rgba="0.0843 0.1149 0.1047 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="0.12 5.1 0.907" euler="0 0 -1.5708">
+    <body name="ent28" mocap="true" pos="0.1298 5.1 0.907" euler="0 0 -1.5708">
       <geom name="ent28_box" type="box" pos="0 0 0" size="0.037 0.069 0.007" rgba="0.1237 0.069 0.0443 1"/>
       <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.037 0.069 0.007" rgba="0.1237 0.069 0.0443 1"/>
     </body>
@@ -259,19 +259,19 @@
     <text name="lacma.ent06" data="SideTable"/>
     <text name="lacma.ent13" data="Drawer"/>
     <text name="lacma.ent14" data="Drawer"/>
-    <text name="lacma.ent15" data="DeskLamp on=ent02 spot=0"/>
-    <text name="lacma.ent16" data="Book on=ent06 spot=4"/>
+    <text name="lacma.ent15" data="DeskLamp on=ent01 spot=4"/>
+    <text name="lacma.ent16" data="Book on=ent06 spot=0"/>
     <text name="lacma.ent17" data="CellPhone on=ent00 spot=1"/>
-    <text name="lacma.ent18" data="Mug on=ent01 spot=4"/>
-    <text name="lacma.ent19" data="AlarmClock on=ent01 spot=2"/>
-    <text name="lacma.ent20" data="Pencil on=ent01 spot=5"/>
+    <text name="lacma.ent18" data="Mug on=ent01 spot=5"/>
+    <text name="lacma.ent19" data="AlarmClock on=ent01 spot=1"/>
+    <text name="lacma.ent20" data="Pencil on=ent01 spot=3"/>
     <text name="lacma.ent21" data="CD on=ent13 spot=0"/>
-    <text name="lacma.ent22" data="Mug on=ent06 spot=1"/>
+    <text name="lacma.ent22" data="Mug on=ent06 spot=2"/>
     <text name="lacma.ent23" data="Statue on=ent03 spot=5"/>
-    <text name="lacma.ent24" data="Book on=ent02 spot=5"/>
-    <text name="lacma.ent25" data="Laptop on=ent00 spot=3"/>
-    <text name="lacma.ent26" data="CreditCard on=ent14 spot=0"/>
-    <text name="lacma.ent27" data="CellPhone on=ent00 spot=2"/>
+    <text name="lacma.ent24" data="Book on=ent02 spot=4"/>
+    <text name="lacma.ent25" data="Laptop on=ent00 spot=2"/>
+    <text name="lacma.ent26" data="CreditCard on=ent14 spot=1"/>
+    <text name="lacma.ent27" data="CellPhone on=ent00 spot=3"/>
     <text name="lacma.ent28" data="CellPhone on=ent02 spot=3"/>
   </custom>
   <keyframe>

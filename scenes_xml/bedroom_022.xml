@@ -50,20 +50,20 @@
       <geom name="ent03_v1" type="box" pos="0 0 0.275" size="0.1323 0.1323 0.275" rgba="0.4652 0.3284 0.223 1"/>
       <geom name="ent03_col" type="box" pos="0 0 0.3" size="0.2205 0.2205 0.3" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
-    <body name="ent04" pos="1.15 4.8265 0" euler="0 0 3.1416">
-      <geom name="ent04_v0" type="box" pos="0 0 0.26" size="0.1735 0.1735 0.26" rgba="0.2941 0.3396 0.3441 1"/>
-      <geom name="ent04_v1" type="box" pos="0 0 0.535" size="0.1561 0.1561 0.015" rgba="0.2353 0.2717 0.2753 1"/>
+    <body name="ent04" pos="3.3 0.1735 0" euler="0 0 0">
+      <geom name="ent04_v0" type="box" pos="0 0 0.26" size="0.1735 0.1735 0.26" rgba="0.3525 0.4031 0.2819 1"/>
+      <geom name="ent04_v1" type="box" pos="0 0 0.535" size="0.1561 0.1561 0.015" rgba="0.282 0.3224 0.2255 1"/>
       <geom name="ent04_col" type="box" pos="0 0 0.275" size="0.1735 0.1735 0.275" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
-    <body name="ent05" pos="3.1 4.542 0" euler="0 0 3.1416">
-      <geom name="ent05_v0" type="box" pos="0 0.1 0.225" size="0.458 0.358 0.225" rgba="0.6525 0.3531 0.2819 1"/>
-      <geom name="ent05_v1" type="box" pos="0 -0.358 0.4" size="0.458 0.1 0.4" rgba="0.522 0.2824 0.2255 1"/>
-      <geom name="ent05_col" type="box" pos="0 0 0.4" size="0.458 0.458 0.4" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+    <body name="ent05" pos="1.85 4.5775 0" euler="0 0 3.1416">
+      <geom name="ent05_v0" type="box" pos="0 0.1 0.225" size="0.4225 0.3225 0.225" rgba="0.5607 0.2783 0.3068 1"/>
+      <geom name="ent05_v1" type="box" pos="0 -0.3225 0.4" size="0.4225 0.1 0.4" rgba="0.4485 0.2227 0.2454 1"/>
+      <geom name="ent05_col" type="box" pos="0 0 0.4" size="0.4225 0.4225 0.4" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
-    <body name="ent06" pos="1.65 4.7515 0" euler="0 0 3.1416">
-      <geom name="ent06_v0" type="box" pos="0 0 0.575" size="0.2485 0.2485 0.025" rgba="0.6068 0.4592 0.2368 1"/>
-      <geom name="ent06_v1" type="box" pos="0 0 0.275" size="0.1491 0.1491 0.275" rgba="0.4854 0.3674 0.1894 1"/>
-      <geom name="ent06_col" type="box" pos="0 0 0.3" size="0.2485 0.2485 0.3" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+    <body name="ent06" pos="0.2205 3.05 0" euler="0 0 -1.5708">
+      <geom name="ent06_v0" type="box" pos="0 0 0.575" size="0.2205 0.2205 0.025" rgba="0.5938 0.3701 0.3215 1"/>
+      <geom name="ent06_v1" type="box" pos="0 0 0.275" size="0.1323 0.1323 0.275" rgba="0.4751 0.2961 0.2572 1"/>
+      <geom name="ent06_col" type="box" pos="0 0 0.3" size="0.2205 0.2205 0.3" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
     <body name="ent07" pos="0 0 -50" euler="0 0 0">
       <geom name="ent07_v0" type="box" pos="0 0 0.13" size="0.15 0.15 0.13" rgba="0.5 0.5 0.5 1"/>
@@ -142,85 +142,85 @@
         <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.196 0.203 0.015" rgba="0.4315 0.268 0.1565 1"/>
       </body>
     </body>
-    <body name="ent15" mocap="true" pos="3.929 3.9 0.81" euler="0 0 1.5708">
-      <geom name="ent15_box" type="box" pos="0 0 -50" size="0.1025 0.1025 0.21" rgba="0.9375 0.7969 0.6196 1"/>
-      <geom name="ent15_ell" type="ellipsoid" pos="0 0 0" size="0.1025 0.1025 0.21" rgba="0.9375 0.7969 0.6196 1"/>
+    <body name="ent15" mocap="true" pos="4.1202 1.0307 1.119" euler="0 0 1.5708">
+      <geom name="ent15_box" type="box" pos="0 0 -50" size="0.107 0.107 0.219" rgba="0.9146 0.8551 0.6312 1"/>
+      <geom name="ent15_ell" type="ellipsoid" pos="0 0 0" size="0.107 0.107 0.219" rgba="0.9146 0.8551 0.6312 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="3.72 2.58 0.77" euler="0 0 1.5708">
-      <geom name="ent16_box" type="box" pos="0 0 0" size="0.109 0.0795 0.02" rgba="0.5201 0.2215 0.3224 1"/>
-      <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.109 0.0795 0.02" rgba="0.5201 0.2215 0.3224 1"/>
+    <body name="ent16" mocap="true" pos="3.8608 0.65 0.9195" euler="0 0 1.5708">
+      <geom name="ent16_box" type="box" pos="0 0 0" size="0.1065 0.0775 0.0195" rgba="0.614 0.1815 0.2041 1"/>
+      <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.1065 0.0775 0.0195" rgba="0.614 0.1815 0.2041 1"/>
     </body>
-    <body name="ent17" mocap="true" pos="1.2 0.17 0.6075" euler="0 0 0">
-      <geom name="ent17_box" type="box" pos="0 0 0" size="0.041 0.077 0.0075" rgba="0.1486 0.1556 0.0845 1"/>
-      <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.041 0.077 0.0075" rgba="0.1486 0.1556 0.0845 1"/>
+    <body name="ent17" mocap="true" pos="3.7625 2.05 0.7575" euler="0 0 1.5708">
+      <geom name="ent17_box" type="box" pos="0 0 0" size="0.041 0.0765 0.0075" rgba="0.1735 0.0448 0.1497 1"/>
+      <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.041 0.0765 0.0075" rgba="0.1735 0.0448 0.1497 1"/>
     </body>
-    <body name="ent18" mocap="true" pos="1.5215 4.623 0.6535" euler="0 0 3.1416">
-      <geom name="ent18_box" type="box" pos="0 0 0" size="0.0485 0.0485 0.0535" rgba="0.9097 0.9146 0.8551 1"/>
-      <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.0485 0.0485 0.0535" rgba="0.9097 0.9146 0.8551 1"/>
+    <body name="ent18" mocap="true" pos="3.7625 1.6167 0.8005" euler="0 0 1.5708">
+      <geom name="ent18_box" type="box" pos="0 0 0" size="0.046 0.046 0.0505" rgba="0.8514 0.8245 0.8244 1"/>
+      <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.046 0.046 0.0505" rgba="0.8514 0.8245 0.8244 1"/>
     </body>
-    <body name="ent19" mocap="true" pos="1.65 4.623 0.652" euler="0 0 3.1416">
-      <geom name="ent19_box" type="box" pos="0 0 0" size="0.0625 0.0365 0.052" rgba="0.814 0.2815 0.1541 1"/>
-      <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.0625 0.0365 0.052" rgba="0.814 0.2815 0.1541 1"/>
+    <body name="ent19" mocap="true" pos="4.0295 4.0103 0.6485" euler="0 0 1.5708">
+      <geom name="ent19_box" type="box" pos="0 0 0" size="0.0585 0.034 0.0485" rgba="0.7571 0.3197 0.2145 1"/>
+      <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.0585 0.034 0.0485" rgba="0.7571 0.3197 0.2145 1"/>
     </body>
-    <body name="ent20" mocap="true" pos="4.13 2.58 0.755" euler="0 0 1.5708">
-      <geom name="ent20_box" type="box" pos="0 0 0" size="0.087 0.005 0.005" rgba="0.9107 0.8735 0.0448 1"/>
-      <geom name="ent20_ell" type="ellipsoid" pos="0 0 -50" size="0.087 0.005 0.005" rgba="0.9107 0.8735 0.0448 1"/>
+    <body name="ent20" mocap="true" pos="0.3675 2.9397 0.605" euler="0 0 -1.5708">
+      <geom name="ent20_box" type="box" pos="0 0 0" size="0.0875 0.005 0.005" rgba="0.9019 0.8004 0.1261 1"/>
+      <geom name="ent20_ell" type="ellipsoid" pos="0 0 -50" size="0.0875 0.005 0.005" rgba="0.9019 0.8004 0.1261 1"/>
     </body>
-    <body name="ent21" mocap="true" pos="2.75 0.316 0.095" euler="0 0 0">
-      <geom name="ent21_box" type="box" pos="0 0 -50" size="0.062 0.062 0.005" rgba="0.8014 0.7745 0.8744 1"/>
-      <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.062 0.062 0.005" rgba="0.8014 0.7745 0.8744 1"/>
+    <body name="ent21" mocap="true" pos="2.652 0.233 0.095" euler="0 0 0">
+      <geom name="ent21_box" type="box" pos="0 0 -50" size="0.0595 0.0595 0.005" rgba="0.7721 0.8512 0.8517 1"/>
+      <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.0595 0.0595 0.005" rgba="0.7721 0.8512 0.8517 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="3.9 4.85 0.0975" euler="0 0 3.1416">
-      <geom name="ent22_box" type="box" pos="0 0 -50" size="0.0245 0.0245 0.0075" rgba="0.7272 0.5571 0.2197 1"/>
-      <geom name="ent22_ell" type="ellipsoid" pos="0 0 0" size="0.0245 0.0245 0.0075" rgba="0.7272 0.5571 0.2197 1"/>
+    <body name="ent22" mocap="true" pos="3.8608 0.2693 0.9495" euler="0 0 1.5708">
+      <geom name="ent22_box" type="box" pos="0 0 0" size="0.099 0.0595 0.0495" rgba="0.6006 0.6724 0.9222 1"/>
+      <geom name="ent22_ell" type="ellipsoid" pos="0 0 -50" size="0.099 0.0595 0.0495" rgba="0.6006 0.6724 0.9222 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="3.72 2.05 0.7655" euler="0 0 1.5708">
-      <geom name="ent23_box" type="box" pos="0 0 0" size="0.173 0.122 0.0155" rgba="0.3019 0.3504 0.4061 1"/>
-      <geom name="ent23_ell" type="ellipsoid" pos="0 0 -50" size="0.173 0.122 0.0155" rgba="0.3019 0.3504 0.4061 1"/>
+    <body name="ent23" mocap="true" pos="1.6523 1.9017 0.718" euler="0 0 0">
+      <geom name="ent23_box" type="box" pos="0 0 0" size="0.0565 0.0565 0.118" rgba="0.7244 0.7032 0.6777 1"/>
+      <geom name="ent23_ell" type="ellipsoid" pos="0 0 -50" size="0.0565 0.0565 0.118" rgba="0.7244 0.7032 0.6777 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="2.674 0.15 0.095" euler="0 0 0">
-      <geom name="ent24_box" type="box" pos="0 0 -50" size="0.0595 0.0595 0.005" rgba="0.7749 0.7721 0.9012 1"/>
-      <geom name="ent24_ell" type="ellipsoid" pos="0 0 0" size="0.0595 0.0595 0.005" rgba="0.7749 0.7721 0.9012 1"/>
+    <body name="ent24" mocap="true" pos="0.0735 3.1603 0.7435" euler="0 0 -1.5708">
+      <geom name="ent24_box" type="box" pos="0 0 -50" size="0.0715 0.0715 0.1435" rgba="0.3395 0.5832 0.5238 1"/>
+      <geom name="ent24_ell" type="ellipsoid" pos="0 0 0" size="0.0715 0.0715 0.1435" rgba="0.3395 0.5832 0.5238 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="4.13 4.0005 0.6055" euler="0 0 1.5708">
-      <geom name="ent25_box" type="box" pos="0 0 0" size="0.0705 0.0055 0.0055" rgba="0.1006 0.1224 0.7722 1"/>
-      <geom name="ent25_ell" type="ellipsoid" pos="0 0 -50" size="0.0705 0.0055 0.0055" rgba="0.1006 0.1224 0.7722 1"/>
+    <body name="ent25" mocap="true" pos="4.0875 1.6167 0.7715" euler="0 0 1.5708">
+      <geom name="ent25_box" type="box" pos="0 0 0" size="0.1185 0.086 0.0215" rgba="0.5257 0.1698 0.1767 1"/>
+      <geom name="ent25_ell" type="ellipsoid" pos="0 0 -50" size="0.1185 0.086 0.0215" rgba="0.5257 0.1698 0.1767 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="4.13 3.9 0.6055" euler="0 0 1.5708">
-      <geom name="ent26_box" type="box" pos="0 0 0" size="0.071 0.0055 0.0055" rgba="0.1648 0.1744 0.7032 1"/>
-      <geom name="ent26_ell" type="ellipsoid" pos="0 0 -50" size="0.071 0.0055 0.0055" rgba="0.1648 0.1744 0.7032 1"/>
+    <body name="ent26" mocap="true" pos="4.0875 2.4833 0.766" euler="0 0 1.5708">
+      <geom name="ent26_box" type="box" pos="0 0 0" size="0.181 0.1275 0.016" rgba="0.3803 0.2918 0.3785 1"/>
+      <geom name="ent26_ell" type="ellipsoid" pos="0 0 -50" size="0.181 0.1275 0.016" rgba="0.3803 0.2918 0.3785 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="4.13 1.52 0.7885" euler="0 0 1.5708">
-      <geom name="ent27_box" type="box" pos="0 0 -50" size="0.0985 0.0985 0.0385" rgba="0.3395 0.4832 0.7738 1"/>
-      <geom name="ent27_ell" type="ellipsoid" pos="0 0 0" size="0.0985 0.0985 0.0385" rgba="0.3395 0.4832 0.7738 1"/>
+    <body name="ent27" mocap="true" pos="4.0875 2.05 0.7555" euler="0 0 1.5708">
+      <geom name="ent27_box" type="box" pos="0 0 0" size="0.0915 0.0055 0.0055" rgba="0.9321 0.8159 0.0787 1"/>
+      <geom name="ent27_ell" type="ellipsoid" pos="0 0 -50" size="0.0915 0.0055 0.0055" rgba="0.9321 0.8159 0.0787 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="4.13 1.101 0.9215" euler="0 0 1.5708">
-      <geom name="ent28_box" type="box" pos="0 0 0" size="0.1185 0.086 0.0215" rgba="0.6685 0.1257 0.2198 1"/>
-      <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.1185 0.086 0.0215" rgba="0.6685 0.1257 0.2198 1"/>
+    <body name="ent28" mocap="true" pos="0.0735 2.9397 0.608" euler="0 0 -1.5708">
+      <geom name="ent28_box" type="box" pos="0 0 -50" size="0.0265 0.0265 0.008" rgba="0.631 0.5901 0.1325 1"/>
+      <geom name="ent28_ell" type="ellipsoid" pos="0 0 0" size="0.0265 0.0265 0.008" rgba="0.631 0.5901 0.1325 1"/>
     </body>
-    <body name="ent29" mocap="true" pos="4.13 2.05 0.7555" euler="0 0 1.5708">
-      <geom name="ent29_box" type="box" pos="0 0 0" size="0.068 0.0055 0.0055" rgba="0.1303 0.1418 0.6985 1"/>
-      <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.068 0.0055 0.0055" rgba="0.1303 0.1418 0.6985 1"/>
+    <body name="ent29" mocap="true" pos="0.127 4.7593 0.084" euler="0 0 -1.5708">
+      <geom name="ent29_box" type="box" pos="0 0 0" size="0.049 0.049 0.054" rgba="0.9358 0.8457 0.8928 1"/>
+      <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.049 0.049 0.054" rgba="0.9358 0.8457 0.8928 1"/>
     </body>
-    <body name="ent30" mocap="true" pos="1.7785 4.88 0.6065" euler="0 0 3.1416">
-      <geom name="ent30_box" type="box" pos="0 0 0" size="0.0805 0.0065 0.0065" rgba="0.1721 0.1821 0.7159 1"/>
-      <geom name="ent30_ell" type="ellipsoid" pos="0 0 -50" size="0.0805 0.0065 0.0065" rgba="0.1721 0.1821 0.7159 1"/>
+    <body name="ent30" mocap="true" pos="0.7477 1.9017 0.615" euler="0 0 0">
+      <geom name="ent30_box" type="box" pos="0 0 0" size="0.1685 0.119 0.015" rgba="0.3254 0.325 0.3806 1"/>
+      <geom name="ent30_ell" type="ellipsoid" pos="0 0 -50" size="0.1685 0.119 0.015" rgba="0.3254 0.325 0.3806 1"/>
     </body>
-    <body name="ent31" mocap="true" pos="4.13 0.65 1.0215" euler="0 0 1.5708">
-      <geom name="ent31_box" type="box" pos="0 0 0" size="0.0585 0.0585 0.1215" rgba="0.681 0.6901 0.5325 1"/>
-      <geom name="ent31_ell" type="ellipsoid" pos="0 0 -50" size="0.0585 0.0585 0.1215" rgba="0.681 0.6901 0.5325 1"/>
+    <body name="ent31" mocap="true" pos="1.6523 0.4603 0.616" euler="0 0 0">
+      <geom name="ent31_box" type="box" pos="0 0 0" size="0.181 0.128 0.016" rgba="0.3812 0.3683 0.3922 1"/>
+      <geom name="ent31_ell" type="ellipsoid" pos="0 0 -50" size="0.181 0.128 0.016" rgba="0.3812 0.3683 0.3922 1"/>
     </body>
-    <body name="ent32" mocap="true" pos="3.72 1.52 0.7645" euler="0 0 1.5708">
-      <geom name="ent32_box" type="box" pos="0 0 0" size="0.1665 0.1175 0.0145" rgba="0.2892 0.3858 0.3257 1"/>
-      <geom name="ent32_ell" type="ellipsoid" pos="0 0 -50" size="0.1665 0.1175 0.0145" rgba="0.2892 0.3858 0.3257 1"/>
+    <body name="ent32" mocap="true" pos="3.7625 2.4833 0.7555" euler="0 0 1.5708">
+      <geom name="ent32_box" type="box" pos="0 0 0" size="0.046 0.03 0.0055" rgba="0.1841 0.5349 0.8302 1"/>
+      <geom name="ent32_ell" type="ellipsoid" pos="0 0 -50" size="0.046 0.03 0.0055" rgba="0.1841 0.5349 0.8302 1"/>
     </body>
-    <body name="ent33" mocap="true" pos="0.298 4.481 0.088" euler="0 0 -1.5708">
-      <geom name="ent33_box" type="box" pos="0 0 0" size="0.0525 0.0525 0.058" rgba="0.8754 0.875 0.8506 1"/>
-      <geom name="ent33_ell" type="ellipsoid" pos="0 0 -50" size="0.0525 0.0525 0.058" rgba="0.8754 0.875 0.8506 1"/>
+    <body name="ent33" mocap="true" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent33_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent33_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
     </body>
-    <body name="ent34" mocap="true" pos="3.929 3.7995 0.6585" euler="0 0 1.5708">
-      <geom name="ent34_box" type="box" pos="0 0 0" size="0.0535 0.0535 0.0585" rgba="0.864 0.9312 0.8683 1"/>
-      <geom name="ent34_ell" type="ellipsoid" pos="0 0 -50" size="0.0535 0.0535 0.0585" rgba="0.864 0.9312 0.8683 1"/>
+    <body name="ent34" mocap="true" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent34_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent34_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
     </body>
     <body name="ent35" mocap="true" pos="0 0 -50" euler="0 0 0">
       <geom name="ent35_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
@@ -260,28 +260,26 @@
     <text name="lacma.ent10" data="Cabinet"/>
     <text name="lacma.ent13" data="Drawer"/>
     <text name="lacma.ent14" data="Drawer"/>
-    <text name="lacma.ent15" data="DeskLamp on=ent03 spot=0"/>
-    <text name="lacma.ent16" data="Book on=ent01 spot=2"/>
-    <text name="lacma.ent17" data="CellPhone on=ent00 spot=3"/>
-    <text name="lacma.ent18" data="Mug on=ent06 spot=2"/>
-    <text name="lacma.ent19" data="AlarmClock on=ent06 spot=0"/>
-    <text name="lacma.ent20" data="Pencil on=ent01 spot=5"/>
-    <text name="lacma.ent21" data="CD on=ent14 spot=0"/>
-    <text name="lacma.ent22" data="Watch on=ent13 spot=3"/>
-    <text name="lacma.ent23" data="Laptop on=ent01 spot=0"/>
-    <text name="lacma.ent24" data="CD on=ent14 spot=4"/>
-    <text name="lacma.ent25" data="Pen on=ent03 spot=5"/>
-    <text name="lacma.ent26" data="Pen on=ent03 spot=3"/>
-    <text name="lacma.ent27" data="Bowl on=ent01 spot=4"/>
-    <text name="lacma.ent28" data="Book on=ent02 spot=5"/>
-    <text name="lacma.ent29" data="Pen on=ent01 spot=3"/>
-    <text name="lacma.ent30" data="Pen on=ent06 spot=4"/>
-    <text name="lacma.ent31" data="Statue on=ent02 spot=3"/>
-    <text name="lacma.ent32" data="Laptop on=ent01 spot=1"/>
-    <text name="lacma.ent33" data="Mug on=ent10 spot=2"/>
-    <text name="lacma.ent34" data="Mug on=ent03 spot=1"/>
+    <text name="lacma.ent15" data="DeskLamp on=ent02 spot=5"/>
+    <text name="lacma.ent16" data="Book on=ent02 spot=0"/>
+    <text name="lacma.ent17" data="CellPhone on=ent01 spot=0"/>
+    <text name="lacma.ent18" data="Mug on=ent01 spot=1"/>
+    <text name="lacma.ent19" data="AlarmClock on=ent03 spot=3"/>
+    <text name="lacma.ent20" data="Pencil on=ent06 spot=1"/>
+    <text name="lacma.ent21" data="CD on=ent14 spot=2"/>
+    <text name="lacma.ent22" data="TissueBox on=ent02 spot=1"/>
+    <text name="lacma.ent23" data="Statue on=ent00 spot=1"/>
+    <text name="lacma.ent24" data="Vase on=ent06 spot=4"/>
+    <text name="lacma.ent25" data="Book on=ent01 spot=4"/>
+    <text name="lacma.ent26" data="Laptop on=ent01 spot=5"/>
+    <text name="lacma.ent27" data="Pencil on=ent01 spot=3"/>
+    <text name="lacma.ent28" data="Watch on=ent06 spot=5"/>
+    <text name="lacma.ent29" data="Mug on=ent10 spot=4"/>
+    <text name="lacma.ent30" data="Laptop on=ent00 spot=0"/>
+    <text name="lacma.ent31" data="Laptop on=ent00 spot=5"/>
+    <text name="lacma.ent32" data="CreditCard on=ent01 spot=2"/>
   </custom>
   <keyframe>
-    <key name="start" qpos="2.25 3.75 3.1416 0 0 0 0 0"/>
+    <key name="start" qpos="1.25 3.25 4.7124 0 0 0 0 0"/>
   </keyframe>
 </mujoco>

@@ -30,40 +30,40 @@
       <geom name="agent_body" type="capsule" fromto="0 0 -0.15 0 0 0.95" size="0.12" group="2" rgba="0.2 0.6 0.9 1"/>
       <camera name="ego" pos="0 0 1.2" xyaxes="0 -1 0 0 0 1" fovy="60"/>
     </body>
-    <body name="ent00" pos="0.9795 4.1 0" euler="0 0 -1.5708">
-      <geom name="ent00_v0" type="box" pos="0 0.05 0.3" size="0.7835 0.9295 0.3" rgba="0.9015 0.8541 0.98 1"/>
-      <geom name="ent00_v1" type="box" pos="0 -0.9295 0.5" size="0.7835 0.05 0.5" rgba="0.7212 0.6833 0.784 1"/>
+    <body name="ent00" pos="3.5205 4.4 0" euler="0 0 1.5708">
+      <geom name="ent00_v0" type="box" pos="0 0.05 0.3" size="0.7835 0.9295 0.3" rgba="0.8541 0.9203 0.98 1"/>
+      <geom name="ent00_v1" type="box" pos="0 -0.9295 0.5" size="0.7835 0.05 0.5" rgba="0.6833 0.7362 0.784 1"/>
       <geom name="ent00_col" type="box" pos="0 0 0.3" size="0.7835 0.9795 0.3" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
-    <body name="ent01" pos="4.1465 4.05 0" euler="0 0 1.5708">
-      <geom name="ent01_v0" type="box" pos="0 0 0.725" size="0.7065 0.3535 0.025" rgba="0.4422 0.3866 0.2552 1"/>
-      <geom name="ent01_v1" type="box" pos="0 0 0.35" size="0.4239 0.2121 0.35" rgba="0.3537 0.3093 0.2041 1"/>
-      <geom name="ent01_col" type="box" pos="0 0 0.375" size="0.7065 0.3535 0.375" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+    <body name="ent01" pos="2.15 0.348 0" euler="0 0 0">
+      <geom name="ent01_v0" type="box" pos="0 0 0.725" size="0.696 0.348 0.025" rgba="0.491 0.3125 0.3255 1"/>
+      <geom name="ent01_v1" type="box" pos="0 0 0.35" size="0.4176 0.2088 0.35" rgba="0.3928 0.25 0.2604 1"/>
+      <geom name="ent01_col" type="box" pos="0 0 0.375" size="0.696 0.348 0.375" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
-    <body name="ent02" pos="3.6 5.754 0" euler="0 0 3.1416">
-      <geom name="ent02_v0" type="box" pos="0 0 0.43" size="0.541 0.246 0.43" rgba="0.3595 0.2513 0.1685 1"/>
-      <geom name="ent02_v1" type="box" pos="0 0 0.88" size="0.541 0.246 0.02" rgba="0.2876 0.2011 0.1348 1"/>
-      <geom name="ent02_col" type="box" pos="0 0 0.45" size="0.541 0.246 0.45" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+    <body name="ent02" pos="0.55 5.7785 0" euler="0 0 3.1416">
+      <geom name="ent02_v0" type="box" pos="0 0 0.43" size="0.4875 0.2215 0.43" rgba="0.4702 0.3088 0.2555 1"/>
+      <geom name="ent02_v1" type="box" pos="0 0 0.88" size="0.4875 0.2215 0.02" rgba="0.3762 0.2471 0.2044 1"/>
+      <geom name="ent02_col" type="box" pos="0 0 0.45" size="0.4875 0.2215 0.45" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
-    <body name="ent03" pos="4.2375 2 0" euler="0 0 1.5708">
-      <geom name="ent03_v0" type="box" pos="0 0 0.575" size="0.2625 0.2625 0.025" rgba="0.6496 0.431 0.2826 1"/>
-      <geom name="ent03_v1" type="box" pos="0 0 0.275" size="0.1575 0.1575 0.275" rgba="0.5197 0.3448 0.2261 1"/>
-      <geom name="ent03_col" type="box" pos="0 0 0.3" size="0.2625 0.2625 0.3" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+    <body name="ent03" pos="4.232 2 0" euler="0 0 1.5708">
+      <geom name="ent03_v0" type="box" pos="0 0 0.575" size="0.268 0.268 0.025" rgba="0.6496 0.431 0.2826 1"/>
+      <geom name="ent03_v1" type="box" pos="0 0 0.275" size="0.1608 0.1608 0.275" rgba="0.5197 0.3448 0.2261 1"/>
+      <geom name="ent03_col" type="box" pos="0 0 0.3" size="0.268 0.268 0.3" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
-    <body name="ent04" pos="4.3 5.05 0" euler="0 0 1.5708">
-      <geom name="ent04_v0" type="box" pos="0 0 0.26" size="0.2 0.2 0.26" rgba="0.3434 0.3683 0.2705 1"/>
-      <geom name="ent04_v1" type="box" pos="0 0 0.535" size="0.18 0.18 0.015" rgba="0.2747 0.2946 0.2164 1"/>
+    <body name="ent04" pos="0.2 0.25 0" euler="0 0 -1.5708">
+      <geom name="ent04_v0" type="box" pos="0 0 0.26" size="0.2 0.2 0.26" rgba="0.2605 0.4007 0.2814 1"/>
+      <geom name="ent04_v1" type="box" pos="0 0 0.535" size="0.18 0.18 0.015" rgba="0.2084 0.3206 0.2251 1"/>
       <geom name="ent04_col" type="box" pos="0 0 0.275" size="0.2 0.2 0.275" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
-    <body name="ent05" pos="1.95 0.3935 0" euler="0 0 0">
-      <geom name="ent05_v0" type="box" pos="0 0.1 0.225" size="0.3935 0.2935 0.225" rgba="0.6651 0.365 0.2215 1"/>
-      <geom name="ent05_v1" type="box" pos="0 -0.2935 0.4" size="0.3935 0.1 0.4" rgba="0.5321 0.292 0.1772 1"/>
-      <geom name="ent05_col" type="box" pos="0 0 0.4" size="0.3935 0.3935 0.4" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+    <body name="ent05" pos="0.4285 4.7 0" euler="0 0 -1.5708">
+      <geom name="ent05_v0" type="box" pos="0 0.1 0.225" size="0.4285 0.3285 0.225" rgba="0.6777 0.3333 0.2396 1"/>
+      <geom name="ent05_v1" type="box" pos="0 -0.3285 0.4" size="0.4285 0.1 0.4" rgba="0.5421 0.2666 0.1917 1"/>
+      <geom name="ent05_col" type="box" pos="0 0 0.4" size="0.4285 0.4285 0.4" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
-    <body name="ent06" pos="0 0 -50" euler="0 0 0">
-      <geom name="ent06_v0" type="box" pos="0 0 0.13" size="0.15 0.15 0.13" rgba="0.5 0.5 0.5 1"/>
-      <geom name="ent06_v1" type="box" pos="0 0 0.28" size="0.15 0.15 0.02" rgba="0.4 0.4 0.4 1"/>
-      <geom name="ent06_col" type="box" pos="0 0 0.15" size="0.15 0.15 0.15" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+    <body name="ent06" pos="3.05 5.7385 0" euler="0 0 3.1416">
+      <geom name="ent06_v0" type="box" pos="0 0 0.575" size="0.2615 0.2615 0.025" rgba="0.5321 0.5234 0.326 1"/>
+      <geom name="ent06_v1" type="box" pos="0 0 0.275" size="0.1569 0.1569 0.275" rgba="0.4257 0.4188 0.2608 1"/>
+      <geom name="ent06_col" type="box" pos="0 0 0.3" size="0.2615 0.2615 0.3" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
     <body name="ent07" pos="0 0 -50" euler="0 0 0">
       <geom name="ent07_v0" type="box" pos="0 0 0.13" size="0.15 0.15 0.13" rgba="0.5 0.5 0.5 1"/>
@@ -142,101 +142,101 @@
         <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.202 0.2085 0.015" rgba="0.4187 0.2651 0.1591 1"/>
       </body>
     </body>
-    <body name="ent15" mocap="true" pos="3.6 5.88 1.134" euler="0 0 3.1416">
-      <geom name="ent15_box" type="box" pos="0 0 -50" size="0.1145 0.1145 0.234" rgba="0.8321 0.9234 0.626 1"/>
-      <geom name="ent15_ell" type="ellipsoid" pos="0 0 0" size="0.1145 0.1145 0.234" rgba="0.8321 0.9234 0.626 1"/>
+    <body name="ent15" mocap="true" pos="1.686 0.174 0.981" euler="0 0 0">
+      <geom name="ent15_box" type="box" pos="0 0 -50" size="0.113 0.113 0.231" rgba="0.8959 0.9112 0.6748 1"/>
+      <geom name="ent15_ell" type="ellipsoid" pos="0 0 0" size="0.113 0.113 0.231" rgba="0.8959 0.9112 0.6748 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="3.179 5.88 0.9205" euler="0 0 3.1416">
-      <geom name="ent16_box" type="box" pos="0 0 0" size="0.1125 0.0815 0.0205" rgba="0.6176 0.1522 0.1812 1"/>
-      <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.1125 0.0815 0.0205" rgba="0.6176 0.1522 0.1812 1"/>
+    <body name="ent16" mocap="true" pos="2.614 0.174 0.7705" euler="0 0 0">
+      <geom name="ent16_box" type="box" pos="0 0 0" size="0.113 0.082 0.0205" rgba="0.5915 0.2713 0.2126 1"/>
+      <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.113 0.082 0.0205" rgba="0.5915 0.2713 0.2126 1"/>
     </body>
-    <body name="ent17" mocap="true" pos="4.095 1.8575 0.608" euler="0 0 1.5708">
-      <geom name="ent17_box" type="box" pos="0 0 0" size="0.043 0.0805 0.008" rgba="0.1218 0.0727 0.1159 1"/>
-      <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.043 0.0805 0.008" rgba="0.1218 0.0727 0.1159 1"/>
+    <body name="ent17" mocap="true" pos="0.55 5.6678 0.9075" euler="0 0 3.1416">
+      <geom name="ent17_box" type="box" pos="0 0 0" size="0.0405 0.0765 0.0075" rgba="0.0557 0.0682 0.141 1"/>
+      <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.0405 0.0765 0.0075" rgba="0.0557 0.0682 0.141 1"/>
     </body>
-    <body name="ent18" mocap="true" pos="2.3065 5.639 0.089" euler="0 0 3.1416">
-      <geom name="ent18_box" type="box" pos="0 0 0" size="0.054 0.054 0.059" rgba="0.9213 0.8915 0.9213 1"/>
-      <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.054 0.054 0.059" rgba="0.9213 0.8915 0.9213 1"/>
+    <body name="ent18" mocap="true" pos="2.15 0.174 0.81" euler="0 0 0">
+      <geom name="ent18_box" type="box" pos="0 0 0" size="0.0545 0.0545 0.06" rgba="0.9174 0.8905 0.8358 1"/>
+      <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.0545 0.0545 0.06" rgba="0.9174 0.8905 0.8358 1"/>
     </body>
-    <body name="ent19" mocap="true" pos="4.38 2.1425 0.6475" euler="0 0 1.5708">
-      <geom name="ent19_box" type="box" pos="0 0 0" size="0.057 0.0335 0.0475" rgba="0.8146 0.2878 0.1557 1"/>
-      <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.057 0.0335 0.0475" rgba="0.8146 0.2878 0.1557 1"/>
+    <body name="ent19" mocap="true" pos="3.1808 5.5642 0.6475" euler="0 0 3.1416">
+      <geom name="ent19_box" type="box" pos="0 0 0" size="0.057 0.0335 0.0475" rgba="0.8137 0.2562 0.1979 1"/>
+      <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.057 0.0335 0.0475" rgba="0.8137 0.2562 0.1979 1"/>
     </body>
-    <body name="ent20" mocap="true" pos="4.38 4.05 0.755" euler="0 0 1.5708">
-      <geom name="ent20_box" type="box" pos="0 0 0" size="0.0815 0.005 0.005" rgba="0.98 0.8174 0.0905 1"/>
-      <geom name="ent20_ell" type="ellipsoid" pos="0 0 -50" size="0.0815 0.005 0.005" rgba="0.98 0.8174 0.0905 1"/>
+    <body name="ent20" mocap="true" pos="4.0533 1.866 0.6055" euler="0 0 1.5708">
+      <geom name="ent20_box" type="box" pos="0 0 0" size="0.091 0.0055 0.0055" rgba="0.8715 0.8354 0.1045 1"/>
+      <geom name="ent20_ell" type="ellipsoid" pos="0 0 -50" size="0.091 0.0055 0.0055" rgba="0.8715 0.8354 0.1045 1"/>
     </body>
-    <body name="ent21" mocap="true" pos="0.15 1.032 0.095" euler="0 0 -1.5708">
-      <geom name="ent21_box" type="box" pos="0 0 -50" size="0.059 0.059 0.005" rgba="0.8122 0.8127 0.9137 1"/>
-      <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.059 0.059 0.005" rgba="0.8122 0.8127 0.9137 1"/>
+    <body name="ent21" mocap="true" pos="3.2963 0.243 0.095" euler="0 0 0">
+      <geom name="ent21_box" type="box" pos="0 0 -50" size="0.0595 0.0595 0.005" rgba="0.8557 0.8337 0.9018 1"/>
+      <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.0595 0.0595 0.005" rgba="0.8557 0.8337 0.9018 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="4.095 2 0.718" euler="0 0 1.5708">
-      <geom name="ent22_box" type="box" pos="0 0 0" size="0.0565 0.0565 0.118" rgba="0.8066 0.6215 0.6354 1"/>
-      <geom name="ent22_ell" type="ellipsoid" pos="0 0 -50" size="0.0565 0.0565 0.118" rgba="0.8066 0.6215 0.6354 1"/>
+    <body name="ent22" mocap="true" pos="2.8508 4.0082 0.657" euler="0 0 1.5708">
+      <geom name="ent22_box" type="box" pos="0 0 -50" size="0.214 0.1665 0.057" rgba="0.9123 0.8001 0.5969 1"/>
+      <geom name="ent22_ell" type="ellipsoid" pos="0 0 0" size="0.214 0.1665 0.057" rgba="0.9123 0.8001 0.5969 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="3.913 3.4635 0.8055" euler="0 0 1.5708">
-      <geom name="ent23_box" type="box" pos="0 0 0" size="0.0505 0.0505 0.0555" rgba="0.892 0.8487 0.8557 1"/>
-      <geom name="ent23_ell" type="ellipsoid" pos="0 0 -50" size="0.0505 0.0505 0.0555" rgba="0.892 0.8487 0.8557 1"/>
+    <body name="ent23" mocap="true" pos="0.875 5.6678 1.04" euler="0 0 3.1416">
+      <geom name="ent23_box" type="box" pos="0 0 -50" size="0.07 0.07 0.14" rgba="0.3512 0.5309 0.5695 1"/>
+      <geom name="ent23_ell" type="ellipsoid" pos="0 0 0" size="0.07 0.07 0.14" rgba="0.3512 0.5309 0.5695 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="4.095 2.1425 0.654" euler="0 0 1.5708">
-      <geom name="ent24_box" type="box" pos="0 0 0" size="0.049 0.049 0.054" rgba="0.8604 0.9123 0.8501 1"/>
-      <geom name="ent24_ell" type="ellipsoid" pos="0 0 -50" size="0.049 0.049 0.054" rgba="0.8604 0.9123 0.8501 1"/>
+    <body name="ent24" mocap="true" pos="1.686 0.522 0.8705" euler="0 0 0">
+      <geom name="ent24_box" type="box" pos="0 0 0" size="0.058 0.058 0.1205" rgba="0.8159 0.6959 0.639 1"/>
+      <geom name="ent24_ell" type="ellipsoid" pos="0 0 -50" size="0.058 0.058 0.1205" rgba="0.8159 0.6959 0.639 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="0.17 3.4365 0.615" euler="0 0 -1.5708">
-      <geom name="ent25_box" type="box" pos="0 0 0" size="0.1695 0.1195 0.015" rgba="0.3505 0.309 0.4312 1"/>
-      <geom name="ent25_ell" type="ellipsoid" pos="0 0 -50" size="0.1695 0.1195 0.015" rgba="0.3505 0.309 0.4312 1"/>
+    <body name="ent25" mocap="true" pos="3.5037 0.101 0.0975" euler="0 0 0">
+      <geom name="ent25_box" type="box" pos="0 0 -50" size="0.024 0.024 0.0075" rgba="0.7009 0.6198 0.1585 1"/>
+      <geom name="ent25_ell" type="ellipsoid" pos="0 0 0" size="0.024 0.024 0.0075" rgba="0.7009 0.6198 0.1585 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="3.913 4.05 0.864" euler="0 0 1.5708">
-      <geom name="ent26_box" type="box" pos="0 0 0" size="0.055 0.055 0.114" rgba="0.7219 0.7659 0.5959 1"/>
-      <geom name="ent26_ell" type="ellipsoid" pos="0 0 -50" size="0.055 0.055 0.114" rgba="0.7219 0.7659 0.5959 1"/>
+    <body name="ent26" mocap="true" pos="3.5037 0.385 0.095" euler="0 0 0">
+      <geom name="ent26_box" type="box" pos="0 0 -50" size="0.0605 0.0605 0.005" rgba="0.8522 0.9003 0.8566 1"/>
+      <geom name="ent26_ell" type="ellipsoid" pos="0 0 0" size="0.0605 0.0605 0.005" rgba="0.8522 0.9003 0.8566 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="4.021 5.628 0.9525" euler="0 0 3.1416">
-      <geom name="ent27_box" type="box" pos="0 0 0" size="0.105 0.063 0.0525" rgba="0.5758 0.7004 0.8509 1"/>
-      <geom name="ent27_ell" type="ellipsoid" pos="0 0 -50" size="0.105 0.063 0.0525" rgba="0.5758 0.7004 0.8509 1"/>
+    <body name="ent27" mocap="true" pos="4.4107 2.134 0.7405" euler="0 0 1.5708">
+      <geom name="ent27_box" type="box" pos="0 0 -50" size="0.0705 0.0705 0.1405" rgba="0.3373 0.5554 0.5729 1"/>
+      <geom name="ent27_ell" type="ellipsoid" pos="0 0 0" size="0.0705 0.0705 0.1405" rgba="0.3373 0.5554 0.5729 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="2.3065 5.85 0.066" euler="0 0 3.1416">
-      <geom name="ent28_box" type="box" pos="0 0 -50" size="0.092 0.092 0.036" rgba="0.3067 0.5022 0.9003 1"/>
-      <geom name="ent28_ell" type="ellipsoid" pos="0 0 0" size="0.092 0.092 0.036" rgba="0.3067 0.5022 0.9003 1"/>
+    <body name="ent28" mocap="true" pos="3.4705 4.7918 0.607" euler="0 0 1.5708">
+      <geom name="ent28_box" type="box" pos="0 0 0" size="0.036 0.068 0.007" rgba="0.1727 0.0399 0.1082 1"/>
+      <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.036 0.068 0.007" rgba="0.1727 0.0399 0.1082 1"/>
     </body>
-    <body name="ent29" mocap="true" pos="0.17 4.1 0.718" euler="0 0 -1.5708">
-      <geom name="ent29_box" type="box" pos="0 0 0" size="0.0565 0.0565 0.118" rgba="0.754 0.6445 0.6373 1"/>
-      <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.0565 0.0565 0.118" rgba="0.754 0.6445 0.6373 1"/>
+    <body name="ent29" mocap="true" pos="4.4107 1.866 0.608" euler="0 0 1.5708">
+      <geom name="ent29_box" type="box" pos="0 0 0" size="0.042 0.079 0.008" rgba="0.0715 0.0996 0.1306 1"/>
+      <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.042 0.079 0.008" rgba="0.0715 0.0996 0.1306 1"/>
     </body>
-    <body name="ent30" mocap="true" pos="4.021 5.88 1.018" euler="0 0 3.1416">
-      <geom name="ent30_box" type="box" pos="0 0 0" size="0.0565 0.0565 0.118" rgba="0.6728 0.7727 0.5399 1"/>
-      <geom name="ent30_ell" type="ellipsoid" pos="0 0 -50" size="0.0565 0.0565 0.118" rgba="0.6728 0.7727 0.5399 1"/>
+    <body name="ent30" mocap="true" pos="3.1808 5.7385 0.611" euler="0 0 3.1416">
+      <geom name="ent30_box" type="box" pos="0 0 0" size="0.0375 0.0215 0.011" rgba="0.882 0.7307 0.3457 1"/>
+      <geom name="ent30_ell" type="ellipsoid" pos="0 0 -50" size="0.0375 0.0215 0.011" rgba="0.882 0.7307 0.3457 1"/>
     </body>
-    <body name="ent31" mocap="true" pos="0.17 4.7635 0.6195" euler="0 0 -1.5708">
-      <geom name="ent31_box" type="box" pos="0 0 0" size="0.1085 0.079 0.0195" rgba="0.6401 0.254 0.2215 1"/>
-      <geom name="ent31_ell" type="ellipsoid" pos="0 0 -50" size="0.1085 0.079 0.0195" rgba="0.6401 0.254 0.2215 1"/>
+    <body name="ent31" mocap="true" pos="2.614 0.522 0.7885" euler="0 0 0">
+      <geom name="ent31_box" type="box" pos="0 0 -50" size="0.0985 0.0985 0.0385" rgba="0.3241 0.49 0.8289 1"/>
+      <geom name="ent31_ell" type="ellipsoid" pos="0 0 0" size="0.0985 0.0985 0.0385" rgba="0.3241 0.49 0.8289 1"/>
     </body>
-    <body name="ent32" mocap="true" pos="1.789 4.7635 0.6075" euler="0 0 -1.5708">
-      <geom name="ent32_box" type="box" pos="0 0 0" size="0.04 0.075 0.0075" rgba="0.1613 0.132 0.1007 1"/>
-      <geom name="ent32_ell" type="ellipsoid" pos="0 0 -50" size="0.04 0.075 0.0075" rgba="0.1613 0.132 0.1007 1"/>
+    <body name="ent32" mocap="true" pos="0.225 5.8892 0.91" euler="0 0 3.1416">
+      <geom name="ent32_box" type="box" pos="0 0 0" size="0.0355 0.0205 0.01" rgba="0.9095 0.7651 0.3244 1"/>
+      <geom name="ent32_ell" type="ellipsoid" pos="0 0 -50" size="0.0355 0.0205 0.01" rgba="0.9095 0.7651 0.3244 1"/>
     </body>
-    <body name="ent33" mocap="true" pos="4.38 4.6365 0.7555" euler="0 0 1.5708">
-      <geom name="ent33_box" type="box" pos="0 0 0" size="0.09 0.0055 0.0055" rgba="0.98 0.8241 0.1241 1"/>
-      <geom name="ent33_ell" type="ellipsoid" pos="0 0 -50" size="0.09 0.0055 0.0055" rgba="0.98 0.8241 0.1241 1"/>
+    <body name="ent33" mocap="true" pos="2.8508 4.7918 0.615" euler="0 0 1.5708">
+      <geom name="ent33_box" type="box" pos="0 0 0" size="0.1685 0.119 0.015" rgba="0.4092 0.326 0.329 1"/>
+      <geom name="ent33_ell" type="ellipsoid" pos="0 0 -50" size="0.1685 0.119 0.015" rgba="0.4092 0.326 0.329 1"/>
     </body>
-    <body name="ent34" mocap="true" pos="3.6 5.628 1.0235" euler="0 0 3.1416">
-      <geom name="ent34_box" type="box" pos="0 0 0" size="0.173 0.148 0.1235" rgba="0.7636 0.6595 0.4151 1"/>
-      <geom name="ent34_ell" type="ellipsoid" pos="0 0 -50" size="0.173 0.148 0.1235" rgba="0.7636 0.6595 0.4151 1"/>
+    <body name="ent34" mocap="true" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent34_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent34_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
     </body>
-    <body name="ent35" mocap="true" pos="4.38 3.4635 0.879" euler="0 0 1.5708">
-      <geom name="ent35_box" type="box" pos="0 0 0" size="0.1805 0.1545 0.129" rgba="0.7424 0.5996 0.4592 1"/>
-      <geom name="ent35_ell" type="ellipsoid" pos="0 0 -50" size="0.1805 0.1545 0.129" rgba="0.7424 0.5996 0.4592 1"/>
+    <body name="ent35" mocap="true" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent35_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent35_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
     </body>
-    <body name="ent36" mocap="true" pos="2.15 5.85 0.0835" euler="0 0 3.1416">
-      <geom name="ent36_box" type="box" pos="0 0 0" size="0.0485 0.0485 0.0535" rgba="0.9294 0.9447 0.9209 1"/>
-      <geom name="ent36_ell" type="ellipsoid" pos="0 0 -50" size="0.0485 0.0485 0.0535" rgba="0.9294 0.9447 0.9209 1"/>
+    <body name="ent36" mocap="true" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent36_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent36_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
     </body>
-    <body name="ent37" mocap="true" pos="1.9935 5.639 0.0885" euler="0 0 3.1416">
-      <geom name="ent37_box" type="box" pos="0 0 0" size="0.0535 0.0535 0.0585" rgba="0.9427 0.8222 0.8134 1"/>
-      <geom name="ent37_ell" type="ellipsoid" pos="0 0 -50" size="0.0535 0.0535 0.0585" rgba="0.9427 0.8222 0.8134 1"/>
+    <body name="ent37" mocap="true" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent37_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent37_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
     </body>
-    <body name="ent38" mocap="true" pos="4.38 1.8575 0.6045" euler="0 0 1.5708">
-      <geom name="ent38_box" type="box" pos="0 0 0" size="0.0785 0.0045 0.0045" rgba="0.8845 0.8465 0.0292 1"/>
-      <geom name="ent38_ell" type="ellipsoid" pos="0 0 -50" size="0.0785 0.0045 0.0045" rgba="0.8845 0.8465 0.0292 1"/>
+    <body name="ent38" mocap="true" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent38_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent38_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
     </body>
   </worldbody>
   <actuator>
@@ -256,36 +256,32 @@
     <text name="lacma.ent03" data="SideTable"/>
     <text name="lacma.ent04" data="GarbageCan"/>
     <text name="lacma.ent05" data="ArmChair"/>
+    <text name="lacma.ent06" data="SideTable"/>
     <text name="lacma.ent10" data="Safe"/>
     <text name="lacma.ent11" data="Cabinet"/>
     <text name="lacma.ent13" data="Drawer"/>
     <text name="lacma.ent14" data="Drawer"/>
-    <text name="lacma.ent15" data="DeskLamp on=ent02 spot=3"/>
-    <text name="lacma.ent16" data="Book on=ent02 spot=5"/>
-    <text name="lacma.ent17" data="CellPhone on=ent03 spot=1"/>
-    <text name="lacma.ent18" data="Mug on=ent11 spot=1"/>
-    <text name="lacma.ent19" data="AlarmClock on=ent03 spot=5"/>
-    <text name="lacma.ent20" data="Pencil on=ent01 spot=3"/>
-    <text name="lacma.ent21" data="CD on=ent14 spot=4"/>
-    <text name="lacma.ent22" data="Statue on=ent03 spot=0"/>
-    <text name="lacma.ent23" data="Mug on=ent01 spot=1"/>
-    <text name="lacma.ent24" data="Mug on=ent03 spot=2"/>
-    <text name="lacma.ent25" data="Laptop on=ent00 spot=5"/>
-    <text name="lacma.ent26" data="Statue on=ent01 spot=0"/>
-    <text name="lacma.ent27" data="TissueBox on=ent02 spot=1"/>
-    <text name="lacma.ent28" data="Bowl on=ent11 spot=4"/>
-    <text name="lacma.ent29" data="Statue on=ent00 spot=3"/>
-    <text name="lacma.ent30" data="Statue on=ent02 spot=4"/>
-    <text name="lacma.ent31" data="Book on=ent00 spot=4"/>
-    <text name="lacma.ent32" data="CellPhone on=ent00 spot=1"/>
-    <text name="lacma.ent33" data="Pencil on=ent01 spot=5"/>
-    <text name="lacma.ent34" data="Box on=ent02 spot=0"/>
-    <text name="lacma.ent35" data="Box on=ent01 spot=4"/>
-    <text name="lacma.ent36" data="Mug on=ent11 spot=3"/>
-    <text name="lacma.ent37" data="Mug on=ent11 spot=2"/>
-    <text name="lacma.ent38" data="Pencil on=ent03 spot=4"/>
+    <text name="lacma.ent15" data="DeskLamp on=ent01 spot=4"/>
+    <text name="lacma.ent16" data="Book on=ent01 spot=5"/>
+    <text name="lacma.ent17" data="CellPhone on=ent02 spot=0"/>
+    <text name="lacma.ent18" data="Mug on=ent01 spot=3"/>
+    <text name="lacma.ent19" data="AlarmClock on=ent06 spot=0"/>
+    <text name="lacma.ent20" data="Pencil on=ent03 spot=0"/>
+    <text name="lacma.ent21" data="CD on=ent13 spot=2"/>
+    <text name="lacma.ent22" data="Pillow on=ent00 spot=0"/>
+    <text name="lacma.ent23" data="Vase on=ent02 spot=1"/>
+    <text name="lacma.ent24" data="Statue on=ent01 spot=1"/>
+    <text name="lacma.ent25" data="Watch on=ent13 spot=5"/>
+    <text name="lacma.ent26" data="CD on=ent13 spot=1"/>
+    <text name="lacma.ent27" data="Vase on=ent03 spot=5"/>
+    <text name="lacma.ent28" data="CellPhone on=ent00 spot=3"/>
+    <text name="lacma.ent29" data="CellPhone on=ent03 spot=4"/>
+    <text name="lacma.ent30" data="KeyChain on=ent06 spot=2"/>
+    <text name="lacma.ent31" data="Bowl on=ent01 spot=2"/>
+    <text name="lacma.ent32" data="KeyChain on=ent02 spot=5"/>
+    <text name="lacma.ent33" data="Laptop on=ent00 spot=1"/>
   </custom>
   <keyframe>
-    <key name="start" qpos="2.75 4.5 0 0 0 0 0 0"/>
+    <key name="start" qpos="2 2.5 3.1416 0 0 0 0 0"/>
   </keyframe>
 </mujoco>

@@ -142,75 +142,75 @@
         <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.09 0.12 0.015" rgba="0.35 0.35 0.35 1"/>
       </body>
     </body>
-    <body name="ent15" mocap="true" pos="4.88 2.7395 0.8095" euler="0 0 1.5708">
+    <body name="ent15" mocap="true" pos="0.1432 4.33 1.1095" euler="0 0 -1.5708">
       <geom name="ent15_box" type="box" pos="0 0 -50" size="0.1025 0.1025 0.2095" rgba="0.9655 0.8995 0.5204 1"/>
       <geom name="ent15_ell" type="ellipsoid" pos="0 0 0" size="0.1025 0.1025 0.2095" rgba="0.9655 0.8995 0.5204 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="4.88 2.4605 0.6195" euler="0 0 1.5708">
+    <body name="ent16" mocap="true" pos="4.6108 2.6 0.6195" euler="0 0 1.5708">
       <geom name="ent16_box" type="box" pos="0 0 0" size="0.107 0.078 0.0195" rgba="0.6131 0.1636 0.308 1"/>
       <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.107 0.078 0.0195" rgba="0.6131 0.1636 0.308 1"/>
     </body>
-    <body name="ent17" mocap="true" pos="0.12 4.24 0.9075" euler="0 0 -1.5708">
+    <body name="ent17" mocap="true" pos="4.6108 2.427 0.6075" euler="0 0 1.5708">
       <geom name="ent17_box" type="box" pos="0 0 0" size="0.0395 0.0745 0.0075" rgba="0.0668 0.0285 0.0617 1"/>
       <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.0395 0.0745 0.0075" rgba="0.0668 0.0285 0.0617 1"/>
     </body>
-    <body name="ent18" mocap="true" pos="2.257 5.63 1.2525" euler="0 0 3.1416">
+    <body name="ent18" mocap="true" pos="2.2747 5.6698 1.2525" euler="0 0 3.1416">
       <geom name="ent18_box" type="box" pos="0 0 0" size="0.048 0.048 0.0525" rgba="0.8591 0.9024 0.8934 1"/>
       <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.048 0.048 0.0525" rgba="0.8591 0.9024 0.8934 1"/>
     </body>
-    <body name="ent19" mocap="true" pos="3.45 5.63 0.6505" euler="0 0 3.1416">
+    <body name="ent19" mocap="true" pos="3.45 5.627 0.6505" euler="0 0 3.1416">
       <geom name="ent19_box" type="box" pos="0 0 0" size="0.0605 0.035 0.0505" rgba="0.721 0.3446 0.1617 1"/>
       <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.0605 0.035 0.0505" rgba="0.721 0.3446 0.1617 1"/>
     </body>
-    <body name="ent20" mocap="true" pos="2.843 5.63 1.205" euler="0 0 3.1416">
+    <body name="ent20" mocap="true" pos="2.2747 5.5092 1.205" euler="0 0 3.1416">
       <geom name="ent20_box" type="box" pos="0 0 0" size="0.087 0.005 0.005" rgba="0.8712 0.8217 0.1083 1"/>
       <geom name="ent20_ell" type="ellipsoid" pos="0 0 -50" size="0.087 0.005 0.005" rgba="0.8712 0.8217 0.1083 1"/>
     </body>
-    <body name="ent21" mocap="true" pos="2.55 5.63 1.205" euler="0 0 3.1416">
+    <body name="ent21" mocap="true" pos="2.8253 5.6698 1.205" euler="0 0 3.1416">
       <geom name="ent21_box" type="box" pos="0 0 -50" size="0.059 0.059 0.005" rgba="0.8309 0.8636 0.9513 1"/>
       <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.059 0.059 0.005" rgba="0.8309 0.8636 0.9513 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="4.601 2.7395 0.608" euler="0 0 1.5708">
+    <body name="ent22" mocap="true" pos="4.8702 2.427 0.608" euler="0 0 1.5708">
       <geom name="ent22_box" type="box" pos="0 0 0" size="0.042 0.079 0.008" rgba="0.0767 0.0307 0.1083 1"/>
       <geom name="ent22_ell" type="ellipsoid" pos="0 0 -50" size="0.042 0.079 0.008" rgba="0.0767 0.0307 0.1083 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="4.099 5.402 0.0395" euler="0 0 3.1416">
+    <body name="ent23" mocap="true" pos="1.386 5.3342 0.0995" euler="0 0 3.1416">
       <geom name="ent23_box" type="box" pos="0 0 0" size="0.0325 0.0185 0.0095" rgba="0.9075 0.7272 0.2306 1"/>
       <geom name="ent23_ell" type="ellipsoid" pos="0 0 -50" size="0.0325 0.0185 0.0095" rgba="0.9075 0.7272 0.2306 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="0.453 4.75 1.022" euler="0 0 -1.5708">
+    <body name="ent24" mocap="true" pos="3.7 0.1808 0.872" euler="0 0 0">
       <geom name="ent24_box" type="box" pos="0 0 0" size="0.171 0.1465 0.122" rgba="0.7665 0.6576 0.4187 1"/>
       <geom name="ent24_ell" type="ellipsoid" pos="0 0 -50" size="0.171 0.1465 0.122" rgba="0.7665 0.6576 0.4187 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="3.097 0.603 0.784" euler="0 0 0">
+    <body name="ent25" mocap="true" pos="4.182 0.5422 0.784" euler="0 0 0">
       <geom name="ent25_box" type="box" pos="0 0 -50" size="0.0875 0.0875 0.034" rgba="0.3226 0.4738 0.8488 1"/>
       <geom name="ent25_ell" type="ellipsoid" pos="0 0 0" size="0.0875 0.0875 0.034" rgba="0.3226 0.4738 0.8488 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="4.83 4.557 0.66" euler="0 0 1.5708">
+    <body name="ent26" mocap="true" pos="4.5512 4.2385 0.66" euler="0 0 1.5708">
       <geom name="ent26_box" type="box" pos="0 0 -50" size="0.2245 0.1745 0.06" rgba="0.8621 0.8703 0.5984 1"/>
       <geom name="ent26_ell" type="ellipsoid" pos="0 0 0" size="0.2245 0.1745 0.06" rgba="0.8621 0.8703 0.5984 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="4.601 2.4605 0.6055" euler="0 0 1.5708">
+    <body name="ent27" mocap="true" pos="4.182 0.1808 0.7555" euler="0 0 0">
       <geom name="ent27_box" type="box" pos="0 0 0" size="0.0905 0.0055 0.0055" rgba="0.98 0.7524 0.1388 1"/>
       <geom name="ent27_ell" type="ellipsoid" pos="0 0 -50" size="0.0905 0.0055 0.0055" rgba="0.98 0.7524 0.1388 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="4.303 0.12 0.755" euler="0 0 0">
+    <body name="ent28" mocap="true" pos="3.218 0.1808 0.755" euler="0 0 0">
       <geom name="ent28_box" type="box" pos="0 0 0" size="0.083 0.005 0.005" rgba="0.9646 0.8349 0.1281 1"/>
       <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.083 0.005 0.005" rgba="0.9646 0.8349 0.1281 1"/>
     </body>
-    <body name="ent29" mocap="true" pos="3.576 5.378 0.718" euler="0 0 3.1416">
+    <body name="ent29" mocap="true" pos="3.614 5.381 0.718" euler="0 0 3.1416">
       <geom name="ent29_box" type="box" pos="0 0 0" size="0.0565 0.0565 0.118" rgba="0.7248 0.6206 0.5817 1"/>
       <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.0565 0.0565 0.118" rgba="0.7248 0.6206 0.5817 1"/>
     </body>
-    <body name="ent30" mocap="true" pos="1.392 5.6 0.0945" euler="0 0 3.1416">
+    <body name="ent30" mocap="true" pos="3.7 0.5422 0.7545" euler="0 0 0">
       <geom name="ent30_box" type="box" pos="0 0 -50" size="0.0565 0.0565 0.0045" rgba="0.9273 0.9257 0.9357 1"/>
       <geom name="ent30_ell" type="ellipsoid" pos="0 0 0" size="0.0565 0.0565 0.0045" rgba="0.9273 0.9257 0.9357 1"/>
     </body>
-    <body name="ent31" mocap="true" pos="3.097 0.12 0.8015" euler="0 0 0">
+    <body name="ent31" mocap="true" pos="0.4298 4.33 0.9515" euler="0 0 -1.5708">
       <geom name="ent31_box" type="box" pos="0 0 0" size="0.062 0.036 0.0515" rgba="0.7903 0.2962 0.1385 1"/>
       <geom name="ent31_ell" type="ellipsoid" pos="0 0 -50" size="0.062 0.036 0.0515" rgba="0.7903 0.2962 0.1385 1"/>
     </body>
-    <body name="ent32" mocap="true" pos="4.303 0.603 0.766" euler="0 0 0">
+    <body name="ent32" mocap="true" pos="4.5512 3.3615 0.616" euler="0 0 1.5708">
       <geom name="ent32_box" type="box" pos="0 0 0" size="0.179 0.1265 0.016" rgba="0.3147 0.3643 0.4104 1"/>
       <geom name="ent32_ell" type="ellipsoid" pos="0 0 -50" size="0.179 0.1265 0.016" rgba="0.3147 0.3643 0.4104 1"/>
     </body>
@@ -260,24 +260,24 @@
     <text name="lacma.ent10" data="Safe"/>
     <text name="lacma.ent11" data="Cabinet"/>
     <text name="lacma.ent13" data="Drawer"/>
-    <text name="lacma.ent15" data="DeskLamp on=ent03 spot=5"/>
-    <text name="lacma.ent16" data="Book on=ent03 spot=4"/>
-    <text name="lacma.ent17" data="CellPhone on=ent02 spot=5"/>
+    <text name="lacma.ent15" data="DeskLamp on=ent02 spot=5"/>
+    <text name="lacma.ent16" data="Book on=ent03 spot=0"/>
+    <text name="lacma.ent17" data="CellPhone on=ent03 spot=1"/>
     <text name="lacma.ent18" data="Mug on=ent04 spot=5"/>
     <text name="lacma.ent19" data="AlarmClock on=ent06 spot=3"/>
-    <text name="lacma.ent20" data="Pencil on=ent04 spot=4"/>
-    <text name="lacma.ent21" data="CD on=ent04 spot=3"/>
-    <text name="lacma.ent22" data="CellPhone on=ent03 spot=2"/>
-    <text name="lacma.ent23" data="KeyChain on=ent10 spot=1"/>
-    <text name="lacma.ent24" data="Box on=ent02 spot=0"/>
-    <text name="lacma.ent25" data="Bowl on=ent01 spot=1"/>
+    <text name="lacma.ent20" data="Pencil on=ent04 spot=2"/>
+    <text name="lacma.ent21" data="CD on=ent04 spot=4"/>
+    <text name="lacma.ent22" data="CellPhone on=ent03 spot=4"/>
+    <text name="lacma.ent23" data="KeyChain on=ent13 spot=1"/>
+    <text name="lacma.ent24" data="Box on=ent01 spot=3"/>
+    <text name="lacma.ent25" data="Bowl on=ent01 spot=2"/>
     <text name="lacma.ent26" data="Pillow on=ent00 spot=5"/>
-    <text name="lacma.ent27" data="Pencil on=ent03 spot=1"/>
-    <text name="lacma.ent28" data="Pencil on=ent01 spot=5"/>
+    <text name="lacma.ent27" data="Pencil on=ent01 spot=5"/>
+    <text name="lacma.ent28" data="Pencil on=ent01 spot=4"/>
     <text name="lacma.ent29" data="Statue on=ent06 spot=1"/>
-    <text name="lacma.ent30" data="CD on=ent13 spot=5"/>
-    <text name="lacma.ent31" data="AlarmClock on=ent01 spot=4"/>
-    <text name="lacma.ent32" data="Laptop on=ent01 spot=2"/>
+    <text name="lacma.ent30" data="CD on=ent01 spot=0"/>
+    <text name="lacma.ent31" data="AlarmClock on=ent02 spot=2"/>
+    <text name="lacma.ent32" data="Laptop on=ent00 spot=4"/>
   </custom>
   <keyframe>
     <key name="start" qpos="1.5 0.75 0 0 0 0 0 0"/>

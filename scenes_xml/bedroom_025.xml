@@ -65,9 +65,9 @@
       <geom name="ent06_v1" type="box" pos="0 -0.3135 0.4" size="0.4135 0.1 0.4" rgba="0.5284 0.2402 0.1955 1"/>
       <geom name="ent06_col" type="box" pos="0 0 0.4" size="0.4135 0.4135 0.4" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
-    <body name="ent07" pos="1.05 0.232 0" euler="0 0 0">
-      <geom name="ent07_v0" type="box" pos="0 0 0.575" size="0.232 0.232 0.025" rgba="0.6154 0.4309 0.3768 1"/>
-      <geom name="ent07_v1" type="box" pos="0 0 0.275" size="0.1392 0.1392 0.275" rgba="0.4923 0.3447 0.3014 1"/>
+    <body name="ent07" pos="1.25 0.232 0" euler="0 0 0">
+      <geom name="ent07_v0" type="box" pos="0 0 0.575" size="0.232 0.232 0.025" rgba="0.6182 0.4761 0.3742 1"/>
+      <geom name="ent07_v1" type="box" pos="0 0 0.275" size="0.1392 0.1392 0.275" rgba="0.4945 0.3809 0.2994 1"/>
       <geom name="ent07_col" type="box" pos="0 0 0.3" size="0.232 0.232 0.3" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
     <body name="ent08" pos="0 0 -50" euler="0 0 0">
@@ -142,97 +142,97 @@
         <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.09 0.12 0.015" rgba="0.35 0.35 0.35 1"/>
       </body>
     </body>
-    <body name="ent15" mocap="true" pos="2.965 4.11 0.835" euler="0 0 3.1416">
-      <geom name="ent15_box" type="box" pos="0 0 -50" size="0.115 0.115 0.235" rgba="0.9006 0.8622 0.612 1"/>
-      <geom name="ent15_ell" type="ellipsoid" pos="0 0 0" size="0.115 0.115 0.235" rgba="0.9006 0.8622 0.612 1"/>
+    <body name="ent15" mocap="true" pos="1.85 4.385 1.109" euler="0 0 3.1416">
+      <geom name="ent15_box" type="box" pos="0 0 -50" size="0.102 0.102 0.209" rgba="0.8671 0.8977 0.6355 1"/>
+      <geom name="ent15_ell" type="ellipsoid" pos="0 0 0" size="0.102 0.102 0.209" rgba="0.8671 0.8977 0.6355 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="3.993 3.7 1.2205" euler="0 0 1.5708">
-      <geom name="ent16_box" type="box" pos="0 0 0" size="0.113 0.0825 0.0205" rgba="0.6361 0.1353 0.2471 1"/>
-      <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.113 0.0825 0.0205" rgba="0.6361 0.1353 0.2471 1"/>
+    <body name="ent16" mocap="true" pos="3.9672 4.023 1.219" euler="0 0 1.5708">
+      <geom name="ent16_box" type="box" pos="0 0 0" size="0.1035 0.075 0.019" rgba="0.5374 0.1783 0.306 1"/>
+      <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.1035 0.075 0.019" rgba="0.5374 0.1783 0.306 1"/>
     </body>
-    <body name="ent17" mocap="true" pos="4.08 1.4 0.608" euler="0 0 1.5708">
-      <geom name="ent17_box" type="box" pos="0 0 0" size="0.042 0.079 0.008" rgba="0.0866 0.0772 0.093 1"/>
-      <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.042 0.079 0.008" rgba="0.0866 0.0772 0.093 1"/>
+    <body name="ent17" mocap="true" pos="1.513 4.385 0.907" euler="0 0 3.1416">
+      <geom name="ent17_box" type="box" pos="0 0 0" size="0.0385 0.0725 0.007" rgba="0.0753 0.1203 0.1476 1"/>
+      <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.0385 0.0725 0.007" rgba="0.0753 0.1203 0.1476 1"/>
     </body>
-    <body name="ent18" mocap="true" pos="0.15 0.3735 0.081" euler="0 0 -1.5708">
-      <geom name="ent18_box" type="box" pos="0 0 0" size="0.0465 0.0465 0.051" rgba="0.961 0.8419 0.8406 1"/>
-      <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.0465 0.0465 0.051" rgba="0.961 0.8419 0.8406 1"/>
+    <body name="ent18" mocap="true" pos="0.4583 2.7 0.806" euler="0 0 -1.5708">
+      <geom name="ent18_box" type="box" pos="0 0 0" size="0.051 0.051 0.056" rgba="0.87 0.8637 0.7868 1"/>
+      <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.051 0.051 0.056" rgba="0.87 0.8637 0.7868 1"/>
     </body>
-    <body name="ent19" mocap="true" pos="4.13 3.7 1.2495" euler="0 0 1.5708">
-      <geom name="ent19_box" type="box" pos="0 0 0" size="0.0595 0.0345 0.0495" rgba="0.7405 0.2392 0.1243 1"/>
-      <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.0595 0.0345 0.0495" rgba="0.7405 0.2392 0.1243 1"/>
+    <body name="ent19" mocap="true" pos="1.366 0.232 0.6525" euler="0 0 0">
+      <geom name="ent19_box" type="box" pos="0 0 0" size="0.063 0.037 0.0525" rgba="0.7783 0.3315 0.134 1"/>
+      <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.063 0.037 0.0525" rgba="0.7783 0.3315 0.134 1"/>
     </body>
-    <body name="ent20" mocap="true" pos="3.1 4.11 0.605" euler="0 0 3.1416">
-      <geom name="ent20_box" type="box" pos="0 0 0" size="0.0835 0.005 0.005" rgba="0.9543 0.8091 0.0587 1"/>
-      <geom name="ent20_ell" type="ellipsoid" pos="0 0 -50" size="0.0835 0.005 0.005" rgba="0.9543 0.8091 0.0587 1"/>
+    <body name="ent20" mocap="true" pos="1.134 0.3867 0.605" euler="0 0 0">
+      <geom name="ent20_box" type="box" pos="0 0 0" size="0.089 0.005 0.005" rgba="0.9711 0.8462 0.0421 1"/>
+      <geom name="ent20_ell" type="ellipsoid" pos="0 0 -50" size="0.089 0.005 0.005" rgba="0.9711 0.8462 0.0421 1"/>
     </body>
-    <body name="ent21" mocap="true" pos="0.5205 4.103 0.095" euler="0 0 3.1416">
-      <geom name="ent21_box" type="box" pos="0 0 -50" size="0.0615 0.0615 0.005" rgba="0.8551 0.7984 0.8491 1"/>
-      <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.0615 0.0615 0.005" rgba="0.8551 0.7984 0.8491 1"/>
+    <body name="ent21" mocap="true" pos="3.9672 3.377 1.205" euler="0 0 1.5708">
+      <geom name="ent21_box" type="box" pos="0 0 -50" size="0.059 0.059 0.005" rgba="0.8939 0.9094 0.923 1"/>
+      <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.059 0.059 0.005" rgba="0.8939 0.9094 0.923 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="2.2355 4.16 1.0375" euler="0 0 3.1416">
-      <geom name="ent22_box" type="box" pos="0 0 0" size="0.1925 0.165 0.1375" rgba="0.7907 0.5839 0.4161 1"/>
-      <geom name="ent22_ell" type="ellipsoid" pos="0 0 -50" size="0.1925 0.165 0.1375" rgba="0.7907 0.5839 0.4161 1"/>
+    <body name="ent22" mocap="true" pos="1.85 4.155 0.952" euler="0 0 3.1416">
+      <geom name="ent22_box" type="box" pos="0 0 0" size="0.0625 0.0365 0.052" rgba="0.8462 0.3123 0.2504 1"/>
+      <geom name="ent22_ell" type="ellipsoid" pos="0 0 -50" size="0.0625 0.0365 0.052" rgba="0.8462 0.3123 0.2504 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="2.965 4.38 0.7325" euler="0 0 3.1416">
-      <geom name="ent23_box" type="box" pos="0 0 -50" size="0.0665 0.0665 0.1325" rgba="0.2995 0.5616 0.6182 1"/>
-      <geom name="ent23_ell" type="ellipsoid" pos="0 0 0" size="0.0665 0.0665 0.1325" rgba="0.2995 0.5616 0.6182 1"/>
+    <body name="ent23" mocap="true" pos="2.365 0.9518 0.737" euler="0 0 1.5708">
+      <geom name="ent23_box" type="box" pos="0 0 0" size="0.066 0.066 0.137" rgba="0.7464 0.6513 0.668 1"/>
+      <geom name="ent23_ell" type="ellipsoid" pos="0 0 -50" size="0.066 0.066 0.137" rgba="0.7464 0.6513 0.668 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="1.85 4.38 1.0445" euler="0 0 3.1416">
-      <geom name="ent24_box" type="box" pos="0 0 -50" size="0.0725 0.0725 0.1445" rgba="0.2892 0.6323 0.5289 1"/>
-      <geom name="ent24_ell" type="ellipsoid" pos="0 0 0" size="0.0725 0.0725 0.1445" rgba="0.2892 0.6323 0.5289 1"/>
+    <body name="ent24" mocap="true" pos="0.4583 2.2923 0.7605" euler="0 0 -1.5708">
+      <geom name="ent24_box" type="box" pos="0 0 0" size="0.0375 0.0215 0.0105" rgba="0.8825 0.7172 0.3756 1"/>
+      <geom name="ent24_ell" type="ellipsoid" pos="0 0 -50" size="0.0375 0.0215 0.0105" rgba="0.8825 0.7172 0.3756 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="1.162 0.12 0.6535" euler="0 0 0">
-      <geom name="ent25_box" type="box" pos="0 0 0" size="0.0645 0.0375 0.0535" rgba="0.7968 0.2886 0.2768 1"/>
-      <geom name="ent25_ell" type="ellipsoid" pos="0 0 -50" size="0.0645 0.0375 0.0535" rgba="0.7968 0.2886 0.2768 1"/>
+    <body name="ent25" mocap="true" pos="0.33 0.6643 0.0895" euler="0 0 -1.5708">
+      <geom name="ent25_box" type="box" pos="0 0 0" size="0.054 0.054 0.0595" rgba="0.8902 0.8676 0.7817 1"/>
+      <geom name="ent25_ell" type="ellipsoid" pos="0 0 -50" size="0.054 0.054 0.0595" rgba="0.8902 0.8676 0.7817 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="3.993 4.0645 1.22" euler="0 0 1.5708">
-      <geom name="ent26_box" type="box" pos="0 0 0" size="0.109 0.079 0.02" rgba="0.5424 0.2304 0.2171 1"/>
-      <geom name="ent26_ell" type="ellipsoid" pos="0 0 -50" size="0.109 0.079 0.02" rgba="0.5424 0.2304 0.2171 1"/>
+    <body name="ent26" mocap="true" pos="0.1527 2.7 0.755" euler="0 0 -1.5708">
+      <geom name="ent26_box" type="box" pos="0 0 0" size="0.0885 0.005 0.005" rgba="0.9427 0.8412 0.0339 1"/>
+      <geom name="ent26_ell" type="ellipsoid" pos="0 0 -50" size="0.0885 0.005 0.005" rgba="0.9427 0.8412 0.0339 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="0.938 0.344 0.608" euler="0 0 0">
-      <geom name="ent27_box" type="box" pos="0 0 -50" size="0.0265 0.0265 0.008" rgba="0.7355 0.5519 0.1374 1"/>
-      <geom name="ent27_ell" type="ellipsoid" pos="0 0 0" size="0.0265 0.0265 0.008" rgba="0.7355 0.5519 0.1374 1"/>
+    <body name="ent27" mocap="true" pos="3.793 0.9518 0.6135" euler="0 0 1.5708">
+      <geom name="ent27_box" type="box" pos="0 0 0" size="0.154 0.1085 0.0135" rgba="0.2914 0.3289 0.3853 1"/>
+      <geom name="ent27_ell" type="ellipsoid" pos="0 0 -50" size="0.154 0.1085 0.0135" rgba="0.2914 0.3289 0.3853 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="0.491 3.1915 0.755" euler="0 0 -1.5708">
-      <geom name="ent28_box" type="box" pos="0 0 0" size="0.0415 0.027 0.005" rgba="0.1728 0.4583 0.7753 1"/>
-      <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.0415 0.027 0.005" rgba="0.1728 0.4583 0.7753 1"/>
+    <body name="ent28" mocap="true" pos="2.365 1.8482 0.658" euler="0 0 1.5708">
+      <geom name="ent28_box" type="box" pos="0 0 -50" size="0.218 0.1695 0.058" rgba="0.9767 0.8265 0.6116 1"/>
+      <geom name="ent28_ell" type="ellipsoid" pos="0 0 0" size="0.218 0.1695 0.058" rgba="0.9767 0.8265 0.6116 1"/>
     </body>
-    <body name="ent29" mocap="true" pos="1.05 0.344 0.6075" euler="0 0 0">
-      <geom name="ent29_box" type="box" pos="0 0 0" size="0.041 0.077 0.0075" rgba="0.1276 0.1162 0.09 1"/>
-      <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.041 0.077 0.0075" rgba="0.1276 0.1162 0.09 1"/>
+    <body name="ent29" mocap="true" pos="4.1558 3.377 1.2055" euler="0 0 1.5708">
+      <geom name="ent29_box" type="box" pos="0 0 0" size="0.0915 0.0055 0.0055" rgba="0.9267 0.8245 0.0568 1"/>
+      <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.0915 0.0055 0.0055" rgba="0.9267 0.8245 0.0568 1"/>
     </body>
-    <body name="ent30" mocap="true" pos="4.13 4.0645 1.2055" euler="0 0 1.5708">
-      <geom name="ent30_box" type="box" pos="0 0 0" size="0.0715 0.0055 0.0055" rgba="0.1415 0.2411 0.6783 1"/>
-      <geom name="ent30_ell" type="ellipsoid" pos="0 0 -50" size="0.0715 0.0055 0.0055" rgba="0.1415 0.2411 0.6783 1"/>
+    <body name="ent30" mocap="true" pos="1.513 4.155 0.9315" euler="0 0 3.1416">
+      <geom name="ent30_box" type="box" pos="0 0 -50" size="0.0815 0.0815 0.0315" rgba="0.3202 0.4637 0.8515 1"/>
+      <geom name="ent30_ell" type="ellipsoid" pos="0 0 0" size="0.0815 0.0815 0.0315" rgba="0.3202 0.4637 0.8515 1"/>
     </body>
-    <body name="ent31" mocap="true" pos="2.178 0.6235 0.6155" euler="0 0 1.5708">
-      <geom name="ent31_box" type="box" pos="0 0 0" size="0.1765 0.1245 0.0155" rgba="0.284 0.3884 0.4011 1"/>
-      <geom name="ent31_ell" type="ellipsoid" pos="0 0 -50" size="0.1765 0.1245 0.0155" rgba="0.284 0.3884 0.4011 1"/>
+    <body name="ent31" mocap="true" pos="2.187 4.155 0.951" euler="0 0 3.1416">
+      <geom name="ent31_box" type="box" pos="0 0 0" size="0.061 0.0355 0.051" rgba="0.765 0.3717 0.1631 1"/>
+      <geom name="ent31_ell" type="ellipsoid" pos="0 0 -50" size="0.061 0.0355 0.051" rgba="0.765 0.3717 0.1631 1"/>
     </body>
-    <body name="ent32" mocap="true" pos="1.05 0.12 0.653" euler="0 0 0">
-      <geom name="ent32_box" type="box" pos="0 0 0" size="0.106 0.0635 0.053" rgba="0.5862 0.7073 0.8939 1"/>
-      <geom name="ent32_ell" type="ellipsoid" pos="0 0 -50" size="0.106 0.0635 0.053" rgba="0.5862 0.7073 0.8939 1"/>
+    <body name="ent32" mocap="true" pos="3.9672 3.7 1.206" euler="0 0 1.5708">
+      <geom name="ent32_box" type="box" pos="0 0 0" size="0.0745 0.006 0.006" rgba="0.0373 0.2166 0.6953 1"/>
+      <geom name="ent32_ell" type="ellipsoid" pos="0 0 -50" size="0.0745 0.006 0.006" rgba="0.0373 0.2166 0.6953 1"/>
     </body>
-    <body name="ent33" mocap="true" pos="0.5205 4.35 0.098" euler="0 0 3.1416">
-      <geom name="ent33_box" type="box" pos="0 0 -50" size="0.027 0.027 0.008" rgba="0.723 0.6308 0.2462 1"/>
-      <geom name="ent33_ell" type="ellipsoid" pos="0 0 0" size="0.027 0.027 0.008" rgba="0.723 0.6308 0.2462 1"/>
+    <body name="ent33" mocap="true" pos="1.366 0.3867 0.647" euler="0 0 0">
+      <geom name="ent33_box" type="box" pos="0 0 0" size="0.094 0.0565 0.047" rgba="0.5792 0.739 0.8338 1"/>
+      <geom name="ent33_ell" type="ellipsoid" pos="0 0 -50" size="0.094 0.0565 0.047" rgba="0.5792 0.739 0.8338 1"/>
     </body>
-    <body name="ent34" mocap="true" pos="0.938 0.12 0.605" euler="0 0 0">
-      <geom name="ent34_box" type="box" pos="0 0 0" size="0.043 0.028 0.005" rgba="0.2775 0.4725 0.7964 1"/>
-      <geom name="ent34_ell" type="ellipsoid" pos="0 0 -50" size="0.043 0.028 0.005" rgba="0.2775 0.4725 0.7964 1"/>
+    <body name="ent34" mocap="true" pos="0.4583 3.1077 0.766" euler="0 0 -1.5708">
+      <geom name="ent34_box" type="box" pos="0 0 0" size="0.181 0.128 0.016" rgba="0.3947 0.3354 0.4376 1"/>
+      <geom name="ent34_ell" type="ellipsoid" pos="0 0 -50" size="0.181 0.128 0.016" rgba="0.3947 0.3354 0.4376 1"/>
     </body>
-    <body name="ent35" mocap="true" pos="3.1 4.38 0.6095" euler="0 0 3.1416">
-      <geom name="ent35_box" type="box" pos="0 0 0" size="0.033 0.019 0.0095" rgba="0.918 0.8181 0.3534 1"/>
-      <geom name="ent35_ell" type="ellipsoid" pos="0 0 -50" size="0.033 0.019 0.0095" rgba="0.918 0.8181 0.3534 1"/>
+    <body name="ent35" mocap="true" pos="4.1558 3.7 1.2515" euler="0 0 1.5708">
+      <geom name="ent35_box" type="box" pos="0 0 0" size="0.062 0.036 0.0515" rgba="0.8041 0.2525 0.2411 1"/>
+      <geom name="ent35_ell" type="ellipsoid" pos="0 0 -50" size="0.062 0.036 0.0515" rgba="0.8041 0.2525 0.2411 1"/>
     </body>
-    <body name="ent36" mocap="true" pos="4.13 3.3355 1.208" euler="0 0 1.5708">
-      <geom name="ent36_box" type="box" pos="0 0 -50" size="0.026 0.026 0.008" rgba="0.7756 0.6674 0.1423 1"/>
-      <geom name="ent36_ell" type="ellipsoid" pos="0 0 0" size="0.026 0.026 0.008" rgba="0.7756 0.6674 0.1423 1"/>
+    <body name="ent36" mocap="true" pos="0.1527 3.1077 0.8745" euler="0 0 -1.5708">
+      <geom name="ent36_box" type="box" pos="0 0 0" size="0.174 0.1495 0.1245" rgba="0.761 0.6102 0.3519 1"/>
+      <geom name="ent36_ell" type="ellipsoid" pos="0 0 -50" size="0.174 0.1495 0.1245" rgba="0.761 0.6102 0.3519 1"/>
     </body>
-    <body name="ent37" mocap="true" pos="0.15 0.6265 0.0645" euler="0 0 -1.5708">
-      <geom name="ent37_box" type="box" pos="0 0 -50" size="0.089 0.089 0.0345" rgba="0.2676 0.4317 0.8813 1"/>
-      <geom name="ent37_ell" type="ellipsoid" pos="0 0 0" size="0.089 0.089 0.0345" rgba="0.2676 0.4317 0.8813 1"/>
+    <body name="ent37" mocap="true" pos="0.1527 2.2923 0.7545" euler="0 0 -1.5708">
+      <geom name="ent37_box" type="box" pos="0 0 -50" size="0.056 0.056 0.0045" rgba="0.8915 0.8953 0.9202 1"/>
+      <geom name="ent37_ell" type="ellipsoid" pos="0 0 0" size="0.056 0.056 0.0045" rgba="0.8915 0.8953 0.9202 1"/>
     </body>
     <body name="ent38" mocap="true" pos="0 0 -50" euler="0 0 0">
       <geom name="ent38_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
@@ -260,31 +260,31 @@
     <text name="lacma.ent07" data="SideTable"/>
     <text name="lacma.ent10" data="Cabinet"/>
     <text name="lacma.ent13" data="Drawer"/>
-    <text name="lacma.ent15" data="DeskLamp on=ent03 spot=2"/>
-    <text name="lacma.ent16" data="Book on=ent04 spot=0"/>
-    <text name="lacma.ent17" data="CellPhone on=ent00 spot=3"/>
-    <text name="lacma.ent18" data="Mug on=ent10 spot=5"/>
-    <text name="lacma.ent19" data="AlarmClock on=ent04 spot=3"/>
-    <text name="lacma.ent20" data="Pencil on=ent03 spot=0"/>
-    <text name="lacma.ent21" data="CD on=ent13 spot=1"/>
-    <text name="lacma.ent22" data="Box on=ent02 spot=1"/>
-    <text name="lacma.ent23" data="Vase on=ent03 spot=5"/>
-    <text name="lacma.ent24" data="Vase on=ent02 spot=3"/>
-    <text name="lacma.ent25" data="AlarmClock on=ent07 spot=5"/>
-    <text name="lacma.ent26" data="Book on=ent04 spot=2"/>
-    <text name="lacma.ent27" data="Watch on=ent07 spot=1"/>
-    <text name="lacma.ent28" data="CreditCard on=ent01 spot=1"/>
-    <text name="lacma.ent29" data="CellPhone on=ent07 spot=0"/>
-    <text name="lacma.ent30" data="Pen on=ent04 spot=5"/>
-    <text name="lacma.ent31" data="Laptop on=ent00 spot=1"/>
-    <text name="lacma.ent32" data="TissueBox on=ent07 spot=3"/>
-    <text name="lacma.ent33" data="Watch on=ent13 spot=4"/>
-    <text name="lacma.ent34" data="CreditCard on=ent07 spot=4"/>
-    <text name="lacma.ent35" data="KeyChain on=ent03 spot=3"/>
-    <text name="lacma.ent36" data="Watch on=ent04 spot=4"/>
-    <text name="lacma.ent37" data="Bowl on=ent10 spot=4"/>
+    <text name="lacma.ent15" data="DeskLamp on=ent02 spot=3"/>
+    <text name="lacma.ent16" data="Book on=ent04 spot=2"/>
+    <text name="lacma.ent17" data="CellPhone on=ent02 spot=5"/>
+    <text name="lacma.ent18" data="Mug on=ent01 spot=0"/>
+    <text name="lacma.ent19" data="AlarmClock on=ent07 spot=3"/>
+    <text name="lacma.ent20" data="Pencil on=ent07 spot=0"/>
+    <text name="lacma.ent21" data="CD on=ent04 spot=1"/>
+    <text name="lacma.ent22" data="AlarmClock on=ent02 spot=0"/>
+    <text name="lacma.ent23" data="Statue on=ent00 spot=0"/>
+    <text name="lacma.ent24" data="KeyChain on=ent01 spot=2"/>
+    <text name="lacma.ent25" data="Mug on=ent10 spot=1"/>
+    <text name="lacma.ent26" data="Pencil on=ent01 spot=3"/>
+    <text name="lacma.ent27" data="Laptop on=ent00 spot=4"/>
+    <text name="lacma.ent28" data="Pillow on=ent00 spot=1"/>
+    <text name="lacma.ent29" data="Pencil on=ent04 spot=4"/>
+    <text name="lacma.ent30" data="Bowl on=ent02 spot=2"/>
+    <text name="lacma.ent31" data="AlarmClock on=ent02 spot=1"/>
+    <text name="lacma.ent32" data="Pen on=ent04 spot=0"/>
+    <text name="lacma.ent33" data="TissueBox on=ent07 spot=1"/>
+    <text name="lacma.ent34" data="Laptop on=ent01 spot=1"/>
+    <text name="lacma.ent35" data="AlarmClock on=ent04 spot=3"/>
+    <text name="lacma.ent36" data="Box on=ent01 spot=4"/>
+    <text name="lacma.ent37" data="CD on=ent01 spot=5"/>
   </custom>
   <keyframe>
-    <key name="start" qpos="2.5 3.5 1.5708 0 0 0 0 0"/>
+    <key name="start" qpos="1.5 1.25 3.1416 0 0 0 0 0"/>
   </keyframe>
 </mujoco>

@@ -35,35 +35,35 @@
       <geom name="ent00_v1" type="box" pos="0 -0.915 0.5" size="0.772 0.05 0.5" rgba="0.7219 0.6936 0.7067 1"/>
       <geom name="ent00_col" type="box" pos="0 0 0.3" size="0.772 0.965 0.3" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
-    <body name="ent01" pos="0.3445 2.9 0" euler="0 0 -1.5708">
-      <geom name="ent01_v0" type="box" pos="0 0 0.725" size="0.6885 0.3445 0.025" rgba="0.4926 0.3406 0.1955 1"/>
-      <geom name="ent01_v1" type="box" pos="0 0 0.35" size="0.4131 0.2067 0.35" rgba="0.3941 0.2724 0.1564 1"/>
+    <body name="ent01" pos="0.3445 2.25 0" euler="0 0 -1.5708">
+      <geom name="ent01_v0" type="box" pos="0 0 0.725" size="0.6885 0.3445 0.025" rgba="0.5233 0.3916 0.3284 1"/>
+      <geom name="ent01_v1" type="box" pos="0 0 0.35" size="0.4131 0.2067 0.35" rgba="0.4186 0.3133 0.2627 1"/>
       <geom name="ent01_col" type="box" pos="0 0 0.375" size="0.6885 0.3445 0.375" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
-    <body name="ent02" pos="3.9705 2.3 0" euler="0 0 1.5708">
-      <geom name="ent02_v0" type="box" pos="0 0 0.43" size="0.615 0.2795 0.43" rgba="0.3959 0.2439 0.179 1"/>
-      <geom name="ent02_v1" type="box" pos="0 0 0.88" size="0.615 0.2795 0.02" rgba="0.3167 0.1951 0.1432 1"/>
-      <geom name="ent02_col" type="box" pos="0 0 0.45" size="0.615 0.2795 0.45" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+    <body name="ent02" pos="3.9955 2.1 0" euler="0 0 1.5708">
+      <geom name="ent02_v0" type="box" pos="0 0 0.43" size="0.5595 0.2545 0.43" rgba="0.4556 0.2711 0.2066 1"/>
+      <geom name="ent02_v1" type="box" pos="0 0 0.88" size="0.5595 0.2545 0.02" rgba="0.3645 0.2169 0.1653 1"/>
+      <geom name="ent02_col" type="box" pos="0 0 0.45" size="0.5595 0.2545 0.45" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
-    <body name="ent03" pos="3.9835 1.05 0" euler="0 0 1.5708">
-      <geom name="ent03_v0" type="box" pos="0 0 0.575" size="0.2665 0.2665 0.025" rgba="0.5206 0.53 0.2721 1"/>
-      <geom name="ent03_v1" type="box" pos="0 0 0.275" size="0.1599 0.1599 0.275" rgba="0.4164 0.424 0.2177 1"/>
-      <geom name="ent03_col" type="box" pos="0 0 0.3" size="0.2665 0.2665 0.3" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+    <body name="ent03" pos="3.9995 1.05 0" euler="0 0 1.5708">
+      <geom name="ent03_v0" type="box" pos="0 0 0.575" size="0.2505 0.2505 0.025" rgba="0.5206 0.53 0.2721 1"/>
+      <geom name="ent03_v1" type="box" pos="0 0 0.275" size="0.1503 0.1503 0.275" rgba="0.4164 0.424 0.2177 1"/>
+      <geom name="ent03_col" type="box" pos="0 0 0.3" size="0.2505 0.2505 0.3" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
-    <body name="ent04" pos="1 0.181 0" euler="0 0 0">
-      <geom name="ent04_v0" type="box" pos="0 0 0.58" size="0.466 0.181 0.58" rgba="0.6897 0.5625 0.432 1"/>
-      <geom name="ent04_v1" type="box" pos="0 0 1.18" size="0.466 0.181 0.02" rgba="0.5518 0.45 0.3456 1"/>
+    <body name="ent04" pos="3.05 0.181 0" euler="0 0 0">
+      <geom name="ent04_v0" type="box" pos="0 0 0.58" size="0.466 0.181 0.58" rgba="0.6811 0.5641 0.3976 1"/>
+      <geom name="ent04_v1" type="box" pos="0 0 1.18" size="0.466 0.181 0.02" rgba="0.5449 0.4513 0.3181 1"/>
       <geom name="ent04_col" type="box" pos="0 0 0.6" size="0.466 0.181 0.6" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
-    <body name="ent05" pos="3.2 4.087 0" euler="0 0 3.1416">
-      <geom name="ent05_v0" type="box" pos="0 0 0.26" size="0.163 0.163 0.26" rgba="0.3311 0.3641 0.2776 1"/>
-      <geom name="ent05_v1" type="box" pos="0 0 0.535" size="0.1467 0.1467 0.015" rgba="0.2649 0.2913 0.2221 1"/>
-      <geom name="ent05_col" type="box" pos="0 0 0.275" size="0.163 0.163 0.275" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+    <body name="ent05" pos="1.3 0.2005 0" euler="0 0 0">
+      <geom name="ent05_v0" type="box" pos="0 0 0.26" size="0.2005 0.2005 0.26" rgba="0.224 0.3769 0.2818 1"/>
+      <geom name="ent05_v1" type="box" pos="0 0 0.535" size="0.1805 0.1805 0.015" rgba="0.1792 0.3015 0.2254 1"/>
+      <geom name="ent05_col" type="box" pos="0 0 0.275" size="0.2005 0.2005 0.275" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
-    <body name="ent06" pos="0.2445 1.4 0" euler="0 0 -1.5708">
-      <geom name="ent06_v0" type="box" pos="0 0 0.575" size="0.2445 0.2445 0.025" rgba="0.5542 0.443 0.3545 1"/>
-      <geom name="ent06_v1" type="box" pos="0 0 0.275" size="0.1467 0.1467 0.275" rgba="0.4434 0.3544 0.2836 1"/>
-      <geom name="ent06_col" type="box" pos="0 0 0.3" size="0.2445 0.2445 0.3" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+    <body name="ent06" pos="3.7795 3.65 0" euler="0 0 1.5708">
+      <geom name="ent06_v0" type="box" pos="0 0.1 0.225" size="0.4705 0.3705 0.225" rgba="0.5487 0.2686 0.3493 1"/>
+      <geom name="ent06_v1" type="box" pos="0 -0.3705 0.4" size="0.4705 0.1 0.4" rgba="0.439 0.2149 0.2794 1"/>
+      <geom name="ent06_col" type="box" pos="0 0 0.4" size="0.4705 0.4705 0.4" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
     <body name="ent07" pos="0 0 -50" euler="0 0 0">
       <geom name="ent07_v0" type="box" pos="0 0 0.13" size="0.15 0.15 0.13" rgba="0.5 0.5 0.5 1"/>
@@ -142,89 +142,89 @@
         <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.1915 0.199 0.015" rgba="0.3894 0.3001 0.2426 1"/>
       </body>
     </body>
-    <body name="ent15" mocap="true" pos="4.13 0.9035 0.82" euler="0 0 1.5708">
-      <geom name="ent15_box" type="box" pos="0 0 -50" size="0.1075 0.1075 0.22" rgba="0.8393 0.9068 0.6489 1"/>
-      <geom name="ent15_ell" type="ellipsoid" pos="0 0 0" size="0.1075 0.1075 0.22" rgba="0.8393 0.9068 0.6489 1"/>
+    <body name="ent15" mocap="true" pos="3.8682 1.727 1.11" euler="0 0 1.5708">
+      <geom name="ent15_box" type="box" pos="0 0 -50" size="0.1025 0.1025 0.21" rgba="0.9723 0.9139 0.5368 1"/>
+      <geom name="ent15_ell" type="ellipsoid" pos="0 0 0" size="0.1025 0.1025 0.21" rgba="0.9723 0.9139 0.5368 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="2.802 2.49 0.618" euler="0 0 3.1416">
-      <geom name="ent16_box" type="box" pos="0 0 0" size="0.1 0.073 0.018" rgba="0.658 0.1217 0.286 1"/>
-      <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.1 0.073 0.018" rgba="0.658 0.1217 0.286 1"/>
+    <body name="ent16" mocap="true" pos="4.1247 1.05 0.6205" euler="0 0 1.5708">
+      <geom name="ent16_box" type="box" pos="0 0 0" size="0.1135 0.0825 0.0205" rgba="0.6005 0.1899 0.2159 1"/>
+      <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.1135 0.0825 0.0205" rgba="0.6005 0.1899 0.2159 1"/>
     </body>
-    <body name="ent17" mocap="true" pos="4.13 1.1965 0.608" euler="0 0 1.5708">
-      <geom name="ent17_box" type="box" pos="0 0 0" size="0.043 0.081 0.008" rgba="0.0613 0.0919 0.195 1"/>
-      <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.043 0.081 0.008" rgba="0.0613 0.0919 0.195 1"/>
+    <body name="ent17" mocap="true" pos="3.3607 0.2715 1.207" euler="0 0 0">
+      <geom name="ent17_box" type="box" pos="0 0 0" size="0.037 0.0695 0.007" rgba="0.0275 0.1139 0.0552 1"/>
+      <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.037 0.0695 0.007" rgba="0.0275 0.1139 0.0552 1"/>
     </body>
-    <body name="ent18" mocap="true" pos="0.369 1.2755 0.66" euler="0 0 -1.5708">
-      <geom name="ent18_box" type="box" pos="0 0 0" size="0.0545 0.0545 0.06" rgba="0.8375 0.9719 0.8848 1"/>
-      <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.0545 0.0545 0.06" rgba="0.8375 0.9719 0.8848 1"/>
+    <body name="ent18" mocap="true" pos="0.1722 2.709 0.806" euler="0 0 -1.5708">
+      <geom name="ent18_box" type="box" pos="0 0 0" size="0.051 0.051 0.056" rgba="0.9284 0.8419 0.7812 1"/>
+      <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.051 0.051 0.056" rgba="0.9284 0.8419 0.7812 1"/>
     </body>
-    <body name="ent19" mocap="true" pos="3.837 1.1965 0.652" euler="0 0 1.5708">
-      <geom name="ent19_box" type="box" pos="0 0 0" size="0.0625 0.0365 0.052" rgba="0.8756 0.2487 0.1686 1"/>
-      <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.0625 0.0365 0.052" rgba="0.8756 0.2487 0.1686 1"/>
+    <body name="ent19" mocap="true" pos="3.8682 2.1 0.945" euler="0 0 1.5708">
+      <geom name="ent19_box" type="box" pos="0 0 0" size="0.054 0.0315 0.045" rgba="0.8421 0.3044 0.2458 1"/>
+      <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.054 0.0315 0.045" rgba="0.8421 0.3044 0.2458 1"/>
     </body>
-    <body name="ent20" mocap="true" pos="0.654 0.12 1.2055" euler="0 0 0">
-      <geom name="ent20_box" type="box" pos="0 0 0" size="0.09 0.0055 0.0055" rgba="0.9499 0.8219 0.026 1"/>
-      <geom name="ent20_ell" type="ellipsoid" pos="0 0 -50" size="0.09 0.0055 0.0055" rgba="0.9499 0.8219 0.026 1"/>
+    <body name="ent20" mocap="true" pos="0.1722 2.25 0.7545" euler="0 0 -1.5708">
+      <geom name="ent20_box" type="box" pos="0 0 0" size="0.0795 0.0045 0.0045" rgba="0.9705 0.8171 0.0934 1"/>
+      <geom name="ent20_ell" type="ellipsoid" pos="0 0 -50" size="0.0795 0.0045 0.0045" rgba="0.9705 0.8171 0.0934 1"/>
     </body>
-    <body name="ent21" mocap="true" pos="1 0.12 1.2045" euler="0 0 0">
-      <geom name="ent21_box" type="box" pos="0 0 -50" size="0.0545 0.0545 0.0045" rgba="0.9095 0.8206 0.8311 1"/>
-      <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.0545 0.0545 0.0045" rgba="0.9095 0.8206 0.8311 1"/>
+    <body name="ent21" mocap="true" pos="3.05 0.2715 1.2055" euler="0 0 0">
+      <geom name="ent21_box" type="box" pos="0 0 -50" size="0.0655 0.0655 0.0055" rgba="0.8694 0.9276 0.9039 1"/>
+      <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.0655 0.0655 0.0055" rgba="0.8694 0.9276 0.9039 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="3.837 0.9035 0.6465" euler="0 0 1.5708">
-      <geom name="ent22_box" type="box" pos="0 0 0" size="0.056 0.0325 0.0465" rgba="0.8723 0.3639 0.1368 1"/>
-      <geom name="ent22_ell" type="ellipsoid" pos="0 0 -50" size="0.056 0.0325 0.0465" rgba="0.8723 0.3639 0.1368 1"/>
+    <body name="ent22" mocap="true" pos="2.7393 0.0905 1.33" euler="0 0 0">
+      <geom name="ent22_box" type="box" pos="0 0 -50" size="0.065 0.065 0.13" rgba="0.3286 0.6644 0.5675 1"/>
+      <geom name="ent22_ell" type="ellipsoid" pos="0 0 0" size="0.065 0.065 0.13" rgba="0.3286 0.6644 0.5675 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="0.569 2.3315 0.7655" euler="0 0 -1.5708">
-      <geom name="ent23_box" type="box" pos="0 0 0" size="0.1755 0.124 0.0155" rgba="0.3505 0.3399 0.3459 1"/>
-      <geom name="ent23_ell" type="ellipsoid" pos="0 0 -50" size="0.1755 0.124 0.0155" rgba="0.3505 0.3399 0.3459 1"/>
+    <body name="ent23" mocap="true" pos="3.3607 0.0905 1.2055" euler="0 0 0">
+      <geom name="ent23_box" type="box" pos="0 0 0" size="0.092 0.0055 0.0055" rgba="0.9218 0.8021 0.0309 1"/>
+      <geom name="ent23_ell" type="ellipsoid" pos="0 0 -50" size="0.092 0.0055 0.0055" rgba="0.9218 0.8021 0.0309 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="1.346 0.12 1.207" euler="0 0 0">
-      <geom name="ent24_box" type="box" pos="0 0 -50" size="0.023 0.023 0.007" rgba="0.6275 0.6139 0.1352 1"/>
-      <geom name="ent24_ell" type="ellipsoid" pos="0 0 0" size="0.023 0.023 0.007" rgba="0.6275 0.6139 0.1352 1"/>
+    <body name="ent24" mocap="true" pos="3.8743 0.883 0.6045" euler="0 0 1.5708">
+      <geom name="ent24_box" type="box" pos="0 0 0" size="0.077 0.0045 0.0045" rgba="0.98 0.82 0.1252 1"/>
+      <geom name="ent24_ell" type="ellipsoid" pos="0 0 -50" size="0.077 0.0045 0.0045" rgba="0.98 0.82 0.1252 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="0.12 2.3315 0.7855" euler="0 0 -1.5708">
-      <geom name="ent25_box" type="box" pos="0 0 -50" size="0.0915 0.0915 0.0355" rgba="0.3284 0.4419 0.7812 1"/>
-      <geom name="ent25_ell" type="ellipsoid" pos="0 0 0" size="0.0915 0.0915 0.0355" rgba="0.3284 0.4419 0.7812 1"/>
+    <body name="ent25" mocap="true" pos="4.1228 1.727 1.0315" euler="0 0 1.5708">
+      <geom name="ent25_box" type="box" pos="0 0 -50" size="0.066 0.066 0.1315" rgba="0.3609 0.6122 0.6694 1"/>
+      <geom name="ent25_ell" type="ellipsoid" pos="0 0 0" size="0.066 0.066 0.1315" rgba="0.3609 0.6122 0.6694 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="0.569 2.9 0.7995" euler="0 0 -1.5708">
-      <geom name="ent26_box" type="box" pos="0 0 0" size="0.045 0.045 0.0495" rgba="0.9421 0.9044 0.8958 1"/>
-      <geom name="ent26_ell" type="ellipsoid" pos="0 0 -50" size="0.045 0.045 0.0495" rgba="0.9421 0.9044 0.8958 1"/>
+    <body name="ent26" mocap="true" pos="3.05 0.0905 1.2585" euler="0 0 0">
+      <geom name="ent26_box" type="box" pos="0 0 0" size="0.053 0.053 0.0585" rgba="0.9706 0.8848 0.8633 1"/>
+      <geom name="ent26_ell" type="ellipsoid" pos="0 0 -50" size="0.053 0.053 0.0585" rgba="0.9706 0.8848 0.8633 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="0.15 0.4 0.097" euler="0 0 -1.5708">
-      <geom name="ent27_box" type="box" pos="0 0 -50" size="0.0235 0.0235 0.007" rgba="0.7205 0.6171 0.1934 1"/>
-      <geom name="ent27_ell" type="ellipsoid" pos="0 0 0" size="0.0235 0.0235 0.007" rgba="0.7205 0.6171 0.1934 1"/>
+    <body name="ent27" mocap="true" pos="2 0.1223 0.085" euler="0 0 0">
+      <geom name="ent27_box" type="box" pos="0 0 0" size="0.05 0.05 0.055" rgba="0.8932 0.8248 0.9285 1"/>
+      <geom name="ent27_ell" type="ellipsoid" pos="0 0 -50" size="0.05 0.05 0.055" rgba="0.8932 0.8248 0.9285 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="1.346 0.242 1.26" euler="0 0 0">
-      <geom name="ent28_box" type="box" pos="0 0 0" size="0.0545 0.0545 0.06" rgba="0.9194 0.9776 0.8539 1"/>
-      <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.0545 0.0545 0.06" rgba="0.9194 0.9776 0.8539 1"/>
+    <body name="ent28" mocap="true" pos="3.8682 2.473 0.9055" euler="0 0 1.5708">
+      <geom name="ent28_box" type="box" pos="0 0 0" size="0.045 0.029 0.0055" rgba="0.1324 0.4234 0.8731 1"/>
+      <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.045 0.029 0.0055" rgba="0.1324 0.4234 0.8731 1"/>
     </body>
-    <body name="ent29" mocap="true" pos="0.369 1.4 0.6095" euler="0 0 -1.5708">
-      <geom name="ent29_box" type="box" pos="0 0 0" size="0.0325 0.0185 0.0095" rgba="0.8786 0.8144 0.2675 1"/>
-      <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.0325 0.0185 0.0095" rgba="0.8786 0.8144 0.2675 1"/>
+    <body name="ent29" mocap="true" pos="2 0.3067 0.064" euler="0 0 0">
+      <geom name="ent29_box" type="box" pos="0 0 -50" size="0.087 0.087 0.034" rgba="0.2212 0.4599 0.869 1"/>
+      <geom name="ent29_ell" type="ellipsoid" pos="0 0 0" size="0.087 0.087 0.034" rgba="0.2212 0.4599 0.869 1"/>
     </body>
-    <body name="ent30" mocap="true" pos="4.13 2.795 1.035" euler="0 0 1.5708">
-      <geom name="ent30_box" type="box" pos="0 0 0" size="0.1895 0.162 0.135" rgba="0.7218 0.6021 0.3309 1"/>
-      <geom name="ent30_ell" type="ellipsoid" pos="0 0 -50" size="0.1895 0.162 0.135" rgba="0.7218 0.6021 0.3309 1"/>
+    <body name="ent30" mocap="true" pos="0.5168 2.709 0.766" euler="0 0 -1.5708">
+      <geom name="ent30_box" type="box" pos="0 0 0" size="0.179 0.1265 0.016" rgba="0.418 0.3722 0.4232 1"/>
+      <geom name="ent30_ell" type="ellipsoid" pos="0 0 -50" size="0.179 0.1265 0.016" rgba="0.418 0.3722 0.4232 1"/>
     </body>
-    <body name="ent31" mocap="true" pos="4.13 1.805 0.907" euler="0 0 1.5708">
-      <geom name="ent31_box" type="box" pos="0 0 0" size="0.036 0.0675 0.007" rgba="0.1542 0.12 0.1452 1"/>
-      <geom name="ent31_ell" type="ellipsoid" pos="0 0 -50" size="0.036 0.0675 0.007" rgba="0.1542 0.12 0.1452 1"/>
+    <body name="ent31" mocap="true" pos="2.536 3.845 0.614" euler="0 0 3.1416">
+      <geom name="ent31_box" type="box" pos="0 0 0" size="0.1595 0.1125 0.014" rgba="0.4149 0.2702 0.4375 1"/>
+      <geom name="ent31_ell" type="ellipsoid" pos="0 0 -50" size="0.1595 0.1125 0.014" rgba="0.4149 0.2702 0.4375 1"/>
     </body>
-    <body name="ent32" mocap="true" pos="0.15 0.4715 0.0945" euler="0 0 -1.5708">
-      <geom name="ent32_box" type="box" pos="0 0 0" size="0.04 0.026 0.0045" rgba="0.2609 0.5122 0.8694 1"/>
-      <geom name="ent32_ell" type="ellipsoid" pos="0 0 -50" size="0.04 0.026 0.0045" rgba="0.2609 0.5122 0.8694 1"/>
+    <body name="ent32" mocap="true" pos="3.8743 1.217 0.606" euler="0 0 1.5708">
+      <geom name="ent32_box" type="box" pos="0 0 0" size="0.077 0.006 0.006" rgba="0.091 0.2239 0.7461 1"/>
+      <geom name="ent32_ell" type="ellipsoid" pos="0 0 -50" size="0.077 0.006 0.006" rgba="0.091 0.2239 0.7461 1"/>
     </body>
-    <body name="ent33" mocap="true" pos="0.12 1.2755 0.6065" euler="0 0 -1.5708">
-      <geom name="ent33_box" type="box" pos="0 0 0" size="0.0795 0.0065 0.0065" rgba="0.1706 0.1848 0.7133 1"/>
-      <geom name="ent33_ell" type="ellipsoid" pos="0 0 -50" size="0.0795 0.0065 0.0065" rgba="0.1706 0.1848 0.7133 1"/>
+    <body name="ent33" mocap="true" pos="2.536 3.235 0.609" euler="0 0 3.1416">
+      <geom name="ent33_box" type="box" pos="0 0 0" size="0.032 0.018 0.009" rgba="0.8561 0.7804 0.3283 1"/>
+      <geom name="ent33_ell" type="ellipsoid" pos="0 0 -50" size="0.032 0.018 0.009" rgba="0.8561 0.7804 0.3283 1"/>
     </body>
-    <body name="ent34" mocap="true" pos="1.8925 0.15 0.085" euler="0 0 0">
-      <geom name="ent34_box" type="box" pos="0 0 0" size="0.05 0.05 0.055" rgba="0.8932 0.8248 0.9285 1"/>
-      <geom name="ent34_ell" type="ellipsoid" pos="0 0 -50" size="0.05 0.05 0.055" rgba="0.8932 0.8248 0.9285 1"/>
+    <body name="ent34" mocap="true" pos="1.764 3.845 0.6585" euler="0 0 3.1416">
+      <geom name="ent34_box" type="box" pos="0 0 -50" size="0.219 0.1705 0.0585" rgba="0.9051 0.8154 0.6473 1"/>
+      <geom name="ent34_ell" type="ellipsoid" pos="0 0 0" size="0.219 0.1705 0.0585" rgba="0.9051 0.8154 0.6473 1"/>
     </body>
-    <body name="ent35" mocap="true" pos="0.369 1.5245 0.6065" euler="0 0 -1.5708">
-      <geom name="ent35_box" type="box" pos="0 0 0" size="0.0795 0.0065 0.0065" rgba="0.0324 0.1234 0.7731 1"/>
-      <geom name="ent35_ell" type="ellipsoid" pos="0 0 -50" size="0.0795 0.0065 0.0065" rgba="0.0324 0.1234 0.7731 1"/>
+    <body name="ent35" mocap="true" pos="0.5168 1.791 0.785" euler="0 0 -1.5708">
+      <geom name="ent35_box" type="box" pos="0 0 -50" size="0.09 0.09 0.035" rgba="0.2359 0.5531 0.8511 1"/>
+      <geom name="ent35_ell" type="ellipsoid" pos="0 0 0" size="0.09 0.09 0.035" rgba="0.2359 0.5531 0.8511 1"/>
     </body>
     <body name="ent36" mocap="true" pos="0 0 -50" euler="0 0 0">
       <geom name="ent36_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
@@ -256,33 +256,33 @@
     <text name="lacma.ent03" data="SideTable"/>
     <text name="lacma.ent04" data="Shelf"/>
     <text name="lacma.ent05" data="GarbageCan"/>
-    <text name="lacma.ent06" data="SideTable"/>
+    <text name="lacma.ent06" data="ArmChair"/>
     <text name="lacma.ent10" data="Cabinet"/>
     <text name="lacma.ent13" data="Drawer"/>
     <text name="lacma.ent14" data="Drawer"/>
-    <text name="lacma.ent15" data="DeskLamp on=ent03 spot=4"/>
-    <text name="lacma.ent16" data="Book on=ent00 spot=1"/>
-    <text name="lacma.ent17" data="CellPhone on=ent03 spot=5"/>
-    <text name="lacma.ent18" data="Mug on=ent06 spot=2"/>
-    <text name="lacma.ent19" data="AlarmClock on=ent03 spot=2"/>
-    <text name="lacma.ent20" data="Pencil on=ent04 spot=4"/>
-    <text name="lacma.ent21" data="CD on=ent04 spot=3"/>
-    <text name="lacma.ent22" data="AlarmClock on=ent03 spot=1"/>
-    <text name="lacma.ent23" data="Laptop on=ent01 spot=2"/>
-    <text name="lacma.ent24" data="Watch on=ent04 spot=5"/>
-    <text name="lacma.ent25" data="Bowl on=ent01 spot=5"/>
-    <text name="lacma.ent26" data="Mug on=ent01 spot=0"/>
-    <text name="lacma.ent27" data="Watch on=ent14 spot=3"/>
-    <text name="lacma.ent28" data="Mug on=ent04 spot=2"/>
-    <text name="lacma.ent29" data="KeyChain on=ent06 spot=0"/>
-    <text name="lacma.ent30" data="Box on=ent02 spot=5"/>
-    <text name="lacma.ent31" data="CellPhone on=ent02 spot=4"/>
-    <text name="lacma.ent32" data="CreditCard on=ent14 spot=4"/>
-    <text name="lacma.ent33" data="Pen on=ent06 spot=5"/>
-    <text name="lacma.ent34" data="Mug on=ent10 spot=4"/>
-    <text name="lacma.ent35" data="Pen on=ent06 spot=1"/>
+    <text name="lacma.ent15" data="DeskLamp on=ent02 spot=1"/>
+    <text name="lacma.ent16" data="Book on=ent03 spot=3"/>
+    <text name="lacma.ent17" data="CellPhone on=ent04 spot=2"/>
+    <text name="lacma.ent18" data="Mug on=ent01 spot=4"/>
+    <text name="lacma.ent19" data="AlarmClock on=ent02 spot=0"/>
+    <text name="lacma.ent20" data="Pencil on=ent01 spot=3"/>
+    <text name="lacma.ent21" data="CD on=ent04 spot=0"/>
+    <text name="lacma.ent22" data="Vase on=ent04 spot=4"/>
+    <text name="lacma.ent23" data="Pencil on=ent04 spot=5"/>
+    <text name="lacma.ent24" data="Pencil on=ent03 spot=1"/>
+    <text name="lacma.ent25" data="Vase on=ent02 spot=4"/>
+    <text name="lacma.ent26" data="Mug on=ent04 spot=3"/>
+    <text name="lacma.ent27" data="Mug on=ent10 spot=3"/>
+    <text name="lacma.ent28" data="CreditCard on=ent02 spot=2"/>
+    <text name="lacma.ent29" data="Bowl on=ent10 spot=0"/>
+    <text name="lacma.ent30" data="Laptop on=ent01 spot=1"/>
+    <text name="lacma.ent31" data="Laptop on=ent00 spot=4"/>
+    <text name="lacma.ent32" data="Pen on=ent03 spot=2"/>
+    <text name="lacma.ent33" data="KeyChain on=ent00 spot=2"/>
+    <text name="lacma.ent34" data="Pillow on=ent00 spot=5"/>
+    <text name="lacma.ent35" data="Bowl on=ent01 spot=2"/>
   </custom>
   <keyframe>
-    <key name="start" qpos="0.75 0.75 1.5708 0 0 0 0 0"/>
+    <key name="start" qpos="3.5 1 0 0 0 0 0 0"/>
   </keyframe>
 </mujoco>

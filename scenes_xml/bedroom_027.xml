@@ -30,15 +30,15 @@
       <geom name="agent_body" type="capsule" fromto="0 0 -0.15 0 0 0.95" size="0.12" group="2" rgba="0.2 0.6 0.9 1"/>
       <camera name="ego" pos="0 0 1.2" xyaxes="0 -1 0 0 0 1" fovy="60"/>
     </body>
-    <body name="ent00" pos="1.8 1.0465 0" euler="0 0 0">
-      <geom name="ent00_v0" type="box" pos="0 0.05 0.3" size="0.8375 0.9965 0.3" rgba="0.8066 0.8017 0.9233 1"/>
-      <geom name="ent00_v1" type="box" pos="0 -0.9965 0.5" size="0.8375 0.05 0.5" rgba="0.6453 0.6414 0.7386 1"/>
+    <body name="ent00" pos="2.3 1.0465 0" euler="0 0 0">
+      <geom name="ent00_v0" type="box" pos="0 0.05 0.3" size="0.8375 0.9965 0.3" rgba="0.788 0.8695 0.9573 1"/>
+      <geom name="ent00_v1" type="box" pos="0 -0.9965 0.5" size="0.8375 0.05 0.5" rgba="0.6304 0.6956 0.7658 1"/>
       <geom name="ent00_col" type="box" pos="0 0 0.3" size="0.8375 1.0465 0.3" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
-    <body name="ent01" pos="4.85 4.213 0" euler="0 0 3.1416">
-      <geom name="ent01_v0" type="box" pos="0 0 0.725" size="0.5745 0.287 0.025" rgba="0.5101 0.4386 0.3101 1"/>
-      <geom name="ent01_v1" type="box" pos="0 0 0.35" size="0.3447 0.1722 0.35" rgba="0.4081 0.3509 0.2481 1"/>
-      <geom name="ent01_col" type="box" pos="0 0 0.375" size="0.5745 0.287 0.375" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+    <body name="ent01" pos="4.75 4.169 0" euler="0 0 3.1416">
+      <geom name="ent01_v0" type="box" pos="0 0 0.725" size="0.6615 0.331 0.025" rgba="0.5101 0.4386 0.3101 1"/>
+      <geom name="ent01_v1" type="box" pos="0 0 0.35" size="0.3969 0.1986 0.35" rgba="0.4081 0.3509 0.2481 1"/>
+      <geom name="ent01_col" type="box" pos="0 0 0.375" size="0.6615 0.331 0.375" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
     <body name="ent02" pos="0.2805 0.75 0" euler="0 0 -1.5708">
       <geom name="ent02_v0" type="box" pos="0 0 0.43" size="0.617 0.2805 0.43" rgba="0.377 0.2552 0.2319 1"/>
@@ -142,87 +142,87 @@
         <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.09 0.12 0.015" rgba="0.35 0.35 0.35 1"/>
       </body>
     </body>
-    <body name="ent15" mocap="true" pos="5.66 2.99 0.825" euler="0 0 1.5708">
+    <body name="ent15" mocap="true" pos="0.2425 2.9287 0.825" euler="0 0 -1.5708">
       <geom name="ent15_box" type="box" pos="0 0 -50" size="0.11 0.11 0.225" rgba="0.8325 0.8458 0.6789 1"/>
       <geom name="ent15_ell" type="ellipsoid" pos="0 0 0" size="0.11 0.11 0.225" rgba="0.8325 0.8458 0.6789 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="4.3955 4.046 0.7715" euler="0 0 3.1416">
+    <body name="ent16" mocap="true" pos="4.75 4.0035 0.7715" euler="0 0 3.1416">
       <geom name="ent16_box" type="box" pos="0 0 0" size="0.119 0.0865 0.0215" rgba="0.6246 0.1465 0.1751 1"/>
       <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.119 0.0865 0.0215" rgba="0.6246 0.1465 0.1751 1"/>
     </body>
-    <body name="ent17" mocap="true" pos="0.365 2.9275 0.608" euler="0 0 -1.5708">
+    <body name="ent17" mocap="true" pos="0.1403 0.3387 0.908" euler="0 0 -1.5708">
       <geom name="ent17_box" type="box" pos="0 0 0" size="0.044 0.0825 0.008" rgba="0.1225 0.0642 0.1386 1"/>
       <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.044 0.0825 0.008" rgba="0.1225 0.0642 0.1386 1"/>
     </body>
-    <body name="ent18" mocap="true" pos="0.364 2.2415 0.087" euler="0 0 -1.5708">
+    <body name="ent18" mocap="true" pos="0.3705 2.2143 0.087" euler="0 0 -1.5708">
       <geom name="ent18_box" type="box" pos="0 0 0" size="0.052 0.052 0.057" rgba="0.9534 0.9217 0.8236 1"/>
       <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.052 0.052 0.057" rgba="0.9534 0.9217 0.8236 1"/>
     </body>
-    <body name="ent19" mocap="true" pos="0.12 1.247 0.9505" euler="0 0 -1.5708">
+    <body name="ent19" mocap="true" pos="0.1403 1.1613 0.9505" euler="0 0 -1.5708">
       <geom name="ent19_box" type="box" pos="0 0 0" size="0.061 0.0355 0.0505" rgba="0.7883 0.2853 0.2549 1"/>
       <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.061 0.0355 0.0505" rgba="0.7883 0.2853 0.2549 1"/>
     </body>
-    <body name="ent20" mocap="true" pos="4.3955 4.38 0.7555" euler="0 0 3.1416">
+    <body name="ent20" mocap="true" pos="5.191 4.3345 0.7555" euler="0 0 3.1416">
       <geom name="ent20_box" type="box" pos="0 0 0" size="0.09 0.0055 0.0055" rgba="0.911 0.7301 0.0252 1"/>
       <geom name="ent20_ell" type="ellipsoid" pos="0 0 -50" size="0.09 0.0055 0.0055" rgba="0.911 0.7301 0.0252 1"/>
     </body>
-    <body name="ent21" mocap="true" pos="4.062 0.29 0.0955" euler="0 0 0">
+    <body name="ent21" mocap="true" pos="4.091 0.22 0.0955" euler="0 0 0">
       <geom name="ent21_box" type="box" pos="0 0 -50" size="0.0655 0.0655 0.0055" rgba="0.8284 0.8254 0.9341 1"/>
       <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.0655 0.0655 0.0055" rgba="0.8284 0.8254 0.9341 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="0.364 2.4 0.0635" euler="0 0 -1.5708">
+    <body name="ent22" mocap="true" pos="0.3705 2.4 0.0635" euler="0 0 -1.5708">
       <geom name="ent22_box" type="box" pos="0 0 -50" size="0.087 0.087 0.0335" rgba="0.3171 0.5556 0.7994 1"/>
       <geom name="ent22_ell" type="ellipsoid" pos="0 0 0" size="0.087 0.087 0.0335" rgba="0.3171 0.5556 0.7994 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="5.3045 4.046 0.783" euler="0 0 3.1416">
+    <body name="ent23" mocap="true" pos="4.309 4.0035 0.783" euler="0 0 3.1416">
       <geom name="ent23_box" type="box" pos="0 0 -50" size="0.0845 0.0845 0.033" rgba="0.3666 0.5019 0.8217 1"/>
       <geom name="ent23_ell" type="ellipsoid" pos="0 0 0" size="0.0845 0.0845 0.033" rgba="0.3666 0.5019 0.8217 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="3.938 0.29 0.097" euler="0 0 0">
+    <body name="ent24" mocap="true" pos="2.7187 1.7608 0.607" euler="0 0 0">
       <geom name="ent24_box" type="box" pos="0 0 -50" size="0.0225 0.0225 0.007" rgba="0.7453 0.6509 0.2101 1"/>
       <geom name="ent24_ell" type="ellipsoid" pos="0 0 0" size="0.0225 0.0225 0.007" rgba="0.7453 0.6509 0.2101 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="0.12 0.253 1.023" euler="0 0 -1.5708">
+    <body name="ent25" mocap="true" pos="0.1403 0.75 1.023" euler="0 0 -1.5708">
       <geom name="ent25_box" type="box" pos="0 0 0" size="0.059 0.059 0.123" rgba="0.8142 0.7115 0.556 1"/>
       <geom name="ent25_ell" type="ellipsoid" pos="0 0 -50" size="0.059 0.059 0.123" rgba="0.8142 0.7115 0.556 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="4.85 4.38 0.7545" euler="0 0 3.1416">
+    <body name="ent26" mocap="true" pos="4.75 4.3345 0.7545" euler="0 0 3.1416">
       <geom name="ent26_box" type="box" pos="0 0 0" size="0.078 0.0045 0.0045" rgba="0.8976 0.8599 0.1533 1"/>
       <geom name="ent26_ell" type="ellipsoid" pos="0 0 -50" size="0.078 0.0045 0.0045" rgba="0.8976 0.8599 0.1533 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="2.5175 0.17 0.6135" euler="0 0 0">
+    <body name="ent27" mocap="true" pos="5.191 4.0035 0.7635" euler="0 0 3.1416">
       <geom name="ent27_box" type="box" pos="0 0 0" size="0.1535 0.1085 0.0135" rgba="0.3552 0.322 0.4416 1"/>
       <geom name="ent27_ell" type="ellipsoid" pos="0 0 -50" size="0.1535 0.1085 0.0135" rgba="0.3552 0.322 0.4416 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="5.66 3.1 0.6525" euler="0 0 1.5708">
+    <body name="ent28" mocap="true" pos="0.0808 3.1713 0.6525" euler="0 0 -1.5708">
       <geom name="ent28_box" type="box" pos="0 0 0" size="0.105 0.063 0.0525" rgba="0.6135 0.7746 0.8428 1"/>
       <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.105 0.063 0.0525" rgba="0.6135 0.7746 0.8428 1"/>
     </body>
-    <body name="ent29" mocap="true" pos="0.15 2.2415 0.068" euler="0 0 -1.5708">
+    <body name="ent29" mocap="true" pos="0.4207 0.75 0.938" euler="0 0 -1.5708">
       <geom name="ent29_box" type="box" pos="0 0 -50" size="0.098 0.098 0.038" rgba="0.2348 0.5347 0.8449 1"/>
       <geom name="ent29_ell" type="ellipsoid" pos="0 0 0" size="0.098 0.098 0.038" rgba="0.2348 0.5347 0.8449 1"/>
     </body>
-    <body name="ent30" mocap="true" pos="0.12 3.1725 0.645" euler="0 0 -1.5708">
+    <body name="ent30" mocap="true" pos="0.2425 3.1713 0.645" euler="0 0 -1.5708">
       <geom name="ent30_box" type="box" pos="0 0 0" size="0.09 0.054 0.045" rgba="0.5511 0.8028 0.8834 1"/>
       <geom name="ent30_ell" type="ellipsoid" pos="0 0 -50" size="0.09 0.054 0.045" rgba="0.5511 0.8028 0.8834 1"/>
     </body>
-    <body name="ent31" mocap="true" pos="1.8 0.17 0.621" euler="0 0 0">
+    <body name="ent31" mocap="true" pos="1.8813 1.0965 0.621" euler="0 0 0">
       <geom name="ent31_box" type="box" pos="0 0 0" size="0.114 0.083 0.021" rgba="0.582 0.2738 0.1983 1"/>
       <geom name="ent31_ell" type="ellipsoid" pos="0 0 -50" size="0.114 0.083 0.021" rgba="0.582 0.2738 0.1983 1"/>
     </body>
-    <body name="ent32" mocap="true" pos="2.5175 1.923 0.6575" euler="0 0 0">
+    <body name="ent32" mocap="true" pos="1.8813 1.7608 0.6575" euler="0 0 0">
       <geom name="ent32_box" type="box" pos="0 0 -50" size="0.216 0.168 0.0575" rgba="0.9784 0.8464 0.6565 1"/>
       <geom name="ent32_ell" type="ellipsoid" pos="0 0 0" size="0.216 0.168 0.0575" rgba="0.9784 0.8464 0.6565 1"/>
     </body>
-    <body name="ent33" mocap="true" pos="5.85 2.4005 0.037" euler="0 0 1.5708">
+    <body name="ent33" mocap="true" pos="3.909 0.0933 0.097" euler="0 0 0">
       <geom name="ent33_box" type="box" pos="0 0 -50" size="0.0225 0.0225 0.007" rgba="0.6417 0.6786 0.1678 1"/>
       <geom name="ent33_ell" type="ellipsoid" pos="0 0 0" size="0.0225 0.0225 0.007" rgba="0.6417 0.6786 0.1678 1"/>
     </body>
-    <body name="ent34" mocap="true" pos="0.441 0.75 0.908" euler="0 0 -1.5708">
+    <body name="ent34" mocap="true" pos="0.4207 1.1613 0.908" euler="0 0 -1.5708">
       <geom name="ent34_box" type="box" pos="0 0 0" size="0.0415 0.078 0.008" rgba="0.0485 0.0923 0.0503 1"/>
       <geom name="ent34_ell" type="ellipsoid" pos="0 0 -50" size="0.0415 0.078 0.008" rgba="0.0485 0.0923 0.0503 1"/>
     </body>
-    <body name="ent35" mocap="true" pos="5.3045 4.38 0.7555" euler="0 0 3.1416">
+    <body name="ent35" mocap="true" pos="0.4042 3.1713 0.6055" euler="0 0 -1.5708">
       <geom name="ent35_box" type="box" pos="0 0 0" size="0.0715 0.0055 0.0055" rgba="0.1153 0.2432 0.7714 1"/>
       <geom name="ent35_ell" type="ellipsoid" pos="0 0 -50" size="0.0715 0.0055 0.0055" rgba="0.1153 0.2432 0.7714 1"/>
     </body>
@@ -260,29 +260,29 @@
     <text name="lacma.ent10" data="Safe"/>
     <text name="lacma.ent11" data="Cabinet"/>
     <text name="lacma.ent13" data="Drawer"/>
-    <text name="lacma.ent15" data="DeskLamp on=ent06 spot=1"/>
-    <text name="lacma.ent16" data="Book on=ent01 spot=2"/>
-    <text name="lacma.ent17" data="CellPhone on=ent03 spot=2"/>
+    <text name="lacma.ent15" data="DeskLamp on=ent03 spot=3"/>
+    <text name="lacma.ent16" data="Book on=ent01 spot=0"/>
+    <text name="lacma.ent17" data="CellPhone on=ent02 spot=5"/>
     <text name="lacma.ent18" data="Mug on=ent11 spot=2"/>
     <text name="lacma.ent19" data="AlarmClock on=ent02 spot=4"/>
-    <text name="lacma.ent20" data="Pencil on=ent01 spot=5"/>
-    <text name="lacma.ent21" data="CD on=ent13 spot=2"/>
+    <text name="lacma.ent20" data="Pencil on=ent01 spot=4"/>
+    <text name="lacma.ent21" data="CD on=ent13 spot=3"/>
     <text name="lacma.ent22" data="Bowl on=ent11 spot=0"/>
-    <text name="lacma.ent23" data="Bowl on=ent01 spot=1"/>
-    <text name="lacma.ent24" data="Watch on=ent13 spot=1"/>
-    <text name="lacma.ent25" data="Statue on=ent02 spot=5"/>
+    <text name="lacma.ent23" data="Bowl on=ent01 spot=2"/>
+    <text name="lacma.ent24" data="Watch on=ent00 spot=1"/>
+    <text name="lacma.ent25" data="Statue on=ent02 spot=3"/>
     <text name="lacma.ent26" data="Pencil on=ent01 spot=3"/>
-    <text name="lacma.ent27" data="Laptop on=ent00 spot=5"/>
-    <text name="lacma.ent28" data="TissueBox on=ent06 spot=0"/>
-    <text name="lacma.ent29" data="Bowl on=ent11 spot=5"/>
-    <text name="lacma.ent30" data="TissueBox on=ent03 spot=4"/>
-    <text name="lacma.ent31" data="Book on=ent00 spot=3"/>
-    <text name="lacma.ent32" data="Pillow on=ent00 spot=2"/>
-    <text name="lacma.ent33" data="Watch on=ent10 spot=5"/>
-    <text name="lacma.ent34" data="CellPhone on=ent02 spot=0"/>
-    <text name="lacma.ent35" data="Pen on=ent01 spot=4"/>
+    <text name="lacma.ent27" data="Laptop on=ent01 spot=1"/>
+    <text name="lacma.ent28" data="TissueBox on=ent03 spot=4"/>
+    <text name="lacma.ent29" data="Bowl on=ent02 spot=0"/>
+    <text name="lacma.ent30" data="TissueBox on=ent03 spot=2"/>
+    <text name="lacma.ent31" data="Book on=ent00 spot=2"/>
+    <text name="lacma.ent32" data="Pillow on=ent00 spot=0"/>
+    <text name="lacma.ent33" data="Watch on=ent13 spot=4"/>
+    <text name="lacma.ent34" data="CellPhone on=ent02 spot=1"/>
+    <text name="lacma.ent35" data="Pen on=ent03 spot=0"/>
   </custom>
   <keyframe>
-    <key name="start" qpos="2.25 2.75 4.7124 0 0 0 0 0"/>
+    <key name="start" qpos="1.75 2.75 4.7124 0 0 0 0 0"/>
   </keyframe>
 </mujoco>

@@ -142,97 +142,97 @@
         <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.2005 0.207 0.015" rgba="0.3733 0.258 0.2287 1"/>
       </body>
     </body>
-    <body name="ent15" mocap="true" pos="3.88 0.297 0.991" euler="0 0 1.5708">
+    <body name="ent15" mocap="true" pos="3.8192 0.9 0.991" euler="0 0 1.5708">
       <geom name="ent15_box" type="box" pos="0 0 -50" size="0.1175 0.1175 0.241" rgba="0.8768 0.7707 0.5425 1"/>
       <geom name="ent15_ell" type="ellipsoid" pos="0 0 0" size="0.1175 0.1175 0.241" rgba="0.8768 0.7707 0.5425 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="2.9205 3.639 0.6205" euler="0 0 3.1416">
+    <body name="ent16" mocap="true" pos="0.129 2.978 0.9205" euler="0 0 -1.5708">
       <geom name="ent16_box" type="box" pos="0 0 0" size="0.1135 0.0825 0.0205" rgba="0.5455 0.1989 0.2636 1"/>
       <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.1135 0.0825 0.0205" rgba="0.5455 0.1989 0.2636 1"/>
     </body>
-    <body name="ent17" mocap="true" pos="3.88 1.503 0.758" euler="0 0 1.5708">
+    <body name="ent17" mocap="true" pos="3.8192 1.382 0.758" euler="0 0 1.5708">
       <geom name="ent17_box" type="box" pos="0 0 0" size="0.0435 0.081 0.008" rgba="0.0894 0.0597 0.1014 1"/>
       <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.0435 0.081 0.008" rgba="0.0894 0.0597 0.1014 1"/>
     </body>
-    <body name="ent18" mocap="true" pos="2.6795 3.639 0.6525" euler="0 0 3.1416">
+    <body name="ent18" mocap="true" pos="2.6797 3.7595 0.6525" euler="0 0 3.1416">
       <geom name="ent18_box" type="box" pos="0 0 0" size="0.0475 0.0475 0.0525" rgba="0.8825 0.9493 0.8785 1"/>
       <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.0475 0.0475 0.0525" rgba="0.8825 0.9493 0.8785 1"/>
     </body>
-    <body name="ent19" mocap="true" pos="2.8 3.639 0.646" euler="0 0 3.1416">
+    <body name="ent19" mocap="true" pos="2.6797 3.5992 0.646" euler="0 0 3.1416">
       <geom name="ent19_box" type="box" pos="0 0 0" size="0.055 0.032 0.046" rgba="0.7496 0.2249 0.1203 1"/>
       <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.055 0.032 0.046" rgba="0.7496 0.2249 0.1203 1"/>
     </body>
-    <body name="ent20" mocap="true" pos="3.397 1.503 0.7555" euler="0 0 1.5708">
+    <body name="ent20" mocap="true" pos="2.9203 3.5992 0.6055" euler="0 0 3.1416">
       <geom name="ent20_box" type="box" pos="0 0 0" size="0.0925 0.0055 0.0055" rgba="0.916 0.8306 0.1042 1"/>
       <geom name="ent20_ell" type="ellipsoid" pos="0 0 -50" size="0.0925 0.0055 0.0055" rgba="0.916 0.8306 0.1042 1"/>
     </body>
-    <body name="ent21" mocap="true" pos="1.8805 3.676 0.095" euler="0 0 3.1416">
+    <body name="ent21" mocap="true" pos="1.6998 3.625 0.095" euler="0 0 3.1416">
       <geom name="ent21_box" type="box" pos="0 0 -50" size="0.0625 0.0625 0.005" rgba="0.8819 0.8996 0.9351 1"/>
       <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.0625 0.0625 0.005" rgba="0.8819 0.8996 0.9351 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="3.397 0.297 0.8075" euler="0 0 1.5708">
+    <body name="ent22" mocap="true" pos="2.9203 3.7595 0.6575" euler="0 0 3.1416">
       <geom name="ent22_box" type="box" pos="0 0 0" size="0.0525 0.0525 0.0575" rgba="0.8583 0.9332 0.8068 1"/>
       <geom name="ent22_ell" type="ellipsoid" pos="0 0 -50" size="0.0525 0.0525 0.0575" rgba="0.8583 0.9332 0.8068 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="0.12 3.047 1.0145" euler="0 0 -1.5708">
+    <body name="ent23" mocap="true" pos="3.4578 1.382 0.8645" euler="0 0 1.5708">
       <geom name="ent23_box" type="box" pos="0 0 0" size="0.16 0.1375 0.1145" rgba="0.762 0.665 0.3931 1"/>
       <geom name="ent23_ell" type="ellipsoid" pos="0 0 -50" size="0.16 0.1375 0.1145" rgba="0.762 0.665 0.3931 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="0.12 2.6 0.907" euler="0 0 -1.5708">
+    <body name="ent24" mocap="true" pos="0.129 2.6 0.907" euler="0 0 -1.5708">
       <geom name="ent24_box" type="box" pos="0 0 0" size="0.0385 0.0725 0.007" rgba="0.0403 0.1313 0.0403 1"/>
       <geom name="ent24_ell" type="ellipsoid" pos="0 0 -50" size="0.0385 0.0725 0.007" rgba="0.0403 0.1313 0.0403 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="3.397 0.9 0.8705" euler="0 0 1.5708">
+    <body name="ent25" mocap="true" pos="3.4578 0.9 0.8705" euler="0 0 1.5708">
       <geom name="ent25_box" type="box" pos="0 0 0" size="0.0575 0.0575 0.1205" rgba="0.7963 0.6272 0.5638 1"/>
       <geom name="ent25_ell" type="ellipsoid" pos="0 0 -50" size="0.0575 0.0575 0.1205" rgba="0.7963 0.6272 0.5638 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="2.8 3.88 0.652" euler="0 0 3.1416">
+    <body name="ent26" mocap="true" pos="2.9203 3.9198 0.652" euler="0 0 3.1416">
       <geom name="ent26_box" type="box" pos="0 0 0" size="0.062 0.036 0.052" rgba="0.7367 0.2203 0.2059 1"/>
       <geom name="ent26_ell" type="ellipsoid" pos="0 0 -50" size="0.062 0.036 0.052" rgba="0.7367 0.2203 0.2059 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="3.88 0.9 0.77" euler="0 0 1.5708">
+    <body name="ent27" mocap="true" pos="1.8225 0.3978 0.62" euler="0 0 0">
       <geom name="ent27_box" type="box" pos="0 0 0" size="0.109 0.0795 0.02" rgba="0.6751 0.1213 0.308 1"/>
       <geom name="ent27_ell" type="ellipsoid" pos="0 0 -50" size="0.109 0.0795 0.02" rgba="0.6751 0.1213 0.308 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="2.2 0.17 0.659" euler="0 0 0">
+    <body name="ent28" mocap="true" pos="1.8225 0.9935 0.659" euler="0 0 0">
       <geom name="ent28_box" type="box" pos="0 0 -50" size="0.221 0.172 0.059" rgba="0.9302 0.8592 0.6165 1"/>
       <geom name="ent28_ell" type="ellipsoid" pos="0 0 0" size="0.221 0.172 0.059" rgba="0.9302 0.8592 0.6165 1"/>
     </body>
-    <body name="ent29" mocap="true" pos="0.396 2.153 0.9495" euler="0 0 -1.5708">
+    <body name="ent29" mocap="true" pos="0.387 2.978 0.9495" euler="0 0 -1.5708">
       <geom name="ent29_box" type="box" pos="0 0 0" size="0.0985 0.059 0.0495" rgba="0.641 0.7232 0.9269 1"/>
       <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.0985 0.059 0.0495" rgba="0.641 0.7232 0.9269 1"/>
     </body>
-    <body name="ent30" mocap="true" pos="2.6795 3.88 0.6515" euler="0 0 3.1416">
+    <body name="ent30" mocap="true" pos="2.6797 3.9198 0.6515" euler="0 0 3.1416">
       <geom name="ent30_box" type="box" pos="0 0 0" size="0.0615 0.036 0.0515" rgba="0.8134 0.351 0.199 1"/>
       <geom name="ent30_ell" type="ellipsoid" pos="0 0 -50" size="0.0615 0.036 0.0515" rgba="0.8134 0.351 0.199 1"/>
     </body>
-    <body name="ent31" mocap="true" pos="2.9205 3.88 0.6055" euler="0 0 3.1416">
-      <geom name="ent31_box" type="box" pos="0 0 0" size="0.0695 0.0055 0.0055" rgba="0.1379 0.2027 0.7217 1"/>
-      <geom name="ent31_ell" type="ellipsoid" pos="0 0 -50" size="0.0695 0.0055 0.0055" rgba="0.1379 0.2027 0.7217 1"/>
+    <body name="ent31" mocap="true" pos="3.7195 2.2743 0.098" euler="0 0 1.5708">
+      <geom name="ent31_box" type="box" pos="0 0 -50" size="0.026 0.026 0.008" rgba="0.7217 0.5598 0.1704 1"/>
+      <geom name="ent31_ell" type="ellipsoid" pos="0 0 0" size="0.026 0.026 0.008" rgba="0.7217 0.5598 0.1704 1"/>
     </body>
-    <body name="ent32" mocap="true" pos="0.396 2.6 0.907" euler="0 0 -1.5708">
-      <geom name="ent32_box" type="box" pos="0 0 -50" size="0.0235 0.0235 0.007" rgba="0.7738 0.5473 0.1377 1"/>
-      <geom name="ent32_ell" type="ellipsoid" pos="0 0 0" size="0.0235 0.0235 0.007" rgba="0.7738 0.5473 0.1377 1"/>
+    <body name="ent32" mocap="true" pos="0.387 2.222 1.053" euler="0 0 -1.5708">
+      <geom name="ent32_box" type="box" pos="0 0 -50" size="0.0765 0.0765 0.153" rgba="0.2473 0.5377 0.6599 1"/>
+      <geom name="ent32_ell" type="ellipsoid" pos="0 0 0" size="0.0765 0.0765 0.153" rgba="0.2473 0.5377 0.6599 1"/>
     </body>
-    <body name="ent33" mocap="true" pos="0.396 3.047 1.0505" euler="0 0 -1.5708">
-      <geom name="ent33_box" type="box" pos="0 0 -50" size="0.075 0.075 0.1505" rgba="0.2983 0.5601 0.5794 1"/>
-      <geom name="ent33_ell" type="ellipsoid" pos="0 0 0" size="0.075 0.075 0.1505" rgba="0.2983 0.5601 0.5794 1"/>
+    <body name="ent33" mocap="true" pos="0.129 2.222 1.0395" euler="0 0 -1.5708">
+      <geom name="ent33_box" type="box" pos="0 0 -50" size="0.07 0.07 0.1395" rgba="0.2794 0.6748 0.5628 1"/>
+      <geom name="ent33_ell" type="ellipsoid" pos="0 0 0" size="0.07 0.07 0.1395" rgba="0.2794 0.6748 0.5628 1"/>
     </body>
-    <body name="ent34" mocap="true" pos="0.12 2.153 1.053" euler="0 0 -1.5708">
-      <geom name="ent34_box" type="box" pos="0 0 -50" size="0.0765 0.0765 0.153" rgba="0.2628 0.5991 0.6151 1"/>
-      <geom name="ent34_ell" type="ellipsoid" pos="0 0 0" size="0.0765 0.0765 0.153" rgba="0.2628 0.5991 0.6151 1"/>
+    <body name="ent34" mocap="true" pos="2.5775 1.5892 0.725" euler="0 0 0">
+      <geom name="ent34_box" type="box" pos="0 0 0" size="0.06 0.06 0.125" rgba="0.7651 0.694 0.6724 1"/>
+      <geom name="ent34_ell" type="ellipsoid" pos="0 0 -50" size="0.06 0.06 0.125" rgba="0.7651 0.694 0.6724 1"/>
     </body>
-    <body name="ent35" mocap="true" pos="2.835 0.17 0.724" euler="0 0 0">
-      <geom name="ent35_box" type="box" pos="0 0 0" size="0.0595 0.0595 0.124" rgba="0.7246 0.62 0.6266 1"/>
-      <geom name="ent35_ell" type="ellipsoid" pos="0 0 -50" size="0.0595 0.0595 0.124" rgba="0.7246 0.62 0.6266 1"/>
+    <body name="ent35" mocap="true" pos="1.8225 1.5892 0.658" euler="0 0 0">
+      <geom name="ent35_box" type="box" pos="0 0 -50" size="0.218 0.1695 0.058" rgba="0.9266 0.8374 0.6605 1"/>
+      <geom name="ent35_ell" type="ellipsoid" pos="0 0 0" size="0.218 0.1695 0.058" rgba="0.9266 0.8374 0.6605 1"/>
     </body>
-    <body name="ent36" mocap="true" pos="1.565 0.17 0.663" euler="0 0 0">
-      <geom name="ent36_box" type="box" pos="0 0 -50" size="0.2355 0.183 0.063" rgba="0.9605 0.8266 0.6006 1"/>
-      <geom name="ent36_ell" type="ellipsoid" pos="0 0 0" size="0.2355 0.183 0.063" rgba="0.9605 0.8266 0.6006 1"/>
+    <body name="ent36" mocap="true" pos="2.5775 0.9935 0.66" euler="0 0 0">
+      <geom name="ent36_box" type="box" pos="0 0 -50" size="0.225 0.175 0.06" rgba="0.836 0.7352 0.5465 1"/>
+      <geom name="ent36_ell" type="ellipsoid" pos="0 0 0" size="0.225 0.175 0.06" rgba="0.836 0.7352 0.5465 1"/>
     </body>
-    <body name="ent37" mocap="true" pos="2.835 1.717 0.655" euler="0 0 0">
-      <geom name="ent37_box" type="box" pos="0 0 -50" size="0.207 0.161 0.055" rgba="0.9166 0.824 0.6388 1"/>
-      <geom name="ent37_ell" type="ellipsoid" pos="0 0 0" size="0.207 0.161 0.055" rgba="0.9166 0.824 0.6388 1"/>
+    <body name="ent37" mocap="true" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent37_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent37_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
     </body>
     <body name="ent38" mocap="true" pos="0 0 -50" euler="0 0 0">
       <geom name="ent38_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
@@ -258,31 +258,30 @@
     <text name="lacma.ent10" data="Safe"/>
     <text name="lacma.ent13" data="Drawer"/>
     <text name="lacma.ent14" data="Drawer"/>
-    <text name="lacma.ent15" data="DeskLamp on=ent01 spot=4"/>
-    <text name="lacma.ent16" data="Book on=ent03 spot=1"/>
+    <text name="lacma.ent15" data="DeskLamp on=ent01 spot=3"/>
+    <text name="lacma.ent16" data="Book on=ent02 spot=4"/>
     <text name="lacma.ent17" data="CellPhone on=ent01 spot=5"/>
-    <text name="lacma.ent18" data="Mug on=ent03 spot=2"/>
-    <text name="lacma.ent19" data="AlarmClock on=ent03 spot=0"/>
-    <text name="lacma.ent20" data="Pencil on=ent01 spot=2"/>
+    <text name="lacma.ent18" data="Mug on=ent03 spot=3"/>
+    <text name="lacma.ent19" data="AlarmClock on=ent03 spot=1"/>
+    <text name="lacma.ent20" data="Pencil on=ent03 spot=0"/>
     <text name="lacma.ent21" data="CD on=ent14 spot=1"/>
-    <text name="lacma.ent22" data="Mug on=ent01 spot=1"/>
-    <text name="lacma.ent23" data="Box on=ent02 spot=4"/>
+    <text name="lacma.ent22" data="Mug on=ent03 spot=2"/>
+    <text name="lacma.ent23" data="Box on=ent01 spot=2"/>
     <text name="lacma.ent24" data="CellPhone on=ent02 spot=3"/>
     <text name="lacma.ent25" data="Statue on=ent01 spot=0"/>
-    <text name="lacma.ent26" data="AlarmClock on=ent03 spot=3"/>
-    <text name="lacma.ent27" data="Book on=ent01 spot=3"/>
-    <text name="lacma.ent28" data="Pillow on=ent00 spot=3"/>
-    <text name="lacma.ent29" data="TissueBox on=ent02 spot=2"/>
+    <text name="lacma.ent26" data="AlarmClock on=ent03 spot=4"/>
+    <text name="lacma.ent27" data="Book on=ent00 spot=4"/>
+    <text name="lacma.ent28" data="Pillow on=ent00 spot=2"/>
+    <text name="lacma.ent29" data="TissueBox on=ent02 spot=1"/>
     <text name="lacma.ent30" data="AlarmClock on=ent03 spot=5"/>
-    <text name="lacma.ent31" data="Pen on=ent03 spot=4"/>
-    <text name="lacma.ent32" data="Watch on=ent02 spot=0"/>
-    <text name="lacma.ent33" data="Vase on=ent02 spot=1"/>
-    <text name="lacma.ent34" data="Vase on=ent02 spot=5"/>
-    <text name="lacma.ent35" data="Statue on=ent00 spot=5"/>
-    <text name="lacma.ent36" data="Pillow on=ent00 spot=4"/>
-    <text name="lacma.ent37" data="Pillow on=ent00 spot=2"/>
+    <text name="lacma.ent31" data="Watch on=ent13 spot=3"/>
+    <text name="lacma.ent32" data="Vase on=ent02 spot=2"/>
+    <text name="lacma.ent33" data="Vase on=ent02 spot=5"/>
+    <text name="lacma.ent34" data="Statue on=ent00 spot=1"/>
+    <text name="lacma.ent35" data="Pillow on=ent00 spot=0"/>
+    <text name="lacma.ent36" data="Pillow on=ent00 spot=3"/>
   </custom>
   <keyframe>
-    <key name="start" qpos="0.75 1.5 4.7124 0 0 0 0 0"/>
+    <key name="start" qpos="0.25 0.25 3.1416 0 0 0 0 0"/>
   </keyframe>
 </mujoco>

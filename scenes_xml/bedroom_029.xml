@@ -142,89 +142,89 @@
         <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.09 0.12 0.015" rgba="0.35 0.35 0.35 1"/>
       </body>
     </body>
-    <body name="ent15" mocap="true" pos="0.384 4.718 0.814" euler="0 0 -1.5708">
+    <body name="ent15" mocap="true" pos="5.537 4.7065 0.814" euler="0 0 1.5708">
       <geom name="ent15_box" type="box" pos="0 0 -50" size="0.1045 0.1045 0.214" rgba="0.9048 0.8472 0.6426 1"/>
       <geom name="ent15_ell" type="ellipsoid" pos="0 0 0" size="0.1045 0.1045 0.214" rgba="0.9048 0.8472 0.6426 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="2.4005 0.12 0.7705" euler="0 0 0">
+    <body name="ent16" mocap="true" pos="3.313 0.465 0.7705" euler="0 0 0">
       <geom name="ent16_box" type="box" pos="0 0 0" size="0.1125 0.0815 0.0205" rgba="0.5924 0.2542 0.2606 1"/>
       <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.1125 0.0815 0.0205" rgba="0.5924 0.2542 0.2606 1"/>
     </body>
-    <body name="ent17" mocap="true" pos="3.3995 0.12 0.7575" euler="0 0 0">
+    <body name="ent17" mocap="true" pos="3.313 0.155 0.7575" euler="0 0 0">
       <geom name="ent17_box" type="box" pos="0 0 0" size="0.041 0.077 0.0075" rgba="0.0582 0.1345 0.1467 1"/>
       <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.041 0.077 0.0075" rgba="0.0582 0.1345 0.1467 1"/>
     </body>
-    <body name="ent18" mocap="true" pos="3.15 5.472 0.083" euler="0 0 3.1416">
+    <body name="ent18" mocap="true" pos="3.15 5.444 0.083" euler="0 0 3.1416">
       <geom name="ent18_box" type="box" pos="0 0 0" size="0.048 0.048 0.053" rgba="0.884 0.8555 0.7885 1"/>
       <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.048 0.048 0.053" rgba="0.884 0.8555 0.7885 1"/>
     </body>
-    <body name="ent19" mocap="true" pos="5.444 4.6 0.652" euler="0 0 1.5708">
+    <body name="ent19" mocap="true" pos="0.5517 5.6142 0.952" euler="0 0 3.1416">
       <geom name="ent19_box" type="box" pos="0 0 0" size="0.062 0.0365 0.052" rgba="0.7362 0.3319 0.1328 1"/>
       <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.062 0.0365 0.052" rgba="0.7362 0.3319 0.1328 1"/>
     </body>
-    <body name="ent20" mocap="true" pos="0.12 4.85 0.6055" euler="0 0 -1.5708">
+    <body name="ent20" mocap="true" pos="0.378 4.85 0.6055" euler="0 0 -1.5708">
       <geom name="ent20_box" type="box" pos="0 0 0" size="0.0935 0.0055 0.0055" rgba="0.98 0.7722 0.0298 1"/>
       <geom name="ent20_ell" type="ellipsoid" pos="0 0 -50" size="0.0935 0.0055 0.0055" rgba="0.98 0.7722 0.0298 1"/>
     </body>
-    <body name="ent21" mocap="true" pos="0.8855 0.424 0.0955" euler="0 0 0">
+    <body name="ent21" mocap="true" pos="0.8777 0.4583 0.0955" euler="0 0 0">
       <geom name="ent21_box" type="box" pos="0 0 -50" size="0.065 0.065 0.0055" rgba="0.7808 0.9108 0.9112 1"/>
       <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.065 0.065 0.0055" rgba="0.7808 0.9108 0.9112 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="5.26 0.17 0.664" euler="0 0 0">
+    <body name="ent22" mocap="true" pos="4.06 0.45 0.664" euler="0 0 0">
       <geom name="ent22_box" type="box" pos="0 0 -50" size="0.24 0.1865 0.064" rgba="0.9297 0.7528 0.6413 1"/>
       <geom name="ent22_ell" type="ellipsoid" pos="0 0 0" size="0.24 0.1865 0.064" rgba="0.9297 0.7528 0.6413 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="2.9 0.5 0.8825" euler="0 0 0">
-      <geom name="ent23_box" type="box" pos="0 0 0" size="0.1855 0.159 0.1325" rgba="0.6794 0.6715 0.3832 1"/>
-      <geom name="ent23_ell" type="ellipsoid" pos="0 0 -50" size="0.1855 0.159 0.1325" rgba="0.6794 0.6715 0.3832 1"/>
+    <body name="ent23" mocap="true" pos="0.95 5.3428 0.932" euler="0 0 3.1416">
+      <geom name="ent23_box" type="box" pos="0 0 -50" size="0.0825 0.0825 0.032" rgba="0.3715 0.4832 0.8696 1"/>
+      <geom name="ent23_ell" type="ellipsoid" pos="0 0 0" size="0.0825 0.0825 0.032" rgba="0.3715 0.4832 0.8696 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="3.043 5.472 0.066" euler="0 0 3.1416">
-      <geom name="ent24_box" type="box" pos="0 0 -50" size="0.092 0.092 0.036" rgba="0.254 0.5405 0.9166 1"/>
-      <geom name="ent24_ell" type="ellipsoid" pos="0 0 0" size="0.092 0.092 0.036" rgba="0.254 0.5405 0.9166 1"/>
+    <body name="ent24" mocap="true" pos="4.06 1.85 0.6095" euler="0 0 0">
+      <geom name="ent24_box" type="box" pos="0 0 0" size="0.033 0.019 0.0095" rgba="0.8905 0.8166 0.3402 1"/>
+      <geom name="ent24_ell" type="ellipsoid" pos="0 0 -50" size="0.033 0.019 0.0095" rgba="0.8905 0.8166 0.3402 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="0.4725 5.63 0.9105" euler="0 0 3.1416">
-      <geom name="ent25_box" type="box" pos="0 0 0" size="0.037 0.021 0.0105" rgba="0.8772 0.6927 0.2499 1"/>
-      <geom name="ent25_ell" type="ellipsoid" pos="0 0 -50" size="0.037 0.021 0.0105" rgba="0.8772 0.6927 0.2499 1"/>
+    <body name="ent25" mocap="true" pos="0.5517 5.3428 1.051" euler="0 0 3.1416">
+      <geom name="ent25_box" type="box" pos="0 0 -50" size="0.0755 0.0755 0.151" rgba="0.2427 0.5499 0.6478 1"/>
+      <geom name="ent25_ell" type="ellipsoid" pos="0 0 0" size="0.0755 0.0755 0.151" rgba="0.2427 0.5499 0.6478 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="0.12 4.982 0.7485" euler="0 0 -1.5708">
-      <geom name="ent26_box" type="box" pos="0 0 -50" size="0.074 0.074 0.1485" rgba="0.2829 0.6596 0.5523 1"/>
-      <geom name="ent26_ell" type="ellipsoid" pos="0 0 0" size="0.074 0.074 0.1485" rgba="0.2829 0.6596 0.5523 1"/>
+    <body name="ent26" mocap="true" pos="2.9 0.155 0.8725" euler="0 0 0">
+      <geom name="ent26_box" type="box" pos="0 0 0" size="0.1715 0.147 0.1225" rgba="0.8096 0.5523 0.4462 1"/>
+      <geom name="ent26_ell" type="ellipsoid" pos="0 0 -50" size="0.1715 0.147 0.1225" rgba="0.8096 0.5523 0.4462 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="1.4275 5.63 1.032" euler="0 0 3.1416">
-      <geom name="ent27_box" type="box" pos="0 0 0" size="0.185 0.1585 0.132" rgba="0.711 0.6318 0.4281 1"/>
-      <geom name="ent27_ell" type="ellipsoid" pos="0 0 -50" size="0.185 0.1585 0.132" rgba="0.711 0.6318 0.4281 1"/>
+    <body name="ent27" mocap="true" pos="0.126 4.85 0.605" euler="0 0 -1.5708">
+      <geom name="ent27_box" type="box" pos="0 0 0" size="0.043 0.028 0.005" rgba="0.2318 0.5281 0.8497 1"/>
+      <geom name="ent27_ell" type="ellipsoid" pos="0 0 -50" size="0.043 0.028 0.005" rgba="0.2318 0.5281 0.8497 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="0.95 5.327 0.9055" euler="0 0 3.1416">
-      <geom name="ent28_box" type="box" pos="0 0 0" size="0.045 0.029 0.0055" rgba="0.1425 0.4497 0.735 1"/>
-      <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.045 0.029 0.0055" rgba="0.1425 0.4497 0.735 1"/>
+    <body name="ent28" mocap="true" pos="1.3483 5.6142 1.03" euler="0 0 3.1416">
+      <geom name="ent28_box" type="box" pos="0 0 -50" size="0.065 0.065 0.13" rgba="0.2497 0.535 0.5823 1"/>
+      <geom name="ent28_ell" type="ellipsoid" pos="0 0 0" size="0.065 0.065 0.13" rgba="0.2497 0.535 0.5823 1"/>
     </body>
-    <body name="ent29" mocap="true" pos="0.12 4.718 0.737" euler="0 0 -1.5708">
-      <geom name="ent29_box" type="box" pos="0 0 -50" size="0.0685 0.0685 0.137" rgba="0.2934 0.6706 0.6381 1"/>
-      <geom name="ent29_ell" type="ellipsoid" pos="0 0 0" size="0.0685 0.0685 0.137" rgba="0.2934 0.6706 0.6381 1"/>
+    <body name="ent29" mocap="true" pos="0.95 5.6142 0.949" euler="0 0 3.1416">
+      <geom name="ent29_box" type="box" pos="0 0 0" size="0.0985 0.059 0.049" rgba="0.6706 0.7881 0.8849 1"/>
+      <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.0985 0.059 0.049" rgba="0.6706 0.7881 0.8849 1"/>
     </body>
-    <body name="ent30" mocap="true" pos="5.444 4.693 0.652" euler="0 0 1.5708">
-      <geom name="ent30_box" type="box" pos="0 0 0" size="0.1045 0.0625 0.052" rgba="0.6278 0.7868 0.8244 1"/>
-      <geom name="ent30_ell" type="ellipsoid" pos="0 0 -50" size="0.1045 0.0625 0.052" rgba="0.6278 0.7868 0.8244 1"/>
+    <body name="ent30" mocap="true" pos="1.3483 5.3428 0.908" euler="0 0 3.1416">
+      <geom name="ent30_box" type="box" pos="0 0 0" size="0.0415 0.0775 0.008" rgba="0.1368 0.0744 0.0465 1"/>
+      <geom name="ent30_ell" type="ellipsoid" pos="0 0 -50" size="0.0415 0.0775 0.008" rgba="0.1368 0.0744 0.0465 1"/>
     </body>
-    <body name="ent31" mocap="true" pos="5.63 4.6 0.607" euler="0 0 1.5708">
-      <geom name="ent31_box" type="box" pos="0 0 0" size="0.0365 0.068 0.007" rgba="0.1174 0.04 0.1479 1"/>
-      <geom name="ent31_ell" type="ellipsoid" pos="0 0 -50" size="0.0365 0.068 0.007" rgba="0.1174 0.04 0.1479 1"/>
+    <body name="ent31" mocap="true" pos="5.679 4.4935 0.6075" euler="0 0 1.5708">
+      <geom name="ent31_box" type="box" pos="0 0 -50" size="0.026 0.026 0.0075" rgba="0.64 0.6279 0.2727 1"/>
+      <geom name="ent31_ell" type="ellipsoid" pos="0 0 0" size="0.026 0.026 0.0075" rgba="0.64 0.6279 0.2727 1"/>
     </body>
-    <body name="ent32" mocap="true" pos="3.3995 0.5 0.758" euler="0 0 0">
-      <geom name="ent32_box" type="box" pos="0 0 -50" size="0.0275 0.0275 0.008" rgba="0.687 0.6513 0.1429 1"/>
-      <geom name="ent32_ell" type="ellipsoid" pos="0 0 0" size="0.0275 0.0275 0.008" rgba="0.687 0.6513 0.1429 1"/>
+    <body name="ent32" mocap="true" pos="0.378 5.018 0.6075" euler="0 0 -1.5708">
+      <geom name="ent32_box" type="box" pos="0 0 0" size="0.0395 0.074 0.0075" rgba="0.1513 0.0429 0.0901 1"/>
+      <geom name="ent32_ell" type="ellipsoid" pos="0 0 -50" size="0.0395 0.074 0.0075" rgba="0.1513 0.0429 0.0901 1"/>
     </body>
-    <body name="ent33" mocap="true" pos="0.384 4.85 0.607" euler="0 0 -1.5708">
-      <geom name="ent33_box" type="box" pos="0 0 0" size="0.0385 0.072 0.007" rgba="0.0723 0.1109 0.1087 1"/>
-      <geom name="ent33_ell" type="ellipsoid" pos="0 0 -50" size="0.0385 0.072 0.007" rgba="0.0723 0.1109 0.1087 1"/>
+    <body name="ent33" mocap="true" pos="2.487 0.465 0.758" euler="0 0 0">
+      <geom name="ent33_box" type="box" pos="0 0 0" size="0.0425 0.0795 0.008" rgba="0.1109 0.0887 0.1616 1"/>
+      <geom name="ent33_ell" type="ellipsoid" pos="0 0 -50" size="0.0425 0.0795 0.008" rgba="0.1109 0.0887 0.1616 1"/>
     </body>
-    <body name="ent34" mocap="true" pos="5.63 4.507 0.608" euler="0 0 1.5708">
-      <geom name="ent34_box" type="box" pos="0 0 0" size="0.042 0.079 0.008" rgba="0.0256 0.0653 0.1288 1"/>
-      <geom name="ent34_ell" type="ellipsoid" pos="0 0 -50" size="0.042 0.079 0.008" rgba="0.0256 0.0653 0.1288 1"/>
+    <body name="ent34" mocap="true" pos="4.06 1.15 0.6135" euler="0 0 0">
+      <geom name="ent34_box" type="box" pos="0 0 0" size="0.154 0.109 0.0135" rgba="0.3153 0.3588 0.4133 1"/>
+      <geom name="ent34_ell" type="ellipsoid" pos="0 0 -50" size="0.154 0.109 0.0135" rgba="0.3153 0.3588 0.4133 1"/>
     </body>
-    <body name="ent35" mocap="true" pos="5.26 2.03 0.6155" euler="0 0 0">
-      <geom name="ent35_box" type="box" pos="0 0 0" size="0.177 0.125 0.0155" rgba="0.4105 0.2735 0.458 1"/>
-      <geom name="ent35_ell" type="ellipsoid" pos="0 0 -50" size="0.177 0.125 0.0155" rgba="0.4105 0.2735 0.458 1"/>
+    <body name="ent35" mocap="true" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent35_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent35_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
     </body>
     <body name="ent36" mocap="true" pos="0 0 -50" euler="0 0 0">
       <geom name="ent36_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
@@ -259,29 +259,28 @@
     <text name="lacma.ent10" data="Safe"/>
     <text name="lacma.ent11" data="Cabinet"/>
     <text name="lacma.ent13" data="Drawer"/>
-    <text name="lacma.ent15" data="DeskLamp on=ent05 spot=2"/>
-    <text name="lacma.ent16" data="Book on=ent01 spot=4"/>
+    <text name="lacma.ent15" data="DeskLamp on=ent03 spot=3"/>
+    <text name="lacma.ent16" data="Book on=ent01 spot=2"/>
     <text name="lacma.ent17" data="CellPhone on=ent01 spot=5"/>
     <text name="lacma.ent18" data="Mug on=ent11 spot=0"/>
-    <text name="lacma.ent19" data="AlarmClock on=ent03 spot=0"/>
-    <text name="lacma.ent20" data="Pencil on=ent05 spot=3"/>
-    <text name="lacma.ent21" data="CD on=ent13 spot=2"/>
-    <text name="lacma.ent22" data="Pillow on=ent00 spot=5"/>
-    <text name="lacma.ent23" data="Box on=ent01 spot=0"/>
-    <text name="lacma.ent24" data="Bowl on=ent11 spot=2"/>
-    <text name="lacma.ent25" data="KeyChain on=ent02 spot=5"/>
-    <text name="lacma.ent26" data="Vase on=ent05 spot=4"/>
-    <text name="lacma.ent27" data="Box on=ent02 spot=4"/>
-    <text name="lacma.ent28" data="CreditCard on=ent02 spot=0"/>
-    <text name="lacma.ent29" data="Vase on=ent05 spot=5"/>
-    <text name="lacma.ent30" data="TissueBox on=ent03 spot=2"/>
-    <text name="lacma.ent31" data="CellPhone on=ent03 spot=3"/>
-    <text name="lacma.ent32" data="Watch on=ent01 spot=2"/>
-    <text name="lacma.ent33" data="CellPhone on=ent05 spot=0"/>
-    <text name="lacma.ent34" data="CellPhone on=ent03 spot=4"/>
-    <text name="lacma.ent35" data="Laptop on=ent00 spot=2"/>
+    <text name="lacma.ent19" data="AlarmClock on=ent02 spot=5"/>
+    <text name="lacma.ent20" data="Pencil on=ent05 spot=0"/>
+    <text name="lacma.ent21" data="CD on=ent13 spot=1"/>
+    <text name="lacma.ent22" data="Pillow on=ent00 spot=4"/>
+    <text name="lacma.ent23" data="Bowl on=ent02 spot=0"/>
+    <text name="lacma.ent24" data="KeyChain on=ent00 spot=0"/>
+    <text name="lacma.ent25" data="Vase on=ent02 spot=2"/>
+    <text name="lacma.ent26" data="Box on=ent01 spot=3"/>
+    <text name="lacma.ent27" data="CreditCard on=ent05 spot=3"/>
+    <text name="lacma.ent28" data="Vase on=ent02 spot=4"/>
+    <text name="lacma.ent29" data="TissueBox on=ent02 spot=3"/>
+    <text name="lacma.ent30" data="CellPhone on=ent02 spot=1"/>
+    <text name="lacma.ent31" data="Watch on=ent03 spot=4"/>
+    <text name="lacma.ent32" data="CellPhone on=ent05 spot=1"/>
+    <text name="lacma.ent33" data="CellPhone on=ent01 spot=1"/>
+    <text name="lacma.ent34" data="Laptop on=ent00 spot=2"/>
   </custom>
   <keyframe>
-    <key name="start" qpos="3.25 1 3.1416 0 0 0 0 0"/>
+    <key name="start" qpos="2 5 3.1416 0 0 0 0 0"/>
   </keyframe>
 </mujoco>

@@ -142,97 +142,97 @@
         <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.09 0.12 0.015" rgba="0.35 0.35 0.35 1"/>
       </body>
     </body>
-    <body name="ent15" mocap="true" pos="2.698 0.12 0.807" euler="0 0 0">
+    <body name="ent15" mocap="true" pos="2.6 0.109 0.807" euler="0 0 0">
       <geom name="ent15_box" type="box" pos="0 0 -50" size="0.101 0.101 0.207" rgba="0.8552 0.8938 0.5514 1"/>
       <geom name="ent15_ell" type="ellipsoid" pos="0 0 0" size="0.101 0.101 0.207" rgba="0.8552 0.8938 0.5514 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="0.344 2.762 0.621" euler="0 0 -1.5708">
+    <body name="ent16" mocap="true" pos="0.3352 1.1723 0.921" euler="0 0 -1.5708">
       <geom name="ent16_box" type="box" pos="0 0 0" size="0.116 0.0845 0.021" rgba="0.6711 0.2611 0.2031 1"/>
       <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.116 0.0845 0.021" rgba="0.6711 0.2611 0.2031 1"/>
     </body>
-    <body name="ent17" mocap="true" pos="5.5905 0.441 0.758" euler="0 0 0">
+    <body name="ent17" mocap="true" pos="5.5237 0.4207 0.758" euler="0 0 0">
       <geom name="ent17_box" type="box" pos="0 0 0" size="0.044 0.082 0.008" rgba="0.0622 0.0916 0.0878 1"/>
       <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.044 0.082 0.008" rgba="0.0622 0.0916 0.0878 1"/>
     </body>
-    <body name="ent18" mocap="true" pos="0.12 2.538 0.6535" euler="0 0 -1.5708">
+    <body name="ent18" mocap="true" pos="0.232 2.534 0.6535" euler="0 0 -1.5708">
       <geom name="ent18_box" type="box" pos="0 0 0" size="0.049 0.049 0.0535" rgba="0.9075 0.8495 0.7715 1"/>
       <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.049 0.049 0.0535" rgba="0.9075 0.8495 0.7715 1"/>
     </body>
-    <body name="ent19" mocap="true" pos="2.698 0.316 0.651" euler="0 0 0">
+    <body name="ent19" mocap="true" pos="2.6 0.327 0.651" euler="0 0 0">
       <geom name="ent19_box" type="box" pos="0 0 0" size="0.061 0.0355 0.051" rgba="0.7444 0.2885 0.1782 1"/>
       <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.061 0.0355 0.051" rgba="0.7444 0.2885 0.1782 1"/>
     </body>
-    <body name="ent20" mocap="true" pos="0.12 2.762 0.6055" euler="0 0 -1.5708">
+    <body name="ent20" mocap="true" pos="0.3867 2.534 0.6055" euler="0 0 -1.5708">
       <geom name="ent20_box" type="box" pos="0 0 0" size="0.0925 0.0055 0.0055" rgba="0.8723 0.7346 0.1795 1"/>
       <geom name="ent20_ell" type="ellipsoid" pos="0 0 -50" size="0.0925 0.0055 0.0055" rgba="0.8723 0.7346 0.1795 1"/>
     </body>
-    <body name="ent21" mocap="true" pos="3.1235 0.316 0.095" euler="0 0 0">
+    <body name="ent21" mocap="true" pos="3.2983 0.3683 0.095" euler="0 0 0">
       <geom name="ent21_box" type="box" pos="0 0 -50" size="0.061 0.061 0.005" rgba="0.8703 0.8252 0.8559 1"/>
       <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.061 0.061 0.005" rgba="0.8703 0.8252 0.8559 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="5.15 0.12 0.7555" euler="0 0 0">
+    <body name="ent22" mocap="true" pos="5.15 0.1403 0.7555" euler="0 0 0">
       <geom name="ent22_box" type="box" pos="0 0 -50" size="0.0645 0.0645 0.0055" rgba="0.7962 0.8643 0.8333 1"/>
       <geom name="ent22_ell" type="ellipsoid" pos="0 0 0" size="0.0645 0.0645 0.0055" rgba="0.7962 0.8643 0.8333 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="0.327 1.5 1.0335" euler="0 0 -1.5708">
-      <geom name="ent23_box" type="box" pos="0 0 0" size="0.187 0.1605 0.1335" rgba="0.8204 0.6751 0.343 1"/>
-      <geom name="ent23_ell" type="ellipsoid" pos="0 0 -50" size="0.187 0.1605 0.1335" rgba="0.8204 0.6751 0.343 1"/>
+    <body name="ent23" mocap="true" pos="0.232 2.766 0.6055" euler="0 0 -1.5708">
+      <geom name="ent23_box" type="box" pos="0 0 0" size="0.0925 0.0055 0.0055" rgba="0.98 0.743 0.1329 1"/>
+      <geom name="ent23_ell" type="ellipsoid" pos="0 0 -50" size="0.0925 0.0055 0.0055" rgba="0.98 0.743 0.1329 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="2.502 0.12 0.605" euler="0 0 0">
-      <geom name="ent24_box" type="box" pos="0 0 0" size="0.0885 0.005 0.005" rgba="0.98 0.8519 0.04 1"/>
-      <geom name="ent24_ell" type="ellipsoid" pos="0 0 -50" size="0.0885 0.005 0.005" rgba="0.98 0.8519 0.04 1"/>
+    <body name="ent24" mocap="true" pos="2.4547 0.327 0.6105" euler="0 0 0">
+      <geom name="ent24_box" type="box" pos="0 0 0" size="0.0375 0.0215 0.0105" rgba="0.9019 0.69 0.3636 1"/>
+      <geom name="ent24_ell" type="ellipsoid" pos="0 0 -50" size="0.0375 0.0215 0.0105" rgba="0.9019 0.69 0.3636 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="5.83 4.45 0.611" euler="0 0 1.5708">
-      <geom name="ent25_box" type="box" pos="0 0 0" size="0.038 0.0215 0.011" rgba="0.8964 0.7064 0.3709 1"/>
-      <geom name="ent25_ell" type="ellipsoid" pos="0 0 -50" size="0.038 0.0215 0.011" rgba="0.8964 0.7064 0.3709 1"/>
+    <body name="ent25" mocap="true" pos="4.7763 0.4207 0.866" euler="0 0 0">
+      <geom name="ent25_box" type="box" pos="0 0 0" size="0.1625 0.139 0.116" rgba="0.7064 0.6709 0.4533 1"/>
+      <geom name="ent25_ell" type="ellipsoid" pos="0 0 -50" size="0.1625 0.139 0.116" rgba="0.7064 0.6709 0.4533 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="4.7095 0.441 0.8835" euler="0 0 0">
-      <geom name="ent26_box" type="box" pos="0 0 0" size="0.1865 0.16 0.1335" rgba="0.6761 0.6546 0.415 1"/>
-      <geom name="ent26_ell" type="ellipsoid" pos="0 0 -50" size="0.1865 0.16 0.1335" rgba="0.6761 0.6546 0.415 1"/>
+    <body name="ent26" mocap="true" pos="0.3867 2.766 0.607" euler="0 0 -1.5708">
+      <geom name="ent26_box" type="box" pos="0 0 0" size="0.0365 0.068 0.007" rgba="0.1546 0.115 0.0873 1"/>
+      <geom name="ent26_ell" type="ellipsoid" pos="0 0 -50" size="0.0365 0.068 0.007" rgba="0.1546 0.115 0.0873 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="4.373 4.45 0.607" euler="0 0 1.5708">
-      <geom name="ent27_box" type="box" pos="0 0 0" size="0.0385 0.072 0.007" rgba="0.1528 0.0306 0.1535 1"/>
-      <geom name="ent27_ell" type="ellipsoid" pos="0 0 -50" size="0.0385 0.072 0.007" rgba="0.1528 0.0306 0.1535 1"/>
+    <body name="ent27" mocap="true" pos="5.0515 4.0905 0.607" euler="0 0 1.5708">
+      <geom name="ent27_box" type="box" pos="0 0 -50" size="0.0235 0.0235 0.007" rgba="0.6306 0.6335 0.1889 1"/>
+      <geom name="ent27_ell" type="ellipsoid" pos="0 0 0" size="0.0235 0.0235 0.007" rgba="0.6306 0.6335 0.1889 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="3.2765 0.15 0.0975" euler="0 0 0">
-      <geom name="ent28_box" type="box" pos="0 0 -50" size="0.0245 0.0245 0.0075" rgba="0.6429 0.5517 0.271 1"/>
-      <geom name="ent28_ell" type="ellipsoid" pos="0 0 0" size="0.0245 0.0245 0.0075" rgba="0.6429 0.5517 0.271 1"/>
+    <body name="ent28" mocap="true" pos="0.0773 2.766 0.6465" euler="0 0 -1.5708">
+      <geom name="ent28_box" type="box" pos="0 0 0" size="0.093 0.0555 0.0465" rgba="0.5517 0.821 0.9034 1"/>
+      <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.093 0.0555 0.0465" rgba="0.5517 0.821 0.9034 1"/>
     </body>
-    <body name="ent29" mocap="true" pos="0.12 1.8715 0.9535" euler="0 0 -1.5708">
-      <geom name="ent29_box" type="box" pos="0 0 0" size="0.1065 0.064 0.0535" rgba="0.6063 0.7366 0.9183 1"/>
-      <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.1065 0.064 0.0535" rgba="0.6063 0.7366 0.9183 1"/>
+    <body name="ent29" mocap="true" pos="1.5447 5.3443 0.0865" euler="0 0 3.1416">
+      <geom name="ent29_box" type="box" pos="0 0 0" size="0.051 0.051 0.0565" rgba="0.8866 0.9683 0.877 1"/>
+      <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.051 0.051 0.0565" rgba="0.8866 0.9683 0.877 1"/>
     </body>
-    <body name="ent30" mocap="true" pos="0.344 2.65 0.657" euler="0 0 -1.5708">
-      <geom name="ent30_box" type="box" pos="0 0 0" size="0.0515 0.0515 0.057" rgba="0.8706 0.8216 0.8726 1"/>
-      <geom name="ent30_ell" type="ellipsoid" pos="0 0 -50" size="0.0515 0.0515 0.057" rgba="0.8706 0.8216 0.8726 1"/>
+    <body name="ent30" mocap="true" pos="5.5237 0.1403 0.755" euler="0 0 0">
+      <geom name="ent30_box" type="box" pos="0 0 0" size="0.041 0.0265 0.005" rgba="0.1216 0.5226 0.7344 1"/>
+      <geom name="ent30_ell" type="ellipsoid" pos="0 0 -50" size="0.041 0.0265 0.005" rgba="0.1216 0.5226 0.7344 1"/>
     </body>
-    <body name="ent31" mocap="true" pos="4.373 5.049 0.6045" euler="0 0 1.5708">
-      <geom name="ent31_box" type="box" pos="0 0 0" size="0.039 0.025 0.0045" rgba="0.2444 0.5359 0.753 1"/>
-      <geom name="ent31_ell" type="ellipsoid" pos="0 0 -50" size="0.039 0.025 0.0045" rgba="0.2444 0.5359 0.753 1"/>
+    <body name="ent31" mocap="true" pos="0.1118 1.1723 0.9055" euler="0 0 -1.5708">
+      <geom name="ent31_box" type="box" pos="0 0 0" size="0.046 0.0295 0.0055" rgba="0.2359 0.453 0.8538 1"/>
+      <geom name="ent31_ell" type="ellipsoid" pos="0 0 -50" size="0.046 0.0295 0.0055" rgba="0.2359 0.453 0.8538 1"/>
     </body>
-    <body name="ent32" mocap="true" pos="2.6 0.316 0.6055" euler="0 0 0">
-      <geom name="ent32_box" type="box" pos="0 0 0" size="0.0455 0.0295 0.0055" rgba="0.2435 0.4469 0.7836 1"/>
-      <geom name="ent32_ell" type="ellipsoid" pos="0 0 -50" size="0.0455 0.0295 0.0055" rgba="0.2435 0.4469 0.7836 1"/>
+    <body name="ent32" mocap="true" pos="0.1118 1.5 0.908" euler="0 0 -1.5708">
+      <geom name="ent32_box" type="box" pos="0 0 0" size="0.042 0.079 0.008" rgba="0.0469 0.0836 0.0687 1"/>
+      <geom name="ent32_ell" type="ellipsoid" pos="0 0 -50" size="0.042 0.079 0.008" rgba="0.0469 0.0836 0.0687 1"/>
     </body>
-    <body name="ent33" mocap="true" pos="0.12 1.5 0.907" euler="0 0 -1.5708">
-      <geom name="ent33_box" type="box" pos="0 0 0" size="0.0375 0.07 0.007" rgba="0.0676 0.1616 0.1151 1"/>
-      <geom name="ent33_ell" type="ellipsoid" pos="0 0 -50" size="0.0375 0.07 0.007" rgba="0.0676 0.1616 0.1151 1"/>
+    <body name="ent33" mocap="true" pos="0.0773 2.534 0.655" euler="0 0 -1.5708">
+      <geom name="ent33_box" type="box" pos="0 0 0" size="0.05 0.05 0.055" rgba="0.9616 0.8951 0.812 1"/>
+      <geom name="ent33_ell" type="ellipsoid" pos="0 0 -50" size="0.05 0.05 0.055" rgba="0.9616 0.8951 0.812 1"/>
     </body>
-    <body name="ent34" mocap="true" pos="5.15 0.441 0.8025" euler="0 0 0">
-      <geom name="ent34_box" type="box" pos="0 0 0" size="0.0475 0.0475 0.0525" rgba="0.8688 0.8759 0.8882 1"/>
-      <geom name="ent34_ell" type="ellipsoid" pos="0 0 -50" size="0.0475 0.0475 0.0525" rgba="0.8688 0.8759 0.8882 1"/>
+    <body name="ent34" mocap="true" pos="3.1017 0.233 0.095" euler="0 0 0">
+      <geom name="ent34_box" type="box" pos="0 0 -50" size="0.058 0.058 0.005" rgba="0.8882 0.7738 0.866 1"/>
+      <geom name="ent34_ell" type="ellipsoid" pos="0 0 0" size="0.058 0.058 0.005" rgba="0.8882 0.7738 0.866 1"/>
     </body>
-    <body name="ent35" mocap="true" pos="0.327 1.1285 1.013" euler="0 0 -1.5708">
-      <geom name="ent35_box" type="box" pos="0 0 0" size="0.1585 0.1355 0.113" rgba="0.8079 0.6799 0.3234 1"/>
-      <geom name="ent35_ell" type="ellipsoid" pos="0 0 -50" size="0.1585 0.1355 0.113" rgba="0.8079 0.6799 0.3234 1"/>
+    <body name="ent35" mocap="true" pos="1.9553 5.3443 0.089" euler="0 0 3.1416">
+      <geom name="ent35_box" type="box" pos="0 0 0" size="0.0535 0.0535 0.059" rgba="0.8234 0.9018 0.8479 1"/>
+      <geom name="ent35_ell" type="ellipsoid" pos="0 0 -50" size="0.0535 0.0535 0.059" rgba="0.8234 0.9018 0.8479 1"/>
     </body>
-    <body name="ent36" mocap="true" pos="3.2765 0.316 0.095" euler="0 0 0">
-      <geom name="ent36_box" type="box" pos="0 0 -50" size="0.06 0.06 0.005" rgba="0.8479 0.8036 0.9469 1"/>
-      <geom name="ent36_ell" type="ellipsoid" pos="0 0 0" size="0.06 0.06 0.005" rgba="0.8479 0.8036 0.9469 1"/>
+    <body name="ent36" mocap="true" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent36_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent36_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
     </body>
-    <body name="ent37" mocap="true" pos="1.938 5.35 0.08" euler="0 0 3.1416">
-      <geom name="ent37_box" type="box" pos="0 0 0" size="0.0455 0.0455 0.05" rgba="0.8202 0.8551 0.7858 1"/>
-      <geom name="ent37_ell" type="ellipsoid" pos="0 0 -50" size="0.0455 0.0455 0.05" rgba="0.8202 0.8551 0.7858 1"/>
+    <body name="ent37" mocap="true" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent37_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent37_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
     </body>
     <body name="ent38" mocap="true" pos="0 0 -50" euler="0 0 0">
       <geom name="ent38_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
@@ -259,31 +259,29 @@
     <text name="lacma.ent06" data="SideTable"/>
     <text name="lacma.ent10" data="Cabinet"/>
     <text name="lacma.ent13" data="Drawer"/>
-    <text name="lacma.ent15" data="DeskLamp on=ent06 spot=5"/>
-    <text name="lacma.ent16" data="Book on=ent03 spot=1"/>
+    <text name="lacma.ent15" data="DeskLamp on=ent06 spot=3"/>
+    <text name="lacma.ent16" data="Book on=ent02 spot=2"/>
     <text name="lacma.ent17" data="CellPhone on=ent01 spot=2"/>
-    <text name="lacma.ent18" data="Mug on=ent03 spot=5"/>
-    <text name="lacma.ent19" data="AlarmClock on=ent06 spot=2"/>
-    <text name="lacma.ent20" data="Pencil on=ent03 spot=4"/>
+    <text name="lacma.ent18" data="Mug on=ent03 spot=3"/>
+    <text name="lacma.ent19" data="AlarmClock on=ent06 spot=0"/>
+    <text name="lacma.ent20" data="Pencil on=ent03 spot=1"/>
     <text name="lacma.ent21" data="CD on=ent13 spot=1"/>
     <text name="lacma.ent22" data="CD on=ent01 spot=3"/>
-    <text name="lacma.ent23" data="Box on=ent02 spot=0"/>
-    <text name="lacma.ent24" data="Pencil on=ent06 spot=4"/>
-    <text name="lacma.ent25" data="KeyChain on=ent00 spot=3"/>
-    <text name="lacma.ent26" data="Box on=ent01 spot=1"/>
-    <text name="lacma.ent27" data="CellPhone on=ent00 spot=0"/>
-    <text name="lacma.ent28" data="Watch on=ent13 spot=5"/>
-    <text name="lacma.ent29" data="TissueBox on=ent02 spot=4"/>
-    <text name="lacma.ent30" data="Mug on=ent03 spot=0"/>
-    <text name="lacma.ent31" data="CreditCard on=ent00 spot=2"/>
-    <text name="lacma.ent32" data="CreditCard on=ent06 spot=0"/>
-    <text name="lacma.ent33" data="CellPhone on=ent02 spot=3"/>
-    <text name="lacma.ent34" data="Mug on=ent01 spot=0"/>
-    <text name="lacma.ent35" data="Box on=ent02 spot=2"/>
-    <text name="lacma.ent36" data="CD on=ent13 spot=2"/>
-    <text name="lacma.ent37" data="Mug on=ent10 spot=4"/>
+    <text name="lacma.ent23" data="Pencil on=ent03 spot=2"/>
+    <text name="lacma.ent24" data="KeyChain on=ent06 spot=1"/>
+    <text name="lacma.ent25" data="Box on=ent01 spot=1"/>
+    <text name="lacma.ent26" data="CellPhone on=ent03 spot=0"/>
+    <text name="lacma.ent27" data="Watch on=ent00 spot=2"/>
+    <text name="lacma.ent28" data="TissueBox on=ent03 spot=4"/>
+    <text name="lacma.ent29" data="Mug on=ent10 spot=5"/>
+    <text name="lacma.ent30" data="CreditCard on=ent01 spot=5"/>
+    <text name="lacma.ent31" data="CreditCard on=ent02 spot=5"/>
+    <text name="lacma.ent32" data="CellPhone on=ent02 spot=3"/>
+    <text name="lacma.ent33" data="Mug on=ent03 spot=5"/>
+    <text name="lacma.ent34" data="CD on=ent13 spot=2"/>
+    <text name="lacma.ent35" data="Mug on=ent10 spot=4"/>
   </custom>
   <keyframe>
-    <key name="start" qpos="0.75 5 0 0 0 0 0 0"/>
+    <key name="start" qpos="5.75 3.5 0 0 0 0 0 0"/>
   </keyframe>
 </mujoco>

@@ -142,81 +142,81 @@
         <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.09 0.12 0.015" rgba="0.35 0.35 0.35 1"/>
       </body>
     </body>
-    <body name="ent15" mocap="true" pos="4.0015 5.177 0.8275" euler="0 0 3.1416">
+    <body name="ent15" mocap="true" pos="0.3728 3.8143 1.1275" euler="0 0 -1.5708">
       <geom name="ent15_box" type="box" pos="0 0 -50" size="0.1115 0.1115 0.2275" rgba="0.8985 0.7881 0.6574 1"/>
       <geom name="ent15_ell" type="ellipsoid" pos="0 0 0" size="0.1115 0.1115 0.2275" rgba="0.8985 0.7881 0.6574 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="3.9 5.38 0.62" euler="0 0 3.1416">
+    <body name="ent16" mocap="true" pos="0.1242 3.0857 0.92" euler="0 0 -1.5708">
       <geom name="ent16_box" type="box" pos="0 0 0" size="0.1105 0.0805 0.02" rgba="0.5734 0.1754 0.2993 1"/>
       <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.1105 0.0805 0.02" rgba="0.5734 0.1754 0.2993 1"/>
     </body>
-    <body name="ent17" mocap="true" pos="2.262 1.725 0.6075" euler="0 0 0">
+    <body name="ent17" mocap="true" pos="3.279 1.5958 0.6075" euler="0 0 0">
       <geom name="ent17_box" type="box" pos="0 0 0" size="0.04 0.0755 0.0075" rgba="0.0739 0.1588 0.1104 1"/>
       <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.04 0.0755 0.0075" rgba="0.0739 0.1588 0.1104 1"/>
     </body>
-    <body name="ent18" mocap="true" pos="2.8605 5.159 0.652" euler="0 0 3.1416">
+    <body name="ent18" mocap="true" pos="2.6348 5.1158 0.652" euler="0 0 3.1416">
       <geom name="ent18_box" type="box" pos="0 0 0" size="0.0475 0.0475 0.052" rgba="0.9249 0.9282 0.7925 1"/>
       <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.0475 0.0475 0.052" rgba="0.9249 0.9282 0.7925 1"/>
     </body>
-    <body name="ent19" mocap="true" pos="0.12 3.45 0.952" euler="0 0 -1.5708">
+    <body name="ent19" mocap="true" pos="0.1242 3.8143 0.952" euler="0 0 -1.5708">
       <geom name="ent19_box" type="box" pos="0 0 0" size="0.0625 0.0365 0.052" rgba="0.8772 0.2915 0.2416 1"/>
       <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.0625 0.0365 0.052" rgba="0.8772 0.2915 0.2416 1"/>
     </body>
-    <body name="ent20" mocap="true" pos="3.9 5.177 0.6045" euler="0 0 3.1416">
+    <body name="ent20" mocap="true" pos="3.7893 5.1308 0.6045" euler="0 0 3.1416">
       <geom name="ent20_box" type="box" pos="0 0 0" size="0.0805 0.0045 0.0045" rgba="0.98 0.8219 0.1447 1"/>
       <geom name="ent20_ell" type="ellipsoid" pos="0 0 -50" size="0.0805 0.0045 0.0045" rgba="0.98 0.8219 0.1447 1"/>
     </body>
-    <body name="ent21" mocap="true" pos="4.28 3.13 0.7545" euler="0 0 1.5708">
+    <body name="ent21" mocap="true" pos="4.6025 3.2067 0.7545" euler="0 0 1.5708">
       <geom name="ent21_box" type="box" pos="0 0 -50" size="0.0565 0.0565 0.0045" rgba="0.8979 0.8357 0.9276 1"/>
       <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.0565 0.0565 0.0045" rgba="0.8979 0.8357 0.9276 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="4.28 4.07 0.8" euler="0 0 1.5708">
+    <body name="ent22" mocap="true" pos="4.3075 3.2067 0.8" euler="0 0 1.5708">
       <geom name="ent22_box" type="box" pos="0 0 0" size="0.06 0.035 0.05" rgba="0.7522 0.3769 0.1428 1"/>
       <geom name="ent22_ell" type="ellipsoid" pos="0 0 -50" size="0.06 0.035 0.05" rgba="0.7522 0.3769 0.1428 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="4.63 4.07 0.765" euler="0 0 1.5708">
+    <body name="ent23" mocap="true" pos="4.6025 3.9933 0.765" euler="0 0 1.5708">
       <geom name="ent23_box" type="box" pos="0 0 0" size="0.1685 0.119 0.015" rgba="0.3458 0.3265 0.4044 1"/>
       <geom name="ent23_ell" type="ellipsoid" pos="0 0 -50" size="0.1685 0.119 0.015" rgba="0.3458 0.3265 0.4044 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="1.767 5.205 0.0625" euler="0 0 3.1416">
+    <body name="ent24" mocap="true" pos="1.65 5.1813 0.0625" euler="0 0 3.1416">
       <geom name="ent24_box" type="box" pos="0 0 -50" size="0.084 0.084 0.0325" rgba="0.3314 0.5403 0.8721 1"/>
       <geom name="ent24_ell" type="ellipsoid" pos="0 0 0" size="0.084 0.084 0.0325" rgba="0.3314 0.5403 0.8721 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="1.568 0.392 0.095" euler="0 0 0">
+    <body name="ent25" mocap="true" pos="4.3075 3.6 0.755" euler="0 0 1.5708">
       <geom name="ent25_box" type="box" pos="0 0 -50" size="0.0595 0.0595 0.005" rgba="0.9262 0.9108 0.9184 1"/>
       <geom name="ent25_ell" type="ellipsoid" pos="0 0 0" size="0.0595 0.0595 0.005" rgba="0.9262 0.9108 0.9184 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="3.538 1.725 0.621" euler="0 0 0">
+    <body name="ent26" mocap="true" pos="2.521 0.9975 0.621" euler="0 0 0">
       <geom name="ent26_box" type="box" pos="0 0 0" size="0.114 0.083 0.021" rgba="0.5247 0.2103 0.1942 1"/>
       <geom name="ent26_ell" type="ellipsoid" pos="0 0 -50" size="0.114 0.083 0.021" rgba="0.5247 0.2103 0.1942 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="3.7985 5.177 0.6075" euler="0 0 3.1416">
+    <body name="ent27" mocap="true" pos="3.7893 5.4262 0.6075" euler="0 0 3.1416">
       <geom name="ent27_box" type="box" pos="0 0 -50" size="0.0255 0.0255 0.0075" rgba="0.6431 0.59 0.2068 1"/>
       <geom name="ent27_ell" type="ellipsoid" pos="0 0 0" size="0.0255 0.0255 0.0075" rgba="0.6431 0.59 0.2068 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="0.377 3.0235 1.0235" euler="0 0 -1.5708">
-      <geom name="ent28_box" type="box" pos="0 0 0" size="0.1725 0.148 0.1235" rgba="0.6885 0.5235 0.3615 1"/>
-      <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.1725 0.148 0.1235" rgba="0.6885 0.5235 0.3615 1"/>
+    <body name="ent28" mocap="true" pos="4.3075 3.9933 0.756" euler="0 0 1.5708">
+      <geom name="ent28_box" type="box" pos="0 0 0" size="0.076 0.006 0.006" rgba="0.0235 0.1615 0.6498 1"/>
+      <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.076 0.006 0.006" rgba="0.0235 0.1615 0.6498 1"/>
     </body>
-    <body name="ent29" mocap="true" pos="4.63 0.951 1.2055" euler="0 0 1.5708">
-      <geom name="ent29_box" type="box" pos="0 0 0" size="0.0705 0.0055 0.0055" rgba="0.1297 0.2061 0.7099 1"/>
-      <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.0705 0.0055 0.0055" rgba="0.1297 0.2061 0.7099 1"/>
+    <body name="ent29" mocap="true" pos="3.279 0.9975 0.6105" euler="0 0 0">
+      <geom name="ent29_box" type="box" pos="0 0 0" size="0.0365 0.0205 0.0105" rgba="0.8561 0.7599 0.3185 1"/>
+      <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.0365 0.0205 0.0105" rgba="0.8561 0.7599 0.3185 1"/>
     </body>
-    <body name="ent30" mocap="true" pos="2.6395 5.38 0.61" euler="0 0 3.1416">
-      <geom name="ent30_box" type="box" pos="0 0 0" size="0.036 0.0205 0.01" rgba="0.8738 0.683 0.333 1"/>
-      <geom name="ent30_ell" type="ellipsoid" pos="0 0 -50" size="0.036 0.0205 0.01" rgba="0.8738 0.683 0.333 1"/>
+    <body name="ent30" mocap="true" pos="4.6025 3.6 0.7555" euler="0 0 1.5708">
+      <geom name="ent30_box" type="box" pos="0 0 0" size="0.0695 0.0055 0.0055" rgba="0.033 0.233 0.7603 1"/>
+      <geom name="ent30_ell" type="ellipsoid" pos="0 0 -50" size="0.0695 0.0055 0.0055" rgba="0.033 0.233 0.7603 1"/>
     </body>
-    <body name="ent31" mocap="true" pos="4.63 3.6 0.7565" euler="0 0 1.5708">
-      <geom name="ent31_box" type="box" pos="0 0 0" size="0.0805 0.0065 0.0065" rgba="0.1103 0.1584 0.6561 1"/>
-      <geom name="ent31_ell" type="ellipsoid" pos="0 0 -50" size="0.0805 0.0065 0.0065" rgba="0.1103 0.1584 0.6561 1"/>
+    <body name="ent31" mocap="true" pos="4.6588 1.3 1.21" euler="0 0 1.5708">
+      <geom name="ent31_box" type="box" pos="0 0 0" size="0.0355 0.0205 0.01" rgba="0.8084 0.7061 0.3386 1"/>
+      <geom name="ent31_ell" type="ellipsoid" pos="0 0 -50" size="0.0355 0.0205 0.01" rgba="0.8084 0.7061 0.3386 1"/>
     </body>
-    <body name="ent32" mocap="true" pos="0.12 3.0235 0.9105" euler="0 0 -1.5708">
-      <geom name="ent32_box" type="box" pos="0 0 0" size="0.0365 0.021 0.0105" rgba="0.9174 0.7089 0.3669 1"/>
-      <geom name="ent32_ell" type="ellipsoid" pos="0 0 -50" size="0.0365 0.021 0.0105" rgba="0.9174 0.7089 0.3669 1"/>
+    <body name="ent32" mocap="true" pos="4.4762 0.9873 1.252" euler="0 0 1.5708">
+      <geom name="ent32_box" type="box" pos="0 0 0" size="0.104 0.0625 0.052" rgba="0.5589 0.8169 0.8911 1"/>
+      <geom name="ent32_ell" type="ellipsoid" pos="0 0 -50" size="0.104 0.0625 0.052" rgba="0.5589 0.8169 0.8911 1"/>
     </body>
-    <body name="ent33" mocap="true" pos="4.63 1.649 1.2525" euler="0 0 1.5708">
-      <geom name="ent33_box" type="box" pos="0 0 0" size="0.105 0.063 0.0525" rgba="0.6483 0.7841 0.9244 1"/>
-      <geom name="ent33_ell" type="ellipsoid" pos="0 0 -50" size="0.105 0.063 0.0525" rgba="0.6483 0.7841 0.9244 1"/>
+    <body name="ent33" mocap="true" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent33_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent33_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
     </body>
     <body name="ent34" mocap="true" pos="0 0 -50" euler="0 0 0">
       <geom name="ent34_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
@@ -260,27 +260,26 @@
     <text name="lacma.ent07" data="SideTable"/>
     <text name="lacma.ent10" data="Cabinet"/>
     <text name="lacma.ent13" data="Drawer"/>
-    <text name="lacma.ent15" data="DeskLamp on=ent03 spot=1"/>
-    <text name="lacma.ent16" data="Book on=ent03 spot=3"/>
+    <text name="lacma.ent15" data="DeskLamp on=ent02 spot=1"/>
+    <text name="lacma.ent16" data="Book on=ent02 spot=5"/>
     <text name="lacma.ent17" data="CellPhone on=ent00 spot=1"/>
     <text name="lacma.ent18" data="Mug on=ent07 spot=1"/>
-    <text name="lacma.ent19" data="AlarmClock on=ent02 spot=3"/>
-    <text name="lacma.ent20" data="Pencil on=ent03 spot=0"/>
-    <text name="lacma.ent21" data="CD on=ent01 spot=1"/>
-    <text name="lacma.ent22" data="AlarmClock on=ent01 spot=2"/>
+    <text name="lacma.ent19" data="AlarmClock on=ent02 spot=4"/>
+    <text name="lacma.ent20" data="Pencil on=ent03 spot=1"/>
+    <text name="lacma.ent21" data="CD on=ent01 spot=4"/>
+    <text name="lacma.ent22" data="AlarmClock on=ent01 spot=1"/>
     <text name="lacma.ent23" data="Laptop on=ent01 spot=5"/>
-    <text name="lacma.ent24" data="Bowl on=ent10 spot=1"/>
-    <text name="lacma.ent25" data="CD on=ent13 spot=2"/>
+    <text name="lacma.ent24" data="Bowl on=ent10 spot=0"/>
+    <text name="lacma.ent25" data="CD on=ent01 spot=0"/>
     <text name="lacma.ent26" data="Book on=ent00 spot=2"/>
-    <text name="lacma.ent27" data="Watch on=ent03 spot=2"/>
-    <text name="lacma.ent28" data="Box on=ent02 spot=2"/>
-    <text name="lacma.ent29" data="Pen on=ent04 spot=4"/>
-    <text name="lacma.ent30" data="KeyChain on=ent07 spot=5"/>
-    <text name="lacma.ent31" data="Pen on=ent01 spot=3"/>
-    <text name="lacma.ent32" data="KeyChain on=ent02 spot=5"/>
-    <text name="lacma.ent33" data="TissueBox on=ent04 spot=5"/>
+    <text name="lacma.ent27" data="Watch on=ent03 spot=5"/>
+    <text name="lacma.ent28" data="Pen on=ent01 spot=2"/>
+    <text name="lacma.ent29" data="KeyChain on=ent00 spot=3"/>
+    <text name="lacma.ent30" data="Pen on=ent01 spot=3"/>
+    <text name="lacma.ent31" data="KeyChain on=ent04 spot=3"/>
+    <text name="lacma.ent32" data="TissueBox on=ent04 spot=1"/>
   </custom>
   <keyframe>
-    <key name="start" qpos="3.5 3 1.5708 0 0 0 0 0"/>
+    <key name="start" qpos="4.25 0.25 0 0 0 0 0 0"/>
   </keyframe>
 </mujoco>

@@ -142,79 +142,79 @@
         <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.09 0.12 0.015" rgba="0.35 0.35 0.35 1"/>
       </body>
     </body>
-    <body name="ent15" mocap="true" pos="1.1245 5.38 1.131" euler="0 0 3.1416">
+    <body name="ent15" mocap="true" pos="0.337 5.1287 1.131" euler="0 0 3.1416">
       <geom name="ent15_box" type="box" pos="0 0 -50" size="0.113 0.113 0.231" rgba="0.8593 0.8489 0.5908 1"/>
       <geom name="ent15_ell" type="ellipsoid" pos="0 0 0" size="0.113 0.113 0.231" rgba="0.8593 0.8489 0.5908 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="2.117 1.705 0.619" euler="0 0 -1.5708">
+    <body name="ent16" mocap="true" pos="1.1935 2.9575 0.619" euler="0 0 -1.5708">
       <geom name="ent16_box" type="box" pos="0 0 0" size="0.1045 0.076 0.019" rgba="0.559 0.1853 0.2424 1"/>
       <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.1045 0.076 0.019" rgba="0.559 0.1853 0.2424 1"/>
     </body>
-    <body name="ent17" mocap="true" pos="0.7 5.38 0.907" euler="0 0 3.1416">
+    <body name="ent17" mocap="true" pos="1.063 5.3763 0.907" euler="0 0 3.1416">
       <geom name="ent17_box" type="box" pos="0 0 0" size="0.0375 0.0705 0.007" rgba="0.0377 0.0906 0.1718 1"/>
       <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.0375 0.0705 0.007" rgba="0.0377 0.0906 0.1718 1"/>
     </body>
-    <body name="ent18" mocap="true" pos="3.9525 5.38 0.8025" euler="0 0 3.1416">
+    <body name="ent18" mocap="true" pos="3.8483 5.3317 0.8025" euler="0 0 3.1416">
       <geom name="ent18_box" type="box" pos="0 0 0" size="0.048 0.048 0.0525" rgba="0.8829 0.9773 0.8557 1"/>
       <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.048 0.048 0.0525" rgba="0.8829 0.9773 0.8557 1"/>
     </body>
-    <body name="ent19" mocap="true" pos="0.2755 5.38 0.948" euler="0 0 3.1416">
+    <body name="ent19" mocap="true" pos="0.337 5.3763 0.948" euler="0 0 3.1416">
       <geom name="ent19_box" type="box" pos="0 0 0" size="0.058 0.0335 0.048" rgba="0.7559 0.3637 0.2529 1"/>
       <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.058 0.0335 0.048" rgba="0.7559 0.3637 0.2529 1"/>
     </body>
-    <body name="ent20" mocap="true" pos="3.9525 4.947 0.7555" euler="0 0 3.1416">
+    <body name="ent20" mocap="true" pos="3.8483 4.9953 0.7555" euler="0 0 3.1416">
       <geom name="ent20_box" type="box" pos="0 0 0" size="0.0895 0.0055 0.0055" rgba="0.9087 0.7766 0.058 1"/>
       <geom name="ent20_ell" type="ellipsoid" pos="0 0 -50" size="0.0895 0.0055 0.0055" rgba="0.9087 0.7766 0.058 1"/>
     </body>
-    <body name="ent21" mocap="true" pos="2.8475 4.947 0.755" euler="0 0 3.1416">
+    <body name="ent21" mocap="true" pos="3.4 5.3317 0.755" euler="0 0 3.1416">
       <geom name="ent21_box" type="box" pos="0 0 -50" size="0.0575 0.0575 0.005" rgba="0.8935 0.8565 0.913 1"/>
       <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.0575 0.0575 0.005" rgba="0.8935 0.8565 0.913 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="0.7 5.125 0.951" euler="0 0 3.1416">
+    <body name="ent22" mocap="true" pos="0.7 5.1287 0.951" euler="0 0 3.1416">
       <geom name="ent22_box" type="box" pos="0 0 0" size="0.0615 0.0355 0.051" rgba="0.7855 0.3087 0.2345 1"/>
       <geom name="ent22_ell" type="ellipsoid" pos="0 0 -50" size="0.0615 0.0355 0.051" rgba="0.7855 0.3087 0.2345 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="3.4 4.947 0.7845" euler="0 0 3.1416">
+    <body name="ent23" mocap="true" pos="2.9517 4.9953 0.7845" euler="0 0 3.1416">
       <geom name="ent23_box" type="box" pos="0 0 -50" size="0.0885 0.0885 0.0345" rgba="0.3615 0.5409 0.8819 1"/>
       <geom name="ent23_ell" type="ellipsoid" pos="0 0 0" size="0.0885 0.0885 0.0345" rgba="0.3615 0.5409 0.8819 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="2.1475 0.12 0.605" euler="0 0 0">
+    <body name="ent24" mocap="true" pos="2.1338 0.0892 0.605" euler="0 0 0">
       <geom name="ent24_box" type="box" pos="0 0 0" size="0.082 0.005 0.005" rgba="0.9296 0.7938 0.1789 1"/>
       <geom name="ent24_ell" type="ellipsoid" pos="0 0 -50" size="0.082 0.005 0.005" rgba="0.9296 0.7938 0.1789 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="0.17 1.705 0.7225" euler="0 0 -1.5708">
+    <body name="ent25" mocap="true" pos="0.4645 2.0425 0.7225" euler="0 0 -1.5708">
       <geom name="ent25_box" type="box" pos="0 0 0" size="0.059 0.059 0.1225" rgba="0.7708 0.7123 0.6203 1"/>
       <geom name="ent25_ell" type="ellipsoid" pos="0 0 -50" size="0.059 0.059 0.1225" rgba="0.7708 0.7123 0.6203 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="0.2755 5.125 1.02" euler="0 0 3.1416">
+    <body name="ent26" mocap="true" pos="2.9517 5.3317 0.87" euler="0 0 3.1416">
       <geom name="ent26_box" type="box" pos="0 0 0" size="0.1675 0.144 0.12" rgba="0.6806 0.5774 0.3425 1"/>
       <geom name="ent26_ell" type="ellipsoid" pos="0 0 -50" size="0.1675 0.144 0.12" rgba="0.6806 0.5774 0.3425 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="1.8525 0.12 0.6055" euler="0 0 0">
+    <body name="ent27" mocap="true" pos="1.8662 0.0892 0.6055" euler="0 0 0">
       <geom name="ent27_box" type="box" pos="0 0 0" size="0.093 0.0055 0.0055" rgba="0.9481 0.875 0.0633 1"/>
       <geom name="ent27_ell" type="ellipsoid" pos="0 0 -50" size="0.093 0.0055 0.0055" rgba="0.9481 0.875 0.0633 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="2.1475 0.415 0.6475" euler="0 0 0">
+    <body name="ent28" mocap="true" pos="1.8662 0.2675 0.6475" euler="0 0 0">
       <geom name="ent28_box" type="box" pos="0 0 0" size="0.095 0.057 0.0475" rgba="0.5614 0.6965 0.7884 1"/>
       <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.095 0.057 0.0475" rgba="0.5614 0.6965 0.7884 1"/>
     </body>
-    <body name="ent29" mocap="true" pos="1.1245 5.125 0.9095" euler="0 0 3.1416">
+    <body name="ent29" mocap="true" pos="2.1338 0.4458 0.6095" euler="0 0 0">
       <geom name="ent29_box" type="box" pos="0 0 0" size="0.0335 0.019 0.0095" rgba="0.8456 0.8111 0.3791 1"/>
       <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.0335 0.019 0.0095" rgba="0.8456 0.8111 0.3791 1"/>
     </body>
-    <body name="ent30" mocap="true" pos="2 0.12 0.6545" euler="0 0 0">
+    <body name="ent30" mocap="true" pos="2.1338 0.2675 0.6545" euler="0 0 0">
       <geom name="ent30_box" type="box" pos="0 0 0" size="0.109 0.0655 0.0545" rgba="0.5368 0.7136 0.7813 1"/>
       <geom name="ent30_ell" type="ellipsoid" pos="0 0 -50" size="0.109 0.0655 0.0545" rgba="0.5368 0.7136 0.7813 1"/>
     </body>
-    <body name="ent31" mocap="true" pos="2.117 2.5 0.6195" euler="0 0 -1.5708">
+    <body name="ent31" mocap="true" pos="1.9225 2.9575 0.6195" euler="0 0 -1.5708">
       <geom name="ent31_box" type="box" pos="0 0 0" size="0.1075 0.0785 0.0195" rgba="0.6466 0.2615 0.1811 1"/>
       <geom name="ent31_ell" type="ellipsoid" pos="0 0 -50" size="0.1075 0.0785 0.0195" rgba="0.6466 0.2615 0.1811 1"/>
     </body>
-    <body name="ent32" mocap="true" pos="2.8475 5.38 0.756" euler="0 0 3.1416">
+    <body name="ent32" mocap="true" pos="3.4 4.9953 0.756" euler="0 0 3.1416">
       <geom name="ent32_box" type="box" pos="0 0 0" size="0.0755 0.006 0.006" rgba="0.1144 0.2432 0.7379 1"/>
       <geom name="ent32_ell" type="ellipsoid" pos="0 0 -50" size="0.0755 0.006 0.006" rgba="0.1144 0.2432 0.7379 1"/>
     </body>
-    <body name="ent33" mocap="true" pos="3.4 5.38 0.7575" euler="0 0 3.1416">
+    <body name="ent33" mocap="true" pos="1.063 5.1287 0.9075" euler="0 0 3.1416">
       <geom name="ent33_box" type="box" pos="0 0 0" size="0.0405 0.0755 0.0075" rgba="0.0474 0.1334 0.1608 1"/>
       <geom name="ent33_ell" type="ellipsoid" pos="0 0 -50" size="0.0405 0.0755 0.0075" rgba="0.0474 0.1334 0.1608 1"/>
     </body>
@@ -258,25 +258,25 @@
     <text name="lacma.ent10" data="Safe"/>
     <text name="lacma.ent11" data="Cabinet"/>
     <text name="lacma.ent13" data="Drawer"/>
-    <text name="lacma.ent15" data="DeskLamp on=ent02 spot=4"/>
+    <text name="lacma.ent15" data="DeskLamp on=ent02 spot=2"/>
     <text name="lacma.ent16" data="Book on=ent00 spot=2"/>
-    <text name="lacma.ent17" data="CellPhone on=ent02 spot=3"/>
+    <text name="lacma.ent17" data="CellPhone on=ent02 spot=4"/>
     <text name="lacma.ent18" data="Mug on=ent01 spot=4"/>
     <text name="lacma.ent19" data="AlarmClock on=ent02 spot=5"/>
     <text name="lacma.ent20" data="Pencil on=ent01 spot=1"/>
-    <text name="lacma.ent21" data="CD on=ent01 spot=2"/>
+    <text name="lacma.ent21" data="CD on=ent01 spot=3"/>
     <text name="lacma.ent22" data="AlarmClock on=ent02 spot=0"/>
-    <text name="lacma.ent23" data="Bowl on=ent01 spot=0"/>
+    <text name="lacma.ent23" data="Bowl on=ent01 spot=2"/>
     <text name="lacma.ent24" data="Pencil on=ent03 spot=5"/>
     <text name="lacma.ent25" data="Statue on=ent00 spot=5"/>
-    <text name="lacma.ent26" data="Box on=ent02 spot=2"/>
+    <text name="lacma.ent26" data="Box on=ent01 spot=5"/>
     <text name="lacma.ent27" data="Pencil on=ent03 spot=4"/>
     <text name="lacma.ent28" data="TissueBox on=ent03 spot=2"/>
-    <text name="lacma.ent29" data="KeyChain on=ent02 spot=1"/>
+    <text name="lacma.ent29" data="KeyChain on=ent03 spot=1"/>
     <text name="lacma.ent30" data="TissueBox on=ent03 spot=3"/>
     <text name="lacma.ent31" data="Book on=ent00 spot=0"/>
-    <text name="lacma.ent32" data="Pen on=ent01 spot=5"/>
-    <text name="lacma.ent33" data="CellPhone on=ent01 spot=3"/>
+    <text name="lacma.ent32" data="Pen on=ent01 spot=0"/>
+    <text name="lacma.ent33" data="CellPhone on=ent02 spot=1"/>
   </custom>
   <keyframe>
     <key name="start" qpos="3.75 4.25 4.7124 0 0 0 0 0"/>

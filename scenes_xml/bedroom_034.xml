@@ -142,73 +142,73 @@
         <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.21 0.2155 0.015" rgba="0.3585 0.2708 0.2599 1"/>
       </body>
     </body>
-    <body name="ent15" mocap="true" pos="4.575 0.525 0.9705" euler="0 0 0">
+    <body name="ent15" mocap="true" pos="3.62 0.4837 0.9705" euler="0 0 0">
       <geom name="ent15_box" type="box" pos="0 0 -50" size="0.108 0.108 0.2205" rgba="0.8903 0.8847 0.6799 1"/>
       <geom name="ent15_ell" type="ellipsoid" pos="0 0 0" size="0.108 0.108 0.2205" rgba="0.8903 0.8847 0.6799 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="2.6 3.808 0.9195" euler="0 0 3.1416">
+    <body name="ent16" mocap="true" pos="2.1877 3.8285 0.9195" euler="0 0 3.1416">
       <geom name="ent16_box" type="box" pos="0 0 0" size="0.1065 0.0775 0.0195" rgba="0.5761 0.2462 0.2467 1"/>
       <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.1065 0.0775 0.0195" rgba="0.5761 0.2462 0.2467 1"/>
     </body>
-    <body name="ent17" mocap="true" pos="5.511 2.8915 1.208" euler="0 0 1.5708">
+    <body name="ent17" mocap="true" pos="5.4808 2.8577 1.208" euler="0 0 1.5708">
       <geom name="ent17_box" type="box" pos="0 0 0" size="0.0425 0.0795 0.008" rgba="0.1548 0.1288 0.0476 1"/>
       <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.0425 0.0795 0.008" rgba="0.1548 0.1288 0.0476 1"/>
     </body>
-    <body name="ent18" mocap="true" pos="3.525 0.12 0.8065" euler="0 0 0">
+    <body name="ent18" mocap="true" pos="3.62 0.1613 0.8065" euler="0 0 0">
       <geom name="ent18_box" type="box" pos="0 0 0" size="0.0515 0.0515 0.0565" rgba="0.9212 0.9462 0.8717 1"/>
       <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.0515 0.0515 0.0565" rgba="0.9212 0.9462 0.8717 1"/>
     </body>
-    <body name="ent19" mocap="true" pos="5.4175 3.895 0.6515" euler="0 0 3.1416">
+    <body name="ent19" mocap="true" pos="5.1813 3.8542 0.6515" euler="0 0 3.1416">
       <geom name="ent19_box" type="box" pos="0 0 0" size="0.062 0.036 0.0515" rgba="0.7986 0.2294 0.1815 1"/>
       <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.062 0.036 0.0515" rgba="0.7986 0.2294 0.1815 1"/>
     </body>
-    <body name="ent20" mocap="true" pos="5.511 2.55 1.2045" euler="0 0 1.5708">
+    <body name="ent20" mocap="true" pos="5.4808 2.55 1.2045" euler="0 0 1.5708">
       <geom name="ent20_box" type="box" pos="0 0 0" size="0.0765 0.0045 0.0045" rgba="0.887 0.843 0.1571 1"/>
       <geom name="ent20_ell" type="ellipsoid" pos="0 0 -50" size="0.0765 0.0045 0.0045" rgba="0.887 0.843 0.1571 1"/>
     </body>
-    <body name="ent21" mocap="true" pos="5.63 2.55 1.2045" euler="0 0 1.5708">
+    <body name="ent21" mocap="true" pos="5.6602 2.2423 1.2045" euler="0 0 1.5708">
       <geom name="ent21_box" type="box" pos="0 0 -50" size="0.056 0.056 0.0045" rgba="0.7848 0.7803 0.9112 1"/>
       <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.056 0.056 0.0045" rgba="0.7848 0.7803 0.9112 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="4.05 0.525 0.758" euler="0 0 0">
+    <body name="ent22" mocap="true" pos="4.05 0.4837 0.758" euler="0 0 0">
       <geom name="ent22_box" type="box" pos="0 0 0" size="0.0425 0.0795 0.008" rgba="0.0652 0.1463 0.1672 1"/>
       <geom name="ent22_ell" type="ellipsoid" pos="0 0 -50" size="0.0425 0.0795 0.008" rgba="0.0652 0.1463 0.1672 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="5.4175 4.13 0.74" euler="0 0 3.1416">
+    <body name="ent23" mocap="true" pos="5.4187 4.1708 0.74" euler="0 0 3.1416">
       <geom name="ent23_box" type="box" pos="0 0 -50" size="0.07 0.07 0.14" rgba="0.2296 0.5865 0.5243 1"/>
       <geom name="ent23_ell" type="ellipsoid" pos="0 0 0" size="0.07 0.07 0.14" rgba="0.2296 0.5865 0.5243 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="3.0985 4.13 0.919" euler="0 0 3.1416">
+    <body name="ent24" mocap="true" pos="2.1877 4.1095 0.919" euler="0 0 3.1416">
       <geom name="ent24_box" type="box" pos="0 0 0" size="0.1035 0.0755 0.019" rgba="0.6253 0.2074 0.2741 1"/>
       <geom name="ent24_ell" type="ellipsoid" pos="0 0 -50" size="0.1035 0.0755 0.019" rgba="0.6253 0.2074 0.2741 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="5.63 2.2085 1.2515" euler="0 0 1.5708">
+    <body name="ent25" mocap="true" pos="5.6602 2.55 1.2515" euler="0 0 1.5708">
       <geom name="ent25_box" type="box" pos="0 0 0" size="0.1035 0.062 0.0515" rgba="0.5593 0.7071 0.7745 1"/>
       <geom name="ent25_ell" type="ellipsoid" pos="0 0 -50" size="0.1035 0.062 0.0515" rgba="0.5593 0.7071 0.7745 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="5.6 1.34 0.095" euler="0 0 1.5708">
+    <body name="ent26" mocap="true" pos="1.2135 0.9585 0.605" euler="0 0 0">
       <geom name="ent26_box" type="box" pos="0 0 0" size="0.043 0.0275 0.005" rgba="0.1612 0.5226 0.7677 1"/>
       <geom name="ent26_ell" type="ellipsoid" pos="0 0 -50" size="0.043 0.0275 0.005" rgba="0.1612 0.5226 0.7677 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="2.1015 4.13 1.0295" euler="0 0 3.1416">
+    <body name="ent27" mocap="true" pos="4.48 0.1613 0.8795" euler="0 0 0">
       <geom name="ent27_box" type="box" pos="0 0 0" size="0.1815 0.1555 0.1295" rgba="0.7212 0.676 0.3826 1"/>
       <geom name="ent27_ell" type="ellipsoid" pos="0 0 -50" size="0.1815 0.1555 0.1295" rgba="0.7212 0.676 0.3826 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="0.243 0.17 0.61" euler="0 0 0">
+    <body name="ent28" mocap="true" pos="3.0123 3.8285 0.91" euler="0 0 3.1416">
       <geom name="ent28_box" type="box" pos="0 0 0" size="0.036 0.0205 0.01" rgba="0.8789 0.7764 0.3183 1"/>
       <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.036 0.0205 0.01" rgba="0.8789 0.7764 0.3183 1"/>
     </body>
-    <body name="ent29" mocap="true" pos="5.3 3.895 0.6465" euler="0 0 3.1416">
+    <body name="ent29" mocap="true" pos="5.4187 3.8542 0.6465" euler="0 0 3.1416">
       <geom name="ent29_box" type="box" pos="0 0 0" size="0.093 0.0555 0.0465" rgba="0.6094 0.7528 0.8589 1"/>
       <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.093 0.0555 0.0465" rgba="0.6094 0.7528 0.8589 1"/>
     </body>
-    <body name="ent30" mocap="true" pos="3.525 0.525 0.881" euler="0 0 0">
-      <geom name="ent30_box" type="box" pos="0 0 0" size="0.1835 0.1575 0.131" rgba="0.7324 0.596 0.3614 1"/>
-      <geom name="ent30_ell" type="ellipsoid" pos="0 0 -50" size="0.1835 0.1575 0.131" rgba="0.7324 0.596 0.3614 1"/>
+    <body name="ent30" mocap="true" pos="4.05 0.1613 0.881" euler="0 0 0">
+      <geom name="ent30_box" type="box" pos="0 0 0" size="0.1835 0.1575 0.131" rgba="0.7786 0.5824 0.396 1"/>
+      <geom name="ent30_ell" type="ellipsoid" pos="0 0 -50" size="0.1835 0.1575 0.131" rgba="0.7786 0.5824 0.396 1"/>
     </body>
-    <body name="ent31" mocap="true" pos="5.1825 4.13 0.6585" euler="0 0 3.1416">
-      <geom name="ent31_box" type="box" pos="0 0 0" size="0.053 0.053 0.0585" rgba="0.906 0.9782 0.8951 1"/>
-      <geom name="ent31_ell" type="ellipsoid" pos="0 0 -50" size="0.053 0.053 0.0585" rgba="0.906 0.9782 0.8951 1"/>
+    <body name="ent31" mocap="true" pos="5.1813 4.1708 0.6525" euler="0 0 3.1416">
+      <geom name="ent31_box" type="box" pos="0 0 0" size="0.0475 0.0475 0.0525" rgba="0.906 0.9782 0.8951 1"/>
+      <geom name="ent31_ell" type="ellipsoid" pos="0 0 -50" size="0.0475 0.0475 0.0525" rgba="0.906 0.9782 0.8951 1"/>
     </body>
     <body name="ent32" mocap="true" pos="0 0 -50" euler="0 0 0">
       <geom name="ent32_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
@@ -260,25 +260,25 @@
     <text name="lacma.ent10" data="Safe"/>
     <text name="lacma.ent13" data="Drawer"/>
     <text name="lacma.ent14" data="Drawer"/>
-    <text name="lacma.ent15" data="DeskLamp on=ent01 spot=2"/>
-    <text name="lacma.ent16" data="Book on=ent02 spot=0"/>
+    <text name="lacma.ent15" data="DeskLamp on=ent01 spot=1"/>
+    <text name="lacma.ent16" data="Book on=ent02 spot=2"/>
     <text name="lacma.ent17" data="CellPhone on=ent04 spot=2"/>
     <text name="lacma.ent18" data="Mug on=ent01 spot=4"/>
     <text name="lacma.ent19" data="AlarmClock on=ent03 spot=1"/>
     <text name="lacma.ent20" data="Pencil on=ent04 spot=0"/>
-    <text name="lacma.ent21" data="CD on=ent04 spot=3"/>
+    <text name="lacma.ent21" data="CD on=ent04 spot=4"/>
     <text name="lacma.ent22" data="CellPhone on=ent01 spot=0"/>
     <text name="lacma.ent23" data="Vase on=ent03 spot=4"/>
-    <text name="lacma.ent24" data="Book on=ent02 spot=4"/>
-    <text name="lacma.ent25" data="TissueBox on=ent04 spot=4"/>
-    <text name="lacma.ent26" data="CreditCard on=ent14 spot=5"/>
-    <text name="lacma.ent27" data="Box on=ent02 spot=5"/>
-    <text name="lacma.ent28" data="KeyChain on=ent00 spot=4"/>
+    <text name="lacma.ent24" data="Book on=ent02 spot=5"/>
+    <text name="lacma.ent25" data="TissueBox on=ent04 spot=3"/>
+    <text name="lacma.ent26" data="CreditCard on=ent00 spot=3"/>
+    <text name="lacma.ent27" data="Box on=ent01 spot=5"/>
+    <text name="lacma.ent28" data="KeyChain on=ent02 spot=1"/>
     <text name="lacma.ent29" data="TissueBox on=ent03 spot=0"/>
-    <text name="lacma.ent30" data="Box on=ent01 spot=1"/>
+    <text name="lacma.ent30" data="Box on=ent01 spot=3"/>
     <text name="lacma.ent31" data="Mug on=ent03 spot=5"/>
   </custom>
   <keyframe>
-    <key name="start" qpos="3 2.5 1.5708 0 0 0 0 0"/>
+    <key name="start" qpos="4.5 3.5 1.5708 0 0 0 0 0"/>
   </keyframe>
 </mujoco>

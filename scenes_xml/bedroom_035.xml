@@ -142,91 +142,91 @@
         <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.09 0.12 0.015" rgba="0.35 0.35 0.35 1"/>
       </body>
     </body>
-    <body name="ent15" mocap="true" pos="2.0655 3.838 1.115" euler="0 0 3.1416">
+    <body name="ent15" mocap="true" pos="4.0507 0.169 0.965" euler="0 0 0">
       <geom name="ent15_box" type="box" pos="0 0 -50" size="0.105 0.105 0.215" rgba="0.9658 0.7912 0.5462 1"/>
       <geom name="ent15_ell" type="ellipsoid" pos="0 0 0" size="0.105 0.105 0.215" rgba="0.9658 0.7912 0.5462 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="3.498 2.001 0.6215" euler="0 0 1.5708">
+    <body name="ent16" mocap="true" pos="3.6317 3.0345 0.6215" euler="0 0 1.5708">
       <geom name="ent16_box" type="box" pos="0 0 0" size="0.1185 0.086 0.0215" rgba="0.6698 0.2291 0.1888 1"/>
       <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.1185 0.086 0.0215" rgba="0.6698 0.2291 0.1888 1"/>
     </body>
-    <body name="ent17" mocap="true" pos="0.275 3.5 1.208" euler="0 0 -1.5708">
+    <body name="ent17" mocap="true" pos="0.2963 3.8383 1.208" euler="0 0 -1.5708">
       <geom name="ent17_box" type="box" pos="0 0 0" size="0.0435 0.082 0.008" rgba="0.0524 0.1774 0.0654 1"/>
       <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.0435 0.082 0.008" rgba="0.0524 0.1774 0.0654 1"/>
     </body>
-    <body name="ent18" mocap="true" pos="4.156 0.12 0.805" euler="0 0 0">
+    <body name="ent18" mocap="true" pos="3.1493 0.169 0.805" euler="0 0 0">
       <geom name="ent18_box" type="box" pos="0 0 0" size="0.05 0.05 0.055" rgba="0.8966 0.8854 0.9229 1"/>
       <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.05 0.05 0.055" rgba="0.8966 0.8854 0.9229 1"/>
     </body>
-    <body name="ent19" mocap="true" pos="3.909 3.848 0.649" euler="0 0 3.1416">
+    <body name="ent19" mocap="true" pos="4.224 3.8585 0.649" euler="0 0 3.1416">
       <geom name="ent19_box" type="box" pos="0 0 0" size="0.0585 0.0345 0.049" rgba="0.8455 0.3135 0.2296 1"/>
       <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.0585 0.0345 0.049" rgba="0.8455 0.3135 0.2296 1"/>
     </body>
-    <body name="ent20" mocap="true" pos="0.275 3.8875 1.205" euler="0 0 -1.5708">
+    <body name="ent20" mocap="true" pos="0.0987 3.5 1.205" euler="0 0 -1.5708">
       <geom name="ent20_box" type="box" pos="0 0 0" size="0.0885 0.005 0.005" rgba="0.98 0.7604 0.1367 1"/>
       <geom name="ent20_ell" type="ellipsoid" pos="0 0 -50" size="0.0885 0.005 0.005" rgba="0.98 0.7604 0.1367 1"/>
     </body>
-    <body name="ent21" mocap="true" pos="0.33 2.65 0.095" euler="0 0 -1.5708">
+    <body name="ent21" mocap="true" pos="0.38 2.752 0.095" euler="0 0 -1.5708">
       <geom name="ent21_box" type="box" pos="0 0 -50" size="0.0625 0.0625 0.005" rgba="0.8983 0.8821 0.8928 1"/>
       <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.0625 0.0625 0.005" rgba="0.8983 0.8821 0.8928 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="0.15 2.566 0.0975" euler="0 0 -1.5708">
+    <body name="ent22" mocap="true" pos="3.6317 2.2655 0.6075" euler="0 0 1.5708">
       <geom name="ent22_box" type="box" pos="0 0 -50" size="0.0255 0.0255 0.0075" rgba="0.7493 0.5226 0.2348 1"/>
       <geom name="ent22_ell" type="ellipsoid" pos="0 0 0" size="0.0255 0.0255 0.0075" rgba="0.7493 0.5226 0.2348 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="3.044 0.12 0.7655" euler="0 0 0">
+    <body name="ent23" mocap="true" pos="3.6 0.169 0.7655" euler="0 0 0">
       <geom name="ent23_box" type="box" pos="0 0 0" size="0.177 0.125 0.0155" rgba="0.2709 0.3918 0.3302 1"/>
       <geom name="ent23_ell" type="ellipsoid" pos="0 0 -50" size="0.177 0.125 0.0155" rgba="0.2709 0.3918 0.3302 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="0.15 2.65 0.095" euler="0 0 -1.5708">
+    <body name="ent24" mocap="true" pos="0.24 2.548 0.095" euler="0 0 -1.5708">
       <geom name="ent24_box" type="box" pos="0 0 -50" size="0.0625 0.0625 0.005" rgba="0.9097 0.907 0.948 1"/>
       <geom name="ent24_ell" type="ellipsoid" pos="0 0 0" size="0.0625 0.0625 0.005" rgba="0.9097 0.907 0.948 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="3.909 4.13 0.651" euler="0 0 3.1416">
+    <body name="ent25" mocap="true" pos="0.2963 3.5 1.251" euler="0 0 -1.5708">
       <geom name="ent25_box" type="box" pos="0 0 0" size="0.0465 0.0465 0.051" rgba="0.863 0.8687 0.9245 1"/>
       <geom name="ent25_ell" type="ellipsoid" pos="0 0 -50" size="0.0465 0.0465 0.051" rgba="0.863 0.8687 0.9245 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="4.191 4.13 0.605" euler="0 0 3.1416">
+    <body name="ent26" mocap="true" pos="3.876 4.1195 0.605" euler="0 0 3.1416">
       <geom name="ent26_box" type="box" pos="0 0 0" size="0.0415 0.027 0.005" rgba="0.2473 0.4362 0.7532 1"/>
       <geom name="ent26_ell" type="ellipsoid" pos="0 0 -50" size="0.0415 0.027 0.005" rgba="0.2473 0.4362 0.7532 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="0.12 3.5 1.208" euler="0 0 -1.5708">
+    <body name="ent27" mocap="true" pos="0.0987 3.8383 1.208" euler="0 0 -1.5708">
       <geom name="ent27_box" type="box" pos="0 0 -50" size="0.0265 0.0265 0.008" rgba="0.6528 0.5874 0.1837 1"/>
       <geom name="ent27_ell" type="ellipsoid" pos="0 0 0" size="0.0265 0.0265 0.008" rgba="0.6528 0.5874 0.1837 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="5.08 2.65 0.608" euler="0 0 1.5708">
+    <body name="ent28" mocap="true" pos="4.239 3.0345 0.608" euler="0 0 1.5708">
       <geom name="ent28_box" type="box" pos="0 0 0" size="0.042 0.079 0.008" rgba="0.1771 0.107 0.0577 1"/>
       <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.042 0.079 0.008" rgba="0.1771 0.107 0.0577 1"/>
     </body>
-    <body name="ent29" mocap="true" pos="3.498 3.299 0.616" euler="0 0 1.5708">
+    <body name="ent29" mocap="true" pos="4.8463 2.2655 0.616" euler="0 0 1.5708">
       <geom name="ent29_box" type="box" pos="0 0 0" size="0.1815 0.128 0.016" rgba="0.2755 0.3789 0.4538 1"/>
       <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.1815 0.128 0.016" rgba="0.2755 0.3789 0.4538 1"/>
     </body>
-    <body name="ent30" mocap="true" pos="2.0655 4.13 0.9105" euler="0 0 3.1416">
+    <body name="ent30" mocap="true" pos="1.9903 4.117 0.9105" euler="0 0 3.1416">
       <geom name="ent30_box" type="box" pos="0 0 0" size="0.037 0.021 0.0105" rgba="0.7714 0.8217 0.2252 1"/>
       <geom name="ent30_ell" type="ellipsoid" pos="0 0 -50" size="0.037 0.021 0.0105" rgba="0.7714 0.8217 0.2252 1"/>
     </body>
-    <body name="ent31" mocap="true" pos="1.6 3.838 0.92" euler="0 0 3.1416">
+    <body name="ent31" mocap="true" pos="1.9903 3.851 0.92" euler="0 0 3.1416">
       <geom name="ent31_box" type="box" pos="0 0 0" size="0.1095 0.0795 0.02" rgba="0.613 0.197 0.2874 1"/>
       <geom name="ent31_ell" type="ellipsoid" pos="0 0 -50" size="0.1095 0.0795 0.02" rgba="0.613 0.197 0.2874 1"/>
     </body>
-    <body name="ent32" mocap="true" pos="0.12 3.1125 1.333" euler="0 0 -1.5708">
+    <body name="ent32" mocap="true" pos="0.0987 3.1617 1.333" euler="0 0 -1.5708">
       <geom name="ent32_box" type="box" pos="0 0 0" size="0.0635 0.0635 0.133" rgba="0.8066 0.6919 0.5724 1"/>
       <geom name="ent32_ell" type="ellipsoid" pos="0 0 -50" size="0.0635 0.0635 0.133" rgba="0.8066 0.6919 0.5724 1"/>
     </body>
-    <body name="ent33" mocap="true" pos="4.156 0.556 0.7575" euler="0 0 0">
+    <body name="ent33" mocap="true" pos="1.6 3.851 0.9075" euler="0 0 3.1416">
       <geom name="ent33_box" type="box" pos="0 0 0" size="0.041 0.0765 0.0075" rgba="0.084 0.1233 0.197 1"/>
       <geom name="ent33_ell" type="ellipsoid" pos="0 0 -50" size="0.041 0.0765 0.0075" rgba="0.084 0.1233 0.197 1"/>
     </body>
-    <body name="ent34" mocap="true" pos="1.6 4.13 0.909" euler="0 0 3.1416">
+    <body name="ent34" mocap="true" pos="1.6 4.117 0.909" euler="0 0 3.1416">
       <geom name="ent34_box" type="box" pos="0 0 0" size="0.0315 0.018 0.009" rgba="0.8403 0.6906 0.3769 1"/>
       <geom name="ent34_ell" type="ellipsoid" pos="0 0 -50" size="0.0315 0.018 0.009" rgba="0.8403 0.6906 0.3769 1"/>
     </body>
-    <body name="ent35" mocap="true" pos="3.044 0.556 0.764" euler="0 0 0">
+    <body name="ent35" mocap="true" pos="4.0507 0.507 0.764" euler="0 0 0">
       <geom name="ent35_box" type="box" pos="0 0 0" size="0.1605 0.1135 0.014" rgba="0.3335 0.3406 0.4333 1"/>
       <geom name="ent35_ell" type="ellipsoid" pos="0 0 -50" size="0.1605 0.1135 0.014" rgba="0.3335 0.3406 0.4333 1"/>
     </body>
-    <body name="ent36" mocap="true" pos="0.15 2.734 0.098" euler="0 0 -1.5708">
+    <body name="ent36" mocap="true" pos="0.24 2.752 0.098" euler="0 0 -1.5708">
       <geom name="ent36_box" type="box" pos="0 0 -50" size="0.026 0.026 0.008" rgba="0.7055 0.6416 0.2647 1"/>
       <geom name="ent36_ell" type="ellipsoid" pos="0 0 0" size="0.026 0.026 0.008" rgba="0.7055 0.6416 0.2647 1"/>
     </body>
@@ -258,28 +258,28 @@
     <text name="lacma.ent05" data="GarbageCan"/>
     <text name="lacma.ent10" data="Cabinet"/>
     <text name="lacma.ent13" data="Drawer"/>
-    <text name="lacma.ent15" data="DeskLamp on=ent02 spot=1"/>
+    <text name="lacma.ent15" data="DeskLamp on=ent01 spot=5"/>
     <text name="lacma.ent16" data="Book on=ent00 spot=1"/>
-    <text name="lacma.ent17" data="CellPhone on=ent04 spot=0"/>
-    <text name="lacma.ent18" data="Mug on=ent01 spot=5"/>
-    <text name="lacma.ent19" data="AlarmClock on=ent03 spot=2"/>
-    <text name="lacma.ent20" data="Pencil on=ent04 spot=1"/>
+    <text name="lacma.ent17" data="CellPhone on=ent04 spot=1"/>
+    <text name="lacma.ent18" data="Mug on=ent01 spot=4"/>
+    <text name="lacma.ent19" data="AlarmClock on=ent03 spot=1"/>
+    <text name="lacma.ent20" data="Pencil on=ent04 spot=3"/>
     <text name="lacma.ent21" data="CD on=ent13 spot=0"/>
-    <text name="lacma.ent22" data="Watch on=ent13 spot=5"/>
-    <text name="lacma.ent23" data="Laptop on=ent01 spot=4"/>
+    <text name="lacma.ent22" data="Watch on=ent00 spot=0"/>
+    <text name="lacma.ent23" data="Laptop on=ent01 spot=3"/>
     <text name="lacma.ent24" data="CD on=ent13 spot=3"/>
-    <text name="lacma.ent25" data="Mug on=ent03 spot=5"/>
-    <text name="lacma.ent26" data="CreditCard on=ent03 spot=4"/>
-    <text name="lacma.ent27" data="Watch on=ent04 spot=3"/>
+    <text name="lacma.ent25" data="Mug on=ent04 spot=0"/>
+    <text name="lacma.ent26" data="CreditCard on=ent03 spot=5"/>
+    <text name="lacma.ent27" data="Watch on=ent04 spot=4"/>
     <text name="lacma.ent28" data="CellPhone on=ent00 spot=3"/>
-    <text name="lacma.ent29" data="Laptop on=ent00 spot=2"/>
+    <text name="lacma.ent29" data="Laptop on=ent00 spot=4"/>
     <text name="lacma.ent30" data="KeyChain on=ent02 spot=4"/>
-    <text name="lacma.ent31" data="Book on=ent02 spot=0"/>
+    <text name="lacma.ent31" data="Book on=ent02 spot=1"/>
     <text name="lacma.ent32" data="Statue on=ent04 spot=5"/>
-    <text name="lacma.ent33" data="CellPhone on=ent01 spot=2"/>
+    <text name="lacma.ent33" data="CellPhone on=ent02 spot=0"/>
     <text name="lacma.ent34" data="KeyChain on=ent02 spot=3"/>
-    <text name="lacma.ent35" data="Laptop on=ent01 spot=1"/>
-    <text name="lacma.ent36" data="Watch on=ent13 spot=4"/>
+    <text name="lacma.ent35" data="Laptop on=ent01 spot=2"/>
+    <text name="lacma.ent36" data="Watch on=ent13 spot=2"/>
   </custom>
   <keyframe>
     <key name="start" qpos="3.25 1.5 4.7124 0 0 0 0 0"/>

@@ -142,81 +142,81 @@
         <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.09 0.12 0.015" rgba="0.35 0.35 0.35 1"/>
       </body>
     </body>
-    <body name="ent15" mocap="true" pos="5.38 1.35 1.127" euler="0 0 1.5708">
+    <body name="ent15" mocap="true" pos="3.5167 5.0938 0.977" euler="0 0 3.1416">
       <geom name="ent15_box" type="box" pos="0 0 -50" size="0.111 0.111 0.227" rgba="0.8336 0.9042 0.6323 1"/>
       <geom name="ent15_ell" type="ellipsoid" pos="0 0 0" size="0.111 0.111 0.227" rgba="0.8336 0.9042 0.6323 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="2.595 4.745 0.772" euler="0 0 3.1416">
+    <body name="ent16" mocap="true" pos="3.5167 4.7812 0.772" euler="0 0 3.1416">
       <geom name="ent16_box" type="box" pos="0 0 0" size="0.1205 0.0875 0.022" rgba="0.5456 0.2029 0.1773 1"/>
       <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.1205 0.0875 0.022" rgba="0.5456 0.2029 0.1773 1"/>
     </body>
-    <body name="ent17" mocap="true" pos="3.1 4.745 0.758" euler="0 0 3.1416">
+    <body name="ent17" mocap="true" pos="3.1 4.7812 0.758" euler="0 0 3.1416">
       <geom name="ent17_box" type="box" pos="0 0 0" size="0.0435 0.082 0.008" rgba="0.1221 0.122 0.0566 1"/>
       <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.0435 0.082 0.008" rgba="0.1221 0.122 0.0566 1"/>
     </body>
-    <body name="ent18" mocap="true" pos="3.605 5.13 0.802" euler="0 0 3.1416">
+    <body name="ent18" mocap="true" pos="2.6833 5.0938 0.802" euler="0 0 3.1416">
       <geom name="ent18_box" type="box" pos="0 0 0" size="0.047 0.047 0.052" rgba="0.8246 0.9542 0.8746 1"/>
       <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.047 0.047 0.052" rgba="0.8246 0.9542 0.8746 1"/>
     </body>
-    <body name="ent19" mocap="true" pos="5.38 1.713 0.9505" euler="0 0 1.5708">
+    <body name="ent19" mocap="true" pos="5.3903 1.672 0.9505" euler="0 0 1.5708">
       <geom name="ent19_box" type="box" pos="0 0 0" size="0.0605 0.0355 0.0505" rgba="0.8055 0.2877 0.2089 1"/>
       <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.0605 0.0355 0.0505" rgba="0.8055 0.2877 0.2089 1"/>
     </body>
-    <body name="ent20" mocap="true" pos="3.1 5.13 0.755" euler="0 0 3.1416">
+    <body name="ent20" mocap="true" pos="2.6833 4.7812 0.755" euler="0 0 3.1416">
       <geom name="ent20_box" type="box" pos="0 0 0" size="0.0815 0.005 0.005" rgba="0.9432 0.868 0.1669 1"/>
       <geom name="ent20_ell" type="ellipsoid" pos="0 0 -50" size="0.0815 0.005 0.005" rgba="0.9432 0.868 0.1669 1"/>
     </body>
-    <body name="ent21" mocap="true" pos="3.4895 0.378 0.095" euler="0 0 0">
+    <body name="ent21" mocap="true" pos="3.7152 0.42 0.095" euler="0 0 0">
       <geom name="ent21_box" type="box" pos="0 0 -50" size="0.0605 0.0605 0.005" rgba="0.7846 0.8692 0.8437 1"/>
       <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.0605 0.0605 0.005" rgba="0.7846 0.8692 0.8437 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="2.2 1.978 0.608" euler="0 0 0">
+    <body name="ent22" mocap="true" pos="1.7703 1.8067 0.608" euler="0 0 0">
       <geom name="ent22_box" type="box" pos="0 0 0" size="0.043 0.081 0.008" rgba="0.0439 0.1246 0.1072 1"/>
       <geom name="ent22_ell" type="ellipsoid" pos="0 0 -50" size="0.043 0.081 0.008" rgba="0.0439 0.1246 0.1072 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="5.181 1.713 1.037" euler="0 0 1.5708">
-      <geom name="ent23_box" type="box" pos="0 0 0" size="0.192 0.1645 0.137" rgba="0.7791 0.627 0.4614 1"/>
-      <geom name="ent23_ell" type="ellipsoid" pos="0 0 -50" size="0.192 0.1645 0.137" rgba="0.7791 0.627 0.4614 1"/>
+    <body name="ent23" mocap="true" pos="5.1573 0.55 0.6045" euler="0 0 1.5708">
+      <geom name="ent23_box" type="box" pos="0 0 0" size="0.0395 0.0255 0.0045" rgba="0.227 0.5614 0.8711 1"/>
+      <geom name="ent23_ell" type="ellipsoid" pos="0 0 -50" size="0.0395 0.0255 0.0045" rgba="0.227 0.5614 0.8711 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="3.6 0.15 0.0955" euler="0 0 0">
-      <geom name="ent24_box" type="box" pos="0 0 0" size="0.0465 0.03 0.0055" rgba="0.1901 0.4454 0.8723 1"/>
-      <geom name="ent24_ell" type="ellipsoid" pos="0 0 -50" size="0.0465 0.03 0.0055" rgba="0.1901 0.4454 0.8723 1"/>
+    <body name="ent24" mocap="true" pos="5.3857 0.3977 0.6545" euler="0 0 1.5708">
+      <geom name="ent24_box" type="box" pos="0 0 0" size="0.0495 0.0495 0.0545" rgba="0.8454 0.9723 0.8212 1"/>
+      <geom name="ent24_ell" type="ellipsoid" pos="0 0 -50" size="0.0495 0.0495 0.0545" rgba="0.8454 0.9723 0.8212 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="5.38 0.6585 0.653" euler="0 0 1.5708">
-      <geom name="ent25_box" type="box" pos="0 0 0" size="0.048 0.048 0.053" rgba="0.8647 0.9341 0.833 1"/>
-      <geom name="ent25_ell" type="ellipsoid" pos="0 0 -50" size="0.048 0.048 0.053" rgba="0.8647 0.9341 0.833 1"/>
+    <body name="ent25" mocap="true" pos="1.7703 0.4413 0.608" euler="0 0 0">
+      <geom name="ent25_box" type="box" pos="0 0 0" size="0.0415 0.0775 0.008" rgba="0.1341 0.083 0.1769 1"/>
+      <geom name="ent25_ell" type="ellipsoid" pos="0 0 -50" size="0.0415 0.0775 0.008" rgba="0.1341 0.083 0.1769 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="5.163 0.55 0.608" euler="0 0 1.5708">
-      <geom name="ent26_box" type="box" pos="0 0 0" size="0.043 0.0805 0.008" rgba="0.121 0.0712 0.0725 1"/>
-      <geom name="ent26_ell" type="ellipsoid" pos="0 0 -50" size="0.043 0.0805 0.008" rgba="0.121 0.0712 0.0725 1"/>
+    <body name="ent26" mocap="true" pos="3.1 5.0938 0.755" euler="0 0 3.1416">
+      <geom name="ent26_box" type="box" pos="0 0 0" size="0.087 0.005 0.005" rgba="0.9212 0.7525 0.1309 1"/>
+      <geom name="ent26_ell" type="ellipsoid" pos="0 0 -50" size="0.087 0.005 0.005" rgba="0.9212 0.7525 0.1309 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="5.163 0.6585 0.605" euler="0 0 1.5708">
-      <geom name="ent27_box" type="box" pos="0 0 0" size="0.0885 0.005 0.005" rgba="0.9193 0.7427 0.1729 1"/>
-      <geom name="ent27_ell" type="ellipsoid" pos="0 0 -50" size="0.0885 0.005 0.005" rgba="0.9193 0.7427 0.1729 1"/>
+    <body name="ent27" mocap="true" pos="5.3903 1.028 0.932" euler="0 0 1.5708">
+      <geom name="ent27_box" type="box" pos="0 0 -50" size="0.0825 0.0825 0.032" rgba="0.2427 0.5729 0.8939 1"/>
+      <geom name="ent27_ell" type="ellipsoid" pos="0 0 0" size="0.0825 0.0825 0.032" rgba="0.2427 0.5729 0.8939 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="3.605 4.745 0.787" euler="0 0 3.1416">
-      <geom name="ent28_box" type="box" pos="0 0 -50" size="0.095 0.095 0.037" rgba="0.2734 0.4272 0.8632 1"/>
-      <geom name="ent28_ell" type="ellipsoid" pos="0 0 0" size="0.095 0.095 0.037" rgba="0.2734 0.4272 0.8632 1"/>
+    <body name="ent28" mocap="true" pos="1.7703 1.124 0.6145" euler="0 0 0">
+      <geom name="ent28_box" type="box" pos="0 0 0" size="0.1645 0.116 0.0145" rgba="0.2772 0.3632 0.4374 1"/>
+      <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.1645 0.116 0.0145" rgba="0.2772 0.3632 0.4374 1"/>
     </body>
-    <body name="ent29" mocap="true" pos="1.4605 1.978 0.616" euler="0 0 0">
-      <geom name="ent29_box" type="box" pos="0 0 0" size="0.182 0.1285 0.016" rgba="0.3404 0.3185 0.3484 1"/>
-      <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.182 0.1285 0.016" rgba="0.3404 0.3185 0.3484 1"/>
+    <body name="ent29" mocap="true" pos="5.3857 0.55 0.6555" euler="0 0 1.5708">
+      <geom name="ent29_box" type="box" pos="0 0 0" size="0.0505 0.0505 0.0555" rgba="0.8685 0.8684 0.8659 1"/>
+      <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.0505 0.0505 0.0555" rgba="0.8685 0.8684 0.8659 1"/>
     </body>
-    <body name="ent30" mocap="true" pos="5.38 0.55 0.656" euler="0 0 1.5708">
-      <geom name="ent30_box" type="box" pos="0 0 0" size="0.051 0.051 0.056" rgba="0.9634 0.8663 0.8303 1"/>
-      <geom name="ent30_ell" type="ellipsoid" pos="0 0 -50" size="0.051 0.051 0.056" rgba="0.9634 0.8663 0.8303 1"/>
+    <body name="ent30" mocap="true" pos="5.1707 1.028 0.938" euler="0 0 1.5708">
+      <geom name="ent30_box" type="box" pos="0 0 -50" size="0.097 0.097 0.038" rgba="0.2663 0.4803 0.9057 1"/>
+      <geom name="ent30_ell" type="ellipsoid" pos="0 0 0" size="0.097 0.097 0.038" rgba="0.2663 0.4803 0.9057 1"/>
     </body>
-    <body name="ent31" mocap="true" pos="2.595 5.13 0.7875" euler="0 0 3.1416">
-      <geom name="ent31_box" type="box" pos="0 0 -50" size="0.0965 0.0965 0.0375" rgba="0.2338 0.4449 0.8856 1"/>
-      <geom name="ent31_ell" type="ellipsoid" pos="0 0 0" size="0.0965 0.0965 0.0375" rgba="0.2338 0.4449 0.8856 1"/>
+    <body name="ent31" mocap="true" pos="5.1707 1.672 0.9505" euler="0 0 1.5708">
+      <geom name="ent31_box" type="box" pos="0 0 0" size="0.0605 0.0355 0.0505" rgba="0.7449 0.3356 0.1373 1"/>
+      <geom name="ent31_ell" type="ellipsoid" pos="0 0 -50" size="0.0605 0.0355 0.0505" rgba="0.7449 0.3356 0.1373 1"/>
     </body>
-    <body name="ent32" mocap="true" pos="5.38 0.987 0.946" euler="0 0 1.5708">
-      <geom name="ent32_box" type="box" pos="0 0 0" size="0.0555 0.0325 0.046" rgba="0.7507 0.3756 0.1412 1"/>
-      <geom name="ent32_ell" type="ellipsoid" pos="0 0 -50" size="0.0555 0.0325 0.046" rgba="0.7507 0.3756 0.1412 1"/>
+    <body name="ent32" mocap="true" pos="5.1707 1.35 0.947" euler="0 0 1.5708">
+      <geom name="ent32_box" type="box" pos="0 0 0" size="0.0565 0.033 0.047" rgba="0.8756 0.2412 0.2166 1"/>
+      <geom name="ent32_ell" type="ellipsoid" pos="0 0 -50" size="0.0565 0.033 0.047" rgba="0.8756 0.2412 0.2166 1"/>
     </body>
-    <body name="ent33" mocap="true" pos="5.163 0.4415 0.651" euler="0 0 1.5708">
-      <geom name="ent33_box" type="box" pos="0 0 0" size="0.061 0.0355 0.051" rgba="0.8268 0.3613 0.1386 1"/>
-      <geom name="ent33_ell" type="ellipsoid" pos="0 0 -50" size="0.061 0.0355 0.051" rgba="0.8268 0.3613 0.1386 1"/>
+    <body name="ent33" mocap="true" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent33_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent33_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
     </body>
     <body name="ent34" mocap="true" pos="0 0 -50" euler="0 0 0">
       <geom name="ent34_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
@@ -257,27 +257,26 @@
     <text name="lacma.ent04" data="GarbageCan"/>
     <text name="lacma.ent10" data="Safe"/>
     <text name="lacma.ent13" data="Drawer"/>
-    <text name="lacma.ent15" data="DeskLamp on=ent02 spot=3"/>
-    <text name="lacma.ent16" data="Book on=ent01 spot=2"/>
+    <text name="lacma.ent15" data="DeskLamp on=ent01 spot=4"/>
+    <text name="lacma.ent16" data="Book on=ent01 spot=1"/>
     <text name="lacma.ent17" data="CellPhone on=ent01 spot=0"/>
-    <text name="lacma.ent18" data="Mug on=ent01 spot=4"/>
+    <text name="lacma.ent18" data="Mug on=ent01 spot=5"/>
     <text name="lacma.ent19" data="AlarmClock on=ent02 spot=5"/>
-    <text name="lacma.ent20" data="Pencil on=ent01 spot=3"/>
+    <text name="lacma.ent20" data="Pencil on=ent01 spot=2"/>
     <text name="lacma.ent21" data="CD on=ent13 spot=1"/>
     <text name="lacma.ent22" data="CellPhone on=ent00 spot=0"/>
-    <text name="lacma.ent23" data="Box on=ent02 spot=2"/>
-    <text name="lacma.ent24" data="CreditCard on=ent13 spot=3"/>
-    <text name="lacma.ent25" data="Mug on=ent03 spot=5"/>
-    <text name="lacma.ent26" data="CellPhone on=ent03 spot=0"/>
-    <text name="lacma.ent27" data="Pencil on=ent03 spot=2"/>
-    <text name="lacma.ent28" data="Bowl on=ent01 spot=1"/>
-    <text name="lacma.ent29" data="Laptop on=ent00 spot=1"/>
-    <text name="lacma.ent30" data="Mug on=ent03 spot=3"/>
-    <text name="lacma.ent31" data="Bowl on=ent01 spot=5"/>
-    <text name="lacma.ent32" data="AlarmClock on=ent02 spot=4"/>
-    <text name="lacma.ent33" data="AlarmClock on=ent03 spot=1"/>
+    <text name="lacma.ent23" data="CreditCard on=ent03 spot=0"/>
+    <text name="lacma.ent24" data="Mug on=ent03 spot=4"/>
+    <text name="lacma.ent25" data="CellPhone on=ent00 spot=4"/>
+    <text name="lacma.ent26" data="Pencil on=ent01 spot=3"/>
+    <text name="lacma.ent27" data="Bowl on=ent02 spot=4"/>
+    <text name="lacma.ent28" data="Laptop on=ent00 spot=2"/>
+    <text name="lacma.ent29" data="Mug on=ent03 spot=3"/>
+    <text name="lacma.ent30" data="Bowl on=ent02 spot=1"/>
+    <text name="lacma.ent31" data="AlarmClock on=ent02 spot=2"/>
+    <text name="lacma.ent32" data="AlarmClock on=ent02 spot=0"/>
   </custom>
   <keyframe>
-    <key name="start" qpos="1 1.5 4.7124 0 0 0 0 0"/>
+    <key name="start" qpos="4 3.25 0 0 0 0 0 0"/>
   </keyframe>
 </mujoco>

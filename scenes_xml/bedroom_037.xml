@@ -142,87 +142,87 @@
         <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.09 0.12 0.015" rgba="0.35 0.35 0.35 1"/>
       </body>
     </body>
-    <body name="ent15" mocap="true" pos="0.12 2.97 0.836" euler="0 0 -1.5708">
+    <body name="ent15" mocap="true" pos="0.25 2.975 0.836" euler="0 0 -1.5708">
       <geom name="ent15_box" type="box" pos="0 0 -50" size="0.1155 0.1155 0.236" rgba="0.8465 0.8906 0.6147 1"/>
       <geom name="ent15_ell" type="ellipsoid" pos="0 0 0" size="0.1155 0.1155 0.236" rgba="0.8465 0.8906 0.6147 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="2.546 2.015 0.6185" euler="0 0 0">
+    <body name="ent16" mocap="true" pos="3.737 1.8375 0.6185" euler="0 0 0">
       <geom name="ent16_box" type="box" pos="0 0 0" size="0.1005 0.073 0.0185" rgba="0.57 0.1245 0.3144 1"/>
       <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.1005 0.073 0.0185" rgba="0.57 0.1245 0.3144 1"/>
     </body>
-    <body name="ent17" mocap="true" pos="3.3 0.17 0.608" euler="0 0 0">
+    <body name="ent17" mocap="true" pos="2.863 0.4475 0.608" euler="0 0 0">
       <geom name="ent17_box" type="box" pos="0 0 0" size="0.0425 0.0795 0.008" rgba="0.1607 0.1731 0.1413 1"/>
       <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.0425 0.0795 0.008" rgba="0.1607 0.1731 0.1413 1"/>
     </body>
-    <body name="ent18" mocap="true" pos="4.1665 4.784 0.8055" euler="0 0 3.1416">
+    <body name="ent18" mocap="true" pos="3.7 4.8105 0.8055" euler="0 0 3.1416">
       <geom name="ent18_box" type="box" pos="0 0 0" size="0.0505 0.0505 0.0555" rgba="0.868 0.9394 0.8121 1"/>
       <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.0505 0.0505 0.0555" rgba="0.868 0.9394 0.8121 1"/>
     </body>
-    <body name="ent19" mocap="true" pos="4.1665 5.13 0.801" euler="0 0 3.1416">
+    <body name="ent19" mocap="true" pos="4.091 5.1035 0.801" euler="0 0 3.1416">
       <geom name="ent19_box" type="box" pos="0 0 0" size="0.061 0.0355 0.051" rgba="0.8552 0.3367 0.2067 1"/>
       <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.061 0.0355 0.051" rgba="0.8552 0.3367 0.2067 1"/>
     </body>
-    <body name="ent20" mocap="true" pos="3.7 4.784 0.755" euler="0 0 3.1416">
+    <body name="ent20" mocap="true" pos="4.091 4.8105 0.755" euler="0 0 3.1416">
       <geom name="ent20_box" type="box" pos="0 0 0" size="0.083 0.005 0.005" rgba="0.9081 0.7778 0.0823 1"/>
       <geom name="ent20_ell" type="ellipsoid" pos="0 0 -50" size="0.083 0.005 0.005" rgba="0.9081 0.7778 0.0823 1"/>
     </body>
-    <body name="ent21" mocap="true" pos="0.35 5.1 0.095" euler="0 0 3.1416">
+    <body name="ent21" mocap="true" pos="0.4575 5 0.095" euler="0 0 3.1416">
       <geom name="ent21_box" type="box" pos="0 0 -50" size="0.062 0.062 0.005" rgba="0.8936 0.7926 0.8407 1"/>
       <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.062 0.062 0.005" rgba="0.8936 0.7926 0.8407 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="0.38 3.23 0.7495" euler="0 0 -1.5708">
+    <body name="ent22" mocap="true" pos="0.4167 3.225 0.7495" euler="0 0 -1.5708">
       <geom name="ent22_box" type="box" pos="0 0 -50" size="0.075 0.075 0.1495" rgba="0.2214 0.631 0.6699 1"/>
       <geom name="ent22_ell" type="ellipsoid" pos="0 0 0" size="0.075 0.075 0.1495" rgba="0.2214 0.631 0.6699 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="2.052 4.899 1.0225" euler="0 0 3.1416">
+    <body name="ent23" mocap="true" pos="2.7953 4.8968 1.0225" euler="0 0 3.1416">
       <geom name="ent23_box" type="box" pos="0 0 0" size="0.059 0.059 0.1225" rgba="0.7188 0.6991 0.6172 1"/>
       <geom name="ent23_ell" type="ellipsoid" pos="0 0 -50" size="0.059 0.059 0.1225" rgba="0.7188 0.6991 0.6172 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="0.38 2.97 0.6525" euler="0 0 -1.5708">
+    <body name="ent24" mocap="true" pos="0.25 3.225 0.6525" euler="0 0 -1.5708">
       <geom name="ent24_box" type="box" pos="0 0 0" size="0.0475 0.0475 0.0525" rgba="0.9019 0.85 0.7809 1"/>
       <geom name="ent24_ell" type="ellipsoid" pos="0 0 -50" size="0.0475 0.0475 0.0525" rgba="0.9019 0.85 0.7809 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="4.061 2.8595 0.7365" euler="0 0 1.5708">
+    <body name="ent25" mocap="true" pos="4.0342 2.8398 0.7365" euler="0 0 1.5708">
       <geom name="ent25_box" type="box" pos="0 0 0" size="0.0655 0.0655 0.1365" rgba="0.8163 0.7715 0.6379 1"/>
       <geom name="ent25_ell" type="ellipsoid" pos="0 0 -50" size="0.0655 0.0655 0.1365" rgba="0.8163 0.7715 0.6379 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="2.848 4.899 0.9545" euler="0 0 3.1416">
+    <body name="ent26" mocap="true" pos="2.1047 4.8968 0.9545" euler="0 0 3.1416">
       <geom name="ent26_box" type="box" pos="0 0 0" size="0.0655 0.038 0.0545" rgba="0.8472 0.2252 0.1974 1"/>
       <geom name="ent26_ell" type="ellipsoid" pos="0 0 -50" size="0.0655 0.038 0.0545" rgba="0.8472 0.2252 0.1974 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="3.7 5.13 0.772" euler="0 0 3.1416">
+    <body name="ent27" mocap="true" pos="3.7 5.1035 0.772" euler="0 0 3.1416">
       <geom name="ent27_box" type="box" pos="0 0 0" size="0.12 0.0875 0.022" rgba="0.5825 0.1828 0.2 1"/>
       <geom name="ent27_ell" type="ellipsoid" pos="0 0 -50" size="0.12 0.0875 0.022" rgba="0.5825 0.1828 0.2 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="1.0725 5.1 0.037" euler="0 0 3.1416">
+    <body name="ent28" mocap="true" pos="0.2425 5 0.097" euler="0 0 3.1416">
       <geom name="ent28_box" type="box" pos="0 0 -50" size="0.023 0.023 0.007" rgba="0.6344 0.6785 0.1812 1"/>
       <geom name="ent28_ell" type="ellipsoid" pos="0 0 0" size="0.023 0.023 0.007" rgba="0.6344 0.6785 0.1812 1"/>
     </body>
-    <body name="ent29" mocap="true" pos="2.45 5.13 0.9485" euler="0 0 3.1416">
+    <body name="ent29" mocap="true" pos="2.45 5.1322 0.9485" euler="0 0 3.1416">
       <geom name="ent29_box" type="box" pos="0 0 0" size="0.058 0.034 0.0485" rgba="0.858 0.3005 0.2373 1"/>
       <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.058 0.034 0.0485" rgba="0.858 0.3005 0.2373 1"/>
     </body>
-    <body name="ent30" mocap="true" pos="4.061 2.7 0.74" euler="0 0 1.5708">
+    <body name="ent30" mocap="true" pos="2.1047 5.1322 1.04" euler="0 0 3.1416">
       <geom name="ent30_box" type="box" pos="0 0 -50" size="0.07 0.07 0.14" rgba="0.3106 0.5746 0.5389 1"/>
       <geom name="ent30_ell" type="ellipsoid" pos="0 0 0" size="0.07 0.07 0.14" rgba="0.3106 0.5746 0.5389 1"/>
     </body>
-    <body name="ent31" mocap="true" pos="0.12 3.23 0.6545" euler="0 0 -1.5708">
+    <body name="ent31" mocap="true" pos="0.0833 3.225 0.6545" euler="0 0 -1.5708">
       <geom name="ent31_box" type="box" pos="0 0 0" size="0.0495 0.0495 0.0545" rgba="0.8668 0.9403 0.9017 1"/>
       <geom name="ent31_ell" type="ellipsoid" pos="0 0 -50" size="0.0495 0.0495 0.0545" rgba="0.8668 0.9403 0.9017 1"/>
     </body>
-    <body name="ent32" mocap="true" pos="4.054 2.015 0.616" euler="0 0 0">
+    <body name="ent32" mocap="true" pos="2.863 1.8375 0.616" euler="0 0 0">
       <geom name="ent32_box" type="box" pos="0 0 0" size="0.1795 0.1265 0.016" rgba="0.3756 0.3994 0.3124 1"/>
       <geom name="ent32_ell" type="ellipsoid" pos="0 0 -50" size="0.1795 0.1265 0.016" rgba="0.3756 0.3994 0.3124 1"/>
     </body>
-    <body name="ent33" mocap="true" pos="2.848 5.13 0.9195" euler="0 0 3.1416">
+    <body name="ent33" mocap="true" pos="2.7953 5.1322 0.9195" euler="0 0 3.1416">
       <geom name="ent33_box" type="box" pos="0 0 0" size="0.108 0.0785 0.0195" rgba="0.6077 0.2795 0.3294 1"/>
       <geom name="ent33_ell" type="ellipsoid" pos="0 0 -50" size="0.108 0.0785 0.0195" rgba="0.6077 0.2795 0.3294 1"/>
     </body>
-    <body name="ent34" mocap="true" pos="2.546 0.17 0.6565" euler="0 0 0">
+    <body name="ent34" mocap="true" pos="3.737 1.1425 0.6565" euler="0 0 0">
       <geom name="ent34_box" type="box" pos="0 0 -50" size="0.2125 0.1655 0.0565" rgba="0.8836 0.7947 0.5934 1"/>
       <geom name="ent34_ell" type="ellipsoid" pos="0 0 0" size="0.2125 0.1655 0.0565" rgba="0.8836 0.7947 0.5934 1"/>
     </body>
-    <body name="ent35" mocap="true" pos="4.061 2.5405 0.731" euler="0 0 1.5708">
+    <body name="ent35" mocap="true" pos="4.0342 2.5602 0.731" euler="0 0 1.5708">
       <geom name="ent35_box" type="box" pos="0 0 0" size="0.063 0.063 0.131" rgba="0.6738 0.7207 0.5442 1"/>
       <geom name="ent35_ell" type="ellipsoid" pos="0 0 -50" size="0.063 0.063 0.131" rgba="0.6738 0.7207 0.5442 1"/>
     </body>
@@ -258,27 +258,27 @@
     <text name="lacma.ent05" data="SideTable"/>
     <text name="lacma.ent10" data="Safe"/>
     <text name="lacma.ent13" data="Drawer"/>
-    <text name="lacma.ent15" data="DeskLamp on=ent05 spot=5"/>
+    <text name="lacma.ent15" data="DeskLamp on=ent05 spot=3"/>
     <text name="lacma.ent16" data="Book on=ent00 spot=1"/>
-    <text name="lacma.ent17" data="CellPhone on=ent00 spot=3"/>
-    <text name="lacma.ent18" data="Mug on=ent01 spot=1"/>
+    <text name="lacma.ent17" data="CellPhone on=ent00 spot=4"/>
+    <text name="lacma.ent18" data="Mug on=ent01 spot=0"/>
     <text name="lacma.ent19" data="AlarmClock on=ent01 spot=4"/>
-    <text name="lacma.ent20" data="Pencil on=ent01 spot=0"/>
-    <text name="lacma.ent21" data="CD on=ent13 spot=3"/>
-    <text name="lacma.ent22" data="Vase on=ent05 spot=1"/>
-    <text name="lacma.ent23" data="Statue on=ent02 spot=2"/>
+    <text name="lacma.ent20" data="Pencil on=ent01 spot=1"/>
+    <text name="lacma.ent21" data="CD on=ent13 spot=2"/>
+    <text name="lacma.ent22" data="Vase on=ent05 spot=0"/>
+    <text name="lacma.ent23" data="Statue on=ent02 spot=1"/>
     <text name="lacma.ent24" data="Mug on=ent05 spot=2"/>
-    <text name="lacma.ent25" data="Statue on=ent03 spot=2"/>
-    <text name="lacma.ent26" data="AlarmClock on=ent02 spot=1"/>
+    <text name="lacma.ent25" data="Statue on=ent03 spot=1"/>
+    <text name="lacma.ent26" data="AlarmClock on=ent02 spot=2"/>
     <text name="lacma.ent27" data="Book on=ent01 spot=3"/>
-    <text name="lacma.ent28" data="Watch on=ent10 spot=4"/>
+    <text name="lacma.ent28" data="Watch on=ent13 spot=3"/>
     <text name="lacma.ent29" data="AlarmClock on=ent02 spot=3"/>
-    <text name="lacma.ent30" data="Vase on=ent03 spot=0"/>
+    <text name="lacma.ent30" data="Vase on=ent02 spot=5"/>
     <text name="lacma.ent31" data="Mug on=ent05 spot=4"/>
-    <text name="lacma.ent32" data="Laptop on=ent00 spot=2"/>
+    <text name="lacma.ent32" data="Laptop on=ent00 spot=0"/>
     <text name="lacma.ent33" data="Book on=ent02 spot=4"/>
-    <text name="lacma.ent34" data="Pillow on=ent00 spot=4"/>
-    <text name="lacma.ent35" data="Statue on=ent03 spot=1"/>
+    <text name="lacma.ent34" data="Pillow on=ent00 spot=3"/>
+    <text name="lacma.ent35" data="Statue on=ent03 spot=0"/>
   </custom>
   <keyframe>
     <key name="start" qpos="2.25 3 4.7124 0 0 0 0 0"/>

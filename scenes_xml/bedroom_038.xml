@@ -142,85 +142,85 @@
         <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.19 0.197 0.015" rgba="0.4189 0.3224 0.1916 1"/>
       </body>
     </body>
-    <body name="ent15" mocap="true" pos="3.2 0.12 0.9895" euler="0 0 0">
+    <body name="ent15" mocap="true" pos="3.5767 0.4237 0.9895" euler="0 0 0">
       <geom name="ent15_box" type="box" pos="0 0 -50" size="0.117 0.117 0.2395" rgba="0.9435 0.9057 0.5937 1"/>
       <geom name="ent15_ell" type="ellipsoid" pos="0 0 0" size="0.117 0.117 0.2395" rgba="0.9435 0.9057 0.5937 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="0.5 0.12 0.62" euler="0 0 0">
+    <body name="ent16" mocap="true" pos="5.5543 4.1293 0.92" euler="0 0 3.1416">
       <geom name="ent16_box" type="box" pos="0 0 0" size="0.1105 0.0805 0.02" rgba="0.5586 0.1211 0.2761 1"/>
       <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.1105 0.0805 0.02" rgba="0.5586 0.1211 0.2761 1"/>
     </body>
-    <body name="ent17" mocap="true" pos="1.8745 4.08 0.6075" euler="0 0 3.1416">
+    <body name="ent17" mocap="true" pos="2.1272 3.856 0.6075" euler="0 0 3.1416">
       <geom name="ent17_box" type="box" pos="0 0 0" size="0.0395 0.0745 0.0075" rgba="0.1163 0.045 0.1335 1"/>
       <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.0395 0.0745 0.0075" rgba="0.1163 0.045 0.1335 1"/>
     </body>
-    <body name="ent18" mocap="true" pos="3.2 0.445 0.8025" euler="0 0 0">
+    <body name="ent18" mocap="true" pos="2.8233 0.4237 0.8025" euler="0 0 0">
       <geom name="ent18_box" type="box" pos="0 0 0" size="0.0475 0.0475 0.0525" rgba="0.9569 0.833 0.8417 1"/>
       <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.0475 0.0475 0.0525" rgba="0.9569 0.833 0.8417 1"/>
     </body>
-    <body name="ent19" mocap="true" pos="2.755 0.445 0.799" euler="0 0 0">
+    <body name="ent19" mocap="true" pos="3.2 0.4237 0.799" euler="0 0 0">
       <geom name="ent19_box" type="box" pos="0 0 0" size="0.059 0.0345 0.049" rgba="0.8752 0.2322 0.1447 1"/>
       <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.059 0.0345 0.049" rgba="0.8752 0.2322 0.1447 1"/>
     </body>
-    <body name="ent20" mocap="true" pos="0.354 0.12 0.605" euler="0 0 0">
+    <body name="ent20" mocap="true" pos="0.367 0.0887 0.605" euler="0 0 0">
       <geom name="ent20_box" type="box" pos="0 0 0" size="0.0835 0.005 0.005" rgba="0.98 0.8488 0.1229 1"/>
       <geom name="ent20_ell" type="ellipsoid" pos="0 0 -50" size="0.0835 0.005 0.005" rgba="0.98 0.8488 0.1229 1"/>
     </body>
-    <body name="ent21" mocap="true" pos="4.1 4.05 1.2055" euler="0 0 3.1416">
+    <body name="ent21" mocap="true" pos="4.3743 4.01 1.2055" euler="0 0 3.1416">
       <geom name="ent21_box" type="box" pos="0 0 -50" size="0.064 0.064 0.0055" rgba="0.9018 0.7827 0.9614 1"/>
       <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.064 0.064 0.0055" rgba="0.9018 0.7827 0.9614 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="4.3915 4.13 1.219" euler="0 0 3.1416">
+    <body name="ent22" mocap="true" pos="4.3743 4.17 1.219" euler="0 0 3.1416">
       <geom name="ent22_box" type="box" pos="0 0 0" size="0.1045 0.076 0.019" rgba="0.6387 0.2115 0.3114 1"/>
       <geom name="ent22_ell" type="ellipsoid" pos="0 0 -50" size="0.1045 0.076 0.019" rgba="0.6387 0.2115 0.3114 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="0.294 1.45 0.0945" euler="0 0 -1.5708">
+    <body name="ent23" mocap="true" pos="0.35 1.542 0.0945" euler="0 0 -1.5708">
       <geom name="ent23_box" type="box" pos="0 0 -50" size="0.0565 0.0565 0.0045" rgba="0.8483 0.8089 0.9661 1"/>
       <geom name="ent23_ell" type="ellipsoid" pos="0 0 0" size="0.0565 0.0565 0.0045" rgba="0.8483 0.8089 0.9661 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="5.6115 4.13 1.028" euler="0 0 3.1416">
+    <body name="ent24" mocap="true" pos="4.8457 4.1293 1.028" euler="0 0 3.1416">
       <geom name="ent24_box" type="box" pos="0 0 -50" size="0.064 0.064 0.128" rgba="0.3112 0.6571 0.532 1"/>
       <geom name="ent24_ell" type="ellipsoid" pos="0 0 0" size="0.064 0.064 0.128" rgba="0.3112 0.6571 0.532 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="2.755 0.12 0.7715" euler="0 0 0">
+    <body name="ent25" mocap="true" pos="2.8728 3.856 0.6215" euler="0 0 3.1416">
       <geom name="ent25_box" type="box" pos="0 0 0" size="0.1185 0.0865 0.0215" rgba="0.5788 0.2728 0.2528 1"/>
       <geom name="ent25_ell" type="ellipsoid" pos="0 0 -50" size="0.1185 0.0865 0.0215" rgba="0.5788 0.2728 0.2528 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="2.079 0.22 0.5105" euler="0 0 0">
+    <body name="ent26" mocap="true" pos="2.1272 3.268 0.6605" euler="0 0 3.1416">
       <geom name="ent26_box" type="box" pos="0 0 -50" size="0.228 0.177 0.0605" rgba="0.8884 0.8075 0.5201 1"/>
       <geom name="ent26_ell" type="ellipsoid" pos="0 0 0" size="0.228 0.177 0.0605" rgba="0.8884 0.8075 0.5201 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="0.646 0.412 0.6495" euler="0 0 0">
+    <body name="ent27" mocap="true" pos="0.633 0.266 0.6495" euler="0 0 0">
       <geom name="ent27_box" type="box" pos="0 0 0" size="0.099 0.0595 0.0495" rgba="0.6255 0.7328 0.873 1"/>
       <geom name="ent27_ell" type="ellipsoid" pos="0 0 -50" size="0.099 0.0595 0.0495" rgba="0.6255 0.7328 0.873 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="5.6115 3.887 1.0445" euler="0 0 3.1416">
+    <body name="ent28" mocap="true" pos="5.5543 3.8877 1.0445" euler="0 0 3.1416">
       <geom name="ent28_box" type="box" pos="0 0 -50" size="0.0725 0.0725 0.1445" rgba="0.2524 0.5597 0.5897 1"/>
       <geom name="ent28_ell" type="ellipsoid" pos="0 0 0" size="0.0725 0.0725 0.1445" rgba="0.2524 0.5597 0.5897 1"/>
     </body>
-    <body name="ent29" mocap="true" pos="3.645 0.12 0.7885" euler="0 0 0">
+    <body name="ent29" mocap="true" pos="2.8233 0.1413 0.7885" euler="0 0 0">
       <geom name="ent29_box" type="box" pos="0 0 -50" size="0.0985 0.0985 0.0385" rgba="0.3788 0.425 0.8825 1"/>
       <geom name="ent29_ell" type="ellipsoid" pos="0 0 0" size="0.0985 0.0985 0.0385" rgba="0.3788 0.425 0.8825 1"/>
     </body>
-    <body name="ent30" mocap="true" pos="5.2 3.887 1.0315" euler="0 0 3.1416">
-      <geom name="ent30_box" type="box" pos="0 0 0" size="0.1845 0.158 0.1315" rgba="0.7417 0.5911 0.428 1"/>
-      <geom name="ent30_ell" type="ellipsoid" pos="0 0 -50" size="0.1845 0.158 0.1315" rgba="0.7417 0.5911 0.428 1"/>
+    <body name="ent30" mocap="true" pos="2.8728 3.268 0.614" euler="0 0 3.1416">
+      <geom name="ent30_box" type="box" pos="0 0 0" size="0.156 0.11 0.014" rgba="0.3411 0.378 0.4229 1"/>
+      <geom name="ent30_ell" type="ellipsoid" pos="0 0 -50" size="0.156 0.11 0.014" rgba="0.3411 0.378 0.4229 1"/>
     </body>
-    <body name="ent31" mocap="true" pos="2.5 2.556 0.616" euler="0 0 3.1416">
-      <geom name="ent31_box" type="box" pos="0 0 0" size="0.179 0.1265 0.016" rgba="0.3857 0.3401 0.3217 1"/>
-      <geom name="ent31_ell" type="ellipsoid" pos="0 0 -50" size="0.179 0.1265 0.016" rgba="0.3857 0.3401 0.3217 1"/>
+    <body name="ent31" mocap="true" pos="5.2 3.8877 0.921" euler="0 0 3.1416">
+      <geom name="ent31_box" type="box" pos="0 0 0" size="0.115 0.0835 0.021" rgba="0.5901 0.1417 0.313 1"/>
+      <geom name="ent31_ell" type="ellipsoid" pos="0 0 -50" size="0.115 0.0835 0.021" rgba="0.5901 0.1417 0.313 1"/>
     </body>
-    <body name="ent32" mocap="true" pos="4.7885 3.887 0.9215" euler="0 0 3.1416">
-      <geom name="ent32_box" type="box" pos="0 0 0" size="0.1185 0.0865 0.0215" rgba="0.6018 0.1444 0.2964 1"/>
-      <geom name="ent32_ell" type="ellipsoid" pos="0 0 -50" size="0.1185 0.0865 0.0215" rgba="0.6018 0.1444 0.2964 1"/>
+    <body name="ent32" mocap="true" pos="3.2 0.1413 0.7635" euler="0 0 0">
+      <geom name="ent32_box" type="box" pos="0 0 0" size="0.154 0.1085 0.0135" rgba="0.2944 0.3964 0.406 1"/>
+      <geom name="ent32_ell" type="ellipsoid" pos="0 0 -50" size="0.154 0.1085 0.0135" rgba="0.2944 0.3964 0.406 1"/>
     </body>
-    <body name="ent33" mocap="true" pos="3.1255 2.556 0.6155" euler="0 0 3.1416">
-      <geom name="ent33_box" type="box" pos="0 0 0" size="0.1755 0.124 0.0155" rgba="0.3126 0.3007 0.3041 1"/>
-      <geom name="ent33_ell" type="ellipsoid" pos="0 0 -50" size="0.1755 0.124 0.0155" rgba="0.3126 0.3007 0.3041 1"/>
+    <body name="ent33" mocap="true" pos="0.633 0.4433 0.607" euler="0 0 0">
+      <geom name="ent33_box" type="box" pos="0 0 0" size="0.038 0.0715 0.007" rgba="0.0507 0.0241 0.0943 1"/>
+      <geom name="ent33_ell" type="ellipsoid" pos="0 0 -50" size="0.038 0.0715 0.007" rgba="0.0507 0.0241 0.0943 1"/>
     </body>
-    <body name="ent34" mocap="true" pos="3.8085 4.05 1.2075" euler="0 0 3.1416">
-      <geom name="ent34_box" type="box" pos="0 0 0" size="0.0385 0.0725 0.0075" rgba="0.0984 0.1181 0.1518 1"/>
-      <geom name="ent34_ell" type="ellipsoid" pos="0 0 -50" size="0.0385 0.0725 0.0075" rgba="0.0984 0.1181 0.1518 1"/>
+    <body name="ent34" mocap="true" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent34_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent34_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
     </body>
     <body name="ent35" mocap="true" pos="0 0 -50" euler="0 0 0">
       <geom name="ent35_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
@@ -261,28 +261,27 @@
     <text name="lacma.ent11" data="Cabinet"/>
     <text name="lacma.ent13" data="Drawer"/>
     <text name="lacma.ent14" data="Drawer"/>
-    <text name="lacma.ent15" data="DeskLamp on=ent01 spot=3"/>
-    <text name="lacma.ent16" data="Book on=ent03 spot=3"/>
+    <text name="lacma.ent15" data="DeskLamp on=ent01 spot=2"/>
+    <text name="lacma.ent16" data="Book on=ent02 spot=4"/>
     <text name="lacma.ent17" data="CellPhone on=ent00 spot=5"/>
-    <text name="lacma.ent18" data="Mug on=ent01 spot=0"/>
-    <text name="lacma.ent19" data="AlarmClock on=ent01 spot=1"/>
+    <text name="lacma.ent18" data="Mug on=ent01 spot=1"/>
+    <text name="lacma.ent19" data="AlarmClock on=ent01 spot=0"/>
     <text name="lacma.ent20" data="Pencil on=ent03 spot=4"/>
-    <text name="lacma.ent21" data="CD on=ent04 spot=0"/>
+    <text name="lacma.ent21" data="CD on=ent04 spot=1"/>
     <text name="lacma.ent22" data="Book on=ent04 spot=4"/>
     <text name="lacma.ent23" data="CD on=ent13 spot=0"/>
-    <text name="lacma.ent24" data="Vase on=ent02 spot=4"/>
-    <text name="lacma.ent25" data="Book on=ent01 spot=4"/>
-    <text name="lacma.ent26" data="Pillow on=ent06 spot=5"/>
-    <text name="lacma.ent27" data="TissueBox on=ent03 spot=2"/>
+    <text name="lacma.ent24" data="Vase on=ent02 spot=5"/>
+    <text name="lacma.ent25" data="Book on=ent00 spot=4"/>
+    <text name="lacma.ent26" data="Pillow on=ent00 spot=3"/>
+    <text name="lacma.ent27" data="TissueBox on=ent03 spot=3"/>
     <text name="lacma.ent28" data="Vase on=ent02 spot=1"/>
-    <text name="lacma.ent29" data="Bowl on=ent01 spot=5"/>
-    <text name="lacma.ent30" data="Box on=ent02 spot=0"/>
-    <text name="lacma.ent31" data="Laptop on=ent00 spot=0"/>
-    <text name="lacma.ent32" data="Book on=ent02 spot=2"/>
-    <text name="lacma.ent33" data="Laptop on=ent00 spot=1"/>
-    <text name="lacma.ent34" data="CellPhone on=ent04 spot=2"/>
+    <text name="lacma.ent29" data="Bowl on=ent01 spot=4"/>
+    <text name="lacma.ent30" data="Laptop on=ent00 spot=2"/>
+    <text name="lacma.ent31" data="Book on=ent02 spot=0"/>
+    <text name="lacma.ent32" data="Laptop on=ent01 spot=3"/>
+    <text name="lacma.ent33" data="CellPhone on=ent03 spot=1"/>
   </custom>
   <keyframe>
-    <key name="start" qpos="4.75 3 1.5708 0 0 0 0 0"/>
+    <key name="start" qpos="5 0.25 4.7124 0 0 0 0 0"/>
   </keyframe>
 </mujoco>

@@ -142,67 +142,67 @@
         <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.207 0.213 0.015" rgba="0.3392 0.2591 0.2039 1"/>
       </body>
     </body>
-    <body name="ent15" mocap="true" pos="3.404 5.422 0.8415" euler="0 0 3.1416">
+    <body name="ent15" mocap="true" pos="4.0647 0.1242 1.1415" euler="0 0 0">
       <geom name="ent15_box" type="box" pos="0 0 -50" size="0.118 0.118 0.2415" rgba="0.8924 0.8772 0.5213 1"/>
       <geom name="ent15_ell" type="ellipsoid" pos="0 0 0" size="0.118 0.118 0.2415" rgba="0.8924 0.8772 0.5213 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="0.12 3.504 1.2215" euler="0 0 -1.5708">
+    <body name="ent16" mocap="true" pos="0.2767 2.834 1.2215" euler="0 0 -1.5708">
       <geom name="ent16_box" type="box" pos="0 0 0" size="0.1175 0.0855 0.0215" rgba="0.6435 0.2455 0.27 1"/>
       <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.1175 0.0855 0.0215" rgba="0.6435 0.2455 0.27 1"/>
     </body>
-    <body name="ent17" mocap="true" pos="6.13 0.9 0.7575" euler="0 0 1.5708">
+    <body name="ent17" mocap="true" pos="6.0817 0.9 0.7575" euler="0 0 1.5708">
       <geom name="ent17_box" type="box" pos="0 0 0" size="0.04 0.0755 0.0075" rgba="0.0846 0.0924 0.0406 1"/>
       <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.04 0.0755 0.0075" rgba="0.0846 0.0924 0.0406 1"/>
     </body>
-    <body name="ent18" mocap="true" pos="4.6875 5.355 0.658" euler="0 0 3.1416">
+    <body name="ent18" mocap="true" pos="4.6787 5.4925 0.658" euler="0 0 3.1416">
       <geom name="ent18_box" type="box" pos="0 0 0" size="0.0525 0.0525 0.058" rgba="0.8596 0.8452 0.9017 1"/>
       <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.0525 0.0525 0.058" rgba="0.8596 0.8452 0.9017 1"/>
     </body>
-    <body name="ent19" mocap="true" pos="4.55 5.63 0.65" euler="0 0 3.1416">
+    <body name="ent19" mocap="true" pos="4.6787 5.6642 0.65" euler="0 0 3.1416">
       <geom name="ent19_box" type="box" pos="0 0 0" size="0.06 0.035 0.05" rgba="0.7877 0.344 0.1258 1"/>
       <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.06 0.035 0.05" rgba="0.7877 0.344 0.1258 1"/>
     </body>
-    <body name="ent20" mocap="true" pos="3.3 5.63 0.605" euler="0 0 3.1416">
+    <body name="ent20" mocap="true" pos="3.3 5.414 0.605" euler="0 0 3.1416">
       <geom name="ent20_box" type="box" pos="0 0 0" size="0.081 0.005 0.005" rgba="0.8786 0.7808 0.0923 1"/>
       <geom name="ent20_ell" type="ellipsoid" pos="0 0 -50" size="0.081 0.005 0.005" rgba="0.8786 0.7808 0.0923 1"/>
     </body>
-    <body name="ent21" mocap="true" pos="5.697 1.453 0.7555" euler="0 0 1.5708">
+    <body name="ent21" mocap="true" pos="6.0817 1.3487 0.7555" euler="0 0 1.5708">
       <geom name="ent21_box" type="box" pos="0 0 -50" size="0.066 0.066 0.0055" rgba="0.8645 0.8794 0.8782 1"/>
       <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.066 0.066 0.0055" rgba="0.8645 0.8794 0.8782 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="4.4125 5.63 0.611" euler="0 0 3.1416">
+    <body name="ent22" mocap="true" pos="0.0923 3.15 1.211" euler="0 0 -1.5708">
       <geom name="ent22_box" type="box" pos="0 0 0" size="0.0375 0.0215 0.011" rgba="0.8684 0.8023 0.2912 1"/>
       <geom name="ent22_ell" type="ellipsoid" pos="0 0 -50" size="0.0375 0.0215 0.011" rgba="0.8684 0.8023 0.2912 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="6.13 0.347 0.755" euler="0 0 1.5708">
+    <body name="ent23" mocap="true" pos="6.0817 0.4513 0.755" euler="0 0 1.5708">
       <geom name="ent23_box" type="box" pos="0 0 -50" size="0.058 0.058 0.005" rgba="0.8383 0.8709 0.9791 1"/>
       <geom name="ent23_ell" type="ellipsoid" pos="0 0 0" size="0.058 0.058 0.005" rgba="0.8383 0.8709 0.9791 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="4.127 0.377 0.9095" euler="0 0 0">
+    <body name="ent24" mocap="true" pos="4.4213 5.3208 0.6095" euler="0 0 3.1416">
       <geom name="ent24_box" type="box" pos="0 0 0" size="0.0335 0.019 0.0095" rgba="0.8011 0.6963 0.3181 1"/>
       <geom name="ent24_ell" type="ellipsoid" pos="0 0 -50" size="0.0335 0.019 0.0095" rgba="0.8011 0.6963 0.3181 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="6.13 1.453 0.7655" euler="0 0 1.5708">
+    <body name="ent25" mocap="true" pos="5.7453 1.3487 0.7655" euler="0 0 1.5708">
       <geom name="ent25_box" type="box" pos="0 0 0" size="0.176 0.1245 0.0155" rgba="0.4077 0.3641 0.3374 1"/>
       <geom name="ent25_ell" type="ellipsoid" pos="0 0 -50" size="0.176 0.1245 0.0155" rgba="0.4077 0.3641 0.3374 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="0.249 3.504 1.339" euler="0 0 -1.5708">
+    <body name="ent26" mocap="true" pos="0.2767 3.15 1.339" euler="0 0 -1.5708">
       <geom name="ent26_box" type="box" pos="0 0 -50" size="0.0695 0.0695 0.139" rgba="0.2829 0.643 0.6566 1"/>
       <geom name="ent26_ell" type="ellipsoid" pos="0 0 0" size="0.0695 0.0695 0.139" rgba="0.2829 0.643 0.6566 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="5.697 0.347 0.799" euler="0 0 1.5708">
+    <body name="ent27" mocap="true" pos="5.7453 0.4513 0.799" euler="0 0 1.5708">
       <geom name="ent27_box" type="box" pos="0 0 0" size="0.059 0.0345 0.049" rgba="0.7484 0.3191 0.264 1"/>
       <geom name="ent27_ell" type="ellipsoid" pos="0 0 -50" size="0.059 0.0345 0.049" rgba="0.7484 0.3191 0.264 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="0.12 3.15 1.207" euler="0 0 -1.5708">
+    <body name="ent28" mocap="true" pos="3.1507 5.414 0.607" euler="0 0 3.1416">
       <geom name="ent28_box" type="box" pos="0 0 -50" size="0.023 0.023 0.007" rgba="0.6339 0.6495 0.2008 1"/>
       <geom name="ent28_ell" type="ellipsoid" pos="0 0 0" size="0.023 0.023 0.007" rgba="0.6339 0.6495 0.2008 1"/>
     </body>
-    <body name="ent29" mocap="true" pos="1.1 5.6 0.067" euler="0 0 3.1416">
+    <body name="ent29" mocap="true" pos="1.307 5.5933 0.067" euler="0 0 3.1416">
       <geom name="ent29_box" type="box" pos="0 0 -50" size="0.095 0.095 0.037" rgba="0.2858 0.4282 0.853 1"/>
       <geom name="ent29_ell" type="ellipsoid" pos="0 0 0" size="0.095 0.095 0.037" rgba="0.2858 0.4282 0.853 1"/>
     </body>
-    <body name="ent30" mocap="true" pos="0.15 4.163 0.0975" euler="0 0 -1.5708">
+    <body name="ent30" mocap="true" pos="5.7453 0.9 0.7575" euler="0 0 1.5708">
       <geom name="ent30_box" type="box" pos="0 0 -50" size="0.025 0.025 0.0075" rgba="0.6957 0.5716 0.1727 1"/>
       <geom name="ent30_ell" type="ellipsoid" pos="0 0 0" size="0.025 0.025 0.0075" rgba="0.6957 0.5716 0.1727 1"/>
     </body>
@@ -262,22 +262,22 @@
     <text name="lacma.ent11" data="Cabinet"/>
     <text name="lacma.ent13" data="Drawer"/>
     <text name="lacma.ent14" data="Drawer"/>
-    <text name="lacma.ent15" data="DeskLamp on=ent07 spot=1"/>
-    <text name="lacma.ent16" data="Book on=ent04 spot=4"/>
+    <text name="lacma.ent15" data="DeskLamp on=ent02 spot=5"/>
+    <text name="lacma.ent16" data="Book on=ent04 spot=2"/>
     <text name="lacma.ent17" data="CellPhone on=ent01 spot=3"/>
-    <text name="lacma.ent18" data="Mug on=ent03 spot=1"/>
-    <text name="lacma.ent19" data="AlarmClock on=ent03 spot=3"/>
-    <text name="lacma.ent20" data="Pencil on=ent07 spot=3"/>
-    <text name="lacma.ent21" data="CD on=ent01 spot=2"/>
-    <text name="lacma.ent22" data="KeyChain on=ent03 spot=5"/>
+    <text name="lacma.ent18" data="Mug on=ent03 spot=2"/>
+    <text name="lacma.ent19" data="AlarmClock on=ent03 spot=4"/>
+    <text name="lacma.ent20" data="Pencil on=ent07 spot=0"/>
+    <text name="lacma.ent21" data="CD on=ent01 spot=5"/>
+    <text name="lacma.ent22" data="KeyChain on=ent04 spot=3"/>
     <text name="lacma.ent23" data="CD on=ent01 spot=4"/>
-    <text name="lacma.ent24" data="KeyChain on=ent02 spot=2"/>
-    <text name="lacma.ent25" data="Laptop on=ent01 spot=5"/>
-    <text name="lacma.ent26" data="Vase on=ent04 spot=1"/>
+    <text name="lacma.ent24" data="KeyChain on=ent03 spot=1"/>
+    <text name="lacma.ent25" data="Laptop on=ent01 spot=2"/>
+    <text name="lacma.ent26" data="Vase on=ent04 spot=0"/>
     <text name="lacma.ent27" data="AlarmClock on=ent01 spot=1"/>
-    <text name="lacma.ent28" data="Watch on=ent04 spot=3"/>
-    <text name="lacma.ent29" data="Bowl on=ent11 spot=3"/>
-    <text name="lacma.ent30" data="Watch on=ent14 spot=5"/>
+    <text name="lacma.ent28" data="Watch on=ent07 spot=2"/>
+    <text name="lacma.ent29" data="Bowl on=ent11 spot=4"/>
+    <text name="lacma.ent30" data="Watch on=ent01 spot=0"/>
   </custom>
   <keyframe>
     <key name="start" qpos="3.5 4.25 1.5708 0 0 0 0 0"/>

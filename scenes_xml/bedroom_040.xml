@@ -40,30 +40,30 @@
       <geom name="ent01_v1" type="box" pos="0 0 0.35" size="0.3318 0.1659 0.35" rgba="0.3681 0.2615 0.1952 1"/>
       <geom name="ent01_col" type="box" pos="0 0 0.375" size="0.553 0.2765 0.375" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
-    <body name="ent02" pos="1.25 4.026 0" euler="0 0 3.1416">
-      <geom name="ent02_v0" type="box" pos="0 0 0.43" size="0.493 0.224 0.43" rgba="0.3731 0.3475 0.158 1"/>
-      <geom name="ent02_v1" type="box" pos="0 0 0.88" size="0.493 0.224 0.02" rgba="0.2985 0.278 0.1264 1"/>
+    <body name="ent02" pos="3.776 2.85 0" euler="0 0 1.5708">
+      <geom name="ent02_v0" type="box" pos="0 0 0.43" size="0.493 0.224 0.43" rgba="0.4107 0.2931 0.2455 1"/>
+      <geom name="ent02_v1" type="box" pos="0 0 0.88" size="0.493 0.224 0.02" rgba="0.3286 0.2344 0.1964 1"/>
       <geom name="ent02_col" type="box" pos="0 0 0.45" size="0.493 0.224 0.45" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
-    <body name="ent03" pos="3.787 2.5 0" euler="0 0 1.5708">
-      <geom name="ent03_v0" type="box" pos="0 0 0.575" size="0.213 0.213 0.025" rgba="0.5294 0.5029 0.368 1"/>
-      <geom name="ent03_v1" type="box" pos="0 0 0.275" size="0.1278 0.1278 0.275" rgba="0.4235 0.4024 0.2944 1"/>
-      <geom name="ent03_col" type="box" pos="0 0 0.3" size="0.213 0.213 0.3" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+    <body name="ent03" pos="2.9 3.983 0" euler="0 0 3.1416">
+      <geom name="ent03_v0" type="box" pos="0 0 0.575" size="0.267 0.267 0.025" rgba="0.6337 0.3804 0.2872 1"/>
+      <geom name="ent03_v1" type="box" pos="0 0 0.275" size="0.1602 0.1602 0.275" rgba="0.5069 0.3043 0.2298 1"/>
+      <geom name="ent03_col" type="box" pos="0 0 0.3" size="0.267 0.267 0.3" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
-    <body name="ent04" pos="0.172 3 0" euler="0 0 -1.5708">
-      <geom name="ent04_v0" type="box" pos="0 0 0.26" size="0.172 0.172 0.26" rgba="0.2254 0.2996 0.2307 1"/>
-      <geom name="ent04_v1" type="box" pos="0 0 0.535" size="0.1548 0.1548 0.015" rgba="0.1803 0.2397 0.1846 1"/>
-      <geom name="ent04_col" type="box" pos="0 0 0.275" size="0.172 0.172 0.275" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+    <body name="ent04" pos="0.1665 3 0" euler="0 0 -1.5708">
+      <geom name="ent04_v0" type="box" pos="0 0 0.26" size="0.1665 0.1665 0.26" rgba="0.2441 0.2756 0.2969 1"/>
+      <geom name="ent04_v1" type="box" pos="0 0 0.535" size="0.1499 0.1499 0.015" rgba="0.1953 0.2205 0.2375 1"/>
+      <geom name="ent04_col" type="box" pos="0 0 0.275" size="0.1665 0.1665 0.275" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
-    <body name="ent05" pos="0.404 2.35 0" euler="0 0 -1.5708">
-      <geom name="ent05_v0" type="box" pos="0 0.1 0.225" size="0.404 0.304 0.225" rgba="0.664 0.323 0.2595 1"/>
-      <geom name="ent05_v1" type="box" pos="0 -0.304 0.4" size="0.404 0.1 0.4" rgba="0.5312 0.2584 0.2076 1"/>
-      <geom name="ent05_col" type="box" pos="0 0 0.4" size="0.404 0.404 0.4" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+    <body name="ent05" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent05_v0" type="box" pos="0 0 0.13" size="0.15 0.15 0.13" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent05_v1" type="box" pos="0 0 0.28" size="0.15 0.15 0.02" rgba="0.4 0.4 0.4 1"/>
+      <geom name="ent05_col" type="box" pos="0 0 0.15" size="0.15 0.15 0.15" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
-    <body name="ent06" pos="3.716 0.9 0" euler="0 0 1.5708">
-      <geom name="ent06_v0" type="box" pos="0 0 0.575" size="0.284 0.284 0.025" rgba="0.6459 0.4513 0.3429 1"/>
-      <geom name="ent06_v1" type="box" pos="0 0 0.275" size="0.1704 0.1704 0.275" rgba="0.5167 0.3611 0.2743 1"/>
-      <geom name="ent06_col" type="box" pos="0 0 0.3" size="0.284 0.284 0.3" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+    <body name="ent06" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent06_v0" type="box" pos="0 0 0.13" size="0.15 0.15 0.13" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent06_v1" type="box" pos="0 0 0.28" size="0.15 0.15 0.02" rgba="0.4 0.4 0.4 1"/>
+      <geom name="ent06_col" type="box" pos="0 0 0.15" size="0.15 0.15 0.15" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
     <body name="ent07" pos="0 0 -50" euler="0 0 0">
       <geom name="ent07_v0" type="box" pos="0 0 0.13" size="0.15 0.15 0.13" rgba="0.5 0.5 0.5 1"/>
@@ -142,81 +142,81 @@
         <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.09 0.12 0.015" rgba="0.35 0.35 0.35 1"/>
       </body>
     </body>
-    <body name="ent15" mocap="true" pos="3.694 2.407 0.8375" euler="0 0 1.5708">
-      <geom name="ent15_box" type="box" pos="0 0 -50" size="0.116 0.116 0.2375" rgba="0.9653 0.8524 0.6172 1"/>
-      <geom name="ent15_ell" type="ellipsoid" pos="0 0 0" size="0.116 0.116 0.2375" rgba="0.9653 0.8524 0.6172 1"/>
+    <body name="ent15" mocap="true" pos="3.6687 0.1383 0.9945" euler="0 0 0">
+      <geom name="ent15_box" type="box" pos="0 0 -50" size="0.1195 0.1195 0.2445" rgba="0.9067 0.9021 0.5241 1"/>
+      <geom name="ent15_ell" type="ellipsoid" pos="0 0 0" size="0.1195 0.1195 0.2445" rgba="0.9067 0.9021 0.5241 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="1.995 0.254 0.619" euler="0 0 -1.5708">
-      <geom name="ent16_box" type="box" pos="0 0 0" size="0.105 0.076 0.019" rgba="0.6492 0.1994 0.2767 1"/>
-      <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.105 0.076 0.019" rgba="0.6492 0.1994 0.2767 1"/>
+    <body name="ent16" mocap="true" pos="1.8208 0.567 0.6205" euler="0 0 -1.5708">
+      <geom name="ent16_box" type="box" pos="0 0 0" size="0.1135 0.0825 0.0205" rgba="0.5423 0.1325 0.2918 1"/>
+      <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.1135 0.0825 0.0205" rgba="0.5423 0.1325 0.2918 1"/>
     </body>
-    <body name="ent17" mocap="true" pos="3.88 0.736 0.607" euler="0 0 1.5708">
-      <geom name="ent17_box" type="box" pos="0 0 0" size="0.038 0.071 0.007" rgba="0.0379 0.1774 0.0875 1"/>
-      <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.038 0.071 0.007" rgba="0.0379 0.1774 0.0875 1"/>
+    <body name="ent17" mocap="true" pos="3.078 4.1165 0.608" euler="0 0 3.1416">
+      <geom name="ent17_box" type="box" pos="0 0 0" size="0.042 0.0785 0.008" rgba="0.164 0.123 0.0795 1"/>
+      <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.042 0.0785 0.008" rgba="0.164 0.123 0.0795 1"/>
     </body>
-    <body name="ent18" mocap="true" pos="3.694 2.593 0.6605" euler="0 0 1.5708">
-      <geom name="ent18_box" type="box" pos="0 0 0" size="0.055 0.055 0.0605" rgba="0.8868 0.9043 0.7978 1"/>
-      <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.055 0.055 0.0605" rgba="0.8868 0.9043 0.7978 1"/>
+    <body name="ent18" mocap="true" pos="2.9313 0.1383 0.803" euler="0 0 0">
+      <geom name="ent18_box" type="box" pos="0 0 0" size="0.048 0.048 0.053" rgba="0.9725 0.8762 0.8687 1"/>
+      <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.048 0.048 0.053" rgba="0.9725 0.8762 0.8687 1"/>
     </body>
-    <body name="ent19" mocap="true" pos="3.88 2.5 0.65" euler="0 0 1.5708">
-      <geom name="ent19_box" type="box" pos="0 0 0" size="0.06 0.035 0.05" rgba="0.7582 0.3347 0.249 1"/>
-      <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.06 0.035 0.05" rgba="0.7582 0.3347 0.249 1"/>
+    <body name="ent19" mocap="true" pos="2.9313 0.4147 0.7955" euler="0 0 0">
+      <geom name="ent19_box" type="box" pos="0 0 0" size="0.0545 0.0315 0.0455" rgba="0.8715 0.3193 0.1236 1"/>
+      <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.0545 0.0315 0.0455" rgba="0.8715 0.3193 0.1236 1"/>
     </body>
-    <body name="ent20" mocap="true" pos="3.552 0.9 0.605" euler="0 0 1.5708">
-      <geom name="ent20_box" type="box" pos="0 0 0" size="0.0835 0.005 0.005" rgba="0.98 0.8319 0.0312 1"/>
-      <geom name="ent20_ell" type="ellipsoid" pos="0 0 -50" size="0.0835 0.005 0.005" rgba="0.98 0.8319 0.0312 1"/>
+    <body name="ent20" mocap="true" pos="3.3 0.4147 0.7545" euler="0 0 0">
+      <geom name="ent20_box" type="box" pos="0 0 0" size="0.079 0.0045 0.0045" rgba="0.98 0.817 0.0985 1"/>
+      <geom name="ent20_ell" type="ellipsoid" pos="0 0 -50" size="0.079 0.0045 0.0045" rgba="0.98 0.817 0.0985 1"/>
     </body>
-    <body name="ent21" mocap="true" pos="3.733 0.433 0.7555" euler="0 0 0">
-      <geom name="ent21_box" type="box" pos="0 0 -50" size="0.0655 0.0655 0.0055" rgba="0.8115 0.8534 0.825 1"/>
-      <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.0655 0.0655 0.0055" rgba="0.8115 0.8534 0.825 1"/>
+    <body name="ent21" mocap="true" pos="3.769 1.847 0.0945" euler="0 0 1.5708">
+      <geom name="ent21_box" type="box" pos="0 0 -50" size="0.055 0.055 0.0045" rgba="0.9196 0.7912 0.8716 1"/>
+      <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.055 0.055 0.0045" rgba="0.9196 0.7912 0.8716 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="0.22 2.35 0.515" euler="0 0 -1.5708">
-      <geom name="ent22_box" type="box" pos="0 0 -50" size="0.244 0.19 0.065" rgba="0.8872 0.869 0.5589 1"/>
-      <geom name="ent22_ell" type="ellipsoid" pos="0 0 0" size="0.244 0.19 0.065" rgba="0.8872 0.869 0.5589 1"/>
+    <body name="ent22" mocap="true" pos="3.903 1.653 0.097" euler="0 0 1.5708">
+      <geom name="ent22_box" type="box" pos="0 0 -50" size="0.0235 0.0235 0.007" rgba="0.6806 0.6702 0.1801 1"/>
+      <geom name="ent22_ell" type="ellipsoid" pos="0 0 0" size="0.0235 0.0235 0.007" rgba="0.6806 0.6702 0.1801 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="0.17 0.254 0.608" euler="0 0 -1.5708">
-      <geom name="ent23_box" type="box" pos="0 0 0" size="0.043 0.0805 0.008" rgba="0.0273 0.1177 0.0762 1"/>
-      <geom name="ent23_ell" type="ellipsoid" pos="0 0 -50" size="0.043 0.0805 0.008" rgba="0.0273 0.1177 0.0762 1"/>
+    <body name="ent23" mocap="true" pos="3.888 3.1787 0.9345" euler="0 0 1.5708">
+      <geom name="ent23_box" type="box" pos="0 0 -50" size="0.088 0.088 0.0345" rgba="0.3589 0.5393 0.7946 1"/>
+      <geom name="ent23_ell" type="ellipsoid" pos="0 0 0" size="0.088 0.088 0.0345" rgba="0.3589 0.5393 0.7946 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="3.88 0.9 0.721" euler="0 0 1.5708">
-      <geom name="ent24_box" type="box" pos="0 0 0" size="0.058 0.058 0.121" rgba="0.745 0.7527 0.6376 1"/>
-      <geom name="ent24_ell" type="ellipsoid" pos="0 0 -50" size="0.058 0.058 0.121" rgba="0.745 0.7527 0.6376 1"/>
+    <body name="ent24" mocap="true" pos="3.078 3.8495 0.6065" euler="0 0 3.1416">
+      <geom name="ent24_box" type="box" pos="0 0 0" size="0.0795 0.0065 0.0065" rgba="0.1013 0.2429 0.6843 1"/>
+      <geom name="ent24_ell" type="ellipsoid" pos="0 0 -50" size="0.0795 0.0065 0.0065" rgba="0.1013 0.2429 0.6843 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="3.552 1.064 0.733" euler="0 0 1.5708">
-      <geom name="ent25_box" type="box" pos="0 0 -50" size="0.0665 0.0665 0.133" rgba="0.2417 0.5815 0.6664 1"/>
-      <geom name="ent25_ell" type="ellipsoid" pos="0 0 0" size="0.0665 0.0665 0.133" rgba="0.2417 0.5815 0.6664 1"/>
+    <body name="ent25" mocap="true" pos="2.9 3.8495 0.747" euler="0 0 3.1416">
+      <geom name="ent25_box" type="box" pos="0 0 -50" size="0.0735 0.0735 0.147" rgba="0.3282 0.6083 0.6152 1"/>
+      <geom name="ent25_ell" type="ellipsoid" pos="0 0 0" size="0.0735 0.0735 0.147" rgba="0.3282 0.6083 0.6152 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="0.877 3.922 1.03" euler="0 0 3.1416">
-      <geom name="ent26_box" type="box" pos="0 0 0" size="0.182 0.156 0.13" rgba="0.7685 0.596 0.4609 1"/>
-      <geom name="ent26_ell" type="ellipsoid" pos="0 0 -50" size="0.182 0.156 0.13" rgba="0.7685 0.596 0.4609 1"/>
+    <body name="ent26" mocap="true" pos="3.3 0.1383 0.8055" euler="0 0 0">
+      <geom name="ent26_box" type="box" pos="0 0 0" size="0.0505 0.0505 0.0555" rgba="0.9451 0.9653 0.8524 1"/>
+      <geom name="ent26_ell" type="ellipsoid" pos="0 0 -50" size="0.0505 0.0505 0.0555" rgba="0.9451 0.9653 0.8524 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="0.17 1.746 0.605" euler="0 0 -1.5708">
-      <geom name="ent27_box" type="box" pos="0 0 0" size="0.0425 0.0275 0.005" rgba="0.1583 0.4365 0.7789 1"/>
-      <geom name="ent27_ell" type="ellipsoid" pos="0 0 -50" size="0.0425 0.0275 0.005" rgba="0.1583 0.4365 0.7789 1"/>
+    <body name="ent27" mocap="true" pos="3.888 2.5213 0.936" euler="0 0 1.5708">
+      <geom name="ent27_box" type="box" pos="0 0 -50" size="0.092 0.092 0.036" rgba="0.3693 0.5492 0.8494 1"/>
+      <geom name="ent27_ell" type="ellipsoid" pos="0 0 0" size="0.092 0.092 0.036" rgba="0.3693 0.5492 0.8494 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="2.867 0.433 0.8735" euler="0 0 0">
-      <geom name="ent28_box" type="box" pos="0 0 0" size="0.173 0.148 0.1235" rgba="0.755 0.6543 0.3413 1"/>
-      <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.173 0.148 0.1235" rgba="0.755 0.6543 0.3413 1"/>
+    <body name="ent28" mocap="true" pos="2.722 3.8495 0.606" euler="0 0 3.1416">
+      <geom name="ent28_box" type="box" pos="0 0 0" size="0.0775 0.006 0.006" rgba="0.0596 0.1379 0.7774 1"/>
+      <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.0775 0.006 0.006" rgba="0.0596 0.1379 0.7774 1"/>
     </body>
-    <body name="ent29" mocap="true" pos="1.25 3.922 0.9455" euler="0 0 3.1416">
-      <geom name="ent29_box" type="box" pos="0 0 0" size="0.0915 0.055 0.0455" rgba="0.598 0.7571 0.9111 1"/>
-      <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.0915 0.055 0.0455" rgba="0.598 0.7571 0.9111 1"/>
+    <body name="ent29" mocap="true" pos="1.8208 1.433 0.619" euler="0 0 -1.5708">
+      <geom name="ent29_box" type="box" pos="0 0 0" size="0.1055 0.0765 0.019" rgba="0.6236 0.1868 0.2543 1"/>
+      <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.1055 0.0765 0.019" rgba="0.6236 0.1868 0.2543 1"/>
     </body>
-    <body name="ent30" mocap="true" pos="3.3 0.12 0.7565" euler="0 0 0">
-      <geom name="ent30_box" type="box" pos="0 0 0" size="0.079 0.0065 0.0065" rgba="0.1308 0.1201 0.7447 1"/>
-      <geom name="ent30_ell" type="ellipsoid" pos="0 0 -50" size="0.079 0.0065 0.0065" rgba="0.1308 0.1201 0.7447 1"/>
+    <body name="ent30" mocap="true" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent30_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent30_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
     </body>
-    <body name="ent31" mocap="true" pos="0.877 4.13 0.947" euler="0 0 3.1416">
-      <geom name="ent31_box" type="box" pos="0 0 0" size="0.0935 0.056 0.047" rgba="0.6569 0.746 0.8726 1"/>
-      <geom name="ent31_ell" type="ellipsoid" pos="0 0 -50" size="0.0935 0.056 0.047" rgba="0.6569 0.746 0.8726 1"/>
+    <body name="ent31" mocap="true" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent31_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent31_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
     </body>
-    <body name="ent32" mocap="true" pos="3.552 0.736 0.74" euler="0 0 1.5708">
-      <geom name="ent32_box" type="box" pos="0 0 -50" size="0.07 0.07 0.14" rgba="0.2434 0.5913 0.5849 1"/>
-      <geom name="ent32_ell" type="ellipsoid" pos="0 0 0" size="0.07 0.07 0.14" rgba="0.2434 0.5913 0.5849 1"/>
+    <body name="ent32" mocap="true" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent32_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent32_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
     </body>
-    <body name="ent33" mocap="true" pos="0.17 1 0.665" euler="0 0 -1.5708">
-      <geom name="ent33_box" type="box" pos="0 0 -50" size="0.2445 0.19 0.065" rgba="0.8485 0.8327 0.5397 1"/>
-      <geom name="ent33_ell" type="ellipsoid" pos="0 0 0" size="0.2445 0.19 0.065" rgba="0.8485 0.8327 0.5397 1"/>
+    <body name="ent33" mocap="true" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent33_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent33_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
     </body>
     <body name="ent34" mocap="true" pos="0 0 -50" euler="0 0 0">
       <geom name="ent34_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
@@ -255,32 +255,26 @@
     <text name="lacma.ent02" data="Dresser"/>
     <text name="lacma.ent03" data="SideTable"/>
     <text name="lacma.ent04" data="GarbageCan"/>
-    <text name="lacma.ent05" data="ArmChair"/>
-    <text name="lacma.ent06" data="SideTable"/>
     <text name="lacma.ent10" data="Safe"/>
     <text name="lacma.ent11" data="Cabinet"/>
     <text name="lacma.ent13" data="Drawer"/>
-    <text name="lacma.ent15" data="DeskLamp on=ent03 spot=1"/>
-    <text name="lacma.ent16" data="Book on=ent00 spot=2"/>
-    <text name="lacma.ent17" data="CellPhone on=ent06 spot=4"/>
-    <text name="lacma.ent18" data="Mug on=ent03 spot=2"/>
-    <text name="lacma.ent19" data="AlarmClock on=ent03 spot=3"/>
-    <text name="lacma.ent20" data="Pencil on=ent06 spot=0"/>
-    <text name="lacma.ent21" data="CD on=ent01 spot=2"/>
-    <text name="lacma.ent22" data="Pillow on=ent05 spot=3"/>
-    <text name="lacma.ent23" data="CellPhone on=ent00 spot=5"/>
-    <text name="lacma.ent24" data="Statue on=ent06 spot=3"/>
-    <text name="lacma.ent25" data="Vase on=ent06 spot=2"/>
-    <text name="lacma.ent26" data="Box on=ent02 spot=2"/>
-    <text name="lacma.ent27" data="CreditCard on=ent00 spot=4"/>
-    <text name="lacma.ent28" data="Box on=ent01 spot=1"/>
-    <text name="lacma.ent29" data="TissueBox on=ent02 spot=0"/>
-    <text name="lacma.ent30" data="Pen on=ent01 spot=3"/>
-    <text name="lacma.ent31" data="TissueBox on=ent02 spot=5"/>
-    <text name="lacma.ent32" data="Vase on=ent06 spot=1"/>
-    <text name="lacma.ent33" data="Pillow on=ent00 spot=3"/>
+    <text name="lacma.ent15" data="DeskLamp on=ent01 spot=5"/>
+    <text name="lacma.ent16" data="Book on=ent00 spot=1"/>
+    <text name="lacma.ent17" data="CellPhone on=ent03 spot=4"/>
+    <text name="lacma.ent18" data="Mug on=ent01 spot=4"/>
+    <text name="lacma.ent19" data="AlarmClock on=ent01 spot=1"/>
+    <text name="lacma.ent20" data="Pencil on=ent01 spot=0"/>
+    <text name="lacma.ent21" data="CD on=ent13 spot=3"/>
+    <text name="lacma.ent22" data="Watch on=ent13 spot=4"/>
+    <text name="lacma.ent23" data="Bowl on=ent02 spot=5"/>
+    <text name="lacma.ent24" data="Pen on=ent03 spot=1"/>
+    <text name="lacma.ent25" data="Vase on=ent03 spot=0"/>
+    <text name="lacma.ent26" data="Mug on=ent01 spot=3"/>
+    <text name="lacma.ent27" data="Bowl on=ent02 spot=4"/>
+    <text name="lacma.ent28" data="Pen on=ent03 spot=2"/>
+    <text name="lacma.ent29" data="Book on=ent00 spot=0"/>
   </custom>
   <keyframe>
-    <key name="start" qpos="1.75 3.5 0 0 0 0 0 0"/>
+    <key name="start" qpos="3.75 1 0 0 0 0 0 0"/>
   </keyframe>
 </mujoco>

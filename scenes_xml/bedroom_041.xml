@@ -142,63 +142,63 @@
         <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.09 0.12 0.015" rgba="0.35 0.35 0.35 1"/>
       </body>
     </body>
-    <body name="ent15" mocap="true" pos="0.357 3.1045 1.1205" euler="0 0 -1.5708">
+    <body name="ent15" mocap="true" pos="1.1037 5.3485 0.9705" euler="0 0 3.1416">
       <geom name="ent15_box" type="box" pos="0 0 -50" size="0.1075 0.1075 0.2205" rgba="0.9741 0.8964 0.5577 1"/>
       <geom name="ent15_ell" type="ellipsoid" pos="0 0 0" size="0.1075 0.1075 0.2205" rgba="0.9741 0.8964 0.5577 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="3.6 0.425 0.621" euler="0 0 0">
+    <body name="ent16" mocap="true" pos="3.7363 0.4542 0.621" euler="0 0 0">
       <geom name="ent16_box" type="box" pos="0 0 0" size="0.116 0.0845 0.021" rgba="0.6347 0.1383 0.2741 1"/>
       <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.116 0.0845 0.021" rgba="0.6347 0.1383 0.2741 1"/>
     </body>
-    <body name="ent17" mocap="true" pos="2.97 0.12 0.607" euler="0 0 0">
+    <body name="ent17" mocap="true" pos="3.01 0.12 0.607" euler="0 0 0">
       <geom name="ent17_box" type="box" pos="0 0 0" size="0.0385 0.072 0.007" rgba="0.1021 0.1134 0.0915 1"/>
       <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.0385 0.072 0.007" rgba="0.1021 0.1134 0.0915 1"/>
     </body>
-    <body name="ent18" mocap="true" pos="0.358 3.595 0.086" euler="0 0 -1.5708">
+    <body name="ent18" mocap="true" pos="0.366 3.5667 0.086" euler="0 0 -1.5708">
       <geom name="ent18_box" type="box" pos="0 0 0" size="0.0505 0.0505 0.056" rgba="0.9596 0.8997 0.8608 1"/>
       <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.0505 0.0505 0.056" rgba="0.9596 0.8997 0.8608 1"/>
     </body>
-    <body name="ent19" mocap="true" pos="0.12 2.7 0.95" euler="0 0 -1.5708">
+    <body name="ent19" mocap="true" pos="0.1193 2.7 0.95" euler="0 0 -1.5708">
       <geom name="ent19_box" type="box" pos="0 0 0" size="0.06 0.035 0.05" rgba="0.7686 0.3454 0.2449 1"/>
       <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.06 0.035 0.05" rgba="0.7686 0.3454 0.2449 1"/>
     </body>
-    <body name="ent20" mocap="true" pos="2.73 0.36 0.6055" euler="0 0 0">
+    <body name="ent20" mocap="true" pos="2.85 0.36 0.6055" euler="0 0 0">
       <geom name="ent20_box" type="box" pos="0 0 0" size="0.09 0.0055 0.0055" rgba="0.98 0.8251 0.154 1"/>
       <geom name="ent20_ell" type="ellipsoid" pos="0 0 -50" size="0.09 0.0055 0.0055" rgba="0.98 0.8251 0.154 1"/>
     </body>
-    <body name="ent21" mocap="true" pos="1.1855 5.014 0.755" euler="0 0 3.1416">
+    <body name="ent21" mocap="true" pos="0.2963 5.0455 0.755" euler="0 0 3.1416">
       <geom name="ent21_box" type="box" pos="0 0 -50" size="0.057 0.057 0.005" rgba="0.7965 0.9184 0.8297 1"/>
       <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.057 0.057 0.005" rgba="0.7965 0.9184 0.8297 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="3.7525 0.425 0.6055" euler="0 0 0">
+    <body name="ent22" mocap="true" pos="3.4637 0.2725 0.6055" euler="0 0 0">
       <geom name="ent22_box" type="box" pos="0 0 0" size="0.071 0.0055 0.0055" rgba="0.0584 0.2157 0.7117 1"/>
       <geom name="ent22_ell" type="ellipsoid" pos="0 0 -50" size="0.071 0.0055 0.0055" rgba="0.0584 0.2157 0.7117 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="3.5335 5.35 0.095" euler="0 0 3.1416">
+    <body name="ent23" mocap="true" pos="1.1037 5.0455 0.755" euler="0 0 3.1416">
       <geom name="ent23_box" type="box" pos="0 0 -50" size="0.0585 0.0585 0.005" rgba="0.9015 0.81 0.8387 1"/>
       <geom name="ent23_ell" type="ellipsoid" pos="0 0 0" size="0.0585 0.0585 0.005" rgba="0.9015 0.81 0.8387 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="0.2145 5.38 0.782" euler="0 0 3.1416">
+    <body name="ent24" mocap="true" pos="0.3577 3.0497 0.932" euler="0 0 -1.5708">
       <geom name="ent24_box" type="box" pos="0 0 -50" size="0.082 0.082 0.032" rgba="0.3548 0.4789 0.7741 1"/>
       <geom name="ent24_ell" type="ellipsoid" pos="0 0 0" size="0.082 0.082 0.032" rgba="0.3548 0.4789 0.7741 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="0.357 2.2955 0.9105" euler="0 0 -1.5708">
+    <body name="ent25" mocap="true" pos="0.1193 2.3503 0.9105" euler="0 0 -1.5708">
       <geom name="ent25_box" type="box" pos="0 0 0" size="0.036 0.0205 0.0105" rgba="0.7851 0.7668 0.31 1"/>
       <geom name="ent25_ell" type="ellipsoid" pos="0 0 -50" size="0.036 0.0205 0.0105" rgba="0.7851 0.7668 0.31 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="0.12 3.1045 0.9205" euler="0 0 -1.5708">
+    <body name="ent26" mocap="true" pos="0.3577 2.7 0.9205" euler="0 0 -1.5708">
       <geom name="ent26_box" type="box" pos="0 0 0" size="0.113 0.0825 0.0205" rgba="0.5719 0.2514 0.2117 1"/>
       <geom name="ent26_ell" type="ellipsoid" pos="0 0 -50" size="0.113 0.0825 0.0205" rgba="0.5719 0.2514 0.2117 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="1.1855 5.38 0.7635" euler="0 0 3.1416">
+    <body name="ent27" mocap="true" pos="0.2963 5.3485 0.7635" euler="0 0 3.1416">
       <geom name="ent27_box" type="box" pos="0 0 0" size="0.154 0.1085 0.0135" rgba="0.3788 0.3116 0.3523 1"/>
       <geom name="ent27_ell" type="ellipsoid" pos="0 0 -50" size="0.154 0.1085 0.0135" rgba="0.3788 0.3116 0.3523 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="1.603 0.17 0.6045" euler="0 0 0">
+    <body name="ent28" mocap="true" pos="0.3577 2.3503 0.9045" euler="0 0 -1.5708">
       <geom name="ent28_box" type="box" pos="0 0 0" size="0.04 0.026 0.0045" rgba="0.2119 0.5479 0.7877 1"/>
       <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.04 0.026 0.0045" rgba="0.2119 0.5479 0.7877 1"/>
     </body>
-    <body name="ent29" mocap="true" pos="0.2145 5.014 0.7995" euler="0 0 3.1416">
+    <body name="ent29" mocap="true" pos="0.7 5.3485 0.7995" euler="0 0 3.1416">
       <geom name="ent29_box" type="box" pos="0 0 0" size="0.0595 0.0345 0.0495" rgba="0.8784 0.2262 0.268 1"/>
       <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.0595 0.0345 0.0495" rgba="0.8784 0.2262 0.268 1"/>
     </body>
@@ -258,21 +258,21 @@
     <text name="lacma.ent05" data="SideTable"/>
     <text name="lacma.ent10" data="Cabinet"/>
     <text name="lacma.ent13" data="Drawer"/>
-    <text name="lacma.ent15" data="DeskLamp on=ent02 spot=1"/>
-    <text name="lacma.ent16" data="Book on=ent05 spot=0"/>
+    <text name="lacma.ent15" data="DeskLamp on=ent01 spot=4"/>
+    <text name="lacma.ent16" data="Book on=ent05 spot=1"/>
     <text name="lacma.ent17" data="CellPhone on=ent03 spot=5"/>
     <text name="lacma.ent18" data="Mug on=ent10 spot=2"/>
     <text name="lacma.ent19" data="AlarmClock on=ent02 spot=3"/>
-    <text name="lacma.ent20" data="Pencil on=ent03 spot=1"/>
-    <text name="lacma.ent21" data="CD on=ent01 spot=1"/>
+    <text name="lacma.ent20" data="Pencil on=ent03 spot=0"/>
+    <text name="lacma.ent21" data="CD on=ent01 spot=2"/>
     <text name="lacma.ent22" data="Pen on=ent05 spot=2"/>
-    <text name="lacma.ent23" data="CD on=ent13 spot=5"/>
-    <text name="lacma.ent24" data="Bowl on=ent01 spot=5"/>
-    <text name="lacma.ent25" data="KeyChain on=ent02 spot=2"/>
-    <text name="lacma.ent26" data="Book on=ent02 spot=4"/>
-    <text name="lacma.ent27" data="Laptop on=ent01 spot=4"/>
-    <text name="lacma.ent28" data="CreditCard on=ent00 spot=5"/>
-    <text name="lacma.ent29" data="AlarmClock on=ent01 spot=2"/>
+    <text name="lacma.ent23" data="CD on=ent01 spot=1"/>
+    <text name="lacma.ent24" data="Bowl on=ent02 spot=1"/>
+    <text name="lacma.ent25" data="KeyChain on=ent02 spot=5"/>
+    <text name="lacma.ent26" data="Book on=ent02 spot=0"/>
+    <text name="lacma.ent27" data="Laptop on=ent01 spot=5"/>
+    <text name="lacma.ent28" data="CreditCard on=ent02 spot=2"/>
+    <text name="lacma.ent29" data="AlarmClock on=ent01 spot=3"/>
   </custom>
   <keyframe>
     <key name="start" qpos="3 3.25 1.5708 0 0 0 0 0"/>

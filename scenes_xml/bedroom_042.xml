@@ -142,83 +142,83 @@
         <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.09 0.12 0.015" rgba="0.35 0.35 0.35 1"/>
       </body>
     </body>
-    <body name="ent15" mocap="true" pos="0.12 1.2 0.81" euler="0 0 -1.5708">
+    <body name="ent15" mocap="true" pos="0.405 1.05 0.81" euler="0 0 -1.5708">
       <geom name="ent15_box" type="box" pos="0 0 -50" size="0.1025 0.1025 0.21" rgba="0.9064 0.9188 0.5345 1"/>
       <geom name="ent15_ell" type="ellipsoid" pos="0 0 0" size="0.1025 0.1025 0.21" rgba="0.9064 0.9188 0.5345 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="5.63 1.969 0.9195" euler="0 0 1.5708">
+    <body name="ent16" mocap="true" pos="5.3405 2.45 0.9195" euler="0 0 1.5708">
       <geom name="ent16_box" type="box" pos="0 0 0" size="0.1085 0.079 0.0195" rgba="0.5934 0.1978 0.3225 1"/>
       <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.1085 0.079 0.0195" rgba="0.5934 0.1978 0.3225 1"/>
     </body>
-    <body name="ent17" mocap="true" pos="5.63 2.45 0.907" euler="0 0 1.5708">
+    <body name="ent17" mocap="true" pos="5.6135 2.8507 0.907" euler="0 0 1.5708">
       <geom name="ent17_box" type="box" pos="0 0 0" size="0.0365 0.069 0.007" rgba="0.1505 0.1785 0.0844 1"/>
       <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.0365 0.069 0.007" rgba="0.1505 0.1785 0.0844 1"/>
     </body>
-    <body name="ent18" mocap="true" pos="0.42 1.05 0.653" euler="0 0 -1.5708">
+    <body name="ent18" mocap="true" pos="0.405 1.23 0.653" euler="0 0 -1.5708">
       <geom name="ent18_box" type="box" pos="0 0 0" size="0.048 0.048 0.053" rgba="0.9422 0.8785 0.8289 1"/>
       <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.048 0.048 0.053" rgba="0.9422 0.8785 0.8289 1"/>
     </body>
-    <body name="ent19" mocap="true" pos="1.652 4.926 0.652" euler="0 0 3.1416">
+    <body name="ent19" mocap="true" pos="1.439 4.88 0.652" euler="0 0 3.1416">
       <geom name="ent19_box" type="box" pos="0 0 0" size="0.0625 0.0365 0.052" rgba="0.7619 0.2233 0.2444 1"/>
       <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.0625 0.0365 0.052" rgba="0.7619 0.2233 0.2444 1"/>
     </body>
-    <body name="ent20" mocap="true" pos="1.448 5.13 0.605" euler="0 0 3.1416">
+    <body name="ent20" mocap="true" pos="1.661 5.176 0.605" euler="0 0 3.1416">
       <geom name="ent20_box" type="box" pos="0 0 0" size="0.0845 0.005 0.005" rgba="0.9512 0.748 0.0273 1"/>
       <geom name="ent20_ell" type="ellipsoid" pos="0 0 -50" size="0.0845 0.005 0.005" rgba="0.9512 0.748 0.0273 1"/>
     </body>
-    <body name="ent21" mocap="true" pos="3.756 4.902 0.0945" euler="0 0 3.1416">
+    <body name="ent21" mocap="true" pos="3.957 5.001 0.0945" euler="0 0 3.1416">
       <geom name="ent21_box" type="box" pos="0 0 -50" size="0.057 0.057 0.0045" rgba="0.7786 0.8391 0.9262 1"/>
       <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.057 0.057 0.0045" rgba="0.7786 0.8391 0.9262 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="1.18 1.555 0.609" euler="0 0 0">
+    <body name="ent22" mocap="true" pos="2.095 1.4542 0.609" euler="0 0 0">
       <geom name="ent22_box" type="box" pos="0 0 0" size="0.0315 0.018 0.009" rgba="0.7887 0.7193 0.3294 1"/>
       <geom name="ent22_ell" type="ellipsoid" pos="0 0 -50" size="0.0315 0.018 0.009" rgba="0.7887 0.7193 0.3294 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="3.85 4.902 0.099" euler="0 0 3.1416">
+    <body name="ent23" mocap="true" pos="3.957 4.855 0.099" euler="0 0 3.1416">
       <geom name="ent23_box" type="box" pos="0 0 0" size="0.032 0.0185 0.009" rgba="0.8333 0.7641 0.2487 1"/>
       <geom name="ent23_ell" type="ellipsoid" pos="0 0 -50" size="0.032 0.0185 0.009" rgba="0.8333 0.7641 0.2487 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="5.2865 0.12 1.208" euler="0 0 0">
+    <body name="ent24" mocap="true" pos="0.405 0.87 0.608" euler="0 0 -1.5708">
       <geom name="ent24_box" type="box" pos="0 0 0" size="0.0435 0.0815 0.008" rgba="0.0511 0.0742 0.1672 1"/>
       <geom name="ent24_ell" type="ellipsoid" pos="0 0 -50" size="0.0435 0.0815 0.008" rgba="0.0511 0.0742 0.1672 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="1.55 5.13 0.607" euler="0 0 3.1416">
+    <body name="ent25" mocap="true" pos="1.439 5.028 0.607" euler="0 0 3.1416">
       <geom name="ent25_box" type="box" pos="0 0 0" size="0.0385 0.0725 0.007" rgba="0.0794 0.133 0.136 1"/>
       <geom name="ent25_ell" type="ellipsoid" pos="0 0 -50" size="0.0385 0.0725 0.007" rgba="0.0794 0.133 0.136 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="0.12 0.9 0.732" euler="0 0 -1.5708">
+    <body name="ent26" mocap="true" pos="0.135 0.87 0.732" euler="0 0 -1.5708">
       <geom name="ent26_box" type="box" pos="0 0 -50" size="0.066 0.066 0.132" rgba="0.2571 0.6513 0.6528 1"/>
       <geom name="ent26_ell" type="ellipsoid" pos="0 0 0" size="0.066 0.066 0.132" rgba="0.2571 0.6513 0.6528 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="5.004 1.613 0.5065" euler="0 0 1.5708">
+    <body name="ent27" mocap="true" pos="2.095 0.3708 0.6565" euler="0 0 0">
       <geom name="ent27_box" type="box" pos="0 0 -50" size="0.212 0.165 0.0565" rgba="0.9321 0.8217 0.5498 1"/>
       <geom name="ent27_ell" type="ellipsoid" pos="0 0 0" size="0.212 0.165 0.0565" rgba="0.9321 0.8217 0.5498 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="5.324 2.45 1.053" euler="0 0 1.5708">
+    <body name="ent28" mocap="true" pos="5.3405 2.0493 1.053" euler="0 0 1.5708">
       <geom name="ent28_box" type="box" pos="0 0 -50" size="0.0765 0.0765 0.153" rgba="0.2543 0.6671 0.6238 1"/>
       <geom name="ent28_ell" type="ellipsoid" pos="0 0 0" size="0.0765 0.0765 0.153" rgba="0.2543 0.6671 0.6238 1"/>
     </body>
-    <body name="ent29" mocap="true" pos="1.652 5.13 0.752" euler="0 0 3.1416">
+    <body name="ent29" mocap="true" pos="4.95 0.2662 1.352" euler="0 0 0">
       <geom name="ent29_box" type="box" pos="0 0 -50" size="0.076 0.076 0.152" rgba="0.308 0.5965 0.5409 1"/>
       <geom name="ent29_ell" type="ellipsoid" pos="0 0 0" size="0.076 0.076 0.152" rgba="0.308 0.5965 0.5409 1"/>
     </body>
-    <body name="ent30" mocap="true" pos="0.12 1.05 0.6215" euler="0 0 -1.5708">
+    <body name="ent30" mocap="true" pos="5.2543 0.0888 1.2215" euler="0 0 0">
       <geom name="ent30_box" type="box" pos="0 0 0" size="0.1185 0.086 0.0215" rgba="0.5564 0.1868 0.1708 1"/>
       <geom name="ent30_ell" type="ellipsoid" pos="0 0 -50" size="0.1185 0.086 0.0215" rgba="0.5564 0.1868 0.1708 1"/>
     </body>
-    <body name="ent31" mocap="true" pos="1.448 4.926 0.611" euler="0 0 3.1416">
+    <body name="ent31" mocap="true" pos="1.439 5.176 0.611" euler="0 0 3.1416">
       <geom name="ent31_box" type="box" pos="0 0 0" size="0.0385 0.022 0.011" rgba="0.7935 0.6704 0.3566 1"/>
       <geom name="ent31_ell" type="ellipsoid" pos="0 0 -50" size="0.0385 0.022 0.011" rgba="0.7935 0.6704 0.3566 1"/>
     </body>
-    <body name="ent32" mocap="true" pos="5.004 1.25 0.511" euler="0 0 1.5708">
+    <body name="ent32" mocap="true" pos="1.405 0.3708 0.661" euler="0 0 0">
       <geom name="ent32_box" type="box" pos="0 0 -50" size="0.2295 0.1785 0.061" rgba="0.9637 0.8125 0.5243 1"/>
       <geom name="ent32_ell" type="ellipsoid" pos="0 0 0" size="0.2295 0.1785 0.061" rgba="0.9637 0.8125 0.5243 1"/>
     </body>
-    <body name="ent33" mocap="true" pos="2.32 0.17 0.608" euler="0 0 0">
+    <body name="ent33" mocap="true" pos="3.1 0.4455 0.758" euler="0 0 0">
       <geom name="ent33_box" type="box" pos="0 0 0" size="0.0415 0.078 0.008" rgba="0.1005 0.0323 0.1068 1"/>
       <geom name="ent33_ell" type="ellipsoid" pos="0 0 -50" size="0.0415 0.078 0.008" rgba="0.1005 0.0323 0.1068 1"/>
     </body>
-    <body name="ent34" mocap="true" pos="2.6265 0.12 0.7555" euler="0 0 0">
+    <body name="ent34" mocap="true" pos="2.7043 0.1485 0.7555" euler="0 0 0">
       <geom name="ent34_box" type="box" pos="0 0 0" size="0.0895 0.0055 0.0055" rgba="0.8736 0.8111 0.0509 1"/>
       <geom name="ent34_ell" type="ellipsoid" pos="0 0 -50" size="0.0895 0.0055 0.0055" rgba="0.8736 0.8111 0.0509 1"/>
     </body>
@@ -260,25 +260,25 @@
     <text name="lacma.ent07" data="SideTable"/>
     <text name="lacma.ent10" data="Cabinet"/>
     <text name="lacma.ent13" data="Drawer"/>
-    <text name="lacma.ent15" data="DeskLamp on=ent07 spot=4"/>
-    <text name="lacma.ent16" data="Book on=ent02 spot=4"/>
-    <text name="lacma.ent17" data="CellPhone on=ent02 spot=3"/>
-    <text name="lacma.ent18" data="Mug on=ent07 spot=0"/>
+    <text name="lacma.ent15" data="DeskLamp on=ent07 spot=0"/>
+    <text name="lacma.ent16" data="Book on=ent02 spot=0"/>
+    <text name="lacma.ent17" data="CellPhone on=ent02 spot=5"/>
+    <text name="lacma.ent18" data="Mug on=ent07 spot=1"/>
     <text name="lacma.ent19" data="AlarmClock on=ent03 spot=1"/>
-    <text name="lacma.ent20" data="Pencil on=ent03 spot=5"/>
+    <text name="lacma.ent20" data="Pencil on=ent03 spot=4"/>
     <text name="lacma.ent21" data="CD on=ent13 spot=2"/>
     <text name="lacma.ent22" data="KeyChain on=ent00 spot=1"/>
     <text name="lacma.ent23" data="KeyChain on=ent13 spot=0"/>
-    <text name="lacma.ent24" data="CellPhone on=ent04 spot=5"/>
+    <text name="lacma.ent24" data="CellPhone on=ent07 spot=2"/>
     <text name="lacma.ent25" data="CellPhone on=ent03 spot=3"/>
     <text name="lacma.ent26" data="Vase on=ent07 spot=5"/>
-    <text name="lacma.ent27" data="Pillow on=ent06 spot=2"/>
-    <text name="lacma.ent28" data="Vase on=ent02 spot=0"/>
-    <text name="lacma.ent29" data="Vase on=ent03 spot=4"/>
-    <text name="lacma.ent30" data="Book on=ent07 spot=3"/>
-    <text name="lacma.ent31" data="KeyChain on=ent03 spot=2"/>
-    <text name="lacma.ent32" data="Pillow on=ent06 spot=0"/>
-    <text name="lacma.ent33" data="CellPhone on=ent00 spot=5"/>
+    <text name="lacma.ent27" data="Pillow on=ent00 spot=5"/>
+    <text name="lacma.ent28" data="Vase on=ent02 spot=1"/>
+    <text name="lacma.ent29" data="Vase on=ent04 spot=0"/>
+    <text name="lacma.ent30" data="Book on=ent04 spot=5"/>
+    <text name="lacma.ent31" data="KeyChain on=ent03 spot=5"/>
+    <text name="lacma.ent32" data="Pillow on=ent00 spot=4"/>
+    <text name="lacma.ent33" data="CellPhone on=ent01 spot=0"/>
     <text name="lacma.ent34" data="Pencil on=ent01 spot=4"/>
   </custom>
   <keyframe>

@@ -142,97 +142,97 @@
         <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.216 0.221 0.015" rgba="0.4067 0.259 0.1618 1"/>
       </body>
     </body>
-    <body name="ent15" mocap="true" pos="6.13 1.316 1.135" euler="0 0 1.5708">
+    <body name="ent15" mocap="true" pos="5.8503 0.85 1.135" euler="0 0 1.5708">
       <geom name="ent15_box" type="box" pos="0 0 -50" size="0.115 0.115 0.235" rgba="0.9045 0.7865 0.5217 1"/>
       <geom name="ent15_ell" type="ellipsoid" pos="0 0 0" size="0.115 0.115 0.235" rgba="0.9045 0.7865 0.5217 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="0.17 4.592 0.6195" euler="0 0 -1.5708">
+    <body name="ent16" mocap="true" pos="0.9395 3.644 0.6195" euler="0 0 -1.5708">
       <geom name="ent16_box" type="box" pos="0 0 0" size="0.108 0.0785 0.0195" rgba="0.5897 0.248 0.3142 1"/>
       <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.108 0.0785 0.0195" rgba="0.5897 0.248 0.3142 1"/>
     </body>
-    <body name="ent17" mocap="true" pos="6.13 2.869 0.757" euler="0 0 1.5708">
+    <body name="ent17" mocap="true" pos="6.0747 3.9173 0.757" euler="0 0 1.5708">
       <geom name="ent17_box" type="box" pos="0 0 0" size="0.036 0.068 0.007" rgba="0.0608 0.0776 0.1857 1"/>
       <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.036 0.068 0.007" rgba="0.0608 0.0776 0.1857 1"/>
     </body>
-    <body name="ent18" mocap="true" pos="3.45 5.076 0.08" euler="0 0 3.1416">
+    <body name="ent18" mocap="true" pos="3.45 5.0845 0.08" euler="0 0 3.1416">
       <geom name="ent18_box" type="box" pos="0 0 0" size="0.0455 0.0455 0.05" rgba="0.8431 0.8202 0.8676 1"/>
       <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.0455 0.0455 0.05" rgba="0.8431 0.8202 0.8676 1"/>
     </body>
-    <body name="ent19" mocap="true" pos="5.887 1.9 0.654" euler="0 0 1.5708">
+    <body name="ent19" mocap="true" pos="5.8877 1.9 0.654" euler="0 0 1.5708">
       <geom name="ent19_box" type="box" pos="0 0 0" size="0.0645 0.0375 0.054" rgba="0.7633 0.221 0.1404 1"/>
       <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.0645 0.0375 0.054" rgba="0.7633 0.221 0.1404 1"/>
     </body>
-    <body name="ent20" mocap="true" pos="0.65 0.12 0.6045" euler="0 0 0">
+    <body name="ent20" mocap="true" pos="0.7595 0.219 0.6045" euler="0 0 0">
       <geom name="ent20_box" type="box" pos="0 0 0" size="0.0785 0.0045 0.0045" rgba="0.9417 0.8632 0.0261 1"/>
       <geom name="ent20_ell" type="ellipsoid" pos="0 0 -50" size="0.0785 0.0045 0.0045" rgba="0.9417 0.8632 0.0261 1"/>
     </body>
-    <body name="ent21" mocap="true" pos="5.669 3.45 0.755" euler="0 0 1.5708">
+    <body name="ent21" mocap="true" pos="6.0747 3.45 0.755" euler="0 0 1.5708">
       <geom name="ent21_box" type="box" pos="0 0 -50" size="0.0605 0.0605 0.005" rgba="0.789 0.928 0.8588 1"/>
       <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.0605 0.0605 0.005" rgba="0.789 0.928 0.8588 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="0.17 3.408 0.607" euler="0 0 -1.5708">
+    <body name="ent22" mocap="true" pos="5.7243 3.45 0.757" euler="0 0 1.5708">
       <geom name="ent22_box" type="box" pos="0 0 0" size="0.0375 0.0705 0.007" rgba="0.1576 0.0808 0.0682 1"/>
       <geom name="ent22_ell" type="ellipsoid" pos="0 0 -50" size="0.0375 0.0705 0.007" rgba="0.1576 0.0808 0.0682 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="5.887 1.7785 0.6565" euler="0 0 1.5708">
+    <body name="ent23" mocap="true" pos="5.8877 1.739 0.6565" euler="0 0 1.5708">
       <geom name="ent23_box" type="box" pos="0 0 0" size="0.0515 0.0515 0.0565" rgba="0.9146 0.8811 0.8773 1"/>
       <geom name="ent23_ell" type="ellipsoid" pos="0 0 -50" size="0.0515 0.0515 0.0565" rgba="0.9146 0.8811 0.8773 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="5.837 0.85 1.0335" euler="0 0 1.5708">
+    <body name="ent24" mocap="true" pos="5.8503 0.4593 1.0335" euler="0 0 1.5708">
       <geom name="ent24_box" type="box" pos="0 0 0" size="0.064 0.064 0.1335" rgba="0.6922 0.7396 0.6564 1"/>
       <geom name="ent24_ell" type="ellipsoid" pos="0 0 -50" size="0.064 0.064 0.1335" rgba="0.6922 0.7396 0.6564 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="5.669 2.869 0.7545" euler="0 0 1.5708">
+    <body name="ent25" mocap="true" pos="5.7243 2.9827 0.7545" euler="0 0 1.5708">
       <geom name="ent25_box" type="box" pos="0 0 0" size="0.0775 0.0045 0.0045" rgba="0.9462 0.7407 0.092 1"/>
       <geom name="ent25_ell" type="ellipsoid" pos="0 0 -50" size="0.0775 0.0045 0.0045" rgba="0.9462 0.7407 0.092 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="3.45 5.35 0.0635" euler="0 0 3.1416">
+    <body name="ent26" mocap="true" pos="3.2407 5.3415 0.0635" euler="0 0 3.1416">
       <geom name="ent26_box" type="box" pos="0 0 -50" size="0.0855 0.0855 0.0335" rgba="0.2581 0.4844 0.8492 1"/>
       <geom name="ent26_ell" type="ellipsoid" pos="0 0 0" size="0.0855 0.0855 0.0335" rgba="0.2581 0.4844 0.8492 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="3.644 5.35 0.086" euler="0 0 3.1416">
+    <body name="ent27" mocap="true" pos="5.7243 3.9173 0.806" euler="0 0 1.5708">
       <geom name="ent27_box" type="box" pos="0 0 0" size="0.0505 0.0505 0.056" rgba="0.8316 0.9712 0.9129 1"/>
       <geom name="ent27_ell" type="ellipsoid" pos="0 0 -50" size="0.0505 0.0505 0.056" rgba="0.8316 0.9712 0.9129 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="5.837 0.384 0.91" euler="0 0 1.5708">
+    <body name="ent28" mocap="true" pos="0.5405 0.073 0.61" euler="0 0 0">
       <geom name="ent28_box" type="box" pos="0 0 0" size="0.0355 0.02 0.01" rgba="0.8089 0.7228 0.3751 1"/>
       <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.0355 0.02 0.01" rgba="0.8089 0.7228 0.3751 1"/>
     </body>
-    <body name="ent29" mocap="true" pos="1.35 5.35 0.1" euler="0 0 3.1416">
+    <body name="ent29" mocap="true" pos="1.4992 3.644 0.61" euler="0 0 -1.5708">
       <geom name="ent29_box" type="box" pos="0 0 0" size="0.035 0.02 0.01" rgba="0.8218 0.704 0.3156 1"/>
       <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.035 0.02 0.01" rgba="0.8218 0.704 0.3156 1"/>
     </body>
-    <body name="ent30" mocap="true" pos="5.669 4.031 0.7655" euler="0 0 1.5708">
+    <body name="ent30" mocap="true" pos="0.3798 3.644 0.6155" euler="0 0 -1.5708">
       <geom name="ent30_box" type="box" pos="0 0 0" size="0.1775 0.125 0.0155" rgba="0.4005 0.4272 0.3802 1"/>
       <geom name="ent30_ell" type="ellipsoid" pos="0 0 -50" size="0.1775 0.125 0.0155" rgba="0.4005 0.4272 0.3802 1"/>
     </body>
-    <body name="ent31" mocap="true" pos="0.551 0.12 0.6605" euler="0 0 0">
+    <body name="ent31" mocap="true" pos="0.7595 0.073 0.6605" euler="0 0 0">
       <geom name="ent31_box" type="box" pos="0 0 0" size="0.055 0.055 0.0605" rgba="0.9544 0.9468 0.9242 1"/>
       <geom name="ent31_ell" type="ellipsoid" pos="0 0 -50" size="0.055 0.055 0.0605" rgba="0.9544 0.9468 0.9242 1"/>
     </body>
-    <body name="ent32" mocap="true" pos="4.3615 5.225 1.2535" euler="0 0 3.1416">
+    <body name="ent32" mocap="true" pos="4.75 5.2037 1.2535" euler="0 0 3.1416">
       <geom name="ent32_box" type="box" pos="0 0 0" size="0.107 0.064 0.0535" rgba="0.6695 0.6916 0.8505 1"/>
       <geom name="ent32_ell" type="ellipsoid" pos="0 0 -50" size="0.107 0.064 0.0535" rgba="0.6695 0.6916 0.8505 1"/>
     </body>
-    <body name="ent33" mocap="true" pos="4.75 5.225 1.205" euler="0 0 3.1416">
+    <body name="ent33" mocap="true" pos="5.089 5.2037 1.205" euler="0 0 3.1416">
       <geom name="ent33_box" type="box" pos="0 0 0" size="0.0885 0.005 0.005" rgba="0.98 0.7705 0.0726 1"/>
       <geom name="ent33_ell" type="ellipsoid" pos="0 0 -50" size="0.0885 0.005 0.005" rgba="0.98 0.7705 0.0726 1"/>
     </body>
-    <body name="ent34" mocap="true" pos="6.13 0.384 1.0145" euler="0 0 1.5708">
-      <geom name="ent34_box" type="box" pos="0 0 0" size="0.1605 0.1375 0.1145" rgba="0.741 0.6204 0.4443 1"/>
-      <geom name="ent34_ell" type="ellipsoid" pos="0 0 -50" size="0.1605 0.1375 0.1145" rgba="0.741 0.6204 0.4443 1"/>
+    <body name="ent34" mocap="true" pos="6.0747 2.9827 0.8645" euler="0 0 1.5708">
+      <geom name="ent34_box" type="box" pos="0 0 0" size="0.1605 0.1375 0.1145" rgba="0.8153 0.591 0.4204 1"/>
+      <geom name="ent34_ell" type="ellipsoid" pos="0 0 -50" size="0.1605 0.1375 0.1145" rgba="0.8153 0.591 0.4204 1"/>
     </body>
-    <body name="ent35" mocap="true" pos="6.13 1.7785 0.6515" euler="0 0 1.5708">
-      <geom name="ent35_box" type="box" pos="0 0 0" size="0.047 0.047 0.0515" rgba="0.9731 0.9262 0.8665 1"/>
-      <geom name="ent35_ell" type="ellipsoid" pos="0 0 -50" size="0.047 0.047 0.0515" rgba="0.9731 0.9262 0.8665 1"/>
+    <body name="ent35" mocap="true" pos="4.411 5.4013 1.258" euler="0 0 3.1416">
+      <geom name="ent35_box" type="box" pos="0 0 0" size="0.053 0.053 0.058" rgba="0.9731 0.9262 0.8665 1"/>
+      <geom name="ent35_ell" type="ellipsoid" pos="0 0 -50" size="0.053 0.053 0.058" rgba="0.9731 0.9262 0.8665 1"/>
     </body>
-    <body name="ent36" mocap="true" pos="6.13 3.45 0.7605" euler="0 0 1.5708">
-      <geom name="ent36_box" type="box" pos="0 0 0" size="0.0365 0.021 0.0105" rgba="0.7756 0.7359 0.3082 1"/>
-      <geom name="ent36_ell" type="ellipsoid" pos="0 0 -50" size="0.0365 0.021 0.0105" rgba="0.7756 0.7359 0.3082 1"/>
+    <body name="ent36" mocap="true" pos="0.251 2.142 0.1005" euler="0 0 -1.5708">
+      <geom name="ent36_box" type="box" pos="0 0 0" size="0.0365 0.021 0.0105" rgba="0.8174 0.6756 0.2859 1"/>
+      <geom name="ent36_ell" type="ellipsoid" pos="0 0 -50" size="0.0365 0.021 0.0105" rgba="0.8174 0.6756 0.2859 1"/>
     </body>
-    <body name="ent37" mocap="true" pos="3.256 5.35 0.062" euler="0 0 3.1416">
-      <geom name="ent37_box" type="box" pos="0 0 -50" size="0.0825 0.0825 0.032" rgba="0.3181 0.5453 0.7755 1"/>
-      <geom name="ent37_ell" type="ellipsoid" pos="0 0 0" size="0.0825 0.0825 0.032" rgba="0.3181 0.5453 0.7755 1"/>
+    <body name="ent37" mocap="true" pos="4.411 5.2037 1.2355" euler="0 0 3.1416">
+      <geom name="ent37_box" type="box" pos="0 0 -50" size="0.091 0.091 0.0355" rgba="0.3181 0.5453 0.7755 1"/>
+      <geom name="ent37_ell" type="ellipsoid" pos="0 0 0" size="0.091 0.091 0.0355" rgba="0.3181 0.5453 0.7755 1"/>
     </body>
     <body name="ent38" mocap="true" pos="0 0 -50" euler="0 0 0">
       <geom name="ent38_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
@@ -261,31 +261,31 @@
     <text name="lacma.ent11" data="Cabinet"/>
     <text name="lacma.ent13" data="Drawer"/>
     <text name="lacma.ent14" data="Drawer"/>
-    <text name="lacma.ent15" data="DeskLamp on=ent02 spot=5"/>
-    <text name="lacma.ent16" data="Book on=ent00 spot=4"/>
-    <text name="lacma.ent17" data="CellPhone on=ent01 spot=4"/>
+    <text name="lacma.ent15" data="DeskLamp on=ent02 spot=0"/>
+    <text name="lacma.ent16" data="Book on=ent00 spot=3"/>
+    <text name="lacma.ent17" data="CellPhone on=ent01 spot=5"/>
     <text name="lacma.ent18" data="Mug on=ent11 spot=0"/>
     <text name="lacma.ent19" data="AlarmClock on=ent06 spot=0"/>
     <text name="lacma.ent20" data="Pencil on=ent03 spot=3"/>
-    <text name="lacma.ent21" data="CD on=ent01 spot=0"/>
-    <text name="lacma.ent22" data="CellPhone on=ent00 spot=5"/>
+    <text name="lacma.ent21" data="CD on=ent01 spot=3"/>
+    <text name="lacma.ent22" data="CellPhone on=ent01 spot=0"/>
     <text name="lacma.ent23" data="Mug on=ent06 spot=1"/>
-    <text name="lacma.ent24" data="Statue on=ent02 spot=0"/>
+    <text name="lacma.ent24" data="Statue on=ent02 spot=1"/>
     <text name="lacma.ent25" data="Pencil on=ent01 spot=1"/>
-    <text name="lacma.ent26" data="Bowl on=ent11 spot=3"/>
-    <text name="lacma.ent27" data="Mug on=ent11 spot=4"/>
-    <text name="lacma.ent28" data="KeyChain on=ent02 spot=1"/>
-    <text name="lacma.ent29" data="KeyChain on=ent13 spot=3"/>
-    <text name="lacma.ent30" data="Laptop on=ent01 spot=2"/>
-    <text name="lacma.ent31" data="Mug on=ent03 spot=4"/>
-    <text name="lacma.ent32" data="TissueBox on=ent04 spot=2"/>
-    <text name="lacma.ent33" data="Pencil on=ent04 spot=0"/>
-    <text name="lacma.ent34" data="Box on=ent02 spot=4"/>
-    <text name="lacma.ent35" data="Mug on=ent06 spot=4"/>
-    <text name="lacma.ent36" data="KeyChain on=ent01 spot=3"/>
-    <text name="lacma.ent37" data="Bowl on=ent11 spot=5"/>
+    <text name="lacma.ent26" data="Bowl on=ent11 spot=5"/>
+    <text name="lacma.ent27" data="Mug on=ent01 spot=2"/>
+    <text name="lacma.ent28" data="KeyChain on=ent03 spot=4"/>
+    <text name="lacma.ent29" data="KeyChain on=ent00 spot=1"/>
+    <text name="lacma.ent30" data="Laptop on=ent00 spot=5"/>
+    <text name="lacma.ent31" data="Mug on=ent03 spot=5"/>
+    <text name="lacma.ent32" data="TissueBox on=ent04 spot=0"/>
+    <text name="lacma.ent33" data="Pencil on=ent04 spot=1"/>
+    <text name="lacma.ent34" data="Box on=ent01 spot=4"/>
+    <text name="lacma.ent35" data="Mug on=ent04 spot=5"/>
+    <text name="lacma.ent36" data="KeyChain on=ent14 spot=3"/>
+    <text name="lacma.ent37" data="Bowl on=ent04 spot=2"/>
   </custom>
   <keyframe>
-    <key name="start" qpos="3.75 3.5 1.5708 0 0 0 0 0"/>
+    <key name="start" qpos="1.25 1.25 3.1416 0 0 0 0 0"/>
   </keyframe>
 </mujoco>

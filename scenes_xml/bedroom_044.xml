@@ -142,79 +142,79 @@
         <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.09 0.12 0.015" rgba="0.35 0.35 0.35 1"/>
       </body>
     </body>
-    <body name="ent15" mocap="true" pos="4.676 5 1.111" euler="0 0 1.5708">
+    <body name="ent15" mocap="true" pos="3.124 5.859 0.961" euler="0 0 3.1416">
       <geom name="ent15_box" type="box" pos="0 0 -50" size="0.103 0.103 0.211" rgba="0.8212 0.779 0.5828 1"/>
       <geom name="ent15_ell" type="ellipsoid" pos="0 0 0" size="0.103 0.103 0.211" rgba="0.8212 0.779 0.5828 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="1.391 5.748 1.22" euler="0 0 3.1416">
+    <body name="ent16" mocap="true" pos="1.75 5.907 1.22" euler="0 0 3.1416">
       <geom name="ent16_box" type="box" pos="0 0 0" size="0.11 0.08 0.02" rgba="0.5896 0.2514 0.2874 1"/>
       <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.11 0.08 0.02" rgba="0.5896 0.2514 0.2874 1"/>
     </body>
-    <body name="ent17" mocap="true" pos="4.676 5.368 0.9075" euler="0 0 1.5708">
+    <body name="ent17" mocap="true" pos="4.667 5.3253 0.9075" euler="0 0 1.5708">
       <geom name="ent17_box" type="box" pos="0 0 0" size="0.04 0.075 0.0075" rgba="0.0357 0.1318 0.1602 1"/>
       <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.04 0.075 0.0075" rgba="0.0357 0.1318 0.1602 1"/>
     </body>
-    <body name="ent18" mocap="true" pos="0.363 0.9215 0.652" euler="0 0 -1.5708">
+    <body name="ent18" mocap="true" pos="0.3623 0.961 0.652" euler="0 0 -1.5708">
       <geom name="ent18_box" type="box" pos="0 0 0" size="0.047 0.047 0.052" rgba="0.8789 0.9358 0.8665 1"/>
       <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.047 0.047 0.052" rgba="0.8789 0.9358 0.8665 1"/>
     </body>
-    <body name="ent19" mocap="true" pos="3.056 5.88 0.7985" euler="0 0 3.1416">
+    <body name="ent19" mocap="true" pos="4.667 5 0.9485" euler="0 0 1.5708">
       <geom name="ent19_box" type="box" pos="0 0 0" size="0.058 0.034 0.0485" rgba="0.7273 0.2625 0.1498 1"/>
       <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.058 0.034 0.0485" rgba="0.7273 0.2625 0.1498 1"/>
     </body>
-    <body name="ent20" mocap="true" pos="0.12 0.8 0.6045" euler="0 0 -1.5708">
+    <body name="ent20" mocap="true" pos="0.1207 0.8 0.6045" euler="0 0 -1.5708">
       <geom name="ent20_box" type="box" pos="0 0 0" size="0.08 0.0045 0.0045" rgba="0.98 0.8008 0.053 1"/>
       <geom name="ent20_ell" type="ellipsoid" pos="0 0 -50" size="0.08 0.0045 0.0045" rgba="0.98 0.8008 0.053 1"/>
     </body>
-    <body name="ent21" mocap="true" pos="3.944 5.88 0.7545" euler="0 0 3.1416">
+    <body name="ent21" mocap="true" pos="3.876 5.859 0.7545" euler="0 0 3.1416">
       <geom name="ent21_box" type="box" pos="0 0 -50" size="0.056 0.056 0.0045" rgba="0.8721 0.8861 0.8539 1"/>
       <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.056 0.056 0.0045" rgba="0.8721 0.8861 0.8539 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="3.056 5.556 0.757" euler="0 0 3.1416">
+    <body name="ent22" mocap="true" pos="4.889 5 0.907" euler="0 0 1.5708">
       <geom name="ent22_box" type="box" pos="0 0 -50" size="0.0235 0.0235 0.007" rgba="0.6595 0.5674 0.2092 1"/>
       <geom name="ent22_ell" type="ellipsoid" pos="0 0 0" size="0.0235 0.0235 0.007" rgba="0.6595 0.5674 0.2092 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="2.109 5.748 1.2335" euler="0 0 3.1416">
+    <body name="ent23" mocap="true" pos="2.0693 5.721 1.2335" euler="0 0 3.1416">
       <geom name="ent23_box" type="box" pos="0 0 -50" size="0.0865 0.0865 0.0335" rgba="0.3479 0.5115 0.7741 1"/>
       <geom name="ent23_ell" type="ellipsoid" pos="0 0 0" size="0.0865 0.0865 0.0335" rgba="0.3479 0.5115 0.7741 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="2.109 5.88 1.2055" euler="0 0 3.1416">
+    <body name="ent24" mocap="true" pos="2.0693 5.907 1.2055" euler="0 0 3.1416">
       <geom name="ent24_box" type="box" pos="0 0 0" size="0.0905 0.0055 0.0055" rgba="0.9366 0.7619 0.0843 1"/>
       <geom name="ent24_ell" type="ellipsoid" pos="0 0 -50" size="0.0905 0.0055 0.0055" rgba="0.9366 0.7619 0.0843 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="3.35 0.17 0.616" euler="0 0 0">
+    <body name="ent25" mocap="true" pos="3.7402 1.026 0.616" euler="0 0 0">
       <geom name="ent25_box" type="box" pos="0 0 0" size="0.182 0.1285 0.016" rgba="0.3987 0.4199 0.4238 1"/>
       <geom name="ent25_ell" type="ellipsoid" pos="0 0 -50" size="0.182 0.1285 0.016" rgba="0.3987 0.4199 0.4238 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="0.363 0.6785 0.657" euler="0 0 -1.5708">
+    <body name="ent26" mocap="true" pos="0.3623 0.639 0.657" euler="0 0 -1.5708">
       <geom name="ent26_box" type="box" pos="0 0 0" size="0.052 0.052 0.057" rgba="0.8351 0.887 0.879 1"/>
       <geom name="ent26_ell" type="ellipsoid" pos="0 0 -50" size="0.052 0.052 0.057" rgba="0.8351 0.887 0.879 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="3.5 5.88 0.756" euler="0 0 3.1416">
+    <body name="ent27" mocap="true" pos="3.124 5.577 0.756" euler="0 0 3.1416">
       <geom name="ent27_box" type="box" pos="0 0 0" size="0.074 0.006 0.006" rgba="0.1465 0.1345 0.7635 1"/>
       <geom name="ent27_ell" type="ellipsoid" pos="0 0 -50" size="0.074 0.006 0.006" rgba="0.1465 0.1345 0.7635 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="0.303 2.931 0.0955" euler="0 0 -1.5708">
+    <body name="ent28" mocap="true" pos="0.2265 3.0945 0.0955" euler="0 0 -1.5708">
       <geom name="ent28_box" type="box" pos="0 0 0" size="0.0445 0.029 0.0055" rgba="0.2591 0.5068 0.7365 1"/>
       <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.0445 0.029 0.0055" rgba="0.2591 0.5068 0.7365 1"/>
     </body>
-    <body name="ent29" mocap="true" pos="4.88 5.368 0.919" euler="0 0 1.5708">
+    <body name="ent29" mocap="true" pos="4.667 4.6747 0.919" euler="0 0 1.5708">
       <geom name="ent29_box" type="box" pos="0 0 0" size="0.1055 0.0765 0.019" rgba="0.5775 0.2736 0.3183 1"/>
       <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.1055 0.0765 0.019" rgba="0.5775 0.2736 0.3183 1"/>
     </body>
-    <body name="ent30" mocap="true" pos="0.363 0.8 0.6575" euler="0 0 -1.5708">
+    <body name="ent30" mocap="true" pos="0.3623 0.8 0.6575" euler="0 0 -1.5708">
       <geom name="ent30_box" type="box" pos="0 0 0" size="0.0525 0.0525 0.0575" rgba="0.8589 0.9756 0.8391 1"/>
       <geom name="ent30_ell" type="ellipsoid" pos="0 0 -50" size="0.0525 0.0525 0.0575" rgba="0.8589 0.9756 0.8391 1"/>
     </body>
-    <body name="ent31" mocap="true" pos="1.391 5.88 1.2585" euler="0 0 3.1416">
+    <body name="ent31" mocap="true" pos="1.4307 5.721 1.2585" euler="0 0 3.1416">
       <geom name="ent31_box" type="box" pos="0 0 0" size="0.0535 0.0535 0.0585" rgba="0.9523 0.9563 0.8575 1"/>
       <geom name="ent31_ell" type="ellipsoid" pos="0 0 -50" size="0.0535 0.0535 0.0585" rgba="0.9523 0.9563 0.8575 1"/>
     </body>
-    <body name="ent32" mocap="true" pos="4.88 4.632 0.9075" euler="0 0 1.5708">
+    <body name="ent32" mocap="true" pos="4.889 5.3253 0.9075" euler="0 0 1.5708">
       <geom name="ent32_box" type="box" pos="0 0 0" size="0.041 0.077 0.0075" rgba="0.0536 0.084 0.1724 1"/>
       <geom name="ent32_ell" type="ellipsoid" pos="0 0 -50" size="0.041 0.077 0.0075" rgba="0.0536 0.084 0.1724 1"/>
     </body>
-    <body name="ent33" mocap="true" pos="3.944 5.556 0.755" euler="0 0 3.1416">
+    <body name="ent33" mocap="true" pos="3.876 5.577 0.755" euler="0 0 3.1416">
       <geom name="ent33_box" type="box" pos="0 0 0" size="0.083 0.005 0.005" rgba="0.9044 0.7252 0.1078 1"/>
       <geom name="ent33_ell" type="ellipsoid" pos="0 0 -50" size="0.083 0.005 0.005" rgba="0.9044 0.7252 0.1078 1"/>
     </body>
@@ -260,24 +260,24 @@
     <text name="lacma.ent10" data="Safe"/>
     <text name="lacma.ent11" data="Cabinet"/>
     <text name="lacma.ent13" data="Drawer"/>
-    <text name="lacma.ent15" data="DeskLamp on=ent02 spot=0"/>
-    <text name="lacma.ent16" data="Book on=ent04 spot=2"/>
+    <text name="lacma.ent15" data="DeskLamp on=ent01 spot=5"/>
+    <text name="lacma.ent16" data="Book on=ent04 spot=3"/>
     <text name="lacma.ent17" data="CellPhone on=ent02 spot=2"/>
     <text name="lacma.ent18" data="Mug on=ent03 spot=1"/>
-    <text name="lacma.ent19" data="AlarmClock on=ent01 spot=5"/>
+    <text name="lacma.ent19" data="AlarmClock on=ent02 spot=0"/>
     <text name="lacma.ent20" data="Pencil on=ent03 spot=3"/>
     <text name="lacma.ent21" data="CD on=ent01 spot=4"/>
-    <text name="lacma.ent22" data="Watch on=ent01 spot=2"/>
+    <text name="lacma.ent22" data="Watch on=ent02 spot=3"/>
     <text name="lacma.ent23" data="Bowl on=ent04 spot=1"/>
     <text name="lacma.ent24" data="Pencil on=ent04 spot=4"/>
     <text name="lacma.ent25" data="Laptop on=ent00 spot=3"/>
     <text name="lacma.ent26" data="Mug on=ent03 spot=2"/>
-    <text name="lacma.ent27" data="Pen on=ent01 spot=3"/>
+    <text name="lacma.ent27" data="Pen on=ent01 spot=2"/>
     <text name="lacma.ent28" data="CreditCard on=ent13 spot=2"/>
-    <text name="lacma.ent29" data="Book on=ent02 spot=5"/>
+    <text name="lacma.ent29" data="Book on=ent02 spot=1"/>
     <text name="lacma.ent30" data="Mug on=ent03 spot=0"/>
-    <text name="lacma.ent31" data="Mug on=ent04 spot=5"/>
-    <text name="lacma.ent32" data="CellPhone on=ent02 spot=4"/>
+    <text name="lacma.ent31" data="Mug on=ent04 spot=2"/>
+    <text name="lacma.ent32" data="CellPhone on=ent02 spot=5"/>
     <text name="lacma.ent33" data="Pencil on=ent01 spot=1"/>
   </custom>
   <keyframe>

@@ -142,77 +142,77 @@
         <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.2425 0.245 0.015" rgba="0.3645 0.2873 0.1667 1"/>
       </body>
     </body>
-    <body name="ent15" mocap="true" pos="5.28 3.63 0.835" euler="0 0 3.1416">
+    <body name="ent15" mocap="true" pos="5.629 1.905 1.135" euler="0 0 1.5708">
       <geom name="ent15_box" type="box" pos="0 0 -50" size="0.115 0.115 0.235" rgba="0.8838 0.8838 0.6183 1"/>
       <geom name="ent15_ell" type="ellipsoid" pos="0 0 0" size="0.115 0.115 0.235" rgba="0.8838 0.8838 0.6183 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="0.533 2.983 0.77" euler="0 0 -1.5708">
+    <body name="ent16" mocap="true" pos="2.9858 0.4465 0.62" euler="0 0 0">
       <geom name="ent16_box" type="box" pos="0 0 0" size="0.1105 0.0805 0.02" rgba="0.5971 0.1308 0.2521 1"/>
       <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.1105 0.0805 0.02" rgba="0.5971 0.1308 0.2521 1"/>
     </body>
-    <body name="ent17" mocap="true" pos="5.4 3.39 0.6075" euler="0 0 3.1416">
+    <body name="ent17" mocap="true" pos="5.56 3.39 0.6075" euler="0 0 3.1416">
       <geom name="ent17_box" type="box" pos="0 0 0" size="0.0405 0.076 0.0075" rgba="0.1097 0.055 0.1852 1"/>
       <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.0405 0.076 0.0075" rgba="0.1097 0.055 0.1852 1"/>
     </body>
-    <body name="ent18" mocap="true" pos="0.533 1.917 0.7995" euler="0 0 -1.5708">
+    <body name="ent18" mocap="true" pos="0.1633 2.45 0.7995" euler="0 0 -1.5708">
       <geom name="ent18_box" type="box" pos="0 0 0" size="0.045 0.045 0.0495" rgba="0.9153 0.9202 0.8026 1"/>
       <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.045 0.045 0.0495" rgba="0.9153 0.9202 0.8026 1"/>
     </body>
-    <body name="ent19" mocap="true" pos="5.386 1.1375 0.947" euler="0 0 1.5708">
+    <body name="ent19" mocap="true" pos="5.387 1.195 0.947" euler="0 0 1.5708">
       <geom name="ent19_box" type="box" pos="0 0 0" size="0.056 0.0325 0.047" rgba="0.8109 0.2291 0.1573 1"/>
       <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.056 0.0325 0.047" rgba="0.8109 0.2291 0.1573 1"/>
     </body>
-    <body name="ent20" mocap="true" pos="5.52 3.63 0.605" euler="0 0 3.1416">
+    <body name="ent20" mocap="true" pos="0.1633 2.0147 0.755" euler="0 0 -1.5708">
       <geom name="ent20_box" type="box" pos="0 0 0" size="0.0885 0.005 0.005" rgba="0.9054 0.7661 0.0532 1"/>
       <geom name="ent20_ell" type="ellipsoid" pos="0 0 -50" size="0.0885 0.005 0.005" rgba="0.9054 0.7661 0.0532 1"/>
     </body>
-    <body name="ent21" mocap="true" pos="4 0.15 0.095" euler="0 0 0">
+    <body name="ent21" mocap="true" pos="3.9068 0.224 0.095" euler="0 0 0">
       <geom name="ent21_box" type="box" pos="0 0 -50" size="0.057 0.057 0.005" rgba="0.8763 0.7756 0.8829 1"/>
       <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.057 0.057 0.005" rgba="0.8763 0.7756 0.8829 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="5.52 3.39 0.605" euler="0 0 3.1416">
+    <body name="ent22" mocap="true" pos="0.1633 2.8853 0.755" euler="0 0 -1.5708">
       <geom name="ent22_box" type="box" pos="0 0 0" size="0.0855 0.005 0.005" rgba="0.98 0.7315 0.0909 1"/>
       <geom name="ent22_ell" type="ellipsoid" pos="0 0 -50" size="0.0855 0.005 0.005" rgba="0.98 0.7315 0.0909 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="5.4 3.63 0.6505" euler="0 0 3.1416">
+    <body name="ent23" mocap="true" pos="5.629 1.195 0.9505" euler="0 0 1.5708">
       <geom name="ent23_box" type="box" pos="0 0 0" size="0.101 0.0605 0.0505" rgba="0.6433 0.7985 0.8144 1"/>
       <geom name="ent23_ell" type="ellipsoid" pos="0 0 -50" size="0.101 0.0605 0.0505" rgba="0.6433 0.7985 0.8144 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="4.718 0.684 0.5125" euler="0 0 0">
+    <body name="ent24" mocap="true" pos="2.1142 1.1395 0.6625" euler="0 0 0">
       <geom name="ent24_box" type="box" pos="0 0 -50" size="0.235 0.183 0.0625" rgba="0.9621 0.8582 0.6189 1"/>
       <geom name="ent24_ell" type="ellipsoid" pos="0 0 0" size="0.235 0.183 0.0625" rgba="0.9621 0.8582 0.6189 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="0.533 2.45 0.8045" euler="0 0 -1.5708">
+    <body name="ent25" mocap="true" pos="0.4897 2.8853 0.8045" euler="0 0 -1.5708">
       <geom name="ent25_box" type="box" pos="0 0 0" size="0.0495 0.0495 0.0545" rgba="0.9672 0.8294 0.8567 1"/>
       <geom name="ent25_ell" type="ellipsoid" pos="0 0 -50" size="0.0495 0.0495 0.0545" rgba="0.9672 0.8294 0.8567 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="5.386 1.9625 1.0125" euler="0 0 1.5708">
+    <body name="ent26" mocap="true" pos="0.4897 2.0147 0.8625" euler="0 0 -1.5708">
       <geom name="ent26_box" type="box" pos="0 0 0" size="0.1575 0.135 0.1125" rgba="0.7518 0.5472 0.3442 1"/>
       <geom name="ent26_ell" type="ellipsoid" pos="0 0 -50" size="0.1575 0.135 0.1125" rgba="0.7518 0.5472 0.3442 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="1.7985 0.17 0.665" euler="0 0 0">
+    <body name="ent27" mocap="true" pos="2.9858 1.8325 0.665" euler="0 0 0">
       <geom name="ent27_box" type="box" pos="0 0 -50" size="0.244 0.1895 0.065" rgba="0.9264 0.7705 0.5708 1"/>
       <geom name="ent27_ell" type="ellipsoid" pos="0 0 0" size="0.244 0.1895 0.065" rgba="0.9264 0.7705 0.5708 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="0.12 2.983 0.782" euler="0 0 -1.5708">
+    <body name="ent28" mocap="true" pos="5.387 1.55 0.932" euler="0 0 1.5708">
       <geom name="ent28_box" type="box" pos="0 0 -50" size="0.0815 0.0815 0.032" rgba="0.3779 0.4371 0.9012 1"/>
       <geom name="ent28_ell" type="ellipsoid" pos="0 0 0" size="0.0815 0.0815 0.032" rgba="0.3779 0.4371 0.9012 1"/>
     </body>
-    <body name="ent29" mocap="true" pos="3.3015 2.009 0.6585" euler="0 0 0">
+    <body name="ent29" mocap="true" pos="2.9858 1.1395 0.6585" euler="0 0 0">
       <geom name="ent29_box" type="box" pos="0 0 -50" size="0.2195 0.1705 0.0585" rgba="0.8247 0.8066 0.5482 1"/>
       <geom name="ent29_ell" type="ellipsoid" pos="0 0 0" size="0.2195 0.1705 0.0585" rgba="0.8247 0.8066 0.5482 1"/>
     </body>
-    <body name="ent30" mocap="true" pos="1.7985 2.009 0.6145" euler="0 0 0">
+    <body name="ent30" mocap="true" pos="2.1142 1.8325 0.6145" euler="0 0 0">
       <geom name="ent30_box" type="box" pos="0 0 0" size="0.1625 0.115 0.0145" rgba="0.423 0.3613 0.406 1"/>
       <geom name="ent30_ell" type="ellipsoid" pos="0 0 -50" size="0.1625 0.115 0.0145" rgba="0.423 0.3613 0.406 1"/>
     </body>
-    <body name="ent31" mocap="true" pos="5.63 1.1375 1.0155" euler="0 0 1.5708">
-      <geom name="ent31_box" type="box" pos="0 0 0" size="0.1615 0.1385 0.1155" rgba="0.7928 0.5423 0.3235 1"/>
-      <geom name="ent31_ell" type="ellipsoid" pos="0 0 -50" size="0.1615 0.1385 0.1155" rgba="0.7928 0.5423 0.3235 1"/>
+    <body name="ent31" mocap="true" pos="0.4897 2.45 0.8655" euler="0 0 -1.5708">
+      <geom name="ent31_box" type="box" pos="0 0 0" size="0.1615 0.1385 0.1155" rgba="0.7327 0.6428 0.3423 1"/>
+      <geom name="ent31_ell" type="ellipsoid" pos="0 0 -50" size="0.1615 0.1385 0.1155" rgba="0.7327 0.6428 0.3423 1"/>
     </body>
-    <body name="ent32" mocap="true" pos="3.9 3.357 0.6065" euler="0 0 3.1416">
-      <geom name="ent32_box" type="box" pos="0 0 0" size="0.079 0.0065 0.0065" rgba="0.1094 0.1744 0.667 1"/>
-      <geom name="ent32_ell" type="ellipsoid" pos="0 0 -50" size="0.079 0.0065 0.0065" rgba="0.1094 0.1744 0.667 1"/>
+    <body name="ent32" mocap="true" pos="3.729 3.6218 0.6055" euler="0 0 3.1416">
+      <geom name="ent32_box" type="box" pos="0 0 0" size="0.068 0.0055 0.0055" rgba="0.1094 0.1744 0.667 1"/>
+      <geom name="ent32_ell" type="ellipsoid" pos="0 0 -50" size="0.068 0.0055 0.0055" rgba="0.1094 0.1744 0.667 1"/>
     </body>
     <body name="ent33" mocap="true" pos="0 0 -50" euler="0 0 0">
       <geom name="ent33_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
@@ -260,26 +260,26 @@
     <text name="lacma.ent10" data="Cabinet"/>
     <text name="lacma.ent13" data="Drawer"/>
     <text name="lacma.ent14" data="Drawer"/>
-    <text name="lacma.ent15" data="DeskLamp on=ent03 spot=5"/>
-    <text name="lacma.ent16" data="Book on=ent01 spot=1"/>
-    <text name="lacma.ent17" data="CellPhone on=ent03 spot=0"/>
-    <text name="lacma.ent18" data="Mug on=ent01 spot=2"/>
+    <text name="lacma.ent15" data="DeskLamp on=ent02 spot=5"/>
+    <text name="lacma.ent16" data="Book on=ent00 spot=5"/>
+    <text name="lacma.ent17" data="CellPhone on=ent03 spot=1"/>
+    <text name="lacma.ent18" data="Mug on=ent01 spot=3"/>
     <text name="lacma.ent19" data="AlarmClock on=ent02 spot=1"/>
-    <text name="lacma.ent20" data="Pencil on=ent03 spot=4"/>
-    <text name="lacma.ent21" data="CD on=ent13 spot=3"/>
-    <text name="lacma.ent22" data="Pencil on=ent03 spot=1"/>
-    <text name="lacma.ent23" data="TissueBox on=ent03 spot=3"/>
-    <text name="lacma.ent24" data="Pillow on=ent05 spot=1"/>
-    <text name="lacma.ent25" data="Mug on=ent01 spot=0"/>
-    <text name="lacma.ent26" data="Box on=ent02 spot=2"/>
-    <text name="lacma.ent27" data="Pillow on=ent00 spot=4"/>
-    <text name="lacma.ent28" data="Bowl on=ent01 spot=4"/>
-    <text name="lacma.ent29" data="Pillow on=ent00 spot=2"/>
-    <text name="lacma.ent30" data="Laptop on=ent00 spot=1"/>
-    <text name="lacma.ent31" data="Box on=ent02 spot=4"/>
-    <text name="lacma.ent32" data="Pen on=ent06 spot=0"/>
+    <text name="lacma.ent20" data="Pencil on=ent01 spot=5"/>
+    <text name="lacma.ent21" data="CD on=ent13 spot=2"/>
+    <text name="lacma.ent22" data="Pencil on=ent01 spot=4"/>
+    <text name="lacma.ent23" data="TissueBox on=ent02 spot=4"/>
+    <text name="lacma.ent24" data="Pillow on=ent00 spot=2"/>
+    <text name="lacma.ent25" data="Mug on=ent01 spot=1"/>
+    <text name="lacma.ent26" data="Box on=ent01 spot=2"/>
+    <text name="lacma.ent27" data="Pillow on=ent00 spot=1"/>
+    <text name="lacma.ent28" data="Bowl on=ent02 spot=0"/>
+    <text name="lacma.ent29" data="Pillow on=ent00 spot=3"/>
+    <text name="lacma.ent30" data="Laptop on=ent00 spot=0"/>
+    <text name="lacma.ent31" data="Box on=ent01 spot=0"/>
+    <text name="lacma.ent32" data="Pen on=ent06 spot=5"/>
   </custom>
   <keyframe>
-    <key name="start" qpos="4.5 3 3.1416 0 0 0 0 0"/>
+    <key name="start" qpos="4.25 2 4.7124 0 0 0 0 0"/>
   </keyframe>
 </mujoco>

@@ -142,89 +142,89 @@
         <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.09 0.12 0.015" rgba="0.35 0.35 0.35 1"/>
       </body>
     </body>
-    <body name="ent15" mocap="true" pos="2 0.12 1.104" euler="0 0 0">
+    <body name="ent15" mocap="true" pos="2 0.3713 1.104" euler="0 0 0">
       <geom name="ent15_box" type="box" pos="0 0 -50" size="0.0995 0.0995 0.204" rgba="0.8743 0.7763 0.5888 1"/>
       <geom name="ent15_ell" type="ellipsoid" pos="0 0 0" size="0.0995 0.0995 0.204" rgba="0.8743 0.7763 0.5888 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="5.493 0.8935 0.7695" euler="0 0 1.5708">
+    <body name="ent16" mocap="true" pos="5.5298 1.4 0.7695" euler="0 0 1.5708">
       <geom name="ent16_box" type="box" pos="0 0 0" size="0.106 0.077 0.0195" rgba="0.6692 0.1587 0.2118 1"/>
       <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.106 0.077 0.0195" rgba="0.6692 0.1587 0.2118 1"/>
     </body>
-    <body name="ent17" mocap="true" pos="2 0.375 0.907" euler="0 0 0">
+    <body name="ent17" mocap="true" pos="5.8432 1.8177 0.757" euler="0 0 1.5708">
       <geom name="ent17_box" type="box" pos="0 0 0" size="0.0385 0.0725 0.007" rgba="0.023 0.0304 0.0909 1"/>
       <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.0385 0.0725 0.007" rgba="0.023 0.0304 0.0909 1"/>
     </body>
-    <body name="ent18" mocap="true" pos="0.3045 0.12 0.656" euler="0 0 0">
+    <body name="ent18" mocap="true" pos="0.2923 0.0718 0.656" euler="0 0 0">
       <geom name="ent18_box" type="box" pos="0 0 0" size="0.051 0.051 0.056" rgba="0.8221 0.9617 0.9056 1"/>
       <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.051 0.051 0.056" rgba="0.8221 0.9617 0.9056 1"/>
     </body>
-    <body name="ent19" mocap="true" pos="5.625 2.7 0.652" euler="0 0 1.5708">
+    <body name="ent19" mocap="true" pos="2.363 0.1237 0.952" euler="0 0 0">
       <geom name="ent19_box" type="box" pos="0 0 0" size="0.0625 0.0365 0.052" rgba="0.806 0.2487 0.1507 1"/>
       <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.0625 0.0365 0.052" rgba="0.806 0.2487 0.1507 1"/>
     </body>
-    <body name="ent20" mocap="true" pos="5.88 2.8275 0.6045" euler="0 0 1.5708">
+    <body name="ent20" mocap="true" pos="5.8763 2.535 0.6045" euler="0 0 1.5708">
       <geom name="ent20_box" type="box" pos="0 0 0" size="0.077 0.0045 0.0045" rgba="0.98 0.7323 0.024 1"/>
       <geom name="ent20_ell" type="ellipsoid" pos="0 0 -50" size="0.077 0.0045 0.0045" rgba="0.98 0.7323 0.024 1"/>
     </body>
-    <body name="ent21" mocap="true" pos="5.789 4.006 1.2055" euler="0 0 1.5708">
+    <body name="ent21" mocap="true" pos="5.9173 3.7 1.2055" euler="0 0 1.5708">
       <geom name="ent21_box" type="box" pos="0 0 -50" size="0.0655 0.0655 0.0055" rgba="0.8815 0.9109 0.8917 1"/>
       <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.0655 0.0655 0.0055" rgba="0.8815 0.9109 0.8917 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="5.88 3.7 1.2505" euler="0 0 1.5708">
+    <body name="ent22" mocap="true" pos="5.9173 3.416 1.2505" euler="0 0 1.5708">
       <geom name="ent22_box" type="box" pos="0 0 0" size="0.101 0.0605 0.0505" rgba="0.571 0.7231 0.8588 1"/>
       <geom name="ent22_ell" type="ellipsoid" pos="0 0 -50" size="0.101 0.0605 0.0505" rgba="0.571 0.7231 0.8588 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="5.88 4.006 1.3165" euler="0 0 1.5708">
+    <body name="ent23" mocap="true" pos="5.7517 3.416 1.3165" euler="0 0 1.5708">
       <geom name="ent23_box" type="box" pos="0 0 0" size="0.056 0.056 0.1165" rgba="0.8208 0.7121 0.6596 1"/>
       <geom name="ent23_ell" type="ellipsoid" pos="0 0 -50" size="0.056 0.056 0.1165" rgba="0.8208 0.7121 0.6596 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="0.3045 0.311 0.651" euler="0 0 0">
+    <body name="ent24" mocap="true" pos="0.5077 0.3592 0.651" euler="0 0 0">
       <geom name="ent24_box" type="box" pos="0 0 0" size="0.046 0.046 0.051" rgba="0.8879 0.8699 0.8127 1"/>
       <geom name="ent24_ell" type="ellipsoid" pos="0 0 -50" size="0.046 0.046 0.051" rgba="0.8879 0.8699 0.8127 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="5.88 3.394 1.208" euler="0 0 1.5708">
+    <body name="ent25" mocap="true" pos="0.2923 0.3592 0.608" euler="0 0 0">
       <geom name="ent25_box" type="box" pos="0 0 -50" size="0.027 0.027 0.008" rgba="0.6625 0.6251 0.2278 1"/>
       <geom name="ent25_ell" type="ellipsoid" pos="0 0 0" size="0.027 0.027 0.008" rgba="0.6625 0.6251 0.2278 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="5.88 1.9065 0.8845" euler="0 0 1.5708">
-      <geom name="ent26_box" type="box" pos="0 0 0" size="0.1885 0.1615 0.1345" rgba="0.7785 0.5476 0.4194 1"/>
-      <geom name="ent26_ell" type="ellipsoid" pos="0 0 -50" size="0.1885 0.1615 0.1345" rgba="0.7785 0.5476 0.4194 1"/>
+    <body name="ent26" mocap="true" pos="4.5933 3.1367 0.6145" euler="0 0 3.1416">
+      <geom name="ent26_box" type="box" pos="0 0 0" size="0.165 0.1165 0.0145" rgba="0.2976 0.3694 0.3864 1"/>
+      <geom name="ent26_ell" type="ellipsoid" pos="0 0 -50" size="0.165 0.1165 0.0145" rgba="0.2976 0.3694 0.3864 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="4.15 4.83 0.615" euler="0 0 3.1416">
-      <geom name="ent27_box" type="box" pos="0 0 0" size="0.1715 0.121 0.015" rgba="0.3641 0.2806 0.3525 1"/>
-      <geom name="ent27_ell" type="ellipsoid" pos="0 0 -50" size="0.1715 0.121 0.015" rgba="0.3641 0.2806 0.3525 1"/>
+    <body name="ent27" mocap="true" pos="5.8763 2.865 0.606" euler="0 0 1.5708">
+      <geom name="ent27_box" type="box" pos="0 0 0" size="0.0765 0.006 0.006" rgba="0.0306 0.1725 0.6306 1"/>
+      <geom name="ent27_ell" type="ellipsoid" pos="0 0 -50" size="0.0765 0.006 0.006" rgba="0.0306 0.1725 0.6306 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="0.4955 0.311 0.6055" euler="0 0 0">
-      <geom name="ent28_box" type="box" pos="0 0 0" size="0.0685 0.0055 0.0055" rgba="0.103 0.1773 0.6706 1"/>
-      <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.0685 0.0055 0.0055" rgba="0.103 0.1773 0.6706 1"/>
+    <body name="ent28" mocap="true" pos="5.5298 0.9823 0.757" euler="0 0 1.5708">
+      <geom name="ent28_box" type="box" pos="0 0 -50" size="0.0235 0.0235 0.007" rgba="0.6773 0.5706 0.204 1"/>
+      <geom name="ent28_ell" type="ellipsoid" pos="0 0 0" size="0.0235 0.0235 0.007" rgba="0.6773 0.5706 0.204 1"/>
     </body>
-    <body name="ent29" mocap="true" pos="3.75 0.408 0.0975" euler="0 0 0">
-      <geom name="ent29_box" type="box" pos="0 0 -50" size="0.025 0.025 0.0075" rgba="0.7526 0.577 0.258 1"/>
-      <geom name="ent29_ell" type="ellipsoid" pos="0 0 0" size="0.025 0.025 0.0075" rgba="0.7526 0.577 0.258 1"/>
+    <body name="ent29" mocap="true" pos="5.5298 1.8177 0.7645" euler="0 0 1.5708">
+      <geom name="ent29_box" type="box" pos="0 0 0" size="0.165 0.1165 0.0145" rgba="0.408 0.4165 0.3596 1"/>
+      <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.165 0.1165 0.0145" rgba="0.408 0.4165 0.3596 1"/>
     </body>
-    <body name="ent30" mocap="true" pos="1.5755 0.375 1.0355" euler="0 0 0">
-      <geom name="ent30_box" type="box" pos="0 0 0" size="0.1895 0.1625 0.1355" rgba="0.7473 0.6795 0.3416 1"/>
-      <geom name="ent30_ell" type="ellipsoid" pos="0 0 -50" size="0.1895 0.1625 0.1355" rgba="0.7473 0.6795 0.3416 1"/>
+    <body name="ent30" mocap="true" pos="3.7067 3.842 0.66" euler="0 0 3.1416">
+      <geom name="ent30_box" type="box" pos="0 0 -50" size="0.224 0.1745 0.06" rgba="0.8416 0.7502 0.5485 1"/>
+      <geom name="ent30_ell" type="ellipsoid" pos="0 0 0" size="0.224 0.1745 0.06" rgba="0.8416 0.7502 0.5485 1"/>
     </body>
-    <body name="ent31" mocap="true" pos="4.9165 4.83 0.614" euler="0 0 3.1416">
-      <geom name="ent31_box" type="box" pos="0 0 0" size="0.1595 0.1125 0.014" rgba="0.2985 0.4028 0.3776 1"/>
-      <geom name="ent31_ell" type="ellipsoid" pos="0 0 -50" size="0.1595 0.1125 0.014" rgba="0.2985 0.4028 0.3776 1"/>
+    <body name="ent31" mocap="true" pos="0.5077 0.0718 0.6535" euler="0 0 0">
+      <geom name="ent31_box" type="box" pos="0 0 0" size="0.1065 0.064 0.0535" rgba="0.5976 0.8083 0.8999 1"/>
+      <geom name="ent31_ell" type="ellipsoid" pos="0 0 -50" size="0.1065 0.064 0.0535" rgba="0.5976 0.8083 0.8999 1"/>
     </body>
-    <body name="ent32" mocap="true" pos="3.3835 4.83 0.6645" euler="0 0 3.1416">
-      <geom name="ent32_box" type="box" pos="0 0 -50" size="0.2415 0.188 0.0645" rgba="0.8925 0.8359 0.6454 1"/>
-      <geom name="ent32_ell" type="ellipsoid" pos="0 0 0" size="0.2415 0.188 0.0645" rgba="0.8925 0.8359 0.6454 1"/>
+    <body name="ent32" mocap="true" pos="0.2923 0.2155 0.61" euler="0 0 0">
+      <geom name="ent32_box" type="box" pos="0 0 0" size="0.0345 0.02 0.01" rgba="0.8954 0.7491 0.2656 1"/>
+      <geom name="ent32_ell" type="ellipsoid" pos="0 0 -50" size="0.0345 0.02 0.01" rgba="0.8954 0.7491 0.2656 1"/>
     </body>
-    <body name="ent33" mocap="true" pos="0.4 0.311 0.65" euler="0 0 0">
-      <geom name="ent33_box" type="box" pos="0 0 0" size="0.1 0.06 0.05" rgba="0.5656 0.7899 0.8457 1"/>
-      <geom name="ent33_ell" type="ellipsoid" pos="0 0 -50" size="0.1 0.06 0.05" rgba="0.5656 0.7899 0.8457 1"/>
+    <body name="ent33" mocap="true" pos="5.6287 2.865 0.6525" euler="0 0 1.5708">
+      <geom name="ent33_box" type="box" pos="0 0 0" size="0.063 0.0365 0.0525" rgba="0.7957 0.2439 0.2313 1"/>
+      <geom name="ent33_ell" type="ellipsoid" pos="0 0 -50" size="0.063 0.0365 0.0525" rgba="0.7957 0.2439 0.2313 1"/>
     </body>
-    <body name="ent34" mocap="true" pos="2.8055 4.661 0.0395" euler="0 0 3.1416">
-      <geom name="ent34_box" type="box" pos="0 0 0" size="0.0325 0.0185 0.0095" rgba="0.8199 0.7495 0.2223 1"/>
-      <geom name="ent34_ell" type="ellipsoid" pos="0 0 -50" size="0.0325 0.0185 0.0095" rgba="0.8199 0.7495 0.2223 1"/>
+    <body name="ent34" mocap="true" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent34_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent34_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
     </body>
-    <body name="ent35" mocap="true" pos="5.88 2.5725 0.6495" euler="0 0 1.5708">
-      <geom name="ent35_box" type="box" pos="0 0 0" size="0.0595 0.0345 0.0495" rgba="0.787 0.3525 0.1901 1"/>
-      <geom name="ent35_ell" type="ellipsoid" pos="0 0 -50" size="0.0595 0.0345 0.0495" rgba="0.787 0.3525 0.1901 1"/>
+    <body name="ent35" mocap="true" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent35_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent35_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
     </body>
     <body name="ent36" mocap="true" pos="0 0 -50" euler="0 0 0">
       <geom name="ent36_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
@@ -260,29 +260,27 @@
     <text name="lacma.ent10" data="Safe"/>
     <text name="lacma.ent11" data="Cabinet"/>
     <text name="lacma.ent13" data="Drawer"/>
-    <text name="lacma.ent15" data="DeskLamp on=ent02 spot=3"/>
-    <text name="lacma.ent16" data="Book on=ent01 spot=1"/>
-    <text name="lacma.ent17" data="CellPhone on=ent02 spot=0"/>
+    <text name="lacma.ent15" data="DeskLamp on=ent02 spot=0"/>
+    <text name="lacma.ent16" data="Book on=ent01 spot=0"/>
+    <text name="lacma.ent17" data="CellPhone on=ent01 spot=5"/>
     <text name="lacma.ent18" data="Mug on=ent06 spot=4"/>
-    <text name="lacma.ent19" data="AlarmClock on=ent03 spot=0"/>
-    <text name="lacma.ent20" data="Pencil on=ent03 spot=5"/>
-    <text name="lacma.ent21" data="CD on=ent04 spot=2"/>
-    <text name="lacma.ent22" data="TissueBox on=ent04 spot=3"/>
-    <text name="lacma.ent23" data="Statue on=ent04 spot=5"/>
+    <text name="lacma.ent19" data="AlarmClock on=ent02 spot=5"/>
+    <text name="lacma.ent20" data="Pencil on=ent03 spot=4"/>
+    <text name="lacma.ent21" data="CD on=ent04 spot=3"/>
+    <text name="lacma.ent22" data="TissueBox on=ent04 spot=4"/>
+    <text name="lacma.ent23" data="Statue on=ent04 spot=1"/>
     <text name="lacma.ent24" data="Mug on=ent06 spot=1"/>
-    <text name="lacma.ent25" data="Watch on=ent04 spot=4"/>
-    <text name="lacma.ent26" data="Box on=ent01 spot=5"/>
-    <text name="lacma.ent27" data="Laptop on=ent00 spot=3"/>
-    <text name="lacma.ent28" data="Pen on=ent06 spot=2"/>
-    <text name="lacma.ent29" data="Watch on=ent13 spot=0"/>
-    <text name="lacma.ent30" data="Box on=ent02 spot=1"/>
-    <text name="lacma.ent31" data="Laptop on=ent00 spot=4"/>
-    <text name="lacma.ent32" data="Pillow on=ent00 spot=5"/>
-    <text name="lacma.ent33" data="TissueBox on=ent06 spot=0"/>
-    <text name="lacma.ent34" data="KeyChain on=ent10 spot=2"/>
-    <text name="lacma.ent35" data="AlarmClock on=ent03 spot=4"/>
+    <text name="lacma.ent25" data="Watch on=ent06 spot=0"/>
+    <text name="lacma.ent26" data="Laptop on=ent00 spot=0"/>
+    <text name="lacma.ent27" data="Pen on=ent03 spot=5"/>
+    <text name="lacma.ent28" data="Watch on=ent01 spot=1"/>
+    <text name="lacma.ent29" data="Laptop on=ent01 spot=2"/>
+    <text name="lacma.ent30" data="Pillow on=ent00 spot=3"/>
+    <text name="lacma.ent31" data="TissueBox on=ent06 spot=5"/>
+    <text name="lacma.ent32" data="KeyChain on=ent06 spot=2"/>
+    <text name="lacma.ent33" data="AlarmClock on=ent03 spot=2"/>
   </custom>
   <keyframe>
-    <key name="start" qpos="1.25 2 0 0 0 0 0 0"/>
+    <key name="start" qpos="2 3.75 1.5708 0 0 0 0 0"/>
   </keyframe>
 </mujoco>

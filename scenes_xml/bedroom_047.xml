@@ -142,75 +142,75 @@
         <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.255 0.2565 0.015" rgba="0.3633 0.3395 0.1599 1"/>
       </body>
     </body>
-    <body name="ent15" mocap="true" pos="3.95 4.339 0.8285" euler="0 0 3.1416">
+    <body name="ent15" mocap="true" pos="3.05 0.336 0.8285" euler="0 0 0">
       <geom name="ent15_box" type="box" pos="0 0 -50" size="0.1115 0.1115 0.2285" rgba="0.8462 0.8982 0.528 1"/>
       <geom name="ent15_ell" type="ellipsoid" pos="0 0 0" size="0.1115 0.1115 0.2285" rgba="0.8462 0.8982 0.528 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="1.35 0.17 0.62" euler="0 0 0">
+    <body name="ent16" mocap="true" pos="1.7847 1.1365 0.62" euler="0 0 0">
       <geom name="ent16_box" type="box" pos="0 0 0" size="0.1105 0.08 0.02" rgba="0.6494 0.1735 0.1903 1"/>
       <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.1105 0.08 0.02" rgba="0.6494 0.1735 0.1903 1"/>
     </body>
-    <body name="ent17" mocap="true" pos="3.05 0.328 0.6075" euler="0 0 0">
+    <body name="ent17" mocap="true" pos="0.1155 3.2613 0.9075" euler="0 0 -1.5708">
       <geom name="ent17_box" type="box" pos="0 0 0" size="0.0395 0.0745 0.0075" rgba="0.1472 0.1787 0.1942 1"/>
       <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.0395 0.0745 0.0075" rgba="0.1472 0.1787 0.1942 1"/>
     </body>
-    <body name="ent18" mocap="true" pos="3.8045 4.63 0.6525" euler="0 0 3.1416">
+    <body name="ent18" mocap="true" pos="3.773 4.6173 0.6525" euler="0 0 3.1416">
       <geom name="ent18_box" type="box" pos="0 0 0" size="0.0475 0.0475 0.0525" rgba="0.8327 0.8608 0.8311 1"/>
       <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.0475 0.0475 0.0525" rgba="0.8327 0.8608 0.8311 1"/>
     </body>
-    <body name="ent19" mocap="true" pos="0.12 3.212 0.9545" euler="0 0 -1.5708">
+    <body name="ent19" mocap="true" pos="0.1155 3.9387 0.9545" euler="0 0 -1.5708">
       <geom name="ent19_box" type="box" pos="0 0 0" size="0.0655 0.0385 0.0545" rgba="0.846 0.2902 0.1712 1"/>
       <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.0655 0.0385 0.0545" rgba="0.846 0.2902 0.1712 1"/>
     </body>
-    <body name="ent20" mocap="true" pos="4.13 3.6655 0.7555" euler="0 0 1.5708">
+    <body name="ent20" mocap="true" pos="4.0788 3.1 0.7555" euler="0 0 1.5708">
       <geom name="ent20_box" type="box" pos="0 0 0" size="0.0895 0.0055 0.0055" rgba="0.8733 0.8464 0.1597 1"/>
       <geom name="ent20_ell" type="ellipsoid" pos="0 0 -50" size="0.0895 0.0055 0.0055" rgba="0.8733 0.8464 0.1597 1"/>
     </body>
-    <body name="ent21" mocap="true" pos="3.685 3.1 0.7545" euler="0 0 1.5708">
+    <body name="ent21" mocap="true" pos="3.7362 2.643 0.7545" euler="0 0 1.5708">
       <geom name="ent21_box" type="box" pos="0 0 -50" size="0.0565 0.0565 0.0045" rgba="0.9081 0.9108 0.8823 1"/>
       <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.0565 0.0565 0.0045" rgba="0.9081 0.9108 0.8823 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="1.35 2.003 0.616" euler="0 0 0">
+    <body name="ent22" mocap="true" pos="0.9153 1.8275 0.616" euler="0 0 0">
       <geom name="ent22_box" type="box" pos="0 0 0" size="0.1785 0.126 0.016" rgba="0.2868 0.3653 0.3925 1"/>
       <geom name="ent22_ell" type="ellipsoid" pos="0 0 -50" size="0.1785 0.126 0.016" rgba="0.2868 0.3653 0.3925 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="3.685 3.6655 0.755" euler="0 0 1.5708">
+    <body name="ent23" mocap="true" pos="4.0788 2.643 0.755" euler="0 0 1.5708">
       <geom name="ent23_box" type="box" pos="0 0 -50" size="0.058 0.058 0.005" rgba="0.7708 0.867 0.8905 1"/>
       <geom name="ent23_ell" type="ellipsoid" pos="0 0 0" size="0.058 0.058 0.005" rgba="0.7708 0.867 0.8905 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="0.342 3.212 1.0185" euler="0 0 -1.5708">
+    <body name="ent24" mocap="true" pos="0.3465 3.9387 1.0185" euler="0 0 -1.5708">
       <geom name="ent24_box" type="box" pos="0 0 0" size="0.057 0.057 0.1185" rgba="0.7035 0.7383 0.5679 1"/>
       <geom name="ent24_ell" type="ellipsoid" pos="0 0 -50" size="0.057 0.057 0.1185" rgba="0.7035 0.7383 0.5679 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="3.685 2.5345 0.8665" euler="0 0 1.5708">
+    <body name="ent25" mocap="true" pos="3.7362 3.1 0.8665" euler="0 0 1.5708">
       <geom name="ent25_box" type="box" pos="0 0 0" size="0.056 0.056 0.1165" rgba="0.8079 0.7395 0.5734 1"/>
       <geom name="ent25_ell" type="ellipsoid" pos="0 0 -50" size="0.056 0.056 0.1165" rgba="0.8079 0.7395 0.5734 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="2.946 0.328 0.653" euler="0 0 0">
+    <body name="ent26" mocap="true" pos="0.1155 3.6 0.953" euler="0 0 -1.5708">
       <geom name="ent26_box" type="box" pos="0 0 0" size="0.1055 0.0635 0.053" rgba="0.5904 0.8264 0.9297 1"/>
       <geom name="ent26_ell" type="ellipsoid" pos="0 0 -50" size="0.1055 0.0635 0.053" rgba="0.5904 0.8264 0.9297 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="0.342 3.6 1.0355" euler="0 0 -1.5708">
+    <body name="ent27" mocap="true" pos="0.3465 3.6 1.0355" euler="0 0 -1.5708">
       <geom name="ent27_box" type="box" pos="0 0 -50" size="0.068 0.068 0.1355" rgba="0.2224 0.5734 0.5948 1"/>
       <geom name="ent27_ell" type="ellipsoid" pos="0 0 0" size="0.068 0.068 0.1355" rgba="0.2224 0.5734 0.5948 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="4.13 2.5345 0.7575" euler="0 0 1.5708">
+    <body name="ent28" mocap="true" pos="2.9007 0.112 0.6075" euler="0 0 0">
       <geom name="ent28_box" type="box" pos="0 0 -50" size="0.0255 0.0255 0.0075" rgba="0.7721 0.6733 0.2708 1"/>
       <geom name="ent28_ell" type="ellipsoid" pos="0 0 0" size="0.0255 0.0255 0.0075" rgba="0.7721 0.6733 0.2708 1"/>
     </body>
-    <body name="ent29" mocap="true" pos="2.912 4.46 0.097" euler="0 0 3.1416">
+    <body name="ent29" mocap="true" pos="1.3275 4.4635 0.097" euler="0 0 3.1416">
       <geom name="ent29_box" type="box" pos="0 0 -50" size="0.023 0.023 0.007" rgba="0.764 0.5247 0.1767 1"/>
       <geom name="ent29_ell" type="ellipsoid" pos="0 0 0" size="0.023 0.023 0.007" rgba="0.764 0.5247 0.1767 1"/>
     </body>
-    <body name="ent30" mocap="true" pos="3.95 4.63 0.606" euler="0 0 3.1416">
+    <body name="ent30" mocap="true" pos="3.95 4.6173 0.606" euler="0 0 3.1416">
       <geom name="ent30_box" type="box" pos="0 0 0" size="0.0765 0.006 0.006" rgba="0.174 0.1889 0.7244 1"/>
       <geom name="ent30_ell" type="ellipsoid" pos="0 0 -50" size="0.0765 0.006 0.006" rgba="0.174 0.1889 0.7244 1"/>
     </body>
-    <body name="ent31" mocap="true" pos="0.342 3.988 1.015" euler="0 0 -1.5708">
+    <body name="ent31" mocap="true" pos="3.7362 3.557 0.865" euler="0 0 1.5708">
       <geom name="ent31_box" type="box" pos="0 0 0" size="0.161 0.138 0.115" rgba="0.6799 0.6483 0.3435 1"/>
       <geom name="ent31_ell" type="ellipsoid" pos="0 0 -50" size="0.161 0.138 0.115" rgba="0.6799 0.6483 0.3435 1"/>
     </body>
-    <body name="ent32" mocap="true" pos="4.0955 4.63 0.6095" euler="0 0 3.1416">
+    <body name="ent32" mocap="true" pos="4.127 4.6173 0.6095" euler="0 0 3.1416">
       <geom name="ent32_box" type="box" pos="0 0 0" size="0.033 0.019 0.0095" rgba="0.7834 0.8265 0.3667 1"/>
       <geom name="ent32_ell" type="ellipsoid" pos="0 0 -50" size="0.033 0.019 0.0095" rgba="0.7834 0.8265 0.3667 1"/>
     </body>
@@ -260,23 +260,23 @@
     <text name="lacma.ent10" data="Safe"/>
     <text name="lacma.ent13" data="Drawer"/>
     <text name="lacma.ent14" data="Drawer"/>
-    <text name="lacma.ent15" data="DeskLamp on=ent06 spot=0"/>
+    <text name="lacma.ent15" data="DeskLamp on=ent03 spot=0"/>
     <text name="lacma.ent16" data="Book on=ent00 spot=3"/>
-    <text name="lacma.ent17" data="CellPhone on=ent03 spot=0"/>
+    <text name="lacma.ent17" data="CellPhone on=ent02 spot=5"/>
     <text name="lacma.ent18" data="Mug on=ent06 spot=5"/>
-    <text name="lacma.ent19" data="AlarmClock on=ent02 spot=5"/>
-    <text name="lacma.ent20" data="Pencil on=ent01 spot=5"/>
-    <text name="lacma.ent21" data="CD on=ent01 spot=0"/>
+    <text name="lacma.ent19" data="AlarmClock on=ent02 spot=4"/>
+    <text name="lacma.ent20" data="Pencil on=ent01 spot=3"/>
+    <text name="lacma.ent21" data="CD on=ent01 spot=1"/>
     <text name="lacma.ent22" data="Laptop on=ent00 spot=0"/>
-    <text name="lacma.ent23" data="CD on=ent01 spot=2"/>
-    <text name="lacma.ent24" data="Statue on=ent02 spot=2"/>
-    <text name="lacma.ent25" data="Statue on=ent01 spot=1"/>
-    <text name="lacma.ent26" data="TissueBox on=ent03 spot=1"/>
+    <text name="lacma.ent23" data="CD on=ent01 spot=4"/>
+    <text name="lacma.ent24" data="Statue on=ent02 spot=1"/>
+    <text name="lacma.ent25" data="Statue on=ent01 spot=0"/>
+    <text name="lacma.ent26" data="TissueBox on=ent02 spot=3"/>
     <text name="lacma.ent27" data="Vase on=ent02 spot=0"/>
-    <text name="lacma.ent28" data="Watch on=ent01 spot=4"/>
-    <text name="lacma.ent29" data="Watch on=ent13 spot=1"/>
+    <text name="lacma.ent28" data="Watch on=ent03 spot=4"/>
+    <text name="lacma.ent29" data="Watch on=ent14 spot=2"/>
     <text name="lacma.ent30" data="Pen on=ent06 spot=3"/>
-    <text name="lacma.ent31" data="Box on=ent02 spot=1"/>
+    <text name="lacma.ent31" data="Box on=ent01 spot=2"/>
     <text name="lacma.ent32" data="KeyChain on=ent06 spot=4"/>
   </custom>
   <keyframe>

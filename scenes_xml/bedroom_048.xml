@@ -45,30 +45,30 @@
       <geom name="ent02_v1" type="box" pos="0 0 0.88" size="0.521 0.237 0.02" rgba="0.2926 0.236 0.0919 1"/>
       <geom name="ent02_col" type="box" pos="0 0 0.45" size="0.521 0.237 0.45" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
-    <body name="ent03" pos="0.8 4.5175 0" euler="0 0 3.1416">
-      <geom name="ent03_v0" type="box" pos="0 0 0.575" size="0.2325 0.2325 0.025" rgba="0.5461 0.4713 0.3535 1"/>
-      <geom name="ent03_v1" type="box" pos="0 0 0.275" size="0.1395 0.1395 0.275" rgba="0.4369 0.377 0.2828 1"/>
+    <body name="ent03" pos="5.0175 4.2 0" euler="0 0 1.5708">
+      <geom name="ent03_v0" type="box" pos="0 0 0.575" size="0.2325 0.2325 0.025" rgba="0.6541 0.3795 0.2571 1"/>
+      <geom name="ent03_v1" type="box" pos="0 0 0.275" size="0.1395 0.1395 0.275" rgba="0.5233 0.3036 0.2057 1"/>
       <geom name="ent03_col" type="box" pos="0 0 0.3" size="0.2325 0.2325 0.3" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
-    <body name="ent04" pos="5.052 1.25 0" euler="0 0 1.5708">
-      <geom name="ent04_v0" type="box" pos="0 0 0.26" size="0.198 0.198 0.26" rgba="0.2559 0.2781 0.3461 1"/>
-      <geom name="ent04_v1" type="box" pos="0 0 0.535" size="0.1782 0.1782 0.015" rgba="0.2047 0.2225 0.2769 1"/>
-      <geom name="ent04_col" type="box" pos="0 0 0.275" size="0.198 0.198 0.275" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+    <body name="ent04" pos="5.0985 3.5 0" euler="0 0 1.5708">
+      <geom name="ent04_v0" type="box" pos="0 0 0.58" size="0.3895 0.1515 0.58" rgba="0.7299 0.5887 0.4288 1"/>
+      <geom name="ent04_v1" type="box" pos="0 0 1.18" size="0.3895 0.1515 0.02" rgba="0.584 0.471 0.343 1"/>
+      <geom name="ent04_col" type="box" pos="0 0 0.6" size="0.3895 0.1515 0.6" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
-    <body name="ent05" pos="0 0 -50" euler="0 0 0">
-      <geom name="ent05_v0" type="box" pos="0 0 0.13" size="0.15 0.15 0.13" rgba="0.5 0.5 0.5 1"/>
-      <geom name="ent05_v1" type="box" pos="0 0 0.28" size="0.15 0.15 0.02" rgba="0.4 0.4 0.4 1"/>
-      <geom name="ent05_col" type="box" pos="0 0 0.15" size="0.15 0.15 0.15" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+    <body name="ent05" pos="0.152 3.45 0" euler="0 0 -1.5708">
+      <geom name="ent05_v0" type="box" pos="0 0 0.26" size="0.152 0.152 0.26" rgba="0.2402 0.2739 0.2988 1"/>
+      <geom name="ent05_v1" type="box" pos="0 0 0.535" size="0.1368 0.1368 0.015" rgba="0.1921 0.2191 0.239 1"/>
+      <geom name="ent05_col" type="box" pos="0 0 0.275" size="0.152 0.152 0.275" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
-    <body name="ent06" pos="0 0 -50" euler="0 0 0">
-      <geom name="ent06_v0" type="box" pos="0 0 0.13" size="0.15 0.15 0.13" rgba="0.5 0.5 0.5 1"/>
-      <geom name="ent06_v1" type="box" pos="0 0 0.28" size="0.15 0.15 0.02" rgba="0.4 0.4 0.4 1"/>
-      <geom name="ent06_col" type="box" pos="0 0 0.15" size="0.15 0.15 0.15" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+    <body name="ent06" pos="2.15 0.366 0" euler="0 0 0">
+      <geom name="ent06_v0" type="box" pos="0 0.1 0.225" size="0.366 0.266 0.225" rgba="0.544 0.2747 0.2609 1"/>
+      <geom name="ent06_v1" type="box" pos="0 -0.266 0.4" size="0.366 0.1 0.4" rgba="0.4352 0.2197 0.2087 1"/>
+      <geom name="ent06_col" type="box" pos="0 0 0.4" size="0.366 0.366 0.4" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
-    <body name="ent07" pos="0 0 -50" euler="0 0 0">
-      <geom name="ent07_v0" type="box" pos="0 0 0.13" size="0.15 0.15 0.13" rgba="0.5 0.5 0.5 1"/>
-      <geom name="ent07_v1" type="box" pos="0 0 0.28" size="0.15 0.15 0.02" rgba="0.4 0.4 0.4 1"/>
-      <geom name="ent07_col" type="box" pos="0 0 0.15" size="0.15 0.15 0.15" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+    <body name="ent07" pos="5.03 1.1 0" euler="0 0 1.5708">
+      <geom name="ent07_v0" type="box" pos="0 0 0.575" size="0.22 0.22 0.025" rgba="0.5436 0.37 0.2288 1"/>
+      <geom name="ent07_v1" type="box" pos="0 0 0.275" size="0.132 0.132 0.275" rgba="0.4348 0.296 0.183 1"/>
+      <geom name="ent07_col" type="box" pos="0 0 0.3" size="0.22 0.22 0.3" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
     <body name="ent08" pos="0 0 -50" euler="0 0 0">
       <geom name="ent08_v0" type="box" pos="0 0 0.13" size="0.15 0.15 0.13" rgba="0.5 0.5 0.5 1"/>
@@ -142,89 +142,89 @@
         <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.09 0.12 0.015" rgba="0.35 0.35 0.35 1"/>
       </body>
     </body>
-    <body name="ent15" mocap="true" pos="0.9125 4.405 0.808" euler="0 0 3.1416">
-      <geom name="ent15_box" type="box" pos="0 0 -50" size="0.102 0.102 0.208" rgba="0.8239 0.8488 0.601 1"/>
-      <geom name="ent15_ell" type="ellipsoid" pos="0 0 0" size="0.102 0.102 0.208" rgba="0.8239 0.8488 0.601 1"/>
+    <body name="ent15" mocap="true" pos="4.4473 4.6315 1.129" euler="0 0 3.1416">
+      <geom name="ent15_box" type="box" pos="0 0 -50" size="0.112 0.112 0.229" rgba="0.8577 0.8248 0.5291 1"/>
+      <geom name="ent15_ell" type="ellipsoid" pos="0 0 0" size="0.112 0.112 0.229" rgba="0.8577 0.8248 0.5291 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="1.57 2.4 0.618" euler="0 0 -1.5708">
-      <geom name="ent16_box" type="box" pos="0 0 0" size="0.1 0.0725 0.018" rgba="0.5828 0.144 0.2247 1"/>
-      <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.1 0.0725 0.018" rgba="0.5828 0.144 0.2247 1"/>
+    <body name="ent16" mocap="true" pos="1.4667 2.052 0.6215" euler="0 0 -1.5708">
+      <geom name="ent16_box" type="box" pos="0 0 0" size="0.118 0.086 0.0215" rgba="0.6179 0.2161 0.3117 1"/>
+      <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.118 0.086 0.0215" rgba="0.6179 0.2161 0.3117 1"/>
     </body>
-    <body name="ent17" mocap="true" pos="0.9125 4.63 0.607" euler="0 0 3.1416">
-      <geom name="ent17_box" type="box" pos="0 0 0" size="0.038 0.0715 0.007" rgba="0.0594 0.0363 0.1811 1"/>
-      <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.038 0.0715 0.007" rgba="0.0594 0.0363 0.1811 1"/>
+    <body name="ent17" mocap="true" pos="5.03 0.99 0.6075" euler="0 0 1.5708">
+      <geom name="ent17_box" type="box" pos="0 0 0" size="0.04 0.0755 0.0075" rgba="0.1328 0.1409 0.1881 1"/>
+      <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.04 0.0755 0.0075" rgba="0.1328 0.1409 0.1881 1"/>
     </body>
-    <body name="ent18" mocap="true" pos="2.85 4.6 0.0835" euler="0 0 3.1416">
-      <geom name="ent18_box" type="box" pos="0 0 0" size="0.0485 0.0485 0.0535" rgba="0.9602 0.83 0.7817 1"/>
-      <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.0485 0.0485 0.0535" rgba="0.9602 0.83 0.7817 1"/>
+    <body name="ent18" mocap="true" pos="5.03 1.21 0.66" euler="0 0 1.5708">
+      <geom name="ent18_box" type="box" pos="0 0 0" size="0.0545 0.0545 0.06" rgba="0.9347 0.8308 0.7926 1"/>
+      <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.0545 0.0545 0.06" rgba="0.9347 0.8308 0.7926 1"/>
     </body>
-    <body name="ent19" mocap="true" pos="4.501 4.396 0.9485" euler="0 0 3.1416">
-      <geom name="ent19_box" type="box" pos="0 0 0" size="0.058 0.034 0.0485" rgba="0.8006 0.2523 0.1436 1"/>
-      <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.058 0.034 0.0485" rgba="0.8006 0.2523 0.1436 1"/>
+    <body name="ent19" mocap="true" pos="5.1767 0.99 0.6475" euler="0 0 1.5708">
+      <geom name="ent19_box" type="box" pos="0 0 0" size="0.0565 0.033 0.0475" rgba="0.783 0.3088 0.2432 1"/>
+      <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.0565 0.033 0.0475" rgba="0.783 0.3088 0.2432 1"/>
     </body>
-    <body name="ent20" mocap="true" pos="0.8 4.63 0.6045" euler="0 0 3.1416">
-      <geom name="ent20_box" type="box" pos="0 0 0" size="0.0765 0.0045 0.0045" rgba="0.944 0.8331 0.0246 1"/>
-      <geom name="ent20_ell" type="ellipsoid" pos="0 0 -50" size="0.0765 0.0045 0.0045" rgba="0.944 0.8331 0.0246 1"/>
+    <body name="ent20" mocap="true" pos="5.1743 3.7597 1.205" euler="0 0 1.5708">
+      <geom name="ent20_box" type="box" pos="0 0 0" size="0.089 0.005 0.005" rgba="0.9616 0.8351 0.0994 1"/>
+      <geom name="ent20_ell" type="ellipsoid" pos="0 0 -50" size="0.089 0.005 0.005" rgba="0.9616 0.8351 0.0994 1"/>
     </body>
-    <body name="ent21" mocap="true" pos="0.343 4.2 0.0945" euler="0 0 -1.5708">
-      <geom name="ent21_box" type="box" pos="0 0 -50" size="0.0555 0.0555 0.0045" rgba="0.8307 0.8972 0.9145 1"/>
-      <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.0555 0.0555 0.0045" rgba="0.8307 0.8972 0.9145 1"/>
+    <body name="ent21" mocap="true" pos="4.3 0.5408 0.7545" euler="0 0 0">
+      <geom name="ent21_box" type="box" pos="0 0 -50" size="0.056 0.056 0.0045" rgba="0.8124 0.8042 0.879 1"/>
+      <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.056 0.056 0.0045" rgba="0.8124 0.8042 0.879 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="3.6995 0.12 0.7555" euler="0 0 0">
-      <geom name="ent22_box" type="box" pos="0 0 0" size="0.0685 0.0055 0.0055" rgba="0.0748 0.1291 0.7597 1"/>
-      <geom name="ent22_ell" type="ellipsoid" pos="0 0 -50" size="0.0685 0.0055 0.0055" rgba="0.0748 0.1291 0.7597 1"/>
+    <body name="ent22" mocap="true" pos="0.3733 2.748 0.62" euler="0 0 -1.5708">
+      <geom name="ent22_box" type="box" pos="0 0 0" size="0.109 0.079 0.02" rgba="0.523 0.271 0.1789 1"/>
+      <geom name="ent22_ell" type="ellipsoid" pos="0 0 -50" size="0.109 0.079 0.02" rgba="0.523 0.271 0.1789 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="1.57 2.976 0.61" euler="0 0 -1.5708">
-      <geom name="ent23_box" type="box" pos="0 0 0" size="0.036 0.0205 0.01" rgba="0.8661 0.8117 0.3041 1"/>
-      <geom name="ent23_ell" type="ellipsoid" pos="0 0 -50" size="0.036 0.0205 0.01" rgba="0.8661 0.8117 0.3041 1"/>
+    <body name="ent23" mocap="true" pos="5.0175 4.0837 0.65" euler="0 0 1.5708">
+      <geom name="ent23_box" type="box" pos="0 0 0" size="0.06 0.035 0.05" rgba="0.7962 0.2608 0.2746 1"/>
+      <geom name="ent23_ell" type="ellipsoid" pos="0 0 -50" size="0.06 0.035 0.05" rgba="0.7962 0.2608 0.2746 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="4.9005 0.12 0.788" euler="0 0 0">
-      <geom name="ent24_box" type="box" pos="0 0 -50" size="0.0975 0.0975 0.038" rgba="0.3409 0.5681 0.9249 1"/>
-      <geom name="ent24_ell" type="ellipsoid" pos="0 0 0" size="0.0975 0.0975 0.038" rgba="0.3409 0.5681 0.9249 1"/>
+    <body name="ent24" mocap="true" pos="0.3733 2.052 0.662" euler="0 0 -1.5708">
+      <geom name="ent24_box" type="box" pos="0 0 -50" size="0.232 0.1805 0.062" rgba="0.8995 0.755 0.6612 1"/>
+      <geom name="ent24_ell" type="ellipsoid" pos="0 0 0" size="0.232 0.1805 0.062" rgba="0.8995 0.755 0.6612 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="0.8 4.405 0.605" euler="0 0 3.1416">
-      <geom name="ent25_box" type="box" pos="0 0 0" size="0.0885 0.005 0.005" rgba="0.8808 0.7426 0.0562 1"/>
-      <geom name="ent25_ell" type="ellipsoid" pos="0 0 -50" size="0.0885 0.005 0.005" rgba="0.8808 0.7426 0.0562 1"/>
+    <body name="ent25" mocap="true" pos="0.92 2.052 0.716" euler="0 0 -1.5708">
+      <geom name="ent25_box" type="box" pos="0 0 0" size="0.0555 0.0555 0.116" rgba="0.7874 0.6399 0.61 1"/>
+      <geom name="ent25_ell" type="ellipsoid" pos="0 0 -50" size="0.0555 0.0555 0.116" rgba="0.7874 0.6399 0.61 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="4.3 0.12 0.7555" euler="0 0 0">
-      <geom name="ent26_box" type="box" pos="0 0 0" size="0.091 0.0055 0.0055" rgba="0.9588 0.8432 0.1377 1"/>
-      <geom name="ent26_ell" type="ellipsoid" pos="0 0 -50" size="0.091 0.0055 0.0055" rgba="0.9588 0.8432 0.1377 1"/>
+    <body name="ent26" mocap="true" pos="0.92 2.748 0.657" euler="0 0 -1.5708">
+      <geom name="ent26_box" type="box" pos="0 0 -50" size="0.213 0.1655 0.057" rgba="0.9532 0.8464 0.587 1"/>
+      <geom name="ent26_ell" type="ellipsoid" pos="0 0 0" size="0.213 0.1655 0.057" rgba="0.9532 0.8464 0.587 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="3.6995 0.601 0.7575" euler="0 0 0">
-      <geom name="ent27_box" type="box" pos="0 0 0" size="0.0405 0.076 0.0075" rgba="0.1351 0.0994 0.065 1"/>
-      <geom name="ent27_ell" type="ellipsoid" pos="0 0 -50" size="0.0405 0.076 0.0075" rgba="0.1351 0.0994 0.065 1"/>
+    <body name="ent27" mocap="true" pos="5.0175 4.3163 0.6555" euler="0 0 1.5708">
+      <geom name="ent27_box" type="box" pos="0 0 0" size="0.0505 0.0505 0.0555" rgba="0.8336 0.9336 0.7923 1"/>
+      <geom name="ent27_ell" type="ellipsoid" pos="0 0 -50" size="0.0505 0.0505 0.0555" rgba="0.8336 0.9336 0.7923 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="4.501 4.63 1.018" euler="0 0 3.1416">
-      <geom name="ent28_box" type="box" pos="0 0 0" size="0.165 0.1415 0.118" rgba="0.7042 0.579 0.3914 1"/>
-      <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.165 0.1415 0.118" rgba="0.7042 0.579 0.3914 1"/>
+    <body name="ent28" mocap="true" pos="4.7803 0.1802 0.8675" euler="0 0 0">
+      <geom name="ent28_box" type="box" pos="0 0 0" size="0.165 0.141 0.1175" rgba="0.7579 0.545 0.4497 1"/>
+      <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.165 0.141 0.1175" rgba="0.7579 0.545 0.4497 1"/>
     </body>
-    <body name="ent29" mocap="true" pos="4.9005 0.601 0.863" euler="0 0 0">
-      <geom name="ent29_box" type="box" pos="0 0 0" size="0.158 0.1355 0.113" rgba="0.821 0.5289 0.3979 1"/>
-      <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.158 0.1355 0.113" rgba="0.821 0.5289 0.3979 1"/>
+    <body name="ent29" mocap="true" pos="5.1743 3.5 1.2185" euler="0 0 1.5708">
+      <geom name="ent29_box" type="box" pos="0 0 0" size="0.101 0.0735 0.0185" rgba="0.5594 0.1382 0.1735 1"/>
+      <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.101 0.0735 0.0185" rgba="0.5594 0.1382 0.1735 1"/>
     </body>
-    <body name="ent30" mocap="true" pos="0.6875 4.63 0.7375" euler="0 0 3.1416">
-      <geom name="ent30_box" type="box" pos="0 0 0" size="0.066 0.066 0.1375" rgba="0.7108 0.7746 0.6251 1"/>
-      <geom name="ent30_ell" type="ellipsoid" pos="0 0 -50" size="0.066 0.066 0.1375" rgba="0.7108 0.7746 0.6251 1"/>
+    <body name="ent30" mocap="true" pos="3.8197 0.1802 0.7815" euler="0 0 0">
+      <geom name="ent30_box" type="box" pos="0 0 -50" size="0.081 0.081 0.0315" rgba="0.2929 0.4818 0.8901 1"/>
+      <geom name="ent30_ell" type="ellipsoid" pos="0 0 0" size="0.081 0.081 0.0315" rgba="0.2929 0.4818 0.8901 1"/>
     </body>
-    <body name="ent31" mocap="true" pos="4.3 0.601 0.756" euler="0 0 0">
-      <geom name="ent31_box" type="box" pos="0 0 0" size="0.075 0.006 0.006" rgba="0.055 0.2612 0.6411 1"/>
-      <geom name="ent31_ell" type="ellipsoid" pos="0 0 -50" size="0.075 0.006 0.006" rgba="0.055 0.2612 0.6411 1"/>
+    <body name="ent31" mocap="true" pos="1.4667 2.748 0.6585" euler="0 0 -1.5708">
+      <geom name="ent31_box" type="box" pos="0 0 -50" size="0.2185 0.17 0.0585" rgba="0.9249 0.8672 0.6631 1"/>
+      <geom name="ent31_ell" type="ellipsoid" pos="0 0 0" size="0.2185 0.17 0.0585" rgba="0.9249 0.8672 0.6631 1"/>
     </body>
-    <body name="ent32" mocap="true" pos="0.6875 4.405 0.6065" euler="0 0 3.1416">
-      <geom name="ent32_box" type="box" pos="0 0 0" size="0.0815 0.0065 0.0065" rgba="0.1374 0.1399 0.71 1"/>
-      <geom name="ent32_ell" type="ellipsoid" pos="0 0 -50" size="0.0815 0.0065 0.0065" rgba="0.1374 0.1399 0.71 1"/>
+    <body name="ent32" mocap="true" pos="4.8833 0.99 0.724" euler="0 0 1.5708">
+      <geom name="ent32_box" type="box" pos="0 0 0" size="0.0595 0.0595 0.124" rgba="0.7914 0.6801 0.5476 1"/>
+      <geom name="ent32_ell" type="ellipsoid" pos="0 0 -50" size="0.0595 0.0595 0.124" rgba="0.7914 0.6801 0.5476 1"/>
     </body>
-    <body name="ent33" mocap="true" pos="3.699 4.63 1.0325" euler="0 0 3.1416">
-      <geom name="ent33_box" type="box" pos="0 0 -50" size="0.066 0.066 0.1325" rgba="0.3464 0.587 0.6054 1"/>
-      <geom name="ent33_ell" type="ellipsoid" pos="0 0 0" size="0.066 0.066 0.1325" rgba="0.3464 0.587 0.6054 1"/>
+    <body name="ent33" mocap="true" pos="5.0227 3.7597 1.207" euler="0 0 1.5708">
+      <geom name="ent33_box" type="box" pos="0 0 -50" size="0.023 0.023 0.007" rgba="0.7371 0.6234 0.1446 1"/>
+      <geom name="ent33_ell" type="ellipsoid" pos="0 0 0" size="0.023 0.023 0.007" rgba="0.7371 0.6234 0.1446 1"/>
     </body>
-    <body name="ent34" mocap="true" pos="4.1 4.396 0.911" euler="0 0 3.1416">
-      <geom name="ent34_box" type="box" pos="0 0 0" size="0.038 0.022 0.011" rgba="0.7836 0.7836 0.2423 1"/>
-      <geom name="ent34_ell" type="ellipsoid" pos="0 0 -50" size="0.038 0.022 0.011" rgba="0.7836 0.7836 0.2423 1"/>
+    <body name="ent34" mocap="true" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent34_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent34_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
     </body>
-    <body name="ent35" mocap="true" pos="4.1 4.63 0.9045" euler="0 0 3.1416">
-      <geom name="ent35_box" type="box" pos="0 0 0" size="0.04 0.026 0.0045" rgba="0.145 0.5497 0.7329 1"/>
-      <geom name="ent35_ell" type="ellipsoid" pos="0 0 -50" size="0.04 0.026 0.0045" rgba="0.145 0.5497 0.7329 1"/>
+    <body name="ent35" mocap="true" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent35_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent35_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
     </body>
     <body name="ent36" mocap="true" pos="0 0 -50" euler="0 0 0">
       <geom name="ent36_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
@@ -254,32 +254,33 @@
     <text name="lacma.ent01" data="Desk"/>
     <text name="lacma.ent02" data="Dresser"/>
     <text name="lacma.ent03" data="SideTable"/>
-    <text name="lacma.ent04" data="GarbageCan"/>
+    <text name="lacma.ent04" data="Shelf"/>
+    <text name="lacma.ent05" data="GarbageCan"/>
+    <text name="lacma.ent06" data="ArmChair"/>
+    <text name="lacma.ent07" data="SideTable"/>
     <text name="lacma.ent10" data="Cabinet"/>
     <text name="lacma.ent13" data="Drawer"/>
-    <text name="lacma.ent15" data="DeskLamp on=ent03 spot=1"/>
-    <text name="lacma.ent16" data="Book on=ent00 spot=0"/>
-    <text name="lacma.ent17" data="CellPhone on=ent03 spot=4"/>
-    <text name="lacma.ent18" data="Mug on=ent10 spot=3"/>
-    <text name="lacma.ent19" data="AlarmClock on=ent02 spot=1"/>
-    <text name="lacma.ent20" data="Pencil on=ent03 spot=3"/>
-    <text name="lacma.ent21" data="CD on=ent13 spot=0"/>
-    <text name="lacma.ent22" data="Pen on=ent01 spot=4"/>
-    <text name="lacma.ent23" data="KeyChain on=ent00 spot=1"/>
-    <text name="lacma.ent24" data="Bowl on=ent01 spot=5"/>
-    <text name="lacma.ent25" data="Pencil on=ent03 spot=0"/>
-    <text name="lacma.ent26" data="Pencil on=ent01 spot=3"/>
-    <text name="lacma.ent27" data="CellPhone on=ent01 spot=1"/>
-    <text name="lacma.ent28" data="Box on=ent02 spot=4"/>
-    <text name="lacma.ent29" data="Box on=ent01 spot=2"/>
-    <text name="lacma.ent30" data="Statue on=ent03 spot=5"/>
-    <text name="lacma.ent31" data="Pen on=ent01 spot=0"/>
-    <text name="lacma.ent32" data="Pen on=ent03 spot=2"/>
-    <text name="lacma.ent33" data="Vase on=ent02 spot=5"/>
-    <text name="lacma.ent34" data="KeyChain on=ent02 spot=0"/>
-    <text name="lacma.ent35" data="CreditCard on=ent02 spot=3"/>
+    <text name="lacma.ent15" data="DeskLamp on=ent02 spot=4"/>
+    <text name="lacma.ent16" data="Book on=ent00 spot=1"/>
+    <text name="lacma.ent17" data="CellPhone on=ent07 spot=2"/>
+    <text name="lacma.ent18" data="Mug on=ent07 spot=3"/>
+    <text name="lacma.ent19" data="AlarmClock on=ent07 spot=4"/>
+    <text name="lacma.ent20" data="Pencil on=ent04 spot=5"/>
+    <text name="lacma.ent21" data="CD on=ent01 spot=0"/>
+    <text name="lacma.ent22" data="Book on=ent00 spot=4"/>
+    <text name="lacma.ent23" data="AlarmClock on=ent03 spot=2"/>
+    <text name="lacma.ent24" data="Pillow on=ent00 spot=5"/>
+    <text name="lacma.ent25" data="Statue on=ent00 spot=3"/>
+    <text name="lacma.ent26" data="Pillow on=ent00 spot=2"/>
+    <text name="lacma.ent27" data="Mug on=ent03 spot=3"/>
+    <text name="lacma.ent28" data="Box on=ent01 spot=5"/>
+    <text name="lacma.ent29" data="Book on=ent04 spot=3"/>
+    <text name="lacma.ent30" data="Bowl on=ent01 spot=4"/>
+    <text name="lacma.ent31" data="Pillow on=ent00 spot=0"/>
+    <text name="lacma.ent32" data="Statue on=ent07 spot=0"/>
+    <text name="lacma.ent33" data="Watch on=ent04 spot=2"/>
   </custom>
   <keyframe>
-    <key name="start" qpos="3 2.5 4.7124 0 0 0 0 0"/>
+    <key name="start" qpos="4 4 4.7124 0 0 0 0 0"/>
   </keyframe>
 </mujoco>

@@ -142,85 +142,85 @@
         <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.09 0.12 0.015" rgba="0.35 0.35 0.35 1"/>
       </body>
     </body>
-    <body name="ent15" mocap="true" pos="0.516 1.65 0.9605" euler="0 0 -1.5708">
+    <body name="ent15" mocap="true" pos="0.477 1.65 0.9605" euler="0 0 -1.5708">
       <geom name="ent15_box" type="box" pos="0 0 -50" size="0.103 0.103 0.2105" rgba="0.8346 0.8138 0.6524 1"/>
       <geom name="ent15_ell" type="ellipsoid" pos="0 0 0" size="0.103 0.103 0.2105" rgba="0.8346 0.8138 0.6524 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="0.12 2.1665 0.769" euler="0 0 -1.5708">
+    <body name="ent16" mocap="true" pos="0.159 2.0743 0.769" euler="0 0 -1.5708">
       <geom name="ent16_box" type="box" pos="0 0 0" size="0.1055 0.0765 0.019" rgba="0.6345 0.2336 0.238 1"/>
       <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.1055 0.0765 0.019" rgba="0.6345 0.2336 0.238 1"/>
     </body>
-    <body name="ent17" mocap="true" pos="0.12 3.0655 0.9075" euler="0 0 -1.5708">
+    <body name="ent17" mocap="true" pos="0.1145 3.1137 0.9075" euler="0 0 -1.5708">
       <geom name="ent17_box" type="box" pos="0 0 0" size="0.0405 0.076 0.0075" rgba="0.1799 0.0287 0.0776 1"/>
       <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.0405 0.076 0.0075" rgba="0.1799 0.0287 0.0776 1"/>
     </body>
-    <body name="ent18" mocap="true" pos="5.85 2.4 0.083" euler="0 0 1.5708">
+    <body name="ent18" mocap="true" pos="5.8708 2.4 0.083" euler="0 0 1.5708">
       <geom name="ent18_box" type="box" pos="0 0 0" size="0.048 0.048 0.053" rgba="0.88 0.9558 0.7784 1"/>
       <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.048 0.048 0.053" rgba="0.88 0.9558 0.7784 1"/>
     </body>
-    <body name="ent19" mocap="true" pos="0.12 3.8345 0.9525" euler="0 0 -1.5708">
+    <body name="ent19" mocap="true" pos="0.1145 3.7863 0.9525" euler="0 0 -1.5708">
       <geom name="ent19_box" type="box" pos="0 0 0" size="0.0635 0.037 0.0525" rgba="0.7355 0.3614 0.1848 1"/>
       <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.0635 0.037 0.0525" rgba="0.7355 0.3614 0.1848 1"/>
     </body>
-    <body name="ent20" mocap="true" pos="0.516 1.1335 0.755" euler="0 0 -1.5708">
+    <body name="ent20" mocap="true" pos="0.477 1.2257 0.755" euler="0 0 -1.5708">
       <geom name="ent20_box" type="box" pos="0 0 0" size="0.082 0.005 0.005" rgba="0.9363 0.8508 0.0688 1"/>
       <geom name="ent20_ell" type="ellipsoid" pos="0 0 -50" size="0.082 0.005 0.005" rgba="0.9363 0.8508 0.0688 1"/>
     </body>
-    <body name="ent21" mocap="true" pos="0.7295 0.15 0.0945" euler="0 0 0">
+    <body name="ent21" mocap="true" pos="0.159 1.65 0.7545" euler="0 0 -1.5708">
       <geom name="ent21_box" type="box" pos="0 0 -50" size="0.054 0.054 0.0045" rgba="0.8179 0.8644 0.9793 1"/>
       <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.054 0.054 0.0045" rgba="0.8179 0.8644 0.9793 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="0.516 2.1665 0.755" euler="0 0 -1.5708">
+    <body name="ent22" mocap="true" pos="0.477 2.0743 0.755" euler="0 0 -1.5708">
       <geom name="ent22_box" type="box" pos="0 0 -50" size="0.0585 0.0585 0.005" rgba="0.8685 0.812 0.9135 1"/>
       <geom name="ent22_ell" type="ellipsoid" pos="0 0 0" size="0.0585 0.0585 0.005" rgba="0.8685 0.812 0.9135 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="0.12 1.65 0.8015" euler="0 0 -1.5708">
+    <body name="ent23" mocap="true" pos="0.159 1.2257 0.8015" euler="0 0 -1.5708">
       <geom name="ent23_box" type="box" pos="0 0 0" size="0.047 0.047 0.0515" rgba="0.8873 0.9086 0.9029 1"/>
       <geom name="ent23_ell" type="ellipsoid" pos="0 0 -50" size="0.047 0.047 0.0515" rgba="0.8873 0.9086 0.9029 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="0.12 1.1335 0.8785" euler="0 0 -1.5708">
-      <geom name="ent24_box" type="box" pos="0 0 0" size="0.18 0.1545 0.1285" rgba="0.7231 0.6703 0.3706 1"/>
-      <geom name="ent24_ell" type="ellipsoid" pos="0 0 -50" size="0.18 0.1545 0.1285" rgba="0.7231 0.6703 0.3706 1"/>
+    <body name="ent24" mocap="true" pos="4.27 1.7667 0.607" euler="0 0 0">
+      <geom name="ent24_box" type="box" pos="0 0 -50" size="0.0235 0.0235 0.007" rgba="0.7703 0.5706 0.2581 1"/>
+      <geom name="ent24_ell" type="ellipsoid" pos="0 0 0" size="0.0235 0.0235 0.007" rgba="0.7703 0.5706 0.2581 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="0.6 0.15 0.098" euler="0 0 0">
-      <geom name="ent25_box" type="box" pos="0 0 -50" size="0.027 0.027 0.008" rgba="0.65 0.5418 0.1585 1"/>
-      <geom name="ent25_ell" type="ellipsoid" pos="0 0 0" size="0.027 0.027 0.008" rgba="0.65 0.5418 0.1585 1"/>
+    <body name="ent25" mocap="true" pos="0.1145 3.45 1.031" euler="0 0 -1.5708">
+      <geom name="ent25_box" type="box" pos="0 0 -50" size="0.0655 0.0655 0.131" rgba="0.2418 0.5585 0.6609 1"/>
+      <geom name="ent25_ell" type="ellipsoid" pos="0 0 0" size="0.0655 0.0655 0.131" rgba="0.2418 0.5585 0.6609 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="2.316 3.862 0.7505" euler="0 0 3.1416">
-      <geom name="ent26_box" type="box" pos="0 0 -50" size="0.0755 0.0755 0.1505" rgba="0.3795 0.6183 0.5933 1"/>
-      <geom name="ent26_ell" type="ellipsoid" pos="0 0 0" size="0.0755 0.0755 0.1505" rgba="0.3795 0.6183 0.5933 1"/>
+    <body name="ent26" mocap="true" pos="0.3435 3.1137 0.951" euler="0 0 -1.5708">
+      <geom name="ent26_box" type="box" pos="0 0 0" size="0.1025 0.0615 0.051" rgba="0.6183 0.7433 0.7923 1"/>
+      <geom name="ent26_ell" type="ellipsoid" pos="0 0 -50" size="0.1025 0.0615 0.051" rgba="0.6183 0.7433 0.7923 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="2.584 3.862 0.6465" euler="0 0 3.1416">
-      <geom name="ent27_box" type="box" pos="0 0 0" size="0.093 0.0555 0.0465" rgba="0.5559 0.8023 0.8545 1"/>
-      <geom name="ent27_ell" type="ellipsoid" pos="0 0 -50" size="0.093 0.0555 0.0465" rgba="0.5559 0.8023 0.8545 1"/>
+    <body name="ent27" mocap="true" pos="2.323 4.1653 0.607" euler="0 0 3.1416">
+      <geom name="ent27_box" type="box" pos="0 0 -50" size="0.0235 0.0235 0.007" rgba="0.7523 0.6045 0.1725 1"/>
+      <geom name="ent27_ell" type="ellipsoid" pos="0 0 0" size="0.0235 0.0235 0.007" rgba="0.7523 0.6045 0.1725 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="4.57 1.93 0.607" euler="0 0 0">
-      <geom name="ent28_box" type="box" pos="0 0 -50" size="0.024 0.024 0.007" rgba="0.7566 0.6678 0.252 1"/>
-      <geom name="ent28_ell" type="ellipsoid" pos="0 0 0" size="0.024 0.024 0.007" rgba="0.7566 0.6678 0.252 1"/>
+    <body name="ent28" mocap="true" pos="3.43 1.7667 0.608" euler="0 0 0">
+      <geom name="ent28_box" type="box" pos="0 0 0" size="0.043 0.08 0.008" rgba="0.1678 0.152 0.0906 1"/>
+      <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.043 0.08 0.008" rgba="0.1678 0.152 0.0906 1"/>
     </body>
-    <body name="ent29" mocap="true" pos="2.584 4.13 0.607" euler="0 0 3.1416">
-      <geom name="ent29_box" type="box" pos="0 0 0" size="0.0385 0.072 0.007" rgba="0.05 0.0542 0.1653 1"/>
-      <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.0385 0.072 0.007" rgba="0.05 0.0542 0.1653 1"/>
+    <body name="ent29" mocap="true" pos="4.27 0.4333 0.614" euler="0 0 0">
+      <geom name="ent29_box" type="box" pos="0 0 0" size="0.1595 0.1125 0.014" rgba="0.3042 0.3953 0.3498 1"/>
+      <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.1595 0.1125 0.014" rgba="0.3042 0.3953 0.3498 1"/>
     </body>
-    <body name="ent30" mocap="true" pos="4.57 0.17 0.6145" euler="0 0 0">
-      <geom name="ent30_box" type="box" pos="0 0 0" size="0.1635 0.1155 0.0145" rgba="0.3052 0.3443 0.3107 1"/>
-      <geom name="ent30_ell" type="ellipsoid" pos="0 0 -50" size="0.1635 0.1155 0.0145" rgba="0.3052 0.3443 0.3107 1"/>
+    <body name="ent30" mocap="true" pos="2.577 3.996 0.6055" euler="0 0 3.1416">
+      <geom name="ent30_box" type="box" pos="0 0 0" size="0.069 0.0055 0.0055" rgba="0.0943 0.1307 0.676 1"/>
+      <geom name="ent30_ell" type="ellipsoid" pos="0 0 -50" size="0.069 0.0055 0.0055" rgba="0.0943 0.1307 0.676 1"/>
     </body>
-    <body name="ent31" mocap="true" pos="2.45 3.862 0.606" euler="0 0 3.1416">
-      <geom name="ent31_box" type="box" pos="0 0 0" size="0.073 0.006 0.006" rgba="0.1551 0.1659 0.71 1"/>
-      <geom name="ent31_ell" type="ellipsoid" pos="0 0 -50" size="0.073 0.006 0.006" rgba="0.1551 0.1659 0.71 1"/>
+    <body name="ent31" mocap="true" pos="3.43 1.1 0.664" euler="0 0 0">
+      <geom name="ent31_box" type="box" pos="0 0 -50" size="0.2405 0.187 0.064" rgba="0.8659 0.81 0.5652 1"/>
+      <geom name="ent31_ell" type="ellipsoid" pos="0 0 0" size="0.2405 0.187 0.064" rgba="0.8659 0.81 0.5652 1"/>
     </body>
-    <body name="ent32" mocap="true" pos="3.13 0.17 0.6575" euler="0 0 0">
-      <geom name="ent32_box" type="box" pos="0 0 -50" size="0.215 0.1675 0.0575" rgba="0.8728 0.7894 0.6195 1"/>
-      <geom name="ent32_ell" type="ellipsoid" pos="0 0 0" size="0.215 0.1675 0.0575" rgba="0.8728 0.7894 0.6195 1"/>
+    <body name="ent32" mocap="true" pos="2.577 3.8267 0.606" euler="0 0 3.1416">
+      <geom name="ent32_box" type="box" pos="0 0 0" size="0.073 0.006 0.006" rgba="0.0894 0.2195 0.7749 1"/>
+      <geom name="ent32_ell" type="ellipsoid" pos="0 0 -50" size="0.073 0.006 0.006" rgba="0.0894 0.2195 0.7749 1"/>
     </body>
-    <body name="ent33" mocap="true" pos="2.45 4.13 0.6065" euler="0 0 3.1416">
-      <geom name="ent33_box" type="box" pos="0 0 0" size="0.082 0.0065 0.0065" rgba="0.1097 0.1793 0.7342 1"/>
-      <geom name="ent33_ell" type="ellipsoid" pos="0 0 -50" size="0.082 0.0065 0.0065" rgba="0.1097 0.1793 0.7342 1"/>
+    <body name="ent33" mocap="true" pos="0.3435 3.7863 0.9505" euler="0 0 -1.5708">
+      <geom name="ent33_box" type="box" pos="0 0 0" size="0.0605 0.0355 0.0505" rgba="0.7793 0.3342 0.2099 1"/>
+      <geom name="ent33_ell" type="ellipsoid" pos="0 0 -50" size="0.0605 0.0355 0.0505" rgba="0.7793 0.3342 0.2099 1"/>
     </body>
-    <body name="ent34" mocap="true" pos="0.338 3.0655 0.9505" euler="0 0 -1.5708">
-      <geom name="ent34_box" type="box" pos="0 0 0" size="0.0605 0.0355 0.0505" rgba="0.7423 0.3783 0.1384 1"/>
-      <geom name="ent34_ell" type="ellipsoid" pos="0 0 -50" size="0.0605 0.0355 0.0505" rgba="0.7423 0.3783 0.1384 1"/>
+    <body name="ent34" mocap="true" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent34_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent34_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
     </body>
     <body name="ent35" mocap="true" pos="0 0 -50" euler="0 0 0">
       <geom name="ent35_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
@@ -263,22 +263,21 @@
     <text name="lacma.ent18" data="Mug on=ent10 spot=3"/>
     <text name="lacma.ent19" data="AlarmClock on=ent02 spot=4"/>
     <text name="lacma.ent20" data="Pencil on=ent01 spot=2"/>
-    <text name="lacma.ent21" data="CD on=ent13 spot=5"/>
+    <text name="lacma.ent21" data="CD on=ent01 spot=3"/>
     <text name="lacma.ent22" data="CD on=ent01 spot=1"/>
-    <text name="lacma.ent23" data="Mug on=ent01 spot=3"/>
-    <text name="lacma.ent24" data="Box on=ent01 spot=5"/>
-    <text name="lacma.ent25" data="Watch on=ent13 spot=3"/>
-    <text name="lacma.ent26" data="Vase on=ent03 spot=2"/>
-    <text name="lacma.ent27" data="TissueBox on=ent03 spot=1"/>
-    <text name="lacma.ent28" data="Watch on=ent00 spot=2"/>
-    <text name="lacma.ent29" data="CellPhone on=ent03 spot=4"/>
-    <text name="lacma.ent30" data="Laptop on=ent00 spot=5"/>
-    <text name="lacma.ent31" data="Pen on=ent03 spot=0"/>
-    <text name="lacma.ent32" data="Pillow on=ent00 spot=4"/>
-    <text name="lacma.ent33" data="Pen on=ent03 spot=3"/>
-    <text name="lacma.ent34" data="AlarmClock on=ent02 spot=2"/>
+    <text name="lacma.ent23" data="Mug on=ent01 spot=5"/>
+    <text name="lacma.ent24" data="Watch on=ent00 spot=1"/>
+    <text name="lacma.ent25" data="Vase on=ent02 spot=3"/>
+    <text name="lacma.ent26" data="TissueBox on=ent02 spot=2"/>
+    <text name="lacma.ent27" data="Watch on=ent03 spot=5"/>
+    <text name="lacma.ent28" data="CellPhone on=ent00 spot=0"/>
+    <text name="lacma.ent29" data="Laptop on=ent00 spot=5"/>
+    <text name="lacma.ent30" data="Pen on=ent03 spot=2"/>
+    <text name="lacma.ent31" data="Pillow on=ent00 spot=2"/>
+    <text name="lacma.ent32" data="Pen on=ent03 spot=0"/>
+    <text name="lacma.ent33" data="AlarmClock on=ent02 spot=1"/>
   </custom>
   <keyframe>
-    <key name="start" qpos="5.25 1.75 0 0 0 0 0 0"/>
+    <key name="start" qpos="3.25 2.5 4.7124 0 0 0 0 0"/>
   </keyframe>
 </mujoco>

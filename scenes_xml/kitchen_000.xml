@@ -42,7 +42,7 @@
     </body>
     <body name="ent02" pos="2.7 0.3335 0" euler="0 0 0">
       <geom name="ent02_v0" type="box" pos="0 0 0.46" size="0.43 0.3335 0.46" rgba="0.2769 0.2739 0.256 1"/>
-      <geom name="ent02_v1" type="box" pos="0 0.05 0.93" size="0.301 0.2001 0.01" rgba="0.2215 0.2191 0.2048 1"/>
+      <geom name="ent02_v1" type="box" pos="0 0 0.93" size="0.4 0.3035 0.01" rgba="0.2215 0.2191 0.2048 1"/>
       <geom name="ent02_col" type="box" pos="0 0 0.46" size="0.43 0.3335 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
     <body name="ent03" pos="1.55 6.2105 0" euler="0 0 3.1416">
@@ -116,103 +116,103 @@
         <geom name="ent12_door" type="box" pos="0.334 0.015 0.425" size="0.334 0.015 0.425" rgba="0.5468 0.4549 0.3516 1"/>
       </body>
     </body>
-    <body name="ent13" pos="0.2335 6 0" euler="0 0 -1.5708">
-      <geom name="ent13_back" type="box" pos="0 -0.2185 0.35" size="0.257 0.015 0.35" rgba="0.4941 0.4172 0.3632 1"/>
-      <geom name="ent13_left" type="box" pos="-0.242 0 0.35" size="0.015 0.2335 0.35" rgba="0.4941 0.4172 0.3632 1"/>
-      <geom name="ent13_right" type="box" pos="0.242 0 0.35" size="0.015 0.2335 0.35" rgba="0.4941 0.4172 0.3632 1"/>
-      <geom name="ent13_top" type="box" pos="0 0 0.685" size="0.227 0.2035 0.015" rgba="0.4941 0.4172 0.3632 1"/>
-      <geom name="ent13_bottom" type="box" pos="0 0 0.015" size="0.227 0.2035 0.015" rgba="0.4941 0.4172 0.3632 1"/>
+    <body name="ent13" pos="4.8 6.2665 0" euler="0 0 3.1416">
+      <geom name="ent13_back" type="box" pos="0 -0.2185 0.35" size="0.257 0.015 0.35" rgba="0.6023 0.4817 0.3257 1"/>
+      <geom name="ent13_left" type="box" pos="-0.242 0 0.35" size="0.015 0.2335 0.35" rgba="0.6023 0.4817 0.3257 1"/>
+      <geom name="ent13_right" type="box" pos="0.242 0 0.35" size="0.015 0.2335 0.35" rgba="0.6023 0.4817 0.3257 1"/>
+      <geom name="ent13_top" type="box" pos="0 0 0.685" size="0.227 0.2035 0.015" rgba="0.6023 0.4817 0.3257 1"/>
+      <geom name="ent13_bottom" type="box" pos="0 0 0.015" size="0.227 0.2035 0.015" rgba="0.6023 0.4817 0.3257 1"/>
       <geom name="ent13_col" type="box" pos="0 0 0.35" size="0.257 0.2335 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent13_door" pos="0 0 0">
         <joint name="ent13_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent13_front" type="box" pos="0 0.2485 0.35" size="0.257 0.015 0.35" rgba="0.42 0.3546 0.3087 1"/>
-        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.197 0.2035 0.015" rgba="0.3459 0.292 0.2542 1"/>
+        <geom name="ent13_front" type="box" pos="0 0.2485 0.35" size="0.257 0.015 0.35" rgba="0.5119 0.4094 0.2768 1"/>
+        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.197 0.2035 0.015" rgba="0.4216 0.3372 0.228 1"/>
       </body>
     </body>
-    <body name="ent14" pos="4.8 0.2565 0" euler="0 0 0">
-      <geom name="ent14_back" type="box" pos="0 -0.2415 0.35" size="0.2825 0.015 0.35" rgba="0.6023 0.4817 0.3257 1"/>
-      <geom name="ent14_left" type="box" pos="-0.2675 0 0.35" size="0.015 0.2565 0.35" rgba="0.6023 0.4817 0.3257 1"/>
-      <geom name="ent14_right" type="box" pos="0.2675 0 0.35" size="0.015 0.2565 0.35" rgba="0.6023 0.4817 0.3257 1"/>
-      <geom name="ent14_top" type="box" pos="0 0 0.685" size="0.2525 0.2265 0.015" rgba="0.6023 0.4817 0.3257 1"/>
-      <geom name="ent14_bottom" type="box" pos="0 0 0.015" size="0.2525 0.2265 0.015" rgba="0.6023 0.4817 0.3257 1"/>
-      <geom name="ent14_col" type="box" pos="0 0 0.35" size="0.2825 0.2565 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+    <body name="ent14" pos="0.27 1.6 0" euler="0 0 -1.5708">
+      <geom name="ent14_back" type="box" pos="0 -0.255 0.35" size="0.297 0.015 0.35" rgba="0.603 0.35 0.3521 1"/>
+      <geom name="ent14_left" type="box" pos="-0.282 0 0.35" size="0.015 0.27 0.35" rgba="0.603 0.35 0.3521 1"/>
+      <geom name="ent14_right" type="box" pos="0.282 0 0.35" size="0.015 0.27 0.35" rgba="0.603 0.35 0.3521 1"/>
+      <geom name="ent14_top" type="box" pos="0 0 0.685" size="0.267 0.24 0.015" rgba="0.603 0.35 0.3521 1"/>
+      <geom name="ent14_bottom" type="box" pos="0 0 0.015" size="0.267 0.24 0.015" rgba="0.603 0.35 0.3521 1"/>
+      <geom name="ent14_col" type="box" pos="0 0 0.35" size="0.297 0.27 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent14_door" pos="0 0 0">
         <joint name="ent14_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent14_front" type="box" pos="0 0.2715 0.35" size="0.2825 0.015 0.35" rgba="0.5119 0.4094 0.2768 1"/>
-        <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.2225 0.2265 0.015" rgba="0.4216 0.3372 0.228 1"/>
+        <geom name="ent14_front" type="box" pos="0 0.285 0.35" size="0.297 0.015 0.35" rgba="0.5126 0.2975 0.2993 1"/>
+        <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.237 0.24 0.015" rgba="0.4221 0.245 0.2465 1"/>
       </body>
     </body>
-    <body name="ent15" mocap="true" pos="5.009 1.25 0.96" euler="0 0 1.5708">
-      <geom name="ent15_box" type="box" pos="0 0 0" size="0.0425 0.1065 0.16" rgba="0.6963 0.73 0.7707 1"/>
-      <geom name="ent15_ell" type="ellipsoid" pos="0 0 -50" size="0.0425 0.1065 0.16" rgba="0.6963 0.73 0.7707 1"/>
+    <body name="ent15" mocap="true" pos="5.2572 1.25 0.935" euler="0 0 1.5708">
+      <geom name="ent15_box" type="box" pos="0 0 0" size="0.036 0.09 0.135" rgba="0.7374 0.6869 0.8213 1"/>
+      <geom name="ent15_ell" type="ellipsoid" pos="0 0 -50" size="0.036 0.09 0.135" rgba="0.7374 0.6869 0.8213 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="0.494 5.05 0.0715" euler="0 0 -1.5708">
-      <geom name="ent16_box" type="box" pos="0 0 -50" size="0.0415 0.0415 0.0415" rgba="0.7834 0.0209 0.062 1"/>
-      <geom name="ent16_ell" type="ellipsoid" pos="0 0 0" size="0.0415 0.0415 0.0415" rgba="0.7834 0.0209 0.062 1"/>
+    <body name="ent16" mocap="true" pos="1.7023 6.2105 0.959" euler="0 0 3.1416">
+      <geom name="ent16_box" type="box" pos="0 0 -50" size="0.039 0.039 0.039" rgba="0.836 0.1246 0.089 1"/>
+      <geom name="ent16_ell" type="ellipsoid" pos="0 0 0" size="0.039 0.039 0.039" rgba="0.836 0.1246 0.089 1"/>
     </body>
-    <body name="ent17" mocap="true" pos="5.38 2.725 0.9545" euler="0 0 1.5708">
-      <geom name="ent17_box" type="box" pos="0 0 -50" size="0.0885 0.0885 0.0345" rgba="0.2369 0.5213 0.8309 1"/>
-      <geom name="ent17_ell" type="ellipsoid" pos="0 0 0" size="0.0885 0.0885 0.0345" rgba="0.2369 0.5213 0.8309 1"/>
+    <body name="ent17" mocap="true" pos="1.0932 6.2105 0.9575" euler="0 0 3.1416">
+      <geom name="ent17_box" type="box" pos="0 0 -50" size="0.0965 0.0965 0.0375" rgba="0.3496 0.4747 0.857 1"/>
+      <geom name="ent17_ell" type="ellipsoid" pos="0 0 0" size="0.0965 0.0965 0.0375" rgba="0.3496 0.4747 0.857 1"/>
     </body>
-    <body name="ent18" mocap="true" pos="1.0535 2.744 0.8175" euler="0 0 1.5708">
-      <geom name="ent18_box" type="box" pos="0 0 0" size="0.0525 0.0525 0.0575" rgba="0.889 0.9588 0.8711 1"/>
-      <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.0525 0.0525 0.0575" rgba="0.889 0.9588 0.8711 1"/>
+    <body name="ent18" mocap="true" pos="1.6333 2.866 0.8115" euler="0 0 1.5708">
+      <geom name="ent18_box" type="box" pos="0 0 0" size="0.047 0.047 0.0515" rgba="0.9794 0.8589 0.8111 1"/>
+      <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.047 0.047 0.0515" rgba="0.9794 0.8589 0.8111 1"/>
     </body>
-    <body name="ent19" mocap="true" pos="0.15 6 0.1005" euler="0 0 -1.5708">
-      <geom name="ent19_box" type="box" pos="0 0 0" size="0.1595 0.021 0.0105" rgba="0.6747 0.707 0.7014 1"/>
-      <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.1595 0.021 0.0105" rgba="0.6747 0.707 0.7014 1"/>
+    <body name="ent19" mocap="true" pos="1.6333 3.35 0.769" euler="0 0 1.5708">
+      <geom name="ent19_box" type="box" pos="0 0 0" size="0.137 0.0185 0.009" rgba="0.7421 0.7317 0.6906 1"/>
+      <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.137 0.0185 0.009" rgba="0.7421 0.7317 0.6906 1"/>
     </body>
-    <body name="ent20" mocap="true" pos="5.088 2.725 0.9585" euler="0 0 1.5708">
-      <geom name="ent20_box" type="box" pos="0 0 -50" size="0.055 0.0385 0.0385" rgba="0.5611 0.3817 0.2112 1"/>
-      <geom name="ent20_ell" type="ellipsoid" pos="0 0 0" size="0.055 0.0385 0.0385" rgba="0.5611 0.3817 0.2112 1"/>
+    <body name="ent20" mocap="true" pos="5.234 2.7458 0.954" euler="0 0 1.5708">
+      <geom name="ent20_box" type="box" pos="0 0 -50" size="0.049 0.034 0.034" rgba="0.5873 0.4764 0.2429 1"/>
+      <geom name="ent20_ell" type="ellipsoid" pos="0 0 0" size="0.049 0.034 0.034" rgba="0.5873 0.4764 0.2429 1"/>
     </body>
-    <body name="ent21" mocap="true" pos="0.7565 6.041 0.936" euler="0 0 3.1416">
-      <geom name="ent21_box" type="box" pos="0 0 -50" size="0.1315 0.1315 0.016" rgba="0.98 0.8906 0.9302 1"/>
-      <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.1315 0.1315 0.016" rgba="0.98 0.8906 0.9302 1"/>
+    <body name="ent21" mocap="true" pos="2.3113 6.2105 0.9355" euler="0 0 3.1416">
+      <geom name="ent21_box" type="box" pos="0 0 -50" size="0.127 0.127 0.0155" rgba="0.98 0.9284 0.9417 1"/>
+      <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.127 0.127 0.0155" rgba="0.98 0.9284 0.9417 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="1.0535 3.956 0.7895" euler="0 0 1.5708">
-      <geom name="ent22_box" type="box" pos="0 0 -50" size="0.0245 0.0245 0.0295" rgba="0.9429 0.9338 0.9043 1"/>
-      <geom name="ent22_ell" type="ellipsoid" pos="0 0 0" size="0.0245 0.0245 0.0295" rgba="0.9429 0.9338 0.9043 1"/>
+    <body name="ent22" mocap="true" pos="1.1667 3.834 0.789" euler="0 0 1.5708">
+      <geom name="ent22_box" type="box" pos="0 0 -50" size="0.0245 0.0245 0.029" rgba="0.8876 0.8725 0.8154 1"/>
+      <geom name="ent22_ell" type="ellipsoid" pos="0 0 0" size="0.0245 0.0245 0.029" rgba="0.8876 0.8725 0.8154 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="1.7465 3.956 0.7915" euler="0 0 1.5708">
-      <geom name="ent23_box" type="box" pos="0 0 -50" size="0.026 0.026 0.0315" rgba="0.9284 0.9117 0.8288 1"/>
-      <geom name="ent23_ell" type="ellipsoid" pos="0 0 0" size="0.026 0.026 0.0315" rgba="0.9284 0.9117 0.8288 1"/>
+    <body name="ent23" mocap="true" pos="1.1667 3.35 0.818" euler="0 0 1.5708">
+      <geom name="ent23_box" type="box" pos="0 0 0" size="0.1205 0.058 0.058" rgba="0.8623 0.7255 0.3939 1"/>
+      <geom name="ent23_ell" type="ellipsoid" pos="0 0 -50" size="0.1205 0.058 0.058" rgba="0.8623 0.7255 0.3939 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="5.088 3.45 0.929" euler="0 0 1.5708">
-      <geom name="ent24_box" type="box" pos="0 0 0" size="0.083 0.014 0.009" rgba="0.6854 0.6903 0.7501 1"/>
-      <geom name="ent24_ell" type="ellipsoid" pos="0 0 -50" size="0.083 0.014 0.009" rgba="0.6854 0.6903 0.7501 1"/>
+    <body name="ent24" mocap="true" pos="1.3977 6.2105 0.9835" euler="0 0 3.1416">
+      <geom name="ent24_box" type="box" pos="0 0 0" size="0.1325 0.0635 0.0635" rgba="0.8915 0.6655 0.4168 1"/>
+      <geom name="ent24_ell" type="ellipsoid" pos="0 0 -50" size="0.1325 0.0635 0.0635" rgba="0.8915 0.6655 0.4168 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="2.3435 6.38 0.9505" euler="0 0 3.1416">
-      <geom name="ent25_box" type="box" pos="0 0 0" size="0.1525 0.0405 0.0305" rgba="0.3755 0.3439 0.3466 1"/>
-      <geom name="ent25_ell" type="ellipsoid" pos="0 0 -50" size="0.1525 0.0405 0.0305" rgba="0.3755 0.3439 0.3466 1"/>
+    <body name="ent25" mocap="true" pos="2.0068 6.2105 0.9355" euler="0 0 3.1416">
+      <geom name="ent25_box" type="box" pos="0 0 -50" size="0.1295 0.1295 0.0155" rgba="0.8823 0.9482 0.9041 1"/>
+      <geom name="ent25_ell" type="ellipsoid" pos="0 0 0" size="0.1295 0.1295 0.0155" rgba="0.8823 0.9482 0.9041 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="1.0535 3.35 0.8125" euler="0 0 1.5708">
-      <geom name="ent26_box" type="box" pos="0 0 -50" size="0.0265 0.0265 0.0525" rgba="0.2168 0.1503 0.1001 1"/>
-      <geom name="ent26_ell" type="ellipsoid" pos="0 0 0" size="0.0265 0.0265 0.0525" rgba="0.2168 0.1503 0.1001 1"/>
+    <body name="ent26" mocap="true" pos="0.7887 6.2105 0.948" euler="0 0 3.1416">
+      <geom name="ent26_box" type="box" pos="0 0 0" size="0.139 0.037 0.028" rgba="0.301 0.3456 0.2672 1"/>
+      <geom name="ent26_ell" type="ellipsoid" pos="0 0 -50" size="0.139 0.037 0.028" rgba="0.301 0.3456 0.2672 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="0.494 5.258 0.0575" euler="0 0 -1.5708">
-      <geom name="ent27_box" type="box" pos="0 0 -50" size="0.023 0.023 0.0275" rgba="0.9482 0.8741 0.7912 1"/>
-      <geom name="ent27_ell" type="ellipsoid" pos="0 0 0" size="0.023 0.023 0.0275" rgba="0.9482 0.8741 0.7912 1"/>
+    <body name="ent27" mocap="true" pos="0.402 0.1973 0.093" euler="0 0 -1.5708">
+      <geom name="ent27_box" type="box" pos="0 0 -50" size="0.042 0.042 0.063" rgba="0.6438 0.9244 0.9343 1"/>
+      <geom name="ent27_ell" type="ellipsoid" pos="0 0 0" size="0.042 0.042 0.063" rgba="0.6438 0.9244 0.9343 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="1.55 6.041 0.97" euler="0 0 3.1416">
-      <geom name="ent28_box" type="box" pos="0 0 -50" size="0.025 0.025 0.05" rgba="0.9172 0.98 0.9541 1"/>
-      <geom name="ent28_ell" type="ellipsoid" pos="0 0 0" size="0.025 0.025 0.05" rgba="0.9172 0.98 0.9541 1"/>
+    <body name="ent28" mocap="true" pos="1.6333 3.834 0.7985" euler="0 0 1.5708">
+      <geom name="ent28_box" type="box" pos="0 0 -50" size="0.0385 0.0385 0.0385" rgba="0.8555 0.0399 0.1374 1"/>
+      <geom name="ent28_ell" type="ellipsoid" pos="0 0 0" size="0.0385 0.0385 0.0385" rgba="0.8555 0.0399 0.1374 1"/>
     </body>
-    <body name="ent29" mocap="true" pos="1.55 6.38 0.9385" euler="0 0 3.1416">
-      <geom name="ent29_box" type="box" pos="0 0 0" size="0.0465 0.0325 0.0185" rgba="0.98 0.8343 0.1672 1"/>
-      <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.0465 0.0325 0.0185" rgba="0.98 0.8343 0.1672 1"/>
+    <body name="ent29" mocap="true" pos="0.11 1.7185 0.0995" euler="0 0 -1.5708">
+      <geom name="ent29_box" type="box" pos="0 0 0" size="0.0845 0.014 0.0095" rgba="0.6771 0.7746 0.7624 1"/>
+      <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.0845 0.014 0.0095" rgba="0.6771 0.7746 0.7624 1"/>
     </body>
-    <body name="ent30" mocap="true" pos="0.15 0.4 0.094" euler="0 0 -1.5708">
-      <geom name="ent30_box" type="box" pos="0 0 -50" size="0.043 0.043 0.064" rgba="0.7374 0.8001 0.9328 1"/>
-      <geom name="ent30_ell" type="ellipsoid" pos="0 0 0" size="0.043 0.043 0.064" rgba="0.7374 0.8001 0.9328 1"/>
+    <body name="ent30" mocap="true" pos="5.234 3.0275 0.931" euler="0 0 1.5708">
+      <geom name="ent30_box" type="box" pos="0 0 0" size="0.164 0.044 0.011" rgba="0.22 0.231 0.2034 1"/>
+      <geom name="ent30_ell" type="ellipsoid" pos="0 0 -50" size="0.164 0.044 0.011" rgba="0.22 0.231 0.2034 1"/>
     </body>
-    <body name="ent31" mocap="true" pos="0 0 -50" euler="0 0 0">
-      <geom name="ent31_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
-      <geom name="ent31_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+    <body name="ent31" mocap="true" pos="5.234 3.3092 0.9875" euler="0 0 1.5708">
+      <geom name="ent31_box" type="box" pos="0 0 -50" size="0.077 0.077 0.0675" rgba="0.4705 0.7022 0.3781 1"/>
+      <geom name="ent31_ell" type="ellipsoid" pos="0 0 0" size="0.077 0.077 0.0675" rgba="0.4705 0.7022 0.3781 1"/>
     </body>
-    <body name="ent32" mocap="true" pos="0 0 -50" euler="0 0 0">
-      <geom name="ent32_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
-      <geom name="ent32_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+    <body name="ent32" mocap="true" pos="1.1667 2.866 0.7705" euler="0 0 1.5708">
+      <geom name="ent32_box" type="box" pos="0 0 0" size="0.1575 0.021 0.0105" rgba="0.6776 0.7226 0.731 1"/>
+      <geom name="ent32_ell" type="ellipsoid" pos="0 0 -50" size="0.1575 0.021 0.0105" rgba="0.6776 0.7226 0.731 1"/>
     </body>
     <body name="ent33" mocap="true" pos="0 0 -50" euler="0 0 0">
       <geom name="ent33_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
@@ -261,24 +261,26 @@
     <text name="lacma.ent12" data="Cabinet"/>
     <text name="lacma.ent13" data="Drawer"/>
     <text name="lacma.ent14" data="Drawer"/>
-    <text name="lacma.ent15" data="Faucet on=ent01 spot=0"/>
-    <text name="lacma.ent16" data="Apple on=ent10 spot=0"/>
-    <text name="lacma.ent17" data="Bowl on=ent00 spot=4"/>
-    <text name="lacma.ent18" data="Mug on=ent04 spot=1"/>
-    <text name="lacma.ent19" data="Knife on=ent13 spot=3"/>
-    <text name="lacma.ent20" data="Potato on=ent00 spot=1"/>
-    <text name="lacma.ent21" data="Plate on=ent03 spot=2"/>
+    <text name="lacma.ent15" data="Faucet on=ent01 spot=3"/>
+    <text name="lacma.ent16" data="Apple on=ent03 spot=0"/>
+    <text name="lacma.ent17" data="Bowl on=ent03 spot=3"/>
+    <text name="lacma.ent18" data="Mug on=ent04 spot=4"/>
+    <text name="lacma.ent19" data="Knife on=ent04 spot=3"/>
+    <text name="lacma.ent20" data="Potato on=ent00 spot=4"/>
+    <text name="lacma.ent21" data="Plate on=ent03 spot=4"/>
     <text name="lacma.ent22" data="Egg on=ent04 spot=2"/>
-    <text name="lacma.ent23" data="Egg on=ent04 spot=5"/>
-    <text name="lacma.ent24" data="Fork on=ent00 spot=0"/>
-    <text name="lacma.ent25" data="Ladle on=ent03 spot=4"/>
-    <text name="lacma.ent26" data="PepperShaker on=ent04 spot=0"/>
-    <text name="lacma.ent27" data="Egg on=ent10 spot=1"/>
-    <text name="lacma.ent28" data="SaltShaker on=ent03 spot=0"/>
-    <text name="lacma.ent29" data="DishSponge on=ent03 spot=3"/>
-    <text name="lacma.ent30" data="Cup on=ent12 spot=3"/>
+    <text name="lacma.ent23" data="Bread on=ent04 spot=0"/>
+    <text name="lacma.ent24" data="Bread on=ent03 spot=1"/>
+    <text name="lacma.ent25" data="Plate on=ent03 spot=2"/>
+    <text name="lacma.ent26" data="Ladle on=ent03 spot=5"/>
+    <text name="lacma.ent27" data="Cup on=ent12 spot=2"/>
+    <text name="lacma.ent28" data="Apple on=ent04 spot=5"/>
+    <text name="lacma.ent29" data="Fork on=ent14 spot=4"/>
+    <text name="lacma.ent30" data="Spatula on=ent00 spot=2"/>
+    <text name="lacma.ent31" data="Lettuce on=ent00 spot=0"/>
+    <text name="lacma.ent32" data="Knife on=ent04 spot=1"/>
   </custom>
   <keyframe>
-    <key name="start" qpos="1 4.5 4.7124 0 0 0 0 0"/>
+    <key name="start" qpos="2.75 3.5 3.1416 0 0 0 0 0"/>
   </keyframe>
 </mujoco>

@@ -42,7 +42,7 @@
     </body>
     <body name="ent02" pos="0.9 0.292 0" euler="0 0 0">
       <geom name="ent02_v0" type="box" pos="0 0 0.46" size="0.377 0.292 0.46" rgba="0.2343 0.2335 0.1614 1"/>
-      <geom name="ent02_v1" type="box" pos="0 0.05 0.93" size="0.2639 0.1752 0.01" rgba="0.1875 0.1868 0.1291 1"/>
+      <geom name="ent02_v1" type="box" pos="0 0 0.93" size="0.347 0.262 0.01" rgba="0.1875 0.1868 0.1291 1"/>
       <geom name="ent02_col" type="box" pos="0 0 0.46" size="0.377 0.292 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
     <body name="ent03" pos="0.307 2.25 0" euler="0 0 -1.5708">
@@ -142,83 +142,83 @@
         <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.09 0.12 0.015" rgba="0.35 0.35 0.35 1"/>
       </body>
     </body>
-    <body name="ent15" mocap="true" pos="3.65 5.38 0.9515" euler="0 0 3.1416">
+    <body name="ent15" mocap="true" pos="3.65 5.278 0.9515" euler="0 0 3.1416">
       <geom name="ent15_box" type="box" pos="0 0 0" size="0.0405 0.101 0.1515" rgba="0.7632 0.7068 0.7221 1"/>
       <geom name="ent15_ell" type="ellipsoid" pos="0 0 -50" size="0.0405 0.101 0.1515" rgba="0.7632 0.7068 0.7221 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="0.494 1.438 0.9585" euler="0 0 -1.5708">
+    <body name="ent16" mocap="true" pos="0.307 2.716 0.9585" euler="0 0 -1.5708">
       <geom name="ent16_box" type="box" pos="0 0 -50" size="0.0385 0.0385 0.0385" rgba="0.7979 0.1249 0.0761 1"/>
       <geom name="ent16_ell" type="ellipsoid" pos="0 0 0" size="0.0385 0.0385 0.0385" rgba="0.7979 0.1249 0.0761 1"/>
     </body>
-    <body name="ent17" mocap="true" pos="1.25 5.35 0.0655" euler="0 0 3.1416">
+    <body name="ent17" mocap="true" pos="0.0933 0.92 1.2355" euler="0 0 -1.5708">
       <geom name="ent17_box" type="box" pos="0 0 -50" size="0.0915 0.0915 0.0355" rgba="0.335 0.5597 0.8146 1"/>
       <geom name="ent17_ell" type="ellipsoid" pos="0 0 0" size="0.0915 0.0915 0.0355" rgba="0.335 0.5597 0.8146 1"/>
     </body>
-    <body name="ent18" mocap="true" pos="2.743 2.35 0.8135" euler="0 0 1.5708">
+    <body name="ent18" mocap="true" pos="2.8365 2.35 0.8135" euler="0 0 1.5708">
       <geom name="ent18_box" type="box" pos="0 0 0" size="0.049 0.049 0.0535" rgba="0.8921 0.9685 0.9162 1"/>
       <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.049 0.049 0.0535" rgba="0.8921 0.9685 0.9162 1"/>
     </body>
-    <body name="ent19" mocap="true" pos="0.12 0.6 1.2105" euler="0 0 -1.5708">
+    <body name="ent19" mocap="true" pos="3.2635 2.793 0.7705" euler="0 0 1.5708">
       <geom name="ent19_box" type="box" pos="0 0 0" size="0.1585 0.021 0.0105" rgba="0.7633 0.7125 0.7174 1"/>
       <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.1585 0.021 0.0105" rgba="0.7633 0.7125 0.7174 1"/>
     </body>
-    <body name="ent20" mocap="true" pos="4.442 1.7335 0.9525" euler="0 0 1.5708">
+    <body name="ent20" mocap="true" pos="4.661 3.2311 0.9525" euler="0 0 1.5708">
       <geom name="ent20_box" type="box" pos="0 0 -50" size="0.0465 0.0325 0.0325" rgba="0.5948 0.5231 0.3153 1"/>
       <geom name="ent20_ell" type="ellipsoid" pos="0 0 0" size="0.0465 0.0325 0.0325" rgba="0.5948 0.5231 0.3153 1"/>
     </body>
-    <body name="ent21" mocap="true" pos="0.494 3.062 0.935" euler="0 0 -1.5708">
+    <body name="ent21" mocap="true" pos="4.661 3.6933 0.935" euler="0 0 1.5708">
       <geom name="ent21_box" type="box" pos="0 0 -50" size="0.125 0.125 0.015" rgba="0.98 0.98 0.98 1"/>
       <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.125 0.125 0.015" rgba="0.98 0.98 0.98 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="0.494 2.25 0.9525" euler="0 0 -1.5708">
+    <body name="ent22" mocap="true" pos="0.307 2.4053 0.9525" euler="0 0 -1.5708">
       <geom name="ent22_box" type="box" pos="0 0 -50" size="0.027 0.027 0.0325" rgba="0.98 0.9641 0.8139 1"/>
       <geom name="ent22_ell" type="ellipsoid" pos="0 0 0" size="0.027 0.027 0.0325" rgba="0.98 0.9641 0.8139 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="4.679 1.029 0.0995" euler="0 0 1.5708">
+    <body name="ent23" mocap="true" pos="4.6275 0.8505 0.0995" euler="0 0 1.5708">
       <geom name="ent23_box" type="box" pos="0 0 0" size="0.0875 0.0145 0.0095" rgba="0.7082 0.7196 0.7097 1"/>
       <geom name="ent23_ell" type="ellipsoid" pos="0 0 -50" size="0.0875 0.0145 0.0095" rgba="0.7082 0.7196 0.7097 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="4.442 4.2665 0.9405" euler="0 0 1.5708">
+    <body name="ent24" mocap="true" pos="4.661 2.3067 0.9405" euler="0 0 1.5708">
       <geom name="ent24_box" type="box" pos="0 0 0" size="0.0515 0.036 0.0205" rgba="0.8951 0.803 0.1726 1"/>
       <geom name="ent24_ell" type="ellipsoid" pos="0 0 -50" size="0.0515 0.036 0.0205" rgba="0.8951 0.803 0.1726 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="3.357 1.8055 0.792" euler="0 0 1.5708">
+    <body name="ent25" mocap="true" pos="2.8365 2.793 0.792" euler="0 0 1.5708">
       <geom name="ent25_box" type="box" pos="0 0 -50" size="0.0265 0.0265 0.032" rgba="0.98 0.9566 0.7713 1"/>
       <geom name="ent25_ell" type="ellipsoid" pos="0 0 0" size="0.0265 0.0265 0.032" rgba="0.98 0.9566 0.7713 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="1.157 0.12 1.047" euler="0 0 0">
+    <body name="ent26" mocap="true" pos="0.307 2.0947 1.027" euler="0 0 -1.5708">
       <geom name="ent26_box" type="box" pos="0 0 -50" size="0.097 0.078 0.107" rgba="0.5936 0.6795 0.6659 1"/>
       <geom name="ent26_ell" type="ellipsoid" pos="0 0 0" size="0.097 0.078 0.107" rgba="0.5936 0.6795 0.6659 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="0.12 0.24 1.2565" euler="0 0 -1.5708">
+    <body name="ent27" mocap="true" pos="1.25 5.1363 0.0865" euler="0 0 3.1416">
       <geom name="ent27_box" type="box" pos="0 0 0" size="0.051 0.051 0.0565" rgba="0.8934 0.872 0.7785 1"/>
       <geom name="ent27_ell" type="ellipsoid" pos="0 0 -50" size="0.051 0.051 0.0565" rgba="0.8934 0.872 0.7785 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="0.253 0.6 1.3555" euler="0 0 -1.5708">
+    <body name="ent28" mocap="true" pos="0.2797 0.92 1.3555" euler="0 0 -1.5708">
       <geom name="ent28_box" type="box" pos="0 0 -50" size="0.0415 0.0415 0.1555" rgba="0.1884 0.3338 0.1912 1"/>
       <geom name="ent28_ell" type="ellipsoid" pos="0 0 0" size="0.0415 0.0415 0.1555" rgba="0.1884 0.3338 0.1912 1"/>
     </body>
-    <body name="ent29" mocap="true" pos="1.0975 5.35 0.0435" euler="0 0 3.1416">
+    <body name="ent29" mocap="true" pos="3.2635 1.907 0.7735" euler="0 0 1.5708">
       <geom name="ent29_box" type="box" pos="0 0 -50" size="0.114 0.114 0.0135" rgba="0.9593 0.9519 0.98 1"/>
       <geom name="ent29_ell" type="ellipsoid" pos="0 0 0" size="0.114 0.114 0.0135" rgba="0.9593 0.9519 0.98 1"/>
     </body>
-    <body name="ent30" mocap="true" pos="4.88 1.7335 0.929" euler="0 0 1.5708">
+    <body name="ent30" mocap="true" pos="0.307 1.784 0.929" euler="0 0 -1.5708">
       <geom name="ent30_box" type="box" pos="0 0 0" size="0.078 0.0185 0.009" rgba="0.8102 0.7873 0.7768 1"/>
       <geom name="ent30_ell" type="ellipsoid" pos="0 0 -50" size="0.078 0.0185 0.009" rgba="0.8102 0.7873 0.7768 1"/>
     </body>
-    <body name="ent31" mocap="true" pos="0.12 3.062 0.9365" euler="0 0 -1.5708">
+    <body name="ent31" mocap="true" pos="4.661 1.8446 0.9365" euler="0 0 1.5708">
       <geom name="ent31_box" type="box" pos="0 0 -50" size="0.136 0.136 0.0165" rgba="0.9499 0.8802 0.911 1"/>
       <geom name="ent31_ell" type="ellipsoid" pos="0 0 0" size="0.136 0.136 0.0165" rgba="0.9499 0.8802 0.911 1"/>
     </body>
-    <body name="ent32" mocap="true" pos="3.65 5.092 0.819" euler="0 0 3.1416">
+    <body name="ent32" mocap="true" pos="3.9053 5.074 0.819" euler="0 0 3.1416">
       <geom name="ent32_box" type="box" pos="0 0 0" size="0.048 0.0335 0.019" rgba="0.98 0.8003 0.2537 1"/>
       <geom name="ent32_ell" type="ellipsoid" pos="0 0 -50" size="0.048 0.0335 0.019" rgba="0.98 0.8003 0.2537 1"/>
     </body>
-    <body name="ent33" mocap="true" pos="0.12 1.438 0.968" euler="0 0 -1.5708">
+    <body name="ent33" mocap="true" pos="0.307 1.4733 0.968" euler="0 0 -1.5708">
       <geom name="ent33_box" type="box" pos="0 0 -50" size="0.024 0.024 0.048" rgba="0.0903 0.0579 0.0415 1"/>
       <geom name="ent33_ell" type="ellipsoid" pos="0 0 0" size="0.024 0.024 0.048" rgba="0.0903 0.0579 0.0415 1"/>
     </body>
-    <body name="ent34" mocap="true" pos="4.85 0.95 0.123" euler="0 0 1.5708">
+    <body name="ent34" mocap="true" pos="0.0933 0.6 1.233" euler="0 0 -1.5708">
       <geom name="ent34_box" type="box" pos="0 0 0" size="0.164 0.044 0.033" rgba="0.2438 0.3442 0.2585 1"/>
       <geom name="ent34_ell" type="ellipsoid" pos="0 0 -50" size="0.164 0.044 0.033" rgba="0.2438 0.3442 0.2585 1"/>
     </body>
@@ -263,24 +263,24 @@
     <text name="lacma.ent13" data="Drawer"/>
     <text name="lacma.ent15" data="Faucet on=ent01 spot=3"/>
     <text name="lacma.ent16" data="Apple on=ent03 spot=2"/>
-    <text name="lacma.ent17" data="Bowl on=ent12 spot=3"/>
+    <text name="lacma.ent17" data="Bowl on=ent06 spot=4"/>
     <text name="lacma.ent18" data="Mug on=ent04 spot=0"/>
-    <text name="lacma.ent19" data="Knife on=ent06 spot=3"/>
+    <text name="lacma.ent19" data="Knife on=ent04 spot=5"/>
     <text name="lacma.ent20" data="Potato on=ent00 spot=1"/>
-    <text name="lacma.ent21" data="Plate on=ent03 spot=1"/>
+    <text name="lacma.ent21" data="Plate on=ent00 spot=3"/>
     <text name="lacma.ent22" data="Egg on=ent03 spot=0"/>
-    <text name="lacma.ent23" data="Fork on=ent13 spot=2"/>
+    <text name="lacma.ent23" data="Fork on=ent13 spot=0"/>
     <text name="lacma.ent24" data="DishSponge on=ent00 spot=2"/>
-    <text name="lacma.ent25" data="Egg on=ent04 spot=4"/>
-    <text name="lacma.ent26" data="Kettle on=ent02 spot=5"/>
-    <text name="lacma.ent27" data="Mug on=ent06 spot=5"/>
-    <text name="lacma.ent28" data="WineBottle on=ent06 spot=0"/>
-    <text name="lacma.ent29" data="Plate on=ent12 spot=5"/>
-    <text name="lacma.ent30" data="Spoon on=ent00 spot=4"/>
-    <text name="lacma.ent31" data="Plate on=ent03 spot=4"/>
-    <text name="lacma.ent32" data="DishSponge on=ent01 spot=0"/>
+    <text name="lacma.ent25" data="Egg on=ent04 spot=2"/>
+    <text name="lacma.ent26" data="Kettle on=ent03 spot=1"/>
+    <text name="lacma.ent27" data="Mug on=ent12 spot=0"/>
+    <text name="lacma.ent28" data="WineBottle on=ent06 spot=1"/>
+    <text name="lacma.ent29" data="Plate on=ent04 spot=4"/>
+    <text name="lacma.ent30" data="Spoon on=ent03 spot=3"/>
+    <text name="lacma.ent31" data="Plate on=ent00 spot=4"/>
+    <text name="lacma.ent32" data="DishSponge on=ent01 spot=1"/>
     <text name="lacma.ent33" data="PepperShaker on=ent03 spot=5"/>
-    <text name="lacma.ent34" data="Ladle on=ent13 spot=3"/>
+    <text name="lacma.ent34" data="Ladle on=ent06 spot=3"/>
   </custom>
   <keyframe>
     <key name="start" qpos="1.25 2.75 0 0 0 0 0 0"/>

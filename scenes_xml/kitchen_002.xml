@@ -42,7 +42,7 @@
     </body>
     <body name="ent02" pos="0.95 0.3245 0" euler="0 0 0">
       <geom name="ent02_v0" type="box" pos="0 0 0.46" size="0.4185 0.3245 0.46" rgba="0.2599 0.2308 0.1831 1"/>
-      <geom name="ent02_v1" type="box" pos="0 0.05 0.93" size="0.2929 0.1947 0.01" rgba="0.2079 0.1846 0.1465 1"/>
+      <geom name="ent02_v1" type="box" pos="0 0 0.93" size="0.3885 0.2945 0.01" rgba="0.2079 0.1846 0.1465 1"/>
       <geom name="ent02_col" type="box" pos="0 0 0.46" size="0.4185 0.3245 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
     <body name="ent03" pos="2.95 4.657 0" euler="0 0 3.1416">
@@ -80,53 +80,53 @@
       <geom name="ent09_v1" type="box" pos="0 0 0.28" size="0.15 0.15 0.02" rgba="0.4 0.4 0.4 1"/>
       <geom name="ent09_col" type="box" pos="0 0 0.15" size="0.15 0.15 0.15" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
-    <body name="ent10" pos="2.6 0.346 0" euler="0 0 0">
-      <geom name="ent10_back" type="box" pos="0 -0.331 0.9" size="0.3845 0.015 0.9" rgba="0.9361 0.8863 0.9413 1"/>
-      <geom name="ent10_left" type="box" pos="-0.3695 0 0.9" size="0.015 0.346 0.9" rgba="0.9361 0.8863 0.9413 1"/>
-      <geom name="ent10_right" type="box" pos="0.3695 0 0.9" size="0.015 0.346 0.9" rgba="0.9361 0.8863 0.9413 1"/>
-      <geom name="ent10_top" type="box" pos="0 0 1.785" size="0.3545 0.316 0.015" rgba="0.9361 0.8863 0.9413 1"/>
-      <geom name="ent10_bottom" type="box" pos="0 0 0.015" size="0.3545 0.316 0.015" rgba="0.9361 0.8863 0.9413 1"/>
+    <body name="ent10" pos="0.346 3.5 0" euler="0 0 -1.5708">
+      <geom name="ent10_back" type="box" pos="0 -0.331 0.9" size="0.3845 0.015 0.9" rgba="0.9245 0.9021 0.98 1"/>
+      <geom name="ent10_left" type="box" pos="-0.3695 0 0.9" size="0.015 0.346 0.9" rgba="0.9245 0.9021 0.98 1"/>
+      <geom name="ent10_right" type="box" pos="0.3695 0 0.9" size="0.015 0.346 0.9" rgba="0.9245 0.9021 0.98 1"/>
+      <geom name="ent10_top" type="box" pos="0 0 1.785" size="0.3545 0.316 0.015" rgba="0.9245 0.9021 0.98 1"/>
+      <geom name="ent10_bottom" type="box" pos="0 0 0.015" size="0.3545 0.316 0.015" rgba="0.9245 0.9021 0.98 1"/>
       <geom name="ent10_col" type="box" pos="0 0 0.9" size="0.3845 0.346 0.9" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent10_door" pos="-0.3845 0.346 0">
         <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent10_door" type="box" pos="0.3845 0.015 0.9" size="0.3845 0.015 0.9" rgba="0.7957 0.7534 0.8001 1"/>
+        <geom name="ent10_door" type="box" pos="0.3845 0.015 0.9" size="0.3845 0.015 0.9" rgba="0.7858 0.7668 0.833 1"/>
       </body>
     </body>
-    <body name="ent11" pos="1.8255 4.7935 0.92" euler="0 0 3.1416">
-      <geom name="ent11_back" type="box" pos="0 -0.1915 0.16" size="0.2835 0.015 0.16" rgba="0.1389 0.0827 0.1338 1"/>
-      <geom name="ent11_left" type="box" pos="-0.2685 0 0.16" size="0.015 0.2065 0.16" rgba="0.1389 0.0827 0.1338 1"/>
-      <geom name="ent11_right" type="box" pos="0.2685 0 0.16" size="0.015 0.2065 0.16" rgba="0.1389 0.0827 0.1338 1"/>
-      <geom name="ent11_top" type="box" pos="0 0 0.305" size="0.2535 0.1765 0.015" rgba="0.1389 0.0827 0.1338 1"/>
-      <geom name="ent11_bottom" type="box" pos="0 0 0.015" size="0.2535 0.1765 0.015" rgba="0.1389 0.0827 0.1338 1"/>
-      <geom name="ent11_col" type="box" pos="0 0 0.16" size="0.2835 0.2065 0.16" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
-      <body name="ent11_door" pos="-0.2835 0.2065 0">
+    <body name="ent11" pos="1.839 4.784 0.92" euler="0 0 3.1416">
+      <geom name="ent11_back" type="box" pos="0 -0.201 0.16" size="0.297 0.015 0.16" rgba="0.1764 0.115 0.1967 1"/>
+      <geom name="ent11_left" type="box" pos="-0.282 0 0.16" size="0.015 0.216 0.16" rgba="0.1764 0.115 0.1967 1"/>
+      <geom name="ent11_right" type="box" pos="0.282 0 0.16" size="0.015 0.216 0.16" rgba="0.1764 0.115 0.1967 1"/>
+      <geom name="ent11_top" type="box" pos="0 0 0.305" size="0.267 0.186 0.015" rgba="0.1764 0.115 0.1967 1"/>
+      <geom name="ent11_bottom" type="box" pos="0 0 0.015" size="0.267 0.186 0.015" rgba="0.1764 0.115 0.1967 1"/>
+      <geom name="ent11_col" type="box" pos="0 0 0.16" size="0.297 0.216 0.16" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+      <body name="ent11_door" pos="-0.297 0.216 0">
         <joint name="ent11_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent11_door" type="box" pos="0.2835 0.015 0.16" size="0.2835 0.015 0.16" rgba="0.1181 0.0703 0.1137 1"/>
+        <geom name="ent11_door" type="box" pos="0.297 0.015 0.16" size="0.297 0.015 0.16" rgba="0.1499 0.0978 0.1672 1"/>
       </body>
     </body>
-    <body name="ent12" pos="0.2625 3.55 0" euler="0 0 -1.5708">
-      <geom name="ent12_back" type="box" pos="0 -0.2475 0.425" size="0.315 0.015 0.425" rgba="0.6445 0.5021 0.4245 1"/>
-      <geom name="ent12_left" type="box" pos="-0.3 0 0.425" size="0.015 0.2625 0.425" rgba="0.6445 0.5021 0.4245 1"/>
-      <geom name="ent12_right" type="box" pos="0.3 0 0.425" size="0.015 0.2625 0.425" rgba="0.6445 0.5021 0.4245 1"/>
-      <geom name="ent12_top" type="box" pos="0 0 0.835" size="0.285 0.2325 0.015" rgba="0.6445 0.5021 0.4245 1"/>
-      <geom name="ent12_bottom" type="box" pos="0 0 0.015" size="0.285 0.2325 0.015" rgba="0.6445 0.5021 0.4245 1"/>
-      <geom name="ent12_col" type="box" pos="0 0 0.425" size="0.315 0.2625 0.425" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
-      <body name="ent12_door" pos="-0.315 0.2625 0">
+    <body name="ent12" pos="4.966 1.35 0" euler="0 0 1.5708">
+      <geom name="ent12_back" type="box" pos="0 -0.269 0.425" size="0.341 0.015 0.425" rgba="0.6177 0.526 0.4013 1"/>
+      <geom name="ent12_left" type="box" pos="-0.326 0 0.425" size="0.015 0.284 0.425" rgba="0.6177 0.526 0.4013 1"/>
+      <geom name="ent12_right" type="box" pos="0.326 0 0.425" size="0.015 0.284 0.425" rgba="0.6177 0.526 0.4013 1"/>
+      <geom name="ent12_top" type="box" pos="0 0 0.835" size="0.311 0.254 0.015" rgba="0.6177 0.526 0.4013 1"/>
+      <geom name="ent12_bottom" type="box" pos="0 0 0.015" size="0.311 0.254 0.015" rgba="0.6177 0.526 0.4013 1"/>
+      <geom name="ent12_col" type="box" pos="0 0 0.425" size="0.341 0.284 0.425" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+      <body name="ent12_door" pos="-0.341 0.284 0">
         <joint name="ent12_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent12_door" type="box" pos="0.315 0.015 0.425" size="0.315 0.015 0.425" rgba="0.5478 0.4268 0.3609 1"/>
+        <geom name="ent12_door" type="box" pos="0.341 0.015 0.425" size="0.341 0.015 0.425" rgba="0.5251 0.4471 0.3411 1"/>
       </body>
     </body>
-    <body name="ent13" pos="4.98 1.55 0" euler="0 0 1.5708">
-      <geom name="ent13_back" type="box" pos="0 -0.255 0.35" size="0.297 0.015 0.35" rgba="0.5767 0.493 0.3668 1"/>
-      <geom name="ent13_left" type="box" pos="-0.282 0 0.35" size="0.015 0.27 0.35" rgba="0.5767 0.493 0.3668 1"/>
-      <geom name="ent13_right" type="box" pos="0.282 0 0.35" size="0.015 0.27 0.35" rgba="0.5767 0.493 0.3668 1"/>
-      <geom name="ent13_top" type="box" pos="0 0 0.685" size="0.267 0.24 0.015" rgba="0.5767 0.493 0.3668 1"/>
-      <geom name="ent13_bottom" type="box" pos="0 0 0.015" size="0.267 0.24 0.015" rgba="0.5767 0.493 0.3668 1"/>
-      <geom name="ent13_col" type="box" pos="0 0 0.35" size="0.297 0.27 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+    <body name="ent13" pos="0.246 4.3 0" euler="0 0 -1.5708">
+      <geom name="ent13_back" type="box" pos="0 -0.231 0.35" size="0.271 0.015 0.35" rgba="0.6228 0.4227 0.3534 1"/>
+      <geom name="ent13_left" type="box" pos="-0.256 0 0.35" size="0.015 0.246 0.35" rgba="0.6228 0.4227 0.3534 1"/>
+      <geom name="ent13_right" type="box" pos="0.256 0 0.35" size="0.015 0.246 0.35" rgba="0.6228 0.4227 0.3534 1"/>
+      <geom name="ent13_top" type="box" pos="0 0 0.685" size="0.241 0.216 0.015" rgba="0.6228 0.4227 0.3534 1"/>
+      <geom name="ent13_bottom" type="box" pos="0 0 0.015" size="0.241 0.216 0.015" rgba="0.6228 0.4227 0.3534 1"/>
+      <geom name="ent13_col" type="box" pos="0 0 0.35" size="0.271 0.246 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent13_door" pos="0 0 0">
         <joint name="ent13_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent13_front" type="box" pos="0 0.285 0.35" size="0.297 0.015 0.35" rgba="0.4902 0.4191 0.3118 1"/>
-        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.237 0.24 0.015" rgba="0.4037 0.3451 0.2567 1"/>
+        <geom name="ent13_front" type="box" pos="0 0.261 0.35" size="0.271 0.015 0.35" rgba="0.5294 0.3593 0.3004 1"/>
+        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.211 0.216 0.015" rgba="0.436 0.2959 0.2474 1"/>
       </body>
     </body>
     <body name="ent14" pos="0 0 -50" euler="0 0 0">
@@ -142,89 +142,89 @@
         <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.09 0.12 0.015" rgba="0.35 0.35 0.35 1"/>
       </body>
     </body>
-    <body name="ent15" mocap="true" pos="0.438 1.915 0.9555" euler="0 0 -1.5708">
-      <geom name="ent15_box" type="box" pos="0 0 0" size="0.0415 0.1035 0.1555" rgba="0.7048 0.6842 0.8668 1"/>
-      <geom name="ent15_ell" type="ellipsoid" pos="0 0 -50" size="0.0415 0.1035 0.1555" rgba="0.7048 0.6842 0.8668 1"/>
+    <body name="ent15" mocap="true" pos="0.4485 2.47 0.95" euler="0 0 -1.5708">
+      <geom name="ent15_box" type="box" pos="0 0 0" size="0.04 0.1 0.15" rgba="0.6983 0.7936 0.7282 1"/>
+      <geom name="ent15_ell" type="ellipsoid" pos="0 0 -50" size="0.04 0.1 0.15" rgba="0.6983 0.7936 0.7282 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="3.351 0.445 0.9635" euler="0 0 0">
-      <geom name="ent16_box" type="box" pos="0 0 -50" size="0.0435 0.0435 0.0435" rgba="0.8534 0.1204 0.0796 1"/>
-      <geom name="ent16_ell" type="ellipsoid" pos="0 0 0" size="0.0435 0.0435 0.0435" rgba="0.8534 0.1204 0.0796 1"/>
+    <body name="ent16" mocap="true" pos="0.504 3.7363 0.071" euler="0 0 -1.5708">
+      <geom name="ent16_box" type="box" pos="0 0 -50" size="0.041 0.041 0.041" rgba="0.8073 0.1331 0.1688 1"/>
+      <geom name="ent16_ell" type="ellipsoid" pos="0 0 0" size="0.041 0.041 0.041" rgba="0.8073 0.1331 0.1688 1"/>
     </body>
-    <body name="ent17" mocap="true" pos="2.751 2.11 0.7975" euler="0 0 0">
-      <geom name="ent17_box" type="box" pos="0 0 -50" size="0.097 0.097 0.0375" rgba="0.3688 0.4995 0.9214 1"/>
-      <geom name="ent17_ell" type="ellipsoid" pos="0 0 0" size="0.097 0.097 0.0375" rgba="0.3688 0.4995 0.9214 1"/>
+    <body name="ent17" mocap="true" pos="3.664 4.657 0.9555" euler="0 0 3.1416">
+      <geom name="ent17_box" type="box" pos="0 0 -50" size="0.0915 0.0915 0.0355" rgba="0.2883 0.5149 0.7822 1"/>
+      <geom name="ent17_ell" type="ellipsoid" pos="0 0 0" size="0.0915 0.0915 0.0355" rgba="0.2883 0.5149 0.7822 1"/>
     </body>
-    <body name="ent18" mocap="true" pos="0.15 3.55 0.0815" euler="0 0 -1.5708">
-      <geom name="ent18_box" type="box" pos="0 0 0" size="0.047 0.047 0.0515" rgba="0.8282 0.9202 0.8573 1"/>
-      <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.047 0.047 0.0515" rgba="0.8282 0.9202 0.8573 1"/>
+    <body name="ent18" mocap="true" pos="3.7155 0.2825 0.9785" euler="0 0 0">
+      <geom name="ent18_box" type="box" pos="0 0 0" size="0.0535 0.0535 0.0585" rgba="0.874 0.9095 0.9158 1"/>
+      <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.0535 0.0535 0.0585" rgba="0.874 0.9095 0.9158 1"/>
     </body>
-    <body name="ent19" mocap="true" pos="4.86 1.433 0.1005" euler="0 0 1.5708">
-      <geom name="ent19_box" type="box" pos="0 0 0" size="0.156 0.021 0.0105" rgba="0.7688 0.7153 0.6895 1"/>
-      <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.156 0.021 0.0105" rgba="0.7688 0.7153 0.6895 1"/>
+    <body name="ent19" mocap="true" pos="4.6845 0.2825 0.9295" euler="0 0 0">
+      <geom name="ent19_box" type="box" pos="0 0 0" size="0.143 0.019 0.0095" rgba="0.6445 0.7573 0.6714 1"/>
+      <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.143 0.019 0.0095" rgba="0.6445 0.7573 0.6714 1"/>
     </body>
-    <body name="ent20" mocap="true" pos="3.849 2.11 0.7945" euler="0 0 0">
-      <geom name="ent20_box" type="box" pos="0 0 -50" size="0.0495 0.0345 0.0345" rgba="0.5322 0.5042 0.224 1"/>
-      <geom name="ent20_ell" type="ellipsoid" pos="0 0 0" size="0.0495 0.0345 0.0345" rgba="0.5322 0.5042 0.224 1"/>
+    <body name="ent20" mocap="true" pos="5.0075 0.2825 0.9575" euler="0 0 0">
+      <geom name="ent20_box" type="box" pos="0 0 -50" size="0.0535 0.0375 0.0375" rgba="0.6656 0.5087 0.2753 1"/>
+      <geom name="ent20_ell" type="ellipsoid" pos="0 0 0" size="0.0535 0.0375 0.0375" rgba="0.6656 0.5087 0.2753 1"/>
     </body>
-    <body name="ent21" mocap="true" pos="3.3 1.49 0.775" euler="0 0 0">
-      <geom name="ent21_box" type="box" pos="0 0 -50" size="0.1265 0.1265 0.015" rgba="0.98 0.9121 0.9073 1"/>
-      <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.1265 0.1265 0.015" rgba="0.98 0.9121 0.9073 1"/>
+    <body name="ent21" mocap="true" pos="3.3 1.585 0.774" euler="0 0 0">
+      <geom name="ent21_box" type="box" pos="0 0 -50" size="0.1155 0.1155 0.014" rgba="0.98 0.943 0.9361 1"/>
+      <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.1155 0.1155 0.014" rgba="0.98 0.943 0.9361 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="5.049 0.12 0.948" euler="0 0 0">
-      <geom name="ent22_box" type="box" pos="0 0 -50" size="0.0235 0.0235 0.028" rgba="0.8714 0.9781 0.9156 1"/>
-      <geom name="ent22_ell" type="ellipsoid" pos="0 0 0" size="0.0235 0.0235 0.028" rgba="0.8714 0.9781 0.9156 1"/>
+    <body name="ent22" mocap="true" pos="4.14 4.657 0.9475" euler="0 0 3.1416">
+      <geom name="ent22_box" type="box" pos="0 0 -50" size="0.023 0.023 0.0275" rgba="0.9164 0.9044 0.7714 1"/>
+      <geom name="ent22_ell" type="ellipsoid" pos="0 0 0" size="0.023 0.023 0.0275" rgba="0.9164 0.9044 0.7714 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="0.375 3.385 0.0675" euler="0 0 -1.5708">
-      <geom name="ent23_box" type="box" pos="0 0 -50" size="0.0965 0.0965 0.0375" rgba="0.3253 0.4381 0.8561 1"/>
-      <geom name="ent23_ell" type="ellipsoid" pos="0 0 0" size="0.0965 0.0965 0.0375" rgba="0.3253 0.4381 0.8561 1"/>
+    <body name="ent23" mocap="true" pos="4.3615 0.2825 0.9655" euler="0 0 0">
+      <geom name="ent23_box" type="box" pos="0 0 -50" size="0.0225 0.0225 0.0455" rgba="0.9556 0.9264 0.9494 1"/>
+      <geom name="ent23_ell" type="ellipsoid" pos="0 0 0" size="0.0225 0.0225 0.0455" rgba="0.9556 0.9264 0.9494 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="5.049 0.445 0.975" euler="0 0 0">
-      <geom name="ent24_box" type="box" pos="0 0 -50" size="0.0275 0.0275 0.055" rgba="0.9361 0.8884 0.9164 1"/>
-      <geom name="ent24_ell" type="ellipsoid" pos="0 0 0" size="0.0275 0.0275 0.055" rgba="0.9361 0.8884 0.9164 1"/>
+    <body name="ent24" mocap="true" pos="3.746 2.015 0.794" euler="0 0 0">
+      <geom name="ent24_box" type="box" pos="0 0 -50" size="0.087 0.087 0.034" rgba="0.2836 0.468 0.8116 1"/>
+      <geom name="ent24_ell" type="ellipsoid" pos="0 0 0" size="0.087 0.087 0.034" rgba="0.2836 0.468 0.8116 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="4.258 4.88 0.93" euler="0 0 3.1416">
-      <geom name="ent25_box" type="box" pos="0 0 0" size="0.088 0.0145 0.01" rgba="0.6414 0.647 0.7949 1"/>
-      <geom name="ent25_ell" type="ellipsoid" pos="0 0 -50" size="0.088 0.0145 0.01" rgba="0.6414 0.647 0.7949 1"/>
+    <body name="ent25" mocap="true" pos="2.854 2.015 0.898" euler="0 0 0">
+      <geom name="ent25_box" type="box" pos="0 0 -50" size="0.037 0.037 0.138" rgba="0.2768 0.3971 0.1439 1"/>
+      <geom name="ent25_ell" type="ellipsoid" pos="0 0 0" size="0.037 0.037 0.138" rgba="0.2768 0.3971 0.1439 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="2.95 4.434 0.95" euler="0 0 3.1416">
-      <geom name="ent26_box" type="box" pos="0 0 -50" size="0.025 0.025 0.03" rgba="0.9494 0.8924 0.8336 1"/>
-      <geom name="ent26_ell" type="ellipsoid" pos="0 0 0" size="0.025 0.025 0.03" rgba="0.9494 0.8924 0.8336 1"/>
+    <body name="ent26" mocap="true" pos="4.0385 0.2825 0.9745" euler="0 0 0">
+      <geom name="ent26_box" type="box" pos="0 0 -50" size="0.027 0.027 0.0545" rgba="0.163 0.1109 0.0835 1"/>
+      <geom name="ent26_ell" type="ellipsoid" pos="0 0 0" size="0.027 0.027 0.0545" rgba="0.163 0.1109 0.0835 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="1.642 4.434 0.949" euler="0 0 3.1416">
-      <geom name="ent27_box" type="box" pos="0 0 0" size="0.144 0.0385 0.029" rgba="0.2616 0.2364 0.2335 1"/>
-      <geom name="ent27_ell" type="ellipsoid" pos="0 0 -50" size="0.144 0.0385 0.029" rgba="0.2616 0.2364 0.2335 1"/>
+    <body name="ent27" mocap="true" pos="0.504 3.5 0.098" euler="0 0 -1.5708">
+      <geom name="ent27_box" type="box" pos="0 0 -50" size="0.0775 0.0775 0.068" rgba="0.4204 0.7991 0.3098 1"/>
+      <geom name="ent27_ell" type="ellipsoid" pos="0 0 0" size="0.0775 0.0775 0.068" rgba="0.4204 0.7991 0.3098 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="4.258 4.434 1.0185" euler="0 0 3.1416">
-      <geom name="ent28_box" type="box" pos="0 0 0" size="0.1425 0.1425 0.0985" rgba="0.4439 0.57 0.533 1"/>
-      <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.1425 0.1425 0.0985" rgba="0.4439 0.57 0.533 1"/>
+    <body name="ent28" mocap="true" pos="0.504 3.2637 0.1885" euler="0 0 -1.5708">
+      <geom name="ent28_box" type="box" pos="0 0 -50" size="0.042 0.042 0.1585" rgba="0.2159 0.3605 0.2488 1"/>
+      <geom name="ent28_ell" type="ellipsoid" pos="0 0 0" size="0.042 0.042 0.1585" rgba="0.2159 0.3605 0.2488 1"/>
     </body>
-    <body name="ent29" mocap="true" pos="2.95 4.88 0.9695" euler="0 0 3.1416">
-      <geom name="ent29_box" type="box" pos="0 0 -50" size="0.0245 0.0245 0.0495" rgba="0.9335 0.927 0.98 1"/>
-      <geom name="ent29_ell" type="ellipsoid" pos="0 0 0" size="0.0245 0.0245 0.0495" rgba="0.9335 0.927 0.98 1"/>
+    <body name="ent29" mocap="true" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent29_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
     </body>
-    <body name="ent30" mocap="true" pos="5.1 1.433 0.1005" euler="0 0 1.5708">
-      <geom name="ent30_box" type="box" pos="0 0 0" size="0.087 0.0205 0.0105" rgba="0.7598 0.7945 0.8159 1"/>
-      <geom name="ent30_ell" type="ellipsoid" pos="0 0 -50" size="0.087 0.0205 0.0105" rgba="0.7598 0.7945 0.8159 1"/>
+    <body name="ent30" mocap="true" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent30_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent30_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
     </body>
-    <body name="ent31" mocap="true" pos="2.6 0.15 0.0635" euler="0 0 0">
-      <geom name="ent31_box" type="box" pos="0 0 -50" size="0.038 0.038 0.0335" rgba="0.9488 0.2788 0.1322 1"/>
-      <geom name="ent31_ell" type="ellipsoid" pos="0 0 0" size="0.038 0.038 0.0335" rgba="0.9488 0.2788 0.1322 1"/>
+    <body name="ent31" mocap="true" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent31_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent31_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
     </body>
-    <body name="ent32" mocap="true" pos="4.2 0.12 0.949" euler="0 0 0">
-      <geom name="ent32_box" type="box" pos="0 0 0" size="0.144 0.0385 0.029" rgba="0.3653 0.2441 0.3531 1"/>
-      <geom name="ent32_ell" type="ellipsoid" pos="0 0 -50" size="0.144 0.0385 0.029" rgba="0.3653 0.2441 0.3531 1"/>
+    <body name="ent32" mocap="true" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent32_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent32_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
     </body>
-    <body name="ent33" mocap="true" pos="3.351 0.12 0.9295" euler="0 0 0">
-      <geom name="ent33_box" type="box" pos="0 0 0" size="0.1405 0.0375 0.0095" rgba="0.2522 0.1971 0.1291 1"/>
-      <geom name="ent33_ell" type="ellipsoid" pos="0 0 -50" size="0.1405 0.0375 0.0095" rgba="0.2522 0.1971 0.1291 1"/>
+    <body name="ent33" mocap="true" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent33_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent33_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
     </body>
-    <body name="ent34" mocap="true" pos="0.95 0.12 0.968" euler="0 0 0">
-      <geom name="ent34_box" type="box" pos="0 0 -50" size="0.14 0.14 0.028" rgba="0.0813 0.1703 0.2238 1"/>
-      <geom name="ent34_ell" type="ellipsoid" pos="0 0 0" size="0.14 0.14 0.028" rgba="0.0813 0.1703 0.2238 1"/>
+    <body name="ent34" mocap="true" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent34_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent34_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
     </body>
-    <body name="ent35" mocap="true" pos="2.3655 0.15 0.171" euler="0 0 0">
-      <geom name="ent35_box" type="box" pos="0 0 -50" size="0.0375 0.0375 0.141" rgba="0.2475 0.3554 0.151 1"/>
-      <geom name="ent35_ell" type="ellipsoid" pos="0 0 0" size="0.0375 0.0375 0.141" rgba="0.2475 0.3554 0.151 1"/>
+    <body name="ent35" mocap="true" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent35_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent35_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
     </body>
     <body name="ent36" mocap="true" pos="0 0 -50" euler="0 0 0">
       <geom name="ent36_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
@@ -260,29 +260,22 @@
     <text name="lacma.ent11" data="Microwave"/>
     <text name="lacma.ent12" data="Cabinet"/>
     <text name="lacma.ent13" data="Drawer"/>
-    <text name="lacma.ent15" data="Faucet on=ent01 spot=2"/>
-    <text name="lacma.ent16" data="Apple on=ent00 spot=1"/>
-    <text name="lacma.ent17" data="Bowl on=ent04 spot=1"/>
-    <text name="lacma.ent18" data="Mug on=ent12 spot=3"/>
-    <text name="lacma.ent19" data="Knife on=ent13 spot=1"/>
-    <text name="lacma.ent20" data="Potato on=ent04 spot=2"/>
+    <text name="lacma.ent15" data="Faucet on=ent01 spot=1"/>
+    <text name="lacma.ent16" data="Apple on=ent10 spot=1"/>
+    <text name="lacma.ent17" data="Bowl on=ent03 spot=2"/>
+    <text name="lacma.ent18" data="Mug on=ent00 spot=2"/>
+    <text name="lacma.ent19" data="Knife on=ent00 spot=3"/>
+    <text name="lacma.ent20" data="Potato on=ent00 spot=5"/>
     <text name="lacma.ent21" data="Plate on=ent04 spot=3"/>
-    <text name="lacma.ent22" data="Egg on=ent00 spot=5"/>
-    <text name="lacma.ent23" data="Bowl on=ent12 spot=2"/>
-    <text name="lacma.ent24" data="SaltShaker on=ent00 spot=2"/>
-    <text name="lacma.ent25" data="Fork on=ent03 spot=4"/>
-    <text name="lacma.ent26" data="Egg on=ent03 spot=0"/>
-    <text name="lacma.ent27" data="Ladle on=ent03 spot=2"/>
-    <text name="lacma.ent28" data="Pot on=ent03 spot=1"/>
-    <text name="lacma.ent29" data="SaltShaker on=ent03 spot=3"/>
-    <text name="lacma.ent30" data="Spoon on=ent13 spot=4"/>
-    <text name="lacma.ent31" data="Tomato on=ent10 spot=3"/>
-    <text name="lacma.ent32" data="Ladle on=ent00 spot=3"/>
-    <text name="lacma.ent33" data="Spatula on=ent00 spot=4"/>
-    <text name="lacma.ent34" data="Pan on=ent02 spot=3"/>
-    <text name="lacma.ent35" data="WineBottle on=ent10 spot=4"/>
+    <text name="lacma.ent22" data="Egg on=ent03 spot=4"/>
+    <text name="lacma.ent23" data="SaltShaker on=ent00 spot=1"/>
+    <text name="lacma.ent24" data="Bowl on=ent04 spot=2"/>
+    <text name="lacma.ent25" data="WineBottle on=ent04 spot=1"/>
+    <text name="lacma.ent26" data="PepperShaker on=ent00 spot=0"/>
+    <text name="lacma.ent27" data="Lettuce on=ent10 spot=0"/>
+    <text name="lacma.ent28" data="WineBottle on=ent10 spot=2"/>
   </custom>
   <keyframe>
-    <key name="start" qpos="0.75 4.25 1.5708 0 0 0 0 0"/>
+    <key name="start" qpos="3.75 2.75 4.7124 0 0 0 0 0"/>
   </keyframe>
 </mujoco>

@@ -42,7 +42,7 @@
     </body>
     <body name="ent02" pos="0.75 0.2815 0" euler="0 0 0">
       <geom name="ent02_v0" type="box" pos="0 0 0.46" size="0.363 0.2815 0.46" rgba="0.1708 0.2763 0.1951 1"/>
-      <geom name="ent02_v1" type="box" pos="0 0.05 0.93" size="0.2541 0.1689 0.01" rgba="0.1366 0.221 0.1561 1"/>
+      <geom name="ent02_v1" type="box" pos="0 0 0.93" size="0.333 0.2515 0.01" rgba="0.1366 0.221 0.1561 1"/>
       <geom name="ent02_col" type="box" pos="0 0 0.46" size="0.363 0.2815 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
     <body name="ent03" pos="1.5 5.397 0" euler="0 0 3.1416">
@@ -142,59 +142,59 @@
         <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.2505 0.2525 0.015" rgba="0.3473 0.3396 0.1813 1"/>
       </body>
     </body>
-    <body name="ent15" mocap="true" pos="0.12 2.7135 0.9635" euler="0 0 -1.5708">
+    <body name="ent15" mocap="true" pos="0.23 2.729 0.9635" euler="0 0 -1.5708">
       <geom name="ent15_box" type="box" pos="0 0 0" size="0.0435 0.109 0.1635" rgba="0.757 0.7988 0.8572 1"/>
       <geom name="ent15_ell" type="ellipsoid" pos="0 0 -50" size="0.0435 0.109 0.1635" rgba="0.757 0.7988 0.8572 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="4.296 1.002 0.9595" euler="0 0 1.5708">
+    <body name="ent16" mocap="true" pos="4.3195 1.088 0.9595" euler="0 0 1.5708">
       <geom name="ent16_box" type="box" pos="0 0 -50" size="0.0395 0.0395 0.0395" rgba="0.8101 0.175 0.097 1"/>
       <geom name="ent16_ell" type="ellipsoid" pos="0 0 0" size="0.0395 0.0395 0.0395" rgba="0.8101 0.175 0.097 1"/>
     </body>
-    <body name="ent17" mocap="true" pos="1.5 5.164 0.955" euler="0 0 3.1416">
+    <body name="ent17" mocap="true" pos="4.6065 1.912 0.955" euler="0 0 1.5708">
       <geom name="ent17_box" type="box" pos="0 0 -50" size="0.09 0.09 0.035" rgba="0.3537 0.5455 0.9043 1"/>
       <geom name="ent17_ell" type="ellipsoid" pos="0 0 0" size="0.09 0.09 0.035" rgba="0.3537 0.5455 0.9043 1"/>
     </body>
-    <body name="ent18" mocap="true" pos="0.441 5.164 0.9705" euler="0 0 3.1416">
+    <body name="ent18" mocap="true" pos="2.0895 5.397 0.9705" euler="0 0 3.1416">
       <geom name="ent18_box" type="box" pos="0 0 0" size="0.0455 0.0455 0.0505" rgba="0.9046 0.9723 0.7989 1"/>
       <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.0455 0.0455 0.0505" rgba="0.9046 0.9723 0.7989 1"/>
     </body>
-    <body name="ent19" mocap="true" pos="4.385 3.4965 0.1005" euler="0 0 1.5708">
+    <body name="ent19" mocap="true" pos="2.4415 3.25 0.7705" euler="0 0 1.5708">
       <geom name="ent19_box" type="box" pos="0 0 0" size="0.158 0.021 0.0105" rgba="0.663 0.7123 0.7828 1"/>
       <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.158 0.021 0.0105" rgba="0.663 0.7123 0.7828 1"/>
     </body>
-    <body name="ent20" mocap="true" pos="4.048 0.12 1.232" euler="0 0 0">
+    <body name="ent20" mocap="true" pos="4.0287 0.0813 1.232" euler="0 0 0">
       <geom name="ent20_box" type="box" pos="0 0 -50" size="0.0455 0.032 0.032" rgba="0.6234 0.4719 0.2677 1"/>
       <geom name="ent20_ell" type="ellipsoid" pos="0 0 0" size="0.0455 0.032 0.032" rgba="0.6234 0.4719 0.2677 1"/>
     </body>
-    <body name="ent21" mocap="true" pos="4.33 5.092 0.044" euler="0 0 1.5708">
+    <body name="ent21" mocap="true" pos="2.4415 2.749 0.774" euler="0 0 1.5708">
       <geom name="ent21_box" type="box" pos="0 0 -50" size="0.1185 0.1185 0.014" rgba="0.9164 0.935 0.9576 1"/>
       <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.1185 0.1185 0.014" rgba="0.9164 0.935 0.9576 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="3.452 0.205 1.2305" euler="0 0 0">
+    <body name="ent22" mocap="true" pos="2.4415 3.751 0.7905" euler="0 0 1.5708">
       <geom name="ent22_box" type="box" pos="0 0 -50" size="0.0255 0.0255 0.0305" rgba="0.8835 0.9492 0.7902 1"/>
       <geom name="ent22_ell" type="ellipsoid" pos="0 0 0" size="0.0255 0.0255 0.0305" rgba="0.8835 0.9492 0.7902 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="3.452 0.12 1.2315" euler="0 0 0">
+    <body name="ent23" mocap="true" pos="3.4713 0.2437 1.2315" euler="0 0 0">
       <geom name="ent23_box" type="box" pos="0 0 -50" size="0.0265 0.0265 0.0315" rgba="0.8701 0.9467 0.9223 1"/>
       <geom name="ent23_ell" type="ellipsoid" pos="0 0 0" size="0.0265 0.0265 0.0315" rgba="0.8701 0.9467 0.9223 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="4.63 1.5 0.9355" euler="0 0 1.5708">
+    <body name="ent24" mocap="true" pos="4.3195 1.912 0.9355" euler="0 0 1.5708">
       <geom name="ent24_box" type="box" pos="0 0 -50" size="0.1295 0.1295 0.0155" rgba="0.9341 0.8996 0.9063 1"/>
       <geom name="ent24_ell" type="ellipsoid" pos="0 0 0" size="0.1295 0.1295 0.0155" rgba="0.9341 0.8996 0.9063 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="4.296 1.998 0.958" euler="0 0 1.5708">
+    <body name="ent25" mocap="true" pos="4.3195 1.5 0.958" euler="0 0 1.5708">
       <geom name="ent25_box" type="box" pos="0 0 -50" size="0.038 0.038 0.038" rgba="0.7678 0.033 0.0867 1"/>
       <geom name="ent25_ell" type="ellipsoid" pos="0 0 0" size="0.038 0.038 0.038" rgba="0.7678 0.033 0.0867 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="2.563 2.6185 0.811" euler="0 0 1.5708">
+    <body name="ent26" mocap="true" pos="4.0287 0.2437 1.251" euler="0 0 0">
       <geom name="ent26_box" type="box" pos="0 0 0" size="0.046 0.046 0.051" rgba="0.9575 0.9241 0.7753 1"/>
       <geom name="ent26_ell" type="ellipsoid" pos="0 0 -50" size="0.046 0.046 0.051" rgba="0.9575 0.9241 0.7753 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="4.63 1.002 0.9935" euler="0 0 1.5708">
+    <body name="ent27" mocap="true" pos="4.6065 1.5 0.9935" euler="0 0 1.5708">
       <geom name="ent27_box" type="box" pos="0 0 -50" size="0.084 0.084 0.0735" rgba="0.3795 0.8037 0.2567 1"/>
       <geom name="ent27_ell" type="ellipsoid" pos="0 0 0" size="0.084 0.084 0.0735" rgba="0.3795 0.8037 0.2567 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="3.75 0.205 1.2425" euler="0 0 0">
+    <body name="ent28" mocap="true" pos="1.9585 3.751 0.8025" euler="0 0 1.5708">
       <geom name="ent28_box" type="box" pos="0 0 -50" size="0.0425 0.0425 0.0425" rgba="0.8212 0.1353 0.103 1"/>
       <geom name="ent28_ell" type="ellipsoid" pos="0 0 0" size="0.0425 0.0425 0.0425" rgba="0.8212 0.1353 0.103 1"/>
     </body>
@@ -264,18 +264,18 @@
     <text name="lacma.ent14" data="Drawer"/>
     <text name="lacma.ent15" data="Faucet on=ent01 spot=5"/>
     <text name="lacma.ent16" data="Apple on=ent00 spot=1"/>
-    <text name="lacma.ent17" data="Bowl on=ent03 spot=0"/>
+    <text name="lacma.ent17" data="Bowl on=ent00 spot=5"/>
     <text name="lacma.ent18" data="Mug on=ent03 spot=2"/>
-    <text name="lacma.ent19" data="Knife on=ent13 spot=1"/>
+    <text name="lacma.ent19" data="Knife on=ent04 spot=3"/>
     <text name="lacma.ent20" data="Potato on=ent06 spot=5"/>
-    <text name="lacma.ent21" data="Plate on=ent12 spot=2"/>
-    <text name="lacma.ent22" data="Egg on=ent06 spot=1"/>
-    <text name="lacma.ent23" data="Egg on=ent06 spot=4"/>
-    <text name="lacma.ent24" data="Plate on=ent00 spot=3"/>
-    <text name="lacma.ent25" data="Apple on=ent00 spot=2"/>
-    <text name="lacma.ent26" data="Mug on=ent04 spot=4"/>
-    <text name="lacma.ent27" data="Lettuce on=ent00 spot=4"/>
-    <text name="lacma.ent28" data="Apple on=ent06 spot=0"/>
+    <text name="lacma.ent21" data="Plate on=ent04 spot=4"/>
+    <text name="lacma.ent22" data="Egg on=ent04 spot=5"/>
+    <text name="lacma.ent23" data="Egg on=ent06 spot=1"/>
+    <text name="lacma.ent24" data="Plate on=ent00 spot=2"/>
+    <text name="lacma.ent25" data="Apple on=ent00 spot=0"/>
+    <text name="lacma.ent26" data="Mug on=ent06 spot=2"/>
+    <text name="lacma.ent27" data="Lettuce on=ent00 spot=3"/>
+    <text name="lacma.ent28" data="Apple on=ent04 spot=2"/>
   </custom>
   <keyframe>
     <key name="start" qpos="2.75 1.75 3.1416 0 0 0 0 0"/>

@@ -42,7 +42,7 @@
     </body>
     <body name="ent02" pos="4.9565 5.05 0" euler="0 0 1.5708">
       <geom name="ent02_v0" type="box" pos="0 0 0.46" size="0.3785 0.2935 0.46" rgba="0.2005 0.2225 0.2428 1"/>
-      <geom name="ent02_v1" type="box" pos="0 0.05 0.93" size="0.2649 0.1761 0.01" rgba="0.1604 0.178 0.1942 1"/>
+      <geom name="ent02_v1" type="box" pos="0 0 0.93" size="0.3485 0.2635 0.01" rgba="0.1604 0.178 0.1942 1"/>
       <geom name="ent02_col" type="box" pos="0 0 0.46" size="0.3785 0.2935 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
     <body name="ent03" pos="0.3085 4.4 0" euler="0 0 -1.5708">
@@ -142,81 +142,81 @@
         <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.09 0.12 0.015" rgba="0.35 0.35 0.35 1"/>
       </body>
     </body>
-    <body name="ent15" mocap="true" pos="2.5 6.13 0.9355" euler="0 0 3.1416">
+    <body name="ent15" mocap="true" pos="2.5 6.0075 0.9355" euler="0 0 3.1416">
       <geom name="ent15_box" type="box" pos="0 0 0" size="0.036 0.09 0.1355" rgba="0.7587 0.7391 0.8098 1"/>
       <geom name="ent15_ell" type="ellipsoid" pos="0 0 -50" size="0.036 0.09 0.1355" rgba="0.7587 0.7391 0.8098 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="2.7535 1.8735 0.8005" euler="0 0 0">
+    <body name="ent16" mocap="true" pos="3.25 1.9518 0.8005" euler="0 0 0">
       <geom name="ent16_box" type="box" pos="0 0 -50" size="0.0405 0.0405 0.0405" rgba="0.7554 0.0258 0.082 1"/>
       <geom name="ent16_ell" type="ellipsoid" pos="0 0 0" size="0.0405 0.0405 0.0405" rgba="0.7554 0.0258 0.082 1"/>
     </body>
-    <body name="ent17" mocap="true" pos="3.5285 0.447 0.9555" euler="0 0 0">
+    <body name="ent17" mocap="true" pos="2.7343 0.4252 0.9555" euler="0 0 0">
       <geom name="ent17_box" type="box" pos="0 0 -50" size="0.091 0.091 0.0355" rgba="0.2667 0.4403 0.8666 1"/>
       <geom name="ent17_ell" type="ellipsoid" pos="0 0 0" size="0.091 0.091 0.0355" rgba="0.2667 0.4403 0.8666 1"/>
     </body>
-    <body name="ent18" mocap="true" pos="1.0925 0.279 0.084" euler="0 0 0">
+    <body name="ent18" mocap="true" pos="1.0483 0.3067 0.084" euler="0 0 0">
       <geom name="ent18_box" type="box" pos="0 0 0" size="0.049 0.049 0.054" rgba="0.9528 0.9049 0.9277 1"/>
       <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.049 0.049 0.054" rgba="0.9528 0.9049 0.9277 1"/>
     </body>
-    <body name="ent19" mocap="true" pos="0.12 5.567 0.931" euler="0 0 -1.5708">
+    <body name="ent19" mocap="true" pos="0.3085 4.6145 0.931" euler="0 0 -1.5708">
       <geom name="ent19_box" type="box" pos="0 0 0" size="0.1635 0.022 0.011" rgba="0.7515 0.6894 0.8246 1"/>
       <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.1635 0.022 0.011" rgba="0.7515 0.6894 0.8246 1"/>
     </body>
-    <body name="ent20" mocap="true" pos="4.7 0.12 1.236" euler="0 0 0">
+    <body name="ent20" mocap="true" pos="4.7 0.077 1.236" euler="0 0 0">
       <geom name="ent20_box" type="box" pos="0 0 -50" size="0.0515 0.036 0.036" rgba="0.5351 0.4993 0.3105 1"/>
       <geom name="ent20_ell" type="ellipsoid" pos="0 0 0" size="0.0515 0.036 0.036" rgba="0.5351 0.4993 0.3105 1"/>
     </body>
-    <body name="ent21" mocap="true" pos="2.6715 0.447 0.935" euler="0 0 0">
+    <body name="ent21" mocap="true" pos="3.1 0.4252 0.935" euler="0 0 0">
       <geom name="ent21_box" type="box" pos="0 0 -50" size="0.124 0.124 0.015" rgba="0.9384 0.8788 0.9561 1"/>
       <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.124 0.124 0.015" rgba="0.9384 0.8788 0.9561 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="2.6715 0.12 0.949" euler="0 0 0">
+    <body name="ent22" mocap="true" pos="2.7343 0.1418 0.949" euler="0 0 0">
       <geom name="ent22_box" type="box" pos="0 0 -50" size="0.024 0.024 0.029" rgba="0.9495 0.912 0.8314 1"/>
       <geom name="ent22_ell" type="ellipsoid" pos="0 0 0" size="0.024 0.024 0.029" rgba="0.9495 0.912 0.8314 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="5.13 5.05 1.0515" euler="0 0 1.5708">
+    <body name="ent23" mocap="true" pos="4.8247 5.2823 1.0515" euler="0 0 1.5708">
       <geom name="ent23_box" type="box" pos="0 0 -50" size="0.1015 0.081 0.1115" rgba="0.5739 0.5818 0.7121 1"/>
       <geom name="ent23_ell" type="ellipsoid" pos="0 0 0" size="0.1015 0.081 0.1115" rgba="0.5739 0.5818 0.7121 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="0.497 5.567 0.93" euler="0 0 -1.5708">
+    <body name="ent24" mocap="true" pos="3.4657 0.1418 0.93" euler="0 0 0">
       <geom name="ent24_box" type="box" pos="0 0 0" size="0.1475 0.0395 0.01" rgba="0.1757 0.1981 0.1259 1"/>
       <geom name="ent24_ell" type="ellipsoid" pos="0 0 -50" size="0.1475 0.0395 0.01" rgba="0.1757 0.1981 0.1259 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="0.12 4.4 0.981" euler="0 0 -1.5708">
+    <body name="ent25" mocap="true" pos="3.25 2.3482 0.821" euler="0 0 0">
       <geom name="ent25_box" type="box" pos="0 0 0" size="0.1275 0.061 0.061" rgba="0.8497 0.5832 0.367 1"/>
       <geom name="ent25_ell" type="ellipsoid" pos="0 0 -50" size="0.1275 0.061 0.061" rgba="0.8497 0.5832 0.367 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="1.3075 0.15 0.085" euler="0 0 0">
+    <body name="ent26" mocap="true" pos="1.3517 0.1223 0.085" euler="0 0 0">
       <geom name="ent26_box" type="box" pos="0 0 -50" size="0.0365 0.0365 0.055" rgba="0.6557 0.8278 0.8809 1"/>
       <geom name="ent26_ell" type="ellipsoid" pos="0 0 0" size="0.0365 0.0365 0.055" rgba="0.6557 0.8278 0.8809 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="3.25 2.4265 0.77" euler="0 0 0">
+    <body name="ent27" mocap="true" pos="0.3085 4.1855 0.93" euler="0 0 -1.5708">
       <geom name="ent27_box" type="box" pos="0 0 0" size="0.153 0.041 0.01" rgba="0.1485 0.2297 0.245 1"/>
       <geom name="ent27_ell" type="ellipsoid" pos="0 0 -50" size="0.153 0.041 0.01" rgba="0.1485 0.2297 0.245 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="5.13 5.3085 1.0295" euler="0 0 1.5708">
+    <body name="ent28" mocap="true" pos="0.3085 5.0435 1.0095" euler="0 0 -1.5708">
       <geom name="ent28_box" type="box" pos="0 0 0" size="0.1295 0.1295 0.0895" rgba="0.522 0.4881 0.4889 1"/>
       <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.1295 0.1295 0.0895" rgba="0.522 0.4881 0.4889 1"/>
     </body>
-    <body name="ent29" mocap="true" pos="5.1 5.845 0.0975" euler="0 0 1.5708">
+    <body name="ent29" mocap="true" pos="4.964 0.077 1.2075" euler="0 0 0">
       <geom name="ent29_box" type="box" pos="0 0 0" size="0.0975 0.0145 0.0075" rgba="0.8286 0.8096 0.8809 1"/>
       <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.0975 0.0145 0.0075" rgba="0.8286 0.8096 0.8809 1"/>
     </body>
-    <body name="ent30" mocap="true" pos="3.1 0.447 0.9385" euler="0 0 0">
+    <body name="ent30" mocap="true" pos="3.4657 0.4252 0.9385" euler="0 0 0">
       <geom name="ent30_box" type="box" pos="0 0 0" size="0.0465 0.0325 0.0185" rgba="0.921 0.7913 0.2695 1"/>
       <geom name="ent30_ell" type="ellipsoid" pos="0 0 -50" size="0.0465 0.0325 0.0185" rgba="0.921 0.7913 0.2695 1"/>
     </body>
-    <body name="ent31" mocap="true" pos="0.497 4.4 0.949" euler="0 0 -1.5708">
+    <body name="ent31" mocap="true" pos="0.3085 5.4725 0.949" euler="0 0 -1.5708">
       <geom name="ent31_box" type="box" pos="0 0 -50" size="0.144 0.144 0.029" rgba="0.1168 0.1641 0.219 1"/>
       <geom name="ent31_ell" type="ellipsoid" pos="0 0 0" size="0.144 0.144 0.029" rgba="0.1168 0.1641 0.219 1"/>
     </body>
-    <body name="ent32" mocap="true" pos="3.5285 0.12 0.949" euler="0 0 0">
-      <geom name="ent32_box" type="box" pos="0 0 -50" size="0.146 0.146 0.029" rgba="0.1605 0.2194 0.151 1"/>
-      <geom name="ent32_ell" type="ellipsoid" pos="0 0 0" size="0.146 0.146 0.029" rgba="0.1605 0.2194 0.151 1"/>
+    <body name="ent32" mocap="true" pos="4.964 0.231 1.236" euler="0 0 0">
+      <geom name="ent32_box" type="box" pos="0 0 -50" size="0.0515 0.036 0.036" rgba="0.6105 0.5194 0.251 1"/>
+      <geom name="ent32_ell" type="ellipsoid" pos="0 0 0" size="0.0515 0.036 0.036" rgba="0.6105 0.5194 0.251 1"/>
     </body>
-    <body name="ent33" mocap="true" pos="4.424 0.188 1.2375" euler="0 0 0">
-      <geom name="ent33_box" type="box" pos="0 0 -50" size="0.0535 0.0375 0.0375" rgba="0.5907 0.426 0.2458 1"/>
-      <geom name="ent33_ell" type="ellipsoid" pos="0 0 0" size="0.0535 0.0375 0.0375" rgba="0.5907 0.426 0.2458 1"/>
+    <body name="ent33" mocap="true" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent33_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent33_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
     </body>
     <body name="ent34" mocap="true" pos="0 0 -50" euler="0 0 0">
       <geom name="ent34_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
@@ -262,26 +262,25 @@
     <text name="lacma.ent12" data="Cabinet"/>
     <text name="lacma.ent13" data="Drawer"/>
     <text name="lacma.ent15" data="Faucet on=ent01 spot=3"/>
-    <text name="lacma.ent16" data="Apple on=ent04 spot=4"/>
-    <text name="lacma.ent17" data="Bowl on=ent00 spot=2"/>
+    <text name="lacma.ent16" data="Apple on=ent04 spot=3"/>
+    <text name="lacma.ent17" data="Bowl on=ent00 spot=1"/>
     <text name="lacma.ent18" data="Mug on=ent12 spot=1"/>
-    <text name="lacma.ent19" data="Knife on=ent03 spot=4"/>
+    <text name="lacma.ent19" data="Knife on=ent03 spot=0"/>
     <text name="lacma.ent20" data="Potato on=ent06 spot=3"/>
-    <text name="lacma.ent21" data="Plate on=ent00 spot=1"/>
+    <text name="lacma.ent21" data="Plate on=ent00 spot=0"/>
     <text name="lacma.ent22" data="Egg on=ent00 spot=4"/>
-    <text name="lacma.ent23" data="Kettle on=ent02 spot=3"/>
-    <text name="lacma.ent24" data="Spatula on=ent03 spot=1"/>
-    <text name="lacma.ent25" data="Bread on=ent03 spot=3"/>
+    <text name="lacma.ent23" data="Kettle on=ent02 spot=2"/>
+    <text name="lacma.ent24" data="Spatula on=ent00 spot=5"/>
+    <text name="lacma.ent25" data="Bread on=ent04 spot=0"/>
     <text name="lacma.ent26" data="Cup on=ent12 spot=5"/>
-    <text name="lacma.ent27" data="Spatula on=ent04 spot=0"/>
-    <text name="lacma.ent28" data="Pot on=ent02 spot=5"/>
-    <text name="lacma.ent29" data="ButterKnife on=ent13 spot=4"/>
-    <text name="lacma.ent30" data="DishSponge on=ent00 spot=0"/>
-    <text name="lacma.ent31" data="Pan on=ent03 spot=0"/>
-    <text name="lacma.ent32" data="Pan on=ent00 spot=5"/>
-    <text name="lacma.ent33" data="Potato on=ent06 spot=1"/>
+    <text name="lacma.ent27" data="Spatula on=ent03 spot=1"/>
+    <text name="lacma.ent28" data="Pot on=ent03 spot=2"/>
+    <text name="lacma.ent29" data="ButterKnife on=ent06 spot=5"/>
+    <text name="lacma.ent30" data="DishSponge on=ent00 spot=2"/>
+    <text name="lacma.ent31" data="Pan on=ent03 spot=4"/>
+    <text name="lacma.ent32" data="Potato on=ent06 spot=2"/>
   </custom>
   <keyframe>
-    <key name="start" qpos="0.5 2.75 3.1416 0 0 0 0 0"/>
+    <key name="start" qpos="3 1 4.7124 0 0 0 0 0"/>
   </keyframe>
 </mujoco>

@@ -42,7 +42,7 @@
     </body>
     <body name="ent02" pos="1.15 0.264 0" euler="0 0 0">
       <geom name="ent02_v0" type="box" pos="0 0 0.46" size="0.3405 0.264 0.46" rgba="0.1819 0.1789 0.2033 1"/>
-      <geom name="ent02_v1" type="box" pos="0 0.05 0.93" size="0.2384 0.1584 0.01" rgba="0.1455 0.1431 0.1626 1"/>
+      <geom name="ent02_v1" type="box" pos="0 0 0.93" size="0.3105 0.234 0.01" rgba="0.1455 0.1431 0.1626 1"/>
       <geom name="ent02_col" type="box" pos="0 0 0.46" size="0.3405 0.264 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
     <body name="ent03" pos="3.3 0.345 0" euler="0 0 0">
@@ -142,79 +142,79 @@
         <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.2275 0.231 0.015" rgba="0.3349 0.3388 0.2252 1"/>
       </body>
     </body>
-    <body name="ent15" mocap="true" pos="0.12 4.55 0.9575" euler="0 0 -1.5708">
+    <body name="ent15" mocap="true" pos="0.2425 4.55 0.9575" euler="0 0 -1.5708">
       <geom name="ent15_box" type="box" pos="0 0 0" size="0.042 0.105 0.1575" rgba="0.7338 0.8201 0.8325 1"/>
       <geom name="ent15_ell" type="ellipsoid" pos="0 0 -50" size="0.042 0.105 0.1575" rgba="0.7338 0.8201 0.8325 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="3.3 0.12 0.9585" euler="0 0 0">
+    <body name="ent16" mocap="true" pos="3.8975 0.345 0.9585" euler="0 0 0">
       <geom name="ent16_box" type="box" pos="0 0 -50" size="0.0385 0.0385 0.0385" rgba="0.8734 0.1386 0.0769 1"/>
       <geom name="ent16_ell" type="ellipsoid" pos="0 0 0" size="0.0385 0.0385 0.0385" rgba="0.8734 0.1386 0.0769 1"/>
     </body>
-    <body name="ent17" mocap="true" pos="1.7475 6.13 1.234" euler="0 0 3.1416">
+    <body name="ent17" mocap="true" pos="1.4 5.977 1.234" euler="0 0 3.1416">
       <geom name="ent17_box" type="box" pos="0 0 -50" size="0.0875 0.0875 0.034" rgba="0.2337 0.5688 0.7951 1"/>
       <geom name="ent17_ell" type="ellipsoid" pos="0 0 0" size="0.0875 0.0875 0.034" rgba="0.2337 0.5688 0.7951 1"/>
     </body>
-    <body name="ent18" mocap="true" pos="2.6825 3.911 0.813" euler="0 0 1.5708">
+    <body name="ent18" mocap="true" pos="2.7812 2.896 0.813" euler="0 0 1.5708">
       <geom name="ent18_box" type="box" pos="0 0 0" size="0.0485 0.0485 0.053" rgba="0.9233 0.8343 0.852 1"/>
       <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.0485 0.0485 0.053" rgba="0.9233 0.8343 0.852 1"/>
     </body>
-    <body name="ent19" mocap="true" pos="5.1 1.45 0.1" euler="0 0 1.5708">
+    <body name="ent19" mocap="true" pos="3.2188 3.804 0.77" euler="0 0 1.5708">
       <geom name="ent19_box" type="box" pos="0 0 0" size="0.1495 0.02 0.01" rgba="0.6645 0.7498 0.7157 1"/>
       <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.1495 0.02 0.01" rgba="0.6645 0.7498 0.7157 1"/>
     </body>
-    <body name="ent20" mocap="true" pos="1.0525 6.13 1.2365" euler="0 0 3.1416">
+    <body name="ent20" mocap="true" pos="1.0883 6.159 1.2365" euler="0 0 3.1416">
       <geom name="ent20_box" type="box" pos="0 0 -50" size="0.0525 0.0365 0.0365" rgba="0.6638 0.5267 0.1914 1"/>
       <geom name="ent20_ell" type="ellipsoid" pos="0 0 0" size="0.0525 0.0365 0.0365" rgba="0.6638 0.5267 0.1914 1"/>
     </body>
-    <body name="ent21" mocap="true" pos="1.4 6.006 1.215" euler="0 0 3.1416">
+    <body name="ent21" mocap="true" pos="2.7025 0.345 0.935" euler="0 0 0">
       <geom name="ent21_box" type="box" pos="0 0 -50" size="0.125 0.125 0.015" rgba="0.8931 0.9653 0.8876 1"/>
       <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.125 0.125 0.015" rgba="0.8931 0.9653 0.8876 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="1.4 6.13 1.233" euler="0 0 3.1416">
+    <body name="ent22" mocap="true" pos="3.2188 2.896 0.793" euler="0 0 1.5708">
       <geom name="ent22_box" type="box" pos="0 0 -50" size="0.0275 0.0275 0.033" rgba="0.9105 0.98 0.7992 1"/>
       <geom name="ent22_ell" type="ellipsoid" pos="0 0 0" size="0.0275 0.0275 0.033" rgba="0.9105 0.98 0.7992 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="3.3 0.57 0.93" euler="0 0 0">
+    <body name="ent23" mocap="true" pos="3.1008 0.345 0.93" euler="0 0 0">
       <geom name="ent23_box" type="box" pos="0 0 0" size="0.0915 0.015 0.01" rgba="0.6904 0.7607 0.7983 1"/>
       <geom name="ent23_ell" type="ellipsoid" pos="0 0 -50" size="0.0915 0.015 0.01" rgba="0.6904 0.7607 0.7983 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="2.5415 6.13 0.958" euler="0 0 3.1416">
+    <body name="ent24" mocap="true" pos="4.9487 5.906 0.958" euler="0 0 3.1416">
       <geom name="ent24_box" type="box" pos="0 0 -50" size="0.0545 0.038 0.038" rgba="0.591 0.4025 0.2358 1"/>
       <geom name="ent24_ell" type="ellipsoid" pos="0 0 0" size="0.0545 0.038 0.038" rgba="0.591 0.4025 0.2358 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="2.5415 5.682 0.9765" euler="0 0 3.1416">
+    <body name="ent25" mocap="true" pos="3.5702 5.906 0.9765" euler="0 0 3.1416">
       <geom name="ent25_box" type="box" pos="0 0 -50" size="0.0375 0.0375 0.0565" rgba="0.7356 0.927 0.9636 1"/>
       <geom name="ent25_ell" type="ellipsoid" pos="0 0 0" size="0.0375 0.0375 0.0565" rgba="0.7356 0.927 0.9636 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="1.3705 0.12 1.03" euler="0 0 0">
+    <body name="ent26" mocap="true" pos="3.4992 0.345 1.01" euler="0 0 0">
       <geom name="ent26_box" type="box" pos="0 0 0" size="0.13 0.13 0.09" rgba="0.5727 0.4205 0.4656 1"/>
       <geom name="ent26_ell" type="ellipsoid" pos="0 0 -50" size="0.13 0.13 0.09" rgba="0.5727 0.4205 0.4656 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="3.8 5.682 0.95" euler="0 0 3.1416">
+    <body name="ent27" mocap="true" pos="4.0298 5.906 0.95" euler="0 0 3.1416">
       <geom name="ent27_box" type="box" pos="0 0 0" size="0.149 0.04 0.03" rgba="0.3236 0.2245 0.313 1"/>
       <geom name="ent27_ell" type="ellipsoid" pos="0 0 -50" size="0.149 0.04 0.03" rgba="0.3236 0.2245 0.313 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="3.3175 2.789 0.808" euler="0 0 1.5708">
+    <body name="ent28" mocap="true" pos="1.0883 5.977 1.248" euler="0 0 3.1416">
       <geom name="ent28_box" type="box" pos="0 0 -50" size="0.024 0.024 0.048" rgba="0.9589 0.9118 0.9782 1"/>
       <geom name="ent28_ell" type="ellipsoid" pos="0 0 0" size="0.024 0.024 0.048" rgba="0.9589 0.9118 0.9782 1"/>
     </body>
-    <body name="ent29" mocap="true" pos="0.15 1.7575 0.0995" euler="0 0 -1.5708">
+    <body name="ent29" mocap="true" pos="0.107 1.7638 0.0995" euler="0 0 -1.5708">
       <geom name="ent29_box" type="box" pos="0 0 0" size="0.0875 0.0145 0.0095" rgba="0.7241 0.7609 0.8319 1"/>
       <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.0875 0.0145 0.0095" rgba="0.7241 0.7609 0.8319 1"/>
     </body>
-    <body name="ent30" mocap="true" pos="2.6825 2.789 0.793" euler="0 0 1.5708">
+    <body name="ent30" mocap="true" pos="2.7812 3.35 0.793" euler="0 0 1.5708">
       <geom name="ent30_box" type="box" pos="0 0 -50" size="0.0275 0.0275 0.033" rgba="0.9436 0.8855 0.8175 1"/>
       <geom name="ent30_ell" type="ellipsoid" pos="0 0 0" size="0.0275 0.0275 0.033" rgba="0.9436 0.8855 0.8175 1"/>
     </body>
-    <body name="ent31" mocap="true" pos="0.15 3.034 0.186" euler="0 0 -1.5708">
+    <body name="ent31" mocap="true" pos="0.1798 3.026 0.186" euler="0 0 -1.5708">
       <geom name="ent31_box" type="box" pos="0 0 -50" size="0.0415 0.0415 0.156" rgba="0.2446 0.3324 0.1519 1"/>
       <geom name="ent31_ell" type="ellipsoid" pos="0 0 0" size="0.0415 0.0415 0.156" rgba="0.2446 0.3324 0.1519 1"/>
     </body>
-    <body name="ent32" mocap="true" pos="3.3175 3.35 0.7875" euler="0 0 1.5708">
+    <body name="ent32" mocap="true" pos="2.7812 3.804 0.7875" euler="0 0 1.5708">
       <geom name="ent32_box" type="box" pos="0 0 -50" size="0.023 0.023 0.0275" rgba="0.9107 0.9737 0.8535 1"/>
       <geom name="ent32_ell" type="ellipsoid" pos="0 0 0" size="0.023 0.023 0.0275" rgba="0.9107 0.9737 0.8535 1"/>
     </body>
-    <body name="ent33" mocap="true" pos="2.225 0.57 0.9305" euler="0 0 0">
+    <body name="ent33" mocap="true" pos="3.1108 5.906 0.9305" euler="0 0 3.1416">
       <geom name="ent33_box" type="box" pos="0 0 0" size="0.154 0.041 0.0105" rgba="0.2679 0.2292 0.2042 1"/>
       <geom name="ent33_ell" type="ellipsoid" pos="0 0 -50" size="0.154 0.041 0.0105" rgba="0.2679 0.2292 0.2042 1"/>
     </body>
@@ -264,23 +264,23 @@
     <text name="lacma.ent14" data="Drawer"/>
     <text name="lacma.ent15" data="Faucet on=ent01 spot=3"/>
     <text name="lacma.ent16" data="Apple on=ent03 spot=3"/>
-    <text name="lacma.ent17" data="Bowl on=ent06 spot=4"/>
-    <text name="lacma.ent18" data="Mug on=ent04 spot=2"/>
-    <text name="lacma.ent19" data="Knife on=ent13 spot=3"/>
+    <text name="lacma.ent17" data="Bowl on=ent06 spot=0"/>
+    <text name="lacma.ent18" data="Mug on=ent04 spot=1"/>
+    <text name="lacma.ent19" data="Knife on=ent04 spot=5"/>
     <text name="lacma.ent20" data="Potato on=ent06 spot=5"/>
-    <text name="lacma.ent21" data="Plate on=ent06 spot=0"/>
-    <text name="lacma.ent22" data="Egg on=ent06 spot=3"/>
+    <text name="lacma.ent21" data="Plate on=ent03 spot=2"/>
+    <text name="lacma.ent22" data="Egg on=ent04 spot=4"/>
     <text name="lacma.ent23" data="Fork on=ent03 spot=0"/>
-    <text name="lacma.ent24" data="Potato on=ent00 spot=5"/>
-    <text name="lacma.ent25" data="Cup on=ent00 spot=2"/>
-    <text name="lacma.ent26" data="Pot on=ent02 spot=5"/>
+    <text name="lacma.ent24" data="Potato on=ent00 spot=4"/>
+    <text name="lacma.ent25" data="Cup on=ent00 spot=1"/>
+    <text name="lacma.ent26" data="Pot on=ent03 spot=1"/>
     <text name="lacma.ent27" data="Ladle on=ent00 spot=0"/>
-    <text name="lacma.ent28" data="SaltShaker on=ent04 spot=4"/>
+    <text name="lacma.ent28" data="SaltShaker on=ent06 spot=2"/>
     <text name="lacma.ent29" data="Fork on=ent14 spot=4"/>
-    <text name="lacma.ent30" data="Egg on=ent04 spot=1"/>
+    <text name="lacma.ent30" data="Egg on=ent04 spot=0"/>
     <text name="lacma.ent31" data="WineBottle on=ent10 spot=5"/>
-    <text name="lacma.ent32" data="Egg on=ent04 spot=3"/>
-    <text name="lacma.ent33" data="Spatula on=ent03 spot=1"/>
+    <text name="lacma.ent32" data="Egg on=ent04 spot=2"/>
+    <text name="lacma.ent33" data="Spatula on=ent00 spot=3"/>
   </custom>
   <keyframe>
     <key name="start" qpos="3.75 3 3.1416 0 0 0 0 0"/>

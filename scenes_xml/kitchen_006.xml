@@ -42,7 +42,7 @@
     </body>
     <body name="ent02" pos="4.207 2.05 0" euler="0 0 1.5708">
       <geom name="ent02_v0" type="box" pos="0 0 0.46" size="0.378 0.293 0.46" rgba="0.1832 0.1587 0.169 1"/>
-      <geom name="ent02_v1" type="box" pos="0 0.05 0.93" size="0.2646 0.1758 0.01" rgba="0.1466 0.127 0.1352 1"/>
+      <geom name="ent02_v1" type="box" pos="0 0 0.93" size="0.348 0.263 0.01" rgba="0.1466 0.127 0.1352 1"/>
       <geom name="ent02_col" type="box" pos="0 0 0.46" size="0.378 0.293 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
     <body name="ent03" pos="2.75 0.3385 0" euler="0 0 0">
@@ -142,79 +142,79 @@
         <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.177 0.1855 0.015" rgba="0.3631 0.3374 0.2239 1"/>
       </body>
     </body>
-    <body name="ent15" mocap="true" pos="0.55 2.966 0.965" euler="0 0 -1.5708">
+    <body name="ent15" mocap="true" pos="0.5325 2.924 0.965" euler="0 0 -1.5708">
       <geom name="ent15_box" type="box" pos="0 0 0" size="0.044 0.11 0.165" rgba="0.7798 0.7264 0.8488 1"/>
       <geom name="ent15_ell" type="ellipsoid" pos="0 0 -50" size="0.044 0.11 0.165" rgba="0.7798 0.7264 0.8488 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="4.38 4.605 0.9565" euler="0 0 1.5708">
+    <body name="ent16" mocap="true" pos="4.3443 3.6 0.9565" euler="0 0 1.5708">
       <geom name="ent16_box" type="box" pos="0 0 -50" size="0.0365 0.0365 0.0365" rgba="0.7911 0.1719 0.1539 1"/>
       <geom name="ent16_ell" type="ellipsoid" pos="0 0 0" size="0.0365 0.0365 0.0365" rgba="0.7911 0.1719 0.1539 1"/>
     </body>
-    <body name="ent17" mocap="true" pos="2.048 2.436 0.7935" euler="0 0 1.5708">
+    <body name="ent17" mocap="true" pos="2.1973 0.1693 0.9535" euler="0 0 0">
       <geom name="ent17_box" type="box" pos="0 0 -50" size="0.0855 0.0855 0.0335" rgba="0.2641 0.5698 0.9221 1"/>
       <geom name="ent17_ell" type="ellipsoid" pos="0 0 0" size="0.0855 0.0855 0.0335" rgba="0.2641 0.5698 0.9221 1"/>
     </body>
-    <body name="ent18" mocap="true" pos="2.048 3.05 0.817" euler="0 0 1.5708">
+    <body name="ent18" mocap="true" pos="2.164 3.5393 0.817" euler="0 0 1.5708">
       <geom name="ent18_box" type="box" pos="0 0 0" size="0.052 0.052 0.057" rgba="0.9629 0.9741 0.7816 1"/>
       <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.052 0.052 0.057" rgba="0.9629 0.9741 0.7816 1"/>
     </body>
-    <body name="ent19" mocap="true" pos="2.752 3.05 0.7695" euler="0 0 1.5708">
+    <body name="ent19" mocap="true" pos="2.75 0.5077 0.9295" euler="0 0 0">
       <geom name="ent19_box" type="box" pos="0 0 0" size="0.145 0.0195 0.0095" rgba="0.6317 0.6639 0.8193 1"/>
       <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.145 0.0195 0.0095" rgba="0.6317 0.6639 0.8193 1"/>
     </body>
-    <body name="ent20" mocap="true" pos="2.75 0.557 0.956" euler="0 0 0">
+    <body name="ent20" mocap="true" pos="4.3443 4.5 0.956" euler="0 0 1.5708">
       <geom name="ent20_box" type="box" pos="0 0 -50" size="0.0515 0.036 0.036" rgba="0.5274 0.4021 0.325 1"/>
       <geom name="ent20_ell" type="ellipsoid" pos="0 0 0" size="0.0515 0.036 0.036" rgba="0.5274 0.4021 0.325 1"/>
     </body>
-    <body name="ent21" mocap="true" pos="3.997 4.05 0.936" euler="0 0 1.5708">
+    <body name="ent21" mocap="true" pos="4.0327 4.05 0.936" euler="0 0 1.5708">
       <geom name="ent21_box" type="box" pos="0 0 -50" size="0.134 0.134 0.016" rgba="0.894 0.94 0.9153 1"/>
       <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.134 0.134 0.016" rgba="0.894 0.94 0.9153 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="0.595 4.714 0.0605" euler="0 0 -1.5708">
+    <body name="ent22" mocap="true" pos="0.5438 4.45 0.0605" euler="0 0 -1.5708">
       <geom name="ent22_box" type="box" pos="0 0 -50" size="0.0255 0.0255 0.0305" rgba="0.98 0.98 0.8374 1"/>
       <geom name="ent22_ell" type="ellipsoid" pos="0 0 0" size="0.0255 0.0255 0.0305" rgba="0.98 0.98 0.8374 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="3.459 0.557 0.967" euler="0 0 0">
+    <body name="ent23" mocap="true" pos="2.164 3.05 0.807" euler="0 0 1.5708">
       <geom name="ent23_box" type="box" pos="0 0 -50" size="0.0235 0.0235 0.047" rgba="0.98 0.973 0.9638 1"/>
       <geom name="ent23_ell" type="ellipsoid" pos="0 0 0" size="0.0235 0.0235 0.047" rgba="0.98 0.973 0.9638 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="0.15 4.714 0.1745" euler="0 0 -1.5708">
+    <body name="ent24" mocap="true" pos="0.2012 4.706 0.1745" euler="0 0 -1.5708">
       <geom name="ent24_box" type="box" pos="0 0 -50" size="0.0385 0.0385 0.1445" rgba="0.2108 0.3314 0.2453 1"/>
       <geom name="ent24_ell" type="ellipsoid" pos="0 0 0" size="0.0385 0.0385 0.1445" rgba="0.2108 0.3314 0.2453 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="2.752 3.664 0.811" euler="0 0 1.5708">
+    <body name="ent25" mocap="true" pos="2.636 3.5393 0.811" euler="0 0 1.5708">
       <geom name="ent25_box" type="box" pos="0 0 -50" size="0.0255 0.0255 0.051" rgba="0.98 0.8762 0.98 1"/>
       <geom name="ent25_ell" type="ellipsoid" pos="0 0 0" size="0.0255 0.0255 0.051" rgba="0.98 0.8762 0.98 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="3.997 4.605 0.9635" euler="0 0 1.5708">
+    <body name="ent26" mocap="true" pos="4.0327 4.5 0.9635" euler="0 0 1.5708">
       <geom name="ent26_box" type="box" pos="0 0 -50" size="0.0435 0.0435 0.0435" rgba="0.7861 0.0535 0.0611 1"/>
       <geom name="ent26_ell" type="ellipsoid" pos="0 0 0" size="0.0435 0.0435 0.0435" rgba="0.7861 0.0535 0.0611 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="0.12 2.234 0.8195" euler="0 0 -1.5708">
+    <body name="ent27" mocap="true" pos="0.2575 2.276 0.8195" euler="0 0 -1.5708">
       <geom name="ent27_box" type="box" pos="0 0 0" size="0.0485 0.034 0.0195" rgba="0.9482 0.789 0.1234 1"/>
       <geom name="ent27_ell" type="ellipsoid" pos="0 0 -50" size="0.0485 0.034 0.0195" rgba="0.9482 0.789 0.1234 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="2.75 0.12 1.009" euler="0 0 0">
+    <body name="ent28" mocap="true" pos="2.75 0.1693 1.009" euler="0 0 0">
       <geom name="ent28_box" type="box" pos="0 0 0" size="0.1285 0.1285 0.089" rgba="0.5752 0.5673 0.5909 1"/>
       <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.1285 0.1285 0.089" rgba="0.5752 0.5673 0.5909 1"/>
     </body>
-    <body name="ent29" mocap="true" pos="0.15 4.45 0.106" euler="0 0 -1.5708">
+    <body name="ent29" mocap="true" pos="0.2012 4.45 0.106" euler="0 0 -1.5708">
       <geom name="ent29_box" type="box" pos="0 0 -50" size="0.087 0.087 0.076" rgba="0.4521 0.8154 0.27 1"/>
       <geom name="ent29_ell" type="ellipsoid" pos="0 0 0" size="0.087 0.087 0.076" rgba="0.4521 0.8154 0.27 1"/>
     </body>
-    <body name="ent30" mocap="true" pos="0.595 4.45 0.166" euler="0 0 -1.5708">
+    <body name="ent30" mocap="true" pos="0.5438 4.706 0.166" euler="0 0 -1.5708">
       <geom name="ent30_box" type="box" pos="0 0 -50" size="0.0365 0.0365 0.136" rgba="0.2228 0.3373 0.2026 1"/>
       <geom name="ent30_ell" type="ellipsoid" pos="0 0 0" size="0.0365 0.0365 0.136" rgba="0.2228 0.3373 0.2026 1"/>
     </body>
-    <body name="ent31" mocap="true" pos="0.595 4.186 0.1775" euler="0 0 -1.5708">
+    <body name="ent31" mocap="true" pos="0.2012 4.194 0.1775" euler="0 0 -1.5708">
       <geom name="ent31_box" type="box" pos="0 0 -50" size="0.0395 0.0395 0.1475" rgba="0.1529 0.4344 0.203 1"/>
       <geom name="ent31_ell" type="ellipsoid" pos="0 0 0" size="0.0395 0.0395 0.1475" rgba="0.1529 0.4344 0.203 1"/>
     </body>
-    <body name="ent32" mocap="true" pos="2.041 0.557 0.9735" euler="0 0 0">
+    <body name="ent32" mocap="true" pos="2.1973 0.5077 0.9735" euler="0 0 0">
       <geom name="ent32_box" type="box" pos="0 0 -50" size="0.027 0.027 0.0535" rgba="0.871 0.9502 0.98 1"/>
       <geom name="ent32_ell" type="ellipsoid" pos="0 0 0" size="0.027 0.027 0.0535" rgba="0.871 0.9502 0.98 1"/>
     </body>
-    <body name="ent33" mocap="true" pos="4.034 2.308 0.9705" euler="0 0 1.5708">
+    <body name="ent33" mocap="true" pos="4.3443 4.05 0.9505" euler="0 0 1.5708">
       <geom name="ent33_box" type="box" pos="0 0 -50" size="0.1535 0.1535 0.0305" rgba="0.1337 0.097 0.0884 1"/>
       <geom name="ent33_ell" type="ellipsoid" pos="0 0 0" size="0.1535 0.1535 0.0305" rgba="0.1337 0.097 0.0884 1"/>
     </body>
@@ -262,24 +262,24 @@
     <text name="lacma.ent13" data="Drawer"/>
     <text name="lacma.ent14" data="Drawer"/>
     <text name="lacma.ent15" data="Faucet on=ent01 spot=1"/>
-    <text name="lacma.ent16" data="Apple on=ent00 spot=5"/>
-    <text name="lacma.ent17" data="Bowl on=ent04 spot=1"/>
-    <text name="lacma.ent18" data="Mug on=ent04 spot=0"/>
-    <text name="lacma.ent19" data="Knife on=ent04 spot=3"/>
-    <text name="lacma.ent20" data="Potato on=ent03 spot=0"/>
+    <text name="lacma.ent16" data="Apple on=ent00 spot=4"/>
+    <text name="lacma.ent17" data="Bowl on=ent03 spot=4"/>
+    <text name="lacma.ent18" data="Mug on=ent04 spot=2"/>
+    <text name="lacma.ent19" data="Knife on=ent03 spot=0"/>
+    <text name="lacma.ent20" data="Potato on=ent00 spot=5"/>
     <text name="lacma.ent21" data="Plate on=ent00 spot=0"/>
-    <text name="lacma.ent22" data="Egg on=ent10 spot=1"/>
-    <text name="lacma.ent23" data="SaltShaker on=ent03 spot=2"/>
+    <text name="lacma.ent22" data="Egg on=ent10 spot=0"/>
+    <text name="lacma.ent23" data="SaltShaker on=ent04 spot=0"/>
     <text name="lacma.ent24" data="WineBottle on=ent10 spot=4"/>
     <text name="lacma.ent25" data="SaltShaker on=ent04 spot=5"/>
     <text name="lacma.ent26" data="Apple on=ent00 spot=2"/>
     <text name="lacma.ent27" data="DishSponge on=ent01 spot=5"/>
     <text name="lacma.ent28" data="Pot on=ent03 spot=3"/>
     <text name="lacma.ent29" data="Lettuce on=ent10 spot=3"/>
-    <text name="lacma.ent30" data="WineBottle on=ent10 spot=0"/>
-    <text name="lacma.ent31" data="WineBottle on=ent10 spot=2"/>
+    <text name="lacma.ent30" data="WineBottle on=ent10 spot=1"/>
+    <text name="lacma.ent31" data="WineBottle on=ent10 spot=5"/>
     <text name="lacma.ent32" data="SaltShaker on=ent03 spot=1"/>
-    <text name="lacma.ent33" data="Pan on=ent02 spot=2"/>
+    <text name="lacma.ent33" data="Pan on=ent00 spot=3"/>
   </custom>
   <keyframe>
     <key name="start" qpos="1 0.5 3.1416 0 0 0 0 0"/>

@@ -42,7 +42,7 @@
     </body>
     <body name="ent02" pos="0.9 5.9015 0" euler="0 0 3.1416">
       <geom name="ent02_v0" type="box" pos="0 0 0.46" size="0.4495 0.3485 0.46" rgba="0.2463 0.2119 0.2689 1"/>
-      <geom name="ent02_v1" type="box" pos="0 0.05 0.93" size="0.3146 0.2091 0.01" rgba="0.197 0.1695 0.2151 1"/>
+      <geom name="ent02_v1" type="box" pos="0 0 0.93" size="0.4195 0.3185 0.01" rgba="0.197 0.1695 0.2151 1"/>
       <geom name="ent02_col" type="box" pos="0 0 0.46" size="0.4495 0.3485 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
     <body name="ent03" pos="1.6 0.35 0" euler="0 0 0">
@@ -142,67 +142,67 @@
         <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.2225 0.2265 0.015" rgba="0.427 0.2398 0.2137 1"/>
       </body>
     </body>
-    <body name="ent15" mocap="true" pos="0.12 3.14 0.9365" euler="0 0 -1.5708">
+    <body name="ent15" mocap="true" pos="0.2383 3.1633 0.9365" euler="0 0 -1.5708">
       <geom name="ent15_box" type="box" pos="0 0 0" size="0.0365 0.091 0.1365" rgba="0.7805 0.784 0.8007 1"/>
       <geom name="ent15_ell" type="ellipsoid" pos="0 0 -50" size="0.0365 0.091 0.1365" rgba="0.7805 0.784 0.8007 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="4.4885 0.216 1.2405" euler="0 0 0">
+    <body name="ent16" mocap="true" pos="4.8 0.252 1.2405" euler="0 0 0">
       <geom name="ent16_box" type="box" pos="0 0 -50" size="0.0405 0.0405 0.0405" rgba="0.7443 0.1036 0.1428 1"/>
       <geom name="ent16_ell" type="ellipsoid" pos="0 0 0" size="0.0405 0.0405 0.0405" rgba="0.7443 0.1036 0.1428 1"/>
     </body>
-    <body name="ent17" mocap="true" pos="5.076 4.2945 0.955" euler="0 0 1.5708">
+    <body name="ent17" mocap="true" pos="5.228 4.9874 0.955" euler="0 0 1.5708">
       <geom name="ent17_box" type="box" pos="0 0 -50" size="0.0905 0.0905 0.035" rgba="0.2298 0.4813 0.8643 1"/>
       <geom name="ent17_ell" type="ellipsoid" pos="0 0 0" size="0.0905 0.0905 0.035" rgba="0.2298 0.4813 0.8643 1"/>
     </body>
-    <body name="ent18" mocap="true" pos="2.9515 4.736 0.8185" euler="0 0 1.5708">
+    <body name="ent18" mocap="true" pos="2.8607 4.6373 0.8185" euler="0 0 1.5708">
       <geom name="ent18_box" type="box" pos="0 0 0" size="0.053 0.053 0.0585" rgba="0.8358 0.8865 0.8349 1"/>
       <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.053 0.053 0.0585" rgba="0.8358 0.8865 0.8349 1"/>
     </body>
-    <body name="ent19" mocap="true" pos="5.118 0.9875 0.0995" euler="0 0 1.5708">
+    <body name="ent19" mocap="true" pos="2.4393 3.7627 0.7695" euler="0 0 1.5708">
       <geom name="ent19_box" type="box" pos="0 0 0" size="0.145 0.0195 0.0095" rgba="0.6828 0.6243 0.781 1"/>
       <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.145 0.0195 0.0095" rgba="0.6828 0.6243 0.781 1"/>
     </body>
-    <body name="ent20" mocap="true" pos="2.3485 4.2 0.7965" euler="0 0 1.5708">
+    <body name="ent20" mocap="true" pos="2.4393 4.2 0.7965" euler="0 0 1.5708">
       <geom name="ent20_box" type="box" pos="0 0 -50" size="0.052 0.0365 0.0365" rgba="0.5822 0.471 0.1877 1"/>
       <geom name="ent20_ell" type="ellipsoid" pos="0 0 0" size="0.052 0.0365 0.0365" rgba="0.5822 0.471 0.1877 1"/>
     </body>
-    <body name="ent21" mocap="true" pos="4.6 6.1 0.044" euler="0 0 3.1416">
+    <body name="ent21" mocap="true" pos="2.8607 4.2 0.774" euler="0 0 1.5708">
       <geom name="ent21_box" type="box" pos="0 0 -50" size="0.1165 0.1165 0.014" rgba="0.9549 0.9104 0.9796 1"/>
       <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.1165 0.1165 0.014" rgba="0.9549 0.9104 0.9796 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="3.9295 5.717 0.058" euler="0 0 3.1416">
+    <body name="ent22" mocap="true" pos="4.8 0.084 1.228" euler="0 0 0">
       <geom name="ent22_box" type="box" pos="0 0 -50" size="0.0235 0.0235 0.028" rgba="0.9507 0.9143 0.8056 1"/>
       <geom name="ent22_ell" type="ellipsoid" pos="0 0 0" size="0.0235 0.0235 0.028" rgba="0.9507 0.9143 0.8056 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="0.473 3.45 0.82" euler="0 0 -1.5708">
+    <body name="ent23" mocap="true" pos="0.4747 3.45 0.82" euler="0 0 -1.5708">
       <geom name="ent23_box" type="box" pos="0 0 0" size="0.0505 0.0355 0.02" rgba="0.98 0.9219 0.1703 1"/>
       <geom name="ent23_ell" type="ellipsoid" pos="0 0 -50" size="0.0505 0.0355 0.02" rgba="0.98 0.9219 0.1703 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="4.712 6.1 0.087" euler="0 0 3.1416">
+    <body name="ent24" mocap="true" pos="4.6 6.1258 0.087" euler="0 0 3.1416">
       <geom name="ent24_box" type="box" pos="0 0 -50" size="0.038 0.038 0.057" rgba="0.6978 0.7974 0.98 1"/>
       <geom name="ent24_ell" type="ellipsoid" pos="0 0 0" size="0.038 0.038 0.057" rgba="0.6978 0.7974 0.98 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="2.3485 4.736 0.806" euler="0 0 1.5708">
+    <body name="ent25" mocap="true" pos="0.5729 0.35 0.966" euler="0 0 0">
       <geom name="ent25_box" type="box" pos="0 0 -50" size="0.023 0.023 0.046" rgba="0.1937 0.0474 0.1138 1"/>
       <geom name="ent25_ell" type="ellipsoid" pos="0 0 0" size="0.023 0.023 0.046" rgba="0.1937 0.0474 0.1138 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="2.7125 0.58 0.9695" euler="0 0 0">
+    <body name="ent26" mocap="true" pos="1.3946 0.35 0.9695" euler="0 0 0">
       <geom name="ent26_box" type="box" pos="0 0 -50" size="0.0245 0.0245 0.0495" rgba="0.2119 0.1718 0.0851 1"/>
       <geom name="ent26_ell" type="ellipsoid" pos="0 0 0" size="0.0245 0.0245 0.0495" rgba="0.2119 0.1718 0.0851 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="5.38 4.2945 0.951" euler="0 0 1.5708">
+    <body name="ent27" mocap="true" pos="5.228 5.6377 0.951" euler="0 0 1.5708">
       <geom name="ent27_box" type="box" pos="0 0 -50" size="0.026 0.026 0.031" rgba="0.98 0.9029 0.7954 1"/>
       <geom name="ent27_ell" type="ellipsoid" pos="0 0 0" size="0.026 0.026 0.031" rgba="0.98 0.9029 0.7954 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="0.5705 6.13 1.0555" euler="0 0 3.1416">
+    <body name="ent28" mocap="true" pos="1.1797 6.0608 1.0555" euler="0 0 3.1416">
       <geom name="ent28_box" type="box" pos="0 0 -50" size="0.105 0.084 0.1155" rgba="0.5683 0.6114 0.5876 1"/>
       <geom name="ent28_ell" type="ellipsoid" pos="0 0 0" size="0.105 0.084 0.1155" rgba="0.5683 0.6114 0.5876 1"/>
     </body>
-    <body name="ent29" mocap="true" pos="3.9295 6.1 0.1915" euler="0 0 3.1416">
+    <body name="ent29" mocap="true" pos="3.933 6.0643 0.1915" euler="0 0 3.1416">
       <geom name="ent29_box" type="box" pos="0 0 -50" size="0.043 0.043 0.1615" rgba="0.2081 0.4149 0.2648 1"/>
       <geom name="ent29_ell" type="ellipsoid" pos="0 0 0" size="0.043 0.043 0.1615" rgba="0.2081 0.4149 0.2648 1"/>
     </body>
-    <body name="ent30" mocap="true" pos="3.4705 5.717 0.058" euler="0 0 3.1416">
+    <body name="ent30" mocap="true" pos="4.5123 0.084 1.228" euler="0 0 0">
       <geom name="ent30_box" type="box" pos="0 0 -50" size="0.0235 0.0235 0.028" rgba="0.9373 0.9397 0.9052 1"/>
       <geom name="ent30_ell" type="ellipsoid" pos="0 0 0" size="0.0235 0.0235 0.028" rgba="0.9373 0.9397 0.9052 1"/>
     </body>
@@ -263,21 +263,21 @@
     <text name="lacma.ent13" data="Drawer"/>
     <text name="lacma.ent14" data="Drawer"/>
     <text name="lacma.ent15" data="Faucet on=ent01 spot=5"/>
-    <text name="lacma.ent16" data="Apple on=ent06 spot=1"/>
-    <text name="lacma.ent17" data="Bowl on=ent00 spot=1"/>
+    <text name="lacma.ent16" data="Apple on=ent06 spot=0"/>
+    <text name="lacma.ent17" data="Bowl on=ent00 spot=0"/>
     <text name="lacma.ent18" data="Mug on=ent04 spot=5"/>
-    <text name="lacma.ent19" data="Knife on=ent13 spot=1"/>
+    <text name="lacma.ent19" data="Knife on=ent04 spot=1"/>
     <text name="lacma.ent20" data="Potato on=ent04 spot=0"/>
-    <text name="lacma.ent21" data="Plate on=ent12 spot=3"/>
-    <text name="lacma.ent22" data="Egg on=ent10 spot=1"/>
+    <text name="lacma.ent21" data="Plate on=ent04 spot=3"/>
+    <text name="lacma.ent22" data="Egg on=ent06 spot=3"/>
     <text name="lacma.ent23" data="DishSponge on=ent01 spot=0"/>
-    <text name="lacma.ent24" data="Cup on=ent12 spot=4"/>
-    <text name="lacma.ent25" data="PepperShaker on=ent04 spot=2"/>
-    <text name="lacma.ent26" data="PepperShaker on=ent03 spot=2"/>
-    <text name="lacma.ent27" data="Egg on=ent00 spot=4"/>
-    <text name="lacma.ent28" data="Kettle on=ent02 spot=5"/>
+    <text name="lacma.ent24" data="Cup on=ent12 spot=3"/>
+    <text name="lacma.ent25" data="PepperShaker on=ent03 spot=4"/>
+    <text name="lacma.ent26" data="PepperShaker on=ent03 spot=0"/>
+    <text name="lacma.ent27" data="Egg on=ent00 spot=3"/>
+    <text name="lacma.ent28" data="Kettle on=ent02 spot=4"/>
     <text name="lacma.ent29" data="WineBottle on=ent10 spot=4"/>
-    <text name="lacma.ent30" data="Egg on=ent10 spot=2"/>
+    <text name="lacma.ent30" data="Egg on=ent06 spot=4"/>
   </custom>
   <keyframe>
     <key name="start" qpos="1.5 1 1.5708 0 0 0 0 0"/>

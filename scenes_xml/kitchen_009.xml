@@ -42,7 +42,7 @@
     </body>
     <body name="ent02" pos="5.6645 2.35 0" euler="0 0 1.5708">
       <geom name="ent02_v0" type="box" pos="0 0 0.46" size="0.433 0.3355 0.46" rgba="0.138 0.2384 0.2103 1"/>
-      <geom name="ent02_v1" type="box" pos="0 0.05 0.93" size="0.3031 0.2013 0.01" rgba="0.1104 0.1907 0.1682 1"/>
+      <geom name="ent02_v1" type="box" pos="0 0 0.93" size="0.403 0.3055 0.01" rgba="0.1104 0.1907 0.1682 1"/>
       <geom name="ent02_col" type="box" pos="0 0 0.46" size="0.433 0.3355 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
     <body name="ent03" pos="4.25 0.2875 0" euler="0 0 0">
@@ -80,159 +80,159 @@
       <geom name="ent09_v1" type="box" pos="0 0 0.28" size="0.15 0.15 0.02" rgba="0.4 0.4 0.4 1"/>
       <geom name="ent09_col" type="box" pos="0 0 0.15" size="0.15 0.15 0.15" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
-    <body name="ent10" pos="0.407 3.25 0" euler="0 0 -1.5708">
-      <geom name="ent10_back" type="box" pos="0 -0.392 0.9" size="0.452 0.015 0.9" rgba="0.8214 0.8803 0.958 1"/>
-      <geom name="ent10_left" type="box" pos="-0.437 0 0.9" size="0.015 0.407 0.9" rgba="0.8214 0.8803 0.958 1"/>
-      <geom name="ent10_right" type="box" pos="0.437 0 0.9" size="0.015 0.407 0.9" rgba="0.8214 0.8803 0.958 1"/>
-      <geom name="ent10_top" type="box" pos="0 0 1.785" size="0.422 0.377 0.015" rgba="0.8214 0.8803 0.958 1"/>
-      <geom name="ent10_bottom" type="box" pos="0 0 0.015" size="0.422 0.377 0.015" rgba="0.8214 0.8803 0.958 1"/>
+    <body name="ent10" pos="2.4 0.407 0" euler="0 0 0">
+      <geom name="ent10_back" type="box" pos="0 -0.392 0.9" size="0.452 0.015 0.9" rgba="0.938 0.9515 0.8671 1"/>
+      <geom name="ent10_left" type="box" pos="-0.437 0 0.9" size="0.015 0.407 0.9" rgba="0.938 0.9515 0.8671 1"/>
+      <geom name="ent10_right" type="box" pos="0.437 0 0.9" size="0.015 0.407 0.9" rgba="0.938 0.9515 0.8671 1"/>
+      <geom name="ent10_top" type="box" pos="0 0 1.785" size="0.422 0.377 0.015" rgba="0.938 0.9515 0.8671 1"/>
+      <geom name="ent10_bottom" type="box" pos="0 0 0.015" size="0.422 0.377 0.015" rgba="0.938 0.9515 0.8671 1"/>
       <geom name="ent10_col" type="box" pos="0 0 0.9" size="0.452 0.407 0.9" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent10_door" pos="-0.452 0.407 0">
         <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent10_door" type="box" pos="0.452 0.015 0.9" size="0.452 0.015 0.9" rgba="0.6982 0.7482 0.8143 1"/>
+        <geom name="ent10_door" type="box" pos="0.452 0.015 0.9" size="0.452 0.015 0.9" rgba="0.7973 0.8087 0.737 1"/>
       </body>
     </body>
-    <body name="ent11" pos="4.8635 0.2195 0.92" euler="0 0 0">
-      <geom name="ent11_back" type="box" pos="0 -0.2045 0.16" size="0.3015 0.015 0.16" rgba="0.2217 0.2025 0.1627 1"/>
-      <geom name="ent11_left" type="box" pos="-0.2865 0 0.16" size="0.015 0.2195 0.16" rgba="0.2217 0.2025 0.1627 1"/>
-      <geom name="ent11_right" type="box" pos="0.2865 0 0.16" size="0.015 0.2195 0.16" rgba="0.2217 0.2025 0.1627 1"/>
-      <geom name="ent11_top" type="box" pos="0 0 0.305" size="0.2715 0.1895 0.015" rgba="0.2217 0.2025 0.1627 1"/>
-      <geom name="ent11_bottom" type="box" pos="0 0 0.015" size="0.2715 0.1895 0.015" rgba="0.2217 0.2025 0.1627 1"/>
-      <geom name="ent11_col" type="box" pos="0 0 0.16" size="0.3015 0.2195 0.16" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
-      <body name="ent11_door" pos="-0.3015 0.2195 0">
+    <body name="ent11" pos="3.613 5.023 0.92" euler="0 0 3.1416">
+      <geom name="ent11_back" type="box" pos="0 -0.212 0.16" size="0.312 0.015 0.16" rgba="0.2025 0.1427 0.1023 1"/>
+      <geom name="ent11_left" type="box" pos="-0.297 0 0.16" size="0.015 0.227 0.16" rgba="0.2025 0.1427 0.1023 1"/>
+      <geom name="ent11_right" type="box" pos="0.297 0 0.16" size="0.015 0.227 0.16" rgba="0.2025 0.1427 0.1023 1"/>
+      <geom name="ent11_top" type="box" pos="0 0 0.305" size="0.282 0.197 0.015" rgba="0.2025 0.1427 0.1023 1"/>
+      <geom name="ent11_bottom" type="box" pos="0 0 0.015" size="0.282 0.197 0.015" rgba="0.2025 0.1427 0.1023 1"/>
+      <geom name="ent11_col" type="box" pos="0 0 0.16" size="0.312 0.227 0.16" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+      <body name="ent11_door" pos="-0.312 0.227 0">
         <joint name="ent11_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent11_door" type="box" pos="0.3015 0.015 0.16" size="0.3015 0.015 0.16" rgba="0.1885 0.1721 0.1383 1"/>
+        <geom name="ent11_door" type="box" pos="0.312 0.015 0.16" size="0.312 0.015 0.16" rgba="0.1721 0.1213 0.0869 1"/>
       </body>
     </body>
-    <body name="ent12" pos="2.15 0.2185 0" euler="0 0 0">
-      <geom name="ent12_back" type="box" pos="0 -0.2035 0.425" size="0.262 0.015 0.425" rgba="0.6248 0.4496 0.2872 1"/>
-      <geom name="ent12_left" type="box" pos="-0.247 0 0.425" size="0.015 0.2185 0.425" rgba="0.6248 0.4496 0.2872 1"/>
-      <geom name="ent12_right" type="box" pos="0.247 0 0.425" size="0.015 0.2185 0.425" rgba="0.6248 0.4496 0.2872 1"/>
-      <geom name="ent12_top" type="box" pos="0 0 0.835" size="0.232 0.1885 0.015" rgba="0.6248 0.4496 0.2872 1"/>
-      <geom name="ent12_bottom" type="box" pos="0 0 0.015" size="0.232 0.1885 0.015" rgba="0.6248 0.4496 0.2872 1"/>
-      <geom name="ent12_col" type="box" pos="0 0 0.425" size="0.262 0.2185 0.425" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
-      <body name="ent12_door" pos="-0.262 0.2185 0">
+    <body name="ent12" pos="5.7735 1.15 0" euler="0 0 1.5708">
+      <geom name="ent12_back" type="box" pos="0 -0.2115 0.425" size="0.2715 0.015 0.425" rgba="0.5472 0.4304 0.3076 1"/>
+      <geom name="ent12_left" type="box" pos="-0.2565 0 0.425" size="0.015 0.2265 0.425" rgba="0.5472 0.4304 0.3076 1"/>
+      <geom name="ent12_right" type="box" pos="0.2565 0 0.425" size="0.015 0.2265 0.425" rgba="0.5472 0.4304 0.3076 1"/>
+      <geom name="ent12_top" type="box" pos="0 0 0.835" size="0.2415 0.1965 0.015" rgba="0.5472 0.4304 0.3076 1"/>
+      <geom name="ent12_bottom" type="box" pos="0 0 0.015" size="0.2415 0.1965 0.015" rgba="0.5472 0.4304 0.3076 1"/>
+      <geom name="ent12_col" type="box" pos="0 0 0.425" size="0.2715 0.2265 0.425" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+      <body name="ent12_door" pos="-0.2715 0.2265 0">
         <joint name="ent12_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent12_door" type="box" pos="0.262 0.015 0.425" size="0.262 0.015 0.425" rgba="0.531 0.3821 0.2441 1"/>
+        <geom name="ent12_door" type="box" pos="0.2715 0.015 0.425" size="0.2715 0.015 0.425" rgba="0.4651 0.3658 0.2614 1"/>
       </body>
     </body>
-    <body name="ent13" pos="0.2175 4.2 0" euler="0 0 -1.5708">
-      <geom name="ent13_back" type="box" pos="0 -0.2025 0.35" size="0.239 0.015 0.35" rgba="0.4873 0.387 0.2372 1"/>
-      <geom name="ent13_left" type="box" pos="-0.224 0 0.35" size="0.015 0.2175 0.35" rgba="0.4873 0.387 0.2372 1"/>
-      <geom name="ent13_right" type="box" pos="0.224 0 0.35" size="0.015 0.2175 0.35" rgba="0.4873 0.387 0.2372 1"/>
-      <geom name="ent13_top" type="box" pos="0 0 0.685" size="0.209 0.1875 0.015" rgba="0.4873 0.387 0.2372 1"/>
-      <geom name="ent13_bottom" type="box" pos="0 0 0.015" size="0.209 0.1875 0.015" rgba="0.4873 0.387 0.2372 1"/>
-      <geom name="ent13_col" type="box" pos="0 0 0.35" size="0.239 0.2175 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+    <body name="ent13" pos="0.2365 3.1 0" euler="0 0 -1.5708">
+      <geom name="ent13_back" type="box" pos="0 -0.2215 0.35" size="0.26 0.015 0.35" rgba="0.5113 0.4743 0.2373 1"/>
+      <geom name="ent13_left" type="box" pos="-0.245 0 0.35" size="0.015 0.2365 0.35" rgba="0.5113 0.4743 0.2373 1"/>
+      <geom name="ent13_right" type="box" pos="0.245 0 0.35" size="0.015 0.2365 0.35" rgba="0.5113 0.4743 0.2373 1"/>
+      <geom name="ent13_top" type="box" pos="0 0 0.685" size="0.23 0.2065 0.015" rgba="0.5113 0.4743 0.2373 1"/>
+      <geom name="ent13_bottom" type="box" pos="0 0 0.015" size="0.23 0.2065 0.015" rgba="0.5113 0.4743 0.2373 1"/>
+      <geom name="ent13_col" type="box" pos="0 0 0.35" size="0.26 0.2365 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent13_door" pos="0 0 0">
         <joint name="ent13_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent13_front" type="box" pos="0 0.2325 0.35" size="0.239 0.015 0.35" rgba="0.4142 0.3289 0.2016 1"/>
-        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.179 0.1875 0.015" rgba="0.3411 0.2709 0.166 1"/>
+        <geom name="ent13_front" type="box" pos="0 0.2515 0.35" size="0.26 0.015 0.35" rgba="0.4346 0.4031 0.2017 1"/>
+        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.2 0.2065 0.015" rgba="0.3579 0.332 0.1661 1"/>
       </body>
     </body>
-    <body name="ent14" pos="0.7 5.0145 0" euler="0 0 3.1416">
-      <geom name="ent14_back" type="box" pos="0 -0.2205 0.35" size="0.259 0.015 0.35" rgba="0.5483 0.4803 0.2946 1"/>
-      <geom name="ent14_left" type="box" pos="-0.244 0 0.35" size="0.015 0.2355 0.35" rgba="0.5483 0.4803 0.2946 1"/>
-      <geom name="ent14_right" type="box" pos="0.244 0 0.35" size="0.015 0.2355 0.35" rgba="0.5483 0.4803 0.2946 1"/>
-      <geom name="ent14_top" type="box" pos="0 0 0.685" size="0.229 0.2055 0.015" rgba="0.5483 0.4803 0.2946 1"/>
-      <geom name="ent14_bottom" type="box" pos="0 0 0.015" size="0.229 0.2055 0.015" rgba="0.5483 0.4803 0.2946 1"/>
-      <geom name="ent14_col" type="box" pos="0 0 0.35" size="0.259 0.2355 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+    <body name="ent14" pos="1.95 5.0295 0" euler="0 0 3.1416">
+      <geom name="ent14_back" type="box" pos="0 -0.2055 0.35" size="0.2425 0.015 0.35" rgba="0.481 0.4183 0.3603 1"/>
+      <geom name="ent14_left" type="box" pos="-0.2275 0 0.35" size="0.015 0.2205 0.35" rgba="0.481 0.4183 0.3603 1"/>
+      <geom name="ent14_right" type="box" pos="0.2275 0 0.35" size="0.015 0.2205 0.35" rgba="0.481 0.4183 0.3603 1"/>
+      <geom name="ent14_top" type="box" pos="0 0 0.685" size="0.2125 0.1905 0.015" rgba="0.481 0.4183 0.3603 1"/>
+      <geom name="ent14_bottom" type="box" pos="0 0 0.015" size="0.2125 0.1905 0.015" rgba="0.481 0.4183 0.3603 1"/>
+      <geom name="ent14_col" type="box" pos="0 0 0.35" size="0.2425 0.2205 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent14_door" pos="0 0 0">
         <joint name="ent14_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent14_front" type="box" pos="0 0.2505 0.35" size="0.259 0.015 0.35" rgba="0.4661 0.4082 0.2504 1"/>
-        <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.199 0.2055 0.015" rgba="0.3838 0.3362 0.2062 1"/>
+        <geom name="ent14_front" type="box" pos="0 0.2355 0.35" size="0.2425 0.015 0.35" rgba="0.4089 0.3556 0.3062 1"/>
+        <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.1825 0.1905 0.015" rgba="0.3367 0.2928 0.2522 1"/>
       </body>
     </body>
-    <body name="ent15" mocap="true" pos="1.1 0.12 0.9645" euler="0 0 0">
-      <geom name="ent15_box" type="box" pos="0 0 0" size="0.044 0.1095 0.1645" rgba="0.7322 0.8244 0.7783 1"/>
-      <geom name="ent15_ell" type="ellipsoid" pos="0 0 -50" size="0.044 0.1095 0.1645" rgba="0.7322 0.8244 0.7783 1"/>
+    <body name="ent15" mocap="true" pos="1.1 0.4935 0.95" euler="0 0 0">
+      <geom name="ent15_box" type="box" pos="0 0 0" size="0.04 0.1 0.15" rgba="0.7739 0.7711 0.8567 1"/>
+      <geom name="ent15_ell" type="ellipsoid" pos="0 0 -50" size="0.04 0.1 0.15" rgba="0.7739 0.7711 0.8567 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="3.435 0.12 0.959" euler="0 0 0">
-      <geom name="ent16_box" type="box" pos="0 0 -50" size="0.039 0.039 0.039" rgba="0.7962 0.0934 0.0255 1"/>
-      <geom name="ent16_ell" type="ellipsoid" pos="0 0 0" size="0.039 0.039 0.039" rgba="0.7962 0.0934 0.0255 1"/>
+    <body name="ent16" mocap="true" pos="0.0883 1.5 1.244" euler="0 0 -1.5708">
+      <geom name="ent16_box" type="box" pos="0 0 -50" size="0.044 0.044 0.044" rgba="0.7741 0.0822 0.1744 1"/>
+      <geom name="ent16_ell" type="ellipsoid" pos="0 0 0" size="0.044 0.044 0.044" rgba="0.7741 0.0822 0.1744 1"/>
     </body>
-    <body name="ent17" mocap="true" pos="3.435 0.455 0.9565" euler="0 0 0">
-      <geom name="ent17_box" type="box" pos="0 0 -50" size="0.094 0.094 0.0365" rgba="0.2236 0.53 0.867 1"/>
-      <geom name="ent17_ell" type="ellipsoid" pos="0 0 0" size="0.094 0.094 0.0365" rgba="0.2236 0.53 0.867 1"/>
+    <body name="ent17" mocap="true" pos="1.89 3.0978 0.794" euler="0 0 0">
+      <geom name="ent17_box" type="box" pos="0 0 -50" size="0.0875 0.0875 0.034" rgba="0.2962 0.4934 0.7755 1"/>
+      <geom name="ent17_ell" type="ellipsoid" pos="0 0 0" size="0.0875 0.0875 0.034" rgba="0.2962 0.4934 0.7755 1"/>
     </body>
-    <body name="ent18" mocap="true" pos="2.262 0.287 0.082" euler="0 0 0">
-      <geom name="ent18_box" type="box" pos="0 0 0" size="0.047 0.047 0.052" rgba="0.9729 0.8648 0.7933 1"/>
-      <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.047 0.047 0.052" rgba="0.9729 0.8648 0.7933 1"/>
+    <body name="ent18" mocap="true" pos="2.3 3.0978 0.8175" euler="0 0 0">
+      <geom name="ent18_box" type="box" pos="0 0 0" size="0.052 0.052 0.0575" rgba="0.957 0.8236 0.88 1"/>
+      <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.052 0.052 0.0575" rgba="0.957 0.8236 0.88 1"/>
     </body>
-    <body name="ent19" mocap="true" pos="2.3 3.1755 0.77" euler="0 0 0">
-      <geom name="ent19_box" type="box" pos="0 0 0" size="0.1465 0.0195 0.01" rgba="0.7715 0.623 0.7363 1"/>
-      <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.1465 0.0195 0.01" rgba="0.7715 0.623 0.7363 1"/>
+    <body name="ent19" mocap="true" pos="4.3127 4.8135 0.93" euler="0 0 3.1416">
+      <geom name="ent19_box" type="box" pos="0 0 0" size="0.153 0.0205 0.01" rgba="0.7729 0.6648 0.6933 1"/>
+      <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.153 0.0205 0.01" rgba="0.7729 0.6648 0.6933 1"/>
     </body>
-    <body name="ent20" mocap="true" pos="0.233 1.5 1.232" euler="0 0 -1.5708">
-      <geom name="ent20_box" type="box" pos="0 0 -50" size="0.046 0.032 0.032" rgba="0.5239 0.4838 0.206 1"/>
-      <geom name="ent20_ell" type="ellipsoid" pos="0 0 0" size="0.046 0.032 0.032" rgba="0.5239 0.4838 0.206 1"/>
+    <body name="ent20" mocap="true" pos="3.7825 0.2875 0.954" euler="0 0 0">
+      <geom name="ent20_box" type="box" pos="0 0 -50" size="0.049 0.034 0.034" rgba="0.6349 0.5215 0.173 1"/>
+      <geom name="ent20_ell" type="ellipsoid" pos="0 0 0" size="0.049 0.034 0.034" rgba="0.6349 0.5215 0.173 1"/>
     </body>
-    <body name="ent21" mocap="true" pos="1.805 2.6245 0.7745" euler="0 0 0">
-      <geom name="ent21_box" type="box" pos="0 0 -50" size="0.1215 0.1215 0.0145" rgba="0.98 0.8899 0.8709 1"/>
-      <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.1215 0.1215 0.0145" rgba="0.98 0.8899 0.8709 1"/>
+    <body name="ent21" mocap="true" pos="2.3 2.7022 0.7745" euler="0 0 0">
+      <geom name="ent21_box" type="box" pos="0 0 -50" size="0.123 0.123 0.0145" rgba="0.8739 0.98 0.906 1"/>
+      <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.123 0.123 0.0145" rgba="0.8739 0.98 0.906 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="0.12 1.5 1.232" euler="0 0 -1.5708">
-      <geom name="ent22_box" type="box" pos="0 0 -50" size="0.0265 0.0265 0.032" rgba="0.98 0.9566 0.8936 1"/>
-      <geom name="ent22_ell" type="ellipsoid" pos="0 0 0" size="0.0265 0.0265 0.032" rgba="0.98 0.9566 0.8936 1"/>
+    <body name="ent22" mocap="true" pos="4.0942 0.2875 0.949" euler="0 0 0">
+      <geom name="ent22_box" type="box" pos="0 0 -50" size="0.0245 0.0245 0.029" rgba="0.9681 0.98 0.7899 1"/>
+      <geom name="ent22_ell" type="ellipsoid" pos="0 0 0" size="0.0245 0.0245 0.029" rgba="0.9681 0.98 0.7899 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="0.12 1.834 1.263" euler="0 0 -1.5708">
-      <geom name="ent23_box" type="box" pos="0 0 -50" size="0.042 0.042 0.063" rgba="0.6896 0.816 0.9784 1"/>
-      <geom name="ent23_ell" type="ellipsoid" pos="0 0 0" size="0.042 0.042 0.063" rgba="0.6896 0.816 0.9784 1"/>
+    <body name="ent23" mocap="true" pos="0.0883 1.1973 1.2495" euler="0 0 -1.5708">
+      <geom name="ent23_box" type="box" pos="0 0 0" size="0.045 0.045 0.0495" rgba="0.9306 0.9366 0.8936 1"/>
+      <geom name="ent23_ell" type="ellipsoid" pos="0 0 -50" size="0.045 0.045 0.0495" rgba="0.9306 0.9366 0.8936 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="0.771 0.12 0.8185" euler="0 0 0">
-      <geom name="ent24_box" type="box" pos="0 0 0" size="0.0465 0.0325 0.0185" rgba="0.9099 0.8221 0.125 1"/>
-      <geom name="ent24_ell" type="ellipsoid" pos="0 0 -50" size="0.0465 0.0325 0.0185" rgba="0.9099 0.8221 0.125 1"/>
+    <body name="ent24" mocap="true" pos="3.4708 0.2875 1.015" euler="0 0 0">
+      <geom name="ent24_box" type="box" pos="0 0 0" size="0.137 0.137 0.095" rgba="0.5401 0.4896 0.486 1"/>
+      <geom name="ent24_ell" type="ellipsoid" pos="0 0 -50" size="0.137 0.137 0.095" rgba="0.5401 0.4896 0.486 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="0.15 4.141 0.098" euler="0 0 -1.5708">
-      <geom name="ent25_box" type="box" pos="0 0 0" size="0.1095 0.0165 0.008" rgba="0.7242 0.7444 0.7904 1"/>
-      <geom name="ent25_ell" type="ellipsoid" pos="0 0 -50" size="0.1095 0.0165 0.008" rgba="0.7242 0.7444 0.7904 1"/>
+    <body name="ent25" mocap="true" pos="0.0883 1.8027 1.252" euler="0 0 -1.5708">
+      <geom name="ent25_box" type="box" pos="0 0 -50" size="0.026 0.026 0.052" rgba="0.9099 0.9221 0.875 1"/>
+      <geom name="ent25_ell" type="ellipsoid" pos="0 0 0" size="0.026 0.026 0.052" rgba="0.9099 0.9221 0.875 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="0.664 2.948 0.0685" euler="0 0 -1.5708">
-      <geom name="ent26_box" type="box" pos="0 0 -50" size="0.044 0.044 0.0385" rgba="0.8992 0.1715 0.1252 1"/>
-      <geom name="ent26_ell" type="ellipsoid" pos="0 0 0" size="0.044 0.044 0.0385" rgba="0.8992 0.1715 0.1252 1"/>
+    <body name="ent26" mocap="true" pos="4.7175 0.2875 0.9855" euler="0 0 0">
+      <geom name="ent26_box" type="box" pos="0 0 -50" size="0.044 0.044 0.0655" rgba="0.7517 0.7742 0.8944 1"/>
+      <geom name="ent26_ell" type="ellipsoid" pos="0 0 0" size="0.044 0.044 0.0655" rgba="0.7517 0.7742 0.8944 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="4.25 0.455 0.9355" euler="0 0 0">
-      <geom name="ent27_box" type="box" pos="0 0 -50" size="0.13 0.13 0.0155" rgba="0.8986 0.8966 0.98 1"/>
-      <geom name="ent27_ell" type="ellipsoid" pos="0 0 0" size="0.13 0.13 0.0155" rgba="0.8986 0.8966 0.98 1"/>
+    <body name="ent27" mocap="true" pos="1.3993 0.4935 0.8195" euler="0 0 0">
+      <geom name="ent27_box" type="box" pos="0 0 0" size="0.048 0.0335 0.0195" rgba="0.9492 0.8215 0.2252 1"/>
+      <geom name="ent27_ell" type="ellipsoid" pos="0 0 -50" size="0.048 0.0335 0.0195" rgba="0.9492 0.8215 0.2252 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="2.795 3.1755 0.797" euler="0 0 0">
-      <geom name="ent28_box" type="box" pos="0 0 -50" size="0.095 0.095 0.037" rgba="0.3347 0.4519 0.8073 1"/>
-      <geom name="ent28_ell" type="ellipsoid" pos="0 0 0" size="0.095 0.095 0.037" rgba="0.3347 0.4519 0.8073 1"/>
+    <body name="ent28" mocap="true" pos="0.2647 1.1973 1.208" euler="0 0 -1.5708">
+      <geom name="ent28_box" type="box" pos="0 0 0" size="0.104 0.0155 0.008" rgba="0.7889 0.7486 0.7666 1"/>
+      <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.104 0.0155 0.008" rgba="0.7889 0.7486 0.7666 1"/>
     </body>
-    <body name="ent29" mocap="true" pos="5.88 2.35 1.045" euler="0 0 1.5708">
-      <geom name="ent29_box" type="box" pos="0 0 -50" size="0.0955 0.0765 0.105" rgba="0.6624 0.5568 0.6676 1"/>
-      <geom name="ent29_ell" type="ellipsoid" pos="0 0 0" size="0.0955 0.0765 0.105" rgba="0.6624 0.5568 0.6676 1"/>
+    <body name="ent29" mocap="true" pos="4.4058 0.2875 0.9565" euler="0 0 0">
+      <geom name="ent29_box" type="box" pos="0 0 -50" size="0.0415 0.0415 0.0365" rgba="0.9347 0.1519 0.0573 1"/>
+      <geom name="ent29_ell" type="ellipsoid" pos="0 0 0" size="0.0415 0.0415 0.0365" rgba="0.9347 0.1519 0.0573 1"/>
     </body>
-    <body name="ent30" mocap="true" pos="3.401 5.13 0.96" euler="0 0 3.1416">
-      <geom name="ent30_box" type="box" pos="0 0 -50" size="0.04 0.04 0.04" rgba="0.773 0.1189 0.1103 1"/>
-      <geom name="ent30_ell" type="ellipsoid" pos="0 0 0" size="0.04 0.04 0.04" rgba="0.773 0.1189 0.1103 1"/>
+    <body name="ent30" mocap="true" pos="1.89 2.7022 0.7745" euler="0 0 0">
+      <geom name="ent30_box" type="box" pos="0 0 -50" size="0.1195 0.1195 0.0145" rgba="0.9192 0.98 0.9068 1"/>
+      <geom name="ent30_ell" type="ellipsoid" pos="0 0 0" size="0.1195 0.1195 0.0145" rgba="0.9192 0.98 0.9068 1"/>
     </body>
-    <body name="ent31" mocap="true" pos="0.285 4.2 0.1215" euler="0 0 -1.5708">
-      <geom name="ent31_box" type="box" pos="0 0 0" size="0.1575 0.042 0.0315" rgba="0.3283 0.2397 0.2463 1"/>
-      <geom name="ent31_ell" type="ellipsoid" pos="0 0 -50" size="0.1575 0.042 0.0315" rgba="0.3283 0.2397 0.2463 1"/>
+    <body name="ent31" mocap="true" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent31_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent31_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
     </body>
-    <body name="ent32" mocap="true" pos="1.805 3.1755 0.836" euler="0 0 0">
-      <geom name="ent32_box" type="box" pos="0 0 -50" size="0.087 0.087 0.076" rgba="0.3292 0.6853 0.2521 1"/>
-      <geom name="ent32_ell" type="ellipsoid" pos="0 0 0" size="0.087 0.087 0.076" rgba="0.3292 0.6853 0.2521 1"/>
+    <body name="ent32" mocap="true" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent32_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent32_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
     </body>
-    <body name="ent33" mocap="true" pos="2.795 2.6245 0.7695" euler="0 0 0">
-      <geom name="ent33_box" type="box" pos="0 0 0" size="0.08 0.019 0.0095" rgba="0.7015 0.7751 0.8086 1"/>
-      <geom name="ent33_ell" type="ellipsoid" pos="0 0 -50" size="0.08 0.019 0.0095" rgba="0.7015 0.7751 0.8086 1"/>
+    <body name="ent33" mocap="true" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent33_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent33_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
     </body>
-    <body name="ent34" mocap="true" pos="3.401 4.788 1.008" euler="0 0 3.1416">
-      <geom name="ent34_box" type="box" pos="0 0 -50" size="0.034 0.034 0.088" rgba="0.4591 0.6716 0.3908 1"/>
-      <geom name="ent34_ell" type="ellipsoid" pos="0 0 0" size="0.034 0.034 0.088" rgba="0.4591 0.6716 0.3908 1"/>
+    <body name="ent34" mocap="true" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent34_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent34_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
     </body>
-    <body name="ent35" mocap="true" pos="2.3 2.6245 0.771" euler="0 0 0">
-      <geom name="ent35_box" type="box" pos="0 0 0" size="0.092 0.0215 0.011" rgba="0.798 0.6741 0.8208 1"/>
-      <geom name="ent35_ell" type="ellipsoid" pos="0 0 -50" size="0.092 0.0215 0.011" rgba="0.798 0.6741 0.8208 1"/>
+    <body name="ent35" mocap="true" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent35_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent35_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
     </body>
-    <body name="ent36" mocap="true" pos="4.399 4.788 0.952" euler="0 0 3.1416">
-      <geom name="ent36_box" type="box" pos="0 0 -50" size="0.027 0.027 0.032" rgba="0.8907 0.9541 0.9096 1"/>
-      <geom name="ent36_ell" type="ellipsoid" pos="0 0 0" size="0.027 0.027 0.032" rgba="0.8907 0.9541 0.9096 1"/>
+    <body name="ent36" mocap="true" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent36_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent36_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
     </body>
-    <body name="ent37" mocap="true" pos="0.12 1.166 1.254" euler="0 0 -1.5708">
-      <geom name="ent37_box" type="box" pos="0 0 -50" size="0.027 0.027 0.054" rgba="0.9305 0.8811 0.98 1"/>
-      <geom name="ent37_ell" type="ellipsoid" pos="0 0 0" size="0.027 0.027 0.054" rgba="0.9305 0.8811 0.98 1"/>
+    <body name="ent37" mocap="true" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent37_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent37_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
     </body>
     <body name="ent38" mocap="true" pos="0 0 -50" euler="0 0 0">
       <geom name="ent38_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
@@ -262,31 +262,24 @@
     <text name="lacma.ent12" data="Cabinet"/>
     <text name="lacma.ent13" data="Drawer"/>
     <text name="lacma.ent14" data="Drawer"/>
-    <text name="lacma.ent15" data="Faucet on=ent01 spot=3"/>
-    <text name="lacma.ent16" data="Apple on=ent03 spot=4"/>
-    <text name="lacma.ent17" data="Bowl on=ent03 spot=1"/>
-    <text name="lacma.ent18" data="Mug on=ent12 spot=2"/>
-    <text name="lacma.ent19" data="Knife on=ent04 spot=0"/>
-    <text name="lacma.ent20" data="Potato on=ent06 spot=0"/>
-    <text name="lacma.ent21" data="Plate on=ent04 spot=4"/>
-    <text name="lacma.ent22" data="Egg on=ent06 spot=3"/>
-    <text name="lacma.ent23" data="Cup on=ent06 spot=4"/>
-    <text name="lacma.ent24" data="DishSponge on=ent01 spot=4"/>
-    <text name="lacma.ent25" data="ButterKnife on=ent13 spot=5"/>
-    <text name="lacma.ent26" data="Tomato on=ent10 spot=2"/>
-    <text name="lacma.ent27" data="Plate on=ent03 spot=0"/>
-    <text name="lacma.ent28" data="Bowl on=ent04 spot=2"/>
-    <text name="lacma.ent29" data="Kettle on=ent02 spot=3"/>
-    <text name="lacma.ent30" data="Apple on=ent00 spot=5"/>
-    <text name="lacma.ent31" data="Ladle on=ent13 spot=0"/>
-    <text name="lacma.ent32" data="Lettuce on=ent04 spot=1"/>
-    <text name="lacma.ent33" data="Spoon on=ent04 spot=5"/>
-    <text name="lacma.ent34" data="SoapBottle on=ent00 spot=2"/>
-    <text name="lacma.ent35" data="Spoon on=ent04 spot=3"/>
-    <text name="lacma.ent36" data="Egg on=ent00 spot=1"/>
-    <text name="lacma.ent37" data="SaltShaker on=ent06 spot=5"/>
+    <text name="lacma.ent15" data="Faucet on=ent01 spot=0"/>
+    <text name="lacma.ent16" data="Apple on=ent06 spot=3"/>
+    <text name="lacma.ent17" data="Bowl on=ent04 spot=1"/>
+    <text name="lacma.ent18" data="Mug on=ent04 spot=0"/>
+    <text name="lacma.ent19" data="Knife on=ent00 spot=1"/>
+    <text name="lacma.ent20" data="Potato on=ent03 spot=2"/>
+    <text name="lacma.ent21" data="Plate on=ent04 spot=3"/>
+    <text name="lacma.ent22" data="Egg on=ent03 spot=0"/>
+    <text name="lacma.ent23" data="Mug on=ent06 spot=5"/>
+    <text name="lacma.ent24" data="Pot on=ent03 spot=4"/>
+    <text name="lacma.ent25" data="SaltShaker on=ent06 spot=4"/>
+    <text name="lacma.ent26" data="Cup on=ent03 spot=3"/>
+    <text name="lacma.ent27" data="DishSponge on=ent01 spot=2"/>
+    <text name="lacma.ent28" data="ButterKnife on=ent06 spot=2"/>
+    <text name="lacma.ent29" data="Tomato on=ent03 spot=1"/>
+    <text name="lacma.ent30" data="Plate on=ent04 spot=4"/>
   </custom>
   <keyframe>
-    <key name="start" qpos="4.75 3.25 3.1416 0 0 0 0 0"/>
+    <key name="start" qpos="5.25 5 3.1416 0 0 0 0 0"/>
   </keyframe>
 </mujoco>

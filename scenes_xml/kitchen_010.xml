@@ -42,7 +42,7 @@
     </body>
     <body name="ent02" pos="0.3 2.45 0" euler="0 0 -1.5708">
       <geom name="ent02_v0" type="box" pos="0 0 0.46" size="0.387 0.3 0.46" rgba="0.1437 0.1281 0.221 1"/>
-      <geom name="ent02_v1" type="box" pos="0 0.05 0.93" size="0.2709 0.18 0.01" rgba="0.1149 0.1025 0.1768 1"/>
+      <geom name="ent02_v1" type="box" pos="0 0 0.93" size="0.357 0.27 0.01" rgba="0.1149 0.1025 0.1768 1"/>
       <geom name="ent02_col" type="box" pos="0 0 0.46" size="0.387 0.3 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
     <body name="ent03" pos="3.4 4.219 0" euler="0 0 3.1416">
@@ -116,127 +116,127 @@
         <geom name="ent12_door" type="box" pos="0.3145 0.015 0.425" size="0.3145 0.015 0.425" rgba="0.5523 0.4558 0.3473 1"/>
       </body>
     </body>
-    <body name="ent13" pos="6 0.237 0" euler="0 0 0">
-      <geom name="ent13_back" type="box" pos="0 -0.222 0.35" size="0.2605 0.015 0.35" rgba="0.5579 0.4686 0.283 1"/>
-      <geom name="ent13_left" type="box" pos="-0.2455 0 0.35" size="0.015 0.237 0.35" rgba="0.5579 0.4686 0.283 1"/>
-      <geom name="ent13_right" type="box" pos="0.2455 0 0.35" size="0.015 0.237 0.35" rgba="0.5579 0.4686 0.283 1"/>
-      <geom name="ent13_top" type="box" pos="0 0 0.685" size="0.2305 0.207 0.015" rgba="0.5579 0.4686 0.283 1"/>
-      <geom name="ent13_bottom" type="box" pos="0 0 0.015" size="0.2305 0.207 0.015" rgba="0.5579 0.4686 0.283 1"/>
+    <body name="ent13" pos="5.05 0.237 0" euler="0 0 0">
+      <geom name="ent13_back" type="box" pos="0 -0.222 0.35" size="0.2605 0.015 0.35" rgba="0.533 0.3979 0.2759 1"/>
+      <geom name="ent13_left" type="box" pos="-0.2455 0 0.35" size="0.015 0.237 0.35" rgba="0.533 0.3979 0.2759 1"/>
+      <geom name="ent13_right" type="box" pos="0.2455 0 0.35" size="0.015 0.237 0.35" rgba="0.533 0.3979 0.2759 1"/>
+      <geom name="ent13_top" type="box" pos="0 0 0.685" size="0.2305 0.207 0.015" rgba="0.533 0.3979 0.2759 1"/>
+      <geom name="ent13_bottom" type="box" pos="0 0 0.015" size="0.2305 0.207 0.015" rgba="0.533 0.3979 0.2759 1"/>
       <geom name="ent13_col" type="box" pos="0 0 0.35" size="0.2605 0.237 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent13_door" pos="0 0 0">
         <joint name="ent13_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent13_front" type="box" pos="0 0.252 0.35" size="0.2605 0.015 0.35" rgba="0.4742 0.3983 0.2406 1"/>
-        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.2005 0.207 0.015" rgba="0.3905 0.328 0.1981 1"/>
+        <geom name="ent13_front" type="box" pos="0 0.252 0.35" size="0.2605 0.015 0.35" rgba="0.4531 0.3382 0.2345 1"/>
+        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.2005 0.207 0.015" rgba="0.3731 0.2785 0.1931 1"/>
       </body>
     </body>
-    <body name="ent14" pos="6.2615 2.6 0" euler="0 0 1.5708">
-      <geom name="ent14_back" type="box" pos="0 -0.2235 0.35" size="0.2625 0.015 0.35" rgba="0.5594 0.4857 0.2496 1"/>
-      <geom name="ent14_left" type="box" pos="-0.2475 0 0.35" size="0.015 0.2385 0.35" rgba="0.5594 0.4857 0.2496 1"/>
-      <geom name="ent14_right" type="box" pos="0.2475 0 0.35" size="0.015 0.2385 0.35" rgba="0.5594 0.4857 0.2496 1"/>
-      <geom name="ent14_top" type="box" pos="0 0 0.685" size="0.2325 0.2085 0.015" rgba="0.5594 0.4857 0.2496 1"/>
-      <geom name="ent14_bottom" type="box" pos="0 0 0.015" size="0.2325 0.2085 0.015" rgba="0.5594 0.4857 0.2496 1"/>
-      <geom name="ent14_col" type="box" pos="0 0 0.35" size="0.2625 0.2385 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+    <body name="ent14" pos="5 4.2285 0" euler="0 0 3.1416">
+      <geom name="ent14_back" type="box" pos="0 -0.2565 0.35" size="0.2985 0.015 0.35" rgba="0.5318 0.3561 0.2865 1"/>
+      <geom name="ent14_left" type="box" pos="-0.2835 0 0.35" size="0.015 0.2715 0.35" rgba="0.5318 0.3561 0.2865 1"/>
+      <geom name="ent14_right" type="box" pos="0.2835 0 0.35" size="0.015 0.2715 0.35" rgba="0.5318 0.3561 0.2865 1"/>
+      <geom name="ent14_top" type="box" pos="0 0 0.685" size="0.2685 0.2415 0.015" rgba="0.5318 0.3561 0.2865 1"/>
+      <geom name="ent14_bottom" type="box" pos="0 0 0.015" size="0.2685 0.2415 0.015" rgba="0.5318 0.3561 0.2865 1"/>
+      <geom name="ent14_col" type="box" pos="0 0 0.35" size="0.2985 0.2715 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent14_door" pos="0 0 0">
         <joint name="ent14_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent14_front" type="box" pos="0 0.2535 0.35" size="0.2625 0.015 0.35" rgba="0.4755 0.4128 0.2121 1"/>
-        <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.2025 0.2085 0.015" rgba="0.3916 0.34 0.1747 1"/>
+        <geom name="ent14_front" type="box" pos="0 0.2865 0.35" size="0.2985 0.015 0.35" rgba="0.452 0.3027 0.2435 1"/>
+        <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.2385 0.2415 0.015" rgba="0.3722 0.2493 0.2005 1"/>
       </body>
     </body>
-    <body name="ent15" mocap="true" pos="0.12 1.2 0.937" euler="0 0 -1.5708">
-      <geom name="ent15_box" type="box" pos="0 0 0" size="0.0365 0.0915 0.137" rgba="0.8286 0.8222 0.769 1"/>
-      <geom name="ent15_ell" type="ellipsoid" pos="0 0 -50" size="0.0365 0.0915 0.137" rgba="0.8286 0.8222 0.769 1"/>
+    <body name="ent15" mocap="true" pos="0.2467 1.2 0.9365" euler="0 0 -1.5708">
+      <geom name="ent15_box" type="box" pos="0 0 0" size="0.0365 0.091 0.1365" rgba="0.7147 0.7934 0.7747 1"/>
+      <geom name="ent15_ell" type="ellipsoid" pos="0 0 -50" size="0.0365 0.091 0.1365" rgba="0.7147 0.7934 0.7747 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="5.977 0.9 0.0725" euler="0 0 1.5708">
-      <geom name="ent16_box" type="box" pos="0 0 -50" size="0.0425 0.0425 0.0425" rgba="0.7361 0.0865 0.0634 1"/>
-      <geom name="ent16_ell" type="ellipsoid" pos="0 0 0" size="0.0425 0.0425 0.0425" rgba="0.7361 0.0865 0.0634 1"/>
+    <body name="ent16" mocap="true" pos="4.545 2.7692 0.797" euler="0 0 0">
+      <geom name="ent16_box" type="box" pos="0 0 -50" size="0.037 0.037 0.037" rgba="0.8406 0.1217 0.1154 1"/>
+      <geom name="ent16_ell" type="ellipsoid" pos="0 0 0" size="0.037 0.037 0.037" rgba="0.8406 0.1217 0.1154 1"/>
     </body>
-    <body name="ent17" mocap="true" pos="5 2.8685 0.7935" euler="0 0 0">
-      <geom name="ent17_box" type="box" pos="0 0 -50" size="0.0865 0.0865 0.0335" rgba="0.3612 0.4841 0.8531 1"/>
-      <geom name="ent17_ell" type="ellipsoid" pos="0 0 0" size="0.0865 0.0865 0.0335" rgba="0.3612 0.4841 0.8531 1"/>
+    <body name="ent17" mocap="true" pos="4.0823 0.1747 0.9565" euler="0 0 0">
+      <geom name="ent17_box" type="box" pos="0 0 -50" size="0.0945 0.0945 0.0365" rgba="0.3283 0.5011 0.8873 1"/>
+      <geom name="ent17_ell" type="ellipsoid" pos="0 0 0" size="0.0945 0.0945 0.0365" rgba="0.3283 0.5011 0.8873 1"/>
     </body>
-    <body name="ent18" mocap="true" pos="0.374 3.1355 0.08" euler="0 0 -1.5708">
-      <geom name="ent18_box" type="box" pos="0 0 0" size="0.0455 0.0455 0.05" rgba="0.9434 0.8747 0.7873 1"/>
-      <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.0455 0.0455 0.05" rgba="0.9434 0.8747 0.7873 1"/>
+    <body name="ent18" mocap="true" pos="3.5615 4.219 0.9745" euler="0 0 3.1416">
+      <geom name="ent18_box" type="box" pos="0 0 0" size="0.0495 0.0495 0.0545" rgba="0.8956 0.9587 0.8141 1"/>
+      <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.0495 0.0495 0.0545" rgba="0.8956 0.9587 0.8141 1"/>
     </body>
-    <body name="ent19" mocap="true" pos="4.249 4.38 0.9295" euler="0 0 3.1416">
-      <geom name="ent19_box" type="box" pos="0 0 0" size="0.1435 0.019 0.0095" rgba="0.7406 0.7217 0.7654 1"/>
-      <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.1435 0.019 0.0095" rgba="0.7406 0.7217 0.7654 1"/>
+    <body name="ent19" mocap="true" pos="1.15 4.2247 1.2105" euler="0 0 3.1416">
+      <geom name="ent19_box" type="box" pos="0 0 0" size="0.1565 0.021 0.0105" rgba="0.6913 0.6646 0.7265 1"/>
+      <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.1565 0.021 0.0105" rgba="0.6913 0.6646 0.7265 1"/>
     </body>
-    <body name="ent20" mocap="true" pos="4.249 4.058 0.9565" euler="0 0 3.1416">
-      <geom name="ent20_box" type="box" pos="0 0 -50" size="0.0525 0.0365 0.0365" rgba="0.6011 0.4873 0.2442 1"/>
-      <geom name="ent20_ell" type="ellipsoid" pos="0 0 0" size="0.0525 0.0365 0.0365" rgba="0.6011 0.4873 0.2442 1"/>
+    <body name="ent20" mocap="true" pos="5 2.3308 0.798" euler="0 0 0">
+      <geom name="ent20_box" type="box" pos="0 0 -50" size="0.0545 0.038 0.038" rgba="0.5954 0.4603 0.2687 1"/>
+      <geom name="ent20_ell" type="ellipsoid" pos="0 0 0" size="0.0545 0.038 0.038" rgba="0.5954 0.4603 0.2687 1"/>
     </body>
-    <body name="ent21" mocap="true" pos="1.15 4.38 1.2155" euler="0 0 3.1416">
-      <geom name="ent21_box" type="box" pos="0 0 -50" size="0.1305 0.1305 0.0155" rgba="0.9456 0.98 0.9141 1"/>
-      <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.1305 0.1305 0.0155" rgba="0.9456 0.98 0.9141 1"/>
+    <body name="ent21" mocap="true" pos="3.6 0.5243 0.935" euler="0 0 0">
+      <geom name="ent21_box" type="box" pos="0 0 -50" size="0.126 0.126 0.015" rgba="0.9119 0.9323 0.98 1"/>
+      <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.126 0.126 0.015" rgba="0.9119 0.9323 0.98 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="1.15 4.253 1.2315" euler="0 0 3.1416">
-      <geom name="ent22_box" type="box" pos="0 0 -50" size="0.026 0.026 0.0315" rgba="0.9146 0.8965 0.9187 1"/>
-      <geom name="ent22_ell" type="ellipsoid" pos="0 0 0" size="0.026 0.026 0.0315" rgba="0.9146 0.8965 0.9187 1"/>
+    <body name="ent22" mocap="true" pos="4.0823 0.5243 0.949" euler="0 0 0">
+      <geom name="ent22_box" type="box" pos="0 0 -50" size="0.024 0.024 0.029" rgba="0.9296 0.9293 0.8772 1"/>
+      <geom name="ent22_ell" type="ellipsoid" pos="0 0 0" size="0.024 0.024 0.029" rgba="0.9296 0.9293 0.8772 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="0.48 2.45 0.9675" euler="0 0 -1.5708">
-      <geom name="ent23_box" type="box" pos="0 0 -50" size="0.1365 0.1365 0.0275" rgba="0.1454 0.1603 0.1687 1"/>
-      <geom name="ent23_ell" type="ellipsoid" pos="0 0 0" size="0.1365 0.1365 0.0275" rgba="0.1454 0.1603 0.1687 1"/>
+    <body name="ent23" mocap="true" pos="0.8353 4.4083 1.211" euler="0 0 3.1416">
+      <geom name="ent23_box" type="box" pos="0 0 0" size="0.099 0.0165 0.011" rgba="0.7658 0.6861 0.8586 1"/>
+      <geom name="ent23_ell" type="ellipsoid" pos="0 0 -50" size="0.099 0.0165 0.011" rgba="0.7658 0.6861 0.8586 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="1.502 4.38 1.2605" euler="0 0 3.1416">
-      <geom name="ent24_box" type="box" pos="0 0 0" size="0.126 0.0605 0.0605" rgba="0.8323 0.6994 0.3229 1"/>
-      <geom name="ent24_ell" type="ellipsoid" pos="0 0 -50" size="0.126 0.0605 0.0605" rgba="0.8323 0.6994 0.3229 1"/>
+    <body name="ent24" mocap="true" pos="0.378 3.4897 0.0895" euler="0 0 -1.5708">
+      <geom name="ent24_box" type="box" pos="0 0 0" size="0.0545 0.0545 0.0595" rgba="0.8228 0.9548 0.8989 1"/>
+      <geom name="ent24_ell" type="ellipsoid" pos="0 0 -50" size="0.0545 0.0545 0.0595" rgba="0.8228 0.9548 0.8989 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="2.9965 0.12 0.972" euler="0 0 0">
-      <geom name="ent25_box" type="box" pos="0 0 -50" size="0.026 0.026 0.052" rgba="0.9296 0.9593 0.9772 1"/>
-      <geom name="ent25_ell" type="ellipsoid" pos="0 0 0" size="0.026 0.026 0.052" rgba="0.9296 0.9593 0.9772 1"/>
+    <body name="ent25" mocap="true" pos="4.545 2.3308 0.776" euler="0 0 0">
+      <geom name="ent25_box" type="box" pos="0 0 -50" size="0.133 0.133 0.016" rgba="0.8817 0.8736 0.9299 1"/>
+      <geom name="ent25_ell" type="ellipsoid" pos="0 0 0" size="0.133 0.133 0.016" rgba="0.8817 0.8736 0.9299 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="3.4 4.38 0.9585" euler="0 0 3.1416">
-      <geom name="ent26_box" type="box" pos="0 0 -50" size="0.055 0.0385 0.0385" rgba="0.5661 0.5286 0.3182 1"/>
-      <geom name="ent26_ell" type="ellipsoid" pos="0 0 0" size="0.055 0.0385 0.0385" rgba="0.5661 0.5286 0.3182 1"/>
+    <body name="ent26" mocap="true" pos="3.8845 4.219 0.983" euler="0 0 3.1416">
+      <geom name="ent26_box" type="box" pos="0 0 -50" size="0.042 0.042 0.063" rgba="0.7649 0.9275 0.98 1"/>
+      <geom name="ent26_ell" type="ellipsoid" pos="0 0 0" size="0.042 0.042 0.063" rgba="0.7649 0.9275 0.98 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="6.173 2.6 0.101" euler="0 0 1.5708">
-      <geom name="ent27_box" type="box" pos="0 0 0" size="0.1615 0.0215 0.011" rgba="0.6228 0.7548 0.7989 1"/>
-      <geom name="ent27_ell" type="ellipsoid" pos="0 0 -50" size="0.1615 0.0215 0.011" rgba="0.6228 0.7548 0.7989 1"/>
+    <body name="ent27" mocap="true" pos="3.1177 0.5243 0.935" euler="0 0 0">
+      <geom name="ent27_box" type="box" pos="0 0 -50" size="0.125 0.125 0.015" rgba="0.98 0.98 0.9333 1"/>
+      <geom name="ent27_ell" type="ellipsoid" pos="0 0 0" size="0.125 0.125 0.015" rgba="0.98 0.98 0.9333 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="0.798 4.253 1.2375" euler="0 0 3.1416">
-      <geom name="ent28_box" type="box" pos="0 0 -50" size="0.096 0.096 0.0375" rgba="0.2236 0.4799 0.8885 1"/>
-      <geom name="ent28_ell" type="ellipsoid" pos="0 0 0" size="0.096 0.096 0.0375" rgba="0.2236 0.4799 0.8885 1"/>
+    <body name="ent28" mocap="true" pos="5.455 2.7692 0.8085" euler="0 0 0">
+      <geom name="ent28_box" type="box" pos="0 0 -50" size="0.024 0.024 0.0485" rgba="0.1899 0.0765 0.1594 1"/>
+      <geom name="ent28_ell" type="ellipsoid" pos="0 0 0" size="0.024 0.024 0.0485" rgba="0.1899 0.0765 0.1594 1"/>
     </body>
-    <body name="ent29" mocap="true" pos="2.9965 0.579 0.952" euler="0 0 0">
-      <geom name="ent29_box" type="box" pos="0 0 -50" size="0.082 0.082 0.032" rgba="0.3649 0.5775 0.9165 1"/>
-      <geom name="ent29_ell" type="ellipsoid" pos="0 0 0" size="0.082 0.082 0.032" rgba="0.3649 0.5775 0.9165 1"/>
+    <body name="ent29" mocap="true" pos="5.455 2.3308 0.795" euler="0 0 0">
+      <geom name="ent29_box" type="box" pos="0 0 -50" size="0.05 0.035 0.035" rgba="0.6629 0.4796 0.2815 1"/>
+      <geom name="ent29_ell" type="ellipsoid" pos="0 0 0" size="0.05 0.035 0.035" rgba="0.6629 0.4796 0.2815 1"/>
     </body>
-    <body name="ent30" mocap="true" pos="5.977 0.676 0.18" euler="0 0 1.5708">
-      <geom name="ent30_box" type="box" pos="0 0 -50" size="0.04 0.04 0.15" rgba="0.2483 0.3833 0.1748 1"/>
-      <geom name="ent30_ell" type="ellipsoid" pos="0 0 0" size="0.04 0.04 0.15" rgba="0.2483 0.3833 0.1748 1"/>
+    <body name="ent30" mocap="true" pos="3.6 0.1747 0.9345" euler="0 0 0">
+      <geom name="ent30_box" type="box" pos="0 0 -50" size="0.119 0.119 0.0145" rgba="0.98 0.98 0.98 1"/>
+      <geom name="ent30_ell" type="ellipsoid" pos="0 0 0" size="0.119 0.119 0.0145" rgba="0.98 0.98 0.98 1"/>
     </body>
-    <body name="ent31" mocap="true" pos="1.502 4.253 1.235" euler="0 0 3.1416">
-      <geom name="ent31_box" type="box" pos="0 0 -50" size="0.05 0.035 0.035" rgba="0.6399 0.4065 0.3094 1"/>
-      <geom name="ent31_ell" type="ellipsoid" pos="0 0 0" size="0.05 0.035 0.035" rgba="0.6399 0.4065 0.3094 1"/>
+    <body name="ent31" mocap="true" pos="3.1177 0.1747 1.0315" euler="0 0 0">
+      <geom name="ent31_box" type="box" pos="0 0 -50" size="0.1015 0.081 0.1115" rgba="0.5623 0.5454 0.6563 1"/>
+      <geom name="ent31_ell" type="ellipsoid" pos="0 0 0" size="0.1015 0.081 0.1115" rgba="0.5623 0.5454 0.6563 1"/>
     </body>
-    <body name="ent32" mocap="true" pos="5.5625 2.2315 0.8205" euler="0 0 0">
-      <geom name="ent32_box" type="box" pos="0 0 0" size="0.1255 0.0605 0.0605" rgba="0.8796 0.6815 0.3114 1"/>
-      <geom name="ent32_ell" type="ellipsoid" pos="0 0 -50" size="0.1255 0.0605 0.0605" rgba="0.8796 0.6815 0.3114 1"/>
+    <body name="ent32" mocap="true" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent32_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent32_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
     </body>
-    <body name="ent33" mocap="true" pos="0.12 2.183 0.9675" euler="0 0 -1.5708">
-      <geom name="ent33_box" type="box" pos="0 0 -50" size="0.1365 0.1365 0.0275" rgba="0.1976 0.1908 0.1952 1"/>
-      <geom name="ent33_ell" type="ellipsoid" pos="0 0 0" size="0.1365 0.1365 0.0275" rgba="0.1976 0.1908 0.1952 1"/>
+    <body name="ent33" mocap="true" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent33_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent33_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
     </body>
-    <body name="ent34" mocap="true" pos="5.9195 0.324 0.1" euler="0 0 0">
-      <geom name="ent34_box" type="box" pos="0 0 0" size="0.086 0.0205 0.01" rgba="0.6954 0.7563 0.8025 1"/>
-      <geom name="ent34_ell" type="ellipsoid" pos="0 0 -50" size="0.086 0.0205 0.01" rgba="0.6954 0.7563 0.8025 1"/>
+    <body name="ent34" mocap="true" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent34_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent34_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
     </body>
-    <body name="ent35" mocap="true" pos="3.6 0.12 1.008" euler="0 0 0">
-      <geom name="ent35_box" type="box" pos="0 0 0" size="0.1275 0.1275 0.088" rgba="0.4876 0.445 0.5767 1"/>
-      <geom name="ent35_ell" type="ellipsoid" pos="0 0 -50" size="0.1275 0.1275 0.088" rgba="0.4876 0.445 0.5767 1"/>
+    <body name="ent35" mocap="true" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent35_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent35_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
     </body>
-    <body name="ent36" mocap="true" pos="3.4 4.058 0.93" euler="0 0 3.1416">
-      <geom name="ent36_box" type="box" pos="0 0 0" size="0.1525 0.0405 0.01" rgba="0.2289 0.196 0.2755 1"/>
-      <geom name="ent36_ell" type="ellipsoid" pos="0 0 -50" size="0.1525 0.0405 0.01" rgba="0.2289 0.196 0.2755 1"/>
+    <body name="ent36" mocap="true" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent36_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent36_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
     </body>
-    <body name="ent37" mocap="true" pos="4.2035 0.579 0.978" euler="0 0 0">
-      <geom name="ent37_box" type="box" pos="0 0 -50" size="0.0385 0.0385 0.058" rgba="0.6537 0.8073 0.885 1"/>
-      <geom name="ent37_ell" type="ellipsoid" pos="0 0 0" size="0.0385 0.0385 0.058" rgba="0.6537 0.8073 0.885 1"/>
+    <body name="ent37" mocap="true" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent37_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent37_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
     </body>
-    <body name="ent38" mocap="true" pos="0.798 4.38 1.2545" euler="0 0 3.1416">
-      <geom name="ent38_box" type="box" pos="0 0 0" size="0.0495 0.0495 0.0545" rgba="0.9626 0.9064 0.9052 1"/>
-      <geom name="ent38_ell" type="ellipsoid" pos="0 0 -50" size="0.0495 0.0495 0.0545" rgba="0.9626 0.9064 0.9052 1"/>
+    <body name="ent38" mocap="true" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent38_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent38_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
     </body>
   </worldbody>
   <actuator>
@@ -263,31 +263,24 @@
     <text name="lacma.ent13" data="Drawer"/>
     <text name="lacma.ent14" data="Drawer"/>
     <text name="lacma.ent15" data="Faucet on=ent01 spot=3"/>
-    <text name="lacma.ent16" data="Apple on=ent10 spot=0"/>
-    <text name="lacma.ent17" data="Bowl on=ent04 spot=0"/>
-    <text name="lacma.ent18" data="Mug on=ent12 spot=2"/>
-    <text name="lacma.ent19" data="Knife on=ent03 spot=4"/>
-    <text name="lacma.ent20" data="Potato on=ent03 spot=1"/>
-    <text name="lacma.ent21" data="Plate on=ent06 spot=3"/>
-    <text name="lacma.ent22" data="Egg on=ent06 spot=0"/>
-    <text name="lacma.ent23" data="Pan on=ent02 spot=0"/>
-    <text name="lacma.ent24" data="Bread on=ent06 spot=4"/>
-    <text name="lacma.ent25" data="SaltShaker on=ent00 spot=4"/>
-    <text name="lacma.ent26" data="Potato on=ent03 spot=3"/>
-    <text name="lacma.ent27" data="Knife on=ent14 spot=0"/>
-    <text name="lacma.ent28" data="Bowl on=ent06 spot=2"/>
-    <text name="lacma.ent29" data="Bowl on=ent00 spot=1"/>
-    <text name="lacma.ent30" data="WineBottle on=ent10 spot=1"/>
-    <text name="lacma.ent31" data="Potato on=ent06 spot=1"/>
-    <text name="lacma.ent32" data="Bread on=ent04 spot=5"/>
-    <text name="lacma.ent33" data="Pan on=ent02 spot=5"/>
-    <text name="lacma.ent34" data="Spoon on=ent13 spot=1"/>
-    <text name="lacma.ent35" data="Pot on=ent00 spot=3"/>
-    <text name="lacma.ent36" data="Spatula on=ent03 spot=0"/>
-    <text name="lacma.ent37" data="Cup on=ent00 spot=2"/>
-    <text name="lacma.ent38" data="Mug on=ent06 spot=5"/>
+    <text name="lacma.ent16" data="Apple on=ent04 spot=1"/>
+    <text name="lacma.ent17" data="Bowl on=ent00 spot=5"/>
+    <text name="lacma.ent18" data="Mug on=ent03 spot=0"/>
+    <text name="lacma.ent19" data="Knife on=ent06 spot=0"/>
+    <text name="lacma.ent20" data="Potato on=ent04 spot=3"/>
+    <text name="lacma.ent21" data="Plate on=ent00 spot=0"/>
+    <text name="lacma.ent22" data="Egg on=ent00 spot=2"/>
+    <text name="lacma.ent23" data="Fork on=ent06 spot=5"/>
+    <text name="lacma.ent24" data="Mug on=ent12 spot=1"/>
+    <text name="lacma.ent25" data="Plate on=ent04 spot=4"/>
+    <text name="lacma.ent26" data="Cup on=ent03 spot=2"/>
+    <text name="lacma.ent27" data="Plate on=ent00 spot=1"/>
+    <text name="lacma.ent28" data="PepperShaker on=ent04 spot=2"/>
+    <text name="lacma.ent29" data="Potato on=ent04 spot=5"/>
+    <text name="lacma.ent30" data="Plate on=ent00 spot=3"/>
+    <text name="lacma.ent31" data="Kettle on=ent00 spot=4"/>
   </custom>
   <keyframe>
-    <key name="start" qpos="3 1.25 4.7124 0 0 0 0 0"/>
+    <key name="start" qpos="2 1.25 3.1416 0 0 0 0 0"/>
   </keyframe>
 </mujoco>

@@ -42,7 +42,7 @@
     </body>
     <body name="ent02" pos="3.35 4.973 0" euler="0 0 3.1416">
       <geom name="ent02_v0" type="box" pos="0 0 0.46" size="0.3575 0.277 0.46" rgba="0.1242 0.2459 0.2668 1"/>
-      <geom name="ent02_v1" type="box" pos="0 0.05 0.93" size="0.2502 0.1662 0.01" rgba="0.0993 0.1967 0.2135 1"/>
+      <geom name="ent02_v1" type="box" pos="0 0 0.93" size="0.3275 0.247 0.01" rgba="0.0993 0.1967 0.2135 1"/>
       <geom name="ent02_col" type="box" pos="0 0 0.46" size="0.3575 0.277 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
     <body name="ent03" pos="3.945 2.45 0" euler="0 0 1.5708">
@@ -142,97 +142,97 @@
         <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.25 0.252 0.015" rgba="0.359 0.2819 0.2607 1"/>
       </body>
     </body>
-    <body name="ent15" mocap="true" pos="0.502 1.75 0.9585" euler="0 0 -1.5708">
+    <body name="ent15" mocap="true" pos="0.4965 1.75 0.9585" euler="0 0 -1.5708">
       <geom name="ent15_box" type="box" pos="0 0 0" size="0.0425 0.106 0.1585" rgba="0.7742 0.7934 0.792 1"/>
       <geom name="ent15_ell" type="ellipsoid" pos="0 0 -50" size="0.0425 0.106 0.1585" rgba="0.7742 0.7934 0.792 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="1.74 0.12 0.9635" euler="0 0 0">
+    <body name="ent16" mocap="true" pos="1.7917 0.3015 0.9635" euler="0 0 0">
       <geom name="ent16_box" type="box" pos="0 0 -50" size="0.0435 0.0435 0.0435" rgba="0.8452 0.0239 0.0765 1"/>
       <geom name="ent16_ell" type="ellipsoid" pos="0 0 0" size="0.0435 0.0435 0.0435" rgba="0.8452 0.0239 0.0765 1"/>
     </body>
-    <body name="ent17" mocap="true" pos="2.65 0.12 0.9575" euler="0 0 0">
+    <body name="ent17" mocap="true" pos="2.8217 0.3015 0.9575" euler="0 0 0">
       <geom name="ent17_box" type="box" pos="0 0 -50" size="0.0965 0.0965 0.0375" rgba="0.3097 0.5737 0.8566 1"/>
       <geom name="ent17_ell" type="ellipsoid" pos="0 0 0" size="0.0965 0.0965 0.0375" rgba="0.3097 0.5737 0.8566 1"/>
     </body>
-    <body name="ent18" mocap="true" pos="1.545 3.119 0.813" euler="0 0 1.5708">
+    <body name="ent18" mocap="true" pos="2.1375 2.5 0.813" euler="0 0 1.5708">
       <geom name="ent18_box" type="box" pos="0 0 0" size="0.048 0.048 0.053" rgba="0.9598 0.8354 0.9227 1"/>
       <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.048 0.048 0.053" rgba="0.9598 0.8354 0.9227 1"/>
     </body>
-    <body name="ent19" mocap="true" pos="2.255 1.881 0.771" euler="0 0 1.5708">
+    <body name="ent19" mocap="true" pos="3.7925 1.9993 0.931" euler="0 0 1.5708">
       <geom name="ent19_box" type="box" pos="0 0 0" size="0.162 0.0215 0.011" rgba="0.7077 0.7249 0.8065 1"/>
       <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.162 0.0215 0.011" rgba="0.7077 0.7249 0.8065 1"/>
     </body>
-    <body name="ent20" mocap="true" pos="3.76 1.894 0.957" euler="0 0 1.5708">
+    <body name="ent20" mocap="true" pos="3.7925 2.45 0.957" euler="0 0 1.5708">
       <geom name="ent20_box" type="box" pos="0 0 -50" size="0.053 0.037 0.037" rgba="0.6133 0.483 0.2787 1"/>
       <geom name="ent20_ell" type="ellipsoid" pos="0 0 0" size="0.053 0.037 0.037" rgba="0.6133 0.483 0.2787 1"/>
     </body>
-    <body name="ent21" mocap="true" pos="1.75 5.13 1.2155" euler="0 0 3.1416">
+    <body name="ent21" mocap="true" pos="1.6625 2.0073 0.7755" euler="0 0 1.5708">
       <geom name="ent21_box" type="box" pos="0 0 -50" size="0.1275 0.1275 0.0155" rgba="0.9235 0.98 0.98 1"/>
       <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.1275 0.1275 0.0155" rgba="0.9235 0.98 0.98 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="3.76 2.45 0.9515" euler="0 0 1.5708">
+    <body name="ent22" mocap="true" pos="3.5083 0.3015 0.9515" euler="0 0 0">
       <geom name="ent22_box" type="box" pos="0 0 -50" size="0.026 0.026 0.0315" rgba="0.9494 0.8991 0.8428 1"/>
       <geom name="ent22_ell" type="ellipsoid" pos="0 0 0" size="0.026 0.026 0.0315" rgba="0.9494 0.8991 0.8428 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="2.65 0.483 0.9535" euler="0 0 0">
+    <body name="ent23" mocap="true" pos="2.4783 0.3015 0.9535" euler="0 0 0">
       <geom name="ent23_box" type="box" pos="0 0 -50" size="0.0865 0.0865 0.0335" rgba="0.2216 0.4431 0.8823 1"/>
       <geom name="ent23_ell" type="ellipsoid" pos="0 0 0" size="0.0865 0.0865 0.0335" rgba="0.2216 0.4431 0.8823 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="1.75 5.065 1.296" euler="0 0 3.1416">
+    <body name="ent24" mocap="true" pos="1.4883 5.0212 1.296" euler="0 0 3.1416">
       <geom name="ent24_box" type="box" pos="0 0 -50" size="0.0375 0.0375 0.096" rgba="0.3656 0.6497 0.3521 1"/>
       <geom name="ent24_ell" type="ellipsoid" pos="0 0 0" size="0.0375 0.0375 0.096" rgba="0.3656 0.6497 0.3521 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="1.74 0.483 0.9565" euler="0 0 0">
+    <body name="ent25" mocap="true" pos="2.135 0.3015 0.9565" euler="0 0 0">
       <geom name="ent25_box" type="box" pos="0 0 -50" size="0.0365 0.0365 0.0365" rgba="0.847 0.116 0.0852 1"/>
       <geom name="ent25_ell" type="ellipsoid" pos="0 0 0" size="0.0365 0.0365 0.0365" rgba="0.847 0.116 0.0852 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="3.56 0.12 0.9885" euler="0 0 0">
+    <body name="ent26" mocap="true" pos="3.165 0.3015 0.9885" euler="0 0 0">
       <geom name="ent26_box" type="box" pos="0 0 -50" size="0.0785 0.0785 0.0685" rgba="0.3873 0.6715 0.3357 1"/>
       <geom name="ent26_ell" type="ellipsoid" pos="0 0 0" size="0.0785 0.0785 0.0685" rgba="0.3873 0.6715 0.3357 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="3.76 3.006 0.9705" euler="0 0 1.5708">
+    <body name="ent27" mocap="true" pos="4.0975 1.9993 0.9705" euler="0 0 1.5708">
       <geom name="ent27_box" type="box" pos="0 0 0" size="0.046 0.046 0.0505" rgba="0.9376 0.9278 0.8524 1"/>
       <geom name="ent27_ell" type="ellipsoid" pos="0 0 -50" size="0.046 0.046 0.0505" rgba="0.9376 0.9278 0.8524 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="3.877 4.15 0.0455" euler="0 0 1.5708">
+    <body name="ent28" mocap="true" pos="2.1375 2.0073 0.7755" euler="0 0 1.5708">
       <geom name="ent28_box" type="box" pos="0 0 -50" size="0.13 0.13 0.0155" rgba="0.9482 0.8798 0.8862 1"/>
       <geom name="ent28_ell" type="ellipsoid" pos="0 0 0" size="0.13 0.13 0.0155" rgba="0.9482 0.8798 0.8862 1"/>
     </body>
-    <body name="ent29" mocap="true" pos="0.414 4.47 0.1205" euler="0 0 -1.5708">
+    <body name="ent29" mocap="true" pos="1.75 5.1738 1.2305" euler="0 0 3.1416">
       <geom name="ent29_box" type="box" pos="0 0 0" size="0.153 0.041 0.0305" rgba="0.2414 0.376 0.3771 1"/>
       <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.153 0.041 0.0305" rgba="0.2414 0.376 0.3771 1"/>
     </body>
-    <body name="ent30" mocap="true" pos="4.13 1.894 0.978" euler="0 0 1.5708">
+    <body name="ent30" mocap="true" pos="1.6625 2.9927 0.818" euler="0 0 1.5708">
       <geom name="ent30_box" type="box" pos="0 0 0" size="0.053 0.053 0.058" rgba="0.8832 0.9479 0.8114 1"/>
       <geom name="ent30_ell" type="ellipsoid" pos="0 0 -50" size="0.053 0.053 0.058" rgba="0.8832 0.9479 0.8114 1"/>
     </body>
-    <body name="ent31" mocap="true" pos="4.13 2.45 0.9845" euler="0 0 1.5708">
+    <body name="ent31" mocap="true" pos="1.6625 2.5 0.8245" euler="0 0 1.5708">
       <geom name="ent31_box" type="box" pos="0 0 -50" size="0.043 0.043 0.0645" rgba="0.7509 0.805 0.9228 1"/>
       <geom name="ent31_ell" type="ellipsoid" pos="0 0 0" size="0.043 0.043 0.0645" rgba="0.7509 0.805 0.9228 1"/>
     </body>
-    <body name="ent32" mocap="true" pos="3.877 3.9865 0.0845" euler="0 0 1.5708">
+    <body name="ent32" mocap="true" pos="3.8728 3.961 0.0845" euler="0 0 1.5708">
       <geom name="ent32_box" type="box" pos="0 0 0" size="0.0495 0.0495 0.0545" rgba="0.9618 0.9777 0.8793 1"/>
       <geom name="ent32_ell" type="ellipsoid" pos="0 0 -50" size="0.0495 0.0495 0.0545" rgba="0.9618 0.9777 0.8793 1"/>
     </body>
-    <body name="ent33" mocap="true" pos="3.1125 5.13 1.0545" euler="0 0 3.1416">
+    <body name="ent33" mocap="true" pos="3.1317 5.0965 1.0545" euler="0 0 3.1416">
       <geom name="ent33_box" type="box" pos="0 0 -50" size="0.104 0.0835 0.1145" rgba="0.6239 0.6108 0.6757 1"/>
       <geom name="ent33_ell" type="ellipsoid" pos="0 0 0" size="0.104 0.0835 0.1145" rgba="0.6239 0.6108 0.6757 1"/>
     </body>
-    <body name="ent34" mocap="true" pos="2.0225 5.065 1.231" euler="0 0 3.1416">
+    <body name="ent34" mocap="true" pos="1.75 5.0212 1.231" euler="0 0 3.1416">
       <geom name="ent34_box" type="box" pos="0 0 -50" size="0.026 0.026 0.031" rgba="0.98 0.8736 0.8044 1"/>
       <geom name="ent34_ell" type="ellipsoid" pos="0 0 0" size="0.026 0.026 0.031" rgba="0.98 0.8736 0.8044 1"/>
     </body>
-    <body name="ent35" mocap="true" pos="2.0225 5.13 1.2455" euler="0 0 3.1416">
+    <body name="ent35" mocap="true" pos="1.4883 5.1738 1.2455" euler="0 0 3.1416">
       <geom name="ent35_box" type="box" pos="0 0 -50" size="0.023 0.023 0.0455" rgba="0.1244 0.0796 0.1268 1"/>
       <geom name="ent35_ell" type="ellipsoid" pos="0 0 0" size="0.023 0.023 0.0455" rgba="0.1244 0.0796 0.1268 1"/>
     </body>
-    <body name="ent36" mocap="true" pos="3.5875 5.13 0.9715" euler="0 0 3.1416">
-      <geom name="ent36_box" type="box" pos="0 0 -50" size="0.158 0.158 0.0315" rgba="0.1351 0.2049 0.1147 1"/>
-      <geom name="ent36_ell" type="ellipsoid" pos="0 0 0" size="0.158 0.158 0.0315" rgba="0.1351 0.2049 0.1147 1"/>
+    <body name="ent36" mocap="true" pos="4.0975 2.45 0.9395" euler="0 0 1.5708">
+      <geom name="ent36_box" type="box" pos="0 0 0" size="0.049 0.0345 0.0195" rgba="0.98 0.8147 0.1762 1"/>
+      <geom name="ent36_ell" type="ellipsoid" pos="0 0 -50" size="0.049 0.0345 0.0195" rgba="0.98 0.8147 0.1762 1"/>
     </body>
-    <body name="ent37" mocap="true" pos="0.12 1.75 0.8195" euler="0 0 -1.5708">
-      <geom name="ent37_box" type="box" pos="0 0 0" size="0.0485 0.034 0.0195" rgba="0.9175 0.7774 0.2163 1"/>
-      <geom name="ent37_ell" type="ellipsoid" pos="0 0 -50" size="0.0485 0.034 0.0195" rgba="0.9175 0.7774 0.2163 1"/>
+    <body name="ent37" mocap="true" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent37_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent37_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
     </body>
     <body name="ent38" mocap="true" pos="0 0 -50" euler="0 0 0">
       <geom name="ent38_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
@@ -264,29 +264,28 @@
     <text name="lacma.ent14" data="Drawer"/>
     <text name="lacma.ent15" data="Faucet on=ent01 spot=0"/>
     <text name="lacma.ent16" data="Apple on=ent00 spot=4"/>
-    <text name="lacma.ent17" data="Bowl on=ent00 spot=3"/>
-    <text name="lacma.ent18" data="Mug on=ent04 spot=2"/>
-    <text name="lacma.ent19" data="Knife on=ent04 spot=4"/>
-    <text name="lacma.ent20" data="Potato on=ent03 spot=1"/>
-    <text name="lacma.ent21" data="Plate on=ent06 spot=3"/>
-    <text name="lacma.ent22" data="Egg on=ent03 spot=0"/>
+    <text name="lacma.ent17" data="Bowl on=ent00 spot=1"/>
+    <text name="lacma.ent18" data="Mug on=ent04 spot=3"/>
+    <text name="lacma.ent19" data="Knife on=ent03 spot=1"/>
+    <text name="lacma.ent20" data="Potato on=ent03 spot=0"/>
+    <text name="lacma.ent21" data="Plate on=ent04 spot=1"/>
+    <text name="lacma.ent22" data="Egg on=ent00 spot=5"/>
     <text name="lacma.ent23" data="Bowl on=ent00 spot=0"/>
-    <text name="lacma.ent24" data="SoapBottle on=ent06 spot=0"/>
-    <text name="lacma.ent25" data="Apple on=ent00 spot=1"/>
-    <text name="lacma.ent26" data="Lettuce on=ent00 spot=5"/>
-    <text name="lacma.ent27" data="Mug on=ent03 spot=2"/>
-    <text name="lacma.ent28" data="Plate on=ent12 spot=0"/>
-    <text name="lacma.ent29" data="Ladle on=ent14 spot=2"/>
-    <text name="lacma.ent30" data="Mug on=ent03 spot=4"/>
-    <text name="lacma.ent31" data="Cup on=ent03 spot=3"/>
+    <text name="lacma.ent24" data="SoapBottle on=ent06 spot=2"/>
+    <text name="lacma.ent25" data="Apple on=ent00 spot=2"/>
+    <text name="lacma.ent26" data="Lettuce on=ent00 spot=3"/>
+    <text name="lacma.ent27" data="Mug on=ent03 spot=4"/>
+    <text name="lacma.ent28" data="Plate on=ent04 spot=4"/>
+    <text name="lacma.ent29" data="Ladle on=ent06 spot=3"/>
+    <text name="lacma.ent30" data="Mug on=ent04 spot=2"/>
+    <text name="lacma.ent31" data="Cup on=ent04 spot=0"/>
     <text name="lacma.ent32" data="Mug on=ent12 spot=1"/>
     <text name="lacma.ent33" data="Kettle on=ent02 spot=5"/>
-    <text name="lacma.ent34" data="Egg on=ent06 spot=1"/>
-    <text name="lacma.ent35" data="PepperShaker on=ent06 spot=4"/>
-    <text name="lacma.ent36" data="Pan on=ent02 spot=4"/>
-    <text name="lacma.ent37" data="DishSponge on=ent01 spot=3"/>
+    <text name="lacma.ent34" data="Egg on=ent06 spot=0"/>
+    <text name="lacma.ent35" data="PepperShaker on=ent06 spot=5"/>
+    <text name="lacma.ent36" data="DishSponge on=ent03 spot=3"/>
   </custom>
   <keyframe>
-    <key name="start" qpos="2.75 4.5 1.5708 0 0 0 0 0"/>
+    <key name="start" qpos="2.75 4 3.1416 0 0 0 0 0"/>
   </keyframe>
 </mujoco>

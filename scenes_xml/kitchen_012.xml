@@ -42,7 +42,7 @@
     </body>
     <body name="ent02" pos="3.55 0.3075 0" euler="0 0 0">
       <geom name="ent02_v0" type="box" pos="0 0 0.46" size="0.397 0.3075 0.46" rgba="0.1833 0.2353 0.1479 1"/>
-      <geom name="ent02_v1" type="box" pos="0 0.05 0.93" size="0.2779 0.1845 0.01" rgba="0.1467 0.1882 0.1183 1"/>
+      <geom name="ent02_v1" type="box" pos="0 0 0.93" size="0.367 0.2775 0.01" rgba="0.1467 0.1882 0.1183 1"/>
       <geom name="ent02_col" type="box" pos="0 0 0.46" size="0.397 0.3075 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
     <body name="ent03" pos="3.7 4.916 0" euler="0 0 3.1416">
@@ -142,83 +142,83 @@
         <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.09 0.12 0.015" rgba="0.35 0.35 0.35 1"/>
       </body>
     </body>
-    <body name="ent15" mocap="true" pos="1.4105 0.582 0.962" euler="0 0 0">
+    <body name="ent15" mocap="true" pos="1.4603 0.5565 0.962" euler="0 0 0">
       <geom name="ent15_box" type="box" pos="0 0 0" size="0.043 0.108 0.162" rgba="0.7825 0.7317 0.8411 1"/>
       <geom name="ent15_ell" type="ellipsoid" pos="0 0 -50" size="0.043 0.108 0.162" rgba="0.7825 0.7317 0.8411 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="3.7 4.702 0.96" euler="0 0 3.1416">
+    <body name="ent16" mocap="true" pos="0.4192 4.9835 0.96" euler="0 0 3.1416">
       <geom name="ent16_box" type="box" pos="0 0 -50" size="0.04 0.04 0.04" rgba="0.7324 0.048 0.1143 1"/>
       <geom name="ent16_ell" type="ellipsoid" pos="0 0 0" size="0.04 0.04 0.04" rgba="0.7324 0.048 0.1143 1"/>
     </body>
-    <body name="ent17" mocap="true" pos="5.25 5.13 1.238" euler="0 0 3.1416">
+    <body name="ent17" mocap="true" pos="3.6787 3.1307 0.798" euler="0 0 0">
       <geom name="ent17_box" type="box" pos="0 0 -50" size="0.0975 0.0975 0.038" rgba="0.2292 0.5441 0.7754 1"/>
       <geom name="ent17_ell" type="ellipsoid" pos="0 0 0" size="0.0975 0.0975 0.038" rgba="0.2292 0.5441 0.7754 1"/>
     </body>
-    <body name="ent18" mocap="true" pos="1.3 5.13 0.973" euler="0 0 3.1416">
+    <body name="ent18" mocap="true" pos="0.7715 4.9835 0.973" euler="0 0 3.1416">
       <geom name="ent18_box" type="box" pos="0 0 0" size="0.048 0.048 0.053" rgba="0.9213 0.9332 0.7759 1"/>
       <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.048 0.048 0.053" rgba="0.9213 0.9332 0.7759 1"/>
     </body>
-    <body name="ent19" mocap="true" pos="0.372 3.1075 0.1005" euler="0 0 -1.5708">
+    <body name="ent19" mocap="true" pos="5.25 5.1595 1.2105" euler="0 0 3.1416">
       <geom name="ent19_box" type="box" pos="0 0 0" size="0.154 0.0205 0.0105" rgba="0.7301 0.6781 0.7669 1"/>
       <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.154 0.0205 0.0105" rgba="0.7301 0.6781 0.7669 1"/>
     </body>
-    <body name="ent20" mocap="true" pos="4.2365 4.702 0.9535" euler="0 0 3.1416">
+    <body name="ent20" mocap="true" pos="4.1377 4.749 0.9535" euler="0 0 3.1416">
       <geom name="ent20_box" type="box" pos="0 0 -50" size="0.048 0.0335 0.0335" rgba="0.5458 0.4347 0.183 1"/>
       <geom name="ent20_ell" type="ellipsoid" pos="0 0 0" size="0.048 0.0335 0.0335" rgba="0.5458 0.4347 0.183 1"/>
     </body>
-    <body name="ent21" mocap="true" pos="5.693 2.1 0.0465" euler="0 0 1.5708">
+    <body name="ent21" mocap="true" pos="3.2 2.6693 0.7765" euler="0 0 0">
       <geom name="ent21_box" type="box" pos="0 0 -50" size="0.1365 0.1365 0.0165" rgba="0.9295 0.8871 0.9019 1"/>
       <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.1365 0.1365 0.0165" rgba="0.9295 0.8871 0.9019 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="3.1635 4.702 0.9475" euler="0 0 3.1416">
+    <body name="ent22" mocap="true" pos="2.1808 4.9835 0.9475" euler="0 0 3.1416">
       <geom name="ent22_box" type="box" pos="0 0 -50" size="0.023 0.023 0.0275" rgba="0.9134 0.98 0.867 1"/>
       <geom name="ent22_ell" type="ellipsoid" pos="0 0 0" size="0.023 0.023 0.0275" rgba="0.9134 0.98 0.867 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="0.372 2.8925 0.1005" euler="0 0 -1.5708">
+    <body name="ent23" mocap="true" pos="3.6787 2.6693 0.7705" euler="0 0 0">
       <geom name="ent23_box" type="box" pos="0 0 0" size="0.1585 0.021 0.0105" rgba="0.6376 0.6769 0.7932 1"/>
       <geom name="ent23_ell" type="ellipsoid" pos="0 0 -50" size="0.1585 0.021 0.0105" rgba="0.6376 0.6769 0.7932 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="0.363 4.837 0.928" euler="0 0 3.1416">
+    <body name="ent24" mocap="true" pos="1.8285 4.9835 0.928" euler="0 0 3.1416">
       <geom name="ent24_box" type="box" pos="0 0 0" size="0.1085 0.016 0.008" rgba="0.7372 0.722 0.846 1"/>
       <geom name="ent24_ell" type="ellipsoid" pos="0 0 -50" size="0.1085 0.016 0.008" rgba="0.7372 0.722 0.846 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="5.337 3.2015 0.062" euler="0 0 1.5708">
+    <body name="ent25" mocap="true" pos="5.5603 5.1595 1.232" euler="0 0 3.1416">
       <geom name="ent25_box" type="box" pos="0 0 -50" size="0.0265 0.0265 0.032" rgba="0.98 0.9649 0.869 1"/>
       <geom name="ent25_ell" type="ellipsoid" pos="0 0 0" size="0.0265 0.0265 0.032" rgba="0.98 0.9649 0.869 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="4.2365 5.13 0.929" euler="0 0 3.1416">
+    <body name="ent26" mocap="true" pos="4.1377 5.083 0.929" euler="0 0 3.1416">
       <geom name="ent26_box" type="box" pos="0 0 0" size="0.077 0.018 0.009" rgba="0.78 0.7241 0.7756 1"/>
       <geom name="ent26_ell" type="ellipsoid" pos="0 0 -50" size="0.077 0.018 0.009" rgba="0.78 0.7241 0.7756 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="3.798 2.5585 0.7695" euler="0 0 0">
+    <body name="ent27" mocap="true" pos="5.25 4.9785 1.2095" euler="0 0 3.1416">
       <geom name="ent27_box" type="box" pos="0 0 0" size="0.0795 0.0185 0.0095" rgba="0.7133 0.7636 0.7233 1"/>
       <geom name="ent27_ell" type="ellipsoid" pos="0 0 -50" size="0.0795 0.0185 0.0095" rgba="0.7133 0.7636 0.7233 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="5.85 3.2015 0.098" euler="0 0 1.5708">
+    <body name="ent28" mocap="true" pos="5.7818 3.181 0.098" euler="0 0 1.5708">
       <geom name="ent28_box" type="box" pos="0 0 -50" size="0.0775 0.0775 0.068" rgba="0.4628 0.7418 0.221 1"/>
       <geom name="ent28_ell" type="ellipsoid" pos="0 0 0" size="0.0775 0.0775 0.068" rgba="0.4628 0.7418 0.221 1"/>
     </body>
-    <body name="ent29" mocap="true" pos="2.237 5.13 0.954" euler="0 0 3.1416">
+    <body name="ent29" mocap="true" pos="1.1238 4.9835 0.954" euler="0 0 3.1416">
       <geom name="ent29_box" type="box" pos="0 0 -50" size="0.087 0.087 0.034" rgba="0.28 0.4427 0.8901 1"/>
       <geom name="ent29_ell" type="ellipsoid" pos="0 0 0" size="0.087 0.087 0.034" rgba="0.28 0.4427 0.8901 1"/>
     </body>
-    <body name="ent30" mocap="true" pos="5.5955 5.13 1.2565" euler="0 0 3.1416">
+    <body name="ent30" mocap="true" pos="4.9397 5.1595 1.2565" euler="0 0 3.1416">
       <geom name="ent30_box" type="box" pos="0 0 0" size="0.118 0.0565 0.0565" rgba="0.8847 0.6123 0.316 1"/>
       <geom name="ent30_ell" type="ellipsoid" pos="0 0 -50" size="0.118 0.0565 0.0565" rgba="0.8847 0.6123 0.316 1"/>
     </body>
-    <body name="ent31" mocap="true" pos="4.9045 5.13 1.227" euler="0 0 3.1416">
+    <body name="ent31" mocap="true" pos="2.7213 2.6693 0.787" euler="0 0 0">
       <geom name="ent31_box" type="box" pos="0 0 -50" size="0.0225 0.0225 0.027" rgba="0.9278 0.8568 0.9121 1"/>
       <geom name="ent31_ell" type="ellipsoid" pos="0 0 0" size="0.0225 0.0225 0.027" rgba="0.9278 0.8568 0.9121 1"/>
     </body>
-    <body name="ent32" mocap="true" pos="2.602 3.2415 0.77" euler="0 0 0">
+    <body name="ent32" mocap="true" pos="3.2 3.1307 0.77" euler="0 0 0">
       <geom name="ent32_box" type="box" pos="0 0 0" size="0.1495 0.04 0.01" rgba="0.1981 0.2497 0.2496 1"/>
       <geom name="ent32_ell" type="ellipsoid" pos="0 0 -50" size="0.1495 0.04 0.01" rgba="0.1981 0.2497 0.2496 1"/>
     </body>
-    <body name="ent33" mocap="true" pos="0.15 3.1075 0.0995" euler="0 0 -1.5708">
+    <body name="ent33" mocap="true" pos="4.9397 4.9785 1.2095" euler="0 0 3.1416">
       <geom name="ent33_box" type="box" pos="0 0 0" size="0.14 0.0375 0.0095" rgba="0.2754 0.1287 0.2461 1"/>
       <geom name="ent33_ell" type="ellipsoid" pos="0 0 -50" size="0.14 0.0375 0.0095" rgba="0.2754 0.1287 0.2461 1"/>
     </body>
-    <body name="ent34" mocap="true" pos="2.1895 0.582 0.8205" euler="0 0 0">
+    <body name="ent34" mocap="true" pos="1.8 0.2655 0.8205" euler="0 0 0">
       <geom name="ent34_box" type="box" pos="0 0 0" size="0.0515 0.036 0.0205" rgba="0.98 0.8907 0.2582 1"/>
       <geom name="ent34_ell" type="ellipsoid" pos="0 0 -50" size="0.0515 0.036 0.0205" rgba="0.98 0.8907 0.2582 1"/>
     </body>
@@ -262,25 +262,25 @@
     <text name="lacma.ent12" data="Cabinet"/>
     <text name="lacma.ent13" data="Drawer"/>
     <text name="lacma.ent15" data="Faucet on=ent01 spot=1"/>
-    <text name="lacma.ent16" data="Apple on=ent03 spot=0"/>
-    <text name="lacma.ent17" data="Bowl on=ent06 spot=3"/>
+    <text name="lacma.ent16" data="Apple on=ent00 spot=5"/>
+    <text name="lacma.ent17" data="Bowl on=ent04 spot=2"/>
     <text name="lacma.ent18" data="Mug on=ent00 spot=3"/>
-    <text name="lacma.ent19" data="Knife on=ent13 spot=1"/>
+    <text name="lacma.ent19" data="Knife on=ent06 spot=3"/>
     <text name="lacma.ent20" data="Potato on=ent03 spot=1"/>
-    <text name="lacma.ent21" data="Plate on=ent12 spot=0"/>
-    <text name="lacma.ent22" data="Egg on=ent03 spot=2"/>
-    <text name="lacma.ent23" data="Knife on=ent13 spot=2"/>
+    <text name="lacma.ent21" data="Plate on=ent04 spot=3"/>
+    <text name="lacma.ent22" data="Egg on=ent00 spot=4"/>
+    <text name="lacma.ent23" data="Knife on=ent04 spot=5"/>
     <text name="lacma.ent24" data="ButterKnife on=ent00 spot=2"/>
-    <text name="lacma.ent25" data="Egg on=ent10 spot=2"/>
+    <text name="lacma.ent25" data="Egg on=ent06 spot=4"/>
     <text name="lacma.ent26" data="Spoon on=ent03 spot=4"/>
-    <text name="lacma.ent27" data="Spoon on=ent04 spot=5"/>
+    <text name="lacma.ent27" data="Spoon on=ent06 spot=0"/>
     <text name="lacma.ent28" data="Lettuce on=ent10 spot=5"/>
-    <text name="lacma.ent29" data="Bowl on=ent00 spot=4"/>
-    <text name="lacma.ent30" data="Bread on=ent06 spot=4"/>
-    <text name="lacma.ent31" data="Egg on=ent06 spot=5"/>
-    <text name="lacma.ent32" data="Spatula on=ent04 spot=1"/>
-    <text name="lacma.ent33" data="Spatula on=ent13 spot=4"/>
-    <text name="lacma.ent34" data="DishSponge on=ent01 spot=2"/>
+    <text name="lacma.ent29" data="Bowl on=ent00 spot=1"/>
+    <text name="lacma.ent30" data="Bread on=ent06 spot=5"/>
+    <text name="lacma.ent31" data="Egg on=ent04 spot=4"/>
+    <text name="lacma.ent32" data="Spatula on=ent04 spot=0"/>
+    <text name="lacma.ent33" data="Spatula on=ent06 spot=2"/>
+    <text name="lacma.ent34" data="DishSponge on=ent01 spot=3"/>
   </custom>
   <keyframe>
     <key name="start" qpos="0.5 2.25 1.5708 0 0 0 0 0"/>

@@ -42,7 +42,7 @@
     </body>
     <body name="ent02" pos="0.354 5.7 0" euler="0 0 -1.5708">
       <geom name="ent02_v0" type="box" pos="0 0 0.46" size="0.4565 0.354 0.46" rgba="0.2529 0.2686 0.2181 1"/>
-      <geom name="ent02_v1" type="box" pos="0 0.05 0.93" size="0.3196 0.2124 0.01" rgba="0.2023 0.2149 0.1745 1"/>
+      <geom name="ent02_v1" type="box" pos="0 0 0.93" size="0.4265 0.324 0.01" rgba="0.2023 0.2149 0.1745 1"/>
       <geom name="ent02_col" type="box" pos="0 0 0.46" size="0.4565 0.354 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
     <body name="ent03" pos="0.3055 2.65 0" euler="0 0 -1.5708">
@@ -142,85 +142,85 @@
         <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.239 0.2415 0.015" rgba="0.346 0.261 0.1968 1"/>
       </body>
     </body>
-    <body name="ent15" mocap="true" pos="6.1645 6.13 0.9445" euler="0 0 3.1416">
+    <body name="ent15" mocap="true" pos="6.1397 6.0103 0.9445" euler="0 0 3.1416">
       <geom name="ent15_box" type="box" pos="0 0 0" size="0.0385 0.0965 0.1445" rgba="0.7596 0.8043 0.7203 1"/>
       <geom name="ent15_ell" type="ellipsoid" pos="0 0 -50" size="0.0385 0.0965 0.1445" rgba="0.7596 0.8043 0.7203 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="2.8145 2.5885 0.797" euler="0 0 1.5708">
+    <body name="ent16" mocap="true" pos="2.9222 2.4723 0.797" euler="0 0 1.5708">
       <geom name="ent16_box" type="box" pos="0 0 -50" size="0.037 0.037 0.037" rgba="0.873 0.1381 0.0456 1"/>
       <geom name="ent16_ell" type="ellipsoid" pos="0 0 0" size="0.037 0.037 0.037" rgba="0.873 0.1381 0.0456 1"/>
     </body>
-    <body name="ent17" mocap="true" pos="0.491 3.486 0.9535" euler="0 0 -1.5708">
+    <body name="ent17" mocap="true" pos="0.3055 2.4907 0.9535" euler="0 0 -1.5708">
       <geom name="ent17_box" type="box" pos="0 0 -50" size="0.0865 0.0865 0.0335" rgba="0.35 0.5337 0.8648 1"/>
       <geom name="ent17_ell" type="ellipsoid" pos="0 0 0" size="0.0865 0.0865 0.0335" rgba="0.35 0.5337 0.8648 1"/>
     </body>
-    <body name="ent18" mocap="true" pos="6.6 3.7415 0.081" euler="0 0 1.5708">
+    <body name="ent18" mocap="true" pos="6.6272 3.6977 0.081" euler="0 0 1.5708">
       <geom name="ent18_box" type="box" pos="0 0 0" size="0.046 0.046 0.051" rgba="0.8261 0.9533 0.8922 1"/>
       <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.046 0.046 0.051" rgba="0.8261 0.9533 0.8922 1"/>
     </body>
-    <body name="ent19" mocap="true" pos="2.8145 1.4115 0.77" euler="0 0 1.5708">
+    <body name="ent19" mocap="true" pos="0.3055 2.172 0.93" euler="0 0 -1.5708">
       <geom name="ent19_box" type="box" pos="0 0 0" size="0.15 0.02 0.01" rgba="0.7141 0.6975 0.8257 1"/>
       <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.02 0.01" rgba="0.7141 0.6975 0.8257 1"/>
     </body>
-    <body name="ent20" mocap="true" pos="3.264 5.836 0.952" euler="0 0 3.1416">
+    <body name="ent20" mocap="true" pos="4.0707 6.1165 0.952" euler="0 0 3.1416">
       <geom name="ent20_box" type="box" pos="0 0 -50" size="0.046 0.032 0.032" rgba="0.6447 0.5032 0.2862 1"/>
       <geom name="ent20_ell" type="ellipsoid" pos="0 0 0" size="0.046 0.032 0.032" rgba="0.6447 0.5032 0.2862 1"/>
     </body>
-    <body name="ent21" mocap="true" pos="6.6 3.9585 0.0465" euler="0 0 1.5708">
+    <body name="ent21" mocap="true" pos="3.3778 2.4723 0.7765" euler="0 0 1.5708">
       <geom name="ent21_box" type="box" pos="0 0 -50" size="0.136 0.136 0.0165" rgba="0.9532 0.8714 0.98 1"/>
       <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.136 0.136 0.0165" rgba="0.9532 0.8714 0.98 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="3.4855 1.4115 0.7895" euler="0 0 1.5708">
+    <body name="ent22" mocap="true" pos="2.9222 2 0.7895" euler="0 0 1.5708">
       <geom name="ent22_box" type="box" pos="0 0 -50" size="0.0245 0.0245 0.0295" rgba="0.9787 0.9425 0.8449 1"/>
       <geom name="ent22_ell" type="ellipsoid" pos="0 0 0" size="0.0245 0.0245 0.0295" rgba="0.9787 0.9425 0.8449 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="6.469 3.9585 0.0935" euler="0 0 1.5708">
+    <body name="ent23" mocap="true" pos="6.6272 3.85 0.0935" euler="0 0 1.5708">
       <geom name="ent23_box" type="box" pos="0 0 -50" size="0.042 0.042 0.0635" rgba="0.6552 0.9201 0.9262 1"/>
       <geom name="ent23_ell" type="ellipsoid" pos="0 0 0" size="0.042 0.042 0.0635" rgba="0.6552 0.9201 0.9262 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="2.8145 2 0.793" euler="0 0 1.5708">
+    <body name="ent24" mocap="true" pos="3.3778 2 0.793" euler="0 0 1.5708">
       <geom name="ent24_box" type="box" pos="0 0 -50" size="0.038 0.038 0.033" rgba="0.8562 0.1227 0.1354 1"/>
       <geom name="ent24_ell" type="ellipsoid" pos="0 0 0" size="0.038 0.038 0.033" rgba="0.8562 0.1227 0.1354 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="6.469 3.7415 0.082" euler="0 0 1.5708">
+    <body name="ent25" mocap="true" pos="6.6272 4.0023 0.082" euler="0 0 1.5708">
       <geom name="ent25_box" type="box" pos="0 0 0" size="0.047 0.047 0.052" rgba="0.8406 0.9588 0.7817 1"/>
       <geom name="ent25_ell" type="ellipsoid" pos="0 0 -50" size="0.047 0.047 0.052" rgba="0.8406 0.9588 0.7817 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="0.588 6.0365 1.058" euler="0 0 -1.5708">
+    <body name="ent26" mocap="true" pos="0.516 5.4157 1.058" euler="0 0 -1.5708">
       <geom name="ent26_box" type="box" pos="0 0 -50" size="0.1075 0.086 0.118" rgba="0.6094 0.5488 0.6678 1"/>
       <geom name="ent26_ell" type="ellipsoid" pos="0 0 0" size="0.1075 0.086 0.118" rgba="0.6094 0.5488 0.6678 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="4.136 5.836 0.989" euler="0 0 3.1416">
+    <body name="ent27" mocap="true" pos="0.3055 2.8093 0.989" euler="0 0 -1.5708">
       <geom name="ent27_box" type="box" pos="0 0 -50" size="0.079 0.079 0.069" rgba="0.3874 0.7864 0.3585 1"/>
       <geom name="ent27_ell" type="ellipsoid" pos="0 0 0" size="0.079 0.079 0.069" rgba="0.3874 0.7864 0.3585 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="0.12 3.486 0.927" euler="0 0 -1.5708">
+    <body name="ent28" mocap="true" pos="0.3055 1.8533 0.927" euler="0 0 -1.5708">
       <geom name="ent28_box" type="box" pos="0 0 0" size="0.0925 0.014 0.007" rgba="0.7395 0.8261 0.8525 1"/>
       <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.0925 0.014 0.007" rgba="0.7395 0.8261 0.8525 1"/>
     </body>
-    <body name="ent29" mocap="true" pos="3.7 5.836 0.951" euler="0 0 3.1416">
+    <body name="ent29" mocap="true" pos="4.0707 5.8495 0.951" euler="0 0 3.1416">
       <geom name="ent29_box" type="box" pos="0 0 0" size="0.156 0.0415 0.031" rgba="0.3316 0.273 0.2831 1"/>
       <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.156 0.0415 0.031" rgba="0.3316 0.273 0.2831 1"/>
     </body>
-    <body name="ent30" mocap="true" pos="3.4855 2 0.774" euler="0 0 1.5708">
+    <body name="ent30" mocap="true" pos="2.9222 1.5277 0.774" euler="0 0 1.5708">
       <geom name="ent30_box" type="box" pos="0 0 -50" size="0.115 0.115 0.014" rgba="0.98 0.98 0.9067 1"/>
       <geom name="ent30_ell" type="ellipsoid" pos="0 0 0" size="0.115 0.115 0.014" rgba="0.98 0.98 0.9067 1"/>
     </body>
-    <body name="ent31" mocap="true" pos="3.4855 2.5885 0.8265" euler="0 0 1.5708">
+    <body name="ent31" mocap="true" pos="1.75 5.722 0.0965" euler="0 0 3.1416">
       <geom name="ent31_box" type="box" pos="0 0 -50" size="0.076 0.076 0.0665" rgba="0.3342 0.7918 0.3449 1"/>
       <geom name="ent31_ell" type="ellipsoid" pos="0 0 0" size="0.076 0.076 0.0665" rgba="0.3342 0.7918 0.3449 1"/>
     </body>
-    <body name="ent32" mocap="true" pos="0.12 1.814 0.9415" euler="0 0 -1.5708">
+    <body name="ent32" mocap="true" pos="0.3055 3.4467 0.9415" euler="0 0 -1.5708">
       <geom name="ent32_box" type="box" pos="0 0 0" size="0.054 0.038 0.0215" rgba="0.98 0.8527 0.2706 1"/>
       <geom name="ent32_ell" type="ellipsoid" pos="0 0 -50" size="0.054 0.038 0.0215" rgba="0.98 0.8527 0.2706 1"/>
     </body>
-    <body name="ent33" mocap="true" pos="4.1805 0.15 0.1" euler="0 0 0">
+    <body name="ent33" mocap="true" pos="3.3778 1.5277 0.77" euler="0 0 1.5708">
       <geom name="ent33_box" type="box" pos="0 0 0" size="0.1505 0.04 0.01" rgba="0.2271 0.199 0.255 1"/>
       <geom name="ent33_ell" type="ellipsoid" pos="0 0 -50" size="0.1505 0.04 0.01" rgba="0.2271 0.199 0.255 1"/>
     </body>
-    <body name="ent34" mocap="true" pos="6.6 3.85 0.045" euler="0 0 1.5708">
-      <geom name="ent34_box" type="box" pos="0 0 -50" size="0.1265 0.1265 0.015" rgba="0.8919 0.9783 0.98 1"/>
-      <geom name="ent34_ell" type="ellipsoid" pos="0 0 0" size="0.1265 0.1265 0.015" rgba="0.8919 0.9783 0.98 1"/>
+    <body name="ent34" mocap="true" pos="0.3055 3.128 0.935" euler="0 0 -1.5708">
+      <geom name="ent34_box" type="box" pos="0 0 -50" size="0.1265 0.1265 0.015" rgba="0.9265 0.8919 0.9783 1"/>
+      <geom name="ent34_ell" type="ellipsoid" pos="0 0 0" size="0.1265 0.1265 0.015" rgba="0.9265 0.8919 0.9783 1"/>
     </body>
     <body name="ent35" mocap="true" pos="0 0 -50" euler="0 0 0">
       <geom name="ent35_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
@@ -265,24 +265,24 @@
     <text name="lacma.ent16" data="Apple on=ent04 spot=2"/>
     <text name="lacma.ent17" data="Bowl on=ent03 spot=1"/>
     <text name="lacma.ent18" data="Mug on=ent12 spot=4"/>
-    <text name="lacma.ent19" data="Knife on=ent04 spot=1"/>
-    <text name="lacma.ent20" data="Potato on=ent00 spot=2"/>
-    <text name="lacma.ent21" data="Plate on=ent12 spot=5"/>
-    <text name="lacma.ent22" data="Egg on=ent04 spot=4"/>
-    <text name="lacma.ent23" data="Cup on=ent12 spot=2"/>
-    <text name="lacma.ent24" data="Tomato on=ent04 spot=0"/>
-    <text name="lacma.ent25" data="Mug on=ent12 spot=1"/>
-    <text name="lacma.ent26" data="Kettle on=ent02 spot=1"/>
-    <text name="lacma.ent27" data="Lettuce on=ent00 spot=1"/>
-    <text name="lacma.ent28" data="ButterKnife on=ent03 spot=4"/>
-    <text name="lacma.ent29" data="Ladle on=ent00 spot=0"/>
-    <text name="lacma.ent30" data="Plate on=ent04 spot=3"/>
-    <text name="lacma.ent31" data="Lettuce on=ent04 spot=5"/>
-    <text name="lacma.ent32" data="DishSponge on=ent03 spot=5"/>
-    <text name="lacma.ent33" data="Spatula on=ent13 spot=4"/>
-    <text name="lacma.ent34" data="Plate on=ent12 spot=3"/>
+    <text name="lacma.ent19" data="Knife on=ent03 spot=3"/>
+    <text name="lacma.ent20" data="Potato on=ent00 spot=4"/>
+    <text name="lacma.ent21" data="Plate on=ent04 spot=5"/>
+    <text name="lacma.ent22" data="Egg on=ent04 spot=0"/>
+    <text name="lacma.ent23" data="Cup on=ent12 spot=3"/>
+    <text name="lacma.ent24" data="Tomato on=ent04 spot=3"/>
+    <text name="lacma.ent25" data="Mug on=ent12 spot=5"/>
+    <text name="lacma.ent26" data="Kettle on=ent02 spot=2"/>
+    <text name="lacma.ent27" data="Lettuce on=ent03 spot=0"/>
+    <text name="lacma.ent28" data="ButterKnife on=ent03 spot=5"/>
+    <text name="lacma.ent29" data="Ladle on=ent00 spot=1"/>
+    <text name="lacma.ent30" data="Plate on=ent04 spot=1"/>
+    <text name="lacma.ent31" data="Lettuce on=ent10 spot=0"/>
+    <text name="lacma.ent32" data="DishSponge on=ent03 spot=4"/>
+    <text name="lacma.ent33" data="Spatula on=ent04 spot=4"/>
+    <text name="lacma.ent34" data="Plate on=ent03 spot=2"/>
   </custom>
   <keyframe>
-    <key name="start" qpos="2.5 3.5 1.5708 0 0 0 0 0"/>
+    <key name="start" qpos="2.25 3 4.7124 0 0 0 0 0"/>
   </keyframe>
 </mujoco>

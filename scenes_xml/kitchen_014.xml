@@ -42,7 +42,7 @@
     </body>
     <body name="ent02" pos="3.5 0.3265 0" euler="0 0 0">
       <geom name="ent02_v0" type="box" pos="0 0 0.46" size="0.421 0.3265 0.46" rgba="0.1995 0.2345 0.1983 1"/>
-      <geom name="ent02_v1" type="box" pos="0 0.05 0.93" size="0.2947 0.1959 0.01" rgba="0.1596 0.1876 0.1586 1"/>
+      <geom name="ent02_v1" type="box" pos="0 0 0.93" size="0.391 0.2965 0.01" rgba="0.1596 0.1876 0.1586 1"/>
       <geom name="ent02_col" type="box" pos="0 0 0.46" size="0.421 0.3265 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
     <body name="ent03" pos="2.4 5.684 0" euler="0 0 3.1416">
@@ -116,119 +116,119 @@
         <geom name="ent12_door" type="box" pos="0.3415 0.015 0.425" size="0.3415 0.015 0.425" rgba="0.4913 0.4614 0.3177 1"/>
       </body>
     </body>
-    <body name="ent13" pos="1.45 0.2235 0" euler="0 0 0">
-      <geom name="ent13_back" type="box" pos="0 -0.2085 0.35" size="0.2455 0.015 0.35" rgba="0.5235 0.4291 0.3374 1"/>
-      <geom name="ent13_left" type="box" pos="-0.2305 0 0.35" size="0.015 0.2235 0.35" rgba="0.5235 0.4291 0.3374 1"/>
-      <geom name="ent13_right" type="box" pos="0.2305 0 0.35" size="0.015 0.2235 0.35" rgba="0.5235 0.4291 0.3374 1"/>
-      <geom name="ent13_top" type="box" pos="0 0 0.685" size="0.2155 0.1935 0.015" rgba="0.5235 0.4291 0.3374 1"/>
-      <geom name="ent13_bottom" type="box" pos="0 0 0.015" size="0.2155 0.1935 0.015" rgba="0.5235 0.4291 0.3374 1"/>
+    <body name="ent13" pos="0.2235 3.3 0" euler="0 0 -1.5708">
+      <geom name="ent13_back" type="box" pos="0 -0.2085 0.35" size="0.2455 0.015 0.35" rgba="0.5874 0.45 0.3368 1"/>
+      <geom name="ent13_left" type="box" pos="-0.2305 0 0.35" size="0.015 0.2235 0.35" rgba="0.5874 0.45 0.3368 1"/>
+      <geom name="ent13_right" type="box" pos="0.2305 0 0.35" size="0.015 0.2235 0.35" rgba="0.5874 0.45 0.3368 1"/>
+      <geom name="ent13_top" type="box" pos="0 0 0.685" size="0.2155 0.1935 0.015" rgba="0.5874 0.45 0.3368 1"/>
+      <geom name="ent13_bottom" type="box" pos="0 0 0.015" size="0.2155 0.1935 0.015" rgba="0.5874 0.45 0.3368 1"/>
       <geom name="ent13_col" type="box" pos="0 0 0.35" size="0.2455 0.2235 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent13_door" pos="0 0 0">
         <joint name="ent13_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent13_front" type="box" pos="0 0.2385 0.35" size="0.2455 0.015 0.35" rgba="0.445 0.3647 0.2868 1"/>
-        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.1855 0.1935 0.015" rgba="0.3665 0.3004 0.2362 1"/>
+        <geom name="ent13_front" type="box" pos="0 0.2385 0.35" size="0.2455 0.015 0.35" rgba="0.4993 0.3825 0.2863 1"/>
+        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.1855 0.1935 0.015" rgba="0.4112 0.315 0.2358 1"/>
       </body>
     </body>
-    <body name="ent14" pos="0 0 -50" euler="0 0 0">
-      <geom name="ent14_back" type="box" pos="0 -0.135 0.15" size="0.15 0.015 0.15" rgba="0.5 0.5 0.5 1"/>
-      <geom name="ent14_left" type="box" pos="-0.135 0 0.15" size="0.015 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
-      <geom name="ent14_right" type="box" pos="0.135 0 0.15" size="0.015 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
-      <geom name="ent14_top" type="box" pos="0 0 0.285" size="0.12 0.12 0.015" rgba="0.5 0.5 0.5 1"/>
-      <geom name="ent14_bottom" type="box" pos="0 0 0.015" size="0.12 0.12 0.015" rgba="0.5 0.5 0.5 1"/>
-      <geom name="ent14_col" type="box" pos="0 0 0.15" size="0.15 0.15 0.15" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+    <body name="ent14" pos="2.65 0.2255 0" euler="0 0 0">
+      <geom name="ent14_back" type="box" pos="0 -0.2105 0.35" size="0.248 0.015 0.35" rgba="0.556 0.3691 0.3181 1"/>
+      <geom name="ent14_left" type="box" pos="-0.233 0 0.35" size="0.015 0.2255 0.35" rgba="0.556 0.3691 0.3181 1"/>
+      <geom name="ent14_right" type="box" pos="0.233 0 0.35" size="0.015 0.2255 0.35" rgba="0.556 0.3691 0.3181 1"/>
+      <geom name="ent14_top" type="box" pos="0 0 0.685" size="0.218 0.1955 0.015" rgba="0.556 0.3691 0.3181 1"/>
+      <geom name="ent14_bottom" type="box" pos="0 0 0.015" size="0.218 0.1955 0.015" rgba="0.556 0.3691 0.3181 1"/>
+      <geom name="ent14_col" type="box" pos="0 0 0.35" size="0.248 0.2255 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent14_door" pos="0 0 0">
         <joint name="ent14_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent14_front" type="box" pos="0 0.165 0.15" size="0.15 0.015 0.15" rgba="0.425 0.425 0.425 1"/>
-        <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.09 0.12 0.015" rgba="0.35 0.35 0.35 1"/>
+        <geom name="ent14_front" type="box" pos="0 0.2405 0.35" size="0.248 0.015 0.35" rgba="0.4726 0.3138 0.2704 1"/>
+        <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.188 0.1955 0.015" rgba="0.3892 0.2584 0.2227 1"/>
       </body>
     </body>
-    <body name="ent15" mocap="true" pos="5.63 3.329 0.941" euler="0 0 1.5708">
-      <geom name="ent15_box" type="box" pos="0 0 0" size="0.0375 0.094 0.141" rgba="0.7436 0.756 0.7491 1"/>
-      <geom name="ent15_ell" type="ellipsoid" pos="0 0 -50" size="0.0375 0.094 0.141" rgba="0.7436 0.756 0.7491 1"/>
+    <body name="ent15" mocap="true" pos="5.4882 2.95 0.9515" euler="0 0 1.5708">
+      <geom name="ent15_box" type="box" pos="0 0 0" size="0.0405 0.101 0.1515" rgba="0.6971 0.7308 0.8197 1"/>
+      <geom name="ent15_ell" type="ellipsoid" pos="0 0 -50" size="0.0405 0.101 0.1515" rgba="0.6971 0.7308 0.8197 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="2.4 5.88 0.961" euler="0 0 3.1416">
-      <geom name="ent16_box" type="box" pos="0 0 -50" size="0.041 0.041 0.041" rgba="0.7239 0.1298 0.1531 1"/>
-      <geom name="ent16_ell" type="ellipsoid" pos="0 0 0" size="0.041 0.041 0.041" rgba="0.7239 0.1298 0.1531 1"/>
+    <body name="ent16" mocap="true" pos="2.4 5.526 0.963" euler="0 0 3.1416">
+      <geom name="ent16_box" type="box" pos="0 0 -50" size="0.043 0.043 0.043" rgba="0.8407 0.0691 0.0607 1"/>
+      <geom name="ent16_ell" type="ellipsoid" pos="0 0 0" size="0.043 0.043 0.043" rgba="0.8407 0.0691 0.0607 1"/>
     </body>
-    <body name="ent17" mocap="true" pos="4.2215 0.568 0.958" euler="0 0 0">
-      <geom name="ent17_box" type="box" pos="0 0 -50" size="0.0975 0.0975 0.038" rgba="0.3596 0.5364 0.8583 1"/>
-      <geom name="ent17_ell" type="ellipsoid" pos="0 0 0" size="0.0975 0.0975 0.038" rgba="0.3596 0.5364 0.8583 1"/>
+    <body name="ent17" mocap="true" pos="4.351 0.172 0.9565" euler="0 0 0">
+      <geom name="ent17_box" type="box" pos="0 0 -50" size="0.0945 0.0945 0.0365" rgba="0.2315 0.524 0.834 1"/>
+      <geom name="ent17_ell" type="ellipsoid" pos="0 0 0" size="0.0945 0.0945 0.0365" rgba="0.2315 0.524 0.834 1"/>
     </body>
-    <body name="ent18" mocap="true" pos="4.85 0.568 0.9755" euler="0 0 0">
-      <geom name="ent18_box" type="box" pos="0 0 0" size="0.0505 0.0505 0.0555" rgba="0.8471 0.8808 0.8697 1"/>
-      <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.0505 0.0505 0.0555" rgba="0.8471 0.8808 0.8697 1"/>
+    <body name="ent18" mocap="true" pos="0.4118 0.6 0.0855" euler="0 0 -1.5708">
+      <geom name="ent18_box" type="box" pos="0 0 0" size="0.0505 0.0505 0.0555" rgba="0.8631 0.9677 0.8806 1"/>
+      <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.0505 0.0505 0.0555" rgba="0.8631 0.9677 0.8806 1"/>
     </body>
-    <body name="ent19" mocap="true" pos="2.971 5.488 0.931" euler="0 0 3.1416">
-      <geom name="ent19_box" type="box" pos="0 0 0" size="0.1615 0.0215 0.011" rgba="0.7407 0.6691 0.7107 1"/>
-      <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.1615 0.0215 0.011" rgba="0.7407 0.6691 0.7107 1"/>
+    <body name="ent19" mocap="true" pos="2.1298 3.0567 0.7705" euler="0 0 1.5708">
+      <geom name="ent19_box" type="box" pos="0 0 0" size="0.158 0.021 0.0105" rgba="0.7397 0.643 0.7091 1"/>
+      <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.158 0.021 0.0105" rgba="0.7397 0.643 0.7091 1"/>
     </body>
-    <body name="ent20" mocap="true" pos="4.85 0.12 0.9565" euler="0 0 0">
-      <geom name="ent20_box" type="box" pos="0 0 -50" size="0.0525 0.0365 0.0365" rgba="0.5315 0.474 0.234 1"/>
-      <geom name="ent20_ell" type="ellipsoid" pos="0 0 0" size="0.0525 0.0365 0.0365" rgba="0.5315 0.474 0.234 1"/>
+    <body name="ent20" mocap="true" pos="2.8607 5.842 0.9545" euler="0 0 3.1416">
+      <geom name="ent20_box" type="box" pos="0 0 -50" size="0.0495 0.0345 0.0345" rgba="0.6597 0.5083 0.2959 1"/>
+      <geom name="ent20_ell" type="ellipsoid" pos="0 0 0" size="0.0495 0.0345 0.0345" rgba="0.6597 0.5083 0.2959 1"/>
     </body>
-    <body name="ent21" mocap="true" pos="0.419 0.4085 0.045" euler="0 0 -1.5708">
-      <geom name="ent21_box" type="box" pos="0 0 -50" size="0.126 0.126 0.015" rgba="0.9131 0.98 0.98 1"/>
-      <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.126 0.126 0.015" rgba="0.9131 0.98 0.98 1"/>
+    <body name="ent21" mocap="true" pos="1.9393 5.526 0.936" euler="0 0 3.1416">
+      <geom name="ent21_box" type="box" pos="0 0 -50" size="0.135 0.135 0.016" rgba="0.898 0.9129 0.98 1"/>
+      <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.135 0.135 0.016" rgba="0.898 0.9129 0.98 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="0.48 5.65 0.0615" euler="0 0 -1.5708">
-      <geom name="ent22_box" type="box" pos="0 0 -50" size="0.0265 0.0265 0.0315" rgba="0.98 0.863 0.8091 1"/>
-      <geom name="ent22_ell" type="ellipsoid" pos="0 0 0" size="0.0265 0.0265 0.0315" rgba="0.98 0.863 0.8091 1"/>
+    <body name="ent22" mocap="true" pos="2.5702 2.6 0.7895" euler="0 0 1.5708">
+      <geom name="ent22_box" type="box" pos="0 0 -50" size="0.0245 0.0245 0.0295" rgba="0.98 0.895 0.7826 1"/>
+      <geom name="ent22_ell" type="ellipsoid" pos="0 0 0" size="0.0245 0.0245 0.0295" rgba="0.98 0.895 0.7826 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="2.6705 2.6 0.77" euler="0 0 1.5708">
-      <geom name="ent23_box" type="box" pos="0 0 0" size="0.148 0.0395 0.01" rgba="0.2597 0.2583 0.2459 1"/>
-      <geom name="ent23_ell" type="ellipsoid" pos="0 0 -50" size="0.148 0.0395 0.01" rgba="0.2597 0.2583 0.2459 1"/>
+    <body name="ent23" mocap="true" pos="2.1298 2.1433 0.7975" euler="0 0 1.5708">
+      <geom name="ent23_box" type="box" pos="0 0 -50" size="0.0375 0.0375 0.0375" rgba="0.7854 0.0738 0.122 1"/>
+      <geom name="ent23_ell" type="ellipsoid" pos="0 0 0" size="0.0375 0.0375 0.0375" rgba="0.7854 0.0738 0.122 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="1.829 5.488 0.931" euler="0 0 3.1416">
-      <geom name="ent24_box" type="box" pos="0 0 0" size="0.0915 0.0215 0.011" rgba="0.698 0.7129 0.859 1"/>
-      <geom name="ent24_ell" type="ellipsoid" pos="0 0 -50" size="0.0915 0.0215 0.011" rgba="0.698 0.7129 0.859 1"/>
+    <body name="ent24" mocap="true" pos="4.85 0.516 0.9485" euler="0 0 0">
+      <geom name="ent24_box" type="box" pos="0 0 -50" size="0.024 0.024 0.0285" rgba="0.968 0.8703 0.9137 1"/>
+      <geom name="ent24_ell" type="ellipsoid" pos="0 0 0" size="0.024 0.024 0.0285" rgba="0.968 0.8703 0.9137 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="2.0295 3.165 0.8185" euler="0 0 1.5708">
-      <geom name="ent25_box" type="box" pos="0 0 0" size="0.122 0.0585 0.0585" rgba="0.9189 0.625 0.2826 1"/>
-      <geom name="ent25_ell" type="ellipsoid" pos="0 0 -50" size="0.122 0.0585 0.0585" rgba="0.9189 0.625 0.2826 1"/>
+    <body name="ent25" mocap="true" pos="2.556 0.3558 0.0995" euler="0 0 0">
+      <geom name="ent25_box" type="box" pos="0 0 0" size="0.0855 0.014 0.0095" rgba="0.6721 0.6697 0.8266 1"/>
+      <geom name="ent25_ell" type="ellipsoid" pos="0 0 -50" size="0.0855 0.014 0.0095" rgba="0.6721 0.6697 0.8266 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="2.6705 3.165 0.7925" euler="0 0 1.5708">
-      <geom name="ent26_box" type="box" pos="0 0 -50" size="0.084 0.084 0.0325" rgba="0.2854 0.4738 0.872 1"/>
-      <geom name="ent26_ell" type="ellipsoid" pos="0 0 0" size="0.084 0.084 0.0325" rgba="0.2854 0.4738 0.872 1"/>
+    <body name="ent26" mocap="true" pos="2.4 5.842 0.929" euler="0 0 3.1416">
+      <geom name="ent26_box" type="box" pos="0 0 0" size="0.1385 0.037 0.009" rgba="0.199 0.1954 0.1207 1"/>
+      <geom name="ent26_ell" type="ellipsoid" pos="0 0 -50" size="0.1385 0.037 0.009" rgba="0.199 0.1954 0.1207 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="4.2215 0.12 0.9865" euler="0 0 0">
-      <geom name="ent27_box" type="box" pos="0 0 -50" size="0.076 0.076 0.0665" rgba="0.418 0.7003 0.3637 1"/>
-      <geom name="ent27_ell" type="ellipsoid" pos="0 0 0" size="0.076 0.076 0.0665" rgba="0.418 0.7003 0.3637 1"/>
+    <body name="ent27" mocap="true" pos="5.2048 3.2827 0.821" euler="0 0 1.5708">
+      <geom name="ent27_box" type="box" pos="0 0 0" size="0.0525 0.037 0.021" rgba="0.9353 0.8216 0.1944 1"/>
+      <geom name="ent27_ell" type="ellipsoid" pos="0 0 -50" size="0.0525 0.037 0.021" rgba="0.9353 0.8216 0.1944 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="2.0295 2.035 0.8075" euler="0 0 1.5708">
-      <geom name="ent28_box" type="box" pos="0 0 -50" size="0.0235 0.0235 0.0475" rgba="0.1021 0.0697 0.1466 1"/>
-      <geom name="ent28_ell" type="ellipsoid" pos="0 0 0" size="0.0235 0.0235 0.0475" rgba="0.1021 0.0697 0.1466 1"/>
+    <body name="ent28" mocap="true" pos="2.8607 5.526 1.0035" euler="0 0 3.1416">
+      <geom name="ent28_box" type="box" pos="0 0 -50" size="0.0325 0.0325 0.0835" rgba="0.4725 0.6347 0.434 1"/>
+      <geom name="ent28_ell" type="ellipsoid" pos="0 0 0" size="0.0325 0.0325 0.0835" rgba="0.4725 0.6347 0.434 1"/>
     </body>
-    <body name="ent29" mocap="true" pos="3.5 0.12 0.9675" euler="0 0 0">
-      <geom name="ent29_box" type="box" pos="0 0 -50" size="0.1385 0.1385 0.0275" rgba="0.149 0.1454 0.0707 1"/>
-      <geom name="ent29_ell" type="ellipsoid" pos="0 0 0" size="0.1385 0.1385 0.0275" rgba="0.149 0.1454 0.0707 1"/>
+    <body name="ent29" mocap="true" pos="4.351 0.516 1.0765" euler="0 0 0">
+      <geom name="ent29_box" type="box" pos="0 0 -50" size="0.0415 0.0415 0.1565" rgba="0.2624 0.4125 0.239 1"/>
+      <geom name="ent29_ell" type="ellipsoid" pos="0 0 0" size="0.0415 0.0415 0.1565" rgba="0.2624 0.4125 0.239 1"/>
     </body>
-    <body name="ent30" mocap="true" pos="0 0 -50" euler="0 0 0">
-      <geom name="ent30_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
-      <geom name="ent30_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+    <body name="ent30" mocap="true" pos="2.5702 3.0567 0.7975" euler="0 0 1.5708">
+      <geom name="ent30_box" type="box" pos="0 0 -50" size="0.043 0.043 0.0375" rgba="0.951 0.1466 0.027 1"/>
+      <geom name="ent30_ell" type="ellipsoid" pos="0 0 0" size="0.043 0.043 0.0375" rgba="0.951 0.1466 0.027 1"/>
     </body>
-    <body name="ent31" mocap="true" pos="0 0 -50" euler="0 0 0">
-      <geom name="ent31_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
-      <geom name="ent31_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+    <body name="ent31" mocap="true" pos="4.85 0.172 0.961" euler="0 0 0">
+      <geom name="ent31_box" type="box" pos="0 0 -50" size="0.041 0.041 0.041" rgba="0.8128 0.066 0.0762 1"/>
+      <geom name="ent31_ell" type="ellipsoid" pos="0 0 0" size="0.041 0.041 0.041" rgba="0.8128 0.066 0.0762 1"/>
     </body>
-    <body name="ent32" mocap="true" pos="0 0 -50" euler="0 0 0">
-      <geom name="ent32_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
-      <geom name="ent32_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+    <body name="ent32" mocap="true" pos="1.9393 5.842 1.016" euler="0 0 3.1416">
+      <geom name="ent32_box" type="box" pos="0 0 0" size="0.139 0.139 0.096" rgba="0.4661 0.4383 0.5794 1"/>
+      <geom name="ent32_ell" type="ellipsoid" pos="0 0 -50" size="0.139 0.139 0.096" rgba="0.4661 0.4383 0.5794 1"/>
     </body>
-    <body name="ent33" mocap="true" pos="0 0 -50" euler="0 0 0">
-      <geom name="ent33_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
-      <geom name="ent33_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+    <body name="ent33" mocap="true" pos="2.1298 2.6 0.8075" euler="0 0 1.5708">
+      <geom name="ent33_box" type="box" pos="0 0 -50" size="0.0235 0.0235 0.0475" rgba="0.8753 0.9491 0.98 1"/>
+      <geom name="ent33_ell" type="ellipsoid" pos="0 0 0" size="0.0235 0.0235 0.0475" rgba="0.8753 0.9491 0.98 1"/>
     </body>
-    <body name="ent34" mocap="true" pos="0 0 -50" euler="0 0 0">
-      <geom name="ent34_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
-      <geom name="ent34_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+    <body name="ent34" mocap="true" pos="0.4118 0.8077 0.0645" euler="0 0 -1.5708">
+      <geom name="ent34_box" type="box" pos="0 0 -50" size="0.088 0.088 0.0345" rgba="0.339 0.4363 0.8398 1"/>
+      <geom name="ent34_ell" type="ellipsoid" pos="0 0 0" size="0.088 0.088 0.0345" rgba="0.339 0.4363 0.8398 1"/>
     </body>
-    <body name="ent35" mocap="true" pos="0 0 -50" euler="0 0 0">
-      <geom name="ent35_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
-      <geom name="ent35_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+    <body name="ent35" mocap="true" pos="2.5702 2.1433 0.77" euler="0 0 1.5708">
+      <geom name="ent35_box" type="box" pos="0 0 0" size="0.151 0.04 0.01" rgba="0.1779 0.2796 0.1725 1"/>
+      <geom name="ent35_ell" type="ellipsoid" pos="0 0 -50" size="0.151 0.04 0.01" rgba="0.1779 0.2796 0.1725 1"/>
     </body>
-    <body name="ent36" mocap="true" pos="0 0 -50" euler="0 0 0">
-      <geom name="ent36_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
-      <geom name="ent36_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+    <body name="ent36" mocap="true" pos="3.5 0.4747 1.036" euler="0 0 0">
+      <geom name="ent36_box" type="box" pos="0 0 0" size="0.1385 0.1385 0.096" rgba="0.5721 0.5076 0.4683 1"/>
+      <geom name="ent36_ell" type="ellipsoid" pos="0 0 -50" size="0.1385 0.1385 0.096" rgba="0.5721 0.5076 0.4683 1"/>
     </body>
     <body name="ent37" mocap="true" pos="0 0 -50" euler="0 0 0">
       <geom name="ent37_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
@@ -260,23 +260,31 @@
     <text name="lacma.ent11" data="Microwave"/>
     <text name="lacma.ent12" data="Cabinet"/>
     <text name="lacma.ent13" data="Drawer"/>
-    <text name="lacma.ent15" data="Faucet on=ent01 spot=5"/>
-    <text name="lacma.ent16" data="Apple on=ent03 spot=3"/>
-    <text name="lacma.ent17" data="Bowl on=ent00 spot=1"/>
-    <text name="lacma.ent18" data="Mug on=ent00 spot=0"/>
-    <text name="lacma.ent19" data="Knife on=ent03 spot=1"/>
-    <text name="lacma.ent20" data="Potato on=ent00 spot=3"/>
-    <text name="lacma.ent21" data="Plate on=ent12 spot=2"/>
-    <text name="lacma.ent22" data="Egg on=ent10 spot=1"/>
-    <text name="lacma.ent23" data="Spatula on=ent04 spot=3"/>
-    <text name="lacma.ent24" data="Spoon on=ent03 spot=2"/>
-    <text name="lacma.ent25" data="Bread on=ent04 spot=2"/>
-    <text name="lacma.ent26" data="Bowl on=ent04 spot=5"/>
-    <text name="lacma.ent27" data="Lettuce on=ent00 spot=4"/>
-    <text name="lacma.ent28" data="PepperShaker on=ent04 spot=1"/>
-    <text name="lacma.ent29" data="Pan on=ent02 spot=3"/>
+    <text name="lacma.ent14" data="Drawer"/>
+    <text name="lacma.ent15" data="Faucet on=ent01 spot=3"/>
+    <text name="lacma.ent16" data="Apple on=ent03 spot=0"/>
+    <text name="lacma.ent17" data="Bowl on=ent00 spot=4"/>
+    <text name="lacma.ent18" data="Mug on=ent12 spot=0"/>
+    <text name="lacma.ent19" data="Knife on=ent04 spot=2"/>
+    <text name="lacma.ent20" data="Potato on=ent03 spot=4"/>
+    <text name="lacma.ent21" data="Plate on=ent03 spot=2"/>
+    <text name="lacma.ent22" data="Egg on=ent04 spot=3"/>
+    <text name="lacma.ent23" data="Apple on=ent04 spot=1"/>
+    <text name="lacma.ent24" data="Egg on=ent00 spot=0"/>
+    <text name="lacma.ent25" data="Fork on=ent14 spot=0"/>
+    <text name="lacma.ent26" data="Spatula on=ent03 spot=3"/>
+    <text name="lacma.ent27" data="DishSponge on=ent01 spot=2"/>
+    <text name="lacma.ent28" data="SoapBottle on=ent03 spot=1"/>
+    <text name="lacma.ent29" data="WineBottle on=ent00 spot=1"/>
+    <text name="lacma.ent30" data="Tomato on=ent04 spot=5"/>
+    <text name="lacma.ent31" data="Apple on=ent00 spot=3"/>
+    <text name="lacma.ent32" data="Pot on=ent03 spot=5"/>
+    <text name="lacma.ent33" data="SaltShaker on=ent04 spot=0"/>
+    <text name="lacma.ent34" data="Bowl on=ent12 spot=1"/>
+    <text name="lacma.ent35" data="Spatula on=ent04 spot=4"/>
+    <text name="lacma.ent36" data="Pot on=ent02 spot=0"/>
   </custom>
   <keyframe>
-    <key name="start" qpos="2.75 3.75 0 0 0 0 0 0"/>
+    <key name="start" qpos="3 1.75 1.5708 0 0 0 0 0"/>
   </keyframe>
 </mujoco>

@@ -42,7 +42,7 @@
     </body>
     <body name="ent02" pos="4.45 5.1795 0" euler="0 0 3.1416">
       <geom name="ent02_v0" type="box" pos="0 0 0.46" size="0.4135 0.3205 0.46" rgba="0.2508 0.1525 0.217 1"/>
-      <geom name="ent02_v1" type="box" pos="0 0.05 0.93" size="0.2894 0.1923 0.01" rgba="0.2006 0.122 0.1736 1"/>
+      <geom name="ent02_v1" type="box" pos="0 0 0.93" size="0.3835 0.2905 0.01" rgba="0.2006 0.122 0.1736 1"/>
       <geom name="ent02_col" type="box" pos="0 0 0.46" size="0.4135 0.3205 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
     <body name="ent03" pos="6.3965 3.55 0" euler="0 0 1.5708">
@@ -104,111 +104,111 @@
         <geom name="ent11_door" type="box" pos="0.2615 0.015 0.16" size="0.2615 0.015 0.16" rgba="0.0622 0.1325 0.1878 1"/>
       </body>
     </body>
-    <body name="ent12" pos="6.35 5.2825 0" euler="0 0 3.1416">
-      <geom name="ent12_back" type="box" pos="0 -0.2025 0.425" size="0.261 0.015 0.425" rgba="0.5833 0.457 0.317 1"/>
-      <geom name="ent12_left" type="box" pos="-0.246 0 0.425" size="0.015 0.2175 0.425" rgba="0.5833 0.457 0.317 1"/>
-      <geom name="ent12_right" type="box" pos="0.246 0 0.425" size="0.015 0.2175 0.425" rgba="0.5833 0.457 0.317 1"/>
-      <geom name="ent12_top" type="box" pos="0 0 0.835" size="0.231 0.1875 0.015" rgba="0.5833 0.457 0.317 1"/>
-      <geom name="ent12_bottom" type="box" pos="0 0 0.015" size="0.231 0.1875 0.015" rgba="0.5833 0.457 0.317 1"/>
+    <body name="ent12" pos="1.75 5.2825 0" euler="0 0 3.1416">
+      <geom name="ent12_back" type="box" pos="0 -0.2025 0.425" size="0.261 0.015 0.425" rgba="0.577 0.5767 0.3726 1"/>
+      <geom name="ent12_left" type="box" pos="-0.246 0 0.425" size="0.015 0.2175 0.425" rgba="0.577 0.5767 0.3726 1"/>
+      <geom name="ent12_right" type="box" pos="0.246 0 0.425" size="0.015 0.2175 0.425" rgba="0.577 0.5767 0.3726 1"/>
+      <geom name="ent12_top" type="box" pos="0 0 0.835" size="0.231 0.1875 0.015" rgba="0.577 0.5767 0.3726 1"/>
+      <geom name="ent12_bottom" type="box" pos="0 0 0.015" size="0.231 0.1875 0.015" rgba="0.577 0.5767 0.3726 1"/>
       <geom name="ent12_col" type="box" pos="0 0 0.425" size="0.261 0.2175 0.425" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent12_door" pos="-0.261 0.2175 0">
         <joint name="ent12_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent12_door" type="box" pos="0.261 0.015 0.425" size="0.261 0.015 0.425" rgba="0.4958 0.3884 0.2694 1"/>
+        <geom name="ent12_door" type="box" pos="0.261 0.015 0.425" size="0.261 0.015 0.425" rgba="0.4904 0.4902 0.3167 1"/>
       </body>
     </body>
-    <body name="ent13" pos="3.7 0.286 0" euler="0 0 0">
-      <geom name="ent13_back" type="box" pos="0 -0.271 0.35" size="0.3145 0.015 0.35" rgba="0.502 0.3961 0.2466 1"/>
-      <geom name="ent13_left" type="box" pos="-0.2995 0 0.35" size="0.015 0.286 0.35" rgba="0.502 0.3961 0.2466 1"/>
-      <geom name="ent13_right" type="box" pos="0.2995 0 0.35" size="0.015 0.286 0.35" rgba="0.502 0.3961 0.2466 1"/>
-      <geom name="ent13_top" type="box" pos="0 0 0.685" size="0.2845 0.256 0.015" rgba="0.502 0.3961 0.2466 1"/>
-      <geom name="ent13_bottom" type="box" pos="0 0 0.015" size="0.2845 0.256 0.015" rgba="0.502 0.3961 0.2466 1"/>
-      <geom name="ent13_col" type="box" pos="0 0 0.35" size="0.3145 0.286 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+    <body name="ent13" pos="3.7 0.2555 0" euler="0 0 0">
+      <geom name="ent13_back" type="box" pos="0 -0.2405 0.35" size="0.281 0.015 0.35" rgba="0.502 0.3961 0.2466 1"/>
+      <geom name="ent13_left" type="box" pos="-0.266 0 0.35" size="0.015 0.2555 0.35" rgba="0.502 0.3961 0.2466 1"/>
+      <geom name="ent13_right" type="box" pos="0.266 0 0.35" size="0.015 0.2555 0.35" rgba="0.502 0.3961 0.2466 1"/>
+      <geom name="ent13_top" type="box" pos="0 0 0.685" size="0.251 0.2255 0.015" rgba="0.502 0.3961 0.2466 1"/>
+      <geom name="ent13_bottom" type="box" pos="0 0 0.015" size="0.251 0.2255 0.015" rgba="0.502 0.3961 0.2466 1"/>
+      <geom name="ent13_col" type="box" pos="0 0 0.35" size="0.281 0.2555 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent13_door" pos="0 0 0">
         <joint name="ent13_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent13_front" type="box" pos="0 0.301 0.35" size="0.3145 0.015 0.35" rgba="0.4267 0.3367 0.2096 1"/>
-        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.2545 0.256 0.015" rgba="0.3514 0.2773 0.1726 1"/>
+        <geom name="ent13_front" type="box" pos="0 0.2705 0.35" size="0.281 0.015 0.35" rgba="0.4267 0.3367 0.2096 1"/>
+        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.221 0.2255 0.015" rgba="0.3514 0.2773 0.1726 1"/>
       </body>
     </body>
-    <body name="ent14" pos="1.85 5.2395 0" euler="0 0 3.1416">
-      <geom name="ent14_back" type="box" pos="0 -0.2455 0.35" size="0.2865 0.015 0.35" rgba="0.5945 0.4115 0.3549 1"/>
-      <geom name="ent14_left" type="box" pos="-0.2715 0 0.35" size="0.015 0.2605 0.35" rgba="0.5945 0.4115 0.3549 1"/>
-      <geom name="ent14_right" type="box" pos="0.2715 0 0.35" size="0.015 0.2605 0.35" rgba="0.5945 0.4115 0.3549 1"/>
-      <geom name="ent14_top" type="box" pos="0 0 0.685" size="0.2565 0.2305 0.015" rgba="0.5945 0.4115 0.3549 1"/>
-      <geom name="ent14_bottom" type="box" pos="0 0 0.015" size="0.2565 0.2305 0.015" rgba="0.5945 0.4115 0.3549 1"/>
+    <body name="ent14" pos="6.4895 1.15 0" euler="0 0 1.5708">
+      <geom name="ent14_back" type="box" pos="0 -0.2455 0.35" size="0.2865 0.015 0.35" rgba="0.498 0.482 0.3286 1"/>
+      <geom name="ent14_left" type="box" pos="-0.2715 0 0.35" size="0.015 0.2605 0.35" rgba="0.498 0.482 0.3286 1"/>
+      <geom name="ent14_right" type="box" pos="0.2715 0 0.35" size="0.015 0.2605 0.35" rgba="0.498 0.482 0.3286 1"/>
+      <geom name="ent14_top" type="box" pos="0 0 0.685" size="0.2565 0.2305 0.015" rgba="0.498 0.482 0.3286 1"/>
+      <geom name="ent14_bottom" type="box" pos="0 0 0.015" size="0.2565 0.2305 0.015" rgba="0.498 0.482 0.3286 1"/>
       <geom name="ent14_col" type="box" pos="0 0 0.35" size="0.2865 0.2605 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent14_door" pos="0 0 0">
         <joint name="ent14_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent14_front" type="box" pos="0 0.2755 0.35" size="0.2865 0.015 0.35" rgba="0.5053 0.3497 0.3017 1"/>
-        <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.2265 0.2305 0.015" rgba="0.4162 0.288 0.2484 1"/>
+        <geom name="ent14_front" type="box" pos="0 0.2755 0.35" size="0.2865 0.015 0.35" rgba="0.4233 0.4097 0.2793 1"/>
+        <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.2265 0.2305 0.015" rgba="0.3486 0.3374 0.23 1"/>
       </body>
     </body>
-    <body name="ent15" mocap="true" pos="1.05 0.12 0.95" euler="0 0 0">
-      <geom name="ent15_box" type="box" pos="0 0 0" size="0.04 0.1 0.15" rgba="0.7755 0.6965 0.748 1"/>
-      <geom name="ent15_ell" type="ellipsoid" pos="0 0 -50" size="0.04 0.1 0.15" rgba="0.7755 0.6965 0.748 1"/>
+    <body name="ent15" mocap="true" pos="1.05 0.5385 0.9455" euler="0 0 0">
+      <geom name="ent15_box" type="box" pos="0 0 0" size="0.039 0.097 0.1455" rgba="0.7954 0.7931 0.7345 1"/>
+      <geom name="ent15_ell" type="ellipsoid" pos="0 0 -50" size="0.039 0.097 0.1455" rgba="0.7954 0.7931 0.7345 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="3.203 5.35 0.073" euler="0 0 3.1416">
-      <geom name="ent16_box" type="box" pos="0 0 -50" size="0.043 0.043 0.043" rgba="0.8286 0.1516 0.1268 1"/>
-      <geom name="ent16_ell" type="ellipsoid" pos="0 0 0" size="0.043 0.043 0.043" rgba="0.8286 0.1516 0.1268 1"/>
+    <body name="ent16" mocap="true" pos="0.3155 2.7482 0.9615" euler="0 0 -1.5708">
+      <geom name="ent16_box" type="box" pos="0 0 -50" size="0.0415 0.0415 0.0415" rgba="0.837 0.0547 0.1147 1"/>
+      <geom name="ent16_ell" type="ellipsoid" pos="0 0 0" size="0.0415 0.0415 0.0415" rgba="0.837 0.0547 0.1147 1"/>
     </body>
-    <body name="ent17" mocap="true" pos="4.199 3.0425 0.7915" euler="0 0 0">
-      <geom name="ent17_box" type="box" pos="0 0 -50" size="0.081 0.081 0.0315" rgba="0.2283 0.4763 0.8954 1"/>
-      <geom name="ent17_ell" type="ellipsoid" pos="0 0 0" size="0.081 0.081 0.0315" rgba="0.2283 0.4763 0.8954 1"/>
+    <body name="ent17" mocap="true" pos="6.3965 2.59 0.954" euler="0 0 1.5708">
+      <geom name="ent17_box" type="box" pos="0 0 -50" size="0.0875 0.0875 0.034" rgba="0.3109 0.4436 0.9045 1"/>
+      <geom name="ent17_ell" type="ellipsoid" pos="0 0 0" size="0.0875 0.0875 0.034" rgba="0.3109 0.4436 0.9045 1"/>
     </body>
-    <body name="ent18" mocap="true" pos="6.461 5.215 0.088" euler="0 0 3.1416">
-      <geom name="ent18_box" type="box" pos="0 0 0" size="0.0525 0.0525 0.058" rgba="0.8345 0.9285 0.8464 1"/>
-      <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.0525 0.0525 0.058" rgba="0.8345 0.9285 0.8464 1"/>
+    <body name="ent18" mocap="true" pos="6.3965 2.974 0.972" euler="0 0 1.5708">
+      <geom name="ent18_box" type="box" pos="0 0 0" size="0.0475 0.0475 0.052" rgba="0.8718 0.9106 0.8461 1"/>
+      <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.0475 0.0475 0.052" rgba="0.8718 0.9106 0.8461 1"/>
     </body>
-    <body name="ent19" mocap="true" pos="0.511 4.5835 0.9305" euler="0 0 -1.5708">
-      <geom name="ent19_box" type="box" pos="0 0 0" size="0.157 0.021 0.0105" rgba="0.7147 0.6777 0.7609 1"/>
-      <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.157 0.021 0.0105" rgba="0.7147 0.6777 0.7609 1"/>
+    <body name="ent19" mocap="true" pos="4.0793 2.4687 0.769" euler="0 0 0">
+      <geom name="ent19_box" type="box" pos="0 0 0" size="0.136 0.018 0.009" rgba="0.6454 0.7156 0.6825 1"/>
+      <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.136 0.018 0.009" rgba="0.6454 0.7156 0.6825 1"/>
     </body>
-    <body name="ent20" mocap="true" pos="0.12 4.5835 0.9525" euler="0 0 -1.5708">
-      <geom name="ent20_box" type="box" pos="0 0 -50" size="0.0465 0.0325 0.0325" rgba="0.6545 0.4077 0.3221 1"/>
-      <geom name="ent20_ell" type="ellipsoid" pos="0 0 0" size="0.0465 0.0325 0.0325" rgba="0.6545 0.4077 0.3221 1"/>
+    <body name="ent20" mocap="true" pos="3.1207 2.4687 0.7915" euler="0 0 0">
+      <geom name="ent20_box" type="box" pos="0 0 -50" size="0.045 0.0315 0.0315" rgba="0.5379 0.4882 0.3218 1"/>
+      <geom name="ent20_ell" type="ellipsoid" pos="0 0 0" size="0.045 0.0315 0.0315" rgba="0.5379 0.4882 0.3218 1"/>
     </body>
-    <body name="ent21" mocap="true" pos="6.35 5.35 0.0445" euler="0 0 3.1416">
-      <geom name="ent21_box" type="box" pos="0 0 -50" size="0.1205 0.1205 0.0145" rgba="0.9461 0.8744 0.8954 1"/>
-      <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.1205 0.1205 0.0145" rgba="0.9461 0.8744 0.8954 1"/>
+    <body name="ent21" mocap="true" pos="3.6 2.4687 0.7735" euler="0 0 0">
+      <geom name="ent21_box" type="box" pos="0 0 -50" size="0.1135 0.1135 0.0135" rgba="0.8722 0.9022 0.9159 1"/>
+      <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.1135 0.1135 0.0135" rgba="0.8722 0.9022 0.9159 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="3.001 3.0425 0.7905" euler="0 0 0">
-      <geom name="ent22_box" type="box" pos="0 0 -50" size="0.0255 0.0255 0.0305" rgba="0.8825 0.8437 0.9219 1"/>
-      <geom name="ent22_ell" type="ellipsoid" pos="0 0 0" size="0.0255 0.0255 0.0305" rgba="0.8825 0.8437 0.9219 1"/>
+    <body name="ent22" mocap="true" pos="4.0793 2.9313 0.791" euler="0 0 0">
+      <geom name="ent22_box" type="box" pos="0 0 -50" size="0.026 0.026 0.031" rgba="0.8807 0.9268 0.8297 1"/>
+      <geom name="ent22_ell" type="ellipsoid" pos="0 0 0" size="0.026 0.026 0.031" rgba="0.8807 0.9268 0.8297 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="0.511 3.4 0.9475" euler="0 0 -1.5708">
-      <geom name="ent23_box" type="box" pos="0 0 0" size="0.1385 0.037 0.0275" rgba="0.3718 0.2264 0.2222 1"/>
-      <geom name="ent23_ell" type="ellipsoid" pos="0 0 -50" size="0.1385 0.037 0.0275" rgba="0.3718 0.2264 0.2222 1"/>
+    <body name="ent23" mocap="true" pos="0.3155 2.3138 0.94" euler="0 0 -1.5708">
+      <geom name="ent23_box" type="box" pos="0 0 0" size="0.0505 0.035 0.02" rgba="0.9034 0.921 0.1295 1"/>
+      <geom name="ent23_ell" type="ellipsoid" pos="0 0 -50" size="0.0505 0.035 0.02" rgba="0.9034 0.921 0.1295 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="3.8345 0.15 0.0995" euler="0 0 0">
-      <geom name="ent24_box" type="box" pos="0 0 0" size="0.141 0.019 0.0095" rgba="0.6659 0.73 0.7289 1"/>
-      <geom name="ent24_ell" type="ellipsoid" pos="0 0 -50" size="0.141 0.019 0.0095" rgba="0.6659 0.73 0.7289 1"/>
+    <body name="ent24" mocap="true" pos="3.5895 0.4058 0.0975" euler="0 0 0">
+      <geom name="ent24_box" type="box" pos="0 0 0" size="0.0985 0.015 0.0075" rgba="0.7549 0.8165 0.8607 1"/>
+      <geom name="ent24_ell" type="ellipsoid" pos="0 0 -50" size="0.0985 0.015 0.0075" rgba="0.7549 0.8165 0.8607 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="3.6 3.0425 0.815" euler="0 0 0">
-      <geom name="ent25_box" type="box" pos="0 0 0" size="0.114 0.055 0.055" rgba="0.8297 0.6547 0.3034 1"/>
-      <geom name="ent25_ell" type="ellipsoid" pos="0 0 -50" size="0.114 0.055 0.055" rgba="0.8297 0.6547 0.3034 1"/>
+    <body name="ent25" mocap="true" pos="0.3155 4.0518 0.9295" euler="0 0 -1.5708">
+      <geom name="ent25_box" type="box" pos="0 0 0" size="0.0835 0.014 0.0095" rgba="0.7074 0.78 0.7167 1"/>
+      <geom name="ent25_ell" type="ellipsoid" pos="0 0 -50" size="0.0835 0.014 0.0095" rgba="0.7074 0.78 0.7167 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="3.6 2.3575 0.798" euler="0 0 0">
-      <geom name="ent26_box" type="box" pos="0 0 -50" size="0.0435 0.0435 0.038" rgba="0.8295 0.1896 0.0386 1"/>
-      <geom name="ent26_ell" type="ellipsoid" pos="0 0 0" size="0.0435 0.0435 0.038" rgba="0.8295 0.1896 0.0386 1"/>
+    <body name="ent26" mocap="true" pos="3.1207 2.9313 0.7915" euler="0 0 0">
+      <geom name="ent26_box" type="box" pos="0 0 -50" size="0.0265 0.0265 0.0315" rgba="0.98 0.9036 0.8068 1"/>
+      <geom name="ent26_ell" type="ellipsoid" pos="0 0 0" size="0.0265 0.0265 0.0315" rgba="0.98 0.9036 0.8068 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="4.199 2.3575 0.793" euler="0 0 0">
-      <geom name="ent27_box" type="box" pos="0 0 -50" size="0.085 0.085 0.033" rgba="0.3407 0.4425 0.8374 1"/>
-      <geom name="ent27_ell" type="ellipsoid" pos="0 0 0" size="0.085 0.085 0.033" rgba="0.3407 0.4425 0.8374 1"/>
+    <body name="ent27" mocap="true" pos="2.7847 5.0388 0.068" euler="0 0 3.1416">
+      <geom name="ent27_box" type="box" pos="0 0 -50" size="0.038 0.038 0.038" rgba="0.8224 0.1081 0.1521 1"/>
+      <geom name="ent27_ell" type="ellipsoid" pos="0 0 0" size="0.038 0.038 0.038" rgba="0.8224 0.1081 0.1521 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="1.4225 0.12 0.8215" euler="0 0 0">
-      <geom name="ent28_box" type="box" pos="0 0 0" size="0.054 0.0375 0.0215" rgba="0.8867 0.8938 0.2628 1"/>
-      <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.054 0.0375 0.0215" rgba="0.8867 0.8938 0.2628 1"/>
+    <body name="ent28" mocap="true" pos="3.6 2.9313 0.767" euler="0 0 0">
+      <geom name="ent28_box" type="box" pos="0 0 0" size="0.0955 0.0145 0.007" rgba="0.7335 0.8344 0.8644 1"/>
+      <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.0955 0.0145 0.007" rgba="0.7335 0.8344 0.8644 1"/>
     </body>
-    <body name="ent29" mocap="true" pos="6.63 3.55 0.9835" euler="0 0 1.5708">
-      <geom name="ent29_box" type="box" pos="0 0 0" size="0.132 0.0635 0.0635" rgba="0.8068 0.609 0.3724 1"/>
-      <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.132 0.0635 0.0635" rgba="0.8068 0.609 0.3724 1"/>
+    <body name="ent29" mocap="true" pos="0.3155 3.6173 0.949" euler="0 0 -1.5708">
+      <geom name="ent29_box" type="box" pos="0 0 0" size="0.146 0.039 0.029" rgba="0.3664 0.3243 0.235 1"/>
+      <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.146 0.039 0.029" rgba="0.3664 0.3243 0.235 1"/>
     </body>
-    <body name="ent30" mocap="true" pos="6.163 3.55 0.9805" euler="0 0 1.5708">
-      <geom name="ent30_box" type="box" pos="0 0 0" size="0.1265 0.0605 0.0605" rgba="0.9021 0.6157 0.2703 1"/>
-      <geom name="ent30_ell" type="ellipsoid" pos="0 0 -50" size="0.1265 0.0605 0.0605" rgba="0.9021 0.6157 0.2703 1"/>
+    <body name="ent30" mocap="true" pos="0.3155 4.4862 0.969" euler="0 0 -1.5708">
+      <geom name="ent30_box" type="box" pos="0 0 -50" size="0.0245 0.0245 0.049" rgba="0.98 0.9312 0.98 1"/>
+      <geom name="ent30_ell" type="ellipsoid" pos="0 0 0" size="0.0245 0.0245 0.049" rgba="0.98 0.9312 0.98 1"/>
     </body>
-    <body name="ent31" mocap="true" pos="0.12 3.4 0.966" euler="0 0 -1.5708">
-      <geom name="ent31_box" type="box" pos="0 0 -50" size="0.023 0.023 0.046" rgba="0.1944 0.0986 0.1664 1"/>
-      <geom name="ent31_ell" type="ellipsoid" pos="0 0 0" size="0.023 0.023 0.046" rgba="0.1944 0.0986 0.1664 1"/>
+    <body name="ent31" mocap="true" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent31_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent31_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
     </body>
     <body name="ent32" mocap="true" pos="0 0 -50" euler="0 0 0">
       <geom name="ent32_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
@@ -261,25 +261,24 @@
     <text name="lacma.ent12" data="Cabinet"/>
     <text name="lacma.ent13" data="Drawer"/>
     <text name="lacma.ent14" data="Drawer"/>
-    <text name="lacma.ent15" data="Faucet on=ent01 spot=3"/>
-    <text name="lacma.ent16" data="Apple on=ent10 spot=4"/>
-    <text name="lacma.ent17" data="Bowl on=ent04 spot=2"/>
-    <text name="lacma.ent18" data="Mug on=ent12 spot=1"/>
-    <text name="lacma.ent19" data="Knife on=ent00 spot=1"/>
-    <text name="lacma.ent20" data="Potato on=ent00 spot=4"/>
-    <text name="lacma.ent21" data="Plate on=ent12 spot=3"/>
-    <text name="lacma.ent22" data="Egg on=ent04 spot=1"/>
-    <text name="lacma.ent23" data="Ladle on=ent00 spot=0"/>
-    <text name="lacma.ent24" data="Knife on=ent13 spot=5"/>
-    <text name="lacma.ent25" data="Bread on=ent04 spot=0"/>
-    <text name="lacma.ent26" data="Tomato on=ent04 spot=3"/>
-    <text name="lacma.ent27" data="Bowl on=ent04 spot=5"/>
-    <text name="lacma.ent28" data="DishSponge on=ent01 spot=5"/>
-    <text name="lacma.ent29" data="Bread on=ent03 spot=3"/>
-    <text name="lacma.ent30" data="Bread on=ent03 spot=0"/>
-    <text name="lacma.ent31" data="PepperShaker on=ent00 spot=3"/>
+    <text name="lacma.ent15" data="Faucet on=ent01 spot=0"/>
+    <text name="lacma.ent16" data="Apple on=ent00 spot=3"/>
+    <text name="lacma.ent17" data="Bowl on=ent03 spot=4"/>
+    <text name="lacma.ent18" data="Mug on=ent03 spot=2"/>
+    <text name="lacma.ent19" data="Knife on=ent04 spot=5"/>
+    <text name="lacma.ent20" data="Potato on=ent04 spot=4"/>
+    <text name="lacma.ent21" data="Plate on=ent04 spot=3"/>
+    <text name="lacma.ent22" data="Egg on=ent04 spot=2"/>
+    <text name="lacma.ent23" data="DishSponge on=ent00 spot=5"/>
+    <text name="lacma.ent24" data="ButterKnife on=ent13 spot=0"/>
+    <text name="lacma.ent25" data="Fork on=ent00 spot=2"/>
+    <text name="lacma.ent26" data="Egg on=ent04 spot=1"/>
+    <text name="lacma.ent27" data="Apple on=ent10 spot=2"/>
+    <text name="lacma.ent28" data="ButterKnife on=ent04 spot=0"/>
+    <text name="lacma.ent29" data="Ladle on=ent00 spot=0"/>
+    <text name="lacma.ent30" data="SaltShaker on=ent00 spot=4"/>
   </custom>
   <keyframe>
-    <key name="start" qpos="5 0.75 0 0 0 0 0 0"/>
+    <key name="start" qpos="4.25 4.25 4.7124 0 0 0 0 0"/>
   </keyframe>
 </mujoco>

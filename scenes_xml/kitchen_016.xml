@@ -42,7 +42,7 @@
     </body>
     <body name="ent02" pos="1.95 5.432 0" euler="0 0 3.1416">
       <geom name="ent02_v0" type="box" pos="0 0 0.46" size="0.41 0.318 0.46" rgba="0.1218 0.1444 0.1626 1"/>
-      <geom name="ent02_v1" type="box" pos="0 0.05 0.93" size="0.287 0.1908 0.01" rgba="0.0974 0.1155 0.1301 1"/>
+      <geom name="ent02_v1" type="box" pos="0 0 0.93" size="0.38 0.288 0.01" rgba="0.0974 0.1155 0.1301 1"/>
       <geom name="ent02_col" type="box" pos="0 0 0.46" size="0.41 0.318 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
     <body name="ent03" pos="1.1 0.348 0" euler="0 0 0">
@@ -142,83 +142,83 @@
         <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.2445 0.2465 0.015" rgba="0.3474 0.3177 0.1744 1"/>
       </body>
     </body>
-    <body name="ent15" mocap="true" pos="4.029 0.75 0.9575" euler="0 0 1.5708">
+    <body name="ent15" mocap="true" pos="4.0268 0.75 0.9575" euler="0 0 1.5708">
       <geom name="ent15_box" type="box" pos="0 0 0" size="0.042 0.105 0.1575" rgba="0.7226 0.6929 0.8737 1"/>
       <geom name="ent15_ell" type="ellipsoid" pos="0 0 -50" size="0.042 0.105 0.1575" rgba="0.7226 0.6929 0.8737 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="4.38 4.2965 1.2435" euler="0 0 1.5708">
+    <body name="ent16" mocap="true" pos="4.2533 4.8823 1.2435" euler="0 0 1.5708">
       <geom name="ent16_box" type="box" pos="0 0 -50" size="0.0435 0.0435 0.0435" rgba="0.7434 0.1573 0.0445 1"/>
       <geom name="ent16_ell" type="ellipsoid" pos="0 0 0" size="0.0435 0.0435 0.0435" rgba="0.7434 0.1573 0.0445 1"/>
     </body>
-    <body name="ent17" mocap="true" pos="1.6 2.7725 0.796" euler="0 0 0">
+    <body name="ent17" mocap="true" pos="1.1 0.522 0.956" euler="0 0 0">
       <geom name="ent17_box" type="box" pos="0 0 -50" size="0.0925 0.0925 0.036" rgba="0.2306 0.5059 0.8303 1"/>
       <geom name="ent17_ell" type="ellipsoid" pos="0 0 0" size="0.0925 0.0925 0.036" rgba="0.2306 0.5059 0.8303 1"/>
     </body>
-    <body name="ent18" mocap="true" pos="1.89 0.576 0.98" euler="0 0 0">
+    <body name="ent18" mocap="true" pos="1.1 0.174 0.98" euler="0 0 0">
       <geom name="ent18_box" type="box" pos="0 0 0" size="0.055 0.055 0.06" rgba="0.9593 0.9565 0.8936 1"/>
       <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.055 0.055 0.06" rgba="0.9593 0.9565 0.8936 1"/>
     </body>
-    <body name="ent19" mocap="true" pos="4.38 4.6 1.211" euler="0 0 1.5708">
+    <body name="ent19" mocap="true" pos="1.089 2.6463 0.771" euler="0 0 0">
       <geom name="ent19_box" type="box" pos="0 0 0" size="0.163 0.0215 0.011" rgba="0.6801 0.7671 0.6743 1"/>
       <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.163 0.0215 0.011" rgba="0.6801 0.7671 0.6743 1"/>
     </body>
-    <body name="ent20" mocap="true" pos="0.31 0.576 0.957" euler="0 0 0">
+    <body name="ent20" mocap="true" pos="0.4933 0.522 0.957" euler="0 0 0">
       <geom name="ent20_box" type="box" pos="0 0 -50" size="0.053 0.037 0.037" rgba="0.6213 0.3996 0.2611 1"/>
       <geom name="ent20_ell" type="ellipsoid" pos="0 0 0" size="0.053 0.037 0.037" rgba="0.6213 0.3996 0.2611 1"/>
     </body>
-    <body name="ent21" mocap="true" pos="3.964 2.3095 0.9355" euler="0 0 1.5708">
+    <body name="ent21" mocap="true" pos="4.008 3.15 0.9355" euler="0 0 1.5708">
       <geom name="ent21_box" type="box" pos="0 0 -50" size="0.131 0.131 0.0155" rgba="0.9066 0.8874 0.9377 1"/>
       <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.131 0.131 0.0155" rgba="0.9066 0.8874 0.9377 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="1.1 0.576 0.949" euler="0 0 0">
+    <body name="ent22" mocap="true" pos="4.336 3.7903 0.949" euler="0 0 1.5708">
       <geom name="ent22_box" type="box" pos="0 0 -50" size="0.0245 0.0245 0.029" rgba="0.9481 0.9215 0.8221 1"/>
       <geom name="ent22_ell" type="ellipsoid" pos="0 0 0" size="0.0245 0.0245 0.029" rgba="0.9481 0.9215 0.8221 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="3.964 3.15 0.9335" euler="0 0 1.5708">
+    <body name="ent23" mocap="true" pos="4.008 2.5097 0.9335" euler="0 0 1.5708">
       <geom name="ent23_box" type="box" pos="0 0 -50" size="0.114 0.114 0.0135" rgba="0.9455 0.9378 0.98 1"/>
       <geom name="ent23_ell" type="ellipsoid" pos="0 0 0" size="0.114 0.114 0.0135" rgba="0.9455 0.9378 0.98 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="4.291 4.2965 1.209" euler="0 0 1.5708">
+    <body name="ent24" mocap="true" pos="4.2533 4.3177 1.209" euler="0 0 1.5708">
       <geom name="ent24_box" type="box" pos="0 0 0" size="0.0765 0.018 0.009" rgba="0.8033 0.6835 0.8422 1"/>
       <geom name="ent24_ell" type="ellipsoid" pos="0 0 -50" size="0.0765 0.018 0.009" rgba="0.8033 0.6835 0.8422 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="0.15 1.2 0.045" euler="0 0 -1.5708">
+    <body name="ent25" mocap="true" pos="1.089 2.1537 0.775" euler="0 0 0">
       <geom name="ent25_box" type="box" pos="0 0 -50" size="0.1245 0.1245 0.015" rgba="0.9092 0.8839 0.98 1"/>
       <geom name="ent25_ell" type="ellipsoid" pos="0 0 0" size="0.1245 0.1245 0.015" rgba="0.9092 0.8839 0.98 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="0.397 1.0215 0.0895" euler="0 0 -1.5708">
+    <body name="ent26" mocap="true" pos="0.3952 1.399 0.0895" euler="0 0 -1.5708">
       <geom name="ent26_box" type="box" pos="0 0 -50" size="0.0395 0.0395 0.0595" rgba="0.7628 0.8404 0.98 1"/>
       <geom name="ent26_ell" type="ellipsoid" pos="0 0 0" size="0.0395 0.0395 0.0595" rgba="0.7628 0.8404 0.98 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="1.95 5.234 1.054" euler="0 0 3.1416">
+    <body name="ent27" mocap="true" pos="1.95 5.288 1.054" euler="0 0 3.1416">
       <geom name="ent27_box" type="box" pos="0 0 -50" size="0.1035 0.083 0.114" rgba="0.6061 0.5666 0.6795 1"/>
       <geom name="ent27_ell" type="ellipsoid" pos="0 0 0" size="0.1035 0.083 0.114" rgba="0.6061 0.5666 0.6795 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="1.1 0.12 0.957" euler="0 0 0">
+    <body name="ent28" mocap="true" pos="4.336 3.15 0.957" euler="0 0 1.5708">
       <geom name="ent28_box" type="box" pos="0 0 -50" size="0.0955 0.0955 0.037" rgba="0.3531 0.4939 0.8307 1"/>
       <geom name="ent28_ell" type="ellipsoid" pos="0 0 0" size="0.0955 0.0955 0.037" rgba="0.3531 0.4939 0.8307 1"/>
     </body>
-    <body name="ent29" mocap="true" pos="2.24 5.63 0.9715" euler="0 0 3.1416">
+    <body name="ent29" mocap="true" pos="0.4933 0.174 0.9515" euler="0 0 0">
       <geom name="ent29_box" type="box" pos="0 0 -50" size="0.1585 0.1585 0.0315" rgba="0.0889 0.083 0.1612 1"/>
       <geom name="ent29_ell" type="ellipsoid" pos="0 0 0" size="0.1585 0.1585 0.0315" rgba="0.0889 0.083 0.1612 1"/>
     </body>
-    <body name="ent30" mocap="true" pos="1.66 5.63 1.0325" euler="0 0 3.1416">
+    <body name="ent30" mocap="true" pos="1.95 5.576 1.0325" euler="0 0 3.1416">
       <geom name="ent30_box" type="box" pos="0 0 0" size="0.1335 0.1335 0.0925" rgba="0.4414 0.5678 0.4562 1"/>
       <geom name="ent30_ell" type="ellipsoid" pos="0 0 -50" size="0.1335 0.1335 0.0925" rgba="0.4414 0.5678 0.4562 1"/>
     </body>
-    <body name="ent31" mocap="true" pos="0.9535 2.7725 0.769" euler="0 0 0">
+    <body name="ent31" mocap="true" pos="1.6 2.6463 0.769" euler="0 0 0">
       <geom name="ent31_box" type="box" pos="0 0 0" size="0.136 0.0365 0.009" rgba="0.1419 0.2086 0.1918 1"/>
       <geom name="ent31_ell" type="ellipsoid" pos="0 0 -50" size="0.136 0.0365 0.009" rgba="0.1419 0.2086 0.1918 1"/>
     </body>
-    <body name="ent32" mocap="true" pos="1.6 2.0275 0.8145" euler="0 0 0">
+    <body name="ent32" mocap="true" pos="2.111 2.1537 0.8145" euler="0 0 0">
       <geom name="ent32_box" type="box" pos="0 0 -50" size="0.0275 0.0275 0.0545" rgba="0.0798 0.1793 0.0528 1"/>
       <geom name="ent32_ell" type="ellipsoid" pos="0 0 0" size="0.0275 0.0275 0.0545" rgba="0.0798 0.1793 0.0528 1"/>
     </body>
-    <body name="ent33" mocap="true" pos="4.38 4.9035 1.248" euler="0 0 1.5708">
+    <body name="ent33" mocap="true" pos="4.4177 4.8823 1.248" euler="0 0 1.5708">
       <geom name="ent33_box" type="box" pos="0 0 -50" size="0.024 0.024 0.048" rgba="0.9792 0.8873 0.9588 1"/>
       <geom name="ent33_ell" type="ellipsoid" pos="0 0 0" size="0.024 0.024 0.048" rgba="0.9792 0.8873 0.9588 1"/>
     </body>
-    <body name="ent34" mocap="true" pos="0.9535 2.0275 0.7745" euler="0 0 0">
+    <body name="ent34" mocap="true" pos="4.336 2.5097 0.9345" euler="0 0 1.5708">
       <geom name="ent34_box" type="box" pos="0 0 -50" size="0.1205 0.1205 0.0145" rgba="0.897 0.8719 0.8995 1"/>
       <geom name="ent34_ell" type="ellipsoid" pos="0 0 0" size="0.1205 0.1205 0.0145" rgba="0.897 0.8719 0.8995 1"/>
     </body>
@@ -263,25 +263,25 @@
     <text name="lacma.ent13" data="Drawer"/>
     <text name="lacma.ent14" data="Drawer"/>
     <text name="lacma.ent15" data="Faucet on=ent01 spot=0"/>
-    <text name="lacma.ent16" data="Apple on=ent06 spot=4"/>
-    <text name="lacma.ent17" data="Bowl on=ent04 spot=0"/>
-    <text name="lacma.ent18" data="Mug on=ent03 spot=2"/>
-    <text name="lacma.ent19" data="Knife on=ent06 spot=3"/>
+    <text name="lacma.ent16" data="Apple on=ent06 spot=2"/>
+    <text name="lacma.ent17" data="Bowl on=ent03 spot=0"/>
+    <text name="lacma.ent18" data="Mug on=ent03 spot=3"/>
+    <text name="lacma.ent19" data="Knife on=ent04 spot=1"/>
     <text name="lacma.ent20" data="Potato on=ent03 spot=1"/>
-    <text name="lacma.ent21" data="Plate on=ent00 spot=1"/>
-    <text name="lacma.ent22" data="Egg on=ent03 spot=0"/>
-    <text name="lacma.ent23" data="Plate on=ent00 spot=0"/>
+    <text name="lacma.ent21" data="Plate on=ent00 spot=0"/>
+    <text name="lacma.ent22" data="Egg on=ent00 spot=5"/>
+    <text name="lacma.ent23" data="Plate on=ent00 spot=1"/>
     <text name="lacma.ent24" data="Spoon on=ent06 spot=1"/>
-    <text name="lacma.ent25" data="Plate on=ent12 spot=3"/>
-    <text name="lacma.ent26" data="Cup on=ent12 spot=2"/>
+    <text name="lacma.ent25" data="Plate on=ent04 spot=4"/>
+    <text name="lacma.ent26" data="Cup on=ent12 spot=1"/>
     <text name="lacma.ent27" data="Kettle on=ent02 spot=0"/>
-    <text name="lacma.ent28" data="Bowl on=ent03 spot=3"/>
-    <text name="lacma.ent29" data="Pan on=ent02 spot=4"/>
-    <text name="lacma.ent30" data="Pot on=ent02 spot=5"/>
-    <text name="lacma.ent31" data="Spatula on=ent04 spot=1"/>
-    <text name="lacma.ent32" data="PepperShaker on=ent04 spot=3"/>
+    <text name="lacma.ent28" data="Bowl on=ent00 spot=3"/>
+    <text name="lacma.ent29" data="Pan on=ent03 spot=4"/>
+    <text name="lacma.ent30" data="Pot on=ent02 spot=3"/>
+    <text name="lacma.ent31" data="Spatula on=ent04 spot=0"/>
+    <text name="lacma.ent32" data="PepperShaker on=ent04 spot=5"/>
     <text name="lacma.ent33" data="SaltShaker on=ent06 spot=5"/>
-    <text name="lacma.ent34" data="Plate on=ent04 spot=4"/>
+    <text name="lacma.ent34" data="Plate on=ent00 spot=4"/>
   </custom>
   <keyframe>
     <key name="start" qpos="1.75 1 4.7124 0 0 0 0 0"/>

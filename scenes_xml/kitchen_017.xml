@@ -42,7 +42,7 @@
     </body>
     <body name="ent02" pos="0.2955 1.9 0" euler="0 0 -1.5708">
       <geom name="ent02_v0" type="box" pos="0 0 0.46" size="0.3815 0.2955 0.46" rgba="0.2653 0.2774 0.2418 1"/>
-      <geom name="ent02_v1" type="box" pos="0 0.05 0.93" size="0.2671 0.1773 0.01" rgba="0.2122 0.2219 0.1934 1"/>
+      <geom name="ent02_v1" type="box" pos="0 0 0.93" size="0.3515 0.2655 0.01" rgba="0.2122 0.2219 0.1934 1"/>
       <geom name="ent02_col" type="box" pos="0 0 0.46" size="0.3815 0.2955 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
     <body name="ent03" pos="0.304 3.5 0" euler="0 0 -1.5708">
@@ -129,90 +129,90 @@
         <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.246 0.248 0.015" rgba="0.4281 0.2772 0.2368 1"/>
       </body>
     </body>
-    <body name="ent14" pos="5.15 0.267 0" euler="0 0 0">
-      <geom name="ent14_back" type="box" pos="0 -0.252 0.35" size="0.294 0.015 0.35" rgba="0.5515 0.4697 0.3054 1"/>
-      <geom name="ent14_left" type="box" pos="-0.279 0 0.35" size="0.015 0.267 0.35" rgba="0.5515 0.4697 0.3054 1"/>
-      <geom name="ent14_right" type="box" pos="0.279 0 0.35" size="0.015 0.267 0.35" rgba="0.5515 0.4697 0.3054 1"/>
-      <geom name="ent14_top" type="box" pos="0 0 0.685" size="0.264 0.237 0.015" rgba="0.5515 0.4697 0.3054 1"/>
-      <geom name="ent14_bottom" type="box" pos="0 0 0.015" size="0.264 0.237 0.015" rgba="0.5515 0.4697 0.3054 1"/>
+    <body name="ent14" pos="3.95 4.483 0" euler="0 0 3.1416">
+      <geom name="ent14_back" type="box" pos="0 -0.252 0.35" size="0.294 0.015 0.35" rgba="0.5473 0.3766 0.3372 1"/>
+      <geom name="ent14_left" type="box" pos="-0.279 0 0.35" size="0.015 0.267 0.35" rgba="0.5473 0.3766 0.3372 1"/>
+      <geom name="ent14_right" type="box" pos="0.279 0 0.35" size="0.015 0.267 0.35" rgba="0.5473 0.3766 0.3372 1"/>
+      <geom name="ent14_top" type="box" pos="0 0 0.685" size="0.264 0.237 0.015" rgba="0.5473 0.3766 0.3372 1"/>
+      <geom name="ent14_bottom" type="box" pos="0 0 0.015" size="0.264 0.237 0.015" rgba="0.5473 0.3766 0.3372 1"/>
       <geom name="ent14_col" type="box" pos="0 0 0.35" size="0.294 0.267 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent14_door" pos="0 0 0">
         <joint name="ent14_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent14_front" type="box" pos="0 0.282 0.35" size="0.294 0.015 0.35" rgba="0.4688 0.3992 0.2596 1"/>
-        <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.234 0.237 0.015" rgba="0.3861 0.3288 0.2138 1"/>
+        <geom name="ent14_front" type="box" pos="0 0.282 0.35" size="0.294 0.015 0.35" rgba="0.4652 0.3201 0.2866 1"/>
+        <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.234 0.237 0.015" rgba="0.3831 0.2636 0.2361 1"/>
       </body>
     </body>
-    <body name="ent15" mocap="true" pos="1.25 4.63 0.942" euler="0 0 3.1416">
-      <geom name="ent15_box" type="box" pos="0 0 0" size="0.038 0.0945 0.142" rgba="0.6993 0.823 0.8088 1"/>
-      <geom name="ent15_ell" type="ellipsoid" pos="0 0 -50" size="0.038 0.0945 0.142" rgba="0.6993 0.823 0.8088 1"/>
+    <body name="ent15" mocap="true" pos="1.25 4.294 0.9495" euler="0 0 3.1416">
+      <geom name="ent15_box" type="box" pos="0 0 0" size="0.04 0.0995 0.1495" rgba="0.7894 0.8059 0.8274 1"/>
+      <geom name="ent15_ell" type="ellipsoid" pos="0 0 -50" size="0.04 0.0995 0.1495" rgba="0.7894 0.8059 0.8274 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="0.12 1.1535 1.241" euler="0 0 -1.5708">
-      <geom name="ent16_box" type="box" pos="0 0 -50" size="0.041 0.041 0.041" rgba="0.8029 0.0308 0.0972 1"/>
-      <geom name="ent16_ell" type="ellipsoid" pos="0 0 0" size="0.041 0.041 0.041" rgba="0.8029 0.0308 0.0972 1"/>
+    <body name="ent16" mocap="true" pos="5.5035 1.3323 0.073" euler="0 0 1.5708">
+      <geom name="ent16_box" type="box" pos="0 0 -50" size="0.043 0.043 0.043" rgba="0.814 0.0955 0.1584 1"/>
+      <geom name="ent16_ell" type="ellipsoid" pos="0 0 0" size="0.043 0.043 0.043" rgba="0.814 0.0955 0.1584 1"/>
     </body>
-    <body name="ent17" mocap="true" pos="2.88 2.334 0.7965" euler="0 0 0">
-      <geom name="ent17_box" type="box" pos="0 0 -50" size="0.0945 0.0945 0.0365" rgba="0.3274 0.5581 0.7886 1"/>
-      <geom name="ent17_ell" type="ellipsoid" pos="0 0 0" size="0.0945 0.0945 0.0365" rgba="0.3274 0.5581 0.7886 1"/>
+    <body name="ent17" mocap="true" pos="5.648 2.1877 0.9585" euler="0 0 1.5708">
+      <geom name="ent17_box" type="box" pos="0 0 -50" size="0.099 0.099 0.0385" rgba="0.3472 0.4671 0.9251 1"/>
+      <geom name="ent17_ell" type="ellipsoid" pos="0 0 0" size="0.099 0.099 0.0385" rgba="0.3472 0.4671 0.9251 1"/>
     </body>
-    <body name="ent18" mocap="true" pos="1.1635 0.411 0.086" euler="0 0 0">
-      <geom name="ent18_box" type="box" pos="0 0 0" size="0.051 0.051 0.056" rgba="0.8955 0.9584 0.9284 1"/>
-      <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.051 0.051 0.056" rgba="0.8955 0.9584 0.9284 1"/>
+    <body name="ent18" mocap="true" pos="2 2.407 0.8115" euler="0 0 0">
+      <geom name="ent18_box" type="box" pos="0 0 0" size="0.047 0.047 0.0515" rgba="0.9095 0.9764 0.889 1"/>
+      <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.047 0.047 0.0515" rgba="0.9095 0.9764 0.889 1"/>
     </body>
-    <body name="ent19" mocap="true" pos="0.488 4.418 0.9305" euler="0 0 -1.5708">
-      <geom name="ent19_box" type="box" pos="0 0 0" size="0.159 0.021 0.0105" rgba="0.7751 0.6523 0.8267 1"/>
-      <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.159 0.021 0.0105" rgba="0.7751 0.6523 0.8267 1"/>
+    <body name="ent19" mocap="true" pos="0.0825 0.85 1.2105" euler="0 0 -1.5708">
+      <geom name="ent19_box" type="box" pos="0 0 0" size="0.159 0.021 0.0105" rgba="0.6487 0.7227 0.7807 1"/>
+      <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.159 0.021 0.0105" rgba="0.6487 0.7227 0.7807 1"/>
     </body>
-    <body name="ent20" mocap="true" pos="0.488 3.5 0.9555" euler="0 0 -1.5708">
-      <geom name="ent20_box" type="box" pos="0 0 -50" size="0.0505 0.0355 0.0355" rgba="0.6764 0.489 0.2975 1"/>
-      <geom name="ent20_ell" type="ellipsoid" pos="0 0 0" size="0.0505 0.0355 0.0355" rgba="0.6764 0.489 0.2975 1"/>
+    <body name="ent20" mocap="true" pos="0.2475 0.85 1.2345" euler="0 0 -1.5708">
+      <geom name="ent20_box" type="box" pos="0 0 -50" size="0.0495 0.0345 0.0345" rgba="0.6258 0.3716 0.3166 1"/>
+      <geom name="ent20_ell" type="ellipsoid" pos="0 0 0" size="0.0495 0.0345 0.0345" rgba="0.6258 0.3716 0.3166 1"/>
     </body>
-    <body name="ent21" mocap="true" pos="5.416 2.75 0.934" euler="0 0 1.5708">
-      <geom name="ent21_box" type="box" pos="0 0 -50" size="0.117 0.117 0.014" rgba="0.98 0.9384 0.98 1"/>
-      <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.117 0.117 0.014" rgba="0.98 0.9384 0.98 1"/>
+    <body name="ent21" mocap="true" pos="2.4 2.793 0.7765" euler="0 0 0">
+      <geom name="ent21_box" type="box" pos="0 0 -50" size="0.1365 0.1365 0.0165" rgba="0.98 0.8905 0.98 1"/>
+      <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.1365 0.1365 0.0165" rgba="0.98 0.8905 0.98 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="0.21 0.5465 1.231" euler="0 0 -1.5708">
-      <geom name="ent22_box" type="box" pos="0 0 -50" size="0.026 0.026 0.031" rgba="0.8716 0.98 0.9239 1"/>
-      <geom name="ent22_ell" type="ellipsoid" pos="0 0 0" size="0.026 0.026 0.031" rgba="0.8716 0.98 0.9239 1"/>
+    <body name="ent22" mocap="true" pos="0.2475 1.1323 1.2275" euler="0 0 -1.5708">
+      <geom name="ent22_box" type="box" pos="0 0 -50" size="0.023 0.023 0.0275" rgba="0.9447 0.964 0.789 1"/>
+      <geom name="ent22_ell" type="ellipsoid" pos="0 0 0" size="0.023 0.023 0.0275" rgba="0.9447 0.964 0.789 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="0.12 2.582 1.077" euler="0 0 -1.5708">
-      <geom name="ent23_box" type="box" pos="0 0 -50" size="0.042 0.042 0.157" rgba="0.2616 0.3307 0.2542 1"/>
-      <geom name="ent23_ell" type="ellipsoid" pos="0 0 0" size="0.042 0.042 0.157" rgba="0.2616 0.3307 0.2542 1"/>
+    <body name="ent23" mocap="true" pos="0.0825 0.5677 1.269" euler="0 0 -1.5708">
+      <geom name="ent23_box" type="box" pos="0 0 -50" size="0.079 0.079 0.069" rgba="0.3566 0.7015 0.2262 1"/>
+      <geom name="ent23_ell" type="ellipsoid" pos="0 0 0" size="0.079 0.079 0.069" rgba="0.3566 0.7015 0.2262 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="5.88 2.75 0.955" euler="0 0 1.5708">
-      <geom name="ent24_box" type="box" pos="0 0 -50" size="0.0895 0.0895 0.035" rgba="0.344 0.439 0.8406 1"/>
-      <geom name="ent24_ell" type="ellipsoid" pos="0 0 0" size="0.0895 0.0895 0.035" rgba="0.344 0.439 0.8406 1"/>
+    <body name="ent24" mocap="true" pos="2 2.793 0.771" euler="0 0 0">
+      <geom name="ent24_box" type="box" pos="0 0 0" size="0.165 0.022 0.011" rgba="0.7226 0.6623 0.763 1"/>
+      <geom name="ent24_ell" type="ellipsoid" pos="0 0 -50" size="0.165 0.022 0.011" rgba="0.7226 0.6623 0.763 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="1.92 2.866 0.793" euler="0 0 0">
-      <geom name="ent25_box" type="box" pos="0 0 -50" size="0.0475 0.033 0.033" rgba="0.5262 0.5292 0.1752 1"/>
-      <geom name="ent25_ell" type="ellipsoid" pos="0 0 0" size="0.0475 0.033 0.033" rgba="0.5262 0.5292 0.1752 1"/>
+    <body name="ent25" mocap="true" pos="5.648 2.5626 1.068" euler="0 0 1.5708">
+      <geom name="ent25_box" type="box" pos="0 0 -50" size="0.0395 0.0395 0.148" rgba="0.2588 0.4019 0.2158 1"/>
+      <geom name="ent25_ell" type="ellipsoid" pos="0 0 0" size="0.0395 0.0395 0.148" rgba="0.2588 0.4019 0.2158 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="0.488 2.582 0.956" euler="0 0 -1.5708">
-      <geom name="ent26_box" type="box" pos="0 0 -50" size="0.0925 0.0925 0.036" rgba="0.2623 0.513 0.8384 1"/>
-      <geom name="ent26_ell" type="ellipsoid" pos="0 0 0" size="0.0925 0.0925 0.036" rgba="0.2623 0.513 0.8384 1"/>
+    <body name="ent26" mocap="true" pos="2.8 2.793 0.8145" euler="0 0 0">
+      <geom name="ent26_box" type="box" pos="0 0 -50" size="0.027 0.027 0.0545" rgba="0.1449 0.0797 0.122 1"/>
+      <geom name="ent26_ell" type="ellipsoid" pos="0 0 0" size="0.027 0.027 0.0545" rgba="0.1449 0.0797 0.122 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="5.85 1.3285 0.073" euler="0 0 1.5708">
-      <geom name="ent27_box" type="box" pos="0 0 -50" size="0.043 0.043 0.043" rgba="0.8158 0.1685 0.0827 1"/>
-      <geom name="ent27_ell" type="ellipsoid" pos="0 0 0" size="0.043 0.043 0.043" rgba="0.8158 0.1685 0.0827 1"/>
+    <body name="ent27" mocap="true" pos="0.304 3.327 0.9305" euler="0 0 -1.5708">
+      <geom name="ent27_box" type="box" pos="0 0 0" size="0.1565 0.021 0.0105" rgba="0.6743 0.7393 0.7895 1"/>
+      <geom name="ent27_ell" type="ellipsoid" pos="0 0 -50" size="0.1565 0.021 0.0105" rgba="0.6743 0.7393 0.7895 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="0.21 0.85 1.349" euler="0 0 -1.5708">
-      <geom name="ent28_box" type="box" pos="0 0 -50" size="0.0395 0.0395 0.149" rgba="0.1597 0.422 0.2351 1"/>
-      <geom name="ent28_ell" type="ellipsoid" pos="0 0 0" size="0.0395 0.0395 0.149" rgba="0.1597 0.422 0.2351 1"/>
+    <body name="ent28" mocap="true" pos="5.648 2.9374 0.9345" euler="0 0 1.5708">
+      <geom name="ent28_box" type="box" pos="0 0 -50" size="0.121 0.121 0.0145" rgba="0.98 0.9229 0.9011 1"/>
+      <geom name="ent28_ell" type="ellipsoid" pos="0 0 0" size="0.121 0.121 0.0145" rgba="0.98 0.9229 0.9011 1"/>
     </body>
-    <body name="ent29" mocap="true" pos="5.416 1.7455 1.0265" euler="0 0 1.5708">
-      <geom name="ent29_box" type="box" pos="0 0 -50" size="0.097 0.0775 0.1065" rgba="0.6395 0.5734 0.602 1"/>
-      <geom name="ent29_ell" type="ellipsoid" pos="0 0 0" size="0.097 0.0775 0.1065" rgba="0.6395 0.5734 0.602 1"/>
+    <body name="ent29" mocap="true" pos="0.304 2.981 0.927" euler="0 0 -1.5708">
+      <geom name="ent29_box" type="box" pos="0 0 0" size="0.0945 0.014 0.007" rgba="0.7419 0.8103 0.7598 1"/>
+      <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.0945 0.014 0.007" rgba="0.7419 0.8103 0.7598 1"/>
     </body>
-    <body name="ent30" mocap="true" pos="5.15 0.384 0.1005" euler="0 0 0">
-      <geom name="ent30_box" type="box" pos="0 0 0" size="0.094 0.0155 0.0105" rgba="0.6929 0.6711 0.7341 1"/>
-      <geom name="ent30_ell" type="ellipsoid" pos="0 0 -50" size="0.094 0.0155 0.0105" rgba="0.6929 0.6711 0.7341 1"/>
+    <body name="ent30" mocap="true" pos="0.304 4.365 0.975" euler="0 0 -1.5708">
+      <geom name="ent30_box" type="box" pos="0 0 0" size="0.05 0.05 0.055" rgba="0.9467 0.8621 0.8049 1"/>
+      <geom name="ent30_ell" type="ellipsoid" pos="0 0 -50" size="0.05 0.05 0.055" rgba="0.9467 0.8621 0.8049 1"/>
     </body>
-    <body name="ent31" mocap="true" pos="2.88 2.866 0.788" euler="0 0 0">
-      <geom name="ent31_box" type="box" pos="0 0 -50" size="0.023 0.023 0.028" rgba="0.8898 0.9169 0.851 1"/>
-      <geom name="ent31_ell" type="ellipsoid" pos="0 0 0" size="0.023 0.023 0.028" rgba="0.8898 0.9169 0.851 1"/>
+    <body name="ent31" mocap="true" pos="0.1627 2.1343 1.056" euler="0 0 -1.5708">
+      <geom name="ent31_box" type="box" pos="0 0 -50" size="0.1055 0.0845 0.116" rgba="0.5393 0.5666 0.678 1"/>
+      <geom name="ent31_ell" type="ellipsoid" pos="0 0 0" size="0.1055 0.0845 0.116" rgba="0.5393 0.5666 0.678 1"/>
     </body>
-    <body name="ent32" mocap="true" pos="0.12 1.9 1.035" euler="0 0 -1.5708">
-      <geom name="ent32_box" type="box" pos="0 0 0" size="0.1375 0.1375 0.095" rgba="0.4621 0.4549 0.5628 1"/>
-      <geom name="ent32_ell" type="ellipsoid" pos="0 0 -50" size="0.1375 0.1375 0.095" rgba="0.4621 0.4549 0.5628 1"/>
+    <body name="ent32" mocap="true" pos="1.35 0.1553 0.096" euler="0 0 0">
+      <geom name="ent32_box" type="box" pos="0 0 -50" size="0.044 0.044 0.066" rgba="0.6992 0.8003 0.98 1"/>
+      <geom name="ent32_ell" type="ellipsoid" pos="0 0 0" size="0.044 0.044 0.066" rgba="0.6992 0.8003 0.98 1"/>
     </body>
     <body name="ent33" mocap="true" pos="0 0 -50" euler="0 0 0">
       <geom name="ent33_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
@@ -262,26 +262,26 @@
     <text name="lacma.ent12" data="Cabinet"/>
     <text name="lacma.ent13" data="Drawer"/>
     <text name="lacma.ent14" data="Drawer"/>
-    <text name="lacma.ent15" data="Faucet on=ent01 spot=3"/>
-    <text name="lacma.ent16" data="Apple on=ent06 spot=4"/>
-    <text name="lacma.ent17" data="Bowl on=ent04 spot=5"/>
-    <text name="lacma.ent18" data="Mug on=ent12 spot=1"/>
-    <text name="lacma.ent19" data="Knife on=ent03 spot=1"/>
-    <text name="lacma.ent20" data="Potato on=ent03 spot=0"/>
-    <text name="lacma.ent21" data="Plate on=ent00 spot=0"/>
-    <text name="lacma.ent22" data="Egg on=ent06 spot=2"/>
-    <text name="lacma.ent23" data="WineBottle on=ent03 spot=5"/>
-    <text name="lacma.ent24" data="Bowl on=ent00 spot=3"/>
-    <text name="lacma.ent25" data="Potato on=ent04 spot=1"/>
-    <text name="lacma.ent26" data="Bowl on=ent03 spot=2"/>
-    <text name="lacma.ent27" data="Apple on=ent10 spot=5"/>
-    <text name="lacma.ent28" data="WineBottle on=ent06 spot=0"/>
-    <text name="lacma.ent29" data="Kettle on=ent00 spot=1"/>
-    <text name="lacma.ent30" data="Fork on=ent14 spot=0"/>
-    <text name="lacma.ent31" data="Egg on=ent04 spot=2"/>
-    <text name="lacma.ent32" data="Pot on=ent02 spot=3"/>
+    <text name="lacma.ent15" data="Faucet on=ent01 spot=0"/>
+    <text name="lacma.ent16" data="Apple on=ent10 spot=2"/>
+    <text name="lacma.ent17" data="Bowl on=ent00 spot=2"/>
+    <text name="lacma.ent18" data="Mug on=ent04 spot=4"/>
+    <text name="lacma.ent19" data="Knife on=ent06 spot=3"/>
+    <text name="lacma.ent20" data="Potato on=ent06 spot=0"/>
+    <text name="lacma.ent21" data="Plate on=ent04 spot=0"/>
+    <text name="lacma.ent22" data="Egg on=ent06 spot=1"/>
+    <text name="lacma.ent23" data="Lettuce on=ent06 spot=5"/>
+    <text name="lacma.ent24" data="Knife on=ent04 spot=1"/>
+    <text name="lacma.ent25" data="WineBottle on=ent00 spot=0"/>
+    <text name="lacma.ent26" data="PepperShaker on=ent04 spot=2"/>
+    <text name="lacma.ent27" data="Knife on=ent03 spot=1"/>
+    <text name="lacma.ent28" data="Plate on=ent00 spot=1"/>
+    <text name="lacma.ent29" data="ButterKnife on=ent03 spot=3"/>
+    <text name="lacma.ent30" data="Mug on=ent03 spot=4"/>
+    <text name="lacma.ent31" data="Kettle on=ent02 spot=4"/>
+    <text name="lacma.ent32" data="Cup on=ent12 spot=3"/>
   </custom>
   <keyframe>
-    <key name="start" qpos="4.5 3.75 0 0 0 0 0 0"/>
+    <key name="start" qpos="1.75 3.5 1.5708 0 0 0 0 0"/>
   </keyframe>
 </mujoco>

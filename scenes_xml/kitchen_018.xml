@@ -42,7 +42,7 @@
     </body>
     <body name="ent02" pos="2.75 0.276 0" euler="0 0 0">
       <geom name="ent02_v0" type="box" pos="0 0 0.46" size="0.356 0.276 0.46" rgba="0.1687 0.1912 0.2095 1"/>
-      <geom name="ent02_v1" type="box" pos="0 0.05 0.93" size="0.2492 0.1656 0.01" rgba="0.1349 0.1529 0.1676 1"/>
+      <geom name="ent02_v1" type="box" pos="0 0 0.93" size="0.326 0.246 0.01" rgba="0.1349 0.1529 0.1676 1"/>
       <geom name="ent02_col" type="box" pos="0 0 0.46" size="0.356 0.276 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
     <body name="ent03" pos="0.3505 1.85 0" euler="0 0 -1.5708">
@@ -80,53 +80,53 @@
       <geom name="ent09_v1" type="box" pos="0 0 0.28" size="0.15 0.15 0.02" rgba="0.4 0.4 0.4 1"/>
       <geom name="ent09_col" type="box" pos="0 0 0.15" size="0.15 0.15 0.15" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
-    <body name="ent10" pos="3.636 0.9 0" euler="0 0 1.5708">
-      <geom name="ent10_back" type="box" pos="0 -0.349 0.9" size="0.4045 0.015 0.9" rgba="0.8662 0.8307 0.9344 1"/>
-      <geom name="ent10_left" type="box" pos="-0.3895 0 0.9" size="0.015 0.364 0.9" rgba="0.8662 0.8307 0.9344 1"/>
-      <geom name="ent10_right" type="box" pos="0.3895 0 0.9" size="0.015 0.364 0.9" rgba="0.8662 0.8307 0.9344 1"/>
-      <geom name="ent10_top" type="box" pos="0 0 1.785" size="0.3745 0.334 0.015" rgba="0.8662 0.8307 0.9344 1"/>
-      <geom name="ent10_bottom" type="box" pos="0 0 0.015" size="0.3745 0.334 0.015" rgba="0.8662 0.8307 0.9344 1"/>
+    <body name="ent10" pos="1.55 0.364 0" euler="0 0 0">
+      <geom name="ent10_back" type="box" pos="0 -0.349 0.9" size="0.4045 0.015 0.9" rgba="0.831 0.8282 0.98 1"/>
+      <geom name="ent10_left" type="box" pos="-0.3895 0 0.9" size="0.015 0.364 0.9" rgba="0.831 0.8282 0.98 1"/>
+      <geom name="ent10_right" type="box" pos="0.3895 0 0.9" size="0.015 0.364 0.9" rgba="0.831 0.8282 0.98 1"/>
+      <geom name="ent10_top" type="box" pos="0 0 1.785" size="0.3745 0.334 0.015" rgba="0.831 0.8282 0.98 1"/>
+      <geom name="ent10_bottom" type="box" pos="0 0 0.015" size="0.3745 0.334 0.015" rgba="0.831 0.8282 0.98 1"/>
       <geom name="ent10_col" type="box" pos="0 0 0.9" size="0.4045 0.364 0.9" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent10_door" pos="-0.4045 0.364 0">
         <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent10_door" type="box" pos="0.4045 0.015 0.9" size="0.4045 0.015 0.9" rgba="0.7363 0.7061 0.7942 1"/>
+        <geom name="ent10_door" type="box" pos="0.4045 0.015 0.9" size="0.4045 0.015 0.9" rgba="0.7064 0.704 0.833 1"/>
       </body>
     </body>
-    <body name="ent11" pos="0.2165 0.9195 0.92" euler="0 0 -1.5708">
-      <geom name="ent11_back" type="box" pos="0 -0.2015 0.16" size="0.298 0.015 0.16" rgba="0.1187 0.1998 0.2283 1"/>
-      <geom name="ent11_left" type="box" pos="-0.283 0 0.16" size="0.015 0.2165 0.16" rgba="0.1187 0.1998 0.2283 1"/>
-      <geom name="ent11_right" type="box" pos="0.283 0 0.16" size="0.015 0.2165 0.16" rgba="0.1187 0.1998 0.2283 1"/>
-      <geom name="ent11_top" type="box" pos="0 0 0.305" size="0.268 0.1865 0.015" rgba="0.1187 0.1998 0.2283 1"/>
-      <geom name="ent11_bottom" type="box" pos="0 0 0.015" size="0.268 0.1865 0.015" rgba="0.1187 0.1998 0.2283 1"/>
-      <geom name="ent11_col" type="box" pos="0 0 0.16" size="0.298 0.2165 0.16" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
-      <body name="ent11_door" pos="-0.298 0.2165 0">
+    <body name="ent11" pos="0.1985 0.8945 0.92" euler="0 0 -1.5708">
+      <geom name="ent11_back" type="box" pos="0 -0.1835 0.16" size="0.273 0.015 0.16" rgba="0.1481 0.1735 0.0996 1"/>
+      <geom name="ent11_left" type="box" pos="-0.258 0 0.16" size="0.015 0.1985 0.16" rgba="0.1481 0.1735 0.0996 1"/>
+      <geom name="ent11_right" type="box" pos="0.258 0 0.16" size="0.015 0.1985 0.16" rgba="0.1481 0.1735 0.0996 1"/>
+      <geom name="ent11_top" type="box" pos="0 0 0.305" size="0.243 0.1685 0.015" rgba="0.1481 0.1735 0.0996 1"/>
+      <geom name="ent11_bottom" type="box" pos="0 0 0.015" size="0.243 0.1685 0.015" rgba="0.1481 0.1735 0.0996 1"/>
+      <geom name="ent11_col" type="box" pos="0 0 0.16" size="0.273 0.1985 0.16" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+      <body name="ent11_door" pos="-0.273 0.1985 0">
         <joint name="ent11_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent11_door" type="box" pos="0.298 0.015 0.16" size="0.298 0.015 0.16" rgba="0.1009 0.1698 0.1941 1"/>
+        <geom name="ent11_door" type="box" pos="0.273 0.015 0.16" size="0.273 0.015 0.16" rgba="0.1259 0.1475 0.0847 1"/>
       </body>
     </body>
-    <body name="ent12" pos="1.9 0.258 0" euler="0 0 0">
-      <geom name="ent12_back" type="box" pos="0 -0.243 0.425" size="0.3095 0.015 0.425" rgba="0.6284 0.4981 0.3835 1"/>
-      <geom name="ent12_left" type="box" pos="-0.2945 0 0.425" size="0.015 0.258 0.425" rgba="0.6284 0.4981 0.3835 1"/>
-      <geom name="ent12_right" type="box" pos="0.2945 0 0.425" size="0.015 0.258 0.425" rgba="0.6284 0.4981 0.3835 1"/>
-      <geom name="ent12_top" type="box" pos="0 0 0.835" size="0.2795 0.228 0.015" rgba="0.6284 0.4981 0.3835 1"/>
-      <geom name="ent12_bottom" type="box" pos="0 0 0.015" size="0.2795 0.228 0.015" rgba="0.6284 0.4981 0.3835 1"/>
-      <geom name="ent12_col" type="box" pos="0 0 0.425" size="0.3095 0.258 0.425" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
-      <body name="ent12_door" pos="-0.3095 0.258 0">
+    <body name="ent12" pos="3.764 3.1 0" euler="0 0 1.5708">
+      <geom name="ent12_back" type="box" pos="0 -0.221 0.425" size="0.2835 0.015 0.425" rgba="0.6354 0.4525 0.3648 1"/>
+      <geom name="ent12_left" type="box" pos="-0.2685 0 0.425" size="0.015 0.236 0.425" rgba="0.6354 0.4525 0.3648 1"/>
+      <geom name="ent12_right" type="box" pos="0.2685 0 0.425" size="0.015 0.236 0.425" rgba="0.6354 0.4525 0.3648 1"/>
+      <geom name="ent12_top" type="box" pos="0 0 0.835" size="0.2535 0.206 0.015" rgba="0.6354 0.4525 0.3648 1"/>
+      <geom name="ent12_bottom" type="box" pos="0 0 0.015" size="0.2535 0.206 0.015" rgba="0.6354 0.4525 0.3648 1"/>
+      <geom name="ent12_col" type="box" pos="0 0 0.425" size="0.2835 0.236 0.425" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+      <body name="ent12_door" pos="-0.2835 0.236 0">
         <joint name="ent12_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent12_door" type="box" pos="0.3095 0.015 0.425" size="0.3095 0.015 0.425" rgba="0.5341 0.4234 0.326 1"/>
+        <geom name="ent12_door" type="box" pos="0.2835 0.015 0.425" size="0.2835 0.015 0.425" rgba="0.5401 0.3846 0.3101 1"/>
       </body>
     </body>
-    <body name="ent13" pos="0.217 0.3 0" euler="0 0 -1.5708">
-      <geom name="ent13_back" type="box" pos="0 -0.202 0.35" size="0.2385 0.015 0.35" rgba="0.5434 0.447 0.2601 1"/>
-      <geom name="ent13_left" type="box" pos="-0.2235 0 0.35" size="0.015 0.217 0.35" rgba="0.5434 0.447 0.2601 1"/>
-      <geom name="ent13_right" type="box" pos="0.2235 0 0.35" size="0.015 0.217 0.35" rgba="0.5434 0.447 0.2601 1"/>
-      <geom name="ent13_top" type="box" pos="0 0 0.685" size="0.2085 0.187 0.015" rgba="0.5434 0.447 0.2601 1"/>
-      <geom name="ent13_bottom" type="box" pos="0 0 0.015" size="0.2085 0.187 0.015" rgba="0.5434 0.447 0.2601 1"/>
-      <geom name="ent13_col" type="box" pos="0 0 0.35" size="0.2385 0.217 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+    <body name="ent13" pos="3.55 0.274 0" euler="0 0 0">
+      <geom name="ent13_back" type="box" pos="0 -0.259 0.35" size="0.3015 0.015 0.35" rgba="0.4924 0.478 0.3268 1"/>
+      <geom name="ent13_left" type="box" pos="-0.2865 0 0.35" size="0.015 0.274 0.35" rgba="0.4924 0.478 0.3268 1"/>
+      <geom name="ent13_right" type="box" pos="0.2865 0 0.35" size="0.015 0.274 0.35" rgba="0.4924 0.478 0.3268 1"/>
+      <geom name="ent13_top" type="box" pos="0 0 0.685" size="0.2715 0.244 0.015" rgba="0.4924 0.478 0.3268 1"/>
+      <geom name="ent13_bottom" type="box" pos="0 0 0.015" size="0.2715 0.244 0.015" rgba="0.4924 0.478 0.3268 1"/>
+      <geom name="ent13_col" type="box" pos="0 0 0.35" size="0.3015 0.274 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent13_door" pos="0 0 0">
         <joint name="ent13_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent13_front" type="box" pos="0 0.232 0.35" size="0.2385 0.015 0.35" rgba="0.4618 0.3799 0.2211 1"/>
-        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.1785 0.187 0.015" rgba="0.3803 0.3129 0.1821 1"/>
+        <geom name="ent13_front" type="box" pos="0 0.289 0.35" size="0.3015 0.015 0.35" rgba="0.4186 0.4063 0.2778 1"/>
+        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.2415 0.244 0.015" rgba="0.3447 0.3346 0.2288 1"/>
       </body>
     </body>
     <body name="ent14" pos="0 0 -50" euler="0 0 0">
@@ -142,77 +142,77 @@
         <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.09 0.12 0.015" rgba="0.35 0.35 0.35 1"/>
       </body>
     </body>
-    <body name="ent15" mocap="true" pos="3.88 2.5715 0.965" euler="0 0 1.5708">
-      <geom name="ent15_box" type="box" pos="0 0 0" size="0.044 0.11 0.165" rgba="0.8077 0.8168 0.8001 1"/>
-      <geom name="ent15_ell" type="ellipsoid" pos="0 0 -50" size="0.044 0.11 0.165" rgba="0.8077 0.8168 0.8001 1"/>
+    <body name="ent15" mocap="true" pos="3.5133 2.5443 0.9415" euler="0 0 1.5708">
+      <geom name="ent15_box" type="box" pos="0 0 0" size="0.0375 0.094 0.1415" rgba="0.7841 0.7247 0.7255 1"/>
+      <geom name="ent15_ell" type="ellipsoid" pos="0 0 -50" size="0.0375 0.094 0.1415" rgba="0.7841 0.7247 0.7255 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="3.85 0.9 0.0685" euler="0 0 1.5708">
-      <geom name="ent16_box" type="box" pos="0 0 -50" size="0.0385 0.0385 0.0385" rgba="0.8003 0.1671 0.0977 1"/>
-      <geom name="ent16_ell" type="ellipsoid" pos="0 0 0" size="0.0385 0.0385 0.0385" rgba="0.8003 0.1671 0.0977 1"/>
+    <body name="ent16" mocap="true" pos="0.2775 4.1167 1.242" euler="0 0 -1.5708">
+      <geom name="ent16_box" type="box" pos="0 0 -50" size="0.042 0.042 0.042" rgba="0.8634 0.1783 0.0838 1"/>
+      <geom name="ent16_ell" type="ellipsoid" pos="0 0 0" size="0.042 0.042 0.042" rgba="0.8634 0.1783 0.0838 1"/>
     </body>
-    <body name="ent17" mocap="true" pos="0.25 3.445 1.2375" euler="0 0 -1.5708">
-      <geom name="ent17_box" type="box" pos="0 0 -50" size="0.0965 0.0965 0.0375" rgba="0.2932 0.5386 0.8894 1"/>
-      <geom name="ent17_ell" type="ellipsoid" pos="0 0 0" size="0.0965 0.0965 0.0375" rgba="0.2932 0.5386 0.8894 1"/>
+    <body name="ent17" mocap="true" pos="2.613 4.929 0.958" euler="0 0 3.1416">
+      <geom name="ent17_box" type="box" pos="0 0 -50" size="0.098 0.098 0.038" rgba="0.3688 0.4659 0.8544 1"/>
+      <geom name="ent17_ell" type="ellipsoid" pos="0 0 0" size="0.098 0.098 0.038" rgba="0.3688 0.4659 0.8544 1"/>
     </body>
-    <body name="ent18" mocap="true" pos="2.386 2.9 0.81" euler="0 0 1.5708">
-      <geom name="ent18_box" type="box" pos="0 0 0" size="0.0455 0.0455 0.05" rgba="0.8254 0.9743 0.7778 1"/>
-      <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.0455 0.0455 0.05" rgba="0.8254 0.9743 0.7778 1"/>
+    <body name="ent18" mocap="true" pos="1.822 2.427 0.8195" euler="0 0 1.5708">
+      <geom name="ent18_box" type="box" pos="0 0 0" size="0.054 0.054 0.0595" rgba="0.8689 0.9288 0.8569 1"/>
+      <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.054 0.054 0.0595" rgba="0.8689 0.9288 0.8569 1"/>
     </body>
-    <body name="ent19" mocap="true" pos="0.12 4.155 1.209" euler="0 0 -1.5708">
-      <geom name="ent19_box" type="box" pos="0 0 0" size="0.1365 0.018 0.009" rgba="0.7411 0.6301 0.7187 1"/>
-      <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.1365 0.018 0.009" rgba="0.7411 0.6301 0.7187 1"/>
+    <body name="ent19" mocap="true" pos="3.361 4.929 0.9295" euler="0 0 3.1416">
+      <geom name="ent19_box" type="box" pos="0 0 0" size="0.143 0.019 0.0095" rgba="0.7615 0.6881 0.7616 1"/>
+      <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.143 0.019 0.0095" rgba="0.7615 0.6881 0.7616 1"/>
     </body>
-    <body name="ent20" mocap="true" pos="3.802 4.728 0.953" euler="0 0 3.1416">
-      <geom name="ent20_box" type="box" pos="0 0 -50" size="0.047 0.033 0.033" rgba="0.558 0.3951 0.2151 1"/>
-      <geom name="ent20_ell" type="ellipsoid" pos="0 0 0" size="0.047 0.033 0.033" rgba="0.558 0.3951 0.2151 1"/>
+    <body name="ent20" mocap="true" pos="1.822 2.9 0.7945" euler="0 0 1.5708">
+      <geom name="ent20_box" type="box" pos="0 0 -50" size="0.049 0.0345 0.0345" rgba="0.6798 0.4787 0.2271 1"/>
+      <geom name="ent20_ell" type="ellipsoid" pos="0 0 0" size="0.049 0.0345 0.0345" rgba="0.6798 0.4787 0.2271 1"/>
     </body>
-    <body name="ent21" mocap="true" pos="2.386 2.3105 0.7755" euler="0 0 1.5708">
-      <geom name="ent21_box" type="box" pos="0 0 -50" size="0.129 0.129 0.0155" rgba="0.9161 0.8773 0.8929 1"/>
-      <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.129 0.129 0.0155" rgba="0.9161 0.8773 0.8929 1"/>
+    <body name="ent21" mocap="true" pos="0.3505 2.0581 0.935" euler="0 0 -1.5708">
+      <geom name="ent21_box" type="box" pos="0 0 -50" size="0.123 0.123 0.015" rgba="0.9582 0.8838 0.9346 1"/>
+      <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.123 0.123 0.015" rgba="0.9582 0.8838 0.9346 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="3.422 0.6455 0.0595" euler="0 0 1.5708">
-      <geom name="ent22_box" type="box" pos="0 0 -50" size="0.0245 0.0245 0.0295" rgba="0.884 0.9055 0.8656 1"/>
-      <geom name="ent22_ell" type="ellipsoid" pos="0 0 0" size="0.0245 0.0245 0.0295" rgba="0.884 0.9055 0.8656 1"/>
+    <body name="ent22" mocap="true" pos="0.0925 3.4833 1.23" euler="0 0 -1.5708">
+      <geom name="ent22_box" type="box" pos="0 0 -50" size="0.025 0.025 0.03" rgba="0.9548 0.98 0.7722 1"/>
+      <geom name="ent22_ell" type="ellipsoid" pos="0 0 0" size="0.025 0.025 0.03" rgba="0.9548 0.98 0.7722 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="2.8 4.728 1.006" euler="0 0 3.1416">
-      <geom name="ent23_box" type="box" pos="0 0 0" size="0.124 0.124 0.086" rgba="0.5733 0.4314 0.5609 1"/>
-      <geom name="ent23_ell" type="ellipsoid" pos="0 0 -50" size="0.124 0.124 0.086" rgba="0.5733 0.4314 0.5609 1"/>
+    <body name="ent23" mocap="true" pos="1.865 4.929 0.9725" euler="0 0 3.1416">
+      <geom name="ent23_box" type="box" pos="0 0 -50" size="0.0265 0.0265 0.0525" rgba="0.2213 0.1318 0.169 1"/>
+      <geom name="ent23_ell" type="ellipsoid" pos="0 0 0" size="0.0265 0.0265 0.0525" rgba="0.2213 0.1318 0.169 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="0.25 3.8 1.2335" euler="0 0 -1.5708">
-      <geom name="ent24_box" type="box" pos="0 0 -50" size="0.038 0.038 0.0335" rgba="0.9124 0.1693 0.1212 1"/>
-      <geom name="ent24_ell" type="ellipsoid" pos="0 0 0" size="0.038 0.038 0.0335" rgba="0.9124 0.1693 0.1212 1"/>
+    <body name="ent24" mocap="true" pos="2.987 4.929 0.9345" euler="0 0 3.1416">
+      <geom name="ent24_box" type="box" pos="0 0 -50" size="0.122 0.122 0.0145" rgba="0.893 0.9209 0.9562 1"/>
+      <geom name="ent24_ell" type="ellipsoid" pos="0 0 0" size="0.122 0.122 0.0145" rgba="0.893 0.9209 0.9562 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="2.8 5.13 0.929" euler="0 0 3.1416">
-      <geom name="ent25_box" type="box" pos="0 0 0" size="0.0815 0.0135 0.009" rgba="0.6888 0.7494 0.8217 1"/>
-      <geom name="ent25_ell" type="ellipsoid" pos="0 0 -50" size="0.0815 0.0135 0.009" rgba="0.6888 0.7494 0.8217 1"/>
+    <body name="ent25" mocap="true" pos="3.735 4.929 0.957" euler="0 0 3.1416">
+      <geom name="ent25_box" type="box" pos="0 0 -50" size="0.0955 0.0955 0.037" rgba="0.3711 0.5481 0.9147 1"/>
+      <geom name="ent25_ell" type="ellipsoid" pos="0 0 0" size="0.0955 0.0955 0.037" rgba="0.3711 0.5481 0.9147 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="1.714 2.9 0.913" euler="0 0 1.5708">
-      <geom name="ent26_box" type="box" pos="0 0 -50" size="0.041 0.041 0.153" rgba="0.1353 0.3434 0.2221 1"/>
-      <geom name="ent26_ell" type="ellipsoid" pos="0 0 0" size="0.041 0.041 0.153" rgba="0.1353 0.3434 0.2221 1"/>
+    <body name="ent26" mocap="true" pos="1.822 3.373 0.7695" euler="0 0 1.5708">
+      <geom name="ent26_box" type="box" pos="0 0 0" size="0.0875 0.0145 0.0095" rgba="0.7867 0.7268 0.7686 1"/>
+      <geom name="ent26_ell" type="ellipsoid" pos="0 0 -50" size="0.0875 0.0145 0.0095" rgba="0.7867 0.7268 0.7686 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="0.15 0.3585 0.1" euler="0 0 -1.5708">
-      <geom name="ent27_box" type="box" pos="0 0 0" size="0.1525 0.0205 0.01" rgba="0.6619 0.7518 0.7669 1"/>
-      <geom name="ent27_ell" type="ellipsoid" pos="0 0 -50" size="0.1525 0.0205 0.01" rgba="0.6619 0.7518 0.7669 1"/>
+    <body name="ent27" mocap="true" pos="0.0925 3.8 1.211" euler="0 0 -1.5708">
+      <geom name="ent27_box" type="box" pos="0 0 0" size="0.1635 0.0435 0.011" rgba="0.1447 0.1825 0.2172 1"/>
+      <geom name="ent27_ell" type="ellipsoid" pos="0 0 -50" size="0.1635 0.0435 0.011" rgba="0.1447 0.1825 0.2172 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="3.85 1.1545 0.0655" euler="0 0 1.5708">
-      <geom name="ent28_box" type="box" pos="0 0 -50" size="0.041 0.041 0.0355" rgba="0.8525 0.2048 0.1516 1"/>
-      <geom name="ent28_ell" type="ellipsoid" pos="0 0 0" size="0.041 0.041 0.0355" rgba="0.8525 0.2048 0.1516 1"/>
+    <body name="ent28" mocap="true" pos="0.3505 2.8904 0.972" euler="0 0 -1.5708">
+      <geom name="ent28_box" type="box" pos="0 0 -50" size="0.026 0.026 0.052" rgba="0.9794 0.9594 0.88 1"/>
+      <geom name="ent28_ell" type="ellipsoid" pos="0 0 0" size="0.026 0.026 0.052" rgba="0.9794 0.9594 0.88 1"/>
     </body>
-    <body name="ent29" mocap="true" pos="0.12 2.9785 1.0685" euler="0 0 -1.5708">
-      <geom name="ent29_box" type="box" pos="0 0 -50" size="0.0395 0.0395 0.1485" rgba="0.1681 0.4154 0.2413 1"/>
-      <geom name="ent29_ell" type="ellipsoid" pos="0 0 0" size="0.0395 0.0395 0.1485" rgba="0.1681 0.4154 0.2413 1"/>
+    <body name="ent29" mocap="true" pos="0.2775 3.8 1.235" euler="0 0 -1.5708">
+      <geom name="ent29_box" type="box" pos="0 0 -50" size="0.04 0.04 0.035" rgba="0.9262 0.2323 0.0794 1"/>
+      <geom name="ent29_ell" type="ellipsoid" pos="0 0 0" size="0.04 0.04 0.035" rgba="0.9262 0.2323 0.0794 1"/>
     </body>
-    <body name="ent30" mocap="true" pos="0 0 -50" euler="0 0 0">
-      <geom name="ent30_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
-      <geom name="ent30_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+    <body name="ent30" mocap="true" pos="0.3505 1.6419 0.9295" euler="0 0 -1.5708">
+      <geom name="ent30_box" type="box" pos="0 0 0" size="0.085 0.014 0.0095" rgba="0.7372 0.7064 0.8367 1"/>
+      <geom name="ent30_ell" type="ellipsoid" pos="0 0 -50" size="0.085 0.014 0.0095" rgba="0.7372 0.7064 0.8367 1"/>
     </body>
-    <body name="ent31" mocap="true" pos="0 0 -50" euler="0 0 0">
-      <geom name="ent31_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
-      <geom name="ent31_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+    <body name="ent31" mocap="true" pos="2.239 4.929 0.929" euler="0 0 3.1416">
+      <geom name="ent31_box" type="box" pos="0 0 0" size="0.083 0.014 0.009" rgba="0.7197 0.6495 0.8353 1"/>
+      <geom name="ent31_ell" type="ellipsoid" pos="0 0 -50" size="0.083 0.014 0.009" rgba="0.7197 0.6495 0.8353 1"/>
     </body>
-    <body name="ent32" mocap="true" pos="0 0 -50" euler="0 0 0">
-      <geom name="ent32_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
-      <geom name="ent32_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+    <body name="ent32" mocap="true" pos="2.278 3.373 0.8145" euler="0 0 1.5708">
+      <geom name="ent32_box" type="box" pos="0 0 -50" size="0.0275 0.0275 0.0545" rgba="0.2021 0.0745 0.0718 1"/>
+      <geom name="ent32_ell" type="ellipsoid" pos="0 0 0" size="0.0275 0.0275 0.0545" rgba="0.2021 0.0745 0.0718 1"/>
     </body>
     <body name="ent33" mocap="true" pos="0 0 -50" euler="0 0 0">
       <geom name="ent33_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
@@ -261,23 +261,26 @@
     <text name="lacma.ent11" data="Microwave"/>
     <text name="lacma.ent12" data="Cabinet"/>
     <text name="lacma.ent13" data="Drawer"/>
-    <text name="lacma.ent15" data="Faucet on=ent01 spot=5"/>
-    <text name="lacma.ent16" data="Apple on=ent10 spot=3"/>
-    <text name="lacma.ent17" data="Bowl on=ent06 spot=2"/>
-    <text name="lacma.ent18" data="Mug on=ent04 spot=3"/>
-    <text name="lacma.ent19" data="Knife on=ent06 spot=4"/>
-    <text name="lacma.ent20" data="Potato on=ent00 spot=1"/>
-    <text name="lacma.ent21" data="Plate on=ent04 spot=4"/>
-    <text name="lacma.ent22" data="Egg on=ent10 spot=1"/>
-    <text name="lacma.ent23" data="Pot on=ent00 spot=0"/>
-    <text name="lacma.ent24" data="Tomato on=ent06 spot=0"/>
-    <text name="lacma.ent25" data="Fork on=ent00 spot=3"/>
-    <text name="lacma.ent26" data="WineBottle on=ent04 spot=0"/>
-    <text name="lacma.ent27" data="Knife on=ent13 spot=4"/>
-    <text name="lacma.ent28" data="Tomato on=ent10 spot=5"/>
-    <text name="lacma.ent29" data="WineBottle on=ent03 spot=4"/>
+    <text name="lacma.ent15" data="Faucet on=ent01 spot=2"/>
+    <text name="lacma.ent16" data="Apple on=ent06 spot=1"/>
+    <text name="lacma.ent17" data="Bowl on=ent00 spot=1"/>
+    <text name="lacma.ent18" data="Mug on=ent04 spot=1"/>
+    <text name="lacma.ent19" data="Knife on=ent00 spot=2"/>
+    <text name="lacma.ent20" data="Potato on=ent04 spot=0"/>
+    <text name="lacma.ent21" data="Plate on=ent03 spot=0"/>
+    <text name="lacma.ent22" data="Egg on=ent06 spot=5"/>
+    <text name="lacma.ent23" data="PepperShaker on=ent00 spot=5"/>
+    <text name="lacma.ent24" data="Plate on=ent00 spot=0"/>
+    <text name="lacma.ent25" data="Bowl on=ent00 spot=4"/>
+    <text name="lacma.ent26" data="Fork on=ent04 spot=2"/>
+    <text name="lacma.ent27" data="Spatula on=ent06 spot=3"/>
+    <text name="lacma.ent28" data="SaltShaker on=ent03 spot=4"/>
+    <text name="lacma.ent29" data="Tomato on=ent06 spot=0"/>
+    <text name="lacma.ent30" data="Fork on=ent03 spot=1"/>
+    <text name="lacma.ent31" data="Fork on=ent00 spot=3"/>
+    <text name="lacma.ent32" data="PepperShaker on=ent04 spot=5"/>
   </custom>
   <keyframe>
-    <key name="start" qpos="1.5 0.75 1.5708 0 0 0 0 0"/>
+    <key name="start" qpos="3 4 0 0 0 0 0 0"/>
   </keyframe>
 </mujoco>

@@ -42,7 +42,7 @@
     </body>
     <body name="ent02" pos="0.3185 0.85 0" euler="0 0 -1.5708">
       <geom name="ent02_v0" type="box" pos="0 0 0.46" size="0.411 0.3185 0.46" rgba="0.2661 0.234 0.1725 1"/>
-      <geom name="ent02_v1" type="box" pos="0 0.05 0.93" size="0.2877 0.1911 0.01" rgba="0.2129 0.1872 0.138 1"/>
+      <geom name="ent02_v1" type="box" pos="0 0 0.93" size="0.381 0.2885 0.01" rgba="0.2129 0.1872 0.138 1"/>
       <geom name="ent02_col" type="box" pos="0 0 0.46" size="0.411 0.3185 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
     <body name="ent03" pos="0.322 5 0" euler="0 0 -1.5708">
@@ -80,53 +80,53 @@
       <geom name="ent09_v1" type="box" pos="0 0 0.28" size="0.15 0.15 0.02" rgba="0.4 0.4 0.4 1"/>
       <geom name="ent09_col" type="box" pos="0 0 0.15" size="0.15 0.15 0.15" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
-    <body name="ent10" pos="3.6 0.334 0" euler="0 0 0">
-      <geom name="ent10_back" type="box" pos="0 -0.319 0.9" size="0.371 0.015 0.9" rgba="0.8485 0.9059 0.9263 1"/>
-      <geom name="ent10_left" type="box" pos="-0.356 0 0.9" size="0.015 0.334 0.9" rgba="0.8485 0.9059 0.9263 1"/>
-      <geom name="ent10_right" type="box" pos="0.356 0 0.9" size="0.015 0.334 0.9" rgba="0.8485 0.9059 0.9263 1"/>
-      <geom name="ent10_top" type="box" pos="0 0 1.785" size="0.341 0.304 0.015" rgba="0.8485 0.9059 0.9263 1"/>
-      <geom name="ent10_bottom" type="box" pos="0 0 0.015" size="0.341 0.304 0.015" rgba="0.8485 0.9059 0.9263 1"/>
+    <body name="ent10" pos="0.334 2.85 0" euler="0 0 -1.5708">
+      <geom name="ent10_back" type="box" pos="0 -0.319 0.9" size="0.371 0.015 0.9" rgba="0.8413 0.9098 0.8408 1"/>
+      <geom name="ent10_left" type="box" pos="-0.356 0 0.9" size="0.015 0.334 0.9" rgba="0.8413 0.9098 0.8408 1"/>
+      <geom name="ent10_right" type="box" pos="0.356 0 0.9" size="0.015 0.334 0.9" rgba="0.8413 0.9098 0.8408 1"/>
+      <geom name="ent10_top" type="box" pos="0 0 1.785" size="0.341 0.304 0.015" rgba="0.8413 0.9098 0.8408 1"/>
+      <geom name="ent10_bottom" type="box" pos="0 0 0.015" size="0.341 0.304 0.015" rgba="0.8413 0.9098 0.8408 1"/>
       <geom name="ent10_col" type="box" pos="0 0 0.9" size="0.371 0.334 0.9" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent10_door" pos="-0.371 0.334 0">
         <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent10_door" type="box" pos="0.371 0.015 0.9" size="0.371 0.015 0.9" rgba="0.7212 0.7701 0.7873 1"/>
+        <geom name="ent10_door" type="box" pos="0.371 0.015 0.9" size="0.371 0.015 0.9" rgba="0.7151 0.7733 0.7147 1"/>
       </body>
     </body>
-    <body name="ent11" pos="3.198 5.7945 0.92" euler="0 0 3.1416">
-      <geom name="ent11_back" type="box" pos="0 -0.1905 0.16" size="0.2825 0.015 0.16" rgba="0.2208 0.1021 0.1655 1"/>
-      <geom name="ent11_left" type="box" pos="-0.2675 0 0.16" size="0.015 0.2055 0.16" rgba="0.2208 0.1021 0.1655 1"/>
-      <geom name="ent11_right" type="box" pos="0.2675 0 0.16" size="0.015 0.2055 0.16" rgba="0.2208 0.1021 0.1655 1"/>
-      <geom name="ent11_top" type="box" pos="0 0 0.305" size="0.2525 0.1755 0.015" rgba="0.2208 0.1021 0.1655 1"/>
-      <geom name="ent11_bottom" type="box" pos="0 0 0.015" size="0.2525 0.1755 0.015" rgba="0.2208 0.1021 0.1655 1"/>
-      <geom name="ent11_col" type="box" pos="0 0 0.16" size="0.2825 0.2055 0.16" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
-      <body name="ent11_door" pos="-0.2825 0.2055 0">
+    <body name="ent11" pos="3.2175 5.7805 0.92" euler="0 0 3.1416">
+      <geom name="ent11_back" type="box" pos="0 -0.2045 0.16" size="0.302 0.015 0.16" rgba="0.193 0.1635 0.2145 1"/>
+      <geom name="ent11_left" type="box" pos="-0.287 0 0.16" size="0.015 0.2195 0.16" rgba="0.193 0.1635 0.2145 1"/>
+      <geom name="ent11_right" type="box" pos="0.287 0 0.16" size="0.015 0.2195 0.16" rgba="0.193 0.1635 0.2145 1"/>
+      <geom name="ent11_top" type="box" pos="0 0 0.305" size="0.272 0.1895 0.015" rgba="0.193 0.1635 0.2145 1"/>
+      <geom name="ent11_bottom" type="box" pos="0 0 0.015" size="0.272 0.1895 0.015" rgba="0.193 0.1635 0.2145 1"/>
+      <geom name="ent11_col" type="box" pos="0 0 0.16" size="0.302 0.2195 0.16" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+      <body name="ent11_door" pos="-0.302 0.2195 0">
         <joint name="ent11_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent11_door" type="box" pos="0.2825 0.015 0.16" size="0.2825 0.015 0.16" rgba="0.1877 0.0868 0.1407 1"/>
+        <geom name="ent11_door" type="box" pos="0.302 0.015 0.16" size="0.302 0.015 0.16" rgba="0.1641 0.139 0.1823 1"/>
       </body>
     </body>
-    <body name="ent12" pos="5.2775 4.5 0" euler="0 0 1.5708">
-      <geom name="ent12_back" type="box" pos="0 -0.2075 0.425" size="0.267 0.015 0.425" rgba="0.5744 0.4851 0.3112 1"/>
-      <geom name="ent12_left" type="box" pos="-0.252 0 0.425" size="0.015 0.2225 0.425" rgba="0.5744 0.4851 0.3112 1"/>
-      <geom name="ent12_right" type="box" pos="0.252 0 0.425" size="0.015 0.2225 0.425" rgba="0.5744 0.4851 0.3112 1"/>
-      <geom name="ent12_top" type="box" pos="0 0 0.835" size="0.237 0.1925 0.015" rgba="0.5744 0.4851 0.3112 1"/>
-      <geom name="ent12_bottom" type="box" pos="0 0 0.015" size="0.237 0.1925 0.015" rgba="0.5744 0.4851 0.3112 1"/>
-      <geom name="ent12_col" type="box" pos="0 0 0.425" size="0.267 0.2225 0.425" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
-      <body name="ent12_door" pos="-0.267 0.2225 0">
+    <body name="ent12" pos="1.25 0.2285 0" euler="0 0 0">
+      <geom name="ent12_back" type="box" pos="0 -0.2135 0.425" size="0.2745 0.015 0.425" rgba="0.6504 0.4508 0.3734 1"/>
+      <geom name="ent12_left" type="box" pos="-0.2595 0 0.425" size="0.015 0.2285 0.425" rgba="0.6504 0.4508 0.3734 1"/>
+      <geom name="ent12_right" type="box" pos="0.2595 0 0.425" size="0.015 0.2285 0.425" rgba="0.6504 0.4508 0.3734 1"/>
+      <geom name="ent12_top" type="box" pos="0 0 0.835" size="0.2445 0.1985 0.015" rgba="0.6504 0.4508 0.3734 1"/>
+      <geom name="ent12_bottom" type="box" pos="0 0 0.015" size="0.2445 0.1985 0.015" rgba="0.6504 0.4508 0.3734 1"/>
+      <geom name="ent12_col" type="box" pos="0 0 0.425" size="0.2745 0.2285 0.425" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+      <body name="ent12_door" pos="-0.2745 0.2285 0">
         <joint name="ent12_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent12_door" type="box" pos="0.267 0.015 0.425" size="0.267 0.015 0.425" rgba="0.4882 0.4123 0.2645 1"/>
+        <geom name="ent12_door" type="box" pos="0.2745 0.015 0.425" size="0.2745 0.015 0.425" rgba="0.5528 0.3832 0.3174 1"/>
       </body>
     </body>
-    <body name="ent13" pos="2.05 0.264 0" euler="0 0 0">
-      <geom name="ent13_back" type="box" pos="0 -0.249 0.35" size="0.2905 0.015 0.35" rgba="0.6082 0.3621 0.3735 1"/>
-      <geom name="ent13_left" type="box" pos="-0.2755 0 0.35" size="0.015 0.264 0.35" rgba="0.6082 0.3621 0.3735 1"/>
-      <geom name="ent13_right" type="box" pos="0.2755 0 0.35" size="0.015 0.264 0.35" rgba="0.6082 0.3621 0.3735 1"/>
-      <geom name="ent13_top" type="box" pos="0 0 0.685" size="0.2605 0.234 0.015" rgba="0.6082 0.3621 0.3735 1"/>
-      <geom name="ent13_bottom" type="box" pos="0 0 0.015" size="0.2605 0.234 0.015" rgba="0.6082 0.3621 0.3735 1"/>
-      <geom name="ent13_col" type="box" pos="0 0 0.35" size="0.2905 0.264 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+    <body name="ent13" pos="2.05 0.2275 0" euler="0 0 0">
+      <geom name="ent13_back" type="box" pos="0 -0.2125 0.35" size="0.25 0.015 0.35" rgba="0.6082 0.3621 0.3735 1"/>
+      <geom name="ent13_left" type="box" pos="-0.235 0 0.35" size="0.015 0.2275 0.35" rgba="0.6082 0.3621 0.3735 1"/>
+      <geom name="ent13_right" type="box" pos="0.235 0 0.35" size="0.015 0.2275 0.35" rgba="0.6082 0.3621 0.3735 1"/>
+      <geom name="ent13_top" type="box" pos="0 0 0.685" size="0.22 0.1975 0.015" rgba="0.6082 0.3621 0.3735 1"/>
+      <geom name="ent13_bottom" type="box" pos="0 0 0.015" size="0.22 0.1975 0.015" rgba="0.6082 0.3621 0.3735 1"/>
+      <geom name="ent13_col" type="box" pos="0 0 0.35" size="0.25 0.2275 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent13_door" pos="0 0 0">
         <joint name="ent13_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent13_front" type="box" pos="0 0.279 0.35" size="0.2905 0.015 0.35" rgba="0.517 0.3078 0.3175 1"/>
-        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.2305 0.234 0.015" rgba="0.4258 0.2535 0.2615 1"/>
+        <geom name="ent13_front" type="box" pos="0 0.2425 0.35" size="0.25 0.015 0.35" rgba="0.517 0.3078 0.3175 1"/>
+        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.19 0.1975 0.015" rgba="0.4258 0.2535 0.2615 1"/>
       </body>
     </body>
     <body name="ent14" pos="0 0 -50" euler="0 0 0">
@@ -142,59 +142,59 @@
         <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.09 0.12 0.015" rgba="0.35 0.35 0.35 1"/>
       </body>
     </body>
-    <body name="ent15" mocap="true" pos="0.504 4.183 0.952" euler="0 0 -1.5708">
+    <body name="ent15" mocap="true" pos="0.498 4.152 0.952" euler="0 0 -1.5708">
       <geom name="ent15_box" type="box" pos="0 0 0" size="0.0405 0.1015 0.152" rgba="0.8274 0.6887 0.8678 1"/>
       <geom name="ent15_ell" type="ellipsoid" pos="0 0 -50" size="0.0405 0.1015 0.152" rgba="0.8274 0.6887 0.8678 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="0.12 5.5175 0.961" euler="0 0 -1.5708">
+    <body name="ent16" mocap="true" pos="0.161 5.425 0.961" euler="0 0 -1.5708">
       <geom name="ent16_box" type="box" pos="0 0 -50" size="0.041 0.041 0.041" rgba="0.8589 0.1359 0.0532 1"/>
       <geom name="ent16_ell" type="ellipsoid" pos="0 0 0" size="0.041 0.041 0.041" rgba="0.8589 0.1359 0.0532 1"/>
     </body>
-    <body name="ent17" mocap="true" pos="1.959 2.019 0.7985" euler="0 0 0">
+    <body name="ent17" mocap="true" pos="0.483 4.575 0.9585" euler="0 0 -1.5708">
       <geom name="ent17_box" type="box" pos="0 0 -50" size="0.099 0.099 0.0385" rgba="0.3703 0.4583 0.8825 1"/>
       <geom name="ent17_ell" type="ellipsoid" pos="0 0 0" size="0.099 0.099 0.0385" rgba="0.3703 0.4583 0.8825 1"/>
     </body>
-    <body name="ent18" mocap="true" pos="5.38 3.6 1.256" euler="0 0 1.5708">
+    <body name="ent18" mocap="true" pos="5.4195 3.6 1.256" euler="0 0 1.5708">
       <geom name="ent18_box" type="box" pos="0 0 0" size="0.051 0.051 0.056" rgba="0.9777 0.912 0.9084 1"/>
       <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.051 0.051 0.056" rgba="0.9777 0.912 0.9084 1"/>
     </body>
-    <body name="ent19" mocap="true" pos="5.38 3.306 1.209" euler="0 0 1.5708">
+    <body name="ent19" mocap="true" pos="3.1073 1.8945 0.769" euler="0 0 0">
       <geom name="ent19_box" type="box" pos="0 0 0" size="0.1385 0.0185 0.009" rgba="0.6759 0.6508 0.766 1"/>
       <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.1385 0.0185 0.009" rgba="0.6759 0.6508 0.766 1"/>
     </body>
-    <body name="ent20" mocap="true" pos="5.298 3.6 1.234" euler="0 0 1.5708">
+    <body name="ent20" mocap="true" pos="5.2585 3.324 1.234" euler="0 0 1.5708">
       <geom name="ent20_box" type="box" pos="0 0 -50" size="0.0485 0.034 0.034" rgba="0.6519 0.3745 0.2949 1"/>
       <geom name="ent20_ell" type="ellipsoid" pos="0 0 0" size="0.0485 0.034 0.034" rgba="0.6519 0.3745 0.2949 1"/>
     </body>
-    <body name="ent21" mocap="true" pos="3.9 5.493 0.936" euler="0 0 3.1416">
+    <body name="ent21" mocap="true" pos="4.0674 5.6865 0.936" euler="0 0 3.1416">
       <geom name="ent21_box" type="box" pos="0 0 -50" size="0.1335 0.1335 0.016" rgba="0.98 0.9428 0.8995 1"/>
       <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.1335 0.1335 0.016" rgba="0.98 0.9428 0.8995 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="5.298 3.306 1.233" euler="0 0 1.5708">
+    <body name="ent22" mocap="true" pos="3.1073 1.4055 0.793" euler="0 0 0">
       <geom name="ent22_box" type="box" pos="0 0 -50" size="0.0275 0.0275 0.033" rgba="0.9792 0.9791 0.7913 1"/>
       <geom name="ent22_ell" type="ellipsoid" pos="0 0 0" size="0.0275 0.0275 0.033" rgba="0.9792 0.9791 0.7913 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="5.38 3.894 1.2285" euler="0 0 1.5708">
+    <body name="ent23" mocap="true" pos="2.0927 1.8945 0.7885" euler="0 0 0">
       <geom name="ent23_box" type="box" pos="0 0 0" size="0.143 0.038 0.0285" rgba="0.3795 0.2613 0.2346 1"/>
       <geom name="ent23_ell" type="ellipsoid" pos="0 0 -50" size="0.143 0.038 0.0285" rgba="0.3795 0.2613 0.2346 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="4.7845 5.88 0.9295" euler="0 0 3.1416">
+    <body name="ent24" mocap="true" pos="4.7371 5.6865 0.9295" euler="0 0 3.1416">
       <geom name="ent24_box" type="box" pos="0 0 0" size="0.0855 0.0145 0.0095" rgba="0.77 0.676 0.7115 1"/>
       <geom name="ent24_ell" type="ellipsoid" pos="0 0 -50" size="0.0855 0.0145 0.0095" rgba="0.77 0.676 0.7115 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="0.12 4.4825 0.9575" euler="0 0 -1.5708">
+    <body name="ent25" mocap="true" pos="0.483 5.425 0.9575" euler="0 0 -1.5708">
       <geom name="ent25_box" type="box" pos="0 0 -50" size="0.097 0.097 0.0375" rgba="0.2758 0.5423 0.9016 1"/>
       <geom name="ent25_ell" type="ellipsoid" pos="0 0 0" size="0.097 0.097 0.0375" rgba="0.2758 0.5423 0.9016 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="1.959 1.281 0.79" euler="0 0 0">
+    <body name="ent26" mocap="true" pos="2.0927 1.4055 0.79" euler="0 0 0">
       <geom name="ent26_box" type="box" pos="0 0 -50" size="0.025 0.025 0.03" rgba="0.9531 0.9479 0.9056 1"/>
       <geom name="ent26_ell" type="ellipsoid" pos="0 0 0" size="0.025 0.025 0.03" rgba="0.9531 0.9479 0.9056 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="4.7845 5.493 0.985" euler="0 0 3.1416">
+    <body name="ent27" mocap="true" pos="3.7326 5.6865 0.985" euler="0 0 3.1416">
       <geom name="ent27_box" type="box" pos="0 0 0" size="0.1355 0.065 0.065" rgba="0.9232 0.5935 0.3735 1"/>
       <geom name="ent27_ell" type="ellipsoid" pos="0 0 -50" size="0.1355 0.065 0.065" rgba="0.9232 0.5935 0.3735 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="2.6 1.281 0.7945" euler="0 0 0">
+    <body name="ent28" mocap="true" pos="0.161 4.575 0.9545" euler="0 0 -1.5708">
       <geom name="ent28_box" type="box" pos="0 0 -50" size="0.0885 0.0885 0.0345" rgba="0.2466 0.5223 0.8283 1"/>
       <geom name="ent28_ell" type="ellipsoid" pos="0 0 0" size="0.0885 0.0885 0.0345" rgba="0.2466 0.5223 0.8283 1"/>
     </body>
@@ -263,20 +263,20 @@
     <text name="lacma.ent13" data="Drawer"/>
     <text name="lacma.ent15" data="Faucet on=ent01 spot=1"/>
     <text name="lacma.ent16" data="Apple on=ent03 spot=4"/>
-    <text name="lacma.ent17" data="Bowl on=ent04 spot=1"/>
+    <text name="lacma.ent17" data="Bowl on=ent03 spot=2"/>
     <text name="lacma.ent18" data="Mug on=ent06 spot=3"/>
-    <text name="lacma.ent19" data="Knife on=ent06 spot=4"/>
-    <text name="lacma.ent20" data="Potato on=ent06 spot=0"/>
+    <text name="lacma.ent19" data="Knife on=ent04 spot=2"/>
+    <text name="lacma.ent20" data="Potato on=ent06 spot=1"/>
     <text name="lacma.ent21" data="Plate on=ent00 spot=0"/>
-    <text name="lacma.ent22" data="Egg on=ent06 spot=1"/>
-    <text name="lacma.ent23" data="Ladle on=ent06 spot=5"/>
+    <text name="lacma.ent22" data="Egg on=ent04 spot=5"/>
+    <text name="lacma.ent23" data="Ladle on=ent04 spot=1"/>
     <text name="lacma.ent24" data="Fork on=ent00 spot=4"/>
-    <text name="lacma.ent25" data="Bowl on=ent03 spot=5"/>
+    <text name="lacma.ent25" data="Bowl on=ent03 spot=1"/>
     <text name="lacma.ent26" data="Egg on=ent04 spot=4"/>
     <text name="lacma.ent27" data="Bread on=ent00 spot=1"/>
-    <text name="lacma.ent28" data="Bowl on=ent04 spot=3"/>
+    <text name="lacma.ent28" data="Bowl on=ent03 spot=5"/>
   </custom>
   <keyframe>
-    <key name="start" qpos="4.25 3.25 3.1416 0 0 0 0 0"/>
+    <key name="start" qpos="4.25 4 3.1416 0 0 0 0 0"/>
   </keyframe>
 </mujoco>

@@ -42,7 +42,7 @@
     </body>
     <body name="ent02" pos="4.5 4.2 0" euler="0 0 3.1416">
       <geom name="ent02_v0" type="box" pos="0 0 0.46" size="0.3875 0.3 0.46" rgba="0.1782 0.1708 0.2516 1"/>
-      <geom name="ent02_v1" type="box" pos="0 0.05 0.93" size="0.2712 0.18 0.01" rgba="0.1425 0.1366 0.2013 1"/>
+      <geom name="ent02_v1" type="box" pos="0 0 0.93" size="0.3575 0.27 0.01" rgba="0.1425 0.1366 0.2013 1"/>
       <geom name="ent02_col" type="box" pos="0 0 0.46" size="0.3875 0.3 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
     <body name="ent03" pos="0.282 3.1 0" euler="0 0 -1.5708">
@@ -116,123 +116,123 @@
         <geom name="ent12_door" type="box" pos="0.295 0.015 0.425" size="0.295 0.015 0.425" rgba="0.5033 0.4762 0.2661 1"/>
       </body>
     </body>
-    <body name="ent13" pos="4.15 0.2245 0" euler="0 0 0">
-      <geom name="ent13_back" type="box" pos="0 -0.2095 0.35" size="0.247 0.015 0.35" rgba="0.5561 0.3567 0.2807 1"/>
-      <geom name="ent13_left" type="box" pos="-0.232 0 0.35" size="0.015 0.2245 0.35" rgba="0.5561 0.3567 0.2807 1"/>
-      <geom name="ent13_right" type="box" pos="0.232 0 0.35" size="0.015 0.2245 0.35" rgba="0.5561 0.3567 0.2807 1"/>
-      <geom name="ent13_top" type="box" pos="0 0 0.685" size="0.217 0.1945 0.015" rgba="0.5561 0.3567 0.2807 1"/>
-      <geom name="ent13_bottom" type="box" pos="0 0 0.015" size="0.217 0.1945 0.015" rgba="0.5561 0.3567 0.2807 1"/>
+    <body name="ent13" pos="0.2245 0.7 0" euler="0 0 -1.5708">
+      <geom name="ent13_back" type="box" pos="0 -0.2095 0.35" size="0.247 0.015 0.35" rgba="0.5307 0.3549 0.2994 1"/>
+      <geom name="ent13_left" type="box" pos="-0.232 0 0.35" size="0.015 0.2245 0.35" rgba="0.5307 0.3549 0.2994 1"/>
+      <geom name="ent13_right" type="box" pos="0.232 0 0.35" size="0.015 0.2245 0.35" rgba="0.5307 0.3549 0.2994 1"/>
+      <geom name="ent13_top" type="box" pos="0 0 0.685" size="0.217 0.1945 0.015" rgba="0.5307 0.3549 0.2994 1"/>
+      <geom name="ent13_bottom" type="box" pos="0 0 0.015" size="0.217 0.1945 0.015" rgba="0.5307 0.3549 0.2994 1"/>
       <geom name="ent13_col" type="box" pos="0 0 0.35" size="0.247 0.2245 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent13_door" pos="0 0 0">
         <joint name="ent13_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent13_front" type="box" pos="0 0.2395 0.35" size="0.247 0.015 0.35" rgba="0.4727 0.3032 0.2386 1"/>
-        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.187 0.1945 0.015" rgba="0.3893 0.2497 0.1965 1"/>
+        <geom name="ent13_front" type="box" pos="0 0.2395 0.35" size="0.247 0.015 0.35" rgba="0.4511 0.3016 0.2545 1"/>
+        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.187 0.1945 0.015" rgba="0.3715 0.2484 0.2096 1"/>
       </body>
     </body>
-    <body name="ent14" pos="5.5005 3.25 0" euler="0 0 1.5708">
-      <geom name="ent14_back" type="box" pos="0 -0.2345 0.35" size="0.2745 0.015 0.35" rgba="0.481 0.4232 0.3603 1"/>
-      <geom name="ent14_left" type="box" pos="-0.2595 0 0.35" size="0.015 0.2495 0.35" rgba="0.481 0.4232 0.3603 1"/>
-      <geom name="ent14_right" type="box" pos="0.2595 0 0.35" size="0.015 0.2495 0.35" rgba="0.481 0.4232 0.3603 1"/>
-      <geom name="ent14_top" type="box" pos="0 0 0.685" size="0.2445 0.2195 0.015" rgba="0.481 0.4232 0.3603 1"/>
-      <geom name="ent14_bottom" type="box" pos="0 0 0.015" size="0.2445 0.2195 0.015" rgba="0.481 0.4232 0.3603 1"/>
-      <geom name="ent14_col" type="box" pos="0 0 0.35" size="0.2745 0.2495 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+    <body name="ent14" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent14_back" type="box" pos="0 -0.135 0.15" size="0.15 0.015 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent14_left" type="box" pos="-0.135 0 0.15" size="0.015 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent14_right" type="box" pos="0.135 0 0.15" size="0.015 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent14_top" type="box" pos="0 0 0.285" size="0.12 0.12 0.015" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent14_bottom" type="box" pos="0 0 0.015" size="0.12 0.12 0.015" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent14_col" type="box" pos="0 0 0.15" size="0.15 0.15 0.15" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent14_door" pos="0 0 0">
         <joint name="ent14_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent14_front" type="box" pos="0 0.2645 0.35" size="0.2745 0.015 0.35" rgba="0.4088 0.3597 0.3062 1"/>
-        <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.2145 0.2195 0.015" rgba="0.3367 0.2962 0.2522 1"/>
+        <geom name="ent14_front" type="box" pos="0 0.165 0.15" size="0.15 0.015 0.15" rgba="0.425 0.425 0.425 1"/>
+        <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.09 0.12 0.015" rgba="0.35 0.35 0.35 1"/>
       </body>
     </body>
-    <body name="ent15" mocap="true" pos="1.196 0.533 0.946" euler="0 0 0">
-      <geom name="ent15_box" type="box" pos="0 0 0" size="0.039 0.0975 0.146" rgba="0.7249 0.803 0.7561 1"/>
-      <geom name="ent15_ell" type="ellipsoid" pos="0 0 -50" size="0.039 0.0975 0.146" rgba="0.7249 0.803 0.7561 1"/>
+    <body name="ent15" mocap="true" pos="1.866 0.2533 0.9585" euler="0 0 0">
+      <geom name="ent15_box" type="box" pos="0 0 0" size="0.0425 0.106 0.1585" rgba="0.7126 0.7985 0.8755 1"/>
+      <geom name="ent15_ell" type="ellipsoid" pos="0 0 -50" size="0.0425 0.106 0.1585" rgba="0.7126 0.7985 0.8755 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="1.7425 1.9775 0.801" euler="0 0 1.5708">
-      <geom name="ent16_box" type="box" pos="0 0 -50" size="0.041 0.041 0.041" rgba="0.7787 0.1605 0.0324 1"/>
-      <geom name="ent16_ell" type="ellipsoid" pos="0 0 0" size="0.041 0.041 0.041" rgba="0.7787 0.1605 0.0324 1"/>
+    <body name="ent16" mocap="true" pos="0.282 3.92 0.956" euler="0 0 -1.5708">
+      <geom name="ent16_box" type="box" pos="0 0 -50" size="0.036 0.036 0.036" rgba="0.7892 0.0786 0.1088 1"/>
+      <geom name="ent16_ell" type="ellipsoid" pos="0 0 0" size="0.036 0.036 0.036" rgba="0.7892 0.0786 0.1088 1"/>
     </body>
-    <body name="ent17" mocap="true" pos="0.444 3.964 0.955" euler="0 0 -1.5708">
-      <geom name="ent17_box" type="box" pos="0 0 -50" size="0.0895 0.0895 0.035" rgba="0.2853 0.5033 0.9282 1"/>
-      <geom name="ent17_ell" type="ellipsoid" pos="0 0 0" size="0.0895 0.0895 0.035" rgba="0.2853 0.5033 0.9282 1"/>
+    <body name="ent17" mocap="true" pos="0.3532 1.65 0.064" euler="0 0 -1.5708">
+      <geom name="ent17_box" type="box" pos="0 0 -50" size="0.087 0.087 0.034" rgba="0.353 0.4561 0.8706 1"/>
+      <geom name="ent17_ell" type="ellipsoid" pos="0 0 0" size="0.087 0.087 0.034" rgba="0.353 0.4561 0.8706 1"/>
     </body>
-    <body name="ent18" mocap="true" pos="0.15 1.795 0.0835" euler="0 0 -1.5708">
-      <geom name="ent18_box" type="box" pos="0 0 0" size="0.0485 0.0485 0.0535" rgba="0.9241 0.8782 0.8144 1"/>
-      <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.0485 0.0485 0.0535" rgba="0.9241 0.8782 0.8144 1"/>
+    <body name="ent18" mocap="true" pos="3.112 0.141 0.9735" euler="0 0 0">
+      <geom name="ent18_box" type="box" pos="0 0 0" size="0.0485 0.0485 0.0535" rgba="0.8324 0.8963 0.9176 1"/>
+      <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.0485 0.0485 0.0535" rgba="0.8324 0.8963 0.9176 1"/>
     </body>
-    <body name="ent19" mocap="true" pos="4.083 0.15 0.0995" euler="0 0 0">
-      <geom name="ent19_box" type="box" pos="0 0 0" size="0.145 0.0195 0.0095" rgba="0.7367 0.6722 0.7712 1"/>
-      <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.145 0.0195 0.0095" rgba="0.7367 0.6722 0.7712 1"/>
+    <body name="ent19" mocap="true" pos="2.3387 2.105 0.77" euler="0 0 1.5708">
+      <geom name="ent19_box" type="box" pos="0 0 0" size="0.1475 0.0195 0.01" rgba="0.7033 0.7782 0.7284 1"/>
+      <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.1475 0.0195 0.01" rgba="0.7033 0.7782 0.7284 1"/>
     </body>
-    <body name="ent20" mocap="true" pos="2.7 0.444 0.957" euler="0 0 0">
-      <geom name="ent20_box" type="box" pos="0 0 -50" size="0.053 0.037 0.037" rgba="0.5469 0.3903 0.2842 1"/>
-      <geom name="ent20_ell" type="ellipsoid" pos="0 0 0" size="0.053 0.037 0.037" rgba="0.5469 0.3903 0.2842 1"/>
+    <body name="ent20" mocap="true" pos="0.282 2.936 0.956" euler="0 0 -1.5708">
+      <geom name="ent20_box" type="box" pos="0 0 -50" size="0.0515 0.036 0.036" rgba="0.5644 0.4238 0.1724 1"/>
+      <geom name="ent20_ell" type="ellipsoid" pos="0 0 0" size="0.0515 0.036 0.036" rgba="0.5644 0.4238 0.1724 1"/>
     </body>
-    <body name="ent21" mocap="true" pos="2.202 0.444 0.934" euler="0 0 0">
-      <geom name="ent21_box" type="box" pos="0 0 -50" size="0.1175 0.1175 0.014" rgba="0.98 0.9167 0.9437 1"/>
-      <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.1175 0.1175 0.014" rgba="0.98 0.9167 0.9437 1"/>
+    <body name="ent21" mocap="true" pos="2.288 0.141 0.9355" euler="0 0 0">
+      <geom name="ent21_box" type="box" pos="0 0 -50" size="0.1305 0.1305 0.0155" rgba="0.9222 0.9712 0.98 1"/>
+      <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.1305 0.1305 0.0155" rgba="0.9222 0.9712 0.98 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="3.198 0.444 0.9525" euler="0 0 0">
-      <geom name="ent22_box" type="box" pos="0 0 -50" size="0.027 0.027 0.0325" rgba="0.9626 0.98 0.8471 1"/>
-      <geom name="ent22_ell" type="ellipsoid" pos="0 0 0" size="0.027 0.027 0.0325" rgba="0.9626 0.98 0.8471 1"/>
+    <body name="ent22" mocap="true" pos="2.7 0.141 0.948" euler="0 0 0">
+      <geom name="ent22_box" type="box" pos="0 0 -50" size="0.0235 0.0235 0.028" rgba="0.98 0.8726 0.7763 1"/>
+      <geom name="ent22_ell" type="ellipsoid" pos="0 0 0" size="0.0235 0.0235 0.028" rgba="0.98 0.8726 0.7763 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="0.12 3.964 1.0825" euler="0 0 -1.5708">
-      <geom name="ent23_box" type="box" pos="0 0 -50" size="0.0435 0.0435 0.1625" rgba="0.2064 0.4045 0.2436 1"/>
-      <geom name="ent23_ell" type="ellipsoid" pos="0 0 0" size="0.0435 0.0435 0.1625" rgba="0.2064 0.4045 0.2436 1"/>
+    <body name="ent23" mocap="true" pos="0.282 3.264 0.9515" euler="0 0 -1.5708">
+      <geom name="ent23_box" type="box" pos="0 0 -50" size="0.157 0.157 0.0315" rgba="0.1167 0.1437 0.2102 1"/>
+      <geom name="ent23_ell" type="ellipsoid" pos="0 0 0" size="0.157 0.157 0.0315" rgba="0.1167 0.1437 0.2102 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="2.4575 2.6 0.7875" euler="0 0 1.5708">
-      <geom name="ent24_box" type="box" pos="0 0 0" size="0.1385 0.037 0.0275" rgba="0.3049 0.2421 0.3588 1"/>
-      <geom name="ent24_ell" type="ellipsoid" pos="0 0 -50" size="0.1385 0.037 0.0275" rgba="0.3049 0.2421 0.3588 1"/>
+    <body name="ent24" mocap="true" pos="0.282 3.592 0.9505" euler="0 0 -1.5708">
+      <geom name="ent24_box" type="box" pos="0 0 -50" size="0.1525 0.1525 0.0305" rgba="0.2111 0.1471 0.2173 1"/>
+      <geom name="ent24_ell" type="ellipsoid" pos="0 0 0" size="0.1525 0.1525 0.0305" rgba="0.2111 0.1471 0.2173 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="0.444 3.1 0.952" euler="0 0 -1.5708">
-      <geom name="ent25_box" type="box" pos="0 0 0" size="0.16 0.0425 0.032" rgba="0.3104 0.3352 0.3203 1"/>
-      <geom name="ent25_ell" type="ellipsoid" pos="0 0 -50" size="0.16 0.0425 0.032" rgba="0.3104 0.3352 0.3203 1"/>
+    <body name="ent25" mocap="true" pos="2.7 0.423 0.9275" euler="0 0 0">
+      <geom name="ent25_box" type="box" pos="0 0 0" size="0.0975 0.0145 0.0075" rgba="0.8045 0.8436 0.7581 1"/>
+      <geom name="ent25_ell" type="ellipsoid" pos="0 0 -50" size="0.0975 0.0145 0.0075" rgba="0.8045 0.8436 0.7581 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="0.12 3.1 0.9655" euler="0 0 -1.5708">
-      <geom name="ent26_box" type="box" pos="0 0 -50" size="0.023 0.023 0.0455" rgba="0.92 0.8986 0.98 1"/>
-      <geom name="ent26_ell" type="ellipsoid" pos="0 0 0" size="0.023 0.023 0.0455" rgba="0.92 0.8986 0.98 1"/>
+    <body name="ent26" mocap="true" pos="1.8613 2.105 0.79" euler="0 0 1.5708">
+      <geom name="ent26_box" type="box" pos="0 0 0" size="0.151 0.04 0.03" rgba="0.2421 0.3588 0.3546 1"/>
+      <geom name="ent26_ell" type="ellipsoid" pos="0 0 -50" size="0.151 0.04 0.03" rgba="0.2421 0.3588 0.3546 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="2.202 0.12 0.9765" euler="0 0 0">
-      <geom name="ent27_box" type="box" pos="0 0 0" size="0.0515 0.0515 0.0565" rgba="0.8509 0.9096 0.8258 1"/>
-      <geom name="ent27_ell" type="ellipsoid" pos="0 0 -50" size="0.0515 0.0515 0.0565" rgba="0.8509 0.9096 0.8258 1"/>
+    <body name="ent27" mocap="true" pos="2.3387 2.6 0.7675" euler="0 0 1.5708">
+      <geom name="ent27_box" type="box" pos="0 0 0" size="0.101 0.015 0.0075" rgba="0.8352 0.8203 0.7493 1"/>
+      <geom name="ent27_ell" type="ellipsoid" pos="0 0 -50" size="0.101 0.015 0.0075" rgba="0.8352 0.8203 0.7493 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="3.198 0.12 0.9695" euler="0 0 0">
-      <geom name="ent28_box" type="box" pos="0 0 0" size="0.045 0.045 0.0495" rgba="0.9253 0.9063 0.9159 1"/>
-      <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.045 0.045 0.0495" rgba="0.9253 0.9063 0.9159 1"/>
+    <body name="ent28" mocap="true" pos="1.8613 2.6 0.7935" euler="0 0 1.5708">
+      <geom name="ent28_box" type="box" pos="0 0 -50" size="0.0385 0.0385 0.0335" rgba="0.8486 0.2783 0.1205 1"/>
+      <geom name="ent28_ell" type="ellipsoid" pos="0 0 0" size="0.0385 0.0385 0.0335" rgba="0.8486 0.2783 0.1205 1"/>
     </body>
-    <body name="ent29" mocap="true" pos="1.904 0.533 0.818" euler="0 0 0">
-      <geom name="ent29_box" type="box" pos="0 0 0" size="0.045 0.0315 0.018" rgba="0.9489 0.7806 0.1236 1"/>
-      <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.045 0.0315 0.018" rgba="0.9489 0.7806 0.1236 1"/>
+    <body name="ent29" mocap="true" pos="5.2805 0.9693 0.095" euler="0 0 1.5708">
+      <geom name="ent29_box" type="box" pos="0 0 -50" size="0.0745 0.0745 0.065" rgba="0.4096 0.7258 0.2236 1"/>
+      <geom name="ent29_ell" type="ellipsoid" pos="0 0 0" size="0.0745 0.0745 0.065" rgba="0.4096 0.7258 0.2236 1"/>
     </body>
-    <body name="ent30" mocap="true" pos="0.444 2.236 0.966" euler="0 0 -1.5708">
-      <geom name="ent30_box" type="box" pos="0 0 -50" size="0.023 0.023 0.046" rgba="0.0804 0.0895 0.158 1"/>
-      <geom name="ent30_ell" type="ellipsoid" pos="0 0 0" size="0.023 0.023 0.046" rgba="0.0804 0.0895 0.158 1"/>
+    <body name="ent30" mocap="true" pos="3.112 0.423 1.0335" euler="0 0 0">
+      <geom name="ent30_box" type="box" pos="0 0 -50" size="0.103 0.0825 0.1135" rgba="0.6063 0.6659 0.5731 1"/>
+      <geom name="ent30_ell" type="ellipsoid" pos="0 0 0" size="0.103 0.0825 0.1135" rgba="0.6063 0.6659 0.5731 1"/>
     </body>
-    <body name="ent31" mocap="true" pos="2.7 0.12 1.0135" euler="0 0 0">
-      <geom name="ent31_box" type="box" pos="0 0 -50" size="0.0365 0.0365 0.0935" rgba="0.3259 0.629 0.3265 1"/>
-      <geom name="ent31_ell" type="ellipsoid" pos="0 0 0" size="0.0365 0.0365 0.0935" rgba="0.3259 0.629 0.3265 1"/>
+    <body name="ent31" mocap="true" pos="2.3387 3.095 0.767" euler="0 0 1.5708">
+      <geom name="ent31_box" type="box" pos="0 0 0" size="0.0965 0.0145 0.007" rgba="0.7306 0.7236 0.7531 1"/>
+      <geom name="ent31_ell" type="ellipsoid" pos="0 0 -50" size="0.0965 0.0145 0.007" rgba="0.7306 0.7236 0.7531 1"/>
     </body>
-    <body name="ent32" mocap="true" pos="0.341 1.65 0.046" euler="0 0 -1.5708">
-      <geom name="ent32_box" type="box" pos="0 0 -50" size="0.134 0.134 0.016" rgba="0.9689 0.8814 0.98 1"/>
-      <geom name="ent32_ell" type="ellipsoid" pos="0 0 0" size="0.134 0.134 0.016" rgba="0.9689 0.8814 0.98 1"/>
+    <body name="ent32" mocap="true" pos="2.288 0.423 0.9655" euler="0 0 0">
+      <geom name="ent32_box" type="box" pos="0 0 -50" size="0.023 0.023 0.0455" rgba="0.1195 0.178 0.1298 1"/>
+      <geom name="ent32_ell" type="ellipsoid" pos="0 0 0" size="0.023 0.023 0.0455" rgba="0.1195 0.178 0.1298 1"/>
     </body>
-    <body name="ent33" mocap="true" pos="1.7425 3.2225 0.7975" euler="0 0 1.5708">
-      <geom name="ent33_box" type="box" pos="0 0 -50" size="0.0375 0.0375 0.0375" rgba="0.8054 0.0228 0.0566 1"/>
-      <geom name="ent33_ell" type="ellipsoid" pos="0 0 0" size="0.0375 0.0375 0.0375" rgba="0.8054 0.0228 0.0566 1"/>
+    <body name="ent33" mocap="true" pos="1.8613 3.095 0.8055" euler="0 0 1.5708">
+      <geom name="ent33_box" type="box" pos="0 0 -50" size="0.0225 0.0225 0.0455" rgba="0.879 0.8765 0.98 1"/>
+      <geom name="ent33_ell" type="ellipsoid" pos="0 0 0" size="0.0225 0.0225 0.0455" rgba="0.879 0.8765 0.98 1"/>
     </body>
-    <body name="ent34" mocap="true" pos="5.401 3.25 0.098" euler="0 0 1.5708">
-      <geom name="ent34_box" type="box" pos="0 0 0" size="0.1095 0.0165 0.008" rgba="0.8147 0.7389 0.8871 1"/>
-      <geom name="ent34_ell" type="ellipsoid" pos="0 0 -50" size="0.1095 0.0165 0.008" rgba="0.8147 0.7389 0.8871 1"/>
+    <body name="ent34" mocap="true" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent34_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent34_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
     </body>
-    <body name="ent35" mocap="true" pos="2.4575 1.9775 0.8055" euler="0 0 1.5708">
-      <geom name="ent35_box" type="box" pos="0 0 -50" size="0.0225 0.0225 0.0455" rgba="0.98 0.886 0.9002 1"/>
-      <geom name="ent35_ell" type="ellipsoid" pos="0 0 0" size="0.0225 0.0225 0.0455" rgba="0.98 0.886 0.9002 1"/>
+    <body name="ent35" mocap="true" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent35_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent35_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
     </body>
-    <body name="ent36" mocap="true" pos="5.254 0.959 0.066" euler="0 0 1.5708">
-      <geom name="ent36_box" type="box" pos="0 0 -50" size="0.0415 0.0415 0.036" rgba="0.949 0.1396 0.071 1"/>
-      <geom name="ent36_ell" type="ellipsoid" pos="0 0 0" size="0.0415 0.0415 0.036" rgba="0.949 0.1396 0.071 1"/>
+    <body name="ent36" mocap="true" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent36_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent36_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
     </body>
-    <body name="ent37" mocap="true" pos="4.5 4.02 0.9695" euler="0 0 3.1416">
-      <geom name="ent37_box" type="box" pos="0 0 -50" size="0.148 0.148 0.0295" rgba="0.1253 0.1849 0.1586 1"/>
-      <geom name="ent37_ell" type="ellipsoid" pos="0 0 0" size="0.148 0.148 0.0295" rgba="0.1253 0.1849 0.1586 1"/>
+    <body name="ent37" mocap="true" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent37_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent37_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
     </body>
     <body name="ent38" mocap="true" pos="0 0 -50" euler="0 0 0">
       <geom name="ent38_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
@@ -260,32 +260,27 @@
     <text name="lacma.ent11" data="Microwave"/>
     <text name="lacma.ent12" data="Cabinet"/>
     <text name="lacma.ent13" data="Drawer"/>
-    <text name="lacma.ent14" data="Drawer"/>
-    <text name="lacma.ent15" data="Faucet on=ent01 spot=1"/>
-    <text name="lacma.ent16" data="Apple on=ent04 spot=1"/>
-    <text name="lacma.ent17" data="Bowl on=ent03 spot=1"/>
-    <text name="lacma.ent18" data="Mug on=ent12 spot=4"/>
-    <text name="lacma.ent19" data="Knife on=ent13 spot=4"/>
-    <text name="lacma.ent20" data="Potato on=ent00 spot=0"/>
-    <text name="lacma.ent21" data="Plate on=ent00 spot=1"/>
-    <text name="lacma.ent22" data="Egg on=ent00 spot=2"/>
-    <text name="lacma.ent23" data="WineBottle on=ent03 spot=4"/>
-    <text name="lacma.ent24" data="Ladle on=ent04 spot=3"/>
-    <text name="lacma.ent25" data="Ladle on=ent03 spot=0"/>
-    <text name="lacma.ent26" data="SaltShaker on=ent03 spot=3"/>
-    <text name="lacma.ent27" data="Mug on=ent00 spot=4"/>
-    <text name="lacma.ent28" data="Mug on=ent00 spot=5"/>
-    <text name="lacma.ent29" data="DishSponge on=ent01 spot=2"/>
-    <text name="lacma.ent30" data="PepperShaker on=ent03 spot=2"/>
-    <text name="lacma.ent31" data="SoapBottle on=ent00 spot=3"/>
-    <text name="lacma.ent32" data="Plate on=ent12 spot=0"/>
-    <text name="lacma.ent33" data="Apple on=ent04 spot=2"/>
-    <text name="lacma.ent34" data="ButterKnife on=ent14 spot=0"/>
-    <text name="lacma.ent35" data="SaltShaker on=ent04 spot=4"/>
-    <text name="lacma.ent36" data="Tomato on=ent10 spot=2"/>
-    <text name="lacma.ent37" data="Pan on=ent02 spot=0"/>
+    <text name="lacma.ent15" data="Faucet on=ent01 spot=5"/>
+    <text name="lacma.ent16" data="Apple on=ent03 spot=4"/>
+    <text name="lacma.ent17" data="Bowl on=ent12 spot=0"/>
+    <text name="lacma.ent18" data="Mug on=ent00 spot=5"/>
+    <text name="lacma.ent19" data="Knife on=ent04 spot=4"/>
+    <text name="lacma.ent20" data="Potato on=ent03 spot=1"/>
+    <text name="lacma.ent21" data="Plate on=ent00 spot=4"/>
+    <text name="lacma.ent22" data="Egg on=ent00 spot=3"/>
+    <text name="lacma.ent23" data="Pan on=ent03 spot=0"/>
+    <text name="lacma.ent24" data="Pan on=ent03 spot=2"/>
+    <text name="lacma.ent25" data="ButterKnife on=ent00 spot=0"/>
+    <text name="lacma.ent26" data="Ladle on=ent04 spot=1"/>
+    <text name="lacma.ent27" data="ButterKnife on=ent04 spot=3"/>
+    <text name="lacma.ent28" data="Tomato on=ent04 spot=0"/>
+    <text name="lacma.ent29" data="Lettuce on=ent10 spot=2"/>
+    <text name="lacma.ent30" data="Kettle on=ent00 spot=2"/>
+    <text name="lacma.ent31" data="ButterKnife on=ent04 spot=5"/>
+    <text name="lacma.ent32" data="PepperShaker on=ent00 spot=1"/>
+    <text name="lacma.ent33" data="SaltShaker on=ent04 spot=2"/>
   </custom>
   <keyframe>
-    <key name="start" qpos="2.75 3.75 4.7124 0 0 0 0 0"/>
+    <key name="start" qpos="3.5 4 0 0 0 0 0 0"/>
   </keyframe>
 </mujoco>

@@ -42,7 +42,7 @@
     </body>
     <body name="ent02" pos="0.303 0.75 0" euler="0 0 -1.5708">
       <geom name="ent02_v0" type="box" pos="0 0 0.46" size="0.391 0.303 0.46" rgba="0.1247 0.1361 0.2046 1"/>
-      <geom name="ent02_v1" type="box" pos="0 0.05 0.93" size="0.2737 0.1818 0.01" rgba="0.0997 0.1089 0.1637 1"/>
+      <geom name="ent02_v1" type="box" pos="0 0 0.93" size="0.361 0.273 0.01" rgba="0.0997 0.1089 0.1637 1"/>
       <geom name="ent02_col" type="box" pos="0 0 0.46" size="0.391 0.303 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
     <body name="ent03" pos="6.199 2.25 0" euler="0 0 1.5708">
@@ -80,53 +80,53 @@
       <geom name="ent09_v1" type="box" pos="0 0 0.28" size="0.15 0.15 0.02" rgba="0.4 0.4 0.4 1"/>
       <geom name="ent09_col" type="box" pos="0 0 0.15" size="0.15 0.15 0.15" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
-    <body name="ent10" pos="6.089 4.1 0" euler="0 0 1.5708">
-      <geom name="ent10_back" type="box" pos="0 -0.396 0.9" size="0.4565 0.015 0.9" rgba="0.8383 0.8845 0.9244 1"/>
-      <geom name="ent10_left" type="box" pos="-0.4415 0 0.9" size="0.015 0.411 0.9" rgba="0.8383 0.8845 0.9244 1"/>
-      <geom name="ent10_right" type="box" pos="0.4415 0 0.9" size="0.015 0.411 0.9" rgba="0.8383 0.8845 0.9244 1"/>
-      <geom name="ent10_top" type="box" pos="0 0 1.785" size="0.4265 0.381 0.015" rgba="0.8383 0.8845 0.9244 1"/>
-      <geom name="ent10_bottom" type="box" pos="0 0 0.015" size="0.4265 0.381 0.015" rgba="0.8383 0.8845 0.9244 1"/>
+    <body name="ent10" pos="2.45 0.411 0" euler="0 0 0">
+      <geom name="ent10_back" type="box" pos="0 -0.396 0.9" size="0.4565 0.015 0.9" rgba="0.834 0.896 0.9093 1"/>
+      <geom name="ent10_left" type="box" pos="-0.4415 0 0.9" size="0.015 0.411 0.9" rgba="0.834 0.896 0.9093 1"/>
+      <geom name="ent10_right" type="box" pos="0.4415 0 0.9" size="0.015 0.411 0.9" rgba="0.834 0.896 0.9093 1"/>
+      <geom name="ent10_top" type="box" pos="0 0 1.785" size="0.4265 0.381 0.015" rgba="0.834 0.896 0.9093 1"/>
+      <geom name="ent10_bottom" type="box" pos="0 0 0.015" size="0.4265 0.381 0.015" rgba="0.834 0.896 0.9093 1"/>
       <geom name="ent10_col" type="box" pos="0 0 0.9" size="0.4565 0.411 0.9" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent10_door" pos="-0.4565 0.411 0">
         <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent10_door" type="box" pos="0.4565 0.015 0.9" size="0.4565 0.015 0.9" rgba="0.7126 0.7518 0.7857 1"/>
+        <geom name="ent10_door" type="box" pos="0.4565 0.015 0.9" size="0.4565 0.015 0.9" rgba="0.7089 0.7616 0.7729 1"/>
       </body>
     </body>
-    <body name="ent11" pos="6.3025 3.0845 0.92" euler="0 0 1.5708">
-      <geom name="ent11_back" type="box" pos="0 -0.1825 0.16" size="0.2715 0.015 0.16" rgba="0.1496 0.1272 0.104 1"/>
-      <geom name="ent11_left" type="box" pos="-0.2565 0 0.16" size="0.015 0.1975 0.16" rgba="0.1496 0.1272 0.104 1"/>
-      <geom name="ent11_right" type="box" pos="0.2565 0 0.16" size="0.015 0.1975 0.16" rgba="0.1496 0.1272 0.104 1"/>
-      <geom name="ent11_top" type="box" pos="0 0 0.305" size="0.2415 0.1675 0.015" rgba="0.1496 0.1272 0.104 1"/>
-      <geom name="ent11_bottom" type="box" pos="0 0 0.015" size="0.2415 0.1675 0.015" rgba="0.1496 0.1272 0.104 1"/>
-      <geom name="ent11_col" type="box" pos="0 0 0.16" size="0.2715 0.1975 0.16" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
-      <body name="ent11_door" pos="-0.2715 0.1975 0">
+    <body name="ent11" pos="6.314 3.1 0.92" euler="0 0 1.5708">
+      <geom name="ent11_back" type="box" pos="0 -0.171 0.16" size="0.256 0.015 0.16" rgba="0.0969 0.1415 0.2356 1"/>
+      <geom name="ent11_left" type="box" pos="-0.241 0 0.16" size="0.015 0.186 0.16" rgba="0.0969 0.1415 0.2356 1"/>
+      <geom name="ent11_right" type="box" pos="0.241 0 0.16" size="0.015 0.186 0.16" rgba="0.0969 0.1415 0.2356 1"/>
+      <geom name="ent11_top" type="box" pos="0 0 0.305" size="0.226 0.156 0.015" rgba="0.0969 0.1415 0.2356 1"/>
+      <geom name="ent11_bottom" type="box" pos="0 0 0.015" size="0.226 0.156 0.015" rgba="0.0969 0.1415 0.2356 1"/>
+      <geom name="ent11_col" type="box" pos="0 0 0.16" size="0.256 0.186 0.16" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+      <body name="ent11_door" pos="-0.256 0.186 0">
         <joint name="ent11_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent11_door" type="box" pos="0.2715 0.015 0.16" size="0.2715 0.015 0.16" rgba="0.1272 0.1081 0.0884 1"/>
+        <geom name="ent11_door" type="box" pos="0.256 0.015 0.16" size="0.256 0.015 0.16" rgba="0.0824 0.1203 0.2002 1"/>
       </body>
     </body>
-    <body name="ent12" pos="3.95 4.752 0" euler="0 0 3.1416">
-      <geom name="ent12_back" type="box" pos="0 -0.233 0.425" size="0.298 0.015 0.425" rgba="0.6363 0.4441 0.2974 1"/>
-      <geom name="ent12_left" type="box" pos="-0.283 0 0.425" size="0.015 0.248 0.425" rgba="0.6363 0.4441 0.2974 1"/>
-      <geom name="ent12_right" type="box" pos="0.283 0 0.425" size="0.015 0.248 0.425" rgba="0.6363 0.4441 0.2974 1"/>
-      <geom name="ent12_top" type="box" pos="0 0 0.835" size="0.268 0.218 0.015" rgba="0.6363 0.4441 0.2974 1"/>
-      <geom name="ent12_bottom" type="box" pos="0 0 0.015" size="0.268 0.218 0.015" rgba="0.6363 0.4441 0.2974 1"/>
-      <geom name="ent12_col" type="box" pos="0 0 0.425" size="0.298 0.248 0.425" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
-      <body name="ent12_door" pos="-0.298 0.248 0">
+    <body name="ent12" pos="0.259 3.6 0" euler="0 0 -1.5708">
+      <geom name="ent12_back" type="box" pos="0 -0.244 0.425" size="0.3105 0.015 0.425" rgba="0.6916 0.5752 0.2918 1"/>
+      <geom name="ent12_left" type="box" pos="-0.2955 0 0.425" size="0.015 0.259 0.425" rgba="0.6916 0.5752 0.2918 1"/>
+      <geom name="ent12_right" type="box" pos="0.2955 0 0.425" size="0.015 0.259 0.425" rgba="0.6916 0.5752 0.2918 1"/>
+      <geom name="ent12_top" type="box" pos="0 0 0.835" size="0.2805 0.229 0.015" rgba="0.6916 0.5752 0.2918 1"/>
+      <geom name="ent12_bottom" type="box" pos="0 0 0.015" size="0.2805 0.229 0.015" rgba="0.6916 0.5752 0.2918 1"/>
+      <geom name="ent12_col" type="box" pos="0 0 0.425" size="0.3105 0.259 0.425" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+      <body name="ent12_door" pos="-0.3105 0.259 0">
         <joint name="ent12_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent12_door" type="box" pos="0.298 0.015 0.425" size="0.298 0.015 0.425" rgba="0.5408 0.3774 0.2528 1"/>
+        <geom name="ent12_door" type="box" pos="0.3105 0.015 0.425" size="0.3105 0.015 0.425" rgba="0.5879 0.4889 0.248 1"/>
       </body>
     </body>
-    <body name="ent13" pos="5.85 0.2605 0" euler="0 0 0">
-      <geom name="ent13_back" type="box" pos="0 -0.2455 0.35" size="0.2865 0.015 0.35" rgba="0.6252 0.3518 0.3722 1"/>
-      <geom name="ent13_left" type="box" pos="-0.2715 0 0.35" size="0.015 0.2605 0.35" rgba="0.6252 0.3518 0.3722 1"/>
-      <geom name="ent13_right" type="box" pos="0.2715 0 0.35" size="0.015 0.2605 0.35" rgba="0.6252 0.3518 0.3722 1"/>
-      <geom name="ent13_top" type="box" pos="0 0 0.685" size="0.2565 0.2305 0.015" rgba="0.6252 0.3518 0.3722 1"/>
-      <geom name="ent13_bottom" type="box" pos="0 0 0.015" size="0.2565 0.2305 0.015" rgba="0.6252 0.3518 0.3722 1"/>
-      <geom name="ent13_col" type="box" pos="0 0 0.35" size="0.2865 0.2605 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+    <body name="ent13" pos="0.284 4.45 0" euler="0 0 -1.5708">
+      <geom name="ent13_back" type="box" pos="0 -0.269 0.35" size="0.312 0.015 0.35" rgba="0.5665 0.4035 0.3187 1"/>
+      <geom name="ent13_left" type="box" pos="-0.297 0 0.35" size="0.015 0.284 0.35" rgba="0.5665 0.4035 0.3187 1"/>
+      <geom name="ent13_right" type="box" pos="0.297 0 0.35" size="0.015 0.284 0.35" rgba="0.5665 0.4035 0.3187 1"/>
+      <geom name="ent13_top" type="box" pos="0 0 0.685" size="0.282 0.254 0.015" rgba="0.5665 0.4035 0.3187 1"/>
+      <geom name="ent13_bottom" type="box" pos="0 0 0.015" size="0.282 0.254 0.015" rgba="0.5665 0.4035 0.3187 1"/>
+      <geom name="ent13_col" type="box" pos="0 0 0.35" size="0.312 0.284 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent13_door" pos="0 0 0">
         <joint name="ent13_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent13_front" type="box" pos="0 0.2755 0.35" size="0.2865 0.015 0.35" rgba="0.5314 0.299 0.3163 1"/>
-        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.2265 0.2305 0.015" rgba="0.4377 0.2462 0.2605 1"/>
+        <geom name="ent13_front" type="box" pos="0 0.299 0.35" size="0.312 0.015 0.35" rgba="0.4815 0.343 0.2709 1"/>
+        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.252 0.254 0.015" rgba="0.3966 0.2825 0.2231 1"/>
       </body>
     </body>
     <body name="ent14" pos="0 0 -50" euler="0 0 0">
@@ -142,97 +142,97 @@
         <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.09 0.12 0.015" rgba="0.35 0.35 0.35 1"/>
       </body>
     </body>
-    <body name="ent15" mocap="true" pos="4.95 4.466 0.935" euler="0 0 3.1416">
-      <geom name="ent15_box" type="box" pos="0 0 0" size="0.036 0.09 0.135" rgba="0.6984 0.7417 0.7923 1"/>
-      <geom name="ent15_ell" type="ellipsoid" pos="0 0 -50" size="0.036 0.09 0.135" rgba="0.6984 0.7417 0.7923 1"/>
+    <body name="ent15" mocap="true" pos="4.6337 4.4795 0.953" euler="0 0 3.1416">
+      <geom name="ent15_box" type="box" pos="0 0 0" size="0.041 0.102 0.153" rgba="0.7486 0.6856 0.7919 1"/>
+      <geom name="ent15_ell" type="ellipsoid" pos="0 0 -50" size="0.041 0.102 0.153" rgba="0.7486 0.6856 0.7919 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="2.1 2.5835 0.8025" euler="0 0 0">
-      <geom name="ent16_box" type="box" pos="0 0 -50" size="0.0425 0.0425 0.0425" rgba="0.779 0.0748 0.1085 1"/>
-      <geom name="ent16_ell" type="ellipsoid" pos="0 0 0" size="0.0425 0.0425 0.0425" rgba="0.779 0.0748 0.1085 1"/>
+    <body name="ent16" mocap="true" pos="2.5187 2.0983 0.802" euler="0 0 0">
+      <geom name="ent16_box" type="box" pos="0 0 -50" size="0.042 0.042 0.042" rgba="0.8699 0.0636 0.1229 1"/>
+      <geom name="ent16_ell" type="ellipsoid" pos="0 0 0" size="0.042 0.042 0.042" rgba="0.8699 0.0636 0.1229 1"/>
     </body>
-    <body name="ent17" mocap="true" pos="6.018 2.25 0.9525" euler="0 0 1.5708">
-      <geom name="ent17_box" type="box" pos="0 0 -50" size="0.084 0.084 0.0325" rgba="0.3165 0.4835 0.8687 1"/>
-      <geom name="ent17_ell" type="ellipsoid" pos="0 0 0" size="0.084 0.084 0.0325" rgba="0.3165 0.4835 0.8687 1"/>
+    <body name="ent17" mocap="true" pos="3.285 4.724 0.955" euler="0 0 3.1416">
+      <geom name="ent17_box" type="box" pos="0 0 -50" size="0.0905 0.0905 0.035" rgba="0.36 0.5745 0.8165 1"/>
+      <geom name="ent17_ell" type="ellipsoid" pos="0 0 0" size="0.0905 0.0905 0.035" rgba="0.36 0.5745 0.8165 1"/>
     </body>
-    <body name="ent18" mocap="true" pos="3.802 4.85 0.0865" euler="0 0 3.1416">
-      <geom name="ent18_box" type="box" pos="0 0 0" size="0.051 0.051 0.0565" rgba="0.9659 0.9563 0.896 1"/>
-      <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.051 0.051 0.0565" rgba="0.9659 0.9563 0.896 1"/>
+    <body name="ent18" mocap="true" pos="6.199 1.3117 0.979" euler="0 0 1.5708">
+      <geom name="ent18_box" type="box" pos="0 0 0" size="0.0535 0.0535 0.059" rgba="0.8878 0.8871 0.8597 1"/>
+      <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.0535 0.0535 0.059" rgba="0.8878 0.8871 0.8597 1"/>
     </body>
-    <body name="ent19" mocap="true" pos="5.7435 0.371 0.1" euler="0 0 0">
-      <geom name="ent19_box" type="box" pos="0 0 0" size="0.1495 0.02 0.01" rgba="0.6986 0.6356 0.7419 1"/>
-      <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.1495 0.02 0.01" rgba="0.6986 0.6356 0.7419 1"/>
+    <body name="ent19" mocap="true" pos="6.199 1.687 0.93" euler="0 0 1.5708">
+      <geom name="ent19_box" type="box" pos="0 0 0" size="0.1535 0.0205 0.01" rgba="0.6681 0.625 0.8242 1"/>
+      <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.1535 0.0205 0.01" rgba="0.6681 0.625 0.8242 1"/>
     </body>
-    <body name="ent20" mocap="true" pos="6.38 2.25 0.957" euler="0 0 1.5708">
-      <geom name="ent20_box" type="box" pos="0 0 -50" size="0.0525 0.037 0.037" rgba="0.5538 0.5199 0.2136 1"/>
-      <geom name="ent20_ell" type="ellipsoid" pos="0 0 0" size="0.0525 0.037 0.037" rgba="0.5538 0.5199 0.2136 1"/>
+    <body name="ent20" mocap="true" pos="1.6813 2.0983 0.7945" euler="0 0 0">
+      <geom name="ent20_box" type="box" pos="0 0 -50" size="0.049 0.0345 0.0345" rgba="0.5668 0.3808 0.2095 1"/>
+      <geom name="ent20_ell" type="ellipsoid" pos="0 0 0" size="0.049 0.0345 0.0345" rgba="0.5668 0.3808 0.2095 1"/>
     </body>
-    <body name="ent21" mocap="true" pos="6.38 1.244 0.9355" euler="0 0 1.5708">
-      <geom name="ent21_box" type="box" pos="0 0 -50" size="0.1285 0.1285 0.0155" rgba="0.98 0.98 0.9165 1"/>
-      <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.1285 0.1285 0.0155" rgba="0.98 0.98 0.9165 1"/>
+    <body name="ent21" mocap="true" pos="2.577 4.724 0.9345" euler="0 0 3.1416">
+      <geom name="ent21_box" type="box" pos="0 0 -50" size="0.1205 0.1205 0.0145" rgba="0.9353 0.9162 0.9778 1"/>
+      <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.1205 0.1205 0.0145" rgba="0.9353 0.9162 0.9778 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="2.1 2.0165 0.792" euler="0 0 0">
-      <geom name="ent22_box" type="box" pos="0 0 -50" size="0.027 0.027 0.032" rgba="0.9675 0.9078 0.8371 1"/>
-      <geom name="ent22_ell" type="ellipsoid" pos="0 0 0" size="0.027 0.027 0.032" rgba="0.9675 0.9078 0.8371 1"/>
+    <body name="ent22" mocap="true" pos="2.223 4.724 0.9475" euler="0 0 3.1416">
+      <geom name="ent22_box" type="box" pos="0 0 -50" size="0.023 0.023 0.0275" rgba="0.9637 0.934 0.8113 1"/>
+      <geom name="ent22_ell" type="ellipsoid" pos="0 0 0" size="0.023 0.023 0.0275" rgba="0.9637 0.934 0.8113 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="0.486 1.021 1.0515" euler="0 0 -1.5708">
-      <geom name="ent23_box" type="box" pos="0 0 -50" size="0.101 0.081 0.1115" rgba="0.5681 0.525 0.7242 1"/>
-      <geom name="ent23_ell" type="ellipsoid" pos="0 0 0" size="0.101 0.081 0.1115" rgba="0.5681 0.525 0.7242 1"/>
+    <body name="ent23" mocap="true" pos="2.931 4.724 0.962" euler="0 0 3.1416">
+      <geom name="ent23_box" type="box" pos="0 0 -50" size="0.042 0.042 0.042" rgba="0.7722 0.1097 0.1748 1"/>
+      <geom name="ent23_ell" type="ellipsoid" pos="0 0 0" size="0.042 0.042 0.042" rgba="0.7722 0.1097 0.1748 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="1.592 2.0165 0.77" euler="0 0 0">
-      <geom name="ent24_box" type="box" pos="0 0 0" size="0.083 0.0195 0.01" rgba="0.6717 0.7168 0.7308 1"/>
-      <geom name="ent24_ell" type="ellipsoid" pos="0 0 -50" size="0.083 0.0195 0.01" rgba="0.6717 0.7168 0.7308 1"/>
+    <body name="ent24" mocap="true" pos="1.869 4.724 0.9685" euler="0 0 3.1416">
+      <geom name="ent24_box" type="box" pos="0 0 -50" size="0.024 0.024 0.0485" rgba="0.1148 0.104 0.1774 1"/>
+      <geom name="ent24_ell" type="ellipsoid" pos="0 0 0" size="0.024 0.024 0.0485" rgba="0.1148 0.104 0.1774 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="0.12 0.479 1.0255" euler="0 0 -1.5708">
-      <geom name="ent25_box" type="box" pos="0 0 0" size="0.1235 0.1235 0.0855" rgba="0.4853 0.4662 0.5478 1"/>
-      <geom name="ent25_ell" type="ellipsoid" pos="0 0 -50" size="0.1235 0.1235 0.0855" rgba="0.4853 0.4662 0.5478 1"/>
+    <body name="ent25" mocap="true" pos="2.5187 2.5017 0.7705" euler="0 0 0">
+      <geom name="ent25_box" type="box" pos="0 0 0" size="0.1575 0.021 0.0105" rgba="0.7233 0.7309 0.805 1"/>
+      <geom name="ent25_ell" type="ellipsoid" pos="0 0 -50" size="0.1575 0.021 0.0105" rgba="0.7233 0.7309 0.805 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="1.458 4.88 0.975" euler="0 0 3.1416">
-      <geom name="ent26_box" type="box" pos="0 0 -50" size="0.0365 0.0365 0.055" rgba="0.6225 0.8637 0.964 1"/>
-      <geom name="ent26_ell" type="ellipsoid" pos="0 0 0" size="0.0365 0.0365 0.055" rgba="0.6225 0.8637 0.964 1"/>
+    <body name="ent26" mocap="true" pos="2.1 2.0983 0.809" euler="0 0 0">
+      <geom name="ent26_box" type="box" pos="0 0 -50" size="0.0245 0.0245 0.049" rgba="0.98 0.9252 0.98 1"/>
+      <geom name="ent26_ell" type="ellipsoid" pos="0 0 0" size="0.0245 0.0245 0.049" rgba="0.98 0.9252 0.98 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="3.342 4.88 0.939" euler="0 0 3.1416">
-      <geom name="ent27_box" type="box" pos="0 0 0" size="0.0475 0.0335 0.019" rgba="0.9222 0.8597 0.2748 1"/>
-      <geom name="ent27_ell" type="ellipsoid" pos="0 0 -50" size="0.0475 0.0335 0.019" rgba="0.9222 0.8597 0.2748 1"/>
+    <body name="ent27" mocap="true" pos="1.6813 2.5017 0.7925" euler="0 0 0">
+      <geom name="ent27_box" type="box" pos="0 0 -50" size="0.027 0.027 0.0325" rgba="0.9361 0.9734 0.8372 1"/>
+      <geom name="ent27_ell" type="ellipsoid" pos="0 0 0" size="0.027 0.027 0.0325" rgba="0.9361 0.9734 0.8372 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="5.828 3.7935 0.0975" euler="0 0 1.5708">
-      <geom name="ent28_box" type="box" pos="0 0 -50" size="0.0775 0.0775 0.0675" rgba="0.4428 0.7148 0.284 1"/>
-      <geom name="ent28_ell" type="ellipsoid" pos="0 0 0" size="0.0775 0.0775 0.0675" rgba="0.4428 0.7148 0.284 1"/>
+    <body name="ent28" mocap="true" pos="6.199 2.0623 0.9495" euler="0 0 1.5708">
+      <geom name="ent28_box" type="box" pos="0 0 0" size="0.147 0.0395 0.0295" rgba="0.3663 0.2467 0.3714 1"/>
+      <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.147 0.0395 0.0295" rgba="0.3663 0.2467 0.3714 1"/>
     </body>
-    <body name="ent29" mocap="true" pos="6.018 1.244 0.975" euler="0 0 1.5708">
-      <geom name="ent29_box" type="box" pos="0 0 -50" size="0.0275 0.0275 0.055" rgba="0.1733 0.1509 0.155 1"/>
-      <geom name="ent29_ell" type="ellipsoid" pos="0 0 0" size="0.0275 0.0275 0.055" rgba="0.1733 0.1509 0.155 1"/>
+    <body name="ent29" mocap="true" pos="5.2663 4.4795 0.8205" euler="0 0 3.1416">
+      <geom name="ent29_box" type="box" pos="0 0 0" size="0.0505 0.0355 0.0205" rgba="0.9466 0.7859 0.1265 1"/>
+      <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.0505 0.0355 0.0205" rgba="0.9466 0.7859 0.1265 1"/>
     </body>
-    <body name="ent30" mocap="true" pos="1.592 2.5835 0.819" euler="0 0 0">
-      <geom name="ent30_box" type="box" pos="0 0 0" size="0.1225 0.059 0.059" rgba="0.8705 0.7046 0.3252 1"/>
-      <geom name="ent30_ell" type="ellipsoid" pos="0 0 -50" size="0.1225 0.059 0.059" rgba="0.8705 0.7046 0.3252 1"/>
+    <body name="ent30" mocap="true" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent30_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent30_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
     </body>
-    <body name="ent31" mocap="true" pos="3.95 4.85 0.089" euler="0 0 3.1416">
-      <geom name="ent31_box" type="box" pos="0 0 0" size="0.0535 0.0535 0.059" rgba="0.8861 0.9534 0.8372 1"/>
-      <geom name="ent31_ell" type="ellipsoid" pos="0 0 -50" size="0.0535 0.0535 0.059" rgba="0.8861 0.9534 0.8372 1"/>
+    <body name="ent31" mocap="true" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent31_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent31_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
     </body>
-    <body name="ent32" mocap="true" pos="5.9565 0.15 0.0975" euler="0 0 0">
-      <geom name="ent32_box" type="box" pos="0 0 0" size="0.098 0.0145 0.0075" rgba="0.7778 0.8663 0.7667 1"/>
-      <geom name="ent32_ell" type="ellipsoid" pos="0 0 -50" size="0.098 0.0145 0.0075" rgba="0.7778 0.8663 0.7667 1"/>
+    <body name="ent32" mocap="true" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent32_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent32_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
     </body>
-    <body name="ent33" mocap="true" pos="2.608 2.0165 0.7765" euler="0 0 0">
-      <geom name="ent33_box" type="box" pos="0 0 -50" size="0.136 0.136 0.0165" rgba="0.9466 0.8859 0.8765 1"/>
-      <geom name="ent33_ell" type="ellipsoid" pos="0 0 0" size="0.136 0.136 0.0165" rgba="0.9466 0.8859 0.8765 1"/>
+    <body name="ent33" mocap="true" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent33_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent33_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
     </body>
-    <body name="ent34" mocap="true" pos="5.828 4.1 0.0685" euler="0 0 1.5708">
-      <geom name="ent34_box" type="box" pos="0 0 -50" size="0.0385 0.0385 0.0385" rgba="0.8379 0.0394 0.0565 1"/>
-      <geom name="ent34_ell" type="ellipsoid" pos="0 0 0" size="0.0385 0.0385 0.0385" rgba="0.8379 0.0394 0.0565 1"/>
+    <body name="ent34" mocap="true" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent34_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent34_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
     </body>
-    <body name="ent35" mocap="true" pos="1.458 4.568 0.9755" euler="0 0 3.1416">
-      <geom name="ent35_box" type="box" pos="0 0 0" size="0.0505 0.0505 0.0555" rgba="0.8365 0.9019 0.9089 1"/>
-      <geom name="ent35_ell" type="ellipsoid" pos="0 0 -50" size="0.0505 0.0505 0.0555" rgba="0.8365 0.9019 0.9089 1"/>
+    <body name="ent35" mocap="true" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent35_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent35_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
     </body>
-    <body name="ent36" mocap="true" pos="2.4 4.88 1.0575" euler="0 0 3.1416">
-      <geom name="ent36_box" type="box" pos="0 0 -50" size="0.0365 0.0365 0.1375" rgba="0.1555 0.4156 0.272 1"/>
-      <geom name="ent36_ell" type="ellipsoid" pos="0 0 0" size="0.0365 0.0365 0.1375" rgba="0.1555 0.4156 0.272 1"/>
+    <body name="ent36" mocap="true" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent36_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent36_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
     </body>
-    <body name="ent37" mocap="true" pos="6.018 3.256 0.9305" euler="0 0 1.5708">
-      <geom name="ent37_box" type="box" pos="0 0 0" size="0.157 0.042 0.0105" rgba="0.2495 0.1996 0.2715 1"/>
-      <geom name="ent37_ell" type="ellipsoid" pos="0 0 -50" size="0.157 0.042 0.0105" rgba="0.2495 0.1996 0.2715 1"/>
+    <body name="ent37" mocap="true" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent37_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent37_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
     </body>
     <body name="ent38" mocap="true" pos="0 0 -50" euler="0 0 0">
       <geom name="ent38_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
@@ -260,31 +260,23 @@
     <text name="lacma.ent11" data="Microwave"/>
     <text name="lacma.ent12" data="Cabinet"/>
     <text name="lacma.ent13" data="Drawer"/>
-    <text name="lacma.ent15" data="Faucet on=ent01 spot=0"/>
-    <text name="lacma.ent16" data="Apple on=ent04 spot=0"/>
-    <text name="lacma.ent17" data="Bowl on=ent03 spot=0"/>
-    <text name="lacma.ent18" data="Mug on=ent12 spot=5"/>
-    <text name="lacma.ent19" data="Knife on=ent13 spot=1"/>
-    <text name="lacma.ent20" data="Potato on=ent03 spot=3"/>
-    <text name="lacma.ent21" data="Plate on=ent03 spot=4"/>
-    <text name="lacma.ent22" data="Egg on=ent04 spot=3"/>
-    <text name="lacma.ent23" data="Kettle on=ent02 spot=1"/>
-    <text name="lacma.ent24" data="Spoon on=ent04 spot=4"/>
-    <text name="lacma.ent25" data="Pot on=ent02 spot=5"/>
-    <text name="lacma.ent26" data="Cup on=ent00 spot=5"/>
-    <text name="lacma.ent27" data="DishSponge on=ent00 spot=4"/>
-    <text name="lacma.ent28" data="Lettuce on=ent10 spot=1"/>
-    <text name="lacma.ent29" data="PepperShaker on=ent03 spot=1"/>
-    <text name="lacma.ent30" data="Bread on=ent04 spot=1"/>
-    <text name="lacma.ent31" data="Mug on=ent12 spot=3"/>
-    <text name="lacma.ent32" data="ButterKnife on=ent13 spot=5"/>
-    <text name="lacma.ent33" data="Plate on=ent04 spot=5"/>
-    <text name="lacma.ent34" data="Apple on=ent10 spot=0"/>
-    <text name="lacma.ent35" data="Mug on=ent00 spot=2"/>
-    <text name="lacma.ent36" data="WineBottle on=ent00 spot=3"/>
-    <text name="lacma.ent37" data="Spatula on=ent03 spot=2"/>
+    <text name="lacma.ent15" data="Faucet on=ent01 spot=2"/>
+    <text name="lacma.ent16" data="Apple on=ent04 spot=5"/>
+    <text name="lacma.ent17" data="Bowl on=ent00 spot=4"/>
+    <text name="lacma.ent18" data="Mug on=ent03 spot=4"/>
+    <text name="lacma.ent19" data="Knife on=ent03 spot=2"/>
+    <text name="lacma.ent20" data="Potato on=ent04 spot=4"/>
+    <text name="lacma.ent21" data="Plate on=ent00 spot=0"/>
+    <text name="lacma.ent22" data="Egg on=ent00 spot=1"/>
+    <text name="lacma.ent23" data="Apple on=ent00 spot=2"/>
+    <text name="lacma.ent24" data="PepperShaker on=ent00 spot=3"/>
+    <text name="lacma.ent25" data="Knife on=ent04 spot=2"/>
+    <text name="lacma.ent26" data="SaltShaker on=ent04 spot=3"/>
+    <text name="lacma.ent27" data="Egg on=ent04 spot=1"/>
+    <text name="lacma.ent28" data="Ladle on=ent03 spot=0"/>
+    <text name="lacma.ent29" data="DishSponge on=ent01 spot=1"/>
   </custom>
   <keyframe>
-    <key name="start" qpos="0.5 3.5 1.5708 0 0 0 0 0"/>
+    <key name="start" qpos="4.25 0.75 1.5708 0 0 0 0 0"/>
   </keyframe>
 </mujoco>

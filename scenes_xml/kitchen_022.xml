@@ -42,7 +42,7 @@
     </body>
     <body name="ent02" pos="3.15 5.9095 0" euler="0 0 3.1416">
       <geom name="ent02_v0" type="box" pos="0 0 0.46" size="0.4395 0.3405 0.46" rgba="0.1573 0.1366 0.239 1"/>
-      <geom name="ent02_v1" type="box" pos="0 0.05 0.93" size="0.3076 0.2043 0.01" rgba="0.1258 0.1093 0.1912 1"/>
+      <geom name="ent02_v1" type="box" pos="0 0 0.93" size="0.4095 0.3105 0.01" rgba="0.1258 0.1093 0.1912 1"/>
       <geom name="ent02_col" type="box" pos="0 0 0.46" size="0.4395 0.3405 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
     <body name="ent03" pos="4.439 2.8 0" euler="0 0 1.5708">
@@ -142,87 +142,87 @@
         <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.242 0.2445 0.015" rgba="0.3778 0.2804 0.2315 1"/>
       </body>
     </body>
-    <body name="ent15" mocap="true" pos="1.6355 0.479 0.9635" euler="0 0 0">
+    <body name="ent15" mocap="true" pos="1.6603 0.4792 0.9635" euler="0 0 0">
       <geom name="ent15_box" type="box" pos="0 0 0" size="0.0435 0.109 0.1635" rgba="0.7795 0.6892 0.7396 1"/>
       <geom name="ent15_ell" type="ellipsoid" pos="0 0 -50" size="0.0435 0.109 0.1635" rgba="0.7795 0.6892 0.7396 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="3.2635 0.25 1.237" euler="0 0 0">
+    <body name="ent16" mocap="true" pos="2.5023 3.832 0.797" euler="0 0 0">
       <geom name="ent16_box" type="box" pos="0 0 -50" size="0.037 0.037 0.037" rgba="0.7693 0.1542 0.0794 1"/>
       <geom name="ent16_ell" type="ellipsoid" pos="0 0 0" size="0.037 0.037 0.037" rgba="0.7693 0.1542 0.0794 1"/>
     </body>
-    <body name="ent17" mocap="true" pos="4.248 1.69 0.9575" euler="0 0 1.5708">
+    <body name="ent17" mocap="true" pos="4.439 2.595 0.9575" euler="0 0 1.5708">
       <geom name="ent17_box" type="box" pos="0 0 -50" size="0.0965 0.0965 0.0375" rgba="0.3587 0.5008 0.8629 1"/>
       <geom name="ent17_ell" type="ellipsoid" pos="0 0 0" size="0.0965 0.0965 0.0375" rgba="0.3587 0.5008 0.8629 1"/>
     </body>
-    <body name="ent18" mocap="true" pos="0.95 0.15 0.083" euler="0 0 0">
+    <body name="ent18" mocap="true" pos="0.95 0.1402 0.083" euler="0 0 0">
       <geom name="ent18_box" type="box" pos="0 0 0" size="0.048 0.048 0.053" rgba="0.9135 0.8852 0.7704 1"/>
       <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.048 0.048 0.053" rgba="0.9135 0.8852 0.7704 1"/>
     </body>
-    <body name="ent19" mocap="true" pos="2.05 3.734 0.771" euler="0 0 0">
+    <body name="ent19" mocap="true" pos="4.439 3.415 0.931" euler="0 0 1.5708">
       <geom name="ent19_box" type="box" pos="0 0 0" size="0.1615 0.0215 0.011" rgba="0.6876 0.7244 0.739 1"/>
       <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.1615 0.0215 0.011" rgba="0.6876 0.7244 0.739 1"/>
     </body>
-    <body name="ent20" mocap="true" pos="4.248 2.8 0.9565" euler="0 0 1.5708">
+    <body name="ent20" mocap="true" pos="4.439 3.005 0.9565" euler="0 0 1.5708">
       <geom name="ent20_box" type="box" pos="0 0 -50" size="0.052 0.0365 0.0365" rgba="0.5657 0.4568 0.1846 1"/>
       <geom name="ent20_ell" type="ellipsoid" pos="0 0 0" size="0.052 0.0365 0.0365" rgba="0.5657 0.4568 0.1846 1"/>
     </body>
-    <body name="ent21" mocap="true" pos="4.248 3.91 0.9345" euler="0 0 1.5708">
+    <body name="ent21" mocap="true" pos="0.1393 4.0913 0.9345" euler="0 0 -1.5708">
       <geom name="ent21_box" type="box" pos="0 0 -50" size="0.12 0.12 0.0145" rgba="0.9608 0.98 0.98 1"/>
       <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.12 0.12 0.0145" rgba="0.9608 0.98 0.98 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="0.515 2.1195 0.0605" euler="0 0 -1.5708">
+    <body name="ent22" mocap="true" pos="3.3423 0.075 1.2305" euler="0 0 0">
       <geom name="ent22_box" type="box" pos="0 0 -50" size="0.0255 0.0255 0.0305" rgba="0.8742 0.98 0.7993 1"/>
       <geom name="ent22_ell" type="ellipsoid" pos="0 0 0" size="0.0255 0.0255 0.0305" rgba="0.8742 0.98 0.7993 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="0.12 4.192 1.0175" euler="0 0 -1.5708">
+    <body name="ent23" mocap="true" pos="4.439 2.185 1.0175" euler="0 0 1.5708">
       <geom name="ent23_box" type="box" pos="0 0 -50" size="0.038 0.038 0.0975" rgba="0.4678 0.7622 0.4277 1"/>
       <geom name="ent23_ell" type="ellipsoid" pos="0 0 0" size="0.038 0.038 0.0975" rgba="0.4678 0.7622 0.4277 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="0.437 4.192 0.9725" euler="0 0 -1.5708">
+    <body name="ent24" mocap="true" pos="0.4177 4.0913 0.9725" euler="0 0 -1.5708">
       <geom name="ent24_box" type="box" pos="0 0 -50" size="0.0265 0.0265 0.0525" rgba="0.1549 0.069 0.05 1"/>
       <geom name="ent24_ell" type="ellipsoid" pos="0 0 0" size="0.0265 0.0265 0.0525" rgba="0.1549 0.069 0.05 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="4.63 3.91 0.9305" euler="0 0 1.5708">
+    <body name="ent25" mocap="true" pos="4.439 3.825 0.9305" euler="0 0 1.5708">
       <geom name="ent25_box" type="box" pos="0 0 0" size="0.0925 0.0155 0.0105" rgba="0.7304 0.7448 0.7431 1"/>
       <geom name="ent25_ell" type="ellipsoid" pos="0 0 -50" size="0.0925 0.0155 0.0105" rgba="0.7304 0.7448 0.7431 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="0.15 5.628 0.099" euler="0 0 -1.5708">
+    <body name="ent26" mocap="true" pos="0.4375 5.629 0.099" euler="0 0 -1.5708">
       <geom name="ent26_box" type="box" pos="0 0 0" size="0.078 0.0185 0.009" rgba="0.7051 0.7002 0.8762 1"/>
       <geom name="ent26_ell" type="ellipsoid" pos="0 0 -50" size="0.078 0.0185 0.009" rgba="0.7051 0.7002 0.8762 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="3.6 0.05 1.351" euler="0 0 0">
+    <body name="ent27" mocap="true" pos="3.6 0.075 1.351" euler="0 0 0">
       <geom name="ent27_box" type="box" pos="0 0 -50" size="0.0405 0.0405 0.151" rgba="0.1232 0.3603 0.1568 1"/>
       <geom name="ent27_ell" type="ellipsoid" pos="0 0 0" size="0.0405 0.0405 0.151" rgba="0.1232 0.3603 0.1568 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="3.9365 0.25 1.2075" euler="0 0 0">
+    <body name="ent28" mocap="true" pos="2.05 3.832 0.7675" euler="0 0 0">
       <geom name="ent28_box" type="box" pos="0 0 0" size="0.102 0.0155 0.0075" rgba="0.7956 0.7482 0.7573 1"/>
       <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.102 0.0155 0.0075" rgba="0.7956 0.7482 0.7573 1"/>
     </body>
-    <body name="ent29" mocap="true" pos="1.1005 0.351 0.045" euler="0 0 0">
+    <body name="ent29" mocap="true" pos="1.5977 3.832 0.775" euler="0 0 0">
       <geom name="ent29_box" type="box" pos="0 0 -50" size="0.124 0.124 0.015" rgba="0.98 0.9403 0.98 1"/>
       <geom name="ent29_ell" type="ellipsoid" pos="0 0 0" size="0.124 0.124 0.015" rgba="0.98 0.9403 0.98 1"/>
     </body>
-    <body name="ent30" mocap="true" pos="4.6 4.9265 0.1" euler="0 0 1.5708">
+    <body name="ent30" mocap="true" pos="2.5023 4.268 0.77" euler="0 0 0">
       <geom name="ent30_box" type="box" pos="0 0 0" size="0.153 0.0205 0.01" rgba="0.7446 0.6365 0.738 1"/>
       <geom name="ent30_ell" type="ellipsoid" pos="0 0 -50" size="0.153 0.0205 0.01" rgba="0.7446 0.6365 0.738 1"/>
     </body>
-    <body name="ent31" mocap="true" pos="0.7995 0.351 0.0625" euler="0 0 0">
+    <body name="ent31" mocap="true" pos="1.1303 0.3608 0.0625" euler="0 0 0">
       <geom name="ent31_box" type="box" pos="0 0 -50" size="0.083 0.083 0.0325" rgba="0.2452 0.4626 0.8526 1"/>
       <geom name="ent31_ell" type="ellipsoid" pos="0 0 0" size="0.083 0.083 0.0325" rgba="0.2452 0.4626 0.8526 1"/>
     </body>
-    <body name="ent32" mocap="true" pos="3.15 5.689 0.9695" euler="0 0 3.1416">
+    <body name="ent32" mocap="true" pos="3.15 5.7543 0.9695" euler="0 0 3.1416">
       <geom name="ent32_box" type="box" pos="0 0 -50" size="0.1485 0.1485 0.0295" rgba="0.1683 0.1612 0.1396 1"/>
       <geom name="ent32_ell" type="ellipsoid" pos="0 0 0" size="0.1485 0.1485 0.0295" rgba="0.1683 0.1612 0.1396 1"/>
     </body>
-    <body name="ent33" mocap="true" pos="3.6 0.25 1.21" euler="0 0 0">
+    <body name="ent33" mocap="true" pos="3.6 0.225 1.21" euler="0 0 0">
       <geom name="ent33_box" type="box" pos="0 0 0" size="0.092 0.0155 0.01" rgba="0.7639 0.7071 0.7198 1"/>
       <geom name="ent33_ell" type="ellipsoid" pos="0 0 -50" size="0.092 0.0155 0.01" rgba="0.7639 0.7071 0.7198 1"/>
     </body>
-    <body name="ent34" mocap="true" pos="3.4695 5.689 1.038" euler="0 0 3.1416">
+    <body name="ent34" mocap="true" pos="3.15 6.0647 1.038" euler="0 0 3.1416">
       <geom name="ent34_box" type="box" pos="0 0 0" size="0.142 0.142 0.098" rgba="0.5426 0.5335 0.532 1"/>
       <geom name="ent34_ell" type="ellipsoid" pos="0 0 -50" size="0.142 0.142 0.098" rgba="0.5426 0.5335 0.532 1"/>
     </body>
-    <body name="ent35" mocap="true" pos="2.6085 3.734 0.819" euler="0 0 0">
+    <body name="ent35" mocap="true" pos="3.8577 0.225 1.259" euler="0 0 0">
       <geom name="ent35_box" type="box" pos="0 0 0" size="0.123 0.059 0.059" rgba="0.7719 0.5968 0.3573 1"/>
       <geom name="ent35_ell" type="ellipsoid" pos="0 0 -50" size="0.123 0.059 0.059" rgba="0.7719 0.5968 0.3573 1"/>
     </body>
@@ -263,26 +263,26 @@
     <text name="lacma.ent13" data="Drawer"/>
     <text name="lacma.ent14" data="Drawer"/>
     <text name="lacma.ent15" data="Faucet on=ent01 spot=1"/>
-    <text name="lacma.ent16" data="Apple on=ent06 spot=1"/>
-    <text name="lacma.ent17" data="Bowl on=ent03 spot=1"/>
+    <text name="lacma.ent16" data="Apple on=ent04 spot=5"/>
+    <text name="lacma.ent17" data="Bowl on=ent03 spot=0"/>
     <text name="lacma.ent18" data="Mug on=ent12 spot=3"/>
-    <text name="lacma.ent19" data="Knife on=ent04 spot=3"/>
-    <text name="lacma.ent20" data="Potato on=ent03 spot=0"/>
-    <text name="lacma.ent21" data="Plate on=ent03 spot=2"/>
-    <text name="lacma.ent22" data="Egg on=ent10 spot=1"/>
-    <text name="lacma.ent23" data="SoapBottle on=ent00 spot=4"/>
+    <text name="lacma.ent19" data="Knife on=ent03 spot=3"/>
+    <text name="lacma.ent20" data="Potato on=ent03 spot=1"/>
+    <text name="lacma.ent21" data="Plate on=ent00 spot=4"/>
+    <text name="lacma.ent22" data="Egg on=ent06 spot=4"/>
+    <text name="lacma.ent23" data="SoapBottle on=ent03 spot=2"/>
     <text name="lacma.ent24" data="PepperShaker on=ent00 spot=1"/>
     <text name="lacma.ent25" data="Fork on=ent03 spot=5"/>
-    <text name="lacma.ent26" data="Spoon on=ent14 spot=5"/>
+    <text name="lacma.ent26" data="Spoon on=ent14 spot=1"/>
     <text name="lacma.ent27" data="WineBottle on=ent06 spot=3"/>
-    <text name="lacma.ent28" data="ButterKnife on=ent06 spot=2"/>
-    <text name="lacma.ent29" data="Plate on=ent12 spot=2"/>
-    <text name="lacma.ent30" data="Knife on=ent13 spot=4"/>
-    <text name="lacma.ent31" data="Bowl on=ent12 spot=1"/>
+    <text name="lacma.ent28" data="ButterKnife on=ent04 spot=3"/>
+    <text name="lacma.ent29" data="Plate on=ent04 spot=4"/>
+    <text name="lacma.ent30" data="Knife on=ent04 spot=2"/>
+    <text name="lacma.ent31" data="Bowl on=ent12 spot=2"/>
     <text name="lacma.ent32" data="Pan on=ent02 spot=0"/>
     <text name="lacma.ent33" data="Fork on=ent06 spot=0"/>
-    <text name="lacma.ent34" data="Pot on=ent02 spot=1"/>
-    <text name="lacma.ent35" data="Bread on=ent04 spot=5"/>
+    <text name="lacma.ent34" data="Pot on=ent02 spot=3"/>
+    <text name="lacma.ent35" data="Bread on=ent06 spot=2"/>
   </custom>
   <keyframe>
     <key name="start" qpos="3.25 5 3.1416 0 0 0 0 0"/>

@@ -42,7 +42,7 @@
     </body>
     <body name="ent02" pos="3.5 5.3965 0" euler="0 0 3.1416">
       <geom name="ent02_v0" type="box" pos="0 0 0.46" size="0.456 0.3535 0.46" rgba="0.1817 0.2229 0.21 1"/>
-      <geom name="ent02_v1" type="box" pos="0 0.05 0.93" size="0.3192 0.2121 0.01" rgba="0.1454 0.1783 0.168 1"/>
+      <geom name="ent02_v1" type="box" pos="0 0 0.93" size="0.426 0.3235 0.01" rgba="0.1454 0.1783 0.168 1"/>
       <geom name="ent02_col" type="box" pos="0 0 0.46" size="0.456 0.3535 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
     <body name="ent03" pos="1.6 5.4255 0" euler="0 0 3.1416">
@@ -142,71 +142,71 @@
         <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.09 0.12 0.015" rgba="0.35 0.35 0.35 1"/>
       </body>
     </body>
-    <body name="ent15" mocap="true" pos="1.65 0.543 0.95" euler="0 0 0">
+    <body name="ent15" mocap="true" pos="1.65 0.5272 0.95" euler="0 0 0">
       <geom name="ent15_box" type="box" pos="0 0 0" size="0.04 0.1 0.15" rgba="0.7053 0.7503 0.8059 1"/>
       <geom name="ent15_ell" type="ellipsoid" pos="0 0 -50" size="0.04 0.1 0.15" rgba="0.7053 0.7503 0.8059 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="6.13 4.78 1.2405" euler="0 0 1.5708">
+    <body name="ent16" mocap="true" pos="6.1625 4.45 1.2405" euler="0 0 1.5708">
       <geom name="ent16_box" type="box" pos="0 0 -50" size="0.0405 0.0405 0.0405" rgba="0.81 0.0456 0.081 1"/>
       <geom name="ent16_ell" type="ellipsoid" pos="0 0 0" size="0.0405 0.0405 0.0405" rgba="0.81 0.0456 0.081 1"/>
     </body>
-    <body name="ent17" mocap="true" pos="1.6 5.221 0.958" euler="0 0 3.1416">
+    <body name="ent17" mocap="true" pos="5.9285 3.1832 0.958" euler="0 0 1.5708">
       <geom name="ent17_box" type="box" pos="0 0 -50" size="0.0975 0.0975 0.038" rgba="0.2772 0.5131 0.8316 1"/>
       <geom name="ent17_ell" type="ellipsoid" pos="0 0 0" size="0.0975 0.0975 0.038" rgba="0.2772 0.5131 0.8316 1"/>
     </body>
-    <body name="ent18" mocap="true" pos="6.13 4.45 1.251" euler="0 0 1.5708">
+    <body name="ent18" mocap="true" pos="6.1625 4.15 1.251" euler="0 0 1.5708">
       <geom name="ent18_box" type="box" pos="0 0 0" size="0.0465 0.0465 0.051" rgba="0.8621 0.8484 0.8094 1"/>
       <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.0465 0.0465 0.051" rgba="0.8621 0.8484 0.8094 1"/>
     </body>
-    <body name="ent19" mocap="true" pos="6.13 4.12 1.2095" euler="0 0 1.5708">
+    <body name="ent19" mocap="true" pos="4.223 1.8978 0.7695" euler="0 0 0">
       <geom name="ent19_box" type="box" pos="0 0 0" size="0.146 0.0195 0.0095" rgba="0.7132 0.7768 0.7634 1"/>
       <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.146 0.0195 0.0095" rgba="0.7132 0.7768 0.7634 1"/>
     </body>
-    <body name="ent20" mocap="true" pos="5.727 3.6465 0.9565" euler="0 0 1.5708">
+    <body name="ent20" mocap="true" pos="5.9285 2.7944 0.9565" euler="0 0 1.5708">
       <geom name="ent20_box" type="box" pos="0 0 -50" size="0.052 0.0365 0.0365" rgba="0.6182 0.4323 0.1942 1"/>
       <geom name="ent20_ell" type="ellipsoid" pos="0 0 0" size="0.052 0.0365 0.0365" rgba="0.6182 0.4323 0.1942 1"/>
     </body>
-    <body name="ent21" mocap="true" pos="4.3645 2.5345 0.7735" euler="0 0 0">
+    <body name="ent21" mocap="true" pos="1.6 5.5877 0.9335" euler="0 0 3.1416">
       <geom name="ent21_box" type="box" pos="0 0 -50" size="0.1145 0.1145 0.0135" rgba="0.98 0.9052 0.9544 1"/>
       <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.1145 0.1145 0.0135" rgba="0.98 0.9052 0.9544 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="5.727 1.5535 0.95" euler="0 0 1.5708">
+    <body name="ent22" mocap="true" pos="5.9285 2.0168 0.95" euler="0 0 1.5708">
       <geom name="ent22_box" type="box" pos="0 0 -50" size="0.025 0.025 0.03" rgba="0.9392 0.8468 0.8718 1"/>
       <geom name="ent22_ell" type="ellipsoid" pos="0 0 0" size="0.025 0.025 0.03" rgba="0.9392 0.8468 0.8718 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="3.0355 1.7655 0.7955" euler="0 0 0">
+    <body name="ent23" mocap="true" pos="3.177 1.8978 0.7955" euler="0 0 0">
       <geom name="ent23_box" type="box" pos="0 0 -50" size="0.051 0.0355 0.0355" rgba="0.5314 0.5246 0.1875 1"/>
       <geom name="ent23_ell" type="ellipsoid" pos="0 0 0" size="0.051 0.0355 0.0355" rgba="0.5314 0.5246 0.1875 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="2.2925 5.63 0.958" euler="0 0 3.1416">
+    <body name="ent24" mocap="true" pos="1.6 5.2633 0.958" euler="0 0 3.1416">
       <geom name="ent24_box" type="box" pos="0 0 -50" size="0.097 0.097 0.038" rgba="0.3357 0.4745 0.8536 1"/>
       <geom name="ent24_ell" type="ellipsoid" pos="0 0 0" size="0.097 0.097 0.038" rgba="0.3357 0.4745 0.8536 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="4.4 0.547 0.1055" euler="0 0 0">
+    <body name="ent25" mocap="true" pos="4.4 0.5078 0.1055" euler="0 0 0">
       <geom name="ent25_box" type="box" pos="0 0 -50" size="0.086 0.086 0.0755" rgba="0.4633 0.7681 0.3305 1"/>
       <geom name="ent25_ell" type="ellipsoid" pos="0 0 0" size="0.086 0.086 0.0755" rgba="0.4633 0.7681 0.3305 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="4.3645 1.7655 0.7975" euler="0 0 0">
+    <body name="ent26" mocap="true" pos="3.7 2.4022 0.7975" euler="0 0 0">
       <geom name="ent26_box" type="box" pos="0 0 -50" size="0.096 0.096 0.0375" rgba="0.2768 0.5119 0.8635 1"/>
       <geom name="ent26_ell" type="ellipsoid" pos="0 0 0" size="0.096 0.096 0.0375" rgba="0.2768 0.5119 0.8635 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="6.13 2.6 0.978" euler="0 0 1.5708">
+    <body name="ent27" mocap="true" pos="5.9285 1.6279 0.978" euler="0 0 1.5708">
       <geom name="ent27_box" type="box" pos="0 0 0" size="0.053 0.053 0.058" rgba="0.8449 0.9389 0.8364 1"/>
       <geom name="ent27_ell" type="ellipsoid" pos="0 0 -50" size="0.053 0.053 0.058" rgba="0.8449 0.9389 0.8364 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="0.369 3.205 0.1" euler="0 0 -1.5708">
+    <body name="ent28" mocap="true" pos="0.4125 2.9875 0.1" euler="0 0 -1.5708">
       <geom name="ent28_box" type="box" pos="0 0 0" size="0.0835 0.0195 0.01" rgba="0.6944 0.7644 0.7961 1"/>
       <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.0835 0.0195 0.01" rgba="0.6944 0.7644 0.7961 1"/>
     </body>
-    <body name="ent29" mocap="true" pos="0.9075 5.221 1.0375" euler="0 0 3.1416">
+    <body name="ent29" mocap="true" pos="2.1417 5.2633 1.0375" euler="0 0 3.1416">
       <geom name="ent29_box" type="box" pos="0 0 -50" size="0.107 0.0855 0.1175" rgba="0.648 0.5925 0.6888 1"/>
       <geom name="ent29_ell" type="ellipsoid" pos="0 0 0" size="0.107 0.0855 0.1175" rgba="0.648 0.5925 0.6888 1"/>
     </body>
-    <body name="ent30" mocap="true" pos="3.7 1.7655 0.767" euler="0 0 0">
+    <body name="ent30" mocap="true" pos="5.9875 4.15 1.207" euler="0 0 1.5708">
       <geom name="ent30_box" type="box" pos="0 0 0" size="0.0945 0.014 0.007" rgba="0.8644 0.8274 0.8107 1"/>
       <geom name="ent30_ell" type="ellipsoid" pos="0 0 -50" size="0.0945 0.014 0.007" rgba="0.8644 0.8274 0.8107 1"/>
     </body>
-    <body name="ent31" mocap="true" pos="6.13 1.5535 0.9525" euler="0 0 1.5708">
+    <body name="ent31" mocap="true" pos="5.9285 3.5721 0.9525" euler="0 0 1.5708">
       <geom name="ent31_box" type="box" pos="0 0 -50" size="0.0375 0.0375 0.0325" rgba="0.9266 0.1763 0.1649 1"/>
       <geom name="ent31_ell" type="ellipsoid" pos="0 0 0" size="0.0375 0.0375 0.0325" rgba="0.9266 0.1763 0.1649 1"/>
     </body>
@@ -262,22 +262,22 @@
     <text name="lacma.ent12" data="Cabinet"/>
     <text name="lacma.ent13" data="Drawer"/>
     <text name="lacma.ent15" data="Faucet on=ent01 spot=0"/>
-    <text name="lacma.ent16" data="Apple on=ent06 spot=5"/>
-    <text name="lacma.ent17" data="Bowl on=ent03 spot=0"/>
-    <text name="lacma.ent18" data="Mug on=ent06 spot=3"/>
-    <text name="lacma.ent19" data="Knife on=ent06 spot=4"/>
-    <text name="lacma.ent20" data="Potato on=ent00 spot=2"/>
-    <text name="lacma.ent21" data="Plate on=ent04 spot=2"/>
-    <text name="lacma.ent22" data="Egg on=ent00 spot=1"/>
+    <text name="lacma.ent16" data="Apple on=ent06 spot=3"/>
+    <text name="lacma.ent17" data="Bowl on=ent00 spot=3"/>
+    <text name="lacma.ent18" data="Mug on=ent06 spot=4"/>
+    <text name="lacma.ent19" data="Knife on=ent04 spot=5"/>
+    <text name="lacma.ent20" data="Potato on=ent00 spot=1"/>
+    <text name="lacma.ent21" data="Plate on=ent03 spot=3"/>
+    <text name="lacma.ent22" data="Egg on=ent00 spot=2"/>
     <text name="lacma.ent23" data="Potato on=ent04 spot=4"/>
-    <text name="lacma.ent24" data="Bowl on=ent03 spot=4"/>
+    <text name="lacma.ent24" data="Bowl on=ent03 spot=0"/>
     <text name="lacma.ent25" data="Lettuce on=ent10 spot=0"/>
-    <text name="lacma.ent26" data="Bowl on=ent04 spot=5"/>
-    <text name="lacma.ent27" data="Mug on=ent00 spot=3"/>
+    <text name="lacma.ent26" data="Bowl on=ent04 spot=0"/>
+    <text name="lacma.ent27" data="Mug on=ent00 spot=4"/>
     <text name="lacma.ent28" data="Spoon on=ent13 spot=1"/>
-    <text name="lacma.ent29" data="Kettle on=ent03 spot=2"/>
-    <text name="lacma.ent30" data="ButterKnife on=ent04 spot=3"/>
-    <text name="lacma.ent31" data="Tomato on=ent00 spot=4"/>
+    <text name="lacma.ent29" data="Kettle on=ent03 spot=1"/>
+    <text name="lacma.ent30" data="ButterKnife on=ent06 spot=1"/>
+    <text name="lacma.ent31" data="Tomato on=ent00 spot=5"/>
   </custom>
   <keyframe>
     <key name="start" qpos="2.25 1.75 1.5708 0 0 0 0 0"/>

@@ -42,7 +42,7 @@
     </body>
     <body name="ent02" pos="3.8 3.961 0" euler="0 0 3.1416">
       <geom name="ent02_v0" type="box" pos="0 0 0.46" size="0.373 0.289 0.46" rgba="0.2323 0.1466 0.2507 1"/>
-      <geom name="ent02_v1" type="box" pos="0 0.05 0.93" size="0.2611 0.1734 0.01" rgba="0.1859 0.1173 0.2006 1"/>
+      <geom name="ent02_v1" type="box" pos="0 0 0.93" size="0.343 0.259 0.01" rgba="0.1859 0.1173 0.2006 1"/>
       <geom name="ent02_col" type="box" pos="0 0 0.46" size="0.373 0.289 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
     <body name="ent03" pos="1.05 0.273 0" euler="0 0 0">
@@ -104,135 +104,135 @@
         <geom name="ent11_door" type="box" pos="0.2645 0.015 0.16" size="0.2645 0.015 0.16" rgba="0.1824 0.0929 0.0769 1"/>
       </body>
     </body>
-    <body name="ent12" pos="4.714 0.75 0" euler="0 0 1.5708">
-      <geom name="ent12_back" type="box" pos="0 -0.271 0.425" size="0.343 0.015 0.425" rgba="0.5537 0.5684 0.3614 1"/>
-      <geom name="ent12_left" type="box" pos="-0.328 0 0.425" size="0.015 0.286 0.425" rgba="0.5537 0.5684 0.3614 1"/>
-      <geom name="ent12_right" type="box" pos="0.328 0 0.425" size="0.015 0.286 0.425" rgba="0.5537 0.5684 0.3614 1"/>
-      <geom name="ent12_top" type="box" pos="0 0 0.835" size="0.313 0.256 0.015" rgba="0.5537 0.5684 0.3614 1"/>
-      <geom name="ent12_bottom" type="box" pos="0 0 0.015" size="0.313 0.256 0.015" rgba="0.5537 0.5684 0.3614 1"/>
+    <body name="ent12" pos="4.3 0.286 0" euler="0 0 0">
+      <geom name="ent12_back" type="box" pos="0 -0.271 0.425" size="0.343 0.015 0.425" rgba="0.6214 0.4632 0.4296 1"/>
+      <geom name="ent12_left" type="box" pos="-0.328 0 0.425" size="0.015 0.286 0.425" rgba="0.6214 0.4632 0.4296 1"/>
+      <geom name="ent12_right" type="box" pos="0.328 0 0.425" size="0.015 0.286 0.425" rgba="0.6214 0.4632 0.4296 1"/>
+      <geom name="ent12_top" type="box" pos="0 0 0.835" size="0.313 0.256 0.015" rgba="0.6214 0.4632 0.4296 1"/>
+      <geom name="ent12_bottom" type="box" pos="0 0 0.015" size="0.313 0.256 0.015" rgba="0.6214 0.4632 0.4296 1"/>
       <geom name="ent12_col" type="box" pos="0 0 0.425" size="0.343 0.286 0.425" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent12_door" pos="-0.343 0.286 0">
         <joint name="ent12_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent12_door" type="box" pos="0.343 0.015 0.425" size="0.343 0.015 0.425" rgba="0.4706 0.4832 0.3072 1"/>
+        <geom name="ent12_door" type="box" pos="0.343 0.015 0.425" size="0.343 0.015 0.425" rgba="0.5282 0.3937 0.3652 1"/>
       </body>
     </body>
-    <body name="ent13" pos="4.7675 2.95 0" euler="0 0 1.5708">
-      <geom name="ent13_back" type="box" pos="0 -0.2175 0.35" size="0.256 0.015 0.35" rgba="0.5515 0.3842 0.3606 1"/>
-      <geom name="ent13_left" type="box" pos="-0.241 0 0.35" size="0.015 0.2325 0.35" rgba="0.5515 0.3842 0.3606 1"/>
-      <geom name="ent13_right" type="box" pos="0.241 0 0.35" size="0.015 0.2325 0.35" rgba="0.5515 0.3842 0.3606 1"/>
-      <geom name="ent13_top" type="box" pos="0 0 0.685" size="0.226 0.2025 0.015" rgba="0.5515 0.3842 0.3606 1"/>
-      <geom name="ent13_bottom" type="box" pos="0 0 0.015" size="0.226 0.2025 0.015" rgba="0.5515 0.3842 0.3606 1"/>
-      <geom name="ent13_col" type="box" pos="0 0 0.35" size="0.256 0.2325 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+    <body name="ent13" pos="4.777 2.05 0" euler="0 0 1.5708">
+      <geom name="ent13_back" type="box" pos="0 -0.208 0.35" size="0.2455 0.015 0.35" rgba="0.5547 0.4672 0.3179 1"/>
+      <geom name="ent13_left" type="box" pos="-0.2305 0 0.35" size="0.015 0.223 0.35" rgba="0.5547 0.4672 0.3179 1"/>
+      <geom name="ent13_right" type="box" pos="0.2305 0 0.35" size="0.015 0.223 0.35" rgba="0.5547 0.4672 0.3179 1"/>
+      <geom name="ent13_top" type="box" pos="0 0 0.685" size="0.2155 0.193 0.015" rgba="0.5547 0.4672 0.3179 1"/>
+      <geom name="ent13_bottom" type="box" pos="0 0 0.015" size="0.2155 0.193 0.015" rgba="0.5547 0.4672 0.3179 1"/>
+      <geom name="ent13_col" type="box" pos="0 0 0.35" size="0.2455 0.223 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent13_door" pos="0 0 0">
         <joint name="ent13_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent13_front" type="box" pos="0 0.2475 0.35" size="0.256 0.015 0.35" rgba="0.4688 0.3266 0.3065 1"/>
-        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.196 0.2025 0.015" rgba="0.3861 0.269 0.2524 1"/>
+        <geom name="ent13_front" type="box" pos="0 0.238 0.35" size="0.2455 0.015 0.35" rgba="0.4715 0.3971 0.2702 1"/>
+        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.1855 0.193 0.015" rgba="0.3883 0.327 0.2225 1"/>
       </body>
     </body>
-    <body name="ent14" pos="4.7515 2.05 0" euler="0 0 1.5708">
-      <geom name="ent14_back" type="box" pos="0 -0.2335 0.35" size="0.2735 0.015 0.35" rgba="0.5418 0.4059 0.3195 1"/>
-      <geom name="ent14_left" type="box" pos="-0.2585 0 0.35" size="0.015 0.2485 0.35" rgba="0.5418 0.4059 0.3195 1"/>
-      <geom name="ent14_right" type="box" pos="0.2585 0 0.35" size="0.015 0.2485 0.35" rgba="0.5418 0.4059 0.3195 1"/>
-      <geom name="ent14_top" type="box" pos="0 0 0.685" size="0.2435 0.2185 0.015" rgba="0.5418 0.4059 0.3195 1"/>
-      <geom name="ent14_bottom" type="box" pos="0 0 0.015" size="0.2435 0.2185 0.015" rgba="0.5418 0.4059 0.3195 1"/>
-      <geom name="ent14_col" type="box" pos="0 0 0.35" size="0.2735 0.2485 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+    <body name="ent14" pos="2.3 0.2565 0" euler="0 0 0">
+      <geom name="ent14_back" type="box" pos="0 -0.2415 0.35" size="0.282 0.015 0.35" rgba="0.5359 0.4395 0.3222 1"/>
+      <geom name="ent14_left" type="box" pos="-0.267 0 0.35" size="0.015 0.2565 0.35" rgba="0.5359 0.4395 0.3222 1"/>
+      <geom name="ent14_right" type="box" pos="0.267 0 0.35" size="0.015 0.2565 0.35" rgba="0.5359 0.4395 0.3222 1"/>
+      <geom name="ent14_top" type="box" pos="0 0 0.685" size="0.252 0.2265 0.015" rgba="0.5359 0.4395 0.3222 1"/>
+      <geom name="ent14_bottom" type="box" pos="0 0 0.015" size="0.252 0.2265 0.015" rgba="0.5359 0.4395 0.3222 1"/>
+      <geom name="ent14_col" type="box" pos="0 0 0.35" size="0.282 0.2565 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent14_door" pos="0 0 0">
         <joint name="ent14_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent14_front" type="box" pos="0 0.2635 0.35" size="0.2735 0.015 0.35" rgba="0.4605 0.345 0.2716 1"/>
-        <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.2135 0.2185 0.015" rgba="0.3793 0.2841 0.2237 1"/>
+        <geom name="ent14_front" type="box" pos="0 0.2715 0.35" size="0.282 0.015 0.35" rgba="0.4555 0.3736 0.2739 1"/>
+        <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.222 0.2265 0.015" rgba="0.3751 0.3077 0.2255 1"/>
       </body>
     </body>
-    <body name="ent15" mocap="true" pos="3.6415 0.585 0.9455" euler="0 0 0">
-      <geom name="ent15_box" type="box" pos="0 0 0" size="0.039 0.097 0.1455" rgba="0.6764 0.7814 0.8773 1"/>
-      <geom name="ent15_ell" type="ellipsoid" pos="0 0 -50" size="0.039 0.097 0.1455" rgba="0.6764 0.7814 0.8773 1"/>
+    <body name="ent15" mocap="true" pos="3.25 0.5587 0.9375" euler="0 0 0">
+      <geom name="ent15_box" type="box" pos="0 0 0" size="0.0365 0.092 0.1375" rgba="0.6822 0.6819 0.8199 1"/>
+      <geom name="ent15_ell" type="ellipsoid" pos="0 0 -50" size="0.0365 0.092 0.1375" rgba="0.6822 0.6819 0.8199 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="2.2465 1.9725 0.802" euler="0 0 1.5708">
-      <geom name="ent16_box" type="box" pos="0 0 -50" size="0.042 0.042 0.042" rgba="0.7288 0.0343 0.0322 1"/>
-      <geom name="ent16_ell" type="ellipsoid" pos="0 0 0" size="0.042 0.042 0.042" rgba="0.7288 0.0343 0.0322 1"/>
+    <body name="ent16" mocap="true" pos="2.1583 2.9317 0.7985" euler="0 0 1.5708">
+      <geom name="ent16_box" type="box" pos="0 0 -50" size="0.0385 0.0385 0.0385" rgba="0.7541 0.0454 0.1611 1"/>
+      <geom name="ent16_ell" type="ellipsoid" pos="0 0 0" size="0.0385 0.0385 0.0385" rgba="0.7541 0.0454 0.1611 1"/>
     </body>
-    <body name="ent17" mocap="true" pos="1.84 0.426 0.952" euler="0 0 0">
-      <geom name="ent17_box" type="box" pos="0 0 -50" size="0.0825 0.0825 0.032" rgba="0.2701 0.5427 0.8041 1"/>
-      <geom name="ent17_ell" type="ellipsoid" pos="0 0 0" size="0.0825 0.0825 0.032" rgba="0.2701 0.5427 0.8041 1"/>
+    <body name="ent17" mocap="true" pos="2.1583 2.5 0.798" euler="0 0 1.5708">
+      <geom name="ent17_box" type="box" pos="0 0 -50" size="0.0975 0.0975 0.038" rgba="0.3039 0.5548 0.8404 1"/>
+      <geom name="ent17_ell" type="ellipsoid" pos="0 0 0" size="0.0975 0.0975 0.038" rgba="0.3039 0.5548 0.8404 1"/>
     </body>
-    <body name="ent18" mocap="true" pos="2.2465 2.5 0.811" euler="0 0 1.5708">
-      <geom name="ent18_box" type="box" pos="0 0 0" size="0.0465 0.0465 0.051" rgba="0.9611 0.9672 0.8539 1"/>
-      <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.0465 0.0465 0.051" rgba="0.9611 0.9672 0.8539 1"/>
+    <body name="ent18" mocap="true" pos="0.339 3.9554 0.975" euler="0 0 -1.5708">
+      <geom name="ent18_box" type="box" pos="0 0 0" size="0.05 0.05 0.055" rgba="0.8572 0.8929 0.7846 1"/>
+      <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.05 0.05 0.055" rgba="0.8572 0.8929 0.7846 1"/>
     </body>
-    <body name="ent19" mocap="true" pos="2.2465 3.0275 0.7705" euler="0 0 1.5708">
-      <geom name="ent19_box" type="box" pos="0 0 0" size="0.1605 0.0215 0.0105" rgba="0.6986 0.732 0.7072 1"/>
-      <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.1605 0.0215 0.0105" rgba="0.6986 0.732 0.7072 1"/>
+    <body name="ent19" mocap="true" pos="1.7417 2.5 0.7705" euler="0 0 1.5708">
+      <geom name="ent19_box" type="box" pos="0 0 0" size="0.16 0.0215 0.0105" rgba="0.7753 0.7777 0.7608 1"/>
+      <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.16 0.0215 0.0105" rgba="0.7753 0.7777 0.7608 1"/>
     </body>
-    <body name="ent20" mocap="true" pos="1.05 0.426 0.9545" euler="0 0 0">
-      <geom name="ent20_box" type="box" pos="0 0 -50" size="0.0495 0.0345 0.0345" rgba="0.5346 0.5032 0.3253 1"/>
-      <geom name="ent20_ell" type="ellipsoid" pos="0 0 0" size="0.0495 0.0345 0.0345" rgba="0.5346 0.5032 0.3253 1"/>
+    <body name="ent20" mocap="true" pos="0.339 3.1511 0.956" euler="0 0 -1.5708">
+      <geom name="ent20_box" type="box" pos="0 0 -50" size="0.0515 0.036 0.036" rgba="0.5805 0.3926 0.2011 1"/>
+      <geom name="ent20_ell" type="ellipsoid" pos="0 0 0" size="0.0515 0.036 0.036" rgba="0.5805 0.3926 0.2011 1"/>
     </body>
-    <body name="ent21" mocap="true" pos="1.6535 3.0275 0.7765" euler="0 0 1.5708">
-      <geom name="ent21_box" type="box" pos="0 0 -50" size="0.137 0.137 0.0165" rgba="0.9767 0.8888 0.9305 1"/>
-      <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.137 0.137 0.0165" rgba="0.9767 0.8888 0.9305 1"/>
+    <body name="ent21" mocap="true" pos="0.339 3.5533 0.9355" euler="0 0 -1.5708">
+      <geom name="ent21_box" type="box" pos="0 0 -50" size="0.1285 0.1285 0.0155" rgba="0.9284 0.9004 0.8789 1"/>
+      <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.1285 0.1285 0.0155" rgba="0.9284 0.9004 0.8789 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="1.6535 2.5 0.788" euler="0 0 1.5708">
-      <geom name="ent22_box" type="box" pos="0 0 -50" size="0.023 0.023 0.028" rgba="0.9011 0.9408 0.8284 1"/>
-      <geom name="ent22_ell" type="ellipsoid" pos="0 0 0" size="0.023 0.023 0.028" rgba="0.9011 0.9408 0.8284 1"/>
+    <body name="ent22" mocap="true" pos="1.505 0.273 0.951" euler="0 0 0">
+      <geom name="ent22_box" type="box" pos="0 0 -50" size="0.026 0.026 0.031" rgba="0.8906 0.9417 0.9285 1"/>
+      <geom name="ent22_ell" type="ellipsoid" pos="0 0 0" size="0.026 0.026 0.031" rgba="0.8906 0.9417 0.9285 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="4.578 0.557 0.063" euler="0 0 1.5708">
-      <geom name="ent23_box" type="box" pos="0 0 -50" size="0.0845 0.0845 0.033" rgba="0.3286 0.5483 0.7906 1"/>
-      <geom name="ent23_ell" type="ellipsoid" pos="0 0 0" size="0.0845 0.0845 0.033" rgba="0.3286 0.5483 0.7906 1"/>
+    <body name="ent23" mocap="true" pos="1.7417 2.9317 0.7915" euler="0 0 1.5708">
+      <geom name="ent23_box" type="box" pos="0 0 -50" size="0.081 0.081 0.0315" rgba="0.3598 0.5319 0.9294 1"/>
+      <geom name="ent23_ell" type="ellipsoid" pos="0 0 0" size="0.081 0.081 0.0315" rgba="0.3598 0.5319 0.9294 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="0.558 4.0365 0.9305" euler="0 0 -1.5708">
-      <geom name="ent24_box" type="box" pos="0 0 0" size="0.0875 0.0205 0.0105" rgba="0.8285 0.6712 0.8598 1"/>
-      <geom name="ent24_ell" type="ellipsoid" pos="0 0 -50" size="0.0875 0.0205 0.0105" rgba="0.8285 0.6712 0.8598 1"/>
+    <body name="ent24" mocap="true" pos="1.8083 0.273 0.929" euler="0 0 0">
+      <geom name="ent24_box" type="box" pos="0 0 0" size="0.138 0.0185 0.009" rgba="0.6991 0.6856 0.7857 1"/>
+      <geom name="ent24_ell" type="ellipsoid" pos="0 0 -50" size="0.138 0.0185 0.009" rgba="0.6991 0.6856 0.7857 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="1.6535 1.9725 0.916" euler="0 0 1.5708">
-      <geom name="ent25_box" type="box" pos="0 0 -50" size="0.0415 0.0415 0.156" rgba="0.1347 0.4141 0.1991 1"/>
-      <geom name="ent25_ell" type="ellipsoid" pos="0 0 0" size="0.0415 0.0415 0.156" rgba="0.1347 0.4141 0.1991 1"/>
+    <body name="ent25" mocap="true" pos="4.6483 1.9573 0.099" euler="0 0 1.5708">
+      <geom name="ent25_box" type="box" pos="0 0 0" size="0.083 0.014 0.009" rgba="0.6686 0.7438 0.7786 1"/>
+      <geom name="ent25_ell" type="ellipsoid" pos="0 0 -50" size="0.083 0.014 0.009" rgba="0.6686 0.7438 0.7786 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="4.85 0.943 0.0645" euler="0 0 1.5708">
-      <geom name="ent26_box" type="box" pos="0 0 -50" size="0.0885 0.0885 0.0345" rgba="0.3357 0.4378 0.7986 1"/>
-      <geom name="ent26_ell" type="ellipsoid" pos="0 0 0" size="0.0885 0.0885 0.0345" rgba="0.3357 0.4378 0.7986 1"/>
+    <body name="ent26" mocap="true" pos="0.8983 0.273 1.0035" euler="0 0 0">
+      <geom name="ent26_box" type="box" pos="0 0 0" size="0.1205 0.1205 0.0835" rgba="0.4368 0.482 0.5282 1"/>
+      <geom name="ent26_ell" type="ellipsoid" pos="0 0 -50" size="0.1205 0.1205 0.0835" rgba="0.4368 0.482 0.5282 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="4.85 1.9565 0.1005" euler="0 0 1.5708">
-      <geom name="ent27_box" type="box" pos="0 0 0" size="0.1545 0.0205 0.0105" rgba="0.6406 0.708 0.6868 1"/>
-      <geom name="ent27_ell" type="ellipsoid" pos="0 0 -50" size="0.1545 0.0205 0.0105" rgba="0.6406 0.708 0.6868 1"/>
+    <body name="ent27" mocap="true" pos="0.2917 0.273 0.9525" euler="0 0 0">
+      <geom name="ent27_box" type="box" pos="0 0 -50" size="0.084 0.084 0.0325" rgba="0.2343 0.4723 0.9024 1"/>
+      <geom name="ent27_ell" type="ellipsoid" pos="0 0 0" size="0.084 0.084 0.0325" rgba="0.2343 0.4723 0.9024 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="4.685 2.874 0.1" euler="0 0 1.5708">
-      <geom name="ent28_box" type="box" pos="0 0 0" size="0.088 0.0145 0.01" rgba="0.7282 0.6658 0.7143 1"/>
-      <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.088 0.0145 0.01" rgba="0.7282 0.6658 0.7143 1"/>
+    <body name="ent28" mocap="true" pos="1.2017 0.273 1.0115" euler="0 0 0">
+      <geom name="ent28_box" type="box" pos="0 0 0" size="0.132 0.132 0.0915" rgba="0.5647 0.4955 0.5487 1"/>
+      <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.132 0.132 0.0915" rgba="0.5647 0.4955 0.5487 1"/>
     </body>
-    <body name="ent29" mocap="true" pos="0 0 -50" euler="0 0 0">
-      <geom name="ent29_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
-      <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+    <body name="ent29" mocap="true" pos="2.189 0.2565 0.101" euler="0 0 0">
+      <geom name="ent29_box" type="box" pos="0 0 0" size="0.097 0.016 0.011" rgba="0.6487 0.7278 0.709 1"/>
+      <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.097 0.016 0.011" rgba="0.6487 0.7278 0.709 1"/>
     </body>
-    <body name="ent30" mocap="true" pos="0 0 -50" euler="0 0 0">
-      <geom name="ent30_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
-      <geom name="ent30_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+    <body name="ent30" mocap="true" pos="0.595 0.273 0.965" euler="0 0 0">
+      <geom name="ent30_box" type="box" pos="0 0 -50" size="0.0225 0.0225 0.045" rgba="0.98 0.98 0.98 1"/>
+      <geom name="ent30_ell" type="ellipsoid" pos="0 0 0" size="0.0225 0.0225 0.045" rgba="0.98 0.98 0.98 1"/>
     </body>
-    <body name="ent31" mocap="true" pos="0 0 -50" euler="0 0 0">
-      <geom name="ent31_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
-      <geom name="ent31_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+    <body name="ent31" mocap="true" pos="0.5587 1.2 0.069" euler="0 0 -1.5708">
+      <geom name="ent31_box" type="box" pos="0 0 -50" size="0.039 0.039 0.039" rgba="0.7599 0.0743 0.0556 1"/>
+      <geom name="ent31_ell" type="ellipsoid" pos="0 0 0" size="0.039 0.039 0.039" rgba="0.7599 0.0743 0.0556 1"/>
     </body>
-    <body name="ent32" mocap="true" pos="0 0 -50" euler="0 0 0">
-      <geom name="ent32_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
-      <geom name="ent32_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+    <body name="ent32" mocap="true" pos="4.0913 0.414 0.0895" euler="0 0 0">
+      <geom name="ent32_box" type="box" pos="0 0 0" size="0.054 0.054 0.0595" rgba="0.8842 0.9606 0.8712 1"/>
+      <geom name="ent32_ell" type="ellipsoid" pos="0 0 -50" size="0.054 0.054 0.0595" rgba="0.8842 0.9606 0.8712 1"/>
     </body>
-    <body name="ent33" mocap="true" pos="0 0 -50" euler="0 0 0">
-      <geom name="ent33_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
-      <geom name="ent33_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+    <body name="ent33" mocap="true" pos="1.7417 2.0683 0.771" euler="0 0 1.5708">
+      <geom name="ent33_box" type="box" pos="0 0 0" size="0.0975 0.0165 0.011" rgba="0.733 0.6828 0.7097 1"/>
+      <geom name="ent33_ell" type="ellipsoid" pos="0 0 -50" size="0.0975 0.0165 0.011" rgba="0.733 0.6828 0.7097 1"/>
     </body>
-    <body name="ent34" mocap="true" pos="0 0 -50" euler="0 0 0">
-      <geom name="ent34_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
-      <geom name="ent34_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+    <body name="ent34" mocap="true" pos="0.5587 1.4633 0.189" euler="0 0 -1.5708">
+      <geom name="ent34_box" type="box" pos="0 0 -50" size="0.0425 0.0425 0.159" rgba="0.1464 0.4612 0.2016 1"/>
+      <geom name="ent34_ell" type="ellipsoid" pos="0 0 0" size="0.0425 0.0425 0.159" rgba="0.1464 0.4612 0.2016 1"/>
     </body>
-    <body name="ent35" mocap="true" pos="0 0 -50" euler="0 0 0">
-      <geom name="ent35_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
-      <geom name="ent35_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+    <body name="ent35" mocap="true" pos="0.339 2.7489 1.0065" euler="0 0 -1.5708">
+      <geom name="ent35_box" type="box" pos="0 0 -50" size="0.0335 0.0335 0.0865" rgba="0.4238 0.7468 0.3369 1"/>
+      <geom name="ent35_ell" type="ellipsoid" pos="0 0 0" size="0.0335 0.0335 0.0865" rgba="0.4238 0.7468 0.3369 1"/>
     </body>
-    <body name="ent36" mocap="true" pos="0 0 -50" euler="0 0 0">
-      <geom name="ent36_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
-      <geom name="ent36_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+    <body name="ent36" mocap="true" pos="2.1583 2.0683 0.821" euler="0 0 1.5708">
+      <geom name="ent36_box" type="box" pos="0 0 0" size="0.1275 0.061 0.061" rgba="0.8761 0.7173 0.334 1"/>
+      <geom name="ent36_ell" type="ellipsoid" pos="0 0 -50" size="0.1275 0.061 0.061" rgba="0.8761 0.7173 0.334 1"/>
     </body>
-    <body name="ent37" mocap="true" pos="0 0 -50" euler="0 0 0">
-      <geom name="ent37_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
-      <geom name="ent37_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+    <body name="ent37" mocap="true" pos="3.8 4.0905 1.021" euler="0 0 3.1416">
+      <geom name="ent37_box" type="box" pos="0 0 0" size="0.117 0.117 0.081" rgba="0.446 0.5228 0.5065 1"/>
+      <geom name="ent37_ell" type="ellipsoid" pos="0 0 -50" size="0.117 0.117 0.081" rgba="0.446 0.5228 0.5065 1"/>
     </body>
     <body name="ent38" mocap="true" pos="0 0 -50" euler="0 0 0">
       <geom name="ent38_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
@@ -261,22 +261,31 @@
     <text name="lacma.ent12" data="Cabinet"/>
     <text name="lacma.ent13" data="Drawer"/>
     <text name="lacma.ent14" data="Drawer"/>
-    <text name="lacma.ent15" data="Faucet on=ent01 spot=2"/>
-    <text name="lacma.ent16" data="Apple on=ent04 spot=4"/>
-    <text name="lacma.ent17" data="Bowl on=ent03 spot=2"/>
-    <text name="lacma.ent18" data="Mug on=ent04 spot=3"/>
-    <text name="lacma.ent19" data="Knife on=ent04 spot=5"/>
-    <text name="lacma.ent20" data="Potato on=ent03 spot=0"/>
-    <text name="lacma.ent21" data="Plate on=ent04 spot=2"/>
-    <text name="lacma.ent22" data="Egg on=ent04 spot=0"/>
-    <text name="lacma.ent23" data="Bowl on=ent12 spot=1"/>
-    <text name="lacma.ent24" data="Spoon on=ent00 spot=1"/>
-    <text name="lacma.ent25" data="WineBottle on=ent04 spot=1"/>
-    <text name="lacma.ent26" data="Bowl on=ent12 spot=5"/>
-    <text name="lacma.ent27" data="Knife on=ent14 spot=4"/>
-    <text name="lacma.ent28" data="Fork on=ent13 spot=1"/>
+    <text name="lacma.ent15" data="Faucet on=ent01 spot=0"/>
+    <text name="lacma.ent16" data="Apple on=ent04 spot=5"/>
+    <text name="lacma.ent17" data="Bowl on=ent04 spot=3"/>
+    <text name="lacma.ent18" data="Mug on=ent00 spot=4"/>
+    <text name="lacma.ent19" data="Knife on=ent04 spot=0"/>
+    <text name="lacma.ent20" data="Potato on=ent00 spot=0"/>
+    <text name="lacma.ent21" data="Plate on=ent00 spot=2"/>
+    <text name="lacma.ent22" data="Egg on=ent03 spot=3"/>
+    <text name="lacma.ent23" data="Bowl on=ent04 spot=2"/>
+    <text name="lacma.ent24" data="Knife on=ent03 spot=5"/>
+    <text name="lacma.ent25" data="Fork on=ent13 spot=0"/>
+    <text name="lacma.ent26" data="Pot on=ent03 spot=0"/>
+    <text name="lacma.ent27" data="Bowl on=ent03 spot=4"/>
+    <text name="lacma.ent28" data="Pot on=ent03 spot=1"/>
+    <text name="lacma.ent29" data="Fork on=ent14 spot=2"/>
+    <text name="lacma.ent30" data="SaltShaker on=ent03 spot=2"/>
+    <text name="lacma.ent31" data="Apple on=ent10 spot=0"/>
+    <text name="lacma.ent32" data="Mug on=ent12 spot=1"/>
+    <text name="lacma.ent33" data="Fork on=ent04 spot=1"/>
+    <text name="lacma.ent34" data="WineBottle on=ent10 spot=1"/>
+    <text name="lacma.ent35" data="SoapBottle on=ent00 spot=1"/>
+    <text name="lacma.ent36" data="Bread on=ent04 spot=4"/>
+    <text name="lacma.ent37" data="Pot on=ent02 spot=3"/>
   </custom>
   <keyframe>
-    <key name="start" qpos="1.75 1.25 1.5708 0 0 0 0 0"/>
+    <key name="start" qpos="1.25 1 4.7124 0 0 0 0 0"/>
   </keyframe>
 </mujoco>

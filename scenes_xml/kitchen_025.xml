@@ -42,7 +42,7 @@
     </body>
     <body name="ent02" pos="5.1475 4.65 0" euler="0 0 1.5708">
       <geom name="ent02_v0" type="box" pos="0 0 0.46" size="0.4545 0.3525 0.46" rgba="0.2065 0.1759 0.2784 1"/>
-      <geom name="ent02_v1" type="box" pos="0 0.05 0.93" size="0.3181 0.2115 0.01" rgba="0.1652 0.1407 0.2227 1"/>
+      <geom name="ent02_v1" type="box" pos="0 0 0.93" size="0.4245 0.3225 0.01" rgba="0.1652 0.1407 0.2227 1"/>
       <geom name="ent02_col" type="box" pos="0 0 0.46" size="0.4545 0.3525 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
     <body name="ent03" pos="0.286 3.8 0" euler="0 0 -1.5708">
@@ -80,40 +80,40 @@
       <geom name="ent09_v1" type="box" pos="0 0 0.28" size="0.15 0.15 0.02" rgba="0.4 0.4 0.4 1"/>
       <geom name="ent09_col" type="box" pos="0 0 0.15" size="0.15 0.15 0.15" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
-    <body name="ent10" pos="0.8 4.8775 0" euler="0 0 3.1416">
-      <geom name="ent10_back" type="box" pos="0 -0.3575 0.9" size="0.414 0.015 0.9" rgba="0.8625 0.8779 0.9288 1"/>
-      <geom name="ent10_left" type="box" pos="-0.399 0 0.9" size="0.015 0.3725 0.9" rgba="0.8625 0.8779 0.9288 1"/>
-      <geom name="ent10_right" type="box" pos="0.399 0 0.9" size="0.015 0.3725 0.9" rgba="0.8625 0.8779 0.9288 1"/>
-      <geom name="ent10_top" type="box" pos="0 0 1.785" size="0.384 0.3425 0.015" rgba="0.8625 0.8779 0.9288 1"/>
-      <geom name="ent10_bottom" type="box" pos="0 0 0.015" size="0.384 0.3425 0.015" rgba="0.8625 0.8779 0.9288 1"/>
+    <body name="ent10" pos="2.1 0.3725 0" euler="0 0 0">
+      <geom name="ent10_back" type="box" pos="0 -0.3575 0.9" size="0.414 0.015 0.9" rgba="0.9088 0.8507 0.8816 1"/>
+      <geom name="ent10_left" type="box" pos="-0.399 0 0.9" size="0.015 0.3725 0.9" rgba="0.9088 0.8507 0.8816 1"/>
+      <geom name="ent10_right" type="box" pos="0.399 0 0.9" size="0.015 0.3725 0.9" rgba="0.9088 0.8507 0.8816 1"/>
+      <geom name="ent10_top" type="box" pos="0 0 1.785" size="0.384 0.3425 0.015" rgba="0.9088 0.8507 0.8816 1"/>
+      <geom name="ent10_bottom" type="box" pos="0 0 0.015" size="0.384 0.3425 0.015" rgba="0.9088 0.8507 0.8816 1"/>
       <geom name="ent10_col" type="box" pos="0 0 0.9" size="0.414 0.3725 0.9" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent10_door" pos="-0.414 0.3725 0">
         <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent10_door" type="box" pos="0.414 0.015 0.9" size="0.414 0.015 0.9" rgba="0.7332 0.7462 0.7895 1"/>
+        <geom name="ent10_door" type="box" pos="0.414 0.015 0.9" size="0.414 0.015 0.9" rgba="0.7725 0.7231 0.7494 1"/>
       </body>
     </body>
-    <body name="ent11" pos="4.203 0.1815 0.92" euler="0 0 0">
-      <geom name="ent11_back" type="box" pos="0 -0.1665 0.16" size="0.2495 0.015 0.16" rgba="0.1528 0.1123 0.1327 1"/>
-      <geom name="ent11_left" type="box" pos="-0.2345 0 0.16" size="0.015 0.1815 0.16" rgba="0.1528 0.1123 0.1327 1"/>
-      <geom name="ent11_right" type="box" pos="0.2345 0 0.16" size="0.015 0.1815 0.16" rgba="0.1528 0.1123 0.1327 1"/>
-      <geom name="ent11_top" type="box" pos="0 0 0.305" size="0.2195 0.1515 0.015" rgba="0.1528 0.1123 0.1327 1"/>
-      <geom name="ent11_bottom" type="box" pos="0 0 0.015" size="0.2195 0.1515 0.015" rgba="0.1528 0.1123 0.1327 1"/>
-      <geom name="ent11_col" type="box" pos="0 0 0.16" size="0.2495 0.1815 0.16" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
-      <body name="ent11_door" pos="-0.2495 0.1815 0">
+    <body name="ent11" pos="0.201 3.4545 0.92" euler="0 0 -1.5708">
+      <geom name="ent11_back" type="box" pos="0 -0.186 0.16" size="0.2765 0.015 0.16" rgba="0.1123 0.1127 0.1193 1"/>
+      <geom name="ent11_left" type="box" pos="-0.2615 0 0.16" size="0.015 0.201 0.16" rgba="0.1123 0.1127 0.1193 1"/>
+      <geom name="ent11_right" type="box" pos="0.2615 0 0.16" size="0.015 0.201 0.16" rgba="0.1123 0.1127 0.1193 1"/>
+      <geom name="ent11_top" type="box" pos="0 0 0.305" size="0.2465 0.171 0.015" rgba="0.1123 0.1127 0.1193 1"/>
+      <geom name="ent11_bottom" type="box" pos="0 0 0.015" size="0.2465 0.171 0.015" rgba="0.1123 0.1127 0.1193 1"/>
+      <geom name="ent11_col" type="box" pos="0 0 0.16" size="0.2765 0.201 0.16" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+      <body name="ent11_door" pos="-0.2765 0.201 0">
         <joint name="ent11_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent11_door" type="box" pos="0.2495 0.015 0.16" size="0.2495 0.015 0.16" rgba="0.1299 0.0955 0.1128 1"/>
+        <geom name="ent11_door" type="box" pos="0.2765 0.015 0.16" size="0.2765 0.015 0.16" rgba="0.0955 0.0958 0.1014 1"/>
       </body>
     </body>
-    <body name="ent12" pos="0.2265 2.05 0" euler="0 0 -1.5708">
-      <geom name="ent12_back" type="box" pos="0 -0.2115 0.425" size="0.2715 0.015 0.425" rgba="0.6663 0.4342 0.4315 1"/>
-      <geom name="ent12_left" type="box" pos="-0.2565 0 0.425" size="0.015 0.2265 0.425" rgba="0.6663 0.4342 0.4315 1"/>
-      <geom name="ent12_right" type="box" pos="0.2565 0 0.425" size="0.015 0.2265 0.425" rgba="0.6663 0.4342 0.4315 1"/>
-      <geom name="ent12_top" type="box" pos="0 0 0.835" size="0.2415 0.1965 0.015" rgba="0.6663 0.4342 0.4315 1"/>
-      <geom name="ent12_bottom" type="box" pos="0 0 0.015" size="0.2415 0.1965 0.015" rgba="0.6663 0.4342 0.4315 1"/>
-      <geom name="ent12_col" type="box" pos="0 0 0.425" size="0.2715 0.2265 0.425" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
-      <body name="ent12_door" pos="-0.2715 0.2265 0">
+    <body name="ent12" pos="0.223 2.05 0" euler="0 0 -1.5708">
+      <geom name="ent12_back" type="box" pos="0 -0.208 0.425" size="0.2675 0.015 0.425" rgba="0.6663 0.4342 0.4315 1"/>
+      <geom name="ent12_left" type="box" pos="-0.2525 0 0.425" size="0.015 0.223 0.425" rgba="0.6663 0.4342 0.4315 1"/>
+      <geom name="ent12_right" type="box" pos="0.2525 0 0.425" size="0.015 0.223 0.425" rgba="0.6663 0.4342 0.4315 1"/>
+      <geom name="ent12_top" type="box" pos="0 0 0.835" size="0.2375 0.193 0.015" rgba="0.6663 0.4342 0.4315 1"/>
+      <geom name="ent12_bottom" type="box" pos="0 0 0.015" size="0.2375 0.193 0.015" rgba="0.6663 0.4342 0.4315 1"/>
+      <geom name="ent12_col" type="box" pos="0 0 0.425" size="0.2675 0.223 0.425" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+      <body name="ent12_door" pos="-0.2675 0.223 0">
         <joint name="ent12_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent12_door" type="box" pos="0.2715 0.015 0.425" size="0.2715 0.015 0.425" rgba="0.5663 0.3691 0.3668 1"/>
+        <geom name="ent12_door" type="box" pos="0.2675 0.015 0.425" size="0.2675 0.015 0.425" rgba="0.5663 0.3691 0.3668 1"/>
       </body>
     </body>
     <body name="ent13" pos="5.2145 1.1 0" euler="0 0 1.5708">
@@ -129,90 +129,90 @@
         <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.254 0.2555 0.015" rgba="0.4406 0.3059 0.2615 1"/>
       </body>
     </body>
-    <body name="ent14" pos="2.2 0.239 0" euler="0 0 0">
-      <geom name="ent14_back" type="box" pos="0 -0.224 0.35" size="0.263 0.015 0.35" rgba="0.6115 0.4641 0.2569 1"/>
-      <geom name="ent14_left" type="box" pos="-0.248 0 0.35" size="0.015 0.239 0.35" rgba="0.6115 0.4641 0.2569 1"/>
-      <geom name="ent14_right" type="box" pos="0.248 0 0.35" size="0.015 0.239 0.35" rgba="0.6115 0.4641 0.2569 1"/>
-      <geom name="ent14_top" type="box" pos="0 0 0.685" size="0.233 0.209 0.015" rgba="0.6115 0.4641 0.2569 1"/>
-      <geom name="ent14_bottom" type="box" pos="0 0 0.015" size="0.233 0.209 0.015" rgba="0.6115 0.4641 0.2569 1"/>
+    <body name="ent14" pos="0.239 2.8 0" euler="0 0 -1.5708">
+      <geom name="ent14_back" type="box" pos="0 -0.224 0.35" size="0.263 0.015 0.35" rgba="0.4763 0.3483 0.3067 1"/>
+      <geom name="ent14_left" type="box" pos="-0.248 0 0.35" size="0.015 0.239 0.35" rgba="0.4763 0.3483 0.3067 1"/>
+      <geom name="ent14_right" type="box" pos="0.248 0 0.35" size="0.015 0.239 0.35" rgba="0.4763 0.3483 0.3067 1"/>
+      <geom name="ent14_top" type="box" pos="0 0 0.685" size="0.233 0.209 0.015" rgba="0.4763 0.3483 0.3067 1"/>
+      <geom name="ent14_bottom" type="box" pos="0 0 0.015" size="0.233 0.209 0.015" rgba="0.4763 0.3483 0.3067 1"/>
       <geom name="ent14_col" type="box" pos="0 0 0.35" size="0.263 0.239 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent14_door" pos="0 0 0">
         <joint name="ent14_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent14_front" type="box" pos="0 0.254 0.35" size="0.263 0.015 0.35" rgba="0.5197 0.3944 0.2184 1"/>
-        <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.203 0.209 0.015" rgba="0.428 0.3248 0.1799 1"/>
+        <geom name="ent14_front" type="box" pos="0 0.254 0.35" size="0.263 0.015 0.35" rgba="0.4049 0.2961 0.2607 1"/>
+        <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.203 0.209 0.015" rgba="0.3334 0.2438 0.2147 1"/>
       </body>
     </body>
-    <body name="ent15" mocap="true" pos="5.38 2.7 0.936" euler="0 0 1.5708">
-      <geom name="ent15_box" type="box" pos="0 0 0" size="0.0365 0.091 0.136" rgba="0.6783 0.7567 0.8056 1"/>
-      <geom name="ent15_ell" type="ellipsoid" pos="0 0 -50" size="0.0365 0.091 0.136" rgba="0.6783 0.7567 0.8056 1"/>
+    <body name="ent15" mocap="true" pos="5.2412 2.7 0.9565" euler="0 0 1.5708">
+      <geom name="ent15_box" type="box" pos="0 0 0" size="0.0415 0.104 0.1565" rgba="0.7198 0.8085 0.8463 1"/>
+      <geom name="ent15_ell" type="ellipsoid" pos="0 0 -50" size="0.0415 0.104 0.1565" rgba="0.7198 0.8085 0.8463 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="0.452 3.8 0.9575" euler="0 0 -1.5708">
-      <geom name="ent16_box" type="box" pos="0 0 -50" size="0.0375 0.0375 0.0375" rgba="0.8618 0.178 0.1336 1"/>
-      <geom name="ent16_ell" type="ellipsoid" pos="0 0 0" size="0.0375 0.0375 0.0375" rgba="0.8618 0.178 0.1336 1"/>
+    <body name="ent16" mocap="true" pos="4.2483 0.144 0.961" euler="0 0 0">
+      <geom name="ent16_box" type="box" pos="0 0 -50" size="0.041 0.041 0.041" rgba="0.7508 0.1154 0.1509 1"/>
+      <geom name="ent16_ell" type="ellipsoid" pos="0 0 0" size="0.041 0.041 0.041" rgba="0.7508 0.1154 0.1509 1"/>
     </body>
-    <body name="ent17" mocap="true" pos="3.4875 4.995 1.233" euler="0 0 3.1416">
-      <geom name="ent17_box" type="box" pos="0 0 -50" size="0.0845 0.0845 0.033" rgba="0.2698 0.5585 0.8963 1"/>
-      <geom name="ent17_ell" type="ellipsoid" pos="0 0 0" size="0.0845 0.0845 0.033" rgba="0.2698 0.5585 0.8963 1"/>
+    <body name="ent17" mocap="true" pos="0.429 4.228 0.953" euler="0 0 -1.5708">
+      <geom name="ent17_box" type="box" pos="0 0 -50" size="0.085 0.085 0.033" rgba="0.3193 0.4888 0.8415 1"/>
+      <geom name="ent17_ell" type="ellipsoid" pos="0 0 0" size="0.085 0.085 0.033" rgba="0.3193 0.4888 0.8415 1"/>
     </body>
-    <body name="ent18" mocap="true" pos="1.9295 3.6 0.8165" euler="0 0 1.5708">
-      <geom name="ent18_box" type="box" pos="0 0 0" size="0.0515 0.0515 0.0565" rgba="0.9154 0.9509 0.8043 1"/>
-      <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.0515 0.0515 0.0565" rgba="0.9154 0.9509 0.8043 1"/>
+    <body name="ent18" mocap="true" pos="3.85 4.9688 1.254" euler="0 0 3.1416">
+      <geom name="ent18_box" type="box" pos="0 0 0" size="0.049 0.049 0.054" rgba="0.9216 0.9219 0.789 1"/>
+      <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.049 0.049 0.054" rgba="0.9216 0.9219 0.789 1"/>
     </body>
-    <body name="ent19" mocap="true" pos="0.452 3.278 0.93" euler="0 0 -1.5708">
-      <geom name="ent19_box" type="box" pos="0 0 0" size="0.1515 0.02 0.01" rgba="0.7193 0.6888 0.7415 1"/>
-      <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.1515 0.02 0.01" rgba="0.7193 0.6888 0.7415 1"/>
+    <body name="ent19" mocap="true" pos="3.85 5.1562 1.2105" euler="0 0 3.1416">
+      <geom name="ent19_box" type="box" pos="0 0 0" size="0.1545 0.0205 0.0105" rgba="0.6795 0.6386 0.6704 1"/>
+      <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.1545 0.0205 0.0105" rgba="0.6795 0.6386 0.6704 1"/>
     </body>
-    <body name="ent20" mocap="true" pos="4.2125 5.13 1.234" euler="0 0 3.1416">
-      <geom name="ent20_box" type="box" pos="0 0 -50" size="0.049 0.034 0.034" rgba="0.6219 0.389 0.2728 1"/>
-      <geom name="ent20_ell" type="ellipsoid" pos="0 0 0" size="0.049 0.034 0.034" rgba="0.6219 0.389 0.2728 1"/>
+    <body name="ent20" mocap="true" pos="3.5283 5.1562 1.238" euler="0 0 3.1416">
+      <geom name="ent20_box" type="box" pos="0 0 -50" size="0.054 0.038 0.038" rgba="0.53 0.4943 0.2749 1"/>
+      <geom name="ent20_ell" type="ellipsoid" pos="0 0 0" size="0.054 0.038 0.038" rgba="0.53 0.4943 0.2749 1"/>
     </body>
-    <body name="ent21" mocap="true" pos="4.2125 4.995 1.2165" euler="0 0 3.1416">
-      <geom name="ent21_box" type="box" pos="0 0 -50" size="0.1375 0.1375 0.0165" rgba="0.9295 0.8886 0.8704 1"/>
-      <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.1375 0.1375 0.0165" rgba="0.9295 0.8886 0.8704 1"/>
+    <body name="ent21" mocap="true" pos="3.8 0.144 0.9365" euler="0 0 0">
+      <geom name="ent21_box" type="box" pos="0 0 -50" size="0.137 0.137 0.0165" rgba="0.9616 0.905 0.9319 1"/>
+      <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.137 0.137 0.0165" rgba="0.9616 0.905 0.9319 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="1.9295 3.1125 0.7925" euler="0 0 1.5708">
-      <geom name="ent22_box" type="box" pos="0 0 -50" size="0.027 0.027 0.0325" rgba="0.98 0.9449 0.9272 1"/>
-      <geom name="ent22_ell" type="ellipsoid" pos="0 0 0" size="0.027 0.027 0.0325" rgba="0.98 0.9449 0.9272 1"/>
+    <body name="ent22" mocap="true" pos="3.3517 0.432 0.9485" euler="0 0 0">
+      <geom name="ent22_box" type="box" pos="0 0 -50" size="0.0235 0.0235 0.0285" rgba="0.98 0.98 0.8641 1"/>
+      <geom name="ent22_ell" type="ellipsoid" pos="0 0 0" size="0.0235 0.0235 0.0285" rgba="0.98 0.98 0.8641 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="3.2475 0.456 0.929" euler="0 0 0">
-      <geom name="ent23_box" type="box" pos="0 0 0" size="0.137 0.0365 0.009" rgba="0.2116 0.155 0.1819 1"/>
-      <geom name="ent23_ell" type="ellipsoid" pos="0 0 -50" size="0.137 0.0365 0.009" rgba="0.2116 0.155 0.1819 1"/>
+    <body name="ent23" mocap="true" pos="0.143 4.228 0.9275" euler="0 0 -1.5708">
+      <geom name="ent23_box" type="box" pos="0 0 0" size="0.099 0.015 0.0075" rgba="0.8033 0.7243 0.8802 1"/>
+      <geom name="ent23_ell" type="ellipsoid" pos="0 0 -50" size="0.099 0.015 0.0075" rgba="0.8033 0.7243 0.8802 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="3.2475 0.12 1.0625" euler="0 0 0">
-      <geom name="ent24_box" type="box" pos="0 0 -50" size="0.038 0.038 0.1425" rgba="0.2741 0.4141 0.192 1"/>
-      <geom name="ent24_ell" type="ellipsoid" pos="0 0 0" size="0.038 0.038 0.1425" rgba="0.2741 0.4141 0.192 1"/>
+    <body name="ent24" mocap="true" pos="5.3087 4.65 1.0405" euler="0 0 1.5708">
+      <geom name="ent24_box" type="box" pos="0 0 -50" size="0.0915 0.073 0.1005" rgba="0.6073 0.6132 0.679 1"/>
+      <geom name="ent24_ell" type="ellipsoid" pos="0 0 0" size="0.0915 0.073 0.1005" rgba="0.6073 0.6132 0.679 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="2.117 0.328 0.1005" euler="0 0 0">
-      <geom name="ent25_box" type="box" pos="0 0 0" size="0.157 0.021 0.0105" rgba="0.7033 0.6243 0.8102 1"/>
-      <geom name="ent25_ell" type="ellipsoid" pos="0 0 -50" size="0.157 0.021 0.0105" rgba="0.7033 0.6243 0.8102 1"/>
+    <body name="ent25" mocap="true" pos="3.5283 4.9688 1.2715" euler="0 0 3.1416">
+      <geom name="ent25_box" type="box" pos="0 0 -50" size="0.082 0.082 0.0715" rgba="0.3293 0.8138 0.3032 1"/>
+      <geom name="ent25_ell" type="ellipsoid" pos="0 0 0" size="0.082 0.082 0.0715" rgba="0.3293 0.8138 0.3032 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="0.12 4.322 1.0205" euler="0 0 -1.5708">
-      <geom name="ent26_box" type="box" pos="0 0 -50" size="0.0915 0.073 0.1005" rgba="0.6132 0.629 0.6679 1"/>
-      <geom name="ent26_ell" type="ellipsoid" pos="0 0 0" size="0.0915 0.073 0.1005" rgba="0.6132 0.629 0.6679 1"/>
+    <body name="ent26" mocap="true" pos="2.3953 3.6 0.7875" euler="0 0 1.5708">
+      <geom name="ent26_box" type="box" pos="0 0 -50" size="0.023 0.023 0.0275" rgba="0.98 0.8931 0.7762 1"/>
+      <geom name="ent26_ell" type="ellipsoid" pos="0 0 0" size="0.023 0.023 0.0275" rgba="0.98 0.8931 0.7762 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="3.85 4.995 1.256" euler="0 0 3.1416">
-      <geom name="ent27_box" type="box" pos="0 0 0" size="0.051 0.051 0.056" rgba="0.8293 0.9638 0.8532 1"/>
-      <geom name="ent27_ell" type="ellipsoid" pos="0 0 -50" size="0.051 0.051 0.056" rgba="0.8293 0.9638 0.8532 1"/>
+    <body name="ent27" mocap="true" pos="2.356 0.2012 0.1035" euler="0 0 0">
+      <geom name="ent27_box" type="box" pos="0 0 -50" size="0.084 0.084 0.0735" rgba="0.4161 0.6907 0.3429 1"/>
+      <geom name="ent27_ell" type="ellipsoid" pos="0 0 0" size="0.084 0.084 0.0735" rgba="0.4161 0.6907 0.3429 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="2.4705 3.6 0.769" euler="0 0 1.5708">
-      <geom name="ent28_box" type="box" pos="0 0 0" size="0.078 0.0185 0.009" rgba="0.7231 0.6762 0.8376 1"/>
-      <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.078 0.0185 0.009" rgba="0.7231 0.6762 0.8376 1"/>
+    <body name="ent28" mocap="true" pos="4.2483 0.432 0.929" euler="0 0 0">
+      <geom name="ent28_box" type="box" pos="0 0 0" size="0.078 0.0185 0.009" rgba="0.7791 0.7188 0.7984 1"/>
+      <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.078 0.0185 0.009" rgba="0.7791 0.7188 0.7984 1"/>
     </body>
-    <body name="ent29" mocap="true" pos="0.303 1.9285 0.062" euler="0 0 -1.5708">
-      <geom name="ent29_box" type="box" pos="0 0 -50" size="0.0825 0.0825 0.032" rgba="0.3161 0.4407 0.8929 1"/>
-      <geom name="ent29_ell" type="ellipsoid" pos="0 0 0" size="0.0825 0.0825 0.032" rgba="0.3161 0.4407 0.8929 1"/>
+    <body name="ent29" mocap="true" pos="2.0047 4.005 0.797" euler="0 0 1.5708">
+      <geom name="ent29_box" type="box" pos="0 0 -50" size="0.0425 0.0425 0.037" rgba="0.885 0.1209 0.1208 1"/>
+      <geom name="ent29_ell" type="ellipsoid" pos="0 0 0" size="0.0425 0.0425 0.037" rgba="0.885 0.1209 0.1208 1"/>
     </body>
-    <body name="ent30" mocap="true" pos="2.4705 3.1125 0.769" euler="0 0 1.5708">
-      <geom name="ent30_box" type="box" pos="0 0 0" size="0.138 0.037 0.009" rgba="0.1688 0.1984 0.2491 1"/>
-      <geom name="ent30_ell" type="ellipsoid" pos="0 0 -50" size="0.138 0.037 0.009" rgba="0.1688 0.1984 0.2491 1"/>
+    <body name="ent30" mocap="true" pos="4.1717 4.9688 1.251" euler="0 0 3.1416">
+      <geom name="ent30_box" type="box" pos="0 0 -50" size="0.0255 0.0255 0.051" rgba="0.2091 0.1603 0.1032 1"/>
+      <geom name="ent30_ell" type="ellipsoid" pos="0 0 0" size="0.0255 0.0255 0.051" rgba="0.2091 0.1603 0.1032 1"/>
     </body>
-    <body name="ent31" mocap="true" pos="0 0 -50" euler="0 0 0">
-      <geom name="ent31_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
-      <geom name="ent31_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+    <body name="ent31" mocap="true" pos="2.1 0.5438 0.1725" euler="0 0 0">
+      <geom name="ent31_box" type="box" pos="0 0 -50" size="0.038 0.038 0.1425" rgba="0.1296 0.444 0.1703 1"/>
+      <geom name="ent31_ell" type="ellipsoid" pos="0 0 0" size="0.038 0.038 0.1425" rgba="0.1296 0.444 0.1703 1"/>
     </body>
-    <body name="ent32" mocap="true" pos="0 0 -50" euler="0 0 0">
-      <geom name="ent32_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
-      <geom name="ent32_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+    <body name="ent32" mocap="true" pos="0.143 3.8 1.0015" euler="0 0 -1.5708">
+      <geom name="ent32_box" type="box" pos="0 0 -50" size="0.0315 0.0315 0.0815" rgba="0.3737 0.682 0.3523 1"/>
+      <geom name="ent32_ell" type="ellipsoid" pos="0 0 0" size="0.0315 0.0315 0.0815" rgba="0.3737 0.682 0.3523 1"/>
     </body>
     <body name="ent33" mocap="true" pos="0 0 -50" euler="0 0 0">
       <geom name="ent33_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
@@ -263,23 +263,25 @@
     <text name="lacma.ent13" data="Drawer"/>
     <text name="lacma.ent14" data="Drawer"/>
     <text name="lacma.ent15" data="Faucet on=ent01 spot=3"/>
-    <text name="lacma.ent16" data="Apple on=ent03 spot=0"/>
-    <text name="lacma.ent17" data="Bowl on=ent06 spot=2"/>
-    <text name="lacma.ent18" data="Mug on=ent04 spot=0"/>
-    <text name="lacma.ent19" data="Knife on=ent03 spot=2"/>
-    <text name="lacma.ent20" data="Potato on=ent06 spot=4"/>
-    <text name="lacma.ent21" data="Plate on=ent06 spot=1"/>
-    <text name="lacma.ent22" data="Egg on=ent04 spot=1"/>
-    <text name="lacma.ent23" data="Spatula on=ent00 spot=1"/>
-    <text name="lacma.ent24" data="WineBottle on=ent00 spot=4"/>
-    <text name="lacma.ent25" data="Knife on=ent14 spot=1"/>
-    <text name="lacma.ent26" data="Kettle on=ent03 spot=4"/>
-    <text name="lacma.ent27" data="Mug on=ent06 spot=0"/>
-    <text name="lacma.ent28" data="Spoon on=ent04 spot=3"/>
-    <text name="lacma.ent29" data="Bowl on=ent12 spot=2"/>
-    <text name="lacma.ent30" data="Spatula on=ent04 spot=4"/>
+    <text name="lacma.ent16" data="Apple on=ent00 spot=5"/>
+    <text name="lacma.ent17" data="Bowl on=ent03 spot=1"/>
+    <text name="lacma.ent18" data="Mug on=ent06 spot=0"/>
+    <text name="lacma.ent19" data="Knife on=ent06 spot=3"/>
+    <text name="lacma.ent20" data="Potato on=ent06 spot=5"/>
+    <text name="lacma.ent21" data="Plate on=ent00 spot=3"/>
+    <text name="lacma.ent22" data="Egg on=ent00 spot=1"/>
+    <text name="lacma.ent23" data="ButterKnife on=ent03 spot=4"/>
+    <text name="lacma.ent24" data="Kettle on=ent02 spot=3"/>
+    <text name="lacma.ent25" data="Lettuce on=ent06 spot=2"/>
+    <text name="lacma.ent26" data="Egg on=ent04 spot=3"/>
+    <text name="lacma.ent27" data="Lettuce on=ent10 spot=5"/>
+    <text name="lacma.ent28" data="Spoon on=ent00 spot=2"/>
+    <text name="lacma.ent29" data="Tomato on=ent04 spot=2"/>
+    <text name="lacma.ent30" data="PepperShaker on=ent06 spot=1"/>
+    <text name="lacma.ent31" data="WineBottle on=ent10 spot=0"/>
+    <text name="lacma.ent32" data="SoapBottle on=ent03 spot=3"/>
   </custom>
   <keyframe>
-    <key name="start" qpos="3.5 1.75 1.5708 0 0 0 0 0"/>
+    <key name="start" qpos="0.25 1.25 1.5708 0 0 0 0 0"/>
   </keyframe>
 </mujoco>

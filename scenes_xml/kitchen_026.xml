@@ -42,7 +42,7 @@
     </body>
     <body name="ent02" pos="0.348 3.5 0" euler="0 0 -1.5708">
       <geom name="ent02_v0" type="box" pos="0 0 0.46" size="0.4495 0.348 0.46" rgba="0.2797 0.1736 0.2015 1"/>
-      <geom name="ent02_v1" type="box" pos="0 0.05 0.93" size="0.3146 0.2088 0.01" rgba="0.2238 0.1389 0.1612 1"/>
+      <geom name="ent02_v1" type="box" pos="0 0 0.93" size="0.4195 0.318 0.01" rgba="0.2238 0.1389 0.1612 1"/>
       <geom name="ent02_col" type="box" pos="0 0 0.46" size="0.4495 0.348 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
     <body name="ent03" pos="1.35 0.2915 0" euler="0 0 0">
@@ -116,17 +116,17 @@
         <geom name="ent12_door" type="box" pos="0.291 0.015 0.425" size="0.291 0.015 0.425" rgba="0.507 0.437 0.2743 1"/>
       </body>
     </body>
-    <body name="ent13" pos="4.4765 0.95 0" euler="0 0 1.5708">
-      <geom name="ent13_back" type="box" pos="0 -0.2585 0.35" size="0.301 0.015 0.35" rgba="0.4843 0.4386 0.2814 1"/>
-      <geom name="ent13_left" type="box" pos="-0.286 0 0.35" size="0.015 0.2735 0.35" rgba="0.4843 0.4386 0.2814 1"/>
-      <geom name="ent13_right" type="box" pos="0.286 0 0.35" size="0.015 0.2735 0.35" rgba="0.4843 0.4386 0.2814 1"/>
-      <geom name="ent13_top" type="box" pos="0 0 0.685" size="0.271 0.2435 0.015" rgba="0.4843 0.4386 0.2814 1"/>
-      <geom name="ent13_bottom" type="box" pos="0 0 0.015" size="0.271 0.2435 0.015" rgba="0.4843 0.4386 0.2814 1"/>
+    <body name="ent13" pos="0.2735 2.6 0" euler="0 0 -1.5708">
+      <geom name="ent13_back" type="box" pos="0 -0.2585 0.35" size="0.301 0.015 0.35" rgba="0.488 0.4647 0.3029 1"/>
+      <geom name="ent13_left" type="box" pos="-0.286 0 0.35" size="0.015 0.2735 0.35" rgba="0.488 0.4647 0.3029 1"/>
+      <geom name="ent13_right" type="box" pos="0.286 0 0.35" size="0.015 0.2735 0.35" rgba="0.488 0.4647 0.3029 1"/>
+      <geom name="ent13_top" type="box" pos="0 0 0.685" size="0.271 0.2435 0.015" rgba="0.488 0.4647 0.3029 1"/>
+      <geom name="ent13_bottom" type="box" pos="0 0 0.015" size="0.271 0.2435 0.015" rgba="0.488 0.4647 0.3029 1"/>
       <geom name="ent13_col" type="box" pos="0 0 0.35" size="0.301 0.2735 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent13_door" pos="0 0 0">
         <joint name="ent13_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent13_front" type="box" pos="0 0.2885 0.35" size="0.301 0.015 0.35" rgba="0.4117 0.3728 0.2392 1"/>
-        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.241 0.2435 0.015" rgba="0.339 0.307 0.197 1"/>
+        <geom name="ent13_front" type="box" pos="0 0.2885 0.35" size="0.301 0.015 0.35" rgba="0.4148 0.395 0.2574 1"/>
+        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.241 0.2435 0.015" rgba="0.3416 0.3253 0.212 1"/>
       </body>
     </body>
     <body name="ent14" pos="0 0 -50" euler="0 0 0">
@@ -142,65 +142,65 @@
         <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.09 0.12 0.015" rgba="0.35 0.35 0.35 1"/>
       </body>
     </body>
-    <body name="ent15" mocap="true" pos="0.12 1.864 0.9355" euler="0 0 -1.5708">
-      <geom name="ent15_box" type="box" pos="0 0 0" size="0.036 0.0905 0.1355" rgba="0.8277 0.7718 0.8746 1"/>
-      <geom name="ent15_ell" type="ellipsoid" pos="0 0 -50" size="0.036 0.0905 0.1355" rgba="0.8277 0.7718 0.8746 1"/>
+    <body name="ent15" mocap="true" pos="0.5303 1.1773 0.949" euler="0 0 -1.5708">
+      <geom name="ent15_box" type="box" pos="0 0 0" size="0.0395 0.099 0.149" rgba="0.7047 0.8002 0.8705 1"/>
+      <geom name="ent15_ell" type="ellipsoid" pos="0 0 -50" size="0.0395 0.099 0.149" rgba="0.7047 0.8002 0.8705 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="4.6 4.1485 0.0705" euler="0 0 1.5708">
-      <geom name="ent16_box" type="box" pos="0 0 -50" size="0.0405 0.0405 0.0405" rgba="0.8447 0.1029 0.1384 1"/>
-      <geom name="ent16_ell" type="ellipsoid" pos="0 0 0" size="0.0405 0.0405 0.0405" rgba="0.8447 0.1029 0.1384 1"/>
+    <body name="ent16" mocap="true" pos="1.5257 4.465 1.244" euler="0 0 3.1416">
+      <geom name="ent16_box" type="box" pos="0 0 -50" size="0.044 0.044 0.044" rgba="0.8405 0.0456 0.1642 1"/>
+      <geom name="ent16_ell" type="ellipsoid" pos="0 0 0" size="0.044 0.044 0.044" rgba="0.8405 0.0456 0.1642 1"/>
     </body>
-    <body name="ent17" mocap="true" pos="4.63 2.5 0.952" euler="0 0 1.5708">
-      <geom name="ent17_box" type="box" pos="0 0 -50" size="0.083 0.083 0.032" rgba="0.3388 0.532 0.8284 1"/>
-      <geom name="ent17_ell" type="ellipsoid" pos="0 0 0" size="0.083 0.083 0.032" rgba="0.3388 0.532 0.8284 1"/>
+    <body name="ent17" mocap="true" pos="1.7723 0.4373 0.954" euler="0 0 0">
+      <geom name="ent17_box" type="box" pos="0 0 -50" size="0.088 0.088 0.034" rgba="0.266 0.443 0.8128 1"/>
+      <geom name="ent17_ell" type="ellipsoid" pos="0 0 0" size="0.088 0.088 0.034" rgba="0.266 0.443 0.8128 1"/>
     </body>
-    <body name="ent18" mocap="true" pos="4.63 1.916 0.9745" euler="0 0 1.5708">
-      <geom name="ent18_box" type="box" pos="0 0 0" size="0.0495 0.0495 0.0545" rgba="0.9502 0.9705 0.9264 1"/>
-      <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.0495 0.0495 0.0545" rgba="0.9502 0.9705 0.9264 1"/>
+    <body name="ent18" mocap="true" pos="2.4563 2.9017 0.813" euler="0 0 1.5708">
+      <geom name="ent18_box" type="box" pos="0 0 0" size="0.0485 0.0485 0.053" rgba="0.8673 0.8797 0.9294 1"/>
+      <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.0485 0.0485 0.053" rgba="0.8673 0.8797 0.9294 1"/>
     </body>
-    <body name="ent19" mocap="true" pos="1.8635 0.463 0.9295" euler="0 0 0">
-      <geom name="ent19_box" type="box" pos="0 0 0" size="0.144 0.019 0.0095" rgba="0.7405 0.6456 0.8142 1"/>
-      <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.144 0.019 0.0095" rgba="0.7405 0.6456 0.8142 1"/>
+    <body name="ent19" mocap="true" pos="2.8437 2.0983 0.77" euler="0 0 1.5708">
+      <geom name="ent19_box" type="box" pos="0 0 0" size="0.1485 0.02 0.01" rgba="0.7502 0.6566 0.7871 1"/>
+      <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.1485 0.02 0.01" rgba="0.7502 0.6566 0.7871 1"/>
     </body>
-    <body name="ent20" mocap="true" pos="0.8365 0.463 0.954" euler="0 0 0">
-      <geom name="ent20_box" type="box" pos="0 0 -50" size="0.049 0.034 0.034" rgba="0.543 0.4128 0.2236 1"/>
-      <geom name="ent20_ell" type="ellipsoid" pos="0 0 0" size="0.049 0.034 0.034" rgba="0.543 0.4128 0.2236 1"/>
+    <body name="ent20" mocap="true" pos="4.2415 2.5 0.954" euler="0 0 1.5708">
+      <geom name="ent20_box" type="box" pos="0 0 -50" size="0.0485 0.034 0.034" rgba="0.5582 0.3951 0.2807 1"/>
+      <geom name="ent20_ell" type="ellipsoid" pos="0 0 0" size="0.0485 0.034 0.034" rgba="0.5582 0.3951 0.2807 1"/>
     </body>
-    <body name="ent21" mocap="true" pos="2.3825 2.5 0.7755" euler="0 0 1.5708">
-      <geom name="ent21_box" type="box" pos="0 0 -50" size="0.1285 0.1285 0.0155" rgba="0.9173 0.9297 0.98 1"/>
-      <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.1285 0.1285 0.0155" rgba="0.9173 0.9297 0.98 1"/>
+    <body name="ent21" mocap="true" pos="2.4563 2.0983 0.7755" euler="0 0 1.5708">
+      <geom name="ent21_box" type="box" pos="0 0 -50" size="0.1285 0.1285 0.0155" rgba="0.9538 0.9796 0.9583 1"/>
+      <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.1285 0.1285 0.0155" rgba="0.9538 0.9796 0.9583 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="1.2 4.63 1.2295" euler="0 0 3.1416">
-      <geom name="ent22_box" type="box" pos="0 0 -50" size="0.025 0.025 0.0295" rgba="0.9066 0.9571 0.826 1"/>
-      <geom name="ent22_ell" type="ellipsoid" pos="0 0 0" size="0.025 0.025 0.0295" rgba="0.9066 0.9571 0.826 1"/>
+    <body name="ent22" mocap="true" pos="1.7723 0.1457 0.95" euler="0 0 0">
+      <geom name="ent22_box" type="box" pos="0 0 -50" size="0.025 0.025 0.03" rgba="0.9041 0.956 0.9293 1"/>
+      <geom name="ent22_ell" type="ellipsoid" pos="0 0 0" size="0.025 0.025 0.03" rgba="0.9041 0.956 0.9293 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="3.859 0.335 0.046" euler="0 0 0">
-      <geom name="ent23_box" type="box" pos="0 0 -50" size="0.1325 0.1325 0.016" rgba="0.9082 0.8951 0.98 1"/>
-      <geom name="ent23_ell" type="ellipsoid" pos="0 0 0" size="0.1325 0.1325 0.016" rgba="0.9082 0.8951 0.98 1"/>
+    <body name="ent23" mocap="true" pos="1.2 4.655 1.232" euler="0 0 3.1416">
+      <geom name="ent23_box" type="box" pos="0 0 -50" size="0.0455 0.032 0.032" rgba="0.6162 0.389 0.2308 1"/>
+      <geom name="ent23_ell" type="ellipsoid" pos="0 0 0" size="0.0455 0.032 0.032" rgba="0.6162 0.389 0.2308 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="4 0.335 0.066" euler="0 0 0">
-      <geom name="ent24_box" type="box" pos="0 0 -50" size="0.0925 0.0925 0.036" rgba="0.3296 0.5083 0.8548 1"/>
-      <geom name="ent24_ell" type="ellipsoid" pos="0 0 0" size="0.0925 0.0925 0.036" rgba="0.3296 0.5083 0.8548 1"/>
+    <body name="ent24" mocap="true" pos="4.5805 2.0307 0.9305" euler="0 0 1.5708">
+      <geom name="ent24_box" type="box" pos="0 0 0" size="0.0925 0.0155 0.0105" rgba="0.7235 0.6863 0.8186 1"/>
+      <geom name="ent24_ell" type="ellipsoid" pos="0 0 -50" size="0.0925 0.0155 0.0105" rgba="0.7235 0.6863 0.8186 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="1.8635 0.12 1.0155" euler="0 0 0">
-      <geom name="ent25_box" type="box" pos="0 0 -50" size="0.037 0.037 0.0955" rgba="0.3541 0.736 0.4793 1"/>
-      <geom name="ent25_ell" type="ellipsoid" pos="0 0 0" size="0.037 0.037 0.0955" rgba="0.3541 0.736 0.4793 1"/>
+    <body name="ent25" mocap="true" pos="1.2 4.465 1.211" euler="0 0 3.1416">
+      <geom name="ent25_box" type="box" pos="0 0 0" size="0.163 0.0435 0.011" rgba="0.2034 0.1727 0.1304 1"/>
+      <geom name="ent25_ell" type="ellipsoid" pos="0 0 -50" size="0.163 0.0435 0.011" rgba="0.2034 0.1727 0.1304 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="4.192 3.084 1.002" euler="0 0 1.5708">
-      <geom name="ent26_box" type="box" pos="0 0 0" size="0.1185 0.1185 0.082" rgba="0.439 0.4808 0.5403 1"/>
-      <geom name="ent26_ell" type="ellipsoid" pos="0 0 -50" size="0.1185 0.1185 0.082" rgba="0.439 0.4808 0.5403 1"/>
+    <body name="ent26" mocap="true" pos="2.4563 2.5 0.77" euler="0 0 1.5708">
+      <geom name="ent26_box" type="box" pos="0 0 0" size="0.1525 0.0405 0.01" rgba="0.1985 0.248 0.195 1"/>
+      <geom name="ent26_ell" type="ellipsoid" pos="0 0 -50" size="0.1525 0.0405 0.01" rgba="0.1985 0.248 0.195 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="1.5685 4.49 1.238" euler="0 0 3.1416">
-      <geom name="ent27_box" type="box" pos="0 0 -50" size="0.0975 0.0975 0.038" rgba="0.3035 0.4663 0.8886 1"/>
-      <geom name="ent27_ell" type="ellipsoid" pos="0 0 0" size="0.0975 0.0975 0.038" rgba="0.3035 0.4663 0.8886 1"/>
+    <body name="ent27" mocap="true" pos="4.2415 2.0307 0.93" euler="0 0 1.5708">
+      <geom name="ent27_box" type="box" pos="0 0 0" size="0.088 0.0145 0.01" rgba="0.745 0.6402 0.7296 1"/>
+      <geom name="ent27_ell" type="ellipsoid" pos="0 0 -50" size="0.088 0.0145 0.01" rgba="0.745 0.6402 0.7296 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="4.192 2.5 1.018" euler="0 0 1.5708">
-      <geom name="ent28_box" type="box" pos="0 0 -50" size="0.038 0.038 0.098" rgba="0.3727 0.6304 0.413 1"/>
-      <geom name="ent28_ell" type="ellipsoid" pos="0 0 0" size="0.038 0.038 0.098" rgba="0.3727 0.6304 0.413 1"/>
+    <body name="ent28" mocap="true" pos="0.8743 4.465 1.2375" euler="0 0 3.1416">
+      <geom name="ent28_box" type="box" pos="0 0 -50" size="0.0535 0.0375 0.0375" rgba="0.6482 0.4708 0.2922 1"/>
+      <geom name="ent28_ell" type="ellipsoid" pos="0 0 0" size="0.0535 0.0375 0.0375" rgba="0.6482 0.4708 0.2922 1"/>
     </body>
-    <body name="ent29" mocap="true" pos="1.2 4.49 1.209" euler="0 0 3.1416">
-      <geom name="ent29_box" type="box" pos="0 0 0" size="0.0815 0.0135 0.009" rgba="0.7185 0.768 0.775 1"/>
-      <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.0815 0.0135 0.009" rgba="0.7185 0.768 0.775 1"/>
+    <body name="ent29" mocap="true" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent29_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
     </body>
     <body name="ent30" mocap="true" pos="0 0 -50" euler="0 0 0">
       <geom name="ent30_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
@@ -261,23 +261,22 @@
     <text name="lacma.ent11" data="Microwave"/>
     <text name="lacma.ent12" data="Cabinet"/>
     <text name="lacma.ent13" data="Drawer"/>
-    <text name="lacma.ent15" data="Faucet on=ent01 spot=4"/>
-    <text name="lacma.ent16" data="Apple on=ent10 spot=5"/>
-    <text name="lacma.ent17" data="Bowl on=ent00 spot=3"/>
-    <text name="lacma.ent18" data="Mug on=ent00 spot=4"/>
-    <text name="lacma.ent19" data="Knife on=ent03 spot=2"/>
-    <text name="lacma.ent20" data="Potato on=ent03 spot=1"/>
-    <text name="lacma.ent21" data="Plate on=ent04 spot=0"/>
-    <text name="lacma.ent22" data="Egg on=ent06 spot=3"/>
-    <text name="lacma.ent23" data="Plate on=ent12 spot=1"/>
-    <text name="lacma.ent24" data="Bowl on=ent12 spot=0"/>
-    <text name="lacma.ent25" data="SoapBottle on=ent03 spot=5"/>
-    <text name="lacma.ent26" data="Pot on=ent00 spot=2"/>
-    <text name="lacma.ent27" data="Bowl on=ent06 spot=1"/>
-    <text name="lacma.ent28" data="SoapBottle on=ent00 spot=0"/>
-    <text name="lacma.ent29" data="Fork on=ent06 spot=0"/>
+    <text name="lacma.ent15" data="Faucet on=ent01 spot=2"/>
+    <text name="lacma.ent16" data="Apple on=ent06 spot=1"/>
+    <text name="lacma.ent17" data="Bowl on=ent03 spot=2"/>
+    <text name="lacma.ent18" data="Mug on=ent04 spot=2"/>
+    <text name="lacma.ent19" data="Knife on=ent04 spot=4"/>
+    <text name="lacma.ent20" data="Potato on=ent00 spot=0"/>
+    <text name="lacma.ent21" data="Plate on=ent04 spot=1"/>
+    <text name="lacma.ent22" data="Egg on=ent03 spot=5"/>
+    <text name="lacma.ent23" data="Potato on=ent06 spot=3"/>
+    <text name="lacma.ent24" data="Fork on=ent00 spot=4"/>
+    <text name="lacma.ent25" data="Spatula on=ent06 spot=0"/>
+    <text name="lacma.ent26" data="Spatula on=ent04 spot=0"/>
+    <text name="lacma.ent27" data="Fork on=ent00 spot=1"/>
+    <text name="lacma.ent28" data="Potato on=ent06 spot=2"/>
   </custom>
   <keyframe>
-    <key name="start" qpos="1.75 2.5 1.5708 0 0 0 0 0"/>
+    <key name="start" qpos="2.5 3.75 1.5708 0 0 0 0 0"/>
   </keyframe>
 </mujoco>

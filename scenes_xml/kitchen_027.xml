@@ -42,7 +42,7 @@
     </body>
     <body name="ent02" pos="0.3355 1 0" euler="0 0 -1.5708">
       <geom name="ent02_v0" type="box" pos="0 0 0.46" size="0.4325 0.3355 0.46" rgba="0.2226 0.2009 0.1598 1"/>
-      <geom name="ent02_v1" type="box" pos="0 0.05 0.93" size="0.3027 0.2013 0.01" rgba="0.1781 0.1607 0.1279 1"/>
+      <geom name="ent02_v1" type="box" pos="0 0 0.93" size="0.4025 0.3055 0.01" rgba="0.1781 0.1607 0.1279 1"/>
       <geom name="ent02_col" type="box" pos="0 0 0.46" size="0.4325 0.3355 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
     <body name="ent03" pos="2.4 4.6955 0" euler="0 0 3.1416">
@@ -116,123 +116,123 @@
         <geom name="ent12_door" type="box" pos="0.324 0.015 0.425" size="0.324 0.015 0.425" rgba="0.4787 0.4135 0.3352 1"/>
       </body>
     </body>
-    <body name="ent13" pos="0.75 0.2225 0" euler="0 0 0">
-      <geom name="ent13_back" type="box" pos="0 -0.2075 0.35" size="0.245 0.015 0.35" rgba="0.4911 0.3853 0.2607 1"/>
-      <geom name="ent13_left" type="box" pos="-0.23 0 0.35" size="0.015 0.2225 0.35" rgba="0.4911 0.3853 0.2607 1"/>
-      <geom name="ent13_right" type="box" pos="0.23 0 0.35" size="0.015 0.2225 0.35" rgba="0.4911 0.3853 0.2607 1"/>
-      <geom name="ent13_top" type="box" pos="0 0 0.685" size="0.215 0.1925 0.015" rgba="0.4911 0.3853 0.2607 1"/>
-      <geom name="ent13_bottom" type="box" pos="0 0 0.015" size="0.215 0.1925 0.015" rgba="0.4911 0.3853 0.2607 1"/>
+    <body name="ent13" pos="6.7775 0.9 0" euler="0 0 1.5708">
+      <geom name="ent13_back" type="box" pos="0 -0.2075 0.35" size="0.245 0.015 0.35" rgba="0.5153 0.3807 0.243 1"/>
+      <geom name="ent13_left" type="box" pos="-0.23 0 0.35" size="0.015 0.2225 0.35" rgba="0.5153 0.3807 0.243 1"/>
+      <geom name="ent13_right" type="box" pos="0.23 0 0.35" size="0.015 0.2225 0.35" rgba="0.5153 0.3807 0.243 1"/>
+      <geom name="ent13_top" type="box" pos="0 0 0.685" size="0.215 0.1925 0.015" rgba="0.5153 0.3807 0.243 1"/>
+      <geom name="ent13_bottom" type="box" pos="0 0 0.015" size="0.215 0.1925 0.015" rgba="0.5153 0.3807 0.243 1"/>
       <geom name="ent13_col" type="box" pos="0 0 0.35" size="0.245 0.2225 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent13_door" pos="0 0 0">
         <joint name="ent13_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent13_front" type="box" pos="0 0.2375 0.35" size="0.245 0.015 0.35" rgba="0.4174 0.3275 0.2216 1"/>
-        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.185 0.1925 0.015" rgba="0.3438 0.2697 0.1825 1"/>
+        <geom name="ent13_front" type="box" pos="0 0.2375 0.35" size="0.245 0.015 0.35" rgba="0.438 0.3236 0.2066 1"/>
+        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.185 0.1925 0.015" rgba="0.3607 0.2665 0.1701 1"/>
       </body>
     </body>
-    <body name="ent14" pos="6.741 1 0" euler="0 0 1.5708">
-      <geom name="ent14_back" type="box" pos="0 -0.244 0.35" size="0.285 0.015 0.35" rgba="0.5826 0.3439 0.3444 1"/>
-      <geom name="ent14_left" type="box" pos="-0.27 0 0.35" size="0.015 0.259 0.35" rgba="0.5826 0.3439 0.3444 1"/>
-      <geom name="ent14_right" type="box" pos="0.27 0 0.35" size="0.015 0.259 0.35" rgba="0.5826 0.3439 0.3444 1"/>
-      <geom name="ent14_top" type="box" pos="0 0 0.685" size="0.255 0.229 0.015" rgba="0.5826 0.3439 0.3444 1"/>
-      <geom name="ent14_bottom" type="box" pos="0 0 0.015" size="0.255 0.229 0.015" rgba="0.5826 0.3439 0.3444 1"/>
-      <geom name="ent14_col" type="box" pos="0 0 0.35" size="0.285 0.259 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+    <body name="ent14" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent14_back" type="box" pos="0 -0.135 0.15" size="0.15 0.015 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent14_left" type="box" pos="-0.135 0 0.15" size="0.015 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent14_right" type="box" pos="0.135 0 0.15" size="0.015 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent14_top" type="box" pos="0 0 0.285" size="0.12 0.12 0.015" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent14_bottom" type="box" pos="0 0 0.015" size="0.12 0.12 0.015" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent14_col" type="box" pos="0 0 0.15" size="0.15 0.15 0.15" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent14_door" pos="0 0 0">
         <joint name="ent14_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent14_front" type="box" pos="0 0.274 0.35" size="0.285 0.015 0.35" rgba="0.4952 0.2923 0.2927 1"/>
-        <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.225 0.229 0.015" rgba="0.4078 0.2407 0.2411 1"/>
+        <geom name="ent14_front" type="box" pos="0 0.165 0.15" size="0.15 0.015 0.15" rgba="0.425 0.425 0.425 1"/>
+        <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.09 0.12 0.015" rgba="0.35 0.35 0.35 1"/>
       </body>
     </body>
-    <body name="ent15" mocap="true" pos="5.45 4.564 0.9495" euler="0 0 3.1416">
-      <geom name="ent15_box" type="box" pos="0 0 0" size="0.04 0.0995 0.1495" rgba="0.8253 0.824 0.7789 1"/>
-      <geom name="ent15_ell" type="ellipsoid" pos="0 0 -50" size="0.04 0.0995 0.1495" rgba="0.8253 0.824 0.7789 1"/>
+    <body name="ent15" mocap="true" pos="5.1807 4.553 0.961" euler="0 0 3.1416">
+      <geom name="ent15_box" type="box" pos="0 0 0" size="0.043 0.1075 0.161" rgba="0.7471 0.6746 0.8753 1"/>
+      <geom name="ent15_ell" type="ellipsoid" pos="0 0 -50" size="0.043 0.1075 0.161" rgba="0.7471 0.6746 0.8753 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="2.35 0.563 0.9605" euler="0 0 0">
-      <geom name="ent16_box" type="box" pos="0 0 -50" size="0.0405 0.0405 0.0405" rgba="0.8702 0.0557 0.075 1"/>
-      <geom name="ent16_ell" type="ellipsoid" pos="0 0 0" size="0.0405 0.0405 0.0405" rgba="0.8702 0.0557 0.075 1"/>
+    <body name="ent16" mocap="true" pos="6.4383 3.015 0.0735" euler="0 0 1.5708">
+      <geom name="ent16_box" type="box" pos="0 0 -50" size="0.0435 0.0435 0.0435" rgba="0.7789 0.1131 0.1702 1"/>
+      <geom name="ent16_ell" type="ellipsoid" pos="0 0 0" size="0.0435 0.0435 0.0435" rgba="0.7789 0.1131 0.1702 1"/>
     </body>
-    <body name="ent17" mocap="true" pos="4.276 1.798 0.7985" euler="0 0 1.5708">
-      <geom name="ent17_box" type="box" pos="0 0 -50" size="0.099 0.099 0.0385" rgba="0.2921 0.4763 0.9099 1"/>
-      <geom name="ent17_ell" type="ellipsoid" pos="0 0 0" size="0.099 0.099 0.0385" rgba="0.2921 0.4763 0.9099 1"/>
+    <body name="ent17" mocap="true" pos="2.6087 4.6955 0.953" euler="0 0 3.1416">
+      <geom name="ent17_box" type="box" pos="0 0 -50" size="0.085 0.085 0.033" rgba="0.3779 0.4293 0.8421 1"/>
+      <geom name="ent17_ell" type="ellipsoid" pos="0 0 0" size="0.085 0.085 0.033" rgba="0.3779 0.4293 0.8421 1"/>
     </body>
-    <body name="ent18" mocap="true" pos="3.0265 0.563 0.9735" euler="0 0 0">
-      <geom name="ent18_box" type="box" pos="0 0 0" size="0.049 0.049 0.0535" rgba="0.8696 0.9244 0.8677 1"/>
-      <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.049 0.049 0.0535" rgba="0.8696 0.9244 0.8677 1"/>
+    <body name="ent18" mocap="true" pos="1.774 4.6955 0.9735" euler="0 0 3.1416">
+      <geom name="ent18_box" type="box" pos="0 0 0" size="0.0485 0.0485 0.0535" rgba="0.9599 0.8806 0.8196 1"/>
+      <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.0485 0.0485 0.0535" rgba="0.9599 0.8806 0.8196 1"/>
     </body>
-    <body name="ent19" mocap="true" pos="1.6735 0.563 0.931" euler="0 0 0">
-      <geom name="ent19_box" type="box" pos="0 0 0" size="0.1635 0.022 0.011" rgba="0.7264 0.6752 0.7933 1"/>
-      <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.1635 0.022 0.011" rgba="0.7264 0.6752 0.7933 1"/>
+    <body name="ent19" mocap="true" pos="2.1913 4.6955 0.9305" euler="0 0 3.1416">
+      <geom name="ent19_box" type="box" pos="0 0 0" size="0.1545 0.0205 0.0105" rgba="0.7732 0.6374 0.7764 1"/>
+      <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.1545 0.0205 0.0105" rgba="0.7732 0.6374 0.7764 1"/>
     </body>
-    <body name="ent20" mocap="true" pos="1.6735 0.12 0.955" euler="0 0 0">
-      <geom name="ent20_box" type="box" pos="0 0 -50" size="0.05 0.035 0.035" rgba="0.5846 0.4071 0.2194 1"/>
-      <geom name="ent20_ell" type="ellipsoid" pos="0 0 0" size="0.05 0.035 0.035" rgba="0.5846 0.4071 0.2194 1"/>
+    <body name="ent20" mocap="true" pos="3.652 2.45 0.794" euler="0 0 1.5708">
+      <geom name="ent20_box" type="box" pos="0 0 -50" size="0.0485 0.034 0.034" rgba="0.6433 0.4515 0.2346 1"/>
+      <geom name="ent20_ell" type="ellipsoid" pos="0 0 0" size="0.0485 0.034 0.034" rgba="0.6433 0.4515 0.2346 1"/>
     </body>
-    <body name="ent21" mocap="true" pos="6.61 3.576 0.045" euler="0 0 1.5708">
-      <geom name="ent21_box" type="box" pos="0 0 -50" size="0.1255 0.1255 0.015" rgba="0.8855 0.8994 0.8771 1"/>
-      <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.1255 0.1255 0.015" rgba="0.8855 0.8994 0.8771 1"/>
+    <body name="ent21" mocap="true" pos="1.3567 4.6955 0.934" euler="0 0 3.1416">
+      <geom name="ent21_box" type="box" pos="0 0 -50" size="0.1185 0.1185 0.014" rgba="0.9538 0.8928 0.8855 1"/>
+      <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.1185 0.1185 0.014" rgba="0.9538 0.8928 0.8855 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="3.532 4.511 0.9505" euler="0 0 3.1416">
-      <geom name="ent22_box" type="box" pos="0 0 -50" size="0.025 0.025 0.0305" rgba="0.9648 0.9422 0.8182 1"/>
-      <geom name="ent22_ell" type="ellipsoid" pos="0 0 0" size="0.025 0.025 0.0305" rgba="0.9648 0.9422 0.8182 1"/>
+    <body name="ent22" mocap="true" pos="3.026 4.6955 0.948" euler="0 0 3.1416">
+      <geom name="ent22_box" type="box" pos="0 0 -50" size="0.0235 0.0235 0.028" rgba="0.8771 0.9274 0.8648 1"/>
+      <geom name="ent22_ell" type="ellipsoid" pos="0 0 0" size="0.0235 0.0235 0.028" rgba="0.8771 0.9274 0.8648 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="0.815 0.15 0.0995" euler="0 0 0">
-      <geom name="ent23_box" type="box" pos="0 0 0" size="0.0865 0.0145 0.0095" rgba="0.6428 0.7755 0.7893 1"/>
-      <geom name="ent23_ell" type="ellipsoid" pos="0 0 -50" size="0.0865 0.0145 0.0095" rgba="0.6428 0.7755 0.7893 1"/>
+    <body name="ent23" mocap="true" pos="4.148 2.45 0.7705" euler="0 0 1.5708">
+      <geom name="ent23_box" type="box" pos="0 0 0" size="0.0875 0.0205 0.0105" rgba="0.7186 0.7118 0.7228 1"/>
+      <geom name="ent23_ell" type="ellipsoid" pos="0 0 -50" size="0.0875 0.0205 0.0105" rgba="0.7186 0.7118 0.7228 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="5.166 4.564 0.818" euler="0 0 3.1416">
-      <geom name="ent24_box" type="box" pos="0 0 0" size="0.045 0.0315 0.018" rgba="0.98 0.7706 0.2633 1"/>
-      <geom name="ent24_ell" type="ellipsoid" pos="0 0 -50" size="0.045 0.0315 0.018" rgba="0.98 0.7706 0.2633 1"/>
+    <body name="ent24" mocap="true" pos="2.35 0.1707 0.952" euler="0 0 0">
+      <geom name="ent24_box" type="box" pos="0 0 0" size="0.1605 0.043 0.032" rgba="0.3093 0.2238 0.3767 1"/>
+      <geom name="ent24_ell" type="ellipsoid" pos="0 0 -50" size="0.1605 0.043 0.032" rgba="0.3093 0.2238 0.3767 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="0.12 1 1.061" euler="0 0 -1.5708">
-      <geom name="ent25_box" type="box" pos="0 0 -50" size="0.11 0.088 0.121" rgba="0.6221 0.6149 0.5844 1"/>
-      <geom name="ent25_ell" type="ellipsoid" pos="0 0 0" size="0.11 0.088 0.121" rgba="0.6221 0.6149 0.5844 1"/>
+    <body name="ent25" mocap="true" pos="6.4383 2.75 0.057" euler="0 0 1.5708">
+      <geom name="ent25_box" type="box" pos="0 0 -50" size="0.0225 0.0225 0.027" rgba="0.98 0.9602 0.8721 1"/>
+      <geom name="ent25_ell" type="ellipsoid" pos="0 0 0" size="0.0225 0.0225 0.027" rgba="0.98 0.9602 0.8721 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="6.632 1 0.0975" euler="0 0 1.5708">
-      <geom name="ent26_box" type="box" pos="0 0 0" size="0.1005 0.015 0.0075" rgba="0.8541 0.8025 0.7734 1"/>
-      <geom name="ent26_ell" type="ellipsoid" pos="0 0 -50" size="0.1005 0.015 0.0075" rgba="0.8541 0.8025 0.7734 1"/>
+    <body name="ent26" mocap="true" pos="4.148 2.9647 0.7955" euler="0 0 1.5708">
+      <geom name="ent26_box" type="box" pos="0 0 -50" size="0.051 0.0355 0.0355" rgba="0.5344 0.4533 0.3041 1"/>
+      <geom name="ent26_ell" type="ellipsoid" pos="0 0 0" size="0.051 0.0355 0.0355" rgba="0.5344 0.4533 0.3041 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="0.685 0.295 0.0995" euler="0 0 0">
-      <geom name="ent27_box" type="box" pos="0 0 0" size="0.143 0.038 0.0095" rgba="0.2214 0.1301 0.1607 1"/>
-      <geom name="ent27_ell" type="ellipsoid" pos="0 0 -50" size="0.143 0.038 0.0095" rgba="0.2214 0.1301 0.1607 1"/>
+    <body name="ent27" mocap="true" pos="2.35 0.5123 0.98" euler="0 0 0">
+      <geom name="ent27_box" type="box" pos="0 0 0" size="0.1255 0.06 0.06" rgba="0.8139 0.5725 0.3714 1"/>
+      <geom name="ent27_ell" type="ellipsoid" pos="0 0 -50" size="0.1255 0.06 0.06" rgba="0.8139 0.5725 0.3714 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="2.35 0.12 0.969" euler="0 0 0">
-      <geom name="ent28_box" type="box" pos="0 0 -50" size="0.0245 0.0245 0.049" rgba="0.98 0.8979 0.8868 1"/>
-      <geom name="ent28_ell" type="ellipsoid" pos="0 0 0" size="0.0245 0.0245 0.049" rgba="0.98 0.8979 0.8868 1"/>
+    <body name="ent28" mocap="true" pos="1.819 0.1707 0.9475" euler="0 0 0">
+      <geom name="ent28_box" type="box" pos="0 0 0" size="0.137 0.0365 0.0275" rgba="0.2607 0.2818 0.3522 1"/>
+      <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.137 0.0365 0.0275" rgba="0.2607 0.2818 0.3522 1"/>
     </body>
-    <body name="ent29" mocap="true" pos="6.85 3.576 0.0465" euler="0 0 1.5708">
-      <geom name="ent29_box" type="box" pos="0 0 -50" size="0.1375 0.1375 0.0165" rgba="0.932 0.9265 0.962 1"/>
-      <geom name="ent29_ell" type="ellipsoid" pos="0 0 0" size="0.1375 0.1375 0.0165" rgba="0.932 0.9265 0.962 1"/>
+    <body name="ent29" mocap="true" pos="6.9058 0.9925 0.0995" euler="0 0 1.5708">
+      <geom name="ent29_box" type="box" pos="0 0 0" size="0.084 0.014 0.0095" rgba="0.7995 0.6848 0.762 1"/>
+      <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.084 0.014 0.0095" rgba="0.7995 0.6848 0.762 1"/>
     </body>
-    <body name="ent30" mocap="true" pos="1.268 4.88 1.072" euler="0 0 3.1416">
-      <geom name="ent30_box" type="box" pos="0 0 -50" size="0.0405 0.0405 0.152" rgba="0.1869 0.3729 0.2107 1"/>
-      <geom name="ent30_ell" type="ellipsoid" pos="0 0 0" size="0.0405 0.0405 0.152" rgba="0.1869 0.3729 0.2107 1"/>
+    <body name="ent30" mocap="true" pos="1.819 0.5123 0.978" euler="0 0 0">
+      <geom name="ent30_box" type="box" pos="0 0 -50" size="0.039 0.039 0.058" rgba="0.712 0.8603 0.9369 1"/>
+      <geom name="ent30_ell" type="ellipsoid" pos="0 0 0" size="0.039 0.039 0.058" rgba="0.712 0.8603 0.9369 1"/>
     </body>
-    <body name="ent31" mocap="true" pos="0 0 -50" euler="0 0 0">
-      <geom name="ent31_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
-      <geom name="ent31_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+    <body name="ent31" mocap="true" pos="3.652 1.9353 0.7985" euler="0 0 1.5708">
+      <geom name="ent31_box" type="box" pos="0 0 -50" size="0.0385 0.0385 0.0385" rgba="0.8202 0.081 0.0568 1"/>
+      <geom name="ent31_ell" type="ellipsoid" pos="0 0 0" size="0.0385 0.0385 0.0385" rgba="0.8202 0.081 0.0568 1"/>
     </body>
-    <body name="ent32" mocap="true" pos="0 0 -50" euler="0 0 0">
-      <geom name="ent32_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
-      <geom name="ent32_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+    <body name="ent32" mocap="true" pos="3.652 2.9647 0.77" euler="0 0 1.5708">
+      <geom name="ent32_box" type="box" pos="0 0 0" size="0.1515 0.0405 0.01" rgba="0.1712 0.2035 0.2044 1"/>
+      <geom name="ent32_ell" type="ellipsoid" pos="0 0 -50" size="0.1515 0.0405 0.01" rgba="0.1712 0.2035 0.2044 1"/>
     </body>
-    <body name="ent33" mocap="true" pos="0 0 -50" euler="0 0 0">
-      <geom name="ent33_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
-      <geom name="ent33_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+    <body name="ent33" mocap="true" pos="3.4433 4.6955 0.9525" euler="0 0 3.1416">
+      <geom name="ent33_box" type="box" pos="0 0 0" size="0.162 0.043 0.0325" rgba="0.2471 0.2908 0.3206 1"/>
+      <geom name="ent33_ell" type="ellipsoid" pos="0 0 -50" size="0.162 0.043 0.0325" rgba="0.2471 0.2908 0.3206 1"/>
     </body>
-    <body name="ent34" mocap="true" pos="0 0 -50" euler="0 0 0">
-      <geom name="ent34_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
-      <geom name="ent34_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+    <body name="ent34" mocap="true" pos="6.6492 0.9925 0.1" euler="0 0 1.5708">
+      <geom name="ent34_box" type="box" pos="0 0 0" size="0.0915 0.015 0.01" rgba="0.6738 0.7246 0.8045 1"/>
+      <geom name="ent34_ell" type="ellipsoid" pos="0 0 -50" size="0.0915 0.015 0.01" rgba="0.6738 0.7246 0.8045 1"/>
     </body>
-    <body name="ent35" mocap="true" pos="0 0 -50" euler="0 0 0">
-      <geom name="ent35_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
-      <geom name="ent35_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+    <body name="ent35" mocap="true" pos="5.45 4.771 0.8195" euler="0 0 3.1416">
+      <geom name="ent35_box" type="box" pos="0 0 0" size="0.049 0.034 0.0195" rgba="0.9364 0.8322 0.1698 1"/>
+      <geom name="ent35_ell" type="ellipsoid" pos="0 0 -50" size="0.049 0.034 0.0195" rgba="0.9364 0.8322 0.1698 1"/>
     </body>
-    <body name="ent36" mocap="true" pos="0 0 -50" euler="0 0 0">
-      <geom name="ent36_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
-      <geom name="ent36_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+    <body name="ent36" mocap="true" pos="0.1827 0.7317 1.056" euler="0 0 -1.5708">
+      <geom name="ent36_box" type="box" pos="0 0 -50" size="0.1055 0.0845 0.116" rgba="0.6673 0.6 0.6662 1"/>
+      <geom name="ent36_ell" type="ellipsoid" pos="0 0 0" size="0.1055 0.0845 0.116" rgba="0.6673 0.6 0.6662 1"/>
     </body>
-    <body name="ent37" mocap="true" pos="0 0 -50" euler="0 0 0">
-      <geom name="ent37_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
-      <geom name="ent37_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+    <body name="ent37" mocap="true" pos="4.148 1.9353 0.768" euler="0 0 1.5708">
+      <geom name="ent37_box" type="box" pos="0 0 0" size="0.1075 0.016 0.008" rgba="0.8002 0.7555 0.7991 1"/>
+      <geom name="ent37_ell" type="ellipsoid" pos="0 0 -50" size="0.1075 0.016 0.008" rgba="0.8002 0.7555 0.7991 1"/>
     </body>
     <body name="ent38" mocap="true" pos="0 0 -50" euler="0 0 0">
       <geom name="ent38_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
@@ -260,25 +260,31 @@
     <text name="lacma.ent11" data="Microwave"/>
     <text name="lacma.ent12" data="Cabinet"/>
     <text name="lacma.ent13" data="Drawer"/>
-    <text name="lacma.ent14" data="Drawer"/>
-    <text name="lacma.ent15" data="Faucet on=ent01 spot=0"/>
-    <text name="lacma.ent16" data="Apple on=ent00 spot=0"/>
-    <text name="lacma.ent17" data="Bowl on=ent04 spot=4"/>
-    <text name="lacma.ent18" data="Mug on=ent00 spot=2"/>
-    <text name="lacma.ent19" data="Knife on=ent00 spot=1"/>
-    <text name="lacma.ent20" data="Potato on=ent00 spot=4"/>
-    <text name="lacma.ent21" data="Plate on=ent12 spot=1"/>
-    <text name="lacma.ent22" data="Egg on=ent03 spot=1"/>
-    <text name="lacma.ent23" data="Fork on=ent13 spot=5"/>
-    <text name="lacma.ent24" data="DishSponge on=ent01 spot=2"/>
-    <text name="lacma.ent25" data="Kettle on=ent02 spot=3"/>
-    <text name="lacma.ent26" data="ButterKnife on=ent14 spot=0"/>
-    <text name="lacma.ent27" data="Spatula on=ent13 spot=1"/>
-    <text name="lacma.ent28" data="SaltShaker on=ent00 spot=3"/>
-    <text name="lacma.ent29" data="Plate on=ent12 spot=4"/>
-    <text name="lacma.ent30" data="WineBottle on=ent03 spot=5"/>
+    <text name="lacma.ent15" data="Faucet on=ent01 spot=2"/>
+    <text name="lacma.ent16" data="Apple on=ent10 spot=2"/>
+    <text name="lacma.ent17" data="Bowl on=ent03 spot=0"/>
+    <text name="lacma.ent18" data="Mug on=ent03 spot=3"/>
+    <text name="lacma.ent19" data="Knife on=ent03 spot=1"/>
+    <text name="lacma.ent20" data="Potato on=ent04 spot=0"/>
+    <text name="lacma.ent21" data="Plate on=ent03 spot=5"/>
+    <text name="lacma.ent22" data="Egg on=ent03 spot=2"/>
+    <text name="lacma.ent23" data="Spoon on=ent04 spot=3"/>
+    <text name="lacma.ent24" data="Ladle on=ent00 spot=3"/>
+    <text name="lacma.ent25" data="Egg on=ent10 spot=0"/>
+    <text name="lacma.ent26" data="Potato on=ent04 spot=5"/>
+    <text name="lacma.ent27" data="Bread on=ent00 spot=0"/>
+    <text name="lacma.ent28" data="Ladle on=ent00 spot=4"/>
+    <text name="lacma.ent29" data="Fork on=ent13 spot=5"/>
+    <text name="lacma.ent30" data="Cup on=ent00 spot=1"/>
+    <text name="lacma.ent31" data="Apple on=ent04 spot=1"/>
+    <text name="lacma.ent32" data="Spatula on=ent04 spot=2"/>
+    <text name="lacma.ent33" data="Ladle on=ent03 spot=4"/>
+    <text name="lacma.ent34" data="Fork on=ent13 spot=1"/>
+    <text name="lacma.ent35" data="DishSponge on=ent01 spot=3"/>
+    <text name="lacma.ent36" data="Kettle on=ent02 spot=5"/>
+    <text name="lacma.ent37" data="ButterKnife on=ent04 spot=4"/>
   </custom>
   <keyframe>
-    <key name="start" qpos="0.25 3.75 3.1416 0 0 0 0 0"/>
+    <key name="start" qpos="2.25 3.25 1.5708 0 0 0 0 0"/>
   </keyframe>
 </mujoco>

@@ -42,7 +42,7 @@
     </body>
     <body name="ent02" pos="0.85 5.462 0" euler="0 0 3.1416">
       <geom name="ent02_v0" type="box" pos="0 0 0.46" size="0.3715 0.288 0.46" rgba="0.2519 0.2347 0.2895 1"/>
-      <geom name="ent02_v1" type="box" pos="0 0.05 0.93" size="0.2601 0.1728 0.01" rgba="0.2015 0.1877 0.2316 1"/>
+      <geom name="ent02_v1" type="box" pos="0 0 0.93" size="0.3415 0.258 0.01" rgba="0.2015 0.1877 0.2316 1"/>
       <geom name="ent02_col" type="box" pos="0 0 0.46" size="0.3715 0.288 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
     <body name="ent03" pos="4.05 5.4835 0" euler="0 0 3.1416">
@@ -142,63 +142,63 @@
         <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.2535 0.255 0.015" rgba="0.3429 0.2932 0.2386 1"/>
       </body>
     </body>
-    <body name="ent15" mocap="true" pos="5.88 0.65 0.9615" euler="0 0 1.5708">
+    <body name="ent15" mocap="true" pos="5.761 0.65 0.9615" euler="0 0 1.5708">
       <geom name="ent15_box" type="box" pos="0 0 0" size="0.043 0.1075 0.1615" rgba="0.7742 0.7333 0.7902 1"/>
       <geom name="ent15_ell" type="ellipsoid" pos="0 0 -50" size="0.043 0.1075 0.1615" rgba="0.7742 0.7333 0.7902 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="4.871 5.337 0.9615" euler="0 0 3.1416">
+    <body name="ent16" mocap="true" pos="4.2068 5.4835 0.9615" euler="0 0 3.1416">
       <geom name="ent16_box" type="box" pos="0 0 -50" size="0.0415 0.0415 0.0415" rgba="0.8078 0.0305 0.0869 1"/>
       <geom name="ent16_ell" type="ellipsoid" pos="0 0 0" size="0.0415 0.0415 0.0415" rgba="0.8078 0.0305 0.0869 1"/>
     </body>
-    <body name="ent17" mocap="true" pos="5.672 2.25 0.068" euler="0 0 1.5708">
+    <body name="ent17" mocap="true" pos="3.35 3.25 0.798" euler="0 0 0">
       <geom name="ent17_box" type="box" pos="0 0 -50" size="0.0975 0.0975 0.038" rgba="0.2969 0.5008 0.8016 1"/>
       <geom name="ent17_ell" type="ellipsoid" pos="0 0 0" size="0.0975 0.0975 0.038" rgba="0.2969 0.5008 0.8016 1"/>
     </body>
-    <body name="ent18" mocap="true" pos="3.35 3.73 0.816" euler="0 0 0">
+    <body name="ent18" mocap="true" pos="2.935 3.65 0.816" euler="0 0 0">
       <geom name="ent18_box" type="box" pos="0 0 0" size="0.051 0.051 0.056" rgba="0.9066 0.8521 0.8047 1"/>
       <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.051 0.051 0.056" rgba="0.9066 0.8521 0.8047 1"/>
     </body>
-    <body name="ent19" mocap="true" pos="1.3405 0.12 1.2105" euler="0 0 0">
+    <body name="ent19" mocap="true" pos="3.35 3.65 0.7705" euler="0 0 0">
       <geom name="ent19_box" type="box" pos="0 0 0" size="0.154 0.0205 0.0105" rgba="0.6407 0.6516 0.7154 1"/>
       <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.154 0.0205 0.0105" rgba="0.6407 0.6516 0.7154 1"/>
     </body>
-    <body name="ent20" mocap="true" pos="4.05 5.337 0.953" euler="0 0 3.1416">
+    <body name="ent20" mocap="true" pos="4.5205 5.4835 0.953" euler="0 0 3.1416">
       <geom name="ent20_box" type="box" pos="0 0 -50" size="0.047 0.033 0.033" rgba="0.6449 0.52 0.247 1"/>
       <geom name="ent20_ell" type="ellipsoid" pos="0 0 0" size="0.047 0.033 0.033" rgba="0.6449 0.52 0.247 1"/>
     </body>
-    <body name="ent21" mocap="true" pos="5.85 2.1135 0.0455" euler="0 0 1.5708">
+    <body name="ent21" mocap="true" pos="3.765 3.25 0.7755" euler="0 0 0">
       <geom name="ent21_box" type="box" pos="0 0 -50" size="0.129 0.129 0.0155" rgba="0.98 0.98 0.903 1"/>
       <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.129 0.129 0.0155" rgba="0.98 0.98 0.903 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="3.8525 3.73 0.7925" euler="0 0 0">
+    <body name="ent22" mocap="true" pos="4.8342 5.4835 0.9525" euler="0 0 3.1416">
       <geom name="ent22_box" type="box" pos="0 0 -50" size="0.027 0.027 0.0325" rgba="0.98 0.9294 0.8275 1"/>
       <geom name="ent22_ell" type="ellipsoid" pos="0 0 0" size="0.027 0.027 0.0325" rgba="0.98 0.9294 0.8275 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="4.373 0.522 0.936" euler="0 0 0">
+    <body name="ent23" mocap="true" pos="3.4988 0.321 0.936" euler="0 0 0">
       <geom name="ent23_box" type="box" pos="0 0 -50" size="0.132 0.132 0.016" rgba="0.9194 0.9651 0.8702 1"/>
       <geom name="ent23_ell" type="ellipsoid" pos="0 0 0" size="0.132 0.132 0.016" rgba="0.9194 0.9651 0.8702 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="0.7595 0.12 1.282" euler="0 0 0">
+    <body name="ent24" mocap="true" pos="1.3237 0.0797 1.282" euler="0 0 0">
       <geom name="ent24_box" type="box" pos="0 0 -50" size="0.032 0.032 0.082" rgba="0.3911 0.6853 0.3791 1"/>
       <geom name="ent24_ell" type="ellipsoid" pos="0 0 0" size="0.032 0.032 0.082" rgba="0.3911 0.6853 0.3791 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="3.35 3.17 0.769" euler="0 0 0">
+    <body name="ent25" mocap="true" pos="3.8932 5.4835 0.929" euler="0 0 3.1416">
       <geom name="ent25_box" type="box" pos="0 0 0" size="0.137 0.0185 0.009" rgba="0.6749 0.7521 0.7046 1"/>
       <geom name="ent25_ell" type="ellipsoid" pos="0 0 -50" size="0.137 0.0185 0.009" rgba="0.6749 0.7521 0.7046 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="0.643 0.8095 0.071" euler="0 0 -1.5708">
+    <body name="ent26" mocap="true" pos="1.05 0.0797 1.241" euler="0 0 0">
       <geom name="ent26_box" type="box" pos="0 0 -50" size="0.041 0.041 0.041" rgba="0.8161 0.1373 0.0266 1"/>
       <geom name="ent26_ell" type="ellipsoid" pos="0 0 0" size="0.041 0.041 0.041" rgba="0.8161 0.1373 0.0266 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="0.85 5.294 1.042" euler="0 0 3.1416">
+    <body name="ent27" mocap="true" pos="0.85 5.333 1.042" euler="0 0 3.1416">
       <geom name="ent27_box" type="box" pos="0 0 -50" size="0.093 0.074 0.102" rgba="0.6757 0.6688 0.617 1"/>
       <geom name="ent27_ell" type="ellipsoid" pos="0 0 0" size="0.093 0.074 0.102" rgba="0.6757 0.6688 0.617 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="0.15 1.3905 0.0735" euler="0 0 -1.5708">
+    <body name="ent28" mocap="true" pos="0.5797 1.3737 0.0735" euler="0 0 -1.5708">
       <geom name="ent28_box" type="box" pos="0 0 -50" size="0.0435 0.0435 0.0435" rgba="0.7759 0.1454 0.18 1"/>
       <geom name="ent28_ell" type="ellipsoid" pos="0 0 0" size="0.0435 0.0435 0.0435" rgba="0.7759 0.1454 0.18 1"/>
     </body>
-    <body name="ent29" mocap="true" pos="1.1015 5.294 1.0535" euler="0 0 3.1416">
+    <body name="ent29" mocap="true" pos="1.0777 5.333 1.0535" euler="0 0 3.1416">
       <geom name="ent29_box" type="box" pos="0 0 -50" size="0.1035 0.0825 0.1135" rgba="0.5975 0.6153 0.703 1"/>
       <geom name="ent29_ell" type="ellipsoid" pos="0 0 0" size="0.1035 0.0825 0.1135" rgba="0.5975 0.6153 0.703 1"/>
     </body>
@@ -263,19 +263,19 @@
     <text name="lacma.ent13" data="Drawer"/>
     <text name="lacma.ent14" data="Drawer"/>
     <text name="lacma.ent15" data="Faucet on=ent01 spot=3"/>
-    <text name="lacma.ent16" data="Apple on=ent03 spot=1"/>
-    <text name="lacma.ent17" data="Bowl on=ent12 spot=0"/>
-    <text name="lacma.ent18" data="Mug on=ent04 spot=0"/>
-    <text name="lacma.ent19" data="Knife on=ent06 spot=5"/>
-    <text name="lacma.ent20" data="Potato on=ent03 spot=0"/>
-    <text name="lacma.ent21" data="Plate on=ent12 spot=4"/>
-    <text name="lacma.ent22" data="Egg on=ent04 spot=2"/>
-    <text name="lacma.ent23" data="Plate on=ent00 spot=2"/>
-    <text name="lacma.ent24" data="SoapBottle on=ent06 spot=4"/>
-    <text name="lacma.ent25" data="Knife on=ent04 spot=3"/>
-    <text name="lacma.ent26" data="Apple on=ent10 spot=2"/>
+    <text name="lacma.ent16" data="Apple on=ent03 spot=0"/>
+    <text name="lacma.ent17" data="Bowl on=ent04 spot=3"/>
+    <text name="lacma.ent18" data="Mug on=ent04 spot=1"/>
+    <text name="lacma.ent19" data="Knife on=ent04 spot=0"/>
+    <text name="lacma.ent20" data="Potato on=ent03 spot=2"/>
+    <text name="lacma.ent21" data="Plate on=ent04 spot=5"/>
+    <text name="lacma.ent22" data="Egg on=ent03 spot=4"/>
+    <text name="lacma.ent23" data="Plate on=ent00 spot=1"/>
+    <text name="lacma.ent24" data="SoapBottle on=ent06 spot=5"/>
+    <text name="lacma.ent25" data="Knife on=ent03 spot=1"/>
+    <text name="lacma.ent26" data="Apple on=ent06 spot=3"/>
     <text name="lacma.ent27" data="Kettle on=ent02 spot=0"/>
-    <text name="lacma.ent28" data="Apple on=ent10 spot=4"/>
+    <text name="lacma.ent28" data="Apple on=ent10 spot=1"/>
     <text name="lacma.ent29" data="Kettle on=ent02 spot=1"/>
   </custom>
   <keyframe>

@@ -42,7 +42,7 @@
     </body>
     <body name="ent02" pos="2.35 3.7345 0" euler="0 0 3.1416">
       <geom name="ent02_v0" type="box" pos="0 0 0.46" size="0.343 0.2655 0.46" rgba="0.271 0.1688 0.2803 1"/>
-      <geom name="ent02_v1" type="box" pos="0 0.05 0.93" size="0.2401 0.1593 0.01" rgba="0.2168 0.135 0.2243 1"/>
+      <geom name="ent02_v1" type="box" pos="0 0 0.93" size="0.313 0.2355 0.01" rgba="0.2168 0.135 0.2243 1"/>
       <geom name="ent02_col" type="box" pos="0 0 0.46" size="0.343 0.2655 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
     <body name="ent03" pos="6.4015 1.9 0" euler="0 0 1.5708">
@@ -104,123 +104,123 @@
         <geom name="ent11_door" type="box" pos="0.263 0.015 0.16" size="0.263 0.015 0.16" rgba="0.1388 0.1196 0.1131 1"/>
       </body>
     </body>
-    <body name="ent12" pos="0.2775 3.6 0" euler="0 0 -1.5708">
-      <geom name="ent12_back" type="box" pos="0 -0.2625 0.425" size="0.333 0.015 0.425" rgba="0.5669 0.4723 0.3205 1"/>
-      <geom name="ent12_left" type="box" pos="-0.318 0 0.425" size="0.015 0.2775 0.425" rgba="0.5669 0.4723 0.3205 1"/>
-      <geom name="ent12_right" type="box" pos="0.318 0 0.425" size="0.015 0.2775 0.425" rgba="0.5669 0.4723 0.3205 1"/>
-      <geom name="ent12_top" type="box" pos="0 0 0.835" size="0.303 0.2475 0.015" rgba="0.5669 0.4723 0.3205 1"/>
-      <geom name="ent12_bottom" type="box" pos="0 0 0.015" size="0.303 0.2475 0.015" rgba="0.5669 0.4723 0.3205 1"/>
+    <body name="ent12" pos="3.4 0.2775 0" euler="0 0 0">
+      <geom name="ent12_back" type="box" pos="0 -0.2625 0.425" size="0.333 0.015 0.425" rgba="0.6436 0.5508 0.3676 1"/>
+      <geom name="ent12_left" type="box" pos="-0.318 0 0.425" size="0.015 0.2775 0.425" rgba="0.6436 0.5508 0.3676 1"/>
+      <geom name="ent12_right" type="box" pos="0.318 0 0.425" size="0.015 0.2775 0.425" rgba="0.6436 0.5508 0.3676 1"/>
+      <geom name="ent12_top" type="box" pos="0 0 0.835" size="0.303 0.2475 0.015" rgba="0.6436 0.5508 0.3676 1"/>
+      <geom name="ent12_bottom" type="box" pos="0 0 0.015" size="0.303 0.2475 0.015" rgba="0.6436 0.5508 0.3676 1"/>
       <geom name="ent12_col" type="box" pos="0 0 0.425" size="0.333 0.2775 0.425" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent12_door" pos="-0.333 0.2775 0">
         <joint name="ent12_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent12_door" type="box" pos="0.333 0.015 0.425" size="0.333 0.015 0.425" rgba="0.4819 0.4015 0.2724 1"/>
+        <geom name="ent12_door" type="box" pos="0.333 0.015 0.425" size="0.333 0.015 0.425" rgba="0.5471 0.4682 0.3125 1"/>
       </body>
     </body>
-    <body name="ent13" pos="3.45 0.2185 0" euler="0 0 0">
-      <geom name="ent13_back" type="box" pos="0 -0.2035 0.35" size="0.24 0.015 0.35" rgba="0.5736 0.4708 0.3076 1"/>
-      <geom name="ent13_left" type="box" pos="-0.225 0 0.35" size="0.015 0.2185 0.35" rgba="0.5736 0.4708 0.3076 1"/>
-      <geom name="ent13_right" type="box" pos="0.225 0 0.35" size="0.015 0.2185 0.35" rgba="0.5736 0.4708 0.3076 1"/>
-      <geom name="ent13_top" type="box" pos="0 0 0.685" size="0.21 0.1885 0.015" rgba="0.5736 0.4708 0.3076 1"/>
-      <geom name="ent13_bottom" type="box" pos="0 0 0.015" size="0.21 0.1885 0.015" rgba="0.5736 0.4708 0.3076 1"/>
-      <geom name="ent13_col" type="box" pos="0 0 0.35" size="0.24 0.2185 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+    <body name="ent13" pos="0.2135 3.45 0" euler="0 0 -1.5708">
+      <geom name="ent13_back" type="box" pos="0 -0.1985 0.35" size="0.235 0.015 0.35" rgba="0.6171 0.4076 0.2334 1"/>
+      <geom name="ent13_left" type="box" pos="-0.22 0 0.35" size="0.015 0.2135 0.35" rgba="0.6171 0.4076 0.2334 1"/>
+      <geom name="ent13_right" type="box" pos="0.22 0 0.35" size="0.015 0.2135 0.35" rgba="0.6171 0.4076 0.2334 1"/>
+      <geom name="ent13_top" type="box" pos="0 0 0.685" size="0.205 0.1835 0.015" rgba="0.6171 0.4076 0.2334 1"/>
+      <geom name="ent13_bottom" type="box" pos="0 0 0.015" size="0.205 0.1835 0.015" rgba="0.6171 0.4076 0.2334 1"/>
+      <geom name="ent13_col" type="box" pos="0 0 0.35" size="0.235 0.2135 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent13_door" pos="0 0 0">
         <joint name="ent13_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent13_front" type="box" pos="0 0.2335 0.35" size="0.24 0.015 0.35" rgba="0.4876 0.4002 0.2615 1"/>
-        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.18 0.1885 0.015" rgba="0.4015 0.3296 0.2153 1"/>
+        <geom name="ent13_front" type="box" pos="0 0.2285 0.35" size="0.235 0.015 0.35" rgba="0.5245 0.3464 0.1984 1"/>
+        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.175 0.1835 0.015" rgba="0.4319 0.2853 0.1634 1"/>
       </body>
     </body>
-    <body name="ent14" pos="6.497 0.6 0" euler="0 0 1.5708">
-      <geom name="ent14_back" type="box" pos="0 -0.238 0.35" size="0.278 0.015 0.35" rgba="0.613 0.3735 0.3291 1"/>
-      <geom name="ent14_left" type="box" pos="-0.263 0 0.35" size="0.015 0.253 0.35" rgba="0.613 0.3735 0.3291 1"/>
-      <geom name="ent14_right" type="box" pos="0.263 0 0.35" size="0.015 0.253 0.35" rgba="0.613 0.3735 0.3291 1"/>
-      <geom name="ent14_top" type="box" pos="0 0 0.685" size="0.248 0.223 0.015" rgba="0.613 0.3735 0.3291 1"/>
-      <geom name="ent14_bottom" type="box" pos="0 0 0.015" size="0.248 0.223 0.015" rgba="0.613 0.3735 0.3291 1"/>
-      <geom name="ent14_col" type="box" pos="0 0 0.35" size="0.278 0.253 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+    <body name="ent14" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent14_back" type="box" pos="0 -0.135 0.15" size="0.15 0.015 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent14_left" type="box" pos="-0.135 0 0.15" size="0.015 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent14_right" type="box" pos="0.135 0 0.15" size="0.015 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent14_top" type="box" pos="0 0 0.285" size="0.12 0.12 0.015" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent14_bottom" type="box" pos="0 0 0.015" size="0.12 0.12 0.015" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent14_col" type="box" pos="0 0 0.15" size="0.15 0.15 0.15" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent14_door" pos="0 0 0">
         <joint name="ent14_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent14_front" type="box" pos="0 0.268 0.35" size="0.278 0.015 0.35" rgba="0.521 0.3175 0.2797 1"/>
-        <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.218 0.223 0.015" rgba="0.4291 0.2615 0.2304 1"/>
+        <geom name="ent14_front" type="box" pos="0 0.165 0.15" size="0.15 0.015 0.15" rgba="0.425 0.425 0.425 1"/>
+        <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.09 0.12 0.015" rgba="0.35 0.35 0.35 1"/>
       </body>
     </body>
-    <body name="ent15" mocap="true" pos="0.12 2.83 0.949" euler="0 0 -1.5708">
-      <geom name="ent15_box" type="box" pos="0 0 0" size="0.04 0.0995 0.149" rgba="0.7123 0.7286 0.8315 1"/>
-      <geom name="ent15_ell" type="ellipsoid" pos="0 0 -50" size="0.04 0.0995 0.149" rgba="0.7123 0.7286 0.8315 1"/>
+    <body name="ent15" mocap="true" pos="0.2278 2.55 0.948" euler="0 0 -1.5708">
+      <geom name="ent15_box" type="box" pos="0 0 0" size="0.0395 0.0985 0.148" rgba="0.7459 0.7659 0.7623 1"/>
+      <geom name="ent15_ell" type="ellipsoid" pos="0 0 -50" size="0.0395 0.0985 0.148" rgba="0.7459 0.7659 0.7623 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="0.248 0.75 1.2385" euler="0 0 -1.5708">
-      <geom name="ent16_box" type="box" pos="0 0 -50" size="0.0385 0.0385 0.0385" rgba="0.8514 0.1634 0.1037 1"/>
-      <geom name="ent16_ell" type="ellipsoid" pos="0 0 0" size="0.0385 0.0385 0.0385" rgba="0.8514 0.1634 0.1037 1"/>
+    <body name="ent16" mocap="true" pos="4.4517 2.042 0.799" euler="0 0 0">
+      <geom name="ent16_box" type="box" pos="0 0 -50" size="0.039 0.039 0.039" rgba="0.8315 0.0746 0.1514 1"/>
+      <geom name="ent16_ell" type="ellipsoid" pos="0 0 0" size="0.039 0.039 0.039" rgba="0.8315 0.0746 0.1514 1"/>
     </body>
-    <body name="ent17" mocap="true" pos="0.15 3.417 0.067" euler="0 0 -1.5708">
-      <geom name="ent17_box" type="box" pos="0 0 -50" size="0.0955 0.0955 0.037" rgba="0.2921 0.5756 0.7958 1"/>
-      <geom name="ent17_ell" type="ellipsoid" pos="0 0 0" size="0.0955 0.0955 0.037" rgba="0.2921 0.5756 0.7958 1"/>
+    <body name="ent17" mocap="true" pos="4.4517 1.558 0.798" euler="0 0 0">
+      <geom name="ent17_box" type="box" pos="0 0 -50" size="0.097 0.097 0.038" rgba="0.3485 0.4943 0.8421 1"/>
+      <geom name="ent17_ell" type="ellipsoid" pos="0 0 0" size="0.097 0.097 0.038" rgba="0.3485 0.4943 0.8421 1"/>
     </body>
-    <body name="ent18" mocap="true" pos="3.3175 2.164 0.812" euler="0 0 0">
-      <geom name="ent18_box" type="box" pos="0 0 0" size="0.0475 0.0475 0.052" rgba="0.9341 0.9328 0.8572 1"/>
-      <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.0475 0.0475 0.052" rgba="0.9341 0.9328 0.8572 1"/>
+    <body name="ent18" mocap="true" pos="3.4483 1.558 0.82" euler="0 0 0">
+      <geom name="ent18_box" type="box" pos="0 0 0" size="0.0545 0.0545 0.06" rgba="0.8458 0.8598 0.8841 1"/>
+      <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.0545 0.0545 0.06" rgba="0.8458 0.8598 0.8841 1"/>
     </body>
-    <body name="ent19" mocap="true" pos="6.63 1.083 0.93" euler="0 0 1.5708">
-      <geom name="ent19_box" type="box" pos="0 0 0" size="0.1475 0.0195 0.01" rgba="0.631 0.6668 0.6722 1"/>
-      <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.1475 0.0195 0.01" rgba="0.631 0.6668 0.6722 1"/>
+    <body name="ent19" mocap="true" pos="6.3879 3.6835 0.9305" euler="0 0 3.1416">
+      <geom name="ent19_box" type="box" pos="0 0 0" size="0.156 0.021 0.0105" rgba="0.6867 0.6598 0.681 1"/>
+      <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.156 0.021 0.0105" rgba="0.6867 0.6598 0.681 1"/>
     </body>
-    <body name="ent20" mocap="true" pos="6.4655 3.88 0.9555" euler="0 0 3.1416">
-      <geom name="ent20_box" type="box" pos="0 0 -50" size="0.0505 0.0355 0.0355" rgba="0.6618 0.4654 0.1706 1"/>
-      <geom name="ent20_ell" type="ellipsoid" pos="0 0 0" size="0.0505 0.0355 0.0355" rgba="0.6618 0.4654 0.1706 1"/>
+    <body name="ent20" mocap="true" pos="3.95 2.042 0.7935" euler="0 0 0">
+      <geom name="ent20_box" type="box" pos="0 0 -50" size="0.048 0.0335 0.0335" rgba="0.5222 0.4603 0.3118 1"/>
+      <geom name="ent20_ell" type="ellipsoid" pos="0 0 0" size="0.048 0.0335 0.0335" rgba="0.5222 0.4603 0.3118 1"/>
     </body>
-    <body name="ent21" mocap="true" pos="5.4 3.487 0.936" euler="0 0 3.1416">
-      <geom name="ent21_box" type="box" pos="0 0 -50" size="0.1315 0.1315 0.016" rgba="0.9777 0.8933 0.8826 1"/>
-      <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.1315 0.1315 0.016" rgba="0.9777 0.8933 0.8826 1"/>
+    <body name="ent21" mocap="true" pos="6.5758 1.9 0.9355" euler="0 0 1.5708">
+      <geom name="ent21_box" type="box" pos="0 0 -50" size="0.1275 0.1275 0.0155" rgba="0.98 0.98 0.9777 1"/>
+      <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.1275 0.1275 0.0155" rgba="0.98 0.98 0.9777 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="1.249 0.15 0.058" euler="0 0 0">
-      <geom name="ent22_box" type="box" pos="0 0 -50" size="0.0235 0.0235 0.028" rgba="0.89 0.8403 0.9241 1"/>
-      <geom name="ent22_ell" type="ellipsoid" pos="0 0 0" size="0.0235 0.0235 0.028" rgba="0.89 0.8403 0.9241 1"/>
+    <body name="ent22" mocap="true" pos="5.5976 3.6835 0.948" euler="0 0 3.1416">
+      <geom name="ent22_box" type="box" pos="0 0 -50" size="0.023 0.023 0.028" rgba="0.8826 0.8641 0.79 1"/>
+      <geom name="ent22_ell" type="ellipsoid" pos="0 0 0" size="0.023 0.023 0.028" rgba="0.8826 0.8641 0.79 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="6.173 1.9 0.97" euler="0 0 1.5708">
-      <geom name="ent23_box" type="box" pos="0 0 -50" size="0.025 0.025 0.05" rgba="0.116 0.116 0.0906 1"/>
-      <geom name="ent23_ell" type="ellipsoid" pos="0 0 0" size="0.025 0.025 0.05" rgba="0.116 0.116 0.0906 1"/>
+    <body name="ent23" mocap="true" pos="0.092 1.0657 1.209" euler="0 0 -1.5708">
+      <geom name="ent23_box" type="box" pos="0 0 0" size="0.0765 0.018 0.009" rgba="0.752 0.7109 0.766 1"/>
+      <geom name="ent23_ell" type="ellipsoid" pos="0 0 -50" size="0.0765 0.018 0.009" rgba="0.752 0.7109 0.766 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="3.95 2.164 0.767" euler="0 0 0">
-      <geom name="ent24_box" type="box" pos="0 0 0" size="0.093 0.014 0.007" rgba="0.7454 0.7323 0.7748 1"/>
-      <geom name="ent24_ell" type="ellipsoid" pos="0 0 -50" size="0.093 0.014 0.007" rgba="0.7454 0.7323 0.7748 1"/>
+    <body name="ent24" mocap="true" pos="1.7473 0.5265 0.06" euler="0 0 0">
+      <geom name="ent24_box" type="box" pos="0 0 -50" size="0.025 0.025 0.03" rgba="0.9406 0.8657 0.7954 1"/>
+      <geom name="ent24_ell" type="ellipsoid" pos="0 0 0" size="0.025 0.025 0.03" rgba="0.9406 0.8657 0.7954 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="6.173 1.083 0.948" euler="0 0 1.5708">
-      <geom name="ent25_box" type="box" pos="0 0 -50" size="0.141 0.141 0.028" rgba="0.1889 0.0899 0.2216 1"/>
-      <geom name="ent25_ell" type="ellipsoid" pos="0 0 0" size="0.141 0.141 0.028" rgba="0.1889 0.0899 0.2216 1"/>
+    <body name="ent25" mocap="true" pos="3.95 1.558 0.806" euler="0 0 0">
+      <geom name="ent25_box" type="box" pos="0 0 -50" size="0.023 0.023 0.046" rgba="0.1031 0.1505 0.1389 1"/>
+      <geom name="ent25_ell" type="ellipsoid" pos="0 0 0" size="0.023 0.023 0.046" rgba="0.1031 0.1505 0.1389 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="3.45 0.15 0.0995" euler="0 0 0">
-      <geom name="ent26_box" type="box" pos="0 0 0" size="0.142 0.019 0.0095" rgba="0.7403 0.7063 0.7249 1"/>
-      <geom name="ent26_ell" type="ellipsoid" pos="0 0 -50" size="0.142 0.019 0.0095" rgba="0.7403 0.7063 0.7249 1"/>
+    <body name="ent26" mocap="true" pos="4.4121 3.6835 0.929" euler="0 0 3.1416">
+      <geom name="ent26_box" type="box" pos="0 0 0" size="0.083 0.014 0.009" rgba="0.7916 0.6784 0.8203 1"/>
+      <geom name="ent26_ell" type="ellipsoid" pos="0 0 -50" size="0.083 0.014 0.009" rgba="0.7916 0.6784 0.8203 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="6.173 2.717 1.0395" euler="0 0 1.5708">
-      <geom name="ent27_box" type="box" pos="0 0 -50" size="0.109 0.087 0.1195" rgba="0.6074 0.6134 0.6452 1"/>
-      <geom name="ent27_ell" type="ellipsoid" pos="0 0 0" size="0.109 0.087 0.1195" rgba="0.6074 0.6134 0.6452 1"/>
+    <body name="ent27" mocap="true" pos="5.2024 3.6835 1.0105" euler="0 0 3.1416">
+      <geom name="ent27_box" type="box" pos="0 0 0" size="0.131 0.131 0.0905" rgba="0.5702 0.5032 0.5274 1"/>
+      <geom name="ent27_ell" type="ellipsoid" pos="0 0 -50" size="0.131 0.131 0.0905" rgba="0.5702 0.5032 0.5274 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="3.3175 1.436 0.7925" euler="0 0 0">
-      <geom name="ent28_box" type="box" pos="0 0 -50" size="0.0465 0.0325 0.0325" rgba="0.6153 0.4067 0.2985 1"/>
-      <geom name="ent28_ell" type="ellipsoid" pos="0 0 0" size="0.0465 0.0325 0.0325" rgba="0.6153 0.4067 0.2985 1"/>
+    <body name="ent28" mocap="true" pos="6.2272 1.2753 0.971" euler="0 0 1.5708">
+      <geom name="ent28_box" type="box" pos="0 0 -50" size="0.0255 0.0255 0.051" rgba="0.1452 0.0615 0.1153 1"/>
+      <geom name="ent28_ell" type="ellipsoid" pos="0 0 0" size="0.0255 0.0255 0.051" rgba="0.1452 0.0615 0.1153 1"/>
     </body>
-    <body name="ent29" mocap="true" pos="4.3345 3.487 0.977" euler="0 0 3.1416">
-      <geom name="ent29_box" type="box" pos="0 0 -50" size="0.038 0.038 0.057" rgba="0.6894 0.8468 0.8765 1"/>
-      <geom name="ent29_ell" type="ellipsoid" pos="0 0 0" size="0.038 0.038 0.057" rgba="0.6894 0.8468 0.8765 1"/>
+    <body name="ent29" mocap="true" pos="6.2272 1.9 0.927" euler="0 0 1.5708">
+      <geom name="ent29_box" type="box" pos="0 0 0" size="0.0945 0.014 0.007" rgba="0.7618 0.828 0.8094 1"/>
+      <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.0945 0.014 0.007" rgba="0.7618 0.828 0.8094 1"/>
     </body>
-    <body name="ent30" mocap="true" pos="0.248 0.3965 1.2535" euler="0 0 -1.5708">
-      <geom name="ent30_box" type="box" pos="0 0 -50" size="0.0265 0.0265 0.0535" rgba="0.1883 0.1635 0.1195 1"/>
-      <geom name="ent30_ell" type="ellipsoid" pos="0 0 0" size="0.0265 0.0265 0.0535" rgba="0.1883 0.1635 0.1195 1"/>
+    <body name="ent30" mocap="true" pos="6.5758 1.2753 0.95" euler="0 0 1.5708">
+      <geom name="ent30_box" type="box" pos="0 0 -50" size="0.1495 0.1495 0.03" rgba="0.0765 0.2037 0.1883 1"/>
+      <geom name="ent30_ell" type="ellipsoid" pos="0 0 0" size="0.1495 0.1495 0.03" rgba="0.0765 0.2037 0.1883 1"/>
     </body>
-    <body name="ent31" mocap="true" pos="2.35 3.88 0.9715" euler="0 0 3.1416">
-      <geom name="ent31_box" type="box" pos="0 0 -50" size="0.158 0.158 0.0315" rgba="0.1432 0.1066 0.0998 1"/>
-      <geom name="ent31_ell" type="ellipsoid" pos="0 0 0" size="0.158 0.158 0.0315" rgba="0.1432 0.1066 0.0998 1"/>
+    <body name="ent31" mocap="true" pos="3.4483 2.042 0.7705" euler="0 0 0">
+      <geom name="ent31_box" type="box" pos="0 0 0" size="0.158 0.021 0.0105" rgba="0.7438 0.658 0.7432 1"/>
+      <geom name="ent31_ell" type="ellipsoid" pos="0 0 -50" size="0.158 0.021 0.0105" rgba="0.7438 0.658 0.7432 1"/>
     </body>
-    <body name="ent32" mocap="true" pos="3.95 1.436 0.767" euler="0 0 0">
-      <geom name="ent32_box" type="box" pos="0 0 0" size="0.091 0.0135 0.007" rgba="0.8033 0.7709 0.8306 1"/>
-      <geom name="ent32_ell" type="ellipsoid" pos="0 0 -50" size="0.091 0.0135 0.007" rgba="0.8033 0.7709 0.8306 1"/>
+    <body name="ent32" mocap="true" pos="2.1413 3.6168 1.044" euler="0 0 3.1416">
+      <geom name="ent32_box" type="box" pos="0 0 -50" size="0.0945 0.0755 0.104" rgba="0.5498 0.5263 0.6533 1"/>
+      <geom name="ent32_ell" type="ellipsoid" pos="0 0 0" size="0.0945 0.0755 0.104" rgba="0.5498 0.5263 0.6533 1"/>
     </body>
-    <body name="ent33" mocap="true" pos="6.63 1.9 1.0035" euler="0 0 1.5708">
-      <geom name="ent33_box" type="box" pos="0 0 0" size="0.121 0.121 0.0835" rgba="0.4531 0.5784 0.5796 1"/>
-      <geom name="ent33_ell" type="ellipsoid" pos="0 0 -50" size="0.121 0.121 0.0835" rgba="0.4531 0.5784 0.5796 1"/>
+    <body name="ent33" mocap="true" pos="4.8072 3.6835 0.9535" euler="0 0 3.1416">
+      <geom name="ent33_box" type="box" pos="0 0 -50" size="0.048 0.0335 0.0335" rgba="0.5434 0.427 0.2031 1"/>
+      <geom name="ent33_ell" type="ellipsoid" pos="0 0 0" size="0.048 0.0335 0.0335" rgba="0.5434 0.427 0.2031 1"/>
     </body>
-    <body name="ent34" mocap="true" pos="0 0 -50" euler="0 0 0">
-      <geom name="ent34_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
-      <geom name="ent34_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+    <body name="ent34" mocap="true" pos="3.4 0.4013 0.096" euler="0 0 0">
+      <geom name="ent34_box" type="box" pos="0 0 -50" size="0.044 0.044 0.066" rgba="0.7596 0.7958 0.98 1"/>
+      <geom name="ent34_ell" type="ellipsoid" pos="0 0 0" size="0.044 0.044 0.066" rgba="0.7596 0.7958 0.98 1"/>
     </body>
     <body name="ent35" mocap="true" pos="0 0 -50" euler="0 0 0">
       <geom name="ent35_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
@@ -261,28 +261,28 @@
     <text name="lacma.ent11" data="Microwave"/>
     <text name="lacma.ent12" data="Cabinet"/>
     <text name="lacma.ent13" data="Drawer"/>
-    <text name="lacma.ent14" data="Drawer"/>
-    <text name="lacma.ent15" data="Faucet on=ent01 spot=4"/>
-    <text name="lacma.ent16" data="Apple on=ent06 spot=0"/>
-    <text name="lacma.ent17" data="Bowl on=ent12 spot=5"/>
-    <text name="lacma.ent18" data="Mug on=ent04 spot=1"/>
-    <text name="lacma.ent19" data="Knife on=ent03 spot=4"/>
-    <text name="lacma.ent20" data="Potato on=ent00 spot=4"/>
-    <text name="lacma.ent21" data="Plate on=ent00 spot=0"/>
-    <text name="lacma.ent22" data="Egg on=ent10 spot=4"/>
-    <text name="lacma.ent23" data="PepperShaker on=ent03 spot=0"/>
-    <text name="lacma.ent24" data="ButterKnife on=ent04 spot=0"/>
-    <text name="lacma.ent25" data="Pan on=ent03 spot=1"/>
-    <text name="lacma.ent26" data="Knife on=ent13 spot=3"/>
-    <text name="lacma.ent27" data="Kettle on=ent03 spot=2"/>
-    <text name="lacma.ent28" data="Potato on=ent04 spot=4"/>
-    <text name="lacma.ent29" data="Cup on=ent00 spot=2"/>
-    <text name="lacma.ent30" data="PepperShaker on=ent06 spot=2"/>
-    <text name="lacma.ent31" data="Pan on=ent02 spot=3"/>
-    <text name="lacma.ent32" data="ButterKnife on=ent04 spot=3"/>
-    <text name="lacma.ent33" data="Pot on=ent03 spot=3"/>
+    <text name="lacma.ent15" data="Faucet on=ent01 spot=3"/>
+    <text name="lacma.ent16" data="Apple on=ent04 spot=2"/>
+    <text name="lacma.ent17" data="Bowl on=ent04 spot=5"/>
+    <text name="lacma.ent18" data="Mug on=ent04 spot=4"/>
+    <text name="lacma.ent19" data="Knife on=ent00 spot=4"/>
+    <text name="lacma.ent20" data="Potato on=ent04 spot=0"/>
+    <text name="lacma.ent21" data="Plate on=ent03 spot=3"/>
+    <text name="lacma.ent22" data="Egg on=ent00 spot=0"/>
+    <text name="lacma.ent23" data="Spoon on=ent06 spot=4"/>
+    <text name="lacma.ent24" data="Egg on=ent10 spot=2"/>
+    <text name="lacma.ent25" data="PepperShaker on=ent04 spot=3"/>
+    <text name="lacma.ent26" data="Fork on=ent00 spot=5"/>
+    <text name="lacma.ent27" data="Pot on=ent00 spot=1"/>
+    <text name="lacma.ent28" data="PepperShaker on=ent03 spot=1"/>
+    <text name="lacma.ent29" data="ButterKnife on=ent03 spot=0"/>
+    <text name="lacma.ent30" data="Pan on=ent03 spot=4"/>
+    <text name="lacma.ent31" data="Knife on=ent04 spot=1"/>
+    <text name="lacma.ent32" data="Kettle on=ent02 spot=2"/>
+    <text name="lacma.ent33" data="Potato on=ent00 spot=3"/>
+    <text name="lacma.ent34" data="Cup on=ent12 spot=0"/>
   </custom>
   <keyframe>
-    <key name="start" qpos="2.25 2.25 1.5708 0 0 0 0 0"/>
+    <key name="start" qpos="4.75 0.5 0 0 0 0 0 0"/>
   </keyframe>
 </mujoco>

@@ -42,7 +42,7 @@
     </body>
     <body name="ent02" pos="1.9 3.928 0" euler="0 0 3.1416">
       <geom name="ent02_v0" type="box" pos="0 0 0.46" size="0.4155 0.322 0.46" rgba="0.2651 0.2519 0.2439 1"/>
-      <geom name="ent02_v1" type="box" pos="0 0.05 0.93" size="0.2908 0.1932 0.01" rgba="0.2121 0.2015 0.1951 1"/>
+      <geom name="ent02_v1" type="box" pos="0 0 0.93" size="0.3855 0.292 0.01" rgba="0.2121 0.2015 0.1951 1"/>
       <geom name="ent02_col" type="box" pos="0 0 0.46" size="0.4155 0.322 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
     <body name="ent03" pos="4 3.9655 0" euler="0 0 3.1416">
@@ -80,147 +80,147 @@
       <geom name="ent09_v1" type="box" pos="0 0 0.28" size="0.15 0.15 0.02" rgba="0.4 0.4 0.4 1"/>
       <geom name="ent09_col" type="box" pos="0 0 0.15" size="0.15 0.15 0.15" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
-    <body name="ent10" pos="5.9125 3.65 0" euler="0 0 1.5708">
-      <geom name="ent10_back" type="box" pos="0 -0.3225 0.9" size="0.375 0.015 0.9" rgba="0.9188 0.9401 0.8454 1"/>
-      <geom name="ent10_left" type="box" pos="-0.36 0 0.9" size="0.015 0.3375 0.9" rgba="0.9188 0.9401 0.8454 1"/>
-      <geom name="ent10_right" type="box" pos="0.36 0 0.9" size="0.015 0.3375 0.9" rgba="0.9188 0.9401 0.8454 1"/>
-      <geom name="ent10_top" type="box" pos="0 0 1.785" size="0.345 0.3075 0.015" rgba="0.9188 0.9401 0.8454 1"/>
-      <geom name="ent10_bottom" type="box" pos="0 0 0.015" size="0.345 0.3075 0.015" rgba="0.9188 0.9401 0.8454 1"/>
+    <body name="ent10" pos="0.3375 1.7 0" euler="0 0 -1.5708">
+      <geom name="ent10_back" type="box" pos="0 -0.3225 0.9" size="0.375 0.015 0.9" rgba="0.8912 0.906 0.8761 1"/>
+      <geom name="ent10_left" type="box" pos="-0.36 0 0.9" size="0.015 0.3375 0.9" rgba="0.8912 0.906 0.8761 1"/>
+      <geom name="ent10_right" type="box" pos="0.36 0 0.9" size="0.015 0.3375 0.9" rgba="0.8912 0.906 0.8761 1"/>
+      <geom name="ent10_top" type="box" pos="0 0 1.785" size="0.345 0.3075 0.015" rgba="0.8912 0.906 0.8761 1"/>
+      <geom name="ent10_bottom" type="box" pos="0 0 0.015" size="0.345 0.3075 0.015" rgba="0.8912 0.906 0.8761 1"/>
       <geom name="ent10_col" type="box" pos="0 0 0.9" size="0.375 0.3375 0.9" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent10_door" pos="-0.375 0.3375 0">
         <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent10_door" type="box" pos="0.375 0.015 0.9" size="0.375 0.015 0.9" rgba="0.781 0.7991 0.7186 1"/>
+        <geom name="ent10_door" type="box" pos="0.375 0.015 0.9" size="0.375 0.015 0.9" rgba="0.7575 0.7701 0.7447 1"/>
       </body>
     </body>
-    <body name="ent11" pos="2.061 0.21 0.92" euler="0 0 0">
-      <geom name="ent11_back" type="box" pos="0 -0.195 0.16" size="0.289 0.015 0.16" rgba="0.1303 0.1412 0.176 1"/>
-      <geom name="ent11_left" type="box" pos="-0.274 0 0.16" size="0.015 0.21 0.16" rgba="0.1303 0.1412 0.176 1"/>
-      <geom name="ent11_right" type="box" pos="0.274 0 0.16" size="0.015 0.21 0.16" rgba="0.1303 0.1412 0.176 1"/>
-      <geom name="ent11_top" type="box" pos="0 0 0.305" size="0.259 0.18 0.015" rgba="0.1303 0.1412 0.176 1"/>
-      <geom name="ent11_bottom" type="box" pos="0 0 0.015" size="0.259 0.18 0.015" rgba="0.1303 0.1412 0.176 1"/>
-      <geom name="ent11_col" type="box" pos="0 0 0.16" size="0.289 0.21 0.16" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
-      <body name="ent11_door" pos="-0.289 0.21 0">
+    <body name="ent11" pos="3.1355 4.028 0.92" euler="0 0 3.1416">
+      <geom name="ent11_back" type="box" pos="0 -0.207 0.16" size="0.305 0.015 0.16" rgba="0.1481 0.0736 0.1953 1"/>
+      <geom name="ent11_left" type="box" pos="-0.29 0 0.16" size="0.015 0.222 0.16" rgba="0.1481 0.0736 0.1953 1"/>
+      <geom name="ent11_right" type="box" pos="0.29 0 0.16" size="0.015 0.222 0.16" rgba="0.1481 0.0736 0.1953 1"/>
+      <geom name="ent11_top" type="box" pos="0 0 0.305" size="0.275 0.192 0.015" rgba="0.1481 0.0736 0.1953 1"/>
+      <geom name="ent11_bottom" type="box" pos="0 0 0.015" size="0.275 0.192 0.015" rgba="0.1481 0.0736 0.1953 1"/>
+      <geom name="ent11_col" type="box" pos="0 0 0.16" size="0.305 0.222 0.16" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+      <body name="ent11_door" pos="-0.305 0.222 0">
         <joint name="ent11_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent11_door" type="box" pos="0.289 0.015 0.16" size="0.289 0.015 0.16" rgba="0.1107 0.12 0.1496 1"/>
+        <geom name="ent11_door" type="box" pos="0.305 0.015 0.16" size="0.305 0.015 0.16" rgba="0.1259 0.0626 0.166 1"/>
       </body>
     </body>
-    <body name="ent12" pos="5.2 0.2295 0" euler="0 0 0">
-      <geom name="ent12_back" type="box" pos="0 -0.2145 0.425" size="0.2755 0.015 0.425" rgba="0.6561 0.4981 0.2836 1"/>
-      <geom name="ent12_left" type="box" pos="-0.2605 0 0.425" size="0.015 0.2295 0.425" rgba="0.6561 0.4981 0.2836 1"/>
-      <geom name="ent12_right" type="box" pos="0.2605 0 0.425" size="0.015 0.2295 0.425" rgba="0.6561 0.4981 0.2836 1"/>
-      <geom name="ent12_top" type="box" pos="0 0 0.835" size="0.2455 0.1995 0.015" rgba="0.6561 0.4981 0.2836 1"/>
-      <geom name="ent12_bottom" type="box" pos="0 0 0.015" size="0.2455 0.1995 0.015" rgba="0.6561 0.4981 0.2836 1"/>
-      <geom name="ent12_col" type="box" pos="0 0 0.425" size="0.2755 0.2295 0.425" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
-      <body name="ent12_door" pos="-0.2755 0.2295 0">
+    <body name="ent12" pos="4.4 0.2485 0" euler="0 0 0">
+      <geom name="ent12_back" type="box" pos="0 -0.2335 0.425" size="0.298 0.015 0.425" rgba="0.6543 0.5091 0.3513 1"/>
+      <geom name="ent12_left" type="box" pos="-0.283 0 0.425" size="0.015 0.2485 0.425" rgba="0.6543 0.5091 0.3513 1"/>
+      <geom name="ent12_right" type="box" pos="0.283 0 0.425" size="0.015 0.2485 0.425" rgba="0.6543 0.5091 0.3513 1"/>
+      <geom name="ent12_top" type="box" pos="0 0 0.835" size="0.268 0.2185 0.015" rgba="0.6543 0.5091 0.3513 1"/>
+      <geom name="ent12_bottom" type="box" pos="0 0 0.015" size="0.268 0.2185 0.015" rgba="0.6543 0.5091 0.3513 1"/>
+      <geom name="ent12_col" type="box" pos="0 0 0.425" size="0.298 0.2485 0.425" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+      <body name="ent12_door" pos="-0.298 0.2485 0">
         <joint name="ent12_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent12_door" type="box" pos="0.2755 0.015 0.425" size="0.2755 0.015 0.425" rgba="0.5577 0.4234 0.2411 1"/>
+        <geom name="ent12_door" type="box" pos="0.298 0.015 0.425" size="0.298 0.015 0.425" rgba="0.5562 0.4327 0.2986 1"/>
       </body>
     </body>
-    <body name="ent13" pos="5.988 1.2 0" euler="0 0 1.5708">
-      <geom name="ent13_back" type="box" pos="0 -0.247 0.35" size="0.288 0.015 0.35" rgba="0.5829 0.4235 0.2267 1"/>
-      <geom name="ent13_left" type="box" pos="-0.273 0 0.35" size="0.015 0.262 0.35" rgba="0.5829 0.4235 0.2267 1"/>
-      <geom name="ent13_right" type="box" pos="0.273 0 0.35" size="0.015 0.262 0.35" rgba="0.5829 0.4235 0.2267 1"/>
-      <geom name="ent13_top" type="box" pos="0 0 0.685" size="0.258 0.232 0.015" rgba="0.5829 0.4235 0.2267 1"/>
-      <geom name="ent13_bottom" type="box" pos="0 0 0.015" size="0.258 0.232 0.015" rgba="0.5829 0.4235 0.2267 1"/>
-      <geom name="ent13_col" type="box" pos="0 0 0.35" size="0.288 0.262 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+    <body name="ent13" pos="6.029 3.9 0" euler="0 0 1.5708">
+      <geom name="ent13_back" type="box" pos="0 -0.206 0.35" size="0.243 0.015 0.35" rgba="0.4941 0.4574 0.2654 1"/>
+      <geom name="ent13_left" type="box" pos="-0.228 0 0.35" size="0.015 0.221 0.35" rgba="0.4941 0.4574 0.2654 1"/>
+      <geom name="ent13_right" type="box" pos="0.228 0 0.35" size="0.015 0.221 0.35" rgba="0.4941 0.4574 0.2654 1"/>
+      <geom name="ent13_top" type="box" pos="0 0 0.685" size="0.213 0.191 0.015" rgba="0.4941 0.4574 0.2654 1"/>
+      <geom name="ent13_bottom" type="box" pos="0 0 0.015" size="0.213 0.191 0.015" rgba="0.4941 0.4574 0.2654 1"/>
+      <geom name="ent13_col" type="box" pos="0 0 0.35" size="0.243 0.221 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent13_door" pos="0 0 0">
         <joint name="ent13_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent13_front" type="box" pos="0 0.277 0.35" size="0.288 0.015 0.35" rgba="0.4955 0.36 0.1927 1"/>
-        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.228 0.232 0.015" rgba="0.408 0.2964 0.1587 1"/>
+        <geom name="ent13_front" type="box" pos="0 0.236 0.35" size="0.243 0.015 0.35" rgba="0.42 0.3888 0.2256 1"/>
+        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.183 0.191 0.015" rgba="0.3459 0.3202 0.1858 1"/>
       </body>
     </body>
-    <body name="ent14" pos="4.45 0.2555 0" euler="0 0 0">
-      <geom name="ent14_back" type="box" pos="0 -0.2405 0.35" size="0.2815 0.015 0.35" rgba="0.5843 0.4291 0.2913 1"/>
-      <geom name="ent14_left" type="box" pos="-0.2665 0 0.35" size="0.015 0.2555 0.35" rgba="0.5843 0.4291 0.2913 1"/>
-      <geom name="ent14_right" type="box" pos="0.2665 0 0.35" size="0.015 0.2555 0.35" rgba="0.5843 0.4291 0.2913 1"/>
-      <geom name="ent14_top" type="box" pos="0 0 0.685" size="0.2515 0.2255 0.015" rgba="0.5843 0.4291 0.2913 1"/>
-      <geom name="ent14_bottom" type="box" pos="0 0 0.015" size="0.2515 0.2255 0.015" rgba="0.5843 0.4291 0.2913 1"/>
-      <geom name="ent14_col" type="box" pos="0 0 0.35" size="0.2815 0.2555 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+    <body name="ent14" pos="1.1 3.9745 0" euler="0 0 3.1416">
+      <geom name="ent14_back" type="box" pos="0 -0.2605 0.35" size="0.3035 0.015 0.35" rgba="0.4888 0.4243 0.3762 1"/>
+      <geom name="ent14_left" type="box" pos="-0.2885 0 0.35" size="0.015 0.2755 0.35" rgba="0.4888 0.4243 0.3762 1"/>
+      <geom name="ent14_right" type="box" pos="0.2885 0 0.35" size="0.015 0.2755 0.35" rgba="0.4888 0.4243 0.3762 1"/>
+      <geom name="ent14_top" type="box" pos="0 0 0.685" size="0.2735 0.2455 0.015" rgba="0.4888 0.4243 0.3762 1"/>
+      <geom name="ent14_bottom" type="box" pos="0 0 0.015" size="0.2735 0.2455 0.015" rgba="0.4888 0.4243 0.3762 1"/>
+      <geom name="ent14_col" type="box" pos="0 0 0.35" size="0.3035 0.2755 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent14_door" pos="0 0 0">
         <joint name="ent14_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent14_front" type="box" pos="0 0.2705 0.35" size="0.2815 0.015 0.35" rgba="0.4967 0.3647 0.2476 1"/>
-        <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.2215 0.2255 0.015" rgba="0.409 0.3003 0.2039 1"/>
+        <geom name="ent14_front" type="box" pos="0 0.2905 0.35" size="0.3035 0.015 0.35" rgba="0.4155 0.3606 0.3197 1"/>
+        <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.2435 0.2455 0.015" rgba="0.3421 0.297 0.2633 1"/>
       </body>
     </body>
-    <body name="ent15" mocap="true" pos="3.05 0.12 0.9395" euler="0 0 0">
-      <geom name="ent15_box" type="box" pos="0 0 0" size="0.037 0.093 0.1395" rgba="0.7154 0.6895 0.8549 1"/>
-      <geom name="ent15_ell" type="ellipsoid" pos="0 0 -50" size="0.037 0.093 0.1395" rgba="0.7154 0.6895 0.8549 1"/>
+    <body name="ent15" mocap="true" pos="3.05 0.5573 0.9505" euler="0 0 0">
+      <geom name="ent15_box" type="box" pos="0 0 0" size="0.04 0.1 0.1505" rgba="0.7152 0.7471 0.7336 1"/>
+      <geom name="ent15_ell" type="ellipsoid" pos="0 0 -50" size="0.04 0.1 0.1505" rgba="0.7152 0.7471 0.7336 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="6.13 1.6955 1.239" euler="0 0 1.5708">
-      <geom name="ent16_box" type="box" pos="0 0 -50" size="0.039 0.039 0.039" rgba="0.7283 0.0985 0.0502 1"/>
-      <geom name="ent16_ell" type="ellipsoid" pos="0 0 0" size="0.039 0.039 0.039" rgba="0.7283 0.0985 0.0502 1"/>
+    <body name="ent16" mocap="true" pos="1.17 0.519 0.961" euler="0 0 0">
+      <geom name="ent16_box" type="box" pos="0 0 -50" size="0.041 0.041 0.041" rgba="0.8705 0.1388 0.0777 1"/>
+      <geom name="ent16_ell" type="ellipsoid" pos="0 0 0" size="0.041 0.041 0.041" rgba="0.8705 0.1388 0.0777 1"/>
     </body>
-    <body name="ent17" mocap="true" pos="4 4.13 0.9565" euler="0 0 3.1416">
-      <geom name="ent17_box" type="box" pos="0 0 -50" size="0.0945 0.0945 0.0365" rgba="0.3083 0.4413 0.7888 1"/>
-      <geom name="ent17_ell" type="ellipsoid" pos="0 0 0" size="0.0945 0.0945 0.0365" rgba="0.3083 0.4413 0.7888 1"/>
+    <body name="ent17" mocap="true" pos="2.13 0.519 0.957" euler="0 0 0">
+      <geom name="ent17_box" type="box" pos="0 0 -50" size="0.0955 0.0955 0.037" rgba="0.2987 0.4535 0.8049 1"/>
+      <geom name="ent17_ell" type="ellipsoid" pos="0 0 0" size="0.0955 0.0955 0.037" rgba="0.2987 0.4535 0.8049 1"/>
     </body>
-    <body name="ent18" mocap="true" pos="1.65 0.12 0.9755" euler="0 0 0">
-      <geom name="ent18_box" type="box" pos="0 0 0" size="0.0505 0.0505 0.0555" rgba="0.9762 0.9795 0.8153 1"/>
-      <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.0505 0.0505 0.0555" rgba="0.9762 0.9795 0.8153 1"/>
+    <body name="ent18" mocap="true" pos="6.1577 2.3663 1.2545" euler="0 0 1.5708">
+      <geom name="ent18_box" type="box" pos="0 0 0" size="0.0495 0.0495 0.0545" rgba="0.8206 0.8999 0.792 1"/>
+      <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.0495 0.0495 0.0545" rgba="0.8206 0.8999 0.792 1"/>
     </body>
-    <body name="ent19" mocap="true" pos="4 3.801 0.9295" euler="0 0 3.1416">
-      <geom name="ent19_box" type="box" pos="0 0 0" size="0.1435 0.019 0.0095" rgba="0.6536 0.6683 0.7515 1"/>
-      <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.1435 0.019 0.0095" rgba="0.6536 0.6683 0.7515 1"/>
+    <body name="ent19" mocap="true" pos="4.5947 3.9655 0.931" euler="0 0 3.1416">
+      <geom name="ent19_box" type="box" pos="0 0 0" size="0.164 0.022 0.011" rgba="0.7551 0.6897 0.7597 1"/>
+      <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.164 0.022 0.011" rgba="0.7551 0.6897 0.7597 1"/>
     </body>
-    <body name="ent20" mocap="true" pos="2.25 0.572 0.952" euler="0 0 0">
-      <geom name="ent20_box" type="box" pos="0 0 -50" size="0.0455 0.032 0.032" rgba="0.5652 0.4471 0.1836 1"/>
-      <geom name="ent20_ell" type="ellipsoid" pos="0 0 0" size="0.0455 0.032 0.032" rgba="0.5652 0.4471 0.1836 1"/>
+    <body name="ent20" mocap="true" pos="4.1982 3.9655 0.9535" euler="0 0 3.1416">
+      <geom name="ent20_box" type="box" pos="0 0 -50" size="0.0475 0.0335 0.0335" rgba="0.5648 0.4997 0.2828 1"/>
+      <geom name="ent20_ell" type="ellipsoid" pos="0 0 0" size="0.0475 0.0335 0.0335" rgba="0.5648 0.4997 0.2828 1"/>
     </body>
-    <body name="ent21" mocap="true" pos="6.13 2.05 1.2155" euler="0 0 1.5708">
-      <geom name="ent21_box" type="box" pos="0 0 -50" size="0.129 0.129 0.0155" rgba="0.98 0.9277 0.98 1"/>
-      <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.129 0.129 0.0155" rgba="0.98 0.9277 0.98 1"/>
+    <body name="ent21" mocap="true" pos="3.8018 3.9655 0.9355" euler="0 0 3.1416">
+      <geom name="ent21_box" type="box" pos="0 0 -50" size="0.131 0.131 0.0155" rgba="0.8991 0.939 0.98 1"/>
+      <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.131 0.131 0.0155" rgba="0.8991 0.939 0.98 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="6.1 3.425 0.0615" euler="0 0 1.5708">
-      <geom name="ent22_box" type="box" pos="0 0 -50" size="0.026 0.026 0.0315" rgba="0.9487 0.8735 0.8049 1"/>
-      <geom name="ent22_ell" type="ellipsoid" pos="0 0 0" size="0.026 0.026 0.0315" rgba="0.9487 0.8735 0.8049 1"/>
+    <body name="ent22" mocap="true" pos="3.947 1.9075 0.788" euler="0 0 0">
+      <geom name="ent22_box" type="box" pos="0 0 -50" size="0.0235 0.0235 0.028" rgba="0.9729 0.8951 0.8946 1"/>
+      <geom name="ent22_ell" type="ellipsoid" pos="0 0 0" size="0.0235 0.0235 0.028" rgba="0.9729 0.8951 0.8946 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="5.0845 1.785 0.7895" euler="0 0 0">
-      <geom name="ent23_box" type="box" pos="0 0 0" size="0.148 0.0395 0.0295" rgba="0.2999 0.242 0.3746 1"/>
-      <geom name="ent23_ell" type="ellipsoid" pos="0 0 -50" size="0.148 0.0395 0.0295" rgba="0.2999 0.242 0.3746 1"/>
+    <body name="ent23" mocap="true" pos="6.1577 2.05 1.2535" euler="0 0 1.5708">
+      <geom name="ent23_box" type="box" pos="0 0 -50" size="0.0265 0.0265 0.0535" rgba="0.9405 0.98 0.9573 1"/>
+      <geom name="ent23_ell" type="ellipsoid" pos="0 0 0" size="0.0265 0.0265 0.0535" rgba="0.9405 0.98 0.9573 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="1.65 0.572 0.953" euler="0 0 0">
-      <geom name="ent24_box" type="box" pos="0 0 -50" size="0.0475 0.033 0.033" rgba="0.6551 0.4397 0.2597 1"/>
-      <geom name="ent24_ell" type="ellipsoid" pos="0 0 0" size="0.0475 0.033 0.033" rgba="0.6551 0.4397 0.2597 1"/>
+    <body name="ent24" mocap="true" pos="1.17 0.173 1.019" euler="0 0 0">
+      <geom name="ent24_box" type="box" pos="0 0 -50" size="0.0385 0.0385 0.099" rgba="0.3399 0.7757 0.3955 1"/>
+      <geom name="ent24_ell" type="ellipsoid" pos="0 0 0" size="0.0385 0.0385 0.099" rgba="0.3399 0.7757 0.3955 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="4.45 1.785 0.798" euler="0 0 0">
-      <geom name="ent25_box" type="box" pos="0 0 -50" size="0.038 0.038 0.038" rgba="0.8497 0.1328 0.1378 1"/>
-      <geom name="ent25_ell" type="ellipsoid" pos="0 0 0" size="0.038 0.038 0.038" rgba="0.8497 0.1328 0.1378 1"/>
+    <body name="ent25" mocap="true" pos="5.9733 2.3663 1.254" euler="0 0 1.5708">
+      <geom name="ent25_box" type="box" pos="0 0 0" size="0.1125 0.054 0.054" rgba="0.8086 0.6102 0.3248 1"/>
+      <geom name="ent25_ell" type="ellipsoid" pos="0 0 -50" size="0.1125 0.054 0.054" rgba="0.8086 0.6102 0.3248 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="3.8155 2.515 0.77" euler="0 0 0">
-      <geom name="ent26_box" type="box" pos="0 0 0" size="0.1535 0.0205 0.01" rgba="0.6491 0.689 0.8176 1"/>
-      <geom name="ent26_ell" type="ellipsoid" pos="0 0 -50" size="0.1535 0.0205 0.01" rgba="0.6491 0.689 0.8176 1"/>
+    <body name="ent26" mocap="true" pos="4.45 1.9075 0.8125" euler="0 0 0">
+      <geom name="ent26_box" type="box" pos="0 0 0" size="0.0475 0.0475 0.0525" rgba="0.8648 0.8594 0.7738 1"/>
+      <geom name="ent26_ell" type="ellipsoid" pos="0 0 -50" size="0.0475 0.0475 0.0525" rgba="0.8648 0.8594 0.7738 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="5.725 3.425 0.0955" euler="0 0 1.5708">
-      <geom name="ent27_box" type="box" pos="0 0 -50" size="0.075 0.075 0.0655" rgba="0.3751 0.7946 0.3546 1"/>
-      <geom name="ent27_ell" type="ellipsoid" pos="0 0 0" size="0.075 0.075 0.0655" rgba="0.3751 0.7946 0.3546 1"/>
+    <body name="ent27" mocap="true" pos="2.157 3.782 1.053" euler="0 0 3.1416">
+      <geom name="ent27_box" type="box" pos="0 0 -50" size="0.103 0.0825 0.113" rgba="0.6753 0.6264 0.6837 1"/>
+      <geom name="ent27_ell" type="ellipsoid" pos="0 0 0" size="0.103 0.0825 0.113" rgba="0.6753 0.6264 0.6837 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="5.0695 3.801 0.939" euler="0 0 3.1416">
-      <geom name="ent28_box" type="box" pos="0 0 0" size="0.0475 0.0335 0.019" rgba="0.9405 0.8973 0.2073 1"/>
-      <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.0475 0.0335 0.019" rgba="0.9405 0.8973 0.2073 1"/>
+    <body name="ent28" mocap="true" pos="1.65 0.519 0.9735" euler="0 0 0">
+      <geom name="ent28_box" type="box" pos="0 0 0" size="0.049 0.049 0.0535" rgba="0.9033 0.8786 0.8392 1"/>
+      <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.049 0.049 0.0535" rgba="0.9033 0.8786 0.8392 1"/>
     </body>
-    <body name="ent29" mocap="true" pos="6.1 1.092 0.101" euler="0 0 1.5708">
-      <geom name="ent29_box" type="box" pos="0 0 0" size="0.165 0.044 0.011" rgba="0.2757 0.1955 0.1213 1"/>
-      <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.165 0.044 0.011" rgba="0.2757 0.1955 0.1213 1"/>
+    <body name="ent29" mocap="true" pos="4.953 1.9075 0.826" euler="0 0 0">
+      <geom name="ent29_box" type="box" pos="0 0 0" size="0.1375 0.066 0.066" rgba="0.8619 0.6227 0.2861 1"/>
+      <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.1375 0.066 0.066" rgba="0.8619 0.6227 0.2861 1"/>
     </body>
-    <body name="ent30" mocap="true" pos="2.9305 3.801 0.93" euler="0 0 3.1416">
-      <geom name="ent30_box" type="box" pos="0 0 0" size="0.089 0.015 0.01" rgba="0.6786 0.6802 0.7548 1"/>
-      <geom name="ent30_ell" type="ellipsoid" pos="0 0 -50" size="0.089 0.015 0.01" rgba="0.6786 0.6802 0.7548 1"/>
+    <body name="ent30" mocap="true" pos="2.13 0.173 0.9785" euler="0 0 0">
+      <geom name="ent30_box" type="box" pos="0 0 0" size="0.1225 0.0585 0.0585" rgba="0.9089 0.5979 0.4299 1"/>
+      <geom name="ent30_ell" type="ellipsoid" pos="0 0 -50" size="0.1225 0.0585 0.0585" rgba="0.9089 0.5979 0.4299 1"/>
     </body>
-    <body name="ent31" mocap="true" pos="3.8155 1.785 0.798" euler="0 0 0">
-      <geom name="ent31_box" type="box" pos="0 0 -50" size="0.038 0.038 0.038" rgba="0.7594 0.0238 0.1228 1"/>
-      <geom name="ent31_ell" type="ellipsoid" pos="0 0 0" size="0.038 0.038 0.038" rgba="0.7594 0.0238 0.1228 1"/>
+    <body name="ent31" mocap="true" pos="0.1837 1.47 0.0635" euler="0 0 -1.5708">
+      <geom name="ent31_box" type="box" pos="0 0 -50" size="0.038 0.038 0.0335" rgba="0.8244 0.2611 0.0722 1"/>
+      <geom name="ent31_ell" type="ellipsoid" pos="0 0 0" size="0.038 0.038 0.0335" rgba="0.8244 0.2611 0.0722 1"/>
     </body>
-    <body name="ent32" mocap="true" pos="5.0695 4.13 1.001" euler="0 0 3.1416">
-      <geom name="ent32_box" type="box" pos="0 0 -50" size="0.0315 0.0315 0.081" rgba="0.4753 0.7264 0.4337 1"/>
-      <geom name="ent32_ell" type="ellipsoid" pos="0 0 0" size="0.0315 0.0315 0.081" rgba="0.4753 0.7264 0.4337 1"/>
+    <body name="ent32" mocap="true" pos="4.45 2.3925 0.789" euler="0 0 0">
+      <geom name="ent32_box" type="box" pos="0 0 -50" size="0.0245 0.0245 0.029" rgba="0.98 0.8533 0.8664 1"/>
+      <geom name="ent32_ell" type="ellipsoid" pos="0 0 0" size="0.0245 0.0245 0.029" rgba="0.98 0.8533 0.8664 1"/>
     </body>
-    <body name="ent33" mocap="true" pos="0 0 -50" euler="0 0 0">
-      <geom name="ent33_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
-      <geom name="ent33_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+    <body name="ent33" mocap="true" pos="4.953 2.3925 0.815" euler="0 0 0">
+      <geom name="ent33_box" type="box" pos="0 0 0" size="0.05 0.05 0.055" rgba="0.9764 0.9473 0.8874 1"/>
+      <geom name="ent33_ell" type="ellipsoid" pos="0 0 -50" size="0.05 0.05 0.055" rgba="0.9764 0.9473 0.8874 1"/>
     </body>
-    <body name="ent34" mocap="true" pos="0 0 -50" euler="0 0 0">
-      <geom name="ent34_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
-      <geom name="ent34_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+    <body name="ent34" mocap="true" pos="4.5787 0.1392 0.0845" euler="0 0 0">
+      <geom name="ent34_box" type="box" pos="0 0 -50" size="0.0365 0.0365 0.0545" rgba="0.7773 0.8049 0.8868 1"/>
+      <geom name="ent34_ell" type="ellipsoid" pos="0 0 0" size="0.0365 0.0365 0.0545" rgba="0.7773 0.8049 0.8868 1"/>
     </body>
     <body name="ent35" mocap="true" pos="0 0 -50" euler="0 0 0">
       <geom name="ent35_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
@@ -262,26 +262,28 @@
     <text name="lacma.ent12" data="Cabinet"/>
     <text name="lacma.ent13" data="Drawer"/>
     <text name="lacma.ent14" data="Drawer"/>
-    <text name="lacma.ent15" data="Faucet on=ent01 spot=3"/>
-    <text name="lacma.ent16" data="Apple on=ent06 spot=4"/>
-    <text name="lacma.ent17" data="Bowl on=ent03 spot=3"/>
-    <text name="lacma.ent18" data="Mug on=ent00 spot=3"/>
-    <text name="lacma.ent19" data="Knife on=ent03 spot=0"/>
-    <text name="lacma.ent20" data="Potato on=ent00 spot=2"/>
-    <text name="lacma.ent21" data="Plate on=ent06 spot=3"/>
-    <text name="lacma.ent22" data="Egg on=ent10 spot=4"/>
-    <text name="lacma.ent23" data="Ladle on=ent04 spot=5"/>
-    <text name="lacma.ent24" data="Potato on=ent00 spot=0"/>
-    <text name="lacma.ent25" data="Apple on=ent04 spot=3"/>
-    <text name="lacma.ent26" data="Knife on=ent04 spot=1"/>
-    <text name="lacma.ent27" data="Lettuce on=ent10 spot=1"/>
-    <text name="lacma.ent28" data="DishSponge on=ent03 spot=1"/>
-    <text name="lacma.ent29" data="Spatula on=ent13 spot=4"/>
-    <text name="lacma.ent30" data="Fork on=ent03 spot=2"/>
-    <text name="lacma.ent31" data="Apple on=ent04 spot=4"/>
-    <text name="lacma.ent32" data="SoapBottle on=ent03 spot=4"/>
+    <text name="lacma.ent15" data="Faucet on=ent01 spot=0"/>
+    <text name="lacma.ent16" data="Apple on=ent00 spot=1"/>
+    <text name="lacma.ent17" data="Bowl on=ent00 spot=2"/>
+    <text name="lacma.ent18" data="Mug on=ent06 spot=5"/>
+    <text name="lacma.ent19" data="Knife on=ent03 spot=2"/>
+    <text name="lacma.ent20" data="Potato on=ent03 spot=0"/>
+    <text name="lacma.ent21" data="Plate on=ent03 spot=1"/>
+    <text name="lacma.ent22" data="Egg on=ent04 spot=4"/>
+    <text name="lacma.ent23" data="SaltShaker on=ent06 spot=3"/>
+    <text name="lacma.ent24" data="SoapBottle on=ent00 spot=4"/>
+    <text name="lacma.ent25" data="Bread on=ent06 spot=2"/>
+    <text name="lacma.ent26" data="Mug on=ent04 spot=3"/>
+    <text name="lacma.ent27" data="Kettle on=ent02 spot=1"/>
+    <text name="lacma.ent28" data="Mug on=ent00 spot=0"/>
+    <text name="lacma.ent29" data="Bread on=ent04 spot=5"/>
+    <text name="lacma.ent30" data="Bread on=ent00 spot=5"/>
+    <text name="lacma.ent31" data="Tomato on=ent10 spot=5"/>
+    <text name="lacma.ent32" data="Egg on=ent04 spot=0"/>
+    <text name="lacma.ent33" data="Mug on=ent04 spot=2"/>
+    <text name="lacma.ent34" data="Cup on=ent12 spot=5"/>
   </custom>
   <keyframe>
-    <key name="start" qpos="1.25 3.25 1.5708 0 0 0 0 0"/>
+    <key name="start" qpos="3 1.25 4.7124 0 0 0 0 0"/>
   </keyframe>
 </mujoco>

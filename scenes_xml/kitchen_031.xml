@@ -42,7 +42,7 @@
     </body>
     <body name="ent02" pos="4.9195 2.15 0" euler="0 0 1.5708">
       <geom name="ent02_v0" type="box" pos="0 0 0.46" size="0.4265 0.3305 0.46" rgba="0.1592 0.2646 0.2272 1"/>
-      <geom name="ent02_v1" type="box" pos="0 0.05 0.93" size="0.2985 0.1983 0.01" rgba="0.1274 0.2117 0.1818 1"/>
+      <geom name="ent02_v1" type="box" pos="0 0 0.93" size="0.3965 0.3005 0.01" rgba="0.1274 0.2117 0.1818 1"/>
       <geom name="ent02_col" type="box" pos="0 0 0.46" size="0.4265 0.3305 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
     <body name="ent03" pos="0.2655 1.55 0" euler="0 0 -1.5708">
@@ -80,151 +80,151 @@
       <geom name="ent09_v1" type="box" pos="0 0 0.28" size="0.15 0.15 0.02" rgba="0.4 0.4 0.4 1"/>
       <geom name="ent09_col" type="box" pos="0 0 0.15" size="0.15 0.15 0.15" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
-    <body name="ent10" pos="0.5 4.401 0" euler="0 0 3.1416">
-      <geom name="ent10_back" type="box" pos="0 -0.334 0.9" size="0.3875 0.015 0.9" rgba="0.9248 0.8597 0.9418 1"/>
-      <geom name="ent10_left" type="box" pos="-0.3725 0 0.9" size="0.015 0.349 0.9" rgba="0.9248 0.8597 0.9418 1"/>
-      <geom name="ent10_right" type="box" pos="0.3725 0 0.9" size="0.015 0.349 0.9" rgba="0.9248 0.8597 0.9418 1"/>
-      <geom name="ent10_top" type="box" pos="0 0 1.785" size="0.3575 0.319 0.015" rgba="0.9248 0.8597 0.9418 1"/>
-      <geom name="ent10_bottom" type="box" pos="0 0 0.015" size="0.3575 0.319 0.015" rgba="0.9248 0.8597 0.9418 1"/>
+    <body name="ent10" pos="3.2 0.349 0" euler="0 0 0">
+      <geom name="ent10_back" type="box" pos="0 -0.334 0.9" size="0.3875 0.015 0.9" rgba="0.9173 0.9048 0.8644 1"/>
+      <geom name="ent10_left" type="box" pos="-0.3725 0 0.9" size="0.015 0.349 0.9" rgba="0.9173 0.9048 0.8644 1"/>
+      <geom name="ent10_right" type="box" pos="0.3725 0 0.9" size="0.015 0.349 0.9" rgba="0.9173 0.9048 0.8644 1"/>
+      <geom name="ent10_top" type="box" pos="0 0 1.785" size="0.3575 0.319 0.015" rgba="0.9173 0.9048 0.8644 1"/>
+      <geom name="ent10_bottom" type="box" pos="0 0 0.015" size="0.3575 0.319 0.015" rgba="0.9173 0.9048 0.8644 1"/>
       <geom name="ent10_col" type="box" pos="0 0 0.9" size="0.3875 0.349 0.9" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent10_door" pos="-0.3875 0.349 0">
         <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent10_door" type="box" pos="0.3875 0.015 0.9" size="0.3875 0.015 0.9" rgba="0.7861 0.7308 0.8005 1"/>
+        <geom name="ent10_door" type="box" pos="0.3875 0.015 0.9" size="0.3875 0.015 0.9" rgba="0.7797 0.7691 0.7348 1"/>
       </body>
     </body>
-    <body name="ent11" pos="0.2065 1.3255 0.92" euler="0 0 -1.5708">
-      <geom name="ent11_back" type="box" pos="0 -0.1915 0.16" size="0.284 0.015 0.16" rgba="0.1548 0.0944 0.13 1"/>
-      <geom name="ent11_left" type="box" pos="-0.269 0 0.16" size="0.015 0.2065 0.16" rgba="0.1548 0.0944 0.13 1"/>
-      <geom name="ent11_right" type="box" pos="0.269 0 0.16" size="0.015 0.2065 0.16" rgba="0.1548 0.0944 0.13 1"/>
-      <geom name="ent11_top" type="box" pos="0 0 0.305" size="0.254 0.1765 0.015" rgba="0.1548 0.0944 0.13 1"/>
-      <geom name="ent11_bottom" type="box" pos="0 0 0.015" size="0.254 0.1765 0.015" rgba="0.1548 0.0944 0.13 1"/>
-      <geom name="ent11_col" type="box" pos="0 0 0.16" size="0.284 0.2065 0.16" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
-      <body name="ent11_door" pos="-0.284 0.2065 0">
+    <body name="ent11" pos="2.6695 4.565 0.92" euler="0 0 3.1416">
+      <geom name="ent11_back" type="box" pos="0 -0.17 0.16" size="0.2545 0.015 0.16" rgba="0.1891 0.0928 0.2234 1"/>
+      <geom name="ent11_left" type="box" pos="-0.2395 0 0.16" size="0.015 0.185 0.16" rgba="0.1891 0.0928 0.2234 1"/>
+      <geom name="ent11_right" type="box" pos="0.2395 0 0.16" size="0.015 0.185 0.16" rgba="0.1891 0.0928 0.2234 1"/>
+      <geom name="ent11_top" type="box" pos="0 0 0.305" size="0.2245 0.155 0.015" rgba="0.1891 0.0928 0.2234 1"/>
+      <geom name="ent11_bottom" type="box" pos="0 0 0.015" size="0.2245 0.155 0.015" rgba="0.1891 0.0928 0.2234 1"/>
+      <geom name="ent11_col" type="box" pos="0 0 0.16" size="0.2545 0.185 0.16" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+      <body name="ent11_door" pos="-0.2545 0.185 0">
         <joint name="ent11_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent11_door" type="box" pos="0.284 0.015 0.16" size="0.284 0.015 0.16" rgba="0.1316 0.0803 0.1105 1"/>
+        <geom name="ent11_door" type="box" pos="0.2545 0.015 0.16" size="0.2545 0.015 0.16" rgba="0.1608 0.0789 0.1899 1"/>
       </body>
     </body>
-    <body name="ent12" pos="4.9815 3.7 0" euler="0 0 1.5708">
-      <geom name="ent12_back" type="box" pos="0 -0.2535 0.425" size="0.322 0.015 0.425" rgba="0.5879 0.4988 0.3673 1"/>
-      <geom name="ent12_left" type="box" pos="-0.307 0 0.425" size="0.015 0.2685 0.425" rgba="0.5879 0.4988 0.3673 1"/>
-      <geom name="ent12_right" type="box" pos="0.307 0 0.425" size="0.015 0.2685 0.425" rgba="0.5879 0.4988 0.3673 1"/>
-      <geom name="ent12_top" type="box" pos="0 0 0.835" size="0.292 0.2385 0.015" rgba="0.5879 0.4988 0.3673 1"/>
-      <geom name="ent12_bottom" type="box" pos="0 0 0.015" size="0.292 0.2385 0.015" rgba="0.5879 0.4988 0.3673 1"/>
-      <geom name="ent12_col" type="box" pos="0 0 0.425" size="0.322 0.2685 0.425" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
-      <body name="ent12_door" pos="-0.322 0.2685 0">
+    <body name="ent12" pos="0.235 2.55 0" euler="0 0 -1.5708">
+      <geom name="ent12_back" type="box" pos="0 -0.22 0.425" size="0.282 0.015 0.425" rgba="0.5796 0.4964 0.4253 1"/>
+      <geom name="ent12_left" type="box" pos="-0.267 0 0.425" size="0.015 0.235 0.425" rgba="0.5796 0.4964 0.4253 1"/>
+      <geom name="ent12_right" type="box" pos="0.267 0 0.425" size="0.015 0.235 0.425" rgba="0.5796 0.4964 0.4253 1"/>
+      <geom name="ent12_top" type="box" pos="0 0 0.835" size="0.252 0.205 0.015" rgba="0.5796 0.4964 0.4253 1"/>
+      <geom name="ent12_bottom" type="box" pos="0 0 0.015" size="0.252 0.205 0.015" rgba="0.5796 0.4964 0.4253 1"/>
+      <geom name="ent12_col" type="box" pos="0 0 0.425" size="0.282 0.235 0.425" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+      <body name="ent12_door" pos="-0.282 0.235 0">
         <joint name="ent12_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent12_door" type="box" pos="0.322 0.015 0.425" size="0.322 0.015 0.425" rgba="0.4997 0.424 0.3122 1"/>
+        <geom name="ent12_door" type="box" pos="0.282 0.015 0.425" size="0.282 0.015 0.425" rgba="0.4926 0.4219 0.3615 1"/>
       </body>
     </body>
-    <body name="ent13" pos="2.5 0.231 0" euler="0 0 0">
-      <geom name="ent13_back" type="box" pos="0 -0.216 0.35" size="0.254 0.015 0.35" rgba="0.6153 0.386 0.3527 1"/>
-      <geom name="ent13_left" type="box" pos="-0.239 0 0.35" size="0.015 0.231 0.35" rgba="0.6153 0.386 0.3527 1"/>
-      <geom name="ent13_right" type="box" pos="0.239 0 0.35" size="0.015 0.231 0.35" rgba="0.6153 0.386 0.3527 1"/>
-      <geom name="ent13_top" type="box" pos="0 0 0.685" size="0.224 0.201 0.015" rgba="0.6153 0.386 0.3527 1"/>
-      <geom name="ent13_bottom" type="box" pos="0 0 0.015" size="0.224 0.201 0.015" rgba="0.6153 0.386 0.3527 1"/>
-      <geom name="ent13_col" type="box" pos="0 0 0.35" size="0.254 0.231 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+    <body name="ent13" pos="5.016 1 0" euler="0 0 1.5708">
+      <geom name="ent13_back" type="box" pos="0 -0.219 0.35" size="0.2575 0.015 0.35" rgba="0.5652 0.4153 0.2669 1"/>
+      <geom name="ent13_left" type="box" pos="-0.2425 0 0.35" size="0.015 0.234 0.35" rgba="0.5652 0.4153 0.2669 1"/>
+      <geom name="ent13_right" type="box" pos="0.2425 0 0.35" size="0.015 0.234 0.35" rgba="0.5652 0.4153 0.2669 1"/>
+      <geom name="ent13_top" type="box" pos="0 0 0.685" size="0.2275 0.204 0.015" rgba="0.5652 0.4153 0.2669 1"/>
+      <geom name="ent13_bottom" type="box" pos="0 0 0.015" size="0.2275 0.204 0.015" rgba="0.5652 0.4153 0.2669 1"/>
+      <geom name="ent13_col" type="box" pos="0 0 0.35" size="0.2575 0.234 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent13_door" pos="0 0 0">
         <joint name="ent13_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent13_front" type="box" pos="0 0.246 0.35" size="0.254 0.015 0.35" rgba="0.523 0.3281 0.2998 1"/>
-        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.194 0.201 0.015" rgba="0.4307 0.2702 0.2469 1"/>
+        <geom name="ent13_front" type="box" pos="0 0.249 0.35" size="0.2575 0.015 0.35" rgba="0.4804 0.353 0.2269 1"/>
+        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.1975 0.204 0.015" rgba="0.3956 0.2907 0.1868 1"/>
       </body>
     </body>
-    <body name="ent14" pos="5.0195 0.95 0" euler="0 0 1.5708">
-      <geom name="ent14_back" type="box" pos="0 -0.2155 0.35" size="0.2535 0.015 0.35" rgba="0.5652 0.4153 0.2669 1"/>
-      <geom name="ent14_left" type="box" pos="-0.2385 0 0.35" size="0.015 0.2305 0.35" rgba="0.5652 0.4153 0.2669 1"/>
-      <geom name="ent14_right" type="box" pos="0.2385 0 0.35" size="0.015 0.2305 0.35" rgba="0.5652 0.4153 0.2669 1"/>
-      <geom name="ent14_top" type="box" pos="0 0 0.685" size="0.2235 0.2005 0.015" rgba="0.5652 0.4153 0.2669 1"/>
-      <geom name="ent14_bottom" type="box" pos="0 0 0.015" size="0.2235 0.2005 0.015" rgba="0.5652 0.4153 0.2669 1"/>
-      <geom name="ent14_col" type="box" pos="0 0 0.35" size="0.2535 0.2305 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+    <body name="ent14" pos="2.05 4.5115 0" euler="0 0 3.1416">
+      <geom name="ent14_back" type="box" pos="0 -0.2235 0.35" size="0.2625 0.015 0.35" rgba="0.5564 0.3922 0.2943 1"/>
+      <geom name="ent14_left" type="box" pos="-0.2475 0 0.35" size="0.015 0.2385 0.35" rgba="0.5564 0.3922 0.2943 1"/>
+      <geom name="ent14_right" type="box" pos="0.2475 0 0.35" size="0.015 0.2385 0.35" rgba="0.5564 0.3922 0.2943 1"/>
+      <geom name="ent14_top" type="box" pos="0 0 0.685" size="0.2325 0.2085 0.015" rgba="0.5564 0.3922 0.2943 1"/>
+      <geom name="ent14_bottom" type="box" pos="0 0 0.015" size="0.2325 0.2085 0.015" rgba="0.5564 0.3922 0.2943 1"/>
+      <geom name="ent14_col" type="box" pos="0 0 0.35" size="0.2625 0.2385 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent14_door" pos="0 0 0">
         <joint name="ent14_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent14_front" type="box" pos="0 0.2455 0.35" size="0.2535 0.015 0.35" rgba="0.4804 0.353 0.2269 1"/>
-        <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.1935 0.2005 0.015" rgba="0.3956 0.2907 0.1868 1"/>
+        <geom name="ent14_front" type="box" pos="0 0.2535 0.35" size="0.2625 0.015 0.35" rgba="0.473 0.3333 0.2501 1"/>
+        <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.2025 0.2085 0.015" rgba="0.3895 0.2745 0.206 1"/>
       </body>
     </body>
-    <body name="ent15" mocap="true" pos="0.336 0.12 0.947" euler="0 0 0">
-      <geom name="ent15_box" type="box" pos="0 0 0" size="0.039 0.098 0.147" rgba="0.7294 0.6932 0.7682 1"/>
-      <geom name="ent15_ell" type="ellipsoid" pos="0 0 -50" size="0.039 0.098 0.147" rgba="0.7294 0.6932 0.7682 1"/>
+    <body name="ent15" mocap="true" pos="0.6 0.4267 0.938" euler="0 0 0">
+      <geom name="ent15_box" type="box" pos="0 0 0" size="0.037 0.092 0.138" rgba="0.7721 0.7778 0.8595 1"/>
+      <geom name="ent15_ell" type="ellipsoid" pos="0 0 -50" size="0.037 0.092 0.138" rgba="0.7721 0.7778 0.8595 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="0.5 4.6 0.0715" euler="0 0 3.1416">
-      <geom name="ent16_box" type="box" pos="0 0 -50" size="0.0415 0.0415 0.0415" rgba="0.7796 0.1064 0.0722 1"/>
-      <geom name="ent16_ell" type="ellipsoid" pos="0 0 0" size="0.0415 0.0415 0.0415" rgba="0.7796 0.1064 0.0722 1"/>
+    <body name="ent16" mocap="true" pos="2.5 2.6435 0.797" euler="0 0 0">
+      <geom name="ent16_box" type="box" pos="0 0 -50" size="0.037 0.037 0.037" rgba="0.7988 0.1119 0.1606 1"/>
+      <geom name="ent16_ell" type="ellipsoid" pos="0 0 0" size="0.037 0.037 0.037" rgba="0.7988 0.1119 0.1606 1"/>
     </body>
-    <body name="ent17" mocap="true" pos="1.8625 2.033 0.7945" euler="0 0 0">
-      <geom name="ent17_box" type="box" pos="0 0 -50" size="0.0895 0.0895 0.0345" rgba="0.3429 0.5137 0.8734 1"/>
-      <geom name="ent17_ell" type="ellipsoid" pos="0 0 0" size="0.0895 0.0895 0.0345" rgba="0.3429 0.5137 0.8734 1"/>
+    <body name="ent17" mocap="true" pos="1.995 2.6435 0.7975" euler="0 0 0">
+      <geom name="ent17_box" type="box" pos="0 0 -50" size="0.096 0.096 0.0375" rgba="0.3061 0.4778 0.7837 1"/>
+      <geom name="ent17_ell" type="ellipsoid" pos="0 0 0" size="0.096 0.096 0.0375" rgba="0.3061 0.4778 0.7837 1"/>
     </body>
-    <body name="ent18" mocap="true" pos="1.8625 2.767 0.817" euler="0 0 0">
-      <geom name="ent18_box" type="box" pos="0 0 0" size="0.052 0.052 0.057" rgba="0.9564 0.9075 0.7865 1"/>
-      <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.052 0.052 0.057" rgba="0.9564 0.9075 0.7865 1"/>
+    <body name="ent18" mocap="true" pos="3.005 2.6435 0.816" euler="0 0 0">
+      <geom name="ent18_box" type="box" pos="0 0 0" size="0.051 0.051 0.056" rgba="0.9166 0.9551 0.8668 1"/>
+      <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.051 0.051 0.056" rgba="0.9166 0.9551 0.8668 1"/>
     </body>
-    <body name="ent19" mocap="true" pos="3.1375 2.033 0.77" euler="0 0 0">
-      <geom name="ent19_box" type="box" pos="0 0 0" size="0.1505 0.02 0.01" rgba="0.7278 0.7595 0.6898 1"/>
-      <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.1505 0.02 0.01" rgba="0.7278 0.7595 0.6898 1"/>
+    <body name="ent19" mocap="true" pos="0.1327 1.9023 0.9295" euler="0 0 -1.5708">
+      <geom name="ent19_box" type="box" pos="0 0 0" size="0.142 0.019 0.0095" rgba="0.629 0.7416 0.7757 1"/>
+      <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.142 0.019 0.0095" rgba="0.629 0.7416 0.7757 1"/>
     </body>
-    <body name="ent20" mocap="true" pos="0.12 1.9585 0.955" euler="0 0 -1.5708">
-      <geom name="ent20_box" type="box" pos="0 0 -50" size="0.05 0.035 0.035" rgba="0.6119 0.5106 0.3029 1"/>
-      <geom name="ent20_ell" type="ellipsoid" pos="0 0 0" size="0.05 0.035 0.035" rgba="0.6119 0.5106 0.3029 1"/>
+    <body name="ent20" mocap="true" pos="0.3983 1.9023 0.9525" euler="0 0 -1.5708">
+      <geom name="ent20_box" type="box" pos="0 0 -50" size="0.0465 0.0325 0.0325" rgba="0.6208 0.4269 0.2414 1"/>
+      <geom name="ent20_ell" type="ellipsoid" pos="0 0 0" size="0.0465 0.0325 0.0325" rgba="0.6208 0.4269 0.2414 1"/>
     </body>
-    <body name="ent21" mocap="true" pos="4.863 3.7 0.045" euler="0 0 1.5708">
-      <geom name="ent21_box" type="box" pos="0 0 -50" size="0.125 0.125 0.015" rgba="0.9278 0.8837 0.9672 1"/>
-      <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.125 0.125 0.015" rgba="0.9278 0.8837 0.9672 1"/>
+    <body name="ent21" mocap="true" pos="0.1327 1.55 0.9355" euler="0 0 -1.5708">
+      <geom name="ent21_box" type="box" pos="0 0 -50" size="0.131 0.131 0.0155" rgba="0.962 0.8834 0.98 1"/>
+      <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.131 0.131 0.0155" rgba="0.962 0.8834 0.98 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="3.1375 2.767 0.7905" euler="0 0 0">
-      <geom name="ent22_box" type="box" pos="0 0 -50" size="0.0255 0.0255 0.0305" rgba="0.98 0.9368 0.8061 1"/>
-      <geom name="ent22_ell" type="ellipsoid" pos="0 0 0" size="0.0255 0.0255 0.0305" rgba="0.98 0.9368 0.8061 1"/>
+    <body name="ent22" mocap="true" pos="3.2 4.3307 0.9505" euler="0 0 3.1416">
+      <geom name="ent22_box" type="box" pos="0 0 -50" size="0.0255 0.0255 0.0305" rgba="0.8846 0.9689 0.8692 1"/>
+      <geom name="ent22_ell" type="ellipsoid" pos="0 0 0" size="0.0255 0.0255 0.0305" rgba="0.8846 0.9689 0.8692 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="2.5 2.033 0.77" euler="0 0 0">
-      <geom name="ent23_box" type="box" pos="0 0 0" size="0.148 0.0195 0.01" rgba="0.7416 0.7257 0.6938 1"/>
-      <geom name="ent23_ell" type="ellipsoid" pos="0 0 -50" size="0.148 0.0195 0.01" rgba="0.7416 0.7257 0.6938 1"/>
+    <body name="ent23" mocap="true" pos="3.2 4.6103 1.04" euler="0 0 3.1416">
+      <geom name="ent23_box" type="box" pos="0 0 -50" size="0.109 0.0875 0.12" rgba="0.6382 0.6263 0.6796 1"/>
+      <geom name="ent23_ell" type="ellipsoid" pos="0 0 0" size="0.109 0.0875 0.12" rgba="0.6382 0.6263 0.6796 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="3.2 4.311 1.074" euler="0 0 3.1416">
-      <geom name="ent24_box" type="box" pos="0 0 -50" size="0.041 0.041 0.154" rgba="0.1769 0.3914 0.2387 1"/>
-      <geom name="ent24_ell" type="ellipsoid" pos="0 0 0" size="0.041 0.041 0.154" rgba="0.1769 0.3914 0.2387 1"/>
+    <body name="ent24" mocap="true" pos="0.3983 1.1977 0.958" euler="0 0 -1.5708">
+      <geom name="ent24_box" type="box" pos="0 0 -50" size="0.0975 0.0975 0.038" rgba="0.2801 0.557 0.8565 1"/>
+      <geom name="ent24_ell" type="ellipsoid" pos="0 0 0" size="0.0975 0.0975 0.038" rgba="0.2801 0.557 0.8565 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="3.885 4.63 0.952" euler="0 0 3.1416">
-      <geom name="ent25_box" type="box" pos="0 0 -50" size="0.082 0.082 0.032" rgba="0.2334 0.5515 0.8685 1"/>
-      <geom name="ent25_ell" type="ellipsoid" pos="0 0 0" size="0.082 0.082 0.032" rgba="0.2334 0.5515 0.8685 1"/>
+    <body name="ent25" mocap="true" pos="1.995 2.1565 0.79" euler="0 0 0">
+      <geom name="ent25_box" type="box" pos="0 0 0" size="0.149 0.04 0.03" rgba="0.2708 0.3467 0.3469 1"/>
+      <geom name="ent25_ell" type="ellipsoid" pos="0 0 -50" size="0.149 0.04 0.03" rgba="0.2708 0.3467 0.3469 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="4.863 3.528 0.044" euler="0 0 1.5708">
-      <geom name="ent26_box" type="box" pos="0 0 -50" size="0.115 0.115 0.014" rgba="0.98 0.9692 0.98 1"/>
-      <geom name="ent26_ell" type="ellipsoid" pos="0 0 0" size="0.115 0.115 0.014" rgba="0.98 0.9692 0.98 1"/>
+    <body name="ent26" mocap="true" pos="3.7367 4.6103 0.952" euler="0 0 3.1416">
+      <geom name="ent26_box" type="box" pos="0 0 0" size="0.1605 0.043 0.032" rgba="0.3431 0.3008 0.2675 1"/>
+      <geom name="ent26_ell" type="ellipsoid" pos="0 0 -50" size="0.1605 0.043 0.032" rgba="0.3431 0.3008 0.2675 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="4.863 3.872 0.089" euler="0 0 1.5708">
-      <geom name="ent27_box" type="box" pos="0 0 -50" size="0.0395 0.0395 0.059" rgba="0.7263 0.8796 0.98 1"/>
-      <geom name="ent27_ell" type="ellipsoid" pos="0 0 0" size="0.0395 0.0395 0.059" rgba="0.7263 0.8796 0.98 1"/>
+    <body name="ent27" mocap="true" pos="1.9487 4.3725 0.097" euler="0 0 3.1416">
+      <geom name="ent27_box" type="box" pos="0 0 0" size="0.0945 0.014 0.007" rgba="0.7551 0.7232 0.824 1"/>
+      <geom name="ent27_ell" type="ellipsoid" pos="0 0 -50" size="0.0945 0.014 0.007" rgba="0.7551 0.7232 0.824 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="5.1 3.7 0.064" euler="0 0 1.5708">
-      <geom name="ent28_box" type="box" pos="0 0 -50" size="0.088 0.088 0.034" rgba="0.357 0.5065 0.8451 1"/>
-      <geom name="ent28_ell" type="ellipsoid" pos="0 0 0" size="0.088 0.088 0.034" rgba="0.357 0.5065 0.8451 1"/>
+    <body name="ent28" mocap="true" pos="0.1327 1.1977 1.007" euler="0 0 -1.5708">
+      <geom name="ent28_box" type="box" pos="0 0 -50" size="0.034 0.034 0.087" rgba="0.342 0.7279 0.3826 1"/>
+      <geom name="ent28_ell" type="ellipsoid" pos="0 0 0" size="0.034 0.034 0.087" rgba="0.342 0.7279 0.3826 1"/>
     </body>
-    <body name="ent29" mocap="true" pos="2.515 4.63 0.9345" euler="0 0 3.1416">
-      <geom name="ent29_box" type="box" pos="0 0 -50" size="0.121 0.121 0.0145" rgba="0.98 0.98 0.98 1"/>
-      <geom name="ent29_ell" type="ellipsoid" pos="0 0 0" size="0.121 0.121 0.0145" rgba="0.98 0.98 0.98 1"/>
+    <body name="ent29" mocap="true" pos="0.3983 1.55 0.9295" euler="0 0 -1.5708">
+      <geom name="ent29_box" type="box" pos="0 0 0" size="0.081 0.019 0.0095" rgba="0.7858 0.827 0.7712 1"/>
+      <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.081 0.019 0.0095" rgba="0.7858 0.827 0.7712 1"/>
     </body>
-    <body name="ent30" mocap="true" pos="0.411 1.9585 0.9515" euler="0 0 -1.5708">
-      <geom name="ent30_box" type="box" pos="0 0 -50" size="0.0265 0.0265 0.0315" rgba="0.9508 0.8875 0.8044 1"/>
-      <geom name="ent30_ell" type="ellipsoid" pos="0 0 0" size="0.0265 0.0265 0.0315" rgba="0.9508 0.8875 0.8044 1"/>
+    <body name="ent30" mocap="true" pos="3.005 2.1565 0.77" euler="0 0 0">
+      <geom name="ent30_box" type="box" pos="0 0 0" size="0.15 0.04 0.01" rgba="0.1245 0.2085 0.2404 1"/>
+      <geom name="ent30_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.04 0.01" rgba="0.1245 0.2085 0.2404 1"/>
     </body>
-    <body name="ent31" mocap="true" pos="2.515 4.311 1.0365" euler="0 0 3.1416">
-      <geom name="ent31_box" type="box" pos="0 0 -50" size="0.106 0.0845 0.1165" rgba="0.5232 0.604 0.6229 1"/>
-      <geom name="ent31_ell" type="ellipsoid" pos="0 0 0" size="0.106 0.0845 0.1165" rgba="0.5232 0.604 0.6229 1"/>
+    <body name="ent31" mocap="true" pos="1.9487 4.6505 0.1" euler="0 0 3.1416">
+      <geom name="ent31_box" type="box" pos="0 0 0" size="0.09 0.015 0.01" rgba="0.6873 0.7135 0.8025 1"/>
+      <geom name="ent31_ell" type="ellipsoid" pos="0 0 -50" size="0.09 0.015 0.01" rgba="0.6873 0.7135 0.8025 1"/>
     </body>
-    <body name="ent32" mocap="true" pos="0 0 -50" euler="0 0 0">
-      <geom name="ent32_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
-      <geom name="ent32_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+    <body name="ent32" mocap="true" pos="4.88 1.0988 0.0995" euler="0 0 1.5708">
+      <geom name="ent32_box" type="box" pos="0 0 0" size="0.0805 0.019 0.0095" rgba="0.6876 0.7658 0.835 1"/>
+      <geom name="ent32_ell" type="ellipsoid" pos="0 0 -50" size="0.0805 0.019 0.0095" rgba="0.6876 0.7658 0.835 1"/>
     </body>
-    <body name="ent33" mocap="true" pos="0 0 -50" euler="0 0 0">
-      <geom name="ent33_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
-      <geom name="ent33_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+    <body name="ent33" mocap="true" pos="3.7367 4.3307 0.974" euler="0 0 3.1416">
+      <geom name="ent33_box" type="box" pos="0 0 -50" size="0.027 0.027 0.054" rgba="0.9092 0.9397 0.8842 1"/>
+      <geom name="ent33_ell" type="ellipsoid" pos="0 0 0" size="0.027 0.027 0.054" rgba="0.9092 0.9397 0.8842 1"/>
     </body>
-    <body name="ent34" mocap="true" pos="0 0 -50" euler="0 0 0">
-      <geom name="ent34_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
-      <geom name="ent34_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+    <body name="ent34" mocap="true" pos="0.3375 2.55 0.0655" euler="0 0 -1.5708">
+      <geom name="ent34_box" type="box" pos="0 0 -50" size="0.092 0.092 0.0355" rgba="0.2618 0.5215 0.7761 1"/>
+      <geom name="ent34_ell" type="ellipsoid" pos="0 0 0" size="0.092 0.092 0.0355" rgba="0.2618 0.5215 0.7761 1"/>
     </body>
-    <body name="ent35" mocap="true" pos="0 0 -50" euler="0 0 0">
-      <geom name="ent35_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
-      <geom name="ent35_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+    <body name="ent35" mocap="true" pos="2.5 2.1565 0.7695" euler="0 0 0">
+      <geom name="ent35_box" type="box" pos="0 0 0" size="0.143 0.019 0.0095" rgba="0.6326 0.6473 0.8296 1"/>
+      <geom name="ent35_ell" type="ellipsoid" pos="0 0 -50" size="0.143 0.019 0.0095" rgba="0.6326 0.6473 0.8296 1"/>
     </body>
     <body name="ent36" mocap="true" pos="0 0 -50" euler="0 0 0">
       <geom name="ent36_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
@@ -261,25 +261,29 @@
     <text name="lacma.ent12" data="Cabinet"/>
     <text name="lacma.ent13" data="Drawer"/>
     <text name="lacma.ent14" data="Drawer"/>
-    <text name="lacma.ent15" data="Faucet on=ent01 spot=4"/>
-    <text name="lacma.ent16" data="Apple on=ent10 spot=3"/>
-    <text name="lacma.ent17" data="Bowl on=ent04 spot=4"/>
-    <text name="lacma.ent18" data="Mug on=ent04 spot=1"/>
-    <text name="lacma.ent19" data="Knife on=ent04 spot=5"/>
-    <text name="lacma.ent20" data="Potato on=ent03 spot=4"/>
-    <text name="lacma.ent21" data="Plate on=ent12 spot=0"/>
-    <text name="lacma.ent22" data="Egg on=ent04 spot=2"/>
-    <text name="lacma.ent23" data="Knife on=ent04 spot=3"/>
-    <text name="lacma.ent24" data="WineBottle on=ent00 spot=0"/>
-    <text name="lacma.ent25" data="Bowl on=ent00 spot=4"/>
-    <text name="lacma.ent26" data="Plate on=ent12 spot=1"/>
-    <text name="lacma.ent27" data="Cup on=ent12 spot=2"/>
-    <text name="lacma.ent28" data="Bowl on=ent12 spot=3"/>
-    <text name="lacma.ent29" data="Plate on=ent00 spot=5"/>
-    <text name="lacma.ent30" data="Egg on=ent03 spot=1"/>
-    <text name="lacma.ent31" data="Kettle on=ent00 spot=2"/>
+    <text name="lacma.ent15" data="Faucet on=ent01 spot=0"/>
+    <text name="lacma.ent16" data="Apple on=ent04 spot=0"/>
+    <text name="lacma.ent17" data="Bowl on=ent04 spot=1"/>
+    <text name="lacma.ent18" data="Mug on=ent04 spot=2"/>
+    <text name="lacma.ent19" data="Knife on=ent03 spot=4"/>
+    <text name="lacma.ent20" data="Potato on=ent03 spot=1"/>
+    <text name="lacma.ent21" data="Plate on=ent03 spot=3"/>
+    <text name="lacma.ent22" data="Egg on=ent00 spot=0"/>
+    <text name="lacma.ent23" data="Kettle on=ent00 spot=3"/>
+    <text name="lacma.ent24" data="Bowl on=ent03 spot=2"/>
+    <text name="lacma.ent25" data="Ladle on=ent04 spot=4"/>
+    <text name="lacma.ent26" data="Ladle on=ent00 spot=4"/>
+    <text name="lacma.ent27" data="ButterKnife on=ent14 spot=1"/>
+    <text name="lacma.ent28" data="SoapBottle on=ent03 spot=5"/>
+    <text name="lacma.ent29" data="Spoon on=ent03 spot=0"/>
+    <text name="lacma.ent30" data="Spatula on=ent04 spot=5"/>
+    <text name="lacma.ent31" data="Fork on=ent14 spot=5"/>
+    <text name="lacma.ent32" data="Spoon on=ent13 spot=1"/>
+    <text name="lacma.ent33" data="SaltShaker on=ent00 spot=1"/>
+    <text name="lacma.ent34" data="Bowl on=ent12 spot=0"/>
+    <text name="lacma.ent35" data="Knife on=ent04 spot=3"/>
   </custom>
   <keyframe>
-    <key name="start" qpos="1.5 0.75 0 0 0 0 0 0"/>
+    <key name="start" qpos="1.5 2.25 3.1416 0 0 0 0 0"/>
   </keyframe>
 </mujoco>

@@ -42,7 +42,7 @@
     </body>
     <body name="ent02" pos="2.4 0.3525 0" euler="0 0 0">
       <geom name="ent02_v0" type="box" pos="0 0 0.46" size="0.4545 0.3525 0.46" rgba="0.2349 0.1911 0.1615 1"/>
-      <geom name="ent02_v1" type="box" pos="0 0.05 0.93" size="0.3181 0.2115 0.01" rgba="0.188 0.1528 0.1292 1"/>
+      <geom name="ent02_v1" type="box" pos="0 0 0.93" size="0.4245 0.3225 0.01" rgba="0.188 0.1528 0.1292 1"/>
       <geom name="ent02_col" type="box" pos="0 0 0.46" size="0.4545 0.3525 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
     <body name="ent03" pos="4.1665 1.6 0" euler="0 0 1.5708">
@@ -142,79 +142,79 @@
         <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.194 0.201 0.015" rgba="0.4371 0.2956 0.2063 1"/>
       </body>
     </body>
-    <body name="ent15" mocap="true" pos="1.1265 5.38 0.9375" euler="0 0 3.1416">
+    <body name="ent15" mocap="true" pos="1.171 5.24 0.9375" euler="0 0 3.1416">
       <geom name="ent15_box" type="box" pos="0 0 0" size="0.0365 0.0915 0.1375" rgba="0.8119 0.8276 0.7824 1"/>
       <geom name="ent15_ell" type="ellipsoid" pos="0 0 -50" size="0.0365 0.0915 0.1375" rgba="0.8119 0.8276 0.7824 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="4.38 3.3575 0.956" euler="0 0 1.5708">
+    <body name="ent16" mocap="true" pos="4.2165 4.5313 0.956" euler="0 0 1.5708">
       <geom name="ent16_box" type="box" pos="0 0 -50" size="0.036 0.036 0.036" rgba="0.7479 0.0682 0.1416 1"/>
       <geom name="ent16_ell" type="ellipsoid" pos="0 0 0" size="0.036 0.036 0.036" rgba="0.7479 0.0682 0.1416 1"/>
     </body>
-    <body name="ent17" mocap="true" pos="1.852 3.1 0.7975" euler="0 0 1.5708">
+    <body name="ent17" mocap="true" pos="4.1665 0.7304 0.9575" euler="0 0 1.5708">
       <geom name="ent17_box" type="box" pos="0 0 -50" size="0.0965 0.0965 0.0375" rgba="0.2487 0.4587 0.9104 1"/>
       <geom name="ent17_ell" type="ellipsoid" pos="0 0 0" size="0.0965 0.0965 0.0375" rgba="0.2487 0.4587 0.9104 1"/>
     </body>
-    <body name="ent18" mocap="true" pos="1.103 0.12 1.253" euler="0 0 0">
+    <body name="ent18" mocap="true" pos="1.082 0.0823 1.253" euler="0 0 0">
       <geom name="ent18_box" type="box" pos="0 0 0" size="0.048 0.048 0.053" rgba="0.9636 0.9722 0.8148 1"/>
       <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.048 0.048 0.053" rgba="0.9636 0.9722 0.8148 1"/>
     </body>
-    <body name="ent19" mocap="true" pos="1.148 3.714 0.7705" euler="0 0 1.5708">
+    <body name="ent19" mocap="true" pos="4.1665 1.0783 0.9305" euler="0 0 1.5708">
       <geom name="ent19_box" type="box" pos="0 0 0" size="0.1585 0.021 0.0105" rgba="0.6841 0.6529 0.8059 1"/>
       <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.1585 0.021 0.0105" rgba="0.6841 0.6529 0.8059 1"/>
     </body>
-    <body name="ent20" mocap="true" pos="3.953 2.5235 0.958" euler="0 0 1.5708">
+    <body name="ent20" mocap="true" pos="1.264 3.1 0.798" euler="0 0 1.5708">
       <geom name="ent20_box" type="box" pos="0 0 -50" size="0.0545 0.038 0.038" rgba="0.6317 0.3748 0.3194 1"/>
       <geom name="ent20_ell" type="ellipsoid" pos="0 0 0" size="0.0545 0.038 0.038" rgba="0.6317 0.3748 0.3194 1"/>
     </body>
-    <body name="ent21" mocap="true" pos="3.953 1.6 0.936" euler="0 0 1.5708">
+    <body name="ent21" mocap="true" pos="4.2165 3.6687 0.936" euler="0 0 1.5708">
       <geom name="ent21_box" type="box" pos="0 0 -50" size="0.135 0.135 0.016" rgba="0.9578 0.9135 0.8809 1"/>
       <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.135 0.135 0.016" rgba="0.9578 0.9135 0.8809 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="0.609 0.9285 0.0595" euler="0 0 -1.5708">
+    <body name="ent22" mocap="true" pos="0.518 0.0823 1.2295" euler="0 0 0">
       <geom name="ent22_box" type="box" pos="0 0 -50" size="0.0245 0.0245 0.0295" rgba="0.9384 0.8793 0.8368 1"/>
       <geom name="ent22_ell" type="ellipsoid" pos="0 0 0" size="0.0245 0.0245 0.0295" rgba="0.9384 0.8793 0.8368 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="0.497 0.209 1.2105" euler="0 0 0">
+    <body name="ent23" mocap="true" pos="1.264 3.5893 0.7705" euler="0 0 1.5708">
       <geom name="ent23_box" type="box" pos="0 0 0" size="0.1585 0.021 0.0105" rgba="0.6711 0.624 0.698 1"/>
       <geom name="ent23_ell" type="ellipsoid" pos="0 0 -50" size="0.1585 0.021 0.0105" rgba="0.6711 0.624 0.698 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="0.15 2.581 0.1" euler="0 0 -1.5708">
+    <body name="ent24" mocap="true" pos="1.736 3.5893 0.77" euler="0 0 1.5708">
       <geom name="ent24_box" type="box" pos="0 0 0" size="0.147 0.0195 0.01" rgba="0.7122 0.6379 0.7916 1"/>
       <geom name="ent24_ell" type="ellipsoid" pos="0 0 -50" size="0.147 0.0195 0.01" rgba="0.7122 0.6379 0.7916 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="1.148 3.1 0.788" euler="0 0 1.5708">
+    <body name="ent25" mocap="true" pos="4.1665 1.4261 0.948" euler="0 0 1.5708">
       <geom name="ent25_box" type="box" pos="0 0 0" size="0.141 0.0375 0.028" rgba="0.2218 0.3429 0.3722 1"/>
       <geom name="ent25_ell" type="ellipsoid" pos="0 0 -50" size="0.141 0.0375 0.028" rgba="0.2218 0.3429 0.3722 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="4.053 3.3575 0.953" euler="0 0 1.5708">
+    <body name="ent26" mocap="true" pos="4.2165 3.9563 0.953" euler="0 0 1.5708">
       <geom name="ent26_box" type="box" pos="0 0 -50" size="0.047 0.033 0.033" rgba="0.6607 0.5274 0.2862 1"/>
       <geom name="ent26_ell" type="ellipsoid" pos="0 0 0" size="0.047 0.033 0.033" rgba="0.6607 0.5274 0.2862 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="3 5.35 0.062" euler="0 0 3.1416">
+    <body name="ent27" mocap="true" pos="3 5.1783 0.062" euler="0 0 3.1416">
       <geom name="ent27_box" type="box" pos="0 0 -50" size="0.082 0.082 0.032" rgba="0.3686 0.5476 0.7823 1"/>
       <geom name="ent27_ell" type="ellipsoid" pos="0 0 0" size="0.082 0.082 0.032" rgba="0.3686 0.5476 0.7823 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="0.15 0.9285 0.103" euler="0 0 -1.5708">
+    <body name="ent28" mocap="true" pos="0.2047 1.461 0.103" euler="0 0 -1.5708">
       <geom name="ent28_box" type="box" pos="0 0 -50" size="0.0835 0.0835 0.073" rgba="0.4489 0.6983 0.2772 1"/>
       <geom name="ent28_ell" type="ellipsoid" pos="0 0 0" size="0.0835 0.0835 0.073" rgba="0.4489 0.6983 0.2772 1"/>
     </body>
-    <body name="ent29" mocap="true" pos="3.1195 5.35 0.0805" euler="0 0 3.1416">
+    <body name="ent29" mocap="true" pos="3.1597 5.3727 0.0805" euler="0 0 3.1416">
       <geom name="ent29_box" type="box" pos="0 0 0" size="0.046 0.046 0.0505" rgba="0.9544 0.9165 0.8043 1"/>
       <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.046 0.046 0.0505" rgba="0.9544 0.9165 0.8043 1"/>
     </body>
-    <body name="ent30" mocap="true" pos="2.0655 0.585 1.023" euler="0 0 0">
+    <body name="ent30" mocap="true" pos="2.117 0.5137 1.023" euler="0 0 0">
       <geom name="ent30_box" type="box" pos="0 0 0" size="0.12 0.12 0.083" rgba="0.4254 0.5637 0.5268 1"/>
       <geom name="ent30_ell" type="ellipsoid" pos="0 0 -50" size="0.12 0.12 0.083" rgba="0.4254 0.5637 0.5268 1"/>
     </body>
-    <body name="ent31" mocap="true" pos="0.497 0.12 1.2345" euler="0 0 0">
+    <body name="ent31" mocap="true" pos="1.736 3.1 0.7945" euler="0 0 1.5708">
       <geom name="ent31_box" type="box" pos="0 0 -50" size="0.089 0.089 0.0345" rgba="0.2832 0.4267 0.7984 1"/>
       <geom name="ent31_ell" type="ellipsoid" pos="0 0 0" size="0.089 0.089 0.0345" rgba="0.2832 0.4267 0.7984 1"/>
     </body>
-    <body name="ent32" mocap="true" pos="2.8805 5.201 0.0865" euler="0 0 3.1416">
+    <body name="ent32" mocap="true" pos="2.8403 5.3727 0.0865" euler="0 0 3.1416">
       <geom name="ent32_box" type="box" pos="0 0 -50" size="0.0375 0.0375 0.0565" rgba="0.7777 0.9269 0.9459 1"/>
       <geom name="ent32_ell" type="ellipsoid" pos="0 0 0" size="0.0375 0.0375 0.0565" rgba="0.7777 0.9269 0.9459 1"/>
     </body>
-    <body name="ent33" mocap="true" pos="0.609 1.4715 0.099" euler="0 0 -1.5708">
+    <body name="ent33" mocap="true" pos="0.5543 1.2 0.099" euler="0 0 -1.5708">
       <geom name="ent33_box" type="box" pos="0 0 -50" size="0.0785 0.0785 0.069" rgba="0.455 0.7086 0.2203 1"/>
       <geom name="ent33_ell" type="ellipsoid" pos="0 0 0" size="0.0785 0.0785 0.069" rgba="0.455 0.7086 0.2203 1"/>
     </body>
@@ -263,24 +263,24 @@
     <text name="lacma.ent13" data="Drawer"/>
     <text name="lacma.ent14" data="Drawer"/>
     <text name="lacma.ent15" data="Faucet on=ent01 spot=5"/>
-    <text name="lacma.ent16" data="Apple on=ent00 spot=4"/>
-    <text name="lacma.ent17" data="Bowl on=ent04 spot=3"/>
+    <text name="lacma.ent16" data="Apple on=ent00 spot=3"/>
+    <text name="lacma.ent17" data="Bowl on=ent03 spot=4"/>
     <text name="lacma.ent18" data="Mug on=ent06 spot=5"/>
-    <text name="lacma.ent19" data="Knife on=ent04 spot=2"/>
-    <text name="lacma.ent20" data="Potato on=ent03 spot=2"/>
-    <text name="lacma.ent21" data="Plate on=ent03 spot=0"/>
-    <text name="lacma.ent22" data="Egg on=ent10 spot=2"/>
-    <text name="lacma.ent23" data="Knife on=ent06 spot=1"/>
-    <text name="lacma.ent24" data="Knife on=ent13 spot=5"/>
-    <text name="lacma.ent25" data="Ladle on=ent04 spot=0"/>
-    <text name="lacma.ent26" data="Potato on=ent00 spot=1"/>
-    <text name="lacma.ent27" data="Bowl on=ent12 spot=3"/>
-    <text name="lacma.ent28" data="Lettuce on=ent10 spot=5"/>
+    <text name="lacma.ent19" data="Knife on=ent03 spot=2"/>
+    <text name="lacma.ent20" data="Potato on=ent04 spot=0"/>
+    <text name="lacma.ent21" data="Plate on=ent00 spot=2"/>
+    <text name="lacma.ent22" data="Egg on=ent06 spot=4"/>
+    <text name="lacma.ent23" data="Knife on=ent04 spot=2"/>
+    <text name="lacma.ent24" data="Knife on=ent04 spot=5"/>
+    <text name="lacma.ent25" data="Ladle on=ent03 spot=0"/>
+    <text name="lacma.ent26" data="Potato on=ent00 spot=0"/>
+    <text name="lacma.ent27" data="Bowl on=ent12 spot=0"/>
+    <text name="lacma.ent28" data="Lettuce on=ent10 spot=4"/>
     <text name="lacma.ent29" data="Mug on=ent12 spot=4"/>
     <text name="lacma.ent30" data="Pot on=ent02 spot=1"/>
-    <text name="lacma.ent31" data="Bowl on=ent06 spot=4"/>
-    <text name="lacma.ent32" data="Cup on=ent12 spot=2"/>
-    <text name="lacma.ent33" data="Lettuce on=ent10 spot=1"/>
+    <text name="lacma.ent31" data="Bowl on=ent04 spot=3"/>
+    <text name="lacma.ent32" data="Cup on=ent12 spot=5"/>
+    <text name="lacma.ent33" data="Lettuce on=ent10 spot=0"/>
   </custom>
   <keyframe>
     <key name="start" qpos="0.75 3 3.1416 0 0 0 0 0"/>

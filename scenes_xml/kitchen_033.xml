@@ -42,7 +42,7 @@
     </body>
     <body name="ent02" pos="6.2085 2.5 0" euler="0 0 1.5708">
       <geom name="ent02_v0" type="box" pos="0 0 0.46" size="0.3765 0.2915 0.46" rgba="0.2029 0.1402 0.2667 1"/>
-      <geom name="ent02_v1" type="box" pos="0 0.05 0.93" size="0.2636 0.1749 0.01" rgba="0.1623 0.1121 0.2134 1"/>
+      <geom name="ent02_v1" type="box" pos="0 0 0.93" size="0.3465 0.2615 0.01" rgba="0.1623 0.1121 0.2134 1"/>
       <geom name="ent02_col" type="box" pos="0 0 0.46" size="0.3765 0.2915 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
     <body name="ent03" pos="4.7 0.2715 0" euler="0 0 0">
@@ -142,83 +142,83 @@
         <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.2535 0.255 0.015" rgba="0.3531 0.2803 0.2279 1"/>
       </body>
     </body>
-    <body name="ent15" mocap="true" pos="6.38 4.067 0.9515" euler="0 0 1.5708">
+    <body name="ent15" mocap="true" pos="6.2767 4.058 0.9515" euler="0 0 1.5708">
       <geom name="ent15_box" type="box" pos="0 0 0" size="0.0405 0.101 0.1515" rgba="0.6877 0.767 0.7593 1"/>
       <geom name="ent15_ell" type="ellipsoid" pos="0 0 -50" size="0.0405 0.101 0.1515" rgba="0.6877 0.767 0.7593 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="2.65 4.274 0.9575" euler="0 0 3.1416">
+    <body name="ent16" mocap="true" pos="2.65 4.303 0.9575" euler="0 0 3.1416">
       <geom name="ent16_box" type="box" pos="0 0 -50" size="0.0375 0.0375 0.0375" rgba="0.8558 0.1539 0.0341 1"/>
       <geom name="ent16_ell" type="ellipsoid" pos="0 0 0" size="0.0375 0.0375 0.0375" rgba="0.8558 0.1539 0.0341 1"/>
     </body>
-    <body name="ent17" mocap="true" pos="0.298 0.2815 0.067" euler="0 0 -1.5708">
+    <body name="ent17" mocap="true" pos="4.6027 2.5075 0.797" euler="0 0 0">
       <geom name="ent17_box" type="box" pos="0 0 -50" size="0.0945 0.0945 0.037" rgba="0.224 0.4754 0.9084 1"/>
       <geom name="ent17_ell" type="ellipsoid" pos="0 0 0" size="0.0945 0.0945 0.037" rgba="0.224 0.4754 0.9084 1"/>
     </body>
-    <body name="ent18" mocap="true" pos="4.734 3.115 0.8145" euler="0 0 0">
+    <body name="ent18" mocap="true" pos="4.6027 2.9925 0.8145" euler="0 0 0">
       <geom name="ent18_box" type="box" pos="0 0 0" size="0.0495 0.0495 0.0545" rgba="0.8936 0.8847 0.7921 1"/>
       <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.0495 0.0495 0.0545" rgba="0.8936 0.8847 0.7921 1"/>
     </body>
-    <body name="ent19" mocap="true" pos="0.15 1.7 0.1" euler="0 0 -1.5708">
+    <body name="ent19" mocap="true" pos="4.1 2.5075 0.77" euler="0 0 0">
       <geom name="ent19_box" type="box" pos="0 0 0" size="0.1525 0.0205 0.01" rgba="0.705 0.7242 0.8097 1"/>
       <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.1525 0.0205 0.01" rgba="0.705 0.7242 0.8097 1"/>
     </body>
-    <body name="ent20" mocap="true" pos="3.4155 4.274 0.952" euler="0 0 3.1416">
+    <body name="ent20" mocap="true" pos="3.2403 4.303 0.952" euler="0 0 3.1416">
       <geom name="ent20_box" type="box" pos="0 0 -50" size="0.0455 0.032 0.032" rgba="0.5706 0.512 0.2145 1"/>
       <geom name="ent20_ell" type="ellipsoid" pos="0 0 0" size="0.0455 0.032 0.032" rgba="0.5706 0.512 0.2145 1"/>
     </body>
-    <body name="ent21" mocap="true" pos="3.466 3.115 0.7735" euler="0 0 0">
+    <body name="ent21" mocap="true" pos="2.0597 4.601 0.9335" euler="0 0 3.1416">
       <geom name="ent21_box" type="box" pos="0 0 -50" size="0.1145 0.1145 0.0135" rgba="0.9071 0.8917 0.8781 1"/>
       <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.1145 0.1145 0.0135" rgba="0.9071 0.8917 0.8781 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="4.1 2.385 0.788" euler="0 0 0">
+    <body name="ent22" mocap="true" pos="4.1 2.9925 0.788" euler="0 0 0">
       <geom name="ent22_box" type="box" pos="0 0 -50" size="0.023 0.023 0.028" rgba="0.9552 0.9226 0.9151 1"/>
       <geom name="ent22_ell" type="ellipsoid" pos="0 0 0" size="0.023 0.023 0.028" rgba="0.9552 0.9226 0.9151 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="0.497 2.191 0.103" euler="0 0 -1.5708">
+    <body name="ent23" mocap="true" pos="0.1767 2.4 0.103" euler="0 0 -1.5708">
       <geom name="ent23_box" type="box" pos="0 0 -50" size="0.0835 0.0835 0.073" rgba="0.3218 0.7089 0.3153 1"/>
       <geom name="ent23_ell" type="ellipsoid" pos="0 0 0" size="0.0835 0.0835 0.073" rgba="0.3218 0.7089 0.3153 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="2.65 4.63 1.0145" euler="0 0 3.1416">
+    <body name="ent24" mocap="true" pos="2.65 4.601 1.0145" euler="0 0 3.1416">
       <geom name="ent24_box" type="box" pos="0 0 -50" size="0.0365 0.0365 0.0945" rgba="0.3658 0.6278 0.4265 1"/>
       <geom name="ent24_ell" type="ellipsoid" pos="0 0 0" size="0.0365 0.0365 0.0945" rgba="0.3658 0.6278 0.4265 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="1.719 0.192 1.257" euler="0 0 0">
+    <body name="ent25" mocap="true" pos="2.2673 0.234 1.257" euler="0 0 0">
       <geom name="ent25_box" type="box" pos="0 0 -50" size="0.038 0.038 0.057" rgba="0.648 0.8469 0.98 1"/>
       <geom name="ent25_ell" type="ellipsoid" pos="0 0 0" size="0.038 0.038 0.057" rgba="0.648 0.8469 0.98 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="2.281 0.12 1.2145" euler="0 0 0">
+    <body name="ent26" mocap="true" pos="3.5973 2.9925 0.7745" euler="0 0 0">
       <geom name="ent26_box" type="box" pos="0 0 -50" size="0.119 0.119 0.0145" rgba="0.9333 0.98 0.8771 1"/>
       <geom name="ent26_ell" type="ellipsoid" pos="0 0 0" size="0.119 0.119 0.0145" rgba="0.9333 0.98 0.8771 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="4.182 0.423 0.931" euler="0 0 0">
+    <body name="ent27" mocap="true" pos="4.2747 0.4072 0.931" euler="0 0 0">
       <geom name="ent27_box" type="box" pos="0 0 0" size="0.093 0.022 0.011" rgba="0.7977 0.8232 0.803 1"/>
       <geom name="ent27_ell" type="ellipsoid" pos="0 0 -50" size="0.093 0.022 0.011" rgba="0.7977 0.8232 0.803 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="1.8845 4.63 0.9275" euler="0 0 3.1416">
+    <body name="ent28" mocap="true" pos="3.2403 4.601 0.9275" euler="0 0 3.1416">
       <geom name="ent28_box" type="box" pos="0 0 0" size="0.099 0.015 0.0075" rgba="0.7588 0.8583 0.8579 1"/>
       <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.099 0.015 0.0075" rgba="0.7588 0.8583 0.8579 1"/>
     </body>
-    <body name="ent29" mocap="true" pos="1.2665 4.6 0.122" euler="0 0 3.1416">
+    <body name="ent29" mocap="true" pos="2 0.078 1.232" euler="0 0 0">
       <geom name="ent29_box" type="box" pos="0 0 0" size="0.161 0.043 0.032" rgba="0.2956 0.3642 0.3624 1"/>
       <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.161 0.043 0.032" rgba="0.2956 0.3642 0.3624 1"/>
     </body>
-    <body name="ent30" mocap="true" pos="4.734 2.385 0.793" euler="0 0 0">
+    <body name="ent30" mocap="true" pos="2 0.234 1.233" euler="0 0 0">
       <geom name="ent30_box" type="box" pos="0 0 -50" size="0.038 0.038 0.033" rgba="0.8606 0.2174 0.1716 1"/>
       <geom name="ent30_ell" type="ellipsoid" pos="0 0 0" size="0.038 0.038 0.033" rgba="0.8606 0.2174 0.1716 1"/>
     </body>
-    <body name="ent31" mocap="true" pos="1.8845 4.274 1.0305" euler="0 0 3.1416">
+    <body name="ent31" mocap="true" pos="2.0597 4.303 1.0305" euler="0 0 3.1416">
       <geom name="ent31_box" type="box" pos="0 0 -50" size="0.1005 0.0805 0.1105" rgba="0.5203 0.5856 0.7182 1"/>
       <geom name="ent31_ell" type="ellipsoid" pos="0 0 0" size="0.1005 0.0805 0.1105" rgba="0.5203 0.5856 0.7182 1"/>
     </body>
-    <body name="ent32" mocap="true" pos="6.38 2.5 1.0475" euler="0 0 1.5708">
+    <body name="ent32" mocap="true" pos="6.3393 2.5 1.0475" euler="0 0 1.5708">
       <geom name="ent32_box" type="box" pos="0 0 -50" size="0.0975 0.078 0.1075" rgba="0.5621 0.6799 0.6931 1"/>
       <geom name="ent32_ell" type="ellipsoid" pos="0 0 0" size="0.0975 0.078 0.1075" rgba="0.5621 0.6799 0.6931 1"/>
     </body>
-    <body name="ent33" mocap="true" pos="2 0.12 1.21" euler="0 0 0">
+    <body name="ent33" mocap="true" pos="2.2673 0.078 1.21" euler="0 0 0">
       <geom name="ent33_box" type="box" pos="0 0 0" size="0.087 0.0205 0.01" rgba="0.6954 0.7879 0.751 1"/>
       <geom name="ent33_ell" type="ellipsoid" pos="0 0 -50" size="0.087 0.0205 0.01" rgba="0.6954 0.7879 0.751 1"/>
     </body>
-    <body name="ent34" mocap="true" pos="1.719 0.12 1.264" euler="0 0 0">
+    <body name="ent34" mocap="true" pos="0.4703 2.6193 0.094" euler="0 0 -1.5708">
       <geom name="ent34_box" type="box" pos="0 0 -50" size="0.073 0.073 0.064" rgba="0.4742 0.7745 0.3213 1"/>
       <geom name="ent34_ell" type="ellipsoid" pos="0 0 0" size="0.073 0.073 0.064" rgba="0.4742 0.7745 0.3213 1"/>
     </body>
@@ -264,24 +264,24 @@
     <text name="lacma.ent14" data="Drawer"/>
     <text name="lacma.ent15" data="Faucet on=ent01 spot=5"/>
     <text name="lacma.ent16" data="Apple on=ent00 spot=0"/>
-    <text name="lacma.ent17" data="Bowl on=ent12 spot=2"/>
+    <text name="lacma.ent17" data="Bowl on=ent04 spot=5"/>
     <text name="lacma.ent18" data="Mug on=ent04 spot=2"/>
-    <text name="lacma.ent19" data="Knife on=ent13 spot=3"/>
+    <text name="lacma.ent19" data="Knife on=ent04 spot=3"/>
     <text name="lacma.ent20" data="Potato on=ent00 spot=1"/>
-    <text name="lacma.ent21" data="Plate on=ent04 spot=1"/>
-    <text name="lacma.ent22" data="Egg on=ent04 spot=3"/>
-    <text name="lacma.ent23" data="Lettuce on=ent10 spot=2"/>
+    <text name="lacma.ent21" data="Plate on=ent00 spot=5"/>
+    <text name="lacma.ent22" data="Egg on=ent04 spot=0"/>
+    <text name="lacma.ent23" data="Lettuce on=ent10 spot=3"/>
     <text name="lacma.ent24" data="SoapBottle on=ent00 spot=3"/>
-    <text name="lacma.ent25" data="Cup on=ent06 spot=1"/>
-    <text name="lacma.ent26" data="Plate on=ent06 spot=5"/>
+    <text name="lacma.ent25" data="Cup on=ent06 spot=2"/>
+    <text name="lacma.ent26" data="Plate on=ent04 spot=1"/>
     <text name="lacma.ent27" data="Spoon on=ent03 spot=1"/>
-    <text name="lacma.ent28" data="ButterKnife on=ent00 spot=5"/>
-    <text name="lacma.ent29" data="Ladle on=ent14 spot=5"/>
-    <text name="lacma.ent30" data="Tomato on=ent04 spot=5"/>
+    <text name="lacma.ent28" data="ButterKnife on=ent00 spot=4"/>
+    <text name="lacma.ent29" data="Ladle on=ent06 spot=3"/>
+    <text name="lacma.ent30" data="Tomato on=ent06 spot=0"/>
     <text name="lacma.ent31" data="Kettle on=ent00 spot=2"/>
     <text name="lacma.ent32" data="Kettle on=ent02 spot=3"/>
-    <text name="lacma.ent33" data="Spoon on=ent06 spot=3"/>
-    <text name="lacma.ent34" data="Lettuce on=ent06 spot=4"/>
+    <text name="lacma.ent33" data="Spoon on=ent06 spot=5"/>
+    <text name="lacma.ent34" data="Lettuce on=ent10 spot=1"/>
   </custom>
   <keyframe>
     <key name="start" qpos="2.5 3 1.5708 0 0 0 0 0"/>

@@ -42,7 +42,7 @@
     </body>
     <body name="ent02" pos="5.6855 2 0" euler="0 0 1.5708">
       <geom name="ent02_v0" type="box" pos="0 0 0.46" size="0.4055 0.3145 0.46" rgba="0.1535 0.1951 0.173 1"/>
-      <geom name="ent02_v1" type="box" pos="0 0.05 0.93" size="0.2838 0.1887 0.01" rgba="0.1228 0.1561 0.1384 1"/>
+      <geom name="ent02_v1" type="box" pos="0 0 0.93" size="0.3755 0.2845 0.01" rgba="0.1228 0.1561 0.1384 1"/>
       <geom name="ent02_col" type="box" pos="0 0 0.46" size="0.4055 0.3145 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
     <body name="ent03" pos="1.25 0.283 0" euler="0 0 0">
@@ -80,40 +80,40 @@
       <geom name="ent09_v1" type="box" pos="0 0 0.28" size="0.15 0.15 0.02" rgba="0.4 0.4 0.4 1"/>
       <geom name="ent09_col" type="box" pos="0 0 0.15" size="0.15 0.15 0.15" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
-    <body name="ent10" pos="0.401 1.55 0" euler="0 0 -1.5708">
-      <geom name="ent10_back" type="box" pos="0 -0.386 0.9" size="0.4455 0.015 0.9" rgba="0.9391 0.9298 0.8669 1"/>
-      <geom name="ent10_left" type="box" pos="-0.4305 0 0.9" size="0.015 0.401 0.9" rgba="0.9391 0.9298 0.8669 1"/>
-      <geom name="ent10_right" type="box" pos="0.4305 0 0.9" size="0.015 0.401 0.9" rgba="0.9391 0.9298 0.8669 1"/>
-      <geom name="ent10_top" type="box" pos="0 0 1.785" size="0.4155 0.371 0.015" rgba="0.9391 0.9298 0.8669 1"/>
-      <geom name="ent10_bottom" type="box" pos="0 0 0.015" size="0.4155 0.371 0.015" rgba="0.9391 0.9298 0.8669 1"/>
+    <body name="ent10" pos="0.401 1.25 0" euler="0 0 -1.5708">
+      <geom name="ent10_back" type="box" pos="0 -0.386 0.9" size="0.4455 0.015 0.9" rgba="0.9095 0.8279 0.8561 1"/>
+      <geom name="ent10_left" type="box" pos="-0.4305 0 0.9" size="0.015 0.401 0.9" rgba="0.9095 0.8279 0.8561 1"/>
+      <geom name="ent10_right" type="box" pos="0.4305 0 0.9" size="0.015 0.401 0.9" rgba="0.9095 0.8279 0.8561 1"/>
+      <geom name="ent10_top" type="box" pos="0 0 1.785" size="0.4155 0.371 0.015" rgba="0.9095 0.8279 0.8561 1"/>
+      <geom name="ent10_bottom" type="box" pos="0 0 0.015" size="0.4155 0.371 0.015" rgba="0.9095 0.8279 0.8561 1"/>
       <geom name="ent10_col" type="box" pos="0 0 0.9" size="0.4455 0.401 0.9" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent10_door" pos="-0.4455 0.401 0">
         <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent10_door" type="box" pos="0.4455 0.015 0.9" size="0.4455 0.015 0.9" rgba="0.7982 0.7903 0.7368 1"/>
+        <geom name="ent10_door" type="box" pos="0.4455 0.015 0.9" size="0.4455 0.015 0.9" rgba="0.773 0.7037 0.7277 1"/>
       </body>
     </body>
-    <body name="ent11" pos="1.7045 0.2035 0.92" euler="0 0 0">
-      <geom name="ent11_back" type="box" pos="0 -0.1885 0.16" size="0.28 0.015 0.16" rgba="0.0861 0.0908 0.2043 1"/>
-      <geom name="ent11_left" type="box" pos="-0.265 0 0.16" size="0.015 0.2035 0.16" rgba="0.0861 0.0908 0.2043 1"/>
-      <geom name="ent11_right" type="box" pos="0.265 0 0.16" size="0.015 0.2035 0.16" rgba="0.0861 0.0908 0.2043 1"/>
-      <geom name="ent11_top" type="box" pos="0 0 0.305" size="0.25 0.1735 0.015" rgba="0.0861 0.0908 0.2043 1"/>
-      <geom name="ent11_bottom" type="box" pos="0 0 0.015" size="0.25 0.1735 0.015" rgba="0.0861 0.0908 0.2043 1"/>
-      <geom name="ent11_col" type="box" pos="0 0 0.16" size="0.28 0.2035 0.16" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
-      <body name="ent11_door" pos="-0.28 0.2035 0">
+    <body name="ent11" pos="3.4415 5.322 0.92" euler="0 0 3.1416">
+      <geom name="ent11_back" type="box" pos="0 -0.163 0.16" size="0.2445 0.015 0.16" rgba="0.2184 0.0827 0.1082 1"/>
+      <geom name="ent11_left" type="box" pos="-0.2295 0 0.16" size="0.015 0.178 0.16" rgba="0.2184 0.0827 0.1082 1"/>
+      <geom name="ent11_right" type="box" pos="0.2295 0 0.16" size="0.015 0.178 0.16" rgba="0.2184 0.0827 0.1082 1"/>
+      <geom name="ent11_top" type="box" pos="0 0 0.305" size="0.2145 0.148 0.015" rgba="0.2184 0.0827 0.1082 1"/>
+      <geom name="ent11_bottom" type="box" pos="0 0 0.015" size="0.2145 0.148 0.015" rgba="0.2184 0.0827 0.1082 1"/>
+      <geom name="ent11_col" type="box" pos="0 0 0.16" size="0.2445 0.178 0.16" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+      <body name="ent11_door" pos="-0.2445 0.178 0">
         <joint name="ent11_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent11_door" type="box" pos="0.28 0.015 0.16" size="0.28 0.015 0.16" rgba="0.0732 0.0772 0.1737 1"/>
+        <geom name="ent11_door" type="box" pos="0.2445 0.015 0.16" size="0.2445 0.015 0.16" rgba="0.1856 0.0703 0.092 1"/>
       </body>
     </body>
-    <body name="ent12" pos="3.15 0.282 0" euler="0 0 0">
-      <geom name="ent12_back" type="box" pos="0 -0.267 0.425" size="0.3385 0.015 0.425" rgba="0.641 0.4356 0.3585 1"/>
-      <geom name="ent12_left" type="box" pos="-0.3235 0 0.425" size="0.015 0.282 0.425" rgba="0.641 0.4356 0.3585 1"/>
-      <geom name="ent12_right" type="box" pos="0.3235 0 0.425" size="0.015 0.282 0.425" rgba="0.641 0.4356 0.3585 1"/>
-      <geom name="ent12_top" type="box" pos="0 0 0.835" size="0.3085 0.252 0.015" rgba="0.641 0.4356 0.3585 1"/>
-      <geom name="ent12_bottom" type="box" pos="0 0 0.015" size="0.3085 0.252 0.015" rgba="0.641 0.4356 0.3585 1"/>
-      <geom name="ent12_col" type="box" pos="0 0 0.425" size="0.3385 0.282 0.425" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
-      <body name="ent12_door" pos="-0.3385 0.282 0">
+    <body name="ent12" pos="3.15 0.227 0" euler="0 0 0">
+      <geom name="ent12_back" type="box" pos="0 -0.212 0.425" size="0.272 0.015 0.425" rgba="0.641 0.4356 0.3585 1"/>
+      <geom name="ent12_left" type="box" pos="-0.257 0 0.425" size="0.015 0.227 0.425" rgba="0.641 0.4356 0.3585 1"/>
+      <geom name="ent12_right" type="box" pos="0.257 0 0.425" size="0.015 0.227 0.425" rgba="0.641 0.4356 0.3585 1"/>
+      <geom name="ent12_top" type="box" pos="0 0 0.835" size="0.242 0.197 0.015" rgba="0.641 0.4356 0.3585 1"/>
+      <geom name="ent12_bottom" type="box" pos="0 0 0.015" size="0.242 0.197 0.015" rgba="0.641 0.4356 0.3585 1"/>
+      <geom name="ent12_col" type="box" pos="0 0 0.425" size="0.272 0.227 0.425" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+      <body name="ent12_door" pos="-0.272 0.227 0">
         <joint name="ent12_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent12_door" type="box" pos="0.3385 0.015 0.425" size="0.3385 0.015 0.425" rgba="0.5448 0.3703 0.3048 1"/>
+        <geom name="ent12_door" type="box" pos="0.272 0.015 0.425" size="0.272 0.015 0.425" rgba="0.5448 0.3703 0.3048 1"/>
       </body>
     </body>
     <body name="ent13" pos="0.238 3.35 0" euler="0 0 -1.5708">
@@ -142,99 +142,99 @@
         <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.211 0.2165 0.015" rgba="0.3965 0.2489 0.2365 1"/>
       </body>
     </body>
-    <body name="ent15" mocap="true" pos="0.2795 5.38 0.9415" euler="0 0 3.1416">
+    <body name="ent15" mocap="true" pos="0.2897 5.2755 0.9415" euler="0 0 3.1416">
       <geom name="ent15_box" type="box" pos="0 0 0" size="0.038 0.0945 0.1415" rgba="0.672 0.7757 0.7423 1"/>
       <geom name="ent15_ell" type="ellipsoid" pos="0 0 -50" size="0.038 0.0945 0.1415" rgba="0.672 0.7757 0.7423 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="4.803 5.013 0.9595" euler="0 0 3.1416">
+    <body name="ent16" mocap="true" pos="4.632 5.0448 0.9595" euler="0 0 3.1416">
       <geom name="ent16_box" type="box" pos="0 0 -50" size="0.0395 0.0395 0.0395" rgba="0.7651 0.0813 0.0991 1"/>
       <geom name="ent16_ell" type="ellipsoid" pos="0 0 0" size="0.0395 0.0395 0.0395" rgba="0.7651 0.0813 0.0991 1"/>
     </body>
-    <body name="ent17" mocap="true" pos="1.6795 2.65 0.7945" euler="0 0 1.5708">
+    <body name="ent17" mocap="true" pos="1.753 0.4245 0.9545" euler="0 0 0">
       <geom name="ent17_box" type="box" pos="0 0 -50" size="0.089 0.089 0.0345" rgba="0.3482 0.46 0.8016 1"/>
       <geom name="ent17_ell" type="ellipsoid" pos="0 0 0" size="0.089 0.089 0.0345" rgba="0.3482 0.46 0.8016 1"/>
     </body>
-    <body name="ent18" mocap="true" pos="3.15 0.15 0.09" euler="0 0 0">
+    <body name="ent18" mocap="true" pos="3.15 0.1285 0.09" euler="0 0 0">
       <geom name="ent18_box" type="box" pos="0 0 0" size="0.0545 0.0545 0.06" rgba="0.8837 0.82 0.8577 1"/>
       <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.0545 0.0545 0.06" rgba="0.8837 0.82 0.8577 1"/>
     </body>
-    <body name="ent19" mocap="true" pos="4.803 5.38 0.9305" euler="0 0 3.1416">
+    <body name="ent19" mocap="true" pos="4.05 5.3482 0.9305" euler="0 0 3.1416">
       <geom name="ent19_box" type="box" pos="0 0 0" size="0.1585 0.021 0.0105" rgba="0.6294 0.6604 0.8092 1"/>
       <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.1585 0.021 0.0105" rgba="0.6294 0.6604 0.8092 1"/>
     </body>
-    <body name="ent20" mocap="true" pos="3.967 0.12 1.235" euler="0 0 0">
+    <body name="ent20" mocap="true" pos="3.9813 0.0783 1.235" euler="0 0 0">
       <geom name="ent20_box" type="box" pos="0 0 -50" size="0.05 0.035 0.035" rgba="0.5424 0.4874 0.3067 1"/>
       <geom name="ent20_ell" type="ellipsoid" pos="0 0 0" size="0.05 0.035 0.035" rgba="0.5424 0.4874 0.3067 1"/>
     </body>
-    <body name="ent21" mocap="true" pos="3.297 5.013 0.9355" euler="0 0 3.1416">
+    <body name="ent21" mocap="true" pos="4.632 5.3482 0.9355" euler="0 0 3.1416">
       <geom name="ent21_box" type="box" pos="0 0 -50" size="0.128 0.128 0.0155" rgba="0.98 0.98 0.98 1"/>
       <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.128 0.128 0.0155" rgba="0.98 0.98 0.98 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="4.25 0.12 1.2325" euler="0 0 0">
+    <body name="ent22" mocap="true" pos="4.25 0.2347 1.2325" euler="0 0 0">
       <geom name="ent22_box" type="box" pos="0 0 -50" size="0.027 0.027 0.0325" rgba="0.8993 0.9218 0.7951 1"/>
       <geom name="ent22_ell" type="ellipsoid" pos="0 0 0" size="0.027 0.027 0.0325" rgba="0.8993 0.9218 0.7951 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="4.533 0.193 1.2835" euler="0 0 0">
+    <body name="ent23" mocap="true" pos="4.25 0.0783 1.2835" euler="0 0 0">
       <geom name="ent23_box" type="box" pos="0 0 -50" size="0.0325 0.0325 0.0835" rgba="0.3714 0.7075 0.3374 1"/>
       <geom name="ent23_ell" type="ellipsoid" pos="0 0 0" size="0.0325 0.0325 0.0835" rgba="0.3714 0.7075 0.3374 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="4.05 5.38 0.927" euler="0 0 3.1416">
+    <body name="ent24" mocap="true" pos="1.25 0.4245 0.927" euler="0 0 0">
       <geom name="ent24_box" type="box" pos="0 0 0" size="0.0925 0.014 0.007" rgba="0.7606 0.8245 0.8143 1"/>
       <geom name="ent24_ell" type="ellipsoid" pos="0 0 -50" size="0.0925 0.014 0.007" rgba="0.7606 0.8245 0.8143 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="4.533 0.12 1.2515" euler="0 0 0">
+    <body name="ent25" mocap="true" pos="4.5187 0.0783 1.2515" euler="0 0 0">
       <geom name="ent25_box" type="box" pos="0 0 -50" size="0.0255 0.0255 0.0515" rgba="0.9261 0.9755 0.98 1"/>
       <geom name="ent25_ell" type="ellipsoid" pos="0 0 0" size="0.0255 0.0255 0.0515" rgba="0.9261 0.9755 0.98 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="3.967 0.193 1.2855" euler="0 0 0">
+    <body name="ent26" mocap="true" pos="4.5187 0.2347 1.2855" euler="0 0 0">
       <geom name="ent26_box" type="box" pos="0 0 -50" size="0.0335 0.0335 0.0855" rgba="0.4052 0.7122 0.3546 1"/>
       <geom name="ent26_ell" type="ellipsoid" pos="0 0 0" size="0.0335 0.0335 0.0855" rgba="0.4052 0.7122 0.3546 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="0.6155 0.446 1.0755" euler="0 0 0">
+    <body name="ent27" mocap="true" pos="0.747 0.1415 1.0755" euler="0 0 0">
       <geom name="ent27_box" type="box" pos="0 0 -50" size="0.0415 0.0415 0.1555" rgba="0.1425 0.3836 0.1568 1"/>
       <geom name="ent27_ell" type="ellipsoid" pos="0 0 0" size="0.0415 0.0415 0.1555" rgba="0.1425 0.3836 0.1568 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="2.3 5.35 0.101" euler="0 0 3.1416">
+    <body name="ent28" mocap="true" pos="2.2202 2.1933 0.771" euler="0 0 1.5708">
       <geom name="ent28_box" type="box" pos="0 0 0" size="0.163 0.0435 0.011" rgba="0.2359 0.1314 0.2404 1"/>
       <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.163 0.0435 0.011" rgba="0.2359 0.1314 0.2404 1"/>
     </body>
-    <body name="ent29" mocap="true" pos="1.6795 2.085 0.77" euler="0 0 1.5708">
+    <body name="ent29" mocap="true" pos="1.25 0.1415 0.93" euler="0 0 0">
       <geom name="ent29_box" type="box" pos="0 0 0" size="0.152 0.0405 0.01" rgba="0.2396 0.1702 0.2111 1"/>
       <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.152 0.0405 0.01" rgba="0.2396 0.1702 0.2111 1"/>
     </body>
-    <body name="ent30" mocap="true" pos="2.3205 2.085 0.804" euler="0 0 1.5708">
+    <body name="ent30" mocap="true" pos="1.7798 3.1067 0.804" euler="0 0 1.5708">
       <geom name="ent30_box" type="box" pos="0 0 -50" size="0.044 0.044 0.044" rgba="0.8651 0.1397 0.1502 1"/>
       <geom name="ent30_ell" type="ellipsoid" pos="0 0 0" size="0.044 0.044 0.044" rgba="0.8651 0.1397 0.1502 1"/>
     </body>
-    <body name="ent31" mocap="true" pos="1.25 0.446 0.9585" euler="0 0 0">
+    <body name="ent31" mocap="true" pos="0.747 0.4245 0.9585" euler="0 0 0">
       <geom name="ent31_box" type="box" pos="0 0 -50" size="0.0985 0.0985 0.0385" rgba="0.335 0.5227 0.8069 1"/>
       <geom name="ent31_ell" type="ellipsoid" pos="0 0 0" size="0.0985 0.0985 0.0385" rgba="0.335 0.5227 0.8069 1"/>
     </body>
-    <body name="ent32" mocap="true" pos="3.297 5.38 0.929" euler="0 0 3.1416">
+    <body name="ent32" mocap="true" pos="4.05 5.0448 0.929" euler="0 0 3.1416">
       <geom name="ent32_box" type="box" pos="0 0 0" size="0.081 0.0135 0.009" rgba="0.7326 0.7498 0.7276 1"/>
       <geom name="ent32_ell" type="ellipsoid" pos="0 0 -50" size="0.081 0.0135 0.009" rgba="0.7326 0.7498 0.7276 1"/>
     </body>
-    <body name="ent33" mocap="true" pos="2.3205 2.65 0.767" euler="0 0 1.5708">
+    <body name="ent33" mocap="true" pos="2.2202 3.1067 0.767" euler="0 0 1.5708">
       <geom name="ent33_box" type="box" pos="0 0 0" size="0.096 0.0145 0.007" rgba="0.8199 0.7358 0.7997 1"/>
       <geom name="ent33_ell" type="ellipsoid" pos="0 0 -50" size="0.096 0.0145 0.007" rgba="0.8199 0.7358 0.7997 1"/>
     </body>
-    <body name="ent34" mocap="true" pos="4.05 5.013 0.949" euler="0 0 3.1416">
+    <body name="ent34" mocap="true" pos="1.753 0.1415 0.949" euler="0 0 0">
       <geom name="ent34_box" type="box" pos="0 0 -50" size="0.024 0.024 0.029" rgba="0.9286 0.9602 0.8658 1"/>
       <geom name="ent34_ell" type="ellipsoid" pos="0 0 0" size="0.024 0.024 0.029" rgba="0.9286 0.9602 0.8658 1"/>
     </body>
-    <body name="ent35" mocap="true" pos="0.326 3.35 0.099" euler="0 0 -1.5708">
+    <body name="ent35" mocap="true" pos="0.3767 3.249 0.099" euler="0 0 -1.5708">
       <geom name="ent35_box" type="box" pos="0 0 0" size="0.081 0.0135 0.009" rgba="0.693 0.7051 0.8488 1"/>
       <geom name="ent35_ell" type="ellipsoid" pos="0 0 -50" size="0.081 0.0135 0.009" rgba="0.693 0.7051 0.8488 1"/>
     </body>
-    <body name="ent36" mocap="true" pos="0.15 3.432 0.118" euler="0 0 -1.5708">
+    <body name="ent36" mocap="true" pos="1.7798 2.1933 0.788" euler="0 0 1.5708">
       <geom name="ent36_box" type="box" pos="0 0 0" size="0.14 0.0375 0.028" rgba="0.3236 0.3763 0.3612 1"/>
       <geom name="ent36_ell" type="ellipsoid" pos="0 0 -50" size="0.14 0.0375 0.028" rgba="0.3236 0.3763 0.3612 1"/>
     </body>
-    <body name="ent37" mocap="true" pos="4.25 0.193 1.2475" euler="0 0 0">
+    <body name="ent37" mocap="true" pos="3.9813 0.2347 1.2475" euler="0 0 0">
       <geom name="ent37_box" type="box" pos="0 0 -50" size="0.024 0.024 0.0475" rgba="0.8821 0.9389 0.9441 1"/>
       <geom name="ent37_ell" type="ellipsoid" pos="0 0 0" size="0.024 0.024 0.0475" rgba="0.8821 0.9389 0.9441 1"/>
     </body>
-    <body name="ent38" mocap="true" pos="1.6795 3.215 0.805" euler="0 0 1.5708">
+    <body name="ent38" mocap="true" pos="2.2202 2.65 0.805" euler="0 0 1.5708">
       <geom name="ent38_box" type="box" pos="0 0 -50" size="0.0225 0.0225 0.045" rgba="0.9113 0.9546 0.98 1"/>
       <geom name="ent38_ell" type="ellipsoid" pos="0 0 0" size="0.0225 0.0225 0.045" rgba="0.9113 0.9546 0.98 1"/>
     </body>
@@ -264,30 +264,30 @@
     <text name="lacma.ent14" data="Drawer"/>
     <text name="lacma.ent15" data="Faucet on=ent01 spot=5"/>
     <text name="lacma.ent16" data="Apple on=ent00 spot=1"/>
-    <text name="lacma.ent17" data="Bowl on=ent04 spot=0"/>
+    <text name="lacma.ent17" data="Bowl on=ent03 spot=2"/>
     <text name="lacma.ent18" data="Mug on=ent12 spot=3"/>
-    <text name="lacma.ent19" data="Knife on=ent00 spot=4"/>
+    <text name="lacma.ent19" data="Knife on=ent00 spot=3"/>
     <text name="lacma.ent20" data="Potato on=ent06 spot=4"/>
-    <text name="lacma.ent21" data="Plate on=ent00 spot=2"/>
-    <text name="lacma.ent22" data="Egg on=ent06 spot=3"/>
-    <text name="lacma.ent23" data="SoapBottle on=ent06 spot=2"/>
-    <text name="lacma.ent24" data="ButterKnife on=ent00 spot=3"/>
+    <text name="lacma.ent21" data="Plate on=ent00 spot=4"/>
+    <text name="lacma.ent22" data="Egg on=ent06 spot=0"/>
+    <text name="lacma.ent23" data="SoapBottle on=ent06 spot=3"/>
+    <text name="lacma.ent24" data="ButterKnife on=ent03 spot=0"/>
     <text name="lacma.ent25" data="SaltShaker on=ent06 spot=5"/>
-    <text name="lacma.ent26" data="SoapBottle on=ent06 spot=1"/>
-    <text name="lacma.ent27" data="WineBottle on=ent03 spot=1"/>
-    <text name="lacma.ent28" data="Spatula on=ent14 spot=3"/>
-    <text name="lacma.ent29" data="Spatula on=ent04 spot=1"/>
-    <text name="lacma.ent30" data="Apple on=ent04 spot=4"/>
-    <text name="lacma.ent31" data="Bowl on=ent03 spot=0"/>
-    <text name="lacma.ent32" data="Fork on=ent00 spot=5"/>
-    <text name="lacma.ent33" data="ButterKnife on=ent04 spot=3"/>
-    <text name="lacma.ent34" data="Egg on=ent00 spot=0"/>
-    <text name="lacma.ent35" data="Fork on=ent13 spot=0"/>
-    <text name="lacma.ent36" data="Ladle on=ent13 spot=4"/>
-    <text name="lacma.ent37" data="SaltShaker on=ent06 spot=0"/>
-    <text name="lacma.ent38" data="SaltShaker on=ent04 spot=2"/>
+    <text name="lacma.ent26" data="SoapBottle on=ent06 spot=2"/>
+    <text name="lacma.ent27" data="WineBottle on=ent03 spot=4"/>
+    <text name="lacma.ent28" data="Spatula on=ent04 spot=4"/>
+    <text name="lacma.ent29" data="Spatula on=ent03 spot=3"/>
+    <text name="lacma.ent30" data="Apple on=ent04 spot=2"/>
+    <text name="lacma.ent31" data="Bowl on=ent03 spot=1"/>
+    <text name="lacma.ent32" data="Fork on=ent00 spot=0"/>
+    <text name="lacma.ent33" data="ButterKnife on=ent04 spot=5"/>
+    <text name="lacma.ent34" data="Egg on=ent03 spot=5"/>
+    <text name="lacma.ent35" data="Fork on=ent13 spot=1"/>
+    <text name="lacma.ent36" data="Ladle on=ent04 spot=1"/>
+    <text name="lacma.ent37" data="SaltShaker on=ent06 spot=1"/>
+    <text name="lacma.ent38" data="SaltShaker on=ent04 spot=3"/>
   </custom>
   <keyframe>
-    <key name="start" qpos="5.5 2.75 1.5708 0 0 0 0 0"/>
+    <key name="start" qpos="5.5 1.25 1.5708 0 0 0 0 0"/>
   </keyframe>
 </mujoco>

@@ -42,7 +42,7 @@
     </body>
     <body name="ent02" pos="0.2865 2.9 0" euler="0 0 -1.5708">
       <geom name="ent02_v0" type="box" pos="0 0 0.46" size="0.37 0.2865 0.46" rgba="0.2249 0.2132 0.1567 1"/>
-      <geom name="ent02_v1" type="box" pos="0 0.05 0.93" size="0.259 0.1719 0.01" rgba="0.1799 0.1705 0.1254 1"/>
+      <geom name="ent02_v1" type="box" pos="0 0 0.93" size="0.34 0.2565 0.01" rgba="0.1799 0.1705 0.1254 1"/>
       <geom name="ent02_col" type="box" pos="0 0 0.46" size="0.37 0.2865 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
     <body name="ent03" pos="5.192 2.85 0" euler="0 0 1.5708">
@@ -142,75 +142,75 @@
         <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.207 0.2125 0.015" rgba="0.334 0.2969 0.1584 1"/>
       </body>
     </body>
-    <body name="ent15" mocap="true" pos="0.655 0.452 0.9575" euler="0 0 0">
+    <body name="ent15" mocap="true" pos="0.6733 0.459 0.9575" euler="0 0 0">
       <geom name="ent15_box" type="box" pos="0 0 0" size="0.042 0.105 0.1575" rgba="0.8205 0.7082 0.8586 1"/>
       <geom name="ent15_ell" type="ellipsoid" pos="0 0 -50" size="0.042 0.105 0.1575" rgba="0.8205 0.7082 0.8586 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="5.38 2.0565 0.9615" euler="0 0 1.5708">
+    <body name="ent16" mocap="true" pos="5.346 2.85 0.9615" euler="0 0 1.5708">
       <geom name="ent16_box" type="box" pos="0 0 -50" size="0.0415 0.0415 0.0415" rgba="0.7733 0.1276 0.133 1"/>
       <geom name="ent16_ell" type="ellipsoid" pos="0 0 0" size="0.0415 0.0415 0.0415" rgba="0.7733 0.1276 0.133 1"/>
     </body>
-    <body name="ent17" mocap="true" pos="3.304 0.243 1.2325" euler="0 0 0">
+    <body name="ent17" mocap="true" pos="3.65 0.2723 1.2325" euler="0 0 0">
       <geom name="ent17_box" type="box" pos="0 0 -50" size="0.084 0.084 0.0325" rgba="0.2565 0.5096 0.8912 1"/>
       <geom name="ent17_ell" type="ellipsoid" pos="0 0 0" size="0.084 0.084 0.0325" rgba="0.2565 0.5096 0.8912 1"/>
     </body>
-    <body name="ent18" mocap="true" pos="2.8 2.2145 0.8115" euler="0 0 0">
+    <body name="ent18" mocap="true" pos="3.324 2.8528 0.8115" euler="0 0 0">
       <geom name="ent18_box" type="box" pos="0 0 0" size="0.0465 0.0465 0.0515" rgba="0.8632 0.9007 0.9075 1"/>
       <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.0465 0.0465 0.0515" rgba="0.8632 0.9007 0.9075 1"/>
     </body>
-    <body name="ent19" mocap="true" pos="0.565 2.008 0.93" euler="0 0 -1.5708">
+    <body name="ent19" mocap="true" pos="0.5138 1.4 0.93" euler="0 0 -1.5708">
       <geom name="ent19_box" type="box" pos="0 0 0" size="0.1535 0.0205 0.01" rgba="0.7458 0.758 0.7325 1"/>
       <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.1535 0.0205 0.01" rgba="0.7458 0.758 0.7325 1"/>
     </body>
-    <body name="ent20" mocap="true" pos="5.004 2.85 0.954" euler="0 0 1.5708">
+    <body name="ent20" mocap="true" pos="5.038 2.85 0.954" euler="0 0 1.5708">
       <geom name="ent20_box" type="box" pos="0 0 -50" size="0.049 0.034 0.034" rgba="0.677 0.3856 0.2739 1"/>
       <geom name="ent20_ell" type="ellipsoid" pos="0 0 0" size="0.049 0.034 0.034" rgba="0.677 0.3856 0.2739 1"/>
     </body>
-    <body name="ent21" mocap="true" pos="5.38 2.85 0.935" euler="0 0 1.5708">
+    <body name="ent21" mocap="true" pos="0.1712 1.8853 0.935" euler="0 0 -1.5708">
       <geom name="ent21_box" type="box" pos="0 0 -50" size="0.123 0.123 0.015" rgba="0.8898 0.9246 0.98 1"/>
       <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.123 0.123 0.015" rgba="0.8898 0.9246 0.98 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="5.004 3.6435 0.9525" euler="0 0 1.5708">
+    <body name="ent22" mocap="true" pos="5.038 2.241 0.9525" euler="0 0 1.5708">
       <geom name="ent22_box" type="box" pos="0 0 -50" size="0.027 0.027 0.0325" rgba="0.9393 0.9609 0.7787 1"/>
       <geom name="ent22_ell" type="ellipsoid" pos="0 0 0" size="0.027 0.027 0.0325" rgba="0.9393 0.9609 0.7787 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="5.35 4.15 0.044" euler="0 0 1.5708">
+    <body name="ent23" mocap="true" pos="3.324 2.3472 0.774" euler="0 0 0">
       <geom name="ent23_box" type="box" pos="0 0 -50" size="0.1155 0.1155 0.014" rgba="0.8842 0.9316 0.9031 1"/>
       <geom name="ent23_ell" type="ellipsoid" pos="0 0 0" size="0.1155 0.1155 0.014" rgba="0.8842 0.9316 0.9031 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="3.466 2.2145 0.825" euler="0 0 0">
+    <body name="ent24" mocap="true" pos="3.3393 0.2723 1.265" euler="0 0 0">
       <geom name="ent24_box" type="box" pos="0 0 0" size="0.1355 0.065 0.065" rgba="0.7749 0.5858 0.4085 1"/>
       <geom name="ent24_ell" type="ellipsoid" pos="0 0 -50" size="0.1355 0.065 0.065" rgba="0.7749 0.5858 0.4085 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="3.65 0.243 1.265" euler="0 0 0">
+    <body name="ent25" mocap="true" pos="2.276 2.3472 0.825" euler="0 0 0">
       <geom name="ent25_box" type="box" pos="0 0 -50" size="0.0745 0.0745 0.065" rgba="0.4143 0.7734 0.2368 1"/>
       <geom name="ent25_ell" type="ellipsoid" pos="0 0 0" size="0.0745 0.0745 0.065" rgba="0.4143 0.7734 0.2368 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="3.996 0.12 1.2585" euler="0 0 0">
+    <body name="ent26" mocap="true" pos="5.161 3.981 0.0885" euler="0 0 1.5708">
       <geom name="ent26_box" type="box" pos="0 0 0" size="0.053 0.053 0.0585" rgba="0.9528 0.8531 0.8098 1"/>
       <geom name="ent26_ell" type="ellipsoid" pos="0 0 -50" size="0.053 0.053 0.0585" rgba="0.9528 0.8531 0.8098 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="0.655 0.12 0.821" euler="0 0 0">
+    <body name="ent27" mocap="true" pos="0.6733 0.233 0.821" euler="0 0 0">
       <geom name="ent27_box" type="box" pos="0 0 0" size="0.0525 0.0365 0.021" rgba="0.98 0.8881 0.126 1"/>
       <geom name="ent27_ell" type="ellipsoid" pos="0 0 -50" size="0.0525 0.0365 0.021" rgba="0.98 0.8881 0.126 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="5.222 1.5445 0.098" euler="0 0 1.5708">
+    <body name="ent28" mocap="true" pos="2.8 2.3472 0.768" euler="0 0 0">
       <geom name="ent28_box" type="box" pos="0 0 0" size="0.1095 0.0165 0.008" rgba="0.7352 0.7631 0.8907 1"/>
       <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.1095 0.0165 0.008" rgba="0.7352 0.7631 0.8907 1"/>
     </body>
-    <body name="ent29" mocap="true" pos="3.996 0.243 1.2465" euler="0 0 0">
+    <body name="ent29" mocap="true" pos="3.65 0.0907 1.2465" euler="0 0 0">
       <geom name="ent29_box" type="box" pos="0 0 -50" size="0.0235 0.0235 0.0465" rgba="0.2258 0.1166 0.119 1"/>
       <geom name="ent29_ell" type="ellipsoid" pos="0 0 0" size="0.0235 0.0235 0.0465" rgba="0.2258 0.1166 0.119 1"/>
     </body>
-    <body name="ent30" mocap="true" pos="0.12 1.4 0.966" euler="0 0 -1.5708">
+    <body name="ent30" mocap="true" pos="0.1712 1.4 0.966" euler="0 0 -1.5708">
       <geom name="ent30_box" type="box" pos="0 0 -50" size="0.023 0.023 0.046" rgba="0.0814 0.1162 0.1733 1"/>
       <geom name="ent30_ell" type="ellipsoid" pos="0 0 0" size="0.023 0.023 0.046" rgba="0.0814 0.1162 0.1733 1"/>
     </body>
-    <body name="ent31" mocap="true" pos="0.453 2.9 1.043" euler="0 0 -1.5708">
+    <body name="ent31" mocap="true" pos="0.4148 3.1267 1.043" euler="0 0 -1.5708">
       <geom name="ent31_box" type="box" pos="0 0 -50" size="0.0935 0.075 0.103" rgba="0.6295 0.5396 0.6263 1"/>
       <geom name="ent31_ell" type="ellipsoid" pos="0 0 0" size="0.0935 0.075 0.103" rgba="0.6295 0.5396 0.6263 1"/>
     </body>
-    <body name="ent32" mocap="true" pos="5.113 0.335 0.1005" euler="0 0 0">
+    <body name="ent32" mocap="true" pos="3.3393 0.0907 1.2105" euler="0 0 0">
       <geom name="ent32_box" type="box" pos="0 0 0" size="0.1545 0.041 0.0105" rgba="0.2165 0.2677 0.147 1"/>
       <geom name="ent32_ell" type="ellipsoid" pos="0 0 -50" size="0.1545 0.041 0.0105" rgba="0.2165 0.2677 0.147 1"/>
     </body>
@@ -263,23 +263,23 @@
     <text name="lacma.ent13" data="Drawer"/>
     <text name="lacma.ent14" data="Drawer"/>
     <text name="lacma.ent15" data="Faucet on=ent01 spot=1"/>
-    <text name="lacma.ent16" data="Apple on=ent03 spot=4"/>
-    <text name="lacma.ent17" data="Bowl on=ent06 spot=1"/>
-    <text name="lacma.ent18" data="Mug on=ent04 spot=3"/>
-    <text name="lacma.ent19" data="Knife on=ent00 spot=1"/>
+    <text name="lacma.ent16" data="Apple on=ent03 spot=3"/>
+    <text name="lacma.ent17" data="Bowl on=ent06 spot=0"/>
+    <text name="lacma.ent18" data="Mug on=ent04 spot=2"/>
+    <text name="lacma.ent19" data="Knife on=ent00 spot=0"/>
     <text name="lacma.ent20" data="Potato on=ent03 spot=0"/>
-    <text name="lacma.ent21" data="Plate on=ent03 spot=3"/>
-    <text name="lacma.ent22" data="Egg on=ent03 spot=2"/>
-    <text name="lacma.ent23" data="Plate on=ent12 spot=3"/>
-    <text name="lacma.ent24" data="Bread on=ent04 spot=5"/>
-    <text name="lacma.ent25" data="Lettuce on=ent06 spot=0"/>
-    <text name="lacma.ent26" data="Mug on=ent06 spot=5"/>
+    <text name="lacma.ent21" data="Plate on=ent00 spot=4"/>
+    <text name="lacma.ent22" data="Egg on=ent03 spot=1"/>
+    <text name="lacma.ent23" data="Plate on=ent04 spot=5"/>
+    <text name="lacma.ent24" data="Bread on=ent06 spot=1"/>
+    <text name="lacma.ent25" data="Lettuce on=ent04 spot=4"/>
+    <text name="lacma.ent26" data="Mug on=ent12 spot=1"/>
     <text name="lacma.ent27" data="DishSponge on=ent01 spot=4"/>
-    <text name="lacma.ent28" data="ButterKnife on=ent13 spot=1"/>
-    <text name="lacma.ent29" data="PepperShaker on=ent06 spot=2"/>
+    <text name="lacma.ent28" data="ButterKnife on=ent04 spot=3"/>
+    <text name="lacma.ent29" data="PepperShaker on=ent06 spot=3"/>
     <text name="lacma.ent30" data="PepperShaker on=ent00 spot=3"/>
-    <text name="lacma.ent31" data="Kettle on=ent02 spot=0"/>
-    <text name="lacma.ent32" data="Spatula on=ent14 spot=1"/>
+    <text name="lacma.ent31" data="Kettle on=ent02 spot=1"/>
+    <text name="lacma.ent32" data="Spatula on=ent06 spot=4"/>
   </custom>
   <keyframe>
     <key name="start" qpos="1.5 3 3.1416 0 0 0 0 0"/>

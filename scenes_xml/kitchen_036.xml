@@ -42,7 +42,7 @@
     </body>
     <body name="ent02" pos="0.65 0.3335 0" euler="0 0 0">
       <geom name="ent02_v0" type="box" pos="0 0 0.46" size="0.4305 0.3335 0.46" rgba="0.2564 0.1508 0.224 1"/>
-      <geom name="ent02_v1" type="box" pos="0 0.05 0.93" size="0.3013 0.2001 0.01" rgba="0.2051 0.1207 0.1792 1"/>
+      <geom name="ent02_v1" type="box" pos="0 0 0.93" size="0.4005 0.3035 0.01" rgba="0.2051 0.1207 0.1792 1"/>
       <geom name="ent02_col" type="box" pos="0 0 0.46" size="0.4305 0.3335 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
     <body name="ent03" pos="3.85 0.289 0" euler="0 0 0">
@@ -116,123 +116,123 @@
         <geom name="ent12_door" type="box" pos="0.3135 0.015 0.425" size="0.3135 0.015 0.425" rgba="0.5821 0.4481 0.2733 1"/>
       </body>
     </body>
-    <body name="ent13" pos="4.95 4.734 0" euler="0 0 3.1416">
-      <geom name="ent13_back" type="box" pos="0 -0.251 0.35" size="0.293 0.015 0.35" rgba="0.6271 0.4442 0.357 1"/>
-      <geom name="ent13_left" type="box" pos="-0.278 0 0.35" size="0.015 0.266 0.35" rgba="0.6271 0.4442 0.357 1"/>
-      <geom name="ent13_right" type="box" pos="0.278 0 0.35" size="0.015 0.266 0.35" rgba="0.6271 0.4442 0.357 1"/>
-      <geom name="ent13_top" type="box" pos="0 0 0.685" size="0.263 0.236 0.015" rgba="0.6271 0.4442 0.357 1"/>
-      <geom name="ent13_bottom" type="box" pos="0 0 0.015" size="0.263 0.236 0.015" rgba="0.6271 0.4442 0.357 1"/>
+    <body name="ent13" pos="3.3 4.734 0" euler="0 0 3.1416">
+      <geom name="ent13_back" type="box" pos="0 -0.251 0.35" size="0.293 0.015 0.35" rgba="0.6075 0.4126 0.2359 1"/>
+      <geom name="ent13_left" type="box" pos="-0.278 0 0.35" size="0.015 0.266 0.35" rgba="0.6075 0.4126 0.2359 1"/>
+      <geom name="ent13_right" type="box" pos="0.278 0 0.35" size="0.015 0.266 0.35" rgba="0.6075 0.4126 0.2359 1"/>
+      <geom name="ent13_top" type="box" pos="0 0 0.685" size="0.263 0.236 0.015" rgba="0.6075 0.4126 0.2359 1"/>
+      <geom name="ent13_bottom" type="box" pos="0 0 0.015" size="0.263 0.236 0.015" rgba="0.6075 0.4126 0.2359 1"/>
       <geom name="ent13_col" type="box" pos="0 0 0.35" size="0.293 0.266 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent13_door" pos="0 0 0">
         <joint name="ent13_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent13_front" type="box" pos="0 0.281 0.35" size="0.293 0.015 0.35" rgba="0.533 0.3775 0.3035 1"/>
-        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.233 0.236 0.015" rgba="0.4389 0.3109 0.2499 1"/>
+        <geom name="ent13_front" type="box" pos="0 0.281 0.35" size="0.293 0.015 0.35" rgba="0.5163 0.3507 0.2005 1"/>
+        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.233 0.236 0.015" rgba="0.4252 0.2888 0.1651 1"/>
       </body>
     </body>
-    <body name="ent14" pos="2.65 4.744 0" euler="0 0 3.1416">
-      <geom name="ent14_back" type="box" pos="0 -0.241 0.35" size="0.2815 0.015 0.35" rgba="0.4859 0.3691 0.3425 1"/>
-      <geom name="ent14_left" type="box" pos="-0.2665 0 0.35" size="0.015 0.256 0.35" rgba="0.4859 0.3691 0.3425 1"/>
-      <geom name="ent14_right" type="box" pos="0.2665 0 0.35" size="0.015 0.256 0.35" rgba="0.4859 0.3691 0.3425 1"/>
-      <geom name="ent14_top" type="box" pos="0 0 0.685" size="0.2515 0.226 0.015" rgba="0.4859 0.3691 0.3425 1"/>
-      <geom name="ent14_bottom" type="box" pos="0 0 0.015" size="0.2515 0.226 0.015" rgba="0.4859 0.3691 0.3425 1"/>
-      <geom name="ent14_col" type="box" pos="0 0 0.35" size="0.2815 0.256 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+    <body name="ent14" pos="5.48 1.35 0" euler="0 0 1.5708">
+      <geom name="ent14_back" type="box" pos="0 -0.255 0.35" size="0.297 0.015 0.35" rgba="0.5079 0.4524 0.3774 1"/>
+      <geom name="ent14_left" type="box" pos="-0.282 0 0.35" size="0.015 0.27 0.35" rgba="0.5079 0.4524 0.3774 1"/>
+      <geom name="ent14_right" type="box" pos="0.282 0 0.35" size="0.015 0.27 0.35" rgba="0.5079 0.4524 0.3774 1"/>
+      <geom name="ent14_top" type="box" pos="0 0 0.685" size="0.267 0.24 0.015" rgba="0.5079 0.4524 0.3774 1"/>
+      <geom name="ent14_bottom" type="box" pos="0 0 0.015" size="0.267 0.24 0.015" rgba="0.5079 0.4524 0.3774 1"/>
+      <geom name="ent14_col" type="box" pos="0 0 0.35" size="0.297 0.27 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent14_door" pos="0 0 0">
         <joint name="ent14_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent14_front" type="box" pos="0 0.271 0.35" size="0.2815 0.015 0.35" rgba="0.413 0.3138 0.2911 1"/>
-        <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.2215 0.226 0.015" rgba="0.3401 0.2584 0.2398 1"/>
+        <geom name="ent14_front" type="box" pos="0 0.285 0.35" size="0.297 0.015 0.35" rgba="0.4317 0.3846 0.3208 1"/>
+        <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.237 0.24 0.015" rgba="0.3555 0.3167 0.2642 1"/>
       </body>
     </body>
-    <body name="ent15" mocap="true" pos="0.85 4.88 0.946" euler="0 0 3.1416">
-      <geom name="ent15_box" type="box" pos="0 0 0" size="0.039 0.0975 0.146" rgba="0.6832 0.7308 0.8043 1"/>
-      <geom name="ent15_ell" type="ellipsoid" pos="0 0 -50" size="0.039 0.0975 0.146" rgba="0.6832 0.7308 0.8043 1"/>
+    <body name="ent15" mocap="true" pos="0.85 4.7347 0.947" euler="0 0 3.1416">
+      <geom name="ent15_box" type="box" pos="0 0 0" size="0.0395 0.098 0.147" rgba="0.7692 0.8098 0.8586 1"/>
+      <geom name="ent15_ell" type="ellipsoid" pos="0 0 -50" size="0.0395 0.098 0.147" rgba="0.7692 0.8098 0.8586 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="1.785 2.35 0.8015" euler="0 0 1.5708">
-      <geom name="ent16_box" type="box" pos="0 0 -50" size="0.0415 0.0415 0.0415" rgba="0.8178 0.1674 0.1235 1"/>
-      <geom name="ent16_ell" type="ellipsoid" pos="0 0 0" size="0.0415 0.0415 0.0415" rgba="0.8178 0.1674 0.1235 1"/>
+    <body name="ent16" mocap="true" pos="5.4725 2.3479 0.958" euler="0 0 1.5708">
+      <geom name="ent16_box" type="box" pos="0 0 -50" size="0.038 0.038 0.038" rgba="0.7217 0.1063 0.0574 1"/>
+      <geom name="ent16_ell" type="ellipsoid" pos="0 0 0" size="0.038 0.038 0.038" rgba="0.7217 0.1063 0.0574 1"/>
     </body>
-    <body name="ent17" mocap="true" pos="4.7905 0.12 0.952" euler="0 0 0">
-      <geom name="ent17_box" type="box" pos="0 0 -50" size="0.082 0.082 0.032" rgba="0.3781 0.4286 0.911 1"/>
-      <geom name="ent17_ell" type="ellipsoid" pos="0 0 0" size="0.082 0.082 0.032" rgba="0.3781 0.4286 0.911 1"/>
+    <body name="ent17" mocap="true" pos="0.3772 3.089 0.062" euler="0 0 -1.5708">
+      <geom name="ent17_box" type="box" pos="0 0 -50" size="0.0825 0.0825 0.032" rgba="0.3758 0.447 0.7808 1"/>
+      <geom name="ent17_ell" type="ellipsoid" pos="0 0 0" size="0.0825 0.0825 0.032" rgba="0.3758 0.447 0.7808 1"/>
     </body>
-    <body name="ent18" mocap="true" pos="3.85 0.458 0.971" euler="0 0 0">
-      <geom name="ent18_box" type="box" pos="0 0 0" size="0.0465 0.0465 0.051" rgba="0.9152 0.8564 0.8079 1"/>
-      <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.0465 0.0465 0.051" rgba="0.9152 0.8564 0.8079 1"/>
+    <body name="ent18" mocap="true" pos="2.2425 2.7497 0.812" euler="0 0 1.5708">
+      <geom name="ent18_box" type="box" pos="0 0 0" size="0.0475 0.0475 0.052" rgba="0.8341 0.8434 0.9285 1"/>
+      <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.0475 0.0475 0.052" rgba="0.8341 0.8434 0.9285 1"/>
     </body>
-    <body name="ent19" mocap="true" pos="2.65 4.638 0.1005" euler="0 0 3.1416">
-      <geom name="ent19_box" type="box" pos="0 0 0" size="0.156 0.021 0.0105" rgba="0.7774 0.7738 0.7807 1"/>
-      <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.156 0.021 0.0105" rgba="0.7774 0.7738 0.7807 1"/>
+    <body name="ent19" mocap="true" pos="2.2425 1.9503 0.7705" euler="0 0 1.5708">
+      <geom name="ent19_box" type="box" pos="0 0 0" size="0.155 0.0205 0.0105" rgba="0.7641 0.6764 0.8087 1"/>
+      <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.155 0.0205 0.0105" rgba="0.7641 0.6764 0.8087 1"/>
     </body>
-    <body name="ent20" mocap="true" pos="2.315 2.35 0.795" euler="0 0 1.5708">
-      <geom name="ent20_box" type="box" pos="0 0 -50" size="0.05 0.035 0.035" rgba="0.5714 0.4246 0.2352 1"/>
-      <geom name="ent20_ell" type="ellipsoid" pos="0 0 0" size="0.05 0.035 0.035" rgba="0.5714 0.4246 0.2352 1"/>
+    <body name="ent20" mocap="true" pos="5.4725 2.7088 0.954" euler="0 0 1.5708">
+      <geom name="ent20_box" type="box" pos="0 0 -50" size="0.049 0.034 0.034" rgba="0.5372 0.4231 0.2374 1"/>
+      <geom name="ent20_ell" type="ellipsoid" pos="0 0 0" size="0.049 0.034 0.034" rgba="0.5372 0.4231 0.2374 1"/>
     </body>
-    <body name="ent21" mocap="true" pos="2.315 1.8705 0.774" euler="0 0 1.5708">
-      <geom name="ent21_box" type="box" pos="0 0 -50" size="0.1165 0.1165 0.014" rgba="0.9692 0.98 0.98 1"/>
-      <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.1165 0.1165 0.014" rgba="0.9692 0.98 0.98 1"/>
+    <body name="ent21" mocap="true" pos="3.3197 0.289 0.9345" euler="0 0 0">
+      <geom name="ent21_box" type="box" pos="0 0 -50" size="0.1215 0.1215 0.0145" rgba="0.8975 0.8846 0.98 1"/>
+      <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.1215 0.1215 0.0145" rgba="0.8975 0.8846 0.98 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="3.85 0.12 0.9485" euler="0 0 0">
-      <geom name="ent22_box" type="box" pos="0 0 -50" size="0.0235 0.0235 0.0285" rgba="0.9563 0.8774 0.7815 1"/>
-      <geom name="ent22_ell" type="ellipsoid" pos="0 0 0" size="0.0235 0.0235 0.0285" rgba="0.9563 0.8774 0.7815 1"/>
+    <body name="ent22" mocap="true" pos="1.8575 2.35 0.788" euler="0 0 1.5708">
+      <geom name="ent22_box" type="box" pos="0 0 -50" size="0.023 0.023 0.028" rgba="0.98 0.98 0.9066 1"/>
+      <geom name="ent22_ell" type="ellipsoid" pos="0 0 0" size="0.023 0.023 0.028" rgba="0.98 0.98 0.9066 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="5.315 3.25 0.9355" euler="0 0 1.5708">
-      <geom name="ent23_box" type="box" pos="0 0 -50" size="0.131 0.131 0.0155" rgba="0.98 0.897 0.8808 1"/>
-      <geom name="ent23_ell" type="ellipsoid" pos="0 0 0" size="0.131 0.131 0.0155" rgba="0.98 0.897 0.8808 1"/>
+    <body name="ent23" mocap="true" pos="4.0268 0.289 1.014" euler="0 0 0">
+      <geom name="ent23_box" type="box" pos="0 0 -50" size="0.0365 0.0365 0.094" rgba="0.4119 0.6708 0.439 1"/>
+      <geom name="ent23_ell" type="ellipsoid" pos="0 0 0" size="0.0365 0.0365 0.094" rgba="0.4119 0.6708 0.439 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="2.9095 0.458 1.062" euler="0 0 0">
-      <geom name="ent24_box" type="box" pos="0 0 -50" size="0.038 0.038 0.142" rgba="0.1434 0.4785 0.2273 1"/>
-      <geom name="ent24_ell" type="ellipsoid" pos="0 0 0" size="0.038 0.038 0.142" rgba="0.1434 0.4785 0.2273 1"/>
+    <body name="ent24" mocap="true" pos="2.2425 2.35 0.797" euler="0 0 1.5708">
+      <geom name="ent24_box" type="box" pos="0 0 -50" size="0.037 0.037 0.037" rgba="0.8719 0.1383 0.1401 1"/>
+      <geom name="ent24_ell" type="ellipsoid" pos="0 0 0" size="0.037 0.037 0.037" rgba="0.8719 0.1383 0.1401 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="5.315 4.2125 1.005" euler="0 0 1.5708">
-      <geom name="ent25_box" type="box" pos="0 0 0" size="0.1225 0.1225 0.085" rgba="0.5641 0.4764 0.5787 1"/>
-      <geom name="ent25_ell" type="ellipsoid" pos="0 0 -50" size="0.1225 0.1225 0.085" rgba="0.5641 0.4764 0.5787 1"/>
+    <body name="ent25" mocap="true" pos="2.9662 0.289 0.93" euler="0 0 0">
+      <geom name="ent25_box" type="box" pos="0 0 0" size="0.089 0.015 0.01" rgba="0.799 0.7183 0.7874 1"/>
+      <geom name="ent25_ell" type="ellipsoid" pos="0 0 -50" size="0.089 0.015 0.01" rgba="0.799 0.7183 0.7874 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="1.785 2.8295 0.799" euler="0 0 1.5708">
-      <geom name="ent26_box" type="box" pos="0 0 -50" size="0.039 0.039 0.039" rgba="0.7731 0.0874 0.0792 1"/>
-      <geom name="ent26_ell" type="ellipsoid" pos="0 0 0" size="0.039 0.039 0.039" rgba="0.7731 0.0874 0.0792 1"/>
+    <body name="ent26" mocap="true" pos="3.6732 0.289 0.9525" euler="0 0 0">
+      <geom name="ent26_box" type="box" pos="0 0 -50" size="0.037 0.037 0.0325" rgba="0.902 0.139 0.1305 1"/>
+      <geom name="ent26_ell" type="ellipsoid" pos="0 0 0" size="0.037 0.037 0.0325" rgba="0.902 0.139 0.1305 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="5.63 3.25 0.9505" euler="0 0 1.5708">
-      <geom name="ent27_box" type="box" pos="0 0 0" size="0.1515 0.0405 0.0305" rgba="0.2475 0.2346 0.3371 1"/>
-      <geom name="ent27_ell" type="ellipsoid" pos="0 0 -50" size="0.1515 0.0405 0.0305" rgba="0.2475 0.2346 0.3371 1"/>
+    <body name="ent27" mocap="true" pos="4.3803 0.289 1.0015" euler="0 0 0">
+      <geom name="ent27_box" type="box" pos="0 0 0" size="0.1175 0.1175 0.0815" rgba="0.5608 0.4972 0.5368 1"/>
+      <geom name="ent27_ell" type="ellipsoid" pos="0 0 -50" size="0.1175 0.1175 0.0815" rgba="0.5608 0.4972 0.5368 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="1.785 1.8705 0.797" euler="0 0 1.5708">
-      <geom name="ent28_box" type="box" pos="0 0 -50" size="0.037 0.037 0.037" rgba="0.8603 0.1566 0.1355 1"/>
-      <geom name="ent28_ell" type="ellipsoid" pos="0 0 0" size="0.037 0.037 0.037" rgba="0.8603 0.1566 0.1355 1"/>
+    <body name="ent28" mocap="true" pos="5.4725 3.0696 0.9395" euler="0 0 1.5708">
+      <geom name="ent28_box" type="box" pos="0 0 0" size="0.0485 0.034 0.0195" rgba="0.8856 0.8131 0.1552 1"/>
+      <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.0485 0.034 0.0195" rgba="0.8856 0.8131 0.1552 1"/>
     </body>
-    <body name="ent29" mocap="true" pos="0.15 1.372 0.1855" euler="0 0 -1.5708">
-      <geom name="ent29_box" type="box" pos="0 0 -50" size="0.0415 0.0415 0.1555" rgba="0.2119 0.3708 0.239 1"/>
-      <geom name="ent29_ell" type="ellipsoid" pos="0 0 0" size="0.0415 0.0415 0.1555" rgba="0.2119 0.3708 0.239 1"/>
+    <body name="ent29" mocap="true" pos="1.8575 1.9503 0.767" euler="0 0 1.5708">
+      <geom name="ent29_box" type="box" pos="0 0 0" size="0.0955 0.0145 0.007" rgba="0.7872 0.8298 0.8787 1"/>
+      <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.0955 0.0145 0.007" rgba="0.7872 0.8298 0.8787 1"/>
     </body>
-    <body name="ent30" mocap="true" pos="2.315 2.8295 0.8155" euler="0 0 1.5708">
-      <geom name="ent30_box" type="box" pos="0 0 0" size="0.1155 0.0555 0.0555" rgba="0.8883 0.6901 0.3432 1"/>
-      <geom name="ent30_ell" type="ellipsoid" pos="0 0 -50" size="0.1155 0.0555 0.0555" rgba="0.8883 0.6901 0.3432 1"/>
+    <body name="ent30" mocap="true" pos="4.7338 0.289 0.954" euler="0 0 0">
+      <geom name="ent30_box" type="box" pos="0 0 -50" size="0.0875 0.0875 0.034" rgba="0.3159 0.4873 0.7935 1"/>
+      <geom name="ent30_ell" type="ellipsoid" pos="0 0 0" size="0.0875 0.0875 0.034" rgba="0.3159 0.4873 0.7935 1"/>
     </body>
-    <body name="ent31" mocap="true" pos="2.5485 4.85 0.097" euler="0 0 3.1416">
-      <geom name="ent31_box" type="box" pos="0 0 0" size="0.0945 0.014 0.007" rgba="0.879 0.7983 0.8274 1"/>
-      <geom name="ent31_ell" type="ellipsoid" pos="0 0 -50" size="0.0945 0.014 0.007" rgba="0.879 0.7983 0.8274 1"/>
+    <body name="ent31" mocap="true" pos="0.3772 2.711 0.096" euler="0 0 -1.5708">
+      <geom name="ent31_box" type="box" pos="0 0 -50" size="0.044 0.044 0.066" rgba="0.6835 0.8282 0.98 1"/>
+      <geom name="ent31_ell" type="ellipsoid" pos="0 0 0" size="0.044 0.044 0.066" rgba="0.6835 0.8282 0.98 1"/>
     </body>
-    <body name="ent32" mocap="true" pos="0.373 2.7365 0.044" euler="0 0 -1.5708">
-      <geom name="ent32_box" type="box" pos="0 0 -50" size="0.1155 0.1155 0.014" rgba="0.889 0.98 0.8744 1"/>
-      <geom name="ent32_ell" type="ellipsoid" pos="0 0 0" size="0.1155 0.1155 0.014" rgba="0.889 0.98 0.8744 1"/>
+    <body name="ent32" mocap="true" pos="0.5625 1.3847 0.0945" euler="0 0 -1.5708">
+      <geom name="ent32_box" type="box" pos="0 0 -50" size="0.0735 0.0735 0.0645" rgba="0.3844 0.7356 0.3576 1"/>
+      <geom name="ent32_ell" type="ellipsoid" pos="0 0 0" size="0.0735 0.0735 0.0645" rgba="0.3844 0.7356 0.3576 1"/>
     </body>
-    <body name="ent33" mocap="true" pos="0.373 2.9 0.0435" euler="0 0 -1.5708">
-      <geom name="ent33_box" type="box" pos="0 0 -50" size="0.113 0.113 0.0135" rgba="0.98 0.9472 0.9668 1"/>
-      <geom name="ent33_ell" type="ellipsoid" pos="0 0 0" size="0.113 0.113 0.0135" rgba="0.98 0.9472 0.9668 1"/>
+    <body name="ent33" mocap="true" pos="1.8575 2.7497 0.7985" euler="0 0 1.5708">
+      <geom name="ent33_box" type="box" pos="0 0 -50" size="0.099 0.099 0.0385" rgba="0.3201 0.4671 0.7961 1"/>
+      <geom name="ent33_ell" type="ellipsoid" pos="0 0 0" size="0.099 0.099 0.0385" rgba="0.3201 0.4671 0.7961 1"/>
     </body>
-    <body name="ent34" mocap="true" pos="2.9095 0.12 0.9295" euler="0 0 0">
-      <geom name="ent34_box" type="box" pos="0 0 0" size="0.1455 0.0195 0.0095" rgba="0.6631 0.6552 0.7128 1"/>
-      <geom name="ent34_ell" type="ellipsoid" pos="0 0 -50" size="0.1455 0.0195 0.0095" rgba="0.6631 0.6552 0.7128 1"/>
+    <body name="ent34" mocap="true" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent34_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent34_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
     </body>
-    <body name="ent35" mocap="true" pos="5.315 2.2875 1.0235" euler="0 0 1.5708">
-      <geom name="ent35_box" type="box" pos="0 0 -50" size="0.0945 0.0755 0.1035" rgba="0.5872 0.6298 0.7087 1"/>
-      <geom name="ent35_ell" type="ellipsoid" pos="0 0 0" size="0.0945 0.0755 0.1035" rgba="0.5872 0.6298 0.7087 1"/>
+    <body name="ent35" mocap="true" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent35_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent35_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
     </body>
-    <body name="ent36" mocap="true" pos="4.7905 0.458 1.0075" euler="0 0 0">
-      <geom name="ent36_box" type="box" pos="0 0 -50" size="0.034 0.034 0.0875" rgba="0.3873 0.6435 0.4785 1"/>
-      <geom name="ent36_ell" type="ellipsoid" pos="0 0 0" size="0.034 0.034 0.0875" rgba="0.3873 0.6435 0.4785 1"/>
+    <body name="ent36" mocap="true" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent36_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent36_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
     </body>
-    <body name="ent37" mocap="true" pos="0.65 0.12 1.0595" euler="0 0 0">
-      <geom name="ent37_box" type="box" pos="0 0 -50" size="0.1085 0.087 0.1195" rgba="0.5835 0.5782 0.6927 1"/>
-      <geom name="ent37_ell" type="ellipsoid" pos="0 0 0" size="0.1085 0.087 0.1195" rgba="0.5835 0.5782 0.6927 1"/>
+    <body name="ent37" mocap="true" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent37_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent37_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
     </body>
     <body name="ent38" mocap="true" pos="0 0 -50" euler="0 0 0">
       <geom name="ent38_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
@@ -262,30 +262,26 @@
     <text name="lacma.ent13" data="Drawer"/>
     <text name="lacma.ent14" data="Drawer"/>
     <text name="lacma.ent15" data="Faucet on=ent01 spot=3"/>
-    <text name="lacma.ent16" data="Apple on=ent04 spot=0"/>
-    <text name="lacma.ent17" data="Bowl on=ent03 spot=5"/>
-    <text name="lacma.ent18" data="Mug on=ent03 spot=0"/>
-    <text name="lacma.ent19" data="Knife on=ent14 spot=0"/>
-    <text name="lacma.ent20" data="Potato on=ent04 spot=3"/>
-    <text name="lacma.ent21" data="Plate on=ent04 spot=4"/>
-    <text name="lacma.ent22" data="Egg on=ent03 spot=3"/>
-    <text name="lacma.ent23" data="Plate on=ent00 spot=0"/>
-    <text name="lacma.ent24" data="WineBottle on=ent03 spot=1"/>
-    <text name="lacma.ent25" data="Pot on=ent00 spot=2"/>
-    <text name="lacma.ent26" data="Apple on=ent04 spot=2"/>
-    <text name="lacma.ent27" data="Ladle on=ent00 spot=3"/>
-    <text name="lacma.ent28" data="Apple on=ent04 spot=1"/>
-    <text name="lacma.ent29" data="WineBottle on=ent10 spot=5"/>
-    <text name="lacma.ent30" data="Bread on=ent04 spot=5"/>
-    <text name="lacma.ent31" data="ButterKnife on=ent14 spot=5"/>
-    <text name="lacma.ent32" data="Plate on=ent12 spot=2"/>
-    <text name="lacma.ent33" data="Plate on=ent12 spot=0"/>
-    <text name="lacma.ent34" data="Knife on=ent03 spot=4"/>
-    <text name="lacma.ent35" data="Kettle on=ent00 spot=1"/>
-    <text name="lacma.ent36" data="SoapBottle on=ent03 spot=2"/>
-    <text name="lacma.ent37" data="Kettle on=ent02 spot=3"/>
+    <text name="lacma.ent16" data="Apple on=ent00 spot=4"/>
+    <text name="lacma.ent17" data="Bowl on=ent12 spot=1"/>
+    <text name="lacma.ent18" data="Mug on=ent04 spot=5"/>
+    <text name="lacma.ent19" data="Knife on=ent04 spot=4"/>
+    <text name="lacma.ent20" data="Potato on=ent00 spot=2"/>
+    <text name="lacma.ent21" data="Plate on=ent03 spot=2"/>
+    <text name="lacma.ent22" data="Egg on=ent04 spot=0"/>
+    <text name="lacma.ent23" data="SoapBottle on=ent03 spot=1"/>
+    <text name="lacma.ent24" data="Apple on=ent04 spot=3"/>
+    <text name="lacma.ent25" data="Fork on=ent03 spot=4"/>
+    <text name="lacma.ent26" data="Tomato on=ent03 spot=0"/>
+    <text name="lacma.ent27" data="Pot on=ent03 spot=3"/>
+    <text name="lacma.ent28" data="DishSponge on=ent00 spot=0"/>
+    <text name="lacma.ent29" data="ButterKnife on=ent04 spot=1"/>
+    <text name="lacma.ent30" data="Bowl on=ent03 spot=5"/>
+    <text name="lacma.ent31" data="Cup on=ent12 spot=2"/>
+    <text name="lacma.ent32" data="Lettuce on=ent10 spot=2"/>
+    <text name="lacma.ent33" data="Bowl on=ent04 spot=2"/>
   </custom>
   <keyframe>
-    <key name="start" qpos="0.5 3.75 0 0 0 0 0 0"/>
+    <key name="start" qpos="1 1 1.5708 0 0 0 0 0"/>
   </keyframe>
 </mujoco>

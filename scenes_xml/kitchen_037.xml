@@ -42,7 +42,7 @@
     </body>
     <body name="ent02" pos="0.28 1.45 0" euler="0 0 -1.5708">
       <geom name="ent02_v0" type="box" pos="0 0 0.46" size="0.361 0.28 0.46" rgba="0.2178 0.1205 0.1827 1"/>
-      <geom name="ent02_v1" type="box" pos="0 0.05 0.93" size="0.2527 0.168 0.01" rgba="0.1742 0.0964 0.1461 1"/>
+      <geom name="ent02_v1" type="box" pos="0 0 0.93" size="0.331 0.25 0.01" rgba="0.1742 0.0964 0.1461 1"/>
       <geom name="ent02_col" type="box" pos="0 0 0.46" size="0.361 0.28 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
     <body name="ent03" pos="3.85 0.291 0" euler="0 0 0">
@@ -142,101 +142,101 @@
         <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.249 0.251 0.015" rgba="0.4298 0.2904 0.2194 1"/>
       </body>
     </body>
-    <body name="ent15" mocap="true" pos="4.3065 4.913 0.95" euler="0 0 3.1416">
+    <body name="ent15" mocap="true" pos="4.3577 4.9397 0.95" euler="0 0 3.1416">
       <geom name="ent15_box" type="box" pos="0 0 0" size="0.04 0.1 0.15" rgba="0.6939 0.7469 0.7863 1"/>
       <geom name="ent15_ell" type="ellipsoid" pos="0 0 -50" size="0.04 0.1 0.15" rgba="0.6939 0.7469 0.7863 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="6.13 2.5615 0.9595" euler="0 0 1.5708">
+    <body name="ent16" mocap="true" pos="5.9055 2.4846 0.9595" euler="0 0 1.5708">
       <geom name="ent16_box" type="box" pos="0 0 -50" size="0.0395 0.0395 0.0395" rgba="0.734 0.1625 0.1647 1"/>
       <geom name="ent16_ell" type="ellipsoid" pos="0 0 0" size="0.0395 0.0395 0.0395" rgba="0.734 0.1625 0.1647 1"/>
     </body>
-    <body name="ent17" mocap="true" pos="0.386 2.9 0.062" euler="0 0 -1.5708">
+    <body name="ent17" mocap="true" pos="3.3945 2.193 0.792" euler="0 0 1.5708">
       <geom name="ent17_box" type="box" pos="0 0 -50" size="0.0825 0.0825 0.032" rgba="0.3624 0.4833 0.8642 1"/>
       <geom name="ent17_ell" type="ellipsoid" pos="0 0 0" size="0.0825 0.0825 0.032" rgba="0.3624 0.4833 0.8642 1"/>
     </body>
-    <body name="ent18" mocap="true" pos="3.85 0.12 0.971" euler="0 0 0">
+    <body name="ent18" mocap="true" pos="3.85 0.4365 0.971" euler="0 0 0">
       <geom name="ent18_box" type="box" pos="0 0 0" size="0.0465 0.0465 0.051" rgba="0.8966 0.8906 0.7946 1"/>
       <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.0465 0.0465 0.051" rgba="0.8966 0.8906 0.7946 1"/>
     </body>
-    <body name="ent19" mocap="true" pos="1.15 0.15 0.1005" euler="0 0 0">
+    <body name="ent19" mocap="true" pos="2.9055 2.7 0.7705" euler="0 0 1.5708">
       <geom name="ent19_box" type="box" pos="0 0 0" size="0.1555 0.0205 0.0105" rgba="0.77 0.6397 0.8216 1"/>
       <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.1555 0.0205 0.0105" rgba="0.77 0.6397 0.8216 1"/>
     </body>
-    <body name="ent20" mocap="true" pos="2.781 2.7 0.7965" euler="0 0 1.5708">
+    <body name="ent20" mocap="true" pos="3.85 0.1455 0.9565" euler="0 0 0">
       <geom name="ent20_box" type="box" pos="0 0 -50" size="0.052 0.0365 0.0365" rgba="0.6221 0.4884 0.2251 1"/>
       <geom name="ent20_ell" type="ellipsoid" pos="0 0 0" size="0.052 0.0365 0.0365" rgba="0.6221 0.4884 0.2251 1"/>
     </body>
-    <body name="ent21" mocap="true" pos="6.13 1.5 0.934" euler="0 0 1.5708">
+    <body name="ent21" mocap="true" pos="5.9055 0.9093 0.934" euler="0 0 1.5708">
       <geom name="ent21_box" type="box" pos="0 0 -50" size="0.117 0.117 0.014" rgba="0.9696 0.8997 0.98 1"/>
       <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.117 0.117 0.014" rgba="0.9696 0.8997 0.98 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="5.681 2.5615 0.952" euler="0 0 1.5708">
+    <body name="ent22" mocap="true" pos="5.9055 1.6969 0.952" euler="0 0 1.5708">
       <geom name="ent22_box" type="box" pos="0 0 -50" size="0.0265 0.0265 0.032" rgba="0.9329 0.9386 0.9261 1"/>
       <geom name="ent22_ell" type="ellipsoid" pos="0 0 0" size="0.0265 0.0265 0.032" rgba="0.9329 0.9386 0.9261 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="3.519 2.0595 0.8055" euler="0 0 1.5708">
+    <body name="ent23" mocap="true" pos="3.3945 3.207 0.8055" euler="0 0 1.5708">
       <geom name="ent23_box" type="box" pos="0 0 -50" size="0.0225 0.0225 0.0455" rgba="0.9173 0.98 0.9613 1"/>
       <geom name="ent23_ell" type="ellipsoid" pos="0 0 0" size="0.0225 0.0225 0.0455" rgba="0.9173 0.98 0.9613 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="0.15 3.9 0.098" euler="0 0 -1.5708">
+    <body name="ent24" mocap="true" pos="0.5423 4.1553 0.098" euler="0 0 -1.5708">
       <geom name="ent24_box" type="box" pos="0 0 -50" size="0.078 0.078 0.068" rgba="0.4184 0.6867 0.2324 1"/>
       <geom name="ent24_ell" type="ellipsoid" pos="0 0 0" size="0.078 0.078 0.068" rgba="0.4184 0.6867 0.2324 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="4.7 5.38 0.8195" euler="0 0 3.1416">
+    <body name="ent25" mocap="true" pos="5.0423 4.9397 0.8195" euler="0 0 3.1416">
       <geom name="ent25_box" type="box" pos="0 0 0" size="0.049 0.0345 0.0195" rgba="0.98 0.8305 0.2492 1"/>
       <geom name="ent25_ell" type="ellipsoid" pos="0 0 -50" size="0.049 0.0345 0.0195" rgba="0.98 0.8305 0.2492 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="0.593 4.163 0.1035" euler="0 0 -1.5708">
+    <body name="ent26" mocap="true" pos="3.3945 2.7 0.8335" euler="0 0 1.5708">
       <geom name="ent26_box" type="box" pos="0 0 -50" size="0.084 0.084 0.0735" rgba="0.4166 0.7431 0.3108 1"/>
       <geom name="ent26_ell" type="ellipsoid" pos="0 0 0" size="0.084 0.084 0.0735" rgba="0.4166 0.7431 0.3108 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="3.1625 0.462 0.9295" euler="0 0 0">
+    <body name="ent27" mocap="true" pos="5.9055 2.0907 0.9295" euler="0 0 1.5708">
       <geom name="ent27_box" type="box" pos="0 0 0" size="0.141 0.0375 0.0095" rgba="0.1678 0.1581 0.2791 1"/>
       <geom name="ent27_ell" type="ellipsoid" pos="0 0 -50" size="0.141 0.0375 0.0095" rgba="0.1678 0.1581 0.2791 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="2.65 5.088 0.0995" euler="0 0 3.1416">
+    <body name="ent28" mocap="true" pos="2.9055 2.193 0.7695" euler="0 0 1.5708">
       <geom name="ent28_box" type="box" pos="0 0 0" size="0.146 0.0195 0.0095" rgba="0.77 0.7685 0.8039 1"/>
       <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.146 0.0195 0.0095" rgba="0.77 0.7685 0.8039 1"/>
     </body>
-    <body name="ent29" mocap="true" pos="5.681 0.4385 0.9305" euler="0 0 1.5708">
+    <body name="ent29" mocap="true" pos="5.9055 1.3031 0.9305" euler="0 0 1.5708">
       <geom name="ent29_box" type="box" pos="0 0 0" size="0.158 0.042 0.0105" rgba="0.1702 0.1222 0.2733 1"/>
       <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.158 0.042 0.0105" rgba="0.1702 0.1222 0.2733 1"/>
     </body>
-    <body name="ent30" mocap="true" pos="5.681 1.5 0.9505" euler="0 0 1.5708">
+    <body name="ent30" mocap="true" pos="5.9055 0.5154 0.9505" euler="0 0 1.5708">
       <geom name="ent30_box" type="box" pos="0 0 -50" size="0.0255 0.0255 0.0305" rgba="0.98 0.8924 0.8787 1"/>
       <geom name="ent30_ell" type="ellipsoid" pos="0 0 0" size="0.0255 0.0255 0.0305" rgba="0.98 0.8924 0.8787 1"/>
     </body>
-    <body name="ent31" mocap="true" pos="3.85 0.462 0.988" euler="0 0 0">
+    <body name="ent31" mocap="true" pos="3.3117 0.4365 0.988" euler="0 0 0">
       <geom name="ent31_box" type="box" pos="0 0 -50" size="0.0775 0.0775 0.068" rgba="0.379 0.702 0.2444 1"/>
       <geom name="ent31_ell" type="ellipsoid" pos="0 0 0" size="0.0775 0.0775 0.068" rgba="0.379 0.702 0.2444 1"/>
     </body>
-    <body name="ent32" mocap="true" pos="2.779 5.088 0.1005" euler="0 0 3.1416">
+    <body name="ent32" mocap="true" pos="2.9055 3.207 0.7705" euler="0 0 1.5708">
       <geom name="ent32_box" type="box" pos="0 0 0" size="0.1605 0.0215 0.0105" rgba="0.6745 0.7296 0.6706 1"/>
       <geom name="ent32_ell" type="ellipsoid" pos="0 0 -50" size="0.1605 0.0215 0.0105" rgba="0.6745 0.7296 0.6706 1"/>
     </body>
-    <body name="ent33" mocap="true" pos="3.519 2.7 0.7705" euler="0 0 1.5708">
+    <body name="ent33" mocap="true" pos="1.2722 0.277 0.1005" euler="0 0 0">
       <geom name="ent33_box" type="box" pos="0 0 0" size="0.0935 0.0155 0.0105" rgba="0.7184 0.7564 0.7908 1"/>
       <geom name="ent33_ell" type="ellipsoid" pos="0 0 -50" size="0.0935 0.0155 0.0105" rgba="0.7184 0.7564 0.7908 1"/>
     </body>
-    <body name="ent34" mocap="true" pos="6.13 0.4385 0.952" euler="0 0 1.5708">
+    <body name="ent34" mocap="true" pos="3.3117 0.1455 0.952" euler="0 0 0">
       <geom name="ent34_box" type="box" pos="0 0 -50" size="0.082 0.082 0.032" rgba="0.3481 0.4461 0.7901 1"/>
       <geom name="ent34_ell" type="ellipsoid" pos="0 0 0" size="0.082 0.082 0.032" rgba="0.3481 0.4461 0.7901 1"/>
     </body>
-    <body name="ent35" mocap="true" pos="4.3065 5.38 0.821" euler="0 0 3.1416">
+    <body name="ent35" mocap="true" pos="5.0423 5.2333 0.821" euler="0 0 3.1416">
       <geom name="ent35_box" type="box" pos="0 0 0" size="0.053 0.037 0.021" rgba="0.959 0.8911 0.2466 1"/>
       <geom name="ent35_ell" type="ellipsoid" pos="0 0 -50" size="0.053 0.037 0.021" rgba="0.959 0.8911 0.2466 1"/>
     </body>
-    <body name="ent36" mocap="true" pos="2.781 2.0595 0.8065" euler="0 0 1.5708">
-      <geom name="ent36_box" type="box" pos="0 0 -50" size="0.023 0.023 0.0465" rgba="0.0749 0.0688 0.0676 1"/>
-      <geom name="ent36_ell" type="ellipsoid" pos="0 0 0" size="0.023 0.023 0.0465" rgba="0.0749 0.0688 0.0676 1"/>
+    <body name="ent36" mocap="true" pos="0.149 2.7057 0.0615" euler="0 0 -1.5708">
+      <geom name="ent36_box" type="box" pos="0 0 -50" size="0.0815 0.0815 0.0315" rgba="0.2676 0.4477 0.8173 1"/>
+      <geom name="ent36_ell" type="ellipsoid" pos="0 0 0" size="0.0815 0.0815 0.0315" rgba="0.2676 0.4477 0.8173 1"/>
     </body>
-    <body name="ent37" mocap="true" pos="0.44 1.45 0.968" euler="0 0 -1.5708">
-      <geom name="ent37_box" type="box" pos="0 0 -50" size="0.14 0.14 0.028" rgba="0.1173 0.1383 0.1225 1"/>
-      <geom name="ent37_ell" type="ellipsoid" pos="0 0 0" size="0.14 0.14 0.028" rgba="0.1173 0.1383 0.1225 1"/>
+    <body name="ent37" mocap="true" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent37_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent37_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
     </body>
-    <body name="ent38" mocap="true" pos="0.15 3.0715 0.0635" euler="0 0 -1.5708">
-      <geom name="ent38_box" type="box" pos="0 0 -50" size="0.0865 0.0865 0.0335" rgba="0.3045 0.5495 0.91 1"/>
-      <geom name="ent38_ell" type="ellipsoid" pos="0 0 0" size="0.0865 0.0865 0.0335" rgba="0.3045 0.5495 0.91 1"/>
+    <body name="ent38" mocap="true" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent38_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent38_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
     </body>
   </worldbody>
   <actuator>
@@ -263,30 +263,28 @@
     <text name="lacma.ent14" data="Drawer"/>
     <text name="lacma.ent15" data="Faucet on=ent01 spot=2"/>
     <text name="lacma.ent16" data="Apple on=ent00 spot=5"/>
-    <text name="lacma.ent17" data="Bowl on=ent12 spot=0"/>
-    <text name="lacma.ent18" data="Mug on=ent03 spot=3"/>
-    <text name="lacma.ent19" data="Knife on=ent13 spot=3"/>
-    <text name="lacma.ent20" data="Potato on=ent04 spot=0"/>
-    <text name="lacma.ent21" data="Plate on=ent00 spot=3"/>
-    <text name="lacma.ent22" data="Egg on=ent00 spot=2"/>
-    <text name="lacma.ent23" data="SaltShaker on=ent04 spot=4"/>
-    <text name="lacma.ent24" data="Lettuce on=ent10 spot=3"/>
-    <text name="lacma.ent25" data="DishSponge on=ent01 spot=3"/>
-    <text name="lacma.ent26" data="Lettuce on=ent10 spot=1"/>
-    <text name="lacma.ent27" data="Spatula on=ent03 spot=1"/>
-    <text name="lacma.ent28" data="Knife on=ent14 spot=0"/>
-    <text name="lacma.ent29" data="Spatula on=ent00 spot=1"/>
-    <text name="lacma.ent30" data="Egg on=ent00 spot=0"/>
-    <text name="lacma.ent31" data="Lettuce on=ent03 spot=0"/>
-    <text name="lacma.ent32" data="Knife on=ent14 spot=1"/>
-    <text name="lacma.ent33" data="Fork on=ent04 spot=3"/>
-    <text name="lacma.ent34" data="Bowl on=ent00 spot=4"/>
-    <text name="lacma.ent35" data="DishSponge on=ent01 spot=5"/>
-    <text name="lacma.ent36" data="PepperShaker on=ent04 spot=1"/>
-    <text name="lacma.ent37" data="Pan on=ent02 spot=0"/>
-    <text name="lacma.ent38" data="Bowl on=ent12 spot=4"/>
+    <text name="lacma.ent17" data="Bowl on=ent04 spot=4"/>
+    <text name="lacma.ent18" data="Mug on=ent03 spot=0"/>
+    <text name="lacma.ent19" data="Knife on=ent04 spot=0"/>
+    <text name="lacma.ent20" data="Potato on=ent03 spot=3"/>
+    <text name="lacma.ent21" data="Plate on=ent00 spot=2"/>
+    <text name="lacma.ent22" data="Egg on=ent00 spot=1"/>
+    <text name="lacma.ent23" data="SaltShaker on=ent04 spot=5"/>
+    <text name="lacma.ent24" data="Lettuce on=ent10 spot=1"/>
+    <text name="lacma.ent25" data="DishSponge on=ent01 spot=1"/>
+    <text name="lacma.ent26" data="Lettuce on=ent04 spot=3"/>
+    <text name="lacma.ent27" data="Spatula on=ent00 spot=3"/>
+    <text name="lacma.ent28" data="Knife on=ent04 spot=1"/>
+    <text name="lacma.ent29" data="Spatula on=ent00 spot=0"/>
+    <text name="lacma.ent30" data="Egg on=ent00 spot=4"/>
+    <text name="lacma.ent31" data="Lettuce on=ent03 spot=1"/>
+    <text name="lacma.ent32" data="Knife on=ent04 spot=2"/>
+    <text name="lacma.ent33" data="Fork on=ent13 spot=3"/>
+    <text name="lacma.ent34" data="Bowl on=ent03 spot=4"/>
+    <text name="lacma.ent35" data="DishSponge on=ent01 spot=4"/>
+    <text name="lacma.ent36" data="Bowl on=ent12 spot=5"/>
   </custom>
   <keyframe>
-    <key name="start" qpos="2.25 1.5 0 0 0 0 0 0"/>
+    <key name="start" qpos="1.5 3.25 3.1416 0 0 0 0 0"/>
   </keyframe>
 </mujoco>

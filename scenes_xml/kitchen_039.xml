@@ -42,7 +42,7 @@
     </body>
     <body name="ent02" pos="5.4385 1.4 0" euler="0 0 1.5708">
       <geom name="ent02_v0" type="box" pos="0 0 0.46" size="0.402 0.3115 0.46" rgba="0.1935 0.162 0.1788 1"/>
-      <geom name="ent02_v1" type="box" pos="0 0.05 0.93" size="0.2814 0.1869 0.01" rgba="0.1548 0.1296 0.1431 1"/>
+      <geom name="ent02_v1" type="box" pos="0 0 0.93" size="0.372 0.2815 0.01" rgba="0.1548 0.1296 0.1431 1"/>
       <geom name="ent02_col" type="box" pos="0 0 0.46" size="0.402 0.3115 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
     <body name="ent03" pos="2.1 0.328 0" euler="0 0 0">
@@ -142,87 +142,87 @@
         <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.176 0.1845 0.015" rgba="0.4178 0.2464 0.2535 1"/>
       </body>
     </body>
-    <body name="ent15" mocap="true" pos="0.12 4.85 0.949" euler="0 0 -1.5708">
+    <body name="ent15" mocap="true" pos="0.251 4.85 0.949" euler="0 0 -1.5708">
       <geom name="ent15_box" type="box" pos="0 0 0" size="0.0395 0.0995 0.149" rgba="0.7364 0.7692 0.7478 1"/>
       <geom name="ent15_ell" type="ellipsoid" pos="0 0 -50" size="0.0395 0.0995 0.149" rgba="0.7364 0.7692 0.7478 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="2.9 3.445 0.801" euler="0 0 0">
+    <body name="ent16" mocap="true" pos="3.0746 0.328 0.961" euler="0 0 0">
       <geom name="ent16_box" type="box" pos="0 0 -50" size="0.041 0.041 0.041" rgba="0.8146 0.103 0.0678 1"/>
       <geom name="ent16_ell" type="ellipsoid" pos="0 0 0" size="0.041 0.041 0.041" rgba="0.8146 0.103 0.0678 1"/>
     </body>
-    <body name="ent17" mocap="true" pos="3.503 3.445 0.792" euler="0 0 0">
+    <body name="ent17" mocap="true" pos="3.382 3.3325 0.792" euler="0 0 0">
       <geom name="ent17_box" type="box" pos="0 0 -50" size="0.0825 0.0825 0.032" rgba="0.2882 0.5777 0.8988 1"/>
       <geom name="ent17_ell" type="ellipsoid" pos="0 0 0" size="0.0825 0.0825 0.032" rgba="0.2882 0.5777 0.8988 1"/>
     </body>
-    <body name="ent18" mocap="true" pos="0.215 1.3395 1.2565" euler="0 0 -1.5708">
+    <body name="ent18" mocap="true" pos="0.2513 1.363 1.2565" euler="0 0 -1.5708">
       <geom name="ent18_box" type="box" pos="0 0 0" size="0.0515 0.0515 0.0565" rgba="0.8939 0.9581 0.8148 1"/>
       <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.0515 0.0515 0.0565" rgba="0.8939 0.9581 0.8148 1"/>
     </body>
-    <body name="ent19" mocap="true" pos="4.8 5.471 0.1" euler="0 0 3.1416">
+    <body name="ent19" mocap="true" pos="3.382 2.8675 0.77" euler="0 0 0">
       <geom name="ent19_box" type="box" pos="0 0 0" size="0.1495 0.02 0.01" rgba="0.6585 0.7586 0.773 1"/>
       <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.1495 0.02 0.01" rgba="0.6585 0.7586 0.773 1"/>
     </body>
-    <body name="ent20" mocap="true" pos="2.9 2.755 0.7945" euler="0 0 0">
+    <body name="ent20" mocap="true" pos="2.418 3.3325 0.7945" euler="0 0 0">
       <geom name="ent20_box" type="box" pos="0 0 -50" size="0.049 0.0345 0.0345" rgba="0.6179 0.4794 0.2895 1"/>
       <geom name="ent20_ell" type="ellipsoid" pos="0 0 0" size="0.049 0.0345 0.0345" rgba="0.6179 0.4794 0.2895 1"/>
     </body>
-    <body name="ent21" mocap="true" pos="5.6 2.9415 0.045" euler="0 0 1.5708">
+    <body name="ent21" mocap="true" pos="2.418 2.8675 0.775" euler="0 0 0">
       <geom name="ent21_box" type="box" pos="0 0 -50" size="0.1265 0.1265 0.015" rgba="0.98 0.9698 0.9159 1"/>
       <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.1265 0.1265 0.015" rgba="0.98 0.9698 0.9159 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="3.1495 0.12 0.9495" euler="0 0 0">
+    <body name="ent22" mocap="true" pos="1.5153 0.328 0.9495" euler="0 0 0">
       <geom name="ent22_box" type="box" pos="0 0 -50" size="0.0245 0.0245 0.0295" rgba="0.9356 0.9627 0.8003 1"/>
       <geom name="ent22_ell" type="ellipsoid" pos="0 0 0" size="0.0245 0.0245 0.0295" rgba="0.9356 0.9627 0.8003 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="3.503 2.755 0.805" euler="0 0 0">
+    <body name="ent23" mocap="true" pos="0.2513 1.65 1.245" euler="0 0 -1.5708">
       <geom name="ent23_box" type="box" pos="0 0 -50" size="0.0225 0.0225 0.045" rgba="0.1338 0.0833 0.0223 1"/>
       <geom name="ent23_ell" type="ellipsoid" pos="0 0 0" size="0.0225 0.0225 0.045" rgba="0.1338 0.0833 0.0223 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="4.499 0.12 0.9765" euler="0 0 0">
+    <body name="ent24" mocap="true" pos="1.9051 0.328 0.9765" euler="0 0 0">
       <geom name="ent24_box" type="box" pos="0 0 -50" size="0.0375 0.0375 0.0565" rgba="0.7397 0.9007 0.9286 1"/>
       <geom name="ent24_ell" type="ellipsoid" pos="0 0 0" size="0.0375 0.0375 0.0565" rgba="0.7397 0.9007 0.9286 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="1.0505 0.536 0.934" euler="0 0 0">
+    <body name="ent25" mocap="true" pos="4.586 0.134 0.934" euler="0 0 0">
       <geom name="ent25_box" type="box" pos="0 0 -50" size="0.1185 0.1185 0.014" rgba="0.98 0.9567 0.9221 1"/>
       <geom name="ent25_ell" type="ellipsoid" pos="0 0 0" size="0.1185 0.1185 0.014" rgba="0.98 0.9567 0.9221 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="4.8 5.6 0.1" euler="0 0 3.1416">
+    <body name="ent26" mocap="true" pos="4.888 5.4125 0.1" euler="0 0 3.1416">
       <geom name="ent26_box" type="box" pos="0 0 0" size="0.084 0.02 0.01" rgba="0.777 0.7655 0.7817 1"/>
       <geom name="ent26_ell" type="ellipsoid" pos="0 0 -50" size="0.084 0.02 0.01" rgba="0.777 0.7655 0.7817 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="2.1 0.536 1.032" euler="0 0 0">
+    <body name="ent27" mocap="true" pos="5.5793 1.648 1.052" euler="0 0 1.5708">
       <geom name="ent27_box" type="box" pos="0 0 -50" size="0.1015 0.0815 0.112" rgba="0.5354 0.5637 0.7277 1"/>
       <geom name="ent27_ell" type="ellipsoid" pos="0 0 0" size="0.1015 0.0815 0.112" rgba="0.5354 0.5637 0.7277 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="2.297 3.445 0.774" euler="0 0 0">
+    <body name="ent28" mocap="true" pos="2.6847 0.328 0.934" euler="0 0 0">
       <geom name="ent28_box" type="box" pos="0 0 -50" size="0.118 0.118 0.014" rgba="0.98 0.9101 0.98 1"/>
       <geom name="ent28_ell" type="ellipsoid" pos="0 0 0" size="0.118 0.118 0.014" rgba="0.98 0.9101 0.98 1"/>
     </body>
-    <body name="ent29" mocap="true" pos="2.297 2.755 0.7705" euler="0 0 0">
+    <body name="ent29" mocap="true" pos="2.9 3.3325 0.7705" euler="0 0 0">
       <geom name="ent29_box" type="box" pos="0 0 0" size="0.09 0.021 0.0105" rgba="0.6978 0.7149 0.7631 1"/>
       <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.09 0.021 0.0105" rgba="0.6978 0.7149 0.7631 1"/>
     </body>
-    <body name="ent30" mocap="true" pos="5 0.416 1.001" euler="0 0 0">
+    <body name="ent30" mocap="true" pos="5 0.402 1.001" euler="0 0 0">
       <geom name="ent30_box" type="box" pos="0 0 -50" size="0.0315 0.0315 0.081" rgba="0.3987 0.7744 0.3419 1"/>
       <geom name="ent30_ell" type="ellipsoid" pos="0 0 0" size="0.0315 0.0315 0.081" rgba="0.3987 0.7744 0.3419 1"/>
     </body>
-    <body name="ent31" mocap="true" pos="4.856 5.471 0.0995" euler="0 0 3.1416">
+    <body name="ent31" mocap="true" pos="0.0837 1.937 1.2095" euler="0 0 -1.5708">
       <geom name="ent31_box" type="box" pos="0 0 0" size="0.142 0.038 0.0095" rgba="0.232 0.2592 0.2493 1"/>
       <geom name="ent31_ell" type="ellipsoid" pos="0 0 -50" size="0.142 0.038 0.0095" rgba="0.232 0.2592 0.2493 1"/>
     </body>
-    <body name="ent32" mocap="true" pos="0.12 1.9605 1.245" euler="0 0 -1.5708">
+    <body name="ent32" mocap="true" pos="0.0837 1.65 1.245" euler="0 0 -1.5708">
       <geom name="ent32_box" type="box" pos="0 0 -50" size="0.0225 0.0225 0.045" rgba="0.9672 0.9732 0.98 1"/>
       <geom name="ent32_ell" type="ellipsoid" pos="0 0 0" size="0.0225 0.0225 0.045" rgba="0.9672 0.9732 0.98 1"/>
     </body>
-    <body name="ent33" mocap="true" pos="4.499 0.416 0.935" euler="0 0 0">
+    <body name="ent33" mocap="true" pos="4.586 0.402 0.935" euler="0 0 0">
       <geom name="ent33_box" type="box" pos="0 0 -50" size="0.127 0.127 0.015" rgba="0.98 0.9282 0.9362 1"/>
       <geom name="ent33_ell" type="ellipsoid" pos="0 0 0" size="0.127 0.127 0.015" rgba="0.98 0.9282 0.9362 1"/>
     </body>
-    <body name="ent34" mocap="true" pos="4.011 5.6 0.101" euler="0 0 3.1416">
+    <body name="ent34" mocap="true" pos="2.9 2.8675 0.771" euler="0 0 0">
       <geom name="ent34_box" type="box" pos="0 0 0" size="0.162 0.0215 0.011" rgba="0.6564 0.6929 0.7494 1"/>
       <geom name="ent34_ell" type="ellipsoid" pos="0 0 -50" size="0.162 0.0215 0.011" rgba="0.6564 0.6929 0.7494 1"/>
     </body>
-    <body name="ent35" mocap="true" pos="2.1 0.12 0.9495" euler="0 0 0">
+    <body name="ent35" mocap="true" pos="2.2949 0.328 0.9495" euler="0 0 0">
       <geom name="ent35_box" type="box" pos="0 0 -50" size="0.0245 0.0245 0.0295" rgba="0.8849 0.9748 0.8544 1"/>
       <geom name="ent35_ell" type="ellipsoid" pos="0 0 0" size="0.0245 0.0245 0.0295" rgba="0.8849 0.9748 0.8544 1"/>
     </body>
@@ -263,26 +263,26 @@
     <text name="lacma.ent13" data="Drawer"/>
     <text name="lacma.ent14" data="Drawer"/>
     <text name="lacma.ent15" data="Faucet on=ent01 spot=3"/>
-    <text name="lacma.ent16" data="Apple on=ent04 spot=0"/>
+    <text name="lacma.ent16" data="Apple on=ent03 spot=5"/>
     <text name="lacma.ent17" data="Bowl on=ent04 spot=2"/>
     <text name="lacma.ent18" data="Mug on=ent06 spot=2"/>
-    <text name="lacma.ent19" data="Knife on=ent14 spot=0"/>
-    <text name="lacma.ent20" data="Potato on=ent04 spot=3"/>
-    <text name="lacma.ent21" data="Plate on=ent12 spot=5"/>
-    <text name="lacma.ent22" data="Egg on=ent03 spot=5"/>
-    <text name="lacma.ent23" data="PepperShaker on=ent04 spot=5"/>
-    <text name="lacma.ent24" data="Cup on=ent00 spot=4"/>
-    <text name="lacma.ent25" data="Plate on=ent03 spot=1"/>
-    <text name="lacma.ent26" data="Spoon on=ent14 spot=3"/>
-    <text name="lacma.ent27" data="Kettle on=ent03 spot=0"/>
-    <text name="lacma.ent28" data="Plate on=ent04 spot=1"/>
-    <text name="lacma.ent29" data="Spoon on=ent04 spot=4"/>
+    <text name="lacma.ent19" data="Knife on=ent04 spot=5"/>
+    <text name="lacma.ent20" data="Potato on=ent04 spot=1"/>
+    <text name="lacma.ent21" data="Plate on=ent04 spot=4"/>
+    <text name="lacma.ent22" data="Egg on=ent03 spot=2"/>
+    <text name="lacma.ent23" data="PepperShaker on=ent06 spot=0"/>
+    <text name="lacma.ent24" data="Cup on=ent03 spot=0"/>
+    <text name="lacma.ent25" data="Plate on=ent00 spot=4"/>
+    <text name="lacma.ent26" data="Spoon on=ent14 spot=0"/>
+    <text name="lacma.ent27" data="Kettle on=ent02 spot=5"/>
+    <text name="lacma.ent28" data="Plate on=ent03 spot=3"/>
+    <text name="lacma.ent29" data="Spoon on=ent04 spot=0"/>
     <text name="lacma.ent30" data="SoapBottle on=ent00 spot=0"/>
-    <text name="lacma.ent31" data="Spatula on=ent14 spot=1"/>
-    <text name="lacma.ent32" data="SaltShaker on=ent06 spot=4"/>
+    <text name="lacma.ent31" data="Spatula on=ent06 spot=4"/>
+    <text name="lacma.ent32" data="SaltShaker on=ent06 spot=3"/>
     <text name="lacma.ent33" data="Plate on=ent00 spot=1"/>
-    <text name="lacma.ent34" data="Knife on=ent13 spot=5"/>
-    <text name="lacma.ent35" data="Egg on=ent03 spot=3"/>
+    <text name="lacma.ent34" data="Knife on=ent04 spot=3"/>
+    <text name="lacma.ent35" data="Egg on=ent03 spot=1"/>
   </custom>
   <keyframe>
     <key name="start" qpos="4.75 1.25 0 0 0 0 0 0"/>

@@ -42,7 +42,7 @@
     </body>
     <body name="ent02" pos="5.6755 3.05 0" euler="0 0 1.5708">
       <geom name="ent02_v0" type="box" pos="0 0 0.46" size="0.4185 0.3245 0.46" rgba="0.2529 0.2069 0.2155 1"/>
-      <geom name="ent02_v1" type="box" pos="0 0.05 0.93" size="0.2929 0.1947 0.01" rgba="0.2023 0.1656 0.1724 1"/>
+      <geom name="ent02_v1" type="box" pos="0 0 0.93" size="0.3885 0.2945 0.01" rgba="0.2023 0.1656 0.1724 1"/>
       <geom name="ent02_col" type="box" pos="0 0 0.46" size="0.4185 0.3245 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
     <body name="ent03" pos="4.2 4.425 0" euler="0 0 3.1416">
@@ -142,63 +142,63 @@
         <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.09 0.12 0.015" rgba="0.35 0.35 0.35 1"/>
       </body>
     </body>
-    <body name="ent15" mocap="true" pos="0.12 1.15 0.9615" euler="0 0 -1.5708">
+    <body name="ent15" mocap="true" pos="0.2553 1.15 0.9615" euler="0 0 -1.5708">
       <geom name="ent15_box" type="box" pos="0 0 0" size="0.043 0.108 0.1615" rgba="0.6711 0.6934 0.797 1"/>
       <geom name="ent15_ell" type="ellipsoid" pos="0 0 -50" size="0.043 0.108 0.1615" rgba="0.6711 0.6934 0.797 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="2.518 0.12 0.959" euler="0 0 0">
+    <body name="ent16" mocap="true" pos="2.949 0.28 0.959" euler="0 0 0">
       <geom name="ent16_box" type="box" pos="0 0 -50" size="0.039 0.039 0.039" rgba="0.825 0.1764 0.1465 1"/>
       <geom name="ent16_ell" type="ellipsoid" pos="0 0 0" size="0.039 0.039 0.039" rgba="0.825 0.1764 0.1465 1"/>
     </body>
-    <body name="ent17" mocap="true" pos="3.488 4.22 0.957" euler="0 0 3.1416">
+    <body name="ent17" mocap="true" pos="4.2 4.2625 0.957" euler="0 0 3.1416">
       <geom name="ent17_box" type="box" pos="0 0 -50" size="0.095 0.095 0.037" rgba="0.3667 0.5365 0.8256 1"/>
       <geom name="ent17_ell" type="ellipsoid" pos="0 0 0" size="0.095 0.095 0.037" rgba="0.3667 0.5365 0.8256 1"/>
     </body>
-    <body name="ent18" mocap="true" pos="0.15 3.8505 0.088" euler="0 0 -1.5708">
+    <body name="ent18" mocap="true" pos="0.1397 3.8203 0.088" euler="0 0 -1.5708">
       <geom name="ent18_box" type="box" pos="0 0 0" size="0.053 0.053 0.058" rgba="0.9215 0.9342 0.8328 1"/>
       <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.053 0.053 0.058" rgba="0.9215 0.9342 0.8328 1"/>
     </body>
-    <body name="ent19" mocap="true" pos="4.912 4.22 0.9295" euler="0 0 3.1416">
+    <body name="ent19" mocap="true" pos="4.7547 4.2625 0.9295" euler="0 0 3.1416">
       <geom name="ent19_box" type="box" pos="0 0 0" size="0.142 0.019 0.0095" rgba="0.6839 0.7152 0.8297 1"/>
       <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.142 0.019 0.0095" rgba="0.6839 0.7152 0.8297 1"/>
     </body>
-    <body name="ent20" mocap="true" pos="1.368 4.63 1.235" euler="0 0 3.1416">
+    <body name="ent20" mocap="true" pos="1.3587 4.6745 1.235" euler="0 0 3.1416">
       <geom name="ent20_box" type="box" pos="0 0 -50" size="0.05 0.035 0.035" rgba="0.5567 0.4208 0.1834 1"/>
       <geom name="ent20_ell" type="ellipsoid" pos="0 0 0" size="0.05 0.035 0.035" rgba="0.5567 0.4208 0.1834 1"/>
     </body>
-    <body name="ent21" mocap="true" pos="2.9495 1.9215 0.7765" euler="0 0 0">
+    <body name="ent21" mocap="true" pos="3.6453 4.5875 0.9365" euler="0 0 3.1416">
       <geom name="ent21_box" type="box" pos="0 0 -50" size="0.1375 0.1375 0.0165" rgba="0.8903 0.957 0.98 1"/>
       <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.1375 0.1375 0.0165" rgba="0.8903 0.957 0.98 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="4.2 4.63 0.9485" euler="0 0 3.1416">
+    <body name="ent22" mocap="true" pos="3.6453 4.2625 0.9485" euler="0 0 3.1416">
       <geom name="ent22_box" type="box" pos="0 0 -50" size="0.0235 0.0235 0.0285" rgba="0.8987 0.8777 0.8644 1"/>
       <geom name="ent22_ell" type="ellipsoid" pos="0 0 0" size="0.0235 0.0235 0.0285" rgba="0.8987 0.8777 0.8644 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="0.391 2.8675 0.1" euler="0 0 -1.5708">
+    <body name="ent23" mocap="true" pos="1.1 4.6745 1.21" euler="0 0 3.1416">
       <geom name="ent23_box" type="box" pos="0 0 0" size="0.087 0.0205 0.01" rgba="0.6853 0.8141 0.8178 1"/>
       <geom name="ent23_ell" type="ellipsoid" pos="0 0 -50" size="0.087 0.0205 0.01" rgba="0.6853 0.8141 0.8178 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="2.45 2.4785 0.813" euler="0 0 0">
+    <body name="ent24" mocap="true" pos="2.45 2.3992 0.813" euler="0 0 0">
       <geom name="ent24_box" type="box" pos="0 0 0" size="0.048 0.048 0.053" rgba="0.8755 0.8703 0.782 1"/>
       <geom name="ent24_ell" type="ellipsoid" pos="0 0 -50" size="0.048 0.048 0.053" rgba="0.8755 0.8703 0.782 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="5.88 3.3485 1.04" euler="0 0 1.5708">
+    <body name="ent25" mocap="true" pos="5.8227 2.791 1.04" euler="0 0 1.5708">
       <geom name="ent25_box" type="box" pos="0 0 -50" size="0.091 0.0725 0.1" rgba="0.5921 0.6467 0.7201 1"/>
       <geom name="ent25_ell" type="ellipsoid" pos="0 0 0" size="0.091 0.0725 0.1" rgba="0.5921 0.6467 0.7201 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="1.1 4.568 1.2765" euler="0 0 3.1416">
+    <body name="ent26" mocap="true" pos="2.037 2.0008 0.8365" euler="0 0 0">
       <geom name="ent26_box" type="box" pos="0 0 -50" size="0.0875 0.0875 0.0765" rgba="0.374 0.7752 0.2367 1"/>
       <geom name="ent26_ell" type="ellipsoid" pos="0 0 0" size="0.0875 0.0875 0.0765" rgba="0.374 0.7752 0.2367 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="1.9505 1.9215 0.9035" euler="0 0 0">
+    <body name="ent27" mocap="true" pos="2.863 2.0008 0.9035" euler="0 0 0">
       <geom name="ent27_box" type="box" pos="0 0 -50" size="0.038 0.038 0.1435" rgba="0.2247 0.3351 0.1661 1"/>
       <geom name="ent27_ell" type="ellipsoid" pos="0 0 0" size="0.038 0.038 0.1435" rgba="0.2247 0.3351 0.1661 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="0.12 0.7905 0.8205" euler="0 0 -1.5708">
+    <body name="ent28" mocap="true" pos="0.2553 1.4697 0.8205" euler="0 0 -1.5708">
       <geom name="ent28_box" type="box" pos="0 0 0" size="0.0515 0.036 0.0205" rgba="0.9328 0.8041 0.1485 1"/>
       <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.0515 0.036 0.0205" rgba="0.9328 0.8041 0.1485 1"/>
     </body>
-    <body name="ent29" mocap="true" pos="1.9505 2.4785 0.82" euler="0 0 0">
+    <body name="ent29" mocap="true" pos="2.037 2.3992 0.82" euler="0 0 0">
       <geom name="ent29_box" type="box" pos="0 0 0" size="0.125 0.06 0.06" rgba="0.922 0.7289 0.353 1"/>
       <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.125 0.06 0.06" rgba="0.922 0.7289 0.353 1"/>
     </body>
@@ -262,19 +262,19 @@
     <text name="lacma.ent12" data="Cabinet"/>
     <text name="lacma.ent13" data="Drawer"/>
     <text name="lacma.ent15" data="Faucet on=ent01 spot=3"/>
-    <text name="lacma.ent16" data="Apple on=ent00 spot=4"/>
-    <text name="lacma.ent17" data="Bowl on=ent03 spot=2"/>
+    <text name="lacma.ent16" data="Apple on=ent00 spot=2"/>
+    <text name="lacma.ent17" data="Bowl on=ent03 spot=0"/>
     <text name="lacma.ent18" data="Mug on=ent12 spot=5"/>
     <text name="lacma.ent19" data="Knife on=ent03 spot=1"/>
     <text name="lacma.ent20" data="Potato on=ent06 spot=4"/>
-    <text name="lacma.ent21" data="Plate on=ent04 spot=5"/>
-    <text name="lacma.ent22" data="Egg on=ent03 spot=3"/>
-    <text name="lacma.ent23" data="Spoon on=ent13 spot=1"/>
+    <text name="lacma.ent21" data="Plate on=ent03 spot=5"/>
+    <text name="lacma.ent22" data="Egg on=ent03 spot=2"/>
+    <text name="lacma.ent23" data="Spoon on=ent06 spot=3"/>
     <text name="lacma.ent24" data="Mug on=ent04 spot=0"/>
-    <text name="lacma.ent25" data="Kettle on=ent02 spot=5"/>
-    <text name="lacma.ent26" data="Lettuce on=ent06 spot=0"/>
-    <text name="lacma.ent27" data="WineBottle on=ent04 spot=4"/>
-    <text name="lacma.ent28" data="DishSponge on=ent01 spot=5"/>
+    <text name="lacma.ent25" data="Kettle on=ent02 spot=4"/>
+    <text name="lacma.ent26" data="Lettuce on=ent04 spot=4"/>
+    <text name="lacma.ent27" data="WineBottle on=ent04 spot=5"/>
+    <text name="lacma.ent28" data="DishSponge on=ent01 spot=4"/>
     <text name="lacma.ent29" data="Bread on=ent04 spot=1"/>
   </custom>
   <keyframe>

@@ -42,7 +42,7 @@
     </body>
     <body name="ent02" pos="0.5 0.299 0" euler="0 0 0">
       <geom name="ent02_v0" type="box" pos="0 0 0.46" size="0.3855 0.299 0.46" rgba="0.2593 0.2265 0.2666 1"/>
-      <geom name="ent02_v1" type="box" pos="0 0.05 0.93" size="0.2698 0.1794 0.01" rgba="0.2075 0.1812 0.2133 1"/>
+      <geom name="ent02_v1" type="box" pos="0 0 0.93" size="0.3555 0.269 0.01" rgba="0.2075 0.1812 0.2133 1"/>
       <geom name="ent02_col" type="box" pos="0 0 0.46" size="0.3855 0.299 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
     <body name="ent03" pos="2.35 0.3085 0" euler="0 0 0">
@@ -80,53 +80,53 @@
       <geom name="ent09_v1" type="box" pos="0 0 0.28" size="0.15 0.15 0.02" rgba="0.4 0.4 0.4 1"/>
       <geom name="ent09_col" type="box" pos="0 0 0.15" size="0.15 0.15 0.15" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
-    <body name="ent10" pos="0.3665 3.4 0" euler="0 0 -1.5708">
-      <geom name="ent10_back" type="box" pos="0 -0.3515 0.9" size="0.407 0.015 0.9" rgba="0.9177 0.9467 0.9168 1"/>
-      <geom name="ent10_left" type="box" pos="-0.392 0 0.9" size="0.015 0.3665 0.9" rgba="0.9177 0.9467 0.9168 1"/>
-      <geom name="ent10_right" type="box" pos="0.392 0 0.9" size="0.015 0.3665 0.9" rgba="0.9177 0.9467 0.9168 1"/>
-      <geom name="ent10_top" type="box" pos="0 0 1.785" size="0.377 0.3365 0.015" rgba="0.9177 0.9467 0.9168 1"/>
-      <geom name="ent10_bottom" type="box" pos="0 0 0.015" size="0.377 0.3365 0.015" rgba="0.9177 0.9467 0.9168 1"/>
+    <body name="ent10" pos="6.3835 1.8 0" euler="0 0 1.5708">
+      <geom name="ent10_back" type="box" pos="0 -0.3515 0.9" size="0.407 0.015 0.9" rgba="0.9121 0.896 0.9513 1"/>
+      <geom name="ent10_left" type="box" pos="-0.392 0 0.9" size="0.015 0.3665 0.9" rgba="0.9121 0.896 0.9513 1"/>
+      <geom name="ent10_right" type="box" pos="0.392 0 0.9" size="0.015 0.3665 0.9" rgba="0.9121 0.896 0.9513 1"/>
+      <geom name="ent10_top" type="box" pos="0 0 1.785" size="0.377 0.3365 0.015" rgba="0.9121 0.896 0.9513 1"/>
+      <geom name="ent10_bottom" type="box" pos="0 0 0.015" size="0.377 0.3365 0.015" rgba="0.9121 0.896 0.9513 1"/>
       <geom name="ent10_col" type="box" pos="0 0 0.9" size="0.407 0.3665 0.9" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent10_door" pos="-0.407 0.3665 0">
         <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent10_door" type="box" pos="0.407 0.015 0.9" size="0.407 0.015 0.9" rgba="0.7801 0.8047 0.7793 1"/>
+        <geom name="ent10_door" type="box" pos="0.407 0.015 0.9" size="0.407 0.015 0.9" rgba="0.7753 0.7616 0.8086 1"/>
       </body>
     </body>
-    <body name="ent11" pos="3.0775 0.1965 0.92" euler="0 0 0">
-      <geom name="ent11_back" type="box" pos="0 -0.1815 0.16" size="0.27 0.015 0.16" rgba="0.1621 0.146 0.2013 1"/>
-      <geom name="ent11_left" type="box" pos="-0.255 0 0.16" size="0.015 0.1965 0.16" rgba="0.1621 0.146 0.2013 1"/>
-      <geom name="ent11_right" type="box" pos="0.255 0 0.16" size="0.015 0.1965 0.16" rgba="0.1621 0.146 0.2013 1"/>
-      <geom name="ent11_top" type="box" pos="0 0 0.305" size="0.24 0.1665 0.015" rgba="0.1621 0.146 0.2013 1"/>
-      <geom name="ent11_bottom" type="box" pos="0 0 0.015" size="0.24 0.1665 0.015" rgba="0.1621 0.146 0.2013 1"/>
-      <geom name="ent11_col" type="box" pos="0 0 0.16" size="0.27 0.1965 0.16" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
-      <body name="ent11_door" pos="-0.27 0.1965 0">
+    <body name="ent11" pos="1.3535 3.7815 0.92" euler="0 0 3.1416">
+      <geom name="ent11_back" type="box" pos="0 -0.2035 0.16" size="0.3005 0.015 0.16" rgba="0.1659 0.0874 0.2038 1"/>
+      <geom name="ent11_left" type="box" pos="-0.2855 0 0.16" size="0.015 0.2185 0.16" rgba="0.1659 0.0874 0.2038 1"/>
+      <geom name="ent11_right" type="box" pos="0.2855 0 0.16" size="0.015 0.2185 0.16" rgba="0.1659 0.0874 0.2038 1"/>
+      <geom name="ent11_top" type="box" pos="0 0 0.305" size="0.2705 0.1885 0.015" rgba="0.1659 0.0874 0.2038 1"/>
+      <geom name="ent11_bottom" type="box" pos="0 0 0.015" size="0.2705 0.1885 0.015" rgba="0.1659 0.0874 0.2038 1"/>
+      <geom name="ent11_col" type="box" pos="0 0 0.16" size="0.3005 0.2185 0.16" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+      <body name="ent11_door" pos="-0.3005 0.2185 0">
         <joint name="ent11_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent11_door" type="box" pos="0.27 0.015 0.16" size="0.27 0.015 0.16" rgba="0.1378 0.1241 0.1711 1"/>
+        <geom name="ent11_door" type="box" pos="0.3005 0.015 0.16" size="0.3005 0.015 0.16" rgba="0.141 0.0743 0.1733 1"/>
       </body>
     </body>
-    <body name="ent12" pos="0.273 2.6 0" euler="0 0 -1.5708">
-      <geom name="ent12_back" type="box" pos="0 -0.258 0.425" size="0.3275 0.015 0.425" rgba="0.6966 0.5218 0.3892 1"/>
-      <geom name="ent12_left" type="box" pos="-0.3125 0 0.425" size="0.015 0.273 0.425" rgba="0.6966 0.5218 0.3892 1"/>
-      <geom name="ent12_right" type="box" pos="0.3125 0 0.425" size="0.015 0.273 0.425" rgba="0.6966 0.5218 0.3892 1"/>
-      <geom name="ent12_top" type="box" pos="0 0 0.835" size="0.2975 0.243 0.015" rgba="0.6966 0.5218 0.3892 1"/>
-      <geom name="ent12_bottom" type="box" pos="0 0 0.015" size="0.2975 0.243 0.015" rgba="0.6966 0.5218 0.3892 1"/>
-      <geom name="ent12_col" type="box" pos="0 0 0.425" size="0.3275 0.273 0.425" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
-      <body name="ent12_door" pos="-0.3275 0.273 0">
+    <body name="ent12" pos="4.8 0.281 0" euler="0 0 0">
+      <geom name="ent12_back" type="box" pos="0 -0.266 0.425" size="0.3375 0.015 0.425" rgba="0.5624 0.5287 0.4366 1"/>
+      <geom name="ent12_left" type="box" pos="-0.3225 0 0.425" size="0.015 0.281 0.425" rgba="0.5624 0.5287 0.4366 1"/>
+      <geom name="ent12_right" type="box" pos="0.3225 0 0.425" size="0.015 0.281 0.425" rgba="0.5624 0.5287 0.4366 1"/>
+      <geom name="ent12_top" type="box" pos="0 0 0.835" size="0.3075 0.251 0.015" rgba="0.5624 0.5287 0.4366 1"/>
+      <geom name="ent12_bottom" type="box" pos="0 0 0.015" size="0.3075 0.251 0.015" rgba="0.5624 0.5287 0.4366 1"/>
+      <geom name="ent12_col" type="box" pos="0 0 0.425" size="0.3375 0.281 0.425" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+      <body name="ent12_door" pos="-0.3375 0.281 0">
         <joint name="ent12_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent12_door" type="box" pos="0.3275 0.015 0.425" size="0.3275 0.015 0.425" rgba="0.5921 0.4436 0.3308 1"/>
+        <geom name="ent12_door" type="box" pos="0.3375 0.015 0.425" size="0.3375 0.015 0.425" rgba="0.4781 0.4494 0.3711 1"/>
       </body>
     </body>
-    <body name="ent13" pos="4.6 0.287 0" euler="0 0 0">
-      <geom name="ent13_back" type="box" pos="0 -0.272 0.35" size="0.3155 0.015 0.35" rgba="0.5917 0.3576 0.3219 1"/>
-      <geom name="ent13_left" type="box" pos="-0.3005 0 0.35" size="0.015 0.287 0.35" rgba="0.5917 0.3576 0.3219 1"/>
-      <geom name="ent13_right" type="box" pos="0.3005 0 0.35" size="0.015 0.287 0.35" rgba="0.5917 0.3576 0.3219 1"/>
-      <geom name="ent13_top" type="box" pos="0 0 0.685" size="0.2855 0.257 0.015" rgba="0.5917 0.3576 0.3219 1"/>
-      <geom name="ent13_bottom" type="box" pos="0 0 0.015" size="0.2855 0.257 0.015" rgba="0.5917 0.3576 0.3219 1"/>
-      <geom name="ent13_col" type="box" pos="0 0 0.35" size="0.3155 0.287 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+    <body name="ent13" pos="0.26 3.65 0" euler="0 0 -1.5708">
+      <geom name="ent13_back" type="box" pos="0 -0.245 0.35" size="0.2865 0.015 0.35" rgba="0.4843 0.4511 0.3331 1"/>
+      <geom name="ent13_left" type="box" pos="-0.2715 0 0.35" size="0.015 0.26 0.35" rgba="0.4843 0.4511 0.3331 1"/>
+      <geom name="ent13_right" type="box" pos="0.2715 0 0.35" size="0.015 0.26 0.35" rgba="0.4843 0.4511 0.3331 1"/>
+      <geom name="ent13_top" type="box" pos="0 0 0.685" size="0.2565 0.23 0.015" rgba="0.4843 0.4511 0.3331 1"/>
+      <geom name="ent13_bottom" type="box" pos="0 0 0.015" size="0.2565 0.23 0.015" rgba="0.4843 0.4511 0.3331 1"/>
+      <geom name="ent13_col" type="box" pos="0 0 0.35" size="0.2865 0.26 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent13_door" pos="0 0 0">
         <joint name="ent13_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent13_front" type="box" pos="0 0.302 0.35" size="0.3155 0.015 0.35" rgba="0.5029 0.304 0.2736 1"/>
-        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.2555 0.257 0.015" rgba="0.4142 0.2503 0.2253 1"/>
+        <geom name="ent13_front" type="box" pos="0 0.275 0.35" size="0.2865 0.015 0.35" rgba="0.4117 0.3834 0.2832 1"/>
+        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.2265 0.23 0.015" rgba="0.339 0.3157 0.2332 1"/>
       </body>
     </body>
     <body name="ent14" pos="0 0 -50" euler="0 0 0">
@@ -142,89 +142,89 @@
         <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.09 0.12 0.015" rgba="0.35 0.35 0.35 1"/>
       </body>
     </body>
-    <body name="ent15" mocap="true" pos="6.272 2.8 0.9375" euler="0 0 1.5708">
-      <geom name="ent15_box" type="box" pos="0 0 0" size="0.0365 0.0915 0.1375" rgba="0.6703 0.7989 0.877 1"/>
-      <geom name="ent15_ell" type="ellipsoid" pos="0 0 -50" size="0.0365 0.0915 0.1375" rgba="0.6703 0.7989 0.877 1"/>
+    <body name="ent15" mocap="true" pos="6.2715 3.089 0.9425" euler="0 0 1.5708">
+      <geom name="ent15_box" type="box" pos="0 0 0" size="0.038 0.095 0.1425" rgba="0.8168 0.6885 0.7339 1"/>
+      <geom name="ent15_ell" type="ellipsoid" pos="0 0 -50" size="0.038 0.095 0.1425" rgba="0.8168 0.6885 0.7339 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="0.583 3.657 0.066" euler="0 0 -1.5708">
-      <geom name="ent16_box" type="box" pos="0 0 -50" size="0.036 0.036 0.036" rgba="0.7715 0.1203 0.055 1"/>
-      <geom name="ent16_ell" type="ellipsoid" pos="0 0 0" size="0.036 0.036 0.036" rgba="0.7715 0.1203 0.055 1"/>
+    <body name="ent16" mocap="true" pos="3.7467 3.9135 1.236" euler="0 0 3.1416">
+      <geom name="ent16_box" type="box" pos="0 0 -50" size="0.036 0.036 0.036" rgba="0.877 0.0235 0.1507 1"/>
+      <geom name="ent16_ell" type="ellipsoid" pos="0 0 0" size="0.036 0.036 0.036" rgba="0.877 0.0235 0.1507 1"/>
     </body>
-    <body name="ent17" mocap="true" pos="0.396 2.6 0.063" euler="0 0 -1.5708">
-      <geom name="ent17_box" type="box" pos="0 0 -50" size="0.085 0.085 0.033" rgba="0.2201 0.5368 0.781 1"/>
-      <geom name="ent17_ell" type="ellipsoid" pos="0 0 0" size="0.085 0.085 0.033" rgba="0.2201 0.5368 0.781 1"/>
+    <body name="ent17" mocap="true" pos="4.4537 2.5723 0.794" euler="0 0 1.5708">
+      <geom name="ent17_box" type="box" pos="0 0 -50" size="0.087 0.087 0.034" rgba="0.3203 0.455 0.8063 1"/>
+      <geom name="ent17_ell" type="ellipsoid" pos="0 0 0" size="0.087 0.087 0.034" rgba="0.3203 0.455 0.8063 1"/>
     </body>
-    <body name="ent18" mocap="true" pos="1.4525 0.497 0.976" euler="0 0 0">
-      <geom name="ent18_box" type="box" pos="0 0 0" size="0.051 0.051 0.056" rgba="0.9597 0.9013 0.8959 1"/>
-      <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.051 0.051 0.056" rgba="0.9597 0.9013 0.8959 1"/>
+    <body name="ent18" mocap="true" pos="5.005 0.1555 0.0795" euler="0 0 0">
+      <geom name="ent18_box" type="box" pos="0 0 0" size="0.045 0.045 0.0495" rgba="0.831 0.9149 0.808 1"/>
+      <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.045 0.045 0.0495" rgba="0.831 0.9149 0.808 1"/>
     </body>
-    <body name="ent19" mocap="true" pos="2.35 0.497 0.93" euler="0 0 0">
-      <geom name="ent19_box" type="box" pos="0 0 0" size="0.1475 0.0195 0.01" rgba="0.7619 0.7006 0.7871 1"/>
-      <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.1475 0.0195 0.01" rgba="0.7619 0.7006 0.7871 1"/>
+    <body name="ent19" mocap="true" pos="4.0463 2.5723 0.7705" euler="0 0 1.5708">
+      <geom name="ent19_box" type="box" pos="0 0 0" size="0.161 0.0215 0.0105" rgba="0.7013 0.7459 0.7357 1"/>
+      <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.161 0.0215 0.0105" rgba="0.7013 0.7459 0.7357 1"/>
     </body>
-    <body name="ent20" mocap="true" pos="3.125 3.88 1.2335" euler="0 0 3.1416">
-      <geom name="ent20_box" type="box" pos="0 0 -50" size="0.0475 0.0335 0.0335" rgba="0.5535 0.5059 0.2197 1"/>
-      <geom name="ent20_ell" type="ellipsoid" pos="0 0 0" size="0.0475 0.0335 0.0335" rgba="0.5535 0.5059 0.2197 1"/>
+    <body name="ent20" mocap="true" pos="3.7467 3.7405 1.2375" euler="0 0 3.1416">
+      <geom name="ent20_box" type="box" pos="0 0 -50" size="0.054 0.0375 0.0375" rgba="0.6371 0.4117 0.2023 1"/>
+      <geom name="ent20_ell" type="ellipsoid" pos="0 0 0" size="0.054 0.0375 0.0375" rgba="0.6371 0.4117 0.2023 1"/>
     </body>
-    <body name="ent21" mocap="true" pos="1.153 3.88 0.9365" euler="0 0 3.1416">
-      <geom name="ent21_box" type="box" pos="0 0 -50" size="0.137 0.137 0.0165" rgba="0.9302 0.9497 0.9345 1"/>
-      <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.137 0.137 0.0165" rgba="0.9302 0.9497 0.9345 1"/>
+    <body name="ent21" mocap="true" pos="2.8588 0.3085 0.934" euler="0 0 0">
+      <geom name="ent21_box" type="box" pos="0 0 -50" size="0.1175 0.1175 0.014" rgba="0.98 0.9197 0.98 1"/>
+      <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.1175 0.1175 0.014" rgba="0.98 0.9197 0.98 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="0.15 3.4 0.057" euler="0 0 -1.5708">
-      <geom name="ent22_box" type="box" pos="0 0 -50" size="0.0225 0.0225 0.027" rgba="0.9017 0.8642 0.7736 1"/>
-      <geom name="ent22_ell" type="ellipsoid" pos="0 0 0" size="0.0225 0.0225 0.027" rgba="0.9017 0.8642 0.7736 1"/>
+    <body name="ent22" mocap="true" pos="3.45 3.7405 1.2295" euler="0 0 3.1416">
+      <geom name="ent22_box" type="box" pos="0 0 -50" size="0.0245 0.0245 0.0295" rgba="0.9345 0.8403 0.8899 1"/>
+      <geom name="ent22_ell" type="ellipsoid" pos="0 0 0" size="0.0245 0.0245 0.0295" rgba="0.9345 0.8403 0.8899 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="6.63 3.1135 0.821" euler="0 0 1.5708">
-      <geom name="ent23_box" type="box" pos="0 0 0" size="0.053 0.037 0.021" rgba="0.8827 0.8083 0.1261 1"/>
-      <geom name="ent23_ell" type="ellipsoid" pos="0 0 -50" size="0.053 0.037 0.021" rgba="0.8827 0.8083 0.1261 1"/>
+    <body name="ent23" mocap="true" pos="3.1979 0.3085 0.953" euler="0 0 0">
+      <geom name="ent23_box" type="box" pos="0 0 -50" size="0.0845 0.0845 0.033" rgba="0.2442 0.4236 0.8952 1"/>
+      <geom name="ent23_ell" type="ellipsoid" pos="0 0 0" size="0.0845 0.0845 0.033" rgba="0.2442 0.4236 0.8952 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="1.153 3.478 0.983" euler="0 0 3.1416">
-      <geom name="ent24_box" type="box" pos="0 0 0" size="0.131 0.063 0.063" rgba="0.7856 0.5737 0.3003 1"/>
-      <geom name="ent24_ell" type="ellipsoid" pos="0 0 -50" size="0.131 0.063 0.063" rgba="0.7856 0.5737 0.3003 1"/>
+    <body name="ent24" mocap="true" pos="2.3947 3.5185 0.952" euler="0 0 3.1416">
+      <geom name="ent24_box" type="box" pos="0 0 -50" size="0.046 0.032 0.032" rgba="0.5261 0.4878 0.1799 1"/>
+      <geom name="ent24_ell" type="ellipsoid" pos="0 0 0" size="0.046 0.032 0.032" rgba="0.5261 0.4878 0.1799 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="2.547 3.478 0.9655" euler="0 0 3.1416">
-      <geom name="ent25_box" type="box" pos="0 0 -50" size="0.023 0.023 0.0455" rgba="0.98 0.9379 0.98 1"/>
-      <geom name="ent25_ell" type="ellipsoid" pos="0 0 0" size="0.023 0.023 0.0455" rgba="0.98 0.9379 0.98 1"/>
+    <body name="ent25" mocap="true" pos="2.1804 0.3085 0.952" euler="0 0 0">
+      <geom name="ent25_box" type="box" pos="0 0 -50" size="0.046 0.032 0.032" rgba="0.5237 0.4003 0.1785 1"/>
+      <geom name="ent25_ell" type="ellipsoid" pos="0 0 0" size="0.046 0.032 0.032" rgba="0.5237 0.4003 0.1785 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="3.9625 2.6635 0.7705" euler="0 0 1.5708">
-      <geom name="ent26_box" type="box" pos="0 0 0" size="0.1555 0.0205 0.0105" rgba="0.6423 0.6457 0.7895 1"/>
-      <geom name="ent26_ell" type="ellipsoid" pos="0 0 -50" size="0.1555 0.0205 0.0105" rgba="0.6423 0.6457 0.7895 1"/>
+    <body name="ent26" mocap="true" pos="4.4537 1.7277 0.7705" euler="0 0 1.5708">
+      <geom name="ent26_box" type="box" pos="0 0 0" size="0.091 0.0215 0.0105" rgba="0.7998 0.7788 0.8417 1"/>
+      <geom name="ent26_ell" type="ellipsoid" pos="0 0 -50" size="0.091 0.0215 0.0105" rgba="0.7998 0.7788 0.8417 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="3.775 3.88 1.2515" euler="0 0 3.1416">
-      <geom name="ent27_box" type="box" pos="0 0 0" size="0.047 0.047 0.0515" rgba="0.8461 0.9331 0.8346 1"/>
-      <geom name="ent27_ell" type="ellipsoid" pos="0 0 -50" size="0.047 0.047 0.0515" rgba="0.8461 0.9331 0.8346 1"/>
+    <body name="ent27" mocap="true" pos="1.5021 0.3085 0.9665" euler="0 0 0">
+      <geom name="ent27_box" type="box" pos="0 0 -50" size="0.023 0.023 0.0465" rgba="0.0957 0.1595 0.051 1"/>
+      <geom name="ent27_ell" type="ellipsoid" pos="0 0 0" size="0.023 0.023 0.0465" rgba="0.0957 0.1595 0.051 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="1.4525 0.12 0.9355" euler="0 0 0">
-      <geom name="ent28_box" type="box" pos="0 0 -50" size="0.1285 0.1285 0.0155" rgba="0.8921 0.9005 0.98 1"/>
-      <geom name="ent28_ell" type="ellipsoid" pos="0 0 0" size="0.1285 0.1285 0.0155" rgba="0.8921 0.9005 0.98 1"/>
+    <body name="ent28" mocap="true" pos="4.0463 2.15 0.7695" euler="0 0 1.5708">
+      <geom name="ent28_box" type="box" pos="0 0 0" size="0.14 0.0375 0.0095" rgba="0.1846 0.2209 0.2128 1"/>
+      <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.14 0.0375 0.0095" rgba="0.1846 0.2209 0.2128 1"/>
     </body>
-    <body name="ent29" mocap="true" pos="0.5 0.12 1.0545" euler="0 0 0">
-      <geom name="ent29_box" type="box" pos="0 0 -50" size="0.104 0.0835 0.1145" rgba="0.6357 0.6031 0.6813 1"/>
-      <geom name="ent29_ell" type="ellipsoid" pos="0 0 0" size="0.104 0.0835 0.1145" rgba="0.6357 0.6031 0.6813 1"/>
+    <body name="ent29" mocap="true" pos="6.5105 3.089 0.8185" euler="0 0 1.5708">
+      <geom name="ent29_box" type="box" pos="0 0 0" size="0.0465 0.0325 0.0185" rgba="0.9005 0.9217 0.2338 1"/>
+      <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.0465 0.0325 0.0185" rgba="0.9005 0.9217 0.2338 1"/>
     </body>
-    <body name="ent30" mocap="true" pos="3.45 3.774 1.2345" euler="0 0 3.1416">
-      <geom name="ent30_box" type="box" pos="0 0 -50" size="0.089 0.089 0.0345" rgba="0.2357 0.5431 0.8404 1"/>
-      <geom name="ent30_ell" type="ellipsoid" pos="0 0 0" size="0.089 0.089 0.0345" rgba="0.2357 0.5431 0.8404 1"/>
+    <body name="ent30" mocap="true" pos="1.8412 0.3085 0.9825" euler="0 0 0">
+      <geom name="ent30_box" type="box" pos="0 0 0" size="0.1305 0.0625 0.0625" rgba="0.8813 0.6395 0.284 1"/>
+      <geom name="ent30_ell" type="ellipsoid" pos="0 0 -50" size="0.1305 0.0625 0.0625" rgba="0.8813 0.6395 0.284 1"/>
     </body>
-    <body name="ent31" mocap="true" pos="1.85 3.88 0.952" euler="0 0 3.1416">
-      <geom name="ent31_box" type="box" pos="0 0 -50" size="0.0455 0.032 0.032" rgba="0.5374 0.4431 0.2567 1"/>
-      <geom name="ent31_ell" type="ellipsoid" pos="0 0 0" size="0.0455 0.032 0.032" rgba="0.5374 0.4431 0.2567 1"/>
+    <body name="ent31" mocap="true" pos="4.0463 1.7277 0.806" euler="0 0 1.5708">
+      <geom name="ent31_box" type="box" pos="0 0 -50" size="0.023 0.023 0.046" rgba="0.98 0.9404 0.8806 1"/>
+      <geom name="ent31_ell" type="ellipsoid" pos="0 0 0" size="0.023 0.023 0.046" rgba="0.98 0.9404 0.8806 1"/>
     </body>
-    <body name="ent32" mocap="true" pos="3.775 3.774 1.255" euler="0 0 3.1416">
-      <geom name="ent32_box" type="box" pos="0 0 0" size="0.05 0.05 0.055" rgba="0.8997 0.9498 0.9021 1"/>
-      <geom name="ent32_ell" type="ellipsoid" pos="0 0 -50" size="0.05 0.05 0.055" rgba="0.8997 0.9498 0.9021 1"/>
+    <body name="ent32" mocap="true" pos="2.3947 3.8395 0.929" euler="0 0 3.1416">
+      <geom name="ent32_box" type="box" pos="0 0 0" size="0.1385 0.0185 0.009" rgba="0.7067 0.6987 0.7123 1"/>
+      <geom name="ent32_ell" type="ellipsoid" pos="0 0 -50" size="0.1385 0.0185 0.009" rgba="0.7067 0.6987 0.7123 1"/>
     </body>
-    <body name="ent33" mocap="true" pos="3.9625 2.15 0.7705" euler="0 0 1.5708">
-      <geom name="ent33_box" type="box" pos="0 0 0" size="0.0875 0.0205 0.0105" rgba="0.7554 0.78 0.7628 1"/>
-      <geom name="ent33_ell" type="ellipsoid" pos="0 0 -50" size="0.0875 0.0205 0.0105" rgba="0.7554 0.78 0.7628 1"/>
+    <body name="ent33" mocap="true" pos="3.45 3.9135 1.255" euler="0 0 3.1416">
+      <geom name="ent33_box" type="box" pos="0 0 0" size="0.05 0.05 0.055" rgba="0.9498 0.9521 0.8712 1"/>
+      <geom name="ent33_ell" type="ellipsoid" pos="0 0 -50" size="0.05 0.05 0.055" rgba="0.9498 0.9521 0.8712 1"/>
     </body>
-    <body name="ent34" mocap="true" pos="0.583 3.143 0.192" euler="0 0 -1.5708">
-      <geom name="ent34_box" type="box" pos="0 0 -50" size="0.043 0.043 0.162" rgba="0.1816 0.4337 0.1644 1"/>
-      <geom name="ent34_ell" type="ellipsoid" pos="0 0 0" size="0.043 0.043 0.162" rgba="0.1816 0.4337 0.1644 1"/>
+    <body name="ent34" mocap="true" pos="1.85 3.8395 0.935" euler="0 0 3.1416">
+      <geom name="ent34_box" type="box" pos="0 0 -50" size="0.126 0.126 0.015" rgba="0.9128 0.98 0.98 1"/>
+      <geom name="ent34_ell" type="ellipsoid" pos="0 0 0" size="0.126 0.126 0.015" rgba="0.9128 0.98 0.98 1"/>
     </body>
-    <body name="ent35" mocap="true" pos="4.7355 0.15 0.098" euler="0 0 0">
-      <geom name="ent35_box" type="box" pos="0 0 0" size="0.1055 0.016 0.008" rgba="0.7733 0.7414 0.779 1"/>
-      <geom name="ent35_ell" type="ellipsoid" pos="0 0 -50" size="0.1055 0.016 0.008" rgba="0.7733 0.7414 0.779 1"/>
+    <body name="ent35" mocap="true" pos="0.263 0.1645 1.0475" euler="0 0 0">
+      <geom name="ent35_box" type="box" pos="0 0 -50" size="0.0975 0.078 0.1075" rgba="0.6337 0.5644 0.6934 1"/>
+      <geom name="ent35_ell" type="ellipsoid" pos="0 0 0" size="0.0975 0.078 0.1075" rgba="0.6337 0.5644 0.6934 1"/>
     </body>
     <body name="ent36" mocap="true" pos="0 0 -50" euler="0 0 0">
       <geom name="ent36_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
@@ -261,29 +261,29 @@
     <text name="lacma.ent11" data="Microwave"/>
     <text name="lacma.ent12" data="Cabinet"/>
     <text name="lacma.ent13" data="Drawer"/>
-    <text name="lacma.ent15" data="Faucet on=ent01 spot=0"/>
-    <text name="lacma.ent16" data="Apple on=ent10 spot=1"/>
-    <text name="lacma.ent17" data="Bowl on=ent12 spot=0"/>
-    <text name="lacma.ent18" data="Mug on=ent03 spot=1"/>
-    <text name="lacma.ent19" data="Knife on=ent03 spot=0"/>
-    <text name="lacma.ent20" data="Potato on=ent06 spot=5"/>
-    <text name="lacma.ent21" data="Plate on=ent00 spot=5"/>
-    <text name="lacma.ent22" data="Egg on=ent10 spot=3"/>
-    <text name="lacma.ent23" data="DishSponge on=ent01 spot=5"/>
-    <text name="lacma.ent24" data="Bread on=ent00 spot=2"/>
-    <text name="lacma.ent25" data="SaltShaker on=ent00 spot=1"/>
-    <text name="lacma.ent26" data="Knife on=ent04 spot=2"/>
-    <text name="lacma.ent27" data="Mug on=ent06 spot=4"/>
-    <text name="lacma.ent28" data="Plate on=ent03 spot=4"/>
-    <text name="lacma.ent29" data="Kettle on=ent02 spot=3"/>
-    <text name="lacma.ent30" data="Bowl on=ent06 spot=0"/>
-    <text name="lacma.ent31" data="Potato on=ent00 spot=3"/>
-    <text name="lacma.ent32" data="Mug on=ent06 spot=1"/>
-    <text name="lacma.ent33" data="Spoon on=ent04 spot=0"/>
-    <text name="lacma.ent34" data="WineBottle on=ent10 spot=2"/>
-    <text name="lacma.ent35" data="ButterKnife on=ent13 spot=5"/>
+    <text name="lacma.ent15" data="Faucet on=ent01 spot=2"/>
+    <text name="lacma.ent16" data="Apple on=ent06 spot=4"/>
+    <text name="lacma.ent17" data="Bowl on=ent04 spot=5"/>
+    <text name="lacma.ent18" data="Mug on=ent12 spot=5"/>
+    <text name="lacma.ent19" data="Knife on=ent04 spot=2"/>
+    <text name="lacma.ent20" data="Potato on=ent06 spot=1"/>
+    <text name="lacma.ent21" data="Plate on=ent03 spot=3"/>
+    <text name="lacma.ent22" data="Egg on=ent06 spot=0"/>
+    <text name="lacma.ent23" data="Bowl on=ent03 spot=5"/>
+    <text name="lacma.ent24" data="Potato on=ent00 spot=1"/>
+    <text name="lacma.ent25" data="Potato on=ent03 spot=0"/>
+    <text name="lacma.ent26" data="Spoon on=ent04 spot=4"/>
+    <text name="lacma.ent27" data="PepperShaker on=ent03 spot=4"/>
+    <text name="lacma.ent28" data="Spatula on=ent04 spot=0"/>
+    <text name="lacma.ent29" data="DishSponge on=ent01 spot=5"/>
+    <text name="lacma.ent30" data="Bread on=ent03 spot=2"/>
+    <text name="lacma.ent31" data="SaltShaker on=ent04 spot=1"/>
+    <text name="lacma.ent32" data="Knife on=ent00 spot=4"/>
+    <text name="lacma.ent33" data="Mug on=ent06 spot=3"/>
+    <text name="lacma.ent34" data="Plate on=ent00 spot=3"/>
+    <text name="lacma.ent35" data="Kettle on=ent02 spot=4"/>
   </custom>
   <keyframe>
-    <key name="start" qpos="3.25 1.5 4.7124 0 0 0 0 0"/>
+    <key name="start" qpos="3.5 1.25 1.5708 0 0 0 0 0"/>
   </keyframe>
 </mujoco>

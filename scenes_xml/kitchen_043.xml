@@ -42,7 +42,7 @@
     </body>
     <body name="ent02" pos="4.436 2.4 0" euler="0 0 1.5708">
       <geom name="ent02_v0" type="box" pos="0 0 0.46" size="0.405 0.314 0.46" rgba="0.2256 0.2075 0.2388 1"/>
-      <geom name="ent02_v1" type="box" pos="0 0.05 0.93" size="0.2835 0.1884 0.01" rgba="0.1805 0.166 0.1911 1"/>
+      <geom name="ent02_v1" type="box" pos="0 0 0.93" size="0.375 0.284 0.01" rgba="0.1805 0.166 0.1911 1"/>
       <geom name="ent02_col" type="box" pos="0 0 0.46" size="0.405 0.314 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
     <body name="ent03" pos="0.3135 2.8 0" euler="0 0 -1.5708">
@@ -116,111 +116,111 @@
         <geom name="ent12_door" type="box" pos="0.3195 0.015 0.425" size="0.3195 0.015 0.425" rgba="0.5035 0.4426 0.2919 1"/>
       </body>
     </body>
-    <body name="ent13" pos="0.259 0.55 0" euler="0 0 -1.5708">
-      <geom name="ent13_back" type="box" pos="0 -0.244 0.35" size="0.285 0.015 0.35" rgba="0.5472 0.3738 0.3257 1"/>
-      <geom name="ent13_left" type="box" pos="-0.27 0 0.35" size="0.015 0.259 0.35" rgba="0.5472 0.3738 0.3257 1"/>
-      <geom name="ent13_right" type="box" pos="0.27 0 0.35" size="0.015 0.259 0.35" rgba="0.5472 0.3738 0.3257 1"/>
-      <geom name="ent13_top" type="box" pos="0 0 0.685" size="0.255 0.229 0.015" rgba="0.5472 0.3738 0.3257 1"/>
-      <geom name="ent13_bottom" type="box" pos="0 0 0.015" size="0.255 0.229 0.015" rgba="0.5472 0.3738 0.3257 1"/>
+    <body name="ent13" pos="4.491 4.15 0" euler="0 0 1.5708">
+      <geom name="ent13_back" type="box" pos="0 -0.244 0.35" size="0.285 0.015 0.35" rgba="0.5793 0.4994 0.2761 1"/>
+      <geom name="ent13_left" type="box" pos="-0.27 0 0.35" size="0.015 0.259 0.35" rgba="0.5793 0.4994 0.2761 1"/>
+      <geom name="ent13_right" type="box" pos="0.27 0 0.35" size="0.015 0.259 0.35" rgba="0.5793 0.4994 0.2761 1"/>
+      <geom name="ent13_top" type="box" pos="0 0 0.685" size="0.255 0.229 0.015" rgba="0.5793 0.4994 0.2761 1"/>
+      <geom name="ent13_bottom" type="box" pos="0 0 0.015" size="0.255 0.229 0.015" rgba="0.5793 0.4994 0.2761 1"/>
       <geom name="ent13_col" type="box" pos="0 0 0.35" size="0.285 0.259 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent13_door" pos="0 0 0">
         <joint name="ent13_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent13_front" type="box" pos="0 0.274 0.35" size="0.285 0.015 0.35" rgba="0.4651 0.3177 0.2769 1"/>
-        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.225 0.229 0.015" rgba="0.3831 0.2617 0.228 1"/>
+        <geom name="ent13_front" type="box" pos="0 0.274 0.35" size="0.285 0.015 0.35" rgba="0.4924 0.4245 0.2346 1"/>
+        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.225 0.229 0.015" rgba="0.4055 0.3496 0.1932 1"/>
       </body>
     </body>
-    <body name="ent14" pos="0 0 -50" euler="0 0 0">
-      <geom name="ent14_back" type="box" pos="0 -0.135 0.15" size="0.15 0.015 0.15" rgba="0.5 0.5 0.5 1"/>
-      <geom name="ent14_left" type="box" pos="-0.135 0 0.15" size="0.015 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
-      <geom name="ent14_right" type="box" pos="0.135 0 0.15" size="0.015 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
-      <geom name="ent14_top" type="box" pos="0 0 0.285" size="0.12 0.12 0.015" rgba="0.5 0.5 0.5 1"/>
-      <geom name="ent14_bottom" type="box" pos="0 0 0.015" size="0.12 0.12 0.015" rgba="0.5 0.5 0.5 1"/>
-      <geom name="ent14_col" type="box" pos="0 0 0.15" size="0.15 0.15 0.15" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+    <body name="ent14" pos="0.255 1 0" euler="0 0 -1.5708">
+      <geom name="ent14_back" type="box" pos="0 -0.24 0.35" size="0.2805 0.015 0.35" rgba="0.5905 0.4358 0.2572 1"/>
+      <geom name="ent14_left" type="box" pos="-0.2655 0 0.35" size="0.015 0.255 0.35" rgba="0.5905 0.4358 0.2572 1"/>
+      <geom name="ent14_right" type="box" pos="0.2655 0 0.35" size="0.015 0.255 0.35" rgba="0.5905 0.4358 0.2572 1"/>
+      <geom name="ent14_top" type="box" pos="0 0 0.685" size="0.2505 0.225 0.015" rgba="0.5905 0.4358 0.2572 1"/>
+      <geom name="ent14_bottom" type="box" pos="0 0 0.015" size="0.2505 0.225 0.015" rgba="0.5905 0.4358 0.2572 1"/>
+      <geom name="ent14_col" type="box" pos="0 0 0.35" size="0.2805 0.255 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent14_door" pos="0 0 0">
         <joint name="ent14_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent14_front" type="box" pos="0 0.165 0.15" size="0.15 0.015 0.15" rgba="0.425 0.425 0.425 1"/>
-        <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.09 0.12 0.015" rgba="0.35 0.35 0.35 1"/>
+        <geom name="ent14_front" type="box" pos="0 0.27 0.35" size="0.2805 0.015 0.35" rgba="0.5019 0.3705 0.2186 1"/>
+        <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.2205 0.225 0.015" rgba="0.4133 0.3051 0.1801 1"/>
       </body>
     </body>
-    <body name="ent15" mocap="true" pos="4.63 1.45 0.951" euler="0 0 1.5708">
-      <geom name="ent15_box" type="box" pos="0 0 0" size="0.04 0.1005 0.151" rgba="0.7642 0.7533 0.7312 1"/>
-      <geom name="ent15_ell" type="ellipsoid" pos="0 0 -50" size="0.04 0.1005 0.151" rgba="0.7642 0.7533 0.7312 1"/>
+    <body name="ent15" mocap="true" pos="4.5035 1.147 0.947" euler="0 0 1.5708">
+      <geom name="ent15_box" type="box" pos="0 0 0" size="0.039 0.098 0.147" rgba="0.6885 0.7932 0.8585 1"/>
+      <geom name="ent15_ell" type="ellipsoid" pos="0 0 -50" size="0.039 0.098 0.147" rgba="0.6885 0.7932 0.8585 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="3.3 4.105 0.0675" euler="0 0 3.1416">
-      <geom name="ent16_box" type="box" pos="0 0 -50" size="0.0375 0.0375 0.0375" rgba="0.8158 0.0572 0.159 1"/>
-      <geom name="ent16_ell" type="ellipsoid" pos="0 0 0" size="0.0375 0.0375 0.0375" rgba="0.8158 0.0572 0.159 1"/>
+    <body name="ent16" mocap="true" pos="2.125 4.477 0.96" euler="0 0 3.1416">
+      <geom name="ent16_box" type="box" pos="0 0 -50" size="0.04 0.04 0.04" rgba="0.8192 0.0966 0.1346 1"/>
+      <geom name="ent16_ell" type="ellipsoid" pos="0 0 0" size="0.04 0.04 0.04" rgba="0.8192 0.0966 0.1346 1"/>
     </body>
-    <body name="ent17" mocap="true" pos="2.1845 0.12 1.235" euler="0 0 0">
-      <geom name="ent17_box" type="box" pos="0 0 -50" size="0.0895 0.0895 0.035" rgba="0.2585 0.484 0.7954 1"/>
-      <geom name="ent17_ell" type="ellipsoid" pos="0 0 0" size="0.0895 0.0895 0.035" rgba="0.2585 0.484 0.7954 1"/>
+    <body name="ent17" mocap="true" pos="1.545 4.477 0.9565" euler="0 0 3.1416">
+      <geom name="ent17_box" type="box" pos="0 0 -50" size="0.0945 0.0945 0.0365" rgba="0.2536 0.5028 0.8953 1"/>
+      <geom name="ent17_ell" type="ellipsoid" pos="0 0 0" size="0.0945 0.0945 0.0365" rgba="0.2536 0.5028 0.8953 1"/>
     </body>
-    <body name="ent18" mocap="true" pos="2.2285 2.8495 0.811" euler="0 0 1.5708">
-      <geom name="ent18_box" type="box" pos="0 0 0" size="0.046 0.046 0.051" rgba="0.9585 0.9027 0.8692 1"/>
-      <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.046 0.046 0.051" rgba="0.9585 0.9027 0.8692 1"/>
+    <body name="ent18" mocap="true" pos="0.9 0.148 0.086" euler="0 0 0">
+      <geom name="ent18_box" type="box" pos="0 0 0" size="0.051 0.051 0.056" rgba="0.9565 0.8519 0.8971 1"/>
+      <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.051 0.051 0.056" rgba="0.9565 0.8519 0.8971 1"/>
     </body>
-    <body name="ent19" mocap="true" pos="2.9155 0.12 1.21" euler="0 0 0">
-      <geom name="ent19_box" type="box" pos="0 0 0" size="0.1495 0.02 0.01" rgba="0.7346 0.7391 0.8235 1"/>
-      <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.1495 0.02 0.01" rgba="0.7346 0.7391 0.8235 1"/>
+    <body name="ent19" mocap="true" pos="2.2263 0.2828 1.2095" euler="0 0 0">
+      <geom name="ent19_box" type="box" pos="0 0 0" size="0.1435 0.019 0.0095" rgba="0.7389 0.6324 0.8254 1"/>
+      <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.1435 0.019 0.0095" rgba="0.7389 0.6324 0.8254 1"/>
     </body>
-    <body name="ent20" mocap="true" pos="1.4 4.324 0.953" euler="0 0 3.1416">
-      <geom name="ent20_box" type="box" pos="0 0 -50" size="0.047 0.033 0.033" rgba="0.6453 0.4678 0.3065 1"/>
-      <geom name="ent20_ell" type="ellipsoid" pos="0 0 0" size="0.047 0.033 0.033" rgba="0.6453 0.4678 0.3065 1"/>
+    <body name="ent20" mocap="true" pos="0.3135 2.5872 0.9575" euler="0 0 -1.5708">
+      <geom name="ent20_box" type="box" pos="0 0 -50" size="0.0535 0.0375 0.0375" rgba="0.6595 0.5125 0.2981 1"/>
+      <geom name="ent20_ell" type="ellipsoid" pos="0 0 0" size="0.0535 0.0375 0.0375" rgba="0.6595 0.5125 0.2981 1"/>
     </body>
-    <body name="ent21" mocap="true" pos="1.6715 2.8495 0.774" euler="0 0 1.5708">
-      <geom name="ent21_box" type="box" pos="0 0 -50" size="0.1175 0.1175 0.014" rgba="0.98 0.9147 0.9136 1"/>
-      <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.1175 0.1175 0.014" rgba="0.98 0.9147 0.9136 1"/>
+    <body name="ent21" mocap="true" pos="2.1492 2.35 0.7755" euler="0 0 1.5708">
+      <geom name="ent21_box" type="box" pos="0 0 -50" size="0.1275 0.1275 0.0155" rgba="0.98 0.9215 0.9774 1"/>
+      <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.1275 0.1275 0.0155" rgba="0.98 0.9215 0.9774 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="2.15 4.63 0.9515" euler="0 0 3.1416">
-      <geom name="ent22_box" type="box" pos="0 0 -50" size="0.026 0.026 0.0315" rgba="0.98 0.9748 0.9095 1"/>
-      <geom name="ent22_ell" type="ellipsoid" pos="0 0 0" size="0.026 0.026 0.0315" rgba="0.98 0.9748 0.9095 1"/>
+    <body name="ent22" mocap="true" pos="2.8737 0.0942 1.2325" euler="0 0 0">
+      <geom name="ent22_box" type="box" pos="0 0 -50" size="0.027 0.027 0.0325" rgba="0.98 0.9715 0.7747 1"/>
+      <geom name="ent22_ell" type="ellipsoid" pos="0 0 0" size="0.027 0.027 0.0325" rgba="0.98 0.9715 0.7747 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="0.65 4.324 0.931" euler="0 0 3.1416">
-      <geom name="ent23_box" type="box" pos="0 0 0" size="0.1615 0.0215 0.011" rgba="0.7481 0.7175 0.806 1"/>
-      <geom name="ent23_ell" type="ellipsoid" pos="0 0 -50" size="0.1615 0.0215 0.011" rgba="0.7481 0.7175 0.806 1"/>
+    <body name="ent23" mocap="true" pos="1.835 4.477 1.0195" euler="0 0 3.1416">
+      <geom name="ent23_box" type="box" pos="0 0 -50" size="0.0905 0.0725 0.0995" rgba="0.6205 0.5222 0.6317 1"/>
+      <geom name="ent23_ell" type="ellipsoid" pos="0 0 0" size="0.0905 0.0725 0.0995" rgba="0.6205 0.5222 0.6317 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="2.55 0.12 1.3585" euler="0 0 0">
-      <geom name="ent24_box" type="box" pos="0 0 -50" size="0.042 0.042 0.1585" rgba="0.2274 0.4672 0.237 1"/>
-      <geom name="ent24_ell" type="ellipsoid" pos="0 0 0" size="0.042 0.042 0.1585" rgba="0.2274 0.4672 0.237 1"/>
+    <body name="ent24" mocap="true" pos="2.1492 1.937 0.8135" euler="0 0 1.5708">
+      <geom name="ent24_box" type="box" pos="0 0 -50" size="0.027 0.027 0.0535" rgba="0.98 0.8738 0.9085 1"/>
+      <geom name="ent24_ell" type="ellipsoid" pos="0 0 0" size="0.027 0.027 0.0535" rgba="0.98 0.8738 0.9085 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="0.12 2.8 1.0795" euler="0 0 -1.5708">
-      <geom name="ent25_box" type="box" pos="0 0 -50" size="0.0425 0.0425 0.1595" rgba="0.1247 0.3245 0.23 1"/>
-      <geom name="ent25_ell" type="ellipsoid" pos="0 0 0" size="0.0425 0.0425 0.1595" rgba="0.1247 0.3245 0.23 1"/>
+    <body name="ent25" mocap="true" pos="3.5743 4.5363 0.0625" euler="0 0 3.1416">
+      <geom name="ent25_box" type="box" pos="0 0 -50" size="0.037 0.037 0.0325" rgba="0.8804 0.1596 0.1295 1"/>
+      <geom name="ent25_ell" type="ellipsoid" pos="0 0 0" size="0.037 0.037 0.0325" rgba="0.8804 0.1596 0.1295 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="1.6715 1.8505 0.791" euler="0 0 1.5708">
-      <geom name="ent26_box" type="box" pos="0 0 -50" size="0.0255 0.0255 0.031" rgba="0.9317 0.9776 0.9047 1"/>
-      <geom name="ent26_ell" type="ellipsoid" pos="0 0 0" size="0.0255 0.0255 0.031" rgba="0.9317 0.9776 0.9047 1"/>
+    <body name="ent26" mocap="true" pos="0.3135 3.8638 1.013" euler="0 0 -1.5708">
+      <geom name="ent26_box" type="box" pos="0 0 0" size="0.134 0.134 0.093" rgba="0.4798 0.5125 0.4982 1"/>
+      <geom name="ent26_ell" type="ellipsoid" pos="0 0 -50" size="0.134 0.134 0.093" rgba="0.4798 0.5125 0.4982 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="2.15 4.324 0.929" euler="0 0 3.1416">
-      <geom name="ent27_box" type="box" pos="0 0 0" size="0.0815 0.0135 0.009" rgba="0.6785 0.665 0.8488 1"/>
-      <geom name="ent27_ell" type="ellipsoid" pos="0 0 -50" size="0.0815 0.0135 0.009" rgba="0.6785 0.665 0.8488 1"/>
+    <body name="ent27" mocap="true" pos="2.8737 0.2828 1.2335" euler="0 0 0">
+      <geom name="ent27_box" type="box" pos="0 0 -50" size="0.086 0.086 0.0335" rgba="0.2289 0.5204 0.8389 1"/>
+      <geom name="ent27_ell" type="ellipsoid" pos="0 0 0" size="0.086 0.086 0.0335" rgba="0.2289 0.5204 0.8389 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="4.63 2.685 1.028" euler="0 0 1.5708">
-      <geom name="ent28_box" type="box" pos="0 0 0" size="0.127 0.127 0.088" rgba="0.5295 0.5259 0.4998 1"/>
-      <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.127 0.127 0.088" rgba="0.5295 0.5259 0.4998 1"/>
+    <body name="ent28" mocap="true" pos="0.3135 2.1618 0.9475" euler="0 0 -1.5708">
+      <geom name="ent28_box" type="box" pos="0 0 -50" size="0.023 0.023 0.0275" rgba="0.98 0.919 0.8087 1"/>
+      <geom name="ent28_ell" type="ellipsoid" pos="0 0 0" size="0.023 0.023 0.0275" rgba="0.98 0.919 0.8087 1"/>
     </body>
-    <body name="ent29" mocap="true" pos="0.507 2.8 1.0115" euler="0 0 -1.5708">
-      <geom name="ent29_box" type="box" pos="0 0 -50" size="0.0355 0.0355 0.0915" rgba="0.3782 0.6643 0.3782 1"/>
-      <geom name="ent29_ell" type="ellipsoid" pos="0 0 0" size="0.0355 0.0355 0.0915" rgba="0.3782 0.6643 0.3782 1"/>
+    <body name="ent29" mocap="true" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent29_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
     </body>
-    <body name="ent30" mocap="true" pos="2.9155 0.257 1.264" euler="0 0 0">
-      <geom name="ent30_box" type="box" pos="0 0 -50" size="0.073 0.073 0.064" rgba="0.3889 0.6842 0.3489 1"/>
-      <geom name="ent30_ell" type="ellipsoid" pos="0 0 0" size="0.073 0.073 0.064" rgba="0.3889 0.6842 0.3489 1"/>
+    <body name="ent30" mocap="true" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent30_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent30_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
     </body>
-    <body name="ent31" mocap="true" pos="0.9 0.382 0.065" euler="0 0 0">
-      <geom name="ent31_box" type="box" pos="0 0 -50" size="0.09 0.09 0.035" rgba="0.2587 0.577 0.8993 1"/>
-      <geom name="ent31_ell" type="ellipsoid" pos="0 0 0" size="0.09 0.09 0.035" rgba="0.2587 0.577 0.8993 1"/>
+    <body name="ent31" mocap="true" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent31_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent31_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
     </body>
-    <body name="ent32" mocap="true" pos="1.4 4.63 1.004" euler="0 0 3.1416">
-      <geom name="ent32_box" type="box" pos="0 0 -50" size="0.0325 0.0325 0.084" rgba="0.4396 0.7339 0.4246 1"/>
-      <geom name="ent32_ell" type="ellipsoid" pos="0 0 0" size="0.0325 0.0325 0.084" rgba="0.4396 0.7339 0.4246 1"/>
+    <body name="ent32" mocap="true" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent32_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent32_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
     </body>
-    <body name="ent33" mocap="true" pos="4.242 2.115 1.048" euler="0 0 1.5708">
-      <geom name="ent33_box" type="box" pos="0 0 -50" size="0.098 0.0785 0.108" rgba="0.5493 0.5529 0.6989 1"/>
-      <geom name="ent33_ell" type="ellipsoid" pos="0 0 0" size="0.098 0.0785 0.108" rgba="0.5493 0.5529 0.6989 1"/>
+    <body name="ent33" mocap="true" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent33_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent33_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
     </body>
-    <body name="ent34" mocap="true" pos="0.507 3.9565 0.9795" euler="0 0 -1.5708">
-      <geom name="ent34_box" type="box" pos="0 0 0" size="0.124 0.0595 0.0595" rgba="0.8509 0.7067 0.3828 1"/>
-      <geom name="ent34_ell" type="ellipsoid" pos="0 0 -50" size="0.124 0.0595 0.0595" rgba="0.8509 0.7067 0.3828 1"/>
+    <body name="ent34" mocap="true" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent34_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent34_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
     </body>
     <body name="ent35" mocap="true" pos="0 0 -50" euler="0 0 0">
       <geom name="ent35_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
@@ -261,28 +261,23 @@
     <text name="lacma.ent11" data="Microwave"/>
     <text name="lacma.ent12" data="Cabinet"/>
     <text name="lacma.ent13" data="Drawer"/>
-    <text name="lacma.ent15" data="Faucet on=ent01 spot=3"/>
-    <text name="lacma.ent16" data="Apple on=ent10 spot=0"/>
-    <text name="lacma.ent17" data="Bowl on=ent06 spot=4"/>
-    <text name="lacma.ent18" data="Mug on=ent04 spot=5"/>
-    <text name="lacma.ent19" data="Knife on=ent06 spot=5"/>
-    <text name="lacma.ent20" data="Potato on=ent00 spot=0"/>
-    <text name="lacma.ent21" data="Plate on=ent04 spot=2"/>
-    <text name="lacma.ent22" data="Egg on=ent00 spot=4"/>
-    <text name="lacma.ent23" data="Knife on=ent00 spot=2"/>
-    <text name="lacma.ent24" data="WineBottle on=ent06 spot=3"/>
-    <text name="lacma.ent25" data="WineBottle on=ent03 spot=3"/>
-    <text name="lacma.ent26" data="Egg on=ent04 spot=1"/>
-    <text name="lacma.ent27" data="Fork on=ent00 spot=1"/>
-    <text name="lacma.ent28" data="Pot on=ent02 spot=5"/>
-    <text name="lacma.ent29" data="SoapBottle on=ent03 spot=0"/>
-    <text name="lacma.ent30" data="Lettuce on=ent06 spot=2"/>
-    <text name="lacma.ent31" data="Bowl on=ent12 spot=0"/>
-    <text name="lacma.ent32" data="SoapBottle on=ent00 spot=3"/>
-    <text name="lacma.ent33" data="Kettle on=ent02 spot=1"/>
-    <text name="lacma.ent34" data="Bread on=ent03 spot=1"/>
+    <text name="lacma.ent14" data="Drawer"/>
+    <text name="lacma.ent15" data="Faucet on=ent01 spot=4"/>
+    <text name="lacma.ent16" data="Apple on=ent00 spot=4"/>
+    <text name="lacma.ent17" data="Bowl on=ent00 spot=0"/>
+    <text name="lacma.ent18" data="Mug on=ent12 spot=3"/>
+    <text name="lacma.ent19" data="Knife on=ent06 spot=1"/>
+    <text name="lacma.ent20" data="Potato on=ent03 spot=1"/>
+    <text name="lacma.ent21" data="Plate on=ent04 spot=3"/>
+    <text name="lacma.ent22" data="Egg on=ent06 spot=5"/>
+    <text name="lacma.ent23" data="Kettle on=ent00 spot=2"/>
+    <text name="lacma.ent24" data="SaltShaker on=ent04 spot=4"/>
+    <text name="lacma.ent25" data="Tomato on=ent10 spot=4"/>
+    <text name="lacma.ent26" data="Pot on=ent03 spot=4"/>
+    <text name="lacma.ent27" data="Bowl on=ent06 spot=2"/>
+    <text name="lacma.ent28" data="Egg on=ent03 spot=3"/>
   </custom>
   <keyframe>
-    <key name="start" qpos="2 3.75 0 0 0 0 0 0"/>
+    <key name="start" qpos="1.75 3.25 4.7124 0 0 0 0 0"/>
   </keyframe>
 </mujoco>

@@ -42,7 +42,7 @@
     </body>
     <body name="ent02" pos="0.5 0.2825 0" euler="0 0 0">
       <geom name="ent02_v0" type="box" pos="0 0 0.46" size="0.3645 0.2825 0.46" rgba="0.2069 0.1589 0.2909 1"/>
-      <geom name="ent02_v1" type="box" pos="0 0.05 0.93" size="0.2551 0.1695 0.01" rgba="0.1656 0.1271 0.2327 1"/>
+      <geom name="ent02_v1" type="box" pos="0 0 0.93" size="0.3345 0.2525 0.01" rgba="0.1656 0.1271 0.2327 1"/>
       <geom name="ent02_col" type="box" pos="0 0 0.46" size="0.3645 0.2825 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
     <body name="ent03" pos="4.3 4.698 0" euler="0 0 3.1416">
@@ -142,87 +142,87 @@
         <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.09 0.12 0.015" rgba="0.35 0.35 0.35 1"/>
       </body>
     </body>
-    <body name="ent15" mocap="true" pos="1.344 4.465 0.9525" euler="0 0 3.1416">
+    <body name="ent15" mocap="true" pos="1.3827 4.4787 0.9525" euler="0 0 3.1416">
       <geom name="ent15_box" type="box" pos="0 0 0" size="0.0405 0.1015 0.1525" rgba="0.7432 0.7902 0.818 1"/>
       <geom name="ent15_ell" type="ellipsoid" pos="0 0 -50" size="0.0405 0.1015 0.1525" rgba="0.7432 0.7902 0.818 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="3.9 1.7665 0.797" euler="0 0 0">
+    <body name="ent16" mocap="true" pos="4.422 2.4017 0.797" euler="0 0 0">
       <geom name="ent16_box" type="box" pos="0 0 -50" size="0.037 0.037 0.037" rgba="0.7855 0.0559 0.0826 1"/>
       <geom name="ent16_ell" type="ellipsoid" pos="0 0 0" size="0.037 0.037 0.037" rgba="0.7855 0.0559 0.0826 1"/>
     </body>
-    <body name="ent17" mocap="true" pos="0.788 4.67 0.063" euler="0 0 3.1416">
+    <body name="ent17" mocap="true" pos="4.422 1.8983 0.793" euler="0 0 0">
       <geom name="ent17_box" type="box" pos="0 0 -50" size="0.085 0.085 0.033" rgba="0.2596 0.5756 0.8164 1"/>
       <geom name="ent17_ell" type="ellipsoid" pos="0 0 0" size="0.085 0.085 0.033" rgba="0.2596 0.5756 0.8164 1"/>
     </body>
-    <body name="ent18" mocap="true" pos="4.563 2.5335 0.8105" euler="0 0 0">
+    <body name="ent18" mocap="true" pos="3.9 2.4017 0.8105" euler="0 0 0">
       <geom name="ent18_box" type="box" pos="0 0 0" size="0.046 0.046 0.0505" rgba="0.9154 0.8874 0.9162 1"/>
       <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.046 0.046 0.0505" rgba="0.9154 0.8874 0.9162 1"/>
     </body>
-    <body name="ent19" mocap="true" pos="3.237 2.5335 0.7705" euler="0 0 0">
+    <body name="ent19" mocap="true" pos="4.1362 4.698 0.9305" euler="0 0 3.1416">
       <geom name="ent19_box" type="box" pos="0 0 0" size="0.1595 0.021 0.0105" rgba="0.7483 0.6456 0.681 1"/>
       <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.1595 0.021 0.0105" rgba="0.7483 0.6456 0.681 1"/>
     </body>
-    <body name="ent20" mocap="true" pos="0.12 1.8 0.9565" euler="0 0 -1.5708">
+    <body name="ent20" mocap="true" pos="0.5257 1.302 0.9565" euler="0 0 -1.5708">
       <geom name="ent20_box" type="box" pos="0 0 -50" size="0.0525 0.0365 0.0365" rgba="0.6093 0.4913 0.257 1"/>
       <geom name="ent20_ell" type="ellipsoid" pos="0 0 0" size="0.0525 0.0365 0.0365" rgba="0.6093 0.4913 0.257 1"/>
     </body>
-    <body name="ent21" mocap="true" pos="0.12 2.427 0.936" euler="0 0 -1.5708">
+    <body name="ent21" mocap="true" pos="0.1753 1.8 0.936" euler="0 0 -1.5708">
       <geom name="ent21_box" type="box" pos="0 0 -50" size="0.1325 0.1325 0.016" rgba="0.8743 0.8987 0.8786 1"/>
       <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.1325 0.1325 0.016" rgba="0.8743 0.8987 0.8786 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="4.556 0.15 0.062" euler="0 0 0">
+    <body name="ent22" mocap="true" pos="5.0427 0.5167 0.062" euler="0 0 0">
       <geom name="ent22_box" type="box" pos="0 0 -50" size="0.027 0.027 0.032" rgba="0.8969 0.8928 0.8151 1"/>
       <geom name="ent22_ell" type="ellipsoid" pos="0 0 0" size="0.027 0.027 0.032" rgba="0.8969 0.8928 0.8151 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="0.65 4.85 0.0455" euler="0 0 3.1416">
+    <body name="ent23" mocap="true" pos="3.9 1.8983 0.7755" euler="0 0 0">
       <geom name="ent23_box" type="box" pos="0 0 -50" size="0.1285 0.1285 0.0155" rgba="0.9446 0.98 0.9603 1"/>
       <geom name="ent23_ell" type="ellipsoid" pos="0 0 0" size="0.1285 0.1285 0.0155" rgba="0.9446 0.98 0.9603 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="4.563 1.7665 0.776" euler="0 0 0">
+    <body name="ent24" mocap="true" pos="5.1192 4.698 0.936" euler="0 0 3.1416">
       <geom name="ent24_box" type="box" pos="0 0 -50" size="0.1355 0.1355 0.016" rgba="0.9275 0.9621 0.98 1"/>
       <geom name="ent24_ell" type="ellipsoid" pos="0 0 0" size="0.1355 0.1355 0.016" rgba="0.9275 0.9621 0.98 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="0.581 2.427 0.969" euler="0 0 -1.5708">
+    <body name="ent25" mocap="true" pos="0.5257 2.298 0.969" euler="0 0 -1.5708">
       <geom name="ent25_box" type="box" pos="0 0 -50" size="0.0245 0.0245 0.049" rgba="0.9461 0.9177 0.9688 1"/>
       <geom name="ent25_ell" type="ellipsoid" pos="0 0 0" size="0.0245 0.0245 0.049" rgba="0.9461 0.9177 0.9688 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="6.6 0.835 0.1" euler="0 0 1.5708">
+    <body name="ent26" mocap="true" pos="6.482 1.0675 0.1" euler="0 0 1.5708">
       <geom name="ent26_box" type="box" pos="0 0 0" size="0.09 0.015 0.01" rgba="0.6971 0.7172 0.7378 1"/>
       <geom name="ent26_ell" type="ellipsoid" pos="0 0 -50" size="0.09 0.015 0.01" rgba="0.6971 0.7172 0.7378 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="3.9 2.5335 0.8215" euler="0 0 0">
+    <body name="ent27" mocap="true" pos="0.822 4.655 0.0915" euler="0 0 3.1416">
       <geom name="ent27_box" type="box" pos="0 0 -50" size="0.041 0.041 0.0615" rgba="0.7041 0.9054 0.95 1"/>
       <geom name="ent27_ell" type="ellipsoid" pos="0 0 0" size="0.041 0.041 0.0615" rgba="0.7041 0.9054 0.95 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="0.788 4.85 0.088" euler="0 0 3.1416">
+    <body name="ent28" mocap="true" pos="0.822 4.865 0.088" euler="0 0 3.1416">
       <geom name="ent28_box" type="box" pos="0 0 0" size="0.0525 0.0525 0.058" rgba="0.8824 0.9283 0.8264 1"/>
       <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.0525 0.0525 0.058" rgba="0.8824 0.9283 0.8264 1"/>
     </body>
-    <body name="ent29" mocap="true" pos="0.581 1.8 0.9305" euler="0 0 -1.5708">
+    <body name="ent29" mocap="true" pos="0.5257 1.8 0.9305" euler="0 0 -1.5708">
       <geom name="ent29_box" type="box" pos="0 0 0" size="0.155 0.0415 0.0105" rgba="0.1455 0.2226 0.2539 1"/>
       <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.155 0.0415 0.0105" rgba="0.1455 0.2226 0.2539 1"/>
     </body>
-    <body name="ent30" mocap="true" pos="0.2555 0.445 1.0415" euler="0 0 0">
+    <body name="ent30" mocap="true" pos="0.277 0.4087 1.0415" euler="0 0 0">
       <geom name="ent30_box" type="box" pos="0 0 -50" size="0.092 0.0735 0.1015" rgba="0.6476 0.549 0.5908 1"/>
       <geom name="ent30_ell" type="ellipsoid" pos="0 0 0" size="0.092 0.0735 0.1015" rgba="0.6476 0.549 0.5908 1"/>
     </body>
-    <body name="ent31" mocap="true" pos="4.3 4.88 1.0135" euler="0 0 3.1416">
+    <body name="ent31" mocap="true" pos="4.7915 4.698 1.0135" euler="0 0 3.1416">
       <geom name="ent31_box" type="box" pos="0 0 -50" size="0.0365 0.0365 0.0935" rgba="0.3228 0.6365 0.4434 1"/>
       <geom name="ent31_ell" type="ellipsoid" pos="0 0 0" size="0.0365 0.0365 0.0935" rgba="0.3228 0.6365 0.4434 1"/>
     </body>
-    <body name="ent32" mocap="true" pos="5.163 4.88 0.979" euler="0 0 3.1416">
+    <body name="ent32" mocap="true" pos="3.378 2.4017 0.819" euler="0 0 0">
       <geom name="ent32_box" type="box" pos="0 0 0" size="0.1225 0.059 0.059" rgba="0.7983 0.698 0.2989 1"/>
       <geom name="ent32_ell" type="ellipsoid" pos="0 0 -50" size="0.1225 0.059 0.059" rgba="0.7983 0.698 0.2989 1"/>
     </body>
-    <body name="ent33" mocap="true" pos="0.581 1.173 0.9845" euler="0 0 -1.5708">
+    <body name="ent33" mocap="true" pos="0.1753 2.298 0.9845" euler="0 0 -1.5708">
       <geom name="ent33_box" type="box" pos="0 0 -50" size="0.043 0.043 0.0645" rgba="0.6889 0.8302 0.98 1"/>
       <geom name="ent33_ell" type="ellipsoid" pos="0 0 0" size="0.043 0.043 0.0645" rgba="0.6889 0.8302 0.98 1"/>
     </body>
-    <body name="ent34" mocap="true" pos="4.3 4.516 1.0155" euler="0 0 3.1416">
+    <body name="ent34" mocap="true" pos="0.1753 1.302 1.0155" euler="0 0 -1.5708">
       <geom name="ent34_box" type="box" pos="0 0 -50" size="0.037 0.037 0.0955" rgba="0.3342 0.6866 0.3872 1"/>
       <geom name="ent34_ell" type="ellipsoid" pos="0 0 0" size="0.037 0.037 0.0955" rgba="0.3342 0.6866 0.3872 1"/>
     </body>
-    <body name="ent35" mocap="true" pos="5.044 0.559 0.0605" euler="0 0 0">
+    <body name="ent35" mocap="true" pos="5.0427 0.1923 0.0605" euler="0 0 0">
       <geom name="ent35_box" type="box" pos="0 0 -50" size="0.0255 0.0255 0.0305" rgba="0.9611 0.9086 0.8061 1"/>
       <geom name="ent35_ell" type="ellipsoid" pos="0 0 0" size="0.0255 0.0255 0.0305" rgba="0.9611 0.9086 0.8061 1"/>
     </body>
@@ -261,26 +261,26 @@
     <text name="lacma.ent12" data="Cabinet"/>
     <text name="lacma.ent13" data="Drawer"/>
     <text name="lacma.ent15" data="Faucet on=ent01 spot=2"/>
-    <text name="lacma.ent16" data="Apple on=ent04 spot=3"/>
-    <text name="lacma.ent17" data="Bowl on=ent12 spot=1"/>
-    <text name="lacma.ent18" data="Mug on=ent04 spot=2"/>
-    <text name="lacma.ent19" data="Knife on=ent04 spot=1"/>
-    <text name="lacma.ent20" data="Potato on=ent00 spot=3"/>
-    <text name="lacma.ent21" data="Plate on=ent00 spot=4"/>
-    <text name="lacma.ent22" data="Egg on=ent10 spot=4"/>
-    <text name="lacma.ent23" data="Plate on=ent12 spot=3"/>
-    <text name="lacma.ent24" data="Plate on=ent04 spot=5"/>
+    <text name="lacma.ent16" data="Apple on=ent04 spot=2"/>
+    <text name="lacma.ent17" data="Bowl on=ent04 spot=5"/>
+    <text name="lacma.ent18" data="Mug on=ent04 spot=0"/>
+    <text name="lacma.ent19" data="Knife on=ent03 spot=1"/>
+    <text name="lacma.ent20" data="Potato on=ent00 spot=2"/>
+    <text name="lacma.ent21" data="Plate on=ent00 spot=3"/>
+    <text name="lacma.ent22" data="Egg on=ent10 spot=2"/>
+    <text name="lacma.ent23" data="Plate on=ent04 spot=3"/>
+    <text name="lacma.ent24" data="Plate on=ent03 spot=4"/>
     <text name="lacma.ent25" data="SaltShaker on=ent00 spot=1"/>
-    <text name="lacma.ent26" data="Fork on=ent13 spot=4"/>
-    <text name="lacma.ent27" data="Cup on=ent04 spot=0"/>
+    <text name="lacma.ent26" data="Fork on=ent13 spot=3"/>
+    <text name="lacma.ent27" data="Cup on=ent12 spot=1"/>
     <text name="lacma.ent28" data="Mug on=ent12 spot=4"/>
     <text name="lacma.ent29" data="Spatula on=ent00 spot=0"/>
     <text name="lacma.ent30" data="Kettle on=ent02 spot=1"/>
-    <text name="lacma.ent31" data="SoapBottle on=ent03 spot=3"/>
-    <text name="lacma.ent32" data="Bread on=ent03 spot=4"/>
-    <text name="lacma.ent33" data="Cup on=ent00 spot=2"/>
-    <text name="lacma.ent34" data="SoapBottle on=ent03 spot=0"/>
-    <text name="lacma.ent35" data="Egg on=ent10 spot=2"/>
+    <text name="lacma.ent31" data="SoapBottle on=ent03 spot=2"/>
+    <text name="lacma.ent32" data="Bread on=ent04 spot=1"/>
+    <text name="lacma.ent33" data="Cup on=ent00 spot=4"/>
+    <text name="lacma.ent34" data="SoapBottle on=ent00 spot=5"/>
+    <text name="lacma.ent35" data="Egg on=ent10 spot=5"/>
   </custom>
   <keyframe>
     <key name="start" qpos="0.5 3.25 4.7124 0 0 0 0 0"/>

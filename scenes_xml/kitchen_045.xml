@@ -42,7 +42,7 @@
     </body>
     <body name="ent02" pos="3.2 4.1845 0" euler="0 0 3.1416">
       <geom name="ent02_v0" type="box" pos="0 0 0.46" size="0.407 0.3155 0.46" rgba="0.1892 0.1314 0.1793 1"/>
-      <geom name="ent02_v1" type="box" pos="0 0.05 0.93" size="0.2849 0.1893 0.01" rgba="0.1514 0.1051 0.1435 1"/>
+      <geom name="ent02_v1" type="box" pos="0 0 0.93" size="0.377 0.2855 0.01" rgba="0.1514 0.1051 0.1435 1"/>
       <geom name="ent02_col" type="box" pos="0 0 0.46" size="0.407 0.3155 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
     <body name="ent03" pos="5.431 2.5 0" euler="0 0 1.5708">
@@ -80,40 +80,40 @@
       <geom name="ent09_v1" type="box" pos="0 0 0.28" size="0.15 0.15 0.02" rgba="0.4 0.4 0.4 1"/>
       <geom name="ent09_col" type="box" pos="0 0 0.15" size="0.15 0.15 0.15" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
-    <body name="ent10" pos="5.25 4.1465 0" euler="0 0 3.1416">
-      <geom name="ent10_back" type="box" pos="0 -0.3385 0.9" size="0.393 0.015 0.9" rgba="0.9432 0.8365 0.9211 1"/>
-      <geom name="ent10_left" type="box" pos="-0.378 0 0.9" size="0.015 0.3535 0.9" rgba="0.9432 0.8365 0.9211 1"/>
-      <geom name="ent10_right" type="box" pos="0.378 0 0.9" size="0.015 0.3535 0.9" rgba="0.9432 0.8365 0.9211 1"/>
-      <geom name="ent10_top" type="box" pos="0 0 1.785" size="0.363 0.3235 0.015" rgba="0.9432 0.8365 0.9211 1"/>
-      <geom name="ent10_bottom" type="box" pos="0 0 0.015" size="0.363 0.3235 0.015" rgba="0.9432 0.8365 0.9211 1"/>
+    <body name="ent10" pos="4.2 4.1465 0" euler="0 0 3.1416">
+      <geom name="ent10_back" type="box" pos="0 -0.3385 0.9" size="0.393 0.015 0.9" rgba="0.8365 0.9011 0.9085 1"/>
+      <geom name="ent10_left" type="box" pos="-0.378 0 0.9" size="0.015 0.3535 0.9" rgba="0.8365 0.9011 0.9085 1"/>
+      <geom name="ent10_right" type="box" pos="0.378 0 0.9" size="0.015 0.3535 0.9" rgba="0.8365 0.9011 0.9085 1"/>
+      <geom name="ent10_top" type="box" pos="0 0 1.785" size="0.363 0.3235 0.015" rgba="0.8365 0.9011 0.9085 1"/>
+      <geom name="ent10_bottom" type="box" pos="0 0 0.015" size="0.363 0.3235 0.015" rgba="0.8365 0.9011 0.9085 1"/>
       <geom name="ent10_col" type="box" pos="0 0 0.9" size="0.393 0.3535 0.9" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent10_door" pos="-0.393 0.3535 0">
         <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent10_door" type="box" pos="0.393 0.015 0.9" size="0.393 0.015 0.9" rgba="0.8017 0.7111 0.783 1"/>
+        <geom name="ent10_door" type="box" pos="0.393 0.015 0.9" size="0.393 0.015 0.9" rgba="0.7111 0.766 0.7722 1"/>
       </body>
     </body>
-    <body name="ent11" pos="4.1205 0.1955 0.92" euler="0 0 0">
-      <geom name="ent11_back" type="box" pos="0 -0.1805 0.16" size="0.269 0.015 0.16" rgba="0.0873 0.1882 0.2082 1"/>
-      <geom name="ent11_left" type="box" pos="-0.254 0 0.16" size="0.015 0.1955 0.16" rgba="0.0873 0.1882 0.2082 1"/>
-      <geom name="ent11_right" type="box" pos="0.254 0 0.16" size="0.015 0.1955 0.16" rgba="0.0873 0.1882 0.2082 1"/>
-      <geom name="ent11_top" type="box" pos="0 0 0.305" size="0.239 0.1655 0.015" rgba="0.0873 0.1882 0.2082 1"/>
-      <geom name="ent11_bottom" type="box" pos="0 0 0.015" size="0.239 0.1655 0.015" rgba="0.0873 0.1882 0.2082 1"/>
-      <geom name="ent11_col" type="box" pos="0 0 0.16" size="0.269 0.1955 0.16" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
-      <body name="ent11_door" pos="-0.269 0.1955 0">
+    <body name="ent11" pos="5.5735 3.277 0.92" euler="0 0 1.5708">
+      <geom name="ent11_back" type="box" pos="0 -0.1615 0.16" size="0.2425 0.015 0.16" rgba="0.1882 0.0791 0.1445 1"/>
+      <geom name="ent11_left" type="box" pos="-0.2275 0 0.16" size="0.015 0.1765 0.16" rgba="0.1882 0.0791 0.1445 1"/>
+      <geom name="ent11_right" type="box" pos="0.2275 0 0.16" size="0.015 0.1765 0.16" rgba="0.1882 0.0791 0.1445 1"/>
+      <geom name="ent11_top" type="box" pos="0 0 0.305" size="0.2125 0.1465 0.015" rgba="0.1882 0.0791 0.1445 1"/>
+      <geom name="ent11_bottom" type="box" pos="0 0 0.015" size="0.2125 0.1465 0.015" rgba="0.1882 0.0791 0.1445 1"/>
+      <geom name="ent11_col" type="box" pos="0 0 0.16" size="0.2425 0.1765 0.16" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+      <body name="ent11_door" pos="-0.2425 0.1765 0">
         <joint name="ent11_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent11_door" type="box" pos="0.269 0.015 0.16" size="0.269 0.015 0.16" rgba="0.0742 0.1599 0.177 1"/>
+        <geom name="ent11_door" type="box" pos="0.2425 0.015 0.16" size="0.2425 0.015 0.16" rgba="0.16 0.0673 0.1228 1"/>
       </body>
     </body>
-    <body name="ent12" pos="1.8 4.283 0" euler="0 0 3.1416">
-      <geom name="ent12_back" type="box" pos="0 -0.202 0.425" size="0.26 0.015 0.425" rgba="0.582 0.5651 0.4311 1"/>
-      <geom name="ent12_left" type="box" pos="-0.245 0 0.425" size="0.015 0.217 0.425" rgba="0.582 0.5651 0.4311 1"/>
-      <geom name="ent12_right" type="box" pos="0.245 0 0.425" size="0.015 0.217 0.425" rgba="0.582 0.5651 0.4311 1"/>
-      <geom name="ent12_top" type="box" pos="0 0 0.835" size="0.23 0.187 0.015" rgba="0.582 0.5651 0.4311 1"/>
-      <geom name="ent12_bottom" type="box" pos="0 0 0.015" size="0.23 0.187 0.015" rgba="0.582 0.5651 0.4311 1"/>
-      <geom name="ent12_col" type="box" pos="0 0 0.425" size="0.26 0.217 0.425" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
-      <body name="ent12_door" pos="-0.26 0.217 0">
+    <body name="ent12" pos="0.24 1.45 0" euler="0 0 -1.5708">
+      <geom name="ent12_back" type="box" pos="0 -0.225 0.425" size="0.288 0.015 0.425" rgba="0.582 0.5651 0.4311 1"/>
+      <geom name="ent12_left" type="box" pos="-0.273 0 0.425" size="0.015 0.24 0.425" rgba="0.582 0.5651 0.4311 1"/>
+      <geom name="ent12_right" type="box" pos="0.273 0 0.425" size="0.015 0.24 0.425" rgba="0.582 0.5651 0.4311 1"/>
+      <geom name="ent12_top" type="box" pos="0 0 0.835" size="0.258 0.21 0.015" rgba="0.582 0.5651 0.4311 1"/>
+      <geom name="ent12_bottom" type="box" pos="0 0 0.015" size="0.258 0.21 0.015" rgba="0.582 0.5651 0.4311 1"/>
+      <geom name="ent12_col" type="box" pos="0 0 0.425" size="0.288 0.24 0.425" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+      <body name="ent12_door" pos="-0.288 0.24 0">
         <joint name="ent12_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent12_door" type="box" pos="0.26 0.015 0.425" size="0.26 0.015 0.425" rgba="0.4947 0.4803 0.3665 1"/>
+        <geom name="ent12_door" type="box" pos="0.288 0.015 0.425" size="0.288 0.015 0.425" rgba="0.4947 0.4803 0.3665 1"/>
       </body>
     </body>
     <body name="ent13" pos="0.85 4.2335 0" euler="0 0 3.1416">
@@ -129,90 +129,90 @@
         <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.233 0.2365 0.015" rgba="0.4257 0.2714 0.2207 1"/>
       </body>
     </body>
-    <body name="ent14" pos="0.214 1.5 0" euler="0 0 -1.5708">
-      <geom name="ent14_back" type="box" pos="0 -0.199 0.35" size="0.2355 0.015 0.35" rgba="0.5945 0.4493 0.3665 1"/>
-      <geom name="ent14_left" type="box" pos="-0.2205 0 0.35" size="0.015 0.214 0.35" rgba="0.5945 0.4493 0.3665 1"/>
-      <geom name="ent14_right" type="box" pos="0.2205 0 0.35" size="0.015 0.214 0.35" rgba="0.5945 0.4493 0.3665 1"/>
-      <geom name="ent14_top" type="box" pos="0 0 0.685" size="0.2055 0.184 0.015" rgba="0.5945 0.4493 0.3665 1"/>
-      <geom name="ent14_bottom" type="box" pos="0 0 0.015" size="0.2055 0.184 0.015" rgba="0.5945 0.4493 0.3665 1"/>
+    <body name="ent14" pos="5.536 3.9 0" euler="0 0 1.5708">
+      <geom name="ent14_back" type="box" pos="0 -0.199 0.35" size="0.2355 0.015 0.35" rgba="0.5843 0.4375 0.3459 1"/>
+      <geom name="ent14_left" type="box" pos="-0.2205 0 0.35" size="0.015 0.214 0.35" rgba="0.5843 0.4375 0.3459 1"/>
+      <geom name="ent14_right" type="box" pos="0.2205 0 0.35" size="0.015 0.214 0.35" rgba="0.5843 0.4375 0.3459 1"/>
+      <geom name="ent14_top" type="box" pos="0 0 0.685" size="0.2055 0.184 0.015" rgba="0.5843 0.4375 0.3459 1"/>
+      <geom name="ent14_bottom" type="box" pos="0 0 0.015" size="0.2055 0.184 0.015" rgba="0.5843 0.4375 0.3459 1"/>
       <geom name="ent14_col" type="box" pos="0 0 0.35" size="0.2355 0.214 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent14_door" pos="0 0 0">
         <joint name="ent14_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent14_front" type="box" pos="0 0.229 0.35" size="0.2355 0.015 0.35" rgba="0.5053 0.3819 0.3116 1"/>
-        <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.1755 0.184 0.015" rgba="0.4161 0.3145 0.2566 1"/>
+        <geom name="ent14_front" type="box" pos="0 0.229 0.35" size="0.2355 0.015 0.35" rgba="0.4967 0.3719 0.294 1"/>
+        <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.1755 0.184 0.015" rgba="0.409 0.3063 0.2421 1"/>
       </body>
     </body>
-    <body name="ent15" mocap="true" pos="0.12 0.55 0.965" euler="0 0 -1.5708">
-      <geom name="ent15_box" type="box" pos="0 0 0" size="0.044 0.11 0.165" rgba="0.6918 0.6936 0.8046 1"/>
-      <geom name="ent15_ell" type="ellipsoid" pos="0 0 -50" size="0.044 0.11 0.165" rgba="0.6918 0.6936 0.8046 1"/>
+    <body name="ent15" mocap="true" pos="0.525 0.8693 0.939" euler="0 0 -1.5708">
+      <geom name="ent15_box" type="box" pos="0 0 0" size="0.037 0.0925 0.139" rgba="0.7546 0.7922 0.7737 1"/>
+      <geom name="ent15_ell" type="ellipsoid" pos="0 0 -50" size="0.037 0.0925 0.139" rgba="0.7546 0.7922 0.7737 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="3.1 0.12 0.962" euler="0 0 0">
-      <geom name="ent16_box" type="box" pos="0 0 -50" size="0.042 0.042 0.042" rgba="0.7419 0.0768 0.0346 1"/>
-      <geom name="ent16_ell" type="ellipsoid" pos="0 0 0" size="0.042 0.042 0.042" rgba="0.7419 0.0768 0.0346 1"/>
+    <body name="ent16" mocap="true" pos="2.4453 0.323 0.957" euler="0 0 0">
+      <geom name="ent16_box" type="box" pos="0 0 -50" size="0.037 0.037 0.037" rgba="0.7768 0.0346 0.0251 1"/>
+      <geom name="ent16_ell" type="ellipsoid" pos="0 0 0" size="0.037 0.037 0.037" rgba="0.7768 0.0346 0.0251 1"/>
     </body>
-    <body name="ent17" mocap="true" pos="5.63 2.5 0.9515" euler="0 0 1.5708">
-      <geom name="ent17_box" type="box" pos="0 0 -50" size="0.0815 0.0815 0.0315" rgba="0.2332 0.4393 0.7747 1"/>
-      <geom name="ent17_ell" type="ellipsoid" pos="0 0 0" size="0.0815 0.0815 0.0315" rgba="0.2332 0.4393 0.7747 1"/>
+    <body name="ent17" mocap="true" pos="4.1912 0.323 0.952" euler="0 0 0">
+      <geom name="ent17_box" type="box" pos="0 0 -50" size="0.0825 0.0825 0.032" rgba="0.2247 0.5471 0.8371 1"/>
+      <geom name="ent17_ell" type="ellipsoid" pos="0 0 0" size="0.0825 0.0825 0.032" rgba="0.2247 0.5471 0.8371 1"/>
     </body>
-    <body name="ent18" mocap="true" pos="1.69 4.216 0.088" euler="0 0 3.1416">
-      <geom name="ent18_box" type="box" pos="0 0 0" size="0.053 0.053 0.058" rgba="0.8538 0.9155 0.8146 1"/>
-      <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.053 0.053 0.058" rgba="0.8538 0.9155 0.8146 1"/>
+    <body name="ent18" mocap="true" pos="3.7547 0.323 0.972" euler="0 0 0">
+      <geom name="ent18_box" type="box" pos="0 0 0" size="0.047 0.047 0.052" rgba="0.9155 0.8646 0.8944 1"/>
+      <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.047 0.047 0.052" rgba="0.9155 0.8646 0.8944 1"/>
     </body>
-    <body name="ent19" mocap="true" pos="3.8465 2.373 0.7705" euler="0 0 0">
-      <geom name="ent19_box" type="box" pos="0 0 0" size="0.1585 0.021 0.0105" rgba="0.6535 0.644 0.7895 1"/>
-      <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.1585 0.021 0.0105" rgba="0.6535 0.644 0.7895 1"/>
+    <body name="ent19" mocap="true" pos="5.431 1.6338 0.9295" euler="0 0 1.5708">
+      <geom name="ent19_box" type="box" pos="0 0 0" size="0.1415 0.019 0.0095" rgba="0.7395 0.6481 0.8258 1"/>
+      <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.1415 0.019 0.0095" rgba="0.7395 0.6481 0.8258 1"/>
     </body>
-    <body name="ent20" mocap="true" pos="2.5535 2.373 0.7925" euler="0 0 0">
-      <geom name="ent20_box" type="box" pos="0 0 -50" size="0.047 0.0325 0.0325" rgba="0.5321 0.4234 0.1993 1"/>
-      <geom name="ent20_ell" type="ellipsoid" pos="0 0 0" size="0.047 0.0325 0.0325" rgba="0.5321 0.4234 0.1993 1"/>
+    <body name="ent20" mocap="true" pos="3.3183 0.323 0.952" euler="0 0 0">
+      <geom name="ent20_box" type="box" pos="0 0 -50" size="0.046 0.032 0.032" rgba="0.5734 0.3993 0.2954 1"/>
+      <geom name="ent20_ell" type="ellipsoid" pos="0 0 0" size="0.046 0.032 0.032" rgba="0.5734 0.3993 0.2954 1"/>
     </body>
-    <body name="ent21" mocap="true" pos="1.69 4.35 0.046" euler="0 0 3.1416">
-      <geom name="ent21_box" type="box" pos="0 0 -50" size="0.132 0.132 0.016" rgba="0.9676 0.9285 0.886 1"/>
-      <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.132 0.132 0.016" rgba="0.9676 0.9285 0.886 1"/>
+    <body name="ent21" mocap="true" pos="3.711 2.2465 0.7755" euler="0 0 0">
+      <geom name="ent21_box" type="box" pos="0 0 -50" size="0.1275 0.1275 0.0155" rgba="0.886 0.9477 0.9752 1"/>
+      <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.1275 0.1275 0.0155" rgba="0.886 0.9477 0.9752 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="3.2 2.373 0.79" euler="0 0 0">
-      <geom name="ent22_box" type="box" pos="0 0 -50" size="0.025 0.025 0.03" rgba="0.9135 0.8568 0.7966 1"/>
-      <geom name="ent22_ell" type="ellipsoid" pos="0 0 0" size="0.025 0.025 0.03" rgba="0.9135 0.8568 0.7966 1"/>
+    <body name="ent22" mocap="true" pos="5.431 2.6733 0.9485" euler="0 0 1.5708">
+      <geom name="ent22_box" type="box" pos="0 0 -50" size="0.024 0.024 0.0285" rgba="0.8868 0.8666 0.7855 1"/>
+      <geom name="ent22_ell" type="ellipsoid" pos="0 0 0" size="0.024 0.024 0.0285" rgba="0.8868 0.8666 0.7855 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="0.85 4.35 0.099" euler="0 0 3.1416">
-      <geom name="ent23_box" type="box" pos="0 0 0" size="0.138 0.037 0.009" rgba="0.1606 0.1391 0.2177 1"/>
-      <geom name="ent23_ell" type="ellipsoid" pos="0 0 -50" size="0.138 0.037 0.009" rgba="0.1606 0.1391 0.2177 1"/>
+    <body name="ent23" mocap="true" pos="2.8817 0.323 0.9485" euler="0 0 0">
+      <geom name="ent23_box" type="box" pos="0 0 0" size="0.1425 0.038 0.0285" rgba="0.3177 0.2672 0.2215 1"/>
+      <geom name="ent23_ell" type="ellipsoid" pos="0 0 -50" size="0.1425 0.038 0.0285" rgba="0.3177 0.2672 0.2215 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="0.737 4.35 0.0995" euler="0 0 3.1416">
-      <geom name="ent24_box" type="box" pos="0 0 0" size="0.0865 0.0145 0.0095" rgba="0.7245 0.7293 0.8261 1"/>
-      <geom name="ent24_ell" type="ellipsoid" pos="0 0 -50" size="0.0865 0.0145 0.0095" rgba="0.7245 0.7293 0.8261 1"/>
+    <body name="ent24" mocap="true" pos="5.431 2.3267 0.9275" euler="0 0 1.5708">
+      <geom name="ent24_box" type="box" pos="0 0 0" size="0.1005 0.015 0.0075" rgba="0.8093 0.8461 0.7558 1"/>
+      <geom name="ent24_ell" type="ellipsoid" pos="0 0 -50" size="0.1005 0.015 0.0075" rgba="0.8093 0.8461 0.7558 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="3.1 0.526 0.927" euler="0 0 0">
-      <geom name="ent25_box" type="box" pos="0 0 0" size="0.092 0.014 0.007" rgba="0.8044 0.8635 0.8246 1"/>
-      <geom name="ent25_ell" type="ellipsoid" pos="0 0 -50" size="0.092 0.014 0.007" rgba="0.8044 0.8635 0.8246 1"/>
+    <body name="ent25" mocap="true" pos="2.689 2.2465 0.795" euler="0 0 0">
+      <geom name="ent25_box" type="box" pos="0 0 -50" size="0.04 0.04 0.035" rgba="0.9046 0.2604 0.0267 1"/>
+      <geom name="ent25_ell" type="ellipsoid" pos="0 0 0" size="0.04 0.04 0.035" rgba="0.9046 0.2604 0.0267 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="1.8 4.35 0.089" euler="0 0 3.1416">
-      <geom name="ent26_box" type="box" pos="0 0 0" size="0.054 0.054 0.059" rgba="0.8997 0.831 0.8445 1"/>
-      <geom name="ent26_ell" type="ellipsoid" pos="0 0 -50" size="0.054 0.054 0.059" rgba="0.8997 0.831 0.8445 1"/>
+    <body name="ent26" mocap="true" pos="3.711 1.7535 0.81" euler="0 0 0">
+      <geom name="ent26_box" type="box" pos="0 0 -50" size="0.025 0.025 0.05" rgba="0.081 0.1145 0.0591 1"/>
+      <geom name="ent26_ell" type="ellipsoid" pos="0 0 0" size="0.025 0.025 0.05" rgba="0.081 0.1145 0.0591 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="1.9105 0.526 0.9485" euler="0 0 0">
-      <geom name="ent27_box" type="box" pos="0 0 0" size="0.1425 0.038 0.0285" rgba="0.3313 0.2503 0.3783 1"/>
-      <geom name="ent27_ell" type="ellipsoid" pos="0 0 -50" size="0.1425 0.038 0.0285" rgba="0.3313 0.2503 0.3783 1"/>
+    <body name="ent27" mocap="true" pos="2.0088 0.323 1.0345" euler="0 0 0">
+      <geom name="ent27_box" type="box" pos="0 0 -50" size="0.104 0.083 0.1145" rgba="0.6783 0.6242 0.7232 1"/>
+      <geom name="ent27_ell" type="ellipsoid" pos="0 0 0" size="0.104 0.083 0.1145" rgba="0.6783 0.6242 0.7232 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="2.5535 1.627 0.796" euler="0 0 0">
-      <geom name="ent28_box" type="box" pos="0 0 -50" size="0.0515 0.036 0.036" rgba="0.6128 0.4638 0.2264 1"/>
-      <geom name="ent28_ell" type="ellipsoid" pos="0 0 0" size="0.0515 0.036 0.036" rgba="0.6128 0.4638 0.2264 1"/>
+    <body name="ent28" mocap="true" pos="5.431 1.9803 0.9505" euler="0 0 1.5708">
+      <geom name="ent28_box" type="box" pos="0 0 0" size="0.1525 0.0405 0.0305" rgba="0.3138 0.2764 0.3417 1"/>
+      <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.1525 0.0405 0.0305" rgba="0.3138 0.2764 0.3417 1"/>
     </body>
-    <body name="ent29" mocap="true" pos="0.15 1.4445 0.1215" euler="0 0 -1.5708">
-      <geom name="ent29_box" type="box" pos="0 0 0" size="0.158 0.042 0.0315" rgba="0.3469 0.3111 0.3662 1"/>
-      <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.158 0.042 0.0315" rgba="0.3469 0.3111 0.3662 1"/>
+    <body name="ent29" mocap="true" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent29_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
     </body>
-    <body name="ent30" mocap="true" pos="0.85 4.117 0.0975" euler="0 0 3.1416">
-      <geom name="ent30_box" type="box" pos="0 0 0" size="0.102 0.0155 0.0075" rgba="0.8684 0.848 0.8359 1"/>
-      <geom name="ent30_ell" type="ellipsoid" pos="0 0 -50" size="0.102 0.0155 0.0075" rgba="0.8684 0.848 0.8359 1"/>
+    <body name="ent30" mocap="true" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent30_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent30_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
     </body>
-    <body name="ent31" mocap="true" pos="5.493 4.35 0.0645" euler="0 0 3.1416">
-      <geom name="ent31_box" type="box" pos="0 0 -50" size="0.0395 0.0395 0.0345" rgba="0.9268 0.1572 0.0642 1"/>
-      <geom name="ent31_ell" type="ellipsoid" pos="0 0 0" size="0.0395 0.0395 0.0345" rgba="0.9268 0.1572 0.0642 1"/>
+    <body name="ent31" mocap="true" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent31_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent31_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
     </body>
-    <body name="ent32" mocap="true" pos="5.63 1.5805 0.9665" euler="0 0 1.5708">
-      <geom name="ent32_box" type="box" pos="0 0 -50" size="0.023 0.023 0.0465" rgba="0.0994 0.0513 0.0577 1"/>
-      <geom name="ent32_ell" type="ellipsoid" pos="0 0 0" size="0.023 0.023 0.0465" rgba="0.0994 0.0513 0.0577 1"/>
+    <body name="ent32" mocap="true" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent32_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent32_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
     </body>
     <body name="ent33" mocap="true" pos="0 0 -50" euler="0 0 0">
       <geom name="ent33_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
@@ -261,26 +261,22 @@
     <text name="lacma.ent12" data="Cabinet"/>
     <text name="lacma.ent13" data="Drawer"/>
     <text name="lacma.ent14" data="Drawer"/>
-    <text name="lacma.ent15" data="Faucet on=ent01 spot=3"/>
-    <text name="lacma.ent16" data="Apple on=ent00 spot=3"/>
-    <text name="lacma.ent17" data="Bowl on=ent03 spot=3"/>
-    <text name="lacma.ent18" data="Mug on=ent12 spot=2"/>
-    <text name="lacma.ent19" data="Knife on=ent04 spot=2"/>
-    <text name="lacma.ent20" data="Potato on=ent04 spot=1"/>
-    <text name="lacma.ent21" data="Plate on=ent12 spot=5"/>
-    <text name="lacma.ent22" data="Egg on=ent04 spot=0"/>
-    <text name="lacma.ent23" data="Spatula on=ent13 spot=3"/>
-    <text name="lacma.ent24" data="Fork on=ent13 spot=5"/>
-    <text name="lacma.ent25" data="ButterKnife on=ent00 spot=0"/>
-    <text name="lacma.ent26" data="Mug on=ent12 spot=3"/>
-    <text name="lacma.ent27" data="Ladle on=ent00 spot=1"/>
-    <text name="lacma.ent28" data="Potato on=ent04 spot=4"/>
-    <text name="lacma.ent29" data="Ladle on=ent14 spot=5"/>
-    <text name="lacma.ent30" data="ButterKnife on=ent13 spot=0"/>
-    <text name="lacma.ent31" data="Tomato on=ent10 spot=4"/>
-    <text name="lacma.ent32" data="PepperShaker on=ent03 spot=4"/>
+    <text name="lacma.ent15" data="Faucet on=ent01 spot=1"/>
+    <text name="lacma.ent16" data="Apple on=ent00 spot=2"/>
+    <text name="lacma.ent17" data="Bowl on=ent00 spot=5"/>
+    <text name="lacma.ent18" data="Mug on=ent00 spot=3"/>
+    <text name="lacma.ent19" data="Knife on=ent03 spot=4"/>
+    <text name="lacma.ent20" data="Potato on=ent00 spot=1"/>
+    <text name="lacma.ent21" data="Plate on=ent04 spot=2"/>
+    <text name="lacma.ent22" data="Egg on=ent03 spot=1"/>
+    <text name="lacma.ent23" data="Ladle on=ent00 spot=0"/>
+    <text name="lacma.ent24" data="ButterKnife on=ent03 spot=0"/>
+    <text name="lacma.ent25" data="Tomato on=ent04 spot=1"/>
+    <text name="lacma.ent26" data="PepperShaker on=ent04 spot=5"/>
+    <text name="lacma.ent27" data="Kettle on=ent00 spot=4"/>
+    <text name="lacma.ent28" data="Ladle on=ent03 spot=2"/>
   </custom>
   <keyframe>
-    <key name="start" qpos="1 2.25 0 0 0 0 0 0"/>
+    <key name="start" qpos="3 3 3.1416 0 0 0 0 0"/>
   </keyframe>
 </mujoco>

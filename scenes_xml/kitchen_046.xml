@@ -42,7 +42,7 @@
     </body>
     <body name="ent02" pos="3.4 4.697 0" euler="0 0 3.1416">
       <geom name="ent02_v0" type="box" pos="0 0 0.46" size="0.391 0.303 0.46" rgba="0.1459 0.2362 0.1798 1"/>
-      <geom name="ent02_v1" type="box" pos="0 0.05 0.93" size="0.2737 0.1818 0.01" rgba="0.1167 0.1889 0.1438 1"/>
+      <geom name="ent02_v1" type="box" pos="0 0 0.93" size="0.361 0.273 0.01" rgba="0.1167 0.1889 0.1438 1"/>
       <geom name="ent02_col" type="box" pos="0 0 0.46" size="0.391 0.303 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
     <body name="ent03" pos="2.05 4.681 0" euler="0 0 3.1416">
@@ -104,29 +104,29 @@
         <geom name="ent11_door" type="box" pos="0.2645 0.015 0.16" size="0.2645 0.015 0.16" rgba="0.1254 0.1074 0.1553 1"/>
       </body>
     </body>
-    <body name="ent12" pos="1.35 0.2355 0" euler="0 0 0">
-      <geom name="ent12_back" type="box" pos="0 -0.2205 0.425" size="0.2825 0.015 0.425" rgba="0.5816 0.5648 0.4264 1"/>
-      <geom name="ent12_left" type="box" pos="-0.2675 0 0.425" size="0.015 0.2355 0.425" rgba="0.5816 0.5648 0.4264 1"/>
-      <geom name="ent12_right" type="box" pos="0.2675 0 0.425" size="0.015 0.2355 0.425" rgba="0.5816 0.5648 0.4264 1"/>
-      <geom name="ent12_top" type="box" pos="0 0 0.835" size="0.2525 0.2055 0.015" rgba="0.5816 0.5648 0.4264 1"/>
-      <geom name="ent12_bottom" type="box" pos="0 0 0.015" size="0.2525 0.2055 0.015" rgba="0.5816 0.5648 0.4264 1"/>
+    <body name="ent12" pos="4.3 4.7645 0" euler="0 0 3.1416">
+      <geom name="ent12_back" type="box" pos="0 -0.2205 0.425" size="0.2825 0.015 0.425" rgba="0.6485 0.5618 0.3664 1"/>
+      <geom name="ent12_left" type="box" pos="-0.2675 0 0.425" size="0.015 0.2355 0.425" rgba="0.6485 0.5618 0.3664 1"/>
+      <geom name="ent12_right" type="box" pos="0.2675 0 0.425" size="0.015 0.2355 0.425" rgba="0.6485 0.5618 0.3664 1"/>
+      <geom name="ent12_top" type="box" pos="0 0 0.835" size="0.2525 0.2055 0.015" rgba="0.6485 0.5618 0.3664 1"/>
+      <geom name="ent12_bottom" type="box" pos="0 0 0.015" size="0.2525 0.2055 0.015" rgba="0.6485 0.5618 0.3664 1"/>
       <geom name="ent12_col" type="box" pos="0 0 0.425" size="0.2825 0.2355 0.425" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent12_door" pos="-0.2825 0.2355 0">
         <joint name="ent12_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent12_door" type="box" pos="0.2825 0.015 0.425" size="0.2825 0.015 0.425" rgba="0.4944 0.4801 0.3624 1"/>
+        <geom name="ent12_door" type="box" pos="0.2825 0.015 0.425" size="0.2825 0.015 0.425" rgba="0.5513 0.4775 0.3115 1"/>
       </body>
     </body>
-    <body name="ent13" pos="4.7365 3.95 0" euler="0 0 1.5708">
-      <geom name="ent13_back" type="box" pos="0 -0.2485 0.35" size="0.2895 0.015 0.35" rgba="0.5786 0.4324 0.3703 1"/>
-      <geom name="ent13_left" type="box" pos="-0.2745 0 0.35" size="0.015 0.2635 0.35" rgba="0.5786 0.4324 0.3703 1"/>
-      <geom name="ent13_right" type="box" pos="0.2745 0 0.35" size="0.015 0.2635 0.35" rgba="0.5786 0.4324 0.3703 1"/>
-      <geom name="ent13_top" type="box" pos="0 0 0.685" size="0.2595 0.2335 0.015" rgba="0.5786 0.4324 0.3703 1"/>
-      <geom name="ent13_bottom" type="box" pos="0 0 0.015" size="0.2595 0.2335 0.015" rgba="0.5786 0.4324 0.3703 1"/>
-      <geom name="ent13_col" type="box" pos="0 0 0.35" size="0.2895 0.2635 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+    <body name="ent13" pos="3.3 0.2405 0" euler="0 0 0">
+      <geom name="ent13_back" type="box" pos="0 -0.2255 0.35" size="0.2645 0.015 0.35" rgba="0.5624 0.4903 0.3749 1"/>
+      <geom name="ent13_left" type="box" pos="-0.2495 0 0.35" size="0.015 0.2405 0.35" rgba="0.5624 0.4903 0.3749 1"/>
+      <geom name="ent13_right" type="box" pos="0.2495 0 0.35" size="0.015 0.2405 0.35" rgba="0.5624 0.4903 0.3749 1"/>
+      <geom name="ent13_top" type="box" pos="0 0 0.685" size="0.2345 0.2105 0.015" rgba="0.5624 0.4903 0.3749 1"/>
+      <geom name="ent13_bottom" type="box" pos="0 0 0.015" size="0.2345 0.2105 0.015" rgba="0.5624 0.4903 0.3749 1"/>
+      <geom name="ent13_col" type="box" pos="0 0 0.35" size="0.2645 0.2405 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent13_door" pos="0 0 0">
         <joint name="ent13_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent13_front" type="box" pos="0 0.2785 0.35" size="0.2895 0.015 0.35" rgba="0.4918 0.3675 0.3148 1"/>
-        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.2295 0.2335 0.015" rgba="0.405 0.3027 0.2592 1"/>
+        <geom name="ent13_front" type="box" pos="0 0.2555 0.35" size="0.2645 0.015 0.35" rgba="0.478 0.4168 0.3187 1"/>
+        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.2045 0.2105 0.015" rgba="0.3937 0.3432 0.2624 1"/>
       </body>
     </body>
     <body name="ent14" pos="0 0 -50" euler="0 0 0">
@@ -142,69 +142,69 @@
         <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.09 0.12 0.015" rgba="0.35 0.35 0.35 1"/>
       </body>
     </body>
-    <body name="ent15" mocap="true" pos="4.88 3.102 0.959" euler="0 0 1.5708">
-      <geom name="ent15_box" type="box" pos="0 0 0" size="0.0425 0.106 0.159" rgba="0.6889 0.7507 0.7543 1"/>
-      <geom name="ent15_ell" type="ellipsoid" pos="0 0 -50" size="0.0425 0.106 0.159" rgba="0.6889 0.7507 0.7543 1"/>
+    <body name="ent15" mocap="true" pos="4.7473 2.4353 0.941" euler="0 0 1.5708">
+      <geom name="ent15_box" type="box" pos="0 0 0" size="0.0375 0.094 0.141" rgba="0.6889 0.7507 0.7543 1"/>
+      <geom name="ent15_ell" type="ellipsoid" pos="0 0 -50" size="0.0375 0.094 0.141" rgba="0.6889 0.7507 0.7543 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="2.05 4.482 0.958" euler="0 0 3.1416">
-      <geom name="ent16_box" type="box" pos="0 0 -50" size="0.038 0.038 0.038" rgba="0.8474 0.1239 0.081 1"/>
-      <geom name="ent16_ell" type="ellipsoid" pos="0 0 0" size="0.038 0.038 0.038" rgba="0.8474 0.1239 0.081 1"/>
+    <body name="ent16" mocap="true" pos="3.293 3.1003 0.798" euler="0 0 1.5708">
+      <geom name="ent16_box" type="box" pos="0 0 -50" size="0.038 0.038 0.038" rgba="0.8239 0.081 0.0435 1"/>
+      <geom name="ent16_ell" type="ellipsoid" pos="0 0 0" size="0.038 0.038 0.038" rgba="0.8239 0.081 0.0435 1"/>
     </body>
-    <body name="ent17" mocap="true" pos="2.7945 4.88 0.9525" euler="0 0 3.1416">
-      <geom name="ent17_box" type="box" pos="0 0 -50" size="0.0835 0.0835 0.0325" rgba="0.265 0.5003 0.7947 1"/>
-      <geom name="ent17_ell" type="ellipsoid" pos="0 0 0" size="0.0835 0.0835 0.0325" rgba="0.265 0.5003 0.7947 1"/>
+    <body name="ent17" mocap="true" pos="2.907 3.1003 0.7965" euler="0 0 1.5708">
+      <geom name="ent17_box" type="box" pos="0 0 -50" size="0.094 0.094 0.0365" rgba="0.265 0.5003 0.7947 1"/>
+      <geom name="ent17_ell" type="ellipsoid" pos="0 0 0" size="0.094 0.094 0.0365" rgba="0.265 0.5003 0.7947 1"/>
     </body>
-    <body name="ent18" mocap="true" pos="0.12 4.293 1.258" euler="0 0 -1.5708">
-      <geom name="ent18_box" type="box" pos="0 0 0" size="0.0525 0.0525 0.058" rgba="0.9281 0.8321 0.7997 1"/>
-      <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.0525 0.0525 0.058" rgba="0.9281 0.8321 0.7997 1"/>
+    <body name="ent18" mocap="true" pos="0.2408 4 1.258" euler="0 0 -1.5708">
+      <geom name="ent18_box" type="box" pos="0 0 0" size="0.0525 0.0525 0.058" rgba="0.8321 0.8497 0.8571 1"/>
+      <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.0525 0.0525 0.058" rgba="0.8321 0.8497 0.8571 1"/>
     </body>
-    <body name="ent19" mocap="true" pos="0.12 3.2395 0.93" euler="0 0 -1.5708">
-      <geom name="ent19_box" type="box" pos="0 0 0" size="0.1515 0.02 0.01" rgba="0.699 0.6589 0.6737 1"/>
-      <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.1515 0.02 0.01" rgba="0.699 0.6589 0.6737 1"/>
+    <body name="ent19" mocap="true" pos="2.907 2.7 0.77" euler="0 0 1.5708">
+      <geom name="ent19_box" type="box" pos="0 0 0" size="0.149 0.02 0.01" rgba="0.699 0.6589 0.6737 1"/>
+      <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.149 0.02 0.01" rgba="0.699 0.6589 0.6737 1"/>
     </body>
-    <body name="ent20" mocap="true" pos="2.834 2.7 0.792" euler="0 0 1.5708">
-      <geom name="ent20_box" type="box" pos="0 0 -50" size="0.046 0.032 0.032" rgba="0.6182 0.4848 0.2921 1"/>
-      <geom name="ent20_ell" type="ellipsoid" pos="0 0 0" size="0.046 0.032 0.032" rgba="0.6182 0.4848 0.2921 1"/>
+    <body name="ent20" mocap="true" pos="0.161 2.5 0.952" euler="0 0 -1.5708">
+      <geom name="ent20_box" type="box" pos="0 0 -50" size="0.046 0.032 0.032" rgba="0.6348 0.4921 0.2576 1"/>
+      <geom name="ent20_ell" type="ellipsoid" pos="0 0 0" size="0.046 0.032 0.032" rgba="0.6348 0.4921 0.2576 1"/>
     </body>
-    <body name="ent21" mocap="true" pos="0.524 2.5 0.935" euler="0 0 -1.5708">
-      <geom name="ent21_box" type="box" pos="0 0 -50" size="0.126 0.126 0.015" rgba="0.9455 0.8896 0.9366 1"/>
-      <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.126 0.126 0.015" rgba="0.9455 0.8896 0.9366 1"/>
+    <body name="ent21" mocap="true" pos="2.6263 4.8405 0.935" euler="0 0 3.1416">
+      <geom name="ent21_box" type="box" pos="0 0 -50" size="0.125 0.125 0.015" rgba="0.9455 0.8896 0.9366 1"/>
+      <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.125 0.125 0.015" rgba="0.9455 0.8896 0.9366 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="3.366 3.1805 0.7895" euler="0 0 1.5708">
-      <geom name="ent22_box" type="box" pos="0 0 -50" size="0.0245 0.0245 0.0295" rgba="0.98 0.8693 0.8245 1"/>
-      <geom name="ent22_ell" type="ellipsoid" pos="0 0 0" size="0.0245 0.0245 0.0295" rgba="0.98 0.8693 0.8245 1"/>
+    <body name="ent22" mocap="true" pos="0.161 3.073 0.9495" euler="0 0 -1.5708">
+      <geom name="ent22_box" type="box" pos="0 0 -50" size="0.0245 0.0245 0.0295" rgba="0.8993 0.8945 0.7843 1"/>
+      <geom name="ent22_ell" type="ellipsoid" pos="0 0 0" size="0.0245 0.0245 0.0295" rgba="0.8993 0.8945 0.7843 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="0.12 2.5 0.975" euler="0 0 -1.5708">
-      <geom name="ent23_box" type="box" pos="0 0 0" size="0.1145 0.055 0.055" rgba="0.8209 0.6897 0.4235 1"/>
-      <geom name="ent23_ell" type="ellipsoid" pos="0 0 -50" size="0.1145 0.055 0.055" rgba="0.8209 0.6897 0.4235 1"/>
+    <body name="ent23" mocap="true" pos="3.293 2.2997 0.7695" euler="0 0 1.5708">
+      <geom name="ent23_box" type="box" pos="0 0 0" size="0.142 0.019 0.0095" rgba="0.6709 0.7397 0.8235 1"/>
+      <geom name="ent23_ell" type="ellipsoid" pos="0 0 -50" size="0.142 0.019 0.0095" rgba="0.6709 0.7397 0.8235 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="1.3055 4.88 0.9295" euler="0 0 3.1416">
-      <geom name="ent24_box" type="box" pos="0 0 0" size="0.0865 0.0145 0.0095" rgba="0.6795 0.7557 0.7274 1"/>
-      <geom name="ent24_ell" type="ellipsoid" pos="0 0 -50" size="0.0865 0.0145 0.0095" rgba="0.6795 0.7557 0.7274 1"/>
+    <body name="ent24" mocap="true" pos="3.293 2.7 0.7985" euler="0 0 1.5708">
+      <geom name="ent24_box" type="box" pos="0 0 -50" size="0.0385 0.0385 0.0385" rgba="0.8357 0.0474 0.1682 1"/>
+      <geom name="ent24_ell" type="ellipsoid" pos="0 0 0" size="0.0385 0.0385 0.0385" rgba="0.8357 0.0474 0.1682 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="3.366 2.7 0.8035" euler="0 0 1.5708">
-      <geom name="ent25_box" type="box" pos="0 0 -50" size="0.0435 0.0435 0.0435" rgba="0.858 0.17 0.0254 1"/>
-      <geom name="ent25_ell" type="ellipsoid" pos="0 0 0" size="0.0435 0.0435 0.0435" rgba="0.858 0.17 0.0254 1"/>
+    <body name="ent25" mocap="true" pos="2.05 4.5215 0.952" euler="0 0 3.1416">
+      <geom name="ent25_box" type="box" pos="0 0 -50" size="0.082 0.082 0.032" rgba="0.358 0.57 0.7754 1"/>
+      <geom name="ent25_ell" type="ellipsoid" pos="0 0 0" size="0.082 0.082 0.032" rgba="0.358 0.57 0.7754 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="0.524 1.7605 0.9305" euler="0 0 -1.5708">
-      <geom name="ent26_box" type="box" pos="0 0 0" size="0.156 0.021 0.0105" rgba="0.7551 0.6476 0.8171 1"/>
-      <geom name="ent26_ell" type="ellipsoid" pos="0 0 -50" size="0.156 0.021 0.0105" rgba="0.7551 0.6476 0.8171 1"/>
+    <body name="ent26" mocap="true" pos="4.1317 4.8673 0.0925" euler="0 0 3.1416">
+      <geom name="ent26_box" type="box" pos="0 0 -50" size="0.0415 0.0415 0.0625" rgba="0.6476 0.9171 0.98 1"/>
+      <geom name="ent26_ell" type="ellipsoid" pos="0 0 0" size="0.0415 0.0415 0.0625" rgba="0.6476 0.9171 0.98 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="0.12 4 1.243" euler="0 0 -1.5708">
-      <geom name="ent27_box" type="box" pos="0 0 -50" size="0.043 0.043 0.043" rgba="0.8714 0.1168 0.1784 1"/>
-      <geom name="ent27_ell" type="ellipsoid" pos="0 0 0" size="0.043 0.043 0.043" rgba="0.8714 0.1168 0.1784 1"/>
+    <body name="ent27" mocap="true" pos="0.0802 4.2753 1.2855" euler="0 0 -1.5708">
+      <geom name="ent27_box" type="box" pos="0 0 -50" size="0.033 0.033 0.0855" rgba="0.4714 0.7168 0.4784 1"/>
+      <geom name="ent27_ell" type="ellipsoid" pos="0 0 0" size="0.033 0.033 0.0855" rgba="0.4714 0.7168 0.4784 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="2.834 2.2195 0.792" euler="0 0 1.5708">
-      <geom name="ent28_box" type="box" pos="0 0 -50" size="0.0815 0.0815 0.032" rgba="0.3349 0.4683 0.8849 1"/>
-      <geom name="ent28_ell" type="ellipsoid" pos="0 0 0" size="0.0815 0.0815 0.032" rgba="0.3349 0.4683 0.8849 1"/>
+    <body name="ent28" mocap="true" pos="1.4737 4.8405 0.952" euler="0 0 3.1416">
+      <geom name="ent28_box" type="box" pos="0 0 -50" size="0.0455 0.032 0.032" rgba="0.5683 0.4849 0.246 1"/>
+      <geom name="ent28_ell" type="ellipsoid" pos="0 0 0" size="0.0455 0.032 0.032" rgba="0.5683 0.4849 0.246 1"/>
     </body>
-    <body name="ent29" mocap="true" pos="1.2175 0.321 0.0895" euler="0 0 0">
-      <geom name="ent29_box" type="box" pos="0 0 -50" size="0.04 0.04 0.0595" rgba="0.6367 0.8207 0.9306 1"/>
-      <geom name="ent29_ell" type="ellipsoid" pos="0 0 0" size="0.04 0.04 0.0595" rgba="0.6367 0.8207 0.9306 1"/>
+    <body name="ent29" mocap="true" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent29_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
     </body>
-    <body name="ent30" mocap="true" pos="2.05 4.88 1.0065" euler="0 0 3.1416">
-      <geom name="ent30_box" type="box" pos="0 0 -50" size="0.0335 0.0335 0.0865" rgba="0.3444 0.7627 0.3979 1"/>
-      <geom name="ent30_ell" type="ellipsoid" pos="0 0 0" size="0.0335 0.0335 0.0865" rgba="0.3444 0.7627 0.3979 1"/>
+    <body name="ent30" mocap="true" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent30_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent30_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
     </body>
     <body name="ent31" mocap="true" pos="0 0 -50" euler="0 0 0">
       <geom name="ent31_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
@@ -261,24 +261,22 @@
     <text name="lacma.ent11" data="Microwave"/>
     <text name="lacma.ent12" data="Cabinet"/>
     <text name="lacma.ent13" data="Drawer"/>
-    <text name="lacma.ent15" data="Faucet on=ent01 spot=5"/>
-    <text name="lacma.ent16" data="Apple on=ent03 spot=0"/>
-    <text name="lacma.ent17" data="Bowl on=ent03 spot=4"/>
-    <text name="lacma.ent18" data="Mug on=ent06 spot=4"/>
-    <text name="lacma.ent19" data="Knife on=ent00 spot=4"/>
-    <text name="lacma.ent20" data="Potato on=ent04 spot=0"/>
-    <text name="lacma.ent21" data="Plate on=ent00 spot=0"/>
-    <text name="lacma.ent22" data="Egg on=ent04 spot=5"/>
-    <text name="lacma.ent23" data="Bread on=ent00 spot=3"/>
-    <text name="lacma.ent24" data="Fork on=ent03 spot=5"/>
-    <text name="lacma.ent25" data="Apple on=ent04 spot=3"/>
-    <text name="lacma.ent26" data="Knife on=ent00 spot=2"/>
-    <text name="lacma.ent27" data="Apple on=ent06 spot=3"/>
-    <text name="lacma.ent28" data="Bowl on=ent04 spot=1"/>
-    <text name="lacma.ent29" data="Cup on=ent12 spot=1"/>
-    <text name="lacma.ent30" data="SoapBottle on=ent03 spot=3"/>
+    <text name="lacma.ent15" data="Faucet on=ent01 spot=4"/>
+    <text name="lacma.ent16" data="Apple on=ent04 spot=5"/>
+    <text name="lacma.ent17" data="Bowl on=ent04 spot=2"/>
+    <text name="lacma.ent18" data="Mug on=ent06 spot=0"/>
+    <text name="lacma.ent19" data="Knife on=ent04 spot=0"/>
+    <text name="lacma.ent20" data="Potato on=ent00 spot=3"/>
+    <text name="lacma.ent21" data="Plate on=ent03 spot=4"/>
+    <text name="lacma.ent22" data="Egg on=ent00 spot=4"/>
+    <text name="lacma.ent23" data="Knife on=ent04 spot=4"/>
+    <text name="lacma.ent24" data="Apple on=ent04 spot=3"/>
+    <text name="lacma.ent25" data="Bowl on=ent03 spot=0"/>
+    <text name="lacma.ent26" data="Cup on=ent12 spot=5"/>
+    <text name="lacma.ent27" data="SoapBottle on=ent06 spot=4"/>
+    <text name="lacma.ent28" data="Potato on=ent03 spot=5"/>
   </custom>
   <keyframe>
-    <key name="start" qpos="4 2.25 4.7124 0 0 0 0 0"/>
+    <key name="start" qpos="3.75 1.5 3.1416 0 0 0 0 0"/>
   </keyframe>
 </mujoco>

@@ -42,7 +42,7 @@
     </body>
     <body name="ent02" pos="1.2 3.6505 0" euler="0 0 3.1416">
       <geom name="ent02_v0" type="box" pos="0 0 0.46" size="0.451 0.3495 0.46" rgba="0.209 0.1436 0.1621 1"/>
-      <geom name="ent02_v1" type="box" pos="0 0.05 0.93" size="0.3157 0.2097 0.01" rgba="0.1672 0.1149 0.1297 1"/>
+      <geom name="ent02_v1" type="box" pos="0 0 0.93" size="0.421 0.3195 0.01" rgba="0.1672 0.1149 0.1297 1"/>
       <geom name="ent02_col" type="box" pos="0 0 0.46" size="0.451 0.3495 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
     <body name="ent03" pos="1.9 0.2715 0" euler="0 0 0">
@@ -104,107 +104,107 @@
         <geom name="ent11_door" type="box" pos="0.276 0.015 0.16" size="0.276 0.015 0.16" rgba="0.0809 0.0961 0.1178 1"/>
       </body>
     </body>
-    <body name="ent12" pos="0.4 3.756 0" euler="0 0 3.1416">
-      <geom name="ent12_back" type="box" pos="0 -0.229 0.425" size="0.293 0.015 0.425" rgba="0.6012 0.4837 0.4086 1"/>
-      <geom name="ent12_left" type="box" pos="-0.278 0 0.425" size="0.015 0.244 0.425" rgba="0.6012 0.4837 0.4086 1"/>
-      <geom name="ent12_right" type="box" pos="0.278 0 0.425" size="0.015 0.244 0.425" rgba="0.6012 0.4837 0.4086 1"/>
-      <geom name="ent12_top" type="box" pos="0 0 0.835" size="0.263 0.214 0.015" rgba="0.6012 0.4837 0.4086 1"/>
-      <geom name="ent12_bottom" type="box" pos="0 0 0.015" size="0.263 0.214 0.015" rgba="0.6012 0.4837 0.4086 1"/>
+    <body name="ent12" pos="4.006 0.85 0" euler="0 0 1.5708">
+      <geom name="ent12_back" type="box" pos="0 -0.229 0.425" size="0.293 0.015 0.425" rgba="0.5483 0.4691 0.4391 1"/>
+      <geom name="ent12_left" type="box" pos="-0.278 0 0.425" size="0.015 0.244 0.425" rgba="0.5483 0.4691 0.4391 1"/>
+      <geom name="ent12_right" type="box" pos="0.278 0 0.425" size="0.015 0.244 0.425" rgba="0.5483 0.4691 0.4391 1"/>
+      <geom name="ent12_top" type="box" pos="0 0 0.835" size="0.263 0.214 0.015" rgba="0.5483 0.4691 0.4391 1"/>
+      <geom name="ent12_bottom" type="box" pos="0 0 0.015" size="0.263 0.214 0.015" rgba="0.5483 0.4691 0.4391 1"/>
       <geom name="ent12_col" type="box" pos="0 0 0.425" size="0.293 0.244 0.425" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent12_door" pos="-0.293 0.244 0">
         <joint name="ent12_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent12_door" type="box" pos="0.293 0.015 0.425" size="0.293 0.015 0.425" rgba="0.5111 0.4111 0.3473 1"/>
+        <geom name="ent12_door" type="box" pos="0.293 0.015 0.425" size="0.293 0.015 0.425" rgba="0.466 0.3987 0.3733 1"/>
       </body>
     </body>
-    <body name="ent13" pos="0.5 0.2595 0" euler="0 0 0">
-      <geom name="ent13_back" type="box" pos="0 -0.2445 0.35" size="0.2855 0.015 0.35" rgba="0.5191 0.4991 0.3392 1"/>
-      <geom name="ent13_left" type="box" pos="-0.2705 0 0.35" size="0.015 0.2595 0.35" rgba="0.5191 0.4991 0.3392 1"/>
-      <geom name="ent13_right" type="box" pos="0.2705 0 0.35" size="0.015 0.2595 0.35" rgba="0.5191 0.4991 0.3392 1"/>
-      <geom name="ent13_top" type="box" pos="0 0 0.685" size="0.2555 0.2295 0.015" rgba="0.5191 0.4991 0.3392 1"/>
-      <geom name="ent13_bottom" type="box" pos="0 0 0.015" size="0.2555 0.2295 0.015" rgba="0.5191 0.4991 0.3392 1"/>
-      <geom name="ent13_col" type="box" pos="0 0 0.35" size="0.2855 0.2595 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+    <body name="ent13" pos="0.7 0.2685 0" euler="0 0 0">
+      <geom name="ent13_back" type="box" pos="0 -0.2535 0.35" size="0.295 0.015 0.35" rgba="0.6122 0.401 0.3432 1"/>
+      <geom name="ent13_left" type="box" pos="-0.28 0 0.35" size="0.015 0.2685 0.35" rgba="0.6122 0.401 0.3432 1"/>
+      <geom name="ent13_right" type="box" pos="0.28 0 0.35" size="0.015 0.2685 0.35" rgba="0.6122 0.401 0.3432 1"/>
+      <geom name="ent13_top" type="box" pos="0 0 0.685" size="0.265 0.2385 0.015" rgba="0.6122 0.401 0.3432 1"/>
+      <geom name="ent13_bottom" type="box" pos="0 0 0.015" size="0.265 0.2385 0.015" rgba="0.6122 0.401 0.3432 1"/>
+      <geom name="ent13_col" type="box" pos="0 0 0.35" size="0.295 0.2685 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent13_door" pos="0 0 0">
         <joint name="ent13_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent13_front" type="box" pos="0 0.2745 0.35" size="0.2855 0.015 0.35" rgba="0.4412 0.4243 0.2884 1"/>
-        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.2255 0.2295 0.015" rgba="0.3634 0.3494 0.2375 1"/>
+        <geom name="ent13_front" type="box" pos="0 0.2835 0.35" size="0.295 0.015 0.35" rgba="0.5203 0.3408 0.2917 1"/>
+        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.235 0.2385 0.015" rgba="0.4285 0.2807 0.2403 1"/>
       </body>
     </body>
-    <body name="ent14" pos="0 0 -50" euler="0 0 0">
-      <geom name="ent14_back" type="box" pos="0 -0.135 0.15" size="0.15 0.015 0.15" rgba="0.5 0.5 0.5 1"/>
-      <geom name="ent14_left" type="box" pos="-0.135 0 0.15" size="0.015 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
-      <geom name="ent14_right" type="box" pos="0.135 0 0.15" size="0.015 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
-      <geom name="ent14_top" type="box" pos="0 0 0.285" size="0.12 0.12 0.015" rgba="0.5 0.5 0.5 1"/>
-      <geom name="ent14_bottom" type="box" pos="0 0 0.015" size="0.12 0.12 0.015" rgba="0.5 0.5 0.5 1"/>
-      <geom name="ent14_col" type="box" pos="0 0 0.15" size="0.15 0.15 0.15" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+    <body name="ent14" pos="2.2 3.7275 0" euler="0 0 3.1416">
+      <geom name="ent14_back" type="box" pos="0 -0.2575 0.35" size="0.2995 0.015 0.35" rgba="0.5756 0.4231 0.3143 1"/>
+      <geom name="ent14_left" type="box" pos="-0.2845 0 0.35" size="0.015 0.2725 0.35" rgba="0.5756 0.4231 0.3143 1"/>
+      <geom name="ent14_right" type="box" pos="0.2845 0 0.35" size="0.015 0.2725 0.35" rgba="0.5756 0.4231 0.3143 1"/>
+      <geom name="ent14_top" type="box" pos="0 0 0.685" size="0.2695 0.2425 0.015" rgba="0.5756 0.4231 0.3143 1"/>
+      <geom name="ent14_bottom" type="box" pos="0 0 0.015" size="0.2695 0.2425 0.015" rgba="0.5756 0.4231 0.3143 1"/>
+      <geom name="ent14_col" type="box" pos="0 0 0.35" size="0.2995 0.2725 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent14_door" pos="0 0 0">
         <joint name="ent14_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent14_front" type="box" pos="0 0.165 0.15" size="0.15 0.015 0.15" rgba="0.425 0.425 0.425 1"/>
-        <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.09 0.12 0.015" rgba="0.35 0.35 0.35 1"/>
+        <geom name="ent14_front" type="box" pos="0 0.2875 0.35" size="0.2995 0.015 0.35" rgba="0.4893 0.3597 0.2672 1"/>
+        <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.2395 0.2425 0.015" rgba="0.4029 0.2962 0.22 1"/>
       </body>
     </body>
-    <body name="ent15" mocap="true" pos="0.12 2.9 0.949" euler="0 0 -1.5708">
-      <geom name="ent15_box" type="box" pos="0 0 0" size="0.04 0.0995 0.149" rgba="0.6794 0.7825 0.8202 1"/>
-      <geom name="ent15_ell" type="ellipsoid" pos="0 0 -50" size="0.04 0.0995 0.149" rgba="0.6794 0.7825 0.8202 1"/>
+    <body name="ent15" mocap="true" pos="0.2287 2.9 0.9555" euler="0 0 -1.5708">
+      <geom name="ent15_box" type="box" pos="0 0 0" size="0.0415 0.1035 0.1555" rgba="0.82 0.7549 0.8552 1"/>
+      <geom name="ent15_ell" type="ellipsoid" pos="0 0 -50" size="0.0415 0.1035 0.1555" rgba="0.82 0.7549 0.8552 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="0.274 1.35 1.242" euler="0 0 -1.5708">
-      <geom name="ent16_box" type="box" pos="0 0 -50" size="0.042 0.042 0.042" rgba="0.7513 0.1557 0.1142 1"/>
-      <geom name="ent16_ell" type="ellipsoid" pos="0 0 0" size="0.042 0.042 0.042" rgba="0.7513 0.1557 0.1142 1"/>
+    <body name="ent16" mocap="true" pos="2.05 1.5775 0.802" euler="0 0 0">
+      <geom name="ent16_box" type="box" pos="0 0 -50" size="0.042 0.042 0.042" rgba="0.8089 0.0752 0.0923 1"/>
+      <geom name="ent16_ell" type="ellipsoid" pos="0 0 0" size="0.042 0.042 0.042" rgba="0.8089 0.0752 0.0923 1"/>
     </body>
-    <body name="ent17" mocap="true" pos="2.337 0.423 0.9585" euler="0 0 0">
-      <geom name="ent17_box" type="box" pos="0 0 -50" size="0.0985 0.0985 0.0385" rgba="0.3355 0.4488 0.9047 1"/>
-      <geom name="ent17_ell" type="ellipsoid" pos="0 0 0" size="0.0985 0.0985 0.0385" rgba="0.3355 0.4488 0.9047 1"/>
+    <body name="ent17" mocap="true" pos="1.5287 0.4072 0.955" euler="0 0 0">
+      <geom name="ent17_box" type="box" pos="0 0 -50" size="0.0905 0.0905 0.035" rgba="0.2228 0.5321 0.7773 1"/>
+      <geom name="ent17_ell" type="ellipsoid" pos="0 0 0" size="0.0905 0.0905 0.035" rgba="0.2228 0.5321 0.7773 1"/>
     </body>
-    <body name="ent18" mocap="true" pos="1.463 0.423 0.973" euler="0 0 0">
-      <geom name="ent18_box" type="box" pos="0 0 0" size="0.048 0.048 0.053" rgba="0.8862 0.8366 0.9122 1"/>
-      <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.048 0.048 0.053" rgba="0.8862 0.8366 0.9122 1"/>
+    <body name="ent18" mocap="true" pos="3.899 0.6747 0.0855" euler="0 0 1.5708">
+      <geom name="ent18_box" type="box" pos="0 0 0" size="0.0505 0.0505 0.0555" rgba="0.8264 0.8412 0.8127 1"/>
+      <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.0505 0.0505 0.0555" rgba="0.8264 0.8412 0.8127 1"/>
     </body>
-    <body name="ent19" mocap="true" pos="4.13 2.55 0.93" euler="0 0 1.5708">
-      <geom name="ent19_box" type="box" pos="0 0 0" size="0.1465 0.0195 0.01" rgba="0.7432 0.7114 0.7978 1"/>
-      <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.1465 0.0195 0.01" rgba="0.7432 0.7114 0.7978 1"/>
+    <body name="ent19" mocap="true" pos="0.0985 1.0127 1.21" euler="0 0 -1.5708">
+      <geom name="ent19_box" type="box" pos="0 0 0" size="0.1485 0.02 0.01" rgba="0.7695 0.6204 0.7659 1"/>
+      <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.1485 0.02 0.01" rgba="0.7695 0.6204 0.7659 1"/>
     </body>
-    <body name="ent20" mocap="true" pos="0.12 1.35 1.234" euler="0 0 -1.5708">
-      <geom name="ent20_box" type="box" pos="0 0 -50" size="0.0485 0.034 0.034" rgba="0.6321 0.3841 0.216 1"/>
-      <geom name="ent20_ell" type="ellipsoid" pos="0 0 0" size="0.0485 0.034 0.034" rgba="0.6321 0.3841 0.216 1"/>
+    <body name="ent20" mocap="true" pos="1.5883 1.5775 0.7975" euler="0 0 0">
+      <geom name="ent20_box" type="box" pos="0 0 -50" size="0.0535 0.0375 0.0375" rgba="0.5726 0.4582 0.2223 1"/>
+      <geom name="ent20_ell" type="ellipsoid" pos="0 0 0" size="0.0535 0.0375 0.0375" rgba="0.5726 0.4582 0.2223 1"/>
     </body>
-    <body name="ent21" mocap="true" pos="2.05 2.125 0.7735" euler="0 0 0">
-      <geom name="ent21_box" type="box" pos="0 0 -50" size="0.1135 0.1135 0.0135" rgba="0.9775 0.8966 0.895 1"/>
-      <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.1135 0.1135 0.0135" rgba="0.9775 0.8966 0.895 1"/>
+    <body name="ent21" mocap="true" pos="3.921 1.4263 0.934" euler="0 0 1.5708">
+      <geom name="ent21_box" type="box" pos="0 0 -50" size="0.1155 0.1155 0.014" rgba="0.9672 0.878 0.8742 1"/>
+      <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.1155 0.1155 0.014" rgba="0.9672 0.878 0.8742 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="1.4775 1.475 0.7895" euler="0 0 0">
-      <geom name="ent22_box" type="box" pos="0 0 -50" size="0.0245 0.0245 0.0295" rgba="0.98 0.9531 0.8172 1"/>
-      <geom name="ent22_ell" type="ellipsoid" pos="0 0 0" size="0.0245 0.0245 0.0295" rgba="0.98 0.9531 0.8172 1"/>
+    <body name="ent22" mocap="true" pos="1.5883 2.0225 0.79" euler="0 0 0">
+      <geom name="ent22_box" type="box" pos="0 0 -50" size="0.025 0.025 0.03" rgba="0.98 0.8892 0.8334 1"/>
+      <geom name="ent22_ell" type="ellipsoid" pos="0 0 0" size="0.025 0.025 0.03" rgba="0.98 0.8892 0.8334 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="1.4775 2.125 0.769" euler="0 0 0">
-      <geom name="ent23_box" type="box" pos="0 0 0" size="0.0765 0.018 0.009" rgba="0.7649 0.7659 0.7655 1"/>
-      <geom name="ent23_ell" type="ellipsoid" pos="0 0 -50" size="0.0765 0.018 0.009" rgba="0.7649 0.7659 0.7655 1"/>
+    <body name="ent23" mocap="true" pos="0.2955 1.35 1.2105" euler="0 0 -1.5708">
+      <geom name="ent23_box" type="box" pos="0 0 0" size="0.1595 0.021 0.0105" rgba="0.6213 0.761 0.7586 1"/>
+      <geom name="ent23_ell" type="ellipsoid" pos="0 0 -50" size="0.1595 0.021 0.0105" rgba="0.6213 0.761 0.7586 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="2.6225 2.125 0.768" euler="0 0 0">
-      <geom name="ent24_box" type="box" pos="0 0 0" size="0.106 0.016 0.008" rgba="0.8069 0.8436 0.8504 1"/>
-      <geom name="ent24_ell" type="ellipsoid" pos="0 0 -50" size="0.106 0.016 0.008" rgba="0.8069 0.8436 0.8504 1"/>
+    <body name="ent24" mocap="true" pos="1.9 0.1358 1.0725" euler="0 0 0">
+      <geom name="ent24_box" type="box" pos="0 0 -50" size="0.0405 0.0405 0.1525" rgba="0.2247 0.3466 0.2283 1"/>
+      <geom name="ent24_ell" type="ellipsoid" pos="0 0 0" size="0.0405 0.0405 0.1525" rgba="0.2247 0.3466 0.2283 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="2.05 1.475 0.7915" euler="0 0 0">
-      <geom name="ent25_box" type="box" pos="0 0 -50" size="0.0815 0.0815 0.0315" rgba="0.2602 0.5584 0.9017 1"/>
-      <geom name="ent25_ell" type="ellipsoid" pos="0 0 0" size="0.0815 0.0815 0.0315" rgba="0.2602 0.5584 0.9017 1"/>
+    <body name="ent25" mocap="true" pos="2.5117 1.5775 0.7695" euler="0 0 0">
+      <geom name="ent25_box" type="box" pos="0 0 0" size="0.0795 0.0185 0.0095" rgba="0.6915 0.6803 0.7442 1"/>
+      <geom name="ent25_ell" type="ellipsoid" pos="0 0 -50" size="0.0795 0.0185 0.0095" rgba="0.6915 0.6803 0.7442 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="4.13 1.3215 1.038" euler="0 0 1.5708">
-      <geom name="ent26_box" type="box" pos="0 0 -50" size="0.1075 0.086 0.118" rgba="0.6438 0.6328 0.6207 1"/>
-      <geom name="ent26_ell" type="ellipsoid" pos="0 0 0" size="0.1075 0.086 0.118" rgba="0.6438 0.6328 0.6207 1"/>
+    <body name="ent26" mocap="true" pos="0.0985 1.6873 1.244" euler="0 0 -1.5708">
+      <geom name="ent26_box" type="box" pos="0 0 -50" size="0.044 0.044 0.044" rgba="0.7732 0.091 0.0892 1"/>
+      <geom name="ent26_ell" type="ellipsoid" pos="0 0 0" size="0.044 0.044 0.044" rgba="0.7732 0.091 0.0892 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="3.712 3.7785 0.9725" euler="0 0 1.5708">
-      <geom name="ent27_box" type="box" pos="0 0 -50" size="0.0265 0.0265 0.0525" rgba="0.1536 0.1958 0.0514 1"/>
-      <geom name="ent27_ell" type="ellipsoid" pos="0 0 0" size="0.0265 0.0265 0.0525" rgba="0.1536 0.1958 0.0514 1"/>
+    <body name="ent27" mocap="true" pos="2.2713 0.1358 0.9405" euler="0 0 0">
+      <geom name="ent27_box" type="box" pos="0 0 0" size="0.0515 0.036 0.0205" rgba="0.931 0.7983 0.2264 1"/>
+      <geom name="ent27_ell" type="ellipsoid" pos="0 0 -50" size="0.0515 0.036 0.0205" rgba="0.931 0.7983 0.2264 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="3.712 1.3215 0.9495" euler="0 0 1.5708">
-      <geom name="ent28_box" type="box" pos="0 0 0" size="0.147 0.0395 0.0295" rgba="0.2383 0.3723 0.3322 1"/>
-      <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.147 0.0395 0.0295" rgba="0.2383 0.3723 0.3322 1"/>
+    <body name="ent28" mocap="true" pos="1.5287 0.1358 1.026" euler="0 0 0">
+      <geom name="ent28_box" type="box" pos="0 0 -50" size="0.096 0.077 0.106" rgba="0.5685 0.6143 0.6387 1"/>
+      <geom name="ent28_ell" type="ellipsoid" pos="0 0 0" size="0.096 0.077 0.106" rgba="0.5685 0.6143 0.6387 1"/>
     </body>
-    <body name="ent29" mocap="true" pos="0.12 1.736 1.2405" euler="0 0 -1.5708">
-      <geom name="ent29_box" type="box" pos="0 0 -50" size="0.0405 0.0405 0.0405" rgba="0.7469 0.0538 0.0552 1"/>
-      <geom name="ent29_ell" type="ellipsoid" pos="0 0 0" size="0.0405 0.0405 0.0405" rgba="0.7469 0.0538 0.0552 1"/>
+    <body name="ent29" mocap="true" pos="0.0985 1.35 1.2325" euler="0 0 -1.5708">
+      <geom name="ent29_box" type="box" pos="0 0 -50" size="0.037 0.037 0.0325" rgba="0.9299 0.1525 0.0294 1"/>
+      <geom name="ent29_ell" type="ellipsoid" pos="0 0 0" size="0.037 0.037 0.0325" rgba="0.9299 0.1525 0.0294 1"/>
     </body>
-    <body name="ent30" mocap="true" pos="0 0 -50" euler="0 0 0">
-      <geom name="ent30_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
-      <geom name="ent30_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+    <body name="ent30" mocap="true" pos="0.2955 1.0127 1.2355" euler="0 0 -1.5708">
+      <geom name="ent30_box" type="box" pos="0 0 -50" size="0.091 0.091 0.0355" rgba="0.2319 0.574 0.8684 1"/>
+      <geom name="ent30_ell" type="ellipsoid" pos="0 0 0" size="0.091 0.091 0.0355" rgba="0.2319 0.574 0.8684 1"/>
     </body>
     <body name="ent31" mocap="true" pos="0 0 -50" euler="0 0 0">
       <geom name="ent31_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
@@ -261,23 +261,25 @@
     <text name="lacma.ent11" data="Microwave"/>
     <text name="lacma.ent12" data="Cabinet"/>
     <text name="lacma.ent13" data="Drawer"/>
+    <text name="lacma.ent14" data="Drawer"/>
     <text name="lacma.ent15" data="Faucet on=ent01 spot=3"/>
-    <text name="lacma.ent16" data="Apple on=ent06 spot=0"/>
-    <text name="lacma.ent17" data="Bowl on=ent03 spot=2"/>
-    <text name="lacma.ent18" data="Mug on=ent03 spot=1"/>
-    <text name="lacma.ent19" data="Knife on=ent00 spot=3"/>
-    <text name="lacma.ent20" data="Potato on=ent06 spot=3"/>
-    <text name="lacma.ent21" data="Plate on=ent04 spot=0"/>
-    <text name="lacma.ent22" data="Egg on=ent04 spot=4"/>
-    <text name="lacma.ent23" data="Spoon on=ent04 spot=1"/>
-    <text name="lacma.ent24" data="ButterKnife on=ent04 spot=2"/>
-    <text name="lacma.ent25" data="Bowl on=ent04 spot=3"/>
-    <text name="lacma.ent26" data="Kettle on=ent00 spot=4"/>
-    <text name="lacma.ent27" data="PepperShaker on=ent00 spot=2"/>
-    <text name="lacma.ent28" data="Ladle on=ent00 spot=1"/>
-    <text name="lacma.ent29" data="Apple on=ent06 spot=4"/>
+    <text name="lacma.ent16" data="Apple on=ent04 spot=3"/>
+    <text name="lacma.ent17" data="Bowl on=ent03 spot=1"/>
+    <text name="lacma.ent18" data="Mug on=ent12 spot=1"/>
+    <text name="lacma.ent19" data="Knife on=ent06 spot=5"/>
+    <text name="lacma.ent20" data="Potato on=ent04 spot=4"/>
+    <text name="lacma.ent21" data="Plate on=ent00 spot=4"/>
+    <text name="lacma.ent22" data="Egg on=ent04 spot=1"/>
+    <text name="lacma.ent23" data="Knife on=ent06 spot=0"/>
+    <text name="lacma.ent24" data="WineBottle on=ent03 spot=3"/>
+    <text name="lacma.ent25" data="Spoon on=ent04 spot=5"/>
+    <text name="lacma.ent26" data="Apple on=ent06 spot=4"/>
+    <text name="lacma.ent27" data="DishSponge on=ent03 spot=5"/>
+    <text name="lacma.ent28" data="Kettle on=ent03 spot=4"/>
+    <text name="lacma.ent29" data="Tomato on=ent06 spot=3"/>
+    <text name="lacma.ent30" data="Bowl on=ent06 spot=2"/>
   </custom>
   <keyframe>
-    <key name="start" qpos="2.25 3.5 1.5708 0 0 0 0 0"/>
+    <key name="start" qpos="3 2.75 3.1416 0 0 0 0 0"/>
   </keyframe>
 </mujoco>

@@ -42,7 +42,7 @@
     </body>
     <body name="ent02" pos="0.318 0.6 0" euler="0 0 -1.5708">
       <geom name="ent02_v0" type="box" pos="0 0 0.46" size="0.4105 0.318 0.46" rgba="0.278 0.1586 0.2572 1"/>
-      <geom name="ent02_v1" type="box" pos="0 0.05 0.93" size="0.2873 0.1908 0.01" rgba="0.2224 0.1269 0.2058 1"/>
+      <geom name="ent02_v1" type="box" pos="0 0 0.93" size="0.3805 0.288 0.01" rgba="0.2224 0.1269 0.2058 1"/>
       <geom name="ent02_col" type="box" pos="0 0 0.46" size="0.4105 0.318 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
     <body name="ent03" pos="2.05 0.309 0" euler="0 0 0">
@@ -142,91 +142,91 @@
         <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.177 0.1855 0.015" rgba="0.3815 0.2745 0.2059 1"/>
       </body>
     </body>
-    <body name="ent15" mocap="true" pos="3.8425 4.164 0.9605" euler="0 0 3.1416">
+    <body name="ent15" mocap="true" pos="3.7917 4.1905 0.9605" euler="0 0 3.1416">
       <geom name="ent15_box" type="box" pos="0 0 0" size="0.043 0.107 0.1605" rgba="0.7441 0.673 0.8281 1"/>
       <geom name="ent15_ell" type="ellipsoid" pos="0 0 -50" size="0.043 0.107 0.1605" rgba="0.7441 0.673 0.8281 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="1.969 4.48 1.242" euler="0 0 3.1416">
+    <body name="ent16" mocap="true" pos="2.35 4.4575 1.242" euler="0 0 3.1416">
       <geom name="ent16_box" type="box" pos="0 0 -50" size="0.042 0.042 0.042" rgba="0.8278 0.1138 0.1617 1"/>
       <geom name="ent16_ell" type="ellipsoid" pos="0 0 0" size="0.042 0.042 0.042" rgba="0.8278 0.1138 0.1617 1"/>
     </body>
-    <body name="ent17" mocap="true" pos="3.2395 0.284 0.064" euler="0 0 0">
+    <body name="ent17" mocap="true" pos="2.35 4.6525 1.234" euler="0 0 3.1416">
       <geom name="ent17_box" type="box" pos="0 0 -50" size="0.087 0.087 0.034" rgba="0.2702 0.423 0.828 1"/>
       <geom name="ent17_ell" type="ellipsoid" pos="0 0 0" size="0.087 0.087 0.034" rgba="0.2702 0.423 0.828 1"/>
     </body>
-    <body name="ent18" mocap="true" pos="2.35 4.48 1.2535" euler="0 0 3.1416">
+    <body name="ent18" mocap="true" pos="3.235 2.8877 0.8135" euler="0 0 1.5708">
       <geom name="ent18_box" type="box" pos="0 0 0" size="0.0485 0.0485 0.0535" rgba="0.9625 0.8964 0.8738 1"/>
       <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.0485 0.0485 0.0535" rgba="0.9625 0.8964 0.8738 1"/>
     </body>
-    <body name="ent19" mocap="true" pos="0.15 3.8645 0.0995" euler="0 0 -1.5708">
+    <body name="ent19" mocap="true" pos="3.235 1.9123 0.7695" euler="0 0 1.5708">
       <geom name="ent19_box" type="box" pos="0 0 0" size="0.139 0.0185 0.0095" rgba="0.646 0.6919 0.6804 1"/>
       <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.139 0.0185 0.0095" rgba="0.646 0.6919 0.6804 1"/>
     </body>
-    <body name="ent20" mocap="true" pos="4.88 1.15 0.9575" euler="0 0 1.5708">
+    <body name="ent20" mocap="true" pos="4.55 1.7433 0.9575" euler="0 0 1.5708">
       <geom name="ent20_box" type="box" pos="0 0 -50" size="0.0535 0.0375 0.0375" rgba="0.5561 0.4025 0.2119 1"/>
       <geom name="ent20_ell" type="ellipsoid" pos="0 0 0" size="0.0535 0.0375 0.0375" rgba="0.5561 0.4025 0.2119 1"/>
     </body>
-    <body name="ent21" mocap="true" pos="4.88 1.92 0.935" euler="0 0 1.5708">
+    <body name="ent21" mocap="true" pos="4.85 1.15 0.935" euler="0 0 1.5708">
       <geom name="ent21_box" type="box" pos="0 0 -50" size="0.124 0.124 0.015" rgba="0.98 0.98 0.98 1"/>
       <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.124 0.124 0.015" rgba="0.98 0.98 0.98 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="2.65 1.7885 0.789" euler="0 0 1.5708">
+    <body name="ent22" mocap="true" pos="2.05 0.1545 0.949" euler="0 0 0">
       <geom name="ent22_box" type="box" pos="0 0 -50" size="0.024 0.024 0.029" rgba="0.98 0.8651 0.9106 1"/>
       <geom name="ent22_ell" type="ellipsoid" pos="0 0 0" size="0.024 0.024 0.029" rgba="0.98 0.8651 0.9106 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="4.52 1.92 1.002" euler="0 0 1.5708">
+    <body name="ent23" mocap="true" pos="4.55 0.5567 1.002" euler="0 0 1.5708">
       <geom name="ent23_box" type="box" pos="0 0 0" size="0.1185 0.1185 0.082" rgba="0.4821 0.5213 0.5923 1"/>
       <geom name="ent23_ell" type="ellipsoid" pos="0 0 -50" size="0.1185 0.1185 0.082" rgba="0.4821 0.5213 0.5923 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="3.35 1.7885 0.813" euler="0 0 1.5708">
+    <body name="ent24" mocap="true" pos="3.235 2.4 0.813" euler="0 0 1.5708">
       <geom name="ent24_box" type="box" pos="0 0 0" size="0.048 0.048 0.053" rgba="0.9602 0.83 0.832 1"/>
       <geom name="ent24_ell" type="ellipsoid" pos="0 0 -50" size="0.048 0.048 0.053" rgba="0.9602 0.83 0.832 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="2.731 4.48 1.228" euler="0 0 3.1416">
+    <body name="ent25" mocap="true" pos="2.765 2.4 0.788" euler="0 0 1.5708">
       <geom name="ent25_box" type="box" pos="0 0 0" size="0.1405 0.0375 0.028" rgba="0.3191 0.2219 0.3424 1"/>
       <geom name="ent25_ell" type="ellipsoid" pos="0 0 -50" size="0.1405 0.0375 0.028" rgba="0.3191 0.2219 0.3424 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="4.719 3.8 0.1" euler="0 0 1.5708">
+    <body name="ent26" mocap="true" pos="2.016 4.4575 1.21" euler="0 0 3.1416">
       <geom name="ent26_box" type="box" pos="0 0 0" size="0.1485 0.02 0.01" rgba="0.6529 0.7793 0.789 1"/>
       <geom name="ent26_ell" type="ellipsoid" pos="0 0 -50" size="0.1485 0.02 0.01" rgba="0.6529 0.7793 0.789 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="2.05 0.12 0.9295" euler="0 0 0">
+    <body name="ent27" mocap="true" pos="4.85 1.7433 0.9295" euler="0 0 1.5708">
       <geom name="ent27_box" type="box" pos="0 0 0" size="0.143 0.038 0.0095" rgba="0.2504 0.2485 0.1914 1"/>
       <geom name="ent27_ell" type="ellipsoid" pos="0 0 -50" size="0.143 0.038 0.0095" rgba="0.2504 0.2485 0.1914 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="4.85 3.857 0.099" euler="0 0 1.5708">
+    <body name="ent28" mocap="true" pos="2.016 4.6525 1.209" euler="0 0 3.1416">
       <geom name="ent28_box" type="box" pos="0 0 0" size="0.136 0.018 0.009" rgba="0.6493 0.756 0.7065 1"/>
       <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.136 0.018 0.009" rgba="0.6493 0.756 0.7065 1"/>
     </body>
-    <body name="ent29" mocap="true" pos="4.52 0.38 1.073" euler="0 0 1.5708">
+    <body name="ent29" mocap="true" pos="4.85 0.5567 1.073" euler="0 0 1.5708">
       <geom name="ent29_box" type="box" pos="0 0 -50" size="0.041 0.041 0.153" rgba="0.1533 0.4002 0.1522 1"/>
       <geom name="ent29_ell" type="ellipsoid" pos="0 0 0" size="0.041 0.041 0.153" rgba="0.1533 0.4002 0.1522 1"/>
     </body>
-    <body name="ent30" mocap="true" pos="0.662 1.901 0.099" euler="0 0 -1.5708">
+    <body name="ent30" mocap="true" pos="0.594 1.8807 0.099" euler="0 0 -1.5708">
       <geom name="ent30_box" type="box" pos="0 0 -50" size="0.0785 0.0785 0.069" rgba="0.4341 0.7904 0.3695 1"/>
       <geom name="ent30_ell" type="ellipsoid" pos="0 0 0" size="0.0785 0.0785 0.069" rgba="0.4341 0.7904 0.3695 1"/>
     </body>
-    <body name="ent31" mocap="true" pos="0.15 3.7355 0.097" euler="0 0 -1.5708">
+    <body name="ent31" mocap="true" pos="2.684 4.4575 1.207" euler="0 0 3.1416">
       <geom name="ent31_box" type="box" pos="0 0 0" size="0.094 0.014 0.007" rgba="0.8559 0.7774 0.8528 1"/>
       <geom name="ent31_ell" type="ellipsoid" pos="0 0 -50" size="0.094 0.014 0.007" rgba="0.8559 0.7774 0.8528 1"/>
     </body>
-    <body name="ent32" mocap="true" pos="0.662 1.6 0.1015" euler="0 0 -1.5708">
+    <body name="ent32" mocap="true" pos="0.594 1.6 0.1015" euler="0 0 -1.5708">
       <geom name="ent32_box" type="box" pos="0 0 -50" size="0.082 0.082 0.0715" rgba="0.3768 0.7201 0.3019 1"/>
       <geom name="ent32_ell" type="ellipsoid" pos="0 0 0" size="0.082 0.082 0.0715" rgba="0.3768 0.7201 0.3019 1"/>
     </body>
-    <body name="ent33" mocap="true" pos="1.372 0.498 1.009" euler="0 0 0">
+    <body name="ent33" mocap="true" pos="2.05 0.4635 1.009" euler="0 0 0">
       <geom name="ent33_box" type="box" pos="0 0 -50" size="0.0345 0.0345 0.089" rgba="0.4459 0.6991 0.4334 1"/>
       <geom name="ent33_ell" type="ellipsoid" pos="0 0 0" size="0.0345 0.0345 0.089" rgba="0.4459 0.6991 0.4334 1"/>
     </body>
-    <body name="ent34" mocap="true" pos="0.294 3.7355 0.101" euler="0 0 -1.5708">
+    <body name="ent34" mocap="true" pos="2.765 2.8877 0.771" euler="0 0 1.5708">
       <geom name="ent34_box" type="box" pos="0 0 0" size="0.1645 0.022 0.011" rgba="0.6221 0.7757 0.7101 1"/>
       <geom name="ent34_ell" type="ellipsoid" pos="0 0 -50" size="0.1645 0.022 0.011" rgba="0.6221 0.7757 0.7101 1"/>
     </body>
-    <body name="ent35" mocap="true" pos="3.0575 4.63 0.8195" euler="0 0 3.1416">
+    <body name="ent35" mocap="true" pos="3.1083 4.4835 0.8195" euler="0 0 3.1416">
       <geom name="ent35_box" type="box" pos="0 0 0" size="0.049 0.0345 0.0195" rgba="0.9757 0.8721 0.1861 1"/>
       <geom name="ent35_ell" type="ellipsoid" pos="0 0 -50" size="0.049 0.0345 0.0195" rgba="0.9757 0.8721 0.1861 1"/>
     </body>
-    <body name="ent36" mocap="true" pos="2.65 3.0115 0.8355" euler="0 0 1.5708">
+    <body name="ent36" mocap="true" pos="1.518 0.1545 0.9955" euler="0 0 0">
       <geom name="ent36_box" type="box" pos="0 0 -50" size="0.086 0.086 0.0755" rgba="0.3954 0.7919 0.2668 1"/>
       <geom name="ent36_ell" type="ellipsoid" pos="0 0 0" size="0.086 0.086 0.0755" rgba="0.3954 0.7919 0.2668 1"/>
     </body>
@@ -263,27 +263,27 @@
     <text name="lacma.ent13" data="Drawer"/>
     <text name="lacma.ent14" data="Drawer"/>
     <text name="lacma.ent15" data="Faucet on=ent01 spot=1"/>
-    <text name="lacma.ent16" data="Apple on=ent06 spot=2"/>
-    <text name="lacma.ent17" data="Bowl on=ent12 spot=1"/>
-    <text name="lacma.ent18" data="Mug on=ent06 spot=0"/>
-    <text name="lacma.ent19" data="Knife on=ent13 spot=4"/>
-    <text name="lacma.ent20" data="Potato on=ent00 spot=3"/>
-    <text name="lacma.ent21" data="Plate on=ent00 spot=5"/>
-    <text name="lacma.ent22" data="Egg on=ent04 spot=1"/>
-    <text name="lacma.ent23" data="Pot on=ent00 spot=2"/>
-    <text name="lacma.ent24" data="Mug on=ent04 spot=4"/>
-    <text name="lacma.ent25" data="Ladle on=ent06 spot=1"/>
-    <text name="lacma.ent26" data="Knife on=ent14 spot=0"/>
-    <text name="lacma.ent27" data="Spatula on=ent03 spot=3"/>
-    <text name="lacma.ent28" data="Knife on=ent14 spot=5"/>
-    <text name="lacma.ent29" data="WineBottle on=ent00 spot=1"/>
+    <text name="lacma.ent16" data="Apple on=ent06 spot=0"/>
+    <text name="lacma.ent17" data="Bowl on=ent06 spot=3"/>
+    <text name="lacma.ent18" data="Mug on=ent04 spot=5"/>
+    <text name="lacma.ent19" data="Knife on=ent04 spot=4"/>
+    <text name="lacma.ent20" data="Potato on=ent00 spot=2"/>
+    <text name="lacma.ent21" data="Plate on=ent00 spot=3"/>
+    <text name="lacma.ent22" data="Egg on=ent03 spot=3"/>
+    <text name="lacma.ent23" data="Pot on=ent00 spot=1"/>
+    <text name="lacma.ent24" data="Mug on=ent04 spot=3"/>
+    <text name="lacma.ent25" data="Ladle on=ent04 spot=0"/>
+    <text name="lacma.ent26" data="Knife on=ent06 spot=2"/>
+    <text name="lacma.ent27" data="Spatula on=ent00 spot=5"/>
+    <text name="lacma.ent28" data="Knife on=ent06 spot=5"/>
+    <text name="lacma.ent29" data="WineBottle on=ent00 spot=4"/>
     <text name="lacma.ent30" data="Lettuce on=ent10 spot=1"/>
-    <text name="lacma.ent31" data="ButterKnife on=ent13 spot=5"/>
+    <text name="lacma.ent31" data="ButterKnife on=ent06 spot=1"/>
     <text name="lacma.ent32" data="Lettuce on=ent10 spot=0"/>
-    <text name="lacma.ent33" data="SoapBottle on=ent03 spot=1"/>
-    <text name="lacma.ent34" data="Knife on=ent13 spot=2"/>
+    <text name="lacma.ent33" data="SoapBottle on=ent03 spot=0"/>
+    <text name="lacma.ent34" data="Knife on=ent04 spot=2"/>
     <text name="lacma.ent35" data="DishSponge on=ent01 spot=5"/>
-    <text name="lacma.ent36" data="Lettuce on=ent04 spot=2"/>
+    <text name="lacma.ent36" data="Lettuce on=ent03 spot=4"/>
   </custom>
   <keyframe>
     <key name="start" qpos="0.5 3.25 4.7124 0 0 0 0 0"/>

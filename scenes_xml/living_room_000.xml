@@ -142,61 +142,61 @@
         <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.09 0.12 0.015" rgba="0.35 0.35 0.35 1"/>
       </body>
     </body>
-    <body name="ent15" mocap="true" pos="5.2485 4.7485 0.83" euler="0 0 0">
+    <body name="ent15" mocap="true" pos="5.2485 0.2515 0.83" euler="0 0 0">
       <geom name="ent15_box" type="box" pos="0 0 -50" size="0.1815 0.1815 0.83" rgba="0.7767 0.7674 0.7183 1"/>
       <geom name="ent15_ell" type="ellipsoid" pos="0 0 0" size="0.1815 0.1815 0.83" rgba="0.7767 0.7674 0.7183 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="3.3 2.2655 0.582" euler="0 0 0">
-      <geom name="ent16_box" type="box" pos="0 0 0" size="0.185 0.1585 0.132" rgba="0.6721 0.5675 0.3216 1"/>
-      <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.185 0.1585 0.132" rgba="0.6721 0.5675 0.3216 1"/>
+    <body name="ent16" mocap="true" pos="0.764 2.1053 0.582" euler="0 0 -1.5708">
+      <geom name="ent16_box" type="box" pos="0 0 0" size="0.185 0.1585 0.132" rgba="0.7175 0.5216 0.4524 1"/>
+      <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.185 0.1585 0.132" rgba="0.7175 0.5216 0.4524 1"/>
     </body>
-    <body name="ent17" mocap="true" pos="2.1465 4.88 0.5635" euler="0 0 3.1416">
-      <geom name="ent17_box" type="box" pos="0 0 0" size="0.0265 0.096 0.0135" rgba="0.0492 0.1971 0.1313 1"/>
-      <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.0265 0.096 0.0135" rgba="0.0492 0.1971 0.1313 1"/>
+    <body name="ent17" mocap="true" pos="0.764 1.4 0.4615" euler="0 0 -1.5708">
+      <geom name="ent17_box" type="box" pos="0 0 0" size="0.023 0.083 0.0115" rgba="0.0492 0.1971 0.1313 1"/>
+      <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.023 0.083 0.0115" rgba="0.0492 0.1971 0.1313 1"/>
     </body>
-    <body name="ent18" mocap="true" pos="0.15 4.55 0.0395" euler="0 0 -1.5708">
-      <geom name="ent18_box" type="box" pos="0 0 0" size="0.0335 0.0195 0.0095" rgba="0.7778 0.7323 0.2786 1"/>
-      <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.0335 0.0195 0.0095" rgba="0.7778 0.7323 0.2786 1"/>
+    <body name="ent18" mocap="true" pos="3.1868 4.7515 0.5595" euler="0 0 3.1416">
+      <geom name="ent18_box" type="box" pos="0 0 0" size="0.0335 0.0195 0.0095" rgba="0.8323 0.7286 0.3038 1"/>
+      <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.0335 0.0195 0.0095" rgba="0.8323 0.7286 0.3038 1"/>
     </body>
-    <body name="ent19" mocap="true" pos="4.4955 4.689 0.605" euler="0 0 3.1416">
-      <geom name="ent19_box" type="box" pos="0 0 0" size="0.0425 0.0275 0.005" rgba="0.1437 0.4536 0.7905 1"/>
-      <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.0425 0.0275 0.005" rgba="0.1437 0.4536 0.7905 1"/>
+    <body name="ent19" mocap="true" pos="0.3775 3.5987 0.0945" euler="0 0 -1.5708">
+      <geom name="ent19_box" type="box" pos="0 0 0" size="0.0385 0.025 0.0045" rgba="0.1437 0.4536 0.7905 1"/>
+      <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.0385 0.025 0.0045" rgba="0.1437 0.4536 0.7905 1"/>
     </body>
-    <body name="ent20" mocap="true" pos="2.8 4.623 0.6845" euler="0 0 3.1416">
-      <geom name="ent20_box" type="box" pos="0 0 -50" size="0.067 0.067 0.1345" rgba="0.3181 0.5657 0.6655 1"/>
-      <geom name="ent20_ell" type="ellipsoid" pos="0 0 0" size="0.067 0.067 0.1345" rgba="0.3181 0.5657 0.6655 1"/>
+    <body name="ent20" mocap="true" pos="3.3 2.2178 0.5845" euler="0 0 0">
+      <geom name="ent20_box" type="box" pos="0 0 -50" size="0.067 0.067 0.1345" rgba="0.2657 0.6655 0.6739 1"/>
+      <geom name="ent20_ell" type="ellipsoid" pos="0 0 0" size="0.067 0.067 0.1345" rgba="0.2657 0.6655 0.6739 1"/>
     </body>
-    <body name="ent21" mocap="true" pos="3.739 2.2655 0.603" euler="0 0 0">
-      <geom name="ent21_box" type="box" pos="0 0 -50" size="0.0765 0.0765 0.153" rgba="0.2534 0.6101 0.6433 1"/>
-      <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.0765 0.0765 0.153" rgba="0.2534 0.6101 0.6433 1"/>
+    <body name="ent21" mocap="true" pos="4.2923 4.7845 0.7275" euler="0 0 3.1416">
+      <geom name="ent21_box" type="box" pos="0 0 -50" size="0.064 0.064 0.1275" rgba="0.2534 0.6101 0.6433 1"/>
+      <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.064 0.064 0.1275" rgba="0.2534 0.6101 0.6433 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="2.861 2.2655 0.4635" euler="0 0 0">
-      <geom name="ent22_box" type="box" pos="0 0 0" size="0.155 0.1095 0.0135" rgba="0.2996 0.3431 0.407 1"/>
-      <geom name="ent22_ell" type="ellipsoid" pos="0 0 -50" size="0.155 0.1095 0.0135" rgba="0.2996 0.3431 0.407 1"/>
+    <body name="ent22" mocap="true" pos="3.6727 1.8822 0.4635" euler="0 0 0">
+      <geom name="ent22_box" type="box" pos="0 0 0" size="0.155 0.1095 0.0135" rgba="0.3431 0.377 0.4445 1"/>
+      <geom name="ent22_ell" type="ellipsoid" pos="0 0 -50" size="0.155 0.1095 0.0135" rgba="0.3431 0.377 0.4445 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="3.739 1.8345 0.585" euler="0 0 0">
-      <geom name="ent23_box" type="box" pos="0 0 0" size="0.189 0.162 0.135" rgba="0.797 0.5284 0.4763 1"/>
-      <geom name="ent23_ell" type="ellipsoid" pos="0 0 -50" size="0.189 0.162 0.135" rgba="0.797 0.5284 0.4763 1"/>
+    <body name="ent23" mocap="true" pos="0.764 0.6947 0.584" euler="0 0 -1.5708">
+      <geom name="ent23_box" type="box" pos="0 0 0" size="0.188 0.161 0.134" rgba="0.797 0.5284 0.4763 1"/>
+      <geom name="ent23_ell" type="ellipsoid" pos="0 0 -50" size="0.188 0.161 0.134" rgba="0.797 0.5284 0.4763 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="5.302 1.489 1.2075" euler="0 0 1.5708">
-      <geom name="ent24_box" type="box" pos="0 0 0" size="0.041 0.0765 0.0075" rgba="0.0338 0.0608 0.1393 1"/>
-      <geom name="ent24_ell" type="ellipsoid" pos="0 0 -50" size="0.041 0.0765 0.0075" rgba="0.0338 0.0608 0.1393 1"/>
+    <body name="ent24" mocap="true" pos="5.4205 1.4727 1.2075" euler="0 0 1.5708">
+      <geom name="ent24_box" type="box" pos="0 0 0" size="0.041 0.0765 0.0075" rgba="0.0608 0.1193 0.1017 1"/>
+      <geom name="ent24_ell" type="ellipsoid" pos="0 0 -50" size="0.041 0.0765 0.0075" rgba="0.0608 0.1193 0.1017 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="5.302 1.2 1.206" euler="0 0 1.5708">
-      <geom name="ent25_box" type="box" pos="0 0 0" size="0.0735 0.006 0.006" rgba="0.1487 0.2518 0.7075 1"/>
-      <geom name="ent25_ell" type="ellipsoid" pos="0 0 -50" size="0.0735 0.006 0.006" rgba="0.1487 0.2518 0.7075 1"/>
+    <body name="ent25" mocap="true" pos="4.5077 4.6408 0.606" euler="0 0 3.1416">
+      <geom name="ent25_box" type="box" pos="0 0 0" size="0.074 0.006 0.006" rgba="0.1487 0.2518 0.7075 1"/>
+      <geom name="ent25_ell" type="ellipsoid" pos="0 0 -50" size="0.074 0.006 0.006" rgba="0.1487 0.2518 0.7075 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="4.3045 4.88 0.6065" euler="0 0 3.1416">
-      <geom name="ent26_box" type="box" pos="0 0 0" size="0.0795 0.0065 0.0065" rgba="0.085 0.2759 0.7168 1"/>
-      <geom name="ent26_ell" type="ellipsoid" pos="0 0 -50" size="0.0795 0.0065 0.0065" rgba="0.085 0.2759 0.7168 1"/>
+    <body name="ent26" mocap="true" pos="5.2615 1.2 1.2065" euler="0 0 1.5708">
+      <geom name="ent26_box" type="box" pos="0 0 0" size="0.0795 0.0065 0.0065" rgba="0.1759 0.2168 0.7748 1"/>
+      <geom name="ent26_ell" type="ellipsoid" pos="0 0 -50" size="0.0795 0.0065 0.0065" rgba="0.1759 0.2168 0.7748 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="5.38 0.911 1.2765" euler="0 0 1.5708">
-      <geom name="ent27_box" type="box" pos="0 0 -50" size="0.0385 0.0385 0.0765" rgba="0.98 0.9095 0.7842 1"/>
-      <geom name="ent27_ell" type="ellipsoid" pos="0 0 0" size="0.0385 0.0385 0.0765" rgba="0.98 0.9095 0.7842 1"/>
+    <body name="ent27" mocap="true" pos="4.2923 4.6408 0.6635" euler="0 0 3.1416">
+      <geom name="ent27_box" type="box" pos="0 0 -50" size="0.032 0.032 0.0635" rgba="0.98 0.9095 0.7842 1"/>
+      <geom name="ent27_ell" type="ellipsoid" pos="0 0 0" size="0.032 0.032 0.0635" rgba="0.98 0.9095 0.7842 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="4.4 4.689 0.6055" euler="0 0 3.1416">
-      <geom name="ent28_box" type="box" pos="0 0 0" size="0.0705 0.0055 0.0055" rgba="0.1078 0.1663 0.6369 1"/>
-      <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.0705 0.0055 0.0055" rgba="0.1078 0.1663 0.6369 1"/>
+    <body name="ent28" mocap="true" pos="5.2615 0.9273 1.2055" euler="0 0 1.5708">
+      <geom name="ent28_box" type="box" pos="0 0 0" size="0.0705 0.0055 0.0055" rgba="0.0663 0.1369 0.6205 1"/>
+      <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.0705 0.0055 0.0055" rgba="0.0663 0.1369 0.6205 1"/>
     </body>
     <body name="ent29" mocap="true" pos="0 0 -50" euler="0 0 0">
       <geom name="ent29_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
@@ -260,21 +260,21 @@
     <text name="lacma.ent11" data="Safe"/>
     <text name="lacma.ent13" data="Drawer"/>
     <text name="lacma.ent15" data="FloorLamp on=world spot=0"/>
-    <text name="lacma.ent16" data="Box on=ent02 spot=0"/>
-    <text name="lacma.ent17" data="RemoteControl on=ent01 spot=5"/>
-    <text name="lacma.ent18" data="KeyChain on=ent11 spot=3"/>
-    <text name="lacma.ent19" data="CreditCard on=ent03 spot=1"/>
-    <text name="lacma.ent20" data="Vase on=ent01 spot=0"/>
-    <text name="lacma.ent21" data="Vase on=ent02 spot=2"/>
-    <text name="lacma.ent22" data="Laptop on=ent02 spot=1"/>
-    <text name="lacma.ent23" data="Box on=ent02 spot=5"/>
-    <text name="lacma.ent24" data="CellPhone on=ent04 spot=2"/>
-    <text name="lacma.ent25" data="Pen on=ent04 spot=0"/>
-    <text name="lacma.ent26" data="Pen on=ent03 spot=5"/>
-    <text name="lacma.ent27" data="Candle on=ent04 spot=4"/>
-    <text name="lacma.ent28" data="Pen on=ent03 spot=0"/>
+    <text name="lacma.ent16" data="Box on=ent00 spot=1"/>
+    <text name="lacma.ent17" data="RemoteControl on=ent00 spot=0"/>
+    <text name="lacma.ent18" data="KeyChain on=ent01 spot=2"/>
+    <text name="lacma.ent19" data="CreditCard on=ent13 spot=1"/>
+    <text name="lacma.ent20" data="Vase on=ent02 spot=0"/>
+    <text name="lacma.ent21" data="Vase on=ent03 spot=3"/>
+    <text name="lacma.ent22" data="Laptop on=ent02 spot=5"/>
+    <text name="lacma.ent23" data="Box on=ent00 spot=2"/>
+    <text name="lacma.ent24" data="CellPhone on=ent04 spot=5"/>
+    <text name="lacma.ent25" data="Pen on=ent03 spot=0"/>
+    <text name="lacma.ent26" data="Pen on=ent04 spot=0"/>
+    <text name="lacma.ent27" data="Candle on=ent03 spot=1"/>
+    <text name="lacma.ent28" data="Pen on=ent04 spot=1"/>
   </custom>
   <keyframe>
-    <key name="start" qpos="3.5 1.25 0 0 0 0 0 0"/>
+    <key name="start" qpos="3.25 0.75 0 0 0 0 0 0"/>
   </keyframe>
 </mujoco>

@@ -142,61 +142,61 @@
         <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.09 0.12 0.015" rgba="0.35 0.35 0.35 1"/>
       </body>
     </body>
-    <body name="ent15" mocap="true" pos="7.5125 6.2625 0.7665" euler="0 0 0">
-      <geom name="ent15_box" type="box" pos="0 0 -50" size="0.1675 0.1675 0.7665" rgba="0.8677 0.7968 0.5833 1"/>
-      <geom name="ent15_ell" type="ellipsoid" pos="0 0 0" size="0.1675 0.1675 0.7665" rgba="0.8677 0.7968 0.5833 1"/>
+    <body name="ent15" mocap="true" pos="0.2375 6.2625 0.7665" euler="0 0 0">
+      <geom name="ent15_box" type="box" pos="0 0 -50" size="0.1675 0.1675 0.7665" rgba="0.8468 0.7333 0.5903 1"/>
+      <geom name="ent15_ell" type="ellipsoid" pos="0 0 0" size="0.1675 0.1675 0.7665" rgba="0.8468 0.7333 0.5903 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="0.22 0.4695 0.5655" euler="0 0 -1.5708">
-      <geom name="ent16_box" type="box" pos="0 0 0" size="0.162 0.139 0.1155" rgba="0.7516 0.6625 0.4539 1"/>
-      <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.162 0.139 0.1155" rgba="0.7516 0.6625 0.4539 1"/>
+    <body name="ent16" mocap="true" pos="0.3528 0.6497 0.5755" euler="0 0 -1.5708">
+      <geom name="ent16_box" type="box" pos="0 0 0" size="0.1755 0.1505 0.1255" rgba="0.8039 0.5537 0.4087 1"/>
+      <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.1755 0.1505 0.1255" rgba="0.8039 0.5537 0.4087 1"/>
     </body>
-    <body name="ent17" mocap="true" pos="7.63 0.588 0.612" euler="0 0 1.5708">
-      <geom name="ent17_box" type="box" pos="0 0 0" size="0.0235 0.085 0.012" rgba="0.0424 0.1894 0.0631 1"/>
-      <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.0235 0.085 0.012" rgba="0.0424 0.1894 0.0631 1"/>
+    <body name="ent17" mocap="true" pos="7.363 0.622 0.6115" euler="0 0 1.5708">
+      <geom name="ent17_box" type="box" pos="0 0 0" size="0.0225 0.0815 0.0115" rgba="0.1894 0.0431 0.1801 1"/>
+      <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.0225 0.0815 0.0115" rgba="0.1894 0.0431 0.1801 1"/>
     </body>
-    <body name="ent18" mocap="true" pos="2.0575 0.405 0.6105" euler="0 0 0">
-      <geom name="ent18_box" type="box" pos="0 0 0" size="0.037 0.021 0.0105" rgba="0.9153 0.699 0.3007 1"/>
-      <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.037 0.021 0.0105" rgba="0.9153 0.699 0.3007 1"/>
+    <body name="ent18" mocap="true" pos="2.771 2.73 0.461" euler="0 0 1.5708">
+      <geom name="ent18_box" type="box" pos="0 0 0" size="0.038 0.0215 0.011" rgba="0.8507 0.6931 0.3338 1"/>
+      <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.038 0.0215 0.011" rgba="0.8507 0.6931 0.3338 1"/>
     </body>
-    <body name="ent19" mocap="true" pos="5.337 0.15 0.0945" euler="0 0 0">
-      <geom name="ent19_box" type="box" pos="0 0 0" size="0.0395 0.0255 0.0045" rgba="0.1405 0.4518 0.7635 1"/>
-      <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.0395 0.0255 0.0045" rgba="0.1405 0.4518 0.7635 1"/>
+    <body name="ent19" mocap="true" pos="7.52 2.0193 0.5545" euler="0 0 1.5708">
+      <geom name="ent19_box" type="box" pos="0 0 0" size="0.0395 0.0255 0.0045" rgba="0.1518 0.4635 0.7453 1"/>
+      <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.0395 0.0255 0.0045" rgba="0.1518 0.4635 0.7453 1"/>
     </body>
-    <body name="ent20" mocap="true" pos="7.505 4.5 1.3305" euler="0 0 1.5708">
-      <geom name="ent20_box" type="box" pos="0 0 -50" size="0.065 0.065 0.1305" rgba="0.3367 0.5997 0.5905 1"/>
-      <geom name="ent20_ell" type="ellipsoid" pos="0 0 0" size="0.065 0.065 0.1305" rgba="0.3367 0.5997 0.5905 1"/>
+    <body name="ent20" mocap="true" pos="7.4762 4.15 1.3465" euler="0 0 1.5708">
+      <geom name="ent20_box" type="box" pos="0 0 -50" size="0.073 0.073 0.1465" rgba="0.2905 0.5933 0.56 1"/>
+      <geom name="ent20_ell" type="ellipsoid" pos="0 0 0" size="0.073 0.073 0.1465" rgba="0.2905 0.5933 0.56 1"/>
     </body>
-    <body name="ent21" mocap="true" pos="2.2 0.12 0.62" euler="0 0 0">
-      <geom name="ent21_box" type="box" pos="0 0 0" size="0.109 0.0795 0.02" rgba="0.5267 0.2157 0.265 1"/>
-      <geom name="ent21_ell" type="ellipsoid" pos="0 0 -50" size="0.109 0.0795 0.02" rgba="0.5267 0.2157 0.265 1"/>
+    <body name="ent21" mocap="true" pos="2.771 1.97 0.468" euler="0 0 1.5708">
+      <geom name="ent21_box" type="box" pos="0 0 0" size="0.1 0.0725 0.018" rgba="0.6157 0.215 0.2015 1"/>
+      <geom name="ent21_ell" type="ellipsoid" pos="0 0 -50" size="0.1 0.0725 0.018" rgba="0.6157 0.215 0.2015 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="7.41 1.304 0.5615" euler="0 0 1.5708">
-      <geom name="ent22_box" type="box" pos="0 0 0" size="0.0235 0.0845 0.0115" rgba="0.0446 0.054 0.1104 1"/>
-      <geom name="ent22_ell" type="ellipsoid" pos="0 0 -50" size="0.0235 0.0845 0.0115" rgba="0.0446 0.054 0.1104 1"/>
+    <body name="ent22" mocap="true" pos="7.52 1.3033 0.5615" euler="0 0 1.5708">
+      <geom name="ent22_box" type="box" pos="0 0 0" size="0.0225 0.0815 0.0115" rgba="0.0904 0.1897 0.1912 1"/>
+      <geom name="ent22_ell" type="ellipsoid" pos="0 0 -50" size="0.0225 0.0815 0.0115" rgba="0.0904 0.1897 0.1912 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="7.0145 6.209 0.09" euler="0 0 3.1416">
-      <geom name="ent23_box" type="box" pos="0 0 0" size="0.0545 0.0545 0.06" rgba="0.8824 0.9236 0.8 1"/>
-      <geom name="ent23_ell" type="ellipsoid" pos="0 0 -50" size="0.0545 0.0545 0.06" rgba="0.8824 0.9236 0.8 1"/>
+    <body name="ent23" mocap="true" pos="6.7437 6.1842 0.084" euler="0 0 3.1416">
+      <geom name="ent23_box" type="box" pos="0 0 0" size="0.049 0.049 0.054" rgba="0.9236 0.85 0.9069 1"/>
+      <geom name="ent23_ell" type="ellipsoid" pos="0 0 -50" size="0.049 0.049 0.054" rgba="0.9236 0.85 0.9069 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="2.822 1.9 0.466" euler="0 0 1.5708">
-      <geom name="ent24_box" type="box" pos="0 0 0" size="0.182 0.1285 0.016" rgba="0.3104 0.3769 0.3414 1"/>
-      <geom name="ent24_ell" type="ellipsoid" pos="0 0 -50" size="0.182 0.1285 0.016" rgba="0.3104 0.3769 0.3414 1"/>
+    <body name="ent24" mocap="true" pos="2.429 2.73 0.4645" euler="0 0 1.5708">
+      <geom name="ent24_box" type="box" pos="0 0 0" size="0.1615 0.114 0.0145" rgba="0.3114 0.4029 0.339 1"/>
+      <geom name="ent24_ell" type="ellipsoid" pos="0 0 -50" size="0.1615 0.114 0.0145" rgba="0.3114 0.4029 0.339 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="7.505 3.8 1.2055" euler="0 0 1.5708">
-      <geom name="ent25_box" type="box" pos="0 0 0" size="0.0905 0.0055 0.0055" rgba="0.9139 0.866 0.1015 1"/>
-      <geom name="ent25_ell" type="ellipsoid" pos="0 0 -50" size="0.0905 0.0055 0.0055" rgba="0.9139 0.866 0.1015 1"/>
+    <body name="ent25" mocap="true" pos="7.6588 4.4633 1.205" euler="0 0 1.5708">
+      <geom name="ent25_box" type="box" pos="0 0 0" size="0.081 0.005 0.005" rgba="0.98 0.8015 0.0701 1"/>
+      <geom name="ent25_ell" type="ellipsoid" pos="0 0 -50" size="0.081 0.005 0.005" rgba="0.98 0.8015 0.0701 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="0.591 0.4695 0.4595" euler="0 0 -1.5708">
-      <geom name="ent26_box" type="box" pos="0 0 0" size="0.1445 0.0965 0.0095" rgba="0.8069 0.7767 0.7843 1"/>
-      <geom name="ent26_ell" type="ellipsoid" pos="0 0 -50" size="0.1445 0.0965 0.0095" rgba="0.8069 0.7767 0.7843 1"/>
+    <body name="ent26" mocap="true" pos="0.6583 1.25 0.4595" euler="0 0 -1.5708">
+      <geom name="ent26_box" type="box" pos="0 0 0" size="0.142 0.0945 0.0095" rgba="0.8143 0.7878 0.7987 1"/>
+      <geom name="ent26_ell" type="ellipsoid" pos="0 0 -50" size="0.142 0.0945 0.0095" rgba="0.8143 0.7878 0.7987 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="2.822 2.8 0.579" euler="0 0 1.5708">
-      <geom name="ent27_box" type="box" pos="0 0 -50" size="0.0645 0.0645 0.129" rgba="0.3642 0.5388 0.6096 1"/>
-      <geom name="ent27_ell" type="ellipsoid" pos="0 0 0" size="0.0645 0.0645 0.129" rgba="0.3642 0.5388 0.6096 1"/>
+    <body name="ent27" mocap="true" pos="7.52 1.7807 0.701" euler="0 0 1.5708">
+      <geom name="ent27_box" type="box" pos="0 0 -50" size="0.0755 0.0755 0.151" rgba="0.2388 0.6096 0.6129 1"/>
+      <geom name="ent27_ell" type="ellipsoid" pos="0 0 0" size="0.0755 0.0755 0.151" rgba="0.2388 0.6096 0.6129 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="7.63 2.496 0.5625" euler="0 0 1.5708">
-      <geom name="ent28_box" type="box" pos="0 0 0" size="0.0255 0.0915 0.0125" rgba="0.1627 0.1892 0.128 1"/>
-      <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.0255 0.0915 0.0125" rgba="0.1627 0.1892 0.128 1"/>
+    <body name="ent28" mocap="true" pos="7.52 2.258 0.563" euler="0 0 1.5708">
+      <geom name="ent28_box" type="box" pos="0 0 0" size="0.0265 0.095 0.013" rgba="0.108 0.1484 0.082 1"/>
+      <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.0265 0.095 0.013" rgba="0.108 0.1484 0.082 1"/>
     </body>
     <body name="ent29" mocap="true" pos="0 0 -50" euler="0 0 0">
       <geom name="ent29_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
@@ -262,20 +262,20 @@
     <text name="lacma.ent13" data="Drawer"/>
     <text name="lacma.ent15" data="FloorLamp on=world spot=0"/>
     <text name="lacma.ent16" data="Box on=ent00 spot=5"/>
-    <text name="lacma.ent17" data="RemoteControl on=ent06 spot=5"/>
-    <text name="lacma.ent18" data="KeyChain on=ent03 spot=1"/>
-    <text name="lacma.ent19" data="CreditCard on=ent13 spot=4"/>
-    <text name="lacma.ent20" data="Vase on=ent04 spot=2"/>
-    <text name="lacma.ent21" data="Book on=ent03 spot=3"/>
-    <text name="lacma.ent22" data="RemoteControl on=ent01 spot=1"/>
-    <text name="lacma.ent23" data="Mug on=ent10 spot=1"/>
-    <text name="lacma.ent24" data="Laptop on=ent02 spot=4"/>
-    <text name="lacma.ent25" data="Pencil on=ent04 spot=1"/>
-    <text name="lacma.ent26" data="Newspaper on=ent00 spot=2"/>
-    <text name="lacma.ent27" data="Vase on=ent02 spot=5"/>
-    <text name="lacma.ent28" data="RemoteControl on=ent01 spot=5"/>
+    <text name="lacma.ent17" data="RemoteControl on=ent06 spot=2"/>
+    <text name="lacma.ent18" data="KeyChain on=ent02 spot=5"/>
+    <text name="lacma.ent19" data="CreditCard on=ent01 spot=1"/>
+    <text name="lacma.ent20" data="Vase on=ent04 spot=0"/>
+    <text name="lacma.ent21" data="Book on=ent02 spot=4"/>
+    <text name="lacma.ent22" data="RemoteControl on=ent01 spot=4"/>
+    <text name="lacma.ent23" data="Mug on=ent10 spot=2"/>
+    <text name="lacma.ent24" data="Laptop on=ent02 spot=2"/>
+    <text name="lacma.ent25" data="Pencil on=ent04 spot=5"/>
+    <text name="lacma.ent26" data="Newspaper on=ent00 spot=0"/>
+    <text name="lacma.ent27" data="Vase on=ent01 spot=0"/>
+    <text name="lacma.ent28" data="RemoteControl on=ent01 spot=3"/>
   </custom>
   <keyframe>
-    <key name="start" qpos="2 1.75 3.1416 0 0 0 0 0"/>
+    <key name="start" qpos="6.75 5.25 1.5708 0 0 0 0 0"/>
   </keyframe>
 </mujoco>

@@ -143,60 +143,60 @@
       </body>
     </body>
     <body name="ent15" mocap="true" pos="0.259 0.259 0.865" euler="0 0 0">
-      <geom name="ent15_box" type="box" pos="0 0 -50" size="0.189 0.189 0.865" rgba="0.7793 0.8695 0.6496 1"/>
-      <geom name="ent15_ell" type="ellipsoid" pos="0 0 0" size="0.189 0.189 0.865" rgba="0.7793 0.8695 0.6496 1"/>
+      <geom name="ent15_box" type="box" pos="0 0 -50" size="0.189 0.189 0.865" rgba="0.9195 0.7996 0.6866 1"/>
+      <geom name="ent15_ell" type="ellipsoid" pos="0 0 0" size="0.189 0.189 0.865" rgba="0.9195 0.7996 0.6866 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="6.767 3.2 0.5805" euler="0 0 1.5708">
-      <geom name="ent16_box" type="box" pos="0 0 0" size="0.183 0.157 0.1305" rgba="0.7919 0.6787 0.4107 1"/>
-      <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.183 0.157 0.1305" rgba="0.7919 0.6787 0.4107 1"/>
+    <body name="ent16" mocap="true" pos="7.1118 3.9057 0.5705" euler="0 0 1.5708">
+      <geom name="ent16_box" type="box" pos="0 0 0" size="0.169 0.145 0.1205" rgba="0.8287 0.6107 0.3595 1"/>
+      <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.169 0.145 0.1205" rgba="0.8287 0.6107 0.3595 1"/>
     </body>
-    <body name="ent17" mocap="true" pos="2.766 0.12 0.562" euler="0 0 0">
-      <geom name="ent17_box" type="box" pos="0 0 0" size="0.0235 0.0855 0.012" rgba="0.0797 0.0469 0.0689 1"/>
-      <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.0235 0.0855 0.012" rgba="0.0797 0.0469 0.0689 1"/>
+    <body name="ent17" mocap="true" pos="4.1032 4.3907 0.462" euler="0 0 1.5708">
+      <geom name="ent17_box" type="box" pos="0 0 0" size="0.0235 0.0855 0.012" rgba="0.0469 0.0489 0.1983 1"/>
+      <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.0235 0.0855 0.012" rgba="0.0469 0.0489 0.1983 1"/>
     </body>
-    <body name="ent18" mocap="true" pos="5.6975 6.38 1.2105" euler="0 0 3.1416">
-      <geom name="ent18_box" type="box" pos="0 0 0" size="0.0375 0.0215 0.0105" rgba="0.7717 0.7187 0.2244 1"/>
-      <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.0375 0.0215 0.0105" rgba="0.7717 0.7187 0.2244 1"/>
+    <body name="ent18" mocap="true" pos="3.7968 3.7093 0.46" euler="0 0 1.5708">
+      <geom name="ent18_box" type="box" pos="0 0 0" size="0.0355 0.0205 0.01" rgba="0.8187 0.6744 0.271 1"/>
+      <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.0355 0.0205 0.01" rgba="0.8187 0.6744 0.271 1"/>
     </body>
-    <body name="ent19" mocap="true" pos="0.12 1.2 0.605" euler="0 0 -1.5708">
-      <geom name="ent19_box" type="box" pos="0 0 0" size="0.041 0.0265 0.005" rgba="0.2252 0.5728 0.7266 1"/>
-      <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.041 0.0265 0.005" rgba="0.2252 0.5728 0.7266 1"/>
+    <body name="ent19" mocap="true" pos="1.167 6.0742 0.095" euler="0 0 3.1416">
+      <geom name="ent19_box" type="box" pos="0 0 0" size="0.044 0.0285 0.005" rgba="0.2728 0.4266 0.7564 1"/>
+      <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.044 0.0285 0.005" rgba="0.2728 0.4266 0.7564 1"/>
     </body>
-    <body name="ent20" mocap="true" pos="0.12 1.0955 0.7325" euler="0 0 -1.5708">
-      <geom name="ent20_box" type="box" pos="0 0 -50" size="0.066 0.066 0.1325" rgba="0.3213 0.557 0.5852 1"/>
-      <geom name="ent20_ell" type="ellipsoid" pos="0 0 0" size="0.066 0.066 0.1325" rgba="0.3213 0.557 0.5852 1"/>
+    <body name="ent20" mocap="true" pos="0.2245 1.0877 0.7415" euler="0 0 -1.5708">
+      <geom name="ent20_box" type="box" pos="0 0 -50" size="0.0705 0.0705 0.1415" rgba="0.257 0.5852 0.5854 1"/>
+      <geom name="ent20_ell" type="ellipsoid" pos="0 0 0" size="0.0705 0.0705 0.1415" rgba="0.257 0.5852 0.5854 1"/>
     </body>
-    <body name="ent21" mocap="true" pos="7.28 3.2 0.509" euler="0 0 1.5708">
-      <geom name="ent21_box" type="box" pos="0 0 -50" size="0.221 0.172 0.059" rgba="0.9285 0.8493 0.5324 1"/>
-      <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.221 0.172 0.059" rgba="0.9285 0.8493 0.5324 1"/>
+    <body name="ent21" mocap="true" pos="7.1118 3.2 0.512" euler="0 0 1.5708">
+      <geom name="ent21_box" type="box" pos="0 0 -50" size="0.233 0.181 0.062" rgba="0.9493 0.7324 0.5968 1"/>
+      <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.233 0.181 0.062" rgba="0.9493 0.7324 0.5968 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="0.329 1.3045 0.605" euler="0 0 -1.5708">
-      <geom name="ent22_box" type="box" pos="0 0 0" size="0.0845 0.005 0.005" rgba="0.9035 0.8481 0.0445 1"/>
-      <geom name="ent22_ell" type="ellipsoid" pos="0 0 -50" size="0.0845 0.005 0.005" rgba="0.9035 0.8481 0.0445 1"/>
+    <body name="ent22" mocap="true" pos="0.3742 1.0877 0.6045" euler="0 0 -1.5708">
+      <geom name="ent22_box" type="box" pos="0 0 0" size="0.079 0.0045 0.0045" rgba="0.98 0.7445 0.0216 1"/>
+      <geom name="ent22_ell" type="ellipsoid" pos="0 0 -50" size="0.079 0.0045 0.0045" rgba="0.98 0.7445 0.0216 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="1.164 6.35 0.099" euler="0 0 3.1416">
-      <geom name="ent23_box" type="box" pos="0 0 0" size="0.0315 0.018 0.009" rgba="0.902 0.7483 0.2737 1"/>
-      <geom name="ent23_ell" type="ellipsoid" pos="0 0 -50" size="0.0315 0.018 0.009" rgba="0.902 0.7483 0.2737 1"/>
+    <body name="ent23" mocap="true" pos="3.552 0.194 0.5605" euler="0 0 0">
+      <geom name="ent23_box" type="box" pos="0 0 0" size="0.0375 0.0215 0.0105" rgba="0.8483 0.7237 0.3735 1"/>
+      <geom name="ent23_ell" type="ellipsoid" pos="0 0 -50" size="0.0375 0.0215 0.0105" rgba="0.8483 0.7237 0.3735 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="3.25 0.268 0.5555" euler="0 0 0">
-      <geom name="ent24_box" type="box" pos="0 0 0" size="0.0465 0.03 0.0055" rgba="0.1316 0.5535 0.7605 1"/>
-      <geom name="ent24_ell" type="ellipsoid" pos="0 0 -50" size="0.0465 0.03 0.0055" rgba="0.1316 0.5535 0.7605 1"/>
+    <body name="ent24" mocap="true" pos="5.4 6.4187 1.2055" euler="0 0 3.1416">
+      <geom name="ent24_box" type="box" pos="0 0 0" size="0.045 0.0295 0.0055" rgba="0.2535 0.4605 0.8118 1"/>
+      <geom name="ent24_ell" type="ellipsoid" pos="0 0 -50" size="0.045 0.0295 0.0055" rgba="0.2535 0.4605 0.8118 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="7.161 1.5405 0.656" euler="0 0 1.5708">
-      <geom name="ent25_box" type="box" pos="0 0 0" size="0.0505 0.0505 0.056" rgba="0.9495 0.9499 0.7898 1"/>
-      <geom name="ent25_ell" type="ellipsoid" pos="0 0 -50" size="0.0505 0.0505 0.056" rgba="0.9495 0.9499 0.7898 1"/>
+    <body name="ent25" mocap="true" pos="6.5647 0.3698 0.0885" euler="0 0 0">
+      <geom name="ent25_box" type="box" pos="0 0 0" size="0.053 0.053 0.0585" rgba="0.9499 0.8398 0.7969 1"/>
+      <geom name="ent25_ell" type="ellipsoid" pos="0 0 -50" size="0.053 0.053 0.0585" rgba="0.9499 0.8398 0.7969 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="4.1365 4.05 0.4615" euler="0 0 1.5708">
-      <geom name="ent26_box" type="box" pos="0 0 0" size="0.0235 0.084 0.0115" rgba="0.1915 0.125 0.107 1"/>
-      <geom name="ent26_ell" type="ellipsoid" pos="0 0 -50" size="0.0235 0.084 0.0115" rgba="0.1915 0.125 0.107 1"/>
+    <body name="ent26" mocap="true" pos="7.1118 2.4943 0.4625" euler="0 0 1.5708">
+      <geom name="ent26_box" type="box" pos="0 0 0" size="0.0255 0.091 0.0125" rgba="0.125 0.087 0.0654 1"/>
+      <geom name="ent26_ell" type="ellipsoid" pos="0 0 -50" size="0.0255 0.091 0.0125" rgba="0.125 0.087 0.0654 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="3.7635 3.659 0.459" euler="0 0 1.5708">
-      <geom name="ent27_box" type="box" pos="0 0 0" size="0.136 0.0905 0.009" rgba="0.7707 0.9286 0.8876 1"/>
-      <geom name="ent27_ell" type="ellipsoid" pos="0 0 -50" size="0.136 0.0905 0.009" rgba="0.7707 0.9286 0.8876 1"/>
+    <body name="ent27" mocap="true" pos="4.1032 3.7093 0.459" euler="0 0 1.5708">
+      <geom name="ent27_box" type="box" pos="0 0 0" size="0.135 0.09 0.009" rgba="0.9286 0.9176 0.773 1"/>
+      <geom name="ent27_ell" type="ellipsoid" pos="0 0 -50" size="0.135 0.09 0.009" rgba="0.9286 0.9176 0.773 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="2.766 0.268 0.557" euler="0 0 0">
-      <geom name="ent28_box" type="box" pos="0 0 0" size="0.0375 0.0705 0.007" rgba="0.0747 0.1641 0.1987 1"/>
-      <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.0375 0.0705 0.007" rgba="0.0747 0.1641 0.1987 1"/>
+    <body name="ent28" mocap="true" pos="5.1217 6.2563 1.208" euler="0 0 3.1416">
+      <geom name="ent28_box" type="box" pos="0 0 0" size="0.042 0.079 0.008" rgba="0.1641 0.1787 0.1918 1"/>
+      <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.042 0.079 0.008" rgba="0.1641 0.1787 0.1918 1"/>
     </body>
     <body name="ent29" mocap="true" pos="0 0 -50" euler="0 0 0">
       <geom name="ent29_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
@@ -261,21 +261,21 @@
     <text name="lacma.ent10" data="Cabinet"/>
     <text name="lacma.ent13" data="Drawer"/>
     <text name="lacma.ent15" data="FloorLamp on=world spot=0"/>
-    <text name="lacma.ent16" data="Box on=ent00 spot=0"/>
-    <text name="lacma.ent17" data="RemoteControl on=ent01 spot=4"/>
-    <text name="lacma.ent18" data="KeyChain on=ent04 spot=4"/>
-    <text name="lacma.ent19" data="CreditCard on=ent03 spot=3"/>
-    <text name="lacma.ent20" data="Vase on=ent03 spot=5"/>
+    <text name="lacma.ent16" data="Box on=ent00 spot=5"/>
+    <text name="lacma.ent17" data="RemoteControl on=ent02 spot=5"/>
+    <text name="lacma.ent18" data="KeyChain on=ent02 spot=1"/>
+    <text name="lacma.ent19" data="CreditCard on=ent13 spot=0"/>
+    <text name="lacma.ent20" data="Vase on=ent03 spot=3"/>
     <text name="lacma.ent21" data="Pillow on=ent00 spot=3"/>
     <text name="lacma.ent22" data="Pencil on=ent03 spot=1"/>
-    <text name="lacma.ent23" data="KeyChain on=ent13 spot=4"/>
-    <text name="lacma.ent24" data="CreditCard on=ent01 spot=0"/>
-    <text name="lacma.ent25" data="Mug on=ent06 spot=1"/>
-    <text name="lacma.ent26" data="RemoteControl on=ent02 spot=3"/>
-    <text name="lacma.ent27" data="Newspaper on=ent02 spot=1"/>
-    <text name="lacma.ent28" data="CellPhone on=ent01 spot=1"/>
+    <text name="lacma.ent23" data="KeyChain on=ent01 spot=3"/>
+    <text name="lacma.ent24" data="CreditCard on=ent04 spot=3"/>
+    <text name="lacma.ent25" data="Mug on=ent10 spot=1"/>
+    <text name="lacma.ent26" data="RemoteControl on=ent00 spot=4"/>
+    <text name="lacma.ent27" data="Newspaper on=ent02 spot=4"/>
+    <text name="lacma.ent28" data="CellPhone on=ent04 spot=2"/>
   </custom>
   <keyframe>
-    <key name="start" qpos="5.25 5.5 3.1416 0 0 0 0 0"/>
+    <key name="start" qpos="2.5 4.5 3.1416 0 0 0 0 0"/>
   </keyframe>
 </mujoco>

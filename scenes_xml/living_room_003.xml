@@ -142,89 +142,89 @@
         <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.09 0.12 0.015" rgba="0.35 0.35 0.35 1"/>
       </body>
     </body>
-    <body name="ent15" mocap="true" pos="0.2505 5.2495 0.8245" euler="0 0 0">
-      <geom name="ent15_box" type="box" pos="0 0 -50" size="0.1805 0.1805 0.8245" rgba="0.8452 0.827 0.7097 1"/>
-      <geom name="ent15_ell" type="ellipsoid" pos="0 0 0" size="0.1805 0.1805 0.8245" rgba="0.8452 0.827 0.7097 1"/>
+    <body name="ent15" mocap="true" pos="0.2505 0.2505 0.8245" euler="0 0 0">
+      <geom name="ent15_box" type="box" pos="0 0 -50" size="0.1805 0.1805 0.8245" rgba="0.877 0.8597 0.6393 1"/>
+      <geom name="ent15_ell" type="ellipsoid" pos="0 0 0" size="0.1805 0.1805 0.8245" rgba="0.877 0.8597 0.6393 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="2.555 2.785 0.5735" euler="0 0 0">
-      <geom name="ent16_box" type="box" pos="0 0 0" size="0.1725 0.148 0.1235" rgba="0.7754 0.5466 0.411 1"/>
-      <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.1725 0.148 0.1235" rgba="0.7754 0.5466 0.411 1"/>
+    <body name="ent16" mocap="true" pos="4.5 0.4053 0.565" euler="0 0 0">
+      <geom name="ent16_box" type="box" pos="0 0 0" size="0.161 0.138 0.115" rgba="0.7754 0.5466 0.411 1"/>
+      <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.161 0.138 0.115" rgba="0.7754 0.5466 0.411 1"/>
     </body>
-    <body name="ent17" mocap="true" pos="4.5 0.22 0.4615" euler="0 0 0">
-      <geom name="ent17_box" type="box" pos="0 0 0" size="0.023 0.082 0.0115" rgba="0.1848 0.1663 0.1466 1"/>
-      <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.023 0.082 0.0115" rgba="0.1848 0.1663 0.1466 1"/>
+    <body name="ent17" mocap="true" pos="5.4275 2.3433 0.6115" euler="0 0 1.5708">
+      <geom name="ent17_box" type="box" pos="0 0 0" size="0.023 0.082 0.0115" rgba="0.1663 0.1266 0.1003 1"/>
+      <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.023 0.082 0.0115" rgba="0.1663 0.1266 0.1003 1"/>
     </body>
-    <body name="ent18" mocap="true" pos="4.4035 5.135 0.0995" euler="0 0 3.1416">
-      <geom name="ent18_box" type="box" pos="0 0 0" size="0.0335 0.019 0.0095" rgba="0.9002 0.7813 0.335 1"/>
-      <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.0335 0.019 0.0095" rgba="0.9002 0.7813 0.335 1"/>
+    <body name="ent18" mocap="true" pos="0.213 1.3565 0.6095" euler="0 0 -1.5708">
+      <geom name="ent18_box" type="box" pos="0 0 0" size="0.0325 0.0185 0.0095" rgba="0.9002 0.7813 0.335 1"/>
+      <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.0325 0.0185 0.0095" rgba="0.9002 0.7813 0.335 1"/>
     </body>
-    <body name="ent19" mocap="true" pos="1.65 0.324 0.5545" euler="0 0 0">
-      <geom name="ent19_box" type="box" pos="0 0 0" size="0.04 0.026 0.0045" rgba="0.2087 0.4552 0.722 1"/>
-      <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.04 0.026 0.0045" rgba="0.2087 0.4552 0.722 1"/>
+    <body name="ent19" mocap="true" pos="1.5348 0.222 0.5545" euler="0 0 0">
+      <geom name="ent19_box" type="box" pos="0 0 0" size="0.04 0.026 0.0045" rgba="0.1552 0.422 0.8333 1"/>
+      <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.04 0.026 0.0045" rgba="0.1552 0.422 0.8333 1"/>
     </body>
-    <body name="ent20" mocap="true" pos="2.221 0.12 0.696" euler="0 0 0">
-      <geom name="ent20_box" type="box" pos="0 0 -50" size="0.073 0.073 0.146" rgba="0.3513 0.5847 0.6206 1"/>
-      <geom name="ent20_ell" type="ellipsoid" pos="0 0 0" size="0.073 0.073 0.146" rgba="0.3513 0.5847 0.6206 1"/>
+    <body name="ent20" mocap="true" pos="5.6425 2.0567 0.7265" euler="0 0 1.5708">
+      <geom name="ent20_box" type="box" pos="0 0 -50" size="0.0635 0.0635 0.1265" rgba="0.3513 0.5847 0.6206 1"/>
+      <geom name="ent20_ell" type="ellipsoid" pos="0 0 0" size="0.0635 0.0635 0.1265" rgba="0.3513 0.5847 0.6206 1"/>
     </body>
-    <body name="ent21" mocap="true" pos="4.3 5.135 0.0945" euler="0 0 3.1416">
-      <geom name="ent21_box" type="box" pos="0 0 0" size="0.0395 0.0255 0.0045" rgba="0.2465 0.4503 0.8278 1"/>
-      <geom name="ent21_ell" type="ellipsoid" pos="0 0 -50" size="0.0395 0.0255 0.0045" rgba="0.2465 0.4503 0.8278 1"/>
+    <body name="ent21" mocap="true" pos="2.2 3.0925 0.4545" euler="0 0 0">
+      <geom name="ent21_box" type="box" pos="0 0 0" size="0.0395 0.0255 0.0045" rgba="0.1503 0.5278 0.8214 1"/>
+      <geom name="ent21_ell" type="ellipsoid" pos="0 0 -50" size="0.0395 0.0255 0.0045" rgba="0.1503 0.5278 0.8214 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="2.221 0.324 0.6785" euler="0 0 0">
-      <geom name="ent22_box" type="box" pos="0 0 0" size="0.0615 0.0615 0.1285" rgba="0.72 0.6453 0.5562 1"/>
-      <geom name="ent22_ell" type="ellipsoid" pos="0 0 -50" size="0.0615 0.0615 0.1285" rgba="0.72 0.6453 0.5562 1"/>
+    <body name="ent22" mocap="true" pos="2.252 5.3812 1.017" euler="0 0 3.1416">
+      <geom name="ent22_box" type="box" pos="0 0 0" size="0.056 0.056 0.117" rgba="0.72 0.6453 0.5562 1"/>
+      <geom name="ent22_ell" type="ellipsoid" pos="0 0 -50" size="0.056 0.056 0.117" rgba="0.72 0.6453 0.5562 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="3.486 0.801 0.459" euler="0 0 0">
-      <geom name="ent23_box" type="box" pos="0 0 0" size="0.1385 0.092 0.009" rgba="0.8811 0.9095 0.7898 1"/>
-      <geom name="ent23_ell" type="ellipsoid" pos="0 0 -50" size="0.1385 0.092 0.009" rgba="0.8811 0.9095 0.7898 1"/>
+    <body name="ent23" mocap="true" pos="2.5167 2.8075 0.459" euler="0 0 0">
+      <geom name="ent23_box" type="box" pos="0 0 0" size="0.1385 0.092 0.009" rgba="0.9095 0.8198 0.7637 1"/>
+      <geom name="ent23_ell" type="ellipsoid" pos="0 0 -50" size="0.1385 0.092 0.009" rgba="0.9095 0.8198 0.7637 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="0.306 1.157 0.6115" euler="0 0 -1.5708">
-      <geom name="ent24_box" type="box" pos="0 0 0" size="0.023 0.0835 0.0115" rgba="0.1504 0.1898 0.1241 1"/>
-      <geom name="ent24_ell" type="ellipsoid" pos="0 0 -50" size="0.023 0.0835 0.0115" rgba="0.1504 0.1898 0.1241 1"/>
+    <body name="ent24" mocap="true" pos="5.6425 2.3433 0.6135" euler="0 0 1.5708">
+      <geom name="ent24_box" type="box" pos="0 0 0" size="0.0265 0.0955 0.0135" rgba="0.1504 0.1898 0.1241 1"/>
+      <geom name="ent24_ell" type="ellipsoid" pos="0 0 -50" size="0.0265 0.0955 0.0135" rgba="0.1504 0.1898 0.1241 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="0.306 1.25 0.747" euler="0 0 -1.5708">
-      <geom name="ent25_box" type="box" pos="0 0 -50" size="0.0735 0.0735 0.147" rgba="0.242 0.5638 0.5397 1"/>
-      <geom name="ent25_ell" type="ellipsoid" pos="0 0 0" size="0.0735 0.0735 0.147" rgba="0.242 0.5638 0.5397 1"/>
+    <body name="ent25" mocap="true" pos="1.8833 2.8075 0.597" euler="0 0 0">
+      <geom name="ent25_box" type="box" pos="0 0 -50" size="0.0735 0.0735 0.147" rgba="0.2638 0.5397 0.5552 1"/>
+      <geom name="ent25_ell" type="ellipsoid" pos="0 0 0" size="0.0735 0.0735 0.147" rgba="0.2638 0.5397 0.5552 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="5.514 0.22 0.568" euler="0 0 0">
-      <geom name="ent26_box" type="box" pos="0 0 0" size="0.165 0.1415 0.118" rgba="0.8171 0.5495 0.4686 1"/>
-      <geom name="ent26_ell" type="ellipsoid" pos="0 0 -50" size="0.165 0.1415 0.118" rgba="0.8171 0.5495 0.4686 1"/>
+    <body name="ent26" mocap="true" pos="4.5 0.8157 0.5745" euler="0 0 0">
+      <geom name="ent26_box" type="box" pos="0 0 0" size="0.174 0.149 0.1245" rgba="0.8171 0.5495 0.4686 1"/>
+      <geom name="ent26_ell" type="ellipsoid" pos="0 0 -50" size="0.174 0.149 0.1245" rgba="0.8171 0.5495 0.4686 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="2.555 3.115 0.488" euler="0 0 0">
-      <geom name="ent27_box" type="box" pos="0 0 -50" size="0.098 0.098 0.038" rgba="0.3643 0.489 0.8443 1"/>
-      <geom name="ent27_ell" type="ellipsoid" pos="0 0 0" size="0.098 0.098 0.038" rgba="0.3643 0.489 0.8443 1"/>
+    <body name="ent27" mocap="true" pos="2.252 5.1438 0.938" euler="0 0 3.1416">
+      <geom name="ent27_box" type="box" pos="0 0 -50" size="0.098 0.098 0.038" rgba="0.289 0.4943 0.8604 1"/>
+      <geom name="ent27_ell" type="ellipsoid" pos="0 0 0" size="0.098 0.098 0.038" rgba="0.289 0.4943 0.8604 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="0.15 2.427 0.0855" euler="0 0 -1.5708">
+    <body name="ent28" mocap="true" pos="0.071 1.3565 0.6555" euler="0 0 -1.5708">
       <geom name="ent28_box" type="box" pos="0 0 0" size="0.0505 0.0505 0.0555" rgba="0.8404 0.8694 0.9138 1"/>
       <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.0505 0.0505 0.0555" rgba="0.8404 0.8694 0.9138 1"/>
     </body>
-    <body name="ent29" mocap="true" pos="5.44 2.105 0.658" euler="0 0 1.5708">
-      <geom name="ent29_box" type="box" pos="0 0 0" size="0.053 0.053 0.058" rgba="0.8989 0.9782 0.9284 1"/>
-      <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.053 0.053 0.058" rgba="0.8989 0.9782 0.9284 1"/>
+    <body name="ent29" mocap="true" pos="0.3263 2.388 0.088" euler="0 0 -1.5708">
+      <geom name="ent29_box" type="box" pos="0 0 0" size="0.053 0.053 0.058" rgba="0.9782 0.9784 0.9237 1"/>
+      <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.053 0.053 0.058" rgba="0.9782 0.9784 0.9237 1"/>
     </body>
-    <body name="ent30" mocap="true" pos="0.12 1.157 0.6065" euler="0 0 -1.5708">
-      <geom name="ent30_box" type="box" pos="0 0 0" size="0.082 0.0065 0.0065" rgba="0.1272 0.1534 0.6249 1"/>
-      <geom name="ent30_ell" type="ellipsoid" pos="0 0 -50" size="0.082 0.0065 0.0065" rgba="0.1272 0.1534 0.6249 1"/>
+    <body name="ent30" mocap="true" pos="0.355 1.1435 0.606" euler="0 0 -1.5708">
+      <geom name="ent30_box" type="box" pos="0 0 0" size="0.0725 0.006 0.006" rgba="0.1272 0.1534 0.6249 1"/>
+      <geom name="ent30_ell" type="ellipsoid" pos="0 0 -50" size="0.0725 0.006 0.006" rgba="0.1272 0.1534 0.6249 1"/>
     </body>
-    <body name="ent31" mocap="true" pos="1.845 3.115 0.4545" euler="0 0 0">
-      <geom name="ent31_box" type="box" pos="0 0 0" size="0.0395 0.0255 0.0045" rgba="0.2734 0.4881 0.8655 1"/>
-      <geom name="ent31_ell" type="ellipsoid" pos="0 0 -50" size="0.0395 0.0255 0.0045" rgba="0.2734 0.4881 0.8655 1"/>
+    <body name="ent31" mocap="true" pos="4.1883 5.3942 0.0945" euler="0 0 3.1416">
+      <geom name="ent31_box" type="box" pos="0 0 0" size="0.0395 0.0255 0.0045" rgba="0.1881 0.5655 0.773 1"/>
+      <geom name="ent31_ell" type="ellipsoid" pos="0 0 -50" size="0.0395 0.0255 0.0045" rgba="0.1881 0.5655 0.773 1"/>
     </body>
-    <body name="ent32" mocap="true" pos="0.12 1.25 0.607" euler="0 0 -1.5708">
-      <geom name="ent32_box" type="box" pos="0 0 -50" size="0.024 0.024 0.007" rgba="0.664 0.621 0.2436 1"/>
-      <geom name="ent32_ell" type="ellipsoid" pos="0 0 0" size="0.024 0.024 0.007" rgba="0.664 0.621 0.2436 1"/>
+    <body name="ent32" mocap="true" pos="0.071 1.1435 0.608" euler="0 0 -1.5708">
+      <geom name="ent32_box" type="box" pos="0 0 -50" size="0.027 0.027 0.008" rgba="0.664 0.621 0.2436 1"/>
+      <geom name="ent32_ell" type="ellipsoid" pos="0 0 0" size="0.027 0.027 0.008" rgba="0.664 0.621 0.2436 1"/>
     </body>
-    <body name="ent33" mocap="true" pos="0.306 1.343 0.713" euler="0 0 -1.5708">
-      <geom name="ent33_box" type="box" pos="0 0 0" size="0.0545 0.0545 0.113" rgba="0.7781 0.7469 0.554 1"/>
-      <geom name="ent33_ell" type="ellipsoid" pos="0 0 -50" size="0.0545 0.0545 0.113" rgba="0.7781 0.7469 0.554 1"/>
+    <body name="ent33" mocap="true" pos="1.3045 0.222 0.663" euler="0 0 0">
+      <geom name="ent33_box" type="box" pos="0 0 0" size="0.0545 0.0545 0.113" rgba="0.7969 0.654 0.5351 1"/>
+      <geom name="ent33_ell" type="ellipsoid" pos="0 0 -50" size="0.0545 0.0545 0.113" rgba="0.7969 0.654 0.5351 1"/>
     </body>
-    <body name="ent34" mocap="true" pos="2.198 5.38 1.0285" euler="0 0 3.1416">
-      <geom name="ent34_box" type="box" pos="0 0 -50" size="0.0645 0.0645 0.1285" rgba="0.2995 0.5887 0.5579 1"/>
-      <geom name="ent34_ell" type="ellipsoid" pos="0 0 0" size="0.0645 0.0645 0.1285" rgba="0.2995 0.5887 0.5579 1"/>
+    <body name="ent34" mocap="true" pos="2.6 5.1438 1.0435" euler="0 0 3.1416">
+      <geom name="ent34_box" type="box" pos="0 0 -50" size="0.072 0.072 0.1435" rgba="0.2995 0.5887 0.5579 1"/>
+      <geom name="ent34_ell" type="ellipsoid" pos="0 0 0" size="0.072 0.072 0.1435" rgba="0.2995 0.5887 0.5579 1"/>
     </body>
-    <body name="ent35" mocap="true" pos="5.63 2.295 0.6135" euler="0 0 1.5708">
-      <geom name="ent35_box" type="box" pos="0 0 0" size="0.027 0.0965 0.0135" rgba="0.1133 0.1464 0.1134 1"/>
-      <geom name="ent35_ell" type="ellipsoid" pos="0 0 -50" size="0.027 0.0965 0.0135" rgba="0.1133 0.1464 0.1134 1"/>
+    <body name="ent35" mocap="true" pos="5.6425 2.2 0.6135" euler="0 0 1.5708">
+      <geom name="ent35_box" type="box" pos="0 0 0" size="0.027 0.0965 0.0135" rgba="0.1464 0.0934 0.1165 1"/>
+      <geom name="ent35_ell" type="ellipsoid" pos="0 0 -50" size="0.027 0.0965 0.0135" rgba="0.1464 0.0934 0.1165 1"/>
     </body>
     <body name="ent36" mocap="true" pos="0 0 -50" euler="0 0 0">
       <geom name="ent36_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
@@ -262,28 +262,28 @@
     <text name="lacma.ent11" data="Safe"/>
     <text name="lacma.ent13" data="Drawer"/>
     <text name="lacma.ent15" data="FloorLamp on=world spot=0"/>
-    <text name="lacma.ent16" data="Box on=ent02 spot=5"/>
-    <text name="lacma.ent17" data="RemoteControl on=ent00 spot=3"/>
-    <text name="lacma.ent18" data="KeyChain on=ent13 spot=1"/>
+    <text name="lacma.ent16" data="Box on=ent00 spot=3"/>
+    <text name="lacma.ent17" data="RemoteControl on=ent03 spot=2"/>
+    <text name="lacma.ent18" data="KeyChain on=ent07 spot=2"/>
     <text name="lacma.ent19" data="CreditCard on=ent01 spot=0"/>
-    <text name="lacma.ent20" data="Vase on=ent01 spot=5"/>
-    <text name="lacma.ent21" data="CreditCard on=ent13 spot=0"/>
-    <text name="lacma.ent22" data="Statue on=ent01 spot=2"/>
-    <text name="lacma.ent23" data="Newspaper on=ent00 spot=1"/>
-    <text name="lacma.ent24" data="RemoteControl on=ent07 spot=2"/>
-    <text name="lacma.ent25" data="Vase on=ent07 spot=0"/>
-    <text name="lacma.ent26" data="Box on=ent00 spot=5"/>
-    <text name="lacma.ent27" data="Bowl on=ent02 spot=2"/>
-    <text name="lacma.ent28" data="Mug on=ent10 spot=5"/>
-    <text name="lacma.ent29" data="Mug on=ent03 spot=1"/>
-    <text name="lacma.ent30" data="Pen on=ent07 spot=5"/>
-    <text name="lacma.ent31" data="CreditCard on=ent02 spot=1"/>
-    <text name="lacma.ent32" data="Watch on=ent07 spot=3"/>
-    <text name="lacma.ent33" data="Statue on=ent07 spot=1"/>
-    <text name="lacma.ent34" data="Vase on=ent05 spot=5"/>
-    <text name="lacma.ent35" data="RemoteControl on=ent03 spot=5"/>
+    <text name="lacma.ent20" data="Vase on=ent03 spot=4"/>
+    <text name="lacma.ent21" data="CreditCard on=ent02 spot=0"/>
+    <text name="lacma.ent22" data="Statue on=ent05 spot=5"/>
+    <text name="lacma.ent23" data="Newspaper on=ent02 spot=5"/>
+    <text name="lacma.ent24" data="RemoteControl on=ent03 spot=5"/>
+    <text name="lacma.ent25" data="Vase on=ent02 spot=4"/>
+    <text name="lacma.ent26" data="Box on=ent00 spot=0"/>
+    <text name="lacma.ent27" data="Bowl on=ent05 spot=2"/>
+    <text name="lacma.ent28" data="Mug on=ent07 spot=4"/>
+    <text name="lacma.ent29" data="Mug on=ent10 spot=2"/>
+    <text name="lacma.ent30" data="Pen on=ent07 spot=1"/>
+    <text name="lacma.ent31" data="CreditCard on=ent13 spot=5"/>
+    <text name="lacma.ent32" data="Watch on=ent07 spot=5"/>
+    <text name="lacma.ent33" data="Statue on=ent01 spot=2"/>
+    <text name="lacma.ent34" data="Vase on=ent05 spot=0"/>
+    <text name="lacma.ent35" data="RemoteControl on=ent03 spot=3"/>
   </custom>
   <keyframe>
-    <key name="start" qpos="1.75 1.5 1.5708 0 0 0 0 0"/>
+    <key name="start" qpos="2.75 3.75 3.1416 0 0 0 0 0"/>
   </keyframe>
 </mujoco>

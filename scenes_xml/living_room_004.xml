@@ -143,64 +143,64 @@
       </body>
     </body>
     <body name="ent15" mocap="true" pos="5.988 0.262 0.8765" euler="0 0 0">
-      <geom name="ent15_box" type="box" pos="0 0 -50" size="0.192 0.192 0.8765" rgba="0.7835 0.7524 0.6342 1"/>
-      <geom name="ent15_ell" type="ellipsoid" pos="0 0 0" size="0.192 0.192 0.8765" rgba="0.7835 0.7524 0.6342 1"/>
+      <geom name="ent15_box" type="box" pos="0 0 -50" size="0.192 0.192 0.8765" rgba="0.8024 0.7842 0.7182 1"/>
+      <geom name="ent15_ell" type="ellipsoid" pos="0 0 0" size="0.192 0.192 0.8765" rgba="0.8024 0.7842 0.7182 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="0.7 5.558 1.0355" euler="0 0 3.1416">
-      <geom name="ent16_box" type="box" pos="0 0 0" size="0.19 0.163 0.1355" rgba="0.7356 0.6197 0.379 1"/>
-      <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.19 0.163 0.1355" rgba="0.7356 0.6197 0.379 1"/>
+    <body name="ent16" mocap="true" pos="0.585 0.7235 0.5725" euler="0 0 0">
+      <geom name="ent16_box" type="box" pos="0 0 0" size="0.172 0.1475 0.1225" rgba="0.7697 0.579 0.4278 1"/>
+      <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.172 0.1475 0.1225" rgba="0.7697 0.579 0.4278 1"/>
     </body>
-    <body name="ent17" mocap="true" pos="6.13 5.213 0.613" euler="0 0 1.5708">
-      <geom name="ent17_box" type="box" pos="0 0 0" size="0.026 0.093 0.013" rgba="0.0538 0.0877 0.1555 1"/>
-      <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.026 0.093 0.013" rgba="0.0538 0.0877 0.1555 1"/>
+    <body name="ent17" mocap="true" pos="5.7783 5.1915 0.6125" euler="0 0 1.5708">
+      <geom name="ent17_box" type="box" pos="0 0 0" size="0.0255 0.0915 0.0125" rgba="0.0877 0.1355 0.1516 1"/>
+      <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.0255 0.0915 0.0125" rgba="0.0877 0.1355 0.1516 1"/>
     </body>
-    <body name="ent18" mocap="true" pos="5.6455 5.671 0.61" euler="0 0 3.1416">
-      <geom name="ent18_box" type="box" pos="0 0 0" size="0.0355 0.0205 0.01" rgba="0.7711 0.7567 0.238 1"/>
-      <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.0355 0.0205 0.01" rgba="0.7711 0.7567 0.238 1"/>
+    <body name="ent18" mocap="true" pos="6.033 3.9627 0.559" euler="0 0 1.5708">
+      <geom name="ent18_box" type="box" pos="0 0 0" size="0.0315 0.018 0.009" rgba="0.8567 0.688 0.3287 1"/>
+      <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.0315 0.018 0.009" rgba="0.8567 0.688 0.3287 1"/>
     </body>
-    <body name="ent19" mocap="true" pos="5.804 4.887 0.605" euler="0 0 1.5708">
-      <geom name="ent19_box" type="box" pos="0 0 0" size="0.044 0.0285 0.005" rgba="0.1636 0.5151 0.8026 1"/>
-      <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.044 0.0285 0.005" rgba="0.1636 0.5151 0.8026 1"/>
+    <body name="ent19" mocap="true" pos="6.033 4.4133 0.555" euler="0 0 1.5708">
+      <geom name="ent19_box" type="box" pos="0 0 0" size="0.042 0.0275 0.005" rgba="0.2151 0.5026 0.7795 1"/>
+      <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.042 0.0275 0.005" rgba="0.2151 0.5026 0.7795 1"/>
     </body>
-    <body name="ent20" mocap="true" pos="5.8545 5.88 0.7365" euler="0 0 3.1416">
-      <geom name="ent20_box" type="box" pos="0 0 -50" size="0.068 0.068 0.1365" rgba="0.3686 0.6016 0.6537 1"/>
-      <geom name="ent20_ell" type="ellipsoid" pos="0 0 0" size="0.068 0.068 0.1365" rgba="0.3686 0.6016 0.6537 1"/>
+    <body name="ent20" mocap="true" pos="2.715 3.4 0.602" euler="0 0 1.5708">
+      <geom name="ent20_box" type="box" pos="0 0 -50" size="0.076 0.076 0.152" rgba="0.3016 0.6537 0.6118 1"/>
+      <geom name="ent20_ell" type="ellipsoid" pos="0 0 0" size="0.076 0.076 0.152" rgba="0.3016 0.6537 0.6118 1"/>
     </body>
-    <body name="ent21" mocap="true" pos="1.25 0.22 0.577" euler="0 0 0">
-      <geom name="ent21_box" type="box" pos="0 0 0" size="0.1775 0.152 0.127" rgba="0.6866 0.5329 0.4348 1"/>
-      <geom name="ent21_ell" type="ellipsoid" pos="0 0 -50" size="0.1775 0.152 0.127" rgba="0.6866 0.5329 0.4348 1"/>
+    <body name="ent21" mocap="true" pos="1.915 0.3745 0.569" euler="0 0 0">
+      <geom name="ent21_box" type="box" pos="0 0 0" size="0.167 0.143 0.119" rgba="0.6829 0.6348 0.4068 1"/>
+      <geom name="ent21_ell" type="ellipsoid" pos="0 0 -50" size="0.167 0.143 0.119" rgba="0.6829 0.6348 0.4068 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="6.13 3.85 0.555" euler="0 0 1.5708">
-      <geom name="ent22_box" type="box" pos="0 0 0" size="0.043 0.0275 0.005" rgba="0.1904 0.4569 0.8245 1"/>
-      <geom name="ent22_ell" type="ellipsoid" pos="0 0 -50" size="0.043 0.0275 0.005" rgba="0.1904 0.4569 0.8245 1"/>
+    <body name="ent22" mocap="true" pos="6.033 3.512 0.555" euler="0 0 1.5708">
+      <geom name="ent22_box" type="box" pos="0 0 0" size="0.042 0.027 0.005" rgba="0.1569 0.5245 0.7538 1"/>
+      <geom name="ent22_ell" type="ellipsoid" pos="0 0 -50" size="0.042 0.027 0.005" rgba="0.1569 0.5245 0.7538 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="0.3725 0.22 0.5065" euler="0 0 0">
-      <geom name="ent23_box" type="box" pos="0 0 -50" size="0.212 0.165 0.0565" rgba="0.918 0.7617 0.6378 1"/>
-      <geom name="ent23_ell" type="ellipsoid" pos="0 0 0" size="0.212 0.165 0.0565" rgba="0.918 0.7617 0.6378 1"/>
+    <body name="ent23" mocap="true" pos="1.25 0.3745 0.5075" euler="0 0 0">
+      <geom name="ent23_box" type="box" pos="0 0 -50" size="0.2165 0.1685 0.0575" rgba="0.8617 0.8378 0.6139 1"/>
+      <geom name="ent23_ell" type="ellipsoid" pos="0 0 0" size="0.2165 0.1685 0.0575" rgba="0.8617 0.8378 0.6139 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="5.936 3.294 0.5575" euler="0 0 1.5708">
-      <geom name="ent24_box" type="box" pos="0 0 -50" size="0.0255 0.0255 0.0075" rgba="0.6465 0.6709 0.1396 1"/>
-      <geom name="ent24_ell" type="ellipsoid" pos="0 0 0" size="0.0255 0.0255 0.0075" rgba="0.6465 0.6709 0.1396 1"/>
+    <body name="ent24" mocap="true" pos="0.0835 2.7863 1.207" euler="0 0 -1.5708">
+      <geom name="ent24_box" type="box" pos="0 0 -50" size="0.0235 0.0235 0.007" rgba="0.7709 0.5396 0.2506 1"/>
+      <geom name="ent24_ell" type="ellipsoid" pos="0 0 0" size="0.0235 0.0235 0.007" rgba="0.7709 0.5396 0.2506 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="0.3725 0.678 0.583" euler="0 0 0">
-      <geom name="ent25_box" type="box" pos="0 0 0" size="0.186 0.1595 0.133" rgba="0.7576 0.5735 0.3824 1"/>
-      <geom name="ent25_ell" type="ellipsoid" pos="0 0 -50" size="0.186 0.1595 0.133" rgba="0.7576 0.5735 0.3824 1"/>
+    <body name="ent25" mocap="true" pos="2.385 3.7663 0.5755" euler="0 0 1.5708">
+      <geom name="ent25_box" type="box" pos="0 0 0" size="0.1755 0.1505 0.1255" rgba="0.7235 0.5824 0.3428 1"/>
+      <geom name="ent25_ell" type="ellipsoid" pos="0 0 -50" size="0.1755 0.1505 0.1255" rgba="0.7235 0.5824 0.3428 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="5.8545 5.671 0.651" euler="0 0 3.1416">
-      <geom name="ent26_box" type="box" pos="0 0 0" size="0.0465 0.0465 0.051" rgba="0.8832 0.8234 0.8203 1"/>
-      <geom name="ent26_ell" type="ellipsoid" pos="0 0 -50" size="0.0465 0.0465 0.051" rgba="0.8832 0.8234 0.8203 1"/>
+    <body name="ent26" mocap="true" pos="5.6377 5.9252 0.654" euler="0 0 3.1416">
+      <geom name="ent26_box" type="box" pos="0 0 0" size="0.049 0.049 0.054" rgba="0.8234 0.8703 0.8191 1"/>
+      <geom name="ent26_ell" type="ellipsoid" pos="0 0 -50" size="0.049 0.049 0.054" rgba="0.8234 0.8703 0.8191 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="5.804 5.213 0.648" euler="0 0 1.5708">
-      <geom name="ent27_box" type="box" pos="0 0 0" size="0.096 0.0575 0.048" rgba="0.6206 0.7517 0.844 1"/>
-      <geom name="ent27_ell" type="ellipsoid" pos="0 0 -50" size="0.096 0.0575 0.048" rgba="0.6206 0.7517 0.844 1"/>
+    <body name="ent27" mocap="true" pos="5.967 4.9085 0.65" euler="0 0 1.5708">
+      <geom name="ent27_box" type="box" pos="0 0 0" size="0.1005 0.06 0.05" rgba="0.6017 0.744 0.8423 1"/>
+      <geom name="ent27_ell" type="ellipsoid" pos="0 0 -50" size="0.1005 0.06 0.05" rgba="0.6017 0.744 0.8423 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="0.214 2.5 1.324" euler="0 0 -1.5708">
-      <geom name="ent28_box" type="box" pos="0 0 0" size="0.0595 0.0595 0.124" rgba="0.7056 0.6267 0.6788 1"/>
-      <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.0595 0.0595 0.124" rgba="0.7056 0.6267 0.6788 1"/>
+    <body name="ent28" mocap="true" pos="0.0835 2.2137 1.318" euler="0 0 -1.5708">
+      <geom name="ent28_box" type="box" pos="0 0 0" size="0.0565 0.0565 0.118" rgba="0.6767 0.7788 0.6216 1"/>
+      <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.0565 0.0565 0.118" rgba="0.6767 0.7788 0.6216 1"/>
     </body>
-    <body name="ent29" mocap="true" pos="5.936 3.85 0.555" euler="0 0 1.5708">
-      <geom name="ent29_box" type="box" pos="0 0 0" size="0.0435 0.028 0.005" rgba="0.2258 0.4953 0.732 1"/>
-      <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.0435 0.028 0.005" rgba="0.2258 0.4953 0.732 1"/>
+    <body name="ent29" mocap="true" pos="1.1123 5.8595 0.905" euler="0 0 3.1416">
+      <geom name="ent29_box" type="box" pos="0 0 0" size="0.0415 0.027 0.005" rgba="0.1953 0.432 0.7687 1"/>
+      <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.0415 0.027 0.005" rgba="0.1953 0.432 0.7687 1"/>
     </body>
     <body name="ent30" mocap="true" pos="0 0 -50" euler="0 0 0">
       <geom name="ent30_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
@@ -263,22 +263,22 @@
     <text name="lacma.ent11" data="Safe"/>
     <text name="lacma.ent13" data="Drawer"/>
     <text name="lacma.ent15" data="FloorLamp on=world spot=0"/>
-    <text name="lacma.ent16" data="Box on=ent05 spot=0"/>
-    <text name="lacma.ent17" data="RemoteControl on=ent07 spot=5"/>
-    <text name="lacma.ent18" data="KeyChain on=ent03 spot=2"/>
-    <text name="lacma.ent19" data="CreditCard on=ent07 spot=1"/>
-    <text name="lacma.ent20" data="Vase on=ent03 spot=4"/>
-    <text name="lacma.ent21" data="Box on=ent00 spot=3"/>
-    <text name="lacma.ent22" data="CreditCard on=ent01 spot=3"/>
-    <text name="lacma.ent23" data="Pillow on=ent00 spot=4"/>
-    <text name="lacma.ent24" data="Watch on=ent01 spot=1"/>
-    <text name="lacma.ent25" data="Box on=ent00 spot=1"/>
-    <text name="lacma.ent26" data="Mug on=ent03 spot=1"/>
+    <text name="lacma.ent16" data="Box on=ent00 spot=1"/>
+    <text name="lacma.ent17" data="RemoteControl on=ent07 spot=1"/>
+    <text name="lacma.ent18" data="KeyChain on=ent01 spot=1"/>
+    <text name="lacma.ent19" data="CreditCard on=ent01 spot=5"/>
+    <text name="lacma.ent20" data="Vase on=ent02 spot=3"/>
+    <text name="lacma.ent21" data="Box on=ent00 spot=5"/>
+    <text name="lacma.ent22" data="CreditCard on=ent01 spot=2"/>
+    <text name="lacma.ent23" data="Pillow on=ent00 spot=3"/>
+    <text name="lacma.ent24" data="Watch on=ent04 spot=4"/>
+    <text name="lacma.ent25" data="Box on=ent02 spot=2"/>
+    <text name="lacma.ent26" data="Mug on=ent03 spot=5"/>
     <text name="lacma.ent27" data="TissueBox on=ent07 spot=2"/>
-    <text name="lacma.ent28" data="Statue on=ent04 spot=0"/>
-    <text name="lacma.ent29" data="CreditCard on=ent01 spot=0"/>
+    <text name="lacma.ent28" data="Statue on=ent04 spot=5"/>
+    <text name="lacma.ent29" data="CreditCard on=ent05 spot=4"/>
   </custom>
   <keyframe>
-    <key name="start" qpos="2.5 5 3.1416 0 0 0 0 0"/>
+    <key name="start" qpos="4 0.25 0 0 0 0 0 0"/>
   </keyframe>
 </mujoco>

@@ -146,77 +146,77 @@
       <geom name="ent15_box" type="box" pos="0 0 -50" size="0.1765 0.1765 0.8065" rgba="0.8531 0.8712 0.5832 1"/>
       <geom name="ent15_ell" type="ellipsoid" pos="0 0 0" size="0.1765 0.1765 0.8065" rgba="0.8531 0.8712 0.5832 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="0.767 2.3265 0.5675" euler="0 0 -1.5708">
-      <geom name="ent16_box" type="box" pos="0 0 0" size="0.1645 0.141 0.1175" rgba="0.6938 0.5673 0.3911 1"/>
-      <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.1645 0.141 0.1175" rgba="0.6938 0.5673 0.3911 1"/>
+    <body name="ent16" mocap="true" pos="0.7903 0.619 0.5675" euler="0 0 -1.5708">
+      <geom name="ent16_box" type="box" pos="0 0 0" size="0.1645 0.141 0.1175" rgba="0.7173 0.5911 0.4247 1"/>
+      <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.1645 0.141 0.1175" rgba="0.7173 0.5911 0.4247 1"/>
     </body>
-    <body name="ent17" mocap="true" pos="0.22 2.3265 0.463" euler="0 0 -1.5708">
-      <geom name="ent17_box" type="box" pos="0 0 0" size="0.026 0.093 0.013" rgba="0.1876 0.0536 0.2131 1"/>
-      <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.026 0.093 0.013" rgba="0.1876 0.0536 0.2131 1"/>
+    <body name="ent17" mocap="true" pos="0.3968 2.081 0.4635" euler="0 0 -1.5708">
+      <geom name="ent17_box" type="box" pos="0 0 0" size="0.0275 0.098 0.0135" rgba="0.1876 0.0536 0.2131 1"/>
+      <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.0275 0.098 0.0135" rgba="0.1876 0.0536 0.2131 1"/>
     </body>
-    <body name="ent18" mocap="true" pos="0.12 4.8385 0.6105" euler="0 0 -1.5708">
-      <geom name="ent18_box" type="box" pos="0 0 0" size="0.037 0.021 0.0105" rgba="0.7874 0.6923 0.3151 1"/>
-      <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.037 0.021 0.0105" rgba="0.7874 0.6923 0.3151 1"/>
+    <body name="ent18" mocap="true" pos="0.0862 4.8293 0.6105" euler="0 0 -1.5708">
+      <geom name="ent18_box" type="box" pos="0 0 0" size="0.037 0.021 0.0105" rgba="0.7923 0.7651 0.2907 1"/>
+      <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.037 0.021 0.0105" rgba="0.7923 0.7651 0.2907 1"/>
     </body>
-    <body name="ent19" mocap="true" pos="6.7 5.654 0.095" euler="0 0 3.1416">
-      <geom name="ent19_box" type="box" pos="0 0 0" size="0.042 0.027 0.005" rgba="0.1615 0.5058 0.8687 1"/>
-      <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.042 0.027 0.005" rgba="0.1615 0.5058 0.8687 1"/>
+    <body name="ent19" mocap="true" pos="6.5937 5.752 0.095" euler="0 0 3.1416">
+      <geom name="ent19_box" type="box" pos="0 0 0" size="0.044 0.0285 0.005" rgba="0.1615 0.5058 0.8687 1"/>
+      <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.044 0.0285 0.005" rgba="0.1615 0.5058 0.8687 1"/>
     </body>
-    <body name="ent20" mocap="true" pos="7.019 2.2685 1.333" euler="0 0 1.5708">
-      <geom name="ent20_box" type="box" pos="0 0 -50" size="0.0665 0.0665 0.133" rgba="0.3329 0.6384 0.5343 1"/>
-      <geom name="ent20_ell" type="ellipsoid" pos="0 0 0" size="0.0665 0.0665 0.133" rgba="0.3329 0.6384 0.5343 1"/>
+    <body name="ent20" mocap="true" pos="6.9867 2.6 1.333" euler="0 0 1.5708">
+      <geom name="ent20_box" type="box" pos="0 0 -50" size="0.0665 0.0665 0.133" rgba="0.3384 0.5343 0.5303 1"/>
+      <geom name="ent20_ell" type="ellipsoid" pos="0 0 0" size="0.0665 0.0665 0.133" rgba="0.3384 0.5343 0.5303 1"/>
     </body>
-    <body name="ent21" mocap="true" pos="6.7925 5.85 0.0945" euler="0 0 3.1416">
-      <geom name="ent21_box" type="box" pos="0 0 0" size="0.039 0.025 0.0045" rgba="0.1361 0.4292 0.7358 1"/>
-      <geom name="ent21_ell" type="ellipsoid" pos="0 0 -50" size="0.039 0.025 0.0045" rgba="0.1361 0.4292 0.7358 1"/>
+    <body name="ent21" mocap="true" pos="6.9867 2.299 1.205" euler="0 0 1.5708">
+      <geom name="ent21_box" type="box" pos="0 0 0" size="0.044 0.0285 0.005" rgba="0.1361 0.4292 0.7358 1"/>
+      <geom name="ent21_ell" type="ellipsoid" pos="0 0 -50" size="0.044 0.0285 0.005" rgba="0.1361 0.4292 0.7358 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="7.019 2.6 1.208" euler="0 0 1.5708">
-      <geom name="ent22_box" type="box" pos="0 0 0" size="0.043 0.0805 0.008" rgba="0.0364 0.0285 0.1109 1"/>
-      <geom name="ent22_ell" type="ellipsoid" pos="0 0 -50" size="0.043 0.0805 0.008" rgba="0.0364 0.0285 0.1109 1"/>
+    <body name="ent22" mocap="true" pos="5.2008 5.768 0.558" euler="0 0 3.1416">
+      <geom name="ent22_box" type="box" pos="0 0 0" size="0.043 0.0805 0.008" rgba="0.0285 0.0909 0.1069 1"/>
+      <geom name="ent22_ell" type="ellipsoid" pos="0 0 -50" size="0.043 0.0805 0.008" rgba="0.0285 0.0909 0.1069 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="7.13 2.6 1.206" euler="0 0 1.5708">
-      <geom name="ent23_box" type="box" pos="0 0 0" size="0.074 0.006 0.006" rgba="0.0893 0.1325 0.7004 1"/>
-      <geom name="ent23_ell" type="ellipsoid" pos="0 0 -50" size="0.074 0.006 0.006" rgba="0.0893 0.1325 0.7004 1"/>
+    <body name="ent23" mocap="true" pos="2.8855 5.6183 0.6055" euler="0 0 3.1416">
+      <geom name="ent23_box" type="box" pos="0 0 0" size="0.0715 0.0055 0.0055" rgba="0.0893 0.1325 0.7004 1"/>
+      <geom name="ent23_ell" type="ellipsoid" pos="0 0 -50" size="0.0715 0.0055 0.0055" rgba="0.0893 0.1325 0.7004 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="1.983 4.05 0.582" euler="0 0 1.5708">
-      <geom name="ent24_box" type="box" pos="0 0 0" size="0.0635 0.0635 0.132" rgba="0.8058 0.7682 0.611 1"/>
-      <geom name="ent24_ell" type="ellipsoid" pos="0 0 -50" size="0.0635 0.0635 0.132" rgba="0.8058 0.7682 0.611 1"/>
+    <body name="ent24" mocap="true" pos="3.1145 5.6183 0.732" euler="0 0 3.1416">
+      <geom name="ent24_box" type="box" pos="0 0 0" size="0.0635 0.0635 0.132" rgba="0.8182 0.711 0.6477 1"/>
+      <geom name="ent24_ell" type="ellipsoid" pos="0 0 -50" size="0.0635 0.0635 0.132" rgba="0.8182 0.711 0.6477 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="0.22 1.35 0.4605" euler="0 0 -1.5708">
-      <geom name="ent25_box" type="box" pos="0 0 0" size="0.159 0.106 0.0105" rgba="0.7712 0.8427 0.7863 1"/>
-      <geom name="ent25_ell" type="ellipsoid" pos="0 0 -50" size="0.159 0.106 0.0105" rgba="0.7712 0.8427 0.7863 1"/>
+    <body name="ent25" mocap="true" pos="2.3685 3.6753 0.4605" euler="0 0 1.5708">
+      <geom name="ent25_box" type="box" pos="0 0 0" size="0.1595 0.1065 0.0105" rgba="0.7712 0.8427 0.7863 1"/>
+      <geom name="ent25_ell" type="ellipsoid" pos="0 0 -50" size="0.1595 0.1065 0.0105" rgba="0.7712 0.8427 0.7863 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="2.417 3.608 0.461" euler="0 0 1.5708">
-      <geom name="ent26_box" type="box" pos="0 0 0" size="0.1635 0.109 0.011" rgba="0.9031 0.9222 0.8751 1"/>
-      <geom name="ent26_ell" type="ellipsoid" pos="0 0 -50" size="0.1635 0.109 0.011" rgba="0.9031 0.9222 0.8751 1"/>
+    <body name="ent26" mocap="true" pos="2.3685 4.05 0.461" euler="0 0 1.5708">
+      <geom name="ent26_box" type="box" pos="0 0 0" size="0.1635 0.109 0.011" rgba="0.9222 0.9051 0.8119 1"/>
+      <geom name="ent26_ell" type="ellipsoid" pos="0 0 -50" size="0.1635 0.109 0.011" rgba="0.9222 0.9051 0.8119 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="2.891 5.662 0.606" euler="0 0 3.1416">
-      <geom name="ent27_box" type="box" pos="0 0 0" size="0.074 0.006 0.006" rgba="0.0387 0.2707 0.7159 1"/>
-      <geom name="ent27_ell" type="ellipsoid" pos="0 0 -50" size="0.074 0.006 0.006" rgba="0.0387 0.2707 0.7159 1"/>
+    <body name="ent27" mocap="true" pos="0.2585 4.8293 0.6065" euler="0 0 -1.5708">
+      <geom name="ent27_box" type="box" pos="0 0 0" size="0.081 0.0065 0.0065" rgba="0.0387 0.2707 0.7159 1"/>
+      <geom name="ent27_ell" type="ellipsoid" pos="0 0 -50" size="0.081 0.0065 0.0065" rgba="0.0387 0.2707 0.7159 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="0.397 4.5615 0.61" euler="0 0 -1.5708">
-      <geom name="ent28_box" type="box" pos="0 0 0" size="0.035 0.02 0.01" rgba="0.8438 0.7481 0.2649 1"/>
-      <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.035 0.02 0.01" rgba="0.8438 0.7481 0.2649 1"/>
+    <body name="ent28" mocap="true" pos="0.4308 4.8293 0.61" euler="0 0 -1.5708">
+      <geom name="ent28_box" type="box" pos="0 0 0" size="0.035 0.02 0.01" rgba="0.8481 0.7149 0.3124 1"/>
+      <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.035 0.02 0.01" rgba="0.8481 0.7149 0.3124 1"/>
     </body>
-    <body name="ent29" mocap="true" pos="3 5.662 0.606" euler="0 0 3.1416">
-      <geom name="ent29_box" type="box" pos="0 0 0" size="0.076 0.006 0.006" rgba="0.1354 0.2577 0.7249 1"/>
-      <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.076 0.006 0.006" rgba="0.1354 0.2577 0.7249 1"/>
+    <body name="ent29" mocap="true" pos="7.1623 2.6 1.206" euler="0 0 1.5708">
+      <geom name="ent29_box" type="box" pos="0 0 0" size="0.0735 0.006 0.006" rgba="0.1354 0.2577 0.7249 1"/>
+      <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.0735 0.006 0.006" rgba="0.1354 0.2577 0.7249 1"/>
     </body>
-    <body name="ent30" mocap="true" pos="2.417 4.05 0.577" euler="0 0 1.5708">
-      <geom name="ent30_box" type="box" pos="0 0 -50" size="0.0635 0.0635 0.127" rgba="0.3229 0.646 0.5457 1"/>
-      <geom name="ent30_ell" type="ellipsoid" pos="0 0 0" size="0.0635 0.0635 0.127" rgba="0.3229 0.646 0.5457 1"/>
+    <body name="ent30" mocap="true" pos="4.4798 5.768 0.677" euler="0 0 3.1416">
+      <geom name="ent30_box" type="box" pos="0 0 -50" size="0.0635 0.0635 0.127" rgba="0.346 0.5457 0.605 1"/>
+      <geom name="ent30_ell" type="ellipsoid" pos="0 0 0" size="0.0635 0.0635 0.127" rgba="0.346 0.5457 0.605 1"/>
     </body>
-    <body name="ent31" mocap="true" pos="3 5.88 0.62" euler="0 0 3.1416">
-      <geom name="ent31_box" type="box" pos="0 0 0" size="0.1105 0.0805 0.02" rgba="0.6215 0.2431 0.2195 1"/>
-      <geom name="ent31_ell" type="ellipsoid" pos="0 0 -50" size="0.1105 0.0805 0.02" rgba="0.6215 0.2431 0.2195 1"/>
+    <body name="ent31" mocap="true" pos="6.9867 2.901 1.2195" euler="0 0 1.5708">
+      <geom name="ent31_box" type="box" pos="0 0 0" size="0.106 0.077 0.0195" rgba="0.6215 0.2431 0.2195 1"/>
+      <geom name="ent31_ell" type="ellipsoid" pos="0 0 -50" size="0.106 0.077 0.0195" rgba="0.6215 0.2431 0.2195 1"/>
     </body>
-    <body name="ent32" mocap="true" pos="1.983 3.608 0.4705" euler="0 0 1.5708">
-      <geom name="ent32_box" type="box" pos="0 0 0" size="0.114 0.0825 0.0205" rgba="0.5735 0.1708 0.3005 1"/>
-      <geom name="ent32_ell" type="ellipsoid" pos="0 0 -50" size="0.114 0.0825 0.0205" rgba="0.5735 0.1708 0.3005 1"/>
+    <body name="ent32" mocap="true" pos="2.3685 4.4247 0.4705" euler="0 0 1.5708">
+      <geom name="ent32_box" type="box" pos="0 0 0" size="0.114 0.0825 0.0205" rgba="0.5708 0.2505 0.1793 1"/>
+      <geom name="ent32_ell" type="ellipsoid" pos="0 0 -50" size="0.114 0.0825 0.0205" rgba="0.5708 0.2505 0.1793 1"/>
     </body>
-    <body name="ent33" mocap="true" pos="0.12 4.5615 0.714" euler="0 0 -1.5708">
-      <geom name="ent33_box" type="box" pos="0 0 0" size="0.0545 0.0545 0.114" rgba="0.6751 0.7787 0.6605 1"/>
-      <geom name="ent33_ell" type="ellipsoid" pos="0 0 -50" size="0.0545 0.0545 0.114" rgba="0.6751 0.7787 0.6605 1"/>
+    <body name="ent33" mocap="true" pos="2.0315 3.6753 0.587" euler="0 0 1.5708">
+      <geom name="ent33_box" type="box" pos="0 0 0" size="0.066 0.066 0.137" rgba="0.6751 0.7787 0.6605 1"/>
+      <geom name="ent33_ell" type="ellipsoid" pos="0 0 -50" size="0.066 0.066 0.137" rgba="0.6751 0.7787 0.6605 1"/>
     </body>
     <body name="ent34" mocap="true" pos="0 0 -50" euler="0 0 0">
       <geom name="ent34_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
@@ -262,26 +262,26 @@
     <text name="lacma.ent11" data="Safe"/>
     <text name="lacma.ent13" data="Drawer"/>
     <text name="lacma.ent15" data="FloorLamp on=world spot=0"/>
-    <text name="lacma.ent16" data="Box on=ent00 spot=1"/>
+    <text name="lacma.ent16" data="Box on=ent00 spot=2"/>
     <text name="lacma.ent17" data="RemoteControl on=ent00 spot=4"/>
     <text name="lacma.ent18" data="KeyChain on=ent06 spot=4"/>
-    <text name="lacma.ent19" data="CreditCard on=ent13 spot=0"/>
-    <text name="lacma.ent20" data="Vase on=ent04 spot=1"/>
-    <text name="lacma.ent21" data="CreditCard on=ent13 spot=4"/>
-    <text name="lacma.ent22" data="CellPhone on=ent04 spot=0"/>
-    <text name="lacma.ent23" data="Pen on=ent04 spot=3"/>
-    <text name="lacma.ent24" data="Statue on=ent02 spot=0"/>
-    <text name="lacma.ent25" data="Newspaper on=ent00 spot=3"/>
-    <text name="lacma.ent26" data="Newspaper on=ent02 spot=4"/>
-    <text name="lacma.ent27" data="Pen on=ent03 spot=2"/>
-    <text name="lacma.ent28" data="KeyChain on=ent06 spot=2"/>
-    <text name="lacma.ent29" data="Pen on=ent03 spot=0"/>
-    <text name="lacma.ent30" data="Vase on=ent02 spot=3"/>
-    <text name="lacma.ent31" data="Book on=ent03 spot=3"/>
-    <text name="lacma.ent32" data="Book on=ent02 spot=1"/>
-    <text name="lacma.ent33" data="Statue on=ent06 spot=5"/>
+    <text name="lacma.ent19" data="CreditCard on=ent13 spot=3"/>
+    <text name="lacma.ent20" data="Vase on=ent04 spot=0"/>
+    <text name="lacma.ent21" data="CreditCard on=ent04 spot=1"/>
+    <text name="lacma.ent22" data="CellPhone on=ent01 spot=4"/>
+    <text name="lacma.ent23" data="Pen on=ent03 spot=1"/>
+    <text name="lacma.ent24" data="Statue on=ent03 spot=0"/>
+    <text name="lacma.ent25" data="Newspaper on=ent02 spot=4"/>
+    <text name="lacma.ent26" data="Newspaper on=ent02 spot=3"/>
+    <text name="lacma.ent27" data="Pen on=ent06 spot=2"/>
+    <text name="lacma.ent28" data="KeyChain on=ent06 spot=0"/>
+    <text name="lacma.ent29" data="Pen on=ent04 spot=3"/>
+    <text name="lacma.ent30" data="Vase on=ent01 spot=1"/>
+    <text name="lacma.ent31" data="Book on=ent04 spot=2"/>
+    <text name="lacma.ent32" data="Book on=ent02 spot=5"/>
+    <text name="lacma.ent33" data="Statue on=ent02 spot=1"/>
   </custom>
   <keyframe>
-    <key name="start" qpos="7 3.5 0 0 0 0 0 0"/>
+    <key name="start" qpos="2 5 0 0 0 0 0 0"/>
   </keyframe>
 </mujoco>

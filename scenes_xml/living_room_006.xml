@@ -143,96 +143,96 @@
       </body>
     </body>
     <body name="ent15" mocap="true" pos="7.245 0.255 0.845" euler="0 0 0">
-      <geom name="ent15_box" type="box" pos="0 0 -50" size="0.185 0.185 0.845" rgba="0.8509 0.8682 0.5899 1"/>
-      <geom name="ent15_ell" type="ellipsoid" pos="0 0 0" size="0.185 0.185 0.845" rgba="0.8509 0.8682 0.5899 1"/>
+      <geom name="ent15_box" type="box" pos="0 0 -50" size="0.185 0.185 0.845" rgba="0.9182 0.7399 0.63 1"/>
+      <geom name="ent15_ell" type="ellipsoid" pos="0 0 0" size="0.185 0.185 0.845" rgba="0.9182 0.7399 0.63 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="4.174 0.22 0.572" euler="0 0 0">
-      <geom name="ent16_box" type="box" pos="0 0 0" size="0.1705 0.1465 0.122" rgba="0.8234 0.5588 0.4687 1"/>
-      <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.1705 0.1465 0.122" rgba="0.8234 0.5588 0.4687 1"/>
+    <body name="ent16" mocap="true" pos="5.1 0.3855 0.5865" euler="0 0 0">
+      <geom name="ent16_box" type="box" pos="0 0 0" size="0.191 0.164 0.1365" rgba="0.7088 0.6687 0.3522 1"/>
+      <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.191 0.164 0.1365" rgba="0.7088 0.6687 0.3522 1"/>
     </body>
-    <body name="ent17" mocap="true" pos="3.1585 0.22 0.462" euler="0 0 0">
-      <geom name="ent17_box" type="box" pos="0 0 0" size="0.0235 0.0845 0.012" rgba="0.0821 0.1341 0.0632 1"/>
-      <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.0235 0.0845 0.012" rgba="0.0821 0.1341 0.0632 1"/>
+    <body name="ent17" mocap="true" pos="3.8077 0.7423 0.4625" euler="0 0 0">
+      <geom name="ent17_box" type="box" pos="0 0 0" size="0.0255 0.0915 0.0125" rgba="0.1341 0.0432 0.2147 1"/>
+      <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.0255 0.0915 0.0125" rgba="0.1341 0.0432 0.2147 1"/>
     </body>
-    <body name="ent18" mocap="true" pos="0.12 1.258 0.611" euler="0 0 -1.5708">
-      <geom name="ent18_box" type="box" pos="0 0 0" size="0.0385 0.022 0.011" rgba="0.8079 0.7735 0.2886 1"/>
-      <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.0385 0.022 0.011" rgba="0.8079 0.7735 0.2886 1"/>
+    <body name="ent18" mocap="true" pos="2.24 3.1395 0.4595" euler="0 0 0">
+      <geom name="ent18_box" type="box" pos="0 0 0" size="0.033 0.019 0.0095" rgba="0.8735 0.7386 0.2643 1"/>
+      <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.033 0.019 0.0095" rgba="0.8735 0.7386 0.2643 1"/>
     </body>
-    <body name="ent19" mocap="true" pos="7.38 1.774 1.205" euler="0 0 1.5708">
-      <geom name="ent19_box" type="box" pos="0 0 0" size="0.0405 0.0265 0.005" rgba="0.1361 0.5111 0.8668 1"/>
-      <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.0405 0.0265 0.005" rgba="0.1361 0.5111 0.8668 1"/>
+    <body name="ent19" mocap="true" pos="0.38 1.036 0.605" euler="0 0 -1.5708">
+      <geom name="ent19_box" type="box" pos="0 0 0" size="0.043 0.028 0.005" rgba="0.2111 0.5668 0.7237 1"/>
+      <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.043 0.028 0.005" rgba="0.2111 0.5668 0.7237 1"/>
     </body>
-    <body name="ent20" mocap="true" pos="7.273 2.426 1.3265" euler="0 0 1.5708">
-      <geom name="ent20_box" type="box" pos="0 0 -50" size="0.0635 0.0635 0.1265" rgba="0.2207 0.5858 0.5373 1"/>
-      <geom name="ent20_ell" type="ellipsoid" pos="0 0 0" size="0.0635 0.0635 0.1265" rgba="0.2207 0.5858 0.5373 1"/>
+    <body name="ent20" mocap="true" pos="0.224 3.1515 0.676" euler="0 0 -1.5708">
+      <geom name="ent20_box" type="box" pos="0 0 -50" size="0.063 0.063 0.126" rgba="0.2858 0.5373 0.5869 1"/>
+      <geom name="ent20_ell" type="ellipsoid" pos="0 0 0" size="0.063 0.063 0.126" rgba="0.2858 0.5373 0.5869 1"/>
     </body>
-    <body name="ent21" mocap="true" pos="2.895 3.159 0.4625" euler="0 0 0">
-      <geom name="ent21_box" type="box" pos="0 0 0" size="0.0245 0.0885 0.0125" rgba="0.1691 0.0747 0.105 1"/>
-      <geom name="ent21_ell" type="ellipsoid" pos="0 0 -50" size="0.0245 0.0885 0.0125" rgba="0.1691 0.0747 0.105 1"/>
+    <body name="ent21" mocap="true" pos="3.5 0.3808 0.4635" euler="0 0 0">
+      <geom name="ent21_box" type="box" pos="0 0 0" size="0.0265 0.0955 0.0135" rgba="0.0747 0.085 0.1135 1"/>
+      <geom name="ent21_ell" type="ellipsoid" pos="0 0 -50" size="0.0265 0.0955 0.0135" rgba="0.0747 0.085 0.1135 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="3.3625 4.88 0.9075" euler="0 0 3.1416">
-      <geom name="ent22_box" type="box" pos="0 0 -50" size="0.024 0.024 0.0075" rgba="0.6736 0.6099 0.1267 1"/>
-      <geom name="ent22_ell" type="ellipsoid" pos="0 0 0" size="0.024 0.024 0.0075" rgba="0.6736 0.6099 0.1267 1"/>
+    <body name="ent22" mocap="true" pos="2.595 4.879 0.9075" euler="0 0 3.1416">
+      <geom name="ent22_box" type="box" pos="0 0 -50" size="0.024 0.024 0.0075" rgba="0.7099 0.5267 0.2349 1"/>
+      <geom name="ent22_ell" type="ellipsoid" pos="0 0 0" size="0.024 0.024 0.0075" rgba="0.7099 0.5267 0.2349 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="2.205 3.159 0.458" euler="0 0 0">
-      <geom name="ent23_box" type="box" pos="0 0 0" size="0.0415 0.0785 0.008" rgba="0.0449 0.0906 0.1428 1"/>
-      <geom name="ent23_ell" type="ellipsoid" pos="0 0 -50" size="0.0415 0.0785 0.008" rgba="0.0449 0.0906 0.1428 1"/>
+    <body name="ent23" mocap="true" pos="7.4133 2.3973 1.207" euler="0 0 1.5708">
+      <geom name="ent23_box" type="box" pos="0 0 0" size="0.037 0.0695 0.007" rgba="0.0906 0.1228 0.1051 1"/>
+      <geom name="ent23_ell" type="ellipsoid" pos="0 0 -50" size="0.037 0.0695 0.007" rgba="0.0906 0.1228 0.1051 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="0.336 1.258 0.605" euler="0 0 -1.5708">
-      <geom name="ent24_box" type="box" pos="0 0 0" size="0.0835 0.005 0.005" rgba="0.8762 0.7438 0.0726 1"/>
-      <geom name="ent24_ell" type="ellipsoid" pos="0 0 -50" size="0.0835 0.005 0.005" rgba="0.8762 0.7438 0.0726 1"/>
+    <body name="ent24" mocap="true" pos="0.228 1.036 0.6045" euler="0 0 -1.5708">
+      <geom name="ent24_box" type="box" pos="0 0 0" size="0.077 0.0045 0.0045" rgba="0.8938 0.7726 0.1789 1"/>
+      <geom name="ent24_ell" type="ellipsoid" pos="0 0 -50" size="0.077 0.0045 0.0045" rgba="0.8938 0.7726 0.1789 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="1.7015 0.12 0.754" euler="0 0 0">
-      <geom name="ent25_box" type="box" pos="0 0 -50" size="0.077 0.077 0.154" rgba="0.3609 0.6628 0.5382 1"/>
-      <geom name="ent25_ell" type="ellipsoid" pos="0 0 0" size="0.077 0.077 0.154" rgba="0.3609 0.6628 0.5382 1"/>
+    <body name="ent25" mocap="true" pos="2.55 3.1395 0.604" euler="0 0 0">
+      <geom name="ent25_box" type="box" pos="0 0 -50" size="0.077 0.077 0.154" rgba="0.3628 0.5382 0.6719 1"/>
+      <geom name="ent25_ell" type="ellipsoid" pos="0 0 0" size="0.077 0.077 0.154" rgba="0.3628 0.5382 0.6719 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="1.4985 0.12 0.608" euler="0 0 0">
-      <geom name="ent26_box" type="box" pos="0 0 -50" size="0.027 0.027 0.008" rgba="0.6721 0.6244 0.1379 1"/>
-      <geom name="ent26_ell" type="ellipsoid" pos="0 0 0" size="0.027 0.027 0.008" rgba="0.6721 0.6244 0.1379 1"/>
+    <body name="ent26" mocap="true" pos="1.4893 0.2215 0.607" euler="0 0 0">
+      <geom name="ent26_box" type="box" pos="0 0 -50" size="0.024 0.024 0.007" rgba="0.7244 0.5379 0.1675 1"/>
+      <geom name="ent26_ell" type="ellipsoid" pos="0 0 0" size="0.024 0.024 0.007" rgba="0.7244 0.5379 0.1675 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="2.55 3.159 0.4835" euler="0 0 0">
-      <geom name="ent27_box" type="box" pos="0 0 -50" size="0.0865 0.0865 0.0335" rgba="0.2843 0.4691 0.9211 1"/>
-      <geom name="ent27_ell" type="ellipsoid" pos="0 0 0" size="0.0865 0.0865 0.0335" rgba="0.2843 0.4691 0.9211 1"/>
+    <body name="ent27" mocap="true" pos="7.4133 1.8027 1.232" euler="0 0 1.5708">
+      <geom name="ent27_box" type="box" pos="0 0 -50" size="0.083 0.083 0.032" rgba="0.2691 0.5711 0.8436 1"/>
+      <geom name="ent27_ell" type="ellipsoid" pos="0 0 0" size="0.083 0.083 0.032" rgba="0.2691 0.5711 0.8436 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="1.538 4.587 0.0645" euler="0 0 3.1416">
-      <geom name="ent28_box" type="box" pos="0 0 -50" size="0.0895 0.0895 0.0345" rgba="0.2342 0.4452 0.8063 1"/>
-      <geom name="ent28_ell" type="ellipsoid" pos="0 0 0" size="0.0895 0.0895 0.0345" rgba="0.2342 0.4452 0.8063 1"/>
+    <body name="ent28" mocap="true" pos="2.24 2.8605 0.482" euler="0 0 0">
+      <geom name="ent28_box" type="box" pos="0 0 -50" size="0.0825 0.0825 0.032" rgba="0.2452 0.4563 0.9286 1"/>
+      <geom name="ent28_ell" type="ellipsoid" pos="0 0 0" size="0.0825 0.0825 0.032" rgba="0.2452 0.4563 0.9286 1"/>
     </body>
-    <body name="ent29" mocap="true" pos="0.328 3.5 0.5555" euler="0 0 -1.5708">
-      <geom name="ent29_box" type="box" pos="0 0 0" size="0.0465 0.03 0.0055" rgba="0.174 0.5741 0.8641 1"/>
-      <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.0465 0.03 0.0055" rgba="0.174 0.5741 0.8641 1"/>
+    <body name="ent29" mocap="true" pos="0.224 3.3838 0.555" euler="0 0 -1.5708">
+      <geom name="ent29_box" type="box" pos="0 0 0" size="0.043 0.028 0.005" rgba="0.2741 0.5641 0.8551 1"/>
+      <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.043 0.028 0.005" rgba="0.2741 0.5641 0.8551 1"/>
     </body>
-    <body name="ent30" mocap="true" pos="0.336 1.042 0.6105" euler="0 0 -1.5708">
-      <geom name="ent30_box" type="box" pos="0 0 0" size="0.0375 0.0215 0.0105" rgba="0.8978 0.6876 0.3601 1"/>
-      <geom name="ent30_ell" type="ellipsoid" pos="0 0 -50" size="0.0375 0.0215 0.0105" rgba="0.8978 0.6876 0.3601 1"/>
+    <body name="ent30" mocap="true" pos="2.86 2.8605 0.4605" euler="0 0 0">
+      <geom name="ent30_box" type="box" pos="0 0 0" size="0.037 0.021 0.0105" rgba="0.7876 0.8101 0.3515 1"/>
+      <geom name="ent30_ell" type="ellipsoid" pos="0 0 -50" size="0.037 0.021 0.0105" rgba="0.7876 0.8101 0.3515 1"/>
     </body>
-    <body name="ent31" mocap="true" pos="1.4985 0.323 0.6055" euler="0 0 0">
-      <geom name="ent31_box" type="box" pos="0 0 0" size="0.0905 0.0055 0.0055" rgba="0.9407 0.8589 0.177 1"/>
-      <geom name="ent31_ell" type="ellipsoid" pos="0 0 -50" size="0.0905 0.0055 0.0055" rgba="0.9407 0.8589 0.177 1"/>
+    <body name="ent31" mocap="true" pos="1.7107 0.3692 0.6045" euler="0 0 0">
+      <geom name="ent31_box" type="box" pos="0 0 0" size="0.08 0.0045 0.0045" rgba="0.98 0.877 0.1105 1"/>
+      <geom name="ent31_ell" type="ellipsoid" pos="0 0 -50" size="0.08 0.0045 0.0045" rgba="0.98 0.877 0.1105 1"/>
     </body>
-    <body name="ent32" mocap="true" pos="6.026 0.22 0.4625" euler="0 0 0">
-      <geom name="ent32_box" type="box" pos="0 0 0" size="0.0255 0.091 0.0125" rgba="0.1795 0.0513 0.2031 1"/>
-      <geom name="ent32_ell" type="ellipsoid" pos="0 0 -50" size="0.0255 0.091 0.0125" rgba="0.1795 0.0513 0.2031 1"/>
+    <body name="ent32" mocap="true" pos="0.224 4.0808 0.5635" euler="0 0 -1.5708">
+      <geom name="ent32_box" type="box" pos="0 0 0" size="0.027 0.0965 0.0135" rgba="0.0513 0.1831 0.0822 1"/>
+      <geom name="ent32_ell" type="ellipsoid" pos="0 0 -50" size="0.027 0.0965 0.0135" rgba="0.0513 0.1831 0.0822 1"/>
     </body>
-    <body name="ent33" mocap="true" pos="6.026 0.722 0.5055" euler="0 0 0">
-      <geom name="ent33_box" type="box" pos="0 0 -50" size="0.2085 0.1625 0.0555" rgba="0.8534 0.8631 0.6701 1"/>
-      <geom name="ent33_ell" type="ellipsoid" pos="0 0 0" size="0.2085 0.1625 0.0555" rgba="0.8534 0.8631 0.6701 1"/>
+    <body name="ent33" mocap="true" pos="5.7973 0.7565 0.512" euler="0 0 0">
+      <geom name="ent33_box" type="box" pos="0 0 -50" size="0.233 0.1815 0.062" rgba="0.9631 0.8701 0.6079 1"/>
+      <geom name="ent33_ell" type="ellipsoid" pos="0 0 0" size="0.233 0.1815 0.062" rgba="0.9631 0.8701 0.6079 1"/>
     </body>
-    <body name="ent34" mocap="true" pos="7.38 2.1 1.205" euler="0 0 1.5708">
-      <geom name="ent34_box" type="box" pos="0 0 0" size="0.043 0.028 0.005" rgba="0.2754 0.5184 0.7649 1"/>
-      <geom name="ent34_ell" type="ellipsoid" pos="0 0 -50" size="0.043 0.028 0.005" rgba="0.2754 0.5184 0.7649 1"/>
+    <body name="ent34" mocap="true" pos="0.224 2.9192 0.5555" euler="0 0 -1.5708">
+      <geom name="ent34_box" type="box" pos="0 0 0" size="0.0465 0.03 0.0055" rgba="0.2184 0.4649 0.8249 1"/>
+      <geom name="ent34_ell" type="ellipsoid" pos="0 0 -50" size="0.0465 0.03 0.0055" rgba="0.2184 0.4649 0.8249 1"/>
     </body>
-    <body name="ent35" mocap="true" pos="2.205 2.841 0.4575" euler="0 0 0">
-      <geom name="ent35_box" type="box" pos="0 0 0" size="0.041 0.0775 0.0075" rgba="0.1543 0.0883 0.0444 1"/>
-      <geom name="ent35_ell" type="ellipsoid" pos="0 0 -50" size="0.041 0.0775 0.0075" rgba="0.1543 0.0883 0.0444 1"/>
+    <body name="ent35" mocap="true" pos="3.305 4.637 0.908" euler="0 0 3.1416">
+      <geom name="ent35_box" type="box" pos="0 0 0" size="0.0425 0.0795 0.008" rgba="0.0883 0.0244 0.1262 1"/>
+      <geom name="ent35_ell" type="ellipsoid" pos="0 0 -50" size="0.0425 0.0795 0.008" rgba="0.0883 0.0244 0.1262 1"/>
     </body>
-    <body name="ent36" mocap="true" pos="2.895 2.841 0.46" euler="0 0 0">
-      <geom name="ent36_box" type="box" pos="0 0 0" size="0.151 0.101 0.01" rgba="0.9088 0.8772 0.8883 1"/>
-      <geom name="ent36_ell" type="ellipsoid" pos="0 0 -50" size="0.151 0.101 0.01" rgba="0.9088 0.8772 0.8883 1"/>
+    <body name="ent36" mocap="true" pos="2.55 2.8605 0.4605" euler="0 0 0">
+      <geom name="ent36_box" type="box" pos="0 0 0" size="0.161 0.1075 0.0105" rgba="0.8772 0.9183 0.886 1"/>
+      <geom name="ent36_ell" type="ellipsoid" pos="0 0 -50" size="0.161 0.1075 0.0105" rgba="0.8772 0.9183 0.886 1"/>
     </body>
-    <body name="ent37" mocap="true" pos="2.5375 4.88 0.911" euler="0 0 3.1416">
-      <geom name="ent37_box" type="box" pos="0 0 0" size="0.038 0.0215 0.011" rgba="0.8198 0.7481 0.2568 1"/>
-      <geom name="ent37_ell" type="ellipsoid" pos="0 0 -50" size="0.038 0.0215 0.011" rgba="0.8198 0.7481 0.2568 1"/>
+    <body name="ent37" mocap="true" pos="0.224 3.6162 0.559" euler="0 0 -1.5708">
+      <geom name="ent37_box" type="box" pos="0 0 0" size="0.032 0.0185 0.009" rgba="0.8481 0.7068 0.2688 1"/>
+      <geom name="ent37_ell" type="ellipsoid" pos="0 0 -50" size="0.032 0.0185 0.009" rgba="0.8481 0.7068 0.2688 1"/>
     </body>
     <body name="ent38" mocap="true" pos="0 0 -50" euler="0 0 0">
       <geom name="ent38_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
@@ -263,30 +263,30 @@
     <text name="lacma.ent11" data="Safe"/>
     <text name="lacma.ent13" data="Drawer"/>
     <text name="lacma.ent15" data="FloorLamp on=world spot=0"/>
-    <text name="lacma.ent16" data="Box on=ent00 spot=4"/>
-    <text name="lacma.ent17" data="RemoteControl on=ent04 spot=4"/>
-    <text name="lacma.ent18" data="KeyChain on=ent03 spot=4"/>
-    <text name="lacma.ent19" data="CreditCard on=ent05 spot=4"/>
-    <text name="lacma.ent20" data="Vase on=ent05 spot=2"/>
-    <text name="lacma.ent21" data="RemoteControl on=ent02 spot=2"/>
-    <text name="lacma.ent22" data="Watch on=ent06 spot=4"/>
-    <text name="lacma.ent23" data="CellPhone on=ent02 spot=1"/>
-    <text name="lacma.ent24" data="Pencil on=ent03 spot=1"/>
-    <text name="lacma.ent25" data="Vase on=ent08 spot=5"/>
-    <text name="lacma.ent26" data="Watch on=ent08 spot=4"/>
-    <text name="lacma.ent27" data="Bowl on=ent02 spot=0"/>
-    <text name="lacma.ent28" data="Bowl on=ent10 spot=1"/>
-    <text name="lacma.ent29" data="CreditCard on=ent01 spot=0"/>
-    <text name="lacma.ent30" data="KeyChain on=ent03 spot=2"/>
+    <text name="lacma.ent16" data="Box on=ent00 spot=3"/>
+    <text name="lacma.ent17" data="RemoteControl on=ent04 spot=2"/>
+    <text name="lacma.ent18" data="KeyChain on=ent02 spot=1"/>
+    <text name="lacma.ent19" data="CreditCard on=ent03 spot=1"/>
+    <text name="lacma.ent20" data="Vase on=ent01 spot=3"/>
+    <text name="lacma.ent21" data="RemoteControl on=ent04 spot=3"/>
+    <text name="lacma.ent22" data="Watch on=ent06 spot=5"/>
+    <text name="lacma.ent23" data="CellPhone on=ent05 spot=5"/>
+    <text name="lacma.ent24" data="Pencil on=ent03 spot=3"/>
+    <text name="lacma.ent25" data="Vase on=ent02 spot=0"/>
+    <text name="lacma.ent26" data="Watch on=ent08 spot=2"/>
+    <text name="lacma.ent27" data="Bowl on=ent05 spot=4"/>
+    <text name="lacma.ent28" data="Bowl on=ent02 spot=4"/>
+    <text name="lacma.ent29" data="CreditCard on=ent01 spot=1"/>
+    <text name="lacma.ent30" data="KeyChain on=ent02 spot=5"/>
     <text name="lacma.ent31" data="Pencil on=ent08 spot=1"/>
-    <text name="lacma.ent32" data="RemoteControl on=ent00 spot=5"/>
+    <text name="lacma.ent32" data="RemoteControl on=ent01 spot=4"/>
     <text name="lacma.ent33" data="Pillow on=ent00 spot=2"/>
-    <text name="lacma.ent34" data="CreditCard on=ent05 spot=3"/>
-    <text name="lacma.ent35" data="CellPhone on=ent02 spot=4"/>
-    <text name="lacma.ent36" data="Newspaper on=ent02 spot=5"/>
-    <text name="lacma.ent37" data="KeyChain on=ent06 spot=5"/>
+    <text name="lacma.ent34" data="CreditCard on=ent01 spot=5"/>
+    <text name="lacma.ent35" data="CellPhone on=ent06 spot=1"/>
+    <text name="lacma.ent36" data="Newspaper on=ent02 spot=3"/>
+    <text name="lacma.ent37" data="KeyChain on=ent01 spot=0"/>
   </custom>
   <keyframe>
-    <key name="start" qpos="0.75 4 3.1416 0 0 0 0 0"/>
+    <key name="start" qpos="2.5 2 1.5708 0 0 0 0 0"/>
   </keyframe>
 </mujoco>

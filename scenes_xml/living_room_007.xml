@@ -142,101 +142,101 @@
         <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.09 0.12 0.015" rgba="0.35 0.35 0.35 1"/>
       </body>
     </body>
-    <body name="ent15" mocap="true" pos="0.2445 6.0055 0.797" euler="0 0 0">
-      <geom name="ent15_box" type="box" pos="0 0 -50" size="0.1745 0.1745 0.797" rgba="0.7987 0.8475 0.71 1"/>
-      <geom name="ent15_ell" type="ellipsoid" pos="0 0 0" size="0.1745 0.1745 0.797" rgba="0.7987 0.8475 0.71 1"/>
+    <body name="ent15" mocap="true" pos="0.2445 0.2445 0.797" euler="0 0 0">
+      <geom name="ent15_box" type="box" pos="0 0 -50" size="0.1745 0.1745 0.797" rgba="0.8975 0.86 0.607 1"/>
+      <geom name="ent15_ell" type="ellipsoid" pos="0 0 0" size="0.1745 0.1745 0.797" rgba="0.8975 0.86 0.607 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="4.78 3.65 0.5685" euler="0 0 1.5708">
-      <geom name="ent16_box" type="box" pos="0 0 0" size="0.1655 0.142 0.1185" rgba="0.7496 0.5978 0.3715 1"/>
-      <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.1655 0.142 0.1185" rgba="0.7496 0.5978 0.3715 1"/>
+    <body name="ent16" mocap="true" pos="4.6418 4.267 0.575" euler="0 0 1.5708">
+      <geom name="ent16_box" type="box" pos="0 0 0" size="0.175 0.15 0.125" rgba="0.7215 0.6128 0.3253 1"/>
+      <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.175 0.15 0.125" rgba="0.7215 0.6128 0.3253 1"/>
     </body>
-    <body name="ent17" mocap="true" pos="0.613 2.0035 0.4625" euler="0 0 -1.5708">
-      <geom name="ent17_box" type="box" pos="0 0 0" size="0.0255 0.0915 0.0125" rgba="0.0618 0.1678 0.1936 1"/>
-      <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.0255 0.0915 0.0125" rgba="0.0618 0.1678 0.1936 1"/>
+    <body name="ent17" mocap="true" pos="1.65 2.356 0.4615" euler="0 0 0">
+      <geom name="ent17_box" type="box" pos="0 0 0" size="0.023 0.0835 0.0115" rgba="0.1678 0.1736 0.17 1"/>
+      <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.023 0.0835 0.0115" rgba="0.1678 0.1736 0.17 1"/>
     </body>
-    <body name="ent18" mocap="true" pos="4.633 2.25 0.0405" euler="0 0 1.5708">
-      <geom name="ent18_box" type="box" pos="0 0 0" size="0.0365 0.0205 0.0105" rgba="0.7829 0.7718 0.3303 1"/>
-      <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.0365 0.0205 0.0105" rgba="0.7829 0.7718 0.3303 1"/>
+    <body name="ent18" mocap="true" pos="1.33 2.356 0.459" euler="0 0 0">
+      <geom name="ent18_box" type="box" pos="0 0 0" size="0.032 0.0185 0.009" rgba="0.8803 0.8009 0.3286 1"/>
+      <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.032 0.0185 0.009" rgba="0.8803 0.8009 0.3286 1"/>
     </body>
-    <body name="ent19" mocap="true" pos="1.65 2.668 0.4555" euler="0 0 0">
-      <geom name="ent19_box" type="box" pos="0 0 0" size="0.045 0.0295 0.0055" rgba="0.17 0.4246 0.8459 1"/>
-      <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.045 0.0295 0.0055" rgba="0.17 0.4246 0.8459 1"/>
+    <body name="ent19" mocap="true" pos="1.97 2.644 0.455" euler="0 0 0">
+      <geom name="ent19_box" type="box" pos="0 0 0" size="0.041 0.0265 0.005" rgba="0.1246 0.5459 0.8011 1"/>
+      <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.041 0.0265 0.005" rgba="0.1246 0.5459 0.8011 1"/>
     </body>
-    <body name="ent20" mocap="true" pos="0.34 4.85 0.74" euler="0 0 -1.5708">
-      <geom name="ent20_box" type="box" pos="0 0 -50" size="0.07 0.07 0.14" rgba="0.2788 0.5362 0.6546 1"/>
-      <geom name="ent20_ell" type="ellipsoid" pos="0 0 0" size="0.07 0.07 0.14" rgba="0.2788 0.5362 0.6546 1"/>
+    <body name="ent20" mocap="true" pos="0.345 5.0033 0.7365" euler="0 0 -1.5708">
+      <geom name="ent20_box" type="box" pos="0 0 -50" size="0.068 0.068 0.1365" rgba="0.3546 0.5215 0.5693 1"/>
+      <geom name="ent20_ell" type="ellipsoid" pos="0 0 0" size="0.068 0.068 0.1365" rgba="0.3546 0.5215 0.5693 1"/>
     </body>
-    <body name="ent21" mocap="true" pos="3.55 6.13 0.5615" euler="0 0 3.1416">
-      <geom name="ent21_box" type="box" pos="0 0 0" size="0.0225 0.081 0.0115" rgba="0.1571 0.1606 0.182 1"/>
-      <geom name="ent21_ell" type="ellipsoid" pos="0 0 -50" size="0.0225 0.081 0.0115" rgba="0.1571 0.1606 0.182 1"/>
+    <body name="ent21" mocap="true" pos="4.3253 4.267 0.463" euler="0 0 1.5708">
+      <geom name="ent21_box" type="box" pos="0 0 0" size="0.026 0.094 0.013" rgba="0.1606 0.162 0.0999 1"/>
+      <geom name="ent21_ell" type="ellipsoid" pos="0 0 -50" size="0.026 0.094 0.013" rgba="0.1606 0.162 0.0999 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="3.55 5.936 0.5545" euler="0 0 3.1416">
-      <geom name="ent22_box" type="box" pos="0 0 0" size="0.0405 0.026 0.0045" rgba="0.1653 0.4374 0.8124 1"/>
-      <geom name="ent22_ell" type="ellipsoid" pos="0 0 -50" size="0.0405 0.026 0.0045" rgba="0.1653 0.4374 0.8124 1"/>
+    <body name="ent22" mocap="true" pos="3.2123 6.033 0.555" euler="0 0 3.1416">
+      <geom name="ent22_box" type="box" pos="0 0 0" size="0.0405 0.0265 0.005" rgba="0.2124 0.4226 0.8791 1"/>
+      <geom name="ent22_ell" type="ellipsoid" pos="0 0 -50" size="0.0405 0.0265 0.005" rgba="0.2124 0.4226 0.8791 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="0.34 4.74 0.6055" euler="0 0 -1.5708">
-      <geom name="ent23_box" type="box" pos="0 0 0" size="0.0675 0.0055 0.0055" rgba="0.1494 0.2039 0.7356 1"/>
-      <geom name="ent23_ell" type="ellipsoid" pos="0 0 -50" size="0.0675 0.0055 0.0055" rgba="0.1494 0.2039 0.7356 1"/>
+    <body name="ent23" mocap="true" pos="0.115 4.85 0.6065" euler="0 0 -1.5708">
+      <geom name="ent23_box" type="box" pos="0 0 0" size="0.0795 0.0065 0.0065" rgba="0.1039 0.2356 0.6985 1"/>
+      <geom name="ent23_ell" type="ellipsoid" pos="0 0 -50" size="0.0795 0.0065 0.0065" rgba="0.1039 0.2356 0.6985 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="0.12 4.74 0.67" euler="0 0 -1.5708">
-      <geom name="ent24_box" type="box" pos="0 0 -50" size="0.035 0.035 0.07" rgba="0.9612 0.9551 0.7868 1"/>
-      <geom name="ent24_ell" type="ellipsoid" pos="0 0 0" size="0.035 0.035 0.07" rgba="0.9612 0.9551 0.7868 1"/>
+    <body name="ent24" mocap="true" pos="1.65 2.644 0.521" euler="0 0 0">
+      <geom name="ent24_box" type="box" pos="0 0 -50" size="0.0355 0.0355 0.071" rgba="0.98 0.9368 0.7835 1"/>
+      <geom name="ent24_ell" type="ellipsoid" pos="0 0 0" size="0.0355 0.0355 0.071" rgba="0.98 0.9368 0.7835 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="4.387 4.4555 0.5125" euler="0 0 1.5708">
-      <geom name="ent25_box" type="box" pos="0 0 -50" size="0.2345 0.1825 0.0625" rgba="0.9145 0.8329 0.6007 1"/>
-      <geom name="ent25_ell" type="ellipsoid" pos="0 0 0" size="0.2345 0.1825 0.0625" rgba="0.9145 0.8329 0.6007 1"/>
+    <body name="ent25" mocap="true" pos="0.345 4.85 0.656" euler="0 0 -1.5708">
+      <geom name="ent25_box" type="box" pos="0 0 0" size="0.051 0.051 0.056" rgba="0.9007 0.9695 0.8021 1"/>
+      <geom name="ent25_ell" type="ellipsoid" pos="0 0 -50" size="0.051 0.051 0.056" rgba="0.9007 0.9695 0.8021 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="2.01 2.332 0.51" euler="0 0 0">
-      <geom name="ent26_box" type="box" pos="0 0 0" size="0.0545 0.0545 0.06" rgba="0.8521 0.9123 0.8493 1"/>
-      <geom name="ent26_ell" type="ellipsoid" pos="0 0 -50" size="0.0545 0.0545 0.06" rgba="0.8521 0.9123 0.8493 1"/>
+    <body name="ent26" mocap="true" pos="1.97 2.356 0.506" euler="0 0 0">
+      <geom name="ent26_box" type="box" pos="0 0 0" size="0.051 0.051 0.056" rgba="0.8993 0.9777 0.8691 1"/>
+      <geom name="ent26_ell" type="ellipsoid" pos="0 0 -50" size="0.051 0.051 0.056" rgba="0.8993 0.9777 0.8691 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="1.29 2.668 0.5105" euler="0 0 0">
-      <geom name="ent27_box" type="box" pos="0 0 0" size="0.055 0.055 0.0605" rgba="0.9347 0.8816 0.8249 1"/>
-      <geom name="ent27_ell" type="ellipsoid" pos="0 0 -50" size="0.055 0.055 0.0605" rgba="0.9347 0.8816 0.8249 1"/>
+    <body name="ent27" mocap="true" pos="4.6418 3.65 0.4605" euler="0 0 1.5708">
+      <geom name="ent27_box" type="box" pos="0 0 0" size="0.1565 0.1045 0.0105" rgba="0.8249 0.8094 0.8609 1"/>
+      <geom name="ent27_ell" type="ellipsoid" pos="0 0 -50" size="0.1565 0.1045 0.0105" rgba="0.8249 0.8094 0.8609 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="2.01 2.668 0.4595" euler="0 0 0">
-      <geom name="ent28_box" type="box" pos="0 0 0" size="0.1425 0.095 0.0095" rgba="0.8909 0.7828 0.8151 1"/>
-      <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.1425 0.095 0.0095" rgba="0.8909 0.7828 0.8151 1"/>
+    <body name="ent28" mocap="true" pos="0.345 4.6967 0.6055" euler="0 0 -1.5708">
+      <geom name="ent28_box" type="box" pos="0 0 0" size="0.0685 0.0055 0.0055" rgba="0.0951 0.186 0.6432 1"/>
+      <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.0685 0.0055 0.0055" rgba="0.0951 0.186 0.6432 1"/>
     </body>
-    <body name="ent29" mocap="true" pos="0.34 4.96 0.606" euler="0 0 -1.5708">
-      <geom name="ent29_box" type="box" pos="0 0 0" size="0.0735 0.006 0.006" rgba="0.1484 0.253 0.7783 1"/>
-      <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.0735 0.006 0.006" rgba="0.1484 0.253 0.7783 1"/>
+    <body name="ent29" mocap="true" pos="0.115 5.0033 0.674" euler="0 0 -1.5708">
+      <geom name="ent29_box" type="box" pos="0 0 -50" size="0.037 0.037 0.074" rgba="0.98 0.9783 0.7455 1"/>
+      <geom name="ent29_ell" type="ellipsoid" pos="0 0 0" size="0.037 0.037 0.074" rgba="0.98 0.9783 0.7455 1"/>
     </body>
-    <body name="ent30" mocap="true" pos="1.65 2.332 0.5195" euler="0 0 0">
-      <geom name="ent30_box" type="box" pos="0 0 -50" size="0.035 0.035 0.0695" rgba="0.98 0.9716 0.6988 1"/>
-      <geom name="ent30_ell" type="ellipsoid" pos="0 0 0" size="0.035 0.035 0.0695" rgba="0.98 0.9716 0.6988 1"/>
+    <body name="ent30" mocap="true" pos="2.344 6.0025 0.0955" euler="0 0 3.1416">
+      <geom name="ent30_box" type="box" pos="0 0 0" size="0.0465 0.03 0.0055" rgba="0.1488 0.4875 0.7576 1"/>
+      <geom name="ent30_ell" type="ellipsoid" pos="0 0 -50" size="0.0465 0.03 0.0055" rgba="0.1488 0.4875 0.7576 1"/>
     </body>
-    <body name="ent31" mocap="true" pos="2.9945 6.13 0.555" euler="0 0 3.1416">
-      <geom name="ent31_box" type="box" pos="0 0 0" size="0.042 0.027 0.005" rgba="0.2105 0.5475 0.7697 1"/>
-      <geom name="ent31_ell" type="ellipsoid" pos="0 0 -50" size="0.042 0.027 0.005" rgba="0.2105 0.5475 0.7697 1"/>
+    <body name="ent31" mocap="true" pos="0.115 4.6967 0.671" euler="0 0 -1.5708">
+      <geom name="ent31_box" type="box" pos="0 0 -50" size="0.0355 0.0355 0.071" rgba="0.98 0.8697 0.7819 1"/>
+      <geom name="ent31_ell" type="ellipsoid" pos="0 0 0" size="0.0355 0.0355 0.071" rgba="0.98 0.8697 0.7819 1"/>
     </body>
-    <body name="ent32" mocap="true" pos="1.29 2.332 0.523" euler="0 0 0">
-      <geom name="ent32_box" type="box" pos="0 0 -50" size="0.0365 0.0365 0.073" rgba="0.9141 0.9015 0.7055 1"/>
-      <geom name="ent32_ell" type="ellipsoid" pos="0 0 0" size="0.0365 0.0365 0.073" rgba="0.9141 0.9015 0.7055 1"/>
+    <body name="ent32" mocap="true" pos="2.7 0.1212 0.0825" euler="0 0 0">
+      <geom name="ent32_box" type="box" pos="0 0 0" size="0.048 0.048 0.0525" rgba="0.8555 0.9792 0.841 1"/>
+      <geom name="ent32_ell" type="ellipsoid" pos="0 0 -50" size="0.048 0.048 0.0525" rgba="0.8555 0.9792 0.841 1"/>
     </body>
-    <body name="ent33" mocap="true" pos="2.7 0.15 0.0905" euler="0 0 0">
-      <geom name="ent33_box" type="box" pos="0 0 0" size="0.055 0.055 0.0605" rgba="0.8731 0.8206 0.9005 1"/>
-      <geom name="ent33_ell" type="ellipsoid" pos="0 0 -50" size="0.055 0.055 0.0605" rgba="0.8731 0.8206 0.9005 1"/>
+    <body name="ent33" mocap="true" pos="4.3253 3.033 0.571" euler="0 0 1.5708">
+      <geom name="ent33_box" type="box" pos="0 0 0" size="0.169 0.145 0.121" rgba="0.6706 0.6505 0.4607 1"/>
+      <geom name="ent33_ell" type="ellipsoid" pos="0 0 -50" size="0.169 0.145 0.121" rgba="0.6706 0.6505 0.4607 1"/>
     </body>
-    <body name="ent34" mocap="true" pos="4.387 2.8445 0.5845" euler="0 0 1.5708">
-      <geom name="ent34_box" type="box" pos="0 0 0" size="0.1885 0.1615 0.1345" rgba="0.7641 0.6149 0.4175 1"/>
-      <geom name="ent34_ell" type="ellipsoid" pos="0 0 -50" size="0.1885 0.1615 0.1345" rgba="0.7641 0.6149 0.4175 1"/>
+    <body name="ent34" mocap="true" pos="0.6747 2.0223 0.4625" euler="0 0 -1.5708">
+      <geom name="ent34_box" type="box" pos="0 0 0" size="0.0255 0.0915 0.0125" rgba="0.1375 0.1081 0.2195 1"/>
+      <geom name="ent34_ell" type="ellipsoid" pos="0 0 -50" size="0.0255 0.0915 0.0125" rgba="0.1375 0.1081 0.2195 1"/>
     </body>
-    <body name="ent35" mocap="true" pos="4.78 4.4555 0.4625" euler="0 0 1.5708">
-      <geom name="ent35_box" type="box" pos="0 0 0" size="0.0245 0.0885 0.0125" rgba="0.0596 0.0786 0.0798 1"/>
-      <geom name="ent35_ell" type="ellipsoid" pos="0 0 -50" size="0.0245 0.0885 0.0125" rgba="0.0596 0.0786 0.0798 1"/>
+    <body name="ent35" mocap="true" pos="3.8877 6.033 0.5595" euler="0 0 3.1416">
+      <geom name="ent35_box" type="box" pos="0 0 0" size="0.033 0.019 0.0095" rgba="0.7898 0.7463 0.2736 1"/>
+      <geom name="ent35_ell" type="ellipsoid" pos="0 0 -50" size="0.033 0.019 0.0095" rgba="0.7898 0.7463 0.2736 1"/>
     </body>
-    <body name="ent36" mocap="true" pos="0.12 4.96 0.606" euler="0 0 -1.5708">
-      <geom name="ent36_box" type="box" pos="0 0 0" size="0.0745 0.006 0.006" rgba="0.0736 0.2345 0.7265 1"/>
-      <geom name="ent36_ell" type="ellipsoid" pos="0 0 -50" size="0.0745 0.006 0.006" rgba="0.0736 0.2345 0.7265 1"/>
+    <body name="ent36" mocap="true" pos="3.6626 6.033 0.558" euler="0 0 3.1416">
+      <geom name="ent36_box" type="box" pos="0 0 -50" size="0.026 0.026 0.008" rgba="0.7502 0.5468 0.1618 1"/>
+      <geom name="ent36_ell" type="ellipsoid" pos="0 0 0" size="0.026 0.026 0.008" rgba="0.7502 0.5468 0.1618 1"/>
     </body>
-    <body name="ent37" mocap="true" pos="2.542 5.905 0.1005" euler="0 0 3.1416">
-      <geom name="ent37_box" type="box" pos="0 0 0" size="0.037 0.0215 0.0105" rgba="0.8118 0.7549 0.2272 1"/>
-      <geom name="ent37_ell" type="ellipsoid" pos="0 0 -50" size="0.037 0.0215 0.0105" rgba="0.8118 0.7549 0.2272 1"/>
+    <body name="ent37" mocap="true" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent37_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent37_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
     </body>
-    <body name="ent38" mocap="true" pos="4.85 2.25 0.038" euler="0 0 1.5708">
-      <geom name="ent38_box" type="box" pos="0 0 -50" size="0.0265 0.0265 0.008" rgba="0.7501 0.5994 0.1288 1"/>
-      <geom name="ent38_ell" type="ellipsoid" pos="0 0 0" size="0.0265 0.0265 0.008" rgba="0.7501 0.5994 0.1288 1"/>
+    <body name="ent38" mocap="true" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent38_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent38_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
     </body>
   </worldbody>
   <actuator>
@@ -261,31 +261,29 @@
     <text name="lacma.ent11" data="Safe"/>
     <text name="lacma.ent13" data="Drawer"/>
     <text name="lacma.ent15" data="FloorLamp on=world spot=0"/>
-    <text name="lacma.ent16" data="Box on=ent00 spot=3"/>
-    <text name="lacma.ent17" data="RemoteControl on=ent04 spot=2"/>
-    <text name="lacma.ent18" data="KeyChain on=ent11 spot=0"/>
-    <text name="lacma.ent19" data="CreditCard on=ent02 spot=0"/>
-    <text name="lacma.ent20" data="Vase on=ent03 spot=0"/>
-    <text name="lacma.ent21" data="RemoteControl on=ent01 spot=3"/>
-    <text name="lacma.ent22" data="CreditCard on=ent01 spot=0"/>
-    <text name="lacma.ent23" data="Pen on=ent03 spot=2"/>
-    <text name="lacma.ent24" data="Candle on=ent03 spot=5"/>
-    <text name="lacma.ent25" data="Pillow on=ent00 spot=2"/>
+    <text name="lacma.ent16" data="Box on=ent00 spot=5"/>
+    <text name="lacma.ent17" data="RemoteControl on=ent02 spot=3"/>
+    <text name="lacma.ent18" data="KeyChain on=ent02 spot=4"/>
+    <text name="lacma.ent19" data="CreditCard on=ent02 spot=2"/>
+    <text name="lacma.ent20" data="Vase on=ent03 spot=1"/>
+    <text name="lacma.ent21" data="RemoteControl on=ent00 spot=2"/>
+    <text name="lacma.ent22" data="CreditCard on=ent01 spot=3"/>
+    <text name="lacma.ent23" data="Pen on=ent03 spot=3"/>
+    <text name="lacma.ent24" data="Candle on=ent02 spot=0"/>
+    <text name="lacma.ent25" data="Mug on=ent03 spot=0"/>
     <text name="lacma.ent26" data="Mug on=ent02 spot=5"/>
-    <text name="lacma.ent27" data="Mug on=ent02 spot=1"/>
-    <text name="lacma.ent28" data="Newspaper on=ent02 spot=2"/>
-    <text name="lacma.ent29" data="Pen on=ent03 spot=1"/>
-    <text name="lacma.ent30" data="Candle on=ent02 spot=3"/>
-    <text name="lacma.ent31" data="CreditCard on=ent01 spot=5"/>
-    <text name="lacma.ent32" data="Candle on=ent02 spot=4"/>
-    <text name="lacma.ent33" data="Mug on=ent10 spot=3"/>
-    <text name="lacma.ent34" data="Box on=ent00 spot=1"/>
-    <text name="lacma.ent35" data="RemoteControl on=ent00 spot=5"/>
-    <text name="lacma.ent36" data="Pen on=ent03 spot=4"/>
-    <text name="lacma.ent37" data="KeyChain on=ent13 spot=1"/>
-    <text name="lacma.ent38" data="Watch on=ent11 spot=3"/>
+    <text name="lacma.ent27" data="Newspaper on=ent00 spot=3"/>
+    <text name="lacma.ent28" data="Pen on=ent03 spot=2"/>
+    <text name="lacma.ent29" data="Candle on=ent03 spot=4"/>
+    <text name="lacma.ent30" data="CreditCard on=ent13 spot=3"/>
+    <text name="lacma.ent31" data="Candle on=ent03 spot=5"/>
+    <text name="lacma.ent32" data="Mug on=ent10 spot=3"/>
+    <text name="lacma.ent33" data="Box on=ent00 spot=1"/>
+    <text name="lacma.ent34" data="RemoteControl on=ent04 spot=2"/>
+    <text name="lacma.ent35" data="KeyChain on=ent01 spot=2"/>
+    <text name="lacma.ent36" data="Watch on=ent01 spot=0"/>
   </custom>
   <keyframe>
-    <key name="start" qpos="0.25 1.5 1.5708 0 0 0 0 0"/>
+    <key name="start" qpos="3.25 1.5 4.7124 0 0 0 0 0"/>
   </keyframe>
 </mujoco>

@@ -35,45 +35,45 @@
       <geom name="ent00_v1" type="box" pos="0 -0.3925 0.4" size="1.095 0.1 0.4" rgba="0.2978 0.3488 0.5308 1"/>
       <geom name="ent00_col" type="box" pos="0 0 0.4" size="1.095 0.4925 0.4" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
-    <body name="ent01" pos="0.2 2.75 0" euler="0 0 -1.5708">
-      <geom name="ent01_v0" type="box" pos="0 0 0.255" size="0.623 0.2 0.255" rgba="0.2674 0.2893 0.2493 1"/>
-      <geom name="ent01_v1" type="box" pos="0 0 0.53" size="0.623 0.2 0.02" rgba="0.2139 0.2314 0.1994 1"/>
+    <body name="ent01" pos="4.8 2.45 0" euler="0 0 1.5708">
+      <geom name="ent01_v0" type="box" pos="0 0 0.255" size="0.623 0.2 0.255" rgba="0.2921 0.276 0.2004 1"/>
+      <geom name="ent01_v1" type="box" pos="0 0 0.53" size="0.623 0.2 0.02" rgba="0.2337 0.2208 0.1603 1"/>
       <geom name="ent01_col" type="box" pos="0 0 0.275" size="0.623 0.2 0.275" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
-    <body name="ent02" pos="2.95 1.35 0" euler="0 0 1.5708">
-      <geom name="ent02_v0" type="box" pos="0 0 0.425" size="0.565 0.339 0.025" rgba="0.4086 0.2905 0.2119 1"/>
-      <geom name="ent02_v1" type="box" pos="0 0 0.2" size="0.339 0.2034 0.2" rgba="0.3268 0.2324 0.1696 1"/>
-      <geom name="ent02_col" type="box" pos="0 0 0.225" size="0.565 0.339 0.225" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+    <body name="ent02" pos="2.2 1.95 0" euler="0 0 1.5708">
+      <geom name="ent02_v0" type="box" pos="0 0 0.425" size="0.461 0.2765 0.025" rgba="0.4799 0.3065 0.2564 1"/>
+      <geom name="ent02_v1" type="box" pos="0 0 0.2" size="0.2766 0.1659 0.2" rgba="0.3839 0.2452 0.2051 1"/>
+      <geom name="ent02_col" type="box" pos="0 0 0.225" size="0.461 0.2765 0.225" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
-    <body name="ent03" pos="4.713 3.15 0" euler="0 0 1.5708">
-      <geom name="ent03_v0" type="box" pos="0 0 0.575" size="0.287 0.287 0.025" rgba="0.6049 0.4638 0.3189 1"/>
-      <geom name="ent03_v1" type="box" pos="0 0 0.275" size="0.1722 0.1722 0.275" rgba="0.4839 0.3711 0.2551 1"/>
-      <geom name="ent03_col" type="box" pos="0 0 0.3" size="0.287 0.287 0.3" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+    <body name="ent03" pos="0.2415 2.8 0" euler="0 0 -1.5708">
+      <geom name="ent03_v0" type="box" pos="0 0 0.575" size="0.2415 0.2415 0.025" rgba="0.6423 0.3974 0.2296 1"/>
+      <geom name="ent03_v1" type="box" pos="0 0 0.275" size="0.1449 0.1449 0.275" rgba="0.5138 0.3179 0.1837 1"/>
+      <geom name="ent03_col" type="box" pos="0 0 0.3" size="0.2415 0.2415 0.3" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
-    <body name="ent04" pos="1.6 0.1805 0" euler="0 0 0">
-      <geom name="ent04_v0" type="box" pos="0 0 0.58" size="0.4635 0.1805 0.58" rgba="0.7271 0.554 0.492 1"/>
-      <geom name="ent04_v1" type="box" pos="0 0 1.18" size="0.4635 0.1805 0.02" rgba="0.5817 0.4432 0.3936 1"/>
-      <geom name="ent04_col" type="box" pos="0 0 0.6" size="0.4635 0.1805 0.6" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+    <body name="ent04" pos="0.41 1.75 0" euler="0 0 -1.5708">
+      <geom name="ent04_v0" type="box" pos="0 0.1 0.225" size="0.41 0.31 0.225" rgba="0.6089 0.36 0.2814 1"/>
+      <geom name="ent04_v1" type="box" pos="0 -0.31 0.4" size="0.41 0.1 0.4" rgba="0.4871 0.288 0.2251 1"/>
+      <geom name="ent04_col" type="box" pos="0 0 0.4" size="0.41 0.41 0.4" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
-    <body name="ent05" pos="4.25 3.9795 0" euler="0 0 3.1416">
-      <geom name="ent05_v0" type="box" pos="0 0 0.43" size="0.5955 0.2705 0.43" rgba="0.4014 0.3096 0.2223 1"/>
-      <geom name="ent05_v1" type="box" pos="0 0 0.88" size="0.5955 0.2705 0.02" rgba="0.3211 0.2477 0.1778 1"/>
-      <geom name="ent05_col" type="box" pos="0 0 0.45" size="0.5955 0.2705 0.45" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+    <body name="ent05" pos="4.35 4.085 0" euler="0 0 3.1416">
+      <geom name="ent05_v0" type="box" pos="0 0 0.58" size="0.4235 0.165 0.58" rgba="0.6199 0.4733 0.4609 1"/>
+      <geom name="ent05_v1" type="box" pos="0 0 1.18" size="0.4235 0.165 0.02" rgba="0.4959 0.3786 0.3688 1"/>
+      <geom name="ent05_col" type="box" pos="0 0 0.6" size="0.4235 0.165 0.6" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
-    <body name="ent06" pos="0.1575 0.45 0" euler="0 0 -1.5708">
-      <geom name="ent06_v0" type="box" pos="0 0 0.26" size="0.1575 0.1575 0.26" rgba="0.2277 0.3309 0.3394 1"/>
-      <geom name="ent06_v1" type="box" pos="0 0 0.535" size="0.1418 0.1418 0.015" rgba="0.1822 0.2647 0.2715 1"/>
-      <geom name="ent06_col" type="box" pos="0 0 0.275" size="0.1575 0.1575 0.275" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+    <body name="ent06" pos="3.85 0.255 0" euler="0 0 0">
+      <geom name="ent06_v0" type="box" pos="0 0 0.43" size="0.5605 0.255 0.43" rgba="0.4504 0.3171 0.1111 1"/>
+      <geom name="ent06_v1" type="box" pos="0 0 0.88" size="0.5605 0.255 0.02" rgba="0.3603 0.2537 0.0889 1"/>
+      <geom name="ent06_col" type="box" pos="0 0 0.45" size="0.5605 0.255 0.45" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
-    <body name="ent07" pos="0 0 -50" euler="0 0 0">
-      <geom name="ent07_v0" type="box" pos="0 0 0.13" size="0.15 0.15 0.13" rgba="0.5 0.5 0.5 1"/>
-      <geom name="ent07_v1" type="box" pos="0 0 0.28" size="0.15 0.15 0.02" rgba="0.4 0.4 0.4 1"/>
-      <geom name="ent07_col" type="box" pos="0 0 0.15" size="0.15 0.15 0.15" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+    <body name="ent07" pos="4.833 0.3 0" euler="0 0 1.5708">
+      <geom name="ent07_v0" type="box" pos="0 0 0.26" size="0.167 0.167 0.26" rgba="0.2926 0.3961 0.237 1"/>
+      <geom name="ent07_v1" type="box" pos="0 0 0.535" size="0.1503 0.1503 0.015" rgba="0.2341 0.3169 0.1896 1"/>
+      <geom name="ent07_col" type="box" pos="0 0 0.275" size="0.167 0.167 0.275" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
-    <body name="ent08" pos="0 0 -50" euler="0 0 0">
-      <geom name="ent08_v0" type="box" pos="0 0 0.13" size="0.15 0.15 0.13" rgba="0.5 0.5 0.5 1"/>
-      <geom name="ent08_v1" type="box" pos="0 0 0.28" size="0.15 0.15 0.02" rgba="0.4 0.4 0.4 1"/>
-      <geom name="ent08_col" type="box" pos="0 0 0.15" size="0.15 0.15 0.15" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+    <body name="ent08" pos="2 0.2445 0" euler="0 0 0">
+      <geom name="ent08_v0" type="box" pos="0 0 0.575" size="0.2445 0.2445 0.025" rgba="0.6707 0.3944 0.3298 1"/>
+      <geom name="ent08_v1" type="box" pos="0 0 0.275" size="0.1467 0.1467 0.275" rgba="0.5366 0.3155 0.2639 1"/>
+      <geom name="ent08_col" type="box" pos="0 0 0.3" size="0.2445 0.2445 0.3" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
     <body name="ent09" pos="0 0 -50" euler="0 0 0">
       <geom name="ent09_v0" type="box" pos="0 0 0.13" size="0.15 0.15 0.13" rgba="0.5 0.5 0.5 1"/>
@@ -142,85 +142,85 @@
         <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.09 0.12 0.015" rgba="0.35 0.35 0.35 1"/>
       </body>
     </body>
-    <body name="ent15" mocap="true" pos="4.7615 0.2385 0.77" euler="0 0 0">
-      <geom name="ent15_box" type="box" pos="0 0 -50" size="0.1685 0.1685 0.77" rgba="0.805 0.8263 0.648 1"/>
-      <geom name="ent15_ell" type="ellipsoid" pos="0 0 0" size="0.1685 0.1685 0.77" rgba="0.805 0.8263 0.648 1"/>
+    <body name="ent15" mocap="true" pos="0.2525 0.2525 0.834" euler="0 0 0">
+      <geom name="ent15_box" type="box" pos="0 0 -50" size="0.1825 0.1825 0.834" rgba="0.8141 0.823 0.6258 1"/>
+      <geom name="ent15_ell" type="ellipsoid" pos="0 0 0" size="0.1825 0.1825 0.834" rgba="0.8141 0.823 0.6258 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="4.7255 4.13 1.027" euler="0 0 3.1416">
-      <geom name="ent16_box" type="box" pos="0 0 0" size="0.1775 0.152 0.127" rgba="0.6956 0.6664 0.4568 1"/>
-      <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.1775 0.152 0.127" rgba="0.6956 0.6664 0.4568 1"/>
+    <body name="ent16" mocap="true" pos="1.67 3.8538 0.5695" euler="0 0 3.1416">
+      <geom name="ent16_box" type="box" pos="0 0 0" size="0.1675 0.1435 0.1195" rgba="0.7607 0.6773 0.4148 1"/>
+      <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.1675 0.1435 0.1195" rgba="0.7607 0.6773 0.4148 1"/>
     </body>
-    <body name="ent17" mocap="true" pos="1.425 3.485 0.463" euler="0 0 3.1416">
-      <geom name="ent17_box" type="box" pos="0 0 0" size="0.026 0.0935 0.013" rgba="0.0511 0.0959 0.1842 1"/>
-      <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.026 0.0935 0.013" rgba="0.0511 0.0959 0.1842 1"/>
+    <body name="ent17" mocap="true" pos="0.665 1.4767 0.463" euler="0 0 -1.5708">
+      <geom name="ent17_box" type="box" pos="0 0 0" size="0.0265 0.0955 0.013" rgba="0.0864 0.0533 0.1111 1"/>
+      <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.0265 0.0955 0.013" rgba="0.0864 0.0533 0.1111 1"/>
     </body>
-    <body name="ent18" mocap="true" pos="1.6 0.241 1.2095" euler="0 0 0">
-      <geom name="ent18_box" type="box" pos="0 0 0" size="0.033 0.019 0.0095" rgba="0.7745 0.7426 0.3461 1"/>
-      <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.033 0.019 0.0095" rgba="0.7745 0.7426 0.3461 1"/>
+    <body name="ent18" mocap="true" pos="2.0618 2.2573 0.46" euler="0 0 1.5708">
+      <geom name="ent18_box" type="box" pos="0 0 0" size="0.035 0.02 0.01" rgba="0.8688 0.802 0.3421 1"/>
+      <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.035 0.02 0.01" rgba="0.8688 0.802 0.3421 1"/>
     </body>
-    <body name="ent19" mocap="true" pos="4.88 2.983 0.6045" euler="0 0 1.5708">
-      <geom name="ent19_box" type="box" pos="0 0 0" size="0.039 0.0255 0.0045" rgba="0.1879 0.4374 0.769 1"/>
-      <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.039 0.0255 0.0045" rgba="0.1879 0.4374 0.769 1"/>
+    <body name="ent19" mocap="true" pos="0.3792 0.8482 0.0945" euler="0 0 -1.5708">
+      <geom name="ent19_box" type="box" pos="0 0 0" size="0.0395 0.0255 0.0045" rgba="0.203 0.4457 0.789 1"/>
+      <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.0395 0.0255 0.0045" rgba="0.203 0.4457 0.789 1"/>
     </body>
-    <body name="ent20" mocap="true" pos="0.28 2.247 0.7015" euler="0 0 -1.5708">
-      <geom name="ent20_box" type="box" pos="0 0 -50" size="0.076 0.076 0.1515" rgba="0.2975 0.6532 0.575 1"/>
-      <geom name="ent20_ell" type="ellipsoid" pos="0 0 0" size="0.076 0.076 0.1515" rgba="0.2975 0.6532 0.575 1"/>
+    <body name="ent20" mocap="true" pos="0.1207 2.639 0.7505" euler="0 0 -1.5708">
+      <geom name="ent20_box" type="box" pos="0 0 -50" size="0.075 0.075 0.1505" rgba="0.3706 0.6033 0.6398 1"/>
+      <geom name="ent20_ell" type="ellipsoid" pos="0 0 0" size="0.075 0.075 0.1505" rgba="0.3706 0.6033 0.6398 1"/>
     </body>
-    <body name="ent21" mocap="true" pos="1.2565 0.12 1.209" euler="0 0 0">
-      <geom name="ent21_box" type="box" pos="0 0 0" size="0.032 0.018 0.009" rgba="0.9207 0.6944 0.3298 1"/>
-      <geom name="ent21_ell" type="ellipsoid" pos="0 0 -50" size="0.032 0.018 0.009" rgba="0.9207 0.6944 0.3298 1"/>
+    <body name="ent21" mocap="true" pos="0.1207 2.961 0.7265" euler="0 0 -1.5708">
+      <geom name="ent21_box" type="box" pos="0 0 0" size="0.0605 0.0605 0.1265" rgba="0.8169 0.6792 0.5887 1"/>
+      <geom name="ent21_ell" type="ellipsoid" pos="0 0 -50" size="0.0605 0.0605 0.1265" rgba="0.8169 0.6792 0.5887 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="0.12 2.75 0.56" euler="0 0 -1.5708">
-      <geom name="ent22_box" type="box" pos="0 0 0" size="0.0345 0.0195 0.01" rgba="0.8049 0.7293 0.3351 1"/>
-      <geom name="ent22_ell" type="ellipsoid" pos="0 0 -50" size="0.0345 0.0195 0.01" rgba="0.8049 0.7293 0.3351 1"/>
+    <body name="ent22" mocap="true" pos="2.3382 1.6427 0.527" euler="0 0 1.5708">
+      <geom name="ent22_box" type="box" pos="0 0 -50" size="0.0385 0.0385 0.077" rgba="0.98 0.866 0.6859 1"/>
+      <geom name="ent22_ell" type="ellipsoid" pos="0 0 0" size="0.0385 0.0385 0.077" rgba="0.98 0.866 0.6859 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="3.375 3.485 0.505" euler="0 0 3.1416">
-      <geom name="ent23_box" type="box" pos="0 0 -50" size="0.207 0.161 0.055" rgba="0.8216 0.8264 0.6404 1"/>
-      <geom name="ent23_ell" type="ellipsoid" pos="0 0 0" size="0.207 0.161 0.055" rgba="0.8216 0.8264 0.6404 1"/>
+    <body name="ent23" mocap="true" pos="2.3382 2.2573 0.458" euler="0 0 1.5708">
+      <geom name="ent23_box" type="box" pos="0 0 0" size="0.0435 0.0815 0.008" rgba="0.02 0.1285 0.1727 1"/>
+      <geom name="ent23_ell" type="ellipsoid" pos="0 0 -50" size="0.0435 0.0815 0.008" rgba="0.02 0.1285 0.1727 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="1.2565 0.241 1.25" euler="0 0 0">
-      <geom name="ent24_box" type="box" pos="0 0 0" size="0.0995 0.06 0.05" rgba="0.592 0.7846 0.8815 1"/>
-      <geom name="ent24_ell" type="ellipsoid" pos="0 0 -50" size="0.0995 0.06 0.05" rgba="0.592 0.7846 0.8815 1"/>
+    <body name="ent24" mocap="true" pos="4.8 2.1385 0.5705" euler="0 0 1.5708">
+      <geom name="ent24_box" type="box" pos="0 0 0" size="0.1115 0.081 0.0205" rgba="0.6437 0.1397 0.2704 1"/>
+      <geom name="ent24_ell" type="ellipsoid" pos="0 0 -50" size="0.1115 0.081 0.0205" rgba="0.6437 0.1397 0.2704 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="4.88 3.15 0.6065" euler="0 0 1.5708">
-      <geom name="ent25_box" type="box" pos="0 0 0" size="0.0795 0.0065 0.0065" rgba="0.1356 0.2008 0.6935 1"/>
-      <geom name="ent25_ell" type="ellipsoid" pos="0 0 -50" size="0.0795 0.0065 0.0065" rgba="0.1356 0.2008 0.6935 1"/>
+    <body name="ent25" mocap="true" pos="4.8 1.9308 0.555" euler="0 0 1.5708">
+      <geom name="ent25_box" type="box" pos="0 0 0" size="0.041 0.0265 0.005" rgba="0.2321 0.4435 0.7579 1"/>
+      <geom name="ent25_ell" type="ellipsoid" pos="0 0 -50" size="0.041 0.0265 0.005" rgba="0.2321 0.4435 0.7579 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="4.88 3.317 0.654" euler="0 0 1.5708">
-      <geom name="ent26_box" type="box" pos="0 0 0" size="0.049 0.049 0.054" rgba="0.8339 0.8852 0.8834 1"/>
-      <geom name="ent26_ell" type="ellipsoid" pos="0 0 -50" size="0.049 0.049 0.054" rgba="0.8339 0.8852 0.8834 1"/>
+    <body name="ent26" mocap="true" pos="2.0618 1.95 0.457" euler="0 0 1.5708">
+      <geom name="ent26_box" type="box" pos="0 0 0" size="0.036 0.0675 0.007" rgba="0.17 0.0665 0.0514 1"/>
+      <geom name="ent26_ell" type="ellipsoid" pos="0 0 -50" size="0.036 0.0675 0.007" rgba="0.17 0.0665 0.0514 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="2.731 1.35 0.4665" euler="0 0 1.5708">
-      <geom name="ent27_box" type="box" pos="0 0 0" size="0.1845 0.1305 0.0165" rgba="0.284 0.388 0.4572 1"/>
-      <geom name="ent27_ell" type="ellipsoid" pos="0 0 -50" size="0.1845 0.1305 0.0165" rgba="0.284 0.388 0.4572 1"/>
+    <body name="ent27" mocap="true" pos="4.6323 4.0025 1.21" euler="0 0 3.1416">
+      <geom name="ent27_box" type="box" pos="0 0 0" size="0.036 0.0205 0.01" rgba="0.8487 0.8054 0.3051 1"/>
+      <geom name="ent27_ell" type="ellipsoid" pos="0 0 -50" size="0.036 0.0205 0.01" rgba="0.8487 0.8054 0.3051 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="4.546 3.15 0.6505" euler="0 0 1.5708">
-      <geom name="ent28_box" type="box" pos="0 0 0" size="0.101 0.0605 0.0505" rgba="0.5202 0.6776 0.9048 1"/>
-      <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.101 0.0605 0.0505" rgba="0.5202 0.6776 0.9048 1"/>
+    <body name="ent28" mocap="true" pos="2.4 3.8538 0.563" euler="0 0 3.1416">
+      <geom name="ent28_box" type="box" pos="0 0 0" size="0.158 0.1355 0.113" rgba="0.7519 0.585 0.3508 1"/>
+      <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.158 0.1355 0.113" rgba="0.7519 0.585 0.3508 1"/>
     </body>
-    <body name="ent29" mocap="true" pos="4.546 3.317 0.613" euler="0 0 1.5708">
-      <geom name="ent29_box" type="box" pos="0 0 0" size="0.026 0.094 0.013" rgba="0.1653 0.0864 0.2066 1"/>
-      <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.026 0.094 0.013" rgba="0.1653 0.0864 0.2066 1"/>
+    <body name="ent29" mocap="true" pos="2.3382 1.95 0.46" euler="0 0 1.5708">
+      <geom name="ent29_box" type="box" pos="0 0 0" size="0.1535 0.1025 0.01" rgba="0.9214 0.8196 0.8908 1"/>
+      <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.1535 0.1025 0.01" rgba="0.9214 0.8196 0.8908 1"/>
     </body>
-    <body name="ent30" mocap="true" pos="0.12 3.253 0.557" euler="0 0 -1.5708">
-      <geom name="ent30_box" type="box" pos="0 0 0" size="0.037 0.0695 0.007" rgba="0.1755 0.075 0.1199 1"/>
-      <geom name="ent30_ell" type="ellipsoid" pos="0 0 -50" size="0.037 0.0695 0.007" rgba="0.1755 0.075 0.1199 1"/>
+    <body name="ent30" mocap="true" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent30_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent30_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
     </body>
-    <body name="ent31" mocap="true" pos="4.546 2.983 0.6585" euler="0 0 1.5708">
-      <geom name="ent31_box" type="box" pos="0 0 0" size="0.053 0.053 0.0585" rgba="0.8522 0.8249 0.8919 1"/>
-      <geom name="ent31_ell" type="ellipsoid" pos="0 0 -50" size="0.053 0.053 0.0585" rgba="0.8522 0.8249 0.8919 1"/>
+    <body name="ent31" mocap="true" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent31_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent31_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
     </body>
-    <body name="ent32" mocap="true" pos="4.25 3.829 0.907" euler="0 0 3.1416">
-      <geom name="ent32_box" type="box" pos="0 0 -50" size="0.023 0.023 0.007" rgba="0.7086 0.5733 0.2515 1"/>
-      <geom name="ent32_ell" type="ellipsoid" pos="0 0 0" size="0.023 0.023 0.007" rgba="0.7086 0.5733 0.2515 1"/>
+    <body name="ent32" mocap="true" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent32_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent32_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
     </body>
-    <body name="ent33" mocap="true" pos="0.28 3.253 0.56" euler="0 0 -1.5708">
-      <geom name="ent33_box" type="box" pos="0 0 0" size="0.0355 0.0205 0.01" rgba="0.9118 0.8241 0.3731 1"/>
-      <geom name="ent33_ell" type="ellipsoid" pos="0 0 -50" size="0.0355 0.0205 0.01" rgba="0.9118 0.8241 0.3731 1"/>
+    <body name="ent33" mocap="true" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent33_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent33_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
     </body>
-    <body name="ent34" mocap="true" pos="0.6865 4.1 0.037" euler="0 0 3.1416">
-      <geom name="ent34_box" type="box" pos="0 0 -50" size="0.0235 0.0235 0.007" rgba="0.7533 0.5874 0.1919 1"/>
-      <geom name="ent34_ell" type="ellipsoid" pos="0 0 0" size="0.0235 0.0235 0.007" rgba="0.7533 0.5874 0.1919 1"/>
+    <body name="ent34" mocap="true" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent34_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent34_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
     </body>
     <body name="ent35" mocap="true" pos="0 0 -50" euler="0 0 0">
       <geom name="ent35_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
@@ -254,34 +254,31 @@
     <text name="lacma.ent01" data="TVStand"/>
     <text name="lacma.ent02" data="CoffeeTable"/>
     <text name="lacma.ent03" data="SideTable"/>
-    <text name="lacma.ent04" data="Shelf"/>
-    <text name="lacma.ent05" data="Dresser"/>
-    <text name="lacma.ent06" data="GarbageCan"/>
+    <text name="lacma.ent04" data="ArmChair"/>
+    <text name="lacma.ent05" data="Shelf"/>
+    <text name="lacma.ent06" data="Dresser"/>
+    <text name="lacma.ent07" data="GarbageCan"/>
+    <text name="lacma.ent08" data="SideTable"/>
     <text name="lacma.ent10" data="Cabinet"/>
     <text name="lacma.ent11" data="Safe"/>
     <text name="lacma.ent13" data="Drawer"/>
     <text name="lacma.ent15" data="FloorLamp on=world spot=0"/>
-    <text name="lacma.ent16" data="Box on=ent05 spot=4"/>
-    <text name="lacma.ent17" data="RemoteControl on=ent00 spot=2"/>
-    <text name="lacma.ent18" data="KeyChain on=ent04 spot=0"/>
-    <text name="lacma.ent19" data="CreditCard on=ent03 spot=4"/>
-    <text name="lacma.ent20" data="Vase on=ent01 spot=2"/>
-    <text name="lacma.ent21" data="KeyChain on=ent04 spot=4"/>
-    <text name="lacma.ent22" data="KeyChain on=ent01 spot=3"/>
-    <text name="lacma.ent23" data="Pillow on=ent00 spot=1"/>
-    <text name="lacma.ent24" data="TissueBox on=ent04 spot=1"/>
-    <text name="lacma.ent25" data="Pen on=ent03 spot=3"/>
-    <text name="lacma.ent26" data="Mug on=ent03 spot=5"/>
-    <text name="lacma.ent27" data="Laptop on=ent02 spot=0"/>
-    <text name="lacma.ent28" data="TissueBox on=ent03 spot=0"/>
-    <text name="lacma.ent29" data="RemoteControl on=ent03 spot=2"/>
-    <text name="lacma.ent30" data="CellPhone on=ent01 spot=4"/>
-    <text name="lacma.ent31" data="Mug on=ent03 spot=1"/>
-    <text name="lacma.ent32" data="Watch on=ent05 spot=0"/>
-    <text name="lacma.ent33" data="KeyChain on=ent01 spot=1"/>
-    <text name="lacma.ent34" data="Watch on=ent11 spot=4"/>
+    <text name="lacma.ent16" data="Box on=ent00 spot=5"/>
+    <text name="lacma.ent17" data="RemoteControl on=ent04 spot=2"/>
+    <text name="lacma.ent18" data="KeyChain on=ent02 spot=2"/>
+    <text name="lacma.ent19" data="CreditCard on=ent13 spot=1"/>
+    <text name="lacma.ent20" data="Vase on=ent03 spot=5"/>
+    <text name="lacma.ent21" data="Statue on=ent03 spot=4"/>
+    <text name="lacma.ent22" data="Candle on=ent02 spot=4"/>
+    <text name="lacma.ent23" data="CellPhone on=ent02 spot=5"/>
+    <text name="lacma.ent24" data="Book on=ent01 spot=2"/>
+    <text name="lacma.ent25" data="CreditCard on=ent01 spot=4"/>
+    <text name="lacma.ent26" data="CellPhone on=ent02 spot=0"/>
+    <text name="lacma.ent27" data="KeyChain on=ent05 spot=1"/>
+    <text name="lacma.ent28" data="Box on=ent00 spot=3"/>
+    <text name="lacma.ent29" data="Newspaper on=ent02 spot=3"/>
   </custom>
   <keyframe>
-    <key name="start" qpos="4.75 2.25 3.1416 0 0 0 0 0"/>
+    <key name="start" qpos="4.25 2.75 4.7124 0 0 0 0 0"/>
   </keyframe>
 </mujoco>

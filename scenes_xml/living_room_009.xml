@@ -142,89 +142,89 @@
         <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.09 0.12 0.015" rgba="0.35 0.35 0.35 1"/>
       </body>
     </body>
-    <body name="ent15" mocap="true" pos="0.2575 0.2575 0.8585" euler="0 0 0">
+    <body name="ent15" mocap="true" pos="0.2575 4.9925 0.8585" euler="0 0 0">
       <geom name="ent15_box" type="box" pos="0 0 -50" size="0.1875 0.1875 0.8585" rgba="0.7756 0.811 0.6301 1"/>
       <geom name="ent15_ell" type="ellipsoid" pos="0 0 0" size="0.1875 0.1875 0.8585" rgba="0.7756 0.811 0.6301 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="4.397 1.9905 0.585" euler="0 0 0">
+    <body name="ent16" mocap="true" pos="4.091 4.8667 0.585" euler="0 0 3.1416">
       <geom name="ent16_box" type="box" pos="0 0 0" size="0.189 0.162 0.135" rgba="0.6845 0.6542 0.4604 1"/>
       <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.189 0.162 0.135" rgba="0.6845 0.6542 0.4604 1"/>
     </body>
-    <body name="ent17" mocap="true" pos="6.13 4.8845 0.6125" euler="0 0 1.5708">
+    <body name="ent17" mocap="true" pos="5.9955 4.8773 0.6125" euler="0 0 1.5708">
       <geom name="ent17_box" type="box" pos="0 0 0" size="0.0255 0.0915 0.0125" rgba="0.132 0.1793 0.0734 1"/>
       <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.0255 0.0915 0.0125" rgba="0.132 0.1793 0.0734 1"/>
     </body>
-    <body name="ent18" mocap="true" pos="4.65 0.12 1.21" euler="0 0 0">
+    <body name="ent18" mocap="true" pos="4.3267 0.0942 1.21" euler="0 0 0">
       <geom name="ent18_box" type="box" pos="0 0 0" size="0.0355 0.02 0.01" rgba="0.8638 0.77 0.2827 1"/>
       <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.0355 0.02 0.01" rgba="0.8638 0.77 0.2827 1"/>
     </body>
-    <body name="ent19" mocap="true" pos="0.913 0.334 0.555" euler="0 0 0">
+    <body name="ent19" mocap="true" pos="0.9108 0.227 0.555" euler="0 0 0">
       <geom name="ent19_box" type="box" pos="0 0 0" size="0.0435 0.028 0.005" rgba="0.2591 0.4629 0.8512 1"/>
       <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.0435 0.028 0.005" rgba="0.2591 0.4629 0.8512 1"/>
     </body>
-    <body name="ent20" mocap="true" pos="3.603 1.9905 0.588" euler="0 0 0">
+    <body name="ent20" mocap="true" pos="3.6553 1.9552 0.588" euler="0 0 0">
       <geom name="ent20_box" type="box" pos="0 0 -50" size="0.069 0.069 0.138" rgba="0.2928 0.5213 0.5788 1"/>
       <geom name="ent20_ell" type="ellipsoid" pos="0 0 0" size="0.069 0.069 0.138" rgba="0.2928 0.5213 0.5788 1"/>
     </body>
-    <body name="ent21" mocap="true" pos="3.4 4.537 0.5135" euler="0 0 3.1416">
-      <geom name="ent21_box" type="box" pos="0 0 -50" size="0.2375 0.185 0.0635" rgba="0.9444 0.8063 0.573 1"/>
-      <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.2375 0.185 0.0635" rgba="0.9444 0.8063 0.573 1"/>
+    <body name="ent21" mocap="true" pos="1.1465 0.227 0.571" euler="0 0 0">
+      <geom name="ent21_box" type="box" pos="0 0 0" size="0.116 0.0845 0.021" rgba="0.6063 0.173 0.2391 1"/>
+      <geom name="ent21_ell" type="ellipsoid" pos="0 0 -50" size="0.116 0.0845 0.021" rgba="0.6063 0.173 0.2391 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="1.5 0.334 0.5695" euler="0 0 0">
-      <geom name="ent22_box" type="box" pos="0 0 0" size="0.1085 0.079 0.0195" rgba="0.6539 0.2797 0.3006 1"/>
-      <geom name="ent22_ell" type="ellipsoid" pos="0 0 -50" size="0.1085 0.079 0.0195" rgba="0.6539 0.2797 0.3006 1"/>
+    <body name="ent22" mocap="true" pos="5.8258 4.8773 0.6045" euler="0 0 1.5708">
+      <geom name="ent22_box" type="box" pos="0 0 0" size="0.0395 0.0255 0.0045" rgba="0.2797 0.5506 0.7647 1"/>
+      <geom name="ent22_ell" type="ellipsoid" pos="0 0 -50" size="0.0395 0.0255 0.0045" rgba="0.2797 0.5506 0.7647 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="0.15 2.1 0.095" euler="0 0 -1.5708">
-      <geom name="ent23_box" type="box" pos="0 0 0" size="0.0405 0.0265 0.005" rgba="0.2412 0.5119 0.8398 1"/>
-      <geom name="ent23_ell" type="ellipsoid" pos="0 0 -50" size="0.0405 0.0265 0.005" rgba="0.2412 0.5119 0.8398 1"/>
+    <body name="ent23" mocap="true" pos="4.3267 0.2828 1.208" euler="0 0 0">
+      <geom name="ent23_box" type="box" pos="0 0 -50" size="0.0265 0.0265 0.008" rgba="0.7119 0.6398 0.2009 1"/>
+      <geom name="ent23_ell" type="ellipsoid" pos="0 0 0" size="0.0265 0.0265 0.008" rgba="0.7119 0.6398 0.2009 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="4.65 0.257 1.2075" euler="0 0 0">
-      <geom name="ent24_box" type="box" pos="0 0 -50" size="0.025 0.025 0.0075" rgba="0.7243 0.5463 0.2344 1"/>
-      <geom name="ent24_ell" type="ellipsoid" pos="0 0 0" size="0.025 0.025 0.0075" rgba="0.7243 0.5463 0.2344 1"/>
+    <body name="ent24" mocap="true" pos="3.6553 1.6448 0.583" euler="0 0 0">
+      <geom name="ent24_box" type="box" pos="0 0 0" size="0.064 0.064 0.133" rgba="0.6963 0.7344 0.657 1"/>
+      <geom name="ent24_ell" type="ellipsoid" pos="0 0 -50" size="0.064 0.064 0.133" rgba="0.6963 0.7344 0.657 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="4.285 0.257 1.334" euler="0 0 0">
-      <geom name="ent25_box" type="box" pos="0 0 0" size="0.0645 0.0645 0.134" rgba="0.7203 0.7758 0.5841 1"/>
-      <geom name="ent25_ell" type="ellipsoid" pos="0 0 -50" size="0.0645 0.0645 0.134" rgba="0.7203 0.7758 0.5841 1"/>
+    <body name="ent25" mocap="true" pos="5.9955 4.6227 0.653" euler="0 0 1.5708">
+      <geom name="ent25_box" type="box" pos="0 0 0" size="0.048 0.048 0.053" rgba="0.9758 0.8841 0.8838 1"/>
+      <geom name="ent25_ell" type="ellipsoid" pos="0 0 -50" size="0.048 0.048 0.053" rgba="0.9758 0.8841 0.8838 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="3.603 1.6095 0.5075" euler="0 0 0">
-      <geom name="ent26_box" type="box" pos="0 0 0" size="0.052 0.052 0.0575" rgba="0.9426 0.8944 0.8626 1"/>
-      <geom name="ent26_ell" type="ellipsoid" pos="0 0 -50" size="0.052 0.052 0.0575" rgba="0.9426 0.8944 0.8626 1"/>
+    <body name="ent26" mocap="true" pos="6.1652 4.8773 0.646" euler="0 0 1.5708">
+      <geom name="ent26_box" type="box" pos="0 0 0" size="0.092 0.055 0.046" rgba="0.5944 0.7626 0.7802 1"/>
+      <geom name="ent26_ell" type="ellipsoid" pos="0 0 -50" size="0.092 0.055 0.046" rgba="0.5944 0.7626 0.7802 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="5.861 4.75 0.6455" euler="0 0 1.5708">
-      <geom name="ent27_box" type="box" pos="0 0 0" size="0.0915 0.055 0.0455" rgba="0.5503 0.681 0.8087 1"/>
-      <geom name="ent27_ell" type="ellipsoid" pos="0 0 -50" size="0.0915 0.055 0.0455" rgba="0.5503 0.681 0.8087 1"/>
+    <body name="ent27" mocap="true" pos="4.3447 1.6448 0.464" euler="0 0 0">
+      <geom name="ent27_box" type="box" pos="0 0 0" size="0.1595 0.1125 0.014" rgba="0.281 0.3087 0.3141 1"/>
+      <geom name="ent27_ell" type="ellipsoid" pos="0 0 -50" size="0.1595 0.1125 0.014" rgba="0.281 0.3087 0.3141 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="4 1.9905 0.464" euler="0 0 0">
-      <geom name="ent28_box" type="box" pos="0 0 0" size="0.156 0.11 0.014" rgba="0.3191 0.3999 0.3757 1"/>
-      <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.156 0.11 0.014" rgba="0.3191 0.3999 0.3757 1"/>
+    <body name="ent28" mocap="true" pos="1.3822 0.227 0.557" euler="0 0 0">
+      <geom name="ent28_box" type="box" pos="0 0 0" size="0.0375 0.0705 0.007" rgba="0.1499 0.0957 0.1262 1"/>
+      <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.0375 0.0705 0.007" rgba="0.1499 0.0957 0.1262 1"/>
     </body>
-    <body name="ent29" mocap="true" pos="4.3165 5.03 0.4575" euler="0 0 3.1416">
-      <geom name="ent29_box" type="box" pos="0 0 0" size="0.0405 0.0755 0.0075" rgba="0.1047 0.16 0.1011 1"/>
-      <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.0405 0.0755 0.0075" rgba="0.1047 0.16 0.1011 1"/>
+    <body name="ent29" mocap="true" pos="4 1.9552 0.5755" euler="0 0 0">
+      <geom name="ent29_box" type="box" pos="0 0 0" size="0.0605 0.0605 0.1255" rgba="0.81 0.6811 0.5546 1"/>
+      <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.0605 0.0605 0.1255" rgba="0.81 0.6811 0.5546 1"/>
     </body>
-    <body name="ent30" mocap="true" pos="6.13 4.6155 0.718" euler="0 0 1.5708">
-      <geom name="ent30_box" type="box" pos="0 0 0" size="0.0565 0.0565 0.118" rgba="0.7449 0.6431 0.6341 1"/>
-      <geom name="ent30_ell" type="ellipsoid" pos="0 0 -50" size="0.0565 0.0565 0.118" rgba="0.7449 0.6431 0.6341 1"/>
+    <body name="ent30" mocap="true" pos="4.65 0.2828 1.206" euler="0 0 0">
+      <geom name="ent30_box" type="box" pos="0 0 0" size="0.0745 0.006 0.006" rgba="0.0431 0.2341 0.667 1"/>
+      <geom name="ent30_ell" type="ellipsoid" pos="0 0 -50" size="0.0745 0.006 0.006" rgba="0.0431 0.2341 0.667 1"/>
     </body>
-    <body name="ent31" mocap="true" pos="6.13 4.75 0.606" euler="0 0 1.5708">
-      <geom name="ent31_box" type="box" pos="0 0 0" size="0.072 0.006 0.006" rgba="0.0274 0.1429 0.7717 1"/>
-      <geom name="ent31_ell" type="ellipsoid" pos="0 0 -50" size="0.072 0.006 0.006" rgba="0.0274 0.1429 0.7717 1"/>
+    <body name="ent31" mocap="true" pos="4.3447 1.9552 0.5" euler="0 0 0">
+      <geom name="ent31_box" type="box" pos="0 0 0" size="0.0455 0.0455 0.05" rgba="0.8429 0.9717 0.8291 1"/>
+      <geom name="ent31_ell" type="ellipsoid" pos="0 0 -50" size="0.0455 0.0455 0.05" rgba="0.8429 0.9717 0.8291 1"/>
     </body>
-    <body name="ent32" mocap="true" pos="4 1.6095 0.5035" euler="0 0 0">
-      <geom name="ent32_box" type="box" pos="0 0 0" size="0.0485 0.0485 0.0535" rgba="0.8716 0.9326 0.9172 1"/>
-      <geom name="ent32_ell" type="ellipsoid" pos="0 0 -50" size="0.0485 0.0485 0.0535" rgba="0.8716 0.9326 0.9172 1"/>
+    <body name="ent32" mocap="true" pos="4.9733 0.2828 1.2365" euler="0 0 0">
+      <geom name="ent32_box" type="box" pos="0 0 -50" size="0.094 0.094 0.0365" rgba="0.3326 0.5672 0.921 1"/>
+      <geom name="ent32_ell" type="ellipsoid" pos="0 0 0" size="0.094 0.094 0.0365" rgba="0.3326 0.5672 0.921 1"/>
     </body>
-    <body name="ent33" mocap="true" pos="5.015 0.257 1.238" euler="0 0 0">
-      <geom name="ent33_box" type="box" pos="0 0 -50" size="0.098 0.098 0.038" rgba="0.3019 0.5587 0.8227 1"/>
-      <geom name="ent33_ell" type="ellipsoid" pos="0 0 0" size="0.098 0.098 0.038" rgba="0.3019 0.5587 0.8227 1"/>
+    <body name="ent33" mocap="true" pos="6.1652 4.6227 0.605" euler="0 0 1.5708">
+      <geom name="ent33_box" type="box" pos="0 0 0" size="0.085 0.005 0.005" rgba="0.98 0.7727 0.1073 1"/>
+      <geom name="ent33_ell" type="ellipsoid" pos="0 0 -50" size="0.085 0.005 0.005" rgba="0.98 0.7727 0.1073 1"/>
     </body>
-    <body name="ent34" mocap="true" pos="5.015 0.12 1.205" euler="0 0 0">
-      <geom name="ent34_box" type="box" pos="0 0 0" size="0.086 0.005 0.005" rgba="0.9505 0.8354 0.0981 1"/>
-      <geom name="ent34_ell" type="ellipsoid" pos="0 0 -50" size="0.086 0.005 0.005" rgba="0.9505 0.8354 0.0981 1"/>
+    <body name="ent34" mocap="true" pos="0.2795 1.9762 0.0995" euler="0 0 -1.5708">
+      <geom name="ent34_box" type="box" pos="0 0 0" size="0.0325 0.0185 0.0095" rgba="0.8854 0.7481 0.3326 1"/>
+      <geom name="ent34_ell" type="ellipsoid" pos="0 0 -50" size="0.0325 0.0185 0.0095" rgba="0.8854 0.7481 0.3326 1"/>
     </body>
-    <body name="ent35" mocap="true" pos="5.907 2.8965 0.0405" euler="0 0 1.5708">
-      <geom name="ent35_box" type="box" pos="0 0 0" size="0.0365 0.021 0.0105" rgba="0.9265 0.7037 0.2276 1"/>
-      <geom name="ent35_ell" type="ellipsoid" pos="0 0 -50" size="0.0365 0.021 0.0105" rgba="0.9265 0.7037 0.2276 1"/>
+    <body name="ent35" mocap="true" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent35_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent35_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
     </body>
     <body name="ent36" mocap="true" pos="0 0 -50" euler="0 0 0">
       <geom name="ent36_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
@@ -261,28 +261,27 @@
     <text name="lacma.ent11" data="Safe"/>
     <text name="lacma.ent13" data="Drawer"/>
     <text name="lacma.ent15" data="FloorLamp on=world spot=0"/>
-    <text name="lacma.ent16" data="Box on=ent02 spot=2"/>
-    <text name="lacma.ent17" data="RemoteControl on=ent03 spot=5"/>
-    <text name="lacma.ent18" data="KeyChain on=ent04 spot=3"/>
-    <text name="lacma.ent19" data="CreditCard on=ent01 spot=1"/>
+    <text name="lacma.ent16" data="Box on=ent00 spot=4"/>
+    <text name="lacma.ent17" data="RemoteControl on=ent03 spot=3"/>
+    <text name="lacma.ent18" data="KeyChain on=ent04 spot=4"/>
+    <text name="lacma.ent19" data="CreditCard on=ent01 spot=4"/>
     <text name="lacma.ent20" data="Vase on=ent02 spot=1"/>
-    <text name="lacma.ent21" data="Pillow on=ent00 spot=0"/>
-    <text name="lacma.ent22" data="Book on=ent01 spot=0"/>
-    <text name="lacma.ent23" data="CreditCard on=ent13 spot=3"/>
-    <text name="lacma.ent24" data="Watch on=ent04 spot=0"/>
-    <text name="lacma.ent25" data="Statue on=ent04 spot=1"/>
-    <text name="lacma.ent26" data="Mug on=ent02 spot=4"/>
-    <text name="lacma.ent27" data="TissueBox on=ent03 spot=0"/>
-    <text name="lacma.ent28" data="Laptop on=ent02 spot=0"/>
-    <text name="lacma.ent29" data="CellPhone on=ent00 spot=4"/>
-    <text name="lacma.ent30" data="Statue on=ent03 spot=4"/>
-    <text name="lacma.ent31" data="Pen on=ent03 spot=3"/>
-    <text name="lacma.ent32" data="Mug on=ent02 spot=3"/>
-    <text name="lacma.ent33" data="Bowl on=ent04 spot=2"/>
-    <text name="lacma.ent34" data="Pencil on=ent04 spot=5"/>
-    <text name="lacma.ent35" data="KeyChain on=ent11 spot=2"/>
+    <text name="lacma.ent21" data="Book on=ent01 spot=2"/>
+    <text name="lacma.ent22" data="CreditCard on=ent03 spot=1"/>
+    <text name="lacma.ent23" data="Watch on=ent04 spot=1"/>
+    <text name="lacma.ent24" data="Statue on=ent02 spot=4"/>
+    <text name="lacma.ent25" data="Mug on=ent03 spot=2"/>
+    <text name="lacma.ent26" data="TissueBox on=ent03 spot=5"/>
+    <text name="lacma.ent27" data="Laptop on=ent02 spot=5"/>
+    <text name="lacma.ent28" data="CellPhone on=ent01 spot=0"/>
+    <text name="lacma.ent29" data="Statue on=ent02 spot=0"/>
+    <text name="lacma.ent30" data="Pen on=ent04 spot=0"/>
+    <text name="lacma.ent31" data="Mug on=ent02 spot=2"/>
+    <text name="lacma.ent32" data="Bowl on=ent04 spot=2"/>
+    <text name="lacma.ent33" data="Pencil on=ent03 spot=4"/>
+    <text name="lacma.ent34" data="KeyChain on=ent13 spot=3"/>
   </custom>
   <keyframe>
-    <key name="start" qpos="5.5 4 1.5708 0 0 0 0 0"/>
+    <key name="start" qpos="3 3.5 1.5708 0 0 0 0 0"/>
   </keyframe>
 </mujoco>

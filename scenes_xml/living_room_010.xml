@@ -143,88 +143,88 @@
       </body>
     </body>
     <body name="ent15" mocap="true" pos="7.251 3.751 0.817" euler="0 0 0">
-      <geom name="ent15_box" type="box" pos="0 0 -50" size="0.179 0.179 0.817" rgba="0.8254 0.8579 0.5802 1"/>
-      <geom name="ent15_ell" type="ellipsoid" pos="0 0 0" size="0.179 0.179 0.817" rgba="0.8254 0.8579 0.5802 1"/>
+      <geom name="ent15_box" type="box" pos="0 0 -50" size="0.179 0.179 0.817" rgba="0.9079 0.7302 0.6247 1"/>
+      <geom name="ent15_ell" type="ellipsoid" pos="0 0 0" size="0.179 0.179 0.817" rgba="0.9079 0.7302 0.6247 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="2.75 1.372 0.571" euler="0 0 0">
-      <geom name="ent16_box" type="box" pos="0 0 0" size="0.1695 0.145 0.121" rgba="0.781 0.5483 0.4667 1"/>
-      <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.1695 0.145 0.121" rgba="0.781 0.5483 0.4667 1"/>
+    <body name="ent16" mocap="true" pos="0.3812 1.885 0.5785" euler="0 0 -1.5708">
+      <geom name="ent16_box" type="box" pos="0 0 0" size="0.1795 0.154 0.1285" rgba="0.6983 0.6667 0.3752 1"/>
+      <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.1795 0.154 0.1285" rgba="0.6983 0.6667 0.3752 1"/>
     </body>
-    <body name="ent17" mocap="true" pos="7.158 1.039 0.612" euler="0 0 1.5708">
-      <geom name="ent17_box" type="box" pos="0 0 0" size="0.024 0.087 0.012" rgba="0.1031 0.1269 0.1872 1"/>
-      <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.024 0.087 0.012" rgba="0.1031 0.1269 0.1872 1"/>
+    <body name="ent17" mocap="true" pos="7.269 1.0345 0.612" euler="0 0 1.5708">
+      <geom name="ent17_box" type="box" pos="0 0 0" size="0.0245 0.088 0.012" rgba="0.1269 0.1672 0.1955 1"/>
+      <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.0245 0.088 0.012" rgba="0.1269 0.1672 0.1955 1"/>
     </body>
-    <body name="ent18" mocap="true" pos="3.6485 0.12 0.9105" euler="0 0 0">
-      <geom name="ent18_box" type="box" pos="0 0 0" size="0.0375 0.0215 0.0105" rgba="0.8854 0.7092 0.2891 1"/>
-      <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.0375 0.0215 0.0105" rgba="0.8854 0.7092 0.2891 1"/>
+    <body name="ent18" mocap="true" pos="7.301 2.4032 0.559" euler="0 0 1.5708">
+      <geom name="ent18_box" type="box" pos="0 0 0" size="0.032 0.018 0.009" rgba="0.8092 0.7391 0.2929 1"/>
+      <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.032 0.018 0.009" rgba="0.8092 0.7391 0.2929 1"/>
     </body>
-    <body name="ent19" mocap="true" pos="6.4765 3.592 0.095" euler="0 0 3.1416">
-      <geom name="ent19_box" type="box" pos="0 0 0" size="0.042 0.0275 0.005" rgba="0.223 0.5662 0.8687 1"/>
-      <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.042 0.0275 0.005" rgba="0.223 0.5662 0.8687 1"/>
+    <body name="ent19" mocap="true" pos="5 3.902 1.205" euler="0 0 3.1416">
+      <geom name="ent19_box" type="box" pos="0 0 0" size="0.0435 0.0285 0.005" rgba="0.2662 0.5687 0.8193 1"/>
+      <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.0435 0.0285 0.005" rgba="0.2662 0.5687 0.8193 1"/>
     </body>
-    <body name="ent20" mocap="true" pos="2.75 1.728 0.5935" euler="0 0 0">
-      <geom name="ent20_box" type="box" pos="0 0 -50" size="0.0715 0.0715 0.1435" rgba="0.223 0.6456 0.5962 1"/>
-      <geom name="ent20_ell" type="ellipsoid" pos="0 0 0" size="0.0715 0.0715 0.1435" rgba="0.223 0.6456 0.5962 1"/>
+    <body name="ent20" mocap="true" pos="7.301 2.1968 0.694" euler="0 0 1.5708">
+      <geom name="ent20_box" type="box" pos="0 0 -50" size="0.072 0.072 0.144" rgba="0.3456 0.5962 0.6233 1"/>
+      <geom name="ent20_ell" type="ellipsoid" pos="0 0 0" size="0.072 0.072 0.144" rgba="0.3456 0.5962 0.6233 1"/>
     </body>
-    <body name="ent21" mocap="true" pos="4.616 3.728 1.205" euler="0 0 3.1416">
-      <geom name="ent21_box" type="box" pos="0 0 0" size="0.0875 0.005 0.005" rgba="0.9607 0.8026 0.1488 1"/>
-      <geom name="ent21_ell" type="ellipsoid" pos="0 0 -50" size="0.0875 0.005 0.005" rgba="0.9607 0.8026 0.1488 1"/>
+    <body name="ent21" mocap="true" pos="7.115 1.0345 0.605" euler="0 0 1.5708">
+      <geom name="ent21_box" type="box" pos="0 0 0" size="0.086 0.005 0.005" rgba="0.9526 0.8488 0.061 1"/>
+      <geom name="ent21_ell" type="ellipsoid" pos="0 0 -50" size="0.086 0.005 0.005" rgba="0.9526 0.8488 0.061 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="3.1265 1.372 0.569" euler="0 0 0">
-      <geom name="ent22_box" type="box" pos="0 0 0" size="0.057 0.057 0.119" rgba="0.8181 0.6355 0.5426 1"/>
-      <geom name="ent22_ell" type="ellipsoid" pos="0 0 -50" size="0.057 0.057 0.119" rgba="0.8181 0.6355 0.5426 1"/>
+    <body name="ent22" mocap="true" pos="5.336 3.902 1.317" euler="0 0 3.1416">
+      <geom name="ent22_box" type="box" pos="0 0 0" size="0.056 0.056 0.117" rgba="0.6855 0.6426 0.5835 1"/>
+      <geom name="ent22_ell" type="ellipsoid" pos="0 0 -50" size="0.056 0.056 0.117" rgba="0.6855 0.6426 0.5835 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="7.38 1.15 0.649" euler="0 0 1.5708">
-      <geom name="ent23_box" type="box" pos="0 0 0" size="0.098 0.059 0.049" rgba="0.6651 0.7758 0.8918 1"/>
-      <geom name="ent23_ell" type="ellipsoid" pos="0 0 -50" size="0.098 0.059 0.049" rgba="0.6651 0.7758 0.8918 1"/>
+    <body name="ent23" mocap="true" pos="4.5643 0.1413 0.954" euler="0 0 0">
+      <geom name="ent23_box" type="box" pos="0 0 0" size="0.108 0.065 0.054" rgba="0.6258 0.7918 0.8191 1"/>
+      <geom name="ent23_ell" type="ellipsoid" pos="0 0 -50" size="0.108 0.065 0.054" rgba="0.6258 0.7918 0.8191 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="3.6485 0.445 0.919" euler="0 0 0">
-      <geom name="ent24_box" type="box" pos="0 0 0" size="0.106 0.077 0.019" rgba="0.666 0.2274 0.2268 1"/>
-      <geom name="ent24_ell" type="ellipsoid" pos="0 0 -50" size="0.106 0.077 0.019" rgba="0.666 0.2274 0.2268 1"/>
+    <body name="ent24" mocap="true" pos="4.15 0.1413 0.9195" euler="0 0 0">
+      <geom name="ent24_box" type="box" pos="0 0 0" size="0.1085 0.079 0.0195" rgba="0.6274 0.1768 0.2112 1"/>
+      <geom name="ent24_ell" type="ellipsoid" pos="0 0 -50" size="0.1085 0.079 0.0195" rgba="0.6274 0.1768 0.2112 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="7.38 2.3 0.557" euler="0 0 1.5708">
-      <geom name="ent25_box" type="box" pos="0 0 -50" size="0.024 0.024 0.007" rgba="0.7509 0.6142 0.2352 1"/>
-      <geom name="ent25_ell" type="ellipsoid" pos="0 0 0" size="0.024 0.024 0.007" rgba="0.7509 0.6142 0.2352 1"/>
+    <body name="ent25" mocap="true" pos="3.7357 0.4237 0.908" euler="0 0 0">
+      <geom name="ent25_box" type="box" pos="0 0 -50" size="0.0265 0.0265 0.008" rgba="0.7142 0.6352 0.1402 1"/>
+      <geom name="ent25_ell" type="ellipsoid" pos="0 0 0" size="0.0265 0.0265 0.008" rgba="0.7142 0.6352 0.1402 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="4.6515 0.12 1.0155" euler="0 0 0">
-      <geom name="ent26_box" type="box" pos="0 0 0" size="0.162 0.139 0.1155" rgba="0.6829 0.6671 0.4694 1"/>
-      <geom name="ent26_ell" type="ellipsoid" pos="0 0 -50" size="0.162 0.139 0.1155" rgba="0.6829 0.6671 0.4694 1"/>
+    <body name="ent26" mocap="true" pos="0.3812 1.2 0.5665" euler="0 0 -1.5708">
+      <geom name="ent26_box" type="box" pos="0 0 0" size="0.1635 0.14 0.1165" rgba="0.8171 0.6694 0.442 1"/>
+      <geom name="ent26_ell" type="ellipsoid" pos="0 0 -50" size="0.1635 0.14 0.1165" rgba="0.8171 0.6694 0.442 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="7.158 1.261 0.6065" euler="0 0 1.5708">
-      <geom name="ent27_box" type="box" pos="0 0 0" size="0.079 0.0065 0.0065" rgba="0.162 0.1994 0.6201 1"/>
-      <geom name="ent27_ell" type="ellipsoid" pos="0 0 -50" size="0.079 0.0065 0.0065" rgba="0.162 0.1994 0.6201 1"/>
+    <body name="ent27" mocap="true" pos="7.115 1.2655 0.6065" euler="0 0 1.5708">
+      <geom name="ent27_box" type="box" pos="0 0 0" size="0.081 0.0065 0.0065" rgba="0.0994 0.1201 0.7354 1"/>
+      <geom name="ent27_ell" type="ellipsoid" pos="0 0 -50" size="0.081 0.0065 0.0065" rgba="0.0994 0.1201 0.7354 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="0.705 2.1075 0.4605" euler="0 0 -1.5708">
-      <geom name="ent28_box" type="box" pos="0 0 0" size="0.1565 0.1045 0.0105" rgba="0.7935 0.7848 0.76 1"/>
-      <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.1565 0.1045 0.0105" rgba="0.7935 0.7848 0.76 1"/>
+    <body name="ent28" mocap="true" pos="2.75 1.699 0.4595" euler="0 0 0">
+      <geom name="ent28_box" type="box" pos="0 0 0" size="0.141 0.094 0.0095" rgba="0.7848 0.79 0.8828 1"/>
+      <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.141 0.094 0.0095" rgba="0.7848 0.79 0.8828 1"/>
     </body>
-    <body name="ent29" mocap="true" pos="7.38 1.039 0.6065" euler="0 0 1.5708">
-      <geom name="ent29_box" type="box" pos="0 0 0" size="0.081 0.0065 0.0065" rgba="0.1712 0.1439 0.6268 1"/>
-      <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.081 0.0065 0.0065" rgba="0.1712 0.1439 0.6268 1"/>
+    <body name="ent29" mocap="true" pos="7.423 1.0345 0.6065" euler="0 0 1.5708">
+      <geom name="ent29_box" type="box" pos="0 0 0" size="0.0815 0.0065 0.0065" rgba="0.0439 0.1268 0.7057 1"/>
+      <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.0815 0.0065 0.0065" rgba="0.0439 0.1268 0.7057 1"/>
     </body>
-    <body name="ent30" mocap="true" pos="2.3735 1.372 0.46" euler="0 0 0">
-      <geom name="ent30_box" type="box" pos="0 0 0" size="0.151 0.1005 0.01" rgba="0.7944 0.8805 0.8076 1"/>
-      <geom name="ent30_ell" type="ellipsoid" pos="0 0 -50" size="0.151 0.1005 0.01" rgba="0.7944 0.8805 0.8076 1"/>
+    <body name="ent30" mocap="true" pos="2.419 1.401 0.46" euler="0 0 0">
+      <geom name="ent30_box" type="box" pos="0 0 0" size="0.1495 0.1 0.01" rgba="0.8805 0.8376 0.7957 1"/>
+      <geom name="ent30_ell" type="ellipsoid" pos="0 0 -50" size="0.1495 0.1 0.01" rgba="0.8805 0.8376 0.7957 1"/>
     </body>
-    <body name="ent31" mocap="true" pos="3.1265 1.728 0.5035" euler="0 0 0">
-      <geom name="ent31_box" type="box" pos="0 0 0" size="0.0485 0.0485 0.0535" rgba="0.8297 0.9588 0.8619 1"/>
-      <geom name="ent31_ell" type="ellipsoid" pos="0 0 -50" size="0.0485 0.0485 0.0535" rgba="0.8297 0.9588 0.8619 1"/>
+    <body name="ent31" mocap="true" pos="5.6017 0.3067 0.08" euler="0 0 0">
+      <geom name="ent31_box" type="box" pos="0 0 0" size="0.0455 0.0455 0.05" rgba="0.9588 0.9119 0.8839 1"/>
+      <geom name="ent31_ell" type="ellipsoid" pos="0 0 -50" size="0.0455 0.0455 0.05" rgba="0.9588 0.9119 0.8839 1"/>
     </body>
-    <body name="ent32" mocap="true" pos="0.705 1.2 0.4605" euler="0 0 -1.5708">
-      <geom name="ent32_box" type="box" pos="0 0 0" size="0.1565 0.104 0.0105" rgba="0.8777 0.8606 0.7436 1"/>
-      <geom name="ent32_ell" type="ellipsoid" pos="0 0 -50" size="0.1565 0.104 0.0105" rgba="0.8777 0.8606 0.7436 1"/>
+    <body name="ent32" mocap="true" pos="0.7438 1.2 0.46" euler="0 0 -1.5708">
+      <geom name="ent32_box" type="box" pos="0 0 0" size="0.1495 0.1 0.01" rgba="0.8606 0.7736 0.7865 1"/>
+      <geom name="ent32_ell" type="ellipsoid" pos="0 0 -50" size="0.1495 0.1 0.01" rgba="0.8606 0.7736 0.7865 1"/>
     </body>
-    <body name="ent33" mocap="true" pos="2.3735 1.728 0.455" euler="0 0 0">
-      <geom name="ent33_box" type="box" pos="0 0 0" size="0.0405 0.0265 0.005" rgba="0.2786 0.5133 0.8368 1"/>
-      <geom name="ent33_ell" type="ellipsoid" pos="0 0 -50" size="0.0405 0.0265 0.005" rgba="0.2786 0.5133 0.8368 1"/>
+    <body name="ent33" mocap="true" pos="5 3.706 1.2055" euler="0 0 3.1416">
+      <geom name="ent33_box" type="box" pos="0 0 0" size="0.0465 0.03 0.0055" rgba="0.2133 0.5368 0.8437 1"/>
+      <geom name="ent33_ell" type="ellipsoid" pos="0 0 -50" size="0.0465 0.03 0.0055" rgba="0.2133 0.5368 0.8437 1"/>
     </body>
-    <body name="ent34" mocap="true" pos="5 3.728 1.208" euler="0 0 3.1416">
-      <geom name="ent34_box" type="box" pos="0 0 -50" size="0.0265 0.0265 0.008" rgba="0.6813 0.5534 0.2088 1"/>
-      <geom name="ent34_ell" type="ellipsoid" pos="0 0 0" size="0.0265 0.0265 0.008" rgba="0.6813 0.5534 0.2088 1"/>
+    <body name="ent34" mocap="true" pos="6.2267 3.555 0.097" euler="0 0 3.1416">
+      <geom name="ent34_box" type="box" pos="0 0 -50" size="0.0235 0.0235 0.007" rgba="0.6534 0.6088 0.2477 1"/>
+      <geom name="ent34_ell" type="ellipsoid" pos="0 0 0" size="0.0235 0.0235 0.007" rgba="0.6534 0.6088 0.2477 1"/>
     </body>
-    <body name="ent35" mocap="true" pos="0.705 0.2925 0.4605" euler="0 0 -1.5708">
-      <geom name="ent35_box" type="box" pos="0 0 0" size="0.159 0.106 0.0105" rgba="0.8567 0.9017 0.7577 1"/>
-      <geom name="ent35_ell" type="ellipsoid" pos="0 0 -50" size="0.159 0.106 0.0105" rgba="0.8567 0.9017 0.7577 1"/>
+    <body name="ent35" mocap="true" pos="0.3812 0.515 0.46" euler="0 0 -1.5708">
+      <geom name="ent35_box" type="box" pos="0 0 0" size="0.1515 0.101 0.01" rgba="0.9017 0.7877 0.768 1"/>
+      <geom name="ent35_ell" type="ellipsoid" pos="0 0 -50" size="0.1515 0.101 0.01" rgba="0.9017 0.7877 0.768 1"/>
     </body>
     <body name="ent36" mocap="true" pos="0 0 -50" euler="0 0 0">
       <geom name="ent36_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
@@ -262,28 +262,28 @@
     <text name="lacma.ent11" data="Safe"/>
     <text name="lacma.ent13" data="Drawer"/>
     <text name="lacma.ent15" data="FloorLamp on=world spot=0"/>
-    <text name="lacma.ent16" data="Box on=ent02 spot=3"/>
-    <text name="lacma.ent17" data="RemoteControl on=ent03 spot=1"/>
-    <text name="lacma.ent18" data="KeyChain on=ent06 spot=4"/>
-    <text name="lacma.ent19" data="CreditCard on=ent13 spot=1"/>
-    <text name="lacma.ent20" data="Vase on=ent02 spot=0"/>
-    <text name="lacma.ent21" data="Pencil on=ent05 spot=2"/>
-    <text name="lacma.ent22" data="Statue on=ent02 spot=5"/>
-    <text name="lacma.ent23" data="TissueBox on=ent03 spot=3"/>
-    <text name="lacma.ent24" data="Book on=ent06 spot=1"/>
-    <text name="lacma.ent25" data="Watch on=ent01 spot=3"/>
-    <text name="lacma.ent26" data="Box on=ent06 spot=5"/>
-    <text name="lacma.ent27" data="Pen on=ent03 spot=2"/>
-    <text name="lacma.ent28" data="Newspaper on=ent00 spot=1"/>
+    <text name="lacma.ent16" data="Box on=ent00 spot=4"/>
+    <text name="lacma.ent17" data="RemoteControl on=ent03 spot=2"/>
+    <text name="lacma.ent18" data="KeyChain on=ent01 spot=1"/>
+    <text name="lacma.ent19" data="CreditCard on=ent05 spot=3"/>
+    <text name="lacma.ent20" data="Vase on=ent01 spot=0"/>
+    <text name="lacma.ent21" data="Pencil on=ent03 spot=0"/>
+    <text name="lacma.ent22" data="Statue on=ent05 spot=4"/>
+    <text name="lacma.ent23" data="TissueBox on=ent06 spot=5"/>
+    <text name="lacma.ent24" data="Book on=ent06 spot=3"/>
+    <text name="lacma.ent25" data="Watch on=ent06 spot=1"/>
+    <text name="lacma.ent26" data="Box on=ent00 spot=3"/>
+    <text name="lacma.ent27" data="Pen on=ent03 spot=1"/>
+    <text name="lacma.ent28" data="Newspaper on=ent02 spot=0"/>
     <text name="lacma.ent29" data="Pen on=ent03 spot=4"/>
     <text name="lacma.ent30" data="Newspaper on=ent02 spot=4"/>
-    <text name="lacma.ent31" data="Mug on=ent02 spot=2"/>
+    <text name="lacma.ent31" data="Mug on=ent10 spot=2"/>
     <text name="lacma.ent32" data="Newspaper on=ent00 spot=0"/>
-    <text name="lacma.ent33" data="CreditCard on=ent02 spot=1"/>
-    <text name="lacma.ent34" data="Watch on=ent05 spot=0"/>
-    <text name="lacma.ent35" data="Newspaper on=ent00 spot=2"/>
+    <text name="lacma.ent33" data="CreditCard on=ent05 spot=0"/>
+    <text name="lacma.ent34" data="Watch on=ent13 spot=1"/>
+    <text name="lacma.ent35" data="Newspaper on=ent00 spot=5"/>
   </custom>
   <keyframe>
-    <key name="start" qpos="6.5 2.75 4.7124 0 0 0 0 0"/>
+    <key name="start" qpos="2 2 3.1416 0 0 0 0 0"/>
   </keyframe>
 </mujoco>

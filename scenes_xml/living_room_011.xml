@@ -50,25 +50,25 @@
       <geom name="ent03_v1" type="box" pos="0 0 0.275" size="0.1413 0.1413 0.275" rgba="0.5426 0.3503 0.2396 1"/>
       <geom name="ent03_col" type="box" pos="0 0 0.3" size="0.2355 0.2355 0.3" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
-    <body name="ent04" pos="4.05 0.3955 0" euler="0 0 0">
-      <geom name="ent04_v0" type="box" pos="0 0.1 0.225" size="0.3955 0.2955 0.225" rgba="0.5294 0.334 0.3005 1"/>
-      <geom name="ent04_v1" type="box" pos="0 -0.2955 0.4" size="0.3955 0.1 0.4" rgba="0.4236 0.2672 0.2404 1"/>
+    <body name="ent04" pos="2.1 0.3955 0" euler="0 0 0">
+      <geom name="ent04_v0" type="box" pos="0 0.1 0.225" size="0.3955 0.2955 0.225" rgba="0.6556 0.342 0.2607 1"/>
+      <geom name="ent04_v1" type="box" pos="0 -0.2955 0.4" size="0.3955 0.1 0.4" rgba="0.5245 0.2736 0.2085 1"/>
       <geom name="ent04_col" type="box" pos="0 0 0.4" size="0.3955 0.3955 0.4" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
-    <body name="ent05" pos="0.152 1.9 0" euler="0 0 -1.5708">
-      <geom name="ent05_v0" type="box" pos="0 0 0.58" size="0.391 0.152 0.58" rgba="0.7056 0.592 0.3807 1"/>
-      <geom name="ent05_v1" type="box" pos="0 0 1.18" size="0.391 0.152 0.02" rgba="0.5645 0.4736 0.3045 1"/>
-      <geom name="ent05_col" type="box" pos="0 0 0.6" size="0.391 0.152 0.6" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+    <body name="ent05" pos="3.75 4.516 0" euler="0 0 3.1416">
+      <geom name="ent05_v0" type="box" pos="0 0 0.43" size="0.515 0.234 0.43" rgba="0.4201 0.2001 0.2104 1"/>
+      <geom name="ent05_v1" type="box" pos="0 0 0.88" size="0.515 0.234 0.02" rgba="0.3361 0.1601 0.1683 1"/>
+      <geom name="ent05_col" type="box" pos="0 0 0.45" size="0.515 0.234 0.45" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
-    <body name="ent06" pos="5.087 3.95 0" euler="0 0 1.5708">
-      <geom name="ent06_v0" type="box" pos="0 0 0.26" size="0.163 0.163 0.26" rgba="0.2484 0.3052 0.3155 1"/>
-      <geom name="ent06_v1" type="box" pos="0 0 0.535" size="0.1467 0.1467 0.015" rgba="0.1988 0.2442 0.2524 1"/>
-      <geom name="ent06_col" type="box" pos="0 0 0.275" size="0.163 0.163 0.275" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+    <body name="ent06" pos="5.063 4.15 0" euler="0 0 1.5708">
+      <geom name="ent06_v0" type="box" pos="0 0 0.26" size="0.187 0.187 0.26" rgba="0.2596 0.4206 0.2618 1"/>
+      <geom name="ent06_v1" type="box" pos="0 0 0.535" size="0.1683 0.1683 0.015" rgba="0.2077 0.3365 0.2095 1"/>
+      <geom name="ent06_col" type="box" pos="0 0 0.275" size="0.187 0.187 0.275" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
-    <body name="ent07" pos="0.271 3.8 0" euler="0 0 -1.5708">
-      <geom name="ent07_v0" type="box" pos="0 0 0.575" size="0.271 0.271 0.025" rgba="0.5519 0.462 0.2439 1"/>
-      <geom name="ent07_v1" type="box" pos="0 0 0.275" size="0.1626 0.1626 0.275" rgba="0.4415 0.3696 0.1951 1"/>
-      <geom name="ent07_col" type="box" pos="0 0 0.3" size="0.271 0.271 0.3" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+    <body name="ent07" pos="3.55 2.4 0" euler="0 0 1.5708">
+      <geom name="ent07_v0" type="box" pos="0 0 0.19" size="0.307 0.307 0.19" rgba="0.4654 0.4217 0.4967 1"/>
+      <geom name="ent07_v1" type="box" pos="0 0 0.4" size="0.307 0.307 0.02" rgba="0.3723 0.3373 0.3974 1"/>
+      <geom name="ent07_col" type="box" pos="0 0 0.21" size="0.307 0.307 0.21" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
     <body name="ent08" pos="0 0 -50" euler="0 0 0">
       <geom name="ent08_v0" type="box" pos="0 0 0.13" size="0.15 0.15 0.13" rgba="0.5 0.5 0.5 1"/>
@@ -142,73 +142,73 @@
         <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.09 0.12 0.015" rgba="0.35 0.35 0.35 1"/>
       </body>
     </body>
-    <body name="ent15" mocap="true" pos="0.2515 4.4985 0.8295" euler="0 0 0">
-      <geom name="ent15_box" type="box" pos="0 0 -50" size="0.1815 0.1815 0.8295" rgba="0.9284 0.7877 0.7106 1"/>
-      <geom name="ent15_ell" type="ellipsoid" pos="0 0 0" size="0.1815 0.1815 0.8295" rgba="0.9284 0.7877 0.7106 1"/>
+    <body name="ent15" mocap="true" pos="0.243 4.507 0.79" euler="0 0 0">
+      <geom name="ent15_box" type="box" pos="0 0 -50" size="0.173 0.173 0.79" rgba="0.8807 0.7562 0.6635 1"/>
+      <geom name="ent15_ell" type="ellipsoid" pos="0 0 0" size="0.173 0.173 0.79" rgba="0.8807 0.7562 0.6635 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="1.744 1.977 0.5765" euler="0 0 1.5708">
-      <geom name="ent16_box" type="box" pos="0 0 0" size="0.177 0.1515 0.1265" rgba="0.6897 0.5214 0.3675 1"/>
-      <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.177 0.1515 0.1265" rgba="0.6897 0.5214 0.3675 1"/>
+    <body name="ent16" mocap="true" pos="2.113 2.4 0.5785" euler="0 0 1.5708">
+      <geom name="ent16_box" type="box" pos="0 0 0" size="0.18 0.1545 0.1285" rgba="0.7486 0.612 0.4102 1"/>
+      <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.18 0.1545 0.1285" rgba="0.7486 0.612 0.4102 1"/>
     </body>
-    <body name="ent17" mocap="true" pos="2.991 4.53 0.4615" euler="0 0 3.1416">
-      <geom name="ent17_box" type="box" pos="0 0 0" size="0.023 0.0835 0.0115" rgba="0.0948 0.1415 0.1926 1"/>
-      <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.023 0.0835 0.0115" rgba="0.0948 0.1415 0.1926 1"/>
+    <body name="ent17" mocap="true" pos="3.35 0.1178 0.613" euler="0 0 0">
+      <geom name="ent17_box" type="box" pos="0 0 0" size="0.0265 0.095 0.013" rgba="0.1525 0.1828 0.2148 1"/>
+      <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.0265 0.095 0.013" rgba="0.1525 0.1828 0.2148 1"/>
     </body>
-    <body name="ent18" mocap="true" pos="0.374 1.2585 0.1" euler="0 0 -1.5708">
-      <geom name="ent18_box" type="box" pos="0 0 0" size="0.0355 0.02 0.01" rgba="0.8226 0.7292 0.2397 1"/>
-      <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.0355 0.02 0.01" rgba="0.8226 0.7292 0.2397 1"/>
+    <body name="ent18" mocap="true" pos="0.262 1.2642 0.1005" euler="0 0 -1.5708">
+      <geom name="ent18_box" type="box" pos="0 0 0" size="0.0375 0.0215 0.0105" rgba="0.7784 0.7417 0.3586 1"/>
+      <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.0375 0.0215 0.0105" rgba="0.7784 0.7417 0.3586 1"/>
     </body>
-    <body name="ent19" mocap="true" pos="0.184 1.9 1.2055" euler="0 0 -1.5708">
-      <geom name="ent19_box" type="box" pos="0 0 0" size="0.0465 0.03 0.0055" rgba="0.129 0.4659 0.793 1"/>
-      <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.0465 0.03 0.0055" rgba="0.129 0.4659 0.793 1"/>
+    <body name="ent19" mocap="true" pos="3.75 4.399 0.9045" euler="0 0 3.1416">
+      <geom name="ent19_box" type="box" pos="0 0 0" size="0.0385 0.025 0.0045" rgba="0.2003 0.4558 0.7847 1"/>
+      <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.0385 0.025 0.0045" rgba="0.2003 0.4558 0.7847 1"/>
     </body>
-    <body name="ent20" mocap="true" pos="4.864 2.3675 0.69" euler="0 0 1.5708">
-      <geom name="ent20_box" type="box" pos="0 0 -50" size="0.07 0.07 0.14" rgba="0.3423 0.5846 0.5553 1"/>
-      <geom name="ent20_ell" type="ellipsoid" pos="0 0 0" size="0.07 0.07 0.14" rgba="0.3423 0.5846 0.5553 1"/>
+    <body name="ent20" mocap="true" pos="4.997 2.0938 0.6915" euler="0 0 1.5708">
+      <geom name="ent20_box" type="box" pos="0 0 -50" size="0.071 0.071 0.1415" rgba="0.2706 0.5237 0.6217 1"/>
+      <geom name="ent20_ell" type="ellipsoid" pos="0 0 0" size="0.071 0.071 0.1415" rgba="0.2706 0.5237 0.6217 1"/>
     </body>
-    <body name="ent21" mocap="true" pos="2.156 2.823 0.462" euler="0 0 1.5708">
-      <geom name="ent21_box" type="box" pos="0 0 0" size="0.024 0.0855 0.012" rgba="0.0672 0.048 0.0929 1"/>
-      <geom name="ent21_ell" type="ellipsoid" pos="0 0 -50" size="0.024 0.0855 0.012" rgba="0.0672 0.048 0.0929 1"/>
+    <body name="ent21" mocap="true" pos="3.35 0.3532 0.605" euler="0 0 0">
+      <geom name="ent21_box" type="box" pos="0 0 0" size="0.0885 0.005 0.005" rgba="0.924 0.7576 0.0551 1"/>
+      <geom name="ent21_ell" type="ellipsoid" pos="0 0 -50" size="0.0885 0.005 0.005" rgba="0.924 0.7576 0.0551 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="0.15 1.0415 0.0945" euler="0 0 -1.5708">
-      <geom name="ent22_box" type="box" pos="0 0 0" size="0.0385 0.025 0.0045" rgba="0.2409 0.517 0.7493 1"/>
-      <geom name="ent22_ell" type="ellipsoid" pos="0 0 -50" size="0.0385 0.025 0.0045" rgba="0.2409 0.517 0.7493 1"/>
+    <body name="ent22" mocap="true" pos="3.4067 4.399 0.9455" euler="0 0 3.1416">
+      <geom name="ent22_box" type="box" pos="0 0 0" size="0.0915 0.055 0.0455" rgba="0.6029 0.7501 0.9014 1"/>
+      <geom name="ent22_ell" type="ellipsoid" pos="0 0 -50" size="0.0915 0.055 0.0455" rgba="0.6029 0.7501 0.9014 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="0.12 2.171 1.222" euler="0 0 -1.5708">
-      <geom name="ent23_box" type="box" pos="0 0 0" size="0.1205 0.088 0.022" rgba="0.6534 0.225 0.3202 1"/>
-      <geom name="ent23_ell" type="ellipsoid" pos="0 0 -50" size="0.1205 0.088 0.022" rgba="0.6534 0.225 0.3202 1"/>
+    <body name="ent23" mocap="true" pos="3.75 4.633 1.036" euler="0 0 3.1416">
+      <geom name="ent23_box" type="box" pos="0 0 0" size="0.065 0.065 0.136" rgba="0.713 0.7424 0.6657 1"/>
+      <geom name="ent23_ell" type="ellipsoid" pos="0 0 -50" size="0.065 0.065 0.136" rgba="0.713 0.7424 0.6657 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="3.2345 0.12 0.6465" euler="0 0 0">
-      <geom name="ent24_box" type="box" pos="0 0 0" size="0.0935 0.056 0.0465" rgba="0.5658 0.753 0.7739 1"/>
-      <geom name="ent24_ell" type="ellipsoid" pos="0 0 -50" size="0.0935 0.056 0.0465" rgba="0.5658 0.753 0.7739 1"/>
+    <body name="ent24" mocap="true" pos="3.193 0.1178 0.6055" euler="0 0 0">
+      <geom name="ent24_box" type="box" pos="0 0 0" size="0.07 0.0055 0.0055" rgba="0.0749 0.2364 0.7132 1"/>
+      <geom name="ent24_ell" type="ellipsoid" pos="0 0 -50" size="0.07 0.0055 0.0055" rgba="0.0749 0.2364 0.7132 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="0.12 1.9 1.2565" euler="0 0 -1.5708">
-      <geom name="ent25_box" type="box" pos="0 0 0" size="0.0515 0.0515 0.0565" rgba="0.8335 0.9534 0.8566 1"/>
-      <geom name="ent25_ell" type="ellipsoid" pos="0 0 -50" size="0.0515 0.0515 0.0565" rgba="0.8335 0.9534 0.8566 1"/>
+    <body name="ent25" mocap="true" pos="1.2593 3.95 0.5755" euler="0 0 3.1416">
+      <geom name="ent25_box" type="box" pos="0 0 0" size="0.1755 0.1505 0.1255" rgba="0.7113 0.6434 0.4362 1"/>
+      <geom name="ent25_ell" type="ellipsoid" pos="0 0 -50" size="0.1755 0.1505 0.1255" rgba="0.7113 0.6434 0.4362 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="0.422 3.8 0.605" euler="0 0 -1.5708">
-      <geom name="ent26_box" type="box" pos="0 0 0" size="0.0425 0.0275 0.005" rgba="0.1301 0.5148 0.7541 1"/>
-      <geom name="ent26_ell" type="ellipsoid" pos="0 0 -50" size="0.0425 0.0275 0.005" rgba="0.1301 0.5148 0.7541 1"/>
+    <body name="ent26" mocap="true" pos="1.787 2.4 0.5655" euler="0 0 1.5708">
+      <geom name="ent26_box" type="box" pos="0 0 0" size="0.1615 0.1385 0.1155" rgba="0.7574 0.6061 0.4503 1"/>
+      <geom name="ent26_ell" type="ellipsoid" pos="0 0 -50" size="0.1615 0.1385 0.1155" rgba="0.7574 0.6061 0.4503 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="0.184 1.629 1.2765" euler="0 0 -1.5708">
-      <geom name="ent27_box" type="box" pos="0 0 -50" size="0.038 0.038 0.0765" rgba="0.98 0.9187 0.7235 1"/>
-      <geom name="ent27_ell" type="ellipsoid" pos="0 0 0" size="0.038 0.038 0.0765" rgba="0.98 0.9187 0.7235 1"/>
+    <body name="ent27" mocap="true" pos="1.787 2.038 0.5825" euler="0 0 1.5708">
+      <geom name="ent27_box" type="box" pos="0 0 0" size="0.0635 0.0635 0.1325" rgba="0.6805 0.6871 0.6574 1"/>
+      <geom name="ent27_ell" type="ellipsoid" pos="0 0 -50" size="0.0635 0.0635 0.1325" rgba="0.6805 0.6871 0.6574 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="2.156 1.977 0.583" euler="0 0 1.5708">
-      <geom name="ent28_box" type="box" pos="0 0 0" size="0.186 0.1595 0.133" rgba="0.7425 0.6695 0.4517 1"/>
-      <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.186 0.1595 0.133" rgba="0.7425 0.6695 0.4517 1"/>
+    <body name="ent28" mocap="true" pos="0.318 2.75 0.062" euler="0 0 -1.5708">
+      <geom name="ent28_box" type="box" pos="0 0 -50" size="0.083 0.083 0.032" rgba="0.2825 0.5571 0.8259 1"/>
+      <geom name="ent28_ell" type="ellipsoid" pos="0 0 0" size="0.083 0.083 0.032" rgba="0.2825 0.5571 0.8259 1"/>
     </body>
-    <body name="ent29" mocap="true" pos="3.35 0.12 0.607" euler="0 0 0">
-      <geom name="ent29_box" type="box" pos="0 0 -50" size="0.023 0.023 0.007" rgba="0.6374 0.6182 0.1714 1"/>
-      <geom name="ent29_ell" type="ellipsoid" pos="0 0 0" size="0.023 0.023 0.007" rgba="0.6374 0.6182 0.1714 1"/>
+    <body name="ent29" mocap="true" pos="4.997 1.0438 0.558" euler="0 0 1.5708">
+      <geom name="ent29_box" type="box" pos="0 0 0" size="0.0435 0.0815 0.008" rgba="0.1285 0.0553 0.1732 1"/>
+      <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.0435 0.0815 0.008" rgba="0.1285 0.0553 0.1732 1"/>
     </body>
-    <body name="ent30" mocap="true" pos="4.864 1.7 0.563" euler="0 0 1.5708">
-      <geom name="ent30_box" type="box" pos="0 0 0" size="0.026 0.093 0.013" rgba="0.1684 0.1548 0.1124 1"/>
-      <geom name="ent30_ell" type="ellipsoid" pos="0 0 -50" size="0.026 0.093 0.013" rgba="0.1684 0.1548 0.1124 1"/>
+    <body name="ent30" mocap="true" pos="2.113 2.762 0.457" euler="0 0 1.5708">
+      <geom name="ent30_box" type="box" pos="0 0 -50" size="0.023 0.023 0.007" rgba="0.622 0.5963 0.2376 1"/>
+      <geom name="ent30_ell" type="ellipsoid" pos="0 0 0" size="0.023 0.023 0.007" rgba="0.622 0.5963 0.2376 1"/>
     </body>
-    <body name="ent31" mocap="true" pos="1.744 2.4 0.4635" euler="0 0 1.5708">
-      <geom name="ent31_box" type="box" pos="0 0 0" size="0.1545 0.109 0.0135" rgba="0.4145 0.4256 0.3482 1"/>
-      <geom name="ent31_ell" type="ellipsoid" pos="0 0 -50" size="0.1545 0.109 0.0135" rgba="0.4145 0.4256 0.3482 1"/>
+    <body name="ent31" mocap="true" pos="1.2593 4.35 0.458" euler="0 0 3.1416">
+      <geom name="ent31_box" type="box" pos="0 0 0" size="0.043 0.0805 0.008" rgba="0.093 0.1419 0.1576 1"/>
+      <geom name="ent31_ell" type="ellipsoid" pos="0 0 -50" size="0.043 0.0805 0.008" rgba="0.093 0.1419 0.1576 1"/>
     </body>
     <body name="ent32" mocap="true" pos="0 0 -50" euler="0 0 0">
       <geom name="ent32_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
@@ -255,31 +255,31 @@
     <text name="lacma.ent02" data="CoffeeTable"/>
     <text name="lacma.ent03" data="SideTable"/>
     <text name="lacma.ent04" data="ArmChair"/>
-    <text name="lacma.ent05" data="Shelf"/>
+    <text name="lacma.ent05" data="Dresser"/>
     <text name="lacma.ent06" data="GarbageCan"/>
-    <text name="lacma.ent07" data="SideTable"/>
+    <text name="lacma.ent07" data="Ottoman"/>
     <text name="lacma.ent10" data="Cabinet"/>
     <text name="lacma.ent11" data="Safe"/>
     <text name="lacma.ent13" data="Drawer"/>
     <text name="lacma.ent15" data="FloorLamp on=world spot=0"/>
-    <text name="lacma.ent16" data="Box on=ent02 spot=1"/>
-    <text name="lacma.ent17" data="RemoteControl on=ent00 spot=4"/>
-    <text name="lacma.ent18" data="KeyChain on=ent13 spot=1"/>
+    <text name="lacma.ent16" data="Box on=ent02 spot=3"/>
+    <text name="lacma.ent17" data="RemoteControl on=ent03 spot=3"/>
+    <text name="lacma.ent18" data="KeyChain on=ent13 spot=2"/>
     <text name="lacma.ent19" data="CreditCard on=ent05 spot=0"/>
-    <text name="lacma.ent20" data="Vase on=ent01 spot=2"/>
-    <text name="lacma.ent21" data="RemoteControl on=ent02 spot=5"/>
-    <text name="lacma.ent22" data="CreditCard on=ent13 spot=5"/>
-    <text name="lacma.ent23" data="Book on=ent05 spot=4"/>
-    <text name="lacma.ent24" data="TissueBox on=ent03 spot=4"/>
-    <text name="lacma.ent25" data="Mug on=ent05 spot=3"/>
-    <text name="lacma.ent26" data="CreditCard on=ent07 spot=0"/>
-    <text name="lacma.ent27" data="Candle on=ent05 spot=2"/>
-    <text name="lacma.ent28" data="Box on=ent02 spot=4"/>
-    <text name="lacma.ent29" data="Watch on=ent03 spot=3"/>
-    <text name="lacma.ent30" data="RemoteControl on=ent01 spot=0"/>
-    <text name="lacma.ent31" data="Laptop on=ent02 spot=0"/>
+    <text name="lacma.ent20" data="Vase on=ent01 spot=3"/>
+    <text name="lacma.ent21" data="Pencil on=ent03 spot=0"/>
+    <text name="lacma.ent22" data="TissueBox on=ent05 spot=2"/>
+    <text name="lacma.ent23" data="Statue on=ent05 spot=3"/>
+    <text name="lacma.ent24" data="Pen on=ent03 spot=4"/>
+    <text name="lacma.ent25" data="Box on=ent00 spot=2"/>
+    <text name="lacma.ent26" data="Box on=ent02 spot=0"/>
+    <text name="lacma.ent27" data="Statue on=ent02 spot=1"/>
+    <text name="lacma.ent28" data="Bowl on=ent10 spot=0"/>
+    <text name="lacma.ent29" data="CellPhone on=ent01 spot=4"/>
+    <text name="lacma.ent30" data="Watch on=ent02 spot=5"/>
+    <text name="lacma.ent31" data="CellPhone on=ent00 spot=5"/>
   </custom>
   <keyframe>
-    <key name="start" qpos="3.5 4.5 1.5708 0 0 0 0 0"/>
+    <key name="start" qpos="4.75 3 1.5708 0 0 0 0 0"/>
   </keyframe>
 </mujoco>

@@ -143,64 +143,64 @@
       </body>
     </body>
     <body name="ent15" mocap="true" pos="7.002 0.248 0.813" euler="0 0 0">
-      <geom name="ent15_box" type="box" pos="0 0 -50" size="0.178 0.178 0.813" rgba="0.8234 0.8483 0.6198 1"/>
-      <geom name="ent15_ell" type="ellipsoid" pos="0 0 0" size="0.178 0.178 0.813" rgba="0.8234 0.8483 0.6198 1"/>
+      <geom name="ent15_box" type="box" pos="0 0 -50" size="0.178 0.178 0.813" rgba="0.8983 0.7698 0.7259 1"/>
+      <geom name="ent15_ell" type="ellipsoid" pos="0 0 0" size="0.178 0.178 0.813" rgba="0.8983 0.7698 0.7259 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="4.75 2.1185 0.587" euler="0 0 0">
-      <geom name="ent16_box" type="box" pos="0 0 0" size="0.1915 0.164 0.137" rgba="0.809 0.5211 0.4016 1"/>
-      <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.1915 0.164 0.137" rgba="0.809 0.5211 0.4016 1"/>
+    <body name="ent16" mocap="true" pos="0.3528 2.349 0.57" euler="0 0 -1.5708">
+      <geom name="ent16_box" type="box" pos="0 0 0" size="0.168 0.144 0.12" rgba="0.6711 0.6016 0.351 1"/>
+      <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.168 0.144 0.12" rgba="0.6711 0.6016 0.351 1"/>
     </body>
-    <body name="ent17" mocap="true" pos="0.995 3.622 0.5615" euler="0 0 3.1416">
-      <geom name="ent17_box" type="box" pos="0 0 0" size="0.0235 0.0845 0.0115" rgba="0.1577 0.1014 0.1825 1"/>
-      <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.0235 0.0845 0.0115" rgba="0.1577 0.1014 0.1825 1"/>
+    <body name="ent17" mocap="true" pos="0.1267 0.469 0.613" euler="0 0 -1.5708">
+      <geom name="ent17_box" type="box" pos="0 0 0" size="0.026 0.094 0.013" rgba="0.1014 0.1625 0.1065 1"/>
+      <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.026 0.094 0.013" rgba="0.1014 0.1625 0.1065 1"/>
     </body>
-    <body name="ent18" mocap="true" pos="1.707 0.306 0.6095" euler="0 0 0">
-      <geom name="ent18_box" type="box" pos="0 0 0" size="0.0335 0.019 0.0095" rgba="0.7999 0.7637 0.2486 1"/>
-      <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.0335 0.019 0.0095" rgba="0.7999 0.7637 0.2486 1"/>
+    <body name="ent18" mocap="true" pos="7.0005 1.607 0.1005" euler="0 0 1.5708">
+      <geom name="ent18_box" type="box" pos="0 0 0" size="0.0365 0.021 0.0105" rgba="0.8637 0.6986 0.3052 1"/>
+      <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.0365 0.021 0.0105" rgba="0.8637 0.6986 0.3052 1"/>
     </body>
-    <body name="ent19" mocap="true" pos="6.821 3.1335 0.905" euler="0 0 1.5708">
-      <geom name="ent19_box" type="box" pos="0 0 0" size="0.043 0.0275 0.005" rgba="0.2428 0.5028 0.8711 1"/>
-      <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.043 0.0275 0.005" rgba="0.2428 0.5028 0.8711 1"/>
+    <body name="ent19" mocap="true" pos="2.0375 3.751 0.5555" euler="0 0 3.1416">
+      <geom name="ent19_box" type="box" pos="0 0 0" size="0.045 0.029 0.0055" rgba="0.2028 0.5711 0.736 1"/>
+      <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.045 0.029 0.0055" rgba="0.2028 0.5711 0.736 1"/>
     </body>
-    <body name="ent20" mocap="true" pos="0.995 3.88 0.679" euler="0 0 3.1416">
-      <geom name="ent20_box" type="box" pos="0 0 -50" size="0.0645 0.0645 0.129" rgba="0.2516 0.6242 0.5844 1"/>
-      <geom name="ent20_ell" type="ellipsoid" pos="0 0 0" size="0.0645 0.0645 0.129" rgba="0.2516 0.6242 0.5844 1"/>
+    <body name="ent20" mocap="true" pos="0.1267 0.3 0.7335" euler="0 0 -1.5708">
+      <geom name="ent20_box" type="box" pos="0 0 -50" size="0.067 0.067 0.1335" rgba="0.3242 0.5844 0.5994 1"/>
+      <geom name="ent20_ell" type="ellipsoid" pos="0 0 0" size="0.067 0.067 0.1335" rgba="0.3242 0.5844 0.5994 1"/>
     </body>
-    <body name="ent21" mocap="true" pos="4.75 1.7815 0.47" euler="0 0 0">
-      <geom name="ent21_box" type="box" pos="0 0 0" size="0.11 0.08 0.02" rgba="0.5422 0.1736 0.2642 1"/>
-      <geom name="ent21_ell" type="ellipsoid" pos="0 0 -50" size="0.11 0.08 0.02" rgba="0.5422 0.1736 0.2642 1"/>
+    <body name="ent21" mocap="true" pos="2.2958 3.751 0.5685" euler="0 0 3.1416">
+      <geom name="ent21_box" type="box" pos="0 0 0" size="0.102 0.074 0.0185" rgba="0.5736 0.2142 0.3127 1"/>
+      <geom name="ent21_ell" type="ellipsoid" pos="0 0 -50" size="0.102 0.074 0.0185" rgba="0.5736 0.2142 0.3127 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="0.22 3.7315 0.4635" euler="0 0 -1.5708">
-      <geom name="ent22_box" type="box" pos="0 0 0" size="0.027 0.097 0.0135" rgba="0.1867 0.0765 0.2048 1"/>
-      <geom name="ent22_ell" type="ellipsoid" pos="0 0 -50" size="0.027 0.097 0.0135" rgba="0.1867 0.0765 0.2048 1"/>
+    <body name="ent22" mocap="true" pos="0.3803 0.131 0.613" euler="0 0 -1.5708">
+      <geom name="ent22_box" type="box" pos="0 0 0" size="0.0255 0.0925 0.013" rgba="0.0765 0.1848 0.1173 1"/>
+      <geom name="ent22_ell" type="ellipsoid" pos="0 0 -50" size="0.0255 0.0925 0.013" rgba="0.0765 0.1848 0.1173 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="0.12 0.1665 0.6075" euler="0 0 -1.5708">
-      <geom name="ent23_box" type="box" pos="0 0 0" size="0.039 0.073 0.0075" rgba="0.128 0.1258 0.1852 1"/>
-      <geom name="ent23_ell" type="ellipsoid" pos="0 0 -50" size="0.039 0.073 0.0075" rgba="0.128 0.1258 0.1852 1"/>
+    <body name="ent23" mocap="true" pos="7.1128 3.0523 0.908" euler="0 0 1.5708">
+      <geom name="ent23_box" type="box" pos="0 0 0" size="0.0415 0.0775 0.008" rgba="0.1258 0.1652 0.1573 1"/>
+      <geom name="ent23_ell" type="ellipsoid" pos="0 0 -50" size="0.0415 0.0775 0.008" rgba="0.1258 0.1652 0.1573 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="4.389 2.1185 0.4605" euler="0 0 0">
-      <geom name="ent24_box" type="box" pos="0 0 0" size="0.157 0.1045 0.0105" rgba="0.8758 0.7707 0.8719 1"/>
-      <geom name="ent24_ell" type="ellipsoid" pos="0 0 -50" size="0.157 0.1045 0.0105" rgba="0.8758 0.7707 0.8719 1"/>
+    <body name="ent24" mocap="true" pos="0.6583 2.95 0.46" euler="0 0 -1.5708">
+      <geom name="ent24_box" type="box" pos="0 0 0" size="0.1465 0.0975 0.01" rgba="0.7707 0.9019 0.7479 1"/>
+      <geom name="ent24_ell" type="ellipsoid" pos="0 0 -50" size="0.1465 0.0975 0.01" rgba="0.7707 0.9019 0.7479 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="2.305 3.88 0.5615" euler="0 0 3.1416">
-      <geom name="ent25_box" type="box" pos="0 0 0" size="0.0225 0.082 0.0115" rgba="0.0993 0.085 0.1889 1"/>
-      <geom name="ent25_ell" type="ellipsoid" pos="0 0 -50" size="0.0225 0.082 0.0115" rgba="0.0993 0.085 0.1889 1"/>
+    <body name="ent25" mocap="true" pos="4.4293 1.8057 0.462" euler="0 0 0">
+      <geom name="ent25_box" type="box" pos="0 0 0" size="0.0245 0.0875 0.012" rgba="0.085 0.1689 0.1017 1"/>
+      <geom name="ent25_ell" type="ellipsoid" pos="0 0 -50" size="0.0245 0.0875 0.012" rgba="0.085 0.1689 0.1017 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="1.8 0.306 0.6475" euler="0 0 0">
-      <geom name="ent26_box" type="box" pos="0 0 0" size="0.095 0.057 0.0475" rgba="0.5279 0.7904 0.7842 1"/>
-      <geom name="ent26_ell" type="ellipsoid" pos="0 0 -50" size="0.095 0.057 0.0475" rgba="0.5279 0.7904 0.7842 1"/>
+    <body name="ent26" mocap="true" pos="6.8382 2.65 0.947" euler="0 0 1.5708">
+      <geom name="ent26_box" type="box" pos="0 0 0" size="0.094 0.0565 0.047" rgba="0.6404 0.6842 0.8116 1"/>
+      <geom name="ent26_ell" type="ellipsoid" pos="0 0 -50" size="0.094 0.0565 0.047" rgba="0.6404 0.6842 0.8116 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="7.1 1.406 0.097" euler="0 0 1.5708">
-      <geom name="ent27_box" type="box" pos="0 0 -50" size="0.024 0.024 0.007" rgba="0.7078 0.5681 0.2044 1"/>
-      <geom name="ent27_ell" type="ellipsoid" pos="0 0 0" size="0.024 0.024 0.007" rgba="0.7078 0.5681 0.2044 1"/>
+    <body name="ent27" mocap="true" pos="6.8542 1.607 0.0975" euler="0 0 1.5708">
+      <geom name="ent27_box" type="box" pos="0 0 -50" size="0.025 0.025 0.0075" rgba="0.6681 0.6044 0.1999 1"/>
+      <geom name="ent27_ell" type="ellipsoid" pos="0 0 0" size="0.025 0.025 0.0075" rgba="0.6681 0.6044 0.1999 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="0.12 0.4335 0.62" euler="0 0 -1.5708">
-      <geom name="ent28_box" type="box" pos="0 0 0" size="0.11 0.08 0.02" rgba="0.567 0.2079 0.1781 1"/>
-      <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.11 0.08 0.02" rgba="0.567 0.2079 0.1781 1"/>
+    <body name="ent28" mocap="true" pos="4.75 1.8057 0.4705" euler="0 0 0">
+      <geom name="ent28_box" type="box" pos="0 0 0" size="0.113 0.082 0.0205" rgba="0.6079 0.1281 0.3073 1"/>
+      <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.113 0.082 0.0205" rgba="0.6079 0.1281 0.3073 1"/>
     </body>
-    <body name="ent29" mocap="true" pos="6.821 2.1665 0.9215" euler="0 0 1.5708">
-      <geom name="ent29_box" type="box" pos="0 0 0" size="0.118 0.0855 0.0215" rgba="0.6454 0.2388 0.2612 1"/>
-      <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.118 0.0855 0.0215" rgba="0.6454 0.2388 0.2612 1"/>
+    <body name="ent29" mocap="true" pos="1.0042 3.751 0.571" euler="0 0 3.1416">
+      <geom name="ent29_box" type="box" pos="0 0 0" size="0.116 0.0845 0.021" rgba="0.6388 0.2112 0.3258 1"/>
+      <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.116 0.0845 0.021" rgba="0.6388 0.2112 0.3258 1"/>
     </body>
     <body name="ent30" mocap="true" pos="0 0 -50" euler="0 0 0">
       <geom name="ent30_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
@@ -260,22 +260,22 @@
     <text name="lacma.ent10" data="Cabinet"/>
     <text name="lacma.ent13" data="Drawer"/>
     <text name="lacma.ent15" data="FloorLamp on=world spot=0"/>
-    <text name="lacma.ent16" data="Box on=ent02 spot=0"/>
-    <text name="lacma.ent17" data="RemoteControl on=ent01 spot=2"/>
-    <text name="lacma.ent18" data="KeyChain on=ent06 spot=1"/>
-    <text name="lacma.ent19" data="CreditCard on=ent04 spot=2"/>
-    <text name="lacma.ent20" data="Vase on=ent01 spot=5"/>
-    <text name="lacma.ent21" data="Book on=ent02 spot=3"/>
-    <text name="lacma.ent22" data="RemoteControl on=ent00 spot=4"/>
-    <text name="lacma.ent23" data="CellPhone on=ent03 spot=5"/>
-    <text name="lacma.ent24" data="Newspaper on=ent02 spot=1"/>
-    <text name="lacma.ent25" data="RemoteControl on=ent01 spot=4"/>
-    <text name="lacma.ent26" data="TissueBox on=ent06 spot=0"/>
-    <text name="lacma.ent27" data="Watch on=ent13 spot=4"/>
-    <text name="lacma.ent28" data="Book on=ent03 spot=4"/>
-    <text name="lacma.ent29" data="Book on=ent04 spot=1"/>
+    <text name="lacma.ent16" data="Box on=ent00 spot=5"/>
+    <text name="lacma.ent17" data="RemoteControl on=ent03 spot=4"/>
+    <text name="lacma.ent18" data="KeyChain on=ent13 spot=3"/>
+    <text name="lacma.ent19" data="CreditCard on=ent01 spot=2"/>
+    <text name="lacma.ent20" data="Vase on=ent03 spot=3"/>
+    <text name="lacma.ent21" data="Book on=ent01 spot=4"/>
+    <text name="lacma.ent22" data="RemoteControl on=ent03 spot=2"/>
+    <text name="lacma.ent23" data="CellPhone on=ent04 spot=5"/>
+    <text name="lacma.ent24" data="Newspaper on=ent00 spot=0"/>
+    <text name="lacma.ent25" data="RemoteControl on=ent02 spot=4"/>
+    <text name="lacma.ent26" data="TissueBox on=ent04 spot=0"/>
+    <text name="lacma.ent27" data="Watch on=ent13 spot=1"/>
+    <text name="lacma.ent28" data="Book on=ent02 spot=3"/>
+    <text name="lacma.ent29" data="Book on=ent01 spot=5"/>
   </custom>
   <keyframe>
-    <key name="start" qpos="4.5 3 4.7124 0 0 0 0 0"/>
+    <key name="start" qpos="6 1.5 0 0 0 0 0 0"/>
   </keyframe>
 </mujoco>

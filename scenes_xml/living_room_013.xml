@@ -143,68 +143,68 @@
       </body>
     </body>
     <body name="ent15" mocap="true" pos="0.2435 4.2565 0.793" euler="0 0 0">
-      <geom name="ent15_box" type="box" pos="0 0 -50" size="0.1735 0.1735 0.793" rgba="0.8135 0.7615 0.6136 1"/>
-      <geom name="ent15_ell" type="ellipsoid" pos="0 0 0" size="0.1735 0.1735 0.793" rgba="0.8135 0.7615 0.6136 1"/>
+      <geom name="ent15_box" type="box" pos="0 0 -50" size="0.1735 0.1735 0.793" rgba="0.8115 0.7636 0.5938 1"/>
+      <geom name="ent15_ell" type="ellipsoid" pos="0 0 0" size="0.1735 0.1735 0.793" rgba="0.8115 0.7636 0.5938 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="3 4.151 1.016" euler="0 0 3.1416">
-      <geom name="ent16_box" type="box" pos="0 0 0" size="0.1625 0.1395 0.116" rgba="0.7773 0.6196 0.3416 1"/>
-      <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.1625 0.1395 0.116" rgba="0.7773 0.6196 0.3416 1"/>
+    <body name="ent16" mocap="true" pos="4.9447 0.7138 0.5795" euler="0 0 0">
+      <geom name="ent16_box" type="box" pos="0 0 0" size="0.181 0.155 0.1295" rgba="0.7696 0.5416 0.4043 1"/>
+      <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.181 0.155 0.1295" rgba="0.7696 0.5416 0.4043 1"/>
     </body>
-    <body name="ent17" mocap="true" pos="2.473 3.2685 0.4625" euler="0 0 1.5708">
-      <geom name="ent17_box" type="box" pos="0 0 0" size="0.025 0.0905 0.0125" rgba="0.1552 0.0965 0.2118 1"/>
-      <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.025 0.0905 0.0125" rgba="0.1552 0.0965 0.2118 1"/>
+    <body name="ent17" mocap="true" pos="1 0.1113 0.612" euler="0 0 0">
+      <geom name="ent17_box" type="box" pos="0 0 0" size="0.024 0.087 0.012" rgba="0.0965 0.1918 0.1003 1"/>
+      <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.024 0.087 0.012" rgba="0.0965 0.1918 0.1003 1"/>
     </body>
-    <body name="ent18" mocap="true" pos="3.8885 4.38 0.5595" euler="0 0 3.1416">
-      <geom name="ent18_box" type="box" pos="0 0 0" size="0.0335 0.019 0.0095" rgba="0.8715 0.7743 0.2325 1"/>
-      <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.0335 0.019 0.0095" rgba="0.8715 0.7743 0.2325 1"/>
+    <body name="ent18" mocap="true" pos="3.344 4.1482 0.9105" euler="0 0 3.1416">
+      <geom name="ent18_box" type="box" pos="0 0 0" size="0.036 0.0205 0.0105" rgba="0.8743 0.6825 0.2501 1"/>
+      <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.036 0.0205 0.0105" rgba="0.8743 0.6825 0.2501 1"/>
     </body>
-    <body name="ent19" mocap="true" pos="3.8885 4.15 0.5545" euler="0 0 3.1416">
-      <geom name="ent19_box" type="box" pos="0 0 0" size="0.04 0.026 0.0045" rgba="0.1788 0.5654 0.8125 1"/>
-      <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.04 0.026 0.0045" rgba="0.1788 0.5654 0.8125 1"/>
+    <body name="ent19" mocap="true" pos="3.8904 4.265 0.555" euler="0 0 3.1416">
+      <geom name="ent19_box" type="box" pos="0 0 0" size="0.0415 0.027 0.005" rgba="0.2654 0.5125 0.7769 1"/>
+      <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.0415 0.027 0.005" rgba="0.2654 0.5125 0.7769 1"/>
     </body>
-    <body name="ent20" mocap="true" pos="2.082 0.356 0.736" euler="0 0 0">
-      <geom name="ent20_box" type="box" pos="0 0 -50" size="0.068 0.068 0.136" rgba="0.2855 0.5792 0.63 1"/>
-      <geom name="ent20_ell" type="ellipsoid" pos="0 0 0" size="0.068 0.068 0.136" rgba="0.2855 0.5792 0.63 1"/>
+    <body name="ent20" mocap="true" pos="2.4465 2.5743 0.5875" euler="0 0 1.5708">
+      <geom name="ent20_box" type="box" pos="0 0 -50" size="0.0685 0.0685 0.1375" rgba="0.2792 0.63 0.5844 1"/>
+      <geom name="ent20_ell" type="ellipsoid" pos="0 0 0" size="0.0685 0.0685 0.1375" rgba="0.2792 0.63 0.5844 1"/>
     </body>
-    <body name="ent21" mocap="true" pos="2.127 2.5315 0.4645" euler="0 0 1.5708">
-      <geom name="ent21_box" type="box" pos="0 0 0" size="0.1665 0.1175 0.0145" rgba="0.3629 0.3546 0.36 1"/>
-      <geom name="ent21_ell" type="ellipsoid" pos="0 0 -50" size="0.1665 0.1175 0.0145" rgba="0.3629 0.3546 0.36 1"/>
+    <body name="ent21" mocap="true" pos="2.1535 2.9 0.4655" euler="0 0 1.5708">
+      <geom name="ent21_box" type="box" pos="0 0 0" size="0.1775 0.125 0.0155" rgba="0.3546 0.33 0.3429 1"/>
+      <geom name="ent21_ell" type="ellipsoid" pos="0 0 -50" size="0.1775 0.125 0.0155" rgba="0.3546 0.33 0.3429 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="2.127 3.2685 0.4595" euler="0 0 1.5708">
-      <geom name="ent22_box" type="box" pos="0 0 0" size="0.143 0.0955 0.0095" rgba="0.8168 0.8066 0.8498 1"/>
-      <geom name="ent22_ell" type="ellipsoid" pos="0 0 -50" size="0.143 0.0955 0.0095" rgba="0.8168 0.8066 0.8498 1"/>
+    <body name="ent22" mocap="true" pos="6.2553 0.3713 0.4595" euler="0 0 0">
+      <geom name="ent22_box" type="box" pos="0 0 0" size="0.144 0.096 0.0095" rgba="0.8066 0.8798 0.8863 1"/>
+      <geom name="ent22_ell" type="ellipsoid" pos="0 0 -50" size="0.144 0.096 0.0095" rgba="0.8066 0.8798 0.8863 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="0.8975 0.12 0.6595" euler="0 0 0">
-      <geom name="ent23_box" type="box" pos="0 0 0" size="0.054 0.054 0.0595" rgba="0.8653 0.8435 0.8059 1"/>
-      <geom name="ent23_ell" type="ellipsoid" pos="0 0 -50" size="0.054 0.054 0.0595" rgba="0.8653 0.8435 0.8059 1"/>
+    <body name="ent23" mocap="true" pos="0.5767 0.354 0.0825" euler="0 0 0">
+      <geom name="ent23_box" type="box" pos="0 0 0" size="0.0475 0.0475 0.0525" rgba="0.8435 0.8559 0.9157 1"/>
+      <geom name="ent23_ell" type="ellipsoid" pos="0 0 -50" size="0.0475 0.0475 0.0525" rgba="0.8435 0.8559 0.9157 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="2.473 2.9 0.4715" euler="0 0 1.5708">
-      <geom name="ent24_box" type="box" pos="0 0 0" size="0.119 0.0865 0.0215" rgba="0.6217 0.1829 0.3249 1"/>
-      <geom name="ent24_ell" type="ellipsoid" pos="0 0 -50" size="0.119 0.0865 0.0215" rgba="0.6217 0.1829 0.3249 1"/>
+    <body name="ent24" mocap="true" pos="5.1096 4.265 0.5705" euler="0 0 3.1416">
+      <geom name="ent24_box" type="box" pos="0 0 0" size="0.113 0.082 0.0205" rgba="0.5829 0.2749 0.3192 1"/>
+      <geom name="ent24_ell" type="ellipsoid" pos="0 0 -50" size="0.113 0.082 0.0205" rgba="0.5829 0.2749 0.3192 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="4.5 4.15 0.702" euler="0 0 3.1416">
-      <geom name="ent25_box" type="box" pos="0 0 -50" size="0.076 0.076 0.152" rgba="0.3339 0.5512 0.5527 1"/>
-      <geom name="ent25_ell" type="ellipsoid" pos="0 0 0" size="0.076 0.076 0.152" rgba="0.3339 0.5512 0.5527 1"/>
+    <body name="ent25" mocap="true" pos="2.081 0.0793 0.7355" euler="0 0 0">
+      <geom name="ent25_box" type="box" pos="0 0 -50" size="0.0675 0.0675 0.1355" rgba="0.2512 0.5527 0.5434 1"/>
+      <geom name="ent25_ell" type="ellipsoid" pos="0 0 0" size="0.0675 0.0675 0.1355" rgba="0.2512 0.5527 0.5434 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="5.1115 4.38 0.5595" euler="0 0 3.1416">
-      <geom name="ent26_box" type="box" pos="0 0 0" size="0.0325 0.0185 0.0095" rgba="0.8452 0.7397 0.3088 1"/>
-      <geom name="ent26_ell" type="ellipsoid" pos="0 0 -50" size="0.0325 0.0185 0.0095" rgba="0.8452 0.7397 0.3088 1"/>
+    <body name="ent26" mocap="true" pos="2.656 4.1482 0.91" euler="0 0 3.1416">
+      <geom name="ent26_box" type="box" pos="0 0 0" size="0.035 0.02 0.01" rgba="0.8397 0.7588 0.2709 1"/>
+      <geom name="ent26_ell" type="ellipsoid" pos="0 0 -50" size="0.035 0.02 0.01" rgba="0.8397 0.7588 0.2709 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="1 0.12 0.6675" euler="0 0 0">
-      <geom name="ent27_box" type="box" pos="0 0 -50" size="0.0335 0.0335 0.0675" rgba="0.98 0.9601 0.7655 1"/>
-      <geom name="ent27_ell" type="ellipsoid" pos="0 0 0" size="0.0335 0.0335 0.0675" rgba="0.98 0.9601 0.7655 1"/>
+    <body name="ent27" mocap="true" pos="2.319 0.3967 0.6705" euler="0 0 0">
+      <geom name="ent27_box" type="box" pos="0 0 -50" size="0.0355 0.0355 0.0705" rgba="0.98 0.9155 0.8209 1"/>
+      <geom name="ent27_ell" type="ellipsoid" pos="0 0 0" size="0.0355 0.0355 0.0705" rgba="0.98 0.9155 0.8209 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="2.318 0.356 0.66" euler="0 0 0">
-      <geom name="ent28_box" type="box" pos="0 0 0" size="0.0545 0.0545 0.06" rgba="0.8428 0.8801 0.8351 1"/>
-      <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.0545 0.0545 0.06" rgba="0.8428 0.8801 0.8351 1"/>
+    <body name="ent28" mocap="true" pos="1.1483 0.3337 0.651" euler="0 0 0">
+      <geom name="ent28_box" type="box" pos="0 0 0" size="0.0465 0.0465 0.051" rgba="0.8801 0.8851 0.7768 1"/>
+      <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.0465 0.0465 0.051" rgba="0.8801 0.8851 0.7768 1"/>
     </body>
-    <body name="ent29" mocap="true" pos="2.318 0.12 0.6055" euler="0 0 0">
-      <geom name="ent29_box" type="box" pos="0 0 0" size="0.068 0.0055 0.0055" rgba="0.1301 0.1734 0.7397 1"/>
-      <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.068 0.0055 0.0055" rgba="0.1301 0.1734 0.7397 1"/>
+    <body name="ent29" mocap="true" pos="2.081 0.3967 0.6055" euler="0 0 0">
+      <geom name="ent29_box" type="box" pos="0 0 0" size="0.068 0.0055 0.0055" rgba="0.0734 0.2397 0.7058 1"/>
+      <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.068 0.0055 0.0055" rgba="0.0734 0.2397 0.7058 1"/>
     </body>
-    <body name="ent30" mocap="true" pos="2.2 0.356 0.6505" euler="0 0 0">
-      <geom name="ent30_box" type="box" pos="0 0 0" size="0.1005 0.0605 0.0505" rgba="0.552 0.7992 0.8507 1"/>
-      <geom name="ent30_ell" type="ellipsoid" pos="0 0 -50" size="0.1005 0.0605 0.0505" rgba="0.552 0.7992 0.8507 1"/>
+    <body name="ent30" mocap="true" pos="3 4.3828 0.947" euler="0 0 3.1416">
+      <geom name="ent30_box" type="box" pos="0 0 0" size="0.094 0.0565 0.047" rgba="0.6492 0.7507 0.8298 1"/>
+      <geom name="ent30_ell" type="ellipsoid" pos="0 0 -50" size="0.094 0.0565 0.047" rgba="0.6492 0.7507 0.8298 1"/>
     </body>
     <body name="ent31" mocap="true" pos="0 0 -50" euler="0 0 0">
       <geom name="ent31_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
@@ -260,23 +260,23 @@
     <text name="lacma.ent10" data="Cabinet"/>
     <text name="lacma.ent13" data="Drawer"/>
     <text name="lacma.ent15" data="FloorLamp on=world spot=0"/>
-    <text name="lacma.ent16" data="Box on=ent04 spot=0"/>
-    <text name="lacma.ent17" data="RemoteControl on=ent02 spot=5"/>
-    <text name="lacma.ent18" data="KeyChain on=ent01 spot=5"/>
-    <text name="lacma.ent19" data="CreditCard on=ent01 spot=2"/>
-    <text name="lacma.ent20" data="Vase on=ent03 spot=1"/>
-    <text name="lacma.ent21" data="Laptop on=ent02 spot=1"/>
-    <text name="lacma.ent22" data="Newspaper on=ent02 spot=2"/>
-    <text name="lacma.ent23" data="Mug on=ent06 spot=4"/>
-    <text name="lacma.ent24" data="Book on=ent02 spot=3"/>
-    <text name="lacma.ent25" data="Vase on=ent01 spot=0"/>
-    <text name="lacma.ent26" data="KeyChain on=ent01 spot=4"/>
-    <text name="lacma.ent27" data="Candle on=ent06 spot=3"/>
-    <text name="lacma.ent28" data="Mug on=ent03 spot=2"/>
-    <text name="lacma.ent29" data="Pen on=ent03 spot=5"/>
-    <text name="lacma.ent30" data="TissueBox on=ent03 spot=0"/>
+    <text name="lacma.ent16" data="Box on=ent00 spot=1"/>
+    <text name="lacma.ent17" data="RemoteControl on=ent06 spot=3"/>
+    <text name="lacma.ent18" data="KeyChain on=ent04 spot=1"/>
+    <text name="lacma.ent19" data="CreditCard on=ent01 spot=5"/>
+    <text name="lacma.ent20" data="Vase on=ent02 spot=4"/>
+    <text name="lacma.ent21" data="Laptop on=ent02 spot=0"/>
+    <text name="lacma.ent22" data="Newspaper on=ent00 spot=5"/>
+    <text name="lacma.ent23" data="Mug on=ent10 spot=2"/>
+    <text name="lacma.ent24" data="Book on=ent01 spot=4"/>
+    <text name="lacma.ent25" data="Vase on=ent03 spot=4"/>
+    <text name="lacma.ent26" data="KeyChain on=ent04 spot=2"/>
+    <text name="lacma.ent27" data="Candle on=ent03 spot=1"/>
+    <text name="lacma.ent28" data="Mug on=ent06 spot=2"/>
+    <text name="lacma.ent29" data="Pen on=ent03 spot=0"/>
+    <text name="lacma.ent30" data="TissueBox on=ent04 spot=3"/>
   </custom>
   <keyframe>
-    <key name="start" qpos="4.25 2.75 1.5708 0 0 0 0 0"/>
+    <key name="start" qpos="3.25 0.5 1.5708 0 0 0 0 0"/>
   </keyframe>
 </mujoco>

@@ -143,96 +143,96 @@
       </body>
     </body>
     <body name="ent15" mocap="true" pos="4.2605 0.2395 0.774" euler="0 0 0">
-      <geom name="ent15_box" type="box" pos="0 0 -50" size="0.1695 0.1695 0.774" rgba="0.8304 0.8058 0.6845 1"/>
-      <geom name="ent15_ell" type="ellipsoid" pos="0 0 0" size="0.1695 0.1695 0.774" rgba="0.8304 0.8058 0.6845 1"/>
+      <geom name="ent15_box" type="box" pos="0 0 -50" size="0.1695 0.1695 0.774" rgba="0.8845 0.8379 0.6115 1"/>
+      <geom name="ent15_ell" type="ellipsoid" pos="0 0 0" size="0.1695 0.1695 0.774" rgba="0.8845 0.8379 0.6115 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="1.299 2.685 0.581" euler="0 0 1.5708">
-      <geom name="ent16_box" type="box" pos="0 0 0" size="0.1835 0.157 0.131" rgba="0.7414 0.5481 0.3272 1"/>
-      <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.1835 0.157 0.131" rgba="0.7414 0.5481 0.3272 1"/>
+    <body name="ent16" mocap="true" pos="1.3395 3.1 0.5735" euler="0 0 1.5708">
+      <geom name="ent16_box" type="box" pos="0 0 0" size="0.173 0.1485 0.1235" rgba="0.6981 0.5272 0.4291 1"/>
+      <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.173 0.1485 0.1235" rgba="0.6981 0.5272 0.4291 1"/>
     </body>
-    <body name="ent17" mocap="true" pos="2.337 5.883 0.563" euler="0 0 3.1416">
-      <geom name="ent17_box" type="box" pos="0 0 0" size="0.026 0.0935 0.013" rgba="0.0611 0.1504 0.2181 1"/>
-      <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.026 0.0935 0.013" rgba="0.0611 0.1504 0.2181 1"/>
+    <body name="ent17" mocap="true" pos="1.6605 3.1 0.4615" euler="0 0 1.5708">
+      <geom name="ent17_box" type="box" pos="0 0 0" size="0.023 0.0835 0.0115" rgba="0.1981 0.1939 0.2045 1"/>
+      <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.023 0.0835 0.0115" rgba="0.1981 0.1939 0.2045 1"/>
     </body>
-    <body name="ent18" mocap="true" pos="4.38 4.05 0.611" euler="0 0 1.5708">
-      <geom name="ent18_box" type="box" pos="0 0 0" size="0.038 0.022 0.011" rgba="0.8468 0.6871 0.3678 1"/>
-      <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.038 0.022 0.011" rgba="0.8468 0.6871 0.3678 1"/>
+    <body name="ent18" mocap="true" pos="0.2303 3.1633 1.21" euler="0 0 -1.5708">
+      <geom name="ent18_box" type="box" pos="0 0 0" size="0.035 0.02 0.01" rgba="0.7871 0.8178 0.3024 1"/>
+      <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.035 0.02 0.01" rgba="0.7871 0.8178 0.3024 1"/>
     </body>
-    <body name="ent19" mocap="true" pos="0.309 4.6555 0.605" euler="0 0 -1.5708">
-      <geom name="ent19_box" type="box" pos="0 0 0" size="0.0425 0.0275 0.005" rgba="0.196 0.5281 0.8435 1"/>
-      <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.0425 0.0275 0.005" rgba="0.196 0.5281 0.8435 1"/>
+    <body name="ent19" mocap="true" pos="2.9935 6.0255 0.095" euler="0 0 3.1416">
+      <geom name="ent19_box" type="box" pos="0 0 0" size="0.0425 0.0275 0.005" rgba="0.2435 0.5084 0.834 1"/>
+      <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.0425 0.0275 0.005" rgba="0.2435 0.5084 0.834 1"/>
     </body>
-    <body name="ent20" mocap="true" pos="1.701 3.1 0.5915" euler="0 0 1.5708">
-      <geom name="ent20_box" type="box" pos="0 0 -50" size="0.0705 0.0705 0.1415" rgba="0.227 0.6185 0.5694 1"/>
-      <geom name="ent20_ell" type="ellipsoid" pos="0 0 0" size="0.0705 0.0705 0.1415" rgba="0.227 0.6185 0.5694 1"/>
+    <body name="ent20" mocap="true" pos="0.0767 2.9 1.327" euler="0 0 -1.5708">
+      <geom name="ent20_box" type="box" pos="0 0 -50" size="0.0635 0.0635 0.127" rgba="0.3185 0.5694 0.5822 1"/>
+      <geom name="ent20_ell" type="ellipsoid" pos="0 0 0" size="0.0635 0.0635 0.127" rgba="0.3185 0.5694 0.5822 1"/>
     </body>
-    <body name="ent21" mocap="true" pos="0.12 2.9 1.322" euler="0 0 -1.5708">
-      <geom name="ent21_box" type="box" pos="0 0 0" size="0.0585 0.0585 0.122" rgba="0.7088 0.7544 0.5783 1"/>
-      <geom name="ent21_ell" type="ellipsoid" pos="0 0 -50" size="0.0585 0.0585 0.122" rgba="0.7088 0.7544 0.5783 1"/>
+    <body name="ent21" mocap="true" pos="1.0692 6.0065 0.6685" euler="0 0 3.1416">
+      <geom name="ent21_box" type="box" pos="0 0 0" size="0.057 0.057 0.1185" rgba="0.7283 0.6247 0.6718 1"/>
+      <geom name="ent21_ell" type="ellipsoid" pos="0 0 -50" size="0.057 0.057 0.1185" rgba="0.7283 0.6247 0.6718 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="4.129 4.05 0.6635" euler="0 0 1.5708">
-      <geom name="ent22_box" type="box" pos="0 0 -50" size="0.0315 0.0315 0.0635" rgba="0.8817 0.8755 0.7447 1"/>
-      <geom name="ent22_ell" type="ellipsoid" pos="0 0 0" size="0.0315 0.0315 0.0635" rgba="0.8817 0.8755 0.7447 1"/>
+    <body name="ent22" mocap="true" pos="0.2145 4.8572 0.664" euler="0 0 -1.5708">
+      <geom name="ent22_box" type="box" pos="0 0 -50" size="0.032 0.032 0.064" rgba="0.9255 0.8947 0.7471 1"/>
+      <geom name="ent22_ell" type="ellipsoid" pos="0 0 0" size="0.032 0.032 0.064" rgba="0.9255 0.8947 0.7471 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="0.12 4.8445 0.6125" euler="0 0 -1.5708">
-      <geom name="ent23_box" type="box" pos="0 0 0" size="0.025 0.0895 0.0125" rgba="0.0449 0.0662 0.156 1"/>
-      <geom name="ent23_ell" type="ellipsoid" pos="0 0 -50" size="0.025 0.0895 0.0125" rgba="0.0449 0.0662 0.156 1"/>
+    <body name="ent23" mocap="true" pos="2.7 0.4028 0.4615" euler="0 0 0">
+      <geom name="ent23_box" type="box" pos="0 0 0" size="0.0225 0.0815 0.0115" rgba="0.136 0.0506 0.1252 1"/>
+      <geom name="ent23_ell" type="ellipsoid" pos="0 0 -50" size="0.0225 0.0815 0.0115" rgba="0.136 0.0506 0.1252 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="1.299 3.1 0.459" euler="0 0 1.5708">
-      <geom name="ent24_box" type="box" pos="0 0 0" size="0.137 0.0915 0.009" rgba="0.8816 0.8205 0.7756 1"/>
-      <geom name="ent24_ell" type="ellipsoid" pos="0 0 -50" size="0.137 0.0915 0.009" rgba="0.8816 0.8205 0.7756 1"/>
+    <body name="ent24" mocap="true" pos="1.951 0.8082 0.4605" euler="0 0 0">
+      <geom name="ent24_box" type="box" pos="0 0 0" size="0.156 0.104 0.0105" rgba="0.8205 0.8056 0.7623 1"/>
+      <geom name="ent24_ell" type="ellipsoid" pos="0 0 -50" size="0.156 0.104 0.0105" rgba="0.8205 0.8056 0.7623 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="0.187 3.175 1.2465" euler="0 0 -1.5708">
-      <geom name="ent25_box" type="box" pos="0 0 0" size="0.093 0.0555 0.0465" rgba="0.572 0.6846 0.9134 1"/>
-      <geom name="ent25_ell" type="ellipsoid" pos="0 0 -50" size="0.093 0.0555 0.0465" rgba="0.572 0.6846 0.9134 1"/>
+    <body name="ent25" mocap="true" pos="0.3575 4.6428 0.6485" euler="0 0 -1.5708">
+      <geom name="ent25_box" type="box" pos="0 0 0" size="0.0965 0.058 0.0485" rgba="0.6634 0.7031 0.8574 1"/>
+      <geom name="ent25_ell" type="ellipsoid" pos="0 0 -50" size="0.0965 0.058 0.0485" rgba="0.6634 0.7031 0.8574 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="0.12 4.75 0.732" euler="0 0 -1.5708">
-      <geom name="ent26_box" type="box" pos="0 0 -50" size="0.066 0.066 0.132" rgba="0.2836 0.5266 0.5943 1"/>
-      <geom name="ent26_ell" type="ellipsoid" pos="0 0 0" size="0.066 0.066 0.132" rgba="0.2836 0.5266 0.5943 1"/>
+    <body name="ent26" mocap="true" pos="2.0785 6.0065 0.687" euler="0 0 3.1416">
+      <geom name="ent26_box" type="box" pos="0 0 -50" size="0.0685 0.0685 0.137" rgba="0.2266 0.5943 0.6123 1"/>
+      <geom name="ent26_ell" type="ellipsoid" pos="0 0 0" size="0.0685 0.0685 0.137" rgba="0.2266 0.5943 0.6123 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="0.12 3.175 1.205" euler="0 0 -1.5708">
-      <geom name="ent27_box" type="box" pos="0 0 0" size="0.0865 0.005 0.005" rgba="0.974 0.7432 0.0984 1"/>
-      <geom name="ent27_ell" type="ellipsoid" pos="0 0 -50" size="0.0865 0.005 0.005" rgba="0.974 0.7432 0.0984 1"/>
+    <body name="ent27" mocap="true" pos="0.2145 4.6428 0.605" euler="0 0 -1.5708">
+      <geom name="ent27_box" type="box" pos="0 0 0" size="0.0875 0.005 0.005" rgba="0.9484 0.8046 0.0792 1"/>
+      <geom name="ent27_ell" type="ellipsoid" pos="0 0 -50" size="0.0875 0.005 0.005" rgba="0.9484 0.8046 0.0792 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="1.299 3.515 0.4575" euler="0 0 1.5708">
-      <geom name="ent28_box" type="box" pos="0 0 0" size="0.04 0.0755 0.0075" rgba="0.0617 0.1148 0.1088 1"/>
-      <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.04 0.0755 0.0075" rgba="0.0617 0.1148 0.1088 1"/>
+    <body name="ent28" mocap="true" pos="3.449 0.4028 0.457" euler="0 0 0">
+      <geom name="ent28_box" type="box" pos="0 0 0" size="0.038 0.0715 0.007" rgba="0.1148 0.0888 0.084 1"/>
+      <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.038 0.0715 0.007" rgba="0.1148 0.0888 0.084 1"/>
     </body>
-    <body name="ent29" mocap="true" pos="4.38 3.9245 0.667" euler="0 0 1.5708">
-      <geom name="ent29_box" type="box" pos="0 0 -50" size="0.0335 0.0335 0.067" rgba="0.9634 0.8834 0.7314 1"/>
-      <geom name="ent29_ell" type="ellipsoid" pos="0 0 0" size="0.0335 0.0335 0.067" rgba="0.9634 0.8834 0.7314 1"/>
+    <body name="ent29" mocap="true" pos="4.0908 3.9273 0.671" euler="0 0 1.5708">
+      <geom name="ent29_box" type="box" pos="0 0 -50" size="0.0355 0.0355 0.071" rgba="0.9314 0.9489 0.7367 1"/>
+      <geom name="ent29_ell" type="ellipsoid" pos="0 0 0" size="0.0355 0.0355 0.071" rgba="0.9314 0.9489 0.7367 1"/>
     </body>
-    <body name="ent30" mocap="true" pos="0.187 2.625 1.208" euler="0 0 -1.5708">
-      <geom name="ent30_box" type="box" pos="0 0 0" size="0.0425 0.0795 0.008" rgba="0.0486 0.0764 0.1211 1"/>
-      <geom name="ent30_ell" type="ellipsoid" pos="0 0 -50" size="0.0425 0.0795 0.008" rgba="0.0486 0.0764 0.1211 1"/>
+    <body name="ent30" mocap="true" pos="1.6605 2.7433 0.457" euler="0 0 1.5708">
+      <geom name="ent30_box" type="box" pos="0 0 0" size="0.0375 0.07 0.007" rgba="0.0764 0.1011 0.1467 1"/>
+      <geom name="ent30_ell" type="ellipsoid" pos="0 0 -50" size="0.0375 0.07 0.007" rgba="0.0764 0.1011 0.1467 1"/>
     </body>
-    <body name="ent31" mocap="true" pos="1.701 2.685 0.507" euler="0 0 1.5708">
-      <geom name="ent31_box" type="box" pos="0 0 0" size="0.0515 0.0515 0.057" rgba="0.876 0.8406 0.8414 1"/>
-      <geom name="ent31_ell" type="ellipsoid" pos="0 0 -50" size="0.0515 0.0515 0.057" rgba="0.876 0.8406 0.8414 1"/>
+    <body name="ent31" mocap="true" pos="1.3395 3.4567 0.5035" euler="0 0 1.5708">
+      <geom name="ent31_box" type="box" pos="0 0 0" size="0.0485 0.0485 0.0535" rgba="0.8914 0.9039 0.9077 1"/>
+      <geom name="ent31_ell" type="ellipsoid" pos="0 0 -50" size="0.0485 0.0485 0.0535" rgba="0.8914 0.9039 0.9077 1"/>
     </body>
-    <body name="ent32" mocap="true" pos="2.9 6.1 0.0975" euler="0 0 3.1416">
-      <geom name="ent32_box" type="box" pos="0 0 -50" size="0.025 0.025 0.0075" rgba="0.7117 0.6752 0.1387 1"/>
-      <geom name="ent32_ell" type="ellipsoid" pos="0 0 0" size="0.025 0.025 0.0075" rgba="0.7117 0.6752 0.1387 1"/>
+    <body name="ent32" mocap="true" pos="1.8262 6.0065 0.5575" euler="0 0 3.1416">
+      <geom name="ent32_box" type="box" pos="0 0 -50" size="0.0255 0.0255 0.0075" rgba="0.7752 0.5387 0.1239 1"/>
+      <geom name="ent32_ell" type="ellipsoid" pos="0 0 0" size="0.0255 0.0255 0.0075" rgba="0.7752 0.5387 0.1239 1"/>
     </body>
-    <body name="ent33" mocap="true" pos="0.309 4.75 0.609" euler="0 0 -1.5708">
-      <geom name="ent33_box" type="box" pos="0 0 0" size="0.0315 0.018 0.009" rgba="0.8466 0.7306 0.283 1"/>
-      <geom name="ent33_ell" type="ellipsoid" pos="0 0 -50" size="0.0315 0.018 0.009" rgba="0.8466 0.7306 0.283 1"/>
+    <body name="ent33" mocap="true" pos="4.4182 4.1727 0.61" euler="0 0 1.5708">
+      <geom name="ent33_box" type="box" pos="0 0 0" size="0.035 0.02 0.01" rgba="0.833 0.7751 0.3771 1"/>
+      <geom name="ent33_ell" type="ellipsoid" pos="0 0 -50" size="0.035 0.02 0.01" rgba="0.833 0.7751 0.3771 1"/>
     </body>
-    <body name="ent34" mocap="true" pos="1.6965 0.791 0.579" euler="0 0 0">
-      <geom name="ent34_box" type="box" pos="0 0 0" size="0.1805 0.1545 0.129" rgba="0.82 0.5237 0.3638 1"/>
-      <geom name="ent34_ell" type="ellipsoid" pos="0 0 -50" size="0.1805 0.1545 0.129" rgba="0.82 0.5237 0.3638 1"/>
+    <body name="ent34" mocap="true" pos="3.449 0.8082 0.586" euler="0 0 0">
+      <geom name="ent34_box" type="box" pos="0 0 0" size="0.1905 0.163 0.136" rgba="0.6737 0.5638 0.4047 1"/>
+      <geom name="ent34_ell" type="ellipsoid" pos="0 0 -50" size="0.1905 0.163 0.136" rgba="0.6737 0.5638 0.4047 1"/>
     </body>
-    <body name="ent35" mocap="true" pos="0.12 4.6555 0.6075" euler="0 0 -1.5708">
-      <geom name="ent35_box" type="box" pos="0 0 -50" size="0.025 0.025 0.0075" rgba="0.6384 0.5614 0.1899 1"/>
-      <geom name="ent35_ell" type="ellipsoid" pos="0 0 0" size="0.025 0.025 0.0075" rgba="0.6384 0.5614 0.1899 1"/>
+    <body name="ent35" mocap="true" pos="0.0715 4.8572 0.607" euler="0 0 -1.5708">
+      <geom name="ent35_box" type="box" pos="0 0 -50" size="0.023 0.023 0.007" rgba="0.6899 0.659 0.2777 1"/>
+      <geom name="ent35_ell" type="ellipsoid" pos="0 0 0" size="0.023 0.023 0.007" rgba="0.6899 0.659 0.2777 1"/>
     </body>
-    <body name="ent36" mocap="true" pos="3.7035 0.22 0.5145" euler="0 0 0">
-      <geom name="ent36_box" type="box" pos="0 0 -50" size="0.2415 0.188 0.0645" rgba="0.9524 0.8535 0.5796 1"/>
-      <geom name="ent36_ell" type="ellipsoid" pos="0 0 0" size="0.2415 0.188 0.0645" rgba="0.9524 0.8535 0.5796 1"/>
+    <body name="ent36" mocap="true" pos="2.7 0.8082 0.514" euler="0 0 0">
+      <geom name="ent36_box" type="box" pos="0 0 -50" size="0.2395 0.1865 0.064" rgba="0.9535 0.7796 0.6237 1"/>
+      <geom name="ent36_ell" type="ellipsoid" pos="0 0 0" size="0.2395 0.1865 0.064" rgba="0.9535 0.7796 0.6237 1"/>
     </body>
-    <body name="ent37" mocap="true" pos="0.12 2.625 1.236" euler="0 0 -1.5708">
-      <geom name="ent37_box" type="box" pos="0 0 -50" size="0.0925 0.0925 0.036" rgba="0.3691 0.4974 0.8403 1"/>
-      <geom name="ent37_ell" type="ellipsoid" pos="0 0 0" size="0.0925 0.0925 0.036" rgba="0.3691 0.4974 0.8403 1"/>
+    <body name="ent37" mocap="true" pos="1.6605 3.4567 0.488" euler="0 0 1.5708">
+      <geom name="ent37_box" type="box" pos="0 0 -50" size="0.098 0.098 0.038" rgba="0.2903 0.4865 0.9294 1"/>
+      <geom name="ent37_ell" type="ellipsoid" pos="0 0 0" size="0.098 0.098 0.038" rgba="0.2903 0.4865 0.9294 1"/>
     </body>
     <body name="ent38" mocap="true" pos="0 0 -50" euler="0 0 0">
       <geom name="ent38_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
@@ -260,30 +260,30 @@
     <text name="lacma.ent10" data="Cabinet"/>
     <text name="lacma.ent13" data="Drawer"/>
     <text name="lacma.ent15" data="FloorLamp on=world spot=0"/>
-    <text name="lacma.ent16" data="Box on=ent02 spot=1"/>
-    <text name="lacma.ent17" data="RemoteControl on=ent01 spot=1"/>
-    <text name="lacma.ent18" data="KeyChain on=ent03 spot=3"/>
-    <text name="lacma.ent19" data="CreditCard on=ent06 spot=2"/>
-    <text name="lacma.ent20" data="Vase on=ent02 spot=3"/>
-    <text name="lacma.ent21" data="Statue on=ent04 spot=3"/>
-    <text name="lacma.ent22" data="Candle on=ent03 spot=0"/>
-    <text name="lacma.ent23" data="RemoteControl on=ent06 spot=4"/>
-    <text name="lacma.ent24" data="Newspaper on=ent02 spot=0"/>
-    <text name="lacma.ent25" data="TissueBox on=ent04 spot=1"/>
-    <text name="lacma.ent26" data="Vase on=ent06 spot=3"/>
-    <text name="lacma.ent27" data="Pencil on=ent04 spot=4"/>
-    <text name="lacma.ent28" data="CellPhone on=ent02 spot=2"/>
-    <text name="lacma.ent29" data="Candle on=ent03 spot=4"/>
-    <text name="lacma.ent30" data="CellPhone on=ent04 spot=2"/>
-    <text name="lacma.ent31" data="Mug on=ent02 spot=4"/>
-    <text name="lacma.ent32" data="Watch on=ent13 spot=3"/>
-    <text name="lacma.ent33" data="KeyChain on=ent06 spot=0"/>
-    <text name="lacma.ent34" data="Box on=ent00 spot=1"/>
-    <text name="lacma.ent35" data="Watch on=ent06 spot=5"/>
-    <text name="lacma.ent36" data="Pillow on=ent00 spot=5"/>
-    <text name="lacma.ent37" data="Bowl on=ent04 spot=5"/>
+    <text name="lacma.ent16" data="Box on=ent02 spot=0"/>
+    <text name="lacma.ent17" data="RemoteControl on=ent02 spot=3"/>
+    <text name="lacma.ent18" data="KeyChain on=ent04 spot=1"/>
+    <text name="lacma.ent19" data="CreditCard on=ent13 spot=2"/>
+    <text name="lacma.ent20" data="Vase on=ent04 spot=3"/>
+    <text name="lacma.ent21" data="Statue on=ent01 spot=5"/>
+    <text name="lacma.ent22" data="Candle on=ent06 spot=2"/>
+    <text name="lacma.ent23" data="RemoteControl on=ent00 spot=3"/>
+    <text name="lacma.ent24" data="Newspaper on=ent00 spot=1"/>
+    <text name="lacma.ent25" data="TissueBox on=ent06 spot=1"/>
+    <text name="lacma.ent26" data="Vase on=ent01 spot=2"/>
+    <text name="lacma.ent27" data="Pencil on=ent06 spot=3"/>
+    <text name="lacma.ent28" data="CellPhone on=ent00 spot=5"/>
+    <text name="lacma.ent29" data="Candle on=ent03 spot=0"/>
+    <text name="lacma.ent30" data="CellPhone on=ent02 spot=4"/>
+    <text name="lacma.ent31" data="Mug on=ent02 spot=2"/>
+    <text name="lacma.ent32" data="Watch on=ent01 spot=0"/>
+    <text name="lacma.ent33" data="KeyChain on=ent03 spot=5"/>
+    <text name="lacma.ent34" data="Box on=ent00 spot=2"/>
+    <text name="lacma.ent35" data="Watch on=ent06 spot=4"/>
+    <text name="lacma.ent36" data="Pillow on=ent00 spot=0"/>
+    <text name="lacma.ent37" data="Bowl on=ent02 spot=5"/>
   </custom>
   <keyframe>
-    <key name="start" qpos="2 1.25 1.5708 0 0 0 0 0"/>
+    <key name="start" qpos="2.25 5.5 3.1416 0 0 0 0 0"/>
   </keyframe>
 </mujoco>

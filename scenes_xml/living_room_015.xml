@@ -60,15 +60,15 @@
       <geom name="ent05_v1" type="box" pos="0 0 0.535" size="0.1602 0.1602 0.015" rgba="0.2884 0.3295 0.2855 1"/>
       <geom name="ent05_col" type="box" pos="0 0 0.275" size="0.178 0.178 0.275" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
-    <body name="ent06" pos="4.25 0.223 0" euler="0 0 0">
-      <geom name="ent06_v0" type="box" pos="0 0 0.575" size="0.223 0.223 0.025" rgba="0.5484 0.4614 0.3396 1"/>
-      <geom name="ent06_v1" type="box" pos="0 0 0.275" size="0.1338 0.1338 0.275" rgba="0.4387 0.3691 0.2717 1"/>
+    <body name="ent06" pos="5.027 2.65 0" euler="0 0 1.5708">
+      <geom name="ent06_v0" type="box" pos="0 0 0.575" size="0.223 0.223 0.025" rgba="0.6396 0.4545 0.3101 1"/>
+      <geom name="ent06_v1" type="box" pos="0 0 0.275" size="0.1338 0.1338 0.275" rgba="0.5117 0.3636 0.2481 1"/>
       <geom name="ent06_col" type="box" pos="0 0 0.3" size="0.223 0.223 0.3" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
-    <body name="ent07" pos="2.75 3.05 0" euler="0 0 1.5708">
-      <geom name="ent07_v0" type="box" pos="0 0 0.19" size="0.3055 0.3055 0.19" rgba="0.4506 0.367 0.5567 1"/>
-      <geom name="ent07_v1" type="box" pos="0 0 0.4" size="0.3055 0.3055 0.02" rgba="0.3605 0.2936 0.4454 1"/>
-      <geom name="ent07_col" type="box" pos="0 0 0.21" size="0.3055 0.3055 0.21" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+    <body name="ent07" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent07_v0" type="box" pos="0 0 0.13" size="0.15 0.15 0.13" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent07_v1" type="box" pos="0 0 0.28" size="0.15 0.15 0.02" rgba="0.4 0.4 0.4 1"/>
+      <geom name="ent07_col" type="box" pos="0 0 0.15" size="0.15 0.15 0.15" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
     <body name="ent08" pos="0 0 -50" euler="0 0 0">
       <geom name="ent08_v0" type="box" pos="0 0 0.13" size="0.15 0.15 0.13" rgba="0.5 0.5 0.5 1"/>
@@ -142,89 +142,89 @@
         <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.09 0.12 0.015" rgba="0.35 0.35 0.35 1"/>
       </body>
     </body>
-    <body name="ent15" mocap="true" pos="0.247 4.503 0.8085" euler="0 0 0">
-      <geom name="ent15_box" type="box" pos="0 0 -50" size="0.177 0.177 0.8085" rgba="0.9036 0.7738 0.5936 1"/>
-      <geom name="ent15_ell" type="ellipsoid" pos="0 0 0" size="0.177 0.177 0.8085" rgba="0.9036 0.7738 0.5936 1"/>
+    <body name="ent15" mocap="true" pos="0.243 4.507 0.79" euler="0 0 0">
+      <geom name="ent15_box" type="box" pos="0 0 -50" size="0.173 0.173 0.79" rgba="0.8523 0.832 0.5836 1"/>
+      <geom name="ent15_ell" type="ellipsoid" pos="0 0 0" size="0.173 0.173 0.79" rgba="0.8523 0.832 0.5836 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="0.734 2.75 0.576" euler="0 0 -1.5708">
-      <geom name="ent16_box" type="box" pos="0 0 0" size="0.1765 0.151 0.126" rgba="0.8177 0.6641 0.4722 1"/>
-      <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.1765 0.151 0.126" rgba="0.8177 0.6641 0.4722 1"/>
+    <body name="ent16" mocap="true" pos="0.7655 3.4567 0.5755" euler="0 0 -1.5708">
+      <geom name="ent16_box" type="box" pos="0 0 0" size="0.1755 0.1505 0.1255" rgba="0.796 0.6087 0.3231 1"/>
+      <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.1755 0.1505 0.1255" rgba="0.796 0.6087 0.3231 1"/>
     </body>
-    <body name="ent17" mocap="true" pos="2.7 1.105 0.462" euler="0 0 0">
-      <geom name="ent17_box" type="box" pos="0 0 0" size="0.024 0.087 0.012" rgba="0.1053 0.1867 0.1858 1"/>
-      <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.024 0.087 0.012" rgba="0.1053 0.1867 0.1858 1"/>
+    <body name="ent17" mocap="true" pos="0.3885 2.75 0.4635" euler="0 0 -1.5708">
+      <geom name="ent17_box" type="box" pos="0 0 0" size="0.0265 0.096 0.0135" rgba="0.0636 0.1257 0.2077 1"/>
+      <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.0265 0.096 0.0135" rgba="0.0636 0.1257 0.2077 1"/>
     </body>
-    <body name="ent18" mocap="true" pos="3.037 4.318 0.909" euler="0 0 3.1416">
-      <geom name="ent18_box" type="box" pos="0 0 0" size="0.0315 0.018 0.009" rgba="0.797 0.8051 0.3714 1"/>
-      <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.0315 0.018 0.009" rgba="0.797 0.8051 0.3714 1"/>
+    <body name="ent18" mocap="true" pos="3.05 1.4575 0.461" euler="0 0 0">
+      <geom name="ent18_box" type="box" pos="0 0 0" size="0.038 0.0215 0.011" rgba="0.9222 0.7252 0.3328 1"/>
+      <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.038 0.0215 0.011" rgba="0.9222 0.7252 0.3328 1"/>
     </body>
-    <body name="ent19" mocap="true" pos="3.037 4.63 0.905" euler="0 0 3.1416">
-      <geom name="ent19_box" type="box" pos="0 0 0" size="0.044 0.0285 0.005" rgba="0.2017 0.4584 0.8041 1"/>
-      <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.044 0.0285 0.005" rgba="0.2017 0.4584 0.8041 1"/>
+    <body name="ent19" mocap="true" pos="2.7 1.1425 0.455" euler="0 0 0">
+      <geom name="ent19_box" type="box" pos="0 0 0" size="0.0415 0.027 0.005" rgba="0.2458 0.4201 0.747 1"/>
+      <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.0415 0.027 0.005" rgba="0.2458 0.4201 0.747 1"/>
     </body>
-    <body name="ent20" mocap="true" pos="5.13 2.05 0.7285" euler="0 0 1.5708">
-      <geom name="ent20_box" type="box" pos="0 0 -50" size="0.0645 0.0645 0.1285" rgba="0.265 0.6794 0.5393 1"/>
-      <geom name="ent20_ell" type="ellipsoid" pos="0 0 0" size="0.0645 0.0645 0.1285" rgba="0.265 0.6794 0.5393 1"/>
+    <body name="ent20" mocap="true" pos="5.027 2.5385 0.7495" euler="0 0 1.5708">
+      <geom name="ent20_box" type="box" pos="0 0 -50" size="0.075 0.075 0.1495" rgba="0.3714 0.6305 0.6081 1"/>
+      <geom name="ent20_ell" type="ellipsoid" pos="0 0 0" size="0.075 0.075 0.1495" rgba="0.3714 0.6305 0.6081 1"/>
     </body>
-    <body name="ent21" mocap="true" pos="3.105 1.495 0.501" euler="0 0 0">
-      <geom name="ent21_box" type="box" pos="0 0 0" size="0.0465 0.0465 0.051" rgba="0.906 0.8388 0.8949 1"/>
-      <geom name="ent21_ell" type="ellipsoid" pos="0 0 -50" size="0.0465 0.0465 0.051" rgba="0.906 0.8388 0.8949 1"/>
+    <body name="ent21" mocap="true" pos="5.1545 2.1933 0.6125" euler="0 0 1.5708">
+      <geom name="ent21_box" type="box" pos="0 0 0" size="0.025 0.09 0.0125" rgba="0.1241 0.0552 0.105 1"/>
+      <geom name="ent21_ell" type="ellipsoid" pos="0 0 -50" size="0.025 0.09 0.0125" rgba="0.1241 0.0552 0.105 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="0.22 2.75 0.5155" euler="0 0 -1.5708">
-      <geom name="ent22_box" type="box" pos="0 0 -50" size="0.246 0.1915 0.0655" rgba="0.8931 0.8659 0.631 1"/>
-      <geom name="ent22_ell" type="ellipsoid" pos="0 0 0" size="0.246 0.1915 0.0655" rgba="0.8931 0.8659 0.631 1"/>
+    <body name="ent22" mocap="true" pos="4.9635 1.9067 0.6065" euler="0 0 1.5708">
+      <geom name="ent22_box" type="box" pos="0 0 0" size="0.0825 0.0065 0.0065" rgba="0.0393 0.1453 0.7097 1"/>
+      <geom name="ent22_ell" type="ellipsoid" pos="0 0 -50" size="0.0825 0.0065 0.0065" rgba="0.0393 0.1453 0.7097 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="2.55 4.63 0.9495" euler="0 0 3.1416">
-      <geom name="ent23_box" type="box" pos="0 0 0" size="0.0985 0.059 0.0495" rgba="0.6784 0.7506 0.9275 1"/>
-      <geom name="ent23_ell" type="ellipsoid" pos="0 0 -50" size="0.0985 0.059 0.0495" rgba="0.6784 0.7506 0.9275 1"/>
+    <body name="ent23" mocap="true" pos="0.3885 3.4567 0.4625" euler="0 0 -1.5708">
+      <geom name="ent23_box" type="box" pos="0 0 0" size="0.025 0.0905 0.0125" rgba="0.1649 0.1945 0.1331 1"/>
+      <geom name="ent23_ell" type="ellipsoid" pos="0 0 -50" size="0.025 0.0905 0.0125" rgba="0.1649 0.1945 0.1331 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="4.25 0.326 0.6725" euler="0 0 0">
-      <geom name="ent24_box" type="box" pos="0 0 -50" size="0.036 0.036 0.0725" rgba="0.9122 0.8256 0.6984 1"/>
-      <geom name="ent24_ell" type="ellipsoid" pos="0 0 0" size="0.036 0.036 0.0725" rgba="0.9122 0.8256 0.6984 1"/>
+    <body name="ent24" mocap="true" pos="0.7655 2.75 0.461" euler="0 0 -1.5708">
+      <geom name="ent24_box" type="box" pos="0 0 0" size="0.1625 0.108 0.011" rgba="0.881 0.839 0.844 1"/>
+      <geom name="ent24_ell" type="ellipsoid" pos="0 0 -50" size="0.1625 0.108 0.011" rgba="0.881 0.839 0.844 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="0.22 3.69 0.462" euler="0 0 -1.5708">
-      <geom name="ent25_box" type="box" pos="0 0 0" size="0.024 0.0865 0.012" rgba="0.0909 0.0484 0.1894 1"/>
-      <geom name="ent25_ell" type="ellipsoid" pos="0 0 -50" size="0.024 0.0865 0.012" rgba="0.0909 0.0484 0.1894 1"/>
+    <body name="ent25" mocap="true" pos="4.1413 4.6028 0.0905" euler="0 0 3.1416">
+      <geom name="ent25_box" type="box" pos="0 0 0" size="0.055 0.055 0.0605" rgba="0.9775 0.9282 0.8122 1"/>
+      <geom name="ent25_ell" type="ellipsoid" pos="0 0 -50" size="0.055 0.055 0.0605" rgba="0.9775 0.9282 0.8122 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="4.98 3.8 0.5555" euler="0 0 1.5708">
-      <geom name="ent26_box" type="box" pos="0 0 0" size="0.045 0.029 0.0055" rgba="0.2406 0.5108 0.7803 1"/>
-      <geom name="ent26_ell" type="ellipsoid" pos="0 0 -50" size="0.045 0.029 0.0055" rgba="0.2406 0.5108 0.7803 1"/>
+    <body name="ent26" mocap="true" pos="4.7725 1.9067 0.607" euler="0 0 1.5708">
+      <geom name="ent26_box" type="box" pos="0 0 0" size="0.0365 0.068 0.007" rgba="0.0484 0.0701 0.0734 1"/>
+      <geom name="ent26_ell" type="ellipsoid" pos="0 0 -50" size="0.0365 0.068 0.007" rgba="0.0484 0.0701 0.0734 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="4.797 2.2165 0.606" euler="0 0 1.5708">
-      <geom name="ent27_box" type="box" pos="0 0 0" size="0.077 0.006 0.006" rgba="0.0869 0.2452 0.6597 1"/>
-      <geom name="ent27_ell" type="ellipsoid" pos="0 0 -50" size="0.077 0.006 0.006" rgba="0.0869 0.2452 0.6597 1"/>
+    <body name="ent27" mocap="true" pos="5.055 3.4962 0.557" euler="0 0 1.5708">
+      <geom name="ent27_box" type="box" pos="0 0 -50" size="0.024 0.024 0.007" rgba="0.7494 0.6466 0.2406 1"/>
+      <geom name="ent27_ell" type="ellipsoid" pos="0 0 0" size="0.024 0.024 0.007" rgba="0.7494 0.6466 0.2406 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="5.13 1.8835 0.6065" euler="0 0 1.5708">
-      <geom name="ent28_box" type="box" pos="0 0 0" size="0.0805 0.0065 0.0065" rgba="0.0596 0.1692 0.7175 1"/>
-      <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.0805 0.0065 0.0065" rgba="0.0596 0.1692 0.7175 1"/>
+    <body name="ent28" mocap="true" pos="4.9715 0.5233 0.1" euler="0 0 1.5708">
+      <geom name="ent28_box" type="box" pos="0 0 0" size="0.0355 0.0205 0.01" rgba="0.8303 0.7735 0.2627 1"/>
+      <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.0355 0.0205 0.01" rgba="0.8303 0.7735 0.2627 1"/>
     </body>
-    <body name="ent29" mocap="true" pos="4.147 0.326 0.613" euler="0 0 0">
-      <geom name="ent29_box" type="box" pos="0 0 0" size="0.0265 0.095 0.013" rgba="0.0414 0.161 0.1642 1"/>
-      <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.0265 0.095 0.013" rgba="0.0414 0.161 0.1642 1"/>
+    <body name="ent29" mocap="true" pos="2.7 1.4575 0.4845" euler="0 0 0">
+      <geom name="ent29_box" type="box" pos="0 0 -50" size="0.0885 0.0885 0.0345" rgba="0.2597 0.5601 0.8096 1"/>
+      <geom name="ent29_ell" type="ellipsoid" pos="0 0 0" size="0.0885 0.0885 0.0345" rgba="0.2597 0.5601 0.8096 1"/>
     </body>
-    <body name="ent30" mocap="true" pos="2.295 1.105 0.577" euler="0 0 0">
-      <geom name="ent30_box" type="box" pos="0 0 0" size="0.061 0.061 0.127" rgba="0.671 0.6362 0.5804 1"/>
-      <geom name="ent30_ell" type="ellipsoid" pos="0 0 -50" size="0.061 0.061 0.127" rgba="0.671 0.6362 0.5804 1"/>
+    <body name="ent30" mocap="true" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent30_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent30_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
     </body>
-    <body name="ent31" mocap="true" pos="2.295 1.495 0.5075" euler="0 0 0">
-      <geom name="ent31_box" type="box" pos="0 0 0" size="0.052 0.052 0.0575" rgba="0.8422 0.9147 0.8798 1"/>
-      <geom name="ent31_ell" type="ellipsoid" pos="0 0 -50" size="0.052 0.052 0.0575" rgba="0.8422 0.9147 0.8798 1"/>
+    <body name="ent31" mocap="true" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent31_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent31_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
     </body>
-    <body name="ent32" mocap="true" pos="2.7 1.495 0.4825" euler="0 0 0">
-      <geom name="ent32_box" type="box" pos="0 0 -50" size="0.0835 0.0835 0.0325" rgba="0.3454 0.4432 0.8029 1"/>
-      <geom name="ent32_ell" type="ellipsoid" pos="0 0 0" size="0.0835 0.0835 0.0325" rgba="0.3454 0.4432 0.8029 1"/>
+    <body name="ent32" mocap="true" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent32_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent32_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
     </body>
-    <body name="ent33" mocap="true" pos="4.98 3.3125 0.5575" euler="0 0 1.5708">
-      <geom name="ent33_box" type="box" pos="0 0 0" size="0.0395 0.0745 0.0075" rgba="0.0374 0.0441 0.1513 1"/>
-      <geom name="ent33_ell" type="ellipsoid" pos="0 0 -50" size="0.0395 0.0745 0.0075" rgba="0.0374 0.0441 0.1513 1"/>
+    <body name="ent33" mocap="true" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent33_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent33_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
     </body>
-    <body name="ent34" mocap="true" pos="4.25 0.12 0.6055" euler="0 0 0">
-      <geom name="ent34_box" type="box" pos="0 0 0" size="0.0715 0.0055 0.0055" rgba="0.0704 0.1861 0.6336 1"/>
-      <geom name="ent34_ell" type="ellipsoid" pos="0 0 -50" size="0.0715 0.0055 0.0055" rgba="0.0704 0.1861 0.6336 1"/>
+    <body name="ent34" mocap="true" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent34_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent34_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
     </body>
-    <body name="ent35" mocap="true" pos="4.353 0.12 0.747" euler="0 0 0">
-      <geom name="ent35_box" type="box" pos="0 0 -50" size="0.0735 0.0735 0.147" rgba="0.3563 0.6098 0.6405 1"/>
-      <geom name="ent35_ell" type="ellipsoid" pos="0 0 0" size="0.0735 0.0735 0.147" rgba="0.3563 0.6098 0.6405 1"/>
+    <body name="ent35" mocap="true" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent35_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent35_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
     </body>
     <body name="ent36" mocap="true" pos="0 0 -50" euler="0 0 0">
       <geom name="ent36_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
@@ -257,32 +257,25 @@
     <text name="lacma.ent04" data="Dresser"/>
     <text name="lacma.ent05" data="GarbageCan"/>
     <text name="lacma.ent06" data="SideTable"/>
-    <text name="lacma.ent07" data="Ottoman"/>
     <text name="lacma.ent10" data="Cabinet"/>
     <text name="lacma.ent13" data="Drawer"/>
     <text name="lacma.ent15" data="FloorLamp on=world spot=0"/>
-    <text name="lacma.ent16" data="Box on=ent00 spot=0"/>
-    <text name="lacma.ent17" data="RemoteControl on=ent02 spot=3"/>
-    <text name="lacma.ent18" data="KeyChain on=ent04 spot=1"/>
-    <text name="lacma.ent19" data="CreditCard on=ent04 spot=4"/>
-    <text name="lacma.ent20" data="Vase on=ent03 spot=3"/>
-    <text name="lacma.ent21" data="Mug on=ent02 spot=2"/>
-    <text name="lacma.ent22" data="Pillow on=ent00 spot=3"/>
-    <text name="lacma.ent23" data="TissueBox on=ent04 spot=3"/>
-    <text name="lacma.ent24" data="Candle on=ent06 spot=0"/>
-    <text name="lacma.ent25" data="RemoteControl on=ent00 spot=4"/>
-    <text name="lacma.ent26" data="CreditCard on=ent01 spot=0"/>
-    <text name="lacma.ent27" data="Pen on=ent03 spot=2"/>
-    <text name="lacma.ent28" data="Pen on=ent03 spot=4"/>
-    <text name="lacma.ent29" data="RemoteControl on=ent06 spot=1"/>
-    <text name="lacma.ent30" data="Statue on=ent02 spot=4"/>
-    <text name="lacma.ent31" data="Mug on=ent02 spot=1"/>
-    <text name="lacma.ent32" data="Bowl on=ent02 spot=0"/>
-    <text name="lacma.ent33" data="CellPhone on=ent01 spot=1"/>
-    <text name="lacma.ent34" data="Pen on=ent06 spot=3"/>
-    <text name="lacma.ent35" data="Vase on=ent06 spot=5"/>
+    <text name="lacma.ent16" data="Box on=ent00 spot=1"/>
+    <text name="lacma.ent17" data="RemoteControl on=ent00 spot=3"/>
+    <text name="lacma.ent18" data="KeyChain on=ent02 spot=2"/>
+    <text name="lacma.ent19" data="CreditCard on=ent02 spot=3"/>
+    <text name="lacma.ent20" data="Vase on=ent06 spot=2"/>
+    <text name="lacma.ent21" data="RemoteControl on=ent03 spot=5"/>
+    <text name="lacma.ent22" data="Pen on=ent03 spot=2"/>
+    <text name="lacma.ent23" data="RemoteControl on=ent00 spot=4"/>
+    <text name="lacma.ent24" data="Newspaper on=ent00 spot=0"/>
+    <text name="lacma.ent25" data="Mug on=ent10 spot=4"/>
+    <text name="lacma.ent26" data="CellPhone on=ent03 spot=0"/>
+    <text name="lacma.ent27" data="Watch on=ent01 spot=2"/>
+    <text name="lacma.ent28" data="KeyChain on=ent13 spot=3"/>
+    <text name="lacma.ent29" data="Bowl on=ent02 spot=0"/>
   </custom>
   <keyframe>
-    <key name="start" qpos="2.5 2.25 4.7124 0 0 0 0 0"/>
+    <key name="start" qpos="4 0.5 3.1416 0 0 0 0 0"/>
   </keyframe>
 </mujoco>

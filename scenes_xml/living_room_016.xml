@@ -142,89 +142,89 @@
         <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.09 0.12 0.015" rgba="0.35 0.35 0.35 1"/>
       </body>
     </body>
-    <body name="ent15" mocap="true" pos="0.261 0.261 0.874" euler="0 0 0">
-      <geom name="ent15_box" type="box" pos="0 0 -50" size="0.191 0.191 0.874" rgba="0.7843 0.8202 0.7017 1"/>
-      <geom name="ent15_ell" type="ellipsoid" pos="0 0 0" size="0.191 0.191 0.874" rgba="0.7843 0.8202 0.7017 1"/>
+    <body name="ent15" mocap="true" pos="0.261 5.989 0.874" euler="0 0 0">
+      <geom name="ent15_box" type="box" pos="0 0 -50" size="0.191 0.191 0.874" rgba="0.8702 0.8517 0.6443 1"/>
+      <geom name="ent15_ell" type="ellipsoid" pos="0 0 0" size="0.191 0.191 0.874" rgba="0.8702 0.8517 0.6443 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="2.35 3.41 0.574" euler="0 0 0">
-      <geom name="ent16_box" type="box" pos="0 0 0" size="0.1735 0.149 0.124" rgba="0.8187 0.5216 0.363 1"/>
-      <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.1735 0.149 0.124" rgba="0.8187 0.5216 0.363 1"/>
+    <body name="ent16" mocap="true" pos="4.6962 2.8943 0.586" euler="0 0 1.5708">
+      <geom name="ent16_box" type="box" pos="0 0 0" size="0.19 0.163 0.136" rgba="0.6716 0.563 0.3741 1"/>
+      <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.19 0.163 0.136" rgba="0.6716 0.563 0.3741 1"/>
     </body>
-    <body name="ent17" mocap="true" pos="2.9865 6.13 0.612" euler="0 0 3.1416">
-      <geom name="ent17_box" type="box" pos="0 0 0" size="0.024 0.087 0.012" rgba="0.0466 0.1074 0.0861 1"/>
-      <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.024 0.087 0.012" rgba="0.0466 0.1074 0.0861 1"/>
+    <body name="ent17" mocap="true" pos="3.021 6.1218 0.6115" euler="0 0 3.1416">
+      <geom name="ent17_box" type="box" pos="0 0 0" size="0.0225 0.0815 0.0115" rgba="0.1074 0.0661 0.1581 1"/>
+      <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.0225 0.0815 0.0115" rgba="0.1074 0.0661 0.1581 1"/>
     </body>
-    <body name="ent18" mocap="true" pos="0.403 2.9055 0.91" euler="0 0 -1.5708">
-      <geom name="ent18_box" type="box" pos="0 0 0" size="0.036 0.0205 0.01" rgba="0.7717 0.6817 0.2997 1"/>
-      <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.036 0.0205 0.01" rgba="0.7717 0.6817 0.2997 1"/>
+    <body name="ent18" mocap="true" pos="5.0667 4.8305 0.0995" euler="0 0 1.5708">
+      <geom name="ent18_box" type="box" pos="0 0 0" size="0.0325 0.0185 0.0095" rgba="0.7817 0.7497 0.3032 1"/>
+      <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.0325 0.0185 0.0095" rgba="0.7817 0.7497 0.3032 1"/>
     </body>
-    <body name="ent19" mocap="true" pos="5.35 4.831 0.095" euler="0 0 1.5708">
-      <geom name="ent19_box" type="box" pos="0 0 0" size="0.0425 0.0275 0.005" rgba="0.2202 0.562 0.8166 1"/>
-      <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.0425 0.0275 0.005" rgba="0.2202 0.562 0.8166 1"/>
+    <body name="ent19" mocap="true" pos="4.4427 0.207 0.555" euler="0 0 0">
+      <geom name="ent19_box" type="box" pos="0 0 0" size="0.0435 0.028 0.005" rgba="0.262 0.5166 0.7582 1"/>
+      <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.0435 0.028 0.005" rgba="0.262 0.5166 0.7582 1"/>
     </body>
-    <body name="ent20" mocap="true" pos="4.55 0.294 0.6825" euler="0 0 0">
-      <geom name="ent20_box" type="box" pos="0 0 -50" size="0.0665 0.0665 0.1325" rgba="0.3469 0.6285 0.6585 1"/>
-      <geom name="ent20_ell" type="ellipsoid" pos="0 0 0" size="0.0665 0.0665 0.1325" rgba="0.3469 0.6285 0.6585 1"/>
+    <body name="ent20" mocap="true" pos="0.1307 2.0663 1.052" euler="0 0 -1.5708">
+      <geom name="ent20_box" type="box" pos="0 0 -50" size="0.076 0.076 0.152" rgba="0.3285 0.6585 0.6634 1"/>
+      <geom name="ent20_ell" type="ellipsoid" pos="0 0 0" size="0.076 0.076 0.152" rgba="0.3285 0.6585 0.6634 1"/>
     </body>
-    <body name="ent21" mocap="true" pos="2.7135 6.13 0.6055" euler="0 0 3.1416">
-      <geom name="ent21_box" type="box" pos="0 0 0" size="0.0915 0.0055 0.0055" rgba="0.938 0.7273 0.0986 1"/>
-      <geom name="ent21_ell" type="ellipsoid" pos="0 0 -50" size="0.0915 0.0055 0.0055" rgba="0.938 0.7273 0.0986 1"/>
+    <body name="ent21" mocap="true" pos="2.85 6.1218 0.605" euler="0 0 3.1416">
+      <geom name="ent21_box" type="box" pos="0 0 0" size="0.0835 0.005 0.005" rgba="0.8773 0.7986 0.0445 1"/>
+      <geom name="ent21_ell" type="ellipsoid" pos="0 0 -50" size="0.0835 0.005 0.005" rgba="0.8773 0.7986 0.0445 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="5.28 2.15 0.4595" euler="0 0 1.5708">
-      <geom name="ent22_box" type="box" pos="0 0 0" size="0.1395 0.093 0.0095" rgba="0.811 0.8509 0.7731 1"/>
-      <geom name="ent22_ell" type="ellipsoid" pos="0 0 -50" size="0.1395 0.093 0.0095" rgba="0.811 0.8509 0.7731 1"/>
+    <body name="ent22" mocap="true" pos="5.0988 2.8943 0.459" euler="0 0 1.5708">
+      <geom name="ent22_box" type="box" pos="0 0 0" size="0.1375 0.0915 0.009" rgba="0.8509 0.8031 0.8676 1"/>
+      <geom name="ent22_ell" type="ellipsoid" pos="0 0 -50" size="0.1375 0.0915 0.009" rgba="0.8509 0.8031 0.8676 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="4.6745 5.859 0.067" euler="0 0 3.1416">
-      <geom name="ent23_box" type="box" pos="0 0 -50" size="0.0955 0.0955 0.037" rgba="0.2352 0.4827 0.9188 1"/>
-      <geom name="ent23_ell" type="ellipsoid" pos="0 0 0" size="0.0955 0.0955 0.037" rgba="0.2352 0.4827 0.9188 1"/>
+    <body name="ent23" mocap="true" pos="2.7167 3.365 0.482" euler="0 0 0">
+      <geom name="ent23_box" type="box" pos="0 0 -50" size="0.0825 0.0825 0.032" rgba="0.2827 0.5688 0.7894 1"/>
+      <geom name="ent23_ell" type="ellipsoid" pos="0 0 0" size="0.0825 0.0825 0.032" rgba="0.2827 0.5688 0.7894 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="4.6745 6.1 0.0625" euler="0 0 3.1416">
-      <geom name="ent24_box" type="box" pos="0 0 -50" size="0.083 0.083 0.0325" rgba="0.2585 0.5076 0.8552 1"/>
-      <geom name="ent24_ell" type="ellipsoid" pos="0 0 0" size="0.083 0.083 0.0325" rgba="0.2585 0.5076 0.8552 1"/>
+    <body name="ent24" mocap="true" pos="0.3923 2.45 0.936" euler="0 0 -1.5708">
+      <geom name="ent24_box" type="box" pos="0 0 -50" size="0.093 0.093 0.036" rgba="0.3076 0.5052 0.7861 1"/>
+      <geom name="ent24_ell" type="ellipsoid" pos="0 0 0" size="0.093 0.093 0.036" rgba="0.3076 0.5052 0.7861 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="2.85 5.857 0.6045" euler="0 0 3.1416">
-      <geom name="ent25_box" type="box" pos="0 0 0" size="0.039 0.0255 0.0045" rgba="0.2391 0.4986 0.8425 1"/>
-      <geom name="ent25_ell" type="ellipsoid" pos="0 0 -50" size="0.039 0.0255 0.0045" rgba="0.2391 0.4986 0.8425 1"/>
+    <body name="ent25" mocap="true" pos="5.0867 0.207 0.555" euler="0 0 0">
+      <geom name="ent25_box" type="box" pos="0 0 0" size="0.0445 0.029 0.005" rgba="0.1986 0.5425 0.7363 1"/>
+      <geom name="ent25_ell" type="ellipsoid" pos="0 0 -50" size="0.0445 0.029 0.005" rgba="0.1986 0.5425 0.7363 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="0.15 4 0.039" euler="0 0 -1.5708">
-      <geom name="ent26_box" type="box" pos="0 0 0" size="0.032 0.0185 0.009" rgba="0.9193 0.8017 0.2376 1"/>
-      <geom name="ent26_ell" type="ellipsoid" pos="0 0 -50" size="0.032 0.0185 0.009" rgba="0.9193 0.8017 0.2376 1"/>
+    <body name="ent26" mocap="true" pos="2.85 5.8652 0.6105" euler="0 0 3.1416">
+      <geom name="ent26_box" type="box" pos="0 0 0" size="0.0375 0.0215 0.0105" rgba="0.9017 0.6876 0.271 1"/>
+      <geom name="ent26_ell" type="ellipsoid" pos="0 0 -50" size="0.0375 0.0215 0.0105" rgba="0.9017 0.6876 0.271 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="2.85 6.13 0.605" euler="0 0 3.1416">
-      <geom name="ent27_box" type="box" pos="0 0 0" size="0.082 0.005 0.005" rgba="0.9705 0.8384 0.1655 1"/>
-      <geom name="ent27_ell" type="ellipsoid" pos="0 0 -50" size="0.082 0.005 0.005" rgba="0.9705 0.8384 0.1655 1"/>
+    <body name="ent27" mocap="true" pos="2.679 5.8652 0.613" euler="0 0 3.1416">
+      <geom name="ent27_box" type="box" pos="0 0 0" size="0.026 0.0945 0.013" rgba="0.1855 0.1734 0.1379 1"/>
+      <geom name="ent27_ell" type="ellipsoid" pos="0 0 -50" size="0.026 0.0945 0.013" rgba="0.1855 0.1734 0.1379 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="4.715 1.1535 0.4635" euler="0 0 1.5708">
-      <geom name="ent28_box" type="box" pos="0 0 0" size="0.0265 0.096 0.0135" rgba="0.1163 0.0409 0.1307 1"/>
-      <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.0265 0.096 0.0135" rgba="0.1163 0.0409 0.1307 1"/>
+    <body name="ent28" mocap="true" pos="2.7167 3.035 0.465" euler="0 0 0">
+      <geom name="ent28_box" type="box" pos="0 0 0" size="0.169 0.1195 0.015" rgba="0.3407 0.4191 0.3155 1"/>
+      <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.169 0.1195 0.015" rgba="0.3407 0.4191 0.3155 1"/>
     </body>
-    <body name="ent29" mocap="true" pos="2.35 2.99 0.4665" euler="0 0 0">
-      <geom name="ent29_box" type="box" pos="0 0 0" size="0.1845 0.1305 0.0165" rgba="0.2855 0.3398 0.3414 1"/>
-      <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.1845 0.1305 0.0165" rgba="0.2855 0.3398 0.3414 1"/>
+    <body name="ent29" mocap="true" pos="4.6962 2.15 0.5735" euler="0 0 1.5708">
+      <geom name="ent29_box" type="box" pos="0 0 0" size="0.173 0.148 0.1235" rgba="0.7114 0.5574 0.4481 1"/>
+      <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.173 0.148 0.1235" rgba="0.7114 0.5574 0.4481 1"/>
     </body>
-    <body name="ent30" mocap="true" pos="2.78 3.41 0.5685" euler="0 0 0">
-      <geom name="ent30_box" type="box" pos="0 0 0" size="0.1655 0.142 0.1185" rgba="0.805 0.5967 0.4211 1"/>
-      <geom name="ent30_ell" type="ellipsoid" pos="0 0 -50" size="0.1655 0.142 0.1185" rgba="0.805 0.5967 0.4211 1"/>
+    <body name="ent30" mocap="true" pos="0.1307 2.45 0.9535" euler="0 0 -1.5708">
+      <geom name="ent30_box" type="box" pos="0 0 0" size="0.107 0.064 0.0535" rgba="0.6211 0.7007 0.8783 1"/>
+      <geom name="ent30_ell" type="ellipsoid" pos="0 0 -50" size="0.107 0.064 0.0535" rgba="0.6211 0.7007 0.8783 1"/>
     </body>
-    <body name="ent31" mocap="true" pos="0.12 2.9055 0.947" euler="0 0 -1.5708">
-      <geom name="ent31_box" type="box" pos="0 0 0" size="0.094 0.0565 0.047" rgba="0.6283 0.7098 0.9128 1"/>
-      <geom name="ent31_ell" type="ellipsoid" pos="0 0 -50" size="0.094 0.0565 0.047" rgba="0.6283 0.7098 0.9128 1"/>
+    <body name="ent31" mocap="true" pos="1.9833 3.365 0.469" euler="0 0 0">
+      <geom name="ent31_box" type="box" pos="0 0 0" size="0.1045 0.076 0.019" rgba="0.6628 0.1451 0.312 1"/>
+      <geom name="ent31_ell" type="ellipsoid" pos="0 0 -50" size="0.1045 0.076 0.019" rgba="0.6628 0.1451 0.312 1"/>
     </body>
-    <body name="ent32" mocap="true" pos="0.403 2.45 0.9185" euler="0 0 -1.5708">
-      <geom name="ent32_box" type="box" pos="0 0 0" size="0.1025 0.0745 0.0185" rgba="0.5861 0.1899 0.3078 1"/>
-      <geom name="ent32_ell" type="ellipsoid" pos="0 0 -50" size="0.1025 0.0745 0.0185" rgba="0.5861 0.1899 0.3078 1"/>
+    <body name="ent32" mocap="true" pos="0.3923 2.0663 0.949" euler="0 0 -1.5708">
+      <geom name="ent32_box" type="box" pos="0 0 0" size="0.0985 0.059 0.049" rgba="0.6578 0.6932 0.887 1"/>
+      <geom name="ent32_ell" type="ellipsoid" pos="0 0 -50" size="0.0985 0.059 0.049" rgba="0.6578 0.6932 0.887 1"/>
     </body>
-    <body name="ent33" mocap="true" pos="0.12 1.9945 0.9465" euler="0 0 -1.5708">
-      <geom name="ent33_box" type="box" pos="0 0 0" size="0.093 0.0555 0.0465" rgba="0.637 0.7379 0.8756 1"/>
-      <geom name="ent33_ell" type="ellipsoid" pos="0 0 -50" size="0.093 0.0555 0.0465" rgba="0.637 0.7379 0.8756 1"/>
+    <body name="ent33" mocap="true" pos="2.35 3.035 0.4845" euler="0 0 0">
+      <geom name="ent33_box" type="box" pos="0 0 -50" size="0.0885 0.0885 0.0345" rgba="0.3256 0.4344 0.9176 1"/>
+      <geom name="ent33_ell" type="ellipsoid" pos="0 0 0" size="0.0885 0.0885 0.0345" rgba="0.3256 0.4344 0.9176 1"/>
     </body>
-    <body name="ent34" mocap="true" pos="1.92 2.99 0.482" euler="0 0 0">
-      <geom name="ent34_box" type="box" pos="0 0 -50" size="0.0825 0.0825 0.032" rgba="0.3059 0.5646 0.8626 1"/>
-      <geom name="ent34_ell" type="ellipsoid" pos="0 0 0" size="0.0825 0.0825 0.032" rgba="0.3059 0.5646 0.8626 1"/>
+    <body name="ent34" mocap="true" pos="1.9833 3.035 0.576" euler="0 0 0">
+      <geom name="ent34_box" type="box" pos="0 0 0" size="0.1765 0.151 0.126" rgba="0.7626 0.5473 0.3998 1"/>
+      <geom name="ent34_ell" type="ellipsoid" pos="0 0 -50" size="0.1765 0.151 0.126" rgba="0.7626 0.5473 0.3998 1"/>
     </body>
-    <body name="ent35" mocap="true" pos="0.12 2.45 1.017" euler="0 0 -1.5708">
-      <geom name="ent35_box" type="box" pos="0 0 0" size="0.1635 0.14 0.117" rgba="0.7498 0.6161 0.4201 1"/>
-      <geom name="ent35_ell" type="ellipsoid" pos="0 0 -50" size="0.1635 0.14 0.117" rgba="0.7498 0.6161 0.4201 1"/>
+    <body name="ent35" mocap="true" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent35_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent35_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
     </body>
     <body name="ent36" mocap="true" pos="0 0 -50" euler="0 0 0">
       <geom name="ent36_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
@@ -261,28 +261,27 @@
     <text name="lacma.ent11" data="Safe"/>
     <text name="lacma.ent13" data="Drawer"/>
     <text name="lacma.ent15" data="FloorLamp on=world spot=0"/>
-    <text name="lacma.ent16" data="Box on=ent02 spot=0"/>
+    <text name="lacma.ent16" data="Box on=ent00 spot=2"/>
     <text name="lacma.ent17" data="RemoteControl on=ent03 spot=4"/>
-    <text name="lacma.ent18" data="KeyChain on=ent04 spot=1"/>
-    <text name="lacma.ent19" data="CreditCard on=ent13 spot=4"/>
-    <text name="lacma.ent20" data="Vase on=ent01 spot=0"/>
-    <text name="lacma.ent21" data="Pencil on=ent03 spot=5"/>
-    <text name="lacma.ent22" data="Newspaper on=ent00 spot=3"/>
-    <text name="lacma.ent23" data="Bowl on=ent10 spot=1"/>
-    <text name="lacma.ent24" data="Bowl on=ent10 spot=4"/>
-    <text name="lacma.ent25" data="CreditCard on=ent03 spot=0"/>
-    <text name="lacma.ent26" data="KeyChain on=ent11 spot=3"/>
-    <text name="lacma.ent27" data="Pencil on=ent03 spot=3"/>
-    <text name="lacma.ent28" data="RemoteControl on=ent00 spot=1"/>
-    <text name="lacma.ent29" data="Laptop on=ent02 spot=3"/>
-    <text name="lacma.ent30" data="Box on=ent02 spot=2"/>
-    <text name="lacma.ent31" data="TissueBox on=ent04 spot=4"/>
-    <text name="lacma.ent32" data="Book on=ent04 spot=0"/>
-    <text name="lacma.ent33" data="TissueBox on=ent04 spot=5"/>
-    <text name="lacma.ent34" data="Bowl on=ent02 spot=4"/>
-    <text name="lacma.ent35" data="Box on=ent04 spot=3"/>
+    <text name="lacma.ent18" data="KeyChain on=ent13 spot=0"/>
+    <text name="lacma.ent19" data="CreditCard on=ent01 spot=0"/>
+    <text name="lacma.ent20" data="Vase on=ent04 spot=5"/>
+    <text name="lacma.ent21" data="Pencil on=ent03 spot=3"/>
+    <text name="lacma.ent22" data="Newspaper on=ent00 spot=5"/>
+    <text name="lacma.ent23" data="Bowl on=ent02 spot=2"/>
+    <text name="lacma.ent24" data="Bowl on=ent04 spot=0"/>
+    <text name="lacma.ent25" data="CreditCard on=ent01 spot=5"/>
+    <text name="lacma.ent26" data="KeyChain on=ent03 spot=0"/>
+    <text name="lacma.ent27" data="RemoteControl on=ent03 spot=2"/>
+    <text name="lacma.ent28" data="Laptop on=ent02 spot=5"/>
+    <text name="lacma.ent29" data="Box on=ent00 spot=0"/>
+    <text name="lacma.ent30" data="TissueBox on=ent04 spot=3"/>
+    <text name="lacma.ent31" data="Book on=ent02 spot=1"/>
+    <text name="lacma.ent32" data="TissueBox on=ent04 spot=2"/>
+    <text name="lacma.ent33" data="Bowl on=ent02 spot=3"/>
+    <text name="lacma.ent34" data="Box on=ent02 spot=4"/>
   </custom>
   <keyframe>
-    <key name="start" qpos="4.75 4.5 4.7124 0 0 0 0 0"/>
+    <key name="start" qpos="4.25 3.5 1.5708 0 0 0 0 0"/>
   </keyframe>
 </mujoco>

@@ -143,64 +143,64 @@
       </body>
     </body>
     <body name="ent15" mocap="true" pos="0.2445 6.7555 0.799" euler="0 0 0">
-      <geom name="ent15_box" type="box" pos="0 0 -50" size="0.1745 0.1745 0.799" rgba="0.791 0.7451 0.64 1"/>
-      <geom name="ent15_ell" type="ellipsoid" pos="0 0 0" size="0.1745 0.1745 0.799" rgba="0.791 0.7451 0.64 1"/>
+      <geom name="ent15_box" type="box" pos="0 0 -50" size="0.1745 0.1745 0.799" rgba="0.7951 0.79 0.5928 1"/>
+      <geom name="ent15_ell" type="ellipsoid" pos="0 0 0" size="0.1745 0.1745 0.799" rgba="0.7951 0.79 0.5928 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="3.9545 4.7705 0.566" euler="0 0 1.5708">
-      <geom name="ent16_box" type="box" pos="0 0 0" size="0.1625 0.1395 0.116" rgba="0.7333 0.6207 0.4096 1"/>
-      <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.1625 0.1395 0.116" rgba="0.7333 0.6207 0.4096 1"/>
+    <body name="ent16" mocap="true" pos="5.9455 4.705 0.5725" euler="0 0 1.5708">
+      <geom name="ent16_box" type="box" pos="0 0 0" size="0.1715 0.147 0.1225" rgba="0.7707 0.6096 0.4152 1"/>
+      <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.1715 0.147 0.1225" rgba="0.7707 0.6096 0.4152 1"/>
     </body>
-    <body name="ent17" mocap="true" pos="6.53 0.85 0.4625" euler="0 0 1.5708">
-      <geom name="ent17_box" type="box" pos="0 0 0" size="0.0255 0.0915 0.0125" rgba="0.047 0.0946 0.1927 1"/>
-      <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.0255 0.0915 0.0125" rgba="0.047 0.0946 0.1927 1"/>
+    <body name="ent17" mocap="true" pos="6.073 1.1287 0.463" euler="0 0 1.5708">
+      <geom name="ent17_box" type="box" pos="0 0 0" size="0.026 0.0945 0.013" rgba="0.0946 0.1727 0.1507 1"/>
+      <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.026 0.0945 0.013" rgba="0.0946 0.1727 0.1507 1"/>
     </body>
-    <body name="ent18" mocap="true" pos="3.9545 4.35 0.46" euler="0 0 1.5708">
-      <geom name="ent18_box" type="box" pos="0 0 0" size="0.0355 0.0205 0.01" rgba="0.9096 0.7614 0.2588 1"/>
-      <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.0355 0.0205 0.01" rgba="0.9096 0.7614 0.2588 1"/>
+    <body name="ent18" mocap="true" pos="0.3942 0.6567 0.1005" euler="0 0 -1.5708">
+      <geom name="ent18_box" type="box" pos="0 0 0" size="0.0375 0.0215 0.0105" rgba="0.8614 0.7088 0.3754 1"/>
+      <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.0375 0.0215 0.0105" rgba="0.8614 0.7088 0.3754 1"/>
     </body>
-    <body name="ent19" mocap="true" pos="0.412 2.454 0.6055" euler="0 0 -1.5708">
-      <geom name="ent19_box" type="box" pos="0 0 0" size="0.0465 0.03 0.0055" rgba="0.2197 0.5767 0.7503 1"/>
-      <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.0465 0.03 0.0055" rgba="0.2197 0.5767 0.7503 1"/>
+    <body name="ent19" mocap="true" pos="3.5878 3.9897 0.455" euler="0 0 1.5708">
+      <geom name="ent19_box" type="box" pos="0 0 0" size="0.0435 0.0285 0.005" rgba="0.2767 0.4503 0.7263 1"/>
+      <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.0435 0.0285 0.005" rgba="0.2767 0.4503 0.7263 1"/>
     </body>
-    <body name="ent20" mocap="true" pos="3.9545 3.9295 0.577" euler="0 0 1.5708">
-      <geom name="ent20_box" type="box" pos="0 0 -50" size="0.0635 0.0635 0.127" rgba="0.3481 0.6202 0.6171 1"/>
-      <geom name="ent20_ell" type="ellipsoid" pos="0 0 0" size="0.0635 0.0635 0.127" rgba="0.3481 0.6202 0.6171 1"/>
+    <body name="ent20" mocap="true" pos="3.9122 4.7103 0.5985" euler="0 0 1.5708">
+      <geom name="ent20_box" type="box" pos="0 0 -50" size="0.074 0.074 0.1485" rgba="0.3202 0.6171 0.5346 1"/>
+      <geom name="ent20_ell" type="ellipsoid" pos="0 0 0" size="0.074 0.074 0.1485" rgba="0.3202 0.6171 0.5346 1"/>
     </body>
-    <body name="ent21" mocap="true" pos="0.412 2.6 0.6045" euler="0 0 -1.5708">
-      <geom name="ent21_box" type="box" pos="0 0 0" size="0.078 0.0045 0.0045" rgba="0.98 0.8457 0.0992 1"/>
-      <geom name="ent21_ell" type="ellipsoid" pos="0 0 -50" size="0.078 0.0045 0.0045" rgba="0.98 0.8457 0.0992 1"/>
+    <body name="ent21" mocap="true" pos="0.4433 2.467 0.6055" euler="0 0 -1.5708">
+      <geom name="ent21_box" type="box" pos="0 0 0" size="0.0925 0.0055 0.0055" rgba="0.98 0.7992 0.0438 1"/>
+      <geom name="ent21_ell" type="ellipsoid" pos="0 0 -50" size="0.0925 0.0055 0.0055" rgba="0.98 0.7992 0.0438 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="0.12 2.454 0.6465" euler="0 0 -1.5708">
-      <geom name="ent22_box" type="box" pos="0 0 0" size="0.093 0.056 0.0465" rgba="0.589 0.7988 0.9198 1"/>
-      <geom name="ent22_ell" type="ellipsoid" pos="0 0 -50" size="0.093 0.056 0.0465" rgba="0.589 0.7988 0.9198 1"/>
+    <body name="ent22" mocap="true" pos="0.0887 2.733 0.6495" euler="0 0 -1.5708">
+      <geom name="ent22_box" type="box" pos="0 0 0" size="0.0985 0.059 0.0495" rgba="0.6488 0.8198 0.8757 1"/>
+      <geom name="ent22_ell" type="ellipsoid" pos="0 0 -50" size="0.0985 0.059 0.0495" rgba="0.6488 0.8198 0.8757 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="0.12 3.0415 0.5705" euler="0 0 -1.5708">
-      <geom name="ent23_box" type="box" pos="0 0 0" size="0.1135 0.0825 0.0205" rgba="0.5654 0.19 0.2227 1"/>
-      <geom name="ent23_ell" type="ellipsoid" pos="0 0 -50" size="0.1135 0.0825 0.0205" rgba="0.5654 0.19 0.2227 1"/>
+    <body name="ent23" mocap="true" pos="0.202 3.6547 0.571" euler="0 0 -1.5708">
+      <geom name="ent23_box" type="box" pos="0 0 0" size="0.1165 0.0845 0.021" rgba="0.59 0.1727 0.2641 1"/>
+      <geom name="ent23_ell" type="ellipsoid" pos="0 0 -50" size="0.1165 0.0845 0.021" rgba="0.59 0.1727 0.2641 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="6.134 1.148 0.511" euler="0 0 1.5708">
-      <geom name="ent24_box" type="box" pos="0 0 -50" size="0.229 0.178 0.061" rgba="0.8849 0.7454 0.6445 1"/>
-      <geom name="ent24_ell" type="ellipsoid" pos="0 0 0" size="0.229 0.178 0.061" rgba="0.8849 0.7454 0.6445 1"/>
+    <body name="ent24" mocap="true" pos="5.9455 6.195 0.509" euler="0 0 1.5708">
+      <geom name="ent24_box" type="box" pos="0 0 -50" size="0.221 0.1715 0.059" rgba="0.8454 0.8445 0.6046 1"/>
+      <geom name="ent24_ell" type="ellipsoid" pos="0 0 0" size="0.221 0.1715 0.059" rgba="0.8454 0.8445 0.6046 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="0.12 2.746 0.6505" euler="0 0 -1.5708">
-      <geom name="ent25_box" type="box" pos="0 0 0" size="0.1005 0.0605 0.0505" rgba="0.5999 0.6827 0.8019 1"/>
-      <geom name="ent25_ell" type="ellipsoid" pos="0 0 -50" size="0.1005 0.0605 0.0505" rgba="0.5999 0.6827 0.8019 1"/>
+    <body name="ent25" mocap="true" pos="0.266 2.733 0.6465" euler="0 0 -1.5708">
+      <geom name="ent25_box" type="box" pos="0 0 0" size="0.093 0.0555 0.0465" rgba="0.5327 0.7019 0.904 1"/>
+      <geom name="ent25_ell" type="ellipsoid" pos="0 0 -50" size="0.093 0.0555 0.0465" rgba="0.5327 0.7019 0.904 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="0.412 2.746 0.6055" euler="0 0 -1.5708">
-      <geom name="ent26_box" type="box" pos="0 0 0" size="0.0905 0.0055 0.0055" rgba="0.8704 0.7815 0.1481 1"/>
-      <geom name="ent26_ell" type="ellipsoid" pos="0 0 -50" size="0.0905 0.0055 0.0055" rgba="0.8704 0.7815 0.1481 1"/>
+    <body name="ent26" mocap="true" pos="0.266 2.467 0.6045" euler="0 0 -1.5708">
+      <geom name="ent26_box" type="box" pos="0 0 0" size="0.0765 0.0045 0.0045" rgba="0.9315 0.8481 0.149 1"/>
+      <geom name="ent26_ell" type="ellipsoid" pos="0 0 -50" size="0.0765 0.0045 0.0045" rgba="0.9315 0.8481 0.149 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="6.53 0.552 0.5135" euler="0 0 1.5708">
-      <geom name="ent27_box" type="box" pos="0 0 -50" size="0.239 0.1855 0.0635" rgba="0.9596 0.7808 0.6317 1"/>
-      <geom name="ent27_ell" type="ellipsoid" pos="0 0 0" size="0.239 0.1855 0.0635" rgba="0.9596 0.7808 0.6317 1"/>
+    <body name="ent27" mocap="true" pos="6.3485 6.195 0.505" euler="0 0 1.5708">
+      <geom name="ent27_box" type="box" pos="0 0 -50" size="0.206 0.1605 0.055" rgba="0.8808 0.8317 0.5926 1"/>
+      <geom name="ent27_ell" type="ellipsoid" pos="0 0 0" size="0.206 0.1605 0.055" rgba="0.8808 0.8317 0.5926 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="0.284 3.55 0.57" euler="0 0 -1.5708">
-      <geom name="ent28_box" type="box" pos="0 0 0" size="0.109 0.0795 0.02" rgba="0.5953 0.1349 0.1819 1"/>
-      <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.109 0.0795 0.02" rgba="0.5953 0.1349 0.1819 1"/>
+    <body name="ent28" mocap="true" pos="0.0887 2.467 0.62" euler="0 0 -1.5708">
+      <geom name="ent28_box" type="box" pos="0 0 0" size="0.1095 0.0795 0.02" rgba="0.5349 0.1319 0.2417 1"/>
+      <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.1095 0.0795 0.02" rgba="0.5349 0.1319 0.2417 1"/>
     </body>
-    <body name="ent29" mocap="true" pos="0.12 2.6 0.606" euler="0 0 -1.5708">
-      <geom name="ent29_box" type="box" pos="0 0 0" size="0.074 0.006 0.006" rgba="0.1466 0.27 0.7034 1"/>
-      <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.074 0.006 0.006" rgba="0.1466 0.27 0.7034 1"/>
+    <body name="ent29" mocap="true" pos="0.4433 2.733 0.6065" euler="0 0 -1.5708">
+      <geom name="ent29_box" type="box" pos="0 0 0" size="0.0795 0.0065 0.0065" rgba="0.17 0.2034 0.6834 1"/>
+      <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.0795 0.0065 0.0065" rgba="0.17 0.2034 0.6834 1"/>
     </body>
     <body name="ent30" mocap="true" pos="0 0 -50" euler="0 0 0">
       <geom name="ent30_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
@@ -260,22 +260,22 @@
     <text name="lacma.ent11" data="Safe"/>
     <text name="lacma.ent13" data="Drawer"/>
     <text name="lacma.ent15" data="FloorLamp on=world spot=0"/>
-    <text name="lacma.ent16" data="Box on=ent02 spot=5"/>
-    <text name="lacma.ent17" data="RemoteControl on=ent04 spot=3"/>
-    <text name="lacma.ent18" data="KeyChain on=ent02 spot=3"/>
-    <text name="lacma.ent19" data="CreditCard on=ent03 spot=2"/>
-    <text name="lacma.ent20" data="Vase on=ent02 spot=4"/>
-    <text name="lacma.ent21" data="Pencil on=ent03 spot=0"/>
-    <text name="lacma.ent22" data="TissueBox on=ent03 spot=5"/>
-    <text name="lacma.ent23" data="Book on=ent01 spot=5"/>
-    <text name="lacma.ent24" data="Pillow on=ent04 spot=2"/>
-    <text name="lacma.ent25" data="TissueBox on=ent03 spot=4"/>
-    <text name="lacma.ent26" data="Pencil on=ent03 spot=1"/>
-    <text name="lacma.ent27" data="Pillow on=ent04 spot=4"/>
-    <text name="lacma.ent28" data="Book on=ent01 spot=0"/>
-    <text name="lacma.ent29" data="Pen on=ent03 spot=3"/>
+    <text name="lacma.ent16" data="Box on=ent00 spot=1"/>
+    <text name="lacma.ent17" data="RemoteControl on=ent04 spot=2"/>
+    <text name="lacma.ent18" data="KeyChain on=ent13 spot=0"/>
+    <text name="lacma.ent19" data="CreditCard on=ent02 spot=1"/>
+    <text name="lacma.ent20" data="Vase on=ent02 spot=5"/>
+    <text name="lacma.ent21" data="Pencil on=ent03 spot=1"/>
+    <text name="lacma.ent22" data="TissueBox on=ent03 spot=4"/>
+    <text name="lacma.ent23" data="Book on=ent01 spot=0"/>
+    <text name="lacma.ent24" data="Pillow on=ent00 spot=2"/>
+    <text name="lacma.ent25" data="TissueBox on=ent03 spot=2"/>
+    <text name="lacma.ent26" data="Pencil on=ent03 spot=3"/>
+    <text name="lacma.ent27" data="Pillow on=ent00 spot=5"/>
+    <text name="lacma.ent28" data="Book on=ent03 spot=5"/>
+    <text name="lacma.ent29" data="Pen on=ent03 spot=0"/>
   </custom>
   <keyframe>
-    <key name="start" qpos="3 4.5 0 0 0 0 0 0"/>
+    <key name="start" qpos="5.25 1 0 0 0 0 0 0"/>
   </keyframe>
 </mujoco>

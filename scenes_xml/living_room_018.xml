@@ -45,30 +45,30 @@
       <geom name="ent02_v1" type="box" pos="0 0 0.2" size="0.2568 0.1542 0.2" rgba="0.3263 0.1807 0.0833 1"/>
       <geom name="ent02_col" type="box" pos="0 0 0.225" size="0.428 0.257 0.225" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
-    <body name="ent03" pos="1.1 4.7495 0" euler="0 0 3.1416">
-      <geom name="ent03_v0" type="box" pos="0 0 0.575" size="0.2505 0.2505 0.025" rgba="0.5777 0.4792 0.3369 1"/>
-      <geom name="ent03_v1" type="box" pos="0 0 0.275" size="0.1503 0.1503 0.275" rgba="0.4621 0.3834 0.2695 1"/>
+    <body name="ent03" pos="0.2505 1.9 0" euler="0 0 -1.5708">
+      <geom name="ent03_v0" type="box" pos="0 0 0.575" size="0.2505 0.2505 0.025" rgba="0.6292 0.4869 0.3778 1"/>
+      <geom name="ent03_v1" type="box" pos="0 0 0.275" size="0.1503 0.1503 0.275" rgba="0.5034 0.3895 0.3022 1"/>
       <geom name="ent03_col" type="box" pos="0 0 0.3" size="0.2505 0.2505 0.3" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
-    <body name="ent04" pos="2.95 4.7455 0" euler="0 0 3.1416">
-      <geom name="ent04_v0" type="box" pos="0 0 0.43" size="0.5595 0.2545 0.43" rgba="0.4292 0.3016 0.2465 1"/>
-      <geom name="ent04_v1" type="box" pos="0 0 0.88" size="0.5595 0.2545 0.02" rgba="0.3434 0.2413 0.1972 1"/>
-      <geom name="ent04_col" type="box" pos="0 0 0.45" size="0.5595 0.2545 0.45" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+    <body name="ent04" pos="3.6 4.822 0" euler="0 0 3.1416">
+      <geom name="ent04_v0" type="box" pos="0 0 0.58" size="0.458 0.178 0.58" rgba="0.5915 0.5283 0.4679 1"/>
+      <geom name="ent04_v1" type="box" pos="0 0 1.18" size="0.458 0.178 0.02" rgba="0.4732 0.4226 0.3743 1"/>
+      <geom name="ent04_col" type="box" pos="0 0 0.6" size="0.458 0.178 0.6" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
-    <body name="ent05" pos="4.3035 0.85 0" euler="0 0 1.5708">
-      <geom name="ent05_v0" type="box" pos="0 0 0.26" size="0.1965 0.1965 0.26" rgba="0.2295 0.3475 0.345 1"/>
-      <geom name="ent05_v1" type="box" pos="0 0 0.535" size="0.1769 0.1769 0.015" rgba="0.1836 0.278 0.276 1"/>
-      <geom name="ent05_col" type="box" pos="0 0 0.275" size="0.1965 0.1965 0.275" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+    <body name="ent05" pos="1.35 4.822 0" euler="0 0 3.1416">
+      <geom name="ent05_v0" type="box" pos="0 0 0.26" size="0.178 0.178 0.26" rgba="0.242 0.2795 0.2975 1"/>
+      <geom name="ent05_v1" type="box" pos="0 0 0.535" size="0.1602 0.1602 0.015" rgba="0.1936 0.2236 0.238 1"/>
+      <geom name="ent05_col" type="box" pos="0 0 0.275" size="0.178 0.178 0.275" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
-    <body name="ent06" pos="1.05 0.2515 0" euler="0 0 0">
-      <geom name="ent06_v0" type="box" pos="0 0 0.575" size="0.2515 0.2515 0.025" rgba="0.6181 0.4604 0.2628 1"/>
-      <geom name="ent06_v1" type="box" pos="0 0 0.275" size="0.1509 0.1509 0.275" rgba="0.4944 0.3684 0.2102 1"/>
-      <geom name="ent06_col" type="box" pos="0 0 0.3" size="0.2515 0.2515 0.3" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+    <body name="ent06" pos="2.2 3 0" euler="0 0 1.5708">
+      <geom name="ent06_v0" type="box" pos="0 0 0.19" size="0.3015 0.3015 0.19" rgba="0.4367 0.3633 0.5006 1"/>
+      <geom name="ent06_v1" type="box" pos="0 0 0.4" size="0.3015 0.3015 0.02" rgba="0.3494 0.2906 0.4005 1"/>
+      <geom name="ent06_col" type="box" pos="0 0 0.21" size="0.3015 0.3015 0.21" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
-    <body name="ent07" pos="1.95 3.15 0" euler="0 0 0">
-      <geom name="ent07_v0" type="box" pos="0 0 0.19" size="0.2735 0.2735 0.19" rgba="0.5497 0.3579 0.5568 1"/>
-      <geom name="ent07_v1" type="box" pos="0 0 0.4" size="0.2735 0.2735 0.02" rgba="0.4398 0.2863 0.4454 1"/>
-      <geom name="ent07_col" type="box" pos="0 0 0.21" size="0.2735 0.2735 0.21" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
+    <body name="ent07" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent07_v0" type="box" pos="0 0 0.13" size="0.15 0.15 0.13" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent07_v1" type="box" pos="0 0 0.28" size="0.15 0.15 0.02" rgba="0.4 0.4 0.4 1"/>
+      <geom name="ent07_col" type="box" pos="0 0 0.15" size="0.15 0.15 0.15" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
     <body name="ent08" pos="0 0 -50" euler="0 0 0">
       <geom name="ent08_v0" type="box" pos="0 0 0.13" size="0.15 0.15 0.13" rgba="0.5 0.5 0.5 1"/>
@@ -142,77 +142,77 @@
         <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.09 0.12 0.015" rgba="0.35 0.35 0.35 1"/>
       </body>
     </body>
-    <body name="ent15" mocap="true" pos="4.267 0.233 0.7445" euler="0 0 0">
-      <geom name="ent15_box" type="box" pos="0 0 -50" size="0.163 0.163 0.7445" rgba="0.9198 0.8391 0.6584 1"/>
-      <geom name="ent15_ell" type="ellipsoid" pos="0 0 0" size="0.163 0.163 0.7445" rgba="0.9198 0.8391 0.6584 1"/>
+    <body name="ent15" mocap="true" pos="4.265 0.235 0.753" euler="0 0 0">
+      <geom name="ent15_box" type="box" pos="0 0 -50" size="0.165 0.165 0.753" rgba="0.8997 0.7579 0.6568 1"/>
+      <geom name="ent15_ell" type="ellipsoid" pos="0 0 0" size="0.165 0.165 0.753" rgba="0.8997 0.7579 0.6568 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="1.542 1.737 0.5725" euler="0 0 0">
-      <geom name="ent16_box" type="box" pos="0 0 0" size="0.1715 0.147 0.1225" rgba="0.6849 0.6303 0.4394 1"/>
-      <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.1715 0.147 0.1225" rgba="0.6849 0.6303 0.4394 1"/>
+    <body name="ent16" mocap="true" pos="4.132 1.954 0.5765" euler="0 0 1.5708">
+      <geom name="ent16_box" type="box" pos="0 0 0" size="0.177 0.1515 0.1265" rgba="0.7102 0.5943 0.3824 1"/>
+      <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.177 0.1515 0.1265" rgba="0.7102 0.5943 0.3824 1"/>
     </body>
-    <body name="ent17" mocap="true" pos="1.05 0.12 0.612" euler="0 0 0">
-      <geom name="ent17_box" type="box" pos="0 0 0" size="0.0245 0.0875 0.012" rgba="0.0985 0.0897 0.2186 1"/>
-      <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.0245 0.0875 0.012" rgba="0.0985 0.0897 0.2186 1"/>
+    <body name="ent17" mocap="true" pos="4.132 2.6 0.4615" euler="0 0 1.5708">
+      <geom name="ent17_box" type="box" pos="0 0 0" size="0.023 0.0835 0.0115" rgba="0.1059 0.0647 0.2098 1"/>
+      <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.023 0.0835 0.0115" rgba="0.1059 0.0647 0.2098 1"/>
     </body>
-    <body name="ent18" mocap="true" pos="0.344 0.55 0.04" euler="0 0 -1.5708">
-      <geom name="ent18_box" type="box" pos="0 0 0" size="0.0355 0.0205 0.01" rgba="0.8445 0.8188 0.2474 1"/>
-      <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.0355 0.0205 0.01" rgba="0.8445 0.8188 0.2474 1"/>
+    <body name="ent18" mocap="true" pos="3.6 4.733 1.2105" euler="0 0 3.1416">
+      <geom name="ent18_box" type="box" pos="0 0 0" size="0.0365 0.021 0.0105" rgba="0.8584 0.7341 0.3679 1"/>
+      <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.0365 0.021 0.0105" rgba="0.8584 0.7341 0.3679 1"/>
     </body>
-    <body name="ent19" mocap="true" pos="0.9185 0.383 0.6045" euler="0 0 0">
-      <geom name="ent19_box" type="box" pos="0 0 0" size="0.039 0.025 0.0045" rgba="0.1939 0.5797 0.7916 1"/>
-      <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.039 0.025 0.0045" rgba="0.1939 0.5797 0.7916 1"/>
+    <body name="ent19" mocap="true" pos="2.0947 0.39 0.0945" euler="0 0 0">
+      <geom name="ent19_box" type="box" pos="0 0 0" size="0.039 0.0255 0.0045" rgba="0.2394 0.4763 0.7785 1"/>
+      <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.039 0.0255 0.0045" rgba="0.2394 0.4763 0.7785 1"/>
     </body>
-    <body name="ent20" mocap="true" pos="1.1815 0.12 0.7275" euler="0 0 0">
-      <geom name="ent20_box" type="box" pos="0 0 -50" size="0.0635 0.0635 0.1275" rgba="0.2817 0.6328 0.5621 1"/>
-      <geom name="ent20_ell" type="ellipsoid" pos="0 0 0" size="0.0635 0.0635 0.1275" rgba="0.2817 0.6328 0.5621 1"/>
+    <body name="ent20" mocap="true" pos="0.1253 1.9 0.7345" euler="0 0 -1.5708">
+      <geom name="ent20_box" type="box" pos="0 0 -50" size="0.0675 0.0675 0.1345" rgba="0.3786 0.6123 0.6623 1"/>
+      <geom name="ent20_ell" type="ellipsoid" pos="0 0 0" size="0.0675 0.0675 0.1345" rgba="0.3786 0.6123 0.6623 1"/>
     </body>
-    <body name="ent21" mocap="true" pos="0.9185 0.12 0.6065" euler="0 0 0">
-      <geom name="ent21_box" type="box" pos="0 0 0" size="0.0785 0.0065 0.0065" rgba="0.0445 0.1906 0.6472 1"/>
-      <geom name="ent21_ell" type="ellipsoid" pos="0 0 -50" size="0.0785 0.0065 0.0065" rgba="0.0445 0.1906 0.6472 1"/>
+    <body name="ent21" mocap="true" pos="1.5647 1.4715 0.589" euler="0 0 0">
+      <geom name="ent21_box" type="box" pos="0 0 -50" size="0.0695 0.0695 0.139" rgba="0.2474 0.5321 0.5939 1"/>
+      <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.0695 0.0695 0.139" rgba="0.2474 0.5321 0.5939 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="4.28 2.6 0.5875" euler="0 0 1.5708">
-      <geom name="ent22_box" type="box" pos="0 0 0" size="0.1925 0.165 0.1375" rgba="0.8083 0.6586 0.4515 1"/>
-      <geom name="ent22_ell" type="ellipsoid" pos="0 0 -50" size="0.1925 0.165 0.1375" rgba="0.8083 0.6586 0.4515 1"/>
+    <body name="ent22" mocap="true" pos="4.132 3.246 0.5875" euler="0 0 1.5708">
+      <geom name="ent22_box" type="box" pos="0 0 0" size="0.1925 0.165 0.1375" rgba="0.7416 0.5272 0.4634 1"/>
+      <geom name="ent22_ell" type="ellipsoid" pos="0 0 -50" size="0.1925 0.165 0.1375" rgba="0.7416 0.5272 0.4634 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="0.12 3.5505 0.555" euler="0 0 -1.5708">
-      <geom name="ent23_box" type="box" pos="0 0 0" size="0.041 0.0265 0.005" rgba="0.264 0.5323 0.8304 1"/>
-      <geom name="ent23_ell" type="ellipsoid" pos="0 0 -50" size="0.041 0.0265 0.005" rgba="0.264 0.5323 0.8304 1"/>
+    <body name="ent23" mocap="true" pos="3.2947 4.733 1.205" euler="0 0 3.1416">
+      <geom name="ent23_box" type="box" pos="0 0 0" size="0.083 0.005 0.005" rgba="0.9121 0.8366 0.0445 1"/>
+      <geom name="ent23_ell" type="ellipsoid" pos="0 0 -50" size="0.083 0.005 0.005" rgba="0.9121 0.8366 0.0445 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="1.542 1.463 0.524" euler="0 0 0">
-      <geom name="ent24_box" type="box" pos="0 0 -50" size="0.037 0.037 0.074" rgba="0.9596 0.835 0.7968 1"/>
-      <geom name="ent24_ell" type="ellipsoid" pos="0 0 0" size="0.037 0.037 0.074" rgba="0.9596 0.835 0.7968 1"/>
+    <body name="ent24" mocap="true" pos="0.1253 2.067 0.7385" euler="0 0 -1.5708">
+      <geom name="ent24_box" type="box" pos="0 0 -50" size="0.069 0.069 0.1385" rgba="0.2472 0.679 0.5737 1"/>
+      <geom name="ent24_ell" type="ellipsoid" pos="0 0 0" size="0.069 0.069 0.1385" rgba="0.2472 0.679 0.5737 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="0.9695 4.619 0.6055" euler="0 0 3.1416">
-      <geom name="ent25_box" type="box" pos="0 0 0" size="0.0925 0.0055 0.0055" rgba="0.9346 0.7546 0.1238 1"/>
-      <geom name="ent25_ell" type="ellipsoid" pos="0 0 -50" size="0.0925 0.0055 0.0055" rgba="0.9346 0.7546 0.1238 1"/>
+    <body name="ent25" mocap="true" pos="0.3727 4.65 0.0675" euler="0 0 -1.5708">
+      <geom name="ent25_box" type="box" pos="0 0 -50" size="0.0965 0.0965 0.0375" rgba="0.3515 0.4691 0.914 1"/>
+      <geom name="ent25_ell" type="ellipsoid" pos="0 0 0" size="0.0965 0.0965 0.0375" rgba="0.3515 0.4691 0.914 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="1.85 1.737 0.576" euler="0 0 0">
-      <geom name="ent26_box" type="box" pos="0 0 0" size="0.0605 0.0605 0.126" rgba="0.8192 0.6522 0.5988 1"/>
-      <geom name="ent26_ell" type="ellipsoid" pos="0 0 -50" size="0.0605 0.0605 0.126" rgba="0.8192 0.6522 0.5988 1"/>
+    <body name="ent26" mocap="true" pos="3.9053 4.733 1.205" euler="0 0 3.1416">
+      <geom name="ent26_box" type="box" pos="0 0 0" size="0.044 0.0285 0.005" rgba="0.2304 0.5454 0.7694 1"/>
+      <geom name="ent26_ell" type="ellipsoid" pos="0 0 -50" size="0.044 0.0285 0.005" rgba="0.2304 0.5454 0.7694 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="4.28 1.751 0.5045" euler="0 0 1.5708">
-      <geom name="ent27_box" type="box" pos="0 0 -50" size="0.205 0.1595 0.0545" rgba="0.9445 0.7734 0.6683 1"/>
-      <geom name="ent27_ell" type="ellipsoid" pos="0 0 0" size="0.205 0.1595 0.0545" rgba="0.9445 0.7734 0.6683 1"/>
+    <body name="ent27" mocap="true" pos="0.1443 4.837 0.0855" euler="0 0 -1.5708">
+      <geom name="ent27_box" type="box" pos="0 0 0" size="0.0505 0.0505 0.0555" rgba="0.9468 0.9707 0.8346 1"/>
+      <geom name="ent27_ell" type="ellipsoid" pos="0 0 -50" size="0.0505 0.0505 0.0555" rgba="0.9468 0.9707 0.8346 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="1.85 1.463 0.5775" euler="0 0 0">
-      <geom name="ent28_box" type="box" pos="0 0 0" size="0.0615 0.0615 0.1275" rgba="0.692 0.7697 0.6016 1"/>
-      <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.0615 0.0615 0.1275" rgba="0.692 0.7697 0.6016 1"/>
+    <body name="ent28" mocap="true" pos="0.3757 1.9 0.6045" euler="0 0 -1.5708">
+      <geom name="ent28_box" type="box" pos="0 0 0" size="0.08 0.0045 0.0045" rgba="0.9738 0.806 0.143 1"/>
+      <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.08 0.0045 0.0045" rgba="0.9738 0.806 0.143 1"/>
     </body>
-    <body name="ent29" mocap="true" pos="1.1 4.619 0.618" euler="0 0 3.1416">
-      <geom name="ent29_box" type="box" pos="0 0 0" size="0.1 0.073 0.018" rgba="0.5762 0.2378 0.2523 1"/>
-      <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.1 0.073 0.018" rgba="0.5762 0.2378 0.2523 1"/>
+    <body name="ent29" mocap="true" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent29_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
     </body>
-    <body name="ent30" mocap="true" pos="0.311 3.5505 0.5575" euler="0 0 -1.5708">
-      <geom name="ent30_box" type="box" pos="0 0 0" size="0.0395 0.074 0.0075" rgba="0.1314 0.1311 0.1586 1"/>
-      <geom name="ent30_ell" type="ellipsoid" pos="0 0 -50" size="0.0395 0.074 0.0075" rgba="0.1314 0.1311 0.1586 1"/>
+    <body name="ent30" mocap="true" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent30_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent30_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
     </body>
-    <body name="ent31" mocap="true" pos="0.15 0.453 0.0375" euler="0 0 -1.5708">
-      <geom name="ent31_box" type="box" pos="0 0 -50" size="0.026 0.026 0.0075" rgba="0.6857 0.6291 0.2165 1"/>
-      <geom name="ent31_ell" type="ellipsoid" pos="0 0 0" size="0.026 0.026 0.0075" rgba="0.6857 0.6291 0.2165 1"/>
+    <body name="ent31" mocap="true" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent31_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent31_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
     </body>
-    <body name="ent32" mocap="true" pos="1.2305 4.88 0.6545" euler="0 0 3.1416">
-      <geom name="ent32_box" type="box" pos="0 0 0" size="0.109 0.0655 0.0545" rgba="0.6337 0.8144 0.7944 1"/>
-      <geom name="ent32_ell" type="ellipsoid" pos="0 0 -50" size="0.109 0.0655 0.0545" rgba="0.6337 0.8144 0.7944 1"/>
+    <body name="ent32" mocap="true" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent32_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent32_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
     </body>
     <body name="ent33" mocap="true" pos="0 0 -50" euler="0 0 0">
       <geom name="ent33_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
@@ -254,33 +254,28 @@
     <text name="lacma.ent01" data="TVStand"/>
     <text name="lacma.ent02" data="CoffeeTable"/>
     <text name="lacma.ent03" data="SideTable"/>
-    <text name="lacma.ent04" data="Dresser"/>
+    <text name="lacma.ent04" data="Shelf"/>
     <text name="lacma.ent05" data="GarbageCan"/>
-    <text name="lacma.ent06" data="SideTable"/>
-    <text name="lacma.ent07" data="Ottoman"/>
+    <text name="lacma.ent06" data="Ottoman"/>
     <text name="lacma.ent10" data="Cabinet"/>
     <text name="lacma.ent11" data="Safe"/>
     <text name="lacma.ent13" data="Drawer"/>
     <text name="lacma.ent15" data="FloorLamp on=world spot=0"/>
-    <text name="lacma.ent16" data="Box on=ent02 spot=1"/>
-    <text name="lacma.ent17" data="RemoteControl on=ent06 spot=3"/>
-    <text name="lacma.ent18" data="KeyChain on=ent11 spot=0"/>
-    <text name="lacma.ent19" data="CreditCard on=ent06 spot=1"/>
-    <text name="lacma.ent20" data="Vase on=ent06 spot=5"/>
-    <text name="lacma.ent21" data="Pen on=ent06 spot=4"/>
-    <text name="lacma.ent22" data="Box on=ent00 spot=3"/>
-    <text name="lacma.ent23" data="CreditCard on=ent01 spot=4"/>
-    <text name="lacma.ent24" data="Candle on=ent02 spot=4"/>
-    <text name="lacma.ent25" data="Pencil on=ent03 spot=2"/>
-    <text name="lacma.ent26" data="Statue on=ent02 spot=0"/>
-    <text name="lacma.ent27" data="Pillow on=ent00 spot=4"/>
-    <text name="lacma.ent28" data="Statue on=ent02 spot=3"/>
-    <text name="lacma.ent29" data="Book on=ent03 spot=0"/>
-    <text name="lacma.ent30" data="CellPhone on=ent01 spot=1"/>
-    <text name="lacma.ent31" data="Watch on=ent11 spot=5"/>
-    <text name="lacma.ent32" data="TissueBox on=ent03 spot=4"/>
+    <text name="lacma.ent16" data="Box on=ent00 spot=4"/>
+    <text name="lacma.ent17" data="RemoteControl on=ent00 spot=3"/>
+    <text name="lacma.ent18" data="KeyChain on=ent04 spot=0"/>
+    <text name="lacma.ent19" data="CreditCard on=ent13 spot=0"/>
+    <text name="lacma.ent20" data="Vase on=ent03 spot=3"/>
+    <text name="lacma.ent21" data="Vase on=ent02 spot=4"/>
+    <text name="lacma.ent22" data="Box on=ent00 spot=5"/>
+    <text name="lacma.ent23" data="Pencil on=ent04 spot=2"/>
+    <text name="lacma.ent24" data="Vase on=ent03 spot=4"/>
+    <text name="lacma.ent25" data="Bowl on=ent10 spot=0"/>
+    <text name="lacma.ent26" data="CreditCard on=ent04 spot=1"/>
+    <text name="lacma.ent27" data="Mug on=ent10 spot=4"/>
+    <text name="lacma.ent28" data="Pencil on=ent03 spot=0"/>
   </custom>
   <keyframe>
-    <key name="start" qpos="0.25 1.75 3.1416 0 0 0 0 0"/>
+    <key name="start" qpos="1 0.5 4.7124 0 0 0 0 0"/>
   </keyframe>
 </mujoco>

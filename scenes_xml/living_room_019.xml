@@ -143,76 +143,76 @@
       </body>
     </body>
     <body name="ent15" mocap="true" pos="0.2345 0.2345 0.751" euler="0 0 0">
-      <geom name="ent15_box" type="box" pos="0 0 -50" size="0.1645 0.1645 0.751" rgba="0.8893 0.8016 0.5709 1"/>
-      <geom name="ent15_ell" type="ellipsoid" pos="0 0 0" size="0.1645 0.1645 0.751" rgba="0.8893 0.8016 0.5709 1"/>
+      <geom name="ent15_box" type="box" pos="0 0 -50" size="0.1645 0.1645 0.751" rgba="0.7709 0.797 0.7294 1"/>
+      <geom name="ent15_ell" type="ellipsoid" pos="0 0 0" size="0.1645 0.1645 0.751" rgba="0.7709 0.797 0.7294 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="4.569 0.636 0.5745" euler="0 0 0">
-      <geom name="ent16_box" type="box" pos="0 0 0" size="0.1745 0.1495 0.1245" rgba="0.794 0.6014 0.4489 1"/>
-      <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.1745 0.1495 0.1245" rgba="0.794 0.6014 0.4489 1"/>
+    <body name="ent16" mocap="true" pos="4.766 0.364 0.582" euler="0 0 0">
+      <geom name="ent16_box" type="box" pos="0 0 0" size="0.1845 0.1585 0.132" rgba="0.7514 0.6489 0.3362 1"/>
+      <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.1845 0.1585 0.132" rgba="0.7514 0.6489 0.3362 1"/>
     </body>
-    <body name="ent17" mocap="true" pos="2.059 5.13 0.6115" euler="0 0 3.1416">
-      <geom name="ent17_box" type="box" pos="0 0 0" size="0.023 0.083 0.0115" rgba="0.0687 0.1081 0.1741 1"/>
-      <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.023 0.083 0.0115" rgba="0.0687 0.1081 0.1741 1"/>
+    <body name="ent17" mocap="true" pos="0.6515 1.3673 0.4615" euler="0 0 -1.5708">
+      <geom name="ent17_box" type="box" pos="0 0 0" size="0.0235 0.084 0.0115" rgba="0.1541 0.1724 0.063 1"/>
+      <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.0235 0.084 0.0115" rgba="0.1541 0.1724 0.063 1"/>
     </body>
-    <body name="ent18" mocap="true" pos="6.131 1.9945 0.1005" euler="0 0 1.5708">
-      <geom name="ent18_box" type="box" pos="0 0 0" size="0.0375 0.0215 0.0105" rgba="0.8322 0.6802 0.351 1"/>
-      <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.0375 0.0215 0.0105" rgba="0.8322 0.6802 0.351 1"/>
+    <body name="ent18" mocap="true" pos="4.138 3.3128 0.46" euler="0 0 0">
+      <geom name="ent18_box" type="box" pos="0 0 0" size="0.034 0.0195 0.01" rgba="0.7802 0.801 0.3318 1"/>
+      <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.034 0.0195 0.01" rgba="0.7802 0.801 0.3318 1"/>
     </body>
-    <body name="ent19" mocap="true" pos="6.131 2.1 0.095" euler="0 0 1.5708">
-      <geom name="ent19_box" type="box" pos="0 0 0" size="0.044 0.0285 0.005" rgba="0.261 0.4298 0.724 1"/>
-      <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.044 0.0285 0.005" rgba="0.261 0.4298 0.724 1"/>
+    <body name="ent19" mocap="true" pos="2.026 5.1195 0.6055" euler="0 0 3.1416">
+      <geom name="ent19_box" type="box" pos="0 0 0" size="0.0455 0.0295 0.0055" rgba="0.124 0.5285 0.7316 1"/>
+      <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.0455 0.0295 0.0055" rgba="0.124 0.5285 0.7316 1"/>
     </body>
-    <body name="ent20" mocap="true" pos="4.077 3.3555 0.595" euler="0 0 0">
-      <geom name="ent20_box" type="box" pos="0 0 -50" size="0.0725 0.0725 0.145" rgba="0.2226 0.6521 0.5364 1"/>
-      <geom name="ent20_ell" type="ellipsoid" pos="0 0 0" size="0.0725 0.0725 0.145" rgba="0.2226 0.6521 0.5364 1"/>
+    <body name="ent20" mocap="true" pos="3.6834 0.257 0.6765" euler="0 0 0">
+      <geom name="ent20_box" type="box" pos="0 0 -50" size="0.063 0.063 0.1265" rgba="0.3521 0.5364 0.6765 1"/>
+      <geom name="ent20_ell" type="ellipsoid" pos="0 0 0" size="0.063 0.063 0.1265" rgba="0.3521 0.5364 0.6765 1"/>
     </body>
-    <body name="ent21" mocap="true" pos="0.342 2.2 0.6055" euler="0 0 -1.5708">
-      <geom name="ent21_box" type="box" pos="0 0 0" size="0.093 0.0055 0.0055" rgba="0.98 0.742 0.0756 1"/>
-      <geom name="ent21_ell" type="ellipsoid" pos="0 0 -50" size="0.093 0.0055 0.0055" rgba="0.98 0.742 0.0756 1"/>
+    <body name="ent21" mocap="true" pos="2.2 4.8585 0.6055" euler="0 0 3.1416">
+      <geom name="ent21_box" type="box" pos="0 0 0" size="0.0905 0.0055 0.0055" rgba="0.9256 0.7505 0.1218 1"/>
+      <geom name="ent21_ell" type="ellipsoid" pos="0 0 -50" size="0.0905 0.0055 0.0055" rgba="0.9256 0.7505 0.1218 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="6.231 0.636 0.4595" euler="0 0 0">
-      <geom name="ent22_box" type="box" pos="0 0 0" size="0.1405 0.094 0.0095" rgba="0.8841 0.8796 0.8715 1"/>
-      <geom name="ent22_ell" type="ellipsoid" pos="0 0 -50" size="0.1405 0.094 0.0095" rgba="0.8841 0.8796 0.8715 1"/>
+    <body name="ent22" mocap="true" pos="4.766 0.692 0.4605" euler="0 0 0">
+      <geom name="ent22_box" type="box" pos="0 0 0" size="0.1565 0.1045 0.0105" rgba="0.8796 0.9015 0.7688 1"/>
+      <geom name="ent22_ell" type="ellipsoid" pos="0 0 -50" size="0.1565 0.1045 0.0105" rgba="0.8796 0.9015 0.7688 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="0.12 2.2 0.717" euler="0 0 -1.5708">
-      <geom name="ent23_box" type="box" pos="0 0 0" size="0.056 0.056 0.117" rgba="0.7136 0.7691 0.5717 1"/>
-      <geom name="ent23_ell" type="ellipsoid" pos="0 0 -50" size="0.056 0.056 0.117" rgba="0.7136 0.7691 0.5717 1"/>
+    <body name="ent23" mocap="true" pos="0.231 2.3155 0.7195" euler="0 0 -1.5708">
+      <geom name="ent23_box" type="box" pos="0 0 0" size="0.0575 0.0575 0.1195" rgba="0.7217 0.7799 0.6493 1"/>
+      <geom name="ent23_ell" type="ellipsoid" pos="0 0 -50" size="0.0575 0.0575 0.1195" rgba="0.7217 0.7799 0.6493 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="4.923 2.9445 0.458" euler="0 0 0">
-      <geom name="ent24_box" type="box" pos="0 0 -50" size="0.0275 0.0275 0.008" rgba="0.6876 0.6402 0.2556 1"/>
-      <geom name="ent24_ell" type="ellipsoid" pos="0 0 0" size="0.0275 0.0275 0.008" rgba="0.6876 0.6402 0.2556 1"/>
+    <body name="ent24" mocap="true" pos="2.2 5.1195 0.6075" euler="0 0 3.1416">
+      <geom name="ent24_box" type="box" pos="0 0 -50" size="0.0245 0.0245 0.0075" rgba="0.7402 0.6556 0.1978 1"/>
+      <geom name="ent24_ell" type="ellipsoid" pos="0 0 0" size="0.0245 0.0245 0.0075" rgba="0.7402 0.6556 0.1978 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="0.22 1.381 0.51" euler="0 0 -1.5708">
-      <geom name="ent25_box" type="box" pos="0 0 -50" size="0.2245 0.1745 0.06" rgba="0.9334 0.7554 0.6769 1"/>
-      <geom name="ent25_ell" type="ellipsoid" pos="0 0 0" size="0.2245 0.1745 0.06" rgba="0.9334 0.7554 0.6769 1"/>
+    <body name="ent25" mocap="true" pos="2.026 4.8585 0.607" euler="0 0 3.1416">
+      <geom name="ent25_box" type="box" pos="0 0 -50" size="0.0235 0.0235 0.007" rgba="0.7654 0.6161 0.179 1"/>
+      <geom name="ent25_ell" type="ellipsoid" pos="0 0 0" size="0.0235 0.0235 0.007" rgba="0.7654 0.6161 0.179 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="0.12 2.311 0.608" euler="0 0 -1.5708">
-      <geom name="ent26_box" type="box" pos="0 0 -50" size="0.027 0.027 0.008" rgba="0.679 0.6182 0.2457 1"/>
-      <geom name="ent26_ell" type="ellipsoid" pos="0 0 0" size="0.027 0.027 0.008" rgba="0.679 0.6182 0.2457 1"/>
+    <body name="ent26" mocap="true" pos="2.374 5.1195 0.728" euler="0 0 3.1416">
+      <geom name="ent26_box" type="box" pos="0 0 0" size="0.0615 0.0615 0.128" rgba="0.7957 0.7662 0.5649 1"/>
+      <geom name="ent26_ell" type="ellipsoid" pos="0 0 -50" size="0.0615 0.0615 0.128" rgba="0.7957 0.7662 0.5649 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="0.342 2.311 0.7355" euler="0 0 -1.5708">
-      <geom name="ent27_box" type="box" pos="0 0 0" size="0.065 0.065 0.1355" rgba="0.7149 0.7479 0.5343 1"/>
-      <geom name="ent27_ell" type="ellipsoid" pos="0 0 -50" size="0.065 0.065 0.1355" rgba="0.7149 0.7479 0.5343 1"/>
+    <body name="ent27" mocap="true" pos="6.2405 2.2128 0.0955" euler="0 0 1.5708">
+      <geom name="ent27_box" type="box" pos="0 0 0" size="0.045 0.029 0.0055" rgba="0.2205 0.5553 0.7851 1"/>
+      <geom name="ent27_ell" type="ellipsoid" pos="0 0 -50" size="0.045 0.029 0.0055" rgba="0.2205 0.5553 0.7851 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="6.35 2.1 0.095" euler="0 0 1.5708">
-      <geom name="ent28_box" type="box" pos="0 0 0" size="0.0435 0.028 0.005" rgba="0.1851 0.4855 0.8747 1"/>
-      <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.0435 0.028 0.005" rgba="0.1851 0.4855 0.8747 1"/>
+    <body name="ent28" mocap="true" pos="5.4 0.692 0.46" euler="0 0 0">
+      <geom name="ent28_box" type="box" pos="0 0 0" size="0.1475 0.098 0.01" rgba="0.9247 0.8373 0.8779 1"/>
+      <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.1475 0.098 0.01" rgba="0.9247 0.8373 0.8779 1"/>
     </body>
-    <body name="ent29" mocap="true" pos="4.5 2.9445 0.46" euler="0 0 0">
-      <geom name="ent29_box" type="box" pos="0 0 0" size="0.1475 0.0985 0.01" rgba="0.9079 0.8657 0.752 1"/>
-      <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.1475 0.0985 0.01" rgba="0.9079 0.8657 0.752 1"/>
+    <body name="ent29" mocap="true" pos="6.034 0.364 0.5775" euler="0 0 0">
+      <geom name="ent29_box" type="box" pos="0 0 0" size="0.1785 0.153 0.1275" rgba="0.7374 0.5768 0.3411 1"/>
+      <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.1785 0.153 0.1275" rgba="0.7374 0.5768 0.3411 1"/>
     </body>
-    <body name="ent30" mocap="true" pos="4.5 3.3555 0.573" euler="0 0 0">
-      <geom name="ent30_box" type="box" pos="0 0 0" size="0.172 0.1475 0.123" rgba="0.6911 0.5453 0.4023 1"/>
-      <geom name="ent30_ell" type="ellipsoid" pos="0 0 -50" size="0.172 0.1475 0.123" rgba="0.6911 0.5453 0.4023 1"/>
+    <body name="ent30" mocap="true" pos="6.0875 2.2128 0.097" euler="0 0 1.5708">
+      <geom name="ent30_box" type="box" pos="0 0 -50" size="0.0235 0.0235 0.007" rgba="0.7023 0.5753 0.1643 1"/>
+      <geom name="ent30_ell" type="ellipsoid" pos="0 0 0" size="0.0235 0.0235 0.007" rgba="0.7023 0.5753 0.1643 1"/>
     </body>
-    <body name="ent31" mocap="true" pos="3.55 0.12 0.5575" euler="0 0 0">
-      <geom name="ent31_box" type="box" pos="0 0 -50" size="0.024 0.024 0.0075" rgba="0.6643 0.5897 0.1539 1"/>
-      <geom name="ent31_ell" type="ellipsoid" pos="0 0 0" size="0.024 0.024 0.0075" rgba="0.6643 0.5897 0.1539 1"/>
+    <body name="ent31" mocap="true" pos="4.862 2.9872 0.5735" euler="0 0 0">
+      <geom name="ent31_box" type="box" pos="0 0 0" size="0.173 0.148 0.1235" rgba="0.7894 0.6684 0.4271 1"/>
+      <geom name="ent31_ell" type="ellipsoid" pos="0 0 -50" size="0.173 0.148 0.1235" rgba="0.7894 0.6684 0.4271 1"/>
     </body>
-    <body name="ent32" mocap="true" pos="4.923 3.3555 0.581" euler="0 0 0">
-      <geom name="ent32_box" type="box" pos="0 0 0" size="0.1835 0.1575 0.131" rgba="0.7771 0.606 0.3672 1"/>
-      <geom name="ent32_ell" type="ellipsoid" pos="0 0 -50" size="0.1835 0.1575 0.131" rgba="0.7771 0.606 0.3672 1"/>
+    <body name="ent32" mocap="true" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent32_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent32_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
     </body>
     <body name="ent33" mocap="true" pos="0 0 -50" euler="0 0 0">
       <geom name="ent33_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
@@ -260,25 +260,24 @@
     <text name="lacma.ent10" data="Cabinet"/>
     <text name="lacma.ent13" data="Drawer"/>
     <text name="lacma.ent15" data="FloorLamp on=world spot=0"/>
-    <text name="lacma.ent16" data="Box on=ent00 spot=1"/>
-    <text name="lacma.ent17" data="RemoteControl on=ent06 spot=5"/>
-    <text name="lacma.ent18" data="KeyChain on=ent13 spot=1"/>
-    <text name="lacma.ent19" data="CreditCard on=ent13 spot=0"/>
-    <text name="lacma.ent20" data="Vase on=ent02 spot=1"/>
-    <text name="lacma.ent21" data="Pencil on=ent03 spot=0"/>
-    <text name="lacma.ent22" data="Newspaper on=ent00 spot=2"/>
-    <text name="lacma.ent23" data="Statue on=ent03 spot=3"/>
-    <text name="lacma.ent24" data="Watch on=ent02 spot=5"/>
-    <text name="lacma.ent25" data="Pillow on=ent04 spot=4"/>
-    <text name="lacma.ent26" data="Watch on=ent03 spot=4"/>
-    <text name="lacma.ent27" data="Statue on=ent03 spot=1"/>
-    <text name="lacma.ent28" data="CreditCard on=ent13 spot=3"/>
-    <text name="lacma.ent29" data="Newspaper on=ent02 spot=3"/>
-    <text name="lacma.ent30" data="Box on=ent02 spot=0"/>
-    <text name="lacma.ent31" data="Watch on=ent01 spot=3"/>
-    <text name="lacma.ent32" data="Box on=ent02 spot=2"/>
+    <text name="lacma.ent16" data="Box on=ent00 spot=4"/>
+    <text name="lacma.ent17" data="RemoteControl on=ent04 spot=1"/>
+    <text name="lacma.ent18" data="KeyChain on=ent02 spot=1"/>
+    <text name="lacma.ent19" data="CreditCard on=ent06 spot=5"/>
+    <text name="lacma.ent20" data="Vase on=ent01 spot=1"/>
+    <text name="lacma.ent21" data="Pencil on=ent06 spot=0"/>
+    <text name="lacma.ent22" data="Newspaper on=ent00 spot=1"/>
+    <text name="lacma.ent23" data="Statue on=ent03 spot=2"/>
+    <text name="lacma.ent24" data="Watch on=ent06 spot=3"/>
+    <text name="lacma.ent25" data="Watch on=ent06 spot=2"/>
+    <text name="lacma.ent26" data="Statue on=ent06 spot=4"/>
+    <text name="lacma.ent27" data="CreditCard on=ent13 spot=3"/>
+    <text name="lacma.ent28" data="Newspaper on=ent00 spot=0"/>
+    <text name="lacma.ent29" data="Box on=ent00 spot=5"/>
+    <text name="lacma.ent30" data="Watch on=ent13 spot=1"/>
+    <text name="lacma.ent31" data="Box on=ent02 spot=5"/>
   </custom>
   <keyframe>
-    <key name="start" qpos="5.75 3 4.7124 0 0 0 0 0"/>
+    <key name="start" qpos="1.5 4.75 3.1416 0 0 0 0 0"/>
   </keyframe>
 </mujoco>

@@ -142,61 +142,61 @@
         <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.09 0.12 0.015" rgba="0.35 0.35 0.35 1"/>
       </body>
     </body>
-    <body name="ent15" mocap="true" pos="5.272 0.228 0.723" euler="0 0 0">
-      <geom name="ent15_box" type="box" pos="0 0 -50" size="0.158 0.158 0.723" rgba="0.828 0.7718 0.6518 1"/>
-      <geom name="ent15_ell" type="ellipsoid" pos="0 0 0" size="0.158 0.158 0.723" rgba="0.828 0.7718 0.6518 1"/>
+    <body name="ent15" mocap="true" pos="0.228 0.228 0.723" euler="0 0 0">
+      <geom name="ent15_box" type="box" pos="0 0 -50" size="0.158 0.158 0.723" rgba="0.8518 0.7619 0.7249 1"/>
+      <geom name="ent15_ell" type="ellipsoid" pos="0 0 0" size="0.158 0.158 0.723" rgba="0.8518 0.7619 0.7249 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="4.909 5.1685 0.569" euler="0 0 1.5708">
-      <geom name="ent16_box" type="box" pos="0 0 0" size="0.1665 0.143 0.119" rgba="0.6866 0.6582 0.3982 1"/>
-      <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.1665 0.143 0.119" rgba="0.6866 0.6582 0.3982 1"/>
+    <body name="ent16" mocap="true" pos="5.1472 5.95 0.565" euler="0 0 1.5708">
+      <geom name="ent16_box" type="box" pos="0 0 0" size="0.161 0.138 0.115" rgba="0.8082 0.5982 0.3947 1"/>
+      <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.161 0.138 0.115" rgba="0.8082 0.5982 0.3947 1"/>
     </body>
-    <body name="ent17" mocap="true" pos="0.22 5.0335 0.4625" euler="0 0 -1.5708">
-      <geom name="ent17_box" type="box" pos="0 0 0" size="0.025 0.0895 0.0125" rgba="0.0789 0.0936 0.186 1"/>
-      <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.025 0.0895 0.0125" rgba="0.0789 0.0936 0.186 1"/>
+    <body name="ent17" mocap="true" pos="5.277 2.303 0.562" euler="0 0 1.5708">
+      <geom name="ent17_box" type="box" pos="0 0 0" size="0.0235 0.0855 0.012" rgba="0.166 0.1121 0.1074 1"/>
+      <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.0235 0.0855 0.012" rgba="0.166 0.1121 0.1074 1"/>
     </body>
-    <body name="ent18" mocap="true" pos="0.9265 1.876 0.46" euler="0 0 0">
-      <geom name="ent18_box" type="box" pos="0 0 0" size="0.0345 0.02 0.01" rgba="0.8188 0.7145 0.3224 1"/>
-      <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.0345 0.02 0.01" rgba="0.8188 0.7145 0.3224 1"/>
+    <body name="ent18" mocap="true" pos="5.277 2.0717 0.5595" euler="0 0 1.5708">
+      <geom name="ent18_box" type="box" pos="0 0 0" size="0.0335 0.019 0.0095" rgba="0.8145 0.7724 0.3515 1"/>
+      <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.0335 0.019 0.0095" rgba="0.8145 0.7724 0.3515 1"/>
     </body>
-    <body name="ent19" mocap="true" pos="5.174 2.65 0.5555" euler="0 0 1.5708">
-      <geom name="ent19_box" type="box" pos="0 0 0" size="0.045 0.0295 0.0055" rgba="0.185 0.5126 0.7271 1"/>
-      <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.045 0.0295 0.0055" rgba="0.185 0.5126 0.7271 1"/>
+    <body name="ent19" mocap="true" pos="3.257 6.786 0.605" euler="0 0 3.1416">
+      <geom name="ent19_box" type="box" pos="0 0 0" size="0.0415 0.027 0.005" rgba="0.1271 0.497 0.8768 1"/>
+      <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.0415 0.027 0.005" rgba="0.1271 0.497 0.8768 1"/>
     </body>
-    <body name="ent20" mocap="true" pos="3.244 6.88 0.7395" euler="0 0 3.1416">
-      <geom name="ent20_box" type="box" pos="0 0 -50" size="0.0695 0.0695 0.1395" rgba="0.2738 0.5985 0.6305 1"/>
-      <geom name="ent20_ell" type="ellipsoid" pos="0 0 0" size="0.0695 0.0695 0.1395" rgba="0.2738 0.5985 0.6305 1"/>
+    <body name="ent20" mocap="true" pos="0.971 1.552 0.5855" euler="0 0 0">
+      <geom name="ent20_box" type="box" pos="0 0 -50" size="0.0675 0.0675 0.1355" rgba="0.2985 0.6305 0.6111 1"/>
+      <geom name="ent20_ell" type="ellipsoid" pos="0 0 0" size="0.0675 0.0675 0.1355" rgba="0.2985 0.6305 0.6111 1"/>
     </body>
-    <body name="ent21" mocap="true" pos="1.6735 1.524 0.4855" euler="0 0 0">
-      <geom name="ent21_box" type="box" pos="0 0 -50" size="0.091 0.091 0.0355" rgba="0.2826 0.4844 0.8401 1"/>
-      <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.091 0.091 0.0355" rgba="0.2826 0.4844 0.8401 1"/>
+    <body name="ent21" mocap="true" pos="1.3 1.848 0.484" euler="0 0 0">
+      <geom name="ent21_box" type="box" pos="0 0 -50" size="0.088 0.088 0.034" rgba="0.2901 0.4651 0.8135 1"/>
+      <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.088 0.088 0.034" rgba="0.2901 0.4651 0.8135 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="3.056 6.88 0.648" euler="0 0 3.1416">
-      <geom name="ent22_box" type="box" pos="0 0 0" size="0.0955 0.0575 0.048" rgba="0.6731 0.7853 0.9223 1"/>
-      <geom name="ent22_ell" type="ellipsoid" pos="0 0 -50" size="0.0955 0.0575 0.048" rgba="0.6731 0.7853 0.9223 1"/>
+    <body name="ent22" mocap="true" pos="5.277 2.997 0.558" euler="0 0 1.5708">
+      <geom name="ent22_box" type="box" pos="0 0 -50" size="0.026 0.026 0.008" rgba="0.7723 0.5252 0.1204 1"/>
+      <geom name="ent22_ell" type="ellipsoid" pos="0 0 0" size="0.026 0.026 0.008" rgba="0.7723 0.5252 0.1204 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="0.15 4.52 0.097" euler="0 0 -1.5708">
-      <geom name="ent23_box" type="box" pos="0 0 -50" size="0.0225 0.0225 0.007" rgba="0.6204 0.5997 0.1424 1"/>
-      <geom name="ent23_ell" type="ellipsoid" pos="0 0 0" size="0.0225 0.0225 0.007" rgba="0.6204 0.5997 0.1424 1"/>
+    <body name="ent23" mocap="true" pos="3.257 6.9287 0.65" euler="0 0 3.1416">
+      <geom name="ent23_box" type="box" pos="0 0 0" size="0.1 0.06 0.05" rgba="0.6092 0.8039 0.803 1"/>
+      <geom name="ent23_ell" type="ellipsoid" pos="0 0 -50" size="0.1 0.06 0.05" rgba="0.6092 0.8039 0.803 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="3.15 6.692 0.6505" euler="0 0 3.1416">
-      <geom name="ent24_box" type="box" pos="0 0 0" size="0.101 0.0605 0.0505" rgba="0.553 0.783 0.8145 1"/>
-      <geom name="ent24_ell" type="ellipsoid" pos="0 0 -50" size="0.101 0.0605 0.0505" rgba="0.553 0.783 0.8145 1"/>
+    <body name="ent24" mocap="true" pos="5.277 2.5343 0.571" euler="0 0 1.5708">
+      <geom name="ent24_box" type="box" pos="0 0 0" size="0.1145 0.0835 0.021" rgba="0.5645 0.1717 0.224 1"/>
+      <geom name="ent24_ell" type="ellipsoid" pos="0 0 -50" size="0.1145 0.0835 0.021" rgba="0.5645 0.1717 0.224 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="3.056 6.692 0.6195" euler="0 0 3.1416">
-      <geom name="ent25_box" type="box" pos="0 0 0" size="0.106 0.077 0.0195" rgba="0.574 0.2093 0.3127 1"/>
-      <geom name="ent25_ell" type="ellipsoid" pos="0 0 -50" size="0.106 0.077 0.0195" rgba="0.574 0.2093 0.3127 1"/>
+    <body name="ent25" mocap="true" pos="1.3 1.552 0.47" euler="0 0 0">
+      <geom name="ent25_box" type="box" pos="0 0 0" size="0.1115 0.081 0.02" rgba="0.5445 0.1271 0.324 1"/>
+      <geom name="ent25_ell" type="ellipsoid" pos="0 0 -50" size="0.1115 0.081 0.02" rgba="0.5445 0.1271 0.324 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="1.3 1.876 0.4685" euler="0 0 0">
-      <geom name="ent26_box" type="box" pos="0 0 0" size="0.1025 0.0745 0.0185" rgba="0.674 0.2416 0.1904 1"/>
-      <geom name="ent26_ell" type="ellipsoid" pos="0 0 -50" size="0.1025 0.0745 0.0185" rgba="0.674 0.2416 0.1904 1"/>
+    <body name="ent26" mocap="true" pos="3.043 6.786 0.6525" euler="0 0 3.1416">
+      <geom name="ent26_box" type="box" pos="0 0 0" size="0.105 0.063 0.0525" rgba="0.5404 0.7214 0.8162 1"/>
+      <geom name="ent26_ell" type="ellipsoid" pos="0 0 -50" size="0.105 0.063 0.0525" rgba="0.5404 0.7214 0.8162 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="3.244 6.692 0.648" euler="0 0 3.1416">
-      <geom name="ent27_box" type="box" pos="0 0 0" size="0.0965 0.058 0.048" rgba="0.5662 0.7453 0.8003 1"/>
-      <geom name="ent27_ell" type="ellipsoid" pos="0 0 -50" size="0.0965 0.058 0.048" rgba="0.5662 0.7453 0.8003 1"/>
+    <body name="ent27" mocap="true" pos="3.043 6.6433 0.6495" euler="0 0 3.1416">
+      <geom name="ent27_box" type="box" pos="0 0 0" size="0.0995 0.0595 0.0495" rgba="0.6557 0.6701 0.9033 1"/>
+      <geom name="ent27_ell" type="ellipsoid" pos="0 0 -50" size="0.0995 0.0595 0.0495" rgba="0.6557 0.6701 0.9033 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="3.15 6.88 0.6535" euler="0 0 3.1416">
-      <geom name="ent28_box" type="box" pos="0 0 0" size="0.107 0.064 0.0535" rgba="0.5201 0.8033 0.9069 1"/>
-      <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.107 0.064 0.0535" rgba="0.5201 0.8033 0.9069 1"/>
+    <body name="ent28" mocap="true" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent28_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
     </body>
     <body name="ent29" mocap="true" pos="0 0 -50" euler="0 0 0">
       <geom name="ent29_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
@@ -260,21 +260,20 @@
     <text name="lacma.ent10" data="Cabinet"/>
     <text name="lacma.ent13" data="Drawer"/>
     <text name="lacma.ent15" data="FloorLamp on=world spot=0"/>
-    <text name="lacma.ent16" data="Box on=ent00 spot=1"/>
-    <text name="lacma.ent17" data="RemoteControl on=ent04 spot=5"/>
-    <text name="lacma.ent18" data="KeyChain on=ent02 spot=1"/>
-    <text name="lacma.ent19" data="CreditCard on=ent01 spot=0"/>
-    <text name="lacma.ent20" data="Vase on=ent03 spot=4"/>
-    <text name="lacma.ent21" data="Bowl on=ent02 spot=5"/>
-    <text name="lacma.ent22" data="TissueBox on=ent03 spot=5"/>
-    <text name="lacma.ent23" data="Watch on=ent13 spot=5"/>
-    <text name="lacma.ent24" data="TissueBox on=ent03 spot=0"/>
-    <text name="lacma.ent25" data="Book on=ent03 spot=2"/>
-    <text name="lacma.ent26" data="Book on=ent02 spot=0"/>
+    <text name="lacma.ent16" data="Box on=ent00 spot=3"/>
+    <text name="lacma.ent17" data="RemoteControl on=ent01 spot=2"/>
+    <text name="lacma.ent18" data="KeyChain on=ent01 spot=4"/>
+    <text name="lacma.ent19" data="CreditCard on=ent03 spot=2"/>
+    <text name="lacma.ent20" data="Vase on=ent02 spot=4"/>
+    <text name="lacma.ent21" data="Bowl on=ent02 spot=0"/>
+    <text name="lacma.ent22" data="Watch on=ent01 spot=3"/>
+    <text name="lacma.ent23" data="TissueBox on=ent03 spot=4"/>
+    <text name="lacma.ent24" data="Book on=ent01 spot=0"/>
+    <text name="lacma.ent25" data="Book on=ent02 spot=3"/>
+    <text name="lacma.ent26" data="TissueBox on=ent03 spot=3"/>
     <text name="lacma.ent27" data="TissueBox on=ent03 spot=1"/>
-    <text name="lacma.ent28" data="TissueBox on=ent03 spot=3"/>
   </custom>
   <keyframe>
-    <key name="start" qpos="1 3 1.5708 0 0 0 0 0"/>
+    <key name="start" qpos="1.25 4 1.5708 0 0 0 0 0"/>
   </keyframe>
 </mujoco>

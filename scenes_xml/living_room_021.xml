@@ -146,87 +146,87 @@
       <geom name="ent15_box" type="box" pos="0 0 -50" size="0.184 0.184 0.8415" rgba="0.8784 0.7951 0.6195 1"/>
       <geom name="ent15_ell" type="ellipsoid" pos="0 0 0" size="0.184 0.184 0.8415" rgba="0.8784 0.7951 0.6195 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="3.708 4.6 0.5705" euler="0 0 1.5708">
+    <body name="ent16" mocap="true" pos="5.5553 0.371 0.5705" euler="0 0 0">
       <geom name="ent16_box" type="box" pos="0 0 0" size="0.1685 0.1445 0.1205" rgba="0.8236 0.554 0.3428 1"/>
       <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.1685 0.1445 0.1205" rgba="0.8236 0.554 0.3428 1"/>
     </body>
-    <body name="ent17" mocap="true" pos="0.269 0.7 0.5615" euler="0 0 -1.5708">
+    <body name="ent17" mocap="true" pos="0.1945 0.8008 0.5615" euler="0 0 -1.5708">
       <geom name="ent17_box" type="box" pos="0 0 0" size="0.023 0.082 0.0115" rgba="0.0791 0.1093 0.2005 1"/>
       <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.023 0.082 0.0115" rgba="0.0791 0.1093 0.2005 1"/>
     </body>
-    <body name="ent18" mocap="true" pos="4.613 6.13 0.9095" euler="0 0 3.1416">
+    <body name="ent18" mocap="true" pos="4.5553 6.129 0.9095" euler="0 0 3.1416">
       <geom name="ent18_box" type="box" pos="0 0 0" size="0.0335 0.019 0.0095" rgba="0.7747 0.683 0.2787 1"/>
       <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.0335 0.019 0.0095" rgba="0.7747 0.683 0.2787 1"/>
     </body>
-    <body name="ent19" mocap="true" pos="4.092 3.8 0.455" euler="0 0 1.5708">
+    <body name="ent19" mocap="true" pos="6.3433 4.428 0.605" euler="0 0 1.5708">
       <geom name="ent19_box" type="box" pos="0 0 0" size="0.043 0.0275 0.005" rgba="0.237 0.4885 0.7232 1"/>
       <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.043 0.0275 0.005" rgba="0.237 0.4885 0.7232 1"/>
     </body>
-    <body name="ent20" mocap="true" pos="0.278 2.7915 1.3275" euler="0 0 -1.5708">
+    <body name="ent20" mocap="true" pos="0.2985 2.4 1.3275" euler="0 0 -1.5708">
       <geom name="ent20_box" type="box" pos="0 0 -50" size="0.064 0.064 0.1275" rgba="0.2442 0.6204 0.5282 1"/>
       <geom name="ent20_ell" type="ellipsoid" pos="0 0 0" size="0.064 0.064 0.1275" rgba="0.2442 0.6204 0.5282 1"/>
     </body>
-    <body name="ent21" mocap="true" pos="4.092 4.6 0.458" euler="0 0 1.5708">
+    <body name="ent21" mocap="true" pos="4.056 3.8533 0.458" euler="0 0 1.5708">
       <geom name="ent21_box" type="box" pos="0 0 0" size="0.0425 0.08 0.008" rgba="0.0912 0.0323 0.1055 1"/>
       <geom name="ent21_ell" type="ellipsoid" pos="0 0 -50" size="0.0425 0.08 0.008" rgba="0.0912 0.0323 0.1055 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="0.12 2.7915 1.2045" euler="0 0 -1.5708">
+    <body name="ent22" mocap="true" pos="0.0995 2.741 1.2045" euler="0 0 -1.5708">
       <geom name="ent22_box" type="box" pos="0 0 0" size="0.0805 0.0045 0.0045" rgba="0.98 0.8494 0.0826 1"/>
       <geom name="ent22_ell" type="ellipsoid" pos="0 0 -50" size="0.0805 0.0045 0.0045" rgba="0.98 0.8494 0.0826 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="0.278 2.4 1.254" euler="0 0 -1.5708">
+    <body name="ent23" mocap="true" pos="0.2985 2.059 1.254" euler="0 0 -1.5708">
       <geom name="ent23_box" type="box" pos="0 0 0" size="0.1075 0.0645 0.054" rgba="0.5988 0.6798 0.7993 1"/>
       <geom name="ent23_ell" type="ellipsoid" pos="0 0 -50" size="0.1075 0.0645 0.054" rgba="0.5988 0.6798 0.7993 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="6.63 4.55 0.6545" euler="0 0 1.5708">
+    <body name="ent24" mocap="true" pos="6.6687 4.428 0.6545" euler="0 0 1.5708">
       <geom name="ent24_box" type="box" pos="0 0 0" size="0.109 0.0655 0.0545" rgba="0.6216 0.7656 0.8718 1"/>
       <geom name="ent24_ell" type="ellipsoid" pos="0 0 -50" size="0.109 0.0655 0.0545" rgba="0.6216 0.7656 0.8718 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="4.2 5.886 0.947" euler="0 0 3.1416">
+    <body name="ent25" mocap="true" pos="4.5553 5.887 0.947" euler="0 0 3.1416">
       <geom name="ent25_box" type="box" pos="0 0 0" size="0.094 0.0565 0.047" rgba="0.6684 0.8291 0.7922 1"/>
       <geom name="ent25_ell" type="ellipsoid" pos="0 0 -50" size="0.094 0.0565 0.047" rgba="0.6684 0.8291 0.7922 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="3.708 4.2 0.582" euler="0 0 1.5708">
+    <body name="ent26" mocap="true" pos="5.5553 0.713 0.582" euler="0 0 0">
       <geom name="ent26_box" type="box" pos="0 0 0" size="0.1845 0.158 0.132" rgba="0.691 0.657 0.4252 1"/>
       <geom name="ent26_ell" type="ellipsoid" pos="0 0 -50" size="0.1845 0.158 0.132" rgba="0.691 0.657 0.4252 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="0.12 2.0085 1.3365" euler="0 0 -1.5708">
+    <body name="ent27" mocap="true" pos="0.0995 2.4 1.3365" euler="0 0 -1.5708">
       <geom name="ent27_box" type="box" pos="0 0 -50" size="0.068 0.068 0.1365" rgba="0.2977 0.5493 0.6488 1"/>
       <geom name="ent27_ell" type="ellipsoid" pos="0 0 0" size="0.068 0.068 0.1365" rgba="0.2977 0.5493 0.6488 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="0.12 2.4 1.2545" euler="0 0 -1.5708">
+    <body name="ent28" mocap="true" pos="0.0995 2.059 1.2545" euler="0 0 -1.5708">
       <geom name="ent28_box" type="box" pos="0 0 0" size="0.0495 0.0495 0.0545" rgba="0.9529 0.9689 0.8895 1"/>
       <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.0495 0.0495 0.0545" rgba="0.9529 0.9689 0.8895 1"/>
     </body>
-    <body name="ent29" mocap="true" pos="4.9 0.664 0.5705" euler="0 0 0">
+    <body name="ent29" mocap="true" pos="4.9 0.713 0.5705" euler="0 0 0">
       <geom name="ent29_box" type="box" pos="0 0 0" size="0.1685 0.1445 0.1205" rgba="0.7573 0.671 0.4514 1"/>
       <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.1685 0.1445 0.1205" rgba="0.7573 0.671 0.4514 1"/>
     </body>
-    <body name="ent30" mocap="true" pos="6.382 4.426 0.606" euler="0 0 1.5708">
+    <body name="ent30" mocap="true" pos="6.506 4.428 0.606" euler="0 0 1.5708">
       <geom name="ent30_box" type="box" pos="0 0 0" size="0.0775 0.006 0.006" rgba="0.0316 0.1481 0.7604 1"/>
       <geom name="ent30_ell" type="ellipsoid" pos="0 0 -50" size="0.0775 0.006 0.006" rgba="0.0316 0.1481 0.7604 1"/>
     </body>
-    <body name="ent31" mocap="true" pos="0.3625 6.1 0.068" euler="0 0 3.1416">
+    <body name="ent31" mocap="true" pos="4.056 4.2 0.488" euler="0 0 1.5708">
       <geom name="ent31_box" type="box" pos="0 0 -50" size="0.097 0.097 0.038" rgba="0.2226 0.5755 0.7747 1"/>
       <geom name="ent31_ell" type="ellipsoid" pos="0 0 0" size="0.097 0.097 0.038" rgba="0.2226 0.5755 0.7747 1"/>
     </body>
-    <body name="ent32" mocap="true" pos="6.382 4.674 0.655" euler="0 0 1.5708">
+    <body name="ent32" mocap="true" pos="6.3433 4.672 0.655" euler="0 0 1.5708">
       <geom name="ent32_box" type="box" pos="0 0 0" size="0.05 0.05 0.055" rgba="0.9494 0.8303 0.8274 1"/>
       <geom name="ent32_ell" type="ellipsoid" pos="0 0 -50" size="0.05 0.05 0.055" rgba="0.9494 0.8303 0.8274 1"/>
     </body>
-    <body name="ent33" mocap="true" pos="6.382 4.55 0.6135" euler="0 0 1.5708">
+    <body name="ent33" mocap="true" pos="3.744 4.5467 0.4635" euler="0 0 1.5708">
       <geom name="ent33_box" type="box" pos="0 0 0" size="0.0265 0.096 0.0135" rgba="0.1395 0.0562 0.2147 1"/>
       <geom name="ent33_ell" type="ellipsoid" pos="0 0 -50" size="0.0265 0.096 0.0135" rgba="0.1395 0.0562 0.2147 1"/>
     </body>
-    <body name="ent34" mocap="true" pos="6.63 4.426 0.741" euler="0 0 1.5708">
+    <body name="ent34" mocap="true" pos="6.506 4.672 0.741" euler="0 0 1.5708">
       <geom name="ent34_box" type="box" pos="0 0 -50" size="0.0705 0.0705 0.141" rgba="0.2584 0.6225 0.6038 1"/>
       <geom name="ent34_ell" type="ellipsoid" pos="0 0 0" size="0.0705 0.0705 0.141" rgba="0.2584 0.6225 0.6038 1"/>
     </body>
-    <body name="ent35" mocap="true" pos="3.708 3.8 0.572" euler="0 0 1.5708">
+    <body name="ent35" mocap="true" pos="3.744 3.8533 0.572" euler="0 0 1.5708">
       <geom name="ent35_box" type="box" pos="0 0 0" size="0.0585 0.0585 0.122" rgba="0.8155 0.7112 0.5231 1"/>
       <geom name="ent35_ell" type="ellipsoid" pos="0 0 -50" size="0.0585 0.0585 0.122" rgba="0.8155 0.7112 0.5231 1"/>
     </body>
-    <body name="ent36" mocap="true" pos="0.12 0.7 0.56" euler="0 0 -1.5708">
+    <body name="ent36" mocap="true" pos="4.056 4.5467 0.46" euler="0 0 1.5708">
       <geom name="ent36_box" type="box" pos="0 0 0" size="0.036 0.0205 0.01" rgba="0.8837 0.813 0.359 1"/>
       <geom name="ent36_ell" type="ellipsoid" pos="0 0 -50" size="0.036 0.0205 0.01" rgba="0.8837 0.813 0.359 1"/>
     </body>
@@ -262,27 +262,27 @@
     <text name="lacma.ent11" data="Safe"/>
     <text name="lacma.ent13" data="Drawer"/>
     <text name="lacma.ent15" data="FloorLamp on=world spot=0"/>
-    <text name="lacma.ent16" data="Box on=ent02 spot=2"/>
+    <text name="lacma.ent16" data="Box on=ent00 spot=5"/>
     <text name="lacma.ent17" data="RemoteControl on=ent01 spot=0"/>
     <text name="lacma.ent18" data="KeyChain on=ent05 spot=4"/>
-    <text name="lacma.ent19" data="CreditCard on=ent02 spot=4"/>
-    <text name="lacma.ent20" data="Vase on=ent04 spot=1"/>
-    <text name="lacma.ent21" data="CellPhone on=ent02 spot=5"/>
+    <text name="lacma.ent19" data="CreditCard on=ent03 spot=0"/>
+    <text name="lacma.ent20" data="Vase on=ent04 spot=0"/>
+    <text name="lacma.ent21" data="CellPhone on=ent02 spot=4"/>
     <text name="lacma.ent22" data="Pencil on=ent04 spot=4"/>
-    <text name="lacma.ent23" data="TissueBox on=ent04 spot=0"/>
-    <text name="lacma.ent24" data="TissueBox on=ent03 spot=3"/>
-    <text name="lacma.ent25" data="TissueBox on=ent05 spot=0"/>
-    <text name="lacma.ent26" data="Box on=ent02 spot=0"/>
-    <text name="lacma.ent27" data="Vase on=ent04 spot=5"/>
-    <text name="lacma.ent28" data="Mug on=ent04 spot=3"/>
+    <text name="lacma.ent23" data="TissueBox on=ent04 spot=2"/>
+    <text name="lacma.ent24" data="TissueBox on=ent03 spot=4"/>
+    <text name="lacma.ent25" data="TissueBox on=ent05 spot=1"/>
+    <text name="lacma.ent26" data="Box on=ent00 spot=2"/>
+    <text name="lacma.ent27" data="Vase on=ent04 spot=3"/>
+    <text name="lacma.ent28" data="Mug on=ent04 spot=5"/>
     <text name="lacma.ent29" data="Box on=ent00 spot=0"/>
-    <text name="lacma.ent30" data="Pen on=ent03 spot=1"/>
-    <text name="lacma.ent31" data="Bowl on=ent10 spot=5"/>
-    <text name="lacma.ent32" data="Mug on=ent03 spot=2"/>
-    <text name="lacma.ent33" data="RemoteControl on=ent03 spot=0"/>
-    <text name="lacma.ent34" data="Vase on=ent03 spot=4"/>
+    <text name="lacma.ent30" data="Pen on=ent03 spot=2"/>
+    <text name="lacma.ent31" data="Bowl on=ent02 spot=3"/>
+    <text name="lacma.ent32" data="Mug on=ent03 spot=1"/>
+    <text name="lacma.ent33" data="RemoteControl on=ent02 spot=2"/>
+    <text name="lacma.ent34" data="Vase on=ent03 spot=3"/>
     <text name="lacma.ent35" data="Statue on=ent02 spot=1"/>
-    <text name="lacma.ent36" data="KeyChain on=ent01 spot=3"/>
+    <text name="lacma.ent36" data="KeyChain on=ent02 spot=5"/>
   </custom>
   <keyframe>
     <key name="start" qpos="6.5 3.75 3.1416 0 0 0 0 0"/>

@@ -142,77 +142,77 @@
         <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.09 0.12 0.015" rgba="0.35 0.35 0.35 1"/>
       </body>
     </body>
-    <body name="ent15" mocap="true" pos="6.2495 0.2505 0.826" euler="0 0 0">
-      <geom name="ent15_box" type="box" pos="0 0 -50" size="0.1805 0.1805 0.826" rgba="0.9155 0.8271 0.6552 1"/>
-      <geom name="ent15_ell" type="ellipsoid" pos="0 0 0" size="0.1805 0.1805 0.826" rgba="0.9155 0.8271 0.6552 1"/>
+    <body name="ent15" mocap="true" pos="0.2505 5.9995 0.826" euler="0 0 0">
+      <geom name="ent15_box" type="box" pos="0 0 -50" size="0.1805 0.1805 0.826" rgba="0.8771 0.8052 0.6408 1"/>
+      <geom name="ent15_ell" type="ellipsoid" pos="0 0 0" size="0.1805 0.1805 0.826" rgba="0.8771 0.8052 0.6408 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="4.5115 2.039 0.5735" euler="0 0 0">
-      <geom name="ent16_box" type="box" pos="0 0 0" size="0.173 0.1485 0.1235" rgba="0.7165 0.6552 0.4039 1"/>
-      <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.173 0.1485 0.1235" rgba="0.7165 0.6552 0.4039 1"/>
+    <body name="ent16" mocap="true" pos="6.1173 5.3893 0.57" euler="0 0 1.5708">
+      <geom name="ent16_box" type="box" pos="0 0 0" size="0.1675 0.1435 0.12" rgba="0.8052 0.6039 0.3871 1"/>
+      <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.1675 0.1435 0.12" rgba="0.8052 0.6039 0.3871 1"/>
     </body>
-    <body name="ent17" mocap="true" pos="0.315 3.994 0.5625" euler="0 0 -1.5708">
-      <geom name="ent17_box" type="box" pos="0 0 0" size="0.0245 0.0885 0.0125" rgba="0.0976 0.1545 0.0686 1"/>
-      <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.0245 0.0885 0.0125" rgba="0.0976 0.1545 0.0686 1"/>
+    <body name="ent17" mocap="true" pos="6.264 3.132 0.6115" euler="0 0 1.5708">
+      <geom name="ent17_box" type="box" pos="0 0 0" size="0.023 0.0835 0.0115" rgba="0.1545 0.0486 0.1231 1"/>
+      <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.023 0.0835 0.0115" rgba="0.1545 0.0486 0.1231 1"/>
     </body>
-    <body name="ent18" mocap="true" pos="2.223 0.15 0.04" euler="0 0 0">
-      <geom name="ent18_box" type="box" pos="0 0 0" size="0.0345 0.0195 0.01" rgba="0.8828 0.7791 0.3425 1"/>
-      <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.0345 0.0195 0.01" rgba="0.8828 0.7791 0.3425 1"/>
+    <body name="ent18" mocap="true" pos="0.2175 3.9867 0.5605" euler="0 0 -1.5708">
+      <geom name="ent18_box" type="box" pos="0 0 0" size="0.0365 0.021 0.0105" rgba="0.8791 0.7925 0.2981 1"/>
+      <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.0365 0.021 0.0105" rgba="0.8791 0.7925 0.2981 1"/>
     </body>
-    <body name="ent19" mocap="true" pos="6.38 3.25 0.605" euler="0 0 1.5708">
-      <geom name="ent19_box" type="box" pos="0 0 0" size="0.0425 0.0275 0.005" rgba="0.2081 0.5295 0.7259 1"/>
-      <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.0425 0.0275 0.005" rgba="0.2081 0.5295 0.7259 1"/>
+    <body name="ent19" mocap="true" pos="6.264 3.368 0.605" euler="0 0 1.5708">
+      <geom name="ent19_box" type="box" pos="0 0 0" size="0.0445 0.0285 0.005" rgba="0.2295 0.4259 0.812 1"/>
+      <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.0445 0.0285 0.005" rgba="0.2295 0.4259 0.812 1"/>
     </body>
-    <body name="ent20" mocap="true" pos="6.0435 6.13 0.742" euler="0 0 3.1416">
-      <geom name="ent20_box" type="box" pos="0 0 -50" size="0.071 0.071 0.142" rgba="0.2564 0.5761 0.6451 1"/>
-      <geom name="ent20_ell" type="ellipsoid" pos="0 0 0" size="0.071 0.071 0.142" rgba="0.2564 0.5761 0.6451 1"/>
+    <body name="ent20" mocap="true" pos="4.4877 1.7705 0.5825" euler="0 0 0">
+      <geom name="ent20_box" type="box" pos="0 0 -50" size="0.066 0.066 0.1325" rgba="0.2761 0.6451 0.5555 1"/>
+      <geom name="ent20_ell" type="ellipsoid" pos="0 0 0" size="0.066 0.066 0.1325" rgba="0.2761 0.6451 0.5555 1"/>
     </body>
-    <body name="ent21" mocap="true" pos="4.2 2.039 0.568" euler="0 0 0">
-      <geom name="ent21_box" type="box" pos="0 0 0" size="0.0565 0.0565 0.118" rgba="0.6921 0.6404 0.6442 1"/>
-      <geom name="ent21_ell" type="ellipsoid" pos="0 0 -50" size="0.0565 0.0565 0.118" rgba="0.6921 0.6404 0.6442 1"/>
+    <body name="ent21" mocap="true" pos="6.1067 3.368 0.719" euler="0 0 1.5708">
+      <geom name="ent21_box" type="box" pos="0 0 0" size="0.057 0.057 0.119" rgba="0.6904 0.7442 0.6172 1"/>
+      <geom name="ent21_ell" type="ellipsoid" pos="0 0 -50" size="0.057 0.057 0.119" rgba="0.6904 0.7442 0.6172 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="0.15 2.952 0.086" euler="0 0 -1.5708">
-      <geom name="ent22_box" type="box" pos="0 0 0" size="0.051 0.051 0.056" rgba="0.9188 0.9388 0.9235 1"/>
-      <geom name="ent22_ell" type="ellipsoid" pos="0 0 -50" size="0.051 0.051 0.056" rgba="0.9188 0.9388 0.9235 1"/>
+    <body name="ent22" mocap="true" pos="0.3578 2.9213 0.0865" euler="0 0 -1.5708">
+      <geom name="ent22_box" type="box" pos="0 0 0" size="0.051 0.051 0.0565" rgba="0.9388 0.9735 0.8576 1"/>
+      <geom name="ent22_ell" type="ellipsoid" pos="0 0 -50" size="0.051 0.051 0.0565" rgba="0.9388 0.9735 0.8576 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="3.8885 1.761 0.455" euler="0 0 0">
-      <geom name="ent23_box" type="box" pos="0 0 0" size="0.043 0.028 0.005" rgba="0.1922 0.5365 0.7666 1"/>
-      <geom name="ent23_ell" type="ellipsoid" pos="0 0 -50" size="0.043 0.028 0.005" rgba="0.1922 0.5365 0.7666 1"/>
+    <body name="ent23" mocap="true" pos="0.2175 5.1133 0.555" euler="0 0 -1.5708">
+      <geom name="ent23_box" type="box" pos="0 0 0" size="0.044 0.0285 0.005" rgba="0.2365 0.4666 0.7267 1"/>
+      <geom name="ent23_ell" type="ellipsoid" pos="0 0 -50" size="0.044 0.0285 0.005" rgba="0.2365 0.4666 0.7267 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="6.2565 6.13 0.65" euler="0 0 3.1416">
-      <geom name="ent24_box" type="box" pos="0 0 0" size="0.0455 0.0455 0.05" rgba="0.8918 0.9076 0.8406 1"/>
-      <geom name="ent24_ell" type="ellipsoid" pos="0 0 -50" size="0.0455 0.0455 0.05" rgba="0.8918 0.9076 0.8406 1"/>
+    <body name="ent24" mocap="true" pos="4.2 1.7705 0.5045" euler="0 0 0">
+      <geom name="ent24_box" type="box" pos="0 0 0" size="0.0495 0.0495 0.0545" rgba="0.9076 0.8906 0.828 1"/>
+      <geom name="ent24_ell" type="ellipsoid" pos="0 0 -50" size="0.0495 0.0495 0.0545" rgba="0.9076 0.8906 0.828 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="6.0435 5.917 0.6485" euler="0 0 3.1416">
-      <geom name="ent25_box" type="box" pos="0 0 0" size="0.0975 0.0585 0.0485" rgba="0.552 0.7622 0.8069 1"/>
-      <geom name="ent25_ell" type="ellipsoid" pos="0 0 -50" size="0.0975 0.0585 0.0485" rgba="0.552 0.7622 0.8069 1"/>
+    <body name="ent25" mocap="true" pos="6.2633 5.8725 0.6465" euler="0 0 3.1416">
+      <geom name="ent25_box" type="box" pos="0 0 0" size="0.093 0.0555 0.0465" rgba="0.6122 0.7069 0.8014 1"/>
+      <geom name="ent25_ell" type="ellipsoid" pos="0 0 -50" size="0.093 0.0555 0.0465" rgba="0.6122 0.7069 0.8014 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="2.1 0.15 0.037" euler="0 0 0">
-      <geom name="ent26_box" type="box" pos="0 0 -50" size="0.0235 0.0235 0.007" rgba="0.7536 0.5779 0.1331 1"/>
-      <geom name="ent26_ell" type="ellipsoid" pos="0 0 0" size="0.0235 0.0235 0.007" rgba="0.7536 0.5779 0.1331 1"/>
+    <body name="ent26" mocap="true" pos="4.0735 6.137 0.098" euler="0 0 3.1416">
+      <geom name="ent26_box" type="box" pos="0 0 -50" size="0.0265 0.0265 0.008" rgba="0.6779 0.5331 0.124 1"/>
+      <geom name="ent26_ell" type="ellipsoid" pos="0 0 0" size="0.0265 0.0265 0.008" rgba="0.6779 0.5331 0.124 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="6.15 6.13 0.6455" euler="0 0 3.1416">
-      <geom name="ent27_box" type="box" pos="0 0 0" size="0.0905 0.0545 0.0455" rgba="0.5996 0.7056 0.879 1"/>
-      <geom name="ent27_ell" type="ellipsoid" pos="0 0 -50" size="0.0905 0.0545 0.0455" rgba="0.5996 0.7056 0.879 1"/>
+    <body name="ent27" mocap="true" pos="6.4213 3.368 0.6515" euler="0 0 1.5708">
+      <geom name="ent27_box" type="box" pos="0 0 0" size="0.103 0.062 0.0515" rgba="0.5556 0.779 0.8005 1"/>
+      <geom name="ent27_ell" type="ellipsoid" pos="0 0 -50" size="0.103 0.062 0.0515" rgba="0.5556 0.779 0.8005 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="6.148 3.366 0.6055" euler="0 0 1.5708">
-      <geom name="ent28_box" type="box" pos="0 0 0" size="0.0705 0.0055 0.0055" rgba="0.1221 0.263 0.6404 1"/>
-      <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.0705 0.0055 0.0055" rgba="0.1221 0.263 0.6404 1"/>
+    <body name="ent28" mocap="true" pos="6.2633 6.1745 0.606" euler="0 0 3.1416">
+      <geom name="ent28_box" type="box" pos="0 0 0" size="0.077 0.006 0.006" rgba="0.163 0.1404 0.7595 1"/>
+      <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.077 0.006 0.006" rgba="0.163 0.1404 0.7595 1"/>
     </body>
-    <body name="ent29" mocap="true" pos="6.2565 5.917 0.6535" euler="0 0 3.1416">
-      <geom name="ent29_box" type="box" pos="0 0 0" size="0.1075 0.0645 0.0535" rgba="0.5783 0.7951 0.8365 1"/>
-      <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.1075 0.0645 0.0535" rgba="0.5783 0.7951 0.8365 1"/>
+    <body name="ent29" mocap="true" pos="6.0367 5.8725 0.651" euler="0 0 3.1416">
+      <geom name="ent29_box" type="box" pos="0 0 0" size="0.1025 0.0615 0.051" rgba="0.6451 0.7365 0.7711 1"/>
+      <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.1025 0.0615 0.051" rgba="0.6451 0.7365 0.7711 1"/>
     </body>
-    <body name="ent30" mocap="true" pos="4.2 1.761 0.4635" euler="0 0 0">
-      <geom name="ent30_box" type="box" pos="0 0 0" size="0.153 0.108 0.0135" rgba="0.2746 0.3665 0.3438 1"/>
-      <geom name="ent30_ell" type="ellipsoid" pos="0 0 -50" size="0.153 0.108 0.0135" rgba="0.2746 0.3665 0.3438 1"/>
+    <body name="ent30" mocap="true" pos="4.2 2.0295 0.4635" euler="0 0 0">
+      <geom name="ent30_box" type="box" pos="0 0 0" size="0.154 0.1085 0.0135" rgba="0.3665 0.3138 0.4334 1"/>
+      <geom name="ent30_ell" type="ellipsoid" pos="0 0 -50" size="0.154 0.1085 0.0135" rgba="0.3665 0.3138 0.4334 1"/>
     </body>
-    <body name="ent31" mocap="true" pos="3.8885 2.039 0.466" euler="0 0 0">
-      <geom name="ent31_box" type="box" pos="0 0 0" size="0.1815 0.128 0.016" rgba="0.4042 0.2884 0.4426 1"/>
-      <geom name="ent31_ell" type="ellipsoid" pos="0 0 -50" size="0.1815 0.128 0.016" rgba="0.4042 0.2884 0.4426 1"/>
+    <body name="ent31" mocap="true" pos="0.2175 4.212 0.6995" euler="0 0 -1.5708">
+      <geom name="ent31_box" type="box" pos="0 0 -50" size="0.0745 0.0745 0.1495" rgba="0.2384 0.6626 0.5673 1"/>
+      <geom name="ent31_ell" type="ellipsoid" pos="0 0 0" size="0.0745 0.0745 0.1495" rgba="0.2384 0.6626 0.5673 1"/>
     </body>
-    <body name="ent32" mocap="true" pos="0.315 5.106 0.6845" euler="0 0 -1.5708">
-      <geom name="ent32_box" type="box" pos="0 0 -50" size="0.067 0.067 0.1345" rgba="0.226 0.5918 0.6296 1"/>
-      <geom name="ent32_ell" type="ellipsoid" pos="0 0 0" size="0.067 0.067 0.1345" rgba="0.226 0.5918 0.6296 1"/>
+    <body name="ent32" mocap="true" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent32_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent32_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
     </body>
     <body name="ent33" mocap="true" pos="0 0 -50" euler="0 0 0">
       <geom name="ent33_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
@@ -261,25 +261,24 @@
     <text name="lacma.ent11" data="Safe"/>
     <text name="lacma.ent13" data="Drawer"/>
     <text name="lacma.ent15" data="FloorLamp on=world spot=0"/>
-    <text name="lacma.ent16" data="Box on=ent02 spot=2"/>
-    <text name="lacma.ent17" data="RemoteControl on=ent01 spot=2"/>
-    <text name="lacma.ent18" data="KeyChain on=ent11 spot=5"/>
+    <text name="lacma.ent16" data="Box on=ent00 spot=5"/>
+    <text name="lacma.ent17" data="RemoteControl on=ent06 spot=2"/>
+    <text name="lacma.ent18" data="KeyChain on=ent01 spot=5"/>
     <text name="lacma.ent19" data="CreditCard on=ent06 spot=3"/>
-    <text name="lacma.ent20" data="Vase on=ent03 spot=5"/>
-    <text name="lacma.ent21" data="Statue on=ent02 spot=0"/>
-    <text name="lacma.ent22" data="Mug on=ent10 spot=5"/>
-    <text name="lacma.ent23" data="CreditCard on=ent02 spot=4"/>
-    <text name="lacma.ent24" data="Mug on=ent03 spot=4"/>
-    <text name="lacma.ent25" data="TissueBox on=ent03 spot=2"/>
-    <text name="lacma.ent26" data="Watch on=ent11 spot=3"/>
-    <text name="lacma.ent27" data="TissueBox on=ent03 spot=3"/>
-    <text name="lacma.ent28" data="Pen on=ent06 spot=2"/>
+    <text name="lacma.ent20" data="Vase on=ent02 spot=5"/>
+    <text name="lacma.ent21" data="Statue on=ent06 spot=1"/>
+    <text name="lacma.ent22" data="Mug on=ent10 spot=2"/>
+    <text name="lacma.ent23" data="CreditCard on=ent01 spot=4"/>
+    <text name="lacma.ent24" data="Mug on=ent02 spot=3"/>
+    <text name="lacma.ent25" data="TissueBox on=ent03 spot=0"/>
+    <text name="lacma.ent26" data="Watch on=ent13 spot=4"/>
+    <text name="lacma.ent27" data="TissueBox on=ent06 spot=5"/>
+    <text name="lacma.ent28" data="Pen on=ent03 spot=4"/>
     <text name="lacma.ent29" data="TissueBox on=ent03 spot=1"/>
-    <text name="lacma.ent30" data="Laptop on=ent02 spot=3"/>
-    <text name="lacma.ent31" data="Laptop on=ent02 spot=1"/>
-    <text name="lacma.ent32" data="Vase on=ent01 spot=1"/>
+    <text name="lacma.ent30" data="Laptop on=ent02 spot=0"/>
+    <text name="lacma.ent31" data="Vase on=ent01 spot=3"/>
   </custom>
   <keyframe>
-    <key name="start" qpos="3 5 1.5708 0 0 0 0 0"/>
+    <key name="start" qpos="1.5 4.75 0 0 0 0 0 0"/>
   </keyframe>
 </mujoco>

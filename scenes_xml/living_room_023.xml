@@ -142,77 +142,77 @@
         <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.09 0.12 0.015" rgba="0.35 0.35 0.35 1"/>
       </body>
     </body>
-    <body name="ent15" mocap="true" pos="5.9965 5.2465 0.838" euler="0 0 0">
-      <geom name="ent15_box" type="box" pos="0 0 -50" size="0.1835 0.1835 0.838" rgba="0.8116 0.7902 0.5865 1"/>
-      <geom name="ent15_ell" type="ellipsoid" pos="0 0 0" size="0.1835 0.1835 0.838" rgba="0.8116 0.7902 0.5865 1"/>
+    <body name="ent15" mocap="true" pos="5.9965 0.2535 0.838" euler="0 0 0">
+      <geom name="ent15_box" type="box" pos="0 0 -50" size="0.1835 0.1835 0.838" rgba="0.7865 0.8164 0.5947 1"/>
+      <geom name="ent15_ell" type="ellipsoid" pos="0 0 0" size="0.1835 0.1835 0.838" rgba="0.7865 0.8164 0.5947 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="4.6685 4.696 0.5775" euler="0 0 3.1416">
-      <geom name="ent16_box" type="box" pos="0 0 0" size="0.1785 0.153 0.1275" rgba="0.6948 0.5836 0.4642 1"/>
-      <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.1785 0.153 0.1275" rgba="0.6948 0.5836 0.4642 1"/>
+    <body name="ent16" mocap="true" pos="2.891 5.094 0.5665" euler="0 0 3.1416">
+      <geom name="ent16_box" type="box" pos="0 0 0" size="0.163 0.1395 0.1165" rgba="0.7336 0.6642 0.4748 1"/>
+      <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.163 0.1395 0.1165" rgba="0.7336 0.6642 0.4748 1"/>
     </body>
-    <body name="ent17" mocap="true" pos="0.289 0.95 0.5635" euler="0 0 -1.5708">
-      <geom name="ent17_box" type="box" pos="0 0 0" size="0.0275 0.0985 0.0135" rgba="0.1785 0.109 0.0639 1"/>
-      <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.0275 0.0985 0.0135" rgba="0.1785 0.109 0.0639 1"/>
+    <body name="ent17" mocap="true" pos="6.0325 0.9412 0.6135" euler="0 0 1.5708">
+      <geom name="ent17_box" type="box" pos="0 0 0" size="0.027 0.0965 0.0135" rgba="0.0439 0.1092 0.1553 1"/>
+      <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.027 0.0965 0.0135" rgba="0.0439 0.1092 0.1553 1"/>
     </body>
-    <body name="ent18" mocap="true" pos="5.799 2.192 0.91" euler="0 0 1.5708">
-      <geom name="ent18_box" type="box" pos="0 0 0" size="0.0345 0.0195 0.01" rgba="0.7827 0.8027 0.3669 1"/>
-      <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.0345 0.0195 0.01" rgba="0.7827 0.8027 0.3669 1"/>
+    <body name="ent18" mocap="true" pos="5.8875 1.1588 0.609" euler="0 0 1.5708">
+      <geom name="ent18_box" type="box" pos="0 0 0" size="0.032 0.0185 0.009" rgba="0.9027 0.8169 0.3116 1"/>
+      <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.032 0.0185 0.009" rgba="0.9027 0.8169 0.3116 1"/>
     </body>
-    <body name="ent19" mocap="true" pos="2 5.314 1.205" euler="0 0 3.1416">
-      <geom name="ent19_box" type="box" pos="0 0 0" size="0.043 0.028 0.005" rgba="0.1532 0.569 0.7676 1"/>
-      <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.043 0.028 0.005" rgba="0.1532 0.569 0.7676 1"/>
+    <body name="ent19" mocap="true" pos="0.3367 3.6122 0.0945" euler="0 0 -1.5708">
+      <geom name="ent19_box" type="box" pos="0 0 0" size="0.04 0.026 0.0045" rgba="0.1676 0.5139 0.8006 1"/>
+      <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.04 0.026 0.0045" rgba="0.1676 0.5139 0.8006 1"/>
     </body>
-    <body name="ent20" mocap="true" pos="5.935 1.05 0.7425" euler="0 0 1.5708">
-      <geom name="ent20_box" type="box" pos="0 0 -50" size="0.071 0.071 0.1425" rgba="0.2805 0.5449 0.6544 1"/>
-      <geom name="ent20_ell" type="ellipsoid" pos="0 0 0" size="0.071 0.071 0.1425" rgba="0.2805 0.5449 0.6544 1"/>
+    <body name="ent20" mocap="true" pos="5.9975 4.0762 0.7365" euler="0 0 1.5708">
+      <geom name="ent20_box" type="box" pos="0 0 -50" size="0.0685 0.0685 0.1365" rgba="0.2449 0.6544 0.5659 1"/>
+      <geom name="ent20_ell" type="ellipsoid" pos="0 0 0" size="0.0685 0.0685 0.1365" rgba="0.2449 0.6544 0.5659 1"/>
     </body>
-    <body name="ent21" mocap="true" pos="2.274 5.314 1.219" euler="0 0 3.1416">
-      <geom name="ent21_box" type="box" pos="0 0 0" size="0.1055 0.0765 0.019" rgba="0.5375 0.1559 0.1774 1"/>
-      <geom name="ent21_ell" type="ellipsoid" pos="0 0 -50" size="0.1055 0.0765 0.019" rgba="0.5375 0.1559 0.1774 1"/>
+    <body name="ent21" mocap="true" pos="2 5.2705 1.2185" euler="0 0 3.1416">
+      <geom name="ent21_box" type="box" pos="0 0 0" size="0.1015 0.074 0.0185" rgba="0.5274 0.1284 0.2014 1"/>
+      <geom name="ent21_ell" type="ellipsoid" pos="0 0 -50" size="0.1015 0.074 0.0185" rgba="0.5274 0.1284 0.2014 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="1.726 5.38 1.218" euler="0 0 3.1416">
-      <geom name="ent22_box" type="box" pos="0 0 0" size="0.1 0.073 0.018" rgba="0.6759 0.2338 0.1825 1"/>
-      <geom name="ent22_ell" type="ellipsoid" pos="0 0 -50" size="0.1 0.073 0.018" rgba="0.6759 0.2338 0.1825 1"/>
+    <body name="ent22" mocap="true" pos="0.2045 0.6315 0.572" euler="0 0 -1.5708">
+      <geom name="ent22_box" type="box" pos="0 0 0" size="0.1205 0.0875 0.022" rgba="0.6338 0.1325 0.2886 1"/>
+      <geom name="ent22_ell" type="ellipsoid" pos="0 0 -50" size="0.1205 0.0875 0.022" rgba="0.6338 0.1325 0.2886 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="0.289 0.433 0.558" euler="0 0 -1.5708">
-      <geom name="ent23_box" type="box" pos="0 0 -50" size="0.026 0.026 0.008" rgba="0.7408 0.5634 0.1405 1"/>
-      <geom name="ent23_ell" type="ellipsoid" pos="0 0 0" size="0.026 0.026 0.008" rgba="0.7408 0.5634 0.1405 1"/>
+    <body name="ent23" mocap="true" pos="5.9975 3.8238 0.608" euler="0 0 1.5708">
+      <geom name="ent23_box" type="box" pos="0 0 -50" size="0.0265 0.0265 0.008" rgba="0.6405 0.6027 0.2051 1"/>
+      <geom name="ent23_ell" type="ellipsoid" pos="0 0 0" size="0.0265 0.0265 0.008" rgba="0.6405 0.6027 0.2051 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="4.158 1.8665 0.4575" euler="0 0 1.5708">
-      <geom name="ent24_box" type="box" pos="0 0 0" size="0.04 0.0755 0.0075" rgba="0.1492 0.179 0.1417 1"/>
-      <geom name="ent24_ell" type="ellipsoid" pos="0 0 -50" size="0.04 0.0755 0.0075" rgba="0.1492 0.179 0.1417 1"/>
+    <body name="ent24" mocap="true" pos="0.2045 1.2685 0.558" euler="0 0 -1.5708">
+      <geom name="ent24_box" type="box" pos="0 0 0" size="0.0425 0.0795 0.008" rgba="0.179 0.1217 0.1987 1"/>
+      <geom name="ent24_ell" type="ellipsoid" pos="0 0 -50" size="0.0425 0.0795 0.008" rgba="0.179 0.1217 0.1987 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="4.442 1.55 0.4665" euler="0 0 1.5708">
-      <geom name="ent25_box" type="box" pos="0 0 0" size="0.1865 0.132 0.0165" rgba="0.2995 0.2988 0.359 1"/>
-      <geom name="ent25_ell" type="ellipsoid" pos="0 0 -50" size="0.1865 0.132 0.0165" rgba="0.2995 0.2988 0.359 1"/>
+    <body name="ent25" mocap="true" pos="4.169 1.55 0.464" euler="0 0 1.5708">
+      <geom name="ent25_box" type="box" pos="0 0 0" size="0.1595 0.1125 0.014" rgba="0.329 0.3811 0.3977 1"/>
+      <geom name="ent25_ell" type="ellipsoid" pos="0 0 -50" size="0.1595 0.1125 0.014" rgba="0.329 0.3811 0.3977 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="2 5.38 1.2365" euler="0 0 3.1416">
-      <geom name="ent26_box" type="box" pos="0 0 -50" size="0.0935 0.0935 0.0365" rgba="0.2824 0.4453 0.8094 1"/>
-      <geom name="ent26_ell" type="ellipsoid" pos="0 0 0" size="0.0935 0.0935 0.0365" rgba="0.2824 0.4453 0.8094 1"/>
+    <body name="ent26" mocap="true" pos="0.3555 1.9723 0.064" euler="0 0 -1.5708">
+      <geom name="ent26_box" type="box" pos="0 0 -50" size="0.088 0.088 0.034" rgba="0.2453 0.4594 0.9051 1"/>
+      <geom name="ent26_ell" type="ellipsoid" pos="0 0 0" size="0.088 0.088 0.034" rgba="0.2453 0.4594 0.9051 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="1.726 5.314 1.208" euler="0 0 3.1416">
-      <geom name="ent27_box" type="box" pos="0 0 -50" size="0.0265 0.0265 0.008" rgba="0.6614 0.5788 0.1499 1"/>
-      <geom name="ent27_ell" type="ellipsoid" pos="0 0 0" size="0.0265 0.0265 0.008" rgba="0.6614 0.5788 0.1499 1"/>
+    <body name="ent27" mocap="true" pos="5.8292 4.0762 0.607" euler="0 0 1.5708">
+      <geom name="ent27_box" type="box" pos="0 0 -50" size="0.024 0.024 0.007" rgba="0.6499 0.6688 0.1746 1"/>
+      <geom name="ent27_ell" type="ellipsoid" pos="0 0 0" size="0.024 0.024 0.007" rgba="0.6499 0.6688 0.1746 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="6.13 1.1475 0.608" euler="0 0 1.5708">
-      <geom name="ent28_box" type="box" pos="0 0 0" size="0.0435 0.0815 0.008" rgba="0.1689 0.0471 0.1155 1"/>
-      <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.0435 0.0815 0.008" rgba="0.1689 0.0471 0.1155 1"/>
+    <body name="ent28" mocap="true" pos="0.2045 0.4192 0.558" euler="0 0 -1.5708">
+      <geom name="ent28_box" type="box" pos="0 0 0" size="0.0435 0.0815 0.008" rgba="0.0471 0.0955 0.1668 1"/>
+      <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.0435 0.0815 0.008" rgba="0.0471 0.0955 0.1668 1"/>
     </body>
-    <body name="ent29" mocap="true" pos="4.158 1.2335 0.466" euler="0 0 1.5708">
-      <geom name="ent29_box" type="box" pos="0 0 0" size="0.18 0.127 0.016" rgba="0.429 0.3853 0.3711 1"/>
-      <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.18 0.127 0.016" rgba="0.429 0.3853 0.3711 1"/>
+    <body name="ent29" mocap="true" pos="6.1072 2.7 0.952" euler="0 0 1.5708">
+      <geom name="ent29_box" type="box" pos="0 0 0" size="0.1045 0.0625 0.052" rgba="0.6255 0.6727 0.8514 1"/>
+      <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.1045 0.0625 0.052" rgba="0.6255 0.6727 0.8514 1"/>
     </body>
-    <body name="ent30" mocap="true" pos="5.865 4.0825 0.6515" euler="0 0 1.5708">
-      <geom name="ent30_box" type="box" pos="0 0 0" size="0.103 0.062 0.0515" rgba="0.6014 0.7945 0.7809 1"/>
-      <geom name="ent30_ell" type="ellipsoid" pos="0 0 -50" size="0.103 0.062 0.0515" rgba="0.6014 0.7945 0.7809 1"/>
+    <body name="ent30" mocap="true" pos="4.431 1.841 0.487" euler="0 0 1.5708">
+      <geom name="ent30_box" type="box" pos="0 0 -50" size="0.095 0.095 0.037" rgba="0.2309 0.5303 0.868 1"/>
+      <geom name="ent30_ell" type="ellipsoid" pos="0 0 0" size="0.095 0.095 0.037" rgba="0.2309 0.5303 0.868 1"/>
     </body>
-    <body name="ent31" mocap="true" pos="0.344 2.15 0.0665" euler="0 0 -1.5708">
-      <geom name="ent31_box" type="box" pos="0 0 -50" size="0.0935 0.0935 0.0365" rgba="0.318 0.5476 0.7871 1"/>
-      <geom name="ent31_ell" type="ellipsoid" pos="0 0 0" size="0.0935 0.0935 0.0365" rgba="0.318 0.5476 0.7871 1"/>
+    <body name="ent31" mocap="true" pos="6.0325 1.1588 0.608" euler="0 0 1.5708">
+      <geom name="ent31_box" type="box" pos="0 0 -50" size="0.0265 0.0265 0.008" rgba="0.689 0.5677 0.2431 1"/>
+      <geom name="ent31_ell" type="ellipsoid" pos="0 0 0" size="0.0265 0.0265 0.008" rgba="0.689 0.5677 0.2431 1"/>
     </body>
-    <body name="ent32" mocap="true" pos="5.799 2.7 0.9075" euler="0 0 1.5708">
-      <geom name="ent32_box" type="box" pos="0 0 -50" size="0.0245 0.0245 0.0075" rgba="0.7431 0.6041 0.2689 1"/>
-      <geom name="ent32_ell" type="ellipsoid" pos="0 0 0" size="0.0245 0.0245 0.0075" rgba="0.7431 0.6041 0.2689 1"/>
+    <body name="ent32" mocap="true" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent32_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent32_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
     </body>
     <body name="ent33" mocap="true" pos="0 0 -50" euler="0 0 0">
       <geom name="ent33_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
@@ -262,25 +262,24 @@
     <text name="lacma.ent10" data="Cabinet"/>
     <text name="lacma.ent13" data="Drawer"/>
     <text name="lacma.ent15" data="FloorLamp on=world spot=0"/>
-    <text name="lacma.ent16" data="Box on=ent00 spot=1"/>
-    <text name="lacma.ent17" data="RemoteControl on=ent01 spot=0"/>
-    <text name="lacma.ent18" data="KeyChain on=ent06 spot=1"/>
-    <text name="lacma.ent19" data="CreditCard on=ent05 spot=0"/>
-    <text name="lacma.ent20" data="Vase on=ent03 spot=0"/>
-    <text name="lacma.ent21" data="Book on=ent05 spot=1"/>
-    <text name="lacma.ent22" data="Book on=ent05 spot=5"/>
-    <text name="lacma.ent23" data="Watch on=ent01 spot=2"/>
-    <text name="lacma.ent24" data="CellPhone on=ent02 spot=2"/>
-    <text name="lacma.ent25" data="Laptop on=ent02 spot=3"/>
-    <text name="lacma.ent26" data="Bowl on=ent05 spot=3"/>
-    <text name="lacma.ent27" data="Watch on=ent05 spot=2"/>
-    <text name="lacma.ent28" data="CellPhone on=ent03 spot=5"/>
-    <text name="lacma.ent29" data="Laptop on=ent02 spot=1"/>
-    <text name="lacma.ent30" data="TissueBox on=ent08 spot=2"/>
-    <text name="lacma.ent31" data="Bowl on=ent10 spot=0"/>
-    <text name="lacma.ent32" data="Watch on=ent06 spot=0"/>
+    <text name="lacma.ent16" data="Box on=ent00 spot=5"/>
+    <text name="lacma.ent17" data="RemoteControl on=ent03 spot=2"/>
+    <text name="lacma.ent18" data="KeyChain on=ent03 spot=1"/>
+    <text name="lacma.ent19" data="CreditCard on=ent13 spot=1"/>
+    <text name="lacma.ent20" data="Vase on=ent08 spot=3"/>
+    <text name="lacma.ent21" data="Book on=ent05 spot=0"/>
+    <text name="lacma.ent22" data="Book on=ent01 spot=3"/>
+    <text name="lacma.ent23" data="Watch on=ent08 spot=2"/>
+    <text name="lacma.ent24" data="CellPhone on=ent01 spot=2"/>
+    <text name="lacma.ent25" data="Laptop on=ent02 spot=0"/>
+    <text name="lacma.ent26" data="Bowl on=ent10 spot=2"/>
+    <text name="lacma.ent27" data="Watch on=ent08 spot=1"/>
+    <text name="lacma.ent28" data="CellPhone on=ent01 spot=5"/>
+    <text name="lacma.ent29" data="TissueBox on=ent06 spot=3"/>
+    <text name="lacma.ent30" data="Bowl on=ent02 spot=5"/>
+    <text name="lacma.ent31" data="Watch on=ent03 spot=3"/>
   </custom>
   <keyframe>
-    <key name="start" qpos="2 3 0 0 0 0 0 0"/>
+    <key name="start" qpos="1.25 0.5 4.7124 0 0 0 0 0"/>
   </keyframe>
 </mujoco>

@@ -142,97 +142,97 @@
         <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.09 0.12 0.015" rgba="0.35 0.35 0.35 1"/>
       </body>
     </body>
-    <body name="ent15" mocap="true" pos="0.249 5.251 0.817" euler="0 0 0">
-      <geom name="ent15_box" type="box" pos="0 0 -50" size="0.179 0.179 0.817" rgba="0.8874 0.7542 0.5708 1"/>
-      <geom name="ent15_ell" type="ellipsoid" pos="0 0 0" size="0.179 0.179 0.817" rgba="0.8874 0.7542 0.5708 1"/>
+    <body name="ent15" mocap="true" pos="0.249 0.249 0.817" euler="0 0 0">
+      <geom name="ent15_box" type="box" pos="0 0 -50" size="0.179 0.179 0.817" rgba="0.8042 0.7208 0.6276 1"/>
+      <geom name="ent15_ell" type="ellipsoid" pos="0 0 0" size="0.179 0.179 0.817" rgba="0.8042 0.7208 0.6276 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="4.469 2.9555 0.5715" euler="0 0 1.5708">
-      <geom name="ent16_box" type="box" pos="0 0 0" size="0.17 0.146 0.1215" rgba="0.7867 0.66 0.441 1"/>
-      <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.17 0.146 0.1215" rgba="0.7867 0.66 0.441 1"/>
+    <body name="ent16" mocap="true" pos="4.4195 3.4 0.5805" euler="0 0 1.5708">
+      <geom name="ent16_box" type="box" pos="0 0 0" size="0.183 0.157 0.1305" rgba="0.81 0.641 0.3454 1"/>
+      <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.183 0.157 0.1305" rgba="0.81 0.641 0.3454 1"/>
     </body>
-    <body name="ent17" mocap="true" pos="4.031 3.4 0.4615" euler="0 0 1.5708">
-      <geom name="ent17_box" type="box" pos="0 0 0" size="0.0235 0.084 0.0115" rgba="0.1941 0.1221 0.1533 1"/>
-      <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.0235 0.084 0.0115" rgba="0.1941 0.1221 0.1533 1"/>
+    <body name="ent17" mocap="true" pos="0.1143 1.7977 0.6115" euler="0 0 -1.5708">
+      <geom name="ent17_box" type="box" pos="0 0 0" size="0.0225 0.0815 0.0115" rgba="0.1221 0.1333 0.1824 1"/>
+      <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.0225 0.0815 0.0115" rgba="0.1221 0.1333 0.1824 1"/>
     </body>
-    <body name="ent18" mocap="true" pos="5.701 2.233 0.1005" euler="0 0 1.5708">
-      <geom name="ent18_box" type="box" pos="0 0 0" size="0.037 0.021 0.0105" rgba="0.9219 0.7121 0.3645 1"/>
-      <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.037 0.021 0.0105" rgba="0.9219 0.7121 0.3645 1"/>
+    <body name="ent18" mocap="true" pos="1.3623 5.4252 0.611" euler="0 0 3.1416">
+      <geom name="ent18_box" type="box" pos="0 0 0" size="0.038 0.022 0.011" rgba="0.8121 0.8145 0.2521 1"/>
+      <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.038 0.022 0.011" rgba="0.8121 0.8145 0.2521 1"/>
     </body>
-    <body name="ent19" mocap="true" pos="4.469 3.8445 0.4545" euler="0 0 1.5708">
-      <geom name="ent19_box" type="box" pos="0 0 0" size="0.04 0.026 0.0045" rgba="0.2273 0.4812 0.8179 1"/>
-      <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.04 0.026 0.0045" rgba="0.2273 0.4812 0.8179 1"/>
+    <body name="ent19" mocap="true" pos="1.1377 5.1258 0.6055" euler="0 0 3.1416">
+      <geom name="ent19_box" type="box" pos="0 0 0" size="0.046 0.0295 0.0055" rgba="0.1812 0.5179 0.8796 1"/>
+      <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.046 0.0295 0.0055" rgba="0.1812 0.5179 0.8796 1"/>
     </body>
-    <body name="ent20" mocap="true" pos="1.25 5.38 0.754" euler="0 0 3.1416">
-      <geom name="ent20_box" type="box" pos="0 0 -50" size="0.077 0.077 0.154" rgba="0.2905 0.543 0.679 1"/>
-      <geom name="ent20_ell" type="ellipsoid" pos="0 0 0" size="0.077 0.077 0.154" rgba="0.2905 0.543 0.679 1"/>
+    <body name="ent20" mocap="true" pos="2.7447 5.242 1.3385" euler="0 0 3.1416">
+      <geom name="ent20_box" type="box" pos="0 0 -50" size="0.069 0.069 0.1385" rgba="0.243 0.679 0.6108 1"/>
+      <geom name="ent20_ell" type="ellipsoid" pos="0 0 0" size="0.069 0.069 0.1385" rgba="0.243 0.679 0.6108 1"/>
     </body>
-    <body name="ent21" mocap="true" pos="1.25 5.171 0.671" euler="0 0 3.1416">
-      <geom name="ent21_box" type="box" pos="0 0 -50" size="0.0355 0.0355 0.071" rgba="0.9483 0.9522 0.7357 1"/>
-      <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.0355 0.0355 0.071" rgba="0.9483 0.9522 0.7357 1"/>
+    <body name="ent21" mocap="true" pos="2.1553 5.414 1.2755" euler="0 0 3.1416">
+      <geom name="ent21_box" type="box" pos="0 0 -50" size="0.0375 0.0375 0.0755" rgba="0.98 0.8857 0.8197 1"/>
+      <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.0375 0.0375 0.0755" rgba="0.98 0.8857 0.8197 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="1.3545 5.171 0.6055" euler="0 0 3.1416">
-      <geom name="ent22_box" type="box" pos="0 0 0" size="0.046 0.03 0.0055" rgba="0.1437 0.5084 0.875 1"/>
-      <geom name="ent22_ell" type="ellipsoid" pos="0 0 -50" size="0.046 0.03 0.0055" rgba="0.1437 0.5084 0.875 1"/>
+    <body name="ent22" mocap="true" pos="4.4195 3.0237 0.4545" euler="0 0 1.5708">
+      <geom name="ent22_box" type="box" pos="0 0 0" size="0.0395 0.0255 0.0045" rgba="0.2084 0.575 0.7564 1"/>
+      <geom name="ent22_ell" type="ellipsoid" pos="0 0 -50" size="0.0395 0.0255 0.0045" rgba="0.2084 0.575 0.7564 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="4.85 0.22 0.4595" euler="0 0 0">
-      <geom name="ent23_box" type="box" pos="0 0 0" size="0.142 0.0945 0.0095" rgba="0.7919 0.8268 0.8094 1"/>
-      <geom name="ent23_ell" type="ellipsoid" pos="0 0 -50" size="0.142 0.0945 0.0095" rgba="0.7919 0.8268 0.8094 1"/>
+    <body name="ent23" mocap="true" pos="4.0805 3.4 0.4595" euler="0 0 1.5708">
+      <geom name="ent23_box" type="box" pos="0 0 0" size="0.143 0.0955 0.0095" rgba="0.8268 0.8394 0.7802 1"/>
+      <geom name="ent23_ell" type="ellipsoid" pos="0 0 -50" size="0.143 0.0955 0.0095" rgba="0.8268 0.8394 0.7802 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="4.031 2.9555 0.5025" euler="0 0 1.5708">
-      <geom name="ent24_box" type="box" pos="0 0 0" size="0.0475 0.0475 0.0525" rgba="0.869 0.9731 0.8613 1"/>
-      <geom name="ent24_ell" type="ellipsoid" pos="0 0 -50" size="0.0475 0.0475 0.0525" rgba="0.869 0.9731 0.8613 1"/>
+    <body name="ent24" mocap="true" pos="0.3938 4.202 0.083" euler="0 0 -1.5708">
+      <geom name="ent24_box" type="box" pos="0 0 0" size="0.048 0.048 0.053" rgba="0.9731 0.9113 0.9147 1"/>
+      <geom name="ent24_ell" type="ellipsoid" pos="0 0 -50" size="0.048 0.048 0.053" rgba="0.9731 0.9113 0.9147 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="2.772 5.38 1.208" euler="0 0 3.1416">
-      <geom name="ent25_box" type="box" pos="0 0 0" size="0.043 0.081 0.008" rgba="0.1402 0.0243 0.184 1"/>
-      <geom name="ent25_ell" type="ellipsoid" pos="0 0 -50" size="0.043 0.081 0.008" rgba="0.1402 0.0243 0.184 1"/>
+    <body name="ent25" mocap="true" pos="1.1377 5.4252 0.6075" euler="0 0 3.1416">
+      <geom name="ent25_box" type="box" pos="0 0 0" size="0.0395 0.074 0.0075" rgba="0.0243 0.164 0.1052 1"/>
+      <geom name="ent25_ell" type="ellipsoid" pos="0 0 -50" size="0.0395 0.074 0.0075" rgba="0.0243 0.164 0.1052 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="4.031 3.8445 0.455" euler="0 0 1.5708">
-      <geom name="ent26_box" type="box" pos="0 0 0" size="0.0415 0.027 0.005" rgba="0.274 0.4653 0.7721 1"/>
-      <geom name="ent26_ell" type="ellipsoid" pos="0 0 -50" size="0.0415 0.027 0.005" rgba="0.274 0.4653 0.7721 1"/>
+    <body name="ent26" mocap="true" pos="2.45 5.242 1.2055" euler="0 0 3.1416">
+      <geom name="ent26_box" type="box" pos="0 0 0" size="0.0465 0.03 0.0055" rgba="0.1653 0.4721 0.8253 1"/>
+      <geom name="ent26_ell" type="ellipsoid" pos="0 0 -50" size="0.0465 0.03 0.0055" rgba="0.1653 0.4721 0.8253 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="4.85 0.55 0.463" euler="0 0 0">
-      <geom name="ent27_box" type="box" pos="0 0 0" size="0.026 0.093 0.013" rgba="0.1084 0.0485 0.1984 1"/>
-      <geom name="ent27_ell" type="ellipsoid" pos="0 0 -50" size="0.026 0.093 0.013" rgba="0.1084 0.0485 0.1984 1"/>
+    <body name="ent27" mocap="true" pos="1.3623 5.2755 0.6115" euler="0 0 3.1416">
+      <geom name="ent27_box" type="box" pos="0 0 0" size="0.0235 0.0845 0.0115" rgba="0.0485 0.1784 0.0648 1"/>
+      <geom name="ent27_ell" type="ellipsoid" pos="0 0 -50" size="0.0235 0.0845 0.0115" rgba="0.0485 0.1784 0.0648 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="4.469 3.4 0.4635" euler="0 0 1.5708">
-      <geom name="ent28_box" type="box" pos="0 0 0" size="0.154 0.1085 0.0135" rgba="0.4171 0.2787 0.4375 1"/>
-      <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.154 0.1085 0.0135" rgba="0.4171 0.2787 0.4375 1"/>
+    <body name="ent28" mocap="true" pos="4.0805 3.0237 0.4665" euler="0 0 1.5708">
+      <geom name="ent28_box" type="box" pos="0 0 0" size="0.1845 0.13 0.0165" rgba="0.2787 0.4075 0.3292 1"/>
+      <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.1845 0.13 0.0165" rgba="0.2787 0.4075 0.3292 1"/>
     </body>
-    <body name="ent29" mocap="true" pos="0.15 4.4 0.0815" euler="0 0 -1.5708">
-      <geom name="ent29_box" type="box" pos="0 0 0" size="0.047 0.047 0.0515" rgba="0.8564 0.9759 0.8684 1"/>
-      <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.047 0.047 0.0515" rgba="0.8564 0.9759 0.8684 1"/>
+    <body name="ent29" mocap="true" pos="0.1143 1.95 0.652" euler="0 0 -1.5708">
+      <geom name="ent29_box" type="box" pos="0 0 0" size="0.0475 0.0475 0.052" rgba="0.9184 0.8334 0.8135 1"/>
+      <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.0475 0.0475 0.052" rgba="0.9184 0.8334 0.8135 1"/>
     </body>
-    <body name="ent30" mocap="true" pos="2.772 5.276 1.2185" euler="0 0 3.1416">
-      <geom name="ent30_box" type="box" pos="0 0 0" size="0.101 0.0735 0.0185" rgba="0.6033 0.2405 0.1725 1"/>
-      <geom name="ent30_ell" type="ellipsoid" pos="0 0 -50" size="0.101 0.0735 0.0185" rgba="0.6033 0.2405 0.1725 1"/>
+    <body name="ent30" mocap="true" pos="2.7447 5.414 1.22" euler="0 0 3.1416">
+      <geom name="ent30_box" type="box" pos="0 0 0" size="0.1105 0.0805 0.02" rgba="0.6405 0.1225 0.1887 1"/>
+      <geom name="ent30_ell" type="ellipsoid" pos="0 0 -50" size="0.1105 0.0805 0.02" rgba="0.6405 0.1225 0.1887 1"/>
     </body>
-    <body name="ent31" mocap="true" pos="0.12 1.95 0.6645" euler="0 0 -1.5708">
-      <geom name="ent31_box" type="box" pos="0 0 -50" size="0.0325 0.0325 0.0645" rgba="0.9375 0.867 0.6982 1"/>
-      <geom name="ent31_ell" type="ellipsoid" pos="0 0 0" size="0.0325 0.0325 0.0645" rgba="0.9375 0.867 0.6982 1"/>
+    <body name="ent31" mocap="true" pos="2.1553 5.242 1.269" euler="0 0 3.1416">
+      <geom name="ent31_box" type="box" pos="0 0 -50" size="0.0345 0.0345 0.069" rgba="0.8982 0.8247 0.7077 1"/>
+      <geom name="ent31_ell" type="ellipsoid" pos="0 0 0" size="0.0345 0.0345 0.069" rgba="0.8982 0.8247 0.7077 1"/>
     </body>
-    <body name="ent32" mocap="true" pos="2.45 5.276 1.327" euler="0 0 3.1416">
-      <geom name="ent32_box" type="box" pos="0 0 -50" size="0.0635 0.0635 0.127" rgba="0.3429 0.6677 0.576 1"/>
-      <geom name="ent32_ell" type="ellipsoid" pos="0 0 0" size="0.0635 0.0635 0.127" rgba="0.3429 0.6677 0.576 1"/>
+    <body name="ent32" mocap="true" pos="2.602 0.194 0.6975" euler="0 0 0">
+      <geom name="ent32_box" type="box" pos="0 0 -50" size="0.074 0.074 0.1475" rgba="0.3677 0.576 0.6129 1"/>
+      <geom name="ent32_ell" type="ellipsoid" pos="0 0 0" size="0.074 0.074 0.1475" rgba="0.3677 0.576 0.6129 1"/>
     </body>
-    <body name="ent33" mocap="true" pos="2.3 0.268 0.5575" euler="0 0 0">
-      <geom name="ent33_box" type="box" pos="0 0 0" size="0.0405 0.076 0.0075" rgba="0.1373 0.1499 0.1472 1"/>
-      <geom name="ent33_ell" type="ellipsoid" pos="0 0 -50" size="0.0405 0.076 0.0075" rgba="0.1373 0.1499 0.1472 1"/>
+    <body name="ent33" mocap="true" pos="0.1143 2.1023 0.608" euler="0 0 -1.5708">
+      <geom name="ent33_box" type="box" pos="0 0 0" size="0.042 0.0785 0.008" rgba="0.1272 0.1689 0.0517 1"/>
+      <geom name="ent33_ell" type="ellipsoid" pos="0 0 -50" size="0.042 0.0785 0.008" rgba="0.1272 0.1689 0.0517 1"/>
     </body>
-    <body name="ent34" mocap="true" pos="1.1455 5.171 0.608" euler="0 0 3.1416">
-      <geom name="ent34_box" type="box" pos="0 0 0" size="0.0435 0.0815 0.008" rgba="0.0543 0.082 0.0919 1"/>
-      <geom name="ent34_ell" type="ellipsoid" pos="0 0 -50" size="0.0435 0.0815 0.008" rgba="0.0543 0.082 0.0919 1"/>
+    <body name="ent34" mocap="true" pos="0.3427 1.95 0.607" euler="0 0 -1.5708">
+      <geom name="ent34_box" type="box" pos="0 0 0" size="0.0375 0.0705 0.007" rgba="0.082 0.0719 0.0952 1"/>
+      <geom name="ent34_ell" type="ellipsoid" pos="0 0 -50" size="0.0375 0.0705 0.007" rgba="0.082 0.0719 0.0952 1"/>
     </body>
-    <body name="ent35" mocap="true" pos="4.1145 0.55 0.4595" euler="0 0 0">
-      <geom name="ent35_box" type="box" pos="0 0 0" size="0.1455 0.097 0.0095" rgba="0.9152 0.7868 0.8058 1"/>
-      <geom name="ent35_ell" type="ellipsoid" pos="0 0 -50" size="0.1455 0.097 0.0095" rgba="0.9152 0.7868 0.8058 1"/>
+    <body name="ent35" mocap="true" pos="4.4195 3.7763 0.461" euler="0 0 1.5708">
+      <geom name="ent35_box" type="box" pos="0 0 0" size="0.162 0.108 0.011" rgba="0.8358 0.8283 0.8301 1"/>
+      <geom name="ent35_ell" type="ellipsoid" pos="0 0 -50" size="0.162 0.108 0.011" rgba="0.8358 0.8283 0.8301 1"/>
     </body>
-    <body name="ent36" mocap="true" pos="1.816 0.268 0.6715" euler="0 0 0">
-      <geom name="ent36_box" type="box" pos="0 0 0" size="0.0585 0.0585 0.1215" rgba="0.7432 0.7467 0.5633 1"/>
-      <geom name="ent36_ell" type="ellipsoid" pos="0 0 -50" size="0.0585 0.0585 0.1215" rgba="0.7432 0.7467 0.5633 1"/>
+    <body name="ent36" mocap="true" pos="2.4007 0.194 0.674" euler="0 0 0">
+      <geom name="ent36_box" type="box" pos="0 0 0" size="0.0595 0.0595 0.124" rgba="0.7967 0.6633 0.6187 1"/>
+      <geom name="ent36_ell" type="ellipsoid" pos="0 0 -50" size="0.0595 0.0595 0.124" rgba="0.7967 0.6633 0.6187 1"/>
     </body>
-    <body name="ent37" mocap="true" pos="2.128 5.276 1.206" euler="0 0 3.1416">
-      <geom name="ent37_box" type="box" pos="0 0 0" size="0.077 0.006 0.006" rgba="0.0712 0.2398 0.7553 1"/>
-      <geom name="ent37_ell" type="ellipsoid" pos="0 0 -50" size="0.077 0.006 0.006" rgba="0.0712 0.2398 0.7553 1"/>
+    <body name="ent37" mocap="true" pos="0.3427 1.7977 0.606" euler="0 0 -1.5708">
+      <geom name="ent37_box" type="box" pos="0 0 0" size="0.0725 0.006 0.006" rgba="0.1553 0.1437 0.7728 1"/>
+      <geom name="ent37_ell" type="ellipsoid" pos="0 0 -50" size="0.0725 0.006 0.006" rgba="0.1553 0.1437 0.7728 1"/>
     </body>
     <body name="ent38" mocap="true" pos="0 0 -50" euler="0 0 0">
       <geom name="ent38_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
@@ -260,30 +260,30 @@
     <text name="lacma.ent10" data="Cabinet"/>
     <text name="lacma.ent13" data="Drawer"/>
     <text name="lacma.ent15" data="FloorLamp on=world spot=0"/>
-    <text name="lacma.ent16" data="Box on=ent02 spot=4"/>
-    <text name="lacma.ent17" data="RemoteControl on=ent02 spot=0"/>
-    <text name="lacma.ent18" data="KeyChain on=ent13 spot=1"/>
-    <text name="lacma.ent19" data="CreditCard on=ent02 spot=5"/>
-    <text name="lacma.ent20" data="Vase on=ent06 spot=3"/>
-    <text name="lacma.ent21" data="Candle on=ent06 spot=0"/>
-    <text name="lacma.ent22" data="CreditCard on=ent06 spot=1"/>
-    <text name="lacma.ent23" data="Newspaper on=ent00 spot=3"/>
-    <text name="lacma.ent24" data="Mug on=ent02 spot=1"/>
-    <text name="lacma.ent25" data="CellPhone on=ent04 spot=4"/>
-    <text name="lacma.ent26" data="CreditCard on=ent02 spot=2"/>
-    <text name="lacma.ent27" data="RemoteControl on=ent00 spot=0"/>
-    <text name="lacma.ent28" data="Laptop on=ent02 spot=3"/>
-    <text name="lacma.ent29" data="Mug on=ent10 spot=3"/>
-    <text name="lacma.ent30" data="Book on=ent04 spot=1"/>
-    <text name="lacma.ent31" data="Candle on=ent03 spot=3"/>
-    <text name="lacma.ent32" data="Vase on=ent04 spot=0"/>
-    <text name="lacma.ent33" data="CellPhone on=ent01 spot=0"/>
-    <text name="lacma.ent34" data="CellPhone on=ent06 spot=2"/>
-    <text name="lacma.ent35" data="Newspaper on=ent00 spot=1"/>
+    <text name="lacma.ent16" data="Box on=ent02 spot=3"/>
+    <text name="lacma.ent17" data="RemoteControl on=ent03 spot=5"/>
+    <text name="lacma.ent18" data="KeyChain on=ent06 spot=4"/>
+    <text name="lacma.ent19" data="CreditCard on=ent06 spot=1"/>
+    <text name="lacma.ent20" data="Vase on=ent04 spot=1"/>
+    <text name="lacma.ent21" data="Candle on=ent04 spot=5"/>
+    <text name="lacma.ent22" data="CreditCard on=ent02 spot=4"/>
+    <text name="lacma.ent23" data="Newspaper on=ent02 spot=0"/>
+    <text name="lacma.ent24" data="Mug on=ent10 spot=2"/>
+    <text name="lacma.ent25" data="CellPhone on=ent06 spot=5"/>
+    <text name="lacma.ent26" data="CreditCard on=ent04 spot=0"/>
+    <text name="lacma.ent27" data="RemoteControl on=ent06 spot=2"/>
+    <text name="lacma.ent28" data="Laptop on=ent02 spot=1"/>
+    <text name="lacma.ent29" data="Mug on=ent03 spot=3"/>
+    <text name="lacma.ent30" data="Book on=ent04 spot=4"/>
+    <text name="lacma.ent31" data="Candle on=ent04 spot=2"/>
+    <text name="lacma.ent32" data="Vase on=ent01 spot=3"/>
+    <text name="lacma.ent33" data="CellPhone on=ent03 spot=4"/>
+    <text name="lacma.ent34" data="CellPhone on=ent03 spot=0"/>
+    <text name="lacma.ent35" data="Newspaper on=ent02 spot=5"/>
     <text name="lacma.ent36" data="Statue on=ent01 spot=1"/>
-    <text name="lacma.ent37" data="Pen on=ent04 spot=2"/>
+    <text name="lacma.ent37" data="Pen on=ent03 spot=2"/>
   </custom>
   <keyframe>
-    <key name="start" qpos="3.75 4.75 0 0 0 0 0 0"/>
+    <key name="start" qpos="4.25 5 4.7124 0 0 0 0 0"/>
   </keyframe>
 </mujoco>

@@ -143,60 +143,60 @@
       </body>
     </body>
     <body name="ent15" mocap="true" pos="0.2405 6.0095 0.7795" euler="0 0 0">
-      <geom name="ent15_box" type="box" pos="0 0 -50" size="0.1705 0.1705 0.7795" rgba="0.7786 0.8499 0.6195 1"/>
-      <geom name="ent15_ell" type="ellipsoid" pos="0 0 0" size="0.1705 0.1705 0.7795" rgba="0.7786 0.8499 0.6195 1"/>
+      <geom name="ent15_box" type="box" pos="0 0 -50" size="0.1705 0.1705 0.7795" rgba="0.8999 0.7695 0.5843 1"/>
+      <geom name="ent15_ell" type="ellipsoid" pos="0 0 0" size="0.1705 0.1705 0.7795" rgba="0.8999 0.7695 0.5843 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="0.22 3.0045 0.5645" euler="0 0 -1.5708">
-      <geom name="ent16_box" type="box" pos="0 0 0" size="0.1605 0.1375 0.1145" rgba="0.722 0.6701 0.418 1"/>
-      <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.1605 0.1375 0.1145" rgba="0.722 0.6701 0.418 1"/>
+    <body name="ent16" mocap="true" pos="0.674 2.2 0.5725" euler="0 0 -1.5708">
+      <geom name="ent16_box" type="box" pos="0 0 0" size="0.1715 0.147 0.1225" rgba="0.722 0.6701 0.418 1"/>
+      <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.1715 0.147 0.1225" rgba="0.722 0.6701 0.418 1"/>
     </body>
-    <body name="ent17" mocap="true" pos="0.12 4.964 0.563" euler="0 0 -1.5708">
-      <geom name="ent17_box" type="box" pos="0 0 0" size="0.026 0.093 0.013" rgba="0.0465 0.0794 0.147 1"/>
-      <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.026 0.093 0.013" rgba="0.0465 0.0794 0.147 1"/>
+    <body name="ent17" mocap="true" pos="0.252 4.4307 0.563" euler="0 0 -1.5708">
+      <geom name="ent17_box" type="box" pos="0 0 0" size="0.026 0.093 0.013" rgba="0.0794 0.127 0.1378 1"/>
+      <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.026 0.093 0.013" rgba="0.0794 0.127 0.1378 1"/>
     </body>
-    <body name="ent18" mocap="true" pos="0.12 3.636 0.56" euler="0 0 -1.5708">
-      <geom name="ent18_box" type="box" pos="0 0 0" size="0.035 0.02 0.01" rgba="0.8241 0.7916 0.277 1"/>
-      <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.035 0.02 0.01" rgba="0.8241 0.7916 0.277 1"/>
+    <body name="ent18" mocap="true" pos="0.9115 5.9108 0.1005" euler="0 0 3.1416">
+      <geom name="ent18_box" type="box" pos="0 0 0" size="0.037 0.0215 0.0105" rgba="0.8241 0.7916 0.277 1"/>
+      <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.037 0.0215 0.0105" rgba="0.8241 0.7916 0.277 1"/>
     </body>
-    <body name="ent19" mocap="true" pos="6.4 6.059 1.205" euler="0 0 3.1416">
-      <geom name="ent19_box" type="box" pos="0 0 0" size="0.0445 0.0285 0.005" rgba="0.1384 0.4644 0.8018 1"/>
-      <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.0445 0.0285 0.005" rgba="0.1384 0.4644 0.8018 1"/>
+    <body name="ent19" mocap="true" pos="0.252 3.6467 0.555" euler="0 0 -1.5708">
+      <geom name="ent19_box" type="box" pos="0 0 0" size="0.0445 0.0285 0.005" rgba="0.1644 0.5018 0.8351 1"/>
+      <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.0445 0.0285 0.005" rgba="0.1644 0.5018 0.8351 1"/>
     </body>
-    <body name="ent20" mocap="true" pos="0.12 4.3 0.696" euler="0 0 -1.5708">
-      <geom name="ent20_box" type="box" pos="0 0 -50" size="0.073 0.073 0.146" rgba="0.3748 0.6504 0.5248 1"/>
-      <geom name="ent20_ell" type="ellipsoid" pos="0 0 0" size="0.073 0.073 0.146" rgba="0.3748 0.6504 0.5248 1"/>
+    <body name="ent20" mocap="true" pos="0.252 3.908 0.685" euler="0 0 -1.5708">
+      <geom name="ent20_box" type="box" pos="0 0 -50" size="0.0675 0.0675 0.135" rgba="0.3748 0.6504 0.5248 1"/>
+      <geom name="ent20_ell" type="ellipsoid" pos="0 0 0" size="0.0675 0.0675 0.135" rgba="0.3748 0.6504 0.5248 1"/>
     </body>
-    <body name="ent21" mocap="true" pos="1.057 6.1 0.0975" euler="0 0 3.1416">
-      <geom name="ent21_box" type="box" pos="0 0 -50" size="0.0245 0.0245 0.0075" rgba="0.7549 0.5453 0.2087 1"/>
-      <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.0245 0.0245 0.0075" rgba="0.7549 0.5453 0.2087 1"/>
+    <body name="ent21" mocap="true" pos="6.4 6.1722 1.2075" euler="0 0 3.1416">
+      <geom name="ent21_box" type="box" pos="0 0 -50" size="0.0245 0.0245 0.0075" rgba="0.6453 0.6087 0.2083 1"/>
+      <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.0245 0.0245 0.0075" rgba="0.6453 0.6087 0.2083 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="6.574 0.397 0.6125" euler="0 0 1.5708">
-      <geom name="ent22_box" type="box" pos="0 0 0" size="0.0255 0.091 0.0125" rgba="0.1836 0.1743 0.2035 1"/>
-      <geom name="ent22_ell" type="ellipsoid" pos="0 0 -50" size="0.0255 0.091 0.0125" rgba="0.1836 0.1743 0.2035 1"/>
+    <body name="ent22" mocap="true" pos="6.5905 0.732 0.613" euler="0 0 1.5708">
+      <geom name="ent22_box" type="box" pos="0 0 0" size="0.026 0.094 0.013" rgba="0.1836 0.1743 0.2035 1"/>
+      <geom name="ent22_ell" type="ellipsoid" pos="0 0 -50" size="0.026 0.094 0.013" rgba="0.1836 0.1743 0.2035 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="6.88 0.55 0.608" euler="0 0 1.5708">
-      <geom name="ent23_box" type="box" pos="0 0 -50" size="0.026 0.026 0.008" rgba="0.6734 0.547 0.1351 1"/>
-      <geom name="ent23_ell" type="ellipsoid" pos="0 0 0" size="0.026 0.026 0.008" rgba="0.6734 0.547 0.1351 1"/>
+    <body name="ent23" mocap="true" pos="6.8635 0.732 0.608" euler="0 0 1.5708">
+      <geom name="ent23_box" type="box" pos="0 0 -50" size="0.026 0.026 0.008" rgba="0.647 0.5351 0.2075 1"/>
+      <geom name="ent23_ell" type="ellipsoid" pos="0 0 0" size="0.026 0.026 0.008" rgba="0.647 0.5351 0.2075 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="3.499 2.312 0.4855" euler="0 0 1.5708">
-      <geom name="ent24_box" type="box" pos="0 0 -50" size="0.091 0.091 0.0355" rgba="0.2607 0.4824 0.8079 1"/>
-      <geom name="ent24_ell" type="ellipsoid" pos="0 0 0" size="0.091 0.091 0.0355" rgba="0.2607 0.4824 0.8079 1"/>
+    <body name="ent24" mocap="true" pos="3.1405 1.5453 0.4865" euler="0 0 1.5708">
+      <geom name="ent24_box" type="box" pos="0 0 -50" size="0.0935 0.0935 0.0365" rgba="0.2607 0.4824 0.8079 1"/>
+      <geom name="ent24_ell" type="ellipsoid" pos="0 0 0" size="0.0935 0.0935 0.0365" rgba="0.2607 0.4824 0.8079 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="3.101 2.312 0.461" euler="0 0 1.5708">
-      <geom name="ent25_box" type="box" pos="0 0 0" size="0.1645 0.1095 0.011" rgba="0.8785 0.8125 0.8788 1"/>
-      <geom name="ent25_ell" type="ellipsoid" pos="0 0 -50" size="0.1645 0.1095 0.011" rgba="0.8785 0.8125 0.8788 1"/>
+    <body name="ent25" mocap="true" pos="0.358 1.5837 0.461" euler="0 0 -1.5708">
+      <geom name="ent25_box" type="box" pos="0 0 0" size="0.1645 0.1095 0.011" rgba="0.8125 0.9088 0.7587 1"/>
+      <geom name="ent25_ell" type="ellipsoid" pos="0 0 -50" size="0.1645 0.1095 0.011" rgba="0.8125 0.9088 0.7587 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="0.612 1.3955 0.5655" euler="0 0 -1.5708">
-      <geom name="ent26_box" type="box" pos="0 0 0" size="0.1615 0.1385 0.1155" rgba="0.7983 0.6098 0.3863 1"/>
-      <geom name="ent26_ell" type="ellipsoid" pos="0 0 -50" size="0.1615 0.1385 0.1155" rgba="0.7983 0.6098 0.3863 1"/>
+    <body name="ent26" mocap="true" pos="3.4595 1.9 0.5705" euler="0 0 1.5708">
+      <geom name="ent26_box" type="box" pos="0 0 0" size="0.1685 0.1445 0.1205" rgba="0.7983 0.6098 0.3863 1"/>
+      <geom name="ent26_ell" type="ellipsoid" pos="0 0 -50" size="0.1685 0.1445 0.1205" rgba="0.7983 0.6098 0.3863 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="3.499 1.9 0.5835" euler="0 0 1.5708">
-      <geom name="ent27_box" type="box" pos="0 0 -50" size="0.0665 0.0665 0.1335" rgba="0.3498 0.5897 0.5438 1"/>
-      <geom name="ent27_ell" type="ellipsoid" pos="0 0 0" size="0.0665 0.0665 0.1335" rgba="0.3498 0.5897 0.5438 1"/>
+    <body name="ent27" mocap="true" pos="6.5905 0.55 0.7335" euler="0 0 1.5708">
+      <geom name="ent27_box" type="box" pos="0 0 -50" size="0.0665 0.0665 0.1335" rgba="0.2897 0.5438 0.5352 1"/>
+      <geom name="ent27_ell" type="ellipsoid" pos="0 0 0" size="0.0665 0.0665 0.1335" rgba="0.2897 0.5438 0.5352 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="6.88 0.703 0.715" euler="0 0 1.5708">
-      <geom name="ent28_box" type="box" pos="0 0 0" size="0.055 0.055 0.115" rgba="0.744 0.6275 0.5923 1"/>
-      <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.055 0.055 0.115" rgba="0.744 0.6275 0.5923 1"/>
+    <body name="ent28" mocap="true" pos="6.134 6.0168 1.3155" euler="0 0 3.1416">
+      <geom name="ent28_box" type="box" pos="0 0 0" size="0.0555 0.0555 0.1155" rgba="0.744 0.6275 0.5923 1"/>
+      <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.0555 0.0555 0.1155" rgba="0.744 0.6275 0.5923 1"/>
     </body>
     <body name="ent29" mocap="true" pos="0 0 -50" euler="0 0 0">
       <geom name="ent29_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
@@ -261,21 +261,21 @@
     <text name="lacma.ent11" data="Safe"/>
     <text name="lacma.ent13" data="Drawer"/>
     <text name="lacma.ent15" data="FloorLamp on=world spot=0"/>
-    <text name="lacma.ent16" data="Box on=ent00 spot=4"/>
-    <text name="lacma.ent17" data="RemoteControl on=ent01 spot=4"/>
-    <text name="lacma.ent18" data="KeyChain on=ent01 spot=5"/>
-    <text name="lacma.ent19" data="CreditCard on=ent04 spot=0"/>
+    <text name="lacma.ent16" data="Box on=ent00 spot=0"/>
+    <text name="lacma.ent17" data="RemoteControl on=ent01 spot=0"/>
+    <text name="lacma.ent18" data="KeyChain on=ent13 spot=1"/>
+    <text name="lacma.ent19" data="CreditCard on=ent01 spot=5"/>
     <text name="lacma.ent20" data="Vase on=ent01 spot=3"/>
-    <text name="lacma.ent21" data="Watch on=ent13 spot=4"/>
-    <text name="lacma.ent22" data="RemoteControl on=ent03 spot=1"/>
-    <text name="lacma.ent23" data="Watch on=ent03 spot=3"/>
-    <text name="lacma.ent24" data="Bowl on=ent02 spot=5"/>
-    <text name="lacma.ent25" data="Newspaper on=ent02 spot=2"/>
-    <text name="lacma.ent26" data="Box on=ent00 spot=2"/>
-    <text name="lacma.ent27" data="Vase on=ent02 spot=3"/>
-    <text name="lacma.ent28" data="Statue on=ent03 spot=5"/>
+    <text name="lacma.ent21" data="Watch on=ent04 spot=3"/>
+    <text name="lacma.ent22" data="RemoteControl on=ent03 spot=2"/>
+    <text name="lacma.ent23" data="Watch on=ent03 spot=5"/>
+    <text name="lacma.ent24" data="Bowl on=ent02 spot=1"/>
+    <text name="lacma.ent25" data="Newspaper on=ent00 spot=5"/>
+    <text name="lacma.ent26" data="Box on=ent02 spot=3"/>
+    <text name="lacma.ent27" data="Vase on=ent03 spot=0"/>
+    <text name="lacma.ent28" data="Statue on=ent04 spot=2"/>
   </custom>
   <keyframe>
-    <key name="start" qpos="1.5 2.75 3.1416 0 0 0 0 0"/>
+    <key name="start" qpos="4.75 3.75 1.5708 0 0 0 0 0"/>
   </keyframe>
 </mujoco>

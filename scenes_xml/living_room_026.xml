@@ -143,100 +143,100 @@
       </body>
     </body>
     <body name="ent15" mocap="true" pos="5.758 5.008 0.7855" euler="0 0 0">
-      <geom name="ent15_box" type="box" pos="0 0 -50" size="0.172 0.172 0.7855" rgba="0.8653 0.8516 0.6693 1"/>
-      <geom name="ent15_ell" type="ellipsoid" pos="0 0 0" size="0.172 0.172 0.7855" rgba="0.8653 0.8516 0.6693 1"/>
+      <geom name="ent15_box" type="box" pos="0 0 -50" size="0.172 0.172 0.7855" rgba="0.9016 0.8193 0.6622 1"/>
+      <geom name="ent15_ell" type="ellipsoid" pos="0 0 0" size="0.172 0.172 0.7855" rgba="0.9016 0.8193 0.6622 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="0.12 1.904 1.027" euler="0 0 -1.5708">
-      <geom name="ent16_box" type="box" pos="0 0 0" size="0.1775 0.1525 0.127" rgba="0.6958 0.585 0.4542 1"/>
-      <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.1775 0.1525 0.127" rgba="0.6958 0.585 0.4542 1"/>
+    <body name="ent16" mocap="true" pos="1.6693 2.2713 0.5665" euler="0 0 0">
+      <geom name="ent16_box" type="box" pos="0 0 0" size="0.163 0.14 0.1165" rgba="0.735 0.6542 0.3582 1"/>
+      <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.163 0.14 0.1165" rgba="0.735 0.6542 0.3582 1"/>
     </body>
-    <body name="ent17" mocap="true" pos="5.238 3.5715 0.462" euler="0 0 1.5708">
-      <geom name="ent17_box" type="box" pos="0 0 0" size="0.0235 0.0855 0.012" rgba="0.089 0.1683 0.1497 1"/>
-      <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.0235 0.0855 0.012" rgba="0.089 0.1683 0.1497 1"/>
+    <body name="ent17" mocap="true" pos="3.384 0.138 0.6125" euler="0 0 0">
+      <geom name="ent17_box" type="box" pos="0 0 0" size="0.025 0.0905 0.0125" rgba="0.1683 0.1297 0.1229 1"/>
+      <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.025 0.0905 0.0125" rgba="0.1683 0.1297 0.1229 1"/>
     </body>
-    <body name="ent18" mocap="true" pos="1.599 1.8775 0.46" euler="0 0 0">
-      <geom name="ent18_box" type="box" pos="0 0 0" size="0.0345 0.0195 0.01" rgba="0.8866 0.6817 0.2433 1"/>
-      <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.0345 0.0195 0.01" rgba="0.8866 0.6817 0.2433 1"/>
+    <body name="ent18" mocap="true" pos="1.535 0.2065 0.5605" euler="0 0 0">
+      <geom name="ent18_box" type="box" pos="0 0 0" size="0.0365 0.021 0.0105" rgba="0.7817 0.6933 0.3738 1"/>
+      <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.0365 0.021 0.0105" rgba="0.7817 0.6933 0.3738 1"/>
     </body>
-    <body name="ent19" mocap="true" pos="1.599 2.3225 0.4555" euler="0 0 0">
-      <geom name="ent19_box" type="box" pos="0 0 0" size="0.0465 0.03 0.0055" rgba="0.1308 0.486 0.7239 1"/>
-      <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.0465 0.03 0.0055" rgba="0.1308 0.486 0.7239 1"/>
+    <body name="ent19" mocap="true" pos="5.193 0.3532 0.605" euler="0 0 0">
+      <geom name="ent19_box" type="box" pos="0 0 0" size="0.0435 0.0285 0.005" rgba="0.186 0.4239 0.767 1"/>
+      <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.0435 0.0285 0.005" rgba="0.186 0.4239 0.767 1"/>
     </body>
-    <body name="ent20" mocap="true" pos="0.402 1.904 1.034" euler="0 0 -1.5708">
-      <geom name="ent20_box" type="box" pos="0 0 -50" size="0.067 0.067 0.134" rgba="0.3417 0.5346 0.5401 1"/>
-      <geom name="ent20_ell" type="ellipsoid" pos="0 0 0" size="0.067 0.067 0.134" rgba="0.3417 0.5346 0.5401 1"/>
+    <body name="ent20" mocap="true" pos="1.107 0.2065 0.6975" euler="0 0 0">
+      <geom name="ent20_box" type="box" pos="0 0 -50" size="0.0735 0.0735 0.1475" rgba="0.2346 0.5401 0.6773 1"/>
+      <geom name="ent20_ell" type="ellipsoid" pos="0 0 0" size="0.0735 0.0735 0.1475" rgba="0.2346 0.5401 0.6773 1"/>
     </body>
-    <body name="ent21" mocap="true" pos="5.2345 0.351 0.655" euler="0 0 0">
-      <geom name="ent21_box" type="box" pos="0 0 0" size="0.1095 0.066 0.055" rgba="0.5944 0.7874 0.8521 1"/>
-      <geom name="ent21_ell" type="ellipsoid" pos="0 0 -50" size="0.1095 0.066 0.055" rgba="0.5944 0.7874 0.8521 1"/>
+    <body name="ent21" mocap="true" pos="3.2 0.414 0.6525" euler="0 0 0">
+      <geom name="ent21_box" type="box" pos="0 0 0" size="0.105 0.063 0.0525" rgba="0.6374 0.7521 0.8048 1"/>
+      <geom name="ent21_ell" type="ellipsoid" pos="0 0 -50" size="0.105 0.063 0.0525" rgba="0.6374 0.7521 0.8048 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="0.402 1.45 1.018" euler="0 0 -1.5708">
-      <geom name="ent22_box" type="box" pos="0 0 0" size="0.165 0.1415 0.118" rgba="0.6786 0.6664 0.3739 1"/>
-      <geom name="ent22_ell" type="ellipsoid" pos="0 0 -50" size="0.165 0.1415 0.118" rgba="0.6786 0.6664 0.3739 1"/>
+    <body name="ent22" mocap="true" pos="5.6045 3.3277 0.564" euler="0 0 1.5708">
+      <geom name="ent22_box" type="box" pos="0 0 0" size="0.1595 0.1365 0.114" rgba="0.8164 0.5739 0.433 1"/>
+      <geom name="ent22_ell" type="ellipsoid" pos="0 0 -50" size="0.1595 0.1365 0.114" rgba="0.8164 0.5739 0.433 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="2.05 2.3225 0.458" euler="0 0 0">
-      <geom name="ent23_box" type="box" pos="0 0 0" size="0.0415 0.078 0.008" rgba="0.1248 0.1031 0.0989 1"/>
-      <geom name="ent23_ell" type="ellipsoid" pos="0 0 -50" size="0.0415 0.078 0.008" rgba="0.1248 0.1031 0.0989 1"/>
+    <body name="ent23" mocap="true" pos="5.2135 1.8723 0.458" euler="0 0 1.5708">
+      <geom name="ent23_box" type="box" pos="0 0 0" size="0.0435 0.0815 0.008" rgba="0.1031 0.0789 0.1931 1"/>
+      <geom name="ent23_ell" type="ellipsoid" pos="0 0 -50" size="0.0435 0.0815 0.008" rgba="0.1031 0.0789 0.1931 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="3.044 0.12 0.622" euler="0 0 0">
-      <geom name="ent24_box" type="box" pos="0 0 0" size="0.12 0.0875 0.022" rgba="0.5478 0.2091 0.2282 1"/>
-      <geom name="ent24_ell" type="ellipsoid" pos="0 0 -50" size="0.12 0.0875 0.022" rgba="0.5478 0.2091 0.2282 1"/>
+    <body name="ent24" mocap="true" pos="0.3915 1.45 0.9185" euler="0 0 -1.5708">
+      <geom name="ent24_box" type="box" pos="0 0 0" size="0.103 0.075 0.0185" rgba="0.6091 0.1782 0.1906 1"/>
+      <geom name="ent24_ell" type="ellipsoid" pos="0 0 -50" size="0.103 0.075 0.0185" rgba="0.6091 0.1782 0.1906 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="5.238 1.6285 0.4615" euler="0 0 1.5708">
-      <geom name="ent25_box" type="box" pos="0 0 0" size="0.023 0.0835 0.0115" rgba="0.1311 0.0662 0.0987 1"/>
-      <geom name="ent25_ell" type="ellipsoid" pos="0 0 -50" size="0.023 0.0835 0.0115" rgba="0.1311 0.0662 0.0987 1"/>
+    <body name="ent25" mocap="true" pos="0.893 0.2065 0.5615" euler="0 0 0">
+      <geom name="ent25_box" type="box" pos="0 0 0" size="0.023 0.0825 0.0115" rgba="0.0662 0.0787 0.2088 1"/>
+      <geom name="ent25_ell" type="ellipsoid" pos="0 0 -50" size="0.023 0.0825 0.0115" rgba="0.0662 0.0787 0.2088 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="5.78 2.6 0.458" euler="0 0 1.5708">
-      <geom name="ent26_box" type="box" pos="0 0 0" size="0.0435 0.0815 0.008" rgba="0.1704 0.0994 0.126 1"/>
-      <geom name="ent26_ell" type="ellipsoid" pos="0 0 -50" size="0.0435 0.0815 0.008" rgba="0.1704 0.0994 0.126 1"/>
+    <body name="ent26" mocap="true" pos="5.35 0.1178 0.608" euler="0 0 0">
+      <geom name="ent26_box" type="box" pos="0 0 0" size="0.0435 0.0815 0.008" rgba="0.0994 0.106 0.1542 1"/>
+      <geom name="ent26_ell" type="ellipsoid" pos="0 0 -50" size="0.0435 0.0815 0.008" rgba="0.0994 0.106 0.1542 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="3.356 0.432 0.673" euler="0 0 0">
-      <geom name="ent27_box" type="box" pos="0 0 -50" size="0.0365 0.0365 0.073" rgba="0.8913 0.8622 0.7545 1"/>
-      <geom name="ent27_ell" type="ellipsoid" pos="0 0 0" size="0.0365 0.0365 0.073" rgba="0.8913 0.8622 0.7545 1"/>
+    <body name="ent27" mocap="true" pos="3.2 0.138 0.6685" euler="0 0 0">
+      <geom name="ent27_box" type="box" pos="0 0 -50" size="0.034 0.034 0.0685" rgba="0.9122 0.9045 0.7979 1"/>
+      <geom name="ent27_ell" type="ellipsoid" pos="0 0 0" size="0.034 0.034 0.0685" rgba="0.9122 0.9045 0.7979 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="5.4655 0.12 0.653" euler="0 0 0">
-      <geom name="ent28_box" type="box" pos="0 0 0" size="0.106 0.0635 0.053" rgba="0.6696 0.7582 0.8649 1"/>
-      <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.106 0.0635 0.053" rgba="0.6696 0.7582 0.8649 1"/>
+    <body name="ent28" mocap="true" pos="0.3915 1.8327 0.9545" euler="0 0 -1.5708">
+      <geom name="ent28_box" type="box" pos="0 0 0" size="0.1085 0.065 0.0545" rgba="0.6082 0.7649 0.7961 1"/>
+      <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.1085 0.065 0.0545" rgba="0.6082 0.7649 0.7961 1"/>
     </body>
-    <body name="ent29" mocap="true" pos="5.78 3.5715 0.506" euler="0 0 1.5708">
-      <geom name="ent29_box" type="box" pos="0 0 -50" size="0.21 0.163 0.056" rgba="0.8696 0.8557 0.5955 1"/>
-      <geom name="ent29_ell" type="ellipsoid" pos="0 0 0" size="0.21 0.163 0.056" rgba="0.8696 0.8557 0.5955 1"/>
+    <body name="ent29" mocap="true" pos="5.6045 1.8723 0.508" euler="0 0 1.5708">
+      <geom name="ent29_box" type="box" pos="0 0 -50" size="0.217 0.169 0.058" rgba="0.9557 0.7955 0.5487 1"/>
+      <geom name="ent29_ell" type="ellipsoid" pos="0 0 0" size="0.217 0.169 0.058" rgba="0.9557 0.7955 0.5487 1"/>
     </body>
-    <body name="ent30" mocap="true" pos="5.35 0.351 0.6655" euler="0 0 0">
-      <geom name="ent30_box" type="box" pos="0 0 -50" size="0.033 0.033 0.0655" rgba="0.9258 0.9142 0.7997 1"/>
-      <geom name="ent30_ell" type="ellipsoid" pos="0 0 0" size="0.033 0.033 0.0655" rgba="0.9258 0.9142 0.7997 1"/>
+    <body name="ent30" mocap="true" pos="1.6693 1.9287 0.518" euler="0 0 0">
+      <geom name="ent30_box" type="box" pos="0 0 -50" size="0.034 0.034 0.068" rgba="0.9642 0.9497 0.7358 1"/>
+      <geom name="ent30_ell" type="ellipsoid" pos="0 0 0" size="0.034 0.034 0.068" rgba="0.9642 0.9497 0.7358 1"/>
     </body>
-    <body name="ent31" mocap="true" pos="0.12 1.45 0.949" euler="0 0 -1.5708">
-      <geom name="ent31_box" type="box" pos="0 0 0" size="0.098 0.059 0.049" rgba="0.6745 0.8072 0.7952 1"/>
-      <geom name="ent31_ell" type="ellipsoid" pos="0 0 -50" size="0.098 0.059 0.049" rgba="0.6745 0.8072 0.7952 1"/>
+    <body name="ent31" mocap="true" pos="0.1305 1.8327 0.946" euler="0 0 -1.5708">
+      <geom name="ent31_box" type="box" pos="0 0 0" size="0.0915 0.055 0.046" rgba="0.6572 0.6952 0.8974 1"/>
+      <geom name="ent31_ell" type="ellipsoid" pos="0 0 -50" size="0.0915 0.055 0.046" rgba="0.6572 0.6952 0.8974 1"/>
     </body>
-    <body name="ent32" mocap="true" pos="0.478 0.293 0.6985" euler="0 0 0">
-      <geom name="ent32_box" type="box" pos="0 0 -50" size="0.074 0.074 0.1485" rgba="0.2669 0.57 0.6495 1"/>
-      <geom name="ent32_ell" type="ellipsoid" pos="0 0 0" size="0.074 0.074 0.1485" rgba="0.2669 0.57 0.6495 1"/>
+    <body name="ent32" mocap="true" pos="3.016 0.138 0.734" euler="0 0 0">
+      <geom name="ent32_box" type="box" pos="0 0 -50" size="0.067 0.067 0.134" rgba="0.27 0.6495 0.5306 1"/>
+      <geom name="ent32_ell" type="ellipsoid" pos="0 0 0" size="0.067 0.067 0.134" rgba="0.27 0.6495 0.5306 1"/>
     </body>
-    <body name="ent33" mocap="true" pos="0.12 0.996 1.014" euler="0 0 -1.5708">
-      <geom name="ent33_box" type="box" pos="0 0 0" size="0.16 0.137 0.114" rgba="0.7129 0.5593 0.394 1"/>
-      <geom name="ent33_ell" type="ellipsoid" pos="0 0 -50" size="0.16 0.137 0.114" rgba="0.7129 0.5593 0.394 1"/>
+    <body name="ent33" mocap="true" pos="5.2135 3.3277 0.5815" euler="0 0 1.5708">
+      <geom name="ent33_box" type="box" pos="0 0 0" size="0.184 0.158 0.1315" rgba="0.7093 0.594 0.3432 1"/>
+      <geom name="ent33_ell" type="ellipsoid" pos="0 0 -50" size="0.184 0.158 0.1315" rgba="0.7093 0.594 0.3432 1"/>
     </body>
-    <body name="ent34" mocap="true" pos="5.35 0.12 0.6095" euler="0 0 0">
-      <geom name="ent34_box" type="box" pos="0 0 0" size="0.0325 0.0185 0.0095" rgba="0.789 0.7219 0.2456 1"/>
-      <geom name="ent34_ell" type="ellipsoid" pos="0 0 -50" size="0.0325 0.0185 0.0095" rgba="0.789 0.7219 0.2456 1"/>
+    <body name="ent34" mocap="true" pos="1.321 0.2065 0.559" euler="0 0 0">
+      <geom name="ent34_box" type="box" pos="0 0 0" size="0.0325 0.0185 0.009" rgba="0.8219 0.6956 0.2224 1"/>
+      <geom name="ent34_ell" type="ellipsoid" pos="0 0 -50" size="0.0325 0.0185 0.009" rgba="0.8219 0.6956 0.2224 1"/>
     </body>
-    <body name="ent35" mocap="true" pos="2.501 2.3225 0.459" euler="0 0 0">
-      <geom name="ent35_box" type="box" pos="0 0 0" size="0.1355 0.0905 0.009" rgba="0.8678 0.9038 0.8096 1"/>
-      <geom name="ent35_ell" type="ellipsoid" pos="0 0 -50" size="0.1355 0.0905 0.009" rgba="0.8678 0.9038 0.8096 1"/>
+    <body name="ent35" mocap="true" pos="2.05 1.9287 0.4595" euler="0 0 0">
+      <geom name="ent35_box" type="box" pos="0 0 0" size="0.1455 0.097 0.0095" rgba="0.9038 0.8396 0.8838 1"/>
+      <geom name="ent35_ell" type="ellipsoid" pos="0 0 -50" size="0.1455 0.097 0.0095" rgba="0.9038 0.8396 0.8838 1"/>
     </body>
-    <body name="ent36" mocap="true" pos="5.4655 0.351 0.6755" euler="0 0 0">
-      <geom name="ent36_box" type="box" pos="0 0 -50" size="0.038 0.038 0.0755" rgba="0.98 0.8732 0.8016 1"/>
-      <geom name="ent36_ell" type="ellipsoid" pos="0 0 0" size="0.038 0.038 0.0755" rgba="0.98 0.8732 0.8016 1"/>
+    <body name="ent36" mocap="true" pos="5.193 0.1178 0.6735" euler="0 0 0">
+      <geom name="ent36_box" type="box" pos="0 0 -50" size="0.0365 0.0365 0.0735" rgba="0.9232 0.9516 0.7204 1"/>
+      <geom name="ent36_ell" type="ellipsoid" pos="0 0 0" size="0.0365 0.0365 0.0735" rgba="0.9232 0.9516 0.7204 1"/>
     </body>
-    <body name="ent37" mocap="true" pos="3.2 0.432 0.605" euler="0 0 0">
-      <geom name="ent37_box" type="box" pos="0 0 0" size="0.082 0.005 0.005" rgba="0.957 0.8533 0.1795 1"/>
-      <geom name="ent37_ell" type="ellipsoid" pos="0 0 -50" size="0.082 0.005 0.005" rgba="0.957 0.8533 0.1795 1"/>
+    <body name="ent37" mocap="true" pos="5.35 0.3532 0.605" euler="0 0 0">
+      <geom name="ent37_box" type="box" pos="0 0 0" size="0.085 0.005 0.005" rgba="0.957 0.8533 0.1795 1"/>
+      <geom name="ent37_ell" type="ellipsoid" pos="0 0 -50" size="0.085 0.005 0.005" rgba="0.957 0.8533 0.1795 1"/>
     </body>
-    <body name="ent38" mocap="true" pos="1.522 0.12 0.562" euler="0 0 0">
-      <geom name="ent38_box" type="box" pos="0 0 0" size="0.024 0.0865 0.012" rgba="0.078 0.1714 0.2103 1"/>
-      <geom name="ent38_ell" type="ellipsoid" pos="0 0 -50" size="0.024 0.0865 0.012" rgba="0.078 0.1714 0.2103 1"/>
+    <body name="ent38" mocap="true" pos="0.465 0.2065 0.562" euler="0 0 0">
+      <geom name="ent38_box" type="box" pos="0 0 0" size="0.024 0.0865 0.012" rgba="0.1714 0.1903 0.2024 1"/>
+      <geom name="ent38_ell" type="ellipsoid" pos="0 0 -50" size="0.024 0.0865 0.012" rgba="0.1714 0.1903 0.2024 1"/>
     </body>
   </worldbody>
   <actuator>
@@ -262,31 +262,31 @@
     <text name="lacma.ent11" data="Safe"/>
     <text name="lacma.ent13" data="Drawer"/>
     <text name="lacma.ent15" data="FloorLamp on=world spot=0"/>
-    <text name="lacma.ent16" data="Box on=ent04 spot=4"/>
-    <text name="lacma.ent17" data="RemoteControl on=ent00 spot=2"/>
-    <text name="lacma.ent18" data="KeyChain on=ent02 spot=4"/>
-    <text name="lacma.ent19" data="CreditCard on=ent02 spot=1"/>
-    <text name="lacma.ent20" data="Vase on=ent04 spot=1"/>
-    <text name="lacma.ent21" data="TissueBox on=ent03 spot=1"/>
-    <text name="lacma.ent22" data="Box on=ent04 spot=0"/>
-    <text name="lacma.ent23" data="CellPhone on=ent02 spot=0"/>
-    <text name="lacma.ent24" data="Book on=ent06 spot=4"/>
-    <text name="lacma.ent25" data="RemoteControl on=ent00 spot=1"/>
-    <text name="lacma.ent26" data="CellPhone on=ent00 spot=3"/>
-    <text name="lacma.ent27" data="Candle on=ent06 spot=2"/>
-    <text name="lacma.ent28" data="TissueBox on=ent03 spot=5"/>
-    <text name="lacma.ent29" data="Pillow on=ent00 spot=5"/>
-    <text name="lacma.ent30" data="Candle on=ent03 spot=0"/>
-    <text name="lacma.ent31" data="TissueBox on=ent04 spot=3"/>
-    <text name="lacma.ent32" data="Vase on=ent01 spot=1"/>
-    <text name="lacma.ent33" data="Box on=ent04 spot=5"/>
-    <text name="lacma.ent34" data="KeyChain on=ent03 spot=3"/>
-    <text name="lacma.ent35" data="Newspaper on=ent02 spot=2"/>
-    <text name="lacma.ent36" data="Candle on=ent03 spot=2"/>
-    <text name="lacma.ent37" data="Pencil on=ent06 spot=0"/>
-    <text name="lacma.ent38" data="RemoteControl on=ent01 spot=5"/>
+    <text name="lacma.ent16" data="Box on=ent02 spot=1"/>
+    <text name="lacma.ent17" data="RemoteControl on=ent06 spot=5"/>
+    <text name="lacma.ent18" data="KeyChain on=ent01 spot=5"/>
+    <text name="lacma.ent19" data="CreditCard on=ent03 spot=1"/>
+    <text name="lacma.ent20" data="Vase on=ent01 spot=1"/>
+    <text name="lacma.ent21" data="TissueBox on=ent06 spot=0"/>
+    <text name="lacma.ent22" data="Box on=ent00 spot=5"/>
+    <text name="lacma.ent23" data="CellPhone on=ent00 spot=1"/>
+    <text name="lacma.ent24" data="Book on=ent04 spot=0"/>
+    <text name="lacma.ent25" data="RemoteControl on=ent01 spot=0"/>
+    <text name="lacma.ent26" data="CellPhone on=ent03 spot=3"/>
+    <text name="lacma.ent27" data="Candle on=ent06 spot=3"/>
+    <text name="lacma.ent28" data="TissueBox on=ent04 spot=1"/>
+    <text name="lacma.ent29" data="Pillow on=ent00 spot=4"/>
+    <text name="lacma.ent30" data="Candle on=ent02 spot=4"/>
+    <text name="lacma.ent31" data="TissueBox on=ent04 spot=4"/>
+    <text name="lacma.ent32" data="Vase on=ent06 spot=4"/>
+    <text name="lacma.ent33" data="Box on=ent00 spot=2"/>
+    <text name="lacma.ent34" data="KeyChain on=ent01 spot=3"/>
+    <text name="lacma.ent35" data="Newspaper on=ent02 spot=3"/>
+    <text name="lacma.ent36" data="Candle on=ent03 spot=4"/>
+    <text name="lacma.ent37" data="Pencil on=ent03 spot=0"/>
+    <text name="lacma.ent38" data="RemoteControl on=ent01 spot=4"/>
   </custom>
   <keyframe>
-    <key name="start" qpos="1.5 1.25 4.7124 0 0 0 0 0"/>
+    <key name="start" qpos="1.5 1 4.7124 0 0 0 0 0"/>
   </keyframe>
 </mujoco>

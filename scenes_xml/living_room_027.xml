@@ -143,88 +143,88 @@
       </body>
     </body>
     <body name="ent15" mocap="true" pos="0.239 5.511 0.773" euler="0 0 0">
-      <geom name="ent15_box" type="box" pos="0 0 -50" size="0.169 0.169 0.773" rgba="0.8903 0.7873 0.6723 1"/>
-      <geom name="ent15_ell" type="ellipsoid" pos="0 0 0" size="0.169 0.169 0.773" rgba="0.8903 0.7873 0.6723 1"/>
+      <geom name="ent15_box" type="box" pos="0 0 -50" size="0.169 0.169 0.773" rgba="0.7912 0.8403 0.6373 1"/>
+      <geom name="ent15_ell" type="ellipsoid" pos="0 0 0" size="0.169 0.169 0.773" rgba="0.7912 0.8403 0.6373 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="3.484 5.111 0.5625" euler="0 0 3.1416">
-      <geom name="ent16_box" type="box" pos="0 0 0" size="0.1575 0.135 0.1125" rgba="0.7163 0.5642 0.3957 1"/>
-      <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.1575 0.135 0.1125" rgba="0.7163 0.5642 0.3957 1"/>
+    <body name="ent16" mocap="true" pos="5.1153 2.9355 0.5785" euler="0 0 0">
+      <geom name="ent16_box" type="box" pos="0 0 0" size="0.18 0.154 0.1285" rgba="0.7163 0.5642 0.3957 1"/>
+      <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.18 0.154 0.1285" rgba="0.7163 0.5642 0.3957 1"/>
     </body>
-    <body name="ent17" mocap="true" pos="5.178 2.891 0.4625" euler="0 0 0">
-      <geom name="ent17_box" type="box" pos="0 0 0" size="0.025 0.0905 0.0125" rgba="0.1519 0.0638 0.1385 1"/>
-      <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.025 0.0905 0.0125" rgba="0.1519 0.0638 0.1385 1"/>
+    <body name="ent17" mocap="true" pos="2.65 5.0557 0.4625" euler="0 0 3.1416">
+      <geom name="ent17_box" type="box" pos="0 0 0" size="0.025 0.0905 0.0125" rgba="0.1602 0.1519 0.0838 1"/>
+      <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.025 0.0905 0.0125" rgba="0.1602 0.1519 0.0838 1"/>
     </body>
-    <body name="ent18" mocap="true" pos="7.13 4.85 1.2105" euler="0 0 1.5708">
-      <geom name="ent18_box" type="box" pos="0 0 0" size="0.0365 0.021 0.0105" rgba="0.8803 0.7161 0.3723 1"/>
-      <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.0365 0.021 0.0105" rgba="0.8803 0.7161 0.3723 1"/>
+    <body name="ent18" mocap="true" pos="6.8217 2.3215 0.61" euler="0 0 1.5708">
+      <geom name="ent18_box" type="box" pos="0 0 0" size="0.035 0.02 0.01" rgba="0.8803 0.7161 0.3723 1"/>
+      <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.035 0.02 0.01" rgba="0.8803 0.7161 0.3723 1"/>
     </body>
-    <body name="ent19" mocap="true" pos="6.964 3.4 0.095" euler="0 0 1.5708">
-      <geom name="ent19_box" type="box" pos="0 0 0" size="0.043 0.0275 0.005" rgba="0.212 0.4664 0.8437 1"/>
-      <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.043 0.0275 0.005" rgba="0.212 0.4664 0.8437 1"/>
+    <body name="ent19" mocap="true" pos="6.9823 5.1563 1.205" euler="0 0 1.5708">
+      <geom name="ent19_box" type="box" pos="0 0 0" size="0.043 0.0275 0.005" rgba="0.2429 0.512 0.7664 1"/>
+      <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.043 0.0275 0.005" rgba="0.2429 0.512 0.7664 1"/>
     </body>
-    <body name="ent20" mocap="true" pos="7.13 5.1895 1.343" euler="0 0 1.5708">
-      <geom name="ent20_box" type="box" pos="0 0 -50" size="0.0715 0.0715 0.143" rgba="0.3564 0.6655 0.6294 1"/>
-      <geom name="ent20_ell" type="ellipsoid" pos="0 0 0" size="0.0715 0.0715 0.143" rgba="0.3564 0.6655 0.6294 1"/>
+    <body name="ent20" mocap="true" pos="2.8017 0.25 0.6975" euler="0 0 0">
+      <geom name="ent20_box" type="box" pos="0 0 -50" size="0.074 0.074 0.1475" rgba="0.3564 0.6655 0.6294 1"/>
+      <geom name="ent20_ell" type="ellipsoid" pos="0 0 0" size="0.074 0.074 0.1475" rgba="0.3564 0.6655 0.6294 1"/>
     </body>
-    <body name="ent21" mocap="true" pos="7.13 0.846 0.608" euler="0 0 1.5708">
-      <geom name="ent21_box" type="box" pos="0 0 -50" size="0.0265 0.0265 0.008" rgba="0.7634 0.5379 0.1856 1"/>
-      <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.0265 0.0265 0.008" rgba="0.7634 0.5379 0.1856 1"/>
+    <body name="ent21" mocap="true" pos="7.1643 2.5785 0.608" euler="0 0 1.5708">
+      <geom name="ent21_box" type="box" pos="0 0 -50" size="0.0265 0.0265 0.008" rgba="0.7628 0.6634 0.1379 1"/>
+      <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.0265 0.0265 0.008" rgba="0.7628 0.6634 0.1379 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="4.75 2.891 0.4595" euler="0 0 0">
-      <geom name="ent22_box" type="box" pos="0 0 0" size="0.1415 0.0945 0.0095" rgba="0.8165 0.8881 0.7407 1"/>
-      <geom name="ent22_ell" type="ellipsoid" pos="0 0 -50" size="0.1415 0.0945 0.0095" rgba="0.8165 0.8881 0.7407 1"/>
+    <body name="ent22" mocap="true" pos="3.286 5.0557 0.46" euler="0 0 3.1416">
+      <geom name="ent22_box" type="box" pos="0 0 0" size="0.1475 0.098 0.01" rgba="0.8165 0.8881 0.7407 1"/>
+      <geom name="ent22_ell" type="ellipsoid" pos="0 0 -50" size="0.1475 0.098 0.01" rgba="0.8165 0.8881 0.7407 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="7.13 2.587 0.727" euler="0 0 1.5708">
-      <geom name="ent23_box" type="box" pos="0 0 0" size="0.061 0.061 0.127" rgba="0.8273 0.7368 0.5553 1"/>
-      <geom name="ent23_ell" type="ellipsoid" pos="0 0 -50" size="0.061 0.061 0.127" rgba="0.8273 0.7368 0.5553 1"/>
+    <body name="ent23" mocap="true" pos="4.75 3.2645 0.577" euler="0 0 0">
+      <geom name="ent23_box" type="box" pos="0 0 0" size="0.061 0.061 0.127" rgba="0.8101 0.7773 0.6368 1"/>
+      <geom name="ent23_ell" type="ellipsoid" pos="0 0 -50" size="0.061 0.061 0.127" rgba="0.8101 0.7773 0.6368 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="6.838 0.554 0.6105" euler="0 0 1.5708">
-      <geom name="ent24_box" type="box" pos="0 0 0" size="0.037 0.021 0.0105" rgba="0.867 0.8016 0.251 1"/>
-      <geom name="ent24_ell" type="ellipsoid" pos="0 0 -50" size="0.037 0.021 0.0105" rgba="0.867 0.8016 0.251 1"/>
+    <body name="ent24" mocap="true" pos="6.8067 0.567 0.6095" euler="0 0 1.5708">
+      <geom name="ent24_box" type="box" pos="0 0 0" size="0.033 0.019 0.0095" rgba="0.867 0.8016 0.251 1"/>
+      <geom name="ent24_ell" type="ellipsoid" pos="0 0 -50" size="0.033 0.019 0.0095" rgba="0.867 0.8016 0.251 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="3.484 5.53 0.4605" euler="0 0 3.1416">
-      <geom name="ent25_box" type="box" pos="0 0 0" size="0.16 0.107 0.0105" rgba="0.9261 0.9188 0.7479 1"/>
-      <geom name="ent25_ell" type="ellipsoid" pos="0 0 -50" size="0.16 0.107 0.0105" rgba="0.9261 0.9188 0.7479 1"/>
+    <body name="ent25" mocap="true" pos="4.75 2.9355 0.4605" euler="0 0 0">
+      <geom name="ent25_box" type="box" pos="0 0 0" size="0.16 0.107 0.0105" rgba="0.8602 0.9261 0.8888 1"/>
+      <geom name="ent25_ell" type="ellipsoid" pos="0 0 -50" size="0.16 0.107 0.0105" rgba="0.8602 0.9261 0.8888 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="6.856 2.587 0.65" euler="0 0 1.5708">
+    <body name="ent26" mocap="true" pos="7.1607 4.85 1.25" euler="0 0 1.5708">
       <geom name="ent26_box" type="box" pos="0 0 0" size="0.0455 0.0455 0.05" rgba="0.9548 0.8273 0.9275 1"/>
       <geom name="ent26_ell" type="ellipsoid" pos="0 0 -50" size="0.0455 0.0455 0.05" rgba="0.9548 0.8273 0.9275 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="0.15 2.261 0.064" euler="0 0 -1.5708">
-      <geom name="ent27_box" type="box" pos="0 0 -50" size="0.0875 0.0875 0.034" rgba="0.294 0.5222 0.7733 1"/>
-      <geom name="ent27_ell" type="ellipsoid" pos="0 0 0" size="0.0875 0.0875 0.034" rgba="0.294 0.5222 0.7733 1"/>
+    <body name="ent27" mocap="true" pos="0.3113 2.15 0.064" euler="0 0 -1.5708">
+      <geom name="ent27_box" type="box" pos="0 0 -50" size="0.0875 0.0875 0.034" rgba="0.2775 0.494 0.8722 1"/>
+      <geom name="ent27_ell" type="ellipsoid" pos="0 0 0" size="0.0875 0.0875 0.034" rgba="0.2775 0.494 0.8722 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="5.178 3.309 0.5075" euler="0 0 0">
-      <geom name="ent28_box" type="box" pos="0 0 0" size="0.0525 0.0525 0.0575" rgba="0.8721 0.9145 0.8181 1"/>
-      <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.0525 0.0525 0.0575" rgba="0.8721 0.9145 0.8181 1"/>
+    <body name="ent28" mocap="true" pos="6.8067 0.833 0.6495" euler="0 0 1.5708">
+      <geom name="ent28_box" type="box" pos="0 0 0" size="0.045 0.045 0.0495" rgba="0.8721 0.9145 0.8181 1"/>
+      <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.045 0.045 0.0495" rgba="0.8721 0.9145 0.8181 1"/>
     </body>
-    <body name="ent29" mocap="true" pos="7.13 0.554 0.6685" euler="0 0 1.5708">
-      <geom name="ent29_box" type="box" pos="0 0 -50" size="0.034 0.034 0.0685" rgba="0.98 0.8631 0.7268 1"/>
-      <geom name="ent29_ell" type="ellipsoid" pos="0 0 0" size="0.034 0.034 0.0685" rgba="0.98 0.8631 0.7268 1"/>
+    <body name="ent29" mocap="true" pos="6.984 0.567 0.6685" euler="0 0 1.5708">
+      <geom name="ent29_box" type="box" pos="0 0 -50" size="0.034 0.034 0.0685" rgba="0.98 0.9477 0.7131 1"/>
+      <geom name="ent29_ell" type="ellipsoid" pos="0 0 0" size="0.034 0.034 0.0685" rgba="0.98 0.9477 0.7131 1"/>
     </body>
-    <body name="ent30" mocap="true" pos="6.838 0.7 0.6055" euler="0 0 1.5708">
-      <geom name="ent30_box" type="box" pos="0 0 0" size="0.0925 0.0055 0.0055" rgba="0.9737 0.855 0.1578 1"/>
-      <geom name="ent30_ell" type="ellipsoid" pos="0 0 -50" size="0.0925 0.0055 0.0055" rgba="0.9737 0.855 0.1578 1"/>
+    <body name="ent30" mocap="true" pos="6.9823 4.85 1.205" euler="0 0 1.5708">
+      <geom name="ent30_box" type="box" pos="0 0 0" size="0.0825 0.005 0.005" rgba="0.9737 0.855 0.1578 1"/>
+      <geom name="ent30_ell" type="ellipsoid" pos="0 0 -50" size="0.0825 0.005 0.005" rgba="0.9737 0.855 0.1578 1"/>
     </body>
-    <body name="ent31" mocap="true" pos="3.45 0.38 0.557" euler="0 0 0">
-      <geom name="ent31_box" type="box" pos="0 0 -50" size="0.0235 0.0235 0.007" rgba="0.7697 0.5617 0.2345 1"/>
-      <geom name="ent31_ell" type="ellipsoid" pos="0 0 0" size="0.0235 0.0235 0.007" rgba="0.7697 0.5617 0.2345 1"/>
+    <body name="ent31" mocap="true" pos="7.1613 0.833 0.607" euler="0 0 1.5708">
+      <geom name="ent31_box" type="box" pos="0 0 -50" size="0.0235 0.0235 0.007" rgba="0.6224 0.6697 0.1617 1"/>
+      <geom name="ent31_ell" type="ellipsoid" pos="0 0 0" size="0.0235 0.0235 0.007" rgba="0.6224 0.6697 0.1617 1"/>
     </body>
-    <body name="ent32" mocap="true" pos="6.856 2.45 0.655" euler="0 0 1.5708">
-      <geom name="ent32_box" type="box" pos="0 0 0" size="0.11 0.066 0.055" rgba="0.62 0.7873 0.8507 1"/>
-      <geom name="ent32_ell" type="ellipsoid" pos="0 0 -50" size="0.11 0.066 0.055" rgba="0.62 0.7873 0.8507 1"/>
+    <body name="ent32" mocap="true" pos="6.993 2.5785 0.652" euler="0 0 1.5708">
+      <geom name="ent32_box" type="box" pos="0 0 0" size="0.1045 0.0625 0.052" rgba="0.62 0.7873 0.8507 1"/>
+      <geom name="ent32_ell" type="ellipsoid" pos="0 0 -50" size="0.1045 0.0625 0.052" rgba="0.62 0.7873 0.8507 1"/>
     </body>
-    <body name="ent33" mocap="true" pos="3.45 0.12 0.568" euler="0 0 0">
-      <geom name="ent33_box" type="box" pos="0 0 0" size="0.0995 0.0725 0.018" rgba="0.5272 0.1803 0.2451 1"/>
-      <geom name="ent33_ell" type="ellipsoid" pos="0 0 -50" size="0.0995 0.0725 0.018" rgba="0.5272 0.1803 0.2451 1"/>
+    <body name="ent33" mocap="true" pos="7.1613 0.567 0.618" euler="0 0 1.5708">
+      <geom name="ent33_box" type="box" pos="0 0 0" size="0.0995 0.0725 0.018" rgba="0.63 0.1272 0.2303 1"/>
+      <geom name="ent33_ell" type="ellipsoid" pos="0 0 -50" size="0.0995 0.0725 0.018" rgba="0.63 0.1272 0.2303 1"/>
     </body>
-    <body name="ent34" mocap="true" pos="4.75 3.309 0.5735" euler="0 0 0">
-      <geom name="ent34_box" type="box" pos="0 0 0" size="0.173 0.1485 0.1235" rgba="0.703 0.5695 0.3293 1"/>
-      <geom name="ent34_ell" type="ellipsoid" pos="0 0 -50" size="0.173 0.1485 0.1235" rgba="0.703 0.5695 0.3293 1"/>
+    <body name="ent34" mocap="true" pos="2.014 5.0557 0.574" euler="0 0 3.1416">
+      <geom name="ent34_box" type="box" pos="0 0 0" size="0.174 0.149 0.124" rgba="0.703 0.5695 0.3293 1"/>
+      <geom name="ent34_ell" type="ellipsoid" pos="0 0 -50" size="0.174 0.149 0.124" rgba="0.703 0.5695 0.3293 1"/>
     </body>
-    <body name="ent35" mocap="true" pos="6.856 2.313 0.651" euler="0 0 1.5708">
-      <geom name="ent35_box" type="box" pos="0 0 0" size="0.0465 0.0465 0.051" rgba="0.9785 0.8362 0.8855 1"/>
-      <geom name="ent35_ell" type="ellipsoid" pos="0 0 -50" size="0.0465 0.0465 0.051" rgba="0.9785 0.8362 0.8855 1"/>
+    <body name="ent35" mocap="true" pos="5.1153 3.2645 0.501" euler="0 0 0">
+      <geom name="ent35_box" type="box" pos="0 0 0" size="0.0465 0.0465 0.051" rgba="0.9107 0.9785 0.7862 1"/>
+      <geom name="ent35_ell" type="ellipsoid" pos="0 0 -50" size="0.0465 0.0465 0.051" rgba="0.9107 0.9785 0.7862 1"/>
     </body>
     <body name="ent36" mocap="true" pos="0 0 -50" euler="0 0 0">
       <geom name="ent36_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
@@ -262,28 +262,28 @@
     <text name="lacma.ent10" data="Cabinet"/>
     <text name="lacma.ent13" data="Drawer"/>
     <text name="lacma.ent15" data="FloorLamp on=world spot=0"/>
-    <text name="lacma.ent16" data="Box on=ent00 spot=1"/>
-    <text name="lacma.ent17" data="RemoteControl on=ent02 spot=5"/>
-    <text name="lacma.ent18" data="KeyChain on=ent05 spot=3"/>
-    <text name="lacma.ent19" data="CreditCard on=ent13 spot=0"/>
-    <text name="lacma.ent20" data="Vase on=ent05 spot=5"/>
-    <text name="lacma.ent21" data="Watch on=ent07 spot=5"/>
-    <text name="lacma.ent22" data="Newspaper on=ent02 spot=3"/>
-    <text name="lacma.ent23" data="Statue on=ent03 spot=5"/>
-    <text name="lacma.ent24" data="KeyChain on=ent07 spot=1"/>
-    <text name="lacma.ent25" data="Newspaper on=ent00 spot=4"/>
-    <text name="lacma.ent26" data="Mug on=ent03 spot=2"/>
-    <text name="lacma.ent27" data="Bowl on=ent10 spot=4"/>
-    <text name="lacma.ent28" data="Mug on=ent02 spot=2"/>
-    <text name="lacma.ent29" data="Candle on=ent07 spot=4"/>
-    <text name="lacma.ent30" data="Pencil on=ent07 spot=0"/>
-    <text name="lacma.ent31" data="Watch on=ent01 spot=0"/>
-    <text name="lacma.ent32" data="TissueBox on=ent03 spot=0"/>
-    <text name="lacma.ent33" data="Book on=ent01 spot=3"/>
-    <text name="lacma.ent34" data="Box on=ent02 spot=0"/>
-    <text name="lacma.ent35" data="Mug on=ent03 spot=1"/>
+    <text name="lacma.ent16" data="Box on=ent02 spot=5"/>
+    <text name="lacma.ent17" data="RemoteControl on=ent00 spot=0"/>
+    <text name="lacma.ent18" data="KeyChain on=ent03 spot=0"/>
+    <text name="lacma.ent19" data="CreditCard on=ent05 spot=2"/>
+    <text name="lacma.ent20" data="Vase on=ent01 spot=4"/>
+    <text name="lacma.ent21" data="Watch on=ent03 spot=5"/>
+    <text name="lacma.ent22" data="Newspaper on=ent00 spot=1"/>
+    <text name="lacma.ent23" data="Statue on=ent02 spot=0"/>
+    <text name="lacma.ent24" data="KeyChain on=ent07 spot=0"/>
+    <text name="lacma.ent25" data="Newspaper on=ent02 spot=3"/>
+    <text name="lacma.ent26" data="Mug on=ent05 spot=3"/>
+    <text name="lacma.ent27" data="Bowl on=ent10 spot=0"/>
+    <text name="lacma.ent28" data="Mug on=ent07 spot=1"/>
+    <text name="lacma.ent29" data="Candle on=ent07 spot=2"/>
+    <text name="lacma.ent30" data="Pencil on=ent05 spot=0"/>
+    <text name="lacma.ent31" data="Watch on=ent07 spot=5"/>
+    <text name="lacma.ent32" data="TissueBox on=ent03 spot=3"/>
+    <text name="lacma.ent33" data="Book on=ent07 spot=4"/>
+    <text name="lacma.ent34" data="Box on=ent00 spot=2"/>
+    <text name="lacma.ent35" data="Mug on=ent02 spot=2"/>
   </custom>
   <keyframe>
-    <key name="start" qpos="4.25 1 1.5708 0 0 0 0 0"/>
+    <key name="start" qpos="4.25 5.5 3.1416 0 0 0 0 0"/>
   </keyframe>
 </mujoco>

@@ -143,88 +143,88 @@
       </body>
     </body>
     <body name="ent15" mocap="true" pos="5.511 4.011 0.7715" euler="0 0 0">
-      <geom name="ent15_box" type="box" pos="0 0 -50" size="0.169 0.169 0.7715" rgba="0.8434 0.7856 0.6301 1"/>
-      <geom name="ent15_ell" type="ellipsoid" pos="0 0 0" size="0.169 0.169 0.7715" rgba="0.8434 0.7856 0.6301 1"/>
+      <geom name="ent15_box" type="box" pos="0 0 -50" size="0.169 0.169 0.7715" rgba="0.7805 0.7934 0.6356 1"/>
+      <geom name="ent15_ell" type="ellipsoid" pos="0 0 0" size="0.169 0.169 0.7715" rgba="0.7805 0.7934 0.6356 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="2.925 0.585 0.571" euler="0 0 0">
-      <geom name="ent16_box" type="box" pos="0 0 0" size="0.169 0.145 0.121" rgba="0.7566 0.6524 0.3303 1"/>
-      <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.169 0.145 0.121" rgba="0.7566 0.6524 0.3303 1"/>
+    <body name="ent16" mocap="true" pos="4.2967 0.3512 0.572" euler="0 0 0">
+      <geom name="ent16_box" type="box" pos="0 0 0" size="0.1705 0.1465 0.122" rgba="0.7231 0.6066 0.4524 1"/>
+      <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.1705 0.1465 0.122" rgba="0.7231 0.6066 0.4524 1"/>
     </body>
-    <body name="ent17" mocap="true" pos="2.65 1.8215 0.462" euler="0 0 0">
-      <geom name="ent17_box" type="box" pos="0 0 0" size="0.024 0.0865 0.012" rgba="0.063 0.1799 0.118 1"/>
-      <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.024 0.0865 0.012" rgba="0.063 0.1799 0.118 1"/>
+    <body name="ent17" mocap="true" pos="2.65 1.8507 0.4615" euler="0 0 0">
+      <geom name="ent17_box" type="box" pos="0 0 0" size="0.023 0.082 0.0115" rgba="0.1108 0.063 0.1999 1"/>
+      <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.023 0.082 0.0115" rgba="0.1108 0.063 0.1999 1"/>
     </body>
-    <body name="ent18" mocap="true" pos="2.65 2.1785 0.4595" euler="0 0 0">
-      <geom name="ent18_box" type="box" pos="0 0 0" size="0.033 0.019 0.0095" rgba="0.8914 0.8219 0.2658 1"/>
-      <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.033 0.019 0.0095" rgba="0.8914 0.8219 0.2658 1"/>
+    <body name="ent18" mocap="true" pos="2.9813 2.1493 0.4595" euler="0 0 0">
+      <geom name="ent18_box" type="box" pos="0 0 0" size="0.034 0.0195 0.0095" rgba="0.8005 0.7914 0.3719 1"/>
+      <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.034 0.0195 0.0095" rgba="0.8005 0.7914 0.3719 1"/>
     </body>
-    <body name="ent19" mocap="true" pos="1.63 0.12 1.2055" euler="0 0 0">
-      <geom name="ent19_box" type="box" pos="0 0 0" size="0.046 0.03 0.0055" rgba="0.1848 0.5561 0.7634 1"/>
-      <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.046 0.03 0.0055" rgba="0.1848 0.5561 0.7634 1"/>
+    <body name="ent19" mocap="true" pos="3.95 4.1193 0.905" euler="0 0 3.1416">
+      <geom name="ent19_box" type="box" pos="0 0 0" size="0.0405 0.0265 0.005" rgba="0.2209 0.4848 0.8561 1"/>
+      <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.0405 0.0265 0.005" rgba="0.2209 0.4848 0.8561 1"/>
     </body>
-    <body name="ent20" mocap="true" pos="1.63 0.183 1.3405" euler="0 0 0">
-      <geom name="ent20_box" type="box" pos="0 0 -50" size="0.0705 0.0705 0.1405" rgba="0.2455 0.6785 0.6563 1"/>
-      <geom name="ent20_ell" type="ellipsoid" pos="0 0 0" size="0.0705 0.0705 0.1405" rgba="0.2455 0.6785 0.6563 1"/>
+    <body name="ent20" mocap="true" pos="4.3337 4.1193 1.0335" euler="0 0 3.1416">
+      <geom name="ent20_box" type="box" pos="0 0 -50" size="0.067 0.067 0.1335" rgba="0.303 0.5455 0.6785 1"/>
+      <geom name="ent20_ell" type="ellipsoid" pos="0 0 0" size="0.067 0.067 0.1335" rgba="0.303 0.5455 0.6785 1"/>
     </body>
-    <body name="ent21" mocap="true" pos="1.9 0.183 1.2555" euler="0 0 0">
-      <geom name="ent21_box" type="box" pos="0 0 0" size="0.0505 0.0505 0.0555" rgba="0.8918 0.8827 0.906 1"/>
-      <geom name="ent21_ell" type="ellipsoid" pos="0 0 -50" size="0.0505 0.0505 0.0555" rgba="0.8918 0.8827 0.906 1"/>
+    <body name="ent21" mocap="true" pos="2.3187 1.8507 0.509" euler="0 0 0">
+      <geom name="ent21_box" type="box" pos="0 0 0" size="0.0535 0.0535 0.059" rgba="0.9354 0.8918 0.8327 1"/>
+      <geom name="ent21_ell" type="ellipsoid" pos="0 0 -50" size="0.0535 0.0535 0.059" rgba="0.9354 0.8918 0.8327 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="2.53 3.69 0.516" euler="0 0 3.1416">
-      <geom name="ent22_box" type="box" pos="0 0 -50" size="0.2465 0.192 0.066" rgba="0.871 0.8327 0.618 1"/>
-      <geom name="ent22_ell" type="ellipsoid" pos="0 0 0" size="0.2465 0.192 0.066" rgba="0.871 0.8327 0.618 1"/>
+    <body name="ent22" mocap="true" pos="3.1033 0.3512 0.461" euler="0 0 0">
+      <geom name="ent22_box" type="box" pos="0 0 0" size="0.1645 0.1095 0.011" rgba="0.821 0.8827 0.838 1"/>
+      <geom name="ent22_ell" type="ellipsoid" pos="0 0 -50" size="0.1645 0.1095 0.011" rgba="0.821 0.8827 0.838 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="3.027 2.1785 0.46" euler="0 0 0">
-      <geom name="ent23_box" type="box" pos="0 0 0" size="0.1515 0.101 0.01" rgba="0.8983 0.8365 0.8541 1"/>
-      <geom name="ent23_ell" type="ellipsoid" pos="0 0 -50" size="0.1515 0.101 0.01" rgba="0.8983 0.8365 0.8541 1"/>
+    <body name="ent23" mocap="true" pos="3.95 3.8577 0.9505" euler="0 0 3.1416">
+      <geom name="ent23_box" type="box" pos="0 0 0" size="0.101 0.0605 0.0505" rgba="0.6483 0.7365 0.8841 1"/>
+      <geom name="ent23_ell" type="ellipsoid" pos="0 0 -50" size="0.101 0.0605 0.0505" rgba="0.6483 0.7365 0.8841 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="4.4055 3.847 0.9525" euler="0 0 3.1416">
-      <geom name="ent24_box" type="box" pos="0 0 0" size="0.1045 0.063 0.0525" rgba="0.5793 0.6938 0.7949 1"/>
-      <geom name="ent24_ell" type="ellipsoid" pos="0 0 -50" size="0.1045 0.063 0.0525" rgba="0.5793 0.6938 0.7949 1"/>
+    <body name="ent24" mocap="true" pos="1.64 0.2273 1.273" euler="0 0 0">
+      <geom name="ent24_box" type="box" pos="0 0 -50" size="0.0365 0.0365 0.073" rgba="0.9293 0.8438 0.6949 1"/>
+      <geom name="ent24_ell" type="ellipsoid" pos="0 0 0" size="0.0365 0.0365 0.073" rgba="0.9293 0.8438 0.6949 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="2.17 0.183 1.2675" euler="0 0 0">
-      <geom name="ent25_box" type="box" pos="0 0 -50" size="0.034 0.034 0.0675" rgba="0.8832 0.9659 0.7616 1"/>
-      <geom name="ent25_ell" type="ellipsoid" pos="0 0 0" size="0.034 0.034 0.0675" rgba="0.8832 0.9659 0.7616 1"/>
+    <body name="ent25" mocap="true" pos="2.3187 2.1493 0.4595" euler="0 0 0">
+      <geom name="ent25_box" type="box" pos="0 0 0" size="0.1445 0.0965 0.0095" rgba="0.7832 0.9159 0.8316 1"/>
+      <geom name="ent25_ell" type="ellipsoid" pos="0 0 -50" size="0.1445 0.0965 0.0095" rgba="0.7832 0.9159 0.8316 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="2.925 0.22 0.46" euler="0 0 0">
-      <geom name="ent26_box" type="box" pos="0 0 0" size="0.1515 0.101 0.01" rgba="0.9084 0.8249 0.7556 1"/>
-      <geom name="ent26_ell" type="ellipsoid" pos="0 0 -50" size="0.1515 0.101 0.01" rgba="0.9084 0.8249 0.7556 1"/>
+    <body name="ent26" mocap="true" pos="5.6277 1.55 0.6705" euler="0 0 1.5708">
+      <geom name="ent26_box" type="box" pos="0 0 -50" size="0.0355 0.0355 0.0705" rgba="0.98 0.8749 0.6856 1"/>
+      <geom name="ent26_ell" type="ellipsoid" pos="0 0 0" size="0.0355 0.0355 0.0705" rgba="0.98 0.8749 0.6856 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="5.63 1.4255 0.6685" euler="0 0 1.5708">
-      <geom name="ent27_box" type="box" pos="0 0 -50" size="0.034 0.034 0.0685" rgba="0.8817 0.9516 0.8034 1"/>
-      <geom name="ent27_ell" type="ellipsoid" pos="0 0 0" size="0.034 0.034 0.0685" rgba="0.8817 0.9516 0.8034 1"/>
+    <body name="ent27" mocap="true" pos="4.3337 3.8577 0.949" euler="0 0 3.1416">
+      <geom name="ent27_box" type="box" pos="0 0 0" size="0.0975 0.0585 0.049" rgba="0.5317 0.8016 0.9034 1"/>
+      <geom name="ent27_ell" type="ellipsoid" pos="0 0 -50" size="0.0975 0.0585 0.049" rgba="0.5317 0.8016 0.9034 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="5.381 1.55 0.653" euler="0 0 1.5708">
+    <body name="ent28" mocap="true" pos="5.3833 1.55 0.653" euler="0 0 1.5708">
       <geom name="ent28_box" type="box" pos="0 0 0" size="0.1065 0.064 0.053" rgba="0.5684 0.7769 0.86 1"/>
       <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.1065 0.064 0.053" rgba="0.5684 0.7769 0.86 1"/>
     </body>
-    <body name="ent29" mocap="true" pos="5.381 1.6745 0.6535" euler="0 0 1.5708">
-      <geom name="ent29_box" type="box" pos="0 0 0" size="0.107 0.064 0.0535" rgba="0.6423 0.7899 0.8963 1"/>
-      <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.107 0.064 0.0535" rgba="0.6423 0.7899 0.8963 1"/>
+    <body name="ent29" mocap="true" pos="3.7 0.6537 0.4605" euler="0 0 0">
+      <geom name="ent29_box" type="box" pos="0 0 0" size="0.16 0.107 0.0105" rgba="0.8923 0.8899 0.8663 1"/>
+      <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.16 0.107 0.0105" rgba="0.8923 0.8899 0.8663 1"/>
     </body>
-    <body name="ent30" mocap="true" pos="3.027 1.8215 0.4605" euler="0 0 0">
-      <geom name="ent30_box" type="box" pos="0 0 0" size="0.159 0.106 0.0105" rgba="0.8813 0.8713 0.7959 1"/>
-      <geom name="ent30_ell" type="ellipsoid" pos="0 0 -50" size="0.159 0.106 0.0105" rgba="0.8813 0.8713 0.7959 1"/>
+    <body name="ent30" mocap="true" pos="3.5663 4.1193 0.921" euler="0 0 3.1416">
+      <geom name="ent30_box" type="box" pos="0 0 0" size="0.117 0.085 0.021" rgba="0.6313 0.2213 0.2259 1"/>
+      <geom name="ent30_ell" type="ellipsoid" pos="0 0 -50" size="0.117 0.085 0.021" rgba="0.6313 0.2213 0.2259 1"/>
     </body>
-    <body name="ent31" mocap="true" pos="4.4055 4.13 0.9195" euler="0 0 3.1416">
-      <geom name="ent31_box" type="box" pos="0 0 0" size="0.1075 0.078 0.0195" rgba="0.6535 0.2225 0.2541 1"/>
-      <geom name="ent31_ell" type="ellipsoid" pos="0 0 -50" size="0.1075 0.078 0.0195" rgba="0.6535 0.2225 0.2541 1"/>
+    <body name="ent31" mocap="true" pos="2.16 0.0757 1.205" euler="0 0 0">
+      <geom name="ent31_box" type="box" pos="0 0 0" size="0.083 0.005 0.005" rgba="0.98 0.8225 0.1041 1"/>
+      <geom name="ent31_ell" type="ellipsoid" pos="0 0 -50" size="0.083 0.005 0.005" rgba="0.98 0.8225 0.1041 1"/>
     </body>
-    <body name="ent32" mocap="true" pos="2.17 0.12 1.2045" euler="0 0 0">
-      <geom name="ent32_box" type="box" pos="0 0 0" size="0.0765 0.0045 0.0045" rgba="0.98 0.8027 0.1781 1"/>
-      <geom name="ent32_ell" type="ellipsoid" pos="0 0 -50" size="0.0765 0.0045 0.0045" rgba="0.98 0.8027 0.1781 1"/>
+    <body name="ent32" mocap="true" pos="1.64 0.0757 1.3265" euler="0 0 0">
+      <geom name="ent32_box" type="box" pos="0 0 -50" size="0.063 0.063 0.1265" rgba="0.3379 0.6027 0.6781 1"/>
+      <geom name="ent32_ell" type="ellipsoid" pos="0 0 0" size="0.063 0.063 0.1265" rgba="0.3379 0.6027 0.6781 1"/>
     </body>
-    <body name="ent33" mocap="true" pos="3.95 3.847 1.0325" euler="0 0 3.1416">
-      <geom name="ent33_box" type="box" pos="0 0 -50" size="0.066 0.066 0.1325" rgba="0.2925 0.5604 0.5919 1"/>
-      <geom name="ent33_ell" type="ellipsoid" pos="0 0 0" size="0.066 0.066 0.1325" rgba="0.2925 0.5604 0.5919 1"/>
+    <body name="ent33" mocap="true" pos="1.9 0.2273 1.252" euler="0 0 0">
+      <geom name="ent33_box" type="box" pos="0 0 0" size="0.0475 0.0475 0.052" rgba="0.8925 0.8604 0.8419 1"/>
+      <geom name="ent33_ell" type="ellipsoid" pos="0 0 -50" size="0.0475 0.0475 0.052" rgba="0.8925 0.8604 0.8419 1"/>
     </body>
-    <body name="ent34" mocap="true" pos="0.15 0.45 0.081" euler="0 0 -1.5708">
-      <geom name="ent34_box" type="box" pos="0 0 0" size="0.046 0.046 0.051" rgba="0.824 0.956 0.7972 1"/>
-      <geom name="ent34_ell" type="ellipsoid" pos="0 0 -50" size="0.046 0.046 0.051" rgba="0.824 0.956 0.7972 1"/>
+    <body name="ent34" mocap="true" pos="2.16 0.2273 1.246" euler="0 0 0">
+      <geom name="ent34_box" type="box" pos="0 0 0" size="0.0925 0.0555 0.046" rgba="0.524 0.806 0.7972 1"/>
+      <geom name="ent34_ell" type="ellipsoid" pos="0 0 -50" size="0.0925 0.0555 0.046" rgba="0.524 0.806 0.7972 1"/>
     </body>
-    <body name="ent35" mocap="true" pos="3.4945 4.13 0.9495" euler="0 0 3.1416">
-      <geom name="ent35_box" type="box" pos="0 0 0" size="0.099 0.0595 0.0495" rgba="0.5397 0.6893 0.8013 1"/>
-      <geom name="ent35_ell" type="ellipsoid" pos="0 0 -50" size="0.099 0.0595 0.0495" rgba="0.5397 0.6893 0.8013 1"/>
+    <body name="ent35" mocap="true" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent35_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent35_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
     </body>
     <body name="ent36" mocap="true" pos="0 0 -50" euler="0 0 0">
       <geom name="ent36_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
@@ -262,28 +262,27 @@
     <text name="lacma.ent11" data="Safe"/>
     <text name="lacma.ent13" data="Drawer"/>
     <text name="lacma.ent15" data="FloorLamp on=world spot=0"/>
-    <text name="lacma.ent16" data="Box on=ent00 spot=1"/>
+    <text name="lacma.ent16" data="Box on=ent00 spot=5"/>
     <text name="lacma.ent17" data="RemoteControl on=ent02 spot=3"/>
-    <text name="lacma.ent18" data="KeyChain on=ent02 spot=0"/>
-    <text name="lacma.ent19" data="CreditCard on=ent05 spot=4"/>
-    <text name="lacma.ent20" data="Vase on=ent05 spot=1"/>
-    <text name="lacma.ent21" data="Mug on=ent05 spot=0"/>
-    <text name="lacma.ent22" data="Pillow on=ent04 spot=2"/>
-    <text name="lacma.ent23" data="Newspaper on=ent02 spot=2"/>
-    <text name="lacma.ent24" data="TissueBox on=ent06 spot=1"/>
-    <text name="lacma.ent25" data="Candle on=ent05 spot=2"/>
-    <text name="lacma.ent26" data="Newspaper on=ent00 spot=4"/>
-    <text name="lacma.ent27" data="Candle on=ent03 spot=4"/>
+    <text name="lacma.ent18" data="KeyChain on=ent02 spot=2"/>
+    <text name="lacma.ent19" data="CreditCard on=ent06 spot=3"/>
+    <text name="lacma.ent20" data="Vase on=ent06 spot=4"/>
+    <text name="lacma.ent21" data="Mug on=ent02 spot=4"/>
+    <text name="lacma.ent22" data="Newspaper on=ent00 spot=4"/>
+    <text name="lacma.ent23" data="TissueBox on=ent06 spot=0"/>
+    <text name="lacma.ent24" data="Candle on=ent05 spot=1"/>
+    <text name="lacma.ent25" data="Newspaper on=ent02 spot=1"/>
+    <text name="lacma.ent26" data="Candle on=ent03 spot=3"/>
+    <text name="lacma.ent27" data="TissueBox on=ent06 spot=1"/>
     <text name="lacma.ent28" data="TissueBox on=ent03 spot=0"/>
-    <text name="lacma.ent29" data="TissueBox on=ent03 spot=2"/>
-    <text name="lacma.ent30" data="Newspaper on=ent02 spot=5"/>
-    <text name="lacma.ent31" data="Book on=ent06 spot=4"/>
-    <text name="lacma.ent32" data="Pencil on=ent05 spot=5"/>
-    <text name="lacma.ent33" data="Vase on=ent06 spot=0"/>
-    <text name="lacma.ent34" data="Mug on=ent10 spot=3"/>
-    <text name="lacma.ent35" data="TissueBox on=ent06 spot=5"/>
+    <text name="lacma.ent29" data="Newspaper on=ent00 spot=0"/>
+    <text name="lacma.ent30" data="Book on=ent06 spot=5"/>
+    <text name="lacma.ent31" data="Pencil on=ent05 spot=5"/>
+    <text name="lacma.ent32" data="Vase on=ent05 spot=4"/>
+    <text name="lacma.ent33" data="Mug on=ent05 spot=0"/>
+    <text name="lacma.ent34" data="TissueBox on=ent05 spot=2"/>
   </custom>
   <keyframe>
-    <key name="start" qpos="2.25 1.25 4.7124 0 0 0 0 0"/>
+    <key name="start" qpos="4.75 1.25 1.5708 0 0 0 0 0"/>
   </keyframe>
 </mujoco>

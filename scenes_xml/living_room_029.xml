@@ -142,101 +142,101 @@
         <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.09 0.12 0.015" rgba="0.35 0.35 0.35 1"/>
       </body>
     </body>
-    <body name="ent15" mocap="true" pos="0.239 0.239 0.773" euler="0 0 0">
-      <geom name="ent15_box" type="box" pos="0 0 -50" size="0.169 0.169 0.773" rgba="0.8357 0.8666 0.6301 1"/>
-      <geom name="ent15_ell" type="ellipsoid" pos="0 0 0" size="0.169 0.169 0.773" rgba="0.8357 0.8666 0.6301 1"/>
+    <body name="ent15" mocap="true" pos="0.239 5.511 0.773" euler="0 0 0">
+      <geom name="ent15_box" type="box" pos="0 0 -50" size="0.169 0.169 0.773" rgba="0.9166 0.7801 0.6329 1"/>
+      <geom name="ent15_ell" type="ellipsoid" pos="0 0 0" size="0.169 0.169 0.773" rgba="0.9166 0.7801 0.6329 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="2.256 1.8885 0.5725" euler="0 0 0">
-      <geom name="ent16_box" type="box" pos="0 0 0" size="0.1715 0.147 0.1225" rgba="0.7534 0.6279 0.4284 1"/>
-      <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.1715 0.147 0.1225" rgba="0.7534 0.6279 0.4284 1"/>
+    <body name="ent16" mocap="true" pos="2.279 5.0715 0.578" euler="0 0 3.1416">
+      <geom name="ent16_box" type="box" pos="0 0 0" size="0.1795 0.154 0.128" rgba="0.7779 0.6284 0.4121 1"/>
+      <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.1795 0.154 0.128" rgba="0.7779 0.6284 0.4121 1"/>
     </body>
-    <body name="ent17" mocap="true" pos="0.406 3.293 0.6125" euler="0 0 -1.5708">
-      <geom name="ent17_box" type="box" pos="0 0 0" size="0.0255 0.0915 0.0125" rgba="0.1332 0.199 0.1811 1"/>
-      <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.0255 0.0915 0.0125" rgba="0.1332 0.199 0.1811 1"/>
+    <body name="ent17" mocap="true" pos="2.9927 1.8542 0.4625" euler="0 0 0">
+      <geom name="ent17_box" type="box" pos="0 0 0" size="0.0255 0.0915 0.0125" rgba="0.199 0.1611 0.1446 1"/>
+      <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.0255 0.0915 0.0125" rgba="0.199 0.1611 0.1446 1"/>
     </body>
-    <body name="ent18" mocap="true" pos="0.435 0.859 0.91" euler="0 0 -1.5708">
-      <geom name="ent18_box" type="box" pos="0 0 0" size="0.035 0.02 0.01" rgba="0.86 0.8136 0.2296 1"/>
-      <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.035 0.02 0.01" rgba="0.86 0.8136 0.2296 1"/>
+    <body name="ent18" mocap="true" pos="2.121 0.288 1.2105" euler="0 0 0">
+      <geom name="ent18_box" type="box" pos="0 0 0" size="0.0365 0.021 0.0105" rgba="0.9136 0.6796 0.2953 1"/>
+      <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.0365 0.021 0.0105" rgba="0.9136 0.6796 0.2953 1"/>
     </body>
-    <body name="ent19" mocap="true" pos="0.435 1.841 0.905" euler="0 0 -1.5708">
-      <geom name="ent19_box" type="box" pos="0 0 0" size="0.0425 0.0275 0.005" rgba="0.2262 0.5231 0.8335 1"/>
-      <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.0425 0.0275 0.005" rgba="0.2262 0.5231 0.8335 1"/>
+    <body name="ent19" mocap="true" pos="2.45 0.288 1.205" euler="0 0 0">
+      <geom name="ent19_box" type="box" pos="0 0 0" size="0.044 0.0285 0.005" rgba="0.2231 0.5335 0.7531 1"/>
+      <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.044 0.0285 0.005" rgba="0.2231 0.5335 0.7531 1"/>
     </body>
-    <body name="ent20" mocap="true" pos="4.978 4.4 0.682" euler="0 0 1.5708">
-      <geom name="ent20_box" type="box" pos="0 0 -50" size="0.066 0.066 0.132" rgba="0.3486 0.5535 0.5491 1"/>
-      <geom name="ent20_ell" type="ellipsoid" pos="0 0 0" size="0.066 0.066 0.132" rgba="0.3486 0.5535 0.5491 1"/>
+    <body name="ent20" mocap="true" pos="0.4383 3.0185 0.7345" euler="0 0 -1.5708">
+      <geom name="ent20_box" type="box" pos="0 0 -50" size="0.0675 0.0675 0.1345" rgba="0.2535 0.5491 0.5967 1"/>
+      <geom name="ent20_ell" type="ellipsoid" pos="0 0 0" size="0.0675 0.0675 0.1345" rgba="0.2535 0.5491 0.5967 1"/>
     </body>
-    <body name="ent21" mocap="true" pos="2.65 1.8885 0.455" euler="0 0 0">
-      <geom name="ent21_box" type="box" pos="0 0 0" size="0.0425 0.0275 0.005" rgba="0.24 0.5007 0.8702 1"/>
-      <geom name="ent21_ell" type="ellipsoid" pos="0 0 -50" size="0.0425 0.0275 0.005" rgba="0.24 0.5007 0.8702 1"/>
+    <body name="ent21" mocap="true" pos="0.1387 1.7573 0.9055" euler="0 0 -1.5708">
+      <geom name="ent21_box" type="box" pos="0 0 0" size="0.0445 0.029 0.0055" rgba="0.2007 0.5702 0.8066 1"/>
+      <geom name="ent21_ell" type="ellipsoid" pos="0 0 -50" size="0.0445 0.029 0.0055" rgba="0.2007 0.5702 0.8066 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="0.346 4.9 0.6505" euler="0 0 -1.5708">
-      <geom name="ent22_box" type="box" pos="0 0 0" size="0.101 0.0605 0.0505" rgba="0.5646 0.766 0.8835 1"/>
-      <geom name="ent22_ell" type="ellipsoid" pos="0 0 -50" size="0.101 0.0605 0.0505" rgba="0.5646 0.766 0.8835 1"/>
+    <body name="ent22" mocap="true" pos="0.0877 3.0185 0.646" euler="0 0 -1.5708">
+      <geom name="ent22_box" type="box" pos="0 0 0" size="0.092 0.0555 0.046" rgba="0.616 0.7835 0.8293 1"/>
+      <geom name="ent22_ell" type="ellipsoid" pos="0 0 -50" size="0.092 0.0555 0.046" rgba="0.616 0.7835 0.8293 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="5.1 0.45 0.095" euler="0 0 1.5708">
-      <geom name="ent23_box" type="box" pos="0 0 0" size="0.0415 0.027 0.005" rgba="0.2149 0.5617 0.7934 1"/>
-      <geom name="ent23_ell" type="ellipsoid" pos="0 0 -50" size="0.0415 0.027 0.005" rgba="0.2149 0.5617 0.7934 1"/>
+    <body name="ent23" mocap="true" pos="5.054 4.9079 0.555" euler="0 0 1.5708">
+      <geom name="ent23_box" type="box" pos="0 0 0" size="0.0435 0.028 0.005" rgba="0.2617 0.4934 0.781 1"/>
+      <geom name="ent23_ell" type="ellipsoid" pos="0 0 -50" size="0.0435 0.028 0.005" rgba="0.2617 0.4934 0.781 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="2.0885 5.53 0.5085" euler="0 0 3.1416">
-      <geom name="ent24_box" type="box" pos="0 0 -50" size="0.2195 0.171 0.0585" rgba="0.9509 0.7702 0.6547 1"/>
-      <geom name="ent24_ell" type="ellipsoid" pos="0 0 0" size="0.2195 0.171 0.0585" rgba="0.9509 0.7702 0.6547 1"/>
+    <body name="ent24" mocap="true" pos="2.3073 1.5458 0.599" euler="0 0 0">
+      <geom name="ent24_box" type="box" pos="0 0 -50" size="0.0745 0.0745 0.149" rgba="0.3547 0.6486 0.5742 1"/>
+      <geom name="ent24_ell" type="ellipsoid" pos="0 0 0" size="0.0745 0.0745 0.149" rgba="0.3547 0.6486 0.5742 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="0.12 1.35 1.0485" euler="0 0 -1.5708">
-      <geom name="ent25_box" type="box" pos="0 0 -50" size="0.0745 0.0745 0.1485" rgba="0.2742 0.6552 0.6664 1"/>
-      <geom name="ent25_ell" type="ellipsoid" pos="0 0 0" size="0.0745 0.0745 0.1485" rgba="0.2742 0.6552 0.6664 1"/>
+    <body name="ent25" mocap="true" pos="5.054 4.5016 0.5635" euler="0 0 1.5708">
+      <geom name="ent25_box" type="box" pos="0 0 0" size="0.0265 0.096 0.0135" rgba="0.1864 0.1019 0.18 1"/>
+      <geom name="ent25_ell" type="ellipsoid" pos="0 0 -50" size="0.0265 0.096 0.0135" rgba="0.1864 0.1019 0.18 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="4.978 4.8895 0.562" euler="0 0 1.5708">
-      <geom name="ent26_box" type="box" pos="0 0 0" size="0.0245 0.088 0.012" rgba="0.1343 0.075 0.1907 1"/>
-      <geom name="ent26_ell" type="ellipsoid" pos="0 0 -50" size="0.0245 0.088 0.012" rgba="0.1343 0.075 0.1907 1"/>
+    <body name="ent26" mocap="true" pos="0.263 3.2815 0.6715" euler="0 0 -1.5708">
+      <geom name="ent26_box" type="box" pos="0 0 -50" size="0.0355 0.0355 0.0715" rgba="0.98 0.871 0.7871 1"/>
+      <geom name="ent26_ell" type="ellipsoid" pos="0 0 0" size="0.0355 0.0355 0.0715" rgba="0.98 0.871 0.7871 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="2.8235 0.12 1.2675" euler="0 0 0">
-      <geom name="ent27_box" type="box" pos="0 0 -50" size="0.0335 0.0335 0.0675" rgba="0.98 0.8925 0.6732 1"/>
-      <geom name="ent27_ell" type="ellipsoid" pos="0 0 0" size="0.0335 0.0335 0.0675" rgba="0.98 0.8925 0.6732 1"/>
+    <body name="ent27" mocap="true" pos="2.779 0.288 1.2495" euler="0 0 0">
+      <geom name="ent27_box" type="box" pos="0 0 0" size="0.099 0.0595 0.0495" rgba="0.5232 0.7494 0.8187 1"/>
+      <geom name="ent27_ell" type="ellipsoid" pos="0 0 -50" size="0.099 0.0595 0.0495" rgba="0.5232 0.7494 0.8187 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="2.45 0.12 1.25" euler="0 0 0">
-      <geom name="ent28_box" type="box" pos="0 0 0" size="0.1 0.06 0.05" rgba="0.5596 0.7299 0.9198 1"/>
-      <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.1 0.06 0.05" rgba="0.5596 0.7299 0.9198 1"/>
+    <body name="ent28" mocap="true" pos="2.279 5.3905 0.5685" euler="0 0 3.1416">
+      <geom name="ent28_box" type="box" pos="0 0 0" size="0.166 0.1425 0.1185" rgba="0.8198 0.5418 0.3661 1"/>
+      <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.166 0.1425 0.1185" rgba="0.8198 0.5418 0.3661 1"/>
     </body>
-    <body name="ent29" mocap="true" pos="2.9 5.53 0.566" euler="0 0 3.1416">
-      <geom name="ent29_box" type="box" pos="0 0 0" size="0.1625 0.139 0.116" rgba="0.7161 0.5788 0.3912 1"/>
-      <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.1625 0.139 0.116" rgba="0.7161 0.5788 0.3912 1"/>
+    <body name="ent29" mocap="true" pos="0.263 3.0185 0.7215" euler="0 0 -1.5708">
+      <geom name="ent29_box" type="box" pos="0 0 0" size="0.0585 0.0585 0.1215" rgba="0.7412 0.7608 0.6331 1"/>
+      <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.0585 0.0585 0.1215" rgba="0.7412 0.7608 0.6331 1"/>
     </body>
-    <body name="ent30" mocap="true" pos="0.12 3.15 0.7345" euler="0 0 -1.5708">
-      <geom name="ent30_box" type="box" pos="0 0 0" size="0.0645 0.0645 0.1345" rgba="0.8135 0.6651 0.6654 1"/>
-      <geom name="ent30_ell" type="ellipsoid" pos="0 0 -50" size="0.0645 0.0645 0.1345" rgba="0.8135 0.6651 0.6654 1"/>
+    <body name="ent30" mocap="true" pos="0.1165 5.0553 0.667" euler="0 0 -1.5708">
+      <geom name="ent30_box" type="box" pos="0 0 -50" size="0.0335 0.0335 0.067" rgba="0.98 0.967 0.8046 1"/>
+      <geom name="ent30_ell" type="ellipsoid" pos="0 0 0" size="0.0335 0.0335 0.067" rgba="0.98 0.967 0.8046 1"/>
     </body>
-    <body name="ent31" mocap="true" pos="2.0885 5.132 0.516" euler="0 0 3.1416">
-      <geom name="ent31_box" type="box" pos="0 0 -50" size="0.247 0.192 0.066" rgba="0.967 0.8546 0.5545 1"/>
-      <geom name="ent31_ell" type="ellipsoid" pos="0 0 0" size="0.247 0.192 0.066" rgba="0.967 0.8546 0.5545 1"/>
+    <body name="ent31" mocap="true" pos="0.3495 4.9 0.647" euler="0 0 -1.5708">
+      <geom name="ent31_box" type="box" pos="0 0 0" size="0.0945 0.0565 0.047" rgba="0.5625 0.6749 0.8377 1"/>
+      <geom name="ent31_ell" type="ellipsoid" pos="0 0 -50" size="0.0945 0.0565 0.047" rgba="0.5625 0.6749 0.8377 1"/>
     </body>
-    <body name="ent32" mocap="true" pos="3.044 1.8885 0.5165" euler="0 0 0">
-      <geom name="ent32_box" type="box" pos="0 0 -50" size="0.0335 0.0335 0.0665" rgba="0.9377 0.9098 0.7154 1"/>
-      <geom name="ent32_ell" type="ellipsoid" pos="0 0 0" size="0.0335 0.0335 0.0665" rgba="0.9377 0.9098 0.7154 1"/>
+    <body name="ent32" mocap="true" pos="2.121 0.096 1.21" euler="0 0 0">
+      <geom name="ent32_box" type="box" pos="0 0 0" size="0.0355 0.02 0.01" rgba="0.897 0.7699 0.2681 1"/>
+      <geom name="ent32_ell" type="ellipsoid" pos="0 0 -50" size="0.0355 0.02 0.01" rgba="0.897 0.7699 0.2681 1"/>
     </body>
-    <body name="ent33" mocap="true" pos="0.406 3.15 0.653" euler="0 0 -1.5708">
-      <geom name="ent33_box" type="box" pos="0 0 0" size="0.106 0.0635 0.053" rgba="0.6199 0.7181 0.7839 1"/>
-      <geom name="ent33_ell" type="ellipsoid" pos="0 0 -50" size="0.106 0.0635 0.053" rgba="0.6199 0.7181 0.7839 1"/>
+    <body name="ent33" mocap="true" pos="5.054 4.0953 0.5615" euler="0 0 1.5708">
+      <geom name="ent33_box" type="box" pos="0 0 0" size="0.023 0.0825 0.0115" rgba="0.1566 0.1273 0.0997 1"/>
+      <geom name="ent33_ell" type="ellipsoid" pos="0 0 -50" size="0.023 0.0825 0.0115" rgba="0.1566 0.1273 0.0997 1"/>
     </body>
-    <body name="ent34" mocap="true" pos="0.9145 5.471 0.0405" euler="0 0 3.1416">
-      <geom name="ent34_box" type="box" pos="0 0 0" size="0.0365 0.021 0.0105" rgba="0.8097 0.7806 0.3557 1"/>
-      <geom name="ent34_ell" type="ellipsoid" pos="0 0 -50" size="0.0365 0.021 0.0105" rgba="0.8097 0.7806 0.3557 1"/>
+    <body name="ent34" mocap="true" pos="2.779 0.096 1.33" euler="0 0 0">
+      <geom name="ent34_box" type="box" pos="0 0 0" size="0.0625 0.0625 0.13" rgba="0.8247 0.7717 0.6016 1"/>
+      <geom name="ent34_ell" type="ellipsoid" pos="0 0 -50" size="0.0625 0.0625 0.13" rgba="0.8247 0.7717 0.6016 1"/>
     </body>
-    <body name="ent35" mocap="true" pos="3.044 1.5115 0.4635" euler="0 0 0">
-      <geom name="ent35_box" type="box" pos="0 0 0" size="0.0275 0.0985 0.0135" rgba="0.1917 0.1216 0.1825 1"/>
-      <geom name="ent35_ell" type="ellipsoid" pos="0 0 -50" size="0.0275 0.0985 0.0135" rgba="0.1917 0.1216 0.1825 1"/>
+    <body name="ent35" mocap="true" pos="0.4163 0.9427 0.921" euler="0 0 -1.5708">
+      <geom name="ent35_box" type="box" pos="0 0 0" size="0.116 0.0845 0.021" rgba="0.6016 0.2723 0.2274 1"/>
+      <geom name="ent35_ell" type="ellipsoid" pos="0 0 -50" size="0.116 0.0845 0.021" rgba="0.6016 0.2723 0.2274 1"/>
     </body>
-    <body name="ent36" mocap="true" pos="0.12 0.859 1.025" euler="0 0 -1.5708">
-      <geom name="ent36_box" type="box" pos="0 0 0" size="0.06 0.06 0.125" rgba="0.7274 0.626 0.6485 1"/>
-      <geom name="ent36_ell" type="ellipsoid" pos="0 0 -50" size="0.06 0.06 0.125" rgba="0.7274 0.626 0.6485 1"/>
+    <body name="ent36" mocap="true" pos="0.3495 4.7447 0.6635" euler="0 0 -1.5708">
+      <geom name="ent36_box" type="box" pos="0 0 -50" size="0.032 0.032 0.0635" rgba="0.9475 0.9649 0.7138 1"/>
+      <geom name="ent36_ell" type="ellipsoid" pos="0 0 0" size="0.032 0.032 0.0635" rgba="0.9475 0.9649 0.7138 1"/>
     </body>
-    <body name="ent37" mocap="true" pos="0.12 4.787 0.62" euler="0 0 -1.5708">
-      <geom name="ent37_box" type="box" pos="0 0 0" size="0.1095 0.08 0.02" rgba="0.6649 0.1638 0.2095 1"/>
-      <geom name="ent37_ell" type="ellipsoid" pos="0 0 -50" size="0.1095 0.08 0.02" rgba="0.6649 0.1638 0.2095 1"/>
+    <body name="ent37" mocap="true" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent37_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent37_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
     </body>
-    <body name="ent38" mocap="true" pos="0.12 3.293 0.6725" euler="0 0 -1.5708">
-      <geom name="ent38_box" type="box" pos="0 0 -50" size="0.036 0.036 0.0725" rgba="0.98 0.9342 0.7168 1"/>
-      <geom name="ent38_ell" type="ellipsoid" pos="0 0 0" size="0.036 0.036 0.0725" rgba="0.98 0.9342 0.7168 1"/>
+    <body name="ent38" mocap="true" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent38_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent38_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
     </body>
   </worldbody>
   <actuator>
@@ -263,31 +263,29 @@
     <text name="lacma.ent11" data="Safe"/>
     <text name="lacma.ent13" data="Drawer"/>
     <text name="lacma.ent15" data="FloorLamp on=world spot=0"/>
-    <text name="lacma.ent16" data="Box on=ent02 spot=1"/>
-    <text name="lacma.ent17" data="RemoteControl on=ent03 spot=1"/>
-    <text name="lacma.ent18" data="KeyChain on=ent05 spot=2"/>
-    <text name="lacma.ent19" data="CreditCard on=ent05 spot=1"/>
-    <text name="lacma.ent20" data="Vase on=ent01 spot=0"/>
-    <text name="lacma.ent21" data="CreditCard on=ent02 spot=0"/>
-    <text name="lacma.ent22" data="TissueBox on=ent07 spot=0"/>
-    <text name="lacma.ent23" data="CreditCard on=ent13 spot=3"/>
-    <text name="lacma.ent24" data="Pillow on=ent00 spot=5"/>
-    <text name="lacma.ent25" data="Vase on=ent05 spot=3"/>
-    <text name="lacma.ent26" data="RemoteControl on=ent01 spot=2"/>
-    <text name="lacma.ent27" data="Candle on=ent04 spot=5"/>
-    <text name="lacma.ent28" data="TissueBox on=ent04 spot=3"/>
-    <text name="lacma.ent29" data="Box on=ent00 spot=3"/>
-    <text name="lacma.ent30" data="Statue on=ent03 spot=3"/>
-    <text name="lacma.ent31" data="Pillow on=ent00 spot=2"/>
-    <text name="lacma.ent32" data="Candle on=ent02 spot=2"/>
-    <text name="lacma.ent33" data="TissueBox on=ent03 spot=0"/>
-    <text name="lacma.ent34" data="KeyChain on=ent11 spot=1"/>
-    <text name="lacma.ent35" data="RemoteControl on=ent02 spot=5"/>
-    <text name="lacma.ent36" data="Statue on=ent05 spot=5"/>
-    <text name="lacma.ent37" data="Book on=ent07 spot=5"/>
-    <text name="lacma.ent38" data="Candle on=ent03 spot=4"/>
+    <text name="lacma.ent16" data="Box on=ent00 spot=2"/>
+    <text name="lacma.ent17" data="RemoteControl on=ent02 spot=2"/>
+    <text name="lacma.ent18" data="KeyChain on=ent04 spot=1"/>
+    <text name="lacma.ent19" data="CreditCard on=ent04 spot=0"/>
+    <text name="lacma.ent20" data="Vase on=ent03 spot=1"/>
+    <text name="lacma.ent21" data="CreditCard on=ent05 spot=4"/>
+    <text name="lacma.ent22" data="TissueBox on=ent03 spot=5"/>
+    <text name="lacma.ent23" data="CreditCard on=ent01 spot=5"/>
+    <text name="lacma.ent24" data="Vase on=ent02 spot=4"/>
+    <text name="lacma.ent25" data="RemoteControl on=ent01 spot=1"/>
+    <text name="lacma.ent26" data="Candle on=ent03 spot=2"/>
+    <text name="lacma.ent27" data="TissueBox on=ent04 spot=2"/>
+    <text name="lacma.ent28" data="Box on=ent00 spot=5"/>
+    <text name="lacma.ent29" data="Statue on=ent03 spot=3"/>
+    <text name="lacma.ent30" data="Candle on=ent07 spot=4"/>
+    <text name="lacma.ent31" data="TissueBox on=ent07 spot=0"/>
+    <text name="lacma.ent32" data="KeyChain on=ent04 spot=4"/>
+    <text name="lacma.ent33" data="RemoteControl on=ent01 spot=2"/>
+    <text name="lacma.ent34" data="Statue on=ent04 spot=5"/>
+    <text name="lacma.ent35" data="Book on=ent05 spot=2"/>
+    <text name="lacma.ent36" data="Candle on=ent07 spot=2"/>
   </custom>
   <keyframe>
-    <key name="start" qpos="1.75 3.5 3.1416 0 0 0 0 0"/>
+    <key name="start" qpos="4.25 2.75 0 0 0 0 0 0"/>
   </keyframe>
 </mujoco>

@@ -143,92 +143,92 @@
       </body>
     </body>
     <body name="ent15" mocap="true" pos="6.497 0.253 0.8365" euler="0 0 0">
-      <geom name="ent15_box" type="box" pos="0 0 -50" size="0.183 0.183 0.8365" rgba="0.7878 0.8552 0.5815 1"/>
-      <geom name="ent15_ell" type="ellipsoid" pos="0 0 0" size="0.183 0.183 0.8365" rgba="0.7878 0.8552 0.5815 1"/>
+      <geom name="ent15_box" type="box" pos="0 0 -50" size="0.183 0.183 0.8365" rgba="0.9052 0.7315 0.6034 1"/>
+      <geom name="ent15_ell" type="ellipsoid" pos="0 0 0" size="0.183 0.183 0.8365" rgba="0.9052 0.7315 0.6034 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="0.685 1.65 0.5675" euler="0 0 -1.5708">
-      <geom name="ent16_box" type="box" pos="0 0 0" size="0.165 0.1415 0.1175" rgba="0.759 0.6196 0.3356 1"/>
-      <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.165 0.1415 0.1175" rgba="0.759 0.6196 0.3356 1"/>
+    <body name="ent16" mocap="true" pos="0.7288 2.3207 0.579" euler="0 0 -1.5708">
+      <geom name="ent16_box" type="box" pos="0 0 0" size="0.1805 0.1545 0.129" rgba="0.759 0.6196 0.3356 1"/>
+      <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.1805 0.1545 0.129" rgba="0.759 0.6196 0.3356 1"/>
     </body>
-    <body name="ent17" mocap="true" pos="6.336 1.503 0.6115" euler="0 0 1.5708">
-      <geom name="ent17_box" type="box" pos="0 0 0" size="0.0235 0.084 0.0115" rgba="0.1021 0.0954 0.1153 1"/>
-      <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.0235 0.084 0.0115" rgba="0.1021 0.0954 0.1153 1"/>
+    <body name="ent17" mocap="true" pos="0.3763 1.65 0.4615" euler="0 0 -1.5708">
+      <geom name="ent17_box" type="box" pos="0 0 0" size="0.0235 0.084 0.0115" rgba="0.0954 0.0953 0.0815 1"/>
+      <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.0235 0.084 0.0115" rgba="0.0954 0.0953 0.0815 1"/>
     </body>
-    <body name="ent18" mocap="true" pos="5.069 3.045 0.4595" euler="0 0 1.5708">
-      <geom name="ent18_box" type="box" pos="0 0 0" size="0.0325 0.0185 0.0095" rgba="0.7734 0.7964 0.3116 1"/>
-      <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.0325 0.0185 0.0095" rgba="0.7734 0.7964 0.3116 1"/>
+    <body name="ent18" mocap="true" pos="5.0195 2.2233 0.4605" euler="0 0 1.5708">
+      <geom name="ent18_box" type="box" pos="0 0 0" size="0.037 0.021 0.0105" rgba="0.7734 0.7964 0.3116 1"/>
+      <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.037 0.021 0.0105" rgba="0.7734 0.7964 0.3116 1"/>
     </body>
-    <body name="ent19" mocap="true" pos="0.12 3.5 0.9055" euler="0 0 -1.5708">
-      <geom name="ent19_box" type="box" pos="0 0 0" size="0.0455 0.0295 0.0055" rgba="0.2147 0.4574 0.8153 1"/>
-      <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.0455 0.0295 0.0055" rgba="0.2147 0.4574 0.8153 1"/>
+    <body name="ent19" mocap="true" pos="6.6165 1.828 0.6055" euler="0 0 1.5708">
+      <geom name="ent19_box" type="box" pos="0 0 0" size="0.0455 0.0295 0.0055" rgba="0.1574 0.5153 0.7433 1"/>
+      <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.0455 0.0295 0.0055" rgba="0.1574 0.5153 0.7433 1"/>
     </body>
-    <body name="ent20" mocap="true" pos="6.443 2.1065 0.73" euler="0 0 1.5708">
-      <geom name="ent20_box" type="box" pos="0 0 -50" size="0.065 0.065 0.13" rgba="0.2452 0.5276 0.523 1"/>
-      <geom name="ent20_ell" type="ellipsoid" pos="0 0 0" size="0.065 0.065 0.13" rgba="0.2452 0.5276 0.523 1"/>
+    <body name="ent20" mocap="true" pos="6.3673 4.4725 1.3475" euler="0 0 3.1416">
+      <geom name="ent20_box" type="box" pos="0 0 -50" size="0.074 0.074 0.1475" rgba="0.2452 0.5276 0.523 1"/>
+      <geom name="ent20_ell" type="ellipsoid" pos="0 0 0" size="0.074 0.074 0.1475" rgba="0.2452 0.5276 0.523 1"/>
     </body>
-    <body name="ent21" mocap="true" pos="0.311 3.1465 0.92" euler="0 0 -1.5708">
-      <geom name="ent21_box" type="box" pos="0 0 0" size="0.1095 0.0795 0.02" rgba="0.5252 0.2269 0.2919 1"/>
-      <geom name="ent21_ell" type="ellipsoid" pos="0 0 -50" size="0.1095 0.0795 0.02" rgba="0.5252 0.2269 0.2919 1"/>
+    <body name="ent21" mocap="true" pos="0.4667 4.5055 0.57" euler="0 0 3.1416">
+      <geom name="ent21_box" type="box" pos="0 0 0" size="0.1095 0.0795 0.02" rgba="0.6269 0.2419 0.2004 1"/>
+      <geom name="ent21_ell" type="ellipsoid" pos="0 0 -50" size="0.1095 0.0795 0.02" rgba="0.6269 0.2419 0.2004 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="4.631 2.6 0.469" euler="0 0 1.5708">
-      <geom name="ent22_box" type="box" pos="0 0 0" size="0.103 0.075 0.019" rgba="0.6753 0.1588 0.2992 1"/>
-      <geom name="ent22_ell" type="ellipsoid" pos="0 0 -50" size="0.103 0.075 0.019" rgba="0.6753 0.1588 0.2992 1"/>
+    <body name="ent22" mocap="true" pos="1.2267 4.5055 0.5705" euler="0 0 3.1416">
+      <geom name="ent22_box" type="box" pos="0 0 0" size="0.114 0.0825 0.0205" rgba="0.6753 0.1588 0.2992 1"/>
+      <geom name="ent22_ell" type="ellipsoid" pos="0 0 -50" size="0.114 0.0825 0.0205" rgba="0.6753 0.1588 0.2992 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="6.05 4.63 1.2375" euler="0 0 3.1416">
-      <geom name="ent23_box" type="box" pos="0 0 -50" size="0.0965 0.0965 0.0375" rgba="0.2464 0.5053 0.8273 1"/>
-      <geom name="ent23_ell" type="ellipsoid" pos="0 0 0" size="0.0965 0.0965 0.0375" rgba="0.2464 0.5053 0.8273 1"/>
+    <body name="ent23" mocap="true" pos="4.6805 2.2233 0.4875" euler="0 0 1.5708">
+      <geom name="ent23_box" type="box" pos="0 0 -50" size="0.0965 0.0965 0.0375" rgba="0.3053 0.4773 0.8016 1"/>
+      <geom name="ent23_ell" type="ellipsoid" pos="0 0 0" size="0.0965 0.0965 0.0375" rgba="0.3053 0.4773 0.8016 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="6.406 4.63 1.207" euler="0 0 3.1416">
-      <geom name="ent24_box" type="box" pos="0 0 -50" size="0.0235 0.0235 0.007" rgba="0.6676 0.5222 0.1288 1"/>
-      <geom name="ent24_ell" type="ellipsoid" pos="0 0 0" size="0.0235 0.0235 0.007" rgba="0.6676 0.5222 0.1288 1"/>
+    <body name="ent24" mocap="true" pos="0.9733 4.5055 0.558" euler="0 0 3.1416">
+      <geom name="ent24_box" type="box" pos="0 0 -50" size="0.0265 0.0265 0.008" rgba="0.6676 0.5222 0.1288 1"/>
+      <geom name="ent24_ell" type="ellipsoid" pos="0 0 0" size="0.0265 0.0265 0.008" rgba="0.6676 0.5222 0.1288 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="0.12 3.1465 0.908" euler="0 0 -1.5708">
-      <geom name="ent25_box" type="box" pos="0 0 0" size="0.043 0.0805 0.008" rgba="0.1389 0.083 0.181 1"/>
-      <geom name="ent25_ell" type="ellipsoid" pos="0 0 -50" size="0.043 0.0805 0.008" rgba="0.1389 0.083 0.181 1"/>
+    <body name="ent25" mocap="true" pos="5.0195 2.6 0.458" euler="0 0 1.5708">
+      <geom name="ent25_box" type="box" pos="0 0 0" size="0.043 0.0805 0.008" rgba="0.083 0.161 0.1788 1"/>
+      <geom name="ent25_ell" type="ellipsoid" pos="0 0 -50" size="0.043 0.0805 0.008" rgba="0.083 0.161 0.1788 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="6.63 1.503 0.659" euler="0 0 1.5708">
-      <geom name="ent26_box" type="box" pos="0 0 0" size="0.0535 0.0535 0.059" rgba="0.9777 0.9443 0.8807 1"/>
-      <geom name="ent26_ell" type="ellipsoid" pos="0 0 -50" size="0.0535 0.0535 0.059" rgba="0.9777 0.9443 0.8807 1"/>
+    <body name="ent26" mocap="true" pos="5.7327 4.6575 1.255" euler="0 0 3.1416">
+      <geom name="ent26_box" type="box" pos="0 0 0" size="0.05 0.05 0.055" rgba="0.9777 0.9443 0.8807 1"/>
+      <geom name="ent26_ell" type="ellipsoid" pos="0 0 -50" size="0.05 0.05 0.055" rgba="0.9777 0.9443 0.8807 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="0.22 0.764 0.4605" euler="0 0 -1.5708">
-      <geom name="ent27_box" type="box" pos="0 0 0" size="0.1565 0.1045 0.0105" rgba="0.929 0.9119 0.879 1"/>
-      <geom name="ent27_ell" type="ellipsoid" pos="0 0 -50" size="0.1565 0.1045 0.0105" rgba="0.929 0.9119 0.879 1"/>
+    <body name="ent27" mocap="true" pos="0.7288 0.9793 0.4605" euler="0 0 -1.5708">
+      <geom name="ent27_box" type="box" pos="0 0 0" size="0.1565 0.1045 0.0105" rgba="0.9119 0.909 0.7651 1"/>
+      <geom name="ent27_ell" type="ellipsoid" pos="0 0 -50" size="0.1565 0.1045 0.0105" rgba="0.9119 0.909 0.7651 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="1.1 4.63 0.557" euler="0 0 3.1416">
-      <geom name="ent28_box" type="box" pos="0 0 0" size="0.0375 0.07 0.007" rgba="0.0435 0.123 0.1654 1"/>
-      <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.0375 0.07 0.007" rgba="0.0435 0.123 0.1654 1"/>
+    <body name="ent28" mocap="true" pos="6.6432 2.3423 0.608" euler="0 0 1.5708">
+      <geom name="ent28_box" type="box" pos="0 0 0" size="0.042 0.0785 0.008" rgba="0.0435 0.123 0.1654 1"/>
+      <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.042 0.0785 0.008" rgba="0.0435 0.123 0.1654 1"/>
     </body>
-    <body name="ent29" mocap="true" pos="0.311 3.5 0.907" euler="0 0 -1.5708">
-      <geom name="ent29_box" type="box" pos="0 0 0" size="0.0365 0.068 0.007" rgba="0.0601 0.1286 0.107 1"/>
-      <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.0365 0.068 0.007" rgba="0.0601 0.1286 0.107 1"/>
+    <body name="ent29" mocap="true" pos="0.3232 3.5 0.907" euler="0 0 -1.5708">
+      <geom name="ent29_box" type="box" pos="0 0 0" size="0.0365 0.068 0.007" rgba="0.1286 0.087 0.1627 1"/>
+      <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.0365 0.068 0.007" rgba="0.1286 0.087 0.1627 1"/>
     </body>
-    <body name="ent30" mocap="true" pos="4.631 3.045 0.5235" euler="0 0 1.5708">
-      <geom name="ent30_box" type="box" pos="0 0 -50" size="0.037 0.037 0.0735" rgba="0.8739 0.9511 0.7553 1"/>
-      <geom name="ent30_ell" type="ellipsoid" pos="0 0 0" size="0.037 0.037 0.0735" rgba="0.8739 0.9511 0.7553 1"/>
+    <body name="ent30" mocap="true" pos="6.3495 1.472 0.672" euler="0 0 1.5708">
+      <geom name="ent30_box" type="box" pos="0 0 -50" size="0.036 0.036 0.072" rgba="0.8739 0.9511 0.7553 1"/>
+      <geom name="ent30_ell" type="ellipsoid" pos="0 0 0" size="0.036 0.036 0.072" rgba="0.8739 0.9511 0.7553 1"/>
     </body>
-    <body name="ent31" mocap="true" pos="6.63 1.65 0.607" euler="0 0 1.5708">
-      <geom name="ent31_box" type="box" pos="0 0 -50" size="0.023 0.023 0.007" rgba="0.7049 0.6682 0.2389 1"/>
-      <geom name="ent31_ell" type="ellipsoid" pos="0 0 0" size="0.023 0.023 0.007" rgba="0.7049 0.6682 0.2389 1"/>
+    <body name="ent31" mocap="true" pos="1.7428 0.2495 0.097" euler="0 0 0">
+      <geom name="ent31_box" type="box" pos="0 0 -50" size="0.023 0.023 0.007" rgba="0.7682 0.6389 0.1524 1"/>
+      <geom name="ent31_ell" type="ellipsoid" pos="0 0 0" size="0.023 0.023 0.007" rgba="0.7682 0.6389 0.1524 1"/>
     </body>
-    <body name="ent32" mocap="true" pos="4.631 2.155 0.464" euler="0 0 1.5708">
-      <geom name="ent32_box" type="box" pos="0 0 0" size="0.16 0.113 0.014" rgba="0.3394 0.4221 0.334 1"/>
-      <geom name="ent32_ell" type="ellipsoid" pos="0 0 -50" size="0.16 0.113 0.014" rgba="0.3394 0.4221 0.334 1"/>
+    <body name="ent32" mocap="true" pos="4.6805 2.9767 0.464" euler="0 0 1.5708">
+      <geom name="ent32_box" type="box" pos="0 0 0" size="0.1585 0.1115 0.014" rgba="0.3394 0.4221 0.334 1"/>
+      <geom name="ent32_ell" type="ellipsoid" pos="0 0 -50" size="0.1585 0.1115 0.014" rgba="0.3394 0.4221 0.334 1"/>
     </body>
-    <body name="ent33" mocap="true" pos="0.22 2.536 0.458" euler="0 0 -1.5708">
-      <geom name="ent33_box" type="box" pos="0 0 0" size="0.0415 0.078 0.008" rgba="0.1291 0.123 0.0655 1"/>
-      <geom name="ent33_ell" type="ellipsoid" pos="0 0 -50" size="0.0415 0.078 0.008" rgba="0.1291 0.123 0.0655 1"/>
+    <body name="ent33" mocap="true" pos="6.4298 2.3423 0.608" euler="0 0 1.5708">
+      <geom name="ent33_box" type="box" pos="0 0 0" size="0.0415 0.078 0.008" rgba="0.123 0.0455 0.1179 1"/>
+      <geom name="ent33_ell" type="ellipsoid" pos="0 0 -50" size="0.0415 0.078 0.008" rgba="0.123 0.0455 0.1179 1"/>
     </body>
-    <body name="ent34" mocap="true" pos="0.685 2.536 0.46" euler="0 0 -1.5708">
-      <geom name="ent34_box" type="box" pos="0 0 0" size="0.1495 0.0995 0.01" rgba="0.7862 0.8853 0.8568 1"/>
-      <geom name="ent34_ell" type="ellipsoid" pos="0 0 -50" size="0.1495 0.0995 0.01" rgba="0.7862 0.8853 0.8568 1"/>
+    <body name="ent34" mocap="true" pos="4.6805 2.6 0.4605" euler="0 0 1.5708">
+      <geom name="ent34_box" type="box" pos="0 0 0" size="0.158 0.105 0.0105" rgba="0.7862 0.8853 0.8568 1"/>
+      <geom name="ent34_ell" type="ellipsoid" pos="0 0 -50" size="0.158 0.105 0.0105" rgba="0.7862 0.8853 0.8568 1"/>
     </body>
-    <body name="ent35" mocap="true" pos="6.443 2.2 0.612" euler="0 0 1.5708">
-      <geom name="ent35_box" type="box" pos="0 0 0" size="0.024 0.086 0.012" rgba="0.1006 0.1215 0.1049 1"/>
-      <geom name="ent35_ell" type="ellipsoid" pos="0 0 -50" size="0.024 0.086 0.012" rgba="0.1006 0.1215 0.1049 1"/>
+    <body name="ent35" mocap="true" pos="0.7288 1.65 0.462" euler="0 0 -1.5708">
+      <geom name="ent35_box" type="box" pos="0 0 0" size="0.024 0.086 0.012" rgba="0.1215 0.0849 0.0623 1"/>
+      <geom name="ent35_ell" type="ellipsoid" pos="0 0 -50" size="0.024 0.086 0.012" rgba="0.1215 0.0849 0.0623 1"/>
     </body>
-    <body name="ent36" mocap="true" pos="6.443 2.2935 0.6055" euler="0 0 1.5708">
-      <geom name="ent36_box" type="box" pos="0 0 0" size="0.0675 0.0055 0.0055" rgba="0.0813 0.2028 0.7019 1"/>
-      <geom name="ent36_ell" type="ellipsoid" pos="0 0 -50" size="0.0675 0.0055 0.0055" rgba="0.0813 0.2028 0.7019 1"/>
+    <body name="ent36" mocap="true" pos="6.6165 1.472 0.6065" euler="0 0 1.5708">
+      <geom name="ent36_box" type="box" pos="0 0 0" size="0.081 0.0065 0.0065" rgba="0.0813 0.2028 0.7019 1"/>
+      <geom name="ent36_ell" type="ellipsoid" pos="0 0 -50" size="0.081 0.0065 0.0065" rgba="0.0813 0.2028 0.7019 1"/>
     </body>
     <body name="ent37" mocap="true" pos="0 0 -50" euler="0 0 0">
       <geom name="ent37_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
@@ -263,29 +263,29 @@
     <text name="lacma.ent11" data="Safe"/>
     <text name="lacma.ent13" data="Drawer"/>
     <text name="lacma.ent15" data="FloorLamp on=world spot=0"/>
-    <text name="lacma.ent16" data="Box on=ent00 spot=0"/>
-    <text name="lacma.ent17" data="RemoteControl on=ent03 spot=1"/>
-    <text name="lacma.ent18" data="KeyChain on=ent02 spot=5"/>
-    <text name="lacma.ent19" data="CreditCard on=ent05 spot=3"/>
-    <text name="lacma.ent20" data="Vase on=ent07 spot=1"/>
-    <text name="lacma.ent21" data="Book on=ent05 spot=2"/>
-    <text name="lacma.ent22" data="Book on=ent02 spot=0"/>
-    <text name="lacma.ent23" data="Bowl on=ent04 spot=3"/>
-    <text name="lacma.ent24" data="Watch on=ent04 spot=4"/>
-    <text name="lacma.ent25" data="CellPhone on=ent05 spot=5"/>
-    <text name="lacma.ent26" data="Mug on=ent03 spot=4"/>
-    <text name="lacma.ent27" data="Newspaper on=ent00 spot=5"/>
-    <text name="lacma.ent28" data="CellPhone on=ent01 spot=3"/>
+    <text name="lacma.ent16" data="Box on=ent00 spot=1"/>
+    <text name="lacma.ent17" data="RemoteControl on=ent00 spot=3"/>
+    <text name="lacma.ent18" data="KeyChain on=ent02 spot=4"/>
+    <text name="lacma.ent19" data="CreditCard on=ent03 spot=5"/>
+    <text name="lacma.ent20" data="Vase on=ent04 spot=1"/>
+    <text name="lacma.ent21" data="Book on=ent01 spot=5"/>
+    <text name="lacma.ent22" data="Book on=ent01 spot=0"/>
+    <text name="lacma.ent23" data="Bowl on=ent02 spot=1"/>
+    <text name="lacma.ent24" data="Watch on=ent01 spot=1"/>
+    <text name="lacma.ent25" data="CellPhone on=ent02 spot=3"/>
+    <text name="lacma.ent26" data="Mug on=ent04 spot=5"/>
+    <text name="lacma.ent27" data="Newspaper on=ent00 spot=2"/>
+    <text name="lacma.ent28" data="CellPhone on=ent07 spot=5"/>
     <text name="lacma.ent29" data="CellPhone on=ent05 spot=0"/>
-    <text name="lacma.ent30" data="Candle on=ent02 spot=2"/>
-    <text name="lacma.ent31" data="Watch on=ent03 spot=3"/>
-    <text name="lacma.ent32" data="Laptop on=ent02 spot=1"/>
-    <text name="lacma.ent33" data="CellPhone on=ent00 spot=4"/>
-    <text name="lacma.ent34" data="Newspaper on=ent00 spot=1"/>
-    <text name="lacma.ent35" data="RemoteControl on=ent07 spot=0"/>
-    <text name="lacma.ent36" data="Pen on=ent07 spot=2"/>
+    <text name="lacma.ent30" data="Candle on=ent03 spot=1"/>
+    <text name="lacma.ent31" data="Watch on=ent13 spot=2"/>
+    <text name="lacma.ent32" data="Laptop on=ent02 spot=2"/>
+    <text name="lacma.ent33" data="CellPhone on=ent07 spot=2"/>
+    <text name="lacma.ent34" data="Newspaper on=ent02 spot=0"/>
+    <text name="lacma.ent35" data="RemoteControl on=ent00 spot=0"/>
+    <text name="lacma.ent36" data="Pen on=ent03 spot=4"/>
   </custom>
   <keyframe>
-    <key name="start" qpos="5.75 2.75 0 0 0 0 0 0"/>
+    <key name="start" qpos="1.25 3.75 1.5708 0 0 0 0 0"/>
   </keyframe>
 </mujoco>

@@ -143,72 +143,72 @@
       </body>
     </body>
     <body name="ent15" mocap="true" pos="4.763 0.237 0.7635" euler="0 0 0">
-      <geom name="ent15_box" type="box" pos="0 0 -50" size="0.167 0.167 0.7635" rgba="0.8732 0.7584 0.6909 1"/>
-      <geom name="ent15_ell" type="ellipsoid" pos="0 0 0" size="0.167 0.167 0.7635" rgba="0.8732 0.7584 0.6909 1"/>
+      <geom name="ent15_box" type="box" pos="0 0 -50" size="0.167 0.167 0.7635" rgba="0.8084 0.8409 0.6815 1"/>
+      <geom name="ent15_ell" type="ellipsoid" pos="0 0 0" size="0.167 0.167 0.7635" rgba="0.8084 0.8409 0.6815 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="4.1165 4.78 0.58" euler="0 0 3.1416">
-      <geom name="ent16_box" type="box" pos="0 0 0" size="0.182 0.156 0.13" rgba="0.6879 0.6484 0.4161 1"/>
-      <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.182 0.156 0.13" rgba="0.6879 0.6484 0.4161 1"/>
+    <body name="ent16" mocap="true" pos="2.1193 1.8713 0.563" euler="0 0 0">
+      <geom name="ent16_box" type="box" pos="0 0 0" size="0.1585 0.136 0.113" rgba="0.7984 0.6161 0.3821 1"/>
+      <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.1585 0.136 0.113" rgba="0.7984 0.6161 0.3821 1"/>
     </body>
-    <body name="ent17" mocap="true" pos="3.3 4.377 0.462" euler="0 0 3.1416">
-      <geom name="ent17_box" type="box" pos="0 0 0" size="0.0245 0.088 0.012" rgba="0.0512 0.1222 0.097 1"/>
-      <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.0245 0.088 0.012" rgba="0.0512 0.1222 0.097 1"/>
+    <body name="ent17" mocap="true" pos="2.6757 4.3178 0.4615" euler="0 0 3.1416">
+      <geom name="ent17_box" type="box" pos="0 0 0" size="0.023 0.0825 0.0115" rgba="0.1222 0.077 0.1893 1"/>
+      <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.023 0.0825 0.0115" rgba="0.1222 0.077 0.1893 1"/>
     </body>
-    <body name="ent18" mocap="true" pos="1.4195 4.85 0.0405" euler="0 0 3.1416">
-      <geom name="ent18_box" type="box" pos="0 0 0" size="0.037 0.021 0.0105" rgba="0.8387 0.6793 0.3652 1"/>
-      <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.037 0.021 0.0105" rgba="0.8387 0.6793 0.3652 1"/>
+    <body name="ent18" mocap="true" pos="4.7165 3.474 0.1005" euler="0 0 1.5708">
+      <geom name="ent18_box" type="box" pos="0 0 0" size="0.0375 0.0215 0.0105" rgba="0.7793 0.8152 0.3103 1"/>
+      <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.0375 0.0215 0.0105" rgba="0.7793 0.8152 0.3103 1"/>
     </body>
-    <body name="ent19" mocap="true" pos="0.242 1.345 1.205" euler="0 0 -1.5708">
-      <geom name="ent19_box" type="box" pos="0 0 0" size="0.043 0.028 0.005" rgba="0.2073 0.4247 0.7872 1"/>
-      <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.043 0.028 0.005" rgba="0.2073 0.4247 0.7872 1"/>
+    <body name="ent19" mocap="true" pos="2.5 1.5287 0.455" euler="0 0 0">
+      <geom name="ent19_box" type="box" pos="0 0 0" size="0.043 0.028 0.005" rgba="0.1247 0.4872 0.851 1"/>
+      <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.043 0.028 0.005" rgba="0.1247 0.4872 0.851 1"/>
     </body>
-    <body name="ent20" mocap="true" pos="2.6875 0.12 0.749" euler="0 0 0">
-      <geom name="ent20_box" type="box" pos="0 0 -50" size="0.0745 0.0745 0.149" rgba="0.3552 0.6574 0.6159 1"/>
-      <geom name="ent20_ell" type="ellipsoid" pos="0 0 0" size="0.0745 0.0745 0.149" rgba="0.3552 0.6574 0.6159 1"/>
+    <body name="ent20" mocap="true" pos="2.5 1.8713 0.5815" euler="0 0 0">
+      <geom name="ent20_box" type="box" pos="0 0 -50" size="0.0655 0.0655 0.1315" rgba="0.3574 0.6159 0.6211 1"/>
+      <geom name="ent20_ell" type="ellipsoid" pos="0 0 0" size="0.0655 0.0655 0.1315" rgba="0.3574 0.6159 0.6211 1"/>
     </body>
-    <body name="ent21" mocap="true" pos="4.88 1.1015 0.6785" euler="0 0 1.5708">
-      <geom name="ent21_box" type="box" pos="0 0 0" size="0.0615 0.0615 0.1285" rgba="0.7075 0.7487 0.6777 1"/>
-      <geom name="ent21_ell" type="ellipsoid" pos="0 0 -50" size="0.0615 0.0615 0.1285" rgba="0.7075 0.7487 0.6777 1"/>
+    <body name="ent21" mocap="true" pos="0.2715 0.69 1.3185" euler="0 0 -1.5708">
+      <geom name="ent21_box" type="box" pos="0 0 0" size="0.057 0.057 0.1185" rgba="0.7987 0.7777 0.5545 1"/>
+      <geom name="ent21_ell" type="ellipsoid" pos="0 0 -50" size="0.057 0.057 0.1185" rgba="0.7987 0.7777 0.5545 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="0.242 0.655 1.252" euler="0 0 -1.5708">
-      <geom name="ent22_box" type="box" pos="0 0 0" size="0.047 0.047 0.052" rgba="0.8726 0.9664 0.9066 1"/>
-      <geom name="ent22_ell" type="ellipsoid" pos="0 0 -50" size="0.047 0.047 0.052" rgba="0.8726 0.9664 0.9066 1"/>
+    <body name="ent22" mocap="true" pos="2.8807 1.8713 0.506" euler="0 0 0">
+      <geom name="ent22_box" type="box" pos="0 0 0" size="0.051 0.051 0.056" rgba="0.9664 0.9566 0.7785 1"/>
+      <geom name="ent22_ell" type="ellipsoid" pos="0 0 -50" size="0.051 0.051 0.056" rgba="0.9664 0.9566 0.7785 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="2.951 1.9225 0.4615" euler="0 0 0">
-      <geom name="ent23_box" type="box" pos="0 0 0" size="0.023 0.082 0.0115" rgba="0.0529 0.1298 0.1556 1"/>
-      <geom name="ent23_ell" type="ellipsoid" pos="0 0 -50" size="0.023 0.082 0.0115" rgba="0.0529 0.1298 0.1556 1"/>
+    <body name="ent23" mocap="true" pos="4.785 1.7614 0.5615" euler="0 0 1.5708">
+      <geom name="ent23_box" type="box" pos="0 0 0" size="0.023 0.0825 0.0115" rgba="0.1298 0.1356 0.085 1"/>
+      <geom name="ent23_ell" type="ellipsoid" pos="0 0 -50" size="0.023 0.0825 0.0115" rgba="0.1298 0.1356 0.085 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="0.242 1 1.2045" euler="0 0 -1.5708">
-      <geom name="ent24_box" type="box" pos="0 0 0" size="0.079 0.0045 0.0045" rgba="0.9562 0.8154 0.0477 1"/>
-      <geom name="ent24_ell" type="ellipsoid" pos="0 0 -50" size="0.079 0.0045 0.0045" rgba="0.9562 0.8154 0.0477 1"/>
+    <body name="ent24" mocap="true" pos="0.0905 1.31 1.2045" euler="0 0 -1.5708">
+      <geom name="ent24_box" type="box" pos="0 0 0" size="0.077 0.0045 0.0045" rgba="0.9654 0.7477 0.1307 1"/>
+      <geom name="ent24_ell" type="ellipsoid" pos="0 0 -50" size="0.077 0.0045 0.0045" rgba="0.9654 0.7477 0.1307 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="4.69 1.65 0.68" euler="0 0 1.5708">
-      <geom name="ent25_box" type="box" pos="0 0 0" size="0.0625 0.0625 0.13" rgba="0.7719 0.6211 0.6748 1"/>
-      <geom name="ent25_ell" type="ellipsoid" pos="0 0 -50" size="0.0625 0.0625 0.13" rgba="0.7719 0.6211 0.6748 1"/>
+    <body name="ent25" mocap="true" pos="3.0383 0.4237 0.7285" euler="0 0 0">
+      <geom name="ent25_box" type="box" pos="0 0 0" size="0.0615 0.0615 0.1285" rgba="0.6711 0.7748 0.5222 1"/>
+      <geom name="ent25_ell" type="ellipsoid" pos="0 0 -50" size="0.0615 0.0615 0.1285" rgba="0.6711 0.7748 0.5222 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="2.85 0.445 0.6045" euler="0 0 0">
-      <geom name="ent26_box" type="box" pos="0 0 0" size="0.0385 0.025 0.0045" rgba="0.1421 0.4241 0.8597 1"/>
-      <geom name="ent26_ell" type="ellipsoid" pos="0 0 -50" size="0.0385 0.025 0.0045" rgba="0.1421 0.4241 0.8597 1"/>
+    <body name="ent26" mocap="true" pos="2.8807 1.5287 0.4555" euler="0 0 0">
+      <geom name="ent26_box" type="box" pos="0 0 0" size="0.0465 0.03 0.0055" rgba="0.1241 0.5597 0.7869 1"/>
+      <geom name="ent26_ell" type="ellipsoid" pos="0 0 -50" size="0.0465 0.03 0.0055" rgba="0.1241 0.5597 0.7869 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="2.4835 4.78 0.509" euler="0 0 3.1416">
-      <geom name="ent27_box" type="box" pos="0 0 -50" size="0.2215 0.172 0.059" rgba="0.9632 0.832 0.6001 1"/>
-      <geom name="ent27_ell" type="ellipsoid" pos="0 0 0" size="0.2215 0.172 0.059" rgba="0.9632 0.832 0.6001 1"/>
+    <body name="ent27" mocap="true" pos="4.785 1.9843 0.6955" euler="0 0 1.5708">
+      <geom name="ent27_box" type="box" pos="0 0 -50" size="0.073 0.073 0.1455" rgba="0.3001 0.5349 0.6193 1"/>
+      <geom name="ent27_ell" type="ellipsoid" pos="0 0 0" size="0.073 0.073 0.1455" rgba="0.3001 0.5349 0.6193 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="4.88 1.65 0.6785" euler="0 0 1.5708">
-      <geom name="ent28_box" type="box" pos="0 0 -50" size="0.0645 0.0645 0.1285" rgba="0.2966 0.5489 0.5663 1"/>
-      <geom name="ent28_ell" type="ellipsoid" pos="0 0 0" size="0.0645 0.0645 0.1285" rgba="0.2966 0.5489 0.5663 1"/>
+    <body name="ent28" mocap="true" pos="3.9243 4.3178 0.5745" euler="0 0 3.1416">
+      <geom name="ent28_box" type="box" pos="0 0 0" size="0.174 0.1495 0.1245" rgba="0.7163 0.6787 0.3707 1"/>
+      <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.174 0.1495 0.1245" rgba="0.7163 0.6787 0.3707 1"/>
     </body>
-    <body name="ent29" mocap="true" pos="2.049 1.9225 0.5875" euler="0 0 0">
-      <geom name="ent29_box" type="box" pos="0 0 0" size="0.192 0.165 0.1375" rgba="0.7207 0.6039 0.3481 1"/>
-      <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.192 0.165 0.1375" rgba="0.7207 0.6039 0.3481 1"/>
+    <body name="ent29" mocap="true" pos="4.785 1.3157 0.57" euler="0 0 1.5708">
+      <geom name="ent29_box" type="box" pos="0 0 0" size="0.1105 0.0805 0.02" rgba="0.5481 0.1909 0.323 1"/>
+      <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.1105 0.0805 0.02" rgba="0.5481 0.1909 0.323 1"/>
     </body>
-    <body name="ent30" mocap="true" pos="3.0125 0.12 0.62" euler="0 0 0">
-      <geom name="ent30_box" type="box" pos="0 0 0" size="0.1085 0.079 0.02" rgba="0.5345 0.2598 0.2592 1"/>
-      <geom name="ent30_ell" type="ellipsoid" pos="0 0 -50" size="0.1085 0.079 0.02" rgba="0.5345 0.2598 0.2592 1"/>
+    <body name="ent30" mocap="true" pos="0.0905 0.69 1.209" euler="0 0 -1.5708">
+      <geom name="ent30_box" type="box" pos="0 0 0" size="0.032 0.0185 0.009" rgba="0.8592 0.7969 0.2377 1"/>
+      <geom name="ent30_ell" type="ellipsoid" pos="0 0 -50" size="0.032 0.0185 0.009" rgba="0.8592 0.7969 0.2377 1"/>
     </body>
-    <body name="ent31" mocap="true" pos="0.12 1.345 1.2105" euler="0 0 -1.5708">
-      <geom name="ent31_box" type="box" pos="0 0 0" size="0.037 0.021 0.0105" rgba="0.7877 0.7079 0.3116 1"/>
-      <geom name="ent31_ell" type="ellipsoid" pos="0 0 -50" size="0.037 0.021 0.0105" rgba="0.7877 0.7079 0.3116 1"/>
+    <body name="ent31" mocap="true" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent31_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent31_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
     </body>
     <body name="ent32" mocap="true" pos="0 0 -50" euler="0 0 0">
       <geom name="ent32_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
@@ -261,24 +261,23 @@
     <text name="lacma.ent11" data="Safe"/>
     <text name="lacma.ent13" data="Drawer"/>
     <text name="lacma.ent15" data="FloorLamp on=world spot=0"/>
-    <text name="lacma.ent16" data="Box on=ent00 spot=4"/>
-    <text name="lacma.ent17" data="RemoteControl on=ent00 spot=0"/>
-    <text name="lacma.ent18" data="KeyChain on=ent11 spot=5"/>
-    <text name="lacma.ent19" data="CreditCard on=ent04 spot=1"/>
-    <text name="lacma.ent20" data="Vase on=ent03 spot=4"/>
-    <text name="lacma.ent21" data="Statue on=ent01 spot=4"/>
-    <text name="lacma.ent22" data="Mug on=ent04 spot=2"/>
-    <text name="lacma.ent23" data="RemoteControl on=ent02 spot=2"/>
-    <text name="lacma.ent24" data="Pencil on=ent04 spot=0"/>
-    <text name="lacma.ent25" data="Statue on=ent01 spot=0"/>
-    <text name="lacma.ent26" data="CreditCard on=ent03 spot=0"/>
-    <text name="lacma.ent27" data="Pillow on=ent00 spot=5"/>
-    <text name="lacma.ent28" data="Vase on=ent01 spot=3"/>
-    <text name="lacma.ent29" data="Box on=ent02 spot=1"/>
-    <text name="lacma.ent30" data="Book on=ent03 spot=5"/>
-    <text name="lacma.ent31" data="KeyChain on=ent04 spot=4"/>
+    <text name="lacma.ent16" data="Box on=ent02 spot=1"/>
+    <text name="lacma.ent17" data="RemoteControl on=ent00 spot=2"/>
+    <text name="lacma.ent18" data="KeyChain on=ent13 spot=2"/>
+    <text name="lacma.ent19" data="CreditCard on=ent02 spot=3"/>
+    <text name="lacma.ent20" data="Vase on=ent02 spot=0"/>
+    <text name="lacma.ent21" data="Statue on=ent04 spot=2"/>
+    <text name="lacma.ent22" data="Mug on=ent02 spot=2"/>
+    <text name="lacma.ent23" data="RemoteControl on=ent01 spot=1"/>
+    <text name="lacma.ent24" data="Pencil on=ent04 spot=4"/>
+    <text name="lacma.ent25" data="Statue on=ent03 spot=2"/>
+    <text name="lacma.ent26" data="CreditCard on=ent02 spot=5"/>
+    <text name="lacma.ent27" data="Vase on=ent01 spot=3"/>
+    <text name="lacma.ent28" data="Box on=ent00 spot=1"/>
+    <text name="lacma.ent29" data="Book on=ent01 spot=2"/>
+    <text name="lacma.ent30" data="KeyChain on=ent04 spot=5"/>
   </custom>
   <keyframe>
-    <key name="start" qpos="2 4.5 4.7124 0 0 0 0 0"/>
+    <key name="start" qpos="4 2.25 0 0 0 0 0 0"/>
   </keyframe>
 </mujoco>

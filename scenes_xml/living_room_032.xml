@@ -142,89 +142,89 @@
         <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.09 0.12 0.015" rgba="0.35 0.35 0.35 1"/>
       </body>
     </body>
-    <body name="ent15" mocap="true" pos="0.229 5.771 0.7275" euler="0 0 0">
-      <geom name="ent15_box" type="box" pos="0 0 -50" size="0.159 0.159 0.7275" rgba="0.772 0.732 0.6691 1"/>
-      <geom name="ent15_ell" type="ellipsoid" pos="0 0 0" size="0.159 0.159 0.7275" rgba="0.772 0.732 0.6691 1"/>
+    <body name="ent15" mocap="true" pos="5.021 5.771 0.7275" euler="0 0 0">
+      <geom name="ent15_box" type="box" pos="0 0 -50" size="0.159 0.159 0.7275" rgba="0.782 0.8191 0.7103 1"/>
+      <geom name="ent15_ell" type="ellipsoid" pos="0 0 0" size="0.159 0.159 0.7275" rgba="0.782 0.8191 0.7103 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="1.8355 0.621 0.5845" euler="0 0 0">
-      <geom name="ent16_box" type="box" pos="0 0 0" size="0.188 0.1615 0.1345" rgba="0.728 0.5604 0.3546 1"/>
-      <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.188 0.1615 0.1345" rgba="0.728 0.5604 0.3546 1"/>
+    <body name="ent16" mocap="true" pos="2.8028 4.15 0.573" euler="0 0 1.5708">
+      <geom name="ent16_box" type="box" pos="0 0 0" size="0.1725 0.1475 0.123" rgba="0.7104 0.5546 0.3482 1"/>
+      <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.1725 0.1475 0.123" rgba="0.7104 0.5546 0.3482 1"/>
     </body>
-    <body name="ent17" mocap="true" pos="2.8355 4.15 0.4615" euler="0 0 1.5708">
-      <geom name="ent17_box" type="box" pos="0 0 0" size="0.0235 0.084 0.0115" rgba="0.1208 0.194 0.0938 1"/>
-      <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.0235 0.084 0.0115" rgba="0.1208 0.194 0.0938 1"/>
+    <body name="ent17" mocap="true" pos="1.7908 5.765 0.5625" euler="0 0 3.1416">
+      <geom name="ent17_box" type="box" pos="0 0 0" size="0.025 0.09 0.0125" rgba="0.194 0.0738 0.1895 1"/>
+      <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.025 0.09 0.0125" rgba="0.194 0.0738 0.1895 1"/>
     </body>
-    <body name="ent18" mocap="true" pos="0.12 3.2 0.6105" euler="0 0 -1.5708">
-      <geom name="ent18_box" type="box" pos="0 0 0" size="0.037 0.021 0.0105" rgba="0.8849 0.6843 0.3106 1"/>
-      <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.037 0.021 0.0105" rgba="0.8849 0.6843 0.3106 1"/>
+    <body name="ent18" mocap="true" pos="0.4282 3.3903 0.6095" euler="0 0 -1.5708">
+      <geom name="ent18_box" type="box" pos="0 0 0" size="0.033 0.019 0.0095" rgba="0.7843 0.7606 0.302 1"/>
+      <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.033 0.019 0.0095" rgba="0.7843 0.7606 0.302 1"/>
     </body>
-    <body name="ent19" mocap="true" pos="0.15 4.643 0.095" euler="0 0 -1.5708">
-      <geom name="ent19_box" type="box" pos="0 0 0" size="0.0425 0.0275 0.005" rgba="0.1699 0.4263 0.7925 1"/>
-      <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.0425 0.0275 0.005" rgba="0.1699 0.4263 0.7925 1"/>
+    <body name="ent19" mocap="true" pos="0.1428 3.3903 0.605" euler="0 0 -1.5708">
+      <geom name="ent19_box" type="box" pos="0 0 0" size="0.041 0.0265 0.005" rgba="0.1263 0.4925 0.81 1"/>
+      <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.041 0.0265 0.005" rgba="0.1263 0.4925 0.81 1"/>
     </body>
-    <body name="ent20" mocap="true" pos="0.12 3.0345 0.742" euler="0 0 -1.5708">
-      <geom name="ent20_box" type="box" pos="0 0 -50" size="0.071 0.071 0.142" rgba="0.3095 0.6663 0.6761 1"/>
-      <geom name="ent20_ell" type="ellipsoid" pos="0 0 0" size="0.071 0.071 0.142" rgba="0.3095 0.6663 0.6761 1"/>
+    <body name="ent20" mocap="true" pos="0.257 0.2215 0.75" euler="0 0 -1.5708">
+      <geom name="ent20_box" type="box" pos="0 0 -50" size="0.075 0.075 0.15" rgba="0.3663 0.6761 0.5781 1"/>
+      <geom name="ent20_ell" type="ellipsoid" pos="0 0 0" size="0.075 0.075 0.15" rgba="0.3663 0.6761 0.5781 1"/>
     </body>
-    <body name="ent21" mocap="true" pos="2.8355 3.761 0.484" euler="0 0 1.5708">
-      <geom name="ent21_box" type="box" pos="0 0 -50" size="0.0875 0.0875 0.034" rgba="0.3545 0.5013 0.8793 1"/>
-      <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.0875 0.0875 0.034" rgba="0.3545 0.5013 0.8793 1"/>
+    <body name="ent21" mocap="true" pos="2.4972 4.15 0.4875" euler="0 0 1.5708">
+      <geom name="ent21_box" type="box" pos="0 0 -50" size="0.096 0.096 0.0375" rgba="0.3013 0.5293 0.8017 1"/>
+      <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.096 0.096 0.0375" rgba="0.3013 0.5293 0.8017 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="0.451 3.3655 0.6045" euler="0 0 -1.5708">
-      <geom name="ent22_box" type="box" pos="0 0 0" size="0.04 0.026 0.0045" rgba="0.179 0.5642 0.8106 1"/>
-      <geom name="ent22_ell" type="ellipsoid" pos="0 0 -50" size="0.04 0.026 0.0045" rgba="0.179 0.5642 0.8106 1"/>
+    <body name="ent22" mocap="true" pos="0.0918 4.7885 0.095" euler="0 0 -1.5708">
+      <geom name="ent22_box" type="box" pos="0 0 0" size="0.041 0.0265 0.005" rgba="0.2642 0.5106 0.7575 1"/>
+      <geom name="ent22_ell" type="ellipsoid" pos="0 0 -50" size="0.041 0.0265 0.005" rgba="0.2642 0.5106 0.7575 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="2.4645 3.761 0.464" euler="0 0 1.5708">
-      <geom name="ent23_box" type="box" pos="0 0 0" size="0.161 0.1135 0.014" rgba="0.3272 0.3982 0.318 1"/>
-      <geom name="ent23_ell" type="ellipsoid" pos="0 0 -50" size="0.161 0.1135 0.014" rgba="0.3272 0.3982 0.318 1"/>
+    <body name="ent23" mocap="true" pos="2.4972 3.8107 0.4645" euler="0 0 1.5708">
+      <geom name="ent23_box" type="box" pos="0 0 0" size="0.165 0.1165 0.0145" rgba="0.3982 0.288 0.3031 1"/>
+      <geom name="ent23_ell" type="ellipsoid" pos="0 0 -50" size="0.165 0.1165 0.0145" rgba="0.3982 0.288 0.3031 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="0.12 3.3655 0.6045" euler="0 0 -1.5708">
-      <geom name="ent24_box" type="box" pos="0 0 0" size="0.077 0.0045 0.0045" rgba="0.8774 0.7949 0.1101 1"/>
-      <geom name="ent24_ell" type="ellipsoid" pos="0 0 -50" size="0.077 0.0045 0.0045" rgba="0.8774 0.7949 0.1101 1"/>
+    <body name="ent24" mocap="true" pos="0.4282 3.0097 0.6045" euler="0 0 -1.5708">
+      <geom name="ent24_box" type="box" pos="0 0 0" size="0.077 0.0045 0.0045" rgba="0.9449 0.8101 0.1034 1"/>
+      <geom name="ent24_ell" type="ellipsoid" pos="0 0 -50" size="0.077 0.0045 0.0045" rgba="0.9449 0.8101 0.1034 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="4.863 2.2 0.065" euler="0 0 1.5708">
-      <geom name="ent25_box" type="box" pos="0 0 -50" size="0.0905 0.0905 0.035" rgba="0.2225 0.4689 0.8559 1"/>
-      <geom name="ent25_ell" type="ellipsoid" pos="0 0 0" size="0.0905 0.0905 0.035" rgba="0.2225 0.4689 0.8559 1"/>
+    <body name="ent25" mocap="true" pos="4.8623 2.005 0.0615" euler="0 0 1.5708">
+      <geom name="ent25_box" type="box" pos="0 0 -50" size="0.0815 0.0815 0.0315" rgba="0.2689 0.5059 0.8062 1"/>
+      <geom name="ent25_ell" type="ellipsoid" pos="0 0 0" size="0.0815 0.0815 0.0315" rgba="0.2689 0.5059 0.8062 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="2.8355 4.539 0.483" euler="0 0 1.5708">
-      <geom name="ent26_box" type="box" pos="0 0 -50" size="0.085 0.085 0.033" rgba="0.2418 0.4462 0.7743 1"/>
-      <geom name="ent26_ell" type="ellipsoid" pos="0 0 0" size="0.085 0.085 0.033" rgba="0.2418 0.4462 0.7743 1"/>
+    <body name="ent26" mocap="true" pos="4.8623 2.395 0.066" euler="0 0 1.5708">
+      <geom name="ent26_box" type="box" pos="0 0 -50" size="0.093 0.093 0.036" rgba="0.2462 0.4243 0.8563 1"/>
+      <geom name="ent26_ell" type="ellipsoid" pos="0 0 0" size="0.093 0.093 0.036" rgba="0.2462 0.4243 0.8563 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="2.4645 4.15 0.4575" euler="0 0 1.5708">
-      <geom name="ent27_box" type="box" pos="0 0 -50" size="0.025 0.025 0.0075" rgba="0.6359 0.5446 0.1733 1"/>
-      <geom name="ent27_ell" type="ellipsoid" pos="0 0 0" size="0.025 0.025 0.0075" rgba="0.6359 0.5446 0.1733 1"/>
+    <body name="ent27" mocap="true" pos="0.2155 4.7885 0.097" euler="0 0 -1.5708">
+      <geom name="ent27_box" type="box" pos="0 0 -50" size="0.023 0.023 0.007" rgba="0.6446 0.5733 0.2201 1"/>
+      <geom name="ent27_ell" type="ellipsoid" pos="0 0 0" size="0.023 0.023 0.007" rgba="0.6446 0.5733 0.2201 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="4.615 3.1425 0.5115" euler="0 0 1.5708">
-      <geom name="ent28_box" type="box" pos="0 0 -50" size="0.2305 0.1795 0.0615" rgba="0.9518 0.7477 0.5987 1"/>
-      <geom name="ent28_ell" type="ellipsoid" pos="0 0 0" size="0.2305 0.1795 0.0615" rgba="0.9518 0.7477 0.5987 1"/>
+    <body name="ent28" mocap="true" pos="4.8862 3.45 0.5055" euler="0 0 1.5708">
+      <geom name="ent28_box" type="box" pos="0 0 -50" size="0.209 0.1625 0.0555" rgba="0.8477 0.7987 0.6589 1"/>
+      <geom name="ent28_ell" type="ellipsoid" pos="0 0 0" size="0.209 0.1625 0.0555" rgba="0.8477 0.7987 0.6589 1"/>
     </body>
-    <body name="ent29" mocap="true" pos="0.15 1.3 0.0405" euler="0 0 -1.5708">
-      <geom name="ent29_box" type="box" pos="0 0 0" size="0.0375 0.0215 0.0105" rgba="0.7986 0.7682 0.3688 1"/>
-      <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.0375 0.0215 0.0105" rgba="0.7986 0.7682 0.3688 1"/>
+    <body name="ent29" mocap="true" pos="0.4283 0.2215 0.6095" euler="0 0 -1.5708">
+      <geom name="ent29_box" type="box" pos="0 0 0" size="0.033 0.0185 0.0095" rgba="0.8682 0.8188 0.3158 1"/>
+      <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.033 0.0185 0.0095" rgba="0.8682 0.8188 0.3158 1"/>
     </body>
-    <body name="ent30" mocap="true" pos="0.451 3.2 0.606" euler="0 0 -1.5708">
-      <geom name="ent30_box" type="box" pos="0 0 0" size="0.0765 0.006 0.006" rgba="0.1494 0.1895 0.6966 1"/>
-      <geom name="ent30_ell" type="ellipsoid" pos="0 0 -50" size="0.0765 0.006 0.006" rgba="0.1494 0.1895 0.6966 1"/>
+    <body name="ent30" mocap="true" pos="0.1428 3.0097 0.6065" euler="0 0 -1.5708">
+      <geom name="ent30_box" type="box" pos="0 0 0" size="0.0815 0.0065 0.0065" rgba="0.0895 0.1966 0.6806 1"/>
+      <geom name="ent30_ell" type="ellipsoid" pos="0 0 -50" size="0.0815 0.0065 0.0065" rgba="0.0895 0.1966 0.6806 1"/>
     </body>
-    <body name="ent31" mocap="true" pos="0.12 0.487 0.612" euler="0 0 -1.5708">
-      <geom name="ent31_box" type="box" pos="0 0 0" size="0.0245 0.088 0.012" rgba="0.1853 0.1058 0.1542 1"/>
-      <geom name="ent31_ell" type="ellipsoid" pos="0 0 -50" size="0.0245 0.088 0.012" rgba="0.1853 0.1058 0.1542 1"/>
+    <body name="ent31" mocap="true" pos="4.5588 3.165 0.4635" euler="0 0 1.5708">
+      <geom name="ent31_box" type="box" pos="0 0 0" size="0.027 0.0975 0.0135" rgba="0.1058 0.1342 0.0832 1"/>
+      <geom name="ent31_ell" type="ellipsoid" pos="0 0 -50" size="0.027 0.0975 0.0135" rgba="0.1058 0.1342 0.0832 1"/>
     </body>
-    <body name="ent32" mocap="true" pos="2.4645 4.539 0.501" euler="0 0 1.5708">
-      <geom name="ent32_box" type="box" pos="0 0 0" size="0.0465 0.0465 0.051" rgba="0.8992 0.9368 0.9179 1"/>
-      <geom name="ent32_ell" type="ellipsoid" pos="0 0 -50" size="0.0465 0.0465 0.051" rgba="0.8992 0.9368 0.9179 1"/>
+    <body name="ent32" mocap="true" pos="2.8028 4.4893 0.5095" euler="0 0 1.5708">
+      <geom name="ent32_box" type="box" pos="0 0 0" size="0.054 0.054 0.0595" rgba="0.9368 0.9679 0.8153 1"/>
+      <geom name="ent32_ell" type="ellipsoid" pos="0 0 -50" size="0.054 0.054 0.0595" rgba="0.9368 0.9679 0.8153 1"/>
     </body>
-    <body name="ent33" mocap="true" pos="3.4645 0.22 0.5695" euler="0 0 0">
-      <geom name="ent33_box" type="box" pos="0 0 0" size="0.1675 0.1435 0.1195" rgba="0.6883 0.6171 0.4163 1"/>
-      <geom name="ent33_ell" type="ellipsoid" pos="0 0 -50" size="0.1675 0.1435 0.1195" rgba="0.6883 0.6171 0.4163 1"/>
+    <body name="ent33" mocap="true" pos="2.65 0.3603 0.5655" euler="0 0 0">
+      <geom name="ent33_box" type="box" pos="0 0 0" size="0.1615 0.1385 0.1155" rgba="0.7671 0.6163 0.4458 1"/>
+      <geom name="ent33_ell" type="ellipsoid" pos="0 0 -50" size="0.1615 0.1385 0.1155" rgba="0.7671 0.6163 0.4458 1"/>
     </body>
-    <body name="ent34" mocap="true" pos="0.12 0.35 0.6055" euler="0 0 -1.5708">
-      <geom name="ent34_box" type="box" pos="0 0 0" size="0.045 0.029 0.0055" rgba="0.2029 0.5744 0.7215 1"/>
-      <geom name="ent34_ell" type="ellipsoid" pos="0 0 -50" size="0.045 0.029 0.0055" rgba="0.2029 0.5744 0.7215 1"/>
+    <body name="ent34" mocap="true" pos="0.3392 4.7885 0.095" euler="0 0 -1.5708">
+      <geom name="ent34_box" type="box" pos="0 0 0" size="0.0405 0.0265 0.005" rgba="0.2744 0.4215 0.7678 1"/>
+      <geom name="ent34_ell" type="ellipsoid" pos="0 0 -50" size="0.0405 0.0265 0.005" rgba="0.2744 0.4215 0.7678 1"/>
     </body>
-    <body name="ent35" mocap="true" pos="2.4 5.65 0.557" euler="0 0 3.1416">
-      <geom name="ent35_box" type="box" pos="0 0 0" size="0.0385 0.072 0.007" rgba="0.029 0.1686 0.0851 1"/>
-      <geom name="ent35_ell" type="ellipsoid" pos="0 0 -50" size="0.0385 0.072 0.007" rgba="0.029 0.1686 0.0851 1"/>
+    <body name="ent35" mocap="true" pos="3.0092 5.765 0.557" euler="0 0 3.1416">
+      <geom name="ent35_box" type="box" pos="0 0 0" size="0.0365 0.0685 0.007" rgba="0.1686 0.0651 0.1459 1"/>
+      <geom name="ent35_ell" type="ellipsoid" pos="0 0 -50" size="0.0365 0.0685 0.007" rgba="0.1686 0.0651 0.1459 1"/>
     </body>
     <body name="ent36" mocap="true" pos="0 0 -50" euler="0 0 0">
       <geom name="ent36_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
@@ -262,28 +262,28 @@
     <text name="lacma.ent11" data="Safe"/>
     <text name="lacma.ent13" data="Drawer"/>
     <text name="lacma.ent15" data="FloorLamp on=world spot=0"/>
-    <text name="lacma.ent16" data="Box on=ent00 spot=1"/>
-    <text name="lacma.ent17" data="RemoteControl on=ent02 spot=3"/>
-    <text name="lacma.ent18" data="KeyChain on=ent03 spot=3"/>
-    <text name="lacma.ent19" data="CreditCard on=ent13 spot=5"/>
-    <text name="lacma.ent20" data="Vase on=ent03 spot=5"/>
-    <text name="lacma.ent21" data="Bowl on=ent02 spot=4"/>
-    <text name="lacma.ent22" data="CreditCard on=ent03 spot=1"/>
+    <text name="lacma.ent16" data="Box on=ent02 spot=3"/>
+    <text name="lacma.ent17" data="RemoteControl on=ent01 spot=5"/>
+    <text name="lacma.ent18" data="KeyChain on=ent03 spot=1"/>
+    <text name="lacma.ent19" data="CreditCard on=ent03 spot=4"/>
+    <text name="lacma.ent20" data="Vase on=ent06 spot=3"/>
+    <text name="lacma.ent21" data="Bowl on=ent02 spot=0"/>
+    <text name="lacma.ent22" data="CreditCard on=ent13 spot=4"/>
     <text name="lacma.ent23" data="Laptop on=ent02 spot=1"/>
-    <text name="lacma.ent24" data="Pencil on=ent03 spot=4"/>
-    <text name="lacma.ent25" data="Bowl on=ent10 spot=0"/>
-    <text name="lacma.ent26" data="Bowl on=ent02 spot=5"/>
-    <text name="lacma.ent27" data="Watch on=ent02 spot=0"/>
-    <text name="lacma.ent28" data="Pillow on=ent04 spot=1"/>
-    <text name="lacma.ent29" data="KeyChain on=ent11 spot=3"/>
-    <text name="lacma.ent30" data="Pen on=ent03 spot=0"/>
-    <text name="lacma.ent31" data="RemoteControl on=ent06 spot=4"/>
-    <text name="lacma.ent32" data="Mug on=ent02 spot=2"/>
-    <text name="lacma.ent33" data="Box on=ent00 spot=5"/>
-    <text name="lacma.ent34" data="CreditCard on=ent06 spot=3"/>
-    <text name="lacma.ent35" data="CellPhone on=ent01 spot=0"/>
+    <text name="lacma.ent24" data="Pencil on=ent03 spot=2"/>
+    <text name="lacma.ent25" data="Bowl on=ent10 spot=1"/>
+    <text name="lacma.ent26" data="Bowl on=ent10 spot=2"/>
+    <text name="lacma.ent27" data="Watch on=ent13 spot=2"/>
+    <text name="lacma.ent28" data="Pillow on=ent04 spot=3"/>
+    <text name="lacma.ent29" data="KeyChain on=ent06 spot=1"/>
+    <text name="lacma.ent30" data="Pen on=ent03 spot=5"/>
+    <text name="lacma.ent31" data="RemoteControl on=ent04 spot=1"/>
+    <text name="lacma.ent32" data="Mug on=ent02 spot=5"/>
+    <text name="lacma.ent33" data="Box on=ent00 spot=3"/>
+    <text name="lacma.ent34" data="CreditCard on=ent13 spot=0"/>
+    <text name="lacma.ent35" data="CellPhone on=ent01 spot=4"/>
   </custom>
   <keyframe>
-    <key name="start" qpos="2 4.5 3.1416 0 0 0 0 0"/>
+    <key name="start" qpos="4.75 2.75 1.5708 0 0 0 0 0"/>
   </keyframe>
 </mujoco>

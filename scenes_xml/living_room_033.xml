@@ -142,99 +142,99 @@
         <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.09 0.12 0.015" rgba="0.35 0.35 0.35 1"/>
       </body>
     </body>
-    <body name="ent15" mocap="true" pos="5.2385 0.2615 0.8745" euler="0 0 0">
+    <body name="ent15" mocap="true" pos="0.2615 0.2615 0.8745" euler="0 0 0">
       <geom name="ent15_box" type="box" pos="0 0 -50" size="0.1915 0.1915 0.8745" rgba="0.8307 0.8573 0.68 1"/>
       <geom name="ent15_ell" type="ellipsoid" pos="0 0 0" size="0.1915 0.1915 0.8745" rgba="0.8307 0.8573 0.68 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="1.6075 1.2925 0.5795" euler="0 0 0">
+    <body name="ent16" mocap="true" pos="0.3725 3.0907 0.5795" euler="0 0 -1.5708">
       <geom name="ent16_box" type="box" pos="0 0 0" size="0.1815 0.1555 0.1295" rgba="0.7697 0.5673 0.4398 1"/>
       <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.1815 0.1555 0.1295" rgba="0.7697 0.5673 0.4398 1"/>
     </body>
-    <body name="ent17" mocap="true" pos="5.38 0.9595 0.6135" euler="0 0 1.5708">
+    <body name="ent17" mocap="true" pos="1.6417 1.3112 0.4635" euler="0 0 0">
       <geom name="ent17_box" type="box" pos="0 0 0" size="0.0275 0.0985 0.0135" rgba="0.1818 0.1216 0.1607 1"/>
       <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.0275 0.0985 0.0135" rgba="0.1818 0.1216 0.1607 1"/>
     </body>
-    <body name="ent18" mocap="true" pos="0.15 1.3 0.0395" euler="0 0 -1.5708">
+    <body name="ent18" mocap="true" pos="5.2455 3.2598 0.0995" euler="0 0 1.5708">
       <geom name="ent18_box" type="box" pos="0 0 0" size="0.0335 0.019 0.0095" rgba="0.9065 0.6814 0.2337 1"/>
       <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.0335 0.019 0.0095" rgba="0.9065 0.6814 0.2337 1"/>
     </body>
-    <body name="ent19" mocap="true" pos="1.7705 0.23 1.205" euler="0 0 0">
+    <body name="ent19" mocap="true" pos="1.8003 0.2625 1.205" euler="0 0 0">
       <geom name="ent19_box" type="box" pos="0 0 0" size="0.043 0.028 0.005" rgba="0.221 0.4336 0.8189 1"/>
       <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.043 0.028 0.005" rgba="0.221 0.4336 0.8189 1"/>
     </body>
-    <body name="ent20" mocap="true" pos="5.38 1.2405 0.745" euler="0 0 1.5708">
+    <body name="ent20" mocap="true" pos="5.4132 0.9697 0.745" euler="0 0 1.5708">
       <geom name="ent20_box" type="box" pos="0 0 -50" size="0.0725 0.0725 0.145" rgba="0.3322 0.6383 0.6311 1"/>
       <geom name="ent20_ell" type="ellipsoid" pos="0 0 0" size="0.0725 0.0725 0.145" rgba="0.3322 0.6383 0.6311 1"/>
     </body>
-    <body name="ent21" mocap="true" pos="1.7705 0.12 1.327" euler="0 0 0">
+    <body name="ent21" mocap="true" pos="1.8003 0.0875 1.327" euler="0 0 0">
       <geom name="ent21_box" type="box" pos="0 0 0" size="0.061 0.061 0.127" rgba="0.8065 0.6906 0.6332 1"/>
       <geom name="ent21_ell" type="ellipsoid" pos="0 0 -50" size="0.061 0.061 0.127" rgba="0.8065 0.6906 0.6332 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="5.141 3.0505 0.098" euler="0 0 1.5708">
+    <body name="ent22" mocap="true" pos="4.8015 4.992 0.558" euler="0 0 3.1416">
       <geom name="ent22_box" type="box" pos="0 0 -50" size="0.0265 0.0265 0.008" rgba="0.6367 0.6538 0.2253 1"/>
       <geom name="ent22_ell" type="ellipsoid" pos="0 0 0" size="0.0265 0.0265 0.008" rgba="0.6367 0.6538 0.2253 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="4.4 5.13 0.5605" euler="0 0 3.1416">
+    <body name="ent23" mocap="true" pos="1.95 1.3112 0.4605" euler="0 0 0">
       <geom name="ent23_box" type="box" pos="0 0 0" size="0.037 0.021 0.0105" rgba="0.8474 0.8178 0.2819 1"/>
       <geom name="ent23_ell" type="ellipsoid" pos="0 0 -50" size="0.037 0.021 0.0105" rgba="0.8474 0.8178 0.2819 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="2.2925 1.2925 0.462" euler="0 0 0">
+    <body name="ent24" mocap="true" pos="2.2583 1.5888 0.462" euler="0 0 0">
       <geom name="ent24_box" type="box" pos="0 0 0" size="0.0235 0.085 0.012" rgba="0.074 0.1364 0.17 1"/>
       <geom name="ent24_ell" type="ellipsoid" pos="0 0 -50" size="0.0235 0.085 0.012" rgba="0.074 0.1364 0.17 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="1.4065 0.12 0.6685" euler="0 0 0">
+    <body name="ent25" mocap="true" pos="1.4133 0.0755 0.6685" euler="0 0 0">
       <geom name="ent25_box" type="box" pos="0 0 -50" size="0.034 0.034 0.0685" rgba="0.98 0.9655 0.7504 1"/>
       <geom name="ent25_ell" type="ellipsoid" pos="0 0 0" size="0.034 0.034 0.0685" rgba="0.98 0.9655 0.7504 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="1.95 1.2925 0.585" euler="0 0 0">
+    <body name="ent26" mocap="true" pos="0.3725 4.4093 0.585" euler="0 0 -1.5708">
       <geom name="ent26_box" type="box" pos="0 0 0" size="0.189 0.162 0.135" rgba="0.7638 0.6281 0.3527 1"/>
       <geom name="ent26_ell" type="ellipsoid" pos="0 0 -50" size="0.189 0.162 0.135" rgba="0.7638 0.6281 0.3527 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="1.3 0.333 0.743" euler="0 0 0">
+    <body name="ent27" mocap="true" pos="2.3997 0.0875 1.343" euler="0 0 0">
       <geom name="ent27_box" type="box" pos="0 0 -50" size="0.0715 0.0715 0.143" rgba="0.274 0.6431 0.615 1"/>
       <geom name="ent27_ell" type="ellipsoid" pos="0 0 0" size="0.0715 0.0715 0.143" rgba="0.274 0.6431 0.615 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="3.717 4.854 0.6735" euler="0 0 3.1416">
+    <body name="ent28" mocap="true" pos="3.9985 4.992 0.6735" euler="0 0 3.1416">
       <geom name="ent28_box" type="box" pos="0 0 0" size="0.0595 0.0595 0.1235" rgba="0.7077 0.6557 0.5339 1"/>
       <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.0595 0.0595 0.1235" rgba="0.7077 0.6557 0.5339 1"/>
     </body>
-    <body name="ent29" mocap="true" pos="2.4295 0.23 1.327" euler="0 0 0">
+    <body name="ent29" mocap="true" pos="2.1 0.2625 1.327" euler="0 0 0">
       <geom name="ent29_box" type="box" pos="0 0 0" size="0.061 0.061 0.127" rgba="0.7291 0.7219 0.621 1"/>
       <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.061 0.061 0.127" rgba="0.7291 0.7219 0.621 1"/>
     </body>
-    <body name="ent30" mocap="true" pos="1.1935 0.12 0.647" euler="0 0 0">
+    <body name="ent30" mocap="true" pos="1.1867 0.0755 0.647" euler="0 0 0">
       <geom name="ent30_box" type="box" pos="0 0 0" size="0.094 0.0565 0.047" rgba="0.6059 0.7669 0.8655 1"/>
       <geom name="ent30_ell" type="ellipsoid" pos="0 0 -50" size="0.094 0.0565 0.047" rgba="0.6059 0.7669 0.8655 1"/>
     </body>
-    <body name="ent31" mocap="true" pos="5.099 1.2405 0.607" euler="0 0 1.5708">
+    <body name="ent31" mocap="true" pos="2.3997 0.2625 1.207" euler="0 0 0">
       <geom name="ent31_box" type="box" pos="0 0 -50" size="0.024 0.024 0.007" rgba="0.7741 0.5872 0.2013 1"/>
       <geom name="ent31_ell" type="ellipsoid" pos="0 0 0" size="0.024 0.024 0.007" rgba="0.7741 0.5872 0.2013 1"/>
     </body>
-    <body name="ent32" mocap="true" pos="5.35 4.1 0.086" euler="0 0 1.5708">
+    <body name="ent32" mocap="true" pos="5.1107 4.2953 0.086" euler="0 0 1.5708">
       <geom name="ent32_box" type="box" pos="0 0 0" size="0.051 0.051 0.056" rgba="0.924 0.8746 0.8068 1"/>
       <geom name="ent32_ell" type="ellipsoid" pos="0 0 -50" size="0.051 0.051 0.056" rgba="0.924 0.8746 0.8068 1"/>
     </body>
-    <body name="ent33" mocap="true" pos="3.717 5.13 0.5635" euler="0 0 3.1416">
+    <body name="ent33" mocap="true" pos="5.0692 4.992 0.5635" euler="0 0 3.1416">
       <geom name="ent33_box" type="box" pos="0 0 0" size="0.0265 0.096 0.0135" rgba="0.1775 0.197 0.1274 1"/>
       <geom name="ent33_ell" type="ellipsoid" pos="0 0 -50" size="0.0265 0.096 0.0135" rgba="0.1775 0.197 0.1274 1"/>
     </body>
-    <body name="ent34" mocap="true" pos="2.4295 0.12 1.2065" euler="0 0 0">
+    <body name="ent34" mocap="true" pos="2.1 0.0875 1.2065" euler="0 0 0">
       <geom name="ent34_box" type="box" pos="0 0 0" size="0.0815 0.0065 0.0065" rgba="0.1526 0.124 0.7106 1"/>
       <geom name="ent34_ell" type="ellipsoid" pos="0 0 -50" size="0.0815 0.0065 0.0065" rgba="0.1526 0.124 0.7106 1"/>
     </body>
-    <body name="ent35" mocap="true" pos="1.1935 0.333 0.65" euler="0 0 0">
+    <body name="ent35" mocap="true" pos="1.1867 0.3775 0.65" euler="0 0 0">
       <geom name="ent35_box" type="box" pos="0 0 0" size="0.1005 0.0605 0.05" rgba="0.5474 0.7333 0.8226 1"/>
       <geom name="ent35_ell" type="ellipsoid" pos="0 0 -50" size="0.1005 0.0605 0.05" rgba="0.5474 0.7333 0.8226 1"/>
     </body>
-    <body name="ent36" mocap="true" pos="2.2925 1.6075 0.582" euler="0 0 0">
+    <body name="ent36" mocap="true" pos="2.2583 1.3112 0.582" euler="0 0 0">
       <geom name="ent36_box" type="box" pos="0 0 0" size="0.0635 0.0635 0.132" rgba="0.7191 0.7561 0.5957 1"/>
       <geom name="ent36_ell" type="ellipsoid" pos="0 0 -50" size="0.0635 0.0635 0.132" rgba="0.7191 0.7561 0.5957 1"/>
     </body>
-    <body name="ent37" mocap="true" pos="5.099 1.1 0.6045" euler="0 0 1.5708">
+    <body name="ent37" mocap="true" pos="5.0658 1.2303 0.6045" euler="0 0 1.5708">
       <geom name="ent37_box" type="box" pos="0 0 0" size="0.04 0.026 0.0045" rgba="0.1322 0.4951 0.7672 1"/>
       <geom name="ent37_ell" type="ellipsoid" pos="0 0 -50" size="0.04 0.026 0.0045" rgba="0.1322 0.4951 0.7672 1"/>
     </body>
-    <body name="ent38" mocap="true" pos="1.3 0.12 0.6055" euler="0 0 0">
+    <body name="ent38" mocap="true" pos="1.4133 0.2265 0.6055" euler="0 0 0">
       <geom name="ent38_box" type="box" pos="0 0 0" size="0.09 0.0055 0.0055" rgba="0.883 0.7471 0.1285 1"/>
       <geom name="ent38_ell" type="ellipsoid" pos="0 0 -50" size="0.09 0.0055 0.0055" rgba="0.883 0.7471 0.1285 1"/>
     </body>
@@ -262,31 +262,31 @@
     <text name="lacma.ent11" data="Safe"/>
     <text name="lacma.ent13" data="Drawer"/>
     <text name="lacma.ent15" data="FloorLamp on=world spot=0"/>
-    <text name="lacma.ent16" data="Box on=ent02 spot=4"/>
-    <text name="lacma.ent17" data="RemoteControl on=ent03 spot=4"/>
-    <text name="lacma.ent18" data="KeyChain on=ent11 spot=3"/>
+    <text name="lacma.ent16" data="Box on=ent00 spot=5"/>
+    <text name="lacma.ent17" data="RemoteControl on=ent02 spot=4"/>
+    <text name="lacma.ent18" data="KeyChain on=ent13 spot=3"/>
     <text name="lacma.ent19" data="CreditCard on=ent04 spot=1"/>
-    <text name="lacma.ent20" data="Vase on=ent03 spot=5"/>
+    <text name="lacma.ent20" data="Vase on=ent03 spot=4"/>
     <text name="lacma.ent21" data="Statue on=ent04 spot=4"/>
-    <text name="lacma.ent22" data="Watch on=ent13 spot=1"/>
-    <text name="lacma.ent23" data="KeyChain on=ent01 spot=3"/>
-    <text name="lacma.ent24" data="RemoteControl on=ent02 spot=5"/>
+    <text name="lacma.ent22" data="Watch on=ent01 spot=2"/>
+    <text name="lacma.ent23" data="KeyChain on=ent02 spot=3"/>
+    <text name="lacma.ent24" data="RemoteControl on=ent02 spot=2"/>
     <text name="lacma.ent25" data="Candle on=ent06 spot=5"/>
-    <text name="lacma.ent26" data="Box on=ent02 spot=3"/>
-    <text name="lacma.ent27" data="Vase on=ent06 spot=0"/>
-    <text name="lacma.ent28" data="Statue on=ent01 spot=2"/>
-    <text name="lacma.ent29" data="Statue on=ent04 spot=2"/>
+    <text name="lacma.ent26" data="Box on=ent00 spot=4"/>
+    <text name="lacma.ent27" data="Vase on=ent04 spot=5"/>
+    <text name="lacma.ent28" data="Statue on=ent01 spot=3"/>
+    <text name="lacma.ent29" data="Statue on=ent04 spot=0"/>
     <text name="lacma.ent30" data="TissueBox on=ent06 spot=4"/>
-    <text name="lacma.ent31" data="Watch on=ent03 spot=2"/>
-    <text name="lacma.ent32" data="Mug on=ent10 spot=3"/>
-    <text name="lacma.ent33" data="RemoteControl on=ent01 spot=5"/>
-    <text name="lacma.ent34" data="Pen on=ent04 spot=5"/>
-    <text name="lacma.ent35" data="TissueBox on=ent06 spot=1"/>
-    <text name="lacma.ent36" data="Statue on=ent02 spot=2"/>
-    <text name="lacma.ent37" data="CreditCard on=ent03 spot=0"/>
+    <text name="lacma.ent31" data="Watch on=ent04 spot=2"/>
+    <text name="lacma.ent32" data="Mug on=ent10 spot=2"/>
+    <text name="lacma.ent33" data="RemoteControl on=ent01 spot=4"/>
+    <text name="lacma.ent34" data="Pen on=ent04 spot=3"/>
+    <text name="lacma.ent35" data="TissueBox on=ent06 spot=0"/>
+    <text name="lacma.ent36" data="Statue on=ent02 spot=5"/>
+    <text name="lacma.ent37" data="CreditCard on=ent03 spot=1"/>
     <text name="lacma.ent38" data="Pencil on=ent06 spot=3"/>
   </custom>
   <keyframe>
-    <key name="start" qpos="2.25 2.75 1.5708 0 0 0 0 0"/>
+    <key name="start" qpos="2.25 4.5 1.5708 0 0 0 0 0"/>
   </keyframe>
 </mujoco>

@@ -142,99 +142,99 @@
         <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.09 0.12 0.015" rgba="0.35 0.35 0.35 1"/>
       </body>
     </body>
-    <body name="ent15" mocap="true" pos="7.7505 0.2495 0.8215" euler="0 0 0">
-      <geom name="ent15_box" type="box" pos="0 0 -50" size="0.1795 0.1795 0.8215" rgba="0.839 0.7694 0.6706 1"/>
-      <geom name="ent15_ell" type="ellipsoid" pos="0 0 0" size="0.1795 0.1795 0.8215" rgba="0.839 0.7694 0.6706 1"/>
+    <body name="ent15" mocap="true" pos="7.7505 5.0005 0.8215" euler="0 0 0">
+      <geom name="ent15_box" type="box" pos="0 0 -50" size="0.1795 0.1795 0.8215" rgba="0.8194 0.8206 0.63 1"/>
+      <geom name="ent15_ell" type="ellipsoid" pos="0 0 0" size="0.1795 0.1795 0.8215" rgba="0.8194 0.8206 0.63 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="0.22 4.568 0.572" euler="0 0 -1.5708">
-      <geom name="ent16_box" type="box" pos="0 0 0" size="0.1705 0.1465 0.122" rgba="0.7173 0.6784 0.474 1"/>
-      <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.1705 0.1465 0.122" rgba="0.7173 0.6784 0.474 1"/>
+    <body name="ent16" mocap="true" pos="0.7167 3.7 0.57" euler="0 0 -1.5708">
+      <geom name="ent16_box" type="box" pos="0 0 0" size="0.168 0.144 0.12" rgba="0.824 0.632 0.354 1"/>
+      <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.168 0.144 0.12" rgba="0.824 0.632 0.354 1"/>
     </body>
-    <body name="ent17" mocap="true" pos="1.4465 4.937 0.613" euler="0 0 3.1416">
-      <geom name="ent17_box" type="box" pos="0 0 0" size="0.026 0.0935 0.013" rgba="0.1237 0.0704 0.2054 1"/>
-      <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.026 0.0935 0.013" rgba="0.1237 0.0704 0.2054 1"/>
+    <body name="ent17" mocap="true" pos="0.1185 1.942 0.6125" euler="0 0 -1.5708">
+      <geom name="ent17_box" type="box" pos="0 0 0" size="0.025 0.0905 0.0125" rgba="0.0704 0.1854 0.0908 1"/>
+      <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.025 0.0905 0.0125" rgba="0.0704 0.1854 0.0908 1"/>
     </body>
-    <body name="ent18" mocap="true" pos="7.593 1.5235 0.0995" euler="0 0 1.5708">
-      <geom name="ent18_box" type="box" pos="0 0 0" size="0.033 0.019 0.0095" rgba="0.8798 0.7519 0.3238 1"/>
-      <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.033 0.019 0.0095" rgba="0.8798 0.7519 0.3238 1"/>
+    <body name="ent18" mocap="true" pos="4.9853 1.9 0.4605" euler="0 0 1.5708">
+      <geom name="ent18_box" type="box" pos="0 0 0" size="0.0365 0.0205 0.0105" rgba="0.8738 0.7034 0.2807 1"/>
+      <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.0365 0.0205 0.0105" rgba="0.8738 0.7034 0.2807 1"/>
     </body>
-    <body name="ent19" mocap="true" pos="7.85 1.5235 0.0945" euler="0 0 1.5708">
-      <geom name="ent19_box" type="box" pos="0 0 0" size="0.04 0.026 0.0045" rgba="0.1617 0.5146 0.861 1"/>
-      <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.04 0.026 0.0045" rgba="0.1617 0.5146 0.861 1"/>
+    <body name="ent19" mocap="true" pos="4.9853 1.5993 0.455" euler="0 0 1.5708">
+      <geom name="ent19_box" type="box" pos="0 0 0" size="0.0405 0.026 0.005" rgba="0.2146 0.561 0.8249 1"/>
+      <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.0405 0.026 0.005" rgba="0.2146 0.561 0.8249 1"/>
     </body>
-    <body name="ent20" mocap="true" pos="4.6995 2.231 0.5945" euler="0 0 1.5708">
-      <geom name="ent20_box" type="box" pos="0 0 -50" size="0.072 0.072 0.1445" rgba="0.2314 0.6196 0.6393 1"/>
-      <geom name="ent20_ell" type="ellipsoid" pos="0 0 0" size="0.072 0.072 0.1445" rgba="0.2314 0.6196 0.6393 1"/>
+    <body name="ent20" mocap="true" pos="4.7147 2.2007 0.578" euler="0 0 1.5708">
+      <geom name="ent20_box" type="box" pos="0 0 -50" size="0.064 0.064 0.128" rgba="0.3393 0.5641 0.5813 1"/>
+      <geom name="ent20_ell" type="ellipsoid" pos="0 0 0" size="0.064 0.064 0.128" rgba="0.3393 0.5641 0.5813 1"/>
     </body>
-    <body name="ent21" mocap="true" pos="4.6995 1.569 0.517" euler="0 0 1.5708">
-      <geom name="ent21_box" type="box" pos="0 0 -50" size="0.0335 0.0335 0.067" rgba="0.9665 0.9449 0.7244 1"/>
-      <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.0335 0.0335 0.067" rgba="0.9665 0.9449 0.7244 1"/>
+    <body name="ent21" mocap="true" pos="1.2057 5.1417 0.6715" euler="0 0 3.1416">
+      <geom name="ent21_box" type="box" pos="0 0 -50" size="0.0355 0.0355 0.0715" rgba="0.98 0.8744 0.7848 1"/>
+      <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.0355 0.0355 0.0715" rgba="0.98 0.8744 0.7848 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="1.2535 5.13 0.6065" euler="0 0 3.1416">
-      <geom name="ent22_box" type="box" pos="0 0 0" size="0.0785 0.0065 0.0065" rgba="0.0353 0.1645 0.6501 1"/>
-      <geom name="ent22_ell" type="ellipsoid" pos="0 0 -50" size="0.0785 0.0065 0.0065" rgba="0.0353 0.1645 0.6501 1"/>
+    <body name="ent22" mocap="true" pos="1.4943 5.1417 0.6055" euler="0 0 3.1416">
+      <geom name="ent22_box" type="box" pos="0 0 0" size="0.069 0.0055 0.0055" rgba="0.0501 0.1901 0.7763 1"/>
+      <geom name="ent22_ell" type="ellipsoid" pos="0 0 -50" size="0.069 0.0055 0.0055" rgba="0.0501 0.1901 0.7763 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="0.12 2.1 0.6495" euler="0 0 -1.5708">
-      <geom name="ent23_box" type="box" pos="0 0 0" size="0.099 0.0595 0.0495" rgba="0.5826 0.7774 0.9284 1"/>
-      <geom name="ent23_ell" type="ellipsoid" pos="0 0 -50" size="0.099 0.0595 0.0495" rgba="0.5826 0.7774 0.9284 1"/>
+    <body name="ent23" mocap="true" pos="1.35 4.9253 0.649" euler="0 0 3.1416">
+      <geom name="ent23_box" type="box" pos="0 0 0" size="0.098 0.0585 0.049" rgba="0.6274 0.8284 0.8634 1"/>
+      <geom name="ent23_ell" type="ellipsoid" pos="0 0 -50" size="0.098 0.0585 0.049" rgba="0.6274 0.8284 0.8634 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="0.12 1.983 0.6075" euler="0 0 -1.5708">
-      <geom name="ent24_box" type="box" pos="0 0 0" size="0.0405 0.0765 0.0075" rgba="0.0888 0.0451 0.1977 1"/>
-      <geom name="ent24_ell" type="ellipsoid" pos="0 0 -50" size="0.0405 0.0765 0.0075" rgba="0.0888 0.0451 0.1977 1"/>
+    <body name="ent24" mocap="true" pos="4.7147 1.5993 0.4575" euler="0 0 1.5708">
+      <geom name="ent24_box" type="box" pos="0 0 0" size="0.0395 0.074 0.0075" rgba="0.1777 0.1149 0.1284 1"/>
+      <geom name="ent24_ell" type="ellipsoid" pos="0 0 -50" size="0.0395 0.074 0.0075" rgba="0.1777 0.1149 0.1284 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="0.65 0.413 0.0655" euler="0 0 0">
-      <geom name="ent25_box" type="box" pos="0 0 -50" size="0.0915 0.0915 0.0355" rgba="0.2737 0.4647 0.9072 1"/>
-      <geom name="ent25_ell" type="ellipsoid" pos="0 0 0" size="0.0915 0.0915 0.0355" rgba="0.2737 0.4647 0.9072 1"/>
+    <body name="ent25" mocap="true" pos="0.855 0.4073 0.064" euler="0 0 0">
+      <geom name="ent25_box" type="box" pos="0 0 -50" size="0.087 0.087 0.034" rgba="0.2647 0.5572 0.8145 1"/>
+      <geom name="ent25_ell" type="ellipsoid" pos="0 0 0" size="0.087 0.087 0.034" rgba="0.2647 0.5572 0.8145 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="6.0105 0.12 0.557" euler="0 0 0">
-      <geom name="ent26_box" type="box" pos="0 0 -50" size="0.024 0.024 0.007" rgba="0.7689 0.61 0.1221 1"/>
-      <geom name="ent26_ell" type="ellipsoid" pos="0 0 0" size="0.024 0.024 0.007" rgba="0.7689 0.61 0.1221 1"/>
+    <body name="ent26" mocap="true" pos="0.1185 2.1 0.608" euler="0 0 -1.5708">
+      <geom name="ent26_box" type="box" pos="0 0 -50" size="0.027 0.027 0.008" rgba="0.6221 0.567 0.2294 1"/>
+      <geom name="ent26_ell" type="ellipsoid" pos="0 0 0" size="0.027 0.027 0.008" rgba="0.6221 0.567 0.2294 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="4.6995 1.9 0.4595" euler="0 0 1.5708">
-      <geom name="ent27_box" type="box" pos="0 0 0" size="0.144 0.096 0.0095" rgba="0.8461 0.8004 0.7637 1"/>
-      <geom name="ent27_ell" type="ellipsoid" pos="0 0 -50" size="0.144 0.096 0.0095" rgba="0.8461 0.8004 0.7637 1"/>
+    <body name="ent27" mocap="true" pos="0.3722 4.3587 0.46" euler="0 0 -1.5708">
+      <geom name="ent27_box" type="box" pos="0 0 0" size="0.1495 0.0995 0.01" rgba="0.8004 0.7937 0.7467 1"/>
+      <geom name="ent27_ell" type="ellipsoid" pos="0 0 -50" size="0.1495 0.0995 0.01" rgba="0.8004 0.7937 0.7467 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="0.354 2.1 0.6635" euler="0 0 -1.5708">
-      <geom name="ent28_box" type="box" pos="0 0 -50" size="0.032 0.032 0.0635" rgba="0.9358 0.9033 0.6729 1"/>
-      <geom name="ent28_ell" type="ellipsoid" pos="0 0 0" size="0.032 0.032 0.0635" rgba="0.9358 0.9033 0.6729 1"/>
+    <body name="ent28" mocap="true" pos="4.7147 1.9 0.519" euler="0 0 1.5708">
+      <geom name="ent28_box" type="box" pos="0 0 -50" size="0.0345 0.0345 0.069" rgba="0.8729 0.8625 0.7923 1"/>
+      <geom name="ent28_ell" type="ellipsoid" pos="0 0 0" size="0.0345 0.0345 0.069" rgba="0.8729 0.8625 0.7923 1"/>
     </body>
-    <body name="ent29" mocap="true" pos="0.12 2.217 0.605" euler="0 0 -1.5708">
-      <geom name="ent29_box" type="box" pos="0 0 0" size="0.081 0.005 0.005" rgba="0.98 0.7334 0.0898 1"/>
-      <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.081 0.005 0.005" rgba="0.98 0.7334 0.0898 1"/>
+    <body name="ent29" mocap="true" pos="0.3555 2.1 0.6055" euler="0 0 -1.5708">
+      <geom name="ent29_box" type="box" pos="0 0 0" size="0.091 0.0055 0.0055" rgba="0.8834 0.7898 0.0817 1"/>
+      <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.091 0.0055 0.0055" rgba="0.8834 0.7898 0.0817 1"/>
     </body>
-    <body name="ent30" mocap="true" pos="1.35 5.13 0.6195" euler="0 0 3.1416">
-      <geom name="ent30_box" type="box" pos="0 0 0" size="0.1075 0.078 0.0195" rgba="0.6418 0.1824 0.2608 1"/>
-      <geom name="ent30_ell" type="ellipsoid" pos="0 0 -50" size="0.1075 0.078 0.0195" rgba="0.6418 0.1824 0.2608 1"/>
+    <body name="ent30" mocap="true" pos="5.1847 0.2025 0.571" euler="0 0 0">
+      <geom name="ent30_box" type="box" pos="0 0 0" size="0.116 0.084 0.021" rgba="0.5824 0.2108 0.2536 1"/>
+      <geom name="ent30_ell" type="ellipsoid" pos="0 0 -50" size="0.116 0.084 0.021" rgba="0.5824 0.2108 0.2536 1"/>
     </body>
-    <body name="ent31" mocap="true" pos="0.354 2.217 0.605" euler="0 0 -1.5708">
-      <geom name="ent31_box" type="box" pos="0 0 0" size="0.0425 0.0275 0.005" rgba="0.2587 0.4583 0.7789 1"/>
-      <geom name="ent31_ell" type="ellipsoid" pos="0 0 -50" size="0.0425 0.0275 0.005" rgba="0.2587 0.4583 0.7789 1"/>
+    <body name="ent31" mocap="true" pos="0.1185 2.258 0.6055" euler="0 0 -1.5708">
+      <geom name="ent31_box" type="box" pos="0 0 0" size="0.046 0.03 0.0055" rgba="0.1583 0.4789 0.7242 1"/>
+      <geom name="ent31_ell" type="ellipsoid" pos="0 0 -50" size="0.046 0.03 0.0055" rgba="0.1583 0.4789 0.7242 1"/>
     </body>
-    <body name="ent32" mocap="true" pos="1.4465 5.13 0.609" euler="0 0 3.1416">
-      <geom name="ent32_box" type="box" pos="0 0 0" size="0.0315 0.018 0.009" rgba="0.8541 0.7694 0.2747 1"/>
-      <geom name="ent32_ell" type="ellipsoid" pos="0 0 -50" size="0.0315 0.018 0.009" rgba="0.8541 0.7694 0.2747 1"/>
+    <body name="ent32" mocap="true" pos="1.35 5.1417 0.61" euler="0 0 3.1416">
+      <geom name="ent32_box" type="box" pos="0 0 0" size="0.035 0.02 0.01" rgba="0.8694 0.7247 0.2449 1"/>
+      <geom name="ent32_ell" type="ellipsoid" pos="0 0 -50" size="0.035 0.02 0.01" rgba="0.8694 0.7247 0.2449 1"/>
     </body>
-    <body name="ent33" mocap="true" pos="5.0005 2.231 0.5665" euler="0 0 1.5708">
-      <geom name="ent33_box" type="box" pos="0 0 0" size="0.056 0.056 0.1165" rgba="0.8297 0.7036 0.5779 1"/>
-      <geom name="ent33_ell" type="ellipsoid" pos="0 0 -50" size="0.056 0.056 0.1165" rgba="0.8297 0.7036 0.5779 1"/>
+    <body name="ent33" mocap="true" pos="5.6051 0.2025 0.6875" euler="0 0 0">
+      <geom name="ent33_box" type="box" pos="0 0 0" size="0.066 0.066 0.1375" rgba="0.7536 0.6779 0.6614 1"/>
+      <geom name="ent33_ell" type="ellipsoid" pos="0 0 -50" size="0.066 0.066 0.1375" rgba="0.7536 0.6779 0.6614 1"/>
     </body>
-    <body name="ent34" mocap="true" pos="0.354 1.983 0.6215" euler="0 0 -1.5708">
-      <geom name="ent34_box" type="box" pos="0 0 0" size="0.1185 0.086 0.0215" rgba="0.6484 0.2354 0.2631 1"/>
-      <geom name="ent34_ell" type="ellipsoid" pos="0 0 -50" size="0.1185 0.086 0.0215" rgba="0.6484 0.2354 0.2631 1"/>
+    <body name="ent34" mocap="true" pos="4.9853 2.2007 0.471" euler="0 0 1.5708">
+      <geom name="ent34_box" type="box" pos="0 0 0" size="0.1165 0.085 0.021" rgba="0.6354 0.2131 0.2883 1"/>
+      <geom name="ent34_ell" type="ellipsoid" pos="0 0 -50" size="0.1165 0.085 0.021" rgba="0.6354 0.2131 0.2883 1"/>
     </body>
-    <body name="ent35" mocap="true" pos="4.9895 0.285 0.6965" euler="0 0 0">
-      <geom name="ent35_box" type="box" pos="0 0 -50" size="0.0735 0.0735 0.1465" rgba="0.3295 0.5457 0.6768 1"/>
-      <geom name="ent35_ell" type="ellipsoid" pos="0 0 0" size="0.0735 0.0735 0.1465" rgba="0.3295 0.5457 0.6768 1"/>
+    <body name="ent35" mocap="true" pos="5.3949 0.2025 0.6985" euler="0 0 0">
+      <geom name="ent35_box" type="box" pos="0 0 -50" size="0.0745 0.0745 0.1485" rgba="0.2457 0.6768 0.6502 1"/>
+      <geom name="ent35_ell" type="ellipsoid" pos="0 0 0" size="0.0745 0.0745 0.1485" rgba="0.2457 0.6768 0.6502 1"/>
     </body>
-    <body name="ent36" mocap="true" pos="1.35 4.937 0.6215" euler="0 0 3.1416">
-      <geom name="ent36_box" type="box" pos="0 0 0" size="0.117 0.085 0.0215" rgba="0.5988 0.1374 0.2979 1"/>
-      <geom name="ent36_ell" type="ellipsoid" pos="0 0 -50" size="0.117 0.085 0.0215" rgba="0.5988 0.1374 0.2979 1"/>
+    <body name="ent36" mocap="true" pos="5.8153 0.2025 0.57" euler="0 0 0">
+      <geom name="ent36_box" type="box" pos="0 0 0" size="0.11 0.08 0.02" rgba="0.5374 0.2479 0.3128 1"/>
+      <geom name="ent36_ell" type="ellipsoid" pos="0 0 -50" size="0.11 0.08 0.02" rgba="0.5374 0.2479 0.3128 1"/>
     </body>
-    <body name="ent37" mocap="true" pos="0.4625 0.15 0.0675" euler="0 0 0">
-      <geom name="ent37_box" type="box" pos="0 0 -50" size="0.097 0.097 0.0375" rgba="0.3268 0.4348 0.8889 1"/>
-      <geom name="ent37_ell" type="ellipsoid" pos="0 0 0" size="0.097 0.097 0.0375" rgba="0.3268 0.4348 0.8889 1"/>
+    <body name="ent37" mocap="true" pos="0.855 0.1557 0.0665" euler="0 0 0">
+      <geom name="ent37_box" type="box" pos="0 0 -50" size="0.0935 0.0935 0.0365" rgba="0.3268 0.4348 0.8889 1"/>
+      <geom name="ent37_ell" type="ellipsoid" pos="0 0 0" size="0.0935 0.0935 0.0365" rgba="0.3268 0.4348 0.8889 1"/>
     </body>
-    <body name="ent38" mocap="true" pos="0.22 2.832 0.5795" euler="0 0 -1.5708">
+    <body name="ent38" mocap="true" pos="0.3722 3.7 0.5795" euler="0 0 -1.5708">
       <geom name="ent38_box" type="box" pos="0 0 0" size="0.181 0.1555 0.1295" rgba="0.6834 0.6016 0.4264 1"/>
       <geom name="ent38_ell" type="ellipsoid" pos="0 0 -50" size="0.181 0.1555 0.1295" rgba="0.6834 0.6016 0.4264 1"/>
     </body>
@@ -261,31 +261,31 @@
     <text name="lacma.ent11" data="Safe"/>
     <text name="lacma.ent13" data="Drawer"/>
     <text name="lacma.ent15" data="FloorLamp on=world spot=0"/>
-    <text name="lacma.ent16" data="Box on=ent00 spot=4"/>
-    <text name="lacma.ent17" data="RemoteControl on=ent03 spot=1"/>
-    <text name="lacma.ent18" data="KeyChain on=ent13 spot=1"/>
-    <text name="lacma.ent19" data="CreditCard on=ent13 spot=4"/>
+    <text name="lacma.ent16" data="Box on=ent00 spot=0"/>
+    <text name="lacma.ent17" data="RemoteControl on=ent06 spot=5"/>
+    <text name="lacma.ent18" data="KeyChain on=ent02 spot=3"/>
+    <text name="lacma.ent19" data="CreditCard on=ent02 spot=4"/>
     <text name="lacma.ent20" data="Vase on=ent02 spot=2"/>
-    <text name="lacma.ent21" data="Candle on=ent02 spot=1"/>
-    <text name="lacma.ent22" data="Pen on=ent03 spot=5"/>
-    <text name="lacma.ent23" data="TissueBox on=ent06 spot=3"/>
-    <text name="lacma.ent24" data="CellPhone on=ent06 spot=5"/>
-    <text name="lacma.ent25" data="Bowl on=ent10 spot=0"/>
-    <text name="lacma.ent26" data="Watch on=ent01 spot=5"/>
-    <text name="lacma.ent27" data="Newspaper on=ent02 spot=0"/>
-    <text name="lacma.ent28" data="Candle on=ent06 spot=0"/>
-    <text name="lacma.ent29" data="Pencil on=ent06 spot=4"/>
-    <text name="lacma.ent30" data="Book on=ent03 spot=3"/>
-    <text name="lacma.ent31" data="CreditCard on=ent06 spot=1"/>
-    <text name="lacma.ent32" data="KeyChain on=ent03 spot=4"/>
-    <text name="lacma.ent33" data="Statue on=ent02 spot=5"/>
-    <text name="lacma.ent34" data="Book on=ent06 spot=2"/>
-    <text name="lacma.ent35" data="Vase on=ent01 spot=1"/>
-    <text name="lacma.ent36" data="Book on=ent03 spot=0"/>
-    <text name="lacma.ent37" data="Bowl on=ent10 spot=4"/>
-    <text name="lacma.ent38" data="Box on=ent00 spot=5"/>
+    <text name="lacma.ent21" data="Candle on=ent03 spot=5"/>
+    <text name="lacma.ent22" data="Pen on=ent03 spot=4"/>
+    <text name="lacma.ent23" data="TissueBox on=ent03 spot=0"/>
+    <text name="lacma.ent24" data="CellPhone on=ent02 spot=1"/>
+    <text name="lacma.ent25" data="Bowl on=ent10 spot=2"/>
+    <text name="lacma.ent26" data="Watch on=ent06 spot=3"/>
+    <text name="lacma.ent27" data="Newspaper on=ent00 spot=4"/>
+    <text name="lacma.ent28" data="Candle on=ent02 spot=0"/>
+    <text name="lacma.ent29" data="Pencil on=ent06 spot=0"/>
+    <text name="lacma.ent30" data="Book on=ent01 spot=2"/>
+    <text name="lacma.ent31" data="CreditCard on=ent06 spot=4"/>
+    <text name="lacma.ent32" data="KeyChain on=ent03 spot=3"/>
+    <text name="lacma.ent33" data="Statue on=ent01 spot=1"/>
+    <text name="lacma.ent34" data="Book on=ent02 spot=5"/>
+    <text name="lacma.ent35" data="Vase on=ent01 spot=0"/>
+    <text name="lacma.ent36" data="Book on=ent01 spot=3"/>
+    <text name="lacma.ent37" data="Bowl on=ent10 spot=5"/>
+    <text name="lacma.ent38" data="Box on=ent00 spot=3"/>
   </custom>
   <keyframe>
-    <key name="start" qpos="6 1.5 1.5708 0 0 0 0 0"/>
+    <key name="start" qpos="6 0.75 1.5708 0 0 0 0 0"/>
   </keyframe>
 </mujoco>

@@ -146,59 +146,59 @@
       <geom name="ent15_box" type="box" pos="0 0 -50" size="0.1875 0.1875 0.858" rgba="0.8443 0.7809 0.632 1"/>
       <geom name="ent15_ell" type="ellipsoid" pos="0 0 0" size="0.1875 0.1875 0.858" rgba="0.8443 0.7809 0.632 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="5.01 2.247 0.5705" euler="0 0 1.5708">
+    <body name="ent16" mocap="true" pos="4.98 1.3 0.5705" euler="0 0 1.5708">
       <geom name="ent16_box" type="box" pos="0 0 0" size="0.169 0.1445 0.1205" rgba="0.7961 0.5324 0.4516 1"/>
       <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.169 0.1445 0.1205" rgba="0.7961 0.5324 0.4516 1"/>
     </body>
-    <body name="ent17" mocap="true" pos="0.12 3.7265 0.6135" euler="0 0 -1.5708">
+    <body name="ent17" mocap="true" pos="0.2435 3.7283 0.6135" euler="0 0 -1.5708">
       <geom name="ent17_box" type="box" pos="0 0 0" size="0.027 0.0965 0.0135" rgba="0.1567 0.1491 0.182 1"/>
       <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.027 0.0965 0.0135" rgba="0.1567 0.1491 0.182 1"/>
     </body>
-    <body name="ent18" mocap="true" pos="2.2435 1.142 0.46" euler="0 0 0">
+    <body name="ent18" mocap="true" pos="5.2958 4.2137 0.61" euler="0 0 1.5708">
       <geom name="ent18_box" type="box" pos="0 0 0" size="0.0355 0.0205 0.01" rgba="0.9294 0.7917 0.2752 1"/>
       <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.0355 0.0205 0.01" rgba="0.9294 0.7917 0.2752 1"/>
     </body>
-    <body name="ent19" mocap="true" pos="0.12 2.35 0.905" euler="0 0 -1.5708">
+    <body name="ent19" mocap="true" pos="0.1397 2.35 0.905" euler="0 0 -1.5708">
       <geom name="ent19_box" type="box" pos="0 0 0" size="0.044 0.0285 0.005" rgba="0.1209 0.5042 0.8768 1"/>
       <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.044 0.0285 0.005" rgba="0.1209 0.5042 0.8768 1"/>
     </body>
-    <body name="ent20" mocap="true" pos="1.5565 1.458 0.6" euler="0 0 0">
+    <body name="ent20" mocap="true" pos="1.9 1.439 0.6" euler="0 0 0">
       <geom name="ent20_box" type="box" pos="0 0 -50" size="0.075 0.075 0.15" rgba="0.2895 0.5673 0.5498 1"/>
       <geom name="ent20_ell" type="ellipsoid" pos="0 0 0" size="0.075 0.075 0.15" rgba="0.2895 0.5673 0.5498 1"/>
     </body>
-    <body name="ent21" mocap="true" pos="2.2 0.25 1.333" euler="0 0 0">
+    <body name="ent21" mocap="true" pos="5.6592 4.4863 0.733" euler="0 0 1.5708">
       <geom name="ent21_box" type="box" pos="0 0 0" size="0.064 0.064 0.133" rgba="0.8011 0.6378 0.678 1"/>
       <geom name="ent21_ell" type="ellipsoid" pos="0 0 -50" size="0.064 0.064 0.133" rgba="0.8011 0.6378 0.678 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="1.9 1.458 0.4685" euler="0 0 0">
+    <body name="ent22" mocap="true" pos="1.591 1.439 0.4685" euler="0 0 0">
       <geom name="ent22_box" type="box" pos="0 0 0" size="0.1005 0.073 0.0185" rgba="0.6275 0.2221 0.2278 1"/>
       <geom name="ent22_ell" type="ellipsoid" pos="0 0 -50" size="0.1005 0.073 0.0185" rgba="0.6275 0.2221 0.2278 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="4.141 4.85 0.101" euler="0 0 3.1416">
+    <body name="ent23" mocap="true" pos="0.2335 0.7788 0.561" euler="0 0 -1.5708">
       <geom name="ent23_box" type="box" pos="0 0 0" size="0.038 0.022 0.011" rgba="0.7978 0.7049 0.2783 1"/>
       <geom name="ent23_ell" type="ellipsoid" pos="0 0 -50" size="0.038 0.022 0.011" rgba="0.7978 0.7049 0.2783 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="0.12 1.855 0.946" euler="0 0 -1.5708">
+    <body name="ent24" mocap="true" pos="0.4058 3.9717 0.646" euler="0 0 -1.5708">
       <geom name="ent24_box" type="box" pos="0 0 0" size="0.092 0.055 0.046" rgba="0.6335 0.7484 0.8936 1"/>
       <geom name="ent24_ell" type="ellipsoid" pos="0 0 -50" size="0.092 0.055 0.046" rgba="0.6335 0.7484 0.8936 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="5.01 0.353 0.5805" euler="0 0 1.5708">
+    <body name="ent25" mocap="true" pos="4.98 0.5887 0.5805" euler="0 0 1.5708">
       <geom name="ent25_box" type="box" pos="0 0 0" size="0.183 0.157 0.1305" rgba="0.7973 0.6695 0.4679 1"/>
       <geom name="ent25_ell" type="ellipsoid" pos="0 0 -50" size="0.183 0.157 0.1305" rgba="0.7973 0.6695 0.4679 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="5.325 4.1975 0.6055" euler="0 0 1.5708">
+    <body name="ent26" mocap="true" pos="5.4775 4.2137 0.6055" euler="0 0 1.5708">
       <geom name="ent26_box" type="box" pos="0 0 0" size="0.0705 0.0055 0.0055" rgba="0.1305 0.217 0.6473 1"/>
       <geom name="ent26_ell" type="ellipsoid" pos="0 0 -50" size="0.0705 0.0055 0.0055" rgba="0.1305 0.217 0.6473 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="0.12 3.85 0.734" euler="0 0 -1.5708">
+    <body name="ent27" mocap="true" pos="0.2435 3.9717 0.734" euler="0 0 -1.5708">
       <geom name="ent27_box" type="box" pos="0 0 -50" size="0.067 0.067 0.134" rgba="0.2833 0.5687 0.5647 1"/>
       <geom name="ent27_ell" type="ellipsoid" pos="0 0 0" size="0.067 0.067 0.134" rgba="0.2833 0.5687 0.5647 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="0.367 3.85 0.6065" euler="0 0 -1.5708">
+    <body name="ent28" mocap="true" pos="0.4058 3.7283 0.6065" euler="0 0 -1.5708">
       <geom name="ent28_box" type="box" pos="0 0 0" size="0.0795 0.0065 0.0065" rgba="0.1701 0.2055 0.7094 1"/>
       <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.0795 0.0065 0.0065" rgba="0.1701 0.2055 0.7094 1"/>
     </body>
-    <body name="ent29" mocap="true" pos="1.9 1.142 0.4685" euler="0 0 0">
+    <body name="ent29" mocap="true" pos="1.591 1.161 0.4685" euler="0 0 0">
       <geom name="ent29_box" type="box" pos="0 0 0" size="0.1025 0.0745 0.0185" rgba="0.582 0.1804 0.2032 1"/>
       <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.1025 0.0745 0.0185" rgba="0.582 0.1804 0.2032 1"/>
     </body>
@@ -263,22 +263,22 @@
     <text name="lacma.ent10" data="Cabinet"/>
     <text name="lacma.ent13" data="Drawer"/>
     <text name="lacma.ent15" data="FloorLamp on=world spot=0"/>
-    <text name="lacma.ent16" data="Box on=ent00 spot=2"/>
-    <text name="lacma.ent17" data="RemoteControl on=ent08 spot=5"/>
-    <text name="lacma.ent18" data="KeyChain on=ent02 spot=5"/>
+    <text name="lacma.ent16" data="Box on=ent00 spot=0"/>
+    <text name="lacma.ent17" data="RemoteControl on=ent08 spot=3"/>
+    <text name="lacma.ent18" data="KeyChain on=ent03 spot=0"/>
     <text name="lacma.ent19" data="CreditCard on=ent06 spot=3"/>
-    <text name="lacma.ent20" data="Vase on=ent02 spot=1"/>
-    <text name="lacma.ent21" data="Statue on=ent05 spot=0"/>
-    <text name="lacma.ent22" data="Book on=ent02 spot=0"/>
-    <text name="lacma.ent23" data="KeyChain on=ent13 spot=5"/>
-    <text name="lacma.ent24" data="TissueBox on=ent06 spot=5"/>
+    <text name="lacma.ent20" data="Vase on=ent02 spot=0"/>
+    <text name="lacma.ent21" data="Statue on=ent03 spot=5"/>
+    <text name="lacma.ent22" data="Book on=ent02 spot=1"/>
+    <text name="lacma.ent23" data="KeyChain on=ent01 spot=1"/>
+    <text name="lacma.ent24" data="TissueBox on=ent08 spot=0"/>
     <text name="lacma.ent25" data="Box on=ent00 spot=1"/>
-    <text name="lacma.ent26" data="Pen on=ent03 spot=1"/>
-    <text name="lacma.ent27" data="Vase on=ent08 spot=3"/>
-    <text name="lacma.ent28" data="Pen on=ent08 spot=0"/>
-    <text name="lacma.ent29" data="Book on=ent02 spot=3"/>
+    <text name="lacma.ent26" data="Pen on=ent03 spot=2"/>
+    <text name="lacma.ent27" data="Vase on=ent08 spot=2"/>
+    <text name="lacma.ent28" data="Pen on=ent08 spot=1"/>
+    <text name="lacma.ent29" data="Book on=ent02 spot=4"/>
   </custom>
   <keyframe>
-    <key name="start" qpos="1 2.75 4.7124 0 0 0 0 0"/>
+    <key name="start" qpos="1 3.5 4.7124 0 0 0 0 0"/>
   </keyframe>
 </mujoco>

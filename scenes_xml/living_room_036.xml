@@ -142,65 +142,65 @@
         <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.09 0.12 0.015" rgba="0.35 0.35 0.35 1"/>
       </body>
     </body>
-    <body name="ent15" mocap="true" pos="4.513 4.513 0.764" euler="0 0 0">
-      <geom name="ent15_box" type="box" pos="0 0 -50" size="0.167 0.167 0.764" rgba="0.7935 0.7785 0.7233 1"/>
-      <geom name="ent15_ell" type="ellipsoid" pos="0 0 0" size="0.167 0.167 0.764" rgba="0.7935 0.7785 0.7233 1"/>
+    <body name="ent15" mocap="true" pos="4.513 0.237 0.764" euler="0 0 0">
+      <geom name="ent15_box" type="box" pos="0 0 -50" size="0.167 0.167 0.764" rgba="0.8285 0.8733 0.6172 1"/>
+      <geom name="ent15_ell" type="ellipsoid" pos="0 0 0" size="0.167 0.167 0.764" rgba="0.8285 0.8733 0.6172 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="4.63 2.237 1.02" euler="0 0 1.5708">
-      <geom name="ent16_box" type="box" pos="0 0 0" size="0.168 0.144 0.12" rgba="0.745 0.6508 0.4089 1"/>
-      <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.168 0.144 0.12" rgba="0.745 0.6508 0.4089 1"/>
+    <body name="ent16" mocap="true" pos="0.8202 2.389 0.5785" euler="0 0 -1.5708">
+      <geom name="ent16_box" type="box" pos="0 0 0" size="0.18 0.1545 0.1285" rgba="0.8008 0.6089 0.4063 1"/>
+      <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.18 0.1545 0.1285" rgba="0.8008 0.6089 0.4063 1"/>
     </body>
-    <body name="ent17" mocap="true" pos="2.358 0.404 0.6125" euler="0 0 0">
-      <geom name="ent17_box" type="box" pos="0 0 0" size="0.025 0.0905 0.0125" rgba="0.1829 0.0425 0.1838 1"/>
-      <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.025 0.0905 0.0125" rgba="0.1829 0.0425 0.1838 1"/>
+    <body name="ent17" mocap="true" pos="2.735 4.5245 0.5635" euler="0 0 3.1416">
+      <geom name="ent17_box" type="box" pos="0 0 0" size="0.027 0.097 0.0135" rgba="0.0425 0.1638 0.1558 1"/>
+      <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.027 0.097 0.0135" rgba="0.0425 0.1638 0.1558 1"/>
     </body>
-    <body name="ent18" mocap="true" pos="2.4735 2.178 0.46" euler="0 0 0">
-      <geom name="ent18_box" type="box" pos="0 0 0" size="0.0355 0.0205 0.01" rgba="0.8276 0.6796 0.283 1"/>
-      <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.0355 0.0205 0.01" rgba="0.8276 0.6796 0.283 1"/>
+    <body name="ent18" mocap="true" pos="2.631 0.0873 0.61" euler="0 0 0">
+      <geom name="ent18_box" type="box" pos="0 0 0" size="0.035 0.02 0.01" rgba="0.7796 0.733 0.3562 1"/>
+      <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.035 0.02 0.01" rgba="0.7796 0.733 0.3562 1"/>
     </body>
-    <body name="ent19" mocap="true" pos="2.642 0.404 0.6055" euler="0 0 0">
-      <geom name="ent19_box" type="box" pos="0 0 0" size="0.0455 0.0295 0.0055" rgba="0.2058 0.4445 0.866 1"/>
-      <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.0455 0.0295 0.0055" rgba="0.2058 0.4445 0.866 1"/>
+    <body name="ent19" mocap="true" pos="2.519 1.851 0.455" euler="0 0 0">
+      <geom name="ent19_box" type="box" pos="0 0 0" size="0.043 0.0275 0.005" rgba="0.1445 0.566 0.7268 1"/>
+      <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.043 0.0275 0.005" rgba="0.1445 0.566 0.7268 1"/>
     </body>
-    <body name="ent20" mocap="true" pos="3.2265 2.178 0.577" euler="0 0 0">
-      <geom name="ent20_box" type="box" pos="0 0 -50" size="0.0635 0.0635 0.127" rgba="0.2816 0.6053 0.6446 1"/>
-      <geom name="ent20_ell" type="ellipsoid" pos="0 0 0" size="0.0635 0.0635 0.127" rgba="0.2816 0.6053 0.6446 1"/>
+    <body name="ent20" mocap="true" pos="4.6638 3.4707 0.745" euler="0 0 1.5708">
+      <geom name="ent20_box" type="box" pos="0 0 -50" size="0.0725 0.0725 0.145" rgba="0.3053 0.6446 0.6223 1"/>
+      <geom name="ent20_ell" type="ellipsoid" pos="0 0 0" size="0.0725 0.0725 0.145" rgba="0.3053 0.6446 0.6223 1"/>
     </body>
-    <body name="ent21" mocap="true" pos="1.1975 0.12 1.2075" euler="0 0 0">
-      <geom name="ent21_box" type="box" pos="0 0 0" size="0.041 0.077 0.0075" rgba="0.1334 0.0362 0.155 1"/>
-      <geom name="ent21_ell" type="ellipsoid" pos="0 0 -50" size="0.041 0.077 0.0075" rgba="0.1334 0.0362 0.155 1"/>
+    <body name="ent21" mocap="true" pos="3.181 1.851 0.458" euler="0 0 0">
+      <geom name="ent21_box" type="box" pos="0 0 0" size="0.0415 0.078 0.008" rgba="0.0362 0.135 0.0993 1"/>
+      <geom name="ent21_ell" type="ellipsoid" pos="0 0 -50" size="0.0415 0.078 0.008" rgba="0.0362 0.135 0.0993 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="4.353 3.6 0.606" euler="0 0 1.5708">
-      <geom name="ent22_box" type="box" pos="0 0 0" size="0.073 0.006 0.006" rgba="0.1447 0.2374 0.6797 1"/>
-      <geom name="ent22_ell" type="ellipsoid" pos="0 0 -50" size="0.073 0.006 0.006" rgba="0.1447 0.2374 0.6797 1"/>
+    <body name="ent22" mocap="true" pos="2.369 0.4367 0.6065" euler="0 0 0">
+      <geom name="ent22_box" type="box" pos="0 0 0" size="0.08 0.0065 0.0065" rgba="0.1374 0.1797 0.6234 1"/>
+      <geom name="ent22_ell" type="ellipsoid" pos="0 0 -50" size="0.08 0.0065 0.0065" rgba="0.1374 0.1797 0.6234 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="4.63 2.963 0.907" euler="0 0 1.5708">
-      <geom name="ent23_box" type="box" pos="0 0 0" size="0.036 0.068 0.007" rgba="0.0729 0.0602 0.151 1"/>
-      <geom name="ent23_ell" type="ellipsoid" pos="0 0 -50" size="0.036 0.068 0.007" rgba="0.0729 0.0602 0.151 1"/>
+    <body name="ent23" mocap="true" pos="4.6403 2.6 0.907" euler="0 0 1.5708">
+      <geom name="ent23_box" type="box" pos="0 0 0" size="0.0385 0.0725 0.007" rgba="0.0602 0.131 0.1299 1"/>
+      <geom name="ent23_ell" type="ellipsoid" pos="0 0 -50" size="0.0385 0.0725 0.007" rgba="0.0602 0.131 0.1299 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="2.85 1.822 0.465" euler="0 0 0">
-      <geom name="ent24_box" type="box" pos="0 0 0" size="0.172 0.1215 0.015" rgba="0.3108 0.2767 0.4514 1"/>
-      <geom name="ent24_ell" type="ellipsoid" pos="0 0 -50" size="0.172 0.1215 0.015" rgba="0.3108 0.2767 0.4514 1"/>
+    <body name="ent24" mocap="true" pos="2.85 2.149 0.466" euler="0 0 0">
+      <geom name="ent24_box" type="box" pos="0 0 0" size="0.1795 0.127 0.016" rgba="0.2767 0.4214 0.3281 1"/>
+      <geom name="ent24_ell" type="ellipsoid" pos="0 0 -50" size="0.1795 0.127 0.016" rgba="0.2767 0.4214 0.3281 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="0.22 4.1715 0.506" euler="0 0 -1.5708">
-      <geom name="ent25_box" type="box" pos="0 0 -50" size="0.2105 0.1635 0.056" rgba="0.904 0.7978 0.6287 1"/>
-      <geom name="ent25_ell" type="ellipsoid" pos="0 0 0" size="0.2105 0.1635 0.056" rgba="0.904 0.7978 0.6287 1"/>
+    <body name="ent25" mocap="true" pos="0.8202 3.911 0.5105" euler="0 0 -1.5708">
+      <geom name="ent25_box" type="box" pos="0 0 -50" size="0.226 0.176 0.0605" rgba="0.8978 0.8287 0.5921 1"/>
+      <geom name="ent25_ell" type="ellipsoid" pos="0 0 0" size="0.226 0.176 0.0605" rgba="0.8978 0.8287 0.5921 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="0.807 3.15 0.5095" euler="0 0 -1.5708">
-      <geom name="ent26_box" type="box" pos="0 0 -50" size="0.223 0.1735 0.0595" rgba="0.9755 0.8638 0.553 1"/>
-      <geom name="ent26_ell" type="ellipsoid" pos="0 0 0" size="0.223 0.1735 0.0595" rgba="0.9755 0.8638 0.553 1"/>
+    <body name="ent26" mocap="true" pos="0.4067 2.389 0.5125" euler="0 0 -1.5708">
+      <geom name="ent26_box" type="box" pos="0 0 -50" size="0.235 0.1825 0.0625" rgba="0.9638 0.753 0.6503 1"/>
+      <geom name="ent26_ell" type="ellipsoid" pos="0 0 0" size="0.235 0.1825 0.0625" rgba="0.9638 0.753 0.6503 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="1.9025 0.12 1.2055" euler="0 0 0">
-      <geom name="ent27_box" type="box" pos="0 0 0" size="0.045 0.029 0.0055" rgba="0.2247 0.4276 0.7395 1"/>
-      <geom name="ent27_ell" type="ellipsoid" pos="0 0 -50" size="0.045 0.029 0.0055" rgba="0.2247 0.4276 0.7395 1"/>
+    <body name="ent27" mocap="true" pos="4.6638 3.7293 0.605" euler="0 0 1.5708">
+      <geom name="ent27_box" type="box" pos="0 0 0" size="0.044 0.0285 0.005" rgba="0.1276 0.4395 0.8568 1"/>
+      <geom name="ent27_ell" type="ellipsoid" pos="0 0 -50" size="0.044 0.0285 0.005" rgba="0.1276 0.4395 0.8568 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="0.807 4.1715 0.4605" euler="0 0 -1.5708">
-      <geom name="ent28_box" type="box" pos="0 0 0" size="0.1605 0.107 0.0105" rgba="0.8203 0.7707 0.7952 1"/>
-      <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.1605 0.107 0.0105" rgba="0.8203 0.7707 0.7952 1"/>
+    <body name="ent28" mocap="true" pos="0.4067 3.15 0.461" euler="0 0 -1.5708">
+      <geom name="ent28_box" type="box" pos="0 0 0" size="0.1625 0.1085 0.011" rgba="0.7707 0.8252 0.8848 1"/>
+      <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.1625 0.1085 0.011" rgba="0.7707 0.8252 0.8848 1"/>
     </body>
-    <body name="ent29" mocap="true" pos="4.431 2.963 0.938" euler="0 0 1.5708">
-      <geom name="ent29_box" type="box" pos="0 0 -50" size="0.0975 0.0975 0.038" rgba="0.25 0.5428 0.8988 1"/>
-      <geom name="ent29_ell" type="ellipsoid" pos="0 0 0" size="0.0975 0.0975 0.038" rgba="0.25 0.5428 0.8988 1"/>
+    <body name="ent29" mocap="true" pos="1.55 0.276 1.233" euler="0 0 0">
+      <geom name="ent29_box" type="box" pos="0 0 -50" size="0.0845 0.0845 0.033" rgba="0.3428 0.5488 0.8295 1"/>
+      <geom name="ent29_ell" type="ellipsoid" pos="0 0 0" size="0.0845 0.0845 0.033" rgba="0.3428 0.5488 0.8295 1"/>
     </body>
     <body name="ent30" mocap="true" pos="0 0 -50" euler="0 0 0">
       <geom name="ent30_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
@@ -261,22 +261,22 @@
     <text name="lacma.ent10" data="Cabinet"/>
     <text name="lacma.ent13" data="Drawer"/>
     <text name="lacma.ent15" data="FloorLamp on=world spot=0"/>
-    <text name="lacma.ent16" data="Box on=ent05 spot=4"/>
-    <text name="lacma.ent17" data="RemoteControl on=ent03 spot=1"/>
-    <text name="lacma.ent18" data="KeyChain on=ent02 spot=1"/>
-    <text name="lacma.ent19" data="CreditCard on=ent03 spot=2"/>
-    <text name="lacma.ent20" data="Vase on=ent02 spot=2"/>
-    <text name="lacma.ent21" data="CellPhone on=ent04 spot=4"/>
-    <text name="lacma.ent22" data="Pen on=ent07 spot=0"/>
-    <text name="lacma.ent23" data="CellPhone on=ent05 spot=5"/>
-    <text name="lacma.ent24" data="Laptop on=ent02 spot=3"/>
-    <text name="lacma.ent25" data="Pillow on=ent00 spot=4"/>
-    <text name="lacma.ent26" data="Pillow on=ent00 spot=0"/>
-    <text name="lacma.ent27" data="CreditCard on=ent04 spot=5"/>
-    <text name="lacma.ent28" data="Newspaper on=ent00 spot=1"/>
-    <text name="lacma.ent29" data="Bowl on=ent05 spot=2"/>
+    <text name="lacma.ent16" data="Box on=ent00 spot=2"/>
+    <text name="lacma.ent17" data="RemoteControl on=ent01 spot=4"/>
+    <text name="lacma.ent18" data="KeyChain on=ent03 spot=5"/>
+    <text name="lacma.ent19" data="CreditCard on=ent02 spot=4"/>
+    <text name="lacma.ent20" data="Vase on=ent07 spot=4"/>
+    <text name="lacma.ent21" data="CellPhone on=ent02 spot=5"/>
+    <text name="lacma.ent22" data="Pen on=ent03 spot=0"/>
+    <text name="lacma.ent23" data="CellPhone on=ent05 spot=3"/>
+    <text name="lacma.ent24" data="Laptop on=ent02 spot=0"/>
+    <text name="lacma.ent25" data="Pillow on=ent00 spot=1"/>
+    <text name="lacma.ent26" data="Pillow on=ent00 spot=5"/>
+    <text name="lacma.ent27" data="CreditCard on=ent07 spot=5"/>
+    <text name="lacma.ent28" data="Newspaper on=ent00 spot=3"/>
+    <text name="lacma.ent29" data="Bowl on=ent04 spot=0"/>
   </custom>
   <keyframe>
-    <key name="start" qpos="4 4.5 1.5708 0 0 0 0 0"/>
+    <key name="start" qpos="1.75 3 4.7124 0 0 0 0 0"/>
   </keyframe>
 </mujoco>

@@ -142,89 +142,89 @@
         <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.09 0.12 0.015" rgba="0.35 0.35 0.35 1"/>
       </body>
     </body>
-    <body name="ent15" mocap="true" pos="6.258 0.242 0.7875" euler="0 0 0">
-      <geom name="ent15_box" type="box" pos="0 0 -50" size="0.172 0.172 0.7875" rgba="0.9129 0.8565 0.6562 1"/>
-      <geom name="ent15_ell" type="ellipsoid" pos="0 0 0" size="0.172 0.172 0.7875" rgba="0.9129 0.8565 0.6562 1"/>
+    <body name="ent15" mocap="true" pos="0.242 0.242 0.7875" euler="0 0 0">
+      <geom name="ent15_box" type="box" pos="0 0 -50" size="0.172 0.172 0.7875" rgba="0.9065 0.8062 0.6948 1"/>
+      <geom name="ent15_ell" type="ellipsoid" pos="0 0 0" size="0.172 0.172 0.7875" rgba="0.9065 0.8062 0.6948 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="3.795 4.995 0.582" euler="0 0 0">
-      <geom name="ent16_box" type="box" pos="0 0 0" size="0.185 0.1585 0.132" rgba="0.7029 0.6107 0.3629 1"/>
-      <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.185 0.1585 0.132" rgba="0.7029 0.6107 0.3629 1"/>
+    <body name="ent16" mocap="true" pos="3.85 4.9575 0.5675" euler="0 0 0">
+      <geom name="ent16_box" type="box" pos="0 0 0" size="0.1645 0.141 0.1175" rgba="0.7129 0.5527 0.431 1"/>
+      <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.1645 0.141 0.1175" rgba="0.7129 0.5527 0.431 1"/>
     </body>
-    <body name="ent17" mocap="true" pos="6.198 5.78 0.462" euler="0 0 3.1416">
-      <geom name="ent17_box" type="box" pos="0 0 0" size="0.0235 0.0845 0.012" rgba="0.1456 0.1736 0.136 1"/>
-      <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.0235 0.0845 0.012" rgba="0.1456 0.1736 0.136 1"/>
+    <body name="ent17" mocap="true" pos="3.85 4.6425 0.463" euler="0 0 0">
+      <geom name="ent17_box" type="box" pos="0 0 0" size="0.026 0.093 0.013" rgba="0.1736 0.116 0.0713 1"/>
+      <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.026 0.093 0.013" rgba="0.1736 0.116 0.0713 1"/>
     </body>
-    <body name="ent18" mocap="true" pos="4.749 5.88 0.609" euler="0 0 3.1416">
-      <geom name="ent18_box" type="box" pos="0 0 0" size="0.032 0.0185 0.009" rgba="0.7884 0.7389 0.2886 1"/>
-      <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.032 0.0185 0.009" rgba="0.7884 0.7389 0.2886 1"/>
+    <body name="ent18" mocap="true" pos="5.0355 5.9097 0.609" euler="0 0 3.1416">
+      <geom name="ent18_box" type="box" pos="0 0 0" size="0.0325 0.0185 0.009" rgba="0.8386 0.6855 0.2773 1"/>
+      <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.0325 0.0185 0.009" rgba="0.8386 0.6855 0.2773 1"/>
     </body>
-    <body name="ent19" mocap="true" pos="6.164 1.692 0.6045" euler="0 0 1.5708">
-      <geom name="ent19_box" type="box" pos="0 0 0" size="0.039 0.0255 0.0045" rgba="0.1206 0.5038 0.8754 1"/>
-      <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.039 0.0255 0.0045" rgba="0.1206 0.5038 0.8754 1"/>
+    <body name="ent19" mocap="true" pos="5.0355 5.5483 0.6045" euler="0 0 3.1416">
+      <geom name="ent19_box" type="box" pos="0 0 0" size="0.0385 0.025 0.0045" rgba="0.2038 0.5754 0.7627 1"/>
+      <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.0385 0.025 0.0045" rgba="0.2038 0.5754 0.7627 1"/>
     </body>
-    <body name="ent20" mocap="true" pos="3.795 4.605 0.5835" euler="0 0 0">
-      <geom name="ent20_box" type="box" pos="0 0 -50" size="0.0665 0.0665 0.1335" rgba="0.2537 0.6736 0.6787 1"/>
-      <geom name="ent20_ell" type="ellipsoid" pos="0 0 0" size="0.0665 0.0665 0.1335" rgba="0.2537 0.6736 0.6787 1"/>
+    <body name="ent20" mocap="true" pos="5.0355 5.729 0.732" euler="0 0 3.1416">
+      <geom name="ent20_box" type="box" pos="0 0 -50" size="0.066 0.066 0.132" rgba="0.3787 0.5278 0.6522 1"/>
+      <geom name="ent20_ell" type="ellipsoid" pos="0 0 0" size="0.066 0.066 0.132" rgba="0.3787 0.5278 0.6522 1"/>
     </body>
-    <body name="ent21" mocap="true" pos="6.38 1.908 0.6635" euler="0 0 1.5708">
-      <geom name="ent21_box" type="box" pos="0 0 -50" size="0.032 0.032 0.0635" rgba="0.9311 0.9726 0.8112 1"/>
-      <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.032 0.032 0.0635" rgba="0.9311 0.9726 0.8112 1"/>
+    <body name="ent21" mocap="true" pos="6.424 1.914 0.6685" euler="0 0 1.5708">
+      <geom name="ent21_box" type="box" pos="0 0 -50" size="0.034 0.034 0.0685" rgba="0.98 0.9612 0.789 1"/>
+      <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.034 0.034 0.0685" rgba="0.98 0.9612 0.789 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="4.605 4.605 0.4655" euler="0 0 0">
-      <geom name="ent22_box" type="box" pos="0 0 0" size="0.1785 0.126 0.0155" rgba="0.3321 0.323 0.3732 1"/>
-      <geom name="ent22_ell" type="ellipsoid" pos="0 0 -50" size="0.1785 0.126 0.0155" rgba="0.3321 0.323 0.3732 1"/>
+    <body name="ent22" mocap="true" pos="4.55 4.9575 0.4645" euler="0 0 0">
+      <geom name="ent22_box" type="box" pos="0 0 0" size="0.166 0.1175 0.0145" rgba="0.3432 0.3984 0.3179 1"/>
+      <geom name="ent22_ell" type="ellipsoid" pos="0 0 -50" size="0.166 0.1175 0.0145" rgba="0.3432 0.3984 0.3179 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="0.73 2.364 0.5135" euler="0 0 -1.5708">
-      <geom name="ent23_box" type="box" pos="0 0 -50" size="0.2385 0.1855 0.0635" rgba="0.905 0.8311 0.6348 1"/>
-      <geom name="ent23_ell" type="ellipsoid" pos="0 0 0" size="0.2385 0.1855 0.0635" rgba="0.905 0.8311 0.6348 1"/>
+    <body name="ent23" mocap="true" pos="0.7625 2.596 0.5105" euler="0 0 -1.5708">
+      <geom name="ent23_box" type="box" pos="0 0 -50" size="0.2265 0.176 0.0605" rgba="0.9311 0.8348 0.5478 1"/>
+      <geom name="ent23_ell" type="ellipsoid" pos="0 0 0" size="0.2265 0.176 0.0605" rgba="0.9311 0.8348 0.5478 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="4.605 4.995 0.5155" euler="0 0 0">
-      <geom name="ent24_box" type="box" pos="0 0 -50" size="0.0325 0.0325 0.0655" rgba="0.8894 0.8639 0.8171 1"/>
-      <geom name="ent24_ell" type="ellipsoid" pos="0 0 0" size="0.0325 0.0325 0.0655" rgba="0.8894 0.8639 0.8171 1"/>
+    <body name="ent24" mocap="true" pos="6.12 1.914 0.6645" euler="0 0 1.5708">
+      <geom name="ent24_box" type="box" pos="0 0 -50" size="0.0325 0.0325 0.0645" rgba="0.98 0.866 0.7376 1"/>
+      <geom name="ent24_ell" type="ellipsoid" pos="0 0 0" size="0.0325 0.0325 0.0645" rgba="0.98 0.866 0.7376 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="0.73 3.3 0.457" euler="0 0 -1.5708">
-      <geom name="ent25_box" type="box" pos="0 0 0" size="0.0385 0.072 0.007" rgba="0.113 0.0235 0.1879 1"/>
-      <geom name="ent25_ell" type="ellipsoid" pos="0 0 -50" size="0.0385 0.072 0.007" rgba="0.113 0.0235 0.1879 1"/>
+    <body name="ent25" mocap="true" pos="0.2065 1.8212 0.5575" euler="0 0 -1.5708">
+      <geom name="ent25_box" type="box" pos="0 0 0" size="0.0405 0.076 0.0075" rgba="0.0235 0.1679 0.0543 1"/>
+      <geom name="ent25_ell" type="ellipsoid" pos="0 0 -50" size="0.0405 0.076 0.0075" rgba="0.0235 0.1679 0.0543 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="5.051 5.578 0.7285" euler="0 0 3.1416">
-      <geom name="ent26_box" type="box" pos="0 0 -50" size="0.0645 0.0645 0.1285" rgba="0.3118 0.5499 0.6685 1"/>
-      <geom name="ent26_ell" type="ellipsoid" pos="0 0 0" size="0.0645 0.0645 0.1285" rgba="0.3118 0.5499 0.6685 1"/>
+    <body name="ent26" mocap="true" pos="0.952 5.88 1.042" euler="0 0 3.1416">
+      <geom name="ent26_box" type="box" pos="0 0 -50" size="0.071 0.071 0.142" rgba="0.3685 0.5454 0.5975 1"/>
+      <geom name="ent26_ell" type="ellipsoid" pos="0 0 0" size="0.071 0.071 0.142" rgba="0.3685 0.5454 0.5975 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="0.6 5.88 0.9325" euler="0 0 3.1416">
-      <geom name="ent27_box" type="box" pos="0 0 -50" size="0.084 0.084 0.0325" rgba="0.3229 0.4606 0.8699 1"/>
-      <geom name="ent27_ell" type="ellipsoid" pos="0 0 0" size="0.084 0.084 0.0325" rgba="0.3229 0.4606 0.8699 1"/>
+    <body name="ent27" mocap="true" pos="4.7 0.1265 0.066" euler="0 0 0">
+      <geom name="ent27_box" type="box" pos="0 0 -50" size="0.0925 0.0925 0.036" rgba="0.2606 0.5199 0.8549 1"/>
+      <geom name="ent27_ell" type="ellipsoid" pos="0 0 0" size="0.0925 0.0925 0.036" rgba="0.2606 0.5199 0.8549 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="4.2 4.995 0.465" euler="0 0 0">
-      <geom name="ent28_box" type="box" pos="0 0 0" size="0.171 0.1205 0.015" rgba="0.3286 0.3963 0.3198 1"/>
-      <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.171 0.1205 0.015" rgba="0.3286 0.3963 0.3198 1"/>
+    <body name="ent28" mocap="true" pos="4.55 4.6425 0.4645" euler="0 0 0">
+      <geom name="ent28_box" type="box" pos="0 0 0" size="0.1655 0.117 0.0145" rgba="0.2898 0.4143 0.3814 1"/>
+      <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.1655 0.117 0.0145" rgba="0.2898 0.4143 0.3814 1"/>
     </body>
-    <body name="ent29" mocap="true" pos="1.008 5.88 0.938" euler="0 0 3.1416">
-      <geom name="ent29_box" type="box" pos="0 0 -50" size="0.097 0.097 0.038" rgba="0.3144 0.4506 0.772 1"/>
-      <geom name="ent29_ell" type="ellipsoid" pos="0 0 0" size="0.097 0.097 0.038" rgba="0.3144 0.4506 0.772 1"/>
+    <body name="ent29" mocap="true" pos="0.6 5.88 0.9355" euler="0 0 3.1416">
+      <geom name="ent29_box" type="box" pos="0 0 -50" size="0.0915 0.0915 0.0355" rgba="0.2506 0.422 0.7997 1"/>
+      <geom name="ent29_ell" type="ellipsoid" pos="0 0 0" size="0.0915 0.0915 0.0355" rgba="0.2506 0.422 0.7997 1"/>
     </body>
-    <body name="ent30" mocap="true" pos="4.2 4.605 0.567" euler="0 0 0">
-      <geom name="ent30_box" type="box" pos="0 0 0" size="0.164 0.1405 0.117" rgba="0.7148 0.6618 0.4697 1"/>
-      <geom name="ent30_ell" type="ellipsoid" pos="0 0 -50" size="0.164 0.1405 0.117" rgba="0.7148 0.6618 0.4697 1"/>
+    <body name="ent30" mocap="true" pos="0.3875 2.596 0.5695" euler="0 0 -1.5708">
+      <geom name="ent30_box" type="box" pos="0 0 0" size="0.1675 0.1435 0.1195" rgba="0.8197 0.5772 0.4609 1"/>
+      <geom name="ent30_ell" type="ellipsoid" pos="0 0 -50" size="0.1675 0.1435 0.1195" rgba="0.8197 0.5772 0.4609 1"/>
     </body>
-    <body name="ent31" mocap="true" pos="6.164 1.908 0.6075" euler="0 0 1.5708">
-      <geom name="ent31_box" type="box" pos="0 0 0" size="0.039 0.073 0.0075" rgba="0.0213 0.1692 0.0445 1"/>
-      <geom name="ent31_ell" type="ellipsoid" pos="0 0 -50" size="0.039 0.073 0.0075" rgba="0.0213 0.1692 0.0445 1"/>
+    <body name="ent31" mocap="true" pos="6.272 1.686 0.607" euler="0 0 1.5708">
+      <geom name="ent31_box" type="box" pos="0 0 0" size="0.036 0.0675 0.007" rgba="0.1692 0.0245 0.0577 1"/>
+      <geom name="ent31_ell" type="ellipsoid" pos="0 0 -50" size="0.036 0.0675 0.007" rgba="0.1692 0.0245 0.0577 1"/>
     </body>
-    <body name="ent32" mocap="true" pos="6.164 1.8 0.6115" euler="0 0 1.5708">
-      <geom name="ent32_box" type="box" pos="0 0 0" size="0.023 0.083 0.0115" rgba="0.1936 0.1791 0.1959 1"/>
-      <geom name="ent32_ell" type="ellipsoid" pos="0 0 -50" size="0.023 0.083 0.0115" rgba="0.1936 0.1791 0.1959 1"/>
+    <body name="ent32" mocap="true" pos="6.272 1.914 0.6135" euler="0 0 1.5708">
+      <geom name="ent32_box" type="box" pos="0 0 0" size="0.0275 0.0985 0.0135" rgba="0.1759 0.1993 0.2092 1"/>
+      <geom name="ent32_ell" type="ellipsoid" pos="0 0 -50" size="0.0275 0.0985 0.0135" rgba="0.1759 0.1993 0.2092 1"/>
     </body>
-    <body name="ent33" mocap="true" pos="5.051 5.88 0.6055" euler="0 0 3.1416">
-      <geom name="ent33_box" type="box" pos="0 0 0" size="0.0935 0.0055 0.0055" rgba="0.8815 0.735 0.1764 1"/>
-      <geom name="ent33_ell" type="ellipsoid" pos="0 0 -50" size="0.0935 0.0055 0.0055" rgba="0.8815 0.735 0.1764 1"/>
+    <body name="ent33" mocap="true" pos="6.424 1.686 0.6045" euler="0 0 1.5708">
+      <geom name="ent33_box" type="box" pos="0 0 0" size="0.0775 0.0045 0.0045" rgba="0.885 0.8764 0.1704 1"/>
+      <geom name="ent33_ell" type="ellipsoid" pos="0 0 -50" size="0.0775 0.0045 0.0045" rgba="0.885 0.8764 0.1704 1"/>
     </body>
-    <body name="ent34" mocap="true" pos="6.38 1.692 0.6545" euler="0 0 1.5708">
-      <geom name="ent34_box" type="box" pos="0 0 0" size="0.109 0.0655 0.0545" rgba="0.6279 0.7182 0.8637 1"/>
-      <geom name="ent34_ell" type="ellipsoid" pos="0 0 -50" size="0.109 0.0655 0.0545" rgba="0.6279 0.7182 0.8637 1"/>
+    <body name="ent34" mocap="true" pos="0.248 5.64 0.9515" euler="0 0 3.1416">
+      <geom name="ent34_box" type="box" pos="0 0 0" size="0.1035 0.062 0.0515" rgba="0.6137 0.7667 0.7962 1"/>
+      <geom name="ent34_ell" type="ellipsoid" pos="0 0 -50" size="0.1035 0.062 0.0515" rgba="0.6137 0.7667 0.7962 1"/>
     </body>
-    <body name="ent35" mocap="true" pos="6.186 3.418 0.0375" euler="0 0 1.5708">
-      <geom name="ent35_box" type="box" pos="0 0 -50" size="0.0255 0.0255 0.0075" rgba="0.7645 0.5448 0.1843 1"/>
-      <geom name="ent35_ell" type="ellipsoid" pos="0 0 0" size="0.0255 0.0255 0.0075" rgba="0.7645 0.5448 0.1843 1"/>
+    <body name="ent35" mocap="true" pos="0.2065 1.3929 0.558" euler="0 0 -1.5708">
+      <geom name="ent35_box" type="box" pos="0 0 -50" size="0.027 0.027 0.008" rgba="0.6448 0.5843 0.1821 1"/>
+      <geom name="ent35_ell" type="ellipsoid" pos="0 0 0" size="0.027 0.027 0.008" rgba="0.6448 0.5843 0.1821 1"/>
     </body>
     <body name="ent36" mocap="true" pos="0 0 -50" euler="0 0 0">
       <geom name="ent36_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
@@ -263,27 +263,27 @@
     <text name="lacma.ent13" data="Drawer"/>
     <text name="lacma.ent15" data="FloorLamp on=world spot=0"/>
     <text name="lacma.ent16" data="Box on=ent02 spot=1"/>
-    <text name="lacma.ent17" data="RemoteControl on=ent04 spot=4"/>
-    <text name="lacma.ent18" data="KeyChain on=ent03 spot=5"/>
-    <text name="lacma.ent19" data="CreditCard on=ent07 spot=1"/>
-    <text name="lacma.ent20" data="Vase on=ent02 spot=4"/>
+    <text name="lacma.ent17" data="RemoteControl on=ent02 spot=4"/>
+    <text name="lacma.ent18" data="KeyChain on=ent03 spot=4"/>
+    <text name="lacma.ent19" data="CreditCard on=ent03 spot=0"/>
+    <text name="lacma.ent20" data="Vase on=ent03 spot=2"/>
     <text name="lacma.ent21" data="Candle on=ent07 spot=5"/>
-    <text name="lacma.ent22" data="Laptop on=ent02 spot=5"/>
+    <text name="lacma.ent22" data="Laptop on=ent02 spot=2"/>
     <text name="lacma.ent23" data="Pillow on=ent00 spot=2"/>
-    <text name="lacma.ent24" data="Candle on=ent02 spot=2"/>
-    <text name="lacma.ent25" data="CellPhone on=ent00 spot=0"/>
-    <text name="lacma.ent26" data="Vase on=ent03 spot=1"/>
-    <text name="lacma.ent27" data="Bowl on=ent05 spot=3"/>
-    <text name="lacma.ent28" data="Laptop on=ent02 spot=0"/>
-    <text name="lacma.ent29" data="Bowl on=ent05 spot=4"/>
-    <text name="lacma.ent30" data="Box on=ent02 spot=3"/>
+    <text name="lacma.ent24" data="Candle on=ent07 spot=1"/>
+    <text name="lacma.ent25" data="CellPhone on=ent01 spot=2"/>
+    <text name="lacma.ent26" data="Vase on=ent05 spot=4"/>
+    <text name="lacma.ent27" data="Bowl on=ent10 spot=3"/>
+    <text name="lacma.ent28" data="Laptop on=ent02 spot=5"/>
+    <text name="lacma.ent29" data="Bowl on=ent05 spot=3"/>
+    <text name="lacma.ent30" data="Box on=ent00 spot=5"/>
     <text name="lacma.ent31" data="CellPhone on=ent07 spot=2"/>
-    <text name="lacma.ent32" data="RemoteControl on=ent07 spot=0"/>
-    <text name="lacma.ent33" data="Pencil on=ent03 spot=4"/>
-    <text name="lacma.ent34" data="TissueBox on=ent07 spot=4"/>
-    <text name="lacma.ent35" data="Watch on=ent11 spot=1"/>
+    <text name="lacma.ent32" data="RemoteControl on=ent07 spot=3"/>
+    <text name="lacma.ent33" data="Pencil on=ent07 spot=4"/>
+    <text name="lacma.ent34" data="TissueBox on=ent05 spot=2"/>
+    <text name="lacma.ent35" data="Watch on=ent01 spot=1"/>
   </custom>
   <keyframe>
-    <key name="start" qpos="1.5 4.5 1.5708 0 0 0 0 0"/>
+    <key name="start" qpos="3.5 2.75 1.5708 0 0 0 0 0"/>
   </keyframe>
 </mujoco>

@@ -142,93 +142,93 @@
         <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.09 0.12 0.015" rgba="0.35 0.35 0.35 1"/>
       </body>
     </body>
-    <body name="ent15" mocap="true" pos="7.0195 0.2305 0.735" euler="0 0 0">
-      <geom name="ent15_box" type="box" pos="0 0 -50" size="0.1605 0.1605 0.735" rgba="0.7877 0.7344 0.5728 1"/>
-      <geom name="ent15_ell" type="ellipsoid" pos="0 0 0" size="0.1605 0.1605 0.735" rgba="0.7877 0.7344 0.5728 1"/>
+    <body name="ent15" mocap="true" pos="0.2305 0.2305 0.735" euler="0 0 0">
+      <geom name="ent15_box" type="box" pos="0 0 -50" size="0.1605 0.1605 0.735" rgba="0.7844 0.7228 0.5757 1"/>
+      <geom name="ent15_ell" type="ellipsoid" pos="0 0 0" size="0.1605 0.1605 0.735" rgba="0.7844 0.7228 0.5757 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="2.544 5.2535 0.5635" euler="0 0 1.5708">
-      <geom name="ent16_box" type="box" pos="0 0 0" size="0.159 0.136 0.1135" rgba="0.7492 0.6458 0.3643 1"/>
-      <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.159 0.136 0.1135" rgba="0.7492 0.6458 0.3643 1"/>
+    <body name="ent16" mocap="true" pos="6.8862 5.2333 0.5825" euler="0 0 1.5708">
+      <geom name="ent16_box" type="box" pos="0 0 0" size="0.1855 0.159 0.1325" rgba="0.7958 0.5643 0.3465 1"/>
+      <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.1855 0.159 0.1325" rgba="0.7958 0.5643 0.3465 1"/>
     </body>
-    <body name="ent17" mocap="true" pos="5.5 6.122 0.4615" euler="0 0 3.1416">
-      <geom name="ent17_box" type="box" pos="0 0 0" size="0.0235 0.084 0.0115" rgba="0.1021 0.1636 0.0842 1"/>
-      <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.0235 0.084 0.0115" rgba="0.1021 0.1636 0.0842 1"/>
+    <body name="ent17" mocap="true" pos="2.193 4.501 0.462" euler="0 0 1.5708">
+      <geom name="ent17_box" type="box" pos="0 0 0" size="0.0245 0.088 0.012" rgba="0.1636 0.0642 0.1517 1"/>
+      <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.0245 0.088 0.012" rgba="0.1636 0.0642 0.1517 1"/>
     </body>
-    <body name="ent18" mocap="true" pos="2 0.12 0.56" euler="0 0 0">
-      <geom name="ent18_box" type="box" pos="0 0 0" size="0.0355 0.0205 0.01" rgba="0.8876 0.775 0.3037 1"/>
-      <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.0355 0.0205 0.01" rgba="0.8876 0.775 0.3037 1"/>
+    <body name="ent18" mocap="true" pos="2.3302 0.2125 0.56" euler="0 0 0">
+      <geom name="ent18_box" type="box" pos="0 0 0" size="0.035 0.02 0.01" rgba="0.875 0.7537 0.293 1"/>
+      <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.035 0.02 0.01" rgba="0.875 0.7537 0.293 1"/>
     </body>
-    <body name="ent19" mocap="true" pos="2.544 4.4465 0.455" euler="0 0 1.5708">
-      <geom name="ent19_box" type="box" pos="0 0 0" size="0.042 0.0275 0.005" rgba="0.1886 0.4571 0.8698 1"/>
-      <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.042 0.0275 0.005" rgba="0.1886 0.4571 0.8698 1"/>
+    <body name="ent19" mocap="true" pos="7.175 6.1 1.205" euler="0 0 1.5708">
+      <geom name="ent19_box" type="box" pos="0 0 0" size="0.042 0.027 0.005" rgba="0.1571 0.5698 0.7722 1"/>
+      <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.042 0.027 0.005" rgba="0.1571 0.5698 0.7722 1"/>
     </body>
-    <body name="ent20" mocap="true" pos="2.544 4.85 0.585" euler="0 0 1.5708">
-      <geom name="ent20_box" type="box" pos="0 0 -50" size="0.0675 0.0675 0.135" rgba="0.2349 0.6041 0.6482 1"/>
-      <geom name="ent20_ell" type="ellipsoid" pos="0 0 0" size="0.0675 0.0675 0.135" rgba="0.2349 0.6041 0.6482 1"/>
+    <body name="ent20" mocap="true" pos="0.4108 4.9233 0.75" euler="0 0 -1.5708">
+      <geom name="ent20_box" type="box" pos="0 0 -50" size="0.075 0.075 0.15" rgba="0.3041 0.6482 0.5713 1"/>
+      <geom name="ent20_ell" type="ellipsoid" pos="0 0 0" size="0.075 0.075 0.15" rgba="0.3041 0.6482 0.5713 1"/>
     </body>
-    <body name="ent21" mocap="true" pos="2.65 6.397 1.0205" euler="0 0 3.1416">
-      <geom name="ent21_box" type="box" pos="0 0 0" size="0.058 0.058 0.1205" rgba="0.773 0.7459 0.5942 1"/>
-      <geom name="ent21_ell" type="ellipsoid" pos="0 0 -50" size="0.058 0.058 0.1205" rgba="0.773 0.7459 0.5942 1"/>
+    <body name="ent21" mocap="true" pos="1.6698 0.2125 0.6785" euler="0 0 0">
+      <geom name="ent21_box" type="box" pos="0 0 0" size="0.0615 0.0615 0.1285" rgba="0.7959 0.6942 0.573 1"/>
+      <geom name="ent21_ell" type="ellipsoid" pos="0 0 -50" size="0.0615 0.0615 0.1285" rgba="0.7959 0.6942 0.573 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="2.156 4.85 0.4645" euler="0 0 1.5708">
-      <geom name="ent22_box" type="box" pos="0 0 0" size="0.1645 0.116 0.0145" rgba="0.3186 0.2868 0.3947 1"/>
-      <geom name="ent22_ell" type="ellipsoid" pos="0 0 -50" size="0.1645 0.116 0.0145" rgba="0.3186 0.2868 0.3947 1"/>
+    <body name="ent22" mocap="true" pos="2.193 4.85 0.465" euler="0 0 1.5708">
+      <geom name="ent22_box" type="box" pos="0 0 0" size="0.171 0.1205 0.015" rgba="0.2868 0.3647 0.4479 1"/>
+      <geom name="ent22_ell" type="ellipsoid" pos="0 0 -50" size="0.171 0.1205 0.015" rgba="0.2868 0.3647 0.4479 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="2.156 5.2535 0.4665" euler="0 0 1.5708">
-      <geom name="ent23_box" type="box" pos="0 0 0" size="0.1845 0.13 0.0165" rgba="0.3179 0.2914 0.3122 1"/>
-      <geom name="ent23_ell" type="ellipsoid" pos="0 0 -50" size="0.1845 0.13 0.0165" rgba="0.3179 0.2914 0.3122 1"/>
+    <body name="ent23" mocap="true" pos="2.507 4.85 0.4645" euler="0 0 1.5708">
+      <geom name="ent23_box" type="box" pos="0 0 0" size="0.163 0.115 0.0145" rgba="0.2914 0.2822 0.3807 1"/>
+      <geom name="ent23_ell" type="ellipsoid" pos="0 0 -50" size="0.163 0.115 0.0145" rgba="0.2914 0.2822 0.3807 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="0.12 4.9265 0.655" euler="0 0 -1.5708">
-      <geom name="ent24_box" type="box" pos="0 0 0" size="0.05 0.05 0.055" rgba="0.8992 0.9643 0.8368 1"/>
-      <geom name="ent24_ell" type="ellipsoid" pos="0 0 -50" size="0.05 0.05 0.055" rgba="0.8992 0.9643 0.8368 1"/>
+    <body name="ent24" mocap="true" pos="7.025 6.1 1.2575" euler="0 0 1.5708">
+      <geom name="ent24_box" type="box" pos="0 0 0" size="0.0525 0.0525 0.0575" rgba="0.9643 0.8868 0.799 1"/>
+      <geom name="ent24_ell" type="ellipsoid" pos="0 0 -50" size="0.0525 0.0525 0.0575" rgba="0.9643 0.8868 0.799 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="3.05 6.397 0.947" euler="0 0 3.1416">
-      <geom name="ent25_box" type="box" pos="0 0 0" size="0.0935 0.056 0.047" rgba="0.6399 0.7179 0.8137 1"/>
-      <geom name="ent25_ell" type="ellipsoid" pos="0 0 -50" size="0.0935 0.056 0.047" rgba="0.6399 0.7179 0.8137 1"/>
+    <body name="ent25" mocap="true" pos="7.175 5.8433 1.2525" euler="0 0 1.5708">
+      <geom name="ent25_box" type="box" pos="0 0 0" size="0.105 0.063 0.0525" rgba="0.5679 0.7137 0.776 1"/>
+      <geom name="ent25_ell" type="ellipsoid" pos="0 0 -50" size="0.105 0.063 0.0525" rgba="0.5679 0.7137 0.776 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="7.03 4.6 0.459" euler="0 0 1.5708">
-      <geom name="ent26_box" type="box" pos="0 0 0" size="0.136 0.0905 0.009" rgba="0.8852 0.8305 0.8867 1"/>
-      <geom name="ent26_ell" type="ellipsoid" pos="0 0 -50" size="0.136 0.0905 0.009" rgba="0.8852 0.8305 0.8867 1"/>
+    <body name="ent26" mocap="true" pos="6.8862 4.6 0.4605" euler="0 0 1.5708">
+      <geom name="ent26_box" type="box" pos="0 0 0" size="0.161 0.1075 0.0105" rgba="0.8305 0.9167 0.8626 1"/>
+      <geom name="ent26_ell" type="ellipsoid" pos="0 0 -50" size="0.161 0.1075 0.0105" rgba="0.8305 0.9167 0.8626 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="3.05 6.63 0.937" euler="0 0 3.1416">
-      <geom name="ent27_box" type="box" pos="0 0 -50" size="0.095 0.095 0.037" rgba="0.2878 0.5209 0.8729 1"/>
-      <geom name="ent27_ell" type="ellipsoid" pos="0 0 0" size="0.095 0.095 0.037" rgba="0.2878 0.5209 0.8729 1"/>
+    <body name="ent27" mocap="true" pos="2.7033 6.3953 0.9345" euler="0 0 3.1416">
+      <geom name="ent27_box" type="box" pos="0 0 -50" size="0.0885 0.0885 0.0345" rgba="0.3209 0.5229 0.8491 1"/>
+      <geom name="ent27_ell" type="ellipsoid" pos="0 0 0" size="0.0885 0.0885 0.0345" rgba="0.3209 0.5229 0.8491 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="0.373 4.8 0.605" euler="0 0 -1.5708">
-      <geom name="ent28_box" type="box" pos="0 0 0" size="0.0425 0.0275 0.005" rgba="0.2265 0.5605 0.7716 1"/>
-      <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.0425 0.0275 0.005" rgba="0.2265 0.5605 0.7716 1"/>
+    <body name="ent28" mocap="true" pos="7.175 6.3567 1.205" euler="0 0 1.5708">
+      <geom name="ent28_box" type="box" pos="0 0 0" size="0.044 0.0285 0.005" rgba="0.2605 0.4716 0.7514 1"/>
+      <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.044 0.0285 0.005" rgba="0.2605 0.4716 0.7514 1"/>
     </body>
-    <body name="ent29" mocap="true" pos="7 5.765 1.207" euler="0 0 1.5708">
-      <geom name="ent29_box" type="box" pos="0 0 -50" size="0.0235 0.0235 0.007" rgba="0.6987 0.5841 0.2227 1"/>
-      <geom name="ent29_ell" type="ellipsoid" pos="0 0 0" size="0.0235 0.0235 0.007" rgba="0.6987 0.5841 0.2227 1"/>
+    <body name="ent29" mocap="true" pos="0.0822 4.6767 0.6075" euler="0 0 -1.5708">
+      <geom name="ent29_box" type="box" pos="0 0 -50" size="0.025 0.025 0.0075" rgba="0.6841 0.6227 0.2168 1"/>
+      <geom name="ent29_ell" type="ellipsoid" pos="0 0 0" size="0.025 0.025 0.0075" rgba="0.6841 0.6227 0.2168 1"/>
     </body>
-    <body name="ent30" mocap="true" pos="3.45 6.63 1.0275" euler="0 0 3.1416">
-      <geom name="ent30_box" type="box" pos="0 0 0" size="0.0615 0.0615 0.1275" rgba="0.6821 0.6448 0.576 1"/>
-      <geom name="ent30_ell" type="ellipsoid" pos="0 0 -50" size="0.0615 0.0615 0.1275" rgba="0.6821 0.6448 0.576 1"/>
+    <body name="ent30" mocap="true" pos="3.05 6.6317 1.023" euler="0 0 3.1416">
+      <geom name="ent30_box" type="box" pos="0 0 0" size="0.059 0.059 0.123" rgba="0.6948 0.676 0.6383 1"/>
+      <geom name="ent30_ell" type="ellipsoid" pos="0 0 -50" size="0.059 0.059 0.123" rgba="0.6948 0.676 0.6383 1"/>
     </body>
-    <body name="ent31" mocap="true" pos="0.15 3.563 0.0665" euler="0 0 -1.5708">
-      <geom name="ent31_box" type="box" pos="0 0 -50" size="0.0945 0.0945 0.0365" rgba="0.3047 0.509 0.8089 1"/>
-      <geom name="ent31_ell" type="ellipsoid" pos="0 0 0" size="0.0945 0.0945 0.0365" rgba="0.3047 0.509 0.8089 1"/>
+    <body name="ent31" mocap="true" pos="0.3442 3.7 0.065" euler="0 0 -1.5708">
+      <geom name="ent31_box" type="box" pos="0 0 -50" size="0.0905 0.0905 0.035" rgba="0.309 0.4589 0.8696 1"/>
+      <geom name="ent31_ell" type="ellipsoid" pos="0 0 0" size="0.0905 0.0905 0.035" rgba="0.309 0.4589 0.8696 1"/>
     </body>
-    <body name="ent32" mocap="true" pos="0.12 4.8 0.605" euler="0 0 -1.5708">
-      <geom name="ent32_box" type="box" pos="0 0 0" size="0.087 0.005 0.005" rgba="0.8784 0.871 0.1355 1"/>
-      <geom name="ent32_ell" type="ellipsoid" pos="0 0 -50" size="0.087 0.005 0.005" rgba="0.8784 0.871 0.1355 1"/>
+    <body name="ent32" mocap="true" pos="7.025 5.8433 1.205" euler="0 0 1.5708">
+      <geom name="ent32_box" type="box" pos="0 0 0" size="0.089 0.005 0.005" rgba="0.98 0.8355 0.0921 1"/>
+      <geom name="ent32_ell" type="ellipsoid" pos="0 0 -50" size="0.089 0.005 0.005" rgba="0.98 0.8355 0.0921 1"/>
     </body>
-    <body name="ent33" mocap="true" pos="7.2 6.435 1.2495" euler="0 0 1.5708">
-      <geom name="ent33_box" type="box" pos="0 0 0" size="0.099 0.0595 0.0495" rgba="0.6789 0.7478 0.893 1"/>
-      <geom name="ent33_ell" type="ellipsoid" pos="0 0 -50" size="0.099 0.0595 0.0495" rgba="0.6789 0.7478 0.893 1"/>
+    <body name="ent33" mocap="true" pos="0.4108 4.6767 0.655" euler="0 0 -1.5708">
+      <geom name="ent33_box" type="box" pos="0 0 0" size="0.11 0.066 0.055" rgba="0.5978 0.793 0.8073 1"/>
+      <geom name="ent33_ell" type="ellipsoid" pos="0 0 -50" size="0.11 0.066 0.055" rgba="0.5978 0.793 0.8073 1"/>
     </body>
-    <body name="ent34" mocap="true" pos="2.156 4.4465 0.464" euler="0 0 1.5708">
-      <geom name="ent34_box" type="box" pos="0 0 0" size="0.161 0.1135 0.014" rgba="0.3525 0.2786 0.4114 1"/>
-      <geom name="ent34_ell" type="ellipsoid" pos="0 0 -50" size="0.161 0.1135 0.014" rgba="0.3525 0.2786 0.4114 1"/>
+    <body name="ent34" mocap="true" pos="2.507 5.199 0.465" euler="0 0 1.5708">
+      <geom name="ent34_box" type="box" pos="0 0 0" size="0.1705 0.1205 0.015" rgba="0.3814 0.2923 0.3243 1"/>
+      <geom name="ent34_ell" type="ellipsoid" pos="0 0 -50" size="0.1705 0.1205 0.015" rgba="0.3814 0.2923 0.3243 1"/>
     </body>
-    <body name="ent35" mocap="true" pos="7 6.1 1.2045" euler="0 0 1.5708">
-      <geom name="ent35_box" type="box" pos="0 0 0" size="0.079 0.0045 0.0045" rgba="0.98 0.7648 0.0512 1"/>
-      <geom name="ent35_ell" type="ellipsoid" pos="0 0 -50" size="0.079 0.0045 0.0045" rgba="0.98 0.7648 0.0512 1"/>
+    <body name="ent35" mocap="true" pos="0.2465 4.9233 0.6055" euler="0 0 -1.5708">
+      <geom name="ent35_box" type="box" pos="0 0 0" size="0.0925 0.0055 0.0055" rgba="0.9148 0.7512 0.1198 1"/>
+      <geom name="ent35_ell" type="ellipsoid" pos="0 0 -50" size="0.0925 0.0055 0.0055" rgba="0.9148 0.7512 0.1198 1"/>
     </body>
-    <body name="ent36" mocap="true" pos="5.5 6.53 0.5115" euler="0 0 3.1416">
-      <geom name="ent36_box" type="box" pos="0 0 -50" size="0.2305 0.1795 0.0615" rgba="0.8368 0.8456 0.6419 1"/>
-      <geom name="ent36_ell" type="ellipsoid" pos="0 0 0" size="0.2305 0.1795 0.0615" rgba="0.8368 0.8456 0.6419 1"/>
+    <body name="ent36" mocap="true" pos="5.5 6.064 0.5055" euler="0 0 3.1416">
+      <geom name="ent36_box" type="box" pos="0 0 -50" size="0.207 0.161 0.0555" rgba="0.9419 0.7392 0.6559 1"/>
+      <geom name="ent36_ell" type="ellipsoid" pos="0 0 0" size="0.207 0.161 0.0555" rgba="0.9419 0.7392 0.6559 1"/>
     </body>
     <body name="ent37" mocap="true" pos="0 0 -50" euler="0 0 0">
       <geom name="ent37_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
@@ -262,29 +262,29 @@
     <text name="lacma.ent10" data="Cabinet"/>
     <text name="lacma.ent13" data="Drawer"/>
     <text name="lacma.ent15" data="FloorLamp on=world spot=0"/>
-    <text name="lacma.ent16" data="Box on=ent02 spot=5"/>
-    <text name="lacma.ent17" data="RemoteControl on=ent04 spot=0"/>
+    <text name="lacma.ent16" data="Box on=ent00 spot=5"/>
+    <text name="lacma.ent17" data="RemoteControl on=ent02 spot=1"/>
     <text name="lacma.ent18" data="KeyChain on=ent01 spot=3"/>
-    <text name="lacma.ent19" data="CreditCard on=ent02 spot=4"/>
-    <text name="lacma.ent20" data="Vase on=ent02 spot=3"/>
-    <text name="lacma.ent21" data="Statue on=ent06 spot=2"/>
+    <text name="lacma.ent19" data="CreditCard on=ent05 spot=3"/>
+    <text name="lacma.ent20" data="Vase on=ent03 spot=0"/>
+    <text name="lacma.ent21" data="Statue on=ent01 spot=2"/>
     <text name="lacma.ent22" data="Laptop on=ent02 spot=0"/>
-    <text name="lacma.ent23" data="Laptop on=ent02 spot=2"/>
-    <text name="lacma.ent24" data="Mug on=ent03 spot=4"/>
-    <text name="lacma.ent25" data="TissueBox on=ent06 spot=0"/>
+    <text name="lacma.ent23" data="Laptop on=ent02 spot=3"/>
+    <text name="lacma.ent24" data="Mug on=ent05 spot=0"/>
+    <text name="lacma.ent25" data="TissueBox on=ent05 spot=4"/>
     <text name="lacma.ent26" data="Newspaper on=ent00 spot=3"/>
-    <text name="lacma.ent27" data="Bowl on=ent06 spot=3"/>
-    <text name="lacma.ent28" data="CreditCard on=ent03 spot=0"/>
-    <text name="lacma.ent29" data="Watch on=ent05 spot=1"/>
-    <text name="lacma.ent30" data="Statue on=ent06 spot=4"/>
-    <text name="lacma.ent31" data="Bowl on=ent10 spot=5"/>
-    <text name="lacma.ent32" data="Pencil on=ent03 spot=3"/>
-    <text name="lacma.ent33" data="TissueBox on=ent05 spot=5"/>
-    <text name="lacma.ent34" data="Laptop on=ent02 spot=1"/>
-    <text name="lacma.ent35" data="Pencil on=ent05 spot=0"/>
-    <text name="lacma.ent36" data="Pillow on=ent04 spot=3"/>
+    <text name="lacma.ent27" data="Bowl on=ent06 spot=2"/>
+    <text name="lacma.ent28" data="CreditCard on=ent05 spot=5"/>
+    <text name="lacma.ent29" data="Watch on=ent03 spot=5"/>
+    <text name="lacma.ent30" data="Statue on=ent06 spot=3"/>
+    <text name="lacma.ent31" data="Bowl on=ent10 spot=0"/>
+    <text name="lacma.ent32" data="Pencil on=ent05 spot=1"/>
+    <text name="lacma.ent33" data="TissueBox on=ent03 spot=1"/>
+    <text name="lacma.ent34" data="Laptop on=ent02 spot=5"/>
+    <text name="lacma.ent35" data="Pencil on=ent03 spot=2"/>
+    <text name="lacma.ent36" data="Pillow on=ent04 spot=0"/>
   </custom>
   <keyframe>
-    <key name="start" qpos="4 1.75 0 0 0 0 0 0"/>
+    <key name="start" qpos="5.25 4.5 0 0 0 0 0 0"/>
   </keyframe>
 </mujoco>

@@ -142,85 +142,85 @@
         <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.09 0.12 0.015" rgba="0.35 0.35 0.35 1"/>
       </body>
     </body>
-    <body name="ent15" mocap="true" pos="6.991 5.241 0.8645" euler="0 0 0">
-      <geom name="ent15_box" type="box" pos="0 0 -50" size="0.189 0.189 0.8645" rgba="0.9007 0.7568 0.6955 1"/>
-      <geom name="ent15_ell" type="ellipsoid" pos="0 0 0" size="0.189 0.189 0.8645" rgba="0.9007 0.7568 0.6955 1"/>
+    <body name="ent15" mocap="true" pos="0.259 0.259 0.8645" euler="0 0 0">
+      <geom name="ent15_box" type="box" pos="0 0 -50" size="0.189 0.189 0.8645" rgba="0.8068 0.8455 0.6236 1"/>
+      <geom name="ent15_ell" type="ellipsoid" pos="0 0 0" size="0.189 0.189 0.8645" rgba="0.8068 0.8455 0.6236 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="6.491 1.332 0.571" euler="0 0 1.5708">
-      <geom name="ent16_box" type="box" pos="0 0 0" size="0.169 0.145 0.121" rgba="0.8104 0.658 0.462 1"/>
-      <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.169 0.145 0.121" rgba="0.8104 0.658 0.462 1"/>
+    <body name="ent16" mocap="true" pos="6.8552 1.5747 0.5845" euler="0 0 1.5708">
+      <geom name="ent16_box" type="box" pos="0 0 0" size="0.188 0.1615 0.1345" rgba="0.808 0.662 0.3447 1"/>
+      <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.188 0.1615 0.1345" rgba="0.808 0.662 0.3447 1"/>
     </body>
-    <body name="ent17" mocap="true" pos="0.75 5.38 0.6115" euler="0 0 3.1416">
-      <geom name="ent17_box" type="box" pos="0 0 0" size="0.0235 0.084 0.0115" rgba="0.1149 0.1963 0.2153 1"/>
-      <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.0235 0.084 0.0115" rgba="0.1149 0.1963 0.2153 1"/>
+    <body name="ent17" mocap="true" pos="6.4657 1.5747 0.462" euler="0 0 1.5708">
+      <geom name="ent17_box" type="box" pos="0 0 0" size="0.024 0.0855 0.012" rgba="0.1963 0.1953 0.2025 1"/>
+      <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.024 0.0855 0.012" rgba="0.1963 0.1953 0.2025 1"/>
     </body>
-    <body name="ent18" mocap="true" pos="0.31 2.027 0.101" euler="0 0 -1.5708">
-      <geom name="ent18_box" type="box" pos="0 0 0" size="0.0375 0.0215 0.011" rgba="0.821 0.7424 0.339 1"/>
-      <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.0375 0.0215 0.011" rgba="0.821 0.7424 0.339 1"/>
+    <body name="ent18" mocap="true" pos="4.844 2.5963 0.4595" euler="0 0 1.5708">
+      <geom name="ent18_box" type="box" pos="0 0 0" size="0.0335 0.0195 0.0095" rgba="0.8424 0.789 0.245 1"/>
+      <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.0335 0.0195 0.0095" rgba="0.8424 0.789 0.245 1"/>
     </body>
-    <body name="ent19" mocap="true" pos="0.15 2.1 0.0945" euler="0 0 -1.5708">
-      <geom name="ent19_box" type="box" pos="0 0 0" size="0.0395 0.0255 0.0045" rgba="0.2734 0.4619 0.7974 1"/>
-      <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.0395 0.0255 0.0045" rgba="0.2734 0.4619 0.7974 1"/>
+    <body name="ent19" mocap="true" pos="2.6037 0.2275 0.555" euler="0 0 0">
+      <geom name="ent19_box" type="box" pos="0 0 0" size="0.043 0.028 0.005" rgba="0.1619 0.4974 0.7565 1"/>
+      <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.043 0.028 0.005" rgba="0.1619 0.4974 0.7565 1"/>
     </body>
-    <body name="ent20" mocap="true" pos="0.75 5.115 0.7325" euler="0 0 3.1416">
-      <geom name="ent20_box" type="box" pos="0 0 -50" size="0.066 0.066 0.1325" rgba="0.3077 0.5268 0.5328 1"/>
-      <geom name="ent20_ell" type="ellipsoid" pos="0 0 0" size="0.066 0.066 0.1325" rgba="0.3077 0.5268 0.5328 1"/>
+    <body name="ent20" mocap="true" pos="1.9155 5.4103 0.7415" euler="0 0 3.1416">
+      <geom name="ent20_box" type="box" pos="0 0 -50" size="0.0705 0.0705 0.1415" rgba="0.2268 0.5328 0.5859 1"/>
+      <geom name="ent20_ell" type="ellipsoid" pos="0 0 0" size="0.0705 0.0705 0.1415" rgba="0.2268 0.5328 0.5859 1"/>
     </body>
-    <body name="ent21" mocap="true" pos="0.8825 5.38 0.669" euler="0 0 3.1416">
-      <geom name="ent21_box" type="box" pos="0 0 -50" size="0.0345 0.0345 0.069" rgba="0.917 0.9616 0.7055 1"/>
-      <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.0345 0.0345 0.069" rgba="0.917 0.9616 0.7055 1"/>
+    <body name="ent21" mocap="true" pos="0.8762 5.4158 0.673" euler="0 0 3.1416">
+      <geom name="ent21_box" type="box" pos="0 0 -50" size="0.0365 0.0365 0.073" rgba="0.98 0.8555 0.736 1"/>
+      <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.0365 0.0365 0.073" rgba="0.98 0.8555 0.736 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="2.199 5.082 0.669" euler="0 0 3.1416">
-      <geom name="ent22_box" type="box" pos="0 0 -50" size="0.0345 0.0345 0.069" rgba="0.98 0.8927 0.7735 1"/>
-      <geom name="ent22_ell" type="ellipsoid" pos="0 0 0" size="0.0345 0.0345 0.069" rgba="0.98 0.8927 0.7735 1"/>
+    <body name="ent22" mocap="true" pos="5.156 2.5963 0.5245" euler="0 0 1.5708">
+      <geom name="ent22_box" type="box" pos="0 0 -50" size="0.0375 0.0375 0.0745" rgba="0.9427 0.9235 0.6985 1"/>
+      <geom name="ent22_ell" type="ellipsoid" pos="0 0 0" size="0.0375 0.0375 0.0745" rgba="0.9427 0.9235 0.6985 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="2.199 5.38 0.6655" euler="0 0 3.1416">
-      <geom name="ent23_box" type="box" pos="0 0 -50" size="0.0325 0.0325 0.0655" rgba="0.9298 0.8466 0.6794 1"/>
-      <geom name="ent23_ell" type="ellipsoid" pos="0 0 0" size="0.0325 0.0325 0.0655" rgba="0.9298 0.8466 0.6794 1"/>
+    <body name="ent23" mocap="true" pos="0.6238 5.2475 0.676" euler="0 0 3.1416">
+      <geom name="ent23_box" type="box" pos="0 0 -50" size="0.038 0.038 0.076" rgba="0.8966 0.8294 0.8015 1"/>
+      <geom name="ent23_ell" type="ellipsoid" pos="0 0 0" size="0.038 0.038 0.076" rgba="0.8966 0.8294 0.8015 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="2.05 5.38 0.608" euler="0 0 3.1416">
-      <geom name="ent24_box" type="box" pos="0 0 0" size="0.0425 0.08 0.008" rgba="0.1582 0.1467 0.1576 1"/>
-      <geom name="ent24_ell" type="ellipsoid" pos="0 0 -50" size="0.0425 0.08 0.008" rgba="0.1582 0.1467 0.1576 1"/>
+    <body name="ent24" mocap="true" pos="2.8396 0.2275 0.558" euler="0 0 0">
+      <geom name="ent24_box" type="box" pos="0 0 0" size="0.043 0.0805 0.008" rgba="0.1467 0.1376 0.1271 1"/>
+      <geom name="ent24_ell" type="ellipsoid" pos="0 0 -50" size="0.043 0.0805 0.008" rgba="0.1467 0.1376 0.1271 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="4.808 1.8505 0.465" euler="0 0 1.5708">
-      <geom name="ent25_box" type="box" pos="0 0 0" size="0.1715 0.121 0.015" rgba="0.3337 0.3295 0.3485 1"/>
-      <geom name="ent25_ell" type="ellipsoid" pos="0 0 -50" size="0.1715 0.121 0.015" rgba="0.3337 0.3295 0.3485 1"/>
+    <body name="ent25" mocap="true" pos="4.844 1.9037 0.465" euler="0 0 1.5708">
+      <geom name="ent25_box" type="box" pos="0 0 0" size="0.172 0.1215 0.015" rgba="0.3295 0.3185 0.3239 1"/>
+      <geom name="ent25_ell" type="ellipsoid" pos="0 0 -50" size="0.172 0.1215 0.015" rgba="0.3295 0.3185 0.3239 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="4.808 2.25 0.4595" euler="0 0 1.5708">
-      <geom name="ent26_box" type="box" pos="0 0 0" size="0.1395 0.093 0.0095" rgba="0.8995 0.8056 0.7828 1"/>
-      <geom name="ent26_ell" type="ellipsoid" pos="0 0 -50" size="0.1395 0.093 0.0095" rgba="0.8995 0.8056 0.7828 1"/>
+    <body name="ent26" mocap="true" pos="6.8552 2.3 0.4605" euler="0 0 1.5708">
+      <geom name="ent26_box" type="box" pos="0 0 0" size="0.1595 0.106 0.0105" rgba="0.8056 0.8128 0.8487 1"/>
+      <geom name="ent26_ell" type="ellipsoid" pos="0 0 -50" size="0.1595 0.106 0.0105" rgba="0.8056 0.8128 0.8487 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="0.674 3.327 0.463" euler="0 0 -1.5708">
-      <geom name="ent27_box" type="box" pos="0 0 0" size="0.026 0.093 0.013" rgba="0.0705 0.0943 0.1844 1"/>
-      <geom name="ent27_ell" type="ellipsoid" pos="0 0 -50" size="0.026 0.093 0.013" rgba="0.0705 0.0943 0.1844 1"/>
+    <body name="ent27" mocap="true" pos="5.156 1.9037 0.4625" euler="0 0 1.5708">
+      <geom name="ent27_box" type="box" pos="0 0 0" size="0.0245 0.089 0.0125" rgba="0.0943 0.1644 0.1016 1"/>
+      <geom name="ent27_ell" type="ellipsoid" pos="0 0 -50" size="0.0245 0.089 0.0125" rgba="0.0943 0.1644 0.1016 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="7.03 1.332 0.4595" euler="0 0 1.5708">
-      <geom name="ent28_box" type="box" pos="0 0 0" size="0.143 0.095 0.0095" rgba="0.9048 0.8427 0.8811 1"/>
-      <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.143 0.095 0.0095" rgba="0.9048 0.8427 0.8811 1"/>
+    <body name="ent28" mocap="true" pos="6.4657 2.3 0.4605" euler="0 0 1.5708">
+      <geom name="ent28_box" type="box" pos="0 0 0" size="0.1605 0.107 0.0105" rgba="0.8427 0.9111 0.8902 1"/>
+      <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.1605 0.107 0.0105" rgba="0.8427 0.9111 0.8902 1"/>
     </body>
-    <body name="ent29" mocap="true" pos="5.192 2.6495 0.461" euler="0 0 1.5708">
-      <geom name="ent29_box" type="box" pos="0 0 0" size="0.038 0.022 0.011" rgba="0.8696 0.7966 0.2413 1"/>
-      <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.038 0.022 0.011" rgba="0.8696 0.7966 0.2413 1"/>
+    <body name="ent29" mocap="true" pos="0.3633 2.1965 0.0995" euler="0 0 -1.5708">
+      <geom name="ent29_box" type="box" pos="0 0 0" size="0.0325 0.0185 0.0095" rgba="0.8966 0.6913 0.2208 1"/>
+      <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.0325 0.0185 0.0095" rgba="0.8966 0.6913 0.2208 1"/>
     </body>
-    <body name="ent30" mocap="true" pos="2.8375 0.335 0.568" euler="0 0 0">
-      <geom name="ent30_box" type="box" pos="0 0 0" size="0.099 0.072 0.018" rgba="0.6528 0.2013 0.2391 1"/>
-      <geom name="ent30_ell" type="ellipsoid" pos="0 0 -50" size="0.099 0.072 0.018" rgba="0.6528 0.2013 0.2391 1"/>
+    <body name="ent30" mocap="true" pos="2.1845 5.0517 0.6215" euler="0 0 3.1416">
+      <geom name="ent30_box" type="box" pos="0 0 0" size="0.1175 0.0855 0.0215" rgba="0.6013 0.1891 0.2563 1"/>
+      <geom name="ent30_ell" type="ellipsoid" pos="0 0 -50" size="0.1175 0.0855 0.0215" rgba="0.6013 0.1891 0.2563 1"/>
     </body>
-    <body name="ent31" mocap="true" pos="0.6175 5.115 0.62" euler="0 0 3.1416">
-      <geom name="ent31_box" type="box" pos="0 0 0" size="0.111 0.0805 0.02" rgba="0.5737 0.1887 0.2672 1"/>
-      <geom name="ent31_ell" type="ellipsoid" pos="0 0 -50" size="0.111 0.0805 0.02" rgba="0.5737 0.1887 0.2672 1"/>
+    <body name="ent31" mocap="true" pos="2.1845 5.4103 0.621" euler="0 0 3.1416">
+      <geom name="ent31_box" type="box" pos="0 0 0" size="0.1165 0.0845 0.021" rgba="0.5887 0.2172 0.2479 1"/>
+      <geom name="ent31_ell" type="ellipsoid" pos="0 0 -50" size="0.1165 0.0845 0.021" rgba="0.5887 0.2172 0.2479 1"/>
     </body>
-    <body name="ent32" mocap="true" pos="1.901 5.082 0.65" euler="0 0 3.1416">
-      <geom name="ent32_box" type="box" pos="0 0 0" size="0.0995 0.06 0.05" rgba="0.6717 0.7905 0.8355 1"/>
-      <geom name="ent32_ell" type="ellipsoid" pos="0 0 -50" size="0.0995 0.06 0.05" rgba="0.6717 0.7905 0.8355 1"/>
+    <body name="ent32" mocap="true" pos="0.8762 5.2475 0.6545" euler="0 0 3.1416">
+      <geom name="ent32_box" type="box" pos="0 0 0" size="0.109 0.0655 0.0545" rgba="0.6405 0.7355 0.7928 1"/>
+      <geom name="ent32_ell" type="ellipsoid" pos="0 0 -50" size="0.109 0.0655 0.0545" rgba="0.6405 0.7355 0.7928 1"/>
     </body>
-    <body name="ent33" mocap="true" pos="5.192 1.8505 0.464" euler="0 0 1.5708">
-      <geom name="ent33_box" type="box" pos="0 0 0" size="0.158 0.1115 0.014" rgba="0.2739 0.3345 0.3911 1"/>
-      <geom name="ent33_ell" type="ellipsoid" pos="0 0 -50" size="0.158 0.1115 0.014" rgba="0.2739 0.3345 0.3911 1"/>
+    <body name="ent33" mocap="true" pos="5.156 2.25 0.465" euler="0 0 1.5708">
+      <geom name="ent33_box" type="box" pos="0 0 0" size="0.1705 0.1205 0.015" rgba="0.2739 0.3345 0.3911 1"/>
+      <geom name="ent33_ell" type="ellipsoid" pos="0 0 -50" size="0.1705 0.1205 0.015" rgba="0.2739 0.3345 0.3911 1"/>
     </body>
-    <body name="ent34" mocap="true" pos="2.05 5.082 0.606" euler="0 0 3.1416">
-      <geom name="ent34_box" type="box" pos="0 0 0" size="0.0725 0.006 0.006" rgba="0.0403 0.2699 0.7252 1"/>
-      <geom name="ent34_ell" type="ellipsoid" pos="0 0 -50" size="0.0725 0.006 0.006" rgba="0.0403 0.2699 0.7252 1"/>
+    <body name="ent34" mocap="true" pos="2.1845 5.231 0.606" euler="0 0 3.1416">
+      <geom name="ent34_box" type="box" pos="0 0 0" size="0.0725 0.006 0.006" rgba="0.1699 0.2252 0.7176 1"/>
+      <geom name="ent34_ell" type="ellipsoid" pos="0 0 -50" size="0.0725 0.006 0.006" rgba="0.1699 0.2252 0.7176 1"/>
     </body>
     <body name="ent35" mocap="true" pos="0 0 -50" euler="0 0 0">
       <geom name="ent35_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
@@ -262,27 +262,27 @@
     <text name="lacma.ent11" data="Safe"/>
     <text name="lacma.ent13" data="Drawer"/>
     <text name="lacma.ent15" data="FloorLamp on=world spot=0"/>
-    <text name="lacma.ent16" data="Box on=ent00 spot=1"/>
-    <text name="lacma.ent17" data="RemoteControl on=ent03 spot=3"/>
-    <text name="lacma.ent18" data="KeyChain on=ent13 spot=2"/>
-    <text name="lacma.ent19" data="CreditCard on=ent13 spot=3"/>
-    <text name="lacma.ent20" data="Vase on=ent03 spot=0"/>
+    <text name="lacma.ent16" data="Box on=ent00 spot=4"/>
+    <text name="lacma.ent17" data="RemoteControl on=ent00 spot=1"/>
+    <text name="lacma.ent18" data="KeyChain on=ent02 spot=2"/>
+    <text name="lacma.ent19" data="CreditCard on=ent01 spot=3"/>
+    <text name="lacma.ent20" data="Vase on=ent06 spot=5"/>
     <text name="lacma.ent21" data="Candle on=ent03 spot=4"/>
-    <text name="lacma.ent22" data="Candle on=ent06 spot=1"/>
-    <text name="lacma.ent23" data="Candle on=ent06 spot=4"/>
-    <text name="lacma.ent24" data="CellPhone on=ent06 spot=3"/>
+    <text name="lacma.ent22" data="Candle on=ent02 spot=5"/>
+    <text name="lacma.ent23" data="Candle on=ent03 spot=3"/>
+    <text name="lacma.ent24" data="CellPhone on=ent01 spot=5"/>
     <text name="lacma.ent25" data="Laptop on=ent02 spot=1"/>
-    <text name="lacma.ent26" data="Newspaper on=ent02 spot=0"/>
-    <text name="lacma.ent27" data="RemoteControl on=ent04 spot=1"/>
-    <text name="lacma.ent28" data="Newspaper on=ent00 spot=4"/>
-    <text name="lacma.ent29" data="KeyChain on=ent02 spot=5"/>
-    <text name="lacma.ent30" data="Book on=ent01 spot=2"/>
-    <text name="lacma.ent31" data="Book on=ent03 spot=2"/>
-    <text name="lacma.ent32" data="TissueBox on=ent06 spot=2"/>
-    <text name="lacma.ent33" data="Laptop on=ent02 spot=4"/>
-    <text name="lacma.ent34" data="Pen on=ent06 spot=0"/>
+    <text name="lacma.ent26" data="Newspaper on=ent00 spot=3"/>
+    <text name="lacma.ent27" data="RemoteControl on=ent02 spot=4"/>
+    <text name="lacma.ent28" data="Newspaper on=ent00 spot=0"/>
+    <text name="lacma.ent29" data="KeyChain on=ent13 spot=0"/>
+    <text name="lacma.ent30" data="Book on=ent06 spot=0"/>
+    <text name="lacma.ent31" data="Book on=ent06 spot=4"/>
+    <text name="lacma.ent32" data="TissueBox on=ent03 spot=2"/>
+    <text name="lacma.ent33" data="Laptop on=ent02 spot=3"/>
+    <text name="lacma.ent34" data="Pen on=ent06 spot=2"/>
   </custom>
   <keyframe>
-    <key name="start" qpos="2.75 1.25 3.1416 0 0 0 0 0"/>
+    <key name="start" qpos="1.25 2.5 0 0 0 0 0 0"/>
   </keyframe>
 </mujoco>

@@ -143,84 +143,84 @@
       </body>
     </body>
     <body name="ent15" mocap="true" pos="0.229 0.229 0.7265" euler="0 0 0">
-      <geom name="ent15_box" type="box" pos="0 0 -50" size="0.159 0.159 0.7265" rgba="0.9226 0.7759 0.6741 1"/>
-      <geom name="ent15_ell" type="ellipsoid" pos="0 0 0" size="0.159 0.159 0.7265" rgba="0.9226 0.7759 0.6741 1"/>
+      <geom name="ent15_box" type="box" pos="0 0 -50" size="0.159 0.159 0.7265" rgba="0.8259 0.8241 0.6182 1"/>
+      <geom name="ent15_ell" type="ellipsoid" pos="0 0 0" size="0.159 0.159 0.7265" rgba="0.8259 0.8241 0.6182 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="2.8 3.8525 0.57" euler="0 0 0">
-      <geom name="ent16_box" type="box" pos="0 0 0" size="0.168 0.144 0.12" rgba="0.7019 0.6537 0.3357 1"/>
-      <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.168 0.144 0.12" rgba="0.7019 0.6537 0.3357 1"/>
+    <body name="ent16" mocap="true" pos="6.1108 2.759 0.5675" euler="0 0 1.5708">
+      <geom name="ent16_box" type="box" pos="0 0 0" size="0.1645 0.141 0.1175" rgba="0.8037 0.5357 0.4518 1"/>
+      <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.1645 0.141 0.1175" rgba="0.8037 0.5357 0.4518 1"/>
     </body>
-    <body name="ent17" mocap="true" pos="5.763 2.9935 0.4635" euler="0 0 1.5708">
-      <geom name="ent17_box" type="box" pos="0 0 0" size="0.0265 0.096 0.0135" rgba="0.0833 0.1987 0.21 1"/>
-      <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.0265 0.096 0.0135" rgba="0.0833 0.1987 0.21 1"/>
+    <body name="ent17" mocap="true" pos="6.1108 2.05 0.4625" euler="0 0 1.5708">
+      <geom name="ent17_box" type="box" pos="0 0 0" size="0.0255 0.0915 0.0125" rgba="0.1987 0.19 0.1198 1"/>
+      <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.0255 0.0915 0.0125" rgba="0.1987 0.19 0.1198 1"/>
     </body>
-    <body name="ent18" mocap="true" pos="2.8 3.5475 0.4595" euler="0 0 0">
-      <geom name="ent18_box" type="box" pos="0 0 0" size="0.034 0.0195 0.0095" rgba="0.8221 0.7085 0.2757 1"/>
-      <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.034 0.0195 0.0095" rgba="0.8221 0.7085 0.2757 1"/>
+    <body name="ent18" mocap="true" pos="1.1683 6.263 0.5595" euler="0 0 3.1416">
+      <geom name="ent18_box" type="box" pos="0 0 0" size="0.034 0.0195 0.0095" rgba="0.8085 0.7257 0.3503 1"/>
+      <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.034 0.0195 0.0095" rgba="0.8085 0.7257 0.3503 1"/>
     </body>
-    <body name="ent19" mocap="true" pos="0.335 2.113 0.0955" euler="0 0 -1.5708">
-      <geom name="ent19_box" type="box" pos="0 0 0" size="0.045 0.029 0.0055" rgba="0.2423 0.5127 0.7645 1"/>
-      <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.045 0.029 0.0055" rgba="0.2423 0.5127 0.7645 1"/>
+    <body name="ent19" mocap="true" pos="0.3842 2.0965 0.095" euler="0 0 -1.5708">
+      <geom name="ent19_box" type="box" pos="0 0 0" size="0.043 0.028 0.005" rgba="0.2127 0.4645 0.762 1"/>
+      <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.043 0.028 0.005" rgba="0.2127 0.4645 0.762 1"/>
     </body>
-    <body name="ent20" mocap="true" pos="3.797 6.174 0.7335" euler="0 0 3.1416">
-      <geom name="ent20_box" type="box" pos="0 0 -50" size="0.0665 0.0665 0.1335" rgba="0.3454 0.663 0.5236 1"/>
-      <geom name="ent20_ell" type="ellipsoid" pos="0 0 0" size="0.0665 0.0665 0.1335" rgba="0.3454 0.663 0.5236 1"/>
+    <body name="ent20" mocap="true" pos="2.85 0.405 1.048" euler="0 0 0">
+      <geom name="ent20_box" type="box" pos="0 0 -50" size="0.074 0.074 0.148" rgba="0.363 0.5236 0.5761 1"/>
+      <geom name="ent20_ell" type="ellipsoid" pos="0 0 0" size="0.074 0.074 0.148" rgba="0.363 0.5236 0.5761 1"/>
     </body>
-    <body name="ent21" mocap="true" pos="4.003 6.174 0.7215" euler="0 0 3.1416">
-      <geom name="ent21_box" type="box" pos="0 0 0" size="0.058 0.058 0.1215" rgba="0.7206 0.7274 0.5289 1"/>
-      <geom name="ent21_ell" type="ellipsoid" pos="0 0 -50" size="0.058 0.058 0.1215" rgba="0.7206 0.7274 0.5289 1"/>
+    <body name="ent21" mocap="true" pos="2.8 3.5637 0.565" euler="0 0 0">
+      <geom name="ent21_box" type="box" pos="0 0 0" size="0.0555 0.0555 0.115" rgba="0.7774 0.6289 0.5892 1"/>
+      <geom name="ent21_ell" type="ellipsoid" pos="0 0 -50" size="0.0555 0.0555 0.115" rgba="0.7774 0.6289 0.5892 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="3.9 6.38 0.6495" euler="0 0 3.1416">
-      <geom name="ent22_box" type="box" pos="0 0 0" size="0.0985 0.059 0.0495" rgba="0.5257 0.6816 0.8186 1"/>
-      <geom name="ent22_ell" type="ellipsoid" pos="0 0 -50" size="0.0985 0.059 0.0495" rgba="0.5257 0.6816 0.8186 1"/>
+    <body name="ent22" mocap="true" pos="3.7885 6.277 0.6455" euler="0 0 3.1416">
+      <geom name="ent22_box" type="box" pos="0 0 0" size="0.0905 0.0545 0.0455" rgba="0.5316 0.7186 0.8286 1"/>
+      <geom name="ent22_ell" type="ellipsoid" pos="0 0 -50" size="0.0905 0.0545 0.0455" rgba="0.5316 0.7186 0.8286 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="0.1835 6.38 0.562" euler="0 0 3.1416">
-      <geom name="ent23_box" type="box" pos="0 0 0" size="0.0245 0.0875 0.012" rgba="0.19 0.1184 0.1189 1"/>
-      <geom name="ent23_ell" type="ellipsoid" pos="0 0 -50" size="0.0245 0.0875 0.012" rgba="0.19 0.1184 0.1189 1"/>
+    <body name="ent23" mocap="true" pos="5.7322 1.341 0.462" euler="0 0 1.5708">
+      <geom name="ent23_box" type="box" pos="0 0 0" size="0.0245 0.0875 0.012" rgba="0.1184 0.0989 0.161 1"/>
+      <geom name="ent23_ell" type="ellipsoid" pos="0 0 -50" size="0.0245 0.0875 0.012" rgba="0.1184 0.0989 0.161 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="2.466 3.5475 0.522" euler="0 0 0">
-      <geom name="ent24_box" type="box" pos="0 0 -50" size="0.036 0.036 0.072" rgba="0.8785 0.9212 0.7311 1"/>
-      <geom name="ent24_ell" type="ellipsoid" pos="0 0 0" size="0.036 0.036 0.072" rgba="0.8785 0.9212 0.7311 1"/>
+    <body name="ent24" mocap="true" pos="3.7885 6.4257 0.6635" euler="0 0 3.1416">
+      <geom name="ent24_box" type="box" pos="0 0 -50" size="0.032 0.032 0.0635" rgba="0.9712 0.8811 0.6879 1"/>
+      <geom name="ent24_ell" type="ellipsoid" pos="0 0 0" size="0.032 0.032 0.0635" rgba="0.9712 0.8811 0.6879 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="3.134 3.8525 0.459" euler="0 0 0">
-      <geom name="ent25_box" type="box" pos="0 0 0" size="0.1385 0.092 0.009" rgba="0.7845 0.8184 0.7775 1"/>
-      <geom name="ent25_ell" type="ellipsoid" pos="0 0 -50" size="0.1385 0.092 0.009" rgba="0.7845 0.8184 0.7775 1"/>
+    <body name="ent25" mocap="true" pos="5.7322 2.759 0.4595" euler="0 0 1.5708">
+      <geom name="ent25_box" type="box" pos="0 0 0" size="0.141 0.094 0.0095" rgba="0.8184 0.8075 0.7496 1"/>
+      <geom name="ent25_ell" type="ellipsoid" pos="0 0 -50" size="0.141 0.094 0.0095" rgba="0.8184 0.8075 0.7496 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="0.8 6.38 0.6775" euler="0 0 3.1416">
-      <geom name="ent26_box" type="box" pos="0 0 -50" size="0.064 0.064 0.1275" rgba="0.2222 0.5987 0.6393 1"/>
-      <geom name="ent26_ell" type="ellipsoid" pos="0 0 0" size="0.064 0.064 0.1275" rgba="0.2222 0.5987 0.6393 1"/>
+    <body name="ent26" mocap="true" pos="0.6773 6.263 0.6765" euler="0 0 3.1416">
+      <geom name="ent26_box" type="box" pos="0 0 -50" size="0.063 0.063 0.1265" rgba="0.2987 0.6393 0.5397 1"/>
+      <geom name="ent26_ell" type="ellipsoid" pos="0 0 0" size="0.063 0.063 0.1265" rgba="0.2987 0.6393 0.5397 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="4.003 6.38 0.6045" euler="0 0 3.1416">
-      <geom name="ent27_box" type="box" pos="0 0 0" size="0.0395 0.0255 0.0045" rgba="0.1952 0.4539 0.7517 1"/>
-      <geom name="ent27_ell" type="ellipsoid" pos="0 0 -50" size="0.0395 0.0255 0.0045" rgba="0.1952 0.4539 0.7517 1"/>
+    <body name="ent27" mocap="true" pos="0.9227 6.263 0.555" euler="0 0 3.1416">
+      <geom name="ent27_box" type="box" pos="0 0 0" size="0.0425 0.0275 0.005" rgba="0.1539 0.4517 0.8654 1"/>
+      <geom name="ent27_ell" type="ellipsoid" pos="0 0 -50" size="0.0425 0.0275 0.005" rgba="0.1539 0.4517 0.8654 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="0.8 6.146 0.558" euler="0 0 3.1416">
-      <geom name="ent28_box" type="box" pos="0 0 -50" size="0.027 0.027 0.008" rgba="0.7145 0.5844 0.2416 1"/>
-      <geom name="ent28_ell" type="ellipsoid" pos="0 0 0" size="0.027 0.027 0.008" rgba="0.7145 0.5844 0.2416 1"/>
+    <body name="ent28" mocap="true" pos="3.1027 3.8363 0.4575" euler="0 0 0">
+      <geom name="ent28_box" type="box" pos="0 0 -50" size="0.0255 0.0255 0.0075" rgba="0.6844 0.6416 0.1654 1"/>
+      <geom name="ent28_ell" type="ellipsoid" pos="0 0 0" size="0.0255 0.0255 0.0075" rgba="0.6844 0.6416 0.1654 1"/>
     </body>
-    <body name="ent29" mocap="true" pos="3.9 6.174 0.605" euler="0 0 3.1416">
-      <geom name="ent29_box" type="box" pos="0 0 0" size="0.0815 0.005 0.005" rgba="0.9083 0.8462 0.1428 1"/>
-      <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.0815 0.005 0.005" rgba="0.9083 0.8462 0.1428 1"/>
+    <body name="ent29" mocap="true" pos="4.0115 6.4257 0.6055" euler="0 0 3.1416">
+      <geom name="ent29_box" type="box" pos="0 0 0" size="0.0915 0.0055 0.0055" rgba="0.98 0.8428 0.0227 1"/>
+      <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.0915 0.0055 0.0055" rgba="0.98 0.8428 0.0227 1"/>
     </body>
-    <body name="ent30" mocap="true" pos="3.797 6.38 0.6495" euler="0 0 3.1416">
-      <geom name="ent30_box" type="box" pos="0 0 0" size="0.045 0.045 0.0495" rgba="0.9248 0.8467 0.7759 1"/>
-      <geom name="ent30_ell" type="ellipsoid" pos="0 0 -50" size="0.045 0.045 0.0495" rgba="0.9248 0.8467 0.7759 1"/>
+    <body name="ent30" mocap="true" pos="6.1 0.1242 0.0865" euler="0 0 0">
+      <geom name="ent30_box" type="box" pos="0 0 0" size="0.0515 0.0515 0.0565" rgba="0.8467 0.8259 0.8634 1"/>
+      <geom name="ent30_ell" type="ellipsoid" pos="0 0 -50" size="0.0515 0.0515 0.0565" rgba="0.8467 0.8259 0.8634 1"/>
     </body>
-    <body name="ent31" mocap="true" pos="1.4165 6.146 0.677" euler="0 0 3.1416">
-      <geom name="ent31_box" type="box" pos="0 0 0" size="0.061 0.061 0.127" rgba="0.6989 0.7056 0.6444 1"/>
-      <geom name="ent31_ell" type="ellipsoid" pos="0 0 -50" size="0.061 0.061 0.127" rgba="0.6989 0.7056 0.6444 1"/>
+    <body name="ent31" mocap="true" pos="3.1027 3.5637 0.58" euler="0 0 0">
+      <geom name="ent31_box" type="box" pos="0 0 0" size="0.0625 0.0625 0.13" rgba="0.7556 0.7444 0.5263 1"/>
+      <geom name="ent31_ell" type="ellipsoid" pos="0 0 -50" size="0.0625 0.0625 0.13" rgba="0.7556 0.7444 0.5263 1"/>
     </body>
-    <body name="ent32" mocap="true" pos="2.376 0.12 0.9455" euler="0 0 0">
-      <geom name="ent32_box" type="box" pos="0 0 0" size="0.091 0.0545 0.0455" rgba="0.6691 0.7298 0.8202 1"/>
-      <geom name="ent32_ell" type="ellipsoid" pos="0 0 -50" size="0.091 0.0545 0.0455" rgba="0.6691 0.7298 0.8202 1"/>
+    <body name="ent32" mocap="true" pos="3.7885 6.1283 0.6545" euler="0 0 3.1416">
+      <geom name="ent32_box" type="box" pos="0 0 0" size="0.1085 0.065 0.0545" rgba="0.5798 0.7202 0.8941 1"/>
+      <geom name="ent32_ell" type="ellipsoid" pos="0 0 -50" size="0.1085 0.065 0.0545" rgba="0.5798 0.7202 0.8941 1"/>
     </body>
-    <body name="ent33" mocap="true" pos="3.134 3.5475 0.4605" euler="0 0 0">
-      <geom name="ent33_box" type="box" pos="0 0 0" size="0.037 0.021 0.0105" rgba="0.8912 0.6988 0.2245 1"/>
-      <geom name="ent33_ell" type="ellipsoid" pos="0 0 -50" size="0.037 0.021 0.0105" rgba="0.8912 0.6988 0.2245 1"/>
+    <body name="ent33" mocap="true" pos="0.1008 2.3035 0.099" euler="0 0 -1.5708">
+      <geom name="ent33_box" type="box" pos="0 0 0" size="0.032 0.0185 0.009" rgba="0.7988 0.6745 0.3264 1"/>
+      <geom name="ent33_ell" type="ellipsoid" pos="0 0 -50" size="0.032 0.0185 0.009" rgba="0.7988 0.6745 0.3264 1"/>
     </body>
-    <body name="ent34" mocap="true" pos="0 0 -50" euler="0 0 0">
-      <geom name="ent34_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
-      <geom name="ent34_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+    <body name="ent34" mocap="true" pos="4.0115 6.277 0.605" euler="0 0 3.1416">
+      <geom name="ent34_box" type="box" pos="0 0 0" size="0.0885 0.005 0.005" rgba="0.98 0.7457 0.174 1"/>
+      <geom name="ent34_ell" type="ellipsoid" pos="0 0 -50" size="0.0885 0.005 0.005" rgba="0.98 0.7457 0.174 1"/>
     </body>
     <body name="ent35" mocap="true" pos="0 0 -50" euler="0 0 0">
       <geom name="ent35_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
@@ -262,26 +262,27 @@
     <text name="lacma.ent11" data="Safe"/>
     <text name="lacma.ent13" data="Drawer"/>
     <text name="lacma.ent15" data="FloorLamp on=world spot=0"/>
-    <text name="lacma.ent16" data="Box on=ent02 spot=0"/>
-    <text name="lacma.ent17" data="RemoteControl on=ent00 spot=2"/>
-    <text name="lacma.ent18" data="KeyChain on=ent02 spot=3"/>
-    <text name="lacma.ent19" data="CreditCard on=ent13 spot=2"/>
-    <text name="lacma.ent20" data="Vase on=ent03 spot=2"/>
-    <text name="lacma.ent21" data="Statue on=ent03 spot=1"/>
+    <text name="lacma.ent16" data="Box on=ent00 spot=5"/>
+    <text name="lacma.ent17" data="RemoteControl on=ent00 spot=3"/>
+    <text name="lacma.ent18" data="KeyChain on=ent01 spot=2"/>
+    <text name="lacma.ent19" data="CreditCard on=ent13 spot=1"/>
+    <text name="lacma.ent20" data="Vase on=ent05 spot=0"/>
+    <text name="lacma.ent21" data="Statue on=ent02 spot=3"/>
     <text name="lacma.ent22" data="TissueBox on=ent03 spot=3"/>
-    <text name="lacma.ent23" data="RemoteControl on=ent01 spot=5"/>
-    <text name="lacma.ent24" data="Candle on=ent02 spot=4"/>
-    <text name="lacma.ent25" data="Newspaper on=ent02 spot=2"/>
-    <text name="lacma.ent26" data="Vase on=ent01 spot=3"/>
-    <text name="lacma.ent27" data="CreditCard on=ent03 spot=4"/>
-    <text name="lacma.ent28" data="Watch on=ent01 spot=0"/>
-    <text name="lacma.ent29" data="Pencil on=ent03 spot=0"/>
-    <text name="lacma.ent30" data="Mug on=ent03 spot=5"/>
-    <text name="lacma.ent31" data="Statue on=ent01 spot=1"/>
-    <text name="lacma.ent32" data="TissueBox on=ent05 spot=4"/>
-    <text name="lacma.ent33" data="KeyChain on=ent02 spot=5"/>
+    <text name="lacma.ent23" data="RemoteControl on=ent00 spot=1"/>
+    <text name="lacma.ent24" data="Candle on=ent03 spot=5"/>
+    <text name="lacma.ent25" data="Newspaper on=ent00 spot=2"/>
+    <text name="lacma.ent26" data="Vase on=ent01 spot=1"/>
+    <text name="lacma.ent27" data="CreditCard on=ent01 spot=0"/>
+    <text name="lacma.ent28" data="Watch on=ent02 spot=2"/>
+    <text name="lacma.ent29" data="Pencil on=ent03 spot=4"/>
+    <text name="lacma.ent30" data="Mug on=ent10 spot=3"/>
+    <text name="lacma.ent31" data="Statue on=ent02 spot=5"/>
+    <text name="lacma.ent32" data="TissueBox on=ent03 spot=1"/>
+    <text name="lacma.ent33" data="KeyChain on=ent13 spot=4"/>
+    <text name="lacma.ent34" data="Pencil on=ent03 spot=2"/>
   </custom>
   <keyframe>
-    <key name="start" qpos="0.5 3.75 3.1416 0 0 0 0 0"/>
+    <key name="start" qpos="2.5 5 4.7124 0 0 0 0 0"/>
   </keyframe>
 </mujoco>

@@ -143,84 +143,84 @@
       </body>
     </body>
     <body name="ent15" mocap="true" pos="0.259 6.741 0.8645" euler="0 0 0">
-      <geom name="ent15_box" type="box" pos="0 0 -50" size="0.189 0.189 0.8645" rgba="0.829 0.865 0.6622 1"/>
-      <geom name="ent15_ell" type="ellipsoid" pos="0 0 0" size="0.189 0.189 0.8645" rgba="0.829 0.865 0.6622 1"/>
+      <geom name="ent15_box" type="box" pos="0 0 -50" size="0.189 0.189 0.8645" rgba="0.8622 0.7976 0.6671 1"/>
+      <geom name="ent15_ell" type="ellipsoid" pos="0 0 0" size="0.189 0.189 0.8645" rgba="0.8622 0.7976 0.6671 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="0.704 4.293 0.5745" euler="0 0 -1.5708">
-      <geom name="ent16_box" type="box" pos="0 0 0" size="0.1745 0.1495 0.1245" rgba="0.7671 0.5483 0.3842 1"/>
-      <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.1745 0.1495 0.1245" rgba="0.7671 0.5483 0.3842 1"/>
+    <body name="ent16" mocap="true" pos="0.381 4.5153 0.567" euler="0 0 -1.5708">
+      <geom name="ent16_box" type="box" pos="0 0 0" size="0.1635 0.1405 0.117" rgba="0.7342 0.5375 0.3347 1"/>
+      <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.1635 0.1405 0.117" rgba="0.7342 0.5375 0.3347 1"/>
     </body>
-    <body name="ent17" mocap="true" pos="2.15 3.2 0.4615" euler="0 0 1.5708">
-      <geom name="ent17_box" type="box" pos="0 0 0" size="0.023 0.083 0.0115" rgba="0.1838 0.1648 0.124 1"/>
-      <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.023 0.083 0.0115" rgba="0.1838 0.1648 0.124 1"/>
+    <body name="ent17" mocap="true" pos="1.865 3.2 0.4635" euler="0 0 1.5708">
+      <geom name="ent17_box" type="box" pos="0 0 0" size="0.027 0.097 0.0135" rgba="0.104 0.1999 0.1111 1"/>
+      <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.027 0.097 0.0135" rgba="0.104 0.1999 0.1111 1"/>
     </body>
-    <body name="ent18" mocap="true" pos="0.6 0.15 0.101" euler="0 0 0">
-      <geom name="ent18_box" type="box" pos="0 0 0" size="0.0385 0.022 0.011" rgba="0.8211 0.7384 0.373 1"/>
-      <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.0385 0.022 0.011" rgba="0.8211 0.7384 0.373 1"/>
+    <body name="ent18" mocap="true" pos="7.6593 1.7613 1.21" euler="0 0 1.5708">
+      <geom name="ent18_box" type="box" pos="0 0 0" size="0.0345 0.0195 0.01" rgba="0.923 0.7667 0.3127 1"/>
+      <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.0345 0.0195 0.01" rgba="0.923 0.7667 0.3127 1"/>
     </body>
-    <body name="ent19" mocap="true" pos="2.15 2.87 0.455" euler="0 0 1.5708">
-      <geom name="ent19_box" type="box" pos="0 0 0" size="0.0435 0.028 0.005" rgba="0.2466 0.4856 0.8684 1"/>
-      <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.0435 0.028 0.005" rgba="0.2466 0.4856 0.8684 1"/>
+    <body name="ent19" mocap="true" pos="0.508 0.35 0.0955" euler="0 0 0">
+      <geom name="ent19_box" type="box" pos="0 0 0" size="0.045 0.029 0.0055" rgba="0.2684 0.5267 0.8694 1"/>
+      <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.045 0.029 0.0055" rgba="0.2684 0.5267 0.8694 1"/>
     </body>
-    <body name="ent20" mocap="true" pos="7.507 1.45 1.3445" euler="0 0 1.5708">
-      <geom name="ent20_box" type="box" pos="0 0 -50" size="0.0725 0.0725 0.1445" rgba="0.3694 0.5837 0.6439 1"/>
-      <geom name="ent20_ell" type="ellipsoid" pos="0 0 0" size="0.0725 0.0725 0.1445" rgba="0.3694 0.5837 0.6439 1"/>
+    <body name="ent20" mocap="true" pos="7.1695 6.6017 0.737" euler="0 0 3.1416">
+      <geom name="ent20_box" type="box" pos="0 0 -50" size="0.0685 0.0685 0.137" rgba="0.3439 0.5321 0.5686 1"/>
+      <geom name="ent20_ell" type="ellipsoid" pos="0 0 0" size="0.0685 0.0685 0.137" rgba="0.3439 0.5321 0.5686 1"/>
     </body>
-    <body name="ent21" mocap="true" pos="0.22 4.293 0.459" euler="0 0 -1.5708">
-      <geom name="ent21_box" type="box" pos="0 0 0" size="0.1375 0.0915 0.009" rgba="0.8547 0.7944 0.8209 1"/>
-      <geom name="ent21_ell" type="ellipsoid" pos="0 0 -50" size="0.1375 0.0915 0.009" rgba="0.8547 0.7944 0.8209 1"/>
+    <body name="ent21" mocap="true" pos="0.743 5.8847 0.46" euler="0 0 -1.5708">
+      <geom name="ent21_box" type="box" pos="0 0 0" size="0.151 0.1005 0.01" rgba="0.8509 0.9296 0.868 1"/>
+      <geom name="ent21_ell" type="ellipsoid" pos="0 0 -50" size="0.151 0.1005 0.01" rgba="0.8509 0.9296 0.868 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="1.85 2.87 0.4665" euler="0 0 1.5708">
-      <geom name="ent22_box" type="box" pos="0 0 0" size="0.187 0.132 0.0165" rgba="0.398 0.4196 0.4105 1"/>
-      <geom name="ent22_ell" type="ellipsoid" pos="0 0 -50" size="0.187 0.132 0.0165" rgba="0.398 0.4196 0.4105 1"/>
+    <body name="ent22" mocap="true" pos="2.135 3.2 0.4665" euler="0 0 1.5708">
+      <geom name="ent22_box" type="box" pos="0 0 0" size="0.185 0.1305 0.0165" rgba="0.3805 0.4203 0.3361 1"/>
+      <geom name="ent22_ell" type="ellipsoid" pos="0 0 -50" size="0.185 0.1305 0.0165" rgba="0.3805 0.4203 0.3361 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="7.6 0.4705 0.068" euler="0 0 1.5708">
-      <geom name="ent23_box" type="box" pos="0 0 -50" size="0.098 0.098 0.038" rgba="0.3659 0.4886 0.8728 1"/>
-      <geom name="ent23_ell" type="ellipsoid" pos="0 0 0" size="0.098 0.098 0.038" rgba="0.3659 0.4886 0.8728 1"/>
+    <body name="ent23" mocap="true" pos="7.4155 0.6 0.068" euler="0 0 1.5708">
+      <geom name="ent23_box" type="box" pos="0 0 -50" size="0.0975 0.0975 0.038" rgba="0.2886 0.5228 0.8247 1"/>
+      <geom name="ent23_ell" type="ellipsoid" pos="0 0 0" size="0.0975 0.0975 0.038" rgba="0.2886 0.5228 0.8247 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="3.676 0.39 0.5575" euler="0 0 0">
-      <geom name="ent24_box" type="box" pos="0 0 -50" size="0.024 0.024 0.0075" rgba="0.7778 0.598 0.1505 1"/>
-      <geom name="ent24_ell" type="ellipsoid" pos="0 0 0" size="0.024 0.024 0.0075" rgba="0.7778 0.598 0.1505 1"/>
+    <body name="ent24" mocap="true" pos="7.3708 5.1638 0.608" euler="0 0 1.5708">
+      <geom name="ent24_box" type="box" pos="0 0 -50" size="0.0275 0.0275 0.008" rgba="0.6505 0.6595 0.2019 1"/>
+      <geom name="ent24_ell" type="ellipsoid" pos="0 0 0" size="0.0275 0.0275 0.008" rgba="0.6505 0.6595 0.2019 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="7.507 1.797 1.2055" euler="0 0 1.5708">
-      <geom name="ent25_box" type="box" pos="0 0 0" size="0.0915 0.0055 0.0055" rgba="0.874 0.8597 0.097 1"/>
-      <geom name="ent25_ell" type="ellipsoid" pos="0 0 -50" size="0.0915 0.0055 0.0055" rgba="0.874 0.8597 0.097 1"/>
+    <body name="ent25" mocap="true" pos="7.4777 1.7613 1.2045" euler="0 0 1.5708">
+      <geom name="ent25_box" type="box" pos="0 0 0" size="0.077 0.0045 0.0045" rgba="0.98 0.797 0.158 1"/>
+      <geom name="ent25_ell" type="ellipsoid" pos="0 0 -50" size="0.077 0.0045 0.0045" rgba="0.98 0.797 0.158 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="7.63 1.103 1.2535" euler="0 0 1.5708">
-      <geom name="ent26_box" type="box" pos="0 0 0" size="0.1075 0.0645 0.0535" rgba="0.5245 0.6865 0.795 1"/>
-      <geom name="ent26_ell" type="ellipsoid" pos="0 0 -50" size="0.1075 0.0645 0.0535" rgba="0.5245 0.6865 0.795 1"/>
+    <body name="ent26" mocap="true" pos="7.1695 6.761 0.6455" euler="0 0 3.1416">
+      <geom name="ent26_box" type="box" pos="0 0 0" size="0.0905 0.0545 0.0455" rgba="0.545 0.7372 0.9162 1"/>
+      <geom name="ent26_ell" type="ellipsoid" pos="0 0 -50" size="0.0905 0.0545 0.0455" rgba="0.545 0.7372 0.9162 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="1.85 3.53 0.573" euler="0 0 1.5708">
-      <geom name="ent27_box" type="box" pos="0 0 0" size="0.172 0.1475 0.123" rgba="0.7522 0.5306 0.4551 1"/>
-      <geom name="ent27_ell" type="ellipsoid" pos="0 0 -50" size="0.172 0.1475 0.123" rgba="0.7522 0.5306 0.4551 1"/>
+    <body name="ent27" mocap="true" pos="0.743 5.2 0.5755" euler="0 0 -1.5708">
+      <geom name="ent27_box" type="box" pos="0 0 0" size="0.1755 0.1505 0.1255" rgba="0.6806 0.6551 0.4796 1"/>
+      <geom name="ent27_ell" type="ellipsoid" pos="0 0 -50" size="0.1755 0.1505 0.1255" rgba="0.6806 0.6551 0.4796 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="7.63 4.9425 0.6605" euler="0 0 1.5708">
-      <geom name="ent28_box" type="box" pos="0 0 0" size="0.055 0.055 0.0605" rgba="0.8441 0.8392 0.921 1"/>
-      <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.055 0.055 0.0605" rgba="0.8441 0.8392 0.921 1"/>
+    <body name="ent28" mocap="true" pos="7.4777 1.45 1.251" euler="0 0 1.5708">
+      <geom name="ent28_box" type="box" pos="0 0 0" size="0.0465 0.0465 0.051" rgba="0.971 0.8606 0.8434 1"/>
+      <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.0465 0.0465 0.051" rgba="0.971 0.8606 0.8434 1"/>
     </body>
-    <body name="ent29" mocap="true" pos="7.05 6.88 0.605" euler="0 0 3.1416">
-      <geom name="ent29_box" type="box" pos="0 0 0" size="0.081 0.005 0.005" rgba="0.9527 0.7845 0.1736 1"/>
-      <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.081 0.005 0.005" rgba="0.9527 0.7845 0.1736 1"/>
+    <body name="ent29" mocap="true" pos="6.9305 6.761 0.605" euler="0 0 3.1416">
+      <geom name="ent29_box" type="box" pos="0 0 0" size="0.0855 0.005 0.005" rgba="0.9345 0.8736 0.1765 1"/>
+      <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.0855 0.005 0.005" rgba="0.9345 0.8736 0.1765 1"/>
     </body>
-    <body name="ent30" mocap="true" pos="0.704 6.107 0.5155" euler="0 0 -1.5708">
-      <geom name="ent30_box" type="box" pos="0 0 -50" size="0.2465 0.1915 0.0655" rgba="0.9584 0.8594 0.6504 1"/>
-      <geom name="ent30_ell" type="ellipsoid" pos="0 0 0" size="0.2465 0.1915 0.0655" rgba="0.9584 0.8594 0.6504 1"/>
+    <body name="ent30" mocap="true" pos="4.747 0.255 0.5555" euler="0 0 0">
+      <geom name="ent30_box" type="box" pos="0 0 0" size="0.0455 0.0295 0.0055" rgba="0.2262 0.544 0.8121 1"/>
+      <geom name="ent30_ell" type="ellipsoid" pos="0 0 -50" size="0.0455 0.0295 0.0055" rgba="0.2262 0.544 0.8121 1"/>
     </body>
-    <body name="ent31" mocap="true" pos="7.63 5.05 0.605" euler="0 0 1.5708">
-      <geom name="ent31_box" type="box" pos="0 0 0" size="0.044 0.0285 0.005" rgba="0.2121 0.431 0.8638 1"/>
-      <geom name="ent31_ell" type="ellipsoid" pos="0 0 -50" size="0.044 0.0285 0.005" rgba="0.2121 0.431 0.8638 1"/>
+    <body name="ent31" mocap="true" pos="7.5225 5.1638 0.664" euler="0 0 1.5708">
+      <geom name="ent31_box" type="box" pos="0 0 -50" size="0.032 0.032 0.064" rgba="0.98 0.9242 0.681 1"/>
+      <geom name="ent31_ell" type="ellipsoid" pos="0 0 0" size="0.032 0.032 0.064" rgba="0.98 0.9242 0.681 1"/>
     </body>
-    <body name="ent32" mocap="true" pos="7.415 5.05 0.672" euler="0 0 1.5708">
-      <geom name="ent32_box" type="box" pos="0 0 -50" size="0.036 0.036 0.072" rgba="0.881 0.8777 0.7231 1"/>
-      <geom name="ent32_ell" type="ellipsoid" pos="0 0 0" size="0.036 0.036 0.072" rgba="0.881 0.8777 0.7231 1"/>
+    <body name="ent32" mocap="true" pos="7.6593 1.45 1.2195" euler="0 0 1.5708">
+      <geom name="ent32_box" type="box" pos="0 0 0" size="0.107 0.078 0.0195" rgba="0.6159 0.279 0.235 1"/>
+      <geom name="ent32_ell" type="ellipsoid" pos="0 0 -50" size="0.107 0.078 0.0195" rgba="0.6159 0.279 0.235 1"/>
     </body>
-    <body name="ent33" mocap="true" pos="6.931 6.642 0.6205" euler="0 0 3.1416">
-      <geom name="ent33_box" type="box" pos="0 0 0" size="0.112 0.0815 0.0205" rgba="0.585 0.2721 0.2886 1"/>
-      <geom name="ent33_ell" type="ellipsoid" pos="0 0 -50" size="0.112 0.0815 0.0205" rgba="0.585 0.2721 0.2886 1"/>
+    <body name="ent33" mocap="true" pos="6.9305 6.9203 0.6065" euler="0 0 3.1416">
+      <geom name="ent33_box" type="box" pos="0 0 0" size="0.082 0.0065 0.0065" rgba="0.1386 0.194 0.6712 1"/>
+      <geom name="ent33_ell" type="ellipsoid" pos="0 0 -50" size="0.082 0.0065 0.0065" rgba="0.1386 0.194 0.6712 1"/>
     </body>
-    <body name="ent34" mocap="true" pos="7.63 5.1575 0.606" euler="0 0 1.5708">
-      <geom name="ent34_box" type="box" pos="0 0 0" size="0.0745 0.006 0.006" rgba="0.0712 0.2096 0.6214 1"/>
-      <geom name="ent34_ell" type="ellipsoid" pos="0 0 -50" size="0.0745 0.006 0.006" rgba="0.0712 0.2096 0.6214 1"/>
+    <body name="ent34" mocap="true" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent34_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent34_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
     </body>
     <body name="ent35" mocap="true" pos="0 0 -50" euler="0 0 0">
       <geom name="ent35_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
@@ -261,27 +261,26 @@
     <text name="lacma.ent10" data="Cabinet"/>
     <text name="lacma.ent13" data="Drawer"/>
     <text name="lacma.ent15" data="FloorLamp on=world spot=0"/>
-    <text name="lacma.ent16" data="Box on=ent00 spot=2"/>
-    <text name="lacma.ent17" data="RemoteControl on=ent02 spot=3"/>
-    <text name="lacma.ent18" data="KeyChain on=ent13 spot=3"/>
-    <text name="lacma.ent19" data="CreditCard on=ent02 spot=4"/>
-    <text name="lacma.ent20" data="Vase on=ent04 spot=0"/>
-    <text name="lacma.ent21" data="Newspaper on=ent00 spot=5"/>
-    <text name="lacma.ent22" data="Laptop on=ent02 spot=1"/>
-    <text name="lacma.ent23" data="Bowl on=ent10 spot=4"/>
-    <text name="lacma.ent24" data="Watch on=ent01 spot=1"/>
+    <text name="lacma.ent16" data="Box on=ent00 spot=5"/>
+    <text name="lacma.ent17" data="RemoteControl on=ent02 spot=0"/>
+    <text name="lacma.ent18" data="KeyChain on=ent04 spot=5"/>
+    <text name="lacma.ent19" data="CreditCard on=ent13 spot=0"/>
+    <text name="lacma.ent20" data="Vase on=ent03 spot=0"/>
+    <text name="lacma.ent21" data="Newspaper on=ent00 spot=1"/>
+    <text name="lacma.ent22" data="Laptop on=ent02 spot=3"/>
+    <text name="lacma.ent23" data="Bowl on=ent10 spot=0"/>
+    <text name="lacma.ent24" data="Watch on=ent06 spot=1"/>
     <text name="lacma.ent25" data="Pencil on=ent04 spot=2"/>
-    <text name="lacma.ent26" data="TissueBox on=ent04 spot=4"/>
-    <text name="lacma.ent27" data="Box on=ent02 spot=2"/>
-    <text name="lacma.ent28" data="Mug on=ent06 spot=4"/>
+    <text name="lacma.ent26" data="TissueBox on=ent03 spot=2"/>
+    <text name="lacma.ent27" data="Box on=ent00 spot=0"/>
+    <text name="lacma.ent28" data="Mug on=ent04 spot=0"/>
     <text name="lacma.ent29" data="Pencil on=ent03 spot=3"/>
-    <text name="lacma.ent30" data="Pillow on=ent00 spot=1"/>
-    <text name="lacma.ent31" data="CreditCard on=ent06 spot=3"/>
-    <text name="lacma.ent32" data="Candle on=ent06 spot=0"/>
-    <text name="lacma.ent33" data="Book on=ent03 spot=2"/>
-    <text name="lacma.ent34" data="Pen on=ent06 spot=5"/>
+    <text name="lacma.ent30" data="CreditCard on=ent01 spot=3"/>
+    <text name="lacma.ent31" data="Candle on=ent06 spot=3"/>
+    <text name="lacma.ent32" data="Book on=ent04 spot=3"/>
+    <text name="lacma.ent33" data="Pen on=ent03 spot=5"/>
   </custom>
   <keyframe>
-    <key name="start" qpos="3.75 2.25 1.5708 0 0 0 0 0"/>
+    <key name="start" qpos="5 4.25 3.1416 0 0 0 0 0"/>
   </keyframe>
 </mujoco>

@@ -143,60 +143,60 @@
       </body>
     </body>
     <body name="ent15" mocap="true" pos="7.5015 0.2485 0.815" euler="0 0 0">
-      <geom name="ent15_box" type="box" pos="0 0 -50" size="0.1785 0.1785 0.815" rgba="0.793 0.8366 0.643 1"/>
-      <geom name="ent15_ell" type="ellipsoid" pos="0 0 0" size="0.1785 0.1785 0.815" rgba="0.793 0.8366 0.643 1"/>
+      <geom name="ent15_box" type="box" pos="0 0 -50" size="0.1785 0.1785 0.815" rgba="0.8866 0.793 0.5973 1"/>
+      <geom name="ent15_ell" type="ellipsoid" pos="0 0 0" size="0.1785 0.1785 0.815" rgba="0.8866 0.793 0.5973 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="1.294 4.19 0.567" euler="0 0 1.5708">
-      <geom name="ent16_box" type="box" pos="0 0 0" size="0.1635 0.14 0.117" rgba="0.7012 0.6321 0.4709 1"/>
-      <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.1635 0.14 0.117" rgba="0.7012 0.6321 0.4709 1"/>
+    <body name="ent16" mocap="true" pos="2.2 0.6778 0.5675" euler="0 0 0">
+      <geom name="ent16_box" type="box" pos="0 0 0" size="0.1645 0.141 0.1175" rgba="0.7821 0.6709 0.4415 1"/>
+      <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.1645 0.141 0.1175" rgba="0.7821 0.6709 0.4415 1"/>
     </body>
-    <body name="ent17" mocap="true" pos="3.0095 0.22 0.463" euler="0 0 0">
-      <geom name="ent17_box" type="box" pos="0 0 0" size="0.0265 0.0945 0.013" rgba="0.1257 0.1766 0.2012 1"/>
-      <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.0265 0.0945 0.013" rgba="0.1257 0.1766 0.2012 1"/>
+    <body name="ent17" mocap="true" pos="2.8197 0.3592 0.4625" euler="0 0 0">
+      <geom name="ent17_box" type="box" pos="0 0 0" size="0.025 0.0905 0.0125" rgba="0.1766 0.1812 0.1782 1"/>
+      <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.025 0.0905 0.0125" rgba="0.1766 0.1812 0.1782 1"/>
     </body>
-    <body name="ent18" mocap="true" pos="3.949 5.13 0.5605" euler="0 0 3.1416">
-      <geom name="ent18_box" type="box" pos="0 0 0" size="0.0365 0.021 0.0105" rgba="0.7731 0.7969 0.2537 1"/>
-      <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.0365 0.021 0.0105" rgba="0.7731 0.7969 0.2537 1"/>
+    <body name="ent18" mocap="true" pos="3.1718 5.003 0.561" euler="0 0 3.1416">
+      <geom name="ent18_box" type="box" pos="0 0 0" size="0.0385 0.022 0.011" rgba="0.8969 0.7037 0.2258 1"/>
+      <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.0385 0.022 0.011" rgba="0.8969 0.7037 0.2258 1"/>
     </body>
-    <body name="ent19" mocap="true" pos="7.63 1.564 0.6045" euler="0 0 1.5708">
-      <geom name="ent19_box" type="box" pos="0 0 0" size="0.0385 0.025 0.0045" rgba="0.2216 0.5251 0.7694 1"/>
-      <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.0385 0.025 0.0045" rgba="0.2216 0.5251 0.7694 1"/>
+    <body name="ent19" mocap="true" pos="6.5725 0.4425 0.095" euler="0 0 0">
+      <geom name="ent19_box" type="box" pos="0 0 0" size="0.0435 0.028 0.005" rgba="0.2251 0.4694 0.7466 1"/>
+      <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.0435 0.028 0.005" rgba="0.2251 0.4694 0.7466 1"/>
     </body>
-    <body name="ent20" mocap="true" pos="1.294 3.51 0.5805" euler="0 0 1.5708">
-      <geom name="ent20_box" type="box" pos="0 0 -50" size="0.0655 0.0655 0.1305" rgba="0.2985 0.5923 0.5697 1"/>
-      <geom name="ent20_ell" type="ellipsoid" pos="0 0 0" size="0.0655 0.0655 0.1305" rgba="0.2985 0.5923 0.5697 1"/>
+    <body name="ent20" mocap="true" pos="7.516 1.333 0.727" euler="0 0 1.5708">
+      <geom name="ent20_box" type="box" pos="0 0 -50" size="0.0635 0.0635 0.127" rgba="0.2923 0.5697 0.5948 1"/>
+      <geom name="ent20_ell" type="ellipsoid" pos="0 0 0" size="0.0635 0.0635 0.127" rgba="0.2923 0.5697 0.5948 1"/>
     </body>
-    <body name="ent21" mocap="true" pos="1.294 3.85 0.465" euler="0 0 1.5708">
-      <geom name="ent21_box" type="box" pos="0 0 0" size="0.169 0.119 0.015" rgba="0.3527 0.3351 0.3281 1"/>
-      <geom name="ent21_ell" type="ellipsoid" pos="0 0 -50" size="0.169 0.119 0.015" rgba="0.3527 0.3351 0.3281 1"/>
+    <body name="ent21" mocap="true" pos="1.312 3.85 0.465" euler="0 0 1.5708">
+      <geom name="ent21_box" type="box" pos="0 0 0" size="0.1705 0.1205 0.015" rgba="0.3351 0.2981 0.3141 1"/>
+      <geom name="ent21_ell" type="ellipsoid" pos="0 0 -50" size="0.1705 0.1205 0.015" rgba="0.3351 0.2981 0.3141 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="7.402 1.45 0.6045" euler="0 0 1.5708">
-      <geom name="ent22_box" type="box" pos="0 0 0" size="0.078 0.0045 0.0045" rgba="0.9509 0.8687 0.0994 1"/>
-      <geom name="ent22_ell" type="ellipsoid" pos="0 0 -50" size="0.078 0.0045 0.0045" rgba="0.9509 0.8687 0.0994 1"/>
+    <body name="ent22" mocap="true" pos="7.36 1.333 0.6055" euler="0 0 1.5708">
+      <geom name="ent22_box" type="box" pos="0 0 0" size="0.0905 0.0055 0.0055" rgba="0.98 0.7994 0.0239 1"/>
+      <geom name="ent22_ell" type="ellipsoid" pos="0 0 -50" size="0.0905 0.0055 0.0055" rgba="0.98 0.7994 0.0239 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="1.606 3.51 0.4815" euler="0 0 1.5708">
-      <geom name="ent23_box" type="box" pos="0 0 -50" size="0.0815 0.0815 0.0315" rgba="0.328 0.5505 0.8249 1"/>
-      <geom name="ent23_ell" type="ellipsoid" pos="0 0 0" size="0.0815 0.0815 0.0315" rgba="0.328 0.5505 0.8249 1"/>
+    <body name="ent23" mocap="true" pos="1.588 3.85 0.486" euler="0 0 1.5708">
+      <geom name="ent23_box" type="box" pos="0 0 -50" size="0.093 0.093 0.036" rgba="0.3505 0.4749 0.885 1"/>
+      <geom name="ent23_ell" type="ellipsoid" pos="0 0 0" size="0.093 0.093 0.036" rgba="0.3505 0.4749 0.885 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="7.402 1.336 0.605" euler="0 0 1.5708">
-      <geom name="ent24_box" type="box" pos="0 0 0" size="0.0885 0.005 0.005" rgba="0.98 0.8575 0.1505 1"/>
-      <geom name="ent24_ell" type="ellipsoid" pos="0 0 -50" size="0.0885 0.005 0.005" rgba="0.98 0.8575 0.1505 1"/>
+    <body name="ent24" mocap="true" pos="7.36 1.567 0.6055" euler="0 0 1.5708">
+      <geom name="ent24_box" type="box" pos="0 0 0" size="0.0895 0.0055 0.0055" rgba="0.98 0.8505 0.1167 1"/>
+      <geom name="ent24_ell" type="ellipsoid" pos="0 0 -50" size="0.0895 0.0055 0.0055" rgba="0.98 0.8505 0.1167 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="7.63 1.336 0.606" euler="0 0 1.5708">
-      <geom name="ent25_box" type="box" pos="0 0 0" size="0.0765 0.006 0.006" rgba="0.027 0.1274 0.73 1"/>
-      <geom name="ent25_ell" type="ellipsoid" pos="0 0 -50" size="0.0765 0.006 0.006" rgba="0.027 0.1274 0.73 1"/>
+    <body name="ent25" mocap="true" pos="7.672 1.567 0.6055" euler="0 0 1.5708">
+      <geom name="ent25_box" type="box" pos="0 0 0" size="0.068 0.0055 0.0055" rgba="0.0274 0.23 0.6568 1"/>
+      <geom name="ent25_ell" type="ellipsoid" pos="0 0 -50" size="0.068 0.0055 0.0055" rgba="0.0274 0.23 0.6568 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="3.3 5.13 0.6825" euler="0 0 3.1416">
-      <geom name="ent26_box" type="box" pos="0 0 -50" size="0.066 0.066 0.1325" rgba="0.241 0.6581 0.6328 1"/>
-      <geom name="ent26_ell" type="ellipsoid" pos="0 0 0" size="0.066 0.066 0.1325" rgba="0.241 0.6581 0.6328 1"/>
+    <body name="ent26" mocap="true" pos="2.6592 5.003 0.7" euler="0 0 3.1416">
+      <geom name="ent26_box" type="box" pos="0 0 -50" size="0.075 0.075 0.15" rgba="0.3581 0.6328 0.638 1"/>
+      <geom name="ent26_ell" type="ellipsoid" pos="0 0 0" size="0.075 0.075 0.15" rgba="0.3581 0.6328 0.638 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="7.402 1.564 0.7465" euler="0 0 1.5708">
-      <geom name="ent27_box" type="box" pos="0 0 -50" size="0.0735 0.0735 0.1465" rgba="0.287 0.6695 0.5544 1"/>
-      <geom name="ent27_ell" type="ellipsoid" pos="0 0 0" size="0.0735 0.0735 0.1465" rgba="0.287 0.6695 0.5544 1"/>
+    <body name="ent27" mocap="true" pos="3.6845 5.003 0.6875" euler="0 0 3.1416">
+      <geom name="ent27_box" type="box" pos="0 0 -50" size="0.069 0.069 0.1375" rgba="0.3695 0.5544 0.6533 1"/>
+      <geom name="ent27_ell" type="ellipsoid" pos="0 0 0" size="0.069 0.069 0.1375" rgba="0.3695 0.5544 0.6533 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="1.606 3.85 0.5245" euler="0 0 1.5708">
-      <geom name="ent28_box" type="box" pos="0 0 -50" size="0.0375 0.0375 0.0745" rgba="0.8913 0.9654 0.7607 1"/>
-      <geom name="ent28_ell" type="ellipsoid" pos="0 0 0" size="0.0375 0.0375 0.0745" rgba="0.8913 0.9654 0.7607 1"/>
+    <body name="ent28" mocap="true" pos="1.588 3.5433 0.525" euler="0 0 1.5708">
+      <geom name="ent28_box" type="box" pos="0 0 -50" size="0.0375 0.0375 0.075" rgba="0.98 0.9107 0.7357 1"/>
+      <geom name="ent28_ell" type="ellipsoid" pos="0 0 0" size="0.0375 0.0375 0.075" rgba="0.98 0.9107 0.7357 1"/>
     </body>
     <body name="ent29" mocap="true" pos="0 0 -50" euler="0 0 0">
       <geom name="ent29_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
@@ -260,21 +260,21 @@
     <text name="lacma.ent10" data="Cabinet"/>
     <text name="lacma.ent13" data="Drawer"/>
     <text name="lacma.ent15" data="FloorLamp on=world spot=0"/>
-    <text name="lacma.ent16" data="Box on=ent02 spot=2"/>
+    <text name="lacma.ent16" data="Box on=ent00 spot=0"/>
     <text name="lacma.ent17" data="RemoteControl on=ent00 spot=5"/>
-    <text name="lacma.ent18" data="KeyChain on=ent01 spot=4"/>
-    <text name="lacma.ent19" data="CreditCard on=ent03 spot=5"/>
-    <text name="lacma.ent20" data="Vase on=ent02 spot=1"/>
+    <text name="lacma.ent18" data="KeyChain on=ent01 spot=1"/>
+    <text name="lacma.ent19" data="CreditCard on=ent13 spot=1"/>
+    <text name="lacma.ent20" data="Vase on=ent03 spot=2"/>
     <text name="lacma.ent21" data="Laptop on=ent02 spot=0"/>
     <text name="lacma.ent22" data="Pencil on=ent03 spot=0"/>
-    <text name="lacma.ent23" data="Bowl on=ent02 spot=4"/>
+    <text name="lacma.ent23" data="Bowl on=ent02 spot=3"/>
     <text name="lacma.ent24" data="Pencil on=ent03 spot=1"/>
-    <text name="lacma.ent25" data="Pen on=ent03 spot=4"/>
-    <text name="lacma.ent26" data="Vase on=ent01 spot=3"/>
-    <text name="lacma.ent27" data="Vase on=ent03 spot=2"/>
-    <text name="lacma.ent28" data="Candle on=ent02 spot=3"/>
+    <text name="lacma.ent25" data="Pen on=ent03 spot=5"/>
+    <text name="lacma.ent26" data="Vase on=ent01 spot=5"/>
+    <text name="lacma.ent27" data="Vase on=ent01 spot=2"/>
+    <text name="lacma.ent28" data="Candle on=ent02 spot=4"/>
   </custom>
   <keyframe>
-    <key name="start" qpos="6.25 4.25 3.1416 0 0 0 0 0"/>
+    <key name="start" qpos="1 0.25 4.7124 0 0 0 0 0"/>
   </keyframe>
 </mujoco>

@@ -142,77 +142,77 @@
         <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.09 0.12 0.015" rgba="0.35 0.35 0.35 1"/>
       </body>
     </body>
-    <body name="ent15" mocap="true" pos="0.2315 4.2685 0.7375" euler="0 0 0">
-      <geom name="ent15_box" type="box" pos="0 0 -50" size="0.1615 0.1615 0.7375" rgba="0.8412 0.7969 0.6675 1"/>
-      <geom name="ent15_ell" type="ellipsoid" pos="0 0 0" size="0.1615 0.1615 0.7375" rgba="0.8412 0.7969 0.6675 1"/>
+    <body name="ent15" mocap="true" pos="6.5185 0.2315 0.7375" euler="0 0 0">
+      <geom name="ent15_box" type="box" pos="0 0 -50" size="0.1615 0.1615 0.7375" rgba="0.8469 0.8175 0.6399 1"/>
+      <geom name="ent15_ell" type="ellipsoid" pos="0 0 0" size="0.1615 0.1615 0.7375" rgba="0.8469 0.8175 0.6399 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="1.461 0.643 0.5735" euler="0 0 0">
-      <geom name="ent16_box" type="box" pos="0 0 0" size="0.173 0.148 0.1235" rgba="0.8242 0.6733 0.4168 1"/>
-      <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.173 0.148 0.1235" rgba="0.8242 0.6733 0.4168 1"/>
+    <body name="ent16" mocap="true" pos="2.9393 0.6972 0.5865" euler="0 0 0">
+      <geom name="ent16_box" type="box" pos="0 0 0" size="0.191 0.164 0.1365" rgba="0.8233 0.6168 0.473 1"/>
+      <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.191 0.164 0.1365" rgba="0.8233 0.6168 0.473 1"/>
     </body>
-    <body name="ent17" mocap="true" pos="0.9855 3.321 0.4635" euler="0 0 0">
-      <geom name="ent17_box" type="box" pos="0 0 0" size="0.0275 0.098 0.0135" rgba="0.1129 0.1887 0.1383 1"/>
-      <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.0275 0.098 0.0135" rgba="0.1129 0.1887 0.1383 1"/>
+    <body name="ent17" mocap="true" pos="2.9393 0.3658 0.4615" euler="0 0 0">
+      <geom name="ent17_box" type="box" pos="0 0 0" size="0.0235 0.084 0.0115" rgba="0.1887 0.1183 0.1822 1"/>
+      <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.0235 0.084 0.0115" rgba="0.1887 0.1183 0.1822 1"/>
     </body>
-    <body name="ent18" mocap="true" pos="6.36 4.05 0.1005" euler="0 0 1.5708">
-      <geom name="ent18_box" type="box" pos="0 0 0" size="0.037 0.021 0.0105" rgba="0.8971 0.8056 0.2331 1"/>
-      <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.037 0.021 0.0105" rgba="0.8971 0.8056 0.2331 1"/>
+    <body name="ent18" mocap="true" pos="0.385 3.6345 0.6105" euler="0 0 -1.5708">
+      <geom name="ent18_box" type="box" pos="0 0 0" size="0.037 0.021 0.0105" rgba="0.9056 0.6831 0.2603 1"/>
+      <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.037 0.021 0.0105" rgba="0.9056 0.6831 0.2603 1"/>
     </body>
-    <body name="ent19" mocap="true" pos="6.6 4.05 0.095" euler="0 0 1.5708">
-      <geom name="ent19_box" type="box" pos="0 0 0" size="0.0405 0.026 0.005" rgba="0.1218 0.4971 0.8768 1"/>
-      <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.0405 0.026 0.005" rgba="0.1218 0.4971 0.8768 1"/>
+    <body name="ent19" mocap="true" pos="6.4613 3.15 1.205" euler="0 0 1.5708">
+      <geom name="ent19_box" type="box" pos="0 0 0" size="0.0435 0.028 0.005" rgba="0.1971 0.5768 0.8384 1"/>
+      <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.0435 0.028 0.005" rgba="0.1971 0.5768 0.8384 1"/>
     </body>
-    <body name="ent20" mocap="true" pos="6.485 3.15 1.3465" euler="0 0 1.5708">
-      <geom name="ent20_box" type="box" pos="0 0 -50" size="0.0735 0.0735 0.1465" rgba="0.2939 0.662 0.6611 1"/>
-      <geom name="ent20_ell" type="ellipsoid" pos="0 0 0" size="0.0735 0.0735 0.1465" rgba="0.2939 0.662 0.6611 1"/>
+    <body name="ent20" mocap="true" pos="5.1331 0.2255 0.689" euler="0 0 0">
+      <geom name="ent20_box" type="box" pos="0 0 -50" size="0.0695 0.0695 0.139" rgba="0.362 0.6611 0.5502 1"/>
+      <geom name="ent20_ell" type="ellipsoid" pos="0 0 0" size="0.0695 0.0695 0.139" rgba="0.362 0.6611 0.5502 1"/>
     </body>
-    <body name="ent21" mocap="true" pos="0.9855 2.979 0.4595" euler="0 0 0">
-      <geom name="ent21_box" type="box" pos="0 0 0" size="0.1405 0.094 0.0095" rgba="0.8624 0.8806 0.8762 1"/>
-      <geom name="ent21_ell" type="ellipsoid" pos="0 0 -50" size="0.1405 0.094 0.0095" rgba="0.8624 0.8806 0.8762 1"/>
+    <body name="ent21" mocap="true" pos="2.3 0.3658 0.4605" euler="0 0 0">
+      <geom name="ent21_box" type="box" pos="0 0 0" size="0.1605 0.107 0.0105" rgba="0.8806 0.9062 0.7811 1"/>
+      <geom name="ent21_ell" type="ellipsoid" pos="0 0 -50" size="0.1605 0.107 0.0105" rgba="0.8806 0.9062 0.7811 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="0.439 3.345 0.905" euler="0 0 -1.5708">
-      <geom name="ent22_box" type="box" pos="0 0 0" size="0.0405 0.026 0.005" rgba="0.1432 0.5538 0.8484 1"/>
-      <geom name="ent22_ell" type="ellipsoid" pos="0 0 -50" size="0.0405 0.026 0.005" rgba="0.1432 0.5538 0.8484 1"/>
+    <body name="ent22" mocap="true" pos="0.077 3.6345 0.6045" euler="0 0 -1.5708">
+      <geom name="ent22_box" type="box" pos="0 0 0" size="0.0395 0.0255 0.0045" rgba="0.2538 0.5484 0.8743 1"/>
+      <geom name="ent22_ell" type="ellipsoid" pos="0 0 -50" size="0.0395 0.0255 0.0045" rgba="0.2538 0.5484 0.8743 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="6.63 2.775 1.208" euler="0 0 1.5708">
-      <geom name="ent23_box" type="box" pos="0 0 0" size="0.0435 0.082 0.008" rgba="0.0241 0.0344 0.1783 1"/>
-      <geom name="ent23_ell" type="ellipsoid" pos="0 0 -50" size="0.0435 0.082 0.008" rgba="0.0241 0.0344 0.1783 1"/>
+    <body name="ent23" mocap="true" pos="6.4613 2.82 1.2075" euler="0 0 1.5708">
+      <geom name="ent23_box" type="box" pos="0 0 0" size="0.041 0.0765 0.0075" rgba="0.0344 0.1583 0.0511 1"/>
+      <geom name="ent23_ell" type="ellipsoid" pos="0 0 -50" size="0.041 0.0765 0.0075" rgba="0.0344 0.1583 0.0511 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="1.35 3.321 0.459" euler="0 0 0">
-      <geom name="ent24_box" type="box" pos="0 0 0" size="0.137 0.0915 0.009" rgba="0.8886 0.7784 0.849 1"/>
-      <geom name="ent24_ell" type="ellipsoid" pos="0 0 -50" size="0.137 0.0915 0.009" rgba="0.8886 0.7784 0.849 1"/>
+    <body name="ent24" mocap="true" pos="2.3 0.6972 0.4605" euler="0 0 0">
+      <geom name="ent24_box" type="box" pos="0 0 0" size="0.157 0.105 0.0105" rgba="0.7784 0.879 0.8201 1"/>
+      <geom name="ent24_ell" type="ellipsoid" pos="0 0 -50" size="0.157 0.105 0.0105" rgba="0.7784 0.879 0.8201 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="6.63 3.15 1.34" euler="0 0 1.5708">
-      <geom name="ent25_box" type="box" pos="0 0 -50" size="0.07 0.07 0.14" rgba="0.2854 0.55 0.6226 1"/>
-      <geom name="ent25_ell" type="ellipsoid" pos="0 0 0" size="0.07 0.07 0.14" rgba="0.2854 0.55 0.6226 1"/>
+    <body name="ent25" mocap="true" pos="4.8993 0.2255 0.677" euler="0 0 0">
+      <geom name="ent25_box" type="box" pos="0 0 -50" size="0.0635 0.0635 0.127" rgba="0.25 0.6226 0.6795 1"/>
+      <geom name="ent25_ell" type="ellipsoid" pos="0 0 0" size="0.0635 0.0635 0.127" rgba="0.25 0.6226 0.6795 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="2.3 0.643 0.516" euler="0 0 0">
-      <geom name="ent26_box" type="box" pos="0 0 -50" size="0.2475 0.1925 0.066" rgba="0.9526 0.7304 0.557 1"/>
-      <geom name="ent26_ell" type="ellipsoid" pos="0 0 0" size="0.2475 0.1925 0.066" rgba="0.9526 0.7304 0.557 1"/>
+    <body name="ent26" mocap="true" pos="1.673 3.0045 0.4685" euler="0 0 0">
+      <geom name="ent26_box" type="box" pos="0 0 0" size="0.1005 0.073 0.0185" rgba="0.557 0.1707 0.2757 1"/>
+      <geom name="ent26_ell" type="ellipsoid" pos="0 0 -50" size="0.1005 0.073 0.0185" rgba="0.557 0.1707 0.2757 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="0.439 2.85 0.9195" euler="0 0 -1.5708">
-      <geom name="ent27_box" type="box" pos="0 0 0" size="0.106 0.077 0.0195" rgba="0.5247 0.1244 0.2604 1"/>
-      <geom name="ent27_ell" type="ellipsoid" pos="0 0 -50" size="0.106 0.077 0.0195" rgba="0.5247 0.1244 0.2604 1"/>
+    <body name="ent27" mocap="true" pos="0.231 3.6345 0.6115" euler="0 0 -1.5708">
+      <geom name="ent27_box" type="box" pos="0 0 0" size="0.0225 0.0815 0.0115" rgba="0.1304 0.0739 0.1061 1"/>
+      <geom name="ent27_ell" type="ellipsoid" pos="0 0 -50" size="0.0225 0.0815 0.0115" rgba="0.1304 0.0739 0.1061 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="0.12 3.75 0.612" euler="0 0 -1.5708">
-      <geom name="ent28_box" type="box" pos="0 0 0" size="0.0235 0.085 0.012" rgba="0.0861 0.1113 0.107 1"/>
-      <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.0235 0.085 0.012" rgba="0.0861 0.1113 0.107 1"/>
+    <body name="ent28" mocap="true" pos="0.385 3.8655 0.6495" euler="0 0 -1.5708">
+      <geom name="ent28_box" type="box" pos="0 0 0" size="0.099 0.0595 0.0495" rgba="0.567 0.7876 0.8643 1"/>
+      <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.099 0.0595 0.0495" rgba="0.567 0.7876 0.8643 1"/>
     </body>
-    <body name="ent29" mocap="true" pos="6.485 2.775 1.2525" euler="0 0 1.5708">
-      <geom name="ent29_box" type="box" pos="0 0 0" size="0.1045 0.063 0.0525" rgba="0.6526 0.819 0.805 1"/>
-      <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.1045 0.063 0.0525" rgba="0.6526 0.819 0.805 1"/>
+    <body name="ent29" mocap="true" pos="0.1397 3.26 0.908" euler="0 0 -1.5708">
+      <geom name="ent29_box" type="box" pos="0 0 0" size="0.0425 0.08 0.008" rgba="0.055 0.0678 0.125 1"/>
+      <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.0425 0.08 0.008" rgba="0.055 0.0678 0.125 1"/>
     </body>
-    <body name="ent30" mocap="true" pos="0.342 3.861 0.607" euler="0 0 -1.5708">
-      <geom name="ent30_box" type="box" pos="0 0 0" size="0.0385 0.072 0.007" rgba="0.105 0.0803 0.0815 1"/>
-      <geom name="ent30_ell" type="ellipsoid" pos="0 0 -50" size="0.0385 0.072 0.007" rgba="0.105 0.0803 0.0815 1"/>
+    <body name="ent30" mocap="true" pos="6.6537 3.48 1.206" euler="0 0 1.5708">
+      <geom name="ent30_box" type="box" pos="0 0 0" size="0.073 0.006 0.006" rgba="0.0615 0.2254 0.6268 1"/>
+      <geom name="ent30_ell" type="ellipsoid" pos="0 0 -50" size="0.073 0.006 0.006" rgba="0.0615 0.2254 0.6268 1"/>
     </body>
-    <body name="ent31" mocap="true" pos="0.342 3.75 0.606" euler="0 0 -1.5708">
-      <geom name="ent31_box" type="box" pos="0 0 0" size="0.0775 0.006 0.006" rgba="0.1296 0.2355 0.6243 1"/>
-      <geom name="ent31_ell" type="ellipsoid" pos="0 0 -50" size="0.0775 0.006 0.006" rgba="0.1296 0.2355 0.6243 1"/>
+    <body name="ent31" mocap="true" pos="1.35 3.0045 0.4655" euler="0 0 0">
+      <geom name="ent31_box" type="box" pos="0 0 0" size="0.1765 0.1245 0.0155" rgba="0.2743 0.3166 0.4176 1"/>
+      <geom name="ent31_ell" type="ellipsoid" pos="0 0 -50" size="0.1765 0.1245 0.0155" rgba="0.2743 0.3166 0.4176 1"/>
     </body>
-    <body name="ent32" mocap="true" pos="1.7145 3.321 0.4645" euler="0 0 0">
-      <geom name="ent32_box" type="box" pos="0 0 0" size="0.163 0.115 0.0145" rgba="0.3876 0.314 0.4598 1"/>
-      <geom name="ent32_ell" type="ellipsoid" pos="0 0 -50" size="0.163 0.115 0.0145" rgba="0.3876 0.314 0.4598 1"/>
+    <body name="ent32" mocap="true" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent32_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent32_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
     </body>
     <body name="ent33" mocap="true" pos="0 0 -50" euler="0 0 0">
       <geom name="ent33_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
@@ -263,25 +263,24 @@
     <text name="lacma.ent11" data="Safe"/>
     <text name="lacma.ent13" data="Drawer"/>
     <text name="lacma.ent15" data="FloorLamp on=world spot=0"/>
-    <text name="lacma.ent16" data="Box on=ent00 spot=1"/>
-    <text name="lacma.ent17" data="RemoteControl on=ent02 spot=1"/>
-    <text name="lacma.ent18" data="KeyChain on=ent13 spot=0"/>
-    <text name="lacma.ent19" data="CreditCard on=ent13 spot=3"/>
-    <text name="lacma.ent20" data="Vase on=ent05 spot=0"/>
-    <text name="lacma.ent21" data="Newspaper on=ent02 spot=4"/>
-    <text name="lacma.ent22" data="CreditCard on=ent06 spot=1"/>
-    <text name="lacma.ent23" data="CellPhone on=ent05 spot=4"/>
-    <text name="lacma.ent24" data="Newspaper on=ent02 spot=0"/>
-    <text name="lacma.ent25" data="Vase on=ent05 spot=3"/>
-    <text name="lacma.ent26" data="Pillow on=ent00 spot=0"/>
-    <text name="lacma.ent27" data="Book on=ent06 spot=0"/>
-    <text name="lacma.ent28" data="RemoteControl on=ent03 spot=3"/>
-    <text name="lacma.ent29" data="TissueBox on=ent05 spot=1"/>
-    <text name="lacma.ent30" data="CellPhone on=ent03 spot=1"/>
-    <text name="lacma.ent31" data="Pen on=ent03 spot=0"/>
-    <text name="lacma.ent32" data="Laptop on=ent02 spot=2"/>
+    <text name="lacma.ent16" data="Box on=ent00 spot=2"/>
+    <text name="lacma.ent17" data="RemoteControl on=ent00 spot=5"/>
+    <text name="lacma.ent18" data="KeyChain on=ent03 spot=1"/>
+    <text name="lacma.ent19" data="CreditCard on=ent05 spot=0"/>
+    <text name="lacma.ent20" data="Vase on=ent01 spot=0"/>
+    <text name="lacma.ent21" data="Newspaper on=ent00 spot=3"/>
+    <text name="lacma.ent22" data="CreditCard on=ent03 spot=5"/>
+    <text name="lacma.ent23" data="CellPhone on=ent05 spot=1"/>
+    <text name="lacma.ent24" data="Newspaper on=ent00 spot=0"/>
+    <text name="lacma.ent25" data="Vase on=ent01 spot=2"/>
+    <text name="lacma.ent26" data="Book on=ent02 spot=5"/>
+    <text name="lacma.ent27" data="RemoteControl on=ent03 spot=3"/>
+    <text name="lacma.ent28" data="TissueBox on=ent03 spot=0"/>
+    <text name="lacma.ent29" data="CellPhone on=ent06 spot=4"/>
+    <text name="lacma.ent30" data="Pen on=ent05 spot=5"/>
+    <text name="lacma.ent31" data="Laptop on=ent02 spot=3"/>
   </custom>
   <keyframe>
-    <key name="start" qpos="1 1.25 3.1416 0 0 0 0 0"/>
+    <key name="start" qpos="4.5 1.5 1.5708 0 0 0 0 0"/>
   </keyframe>
 </mujoco>

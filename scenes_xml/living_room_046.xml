@@ -142,69 +142,69 @@
         <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.09 0.12 0.015" rgba="0.35 0.35 0.35 1"/>
       </body>
     </body>
-    <body name="ent15" mocap="true" pos="7.267 0.233 0.7445" euler="0 0 0">
-      <geom name="ent15_box" type="box" pos="0 0 -50" size="0.163 0.163 0.7445" rgba="0.8991 0.8246 0.604 1"/>
-      <geom name="ent15_ell" type="ellipsoid" pos="0 0 0" size="0.163 0.163 0.7445" rgba="0.8991 0.8246 0.604 1"/>
+    <body name="ent15" mocap="true" pos="0.233 5.517 0.7445" euler="0 0 0">
+      <geom name="ent15_box" type="box" pos="0 0 -50" size="0.163 0.163 0.7445" rgba="0.804 0.8234 0.5929 1"/>
+      <geom name="ent15_ell" type="ellipsoid" pos="0 0 0" size="0.163 0.163 0.7445" rgba="0.804 0.8234 0.5929 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="3.3685 0.336 1.0285" euler="0 0 0">
-      <geom name="ent16_box" type="box" pos="0 0 0" size="0.18 0.1545 0.1285" rgba="0.761 0.5784 0.3589 1"/>
-      <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.18 0.1545 0.1285" rgba="0.761 0.5784 0.3589 1"/>
+    <body name="ent16" mocap="true" pos="7.1205 3.3 0.5765" euler="0 0 1.5708">
+      <geom name="ent16_box" type="box" pos="0 0 0" size="0.1775 0.152 0.1265" rgba="0.7284 0.5589 0.345 1"/>
+      <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.1775 0.152 0.1265" rgba="0.7284 0.5589 0.345 1"/>
     </body>
-    <body name="ent17" mocap="true" pos="7.28 4.2 0.4615" euler="0 0 1.5708">
-      <geom name="ent17_box" type="box" pos="0 0 0" size="0.0235 0.084 0.0115" rgba="0.0997 0.0965 0.1666 1"/>
-      <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.0235 0.084 0.0115" rgba="0.0997 0.0965 0.1666 1"/>
+    <body name="ent17" mocap="true" pos="7.0695 4.9 0.612" euler="0 0 1.5708">
+      <geom name="ent17_box" type="box" pos="0 0 0" size="0.0245 0.0875 0.012" rgba="0.1466 0.1687 0.1949 1"/>
+      <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.0245 0.0875 0.012" rgba="0.1466 0.1687 0.1949 1"/>
     </body>
-    <body name="ent18" mocap="true" pos="3.8525 1.6 0.4605" euler="0 0 1.5708">
-      <geom name="ent18_box" type="box" pos="0 0 0" size="0.037 0.021 0.0105" rgba="0.9162 0.7706 0.3244 1"/>
-      <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.037 0.021 0.0105" rgba="0.9162 0.7706 0.3244 1"/>
+    <body name="ent18" mocap="true" pos="3.8662 1.8973 0.461" euler="0 0 1.5708">
+      <geom name="ent18_box" type="box" pos="0 0 0" size="0.038 0.0215 0.011" rgba="0.8706 0.7744 0.3581 1"/>
+      <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.038 0.0215 0.011" rgba="0.8706 0.7744 0.3581 1"/>
     </body>
-    <body name="ent19" mocap="true" pos="7.046 4.9 0.6055" euler="0 0 1.5708">
-      <geom name="ent19_box" type="box" pos="0 0 0" size="0.0455 0.0295 0.0055" rgba="0.2291 0.4687 0.7383 1"/>
-      <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.0455 0.0295 0.0055" rgba="0.2291 0.4687 0.7383 1"/>
+    <body name="ent19" mocap="true" pos="0.2365 3.1818 0.605" euler="0 0 -1.5708">
+      <geom name="ent19_box" type="box" pos="0 0 0" size="0.044 0.0285 0.005" rgba="0.1383 0.5535 0.8016 1"/>
+      <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.044 0.0285 0.005" rgba="0.1383 0.5535 0.8016 1"/>
     </body>
-    <body name="ent20" mocap="true" pos="4.1475 1.926 0.5995" euler="0 0 1.5708">
-      <geom name="ent20_box" type="box" pos="0 0 -50" size="0.0745 0.0745 0.1495" rgba="0.3057 0.5454 0.5759 1"/>
-      <geom name="ent20_ell" type="ellipsoid" pos="0 0 0" size="0.0745 0.0745 0.1495" rgba="0.3057 0.5454 0.5759 1"/>
+    <body name="ent20" mocap="true" pos="4.1338 1.6 0.591" euler="0 0 1.5708">
+      <geom name="ent20_box" type="box" pos="0 0 -50" size="0.0705 0.0705 0.141" rgba="0.2454 0.5759 0.6446 1"/>
+      <geom name="ent20_ell" type="ellipsoid" pos="0 0 0" size="0.0705 0.0705 0.141" rgba="0.2454 0.5759 0.6446 1"/>
     </body>
-    <body name="ent21" mocap="true" pos="0.12 3.1835 0.6055" euler="0 0 -1.5708">
-      <geom name="ent21_box" type="box" pos="0 0 0" size="0.0895 0.0055 0.0055" rgba="0.98 0.7729 0.1195 1"/>
-      <geom name="ent21_ell" type="ellipsoid" pos="0 0 -50" size="0.0895 0.0055 0.0055" rgba="0.98 0.7729 0.1195 1"/>
+    <body name="ent21" mocap="true" pos="7.3565 4.7087 0.6055" euler="0 0 1.5708">
+      <geom name="ent21_box" type="box" pos="0 0 0" size="0.091 0.0055 0.0055" rgba="0.9695 0.7763 0.1106 1"/>
+      <geom name="ent21_ell" type="ellipsoid" pos="0 0 -50" size="0.091 0.0055 0.0055" rgba="0.9695 0.7763 0.1106 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="3.8525 1.274 0.4595" euler="0 0 1.5708">
-      <geom name="ent22_box" type="box" pos="0 0 0" size="0.1455 0.097 0.0095" rgba="0.7821 0.8604 0.836 1"/>
-      <geom name="ent22_ell" type="ellipsoid" pos="0 0 -50" size="0.1455 0.097 0.0095" rgba="0.7821 0.8604 0.836 1"/>
+    <body name="ent22" mocap="true" pos="6.7615 3.98 0.459" euler="0 0 1.5708">
+      <geom name="ent22_box" type="box" pos="0 0 0" size="0.1375 0.0915 0.009" rgba="0.8604 0.866 0.8436 1"/>
+      <geom name="ent22_ell" type="ellipsoid" pos="0 0 -50" size="0.1375 0.0915 0.009" rgba="0.8604 0.866 0.8436 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="4.1475 1.274 0.4575" euler="0 0 1.5708">
-      <geom name="ent23_box" type="box" pos="0 0 -50" size="0.0255 0.0255 0.0075" rgba="0.6747 0.5293 0.1537 1"/>
-      <geom name="ent23_ell" type="ellipsoid" pos="0 0 0" size="0.0255 0.0255 0.0075" rgba="0.6747 0.5293 0.1537 1"/>
+    <body name="ent23" mocap="true" pos="7.0695 4.7087 0.6075" euler="0 0 1.5708">
+      <geom name="ent23_box" type="box" pos="0 0 -50" size="0.024 0.024 0.0075" rgba="0.6537 0.6454 0.1536 1"/>
+      <geom name="ent23_ell" type="ellipsoid" pos="0 0 0" size="0.024 0.024 0.0075" rgba="0.6537 0.6454 0.1536 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="7.046 5.067 0.732" euler="0 0 1.5708">
-      <geom name="ent24_box" type="box" pos="0 0 0" size="0.0635 0.0635 0.132" rgba="0.7665 0.7516 0.5513 1"/>
-      <geom name="ent24_ell" type="ellipsoid" pos="0 0 -50" size="0.0635 0.0635 0.132" rgba="0.7665 0.7516 0.5513 1"/>
+    <body name="ent24" mocap="true" pos="2.2302 5.519 0.6775" euler="0 0 3.1416">
+      <geom name="ent24_box" type="box" pos="0 0 0" size="0.061 0.061 0.1275" rgba="0.8016 0.6513 0.5362 1"/>
+      <geom name="ent24_ell" type="ellipsoid" pos="0 0 -50" size="0.061 0.061 0.1275" rgba="0.8016 0.6513 0.5362 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="2.35 5.408 0.557" euler="0 0 3.1416">
-      <geom name="ent25_box" type="box" pos="0 0 0" size="0.037 0.069 0.007" rgba="0.0546 0.1344 0.0567 1"/>
-      <geom name="ent25_ell" type="ellipsoid" pos="0 0 -50" size="0.037 0.069 0.007" rgba="0.0546 0.1344 0.0567 1"/>
+    <body name="ent25" mocap="true" pos="4.0843 0.114 0.907" euler="0 0 0">
+      <geom name="ent25_box" type="box" pos="0 0 0" size="0.0375 0.0705 0.007" rgba="0.0367 0.1001 0.17 1"/>
+      <geom name="ent25_ell" type="ellipsoid" pos="0 0 -50" size="0.0375 0.0705 0.007" rgba="0.0367 0.1001 0.17 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="4.1475 1.6 0.465" euler="0 0 1.5708">
-      <geom name="ent26_box" type="box" pos="0 0 0" size="0.17 0.12 0.015" rgba="0.4213 0.2886 0.3535 1"/>
-      <geom name="ent26_ell" type="ellipsoid" pos="0 0 -50" size="0.17 0.12 0.015" rgba="0.4213 0.2886 0.3535 1"/>
+    <body name="ent26" mocap="true" pos="3.8662 1.6 0.4665" euler="0 0 1.5708">
+      <geom name="ent26_box" type="box" pos="0 0 0" size="0.185 0.1305 0.0165" rgba="0.2886 0.3235 0.3561 1"/>
+      <geom name="ent26_ell" type="ellipsoid" pos="0 0 -50" size="0.185 0.1305 0.0165" rgba="0.2886 0.3235 0.3561 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="3.75 0.12 0.934" euler="0 0 0">
-      <geom name="ent27_box" type="box" pos="0 0 -50" size="0.0875 0.0875 0.034" rgba="0.2855 0.5611 0.8806 1"/>
-      <geom name="ent27_ell" type="ellipsoid" pos="0 0 0" size="0.0875 0.0875 0.034" rgba="0.2855 0.5611 0.8806 1"/>
+    <body name="ent27" mocap="true" pos="3.4157 0.342 0.9345" euler="0 0 0">
+      <geom name="ent27_box" type="box" pos="0 0 -50" size="0.0885 0.0885 0.0345" rgba="0.3611 0.5306 0.9201 1"/>
+      <geom name="ent27_ell" type="ellipsoid" pos="0 0 0" size="0.0885 0.0885 0.0345" rgba="0.3611 0.5306 0.9201 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="3.8525 1.926 0.4665" euler="0 0 1.5708">
-      <geom name="ent28_box" type="box" pos="0 0 0" size="0.185 0.1305 0.0165" rgba="0.3501 0.347 0.3614 1"/>
-      <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.185 0.1305 0.0165" rgba="0.3501 0.347 0.3614 1"/>
+    <body name="ent28" mocap="true" pos="4.1338 1.3027 0.455" euler="0 0 1.5708">
+      <geom name="ent28_box" type="box" pos="0 0 0" size="0.0425 0.0275 0.005" rgba="0.2227 0.4797 0.7542 1"/>
+      <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.0425 0.0275 0.005" rgba="0.2227 0.4797 0.7542 1"/>
     </body>
-    <body name="ent29" mocap="true" pos="0.353 3.3 0.605" euler="0 0 -1.5708">
-      <geom name="ent29_box" type="box" pos="0 0 0" size="0.0435 0.0285 0.005" rgba="0.1542 0.4903 0.8136 1"/>
-      <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.0435 0.0285 0.005" rgba="0.1542 0.4903 0.8136 1"/>
+    <body name="ent29" mocap="true" pos="4.1338 1.8973 0.4575" euler="0 0 1.5708">
+      <geom name="ent29_box" type="box" pos="0 0 -50" size="0.0245 0.0245 0.0075" rgba="0.7136 0.6144 0.2484 1"/>
+      <geom name="ent29_ell" type="ellipsoid" pos="0 0 0" size="0.0245 0.0245 0.0075" rgba="0.7136 0.6144 0.2484 1"/>
     </body>
-    <body name="ent30" mocap="true" pos="0.625 0.15 0.0975" euler="0 0 0">
-      <geom name="ent30_box" type="box" pos="0 0 -50" size="0.0255 0.0255 0.0075" rgba="0.7484 0.5357 0.2255 1"/>
-      <geom name="ent30_ell" type="ellipsoid" pos="0 0 0" size="0.0255 0.0255 0.0075" rgba="0.7484 0.5357 0.2255 1"/>
+    <body name="ent30" mocap="true" pos="0 0 -50" euler="0 0 0">
+      <geom name="ent30_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+      <geom name="ent30_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
     </body>
     <body name="ent31" mocap="true" pos="0 0 -50" euler="0 0 0">
       <geom name="ent31_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
@@ -263,23 +263,22 @@
     <text name="lacma.ent11" data="Safe"/>
     <text name="lacma.ent13" data="Drawer"/>
     <text name="lacma.ent15" data="FloorLamp on=world spot=0"/>
-    <text name="lacma.ent16" data="Box on=ent05 spot=1"/>
-    <text name="lacma.ent17" data="RemoteControl on=ent00 spot=5"/>
-    <text name="lacma.ent18" data="KeyChain on=ent02 spot=0"/>
-    <text name="lacma.ent19" data="CreditCard on=ent07 spot=0"/>
-    <text name="lacma.ent20" data="Vase on=ent02 spot=5"/>
-    <text name="lacma.ent21" data="Pencil on=ent03 spot=5"/>
-    <text name="lacma.ent22" data="Newspaper on=ent02 spot=1"/>
-    <text name="lacma.ent23" data="Watch on=ent02 spot=4"/>
-    <text name="lacma.ent24" data="Statue on=ent07 spot=2"/>
-    <text name="lacma.ent25" data="CellPhone on=ent01 spot=0"/>
-    <text name="lacma.ent26" data="Laptop on=ent02 spot=3"/>
-    <text name="lacma.ent27" data="Bowl on=ent05 spot=3"/>
-    <text name="lacma.ent28" data="Laptop on=ent02 spot=2"/>
-    <text name="lacma.ent29" data="CreditCard on=ent03 spot=0"/>
-    <text name="lacma.ent30" data="Watch on=ent13 spot=4"/>
+    <text name="lacma.ent16" data="Box on=ent00 spot=3"/>
+    <text name="lacma.ent17" data="RemoteControl on=ent07 spot=0"/>
+    <text name="lacma.ent18" data="KeyChain on=ent02 spot=2"/>
+    <text name="lacma.ent19" data="CreditCard on=ent03 spot=3"/>
+    <text name="lacma.ent20" data="Vase on=ent02 spot=3"/>
+    <text name="lacma.ent21" data="Pencil on=ent07 spot=4"/>
+    <text name="lacma.ent22" data="Newspaper on=ent00 spot=2"/>
+    <text name="lacma.ent23" data="Watch on=ent07 spot=1"/>
+    <text name="lacma.ent24" data="Statue on=ent01 spot=1"/>
+    <text name="lacma.ent25" data="CellPhone on=ent05 spot=5"/>
+    <text name="lacma.ent26" data="Laptop on=ent02 spot=0"/>
+    <text name="lacma.ent27" data="Bowl on=ent05 spot=1"/>
+    <text name="lacma.ent28" data="CreditCard on=ent02 spot=4"/>
+    <text name="lacma.ent29" data="Watch on=ent02 spot=5"/>
   </custom>
   <keyframe>
-    <key name="start" qpos="3.25 1.75 1.5708 0 0 0 0 0"/>
+    <key name="start" qpos="6.5 5.5 0 0 0 0 0 0"/>
   </keyframe>
 </mujoco>

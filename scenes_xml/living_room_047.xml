@@ -143,64 +143,64 @@
       </body>
     </body>
     <body name="ent15" mocap="true" pos="0.2325 0.2325 0.7425" euler="0 0 0">
-      <geom name="ent15_box" type="box" pos="0 0 -50" size="0.1625 0.1625 0.7425" rgba="0.9162 0.7905 0.6099 1"/>
-      <geom name="ent15_ell" type="ellipsoid" pos="0 0 0" size="0.1625 0.1625 0.7425" rgba="0.9162 0.7905 0.6099 1"/>
+      <geom name="ent15_box" type="box" pos="0 0 -50" size="0.1625 0.1625 0.7425" rgba="0.8004 0.8662 0.6405 1"/>
+      <geom name="ent15_ell" type="ellipsoid" pos="0 0 0" size="0.1625 0.1625 0.7425" rgba="0.8004 0.8662 0.6405 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="1.7 6.28 0.583" euler="0 0 3.1416">
-      <geom name="ent16_box" type="box" pos="0 0 0" size="0.186 0.1595 0.133" rgba="0.8088 0.6398 0.3288 1"/>
-      <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.186 0.1595 0.133" rgba="0.8088 0.6398 0.3288 1"/>
+    <body name="ent16" mocap="true" pos="1.242 3.001 0.5685" euler="0 0 1.5708">
+      <geom name="ent16_box" type="box" pos="0 0 0" size="0.166 0.1425 0.1185" rgba="0.6908 0.6588 0.4398 1"/>
+      <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.166 0.1425 0.1185" rgba="0.6908 0.6588 0.4398 1"/>
     </body>
-    <body name="ent17" mocap="true" pos="2.499 6.28 0.462" euler="0 0 3.1416">
-      <geom name="ent17_box" type="box" pos="0 0 0" size="0.0235 0.085 0.012" rgba="0.057 0.153 0.19 1"/>
-      <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.0235 0.085 0.012" rgba="0.057 0.153 0.19 1"/>
+    <body name="ent17" mocap="true" pos="6.488 5.481 0.6115" euler="0 0 1.5708">
+      <geom name="ent17_box" type="box" pos="0 0 0" size="0.023 0.082 0.0115" rgba="0.0759 0.057 0.173 1"/>
+      <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.023 0.082 0.0115" rgba="0.0759 0.057 0.173 1"/>
     </body>
-    <body name="ent18" mocap="true" pos="1.204 3.0565 0.4595" euler="0 0 1.5708">
-      <geom name="ent18_box" type="box" pos="0 0 0" size="0.033 0.019 0.0095" rgba="0.9025 0.7753 0.3405 1"/>
-      <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.033 0.019 0.0095" rgba="0.9025 0.7753 0.3405 1"/>
+    <body name="ent18" mocap="true" pos="1.558 2.299 0.4605" euler="0 0 1.5708">
+      <geom name="ent18_box" type="box" pos="0 0 0" size="0.037 0.021 0.0105" rgba="0.9184 0.8025 0.3253 1"/>
+      <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.037 0.021 0.0105" rgba="0.9184 0.8025 0.3253 1"/>
     </body>
-    <body name="ent19" mocap="true" pos="5.3 6.38 0.6055" euler="0 0 3.1416">
-      <geom name="ent19_box" type="box" pos="0 0 0" size="0.0455 0.0295 0.0055" rgba="0.2237 0.4255 0.7845 1"/>
-      <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.0455 0.0295 0.0055" rgba="0.2237 0.4255 0.7845 1"/>
+    <body name="ent19" mocap="true" pos="5.085 0.2155 0.5555" euler="0 0 0">
+      <geom name="ent19_box" type="box" pos="0 0 0" size="0.0445 0.029 0.0055" rgba="0.2604 0.5237 0.7255 1"/>
+      <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.0445 0.029 0.0055" rgba="0.2604 0.5237 0.7255 1"/>
     </body>
-    <body name="ent20" mocap="true" pos="5.3 0.311 0.6995" euler="0 0 0">
-      <geom name="ent20_box" type="box" pos="0 0 -50" size="0.0745 0.0745 0.1495" rgba="0.2616 0.6482 0.6389 1"/>
-      <geom name="ent20_ell" type="ellipsoid" pos="0 0 0" size="0.0745 0.0745 0.1495" rgba="0.2616 0.6482 0.6389 1"/>
+    <body name="ent20" mocap="true" pos="0.1352 2.1537 1.0375" euler="0 0 -1.5708">
+      <geom name="ent20_box" type="box" pos="0 0 -50" size="0.0685 0.0685 0.1375" rgba="0.2519 0.5616 0.6482 1"/>
+      <geom name="ent20_ell" type="ellipsoid" pos="0 0 0" size="0.0685 0.0685 0.1375" rgba="0.2519 0.5616 0.6482 1"/>
     </body>
-    <body name="ent21" mocap="true" pos="0.941 0.15 0.081" euler="0 0 0">
-      <geom name="ent21_box" type="box" pos="0 0 0" size="0.0465 0.0465 0.051" rgba="0.8995 0.8457 0.8824 1"/>
-      <geom name="ent21_ell" type="ellipsoid" pos="0 0 -50" size="0.0465 0.0465 0.051" rgba="0.8995 0.8457 0.8824 1"/>
+    <body name="ent21" mocap="true" pos="5.1837 6.1125 0.6575" euler="0 0 3.1416">
+      <geom name="ent21_box" type="box" pos="0 0 0" size="0.0525 0.0525 0.0575" rgba="0.8408 0.8995 0.7957 1"/>
+      <geom name="ent21_ell" type="ellipsoid" pos="0 0 -50" size="0.0525 0.0525 0.0575" rgba="0.8408 0.8995 0.7957 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="6.346 5.35 0.7345" euler="0 0 1.5708">
-      <geom name="ent22_box" type="box" pos="0 0 0" size="0.0645 0.0645 0.1345" rgba="0.671 0.713 0.5893 1"/>
-      <geom name="ent22_ell" type="ellipsoid" pos="0 0 -50" size="0.0645 0.0645 0.1345" rgba="0.671 0.713 0.5893 1"/>
+    <body name="ent22" mocap="true" pos="5.4163 6.4225 0.73" euler="0 0 3.1416">
+      <geom name="ent22_box" type="box" pos="0 0 0" size="0.0625 0.0625 0.13" rgba="0.7805 0.621 0.613 1"/>
+      <geom name="ent22_ell" type="ellipsoid" pos="0 0 -50" size="0.0625 0.0625 0.13" rgba="0.7805 0.621 0.613 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="1.596 2.2435 0.466" euler="0 0 1.5708">
-      <geom name="ent23_box" type="box" pos="0 0 0" size="0.179 0.1265 0.016" rgba="0.3746 0.4129 0.4414 1"/>
-      <geom name="ent23_ell" type="ellipsoid" pos="0 0 -50" size="0.179 0.1265 0.016" rgba="0.3746 0.4129 0.4414 1"/>
+    <body name="ent23" mocap="true" pos="1.558 3.001 0.465" euler="0 0 1.5708">
+      <geom name="ent23_box" type="box" pos="0 0 0" size="0.1675 0.1185 0.015" rgba="0.3933 0.3746 0.4429 1"/>
+      <geom name="ent23_ell" type="ellipsoid" pos="0 0 -50" size="0.1675 0.1185 0.015" rgba="0.3933 0.3746 0.4429 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="6.488 0.9 1.2675" euler="0 0 1.5708">
-      <geom name="ent24_box" type="box" pos="0 0 -50" size="0.034 0.034 0.0675" rgba="0.9304 0.8415 0.7842 1"/>
-      <geom name="ent24_ell" type="ellipsoid" pos="0 0 0" size="0.034 0.034 0.0675" rgba="0.9304 0.8415 0.7842 1"/>
+    <body name="ent24" mocap="true" pos="1.242 2.65 0.5255" euler="0 0 1.5708">
+      <geom name="ent24_box" type="box" pos="0 0 -50" size="0.0375 0.0375 0.0755" rgba="0.98 0.8804 0.6915 1"/>
+      <geom name="ent24_ell" type="ellipsoid" pos="0 0 0" size="0.0375 0.0375 0.0755" rgba="0.98 0.8804 0.6915 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="0.12 2.0755 0.936" euler="0 0 -1.5708">
-      <geom name="ent25_box" type="box" pos="0 0 -50" size="0.0925 0.0925 0.036" rgba="0.268 0.5758 0.7803 1"/>
-      <geom name="ent25_ell" type="ellipsoid" pos="0 0 0" size="0.0925 0.0925 0.036" rgba="0.268 0.5758 0.7803 1"/>
+    <body name="ent25" mocap="true" pos="6.4635 0.573 1.2365" euler="0 0 1.5708">
+      <geom name="ent25_box" type="box" pos="0 0 -50" size="0.094 0.094 0.0365" rgba="0.3208 0.468 0.9258 1"/>
+      <geom name="ent25_ell" type="ellipsoid" pos="0 0 0" size="0.094 0.094 0.0365" rgba="0.3208 0.468 0.9258 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="0.421 2.55 0.922" euler="0 0 -1.5708">
-      <geom name="ent26_box" type="box" pos="0 0 0" size="0.1205 0.0875 0.022" rgba="0.6388 0.2304 0.2373 1"/>
-      <geom name="ent26_ell" type="ellipsoid" pos="0 0 -50" size="0.1205 0.0875 0.022" rgba="0.6388 0.2304 0.2373 1"/>
+    <body name="ent26" mocap="true" pos="6.488 5.219 0.6185" euler="0 0 1.5708">
+      <geom name="ent26_box" type="box" pos="0 0 0" size="0.1005 0.073 0.0185" rgba="0.6077 0.2388 0.2804 1"/>
+      <geom name="ent26_ell" type="ellipsoid" pos="0 0 -50" size="0.1005 0.073 0.0185" rgba="0.6077 0.2388 0.2804 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="6.488 0.5295 1.2315" euler="0 0 1.5708">
-      <geom name="ent27_box" type="box" pos="0 0 -50" size="0.081 0.081 0.0315" rgba="0.2863 0.4584 0.8025 1"/>
-      <geom name="ent27_ell" type="ellipsoid" pos="0 0 0" size="0.081 0.081 0.0315" rgba="0.2863 0.4584 0.8025 1"/>
+    <body name="ent27" mocap="true" pos="0.1352 2.9463 0.9345" euler="0 0 -1.5708">
+      <geom name="ent27_box" type="box" pos="0 0 -50" size="0.0885 0.0885 0.0345" rgba="0.2209 0.4863 0.8084 1"/>
+      <geom name="ent27_ell" type="ellipsoid" pos="0 0 0" size="0.0885 0.0885 0.0345" rgba="0.2209 0.4863 0.8084 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="0.901 6.28 0.4625" euler="0 0 3.1416">
-      <geom name="ent28_box" type="box" pos="0 0 0" size="0.0255 0.091 0.0125" rgba="0.0844 0.1151 0.1177 1"/>
-      <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.0255 0.091 0.0125" rgba="0.0844 0.1151 0.1177 1"/>
+    <body name="ent28" mocap="true" pos="4.8617 0.2155 0.562" euler="0 0 0">
+      <geom name="ent28_box" type="box" pos="0 0 0" size="0.0235 0.0845 0.012" rgba="0.0687 0.0844 0.1351 1"/>
+      <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.0235 0.0845 0.012" rgba="0.0687 0.0844 0.1351 1"/>
     </body>
-    <body name="ent29" mocap="true" pos="4.75 0.12 0.5575" euler="0 0 0">
-      <geom name="ent29_box" type="box" pos="0 0 0" size="0.0405 0.076 0.0075" rgba="0.0232 0.1034 0.1367 1"/>
-      <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.0405 0.076 0.0075" rgba="0.0232 0.1034 0.1367 1"/>
+    <body name="ent29" mocap="true" pos="6.4635 0.9 1.2075" euler="0 0 1.5708">
+      <geom name="ent29_box" type="box" pos="0 0 0" size="0.039 0.073 0.0075" rgba="0.1111 0.0232 0.1234 1"/>
+      <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.039 0.073 0.0075" rgba="0.1111 0.0232 0.1234 1"/>
     </body>
     <body name="ent30" mocap="true" pos="0 0 -50" euler="0 0 0">
       <geom name="ent30_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
@@ -261,22 +261,22 @@
     <text name="lacma.ent10" data="Cabinet"/>
     <text name="lacma.ent13" data="Drawer"/>
     <text name="lacma.ent15" data="FloorLamp on=world spot=0"/>
-    <text name="lacma.ent16" data="Box on=ent00 spot=3"/>
-    <text name="lacma.ent17" data="RemoteControl on=ent00 spot=4"/>
-    <text name="lacma.ent18" data="KeyChain on=ent02 spot=2"/>
-    <text name="lacma.ent19" data="CreditCard on=ent07 spot=3"/>
-    <text name="lacma.ent20" data="Vase on=ent01 spot=2"/>
-    <text name="lacma.ent21" data="Mug on=ent10 spot=5"/>
-    <text name="lacma.ent22" data="Statue on=ent03 spot=0"/>
-    <text name="lacma.ent23" data="Laptop on=ent02 spot=4"/>
-    <text name="lacma.ent24" data="Candle on=ent04 spot=0"/>
-    <text name="lacma.ent25" data="Bowl on=ent05 spot=5"/>
-    <text name="lacma.ent26" data="Book on=ent05 spot=0"/>
-    <text name="lacma.ent27" data="Bowl on=ent04 spot=1"/>
-    <text name="lacma.ent28" data="RemoteControl on=ent00 spot=5"/>
-    <text name="lacma.ent29" data="CellPhone on=ent01 spot=3"/>
+    <text name="lacma.ent16" data="Box on=ent02 spot=2"/>
+    <text name="lacma.ent17" data="RemoteControl on=ent03 spot=3"/>
+    <text name="lacma.ent18" data="KeyChain on=ent02 spot=4"/>
+    <text name="lacma.ent19" data="CreditCard on=ent01 spot=3"/>
+    <text name="lacma.ent20" data="Vase on=ent05 spot=5"/>
+    <text name="lacma.ent21" data="Mug on=ent07 spot=1"/>
+    <text name="lacma.ent22" data="Statue on=ent07 spot=4"/>
+    <text name="lacma.ent23" data="Laptop on=ent02 spot=5"/>
+    <text name="lacma.ent24" data="Candle on=ent02 spot=0"/>
+    <text name="lacma.ent25" data="Bowl on=ent04 spot=1"/>
+    <text name="lacma.ent26" data="Book on=ent03 spot=2"/>
+    <text name="lacma.ent27" data="Bowl on=ent05 spot=4"/>
+    <text name="lacma.ent28" data="RemoteControl on=ent01 spot=1"/>
+    <text name="lacma.ent29" data="CellPhone on=ent04 spot=0"/>
   </custom>
   <keyframe>
-    <key name="start" qpos="3.5 0.25 1.5708 0 0 0 0 0"/>
+    <key name="start" qpos="5.75 5 3.1416 0 0 0 0 0"/>
   </keyframe>
 </mujoco>

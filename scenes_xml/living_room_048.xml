@@ -143,96 +143,96 @@
       </body>
     </body>
     <body name="ent15" mocap="true" pos="6.506 0.244 0.7945" euler="0 0 0">
-      <geom name="ent15_box" type="box" pos="0 0 -50" size="0.174 0.174 0.7945" rgba="0.8513 0.7387 0.6671 1"/>
-      <geom name="ent15_ell" type="ellipsoid" pos="0 0 0" size="0.174 0.174 0.7945" rgba="0.8513 0.7387 0.6671 1"/>
+      <geom name="ent15_box" type="box" pos="0 0 -50" size="0.174 0.174 0.7945" rgba="0.8671 0.8209 0.6286 1"/>
+      <geom name="ent15_ell" type="ellipsoid" pos="0 0 0" size="0.174 0.174 0.7945" rgba="0.8671 0.8209 0.6286 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="2.15 2.3925 0.5785" euler="0 0 0">
-      <geom name="ent16_box" type="box" pos="0 0 0" size="0.1795 0.154 0.1285" rgba="0.8095 0.6355 0.3379 1"/>
-      <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.1795 0.154 0.1285" rgba="0.8095 0.6355 0.3379 1"/>
+    <body name="ent16" mocap="true" pos="4.65 4.5123 0.5845" euler="0 0 3.1416">
+      <geom name="ent16_box" type="box" pos="0 0 0" size="0.188 0.161 0.1345" rgba="0.7855 0.5379 0.3672 1"/>
+      <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.188 0.161 0.1345" rgba="0.7855 0.5379 0.3672 1"/>
     </body>
-    <body name="ent17" mocap="true" pos="6.63 3.7355 0.562" euler="0 0 1.5708">
-      <geom name="ent17_box" type="box" pos="0 0 0" size="0.024 0.0865 0.012" rgba="0.1584 0.0892 0.0686 1"/>
-      <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.024 0.0865 0.012" rgba="0.1584 0.0892 0.0686 1"/>
+    <body name="ent17" mocap="true" pos="3.971 4.5123 0.463" euler="0 0 3.1416">
+      <geom name="ent17_box" type="box" pos="0 0 0" size="0.026 0.0945 0.013" rgba="0.0486 0.1918 0.1391 1"/>
+      <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.026 0.0945 0.013" rgba="0.0486 0.1918 0.1391 1"/>
     </body>
-    <body name="ent18" mocap="true" pos="6.63 1.3075 1.211" euler="0 0 1.5708">
-      <geom name="ent18_box" type="box" pos="0 0 0" size="0.038 0.022 0.011" rgba="0.8689 0.6801 0.3717 1"/>
-      <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.038 0.022 0.011" rgba="0.8689 0.6801 0.3717 1"/>
+    <body name="ent18" mocap="true" pos="6.514 4.7172 0.56" euler="0 0 1.5708">
+      <geom name="ent18_box" type="box" pos="0 0 0" size="0.036 0.0205 0.01" rgba="0.7801 0.8217 0.3685 1"/>
+      <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.036 0.0205 0.01" rgba="0.7801 0.8217 0.3685 1"/>
     </body>
-    <body name="ent19" mocap="true" pos="2.576 2.8075 0.4555" euler="0 0 0">
-      <geom name="ent19_box" type="box" pos="0 0 0" size="0.046 0.03 0.0055" rgba="0.2276 0.4847 0.8625 1"/>
-      <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.046 0.03 0.0055" rgba="0.2276 0.4847 0.8625 1"/>
+    <body name="ent19" mocap="true" pos="2.15 2.7637 0.455" euler="0 0 0">
+      <geom name="ent19_box" type="box" pos="0 0 0" size="0.044 0.0285 0.005" rgba="0.2625 0.4389 0.8127 1"/>
+      <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.044 0.0285 0.005" rgba="0.2625 0.4389 0.8127 1"/>
     </body>
-    <body name="ent20" mocap="true" pos="6.471 1.7 1.3295" euler="0 0 1.5708">
-      <geom name="ent20_box" type="box" pos="0 0 -50" size="0.0645 0.0645 0.1295" rgba="0.2939 0.6033 0.6557 1"/>
-      <geom name="ent20_ell" type="ellipsoid" pos="0 0 0" size="0.0645 0.0645 0.1295" rgba="0.2939 0.6033 0.6557 1"/>
+    <body name="ent20" mocap="true" pos="1.786 2.4363 0.589" euler="0 0 0">
+      <geom name="ent20_box" type="box" pos="0 0 -50" size="0.0695 0.0695 0.139" rgba="0.3033 0.6557 0.6118 1"/>
+      <geom name="ent20_ell" type="ellipsoid" pos="0 0 0" size="0.0695 0.0695 0.139" rgba="0.3033 0.6557 0.6118 1"/>
     </body>
-    <body name="ent21" mocap="true" pos="0.12 1.385 0.605" euler="0 0 -1.5708">
-      <geom name="ent21_box" type="box" pos="0 0 0" size="0.0865 0.005 0.005" rgba="0.935 0.8717 0.1528 1"/>
-      <geom name="ent21_ell" type="ellipsoid" pos="0 0 -50" size="0.0865 0.005 0.005" rgba="0.935 0.8717 0.1528 1"/>
+    <body name="ent21" mocap="true" pos="6.4508 1.7 1.205" euler="0 0 1.5708">
+      <geom name="ent21_box" type="box" pos="0 0 0" size="0.0835 0.005 0.005" rgba="0.98 0.7549 0.1752 1"/>
+      <geom name="ent21_ell" type="ellipsoid" pos="0 0 -50" size="0.0835 0.005 0.005" rgba="0.98 0.7549 0.1752 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="0.316 2.8795 0.063" euler="0 0 -1.5708">
-      <geom name="ent22_box" type="box" pos="0 0 -50" size="0.085 0.085 0.033" rgba="0.305 0.4745 0.8257 1"/>
-      <geom name="ent22_ell" type="ellipsoid" pos="0 0 0" size="0.085 0.085 0.033" rgba="0.305 0.4745 0.8257 1"/>
+    <body name="ent22" mocap="true" pos="6.6502 2.0417 1.235" euler="0 0 1.5708">
+      <geom name="ent22_box" type="box" pos="0 0 -50" size="0.0905 0.0905 0.035" rgba="0.2745 0.4757 0.7716 1"/>
+      <geom name="ent22_ell" type="ellipsoid" pos="0 0 0" size="0.0905 0.0905 0.035" rgba="0.2745 0.4757 0.7716 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="6.63 2.0925 1.207" euler="0 0 1.5708">
-      <geom name="ent23_box" type="box" pos="0 0 -50" size="0.0225 0.0225 0.007" rgba="0.7088 0.6415 0.1772 1"/>
-      <geom name="ent23_ell" type="ellipsoid" pos="0 0 0" size="0.0225 0.0225 0.007" rgba="0.7088 0.6415 0.1772 1"/>
+    <body name="ent23" mocap="true" pos="0.0783 1.3825 0.6075" euler="0 0 -1.5708">
+      <geom name="ent23_box" type="box" pos="0 0 -50" size="0.0255 0.0255 0.0075" rgba="0.6772 0.5374 0.1705 1"/>
+      <geom name="ent23_ell" type="ellipsoid" pos="0 0 0" size="0.0255 0.0255 0.0075" rgba="0.6772 0.5374 0.1705 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="5.5485 4.553 0.4615" euler="0 0 3.1416">
-      <geom name="ent24_box" type="box" pos="0 0 0" size="0.023 0.083 0.0115" rgba="0.1542 0.0696 0.1845 1"/>
-      <geom name="ent24_ell" type="ellipsoid" pos="0 0 -50" size="0.023 0.083 0.0115" rgba="0.1542 0.0696 0.1845 1"/>
+    <body name="ent24" mocap="true" pos="2.25 4.5738 0.463" euler="0 0 3.1416">
+      <geom name="ent24_box" type="box" pos="0 0 0" size="0.026 0.094 0.013" rgba="0.0696 0.1645 0.1325 1"/>
+      <geom name="ent24_ell" type="ellipsoid" pos="0 0 -50" size="0.026 0.094 0.013" rgba="0.0696 0.1645 0.1325 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="6.398 3.7355 0.5575" euler="0 0 1.5708">
-      <geom name="ent25_box" type="box" pos="0 0 0" size="0.0395 0.0745 0.0075" rgba="0.1521 0.0793 0.1144 1"/>
-      <geom name="ent25_ell" type="ellipsoid" pos="0 0 -50" size="0.0395 0.0745 0.0075" rgba="0.1521 0.0793 0.1144 1"/>
+    <body name="ent25" mocap="true" pos="2.514 2.7637 0.458" euler="0 0 0">
+      <geom name="ent25_box" type="box" pos="0 0 0" size="0.0425 0.08 0.008" rgba="0.0944 0.1395 0.0971 1"/>
+      <geom name="ent25_ell" type="ellipsoid" pos="0 0 -50" size="0.0425 0.08 0.008" rgba="0.0944 0.1395 0.0971 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="1.724 2.3925 0.458" euler="0 0 0">
-      <geom name="ent26_box" type="box" pos="0 0 -50" size="0.026 0.026 0.008" rgba="0.644 0.5338 0.1342 1"/>
-      <geom name="ent26_ell" type="ellipsoid" pos="0 0 0" size="0.026 0.026 0.008" rgba="0.644 0.5338 0.1342 1"/>
+    <body name="ent26" mocap="true" pos="6.514 3.7379 0.557" euler="0 0 1.5708">
+      <geom name="ent26_box" type="box" pos="0 0 -50" size="0.0235 0.0235 0.007" rgba="0.6338 0.5342 0.1751 1"/>
+      <geom name="ent26_ell" type="ellipsoid" pos="0 0 0" size="0.0235 0.0235 0.007" rgba="0.6338 0.5342 0.1751 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="1.724 2.8075 0.571" euler="0 0 0">
-      <geom name="ent27_box" type="box" pos="0 0 0" size="0.058 0.058 0.121" rgba="0.7197 0.7179 0.5507 1"/>
-      <geom name="ent27_ell" type="ellipsoid" pos="0 0 -50" size="0.058 0.058 0.121" rgba="0.7197 0.7179 0.5507 1"/>
+    <body name="ent27" mocap="true" pos="0.0783 1.6175 0.7205" euler="0 0 -1.5708">
+      <geom name="ent27_box" type="box" pos="0 0 0" size="0.0575 0.0575 0.1205" rgba="0.7007 0.7359 0.6411 1"/>
+      <geom name="ent27_ell" type="ellipsoid" pos="0 0 -50" size="0.0575 0.0575 0.1205" rgba="0.7007 0.7359 0.6411 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="3.7805 0.394 0.1005" euler="0 0 0">
-      <geom name="ent28_box" type="box" pos="0 0 0" size="0.0365 0.021 0.0105" rgba="0.9192 0.7813 0.328 1"/>
-      <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.0365 0.021 0.0105" rgba="0.9192 0.7813 0.328 1"/>
+    <body name="ent28" mocap="true" pos="2.514 2.4363 0.461" euler="0 0 0">
+      <geom name="ent28_box" type="box" pos="0 0 0" size="0.038 0.0215 0.011" rgba="0.8813 0.778 0.3433 1"/>
+      <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.038 0.0215 0.011" rgba="0.8813 0.778 0.3433 1"/>
     </body>
-    <body name="ent29" mocap="true" pos="0.12 1.5 0.608" euler="0 0 -1.5708">
-      <geom name="ent29_box" type="box" pos="0 0 0" size="0.042 0.079 0.008" rgba="0.0224 0.1616 0.0453 1"/>
-      <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.042 0.079 0.008" rgba="0.0224 0.1616 0.0453 1"/>
+    <body name="ent29" mocap="true" pos="6.514 4.2276 0.557" euler="0 0 1.5708">
+      <geom name="ent29_box" type="box" pos="0 0 0" size="0.036 0.0675 0.007" rgba="0.0253 0.1253 0.1177 1"/>
+      <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.036 0.0675 0.007" rgba="0.0253 0.1253 0.1177 1"/>
     </body>
-    <body name="ent30" mocap="true" pos="0.15 2.6205 0.0865" euler="0 0 -1.5708">
-      <geom name="ent30_box" type="box" pos="0 0 0" size="0.0515 0.0515 0.0565" rgba="0.8391 0.945 0.7762 1"/>
-      <geom name="ent30_ell" type="ellipsoid" pos="0 0 -50" size="0.0515 0.0515 0.0565" rgba="0.8391 0.945 0.7762 1"/>
+    <body name="ent30" mocap="true" pos="6.6502 1.7 1.251" euler="0 0 1.5708">
+      <geom name="ent30_box" type="box" pos="0 0 0" size="0.046 0.046 0.051" rgba="0.945 0.8262 0.8587 1"/>
+      <geom name="ent30_ell" type="ellipsoid" pos="0 0 -50" size="0.046 0.046 0.051" rgba="0.945 0.8262 0.8587 1"/>
     </body>
-    <body name="ent31" mocap="true" pos="6.63 4.9645 0.5575" euler="0 0 1.5708">
-      <geom name="ent31_box" type="box" pos="0 0 0" size="0.0405 0.076 0.0075" rgba="0.0757 0.1614 0.1041 1"/>
-      <geom name="ent31_ell" type="ellipsoid" pos="0 0 -50" size="0.0405 0.076 0.0075" rgba="0.0757 0.1614 0.1041 1"/>
+    <body name="ent31" mocap="true" pos="2.15 2.4363 0.4575" euler="0 0 0">
+      <geom name="ent31_box" type="box" pos="0 0 0" size="0.039 0.0725 0.0075" rgba="0.0841 0.1467 0.1325 1"/>
+      <geom name="ent31_ell" type="ellipsoid" pos="0 0 -50" size="0.039 0.0725 0.0075" rgba="0.0841 0.1467 0.1325 1"/>
     </body>
-    <body name="ent32" mocap="true" pos="5.5485 5.03 0.5825" euler="0 0 3.1416">
-      <geom name="ent32_box" type="box" pos="0 0 0" size="0.185 0.159 0.1325" rgba="0.6817 0.6129 0.3217 1"/>
-      <geom name="ent32_ell" type="ellipsoid" pos="0 0 -50" size="0.185 0.159 0.1325" rgba="0.6817 0.6129 0.3217 1"/>
+    <body name="ent32" mocap="true" pos="1.786 2.7637 0.5645" euler="0 0 0">
+      <geom name="ent32_box" type="box" pos="0 0 0" size="0.16 0.137 0.1145" rgba="0.7629 0.5217 0.3747 1"/>
+      <geom name="ent32_ell" type="ellipsoid" pos="0 0 -50" size="0.16 0.137 0.1145" rgba="0.7629 0.5217 0.3747 1"/>
     </body>
-    <body name="ent33" mocap="true" pos="6.471 1.3075 1.2485" euler="0 0 1.5708">
-      <geom name="ent33_box" type="box" pos="0 0 0" size="0.097 0.058 0.0485" rgba="0.5431 0.8188 0.8305 1"/>
-      <geom name="ent33_ell" type="ellipsoid" pos="0 0 -50" size="0.097 0.058 0.0485" rgba="0.5431 0.8188 0.8305 1"/>
+    <body name="ent33" mocap="true" pos="0.235 1.6175 0.6465" euler="0 0 -1.5708">
+      <geom name="ent33_box" type="box" pos="0 0 0" size="0.093 0.0555 0.0465" rgba="0.5805 0.7937 0.7926 1"/>
+      <geom name="ent33_ell" type="ellipsoid" pos="0 0 -50" size="0.093 0.0555 0.0465" rgba="0.5805 0.7937 0.7926 1"/>
     </body>
-    <body name="ent34" mocap="true" pos="4.0195 0.15 0.098" euler="0 0 0">
-      <geom name="ent34_box" type="box" pos="0 0 -50" size="0.0265 0.0265 0.008" rgba="0.6975 0.6405 0.1864 1"/>
-      <geom name="ent34_ell" type="ellipsoid" pos="0 0 0" size="0.0265 0.0265 0.008" rgba="0.6975 0.6405 0.1864 1"/>
+    <body name="ent34" mocap="true" pos="6.6502 1.3583 1.2075" euler="0 0 1.5708">
+      <geom name="ent34_box" type="box" pos="0 0 -50" size="0.025 0.025 0.0075" rgba="0.7405 0.5864 0.135 1"/>
+      <geom name="ent34_ell" type="ellipsoid" pos="0 0 0" size="0.025 0.025 0.0075" rgba="0.7405 0.5864 0.135 1"/>
     </body>
-    <body name="ent35" mocap="true" pos="0.316 2.6205 0.0805" euler="0 0 -1.5708">
-      <geom name="ent35_box" type="box" pos="0 0 0" size="0.046 0.046 0.0505" rgba="0.9356 0.8405 0.8284 1"/>
-      <geom name="ent35_ell" type="ellipsoid" pos="0 0 -50" size="0.046 0.046 0.0505" rgba="0.9356 0.8405 0.8284 1"/>
+    <body name="ent35" mocap="true" pos="0.3917 1.6175 0.6575" euler="0 0 -1.5708">
+      <geom name="ent35_box" type="box" pos="0 0 0" size="0.052 0.052 0.0575" rgba="0.8784 0.9391 0.8226 1"/>
+      <geom name="ent35_ell" type="ellipsoid" pos="0 0 -50" size="0.052 0.052 0.0575" rgba="0.8784 0.9391 0.8226 1"/>
     </body>
-    <body name="ent36" mocap="true" pos="2.25 5.03 0.513" euler="0 0 3.1416">
-      <geom name="ent36_box" type="box" pos="0 0 -50" size="0.236 0.1835 0.063" rgba="0.8744 0.8673 0.5884 1"/>
-      <geom name="ent36_ell" type="ellipsoid" pos="0 0 0" size="0.236 0.1835 0.063" rgba="0.8744 0.8673 0.5884 1"/>
+    <body name="ent36" mocap="true" pos="5.329 4.5123 0.508" euler="0 0 3.1416">
+      <geom name="ent36_box" type="box" pos="0 0 -50" size="0.218 0.1695 0.058" rgba="0.9673 0.7884 0.6028 1"/>
+      <geom name="ent36_ell" type="ellipsoid" pos="0 0 0" size="0.218 0.1695 0.058" rgba="0.9673 0.7884 0.6028 1"/>
     </body>
-    <body name="ent37" mocap="true" pos="6.398 4.35 0.5575" euler="0 0 1.5708">
-      <geom name="ent37_box" type="box" pos="0 0 -50" size="0.025 0.025 0.0075" rgba="0.667 0.5699 0.2514 1"/>
-      <geom name="ent37_ell" type="ellipsoid" pos="0 0 0" size="0.025 0.025 0.0075" rgba="0.667 0.5699 0.2514 1"/>
+    <body name="ent37" mocap="true" pos="6.4508 2.0417 1.207" euler="0 0 1.5708">
+      <geom name="ent37_box" type="box" pos="0 0 -50" size="0.024 0.024 0.007" rgba="0.7514 0.5415 0.1415 1"/>
+      <geom name="ent37_ell" type="ellipsoid" pos="0 0 0" size="0.024 0.024 0.007" rgba="0.7514 0.5415 0.1415 1"/>
     </body>
     <body name="ent38" mocap="true" pos="0 0 -50" euler="0 0 0">
       <geom name="ent38_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
@@ -261,30 +261,30 @@
     <text name="lacma.ent10" data="Cabinet"/>
     <text name="lacma.ent13" data="Drawer"/>
     <text name="lacma.ent15" data="FloorLamp on=world spot=0"/>
-    <text name="lacma.ent16" data="Box on=ent02 spot=3"/>
-    <text name="lacma.ent17" data="RemoteControl on=ent01 spot=4"/>
-    <text name="lacma.ent18" data="KeyChain on=ent05 spot=4"/>
-    <text name="lacma.ent19" data="CreditCard on=ent02 spot=2"/>
-    <text name="lacma.ent20" data="Vase on=ent05 spot=0"/>
-    <text name="lacma.ent21" data="Pencil on=ent03 spot=5"/>
-    <text name="lacma.ent22" data="Bowl on=ent10 spot=1"/>
-    <text name="lacma.ent23" data="Watch on=ent05 spot=5"/>
-    <text name="lacma.ent24" data="RemoteControl on=ent00 spot=1"/>
-    <text name="lacma.ent25" data="CellPhone on=ent01 spot=1"/>
-    <text name="lacma.ent26" data="Watch on=ent02 spot=4"/>
-    <text name="lacma.ent27" data="Statue on=ent02 spot=1"/>
-    <text name="lacma.ent28" data="KeyChain on=ent13 spot=1"/>
-    <text name="lacma.ent29" data="CellPhone on=ent03 spot=3"/>
-    <text name="lacma.ent30" data="Mug on=ent10 spot=5"/>
-    <text name="lacma.ent31" data="CellPhone on=ent01 spot=5"/>
-    <text name="lacma.ent32" data="Box on=ent00 spot=4"/>
-    <text name="lacma.ent33" data="TissueBox on=ent05 spot=1"/>
-    <text name="lacma.ent34" data="Watch on=ent13 spot=5"/>
-    <text name="lacma.ent35" data="Mug on=ent10 spot=2"/>
-    <text name="lacma.ent36" data="Pillow on=ent04 spot=3"/>
-    <text name="lacma.ent37" data="Watch on=ent01 spot=0"/>
+    <text name="lacma.ent16" data="Box on=ent00 spot=0"/>
+    <text name="lacma.ent17" data="RemoteControl on=ent00 spot=2"/>
+    <text name="lacma.ent18" data="KeyChain on=ent01 spot=3"/>
+    <text name="lacma.ent19" data="CreditCard on=ent02 spot=0"/>
+    <text name="lacma.ent20" data="Vase on=ent02 spot=4"/>
+    <text name="lacma.ent21" data="Pencil on=ent05 spot=0"/>
+    <text name="lacma.ent22" data="Bowl on=ent05 spot=5"/>
+    <text name="lacma.ent23" data="Watch on=ent03 spot=5"/>
+    <text name="lacma.ent24" data="RemoteControl on=ent04 spot=0"/>
+    <text name="lacma.ent25" data="CellPhone on=ent02 spot=2"/>
+    <text name="lacma.ent26" data="Watch on=ent01 spot=4"/>
+    <text name="lacma.ent27" data="Statue on=ent03 spot=4"/>
+    <text name="lacma.ent28" data="KeyChain on=ent02 spot=5"/>
+    <text name="lacma.ent29" data="CellPhone on=ent01 spot=0"/>
+    <text name="lacma.ent30" data="Mug on=ent05 spot=3"/>
+    <text name="lacma.ent31" data="CellPhone on=ent02 spot=3"/>
+    <text name="lacma.ent32" data="Box on=ent02 spot=1"/>
+    <text name="lacma.ent33" data="TissueBox on=ent03 spot=2"/>
+    <text name="lacma.ent34" data="Watch on=ent05 spot=4"/>
+    <text name="lacma.ent35" data="Mug on=ent03 spot=0"/>
+    <text name="lacma.ent36" data="Pillow on=ent00 spot=1"/>
+    <text name="lacma.ent37" data="Watch on=ent05 spot=2"/>
   </custom>
   <keyframe>
-    <key name="start" qpos="0.5 4 0 0 0 0 0 0"/>
+    <key name="start" qpos="2 1.25 1.5708 0 0 0 0 0"/>
   </keyframe>
 </mujoco>

@@ -142,69 +142,69 @@
         <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.09 0.12 0.015" rgba="0.35 0.35 0.35 1"/>
       </body>
     </body>
-    <body name="ent15" mocap="true" pos="0.229 4.521 0.728" euler="0 0 0">
-      <geom name="ent15_box" type="box" pos="0 0 -50" size="0.159 0.159 0.728" rgba="0.9149 0.7862 0.5852 1"/>
-      <geom name="ent15_ell" type="ellipsoid" pos="0 0 0" size="0.159 0.159 0.728" rgba="0.9149 0.7862 0.5852 1"/>
+    <body name="ent15" mocap="true" pos="5.771 4.521 0.728" euler="0 0 0">
+      <geom name="ent15_box" type="box" pos="0 0 -50" size="0.159 0.159 0.728" rgba="0.7852 0.8252 0.6022 1"/>
+      <geom name="ent15_ell" type="ellipsoid" pos="0 0 0" size="0.159 0.159 0.728" rgba="0.7852 0.8252 0.6022 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="3.0395 3.394 0.579" euler="0 0 0">
-      <geom name="ent16_box" type="box" pos="0 0 0" size="0.1805 0.1545 0.129" rgba="0.7279 0.6624 0.4092 1"/>
-      <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.1805 0.1545 0.129" rgba="0.7279 0.6624 0.4092 1"/>
+    <body name="ent16" mocap="true" pos="4.851 0.3865 0.5715" euler="0 0 0">
+      <geom name="ent16_box" type="box" pos="0 0 0" size="0.17 0.146 0.1215" rgba="0.7592 0.636 0.3332 1"/>
+      <geom name="ent16_ell" type="ellipsoid" pos="0 0 -50" size="0.17 0.146 0.1215" rgba="0.7592 0.636 0.3332 1"/>
     </body>
-    <body name="ent17" mocap="true" pos="5.0815 0.22 0.463" euler="0 0 0">
-      <geom name="ent17_box" type="box" pos="0 0 0" size="0.026 0.094 0.013" rgba="0.0532 0.049 0.207 1"/>
-      <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.026 0.094 0.013" rgba="0.0532 0.049 0.207 1"/>
+    <body name="ent17" mocap="true" pos="5.8673 2.327 0.6115" euler="0 0 1.5708">
+      <geom name="ent17_box" type="box" pos="0 0 0" size="0.023 0.082 0.0115" rgba="0.187 0.1174 0.1298 1"/>
+      <geom name="ent17_ell" type="ellipsoid" pos="0 0 -50" size="0.023 0.082 0.0115" rgba="0.187 0.1174 0.1298 1"/>
     </body>
-    <body name="ent18" mocap="true" pos="0.281 2.3 0.1" euler="0 0 -1.5708">
-      <geom name="ent18_box" type="box" pos="0 0 0" size="0.035 0.02 0.01" rgba="0.7927 0.823 0.3173 1"/>
-      <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.035 0.02 0.01" rgba="0.7927 0.823 0.3173 1"/>
+    <body name="ent18" mocap="true" pos="5.8673 1.973 0.6095" euler="0 0 1.5708">
+      <geom name="ent18_box" type="box" pos="0 0 0" size="0.0325 0.0185 0.0095" rgba="0.8673 0.7959 0.2686 1"/>
+      <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.0325 0.0185 0.0095" rgba="0.8673 0.7959 0.2686 1"/>
     </body>
-    <body name="ent19" mocap="true" pos="2.3605 3.706 0.4555" euler="0 0 0">
-      <geom name="ent19_box" type="box" pos="0 0 0" size="0.045 0.029 0.0055" rgba="0.1686 0.5004 0.857 1"/>
-      <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.045 0.029 0.0055" rgba="0.1686 0.5004 0.857 1"/>
+    <body name="ent19" mocap="true" pos="0.0755 1.8133 0.605" euler="0 0 -1.5708">
+      <geom name="ent19_box" type="box" pos="0 0 0" size="0.0425 0.0275 0.005" rgba="0.257 0.4378 0.8786 1"/>
+      <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.0425 0.0275 0.005" rgba="0.257 0.4378 0.8786 1"/>
     </body>
-    <body name="ent20" mocap="true" pos="5.88 2.0045 0.729" euler="0 0 1.5708">
-      <geom name="ent20_box" type="box" pos="0 0 -50" size="0.0645 0.0645 0.129" rgba="0.2759 0.646 0.5947 1"/>
-      <geom name="ent20_ell" type="ellipsoid" pos="0 0 0" size="0.0645 0.0645 0.129" rgba="0.2759 0.646 0.5947 1"/>
+    <body name="ent20" mocap="true" pos="2.4083 0.2345 0.686" euler="0 0 0">
+      <geom name="ent20_box" type="box" pos="0 0 -50" size="0.068 0.068 0.136" rgba="0.2947 0.6023 0.6704 1"/>
+      <geom name="ent20_ell" type="ellipsoid" pos="0 0 0" size="0.068 0.068 0.136" rgba="0.2947 0.6023 0.6704 1"/>
     </body>
-    <body name="ent21" mocap="true" pos="0.12 1.5935 0.7255" euler="0 0 -1.5708">
-      <geom name="ent21_box" type="box" pos="0 0 0" size="0.06 0.06 0.1255" rgba="0.8204 0.6717 0.6358 1"/>
-      <geom name="ent21_ell" type="ellipsoid" pos="0 0 -50" size="0.06 0.06 0.1255" rgba="0.8204 0.6717 0.6358 1"/>
+    <body name="ent21" mocap="true" pos="0.3775 1.8133 0.7205" euler="0 0 -1.5708">
+      <geom name="ent21_box" type="box" pos="0 0 0" size="0.058 0.058 0.1205" rgba="0.7858 0.7187 0.6048 1"/>
+      <geom name="ent21_ell" type="ellipsoid" pos="0 0 -50" size="0.058 0.058 0.1205" rgba="0.7858 0.7187 0.6048 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="3.0395 3.706 0.578" euler="0 0 0">
-      <geom name="ent22_box" type="box" pos="0 0 0" size="0.179 0.1535 0.128" rgba="0.6802 0.5501 0.4686 1"/>
-      <geom name="ent22_ell" type="ellipsoid" pos="0 0 -50" size="0.179 0.1535 0.128" rgba="0.6802 0.5501 0.4686 1"/>
+    <body name="ent22" mocap="true" pos="2.7 3.688 0.564" euler="0 0 0">
+      <geom name="ent22_box" type="box" pos="0 0 0" size="0.1595 0.137 0.114" rgba="0.8186 0.6394 0.3609 1"/>
+      <geom name="ent22_ell" type="ellipsoid" pos="0 0 -50" size="0.1595 0.137 0.114" rgba="0.8186 0.6394 0.3609 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="5.589 2.0045 0.621" euler="0 0 1.5708">
-      <geom name="ent23_box" type="box" pos="0 0 0" size="0.1155 0.084 0.021" rgba="0.5609 0.1924 0.1763 1"/>
-      <geom name="ent23_ell" type="ellipsoid" pos="0 0 -50" size="0.1155 0.084 0.021" rgba="0.5609 0.1924 0.1763 1"/>
+    <body name="ent23" mocap="true" pos="1.435 0.2345 0.57" euler="0 0 0">
+      <geom name="ent23_box" type="box" pos="0 0 0" size="0.109 0.079 0.02" rgba="0.5263 0.1416 0.2672 1"/>
+      <geom name="ent23_ell" type="ellipsoid" pos="0 0 -50" size="0.109 0.079 0.02" rgba="0.5263 0.1416 0.2672 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="2.7 3.394 0.566" euler="0 0 0">
-      <geom name="ent24_box" type="box" pos="0 0 0" size="0.162 0.139 0.116" rgba="0.7734 0.6414 0.3908 1"/>
-      <geom name="ent24_ell" type="ellipsoid" pos="0 0 -50" size="0.162 0.139 0.116" rgba="0.7734 0.6414 0.3908 1"/>
+    <body name="ent24" mocap="true" pos="4.15 0.7595 0.5785" euler="0 0 0">
+      <geom name="ent24_box" type="box" pos="0 0 0" size="0.18 0.1545 0.1285" rgba="0.7408 0.6681 0.476 1"/>
+      <geom name="ent24_ell" type="ellipsoid" pos="0 0 -50" size="0.18 0.1545 0.1285" rgba="0.7408 0.6681 0.476 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="0.333 1.7 0.676" euler="0 0 -1.5708">
-      <geom name="ent25_box" type="box" pos="0 0 -50" size="0.038 0.038 0.076" rgba="0.98 0.9056 0.685 1"/>
-      <geom name="ent25_ell" type="ellipsoid" pos="0 0 0" size="0.038 0.038 0.076" rgba="0.98 0.9056 0.685 1"/>
+    <body name="ent25" mocap="true" pos="0.3775 1.5867 0.6705" euler="0 0 -1.5708">
+      <geom name="ent25_box" type="box" pos="0 0 -50" size="0.035 0.035 0.0705" rgba="0.885 0.9778 0.7905 1"/>
+      <geom name="ent25_ell" type="ellipsoid" pos="0 0 0" size="0.035 0.035 0.0705" rgba="0.885 0.9778 0.7905 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="5.88 2.15 0.655" euler="0 0 1.5708">
-      <geom name="ent26_box" type="box" pos="0 0 0" size="0.1095 0.066 0.055" rgba="0.6211 0.7501 0.8741 1"/>
-      <geom name="ent26_ell" type="ellipsoid" pos="0 0 -50" size="0.1095 0.066 0.055" rgba="0.6211 0.7501 0.8741 1"/>
+    <body name="ent26" mocap="true" pos="5.8673 2.15 0.6515" euler="0 0 1.5708">
+      <geom name="ent26_box" type="box" pos="0 0 0" size="0.1025 0.0615 0.0515" rgba="0.6241 0.7663 0.915 1"/>
+      <geom name="ent26_ell" type="ellipsoid" pos="0 0 -50" size="0.1025 0.0615 0.0515" rgba="0.6241 0.7663 0.915 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="2.3605 3.394 0.4655" euler="0 0 0">
-      <geom name="ent27_box" type="box" pos="0 0 0" size="0.1735 0.1225 0.0155" rgba="0.415 0.3036 0.3262 1"/>
-      <geom name="ent27_ell" type="ellipsoid" pos="0 0 -50" size="0.1735 0.1225 0.0155" rgba="0.415 0.3036 0.3262 1"/>
+    <body name="ent27" mocap="true" pos="2.7 3.412 0.464" euler="0 0 0">
+      <geom name="ent27_box" type="box" pos="0 0 0" size="0.16 0.113 0.014" rgba="0.2962 0.4247 0.4195 1"/>
+      <geom name="ent27_ell" type="ellipsoid" pos="0 0 -50" size="0.16 0.113 0.014" rgba="0.2962 0.4247 0.4195 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="0.12 1.7 0.622" euler="0 0 -1.5708">
-      <geom name="ent28_box" type="box" pos="0 0 0" size="0.1205 0.0875 0.022" rgba="0.5659 0.1661 0.2214 1"/>
-      <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.1205 0.0875 0.022" rgba="0.5659 0.1661 0.2214 1"/>
+    <body name="ent28" mocap="true" pos="3.0063 3.688 0.469" euler="0 0 0">
+      <geom name="ent28_box" type="box" pos="0 0 0" size="0.1055 0.0765 0.019" rgba="0.5661 0.1714 0.3289 1"/>
+      <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.1055 0.0765 0.019" rgba="0.5661 0.1714 0.3289 1"/>
     </body>
-    <body name="ent29" mocap="true" pos="4.15 0.22 0.516" euler="0 0 0">
-      <geom name="ent29_box" type="box" pos="0 0 -50" size="0.247 0.1925 0.066" rgba="0.825 0.7516 0.5287 1"/>
-      <geom name="ent29_ell" type="ellipsoid" pos="0 0 0" size="0.247 0.1925 0.066" rgba="0.825 0.7516 0.5287 1"/>
+    <body name="ent29" mocap="true" pos="3.449 0.3865 0.5045" euler="0 0 0">
+      <geom name="ent29_box" type="box" pos="0 0 -50" size="0.204 0.1585 0.0545" rgba="0.8287 0.8685 0.6668 1"/>
+      <geom name="ent29_ell" type="ellipsoid" pos="0 0 0" size="0.204 0.1585 0.0545" rgba="0.8287 0.8685 0.6668 1"/>
     </body>
-    <body name="ent30" mocap="true" pos="1.8 0.349 0.5555" euler="0 0 0">
-      <geom name="ent30_box" type="box" pos="0 0 0" size="0.046 0.03 0.0055" rgba="0.1892 0.5775 0.7585 1"/>
-      <geom name="ent30_ell" type="ellipsoid" pos="0 0 -50" size="0.046 0.03 0.0055" rgba="0.1892 0.5775 0.7585 1"/>
+    <body name="ent30" mocap="true" pos="1.6783 0.2345 0.555" euler="0 0 0">
+      <geom name="ent30_box" type="box" pos="0 0 0" size="0.042 0.027 0.005" rgba="0.2775 0.4585 0.7688 1"/>
+      <geom name="ent30_ell" type="ellipsoid" pos="0 0 -50" size="0.042 0.027 0.005" rgba="0.2775 0.4585 0.7688 1"/>
     </body>
     <body name="ent31" mocap="true" pos="0 0 -50" euler="0 0 0">
       <geom name="ent31_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
@@ -261,23 +261,23 @@
     <text name="lacma.ent11" data="Safe"/>
     <text name="lacma.ent13" data="Drawer"/>
     <text name="lacma.ent15" data="FloorLamp on=world spot=0"/>
-    <text name="lacma.ent16" data="Box on=ent02 spot=5"/>
-    <text name="lacma.ent17" data="RemoteControl on=ent00 spot=5"/>
-    <text name="lacma.ent18" data="KeyChain on=ent13 spot=0"/>
-    <text name="lacma.ent19" data="CreditCard on=ent02 spot=1"/>
-    <text name="lacma.ent20" data="Vase on=ent03 spot=4"/>
-    <text name="lacma.ent21" data="Statue on=ent05 spot=5"/>
-    <text name="lacma.ent22" data="Box on=ent02 spot=2"/>
-    <text name="lacma.ent23" data="Book on=ent03 spot=1"/>
-    <text name="lacma.ent24" data="Box on=ent02 spot=3"/>
-    <text name="lacma.ent25" data="Candle on=ent05 spot=0"/>
+    <text name="lacma.ent16" data="Box on=ent00 spot=5"/>
+    <text name="lacma.ent17" data="RemoteControl on=ent03 spot=5"/>
+    <text name="lacma.ent18" data="KeyChain on=ent03 spot=4"/>
+    <text name="lacma.ent19" data="CreditCard on=ent05 spot=4"/>
+    <text name="lacma.ent20" data="Vase on=ent01 spot=5"/>
+    <text name="lacma.ent21" data="Statue on=ent05 spot=0"/>
+    <text name="lacma.ent22" data="Box on=ent02 spot=0"/>
+    <text name="lacma.ent23" data="Book on=ent01 spot=2"/>
+    <text name="lacma.ent24" data="Box on=ent00 spot=0"/>
+    <text name="lacma.ent25" data="Candle on=ent05 spot=1"/>
     <text name="lacma.ent26" data="TissueBox on=ent03 spot=3"/>
-    <text name="lacma.ent27" data="Laptop on=ent02 spot=4"/>
-    <text name="lacma.ent28" data="Book on=ent05 spot=3"/>
-    <text name="lacma.ent29" data="Pillow on=ent00 spot=3"/>
+    <text name="lacma.ent27" data="Laptop on=ent02 spot=3"/>
+    <text name="lacma.ent28" data="Book on=ent02 spot=2"/>
+    <text name="lacma.ent29" data="Pillow on=ent00 spot=4"/>
     <text name="lacma.ent30" data="CreditCard on=ent01 spot=0"/>
   </custom>
   <keyframe>
-    <key name="start" qpos="5.25 3.5 3.1416 0 0 0 0 0"/>
+    <key name="start" qpos="1 1 1.5708 0 0 0 0 0"/>
   </keyframe>
 </mujoco>

@@ -4,8 +4,10 @@ A floorplan is a rectangular room of realistic size with furniture against the w
 tables in the middle), articulated fridges / microwaves / cabinets / drawers, and objects on
 receptacle surfaces. A layout is kept only if every receptacle and object can be reached from
 one connected region of the 0.25 m navigation grid, and if the room type supports every ALFRED
-task type that ALFRED has in that room type. The same (room type, seed) always gives the same
-MJCF, byte for byte.
+task type that ALFRED has in that room type. Doors and drawers open without sweeping through
+other furniture; objects start on the free surface (or inside the interior) of a receptacle where
+their category may start, clear of each other and of anything standing on that receptacle. The
+same (room type, seed) always gives the same MJCF, byte for byte.
 
 Command line (regenerates the committed scenes and the split file)::
 
@@ -16,7 +18,6 @@ from __future__ import annotations
 
 import argparse
 import json
-import math
 import os
 import pathlib
 
@@ -100,9 +101,31 @@ def _overlaps(r, rects, gap) -> bool:
     return False
 
 
-def _place_against_wall(rng, name, size, width, depth, rects, gap=0.05):
-    """A (pos, yaw) flush with a random wall, not overlapping ``rects``; None if none found."""
+def _slot_of(name: str) -> int:
+    """A representative slot index of ``name``'s kind (for ``spec.swing_zone``)."""
+    kind = catalog.category(name).kind
+    if kind == catalog.KIND_HINGED:
+        return topo.HINGED_SLOTS.start
+    if kind == catalog.KIND_DRAWER:
+        return topo.DRAWER_SLOTS.start
+    return topo.FURNITURE_SLOTS.start
+
+
+def _clear_of(e: sp.EntitySpec, rects, keepout, gap) -> bool:
+    """Whether ``e``'s footprint keeps ``gap`` from ``rects`` and out of the door / drawer
+    sweeps ``keepout``, and its own sweep (if any) stays clear of ``rects``."""
+    r = sp.footprint(e)
+    if _overlaps(r, rects, gap) or _overlaps(r, keepout, 0.0):
+        return False
+    zone = sp.swing_zone(e)
+    return zone is None or not _overlaps(zone, rects, 0.0)
+
+
+def _place_against_wall(rng, name, size, width, depth, rects, gap=0.05, keepout=()):
+    """A (pos, yaw) flush with a random wall, not overlapping ``rects`` nor ``keepout`` (door
+    sweeps), with its own door sweep clear of ``rects``; None if none found."""
     w, d, _ = size
+    slot = _slot_of(name)
     for _ in range(60):
         wall = int(rng.integers(4))
         if wall == 0:  # south wall, front faces +y
@@ -125,14 +148,13 @@ def _place_against_wall(rng, name, size, width, depth, rects, gap=0.05):
             pos = (d / 2, c)
         else:
             pos = (width - d / 2, c)
-        e = sp.EntitySpec(-1, name, (pos[0], pos[1], 0.0), yaw, size, (0, 0, 0))
-        r = sp.footprint(e)
-        if not _overlaps(r, rects, gap):
+        e = sp.EntitySpec(slot, name, (pos[0], pos[1], 0.0), yaw, size, (0, 0, 0))
+        if _clear_of(e, rects, keepout, gap):
             return (pos[0], pos[1], 0.0), yaw
     return None
 
 
-def _place_island(rng, size, width, depth, rects, clearance=0.8):
+def _place_island(rng, size, width, depth, rects, clearance=0.8, keepout=()):
     w, d, _ = size
     for _ in range(80):
         yaw = float(rng.choice([0.0, 90.0]))
@@ -142,7 +164,7 @@ def _place_island(rng, size, width, depth, rects, clearance=0.8):
         x = round(rng.uniform(ww / 2 + clearance, width - ww / 2 - clearance) / 0.05) * 0.05
         y = round(rng.uniform(dd / 2 + clearance, depth - dd / 2 - clearance) / 0.05) * 0.05
         r = (x - ww / 2, y - dd / 2, x + ww / 2, y + dd / 2)
-        if not _overlaps(r, rects, clearance):
+        if not _overlaps(r, rects, clearance) and not _overlaps(r, keepout, 0.05):
             return (x, y, 0.0), yaw
     return None
 
@@ -162,6 +184,16 @@ def _place_on_counter(rng, size, counters):
     return None
 
 
+def _check_reachable(scene: sp.SceneSpec, comp: np.ndarray, entities) -> None:
+    """Raises a LayoutError if some entity is out of reach of every cell of ``comp``."""
+    cams = navgrid.component_cameras(comp, scene.width, scene.depth)
+    for e in entities:
+        lo, hi = sp.entity_aabb(e)
+        reach = navgrid.OBJECT_REACH if e.index in topo.OBJECT_SLOTS else navgrid.REACH - 0.1
+        if not navgrid.reachable_cameras(cams, lo, hi, reach):
+            raise LayoutError(f"{e.category} unreachable")
+
+
 def _try_layout(rng: np.random.Generator, room_type: str, name: str, seed: int) -> sp.SceneSpec:
     (wl, wh), (dl, dh) = ROOM_SIZE[room_type]
     width = round(rng.uniform(wl, wh) / topo.GRID) * topo.GRID
@@ -172,6 +204,7 @@ def _try_layout(rng: np.random.Generator, room_type: str, name: str, seed: int) 
                                         "living_room": (0.55, 0.42, 0.3),
                                         "bedroom": (0.6, 0.48, 0.36)}[room_type], 0.06)
     rects: list = []
+    keepout: list = []  # floor area swept by doors and drawers
 
     def add(slot, name, pos, yaw, size):
         cat = catalog.category(name)
@@ -179,6 +212,9 @@ def _try_layout(rng: np.random.Generator, room_type: str, name: str, seed: int) 
         scene.entities[slot] = e
         if pos[2] == 0.0:
             rects.append(sp.footprint(e))
+            zone = sp.swing_zone(e)
+            if zone is not None:
+                keepout.append(zone)
         return e
 
     def place(slot, name, optional_ok: bool) -> bool:
@@ -188,9 +224,9 @@ def _try_layout(rng: np.random.Generator, room_type: str, name: str, seed: int) 
             counters = [e for e in scene.entities.values() if e.category == "CounterTop"]
             where = _place_on_counter(rng, size, counters)
         elif name in ISLANDS:
-            where = _place_island(rng, size, width, depth, rects)
+            where = _place_island(rng, size, width, depth, rects, keepout=keepout)
         else:
-            where = _place_against_wall(rng, name, size, width, depth, rects)
+            where = _place_against_wall(rng, name, size, width, depth, rects, keepout=keepout)
         if where is None:
             if optional_ok:
                 return False
@@ -223,12 +259,14 @@ def _try_layout(rng: np.random.Generator, room_type: str, name: str, seed: int) 
     comp = navgrid.largest_component(free)
     if comp.sum() < 8:
         raise LayoutError("too little free floor")
-    for e in scene.entities.values():
-        lo, hi = sp.world_aabb(e)
-        if not navgrid.reachable_from(comp, width, depth, lo, hi):
-            raise LayoutError(f"{e.category} unreachable")
+    _check_reachable(scene, comp, list(scene.entities.values()))
 
-    _spawn_objects(rng, scene, room_type, comp)
+    _spawn_objects(rng, scene, room_type, comp, keepout)
+    # Floor objects (a floor lamp) are obstacles too: check the final grid again.
+    comp = navgrid.largest_component(navgrid.free_cells(width, depth, sp.floor_rects(scene)))
+    if comp.sum() < 8:
+        raise LayoutError("too little free floor")
+    _check_reachable(scene, comp, list(scene.entities.values()))
     cells = np.argwhere(comp)
     i, j = cells[int(rng.integers(len(cells)))]
     xs, ys = navgrid.grid_axes(width, depth)
@@ -236,10 +274,49 @@ def _try_layout(rng: np.random.Generator, room_type: str, name: str, seed: int) 
     return scene
 
 
-def _spawn_objects(rng, scene: sp.SceneSpec, room_type: str, comp: np.ndarray) -> None:
+def _rects_overlap(a, b, gap: float = 0.0) -> bool:
+    return a[0] < b[2] + gap and b[0] < a[2] + gap and a[1] < b[3] + gap and b[1] < a[3] + gap
+
+
+def _fits_at(scene: sp.SceneSpec, r: sp.EntitySpec, local: np.ndarray, size, placed,
+             cams: np.ndarray) -> bool:
+    """Whether an object of ``size`` may start at spot ``local`` of receptacle ``r``: it lies on the
+    free surface (or inside the interior) of ``r`` including its height, clear of the other
+    objects already there (``placed``: their world footprints), of furniture standing on ``r``
+    and of that furniture's door sweep, and some camera of ``cams`` (the free navigation cells)
+    is within reach of it (``local`` is in ``r``'s frame)."""
+    cx, cy, hx, hy, z = sp.surface_rect(r)
+    w, d, h = size
+    tol = 1e-6
+    if (abs(local[0] - cx) + w / 2 > hx + tol or abs(local[1] - cy) + d / 2 > hy + tol
+            or h > sp.interior_height(r) + tol):
+        return False
+    world = sp.spot_world(r, local)
+    e = sp.EntitySpec(topo.OBJECT_SLOTS.start, "", (float(world[0]), float(world[1]),
+                      float(world[2] + h / 2)), r.yaw_deg, size, (0, 0, 0))
+    foot = sp.object_footprint(e)
+    if any(_rects_overlap(foot, o, 0.01) for o in placed):
+        return False
+    for o in scene.entities.values():  # a microwave standing on the counter, and its door
+        if (o.index in topo.OBJECT_SLOTS or o.index == r.index or o.pos[2] == 0.0
+                or abs(o.pos[2] - world[2]) > 0.05):
+            continue
+        zone = sp.swing_zone(o)
+        if _rects_overlap(foot, sp.footprint(o), 0.01) or (
+                zone is not None and _rects_overlap(foot, zone, 0.0)):
+            return False
+    lo, hi = sp.entity_aabb(e)
+    return navgrid.reachable_cameras(cams, lo, hi, navgrid.OBJECT_REACH)
+
+
+def _spawn_objects(rng, scene: sp.SceneSpec, room_type: str, comp: np.ndarray,
+                   keepout=()) -> None:
     receptacles = [e for e in scene.entities.values() if e.cat.kind != catalog.KIND_OBJECT]
     occupied: dict[int, set[int]] = {e.index: set() for e in receptacles}
+    placed: dict[int, list] = {e.index: [] for e in receptacles}
     valid = {e.index: sp.spot_valid(scene, e) for e in receptacles}
+    spots = {e.index: sp.local_spots(e) for e in receptacles}
+    cams = navgrid.component_cameras(comp, scene.width, scene.depth)
     pool = [c.name for c in catalog.categories_where(
         lambda c: c.pickupable, rooms=[room_type], kinds=[catalog.KIND_OBJECT])]
     wanted = list(REQUIRED_OBJECTS[room_type])
@@ -254,7 +331,7 @@ def _spawn_objects(rng, scene: sp.SceneSpec, room_type: str, comp: np.ndarray) -
         cat = catalog.category(name)
         size = _scaled_size(rng, cat, 0.9, 1.1)
         if cat.spawn_on == ("Floor",):
-            pos = _floor_spot(rng, scene, size)
+            pos = _floor_spot(rng, scene, size, keepout)
             if pos is None:
                 if k < n_required:
                     raise LayoutError(f"no floor spot for {name}")
@@ -267,12 +344,10 @@ def _spawn_objects(rng, scene: sp.SceneSpec, room_type: str, comp: np.ndarray) -
         for r in receptacles:
             if r.category not in cat.spawn_on:
                 continue
-            hx, hy, _ = sp.receptacle_surface(r)
-            if r.cat.kind != catalog.KIND_FURNITURE:  # interiors must fit the object
-                if size[2] > r.size[2] - 3 * topo.PANEL or max(size[:2]) > 2 * min(hx, hy):
-                    continue
             for s in range(topo.N_SPOTS):
-                if valid[r.index][s] and s not in occupied[r.index]:
+                if (valid[r.index][s] and s not in occupied[r.index]
+                        and _fits_at(scene, r, spots[r.index][s], size, placed[r.index],
+                                     cams)):
                     options.append((r, s))
         if not options:
             if k < n_required:
@@ -281,23 +356,23 @@ def _spawn_objects(rng, scene: sp.SceneSpec, room_type: str, comp: np.ndarray) -
         r, s = options[int(rng.integers(len(options)))]
         occupied[r.index].add(s)
         slot = slots.pop(0)
-        local = sp.local_spots(r)[s]
-        world = sp.spot_world(r, local)
+        world = sp.spot_world(r, spots[r.index][s])
         pos = (float(world[0]), float(world[1]), float(world[2] + size[2] / 2))
-        scene.entities[slot] = sp.EntitySpec(slot, name, pos, r.yaw_deg, size,
-                                             _jitter_rgb(rng, cat.rgb), r.index, s)
+        e = sp.EntitySpec(slot, name, pos, r.yaw_deg, size, _jitter_rgb(rng, cat.rgb), r.index, s)
+        scene.entities[slot] = e
+        placed[r.index].append(sp.object_footprint(e))
 
 
-def _floor_spot(rng, scene: sp.SceneSpec, size):
-    """A floor position near a wall, clear of furniture, for a floor lamp."""
-    rects = [sp.footprint(e) for e in scene.entities.values()
-             if e.cat.kind != catalog.KIND_OBJECT and e.pos[2] == 0.0]
-    r = max(size[0], size[1]) / 2 + 0.05
-    for _ in range(100):
-        corner = int(rng.integers(4))
-        x = r + 0.02 if corner in (0, 2) else scene.width - r - 0.02
-        y = r + 0.02 if corner in (0, 1) else scene.depth - r - 0.02
-        if not _overlaps((x - r, y - r, x + r, y + r), rects, 0.05):
+def _floor_spot(rng, scene: sp.SceneSpec, size, keepout=()):
+    """A floor position in a room corner, clear of furniture and of door / drawer sweeps, for
+    a floor lamp (``size[:2]`` is its footprint)."""
+    rects = sp.floor_rects(scene)
+    hx, hy = size[0] / 2 + 0.05, size[1] / 2 + 0.05
+    for corner in rng.permutation(4):
+        x = hx + 0.02 if corner in (0, 2) else scene.width - hx - 0.02
+        y = hy + 0.02 if corner in (0, 1) else scene.depth - hy - 0.02
+        r = (x - hx, y - hy, x + hx, y + hy)
+        if not _overlaps(r, rects, 0.05) and not _overlaps(r, keepout, 0.0):
             return (x, y, size[2] / 2)
     return None
 
@@ -359,11 +434,19 @@ def scene_seeds(per_room: int) -> list[tuple[str, int]]:
 
 
 def make_splits(per_room: int, n_valid_unseen: int = 5, n_test_unseen: int = 5) -> dict:
-    """Split by floorplan: the last floorplans of each room type are held out as unseen."""
+    """Split by floorplan: the last floorplans of each room type are held out as unseen.
+
+    Raises:
+      ValueError: if ``per_room`` leaves no training floorplan of a room type.
+    """
+    held = n_valid_unseen + n_test_unseen
+    if n_valid_unseen < 1 or n_test_unseen < 1 or per_room <= held:
+        raise ValueError(f"per_room={per_room} floorplans per room type cannot hold out "
+                         f"n_valid_unseen={n_valid_unseen} and n_test_unseen={n_test_unseen} "
+                         "(each >= 1) and keep some for train")
     splits = {"train": [], "valid_unseen": [], "test_unseen": []}
     for room in catalog.ROOM_TYPES:
         names = [f"{room}_{s:03d}" for s in range(per_room)]
-        held = n_valid_unseen + n_test_unseen
         splits["train"] += names[: per_room - held]
         splits["valid_unseen"] += names[per_room - held: per_room - n_test_unseen]
         splits["test_unseen"] += names[per_room - n_test_unseen:]
@@ -373,6 +456,7 @@ def make_splits(per_room: int, n_valid_unseen: int = 5, n_test_unseen: int = 5) 
 def write_scenes(out: str | os.PathLike, per_room: int = 50) -> list[pathlib.Path]:
     """Generates and writes all floorplans and ``splits.json`` (atomically, file by file)."""
     out = pathlib.Path(out)
+    splits = make_splits(per_room)  # fails early on a per_room too small to split
     out.mkdir(parents=True, exist_ok=True)
     paths = []
     for room, seed in scene_seeds(per_room):
@@ -380,7 +464,6 @@ def write_scenes(out: str | os.PathLike, per_room: int = 50) -> list[pathlib.Pat
         path = out / f"{scene.name}.xml"
         atomic_write_text(path, scene_to_mjcf(scene))
         paths.append(path)
-    splits = make_splits(per_room)
     splits["_note"] = ("Split by floorplan: valid_unseen and test_unseen floorplans never "
                        "appear in train. valid_seen/test_seen episodes use train floorplans.")
     atomic_write_text(out / "splits.json", json.dumps(splits, indent=1) + "\n")

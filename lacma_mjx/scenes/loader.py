@@ -68,8 +68,21 @@ def compile_scene(path: str | os.PathLike) -> mujoco.MjModel:
         raise _err(path, f"MuJoCo could not compile the scene: {e}") from None
 
 
+_POS_TOL = 2e-3  # positions are written with 4 decimals
+
+
+def _fmt(xs) -> str:
+    return "(" + ", ".join(f"{float(x):.3f}" for x in xs) + ")"
+
+
 def spec_from_model(model: mujoco.MjModel, path: str | os.PathLike = "<model>") -> sp.SceneSpec:
     """Reads the scene description back out of a compiled scene, checking it.
+
+    Besides the format (every ``lacma.*`` field present and well formed, categories known and in
+    a slot of their kind), it checks that the scene is consistent: used slots stand in the
+    room and unused ones are parked below it, an object shows the geom of its category's
+    shape, and an object's start (``on=entNN spot=K``) names a receptacle where its category
+    may start, a usable spot that no other object takes, and matches the object's position.
 
     Raises:
       SceneError: naming ``path`` and the offending field.
@@ -80,12 +93,19 @@ def spec_from_model(model: mujoco.MjModel, path: str | os.PathLike = "<model>") 
             raise _err(path, f"missing <custom><text name=\"{key}\"> (not a lacma_mjx scene?)")
     room = texts["lacma.room_type"]
     if room not in catalog.ROOM_TYPES:
-        raise _err(path, f"lacma.room_type: unknown room type {room!r}")
+        raise _err(path, f"lacma.room_type: unknown room type {room!r}; expected one of "
+                         f"{', '.join(catalog.ROOM_TYPES)}")
     try:
         width, depth = (float(v) for v in texts["lacma.size"].split())
+    except ValueError:
+        raise _err(path, f"lacma.size: expected 'width depth' in metres, got "
+                         f"{texts['lacma.size']!r}") from None
+    if not (width > 0 and depth > 0):
+        raise _err(path, f"lacma.size: room extents must be positive, got {texts['lacma.size']!r}")
+    try:
         seed = int(texts["lacma.seed"])
     except ValueError:
-        raise _err(path, f"lacma.size / lacma.seed malformed: {texts['lacma.size']!r}") from None
+        raise _err(path, f"lacma.seed: expected an integer, got {texts['lacma.seed']!r}") from None
     names = {model.body(i).name for i in range(model.nbody)}
     for i in range(topo.N_ENTITIES):
         if topo.entity_name(i) not in names:
@@ -100,7 +120,8 @@ def spec_from_model(model: mujoco.MjModel, path: str | os.PathLike = "<model>") 
             raise _err(path, f"unknown custom text field {key!r}")
     for i, value in sorted(entries.items()):
         if i >= topo.N_ENTITIES:
-            raise _err(path, f"lacma.ent{i:02d}: entity index out of range")
+            raise _err(path, f"lacma.ent{i:02d}: entity index out of range "
+                             f"0..{topo.N_ENTITIES - 1}")
         field = f"lacma.{topo.entity_name(i)}"
         parent, spot = sp.PARENT_WORLD, 0
         if i in topo.OBJECT_SLOTS:
@@ -121,7 +142,14 @@ def spec_from_model(model: mujoco.MjModel, path: str | os.PathLike = "<model>") 
         body = model.body(topo.entity_name(i))
         if i in topo.OBJECT_SLOTS:
             shape = "ell" if cat.shape == "round" else "box"
+            other = "box" if shape == "ell" else "ell"
             g = model.geom(f"{topo.entity_name(i)}_{shape}")
+            if np.any(np.abs(g.pos) > 1e-6) or model.geom(
+                    f"{topo.entity_name(i)}_{other}").pos[2] > topo.HIDDEN_Z / 2:
+                raise _err(path, f"{field}: {cat_name} is {cat.shape}, so geom "
+                                 f"{topo.entity_name(i)}_{shape} must be shown at the body "
+                                 f"origin and {topo.entity_name(i)}_{other} parked at z="
+                                 f"{topo.HIDDEN_Z:g}")
             size = tuple(float(2 * s) for s in g.size)
             rgb = tuple(float(c) for c in g.rgba[:3])
             pos = tuple(float(v) for v in body.pos)
@@ -131,24 +159,90 @@ def spec_from_model(model: mujoco.MjModel, path: str | os.PathLike = "<model>") 
             rgb = tuple(float(c) for c in model.geom(
                 f"{topo.entity_name(i)}_{'v0' if i in topo.FURNITURE_SLOTS else 'back'}").rgba[:3])
             pos = tuple(float(v) for v in body.pos)
+        if pos[2] < topo.HIDDEN_Z / 2:
+            raise _err(path, f"{field}: declares a {cat_name}, but body {topo.entity_name(i)} "
+                             f"is parked below the floor at z={pos[2]:g}")
         q = body.quat
         yaw = math.degrees(2 * math.atan2(q[3], q[0]))
+        if abs(yaw - 90.0 * round(yaw / 90.0)) < 0.01:
+            # the file's 4-decimal radians of a quarter turn; snap so that footprints (and so
+            # the navigation grid) come out exactly as the generator had them
+            yaw = 90.0 * round(yaw / 90.0)
         scene.entities[i] = sp.EntitySpec(i, cat_name, pos, round(yaw, 6), size, rgb, parent, spot)
+    for i in range(topo.N_ENTITIES):
+        z = float(model.body(topo.entity_name(i)).pos[2])
+        if i not in scene.entities and z > topo.HIDDEN_Z / 2:
+            raise _err(path, f"body {topo.entity_name(i)} stands in the room (z={z:g}) but has no "
+                             f"lacma.{topo.entity_name(i)} entry naming its category; park unused "
+                             f"slots at z={topo.HIDDEN_Z:g}")
     for i, e in scene.entities.items():
-        if i not in topo.OBJECT_SLOTS or e.parent == sp.PARENT_WORLD:
+        if i in topo.OBJECT_SLOTS:
             continue
-        field = f"lacma.{topo.entity_name(i)}"
-        p = scene.entities.get(e.parent)
-        if p is None:
-            raise _err(path, f"{field}: starts on {topo.entity_name(e.parent)}, an empty slot")
-        if not p.cat.receptacle or e.parent in topo.OBJECT_SLOTS:
-            raise _err(path, f"{field}: starts on {p.category}, which is not a furniture receptacle")
-        if not 0 <= e.spot < topo.N_SPOTS:
-            raise _err(path, f"{field}: spot {e.spot} out of range 0..{topo.N_SPOTS - 1}")
-    if model.nkey:
-        x, y, yaw = model.key_qpos[0][:3]
-        scene.start = (float(x), float(y), math.degrees(float(yaw)))
+        x0, y0, x1, y1 = sp.footprint(e)
+        if x0 < -_POS_TOL or y0 < -_POS_TOL or x1 > width + _POS_TOL or y1 > depth + _POS_TOL:
+            raise _err(path, f"lacma.{topo.entity_name(i)}: the {e.category}'s footprint "
+                             f"{_fmt((x0, y0, x1, y1))} is not inside the {width:g} x "
+                             f"{depth:g} m room")
+    taken: dict[tuple[int, int], int] = {}
+    usable: dict[int, np.ndarray] = {}
+    for i, e in scene.entities.items():
+        if i not in topo.OBJECT_SLOTS:
+            continue
+        _check_object_start(path, scene, e, taken, usable)
+    if not model.nkey:
+        raise _err(path, "missing <keyframe><key name=\"start\">: the agent's start pose")
+    x, y, yaw = (float(v) for v in model.key_qpos[0][:3])
+    if not (0 < x < width and 0 < y < depth):
+        raise _err(path, f"keyframe start: agent start ({x:g}, {y:g}) is outside the "
+                         f"{width:g} x {depth:g} m room")
+    scene.start = (x, y, math.degrees(yaw))
     return scene
+
+
+def _check_object_start(path, scene: sp.SceneSpec, e: sp.EntitySpec,
+                        taken: dict[tuple[int, int], int], usable: dict[int, np.ndarray]) -> None:
+    """Checks where object ``e`` starts (see ``spec_from_model``); ``taken`` and ``usable``
+    carry the spots taken so far and each receptacle's usable spots between calls."""
+    field = f"lacma.{topo.entity_name(e.index)}"
+    cat = e.cat
+    if e.parent == sp.PARENT_WORLD:
+        if "Floor" not in cat.spawn_on:
+            raise _err(path, f"{field}: {e.category} starts on=world (the floor), but it may only "
+                             f"start on {', '.join(cat.spawn_on)}")
+        x0, y0, x1, y1 = sp.object_footprint(e)
+        bottom = e.pos[2] - e.size[2] / 2
+        if (x0 < -_POS_TOL or y0 < -_POS_TOL or x1 > scene.width + _POS_TOL
+                or y1 > scene.depth + _POS_TOL or abs(bottom) > _POS_TOL):
+            raise _err(path, f"{field}: {e.category} on the floor must stand on it (bottom z=0) "
+                             f"inside the room; its centre is at {_fmt(e.pos)}")
+        return
+    on = topo.entity_name(e.parent)
+    if not 0 <= e.parent < topo.N_ENTITIES:
+        raise _err(path, f"{field}: on={on}: entity index out of range 0..{topo.N_ENTITIES - 1}")
+    p = scene.entities.get(e.parent)
+    if p is None:
+        raise _err(path, f"{field}: starts on {on}, an empty slot")
+    if not p.cat.receptacle or e.parent in topo.OBJECT_SLOTS:
+        raise _err(path, f"{field}: starts on {on} ({p.category}), which is not a furniture "
+                         "receptacle")
+    if p.category not in cat.spawn_on:
+        raise _err(path, f"{field}: {e.category} may not start on {on} ({p.category}); it may "
+                         f"start on {', '.join(cat.spawn_on)}")
+    if not 0 <= e.spot < topo.N_SPOTS:
+        raise _err(path, f"{field}: spot {e.spot} out of range 0..{topo.N_SPOTS - 1}")
+    if e.parent not in usable:
+        usable[e.parent] = sp.spot_valid(scene, p)
+    if not usable[e.parent][e.spot]:
+        raise _err(path, f"{field}: spot {e.spot} of {on} ({p.category}) is not usable (covered "
+                         "by furniture standing on it or in its door's sweep)")
+    if (e.parent, e.spot) in taken:
+        raise _err(path, f"{field}: spot {e.spot} of {on} ({p.category}) is already taken by "
+                         f"{topo.entity_name(taken[e.parent, e.spot])}")
+    taken[e.parent, e.spot] = e.index
+    want = sp.spot_world(p, sp.local_spots(p)[e.spot]) + np.array([0.0, 0.0, e.size[2] / 2])
+    if np.max(np.abs(np.array(e.pos) - want)) > _POS_TOL:
+        raise _err(path, f"{field}: {e.category} at {_fmt(e.pos)} does not rest on spot {e.spot} "
+                         f"of {on} ({p.category}), whose object centre is {_fmt(want)}")
 
 
 @dataclasses.dataclass
@@ -181,17 +275,24 @@ def load_splits(scene_dir: str | os.PathLike) -> dict[str, list[str]]:
         raise SceneError(f"{path}: split file does not exist") from None
     except json.JSONDecodeError as e:
         raise SceneError(f"{path}: not valid JSON ({e})") from None
+    if not isinstance(raw, dict):
+        raise SceneError(f"{path}: expected a JSON object mapping split names to scene lists, "
+                         f"got a {type(raw).__name__}")
     splits = {k: v for k, v in raw.items() if not k.startswith("_")}
     seen: dict[str, str] = {}
     for split, names in splits.items():
         if not isinstance(names, list):
             raise SceneError(f"{path}: split {split!r} must be a list of scene names")
         for n in names:
+            if not isinstance(n, str) or not n or "/" in n or "\\" in n:
+                raise SceneError(f"{path}: split {split!r} has {n!r}, which is not a scene name")
             if not (scene_dir / f"{n}.xml").is_file():
                 raise SceneError(f"{path}: split {split!r} names scene {n!r}, but "
                                  f"{scene_dir / (n + '.xml')} does not exist")
             if n in seen:
-                raise SceneError(f"{path}: scene {n!r} is in both {seen[n]!r} and {split!r}")
+                where = (f"listed twice in {split!r}" if seen[n] == split
+                         else f"in both {seen[n]!r} and {split!r}")
+                raise SceneError(f"{path}: scene {n!r} is {where}")
             seen[n] = split
     return splits
 
@@ -255,7 +356,6 @@ def _tables(scenes: Sequence[LoadedScene]) -> SceneTables:
     for s, sc in enumerate(scenes):
         scene = sc.spec
         room[s] = (scene.width, scene.depth)
-        rects = []
         for i, e in scene.entities.items():
             cls[s, i] = catalog.class_id(e.category)
             pos[s, i] = e.pos
@@ -267,12 +367,9 @@ def _tables(scenes: Sequence[LoadedScene]) -> SceneTables:
             if i in topo.OBJECT_SLOTS:
                 parent0[s, i] = e.parent
                 spot0[s, i] = e.spot
-                half = np.array(e.size) / 2
-                lo[s, i], hi[s, i] = np.array(e.pos) - half, np.array(e.pos) + half
-            else:
-                lo[s, i], hi[s, i] = sp.world_aabb(e)
-                if e.pos[2] == 0.0:
-                    rects.append(sp.footprint(e))
+            lo[s, i], hi[s, i] = sp.entity_aabb(e)
+        # start cells: the reachable free floor, around furniture and floor objects (a lamp)
+        rects = sp.floor_rects(scene)
         comp = navgrid.largest_component(navgrid.free_cells(scene.width, scene.depth, rects))
         xs, ys = navgrid.grid_axes(scene.width, scene.depth)
         ij = np.argwhere(comp)
@@ -345,6 +442,30 @@ def _static_signature(m: mjx.Model) -> dict[str, np.ndarray]:
     return out
 
 
+_OBJ_OF_PREFIX = {"geom_": mujoco.mjtObj.mjOBJ_GEOM, "body_": mujoco.mjtObj.mjOBJ_BODY,
+                  "jnt_": mujoco.mjtObj.mjOBJ_JOINT, "actuator_": mujoco.mjtObj.mjOBJ_ACTUATOR,
+                  "cam_": mujoco.mjtObj.mjOBJ_CAMERA, "light_": mujoco.mjtObj.mjOBJ_LIGHT}
+
+
+def _describe_difference(key: str, ref, val, ref_model: mujoco.MjModel,
+                         model: mujoco.MjModel) -> str:
+    """Where a static field of a scene differs from the batch's first scene, in words."""
+    if not isinstance(ref, np.ndarray) or not isinstance(val, np.ndarray):
+        return f"{val} here, {ref} there"
+    if ref.shape != val.shape:
+        return f"shape {val.shape} here, {ref.shape} there"
+    idx = tuple(int(i) for i in np.argwhere(ref != val)[0])
+    where = f"at index {idx[0] if len(idx) == 1 else idx}"
+    field = key.split(".")[-1]
+    for prefix, obj in _OBJ_OF_PREFIX.items():
+        if field.startswith(prefix) and idx:
+            name = mujoco.mj_id2name(model, obj, idx[0])
+            if name:
+                where += f" ({prefix.rstrip('_')} {name!r})"
+            break
+    return f"{where}: {val[idx].tolist()!r} here, {ref[idx].tolist()!r} there"
+
+
 class SceneBatch:
     """Scenes of one topology as a single batched mjx.Model plus entity tables.
 
@@ -376,7 +497,8 @@ class SceneBatch:
                         else (v == w or (isinstance(v, float) and np.isnan(v) and np.isnan(w))))
                 if not same:
                     raise SceneError(
-                        f"{sc.path}: model field {k!r} differs from {self.scenes[0].path}: "
+                        f"{sc.path}: model field {k!r} differs from {self.scenes[0].path} "
+                        f"({_describe_difference(k, v, w, self.scenes[0].model, sc.model)}): "
                         "scenes of one batch must share the slot topology")
         leaves, self._treedef = jax.tree_util.tree_flatten(base)
         all_leaves = [jax.tree_util.tree_flatten(m)[0] for m in mjx_models]

@@ -11,7 +11,6 @@ from __future__ import annotations
 
 import math
 
-from lacma_mjx.scenes import catalog
 from lacma_mjx.scenes import spec as sp
 from lacma_mjx.scenes import topology as topo
 

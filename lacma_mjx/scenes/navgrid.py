@@ -14,6 +14,10 @@ import numpy as np
 from lacma_mjx.scenes import topology as topo
 
 REACH = 1.5  # ALFRED's visibility / interaction distance
+# Reach the generator demands: furniture within REACH - 0.1 of a free cell's camera (slack for
+# opening and closing), objects within OBJECT_REACH (slack for the written 1e-4 rounding only,
+# so that objects may start in low drawers and cabinets).
+OBJECT_REACH = REACH - 0.02
 
 
 def grid_axes(width: float, depth: float) -> tuple[np.ndarray, np.ndarray]:
@@ -38,9 +42,11 @@ def free_cells(
     xs, ys = grid_axes(width, depth)
     px, py = np.meshgrid(xs, ys, indexing="ij")
     clear = topo.AGENT_CLEARANCE + 0.005
-    free = (px >= clear) & (px <= width - clear) & (py >= clear) & (py <= depth - clear)
+    eps = 1e-5  # so that float noise in a footprint (read back from a file) flips no cell
+    free = ((px >= clear - eps) & (px <= width - clear + eps) & (py >= clear - eps)
+            & (py <= depth - clear + eps))
     for r in rects:
-        free &= rect_distance(px, py, r) >= clear
+        free &= rect_distance(px, py, r) >= clear - eps
     return free
 
 
@@ -76,13 +82,22 @@ def aabb_distance(point: np.ndarray, lo: np.ndarray, hi: np.ndarray) -> np.ndarr
     return np.linalg.norm(d, axis=-1)
 
 
+def component_cameras(component: np.ndarray, width: float, depth: float) -> np.ndarray:
+    """(K, 3) camera positions of the cells of ``component``."""
+    xs, ys = grid_axes(width, depth)
+    ij = np.argwhere(component)
+    return np.stack([xs[ij[:, 0]], ys[ij[:, 1]], np.full(len(ij), topo.CAMERA_HEIGHT)], -1)
+
+
+def reachable_cameras(cams: np.ndarray, lo: np.ndarray, hi: np.ndarray,
+                      reach: float = REACH - 0.1) -> bool:
+    """Whether some camera of ``cams`` (K, 3) is within ``reach`` of the box [lo, hi]."""
+    return bool(np.any(aabb_distance(cams, np.asarray(lo), np.asarray(hi)) <= reach))
+
+
 def reachable_from(
     component: np.ndarray, width: float, depth: float, lo: np.ndarray, hi: np.ndarray,
     reach: float = REACH - 0.1,
 ) -> bool:
     """Whether some cell of ``component`` has its camera within ``reach`` of the box."""
-    xs, ys = grid_axes(width, depth)
-    px, py = np.meshgrid(xs, ys, indexing="ij")
-    cam = np.stack([px, py, np.full_like(px, topo.CAMERA_HEIGHT)], -1)
-    d = aabb_distance(cam, lo, hi)
-    return bool(np.any(component & (d <= reach)))
+    return reachable_cameras(component_cameras(component, width, depth), lo, hi, reach)

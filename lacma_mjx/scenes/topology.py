@@ -131,8 +131,9 @@ def furniture_parts(name: str, size: tuple[float, float, float]) -> tuple[Box, B
         wall = Box((0, -hd + 0.05, h / 2), (hw, 0.05, h / 2))
         return tub, wall, floor_h
     if name == "StoveBurner":
+        # the hot plate covers the top (3 cm border) so that pots and pans rest on it
         body = Box((0, 0, h / 2), (hw, hd, h / 2))
-        plate = Box((0, 0.05, h + 0.01), (0.7 * hw, 0.6 * hd, 0.01))
+        plate = Box((0, 0, h + 0.01), (hw - 0.03, hd - 0.03, 0.01))
         return body, plate, h + 0.02
     if name == "HandTowelHolder":
         plate = Box((0, -hd + 0.02, h / 2 + 0.3), (hw, 0.02, h / 2 - 0.3))
@@ -186,21 +187,31 @@ def drawer_floor_z() -> float:
     return 3 * PANEL
 
 
-def surface_spots(
-    half_x: float, half_y: float, z: float, n: int = N_SPOTS, inset: float = 0.12
-) -> np.ndarray:
-    """Placement spots on a rectangular surface: a 3 x 2 grid inside its bounds.
+SPOT_LAYOUTS = ((3, 2), (2, 3), (6, 1), (1, 6))  # (columns, rows) of the spot grid
+assert all(c * r == N_SPOTS for c, r in SPOT_LAYOUTS)
 
-    Objects put on a receptacle go to its first free spot, so a put object always rests inside
-    the receptacle's bounds.
+
+def surface_spots(half_x: float, half_y: float, z: float, n: int = N_SPOTS) -> np.ndarray:
+    """Placement spots on a rectangular surface: the centres of the cells of a grid of
+    ``N_SPOTS`` cells over it (3 x 2, 2 x 3, 6 x 1 or 1 x 6, whichever has the squarest cells).
+
+    An object no larger than a cell, put on any spot, lies inside the surface and clear of the
+    objects on the other spots. Spots are ordered front row (+y) first, and within a row the
+    centre first, so that a receptacle fills up from its front centre.
 
     Returns:
-      (n, 3) float32 spot centres in the receptacle's local frame.
+      (n, 3) float32 spot centres in the surface's frame (its centre at the origin).
     """
-    ix = max(half_x - inset, 0.0)
-    iy = max(half_y - inset, 0.0)
-    xs = np.linspace(-ix, ix, 3) if ix > 0 else np.zeros(3)
-    ys = np.linspace(iy, -iy, 2) if iy > 0 else np.zeros(2)  # front row first
+    if half_x <= 0.0 or half_y <= 0.0:
+        return np.tile(np.array([[0.0, 0.0, z]], np.float32), (n, 1))
+
+    def skew(layout):
+        cols, rows = layout
+        return abs(np.log((half_x / cols) / (half_y / rows)))
+
+    cols, rows = min(SPOT_LAYOUTS, key=skew)
+    xs = -half_x + (2 * np.arange(cols) + 1) * half_x / cols
+    ys = half_y - (2 * np.arange(rows) + 1) * half_y / rows  # front row first
+    xs = sorted(xs, key=lambda x: (round(abs(x), 9), x))  # centre first, then left, right
     spots = np.array([(x, y, z) for y in ys for x in xs], np.float32)
-    order = [1, 0, 2, 4, 3, 5]  # centre of the front row first
-    return spots[order][:n]
+    return spots[:n]

@@ -8,9 +8,10 @@ JAX function.
 
 Semantics follow ALFRED / AI2-THOR:
 - MoveAhead moves 0.25 m by MJX physics: the agent's planar joints get a velocity for
-  ``substeps`` physics steps; furniture and walls stop it by contact. A move that falls short
-  fails (``BLOCKED``) and leaves the agent where physics left it; a full move is snapped to
-  the exact grid target (removing float drift).
+  ``substeps`` physics steps; furniture and walls stop it by contact. A move that falls short,
+  or whose goal is within the agent's contact clearance of a wall or collider, fails
+  (``BLOCKED``) and leaves the agent where it was, as in ALFRED; a full move is snapped to the
+  exact grid target (removing float drift).
 - RotateLeft / RotateRight turn by 90 degrees; LookUp / LookDown change the camera pitch by 15
   degrees within ALFRED's horizon range [-30, 60] (positive looks down).
 - Interaction actions carry a target class; the env picks the visible instance of that class
@@ -330,9 +331,12 @@ class HouseEnv(Env):
 
         data = jax.lax.fori_loop(0, cfg.substeps, substep, data)
         moved = jnp.dot(data.qpos[0:2] - start_xy, fwd)
-        reached = moved >= topo.GRID - cfg.move_tolerance
-        xy = jnp.where(move, jnp.where(reached, start_xy + topo.GRID * fwd, data.qpos[0:2]),
-                       start_xy)
+        goal = start_xy + topo.GRID * fwd
+        # A substep moves the agent farther than its contact margin, so contacts alone let it
+        # sink into furniture: the goal must also be clear of every collider.
+        reached = (moved >= topo.GRID - cfg.move_tolerance) & self._agent_fits(goal, tab)
+        # as in ALFRED, a failed move leaves the agent where it was (on the grid)
+        xy = jnp.where(move & reached, goal, start_xy)
         failure = jnp.where(move & ~reached, Failure.BLOCKED, failure)
         data = data.replace(qpos=data.qpos.at[0:2].set(xy).at[2].set(yaw),
                             qvel=data.qvel.at[0:3].set(0.0))
@@ -346,7 +350,9 @@ class HouseEnv(Env):
             steps=world.steps + (~over).astype(jnp.int32),
             failures=world.failures + failed.astype(jnp.int32),
             stopped=world.stopped | stop,
-            last_action=action[0], last_target=jnp.where(is_interaction, target, -1),
+            last_action=action[0],
+            last_target=jnp.where(is_interaction & ok & (target_failure == Failure.NONE),
+                                  target, -1),
             last_failure=failure)
         if not cfg.render:
             world = world.replace(vis_pixels=jnp.zeros(E, jnp.int32))
@@ -365,6 +371,18 @@ class HouseEnv(Env):
         return jax.tree_util.tree_map(lambda a, b: jnp.where(over, a, b), frozen, new)
 
     # ------------------------------------------------------------------ helpers
+    def _agent_fits(self, xy: jax.Array, tab) -> jax.Array:
+        """Whether the agent's sphere with its contact margin fits at ``xy``, clear of the walls
+        and of the colliders standing on the floor (navigation-grid cells keep 5 mm more)."""
+        clear = topo.AGENT_CLEARANCE
+        lo, hi = tab.ent_lo[:OBJ0], tab.ent_hi[:OBJ0]
+        collides = (tab.ent_class[:OBJ0] > 0) & (lo[:, 2] < topo.AGENT_Z + topo.AGENT_RADIUS)
+        gap = jnp.maximum(jnp.maximum(lo[:, :2] - xy, 0.0), xy - hi[:, :2])
+        dist = jnp.sqrt(jnp.sum(gap * gap, axis=-1))
+        w, d = tab.room_size[0], tab.room_size[1]
+        wall = jnp.minimum(jnp.minimum(xy[0], w - xy[0]), jnp.minimum(xy[1], d - xy[1]))
+        return jnp.all(jnp.where(collides, dist, jnp.inf) >= clear) & (wall >= clear)
+
     def _entity_world_boxes(self, data: mjx.Data, world: WorldState, tab) -> tuple:
         """World AABB (lo, hi) of every entity at the current state."""
         obj_pos = self._object_positions(data, world, tab)
