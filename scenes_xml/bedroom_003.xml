@@ -88,8 +88,8 @@
       <geom name="ent10_bottom" type="box" pos="0 0 0.015" size="0.2095 0.2095 0.015" rgba="0.3312 0.2836 0.3548 1"/>
       <geom name="ent10_col" type="box" pos="0 0 0.275" size="0.2395 0.2395 0.275" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent10_door" pos="-0.2395 0.2395 0">
-        <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent10_door" type="box" pos="0.2395 0.015 0.275" size="0.2395 0.015 0.275" rgba="0.2815 0.241 0.3016 1"/>
+        <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="41.5" armature="1.0"/>
+        <geom name="ent10_door" type="box" pos="0.2395 0.015 0.275" size="0.2395 0.015 0.275" rgba="0.2815 0.241 0.3016 1" mass="1"/>
       </body>
     </body>
     <body name="ent11" pos="0 0 -50" euler="0 0 0">
@@ -100,8 +100,8 @@
       <geom name="ent11_bottom" type="box" pos="0 0 0.015" size="0.12 0.12 0.015" rgba="0.5 0.5 0.5 1"/>
       <geom name="ent11_col" type="box" pos="0 0 0.15" size="0.15 0.15 0.15" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent11_door" pos="-0.15 0.15 0">
-        <joint name="ent11_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent11_door" type="box" pos="0.15 0.015 0.15" size="0.15 0.015 0.15" rgba="0.425 0.425 0.425 1"/>
+        <joint name="ent11_joint" type="hinge" axis="0 0 1" damping="40.6" armature="1.0"/>
+        <geom name="ent11_door" type="box" pos="0.15 0.015 0.15" size="0.15 0.015 0.15" rgba="0.425 0.425 0.425 1" mass="1"/>
       </body>
     </body>
     <body name="ent12" pos="0 0 -50" euler="0 0 0">
@@ -112,8 +112,8 @@
       <geom name="ent12_bottom" type="box" pos="0 0 0.015" size="0.12 0.12 0.015" rgba="0.5 0.5 0.5 1"/>
       <geom name="ent12_col" type="box" pos="0 0 0.15" size="0.15 0.15 0.15" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent12_door" pos="-0.15 0.15 0">
-        <joint name="ent12_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent12_door" type="box" pos="0.15 0.015 0.15" size="0.15 0.015 0.15" rgba="0.425 0.425 0.425 1"/>
+        <joint name="ent12_joint" type="hinge" axis="0 0 1" damping="40.6" armature="1.0"/>
+        <geom name="ent12_door" type="box" pos="0.15 0.015 0.15" size="0.15 0.015 0.15" rgba="0.425 0.425 0.425 1" mass="1"/>
       </body>
     </body>
     <body name="ent13" pos="3.7235 3.05 0" euler="0 0 1.5708">
@@ -124,9 +124,9 @@
       <geom name="ent13_bottom" type="box" pos="0 0 0.015" size="0.274 0.2465 0.015" rgba="0.5155 0.4093 0.3194 1"/>
       <geom name="ent13_col" type="box" pos="0 0 0.35" size="0.304 0.2765 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent13_door" pos="0 0 0">
-        <joint name="ent13_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent13_front" type="box" pos="0 0.2915 0.35" size="0.304 0.015 0.35" rgba="0.4381 0.3479 0.2715 1"/>
-        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.244 0.2465 0.015" rgba="0.3608 0.2865 0.2236 1"/>
+        <joint name="ent13_joint" type="slide" axis="0 1 0" damping="56.57" armature="1.0"/>
+        <geom name="ent13_front" type="box" pos="0 0.2915 0.35" size="0.304 0.015 0.35" rgba="0.4381 0.3479 0.2715 1" mass="0.5"/>
+        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.244 0.2465 0.015" rgba="0.3608 0.2865 0.2236 1" mass="0.5"/>
       </body>
     </body>
     <body name="ent14" pos="0.75 0.237 0" euler="0 0 0">
@@ -137,9 +137,9 @@
       <geom name="ent14_bottom" type="box" pos="0 0 0.015" size="0.2305 0.207 0.015" rgba="0.5002 0.499 0.2341 1"/>
       <geom name="ent14_col" type="box" pos="0 0 0.35" size="0.2605 0.237 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent14_door" pos="0 0 0">
-        <joint name="ent14_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent14_front" type="box" pos="0 0.252 0.35" size="0.2605 0.015 0.35" rgba="0.4251 0.4242 0.199 1"/>
-        <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.2005 0.207 0.015" rgba="0.3501 0.3493 0.1639 1"/>
+        <joint name="ent14_joint" type="slide" axis="0 1 0" damping="56.57" armature="1.0"/>
+        <geom name="ent14_front" type="box" pos="0 0.252 0.35" size="0.2605 0.015 0.35" rgba="0.4251 0.4242 0.199 1" mass="0.5"/>
+        <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.2005 0.207 0.015" rgba="0.3501 0.3493 0.1639 1" mass="0.5"/>
       </body>
     </body>
     <body name="ent15" mocap="true" pos="3.619 2.05 1.112" euler="0 0 1.5708">

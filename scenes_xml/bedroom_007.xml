@@ -88,8 +88,8 @@
       <geom name="ent10_bottom" type="box" pos="0 0 0.015" size="0.315 0.2575 0.015" rgba="0.6693 0.548 0.3537 1"/>
       <geom name="ent10_col" type="box" pos="0 0 0.425" size="0.345 0.2875 0.425" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent10_door" pos="-0.345 0.2875 0">
-        <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent10_door" type="box" pos="0.345 0.015 0.425" size="0.345 0.015 0.425" rgba="0.5689 0.4658 0.3006 1"/>
+        <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="43.06" armature="1.0"/>
+        <geom name="ent10_door" type="box" pos="0.345 0.015 0.425" size="0.345 0.015 0.425" rgba="0.5689 0.4658 0.3006 1" mass="1"/>
       </body>
     </body>
     <body name="ent11" pos="0 0 -50" euler="0 0 0">
@@ -100,8 +100,8 @@
       <geom name="ent11_bottom" type="box" pos="0 0 0.015" size="0.12 0.12 0.015" rgba="0.5 0.5 0.5 1"/>
       <geom name="ent11_col" type="box" pos="0 0 0.15" size="0.15 0.15 0.15" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent11_door" pos="-0.15 0.15 0">
-        <joint name="ent11_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent11_door" type="box" pos="0.15 0.015 0.15" size="0.15 0.015 0.15" rgba="0.425 0.425 0.425 1"/>
+        <joint name="ent11_joint" type="hinge" axis="0 0 1" damping="40.6" armature="1.0"/>
+        <geom name="ent11_door" type="box" pos="0.15 0.015 0.15" size="0.15 0.015 0.15" rgba="0.425 0.425 0.425 1" mass="1"/>
       </body>
     </body>
     <body name="ent12" pos="0 0 -50" euler="0 0 0">
@@ -112,8 +112,8 @@
       <geom name="ent12_bottom" type="box" pos="0 0 0.015" size="0.12 0.12 0.015" rgba="0.5 0.5 0.5 1"/>
       <geom name="ent12_col" type="box" pos="0 0 0.15" size="0.15 0.15 0.15" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent12_door" pos="-0.15 0.15 0">
-        <joint name="ent12_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent12_door" type="box" pos="0.15 0.015 0.15" size="0.15 0.015 0.15" rgba="0.425 0.425 0.425 1"/>
+        <joint name="ent12_joint" type="hinge" axis="0 0 1" damping="40.6" armature="1.0"/>
+        <geom name="ent12_door" type="box" pos="0.15 0.015 0.15" size="0.15 0.015 0.15" rgba="0.425 0.425 0.425 1" mass="1"/>
       </body>
     </body>
     <body name="ent13" pos="0.2345 0.7 0" euler="0 0 -1.5708">
@@ -124,9 +124,9 @@
       <geom name="ent13_bottom" type="box" pos="0 0 0.015" size="0.228 0.2045 0.015" rgba="0.5924 0.4469 0.2363 1"/>
       <geom name="ent13_col" type="box" pos="0 0 0.35" size="0.258 0.2345 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent13_door" pos="0 0 0">
-        <joint name="ent13_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent13_front" type="box" pos="0 0.2495 0.35" size="0.258 0.015 0.35" rgba="0.5035 0.3799 0.2009 1"/>
-        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.198 0.2045 0.015" rgba="0.4147 0.3128 0.1654 1"/>
+        <joint name="ent13_joint" type="slide" axis="0 1 0" damping="56.57" armature="1.0"/>
+        <geom name="ent13_front" type="box" pos="0 0.2495 0.35" size="0.258 0.015 0.35" rgba="0.5035 0.3799 0.2009 1" mass="0.5"/>
+        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.198 0.2045 0.015" rgba="0.4147 0.3128 0.1654 1" mass="0.5"/>
       </body>
     </body>
     <body name="ent14" pos="5.3 0.218 0" euler="0 0 0">
@@ -137,9 +137,9 @@
       <geom name="ent14_bottom" type="box" pos="0 0 0.015" size="0.21 0.188 0.015" rgba="0.5706 0.3683 0.2235 1"/>
       <geom name="ent14_col" type="box" pos="0 0 0.35" size="0.24 0.218 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent14_door" pos="0 0 0">
-        <joint name="ent14_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent14_front" type="box" pos="0 0.233 0.35" size="0.24 0.015 0.35" rgba="0.485 0.3131 0.19 1"/>
-        <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.18 0.188 0.015" rgba="0.3994 0.2578 0.1565 1"/>
+        <joint name="ent14_joint" type="slide" axis="0 1 0" damping="56.57" armature="1.0"/>
+        <geom name="ent14_front" type="box" pos="0 0.233 0.35" size="0.24 0.015 0.35" rgba="0.485 0.3131 0.19 1" mass="0.5"/>
+        <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.18 0.188 0.015" rgba="0.3994 0.2578 0.1565 1" mass="0.5"/>
       </body>
     </body>
     <body name="ent15" mocap="true" pos="2.2127 0.3705 1.131" euler="0 0 0">

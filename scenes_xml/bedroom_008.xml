@@ -88,8 +88,8 @@
       <geom name="ent10_bottom" type="box" pos="0 0 0.015" size="0.219 0.219 0.015" rgba="0.4297 0.4074 0.3247 1"/>
       <geom name="ent10_col" type="box" pos="0 0 0.275" size="0.249 0.249 0.275" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent10_door" pos="-0.249 0.249 0">
-        <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent10_door" type="box" pos="0.249 0.015 0.275" size="0.249 0.015 0.275" rgba="0.3652 0.3463 0.276 1"/>
+        <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="41.62" armature="1.0"/>
+        <geom name="ent10_door" type="box" pos="0.249 0.015 0.275" size="0.249 0.015 0.275" rgba="0.3652 0.3463 0.276 1" mass="1"/>
       </body>
     </body>
     <body name="ent11" pos="0 0 -50" euler="0 0 0">
@@ -100,8 +100,8 @@
       <geom name="ent11_bottom" type="box" pos="0 0 0.015" size="0.12 0.12 0.015" rgba="0.5 0.5 0.5 1"/>
       <geom name="ent11_col" type="box" pos="0 0 0.15" size="0.15 0.15 0.15" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent11_door" pos="-0.15 0.15 0">
-        <joint name="ent11_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent11_door" type="box" pos="0.15 0.015 0.15" size="0.15 0.015 0.15" rgba="0.425 0.425 0.425 1"/>
+        <joint name="ent11_joint" type="hinge" axis="0 0 1" damping="40.6" armature="1.0"/>
+        <geom name="ent11_door" type="box" pos="0.15 0.015 0.15" size="0.15 0.015 0.15" rgba="0.425 0.425 0.425 1" mass="1"/>
       </body>
     </body>
     <body name="ent12" pos="0 0 -50" euler="0 0 0">
@@ -112,8 +112,8 @@
       <geom name="ent12_bottom" type="box" pos="0 0 0.015" size="0.12 0.12 0.015" rgba="0.5 0.5 0.5 1"/>
       <geom name="ent12_col" type="box" pos="0 0 0.15" size="0.15 0.15 0.15" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent12_door" pos="-0.15 0.15 0">
-        <joint name="ent12_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent12_door" type="box" pos="0.15 0.015 0.15" size="0.15 0.015 0.15" rgba="0.425 0.425 0.425 1"/>
+        <joint name="ent12_joint" type="hinge" axis="0 0 1" damping="40.6" armature="1.0"/>
+        <geom name="ent12_door" type="box" pos="0.15 0.015 0.15" size="0.15 0.015 0.15" rgba="0.425 0.425 0.425 1" mass="1"/>
       </body>
     </body>
     <body name="ent13" pos="4.5045 3.5 0" euler="0 0 1.5708">
@@ -124,9 +124,9 @@
       <geom name="ent13_bottom" type="box" pos="0 0 0.015" size="0.24 0.2155 0.015" rgba="0.5332 0.4145 0.2225 1"/>
       <geom name="ent13_col" type="box" pos="0 0 0.35" size="0.27 0.2455 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent13_door" pos="0 0 0">
-        <joint name="ent13_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent13_front" type="box" pos="0 0.2605 0.35" size="0.27 0.015 0.35" rgba="0.4532 0.3524 0.1891 1"/>
-        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.21 0.2155 0.015" rgba="0.3732 0.2902 0.1558 1"/>
+        <joint name="ent13_joint" type="slide" axis="0 1 0" damping="56.57" armature="1.0"/>
+        <geom name="ent13_front" type="box" pos="0 0.2605 0.35" size="0.27 0.015 0.35" rgba="0.4532 0.3524 0.1891 1" mass="0.5"/>
+        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.21 0.2155 0.015" rgba="0.3732 0.2902 0.1558 1" mass="0.5"/>
       </body>
     </body>
     <body name="ent14" pos="0.26 4.55 0" euler="0 0 -1.5708">
@@ -137,9 +137,9 @@
       <geom name="ent14_bottom" type="box" pos="0 0 0.015" size="0.256 0.23 0.015" rgba="0.5514 0.3748 0.2636 1"/>
       <geom name="ent14_col" type="box" pos="0 0 0.35" size="0.286 0.26 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent14_door" pos="0 0 0">
-        <joint name="ent14_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent14_front" type="box" pos="0 0.275 0.35" size="0.286 0.015 0.35" rgba="0.4687 0.3186 0.2241 1"/>
-        <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.226 0.23 0.015" rgba="0.386 0.2624 0.1845 1"/>
+        <joint name="ent14_joint" type="slide" axis="0 1 0" damping="56.57" armature="1.0"/>
+        <geom name="ent14_front" type="box" pos="0 0.275 0.35" size="0.286 0.015 0.35" rgba="0.4687 0.3186 0.2241 1" mass="0.5"/>
+        <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.226 0.23 0.015" rgba="0.386 0.2624 0.1845 1" mass="0.5"/>
       </body>
     </body>
     <body name="ent15" mocap="true" pos="0.1515 3.2043 0.953" euler="0 0 -1.5708">

@@ -88,8 +88,8 @@
       <geom name="ent10_bottom" type="box" pos="0 0 0.015" size="0.2915 0.238 0.015" rgba="0.6064 0.4604 0.4049 1"/>
       <geom name="ent10_col" type="box" pos="0 0 0.425" size="0.3215 0.268 0.425" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent10_door" pos="-0.3215 0.268 0">
-        <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent10_door" type="box" pos="0.3215 0.015 0.425" size="0.3215 0.015 0.425" rgba="0.5154 0.3913 0.3442 1"/>
+        <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="42.67" armature="1.0"/>
+        <geom name="ent10_door" type="box" pos="0.3215 0.015 0.425" size="0.3215 0.015 0.425" rgba="0.5154 0.3913 0.3442 1" mass="1"/>
       </body>
     </body>
     <body name="ent11" pos="0 0 -50" euler="0 0 0">
@@ -100,8 +100,8 @@
       <geom name="ent11_bottom" type="box" pos="0 0 0.015" size="0.12 0.12 0.015" rgba="0.5 0.5 0.5 1"/>
       <geom name="ent11_col" type="box" pos="0 0 0.15" size="0.15 0.15 0.15" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent11_door" pos="-0.15 0.15 0">
-        <joint name="ent11_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent11_door" type="box" pos="0.15 0.015 0.15" size="0.15 0.015 0.15" rgba="0.425 0.425 0.425 1"/>
+        <joint name="ent11_joint" type="hinge" axis="0 0 1" damping="40.6" armature="1.0"/>
+        <geom name="ent11_door" type="box" pos="0.15 0.015 0.15" size="0.15 0.015 0.15" rgba="0.425 0.425 0.425 1" mass="1"/>
       </body>
     </body>
     <body name="ent12" pos="0 0 -50" euler="0 0 0">
@@ -112,8 +112,8 @@
       <geom name="ent12_bottom" type="box" pos="0 0 0.015" size="0.12 0.12 0.015" rgba="0.5 0.5 0.5 1"/>
       <geom name="ent12_col" type="box" pos="0 0 0.15" size="0.15 0.15 0.15" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent12_door" pos="-0.15 0.15 0">
-        <joint name="ent12_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent12_door" type="box" pos="0.15 0.015 0.15" size="0.15 0.015 0.15" rgba="0.425 0.425 0.425 1"/>
+        <joint name="ent12_joint" type="hinge" axis="0 0 1" damping="40.6" armature="1.0"/>
+        <geom name="ent12_door" type="box" pos="0.15 0.015 0.15" size="0.15 0.015 0.15" rgba="0.425 0.425 0.425 1" mass="1"/>
       </body>
     </body>
     <body name="ent13" pos="5.15 0.219 0" euler="0 0 0">
@@ -124,9 +124,9 @@
       <geom name="ent13_bottom" type="box" pos="0 0 0.015" size="0.2105 0.189 0.015" rgba="0.5684 0.4747 0.3736 1"/>
       <geom name="ent13_col" type="box" pos="0 0 0.35" size="0.2405 0.219 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent13_door" pos="0 0 0">
-        <joint name="ent13_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent13_front" type="box" pos="0 0.234 0.35" size="0.2405 0.015 0.35" rgba="0.4831 0.4035 0.3175 1"/>
-        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.1805 0.189 0.015" rgba="0.3979 0.3323 0.2615 1"/>
+        <joint name="ent13_joint" type="slide" axis="0 1 0" damping="56.57" armature="1.0"/>
+        <geom name="ent13_front" type="box" pos="0 0.234 0.35" size="0.2405 0.015 0.35" rgba="0.4831 0.4035 0.3175 1" mass="0.5"/>
+        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.1805 0.189 0.015" rgba="0.3979 0.3323 0.2615 1" mass="0.5"/>
       </body>
     </body>
     <body name="ent14" pos="5.5365 2.85 0" euler="0 0 1.5708">
@@ -137,9 +137,9 @@
       <geom name="ent14_bottom" type="box" pos="0 0 0.015" size="0.205 0.1835 0.015" rgba="0.6121 0.3541 0.254 1"/>
       <geom name="ent14_col" type="box" pos="0 0 0.35" size="0.235 0.2135 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent14_door" pos="0 0 0">
-        <joint name="ent14_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent14_front" type="box" pos="0 0.2285 0.35" size="0.235 0.015 0.35" rgba="0.5203 0.301 0.2159 1"/>
-        <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.175 0.1835 0.015" rgba="0.4285 0.2479 0.1778 1"/>
+        <joint name="ent14_joint" type="slide" axis="0 1 0" damping="56.57" armature="1.0"/>
+        <geom name="ent14_front" type="box" pos="0 0.2285 0.35" size="0.235 0.015 0.35" rgba="0.5203 0.301 0.2159 1" mass="0.5"/>
+        <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.175 0.1835 0.015" rgba="0.4285 0.2479 0.1778 1" mass="0.5"/>
       </body>
     </body>
     <body name="ent15" mocap="true" pos="2.8787 4.074 0.977" euler="0 0 3.1416">

@@ -88,8 +88,8 @@
       <geom name="ent10_bottom" type="box" pos="0 0 0.015" size="0.2575 0.2095 0.015" rgba="0.6038 0.4861 0.3307 1"/>
       <geom name="ent10_col" type="box" pos="0 0 0.425" size="0.2875 0.2395 0.425" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent10_door" pos="-0.2875 0.2395 0">
-        <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent10_door" type="box" pos="0.2875 0.015 0.425" size="0.2875 0.015 0.425" rgba="0.5132 0.4132 0.2811 1"/>
+        <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="42.15" armature="1.0"/>
+        <geom name="ent10_door" type="box" pos="0.2875 0.015 0.425" size="0.2875 0.015 0.425" rgba="0.5132 0.4132 0.2811 1" mass="1"/>
       </body>
     </body>
     <body name="ent11" pos="0 0 -50" euler="0 0 0">
@@ -100,8 +100,8 @@
       <geom name="ent11_bottom" type="box" pos="0 0 0.015" size="0.12 0.12 0.015" rgba="0.5 0.5 0.5 1"/>
       <geom name="ent11_col" type="box" pos="0 0 0.15" size="0.15 0.15 0.15" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent11_door" pos="-0.15 0.15 0">
-        <joint name="ent11_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent11_door" type="box" pos="0.15 0.015 0.15" size="0.15 0.015 0.15" rgba="0.425 0.425 0.425 1"/>
+        <joint name="ent11_joint" type="hinge" axis="0 0 1" damping="40.6" armature="1.0"/>
+        <geom name="ent11_door" type="box" pos="0.15 0.015 0.15" size="0.15 0.015 0.15" rgba="0.425 0.425 0.425 1" mass="1"/>
       </body>
     </body>
     <body name="ent12" pos="0 0 -50" euler="0 0 0">
@@ -112,8 +112,8 @@
       <geom name="ent12_bottom" type="box" pos="0 0 0.015" size="0.12 0.12 0.015" rgba="0.5 0.5 0.5 1"/>
       <geom name="ent12_col" type="box" pos="0 0 0.15" size="0.15 0.15 0.15" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent12_door" pos="-0.15 0.15 0">
-        <joint name="ent12_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent12_door" type="box" pos="0.15 0.015 0.15" size="0.15 0.015 0.15" rgba="0.425 0.425 0.425 1"/>
+        <joint name="ent12_joint" type="hinge" axis="0 0 1" damping="40.6" armature="1.0"/>
+        <geom name="ent12_door" type="box" pos="0.15 0.015 0.15" size="0.15 0.015 0.15" rgba="0.425 0.425 0.425 1" mass="1"/>
       </body>
     </body>
     <body name="ent13" pos="5.4955 2.5 0" euler="0 0 1.5708">
@@ -124,9 +124,9 @@
       <geom name="ent13_bottom" type="box" pos="0 0 0.015" size="0.25 0.2245 0.015" rgba="0.5666 0.4731 0.3553 1"/>
       <geom name="ent13_col" type="box" pos="0 0 0.35" size="0.28 0.2545 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent13_door" pos="0 0 0">
-        <joint name="ent13_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent13_front" type="box" pos="0 0.2695 0.35" size="0.28 0.015 0.35" rgba="0.4816 0.4021 0.302 1"/>
-        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.22 0.2245 0.015" rgba="0.3966 0.3312 0.2487 1"/>
+        <joint name="ent13_joint" type="slide" axis="0 1 0" damping="56.57" armature="1.0"/>
+        <geom name="ent13_front" type="box" pos="0 0.2695 0.35" size="0.28 0.015 0.35" rgba="0.4816 0.4021 0.302 1" mass="0.5"/>
+        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.22 0.2245 0.015" rgba="0.3966 0.3312 0.2487 1" mass="0.5"/>
       </body>
     </body>
     <body name="ent14" pos="5.4835 0.8 0" euler="0 0 1.5708">
@@ -137,9 +137,9 @@
       <geom name="ent14_bottom" type="box" pos="0 0 0.015" size="0.2635 0.2365 0.015" rgba="0.4779 0.4163 0.2557 1"/>
       <geom name="ent14_col" type="box" pos="0 0 0.35" size="0.2935 0.2665 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent14_door" pos="0 0 0">
-        <joint name="ent14_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent14_front" type="box" pos="0 0.2815 0.35" size="0.2935 0.015 0.35" rgba="0.4062 0.3539 0.2174 1"/>
-        <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.2335 0.2365 0.015" rgba="0.3345 0.2914 0.179 1"/>
+        <joint name="ent14_joint" type="slide" axis="0 1 0" damping="56.57" armature="1.0"/>
+        <geom name="ent14_front" type="box" pos="0 0.2815 0.35" size="0.2935 0.015 0.35" rgba="0.4062 0.3539 0.2174 1" mass="0.5"/>
+        <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.2335 0.2365 0.015" rgba="0.3345 0.2914 0.179 1" mass="0.5"/>
       </body>
     </body>
     <body name="ent15" mocap="true" pos="0.85 3.835 0.954" euler="0 0 3.1416">

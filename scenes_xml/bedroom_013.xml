@@ -88,8 +88,8 @@
       <geom name="ent10_bottom" type="box" pos="0 0 0.015" size="0.242 0.242 0.015" rgba="0.3975 0.4306 0.4063 1"/>
       <geom name="ent10_col" type="box" pos="0 0 0.275" size="0.272 0.272 0.275" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent10_door" pos="-0.272 0.272 0">
-        <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent10_door" type="box" pos="0.272 0.015 0.275" size="0.272 0.015 0.275" rgba="0.3379 0.366 0.3454 1"/>
+        <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="41.93" armature="1.0"/>
+        <geom name="ent10_door" type="box" pos="0.272 0.015 0.275" size="0.272 0.015 0.275" rgba="0.3379 0.366 0.3454 1" mass="1"/>
       </body>
     </body>
     <body name="ent11" pos="0.272 3.35 0" euler="0 0 -1.5708">
@@ -100,8 +100,8 @@
       <geom name="ent11_bottom" type="box" pos="0 0 0.015" size="0.2965 0.242 0.015" rgba="0.6521 0.5617 0.4101 1"/>
       <geom name="ent11_col" type="box" pos="0 0 0.425" size="0.3265 0.272 0.425" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent11_door" pos="-0.3265 0.272 0">
-        <joint name="ent11_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent11_door" type="box" pos="0.3265 0.015 0.425" size="0.3265 0.015 0.425" rgba="0.5543 0.4774 0.3486 1"/>
+        <joint name="ent11_joint" type="hinge" axis="0 0 1" damping="42.75" armature="1.0"/>
+        <geom name="ent11_door" type="box" pos="0.3265 0.015 0.425" size="0.3265 0.015 0.425" rgba="0.5543 0.4774 0.3486 1" mass="1"/>
       </body>
     </body>
     <body name="ent12" pos="0 0 -50" euler="0 0 0">
@@ -112,8 +112,8 @@
       <geom name="ent12_bottom" type="box" pos="0 0 0.015" size="0.12 0.12 0.015" rgba="0.5 0.5 0.5 1"/>
       <geom name="ent12_col" type="box" pos="0 0 0.15" size="0.15 0.15 0.15" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent12_door" pos="-0.15 0.15 0">
-        <joint name="ent12_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent12_door" type="box" pos="0.15 0.015 0.15" size="0.15 0.015 0.15" rgba="0.425 0.425 0.425 1"/>
+        <joint name="ent12_joint" type="hinge" axis="0 0 1" damping="40.6" armature="1.0"/>
+        <geom name="ent12_door" type="box" pos="0.15 0.015 0.15" size="0.15 0.015 0.15" rgba="0.425 0.425 0.425 1" mass="1"/>
       </body>
     </body>
     <body name="ent13" pos="0.2785 2.3 0" euler="0 0 -1.5708">
@@ -124,9 +124,9 @@
       <geom name="ent13_bottom" type="box" pos="0 0 0.015" size="0.276 0.2485 0.015" rgba="0.5458 0.3652 0.2448 1"/>
       <geom name="ent13_col" type="box" pos="0 0 0.35" size="0.306 0.2785 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent13_door" pos="0 0 0">
-        <joint name="ent13_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent13_front" type="box" pos="0 0.2935 0.35" size="0.306 0.015 0.35" rgba="0.4639 0.3104 0.2081 1"/>
-        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.246 0.2485 0.015" rgba="0.382 0.2556 0.1714 1"/>
+        <joint name="ent13_joint" type="slide" axis="0 1 0" damping="56.57" armature="1.0"/>
+        <geom name="ent13_front" type="box" pos="0 0.2935 0.35" size="0.306 0.015 0.35" rgba="0.4639 0.3104 0.2081 1" mass="0.5"/>
+        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.246 0.2485 0.015" rgba="0.382 0.2556 0.1714 1" mass="0.5"/>
       </body>
     </body>
     <body name="ent14" pos="4.722 2.2 0" euler="0 0 1.5708">
@@ -137,9 +137,9 @@
       <geom name="ent14_bottom" type="box" pos="0 0 0.015" size="0.276 0.248 0.015" rgba="0.5765 0.4043 0.3529 1"/>
       <geom name="ent14_col" type="box" pos="0 0 0.35" size="0.306 0.278 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent14_door" pos="0 0 0">
-        <joint name="ent14_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent14_front" type="box" pos="0 0.293 0.35" size="0.306 0.015 0.35" rgba="0.49 0.3436 0.2999 1"/>
-        <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.246 0.248 0.015" rgba="0.4035 0.283 0.247 1"/>
+        <joint name="ent14_joint" type="slide" axis="0 1 0" damping="56.57" armature="1.0"/>
+        <geom name="ent14_front" type="box" pos="0 0.293 0.35" size="0.306 0.015 0.35" rgba="0.49 0.3436 0.2999 1" mass="0.5"/>
+        <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.246 0.248 0.015" rgba="0.4035 0.283 0.247 1" mass="0.5"/>
       </body>
     </body>
     <body name="ent15" mocap="true" pos="1.1 4.1255 0.826" euler="0 0 3.1416">

@@ -88,8 +88,8 @@
       <geom name="ent10_bottom" type="box" pos="0 0 0.015" size="0.1895 0.1895 0.015" rgba="0.4027 0.3162 0.39 1"/>
       <geom name="ent10_col" type="box" pos="0 0 0.275" size="0.2195 0.2195 0.275" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent10_door" pos="-0.2195 0.2195 0">
-        <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent10_door" type="box" pos="0.2195 0.015 0.275" size="0.2195 0.015 0.275" rgba="0.3423 0.2688 0.3315 1"/>
+        <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="41.26" armature="1.0"/>
+        <geom name="ent10_door" type="box" pos="0.2195 0.015 0.275" size="0.2195 0.015 0.275" rgba="0.3423 0.2688 0.3315 1" mass="1"/>
       </body>
     </body>
     <body name="ent11" pos="0 0 -50" euler="0 0 0">
@@ -100,8 +100,8 @@
       <geom name="ent11_bottom" type="box" pos="0 0 0.015" size="0.12 0.12 0.015" rgba="0.5 0.5 0.5 1"/>
       <geom name="ent11_col" type="box" pos="0 0 0.15" size="0.15 0.15 0.15" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent11_door" pos="-0.15 0.15 0">
-        <joint name="ent11_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent11_door" type="box" pos="0.15 0.015 0.15" size="0.15 0.015 0.15" rgba="0.425 0.425 0.425 1"/>
+        <joint name="ent11_joint" type="hinge" axis="0 0 1" damping="40.6" armature="1.0"/>
+        <geom name="ent11_door" type="box" pos="0.15 0.015 0.15" size="0.15 0.015 0.15" rgba="0.425 0.425 0.425 1" mass="1"/>
       </body>
     </body>
     <body name="ent12" pos="0 0 -50" euler="0 0 0">
@@ -112,8 +112,8 @@
       <geom name="ent12_bottom" type="box" pos="0 0 0.015" size="0.12 0.12 0.015" rgba="0.5 0.5 0.5 1"/>
       <geom name="ent12_col" type="box" pos="0 0 0.15" size="0.15 0.15 0.15" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent12_door" pos="-0.15 0.15 0">
-        <joint name="ent12_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent12_door" type="box" pos="0.15 0.015 0.15" size="0.15 0.015 0.15" rgba="0.425 0.425 0.425 1"/>
+        <joint name="ent12_joint" type="hinge" axis="0 0 1" damping="40.6" armature="1.0"/>
+        <geom name="ent12_door" type="box" pos="0.15 0.015 0.15" size="0.15 0.015 0.15" rgba="0.425 0.425 0.425 1" mass="1"/>
       </body>
     </body>
     <body name="ent13" pos="1.5 4.723 0" euler="0 0 3.1416">
@@ -124,9 +124,9 @@
       <geom name="ent13_bottom" type="box" pos="0 0 0.015" size="0.2745 0.247 0.015" rgba="0.6054 0.4258 0.2536 1"/>
       <geom name="ent13_col" type="box" pos="0 0 0.35" size="0.3045 0.277 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent13_door" pos="0 0 0">
-        <joint name="ent13_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent13_front" type="box" pos="0 0.292 0.35" size="0.3045 0.015 0.35" rgba="0.5146 0.3619 0.2155 1"/>
-        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.2445 0.247 0.015" rgba="0.4238 0.298 0.1775 1"/>
+        <joint name="ent13_joint" type="slide" axis="0 1 0" damping="56.57" armature="1.0"/>
+        <geom name="ent13_front" type="box" pos="0 0.292 0.35" size="0.3045 0.015 0.35" rgba="0.5146 0.3619 0.2155 1" mass="0.5"/>
+        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.2445 0.247 0.015" rgba="0.4238 0.298 0.1775 1" mass="0.5"/>
       </body>
     </body>
     <body name="ent14" pos="0.8 4.724 0" euler="0 0 3.1416">
@@ -137,9 +137,9 @@
       <geom name="ent14_bottom" type="box" pos="0 0 0.015" size="0.2735 0.246 0.015" rgba="0.5697 0.4424 0.3276 1"/>
       <geom name="ent14_col" type="box" pos="0 0 0.35" size="0.3035 0.276 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent14_door" pos="0 0 0">
-        <joint name="ent14_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent14_front" type="box" pos="0 0.291 0.35" size="0.3035 0.015 0.35" rgba="0.4842 0.376 0.2784 1"/>
-        <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.2435 0.246 0.015" rgba="0.3988 0.3097 0.2293 1"/>
+        <joint name="ent14_joint" type="slide" axis="0 1 0" damping="56.57" armature="1.0"/>
+        <geom name="ent14_front" type="box" pos="0 0.291 0.35" size="0.3035 0.015 0.35" rgba="0.4842 0.376 0.2784 1" mass="0.5"/>
+        <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.2435 0.246 0.015" rgba="0.3988 0.3097 0.2293 1" mass="0.5"/>
       </body>
     </body>
     <body name="ent15" mocap="true" pos="0.1267 2.4283 1.12" euler="0 0 -1.5708">

@@ -88,8 +88,8 @@
       <geom name="ent10_bottom" type="box" pos="0 0 0.015" size="0.2305 0.2305 0.015" rgba="0.3135 0.2997 0.3285 1"/>
       <geom name="ent10_col" type="box" pos="0 0 0.275" size="0.2605 0.2605 0.275" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent10_door" pos="-0.2605 0.2605 0">
-        <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent10_door" type="box" pos="0.2605 0.015 0.275" size="0.2605 0.015 0.275" rgba="0.2665 0.2547 0.2792 1"/>
+        <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="41.77" armature="1.0"/>
+        <geom name="ent10_door" type="box" pos="0.2605 0.015 0.275" size="0.2605 0.015 0.275" rgba="0.2665 0.2547 0.2792 1" mass="1"/>
       </body>
     </body>
     <body name="ent11" pos="0 0 -50" euler="0 0 0">
@@ -100,8 +100,8 @@
       <geom name="ent11_bottom" type="box" pos="0 0 0.015" size="0.12 0.12 0.015" rgba="0.5 0.5 0.5 1"/>
       <geom name="ent11_col" type="box" pos="0 0 0.15" size="0.15 0.15 0.15" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent11_door" pos="-0.15 0.15 0">
-        <joint name="ent11_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent11_door" type="box" pos="0.15 0.015 0.15" size="0.15 0.015 0.15" rgba="0.425 0.425 0.425 1"/>
+        <joint name="ent11_joint" type="hinge" axis="0 0 1" damping="40.6" armature="1.0"/>
+        <geom name="ent11_door" type="box" pos="0.15 0.015 0.15" size="0.15 0.015 0.15" rgba="0.425 0.425 0.425 1" mass="1"/>
       </body>
     </body>
     <body name="ent12" pos="0 0 -50" euler="0 0 0">
@@ -112,8 +112,8 @@
       <geom name="ent12_bottom" type="box" pos="0 0 0.015" size="0.12 0.12 0.015" rgba="0.5 0.5 0.5 1"/>
       <geom name="ent12_col" type="box" pos="0 0 0.15" size="0.15 0.15 0.15" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent12_door" pos="-0.15 0.15 0">
-        <joint name="ent12_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent12_door" type="box" pos="0.15 0.015 0.15" size="0.15 0.015 0.15" rgba="0.425 0.425 0.425 1"/>
+        <joint name="ent12_joint" type="hinge" axis="0 0 1" damping="40.6" armature="1.0"/>
+        <geom name="ent12_door" type="box" pos="0.15 0.015 0.15" size="0.15 0.015 0.15" rgba="0.425 0.425 0.425 1" mass="1"/>
       </body>
     </body>
     <body name="ent13" pos="4.468 0.8 0" euler="0 0 1.5708">
@@ -124,9 +124,9 @@
       <geom name="ent13_bottom" type="box" pos="0 0 0.015" size="0.28 0.252 0.015" rgba="0.5976 0.4056 0.2214 1"/>
       <geom name="ent13_col" type="box" pos="0 0 0.35" size="0.31 0.282 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent13_door" pos="0 0 0">
-        <joint name="ent13_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent13_front" type="box" pos="0 0.297 0.35" size="0.31 0.015 0.35" rgba="0.5079 0.3448 0.1882 1"/>
-        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.25 0.252 0.015" rgba="0.4183 0.2839 0.155 1"/>
+        <joint name="ent13_joint" type="slide" axis="0 1 0" damping="56.57" armature="1.0"/>
+        <geom name="ent13_front" type="box" pos="0 0.297 0.35" size="0.31 0.015 0.35" rgba="0.5079 0.3448 0.1882 1" mass="0.5"/>
+        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.25 0.252 0.015" rgba="0.4183 0.2839 0.155 1" mass="0.5"/>
       </body>
     </body>
     <body name="ent14" pos="3.75 4.4635 0" euler="0 0 3.1416">
@@ -137,9 +137,9 @@
       <geom name="ent14_bottom" type="box" pos="0 0 0.015" size="0.2855 0.2565 0.015" rgba="0.5397 0.3539 0.2756 1"/>
       <geom name="ent14_col" type="box" pos="0 0 0.35" size="0.3155 0.2865 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent14_door" pos="0 0 0">
-        <joint name="ent14_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent14_front" type="box" pos="0 0.3015 0.35" size="0.3155 0.015 0.35" rgba="0.4587 0.3008 0.2342 1"/>
-        <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.2555 0.2565 0.015" rgba="0.3778 0.2477 0.1929 1"/>
+        <joint name="ent14_joint" type="slide" axis="0 1 0" damping="56.57" armature="1.0"/>
+        <geom name="ent14_front" type="box" pos="0 0.3015 0.35" size="0.3155 0.015 0.35" rgba="0.4587 0.3008 0.2342 1" mass="0.5"/>
+        <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.2555 0.2565 0.015" rgba="0.3778 0.2477 0.1929 1" mass="0.5"/>
       </body>
     </body>
     <body name="ent15" mocap="true" pos="1.7838 4.4825 0.8285" euler="0 0 3.1416">

@@ -88,8 +88,8 @@
       <geom name="ent10_bottom" type="box" pos="0 0 0.015" size="0.2365 0.2365 0.015" rgba="0.3241 0.4235 0.3371 1"/>
       <geom name="ent10_col" type="box" pos="0 0 0.275" size="0.2665 0.2665 0.275" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent10_door" pos="-0.2665 0.2665 0">
-        <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent10_door" type="box" pos="0.2665 0.015 0.275" size="0.2665 0.015 0.275" rgba="0.2754 0.36 0.2865 1"/>
+        <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="41.85" armature="1.0"/>
+        <geom name="ent10_door" type="box" pos="0.2665 0.015 0.275" size="0.2665 0.015 0.275" rgba="0.2754 0.36 0.2865 1" mass="1"/>
       </body>
     </body>
     <body name="ent11" pos="0.2645 0.5 0" euler="0 0 -1.5708">
@@ -100,8 +100,8 @@
       <geom name="ent11_bottom" type="box" pos="0 0 0.015" size="0.2875 0.2345 0.015" rgba="0.6857 0.5383 0.4033 1"/>
       <geom name="ent11_col" type="box" pos="0 0 0.425" size="0.3175 0.2645 0.425" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent11_door" pos="-0.3175 0.2645 0">
-        <joint name="ent11_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent11_door" type="box" pos="0.3175 0.015 0.425" size="0.3175 0.015 0.425" rgba="0.5829 0.4575 0.3428 1"/>
+        <joint name="ent11_joint" type="hinge" axis="0 0 1" damping="42.6" armature="1.0"/>
+        <geom name="ent11_door" type="box" pos="0.3175 0.015 0.425" size="0.3175 0.015 0.425" rgba="0.5829 0.4575 0.3428 1" mass="1"/>
       </body>
     </body>
     <body name="ent12" pos="0 0 -50" euler="0 0 0">
@@ -112,8 +112,8 @@
       <geom name="ent12_bottom" type="box" pos="0 0 0.015" size="0.12 0.12 0.015" rgba="0.5 0.5 0.5 1"/>
       <geom name="ent12_col" type="box" pos="0 0 0.15" size="0.15 0.15 0.15" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent12_door" pos="-0.15 0.15 0">
-        <joint name="ent12_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent12_door" type="box" pos="0.15 0.015 0.15" size="0.15 0.015 0.15" rgba="0.425 0.425 0.425 1"/>
+        <joint name="ent12_joint" type="hinge" axis="0 0 1" damping="40.6" armature="1.0"/>
+        <geom name="ent12_door" type="box" pos="0.15 0.015 0.15" size="0.15 0.015 0.15" rgba="0.425 0.425 0.425 1" mass="1"/>
       </body>
     </body>
     <body name="ent13" pos="1.45 4.7295 0" euler="0 0 3.1416">
@@ -124,9 +124,9 @@
       <geom name="ent13_bottom" type="box" pos="0 0 0.015" size="0.2675 0.2405 0.015" rgba="0.5277 0.3859 0.2438 1"/>
       <geom name="ent13_col" type="box" pos="0 0 0.35" size="0.2975 0.2705 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent13_door" pos="0 0 0">
-        <joint name="ent13_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent13_front" type="box" pos="0 0.2855 0.35" size="0.2975 0.015 0.35" rgba="0.4485 0.3281 0.2073 1"/>
-        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.2375 0.2405 0.015" rgba="0.3694 0.2702 0.1707 1"/>
+        <joint name="ent13_joint" type="slide" axis="0 1 0" damping="56.57" armature="1.0"/>
+        <geom name="ent13_front" type="box" pos="0 0.2855 0.35" size="0.2975 0.015 0.35" rgba="0.4485 0.3281 0.2073 1" mass="0.5"/>
+        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.2375 0.2405 0.015" rgba="0.3694 0.2702 0.1707 1" mass="0.5"/>
       </body>
     </body>
     <body name="ent14" pos="2.45 4.746 0" euler="0 0 3.1416">
@@ -137,9 +137,9 @@
       <geom name="ent14_bottom" type="box" pos="0 0 0.015" size="0.2495 0.224 0.015" rgba="0.6246 0.468 0.3101 1"/>
       <geom name="ent14_col" type="box" pos="0 0 0.35" size="0.2795 0.254 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent14_door" pos="0 0 0">
-        <joint name="ent14_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent14_front" type="box" pos="0 0.269 0.35" size="0.2795 0.015 0.35" rgba="0.5309 0.3978 0.2636 1"/>
-        <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.2195 0.224 0.015" rgba="0.4372 0.3276 0.2171 1"/>
+        <joint name="ent14_joint" type="slide" axis="0 1 0" damping="56.57" armature="1.0"/>
+        <geom name="ent14_front" type="box" pos="0 0.269 0.35" size="0.2795 0.015 0.35" rgba="0.5309 0.3978 0.2636 1" mass="0.5"/>
+        <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.2195 0.224 0.015" rgba="0.4372 0.3276 0.2171 1" mass="0.5"/>
       </body>
     </body>
     <body name="ent15" mocap="true" pos="4.278 4.489 0.8085" euler="0 0 1.5708">

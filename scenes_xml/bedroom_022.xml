@@ -88,8 +88,8 @@
       <geom name="ent10_bottom" type="box" pos="0 0 0.015" size="0.239 0.194 0.015" rgba="0.6192 0.4928 0.3576 1"/>
       <geom name="ent10_col" type="box" pos="0 0 0.425" size="0.269 0.224 0.425" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent10_door" pos="-0.269 0.224 0">
-        <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent10_door" type="box" pos="0.269 0.015 0.425" size="0.269 0.015 0.425" rgba="0.5263 0.4189 0.3039 1"/>
+        <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="41.89" armature="1.0"/>
+        <geom name="ent10_door" type="box" pos="0.269 0.015 0.425" size="0.269 0.015 0.425" rgba="0.5263 0.4189 0.3039 1" mass="1"/>
       </body>
     </body>
     <body name="ent11" pos="0 0 -50" euler="0 0 0">
@@ -100,8 +100,8 @@
       <geom name="ent11_bottom" type="box" pos="0 0 0.015" size="0.12 0.12 0.015" rgba="0.5 0.5 0.5 1"/>
       <geom name="ent11_col" type="box" pos="0 0 0.15" size="0.15 0.15 0.15" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent11_door" pos="-0.15 0.15 0">
-        <joint name="ent11_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent11_door" type="box" pos="0.15 0.015 0.15" size="0.15 0.015 0.15" rgba="0.425 0.425 0.425 1"/>
+        <joint name="ent11_joint" type="hinge" axis="0 0 1" damping="40.6" armature="1.0"/>
+        <geom name="ent11_door" type="box" pos="0.15 0.015 0.15" size="0.15 0.015 0.15" rgba="0.425 0.425 0.425 1" mass="1"/>
       </body>
     </body>
     <body name="ent12" pos="0 0 -50" euler="0 0 0">
@@ -112,8 +112,8 @@
       <geom name="ent12_bottom" type="box" pos="0 0 0.015" size="0.12 0.12 0.015" rgba="0.5 0.5 0.5 1"/>
       <geom name="ent12_col" type="box" pos="0 0 0.15" size="0.15 0.15 0.15" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent12_door" pos="-0.15 0.15 0">
-        <joint name="ent12_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent12_door" type="box" pos="0.15 0.015 0.15" size="0.15 0.015 0.15" rgba="0.425 0.425 0.425 1"/>
+        <joint name="ent12_joint" type="hinge" axis="0 0 1" damping="40.6" armature="1.0"/>
+        <geom name="ent12_door" type="box" pos="0.15 0.015 0.15" size="0.15 0.015 0.15" rgba="0.425 0.425 0.425 1" mass="1"/>
       </body>
     </body>
     <body name="ent13" pos="3.9 4.776 0" euler="0 0 3.1416">
@@ -124,9 +124,9 @@
       <geom name="ent13_bottom" type="box" pos="0 0 0.015" size="0.2165 0.194 0.015" rgba="0.6289 0.4465 0.2975 1"/>
       <geom name="ent13_col" type="box" pos="0 0 0.35" size="0.2465 0.224 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent13_door" pos="0 0 0">
-        <joint name="ent13_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent13_front" type="box" pos="0 0.239 0.35" size="0.2465 0.015 0.35" rgba="0.5345 0.3796 0.2529 1"/>
-        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.1865 0.194 0.015" rgba="0.4402 0.3126 0.2082 1"/>
+        <joint name="ent13_joint" type="slide" axis="0 1 0" damping="56.57" armature="1.0"/>
+        <geom name="ent13_front" type="box" pos="0 0.239 0.35" size="0.2465 0.015 0.35" rgba="0.5345 0.3796 0.2529 1" mass="0.5"/>
+        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.1865 0.194 0.015" rgba="0.4402 0.3126 0.2082 1" mass="0.5"/>
       </body>
     </body>
     <body name="ent14" pos="2.75 0.233 0" euler="0 0 0">
@@ -137,9 +137,9 @@
       <geom name="ent14_bottom" type="box" pos="0 0 0.015" size="0.226 0.203 0.015" rgba="0.6165 0.3828 0.2236 1"/>
       <geom name="ent14_col" type="box" pos="0 0 0.35" size="0.256 0.233 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent14_door" pos="0 0 0">
-        <joint name="ent14_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent14_front" type="box" pos="0 0.248 0.35" size="0.256 0.015 0.35" rgba="0.524 0.3254 0.1901 1"/>
-        <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.196 0.203 0.015" rgba="0.4315 0.268 0.1565 1"/>
+        <joint name="ent14_joint" type="slide" axis="0 1 0" damping="56.57" armature="1.0"/>
+        <geom name="ent14_front" type="box" pos="0 0.248 0.35" size="0.256 0.015 0.35" rgba="0.524 0.3254 0.1901 1" mass="0.5"/>
+        <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.196 0.203 0.015" rgba="0.4315 0.268 0.1565 1" mass="0.5"/>
       </body>
     </body>
     <body name="ent15" mocap="true" pos="4.1202 1.0307 1.119" euler="0 0 1.5708">

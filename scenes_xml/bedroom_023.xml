@@ -88,8 +88,8 @@
       <geom name="ent10_bottom" type="box" pos="0 0 0.015" size="0.2015 0.2015 0.015" rgba="0.2755 0.403 0.4759 1"/>
       <geom name="ent10_col" type="box" pos="0 0 0.275" size="0.2315 0.2315 0.275" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent10_door" pos="-0.2315 0.2315 0">
-        <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent10_door" type="box" pos="0.2315 0.015 0.275" size="0.2315 0.015 0.275" rgba="0.2342 0.3426 0.4045 1"/>
+        <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="41.4" armature="1.0"/>
+        <geom name="ent10_door" type="box" pos="0.2315 0.015 0.275" size="0.2315 0.015 0.275" rgba="0.2342 0.3426 0.4045 1" mass="1"/>
       </body>
     </body>
     <body name="ent11" pos="2.15 5.7445 0" euler="0 0 3.1416">
@@ -100,8 +100,8 @@
       <geom name="ent11_bottom" type="box" pos="0 0 0.015" size="0.2765 0.2255 0.015" rgba="0.6034 0.495 0.2919 1"/>
       <geom name="ent11_col" type="box" pos="0 0 0.425" size="0.3065 0.2555 0.425" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent11_door" pos="-0.3065 0.2555 0">
-        <joint name="ent11_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent11_door" type="box" pos="0.3065 0.015 0.425" size="0.3065 0.015 0.425" rgba="0.5129 0.4208 0.2481 1"/>
+        <joint name="ent11_joint" type="hinge" axis="0 0 1" damping="42.43" armature="1.0"/>
+        <geom name="ent11_door" type="box" pos="0.3065 0.015 0.425" size="0.3065 0.015 0.425" rgba="0.5129 0.4208 0.2481 1" mass="1"/>
       </body>
     </body>
     <body name="ent12" pos="0 0 -50" euler="0 0 0">
@@ -112,8 +112,8 @@
       <geom name="ent12_bottom" type="box" pos="0 0 0.015" size="0.12 0.12 0.015" rgba="0.5 0.5 0.5 1"/>
       <geom name="ent12_col" type="box" pos="0 0 0.15" size="0.15 0.15 0.15" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent12_door" pos="-0.15 0.15 0">
-        <joint name="ent12_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent12_door" type="box" pos="0.15 0.015 0.15" size="0.15 0.015 0.15" rgba="0.425 0.425 0.425 1"/>
+        <joint name="ent12_joint" type="hinge" axis="0 0 1" damping="40.6" armature="1.0"/>
+        <geom name="ent12_door" type="box" pos="0.15 0.015 0.15" size="0.15 0.015 0.15" rgba="0.425 0.425 0.425 1" mass="1"/>
       </body>
     </body>
     <body name="ent13" pos="3.4 0.243 0" euler="0 0 0">
@@ -124,9 +124,9 @@
       <geom name="ent13_bottom" type="box" pos="0 0 0.015" size="0.2375 0.213 0.015" rgba="0.573 0.4033 0.2272 1"/>
       <geom name="ent13_col" type="box" pos="0 0 0.35" size="0.2675 0.243 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent13_door" pos="0 0 0">
-        <joint name="ent13_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent13_front" type="box" pos="0 0.258 0.35" size="0.2675 0.015 0.35" rgba="0.4871 0.3428 0.1931 1"/>
-        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.2075 0.213 0.015" rgba="0.4011 0.2823 0.159 1"/>
+        <joint name="ent13_joint" type="slide" axis="0 1 0" damping="56.57" armature="1.0"/>
+        <geom name="ent13_front" type="box" pos="0 0.258 0.35" size="0.2675 0.015 0.35" rgba="0.4871 0.3428 0.1931 1" mass="0.5"/>
+        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.2075 0.213 0.015" rgba="0.4011 0.2823 0.159 1" mass="0.5"/>
       </body>
     </body>
     <body name="ent14" pos="0.2385 0.95 0" euler="0 0 -1.5708">
@@ -137,9 +137,9 @@
       <geom name="ent14_bottom" type="box" pos="0 0 0.015" size="0.232 0.2085 0.015" rgba="0.5982 0.3788 0.2273 1"/>
       <geom name="ent14_col" type="box" pos="0 0 0.35" size="0.262 0.2385 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent14_door" pos="0 0 0">
-        <joint name="ent14_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent14_front" type="box" pos="0 0.2535 0.35" size="0.262 0.015 0.35" rgba="0.5085 0.3219 0.1932 1"/>
-        <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.202 0.2085 0.015" rgba="0.4187 0.2651 0.1591 1"/>
+        <joint name="ent14_joint" type="slide" axis="0 1 0" damping="56.57" armature="1.0"/>
+        <geom name="ent14_front" type="box" pos="0 0.2535 0.35" size="0.262 0.015 0.35" rgba="0.5085 0.3219 0.1932 1" mass="0.5"/>
+        <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.202 0.2085 0.015" rgba="0.4187 0.2651 0.1591 1" mass="0.5"/>
       </body>
     </body>
     <body name="ent15" mocap="true" pos="1.686 0.174 0.981" euler="0 0 0">

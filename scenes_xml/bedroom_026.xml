@@ -88,8 +88,8 @@
       <geom name="ent10_bottom" type="box" pos="0 0 0.015" size="0.2275 0.1845 0.015" rgba="0.5533 0.4417 0.3365 1"/>
       <geom name="ent10_col" type="box" pos="0 0 0.425" size="0.2575 0.2145 0.425" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent10_door" pos="-0.2575 0.2145 0">
-        <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent10_door" type="box" pos="0.2575 0.015 0.425" size="0.2575 0.015 0.425" rgba="0.4703 0.3754 0.286 1"/>
+        <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="41.73" armature="1.0"/>
+        <geom name="ent10_door" type="box" pos="0.2575 0.015 0.425" size="0.2575 0.015 0.425" rgba="0.4703 0.3754 0.286 1" mass="1"/>
       </body>
     </body>
     <body name="ent11" pos="0 0 -50" euler="0 0 0">
@@ -100,8 +100,8 @@
       <geom name="ent11_bottom" type="box" pos="0 0 0.015" size="0.12 0.12 0.015" rgba="0.5 0.5 0.5 1"/>
       <geom name="ent11_col" type="box" pos="0 0 0.15" size="0.15 0.15 0.15" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent11_door" pos="-0.15 0.15 0">
-        <joint name="ent11_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent11_door" type="box" pos="0.15 0.015 0.15" size="0.15 0.015 0.15" rgba="0.425 0.425 0.425 1"/>
+        <joint name="ent11_joint" type="hinge" axis="0 0 1" damping="40.6" armature="1.0"/>
+        <geom name="ent11_door" type="box" pos="0.15 0.015 0.15" size="0.15 0.015 0.15" rgba="0.425 0.425 0.425 1" mass="1"/>
       </body>
     </body>
     <body name="ent12" pos="0 0 -50" euler="0 0 0">
@@ -112,8 +112,8 @@
       <geom name="ent12_bottom" type="box" pos="0 0 0.015" size="0.12 0.12 0.015" rgba="0.5 0.5 0.5 1"/>
       <geom name="ent12_col" type="box" pos="0 0 0.15" size="0.15 0.15 0.15" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent12_door" pos="-0.15 0.15 0">
-        <joint name="ent12_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent12_door" type="box" pos="0.15 0.015 0.15" size="0.15 0.015 0.15" rgba="0.425 0.425 0.425 1"/>
+        <joint name="ent12_joint" type="hinge" axis="0 0 1" damping="40.6" armature="1.0"/>
+        <geom name="ent12_door" type="box" pos="0.15 0.015 0.15" size="0.15 0.015 0.15" rgba="0.425 0.425 0.425 1" mass="1"/>
       </body>
     </body>
     <body name="ent13" pos="0.5 4.03 0" euler="0 0 3.1416">
@@ -124,9 +124,9 @@
       <geom name="ent13_bottom" type="box" pos="0 0 0.015" size="0.212 0.19 0.015" rgba="0.6283 0.4967 0.3208 1"/>
       <geom name="ent13_col" type="box" pos="0 0 0.35" size="0.242 0.22 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent13_door" pos="0 0 0">
-        <joint name="ent13_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent13_front" type="box" pos="0 0.235 0.35" size="0.242 0.015 0.35" rgba="0.5341 0.4222 0.2727 1"/>
-        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.182 0.19 0.015" rgba="0.4398 0.3477 0.2246 1"/>
+        <joint name="ent13_joint" type="slide" axis="0 1 0" damping="56.57" armature="1.0"/>
+        <geom name="ent13_front" type="box" pos="0 0.235 0.35" size="0.242 0.015 0.35" rgba="0.5341 0.4222 0.2727 1" mass="0.5"/>
+        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.182 0.19 0.015" rgba="0.4398 0.3477 0.2246 1" mass="0.5"/>
       </body>
     </body>
     <body name="ent14" pos="0.229 0.4 0" euler="0 0 -1.5708">
@@ -137,9 +137,9 @@
       <geom name="ent14_bottom" type="box" pos="0 0 0.015" size="0.2215 0.199 0.015" rgba="0.5563 0.4287 0.3465 1"/>
       <geom name="ent14_col" type="box" pos="0 0 0.35" size="0.2515 0.229 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent14_door" pos="0 0 0">
-        <joint name="ent14_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent14_front" type="box" pos="0 0.244 0.35" size="0.2515 0.015 0.35" rgba="0.4728 0.3644 0.2946 1"/>
-        <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.1915 0.199 0.015" rgba="0.3894 0.3001 0.2426 1"/>
+        <joint name="ent14_joint" type="slide" axis="0 1 0" damping="56.57" armature="1.0"/>
+        <geom name="ent14_front" type="box" pos="0 0.244 0.35" size="0.2515 0.015 0.35" rgba="0.4728 0.3644 0.2946 1" mass="0.5"/>
+        <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.1915 0.199 0.015" rgba="0.3894 0.3001 0.2426 1" mass="0.5"/>
       </body>
     </body>
     <body name="ent15" mocap="true" pos="3.8682 1.727 1.11" euler="0 0 1.5708">

@@ -88,8 +88,8 @@
       <geom name="ent10_bottom" type="box" pos="0 0 0.015" size="0.1955 0.1955 0.015" rgba="0.2792 0.3395 0.3781 1"/>
       <geom name="ent10_col" type="box" pos="0 0 0.275" size="0.2255 0.2255 0.275" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent10_door" pos="-0.2255 0.2255 0">
-        <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent10_door" type="box" pos="0.2255 0.015 0.275" size="0.2255 0.015 0.275" rgba="0.2373 0.2885 0.3214 1"/>
+        <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="41.33" armature="1.0"/>
+        <geom name="ent10_door" type="box" pos="0.2255 0.015 0.275" size="0.2255 0.015 0.275" rgba="0.2373 0.2885 0.3214 1" mass="1"/>
       </body>
     </body>
     <body name="ent11" pos="0 0 -50" euler="0 0 0">
@@ -100,8 +100,8 @@
       <geom name="ent11_bottom" type="box" pos="0 0 0.015" size="0.12 0.12 0.015" rgba="0.5 0.5 0.5 1"/>
       <geom name="ent11_col" type="box" pos="0 0 0.15" size="0.15 0.15 0.15" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent11_door" pos="-0.15 0.15 0">
-        <joint name="ent11_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent11_door" type="box" pos="0.15 0.015 0.15" size="0.15 0.015 0.15" rgba="0.425 0.425 0.425 1"/>
+        <joint name="ent11_joint" type="hinge" axis="0 0 1" damping="40.6" armature="1.0"/>
+        <geom name="ent11_door" type="box" pos="0.15 0.015 0.15" size="0.15 0.015 0.15" rgba="0.425 0.425 0.425 1" mass="1"/>
       </body>
     </body>
     <body name="ent12" pos="0 0 -50" euler="0 0 0">
@@ -112,8 +112,8 @@
       <geom name="ent12_bottom" type="box" pos="0 0 0.015" size="0.12 0.12 0.015" rgba="0.5 0.5 0.5 1"/>
       <geom name="ent12_col" type="box" pos="0 0 0.15" size="0.15 0.15 0.15" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent12_door" pos="-0.15 0.15 0">
-        <joint name="ent12_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent12_door" type="box" pos="0.15 0.015 0.15" size="0.15 0.015 0.15" rgba="0.425 0.425 0.425 1"/>
+        <joint name="ent12_joint" type="hinge" axis="0 0 1" damping="40.6" armature="1.0"/>
+        <geom name="ent12_door" type="box" pos="0.15 0.015 0.15" size="0.15 0.015 0.15" rgba="0.425 0.425 0.425 1" mass="1"/>
       </body>
     </body>
     <body name="ent13" pos="3.7195 2.15 0" euler="0 0 1.5708">
@@ -124,9 +124,9 @@
       <geom name="ent13_bottom" type="box" pos="0 0 0.015" size="0.2785 0.2505 0.015" rgba="0.5615 0.47 0.29 1"/>
       <geom name="ent13_col" type="box" pos="0 0 0.35" size="0.3085 0.2805 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent13_door" pos="0 0 0">
-        <joint name="ent13_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent13_front" type="box" pos="0 0.2955 0.35" size="0.3085 0.015 0.35" rgba="0.4773 0.3995 0.2465 1"/>
-        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.2485 0.2505 0.015" rgba="0.3931 0.329 0.203 1"/>
+        <joint name="ent13_joint" type="slide" axis="0 1 0" damping="56.57" armature="1.0"/>
+        <geom name="ent13_front" type="box" pos="0 0.2955 0.35" size="0.3085 0.015 0.35" rgba="0.4773 0.3995 0.2465 1" mass="0.5"/>
+        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.2485 0.2505 0.015" rgba="0.3931 0.329 0.203 1" mass="0.5"/>
       </body>
     </body>
     <body name="ent14" pos="1.8 3.763 0" euler="0 0 3.1416">
@@ -137,9 +137,9 @@
       <geom name="ent14_bottom" type="box" pos="0 0 0.015" size="0.2305 0.207 0.015" rgba="0.5333 0.3686 0.3267 1"/>
       <geom name="ent14_col" type="box" pos="0 0 0.35" size="0.2605 0.237 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent14_door" pos="0 0 0">
-        <joint name="ent14_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent14_front" type="box" pos="0 0.252 0.35" size="0.2605 0.015 0.35" rgba="0.4533 0.3133 0.2777 1"/>
-        <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.2005 0.207 0.015" rgba="0.3733 0.258 0.2287 1"/>
+        <joint name="ent14_joint" type="slide" axis="0 1 0" damping="56.57" armature="1.0"/>
+        <geom name="ent14_front" type="box" pos="0 0.252 0.35" size="0.2605 0.015 0.35" rgba="0.4533 0.3133 0.2777 1" mass="0.5"/>
+        <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.2005 0.207 0.015" rgba="0.3733 0.258 0.2287 1" mass="0.5"/>
       </body>
     </body>
     <body name="ent15" mocap="true" pos="3.8192 0.9 0.991" euler="0 0 1.5708">

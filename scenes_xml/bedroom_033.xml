@@ -88,8 +88,8 @@
       <geom name="ent10_bottom" type="box" pos="0 0 0.015" size="0.1935 0.1935 0.015" rgba="0.2727 0.3213 0.3818 1"/>
       <geom name="ent10_col" type="box" pos="0 0 0.275" size="0.2235 0.2235 0.275" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent10_door" pos="-0.2235 0.2235 0">
-        <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent10_door" type="box" pos="0.2235 0.015 0.275" size="0.2235 0.015 0.275" rgba="0.2318 0.2731 0.3245 1"/>
+        <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="41.31" armature="1.0"/>
+        <geom name="ent10_door" type="box" pos="0.2235 0.015 0.275" size="0.2235 0.015 0.275" rgba="0.2318 0.2731 0.3245 1" mass="1"/>
       </body>
     </body>
     <body name="ent11" pos="0.2815 1.6 0" euler="0 0 -1.5708">
@@ -100,8 +100,8 @@
       <geom name="ent11_bottom" type="box" pos="0 0 0.015" size="0.308 0.2515 0.015" rgba="0.6961 0.5758 0.2833 1"/>
       <geom name="ent11_col" type="box" pos="0 0 0.425" size="0.338 0.2815 0.425" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent11_door" pos="-0.338 0.2815 0">
-        <joint name="ent11_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent11_door" type="box" pos="0.338 0.015 0.425" size="0.338 0.015 0.425" rgba="0.5917 0.4894 0.2408 1"/>
+        <joint name="ent11_joint" type="hinge" axis="0 0 1" damping="42.94" armature="1.0"/>
+        <geom name="ent11_door" type="box" pos="0.338 0.015 0.425" size="0.338 0.015 0.425" rgba="0.5917 0.4894 0.2408 1" mass="1"/>
       </body>
     </body>
     <body name="ent12" pos="0 0 -50" euler="0 0 0">
@@ -112,8 +112,8 @@
       <geom name="ent12_bottom" type="box" pos="0 0 0.015" size="0.12 0.12 0.015" rgba="0.5 0.5 0.5 1"/>
       <geom name="ent12_col" type="box" pos="0 0 0.15" size="0.15 0.15 0.15" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent12_door" pos="-0.15 0.15 0">
-        <joint name="ent12_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent12_door" type="box" pos="0.15 0.015 0.15" size="0.15 0.015 0.15" rgba="0.425 0.425 0.425 1"/>
+        <joint name="ent12_joint" type="hinge" axis="0 0 1" damping="40.6" armature="1.0"/>
+        <geom name="ent12_door" type="box" pos="0.15 0.015 0.15" size="0.15 0.015 0.15" rgba="0.425 0.425 0.425 1" mass="1"/>
       </body>
     </body>
     <body name="ent13" pos="2.3 3.7695 0" euler="0 0 3.1416">
@@ -124,9 +124,9 @@
       <geom name="ent13_bottom" type="box" pos="0 0 0.015" size="0.2235 0.2005 0.015" rgba="0.4803 0.3412 0.2849 1"/>
       <geom name="ent13_col" type="box" pos="0 0 0.35" size="0.2535 0.2305 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent13_door" pos="0 0 0">
-        <joint name="ent13_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent13_front" type="box" pos="0 0.2455 0.35" size="0.2535 0.015 0.35" rgba="0.4082 0.29 0.2421 1"/>
-        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.1935 0.2005 0.015" rgba="0.3362 0.2388 0.1994 1"/>
+        <joint name="ent13_joint" type="slide" axis="0 1 0" damping="56.57" armature="1.0"/>
+        <geom name="ent13_front" type="box" pos="0 0.2455 0.35" size="0.2535 0.015 0.35" rgba="0.4082 0.29 0.2421 1" mass="0.5"/>
+        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.1935 0.2005 0.015" rgba="0.3362 0.2388 0.1994 1" mass="0.5"/>
       </body>
     </body>
     <body name="ent14" pos="0 0 -50" euler="0 0 0">
@@ -137,9 +137,9 @@
       <geom name="ent14_bottom" type="box" pos="0 0 0.015" size="0.12 0.12 0.015" rgba="0.5 0.5 0.5 1"/>
       <geom name="ent14_col" type="box" pos="0 0 0.15" size="0.15 0.15 0.15" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent14_door" pos="0 0 0">
-        <joint name="ent14_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent14_front" type="box" pos="0 0.165 0.15" size="0.15 0.015 0.15" rgba="0.425 0.425 0.425 1"/>
-        <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.09 0.12 0.015" rgba="0.35 0.35 0.35 1"/>
+        <joint name="ent14_joint" type="slide" axis="0 1 0" damping="56.57" armature="1.0"/>
+        <geom name="ent14_front" type="box" pos="0 0.165 0.15" size="0.15 0.015 0.15" rgba="0.425 0.425 0.425 1" mass="0.5"/>
+        <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.09 0.12 0.015" rgba="0.35 0.35 0.35 1" mass="0.5"/>
       </body>
     </body>
     <body name="ent15" mocap="true" pos="4.338 1.282 0.972" euler="0 0 1.5708">

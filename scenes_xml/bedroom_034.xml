@@ -88,8 +88,8 @@
       <geom name="ent10_bottom" type="box" pos="0 0 0.015" size="0.2355 0.2355 0.015" rgba="0.3544 0.406 0.4101 1"/>
       <geom name="ent10_col" type="box" pos="0 0 0.275" size="0.2655 0.2655 0.275" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent10_door" pos="-0.2655 0.2655 0">
-        <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent10_door" type="box" pos="0.2655 0.015 0.275" size="0.2655 0.015 0.275" rgba="0.3013 0.3451 0.3486 1"/>
+        <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="41.84" armature="1.0"/>
+        <geom name="ent10_door" type="box" pos="0.2655 0.015 0.275" size="0.2655 0.015 0.275" rgba="0.3013 0.3451 0.3486 1" mass="1"/>
       </body>
     </body>
     <body name="ent11" pos="0 0 -50" euler="0 0 0">
@@ -100,8 +100,8 @@
       <geom name="ent11_bottom" type="box" pos="0 0 0.015" size="0.12 0.12 0.015" rgba="0.5 0.5 0.5 1"/>
       <geom name="ent11_col" type="box" pos="0 0 0.15" size="0.15 0.15 0.15" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent11_door" pos="-0.15 0.15 0">
-        <joint name="ent11_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent11_door" type="box" pos="0.15 0.015 0.15" size="0.15 0.015 0.15" rgba="0.425 0.425 0.425 1"/>
+        <joint name="ent11_joint" type="hinge" axis="0 0 1" damping="40.6" armature="1.0"/>
+        <geom name="ent11_door" type="box" pos="0.15 0.015 0.15" size="0.15 0.015 0.15" rgba="0.425 0.425 0.425 1" mass="1"/>
       </body>
     </body>
     <body name="ent12" pos="0 0 -50" euler="0 0 0">
@@ -112,8 +112,8 @@
       <geom name="ent12_bottom" type="box" pos="0 0 0.015" size="0.12 0.12 0.015" rgba="0.5 0.5 0.5 1"/>
       <geom name="ent12_col" type="box" pos="0 0 0.15" size="0.15 0.15 0.15" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent12_door" pos="-0.15 0.15 0">
-        <joint name="ent12_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent12_door" type="box" pos="0.15 0.015 0.15" size="0.15 0.015 0.15" rgba="0.425 0.425 0.425 1"/>
+        <joint name="ent12_joint" type="hinge" axis="0 0 1" damping="40.6" armature="1.0"/>
+        <geom name="ent12_door" type="box" pos="0.15 0.015 0.15" size="0.15 0.015 0.15" rgba="0.425 0.425 0.425 1" mass="1"/>
       </body>
     </body>
     <body name="ent13" pos="1.5 3.9855 0" euler="0 0 3.1416">
@@ -124,9 +124,9 @@
       <geom name="ent13_bottom" type="box" pos="0 0 0.015" size="0.261 0.2345 0.015" rgba="0.5794 0.4965 0.2447 1"/>
       <geom name="ent13_col" type="box" pos="0 0 0.35" size="0.291 0.2645 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent13_door" pos="0 0 0">
-        <joint name="ent13_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent13_front" type="box" pos="0 0.2795 0.35" size="0.291 0.015 0.35" rgba="0.4925 0.422 0.208 1"/>
-        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.231 0.2345 0.015" rgba="0.4056 0.3476 0.1713 1"/>
+        <joint name="ent13_joint" type="slide" axis="0 1 0" damping="56.57" armature="1.0"/>
+        <geom name="ent13_front" type="box" pos="0 0.2795 0.35" size="0.291 0.015 0.35" rgba="0.4925 0.422 0.208 1" mass="0.5"/>
+        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.231 0.2345 0.015" rgba="0.4056 0.3476 0.1713 1" mass="0.5"/>
       </body>
     </body>
     <body name="ent14" pos="5.5045 1.25 0" euler="0 0 1.5708">
@@ -137,9 +137,9 @@
       <geom name="ent14_bottom" type="box" pos="0 0 0.015" size="0.24 0.2155 0.015" rgba="0.5121 0.3869 0.3714 1"/>
       <geom name="ent14_col" type="box" pos="0 0 0.35" size="0.27 0.2455 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent14_door" pos="0 0 0">
-        <joint name="ent14_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent14_front" type="box" pos="0 0.2605 0.35" size="0.27 0.015 0.35" rgba="0.4353 0.3289 0.3156 1"/>
-        <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.21 0.2155 0.015" rgba="0.3585 0.2708 0.2599 1"/>
+        <joint name="ent14_joint" type="slide" axis="0 1 0" damping="56.57" armature="1.0"/>
+        <geom name="ent14_front" type="box" pos="0 0.2605 0.35" size="0.27 0.015 0.35" rgba="0.4353 0.3289 0.3156 1" mass="0.5"/>
+        <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.21 0.2155 0.015" rgba="0.3585 0.2708 0.2599 1" mass="0.5"/>
       </body>
     </body>
     <body name="ent15" mocap="true" pos="3.62 0.4837 0.9705" euler="0 0 0">

@@ -88,8 +88,8 @@
       <geom name="ent10_bottom" type="box" pos="0 0 0.015" size="0.213 0.213 0.015" rgba="0.2833 0.4279 0.4192 1"/>
       <geom name="ent10_col" type="box" pos="0 0 0.275" size="0.243 0.243 0.275" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent10_door" pos="-0.243 0.243 0">
-        <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent10_door" type="box" pos="0.243 0.015 0.275" size="0.243 0.015 0.275" rgba="0.2408 0.3637 0.3563 1"/>
+        <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="41.54" armature="1.0"/>
+        <geom name="ent10_door" type="box" pos="0.243 0.015 0.275" size="0.243 0.015 0.275" rgba="0.2408 0.3637 0.3563 1" mass="1"/>
       </body>
     </body>
     <body name="ent11" pos="5.7485 0.8 0" euler="0 0 1.5708">
@@ -100,8 +100,8 @@
       <geom name="ent11_bottom" type="box" pos="0 0 0.015" size="0.272 0.2215 0.015" rgba="0.5581 0.5062 0.4072 1"/>
       <geom name="ent11_col" type="box" pos="0 0 0.425" size="0.302 0.2515 0.425" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent11_door" pos="-0.302 0.2515 0">
-        <joint name="ent11_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent11_door" type="box" pos="0.302 0.015 0.425" size="0.302 0.015 0.425" rgba="0.4744 0.4302 0.3461 1"/>
+        <joint name="ent11_joint" type="hinge" axis="0 0 1" damping="42.36" armature="1.0"/>
+        <geom name="ent11_door" type="box" pos="0.302 0.015 0.425" size="0.302 0.015 0.425" rgba="0.4744 0.4302 0.3461 1" mass="1"/>
       </body>
     </body>
     <body name="ent12" pos="0 0 -50" euler="0 0 0">
@@ -112,8 +112,8 @@
       <geom name="ent12_bottom" type="box" pos="0 0 0.015" size="0.12 0.12 0.015" rgba="0.5 0.5 0.5 1"/>
       <geom name="ent12_col" type="box" pos="0 0 0.15" size="0.15 0.15 0.15" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent12_door" pos="-0.15 0.15 0">
-        <joint name="ent12_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent12_door" type="box" pos="0.15 0.015 0.15" size="0.15 0.015 0.15" rgba="0.425 0.425 0.425 1"/>
+        <joint name="ent12_joint" type="hinge" axis="0 0 1" damping="40.6" armature="1.0"/>
+        <geom name="ent12_door" type="box" pos="0.15 0.015 0.15" size="0.15 0.015 0.15" rgba="0.425 0.425 0.425 1" mass="1"/>
       </body>
     </body>
     <body name="ent13" pos="0.222 1.45 0" euler="0 0 -1.5708">
@@ -124,9 +124,9 @@
       <geom name="ent13_bottom" type="box" pos="0 0 0.015" size="0.214 0.192 0.015" rgba="0.6165 0.4974 0.3792 1"/>
       <geom name="ent13_col" type="box" pos="0 0 0.35" size="0.244 0.222 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent13_door" pos="0 0 0">
-        <joint name="ent13_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent13_front" type="box" pos="0 0.237 0.35" size="0.244 0.015 0.35" rgba="0.524 0.4227 0.3223 1"/>
-        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.184 0.192 0.015" rgba="0.4315 0.3481 0.2654 1"/>
+        <joint name="ent13_joint" type="slide" axis="0 1 0" damping="56.57" armature="1.0"/>
+        <geom name="ent13_front" type="box" pos="0 0.237 0.35" size="0.244 0.015 0.35" rgba="0.524 0.4227 0.3223 1" mass="0.5"/>
+        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.184 0.192 0.015" rgba="0.4315 0.3481 0.2654 1" mass="0.5"/>
       </body>
     </body>
     <body name="ent14" pos="5.773 3.1 0" euler="0 0 1.5708">
@@ -137,9 +137,9 @@
       <geom name="ent14_bottom" type="box" pos="0 0 0.015" size="0.22 0.197 0.015" rgba="0.5984 0.4606 0.2737 1"/>
       <geom name="ent14_col" type="box" pos="0 0 0.35" size="0.25 0.227 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent14_door" pos="0 0 0">
-        <joint name="ent14_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent14_front" type="box" pos="0 0.242 0.35" size="0.25 0.015 0.35" rgba="0.5086 0.3915 0.2327 1"/>
-        <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.19 0.197 0.015" rgba="0.4189 0.3224 0.1916 1"/>
+        <joint name="ent14_joint" type="slide" axis="0 1 0" damping="56.57" armature="1.0"/>
+        <geom name="ent14_front" type="box" pos="0 0.242 0.35" size="0.25 0.015 0.35" rgba="0.5086 0.3915 0.2327 1" mass="0.5"/>
+        <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.19 0.197 0.015" rgba="0.4189 0.3224 0.1916 1" mass="0.5"/>
       </body>
     </body>
     <body name="ent15" mocap="true" pos="3.5767 0.4237 0.9895" euler="0 0 0">

@@ -88,8 +88,8 @@
       <geom name="ent10_bottom" type="box" pos="0 0 0.015" size="0.2405 0.2405 0.015" rgba="0.2923 0.3563 0.4036 1"/>
       <geom name="ent10_col" type="box" pos="0 0 0.275" size="0.2705 0.2705 0.275" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent10_door" pos="-0.2705 0.2705 0">
-        <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent10_door" type="box" pos="0.2705 0.015 0.275" size="0.2705 0.015 0.275" rgba="0.2484 0.3029 0.343 1"/>
+        <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="41.91" armature="1.0"/>
+        <geom name="ent10_door" type="box" pos="0.2705 0.015 0.275" size="0.2705 0.015 0.275" rgba="0.2484 0.3029 0.343 1" mass="1"/>
       </body>
     </body>
     <body name="ent11" pos="1.1 5.4665 0" euler="0 0 3.1416">
@@ -100,8 +100,8 @@
       <geom name="ent11_bottom" type="box" pos="0 0 0.015" size="0.3105 0.2535 0.015" rgba="0.5966 0.5628 0.4213 1"/>
       <geom name="ent11_col" type="box" pos="0 0 0.425" size="0.3405 0.2835 0.425" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent11_door" pos="-0.3405 0.2835 0">
-        <joint name="ent11_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent11_door" type="box" pos="0.3405 0.015 0.425" size="0.3405 0.015 0.425" rgba="0.5071 0.4784 0.3581 1"/>
+        <joint name="ent11_joint" type="hinge" axis="0 0 1" damping="42.98" armature="1.0"/>
+        <geom name="ent11_door" type="box" pos="0.3405 0.015 0.425" size="0.3405 0.015 0.425" rgba="0.5071 0.4784 0.3581 1" mass="1"/>
       </body>
     </body>
     <body name="ent12" pos="0 0 -50" euler="0 0 0">
@@ -112,8 +112,8 @@
       <geom name="ent12_bottom" type="box" pos="0 0 0.015" size="0.12 0.12 0.015" rgba="0.5 0.5 0.5 1"/>
       <geom name="ent12_col" type="box" pos="0 0 0.15" size="0.15 0.15 0.15" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent12_door" pos="-0.15 0.15 0">
-        <joint name="ent12_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent12_door" type="box" pos="0.15 0.015 0.15" size="0.15 0.015 0.15" rgba="0.425 0.425 0.425 1"/>
+        <joint name="ent12_joint" type="hinge" axis="0 0 1" damping="40.6" armature="1.0"/>
+        <geom name="ent12_door" type="box" pos="0.15 0.015 0.15" size="0.15 0.015 0.15" rgba="0.425 0.425 0.425 1" mass="1"/>
       </body>
     </body>
     <body name="ent13" pos="2.5 5.4685 0" euler="0 0 3.1416">
@@ -124,9 +124,9 @@
       <geom name="ent13_bottom" type="box" pos="0 0 0.015" size="0.2795 0.2515 0.015" rgba="0.4958 0.4225 0.2247 1"/>
       <geom name="ent13_col" type="box" pos="0 0 0.35" size="0.3095 0.2815 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent13_door" pos="0 0 0">
-        <joint name="ent13_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent13_front" type="box" pos="0 0.2965 0.35" size="0.3095 0.015 0.35" rgba="0.4214 0.3591 0.191 1"/>
-        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.2495 0.2515 0.015" rgba="0.347 0.2957 0.1573 1"/>
+        <joint name="ent13_joint" type="slide" axis="0 1 0" damping="56.57" armature="1.0"/>
+        <geom name="ent13_front" type="box" pos="0 0.2965 0.35" size="0.3095 0.015 0.35" rgba="0.4214 0.3591 0.191 1" mass="0.5"/>
+        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.2495 0.2515 0.015" rgba="0.347 0.2957 0.1573 1" mass="0.5"/>
       </body>
     </body>
     <body name="ent14" pos="0.243 4.25 0" euler="0 0 -1.5708">
@@ -137,9 +137,9 @@
       <geom name="ent14_bottom" type="box" pos="0 0 0.015" size="0.237 0.213 0.015" rgba="0.4845 0.3701 0.2913 1"/>
       <geom name="ent14_col" type="box" pos="0 0 0.35" size="0.267 0.243 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent14_door" pos="0 0 0">
-        <joint name="ent14_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent14_front" type="box" pos="0 0.258 0.35" size="0.267 0.015 0.35" rgba="0.4119 0.3146 0.2476 1"/>
-        <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.207 0.213 0.015" rgba="0.3392 0.2591 0.2039 1"/>
+        <joint name="ent14_joint" type="slide" axis="0 1 0" damping="56.57" armature="1.0"/>
+        <geom name="ent14_front" type="box" pos="0 0.258 0.35" size="0.267 0.015 0.35" rgba="0.4119 0.3146 0.2476 1" mass="0.5"/>
+        <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.207 0.213 0.015" rgba="0.3392 0.2591 0.2039 1" mass="0.5"/>
       </body>
     </body>
     <body name="ent15" mocap="true" pos="4.0647 0.1242 1.1415" euler="0 0 0">

@@ -88,8 +88,8 @@
       <geom name="ent10_bottom" type="box" pos="0 0 0.015" size="0.2065 0.2065 0.015" rgba="0.3077 0.2829 0.3537 1"/>
       <geom name="ent10_col" type="box" pos="0 0 0.275" size="0.2365 0.2365 0.275" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent10_door" pos="-0.2365 0.2365 0">
-        <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent10_door" type="box" pos="0.2365 0.015 0.275" size="0.2365 0.015 0.275" rgba="0.2616 0.2404 0.3006 1"/>
+        <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="41.46" armature="1.0"/>
+        <geom name="ent10_door" type="box" pos="0.2365 0.015 0.275" size="0.2365 0.015 0.275" rgba="0.2616 0.2404 0.3006 1" mass="1"/>
       </body>
     </body>
     <body name="ent11" pos="3.45 5.213 0" euler="0 0 3.1416">
@@ -100,8 +100,8 @@
       <geom name="ent11_bottom" type="box" pos="0 0 0.015" size="0.314 0.257 0.015" rgba="0.6984 0.5232 0.3476 1"/>
       <geom name="ent11_col" type="box" pos="0 0 0.425" size="0.344 0.287 0.425" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent11_door" pos="-0.344 0.287 0">
-        <joint name="ent11_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent11_door" type="box" pos="0.344 0.015 0.425" size="0.344 0.015 0.425" rgba="0.5937 0.4447 0.2955 1"/>
+        <joint name="ent11_joint" type="hinge" axis="0 0 1" damping="43.04" armature="1.0"/>
+        <geom name="ent11_door" type="box" pos="0.344 0.015 0.425" size="0.344 0.015 0.425" rgba="0.5937 0.4447 0.2955 1" mass="1"/>
       </body>
     </body>
     <body name="ent12" pos="0 0 -50" euler="0 0 0">
@@ -112,8 +112,8 @@
       <geom name="ent12_bottom" type="box" pos="0 0 0.015" size="0.12 0.12 0.015" rgba="0.5 0.5 0.5 1"/>
       <geom name="ent12_col" type="box" pos="0 0 0.15" size="0.15 0.15 0.15" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent12_door" pos="-0.15 0.15 0">
-        <joint name="ent12_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent12_door" type="box" pos="0.15 0.015 0.15" size="0.15 0.015 0.15" rgba="0.425 0.425 0.425 1"/>
+        <joint name="ent12_joint" type="hinge" axis="0 0 1" damping="40.6" armature="1.0"/>
+        <geom name="ent12_door" type="box" pos="0.15 0.015 0.15" size="0.15 0.015 0.15" rgba="0.425 0.425 0.425 1" mass="1"/>
       </body>
     </body>
     <body name="ent13" pos="1.35 5.285 0" euler="0 0 3.1416">
@@ -124,9 +124,9 @@
       <geom name="ent13_bottom" type="box" pos="0 0 0.015" size="0.2065 0.185 0.015" rgba="0.4995 0.4483 0.2717 1"/>
       <geom name="ent13_col" type="box" pos="0 0 0.35" size="0.2365 0.215 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent13_door" pos="0 0 0">
-        <joint name="ent13_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent13_front" type="box" pos="0 0.23 0.35" size="0.2365 0.015 0.35" rgba="0.4246 0.3811 0.231 1"/>
-        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.1765 0.185 0.015" rgba="0.3497 0.3138 0.1902 1"/>
+        <joint name="ent13_joint" type="slide" axis="0 1 0" damping="56.57" armature="1.0"/>
+        <geom name="ent13_front" type="box" pos="0 0.23 0.35" size="0.2365 0.015 0.35" rgba="0.4246 0.3811 0.231 1" mass="0.5"/>
+        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.1765 0.185 0.015" rgba="0.3497 0.3138 0.1902 1" mass="0.5"/>
       </body>
     </body>
     <body name="ent14" pos="0.251 2.25 0" euler="0 0 -1.5708">
@@ -137,9 +137,9 @@
       <geom name="ent14_bottom" type="box" pos="0 0 0.015" size="0.246 0.221 0.015" rgba="0.5809 0.37 0.2311 1"/>
       <geom name="ent14_col" type="box" pos="0 0 0.35" size="0.276 0.251 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent14_door" pos="0 0 0">
-        <joint name="ent14_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent14_front" type="box" pos="0 0.266 0.35" size="0.276 0.015 0.35" rgba="0.4938 0.3145 0.1965 1"/>
-        <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.216 0.221 0.015" rgba="0.4067 0.259 0.1618 1"/>
+        <joint name="ent14_joint" type="slide" axis="0 1 0" damping="56.57" armature="1.0"/>
+        <geom name="ent14_front" type="box" pos="0 0.266 0.35" size="0.276 0.015 0.35" rgba="0.4938 0.3145 0.1965 1" mass="0.5"/>
+        <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.216 0.221 0.015" rgba="0.4067 0.259 0.1618 1" mass="0.5"/>
       </body>
     </body>
     <body name="ent15" mocap="true" pos="5.8503 0.85 1.135" euler="0 0 1.5708">

@@ -41,8 +41,8 @@
       <geom name="ent01_col" type="box" pos="0 0 0.46" size="0.4435 0.3055 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
     <body name="ent02" pos="2.7 0.3335 0" euler="0 0 0">
-      <geom name="ent02_v0" type="box" pos="0 0 0.46" size="0.43 0.3335 0.46" rgba="0.2769 0.2739 0.256 1"/>
-      <geom name="ent02_v1" type="box" pos="0 0 0.93" size="0.4 0.3035 0.01" rgba="0.2215 0.2191 0.2048 1"/>
+      <geom name="ent02_v0" type="box" pos="0 0 0.45" size="0.43 0.3335 0.45" rgba="0.2769 0.2739 0.256 1"/>
+      <geom name="ent02_v1" type="box" pos="0 0 0.91" size="0.4 0.3035 0.01" rgba="0.2215 0.2191 0.2048 1"/>
       <geom name="ent02_col" type="box" pos="0 0 0.46" size="0.43 0.3335 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
     <body name="ent03" pos="1.55 6.2105 0" euler="0 0 3.1416">
@@ -88,8 +88,8 @@
       <geom name="ent10_bottom" type="box" pos="0 0 0.015" size="0.328 0.292 0.015" rgba="0.9293 0.9459 0.8707 1"/>
       <geom name="ent10_col" type="box" pos="0 0 0.9" size="0.358 0.322 0.9" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent10_door" pos="-0.358 0.322 0">
-        <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent10_door" type="box" pos="0.358 0.015 0.9" size="0.358 0.015 0.9" rgba="0.7899 0.804 0.7401 1"/>
+        <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="43.28" armature="1.0"/>
+        <geom name="ent10_door" type="box" pos="0.358 0.015 0.9" size="0.358 0.015 0.9" rgba="0.7899 0.804 0.7401 1" mass="1"/>
       </body>
     </body>
     <body name="ent11" pos="5.282 3.975 0.92" euler="0 0 1.5708">
@@ -100,8 +100,8 @@
       <geom name="ent11_bottom" type="box" pos="0 0 0.015" size="0.27 0.188 0.015" rgba="0.083 0.2068 0.2278 1"/>
       <geom name="ent11_col" type="box" pos="0 0 0.16" size="0.3 0.218 0.16" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent11_door" pos="-0.3 0.218 0">
-        <joint name="ent11_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent11_door" type="box" pos="0.3 0.015 0.16" size="0.3 0.015 0.16" rgba="0.0706 0.1758 0.1936 1"/>
+        <joint name="ent11_joint" type="hinge" axis="0 0 1" damping="42.33" armature="1.0"/>
+        <geom name="ent11_door" type="box" pos="0.3 0.015 0.16" size="0.3 0.015 0.16" rgba="0.0706 0.1758 0.1936 1" mass="1"/>
       </body>
     </body>
     <body name="ent12" pos="0.278 0.4 0" euler="0 0 -1.5708">
@@ -112,8 +112,8 @@
       <geom name="ent12_bottom" type="box" pos="0 0 0.015" size="0.304 0.248 0.015" rgba="0.6433 0.5352 0.4137 1"/>
       <geom name="ent12_col" type="box" pos="0 0 0.425" size="0.334 0.278 0.425" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent12_door" pos="-0.334 0.278 0">
-        <joint name="ent12_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent12_door" type="box" pos="0.334 0.015 0.425" size="0.334 0.015 0.425" rgba="0.5468 0.4549 0.3516 1"/>
+        <joint name="ent12_joint" type="hinge" axis="0 0 1" damping="42.87" armature="1.0"/>
+        <geom name="ent12_door" type="box" pos="0.334 0.015 0.425" size="0.334 0.015 0.425" rgba="0.5468 0.4549 0.3516 1" mass="1"/>
       </body>
     </body>
     <body name="ent13" pos="4.8 6.2665 0" euler="0 0 3.1416">
@@ -124,9 +124,9 @@
       <geom name="ent13_bottom" type="box" pos="0 0 0.015" size="0.227 0.2035 0.015" rgba="0.6023 0.4817 0.3257 1"/>
       <geom name="ent13_col" type="box" pos="0 0 0.35" size="0.257 0.2335 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent13_door" pos="0 0 0">
-        <joint name="ent13_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent13_front" type="box" pos="0 0.2485 0.35" size="0.257 0.015 0.35" rgba="0.5119 0.4094 0.2768 1"/>
-        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.197 0.2035 0.015" rgba="0.4216 0.3372 0.228 1"/>
+        <joint name="ent13_joint" type="slide" axis="0 1 0" damping="56.57" armature="1.0"/>
+        <geom name="ent13_front" type="box" pos="0 0.2485 0.35" size="0.257 0.015 0.35" rgba="0.5119 0.4094 0.2768 1" mass="0.5"/>
+        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.197 0.2035 0.015" rgba="0.4216 0.3372 0.228 1" mass="0.5"/>
       </body>
     </body>
     <body name="ent14" pos="0.27 1.6 0" euler="0 0 -1.5708">
@@ -137,9 +137,9 @@
       <geom name="ent14_bottom" type="box" pos="0 0 0.015" size="0.267 0.24 0.015" rgba="0.603 0.35 0.3521 1"/>
       <geom name="ent14_col" type="box" pos="0 0 0.35" size="0.297 0.27 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent14_door" pos="0 0 0">
-        <joint name="ent14_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent14_front" type="box" pos="0 0.285 0.35" size="0.297 0.015 0.35" rgba="0.5126 0.2975 0.2993 1"/>
-        <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.237 0.24 0.015" rgba="0.4221 0.245 0.2465 1"/>
+        <joint name="ent14_joint" type="slide" axis="0 1 0" damping="56.57" armature="1.0"/>
+        <geom name="ent14_front" type="box" pos="0 0.285 0.35" size="0.297 0.015 0.35" rgba="0.5126 0.2975 0.2993 1" mass="0.5"/>
+        <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.237 0.24 0.015" rgba="0.4221 0.245 0.2465 1" mass="0.5"/>
       </body>
     </body>
     <body name="ent15" mocap="true" pos="5.2572 1.25 0.935" euler="0 0 1.5708">

@@ -41,8 +41,8 @@
       <geom name="ent01_col" type="box" pos="0 0 0.46" size="0.383 0.264 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
     <body name="ent02" pos="0.9 0.292 0" euler="0 0 0">
-      <geom name="ent02_v0" type="box" pos="0 0 0.46" size="0.377 0.292 0.46" rgba="0.2343 0.2335 0.1614 1"/>
-      <geom name="ent02_v1" type="box" pos="0 0 0.93" size="0.347 0.262 0.01" rgba="0.1875 0.1868 0.1291 1"/>
+      <geom name="ent02_v0" type="box" pos="0 0 0.45" size="0.377 0.292 0.45" rgba="0.2343 0.2335 0.1614 1"/>
+      <geom name="ent02_v1" type="box" pos="0 0 0.91" size="0.347 0.262 0.01" rgba="0.1875 0.1868 0.1291 1"/>
       <geom name="ent02_col" type="box" pos="0 0 0.46" size="0.377 0.292 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
     <body name="ent03" pos="0.307 2.25 0" euler="0 0 -1.5708">
@@ -88,8 +88,8 @@
       <geom name="ent10_bottom" type="box" pos="0 0 0.015" size="0.3285 0.2925 0.015" rgba="0.9564 0.9601 0.8682 1"/>
       <geom name="ent10_col" type="box" pos="0 0 0.9" size="0.3585 0.3225 0.9" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent10_door" pos="-0.3585 0.3225 0">
-        <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent10_door" type="box" pos="0.3585 0.015 0.9" size="0.3585 0.015 0.9" rgba="0.813 0.8161 0.7379 1"/>
+        <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="43.29" armature="1.0"/>
+        <geom name="ent10_door" type="box" pos="0.3585 0.015 0.9" size="0.3585 0.015 0.9" rgba="0.813 0.8161 0.7379 1" mass="1"/>
       </body>
     </body>
     <body name="ent11" pos="4.8285 4.1305 0.92" euler="0 0 1.5708">
@@ -100,8 +100,8 @@
       <geom name="ent11_bottom" type="box" pos="0 0 0.015" size="0.206 0.1415 0.015" rgba="0.1776 0.2245 0.1458 1"/>
       <geom name="ent11_col" type="box" pos="0 0 0.16" size="0.236 0.1715 0.16" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent11_door" pos="-0.236 0.1715 0">
-        <joint name="ent11_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent11_door" type="box" pos="0.236 0.015 0.16" size="0.236 0.015 0.16" rgba="0.151 0.1908 0.1239 1"/>
+        <joint name="ent11_joint" type="hinge" axis="0 0 1" damping="41.46" armature="1.0"/>
+        <geom name="ent11_door" type="box" pos="0.236 0.015 0.16" size="0.236 0.015 0.16" rgba="0.151 0.1908 0.1239 1" mass="1"/>
       </body>
     </body>
     <body name="ent12" pos="1.25 5.2475 0" euler="0 0 3.1416">
@@ -112,8 +112,8 @@
       <geom name="ent12_bottom" type="box" pos="0 0 0.015" size="0.2725 0.2225 0.015" rgba="0.6497 0.5155 0.4015 1"/>
       <geom name="ent12_col" type="box" pos="0 0 0.425" size="0.3025 0.2525 0.425" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent12_door" pos="-0.3025 0.2525 0">
-        <joint name="ent12_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent12_door" type="box" pos="0.3025 0.015 0.425" size="0.3025 0.015 0.425" rgba="0.5522 0.4381 0.3412 1"/>
+        <joint name="ent12_joint" type="hinge" axis="0 0 1" damping="42.37" armature="1.0"/>
+        <geom name="ent12_door" type="box" pos="0.3025 0.015 0.425" size="0.3025 0.015 0.425" rgba="0.5522 0.4381 0.3412 1" mass="1"/>
       </body>
     </body>
     <body name="ent13" pos="4.7645 0.95 0" euler="0 0 1.5708">
@@ -124,9 +124,9 @@
       <geom name="ent13_bottom" type="box" pos="0 0 0.015" size="0.229 0.2055 0.015" rgba="0.5759 0.3495 0.3385 1"/>
       <geom name="ent13_col" type="box" pos="0 0 0.35" size="0.259 0.2355 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent13_door" pos="0 0 0">
-        <joint name="ent13_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent13_front" type="box" pos="0 0.2505 0.35" size="0.259 0.015 0.35" rgba="0.4895 0.2971 0.2877 1"/>
-        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.199 0.2055 0.015" rgba="0.4031 0.2446 0.2369 1"/>
+        <joint name="ent13_joint" type="slide" axis="0 1 0" damping="56.57" armature="1.0"/>
+        <geom name="ent13_front" type="box" pos="0 0.2505 0.35" size="0.259 0.015 0.35" rgba="0.4895 0.2971 0.2877 1" mass="0.5"/>
+        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.199 0.2055 0.015" rgba="0.4031 0.2446 0.2369 1" mass="0.5"/>
       </body>
     </body>
     <body name="ent14" pos="0 0 -50" euler="0 0 0">
@@ -137,9 +137,9 @@
       <geom name="ent14_bottom" type="box" pos="0 0 0.015" size="0.12 0.12 0.015" rgba="0.5 0.5 0.5 1"/>
       <geom name="ent14_col" type="box" pos="0 0 0.15" size="0.15 0.15 0.15" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent14_door" pos="0 0 0">
-        <joint name="ent14_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent14_front" type="box" pos="0 0.165 0.15" size="0.15 0.015 0.15" rgba="0.425 0.425 0.425 1"/>
-        <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.09 0.12 0.015" rgba="0.35 0.35 0.35 1"/>
+        <joint name="ent14_joint" type="slide" axis="0 1 0" damping="56.57" armature="1.0"/>
+        <geom name="ent14_front" type="box" pos="0 0.165 0.15" size="0.15 0.015 0.15" rgba="0.425 0.425 0.425 1" mass="0.5"/>
+        <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.09 0.12 0.015" rgba="0.35 0.35 0.35 1" mass="0.5"/>
       </body>
     </body>
     <body name="ent15" mocap="true" pos="3.65 5.278 0.9515" euler="0 0 3.1416">

@@ -41,8 +41,8 @@
       <geom name="ent01_col" type="box" pos="0 0 0.46" size="0.405 0.279 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
     <body name="ent02" pos="0.95 0.3245 0" euler="0 0 0">
-      <geom name="ent02_v0" type="box" pos="0 0 0.46" size="0.4185 0.3245 0.46" rgba="0.2599 0.2308 0.1831 1"/>
-      <geom name="ent02_v1" type="box" pos="0 0 0.93" size="0.3885 0.2945 0.01" rgba="0.2079 0.1846 0.1465 1"/>
+      <geom name="ent02_v0" type="box" pos="0 0 0.45" size="0.4185 0.3245 0.45" rgba="0.2599 0.2308 0.1831 1"/>
+      <geom name="ent02_v1" type="box" pos="0 0 0.91" size="0.3885 0.2945 0.01" rgba="0.2079 0.1846 0.1465 1"/>
       <geom name="ent02_col" type="box" pos="0 0 0.46" size="0.4185 0.3245 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
     <body name="ent03" pos="2.95 4.657 0" euler="0 0 3.1416">
@@ -88,8 +88,8 @@
       <geom name="ent10_bottom" type="box" pos="0 0 0.015" size="0.3545 0.316 0.015" rgba="0.9245 0.9021 0.98 1"/>
       <geom name="ent10_col" type="box" pos="0 0 0.9" size="0.3845 0.346 0.9" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent10_door" pos="-0.3845 0.346 0">
-        <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent10_door" type="box" pos="0.3845 0.015 0.9" size="0.3845 0.015 0.9" rgba="0.7858 0.7668 0.833 1"/>
+        <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="43.77" armature="1.0"/>
+        <geom name="ent10_door" type="box" pos="0.3845 0.015 0.9" size="0.3845 0.015 0.9" rgba="0.7858 0.7668 0.833 1" mass="1"/>
       </body>
     </body>
     <body name="ent11" pos="1.839 4.784 0.92" euler="0 0 3.1416">
@@ -100,8 +100,8 @@
       <geom name="ent11_bottom" type="box" pos="0 0 0.015" size="0.267 0.186 0.015" rgba="0.1764 0.115 0.1967 1"/>
       <geom name="ent11_col" type="box" pos="0 0 0.16" size="0.297 0.216 0.16" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent11_door" pos="-0.297 0.216 0">
-        <joint name="ent11_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent11_door" type="box" pos="0.297 0.015 0.16" size="0.297 0.015 0.16" rgba="0.1499 0.0978 0.1672 1"/>
+        <joint name="ent11_joint" type="hinge" axis="0 0 1" damping="42.29" armature="1.0"/>
+        <geom name="ent11_door" type="box" pos="0.297 0.015 0.16" size="0.297 0.015 0.16" rgba="0.1499 0.0978 0.1672 1" mass="1"/>
       </body>
     </body>
     <body name="ent12" pos="4.966 1.35 0" euler="0 0 1.5708">
@@ -112,8 +112,8 @@
       <geom name="ent12_bottom" type="box" pos="0 0 0.015" size="0.311 0.254 0.015" rgba="0.6177 0.526 0.4013 1"/>
       <geom name="ent12_col" type="box" pos="0 0 0.425" size="0.341 0.284 0.425" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent12_door" pos="-0.341 0.284 0">
-        <joint name="ent12_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent12_door" type="box" pos="0.341 0.015 0.425" size="0.341 0.015 0.425" rgba="0.5251 0.4471 0.3411 1"/>
+        <joint name="ent12_joint" type="hinge" axis="0 0 1" damping="42.99" armature="1.0"/>
+        <geom name="ent12_door" type="box" pos="0.341 0.015 0.425" size="0.341 0.015 0.425" rgba="0.5251 0.4471 0.3411 1" mass="1"/>
       </body>
     </body>
     <body name="ent13" pos="0.246 4.3 0" euler="0 0 -1.5708">
@@ -124,9 +124,9 @@
       <geom name="ent13_bottom" type="box" pos="0 0 0.015" size="0.241 0.216 0.015" rgba="0.6228 0.4227 0.3534 1"/>
       <geom name="ent13_col" type="box" pos="0 0 0.35" size="0.271 0.246 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent13_door" pos="0 0 0">
-        <joint name="ent13_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent13_front" type="box" pos="0 0.261 0.35" size="0.271 0.015 0.35" rgba="0.5294 0.3593 0.3004 1"/>
-        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.211 0.216 0.015" rgba="0.436 0.2959 0.2474 1"/>
+        <joint name="ent13_joint" type="slide" axis="0 1 0" damping="56.57" armature="1.0"/>
+        <geom name="ent13_front" type="box" pos="0 0.261 0.35" size="0.271 0.015 0.35" rgba="0.5294 0.3593 0.3004 1" mass="0.5"/>
+        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.211 0.216 0.015" rgba="0.436 0.2959 0.2474 1" mass="0.5"/>
       </body>
     </body>
     <body name="ent14" pos="0 0 -50" euler="0 0 0">
@@ -137,9 +137,9 @@
       <geom name="ent14_bottom" type="box" pos="0 0 0.015" size="0.12 0.12 0.015" rgba="0.5 0.5 0.5 1"/>
       <geom name="ent14_col" type="box" pos="0 0 0.15" size="0.15 0.15 0.15" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent14_door" pos="0 0 0">
-        <joint name="ent14_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent14_front" type="box" pos="0 0.165 0.15" size="0.15 0.015 0.15" rgba="0.425 0.425 0.425 1"/>
-        <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.09 0.12 0.015" rgba="0.35 0.35 0.35 1"/>
+        <joint name="ent14_joint" type="slide" axis="0 1 0" damping="56.57" armature="1.0"/>
+        <geom name="ent14_front" type="box" pos="0 0.165 0.15" size="0.15 0.015 0.15" rgba="0.425 0.425 0.425 1" mass="0.5"/>
+        <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.09 0.12 0.015" rgba="0.35 0.35 0.35 1" mass="0.5"/>
       </body>
     </body>
     <body name="ent15" mocap="true" pos="0.4485 2.47 0.95" euler="0 0 -1.5708">

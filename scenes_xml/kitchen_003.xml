@@ -41,8 +41,8 @@
       <geom name="ent01_col" type="box" pos="0 0 0.46" size="0.4065 0.28 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
     <body name="ent02" pos="0.75 0.2815 0" euler="0 0 0">
-      <geom name="ent02_v0" type="box" pos="0 0 0.46" size="0.363 0.2815 0.46" rgba="0.1708 0.2763 0.1951 1"/>
-      <geom name="ent02_v1" type="box" pos="0 0 0.93" size="0.333 0.2515 0.01" rgba="0.1366 0.221 0.1561 1"/>
+      <geom name="ent02_v0" type="box" pos="0 0 0.45" size="0.363 0.2815 0.45" rgba="0.1708 0.2763 0.1951 1"/>
+      <geom name="ent02_v1" type="box" pos="0 0 0.91" size="0.333 0.2515 0.01" rgba="0.1366 0.221 0.1561 1"/>
       <geom name="ent02_col" type="box" pos="0 0 0.46" size="0.363 0.2815 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
     <body name="ent03" pos="1.5 5.397 0" euler="0 0 3.1416">
@@ -88,8 +88,8 @@
       <geom name="ent10_bottom" type="box" pos="0 0 0.015" size="0.3535 0.315 0.015" rgba="0.9388 0.8953 0.9497 1"/>
       <geom name="ent10_col" type="box" pos="0 0 0.9" size="0.3835 0.345 0.9" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent10_door" pos="-0.3835 0.345 0">
-        <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent10_door" type="box" pos="0.3835 0.015 0.9" size="0.3835 0.015 0.9" rgba="0.798 0.761 0.8073 1"/>
+        <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="43.75" armature="1.0"/>
+        <geom name="ent10_door" type="box" pos="0.3835 0.015 0.9" size="0.3835 0.015 0.9" rgba="0.798 0.761 0.8073 1" mass="1"/>
       </body>
     </body>
     <body name="ent11" pos="0.5985 5.563 0.92" euler="0 0 3.1416">
@@ -100,8 +100,8 @@
       <geom name="ent11_bottom" type="box" pos="0 0 0.015" size="0.2275 0.157 0.015" rgba="0.0826 0.0778 0.1124 1"/>
       <geom name="ent11_col" type="box" pos="0 0 0.16" size="0.2575 0.187 0.16" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent11_door" pos="-0.2575 0.187 0">
-        <joint name="ent11_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent11_door" type="box" pos="0.2575 0.015 0.16" size="0.2575 0.015 0.16" rgba="0.0702 0.0661 0.0955 1"/>
+        <joint name="ent11_joint" type="hinge" axis="0 0 1" damping="41.73" armature="1.0"/>
+        <geom name="ent11_door" type="box" pos="0.2575 0.015 0.16" size="0.2575 0.015 0.16" rgba="0.0702 0.0661 0.0955 1" mass="1"/>
       </body>
     </body>
     <body name="ent12" pos="4.465 4.9 0" euler="0 0 1.5708">
@@ -112,8 +112,8 @@
       <geom name="ent12_bottom" type="box" pos="0 0 0.015" size="0.312 0.255 0.015" rgba="0.6202 0.5034 0.3507 1"/>
       <geom name="ent12_col" type="box" pos="0 0 0.425" size="0.342 0.285 0.425" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent12_door" pos="-0.342 0.285 0">
-        <joint name="ent12_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent12_door" type="box" pos="0.342 0.015 0.425" size="0.342 0.015 0.425" rgba="0.5272 0.4278 0.2981 1"/>
+        <joint name="ent12_joint" type="hinge" axis="0 0 1" damping="43.01" armature="1.0"/>
+        <geom name="ent12_door" type="box" pos="0.342 0.015 0.425" size="0.342 0.015 0.425" rgba="0.5272 0.4278 0.2981 1" mass="1"/>
       </body>
     </body>
     <body name="ent13" pos="4.4925 3.6 0" euler="0 0 1.5708">
@@ -124,9 +124,9 @@
       <geom name="ent13_bottom" type="box" pos="0 0 0.015" size="0.2535 0.2275 0.015" rgba="0.4868 0.4036 0.3394 1"/>
       <geom name="ent13_col" type="box" pos="0 0 0.35" size="0.2835 0.2575 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent13_door" pos="0 0 0">
-        <joint name="ent13_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent13_front" type="box" pos="0 0.2725 0.35" size="0.2835 0.015 0.35" rgba="0.4138 0.3431 0.2885 1"/>
-        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.2235 0.2275 0.015" rgba="0.3408 0.2825 0.2376 1"/>
+        <joint name="ent13_joint" type="slide" axis="0 1 0" damping="56.57" armature="1.0"/>
+        <geom name="ent13_front" type="box" pos="0 0.2725 0.35" size="0.2835 0.015 0.35" rgba="0.4138 0.3431 0.2885 1" mass="0.5"/>
+        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.2235 0.2275 0.015" rgba="0.3408 0.2825 0.2376 1" mass="0.5"/>
       </body>
     </body>
     <body name="ent14" pos="0.2825 4.25 0" euler="0 0 -1.5708">
@@ -137,9 +137,9 @@
       <geom name="ent14_bottom" type="box" pos="0 0 0.015" size="0.2805 0.2525 0.015" rgba="0.4961 0.4852 0.259 1"/>
       <geom name="ent14_col" type="box" pos="0 0 0.35" size="0.3105 0.2825 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent14_door" pos="0 0 0">
-        <joint name="ent14_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent14_front" type="box" pos="0 0.2975 0.35" size="0.3105 0.015 0.35" rgba="0.4217 0.4124 0.2201 1"/>
-        <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.2505 0.2525 0.015" rgba="0.3473 0.3396 0.1813 1"/>
+        <joint name="ent14_joint" type="slide" axis="0 1 0" damping="56.57" armature="1.0"/>
+        <geom name="ent14_front" type="box" pos="0 0.2975 0.35" size="0.3105 0.015 0.35" rgba="0.4217 0.4124 0.2201 1" mass="0.5"/>
+        <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.2505 0.2525 0.015" rgba="0.3473 0.3396 0.1813 1" mass="0.5"/>
       </body>
     </body>
     <body name="ent15" mocap="true" pos="0.23 2.729 0.9635" euler="0 0 -1.5708">

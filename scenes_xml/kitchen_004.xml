@@ -41,8 +41,8 @@
       <geom name="ent01_col" type="box" pos="0 0 0.46" size="0.443 0.305 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
     <body name="ent02" pos="4.9565 5.05 0" euler="0 0 1.5708">
-      <geom name="ent02_v0" type="box" pos="0 0 0.46" size="0.3785 0.2935 0.46" rgba="0.2005 0.2225 0.2428 1"/>
-      <geom name="ent02_v1" type="box" pos="0 0 0.93" size="0.3485 0.2635 0.01" rgba="0.1604 0.178 0.1942 1"/>
+      <geom name="ent02_v0" type="box" pos="0 0 0.45" size="0.3785 0.2935 0.45" rgba="0.2005 0.2225 0.2428 1"/>
+      <geom name="ent02_v1" type="box" pos="0 0 0.91" size="0.3485 0.2635 0.01" rgba="0.1604 0.178 0.1942 1"/>
       <geom name="ent02_col" type="box" pos="0 0 0.46" size="0.3785 0.2935 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
     <body name="ent03" pos="0.3085 4.4 0" euler="0 0 -1.5708">
@@ -88,8 +88,8 @@
       <geom name="ent10_bottom" type="box" pos="0 0 0.015" size="0.404 0.3605 0.015" rgba="0.9304 0.8949 0.9223 1"/>
       <geom name="ent10_col" type="box" pos="0 0 0.9" size="0.434 0.3905 0.9" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent10_door" pos="-0.434 0.3905 0">
-        <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent10_door" type="box" pos="0.434 0.015 0.9" size="0.434 0.015 0.9" rgba="0.7909 0.7606 0.784 1"/>
+        <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="44.74" armature="1.0"/>
+        <geom name="ent10_door" type="box" pos="0.434 0.015 0.9" size="0.434 0.015 0.9" rgba="0.7909 0.7606 0.784 1" mass="1"/>
       </body>
     </body>
     <body name="ent11" pos="0.1985 3.4055 0.92" euler="0 0 -1.5708">
@@ -100,8 +100,8 @@
       <geom name="ent11_bottom" type="box" pos="0 0 0.015" size="0.2425 0.1685 0.015" rgba="0.1215 0.2019 0.1725 1"/>
       <geom name="ent11_col" type="box" pos="0 0 0.16" size="0.2725 0.1985 0.16" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent11_door" pos="-0.2725 0.1985 0">
-        <joint name="ent11_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent11_door" type="box" pos="0.2725 0.015 0.16" size="0.2725 0.015 0.16" rgba="0.1032 0.1717 0.1466 1"/>
+        <joint name="ent11_joint" type="hinge" axis="0 0 1" damping="41.93" armature="1.0"/>
+        <geom name="ent11_door" type="box" pos="0.2725 0.015 0.16" size="0.2725 0.015 0.16" rgba="0.1032 0.1717 0.1466 1" mass="1"/>
       </body>
     </body>
     <body name="ent12" pos="1.2 0.2145 0" euler="0 0 0">
@@ -112,8 +112,8 @@
       <geom name="ent12_bottom" type="box" pos="0 0 0.015" size="0.2275 0.1845 0.015" rgba="0.6123 0.421 0.3319 1"/>
       <geom name="ent12_col" type="box" pos="0 0 0.425" size="0.2575 0.2145 0.425" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent12_door" pos="-0.2575 0.2145 0">
-        <joint name="ent12_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent12_door" type="box" pos="0.2575 0.015 0.425" size="0.2575 0.015 0.425" rgba="0.5205 0.3579 0.2821 1"/>
+        <joint name="ent12_joint" type="hinge" axis="0 0 1" damping="41.73" armature="1.0"/>
+        <geom name="ent12_door" type="box" pos="0.2575 0.015 0.425" size="0.2575 0.015 0.425" rgba="0.5205 0.3579 0.2821 1" mass="1"/>
       </body>
     </body>
     <body name="ent13" pos="5.0365 5.9 0" euler="0 0 1.5708">
@@ -124,9 +124,9 @@
       <geom name="ent13_bottom" type="box" pos="0 0 0.015" size="0.205 0.1835 0.015" rgba="0.5337 0.4913 0.2824 1"/>
       <geom name="ent13_col" type="box" pos="0 0 0.35" size="0.235 0.2135 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent13_door" pos="0 0 0">
-        <joint name="ent13_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent13_front" type="box" pos="0 0.2285 0.35" size="0.235 0.015 0.35" rgba="0.4536 0.4176 0.24 1"/>
-        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.175 0.1835 0.015" rgba="0.3736 0.3439 0.1976 1"/>
+        <joint name="ent13_joint" type="slide" axis="0 1 0" damping="56.57" armature="1.0"/>
+        <geom name="ent13_front" type="box" pos="0 0.2285 0.35" size="0.235 0.015 0.35" rgba="0.4536 0.4176 0.24 1" mass="0.5"/>
+        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.175 0.1835 0.015" rgba="0.3736 0.3439 0.1976 1" mass="0.5"/>
       </body>
     </body>
     <body name="ent14" pos="0 0 -50" euler="0 0 0">
@@ -137,9 +137,9 @@
       <geom name="ent14_bottom" type="box" pos="0 0 0.015" size="0.12 0.12 0.015" rgba="0.5 0.5 0.5 1"/>
       <geom name="ent14_col" type="box" pos="0 0 0.15" size="0.15 0.15 0.15" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent14_door" pos="0 0 0">
-        <joint name="ent14_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent14_front" type="box" pos="0 0.165 0.15" size="0.15 0.015 0.15" rgba="0.425 0.425 0.425 1"/>
-        <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.09 0.12 0.015" rgba="0.35 0.35 0.35 1"/>
+        <joint name="ent14_joint" type="slide" axis="0 1 0" damping="56.57" armature="1.0"/>
+        <geom name="ent14_front" type="box" pos="0 0.165 0.15" size="0.15 0.015 0.15" rgba="0.425 0.425 0.425 1" mass="0.5"/>
+        <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.09 0.12 0.015" rgba="0.35 0.35 0.35 1" mass="0.5"/>
       </body>
     </body>
     <body name="ent15" mocap="true" pos="2.5 6.0075 0.9355" euler="0 0 3.1416">
@@ -174,7 +174,7 @@
       <geom name="ent22_box" type="box" pos="0 0 -50" size="0.024 0.024 0.029" rgba="0.9495 0.912 0.8314 1"/>
       <geom name="ent22_ell" type="ellipsoid" pos="0 0 0" size="0.024 0.024 0.029" rgba="0.9495 0.912 0.8314 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="4.8247 5.2823 1.0515" euler="0 0 1.5708">
+    <body name="ent23" mocap="true" pos="4.8247 5.2823 1.0315" euler="0 0 1.5708">
       <geom name="ent23_box" type="box" pos="0 0 -50" size="0.1015 0.081 0.1115" rgba="0.5739 0.5818 0.7121 1"/>
       <geom name="ent23_ell" type="ellipsoid" pos="0 0 0" size="0.1015 0.081 0.1115" rgba="0.5739 0.5818 0.7121 1"/>
     </body>

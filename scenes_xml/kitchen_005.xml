@@ -41,8 +41,8 @@
       <geom name="ent01_col" type="box" pos="0 0 0.46" size="0.443 0.305 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
     <body name="ent02" pos="1.15 0.264 0" euler="0 0 0">
-      <geom name="ent02_v0" type="box" pos="0 0 0.46" size="0.3405 0.264 0.46" rgba="0.1819 0.1789 0.2033 1"/>
-      <geom name="ent02_v1" type="box" pos="0 0 0.93" size="0.3105 0.234 0.01" rgba="0.1455 0.1431 0.1626 1"/>
+      <geom name="ent02_v0" type="box" pos="0 0 0.45" size="0.3405 0.264 0.45" rgba="0.1819 0.1789 0.2033 1"/>
+      <geom name="ent02_v1" type="box" pos="0 0 0.91" size="0.3105 0.234 0.01" rgba="0.1455 0.1431 0.1626 1"/>
       <geom name="ent02_col" type="box" pos="0 0 0.46" size="0.3405 0.264 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
     <body name="ent03" pos="3.3 0.345 0" euler="0 0 0">
@@ -88,8 +88,8 @@
       <geom name="ent10_bottom" type="box" pos="0 0 0.015" size="0.336 0.2995 0.015" rgba="0.8838 0.8693 0.9551 1"/>
       <geom name="ent10_col" type="box" pos="0 0 0.9" size="0.366 0.3295 0.9" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent10_door" pos="-0.366 0.3295 0">
-        <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent10_door" type="box" pos="0.366 0.015 0.9" size="0.366 0.015 0.9" rgba="0.7512 0.7389 0.8119 1"/>
+        <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="43.43" armature="1.0"/>
+        <geom name="ent10_door" type="box" pos="0.366 0.015 0.9" size="0.366 0.015 0.9" rgba="0.7512 0.7389 0.8119 1" mass="1"/>
       </body>
     </body>
     <body name="ent11" pos="4.234 0.175 0.92" euler="0 0 0">
@@ -100,8 +100,8 @@
       <geom name="ent11_bottom" type="box" pos="0 0 0.015" size="0.211 0.145 0.015" rgba="0.2234 0.0724 0.2416 1"/>
       <geom name="ent11_col" type="box" pos="0 0 0.16" size="0.241 0.175 0.16" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent11_door" pos="-0.241 0.175 0">
-        <joint name="ent11_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent11_door" type="box" pos="0.241 0.015 0.16" size="0.241 0.015 0.16" rgba="0.1899 0.0615 0.2053 1"/>
+        <joint name="ent11_joint" type="hinge" axis="0 0 1" damping="41.52" armature="1.0"/>
+        <geom name="ent11_door" type="box" pos="0.241 0.015 0.16" size="0.241 0.015 0.16" rgba="0.1899 0.0615 0.2053 1" mass="1"/>
       </body>
     </body>
     <body name="ent12" pos="5.036 4.85 0" euler="0 0 1.5708">
@@ -112,8 +112,8 @@
       <geom name="ent12_bottom" type="box" pos="0 0 0.015" size="0.227 0.184 0.015" rgba="0.6945 0.4537 0.3425 1"/>
       <geom name="ent12_col" type="box" pos="0 0 0.425" size="0.257 0.214 0.425" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent12_door" pos="-0.257 0.214 0">
-        <joint name="ent12_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent12_door" type="box" pos="0.257 0.015 0.425" size="0.257 0.015 0.425" rgba="0.5903 0.3857 0.2911 1"/>
+        <joint name="ent12_joint" type="hinge" axis="0 0 1" damping="41.72" armature="1.0"/>
+        <geom name="ent12_door" type="box" pos="0.257 0.015 0.425" size="0.257 0.015 0.425" rgba="0.5903 0.3857 0.2911 1" mass="1"/>
       </body>
     </body>
     <body name="ent13" pos="4.975 1.45 0" euler="0 0 1.5708">
@@ -124,9 +124,9 @@
       <geom name="ent13_bottom" type="box" pos="0 0 0.015" size="0.2725 0.245 0.015" rgba="0.5654 0.4605 0.3592 1"/>
       <geom name="ent13_col" type="box" pos="0 0 0.35" size="0.3025 0.275 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent13_door" pos="0 0 0">
-        <joint name="ent13_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent13_front" type="box" pos="0 0.29 0.35" size="0.3025 0.015 0.35" rgba="0.4806 0.3914 0.3053 1"/>
-        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.2425 0.245 0.015" rgba="0.3958 0.3223 0.2514 1"/>
+        <joint name="ent13_joint" type="slide" axis="0 1 0" damping="56.57" armature="1.0"/>
+        <geom name="ent13_front" type="box" pos="0 0.29 0.35" size="0.3025 0.015 0.35" rgba="0.4806 0.3914 0.3053 1" mass="0.5"/>
+        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.2425 0.245 0.015" rgba="0.3958 0.3223 0.2514 1" mass="0.5"/>
       </body>
     </body>
     <body name="ent14" pos="0.261 1.65 0" euler="0 0 -1.5708">
@@ -137,9 +137,9 @@
       <geom name="ent14_bottom" type="box" pos="0 0 0.015" size="0.2575 0.231 0.015" rgba="0.4784 0.4839 0.3217 1"/>
       <geom name="ent14_col" type="box" pos="0 0 0.35" size="0.2875 0.261 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent14_door" pos="0 0 0">
-        <joint name="ent14_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent14_front" type="box" pos="0 0.276 0.35" size="0.2875 0.015 0.35" rgba="0.4066 0.4113 0.2734 1"/>
-        <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.2275 0.231 0.015" rgba="0.3349 0.3388 0.2252 1"/>
+        <joint name="ent14_joint" type="slide" axis="0 1 0" damping="56.57" armature="1.0"/>
+        <geom name="ent14_front" type="box" pos="0 0.276 0.35" size="0.2875 0.015 0.35" rgba="0.4066 0.4113 0.2734 1" mass="0.5"/>
+        <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.2275 0.231 0.015" rgba="0.3349 0.3388 0.2252 1" mass="0.5"/>
       </body>
     </body>
     <body name="ent15" mocap="true" pos="0.2425 4.55 0.9575" euler="0 0 -1.5708">

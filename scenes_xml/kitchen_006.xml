@@ -41,8 +41,8 @@
       <geom name="ent01_col" type="box" pos="0 0 0.46" size="0.486 0.335 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
     <body name="ent02" pos="4.207 2.05 0" euler="0 0 1.5708">
-      <geom name="ent02_v0" type="box" pos="0 0 0.46" size="0.378 0.293 0.46" rgba="0.1832 0.1587 0.169 1"/>
-      <geom name="ent02_v1" type="box" pos="0 0 0.93" size="0.348 0.263 0.01" rgba="0.1466 0.127 0.1352 1"/>
+      <geom name="ent02_v0" type="box" pos="0 0 0.45" size="0.378 0.293 0.45" rgba="0.1832 0.1587 0.169 1"/>
+      <geom name="ent02_v1" type="box" pos="0 0 0.91" size="0.348 0.263 0.01" rgba="0.1466 0.127 0.1352 1"/>
       <geom name="ent02_col" type="box" pos="0 0 0.46" size="0.378 0.293 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
     <body name="ent03" pos="2.75 0.3385 0" euler="0 0 0">
@@ -88,8 +88,8 @@
       <geom name="ent10_bottom" type="box" pos="0 0 0.015" size="0.384 0.3425 0.015" rgba="0.8301 0.8381 0.9261 1"/>
       <geom name="ent10_col" type="box" pos="0 0 0.9" size="0.414 0.3725 0.9" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent10_door" pos="-0.414 0.3725 0">
-        <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent10_door" type="box" pos="0.414 0.015 0.9" size="0.414 0.015 0.9" rgba="0.7055 0.7124 0.7872 1"/>
+        <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="44.34" armature="1.0"/>
+        <geom name="ent10_door" type="box" pos="0.414 0.015 0.9" size="0.414 0.015 0.9" rgba="0.7055 0.7124 0.7872 1" mass="1"/>
       </body>
     </body>
     <body name="ent11" pos="3.311 0.1805 0.92" euler="0 0 0">
@@ -100,8 +100,8 @@
       <geom name="ent11_bottom" type="box" pos="0 0 0.015" size="0.218 0.1505 0.015" rgba="0.0879 0.1599 0.1774 1"/>
       <geom name="ent11_col" type="box" pos="0 0 0.16" size="0.248 0.1805 0.16" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent11_door" pos="-0.248 0.1805 0">
-        <joint name="ent11_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent11_door" type="box" pos="0.248 0.015 0.16" size="0.248 0.015 0.16" rgba="0.0747 0.1359 0.1508 1"/>
+        <joint name="ent11_joint" type="hinge" axis="0 0 1" damping="41.61" armature="1.0"/>
+        <geom name="ent11_door" type="box" pos="0.248 0.015 0.16" size="0.248 0.015 0.16" rgba="0.0747 0.1359 0.1508 1" mass="1"/>
       </body>
     </body>
     <body name="ent12" pos="1 6.022 0" euler="0 0 3.1416">
@@ -112,8 +112,8 @@
       <geom name="ent12_bottom" type="box" pos="0 0 0.015" size="0.2435 0.198 0.015" rgba="0.5489 0.4878 0.3761 1"/>
       <geom name="ent12_col" type="box" pos="0 0 0.425" size="0.2735 0.228 0.425" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent12_door" pos="-0.2735 0.228 0">
-        <joint name="ent12_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent12_door" type="box" pos="0.2735 0.015 0.425" size="0.2735 0.015 0.425" rgba="0.4666 0.4146 0.3197 1"/>
+        <joint name="ent12_joint" type="hinge" axis="0 0 1" damping="41.95" armature="1.0"/>
+        <geom name="ent12_door" type="box" pos="0.2735 0.015 0.425" size="0.2735 0.015 0.425" rgba="0.4666 0.4146 0.3197 1" mass="1"/>
       </body>
     </body>
     <body name="ent13" pos="2.7 5.972 0" euler="0 0 3.1416">
@@ -124,9 +124,9 @@
       <geom name="ent13_bottom" type="box" pos="0 0 0.015" size="0.276 0.248 0.015" rgba="0.6077 0.3807 0.3753 1"/>
       <geom name="ent13_col" type="box" pos="0 0 0.35" size="0.306 0.278 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent13_door" pos="0 0 0">
-        <joint name="ent13_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent13_front" type="box" pos="0 0.293 0.35" size="0.306 0.015 0.35" rgba="0.5165 0.3236 0.319 1"/>
-        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.246 0.248 0.015" rgba="0.4254 0.2665 0.2627 1"/>
+        <joint name="ent13_joint" type="slide" axis="0 1 0" damping="56.57" armature="1.0"/>
+        <geom name="ent13_front" type="box" pos="0 0.293 0.35" size="0.306 0.015 0.35" rgba="0.5165 0.3236 0.319 1" mass="0.5"/>
+        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.246 0.248 0.015" rgba="0.4254 0.2665 0.2627 1" mass="0.5"/>
       </body>
     </body>
     <body name="ent14" pos="0.45 0.2155 0" euler="0 0 0">
@@ -137,9 +137,9 @@
       <geom name="ent14_bottom" type="box" pos="0 0 0.015" size="0.207 0.1855 0.015" rgba="0.5188 0.482 0.3199 1"/>
       <geom name="ent14_col" type="box" pos="0 0 0.35" size="0.237 0.2155 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent14_door" pos="0 0 0">
-        <joint name="ent14_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent14_front" type="box" pos="0 0.2305 0.35" size="0.237 0.015 0.35" rgba="0.441 0.4097 0.2719 1"/>
-        <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.177 0.1855 0.015" rgba="0.3631 0.3374 0.2239 1"/>
+        <joint name="ent14_joint" type="slide" axis="0 1 0" damping="56.57" armature="1.0"/>
+        <geom name="ent14_front" type="box" pos="0 0.2305 0.35" size="0.237 0.015 0.35" rgba="0.441 0.4097 0.2719 1" mass="0.5"/>
+        <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.177 0.1855 0.015" rgba="0.3631 0.3374 0.2239 1" mass="0.5"/>
       </body>
     </body>
     <body name="ent15" mocap="true" pos="0.5325 2.924 0.965" euler="0 0 -1.5708">

@@ -41,8 +41,8 @@
       <geom name="ent01_col" type="box" pos="0 0 0.46" size="0.437 0.301 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
     <body name="ent02" pos="5.9 0.3485 0" euler="0 0 0">
-      <geom name="ent02_v0" type="box" pos="0 0 0.46" size="0.45 0.3485 0.46" rgba="0.2176 0.2549 0.1704 1"/>
-      <geom name="ent02_v1" type="box" pos="0 0 0.93" size="0.42 0.3185 0.01" rgba="0.1741 0.2039 0.1363 1"/>
+      <geom name="ent02_v0" type="box" pos="0 0 0.45" size="0.45 0.3485 0.45" rgba="0.2176 0.2549 0.1704 1"/>
+      <geom name="ent02_v1" type="box" pos="0 0 0.91" size="0.42 0.3185 0.01" rgba="0.1741 0.2039 0.1363 1"/>
       <geom name="ent02_col" type="box" pos="0 0 0.46" size="0.45 0.3485 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
     <body name="ent03" pos="6.21 3.75 0" euler="0 0 1.5708">
@@ -88,8 +88,8 @@
       <geom name="ent10_bottom" type="box" pos="0 0 0.015" size="0.3205 0.2855 0.015" rgba="0.9452 0.926 0.9464 1"/>
       <geom name="ent10_col" type="box" pos="0 0 0.9" size="0.3505 0.3155 0.9" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent10_door" pos="-0.3505 0.3155 0">
-        <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent10_door" type="box" pos="0.3505 0.015 0.9" size="0.3505 0.015 0.9" rgba="0.8034 0.7871 0.8044 1"/>
+        <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="43.15" armature="1.0"/>
+        <geom name="ent10_door" type="box" pos="0.3505 0.015 0.9" size="0.3505 0.015 0.9" rgba="0.8034 0.7871 0.8044 1" mass="1"/>
       </body>
     </body>
     <body name="ent11" pos="6.2715 4.186 0.92" euler="0 0 1.5708">
@@ -100,8 +100,8 @@
       <geom name="ent11_bottom" type="box" pos="0 0 0.015" size="0.284 0.1985 0.015" rgba="0.1249 0.2247 0.1239 1"/>
       <geom name="ent11_col" type="box" pos="0 0 0.16" size="0.314 0.2285 0.16" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent11_door" pos="-0.314 0.2285 0">
-        <joint name="ent11_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent11_door" type="box" pos="0.314 0.015 0.16" size="0.314 0.015 0.16" rgba="0.1061 0.191 0.1053 1"/>
+        <joint name="ent11_joint" type="hinge" axis="0 0 1" damping="42.55" armature="1.0"/>
+        <geom name="ent11_door" type="box" pos="0.314 0.015 0.16" size="0.314 0.015 0.16" rgba="0.1061 0.191 0.1053 1" mass="1"/>
       </body>
     </body>
     <body name="ent12" pos="6.2665 1.1 0" euler="0 0 1.5708">
@@ -112,8 +112,8 @@
       <geom name="ent12_bottom" type="box" pos="0 0 0.015" size="0.25 0.2035 0.015" rgba="0.638 0.5696 0.3435 1"/>
       <geom name="ent12_col" type="box" pos="0 0 0.425" size="0.28 0.2335 0.425" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent12_door" pos="-0.28 0.2335 0">
-        <joint name="ent12_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent12_door" type="box" pos="0.28 0.015 0.425" size="0.28 0.015 0.425" rgba="0.5423 0.4841 0.292 1"/>
+        <joint name="ent12_joint" type="hinge" axis="0 0 1" damping="42.04" armature="1.0"/>
+        <geom name="ent12_door" type="box" pos="0.28 0.015 0.425" size="0.28 0.015 0.425" rgba="0.5423 0.4841 0.292 1" mass="1"/>
       </body>
     </body>
     <body name="ent13" pos="2.65 0.28 0" euler="0 0 0">
@@ -124,9 +124,9 @@
       <geom name="ent13_bottom" type="box" pos="0 0 0.015" size="0.278 0.25 0.015" rgba="0.5699 0.3819 0.2443 1"/>
       <geom name="ent13_col" type="box" pos="0 0 0.35" size="0.308 0.28 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent13_door" pos="0 0 0">
-        <joint name="ent13_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent13_front" type="box" pos="0 0.295 0.35" size="0.308 0.015 0.35" rgba="0.4844 0.3246 0.2076 1"/>
-        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.248 0.25 0.015" rgba="0.3989 0.2674 0.171 1"/>
+        <joint name="ent13_joint" type="slide" axis="0 1 0" damping="56.57" armature="1.0"/>
+        <geom name="ent13_front" type="box" pos="0 0.295 0.35" size="0.308 0.015 0.35" rgba="0.4844 0.3246 0.2076 1" mass="0.5"/>
+        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.248 0.25 0.015" rgba="0.3989 0.2674 0.171 1" mass="0.5"/>
       </body>
     </body>
     <body name="ent14" pos="0 0 -50" euler="0 0 0">
@@ -137,9 +137,9 @@
       <geom name="ent14_bottom" type="box" pos="0 0 0.015" size="0.12 0.12 0.015" rgba="0.5 0.5 0.5 1"/>
       <geom name="ent14_col" type="box" pos="0 0 0.15" size="0.15 0.15 0.15" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent14_door" pos="0 0 0">
-        <joint name="ent14_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent14_front" type="box" pos="0 0.165 0.15" size="0.15 0.015 0.15" rgba="0.425 0.425 0.425 1"/>
-        <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.09 0.12 0.015" rgba="0.35 0.35 0.35 1"/>
+        <joint name="ent14_joint" type="slide" axis="0 1 0" damping="56.57" armature="1.0"/>
+        <geom name="ent14_front" type="box" pos="0 0.165 0.15" size="0.15 0.015 0.15" rgba="0.425 0.425 0.425 1" mass="0.5"/>
+        <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.09 0.12 0.015" rgba="0.35 0.35 0.35 1" mass="0.5"/>
       </body>
     </body>
     <body name="ent15" mocap="true" pos="3.2413 4.2685 0.9615" euler="0 0 3.1416">

@@ -41,8 +41,8 @@
       <geom name="ent01_col" type="box" pos="0 0 0.46" size="0.43 0.2965 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
     <body name="ent02" pos="0.9 5.9015 0" euler="0 0 3.1416">
-      <geom name="ent02_v0" type="box" pos="0 0 0.46" size="0.4495 0.3485 0.46" rgba="0.2463 0.2119 0.2689 1"/>
-      <geom name="ent02_v1" type="box" pos="0 0 0.93" size="0.4195 0.3185 0.01" rgba="0.197 0.1695 0.2151 1"/>
+      <geom name="ent02_v0" type="box" pos="0 0 0.45" size="0.4495 0.3485 0.45" rgba="0.2463 0.2119 0.2689 1"/>
+      <geom name="ent02_v1" type="box" pos="0 0 0.91" size="0.4195 0.3185 0.01" rgba="0.197 0.1695 0.2151 1"/>
       <geom name="ent02_col" type="box" pos="0 0 0.46" size="0.4495 0.3485 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
     <body name="ent03" pos="1.6 0.35 0" euler="0 0 0">
@@ -88,8 +88,8 @@
       <geom name="ent10_bottom" type="box" pos="0 0 0.015" size="0.3495 0.3115 0.015" rgba="0.9381 0.8304 0.875 1"/>
       <geom name="ent10_col" type="box" pos="0 0 0.9" size="0.3795 0.3415 0.9" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent10_door" pos="-0.3795 0.3415 0">
-        <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent10_door" type="box" pos="0.3795 0.015 0.9" size="0.3795 0.015 0.9" rgba="0.7974 0.7058 0.7437 1"/>
+        <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="43.67" armature="1.0"/>
+        <geom name="ent10_door" type="box" pos="0.3795 0.015 0.9" size="0.3795 0.015 0.9" rgba="0.7974 0.7058 0.7437 1" mass="1"/>
       </body>
     </body>
     <body name="ent11" pos="2.531 0.2045 0.92" euler="0 0 0">
@@ -100,8 +100,8 @@
       <geom name="ent11_bottom" type="box" pos="0 0 0.015" size="0.2515 0.1745 0.015" rgba="0.1554 0.2294 0.1443 1"/>
       <geom name="ent11_col" type="box" pos="0 0 0.16" size="0.2815 0.2045 0.16" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent11_door" pos="-0.2815 0.2045 0">
-        <joint name="ent11_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent11_door" type="box" pos="0.2815 0.015 0.16" size="0.2815 0.015 0.16" rgba="0.1321 0.1949 0.1227 1"/>
+        <joint name="ent11_joint" type="hinge" axis="0 0 1" damping="42.06" armature="1.0"/>
+        <geom name="ent11_door" type="box" pos="0.2815 0.015 0.16" size="0.2815 0.015 0.16" rgba="0.1321 0.1949 0.1227 1" mass="1"/>
       </body>
     </body>
     <body name="ent12" pos="4.6 6.0315 0" euler="0 0 3.1416">
@@ -112,8 +112,8 @@
       <geom name="ent12_bottom" type="box" pos="0 0 0.015" size="0.232 0.1885 0.015" rgba="0.5635 0.446 0.3023 1"/>
       <geom name="ent12_col" type="box" pos="0 0 0.425" size="0.262 0.2185 0.425" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent12_door" pos="-0.262 0.2185 0">
-        <joint name="ent12_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent12_door" type="box" pos="0.262 0.015 0.425" size="0.262 0.015 0.425" rgba="0.4789 0.3791 0.2569 1"/>
+        <joint name="ent12_joint" type="hinge" axis="0 0 1" damping="41.79" armature="1.0"/>
+        <geom name="ent12_door" type="box" pos="0.262 0.015 0.425" size="0.262 0.015 0.425" rgba="0.4789 0.3791 0.2569 1" mass="1"/>
       </body>
     </body>
     <body name="ent13" pos="5.234 1.1 0" euler="0 0 1.5708">
@@ -124,9 +124,9 @@
       <geom name="ent13_bottom" type="box" pos="0 0 0.015" size="0.2625 0.236 0.015" rgba="0.4786 0.3522 0.3667 1"/>
       <geom name="ent13_col" type="box" pos="0 0 0.35" size="0.2925 0.266 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent13_door" pos="0 0 0">
-        <joint name="ent13_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent13_front" type="box" pos="0 0.281 0.35" size="0.2925 0.015 0.35" rgba="0.4068 0.2994 0.3117 1"/>
-        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.2325 0.236 0.015" rgba="0.335 0.2465 0.2567 1"/>
+        <joint name="ent13_joint" type="slide" axis="0 1 0" damping="56.57" armature="1.0"/>
+        <geom name="ent13_front" type="box" pos="0 0.281 0.35" size="0.2925 0.015 0.35" rgba="0.4068 0.2994 0.3117 1" mass="0.5"/>
+        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.2325 0.236 0.015" rgba="0.335 0.2465 0.2567 1" mass="0.5"/>
       </body>
     </body>
     <body name="ent14" pos="0.2565 2.65 0" euler="0 0 -1.5708">
@@ -137,9 +137,9 @@
       <geom name="ent14_bottom" type="box" pos="0 0 0.015" size="0.2525 0.2265 0.015" rgba="0.6099 0.3426 0.3054 1"/>
       <geom name="ent14_col" type="box" pos="0 0 0.35" size="0.2825 0.2565 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent14_door" pos="0 0 0">
-        <joint name="ent14_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent14_front" type="box" pos="0 0.2715 0.35" size="0.2825 0.015 0.35" rgba="0.5185 0.2912 0.2595 1"/>
-        <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.2225 0.2265 0.015" rgba="0.427 0.2398 0.2137 1"/>
+        <joint name="ent14_joint" type="slide" axis="0 1 0" damping="56.57" armature="1.0"/>
+        <geom name="ent14_front" type="box" pos="0 0.2715 0.35" size="0.2825 0.015 0.35" rgba="0.5185 0.2912 0.2595 1" mass="0.5"/>
+        <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.2225 0.2265 0.015" rgba="0.427 0.2398 0.2137 1" mass="0.5"/>
       </body>
     </body>
     <body name="ent15" mocap="true" pos="0.2383 3.1633 0.9365" euler="0 0 -1.5708">
@@ -194,7 +194,7 @@
       <geom name="ent27_box" type="box" pos="0 0 -50" size="0.026 0.026 0.031" rgba="0.98 0.9029 0.7954 1"/>
       <geom name="ent27_ell" type="ellipsoid" pos="0 0 0" size="0.026 0.026 0.031" rgba="0.98 0.9029 0.7954 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="1.1797 6.0608 1.0555" euler="0 0 3.1416">
+    <body name="ent28" mocap="true" pos="1.1797 6.0608 1.0355" euler="0 0 3.1416">
       <geom name="ent28_box" type="box" pos="0 0 -50" size="0.105 0.084 0.1155" rgba="0.5683 0.6114 0.5876 1"/>
       <geom name="ent28_ell" type="ellipsoid" pos="0 0 0" size="0.105 0.084 0.1155" rgba="0.5683 0.6114 0.5876 1"/>
     </body>

@@ -41,8 +41,8 @@
       <geom name="ent01_col" type="box" pos="0 0 0.46" size="0.449 0.309 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
     <body name="ent02" pos="5.6645 2.35 0" euler="0 0 1.5708">
-      <geom name="ent02_v0" type="box" pos="0 0 0.46" size="0.433 0.3355 0.46" rgba="0.138 0.2384 0.2103 1"/>
-      <geom name="ent02_v1" type="box" pos="0 0 0.93" size="0.403 0.3055 0.01" rgba="0.1104 0.1907 0.1682 1"/>
+      <geom name="ent02_v0" type="box" pos="0 0 0.45" size="0.433 0.3355 0.45" rgba="0.138 0.2384 0.2103 1"/>
+      <geom name="ent02_v1" type="box" pos="0 0 0.91" size="0.403 0.3055 0.01" rgba="0.1104 0.1907 0.1682 1"/>
       <geom name="ent02_col" type="box" pos="0 0 0.46" size="0.433 0.3355 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
     <body name="ent03" pos="4.25 0.2875 0" euler="0 0 0">
@@ -88,8 +88,8 @@
       <geom name="ent10_bottom" type="box" pos="0 0 0.015" size="0.422 0.377 0.015" rgba="0.938 0.9515 0.8671 1"/>
       <geom name="ent10_col" type="box" pos="0 0 0.9" size="0.452 0.407 0.9" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent10_door" pos="-0.452 0.407 0">
-        <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent10_door" type="box" pos="0.452 0.015 0.9" size="0.452 0.015 0.9" rgba="0.7973 0.8087 0.737 1"/>
+        <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="45.12" armature="1.0"/>
+        <geom name="ent10_door" type="box" pos="0.452 0.015 0.9" size="0.452 0.015 0.9" rgba="0.7973 0.8087 0.737 1" mass="1"/>
       </body>
     </body>
     <body name="ent11" pos="3.613 5.023 0.92" euler="0 0 3.1416">
@@ -100,8 +100,8 @@
       <geom name="ent11_bottom" type="box" pos="0 0 0.015" size="0.282 0.197 0.015" rgba="0.2025 0.1427 0.1023 1"/>
       <geom name="ent11_col" type="box" pos="0 0 0.16" size="0.312 0.227 0.16" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent11_door" pos="-0.312 0.227 0">
-        <joint name="ent11_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent11_door" type="box" pos="0.312 0.015 0.16" size="0.312 0.015 0.16" rgba="0.1721 0.1213 0.0869 1"/>
+        <joint name="ent11_joint" type="hinge" axis="0 0 1" damping="42.52" armature="1.0"/>
+        <geom name="ent11_door" type="box" pos="0.312 0.015 0.16" size="0.312 0.015 0.16" rgba="0.1721 0.1213 0.0869 1" mass="1"/>
       </body>
     </body>
     <body name="ent12" pos="5.7735 1.15 0" euler="0 0 1.5708">
@@ -112,8 +112,8 @@
       <geom name="ent12_bottom" type="box" pos="0 0 0.015" size="0.2415 0.1965 0.015" rgba="0.5472 0.4304 0.3076 1"/>
       <geom name="ent12_col" type="box" pos="0 0 0.425" size="0.2715 0.2265 0.425" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent12_door" pos="-0.2715 0.2265 0">
-        <joint name="ent12_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent12_door" type="box" pos="0.2715 0.015 0.425" size="0.2715 0.015 0.425" rgba="0.4651 0.3658 0.2614 1"/>
+        <joint name="ent12_joint" type="hinge" axis="0 0 1" damping="41.92" armature="1.0"/>
+        <geom name="ent12_door" type="box" pos="0.2715 0.015 0.425" size="0.2715 0.015 0.425" rgba="0.4651 0.3658 0.2614 1" mass="1"/>
       </body>
     </body>
     <body name="ent13" pos="0.2365 3.1 0" euler="0 0 -1.5708">
@@ -124,9 +124,9 @@
       <geom name="ent13_bottom" type="box" pos="0 0 0.015" size="0.23 0.2065 0.015" rgba="0.5113 0.4743 0.2373 1"/>
       <geom name="ent13_col" type="box" pos="0 0 0.35" size="0.26 0.2365 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent13_door" pos="0 0 0">
-        <joint name="ent13_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent13_front" type="box" pos="0 0.2515 0.35" size="0.26 0.015 0.35" rgba="0.4346 0.4031 0.2017 1"/>
-        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.2 0.2065 0.015" rgba="0.3579 0.332 0.1661 1"/>
+        <joint name="ent13_joint" type="slide" axis="0 1 0" damping="56.57" armature="1.0"/>
+        <geom name="ent13_front" type="box" pos="0 0.2515 0.35" size="0.26 0.015 0.35" rgba="0.4346 0.4031 0.2017 1" mass="0.5"/>
+        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.2 0.2065 0.015" rgba="0.3579 0.332 0.1661 1" mass="0.5"/>
       </body>
     </body>
     <body name="ent14" pos="1.95 5.0295 0" euler="0 0 3.1416">
@@ -137,9 +137,9 @@
       <geom name="ent14_bottom" type="box" pos="0 0 0.015" size="0.2125 0.1905 0.015" rgba="0.481 0.4183 0.3603 1"/>
       <geom name="ent14_col" type="box" pos="0 0 0.35" size="0.2425 0.2205 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent14_door" pos="0 0 0">
-        <joint name="ent14_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent14_front" type="box" pos="0 0.2355 0.35" size="0.2425 0.015 0.35" rgba="0.4089 0.3556 0.3062 1"/>
-        <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.1825 0.1905 0.015" rgba="0.3367 0.2928 0.2522 1"/>
+        <joint name="ent14_joint" type="slide" axis="0 1 0" damping="56.57" armature="1.0"/>
+        <geom name="ent14_front" type="box" pos="0 0.2355 0.35" size="0.2425 0.015 0.35" rgba="0.4089 0.3556 0.3062 1" mass="0.5"/>
+        <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.1825 0.1905 0.015" rgba="0.3367 0.2928 0.2522 1" mass="0.5"/>
       </body>
     </body>
     <body name="ent15" mocap="true" pos="1.1 0.4935 0.95" euler="0 0 0">

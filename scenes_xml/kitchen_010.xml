@@ -41,8 +41,8 @@
       <geom name="ent01_col" type="box" pos="0 0 0.46" size="0.455 0.3135 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
     <body name="ent02" pos="0.3 2.45 0" euler="0 0 -1.5708">
-      <geom name="ent02_v0" type="box" pos="0 0 0.46" size="0.387 0.3 0.46" rgba="0.1437 0.1281 0.221 1"/>
-      <geom name="ent02_v1" type="box" pos="0 0 0.93" size="0.357 0.27 0.01" rgba="0.1149 0.1025 0.1768 1"/>
+      <geom name="ent02_v0" type="box" pos="0 0 0.45" size="0.387 0.3 0.45" rgba="0.1437 0.1281 0.221 1"/>
+      <geom name="ent02_v1" type="box" pos="0 0 0.91" size="0.357 0.27 0.01" rgba="0.1149 0.1025 0.1768 1"/>
       <geom name="ent02_col" type="box" pos="0 0 0.46" size="0.387 0.3 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
     <body name="ent03" pos="3.4 4.219 0" euler="0 0 3.1416">
@@ -88,8 +88,8 @@
       <geom name="ent10_bottom" type="box" pos="0 0 0.015" size="0.344 0.3065 0.015" rgba="0.849 0.935 0.98 1"/>
       <geom name="ent10_col" type="box" pos="0 0 0.9" size="0.374 0.3365 0.9" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent10_door" pos="-0.374 0.3365 0">
-        <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent10_door" type="box" pos="0.374 0.015 0.9" size="0.374 0.015 0.9" rgba="0.7216 0.7947 0.833 1"/>
+        <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="43.57" armature="1.0"/>
+        <geom name="ent10_door" type="box" pos="0.374 0.015 0.9" size="0.374 0.015 0.9" rgba="0.7216 0.7947 0.833 1" mass="1"/>
       </body>
     </body>
     <body name="ent11" pos="2.7495 4.283 0.92" euler="0 0 3.1416">
@@ -100,8 +100,8 @@
       <geom name="ent11_bottom" type="box" pos="0 0 0.015" size="0.2685 0.187 0.015" rgba="0.1594 0.0913 0.2294 1"/>
       <geom name="ent11_col" type="box" pos="0 0 0.16" size="0.2985 0.217 0.16" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent11_door" pos="-0.2985 0.217 0">
-        <joint name="ent11_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent11_door" type="box" pos="0.2985 0.015 0.16" size="0.2985 0.015 0.16" rgba="0.1355 0.0776 0.195 1"/>
+        <joint name="ent11_joint" type="hinge" axis="0 0 1" damping="42.31" armature="1.0"/>
+        <geom name="ent11_door" type="box" pos="0.2985 0.015 0.16" size="0.2985 0.015 0.16" rgba="0.1355 0.0776 0.195 1" mass="1"/>
       </body>
     </body>
     <body name="ent12" pos="0.262 3.3 0" euler="0 0 -1.5708">
@@ -112,8 +112,8 @@
       <geom name="ent12_bottom" type="box" pos="0 0 0.015" size="0.2845 0.232 0.015" rgba="0.6497 0.5363 0.4085 1"/>
       <geom name="ent12_col" type="box" pos="0 0 0.425" size="0.3145 0.262 0.425" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent12_door" pos="-0.3145 0.262 0">
-        <joint name="ent12_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent12_door" type="box" pos="0.3145 0.015 0.425" size="0.3145 0.015 0.425" rgba="0.5523 0.4558 0.3473 1"/>
+        <joint name="ent12_joint" type="hinge" axis="0 0 1" damping="42.56" armature="1.0"/>
+        <geom name="ent12_door" type="box" pos="0.3145 0.015 0.425" size="0.3145 0.015 0.425" rgba="0.5523 0.4558 0.3473 1" mass="1"/>
       </body>
     </body>
     <body name="ent13" pos="5.05 0.237 0" euler="0 0 0">
@@ -124,9 +124,9 @@
       <geom name="ent13_bottom" type="box" pos="0 0 0.015" size="0.2305 0.207 0.015" rgba="0.533 0.3979 0.2759 1"/>
       <geom name="ent13_col" type="box" pos="0 0 0.35" size="0.2605 0.237 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent13_door" pos="0 0 0">
-        <joint name="ent13_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent13_front" type="box" pos="0 0.252 0.35" size="0.2605 0.015 0.35" rgba="0.4531 0.3382 0.2345 1"/>
-        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.2005 0.207 0.015" rgba="0.3731 0.2785 0.1931 1"/>
+        <joint name="ent13_joint" type="slide" axis="0 1 0" damping="56.57" armature="1.0"/>
+        <geom name="ent13_front" type="box" pos="0 0.252 0.35" size="0.2605 0.015 0.35" rgba="0.4531 0.3382 0.2345 1" mass="0.5"/>
+        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.2005 0.207 0.015" rgba="0.3731 0.2785 0.1931 1" mass="0.5"/>
       </body>
     </body>
     <body name="ent14" pos="5 4.2285 0" euler="0 0 3.1416">
@@ -137,9 +137,9 @@
       <geom name="ent14_bottom" type="box" pos="0 0 0.015" size="0.2685 0.2415 0.015" rgba="0.5318 0.3561 0.2865 1"/>
       <geom name="ent14_col" type="box" pos="0 0 0.35" size="0.2985 0.2715 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent14_door" pos="0 0 0">
-        <joint name="ent14_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent14_front" type="box" pos="0 0.2865 0.35" size="0.2985 0.015 0.35" rgba="0.452 0.3027 0.2435 1"/>
-        <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.2385 0.2415 0.015" rgba="0.3722 0.2493 0.2005 1"/>
+        <joint name="ent14_joint" type="slide" axis="0 1 0" damping="56.57" armature="1.0"/>
+        <geom name="ent14_front" type="box" pos="0 0.2865 0.35" size="0.2985 0.015 0.35" rgba="0.452 0.3027 0.2435 1" mass="0.5"/>
+        <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.2385 0.2415 0.015" rgba="0.3722 0.2493 0.2005 1" mass="0.5"/>
       </body>
     </body>
     <body name="ent15" mocap="true" pos="0.2467 1.2 0.9365" euler="0 0 -1.5708">

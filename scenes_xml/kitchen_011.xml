@@ -41,8 +41,8 @@
       <geom name="ent01_col" type="box" pos="0 0 0.46" size="0.4515 0.311 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
     <body name="ent02" pos="3.35 4.973 0" euler="0 0 3.1416">
-      <geom name="ent02_v0" type="box" pos="0 0 0.46" size="0.3575 0.277 0.46" rgba="0.1242 0.2459 0.2668 1"/>
-      <geom name="ent02_v1" type="box" pos="0 0 0.93" size="0.3275 0.247 0.01" rgba="0.0993 0.1967 0.2135 1"/>
+      <geom name="ent02_v0" type="box" pos="0 0 0.45" size="0.3575 0.277 0.45" rgba="0.1242 0.2459 0.2668 1"/>
+      <geom name="ent02_v1" type="box" pos="0 0 0.91" size="0.3275 0.247 0.01" rgba="0.0993 0.1967 0.2135 1"/>
       <geom name="ent02_col" type="box" pos="0 0 0.46" size="0.3575 0.277 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
     <body name="ent03" pos="3.945 2.45 0" euler="0 0 1.5708">
@@ -88,8 +88,8 @@
       <geom name="ent10_bottom" type="box" pos="0 0 0.015" size="0.342 0.3045 0.015" rgba="0.8887 0.8981 0.8457 1"/>
       <geom name="ent10_col" type="box" pos="0 0 0.9" size="0.372 0.3345 0.9" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent10_door" pos="-0.372 0.3345 0">
-        <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent10_door" type="box" pos="0.372 0.015 0.9" size="0.372 0.015 0.9" rgba="0.7554 0.7634 0.7189 1"/>
+        <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="43.53" armature="1.0"/>
+        <geom name="ent10_door" type="box" pos="0.372 0.015 0.9" size="0.372 0.015 0.9" rgba="0.7554 0.7634 0.7189 1" mass="1"/>
       </body>
     </body>
     <body name="ent11" pos="4.038 2.814 0.92" euler="0 0 1.5708">
@@ -100,8 +100,8 @@
       <geom name="ent11_bottom" type="box" pos="0 0 0.015" size="0.262 0.182 0.015" rgba="0.2187 0.0709 0.1003 1"/>
       <geom name="ent11_col" type="box" pos="0 0 0.16" size="0.292 0.212 0.16" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent11_door" pos="-0.292 0.212 0">
-        <joint name="ent11_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent11_door" type="box" pos="0.292 0.015 0.16" size="0.292 0.015 0.16" rgba="0.1859 0.0602 0.0853 1"/>
+        <joint name="ent11_joint" type="hinge" axis="0 0 1" damping="42.21" armature="1.0"/>
+        <geom name="ent11_door" type="box" pos="0.292 0.015 0.16" size="0.292 0.015 0.16" rgba="0.1859 0.0602 0.0853 1" mass="1"/>
       </body>
     </body>
     <body name="ent12" pos="3.9885 4.15 0" euler="0 0 1.5708">
@@ -112,8 +112,8 @@
       <geom name="ent12_bottom" type="box" pos="0 0 0.015" size="0.2835 0.2315 0.015" rgba="0.6195 0.4941 0.432 1"/>
       <geom name="ent12_col" type="box" pos="0 0 0.425" size="0.3135 0.2615 0.425" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent12_door" pos="-0.3135 0.2615 0">
-        <joint name="ent12_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent12_door" type="box" pos="0.3135 0.015 0.425" size="0.3135 0.015 0.425" rgba="0.5265 0.42 0.3672 1"/>
+        <joint name="ent12_joint" type="hinge" axis="0 0 1" damping="42.54" armature="1.0"/>
+        <geom name="ent12_door" type="box" pos="0.3135 0.015 0.425" size="0.3135 0.015 0.425" rgba="0.5265 0.42 0.3672 1" mass="1"/>
       </body>
     </body>
     <body name="ent13" pos="0.2685 3.5 0" euler="0 0 -1.5708">
@@ -124,9 +124,9 @@
       <geom name="ent13_bottom" type="box" pos="0 0 0.015" size="0.2655 0.2385 0.015" rgba="0.4903 0.4074 0.2773 1"/>
       <geom name="ent13_col" type="box" pos="0 0 0.35" size="0.2955 0.2685 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent13_door" pos="0 0 0">
-        <joint name="ent13_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent13_front" type="box" pos="0 0.2835 0.35" size="0.2955 0.015 0.35" rgba="0.4167 0.3463 0.2357 1"/>
-        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.2355 0.2385 0.015" rgba="0.3432 0.2852 0.1941 1"/>
+        <joint name="ent13_joint" type="slide" axis="0 1 0" damping="56.57" armature="1.0"/>
+        <geom name="ent13_front" type="box" pos="0 0.2835 0.35" size="0.2955 0.015 0.35" rgba="0.4167 0.3463 0.2357 1" mass="0.5"/>
+        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.2355 0.2385 0.015" rgba="0.3432 0.2852 0.1941 1" mass="0.5"/>
       </body>
     </body>
     <body name="ent14" pos="0.282 4.6 0" euler="0 0 -1.5708">
@@ -137,9 +137,9 @@
       <geom name="ent14_bottom" type="box" pos="0 0 0.015" size="0.28 0.252 0.015" rgba="0.5128 0.4027 0.3724 1"/>
       <geom name="ent14_col" type="box" pos="0 0 0.35" size="0.31 0.282 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent14_door" pos="0 0 0">
-        <joint name="ent14_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent14_front" type="box" pos="0 0.297 0.35" size="0.31 0.015 0.35" rgba="0.4359 0.3423 0.3166 1"/>
-        <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.25 0.252 0.015" rgba="0.359 0.2819 0.2607 1"/>
+        <joint name="ent14_joint" type="slide" axis="0 1 0" damping="56.57" armature="1.0"/>
+        <geom name="ent14_front" type="box" pos="0 0.297 0.35" size="0.31 0.015 0.35" rgba="0.4359 0.3423 0.3166 1" mass="0.5"/>
+        <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.25 0.252 0.015" rgba="0.359 0.2819 0.2607 1" mass="0.5"/>
       </body>
     </body>
     <body name="ent15" mocap="true" pos="0.4965 1.75 0.9585" euler="0 0 -1.5708">
@@ -214,7 +214,7 @@
       <geom name="ent32_box" type="box" pos="0 0 0" size="0.0495 0.0495 0.0545" rgba="0.9618 0.9777 0.8793 1"/>
       <geom name="ent32_ell" type="ellipsoid" pos="0 0 -50" size="0.0495 0.0495 0.0545" rgba="0.9618 0.9777 0.8793 1"/>
     </body>
-    <body name="ent33" mocap="true" pos="3.1317 5.0965 1.0545" euler="0 0 3.1416">
+    <body name="ent33" mocap="true" pos="3.1317 5.0965 1.0345" euler="0 0 3.1416">
       <geom name="ent33_box" type="box" pos="0 0 -50" size="0.104 0.0835 0.1145" rgba="0.6239 0.6108 0.6757 1"/>
       <geom name="ent33_ell" type="ellipsoid" pos="0 0 0" size="0.104 0.0835 0.1145" rgba="0.6239 0.6108 0.6757 1"/>
     </body>

@@ -41,8 +41,8 @@
       <geom name="ent01_col" type="box" pos="0 0 0.46" size="0.5095 0.351 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
     <body name="ent02" pos="3.55 0.3075 0" euler="0 0 0">
-      <geom name="ent02_v0" type="box" pos="0 0 0.46" size="0.397 0.3075 0.46" rgba="0.1833 0.2353 0.1479 1"/>
-      <geom name="ent02_v1" type="box" pos="0 0 0.93" size="0.367 0.2775 0.01" rgba="0.1467 0.1882 0.1183 1"/>
+      <geom name="ent02_v0" type="box" pos="0 0 0.45" size="0.397 0.3075 0.45" rgba="0.1833 0.2353 0.1479 1"/>
+      <geom name="ent02_v1" type="box" pos="0 0 0.91" size="0.367 0.2775 0.01" rgba="0.1467 0.1882 0.1183 1"/>
       <geom name="ent02_col" type="box" pos="0 0 0.46" size="0.397 0.3075 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
     <body name="ent03" pos="3.7 4.916 0" euler="0 0 3.1416">
@@ -88,8 +88,8 @@
       <geom name="ent10_bottom" type="box" pos="0 0 0.015" size="0.4215 0.3765 0.015" rgba="0.9632 0.8957 0.9438 1"/>
       <geom name="ent10_col" type="box" pos="0 0 0.9" size="0.4515 0.4065 0.9" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent10_door" pos="-0.4515 0.4065 0">
-        <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent10_door" type="box" pos="0.4515 0.015 0.9" size="0.4515 0.015 0.9" rgba="0.8187 0.7614 0.8022 1"/>
+        <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="45.11" armature="1.0"/>
+        <geom name="ent10_door" type="box" pos="0.4515 0.015 0.9" size="0.4515 0.015 0.9" rgba="0.8187 0.7614 0.8022 1" mass="1"/>
       </body>
     </body>
     <body name="ent11" pos="3.323 5.0615 0.92" euler="0 0 3.1416">
@@ -100,8 +100,8 @@
       <geom name="ent11_bottom" type="box" pos="0 0 0.015" size="0.2295 0.1585 0.015" rgba="0.153 0.201 0.1635 1"/>
       <geom name="ent11_col" type="box" pos="0 0 0.16" size="0.2595 0.1885 0.16" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent11_door" pos="-0.2595 0.1885 0">
-        <joint name="ent11_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent11_door" type="box" pos="0.2595 0.015 0.16" size="0.2595 0.015 0.16" rgba="0.13 0.1709 0.139 1"/>
+        <joint name="ent11_joint" type="hinge" axis="0 0 1" damping="41.76" armature="1.0"/>
+        <geom name="ent11_door" type="box" pos="0.2595 0.015 0.16" size="0.2595 0.015 0.16" rgba="0.13 0.1709 0.139 1" mass="1"/>
       </body>
     </body>
     <body name="ent12" pos="5.7715 2.1 0" euler="0 0 1.5708">
@@ -112,8 +112,8 @@
       <geom name="ent12_bottom" type="box" pos="0 0 0.015" size="0.2445 0.1985 0.015" rgba="0.6198 0.5751 0.2859 1"/>
       <geom name="ent12_col" type="box" pos="0 0 0.425" size="0.2745 0.2285 0.425" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent12_door" pos="-0.2745 0.2285 0">
-        <joint name="ent12_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent12_door" type="box" pos="0.2745 0.015 0.425" size="0.2745 0.015 0.425" rgba="0.5269 0.4888 0.243 1"/>
+        <joint name="ent12_joint" type="hinge" axis="0 0 1" damping="41.96" armature="1.0"/>
+        <geom name="ent12_door" type="box" pos="0.2745 0.015 0.425" size="0.2745 0.015 0.425" rgba="0.5269 0.4888 0.243 1" mass="1"/>
       </body>
     </body>
     <body name="ent13" pos="0.261 3 0" euler="0 0 -1.5708">
@@ -124,9 +124,9 @@
       <geom name="ent13_bottom" type="box" pos="0 0 0.015" size="0.2575 0.231 0.015" rgba="0.4725 0.3948 0.2331 1"/>
       <geom name="ent13_col" type="box" pos="0 0 0.35" size="0.2875 0.261 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent13_door" pos="0 0 0">
-        <joint name="ent13_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent13_front" type="box" pos="0 0.276 0.35" size="0.2875 0.015 0.35" rgba="0.4016 0.3356 0.1981 1"/>
-        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.2275 0.231 0.015" rgba="0.3307 0.2764 0.1632 1"/>
+        <joint name="ent13_joint" type="slide" axis="0 1 0" damping="56.57" armature="1.0"/>
+        <geom name="ent13_front" type="box" pos="0 0.276 0.35" size="0.2875 0.015 0.35" rgba="0.4016 0.3356 0.1981 1" mass="0.5"/>
+        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.2275 0.231 0.015" rgba="0.3307 0.2764 0.1632 1" mass="0.5"/>
       </body>
     </body>
     <body name="ent14" pos="0 0 -50" euler="0 0 0">
@@ -137,9 +137,9 @@
       <geom name="ent14_bottom" type="box" pos="0 0 0.015" size="0.12 0.12 0.015" rgba="0.5 0.5 0.5 1"/>
       <geom name="ent14_col" type="box" pos="0 0 0.15" size="0.15 0.15 0.15" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent14_door" pos="0 0 0">
-        <joint name="ent14_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent14_front" type="box" pos="0 0.165 0.15" size="0.15 0.015 0.15" rgba="0.425 0.425 0.425 1"/>
-        <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.09 0.12 0.015" rgba="0.35 0.35 0.35 1"/>
+        <joint name="ent14_joint" type="slide" axis="0 1 0" damping="56.57" armature="1.0"/>
+        <geom name="ent14_front" type="box" pos="0 0.165 0.15" size="0.15 0.015 0.15" rgba="0.425 0.425 0.425 1" mass="0.5"/>
+        <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.09 0.12 0.015" rgba="0.35 0.35 0.35 1" mass="0.5"/>
       </body>
     </body>
     <body name="ent15" mocap="true" pos="1.4603 0.5565 0.962" euler="0 0 0">

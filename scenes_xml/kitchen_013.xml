@@ -41,8 +41,8 @@
       <geom name="ent01_col" type="box" pos="0 0 0.46" size="0.4345 0.2995 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
     <body name="ent02" pos="0.354 5.7 0" euler="0 0 -1.5708">
-      <geom name="ent02_v0" type="box" pos="0 0 0.46" size="0.4565 0.354 0.46" rgba="0.2529 0.2686 0.2181 1"/>
-      <geom name="ent02_v1" type="box" pos="0 0 0.93" size="0.4265 0.324 0.01" rgba="0.2023 0.2149 0.1745 1"/>
+      <geom name="ent02_v0" type="box" pos="0 0 0.45" size="0.4565 0.354 0.45" rgba="0.2529 0.2686 0.2181 1"/>
+      <geom name="ent02_v1" type="box" pos="0 0 0.91" size="0.4265 0.324 0.01" rgba="0.2023 0.2149 0.1745 1"/>
       <geom name="ent02_col" type="box" pos="0 0 0.46" size="0.4565 0.354 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
     <body name="ent03" pos="0.3055 2.65 0" euler="0 0 -1.5708">
@@ -88,8 +88,8 @@
       <geom name="ent10_bottom" type="box" pos="0 0 0.015" size="0.372 0.332 0.015" rgba="0.8698 0.9777 0.9704 1"/>
       <geom name="ent10_col" type="box" pos="0 0 0.9" size="0.402 0.362 0.9" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent10_door" pos="-0.402 0.362 0">
-        <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent10_door" type="box" pos="0.402 0.015 0.9" size="0.402 0.015 0.9" rgba="0.7393 0.831 0.8248 1"/>
+        <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="44.1" armature="1.0"/>
+        <geom name="ent10_door" type="box" pos="0.402 0.015 0.9" size="0.402 0.015 0.9" rgba="0.7393 0.831 0.8248 1" mass="1"/>
       </body>
     </body>
     <body name="ent11" pos="3.412 6.0695 0.92" euler="0 0 3.1416">
@@ -100,8 +100,8 @@
       <geom name="ent11_bottom" type="box" pos="0 0 0.015" size="0.218 0.1505 0.015" rgba="0.1032 0.0935 0.158 1"/>
       <geom name="ent11_col" type="box" pos="0 0 0.16" size="0.248 0.1805 0.16" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent11_door" pos="-0.248 0.1805 0">
-        <joint name="ent11_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent11_door" type="box" pos="0.248 0.015 0.16" size="0.248 0.015 0.16" rgba="0.0878 0.0795 0.1343 1"/>
+        <joint name="ent11_joint" type="hinge" axis="0 0 1" damping="41.61" armature="1.0"/>
+        <geom name="ent11_door" type="box" pos="0.248 0.015 0.16" size="0.248 0.015 0.16" rgba="0.0878 0.0795 0.1343 1" mass="1"/>
       </body>
     </body>
     <body name="ent12" pos="6.5345 3.85 0" euler="0 0 1.5708">
@@ -112,8 +112,8 @@
       <geom name="ent12_bottom" type="box" pos="0 0 0.015" size="0.2285 0.1855 0.015" rgba="0.5418 0.5407 0.4019 1"/>
       <geom name="ent12_col" type="box" pos="0 0 0.425" size="0.2585 0.2155 0.425" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent12_door" pos="-0.2585 0.2155 0">
-        <joint name="ent12_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent12_door" type="box" pos="0.2585 0.015 0.425" size="0.2585 0.015 0.425" rgba="0.4605 0.4596 0.3416 1"/>
+        <joint name="ent12_joint" type="hinge" axis="0 0 1" damping="41.74" armature="1.0"/>
+        <geom name="ent12_door" type="box" pos="0.2585 0.015 0.425" size="0.2585 0.015 0.425" rgba="0.4605 0.4596 0.3416 1" mass="1"/>
       </body>
     </body>
     <body name="ent13" pos="4.25 0.227 0" euler="0 0 0">
@@ -124,9 +124,9 @@
       <geom name="ent13_bottom" type="box" pos="0 0 0.015" size="0.2195 0.197 0.015" rgba="0.4803 0.4188 0.2318 1"/>
       <geom name="ent13_col" type="box" pos="0 0 0.35" size="0.2495 0.227 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent13_door" pos="0 0 0">
-        <joint name="ent13_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent13_front" type="box" pos="0 0.242 0.35" size="0.2495 0.015 0.35" rgba="0.4083 0.3559 0.197 1"/>
-        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.1895 0.197 0.015" rgba="0.3362 0.2931 0.1623 1"/>
+        <joint name="ent13_joint" type="slide" axis="0 1 0" damping="56.57" armature="1.0"/>
+        <geom name="ent13_front" type="box" pos="0 0.242 0.35" size="0.2495 0.015 0.35" rgba="0.4083 0.3559 0.197 1" mass="0.5"/>
+        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.1895 0.197 0.015" rgba="0.3362 0.2931 0.1623 1" mass="0.5"/>
       </body>
     </body>
     <body name="ent14" pos="5.15 0.2715 0" euler="0 0 0">
@@ -137,9 +137,9 @@
       <geom name="ent14_bottom" type="box" pos="0 0 0.015" size="0.269 0.2415 0.015" rgba="0.4943 0.3728 0.2811 1"/>
       <geom name="ent14_col" type="box" pos="0 0 0.35" size="0.299 0.2715 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent14_door" pos="0 0 0">
-        <joint name="ent14_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent14_front" type="box" pos="0 0.2865 0.35" size="0.299 0.015 0.35" rgba="0.4202 0.3169 0.2389 1"/>
-        <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.239 0.2415 0.015" rgba="0.346 0.261 0.1968 1"/>
+        <joint name="ent14_joint" type="slide" axis="0 1 0" damping="56.57" armature="1.0"/>
+        <geom name="ent14_front" type="box" pos="0 0.2865 0.35" size="0.299 0.015 0.35" rgba="0.4202 0.3169 0.2389 1" mass="0.5"/>
+        <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.239 0.2415 0.015" rgba="0.346 0.261 0.1968 1" mass="0.5"/>
       </body>
     </body>
     <body name="ent15" mocap="true" pos="6.1397 6.0103 0.9445" euler="0 0 3.1416">
@@ -186,7 +186,7 @@
       <geom name="ent25_box" type="box" pos="0 0 0" size="0.047 0.047 0.052" rgba="0.8406 0.9588 0.7817 1"/>
       <geom name="ent25_ell" type="ellipsoid" pos="0 0 -50" size="0.047 0.047 0.052" rgba="0.8406 0.9588 0.7817 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="0.516 5.4157 1.058" euler="0 0 -1.5708">
+    <body name="ent26" mocap="true" pos="0.516 5.4157 1.038" euler="0 0 -1.5708">
       <geom name="ent26_box" type="box" pos="0 0 -50" size="0.1075 0.086 0.118" rgba="0.6094 0.5488 0.6678 1"/>
       <geom name="ent26_ell" type="ellipsoid" pos="0 0 0" size="0.1075 0.086 0.118" rgba="0.6094 0.5488 0.6678 1"/>
     </body>

@@ -41,8 +41,8 @@
       <geom name="ent01_col" type="box" pos="0 0 0.46" size="0.499 0.3435 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
     <body name="ent02" pos="3.5 0.3265 0" euler="0 0 0">
-      <geom name="ent02_v0" type="box" pos="0 0 0.46" size="0.421 0.3265 0.46" rgba="0.1995 0.2345 0.1983 1"/>
-      <geom name="ent02_v1" type="box" pos="0 0 0.93" size="0.391 0.2965 0.01" rgba="0.1596 0.1876 0.1586 1"/>
+      <geom name="ent02_v0" type="box" pos="0 0 0.45" size="0.421 0.3265 0.45" rgba="0.1995 0.2345 0.1983 1"/>
+      <geom name="ent02_v1" type="box" pos="0 0 0.91" size="0.391 0.2965 0.01" rgba="0.1596 0.1876 0.1586 1"/>
       <geom name="ent02_col" type="box" pos="0 0 0.46" size="0.421 0.3265 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
     <body name="ent03" pos="2.4 5.684 0" euler="0 0 3.1416">
@@ -88,8 +88,8 @@
       <geom name="ent10_bottom" type="box" pos="0 0 0.015" size="0.32 0.285 0.015" rgba="0.862 0.8879 0.9637 1"/>
       <geom name="ent10_col" type="box" pos="0 0 0.9" size="0.35 0.315 0.9" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent10_door" pos="-0.35 0.315 0">
-        <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent10_door" type="box" pos="0.35 0.015 0.9" size="0.35 0.015 0.9" rgba="0.7327 0.7547 0.8192 1"/>
+        <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="43.14" armature="1.0"/>
+        <geom name="ent10_door" type="box" pos="0.35 0.015 0.9" size="0.35 0.015 0.9" rgba="0.7327 0.7547 0.8192 1" mass="1"/>
       </body>
     </body>
     <body name="ent11" pos="5.266 0.227 0.92" euler="0 0 0">
@@ -100,8 +100,8 @@
       <geom name="ent11_bottom" type="box" pos="0 0 0.015" size="0.2825 0.197 0.015" rgba="0.2017 0.0838 0.1945 1"/>
       <geom name="ent11_col" type="box" pos="0 0 0.16" size="0.3125 0.227 0.16" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent11_door" pos="-0.3125 0.227 0">
-        <joint name="ent11_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent11_door" type="box" pos="0.3125 0.015 0.16" size="0.3125 0.015 0.16" rgba="0.1715 0.0712 0.1653 1"/>
+        <joint name="ent11_joint" type="hinge" axis="0 0 1" damping="42.52" armature="1.0"/>
+        <geom name="ent11_door" type="box" pos="0.3125 0.015 0.16" size="0.3125 0.015 0.16" rgba="0.1715 0.0712 0.1653 1" mass="1"/>
       </body>
     </body>
     <body name="ent12" pos="0.2845 0.6 0" euler="0 0 -1.5708">
@@ -112,8 +112,8 @@
       <geom name="ent12_bottom" type="box" pos="0 0 0.015" size="0.3115 0.2545 0.015" rgba="0.5779 0.5429 0.3737 1"/>
       <geom name="ent12_col" type="box" pos="0 0 0.425" size="0.3415 0.2845 0.425" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent12_door" pos="-0.3415 0.2845 0">
-        <joint name="ent12_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent12_door" type="box" pos="0.3415 0.015 0.425" size="0.3415 0.015 0.425" rgba="0.4913 0.4614 0.3177 1"/>
+        <joint name="ent12_joint" type="hinge" axis="0 0 1" damping="43.0" armature="1.0"/>
+        <geom name="ent12_door" type="box" pos="0.3415 0.015 0.425" size="0.3415 0.015 0.425" rgba="0.4913 0.4614 0.3177 1" mass="1"/>
       </body>
     </body>
     <body name="ent13" pos="0.2235 3.3 0" euler="0 0 -1.5708">
@@ -124,9 +124,9 @@
       <geom name="ent13_bottom" type="box" pos="0 0 0.015" size="0.2155 0.1935 0.015" rgba="0.5874 0.45 0.3368 1"/>
       <geom name="ent13_col" type="box" pos="0 0 0.35" size="0.2455 0.2235 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent13_door" pos="0 0 0">
-        <joint name="ent13_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent13_front" type="box" pos="0 0.2385 0.35" size="0.2455 0.015 0.35" rgba="0.4993 0.3825 0.2863 1"/>
-        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.1855 0.1935 0.015" rgba="0.4112 0.315 0.2358 1"/>
+        <joint name="ent13_joint" type="slide" axis="0 1 0" damping="56.57" armature="1.0"/>
+        <geom name="ent13_front" type="box" pos="0 0.2385 0.35" size="0.2455 0.015 0.35" rgba="0.4993 0.3825 0.2863 1" mass="0.5"/>
+        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.1855 0.1935 0.015" rgba="0.4112 0.315 0.2358 1" mass="0.5"/>
       </body>
     </body>
     <body name="ent14" pos="2.65 0.2255 0" euler="0 0 0">
@@ -137,9 +137,9 @@
       <geom name="ent14_bottom" type="box" pos="0 0 0.015" size="0.218 0.1955 0.015" rgba="0.556 0.3691 0.3181 1"/>
       <geom name="ent14_col" type="box" pos="0 0 0.35" size="0.248 0.2255 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent14_door" pos="0 0 0">
-        <joint name="ent14_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent14_front" type="box" pos="0 0.2405 0.35" size="0.248 0.015 0.35" rgba="0.4726 0.3138 0.2704 1"/>
-        <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.188 0.1955 0.015" rgba="0.3892 0.2584 0.2227 1"/>
+        <joint name="ent14_joint" type="slide" axis="0 1 0" damping="56.57" armature="1.0"/>
+        <geom name="ent14_front" type="box" pos="0 0.2405 0.35" size="0.248 0.015 0.35" rgba="0.4726 0.3138 0.2704 1" mass="0.5"/>
+        <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.188 0.1955 0.015" rgba="0.3892 0.2584 0.2227 1" mass="0.5"/>
       </body>
     </body>
     <body name="ent15" mocap="true" pos="5.4882 2.95 0.9515" euler="0 0 1.5708">
@@ -226,7 +226,7 @@
       <geom name="ent35_box" type="box" pos="0 0 0" size="0.151 0.04 0.01" rgba="0.1779 0.2796 0.1725 1"/>
       <geom name="ent35_ell" type="ellipsoid" pos="0 0 -50" size="0.151 0.04 0.01" rgba="0.1779 0.2796 0.1725 1"/>
     </body>
-    <body name="ent36" mocap="true" pos="3.5 0.4747 1.036" euler="0 0 0">
+    <body name="ent36" mocap="true" pos="3.5 0.4747 1.016" euler="0 0 0">
       <geom name="ent36_box" type="box" pos="0 0 0" size="0.1385 0.1385 0.096" rgba="0.5721 0.5076 0.4683 1"/>
       <geom name="ent36_ell" type="ellipsoid" pos="0 0 -50" size="0.1385 0.1385 0.096" rgba="0.5721 0.5076 0.4683 1"/>
     </body>

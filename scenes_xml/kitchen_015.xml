@@ -41,8 +41,8 @@
       <geom name="ent01_col" type="box" pos="0 0 0.46" size="0.4925 0.339 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
     <body name="ent02" pos="4.45 5.1795 0" euler="0 0 3.1416">
-      <geom name="ent02_v0" type="box" pos="0 0 0.46" size="0.4135 0.3205 0.46" rgba="0.2508 0.1525 0.217 1"/>
-      <geom name="ent02_v1" type="box" pos="0 0 0.93" size="0.3835 0.2905 0.01" rgba="0.2006 0.122 0.1736 1"/>
+      <geom name="ent02_v0" type="box" pos="0 0 0.45" size="0.4135 0.3205 0.45" rgba="0.2508 0.1525 0.217 1"/>
+      <geom name="ent02_v1" type="box" pos="0 0 0.91" size="0.3835 0.2905 0.01" rgba="0.2006 0.122 0.1736 1"/>
       <geom name="ent02_col" type="box" pos="0 0 0.46" size="0.4135 0.3205 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
     <body name="ent03" pos="6.3965 3.55 0" euler="0 0 1.5708">
@@ -88,8 +88,8 @@
       <geom name="ent10_bottom" type="box" pos="0 0 0.015" size="0.323 0.2875 0.015" rgba="0.8272 0.9111 0.8796 1"/>
       <geom name="ent10_col" type="box" pos="0 0 0.9" size="0.353 0.3175 0.9" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent10_door" pos="-0.353 0.3175 0">
-        <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent10_door" type="box" pos="0.353 0.015 0.9" size="0.353 0.015 0.9" rgba="0.7031 0.7744 0.7477 1"/>
+        <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="43.2" armature="1.0"/>
+        <geom name="ent10_door" type="box" pos="0.353 0.015 0.9" size="0.353 0.015 0.9" rgba="0.7031 0.7744 0.7477 1" mass="1"/>
       </body>
     </body>
     <body name="ent11" pos="6.5595 4.4205 0.92" euler="0 0 1.5708">
@@ -100,8 +100,8 @@
       <geom name="ent11_bottom" type="box" pos="0 0 0.015" size="0.2315 0.1605 0.015" rgba="0.0732 0.1559 0.2209 1"/>
       <geom name="ent11_col" type="box" pos="0 0 0.16" size="0.2615 0.1905 0.16" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent11_door" pos="-0.2615 0.1905 0">
-        <joint name="ent11_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent11_door" type="box" pos="0.2615 0.015 0.16" size="0.2615 0.015 0.16" rgba="0.0622 0.1325 0.1878 1"/>
+        <joint name="ent11_joint" type="hinge" axis="0 0 1" damping="41.78" armature="1.0"/>
+        <geom name="ent11_door" type="box" pos="0.2615 0.015 0.16" size="0.2615 0.015 0.16" rgba="0.0622 0.1325 0.1878 1" mass="1"/>
       </body>
     </body>
     <body name="ent12" pos="1.75 5.2825 0" euler="0 0 3.1416">
@@ -112,8 +112,8 @@
       <geom name="ent12_bottom" type="box" pos="0 0 0.015" size="0.231 0.1875 0.015" rgba="0.577 0.5767 0.3726 1"/>
       <geom name="ent12_col" type="box" pos="0 0 0.425" size="0.261 0.2175 0.425" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent12_door" pos="-0.261 0.2175 0">
-        <joint name="ent12_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent12_door" type="box" pos="0.261 0.015 0.425" size="0.261 0.015 0.425" rgba="0.4904 0.4902 0.3167 1"/>
+        <joint name="ent12_joint" type="hinge" axis="0 0 1" damping="41.78" armature="1.0"/>
+        <geom name="ent12_door" type="box" pos="0.261 0.015 0.425" size="0.261 0.015 0.425" rgba="0.4904 0.4902 0.3167 1" mass="1"/>
       </body>
     </body>
     <body name="ent13" pos="3.7 0.2555 0" euler="0 0 0">
@@ -124,9 +124,9 @@
       <geom name="ent13_bottom" type="box" pos="0 0 0.015" size="0.251 0.2255 0.015" rgba="0.502 0.3961 0.2466 1"/>
       <geom name="ent13_col" type="box" pos="0 0 0.35" size="0.281 0.2555 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent13_door" pos="0 0 0">
-        <joint name="ent13_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent13_front" type="box" pos="0 0.2705 0.35" size="0.281 0.015 0.35" rgba="0.4267 0.3367 0.2096 1"/>
-        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.221 0.2255 0.015" rgba="0.3514 0.2773 0.1726 1"/>
+        <joint name="ent13_joint" type="slide" axis="0 1 0" damping="56.57" armature="1.0"/>
+        <geom name="ent13_front" type="box" pos="0 0.2705 0.35" size="0.281 0.015 0.35" rgba="0.4267 0.3367 0.2096 1" mass="0.5"/>
+        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.221 0.2255 0.015" rgba="0.3514 0.2773 0.1726 1" mass="0.5"/>
       </body>
     </body>
     <body name="ent14" pos="6.4895 1.15 0" euler="0 0 1.5708">
@@ -137,9 +137,9 @@
       <geom name="ent14_bottom" type="box" pos="0 0 0.015" size="0.2565 0.2305 0.015" rgba="0.498 0.482 0.3286 1"/>
       <geom name="ent14_col" type="box" pos="0 0 0.35" size="0.2865 0.2605 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent14_door" pos="0 0 0">
-        <joint name="ent14_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent14_front" type="box" pos="0 0.2755 0.35" size="0.2865 0.015 0.35" rgba="0.4233 0.4097 0.2793 1"/>
-        <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.2265 0.2305 0.015" rgba="0.3486 0.3374 0.23 1"/>
+        <joint name="ent14_joint" type="slide" axis="0 1 0" damping="56.57" armature="1.0"/>
+        <geom name="ent14_front" type="box" pos="0 0.2755 0.35" size="0.2865 0.015 0.35" rgba="0.4233 0.4097 0.2793 1" mass="0.5"/>
+        <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.2265 0.2305 0.015" rgba="0.3486 0.3374 0.23 1" mass="0.5"/>
       </body>
     </body>
     <body name="ent15" mocap="true" pos="1.05 0.5385 0.9455" euler="0 0 0">

@@ -41,8 +41,8 @@
       <geom name="ent01_col" type="box" pos="0 0 0.46" size="0.429 0.2955 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
     <body name="ent02" pos="1.95 5.432 0" euler="0 0 3.1416">
-      <geom name="ent02_v0" type="box" pos="0 0 0.46" size="0.41 0.318 0.46" rgba="0.1218 0.1444 0.1626 1"/>
-      <geom name="ent02_v1" type="box" pos="0 0 0.93" size="0.38 0.288 0.01" rgba="0.0974 0.1155 0.1301 1"/>
+      <geom name="ent02_v0" type="box" pos="0 0 0.45" size="0.41 0.318 0.45" rgba="0.1218 0.1444 0.1626 1"/>
+      <geom name="ent02_v1" type="box" pos="0 0 0.91" size="0.38 0.288 0.01" rgba="0.0974 0.1155 0.1301 1"/>
       <geom name="ent02_col" type="box" pos="0 0 0.46" size="0.41 0.318 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
     <body name="ent03" pos="1.1 0.348 0" euler="0 0 0">
@@ -88,8 +88,8 @@
       <geom name="ent10_bottom" type="box" pos="0 0 0.015" size="0.3495 0.3115 0.015" rgba="0.9269 0.8457 0.955 1"/>
       <geom name="ent10_col" type="box" pos="0 0 0.9" size="0.3795 0.3415 0.9" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent10_door" pos="-0.3795 0.3415 0">
-        <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent10_door" type="box" pos="0.3795 0.015 0.9" size="0.3795 0.015 0.9" rgba="0.7878 0.7188 0.8118 1"/>
+        <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="43.67" armature="1.0"/>
+        <geom name="ent10_door" type="box" pos="0.3795 0.015 0.9" size="0.3795 0.015 0.9" rgba="0.7878 0.7188 0.8118 1" mass="1"/>
       </body>
     </body>
     <body name="ent11" pos="1.738 0.1835 0.92" euler="0 0 0">
@@ -100,8 +100,8 @@
       <geom name="ent11_bottom" type="box" pos="0 0 0.015" size="0.222 0.1535 0.015" rgba="0.1758 0.1826 0.1498 1"/>
       <geom name="ent11_col" type="box" pos="0 0 0.16" size="0.252 0.1835 0.16" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent11_door" pos="-0.252 0.1835 0">
-        <joint name="ent11_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent11_door" type="box" pos="0.252 0.015 0.16" size="0.252 0.015 0.16" rgba="0.1494 0.1552 0.1273 1"/>
+        <joint name="ent11_joint" type="hinge" axis="0 0 1" damping="41.66" armature="1.0"/>
+        <geom name="ent11_door" type="box" pos="0.252 0.015 0.16" size="0.252 0.015 0.16" rgba="0.1494 0.1552 0.1273 1" mass="1"/>
       </body>
     </body>
     <body name="ent12" pos="0.2735 1.2 0" euler="0 0 -1.5708">
@@ -112,8 +112,8 @@
       <geom name="ent12_bottom" type="box" pos="0 0 0.015" size="0.2985 0.2435 0.015" rgba="0.6414 0.4313 0.3903 1"/>
       <geom name="ent12_col" type="box" pos="0 0 0.425" size="0.3285 0.2735 0.425" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent12_door" pos="-0.3285 0.2735 0">
-        <joint name="ent12_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent12_door" type="box" pos="0.3285 0.015 0.425" size="0.3285 0.015 0.425" rgba="0.5452 0.3666 0.3317 1"/>
+        <joint name="ent12_joint" type="hinge" axis="0 0 1" damping="42.78" armature="1.0"/>
+        <geom name="ent12_door" type="box" pos="0.3285 0.015 0.425" size="0.3285 0.015 0.425" rgba="0.5452 0.3666 0.3317 1" mass="1"/>
       </body>
     </body>
     <body name="ent13" pos="3.85 5.499 0" euler="0 0 3.1416">
@@ -124,9 +124,9 @@
       <geom name="ent13_bottom" type="box" pos="0 0 0.015" size="0.246 0.221 0.015" rgba="0.5676 0.4425 0.2232 1"/>
       <geom name="ent13_col" type="box" pos="0 0 0.35" size="0.276 0.251 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent13_door" pos="0 0 0">
-        <joint name="ent13_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent13_front" type="box" pos="0 0.266 0.35" size="0.276 0.015 0.35" rgba="0.4825 0.3761 0.1897 1"/>
-        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.216 0.221 0.015" rgba="0.3973 0.3098 0.1563 1"/>
+        <joint name="ent13_joint" type="slide" axis="0 1 0" damping="56.57" armature="1.0"/>
+        <geom name="ent13_front" type="box" pos="0 0.266 0.35" size="0.276 0.015 0.35" rgba="0.4825 0.3761 0.1897 1" mass="0.5"/>
+        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.216 0.221 0.015" rgba="0.3973 0.3098 0.1563 1" mass="0.5"/>
       </body>
     </body>
     <body name="ent14" pos="2.4 0.2765 0" euler="0 0 0">
@@ -137,9 +137,9 @@
       <geom name="ent14_bottom" type="box" pos="0 0 0.015" size="0.2745 0.2465 0.015" rgba="0.4963 0.4539 0.2491 1"/>
       <geom name="ent14_col" type="box" pos="0 0 0.35" size="0.3045 0.2765 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent14_door" pos="0 0 0">
-        <joint name="ent14_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent14_front" type="box" pos="0 0.2915 0.35" size="0.3045 0.015 0.35" rgba="0.4218 0.3858 0.2117 1"/>
-        <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.2445 0.2465 0.015" rgba="0.3474 0.3177 0.1744 1"/>
+        <joint name="ent14_joint" type="slide" axis="0 1 0" damping="56.57" armature="1.0"/>
+        <geom name="ent14_front" type="box" pos="0 0.2915 0.35" size="0.3045 0.015 0.35" rgba="0.4218 0.3858 0.2117 1" mass="0.5"/>
+        <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.2445 0.2465 0.015" rgba="0.3474 0.3177 0.1744 1" mass="0.5"/>
       </body>
     </body>
     <body name="ent15" mocap="true" pos="4.0268 0.75 0.9575" euler="0 0 1.5708">
@@ -190,7 +190,7 @@
       <geom name="ent26_box" type="box" pos="0 0 -50" size="0.0395 0.0395 0.0595" rgba="0.7628 0.8404 0.98 1"/>
       <geom name="ent26_ell" type="ellipsoid" pos="0 0 0" size="0.0395 0.0395 0.0595" rgba="0.7628 0.8404 0.98 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="1.95 5.288 1.054" euler="0 0 3.1416">
+    <body name="ent27" mocap="true" pos="1.95 5.288 1.034" euler="0 0 3.1416">
       <geom name="ent27_box" type="box" pos="0 0 -50" size="0.1035 0.083 0.114" rgba="0.6061 0.5666 0.6795 1"/>
       <geom name="ent27_ell" type="ellipsoid" pos="0 0 0" size="0.1035 0.083 0.114" rgba="0.6061 0.5666 0.6795 1"/>
     </body>
@@ -202,7 +202,7 @@
       <geom name="ent29_box" type="box" pos="0 0 -50" size="0.1585 0.1585 0.0315" rgba="0.0889 0.083 0.1612 1"/>
       <geom name="ent29_ell" type="ellipsoid" pos="0 0 0" size="0.1585 0.1585 0.0315" rgba="0.0889 0.083 0.1612 1"/>
     </body>
-    <body name="ent30" mocap="true" pos="1.95 5.576 1.0325" euler="0 0 3.1416">
+    <body name="ent30" mocap="true" pos="1.95 5.576 1.0125" euler="0 0 3.1416">
       <geom name="ent30_box" type="box" pos="0 0 0" size="0.1335 0.1335 0.0925" rgba="0.4414 0.5678 0.4562 1"/>
       <geom name="ent30_ell" type="ellipsoid" pos="0 0 -50" size="0.1335 0.1335 0.0925" rgba="0.4414 0.5678 0.4562 1"/>
     </body>

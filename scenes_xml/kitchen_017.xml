@@ -41,8 +41,8 @@
       <geom name="ent01_col" type="box" pos="0 0 0.46" size="0.412 0.284 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
     <body name="ent02" pos="0.2955 1.9 0" euler="0 0 -1.5708">
-      <geom name="ent02_v0" type="box" pos="0 0 0.46" size="0.3815 0.2955 0.46" rgba="0.2653 0.2774 0.2418 1"/>
-      <geom name="ent02_v1" type="box" pos="0 0 0.93" size="0.3515 0.2655 0.01" rgba="0.2122 0.2219 0.1934 1"/>
+      <geom name="ent02_v0" type="box" pos="0 0 0.45" size="0.3815 0.2955 0.45" rgba="0.2653 0.2774 0.2418 1"/>
+      <geom name="ent02_v1" type="box" pos="0 0 0.91" size="0.3515 0.2655 0.01" rgba="0.2122 0.2219 0.1934 1"/>
       <geom name="ent02_col" type="box" pos="0 0 0.46" size="0.3815 0.2955 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
     <body name="ent03" pos="0.304 3.5 0" euler="0 0 -1.5708">
@@ -88,8 +88,8 @@
       <geom name="ent10_bottom" type="box" pos="0 0 0.015" size="0.3485 0.311 0.015" rgba="0.8563 0.962 0.8872 1"/>
       <geom name="ent10_col" type="box" pos="0 0 0.9" size="0.3785 0.341 0.9" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent10_door" pos="-0.3785 0.341 0">
-        <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent10_door" type="box" pos="0.3785 0.015 0.9" size="0.3785 0.015 0.9" rgba="0.7279 0.8177 0.7541 1"/>
+        <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="43.65" armature="1.0"/>
+        <geom name="ent10_door" type="box" pos="0.3785 0.015 0.9" size="0.3785 0.015 0.9" rgba="0.7279 0.8177 0.7541 1" mass="1"/>
       </body>
     </body>
     <body name="ent11" pos="5.7975 3.5765 0.92" euler="0 0 1.5708">
@@ -100,8 +100,8 @@
       <geom name="ent11_bottom" type="box" pos="0 0 0.015" size="0.248 0.1725 0.015" rgba="0.2238 0.121 0.238 1"/>
       <geom name="ent11_col" type="box" pos="0 0 0.16" size="0.278 0.2025 0.16" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent11_door" pos="-0.278 0.2025 0">
-        <joint name="ent11_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent11_door" type="box" pos="0.278 0.015 0.16" size="0.278 0.015 0.16" rgba="0.1902 0.1029 0.2023 1"/>
+        <joint name="ent11_joint" type="hinge" axis="0 0 1" damping="42.01" armature="1.0"/>
+        <geom name="ent11_door" type="box" pos="0.278 0.015 0.16" size="0.278 0.015 0.16" rgba="0.1902 0.1029 0.2023 1" mass="1"/>
       </body>
     </body>
     <body name="ent12" pos="1.35 0.2805 0" euler="0 0 0">
@@ -112,8 +112,8 @@
       <geom name="ent12_bottom" type="box" pos="0 0 0.015" size="0.3065 0.2505 0.015" rgba="0.6069 0.5547 0.2837 1"/>
       <geom name="ent12_col" type="box" pos="0 0 0.425" size="0.3365 0.2805 0.425" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent12_door" pos="-0.3365 0.2805 0">
-        <joint name="ent12_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent12_door" type="box" pos="0.3365 0.015 0.425" size="0.3365 0.015 0.425" rgba="0.5159 0.4715 0.2411 1"/>
+        <joint name="ent12_joint" type="hinge" axis="0 0 1" damping="42.91" armature="1.0"/>
+        <geom name="ent12_door" type="box" pos="0.3365 0.015 0.425" size="0.3365 0.015 0.425" rgba="0.5159 0.4715 0.2411 1" mass="1"/>
       </body>
     </body>
     <body name="ent13" pos="2.95 4.472 0" euler="0 0 3.1416">
@@ -124,9 +124,9 @@
       <geom name="ent13_bottom" type="box" pos="0 0 0.015" size="0.276 0.248 0.015" rgba="0.6116 0.396 0.3383 1"/>
       <geom name="ent13_col" type="box" pos="0 0 0.35" size="0.306 0.278 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent13_door" pos="0 0 0">
-        <joint name="ent13_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent13_front" type="box" pos="0 0.293 0.35" size="0.306 0.015 0.35" rgba="0.5199 0.3366 0.2875 1"/>
-        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.246 0.248 0.015" rgba="0.4281 0.2772 0.2368 1"/>
+        <joint name="ent13_joint" type="slide" axis="0 1 0" damping="56.57" armature="1.0"/>
+        <geom name="ent13_front" type="box" pos="0 0.293 0.35" size="0.306 0.015 0.35" rgba="0.5199 0.3366 0.2875 1" mass="0.5"/>
+        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.246 0.248 0.015" rgba="0.4281 0.2772 0.2368 1" mass="0.5"/>
       </body>
     </body>
     <body name="ent14" pos="3.95 4.483 0" euler="0 0 3.1416">
@@ -137,9 +137,9 @@
       <geom name="ent14_bottom" type="box" pos="0 0 0.015" size="0.264 0.237 0.015" rgba="0.5473 0.3766 0.3372 1"/>
       <geom name="ent14_col" type="box" pos="0 0 0.35" size="0.294 0.267 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent14_door" pos="0 0 0">
-        <joint name="ent14_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent14_front" type="box" pos="0 0.282 0.35" size="0.294 0.015 0.35" rgba="0.4652 0.3201 0.2866 1"/>
-        <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.234 0.237 0.015" rgba="0.3831 0.2636 0.2361 1"/>
+        <joint name="ent14_joint" type="slide" axis="0 1 0" damping="56.57" armature="1.0"/>
+        <geom name="ent14_front" type="box" pos="0 0.282 0.35" size="0.294 0.015 0.35" rgba="0.4652 0.3201 0.2866 1" mass="0.5"/>
+        <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.234 0.237 0.015" rgba="0.3831 0.2636 0.2361 1" mass="0.5"/>
       </body>
     </body>
     <body name="ent15" mocap="true" pos="1.25 4.294 0.9495" euler="0 0 3.1416">
@@ -206,7 +206,7 @@
       <geom name="ent30_box" type="box" pos="0 0 0" size="0.05 0.05 0.055" rgba="0.9467 0.8621 0.8049 1"/>
       <geom name="ent30_ell" type="ellipsoid" pos="0 0 -50" size="0.05 0.05 0.055" rgba="0.9467 0.8621 0.8049 1"/>
     </body>
-    <body name="ent31" mocap="true" pos="0.1627 2.1343 1.056" euler="0 0 -1.5708">
+    <body name="ent31" mocap="true" pos="0.1627 2.1343 1.036" euler="0 0 -1.5708">
       <geom name="ent31_box" type="box" pos="0 0 -50" size="0.1055 0.0845 0.116" rgba="0.5393 0.5666 0.678 1"/>
       <geom name="ent31_ell" type="ellipsoid" pos="0 0 0" size="0.1055 0.0845 0.116" rgba="0.5393 0.5666 0.678 1"/>
     </body>

@@ -41,8 +41,8 @@
       <geom name="ent01_col" type="box" pos="0 0 0.46" size="0.4415 0.3045 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
     <body name="ent02" pos="2.75 0.276 0" euler="0 0 0">
-      <geom name="ent02_v0" type="box" pos="0 0 0.46" size="0.356 0.276 0.46" rgba="0.1687 0.1912 0.2095 1"/>
-      <geom name="ent02_v1" type="box" pos="0 0 0.93" size="0.326 0.246 0.01" rgba="0.1349 0.1529 0.1676 1"/>
+      <geom name="ent02_v0" type="box" pos="0 0 0.45" size="0.356 0.276 0.45" rgba="0.1687 0.1912 0.2095 1"/>
+      <geom name="ent02_v1" type="box" pos="0 0 0.91" size="0.326 0.246 0.01" rgba="0.1349 0.1529 0.1676 1"/>
       <geom name="ent02_col" type="box" pos="0 0 0.46" size="0.356 0.276 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
     <body name="ent03" pos="0.3505 1.85 0" euler="0 0 -1.5708">
@@ -88,8 +88,8 @@
       <geom name="ent10_bottom" type="box" pos="0 0 0.015" size="0.3745 0.334 0.015" rgba="0.831 0.8282 0.98 1"/>
       <geom name="ent10_col" type="box" pos="0 0 0.9" size="0.4045 0.364 0.9" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent10_door" pos="-0.4045 0.364 0">
-        <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent10_door" type="box" pos="0.4045 0.015 0.9" size="0.4045 0.015 0.9" rgba="0.7064 0.704 0.833 1"/>
+        <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="44.15" armature="1.0"/>
+        <geom name="ent10_door" type="box" pos="0.4045 0.015 0.9" size="0.4045 0.015 0.9" rgba="0.7064 0.704 0.833 1" mass="1"/>
       </body>
     </body>
     <body name="ent11" pos="0.1985 0.8945 0.92" euler="0 0 -1.5708">
@@ -100,8 +100,8 @@
       <geom name="ent11_bottom" type="box" pos="0 0 0.015" size="0.243 0.1685 0.015" rgba="0.1481 0.1735 0.0996 1"/>
       <geom name="ent11_col" type="box" pos="0 0 0.16" size="0.273 0.1985 0.16" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent11_door" pos="-0.273 0.1985 0">
-        <joint name="ent11_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent11_door" type="box" pos="0.273 0.015 0.16" size="0.273 0.015 0.16" rgba="0.1259 0.1475 0.0847 1"/>
+        <joint name="ent11_joint" type="hinge" axis="0 0 1" damping="41.94" armature="1.0"/>
+        <geom name="ent11_door" type="box" pos="0.273 0.015 0.16" size="0.273 0.015 0.16" rgba="0.1259 0.1475 0.0847 1" mass="1"/>
       </body>
     </body>
     <body name="ent12" pos="3.764 3.1 0" euler="0 0 1.5708">
@@ -112,8 +112,8 @@
       <geom name="ent12_bottom" type="box" pos="0 0 0.015" size="0.2535 0.206 0.015" rgba="0.6354 0.4525 0.3648 1"/>
       <geom name="ent12_col" type="box" pos="0 0 0.425" size="0.2835 0.236 0.425" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent12_door" pos="-0.2835 0.236 0">
-        <joint name="ent12_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent12_door" type="box" pos="0.2835 0.015 0.425" size="0.2835 0.015 0.425" rgba="0.5401 0.3846 0.3101 1"/>
+        <joint name="ent12_joint" type="hinge" axis="0 0 1" damping="42.09" armature="1.0"/>
+        <geom name="ent12_door" type="box" pos="0.2835 0.015 0.425" size="0.2835 0.015 0.425" rgba="0.5401 0.3846 0.3101 1" mass="1"/>
       </body>
     </body>
     <body name="ent13" pos="3.55 0.274 0" euler="0 0 0">
@@ -124,9 +124,9 @@
       <geom name="ent13_bottom" type="box" pos="0 0 0.015" size="0.2715 0.244 0.015" rgba="0.4924 0.478 0.3268 1"/>
       <geom name="ent13_col" type="box" pos="0 0 0.35" size="0.3015 0.274 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent13_door" pos="0 0 0">
-        <joint name="ent13_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent13_front" type="box" pos="0 0.289 0.35" size="0.3015 0.015 0.35" rgba="0.4186 0.4063 0.2778 1"/>
-        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.2415 0.244 0.015" rgba="0.3447 0.3346 0.2288 1"/>
+        <joint name="ent13_joint" type="slide" axis="0 1 0" damping="56.57" armature="1.0"/>
+        <geom name="ent13_front" type="box" pos="0 0.289 0.35" size="0.3015 0.015 0.35" rgba="0.4186 0.4063 0.2778 1" mass="0.5"/>
+        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.2415 0.244 0.015" rgba="0.3447 0.3346 0.2288 1" mass="0.5"/>
       </body>
     </body>
     <body name="ent14" pos="0 0 -50" euler="0 0 0">
@@ -137,9 +137,9 @@
       <geom name="ent14_bottom" type="box" pos="0 0 0.015" size="0.12 0.12 0.015" rgba="0.5 0.5 0.5 1"/>
       <geom name="ent14_col" type="box" pos="0 0 0.15" size="0.15 0.15 0.15" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent14_door" pos="0 0 0">
-        <joint name="ent14_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent14_front" type="box" pos="0 0.165 0.15" size="0.15 0.015 0.15" rgba="0.425 0.425 0.425 1"/>
-        <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.09 0.12 0.015" rgba="0.35 0.35 0.35 1"/>
+        <joint name="ent14_joint" type="slide" axis="0 1 0" damping="56.57" armature="1.0"/>
+        <geom name="ent14_front" type="box" pos="0 0.165 0.15" size="0.15 0.015 0.15" rgba="0.425 0.425 0.425 1" mass="0.5"/>
+        <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.09 0.12 0.015" rgba="0.35 0.35 0.35 1" mass="0.5"/>
       </body>
     </body>
     <body name="ent15" mocap="true" pos="3.5133 2.5443 0.9415" euler="0 0 1.5708">

@@ -41,8 +41,8 @@
       <geom name="ent01_col" type="box" pos="0 0 0.46" size="0.453 0.312 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
     <body name="ent02" pos="0.3185 0.85 0" euler="0 0 -1.5708">
-      <geom name="ent02_v0" type="box" pos="0 0 0.46" size="0.411 0.3185 0.46" rgba="0.2661 0.234 0.1725 1"/>
-      <geom name="ent02_v1" type="box" pos="0 0 0.93" size="0.381 0.2885 0.01" rgba="0.2129 0.1872 0.138 1"/>
+      <geom name="ent02_v0" type="box" pos="0 0 0.45" size="0.411 0.3185 0.45" rgba="0.2661 0.234 0.1725 1"/>
+      <geom name="ent02_v1" type="box" pos="0 0 0.91" size="0.381 0.2885 0.01" rgba="0.2129 0.1872 0.138 1"/>
       <geom name="ent02_col" type="box" pos="0 0 0.46" size="0.411 0.3185 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
     <body name="ent03" pos="0.322 5 0" euler="0 0 -1.5708">
@@ -88,8 +88,8 @@
       <geom name="ent10_bottom" type="box" pos="0 0 0.015" size="0.341 0.304 0.015" rgba="0.8413 0.9098 0.8408 1"/>
       <geom name="ent10_col" type="box" pos="0 0 0.9" size="0.371 0.334 0.9" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent10_door" pos="-0.371 0.334 0">
-        <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent10_door" type="box" pos="0.371 0.015 0.9" size="0.371 0.015 0.9" rgba="0.7151 0.7733 0.7147 1"/>
+        <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="43.52" armature="1.0"/>
+        <geom name="ent10_door" type="box" pos="0.371 0.015 0.9" size="0.371 0.015 0.9" rgba="0.7151 0.7733 0.7147 1" mass="1"/>
       </body>
     </body>
     <body name="ent11" pos="3.2175 5.7805 0.92" euler="0 0 3.1416">
@@ -100,8 +100,8 @@
       <geom name="ent11_bottom" type="box" pos="0 0 0.015" size="0.272 0.1895 0.015" rgba="0.193 0.1635 0.2145 1"/>
       <geom name="ent11_col" type="box" pos="0 0 0.16" size="0.302 0.2195 0.16" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent11_door" pos="-0.302 0.2195 0">
-        <joint name="ent11_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent11_door" type="box" pos="0.302 0.015 0.16" size="0.302 0.015 0.16" rgba="0.1641 0.139 0.1823 1"/>
+        <joint name="ent11_joint" type="hinge" axis="0 0 1" damping="42.36" armature="1.0"/>
+        <geom name="ent11_door" type="box" pos="0.302 0.015 0.16" size="0.302 0.015 0.16" rgba="0.1641 0.139 0.1823 1" mass="1"/>
       </body>
     </body>
     <body name="ent12" pos="1.25 0.2285 0" euler="0 0 0">
@@ -112,8 +112,8 @@
       <geom name="ent12_bottom" type="box" pos="0 0 0.015" size="0.2445 0.1985 0.015" rgba="0.6504 0.4508 0.3734 1"/>
       <geom name="ent12_col" type="box" pos="0 0 0.425" size="0.2745 0.2285 0.425" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent12_door" pos="-0.2745 0.2285 0">
-        <joint name="ent12_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent12_door" type="box" pos="0.2745 0.015 0.425" size="0.2745 0.015 0.425" rgba="0.5528 0.3832 0.3174 1"/>
+        <joint name="ent12_joint" type="hinge" axis="0 0 1" damping="41.96" armature="1.0"/>
+        <geom name="ent12_door" type="box" pos="0.2745 0.015 0.425" size="0.2745 0.015 0.425" rgba="0.5528 0.3832 0.3174 1" mass="1"/>
       </body>
     </body>
     <body name="ent13" pos="2.05 0.2275 0" euler="0 0 0">
@@ -124,9 +124,9 @@
       <geom name="ent13_bottom" type="box" pos="0 0 0.015" size="0.22 0.1975 0.015" rgba="0.6082 0.3621 0.3735 1"/>
       <geom name="ent13_col" type="box" pos="0 0 0.35" size="0.25 0.2275 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent13_door" pos="0 0 0">
-        <joint name="ent13_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent13_front" type="box" pos="0 0.2425 0.35" size="0.25 0.015 0.35" rgba="0.517 0.3078 0.3175 1"/>
-        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.19 0.1975 0.015" rgba="0.4258 0.2535 0.2615 1"/>
+        <joint name="ent13_joint" type="slide" axis="0 1 0" damping="56.57" armature="1.0"/>
+        <geom name="ent13_front" type="box" pos="0 0.2425 0.35" size="0.25 0.015 0.35" rgba="0.517 0.3078 0.3175 1" mass="0.5"/>
+        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.19 0.1975 0.015" rgba="0.4258 0.2535 0.2615 1" mass="0.5"/>
       </body>
     </body>
     <body name="ent14" pos="0 0 -50" euler="0 0 0">
@@ -137,9 +137,9 @@
       <geom name="ent14_bottom" type="box" pos="0 0 0.015" size="0.12 0.12 0.015" rgba="0.5 0.5 0.5 1"/>
       <geom name="ent14_col" type="box" pos="0 0 0.15" size="0.15 0.15 0.15" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent14_door" pos="0 0 0">
-        <joint name="ent14_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent14_front" type="box" pos="0 0.165 0.15" size="0.15 0.015 0.15" rgba="0.425 0.425 0.425 1"/>
-        <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.09 0.12 0.015" rgba="0.35 0.35 0.35 1"/>
+        <joint name="ent14_joint" type="slide" axis="0 1 0" damping="56.57" armature="1.0"/>
+        <geom name="ent14_front" type="box" pos="0 0.165 0.15" size="0.15 0.015 0.15" rgba="0.425 0.425 0.425 1" mass="0.5"/>
+        <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.09 0.12 0.015" rgba="0.35 0.35 0.35 1" mass="0.5"/>
       </body>
     </body>
     <body name="ent15" mocap="true" pos="0.498 4.152 0.952" euler="0 0 -1.5708">

@@ -41,8 +41,8 @@
       <geom name="ent01_col" type="box" pos="0 0 0.46" size="0.474 0.3265 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
     <body name="ent02" pos="4.5 4.2 0" euler="0 0 3.1416">
-      <geom name="ent02_v0" type="box" pos="0 0 0.46" size="0.3875 0.3 0.46" rgba="0.1782 0.1708 0.2516 1"/>
-      <geom name="ent02_v1" type="box" pos="0 0 0.93" size="0.3575 0.27 0.01" rgba="0.1425 0.1366 0.2013 1"/>
+      <geom name="ent02_v0" type="box" pos="0 0 0.45" size="0.3875 0.3 0.45" rgba="0.1782 0.1708 0.2516 1"/>
+      <geom name="ent02_v1" type="box" pos="0 0 0.91" size="0.3575 0.27 0.01" rgba="0.1425 0.1366 0.2013 1"/>
       <geom name="ent02_col" type="box" pos="0 0 0.46" size="0.3875 0.3 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
     <body name="ent03" pos="0.282 3.1 0" euler="0 0 -1.5708">
@@ -88,8 +88,8 @@
       <geom name="ent10_bottom" type="box" pos="0 0 0.015" size="0.329 0.293 0.015" rgba="0.9537 0.9193 0.98 1"/>
       <geom name="ent10_col" type="box" pos="0 0 0.9" size="0.359 0.323 0.9" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent10_door" pos="-0.359 0.323 0">
-        <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent10_door" type="box" pos="0.359 0.015 0.9" size="0.359 0.015 0.9" rgba="0.8106 0.7814 0.833 1"/>
+        <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="43.3" armature="1.0"/>
+        <geom name="ent10_door" type="box" pos="0.359 0.015 0.9" size="0.359 0.015 0.9" rgba="0.8106 0.7814 0.833 1" mass="1"/>
       </body>
     </body>
     <body name="ent11" pos="0.1735 2.3745 0.92" euler="0 0 -1.5708">
@@ -100,8 +100,8 @@
       <geom name="ent11_bottom" type="box" pos="0 0 0.015" size="0.2085 0.1435 0.015" rgba="0.1779 0.1299 0.1539 1"/>
       <geom name="ent11_col" type="box" pos="0 0 0.16" size="0.2385 0.1735 0.16" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent11_door" pos="-0.2385 0.1735 0">
-        <joint name="ent11_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent11_door" type="box" pos="0.2385 0.015 0.16" size="0.2385 0.015 0.16" rgba="0.1513 0.1104 0.1308 1"/>
+        <joint name="ent11_joint" type="hinge" axis="0 0 1" damping="41.49" armature="1.0"/>
+        <geom name="ent11_door" type="box" pos="0.2385 0.015 0.16" size="0.2385 0.015 0.16" rgba="0.1513 0.1104 0.1308 1" mass="1"/>
       </body>
     </body>
     <body name="ent12" pos="0.2455 1.65 0" euler="0 0 -1.5708">
@@ -112,8 +112,8 @@
       <geom name="ent12_bottom" type="box" pos="0 0 0.015" size="0.265 0.2155 0.015" rgba="0.5921 0.5602 0.3131 1"/>
       <geom name="ent12_col" type="box" pos="0 0 0.425" size="0.295 0.2455 0.425" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent12_door" pos="-0.295 0.2455 0">
-        <joint name="ent12_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent12_door" type="box" pos="0.295 0.015 0.425" size="0.295 0.015 0.425" rgba="0.5033 0.4762 0.2661 1"/>
+        <joint name="ent12_joint" type="hinge" axis="0 0 1" damping="42.26" armature="1.0"/>
+        <geom name="ent12_door" type="box" pos="0.295 0.015 0.425" size="0.295 0.015 0.425" rgba="0.5033 0.4762 0.2661 1" mass="1"/>
       </body>
     </body>
     <body name="ent13" pos="0.2245 0.7 0" euler="0 0 -1.5708">
@@ -124,9 +124,9 @@
       <geom name="ent13_bottom" type="box" pos="0 0 0.015" size="0.217 0.1945 0.015" rgba="0.5307 0.3549 0.2994 1"/>
       <geom name="ent13_col" type="box" pos="0 0 0.35" size="0.247 0.2245 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent13_door" pos="0 0 0">
-        <joint name="ent13_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent13_front" type="box" pos="0 0.2395 0.35" size="0.247 0.015 0.35" rgba="0.4511 0.3016 0.2545 1"/>
-        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.187 0.1945 0.015" rgba="0.3715 0.2484 0.2096 1"/>
+        <joint name="ent13_joint" type="slide" axis="0 1 0" damping="56.57" armature="1.0"/>
+        <geom name="ent13_front" type="box" pos="0 0.2395 0.35" size="0.247 0.015 0.35" rgba="0.4511 0.3016 0.2545 1" mass="0.5"/>
+        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.187 0.1945 0.015" rgba="0.3715 0.2484 0.2096 1" mass="0.5"/>
       </body>
     </body>
     <body name="ent14" pos="0 0 -50" euler="0 0 0">
@@ -137,9 +137,9 @@
       <geom name="ent14_bottom" type="box" pos="0 0 0.015" size="0.12 0.12 0.015" rgba="0.5 0.5 0.5 1"/>
       <geom name="ent14_col" type="box" pos="0 0 0.15" size="0.15 0.15 0.15" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent14_door" pos="0 0 0">
-        <joint name="ent14_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent14_front" type="box" pos="0 0.165 0.15" size="0.15 0.015 0.15" rgba="0.425 0.425 0.425 1"/>
-        <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.09 0.12 0.015" rgba="0.35 0.35 0.35 1"/>
+        <joint name="ent14_joint" type="slide" axis="0 1 0" damping="56.57" armature="1.0"/>
+        <geom name="ent14_front" type="box" pos="0 0.165 0.15" size="0.15 0.015 0.15" rgba="0.425 0.425 0.425 1" mass="0.5"/>
+        <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.09 0.12 0.015" rgba="0.35 0.35 0.35 1" mass="0.5"/>
       </body>
     </body>
     <body name="ent15" mocap="true" pos="1.866 0.2533 0.9585" euler="0 0 0">

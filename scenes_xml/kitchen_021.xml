@@ -41,8 +41,8 @@
       <geom name="ent01_col" type="box" pos="0 0 0.46" size="0.4745 0.327 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
     <body name="ent02" pos="0.303 0.75 0" euler="0 0 -1.5708">
-      <geom name="ent02_v0" type="box" pos="0 0 0.46" size="0.391 0.303 0.46" rgba="0.1247 0.1361 0.2046 1"/>
-      <geom name="ent02_v1" type="box" pos="0 0 0.93" size="0.361 0.273 0.01" rgba="0.0997 0.1089 0.1637 1"/>
+      <geom name="ent02_v0" type="box" pos="0 0 0.45" size="0.391 0.303 0.45" rgba="0.1247 0.1361 0.2046 1"/>
+      <geom name="ent02_v1" type="box" pos="0 0 0.91" size="0.361 0.273 0.01" rgba="0.0997 0.1089 0.1637 1"/>
       <geom name="ent02_col" type="box" pos="0 0 0.46" size="0.391 0.303 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
     <body name="ent03" pos="6.199 2.25 0" euler="0 0 1.5708">
@@ -88,8 +88,8 @@
       <geom name="ent10_bottom" type="box" pos="0 0 0.015" size="0.4265 0.381 0.015" rgba="0.834 0.896 0.9093 1"/>
       <geom name="ent10_col" type="box" pos="0 0 0.9" size="0.4565 0.411 0.9" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent10_door" pos="-0.4565 0.411 0">
-        <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent10_door" type="box" pos="0.4565 0.015 0.9" size="0.4565 0.015 0.9" rgba="0.7089 0.7616 0.7729 1"/>
+        <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="45.22" armature="1.0"/>
+        <geom name="ent10_door" type="box" pos="0.4565 0.015 0.9" size="0.4565 0.015 0.9" rgba="0.7089 0.7616 0.7729 1" mass="1"/>
       </body>
     </body>
     <body name="ent11" pos="6.314 3.1 0.92" euler="0 0 1.5708">
@@ -100,8 +100,8 @@
       <geom name="ent11_bottom" type="box" pos="0 0 0.015" size="0.226 0.156 0.015" rgba="0.0969 0.1415 0.2356 1"/>
       <geom name="ent11_col" type="box" pos="0 0 0.16" size="0.256 0.186 0.16" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent11_door" pos="-0.256 0.186 0">
-        <joint name="ent11_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent11_door" type="box" pos="0.256 0.015 0.16" size="0.256 0.015 0.16" rgba="0.0824 0.1203 0.2002 1"/>
+        <joint name="ent11_joint" type="hinge" axis="0 0 1" damping="41.71" armature="1.0"/>
+        <geom name="ent11_door" type="box" pos="0.256 0.015 0.16" size="0.256 0.015 0.16" rgba="0.0824 0.1203 0.2002 1" mass="1"/>
       </body>
     </body>
     <body name="ent12" pos="0.259 3.6 0" euler="0 0 -1.5708">
@@ -112,8 +112,8 @@
       <geom name="ent12_bottom" type="box" pos="0 0 0.015" size="0.2805 0.229 0.015" rgba="0.6916 0.5752 0.2918 1"/>
       <geom name="ent12_col" type="box" pos="0 0 0.425" size="0.3105 0.259 0.425" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent12_door" pos="-0.3105 0.259 0">
-        <joint name="ent12_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent12_door" type="box" pos="0.3105 0.015 0.425" size="0.3105 0.015 0.425" rgba="0.5879 0.4889 0.248 1"/>
+        <joint name="ent12_joint" type="hinge" axis="0 0 1" damping="42.49" armature="1.0"/>
+        <geom name="ent12_door" type="box" pos="0.3105 0.015 0.425" size="0.3105 0.015 0.425" rgba="0.5879 0.4889 0.248 1" mass="1"/>
       </body>
     </body>
     <body name="ent13" pos="0.284 4.45 0" euler="0 0 -1.5708">
@@ -124,9 +124,9 @@
       <geom name="ent13_bottom" type="box" pos="0 0 0.015" size="0.282 0.254 0.015" rgba="0.5665 0.4035 0.3187 1"/>
       <geom name="ent13_col" type="box" pos="0 0 0.35" size="0.312 0.284 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent13_door" pos="0 0 0">
-        <joint name="ent13_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent13_front" type="box" pos="0 0.299 0.35" size="0.312 0.015 0.35" rgba="0.4815 0.343 0.2709 1"/>
-        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.252 0.254 0.015" rgba="0.3966 0.2825 0.2231 1"/>
+        <joint name="ent13_joint" type="slide" axis="0 1 0" damping="56.57" armature="1.0"/>
+        <geom name="ent13_front" type="box" pos="0 0.299 0.35" size="0.312 0.015 0.35" rgba="0.4815 0.343 0.2709 1" mass="0.5"/>
+        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.252 0.254 0.015" rgba="0.3966 0.2825 0.2231 1" mass="0.5"/>
       </body>
     </body>
     <body name="ent14" pos="0 0 -50" euler="0 0 0">
@@ -137,9 +137,9 @@
       <geom name="ent14_bottom" type="box" pos="0 0 0.015" size="0.12 0.12 0.015" rgba="0.5 0.5 0.5 1"/>
       <geom name="ent14_col" type="box" pos="0 0 0.15" size="0.15 0.15 0.15" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent14_door" pos="0 0 0">
-        <joint name="ent14_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent14_front" type="box" pos="0 0.165 0.15" size="0.15 0.015 0.15" rgba="0.425 0.425 0.425 1"/>
-        <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.09 0.12 0.015" rgba="0.35 0.35 0.35 1"/>
+        <joint name="ent14_joint" type="slide" axis="0 1 0" damping="56.57" armature="1.0"/>
+        <geom name="ent14_front" type="box" pos="0 0.165 0.15" size="0.15 0.015 0.15" rgba="0.425 0.425 0.425 1" mass="0.5"/>
+        <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.09 0.12 0.015" rgba="0.35 0.35 0.35 1" mass="0.5"/>
       </body>
     </body>
     <body name="ent15" mocap="true" pos="4.6337 4.4795 0.953" euler="0 0 3.1416">

@@ -41,8 +41,8 @@
       <geom name="ent01_col" type="box" pos="0 0 0.46" size="0.4345 0.2995 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
     <body name="ent02" pos="3.15 5.9095 0" euler="0 0 3.1416">
-      <geom name="ent02_v0" type="box" pos="0 0 0.46" size="0.4395 0.3405 0.46" rgba="0.1573 0.1366 0.239 1"/>
-      <geom name="ent02_v1" type="box" pos="0 0 0.93" size="0.4095 0.3105 0.01" rgba="0.1258 0.1093 0.1912 1"/>
+      <geom name="ent02_v0" type="box" pos="0 0 0.45" size="0.4395 0.3405 0.45" rgba="0.1573 0.1366 0.239 1"/>
+      <geom name="ent02_v1" type="box" pos="0 0 0.91" size="0.4095 0.3105 0.01" rgba="0.1258 0.1093 0.1912 1"/>
       <geom name="ent02_col" type="box" pos="0 0 0.46" size="0.4395 0.3405 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
     <body name="ent03" pos="4.439 2.8 0" euler="0 0 1.5708">
@@ -88,8 +88,8 @@
       <geom name="ent10_bottom" type="box" pos="0 0 0.015" size="0.3395 0.3025 0.015" rgba="0.9576 0.9461 0.8852 1"/>
       <geom name="ent10_col" type="box" pos="0 0 0.9" size="0.3695 0.3325 0.9" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent10_door" pos="-0.3695 0.3325 0">
-        <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent10_door" type="box" pos="0.3695 0.015 0.9" size="0.3695 0.015 0.9" rgba="0.814 0.8042 0.7524 1"/>
+        <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="43.49" armature="1.0"/>
+        <geom name="ent10_door" type="box" pos="0.3695 0.015 0.9" size="0.3695 0.015 0.9" rgba="0.814 0.8042 0.7524 1" mass="1"/>
       </body>
     </body>
     <body name="ent11" pos="0.219 3.309 0.92" euler="0 0 -1.5708">
@@ -100,8 +100,8 @@
       <geom name="ent11_bottom" type="box" pos="0 0 0.015" size="0.271 0.189 0.015" rgba="0.2172 0.1428 0.1645 1"/>
       <geom name="ent11_col" type="box" pos="0 0 0.16" size="0.301 0.219 0.16" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent11_door" pos="-0.301 0.219 0">
-        <joint name="ent11_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent11_door" type="box" pos="0.301 0.015 0.16" size="0.301 0.015 0.16" rgba="0.1846 0.1214 0.1398 1"/>
+        <joint name="ent11_joint" type="hinge" axis="0 0 1" damping="42.35" armature="1.0"/>
+        <geom name="ent11_door" type="box" pos="0.301 0.015 0.16" size="0.301 0.015 0.16" rgba="0.1846 0.1214 0.1398 1" mass="1"/>
       </body>
     </body>
     <body name="ent12" pos="0.95 0.2505 0" euler="0 0 0">
@@ -112,8 +112,8 @@
       <geom name="ent12_bottom" type="box" pos="0 0 0.015" size="0.2705 0.2205 0.015" rgba="0.5963 0.4468 0.3944 1"/>
       <geom name="ent12_col" type="box" pos="0 0 0.425" size="0.3005 0.2505 0.425" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent12_door" pos="-0.3005 0.2505 0">
-        <joint name="ent12_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent12_door" type="box" pos="0.3005 0.015 0.425" size="0.3005 0.015 0.425" rgba="0.5068 0.3798 0.3353 1"/>
+        <joint name="ent12_joint" type="hinge" axis="0 0 1" damping="42.34" armature="1.0"/>
+        <geom name="ent12_door" type="box" pos="0.3005 0.015 0.425" size="0.3005 0.015 0.425" rgba="0.5068 0.3798 0.3353 1" mass="1"/>
       </body>
     </body>
     <body name="ent13" pos="4.474 5.05 0" euler="0 0 1.5708">
@@ -124,9 +124,9 @@
       <geom name="ent13_bottom" type="box" pos="0 0 0.015" size="0.2735 0.246 0.015" rgba="0.4872 0.4844 0.2255 1"/>
       <geom name="ent13_col" type="box" pos="0 0 0.35" size="0.3035 0.276 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent13_door" pos="0 0 0">
-        <joint name="ent13_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent13_front" type="box" pos="0 0.291 0.35" size="0.3035 0.015 0.35" rgba="0.4141 0.4118 0.1917 1"/>
-        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.2435 0.246 0.015" rgba="0.3411 0.3391 0.1579 1"/>
+        <joint name="ent13_joint" type="slide" axis="0 1 0" damping="56.57" armature="1.0"/>
+        <geom name="ent13_front" type="box" pos="0 0.291 0.35" size="0.3035 0.015 0.35" rgba="0.4141 0.4118 0.1917 1" mass="0.5"/>
+        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.2435 0.246 0.015" rgba="0.3411 0.3391 0.1579 1" mass="0.5"/>
       </body>
     </body>
     <body name="ent14" pos="0.2745 5.75 0" euler="0 0 -1.5708">
@@ -137,9 +137,9 @@
       <geom name="ent14_bottom" type="box" pos="0 0 0.015" size="0.272 0.2445 0.015" rgba="0.5397 0.4006 0.3307 1"/>
       <geom name="ent14_col" type="box" pos="0 0 0.35" size="0.302 0.2745 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent14_door" pos="0 0 0">
-        <joint name="ent14_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent14_front" type="box" pos="0 0.2895 0.35" size="0.302 0.015 0.35" rgba="0.4587 0.3405 0.2811 1"/>
-        <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.242 0.2445 0.015" rgba="0.3778 0.2804 0.2315 1"/>
+        <joint name="ent14_joint" type="slide" axis="0 1 0" damping="56.57" armature="1.0"/>
+        <geom name="ent14_front" type="box" pos="0 0.2895 0.35" size="0.302 0.015 0.35" rgba="0.4587 0.3405 0.2811 1" mass="0.5"/>
+        <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.242 0.2445 0.015" rgba="0.3778 0.2804 0.2315 1" mass="0.5"/>
       </body>
     </body>
     <body name="ent15" mocap="true" pos="1.6603 0.4792 0.9635" euler="0 0 0">
@@ -210,7 +210,7 @@
       <geom name="ent31_box" type="box" pos="0 0 -50" size="0.083 0.083 0.0325" rgba="0.2452 0.4626 0.8526 1"/>
       <geom name="ent31_ell" type="ellipsoid" pos="0 0 0" size="0.083 0.083 0.0325" rgba="0.2452 0.4626 0.8526 1"/>
     </body>
-    <body name="ent32" mocap="true" pos="3.15 5.7543 0.9695" euler="0 0 3.1416">
+    <body name="ent32" mocap="true" pos="3.15 5.7543 0.9495" euler="0 0 3.1416">
       <geom name="ent32_box" type="box" pos="0 0 -50" size="0.1485 0.1485 0.0295" rgba="0.1683 0.1612 0.1396 1"/>
       <geom name="ent32_ell" type="ellipsoid" pos="0 0 0" size="0.1485 0.1485 0.0295" rgba="0.1683 0.1612 0.1396 1"/>
     </body>
@@ -218,7 +218,7 @@
       <geom name="ent33_box" type="box" pos="0 0 0" size="0.092 0.0155 0.01" rgba="0.7639 0.7071 0.7198 1"/>
       <geom name="ent33_ell" type="ellipsoid" pos="0 0 -50" size="0.092 0.0155 0.01" rgba="0.7639 0.7071 0.7198 1"/>
     </body>
-    <body name="ent34" mocap="true" pos="3.15 6.0647 1.038" euler="0 0 3.1416">
+    <body name="ent34" mocap="true" pos="3.15 6.0647 1.018" euler="0 0 3.1416">
       <geom name="ent34_box" type="box" pos="0 0 0" size="0.142 0.142 0.098" rgba="0.5426 0.5335 0.532 1"/>
       <geom name="ent34_ell" type="ellipsoid" pos="0 0 -50" size="0.142 0.142 0.098" rgba="0.5426 0.5335 0.532 1"/>
     </body>

@@ -41,8 +41,8 @@
       <geom name="ent01_col" type="box" pos="0 0 0.46" size="0.481 0.3315 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
     <body name="ent02" pos="3.5 5.3965 0" euler="0 0 3.1416">
-      <geom name="ent02_v0" type="box" pos="0 0 0.46" size="0.456 0.3535 0.46" rgba="0.1817 0.2229 0.21 1"/>
-      <geom name="ent02_v1" type="box" pos="0 0 0.93" size="0.426 0.3235 0.01" rgba="0.1454 0.1783 0.168 1"/>
+      <geom name="ent02_v0" type="box" pos="0 0 0.45" size="0.456 0.3535 0.45" rgba="0.1817 0.2229 0.21 1"/>
+      <geom name="ent02_v1" type="box" pos="0 0 0.91" size="0.426 0.3235 0.01" rgba="0.1454 0.1783 0.168 1"/>
       <geom name="ent02_col" type="box" pos="0 0 0.46" size="0.456 0.3535 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
     <body name="ent03" pos="1.6 5.4255 0" euler="0 0 3.1416">
@@ -88,8 +88,8 @@
       <geom name="ent10_bottom" type="box" pos="0 0 0.015" size="0.3575 0.3185 0.015" rgba="0.8691 0.8828 0.8823 1"/>
       <geom name="ent10_col" type="box" pos="0 0 0.9" size="0.3875 0.3485 0.9" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent10_door" pos="-0.3875 0.3485 0">
-        <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent10_door" type="box" pos="0.3875 0.015 0.9" size="0.3875 0.015 0.9" rgba="0.7387 0.7504 0.75 1"/>
+        <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="43.82" armature="1.0"/>
+        <geom name="ent10_door" type="box" pos="0.3875 0.015 0.9" size="0.3875 0.015 0.9" rgba="0.7387 0.7504 0.75 1" mass="1"/>
       </body>
     </body>
     <body name="ent11" pos="1.0845 5.5485 0.92" euler="0 0 3.1416">
@@ -100,8 +100,8 @@
       <geom name="ent11_bottom" type="box" pos="0 0 0.015" size="0.247 0.1715 0.015" rgba="0.1679 0.2253 0.1366 1"/>
       <geom name="ent11_col" type="box" pos="0 0 0.16" size="0.277 0.2015 0.16" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent11_door" pos="-0.277 0.2015 0">
-        <joint name="ent11_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent11_door" type="box" pos="0.277 0.015 0.16" size="0.277 0.015 0.16" rgba="0.1427 0.1915 0.1161 1"/>
+        <joint name="ent11_joint" type="hinge" axis="0 0 1" damping="42.0" armature="1.0"/>
+        <geom name="ent11_door" type="box" pos="0.277 0.015 0.16" size="0.277 0.015 0.16" rgba="0.1427 0.1915 0.1161 1" mass="1"/>
       </body>
     </body>
     <body name="ent12" pos="0.2495 0.4 0" euler="0 0 -1.5708">
@@ -112,8 +112,8 @@
       <geom name="ent12_bottom" type="box" pos="0 0 0.015" size="0.269 0.2195 0.015" rgba="0.543 0.4243 0.3787 1"/>
       <geom name="ent12_col" type="box" pos="0 0 0.425" size="0.299 0.2495 0.425" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent12_door" pos="-0.299 0.2495 0">
-        <joint name="ent12_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent12_door" type="box" pos="0.299 0.015 0.425" size="0.299 0.015 0.425" rgba="0.4615 0.3607 0.3219 1"/>
+        <joint name="ent12_joint" type="hinge" axis="0 0 1" damping="42.32" armature="1.0"/>
+        <geom name="ent12_door" type="box" pos="0.299 0.015 0.425" size="0.299 0.015 0.425" rgba="0.4615 0.3607 0.3219 1" mass="1"/>
       </body>
     </body>
     <body name="ent13" pos="0.2595 3.1 0" euler="0 0 -1.5708">
@@ -124,9 +124,9 @@
       <geom name="ent13_bottom" type="box" pos="0 0 0.015" size="0.255 0.2295 0.015" rgba="0.5286 0.3959 0.3612 1"/>
       <geom name="ent13_col" type="box" pos="0 0 0.35" size="0.285 0.2595 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent13_door" pos="0 0 0">
-        <joint name="ent13_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent13_front" type="box" pos="0 0.2745 0.35" size="0.285 0.015 0.35" rgba="0.4493 0.3365 0.307 1"/>
-        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.225 0.2295 0.015" rgba="0.37 0.2771 0.2528 1"/>
+        <joint name="ent13_joint" type="slide" axis="0 1 0" damping="56.57" armature="1.0"/>
+        <geom name="ent13_front" type="box" pos="0 0.2745 0.35" size="0.285 0.015 0.35" rgba="0.4493 0.3365 0.307 1" mass="0.5"/>
+        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.225 0.2295 0.015" rgba="0.37 0.2771 0.2528 1" mass="0.5"/>
       </body>
     </body>
     <body name="ent14" pos="0 0 -50" euler="0 0 0">
@@ -137,9 +137,9 @@
       <geom name="ent14_bottom" type="box" pos="0 0 0.015" size="0.12 0.12 0.015" rgba="0.5 0.5 0.5 1"/>
       <geom name="ent14_col" type="box" pos="0 0 0.15" size="0.15 0.15 0.15" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent14_door" pos="0 0 0">
-        <joint name="ent14_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent14_front" type="box" pos="0 0.165 0.15" size="0.15 0.015 0.15" rgba="0.425 0.425 0.425 1"/>
-        <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.09 0.12 0.015" rgba="0.35 0.35 0.35 1"/>
+        <joint name="ent14_joint" type="slide" axis="0 1 0" damping="56.57" armature="1.0"/>
+        <geom name="ent14_front" type="box" pos="0 0.165 0.15" size="0.15 0.015 0.15" rgba="0.425 0.425 0.425 1" mass="0.5"/>
+        <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.09 0.12 0.015" rgba="0.35 0.35 0.35 1" mass="0.5"/>
       </body>
     </body>
     <body name="ent15" mocap="true" pos="1.65 0.5272 0.95" euler="0 0 0">

@@ -41,8 +41,8 @@
       <geom name="ent01_col" type="box" pos="0 0 0.46" size="0.5115 0.3525 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
     <body name="ent02" pos="3.8 3.961 0" euler="0 0 3.1416">
-      <geom name="ent02_v0" type="box" pos="0 0 0.46" size="0.373 0.289 0.46" rgba="0.2323 0.1466 0.2507 1"/>
-      <geom name="ent02_v1" type="box" pos="0 0 0.93" size="0.343 0.259 0.01" rgba="0.1859 0.1173 0.2006 1"/>
+      <geom name="ent02_v0" type="box" pos="0 0 0.45" size="0.373 0.289 0.45" rgba="0.2323 0.1466 0.2507 1"/>
+      <geom name="ent02_v1" type="box" pos="0 0 0.91" size="0.343 0.259 0.01" rgba="0.1859 0.1173 0.2006 1"/>
       <geom name="ent02_col" type="box" pos="0 0 0.46" size="0.373 0.289 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
     <body name="ent03" pos="1.05 0.273 0" euler="0 0 0">
@@ -88,8 +88,8 @@
       <geom name="ent10_bottom" type="box" pos="0 0 0.015" size="0.395 0.3525 0.015" rgba="0.9072 0.8521 0.947 1"/>
       <geom name="ent10_col" type="box" pos="0 0 0.9" size="0.425 0.3825 0.9" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent10_door" pos="-0.425 0.3825 0">
-        <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent10_door" type="box" pos="0.425 0.015 0.9" size="0.425 0.015 0.9" rgba="0.7711 0.7243 0.805 1"/>
+        <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="44.56" armature="1.0"/>
+        <geom name="ent10_door" type="box" pos="0.425 0.015 0.9" size="0.425 0.015 0.9" rgba="0.7711 0.7243 0.805 1" mass="1"/>
       </body>
     </body>
     <body name="ent11" pos="0.1925 2.028 0.92" euler="0 0 -1.5708">
@@ -100,8 +100,8 @@
       <geom name="ent11_bottom" type="box" pos="0 0 0.015" size="0.2345 0.1625 0.015" rgba="0.2145 0.1093 0.0905 1"/>
       <geom name="ent11_col" type="box" pos="0 0 0.16" size="0.2645 0.1925 0.16" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent11_door" pos="-0.2645 0.1925 0">
-        <joint name="ent11_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent11_door" type="box" pos="0.2645 0.015 0.16" size="0.2645 0.015 0.16" rgba="0.1824 0.0929 0.0769 1"/>
+        <joint name="ent11_joint" type="hinge" axis="0 0 1" damping="41.82" armature="1.0"/>
+        <geom name="ent11_door" type="box" pos="0.2645 0.015 0.16" size="0.2645 0.015 0.16" rgba="0.1824 0.0929 0.0769 1" mass="1"/>
       </body>
     </body>
     <body name="ent12" pos="4.3 0.286 0" euler="0 0 0">
@@ -112,8 +112,8 @@
       <geom name="ent12_bottom" type="box" pos="0 0 0.015" size="0.313 0.256 0.015" rgba="0.6214 0.4632 0.4296 1"/>
       <geom name="ent12_col" type="box" pos="0 0 0.425" size="0.343 0.286 0.425" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent12_door" pos="-0.343 0.286 0">
-        <joint name="ent12_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent12_door" type="box" pos="0.343 0.015 0.425" size="0.343 0.015 0.425" rgba="0.5282 0.3937 0.3652 1"/>
+        <joint name="ent12_joint" type="hinge" axis="0 0 1" damping="43.02" armature="1.0"/>
+        <geom name="ent12_door" type="box" pos="0.343 0.015 0.425" size="0.343 0.015 0.425" rgba="0.5282 0.3937 0.3652 1" mass="1"/>
       </body>
     </body>
     <body name="ent13" pos="4.777 2.05 0" euler="0 0 1.5708">
@@ -124,9 +124,9 @@
       <geom name="ent13_bottom" type="box" pos="0 0 0.015" size="0.2155 0.193 0.015" rgba="0.5547 0.4672 0.3179 1"/>
       <geom name="ent13_col" type="box" pos="0 0 0.35" size="0.2455 0.223 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent13_door" pos="0 0 0">
-        <joint name="ent13_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent13_front" type="box" pos="0 0.238 0.35" size="0.2455 0.015 0.35" rgba="0.4715 0.3971 0.2702 1"/>
-        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.1855 0.193 0.015" rgba="0.3883 0.327 0.2225 1"/>
+        <joint name="ent13_joint" type="slide" axis="0 1 0" damping="56.57" armature="1.0"/>
+        <geom name="ent13_front" type="box" pos="0 0.238 0.35" size="0.2455 0.015 0.35" rgba="0.4715 0.3971 0.2702 1" mass="0.5"/>
+        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.1855 0.193 0.015" rgba="0.3883 0.327 0.2225 1" mass="0.5"/>
       </body>
     </body>
     <body name="ent14" pos="2.3 0.2565 0" euler="0 0 0">
@@ -137,9 +137,9 @@
       <geom name="ent14_bottom" type="box" pos="0 0 0.015" size="0.252 0.2265 0.015" rgba="0.5359 0.4395 0.3222 1"/>
       <geom name="ent14_col" type="box" pos="0 0 0.35" size="0.282 0.2565 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent14_door" pos="0 0 0">
-        <joint name="ent14_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent14_front" type="box" pos="0 0.2715 0.35" size="0.282 0.015 0.35" rgba="0.4555 0.3736 0.2739 1"/>
-        <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.222 0.2265 0.015" rgba="0.3751 0.3077 0.2255 1"/>
+        <joint name="ent14_joint" type="slide" axis="0 1 0" damping="56.57" armature="1.0"/>
+        <geom name="ent14_front" type="box" pos="0 0.2715 0.35" size="0.282 0.015 0.35" rgba="0.4555 0.3736 0.2739 1" mass="0.5"/>
+        <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.222 0.2265 0.015" rgba="0.3751 0.3077 0.2255 1" mass="0.5"/>
       </body>
     </body>
     <body name="ent15" mocap="true" pos="3.25 0.5587 0.9375" euler="0 0 0">
@@ -230,7 +230,7 @@
       <geom name="ent36_box" type="box" pos="0 0 0" size="0.1275 0.061 0.061" rgba="0.8761 0.7173 0.334 1"/>
       <geom name="ent36_ell" type="ellipsoid" pos="0 0 -50" size="0.1275 0.061 0.061" rgba="0.8761 0.7173 0.334 1"/>
     </body>
-    <body name="ent37" mocap="true" pos="3.8 4.0905 1.021" euler="0 0 3.1416">
+    <body name="ent37" mocap="true" pos="3.8 4.0905 1.001" euler="0 0 3.1416">
       <geom name="ent37_box" type="box" pos="0 0 0" size="0.117 0.117 0.081" rgba="0.446 0.5228 0.5065 1"/>
       <geom name="ent37_ell" type="ellipsoid" pos="0 0 -50" size="0.117 0.117 0.081" rgba="0.446 0.5228 0.5065 1"/>
     </body>

@@ -41,8 +41,8 @@
       <geom name="ent01_col" type="box" pos="0 0 0.46" size="0.49 0.3375 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
     <body name="ent02" pos="5.1475 4.65 0" euler="0 0 1.5708">
-      <geom name="ent02_v0" type="box" pos="0 0 0.46" size="0.4545 0.3525 0.46" rgba="0.2065 0.1759 0.2784 1"/>
-      <geom name="ent02_v1" type="box" pos="0 0 0.93" size="0.4245 0.3225 0.01" rgba="0.1652 0.1407 0.2227 1"/>
+      <geom name="ent02_v0" type="box" pos="0 0 0.45" size="0.4545 0.3525 0.45" rgba="0.2065 0.1759 0.2784 1"/>
+      <geom name="ent02_v1" type="box" pos="0 0 0.91" size="0.4245 0.3225 0.01" rgba="0.1652 0.1407 0.2227 1"/>
       <geom name="ent02_col" type="box" pos="0 0 0.46" size="0.4545 0.3525 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
     <body name="ent03" pos="0.286 3.8 0" euler="0 0 -1.5708">
@@ -88,8 +88,8 @@
       <geom name="ent10_bottom" type="box" pos="0 0 0.015" size="0.384 0.3425 0.015" rgba="0.9088 0.8507 0.8816 1"/>
       <geom name="ent10_col" type="box" pos="0 0 0.9" size="0.414 0.3725 0.9" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent10_door" pos="-0.414 0.3725 0">
-        <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent10_door" type="box" pos="0.414 0.015 0.9" size="0.414 0.015 0.9" rgba="0.7725 0.7231 0.7494 1"/>
+        <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="44.34" armature="1.0"/>
+        <geom name="ent10_door" type="box" pos="0.414 0.015 0.9" size="0.414 0.015 0.9" rgba="0.7725 0.7231 0.7494 1" mass="1"/>
       </body>
     </body>
     <body name="ent11" pos="0.201 3.4545 0.92" euler="0 0 -1.5708">
@@ -100,8 +100,8 @@
       <geom name="ent11_bottom" type="box" pos="0 0 0.015" size="0.2465 0.171 0.015" rgba="0.1123 0.1127 0.1193 1"/>
       <geom name="ent11_col" type="box" pos="0 0 0.16" size="0.2765 0.201 0.16" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent11_door" pos="-0.2765 0.201 0">
-        <joint name="ent11_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent11_door" type="box" pos="0.2765 0.015 0.16" size="0.2765 0.015 0.16" rgba="0.0955 0.0958 0.1014 1"/>
+        <joint name="ent11_joint" type="hinge" axis="0 0 1" damping="41.99" armature="1.0"/>
+        <geom name="ent11_door" type="box" pos="0.2765 0.015 0.16" size="0.2765 0.015 0.16" rgba="0.0955 0.0958 0.1014 1" mass="1"/>
       </body>
     </body>
     <body name="ent12" pos="0.223 2.05 0" euler="0 0 -1.5708">
@@ -112,8 +112,8 @@
       <geom name="ent12_bottom" type="box" pos="0 0 0.015" size="0.2375 0.193 0.015" rgba="0.6663 0.4342 0.4315 1"/>
       <geom name="ent12_col" type="box" pos="0 0 0.425" size="0.2675 0.223 0.425" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent12_door" pos="-0.2675 0.223 0">
-        <joint name="ent12_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent12_door" type="box" pos="0.2675 0.015 0.425" size="0.2675 0.015 0.425" rgba="0.5663 0.3691 0.3668 1"/>
+        <joint name="ent12_joint" type="hinge" axis="0 0 1" damping="41.86" armature="1.0"/>
+        <geom name="ent12_door" type="box" pos="0.2675 0.015 0.425" size="0.2675 0.015 0.425" rgba="0.5663 0.3691 0.3668 1" mass="1"/>
       </body>
     </body>
     <body name="ent13" pos="5.2145 1.1 0" euler="0 0 1.5708">
@@ -124,9 +124,9 @@
       <geom name="ent13_bottom" type="box" pos="0 0 0.015" size="0.284 0.2555 0.015" rgba="0.6294 0.4369 0.3736 1"/>
       <geom name="ent13_col" type="box" pos="0 0 0.35" size="0.314 0.2855 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent13_door" pos="0 0 0">
-        <joint name="ent13_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent13_front" type="box" pos="0 0.3005 0.35" size="0.314 0.015 0.35" rgba="0.535 0.3714 0.3176 1"/>
-        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.254 0.2555 0.015" rgba="0.4406 0.3059 0.2615 1"/>
+        <joint name="ent13_joint" type="slide" axis="0 1 0" damping="56.57" armature="1.0"/>
+        <geom name="ent13_front" type="box" pos="0 0.3005 0.35" size="0.314 0.015 0.35" rgba="0.535 0.3714 0.3176 1" mass="0.5"/>
+        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.254 0.2555 0.015" rgba="0.4406 0.3059 0.2615 1" mass="0.5"/>
       </body>
     </body>
     <body name="ent14" pos="0.239 2.8 0" euler="0 0 -1.5708">
@@ -137,9 +137,9 @@
       <geom name="ent14_bottom" type="box" pos="0 0 0.015" size="0.233 0.209 0.015" rgba="0.4763 0.3483 0.3067 1"/>
       <geom name="ent14_col" type="box" pos="0 0 0.35" size="0.263 0.239 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent14_door" pos="0 0 0">
-        <joint name="ent14_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent14_front" type="box" pos="0 0.254 0.35" size="0.263 0.015 0.35" rgba="0.4049 0.2961 0.2607 1"/>
-        <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.203 0.209 0.015" rgba="0.3334 0.2438 0.2147 1"/>
+        <joint name="ent14_joint" type="slide" axis="0 1 0" damping="56.57" armature="1.0"/>
+        <geom name="ent14_front" type="box" pos="0 0.254 0.35" size="0.263 0.015 0.35" rgba="0.4049 0.2961 0.2607 1" mass="0.5"/>
+        <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.203 0.209 0.015" rgba="0.3334 0.2438 0.2147 1" mass="0.5"/>
       </body>
     </body>
     <body name="ent15" mocap="true" pos="5.2412 2.7 0.9565" euler="0 0 1.5708">
@@ -178,7 +178,7 @@
       <geom name="ent23_box" type="box" pos="0 0 0" size="0.099 0.015 0.0075" rgba="0.8033 0.7243 0.8802 1"/>
       <geom name="ent23_ell" type="ellipsoid" pos="0 0 -50" size="0.099 0.015 0.0075" rgba="0.8033 0.7243 0.8802 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="5.3087 4.65 1.0405" euler="0 0 1.5708">
+    <body name="ent24" mocap="true" pos="5.3087 4.65 1.0205" euler="0 0 1.5708">
       <geom name="ent24_box" type="box" pos="0 0 -50" size="0.0915 0.073 0.1005" rgba="0.6073 0.6132 0.679 1"/>
       <geom name="ent24_ell" type="ellipsoid" pos="0 0 0" size="0.0915 0.073 0.1005" rgba="0.6073 0.6132 0.679 1"/>
     </body>

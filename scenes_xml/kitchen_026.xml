@@ -41,8 +41,8 @@
       <geom name="ent01_col" type="box" pos="0 0 0.46" size="0.484 0.3335 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
     <body name="ent02" pos="0.348 3.5 0" euler="0 0 -1.5708">
-      <geom name="ent02_v0" type="box" pos="0 0 0.46" size="0.4495 0.348 0.46" rgba="0.2797 0.1736 0.2015 1"/>
-      <geom name="ent02_v1" type="box" pos="0 0 0.93" size="0.4195 0.318 0.01" rgba="0.2238 0.1389 0.1612 1"/>
+      <geom name="ent02_v0" type="box" pos="0 0 0.45" size="0.4495 0.348 0.45" rgba="0.2797 0.1736 0.2015 1"/>
+      <geom name="ent02_v1" type="box" pos="0 0 0.91" size="0.4195 0.318 0.01" rgba="0.2238 0.1389 0.1612 1"/>
       <geom name="ent02_col" type="box" pos="0 0 0.46" size="0.4495 0.348 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
     <body name="ent03" pos="1.35 0.2915 0" euler="0 0 0">
@@ -88,8 +88,8 @@
       <geom name="ent10_bottom" type="box" pos="0 0 0.015" size="0.3685 0.329 0.015" rgba="0.8975 0.9598 0.9638 1"/>
       <geom name="ent10_col" type="box" pos="0 0 0.9" size="0.3985 0.359 0.9" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent10_door" pos="-0.3985 0.359 0">
-        <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent10_door" type="box" pos="0.3985 0.015 0.9" size="0.3985 0.015 0.9" rgba="0.7628 0.8158 0.8192 1"/>
+        <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="44.03" armature="1.0"/>
+        <geom name="ent10_door" type="box" pos="0.3985 0.015 0.9" size="0.3985 0.015 0.9" rgba="0.7628 0.8158 0.8192 1" mass="1"/>
       </body>
     </body>
     <body name="ent11" pos="4.5535 2.914 0.92" euler="0 0 1.5708">
@@ -100,8 +100,8 @@
       <geom name="ent11_bottom" type="box" pos="0 0 0.015" size="0.24 0.1665 0.015" rgba="0.0825 0.1927 0.1806 1"/>
       <geom name="ent11_col" type="box" pos="0 0 0.16" size="0.27 0.1965 0.16" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent11_door" pos="-0.27 0.1965 0">
-        <joint name="ent11_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent11_door" type="box" pos="0.27 0.015 0.16" size="0.27 0.015 0.16" rgba="0.0701 0.1638 0.1535 1"/>
+        <joint name="ent11_joint" type="hinge" axis="0 0 1" damping="41.9" armature="1.0"/>
+        <geom name="ent11_door" type="box" pos="0.27 0.015 0.16" size="0.27 0.015 0.16" rgba="0.0701 0.1638 0.1535 1" mass="1"/>
       </body>
     </body>
     <body name="ent12" pos="4 0.2425 0" euler="0 0 0">
@@ -112,8 +112,8 @@
       <geom name="ent12_bottom" type="box" pos="0 0 0.015" size="0.261 0.2125 0.015" rgba="0.5964 0.5141 0.3227 1"/>
       <geom name="ent12_col" type="box" pos="0 0 0.425" size="0.291 0.2425 0.425" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent12_door" pos="-0.291 0.2425 0">
-        <joint name="ent12_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent12_door" type="box" pos="0.291 0.015 0.425" size="0.291 0.015 0.425" rgba="0.507 0.437 0.2743 1"/>
+        <joint name="ent12_joint" type="hinge" axis="0 0 1" damping="42.2" armature="1.0"/>
+        <geom name="ent12_door" type="box" pos="0.291 0.015 0.425" size="0.291 0.015 0.425" rgba="0.507 0.437 0.2743 1" mass="1"/>
       </body>
     </body>
     <body name="ent13" pos="0.2735 2.6 0" euler="0 0 -1.5708">
@@ -124,9 +124,9 @@
       <geom name="ent13_bottom" type="box" pos="0 0 0.015" size="0.271 0.2435 0.015" rgba="0.488 0.4647 0.3029 1"/>
       <geom name="ent13_col" type="box" pos="0 0 0.35" size="0.301 0.2735 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent13_door" pos="0 0 0">
-        <joint name="ent13_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent13_front" type="box" pos="0 0.2885 0.35" size="0.301 0.015 0.35" rgba="0.4148 0.395 0.2574 1"/>
-        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.241 0.2435 0.015" rgba="0.3416 0.3253 0.212 1"/>
+        <joint name="ent13_joint" type="slide" axis="0 1 0" damping="56.57" armature="1.0"/>
+        <geom name="ent13_front" type="box" pos="0 0.2885 0.35" size="0.301 0.015 0.35" rgba="0.4148 0.395 0.2574 1" mass="0.5"/>
+        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.241 0.2435 0.015" rgba="0.3416 0.3253 0.212 1" mass="0.5"/>
       </body>
     </body>
     <body name="ent14" pos="0 0 -50" euler="0 0 0">
@@ -137,9 +137,9 @@
       <geom name="ent14_bottom" type="box" pos="0 0 0.015" size="0.12 0.12 0.015" rgba="0.5 0.5 0.5 1"/>
       <geom name="ent14_col" type="box" pos="0 0 0.15" size="0.15 0.15 0.15" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent14_door" pos="0 0 0">
-        <joint name="ent14_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent14_front" type="box" pos="0 0.165 0.15" size="0.15 0.015 0.15" rgba="0.425 0.425 0.425 1"/>
-        <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.09 0.12 0.015" rgba="0.35 0.35 0.35 1"/>
+        <joint name="ent14_joint" type="slide" axis="0 1 0" damping="56.57" armature="1.0"/>
+        <geom name="ent14_front" type="box" pos="0 0.165 0.15" size="0.15 0.015 0.15" rgba="0.425 0.425 0.425 1" mass="0.5"/>
+        <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.09 0.12 0.015" rgba="0.35 0.35 0.35 1" mass="0.5"/>
       </body>
     </body>
     <body name="ent15" mocap="true" pos="0.5303 1.1773 0.949" euler="0 0 -1.5708">

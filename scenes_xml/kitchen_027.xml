@@ -41,8 +41,8 @@
       <geom name="ent01_col" type="box" pos="0 0 0.46" size="0.404 0.278 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
     <body name="ent02" pos="0.3355 1 0" euler="0 0 -1.5708">
-      <geom name="ent02_v0" type="box" pos="0 0 0.46" size="0.4325 0.3355 0.46" rgba="0.2226 0.2009 0.1598 1"/>
-      <geom name="ent02_v1" type="box" pos="0 0 0.93" size="0.4025 0.3055 0.01" rgba="0.1781 0.1607 0.1279 1"/>
+      <geom name="ent02_v0" type="box" pos="0 0 0.45" size="0.4325 0.3355 0.45" rgba="0.2226 0.2009 0.1598 1"/>
+      <geom name="ent02_v1" type="box" pos="0 0 0.91" size="0.4025 0.3055 0.01" rgba="0.1781 0.1607 0.1279 1"/>
       <geom name="ent02_col" type="box" pos="0 0 0.46" size="0.4325 0.3355 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
     <body name="ent03" pos="2.4 4.6955 0" euler="0 0 3.1416">
@@ -88,8 +88,8 @@
       <geom name="ent10_bottom" type="box" pos="0 0 0.015" size="0.3975 0.3545 0.015" rgba="0.9122 0.929 0.9196 1"/>
       <geom name="ent10_col" type="box" pos="0 0 0.9" size="0.4275 0.3845 0.9" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent10_door" pos="-0.4275 0.3845 0">
-        <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent10_door" type="box" pos="0.4275 0.015 0.9" size="0.4275 0.015 0.9" rgba="0.7753 0.7897 0.7816 1"/>
+        <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="44.61" armature="1.0"/>
+        <geom name="ent10_door" type="box" pos="0.4275 0.015 0.9" size="0.4275 0.015 0.9" rgba="0.7753 0.7897 0.7816 1" mass="1"/>
       </body>
     </body>
     <body name="ent11" pos="2.827 0.2175 0.92" euler="0 0 0">
@@ -100,8 +100,8 @@
       <geom name="ent11_bottom" type="box" pos="0 0 0.015" size="0.2695 0.1875 0.015" rgba="0.1524 0.1834 0.1836 1"/>
       <geom name="ent11_col" type="box" pos="0 0 0.16" size="0.2995 0.2175 0.16" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent11_door" pos="-0.2995 0.2175 0">
-        <joint name="ent11_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent11_door" type="box" pos="0.2995 0.015 0.16" size="0.2995 0.015 0.16" rgba="0.1295 0.1559 0.156 1"/>
+        <joint name="ent11_joint" type="hinge" axis="0 0 1" damping="42.32" armature="1.0"/>
+        <geom name="ent11_door" type="box" pos="0.2995 0.015 0.16" size="0.2995 0.015 0.16" rgba="0.1295 0.1559 0.156 1" mass="1"/>
       </body>
     </body>
     <body name="ent12" pos="6.73 3.75 0" euler="0 0 1.5708">
@@ -112,8 +112,8 @@
       <geom name="ent12_bottom" type="box" pos="0 0 0.015" size="0.294 0.24 0.015" rgba="0.5632 0.4864 0.3944 1"/>
       <geom name="ent12_col" type="box" pos="0 0 0.425" size="0.324 0.27 0.425" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent12_door" pos="-0.324 0.27 0">
-        <joint name="ent12_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent12_door" type="box" pos="0.324 0.015 0.425" size="0.324 0.015 0.425" rgba="0.4787 0.4135 0.3352 1"/>
+        <joint name="ent12_joint" type="hinge" axis="0 0 1" damping="42.71" armature="1.0"/>
+        <geom name="ent12_door" type="box" pos="0.324 0.015 0.425" size="0.324 0.015 0.425" rgba="0.4787 0.4135 0.3352 1" mass="1"/>
       </body>
     </body>
     <body name="ent13" pos="6.7775 0.9 0" euler="0 0 1.5708">
@@ -124,9 +124,9 @@
       <geom name="ent13_bottom" type="box" pos="0 0 0.015" size="0.215 0.1925 0.015" rgba="0.5153 0.3807 0.243 1"/>
       <geom name="ent13_col" type="box" pos="0 0 0.35" size="0.245 0.2225 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent13_door" pos="0 0 0">
-        <joint name="ent13_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent13_front" type="box" pos="0 0.2375 0.35" size="0.245 0.015 0.35" rgba="0.438 0.3236 0.2066 1"/>
-        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.185 0.1925 0.015" rgba="0.3607 0.2665 0.1701 1"/>
+        <joint name="ent13_joint" type="slide" axis="0 1 0" damping="56.57" armature="1.0"/>
+        <geom name="ent13_front" type="box" pos="0 0.2375 0.35" size="0.245 0.015 0.35" rgba="0.438 0.3236 0.2066 1" mass="0.5"/>
+        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.185 0.1925 0.015" rgba="0.3607 0.2665 0.1701 1" mass="0.5"/>
       </body>
     </body>
     <body name="ent14" pos="0 0 -50" euler="0 0 0">
@@ -137,9 +137,9 @@
       <geom name="ent14_bottom" type="box" pos="0 0 0.015" size="0.12 0.12 0.015" rgba="0.5 0.5 0.5 1"/>
       <geom name="ent14_col" type="box" pos="0 0 0.15" size="0.15 0.15 0.15" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent14_door" pos="0 0 0">
-        <joint name="ent14_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent14_front" type="box" pos="0 0.165 0.15" size="0.15 0.015 0.15" rgba="0.425 0.425 0.425 1"/>
-        <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.09 0.12 0.015" rgba="0.35 0.35 0.35 1"/>
+        <joint name="ent14_joint" type="slide" axis="0 1 0" damping="56.57" armature="1.0"/>
+        <geom name="ent14_front" type="box" pos="0 0.165 0.15" size="0.15 0.015 0.15" rgba="0.425 0.425 0.425 1" mass="0.5"/>
+        <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.09 0.12 0.015" rgba="0.35 0.35 0.35 1" mass="0.5"/>
       </body>
     </body>
     <body name="ent15" mocap="true" pos="5.1807 4.553 0.961" euler="0 0 3.1416">
@@ -226,7 +226,7 @@
       <geom name="ent35_box" type="box" pos="0 0 0" size="0.049 0.034 0.0195" rgba="0.9364 0.8322 0.1698 1"/>
       <geom name="ent35_ell" type="ellipsoid" pos="0 0 -50" size="0.049 0.034 0.0195" rgba="0.9364 0.8322 0.1698 1"/>
     </body>
-    <body name="ent36" mocap="true" pos="0.1827 0.7317 1.056" euler="0 0 -1.5708">
+    <body name="ent36" mocap="true" pos="0.1827 0.7317 1.036" euler="0 0 -1.5708">
       <geom name="ent36_box" type="box" pos="0 0 -50" size="0.1055 0.0845 0.116" rgba="0.6673 0.6 0.6662 1"/>
       <geom name="ent36_ell" type="ellipsoid" pos="0 0 0" size="0.1055 0.0845 0.116" rgba="0.6673 0.6 0.6662 1"/>
     </body>

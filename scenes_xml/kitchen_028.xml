@@ -41,8 +41,8 @@
       <geom name="ent01_col" type="box" pos="0 0 0.46" size="0.4325 0.298 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
     <body name="ent02" pos="0.85 5.462 0" euler="0 0 3.1416">
-      <geom name="ent02_v0" type="box" pos="0 0 0.46" size="0.3715 0.288 0.46" rgba="0.2519 0.2347 0.2895 1"/>
-      <geom name="ent02_v1" type="box" pos="0 0 0.93" size="0.3415 0.258 0.01" rgba="0.2015 0.1877 0.2316 1"/>
+      <geom name="ent02_v0" type="box" pos="0 0 0.45" size="0.3715 0.288 0.45" rgba="0.2519 0.2347 0.2895 1"/>
+      <geom name="ent02_v1" type="box" pos="0 0 0.91" size="0.3415 0.258 0.01" rgba="0.2015 0.1877 0.2316 1"/>
       <geom name="ent02_col" type="box" pos="0 0 0.46" size="0.3715 0.288 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
     <body name="ent03" pos="4.05 5.4835 0" euler="0 0 3.1416">
@@ -88,8 +88,8 @@
       <geom name="ent10_bottom" type="box" pos="0 0 0.015" size="0.4105 0.3665 0.015" rgba="0.8785 0.9231 0.9772 1"/>
       <geom name="ent10_col" type="box" pos="0 0 0.9" size="0.4405 0.3965 0.9" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent10_door" pos="-0.4405 0.3965 0">
-        <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent10_door" type="box" pos="0.4405 0.015 0.9" size="0.4405 0.015 0.9" rgba="0.7467 0.7846 0.8306 1"/>
+        <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="44.88" armature="1.0"/>
+        <geom name="ent10_door" type="box" pos="0.4405 0.015 0.9" size="0.4405 0.015 0.9" rgba="0.7467 0.7846 0.8306 1" mass="1"/>
       </body>
     </body>
     <body name="ent11" pos="4.2055 0.1945 0.92" euler="0 0 0">
@@ -100,8 +100,8 @@
       <geom name="ent11_bottom" type="box" pos="0 0 0.015" size="0.2375 0.1645 0.015" rgba="0.1558 0.0784 0.2045 1"/>
       <geom name="ent11_col" type="box" pos="0 0 0.16" size="0.2675 0.1945 0.16" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent11_door" pos="-0.2675 0.1945 0">
-        <joint name="ent11_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent11_door" type="box" pos="0.2675 0.015 0.16" size="0.2675 0.015 0.16" rgba="0.1324 0.0666 0.1739 1"/>
+        <joint name="ent11_joint" type="hinge" axis="0 0 1" damping="41.86" armature="1.0"/>
+        <geom name="ent11_door" type="box" pos="0.2675 0.015 0.16" size="0.2675 0.015 0.16" rgba="0.1324 0.0666 0.1739 1" mass="1"/>
       </body>
     </body>
     <body name="ent12" pos="5.761 2.25 0" euler="0 0 1.5708">
@@ -112,8 +112,8 @@
       <geom name="ent12_bottom" type="box" pos="0 0 0.015" size="0.2565 0.209 0.015" rgba="0.5542 0.538 0.3791 1"/>
       <geom name="ent12_col" type="box" pos="0 0 0.425" size="0.2865 0.239 0.425" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent12_door" pos="-0.2865 0.239 0">
-        <joint name="ent12_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent12_door" type="box" pos="0.2865 0.015 0.425" size="0.2865 0.015 0.425" rgba="0.4711 0.4573 0.3223 1"/>
+        <joint name="ent12_joint" type="hinge" axis="0 0 1" damping="42.13" armature="1.0"/>
+        <geom name="ent12_door" type="box" pos="0.2865 0.015 0.425" size="0.2865 0.015 0.425" rgba="0.4711 0.4573 0.3223 1" mass="1"/>
       </body>
     </body>
     <body name="ent13" pos="5.738 4.7 0" euler="0 0 1.5708">
@@ -124,9 +124,9 @@
       <geom name="ent13_bottom" type="box" pos="0 0 0.015" size="0.2585 0.232 0.015" rgba="0.5898 0.4964 0.2767 1"/>
       <geom name="ent13_col" type="box" pos="0 0 0.35" size="0.2885 0.262 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent13_door" pos="0 0 0">
-        <joint name="ent13_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent13_front" type="box" pos="0 0.277 0.35" size="0.2885 0.015 0.35" rgba="0.5014 0.422 0.2352 1"/>
-        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.2285 0.232 0.015" rgba="0.4129 0.3475 0.1937 1"/>
+        <joint name="ent13_joint" type="slide" axis="0 1 0" damping="56.57" armature="1.0"/>
+        <geom name="ent13_front" type="box" pos="0 0.277 0.35" size="0.2885 0.015 0.35" rgba="0.5014 0.422 0.2352 1" mass="0.5"/>
+        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.2285 0.232 0.015" rgba="0.4129 0.3475 0.1937 1" mass="0.5"/>
       </body>
     </body>
     <body name="ent14" pos="0.285 2.45 0" euler="0 0 -1.5708">
@@ -137,9 +137,9 @@
       <geom name="ent14_bottom" type="box" pos="0 0 0.015" size="0.2835 0.255 0.015" rgba="0.4899 0.4188 0.3409 1"/>
       <geom name="ent14_col" type="box" pos="0 0 0.35" size="0.3135 0.285 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent14_door" pos="0 0 0">
-        <joint name="ent14_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent14_front" type="box" pos="0 0.3 0.35" size="0.3135 0.015 0.35" rgba="0.4164 0.356 0.2898 1"/>
-        <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.2535 0.255 0.015" rgba="0.3429 0.2932 0.2386 1"/>
+        <joint name="ent14_joint" type="slide" axis="0 1 0" damping="56.57" armature="1.0"/>
+        <geom name="ent14_front" type="box" pos="0 0.3 0.35" size="0.3135 0.015 0.35" rgba="0.4164 0.356 0.2898 1" mass="0.5"/>
+        <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.2535 0.255 0.015" rgba="0.3429 0.2932 0.2386 1" mass="0.5"/>
       </body>
     </body>
     <body name="ent15" mocap="true" pos="5.761 0.65 0.9615" euler="0 0 1.5708">
@@ -190,7 +190,7 @@
       <geom name="ent26_box" type="box" pos="0 0 -50" size="0.041 0.041 0.041" rgba="0.8161 0.1373 0.0266 1"/>
       <geom name="ent26_ell" type="ellipsoid" pos="0 0 0" size="0.041 0.041 0.041" rgba="0.8161 0.1373 0.0266 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="0.85 5.333 1.042" euler="0 0 3.1416">
+    <body name="ent27" mocap="true" pos="0.85 5.333 1.022" euler="0 0 3.1416">
       <geom name="ent27_box" type="box" pos="0 0 -50" size="0.093 0.074 0.102" rgba="0.6757 0.6688 0.617 1"/>
       <geom name="ent27_ell" type="ellipsoid" pos="0 0 0" size="0.093 0.074 0.102" rgba="0.6757 0.6688 0.617 1"/>
     </body>
@@ -198,7 +198,7 @@
       <geom name="ent28_box" type="box" pos="0 0 -50" size="0.0435 0.0435 0.0435" rgba="0.7759 0.1454 0.18 1"/>
       <geom name="ent28_ell" type="ellipsoid" pos="0 0 0" size="0.0435 0.0435 0.0435" rgba="0.7759 0.1454 0.18 1"/>
     </body>
-    <body name="ent29" mocap="true" pos="1.0777 5.333 1.0535" euler="0 0 3.1416">
+    <body name="ent29" mocap="true" pos="1.0777 5.333 1.0335" euler="0 0 3.1416">
       <geom name="ent29_box" type="box" pos="0 0 -50" size="0.1035 0.0825 0.1135" rgba="0.5975 0.6153 0.703 1"/>
       <geom name="ent29_ell" type="ellipsoid" pos="0 0 0" size="0.1035 0.0825 0.1135" rgba="0.5975 0.6153 0.703 1"/>
     </body>

@@ -41,8 +41,8 @@
       <geom name="ent01_col" type="box" pos="0 0 0.46" size="0.4 0.2755 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
     <body name="ent02" pos="2.35 3.7345 0" euler="0 0 3.1416">
-      <geom name="ent02_v0" type="box" pos="0 0 0.46" size="0.343 0.2655 0.46" rgba="0.271 0.1688 0.2803 1"/>
-      <geom name="ent02_v1" type="box" pos="0 0 0.93" size="0.313 0.2355 0.01" rgba="0.2168 0.135 0.2243 1"/>
+      <geom name="ent02_v0" type="box" pos="0 0 0.45" size="0.343 0.2655 0.45" rgba="0.271 0.1688 0.2803 1"/>
+      <geom name="ent02_v1" type="box" pos="0 0 0.91" size="0.313 0.2355 0.01" rgba="0.2168 0.135 0.2243 1"/>
       <geom name="ent02_col" type="box" pos="0 0 0.46" size="0.343 0.2655 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
     <body name="ent03" pos="6.4015 1.9 0" euler="0 0 1.5708">
@@ -88,8 +88,8 @@
       <geom name="ent10_bottom" type="box" pos="0 0 0.015" size="0.371 0.331 0.015" rgba="0.8679 0.9421 0.8437 1"/>
       <geom name="ent10_col" type="box" pos="0 0 0.9" size="0.401 0.361 0.9" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent10_door" pos="-0.401 0.361 0">
-        <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent10_door" type="box" pos="0.401 0.015 0.9" size="0.401 0.015 0.9" rgba="0.7377 0.8008 0.7171 1"/>
+        <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="44.08" armature="1.0"/>
+        <geom name="ent10_door" type="box" pos="0.401 0.015 0.9" size="0.401 0.015 0.9" rgba="0.7377 0.8008 0.7171 1" mass="1"/>
       </body>
     </body>
     <body name="ent11" pos="6.5585 2.554 0.92" euler="0 0 1.5708">
@@ -100,8 +100,8 @@
       <geom name="ent11_bottom" type="box" pos="0 0 0.015" size="0.233 0.1615 0.015" rgba="0.1633 0.1407 0.1331 1"/>
       <geom name="ent11_col" type="box" pos="0 0 0.16" size="0.263 0.1915 0.16" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent11_door" pos="-0.263 0.1915 0">
-        <joint name="ent11_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent11_door" type="box" pos="0.263 0.015 0.16" size="0.263 0.015 0.16" rgba="0.1388 0.1196 0.1131 1"/>
+        <joint name="ent11_joint" type="hinge" axis="0 0 1" damping="41.8" armature="1.0"/>
+        <geom name="ent11_door" type="box" pos="0.263 0.015 0.16" size="0.263 0.015 0.16" rgba="0.1388 0.1196 0.1131 1" mass="1"/>
       </body>
     </body>
     <body name="ent12" pos="3.4 0.2775 0" euler="0 0 0">
@@ -112,8 +112,8 @@
       <geom name="ent12_bottom" type="box" pos="0 0 0.015" size="0.303 0.2475 0.015" rgba="0.6436 0.5508 0.3676 1"/>
       <geom name="ent12_col" type="box" pos="0 0 0.425" size="0.333 0.2775 0.425" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent12_door" pos="-0.333 0.2775 0">
-        <joint name="ent12_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent12_door" type="box" pos="0.333 0.015 0.425" size="0.333 0.015 0.425" rgba="0.5471 0.4682 0.3125 1"/>
+        <joint name="ent12_joint" type="hinge" axis="0 0 1" damping="42.86" armature="1.0"/>
+        <geom name="ent12_door" type="box" pos="0.333 0.015 0.425" size="0.333 0.015 0.425" rgba="0.5471 0.4682 0.3125 1" mass="1"/>
       </body>
     </body>
     <body name="ent13" pos="0.2135 3.45 0" euler="0 0 -1.5708">
@@ -124,9 +124,9 @@
       <geom name="ent13_bottom" type="box" pos="0 0 0.015" size="0.205 0.1835 0.015" rgba="0.6171 0.4076 0.2334 1"/>
       <geom name="ent13_col" type="box" pos="0 0 0.35" size="0.235 0.2135 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent13_door" pos="0 0 0">
-        <joint name="ent13_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent13_front" type="box" pos="0 0.2285 0.35" size="0.235 0.015 0.35" rgba="0.5245 0.3464 0.1984 1"/>
-        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.175 0.1835 0.015" rgba="0.4319 0.2853 0.1634 1"/>
+        <joint name="ent13_joint" type="slide" axis="0 1 0" damping="56.57" armature="1.0"/>
+        <geom name="ent13_front" type="box" pos="0 0.2285 0.35" size="0.235 0.015 0.35" rgba="0.5245 0.3464 0.1984 1" mass="0.5"/>
+        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.175 0.1835 0.015" rgba="0.4319 0.2853 0.1634 1" mass="0.5"/>
       </body>
     </body>
     <body name="ent14" pos="0 0 -50" euler="0 0 0">
@@ -137,9 +137,9 @@
       <geom name="ent14_bottom" type="box" pos="0 0 0.015" size="0.12 0.12 0.015" rgba="0.5 0.5 0.5 1"/>
       <geom name="ent14_col" type="box" pos="0 0 0.15" size="0.15 0.15 0.15" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent14_door" pos="0 0 0">
-        <joint name="ent14_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent14_front" type="box" pos="0 0.165 0.15" size="0.15 0.015 0.15" rgba="0.425 0.425 0.425 1"/>
-        <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.09 0.12 0.015" rgba="0.35 0.35 0.35 1"/>
+        <joint name="ent14_joint" type="slide" axis="0 1 0" damping="56.57" armature="1.0"/>
+        <geom name="ent14_front" type="box" pos="0 0.165 0.15" size="0.15 0.015 0.15" rgba="0.425 0.425 0.425 1" mass="0.5"/>
+        <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.09 0.12 0.015" rgba="0.35 0.35 0.35 1" mass="0.5"/>
       </body>
     </body>
     <body name="ent15" mocap="true" pos="0.2278 2.55 0.948" euler="0 0 -1.5708">
@@ -210,7 +210,7 @@
       <geom name="ent31_box" type="box" pos="0 0 0" size="0.158 0.021 0.0105" rgba="0.7438 0.658 0.7432 1"/>
       <geom name="ent31_ell" type="ellipsoid" pos="0 0 -50" size="0.158 0.021 0.0105" rgba="0.7438 0.658 0.7432 1"/>
     </body>
-    <body name="ent32" mocap="true" pos="2.1413 3.6168 1.044" euler="0 0 3.1416">
+    <body name="ent32" mocap="true" pos="2.1413 3.6168 1.024" euler="0 0 3.1416">
       <geom name="ent32_box" type="box" pos="0 0 -50" size="0.0945 0.0755 0.104" rgba="0.5498 0.5263 0.6533 1"/>
       <geom name="ent32_ell" type="ellipsoid" pos="0 0 0" size="0.0945 0.0755 0.104" rgba="0.5498 0.5263 0.6533 1"/>
     </body>

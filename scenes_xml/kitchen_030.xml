@@ -41,8 +41,8 @@
       <geom name="ent01_col" type="box" pos="0 0 0.46" size="0.51 0.3515 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
     <body name="ent02" pos="1.9 3.928 0" euler="0 0 3.1416">
-      <geom name="ent02_v0" type="box" pos="0 0 0.46" size="0.4155 0.322 0.46" rgba="0.2651 0.2519 0.2439 1"/>
-      <geom name="ent02_v1" type="box" pos="0 0 0.93" size="0.3855 0.292 0.01" rgba="0.2121 0.2015 0.1951 1"/>
+      <geom name="ent02_v0" type="box" pos="0 0 0.45" size="0.4155 0.322 0.45" rgba="0.2651 0.2519 0.2439 1"/>
+      <geom name="ent02_v1" type="box" pos="0 0 0.91" size="0.3855 0.292 0.01" rgba="0.2121 0.2015 0.1951 1"/>
       <geom name="ent02_col" type="box" pos="0 0 0.46" size="0.4155 0.322 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
     <body name="ent03" pos="4 3.9655 0" euler="0 0 3.1416">
@@ -88,8 +88,8 @@
       <geom name="ent10_bottom" type="box" pos="0 0 0.015" size="0.345 0.3075 0.015" rgba="0.8912 0.906 0.8761 1"/>
       <geom name="ent10_col" type="box" pos="0 0 0.9" size="0.375 0.3375 0.9" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent10_door" pos="-0.375 0.3375 0">
-        <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent10_door" type="box" pos="0.375 0.015 0.9" size="0.375 0.015 0.9" rgba="0.7575 0.7701 0.7447 1"/>
+        <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="43.59" armature="1.0"/>
+        <geom name="ent10_door" type="box" pos="0.375 0.015 0.9" size="0.375 0.015 0.9" rgba="0.7575 0.7701 0.7447 1" mass="1"/>
       </body>
     </body>
     <body name="ent11" pos="3.1355 4.028 0.92" euler="0 0 3.1416">
@@ -100,8 +100,8 @@
       <geom name="ent11_bottom" type="box" pos="0 0 0.015" size="0.275 0.192 0.015" rgba="0.1481 0.0736 0.1953 1"/>
       <geom name="ent11_col" type="box" pos="0 0 0.16" size="0.305 0.222 0.16" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent11_door" pos="-0.305 0.222 0">
-        <joint name="ent11_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent11_door" type="box" pos="0.305 0.015 0.16" size="0.305 0.015 0.16" rgba="0.1259 0.0626 0.166 1"/>
+        <joint name="ent11_joint" type="hinge" axis="0 0 1" damping="42.41" armature="1.0"/>
+        <geom name="ent11_door" type="box" pos="0.305 0.015 0.16" size="0.305 0.015 0.16" rgba="0.1259 0.0626 0.166 1" mass="1"/>
       </body>
     </body>
     <body name="ent12" pos="4.4 0.2485 0" euler="0 0 0">
@@ -112,8 +112,8 @@
       <geom name="ent12_bottom" type="box" pos="0 0 0.015" size="0.268 0.2185 0.015" rgba="0.6543 0.5091 0.3513 1"/>
       <geom name="ent12_col" type="box" pos="0 0 0.425" size="0.298 0.2485 0.425" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent12_door" pos="-0.298 0.2485 0">
-        <joint name="ent12_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent12_door" type="box" pos="0.298 0.015 0.425" size="0.298 0.015 0.425" rgba="0.5562 0.4327 0.2986 1"/>
+        <joint name="ent12_joint" type="hinge" axis="0 0 1" damping="42.3" armature="1.0"/>
+        <geom name="ent12_door" type="box" pos="0.298 0.015 0.425" size="0.298 0.015 0.425" rgba="0.5562 0.4327 0.2986 1" mass="1"/>
       </body>
     </body>
     <body name="ent13" pos="6.029 3.9 0" euler="0 0 1.5708">
@@ -124,9 +124,9 @@
       <geom name="ent13_bottom" type="box" pos="0 0 0.015" size="0.213 0.191 0.015" rgba="0.4941 0.4574 0.2654 1"/>
       <geom name="ent13_col" type="box" pos="0 0 0.35" size="0.243 0.221 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent13_door" pos="0 0 0">
-        <joint name="ent13_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent13_front" type="box" pos="0 0.236 0.35" size="0.243 0.015 0.35" rgba="0.42 0.3888 0.2256 1"/>
-        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.183 0.191 0.015" rgba="0.3459 0.3202 0.1858 1"/>
+        <joint name="ent13_joint" type="slide" axis="0 1 0" damping="56.57" armature="1.0"/>
+        <geom name="ent13_front" type="box" pos="0 0.236 0.35" size="0.243 0.015 0.35" rgba="0.42 0.3888 0.2256 1" mass="0.5"/>
+        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.183 0.191 0.015" rgba="0.3459 0.3202 0.1858 1" mass="0.5"/>
       </body>
     </body>
     <body name="ent14" pos="1.1 3.9745 0" euler="0 0 3.1416">
@@ -137,9 +137,9 @@
       <geom name="ent14_bottom" type="box" pos="0 0 0.015" size="0.2735 0.2455 0.015" rgba="0.4888 0.4243 0.3762 1"/>
       <geom name="ent14_col" type="box" pos="0 0 0.35" size="0.3035 0.2755 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent14_door" pos="0 0 0">
-        <joint name="ent14_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent14_front" type="box" pos="0 0.2905 0.35" size="0.3035 0.015 0.35" rgba="0.4155 0.3606 0.3197 1"/>
-        <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.2435 0.2455 0.015" rgba="0.3421 0.297 0.2633 1"/>
+        <joint name="ent14_joint" type="slide" axis="0 1 0" damping="56.57" armature="1.0"/>
+        <geom name="ent14_front" type="box" pos="0 0.2905 0.35" size="0.3035 0.015 0.35" rgba="0.4155 0.3606 0.3197 1" mass="0.5"/>
+        <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.2435 0.2455 0.015" rgba="0.3421 0.297 0.2633 1" mass="0.5"/>
       </body>
     </body>
     <body name="ent15" mocap="true" pos="3.05 0.5573 0.9505" euler="0 0 0">
@@ -190,7 +190,7 @@
       <geom name="ent26_box" type="box" pos="0 0 0" size="0.0475 0.0475 0.0525" rgba="0.8648 0.8594 0.7738 1"/>
       <geom name="ent26_ell" type="ellipsoid" pos="0 0 -50" size="0.0475 0.0475 0.0525" rgba="0.8648 0.8594 0.7738 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="2.157 3.782 1.053" euler="0 0 3.1416">
+    <body name="ent27" mocap="true" pos="2.157 3.782 1.033" euler="0 0 3.1416">
       <geom name="ent27_box" type="box" pos="0 0 -50" size="0.103 0.0825 0.113" rgba="0.6753 0.6264 0.6837 1"/>
       <geom name="ent27_ell" type="ellipsoid" pos="0 0 0" size="0.103 0.0825 0.113" rgba="0.6753 0.6264 0.6837 1"/>
     </body>

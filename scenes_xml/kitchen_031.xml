@@ -41,8 +41,8 @@
       <geom name="ent01_col" type="box" pos="0 0 0.46" size="0.384 0.2645 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
     <body name="ent02" pos="4.9195 2.15 0" euler="0 0 1.5708">
-      <geom name="ent02_v0" type="box" pos="0 0 0.46" size="0.4265 0.3305 0.46" rgba="0.1592 0.2646 0.2272 1"/>
-      <geom name="ent02_v1" type="box" pos="0 0 0.93" size="0.3965 0.3005 0.01" rgba="0.1274 0.2117 0.1818 1"/>
+      <geom name="ent02_v0" type="box" pos="0 0 0.45" size="0.4265 0.3305 0.45" rgba="0.1592 0.2646 0.2272 1"/>
+      <geom name="ent02_v1" type="box" pos="0 0 0.91" size="0.3965 0.3005 0.01" rgba="0.1274 0.2117 0.1818 1"/>
       <geom name="ent02_col" type="box" pos="0 0 0.46" size="0.4265 0.3305 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
     <body name="ent03" pos="0.2655 1.55 0" euler="0 0 -1.5708">
@@ -88,8 +88,8 @@
       <geom name="ent10_bottom" type="box" pos="0 0 0.015" size="0.3575 0.319 0.015" rgba="0.9173 0.9048 0.8644 1"/>
       <geom name="ent10_col" type="box" pos="0 0 0.9" size="0.3875 0.349 0.9" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent10_door" pos="-0.3875 0.349 0">
-        <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent10_door" type="box" pos="0.3875 0.015 0.9" size="0.3875 0.015 0.9" rgba="0.7797 0.7691 0.7348 1"/>
+        <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="43.82" armature="1.0"/>
+        <geom name="ent10_door" type="box" pos="0.3875 0.015 0.9" size="0.3875 0.015 0.9" rgba="0.7797 0.7691 0.7348 1" mass="1"/>
       </body>
     </body>
     <body name="ent11" pos="2.6695 4.565 0.92" euler="0 0 3.1416">
@@ -100,8 +100,8 @@
       <geom name="ent11_bottom" type="box" pos="0 0 0.015" size="0.2245 0.155 0.015" rgba="0.1891 0.0928 0.2234 1"/>
       <geom name="ent11_col" type="box" pos="0 0 0.16" size="0.2545 0.185 0.16" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent11_door" pos="-0.2545 0.185 0">
-        <joint name="ent11_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent11_door" type="box" pos="0.2545 0.015 0.16" size="0.2545 0.015 0.16" rgba="0.1608 0.0789 0.1899 1"/>
+        <joint name="ent11_joint" type="hinge" axis="0 0 1" damping="41.69" armature="1.0"/>
+        <geom name="ent11_door" type="box" pos="0.2545 0.015 0.16" size="0.2545 0.015 0.16" rgba="0.1608 0.0789 0.1899 1" mass="1"/>
       </body>
     </body>
     <body name="ent12" pos="0.235 2.55 0" euler="0 0 -1.5708">
@@ -112,8 +112,8 @@
       <geom name="ent12_bottom" type="box" pos="0 0 0.015" size="0.252 0.205 0.015" rgba="0.5796 0.4964 0.4253 1"/>
       <geom name="ent12_col" type="box" pos="0 0 0.425" size="0.282 0.235 0.425" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent12_door" pos="-0.282 0.235 0">
-        <joint name="ent12_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent12_door" type="box" pos="0.282 0.015 0.425" size="0.282 0.015 0.425" rgba="0.4926 0.4219 0.3615 1"/>
+        <joint name="ent12_joint" type="hinge" axis="0 0 1" damping="42.07" armature="1.0"/>
+        <geom name="ent12_door" type="box" pos="0.282 0.015 0.425" size="0.282 0.015 0.425" rgba="0.4926 0.4219 0.3615 1" mass="1"/>
       </body>
     </body>
     <body name="ent13" pos="5.016 1 0" euler="0 0 1.5708">
@@ -124,9 +124,9 @@
       <geom name="ent13_bottom" type="box" pos="0 0 0.015" size="0.2275 0.204 0.015" rgba="0.5652 0.4153 0.2669 1"/>
       <geom name="ent13_col" type="box" pos="0 0 0.35" size="0.2575 0.234 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent13_door" pos="0 0 0">
-        <joint name="ent13_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent13_front" type="box" pos="0 0.249 0.35" size="0.2575 0.015 0.35" rgba="0.4804 0.353 0.2269 1"/>
-        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.1975 0.204 0.015" rgba="0.3956 0.2907 0.1868 1"/>
+        <joint name="ent13_joint" type="slide" axis="0 1 0" damping="56.57" armature="1.0"/>
+        <geom name="ent13_front" type="box" pos="0 0.249 0.35" size="0.2575 0.015 0.35" rgba="0.4804 0.353 0.2269 1" mass="0.5"/>
+        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.1975 0.204 0.015" rgba="0.3956 0.2907 0.1868 1" mass="0.5"/>
       </body>
     </body>
     <body name="ent14" pos="2.05 4.5115 0" euler="0 0 3.1416">
@@ -137,9 +137,9 @@
       <geom name="ent14_bottom" type="box" pos="0 0 0.015" size="0.2325 0.2085 0.015" rgba="0.5564 0.3922 0.2943 1"/>
       <geom name="ent14_col" type="box" pos="0 0 0.35" size="0.2625 0.2385 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent14_door" pos="0 0 0">
-        <joint name="ent14_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent14_front" type="box" pos="0 0.2535 0.35" size="0.2625 0.015 0.35" rgba="0.473 0.3333 0.2501 1"/>
-        <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.2025 0.2085 0.015" rgba="0.3895 0.2745 0.206 1"/>
+        <joint name="ent14_joint" type="slide" axis="0 1 0" damping="56.57" armature="1.0"/>
+        <geom name="ent14_front" type="box" pos="0 0.2535 0.35" size="0.2625 0.015 0.35" rgba="0.473 0.3333 0.2501 1" mass="0.5"/>
+        <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.2025 0.2085 0.015" rgba="0.3895 0.2745 0.206 1" mass="0.5"/>
       </body>
     </body>
     <body name="ent15" mocap="true" pos="0.6 0.4267 0.938" euler="0 0 0">

@@ -41,8 +41,8 @@
       <geom name="ent01_col" type="box" pos="0 0 0.46" size="0.4935 0.34 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
     <body name="ent02" pos="2.4 0.3525 0" euler="0 0 0">
-      <geom name="ent02_v0" type="box" pos="0 0 0.46" size="0.4545 0.3525 0.46" rgba="0.2349 0.1911 0.1615 1"/>
-      <geom name="ent02_v1" type="box" pos="0 0 0.93" size="0.4245 0.3225 0.01" rgba="0.188 0.1528 0.1292 1"/>
+      <geom name="ent02_v0" type="box" pos="0 0 0.45" size="0.4545 0.3525 0.45" rgba="0.2349 0.1911 0.1615 1"/>
+      <geom name="ent02_v1" type="box" pos="0 0 0.91" size="0.4245 0.3225 0.01" rgba="0.188 0.1528 0.1292 1"/>
       <geom name="ent02_col" type="box" pos="0 0 0.46" size="0.4545 0.3525 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
     <body name="ent03" pos="4.1665 1.6 0" euler="0 0 1.5708">
@@ -88,8 +88,8 @@
       <geom name="ent10_bottom" type="box" pos="0 0 0.015" size="0.3915 0.3495 0.015" rgba="0.8687 0.8725 0.9365 1"/>
       <geom name="ent10_col" type="box" pos="0 0 0.9" size="0.4215 0.3795 0.9" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent10_door" pos="-0.4215 0.3795 0">
-        <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent10_door" type="box" pos="0.4215 0.015 0.9" size="0.4215 0.015 0.9" rgba="0.7384 0.7416 0.796 1"/>
+        <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="44.49" armature="1.0"/>
+        <geom name="ent10_door" type="box" pos="0.4215 0.015 0.9" size="0.4215 0.015 0.9" rgba="0.7384 0.7416 0.796 1" mass="1"/>
       </body>
     </body>
     <body name="ent11" pos="4.28 2.321 0.92" euler="0 0 1.5708">
@@ -100,8 +100,8 @@
       <geom name="ent11_bottom" type="box" pos="0 0 0.015" size="0.2725 0.19 0.015" rgba="0.1205 0.207 0.102 1"/>
       <geom name="ent11_col" type="box" pos="0 0 0.16" size="0.3025 0.22 0.16" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent11_door" pos="-0.3025 0.22 0">
-        <joint name="ent11_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent11_door" type="box" pos="0.3025 0.015 0.16" size="0.3025 0.015 0.16" rgba="0.1024 0.1759 0.0867 1"/>
+        <joint name="ent11_joint" type="hinge" axis="0 0 1" damping="42.37" armature="1.0"/>
+        <geom name="ent11_door" type="box" pos="0.3025 0.015 0.16" size="0.3025 0.015 0.16" rgba="0.1024 0.1759 0.0867 1" mass="1"/>
       </body>
     </body>
     <body name="ent12" pos="3 5.2755 0" euler="0 0 3.1416">
@@ -112,8 +112,8 @@
       <geom name="ent12_bottom" type="box" pos="0 0 0.015" size="0.2395 0.1945 0.015" rgba="0.5994 0.573 0.3323 1"/>
       <geom name="ent12_col" type="box" pos="0 0 0.425" size="0.2695 0.2245 0.425" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent12_door" pos="-0.2695 0.2245 0">
-        <joint name="ent12_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent12_door" type="box" pos="0.2695 0.015 0.425" size="0.2695 0.015 0.425" rgba="0.5095 0.487 0.2825 1"/>
+        <joint name="ent12_joint" type="hinge" axis="0 0 1" damping="41.89" armature="1.0"/>
+        <geom name="ent12_door" type="box" pos="0.2695 0.015 0.425" size="0.2695 0.015 0.425" rgba="0.5095 0.487 0.2825 1" mass="1"/>
       </body>
     </body>
     <body name="ent13" pos="0.2265 2.65 0" euler="0 0 -1.5708">
@@ -124,9 +124,9 @@
       <geom name="ent13_bottom" type="box" pos="0 0 0.015" size="0.219 0.1965 0.015" rgba="0.4955 0.4001 0.2851 1"/>
       <geom name="ent13_col" type="box" pos="0 0 0.35" size="0.249 0.2265 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent13_door" pos="0 0 0">
-        <joint name="ent13_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent13_front" type="box" pos="0 0.2415 0.35" size="0.249 0.015 0.35" rgba="0.4212 0.3401 0.2424 1"/>
-        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.189 0.1965 0.015" rgba="0.3469 0.2801 0.1996 1"/>
+        <joint name="ent13_joint" type="slide" axis="0 1 0" damping="56.57" armature="1.0"/>
+        <geom name="ent13_front" type="box" pos="0 0.2415 0.35" size="0.249 0.015 0.35" rgba="0.4212 0.3401 0.2424 1" mass="0.5"/>
+        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.189 0.1965 0.015" rgba="0.3469 0.2801 0.1996 1" mass="0.5"/>
       </body>
     </body>
     <body name="ent14" pos="0.231 3.35 0" euler="0 0 -1.5708">
@@ -137,9 +137,9 @@
       <geom name="ent14_bottom" type="box" pos="0 0 0.015" size="0.224 0.201 0.015" rgba="0.6245 0.4223 0.2948 1"/>
       <geom name="ent14_col" type="box" pos="0 0 0.35" size="0.254 0.231 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent14_door" pos="0 0 0">
-        <joint name="ent14_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent14_front" type="box" pos="0 0.246 0.35" size="0.254 0.015 0.35" rgba="0.5308 0.3589 0.2506 1"/>
-        <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.194 0.201 0.015" rgba="0.4371 0.2956 0.2063 1"/>
+        <joint name="ent14_joint" type="slide" axis="0 1 0" damping="56.57" armature="1.0"/>
+        <geom name="ent14_front" type="box" pos="0 0.246 0.35" size="0.254 0.015 0.35" rgba="0.5308 0.3589 0.2506 1" mass="0.5"/>
+        <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.194 0.201 0.015" rgba="0.4371 0.2956 0.2063 1" mass="0.5"/>
       </body>
     </body>
     <body name="ent15" mocap="true" pos="1.171 5.24 0.9375" euler="0 0 3.1416">
@@ -202,7 +202,7 @@
       <geom name="ent29_box" type="box" pos="0 0 0" size="0.046 0.046 0.0505" rgba="0.9544 0.9165 0.8043 1"/>
       <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.046 0.046 0.0505" rgba="0.9544 0.9165 0.8043 1"/>
     </body>
-    <body name="ent30" mocap="true" pos="2.117 0.5137 1.023" euler="0 0 0">
+    <body name="ent30" mocap="true" pos="2.117 0.5137 1.003" euler="0 0 0">
       <geom name="ent30_box" type="box" pos="0 0 0" size="0.12 0.12 0.083" rgba="0.4254 0.5637 0.5268 1"/>
       <geom name="ent30_ell" type="ellipsoid" pos="0 0 -50" size="0.12 0.12 0.083" rgba="0.4254 0.5637 0.5268 1"/>
     </body>

@@ -41,8 +41,8 @@
       <geom name="ent01_col" type="box" pos="0 0 0.46" size="0.387 0.2665 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
     <body name="ent02" pos="6.2085 2.5 0" euler="0 0 1.5708">
-      <geom name="ent02_v0" type="box" pos="0 0 0.46" size="0.3765 0.2915 0.46" rgba="0.2029 0.1402 0.2667 1"/>
-      <geom name="ent02_v1" type="box" pos="0 0 0.93" size="0.3465 0.2615 0.01" rgba="0.1623 0.1121 0.2134 1"/>
+      <geom name="ent02_v0" type="box" pos="0 0 0.45" size="0.3765 0.2915 0.45" rgba="0.2029 0.1402 0.2667 1"/>
+      <geom name="ent02_v1" type="box" pos="0 0 0.91" size="0.3465 0.2615 0.01" rgba="0.1623 0.1121 0.2134 1"/>
       <geom name="ent02_col" type="box" pos="0 0 0.46" size="0.3765 0.2915 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
     <body name="ent03" pos="4.7 0.2715 0" euler="0 0 0">
@@ -88,8 +88,8 @@
       <geom name="ent10_bottom" type="box" pos="0 0 0.015" size="0.329 0.2935 0.015" rgba="0.8435 0.8866 0.93 1"/>
       <geom name="ent10_col" type="box" pos="0 0 0.9" size="0.359 0.3235 0.9" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent10_door" pos="-0.359 0.3235 0">
-        <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent10_door" type="box" pos="0.359 0.015 0.9" size="0.359 0.015 0.9" rgba="0.717 0.7536 0.7905 1"/>
+        <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="43.3" armature="1.0"/>
+        <geom name="ent10_door" type="box" pos="0.359 0.015 0.9" size="0.359 0.015 0.9" rgba="0.717 0.7536 0.7905 1" mass="1"/>
       </body>
     </body>
     <body name="ent11" pos="5.014 0.221 0.92" euler="0 0 0">
@@ -100,8 +100,8 @@
       <geom name="ent11_bottom" type="box" pos="0 0 0.015" size="0.274 0.191 0.015" rgba="0.1796 0.1554 0.2198 1"/>
       <geom name="ent11_col" type="box" pos="0 0 0.16" size="0.304 0.221 0.16" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent11_door" pos="-0.304 0.221 0">
-        <joint name="ent11_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent11_door" type="box" pos="0.304 0.015 0.16" size="0.304 0.015 0.16" rgba="0.1527 0.1321 0.1869 1"/>
+        <joint name="ent11_joint" type="hinge" axis="0 0 1" damping="42.39" armature="1.0"/>
+        <geom name="ent11_door" type="box" pos="0.304 0.015 0.16" size="0.304 0.015 0.16" rgba="0.1527 0.1321 0.1869 1" mass="1"/>
       </body>
     </body>
     <body name="ent12" pos="0.224 0.4 0" euler="0 0 -1.5708">
@@ -112,8 +112,8 @@
       <geom name="ent12_bottom" type="box" pos="0 0 0.015" size="0.2385 0.194 0.015" rgba="0.5721 0.5517 0.3812 1"/>
       <geom name="ent12_col" type="box" pos="0 0 0.425" size="0.2685 0.224 0.425" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent12_door" pos="-0.2685 0.224 0">
-        <joint name="ent12_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent12_door" type="box" pos="0.2685 0.015 0.425" size="0.2685 0.015 0.425" rgba="0.4863 0.4689 0.324 1"/>
+        <joint name="ent12_joint" type="hinge" axis="0 0 1" damping="41.88" armature="1.0"/>
+        <geom name="ent12_door" type="box" pos="0.2685 0.015 0.425" size="0.2685 0.015 0.425" rgba="0.4863 0.4689 0.324 1" mass="1"/>
       </body>
     </body>
     <body name="ent13" pos="0.224 1.7 0" euler="0 0 -1.5708">
@@ -124,9 +124,9 @@
       <geom name="ent13_bottom" type="box" pos="0 0 0.015" size="0.2165 0.194 0.015" rgba="0.6041 0.4301 0.2551 1"/>
       <geom name="ent13_col" type="box" pos="0 0 0.35" size="0.2465 0.224 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent13_door" pos="0 0 0">
-        <joint name="ent13_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent13_front" type="box" pos="0 0.239 0.35" size="0.2465 0.015 0.35" rgba="0.5135 0.3656 0.2169 1"/>
-        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.1865 0.194 0.015" rgba="0.4229 0.3011 0.1786 1"/>
+        <joint name="ent13_joint" type="slide" axis="0 1 0" damping="56.57" armature="1.0"/>
+        <geom name="ent13_front" type="box" pos="0 0.239 0.35" size="0.2465 0.015 0.35" rgba="0.5135 0.3656 0.2169 1" mass="0.5"/>
+        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.1865 0.194 0.015" rgba="0.4229 0.3011 0.1786 1" mass="0.5"/>
       </body>
     </body>
     <body name="ent14" pos="1.4 4.465 0" euler="0 0 3.1416">
@@ -137,9 +137,9 @@
       <geom name="ent14_bottom" type="box" pos="0 0 0.015" size="0.2835 0.255 0.015" rgba="0.5045 0.4004 0.3256 1"/>
       <geom name="ent14_col" type="box" pos="0 0 0.35" size="0.3135 0.285 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent14_door" pos="0 0 0">
-        <joint name="ent14_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent14_front" type="box" pos="0 0.3 0.35" size="0.3135 0.015 0.35" rgba="0.4288 0.3404 0.2768 1"/>
-        <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.2535 0.255 0.015" rgba="0.3531 0.2803 0.2279 1"/>
+        <joint name="ent14_joint" type="slide" axis="0 1 0" damping="56.57" armature="1.0"/>
+        <geom name="ent14_front" type="box" pos="0 0.3 0.35" size="0.3135 0.015 0.35" rgba="0.4288 0.3404 0.2768 1" mass="0.5"/>
+        <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.2535 0.255 0.015" rgba="0.3531 0.2803 0.2279 1" mass="0.5"/>
       </body>
     </body>
     <body name="ent15" mocap="true" pos="6.2767 4.058 0.9515" euler="0 0 1.5708">
@@ -210,7 +210,7 @@
       <geom name="ent31_box" type="box" pos="0 0 -50" size="0.1005 0.0805 0.1105" rgba="0.5203 0.5856 0.7182 1"/>
       <geom name="ent31_ell" type="ellipsoid" pos="0 0 0" size="0.1005 0.0805 0.1105" rgba="0.5203 0.5856 0.7182 1"/>
     </body>
-    <body name="ent32" mocap="true" pos="6.3393 2.5 1.0475" euler="0 0 1.5708">
+    <body name="ent32" mocap="true" pos="6.3393 2.5 1.0275" euler="0 0 1.5708">
       <geom name="ent32_box" type="box" pos="0 0 -50" size="0.0975 0.078 0.1075" rgba="0.5621 0.6799 0.6931 1"/>
       <geom name="ent32_ell" type="ellipsoid" pos="0 0 0" size="0.0975 0.078 0.1075" rgba="0.5621 0.6799 0.6931 1"/>
     </body>

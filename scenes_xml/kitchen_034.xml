@@ -41,8 +41,8 @@
       <geom name="ent01_col" type="box" pos="0 0 0.46" size="0.3905 0.269 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
     <body name="ent02" pos="5.6855 2 0" euler="0 0 1.5708">
-      <geom name="ent02_v0" type="box" pos="0 0 0.46" size="0.4055 0.3145 0.46" rgba="0.1535 0.1951 0.173 1"/>
-      <geom name="ent02_v1" type="box" pos="0 0 0.93" size="0.3755 0.2845 0.01" rgba="0.1228 0.1561 0.1384 1"/>
+      <geom name="ent02_v0" type="box" pos="0 0 0.45" size="0.4055 0.3145 0.45" rgba="0.1535 0.1951 0.173 1"/>
+      <geom name="ent02_v1" type="box" pos="0 0 0.91" size="0.3755 0.2845 0.01" rgba="0.1228 0.1561 0.1384 1"/>
       <geom name="ent02_col" type="box" pos="0 0 0.46" size="0.4055 0.3145 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
     <body name="ent03" pos="1.25 0.283 0" euler="0 0 0">
@@ -88,8 +88,8 @@
       <geom name="ent10_bottom" type="box" pos="0 0 0.015" size="0.4155 0.371 0.015" rgba="0.9095 0.8279 0.8561 1"/>
       <geom name="ent10_col" type="box" pos="0 0 0.9" size="0.4455 0.401 0.9" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent10_door" pos="-0.4455 0.401 0">
-        <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent10_door" type="box" pos="0.4455 0.015 0.9" size="0.4455 0.015 0.9" rgba="0.773 0.7037 0.7277 1"/>
+        <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="44.98" armature="1.0"/>
+        <geom name="ent10_door" type="box" pos="0.4455 0.015 0.9" size="0.4455 0.015 0.9" rgba="0.773 0.7037 0.7277 1" mass="1"/>
       </body>
     </body>
     <body name="ent11" pos="3.4415 5.322 0.92" euler="0 0 3.1416">
@@ -100,8 +100,8 @@
       <geom name="ent11_bottom" type="box" pos="0 0 0.015" size="0.2145 0.148 0.015" rgba="0.2184 0.0827 0.1082 1"/>
       <geom name="ent11_col" type="box" pos="0 0 0.16" size="0.2445 0.178 0.16" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent11_door" pos="-0.2445 0.178 0">
-        <joint name="ent11_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent11_door" type="box" pos="0.2445 0.015 0.16" size="0.2445 0.015 0.16" rgba="0.1856 0.0703 0.092 1"/>
+        <joint name="ent11_joint" type="hinge" axis="0 0 1" damping="41.56" armature="1.0"/>
+        <geom name="ent11_door" type="box" pos="0.2445 0.015 0.16" size="0.2445 0.015 0.16" rgba="0.1856 0.0703 0.092 1" mass="1"/>
       </body>
     </body>
     <body name="ent12" pos="3.15 0.227 0" euler="0 0 0">
@@ -112,8 +112,8 @@
       <geom name="ent12_bottom" type="box" pos="0 0 0.015" size="0.242 0.197 0.015" rgba="0.641 0.4356 0.3585 1"/>
       <geom name="ent12_col" type="box" pos="0 0 0.425" size="0.272 0.227 0.425" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent12_door" pos="-0.272 0.227 0">
-        <joint name="ent12_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent12_door" type="box" pos="0.272 0.015 0.425" size="0.272 0.015 0.425" rgba="0.5448 0.3703 0.3048 1"/>
+        <joint name="ent12_joint" type="hinge" axis="0 0 1" damping="41.93" armature="1.0"/>
+        <geom name="ent12_door" type="box" pos="0.272 0.015 0.425" size="0.272 0.015 0.425" rgba="0.5448 0.3703 0.3048 1" mass="1"/>
       </body>
     </body>
     <body name="ent13" pos="0.238 3.35 0" euler="0 0 -1.5708">
@@ -124,9 +124,9 @@
       <geom name="ent13_bottom" type="box" pos="0 0 0.015" size="0.232 0.208 0.015" rgba="0.4767 0.3651 0.3147 1"/>
       <geom name="ent13_col" type="box" pos="0 0 0.35" size="0.262 0.238 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent13_door" pos="0 0 0">
-        <joint name="ent13_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent13_front" type="box" pos="0 0.253 0.35" size="0.262 0.015 0.35" rgba="0.4052 0.3104 0.2675 1"/>
-        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.202 0.208 0.015" rgba="0.3337 0.2556 0.2203 1"/>
+        <joint name="ent13_joint" type="slide" axis="0 1 0" damping="56.57" armature="1.0"/>
+        <geom name="ent13_front" type="box" pos="0 0.253 0.35" size="0.262 0.015 0.35" rgba="0.4052 0.3104 0.2675 1" mass="0.5"/>
+        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.202 0.208 0.015" rgba="0.3337 0.2556 0.2203 1" mass="0.5"/>
       </body>
     </body>
     <body name="ent14" pos="2.3 5.2535 0" euler="0 0 3.1416">
@@ -137,9 +137,9 @@
       <geom name="ent14_bottom" type="box" pos="0 0 0.015" size="0.241 0.2165 0.015" rgba="0.5664 0.3556 0.3378 1"/>
       <geom name="ent14_col" type="box" pos="0 0 0.35" size="0.271 0.2465 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent14_door" pos="0 0 0">
-        <joint name="ent14_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent14_front" type="box" pos="0 0.2615 0.35" size="0.271 0.015 0.35" rgba="0.4814 0.3023 0.2871 1"/>
-        <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.211 0.2165 0.015" rgba="0.3965 0.2489 0.2365 1"/>
+        <joint name="ent14_joint" type="slide" axis="0 1 0" damping="56.57" armature="1.0"/>
+        <geom name="ent14_front" type="box" pos="0 0.2615 0.35" size="0.271 0.015 0.35" rgba="0.4814 0.3023 0.2871 1" mass="0.5"/>
+        <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.211 0.2165 0.015" rgba="0.3965 0.2489 0.2365 1" mass="0.5"/>
       </body>
     </body>
     <body name="ent15" mocap="true" pos="0.2897 5.2755 0.9415" euler="0 0 3.1416">

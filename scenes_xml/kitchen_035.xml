@@ -41,8 +41,8 @@
       <geom name="ent01_col" type="box" pos="0 0 0.46" size="0.415 0.286 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
     <body name="ent02" pos="0.2865 2.9 0" euler="0 0 -1.5708">
-      <geom name="ent02_v0" type="box" pos="0 0 0.46" size="0.37 0.2865 0.46" rgba="0.2249 0.2132 0.1567 1"/>
-      <geom name="ent02_v1" type="box" pos="0 0 0.93" size="0.34 0.2565 0.01" rgba="0.1799 0.1705 0.1254 1"/>
+      <geom name="ent02_v0" type="box" pos="0 0 0.45" size="0.37 0.2865 0.45" rgba="0.2249 0.2132 0.1567 1"/>
+      <geom name="ent02_v1" type="box" pos="0 0 0.91" size="0.34 0.2565 0.01" rgba="0.1799 0.1705 0.1254 1"/>
       <geom name="ent02_col" type="box" pos="0 0 0.46" size="0.37 0.2865 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
     <body name="ent03" pos="5.192 2.85 0" euler="0 0 1.5708">
@@ -88,8 +88,8 @@
       <geom name="ent10_bottom" type="box" pos="0 0 0.015" size="0.33 0.294 0.015" rgba="0.825 0.9353 0.98 1"/>
       <geom name="ent10_col" type="box" pos="0 0 0.9" size="0.36 0.324 0.9" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent10_door" pos="-0.36 0.324 0">
-        <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent10_door" type="box" pos="0.36 0.015 0.9" size="0.36 0.015 0.9" rgba="0.7013 0.795 0.833 1"/>
+        <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="43.32" armature="1.0"/>
+        <geom name="ent10_door" type="box" pos="0.36 0.015 0.9" size="0.36 0.015 0.9" rgba="0.7013 0.795 0.833 1" mass="1"/>
       </body>
     </body>
     <body name="ent11" pos="5.313 3.4865 0.92" euler="0 0 1.5708">
@@ -100,8 +100,8 @@
       <geom name="ent11_bottom" type="box" pos="0 0 0.015" size="0.227 0.157 0.015" rgba="0.1172 0.1775 0.2085 1"/>
       <geom name="ent11_col" type="box" pos="0 0 0.16" size="0.257 0.187 0.16" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent11_door" pos="-0.257 0.187 0">
-        <joint name="ent11_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent11_door" type="box" pos="0.257 0.015 0.16" size="0.257 0.015 0.16" rgba="0.0996 0.1509 0.1773 1"/>
+        <joint name="ent11_joint" type="hinge" axis="0 0 1" damping="41.72" armature="1.0"/>
+        <geom name="ent11_door" type="box" pos="0.257 0.015 0.16" size="0.257 0.015 0.16" rgba="0.0996 0.1509 0.1773 1" mass="1"/>
       </body>
     </body>
     <body name="ent12" pos="5.264 4.15 0" euler="0 0 1.5708">
@@ -112,8 +112,8 @@
       <geom name="ent12_bottom" type="box" pos="0 0 0.015" size="0.2535 0.206 0.015" rgba="0.5852 0.5332 0.2901 1"/>
       <geom name="ent12_col" type="box" pos="0 0 0.425" size="0.2835 0.236 0.425" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent12_door" pos="-0.2835 0.236 0">
-        <joint name="ent12_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent12_door" type="box" pos="0.2835 0.015 0.425" size="0.2835 0.015 0.425" rgba="0.4974 0.4532 0.2466 1"/>
+        <joint name="ent12_joint" type="hinge" axis="0 0 1" damping="42.09" armature="1.0"/>
+        <geom name="ent12_door" type="box" pos="0.2835 0.015 0.425" size="0.2835 0.015 0.425" rgba="0.4974 0.4532 0.2466 1" mass="1"/>
       </body>
     </body>
     <body name="ent13" pos="5.286 1.6 0" euler="0 0 1.5708">
@@ -124,9 +124,9 @@
       <geom name="ent13_bottom" type="box" pos="0 0 0.015" size="0.2055 0.184 0.015" rgba="0.5822 0.4227 0.2621 1"/>
       <geom name="ent13_col" type="box" pos="0 0 0.35" size="0.2355 0.214 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent13_door" pos="0 0 0">
-        <joint name="ent13_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent13_front" type="box" pos="0 0.229 0.35" size="0.2355 0.015 0.35" rgba="0.4949 0.3593 0.2228 1"/>
-        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.1755 0.184 0.015" rgba="0.4076 0.2959 0.1835 1"/>
+        <joint name="ent13_joint" type="slide" axis="0 1 0" damping="56.57" armature="1.0"/>
+        <geom name="ent13_front" type="box" pos="0 0.229 0.35" size="0.2355 0.015 0.35" rgba="0.4949 0.3593 0.2228 1" mass="0.5"/>
+        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.1755 0.184 0.015" rgba="0.4076 0.2959 0.1835 1" mass="0.5"/>
       </body>
     </body>
     <body name="ent14" pos="5.2 0.2425 0" euler="0 0 0">
@@ -137,9 +137,9 @@
       <geom name="ent14_bottom" type="box" pos="0 0 0.015" size="0.237 0.2125 0.015" rgba="0.4771 0.4242 0.2263 1"/>
       <geom name="ent14_col" type="box" pos="0 0 0.35" size="0.267 0.2425 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent14_door" pos="0 0 0">
-        <joint name="ent14_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent14_front" type="box" pos="0 0.2575 0.35" size="0.267 0.015 0.35" rgba="0.4056 0.3606 0.1924 1"/>
-        <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.207 0.2125 0.015" rgba="0.334 0.2969 0.1584 1"/>
+        <joint name="ent14_joint" type="slide" axis="0 1 0" damping="56.57" armature="1.0"/>
+        <geom name="ent14_front" type="box" pos="0 0.2575 0.35" size="0.267 0.015 0.35" rgba="0.4056 0.3606 0.1924 1" mass="0.5"/>
+        <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.207 0.2125 0.015" rgba="0.334 0.2969 0.1584 1" mass="0.5"/>
       </body>
     </body>
     <body name="ent15" mocap="true" pos="0.6733 0.459 0.9575" euler="0 0 0">
@@ -206,7 +206,7 @@
       <geom name="ent30_box" type="box" pos="0 0 -50" size="0.023 0.023 0.046" rgba="0.0814 0.1162 0.1733 1"/>
       <geom name="ent30_ell" type="ellipsoid" pos="0 0 0" size="0.023 0.023 0.046" rgba="0.0814 0.1162 0.1733 1"/>
     </body>
-    <body name="ent31" mocap="true" pos="0.4148 3.1267 1.043" euler="0 0 -1.5708">
+    <body name="ent31" mocap="true" pos="0.4148 3.1267 1.023" euler="0 0 -1.5708">
       <geom name="ent31_box" type="box" pos="0 0 -50" size="0.0935 0.075 0.103" rgba="0.6295 0.5396 0.6263 1"/>
       <geom name="ent31_ell" type="ellipsoid" pos="0 0 0" size="0.0935 0.075 0.103" rgba="0.6295 0.5396 0.6263 1"/>
     </body>

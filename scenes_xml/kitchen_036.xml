@@ -41,8 +41,8 @@
       <geom name="ent01_col" type="box" pos="0 0 0.46" size="0.5085 0.3505 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
     <body name="ent02" pos="0.65 0.3335 0" euler="0 0 0">
-      <geom name="ent02_v0" type="box" pos="0 0 0.46" size="0.4305 0.3335 0.46" rgba="0.2564 0.1508 0.224 1"/>
-      <geom name="ent02_v1" type="box" pos="0 0 0.93" size="0.4005 0.3035 0.01" rgba="0.2051 0.1207 0.1792 1"/>
+      <geom name="ent02_v0" type="box" pos="0 0 0.45" size="0.4305 0.3335 0.45" rgba="0.2564 0.1508 0.224 1"/>
+      <geom name="ent02_v1" type="box" pos="0 0 0.91" size="0.4005 0.3035 0.01" rgba="0.2051 0.1207 0.1792 1"/>
       <geom name="ent02_col" type="box" pos="0 0 0.46" size="0.4305 0.3335 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
     <body name="ent03" pos="3.85 0.289 0" euler="0 0 0">
@@ -88,8 +88,8 @@
       <geom name="ent10_bottom" type="box" pos="0 0 0.015" size="0.398 0.355 0.015" rgba="0.9075 0.9191 0.98 1"/>
       <geom name="ent10_col" type="box" pos="0 0 0.9" size="0.428 0.385 0.9" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent10_door" pos="-0.428 0.385 0">
-        <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent10_door" type="box" pos="0.428 0.015 0.9" size="0.428 0.015 0.9" rgba="0.7713 0.7812 0.833 1"/>
+        <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="44.62" armature="1.0"/>
+        <geom name="ent10_door" type="box" pos="0.428 0.015 0.9" size="0.428 0.015 0.9" rgba="0.7713 0.7812 0.833 1" mass="1"/>
       </body>
     </body>
     <body name="ent11" pos="5.5725 4.0685 0.92" euler="0 0 1.5708">
@@ -100,8 +100,8 @@
       <geom name="ent11_bottom" type="box" pos="0 0 0.015" size="0.214 0.1475 0.015" rgba="0.1142 0.1974 0.103 1"/>
       <geom name="ent11_col" type="box" pos="0 0 0.16" size="0.244 0.1775 0.16" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent11_door" pos="-0.244 0.1775 0">
-        <joint name="ent11_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent11_door" type="box" pos="0.244 0.015 0.16" size="0.244 0.015 0.16" rgba="0.0971 0.1678 0.0876 1"/>
+        <joint name="ent11_joint" type="hinge" axis="0 0 1" damping="41.56" armature="1.0"/>
+        <geom name="ent11_door" type="box" pos="0.244 0.015 0.16" size="0.244 0.015 0.16" rgba="0.0971 0.1678 0.0876 1" mass="1"/>
       </body>
     </body>
     <body name="ent12" pos="0.2615 2.9 0" euler="0 0 -1.5708">
@@ -112,8 +112,8 @@
       <geom name="ent12_bottom" type="box" pos="0 0 0.015" size="0.2835 0.2315 0.015" rgba="0.6849 0.5272 0.3215 1"/>
       <geom name="ent12_col" type="box" pos="0 0 0.425" size="0.3135 0.2615 0.425" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent12_door" pos="-0.3135 0.2615 0">
-        <joint name="ent12_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent12_door" type="box" pos="0.3135 0.015 0.425" size="0.3135 0.015 0.425" rgba="0.5821 0.4481 0.2733 1"/>
+        <joint name="ent12_joint" type="hinge" axis="0 0 1" damping="42.54" armature="1.0"/>
+        <geom name="ent12_door" type="box" pos="0.3135 0.015 0.425" size="0.3135 0.015 0.425" rgba="0.5821 0.4481 0.2733 1" mass="1"/>
       </body>
     </body>
     <body name="ent13" pos="3.3 4.734 0" euler="0 0 3.1416">
@@ -124,9 +124,9 @@
       <geom name="ent13_bottom" type="box" pos="0 0 0.015" size="0.263 0.236 0.015" rgba="0.6075 0.4126 0.2359 1"/>
       <geom name="ent13_col" type="box" pos="0 0 0.35" size="0.293 0.266 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent13_door" pos="0 0 0">
-        <joint name="ent13_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent13_front" type="box" pos="0 0.281 0.35" size="0.293 0.015 0.35" rgba="0.5163 0.3507 0.2005 1"/>
-        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.233 0.236 0.015" rgba="0.4252 0.2888 0.1651 1"/>
+        <joint name="ent13_joint" type="slide" axis="0 1 0" damping="56.57" armature="1.0"/>
+        <geom name="ent13_front" type="box" pos="0 0.281 0.35" size="0.293 0.015 0.35" rgba="0.5163 0.3507 0.2005 1" mass="0.5"/>
+        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.233 0.236 0.015" rgba="0.4252 0.2888 0.1651 1" mass="0.5"/>
       </body>
     </body>
     <body name="ent14" pos="5.48 1.35 0" euler="0 0 1.5708">
@@ -137,9 +137,9 @@
       <geom name="ent14_bottom" type="box" pos="0 0 0.015" size="0.267 0.24 0.015" rgba="0.5079 0.4524 0.3774 1"/>
       <geom name="ent14_col" type="box" pos="0 0 0.35" size="0.297 0.27 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent14_door" pos="0 0 0">
-        <joint name="ent14_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent14_front" type="box" pos="0 0.285 0.35" size="0.297 0.015 0.35" rgba="0.4317 0.3846 0.3208 1"/>
-        <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.237 0.24 0.015" rgba="0.3555 0.3167 0.2642 1"/>
+        <joint name="ent14_joint" type="slide" axis="0 1 0" damping="56.57" armature="1.0"/>
+        <geom name="ent14_front" type="box" pos="0 0.285 0.35" size="0.297 0.015 0.35" rgba="0.4317 0.3846 0.3208 1" mass="0.5"/>
+        <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.237 0.24 0.015" rgba="0.3555 0.3167 0.2642 1" mass="0.5"/>
       </body>
     </body>
     <body name="ent15" mocap="true" pos="0.85 4.7347 0.947" euler="0 0 3.1416">

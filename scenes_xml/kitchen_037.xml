@@ -41,8 +41,8 @@
       <geom name="ent01_col" type="box" pos="0 0 0.46" size="0.5135 0.3535 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
     <body name="ent02" pos="0.28 1.45 0" euler="0 0 -1.5708">
-      <geom name="ent02_v0" type="box" pos="0 0 0.46" size="0.361 0.28 0.46" rgba="0.2178 0.1205 0.1827 1"/>
-      <geom name="ent02_v1" type="box" pos="0 0 0.93" size="0.331 0.25 0.01" rgba="0.1742 0.0964 0.1461 1"/>
+      <geom name="ent02_v0" type="box" pos="0 0 0.45" size="0.361 0.28 0.45" rgba="0.2178 0.1205 0.1827 1"/>
+      <geom name="ent02_v1" type="box" pos="0 0 0.91" size="0.331 0.25 0.01" rgba="0.1742 0.0964 0.1461 1"/>
       <geom name="ent02_col" type="box" pos="0 0 0.46" size="0.361 0.28 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
     <body name="ent03" pos="3.85 0.291 0" euler="0 0 0">
@@ -88,8 +88,8 @@
       <geom name="ent10_bottom" type="box" pos="0 0 0.015" size="0.383 0.3415 0.015" rgba="0.852 0.8892 0.8867 1"/>
       <geom name="ent10_col" type="box" pos="0 0 0.9" size="0.413 0.3715 0.9" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent10_door" pos="-0.413 0.3715 0">
-        <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent10_door" type="box" pos="0.413 0.015 0.9" size="0.413 0.015 0.9" rgba="0.7242 0.7558 0.7537 1"/>
+        <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="44.32" armature="1.0"/>
+        <geom name="ent10_door" type="box" pos="0.413 0.015 0.9" size="0.413 0.015 0.9" rgba="0.7242 0.7558 0.7537 1" mass="1"/>
       </body>
     </body>
     <body name="ent11" pos="4.3465 0.2115 0.92" euler="0 0 0">
@@ -100,8 +100,8 @@
       <geom name="ent11_bottom" type="box" pos="0 0 0.015" size="0.261 0.1815 0.015" rgba="0.1745 0.0836 0.1287 1"/>
       <geom name="ent11_col" type="box" pos="0 0 0.16" size="0.291 0.2115 0.16" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent11_door" pos="-0.291 0.2115 0">
-        <joint name="ent11_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent11_door" type="box" pos="0.291 0.015 0.16" size="0.291 0.015 0.16" rgba="0.1483 0.071 0.1094 1"/>
+        <joint name="ent11_joint" type="hinge" axis="0 0 1" damping="42.2" armature="1.0"/>
+        <geom name="ent11_door" type="box" pos="0.291 0.015 0.16" size="0.291 0.015 0.16" rgba="0.1483 0.071 0.1094 1" mass="1"/>
       </body>
     </body>
     <body name="ent12" pos="0.268 2.9 0" euler="0 0 -1.5708">
@@ -112,8 +112,8 @@
       <geom name="ent12_bottom" type="box" pos="0 0 0.015" size="0.2915 0.238 0.015" rgba="0.619 0.561 0.4284 1"/>
       <geom name="ent12_col" type="box" pos="0 0 0.425" size="0.3215 0.268 0.425" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent12_door" pos="-0.3215 0.268 0">
-        <joint name="ent12_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent12_door" type="box" pos="0.3215 0.015 0.425" size="0.3215 0.015 0.425" rgba="0.5261 0.4769 0.3641 1"/>
+        <joint name="ent12_joint" type="hinge" axis="0 0 1" damping="42.67" armature="1.0"/>
+        <geom name="ent12_door" type="box" pos="0.3215 0.015 0.425" size="0.3215 0.015 0.425" rgba="0.5261 0.4769 0.3641 1" mass="1"/>
       </body>
     </body>
     <body name="ent13" pos="1.15 0.277 0" euler="0 0 0">
@@ -124,9 +124,9 @@
       <geom name="ent13_bottom" type="box" pos="0 0 0.015" size="0.2745 0.247 0.015" rgba="0.5985 0.3706 0.3662 1"/>
       <geom name="ent13_col" type="box" pos="0 0 0.35" size="0.3045 0.277 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent13_door" pos="0 0 0">
-        <joint name="ent13_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent13_front" type="box" pos="0 0.292 0.35" size="0.3045 0.015 0.35" rgba="0.5087 0.315 0.3113 1"/>
-        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.2445 0.247 0.015" rgba="0.419 0.2594 0.2563 1"/>
+        <joint name="ent13_joint" type="slide" axis="0 1 0" damping="56.57" armature="1.0"/>
+        <geom name="ent13_front" type="box" pos="0 0.292 0.35" size="0.3045 0.015 0.35" rgba="0.5087 0.315 0.3113 1" mass="0.5"/>
+        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.2445 0.247 0.015" rgba="0.419 0.2594 0.2563 1" mass="0.5"/>
       </body>
     </body>
     <body name="ent14" pos="2.65 5.219 0" euler="0 0 3.1416">
@@ -137,9 +137,9 @@
       <geom name="ent14_bottom" type="box" pos="0 0 0.015" size="0.279 0.251 0.015" rgba="0.614 0.4149 0.3134 1"/>
       <geom name="ent14_col" type="box" pos="0 0 0.35" size="0.309 0.281 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent14_door" pos="0 0 0">
-        <joint name="ent14_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent14_front" type="box" pos="0 0.296 0.35" size="0.309 0.015 0.35" rgba="0.5219 0.3526 0.2664 1"/>
-        <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.249 0.251 0.015" rgba="0.4298 0.2904 0.2194 1"/>
+        <joint name="ent14_joint" type="slide" axis="0 1 0" damping="56.57" armature="1.0"/>
+        <geom name="ent14_front" type="box" pos="0 0.296 0.35" size="0.309 0.015 0.35" rgba="0.5219 0.3526 0.2664 1" mass="0.5"/>
+        <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.249 0.251 0.015" rgba="0.4298 0.2904 0.2194 1" mass="0.5"/>
       </body>
     </body>
     <body name="ent15" mocap="true" pos="4.3577 4.9397 0.95" euler="0 0 3.1416">

@@ -41,8 +41,8 @@
       <geom name="ent01_col" type="box" pos="0 0 0.46" size="0.4 0.2755 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
     <body name="ent02" pos="0.288 1.85 0" euler="0 0 -1.5708">
-      <geom name="ent02_v0" type="box" pos="0 0 0.46" size="0.3715 0.288 0.46" rgba="0.124 0.1952 0.1474 1"/>
-      <geom name="ent02_v1" type="box" pos="0 0 0.93" size="0.3415 0.258 0.01" rgba="0.0992 0.1561 0.1179 1"/>
+      <geom name="ent02_v0" type="box" pos="0 0 0.45" size="0.3715 0.288 0.45" rgba="0.124 0.1952 0.1474 1"/>
+      <geom name="ent02_v1" type="box" pos="0 0 0.91" size="0.3415 0.258 0.01" rgba="0.0992 0.1561 0.1179 1"/>
       <geom name="ent02_col" type="box" pos="0 0 0.46" size="0.3715 0.288 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
     <body name="ent03" pos="2.8 0.332 0" euler="0 0 0">
@@ -88,8 +88,8 @@
       <geom name="ent10_bottom" type="box" pos="0 0 0.015" size="0.376 0.3355 0.015" rgba="0.8549 0.9503 0.974 1"/>
       <geom name="ent10_col" type="box" pos="0 0 0.9" size="0.406 0.3655 0.9" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent10_door" pos="-0.406 0.3655 0">
-        <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent10_door" type="box" pos="0.406 0.015 0.9" size="0.406 0.015 0.9" rgba="0.7267 0.8077 0.8279 1"/>
+        <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="44.18" armature="1.0"/>
+        <geom name="ent10_door" type="box" pos="0.406 0.015 0.9" size="0.406 0.015 0.9" rgba="0.7267 0.8077 0.8279 1" mass="1"/>
       </body>
     </body>
     <body name="ent11" pos="3.5765 0.193 0.92" euler="0 0 0">
@@ -100,8 +100,8 @@
       <geom name="ent11_bottom" type="box" pos="0 0 0.015" size="0.2355 0.163 0.015" rgba="0.1123 0.2178 0.136 1"/>
       <geom name="ent11_col" type="box" pos="0 0 0.16" size="0.2655 0.193 0.16" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent11_door" pos="-0.2655 0.193 0">
-        <joint name="ent11_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent11_door" type="box" pos="0.2655 0.015 0.16" size="0.2655 0.015 0.16" rgba="0.0954 0.1851 0.1156 1"/>
+        <joint name="ent11_joint" type="hinge" axis="0 0 1" damping="41.84" armature="1.0"/>
+        <geom name="ent11_door" type="box" pos="0.2655 0.015 0.16" size="0.2655 0.015 0.16" rgba="0.0954 0.1851 0.1156 1" mass="1"/>
       </body>
     </body>
     <body name="ent12" pos="4.722 2.2 0" euler="0 0 1.5708">
@@ -112,8 +112,8 @@
       <geom name="ent12_bottom" type="box" pos="0 0 0.015" size="0.3035 0.248 0.015" rgba="0.6 0.4618 0.4154 1"/>
       <geom name="ent12_col" type="box" pos="0 0 0.425" size="0.3335 0.278 0.425" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent12_door" pos="-0.3335 0.278 0">
-        <joint name="ent12_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent12_door" type="box" pos="0.3335 0.015 0.425" size="0.3335 0.015 0.425" rgba="0.51 0.3925 0.3531 1"/>
+        <joint name="ent12_joint" type="hinge" axis="0 0 1" damping="42.86" armature="1.0"/>
+        <geom name="ent12_door" type="box" pos="0.3335 0.015 0.425" size="0.3335 0.015 0.425" rgba="0.51 0.3925 0.3531 1" mass="1"/>
       </body>
     </body>
     <body name="ent13" pos="1.95 4.9955 0" euler="0 0 3.1416">
@@ -124,9 +124,9 @@
       <geom name="ent13_bottom" type="box" pos="0 0 0.015" size="0.25 0.2245 0.015" rgba="0.5346 0.4962 0.3482 1"/>
       <geom name="ent13_col" type="box" pos="0 0 0.35" size="0.28 0.2545 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent13_door" pos="0 0 0">
-        <joint name="ent13_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent13_front" type="box" pos="0 0.2695 0.35" size="0.28 0.015 0.35" rgba="0.4544 0.4217 0.296 1"/>
-        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.22 0.2245 0.015" rgba="0.3742 0.3473 0.2437 1"/>
+        <joint name="ent13_joint" type="slide" axis="0 1 0" damping="56.57" armature="1.0"/>
+        <geom name="ent13_front" type="box" pos="0 0.2695 0.35" size="0.28 0.015 0.35" rgba="0.4544 0.4217 0.296 1" mass="0.5"/>
+        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.22 0.2245 0.015" rgba="0.3742 0.3473 0.2437 1" mass="0.5"/>
       </body>
     </body>
     <body name="ent14" pos="0 0 -50" euler="0 0 0">
@@ -137,9 +137,9 @@
       <geom name="ent14_bottom" type="box" pos="0 0 0.015" size="0.12 0.12 0.015" rgba="0.5 0.5 0.5 1"/>
       <geom name="ent14_col" type="box" pos="0 0 0.15" size="0.15 0.15 0.15" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent14_door" pos="0 0 0">
-        <joint name="ent14_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent14_front" type="box" pos="0 0.165 0.15" size="0.15 0.015 0.15" rgba="0.425 0.425 0.425 1"/>
-        <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.09 0.12 0.015" rgba="0.35 0.35 0.35 1"/>
+        <joint name="ent14_joint" type="slide" axis="0 1 0" damping="56.57" armature="1.0"/>
+        <geom name="ent14_front" type="box" pos="0 0.165 0.15" size="0.15 0.015 0.15" rgba="0.425 0.425 0.425 1" mass="0.5"/>
+        <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.09 0.12 0.015" rgba="0.35 0.35 0.35 1" mass="0.5"/>
       </body>
     </body>
     <body name="ent15" mocap="true" pos="4.5567 0.6333 0.956" euler="0 0 1.5708">
@@ -218,7 +218,7 @@
       <geom name="ent33_box" type="box" pos="0 0 -50" size="0.041 0.041 0.041" rgba="0.797 0.0219 0.1332 1"/>
       <geom name="ent33_ell" type="ellipsoid" pos="0 0 0" size="0.041 0.041 0.041" rgba="0.797 0.0219 0.1332 1"/>
     </body>
-    <body name="ent34" mocap="true" pos="0.159 1.6223 1.0565" euler="0 0 -1.5708">
+    <body name="ent34" mocap="true" pos="0.159 1.6223 1.0365" euler="0 0 -1.5708">
       <geom name="ent34_box" type="box" pos="0 0 -50" size="0.106 0.085 0.1165" rgba="0.6361 0.5424 0.6227 1"/>
       <geom name="ent34_ell" type="ellipsoid" pos="0 0 0" size="0.106 0.085 0.1165" rgba="0.6361 0.5424 0.6227 1"/>
     </body>

@@ -41,8 +41,8 @@
       <geom name="ent01_col" type="box" pos="0 0 0.46" size="0.467 0.322 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
     <body name="ent02" pos="5.4385 1.4 0" euler="0 0 1.5708">
-      <geom name="ent02_v0" type="box" pos="0 0 0.46" size="0.402 0.3115 0.46" rgba="0.1935 0.162 0.1788 1"/>
-      <geom name="ent02_v1" type="box" pos="0 0 0.93" size="0.372 0.2815 0.01" rgba="0.1548 0.1296 0.1431 1"/>
+      <geom name="ent02_v0" type="box" pos="0 0 0.45" size="0.402 0.3115 0.45" rgba="0.1935 0.162 0.1788 1"/>
+      <geom name="ent02_v1" type="box" pos="0 0 0.91" size="0.372 0.2815 0.01" rgba="0.1548 0.1296 0.1431 1"/>
       <geom name="ent02_col" type="box" pos="0 0 0.46" size="0.402 0.3115 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
     <body name="ent03" pos="2.1 0.328 0" euler="0 0 0">
@@ -88,8 +88,8 @@
       <geom name="ent10_bottom" type="box" pos="0 0 0.015" size="0.341 0.304 0.015" rgba="0.9408 0.9068 0.8513 1"/>
       <geom name="ent10_col" type="box" pos="0 0 0.9" size="0.371 0.334 0.9" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent10_door" pos="-0.371 0.334 0">
-        <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent10_door" type="box" pos="0.371 0.015 0.9" size="0.371 0.015 0.9" rgba="0.7997 0.7708 0.7236 1"/>
+        <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="43.52" armature="1.0"/>
+        <geom name="ent10_door" type="box" pos="0.371 0.015 0.9" size="0.371 0.015 0.9" rgba="0.7997 0.7708 0.7236 1" mass="1"/>
       </body>
     </body>
     <body name="ent11" pos="5.3605 0.175 0.92" euler="0 0 0">
@@ -100,8 +100,8 @@
       <geom name="ent11_bottom" type="box" pos="0 0 0.015" size="0.2105 0.145 0.015" rgba="0.1925 0.1635 0.2055 1"/>
       <geom name="ent11_col" type="box" pos="0 0 0.16" size="0.2405 0.175 0.16" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent11_door" pos="-0.2405 0.175 0">
-        <joint name="ent11_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent11_door" type="box" pos="0.2405 0.015 0.16" size="0.2405 0.015 0.16" rgba="0.1636 0.139 0.1747 1"/>
+        <joint name="ent11_joint" type="hinge" axis="0 0 1" damping="41.51" armature="1.0"/>
+        <geom name="ent11_door" type="box" pos="0.2405 0.015 0.16" size="0.2405 0.015 0.16" rgba="0.1636 0.139 0.1747 1" mass="1"/>
       </body>
     </body>
     <body name="ent12" pos="5.507 2.8 0" euler="0 0 1.5708">
@@ -112,8 +112,8 @@
       <geom name="ent12_bottom" type="box" pos="0 0 0.015" size="0.2615 0.213 0.015" rgba="0.5796 0.4767 0.3859 1"/>
       <geom name="ent12_col" type="box" pos="0 0 0.425" size="0.2915 0.243 0.425" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent12_door" pos="-0.2915 0.243 0">
-        <joint name="ent12_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent12_door" type="box" pos="0.2915 0.015 0.425" size="0.2915 0.015 0.425" rgba="0.4926 0.4052 0.328 1"/>
+        <joint name="ent12_joint" type="hinge" axis="0 0 1" damping="42.21" armature="1.0"/>
+        <geom name="ent12_door" type="box" pos="0.2915 0.015 0.425" size="0.2915 0.015 0.425" rgba="0.4926 0.4052 0.328 1" mass="1"/>
       </body>
     </body>
     <body name="ent13" pos="4.1 5.5055 0" euler="0 0 3.1416">
@@ -124,9 +124,9 @@
       <geom name="ent13_bottom" type="box" pos="0 0 0.015" size="0.239 0.2145 0.015" rgba="0.5825 0.4789 0.3329 1"/>
       <geom name="ent13_col" type="box" pos="0 0 0.35" size="0.269 0.2445 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent13_door" pos="0 0 0">
-        <joint name="ent13_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent13_front" type="box" pos="0 0.2595 0.35" size="0.269 0.015 0.35" rgba="0.4951 0.4071 0.283 1"/>
-        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.209 0.2145 0.015" rgba="0.4077 0.3352 0.2331 1"/>
+        <joint name="ent13_joint" type="slide" axis="0 1 0" damping="56.57" armature="1.0"/>
+        <geom name="ent13_front" type="box" pos="0 0.2595 0.35" size="0.269 0.015 0.35" rgba="0.4951 0.4071 0.283 1" mass="0.5"/>
+        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.209 0.2145 0.015" rgba="0.4077 0.3352 0.2331 1" mass="0.5"/>
       </body>
     </body>
     <body name="ent14" pos="4.8 5.5355 0" euler="0 0 3.1416">
@@ -137,9 +137,9 @@
       <geom name="ent14_bottom" type="box" pos="0 0 0.015" size="0.206 0.1845 0.015" rgba="0.5968 0.352 0.3621 1"/>
       <geom name="ent14_col" type="box" pos="0 0 0.35" size="0.236 0.2145 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent14_door" pos="0 0 0">
-        <joint name="ent14_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent14_front" type="box" pos="0 0.2295 0.35" size="0.236 0.015 0.35" rgba="0.5073 0.2992 0.3078 1"/>
-        <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.176 0.1845 0.015" rgba="0.4178 0.2464 0.2535 1"/>
+        <joint name="ent14_joint" type="slide" axis="0 1 0" damping="56.57" armature="1.0"/>
+        <geom name="ent14_front" type="box" pos="0 0.2295 0.35" size="0.236 0.015 0.35" rgba="0.5073 0.2992 0.3078 1" mass="0.5"/>
+        <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.176 0.1845 0.015" rgba="0.4178 0.2464 0.2535 1" mass="0.5"/>
       </body>
     </body>
     <body name="ent15" mocap="true" pos="0.251 4.85 0.949" euler="0 0 -1.5708">
@@ -190,7 +190,7 @@
       <geom name="ent26_box" type="box" pos="0 0 0" size="0.084 0.02 0.01" rgba="0.777 0.7655 0.7817 1"/>
       <geom name="ent26_ell" type="ellipsoid" pos="0 0 -50" size="0.084 0.02 0.01" rgba="0.777 0.7655 0.7817 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="5.5793 1.648 1.052" euler="0 0 1.5708">
+    <body name="ent27" mocap="true" pos="5.5793 1.648 1.032" euler="0 0 1.5708">
       <geom name="ent27_box" type="box" pos="0 0 -50" size="0.1015 0.0815 0.112" rgba="0.5354 0.5637 0.7277 1"/>
       <geom name="ent27_ell" type="ellipsoid" pos="0 0 0" size="0.1015 0.0815 0.112" rgba="0.5354 0.5637 0.7277 1"/>
     </body>

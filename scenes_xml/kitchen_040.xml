@@ -41,8 +41,8 @@
       <geom name="ent01_col" type="box" pos="0 0 0.46" size="0.4795 0.3305 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
     <body name="ent02" pos="5.6755 3.05 0" euler="0 0 1.5708">
-      <geom name="ent02_v0" type="box" pos="0 0 0.46" size="0.4185 0.3245 0.46" rgba="0.2529 0.2069 0.2155 1"/>
-      <geom name="ent02_v1" type="box" pos="0 0 0.93" size="0.3885 0.2945 0.01" rgba="0.2023 0.1656 0.1724 1"/>
+      <geom name="ent02_v0" type="box" pos="0 0 0.45" size="0.4185 0.3245 0.45" rgba="0.2529 0.2069 0.2155 1"/>
+      <geom name="ent02_v1" type="box" pos="0 0 0.91" size="0.3885 0.2945 0.01" rgba="0.2023 0.1656 0.1724 1"/>
       <geom name="ent02_col" type="box" pos="0 0 0.46" size="0.4185 0.3245 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
     <body name="ent03" pos="4.2 4.425 0" euler="0 0 3.1416">
@@ -88,8 +88,8 @@
       <geom name="ent10_bottom" type="box" pos="0 0 0.015" size="0.322 0.287 0.015" rgba="0.953 0.9335 0.98 1"/>
       <geom name="ent10_col" type="box" pos="0 0 0.9" size="0.352 0.317 0.9" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent10_door" pos="-0.352 0.317 0">
-        <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent10_door" type="box" pos="0.352 0.015 0.9" size="0.352 0.015 0.9" rgba="0.8101 0.7935 0.833 1"/>
+        <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="43.18" armature="1.0"/>
+        <geom name="ent10_door" type="box" pos="0.352 0.015 0.9" size="0.352 0.015 0.9" rgba="0.8101 0.7935 0.833 1" mass="1"/>
       </body>
     </body>
     <body name="ent11" pos="4.2695 0.2275 0.92" euler="0 0 0">
@@ -100,8 +100,8 @@
       <geom name="ent11_bottom" type="box" pos="0 0 0.015" size="0.2825 0.1975 0.015" rgba="0.1052 0.075 0.1663 1"/>
       <geom name="ent11_col" type="box" pos="0 0 0.16" size="0.3125 0.2275 0.16" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent11_door" pos="-0.3125 0.2275 0">
-        <joint name="ent11_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent11_door" type="box" pos="0.3125 0.015 0.16" size="0.3125 0.015 0.16" rgba="0.0894 0.0638 0.1413 1"/>
+        <joint name="ent11_joint" type="hinge" axis="0 0 1" damping="42.52" armature="1.0"/>
+        <geom name="ent11_door" type="box" pos="0.3125 0.015 0.16" size="0.3125 0.015 0.16" rgba="0.0894 0.0638 0.1413 1" mass="1"/>
       </body>
     </body>
     <body name="ent12" pos="0.2495 4 0" euler="0 0 -1.5708">
@@ -112,8 +112,8 @@
       <geom name="ent12_bottom" type="box" pos="0 0 0.015" size="0.2695 0.2195 0.015" rgba="0.5845 0.4749 0.3505 1"/>
       <geom name="ent12_col" type="box" pos="0 0 0.425" size="0.2995 0.2495 0.425" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent12_door" pos="-0.2995 0.2495 0">
-        <joint name="ent12_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent12_door" type="box" pos="0.2995 0.015 0.425" size="0.2995 0.015 0.425" rgba="0.4968 0.4037 0.2979 1"/>
+        <joint name="ent12_joint" type="hinge" axis="0 0 1" damping="42.32" armature="1.0"/>
+        <geom name="ent12_door" type="box" pos="0.2995 0.015 0.425" size="0.2995 0.015 0.425" rgba="0.4968 0.4037 0.2979 1" mass="1"/>
       </body>
     </body>
     <body name="ent13" pos="0.2705 2.75 0" euler="0 0 -1.5708">
@@ -124,9 +124,9 @@
       <geom name="ent13_bottom" type="box" pos="0 0 0.015" size="0.2675 0.2405 0.015" rgba="0.593 0.4444 0.2471 1"/>
       <geom name="ent13_col" type="box" pos="0 0 0.35" size="0.2975 0.2705 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent13_door" pos="0 0 0">
-        <joint name="ent13_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent13_front" type="box" pos="0 0.2855 0.35" size="0.2975 0.015 0.35" rgba="0.5041 0.3777 0.21 1"/>
-        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.2375 0.2405 0.015" rgba="0.4151 0.3111 0.173 1"/>
+        <joint name="ent13_joint" type="slide" axis="0 1 0" damping="56.57" armature="1.0"/>
+        <geom name="ent13_front" type="box" pos="0 0.2855 0.35" size="0.2975 0.015 0.35" rgba="0.5041 0.3777 0.21 1" mass="0.5"/>
+        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.2375 0.2405 0.015" rgba="0.4151 0.3111 0.173 1" mass="0.5"/>
       </body>
     </body>
     <body name="ent14" pos="0 0 -50" euler="0 0 0">
@@ -137,9 +137,9 @@
       <geom name="ent14_bottom" type="box" pos="0 0 0.015" size="0.12 0.12 0.015" rgba="0.5 0.5 0.5 1"/>
       <geom name="ent14_col" type="box" pos="0 0 0.15" size="0.15 0.15 0.15" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent14_door" pos="0 0 0">
-        <joint name="ent14_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent14_front" type="box" pos="0 0.165 0.15" size="0.15 0.015 0.15" rgba="0.425 0.425 0.425 1"/>
-        <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.09 0.12 0.015" rgba="0.35 0.35 0.35 1"/>
+        <joint name="ent14_joint" type="slide" axis="0 1 0" damping="56.57" armature="1.0"/>
+        <geom name="ent14_front" type="box" pos="0 0.165 0.15" size="0.15 0.015 0.15" rgba="0.425 0.425 0.425 1" mass="0.5"/>
+        <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.09 0.12 0.015" rgba="0.35 0.35 0.35 1" mass="0.5"/>
       </body>
     </body>
     <body name="ent15" mocap="true" pos="0.2553 1.15 0.9615" euler="0 0 -1.5708">
@@ -182,7 +182,7 @@
       <geom name="ent24_box" type="box" pos="0 0 0" size="0.048 0.048 0.053" rgba="0.8755 0.8703 0.782 1"/>
       <geom name="ent24_ell" type="ellipsoid" pos="0 0 -50" size="0.048 0.048 0.053" rgba="0.8755 0.8703 0.782 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="5.8227 2.791 1.04" euler="0 0 1.5708">
+    <body name="ent25" mocap="true" pos="5.8227 2.791 1.02" euler="0 0 1.5708">
       <geom name="ent25_box" type="box" pos="0 0 -50" size="0.091 0.0725 0.1" rgba="0.5921 0.6467 0.7201 1"/>
       <geom name="ent25_ell" type="ellipsoid" pos="0 0 0" size="0.091 0.0725 0.1" rgba="0.5921 0.6467 0.7201 1"/>
     </body>

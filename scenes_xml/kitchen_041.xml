@@ -41,8 +41,8 @@
       <geom name="ent01_col" type="box" pos="0 0 0.46" size="0.4805 0.331 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
     <body name="ent02" pos="0.7 0.318 0" euler="0 0 0">
-      <geom name="ent02_v0" type="box" pos="0 0 0.46" size="0.4105 0.318 0.46" rgba="0.1507 0.2541 0.1715 1"/>
-      <geom name="ent02_v1" type="box" pos="0 0 0.93" size="0.3805 0.288 0.01" rgba="0.1206 0.2033 0.1372 1"/>
+      <geom name="ent02_v0" type="box" pos="0 0 0.45" size="0.4105 0.318 0.45" rgba="0.1507 0.2541 0.1715 1"/>
+      <geom name="ent02_v1" type="box" pos="0 0 0.91" size="0.3805 0.288 0.01" rgba="0.1206 0.2033 0.1372 1"/>
       <geom name="ent02_col" type="box" pos="0 0 0.46" size="0.4105 0.318 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
     <body name="ent03" pos="4.6635 3.7 0" euler="0 0 1.5708">
@@ -88,8 +88,8 @@
       <geom name="ent10_bottom" type="box" pos="0 0 0.015" size="0.317 0.2825 0.015" rgba="0.9678 0.9364 0.901 1"/>
       <geom name="ent10_col" type="box" pos="0 0 0.9" size="0.347 0.3125 0.9" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent10_door" pos="-0.347 0.3125 0">
-        <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent10_door" type="box" pos="0.347 0.015 0.9" size="0.347 0.015 0.9" rgba="0.8226 0.796 0.7659 1"/>
+        <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="43.09" armature="1.0"/>
+        <geom name="ent10_door" type="box" pos="0.347 0.015 0.9" size="0.347 0.015 0.9" rgba="0.8226 0.796 0.7659 1" mass="1"/>
       </body>
     </body>
     <body name="ent11" pos="4.772 4.1695 0.92" euler="0 0 1.5708">
@@ -100,8 +100,8 @@
       <geom name="ent11_bottom" type="box" pos="0 0 0.015" size="0.284 0.198 0.015" rgba="0.0978 0.1896 0.2442 1"/>
       <geom name="ent11_col" type="box" pos="0 0 0.16" size="0.314 0.228 0.16" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent11_door" pos="-0.314 0.228 0">
-        <joint name="ent11_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent11_door" type="box" pos="0.314 0.015 0.16" size="0.314 0.015 0.16" rgba="0.0831 0.1611 0.2076 1"/>
+        <joint name="ent11_joint" type="hinge" axis="0 0 1" damping="42.55" armature="1.0"/>
+        <geom name="ent11_door" type="box" pos="0.314 0.015 0.16" size="0.314 0.015 0.16" rgba="0.0831 0.1611 0.2076 1" mass="1"/>
       </body>
     </body>
     <body name="ent12" pos="1.5 4.7255 0" euler="0 0 3.1416">
@@ -112,8 +112,8 @@
       <geom name="ent12_bottom" type="box" pos="0 0 0.015" size="0.2995 0.2445 0.015" rgba="0.6629 0.462 0.4329 1"/>
       <geom name="ent12_col" type="box" pos="0 0 0.425" size="0.3295 0.2745 0.425" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent12_door" pos="-0.3295 0.2745 0">
-        <joint name="ent12_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent12_door" type="box" pos="0.3295 0.015 0.425" size="0.3295 0.015 0.425" rgba="0.5634 0.3927 0.368 1"/>
+        <joint name="ent12_joint" type="hinge" axis="0 0 1" damping="42.8" armature="1.0"/>
+        <geom name="ent12_door" type="box" pos="0.3295 0.015 0.425" size="0.3295 0.015 0.425" rgba="0.5634 0.3927 0.368 1" mass="1"/>
       </body>
     </body>
     <body name="ent13" pos="4.65 0.233 0" euler="0 0 0">
@@ -124,9 +124,9 @@
       <geom name="ent13_bottom" type="box" pos="0 0 0.015" size="0.2265 0.203 0.015" rgba="0.4912 0.4676 0.2312 1"/>
       <geom name="ent13_col" type="box" pos="0 0 0.35" size="0.2565 0.233 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent13_door" pos="0 0 0">
-        <joint name="ent13_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent13_front" type="box" pos="0 0.248 0.35" size="0.2565 0.015 0.35" rgba="0.4175 0.3974 0.1965 1"/>
-        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.1965 0.203 0.015" rgba="0.3439 0.3273 0.1618 1"/>
+        <joint name="ent13_joint" type="slide" axis="0 1 0" damping="56.57" armature="1.0"/>
+        <geom name="ent13_front" type="box" pos="0 0.248 0.35" size="0.2565 0.015 0.35" rgba="0.4175 0.3974 0.1965 1" mass="0.5"/>
+        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.1965 0.203 0.015" rgba="0.3439 0.3273 0.1618 1" mass="0.5"/>
       </body>
     </body>
     <body name="ent14" pos="0 0 -50" euler="0 0 0">
@@ -137,9 +137,9 @@
       <geom name="ent14_bottom" type="box" pos="0 0 0.015" size="0.12 0.12 0.015" rgba="0.5 0.5 0.5 1"/>
       <geom name="ent14_col" type="box" pos="0 0 0.15" size="0.15 0.15 0.15" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent14_door" pos="0 0 0">
-        <joint name="ent14_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent14_front" type="box" pos="0 0.165 0.15" size="0.15 0.015 0.15" rgba="0.425 0.425 0.425 1"/>
-        <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.09 0.12 0.015" rgba="0.35 0.35 0.35 1"/>
+        <joint name="ent14_joint" type="slide" axis="0 1 0" damping="56.57" armature="1.0"/>
+        <geom name="ent14_front" type="box" pos="0 0.165 0.15" size="0.15 0.015 0.15" rgba="0.425 0.425 0.425 1" mass="0.5"/>
+        <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.09 0.12 0.015" rgba="0.35 0.35 0.35 1" mass="0.5"/>
       </body>
     </body>
     <body name="ent15" mocap="true" pos="4.4735 2.1703 0.953" euler="0 0 1.5708">
@@ -218,7 +218,7 @@
       <geom name="ent33_box" type="box" pos="0 0 -50" size="0.0265 0.0265 0.0525" rgba="0.934 0.9579 0.9454 1"/>
       <geom name="ent33_ell" type="ellipsoid" pos="0 0 0" size="0.0265 0.0265 0.0525" rgba="0.934 0.9579 0.9454 1"/>
     </body>
-    <body name="ent34" mocap="true" pos="0.9537 0.462 1.046" euler="0 0 0">
+    <body name="ent34" mocap="true" pos="0.9537 0.462 1.026" euler="0 0 0">
       <geom name="ent34_box" type="box" pos="0 0 -50" size="0.0965 0.077 0.106" rgba="0.6201 0.5298 0.7205 1"/>
       <geom name="ent34_ell" type="ellipsoid" pos="0 0 0" size="0.0965 0.077 0.106" rgba="0.6201 0.5298 0.7205 1"/>
     </body>

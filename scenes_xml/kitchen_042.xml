@@ -41,8 +41,8 @@
       <geom name="ent01_col" type="box" pos="0 0 0.46" size="0.4335 0.299 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
     <body name="ent02" pos="0.5 0.299 0" euler="0 0 0">
-      <geom name="ent02_v0" type="box" pos="0 0 0.46" size="0.3855 0.299 0.46" rgba="0.2593 0.2265 0.2666 1"/>
-      <geom name="ent02_v1" type="box" pos="0 0 0.93" size="0.3555 0.269 0.01" rgba="0.2075 0.1812 0.2133 1"/>
+      <geom name="ent02_v0" type="box" pos="0 0 0.45" size="0.3855 0.299 0.45" rgba="0.2593 0.2265 0.2666 1"/>
+      <geom name="ent02_v1" type="box" pos="0 0 0.91" size="0.3555 0.269 0.01" rgba="0.2075 0.1812 0.2133 1"/>
       <geom name="ent02_col" type="box" pos="0 0 0.46" size="0.3855 0.299 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
     <body name="ent03" pos="2.35 0.3085 0" euler="0 0 0">
@@ -88,8 +88,8 @@
       <geom name="ent10_bottom" type="box" pos="0 0 0.015" size="0.377 0.3365 0.015" rgba="0.9121 0.896 0.9513 1"/>
       <geom name="ent10_col" type="box" pos="0 0 0.9" size="0.407 0.3665 0.9" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent10_door" pos="-0.407 0.3665 0">
-        <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent10_door" type="box" pos="0.407 0.015 0.9" size="0.407 0.015 0.9" rgba="0.7753 0.7616 0.8086 1"/>
+        <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="44.2" armature="1.0"/>
+        <geom name="ent10_door" type="box" pos="0.407 0.015 0.9" size="0.407 0.015 0.9" rgba="0.7753 0.7616 0.8086 1" mass="1"/>
       </body>
     </body>
     <body name="ent11" pos="1.3535 3.7815 0.92" euler="0 0 3.1416">
@@ -100,8 +100,8 @@
       <geom name="ent11_bottom" type="box" pos="0 0 0.015" size="0.2705 0.1885 0.015" rgba="0.1659 0.0874 0.2038 1"/>
       <geom name="ent11_col" type="box" pos="0 0 0.16" size="0.3005 0.2185 0.16" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent11_door" pos="-0.3005 0.2185 0">
-        <joint name="ent11_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent11_door" type="box" pos="0.3005 0.015 0.16" size="0.3005 0.015 0.16" rgba="0.141 0.0743 0.1733 1"/>
+        <joint name="ent11_joint" type="hinge" axis="0 0 1" damping="42.34" armature="1.0"/>
+        <geom name="ent11_door" type="box" pos="0.3005 0.015 0.16" size="0.3005 0.015 0.16" rgba="0.141 0.0743 0.1733 1" mass="1"/>
       </body>
     </body>
     <body name="ent12" pos="4.8 0.281 0" euler="0 0 0">
@@ -112,8 +112,8 @@
       <geom name="ent12_bottom" type="box" pos="0 0 0.015" size="0.3075 0.251 0.015" rgba="0.5624 0.5287 0.4366 1"/>
       <geom name="ent12_col" type="box" pos="0 0 0.425" size="0.3375 0.281 0.425" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent12_door" pos="-0.3375 0.281 0">
-        <joint name="ent12_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent12_door" type="box" pos="0.3375 0.015 0.425" size="0.3375 0.015 0.425" rgba="0.4781 0.4494 0.3711 1"/>
+        <joint name="ent12_joint" type="hinge" axis="0 0 1" damping="42.93" armature="1.0"/>
+        <geom name="ent12_door" type="box" pos="0.3375 0.015 0.425" size="0.3375 0.015 0.425" rgba="0.4781 0.4494 0.3711 1" mass="1"/>
       </body>
     </body>
     <body name="ent13" pos="0.26 3.65 0" euler="0 0 -1.5708">
@@ -124,9 +124,9 @@
       <geom name="ent13_bottom" type="box" pos="0 0 0.015" size="0.2565 0.23 0.015" rgba="0.4843 0.4511 0.3331 1"/>
       <geom name="ent13_col" type="box" pos="0 0 0.35" size="0.2865 0.26 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent13_door" pos="0 0 0">
-        <joint name="ent13_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent13_front" type="box" pos="0 0.275 0.35" size="0.2865 0.015 0.35" rgba="0.4117 0.3834 0.2832 1"/>
-        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.2265 0.23 0.015" rgba="0.339 0.3157 0.2332 1"/>
+        <joint name="ent13_joint" type="slide" axis="0 1 0" damping="56.57" armature="1.0"/>
+        <geom name="ent13_front" type="box" pos="0 0.275 0.35" size="0.2865 0.015 0.35" rgba="0.4117 0.3834 0.2832 1" mass="0.5"/>
+        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.2265 0.23 0.015" rgba="0.339 0.3157 0.2332 1" mass="0.5"/>
       </body>
     </body>
     <body name="ent14" pos="0 0 -50" euler="0 0 0">
@@ -137,9 +137,9 @@
       <geom name="ent14_bottom" type="box" pos="0 0 0.015" size="0.12 0.12 0.015" rgba="0.5 0.5 0.5 1"/>
       <geom name="ent14_col" type="box" pos="0 0 0.15" size="0.15 0.15 0.15" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent14_door" pos="0 0 0">
-        <joint name="ent14_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent14_front" type="box" pos="0 0.165 0.15" size="0.15 0.015 0.15" rgba="0.425 0.425 0.425 1"/>
-        <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.09 0.12 0.015" rgba="0.35 0.35 0.35 1"/>
+        <joint name="ent14_joint" type="slide" axis="0 1 0" damping="56.57" armature="1.0"/>
+        <geom name="ent14_front" type="box" pos="0 0.165 0.15" size="0.15 0.015 0.15" rgba="0.425 0.425 0.425 1" mass="0.5"/>
+        <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.09 0.12 0.015" rgba="0.35 0.35 0.35 1" mass="0.5"/>
       </body>
     </body>
     <body name="ent15" mocap="true" pos="6.2715 3.089 0.9425" euler="0 0 1.5708">
@@ -222,7 +222,7 @@
       <geom name="ent34_box" type="box" pos="0 0 -50" size="0.126 0.126 0.015" rgba="0.9128 0.98 0.98 1"/>
       <geom name="ent34_ell" type="ellipsoid" pos="0 0 0" size="0.126 0.126 0.015" rgba="0.9128 0.98 0.98 1"/>
     </body>
-    <body name="ent35" mocap="true" pos="0.263 0.1645 1.0475" euler="0 0 0">
+    <body name="ent35" mocap="true" pos="0.263 0.1645 1.0275" euler="0 0 0">
       <geom name="ent35_box" type="box" pos="0 0 -50" size="0.0975 0.078 0.1075" rgba="0.6337 0.5644 0.6934 1"/>
       <geom name="ent35_ell" type="ellipsoid" pos="0 0 0" size="0.0975 0.078 0.1075" rgba="0.6337 0.5644 0.6934 1"/>
     </body>

@@ -41,8 +41,8 @@
       <geom name="ent01_col" type="box" pos="0 0 0.46" size="0.4545 0.313 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
     <body name="ent02" pos="4.436 2.4 0" euler="0 0 1.5708">
-      <geom name="ent02_v0" type="box" pos="0 0 0.46" size="0.405 0.314 0.46" rgba="0.2256 0.2075 0.2388 1"/>
-      <geom name="ent02_v1" type="box" pos="0 0 0.93" size="0.375 0.284 0.01" rgba="0.1805 0.166 0.1911 1"/>
+      <geom name="ent02_v0" type="box" pos="0 0 0.45" size="0.405 0.314 0.45" rgba="0.2256 0.2075 0.2388 1"/>
+      <geom name="ent02_v1" type="box" pos="0 0 0.91" size="0.375 0.284 0.01" rgba="0.1805 0.166 0.1911 1"/>
       <geom name="ent02_col" type="box" pos="0 0 0.46" size="0.405 0.314 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
     <body name="ent03" pos="0.3135 2.8 0" euler="0 0 -1.5708">
@@ -88,8 +88,8 @@
       <geom name="ent10_bottom" type="box" pos="0 0 0.015" size="0.4115 0.3675 0.015" rgba="0.9451 0.8725 0.8691 1"/>
       <geom name="ent10_col" type="box" pos="0 0 0.9" size="0.4415 0.3975 0.9" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent10_door" pos="-0.4415 0.3975 0">
-        <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent10_door" type="box" pos="0.4415 0.015 0.9" size="0.4415 0.015 0.9" rgba="0.8033 0.7416 0.7388 1"/>
+        <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="44.9" armature="1.0"/>
+        <geom name="ent10_door" type="box" pos="0.4415 0.015 0.9" size="0.4415 0.015 0.9" rgba="0.8033 0.7416 0.7388 1" mass="1"/>
       </body>
     </body>
     <body name="ent11" pos="0.1905 1.8055 0.92" euler="0 0 -1.5708">
@@ -100,8 +100,8 @@
       <geom name="ent11_bottom" type="box" pos="0 0 0.015" size="0.232 0.1605 0.015" rgba="0.2149 0.2054 0.2399 1"/>
       <geom name="ent11_col" type="box" pos="0 0 0.16" size="0.262 0.1905 0.16" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent11_door" pos="-0.262 0.1905 0">
-        <joint name="ent11_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent11_door" type="box" pos="0.262 0.015 0.16" size="0.262 0.015 0.16" rgba="0.1826 0.1746 0.2039 1"/>
+        <joint name="ent11_joint" type="hinge" axis="0 0 1" damping="41.79" armature="1.0"/>
+        <geom name="ent11_door" type="box" pos="0.262 0.015 0.16" size="0.262 0.015 0.16" rgba="0.1826 0.1746 0.2039 1" mass="1"/>
       </body>
     </body>
     <body name="ent12" pos="0.9 0.266 0" euler="0 0 0">
@@ -112,8 +112,8 @@
       <geom name="ent12_bottom" type="box" pos="0 0 0.015" size="0.2895 0.236 0.015" rgba="0.5923 0.5207 0.3435 1"/>
       <geom name="ent12_col" type="box" pos="0 0 0.425" size="0.3195 0.266 0.425" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent12_door" pos="-0.3195 0.266 0">
-        <joint name="ent12_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent12_door" type="box" pos="0.3195 0.015 0.425" size="0.3195 0.015 0.425" rgba="0.5035 0.4426 0.2919 1"/>
+        <joint name="ent12_joint" type="hinge" axis="0 0 1" damping="42.64" armature="1.0"/>
+        <geom name="ent12_door" type="box" pos="0.3195 0.015 0.425" size="0.3195 0.015 0.425" rgba="0.5035 0.4426 0.2919 1" mass="1"/>
       </body>
     </body>
     <body name="ent13" pos="4.491 4.15 0" euler="0 0 1.5708">
@@ -124,9 +124,9 @@
       <geom name="ent13_bottom" type="box" pos="0 0 0.015" size="0.255 0.229 0.015" rgba="0.5793 0.4994 0.2761 1"/>
       <geom name="ent13_col" type="box" pos="0 0 0.35" size="0.285 0.259 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent13_door" pos="0 0 0">
-        <joint name="ent13_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent13_front" type="box" pos="0 0.274 0.35" size="0.285 0.015 0.35" rgba="0.4924 0.4245 0.2346 1"/>
-        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.225 0.229 0.015" rgba="0.4055 0.3496 0.1932 1"/>
+        <joint name="ent13_joint" type="slide" axis="0 1 0" damping="56.57" armature="1.0"/>
+        <geom name="ent13_front" type="box" pos="0 0.274 0.35" size="0.285 0.015 0.35" rgba="0.4924 0.4245 0.2346 1" mass="0.5"/>
+        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.225 0.229 0.015" rgba="0.4055 0.3496 0.1932 1" mass="0.5"/>
       </body>
     </body>
     <body name="ent14" pos="0.255 1 0" euler="0 0 -1.5708">
@@ -137,9 +137,9 @@
       <geom name="ent14_bottom" type="box" pos="0 0 0.015" size="0.2505 0.225 0.015" rgba="0.5905 0.4358 0.2572 1"/>
       <geom name="ent14_col" type="box" pos="0 0 0.35" size="0.2805 0.255 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent14_door" pos="0 0 0">
-        <joint name="ent14_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent14_front" type="box" pos="0 0.27 0.35" size="0.2805 0.015 0.35" rgba="0.5019 0.3705 0.2186 1"/>
-        <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.2205 0.225 0.015" rgba="0.4133 0.3051 0.1801 1"/>
+        <joint name="ent14_joint" type="slide" axis="0 1 0" damping="56.57" armature="1.0"/>
+        <geom name="ent14_front" type="box" pos="0 0.27 0.35" size="0.2805 0.015 0.35" rgba="0.5019 0.3705 0.2186 1" mass="0.5"/>
+        <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.2205 0.225 0.015" rgba="0.4133 0.3051 0.1801 1" mass="0.5"/>
       </body>
     </body>
     <body name="ent15" mocap="true" pos="4.5035 1.147 0.947" euler="0 0 1.5708">

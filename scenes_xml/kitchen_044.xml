@@ -41,8 +41,8 @@
       <geom name="ent01_col" type="box" pos="0 0 0.46" size="0.476 0.3275 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
     <body name="ent02" pos="0.5 0.2825 0" euler="0 0 0">
-      <geom name="ent02_v0" type="box" pos="0 0 0.46" size="0.3645 0.2825 0.46" rgba="0.2069 0.1589 0.2909 1"/>
-      <geom name="ent02_v1" type="box" pos="0 0 0.93" size="0.3345 0.2525 0.01" rgba="0.1656 0.1271 0.2327 1"/>
+      <geom name="ent02_v0" type="box" pos="0 0 0.45" size="0.3645 0.2825 0.45" rgba="0.2069 0.1589 0.2909 1"/>
+      <geom name="ent02_v1" type="box" pos="0 0 0.91" size="0.3345 0.2525 0.01" rgba="0.1656 0.1271 0.2327 1"/>
       <geom name="ent02_col" type="box" pos="0 0 0.46" size="0.3645 0.2825 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
     <body name="ent03" pos="4.3 4.698 0" euler="0 0 3.1416">
@@ -88,8 +88,8 @@
       <geom name="ent10_bottom" type="box" pos="0 0 0.015" size="0.364 0.3245 0.015" rgba="0.8657 0.885 0.9074 1"/>
       <geom name="ent10_col" type="box" pos="0 0 0.9" size="0.394 0.3545 0.9" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent10_door" pos="-0.394 0.3545 0">
-        <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent10_door" type="box" pos="0.394 0.015 0.9" size="0.394 0.015 0.9" rgba="0.7358 0.7522 0.7713 1"/>
+        <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="43.95" armature="1.0"/>
+        <geom name="ent10_door" type="box" pos="0.394 0.015 0.9" size="0.394 0.015 0.9" rgba="0.7358 0.7522 0.7713 1" mass="1"/>
       </body>
     </body>
     <body name="ent11" pos="3.578 4.8245 0.92" euler="0 0 3.1416">
@@ -100,8 +100,8 @@
       <geom name="ent11_bottom" type="box" pos="0 0 0.015" size="0.211 0.1455 0.015" rgba="0.1589 0.1804 0.2263 1"/>
       <geom name="ent11_col" type="box" pos="0 0 0.16" size="0.241 0.1755 0.16" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent11_door" pos="-0.241 0.1755 0">
-        <joint name="ent11_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent11_door" type="box" pos="0.241 0.015 0.16" size="0.241 0.015 0.16" rgba="0.135 0.1534 0.1923 1"/>
+        <joint name="ent11_joint" type="hinge" axis="0 0 1" damping="41.52" armature="1.0"/>
+        <geom name="ent11_door" type="box" pos="0.241 0.015 0.16" size="0.241 0.015 0.16" rgba="0.135 0.1534 0.1923 1" mass="1"/>
       </body>
     </body>
     <body name="ent12" pos="0.65 4.76 0" euler="0 0 3.1416">
@@ -112,8 +112,8 @@
       <geom name="ent12_bottom" type="box" pos="0 0 0.015" size="0.258 0.21 0.015" rgba="0.5952 0.4442 0.3148 1"/>
       <geom name="ent12_col" type="box" pos="0 0 0.425" size="0.288 0.24 0.425" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent12_door" pos="-0.288 0.24 0">
-        <joint name="ent12_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent12_door" type="box" pos="0.288 0.015 0.425" size="0.288 0.015 0.425" rgba="0.5059 0.3776 0.2676 1"/>
+        <joint name="ent12_joint" type="hinge" axis="0 0 1" damping="42.15" armature="1.0"/>
+        <geom name="ent12_door" type="box" pos="0.288 0.015 0.425" size="0.288 0.015 0.425" rgba="0.5059 0.3776 0.2676 1" mass="1"/>
       </body>
     </body>
     <body name="ent13" pos="6.482 0.95 0" euler="0 0 1.5708">
@@ -124,9 +124,9 @@
       <geom name="ent13_bottom" type="box" pos="0 0 0.015" size="0.265 0.238 0.015" rgba="0.5902 0.4163 0.3506 1"/>
       <geom name="ent13_col" type="box" pos="0 0 0.35" size="0.295 0.268 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent13_door" pos="0 0 0">
-        <joint name="ent13_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent13_front" type="box" pos="0 0.283 0.35" size="0.295 0.015 0.35" rgba="0.5016 0.3538 0.298 1"/>
-        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.235 0.238 0.015" rgba="0.4131 0.2914 0.2454 1"/>
+        <joint name="ent13_joint" type="slide" axis="0 1 0" damping="56.57" armature="1.0"/>
+        <geom name="ent13_front" type="box" pos="0 0.283 0.35" size="0.295 0.015 0.35" rgba="0.5016 0.3538 0.298 1" mass="0.5"/>
+        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.235 0.238 0.015" rgba="0.4131 0.2914 0.2454 1" mass="0.5"/>
       </body>
     </body>
     <body name="ent14" pos="0 0 -50" euler="0 0 0">
@@ -137,9 +137,9 @@
       <geom name="ent14_bottom" type="box" pos="0 0 0.015" size="0.12 0.12 0.015" rgba="0.5 0.5 0.5 1"/>
       <geom name="ent14_col" type="box" pos="0 0 0.15" size="0.15 0.15 0.15" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent14_door" pos="0 0 0">
-        <joint name="ent14_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent14_front" type="box" pos="0 0.165 0.15" size="0.15 0.015 0.15" rgba="0.425 0.425 0.425 1"/>
-        <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.09 0.12 0.015" rgba="0.35 0.35 0.35 1"/>
+        <joint name="ent14_joint" type="slide" axis="0 1 0" damping="56.57" armature="1.0"/>
+        <geom name="ent14_front" type="box" pos="0 0.165 0.15" size="0.15 0.015 0.15" rgba="0.425 0.425 0.425 1" mass="0.5"/>
+        <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.09 0.12 0.015" rgba="0.35 0.35 0.35 1" mass="0.5"/>
       </body>
     </body>
     <body name="ent15" mocap="true" pos="1.3827 4.4787 0.9525" euler="0 0 3.1416">
@@ -202,7 +202,7 @@
       <geom name="ent29_box" type="box" pos="0 0 0" size="0.155 0.0415 0.0105" rgba="0.1455 0.2226 0.2539 1"/>
       <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.155 0.0415 0.0105" rgba="0.1455 0.2226 0.2539 1"/>
     </body>
-    <body name="ent30" mocap="true" pos="0.277 0.4087 1.0415" euler="0 0 0">
+    <body name="ent30" mocap="true" pos="0.277 0.4087 1.0215" euler="0 0 0">
       <geom name="ent30_box" type="box" pos="0 0 -50" size="0.092 0.0735 0.1015" rgba="0.6476 0.549 0.5908 1"/>
       <geom name="ent30_ell" type="ellipsoid" pos="0 0 0" size="0.092 0.0735 0.1015" rgba="0.6476 0.549 0.5908 1"/>
     </body>

@@ -41,8 +41,8 @@
       <geom name="ent01_col" type="box" pos="0 0 0.46" size="0.479 0.33 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
     <body name="ent02" pos="3.2 4.1845 0" euler="0 0 3.1416">
-      <geom name="ent02_v0" type="box" pos="0 0 0.46" size="0.407 0.3155 0.46" rgba="0.1892 0.1314 0.1793 1"/>
-      <geom name="ent02_v1" type="box" pos="0 0 0.93" size="0.377 0.2855 0.01" rgba="0.1514 0.1051 0.1435 1"/>
+      <geom name="ent02_v0" type="box" pos="0 0 0.45" size="0.407 0.3155 0.45" rgba="0.1892 0.1314 0.1793 1"/>
+      <geom name="ent02_v1" type="box" pos="0 0 0.91" size="0.377 0.2855 0.01" rgba="0.1514 0.1051 0.1435 1"/>
       <geom name="ent02_col" type="box" pos="0 0 0.46" size="0.407 0.3155 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
     <body name="ent03" pos="5.431 2.5 0" euler="0 0 1.5708">
@@ -88,8 +88,8 @@
       <geom name="ent10_bottom" type="box" pos="0 0 0.015" size="0.363 0.3235 0.015" rgba="0.8365 0.9011 0.9085 1"/>
       <geom name="ent10_col" type="box" pos="0 0 0.9" size="0.393 0.3535 0.9" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent10_door" pos="-0.393 0.3535 0">
-        <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent10_door" type="box" pos="0.393 0.015 0.9" size="0.393 0.015 0.9" rgba="0.7111 0.766 0.7722 1"/>
+        <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="43.93" armature="1.0"/>
+        <geom name="ent10_door" type="box" pos="0.393 0.015 0.9" size="0.393 0.015 0.9" rgba="0.7111 0.766 0.7722 1" mass="1"/>
       </body>
     </body>
     <body name="ent11" pos="5.5735 3.277 0.92" euler="0 0 1.5708">
@@ -100,8 +100,8 @@
       <geom name="ent11_bottom" type="box" pos="0 0 0.015" size="0.2125 0.1465 0.015" rgba="0.1882 0.0791 0.1445 1"/>
       <geom name="ent11_col" type="box" pos="0 0 0.16" size="0.2425 0.1765 0.16" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent11_door" pos="-0.2425 0.1765 0">
-        <joint name="ent11_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent11_door" type="box" pos="0.2425 0.015 0.16" size="0.2425 0.015 0.16" rgba="0.16 0.0673 0.1228 1"/>
+        <joint name="ent11_joint" type="hinge" axis="0 0 1" damping="41.54" armature="1.0"/>
+        <geom name="ent11_door" type="box" pos="0.2425 0.015 0.16" size="0.2425 0.015 0.16" rgba="0.16 0.0673 0.1228 1" mass="1"/>
       </body>
     </body>
     <body name="ent12" pos="0.24 1.45 0" euler="0 0 -1.5708">
@@ -112,8 +112,8 @@
       <geom name="ent12_bottom" type="box" pos="0 0 0.015" size="0.258 0.21 0.015" rgba="0.582 0.5651 0.4311 1"/>
       <geom name="ent12_col" type="box" pos="0 0 0.425" size="0.288 0.24 0.425" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent12_door" pos="-0.288 0.24 0">
-        <joint name="ent12_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent12_door" type="box" pos="0.288 0.015 0.425" size="0.288 0.015 0.425" rgba="0.4947 0.4803 0.3665 1"/>
+        <joint name="ent12_joint" type="hinge" axis="0 0 1" damping="42.15" armature="1.0"/>
+        <geom name="ent12_door" type="box" pos="0.288 0.015 0.425" size="0.288 0.015 0.425" rgba="0.4947 0.4803 0.3665 1" mass="1"/>
       </body>
     </body>
     <body name="ent13" pos="0.85 4.2335 0" euler="0 0 3.1416">
@@ -124,9 +124,9 @@
       <geom name="ent13_bottom" type="box" pos="0 0 0.015" size="0.263 0.2365 0.015" rgba="0.6081 0.3877 0.3153 1"/>
       <geom name="ent13_col" type="box" pos="0 0 0.35" size="0.293 0.2665 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent13_door" pos="0 0 0">
-        <joint name="ent13_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent13_front" type="box" pos="0 0.2815 0.35" size="0.293 0.015 0.35" rgba="0.5169 0.3295 0.268 1"/>
-        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.233 0.2365 0.015" rgba="0.4257 0.2714 0.2207 1"/>
+        <joint name="ent13_joint" type="slide" axis="0 1 0" damping="56.57" armature="1.0"/>
+        <geom name="ent13_front" type="box" pos="0 0.2815 0.35" size="0.293 0.015 0.35" rgba="0.5169 0.3295 0.268 1" mass="0.5"/>
+        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.233 0.2365 0.015" rgba="0.4257 0.2714 0.2207 1" mass="0.5"/>
       </body>
     </body>
     <body name="ent14" pos="5.536 3.9 0" euler="0 0 1.5708">
@@ -137,9 +137,9 @@
       <geom name="ent14_bottom" type="box" pos="0 0 0.015" size="0.2055 0.184 0.015" rgba="0.5843 0.4375 0.3459 1"/>
       <geom name="ent14_col" type="box" pos="0 0 0.35" size="0.2355 0.214 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent14_door" pos="0 0 0">
-        <joint name="ent14_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent14_front" type="box" pos="0 0.229 0.35" size="0.2355 0.015 0.35" rgba="0.4967 0.3719 0.294 1"/>
-        <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.1755 0.184 0.015" rgba="0.409 0.3063 0.2421 1"/>
+        <joint name="ent14_joint" type="slide" axis="0 1 0" damping="56.57" armature="1.0"/>
+        <geom name="ent14_front" type="box" pos="0 0.229 0.35" size="0.2355 0.015 0.35" rgba="0.4967 0.3719 0.294 1" mass="0.5"/>
+        <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.1755 0.184 0.015" rgba="0.409 0.3063 0.2421 1" mass="0.5"/>
       </body>
     </body>
     <body name="ent15" mocap="true" pos="0.525 0.8693 0.939" euler="0 0 -1.5708">

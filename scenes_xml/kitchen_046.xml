@@ -41,8 +41,8 @@
       <geom name="ent01_col" type="box" pos="0 0 0.46" size="0.472 0.3255 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
     <body name="ent02" pos="3.4 4.697 0" euler="0 0 3.1416">
-      <geom name="ent02_v0" type="box" pos="0 0 0.46" size="0.391 0.303 0.46" rgba="0.1459 0.2362 0.1798 1"/>
-      <geom name="ent02_v1" type="box" pos="0 0 0.93" size="0.361 0.273 0.01" rgba="0.1167 0.1889 0.1438 1"/>
+      <geom name="ent02_v0" type="box" pos="0 0 0.45" size="0.391 0.303 0.45" rgba="0.1459 0.2362 0.1798 1"/>
+      <geom name="ent02_v1" type="box" pos="0 0 0.91" size="0.361 0.273 0.01" rgba="0.1167 0.1889 0.1438 1"/>
       <geom name="ent02_col" type="box" pos="0 0 0.46" size="0.391 0.303 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
     <body name="ent03" pos="2.05 4.681 0" euler="0 0 3.1416">
@@ -88,8 +88,8 @@
       <geom name="ent10_bottom" type="box" pos="0 0 0.015" size="0.336 0.2995 0.015" rgba="0.87 0.9007 0.8696 1"/>
       <geom name="ent10_col" type="box" pos="0 0 0.9" size="0.366 0.3295 0.9" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent10_door" pos="-0.366 0.3295 0">
-        <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent10_door" type="box" pos="0.366 0.015 0.9" size="0.366 0.015 0.9" rgba="0.7395 0.7656 0.7392 1"/>
+        <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="43.43" armature="1.0"/>
+        <geom name="ent10_door" type="box" pos="0.366 0.015 0.9" size="0.366 0.015 0.9" rgba="0.7395 0.7656 0.7392 1" mass="1"/>
       </body>
     </body>
     <body name="ent11" pos="0.192 1.925 0.92" euler="0 0 -1.5708">
@@ -100,8 +100,8 @@
       <geom name="ent11_bottom" type="box" pos="0 0 0.015" size="0.2345 0.162 0.015" rgba="0.1475 0.1264 0.1827 1"/>
       <geom name="ent11_col" type="box" pos="0 0 0.16" size="0.2645 0.192 0.16" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent11_door" pos="-0.2645 0.192 0">
-        <joint name="ent11_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent11_door" type="box" pos="0.2645 0.015 0.16" size="0.2645 0.015 0.16" rgba="0.1254 0.1074 0.1553 1"/>
+        <joint name="ent11_joint" type="hinge" axis="0 0 1" damping="41.82" armature="1.0"/>
+        <geom name="ent11_door" type="box" pos="0.2645 0.015 0.16" size="0.2645 0.015 0.16" rgba="0.1254 0.1074 0.1553 1" mass="1"/>
       </body>
     </body>
     <body name="ent12" pos="4.3 4.7645 0" euler="0 0 3.1416">
@@ -112,8 +112,8 @@
       <geom name="ent12_bottom" type="box" pos="0 0 0.015" size="0.2525 0.2055 0.015" rgba="0.6485 0.5618 0.3664 1"/>
       <geom name="ent12_col" type="box" pos="0 0 0.425" size="0.2825 0.2355 0.425" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent12_door" pos="-0.2825 0.2355 0">
-        <joint name="ent12_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent12_door" type="box" pos="0.2825 0.015 0.425" size="0.2825 0.015 0.425" rgba="0.5513 0.4775 0.3115 1"/>
+        <joint name="ent12_joint" type="hinge" axis="0 0 1" damping="42.07" armature="1.0"/>
+        <geom name="ent12_door" type="box" pos="0.2825 0.015 0.425" size="0.2825 0.015 0.425" rgba="0.5513 0.4775 0.3115 1" mass="1"/>
       </body>
     </body>
     <body name="ent13" pos="3.3 0.2405 0" euler="0 0 0">
@@ -124,9 +124,9 @@
       <geom name="ent13_bottom" type="box" pos="0 0 0.015" size="0.2345 0.2105 0.015" rgba="0.5624 0.4903 0.3749 1"/>
       <geom name="ent13_col" type="box" pos="0 0 0.35" size="0.2645 0.2405 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent13_door" pos="0 0 0">
-        <joint name="ent13_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent13_front" type="box" pos="0 0.2555 0.35" size="0.2645 0.015 0.35" rgba="0.478 0.4168 0.3187 1"/>
-        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.2045 0.2105 0.015" rgba="0.3937 0.3432 0.2624 1"/>
+        <joint name="ent13_joint" type="slide" axis="0 1 0" damping="56.57" armature="1.0"/>
+        <geom name="ent13_front" type="box" pos="0 0.2555 0.35" size="0.2645 0.015 0.35" rgba="0.478 0.4168 0.3187 1" mass="0.5"/>
+        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.2045 0.2105 0.015" rgba="0.3937 0.3432 0.2624 1" mass="0.5"/>
       </body>
     </body>
     <body name="ent14" pos="0 0 -50" euler="0 0 0">
@@ -137,9 +137,9 @@
       <geom name="ent14_bottom" type="box" pos="0 0 0.015" size="0.12 0.12 0.015" rgba="0.5 0.5 0.5 1"/>
       <geom name="ent14_col" type="box" pos="0 0 0.15" size="0.15 0.15 0.15" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent14_door" pos="0 0 0">
-        <joint name="ent14_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent14_front" type="box" pos="0 0.165 0.15" size="0.15 0.015 0.15" rgba="0.425 0.425 0.425 1"/>
-        <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.09 0.12 0.015" rgba="0.35 0.35 0.35 1"/>
+        <joint name="ent14_joint" type="slide" axis="0 1 0" damping="56.57" armature="1.0"/>
+        <geom name="ent14_front" type="box" pos="0 0.165 0.15" size="0.15 0.015 0.15" rgba="0.425 0.425 0.425 1" mass="0.5"/>
+        <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.09 0.12 0.015" rgba="0.35 0.35 0.35 1" mass="0.5"/>
       </body>
     </body>
     <body name="ent15" mocap="true" pos="4.7473 2.4353 0.941" euler="0 0 1.5708">

@@ -41,8 +41,8 @@
       <geom name="ent01_col" type="box" pos="0 0 0.46" size="0.403 0.2775 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
     <body name="ent02" pos="1.2 3.6505 0" euler="0 0 3.1416">
-      <geom name="ent02_v0" type="box" pos="0 0 0.46" size="0.451 0.3495 0.46" rgba="0.209 0.1436 0.1621 1"/>
-      <geom name="ent02_v1" type="box" pos="0 0 0.93" size="0.421 0.3195 0.01" rgba="0.1672 0.1149 0.1297 1"/>
+      <geom name="ent02_v0" type="box" pos="0 0 0.45" size="0.451 0.3495 0.45" rgba="0.209 0.1436 0.1621 1"/>
+      <geom name="ent02_v1" type="box" pos="0 0 0.91" size="0.421 0.3195 0.01" rgba="0.1672 0.1149 0.1297 1"/>
       <geom name="ent02_col" type="box" pos="0 0 0.46" size="0.451 0.3495 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
     <body name="ent03" pos="1.9 0.2715 0" euler="0 0 0">
@@ -88,8 +88,8 @@
       <geom name="ent10_bottom" type="box" pos="0 0 0.015" size="0.3225 0.287 0.015" rgba="0.8509 0.9774 0.98 1"/>
       <geom name="ent10_col" type="box" pos="0 0 0.9" size="0.3525 0.317 0.9" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent10_door" pos="-0.3525 0.317 0">
-        <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent10_door" type="box" pos="0.3525 0.015 0.9" size="0.3525 0.015 0.9" rgba="0.7233 0.8308 0.833 1"/>
+        <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="43.19" armature="1.0"/>
+        <geom name="ent10_door" type="box" pos="0.3525 0.015 0.9" size="0.3525 0.015 0.9" rgba="0.7233 0.8308 0.833 1" mass="1"/>
       </body>
     </body>
     <body name="ent11" pos="4.049 3.6025 0.92" euler="0 0 1.5708">
@@ -100,8 +100,8 @@
       <geom name="ent11_bottom" type="box" pos="0 0 0.015" size="0.246 0.171 0.015" rgba="0.0952 0.1131 0.1386 1"/>
       <geom name="ent11_col" type="box" pos="0 0 0.16" size="0.276 0.201 0.16" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent11_door" pos="-0.276 0.201 0">
-        <joint name="ent11_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent11_door" type="box" pos="0.276 0.015 0.16" size="0.276 0.015 0.16" rgba="0.0809 0.0961 0.1178 1"/>
+        <joint name="ent11_joint" type="hinge" axis="0 0 1" damping="41.98" armature="1.0"/>
+        <geom name="ent11_door" type="box" pos="0.276 0.015 0.16" size="0.276 0.015 0.16" rgba="0.0809 0.0961 0.1178 1" mass="1"/>
       </body>
     </body>
     <body name="ent12" pos="4.006 0.85 0" euler="0 0 1.5708">
@@ -112,8 +112,8 @@
       <geom name="ent12_bottom" type="box" pos="0 0 0.015" size="0.263 0.214 0.015" rgba="0.5483 0.4691 0.4391 1"/>
       <geom name="ent12_col" type="box" pos="0 0 0.425" size="0.293 0.244 0.425" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent12_door" pos="-0.293 0.244 0">
-        <joint name="ent12_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent12_door" type="box" pos="0.293 0.015 0.425" size="0.293 0.015 0.425" rgba="0.466 0.3987 0.3733 1"/>
+        <joint name="ent12_joint" type="hinge" axis="0 0 1" damping="42.23" armature="1.0"/>
+        <geom name="ent12_door" type="box" pos="0.293 0.015 0.425" size="0.293 0.015 0.425" rgba="0.466 0.3987 0.3733 1" mass="1"/>
       </body>
     </body>
     <body name="ent13" pos="0.7 0.2685 0" euler="0 0 0">
@@ -124,9 +124,9 @@
       <geom name="ent13_bottom" type="box" pos="0 0 0.015" size="0.265 0.2385 0.015" rgba="0.6122 0.401 0.3432 1"/>
       <geom name="ent13_col" type="box" pos="0 0 0.35" size="0.295 0.2685 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent13_door" pos="0 0 0">
-        <joint name="ent13_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent13_front" type="box" pos="0 0.2835 0.35" size="0.295 0.015 0.35" rgba="0.5203 0.3408 0.2917 1"/>
-        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.235 0.2385 0.015" rgba="0.4285 0.2807 0.2403 1"/>
+        <joint name="ent13_joint" type="slide" axis="0 1 0" damping="56.57" armature="1.0"/>
+        <geom name="ent13_front" type="box" pos="0 0.2835 0.35" size="0.295 0.015 0.35" rgba="0.5203 0.3408 0.2917 1" mass="0.5"/>
+        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.235 0.2385 0.015" rgba="0.4285 0.2807 0.2403 1" mass="0.5"/>
       </body>
     </body>
     <body name="ent14" pos="2.2 3.7275 0" euler="0 0 3.1416">
@@ -137,9 +137,9 @@
       <geom name="ent14_bottom" type="box" pos="0 0 0.015" size="0.2695 0.2425 0.015" rgba="0.5756 0.4231 0.3143 1"/>
       <geom name="ent14_col" type="box" pos="0 0 0.35" size="0.2995 0.2725 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent14_door" pos="0 0 0">
-        <joint name="ent14_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent14_front" type="box" pos="0 0.2875 0.35" size="0.2995 0.015 0.35" rgba="0.4893 0.3597 0.2672 1"/>
-        <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.2395 0.2425 0.015" rgba="0.4029 0.2962 0.22 1"/>
+        <joint name="ent14_joint" type="slide" axis="0 1 0" damping="56.57" armature="1.0"/>
+        <geom name="ent14_front" type="box" pos="0 0.2875 0.35" size="0.2995 0.015 0.35" rgba="0.4893 0.3597 0.2672 1" mass="0.5"/>
+        <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.2395 0.2425 0.015" rgba="0.4029 0.2962 0.22 1" mass="0.5"/>
       </body>
     </body>
     <body name="ent15" mocap="true" pos="0.2287 2.9 0.9555" euler="0 0 -1.5708">

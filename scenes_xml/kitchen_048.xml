@@ -41,8 +41,8 @@
       <geom name="ent01_col" type="box" pos="0 0 0.46" size="0.3965 0.2735 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
     <body name="ent02" pos="4.4505 2.2 0" euler="0 0 1.5708">
-      <geom name="ent02_v0" type="box" pos="0 0 0.46" size="0.3865 0.2995 0.46" rgba="0.1215 0.2298 0.2383 1"/>
-      <geom name="ent02_v1" type="box" pos="0 0 0.93" size="0.3565 0.2695 0.01" rgba="0.0972 0.1839 0.1907 1"/>
+      <geom name="ent02_v0" type="box" pos="0 0 0.45" size="0.3865 0.2995 0.45" rgba="0.1215 0.2298 0.2383 1"/>
+      <geom name="ent02_v1" type="box" pos="0 0 0.91" size="0.3565 0.2695 0.01" rgba="0.0972 0.1839 0.1907 1"/>
       <geom name="ent02_col" type="box" pos="0 0 0.46" size="0.3865 0.2995 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
     <body name="ent03" pos="0.334 1.6 0" euler="0 0 -1.5708">
@@ -88,8 +88,8 @@
       <geom name="ent10_bottom" type="box" pos="0 0 0.015" size="0.4155 0.371 0.015" rgba="0.9139 0.9179 0.9286 1"/>
       <geom name="ent10_col" type="box" pos="0 0 0.9" size="0.4455 0.401 0.9" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent10_door" pos="-0.4455 0.401 0">
-        <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent10_door" type="box" pos="0.4455 0.015 0.9" size="0.4455 0.015 0.9" rgba="0.7768 0.7802 0.7893 1"/>
+        <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="44.98" armature="1.0"/>
+        <geom name="ent10_door" type="box" pos="0.4455 0.015 0.9" size="0.4455 0.015 0.9" rgba="0.7768 0.7802 0.7893 1" mass="1"/>
       </body>
     </body>
     <body name="ent11" pos="3.0255 0.2085 0.92" euler="0 0 0">
@@ -100,8 +100,8 @@
       <geom name="ent11_bottom" type="box" pos="0 0 0.015" size="0.2565 0.1785 0.015" rgba="0.1913 0.1323 0.1774 1"/>
       <geom name="ent11_col" type="box" pos="0 0 0.16" size="0.2865 0.2085 0.16" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent11_door" pos="-0.2865 0.2085 0">
-        <joint name="ent11_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent11_door" type="box" pos="0.2865 0.015 0.16" size="0.2865 0.015 0.16" rgba="0.1626 0.1125 0.1508 1"/>
+        <joint name="ent11_joint" type="hinge" axis="0 0 1" damping="42.13" armature="1.0"/>
+        <geom name="ent11_door" type="box" pos="0.2865 0.015 0.16" size="0.2865 0.015 0.16" rgba="0.1626 0.1125 0.1508 1" mass="1"/>
       </body>
     </body>
     <body name="ent12" pos="2.35 4.002 0" euler="0 0 3.1416">
@@ -112,8 +112,8 @@
       <geom name="ent12_bottom" type="box" pos="0 0 0.015" size="0.268 0.218 0.015" rgba="0.6016 0.4781 0.4086 1"/>
       <geom name="ent12_col" type="box" pos="0 0 0.425" size="0.298 0.248 0.425" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent12_door" pos="-0.298 0.248 0">
-        <joint name="ent12_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent12_door" type="box" pos="0.298 0.015 0.425" size="0.298 0.015 0.425" rgba="0.5114 0.4064 0.3473 1"/>
+        <joint name="ent12_joint" type="hinge" axis="0 0 1" damping="42.3" armature="1.0"/>
+        <geom name="ent12_door" type="box" pos="0.298 0.015 0.425" size="0.298 0.015 0.425" rgba="0.5114 0.4064 0.3473 1" mass="1"/>
       </body>
     </body>
     <body name="ent13" pos="4.5075 0.85 0" euler="0 0 1.5708">
@@ -124,9 +124,9 @@
       <geom name="ent13_bottom" type="box" pos="0 0 0.015" size="0.2365 0.2125 0.015" rgba="0.4772 0.4688 0.3743 1"/>
       <geom name="ent13_col" type="box" pos="0 0 0.35" size="0.2665 0.2425 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent13_door" pos="0 0 0">
-        <joint name="ent13_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent13_front" type="box" pos="0 0.2575 0.35" size="0.2665 0.015 0.35" rgba="0.4057 0.3985 0.3182 1"/>
-        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.2065 0.2125 0.015" rgba="0.3341 0.3282 0.262 1"/>
+        <joint name="ent13_joint" type="slide" axis="0 1 0" damping="56.57" armature="1.0"/>
+        <geom name="ent13_front" type="box" pos="0 0.2575 0.35" size="0.2665 0.015 0.35" rgba="0.4057 0.3985 0.3182 1" mass="0.5"/>
+        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.2065 0.2125 0.015" rgba="0.3341 0.3282 0.262 1" mass="0.5"/>
       </body>
     </body>
     <body name="ent14" pos="0 0 -50" euler="0 0 0">
@@ -137,9 +137,9 @@
       <geom name="ent14_bottom" type="box" pos="0 0 0.015" size="0.12 0.12 0.015" rgba="0.5 0.5 0.5 1"/>
       <geom name="ent14_col" type="box" pos="0 0 0.15" size="0.15 0.15 0.15" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent14_door" pos="0 0 0">
-        <joint name="ent14_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent14_front" type="box" pos="0 0.165 0.15" size="0.15 0.015 0.15" rgba="0.425 0.425 0.425 1"/>
-        <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.09 0.12 0.015" rgba="0.35 0.35 0.35 1"/>
+        <joint name="ent14_joint" type="slide" axis="0 1 0" damping="56.57" armature="1.0"/>
+        <geom name="ent14_front" type="box" pos="0 0.165 0.15" size="0.15 0.015 0.15" rgba="0.425 0.425 0.425 1" mass="0.5"/>
+        <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.09 0.12 0.015" rgba="0.35 0.35 0.35 1" mass="0.5"/>
       </body>
     </body>
     <body name="ent15" mocap="true" pos="4.3098 3.4143 0.957" euler="0 0 1.5708">

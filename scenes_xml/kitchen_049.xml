@@ -41,8 +41,8 @@
       <geom name="ent01_col" type="box" pos="0 0 0.46" size="0.5125 0.353 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
     <body name="ent02" pos="0.318 0.6 0" euler="0 0 -1.5708">
-      <geom name="ent02_v0" type="box" pos="0 0 0.46" size="0.4105 0.318 0.46" rgba="0.278 0.1586 0.2572 1"/>
-      <geom name="ent02_v1" type="box" pos="0 0 0.93" size="0.3805 0.288 0.01" rgba="0.2224 0.1269 0.2058 1"/>
+      <geom name="ent02_v0" type="box" pos="0 0 0.45" size="0.4105 0.318 0.45" rgba="0.278 0.1586 0.2572 1"/>
+      <geom name="ent02_v1" type="box" pos="0 0 0.91" size="0.3805 0.288 0.01" rgba="0.2224 0.1269 0.2058 1"/>
       <geom name="ent02_col" type="box" pos="0 0 0.46" size="0.4105 0.318 0.46" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
     </body>
     <body name="ent03" pos="2.05 0.309 0" euler="0 0 0">
@@ -88,8 +88,8 @@
       <geom name="ent10_bottom" type="box" pos="0 0 0.015" size="0.421 0.376 0.015" rgba="0.9391 0.8361 0.98 1"/>
       <geom name="ent10_col" type="box" pos="0 0 0.9" size="0.451 0.406 0.9" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent10_door" pos="-0.451 0.406 0">
-        <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent10_door" type="box" pos="0.451 0.015 0.9" size="0.451 0.015 0.9" rgba="0.7982 0.7107 0.833 1"/>
+        <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="45.1" armature="1.0"/>
+        <geom name="ent10_door" type="box" pos="0.451 0.015 0.9" size="0.451 0.015 0.9" rgba="0.7982 0.7107 0.833 1" mass="1"/>
       </body>
     </body>
     <body name="ent11" pos="2.5935 0.1705 0.92" euler="0 0 0">
@@ -100,8 +100,8 @@
       <geom name="ent11_bottom" type="box" pos="0 0 0.015" size="0.2045 0.1405 0.015" rgba="0.0999 0.0996 0.1804 1"/>
       <geom name="ent11_col" type="box" pos="0 0 0.16" size="0.2345 0.1705 0.16" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent11_door" pos="-0.2345 0.1705 0">
-        <joint name="ent11_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent11_door" type="box" pos="0.2345 0.015 0.16" size="0.2345 0.015 0.16" rgba="0.0849 0.0847 0.1533 1"/>
+        <joint name="ent11_joint" type="hinge" axis="0 0 1" damping="41.44" armature="1.0"/>
+        <geom name="ent11_door" type="box" pos="0.2345 0.015 0.16" size="0.2345 0.015 0.16" rgba="0.0849 0.0847 0.1533 1" mass="1"/>
       </body>
     </body>
     <body name="ent12" pos="3.35 0.217 0" euler="0 0 0">
@@ -112,8 +112,8 @@
       <geom name="ent12_bottom" type="box" pos="0 0 0.015" size="0.2305 0.187 0.015" rgba="0.6948 0.4969 0.3577 1"/>
       <geom name="ent12_col" type="box" pos="0 0 0.425" size="0.2605 0.217 0.425" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent12_door" pos="-0.2605 0.217 0">
-        <joint name="ent12_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent12_door" type="box" pos="0.2605 0.015 0.425" size="0.2605 0.015 0.425" rgba="0.5906 0.4223 0.304 1"/>
+        <joint name="ent12_joint" type="hinge" axis="0 0 1" damping="41.77" armature="1.0"/>
+        <geom name="ent12_door" type="box" pos="0.2605 0.015 0.425" size="0.2605 0.015 0.425" rgba="0.5906 0.4223 0.304 1" mass="1"/>
       </body>
     </body>
     <body name="ent13" pos="0.222 3.8 0" euler="0 0 -1.5708">
@@ -124,9 +124,9 @@
       <geom name="ent13_bottom" type="box" pos="0 0 0.015" size="0.2145 0.192 0.015" rgba="0.6183 0.3415 0.2448 1"/>
       <geom name="ent13_col" type="box" pos="0 0 0.35" size="0.2445 0.222 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent13_door" pos="0 0 0">
-        <joint name="ent13_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent13_front" type="box" pos="0 0.237 0.35" size="0.2445 0.015 0.35" rgba="0.5256 0.2903 0.2081 1"/>
-        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.1845 0.192 0.015" rgba="0.4328 0.2391 0.1714 1"/>
+        <joint name="ent13_joint" type="slide" axis="0 1 0" damping="56.57" armature="1.0"/>
+        <geom name="ent13_front" type="box" pos="0 0.237 0.35" size="0.2445 0.015 0.35" rgba="0.5256 0.2903 0.2081 1" mass="0.5"/>
+        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.1845 0.192 0.015" rgba="0.4328 0.2391 0.1714 1" mass="0.5"/>
       </body>
     </body>
     <body name="ent14" pos="4.7845 3.8 0" euler="0 0 1.5708">
@@ -137,9 +137,9 @@
       <geom name="ent14_bottom" type="box" pos="0 0 0.015" size="0.207 0.1855 0.015" rgba="0.545 0.3921 0.2941 1"/>
       <geom name="ent14_col" type="box" pos="0 0 0.35" size="0.237 0.2155 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent14_door" pos="0 0 0">
-        <joint name="ent14_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent14_front" type="box" pos="0 0.2305 0.35" size="0.237 0.015 0.35" rgba="0.4632 0.3333 0.25 1"/>
-        <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.177 0.1855 0.015" rgba="0.3815 0.2745 0.2059 1"/>
+        <joint name="ent14_joint" type="slide" axis="0 1 0" damping="56.57" armature="1.0"/>
+        <geom name="ent14_front" type="box" pos="0 0.2305 0.35" size="0.237 0.015 0.35" rgba="0.4632 0.3333 0.25 1" mass="0.5"/>
+        <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.177 0.1855 0.015" rgba="0.3815 0.2745 0.2059 1" mass="0.5"/>
       </body>
     </body>
     <body name="ent15" mocap="true" pos="3.7917 4.1905 0.9605" euler="0 0 3.1416">

@@ -88,8 +88,8 @@
       <geom name="ent10_bottom" type="box" pos="0 0 0.015" size="0.243 0.1975 0.015" rgba="0.5913 0.56 0.3794 1"/>
       <geom name="ent10_col" type="box" pos="0 0 0.425" size="0.273 0.2275 0.425" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent10_door" pos="-0.273 0.2275 0">
-        <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent10_door" type="box" pos="0.273 0.015 0.425" size="0.273 0.015 0.425" rgba="0.5026 0.476 0.3225 1"/>
+        <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="41.94" armature="1.0"/>
+        <geom name="ent10_door" type="box" pos="0.273 0.015 0.425" size="0.273 0.015 0.425" rgba="0.5026 0.476 0.3225 1" mass="1"/>
       </body>
     </body>
     <body name="ent11" pos="5.15 5.2445 0" euler="0 0 3.1416">
@@ -100,8 +100,8 @@
       <geom name="ent11_bottom" type="box" pos="0 0 0.015" size="0.2255 0.2255 0.015" rgba="0.3606 0.3639 0.3811 1"/>
       <geom name="ent11_col" type="box" pos="0 0 0.275" size="0.2555 0.2555 0.275" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent11_door" pos="-0.2555 0.2555 0">
-        <joint name="ent11_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent11_door" type="box" pos="0.2555 0.015 0.275" size="0.2555 0.015 0.275" rgba="0.3065 0.3093 0.3239 1"/>
+        <joint name="ent11_joint" type="hinge" axis="0 0 1" damping="41.7" armature="1.0"/>
+        <geom name="ent11_door" type="box" pos="0.2555 0.015 0.275" size="0.2555 0.015 0.275" rgba="0.3065 0.3093 0.3239 1" mass="1"/>
       </body>
     </body>
     <body name="ent12" pos="0 0 -50" euler="0 0 0">
@@ -112,8 +112,8 @@
       <geom name="ent12_bottom" type="box" pos="0 0 0.015" size="0.12 0.12 0.015" rgba="0.5 0.5 0.5 1"/>
       <geom name="ent12_col" type="box" pos="0 0 0.15" size="0.15 0.15 0.15" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent12_door" pos="-0.15 0.15 0">
-        <joint name="ent12_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent12_door" type="box" pos="0.15 0.015 0.15" size="0.15 0.015 0.15" rgba="0.425 0.425 0.425 1"/>
+        <joint name="ent12_joint" type="hinge" axis="0 0 1" damping="40.6" armature="1.0"/>
+        <geom name="ent12_door" type="box" pos="0.15 0.015 0.15" size="0.15 0.015 0.15" rgba="0.425 0.425 0.425 1" mass="1"/>
       </body>
     </body>
     <body name="ent13" pos="4.3 5.2425 0" euler="0 0 3.1416">
@@ -124,9 +124,9 @@
       <geom name="ent13_bottom" type="box" pos="0 0 0.015" size="0.2535 0.2275 0.015" rgba="0.5879 0.4182 0.3707 1"/>
       <geom name="ent13_col" type="box" pos="0 0 0.35" size="0.2835 0.2575 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent13_door" pos="0 0 0">
-        <joint name="ent13_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent13_front" type="box" pos="0 0.2725 0.35" size="0.2835 0.015 0.35" rgba="0.4997 0.3555 0.3151 1"/>
-        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.2235 0.2275 0.015" rgba="0.4115 0.2927 0.2595 1"/>
+        <joint name="ent13_joint" type="slide" axis="0 1 0" damping="56.57" armature="1.0"/>
+        <geom name="ent13_front" type="box" pos="0 0.2725 0.35" size="0.2835 0.015 0.35" rgba="0.4997 0.3555 0.3151 1" mass="0.5"/>
+        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.2235 0.2275 0.015" rgba="0.4115 0.2927 0.2595 1" mass="0.5"/>
       </body>
     </body>
     <body name="ent14" pos="0 0 -50" euler="0 0 0">
@@ -137,9 +137,9 @@
       <geom name="ent14_bottom" type="box" pos="0 0 0.015" size="0.12 0.12 0.015" rgba="0.5 0.5 0.5 1"/>
       <geom name="ent14_col" type="box" pos="0 0 0.15" size="0.15 0.15 0.15" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent14_door" pos="0 0 0">
-        <joint name="ent14_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent14_front" type="box" pos="0 0.165 0.15" size="0.15 0.015 0.15" rgba="0.425 0.425 0.425 1"/>
-        <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.09 0.12 0.015" rgba="0.35 0.35 0.35 1"/>
+        <joint name="ent14_joint" type="slide" axis="0 1 0" damping="56.57" armature="1.0"/>
+        <geom name="ent14_front" type="box" pos="0 0.165 0.15" size="0.15 0.015 0.15" rgba="0.425 0.425 0.425 1" mass="0.5"/>
+        <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.09 0.12 0.015" rgba="0.35 0.35 0.35 1" mass="0.5"/>
       </body>
     </body>
     <body name="ent15" mocap="true" pos="0.2505 0.2505 0.8245" euler="0 0 0">

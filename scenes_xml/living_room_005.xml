@@ -88,8 +88,8 @@
       <geom name="ent10_bottom" type="box" pos="0 0 0.015" size="0.282 0.23 0.015" rgba="0.5684 0.4298 0.4388 1"/>
       <geom name="ent10_col" type="box" pos="0 0 0.425" size="0.312 0.26 0.425" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent10_door" pos="-0.312 0.26 0">
-        <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent10_door" type="box" pos="0.312 0.015 0.425" size="0.312 0.015 0.425" rgba="0.4832 0.3653 0.373 1"/>
+        <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="42.52" armature="1.0"/>
+        <geom name="ent10_door" type="box" pos="0.312 0.015 0.425" size="0.312 0.015 0.425" rgba="0.4832 0.3653 0.373 1" mass="1"/>
       </body>
     </body>
     <body name="ent11" pos="0.217 3.25 0" euler="0 0 -1.5708">
@@ -100,8 +100,8 @@
       <geom name="ent11_bottom" type="box" pos="0 0 0.015" size="0.187 0.187 0.015" rgba="0.3495 0.3894 0.3745 1"/>
       <geom name="ent11_col" type="box" pos="0 0 0.275" size="0.217 0.217 0.275" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent11_door" pos="-0.217 0.217 0">
-        <joint name="ent11_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent11_door" type="box" pos="0.217 0.015 0.275" size="0.217 0.015 0.275" rgba="0.2971 0.331 0.3183 1"/>
+        <joint name="ent11_joint" type="hinge" axis="0 0 1" damping="41.24" armature="1.0"/>
+        <geom name="ent11_door" type="box" pos="0.217 0.015 0.275" size="0.217 0.015 0.275" rgba="0.2971 0.331 0.3183 1" mass="1"/>
       </body>
     </body>
     <body name="ent12" pos="0 0 -50" euler="0 0 0">
@@ -112,8 +112,8 @@
       <geom name="ent12_bottom" type="box" pos="0 0 0.015" size="0.12 0.12 0.015" rgba="0.5 0.5 0.5 1"/>
       <geom name="ent12_col" type="box" pos="0 0 0.15" size="0.15 0.15 0.15" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent12_door" pos="-0.15 0.15 0">
-        <joint name="ent12_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent12_door" type="box" pos="0.15 0.015 0.15" size="0.15 0.015 0.15" rgba="0.425 0.425 0.425 1"/>
+        <joint name="ent12_joint" type="hinge" axis="0 0 1" damping="40.6" armature="1.0"/>
+        <geom name="ent12_door" type="box" pos="0.15 0.015 0.15" size="0.15 0.015 0.15" rgba="0.425 0.425 0.425 1" mass="1"/>
       </body>
     </body>
     <body name="ent13" pos="6.7 5.752 0" euler="0 0 3.1416">
@@ -124,9 +124,9 @@
       <geom name="ent13_bottom" type="box" pos="0 0 0.015" size="0.2425 0.218 0.015" rgba="0.6022 0.4348 0.2749 1"/>
       <geom name="ent13_col" type="box" pos="0 0 0.35" size="0.2725 0.248 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent13_door" pos="0 0 0">
-        <joint name="ent13_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent13_front" type="box" pos="0 0.263 0.35" size="0.2725 0.015 0.35" rgba="0.5119 0.3696 0.2336 1"/>
-        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.2125 0.218 0.015" rgba="0.4216 0.3044 0.1924 1"/>
+        <joint name="ent13_joint" type="slide" axis="0 1 0" damping="56.57" armature="1.0"/>
+        <geom name="ent13_front" type="box" pos="0 0.263 0.35" size="0.2725 0.015 0.35" rgba="0.5119 0.3696 0.2336 1" mass="0.5"/>
+        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.2125 0.218 0.015" rgba="0.4216 0.3044 0.1924 1" mass="0.5"/>
       </body>
     </body>
     <body name="ent14" pos="0 0 -50" euler="0 0 0">
@@ -137,9 +137,9 @@
       <geom name="ent14_bottom" type="box" pos="0 0 0.015" size="0.12 0.12 0.015" rgba="0.5 0.5 0.5 1"/>
       <geom name="ent14_col" type="box" pos="0 0 0.15" size="0.15 0.15 0.15" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent14_door" pos="0 0 0">
-        <joint name="ent14_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent14_front" type="box" pos="0 0.165 0.15" size="0.15 0.015 0.15" rgba="0.425 0.425 0.425 1"/>
-        <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.09 0.12 0.015" rgba="0.35 0.35 0.35 1"/>
+        <joint name="ent14_joint" type="slide" axis="0 1 0" damping="56.57" armature="1.0"/>
+        <geom name="ent14_front" type="box" pos="0 0.165 0.15" size="0.15 0.015 0.15" rgba="0.425 0.425 0.425 1" mass="0.5"/>
+        <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.09 0.12 0.015" rgba="0.35 0.35 0.35 1" mass="0.5"/>
       </body>
     </body>
     <body name="ent15" mocap="true" pos="7.0035 0.2465 0.8065" euler="0 0 0">

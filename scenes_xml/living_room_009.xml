@@ -88,8 +88,8 @@
       <geom name="ent10_bottom" type="box" pos="0 0 0.015" size="0.256 0.2085 0.015" rgba="0.5485 0.4913 0.4204 1"/>
       <geom name="ent10_col" type="box" pos="0 0 0.425" size="0.286 0.2385 0.425" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent10_door" pos="-0.286 0.2385 0">
-        <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent10_door" type="box" pos="0.286 0.015 0.425" size="0.286 0.015 0.425" rgba="0.4663 0.4176 0.3574 1"/>
+        <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="42.12" armature="1.0"/>
+        <geom name="ent10_door" type="box" pos="0.286 0.015 0.425" size="0.286 0.015 0.425" rgba="0.4663 0.4176 0.3574 1" mass="1"/>
       </body>
     </body>
     <body name="ent11" pos="6.0035 2.8 0" euler="0 0 1.5708">
@@ -100,8 +100,8 @@
       <geom name="ent11_bottom" type="box" pos="0 0 0.015" size="0.2165 0.2165 0.015" rgba="0.3251 0.3047 0.4096 1"/>
       <geom name="ent11_col" type="box" pos="0 0 0.275" size="0.2465 0.2465 0.275" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent11_door" pos="-0.2465 0.2465 0">
-        <joint name="ent11_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent11_door" type="box" pos="0.2465 0.015 0.275" size="0.2465 0.015 0.275" rgba="0.2763 0.259 0.3482 1"/>
+        <joint name="ent11_joint" type="hinge" axis="0 0 1" damping="41.59" armature="1.0"/>
+        <geom name="ent11_door" type="box" pos="0.2465 0.015 0.275" size="0.2465 0.015 0.275" rgba="0.2763 0.259 0.3482 1" mass="1"/>
       </body>
     </body>
     <body name="ent12" pos="0 0 -50" euler="0 0 0">
@@ -112,8 +112,8 @@
       <geom name="ent12_bottom" type="box" pos="0 0 0.015" size="0.12 0.12 0.015" rgba="0.5 0.5 0.5 1"/>
       <geom name="ent12_col" type="box" pos="0 0 0.15" size="0.15 0.15 0.15" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent12_door" pos="-0.15 0.15 0">
-        <joint name="ent12_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent12_door" type="box" pos="0.15 0.015 0.15" size="0.15 0.015 0.15" rgba="0.425 0.425 0.425 1"/>
+        <joint name="ent12_joint" type="hinge" axis="0 0 1" damping="40.6" armature="1.0"/>
+        <geom name="ent12_door" type="box" pos="0.15 0.015 0.15" size="0.15 0.015 0.15" rgba="0.425 0.425 0.425 1" mass="1"/>
       </body>
     </body>
     <body name="ent13" pos="0.2795 2.1 0" euler="0 0 -1.5708">
@@ -124,9 +124,9 @@
       <geom name="ent13_bottom" type="box" pos="0 0 0.015" size="0.2775 0.2495 0.015" rgba="0.4855 0.382 0.2882 1"/>
       <geom name="ent13_col" type="box" pos="0 0 0.35" size="0.3075 0.2795 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent13_door" pos="0 0 0">
-        <joint name="ent13_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent13_front" type="box" pos="0 0.2945 0.35" size="0.3075 0.015 0.35" rgba="0.4127 0.3247 0.245 1"/>
-        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.2475 0.2495 0.015" rgba="0.3399 0.2674 0.2018 1"/>
+        <joint name="ent13_joint" type="slide" axis="0 1 0" damping="56.57" armature="1.0"/>
+        <geom name="ent13_front" type="box" pos="0 0.2945 0.35" size="0.3075 0.015 0.35" rgba="0.4127 0.3247 0.245 1" mass="0.5"/>
+        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.2475 0.2495 0.015" rgba="0.3399 0.2674 0.2018 1" mass="0.5"/>
       </body>
     </body>
     <body name="ent14" pos="0 0 -50" euler="0 0 0">
@@ -137,9 +137,9 @@
       <geom name="ent14_bottom" type="box" pos="0 0 0.015" size="0.12 0.12 0.015" rgba="0.5 0.5 0.5 1"/>
       <geom name="ent14_col" type="box" pos="0 0 0.15" size="0.15 0.15 0.15" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent14_door" pos="0 0 0">
-        <joint name="ent14_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent14_front" type="box" pos="0 0.165 0.15" size="0.15 0.015 0.15" rgba="0.425 0.425 0.425 1"/>
-        <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.09 0.12 0.015" rgba="0.35 0.35 0.35 1"/>
+        <joint name="ent14_joint" type="slide" axis="0 1 0" damping="56.57" armature="1.0"/>
+        <geom name="ent14_front" type="box" pos="0 0.165 0.15" size="0.15 0.015 0.15" rgba="0.425 0.425 0.425 1" mass="0.5"/>
+        <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.09 0.12 0.015" rgba="0.35 0.35 0.35 1" mass="0.5"/>
       </body>
     </body>
     <body name="ent15" mocap="true" pos="0.2575 4.9925 0.8585" euler="0 0 0">

@@ -88,8 +88,8 @@
       <geom name="ent10_bottom" type="box" pos="0 0 0.015" size="0.268 0.2185 0.015" rgba="0.5527 0.4791 0.3356 1"/>
       <geom name="ent10_col" type="box" pos="0 0 0.425" size="0.298 0.2485 0.425" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent10_door" pos="-0.298 0.2485 0">
-        <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent10_door" type="box" pos="0.298 0.015 0.425" size="0.298 0.015 0.425" rgba="0.4698 0.4072 0.2853 1"/>
+        <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="42.3" armature="1.0"/>
+        <geom name="ent10_door" type="box" pos="0.298 0.015 0.425" size="0.298 0.015 0.425" rgba="0.4698 0.4072 0.2853 1" mass="1"/>
       </body>
     </body>
     <body name="ent11" pos="2.1 0.273 0" euler="0 0 0">
@@ -100,8 +100,8 @@
       <geom name="ent11_bottom" type="box" pos="0 0 0.015" size="0.243 0.243 0.015" rgba="0.3793 0.4275 0.3427 1"/>
       <geom name="ent11_col" type="box" pos="0 0 0.275" size="0.273 0.273 0.275" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent11_door" pos="-0.273 0.273 0">
-        <joint name="ent11_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent11_door" type="box" pos="0.273 0.015 0.275" size="0.273 0.015 0.275" rgba="0.3224 0.3633 0.2913 1"/>
+        <joint name="ent11_joint" type="hinge" axis="0 0 1" damping="41.94" armature="1.0"/>
+        <geom name="ent11_door" type="box" pos="0.273 0.015 0.275" size="0.273 0.015 0.275" rgba="0.3224 0.3633 0.2913 1" mass="1"/>
       </body>
     </body>
     <body name="ent12" pos="0 0 -50" euler="0 0 0">
@@ -112,8 +112,8 @@
       <geom name="ent12_bottom" type="box" pos="0 0 0.015" size="0.12 0.12 0.015" rgba="0.5 0.5 0.5 1"/>
       <geom name="ent12_col" type="box" pos="0 0 0.15" size="0.15 0.15 0.15" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent12_door" pos="-0.15 0.15 0">
-        <joint name="ent12_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent12_door" type="box" pos="0.15 0.015 0.15" size="0.15 0.015 0.15" rgba="0.425 0.425 0.425 1"/>
+        <joint name="ent12_joint" type="hinge" axis="0 0 1" damping="40.6" armature="1.0"/>
+        <geom name="ent12_door" type="box" pos="0.15 0.015 0.15" size="0.15 0.015 0.15" rgba="0.425 0.425 0.425 1" mass="1"/>
       </body>
     </body>
     <body name="ent13" pos="3.95 5.971 0" euler="0 0 3.1416">
@@ -124,9 +124,9 @@
       <geom name="ent13_bottom" type="box" pos="0 0 0.015" size="0.277 0.249 0.015" rgba="0.6252 0.3987 0.3295 1"/>
       <geom name="ent13_col" type="box" pos="0 0 0.35" size="0.307 0.279 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent13_door" pos="0 0 0">
-        <joint name="ent13_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent13_front" type="box" pos="0 0.294 0.35" size="0.307 0.015 0.35" rgba="0.5315 0.3389 0.2801 1"/>
-        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.247 0.249 0.015" rgba="0.4377 0.2791 0.2306 1"/>
+        <joint name="ent13_joint" type="slide" axis="0 1 0" damping="56.57" armature="1.0"/>
+        <geom name="ent13_front" type="box" pos="0 0.294 0.35" size="0.307 0.015 0.35" rgba="0.5315 0.3389 0.2801 1" mass="0.5"/>
+        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.247 0.249 0.015" rgba="0.4377 0.2791 0.2306 1" mass="0.5"/>
       </body>
     </body>
     <body name="ent14" pos="0 0 -50" euler="0 0 0">
@@ -137,9 +137,9 @@
       <geom name="ent14_bottom" type="box" pos="0 0 0.015" size="0.12 0.12 0.015" rgba="0.5 0.5 0.5 1"/>
       <geom name="ent14_col" type="box" pos="0 0 0.15" size="0.15 0.15 0.15" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent14_door" pos="0 0 0">
-        <joint name="ent14_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent14_front" type="box" pos="0 0.165 0.15" size="0.15 0.015 0.15" rgba="0.425 0.425 0.425 1"/>
-        <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.09 0.12 0.015" rgba="0.35 0.35 0.35 1"/>
+        <joint name="ent14_joint" type="slide" axis="0 1 0" damping="56.57" armature="1.0"/>
+        <geom name="ent14_front" type="box" pos="0 0.165 0.15" size="0.15 0.015 0.15" rgba="0.425 0.425 0.425 1" mass="0.5"/>
+        <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.09 0.12 0.015" rgba="0.35 0.35 0.35 1" mass="0.5"/>
       </body>
     </body>
     <body name="ent15" mocap="true" pos="0.2505 5.9995 0.826" euler="0 0 0">

@@ -88,8 +88,8 @@
       <geom name="ent10_bottom" type="box" pos="0 0 0.015" size="0.2595 0.2115 0.015" rgba="0.5794 0.4635 0.417 1"/>
       <geom name="ent10_col" type="box" pos="0 0 0.425" size="0.2895 0.2415 0.425" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent10_door" pos="-0.2895 0.2415 0">
-        <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent10_door" type="box" pos="0.2895 0.015 0.425" size="0.2895 0.015 0.425" rgba="0.4925 0.394 0.3545 1"/>
+        <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="42.18" armature="1.0"/>
+        <geom name="ent10_door" type="box" pos="0.2895 0.015 0.425" size="0.2895 0.015 0.425" rgba="0.4925 0.394 0.3545 1" mass="1"/>
       </body>
     </body>
     <body name="ent11" pos="4.15 4.995 0" euler="0 0 3.1416">
@@ -100,8 +100,8 @@
       <geom name="ent11_bottom" type="box" pos="0 0 0.015" size="0.225 0.225 0.015" rgba="0.3038 0.3873 0.4055 1"/>
       <geom name="ent11_col" type="box" pos="0 0 0.275" size="0.255 0.255 0.275" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent11_door" pos="-0.255 0.255 0">
-        <joint name="ent11_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent11_door" type="box" pos="0.255 0.015 0.275" size="0.255 0.015 0.275" rgba="0.2582 0.3292 0.3446 1"/>
+        <joint name="ent11_joint" type="hinge" axis="0 0 1" damping="41.7" armature="1.0"/>
+        <geom name="ent11_door" type="box" pos="0.255 0.015 0.275" size="0.255 0.015 0.275" rgba="0.2582 0.3292 0.3446 1" mass="1"/>
       </body>
     </body>
     <body name="ent12" pos="0 0 -50" euler="0 0 0">
@@ -112,8 +112,8 @@
       <geom name="ent12_bottom" type="box" pos="0 0 0.015" size="0.12 0.12 0.015" rgba="0.5 0.5 0.5 1"/>
       <geom name="ent12_col" type="box" pos="0 0 0.15" size="0.15 0.15 0.15" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent12_door" pos="-0.15 0.15 0">
-        <joint name="ent12_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent12_door" type="box" pos="0.15 0.015 0.15" size="0.15 0.015 0.15" rgba="0.425 0.425 0.425 1"/>
+        <joint name="ent12_joint" type="hinge" axis="0 0 1" damping="40.6" armature="1.0"/>
+        <geom name="ent12_door" type="box" pos="0.15 0.015 0.15" size="0.15 0.015 0.15" rgba="0.425 0.425 0.425 1" mass="1"/>
       </body>
     </body>
     <body name="ent13" pos="4.1 0.247 0" euler="0 0 0">
@@ -124,9 +124,9 @@
       <geom name="ent13_bottom" type="box" pos="0 0 0.015" size="0.2415 0.217 0.015" rgba="0.5969 0.4911 0.3603 1"/>
       <geom name="ent13_col" type="box" pos="0 0 0.35" size="0.2715 0.247 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent13_door" pos="0 0 0">
-        <joint name="ent13_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent13_front" type="box" pos="0 0.262 0.35" size="0.2715 0.015 0.35" rgba="0.5074 0.4175 0.3063 1"/>
-        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.2115 0.217 0.015" rgba="0.4178 0.3438 0.2522 1"/>
+        <joint name="ent13_joint" type="slide" axis="0 1 0" damping="56.57" armature="1.0"/>
+        <geom name="ent13_front" type="box" pos="0 0.262 0.35" size="0.2715 0.015 0.35" rgba="0.5074 0.4175 0.3063 1" mass="0.5"/>
+        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.2115 0.217 0.015" rgba="0.4178 0.3438 0.2522 1" mass="0.5"/>
       </body>
     </body>
     <body name="ent14" pos="0 0 -50" euler="0 0 0">
@@ -137,9 +137,9 @@
       <geom name="ent14_bottom" type="box" pos="0 0 0.015" size="0.12 0.12 0.015" rgba="0.5 0.5 0.5 1"/>
       <geom name="ent14_col" type="box" pos="0 0 0.15" size="0.15 0.15 0.15" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent14_door" pos="0 0 0">
-        <joint name="ent14_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent14_front" type="box" pos="0 0.165 0.15" size="0.15 0.015 0.15" rgba="0.425 0.425 0.425 1"/>
-        <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.09 0.12 0.015" rgba="0.35 0.35 0.35 1"/>
+        <joint name="ent14_joint" type="slide" axis="0 1 0" damping="56.57" armature="1.0"/>
+        <geom name="ent14_front" type="box" pos="0 0.165 0.15" size="0.15 0.015 0.15" rgba="0.425 0.425 0.425 1" mass="0.5"/>
+        <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.09 0.12 0.015" rgba="0.35 0.35 0.35 1" mass="0.5"/>
       </body>
     </body>
     <body name="ent15" mocap="true" pos="5.758 5.008 0.7855" euler="0 0 0">

@@ -88,8 +88,8 @@
       <geom name="ent10_bottom" type="box" pos="0 0 0.015" size="0.268 0.218 0.015" rgba="0.6133 0.5795 0.3069 1"/>
       <geom name="ent10_col" type="box" pos="0 0 0.425" size="0.298 0.248 0.425" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent10_door" pos="-0.298 0.248 0">
-        <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent10_door" type="box" pos="0.298 0.015 0.425" size="0.298 0.015 0.425" rgba="0.5213 0.4926 0.2609 1"/>
+        <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="42.3" armature="1.0"/>
+        <geom name="ent10_door" type="box" pos="0.298 0.015 0.425" size="0.298 0.015 0.425" rgba="0.5213 0.4926 0.2609 1" mass="1"/>
       </body>
     </body>
     <body name="ent11" pos="6.535 3 0" euler="0 0 1.5708">
@@ -100,8 +100,8 @@
       <geom name="ent11_bottom" type="box" pos="0 0 0.015" size="0.185 0.185 0.015" rgba="0.3037 0.2821 0.4017 1"/>
       <geom name="ent11_col" type="box" pos="0 0 0.275" size="0.215 0.215 0.275" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent11_door" pos="-0.215 0.215 0">
-        <joint name="ent11_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent11_door" type="box" pos="0.215 0.015 0.275" size="0.215 0.015 0.275" rgba="0.2582 0.2397 0.3415 1"/>
+        <joint name="ent11_joint" type="hinge" axis="0 0 1" damping="41.21" armature="1.0"/>
+        <geom name="ent11_door" type="box" pos="0.215 0.015 0.275" size="0.215 0.015 0.275" rgba="0.2582 0.2397 0.3415 1" mass="1"/>
       </body>
     </body>
     <body name="ent12" pos="0 0 -50" euler="0 0 0">
@@ -112,8 +112,8 @@
       <geom name="ent12_bottom" type="box" pos="0 0 0.015" size="0.12 0.12 0.015" rgba="0.5 0.5 0.5 1"/>
       <geom name="ent12_col" type="box" pos="0 0 0.15" size="0.15 0.15 0.15" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent12_door" pos="-0.15 0.15 0">
-        <joint name="ent12_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent12_door" type="box" pos="0.15 0.015 0.15" size="0.15 0.015 0.15" rgba="0.425 0.425 0.425 1"/>
+        <joint name="ent12_joint" type="hinge" axis="0 0 1" damping="40.6" armature="1.0"/>
+        <geom name="ent12_door" type="box" pos="0.15 0.015 0.15" size="0.15 0.015 0.15" rgba="0.425 0.425 0.425 1" mass="1"/>
       </body>
     </body>
     <body name="ent13" pos="1.85 0.2495 0" euler="0 0 0">
@@ -124,9 +124,9 @@
       <geom name="ent13_bottom" type="box" pos="0 0 0.015" size="0.2445 0.2195 0.015" rgba="0.5306 0.4064 0.2662 1"/>
       <geom name="ent13_col" type="box" pos="0 0 0.35" size="0.2745 0.2495 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent13_door" pos="0 0 0">
-        <joint name="ent13_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent13_front" type="box" pos="0 0.2645 0.35" size="0.2745 0.015 0.35" rgba="0.451 0.3454 0.2263 1"/>
-        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.2145 0.2195 0.015" rgba="0.3714 0.2845 0.1864 1"/>
+        <joint name="ent13_joint" type="slide" axis="0 1 0" damping="56.57" armature="1.0"/>
+        <geom name="ent13_front" type="box" pos="0 0.2645 0.35" size="0.2745 0.015 0.35" rgba="0.451 0.3454 0.2263 1" mass="0.5"/>
+        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.2145 0.2195 0.015" rgba="0.3714 0.2845 0.1864 1" mass="0.5"/>
       </body>
     </body>
     <body name="ent14" pos="0 0 -50" euler="0 0 0">
@@ -137,9 +137,9 @@
       <geom name="ent14_bottom" type="box" pos="0 0 0.015" size="0.12 0.12 0.015" rgba="0.5 0.5 0.5 1"/>
       <geom name="ent14_col" type="box" pos="0 0 0.15" size="0.15 0.15 0.15" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent14_door" pos="0 0 0">
-        <joint name="ent14_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent14_front" type="box" pos="0 0.165 0.15" size="0.15 0.015 0.15" rgba="0.425 0.425 0.425 1"/>
-        <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.09 0.12 0.015" rgba="0.35 0.35 0.35 1"/>
+        <joint name="ent14_joint" type="slide" axis="0 1 0" damping="56.57" armature="1.0"/>
+        <geom name="ent14_front" type="box" pos="0 0.165 0.15" size="0.15 0.015 0.15" rgba="0.425 0.425 0.425 1" mass="0.5"/>
+        <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.09 0.12 0.015" rgba="0.35 0.35 0.35 1" mass="0.5"/>
       </body>
     </body>
     <body name="ent15" mocap="true" pos="6.497 0.253 0.8365" euler="0 0 0">

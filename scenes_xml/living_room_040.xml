@@ -88,8 +88,8 @@
       <geom name="ent10_bottom" type="box" pos="0 0 0.015" size="0.2855 0.233 0.015" rgba="0.5924 0.553 0.3252 1"/>
       <geom name="ent10_col" type="box" pos="0 0 0.425" size="0.3155 0.263 0.425" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent10_door" pos="-0.3155 0.263 0">
-        <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent10_door" type="box" pos="0.3155 0.015 0.425" size="0.3155 0.015 0.425" rgba="0.5035 0.4701 0.2764 1"/>
+        <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="42.57" armature="1.0"/>
+        <geom name="ent10_door" type="box" pos="0.3155 0.015 0.425" size="0.3155 0.015 0.425" rgba="0.5035 0.4701 0.2764 1" mass="1"/>
       </body>
     </body>
     <body name="ent11" pos="3.5 0.269 0" euler="0 0 0">
@@ -100,8 +100,8 @@
       <geom name="ent11_bottom" type="box" pos="0 0 0.015" size="0.239 0.239 0.015" rgba="0.3018 0.4109 0.3272 1"/>
       <geom name="ent11_col" type="box" pos="0 0 0.275" size="0.269 0.269 0.275" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent11_door" pos="-0.269 0.269 0">
-        <joint name="ent11_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent11_door" type="box" pos="0.269 0.015 0.275" size="0.269 0.015 0.275" rgba="0.2565 0.3493 0.2781 1"/>
+        <joint name="ent11_joint" type="hinge" axis="0 0 1" damping="41.89" armature="1.0"/>
+        <geom name="ent11_door" type="box" pos="0.269 0.015 0.275" size="0.269 0.015 0.275" rgba="0.2565 0.3493 0.2781 1" mass="1"/>
       </body>
     </body>
     <body name="ent12" pos="0 0 -50" euler="0 0 0">
@@ -112,8 +112,8 @@
       <geom name="ent12_bottom" type="box" pos="0 0 0.015" size="0.12 0.12 0.015" rgba="0.5 0.5 0.5 1"/>
       <geom name="ent12_col" type="box" pos="0 0 0.15" size="0.15 0.15 0.15" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent12_door" pos="-0.15 0.15 0">
-        <joint name="ent12_joint" type="hinge" axis="0 0 1" damping="40.0" armature="1.0"/>
-        <geom name="ent12_door" type="box" pos="0.15 0.015 0.15" size="0.15 0.015 0.15" rgba="0.425 0.425 0.425 1"/>
+        <joint name="ent12_joint" type="hinge" axis="0 0 1" damping="40.6" armature="1.0"/>
+        <geom name="ent12_door" type="box" pos="0.15 0.015 0.15" size="0.15 0.015 0.15" rgba="0.425 0.425 0.425 1" mass="1"/>
       </body>
     </body>
     <body name="ent13" pos="0.23 2.1 0" euler="0 0 -1.5708">
@@ -124,9 +124,9 @@
       <geom name="ent13_bottom" type="box" pos="0 0 0.015" size="0.223 0.2 0.015" rgba="0.5138 0.3756 0.2395 1"/>
       <geom name="ent13_col" type="box" pos="0 0 0.35" size="0.253 0.23 0.35" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent13_door" pos="0 0 0">
-        <joint name="ent13_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent13_front" type="box" pos="0 0.245 0.35" size="0.253 0.015 0.35" rgba="0.4368 0.3193 0.2036 1"/>
-        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.193 0.2 0.015" rgba="0.3597 0.2629 0.1677 1"/>
+        <joint name="ent13_joint" type="slide" axis="0 1 0" damping="56.57" armature="1.0"/>
+        <geom name="ent13_front" type="box" pos="0 0.245 0.35" size="0.253 0.015 0.35" rgba="0.4368 0.3193 0.2036 1" mass="0.5"/>
+        <geom name="ent13_tray" type="box" pos="0 0 0.075" size="0.193 0.2 0.015" rgba="0.3597 0.2629 0.1677 1" mass="0.5"/>
       </body>
     </body>
     <body name="ent14" pos="0 0 -50" euler="0 0 0">
@@ -137,9 +137,9 @@
       <geom name="ent14_bottom" type="box" pos="0 0 0.015" size="0.12 0.12 0.015" rgba="0.5 0.5 0.5 1"/>
       <geom name="ent14_col" type="box" pos="0 0 0.15" size="0.15 0.15 0.15" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent14_door" pos="0 0 0">
-        <joint name="ent14_joint" type="slide" axis="0 1 0" damping="40.0" armature="1.0"/>
-        <geom name="ent14_front" type="box" pos="0 0.165 0.15" size="0.15 0.015 0.15" rgba="0.425 0.425 0.425 1"/>
-        <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.09 0.12 0.015" rgba="0.35 0.35 0.35 1"/>
+        <joint name="ent14_joint" type="slide" axis="0 1 0" damping="56.57" armature="1.0"/>
+        <geom name="ent14_front" type="box" pos="0 0.165 0.15" size="0.15 0.015 0.15" rgba="0.425 0.425 0.425 1" mass="0.5"/>
+        <geom name="ent14_tray" type="box" pos="0 0 0.075" size="0.09 0.12 0.015" rgba="0.35 0.35 0.35 1" mass="0.5"/>
       </body>
     </body>
     <body name="ent15" mocap="true" pos="0.259 0.259 0.8645" euler="0 0 0">

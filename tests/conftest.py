@@ -16,16 +16,17 @@ import jax.numpy as jnp
 import numpy as np
 import pytest
 
+from lacma_mjx.scenes import catalog
+from lacma_mjx.scenes import topology as topo
+from lacma_mjx.scenes.loader import SceneBatch
+from lacma_mjx.sim import raycast
+from lacma_mjx.sim.actions import Action
+from lacma_mjx.sim.env import EnvConfig, HouseEnv, make_batched
+
 ROOT = pathlib.Path(__file__).resolve().parents[1]
+# Compiled programs persist across runs (the step alone is ~30 s to compile on a CPU).
 jax.config.update("jax_compilation_cache_dir", str(ROOT / ".cache" / "jax"))
 jax.config.update("jax_persistent_cache_min_compile_time_secs", 0.5)
-
-from lacma_mjx.scenes import catalog  # noqa: E402
-from lacma_mjx.scenes import topology as topo  # noqa: E402
-from lacma_mjx.scenes.loader import SceneBatch  # noqa: E402
-from lacma_mjx.sim import raycast  # noqa: E402
-from lacma_mjx.sim.actions import Action, Failure  # noqa: E402
-from lacma_mjx.sim.env import EnvConfig, HouseEnv, make_batched  # noqa: E402
 
 SCENE_NAMES = ("kitchen_000", "living_room_000", "bedroom_000", "bathroom_000")
 B = 4  # envs per batched call, in every test
@@ -109,8 +110,8 @@ class Sim:
 
     def grid_pose(self, state, i: int = 0) -> tuple[int, int, int]:
         q = self.qpos(state, i)
-        return (int(round(q[0] / topo.GRID)), int(round(q[1] / topo.GRID)),
-                int(round(q[2] / (math.pi / 2))) % 4)
+        return (round(float(q[0]) / topo.GRID), round(float(q[1]) / topo.GRID),
+                round(float(q[2]) / (math.pi / 2)) % 4)
 
     def door(self, state, entity: int, i: int = 0) -> float:
         return float(self.qpos(state, i)[self.door_q[entity - topo.ARTICULATED_SLOTS.start]])
@@ -132,7 +133,7 @@ class Sim:
 
     def cells(self, s: int) -> set[tuple[int, int]]:
         xy = self.tab.start_xy[s, : self.tab.n_start[s]]
-        return {(int(round(x / topo.GRID)), int(round(y / topo.GRID))) for x, y in xy}
+        return {(round(float(x) / topo.GRID), round(float(y) / topo.GRID)) for x, y in xy}
 
     def colliders(self, s: int) -> tuple[np.ndarray, np.ndarray]:
         """xy (lo, hi) rectangles of the colliders the agent's sphere can touch."""
@@ -196,9 +197,9 @@ class Sim:
 
         ``point``: where to look (default: the entity's centre, or for a flat-top furniture
         piece the middle of its top). ``reach``: the largest camera-to-box distance (default
-        a little under the env's); ``min_dist``: the smallest (for out-of-reach tests).
+        the env's, less float slack); ``min_dist``: the smallest (for out-of-reach tests).
         """
-        reach = self.cfg.reach - 0.1 if reach is None else reach
+        reach = self.cfg.reach - 0.005 if reach is None else reach
         lo, hi = self.box(s, e, state)
         if point is None:
             point = (lo + hi) / 2
@@ -230,7 +231,7 @@ class Sim:
         return [p for _, p in out[:limit]]
 
     def pitch_actions(self, from_pitch: float, to_pitch: float) -> list:
-        n = int(round((to_pitch - from_pitch) / self.cfg.pitch_step))
+        n = round((float(to_pitch) - float(from_pitch)) / self.cfg.pitch_step)
         a = Action.LOOK_DOWN if n > 0 else Action.LOOK_UP
         return [(int(a), 0)] * abs(n)
 
@@ -238,7 +239,7 @@ class Sim:
         """Whether an interaction on e's class would pick e now: seen, in reach, most pixels."""
         w = self.world(state, i)
         same = self.tab.ent_class[s] == self.tab.ent_class[s, e]
-        return w.vis_pixels[e] > 0 and w.vis_pixels[e] == w.vis_pixels[same].max()
+        return w.vis_pixels[e] > 0 and np.argmax(np.where(same, w.vis_pixels, -1)) == e
 
     def go_to(self, state, s: int, e: int, **kw):
         """Walks the agent (env 0's pose, all envs) to a pose where ``e`` is targeted.

@@ -14,11 +14,13 @@ import jax
 import jax.numpy as jnp
 import numpy as np
 import pytest
+from conftest import FLAT_TOPS, HEADINGS, B, cid, lane
 
-from conftest import B, FLAT_TOPS, HEADINGS, cid, lane
 from lacma_mjx.scenes import catalog
 from lacma_mjx.scenes import topology as topo
-from lacma_mjx.sim.actions import NUM_ACTIONS, Action as A, Failure as F
+from lacma_mjx.sim.actions import NUM_ACTIONS
+from lacma_mjx.sim.actions import Action as A
+from lacma_mjx.sim.actions import Failure as F
 from lacma_mjx.sim.env import HAND
 
 OBJ0 = topo.OBJECT_SLOTS.start
@@ -53,9 +55,10 @@ def expect(sim, state, failure, i=0):
     return w
 
 
-def pickable_on_surface(sim, s, surfaces=FLAT_TOPS, unique=True):
-    """Pickupable objects (of a class with one instance if ``unique``) resting on furniture of
-    ``surfaces`` (None: any that is not closed or a basin), biggest first."""
+def pickable_on_surface(sim, s, surfaces=FLAT_TOPS, unique=False):
+    """Pickupable objects resting on furniture of ``surfaces`` (None: any that is not closed
+    or a sink): those of a class with one instance first (only those if ``unique``), then by
+    size, biggest first."""
     out = []
     for e in topo.OBJECT_SLOTS:
         name = sim.class_of(s, e) if sim.tab.ent_class[s, e] else None
@@ -65,12 +68,13 @@ def pickable_on_surface(sim, s, surfaces=FLAT_TOPS, unique=True):
         if parent < 0:
             continue
         pcat = catalog.category(sim.class_of(s, parent))
-        if (pcat.name not in surfaces) if surfaces else (pcat.openable or pcat.name in SINKS):
+        if (pcat.name not in surfaces) if surfaces else (pcat.openable or pcat.name == "SinkBasin"):
             continue
-        if (unique and len(sim.entities(s, name)) != 1) or max(sim.tab.ent_size[s, e]) < 0.08:
+        single = len(sim.entities(s, name)) == 1
+        if (unique and not single) or max(sim.tab.ent_size[s, e]) < 0.08:
             continue
-        out.append((-float(np.prod(sim.tab.ent_size[s, e])), e))
-    return [e for _, e in sorted(out)]
+        out.append((not single, -float(np.prod(sim.tab.ent_size[s, e])), e))
+    return [e for *_, e in sorted(out)]
 
 
 def start_at_object(sim, s, candidates, seeds=range(B)):
@@ -148,8 +152,9 @@ def test_move_ahead_blocked_fails_and_stays_put(sim, kind):
 
 def test_walking_into_things_never_enters_them(sim):
     """Straight walks from random starts: each MoveAhead either lands exactly one cell ahead on
-    a clear cell, or is BLOCKED, leaves the agent in place and had an unclear cell ahead."""
-    n_blocked = n_moved = 0
+    a clear cell, or is BLOCKED with an unclear cell ahead and leaves the agent where contact
+    stopped it: short of the goal along its heading, never inside furniture."""
+    n_blocked = n_moved = n_partial = 0
     rng = np.random.default_rng(0)
     for seed in range(3):
         state = sim.reset(range(B), range(seed * B, seed * B + B))
@@ -176,13 +181,53 @@ def test_walking_into_things_never_enters_them(sim):
                 else:
                     n_blocked += 1
                     assert F(int(w.last_failure)) == F.BLOCKED
-                    np.testing.assert_array_equal(q[:2], q0[:2])
+                    along = float(np.dot(q[:2] - q0[:2], fwd))
+                    lateral = float(np.linalg.norm(q[:2] - q0[:2] - along * fwd))
+                    # stopped on its line of motion, short of the goal, never behind the start
+                    assert 0.0 <= along < topo.GRID - 1e-3 and lateral < 1e-5, (along, lateral)
+                    n_partial += along > 0.01
                     assert sim.clearance(s, goal) < topo.AGENT_CLEARANCE + 1e-4
                     assert w.failures == fails[s] + 1
                     turn[s] = True
                 assert sim.clearance(s, q[:2]) >= topo.AGENT_RADIUS - 0.01
                 assert q[2] == q0[2]
     assert n_blocked > 5 and n_moved > 20
+    assert n_partial > 0, "some blocked moves should end part-way, where contact stopped them"
+
+
+def test_move_ahead_agrees_with_the_navigation_grid(sim):
+    """Moves between neighbouring cells of the scene's grid (where starts and the planner live)
+    always succeed; a move succeeds exactly when its goal keeps the agent's clearance."""
+    rng = np.random.default_rng(3)
+    jobs = []
+    for s in range(B):
+        cells = sorted(sim.cells(s))
+        for k in rng.choice(len(cells), size=40, replace=False):
+            jobs.append((s, *cells[k], int(rng.integers(4))))
+    n_grid = n_other = 0
+    for k in range(0, len(jobs), B):
+        chunk = jobs[k:k + B]
+        state = sim.place_batch([j[0] for j in chunk],
+                                [(i * topo.GRID, j * topo.GRID, 90.0 * h) for _, i, j, h in chunk])
+        state = sim.step(state, act(A.MOVE_AHEAD))
+        for lane_i, (s, i, j, h) in enumerate(chunk):
+            goal = (i + HEADINGS[h][0], j + HEADINGS[h][1])
+            ok = F(int(sim.world(state, lane_i).last_failure)) == F.NONE
+            clear = sim.clearance(s, np.array(goal) * topo.GRID)
+            if goal in sim.cells(s):
+                n_grid += 1
+                assert ok, (sim.names[s], (i, j, h))
+            elif abs(clear - topo.AGENT_CLEARANCE) > 1e-4:
+                n_other += 1
+                assert ok == (clear > topo.AGENT_CLEARANCE), (sim.names[s], (i, j, h), clear)
+    assert n_grid > 50 and n_other > 10
+
+
+def test_substeps_must_be_positive(scenes):
+    from lacma_mjx.sim.env import EnvConfig, HouseEnv
+
+    with pytest.raises(ValueError, match="substeps"):
+        HouseEnv(scenes, EnvConfig(substeps=0))
 
 
 def test_rotations_turn_by_exactly_90_degrees(sim):
@@ -253,7 +298,8 @@ def test_pickup_and_put(sim, scene):
 
     state = sim.step(state, act(A.PUT, rname))
     w = expect(sim, state, F.NONE)
-    assert w.held == -1 and w.parent[e] == recep and w.last_target == recep
+    recep = int(w.last_target)  # the pixel-most one if the room has several
+    assert w.held == -1 and w.parent[e] == recep and sim.class_of(s, recep) == rname
     pos = sim.positions(state)[0, e]
     half = sim.tab.ent_size[s, e] / 2
     lo, hi = sim.tab.ent_lo[s, recep], sim.tab.ent_hi[s, recep]
@@ -270,9 +316,13 @@ def test_pickup_and_put(sim, scene):
     state = sim.step(state, act(A.PICKUP, absent))
     w = expect(sim, state, F.NOT_VISIBLE)
     assert w.last_target == -1
-    # turned away, the object is out of view
-    state, _ = sim.run(state, [act(A.ROTATE_LEFT)] * 2)
-    assert sim.world(state).vis_pixels[e] == 0
+    # turned away, until no instance of the class is in view
+    same = sim.tab.ent_class[s] == sim.tab.ent_class[s, e]
+    for _ in range(3):
+        state = sim.step(state, act(A.ROTATE_LEFT))
+        if not sim.world(state).vis_pixels[same].any():
+            break
+    assert sim.world(state).vis_pixels[same].sum() == 0
     state = sim.step(state, act(A.PICKUP, name))
     w = expect(sim, state, F.NOT_VISIBLE)
     assert w.held == -1 and w.parent[e] == recep and w.failures == 5
@@ -302,13 +352,9 @@ def test_out_of_reach(sim, scene):
 def test_pickup_put_stack_movable_receptacle(sim):
     """An object put into a bowl/mug travels with it and is freed when the bowl is put down."""
     s = sim.scene("kitchen_000")
-    dishes = [e for e in topo.OBJECT_SLOTS if sim.tab.ent_class[s, e]
-              and sim.class_of(s, e) in catalog.MOVABLE_RECEPTACLES
-              and int(sim.tab.obj_parent0[s, e]) >= 0
-              and sim.class_of(s, int(sim.tab.obj_parent0[s, e])) in FLAT_TOPS
-              and len(sim.entities(s, sim.class_of(s, e))) == 1]
-    small = [e for e in pickable_on_surface(sim, s)
-             if catalog.category(sim.class_of(s, e)).name not in catalog.MOVABLE_RECEPTACLES]
+    on_top = pickable_on_surface(sim, s)
+    dishes = [e for e in on_top if sim.class_of(s, e) in catalog.MOVABLE_RECEPTACLES]
+    small = [e for e in on_top if sim.class_of(s, e) not in catalog.MOVABLE_RECEPTACLES]
     state = None
     for dish in dishes:
         for e in small:
@@ -334,7 +380,7 @@ def test_pickup_put_stack_movable_receptacle(sim):
     pos = sim.positions(state)[0]
     np.testing.assert_allclose(pos[e, :2], pos[dish, :2], atol=1e-5)
     assert abs(pos[e, 2] - sim.tab.ent_size[s, e][2] / 2 - pos[dish, 2]) < 1e-5
-    # a movable receptacle does not go into another object
+    # picking the dish up takes what is in it along
     state = sim.step(state, act(A.PICKUP, dname))
     w = expect(sim, state, F.NONE)
     assert w.held == dish and w.parent[e] == dish
@@ -349,7 +395,9 @@ def test_pickup_put_stack_movable_receptacle(sim):
     assert state is not None
     state = sim.step(state, act(A.PUT, sim.class_of(s, recep)))
     w = expect(sim, state, F.NONE)
-    assert w.parent[dish] == recep and w.parent[e] == dish and w.held == -1
+    assert w.parent[dish] == w.last_target and w.parent[e] == dish and w.held == -1
+    pos = sim.positions(state)[0]
+    np.testing.assert_allclose(pos[e, :2], pos[dish, :2], atol=1e-5)
 
 
 # =============================================================== open / close
@@ -380,16 +428,16 @@ def test_open_close(sim, scene_name, name):
     state = sim.step(state, act(A.OPEN, name))
     w = expect(sim, state, F.ALREADY_OPEN)
     assert w.is_open[e]
-    state, hist = idle(sim, state, 30)
+    state, hist = idle(sim, state, 6)  # near-critically damped: settled within a few steps
     assert abs(sim.door(state, e) - target) < tol, sim.door(state, e)
-    assert max(sim.door(h, e) for h in hist) < 1.6 * target
+    assert max(sim.door(h, e) for h in hist) < 1.1 * target
 
     state = sim.step(state, act(A.CLOSE, name))
     w = expect(sim, state, F.NONE)
     assert not w.is_open[e]
     state = sim.step(state, act(A.CLOSE, name))
     expect(sim, state, F.ALREADY_CLOSED)
-    state, _ = idle(sim, state, 30)
+    state, _ = idle(sim, state, 6)
     assert abs(sim.door(state, e)) < tol
     assert sim.world(state).failures == 2
     # other doors did not move
@@ -400,7 +448,6 @@ def test_open_close(sim, scene_name, name):
 
 def test_open_not_openable(sim):
     s = sim.scene("kitchen_000")
-    e = sim.entity(s, "CounterTop")
     state = None
     for cand in sim.entities(s, "CounterTop"):
         state = sim.start_at(s, cand)
@@ -414,7 +461,6 @@ def test_open_not_openable(sim):
         w = expect(sim, state, failure)
         assert not w.is_open.any() and not w.is_on.any()
     assert w.last_target in sim.entities(s, "CounterTop") and w.failures == 6
-    del e
 
 
 # =============================================================== toggles
@@ -525,12 +571,10 @@ def put_into(sim, state, s, recep, close_after=True):
 
 
 def kitchen_food(sim, s, names=("Potato", "Apple", "Tomato", "Bread")):
-    for n in names:
-        for e in sim.entities(s, n):
-            parent = int(sim.tab.obj_parent0[s, e])
-            if parent >= 0 and sim.class_of(s, parent) in FLAT_TOPS \
-                    and len(sim.entities(s, n)) == 1:
-                return e
+    food = [e for e in pickable_on_surface(sim, s) if sim.class_of(s, e) in names]
+    for e in food:
+        if sim.view_poses(s, e):
+            return e
     pytest.fail("no food on a surface")
 
 
@@ -612,14 +656,19 @@ def test_clean_in_sink_with_faucet_running(sim, scene_name):
                  if catalog.category(sim.class_of(s, e)).cleanable]
     assert cleanable, "nothing to clean"
     for e in cleanable:
-        if sim.view_poses(s, e):
+        poses = sim.view_poses(s, e)
+        if not poses:
+            continue
+        i, j, h, _ = poses[0]
+        seed = dirty_seed(sim, s, e, (i * topo.GRID, j * topo.GRID, 90.0 * h)) \
+            if sim.class_of(s, e) in ("Mug", "Cup", "Bowl", "Plate", "Pan", "Pot") else 0
+        state = sim.start_at(s, e, seeds=[seed] * B)
+        if state is not None:
             break
-    i, j, h, _ = sim.view_poses(s, e)[0]
-    seed = dirty_seed(sim, s, e, (i * topo.GRID, j * topo.GRID, 90.0 * h)) \
-        if sim.class_of(s, e) in ("Mug", "Cup", "Bowl", "Plate", "Pan", "Pot") else 0
-    state = sim.start_at(s, e, seeds=[seed] * B)
-    assert state is not None
+    else:
+        pytest.fail("no view of anything to clean")
     dirty0 = bool(sim.world(state).is_dirty[e])
+    assert dirty0 or not sim.class_of(s, e) in ("Mug", "Cup", "Bowl", "Plate", "Pan", "Pot")
     state = fetch(sim, state, s, e)
     state = sim.go_to(state, s, sink)
     assert state is not None
@@ -630,10 +679,11 @@ def test_clean_in_sink_with_faucet_running(sim, scene_name):
     state = sim.step(state, act(A.TOGGLE_ON, "Faucet"))
     w = expect(sim, state, F.NONE)
     assert w.is_clean[e] and not w.is_dirty[e]
-    # only what is in a basin is washed (the env's rule: any running faucet feeds every basin)
-    basins = [b for n in SINKS for b in sim.entities(s, n)]
-    assert not np.any(w.is_clean & ~np.isin(w.parent, basins))
-    assert np.all(w.is_clean[np.isin(w.parent, basins) & catalog_mask(sim, s, "cleanable")])
+    # only what is in the basin under the running faucet is washed (a bathtub has no faucet)
+    basin = int(w.parent[faucet])
+    assert sim.class_of(s, basin) == "SinkBasin"
+    assert not np.any(w.is_clean & (w.parent != basin))
+    assert np.all(w.is_clean[(w.parent == basin) & catalog_mask(sim, s, "cleanable")])
 
 
 # =============================================================== episode end

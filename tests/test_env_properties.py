@@ -14,12 +14,14 @@ import types
 import jax
 import jax.numpy as jnp
 import numpy as np
-from hypothesis import HealthCheck, given, settings, strategies as st
-
 from conftest import B
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+
 from lacma_mjx.scenes import catalog
 from lacma_mjx.scenes import topology as topo
-from lacma_mjx.sim.actions import Action as A, Failure as F
+from lacma_mjx.sim.actions import Action as A
+from lacma_mjx.sim.actions import Failure as F
 from lacma_mjx.sim.env import HAND, WORLD
 
 OBJ0 = topo.OBJECT_SLOTS.start
@@ -170,20 +172,20 @@ def check_invariants(sim, state, pos, s_lane, counts):
             lo, hi = receptacle_box(sim, s, p, q)
             assert np.all(pos[e, :2] >= lo[:2] - 1e-4) and np.all(pos[e, :2] <= hi[:2] + 1e-4), (
                 f"{where}: {sim.class_of(s, e)} outside {sim.class_of(s, p)}")
-            # (a stove's burner plates stand 2 cm above its bounding box)
-            assert lo[2] - 1e-4 <= pos[e, 2] - half[2] <= hi[2] + 0.021, (
+            assert lo[2] - 1e-4 <= pos[e, 2] - half[2] <= hi[2] + 1e-4, (
                 f"{where}: {sim.class_of(s, e)} bottom {pos[e, 2] - half[2]} not within the "
                 f"height of {sim.class_of(s, p)} [{lo[2]}, {hi[2]}]")
     assert np.all(pos[(ar >= OBJ0) & (cls == 0), 2] == topo.HIDDEN_Z)
 
-    # ---- the agent: on the grid, heading a multiple of 90, pitch in range, never in furniture
-    np.testing.assert_allclose(q[:2] / topo.GRID, np.round(q[:2] / topo.GRID), atol=1e-4)
+    # ---- the agent: heading a multiple of 90, pitch in range, never in furniture; on a grid
+    # cell it keeps its contact clearance (off the grid only where contact stopped a move)
+    on_grid = np.allclose(q[:2] / topo.GRID, np.round(q[:2] / topo.GRID), atol=1e-4)
     quarter = q[2] / (math.pi / 2)
     assert abs(quarter - round(quarter)) < 1e-5 and 0 <= q[2] < 2 * math.pi, where
     assert sim.cfg.pitch_min <= w.pitch <= sim.cfg.pitch_max and w.pitch % 15 == 0, where
     clear = sim.clearance(s, q[:2])
     assert clear >= topo.AGENT_RADIUS - 0.01, f"{where}: agent inside furniture ({clear})"
-    assert clear >= topo.AGENT_CLEARANCE - 1e-4, where
+    assert clear >= topo.AGENT_CLEARANCE - 1e-4 or not on_grid, where
 
     # ---- object states only where the catalog allows them
     c = cls
@@ -255,8 +257,8 @@ def random_run(sim, seed: int, n_steps: int) -> dict:
         if done.any():
             fresh = sim.reset(scenes, [next(seeds) for _ in range(B)])
             state = jax.tree_util.tree_map(
-                lambda new, old: jnp.where(jnp.reshape(done, (B,) + (1,) * (old.ndim - 1)),
-                                           new, old), fresh, state)
+                lambda new, old, done=done: jnp.where(
+                    jnp.reshape(done, (B,) + (1,) * (old.ndim - 1)), new, old), fresh, state)
             for s in np.nonzero(done)[0]:
                 counts[s] = [0, 0]
             host = to_host(state)
@@ -264,7 +266,7 @@ def random_run(sim, seed: int, n_steps: int) -> dict:
     return successes
 
 
-@settings(max_examples=6, deadline=None, derandomize=True,
+@settings(max_examples=6, deadline=None, derandomize=True, database=None,
           suppress_health_check=[HealthCheck.too_slow])
 @given(seed=st.integers(0, 2**20))
 def test_invariants_under_random_actions(sim, seed):

@@ -16,9 +16,18 @@ from lacma_mjx.scenes import topology as topo
 
 # Timestep of one physics substep. MoveAhead covers 0.25 m in the env's substeps per action.
 TIMESTEP = 0.05
-DOOR_KP = 400.0  # position servo on doors: critically damped with DOOR_DAMPING and armature 1
-DOOR_DAMPING = 40.0
+# Doors and drawers: position servos with stiffness DOOR_KP on a joint of armature DOOR_ARMATURE
+# carrying DOOR_MASS of panels, damped near-critically (c = 2 sqrt(kp * inertia)) so that they
+# swing open in a few env steps without overshoot.
+DOOR_KP = 400.0
 DOOR_ARMATURE = 1.0
+DOOR_MASS = 1.0  # kg, split over the moving panels (geom masses, not density)
+
+
+def _door_damping(drawer: bool, width: float) -> float:
+    """Critical damping of a door (hinge: panel inertia about its edge) or a drawer (slide)."""
+    inertia = DOOR_ARMATURE + (DOOR_MASS if drawer else DOOR_MASS * width**2 / 3)
+    return round(2.0 * math.sqrt(DOOR_KP * inertia), 2)
 COLLIDER_GROUP = 3
 CEILING_GROUP = 1
 AGENT_VISUAL_GROUP = 2
@@ -76,17 +85,19 @@ def _articulated(i: int, e: sp.EntitySpec | None, drawer: bool) -> list[str]:
         lines.append("  " + _box(f"{name}_{part}", b, e.rgb))
     lines.append("  " + _collider(f"{name}_col", e.size))
     joint = (f'<joint name="{name}_joint" type="{"slide" if drawer else "hinge"}" '
-             f'axis="{"0 1 0" if drawer else "0 0 1"}" damping="{DOOR_DAMPING}" '
+             f'axis="{"0 1 0" if drawer else "0 0 1"}" damping="{_door_damping(drawer, w)}" '
              f'armature="{DOOR_ARMATURE}"/>')
+    half_mass = f' mass="{_f(DOOR_MASS / 2)}"'
+    full_mass = f' mass="{_f(DOOR_MASS)}"'
     if drawer:
         front, tray = topo.drawer_parts(e.size)
         lines += [f'  <body name="{name}_door" pos="0 0 0">', "    " + joint,
-                  "    " + _box(f"{name}_front", front, _shade(e.rgb, 0.85)),
-                  "    " + _box(f"{name}_tray", tray, _shade(e.rgb, 0.7)), "  </body>"]
+                  "    " + _box(f"{name}_front", front, _shade(e.rgb, 0.85), half_mass),
+                  "    " + _box(f"{name}_tray", tray, _shade(e.rgb, 0.7), half_mass), "  </body>"]
     else:
         (door,) = topo.door_parts(e.size)
         lines += [f'  <body name="{name}_door" pos="{_f(-w / 2, d / 2, 0)}">', "    " + joint,
-                  "    " + _box(f"{name}_door", door, _shade(e.rgb, 0.85)), "  </body>"]
+                  "    " + _box(f"{name}_door", door, _shade(e.rgb, 0.85), full_mass), "  </body>"]
     lines.append("</body>")
     return lines
 

@@ -132,9 +132,10 @@ def furniture_parts(name: str, size: tuple[float, float, float]) -> tuple[Box, B
         return tub, wall, floor_h
     if name == "StoveBurner":
         # the hot plate covers the top (3 cm border) so that pots and pans rest on it
-        body = Box((0, 0, h / 2), (hw, hd, h / 2))
-        plate = Box((0, 0, h + 0.01), (hw - 0.03, hd - 0.03, 0.01))
-        return body, plate, h + 0.02
+        # (the plate's top is the entity's top, so bounds and colliders contain it)
+        body = Box((0, 0, (h - 0.02) / 2), (hw, hd, (h - 0.02) / 2))
+        plate = Box((0, 0, h - 0.01), (hw - 0.03, hd - 0.03, 0.01))
+        return body, plate, h
     if name == "HandTowelHolder":
         plate = Box((0, -hd + 0.02, h / 2 + 0.3), (hw, 0.02, h / 2 - 0.3))
         bar = Box((0, 0, h - 0.05), (hw, hd, 0.02))

@@ -8,18 +8,21 @@ JAX function.
 
 Semantics follow ALFRED / AI2-THOR:
 - MoveAhead moves 0.25 m by MJX physics: the agent's planar joints get a velocity for
-  ``substeps`` physics steps; furniture and walls stop it by contact. A move that falls short,
-  or whose goal is within the agent's contact clearance of a wall or collider, fails
-  (``BLOCKED``) and leaves the agent where it was, as in ALFRED; a full move is snapped to the
-  exact grid target (removing float drift).
+  ``substeps`` physics steps (each shorter than the contact margin, so contacts engage before
+  the sphere touches); furniture and walls stop it by contact. A move that falls short fails
+  (``BLOCKED``) and, by default, leaves the agent where physics stopped it along its heading
+  (``blocked_move="physics"``), or where it was as in ALFRED (``"revert"``). The agent never ends inside
+  furniture: a goal within the contact clearance of a collider also fails (a guard against
+  contact softness), and a physics stop that left the sphere overlapping a collider reverts.
+  A full move is snapped to the exact grid target (removing float drift).
 - RotateLeft / RotateRight turn by 90 degrees; LookUp / LookDown change the camera pitch by 15
   degrees within ALFRED's horizon range [-30, 60] (positive looks down).
 - Interaction actions carry a target class; the env picks the visible instance of that class
   (most pixels in the current frame) within 1.5 m of the camera, as ALFRED/E.T. do with masks.
 - Object states (held, parent receptacle, sliced, clean/dirty, hot, cold, toggled, open) live
-  in ``WorldState``. Clean = in a SinkBasin/BathtubBasin while a Faucet runs; Heat = in a
-  closed, switched-on Microwave (or in a pan/pot on a burner that is on); Cool = in a closed
-  Fridge.
+  in ``WorldState``. Clean = in a SinkBasin whose Faucet runs; Heat = in a closed,
+  switched-on Microwave, or on a StoveBurner that is on (directly or in a pan/pot); Cool = in
+  a closed Fridge. The rules also hold at reset (an object starting in a fridge is cold).
 - Objects are kinematic (mocap bodies placed on receptacle spots or in the hand); doors and
   drawers are driven by position actuators, so they swing open over a few steps.
 """
@@ -56,7 +59,10 @@ class EnvConfig:
 
     Attributes:
       substeps: physics steps per action; MoveAhead's speed is set so that it covers 0.25 m in
-        this many steps. More substeps: finer contact resolution, higher cost.
+        this many steps. Keep 0.25 m / substeps below the agent's contact margin (0.1 m), or
+        contacts engage only after the sphere has sunk into furniture.
+      blocked_move: where a blocked MoveAhead leaves the agent: ``"physics"`` (where contact
+        stopped it, off the grid) or ``"revert"`` (its start, ALFRED's behaviour).
       camera: egocentric camera (resolution, field of view).
       render: render the camera each step. Without it, visibility for interactions falls back
         to a geometric test (centre in the view cone and not behind the camera).
@@ -66,7 +72,8 @@ class EnvConfig:
       dirty_prob: probability that a cleanable dish starts dirty.
     """
 
-    substeps: int = 2
+    substeps: int = 3
+    blocked_move: str = "physics"
     camera: raycast.CameraConfig = raycast.CameraConfig()
     render: bool = True
     max_steps: int = 1000
@@ -88,7 +95,8 @@ class WorldState:
     parent: objects: receptacle entity they rest on/in, ``HAND``, or ``WORLD``; others WORLD.
     spot: placement spot on the parent. held: entity in hand or -1. pitch: camera pitch (deg,
     positive down). vis_pixels: pixels of each entity in the current frame (drives which
-    instance an interaction targets). last_*: the outcome of the last action.
+    instance an interaction targets). last_*: the outcome of the last action (last_target: the
+    entity an interaction chose, -1 when it found none).
     """
 
     scene: jax.Array
@@ -182,6 +190,9 @@ class HouseEnv(Env):
     def __init__(self, scenes: SceneBatch, config: EnvConfig = EnvConfig()):
         if config.substeps < 1:
             raise ValueError(f"EnvConfig.substeps must be >= 1, got {config.substeps}")
+        if config.blocked_move not in ("physics", "revert"):
+            raise ValueError(f"EnvConfig.blocked_move must be 'physics' or 'revert', got "
+                             f"{config.blocked_move!r}")
         self.scenes = scenes
         self.config = config
         layout = scenes.layout
@@ -233,7 +244,7 @@ class HouseEnv(Env):
             yaw = jnp.deg2rad(90.0 * jax.random.randint(k_yaw, (), 0, 4).astype(jnp.float32))
         else:
             pose = jnp.asarray(pose, jnp.float32)
-            xy, yaw = pose[:2], jnp.deg2rad(pose[2])
+            xy, yaw = pose[:2], jnp.mod(jnp.deg2rad(pose[2]), 2 * jnp.pi)
         cls = tab.ent_class
         used = cls > 0
         dirty = (STARTS_DIRTY[cls] & used
@@ -246,6 +257,7 @@ class HouseEnv(Env):
             steps=jnp.int32(0), failures=jnp.int32(0), stopped=jnp.bool_(False),
             last_action=jnp.int32(-1), last_target=jnp.int32(-1),
             last_failure=jnp.int32(0), vis_pixels=jnp.zeros(E, jnp.int32))
+        world = self._update_object_states(world, tab)  # e.g. what starts in the fridge is cold
         model = self.scenes.model_for(scene)
         qpos = self.scenes.key_qpos[scene].at[0:2].set(xy).at[2].set(yaw)
         data = self._data0.replace(qpos=qpos, qvel=jnp.zeros_like(self._data0.qvel),
@@ -332,11 +344,18 @@ class HouseEnv(Env):
         data = jax.lax.fori_loop(0, cfg.substeps, substep, data)
         moved = jnp.dot(data.qpos[0:2] - start_xy, fwd)
         goal = start_xy + topo.GRID * fwd
-        # A substep moves the agent farther than its contact margin, so contacts alone let it
-        # sink into furniture: the goal must also be clear of every collider.
-        reached = (moved >= topo.GRID - cfg.move_tolerance) & self._agent_fits(goal, tab)
-        # as in ALFRED, a failed move leaves the agent where it was (on the grid)
-        xy = jnp.where(move & reached, goal, start_xy)
+        stopped_by_contact = moved < topo.GRID - cfg.move_tolerance
+        # Contacts are soft: the goal must also keep the agent's clearance from every collider.
+        reached = ~stopped_by_contact & self._agent_fits(goal, tab, topo.AGENT_CLEARANCE)
+        if cfg.blocked_move == "physics":
+            # where contact stopped it along its heading (a glancing contact would also slide it
+            # sideways: moves stay on their line, as the agent's own straight-line motion)
+            stop_xy = start_xy + jnp.clip(moved, 0.0, topo.GRID) * fwd
+            stay = stopped_by_contact & self._agent_fits(stop_xy, tab, topo.AGENT_RADIUS)
+            blocked_xy = jnp.where(stay, stop_xy, start_xy)
+        else:
+            blocked_xy = start_xy
+        xy = jnp.where(move, jnp.where(reached, goal, blocked_xy), start_xy)
         failure = jnp.where(move & ~reached, Failure.BLOCKED, failure)
         data = data.replace(qpos=data.qpos.at[0:2].set(xy).at[2].set(yaw),
                             qvel=data.qvel.at[0:3].set(0.0))
@@ -371,10 +390,9 @@ class HouseEnv(Env):
         return jax.tree_util.tree_map(lambda a, b: jnp.where(over, a, b), frozen, new)
 
     # ------------------------------------------------------------------ helpers
-    def _agent_fits(self, xy: jax.Array, tab) -> jax.Array:
-        """Whether the agent's sphere with its contact margin fits at ``xy``, clear of the walls
-        and of the colliders standing on the floor (navigation-grid cells keep 5 mm more)."""
-        clear = topo.AGENT_CLEARANCE
+    def _agent_fits(self, xy: jax.Array, tab, clear: float) -> jax.Array:
+        """Whether the agent at ``xy`` keeps ``clear`` metres from the walls and from the
+        colliders standing on the floor (grid cells keep AGENT_CLEARANCE + 5 mm)."""
         lo, hi = tab.ent_lo[:OBJ0], tab.ent_hi[:OBJ0]
         collides = (tab.ent_class[:OBJ0] > 0) & (lo[:, 2] < topo.AGENT_Z + topo.AGENT_RADIUS)
         gap = jnp.maximum(jnp.maximum(lo[:, :2] - xy, 0.0), xy - hi[:, :2])
@@ -496,12 +514,15 @@ class HouseEnv(Env):
         def inside(cid):
             return (pc == cid) | (gpc == cid)
 
-        faucet_on = jnp.any((cls == _CID("Faucet")) & world.is_on)
-        in_sink = _is_class(pc, SINKS) | _is_class(gpc, SINKS)
         cont = jnp.maximum(container, 0)
+        # a basin runs when a faucet standing on it is on (a bathtub has none)
+        faucet_on = (cls == _CID("Faucet")) & world.is_on
+        running = jnp.zeros(E, bool).at[jnp.maximum(world.parent, 0)].max(
+            faucet_on & (world.parent >= 0))
+        in_sink = (container >= 0) & running[cont] & _is_class(cls[cont], SINKS)
         appliance_on = (container >= 0) & world.is_on[cont]
         appliance_closed = (container >= 0) & ~world.is_open[cont]
-        clean = CLEANABLE[cls] & in_sink & faucet_on
+        clean = CLEANABLE[cls] & in_sink
         heat = HEATABLE[cls] & ((inside(_CID("Microwave")) & appliance_on & appliance_closed)
                                 | (inside(_CID("StoveBurner")) & appliance_on))
         cool = COOLABLE[cls] & inside(_CID("Fridge")) & appliance_closed
@@ -595,7 +616,8 @@ class HouseEnv(Env):
             jnp.where(ent >= 0, ent + 1, 0).astype(jnp.int32), cls.astype(jnp.int32),
             jnp.ones(ids.shape, bool), cam_pos, cam_mat, cfg.camera)
         inst = out["instance"]
-        counts = jnp.zeros(E + 1, jnp.int32).at[inst.reshape(-1)].add(1)[1:]
+        # one-hot sum, not a scatter-add: 4096 pixels into 40 bins would contend on GPU atomics
+        counts = jnp.sum(inst.reshape(-1, 1) == jnp.arange(1, E + 1), axis=0, dtype=jnp.int32)
         obs = {"rgb": out["rgb"], "depth": out["depth"], "instance": inst.astype(jnp.uint8),
                "class": out["class"].astype(jnp.uint8)}
         return obs, world.replace(vis_pixels=counts)
