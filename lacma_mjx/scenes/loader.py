@@ -315,6 +315,8 @@ class SceneTables:
     ent_class: (S, E) class ids (0: empty slot). ent_pos / ent_yaw: local frame origin (furniture,
     articulated) or starting centre (objects). ent_size: full extents. ent_lo / ent_hi: world
     bounds of furniture and carcasses. spots: (S, E, N_SPOTS, 3) local spots; spot_ok: usable.
+    surface_half: (S, E, 2) half-extents of the surface or interior floor objects rest on;
+    free_height: (S, E) height free above it (what fits inside a fridge, drawer, ...).
     obj_parent0 / obj_spot0: where each object starts (-1: the floor / not an object).
     start_xy: (S, C, 2) free cells of the reachable floor, padded; n_start: (S,) how many.
     """
@@ -327,6 +329,8 @@ class SceneTables:
     ent_hi: jax.Array
     spots: jax.Array
     spot_ok: jax.Array
+    surface_half: jax.Array
+    free_height: jax.Array
     obj_parent0: jax.Array
     obj_spot0: jax.Array
     room_size: jax.Array
@@ -349,6 +353,8 @@ def _tables(scenes: Sequence[LoadedScene]) -> SceneTables:
     hi = np.full((S, E, 3), topo.HIDDEN_Z, np.float32)
     spots = np.zeros((S, E, topo.N_SPOTS, 3), np.float32)
     spot_ok = np.zeros((S, E, topo.N_SPOTS), bool)
+    surface_half = np.zeros((S, E, 2), np.float32)
+    free_height = np.zeros((S, E), np.float32)
     parent0 = np.full((S, E), -1, np.int32)
     spot0 = np.zeros((S, E), np.int32)
     room = np.zeros((S, 2), np.float32)
@@ -364,6 +370,8 @@ def _tables(scenes: Sequence[LoadedScene]) -> SceneTables:
             if e.cat.receptacle:
                 spots[s, i] = sp.local_spots(e)
                 spot_ok[s, i] = sp.spot_valid(scene, e)
+                surface_half[s, i] = sp.surface_rect(e)[2:4]
+                free_height[s, i] = sp.interior_height(e)
             if i in topo.OBJECT_SLOTS:
                 parent0[s, i] = e.parent
                 spot0[s, i] = e.spot
@@ -379,7 +387,8 @@ def _tables(scenes: Sequence[LoadedScene]) -> SceneTables:
     for s, c in enumerate(cells):
         start[s, : len(c)] = c
     arrays = dict(ent_class=cls, ent_pos=pos, ent_yaw=yaw, ent_size=size, ent_lo=lo, ent_hi=hi,
-                  spots=spots, spot_ok=spot_ok, obj_parent0=parent0, obj_spot0=spot0,
+                  spots=spots, spot_ok=spot_ok, surface_half=surface_half,
+                  free_height=free_height, obj_parent0=parent0, obj_spot0=spot0,
                   room_size=room, start_xy=start, n_start=n)
     return SceneTables(**{k: jnp.asarray(v) for k, v in arrays.items()})
 

@@ -459,8 +459,9 @@ class HouseEnv(Env):
         tsize = tab.ent_size[t]
         is_obj_target = t >= OBJ0
         fits_object = (~MOVABLE_RECEPTACLE[hcls]) & (jnp.max(hsize[:2]) <= 1.25 * jnp.max(tsize[:2]))
-        fits_interior = (hsize[2] <= tsize[2] - 3 * topo.PANEL) & (
-            jnp.max(hsize[:2]) <= jnp.min(tsize[:2]) - 2 * topo.PANEL)
+        # the generator's own rule (spec.surface_rect / interior_height, via the scene tables)
+        fits_interior = (hsize[2] <= tab.free_height[t]) & (
+            jnp.max(hsize[:2]) <= 2 * jnp.min(tab.surface_half[t]))
         fits = jnp.where(is_obj_target, fits_object, jnp.where(INTERIOR[c], fits_interior, True))
         f_put = jnp.where(
             ~has, F.HANDS_EMPTY,
