@@ -13,7 +13,6 @@ os.environ.setdefault("PYOPENGL_PLATFORM", "osmesa")
 import math
 
 import jax
-import jax.numpy as jnp
 import mujoco
 import numpy as np
 import pytest

@@ -10,7 +10,6 @@ caster alone (tests/test_raycast.py does that on hand-built scenes).
 from __future__ import annotations
 
 import lacma_mjx  # noqa: F401  (headless GL before mujoco loads)
-import mujoco
 import numpy as np
 import pytest
 from conftest import B, CAMERA, lane

@@ -581,3 +581,19 @@ def test_batched_forward_matches_each_scene(batch, loaded):
     np.testing.assert_allclose(out2, out[[3, 1, 0, 2]], atol=1e-6)
     np.testing.assert_allclose(out3, out[[2, 2, 1, 1]], atol=1e-6)
     assert not np.allclose(out[0], out[1], atol=1e-3)  # the scenes really differ
+
+
+def test_contacts_are_filtered_to_agent_versus_colliders(loaded):
+    """Only the agent's sphere collides, and only with the 4 walls and one box collider per
+    furniture / articulated slot: visual geoms, objects, doors and the floor collide with
+    nothing (contacts are what make MJX slow)."""
+    model = loaded["kitchen_000"].model
+    mx = mjx.put_model(model)
+    data = jax.jit(mjx.forward)(mx, mjx.make_data(mx))  # the collision pass fills contact.geom
+    pairs = {tuple(sorted(model.geom(int(g)).name for g in pair))
+             for pair in np.asarray(data._impl.contact.geom)}
+    expected = {tuple(sorted(("agent_col", n))) for n in ("wall_s", "wall_n", "wall_w", "wall_e")}
+    expected |= {tuple(sorted(("agent_col", f"{topo.entity_name(i)}_col")))
+                 for i in topo.RECEPTACLE_SLOTS}
+    assert pairs == expected
+    assert len(pairs) == 4 + topo.N_FURNITURE + topo.N_ARTICULATED
