@@ -136,10 +136,13 @@ class Sim:
         return {(round(float(x) / topo.GRID), round(float(y) / topo.GRID)) for x, y in xy}
 
     def colliders(self, s: int) -> tuple[np.ndarray, np.ndarray]:
-        """xy (lo, hi) rectangles of the colliders the agent's sphere can touch."""
-        lo, hi = self.tab.ent_lo[s, : topo.OBJECT_SLOTS.start], self.tab.ent_hi[s, : topo.OBJECT_SLOTS.start]
-        used = (self.tab.ent_class[s, : topo.OBJECT_SLOTS.start] > 0) & (
-            lo[:, 2] < topo.AGENT_Z + topo.AGENT_RADIUS)
+        """xy (lo, hi) rectangles of the obstacles the agent must keep clear of: colliders its
+        sphere can touch, and fixed objects standing on the floor (a floor lamp)."""
+        lo, hi, cls = self.tab.ent_lo[s], self.tab.ent_hi[s], self.tab.ent_class[s]
+        slot = np.arange(topo.N_ENTITIES) < topo.OBJECT_SLOTS.start
+        fixture = ~slot & (self.tab.obj_parent0[s] == -1) & np.array(
+            [c > 0 and not catalog.category(catalog.class_name(int(c))).pickupable for c in cls])
+        used = (cls > 0) & (slot | fixture) & (lo[:, 2] < topo.AGENT_Z + topo.AGENT_RADIUS)
         return lo[used, :2], hi[used, :2]
 
     def clearance(self, s: int, xy) -> float:

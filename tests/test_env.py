@@ -195,6 +195,27 @@ def test_walking_into_things_never_enters_them(sim):
     assert n_partial > 0, "some blocked moves should end part-way, where contact stopped them"
 
 
+def test_floor_lamp_blocks_the_way_without_a_collider(sim):
+    """A floor lamp has no collider (objects are kinematic), yet the agent may not walk into
+    it: a move whose goal comes within the contact clearance of the lamp fails and leaves the
+    agent where it was."""
+    s = sim.scene("living_room_000")
+    (lamp,) = sim.entities(s, "FloorLamp")
+    lo, hi = sim.tab.ent_lo[s, lamp, :2], sim.tab.ent_hi[s, lamp, :2]
+    poses = []
+    for i, j in sorted(sim.cells(s)):
+        for h, (di, dj) in enumerate(HEADINGS):
+            goal = np.array([(i + di) * topo.GRID, (j + dj) * topo.GRID])
+            gap = np.maximum(np.maximum(lo - goal, 0.0), goal - hi)
+            if np.linalg.norm(gap) < topo.AGENT_CLEARANCE:
+                poses.append((i * topo.GRID, j * topo.GRID, 90.0 * h))
+    assert poses, "some free cell should face the lamp"
+    state = sim.place(s, poses[0])
+    state = sim.step(state, act(A.MOVE_AHEAD))
+    expect(sim, state, F.BLOCKED)
+    np.testing.assert_array_equal(sim.qpos(state)[:2], np.float32(poses[0][:2]))
+
+
 def test_move_ahead_agrees_with_the_navigation_grid(sim):
     """Moves between neighbouring cells of the scene's grid (where starts and the planner live)
     always succeed; a move succeeds exactly when its goal keeps the agent's clearance."""

@@ -24,7 +24,9 @@ Semantics follow ALFRED / AI2-THOR:
   switched-on Microwave, or on a StoveBurner that is on (directly or in a pan/pot); Cool = in
   a closed Fridge. The rules also hold at reset (an object starting in a fridge is cold).
 - Objects are kinematic (mocap bodies placed on receptacle spots or in the hand); doors and
-  drawers are driven by position actuators, so they swing open over a few steps.
+  drawers are driven by position actuators, so they swing open over a few steps. Neither
+  collides with the agent: an open door does not block it (a simplification), while a floor
+  lamp does, through the same clearance guard as furniture.
 """
 
 from __future__ import annotations
@@ -391,10 +393,14 @@ class HouseEnv(Env):
 
     # ------------------------------------------------------------------ helpers
     def _agent_fits(self, xy: jax.Array, tab, clear: float) -> jax.Array:
-        """Whether the agent at ``xy`` keeps ``clear`` metres from the walls and from the
-        colliders standing on the floor (grid cells keep AGENT_CLEARANCE + 5 mm)."""
-        lo, hi = tab.ent_lo[:OBJ0], tab.ent_hi[:OBJ0]
-        collides = (tab.ent_class[:OBJ0] > 0) & (lo[:, 2] < topo.AGENT_Z + topo.AGENT_RADIUS)
+        """Whether the agent at ``xy`` keeps ``clear`` metres from the walls, from the
+        colliders standing on the floor and from fixed floor objects (a floor lamp, which has no
+        collider); navigation-grid cells keep AGENT_CLEARANCE + 5 mm from the same things."""
+        lo, hi = tab.ent_lo, tab.ent_hi
+        is_slot = jnp.arange(E) < OBJ0
+        floor_fixture = (~is_slot) & (tab.obj_parent0 == WORLD) & ~PICKUPABLE[tab.ent_class]
+        collides = ((tab.ent_class > 0) & (is_slot | floor_fixture)
+                    & (lo[:, 2] < topo.AGENT_Z + topo.AGENT_RADIUS))
         gap = jnp.maximum(jnp.maximum(lo[:, :2] - xy, 0.0), xy - hi[:, :2])
         dist = jnp.sqrt(jnp.sum(gap * gap, axis=-1))
         w, d = tab.room_size[0], tab.room_size[1]
