@@ -11,9 +11,10 @@ Semantics follow ALFRED / AI2-THOR:
   ``substeps`` physics steps (each shorter than the contact margin, so contacts engage before
   the sphere touches); furniture and walls stop it by contact. A move that falls short fails
   (``BLOCKED``) and, by default, leaves the agent where physics stopped it along its heading
-  (``blocked_move="physics"``), or where it was as in ALFRED (``"revert"``). The agent never ends inside
-  furniture: a goal within the contact clearance of a collider also fails (a guard against
-  contact softness), and a physics stop that left the sphere overlapping a collider reverts.
+  (``blocked_move="physics"``), or where it was as in ALFRED (``"revert"``). The agent never
+  ends inside furniture: a goal within the contact clearance of a collider also fails (a guard
+  against contact softness), and a physics stop that left the sphere overlapping a collider
+  reverts.
   A full move is snapped to the exact grid target (removing float drift).
 - RotateLeft / RotateRight turn by 90 degrees; LookUp / LookDown change the camera pitch by 15
   degrees within ALFRED's horizon range [-30, 60] (positive looks down).
