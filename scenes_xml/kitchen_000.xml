@@ -85,7 +85,7 @@
       <geom name="ent10_left" type="box" pos="-0.343 0 0.9" size="0.015 0.322 0.9" rgba="0.9293 0.9459 0.8707 1"/>
       <geom name="ent10_right" type="box" pos="0.343 0 0.9" size="0.015 0.322 0.9" rgba="0.9293 0.9459 0.8707 1"/>
       <geom name="ent10_top" type="box" pos="0 0 1.785" size="0.328 0.292 0.015" rgba="0.9293 0.9459 0.8707 1"/>
-      <geom name="ent10_bottom" type="box" pos="0 0 0.015" size="0.328 0.292 0.015" rgba="0.9293 0.9459 0.8707 1"/>
+      <geom name="ent10_bottom" type="box" pos="0 0 0.835" size="0.328 0.292 0.015" rgba="0.9293 0.9459 0.8707 1"/>
       <geom name="ent10_col" type="box" pos="0 0 0.9" size="0.358 0.322 0.9" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent10_door" pos="-0.358 0.322 0">
         <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="43.28" armature="1.0"/>
@@ -146,7 +146,7 @@
       <geom name="ent15_box" type="box" pos="0 0 0" size="0.036 0.09 0.135" rgba="0.7374 0.6869 0.8213 1"/>
       <geom name="ent15_ell" type="ellipsoid" pos="0 0 -50" size="0.036 0.09 0.135" rgba="0.7374 0.6869 0.8213 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="1.7023 6.2105 0.959" euler="0 0 3.1416">
+    <body name="ent16" mocap="true" pos="1.3977 6.2105 0.959" euler="0 0 3.1416">
       <geom name="ent16_box" type="box" pos="0 0 -50" size="0.039 0.039 0.039" rgba="0.836 0.1246 0.089 1"/>
       <geom name="ent16_ell" type="ellipsoid" pos="0 0 0" size="0.039 0.039 0.039" rgba="0.836 0.1246 0.089 1"/>
     </body>
@@ -170,15 +170,15 @@
       <geom name="ent21_box" type="box" pos="0 0 -50" size="0.127 0.127 0.0155" rgba="0.98 0.9284 0.9417 1"/>
       <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.127 0.127 0.0155" rgba="0.98 0.9284 0.9417 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="1.1667 3.834 0.789" euler="0 0 1.5708">
+    <body name="ent22" mocap="true" pos="0.176 5.05 0.879" euler="0 0 -1.5708">
       <geom name="ent22_box" type="box" pos="0 0 -50" size="0.0245 0.0245 0.029" rgba="0.8876 0.8725 0.8154 1"/>
       <geom name="ent22_ell" type="ellipsoid" pos="0 0 0" size="0.0245 0.0245 0.029" rgba="0.8876 0.8725 0.8154 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="1.1667 3.35 0.818" euler="0 0 1.5708">
+    <body name="ent23" mocap="true" pos="1.1667 2.866 0.818" euler="0 0 1.5708">
       <geom name="ent23_box" type="box" pos="0 0 0" size="0.1205 0.058 0.058" rgba="0.8623 0.7255 0.3939 1"/>
       <geom name="ent23_ell" type="ellipsoid" pos="0 0 -50" size="0.1205 0.058 0.058" rgba="0.8623 0.7255 0.3939 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="1.3977 6.2105 0.9835" euler="0 0 3.1416">
+    <body name="ent24" mocap="true" pos="1.7023 6.2105 0.9835" euler="0 0 3.1416">
       <geom name="ent24_box" type="box" pos="0 0 0" size="0.1325 0.0635 0.0635" rgba="0.8915 0.6655 0.4168 1"/>
       <geom name="ent24_ell" type="ellipsoid" pos="0 0 -50" size="0.1325 0.0635 0.0635" rgba="0.8915 0.6655 0.4168 1"/>
     </body>
@@ -186,7 +186,7 @@
       <geom name="ent25_box" type="box" pos="0 0 -50" size="0.1295 0.1295 0.0155" rgba="0.8823 0.9482 0.9041 1"/>
       <geom name="ent25_ell" type="ellipsoid" pos="0 0 0" size="0.1295 0.1295 0.0155" rgba="0.8823 0.9482 0.9041 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="0.7887 6.2105 0.948" euler="0 0 3.1416">
+    <body name="ent26" mocap="true" pos="1.1667 3.35 0.788" euler="0 0 1.5708">
       <geom name="ent26_box" type="box" pos="0 0 0" size="0.139 0.037 0.028" rgba="0.301 0.3456 0.2672 1"/>
       <geom name="ent26_ell" type="ellipsoid" pos="0 0 -50" size="0.139 0.037 0.028" rgba="0.301 0.3456 0.2672 1"/>
     </body>
@@ -206,11 +206,11 @@
       <geom name="ent30_box" type="box" pos="0 0 0" size="0.164 0.044 0.011" rgba="0.22 0.231 0.2034 1"/>
       <geom name="ent30_ell" type="ellipsoid" pos="0 0 -50" size="0.164 0.044 0.011" rgba="0.22 0.231 0.2034 1"/>
     </body>
-    <body name="ent31" mocap="true" pos="5.234 3.3092 0.9875" euler="0 0 1.5708">
+    <body name="ent31" mocap="true" pos="0.7887 6.2105 0.9875" euler="0 0 3.1416">
       <geom name="ent31_box" type="box" pos="0 0 -50" size="0.077 0.077 0.0675" rgba="0.4705 0.7022 0.3781 1"/>
       <geom name="ent31_ell" type="ellipsoid" pos="0 0 0" size="0.077 0.077 0.0675" rgba="0.4705 0.7022 0.3781 1"/>
     </body>
-    <body name="ent32" mocap="true" pos="1.1667 2.866 0.7705" euler="0 0 1.5708">
+    <body name="ent32" mocap="true" pos="1.1667 3.834 0.7705" euler="0 0 1.5708">
       <geom name="ent32_box" type="box" pos="0 0 0" size="0.1575 0.021 0.0105" rgba="0.6776 0.7226 0.731 1"/>
       <geom name="ent32_ell" type="ellipsoid" pos="0 0 -50" size="0.1575 0.021 0.0105" rgba="0.6776 0.7226 0.731 1"/>
     </body>
@@ -262,23 +262,23 @@
     <text name="lacma.ent13" data="Drawer"/>
     <text name="lacma.ent14" data="Drawer"/>
     <text name="lacma.ent15" data="Faucet on=ent01 spot=3"/>
-    <text name="lacma.ent16" data="Apple on=ent03 spot=0"/>
+    <text name="lacma.ent16" data="Apple on=ent03 spot=1"/>
     <text name="lacma.ent17" data="Bowl on=ent03 spot=3"/>
     <text name="lacma.ent18" data="Mug on=ent04 spot=4"/>
     <text name="lacma.ent19" data="Knife on=ent04 spot=3"/>
     <text name="lacma.ent20" data="Potato on=ent00 spot=4"/>
     <text name="lacma.ent21" data="Plate on=ent03 spot=4"/>
-    <text name="lacma.ent22" data="Egg on=ent04 spot=2"/>
-    <text name="lacma.ent23" data="Bread on=ent04 spot=0"/>
-    <text name="lacma.ent24" data="Bread on=ent03 spot=1"/>
+    <text name="lacma.ent22" data="Egg on=ent10 spot=3"/>
+    <text name="lacma.ent23" data="Bread on=ent04 spot=1"/>
+    <text name="lacma.ent24" data="Bread on=ent03 spot=0"/>
     <text name="lacma.ent25" data="Plate on=ent03 spot=2"/>
-    <text name="lacma.ent26" data="Ladle on=ent03 spot=5"/>
+    <text name="lacma.ent26" data="Ladle on=ent04 spot=0"/>
     <text name="lacma.ent27" data="Cup on=ent12 spot=2"/>
     <text name="lacma.ent28" data="Apple on=ent04 spot=5"/>
     <text name="lacma.ent29" data="Fork on=ent14 spot=4"/>
     <text name="lacma.ent30" data="Spatula on=ent00 spot=2"/>
-    <text name="lacma.ent31" data="Lettuce on=ent00 spot=0"/>
-    <text name="lacma.ent32" data="Knife on=ent04 spot=1"/>
+    <text name="lacma.ent31" data="Lettuce on=ent03 spot=5"/>
+    <text name="lacma.ent32" data="Knife on=ent04 spot=2"/>
   </custom>
   <keyframe>
     <key name="start" qpos="2.75 3.5 3.1416 0 0 0 0 0"/>

@@ -85,7 +85,7 @@
       <geom name="ent10_left" type="box" pos="-0.3435 0 0.9" size="0.015 0.3225 0.9" rgba="0.9564 0.9601 0.8682 1"/>
       <geom name="ent10_right" type="box" pos="0.3435 0 0.9" size="0.015 0.3225 0.9" rgba="0.9564 0.9601 0.8682 1"/>
       <geom name="ent10_top" type="box" pos="0 0 1.785" size="0.3285 0.2925 0.015" rgba="0.9564 0.9601 0.8682 1"/>
-      <geom name="ent10_bottom" type="box" pos="0 0 0.015" size="0.3285 0.2925 0.015" rgba="0.9564 0.9601 0.8682 1"/>
+      <geom name="ent10_bottom" type="box" pos="0 0 0.835" size="0.3285 0.2925 0.015" rgba="0.9564 0.9601 0.8682 1"/>
       <geom name="ent10_col" type="box" pos="0 0 0.9" size="0.3585 0.3225 0.9" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent10_door" pos="-0.3585 0.3225 0">
         <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="43.29" armature="1.0"/>
@@ -170,7 +170,7 @@
       <geom name="ent21_box" type="box" pos="0 0 -50" size="0.125 0.125 0.015" rgba="0.98 0.98 0.98 1"/>
       <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.125 0.125 0.015" rgba="0.98 0.98 0.98 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="0.307 2.4053 0.9525" euler="0 0 -1.5708">
+    <body name="ent22" mocap="true" pos="0.307 2.0947 0.9525" euler="0 0 -1.5708">
       <geom name="ent22_box" type="box" pos="0 0 -50" size="0.027 0.027 0.0325" rgba="0.98 0.9641 0.8139 1"/>
       <geom name="ent22_ell" type="ellipsoid" pos="0 0 0" size="0.027 0.027 0.0325" rgba="0.98 0.9641 0.8139 1"/>
     </body>
@@ -182,11 +182,11 @@
       <geom name="ent24_box" type="box" pos="0 0 0" size="0.0515 0.036 0.0205" rgba="0.8951 0.803 0.1726 1"/>
       <geom name="ent24_ell" type="ellipsoid" pos="0 0 -50" size="0.0515 0.036 0.0205" rgba="0.8951 0.803 0.1726 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="2.8365 2.793 0.792" euler="0 0 1.5708">
+    <body name="ent25" mocap="true" pos="3.2635 1.907 0.792" euler="0 0 1.5708">
       <geom name="ent25_box" type="box" pos="0 0 -50" size="0.0265 0.0265 0.032" rgba="0.98 0.9566 0.7713 1"/>
       <geom name="ent25_ell" type="ellipsoid" pos="0 0 0" size="0.0265 0.0265 0.032" rgba="0.98 0.9566 0.7713 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="0.307 2.0947 1.027" euler="0 0 -1.5708">
+    <body name="ent26" mocap="true" pos="0.307 2.4053 1.027" euler="0 0 -1.5708">
       <geom name="ent26_box" type="box" pos="0 0 -50" size="0.097 0.078 0.107" rgba="0.5936 0.6795 0.6659 1"/>
       <geom name="ent26_ell" type="ellipsoid" pos="0 0 0" size="0.097 0.078 0.107" rgba="0.5936 0.6795 0.6659 1"/>
     </body>
@@ -198,7 +198,7 @@
       <geom name="ent28_box" type="box" pos="0 0 -50" size="0.0415 0.0415 0.1555" rgba="0.1884 0.3338 0.1912 1"/>
       <geom name="ent28_ell" type="ellipsoid" pos="0 0 0" size="0.0415 0.0415 0.1555" rgba="0.1884 0.3338 0.1912 1"/>
     </body>
-    <body name="ent29" mocap="true" pos="3.2635 1.907 0.7735" euler="0 0 1.5708">
+    <body name="ent29" mocap="true" pos="3.2635 2.35 0.7735" euler="0 0 1.5708">
       <geom name="ent29_box" type="box" pos="0 0 -50" size="0.114 0.114 0.0135" rgba="0.9593 0.9519 0.98 1"/>
       <geom name="ent29_ell" type="ellipsoid" pos="0 0 0" size="0.114 0.114 0.0135" rgba="0.9593 0.9519 0.98 1"/>
     </body>
@@ -268,14 +268,14 @@
     <text name="lacma.ent19" data="Knife on=ent04 spot=5"/>
     <text name="lacma.ent20" data="Potato on=ent00 spot=1"/>
     <text name="lacma.ent21" data="Plate on=ent00 spot=3"/>
-    <text name="lacma.ent22" data="Egg on=ent03 spot=0"/>
+    <text name="lacma.ent22" data="Egg on=ent03 spot=1"/>
     <text name="lacma.ent23" data="Fork on=ent13 spot=0"/>
     <text name="lacma.ent24" data="DishSponge on=ent00 spot=2"/>
-    <text name="lacma.ent25" data="Egg on=ent04 spot=2"/>
-    <text name="lacma.ent26" data="Kettle on=ent03 spot=1"/>
+    <text name="lacma.ent25" data="Egg on=ent04 spot=4"/>
+    <text name="lacma.ent26" data="Kettle on=ent03 spot=0"/>
     <text name="lacma.ent27" data="Mug on=ent12 spot=0"/>
     <text name="lacma.ent28" data="WineBottle on=ent06 spot=1"/>
-    <text name="lacma.ent29" data="Plate on=ent04 spot=4"/>
+    <text name="lacma.ent29" data="Plate on=ent04 spot=3"/>
     <text name="lacma.ent30" data="Spoon on=ent03 spot=3"/>
     <text name="lacma.ent31" data="Plate on=ent00 spot=4"/>
     <text name="lacma.ent32" data="DishSponge on=ent01 spot=1"/>

@@ -85,7 +85,7 @@
       <geom name="ent10_left" type="box" pos="-0.3695 0 0.9" size="0.015 0.346 0.9" rgba="0.9245 0.9021 0.98 1"/>
       <geom name="ent10_right" type="box" pos="0.3695 0 0.9" size="0.015 0.346 0.9" rgba="0.9245 0.9021 0.98 1"/>
       <geom name="ent10_top" type="box" pos="0 0 1.785" size="0.3545 0.316 0.015" rgba="0.9245 0.9021 0.98 1"/>
-      <geom name="ent10_bottom" type="box" pos="0 0 0.015" size="0.3545 0.316 0.015" rgba="0.9245 0.9021 0.98 1"/>
+      <geom name="ent10_bottom" type="box" pos="0 0 0.835" size="0.3545 0.316 0.015" rgba="0.9245 0.9021 0.98 1"/>
       <geom name="ent10_col" type="box" pos="0 0 0.9" size="0.3845 0.346 0.9" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent10_door" pos="-0.3845 0.346 0">
         <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="43.77" armature="1.0"/>
@@ -146,7 +146,7 @@
       <geom name="ent15_box" type="box" pos="0 0 0" size="0.04 0.1 0.15" rgba="0.6983 0.7936 0.7282 1"/>
       <geom name="ent15_ell" type="ellipsoid" pos="0 0 -50" size="0.04 0.1 0.15" rgba="0.6983 0.7936 0.7282 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="0.504 3.7363 0.071" euler="0 0 -1.5708">
+    <body name="ent16" mocap="true" pos="0.188 3.7363 0.891" euler="0 0 -1.5708">
       <geom name="ent16_box" type="box" pos="0 0 -50" size="0.041 0.041 0.041" rgba="0.8073 0.1331 0.1688 1"/>
       <geom name="ent16_ell" type="ellipsoid" pos="0 0 0" size="0.041 0.041 0.041" rgba="0.8073 0.1331 0.1688 1"/>
     </body>
@@ -170,7 +170,7 @@
       <geom name="ent21_box" type="box" pos="0 0 -50" size="0.1155 0.1155 0.014" rgba="0.98 0.943 0.9361 1"/>
       <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.1155 0.1155 0.014" rgba="0.98 0.943 0.9361 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="4.14 4.657 0.9475" euler="0 0 3.1416">
+    <body name="ent22" mocap="true" pos="3.746 2.015 0.7875" euler="0 0 0">
       <geom name="ent22_box" type="box" pos="0 0 -50" size="0.023 0.023 0.0275" rgba="0.9164 0.9044 0.7714 1"/>
       <geom name="ent22_ell" type="ellipsoid" pos="0 0 0" size="0.023 0.023 0.0275" rgba="0.9164 0.9044 0.7714 1"/>
     </body>
@@ -178,11 +178,11 @@
       <geom name="ent23_box" type="box" pos="0 0 -50" size="0.0225 0.0225 0.0455" rgba="0.9556 0.9264 0.9494 1"/>
       <geom name="ent23_ell" type="ellipsoid" pos="0 0 0" size="0.0225 0.0225 0.0455" rgba="0.9556 0.9264 0.9494 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="3.746 2.015 0.794" euler="0 0 0">
+    <body name="ent24" mocap="true" pos="2.854 2.015 0.794" euler="0 0 0">
       <geom name="ent24_box" type="box" pos="0 0 -50" size="0.087 0.087 0.034" rgba="0.2836 0.468 0.8116 1"/>
       <geom name="ent24_ell" type="ellipsoid" pos="0 0 0" size="0.087 0.087 0.034" rgba="0.2836 0.468 0.8116 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="2.854 2.015 0.898" euler="0 0 0">
+    <body name="ent25" mocap="true" pos="3.3 2.015 0.898" euler="0 0 0">
       <geom name="ent25_box" type="box" pos="0 0 -50" size="0.037 0.037 0.138" rgba="0.2768 0.3971 0.1439 1"/>
       <geom name="ent25_ell" type="ellipsoid" pos="0 0 0" size="0.037 0.037 0.138" rgba="0.2768 0.3971 0.1439 1"/>
     </body>
@@ -190,11 +190,11 @@
       <geom name="ent26_box" type="box" pos="0 0 -50" size="0.027 0.027 0.0545" rgba="0.163 0.1109 0.0835 1"/>
       <geom name="ent26_ell" type="ellipsoid" pos="0 0 0" size="0.027 0.027 0.0545" rgba="0.163 0.1109 0.0835 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="0.504 3.5 0.098" euler="0 0 -1.5708">
+    <body name="ent27" mocap="true" pos="0.188 3.5 0.918" euler="0 0 -1.5708">
       <geom name="ent27_box" type="box" pos="0 0 -50" size="0.0775 0.0775 0.068" rgba="0.4204 0.7991 0.3098 1"/>
       <geom name="ent27_ell" type="ellipsoid" pos="0 0 0" size="0.0775 0.0775 0.068" rgba="0.4204 0.7991 0.3098 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="0.504 3.2637 0.1885" euler="0 0 -1.5708">
+    <body name="ent28" mocap="true" pos="0.504 3.5 1.0085" euler="0 0 -1.5708">
       <geom name="ent28_box" type="box" pos="0 0 -50" size="0.042 0.042 0.1585" rgba="0.2159 0.3605 0.2488 1"/>
       <geom name="ent28_ell" type="ellipsoid" pos="0 0 0" size="0.042 0.042 0.1585" rgba="0.2159 0.3605 0.2488 1"/>
     </body>
@@ -261,19 +261,19 @@
     <text name="lacma.ent12" data="Cabinet"/>
     <text name="lacma.ent13" data="Drawer"/>
     <text name="lacma.ent15" data="Faucet on=ent01 spot=1"/>
-    <text name="lacma.ent16" data="Apple on=ent10 spot=1"/>
+    <text name="lacma.ent16" data="Apple on=ent10 spot=4"/>
     <text name="lacma.ent17" data="Bowl on=ent03 spot=2"/>
     <text name="lacma.ent18" data="Mug on=ent00 spot=2"/>
     <text name="lacma.ent19" data="Knife on=ent00 spot=3"/>
     <text name="lacma.ent20" data="Potato on=ent00 spot=5"/>
     <text name="lacma.ent21" data="Plate on=ent04 spot=3"/>
-    <text name="lacma.ent22" data="Egg on=ent03 spot=4"/>
+    <text name="lacma.ent22" data="Egg on=ent04 spot=2"/>
     <text name="lacma.ent23" data="SaltShaker on=ent00 spot=1"/>
-    <text name="lacma.ent24" data="Bowl on=ent04 spot=2"/>
-    <text name="lacma.ent25" data="WineBottle on=ent04 spot=1"/>
+    <text name="lacma.ent24" data="Bowl on=ent04 spot=1"/>
+    <text name="lacma.ent25" data="WineBottle on=ent04 spot=0"/>
     <text name="lacma.ent26" data="PepperShaker on=ent00 spot=0"/>
-    <text name="lacma.ent27" data="Lettuce on=ent10 spot=0"/>
-    <text name="lacma.ent28" data="WineBottle on=ent10 spot=2"/>
+    <text name="lacma.ent27" data="Lettuce on=ent10 spot=3"/>
+    <text name="lacma.ent28" data="WineBottle on=ent10 spot=0"/>
   </custom>
   <keyframe>
     <key name="start" qpos="3.75 2.75 4.7124 0 0 0 0 0"/>

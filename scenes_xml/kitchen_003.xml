@@ -85,7 +85,7 @@
       <geom name="ent10_left" type="box" pos="-0.3685 0 0.9" size="0.015 0.345 0.9" rgba="0.9388 0.8953 0.9497 1"/>
       <geom name="ent10_right" type="box" pos="0.3685 0 0.9" size="0.015 0.345 0.9" rgba="0.9388 0.8953 0.9497 1"/>
       <geom name="ent10_top" type="box" pos="0 0 1.785" size="0.3535 0.315 0.015" rgba="0.9388 0.8953 0.9497 1"/>
-      <geom name="ent10_bottom" type="box" pos="0 0 0.015" size="0.3535 0.315 0.015" rgba="0.9388 0.8953 0.9497 1"/>
+      <geom name="ent10_bottom" type="box" pos="0 0 0.835" size="0.3535 0.315 0.015" rgba="0.9388 0.8953 0.9497 1"/>
       <geom name="ent10_col" type="box" pos="0 0 0.9" size="0.3835 0.345 0.9" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent10_door" pos="-0.3835 0.345 0">
         <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="43.75" armature="1.0"/>
@@ -170,11 +170,11 @@
       <geom name="ent21_box" type="box" pos="0 0 -50" size="0.1185 0.1185 0.014" rgba="0.9164 0.935 0.9576 1"/>
       <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.1185 0.1185 0.014" rgba="0.9164 0.935 0.9576 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="2.4415 3.751 0.7905" euler="0 0 1.5708">
+    <body name="ent22" mocap="true" pos="4.0287 0.2437 1.2305" euler="0 0 0">
       <geom name="ent22_box" type="box" pos="0 0 -50" size="0.0255 0.0255 0.0305" rgba="0.8835 0.9492 0.7902 1"/>
       <geom name="ent22_ell" type="ellipsoid" pos="0 0 0" size="0.0255 0.0255 0.0305" rgba="0.8835 0.9492 0.7902 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="3.4713 0.2437 1.2315" euler="0 0 0">
+    <body name="ent23" mocap="true" pos="2.85 0.5025 0.8815" euler="0 0 0">
       <geom name="ent23_box" type="box" pos="0 0 -50" size="0.0265 0.0265 0.0315" rgba="0.8701 0.9467 0.9223 1"/>
       <geom name="ent23_ell" type="ellipsoid" pos="0 0 0" size="0.0265 0.0265 0.0315" rgba="0.8701 0.9467 0.9223 1"/>
     </body>
@@ -182,19 +182,19 @@
       <geom name="ent24_box" type="box" pos="0 0 -50" size="0.1295 0.1295 0.0155" rgba="0.9341 0.8996 0.9063 1"/>
       <geom name="ent24_ell" type="ellipsoid" pos="0 0 0" size="0.1295 0.1295 0.0155" rgba="0.9341 0.8996 0.9063 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="4.3195 1.5 0.958" euler="0 0 1.5708">
+    <body name="ent25" mocap="true" pos="4.6065 1.5 0.958" euler="0 0 1.5708">
       <geom name="ent25_box" type="box" pos="0 0 -50" size="0.038 0.038 0.038" rgba="0.7678 0.033 0.0867 1"/>
       <geom name="ent25_ell" type="ellipsoid" pos="0 0 0" size="0.038 0.038 0.038" rgba="0.7678 0.033 0.0867 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="4.0287 0.2437 1.251" euler="0 0 0">
+    <body name="ent26" mocap="true" pos="3.4713 0.2437 1.251" euler="0 0 0">
       <geom name="ent26_box" type="box" pos="0 0 0" size="0.046 0.046 0.051" rgba="0.9575 0.9241 0.7753 1"/>
       <geom name="ent26_ell" type="ellipsoid" pos="0 0 -50" size="0.046 0.046 0.051" rgba="0.9575 0.9241 0.7753 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="4.6065 1.5 0.9935" euler="0 0 1.5708">
+    <body name="ent27" mocap="true" pos="4.3195 1.5 0.9935" euler="0 0 1.5708">
       <geom name="ent27_box" type="box" pos="0 0 -50" size="0.084 0.084 0.0735" rgba="0.3795 0.8037 0.2567 1"/>
       <geom name="ent27_ell" type="ellipsoid" pos="0 0 0" size="0.084 0.084 0.0735" rgba="0.3795 0.8037 0.2567 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="1.9585 3.751 0.8025" euler="0 0 1.5708">
+    <body name="ent28" mocap="true" pos="3.75 0.2437 1.2425" euler="0 0 0">
       <geom name="ent28_box" type="box" pos="0 0 -50" size="0.0425 0.0425 0.0425" rgba="0.8212 0.1353 0.103 1"/>
       <geom name="ent28_ell" type="ellipsoid" pos="0 0 0" size="0.0425 0.0425 0.0425" rgba="0.8212 0.1353 0.103 1"/>
     </body>
@@ -269,13 +269,13 @@
     <text name="lacma.ent19" data="Knife on=ent04 spot=3"/>
     <text name="lacma.ent20" data="Potato on=ent06 spot=5"/>
     <text name="lacma.ent21" data="Plate on=ent04 spot=4"/>
-    <text name="lacma.ent22" data="Egg on=ent04 spot=5"/>
-    <text name="lacma.ent23" data="Egg on=ent06 spot=1"/>
+    <text name="lacma.ent22" data="Egg on=ent06 spot=2"/>
+    <text name="lacma.ent23" data="Egg on=ent10 spot=0"/>
     <text name="lacma.ent24" data="Plate on=ent00 spot=2"/>
-    <text name="lacma.ent25" data="Apple on=ent00 spot=0"/>
-    <text name="lacma.ent26" data="Mug on=ent06 spot=2"/>
-    <text name="lacma.ent27" data="Lettuce on=ent00 spot=3"/>
-    <text name="lacma.ent28" data="Apple on=ent04 spot=2"/>
+    <text name="lacma.ent25" data="Apple on=ent00 spot=3"/>
+    <text name="lacma.ent26" data="Mug on=ent06 spot=1"/>
+    <text name="lacma.ent27" data="Lettuce on=ent00 spot=0"/>
+    <text name="lacma.ent28" data="Apple on=ent06 spot=0"/>
   </custom>
   <keyframe>
     <key name="start" qpos="2.75 1.75 3.1416 0 0 0 0 0"/>

@@ -85,7 +85,7 @@
       <geom name="ent10_left" type="box" pos="-0.419 0 0.9" size="0.015 0.3905 0.9" rgba="0.9304 0.8949 0.9223 1"/>
       <geom name="ent10_right" type="box" pos="0.419 0 0.9" size="0.015 0.3905 0.9" rgba="0.9304 0.8949 0.9223 1"/>
       <geom name="ent10_top" type="box" pos="0 0 1.785" size="0.404 0.3605 0.015" rgba="0.9304 0.8949 0.9223 1"/>
-      <geom name="ent10_bottom" type="box" pos="0 0 0.015" size="0.404 0.3605 0.015" rgba="0.9304 0.8949 0.9223 1"/>
+      <geom name="ent10_bottom" type="box" pos="0 0 0.835" size="0.404 0.3605 0.015" rgba="0.9304 0.8949 0.9223 1"/>
       <geom name="ent10_col" type="box" pos="0 0 0.9" size="0.434 0.3905 0.9" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent10_door" pos="-0.434 0.3905 0">
         <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="44.74" armature="1.0"/>
@@ -146,7 +146,7 @@
       <geom name="ent15_box" type="box" pos="0 0 0" size="0.036 0.09 0.1355" rgba="0.7587 0.7391 0.8098 1"/>
       <geom name="ent15_ell" type="ellipsoid" pos="0 0 -50" size="0.036 0.09 0.1355" rgba="0.7587 0.7391 0.8098 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="3.25 1.9518 0.8005" euler="0 0 0">
+    <body name="ent16" mocap="true" pos="2.839 1.9518 0.8005" euler="0 0 0">
       <geom name="ent16_box" type="box" pos="0 0 -50" size="0.0405 0.0405 0.0405" rgba="0.7554 0.0258 0.082 1"/>
       <geom name="ent16_ell" type="ellipsoid" pos="0 0 0" size="0.0405 0.0405 0.0405" rgba="0.7554 0.0258 0.082 1"/>
     </body>
@@ -262,7 +262,7 @@
     <text name="lacma.ent12" data="Cabinet"/>
     <text name="lacma.ent13" data="Drawer"/>
     <text name="lacma.ent15" data="Faucet on=ent01 spot=3"/>
-    <text name="lacma.ent16" data="Apple on=ent04 spot=3"/>
+    <text name="lacma.ent16" data="Apple on=ent04 spot=4"/>
     <text name="lacma.ent17" data="Bowl on=ent00 spot=1"/>
     <text name="lacma.ent18" data="Mug on=ent12 spot=1"/>
     <text name="lacma.ent19" data="Knife on=ent03 spot=0"/>

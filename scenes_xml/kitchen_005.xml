@@ -85,7 +85,7 @@
       <geom name="ent10_left" type="box" pos="-0.351 0 0.9" size="0.015 0.3295 0.9" rgba="0.8838 0.8693 0.9551 1"/>
       <geom name="ent10_right" type="box" pos="0.351 0 0.9" size="0.015 0.3295 0.9" rgba="0.8838 0.8693 0.9551 1"/>
       <geom name="ent10_top" type="box" pos="0 0 1.785" size="0.336 0.2995 0.015" rgba="0.8838 0.8693 0.9551 1"/>
-      <geom name="ent10_bottom" type="box" pos="0 0 0.015" size="0.336 0.2995 0.015" rgba="0.8838 0.8693 0.9551 1"/>
+      <geom name="ent10_bottom" type="box" pos="0 0 0.835" size="0.336 0.2995 0.015" rgba="0.8838 0.8693 0.9551 1"/>
       <geom name="ent10_col" type="box" pos="0 0 0.9" size="0.366 0.3295 0.9" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent10_door" pos="-0.366 0.3295 0">
         <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="43.43" armature="1.0"/>
@@ -170,7 +170,7 @@
       <geom name="ent21_box" type="box" pos="0 0 -50" size="0.125 0.125 0.015" rgba="0.8931 0.9653 0.8876 1"/>
       <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.125 0.125 0.015" rgba="0.8931 0.9653 0.8876 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="3.2188 2.896 0.793" euler="0 0 1.5708">
+    <body name="ent22" mocap="true" pos="1.7117 6.159 1.233" euler="0 0 3.1416">
       <geom name="ent22_box" type="box" pos="0 0 -50" size="0.0275 0.0275 0.033" rgba="0.9105 0.98 0.7992 1"/>
       <geom name="ent22_ell" type="ellipsoid" pos="0 0 0" size="0.0275 0.0275 0.033" rgba="0.9105 0.98 0.7992 1"/>
     </body>
@@ -194,7 +194,7 @@
       <geom name="ent27_box" type="box" pos="0 0 0" size="0.149 0.04 0.03" rgba="0.3236 0.2245 0.313 1"/>
       <geom name="ent27_ell" type="ellipsoid" pos="0 0 -50" size="0.149 0.04 0.03" rgba="0.3236 0.2245 0.313 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="1.0883 5.977 1.248" euler="0 0 3.1416">
+    <body name="ent28" mocap="true" pos="1.7117 5.977 1.248" euler="0 0 3.1416">
       <geom name="ent28_box" type="box" pos="0 0 -50" size="0.024 0.024 0.048" rgba="0.9589 0.9118 0.9782 1"/>
       <geom name="ent28_ell" type="ellipsoid" pos="0 0 0" size="0.024 0.024 0.048" rgba="0.9589 0.9118 0.9782 1"/>
     </body>
@@ -202,15 +202,15 @@
       <geom name="ent29_box" type="box" pos="0 0 0" size="0.0875 0.0145 0.0095" rgba="0.7241 0.7609 0.8319 1"/>
       <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.0875 0.0145 0.0095" rgba="0.7241 0.7609 0.8319 1"/>
     </body>
-    <body name="ent30" mocap="true" pos="2.7812 3.35 0.793" euler="0 0 1.5708">
+    <body name="ent30" mocap="true" pos="3.2188 3.35 0.793" euler="0 0 1.5708">
       <geom name="ent30_box" type="box" pos="0 0 -50" size="0.0275 0.0275 0.033" rgba="0.9436 0.8855 0.8175 1"/>
       <geom name="ent30_ell" type="ellipsoid" pos="0 0 0" size="0.0275 0.0275 0.033" rgba="0.9436 0.8855 0.8175 1"/>
     </body>
-    <body name="ent31" mocap="true" pos="0.1798 3.026 0.186" euler="0 0 -1.5708">
+    <body name="ent31" mocap="true" pos="0.1798 3.026 1.006" euler="0 0 -1.5708">
       <geom name="ent31_box" type="box" pos="0 0 -50" size="0.0415 0.0415 0.156" rgba="0.2446 0.3324 0.1519 1"/>
       <geom name="ent31_ell" type="ellipsoid" pos="0 0 0" size="0.0415 0.0415 0.156" rgba="0.2446 0.3324 0.1519 1"/>
     </body>
-    <body name="ent32" mocap="true" pos="2.7812 3.804 0.7875" euler="0 0 1.5708">
+    <body name="ent32" mocap="true" pos="3.2188 2.896 0.7875" euler="0 0 1.5708">
       <geom name="ent32_box" type="box" pos="0 0 -50" size="0.023 0.023 0.0275" rgba="0.9107 0.9737 0.8535 1"/>
       <geom name="ent32_ell" type="ellipsoid" pos="0 0 0" size="0.023 0.023 0.0275" rgba="0.9107 0.9737 0.8535 1"/>
     </body>
@@ -269,17 +269,17 @@
     <text name="lacma.ent19" data="Knife on=ent04 spot=5"/>
     <text name="lacma.ent20" data="Potato on=ent06 spot=5"/>
     <text name="lacma.ent21" data="Plate on=ent03 spot=2"/>
-    <text name="lacma.ent22" data="Egg on=ent04 spot=4"/>
+    <text name="lacma.ent22" data="Egg on=ent06 spot=4"/>
     <text name="lacma.ent23" data="Fork on=ent03 spot=0"/>
     <text name="lacma.ent24" data="Potato on=ent00 spot=4"/>
     <text name="lacma.ent25" data="Cup on=ent00 spot=1"/>
     <text name="lacma.ent26" data="Pot on=ent03 spot=1"/>
     <text name="lacma.ent27" data="Ladle on=ent00 spot=0"/>
-    <text name="lacma.ent28" data="SaltShaker on=ent06 spot=2"/>
+    <text name="lacma.ent28" data="SaltShaker on=ent06 spot=1"/>
     <text name="lacma.ent29" data="Fork on=ent14 spot=4"/>
-    <text name="lacma.ent30" data="Egg on=ent04 spot=0"/>
+    <text name="lacma.ent30" data="Egg on=ent04 spot=3"/>
     <text name="lacma.ent31" data="WineBottle on=ent10 spot=5"/>
-    <text name="lacma.ent32" data="Egg on=ent04 spot=2"/>
+    <text name="lacma.ent32" data="Egg on=ent04 spot=4"/>
     <text name="lacma.ent33" data="Spatula on=ent00 spot=3"/>
   </custom>
   <keyframe>

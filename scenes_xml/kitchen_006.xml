@@ -85,7 +85,7 @@
       <geom name="ent10_left" type="box" pos="-0.399 0 0.9" size="0.015 0.3725 0.9" rgba="0.8301 0.8381 0.9261 1"/>
       <geom name="ent10_right" type="box" pos="0.399 0 0.9" size="0.015 0.3725 0.9" rgba="0.8301 0.8381 0.9261 1"/>
       <geom name="ent10_top" type="box" pos="0 0 1.785" size="0.384 0.3425 0.015" rgba="0.8301 0.8381 0.9261 1"/>
-      <geom name="ent10_bottom" type="box" pos="0 0 0.015" size="0.384 0.3425 0.015" rgba="0.8301 0.8381 0.9261 1"/>
+      <geom name="ent10_bottom" type="box" pos="0 0 0.835" size="0.384 0.3425 0.015" rgba="0.8301 0.8381 0.9261 1"/>
       <geom name="ent10_col" type="box" pos="0 0 0.9" size="0.414 0.3725 0.9" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent10_door" pos="-0.414 0.3725 0">
         <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="44.34" armature="1.0"/>
@@ -170,7 +170,7 @@
       <geom name="ent21_box" type="box" pos="0 0 -50" size="0.134 0.134 0.016" rgba="0.894 0.94 0.9153 1"/>
       <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.134 0.134 0.016" rgba="0.894 0.94 0.9153 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="0.5438 4.45 0.0605" euler="0 0 -1.5708">
+    <body name="ent22" mocap="true" pos="0.5438 4.706 0.8805" euler="0 0 -1.5708">
       <geom name="ent22_box" type="box" pos="0 0 -50" size="0.0255 0.0255 0.0305" rgba="0.98 0.98 0.8374 1"/>
       <geom name="ent22_ell" type="ellipsoid" pos="0 0 0" size="0.0255 0.0255 0.0305" rgba="0.98 0.98 0.8374 1"/>
     </body>
@@ -178,7 +178,7 @@
       <geom name="ent23_box" type="box" pos="0 0 -50" size="0.0235 0.0235 0.047" rgba="0.98 0.973 0.9638 1"/>
       <geom name="ent23_ell" type="ellipsoid" pos="0 0 0" size="0.0235 0.0235 0.047" rgba="0.98 0.973 0.9638 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="0.2012 4.706 0.1745" euler="0 0 -1.5708">
+    <body name="ent24" mocap="true" pos="0.2012 4.706 0.9945" euler="0 0 -1.5708">
       <geom name="ent24_box" type="box" pos="0 0 -50" size="0.0385 0.0385 0.1445" rgba="0.2108 0.3314 0.2453 1"/>
       <geom name="ent24_ell" type="ellipsoid" pos="0 0 0" size="0.0385 0.0385 0.1445" rgba="0.2108 0.3314 0.2453 1"/>
     </body>
@@ -198,15 +198,15 @@
       <geom name="ent28_box" type="box" pos="0 0 0" size="0.1285 0.1285 0.089" rgba="0.5752 0.5673 0.5909 1"/>
       <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.1285 0.1285 0.089" rgba="0.5752 0.5673 0.5909 1"/>
     </body>
-    <body name="ent29" mocap="true" pos="0.2012 4.45 0.106" euler="0 0 -1.5708">
+    <body name="ent29" mocap="true" pos="0.2012 4.45 0.926" euler="0 0 -1.5708">
       <geom name="ent29_box" type="box" pos="0 0 -50" size="0.087 0.087 0.076" rgba="0.4521 0.8154 0.27 1"/>
       <geom name="ent29_ell" type="ellipsoid" pos="0 0 0" size="0.087 0.087 0.076" rgba="0.4521 0.8154 0.27 1"/>
     </body>
-    <body name="ent30" mocap="true" pos="0.5438 4.706 0.166" euler="0 0 -1.5708">
+    <body name="ent30" mocap="true" pos="0.5438 4.45 0.986" euler="0 0 -1.5708">
       <geom name="ent30_box" type="box" pos="0 0 -50" size="0.0365 0.0365 0.136" rgba="0.2228 0.3373 0.2026 1"/>
       <geom name="ent30_ell" type="ellipsoid" pos="0 0 0" size="0.0365 0.0365 0.136" rgba="0.2228 0.3373 0.2026 1"/>
     </body>
-    <body name="ent31" mocap="true" pos="0.2012 4.194 0.1775" euler="0 0 -1.5708">
+    <body name="ent31" mocap="true" pos="0.2012 4.194 0.9975" euler="0 0 -1.5708">
       <geom name="ent31_box" type="box" pos="0 0 -50" size="0.0395 0.0395 0.1475" rgba="0.1529 0.4344 0.203 1"/>
       <geom name="ent31_ell" type="ellipsoid" pos="0 0 0" size="0.0395 0.0395 0.1475" rgba="0.1529 0.4344 0.203 1"/>
     </body>
@@ -268,7 +268,7 @@
     <text name="lacma.ent19" data="Knife on=ent03 spot=0"/>
     <text name="lacma.ent20" data="Potato on=ent00 spot=5"/>
     <text name="lacma.ent21" data="Plate on=ent00 spot=0"/>
-    <text name="lacma.ent22" data="Egg on=ent10 spot=0"/>
+    <text name="lacma.ent22" data="Egg on=ent10 spot=1"/>
     <text name="lacma.ent23" data="SaltShaker on=ent04 spot=0"/>
     <text name="lacma.ent24" data="WineBottle on=ent10 spot=4"/>
     <text name="lacma.ent25" data="SaltShaker on=ent04 spot=5"/>
@@ -276,7 +276,7 @@
     <text name="lacma.ent27" data="DishSponge on=ent01 spot=5"/>
     <text name="lacma.ent28" data="Pot on=ent03 spot=3"/>
     <text name="lacma.ent29" data="Lettuce on=ent10 spot=3"/>
-    <text name="lacma.ent30" data="WineBottle on=ent10 spot=1"/>
+    <text name="lacma.ent30" data="WineBottle on=ent10 spot=0"/>
     <text name="lacma.ent31" data="WineBottle on=ent10 spot=5"/>
     <text name="lacma.ent32" data="SaltShaker on=ent03 spot=1"/>
     <text name="lacma.ent33" data="Pan on=ent00 spot=3"/>

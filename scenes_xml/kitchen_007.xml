@@ -85,7 +85,7 @@
       <geom name="ent10_left" type="box" pos="-0.3355 0 0.9" size="0.015 0.3155 0.9" rgba="0.9452 0.926 0.9464 1"/>
       <geom name="ent10_right" type="box" pos="0.3355 0 0.9" size="0.015 0.3155 0.9" rgba="0.9452 0.926 0.9464 1"/>
       <geom name="ent10_top" type="box" pos="0 0 1.785" size="0.3205 0.2855 0.015" rgba="0.9452 0.926 0.9464 1"/>
-      <geom name="ent10_bottom" type="box" pos="0 0 0.015" size="0.3205 0.2855 0.015" rgba="0.9452 0.926 0.9464 1"/>
+      <geom name="ent10_bottom" type="box" pos="0 0 0.835" size="0.3205 0.2855 0.015" rgba="0.9452 0.926 0.9464 1"/>
       <geom name="ent10_col" type="box" pos="0 0 0.9" size="0.3505 0.3155 0.9" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent10_door" pos="-0.3505 0.3155 0">
         <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="43.15" armature="1.0"/>
@@ -146,7 +146,7 @@
       <geom name="ent15_box" type="box" pos="0 0 0" size="0.043 0.1075 0.1615" rgba="0.7815 0.6861 0.762 1"/>
       <geom name="ent15_ell" type="ellipsoid" pos="0 0 -50" size="0.043 0.1075 0.1615" rgba="0.7815 0.6861 0.762 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="0.3375 0.9468 0.959" euler="0 0 -1.5708">
+    <body name="ent16" mocap="true" pos="0.3375 2.6888 0.959" euler="0 0 -1.5708">
       <geom name="ent16_box" type="box" pos="0 0 -50" size="0.039 0.039 0.039" rgba="0.7352 0.1199 0.113 1"/>
       <geom name="ent16_ell" type="ellipsoid" pos="0 0 0" size="0.039 0.039 0.039" rgba="0.7352 0.1199 0.113 1"/>
     </body>
@@ -170,7 +170,7 @@
       <geom name="ent21_box" type="box" pos="0 0 -50" size="0.1305 0.1305 0.0155" rgba="0.899 0.98 0.9728 1"/>
       <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.1305 0.1305 0.0155" rgba="0.899 0.98 0.9728 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="1.9537 4.6615 1.2295" euler="0 0 3.1416">
+    <body name="ent22" mocap="true" pos="1.3463 4.6615 1.2295" euler="0 0 3.1416">
       <geom name="ent22_box" type="box" pos="0 0 -50" size="0.0245 0.0245 0.0295" rgba="0.9058 0.8514 0.842 1"/>
       <geom name="ent22_ell" type="ellipsoid" pos="0 0 0" size="0.0245 0.0245 0.0295" rgba="0.9058 0.8514 0.842 1"/>
     </body>
@@ -186,11 +186,11 @@
       <geom name="ent25_box" type="box" pos="0 0 -50" size="0.0525 0.037 0.037" rgba="0.6334 0.3836 0.2569 1"/>
       <geom name="ent25_ell" type="ellipsoid" pos="0 0 0" size="0.0525 0.037 0.037" rgba="0.6334 0.3836 0.2569 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="4.8137 4.5772 0.173" euler="0 0 3.1416">
+    <body name="ent26" mocap="true" pos="4.8137 4.5772 0.993" euler="0 0 3.1416">
       <geom name="ent26_box" type="box" pos="0 0 -50" size="0.038 0.038 0.143" rgba="0.1433 0.3945 0.1371 1"/>
       <geom name="ent26_ell" type="ellipsoid" pos="0 0 0" size="0.038 0.038 0.143" rgba="0.1433 0.3945 0.1371 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="0.3375 2.6888 0.936" euler="0 0 -1.5708">
+    <body name="ent27" mocap="true" pos="0.3375 0.9468 0.936" euler="0 0 -1.5708">
       <geom name="ent27_box" type="box" pos="0 0 -50" size="0.1355 0.1355 0.016" rgba="0.968 0.9251 0.8722 1"/>
       <geom name="ent27_ell" type="ellipsoid" pos="0 0 0" size="0.1355 0.1355 0.016" rgba="0.968 0.9251 0.8722 1"/>
     </body>
@@ -230,7 +230,7 @@
       <geom name="ent36_box" type="box" pos="0 0 0" size="0.049 0.049 0.054" rgba="0.8579 0.9274 0.8027 1"/>
       <geom name="ent36_ell" type="ellipsoid" pos="0 0 -50" size="0.049 0.049 0.054" rgba="0.8579 0.9274 0.8027 1"/>
     </body>
-    <body name="ent37" mocap="true" pos="1.3463 4.6615 1.2465" euler="0 0 3.1416">
+    <body name="ent37" mocap="true" pos="1.9537 4.6615 1.2465" euler="0 0 3.1416">
       <geom name="ent37_box" type="box" pos="0 0 -50" size="0.023 0.023 0.0465" rgba="0.98 0.98 0.891 1"/>
       <geom name="ent37_ell" type="ellipsoid" pos="0 0 0" size="0.023 0.023 0.0465" rgba="0.98 0.98 0.891 1"/>
     </body>
@@ -262,18 +262,18 @@
     <text name="lacma.ent12" data="Cabinet"/>
     <text name="lacma.ent13" data="Drawer"/>
     <text name="lacma.ent15" data="Faucet on=ent01 spot=1"/>
-    <text name="lacma.ent16" data="Apple on=ent00 spot=3"/>
+    <text name="lacma.ent16" data="Apple on=ent00 spot=4"/>
     <text name="lacma.ent17" data="Bowl on=ent03 spot=3"/>
     <text name="lacma.ent18" data="Mug on=ent04 spot=5"/>
     <text name="lacma.ent19" data="Knife on=ent00 spot=2"/>
     <text name="lacma.ent20" data="Potato on=ent03 spot=0"/>
     <text name="lacma.ent21" data="Plate on=ent03 spot=4"/>
-    <text name="lacma.ent22" data="Egg on=ent06 spot=4"/>
+    <text name="lacma.ent22" data="Egg on=ent06 spot=5"/>
     <text name="lacma.ent23" data="Potato on=ent04 spot=4"/>
     <text name="lacma.ent24" data="SaltShaker on=ent04 spot=0"/>
     <text name="lacma.ent25" data="Potato on=ent03 spot=1"/>
     <text name="lacma.ent26" data="WineBottle on=ent10 spot=4"/>
-    <text name="lacma.ent27" data="Plate on=ent00 spot=4"/>
+    <text name="lacma.ent27" data="Plate on=ent00 spot=3"/>
     <text name="lacma.ent28" data="Spoon on=ent06 spot=3"/>
     <text name="lacma.ent29" data="Mug on=ent00 spot=0"/>
     <text name="lacma.ent30" data="Ladle on=ent06 spot=0"/>
@@ -283,7 +283,7 @@
     <text name="lacma.ent34" data="DishSponge on=ent01 spot=3"/>
     <text name="lacma.ent35" data="Bowl on=ent04 spot=3"/>
     <text name="lacma.ent36" data="Mug on=ent06 spot=2"/>
-    <text name="lacma.ent37" data="SaltShaker on=ent06 spot=5"/>
+    <text name="lacma.ent37" data="SaltShaker on=ent06 spot=4"/>
     <text name="lacma.ent38" data="Pot on=ent00 spot=1"/>
   </custom>
   <keyframe>

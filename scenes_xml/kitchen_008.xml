@@ -85,7 +85,7 @@
       <geom name="ent10_left" type="box" pos="-0.3645 0 0.9" size="0.015 0.3415 0.9" rgba="0.9381 0.8304 0.875 1"/>
       <geom name="ent10_right" type="box" pos="0.3645 0 0.9" size="0.015 0.3415 0.9" rgba="0.9381 0.8304 0.875 1"/>
       <geom name="ent10_top" type="box" pos="0 0 1.785" size="0.3495 0.3115 0.015" rgba="0.9381 0.8304 0.875 1"/>
-      <geom name="ent10_bottom" type="box" pos="0 0 0.015" size="0.3495 0.3115 0.015" rgba="0.9381 0.8304 0.875 1"/>
+      <geom name="ent10_bottom" type="box" pos="0 0 0.835" size="0.3495 0.3115 0.015" rgba="0.9381 0.8304 0.875 1"/>
       <geom name="ent10_col" type="box" pos="0 0 0.9" size="0.3795 0.3415 0.9" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent10_door" pos="-0.3795 0.3415 0">
         <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="43.67" armature="1.0"/>
@@ -146,7 +146,7 @@
       <geom name="ent15_box" type="box" pos="0 0 0" size="0.0365 0.091 0.1365" rgba="0.7805 0.784 0.8007 1"/>
       <geom name="ent15_ell" type="ellipsoid" pos="0 0 -50" size="0.0365 0.091 0.1365" rgba="0.7805 0.784 0.8007 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="4.8 0.252 1.2405" euler="0 0 0">
+    <body name="ent16" mocap="true" pos="4.5123 0.252 1.2405" euler="0 0 0">
       <geom name="ent16_box" type="box" pos="0 0 -50" size="0.0405 0.0405 0.0405" rgba="0.7443 0.1036 0.1428 1"/>
       <geom name="ent16_ell" type="ellipsoid" pos="0 0 0" size="0.0405 0.0405 0.0405" rgba="0.7443 0.1036 0.1428 1"/>
     </body>
@@ -170,7 +170,7 @@
       <geom name="ent21_box" type="box" pos="0 0 -50" size="0.1165 0.1165 0.014" rgba="0.9549 0.9104 0.9796 1"/>
       <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.1165 0.1165 0.014" rgba="0.9549 0.9104 0.9796 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="4.8 0.084 1.228" euler="0 0 0">
+    <body name="ent22" mocap="true" pos="3.467 5.7527 0.878" euler="0 0 3.1416">
       <geom name="ent22_box" type="box" pos="0 0 -50" size="0.0235 0.0235 0.028" rgba="0.9507 0.9143 0.8056 1"/>
       <geom name="ent22_ell" type="ellipsoid" pos="0 0 0" size="0.0235 0.0235 0.028" rgba="0.9507 0.9143 0.8056 1"/>
     </body>
@@ -182,11 +182,11 @@
       <geom name="ent24_box" type="box" pos="0 0 -50" size="0.038 0.038 0.057" rgba="0.6978 0.7974 0.98 1"/>
       <geom name="ent24_ell" type="ellipsoid" pos="0 0 0" size="0.038 0.038 0.057" rgba="0.6978 0.7974 0.98 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="0.5729 0.35 0.966" euler="0 0 0">
+    <body name="ent25" mocap="true" pos="2.4393 4.6373 0.806" euler="0 0 1.5708">
       <geom name="ent25_box" type="box" pos="0 0 -50" size="0.023 0.023 0.046" rgba="0.1937 0.0474 0.1138 1"/>
       <geom name="ent25_ell" type="ellipsoid" pos="0 0 0" size="0.023 0.023 0.046" rgba="0.1937 0.0474 0.1138 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="1.3946 0.35 0.9695" euler="0 0 0">
+    <body name="ent26" mocap="true" pos="1.8054 0.35 0.9695" euler="0 0 0">
       <geom name="ent26_box" type="box" pos="0 0 -50" size="0.0245 0.0245 0.0495" rgba="0.2119 0.1718 0.0851 1"/>
       <geom name="ent26_ell" type="ellipsoid" pos="0 0 0" size="0.0245 0.0245 0.0495" rgba="0.2119 0.1718 0.0851 1"/>
     </body>
@@ -198,11 +198,11 @@
       <geom name="ent28_box" type="box" pos="0 0 -50" size="0.105 0.084 0.1155" rgba="0.5683 0.6114 0.5876 1"/>
       <geom name="ent28_ell" type="ellipsoid" pos="0 0 0" size="0.105 0.084 0.1155" rgba="0.5683 0.6114 0.5876 1"/>
     </body>
-    <body name="ent29" mocap="true" pos="3.933 6.0643 0.1915" euler="0 0 3.1416">
+    <body name="ent29" mocap="true" pos="3.933 6.0643 1.0115" euler="0 0 3.1416">
       <geom name="ent29_box" type="box" pos="0 0 -50" size="0.043 0.043 0.1615" rgba="0.2081 0.4149 0.2648 1"/>
       <geom name="ent29_ell" type="ellipsoid" pos="0 0 0" size="0.043 0.043 0.1615" rgba="0.2081 0.4149 0.2648 1"/>
     </body>
-    <body name="ent30" mocap="true" pos="4.5123 0.084 1.228" euler="0 0 0">
+    <body name="ent30" mocap="true" pos="3.933 5.7527 0.878" euler="0 0 3.1416">
       <geom name="ent30_box" type="box" pos="0 0 -50" size="0.0235 0.0235 0.028" rgba="0.9373 0.9397 0.9052 1"/>
       <geom name="ent30_ell" type="ellipsoid" pos="0 0 0" size="0.0235 0.0235 0.028" rgba="0.9373 0.9397 0.9052 1"/>
     </body>
@@ -263,21 +263,21 @@
     <text name="lacma.ent13" data="Drawer"/>
     <text name="lacma.ent14" data="Drawer"/>
     <text name="lacma.ent15" data="Faucet on=ent01 spot=5"/>
-    <text name="lacma.ent16" data="Apple on=ent06 spot=0"/>
+    <text name="lacma.ent16" data="Apple on=ent06 spot=1"/>
     <text name="lacma.ent17" data="Bowl on=ent00 spot=0"/>
     <text name="lacma.ent18" data="Mug on=ent04 spot=5"/>
     <text name="lacma.ent19" data="Knife on=ent04 spot=1"/>
     <text name="lacma.ent20" data="Potato on=ent04 spot=0"/>
     <text name="lacma.ent21" data="Plate on=ent04 spot=3"/>
-    <text name="lacma.ent22" data="Egg on=ent06 spot=3"/>
+    <text name="lacma.ent22" data="Egg on=ent10 spot=2"/>
     <text name="lacma.ent23" data="DishSponge on=ent01 spot=0"/>
     <text name="lacma.ent24" data="Cup on=ent12 spot=3"/>
-    <text name="lacma.ent25" data="PepperShaker on=ent03 spot=4"/>
-    <text name="lacma.ent26" data="PepperShaker on=ent03 spot=0"/>
+    <text name="lacma.ent25" data="PepperShaker on=ent04 spot=2"/>
+    <text name="lacma.ent26" data="PepperShaker on=ent03 spot=1"/>
     <text name="lacma.ent27" data="Egg on=ent00 spot=3"/>
     <text name="lacma.ent28" data="Kettle on=ent02 spot=4"/>
     <text name="lacma.ent29" data="WineBottle on=ent10 spot=4"/>
-    <text name="lacma.ent30" data="Egg on=ent06 spot=4"/>
+    <text name="lacma.ent30" data="Egg on=ent10 spot=1"/>
   </custom>
   <keyframe>
     <key name="start" qpos="1.5 1 1.5708 0 0 0 0 0"/>

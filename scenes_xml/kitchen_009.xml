@@ -85,7 +85,7 @@
       <geom name="ent10_left" type="box" pos="-0.437 0 0.9" size="0.015 0.407 0.9" rgba="0.938 0.9515 0.8671 1"/>
       <geom name="ent10_right" type="box" pos="0.437 0 0.9" size="0.015 0.407 0.9" rgba="0.938 0.9515 0.8671 1"/>
       <geom name="ent10_top" type="box" pos="0 0 1.785" size="0.422 0.377 0.015" rgba="0.938 0.9515 0.8671 1"/>
-      <geom name="ent10_bottom" type="box" pos="0 0 0.015" size="0.422 0.377 0.015" rgba="0.938 0.9515 0.8671 1"/>
+      <geom name="ent10_bottom" type="box" pos="0 0 0.835" size="0.422 0.377 0.015" rgba="0.938 0.9515 0.8671 1"/>
       <geom name="ent10_col" type="box" pos="0 0 0.9" size="0.452 0.407 0.9" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent10_door" pos="-0.452 0.407 0">
         <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="45.12" armature="1.0"/>
@@ -146,11 +146,11 @@
       <geom name="ent15_box" type="box" pos="0 0 0" size="0.04 0.1 0.15" rgba="0.7739 0.7711 0.8567 1"/>
       <geom name="ent15_ell" type="ellipsoid" pos="0 0 -50" size="0.04 0.1 0.15" rgba="0.7739 0.7711 0.8567 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="0.0883 1.5 1.244" euler="0 0 -1.5708">
+    <body name="ent16" mocap="true" pos="2.4 0.5955 0.894" euler="0 0 0">
       <geom name="ent16_box" type="box" pos="0 0 -50" size="0.044 0.044 0.044" rgba="0.7741 0.0822 0.1744 1"/>
       <geom name="ent16_ell" type="ellipsoid" pos="0 0 0" size="0.044 0.044 0.044" rgba="0.7741 0.0822 0.1744 1"/>
     </body>
-    <body name="ent17" mocap="true" pos="1.89 3.0978 0.794" euler="0 0 0">
+    <body name="ent17" mocap="true" pos="2.71 3.0978 0.794" euler="0 0 0">
       <geom name="ent17_box" type="box" pos="0 0 -50" size="0.0875 0.0875 0.034" rgba="0.2962 0.4934 0.7755 1"/>
       <geom name="ent17_ell" type="ellipsoid" pos="0 0 0" size="0.0875 0.0875 0.034" rgba="0.2962 0.4934 0.7755 1"/>
     </body>
@@ -182,7 +182,7 @@
       <geom name="ent24_box" type="box" pos="0 0 0" size="0.137 0.137 0.095" rgba="0.5401 0.4896 0.486 1"/>
       <geom name="ent24_ell" type="ellipsoid" pos="0 0 -50" size="0.137 0.137 0.095" rgba="0.5401 0.4896 0.486 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="0.0883 1.8027 1.252" euler="0 0 -1.5708">
+    <body name="ent25" mocap="true" pos="0.0883 1.5 1.252" euler="0 0 -1.5708">
       <geom name="ent25_box" type="box" pos="0 0 -50" size="0.026 0.026 0.052" rgba="0.9099 0.9221 0.875 1"/>
       <geom name="ent25_ell" type="ellipsoid" pos="0 0 0" size="0.026 0.026 0.052" rgba="0.9099 0.9221 0.875 1"/>
     </body>
@@ -194,11 +194,11 @@
       <geom name="ent27_box" type="box" pos="0 0 0" size="0.048 0.0335 0.0195" rgba="0.9492 0.8215 0.2252 1"/>
       <geom name="ent27_ell" type="ellipsoid" pos="0 0 -50" size="0.048 0.0335 0.0195" rgba="0.9492 0.8215 0.2252 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="0.2647 1.1973 1.208" euler="0 0 -1.5708">
+    <body name="ent28" mocap="true" pos="0.0883 1.8027 1.208" euler="0 0 -1.5708">
       <geom name="ent28_box" type="box" pos="0 0 0" size="0.104 0.0155 0.008" rgba="0.7889 0.7486 0.7666 1"/>
       <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.104 0.0155 0.008" rgba="0.7889 0.7486 0.7666 1"/>
     </body>
-    <body name="ent29" mocap="true" pos="4.4058 0.2875 0.9565" euler="0 0 0">
+    <body name="ent29" mocap="true" pos="5.0292 0.2875 0.9565" euler="0 0 0">
       <geom name="ent29_box" type="box" pos="0 0 -50" size="0.0415 0.0415 0.0365" rgba="0.9347 0.1519 0.0573 1"/>
       <geom name="ent29_ell" type="ellipsoid" pos="0 0 0" size="0.0415 0.0415 0.0365" rgba="0.9347 0.1519 0.0573 1"/>
     </body>
@@ -263,8 +263,8 @@
     <text name="lacma.ent13" data="Drawer"/>
     <text name="lacma.ent14" data="Drawer"/>
     <text name="lacma.ent15" data="Faucet on=ent01 spot=0"/>
-    <text name="lacma.ent16" data="Apple on=ent06 spot=3"/>
-    <text name="lacma.ent17" data="Bowl on=ent04 spot=1"/>
+    <text name="lacma.ent16" data="Apple on=ent10 spot=0"/>
+    <text name="lacma.ent17" data="Bowl on=ent04 spot=2"/>
     <text name="lacma.ent18" data="Mug on=ent04 spot=0"/>
     <text name="lacma.ent19" data="Knife on=ent00 spot=1"/>
     <text name="lacma.ent20" data="Potato on=ent03 spot=2"/>
@@ -272,11 +272,11 @@
     <text name="lacma.ent22" data="Egg on=ent03 spot=0"/>
     <text name="lacma.ent23" data="Mug on=ent06 spot=5"/>
     <text name="lacma.ent24" data="Pot on=ent03 spot=4"/>
-    <text name="lacma.ent25" data="SaltShaker on=ent06 spot=4"/>
+    <text name="lacma.ent25" data="SaltShaker on=ent06 spot=3"/>
     <text name="lacma.ent26" data="Cup on=ent03 spot=3"/>
     <text name="lacma.ent27" data="DishSponge on=ent01 spot=2"/>
-    <text name="lacma.ent28" data="ButterKnife on=ent06 spot=2"/>
-    <text name="lacma.ent29" data="Tomato on=ent03 spot=1"/>
+    <text name="lacma.ent28" data="ButterKnife on=ent06 spot=4"/>
+    <text name="lacma.ent29" data="Tomato on=ent03 spot=5"/>
     <text name="lacma.ent30" data="Plate on=ent04 spot=4"/>
   </custom>
   <keyframe>

@@ -85,7 +85,7 @@
       <geom name="ent10_left" type="box" pos="-0.359 0 0.9" size="0.015 0.3365 0.9" rgba="0.849 0.935 0.98 1"/>
       <geom name="ent10_right" type="box" pos="0.359 0 0.9" size="0.015 0.3365 0.9" rgba="0.849 0.935 0.98 1"/>
       <geom name="ent10_top" type="box" pos="0 0 1.785" size="0.344 0.3065 0.015" rgba="0.849 0.935 0.98 1"/>
-      <geom name="ent10_bottom" type="box" pos="0 0 0.015" size="0.344 0.3065 0.015" rgba="0.849 0.935 0.98 1"/>
+      <geom name="ent10_bottom" type="box" pos="0 0 0.835" size="0.344 0.3065 0.015" rgba="0.849 0.935 0.98 1"/>
       <geom name="ent10_col" type="box" pos="0 0 0.9" size="0.374 0.3365 0.9" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent10_door" pos="-0.374 0.3365 0">
         <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="43.57" armature="1.0"/>
@@ -170,7 +170,7 @@
       <geom name="ent21_box" type="box" pos="0 0 -50" size="0.126 0.126 0.015" rgba="0.9119 0.9323 0.98 1"/>
       <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.126 0.126 0.015" rgba="0.9119 0.9323 0.98 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="4.0823 0.5243 0.949" euler="0 0 0">
+    <body name="ent22" mocap="true" pos="3.6 0.1747 0.949" euler="0 0 0">
       <geom name="ent22_box" type="box" pos="0 0 -50" size="0.024 0.024 0.029" rgba="0.9296 0.9293 0.8772 1"/>
       <geom name="ent22_ell" type="ellipsoid" pos="0 0 0" size="0.024 0.024 0.029" rgba="0.9296 0.9293 0.8772 1"/>
     </body>
@@ -202,7 +202,7 @@
       <geom name="ent29_box" type="box" pos="0 0 -50" size="0.05 0.035 0.035" rgba="0.6629 0.4796 0.2815 1"/>
       <geom name="ent29_ell" type="ellipsoid" pos="0 0 0" size="0.05 0.035 0.035" rgba="0.6629 0.4796 0.2815 1"/>
     </body>
-    <body name="ent30" mocap="true" pos="3.6 0.1747 0.9345" euler="0 0 0">
+    <body name="ent30" mocap="true" pos="4.0823 0.5243 0.9345" euler="0 0 0">
       <geom name="ent30_box" type="box" pos="0 0 -50" size="0.119 0.119 0.0145" rgba="0.98 0.98 0.98 1"/>
       <geom name="ent30_ell" type="ellipsoid" pos="0 0 0" size="0.119 0.119 0.0145" rgba="0.98 0.98 0.98 1"/>
     </body>
@@ -269,7 +269,7 @@
     <text name="lacma.ent19" data="Knife on=ent06 spot=0"/>
     <text name="lacma.ent20" data="Potato on=ent04 spot=3"/>
     <text name="lacma.ent21" data="Plate on=ent00 spot=0"/>
-    <text name="lacma.ent22" data="Egg on=ent00 spot=2"/>
+    <text name="lacma.ent22" data="Egg on=ent00 spot=3"/>
     <text name="lacma.ent23" data="Fork on=ent06 spot=5"/>
     <text name="lacma.ent24" data="Mug on=ent12 spot=1"/>
     <text name="lacma.ent25" data="Plate on=ent04 spot=4"/>
@@ -277,7 +277,7 @@
     <text name="lacma.ent27" data="Plate on=ent00 spot=1"/>
     <text name="lacma.ent28" data="PepperShaker on=ent04 spot=2"/>
     <text name="lacma.ent29" data="Potato on=ent04 spot=5"/>
-    <text name="lacma.ent30" data="Plate on=ent00 spot=3"/>
+    <text name="lacma.ent30" data="Plate on=ent00 spot=2"/>
     <text name="lacma.ent31" data="Kettle on=ent00 spot=4"/>
   </custom>
   <keyframe>

@@ -85,7 +85,7 @@
       <geom name="ent10_left" type="box" pos="-0.357 0 0.9" size="0.015 0.3345 0.9" rgba="0.8887 0.8981 0.8457 1"/>
       <geom name="ent10_right" type="box" pos="0.357 0 0.9" size="0.015 0.3345 0.9" rgba="0.8887 0.8981 0.8457 1"/>
       <geom name="ent10_top" type="box" pos="0 0 1.785" size="0.342 0.3045 0.015" rgba="0.8887 0.8981 0.8457 1"/>
-      <geom name="ent10_bottom" type="box" pos="0 0 0.015" size="0.342 0.3045 0.015" rgba="0.8887 0.8981 0.8457 1"/>
+      <geom name="ent10_bottom" type="box" pos="0 0 0.835" size="0.342 0.3045 0.015" rgba="0.8887 0.8981 0.8457 1"/>
       <geom name="ent10_col" type="box" pos="0 0 0.9" size="0.372 0.3345 0.9" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent10_door" pos="-0.372 0.3345 0">
         <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="43.53" armature="1.0"/>
@@ -170,7 +170,7 @@
       <geom name="ent21_box" type="box" pos="0 0 -50" size="0.1275 0.1275 0.0155" rgba="0.9235 0.98 0.98 1"/>
       <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.1275 0.1275 0.0155" rgba="0.9235 0.98 0.98 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="3.5083 0.3015 0.9515" euler="0 0 0">
+    <body name="ent22" mocap="true" pos="4.0975 2.45 0.9515" euler="0 0 1.5708">
       <geom name="ent22_box" type="box" pos="0 0 -50" size="0.026 0.026 0.0315" rgba="0.9494 0.8991 0.8428 1"/>
       <geom name="ent22_ell" type="ellipsoid" pos="0 0 0" size="0.026 0.026 0.0315" rgba="0.9494 0.8991 0.8428 1"/>
     </body>
@@ -186,7 +186,7 @@
       <geom name="ent25_box" type="box" pos="0 0 -50" size="0.0365 0.0365 0.0365" rgba="0.847 0.116 0.0852 1"/>
       <geom name="ent25_ell" type="ellipsoid" pos="0 0 0" size="0.0365 0.0365 0.0365" rgba="0.847 0.116 0.0852 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="3.165 0.3015 0.9885" euler="0 0 0">
+    <body name="ent26" mocap="true" pos="3.5083 0.3015 0.9885" euler="0 0 0">
       <geom name="ent26_box" type="box" pos="0 0 -50" size="0.0785 0.0785 0.0685" rgba="0.3873 0.6715 0.3357 1"/>
       <geom name="ent26_ell" type="ellipsoid" pos="0 0 0" size="0.0785 0.0785 0.0685" rgba="0.3873 0.6715 0.3357 1"/>
     </body>
@@ -198,7 +198,7 @@
       <geom name="ent28_box" type="box" pos="0 0 -50" size="0.13 0.13 0.0155" rgba="0.9482 0.8798 0.8862 1"/>
       <geom name="ent28_ell" type="ellipsoid" pos="0 0 0" size="0.13 0.13 0.0155" rgba="0.9482 0.8798 0.8862 1"/>
     </body>
-    <body name="ent29" mocap="true" pos="1.75 5.1738 1.2305" euler="0 0 3.1416">
+    <body name="ent29" mocap="true" pos="1.75 5.0212 1.2305" euler="0 0 3.1416">
       <geom name="ent29_box" type="box" pos="0 0 0" size="0.153 0.041 0.0305" rgba="0.2414 0.376 0.3771 1"/>
       <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.153 0.041 0.0305" rgba="0.2414 0.376 0.3771 1"/>
     </body>
@@ -218,7 +218,7 @@
       <geom name="ent33_box" type="box" pos="0 0 -50" size="0.104 0.0835 0.1145" rgba="0.6239 0.6108 0.6757 1"/>
       <geom name="ent33_ell" type="ellipsoid" pos="0 0 0" size="0.104 0.0835 0.1145" rgba="0.6239 0.6108 0.6757 1"/>
     </body>
-    <body name="ent34" mocap="true" pos="1.75 5.0212 1.231" euler="0 0 3.1416">
+    <body name="ent34" mocap="true" pos="2.0117 5.1738 1.231" euler="0 0 3.1416">
       <geom name="ent34_box" type="box" pos="0 0 -50" size="0.026 0.026 0.031" rgba="0.98 0.8736 0.8044 1"/>
       <geom name="ent34_ell" type="ellipsoid" pos="0 0 0" size="0.026 0.026 0.031" rgba="0.98 0.8736 0.8044 1"/>
     </body>
@@ -226,13 +226,13 @@
       <geom name="ent35_box" type="box" pos="0 0 -50" size="0.023 0.023 0.0455" rgba="0.1244 0.0796 0.1268 1"/>
       <geom name="ent35_ell" type="ellipsoid" pos="0 0 0" size="0.023 0.023 0.0455" rgba="0.1244 0.0796 0.1268 1"/>
     </body>
-    <body name="ent36" mocap="true" pos="4.0975 2.45 0.9395" euler="0 0 1.5708">
-      <geom name="ent36_box" type="box" pos="0 0 0" size="0.049 0.0345 0.0195" rgba="0.98 0.8147 0.1762 1"/>
-      <geom name="ent36_ell" type="ellipsoid" pos="0 0 -50" size="0.049 0.0345 0.0195" rgba="0.98 0.8147 0.1762 1"/>
+    <body name="ent36" mocap="true" pos="3.165 0.3015 0.9515" euler="0 0 0">
+      <geom name="ent36_box" type="box" pos="0 0 -50" size="0.158 0.158 0.0315" rgba="0.1351 0.2049 0.1147 1"/>
+      <geom name="ent36_ell" type="ellipsoid" pos="0 0 0" size="0.158 0.158 0.0315" rgba="0.1351 0.2049 0.1147 1"/>
     </body>
-    <body name="ent37" mocap="true" pos="0 0 -50" euler="0 0 0">
-      <geom name="ent37_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
-      <geom name="ent37_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+    <body name="ent37" mocap="true" pos="0.2455 1.449 0.8195" euler="0 0 -1.5708">
+      <geom name="ent37_box" type="box" pos="0 0 0" size="0.0485 0.034 0.0195" rgba="0.9758 0.8175 0.1274 1"/>
+      <geom name="ent37_ell" type="ellipsoid" pos="0 0 -50" size="0.0485 0.034 0.0195" rgba="0.9758 0.8175 0.1274 1"/>
     </body>
     <body name="ent38" mocap="true" pos="0 0 -50" euler="0 0 0">
       <geom name="ent38_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
@@ -269,23 +269,24 @@
     <text name="lacma.ent19" data="Knife on=ent03 spot=1"/>
     <text name="lacma.ent20" data="Potato on=ent03 spot=0"/>
     <text name="lacma.ent21" data="Plate on=ent04 spot=1"/>
-    <text name="lacma.ent22" data="Egg on=ent00 spot=5"/>
+    <text name="lacma.ent22" data="Egg on=ent03 spot=3"/>
     <text name="lacma.ent23" data="Bowl on=ent00 spot=0"/>
     <text name="lacma.ent24" data="SoapBottle on=ent06 spot=2"/>
     <text name="lacma.ent25" data="Apple on=ent00 spot=2"/>
-    <text name="lacma.ent26" data="Lettuce on=ent00 spot=3"/>
+    <text name="lacma.ent26" data="Lettuce on=ent00 spot=5"/>
     <text name="lacma.ent27" data="Mug on=ent03 spot=4"/>
     <text name="lacma.ent28" data="Plate on=ent04 spot=4"/>
-    <text name="lacma.ent29" data="Ladle on=ent06 spot=3"/>
+    <text name="lacma.ent29" data="Ladle on=ent06 spot=0"/>
     <text name="lacma.ent30" data="Mug on=ent04 spot=2"/>
     <text name="lacma.ent31" data="Cup on=ent04 spot=0"/>
     <text name="lacma.ent32" data="Mug on=ent12 spot=1"/>
     <text name="lacma.ent33" data="Kettle on=ent02 spot=5"/>
-    <text name="lacma.ent34" data="Egg on=ent06 spot=0"/>
+    <text name="lacma.ent34" data="Egg on=ent06 spot=4"/>
     <text name="lacma.ent35" data="PepperShaker on=ent06 spot=5"/>
-    <text name="lacma.ent36" data="DishSponge on=ent03 spot=3"/>
+    <text name="lacma.ent36" data="Pan on=ent00 spot=3"/>
+    <text name="lacma.ent37" data="DishSponge on=ent01 spot=5"/>
   </custom>
   <keyframe>
-    <key name="start" qpos="2.75 4 3.1416 0 0 0 0 0"/>
+    <key name="start" qpos="3.5 1.25 3.1416 0 0 0 0 0"/>
   </keyframe>
 </mujoco>

@@ -85,7 +85,7 @@
       <geom name="ent10_left" type="box" pos="-0.4365 0 0.9" size="0.015 0.4065 0.9" rgba="0.9632 0.8957 0.9438 1"/>
       <geom name="ent10_right" type="box" pos="0.4365 0 0.9" size="0.015 0.4065 0.9" rgba="0.9632 0.8957 0.9438 1"/>
       <geom name="ent10_top" type="box" pos="0 0 1.785" size="0.4215 0.3765 0.015" rgba="0.9632 0.8957 0.9438 1"/>
-      <geom name="ent10_bottom" type="box" pos="0 0 0.015" size="0.4215 0.3765 0.015" rgba="0.9632 0.8957 0.9438 1"/>
+      <geom name="ent10_bottom" type="box" pos="0 0 0.835" size="0.4215 0.3765 0.015" rgba="0.9632 0.8957 0.9438 1"/>
       <geom name="ent10_col" type="box" pos="0 0 0.9" size="0.4515 0.4065 0.9" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent10_door" pos="-0.4515 0.4065 0">
         <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="45.11" armature="1.0"/>
@@ -146,7 +146,7 @@
       <geom name="ent15_box" type="box" pos="0 0 0" size="0.043 0.108 0.162" rgba="0.7825 0.7317 0.8411 1"/>
       <geom name="ent15_ell" type="ellipsoid" pos="0 0 -50" size="0.043 0.108 0.162" rgba="0.7825 0.7317 0.8411 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="0.4192 4.9835 0.96" euler="0 0 3.1416">
+    <body name="ent16" mocap="true" pos="3.7 4.749 0.96" euler="0 0 3.1416">
       <geom name="ent16_box" type="box" pos="0 0 -50" size="0.04 0.04 0.04" rgba="0.7324 0.048 0.1143 1"/>
       <geom name="ent16_ell" type="ellipsoid" pos="0 0 0" size="0.04 0.04 0.04" rgba="0.7324 0.048 0.1143 1"/>
     </body>
@@ -170,7 +170,7 @@
       <geom name="ent21_box" type="box" pos="0 0 -50" size="0.1365 0.1365 0.0165" rgba="0.9295 0.8871 0.9019 1"/>
       <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.1365 0.1365 0.0165" rgba="0.9295 0.8871 0.9019 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="2.1808 4.9835 0.9475" euler="0 0 3.1416">
+    <body name="ent22" mocap="true" pos="3.7 5.083 0.9475" euler="0 0 3.1416">
       <geom name="ent22_box" type="box" pos="0 0 -50" size="0.023 0.023 0.0275" rgba="0.9134 0.98 0.867 1"/>
       <geom name="ent22_ell" type="ellipsoid" pos="0 0 0" size="0.023 0.023 0.0275" rgba="0.9134 0.98 0.867 1"/>
     </body>
@@ -182,7 +182,7 @@
       <geom name="ent24_box" type="box" pos="0 0 0" size="0.1085 0.016 0.008" rgba="0.7372 0.722 0.846 1"/>
       <geom name="ent24_ell" type="ellipsoid" pos="0 0 -50" size="0.1085 0.016 0.008" rgba="0.7372 0.722 0.846 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="5.5603 5.1595 1.232" euler="0 0 3.1416">
+    <body name="ent25" mocap="true" pos="5.7818 2.9 0.882" euler="0 0 1.5708">
       <geom name="ent25_box" type="box" pos="0 0 -50" size="0.0265 0.0265 0.032" rgba="0.98 0.9649 0.869 1"/>
       <geom name="ent25_ell" type="ellipsoid" pos="0 0 0" size="0.0265 0.0265 0.032" rgba="0.98 0.9649 0.869 1"/>
     </body>
@@ -190,11 +190,11 @@
       <geom name="ent26_box" type="box" pos="0 0 0" size="0.077 0.018 0.009" rgba="0.78 0.7241 0.7756 1"/>
       <geom name="ent26_ell" type="ellipsoid" pos="0 0 -50" size="0.077 0.018 0.009" rgba="0.78 0.7241 0.7756 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="5.25 4.9785 1.2095" euler="0 0 3.1416">
+    <body name="ent27" mocap="true" pos="5.5603 4.9785 1.2095" euler="0 0 3.1416">
       <geom name="ent27_box" type="box" pos="0 0 0" size="0.0795 0.0185 0.0095" rgba="0.7133 0.7636 0.7233 1"/>
       <geom name="ent27_ell" type="ellipsoid" pos="0 0 -50" size="0.0795 0.0185 0.0095" rgba="0.7133 0.7636 0.7233 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="5.7818 3.181 0.098" euler="0 0 1.5708">
+    <body name="ent28" mocap="true" pos="5.7818 3.181 0.918" euler="0 0 1.5708">
       <geom name="ent28_box" type="box" pos="0 0 -50" size="0.0775 0.0775 0.068" rgba="0.4628 0.7418 0.221 1"/>
       <geom name="ent28_ell" type="ellipsoid" pos="0 0 0" size="0.0775 0.0775 0.068" rgba="0.4628 0.7418 0.221 1"/>
     </body>
@@ -202,23 +202,23 @@
       <geom name="ent29_box" type="box" pos="0 0 -50" size="0.087 0.087 0.034" rgba="0.28 0.4427 0.8901 1"/>
       <geom name="ent29_ell" type="ellipsoid" pos="0 0 0" size="0.087 0.087 0.034" rgba="0.28 0.4427 0.8901 1"/>
     </body>
-    <body name="ent30" mocap="true" pos="4.9397 5.1595 1.2565" euler="0 0 3.1416">
+    <body name="ent30" mocap="true" pos="5.5603 5.1595 1.2565" euler="0 0 3.1416">
       <geom name="ent30_box" type="box" pos="0 0 0" size="0.118 0.0565 0.0565" rgba="0.8847 0.6123 0.316 1"/>
       <geom name="ent30_ell" type="ellipsoid" pos="0 0 -50" size="0.118 0.0565 0.0565" rgba="0.8847 0.6123 0.316 1"/>
     </body>
-    <body name="ent31" mocap="true" pos="2.7213 2.6693 0.787" euler="0 0 0">
+    <body name="ent31" mocap="true" pos="5.4052 2.9 0.877" euler="0 0 1.5708">
       <geom name="ent31_box" type="box" pos="0 0 -50" size="0.0225 0.0225 0.027" rgba="0.9278 0.8568 0.9121 1"/>
       <geom name="ent31_ell" type="ellipsoid" pos="0 0 0" size="0.0225 0.0225 0.027" rgba="0.9278 0.8568 0.9121 1"/>
     </body>
-    <body name="ent32" mocap="true" pos="3.2 3.1307 0.77" euler="0 0 0">
+    <body name="ent32" mocap="true" pos="0.4192 4.9835 0.93" euler="0 0 3.1416">
       <geom name="ent32_box" type="box" pos="0 0 0" size="0.1495 0.04 0.01" rgba="0.1981 0.2497 0.2496 1"/>
       <geom name="ent32_ell" type="ellipsoid" pos="0 0 -50" size="0.1495 0.04 0.01" rgba="0.1981 0.2497 0.2496 1"/>
     </body>
-    <body name="ent33" mocap="true" pos="4.9397 4.9785 1.2095" euler="0 0 3.1416">
+    <body name="ent33" mocap="true" pos="4.9397 5.1595 1.2095" euler="0 0 3.1416">
       <geom name="ent33_box" type="box" pos="0 0 0" size="0.14 0.0375 0.0095" rgba="0.2754 0.1287 0.2461 1"/>
       <geom name="ent33_ell" type="ellipsoid" pos="0 0 -50" size="0.14 0.0375 0.0095" rgba="0.2754 0.1287 0.2461 1"/>
     </body>
-    <body name="ent34" mocap="true" pos="1.8 0.2655 0.8205" euler="0 0 0">
+    <body name="ent34" mocap="true" pos="2.1397 0.5565 0.8205" euler="0 0 0">
       <geom name="ent34_box" type="box" pos="0 0 0" size="0.0515 0.036 0.0205" rgba="0.98 0.8907 0.2582 1"/>
       <geom name="ent34_ell" type="ellipsoid" pos="0 0 -50" size="0.0515 0.036 0.0205" rgba="0.98 0.8907 0.2582 1"/>
     </body>
@@ -262,25 +262,25 @@
     <text name="lacma.ent12" data="Cabinet"/>
     <text name="lacma.ent13" data="Drawer"/>
     <text name="lacma.ent15" data="Faucet on=ent01 spot=1"/>
-    <text name="lacma.ent16" data="Apple on=ent00 spot=5"/>
+    <text name="lacma.ent16" data="Apple on=ent03 spot=0"/>
     <text name="lacma.ent17" data="Bowl on=ent04 spot=2"/>
     <text name="lacma.ent18" data="Mug on=ent00 spot=3"/>
     <text name="lacma.ent19" data="Knife on=ent06 spot=3"/>
     <text name="lacma.ent20" data="Potato on=ent03 spot=1"/>
     <text name="lacma.ent21" data="Plate on=ent04 spot=3"/>
-    <text name="lacma.ent22" data="Egg on=ent00 spot=4"/>
+    <text name="lacma.ent22" data="Egg on=ent03 spot=3"/>
     <text name="lacma.ent23" data="Knife on=ent04 spot=5"/>
     <text name="lacma.ent24" data="ButterKnife on=ent00 spot=2"/>
-    <text name="lacma.ent25" data="Egg on=ent06 spot=4"/>
+    <text name="lacma.ent25" data="Egg on=ent10 spot=3"/>
     <text name="lacma.ent26" data="Spoon on=ent03 spot=4"/>
-    <text name="lacma.ent27" data="Spoon on=ent06 spot=0"/>
+    <text name="lacma.ent27" data="Spoon on=ent06 spot=1"/>
     <text name="lacma.ent28" data="Lettuce on=ent10 spot=5"/>
     <text name="lacma.ent29" data="Bowl on=ent00 spot=1"/>
-    <text name="lacma.ent30" data="Bread on=ent06 spot=5"/>
-    <text name="lacma.ent31" data="Egg on=ent04 spot=4"/>
-    <text name="lacma.ent32" data="Spatula on=ent04 spot=0"/>
-    <text name="lacma.ent33" data="Spatula on=ent06 spot=2"/>
-    <text name="lacma.ent34" data="DishSponge on=ent01 spot=3"/>
+    <text name="lacma.ent30" data="Bread on=ent06 spot=4"/>
+    <text name="lacma.ent31" data="Egg on=ent10 spot=0"/>
+    <text name="lacma.ent32" data="Spatula on=ent00 spot=5"/>
+    <text name="lacma.ent33" data="Spatula on=ent06 spot=5"/>
+    <text name="lacma.ent34" data="DishSponge on=ent01 spot=2"/>
   </custom>
   <keyframe>
     <key name="start" qpos="0.5 2.25 1.5708 0 0 0 0 0"/>

@@ -85,7 +85,7 @@
       <geom name="ent10_left" type="box" pos="-0.387 0 0.9" size="0.015 0.362 0.9" rgba="0.8698 0.9777 0.9704 1"/>
       <geom name="ent10_right" type="box" pos="0.387 0 0.9" size="0.015 0.362 0.9" rgba="0.8698 0.9777 0.9704 1"/>
       <geom name="ent10_top" type="box" pos="0 0 1.785" size="0.372 0.332 0.015" rgba="0.8698 0.9777 0.9704 1"/>
-      <geom name="ent10_bottom" type="box" pos="0 0 0.015" size="0.372 0.332 0.015" rgba="0.8698 0.9777 0.9704 1"/>
+      <geom name="ent10_bottom" type="box" pos="0 0 0.835" size="0.372 0.332 0.015" rgba="0.8698 0.9777 0.9704 1"/>
       <geom name="ent10_col" type="box" pos="0 0 0.9" size="0.402 0.362 0.9" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent10_door" pos="-0.402 0.362 0">
         <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="44.1" armature="1.0"/>
@@ -170,7 +170,7 @@
       <geom name="ent21_box" type="box" pos="0 0 -50" size="0.136 0.136 0.0165" rgba="0.9532 0.8714 0.98 1"/>
       <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.136 0.136 0.0165" rgba="0.9532 0.8714 0.98 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="2.9222 2 0.7895" euler="0 0 1.5708">
+    <body name="ent22" mocap="true" pos="3.3778 1.5277 0.7895" euler="0 0 1.5708">
       <geom name="ent22_box" type="box" pos="0 0 -50" size="0.0245 0.0245 0.0295" rgba="0.9787 0.9425 0.8449 1"/>
       <geom name="ent22_ell" type="ellipsoid" pos="0 0 0" size="0.0245 0.0245 0.0295" rgba="0.9787 0.9425 0.8449 1"/>
     </body>
@@ -178,7 +178,7 @@
       <geom name="ent23_box" type="box" pos="0 0 -50" size="0.042 0.042 0.0635" rgba="0.6552 0.9201 0.9262 1"/>
       <geom name="ent23_ell" type="ellipsoid" pos="0 0 0" size="0.042 0.042 0.0635" rgba="0.6552 0.9201 0.9262 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="3.3778 2 0.793" euler="0 0 1.5708">
+    <body name="ent24" mocap="true" pos="2.9222 1.5277 0.793" euler="0 0 1.5708">
       <geom name="ent24_box" type="box" pos="0 0 -50" size="0.038 0.038 0.033" rgba="0.8562 0.1227 0.1354 1"/>
       <geom name="ent24_ell" type="ellipsoid" pos="0 0 0" size="0.038 0.038 0.033" rgba="0.8562 0.1227 0.1354 1"/>
     </body>
@@ -202,11 +202,11 @@
       <geom name="ent29_box" type="box" pos="0 0 0" size="0.156 0.0415 0.031" rgba="0.3316 0.273 0.2831 1"/>
       <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.156 0.0415 0.031" rgba="0.3316 0.273 0.2831 1"/>
     </body>
-    <body name="ent30" mocap="true" pos="2.9222 1.5277 0.774" euler="0 0 1.5708">
+    <body name="ent30" mocap="true" pos="2.9222 2 0.774" euler="0 0 1.5708">
       <geom name="ent30_box" type="box" pos="0 0 -50" size="0.115 0.115 0.014" rgba="0.98 0.98 0.9067 1"/>
       <geom name="ent30_ell" type="ellipsoid" pos="0 0 0" size="0.115 0.115 0.014" rgba="0.98 0.98 0.9067 1"/>
     </body>
-    <body name="ent31" mocap="true" pos="1.75 5.722 0.0965" euler="0 0 3.1416">
+    <body name="ent31" mocap="true" pos="1.75 5.722 0.9165" euler="0 0 3.1416">
       <geom name="ent31_box" type="box" pos="0 0 -50" size="0.076 0.076 0.0665" rgba="0.3342 0.7918 0.3449 1"/>
       <geom name="ent31_ell" type="ellipsoid" pos="0 0 0" size="0.076 0.076 0.0665" rgba="0.3342 0.7918 0.3449 1"/>
     </body>
@@ -214,7 +214,7 @@
       <geom name="ent32_box" type="box" pos="0 0 0" size="0.054 0.038 0.0215" rgba="0.98 0.8527 0.2706 1"/>
       <geom name="ent32_ell" type="ellipsoid" pos="0 0 -50" size="0.054 0.038 0.0215" rgba="0.98 0.8527 0.2706 1"/>
     </body>
-    <body name="ent33" mocap="true" pos="3.3778 1.5277 0.77" euler="0 0 1.5708">
+    <body name="ent33" mocap="true" pos="3.3778 2 0.77" euler="0 0 1.5708">
       <geom name="ent33_box" type="box" pos="0 0 0" size="0.1505 0.04 0.01" rgba="0.2271 0.199 0.255 1"/>
       <geom name="ent33_ell" type="ellipsoid" pos="0 0 -50" size="0.1505 0.04 0.01" rgba="0.2271 0.199 0.255 1"/>
     </body>
@@ -268,18 +268,18 @@
     <text name="lacma.ent19" data="Knife on=ent03 spot=3"/>
     <text name="lacma.ent20" data="Potato on=ent00 spot=4"/>
     <text name="lacma.ent21" data="Plate on=ent04 spot=5"/>
-    <text name="lacma.ent22" data="Egg on=ent04 spot=0"/>
+    <text name="lacma.ent22" data="Egg on=ent04 spot=4"/>
     <text name="lacma.ent23" data="Cup on=ent12 spot=3"/>
-    <text name="lacma.ent24" data="Tomato on=ent04 spot=3"/>
+    <text name="lacma.ent24" data="Tomato on=ent04 spot=1"/>
     <text name="lacma.ent25" data="Mug on=ent12 spot=5"/>
     <text name="lacma.ent26" data="Kettle on=ent02 spot=2"/>
     <text name="lacma.ent27" data="Lettuce on=ent03 spot=0"/>
     <text name="lacma.ent28" data="ButterKnife on=ent03 spot=5"/>
     <text name="lacma.ent29" data="Ladle on=ent00 spot=1"/>
-    <text name="lacma.ent30" data="Plate on=ent04 spot=1"/>
+    <text name="lacma.ent30" data="Plate on=ent04 spot=0"/>
     <text name="lacma.ent31" data="Lettuce on=ent10 spot=0"/>
     <text name="lacma.ent32" data="DishSponge on=ent03 spot=4"/>
-    <text name="lacma.ent33" data="Spatula on=ent04 spot=4"/>
+    <text name="lacma.ent33" data="Spatula on=ent04 spot=3"/>
     <text name="lacma.ent34" data="Plate on=ent03 spot=2"/>
   </custom>
   <keyframe>

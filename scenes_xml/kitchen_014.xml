@@ -85,7 +85,7 @@
       <geom name="ent10_left" type="box" pos="-0.335 0 0.9" size="0.015 0.315 0.9" rgba="0.862 0.8879 0.9637 1"/>
       <geom name="ent10_right" type="box" pos="0.335 0 0.9" size="0.015 0.315 0.9" rgba="0.862 0.8879 0.9637 1"/>
       <geom name="ent10_top" type="box" pos="0 0 1.785" size="0.32 0.285 0.015" rgba="0.862 0.8879 0.9637 1"/>
-      <geom name="ent10_bottom" type="box" pos="0 0 0.015" size="0.32 0.285 0.015" rgba="0.862 0.8879 0.9637 1"/>
+      <geom name="ent10_bottom" type="box" pos="0 0 0.835" size="0.32 0.285 0.015" rgba="0.862 0.8879 0.9637 1"/>
       <geom name="ent10_col" type="box" pos="0 0 0.9" size="0.35 0.315 0.9" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent10_door" pos="-0.35 0.315 0">
         <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="43.14" armature="1.0"/>
@@ -170,15 +170,15 @@
       <geom name="ent21_box" type="box" pos="0 0 -50" size="0.135 0.135 0.016" rgba="0.898 0.9129 0.98 1"/>
       <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.135 0.135 0.016" rgba="0.898 0.9129 0.98 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="2.5702 2.6 0.7895" euler="0 0 1.5708">
+    <body name="ent22" mocap="true" pos="0.4575 5.6633 0.8795" euler="0 0 -1.5708">
       <geom name="ent22_box" type="box" pos="0 0 -50" size="0.0245 0.0245 0.0295" rgba="0.98 0.895 0.7826 1"/>
       <geom name="ent22_ell" type="ellipsoid" pos="0 0 0" size="0.0245 0.0245 0.0295" rgba="0.98 0.895 0.7826 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="2.1298 2.1433 0.7975" euler="0 0 1.5708">
+    <body name="ent23" mocap="true" pos="2.5702 2.1433 0.7975" euler="0 0 1.5708">
       <geom name="ent23_box" type="box" pos="0 0 -50" size="0.0375 0.0375 0.0375" rgba="0.7854 0.0738 0.122 1"/>
       <geom name="ent23_ell" type="ellipsoid" pos="0 0 0" size="0.0375 0.0375 0.0375" rgba="0.7854 0.0738 0.122 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="4.85 0.516 0.9485" euler="0 0 0">
+    <body name="ent24" mocap="true" pos="4.351 0.516 0.9485" euler="0 0 0">
       <geom name="ent24_box" type="box" pos="0 0 -50" size="0.024 0.024 0.0285" rgba="0.968 0.8703 0.9137 1"/>
       <geom name="ent24_ell" type="ellipsoid" pos="0 0 0" size="0.024 0.024 0.0285" rgba="0.968 0.8703 0.9137 1"/>
     </body>
@@ -186,7 +186,7 @@
       <geom name="ent25_box" type="box" pos="0 0 0" size="0.0855 0.014 0.0095" rgba="0.6721 0.6697 0.8266 1"/>
       <geom name="ent25_ell" type="ellipsoid" pos="0 0 -50" size="0.0855 0.014 0.0095" rgba="0.6721 0.6697 0.8266 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="2.4 5.842 0.929" euler="0 0 3.1416">
+    <body name="ent26" mocap="true" pos="1.9393 5.842 0.929" euler="0 0 3.1416">
       <geom name="ent26_box" type="box" pos="0 0 0" size="0.1385 0.037 0.009" rgba="0.199 0.1954 0.1207 1"/>
       <geom name="ent26_ell" type="ellipsoid" pos="0 0 -50" size="0.1385 0.037 0.009" rgba="0.199 0.1954 0.1207 1"/>
     </body>
@@ -198,11 +198,11 @@
       <geom name="ent28_box" type="box" pos="0 0 -50" size="0.0325 0.0325 0.0835" rgba="0.4725 0.6347 0.434 1"/>
       <geom name="ent28_ell" type="ellipsoid" pos="0 0 0" size="0.0325 0.0325 0.0835" rgba="0.4725 0.6347 0.434 1"/>
     </body>
-    <body name="ent29" mocap="true" pos="4.351 0.516 1.0765" euler="0 0 0">
+    <body name="ent29" mocap="true" pos="4.85 0.516 1.0765" euler="0 0 0">
       <geom name="ent29_box" type="box" pos="0 0 -50" size="0.0415 0.0415 0.1565" rgba="0.2624 0.4125 0.239 1"/>
       <geom name="ent29_ell" type="ellipsoid" pos="0 0 0" size="0.0415 0.0415 0.1565" rgba="0.2624 0.4125 0.239 1"/>
     </body>
-    <body name="ent30" mocap="true" pos="2.5702 3.0567 0.7975" euler="0 0 1.5708">
+    <body name="ent30" mocap="true" pos="0.4575 5.2367 0.8875" euler="0 0 -1.5708">
       <geom name="ent30_box" type="box" pos="0 0 -50" size="0.043 0.043 0.0375" rgba="0.951 0.1466 0.027 1"/>
       <geom name="ent30_ell" type="ellipsoid" pos="0 0 0" size="0.043 0.043 0.0375" rgba="0.951 0.1466 0.027 1"/>
     </body>
@@ -210,7 +210,7 @@
       <geom name="ent31_box" type="box" pos="0 0 -50" size="0.041 0.041 0.041" rgba="0.8128 0.066 0.0762 1"/>
       <geom name="ent31_ell" type="ellipsoid" pos="0 0 0" size="0.041 0.041 0.041" rgba="0.8128 0.066 0.0762 1"/>
     </body>
-    <body name="ent32" mocap="true" pos="1.9393 5.842 1.016" euler="0 0 3.1416">
+    <body name="ent32" mocap="true" pos="2.4 5.842 1.016" euler="0 0 3.1416">
       <geom name="ent32_box" type="box" pos="0 0 0" size="0.139 0.139 0.096" rgba="0.4661 0.4383 0.5794 1"/>
       <geom name="ent32_ell" type="ellipsoid" pos="0 0 -50" size="0.139 0.139 0.096" rgba="0.4661 0.4383 0.5794 1"/>
     </body>
@@ -218,17 +218,17 @@
       <geom name="ent33_box" type="box" pos="0 0 -50" size="0.0235 0.0235 0.0475" rgba="0.8753 0.9491 0.98 1"/>
       <geom name="ent33_ell" type="ellipsoid" pos="0 0 0" size="0.0235 0.0235 0.0475" rgba="0.8753 0.9491 0.98 1"/>
     </body>
-    <body name="ent34" mocap="true" pos="0.4118 0.8077 0.0645" euler="0 0 -1.5708">
+    <body name="ent34" mocap="true" pos="2.5702 3.0567 0.7945" euler="0 0 1.5708">
       <geom name="ent34_box" type="box" pos="0 0 -50" size="0.088 0.088 0.0345" rgba="0.339 0.4363 0.8398 1"/>
       <geom name="ent34_ell" type="ellipsoid" pos="0 0 0" size="0.088 0.088 0.0345" rgba="0.339 0.4363 0.8398 1"/>
     </body>
-    <body name="ent35" mocap="true" pos="2.5702 2.1433 0.77" euler="0 0 1.5708">
+    <body name="ent35" mocap="true" pos="2.1298 2.1433 0.77" euler="0 0 1.5708">
       <geom name="ent35_box" type="box" pos="0 0 0" size="0.151 0.04 0.01" rgba="0.1779 0.2796 0.1725 1"/>
       <geom name="ent35_ell" type="ellipsoid" pos="0 0 -50" size="0.151 0.04 0.01" rgba="0.1779 0.2796 0.1725 1"/>
     </body>
     <body name="ent36" mocap="true" pos="3.5 0.4747 1.016" euler="0 0 0">
-      <geom name="ent36_box" type="box" pos="0 0 0" size="0.1385 0.1385 0.096" rgba="0.5721 0.5076 0.4683 1"/>
-      <geom name="ent36_ell" type="ellipsoid" pos="0 0 -50" size="0.1385 0.1385 0.096" rgba="0.5721 0.5076 0.4683 1"/>
+      <geom name="ent36_box" type="box" pos="0 0 0" size="0.1385 0.1385 0.096" rgba="0.5076 0.4483 0.5121 1"/>
+      <geom name="ent36_ell" type="ellipsoid" pos="0 0 -50" size="0.1385 0.1385 0.096" rgba="0.5076 0.4483 0.5121 1"/>
     </body>
     <body name="ent37" mocap="true" pos="0 0 -50" euler="0 0 0">
       <geom name="ent37_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
@@ -268,23 +268,23 @@
     <text name="lacma.ent19" data="Knife on=ent04 spot=2"/>
     <text name="lacma.ent20" data="Potato on=ent03 spot=4"/>
     <text name="lacma.ent21" data="Plate on=ent03 spot=2"/>
-    <text name="lacma.ent22" data="Egg on=ent04 spot=3"/>
-    <text name="lacma.ent23" data="Apple on=ent04 spot=1"/>
-    <text name="lacma.ent24" data="Egg on=ent00 spot=0"/>
+    <text name="lacma.ent22" data="Egg on=ent10 spot=1"/>
+    <text name="lacma.ent23" data="Apple on=ent04 spot=4"/>
+    <text name="lacma.ent24" data="Egg on=ent00 spot=1"/>
     <text name="lacma.ent25" data="Fork on=ent14 spot=0"/>
-    <text name="lacma.ent26" data="Spatula on=ent03 spot=3"/>
+    <text name="lacma.ent26" data="Spatula on=ent03 spot=5"/>
     <text name="lacma.ent27" data="DishSponge on=ent01 spot=2"/>
     <text name="lacma.ent28" data="SoapBottle on=ent03 spot=1"/>
-    <text name="lacma.ent29" data="WineBottle on=ent00 spot=1"/>
-    <text name="lacma.ent30" data="Tomato on=ent04 spot=5"/>
+    <text name="lacma.ent29" data="WineBottle on=ent00 spot=0"/>
+    <text name="lacma.ent30" data="Tomato on=ent10 spot=2"/>
     <text name="lacma.ent31" data="Apple on=ent00 spot=3"/>
-    <text name="lacma.ent32" data="Pot on=ent03 spot=5"/>
+    <text name="lacma.ent32" data="Pot on=ent03 spot=3"/>
     <text name="lacma.ent33" data="SaltShaker on=ent04 spot=0"/>
-    <text name="lacma.ent34" data="Bowl on=ent12 spot=1"/>
-    <text name="lacma.ent35" data="Spatula on=ent04 spot=4"/>
+    <text name="lacma.ent34" data="Bowl on=ent04 spot=5"/>
+    <text name="lacma.ent35" data="Spatula on=ent04 spot=1"/>
     <text name="lacma.ent36" data="Pot on=ent02 spot=0"/>
   </custom>
   <keyframe>
-    <key name="start" qpos="3 1.75 1.5708 0 0 0 0 0"/>
+    <key name="start" qpos="5.25 4.75 0 0 0 0 0 0"/>
   </keyframe>
 </mujoco>

@@ -85,7 +85,7 @@
       <geom name="ent10_left" type="box" pos="-0.338 0 0.9" size="0.015 0.3175 0.9" rgba="0.8272 0.9111 0.8796 1"/>
       <geom name="ent10_right" type="box" pos="0.338 0 0.9" size="0.015 0.3175 0.9" rgba="0.8272 0.9111 0.8796 1"/>
       <geom name="ent10_top" type="box" pos="0 0 1.785" size="0.323 0.2875 0.015" rgba="0.8272 0.9111 0.8796 1"/>
-      <geom name="ent10_bottom" type="box" pos="0 0 0.015" size="0.323 0.2875 0.015" rgba="0.8272 0.9111 0.8796 1"/>
+      <geom name="ent10_bottom" type="box" pos="0 0 0.835" size="0.323 0.2875 0.015" rgba="0.8272 0.9111 0.8796 1"/>
       <geom name="ent10_col" type="box" pos="0 0 0.9" size="0.353 0.3175 0.9" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent10_door" pos="-0.353 0.3175 0">
         <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="43.2" armature="1.0"/>
@@ -170,7 +170,7 @@
       <geom name="ent21_box" type="box" pos="0 0 -50" size="0.1135 0.1135 0.0135" rgba="0.8722 0.9022 0.9159 1"/>
       <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.1135 0.1135 0.0135" rgba="0.8722 0.9022 0.9159 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="4.0793 2.9313 0.791" euler="0 0 0">
+    <body name="ent22" mocap="true" pos="2.7847 5.3262 0.881" euler="0 0 3.1416">
       <geom name="ent22_box" type="box" pos="0 0 -50" size="0.026 0.026 0.031" rgba="0.8807 0.9268 0.8297 1"/>
       <geom name="ent22_ell" type="ellipsoid" pos="0 0 0" size="0.026 0.026 0.031" rgba="0.8807 0.9268 0.8297 1"/>
     </body>
@@ -178,7 +178,7 @@
       <geom name="ent23_box" type="box" pos="0 0 0" size="0.0505 0.035 0.02" rgba="0.9034 0.921 0.1295 1"/>
       <geom name="ent23_ell" type="ellipsoid" pos="0 0 -50" size="0.0505 0.035 0.02" rgba="0.9034 0.921 0.1295 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="3.5895 0.4058 0.0975" euler="0 0 0">
+    <body name="ent24" mocap="true" pos="4.0793 2.9313 0.7675" euler="0 0 0">
       <geom name="ent24_box" type="box" pos="0 0 0" size="0.0985 0.015 0.0075" rgba="0.7549 0.8165 0.8607 1"/>
       <geom name="ent24_ell" type="ellipsoid" pos="0 0 -50" size="0.0985 0.015 0.0075" rgba="0.7549 0.8165 0.8607 1"/>
     </body>
@@ -186,15 +186,15 @@
       <geom name="ent25_box" type="box" pos="0 0 0" size="0.0835 0.014 0.0095" rgba="0.7074 0.78 0.7167 1"/>
       <geom name="ent25_ell" type="ellipsoid" pos="0 0 -50" size="0.0835 0.014 0.0095" rgba="0.7074 0.78 0.7167 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="3.1207 2.9313 0.7915" euler="0 0 0">
+    <body name="ent26" mocap="true" pos="3.2153 5.3262 0.8815" euler="0 0 3.1416">
       <geom name="ent26_box" type="box" pos="0 0 -50" size="0.0265 0.0265 0.0315" rgba="0.98 0.9036 0.8068 1"/>
       <geom name="ent26_ell" type="ellipsoid" pos="0 0 0" size="0.0265 0.0265 0.0315" rgba="0.98 0.9036 0.8068 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="2.7847 5.0388 0.068" euler="0 0 3.1416">
+    <body name="ent27" mocap="true" pos="2.7847 5.0388 0.888" euler="0 0 3.1416">
       <geom name="ent27_box" type="box" pos="0 0 -50" size="0.038 0.038 0.038" rgba="0.8224 0.1081 0.1521 1"/>
       <geom name="ent27_ell" type="ellipsoid" pos="0 0 0" size="0.038 0.038 0.038" rgba="0.8224 0.1081 0.1521 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="3.6 2.9313 0.767" euler="0 0 0">
+    <body name="ent28" mocap="true" pos="3.1207 2.9313 0.767" euler="0 0 0">
       <geom name="ent28_box" type="box" pos="0 0 0" size="0.0955 0.0145 0.007" rgba="0.7335 0.8344 0.8644 1"/>
       <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.0955 0.0145 0.007" rgba="0.7335 0.8344 0.8644 1"/>
     </body>
@@ -202,7 +202,7 @@
       <geom name="ent29_box" type="box" pos="0 0 0" size="0.146 0.039 0.029" rgba="0.3664 0.3243 0.235 1"/>
       <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.146 0.039 0.029" rgba="0.3664 0.3243 0.235 1"/>
     </body>
-    <body name="ent30" mocap="true" pos="0.3155 4.4862 0.969" euler="0 0 -1.5708">
+    <body name="ent30" mocap="true" pos="6.3965 3.358 0.969" euler="0 0 1.5708">
       <geom name="ent30_box" type="box" pos="0 0 -50" size="0.0245 0.0245 0.049" rgba="0.98 0.9312 0.98 1"/>
       <geom name="ent30_ell" type="ellipsoid" pos="0 0 0" size="0.0245 0.0245 0.049" rgba="0.98 0.9312 0.98 1"/>
     </body>
@@ -268,15 +268,15 @@
     <text name="lacma.ent19" data="Knife on=ent04 spot=5"/>
     <text name="lacma.ent20" data="Potato on=ent04 spot=4"/>
     <text name="lacma.ent21" data="Plate on=ent04 spot=3"/>
-    <text name="lacma.ent22" data="Egg on=ent04 spot=2"/>
+    <text name="lacma.ent22" data="Egg on=ent10 spot=5"/>
     <text name="lacma.ent23" data="DishSponge on=ent00 spot=5"/>
-    <text name="lacma.ent24" data="ButterKnife on=ent13 spot=0"/>
+    <text name="lacma.ent24" data="ButterKnife on=ent04 spot=2"/>
     <text name="lacma.ent25" data="Fork on=ent00 spot=2"/>
-    <text name="lacma.ent26" data="Egg on=ent04 spot=1"/>
+    <text name="lacma.ent26" data="Egg on=ent10 spot=4"/>
     <text name="lacma.ent27" data="Apple on=ent10 spot=2"/>
-    <text name="lacma.ent28" data="ButterKnife on=ent04 spot=0"/>
+    <text name="lacma.ent28" data="ButterKnife on=ent04 spot=1"/>
     <text name="lacma.ent29" data="Ladle on=ent00 spot=0"/>
-    <text name="lacma.ent30" data="SaltShaker on=ent00 spot=4"/>
+    <text name="lacma.ent30" data="SaltShaker on=ent03 spot=0"/>
   </custom>
   <keyframe>
     <key name="start" qpos="4.25 4.25 4.7124 0 0 0 0 0"/>

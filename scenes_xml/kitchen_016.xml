@@ -85,7 +85,7 @@
       <geom name="ent10_left" type="box" pos="-0.3645 0 0.9" size="0.015 0.3415 0.9" rgba="0.9269 0.8457 0.955 1"/>
       <geom name="ent10_right" type="box" pos="0.3645 0 0.9" size="0.015 0.3415 0.9" rgba="0.9269 0.8457 0.955 1"/>
       <geom name="ent10_top" type="box" pos="0 0 1.785" size="0.3495 0.3115 0.015" rgba="0.9269 0.8457 0.955 1"/>
-      <geom name="ent10_bottom" type="box" pos="0 0 0.015" size="0.3495 0.3115 0.015" rgba="0.9269 0.8457 0.955 1"/>
+      <geom name="ent10_bottom" type="box" pos="0 0 0.835" size="0.3495 0.3115 0.015" rgba="0.9269 0.8457 0.955 1"/>
       <geom name="ent10_col" type="box" pos="0 0 0.9" size="0.3795 0.3415 0.9" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent10_door" pos="-0.3795 0.3415 0">
         <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="43.67" armature="1.0"/>
@@ -146,7 +146,7 @@
       <geom name="ent15_box" type="box" pos="0 0 0" size="0.042 0.105 0.1575" rgba="0.7226 0.6929 0.8737 1"/>
       <geom name="ent15_ell" type="ellipsoid" pos="0 0 -50" size="0.042 0.105 0.1575" rgba="0.7226 0.6929 0.8737 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="4.2533 4.8823 1.2435" euler="0 0 1.5708">
+    <body name="ent16" mocap="true" pos="4.4177 4.3177 1.2435" euler="0 0 1.5708">
       <geom name="ent16_box" type="box" pos="0 0 -50" size="0.0435 0.0435 0.0435" rgba="0.7434 0.1573 0.0445 1"/>
       <geom name="ent16_ell" type="ellipsoid" pos="0 0 0" size="0.0435 0.0435 0.0435" rgba="0.7434 0.1573 0.0445 1"/>
     </body>
@@ -170,7 +170,7 @@
       <geom name="ent21_box" type="box" pos="0 0 -50" size="0.131 0.131 0.0155" rgba="0.9066 0.8874 0.9377 1"/>
       <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.131 0.131 0.0155" rgba="0.9066 0.8874 0.9377 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="4.336 3.7903 0.949" euler="0 0 1.5708">
+    <body name="ent22" mocap="true" pos="0.4933 0.174 0.949" euler="0 0 0">
       <geom name="ent22_box" type="box" pos="0 0 -50" size="0.0245 0.0245 0.029" rgba="0.9481 0.9215 0.8221 1"/>
       <geom name="ent22_ell" type="ellipsoid" pos="0 0 0" size="0.0245 0.0245 0.029" rgba="0.9481 0.9215 0.8221 1"/>
     </body>
@@ -190,7 +190,7 @@
       <geom name="ent26_box" type="box" pos="0 0 -50" size="0.0395 0.0395 0.0595" rgba="0.7628 0.8404 0.98 1"/>
       <geom name="ent26_ell" type="ellipsoid" pos="0 0 0" size="0.0395 0.0395 0.0595" rgba="0.7628 0.8404 0.98 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="1.95 5.288 1.034" euler="0 0 3.1416">
+    <body name="ent27" mocap="true" pos="4.336 3.7903 1.034" euler="0 0 1.5708">
       <geom name="ent27_box" type="box" pos="0 0 -50" size="0.1035 0.083 0.114" rgba="0.6061 0.5666 0.6795 1"/>
       <geom name="ent27_ell" type="ellipsoid" pos="0 0 0" size="0.1035 0.083 0.114" rgba="0.6061 0.5666 0.6795 1"/>
     </body>
@@ -198,7 +198,7 @@
       <geom name="ent28_box" type="box" pos="0 0 -50" size="0.0955 0.0955 0.037" rgba="0.3531 0.4939 0.8307 1"/>
       <geom name="ent28_ell" type="ellipsoid" pos="0 0 0" size="0.0955 0.0955 0.037" rgba="0.3531 0.4939 0.8307 1"/>
     </body>
-    <body name="ent29" mocap="true" pos="0.4933 0.174 0.9515" euler="0 0 0">
+    <body name="ent29" mocap="true" pos="4.336 2.5097 0.9515" euler="0 0 1.5708">
       <geom name="ent29_box" type="box" pos="0 0 -50" size="0.1585 0.1585 0.0315" rgba="0.0889 0.083 0.1612 1"/>
       <geom name="ent29_ell" type="ellipsoid" pos="0 0 0" size="0.1585 0.1585 0.0315" rgba="0.0889 0.083 0.1612 1"/>
     </body>
@@ -210,7 +210,7 @@
       <geom name="ent31_box" type="box" pos="0 0 0" size="0.136 0.0365 0.009" rgba="0.1419 0.2086 0.1918 1"/>
       <geom name="ent31_ell" type="ellipsoid" pos="0 0 -50" size="0.136 0.0365 0.009" rgba="0.1419 0.2086 0.1918 1"/>
     </body>
-    <body name="ent32" mocap="true" pos="2.111 2.1537 0.8145" euler="0 0 0">
+    <body name="ent32" mocap="true" pos="4.2533 4.6 1.2545" euler="0 0 1.5708">
       <geom name="ent32_box" type="box" pos="0 0 -50" size="0.0275 0.0275 0.0545" rgba="0.0798 0.1793 0.0528 1"/>
       <geom name="ent32_ell" type="ellipsoid" pos="0 0 0" size="0.0275 0.0275 0.0545" rgba="0.0798 0.1793 0.0528 1"/>
     </body>
@@ -218,7 +218,7 @@
       <geom name="ent33_box" type="box" pos="0 0 -50" size="0.024 0.024 0.048" rgba="0.9792 0.8873 0.9588 1"/>
       <geom name="ent33_ell" type="ellipsoid" pos="0 0 0" size="0.024 0.024 0.048" rgba="0.9792 0.8873 0.9588 1"/>
     </body>
-    <body name="ent34" mocap="true" pos="4.336 2.5097 0.9345" euler="0 0 1.5708">
+    <body name="ent34" mocap="true" pos="2.111 2.6463 0.7745" euler="0 0 0">
       <geom name="ent34_box" type="box" pos="0 0 -50" size="0.1205 0.1205 0.0145" rgba="0.897 0.8719 0.8995 1"/>
       <geom name="ent34_ell" type="ellipsoid" pos="0 0 0" size="0.1205 0.1205 0.0145" rgba="0.897 0.8719 0.8995 1"/>
     </body>
@@ -263,25 +263,25 @@
     <text name="lacma.ent13" data="Drawer"/>
     <text name="lacma.ent14" data="Drawer"/>
     <text name="lacma.ent15" data="Faucet on=ent01 spot=0"/>
-    <text name="lacma.ent16" data="Apple on=ent06 spot=2"/>
+    <text name="lacma.ent16" data="Apple on=ent06 spot=4"/>
     <text name="lacma.ent17" data="Bowl on=ent03 spot=0"/>
     <text name="lacma.ent18" data="Mug on=ent03 spot=3"/>
     <text name="lacma.ent19" data="Knife on=ent04 spot=1"/>
     <text name="lacma.ent20" data="Potato on=ent03 spot=1"/>
     <text name="lacma.ent21" data="Plate on=ent00 spot=0"/>
-    <text name="lacma.ent22" data="Egg on=ent00 spot=5"/>
+    <text name="lacma.ent22" data="Egg on=ent03 spot=4"/>
     <text name="lacma.ent23" data="Plate on=ent00 spot=1"/>
     <text name="lacma.ent24" data="Spoon on=ent06 spot=1"/>
     <text name="lacma.ent25" data="Plate on=ent04 spot=4"/>
     <text name="lacma.ent26" data="Cup on=ent12 spot=1"/>
-    <text name="lacma.ent27" data="Kettle on=ent02 spot=0"/>
+    <text name="lacma.ent27" data="Kettle on=ent00 spot=5"/>
     <text name="lacma.ent28" data="Bowl on=ent00 spot=3"/>
-    <text name="lacma.ent29" data="Pan on=ent03 spot=4"/>
+    <text name="lacma.ent29" data="Pan on=ent00 spot=4"/>
     <text name="lacma.ent30" data="Pot on=ent02 spot=3"/>
     <text name="lacma.ent31" data="Spatula on=ent04 spot=0"/>
-    <text name="lacma.ent32" data="PepperShaker on=ent04 spot=5"/>
+    <text name="lacma.ent32" data="PepperShaker on=ent06 spot=0"/>
     <text name="lacma.ent33" data="SaltShaker on=ent06 spot=5"/>
-    <text name="lacma.ent34" data="Plate on=ent00 spot=4"/>
+    <text name="lacma.ent34" data="Plate on=ent04 spot=2"/>
   </custom>
   <keyframe>
     <key name="start" qpos="1.75 1 4.7124 0 0 0 0 0"/>

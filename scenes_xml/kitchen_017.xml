@@ -85,7 +85,7 @@
       <geom name="ent10_left" type="box" pos="-0.3635 0 0.9" size="0.015 0.341 0.9" rgba="0.8563 0.962 0.8872 1"/>
       <geom name="ent10_right" type="box" pos="0.3635 0 0.9" size="0.015 0.341 0.9" rgba="0.8563 0.962 0.8872 1"/>
       <geom name="ent10_top" type="box" pos="0 0 1.785" size="0.3485 0.311 0.015" rgba="0.8563 0.962 0.8872 1"/>
-      <geom name="ent10_bottom" type="box" pos="0 0 0.015" size="0.3485 0.311 0.015" rgba="0.8563 0.962 0.8872 1"/>
+      <geom name="ent10_bottom" type="box" pos="0 0 0.835" size="0.3485 0.311 0.015" rgba="0.8563 0.962 0.8872 1"/>
       <geom name="ent10_col" type="box" pos="0 0 0.9" size="0.3785 0.341 0.9" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent10_door" pos="-0.3785 0.341 0">
         <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="43.65" armature="1.0"/>
@@ -146,7 +146,7 @@
       <geom name="ent15_box" type="box" pos="0 0 0" size="0.04 0.0995 0.1495" rgba="0.7894 0.8059 0.8274 1"/>
       <geom name="ent15_ell" type="ellipsoid" pos="0 0 -50" size="0.04 0.0995 0.1495" rgba="0.7894 0.8059 0.8274 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="5.5035 1.3323 0.073" euler="0 0 1.5708">
+    <body name="ent16" mocap="true" pos="5.8145 1.3323 0.893" euler="0 0 1.5708">
       <geom name="ent16_box" type="box" pos="0 0 -50" size="0.043 0.043 0.043" rgba="0.814 0.0955 0.1584 1"/>
       <geom name="ent16_ell" type="ellipsoid" pos="0 0 0" size="0.043 0.043 0.043" rgba="0.814 0.0955 0.1584 1"/>
     </body>
@@ -170,11 +170,11 @@
       <geom name="ent21_box" type="box" pos="0 0 -50" size="0.1365 0.1365 0.0165" rgba="0.98 0.8905 0.98 1"/>
       <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.1365 0.1365 0.0165" rgba="0.98 0.8905 0.98 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="0.2475 1.1323 1.2275" euler="0 0 -1.5708">
+    <body name="ent22" mocap="true" pos="0.0825 0.5677 1.2275" euler="0 0 -1.5708">
       <geom name="ent22_box" type="box" pos="0 0 -50" size="0.023 0.023 0.0275" rgba="0.9447 0.964 0.789 1"/>
       <geom name="ent22_ell" type="ellipsoid" pos="0 0 0" size="0.023 0.023 0.0275" rgba="0.9447 0.964 0.789 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="0.0825 0.5677 1.269" euler="0 0 -1.5708">
+    <body name="ent23" mocap="true" pos="5.5035 0.8677 0.919" euler="0 0 1.5708">
       <geom name="ent23_box" type="box" pos="0 0 -50" size="0.079 0.079 0.069" rgba="0.3566 0.7015 0.2262 1"/>
       <geom name="ent23_ell" type="ellipsoid" pos="0 0 0" size="0.079 0.079 0.069" rgba="0.3566 0.7015 0.2262 1"/>
     </body>
@@ -186,7 +186,7 @@
       <geom name="ent25_box" type="box" pos="0 0 -50" size="0.0395 0.0395 0.148" rgba="0.2588 0.4019 0.2158 1"/>
       <geom name="ent25_ell" type="ellipsoid" pos="0 0 0" size="0.0395 0.0395 0.148" rgba="0.2588 0.4019 0.2158 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="2.8 2.793 0.8145" euler="0 0 0">
+    <body name="ent26" mocap="true" pos="2.4 2.407 0.8145" euler="0 0 0">
       <geom name="ent26_box" type="box" pos="0 0 -50" size="0.027 0.027 0.0545" rgba="0.1449 0.0797 0.122 1"/>
       <geom name="ent26_ell" type="ellipsoid" pos="0 0 0" size="0.027 0.027 0.0545" rgba="0.1449 0.0797 0.122 1"/>
     </body>
@@ -263,17 +263,17 @@
     <text name="lacma.ent13" data="Drawer"/>
     <text name="lacma.ent14" data="Drawer"/>
     <text name="lacma.ent15" data="Faucet on=ent01 spot=0"/>
-    <text name="lacma.ent16" data="Apple on=ent10 spot=2"/>
+    <text name="lacma.ent16" data="Apple on=ent10 spot=5"/>
     <text name="lacma.ent17" data="Bowl on=ent00 spot=2"/>
     <text name="lacma.ent18" data="Mug on=ent04 spot=4"/>
     <text name="lacma.ent19" data="Knife on=ent06 spot=3"/>
     <text name="lacma.ent20" data="Potato on=ent06 spot=0"/>
     <text name="lacma.ent21" data="Plate on=ent04 spot=0"/>
-    <text name="lacma.ent22" data="Egg on=ent06 spot=1"/>
-    <text name="lacma.ent23" data="Lettuce on=ent06 spot=5"/>
+    <text name="lacma.ent22" data="Egg on=ent06 spot=5"/>
+    <text name="lacma.ent23" data="Lettuce on=ent10 spot=1"/>
     <text name="lacma.ent24" data="Knife on=ent04 spot=1"/>
     <text name="lacma.ent25" data="WineBottle on=ent00 spot=0"/>
-    <text name="lacma.ent26" data="PepperShaker on=ent04 spot=2"/>
+    <text name="lacma.ent26" data="PepperShaker on=ent04 spot=3"/>
     <text name="lacma.ent27" data="Knife on=ent03 spot=1"/>
     <text name="lacma.ent28" data="Plate on=ent00 spot=1"/>
     <text name="lacma.ent29" data="ButterKnife on=ent03 spot=3"/>

@@ -85,7 +85,7 @@
       <geom name="ent10_left" type="box" pos="-0.3895 0 0.9" size="0.015 0.364 0.9" rgba="0.831 0.8282 0.98 1"/>
       <geom name="ent10_right" type="box" pos="0.3895 0 0.9" size="0.015 0.364 0.9" rgba="0.831 0.8282 0.98 1"/>
       <geom name="ent10_top" type="box" pos="0 0 1.785" size="0.3745 0.334 0.015" rgba="0.831 0.8282 0.98 1"/>
-      <geom name="ent10_bottom" type="box" pos="0 0 0.015" size="0.3745 0.334 0.015" rgba="0.831 0.8282 0.98 1"/>
+      <geom name="ent10_bottom" type="box" pos="0 0 0.835" size="0.3745 0.334 0.015" rgba="0.831 0.8282 0.98 1"/>
       <geom name="ent10_col" type="box" pos="0 0 0.9" size="0.4045 0.364 0.9" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent10_door" pos="-0.4045 0.364 0">
         <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="44.15" armature="1.0"/>
@@ -146,7 +146,7 @@
       <geom name="ent15_box" type="box" pos="0 0 0" size="0.0375 0.094 0.1415" rgba="0.7841 0.7247 0.7255 1"/>
       <geom name="ent15_ell" type="ellipsoid" pos="0 0 -50" size="0.0375 0.094 0.1415" rgba="0.7841 0.7247 0.7255 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="0.2775 4.1167 1.242" euler="0 0 -1.5708">
+    <body name="ent16" mocap="true" pos="0.0925 3.8 1.242" euler="0 0 -1.5708">
       <geom name="ent16_box" type="box" pos="0 0 -50" size="0.042 0.042 0.042" rgba="0.8634 0.1783 0.0838 1"/>
       <geom name="ent16_ell" type="ellipsoid" pos="0 0 0" size="0.042 0.042 0.042" rgba="0.8634 0.1783 0.0838 1"/>
     </body>
@@ -170,7 +170,7 @@
       <geom name="ent21_box" type="box" pos="0 0 -50" size="0.123 0.123 0.015" rgba="0.9582 0.8838 0.9346 1"/>
       <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.123 0.123 0.015" rgba="0.9582 0.8838 0.9346 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="0.0925 3.4833 1.23" euler="0 0 -1.5708">
+    <body name="ent22" mocap="true" pos="1.3003 0.531 0.88" euler="0 0 0">
       <geom name="ent22_box" type="box" pos="0 0 -50" size="0.025 0.025 0.03" rgba="0.9548 0.98 0.7722 1"/>
       <geom name="ent22_ell" type="ellipsoid" pos="0 0 0" size="0.025 0.025 0.03" rgba="0.9548 0.98 0.7722 1"/>
     </body>
@@ -190,7 +190,7 @@
       <geom name="ent26_box" type="box" pos="0 0 0" size="0.0875 0.0145 0.0095" rgba="0.7867 0.7268 0.7686 1"/>
       <geom name="ent26_ell" type="ellipsoid" pos="0 0 -50" size="0.0875 0.0145 0.0095" rgba="0.7867 0.7268 0.7686 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="0.0925 3.8 1.211" euler="0 0 -1.5708">
+    <body name="ent27" mocap="true" pos="0.2775 3.8 1.211" euler="0 0 -1.5708">
       <geom name="ent27_box" type="box" pos="0 0 0" size="0.1635 0.0435 0.011" rgba="0.1447 0.1825 0.2172 1"/>
       <geom name="ent27_ell" type="ellipsoid" pos="0 0 -50" size="0.1635 0.0435 0.011" rgba="0.1447 0.1825 0.2172 1"/>
     </body>
@@ -198,7 +198,7 @@
       <geom name="ent28_box" type="box" pos="0 0 -50" size="0.026 0.026 0.052" rgba="0.9794 0.9594 0.88 1"/>
       <geom name="ent28_ell" type="ellipsoid" pos="0 0 0" size="0.026 0.026 0.052" rgba="0.9794 0.9594 0.88 1"/>
     </body>
-    <body name="ent29" mocap="true" pos="0.2775 3.8 1.235" euler="0 0 -1.5708">
+    <body name="ent29" mocap="true" pos="0.0925 4.1167 1.235" euler="0 0 -1.5708">
       <geom name="ent29_box" type="box" pos="0 0 -50" size="0.04 0.04 0.035" rgba="0.9262 0.2323 0.0794 1"/>
       <geom name="ent29_ell" type="ellipsoid" pos="0 0 0" size="0.04 0.04 0.035" rgba="0.9262 0.2323 0.0794 1"/>
     </body>
@@ -210,7 +210,7 @@
       <geom name="ent31_box" type="box" pos="0 0 0" size="0.083 0.014 0.009" rgba="0.7197 0.6495 0.8353 1"/>
       <geom name="ent31_ell" type="ellipsoid" pos="0 0 -50" size="0.083 0.014 0.009" rgba="0.7197 0.6495 0.8353 1"/>
     </body>
-    <body name="ent32" mocap="true" pos="2.278 3.373 0.8145" euler="0 0 1.5708">
+    <body name="ent32" mocap="true" pos="0.2775 4.1167 1.2545" euler="0 0 -1.5708">
       <geom name="ent32_box" type="box" pos="0 0 -50" size="0.0275 0.0275 0.0545" rgba="0.2021 0.0745 0.0718 1"/>
       <geom name="ent32_ell" type="ellipsoid" pos="0 0 0" size="0.0275 0.0275 0.0545" rgba="0.2021 0.0745 0.0718 1"/>
     </body>
@@ -262,23 +262,23 @@
     <text name="lacma.ent12" data="Cabinet"/>
     <text name="lacma.ent13" data="Drawer"/>
     <text name="lacma.ent15" data="Faucet on=ent01 spot=2"/>
-    <text name="lacma.ent16" data="Apple on=ent06 spot=1"/>
+    <text name="lacma.ent16" data="Apple on=ent06 spot=3"/>
     <text name="lacma.ent17" data="Bowl on=ent00 spot=1"/>
     <text name="lacma.ent18" data="Mug on=ent04 spot=1"/>
     <text name="lacma.ent19" data="Knife on=ent00 spot=2"/>
     <text name="lacma.ent20" data="Potato on=ent04 spot=0"/>
     <text name="lacma.ent21" data="Plate on=ent03 spot=0"/>
-    <text name="lacma.ent22" data="Egg on=ent06 spot=5"/>
+    <text name="lacma.ent22" data="Egg on=ent10 spot=1"/>
     <text name="lacma.ent23" data="PepperShaker on=ent00 spot=5"/>
     <text name="lacma.ent24" data="Plate on=ent00 spot=0"/>
     <text name="lacma.ent25" data="Bowl on=ent00 spot=4"/>
     <text name="lacma.ent26" data="Fork on=ent04 spot=2"/>
-    <text name="lacma.ent27" data="Spatula on=ent06 spot=3"/>
+    <text name="lacma.ent27" data="Spatula on=ent06 spot=0"/>
     <text name="lacma.ent28" data="SaltShaker on=ent03 spot=4"/>
-    <text name="lacma.ent29" data="Tomato on=ent06 spot=0"/>
+    <text name="lacma.ent29" data="Tomato on=ent06 spot=4"/>
     <text name="lacma.ent30" data="Fork on=ent03 spot=1"/>
     <text name="lacma.ent31" data="Fork on=ent00 spot=3"/>
-    <text name="lacma.ent32" data="PepperShaker on=ent04 spot=5"/>
+    <text name="lacma.ent32" data="PepperShaker on=ent06 spot=1"/>
   </custom>
   <keyframe>
     <key name="start" qpos="3 4 0 0 0 0 0 0"/>

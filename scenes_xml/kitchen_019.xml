@@ -85,7 +85,7 @@
       <geom name="ent10_left" type="box" pos="-0.356 0 0.9" size="0.015 0.334 0.9" rgba="0.8413 0.9098 0.8408 1"/>
       <geom name="ent10_right" type="box" pos="0.356 0 0.9" size="0.015 0.334 0.9" rgba="0.8413 0.9098 0.8408 1"/>
       <geom name="ent10_top" type="box" pos="0 0 1.785" size="0.341 0.304 0.015" rgba="0.8413 0.9098 0.8408 1"/>
-      <geom name="ent10_bottom" type="box" pos="0 0 0.015" size="0.341 0.304 0.015" rgba="0.8413 0.9098 0.8408 1"/>
+      <geom name="ent10_bottom" type="box" pos="0 0 0.835" size="0.341 0.304 0.015" rgba="0.8413 0.9098 0.8408 1"/>
       <geom name="ent10_col" type="box" pos="0 0 0.9" size="0.371 0.334 0.9" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent10_door" pos="-0.371 0.334 0">
         <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="43.52" armature="1.0"/>
@@ -170,11 +170,11 @@
       <geom name="ent21_box" type="box" pos="0 0 -50" size="0.1335 0.1335 0.016" rgba="0.98 0.9428 0.8995 1"/>
       <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.1335 0.1335 0.016" rgba="0.98 0.9428 0.8995 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="3.1073 1.4055 0.793" euler="0 0 0">
+    <body name="ent22" mocap="true" pos="5.2585 3.876 1.233" euler="0 0 1.5708">
       <geom name="ent22_box" type="box" pos="0 0 -50" size="0.0275 0.0275 0.033" rgba="0.9792 0.9791 0.7913 1"/>
       <geom name="ent22_ell" type="ellipsoid" pos="0 0 0" size="0.0275 0.0275 0.033" rgba="0.9792 0.9791 0.7913 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="2.0927 1.8945 0.7885" euler="0 0 0">
+    <body name="ent23" mocap="true" pos="2.6 1.4055 0.7885" euler="0 0 0">
       <geom name="ent23_box" type="box" pos="0 0 0" size="0.143 0.038 0.0285" rgba="0.3795 0.2613 0.2346 1"/>
       <geom name="ent23_ell" type="ellipsoid" pos="0 0 -50" size="0.143 0.038 0.0285" rgba="0.3795 0.2613 0.2346 1"/>
     </body>
@@ -182,11 +182,11 @@
       <geom name="ent24_box" type="box" pos="0 0 0" size="0.0855 0.0145 0.0095" rgba="0.77 0.676 0.7115 1"/>
       <geom name="ent24_ell" type="ellipsoid" pos="0 0 -50" size="0.0855 0.0145 0.0095" rgba="0.77 0.676 0.7115 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="0.483 5.425 0.9575" euler="0 0 -1.5708">
+    <body name="ent25" mocap="true" pos="0.161 5 0.9575" euler="0 0 -1.5708">
       <geom name="ent25_box" type="box" pos="0 0 -50" size="0.097 0.097 0.0375" rgba="0.2758 0.5423 0.9016 1"/>
       <geom name="ent25_ell" type="ellipsoid" pos="0 0 0" size="0.097 0.097 0.0375" rgba="0.2758 0.5423 0.9016 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="2.0927 1.4055 0.79" euler="0 0 0">
+    <body name="ent26" mocap="true" pos="5.4195 3.324 1.23" euler="0 0 1.5708">
       <geom name="ent26_box" type="box" pos="0 0 -50" size="0.025 0.025 0.03" rgba="0.9531 0.9479 0.9056 1"/>
       <geom name="ent26_ell" type="ellipsoid" pos="0 0 0" size="0.025 0.025 0.03" rgba="0.9531 0.9479 0.9056 1"/>
     </body>
@@ -194,7 +194,7 @@
       <geom name="ent27_box" type="box" pos="0 0 0" size="0.1355 0.065 0.065" rgba="0.9232 0.5935 0.3735 1"/>
       <geom name="ent27_ell" type="ellipsoid" pos="0 0 -50" size="0.1355 0.065 0.065" rgba="0.9232 0.5935 0.3735 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="0.161 4.575 0.9545" euler="0 0 -1.5708">
+    <body name="ent28" mocap="true" pos="2.6 1.8945 0.7945" euler="0 0 0">
       <geom name="ent28_box" type="box" pos="0 0 -50" size="0.0885 0.0885 0.0345" rgba="0.2466 0.5223 0.8283 1"/>
       <geom name="ent28_ell" type="ellipsoid" pos="0 0 0" size="0.0885 0.0885 0.0345" rgba="0.2466 0.5223 0.8283 1"/>
     </body>
@@ -268,13 +268,13 @@
     <text name="lacma.ent19" data="Knife on=ent04 spot=2"/>
     <text name="lacma.ent20" data="Potato on=ent06 spot=1"/>
     <text name="lacma.ent21" data="Plate on=ent00 spot=0"/>
-    <text name="lacma.ent22" data="Egg on=ent04 spot=5"/>
-    <text name="lacma.ent23" data="Ladle on=ent04 spot=1"/>
+    <text name="lacma.ent22" data="Egg on=ent06 spot=2"/>
+    <text name="lacma.ent23" data="Ladle on=ent04 spot=3"/>
     <text name="lacma.ent24" data="Fork on=ent00 spot=4"/>
-    <text name="lacma.ent25" data="Bowl on=ent03 spot=1"/>
-    <text name="lacma.ent26" data="Egg on=ent04 spot=4"/>
+    <text name="lacma.ent25" data="Bowl on=ent03 spot=3"/>
+    <text name="lacma.ent26" data="Egg on=ent06 spot=4"/>
     <text name="lacma.ent27" data="Bread on=ent00 spot=1"/>
-    <text name="lacma.ent28" data="Bowl on=ent03 spot=5"/>
+    <text name="lacma.ent28" data="Bowl on=ent04 spot=0"/>
   </custom>
   <keyframe>
     <key name="start" qpos="4.25 4 3.1416 0 0 0 0 0"/>

@@ -85,7 +85,7 @@
       <geom name="ent10_left" type="box" pos="-0.344 0 0.9" size="0.015 0.323 0.9" rgba="0.9537 0.9193 0.98 1"/>
       <geom name="ent10_right" type="box" pos="0.344 0 0.9" size="0.015 0.323 0.9" rgba="0.9537 0.9193 0.98 1"/>
       <geom name="ent10_top" type="box" pos="0 0 1.785" size="0.329 0.293 0.015" rgba="0.9537 0.9193 0.98 1"/>
-      <geom name="ent10_bottom" type="box" pos="0 0 0.015" size="0.329 0.293 0.015" rgba="0.9537 0.9193 0.98 1"/>
+      <geom name="ent10_bottom" type="box" pos="0 0 0.835" size="0.329 0.293 0.015" rgba="0.9537 0.9193 0.98 1"/>
       <geom name="ent10_col" type="box" pos="0 0 0.9" size="0.359 0.323 0.9" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent10_door" pos="-0.359 0.323 0">
         <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="43.3" armature="1.0"/>
@@ -146,7 +146,7 @@
       <geom name="ent15_box" type="box" pos="0 0 0" size="0.0425 0.106 0.1585" rgba="0.7126 0.7985 0.8755 1"/>
       <geom name="ent15_ell" type="ellipsoid" pos="0 0 -50" size="0.0425 0.106 0.1585" rgba="0.7126 0.7985 0.8755 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="0.282 3.92 0.956" euler="0 0 -1.5708">
+    <body name="ent16" mocap="true" pos="2.3387 2.6 0.796" euler="0 0 1.5708">
       <geom name="ent16_box" type="box" pos="0 0 -50" size="0.036 0.036 0.036" rgba="0.7892 0.0786 0.1088 1"/>
       <geom name="ent16_ell" type="ellipsoid" pos="0 0 0" size="0.036 0.036 0.036" rgba="0.7892 0.0786 0.1088 1"/>
     </body>
@@ -170,7 +170,7 @@
       <geom name="ent21_box" type="box" pos="0 0 -50" size="0.1305 0.1305 0.0155" rgba="0.9222 0.9712 0.98 1"/>
       <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.1305 0.1305 0.0155" rgba="0.9222 0.9712 0.98 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="2.7 0.141 0.948" euler="0 0 0">
+    <body name="ent22" mocap="true" pos="0.282 3.592 0.948" euler="0 0 -1.5708">
       <geom name="ent22_box" type="box" pos="0 0 -50" size="0.0235 0.0235 0.028" rgba="0.98 0.8726 0.7763 1"/>
       <geom name="ent22_ell" type="ellipsoid" pos="0 0 0" size="0.0235 0.0235 0.028" rgba="0.98 0.8726 0.7763 1"/>
     </body>
@@ -178,7 +178,7 @@
       <geom name="ent23_box" type="box" pos="0 0 -50" size="0.157 0.157 0.0315" rgba="0.1167 0.1437 0.2102 1"/>
       <geom name="ent23_ell" type="ellipsoid" pos="0 0 0" size="0.157 0.157 0.0315" rgba="0.1167 0.1437 0.2102 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="0.282 3.592 0.9505" euler="0 0 -1.5708">
+    <body name="ent24" mocap="true" pos="0.282 3.92 0.9505" euler="0 0 -1.5708">
       <geom name="ent24_box" type="box" pos="0 0 -50" size="0.1525 0.1525 0.0305" rgba="0.2111 0.1471 0.2173 1"/>
       <geom name="ent24_ell" type="ellipsoid" pos="0 0 0" size="0.1525 0.1525 0.0305" rgba="0.2111 0.1471 0.2173 1"/>
     </body>
@@ -186,19 +186,19 @@
       <geom name="ent25_box" type="box" pos="0 0 0" size="0.0975 0.0145 0.0075" rgba="0.8045 0.8436 0.7581 1"/>
       <geom name="ent25_ell" type="ellipsoid" pos="0 0 -50" size="0.0975 0.0145 0.0075" rgba="0.8045 0.8436 0.7581 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="1.8613 2.105 0.79" euler="0 0 1.5708">
+    <body name="ent26" mocap="true" pos="1.8613 2.6 0.79" euler="0 0 1.5708">
       <geom name="ent26_box" type="box" pos="0 0 0" size="0.151 0.04 0.03" rgba="0.2421 0.3588 0.3546 1"/>
       <geom name="ent26_ell" type="ellipsoid" pos="0 0 -50" size="0.151 0.04 0.03" rgba="0.2421 0.3588 0.3546 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="2.3387 2.6 0.7675" euler="0 0 1.5708">
+    <body name="ent27" mocap="true" pos="1.8613 3.095 0.7675" euler="0 0 1.5708">
       <geom name="ent27_box" type="box" pos="0 0 0" size="0.101 0.015 0.0075" rgba="0.8352 0.8203 0.7493 1"/>
       <geom name="ent27_ell" type="ellipsoid" pos="0 0 -50" size="0.101 0.015 0.0075" rgba="0.8352 0.8203 0.7493 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="1.8613 2.6 0.7935" euler="0 0 1.5708">
+    <body name="ent28" mocap="true" pos="5.2805 0.5307 0.8835" euler="0 0 1.5708">
       <geom name="ent28_box" type="box" pos="0 0 -50" size="0.0385 0.0385 0.0335" rgba="0.8486 0.2783 0.1205 1"/>
       <geom name="ent28_ell" type="ellipsoid" pos="0 0 0" size="0.0385 0.0385 0.0335" rgba="0.8486 0.2783 0.1205 1"/>
     </body>
-    <body name="ent29" mocap="true" pos="5.2805 0.9693 0.095" euler="0 0 1.5708">
+    <body name="ent29" mocap="true" pos="5.5735 0.75 0.915" euler="0 0 1.5708">
       <geom name="ent29_box" type="box" pos="0 0 -50" size="0.0745 0.0745 0.065" rgba="0.4096 0.7258 0.2236 1"/>
       <geom name="ent29_ell" type="ellipsoid" pos="0 0 0" size="0.0745 0.0745 0.065" rgba="0.4096 0.7258 0.2236 1"/>
     </body>
@@ -210,13 +210,13 @@
       <geom name="ent31_box" type="box" pos="0 0 0" size="0.0965 0.0145 0.007" rgba="0.7306 0.7236 0.7531 1"/>
       <geom name="ent31_ell" type="ellipsoid" pos="0 0 -50" size="0.0965 0.0145 0.007" rgba="0.7306 0.7236 0.7531 1"/>
     </body>
-    <body name="ent32" mocap="true" pos="2.288 0.423 0.9655" euler="0 0 0">
+    <body name="ent32" mocap="true" pos="2.7 0.141 0.9655" euler="0 0 0">
       <geom name="ent32_box" type="box" pos="0 0 -50" size="0.023 0.023 0.0455" rgba="0.1195 0.178 0.1298 1"/>
       <geom name="ent32_ell" type="ellipsoid" pos="0 0 0" size="0.023 0.023 0.0455" rgba="0.1195 0.178 0.1298 1"/>
     </body>
-    <body name="ent33" mocap="true" pos="1.8613 3.095 0.8055" euler="0 0 1.5708">
-      <geom name="ent33_box" type="box" pos="0 0 -50" size="0.0225 0.0225 0.0455" rgba="0.879 0.8765 0.98 1"/>
-      <geom name="ent33_ell" type="ellipsoid" pos="0 0 0" size="0.0225 0.0225 0.0455" rgba="0.879 0.8765 0.98 1"/>
+    <body name="ent33" mocap="true" pos="2.288 0.423 0.9655" euler="0 0 0">
+      <geom name="ent33_box" type="box" pos="0 0 -50" size="0.0225 0.0225 0.0455" rgba="0.8765 0.98 0.8874 1"/>
+      <geom name="ent33_ell" type="ellipsoid" pos="0 0 0" size="0.0225 0.0225 0.0455" rgba="0.8765 0.98 0.8874 1"/>
     </body>
     <body name="ent34" mocap="true" pos="0 0 -50" euler="0 0 0">
       <geom name="ent34_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
@@ -261,26 +261,26 @@
     <text name="lacma.ent12" data="Cabinet"/>
     <text name="lacma.ent13" data="Drawer"/>
     <text name="lacma.ent15" data="Faucet on=ent01 spot=5"/>
-    <text name="lacma.ent16" data="Apple on=ent03 spot=4"/>
+    <text name="lacma.ent16" data="Apple on=ent04 spot=3"/>
     <text name="lacma.ent17" data="Bowl on=ent12 spot=0"/>
     <text name="lacma.ent18" data="Mug on=ent00 spot=5"/>
     <text name="lacma.ent19" data="Knife on=ent04 spot=4"/>
     <text name="lacma.ent20" data="Potato on=ent03 spot=1"/>
     <text name="lacma.ent21" data="Plate on=ent00 spot=4"/>
-    <text name="lacma.ent22" data="Egg on=ent00 spot=3"/>
+    <text name="lacma.ent22" data="Egg on=ent03 spot=2"/>
     <text name="lacma.ent23" data="Pan on=ent03 spot=0"/>
-    <text name="lacma.ent24" data="Pan on=ent03 spot=2"/>
+    <text name="lacma.ent24" data="Pan on=ent03 spot=4"/>
     <text name="lacma.ent25" data="ButterKnife on=ent00 spot=0"/>
-    <text name="lacma.ent26" data="Ladle on=ent04 spot=1"/>
-    <text name="lacma.ent27" data="ButterKnife on=ent04 spot=3"/>
-    <text name="lacma.ent28" data="Tomato on=ent04 spot=0"/>
-    <text name="lacma.ent29" data="Lettuce on=ent10 spot=2"/>
+    <text name="lacma.ent26" data="Ladle on=ent04 spot=0"/>
+    <text name="lacma.ent27" data="ButterKnife on=ent04 spot=2"/>
+    <text name="lacma.ent28" data="Tomato on=ent10 spot=1"/>
+    <text name="lacma.ent29" data="Lettuce on=ent10 spot=3"/>
     <text name="lacma.ent30" data="Kettle on=ent00 spot=2"/>
     <text name="lacma.ent31" data="ButterKnife on=ent04 spot=5"/>
-    <text name="lacma.ent32" data="PepperShaker on=ent00 spot=1"/>
-    <text name="lacma.ent33" data="SaltShaker on=ent04 spot=2"/>
+    <text name="lacma.ent32" data="PepperShaker on=ent00 spot=3"/>
+    <text name="lacma.ent33" data="SaltShaker on=ent00 spot=1"/>
   </custom>
   <keyframe>
-    <key name="start" qpos="3.5 4 0 0 0 0 0 0"/>
+    <key name="start" qpos="1 2 4.7124 0 0 0 0 0"/>
   </keyframe>
 </mujoco>

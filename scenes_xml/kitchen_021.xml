@@ -85,7 +85,7 @@
       <geom name="ent10_left" type="box" pos="-0.4415 0 0.9" size="0.015 0.411 0.9" rgba="0.834 0.896 0.9093 1"/>
       <geom name="ent10_right" type="box" pos="0.4415 0 0.9" size="0.015 0.411 0.9" rgba="0.834 0.896 0.9093 1"/>
       <geom name="ent10_top" type="box" pos="0 0 1.785" size="0.4265 0.381 0.015" rgba="0.834 0.896 0.9093 1"/>
-      <geom name="ent10_bottom" type="box" pos="0 0 0.015" size="0.4265 0.381 0.015" rgba="0.834 0.896 0.9093 1"/>
+      <geom name="ent10_bottom" type="box" pos="0 0 0.835" size="0.4265 0.381 0.015" rgba="0.834 0.896 0.9093 1"/>
       <geom name="ent10_col" type="box" pos="0 0 0.9" size="0.4565 0.411 0.9" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent10_door" pos="-0.4565 0.411 0">
         <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="45.22" armature="1.0"/>
@@ -146,7 +146,7 @@
       <geom name="ent15_box" type="box" pos="0 0 0" size="0.041 0.102 0.153" rgba="0.7486 0.6856 0.7919 1"/>
       <geom name="ent15_ell" type="ellipsoid" pos="0 0 -50" size="0.041 0.102 0.153" rgba="0.7486 0.6856 0.7919 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="2.5187 2.0983 0.802" euler="0 0 0">
+    <body name="ent16" mocap="true" pos="2.45 0.6015 0.892" euler="0 0 0">
       <geom name="ent16_box" type="box" pos="0 0 -50" size="0.042 0.042 0.042" rgba="0.8699 0.0636 0.1229 1"/>
       <geom name="ent16_ell" type="ellipsoid" pos="0 0 0" size="0.042 0.042 0.042" rgba="0.8699 0.0636 0.1229 1"/>
     </body>
@@ -158,11 +158,11 @@
       <geom name="ent18_box" type="box" pos="0 0 0" size="0.0535 0.0535 0.059" rgba="0.8878 0.8871 0.8597 1"/>
       <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.0535 0.0535 0.059" rgba="0.8878 0.8871 0.8597 1"/>
     </body>
-    <body name="ent19" mocap="true" pos="6.199 1.687 0.93" euler="0 0 1.5708">
+    <body name="ent19" mocap="true" pos="2.1 2.5017 0.77" euler="0 0 0">
       <geom name="ent19_box" type="box" pos="0 0 0" size="0.1535 0.0205 0.01" rgba="0.6681 0.625 0.8242 1"/>
       <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.1535 0.0205 0.01" rgba="0.6681 0.625 0.8242 1"/>
     </body>
-    <body name="ent20" mocap="true" pos="1.6813 2.0983 0.7945" euler="0 0 0">
+    <body name="ent20" mocap="true" pos="2.5187 2.0983 0.7945" euler="0 0 0">
       <geom name="ent20_box" type="box" pos="0 0 -50" size="0.049 0.0345 0.0345" rgba="0.5668 0.3808 0.2095 1"/>
       <geom name="ent20_ell" type="ellipsoid" pos="0 0 0" size="0.049 0.0345 0.0345" rgba="0.5668 0.3808 0.2095 1"/>
     </body>
@@ -170,11 +170,11 @@
       <geom name="ent21_box" type="box" pos="0 0 -50" size="0.1205 0.1205 0.0145" rgba="0.9353 0.9162 0.9778 1"/>
       <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.1205 0.1205 0.0145" rgba="0.9353 0.9162 0.9778 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="2.223 4.724 0.9475" euler="0 0 3.1416">
+    <body name="ent22" mocap="true" pos="2.931 4.724 0.9475" euler="0 0 3.1416">
       <geom name="ent22_box" type="box" pos="0 0 -50" size="0.023 0.023 0.0275" rgba="0.9637 0.934 0.8113 1"/>
       <geom name="ent22_ell" type="ellipsoid" pos="0 0 0" size="0.023 0.023 0.0275" rgba="0.9637 0.934 0.8113 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="2.931 4.724 0.962" euler="0 0 3.1416">
+    <body name="ent23" mocap="true" pos="2.223 4.724 0.962" euler="0 0 3.1416">
       <geom name="ent23_box" type="box" pos="0 0 -50" size="0.042 0.042 0.042" rgba="0.7722 0.1097 0.1748 1"/>
       <geom name="ent23_ell" type="ellipsoid" pos="0 0 0" size="0.042 0.042 0.042" rgba="0.7722 0.1097 0.1748 1"/>
     </body>
@@ -182,15 +182,15 @@
       <geom name="ent24_box" type="box" pos="0 0 -50" size="0.024 0.024 0.0485" rgba="0.1148 0.104 0.1774 1"/>
       <geom name="ent24_ell" type="ellipsoid" pos="0 0 0" size="0.024 0.024 0.0485" rgba="0.1148 0.104 0.1774 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="2.5187 2.5017 0.7705" euler="0 0 0">
+    <body name="ent25" mocap="true" pos="2.1 2.0983 0.7705" euler="0 0 0">
       <geom name="ent25_box" type="box" pos="0 0 0" size="0.1575 0.021 0.0105" rgba="0.7233 0.7309 0.805 1"/>
       <geom name="ent25_ell" type="ellipsoid" pos="0 0 -50" size="0.1575 0.021 0.0105" rgba="0.7233 0.7309 0.805 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="2.1 2.0983 0.809" euler="0 0 0">
+    <body name="ent26" mocap="true" pos="1.6813 2.0983 0.809" euler="0 0 0">
       <geom name="ent26_box" type="box" pos="0 0 -50" size="0.0245 0.0245 0.049" rgba="0.98 0.9252 0.98 1"/>
       <geom name="ent26_ell" type="ellipsoid" pos="0 0 0" size="0.0245 0.0245 0.049" rgba="0.98 0.9252 0.98 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="1.6813 2.5017 0.7925" euler="0 0 0">
+    <body name="ent27" mocap="true" pos="2.1657 0.6015 0.8825" euler="0 0 0">
       <geom name="ent27_box" type="box" pos="0 0 -50" size="0.027 0.027 0.0325" rgba="0.9361 0.9734 0.8372 1"/>
       <geom name="ent27_ell" type="ellipsoid" pos="0 0 0" size="0.027 0.027 0.0325" rgba="0.9361 0.9734 0.8372 1"/>
     </body>
@@ -261,18 +261,18 @@
     <text name="lacma.ent12" data="Cabinet"/>
     <text name="lacma.ent13" data="Drawer"/>
     <text name="lacma.ent15" data="Faucet on=ent01 spot=2"/>
-    <text name="lacma.ent16" data="Apple on=ent04 spot=5"/>
+    <text name="lacma.ent16" data="Apple on=ent10 spot=0"/>
     <text name="lacma.ent17" data="Bowl on=ent00 spot=4"/>
     <text name="lacma.ent18" data="Mug on=ent03 spot=4"/>
-    <text name="lacma.ent19" data="Knife on=ent03 spot=2"/>
-    <text name="lacma.ent20" data="Potato on=ent04 spot=4"/>
+    <text name="lacma.ent19" data="Knife on=ent04 spot=0"/>
+    <text name="lacma.ent20" data="Potato on=ent04 spot=5"/>
     <text name="lacma.ent21" data="Plate on=ent00 spot=0"/>
-    <text name="lacma.ent22" data="Egg on=ent00 spot=1"/>
-    <text name="lacma.ent23" data="Apple on=ent00 spot=2"/>
+    <text name="lacma.ent22" data="Egg on=ent00 spot=2"/>
+    <text name="lacma.ent23" data="Apple on=ent00 spot=1"/>
     <text name="lacma.ent24" data="PepperShaker on=ent00 spot=3"/>
-    <text name="lacma.ent25" data="Knife on=ent04 spot=2"/>
-    <text name="lacma.ent26" data="SaltShaker on=ent04 spot=3"/>
-    <text name="lacma.ent27" data="Egg on=ent04 spot=1"/>
+    <text name="lacma.ent25" data="Knife on=ent04 spot=3"/>
+    <text name="lacma.ent26" data="SaltShaker on=ent04 spot=4"/>
+    <text name="lacma.ent27" data="Egg on=ent10 spot=1"/>
     <text name="lacma.ent28" data="Ladle on=ent03 spot=0"/>
     <text name="lacma.ent29" data="DishSponge on=ent01 spot=1"/>
   </custom>

@@ -85,7 +85,7 @@
       <geom name="ent10_left" type="box" pos="-0.3545 0 0.9" size="0.015 0.3325 0.9" rgba="0.9576 0.9461 0.8852 1"/>
       <geom name="ent10_right" type="box" pos="0.3545 0 0.9" size="0.015 0.3325 0.9" rgba="0.9576 0.9461 0.8852 1"/>
       <geom name="ent10_top" type="box" pos="0 0 1.785" size="0.3395 0.3025 0.015" rgba="0.9576 0.9461 0.8852 1"/>
-      <geom name="ent10_bottom" type="box" pos="0 0 0.015" size="0.3395 0.3025 0.015" rgba="0.9576 0.9461 0.8852 1"/>
+      <geom name="ent10_bottom" type="box" pos="0 0 0.835" size="0.3395 0.3025 0.015" rgba="0.9576 0.9461 0.8852 1"/>
       <geom name="ent10_col" type="box" pos="0 0 0.9" size="0.3695 0.3325 0.9" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent10_door" pos="-0.3695 0.3325 0">
         <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="43.49" armature="1.0"/>
@@ -146,7 +146,7 @@
       <geom name="ent15_box" type="box" pos="0 0 0" size="0.0435 0.109 0.1635" rgba="0.7795 0.6892 0.7396 1"/>
       <geom name="ent15_ell" type="ellipsoid" pos="0 0 -50" size="0.0435 0.109 0.1635" rgba="0.7795 0.6892 0.7396 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="2.5023 3.832 0.797" euler="0 0 0">
+    <body name="ent16" mocap="true" pos="3.3423 0.225 1.237" euler="0 0 0">
       <geom name="ent16_box" type="box" pos="0 0 -50" size="0.037 0.037 0.037" rgba="0.7693 0.1542 0.0794 1"/>
       <geom name="ent16_ell" type="ellipsoid" pos="0 0 0" size="0.037 0.037 0.037" rgba="0.7693 0.1542 0.0794 1"/>
     </body>
@@ -158,7 +158,7 @@
       <geom name="ent18_box" type="box" pos="0 0 0" size="0.048 0.048 0.053" rgba="0.9135 0.8852 0.7704 1"/>
       <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.048 0.048 0.053" rgba="0.9135 0.8852 0.7704 1"/>
     </body>
-    <body name="ent19" mocap="true" pos="4.439 3.415 0.931" euler="0 0 1.5708">
+    <body name="ent19" mocap="true" pos="4.439 1.775 0.931" euler="0 0 1.5708">
       <geom name="ent19_box" type="box" pos="0 0 0" size="0.1615 0.0215 0.011" rgba="0.6876 0.7244 0.739 1"/>
       <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.1615 0.0215 0.011" rgba="0.6876 0.7244 0.739 1"/>
     </body>
@@ -170,7 +170,7 @@
       <geom name="ent21_box" type="box" pos="0 0 -50" size="0.12 0.12 0.0145" rgba="0.9608 0.98 0.98 1"/>
       <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.12 0.12 0.0145" rgba="0.9608 0.98 0.98 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="3.3423 0.075 1.2305" euler="0 0 0">
+    <body name="ent22" mocap="true" pos="0.4838 2.1263 0.8805" euler="0 0 -1.5708">
       <geom name="ent22_box" type="box" pos="0 0 -50" size="0.0255 0.0255 0.0305" rgba="0.8742 0.98 0.7993 1"/>
       <geom name="ent22_ell" type="ellipsoid" pos="0 0 0" size="0.0255 0.0255 0.0305" rgba="0.8742 0.98 0.7993 1"/>
     </body>
@@ -194,19 +194,19 @@
       <geom name="ent27_box" type="box" pos="0 0 -50" size="0.0405 0.0405 0.151" rgba="0.1232 0.3603 0.1568 1"/>
       <geom name="ent27_ell" type="ellipsoid" pos="0 0 0" size="0.0405 0.0405 0.151" rgba="0.1232 0.3603 0.1568 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="2.05 3.832 0.7675" euler="0 0 0">
+    <body name="ent28" mocap="true" pos="1.5977 3.832 0.7675" euler="0 0 0">
       <geom name="ent28_box" type="box" pos="0 0 0" size="0.102 0.0155 0.0075" rgba="0.7956 0.7482 0.7573 1"/>
       <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.102 0.0155 0.0075" rgba="0.7956 0.7482 0.7573 1"/>
     </body>
-    <body name="ent29" mocap="true" pos="1.5977 3.832 0.775" euler="0 0 0">
+    <body name="ent29" mocap="true" pos="2.05 3.832 0.775" euler="0 0 0">
       <geom name="ent29_box" type="box" pos="0 0 -50" size="0.124 0.124 0.015" rgba="0.98 0.9403 0.98 1"/>
       <geom name="ent29_ell" type="ellipsoid" pos="0 0 0" size="0.124 0.124 0.015" rgba="0.98 0.9403 0.98 1"/>
     </body>
-    <body name="ent30" mocap="true" pos="2.5023 4.268 0.77" euler="0 0 0">
+    <body name="ent30" mocap="true" pos="2.5023 3.832 0.77" euler="0 0 0">
       <geom name="ent30_box" type="box" pos="0 0 0" size="0.153 0.0205 0.01" rgba="0.7446 0.6365 0.738 1"/>
       <geom name="ent30_ell" type="ellipsoid" pos="0 0 -50" size="0.153 0.0205 0.01" rgba="0.7446 0.6365 0.738 1"/>
     </body>
-    <body name="ent31" mocap="true" pos="1.1303 0.3608 0.0625" euler="0 0 0">
+    <body name="ent31" mocap="true" pos="0.7697 0.3608 0.0625" euler="0 0 0">
       <geom name="ent31_box" type="box" pos="0 0 -50" size="0.083 0.083 0.0325" rgba="0.2452 0.4626 0.8526 1"/>
       <geom name="ent31_ell" type="ellipsoid" pos="0 0 0" size="0.083 0.083 0.0325" rgba="0.2452 0.4626 0.8526 1"/>
     </body>
@@ -222,7 +222,7 @@
       <geom name="ent34_box" type="box" pos="0 0 0" size="0.142 0.142 0.098" rgba="0.5426 0.5335 0.532 1"/>
       <geom name="ent34_ell" type="ellipsoid" pos="0 0 -50" size="0.142 0.142 0.098" rgba="0.5426 0.5335 0.532 1"/>
     </body>
-    <body name="ent35" mocap="true" pos="3.8577 0.225 1.259" euler="0 0 0">
+    <body name="ent35" mocap="true" pos="3.3423 0.075 1.259" euler="0 0 0">
       <geom name="ent35_box" type="box" pos="0 0 0" size="0.123 0.059 0.059" rgba="0.7719 0.5968 0.3573 1"/>
       <geom name="ent35_ell" type="ellipsoid" pos="0 0 -50" size="0.123 0.059 0.059" rgba="0.7719 0.5968 0.3573 1"/>
     </body>
@@ -263,26 +263,26 @@
     <text name="lacma.ent13" data="Drawer"/>
     <text name="lacma.ent14" data="Drawer"/>
     <text name="lacma.ent15" data="Faucet on=ent01 spot=1"/>
-    <text name="lacma.ent16" data="Apple on=ent04 spot=5"/>
+    <text name="lacma.ent16" data="Apple on=ent06 spot=1"/>
     <text name="lacma.ent17" data="Bowl on=ent03 spot=0"/>
     <text name="lacma.ent18" data="Mug on=ent12 spot=3"/>
-    <text name="lacma.ent19" data="Knife on=ent03 spot=3"/>
+    <text name="lacma.ent19" data="Knife on=ent03 spot=4"/>
     <text name="lacma.ent20" data="Potato on=ent03 spot=1"/>
     <text name="lacma.ent21" data="Plate on=ent00 spot=4"/>
-    <text name="lacma.ent22" data="Egg on=ent06 spot=4"/>
+    <text name="lacma.ent22" data="Egg on=ent10 spot=1"/>
     <text name="lacma.ent23" data="SoapBottle on=ent03 spot=2"/>
     <text name="lacma.ent24" data="PepperShaker on=ent00 spot=1"/>
     <text name="lacma.ent25" data="Fork on=ent03 spot=5"/>
     <text name="lacma.ent26" data="Spoon on=ent14 spot=1"/>
     <text name="lacma.ent27" data="WineBottle on=ent06 spot=3"/>
-    <text name="lacma.ent28" data="ButterKnife on=ent04 spot=3"/>
-    <text name="lacma.ent29" data="Plate on=ent04 spot=4"/>
-    <text name="lacma.ent30" data="Knife on=ent04 spot=2"/>
-    <text name="lacma.ent31" data="Bowl on=ent12 spot=2"/>
+    <text name="lacma.ent28" data="ButterKnife on=ent04 spot=4"/>
+    <text name="lacma.ent29" data="Plate on=ent04 spot=3"/>
+    <text name="lacma.ent30" data="Knife on=ent04 spot=5"/>
+    <text name="lacma.ent31" data="Bowl on=ent12 spot=1"/>
     <text name="lacma.ent32" data="Pan on=ent02 spot=0"/>
     <text name="lacma.ent33" data="Fork on=ent06 spot=0"/>
     <text name="lacma.ent34" data="Pot on=ent02 spot=3"/>
-    <text name="lacma.ent35" data="Bread on=ent06 spot=2"/>
+    <text name="lacma.ent35" data="Bread on=ent06 spot=4"/>
   </custom>
   <keyframe>
     <key name="start" qpos="3.25 5 3.1416 0 0 0 0 0"/>

@@ -85,7 +85,7 @@
       <geom name="ent10_left" type="box" pos="-0.3725 0 0.9" size="0.015 0.3485 0.9" rgba="0.8691 0.8828 0.8823 1"/>
       <geom name="ent10_right" type="box" pos="0.3725 0 0.9" size="0.015 0.3485 0.9" rgba="0.8691 0.8828 0.8823 1"/>
       <geom name="ent10_top" type="box" pos="0 0 1.785" size="0.3575 0.3185 0.015" rgba="0.8691 0.8828 0.8823 1"/>
-      <geom name="ent10_bottom" type="box" pos="0 0 0.015" size="0.3575 0.3185 0.015" rgba="0.8691 0.8828 0.8823 1"/>
+      <geom name="ent10_bottom" type="box" pos="0 0 0.835" size="0.3575 0.3185 0.015" rgba="0.8691 0.8828 0.8823 1"/>
       <geom name="ent10_col" type="box" pos="0 0 0.9" size="0.3875 0.3485 0.9" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent10_door" pos="-0.3875 0.3485 0">
         <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="43.82" armature="1.0"/>
@@ -146,7 +146,7 @@
       <geom name="ent15_box" type="box" pos="0 0 0" size="0.04 0.1 0.15" rgba="0.7053 0.7503 0.8059 1"/>
       <geom name="ent15_ell" type="ellipsoid" pos="0 0 -50" size="0.04 0.1 0.15" rgba="0.7053 0.7503 0.8059 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="6.1625 4.45 1.2405" euler="0 0 1.5708">
+    <body name="ent16" mocap="true" pos="6.1625 4.75 1.2405" euler="0 0 1.5708">
       <geom name="ent16_box" type="box" pos="0 0 -50" size="0.0405 0.0405 0.0405" rgba="0.81 0.0456 0.081 1"/>
       <geom name="ent16_ell" type="ellipsoid" pos="0 0 0" size="0.0405 0.0405 0.0405" rgba="0.81 0.0456 0.081 1"/>
     </body>
@@ -154,7 +154,7 @@
       <geom name="ent17_box" type="box" pos="0 0 -50" size="0.0975 0.0975 0.038" rgba="0.2772 0.5131 0.8316 1"/>
       <geom name="ent17_ell" type="ellipsoid" pos="0 0 0" size="0.0975 0.0975 0.038" rgba="0.2772 0.5131 0.8316 1"/>
     </body>
-    <body name="ent18" mocap="true" pos="6.1625 4.15 1.251" euler="0 0 1.5708">
+    <body name="ent18" mocap="true" pos="6.1625 4.45 1.251" euler="0 0 1.5708">
       <geom name="ent18_box" type="box" pos="0 0 0" size="0.0465 0.0465 0.051" rgba="0.8621 0.8484 0.8094 1"/>
       <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.0465 0.0465 0.051" rgba="0.8621 0.8484 0.8094 1"/>
     </body>
@@ -182,7 +182,7 @@
       <geom name="ent24_box" type="box" pos="0 0 -50" size="0.097 0.097 0.038" rgba="0.3357 0.4745 0.8536 1"/>
       <geom name="ent24_ell" type="ellipsoid" pos="0 0 0" size="0.097 0.097 0.038" rgba="0.3357 0.4745 0.8536 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="4.4 0.5078 0.1055" euler="0 0 0">
+    <body name="ent25" mocap="true" pos="4.4 0.5078 0.9255" euler="0 0 0">
       <geom name="ent25_box" type="box" pos="0 0 -50" size="0.086 0.086 0.0755" rgba="0.4633 0.7681 0.3305 1"/>
       <geom name="ent25_ell" type="ellipsoid" pos="0 0 0" size="0.086 0.086 0.0755" rgba="0.4633 0.7681 0.3305 1"/>
     </body>
@@ -262,9 +262,9 @@
     <text name="lacma.ent12" data="Cabinet"/>
     <text name="lacma.ent13" data="Drawer"/>
     <text name="lacma.ent15" data="Faucet on=ent01 spot=0"/>
-    <text name="lacma.ent16" data="Apple on=ent06 spot=3"/>
+    <text name="lacma.ent16" data="Apple on=ent06 spot=5"/>
     <text name="lacma.ent17" data="Bowl on=ent00 spot=3"/>
-    <text name="lacma.ent18" data="Mug on=ent06 spot=4"/>
+    <text name="lacma.ent18" data="Mug on=ent06 spot=3"/>
     <text name="lacma.ent19" data="Knife on=ent04 spot=5"/>
     <text name="lacma.ent20" data="Potato on=ent00 spot=1"/>
     <text name="lacma.ent21" data="Plate on=ent03 spot=3"/>

@@ -85,7 +85,7 @@
       <geom name="ent10_left" type="box" pos="-0.41 0 0.9" size="0.015 0.3825 0.9" rgba="0.9072 0.8521 0.947 1"/>
       <geom name="ent10_right" type="box" pos="0.41 0 0.9" size="0.015 0.3825 0.9" rgba="0.9072 0.8521 0.947 1"/>
       <geom name="ent10_top" type="box" pos="0 0 1.785" size="0.395 0.3525 0.015" rgba="0.9072 0.8521 0.947 1"/>
-      <geom name="ent10_bottom" type="box" pos="0 0 0.015" size="0.395 0.3525 0.015" rgba="0.9072 0.8521 0.947 1"/>
+      <geom name="ent10_bottom" type="box" pos="0 0 0.835" size="0.395 0.3525 0.015" rgba="0.9072 0.8521 0.947 1"/>
       <geom name="ent10_col" type="box" pos="0 0 0.9" size="0.425 0.3825 0.9" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent10_door" pos="-0.425 0.3825 0">
         <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="44.56" armature="1.0"/>
@@ -146,11 +146,11 @@
       <geom name="ent15_box" type="box" pos="0 0 0" size="0.0365 0.092 0.1375" rgba="0.6822 0.6819 0.8199 1"/>
       <geom name="ent15_ell" type="ellipsoid" pos="0 0 -50" size="0.0365 0.092 0.1375" rgba="0.6822 0.6819 0.8199 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="2.1583 2.9317 0.7985" euler="0 0 1.5708">
+    <body name="ent16" mocap="true" pos="0.5587 1.4633 0.8885" euler="0 0 -1.5708">
       <geom name="ent16_box" type="box" pos="0 0 -50" size="0.0385 0.0385 0.0385" rgba="0.7541 0.0454 0.1611 1"/>
       <geom name="ent16_ell" type="ellipsoid" pos="0 0 0" size="0.0385 0.0385 0.0385" rgba="0.7541 0.0454 0.1611 1"/>
     </body>
-    <body name="ent17" mocap="true" pos="2.1583 2.5 0.798" euler="0 0 1.5708">
+    <body name="ent17" mocap="true" pos="2.1583 2.0683 0.798" euler="0 0 1.5708">
       <geom name="ent17_box" type="box" pos="0 0 -50" size="0.0975 0.0975 0.038" rgba="0.3039 0.5548 0.8404 1"/>
       <geom name="ent17_ell" type="ellipsoid" pos="0 0 0" size="0.0975 0.0975 0.038" rgba="0.3039 0.5548 0.8404 1"/>
     </body>
@@ -158,7 +158,7 @@
       <geom name="ent18_box" type="box" pos="0 0 0" size="0.05 0.05 0.055" rgba="0.8572 0.8929 0.7846 1"/>
       <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.05 0.05 0.055" rgba="0.8572 0.8929 0.7846 1"/>
     </body>
-    <body name="ent19" mocap="true" pos="1.7417 2.5 0.7705" euler="0 0 1.5708">
+    <body name="ent19" mocap="true" pos="1.7417 2.0683 0.7705" euler="0 0 1.5708">
       <geom name="ent19_box" type="box" pos="0 0 0" size="0.16 0.0215 0.0105" rgba="0.7753 0.7777 0.7608 1"/>
       <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.16 0.0215 0.0105" rgba="0.7753 0.7777 0.7608 1"/>
     </body>
@@ -170,15 +170,15 @@
       <geom name="ent21_box" type="box" pos="0 0 -50" size="0.1285 0.1285 0.0155" rgba="0.9284 0.9004 0.8789 1"/>
       <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.1285 0.1285 0.0155" rgba="0.9284 0.9004 0.8789 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="1.505 0.273 0.951" euler="0 0 0">
+    <body name="ent22" mocap="true" pos="0.2917 0.273 0.951" euler="0 0 0">
       <geom name="ent22_box" type="box" pos="0 0 -50" size="0.026 0.026 0.031" rgba="0.8906 0.9417 0.9285 1"/>
       <geom name="ent22_ell" type="ellipsoid" pos="0 0 0" size="0.026 0.026 0.031" rgba="0.8906 0.9417 0.9285 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="1.7417 2.9317 0.7915" euler="0 0 1.5708">
+    <body name="ent23" mocap="true" pos="2.1583 2.5 0.7915" euler="0 0 1.5708">
       <geom name="ent23_box" type="box" pos="0 0 -50" size="0.081 0.081 0.0315" rgba="0.3598 0.5319 0.9294 1"/>
       <geom name="ent23_ell" type="ellipsoid" pos="0 0 0" size="0.081 0.081 0.0315" rgba="0.3598 0.5319 0.9294 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="1.8083 0.273 0.929" euler="0 0 0">
+    <body name="ent24" mocap="true" pos="1.7417 2.5 0.769" euler="0 0 1.5708">
       <geom name="ent24_box" type="box" pos="0 0 0" size="0.138 0.0185 0.009" rgba="0.6991 0.6856 0.7857 1"/>
       <geom name="ent24_ell" type="ellipsoid" pos="0 0 -50" size="0.138 0.0185 0.009" rgba="0.6991 0.6856 0.7857 1"/>
     </body>
@@ -190,7 +190,7 @@
       <geom name="ent26_box" type="box" pos="0 0 0" size="0.1205 0.1205 0.0835" rgba="0.4368 0.482 0.5282 1"/>
       <geom name="ent26_ell" type="ellipsoid" pos="0 0 -50" size="0.1205 0.1205 0.0835" rgba="0.4368 0.482 0.5282 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="0.2917 0.273 0.9525" euler="0 0 0">
+    <body name="ent27" mocap="true" pos="1.505 0.273 0.9525" euler="0 0 0">
       <geom name="ent27_box" type="box" pos="0 0 -50" size="0.084 0.084 0.0325" rgba="0.2343 0.4723 0.9024 1"/>
       <geom name="ent27_ell" type="ellipsoid" pos="0 0 0" size="0.084 0.084 0.0325" rgba="0.2343 0.4723 0.9024 1"/>
     </body>
@@ -206,7 +206,7 @@
       <geom name="ent30_box" type="box" pos="0 0 -50" size="0.0225 0.0225 0.045" rgba="0.98 0.98 0.98 1"/>
       <geom name="ent30_ell" type="ellipsoid" pos="0 0 0" size="0.0225 0.0225 0.045" rgba="0.98 0.98 0.98 1"/>
     </body>
-    <body name="ent31" mocap="true" pos="0.5587 1.2 0.069" euler="0 0 -1.5708">
+    <body name="ent31" mocap="true" pos="0.5587 0.9367 0.889" euler="0 0 -1.5708">
       <geom name="ent31_box" type="box" pos="0 0 -50" size="0.039 0.039 0.039" rgba="0.7599 0.0743 0.0556 1"/>
       <geom name="ent31_ell" type="ellipsoid" pos="0 0 0" size="0.039 0.039 0.039" rgba="0.7599 0.0743 0.0556 1"/>
     </body>
@@ -214,11 +214,11 @@
       <geom name="ent32_box" type="box" pos="0 0 0" size="0.054 0.054 0.0595" rgba="0.8842 0.9606 0.8712 1"/>
       <geom name="ent32_ell" type="ellipsoid" pos="0 0 -50" size="0.054 0.054 0.0595" rgba="0.8842 0.9606 0.8712 1"/>
     </body>
-    <body name="ent33" mocap="true" pos="1.7417 2.0683 0.771" euler="0 0 1.5708">
+    <body name="ent33" mocap="true" pos="1.7417 2.9317 0.771" euler="0 0 1.5708">
       <geom name="ent33_box" type="box" pos="0 0 0" size="0.0975 0.0165 0.011" rgba="0.733 0.6828 0.7097 1"/>
       <geom name="ent33_ell" type="ellipsoid" pos="0 0 -50" size="0.0975 0.0165 0.011" rgba="0.733 0.6828 0.7097 1"/>
     </body>
-    <body name="ent34" mocap="true" pos="0.5587 1.4633 0.189" euler="0 0 -1.5708">
+    <body name="ent34" mocap="true" pos="2.1583 2.9317 0.919" euler="0 0 1.5708">
       <geom name="ent34_box" type="box" pos="0 0 -50" size="0.0425 0.0425 0.159" rgba="0.1464 0.4612 0.2016 1"/>
       <geom name="ent34_ell" type="ellipsoid" pos="0 0 0" size="0.0425 0.0425 0.159" rgba="0.1464 0.4612 0.2016 1"/>
     </body>
@@ -226,7 +226,7 @@
       <geom name="ent35_box" type="box" pos="0 0 -50" size="0.0335 0.0335 0.0865" rgba="0.4238 0.7468 0.3369 1"/>
       <geom name="ent35_ell" type="ellipsoid" pos="0 0 0" size="0.0335 0.0335 0.0865" rgba="0.4238 0.7468 0.3369 1"/>
     </body>
-    <body name="ent36" mocap="true" pos="2.1583 2.0683 0.821" euler="0 0 1.5708">
+    <body name="ent36" mocap="true" pos="1.8083 0.273 0.981" euler="0 0 0">
       <geom name="ent36_box" type="box" pos="0 0 0" size="0.1275 0.061 0.061" rgba="0.8761 0.7173 0.334 1"/>
       <geom name="ent36_ell" type="ellipsoid" pos="0 0 -50" size="0.1275 0.061 0.061" rgba="0.8761 0.7173 0.334 1"/>
     </body>
@@ -262,27 +262,27 @@
     <text name="lacma.ent13" data="Drawer"/>
     <text name="lacma.ent14" data="Drawer"/>
     <text name="lacma.ent15" data="Faucet on=ent01 spot=0"/>
-    <text name="lacma.ent16" data="Apple on=ent04 spot=5"/>
-    <text name="lacma.ent17" data="Bowl on=ent04 spot=3"/>
+    <text name="lacma.ent16" data="Apple on=ent10 spot=1"/>
+    <text name="lacma.ent17" data="Bowl on=ent04 spot=4"/>
     <text name="lacma.ent18" data="Mug on=ent00 spot=4"/>
-    <text name="lacma.ent19" data="Knife on=ent04 spot=0"/>
+    <text name="lacma.ent19" data="Knife on=ent04 spot=1"/>
     <text name="lacma.ent20" data="Potato on=ent00 spot=0"/>
     <text name="lacma.ent21" data="Plate on=ent00 spot=2"/>
-    <text name="lacma.ent22" data="Egg on=ent03 spot=3"/>
-    <text name="lacma.ent23" data="Bowl on=ent04 spot=2"/>
-    <text name="lacma.ent24" data="Knife on=ent03 spot=5"/>
+    <text name="lacma.ent22" data="Egg on=ent03 spot=4"/>
+    <text name="lacma.ent23" data="Bowl on=ent04 spot=3"/>
+    <text name="lacma.ent24" data="Knife on=ent04 spot=0"/>
     <text name="lacma.ent25" data="Fork on=ent13 spot=0"/>
     <text name="lacma.ent26" data="Pot on=ent03 spot=0"/>
-    <text name="lacma.ent27" data="Bowl on=ent03 spot=4"/>
+    <text name="lacma.ent27" data="Bowl on=ent03 spot=3"/>
     <text name="lacma.ent28" data="Pot on=ent03 spot=1"/>
     <text name="lacma.ent29" data="Fork on=ent14 spot=2"/>
     <text name="lacma.ent30" data="SaltShaker on=ent03 spot=2"/>
-    <text name="lacma.ent31" data="Apple on=ent10 spot=0"/>
+    <text name="lacma.ent31" data="Apple on=ent10 spot=2"/>
     <text name="lacma.ent32" data="Mug on=ent12 spot=1"/>
-    <text name="lacma.ent33" data="Fork on=ent04 spot=1"/>
-    <text name="lacma.ent34" data="WineBottle on=ent10 spot=1"/>
+    <text name="lacma.ent33" data="Fork on=ent04 spot=2"/>
+    <text name="lacma.ent34" data="WineBottle on=ent04 spot=5"/>
     <text name="lacma.ent35" data="SoapBottle on=ent00 spot=1"/>
-    <text name="lacma.ent36" data="Bread on=ent04 spot=4"/>
+    <text name="lacma.ent36" data="Bread on=ent03 spot=5"/>
     <text name="lacma.ent37" data="Pot on=ent02 spot=3"/>
   </custom>
   <keyframe>

@@ -85,7 +85,7 @@
       <geom name="ent10_left" type="box" pos="-0.399 0 0.9" size="0.015 0.3725 0.9" rgba="0.9088 0.8507 0.8816 1"/>
       <geom name="ent10_right" type="box" pos="0.399 0 0.9" size="0.015 0.3725 0.9" rgba="0.9088 0.8507 0.8816 1"/>
       <geom name="ent10_top" type="box" pos="0 0 1.785" size="0.384 0.3425 0.015" rgba="0.9088 0.8507 0.8816 1"/>
-      <geom name="ent10_bottom" type="box" pos="0 0 0.015" size="0.384 0.3425 0.015" rgba="0.9088 0.8507 0.8816 1"/>
+      <geom name="ent10_bottom" type="box" pos="0 0 0.835" size="0.384 0.3425 0.015" rgba="0.9088 0.8507 0.8816 1"/>
       <geom name="ent10_col" type="box" pos="0 0 0.9" size="0.414 0.3725 0.9" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent10_door" pos="-0.414 0.3725 0">
         <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="44.34" armature="1.0"/>
@@ -186,11 +186,11 @@
       <geom name="ent25_box" type="box" pos="0 0 -50" size="0.082 0.082 0.0715" rgba="0.3293 0.8138 0.3032 1"/>
       <geom name="ent25_ell" type="ellipsoid" pos="0 0 0" size="0.082 0.082 0.0715" rgba="0.3293 0.8138 0.3032 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="2.3953 3.6 0.7875" euler="0 0 1.5708">
+    <body name="ent26" mocap="true" pos="2.3953 4.005 0.7875" euler="0 0 1.5708">
       <geom name="ent26_box" type="box" pos="0 0 -50" size="0.023 0.023 0.0275" rgba="0.98 0.8931 0.7762 1"/>
       <geom name="ent26_ell" type="ellipsoid" pos="0 0 0" size="0.023 0.023 0.0275" rgba="0.98 0.8931 0.7762 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="2.356 0.2012 0.1035" euler="0 0 0">
+    <body name="ent27" mocap="true" pos="2.356 0.2012 0.9235" euler="0 0 0">
       <geom name="ent27_box" type="box" pos="0 0 -50" size="0.084 0.084 0.0735" rgba="0.4161 0.6907 0.3429 1"/>
       <geom name="ent27_ell" type="ellipsoid" pos="0 0 0" size="0.084 0.084 0.0735" rgba="0.4161 0.6907 0.3429 1"/>
     </body>
@@ -198,7 +198,7 @@
       <geom name="ent28_box" type="box" pos="0 0 0" size="0.078 0.0185 0.009" rgba="0.7791 0.7188 0.7984 1"/>
       <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.078 0.0185 0.009" rgba="0.7791 0.7188 0.7984 1"/>
     </body>
-    <body name="ent29" mocap="true" pos="2.0047 4.005 0.797" euler="0 0 1.5708">
+    <body name="ent29" mocap="true" pos="2.3953 3.6 0.797" euler="0 0 1.5708">
       <geom name="ent29_box" type="box" pos="0 0 -50" size="0.0425 0.0425 0.037" rgba="0.885 0.1209 0.1208 1"/>
       <geom name="ent29_ell" type="ellipsoid" pos="0 0 0" size="0.0425 0.0425 0.037" rgba="0.885 0.1209 0.1208 1"/>
     </body>
@@ -206,7 +206,7 @@
       <geom name="ent30_box" type="box" pos="0 0 -50" size="0.0255 0.0255 0.051" rgba="0.2091 0.1603 0.1032 1"/>
       <geom name="ent30_ell" type="ellipsoid" pos="0 0 0" size="0.0255 0.0255 0.051" rgba="0.2091 0.1603 0.1032 1"/>
     </body>
-    <body name="ent31" mocap="true" pos="2.1 0.5438 0.1725" euler="0 0 0">
+    <body name="ent31" mocap="true" pos="2.1 0.5438 0.9925" euler="0 0 0">
       <geom name="ent31_box" type="box" pos="0 0 -50" size="0.038 0.038 0.1425" rgba="0.1296 0.444 0.1703 1"/>
       <geom name="ent31_ell" type="ellipsoid" pos="0 0 0" size="0.038 0.038 0.1425" rgba="0.1296 0.444 0.1703 1"/>
     </body>
@@ -273,10 +273,10 @@
     <text name="lacma.ent23" data="ButterKnife on=ent03 spot=4"/>
     <text name="lacma.ent24" data="Kettle on=ent02 spot=3"/>
     <text name="lacma.ent25" data="Lettuce on=ent06 spot=2"/>
-    <text name="lacma.ent26" data="Egg on=ent04 spot=3"/>
+    <text name="lacma.ent26" data="Egg on=ent04 spot=5"/>
     <text name="lacma.ent27" data="Lettuce on=ent10 spot=5"/>
     <text name="lacma.ent28" data="Spoon on=ent00 spot=2"/>
-    <text name="lacma.ent29" data="Tomato on=ent04 spot=2"/>
+    <text name="lacma.ent29" data="Tomato on=ent04 spot=3"/>
     <text name="lacma.ent30" data="PepperShaker on=ent06 spot=1"/>
     <text name="lacma.ent31" data="WineBottle on=ent10 spot=0"/>
     <text name="lacma.ent32" data="SoapBottle on=ent03 spot=3"/>

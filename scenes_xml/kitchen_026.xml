@@ -85,7 +85,7 @@
       <geom name="ent10_left" type="box" pos="-0.3835 0 0.9" size="0.015 0.359 0.9" rgba="0.8975 0.9598 0.9638 1"/>
       <geom name="ent10_right" type="box" pos="0.3835 0 0.9" size="0.015 0.359 0.9" rgba="0.8975 0.9598 0.9638 1"/>
       <geom name="ent10_top" type="box" pos="0 0 1.785" size="0.3685 0.329 0.015" rgba="0.8975 0.9598 0.9638 1"/>
-      <geom name="ent10_bottom" type="box" pos="0 0 0.015" size="0.3685 0.329 0.015" rgba="0.8975 0.9598 0.9638 1"/>
+      <geom name="ent10_bottom" type="box" pos="0 0 0.835" size="0.3685 0.329 0.015" rgba="0.8975 0.9598 0.9638 1"/>
       <geom name="ent10_col" type="box" pos="0 0 0.9" size="0.3985 0.359 0.9" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent10_door" pos="-0.3985 0.359 0">
         <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="44.03" armature="1.0"/>
@@ -146,7 +146,7 @@
       <geom name="ent15_box" type="box" pos="0 0 0" size="0.0395 0.099 0.149" rgba="0.7047 0.8002 0.8705 1"/>
       <geom name="ent15_ell" type="ellipsoid" pos="0 0 -50" size="0.0395 0.099 0.149" rgba="0.7047 0.8002 0.8705 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="1.5257 4.465 1.244" euler="0 0 3.1416">
+    <body name="ent16" mocap="true" pos="1.2 4.655 1.244" euler="0 0 3.1416">
       <geom name="ent16_box" type="box" pos="0 0 -50" size="0.044 0.044 0.044" rgba="0.8405 0.0456 0.1642 1"/>
       <geom name="ent16_ell" type="ellipsoid" pos="0 0 0" size="0.044 0.044 0.044" rgba="0.8405 0.0456 0.1642 1"/>
     </body>
@@ -170,11 +170,11 @@
       <geom name="ent21_box" type="box" pos="0 0 -50" size="0.1285 0.1285 0.0155" rgba="0.9538 0.9796 0.9583 1"/>
       <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.1285 0.1285 0.0155" rgba="0.9538 0.9796 0.9583 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="1.7723 0.1457 0.95" euler="0 0 0">
+    <body name="ent22" mocap="true" pos="2.8437 2.5 0.79" euler="0 0 1.5708">
       <geom name="ent22_box" type="box" pos="0 0 -50" size="0.025 0.025 0.03" rgba="0.9041 0.956 0.9293 1"/>
       <geom name="ent22_ell" type="ellipsoid" pos="0 0 0" size="0.025 0.025 0.03" rgba="0.9041 0.956 0.9293 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="1.2 4.655 1.232" euler="0 0 3.1416">
+    <body name="ent23" mocap="true" pos="0.8743 4.465 1.232" euler="0 0 3.1416">
       <geom name="ent23_box" type="box" pos="0 0 -50" size="0.0455 0.032 0.032" rgba="0.6162 0.389 0.2308 1"/>
       <geom name="ent23_ell" type="ellipsoid" pos="0 0 0" size="0.0455 0.032 0.032" rgba="0.6162 0.389 0.2308 1"/>
     </body>
@@ -186,7 +186,7 @@
       <geom name="ent25_box" type="box" pos="0 0 0" size="0.163 0.0435 0.011" rgba="0.2034 0.1727 0.1304 1"/>
       <geom name="ent25_ell" type="ellipsoid" pos="0 0 -50" size="0.163 0.0435 0.011" rgba="0.2034 0.1727 0.1304 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="2.4563 2.5 0.77" euler="0 0 1.5708">
+    <body name="ent26" mocap="true" pos="1.7723 0.1457 0.93" euler="0 0 0">
       <geom name="ent26_box" type="box" pos="0 0 0" size="0.1525 0.0405 0.01" rgba="0.1985 0.248 0.195 1"/>
       <geom name="ent26_ell" type="ellipsoid" pos="0 0 -50" size="0.1525 0.0405 0.01" rgba="0.1985 0.248 0.195 1"/>
     </body>
@@ -194,7 +194,7 @@
       <geom name="ent27_box" type="box" pos="0 0 0" size="0.088 0.0145 0.01" rgba="0.745 0.6402 0.7296 1"/>
       <geom name="ent27_ell" type="ellipsoid" pos="0 0 -50" size="0.088 0.0145 0.01" rgba="0.745 0.6402 0.7296 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="0.8743 4.465 1.2375" euler="0 0 3.1416">
+    <body name="ent28" mocap="true" pos="1.5257 4.465 1.2375" euler="0 0 3.1416">
       <geom name="ent28_box" type="box" pos="0 0 -50" size="0.0535 0.0375 0.0375" rgba="0.6482 0.4708 0.2922 1"/>
       <geom name="ent28_ell" type="ellipsoid" pos="0 0 0" size="0.0535 0.0375 0.0375" rgba="0.6482 0.4708 0.2922 1"/>
     </body>
@@ -262,19 +262,19 @@
     <text name="lacma.ent12" data="Cabinet"/>
     <text name="lacma.ent13" data="Drawer"/>
     <text name="lacma.ent15" data="Faucet on=ent01 spot=2"/>
-    <text name="lacma.ent16" data="Apple on=ent06 spot=1"/>
+    <text name="lacma.ent16" data="Apple on=ent06 spot=3"/>
     <text name="lacma.ent17" data="Bowl on=ent03 spot=2"/>
     <text name="lacma.ent18" data="Mug on=ent04 spot=2"/>
     <text name="lacma.ent19" data="Knife on=ent04 spot=4"/>
     <text name="lacma.ent20" data="Potato on=ent00 spot=0"/>
     <text name="lacma.ent21" data="Plate on=ent04 spot=1"/>
-    <text name="lacma.ent22" data="Egg on=ent03 spot=5"/>
-    <text name="lacma.ent23" data="Potato on=ent06 spot=3"/>
+    <text name="lacma.ent22" data="Egg on=ent04 spot=3"/>
+    <text name="lacma.ent23" data="Potato on=ent06 spot=2"/>
     <text name="lacma.ent24" data="Fork on=ent00 spot=4"/>
     <text name="lacma.ent25" data="Spatula on=ent06 spot=0"/>
-    <text name="lacma.ent26" data="Spatula on=ent04 spot=0"/>
+    <text name="lacma.ent26" data="Spatula on=ent03 spot=5"/>
     <text name="lacma.ent27" data="Fork on=ent00 spot=1"/>
-    <text name="lacma.ent28" data="Potato on=ent06 spot=2"/>
+    <text name="lacma.ent28" data="Potato on=ent06 spot=1"/>
   </custom>
   <keyframe>
     <key name="start" qpos="2.5 3.75 1.5708 0 0 0 0 0"/>

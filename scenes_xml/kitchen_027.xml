@@ -85,7 +85,7 @@
       <geom name="ent10_left" type="box" pos="-0.4125 0 0.9" size="0.015 0.3845 0.9" rgba="0.9122 0.929 0.9196 1"/>
       <geom name="ent10_right" type="box" pos="0.4125 0 0.9" size="0.015 0.3845 0.9" rgba="0.9122 0.929 0.9196 1"/>
       <geom name="ent10_top" type="box" pos="0 0 1.785" size="0.3975 0.3545 0.015" rgba="0.9122 0.929 0.9196 1"/>
-      <geom name="ent10_bottom" type="box" pos="0 0 0.015" size="0.3975 0.3545 0.015" rgba="0.9122 0.929 0.9196 1"/>
+      <geom name="ent10_bottom" type="box" pos="0 0 0.835" size="0.3975 0.3545 0.015" rgba="0.9122 0.929 0.9196 1"/>
       <geom name="ent10_col" type="box" pos="0 0 0.9" size="0.4275 0.3845 0.9" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent10_door" pos="-0.4275 0.3845 0">
         <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="44.61" armature="1.0"/>
@@ -146,7 +146,7 @@
       <geom name="ent15_box" type="box" pos="0 0 0" size="0.043 0.1075 0.161" rgba="0.7471 0.6746 0.8753 1"/>
       <geom name="ent15_ell" type="ellipsoid" pos="0 0 -50" size="0.043 0.1075 0.161" rgba="0.7471 0.6746 0.8753 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="6.4383 3.015 0.0735" euler="0 0 1.5708">
+    <body name="ent16" mocap="true" pos="6.7927 2.485 0.8935" euler="0 0 1.5708">
       <geom name="ent16_box" type="box" pos="0 0 -50" size="0.0435 0.0435 0.0435" rgba="0.7789 0.1131 0.1702 1"/>
       <geom name="ent16_ell" type="ellipsoid" pos="0 0 0" size="0.0435 0.0435 0.0435" rgba="0.7789 0.1131 0.1702 1"/>
     </body>
@@ -182,7 +182,7 @@
       <geom name="ent24_box" type="box" pos="0 0 0" size="0.1605 0.043 0.032" rgba="0.3093 0.2238 0.3767 1"/>
       <geom name="ent24_ell" type="ellipsoid" pos="0 0 -50" size="0.1605 0.043 0.032" rgba="0.3093 0.2238 0.3767 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="6.4383 2.75 0.057" euler="0 0 1.5708">
+    <body name="ent25" mocap="true" pos="6.7927 2.75 0.877" euler="0 0 1.5708">
       <geom name="ent25_box" type="box" pos="0 0 -50" size="0.0225 0.0225 0.027" rgba="0.98 0.9602 0.8721 1"/>
       <geom name="ent25_ell" type="ellipsoid" pos="0 0 0" size="0.0225 0.0225 0.027" rgba="0.98 0.9602 0.8721 1"/>
     </body>
@@ -206,11 +206,11 @@
       <geom name="ent30_box" type="box" pos="0 0 -50" size="0.039 0.039 0.058" rgba="0.712 0.8603 0.9369 1"/>
       <geom name="ent30_ell" type="ellipsoid" pos="0 0 0" size="0.039 0.039 0.058" rgba="0.712 0.8603 0.9369 1"/>
     </body>
-    <body name="ent31" mocap="true" pos="3.652 1.9353 0.7985" euler="0 0 1.5708">
+    <body name="ent31" mocap="true" pos="3.652 2.9647 0.7985" euler="0 0 1.5708">
       <geom name="ent31_box" type="box" pos="0 0 -50" size="0.0385 0.0385 0.0385" rgba="0.8202 0.081 0.0568 1"/>
       <geom name="ent31_ell" type="ellipsoid" pos="0 0 0" size="0.0385 0.0385 0.0385" rgba="0.8202 0.081 0.0568 1"/>
     </body>
-    <body name="ent32" mocap="true" pos="3.652 2.9647 0.77" euler="0 0 1.5708">
+    <body name="ent32" mocap="true" pos="3.652 1.9353 0.77" euler="0 0 1.5708">
       <geom name="ent32_box" type="box" pos="0 0 0" size="0.1515 0.0405 0.01" rgba="0.1712 0.2035 0.2044 1"/>
       <geom name="ent32_ell" type="ellipsoid" pos="0 0 -50" size="0.1515 0.0405 0.01" rgba="0.1712 0.2035 0.2044 1"/>
     </body>
@@ -261,7 +261,7 @@
     <text name="lacma.ent12" data="Cabinet"/>
     <text name="lacma.ent13" data="Drawer"/>
     <text name="lacma.ent15" data="Faucet on=ent01 spot=2"/>
-    <text name="lacma.ent16" data="Apple on=ent10 spot=2"/>
+    <text name="lacma.ent16" data="Apple on=ent10 spot=4"/>
     <text name="lacma.ent17" data="Bowl on=ent03 spot=0"/>
     <text name="lacma.ent18" data="Mug on=ent03 spot=3"/>
     <text name="lacma.ent19" data="Knife on=ent03 spot=1"/>
@@ -270,14 +270,14 @@
     <text name="lacma.ent22" data="Egg on=ent03 spot=2"/>
     <text name="lacma.ent23" data="Spoon on=ent04 spot=3"/>
     <text name="lacma.ent24" data="Ladle on=ent00 spot=3"/>
-    <text name="lacma.ent25" data="Egg on=ent10 spot=0"/>
+    <text name="lacma.ent25" data="Egg on=ent10 spot=3"/>
     <text name="lacma.ent26" data="Potato on=ent04 spot=5"/>
     <text name="lacma.ent27" data="Bread on=ent00 spot=0"/>
     <text name="lacma.ent28" data="Ladle on=ent00 spot=4"/>
     <text name="lacma.ent29" data="Fork on=ent13 spot=5"/>
     <text name="lacma.ent30" data="Cup on=ent00 spot=1"/>
-    <text name="lacma.ent31" data="Apple on=ent04 spot=1"/>
-    <text name="lacma.ent32" data="Spatula on=ent04 spot=2"/>
+    <text name="lacma.ent31" data="Apple on=ent04 spot=2"/>
+    <text name="lacma.ent32" data="Spatula on=ent04 spot=1"/>
     <text name="lacma.ent33" data="Ladle on=ent03 spot=4"/>
     <text name="lacma.ent34" data="Fork on=ent13 spot=1"/>
     <text name="lacma.ent35" data="DishSponge on=ent01 spot=3"/>

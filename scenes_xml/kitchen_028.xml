@@ -85,7 +85,7 @@
       <geom name="ent10_left" type="box" pos="-0.4255 0 0.9" size="0.015 0.3965 0.9" rgba="0.8785 0.9231 0.9772 1"/>
       <geom name="ent10_right" type="box" pos="0.4255 0 0.9" size="0.015 0.3965 0.9" rgba="0.8785 0.9231 0.9772 1"/>
       <geom name="ent10_top" type="box" pos="0 0 1.785" size="0.4105 0.3665 0.015" rgba="0.8785 0.9231 0.9772 1"/>
-      <geom name="ent10_bottom" type="box" pos="0 0 0.015" size="0.4105 0.3665 0.015" rgba="0.8785 0.9231 0.9772 1"/>
+      <geom name="ent10_bottom" type="box" pos="0 0 0.835" size="0.4105 0.3665 0.015" rgba="0.8785 0.9231 0.9772 1"/>
       <geom name="ent10_col" type="box" pos="0 0 0.9" size="0.4405 0.3965 0.9" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent10_door" pos="-0.4405 0.3965 0">
         <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="44.88" armature="1.0"/>
@@ -146,7 +146,7 @@
       <geom name="ent15_box" type="box" pos="0 0 0" size="0.043 0.1075 0.1615" rgba="0.7742 0.7333 0.7902 1"/>
       <geom name="ent15_ell" type="ellipsoid" pos="0 0 -50" size="0.043 0.1075 0.1615" rgba="0.7742 0.7333 0.7902 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="4.2068 5.4835 0.9615" euler="0 0 3.1416">
+    <body name="ent16" mocap="true" pos="3.8932 5.4835 0.9615" euler="0 0 3.1416">
       <geom name="ent16_box" type="box" pos="0 0 -50" size="0.0415 0.0415 0.0415" rgba="0.8078 0.0305 0.0869 1"/>
       <geom name="ent16_ell" type="ellipsoid" pos="0 0 0" size="0.0415 0.0415 0.0415" rgba="0.8078 0.0305 0.0869 1"/>
     </body>
@@ -170,7 +170,7 @@
       <geom name="ent21_box" type="box" pos="0 0 -50" size="0.129 0.129 0.0155" rgba="0.98 0.98 0.903 1"/>
       <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.129 0.129 0.0155" rgba="0.98 0.98 0.903 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="4.8342 5.4835 0.9525" euler="0 0 3.1416">
+    <body name="ent22" mocap="true" pos="2.935 3.25 0.7925" euler="0 0 0">
       <geom name="ent22_box" type="box" pos="0 0 -50" size="0.027 0.027 0.0325" rgba="0.98 0.9294 0.8275 1"/>
       <geom name="ent22_ell" type="ellipsoid" pos="0 0 0" size="0.027 0.027 0.0325" rgba="0.98 0.9294 0.8275 1"/>
     </body>
@@ -182,11 +182,11 @@
       <geom name="ent24_box" type="box" pos="0 0 -50" size="0.032 0.032 0.082" rgba="0.3911 0.6853 0.3791 1"/>
       <geom name="ent24_ell" type="ellipsoid" pos="0 0 0" size="0.032 0.032 0.082" rgba="0.3911 0.6853 0.3791 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="3.8932 5.4835 0.929" euler="0 0 3.1416">
+    <body name="ent25" mocap="true" pos="4.2068 5.4835 0.929" euler="0 0 3.1416">
       <geom name="ent25_box" type="box" pos="0 0 0" size="0.137 0.0185 0.009" rgba="0.6749 0.7521 0.7046 1"/>
       <geom name="ent25_ell" type="ellipsoid" pos="0 0 -50" size="0.137 0.0185 0.009" rgba="0.6749 0.7521 0.7046 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="1.05 0.0797 1.241" euler="0 0 0">
+    <body name="ent26" mocap="true" pos="0.5797 0.8263 0.891" euler="0 0 -1.5708">
       <geom name="ent26_box" type="box" pos="0 0 -50" size="0.041 0.041 0.041" rgba="0.8161 0.1373 0.0266 1"/>
       <geom name="ent26_ell" type="ellipsoid" pos="0 0 0" size="0.041 0.041 0.041" rgba="0.8161 0.1373 0.0266 1"/>
     </body>
@@ -194,7 +194,7 @@
       <geom name="ent27_box" type="box" pos="0 0 -50" size="0.093 0.074 0.102" rgba="0.6757 0.6688 0.617 1"/>
       <geom name="ent27_ell" type="ellipsoid" pos="0 0 0" size="0.093 0.074 0.102" rgba="0.6757 0.6688 0.617 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="0.5797 1.3737 0.0735" euler="0 0 -1.5708">
+    <body name="ent28" mocap="true" pos="0.2133 1.3737 0.8935" euler="0 0 -1.5708">
       <geom name="ent28_box" type="box" pos="0 0 -50" size="0.0435 0.0435 0.0435" rgba="0.7759 0.1454 0.18 1"/>
       <geom name="ent28_ell" type="ellipsoid" pos="0 0 0" size="0.0435 0.0435 0.0435" rgba="0.7759 0.1454 0.18 1"/>
     </body>
@@ -263,19 +263,19 @@
     <text name="lacma.ent13" data="Drawer"/>
     <text name="lacma.ent14" data="Drawer"/>
     <text name="lacma.ent15" data="Faucet on=ent01 spot=3"/>
-    <text name="lacma.ent16" data="Apple on=ent03 spot=0"/>
+    <text name="lacma.ent16" data="Apple on=ent03 spot=1"/>
     <text name="lacma.ent17" data="Bowl on=ent04 spot=3"/>
     <text name="lacma.ent18" data="Mug on=ent04 spot=1"/>
     <text name="lacma.ent19" data="Knife on=ent04 spot=0"/>
     <text name="lacma.ent20" data="Potato on=ent03 spot=2"/>
     <text name="lacma.ent21" data="Plate on=ent04 spot=5"/>
-    <text name="lacma.ent22" data="Egg on=ent03 spot=4"/>
+    <text name="lacma.ent22" data="Egg on=ent04 spot=4"/>
     <text name="lacma.ent23" data="Plate on=ent00 spot=1"/>
     <text name="lacma.ent24" data="SoapBottle on=ent06 spot=5"/>
-    <text name="lacma.ent25" data="Knife on=ent03 spot=1"/>
-    <text name="lacma.ent26" data="Apple on=ent06 spot=3"/>
+    <text name="lacma.ent25" data="Knife on=ent03 spot=0"/>
+    <text name="lacma.ent26" data="Apple on=ent10 spot=2"/>
     <text name="lacma.ent27" data="Kettle on=ent02 spot=0"/>
-    <text name="lacma.ent28" data="Apple on=ent10 spot=1"/>
+    <text name="lacma.ent28" data="Apple on=ent10 spot=4"/>
     <text name="lacma.ent29" data="Kettle on=ent02 spot=1"/>
   </custom>
   <keyframe>

@@ -85,7 +85,7 @@
       <geom name="ent10_left" type="box" pos="-0.386 0 0.9" size="0.015 0.361 0.9" rgba="0.8679 0.9421 0.8437 1"/>
       <geom name="ent10_right" type="box" pos="0.386 0 0.9" size="0.015 0.361 0.9" rgba="0.8679 0.9421 0.8437 1"/>
       <geom name="ent10_top" type="box" pos="0 0 1.785" size="0.371 0.331 0.015" rgba="0.8679 0.9421 0.8437 1"/>
-      <geom name="ent10_bottom" type="box" pos="0 0 0.015" size="0.371 0.331 0.015" rgba="0.8679 0.9421 0.8437 1"/>
+      <geom name="ent10_bottom" type="box" pos="0 0 0.835" size="0.371 0.331 0.015" rgba="0.8679 0.9421 0.8437 1"/>
       <geom name="ent10_col" type="box" pos="0 0 0.9" size="0.401 0.361 0.9" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent10_door" pos="-0.401 0.361 0">
         <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="44.08" armature="1.0"/>
@@ -178,7 +178,7 @@
       <geom name="ent23_box" type="box" pos="0 0 0" size="0.0765 0.018 0.009" rgba="0.752 0.7109 0.766 1"/>
       <geom name="ent23_ell" type="ellipsoid" pos="0 0 -50" size="0.0765 0.018 0.009" rgba="0.752 0.7109 0.766 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="1.7473 0.5265 0.06" euler="0 0 0">
+    <body name="ent24" mocap="true" pos="1.7473 0.1955 0.88" euler="0 0 0">
       <geom name="ent24_box" type="box" pos="0 0 -50" size="0.025 0.025 0.03" rgba="0.9406 0.8657 0.7954 1"/>
       <geom name="ent24_ell" type="ellipsoid" pos="0 0 0" size="0.025 0.025 0.03" rgba="0.9406 0.8657 0.7954 1"/>
     </body>
@@ -270,7 +270,7 @@
     <text name="lacma.ent21" data="Plate on=ent03 spot=3"/>
     <text name="lacma.ent22" data="Egg on=ent00 spot=0"/>
     <text name="lacma.ent23" data="Spoon on=ent06 spot=4"/>
-    <text name="lacma.ent24" data="Egg on=ent10 spot=2"/>
+    <text name="lacma.ent24" data="Egg on=ent10 spot=5"/>
     <text name="lacma.ent25" data="PepperShaker on=ent04 spot=3"/>
     <text name="lacma.ent26" data="Fork on=ent00 spot=5"/>
     <text name="lacma.ent27" data="Pot on=ent00 spot=1"/>

@@ -85,7 +85,7 @@
       <geom name="ent10_left" type="box" pos="-0.36 0 0.9" size="0.015 0.3375 0.9" rgba="0.8912 0.906 0.8761 1"/>
       <geom name="ent10_right" type="box" pos="0.36 0 0.9" size="0.015 0.3375 0.9" rgba="0.8912 0.906 0.8761 1"/>
       <geom name="ent10_top" type="box" pos="0 0 1.785" size="0.345 0.3075 0.015" rgba="0.8912 0.906 0.8761 1"/>
-      <geom name="ent10_bottom" type="box" pos="0 0 0.015" size="0.345 0.3075 0.015" rgba="0.8912 0.906 0.8761 1"/>
+      <geom name="ent10_bottom" type="box" pos="0 0 0.835" size="0.345 0.3075 0.015" rgba="0.8912 0.906 0.8761 1"/>
       <geom name="ent10_col" type="box" pos="0 0 0.9" size="0.375 0.3375 0.9" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent10_door" pos="-0.375 0.3375 0">
         <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="43.59" armature="1.0"/>
@@ -146,11 +146,11 @@
       <geom name="ent15_box" type="box" pos="0 0 0" size="0.04 0.1 0.1505" rgba="0.7152 0.7471 0.7336 1"/>
       <geom name="ent15_ell" type="ellipsoid" pos="0 0 -50" size="0.04 0.1 0.1505" rgba="0.7152 0.7471 0.7336 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="1.17 0.519 0.961" euler="0 0 0">
+    <body name="ent16" mocap="true" pos="2.13 0.519 0.961" euler="0 0 0">
       <geom name="ent16_box" type="box" pos="0 0 -50" size="0.041 0.041 0.041" rgba="0.8705 0.1388 0.0777 1"/>
       <geom name="ent16_ell" type="ellipsoid" pos="0 0 0" size="0.041 0.041 0.041" rgba="0.8705 0.1388 0.0777 1"/>
     </body>
-    <body name="ent17" mocap="true" pos="2.13 0.519 0.957" euler="0 0 0">
+    <body name="ent17" mocap="true" pos="1.17 0.519 0.957" euler="0 0 0">
       <geom name="ent17_box" type="box" pos="0 0 -50" size="0.0955 0.0955 0.037" rgba="0.2987 0.4535 0.8049 1"/>
       <geom name="ent17_ell" type="ellipsoid" pos="0 0 0" size="0.0955 0.0955 0.037" rgba="0.2987 0.4535 0.8049 1"/>
     </body>
@@ -170,7 +170,7 @@
       <geom name="ent21_box" type="box" pos="0 0 -50" size="0.131 0.131 0.0155" rgba="0.8991 0.939 0.98 1"/>
       <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.131 0.131 0.0155" rgba="0.8991 0.939 0.98 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="3.947 1.9075 0.788" euler="0 0 0">
+    <body name="ent22" mocap="true" pos="5.9733 2.3663 1.228" euler="0 0 1.5708">
       <geom name="ent22_box" type="box" pos="0 0 -50" size="0.0235 0.0235 0.028" rgba="0.9729 0.8951 0.8946 1"/>
       <geom name="ent22_ell" type="ellipsoid" pos="0 0 0" size="0.0235 0.0235 0.028" rgba="0.9729 0.8951 0.8946 1"/>
     </body>
@@ -182,7 +182,7 @@
       <geom name="ent24_box" type="box" pos="0 0 -50" size="0.0385 0.0385 0.099" rgba="0.3399 0.7757 0.3955 1"/>
       <geom name="ent24_ell" type="ellipsoid" pos="0 0 0" size="0.0385 0.0385 0.099" rgba="0.3399 0.7757 0.3955 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="5.9733 2.3663 1.254" euler="0 0 1.5708">
+    <body name="ent25" mocap="true" pos="5.9733 1.7337 1.254" euler="0 0 1.5708">
       <geom name="ent25_box" type="box" pos="0 0 0" size="0.1125 0.054 0.054" rgba="0.8086 0.6102 0.3248 1"/>
       <geom name="ent25_ell" type="ellipsoid" pos="0 0 -50" size="0.1125 0.054 0.054" rgba="0.8086 0.6102 0.3248 1"/>
     </body>
@@ -198,7 +198,7 @@
       <geom name="ent28_box" type="box" pos="0 0 0" size="0.049 0.049 0.0535" rgba="0.9033 0.8786 0.8392 1"/>
       <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.049 0.049 0.0535" rgba="0.9033 0.8786 0.8392 1"/>
     </body>
-    <body name="ent29" mocap="true" pos="4.953 1.9075 0.826" euler="0 0 0">
+    <body name="ent29" mocap="true" pos="3.947 1.9075 0.826" euler="0 0 0">
       <geom name="ent29_box" type="box" pos="0 0 0" size="0.1375 0.066 0.066" rgba="0.8619 0.6227 0.2861 1"/>
       <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.1375 0.066 0.066" rgba="0.8619 0.6227 0.2861 1"/>
     </body>
@@ -206,11 +206,11 @@
       <geom name="ent30_box" type="box" pos="0 0 0" size="0.1225 0.0585 0.0585" rgba="0.9089 0.5979 0.4299 1"/>
       <geom name="ent30_ell" type="ellipsoid" pos="0 0 -50" size="0.1225 0.0585 0.0585" rgba="0.9089 0.5979 0.4299 1"/>
     </body>
-    <body name="ent31" mocap="true" pos="0.1837 1.47 0.0635" euler="0 0 -1.5708">
+    <body name="ent31" mocap="true" pos="0.1837 1.93 0.8835" euler="0 0 -1.5708">
       <geom name="ent31_box" type="box" pos="0 0 -50" size="0.038 0.038 0.0335" rgba="0.8244 0.2611 0.0722 1"/>
       <geom name="ent31_ell" type="ellipsoid" pos="0 0 0" size="0.038 0.038 0.0335" rgba="0.8244 0.2611 0.0722 1"/>
     </body>
-    <body name="ent32" mocap="true" pos="4.45 2.3925 0.789" euler="0 0 0">
+    <body name="ent32" mocap="true" pos="3.947 2.3925 0.789" euler="0 0 0">
       <geom name="ent32_box" type="box" pos="0 0 -50" size="0.0245 0.0245 0.029" rgba="0.98 0.8533 0.8664 1"/>
       <geom name="ent32_ell" type="ellipsoid" pos="0 0 0" size="0.0245 0.0245 0.029" rgba="0.98 0.8533 0.8664 1"/>
     </body>
@@ -263,23 +263,23 @@
     <text name="lacma.ent13" data="Drawer"/>
     <text name="lacma.ent14" data="Drawer"/>
     <text name="lacma.ent15" data="Faucet on=ent01 spot=0"/>
-    <text name="lacma.ent16" data="Apple on=ent00 spot=1"/>
-    <text name="lacma.ent17" data="Bowl on=ent00 spot=2"/>
+    <text name="lacma.ent16" data="Apple on=ent00 spot=2"/>
+    <text name="lacma.ent17" data="Bowl on=ent00 spot=1"/>
     <text name="lacma.ent18" data="Mug on=ent06 spot=5"/>
     <text name="lacma.ent19" data="Knife on=ent03 spot=2"/>
     <text name="lacma.ent20" data="Potato on=ent03 spot=0"/>
     <text name="lacma.ent21" data="Plate on=ent03 spot=1"/>
-    <text name="lacma.ent22" data="Egg on=ent04 spot=4"/>
+    <text name="lacma.ent22" data="Egg on=ent06 spot=2"/>
     <text name="lacma.ent23" data="SaltShaker on=ent06 spot=3"/>
     <text name="lacma.ent24" data="SoapBottle on=ent00 spot=4"/>
-    <text name="lacma.ent25" data="Bread on=ent06 spot=2"/>
+    <text name="lacma.ent25" data="Bread on=ent06 spot=1"/>
     <text name="lacma.ent26" data="Mug on=ent04 spot=3"/>
     <text name="lacma.ent27" data="Kettle on=ent02 spot=1"/>
     <text name="lacma.ent28" data="Mug on=ent00 spot=0"/>
-    <text name="lacma.ent29" data="Bread on=ent04 spot=5"/>
+    <text name="lacma.ent29" data="Bread on=ent04 spot=4"/>
     <text name="lacma.ent30" data="Bread on=ent00 spot=5"/>
-    <text name="lacma.ent31" data="Tomato on=ent10 spot=5"/>
-    <text name="lacma.ent32" data="Egg on=ent04 spot=0"/>
+    <text name="lacma.ent31" data="Tomato on=ent10 spot=4"/>
+    <text name="lacma.ent32" data="Egg on=ent04 spot=1"/>
     <text name="lacma.ent33" data="Mug on=ent04 spot=2"/>
     <text name="lacma.ent34" data="Cup on=ent12 spot=5"/>
   </custom>

@@ -85,7 +85,7 @@
       <geom name="ent10_left" type="box" pos="-0.3725 0 0.9" size="0.015 0.349 0.9" rgba="0.9173 0.9048 0.8644 1"/>
       <geom name="ent10_right" type="box" pos="0.3725 0 0.9" size="0.015 0.349 0.9" rgba="0.9173 0.9048 0.8644 1"/>
       <geom name="ent10_top" type="box" pos="0 0 1.785" size="0.3575 0.319 0.015" rgba="0.9173 0.9048 0.8644 1"/>
-      <geom name="ent10_bottom" type="box" pos="0 0 0.015" size="0.3575 0.319 0.015" rgba="0.9173 0.9048 0.8644 1"/>
+      <geom name="ent10_bottom" type="box" pos="0 0 0.835" size="0.3575 0.319 0.015" rgba="0.9173 0.9048 0.8644 1"/>
       <geom name="ent10_col" type="box" pos="0 0 0.9" size="0.3875 0.349 0.9" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent10_door" pos="-0.3875 0.349 0">
         <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="43.82" armature="1.0"/>
@@ -146,11 +146,11 @@
       <geom name="ent15_box" type="box" pos="0 0 0" size="0.037 0.092 0.138" rgba="0.7721 0.7778 0.8595 1"/>
       <geom name="ent15_ell" type="ellipsoid" pos="0 0 -50" size="0.037 0.092 0.138" rgba="0.7721 0.7778 0.8595 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="2.5 2.6435 0.797" euler="0 0 0">
+    <body name="ent16" mocap="true" pos="1.995 2.6435 0.797" euler="0 0 0">
       <geom name="ent16_box" type="box" pos="0 0 -50" size="0.037 0.037 0.037" rgba="0.7988 0.1119 0.1606 1"/>
       <geom name="ent16_ell" type="ellipsoid" pos="0 0 0" size="0.037 0.037 0.037" rgba="0.7988 0.1119 0.1606 1"/>
     </body>
-    <body name="ent17" mocap="true" pos="1.995 2.6435 0.7975" euler="0 0 0">
+    <body name="ent17" mocap="true" pos="2.5 2.6435 0.7975" euler="0 0 0">
       <geom name="ent17_box" type="box" pos="0 0 -50" size="0.096 0.096 0.0375" rgba="0.3061 0.4778 0.7837 1"/>
       <geom name="ent17_ell" type="ellipsoid" pos="0 0 0" size="0.096 0.096 0.0375" rgba="0.3061 0.4778 0.7837 1"/>
     </body>
@@ -262,8 +262,8 @@
     <text name="lacma.ent13" data="Drawer"/>
     <text name="lacma.ent14" data="Drawer"/>
     <text name="lacma.ent15" data="Faucet on=ent01 spot=0"/>
-    <text name="lacma.ent16" data="Apple on=ent04 spot=0"/>
-    <text name="lacma.ent17" data="Bowl on=ent04 spot=1"/>
+    <text name="lacma.ent16" data="Apple on=ent04 spot=1"/>
+    <text name="lacma.ent17" data="Bowl on=ent04 spot=0"/>
     <text name="lacma.ent18" data="Mug on=ent04 spot=2"/>
     <text name="lacma.ent19" data="Knife on=ent03 spot=4"/>
     <text name="lacma.ent20" data="Potato on=ent03 spot=1"/>

@@ -85,7 +85,7 @@
       <geom name="ent10_left" type="box" pos="-0.4065 0 0.9" size="0.015 0.3795 0.9" rgba="0.8687 0.8725 0.9365 1"/>
       <geom name="ent10_right" type="box" pos="0.4065 0 0.9" size="0.015 0.3795 0.9" rgba="0.8687 0.8725 0.9365 1"/>
       <geom name="ent10_top" type="box" pos="0 0 1.785" size="0.3915 0.3495 0.015" rgba="0.8687 0.8725 0.9365 1"/>
-      <geom name="ent10_bottom" type="box" pos="0 0 0.015" size="0.3915 0.3495 0.015" rgba="0.8687 0.8725 0.9365 1"/>
+      <geom name="ent10_bottom" type="box" pos="0 0 0.835" size="0.3915 0.3495 0.015" rgba="0.8687 0.8725 0.9365 1"/>
       <geom name="ent10_col" type="box" pos="0 0 0.9" size="0.4215 0.3795 0.9" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent10_door" pos="-0.4215 0.3795 0">
         <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="44.49" armature="1.0"/>
@@ -146,7 +146,7 @@
       <geom name="ent15_box" type="box" pos="0 0 0" size="0.0365 0.0915 0.1375" rgba="0.8119 0.8276 0.7824 1"/>
       <geom name="ent15_ell" type="ellipsoid" pos="0 0 -50" size="0.0365 0.0915 0.1375" rgba="0.8119 0.8276 0.7824 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="4.2165 4.5313 0.956" euler="0 0 1.5708">
+    <body name="ent16" mocap="true" pos="4.2165 3.3813 0.956" euler="0 0 1.5708">
       <geom name="ent16_box" type="box" pos="0 0 -50" size="0.036 0.036 0.036" rgba="0.7479 0.0682 0.1416 1"/>
       <geom name="ent16_ell" type="ellipsoid" pos="0 0 0" size="0.036 0.036 0.036" rgba="0.7479 0.0682 0.1416 1"/>
     </body>
@@ -158,7 +158,7 @@
       <geom name="ent18_box" type="box" pos="0 0 0" size="0.048 0.048 0.053" rgba="0.9636 0.9722 0.8148 1"/>
       <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.048 0.048 0.053" rgba="0.9636 0.9722 0.8148 1"/>
     </body>
-    <body name="ent19" mocap="true" pos="4.1665 1.0783 0.9305" euler="0 0 1.5708">
+    <body name="ent19" mocap="true" pos="4.1665 1.7739 0.9305" euler="0 0 1.5708">
       <geom name="ent19_box" type="box" pos="0 0 0" size="0.1585 0.021 0.0105" rgba="0.6841 0.6529 0.8059 1"/>
       <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.1585 0.021 0.0105" rgba="0.6841 0.6529 0.8059 1"/>
     </body>
@@ -170,11 +170,11 @@
       <geom name="ent21_box" type="box" pos="0 0 -50" size="0.135 0.135 0.016" rgba="0.9578 0.9135 0.8809 1"/>
       <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.135 0.135 0.016" rgba="0.9578 0.9135 0.8809 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="0.518 0.0823 1.2295" euler="0 0 0">
+    <body name="ent22" mocap="true" pos="0.5543 0.939 0.8795" euler="0 0 -1.5708">
       <geom name="ent22_box" type="box" pos="0 0 -50" size="0.0245 0.0245 0.0295" rgba="0.9384 0.8793 0.8368 1"/>
       <geom name="ent22_ell" type="ellipsoid" pos="0 0 0" size="0.0245 0.0245 0.0295" rgba="0.9384 0.8793 0.8368 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="1.264 3.5893 0.7705" euler="0 0 1.5708">
+    <body name="ent23" mocap="true" pos="1.264 2.6107 0.7705" euler="0 0 1.5708">
       <geom name="ent23_box" type="box" pos="0 0 0" size="0.1585 0.021 0.0105" rgba="0.6711 0.624 0.698 1"/>
       <geom name="ent23_ell" type="ellipsoid" pos="0 0 -50" size="0.1585 0.021 0.0105" rgba="0.6711 0.624 0.698 1"/>
     </body>
@@ -186,7 +186,7 @@
       <geom name="ent25_box" type="box" pos="0 0 0" size="0.141 0.0375 0.028" rgba="0.2218 0.3429 0.3722 1"/>
       <geom name="ent25_ell" type="ellipsoid" pos="0 0 -50" size="0.141 0.0375 0.028" rgba="0.2218 0.3429 0.3722 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="4.2165 3.9563 0.953" euler="0 0 1.5708">
+    <body name="ent26" mocap="true" pos="4.2165 4.2437 0.953" euler="0 0 1.5708">
       <geom name="ent26_box" type="box" pos="0 0 -50" size="0.047 0.033 0.033" rgba="0.6607 0.5274 0.2862 1"/>
       <geom name="ent26_ell" type="ellipsoid" pos="0 0 0" size="0.047 0.033 0.033" rgba="0.6607 0.5274 0.2862 1"/>
     </body>
@@ -194,7 +194,7 @@
       <geom name="ent27_box" type="box" pos="0 0 -50" size="0.082 0.082 0.032" rgba="0.3686 0.5476 0.7823 1"/>
       <geom name="ent27_ell" type="ellipsoid" pos="0 0 0" size="0.082 0.082 0.032" rgba="0.3686 0.5476 0.7823 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="0.2047 1.461 0.103" euler="0 0 -1.5708">
+    <body name="ent28" mocap="true" pos="0.2047 0.939 0.923" euler="0 0 -1.5708">
       <geom name="ent28_box" type="box" pos="0 0 -50" size="0.0835 0.0835 0.073" rgba="0.4489 0.6983 0.2772 1"/>
       <geom name="ent28_ell" type="ellipsoid" pos="0 0 0" size="0.0835 0.0835 0.073" rgba="0.4489 0.6983 0.2772 1"/>
     </body>
@@ -210,11 +210,11 @@
       <geom name="ent31_box" type="box" pos="0 0 -50" size="0.089 0.089 0.0345" rgba="0.2832 0.4267 0.7984 1"/>
       <geom name="ent31_ell" type="ellipsoid" pos="0 0 0" size="0.089 0.089 0.0345" rgba="0.2832 0.4267 0.7984 1"/>
     </body>
-    <body name="ent32" mocap="true" pos="2.8403 5.3727 0.0865" euler="0 0 3.1416">
+    <body name="ent32" mocap="true" pos="3 5.3727 0.0865" euler="0 0 3.1416">
       <geom name="ent32_box" type="box" pos="0 0 -50" size="0.0375 0.0375 0.0565" rgba="0.7777 0.9269 0.9459 1"/>
       <geom name="ent32_ell" type="ellipsoid" pos="0 0 0" size="0.0375 0.0375 0.0565" rgba="0.7777 0.9269 0.9459 1"/>
     </body>
-    <body name="ent33" mocap="true" pos="0.5543 1.2 0.099" euler="0 0 -1.5708">
+    <body name="ent33" mocap="true" pos="0.5543 1.461 0.919" euler="0 0 -1.5708">
       <geom name="ent33_box" type="box" pos="0 0 -50" size="0.0785 0.0785 0.069" rgba="0.455 0.7086 0.2203 1"/>
       <geom name="ent33_ell" type="ellipsoid" pos="0 0 0" size="0.0785 0.0785 0.069" rgba="0.455 0.7086 0.2203 1"/>
     </body>
@@ -263,24 +263,24 @@
     <text name="lacma.ent13" data="Drawer"/>
     <text name="lacma.ent14" data="Drawer"/>
     <text name="lacma.ent15" data="Faucet on=ent01 spot=5"/>
-    <text name="lacma.ent16" data="Apple on=ent00 spot=3"/>
+    <text name="lacma.ent16" data="Apple on=ent00 spot=4"/>
     <text name="lacma.ent17" data="Bowl on=ent03 spot=4"/>
     <text name="lacma.ent18" data="Mug on=ent06 spot=5"/>
-    <text name="lacma.ent19" data="Knife on=ent03 spot=2"/>
+    <text name="lacma.ent19" data="Knife on=ent03 spot=1"/>
     <text name="lacma.ent20" data="Potato on=ent04 spot=0"/>
     <text name="lacma.ent21" data="Plate on=ent00 spot=2"/>
-    <text name="lacma.ent22" data="Egg on=ent06 spot=4"/>
-    <text name="lacma.ent23" data="Knife on=ent04 spot=2"/>
+    <text name="lacma.ent22" data="Egg on=ent10 spot=2"/>
+    <text name="lacma.ent23" data="Knife on=ent04 spot=1"/>
     <text name="lacma.ent24" data="Knife on=ent04 spot=5"/>
     <text name="lacma.ent25" data="Ladle on=ent03 spot=0"/>
-    <text name="lacma.ent26" data="Potato on=ent00 spot=0"/>
+    <text name="lacma.ent26" data="Potato on=ent00 spot=1"/>
     <text name="lacma.ent27" data="Bowl on=ent12 spot=0"/>
-    <text name="lacma.ent28" data="Lettuce on=ent10 spot=4"/>
+    <text name="lacma.ent28" data="Lettuce on=ent10 spot=5"/>
     <text name="lacma.ent29" data="Mug on=ent12 spot=4"/>
     <text name="lacma.ent30" data="Pot on=ent02 spot=1"/>
     <text name="lacma.ent31" data="Bowl on=ent04 spot=3"/>
-    <text name="lacma.ent32" data="Cup on=ent12 spot=5"/>
-    <text name="lacma.ent33" data="Lettuce on=ent10 spot=0"/>
+    <text name="lacma.ent32" data="Cup on=ent12 spot=3"/>
+    <text name="lacma.ent33" data="Lettuce on=ent10 spot=1"/>
   </custom>
   <keyframe>
     <key name="start" qpos="0.75 3 3.1416 0 0 0 0 0"/>

@@ -85,7 +85,7 @@
       <geom name="ent10_left" type="box" pos="-0.344 0 0.9" size="0.015 0.3235 0.9" rgba="0.8435 0.8866 0.93 1"/>
       <geom name="ent10_right" type="box" pos="0.344 0 0.9" size="0.015 0.3235 0.9" rgba="0.8435 0.8866 0.93 1"/>
       <geom name="ent10_top" type="box" pos="0 0 1.785" size="0.329 0.2935 0.015" rgba="0.8435 0.8866 0.93 1"/>
-      <geom name="ent10_bottom" type="box" pos="0 0 0.015" size="0.329 0.2935 0.015" rgba="0.8435 0.8866 0.93 1"/>
+      <geom name="ent10_bottom" type="box" pos="0 0 0.835" size="0.329 0.2935 0.015" rgba="0.8435 0.8866 0.93 1"/>
       <geom name="ent10_col" type="box" pos="0 0 0.9" size="0.359 0.3235 0.9" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent10_door" pos="-0.359 0.3235 0">
         <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="43.3" armature="1.0"/>
@@ -170,11 +170,11 @@
       <geom name="ent21_box" type="box" pos="0 0 -50" size="0.1145 0.1145 0.0135" rgba="0.9071 0.8917 0.8781 1"/>
       <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.1145 0.1145 0.0135" rgba="0.9071 0.8917 0.8781 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="4.1 2.9925 0.788" euler="0 0 0">
+    <body name="ent22" mocap="true" pos="3.5973 2.9925 0.788" euler="0 0 0">
       <geom name="ent22_box" type="box" pos="0 0 -50" size="0.023 0.023 0.028" rgba="0.9552 0.9226 0.9151 1"/>
       <geom name="ent22_ell" type="ellipsoid" pos="0 0 0" size="0.023 0.023 0.028" rgba="0.9552 0.9226 0.9151 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="0.1767 2.4 0.103" euler="0 0 -1.5708">
+    <body name="ent23" mocap="true" pos="0.1767 2.4 0.923" euler="0 0 -1.5708">
       <geom name="ent23_box" type="box" pos="0 0 -50" size="0.0835 0.0835 0.073" rgba="0.3218 0.7089 0.3153 1"/>
       <geom name="ent23_ell" type="ellipsoid" pos="0 0 0" size="0.0835 0.0835 0.073" rgba="0.3218 0.7089 0.3153 1"/>
     </body>
@@ -186,7 +186,7 @@
       <geom name="ent25_box" type="box" pos="0 0 -50" size="0.038 0.038 0.057" rgba="0.648 0.8469 0.98 1"/>
       <geom name="ent25_ell" type="ellipsoid" pos="0 0 0" size="0.038 0.038 0.057" rgba="0.648 0.8469 0.98 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="3.5973 2.9925 0.7745" euler="0 0 0">
+    <body name="ent26" mocap="true" pos="4.1 2.9925 0.7745" euler="0 0 0">
       <geom name="ent26_box" type="box" pos="0 0 -50" size="0.119 0.119 0.0145" rgba="0.9333 0.98 0.8771 1"/>
       <geom name="ent26_ell" type="ellipsoid" pos="0 0 0" size="0.119 0.119 0.0145" rgba="0.9333 0.98 0.8771 1"/>
     </body>
@@ -202,7 +202,7 @@
       <geom name="ent29_box" type="box" pos="0 0 0" size="0.161 0.043 0.032" rgba="0.2956 0.3642 0.3624 1"/>
       <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.161 0.043 0.032" rgba="0.2956 0.3642 0.3624 1"/>
     </body>
-    <body name="ent30" mocap="true" pos="2 0.234 1.233" euler="0 0 0">
+    <body name="ent30" mocap="true" pos="1.7327 0.234 1.233" euler="0 0 0">
       <geom name="ent30_box" type="box" pos="0 0 -50" size="0.038 0.038 0.033" rgba="0.8606 0.2174 0.1716 1"/>
       <geom name="ent30_ell" type="ellipsoid" pos="0 0 0" size="0.038 0.038 0.033" rgba="0.8606 0.2174 0.1716 1"/>
     </body>
@@ -218,7 +218,7 @@
       <geom name="ent33_box" type="box" pos="0 0 0" size="0.087 0.0205 0.01" rgba="0.6954 0.7879 0.751 1"/>
       <geom name="ent33_ell" type="ellipsoid" pos="0 0 -50" size="0.087 0.0205 0.01" rgba="0.6954 0.7879 0.751 1"/>
     </body>
-    <body name="ent34" mocap="true" pos="0.4703 2.6193 0.094" euler="0 0 -1.5708">
+    <body name="ent34" mocap="true" pos="0.4703 2.6193 0.914" euler="0 0 -1.5708">
       <geom name="ent34_box" type="box" pos="0 0 -50" size="0.073 0.073 0.064" rgba="0.4742 0.7745 0.3213 1"/>
       <geom name="ent34_ell" type="ellipsoid" pos="0 0 0" size="0.073 0.073 0.064" rgba="0.4742 0.7745 0.3213 1"/>
     </body>
@@ -269,15 +269,15 @@
     <text name="lacma.ent19" data="Knife on=ent04 spot=3"/>
     <text name="lacma.ent20" data="Potato on=ent00 spot=1"/>
     <text name="lacma.ent21" data="Plate on=ent00 spot=5"/>
-    <text name="lacma.ent22" data="Egg on=ent04 spot=0"/>
+    <text name="lacma.ent22" data="Egg on=ent04 spot=1"/>
     <text name="lacma.ent23" data="Lettuce on=ent10 spot=3"/>
     <text name="lacma.ent24" data="SoapBottle on=ent00 spot=3"/>
     <text name="lacma.ent25" data="Cup on=ent06 spot=2"/>
-    <text name="lacma.ent26" data="Plate on=ent04 spot=1"/>
+    <text name="lacma.ent26" data="Plate on=ent04 spot=0"/>
     <text name="lacma.ent27" data="Spoon on=ent03 spot=1"/>
     <text name="lacma.ent28" data="ButterKnife on=ent00 spot=4"/>
     <text name="lacma.ent29" data="Ladle on=ent06 spot=3"/>
-    <text name="lacma.ent30" data="Tomato on=ent06 spot=0"/>
+    <text name="lacma.ent30" data="Tomato on=ent06 spot=1"/>
     <text name="lacma.ent31" data="Kettle on=ent00 spot=2"/>
     <text name="lacma.ent32" data="Kettle on=ent02 spot=3"/>
     <text name="lacma.ent33" data="Spoon on=ent06 spot=5"/>

@@ -85,7 +85,7 @@
       <geom name="ent10_left" type="box" pos="-0.4305 0 0.9" size="0.015 0.401 0.9" rgba="0.9095 0.8279 0.8561 1"/>
       <geom name="ent10_right" type="box" pos="0.4305 0 0.9" size="0.015 0.401 0.9" rgba="0.9095 0.8279 0.8561 1"/>
       <geom name="ent10_top" type="box" pos="0 0 1.785" size="0.4155 0.371 0.015" rgba="0.9095 0.8279 0.8561 1"/>
-      <geom name="ent10_bottom" type="box" pos="0 0 0.015" size="0.4155 0.371 0.015" rgba="0.9095 0.8279 0.8561 1"/>
+      <geom name="ent10_bottom" type="box" pos="0 0 0.835" size="0.4155 0.371 0.015" rgba="0.9095 0.8279 0.8561 1"/>
       <geom name="ent10_col" type="box" pos="0 0 0.9" size="0.4455 0.401 0.9" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent10_door" pos="-0.4455 0.401 0">
         <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="44.98" armature="1.0"/>
@@ -170,11 +170,11 @@
       <geom name="ent21_box" type="box" pos="0 0 -50" size="0.128 0.128 0.0155" rgba="0.98 0.98 0.98 1"/>
       <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.128 0.128 0.0155" rgba="0.98 0.98 0.98 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="4.25 0.2347 1.2325" euler="0 0 0">
+    <body name="ent22" mocap="true" pos="4.25 0.0783 1.2325" euler="0 0 0">
       <geom name="ent22_box" type="box" pos="0 0 -50" size="0.027 0.027 0.0325" rgba="0.8993 0.9218 0.7951 1"/>
       <geom name="ent22_ell" type="ellipsoid" pos="0 0 0" size="0.027 0.027 0.0325" rgba="0.8993 0.9218 0.7951 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="4.25 0.0783 1.2835" euler="0 0 0">
+    <body name="ent23" mocap="true" pos="4.5187 0.2347 1.2835" euler="0 0 0">
       <geom name="ent23_box" type="box" pos="0 0 -50" size="0.0325 0.0325 0.0835" rgba="0.3714 0.7075 0.3374 1"/>
       <geom name="ent23_ell" type="ellipsoid" pos="0 0 0" size="0.0325 0.0325 0.0835" rgba="0.3714 0.7075 0.3374 1"/>
     </body>
@@ -186,7 +186,7 @@
       <geom name="ent25_box" type="box" pos="0 0 -50" size="0.0255 0.0255 0.0515" rgba="0.9261 0.9755 0.98 1"/>
       <geom name="ent25_ell" type="ellipsoid" pos="0 0 0" size="0.0255 0.0255 0.0515" rgba="0.9261 0.9755 0.98 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="4.5187 0.2347 1.2855" euler="0 0 0">
+    <body name="ent26" mocap="true" pos="3.9813 0.2347 1.2855" euler="0 0 0">
       <geom name="ent26_box" type="box" pos="0 0 -50" size="0.0335 0.0335 0.0855" rgba="0.4052 0.7122 0.3546 1"/>
       <geom name="ent26_ell" type="ellipsoid" pos="0 0 0" size="0.0335 0.0335 0.0855" rgba="0.4052 0.7122 0.3546 1"/>
     </body>
@@ -194,7 +194,7 @@
       <geom name="ent27_box" type="box" pos="0 0 -50" size="0.0415 0.0415 0.1555" rgba="0.1425 0.3836 0.1568 1"/>
       <geom name="ent27_ell" type="ellipsoid" pos="0 0 0" size="0.0415 0.0415 0.1555" rgba="0.1425 0.3836 0.1568 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="2.2202 2.1933 0.771" euler="0 0 1.5708">
+    <body name="ent28" mocap="true" pos="2.2202 3.1067 0.771" euler="0 0 1.5708">
       <geom name="ent28_box" type="box" pos="0 0 0" size="0.163 0.0435 0.011" rgba="0.2359 0.1314 0.2404 1"/>
       <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.163 0.0435 0.011" rgba="0.2359 0.1314 0.2404 1"/>
     </body>
@@ -202,7 +202,7 @@
       <geom name="ent29_box" type="box" pos="0 0 0" size="0.152 0.0405 0.01" rgba="0.2396 0.1702 0.2111 1"/>
       <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.152 0.0405 0.01" rgba="0.2396 0.1702 0.2111 1"/>
     </body>
-    <body name="ent30" mocap="true" pos="1.7798 3.1067 0.804" euler="0 0 1.5708">
+    <body name="ent30" mocap="true" pos="2.2202 2.1933 0.804" euler="0 0 1.5708">
       <geom name="ent30_box" type="box" pos="0 0 -50" size="0.044 0.044 0.044" rgba="0.8651 0.1397 0.1502 1"/>
       <geom name="ent30_ell" type="ellipsoid" pos="0 0 0" size="0.044 0.044 0.044" rgba="0.8651 0.1397 0.1502 1"/>
     </body>
@@ -214,7 +214,7 @@
       <geom name="ent32_box" type="box" pos="0 0 0" size="0.081 0.0135 0.009" rgba="0.7326 0.7498 0.7276 1"/>
       <geom name="ent32_ell" type="ellipsoid" pos="0 0 -50" size="0.081 0.0135 0.009" rgba="0.7326 0.7498 0.7276 1"/>
     </body>
-    <body name="ent33" mocap="true" pos="2.2202 3.1067 0.767" euler="0 0 1.5708">
+    <body name="ent33" mocap="true" pos="2.2202 2.65 0.767" euler="0 0 1.5708">
       <geom name="ent33_box" type="box" pos="0 0 0" size="0.096 0.0145 0.007" rgba="0.8199 0.7358 0.7997 1"/>
       <geom name="ent33_ell" type="ellipsoid" pos="0 0 -50" size="0.096 0.0145 0.007" rgba="0.8199 0.7358 0.7997 1"/>
     </body>
@@ -226,15 +226,15 @@
       <geom name="ent35_box" type="box" pos="0 0 0" size="0.081 0.0135 0.009" rgba="0.693 0.7051 0.8488 1"/>
       <geom name="ent35_ell" type="ellipsoid" pos="0 0 -50" size="0.081 0.0135 0.009" rgba="0.693 0.7051 0.8488 1"/>
     </body>
-    <body name="ent36" mocap="true" pos="1.7798 2.1933 0.788" euler="0 0 1.5708">
+    <body name="ent36" mocap="true" pos="1.7798 3.1067 0.788" euler="0 0 1.5708">
       <geom name="ent36_box" type="box" pos="0 0 0" size="0.14 0.0375 0.028" rgba="0.3236 0.3763 0.3612 1"/>
       <geom name="ent36_ell" type="ellipsoid" pos="0 0 -50" size="0.14 0.0375 0.028" rgba="0.3236 0.3763 0.3612 1"/>
     </body>
-    <body name="ent37" mocap="true" pos="3.9813 0.2347 1.2475" euler="0 0 0">
+    <body name="ent37" mocap="true" pos="4.25 0.2347 1.2475" euler="0 0 0">
       <geom name="ent37_box" type="box" pos="0 0 -50" size="0.024 0.024 0.0475" rgba="0.8821 0.9389 0.9441 1"/>
       <geom name="ent37_ell" type="ellipsoid" pos="0 0 0" size="0.024 0.024 0.0475" rgba="0.8821 0.9389 0.9441 1"/>
     </body>
-    <body name="ent38" mocap="true" pos="2.2202 2.65 0.805" euler="0 0 1.5708">
+    <body name="ent38" mocap="true" pos="1.7798 2.1933 0.805" euler="0 0 1.5708">
       <geom name="ent38_box" type="box" pos="0 0 -50" size="0.0225 0.0225 0.045" rgba="0.9113 0.9546 0.98 1"/>
       <geom name="ent38_ell" type="ellipsoid" pos="0 0 0" size="0.0225 0.0225 0.045" rgba="0.9113 0.9546 0.98 1"/>
     </body>
@@ -269,23 +269,23 @@
     <text name="lacma.ent19" data="Knife on=ent00 spot=3"/>
     <text name="lacma.ent20" data="Potato on=ent06 spot=4"/>
     <text name="lacma.ent21" data="Plate on=ent00 spot=4"/>
-    <text name="lacma.ent22" data="Egg on=ent06 spot=0"/>
-    <text name="lacma.ent23" data="SoapBottle on=ent06 spot=3"/>
+    <text name="lacma.ent22" data="Egg on=ent06 spot=3"/>
+    <text name="lacma.ent23" data="SoapBottle on=ent06 spot=2"/>
     <text name="lacma.ent24" data="ButterKnife on=ent03 spot=0"/>
     <text name="lacma.ent25" data="SaltShaker on=ent06 spot=5"/>
-    <text name="lacma.ent26" data="SoapBottle on=ent06 spot=2"/>
+    <text name="lacma.ent26" data="SoapBottle on=ent06 spot=1"/>
     <text name="lacma.ent27" data="WineBottle on=ent03 spot=4"/>
-    <text name="lacma.ent28" data="Spatula on=ent04 spot=4"/>
+    <text name="lacma.ent28" data="Spatula on=ent04 spot=5"/>
     <text name="lacma.ent29" data="Spatula on=ent03 spot=3"/>
-    <text name="lacma.ent30" data="Apple on=ent04 spot=2"/>
+    <text name="lacma.ent30" data="Apple on=ent04 spot=4"/>
     <text name="lacma.ent31" data="Bowl on=ent03 spot=1"/>
     <text name="lacma.ent32" data="Fork on=ent00 spot=0"/>
-    <text name="lacma.ent33" data="ButterKnife on=ent04 spot=5"/>
+    <text name="lacma.ent33" data="ButterKnife on=ent04 spot=3"/>
     <text name="lacma.ent34" data="Egg on=ent03 spot=5"/>
     <text name="lacma.ent35" data="Fork on=ent13 spot=1"/>
-    <text name="lacma.ent36" data="Ladle on=ent04 spot=1"/>
-    <text name="lacma.ent37" data="SaltShaker on=ent06 spot=1"/>
-    <text name="lacma.ent38" data="SaltShaker on=ent04 spot=3"/>
+    <text name="lacma.ent36" data="Ladle on=ent04 spot=2"/>
+    <text name="lacma.ent37" data="SaltShaker on=ent06 spot=0"/>
+    <text name="lacma.ent38" data="SaltShaker on=ent04 spot=1"/>
   </custom>
   <keyframe>
     <key name="start" qpos="5.5 1.25 1.5708 0 0 0 0 0"/>

@@ -85,7 +85,7 @@
       <geom name="ent10_left" type="box" pos="-0.345 0 0.9" size="0.015 0.324 0.9" rgba="0.825 0.9353 0.98 1"/>
       <geom name="ent10_right" type="box" pos="0.345 0 0.9" size="0.015 0.324 0.9" rgba="0.825 0.9353 0.98 1"/>
       <geom name="ent10_top" type="box" pos="0 0 1.785" size="0.33 0.294 0.015" rgba="0.825 0.9353 0.98 1"/>
-      <geom name="ent10_bottom" type="box" pos="0 0 0.015" size="0.33 0.294 0.015" rgba="0.825 0.9353 0.98 1"/>
+      <geom name="ent10_bottom" type="box" pos="0 0 0.835" size="0.33 0.294 0.015" rgba="0.825 0.9353 0.98 1"/>
       <geom name="ent10_col" type="box" pos="0 0 0.9" size="0.36 0.324 0.9" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent10_door" pos="-0.36 0.324 0">
         <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="43.32" armature="1.0"/>
@@ -146,7 +146,7 @@
       <geom name="ent15_box" type="box" pos="0 0 0" size="0.042 0.105 0.1575" rgba="0.8205 0.7082 0.8586 1"/>
       <geom name="ent15_ell" type="ellipsoid" pos="0 0 -50" size="0.042 0.105 0.1575" rgba="0.8205 0.7082 0.8586 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="5.346 2.85 0.9615" euler="0 0 1.5708">
+    <body name="ent16" mocap="true" pos="5.346 2.241 0.9615" euler="0 0 1.5708">
       <geom name="ent16_box" type="box" pos="0 0 -50" size="0.0415 0.0415 0.0415" rgba="0.7733 0.1276 0.133 1"/>
       <geom name="ent16_ell" type="ellipsoid" pos="0 0 0" size="0.0415 0.0415 0.0415" rgba="0.7733 0.1276 0.133 1"/>
     </body>
@@ -170,7 +170,7 @@
       <geom name="ent21_box" type="box" pos="0 0 -50" size="0.123 0.123 0.015" rgba="0.8898 0.9246 0.98 1"/>
       <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.123 0.123 0.015" rgba="0.8898 0.9246 0.98 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="5.038 2.241 0.9525" euler="0 0 1.5708">
+    <body name="ent22" mocap="true" pos="2.8 2.8528 0.7925" euler="0 0 0">
       <geom name="ent22_box" type="box" pos="0 0 -50" size="0.027 0.027 0.0325" rgba="0.9393 0.9609 0.7787 1"/>
       <geom name="ent22_ell" type="ellipsoid" pos="0 0 0" size="0.027 0.027 0.0325" rgba="0.9393 0.9609 0.7787 1"/>
     </body>
@@ -182,7 +182,7 @@
       <geom name="ent24_box" type="box" pos="0 0 0" size="0.1355 0.065 0.065" rgba="0.7749 0.5858 0.4085 1"/>
       <geom name="ent24_ell" type="ellipsoid" pos="0 0 -50" size="0.1355 0.065 0.065" rgba="0.7749 0.5858 0.4085 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="2.276 2.3472 0.825" euler="0 0 0">
+    <body name="ent25" mocap="true" pos="3.9607 0.2723 1.265" euler="0 0 0">
       <geom name="ent25_box" type="box" pos="0 0 -50" size="0.0745 0.0745 0.065" rgba="0.4143 0.7734 0.2368 1"/>
       <geom name="ent25_ell" type="ellipsoid" pos="0 0 0" size="0.0745 0.0745 0.065" rgba="0.4143 0.7734 0.2368 1"/>
     </body>
@@ -190,7 +190,7 @@
       <geom name="ent26_box" type="box" pos="0 0 0" size="0.053 0.053 0.0585" rgba="0.9528 0.8531 0.8098 1"/>
       <geom name="ent26_ell" type="ellipsoid" pos="0 0 -50" size="0.053 0.053 0.0585" rgba="0.9528 0.8531 0.8098 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="0.6733 0.233 0.821" euler="0 0 0">
+    <body name="ent27" mocap="true" pos="1.2267 0.233 0.821" euler="0 0 0">
       <geom name="ent27_box" type="box" pos="0 0 0" size="0.0525 0.0365 0.021" rgba="0.98 0.8881 0.126 1"/>
       <geom name="ent27_ell" type="ellipsoid" pos="0 0 -50" size="0.0525 0.0365 0.021" rgba="0.98 0.8881 0.126 1"/>
     </body>
@@ -263,18 +263,18 @@
     <text name="lacma.ent13" data="Drawer"/>
     <text name="lacma.ent14" data="Drawer"/>
     <text name="lacma.ent15" data="Faucet on=ent01 spot=1"/>
-    <text name="lacma.ent16" data="Apple on=ent03 spot=3"/>
+    <text name="lacma.ent16" data="Apple on=ent03 spot=4"/>
     <text name="lacma.ent17" data="Bowl on=ent06 spot=0"/>
     <text name="lacma.ent18" data="Mug on=ent04 spot=2"/>
     <text name="lacma.ent19" data="Knife on=ent00 spot=0"/>
     <text name="lacma.ent20" data="Potato on=ent03 spot=0"/>
     <text name="lacma.ent21" data="Plate on=ent00 spot=4"/>
-    <text name="lacma.ent22" data="Egg on=ent03 spot=1"/>
+    <text name="lacma.ent22" data="Egg on=ent04 spot=0"/>
     <text name="lacma.ent23" data="Plate on=ent04 spot=5"/>
     <text name="lacma.ent24" data="Bread on=ent06 spot=1"/>
-    <text name="lacma.ent25" data="Lettuce on=ent04 spot=4"/>
+    <text name="lacma.ent25" data="Lettuce on=ent06 spot=2"/>
     <text name="lacma.ent26" data="Mug on=ent12 spot=1"/>
-    <text name="lacma.ent27" data="DishSponge on=ent01 spot=4"/>
+    <text name="lacma.ent27" data="DishSponge on=ent01 spot=5"/>
     <text name="lacma.ent28" data="ButterKnife on=ent04 spot=3"/>
     <text name="lacma.ent29" data="PepperShaker on=ent06 spot=3"/>
     <text name="lacma.ent30" data="PepperShaker on=ent00 spot=3"/>

@@ -85,7 +85,7 @@
       <geom name="ent10_left" type="box" pos="-0.413 0 0.9" size="0.015 0.385 0.9" rgba="0.9075 0.9191 0.98 1"/>
       <geom name="ent10_right" type="box" pos="0.413 0 0.9" size="0.015 0.385 0.9" rgba="0.9075 0.9191 0.98 1"/>
       <geom name="ent10_top" type="box" pos="0 0 1.785" size="0.398 0.355 0.015" rgba="0.9075 0.9191 0.98 1"/>
-      <geom name="ent10_bottom" type="box" pos="0 0 0.015" size="0.398 0.355 0.015" rgba="0.9075 0.9191 0.98 1"/>
+      <geom name="ent10_bottom" type="box" pos="0 0 0.835" size="0.398 0.355 0.015" rgba="0.9075 0.9191 0.98 1"/>
       <geom name="ent10_col" type="box" pos="0 0 0.9" size="0.428 0.385 0.9" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent10_door" pos="-0.428 0.385 0">
         <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="44.62" armature="1.0"/>
@@ -170,7 +170,7 @@
       <geom name="ent21_box" type="box" pos="0 0 -50" size="0.1215 0.1215 0.0145" rgba="0.8975 0.8846 0.98 1"/>
       <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.1215 0.1215 0.0145" rgba="0.8975 0.8846 0.98 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="1.8575 2.35 0.788" euler="0 0 1.5708">
+    <body name="ent22" mocap="true" pos="1.8575 2.7497 0.788" euler="0 0 1.5708">
       <geom name="ent22_box" type="box" pos="0 0 -50" size="0.023 0.023 0.028" rgba="0.98 0.98 0.9066 1"/>
       <geom name="ent22_ell" type="ellipsoid" pos="0 0 0" size="0.023 0.023 0.028" rgba="0.98 0.98 0.9066 1"/>
     </body>
@@ -178,7 +178,7 @@
       <geom name="ent23_box" type="box" pos="0 0 -50" size="0.0365 0.0365 0.094" rgba="0.4119 0.6708 0.439 1"/>
       <geom name="ent23_ell" type="ellipsoid" pos="0 0 0" size="0.0365 0.0365 0.094" rgba="0.4119 0.6708 0.439 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="2.2425 2.35 0.797" euler="0 0 1.5708">
+    <body name="ent24" mocap="true" pos="0.5625 1.9153 0.887" euler="0 0 -1.5708">
       <geom name="ent24_box" type="box" pos="0 0 -50" size="0.037 0.037 0.037" rgba="0.8719 0.1383 0.1401 1"/>
       <geom name="ent24_ell" type="ellipsoid" pos="0 0 0" size="0.037 0.037 0.037" rgba="0.8719 0.1383 0.1401 1"/>
     </body>
@@ -198,7 +198,7 @@
       <geom name="ent28_box" type="box" pos="0 0 0" size="0.0485 0.034 0.0195" rgba="0.8856 0.8131 0.1552 1"/>
       <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.0485 0.034 0.0195" rgba="0.8856 0.8131 0.1552 1"/>
     </body>
-    <body name="ent29" mocap="true" pos="1.8575 1.9503 0.767" euler="0 0 1.5708">
+    <body name="ent29" mocap="true" pos="1.8575 2.35 0.767" euler="0 0 1.5708">
       <geom name="ent29_box" type="box" pos="0 0 0" size="0.0955 0.0145 0.007" rgba="0.7872 0.8298 0.8787 1"/>
       <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.0955 0.0145 0.007" rgba="0.7872 0.8298 0.8787 1"/>
     </body>
@@ -206,15 +206,15 @@
       <geom name="ent30_box" type="box" pos="0 0 -50" size="0.0875 0.0875 0.034" rgba="0.3159 0.4873 0.7935 1"/>
       <geom name="ent30_ell" type="ellipsoid" pos="0 0 0" size="0.0875 0.0875 0.034" rgba="0.3159 0.4873 0.7935 1"/>
     </body>
-    <body name="ent31" mocap="true" pos="0.3772 2.711 0.096" euler="0 0 -1.5708">
+    <body name="ent31" mocap="true" pos="0.3772 2.9 0.096" euler="0 0 -1.5708">
       <geom name="ent31_box" type="box" pos="0 0 -50" size="0.044 0.044 0.066" rgba="0.6835 0.8282 0.98 1"/>
       <geom name="ent31_ell" type="ellipsoid" pos="0 0 0" size="0.044 0.044 0.066" rgba="0.6835 0.8282 0.98 1"/>
     </body>
-    <body name="ent32" mocap="true" pos="0.5625 1.3847 0.0945" euler="0 0 -1.5708">
+    <body name="ent32" mocap="true" pos="0.2075 1.3847 0.9145" euler="0 0 -1.5708">
       <geom name="ent32_box" type="box" pos="0 0 -50" size="0.0735 0.0735 0.0645" rgba="0.3844 0.7356 0.3576 1"/>
       <geom name="ent32_ell" type="ellipsoid" pos="0 0 0" size="0.0735 0.0735 0.0645" rgba="0.3844 0.7356 0.3576 1"/>
     </body>
-    <body name="ent33" mocap="true" pos="1.8575 2.7497 0.7985" euler="0 0 1.5708">
+    <body name="ent33" mocap="true" pos="1.8575 1.9503 0.7985" euler="0 0 1.5708">
       <geom name="ent33_box" type="box" pos="0 0 -50" size="0.099 0.099 0.0385" rgba="0.3201 0.4671 0.7961 1"/>
       <geom name="ent33_ell" type="ellipsoid" pos="0 0 0" size="0.099 0.099 0.0385" rgba="0.3201 0.4671 0.7961 1"/>
     </body>
@@ -268,18 +268,18 @@
     <text name="lacma.ent19" data="Knife on=ent04 spot=4"/>
     <text name="lacma.ent20" data="Potato on=ent00 spot=2"/>
     <text name="lacma.ent21" data="Plate on=ent03 spot=2"/>
-    <text name="lacma.ent22" data="Egg on=ent04 spot=0"/>
+    <text name="lacma.ent22" data="Egg on=ent04 spot=2"/>
     <text name="lacma.ent23" data="SoapBottle on=ent03 spot=1"/>
-    <text name="lacma.ent24" data="Apple on=ent04 spot=3"/>
+    <text name="lacma.ent24" data="Apple on=ent10 spot=1"/>
     <text name="lacma.ent25" data="Fork on=ent03 spot=4"/>
     <text name="lacma.ent26" data="Tomato on=ent03 spot=0"/>
     <text name="lacma.ent27" data="Pot on=ent03 spot=3"/>
     <text name="lacma.ent28" data="DishSponge on=ent00 spot=0"/>
-    <text name="lacma.ent29" data="ButterKnife on=ent04 spot=1"/>
+    <text name="lacma.ent29" data="ButterKnife on=ent04 spot=0"/>
     <text name="lacma.ent30" data="Bowl on=ent03 spot=5"/>
-    <text name="lacma.ent31" data="Cup on=ent12 spot=2"/>
-    <text name="lacma.ent32" data="Lettuce on=ent10 spot=2"/>
-    <text name="lacma.ent33" data="Bowl on=ent04 spot=2"/>
+    <text name="lacma.ent31" data="Cup on=ent12 spot=0"/>
+    <text name="lacma.ent32" data="Lettuce on=ent10 spot=5"/>
+    <text name="lacma.ent33" data="Bowl on=ent04 spot=1"/>
   </custom>
   <keyframe>
     <key name="start" qpos="1 1 1.5708 0 0 0 0 0"/>

@@ -85,7 +85,7 @@
       <geom name="ent10_left" type="box" pos="-0.398 0 0.9" size="0.015 0.3715 0.9" rgba="0.852 0.8892 0.8867 1"/>
       <geom name="ent10_right" type="box" pos="0.398 0 0.9" size="0.015 0.3715 0.9" rgba="0.852 0.8892 0.8867 1"/>
       <geom name="ent10_top" type="box" pos="0 0 1.785" size="0.383 0.3415 0.015" rgba="0.852 0.8892 0.8867 1"/>
-      <geom name="ent10_bottom" type="box" pos="0 0 0.015" size="0.383 0.3415 0.015" rgba="0.852 0.8892 0.8867 1"/>
+      <geom name="ent10_bottom" type="box" pos="0 0 0.835" size="0.383 0.3415 0.015" rgba="0.852 0.8892 0.8867 1"/>
       <geom name="ent10_col" type="box" pos="0 0 0.9" size="0.413 0.3715 0.9" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent10_door" pos="-0.413 0.3715 0">
         <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="44.32" armature="1.0"/>
@@ -170,7 +170,7 @@
       <geom name="ent21_box" type="box" pos="0 0 -50" size="0.117 0.117 0.014" rgba="0.9696 0.8997 0.98 1"/>
       <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.117 0.117 0.014" rgba="0.9696 0.8997 0.98 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="5.9055 1.6969 0.952" euler="0 0 1.5708">
+    <body name="ent22" mocap="true" pos="5.9055 2.0907 0.952" euler="0 0 1.5708">
       <geom name="ent22_box" type="box" pos="0 0 -50" size="0.0265 0.0265 0.032" rgba="0.9329 0.9386 0.9261 1"/>
       <geom name="ent22_ell" type="ellipsoid" pos="0 0 0" size="0.0265 0.0265 0.032" rgba="0.9329 0.9386 0.9261 1"/>
     </body>
@@ -178,7 +178,7 @@
       <geom name="ent23_box" type="box" pos="0 0 -50" size="0.0225 0.0225 0.0455" rgba="0.9173 0.98 0.9613 1"/>
       <geom name="ent23_ell" type="ellipsoid" pos="0 0 0" size="0.0225 0.0225 0.0455" rgba="0.9173 0.98 0.9613 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="0.5423 4.1553 0.098" euler="0 0 -1.5708">
+    <body name="ent24" mocap="true" pos="0.2007 3.9 0.918" euler="0 0 -1.5708">
       <geom name="ent24_box" type="box" pos="0 0 -50" size="0.078 0.078 0.068" rgba="0.4184 0.6867 0.2324 1"/>
       <geom name="ent24_ell" type="ellipsoid" pos="0 0 0" size="0.078 0.078 0.068" rgba="0.4184 0.6867 0.2324 1"/>
     </body>
@@ -186,15 +186,15 @@
       <geom name="ent25_box" type="box" pos="0 0 0" size="0.049 0.0345 0.0195" rgba="0.98 0.8305 0.2492 1"/>
       <geom name="ent25_ell" type="ellipsoid" pos="0 0 -50" size="0.049 0.0345 0.0195" rgba="0.98 0.8305 0.2492 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="3.3945 2.7 0.8335" euler="0 0 1.5708">
+    <body name="ent26" mocap="true" pos="0.5423 3.6447 0.9235" euler="0 0 -1.5708">
       <geom name="ent26_box" type="box" pos="0 0 -50" size="0.084 0.084 0.0735" rgba="0.4166 0.7431 0.3108 1"/>
       <geom name="ent26_ell" type="ellipsoid" pos="0 0 0" size="0.084 0.084 0.0735" rgba="0.4166 0.7431 0.3108 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="5.9055 2.0907 0.9295" euler="0 0 1.5708">
+    <body name="ent27" mocap="true" pos="5.9055 1.6969 0.9295" euler="0 0 1.5708">
       <geom name="ent27_box" type="box" pos="0 0 0" size="0.141 0.0375 0.0095" rgba="0.1678 0.1581 0.2791 1"/>
       <geom name="ent27_ell" type="ellipsoid" pos="0 0 -50" size="0.141 0.0375 0.0095" rgba="0.1678 0.1581 0.2791 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="2.9055 2.193 0.7695" euler="0 0 1.5708">
+    <body name="ent28" mocap="true" pos="2.9055 3.207 0.7695" euler="0 0 1.5708">
       <geom name="ent28_box" type="box" pos="0 0 0" size="0.146 0.0195 0.0095" rgba="0.77 0.7685 0.8039 1"/>
       <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.146 0.0195 0.0095" rgba="0.77 0.7685 0.8039 1"/>
     </body>
@@ -210,7 +210,7 @@
       <geom name="ent31_box" type="box" pos="0 0 -50" size="0.0775 0.0775 0.068" rgba="0.379 0.702 0.2444 1"/>
       <geom name="ent31_ell" type="ellipsoid" pos="0 0 0" size="0.0775 0.0775 0.068" rgba="0.379 0.702 0.2444 1"/>
     </body>
-    <body name="ent32" mocap="true" pos="2.9055 3.207 0.7705" euler="0 0 1.5708">
+    <body name="ent32" mocap="true" pos="3.3945 2.7 0.7705" euler="0 0 1.5708">
       <geom name="ent32_box" type="box" pos="0 0 0" size="0.1605 0.0215 0.0105" rgba="0.6745 0.7296 0.6706 1"/>
       <geom name="ent32_ell" type="ellipsoid" pos="0 0 -50" size="0.1605 0.0215 0.0105" rgba="0.6745 0.7296 0.6706 1"/>
     </body>
@@ -226,13 +226,13 @@
       <geom name="ent35_box" type="box" pos="0 0 0" size="0.053 0.037 0.021" rgba="0.959 0.8911 0.2466 1"/>
       <geom name="ent35_ell" type="ellipsoid" pos="0 0 -50" size="0.053 0.037 0.021" rgba="0.959 0.8911 0.2466 1"/>
     </body>
-    <body name="ent36" mocap="true" pos="0.149 2.7057 0.0615" euler="0 0 -1.5708">
-      <geom name="ent36_box" type="box" pos="0 0 -50" size="0.0815 0.0815 0.0315" rgba="0.2676 0.4477 0.8173 1"/>
-      <geom name="ent36_ell" type="ellipsoid" pos="0 0 0" size="0.0815 0.0815 0.0315" rgba="0.2676 0.4477 0.8173 1"/>
+    <body name="ent36" mocap="true" pos="2.9055 2.193 0.8065" euler="0 0 1.5708">
+      <geom name="ent36_box" type="box" pos="0 0 -50" size="0.023 0.023 0.0465" rgba="0.0863 0.0449 0.0488 1"/>
+      <geom name="ent36_ell" type="ellipsoid" pos="0 0 0" size="0.023 0.023 0.0465" rgba="0.0863 0.0449 0.0488 1"/>
     </body>
-    <body name="ent37" mocap="true" pos="0 0 -50" euler="0 0 0">
-      <geom name="ent37_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
-      <geom name="ent37_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+    <body name="ent37" mocap="true" pos="0.387 2.7057 0.0625" euler="0 0 -1.5708">
+      <geom name="ent37_box" type="box" pos="0 0 -50" size="0.084 0.084 0.0325" rgba="0.2883 0.4725 0.8189 1"/>
+      <geom name="ent37_ell" type="ellipsoid" pos="0 0 0" size="0.084 0.084 0.0325" rgba="0.2883 0.4725 0.8189 1"/>
     </body>
     <body name="ent38" mocap="true" pos="0 0 -50" euler="0 0 0">
       <geom name="ent38_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
@@ -268,23 +268,24 @@
     <text name="lacma.ent19" data="Knife on=ent04 spot=0"/>
     <text name="lacma.ent20" data="Potato on=ent03 spot=3"/>
     <text name="lacma.ent21" data="Plate on=ent00 spot=2"/>
-    <text name="lacma.ent22" data="Egg on=ent00 spot=1"/>
+    <text name="lacma.ent22" data="Egg on=ent00 spot=3"/>
     <text name="lacma.ent23" data="SaltShaker on=ent04 spot=5"/>
-    <text name="lacma.ent24" data="Lettuce on=ent10 spot=1"/>
+    <text name="lacma.ent24" data="Lettuce on=ent10 spot=3"/>
     <text name="lacma.ent25" data="DishSponge on=ent01 spot=1"/>
-    <text name="lacma.ent26" data="Lettuce on=ent04 spot=3"/>
-    <text name="lacma.ent27" data="Spatula on=ent00 spot=3"/>
-    <text name="lacma.ent28" data="Knife on=ent04 spot=1"/>
+    <text name="lacma.ent26" data="Lettuce on=ent10 spot=2"/>
+    <text name="lacma.ent27" data="Spatula on=ent00 spot=1"/>
+    <text name="lacma.ent28" data="Knife on=ent04 spot=2"/>
     <text name="lacma.ent29" data="Spatula on=ent00 spot=0"/>
     <text name="lacma.ent30" data="Egg on=ent00 spot=4"/>
     <text name="lacma.ent31" data="Lettuce on=ent03 spot=1"/>
-    <text name="lacma.ent32" data="Knife on=ent04 spot=2"/>
+    <text name="lacma.ent32" data="Knife on=ent04 spot=3"/>
     <text name="lacma.ent33" data="Fork on=ent13 spot=3"/>
     <text name="lacma.ent34" data="Bowl on=ent03 spot=4"/>
     <text name="lacma.ent35" data="DishSponge on=ent01 spot=4"/>
-    <text name="lacma.ent36" data="Bowl on=ent12 spot=5"/>
+    <text name="lacma.ent36" data="PepperShaker on=ent04 spot=1"/>
+    <text name="lacma.ent37" data="Bowl on=ent12 spot=2"/>
   </custom>
   <keyframe>
-    <key name="start" qpos="1.5 3.25 3.1416 0 0 0 0 0"/>
+    <key name="start" qpos="2 1.75 4.7124 0 0 0 0 0"/>
   </keyframe>
 </mujoco>

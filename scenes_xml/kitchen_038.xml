@@ -85,7 +85,7 @@
       <geom name="ent10_left" type="box" pos="-0.391 0 0.9" size="0.015 0.3655 0.9" rgba="0.8549 0.9503 0.974 1"/>
       <geom name="ent10_right" type="box" pos="0.391 0 0.9" size="0.015 0.3655 0.9" rgba="0.8549 0.9503 0.974 1"/>
       <geom name="ent10_top" type="box" pos="0 0 1.785" size="0.376 0.3355 0.015" rgba="0.8549 0.9503 0.974 1"/>
-      <geom name="ent10_bottom" type="box" pos="0 0 0.015" size="0.376 0.3355 0.015" rgba="0.8549 0.9503 0.974 1"/>
+      <geom name="ent10_bottom" type="box" pos="0 0 0.835" size="0.376 0.3355 0.015" rgba="0.8549 0.9503 0.974 1"/>
       <geom name="ent10_col" type="box" pos="0 0 0.9" size="0.406 0.3655 0.9" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent10_door" pos="-0.406 0.3655 0">
         <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="44.18" armature="1.0"/>
@@ -146,11 +146,11 @@
       <geom name="ent15_box" type="box" pos="0 0 0" size="0.0415 0.104 0.156" rgba="0.7441 0.7874 0.7229 1"/>
       <geom name="ent15_ell" type="ellipsoid" pos="0 0 -50" size="0.0415 0.104 0.156" rgba="0.7441 0.7874 0.7229 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="2.5533 2.8253 0.7975" euler="0 0 1.5708">
+    <body name="ent16" mocap="true" pos="3.1007 4.7167 0.8875" euler="0 0 3.1416">
       <geom name="ent16_box" type="box" pos="0 0 -50" size="0.0375 0.0375 0.0375" rgba="0.7488 0.1318 0.0677 1"/>
       <geom name="ent16_ell" type="ellipsoid" pos="0 0 0" size="0.0375 0.0375 0.0375" rgba="0.7488 0.1318 0.0677 1"/>
     </body>
-    <body name="ent17" mocap="true" pos="2.0467 2.8253 0.7965" euler="0 0 1.5708">
+    <body name="ent17" mocap="true" pos="2.5533 2.3 0.7965" euler="0 0 1.5708">
       <geom name="ent17_box" type="box" pos="0 0 -50" size="0.0935 0.0935 0.0365" rgba="0.2779 0.4476 0.8406 1"/>
       <geom name="ent17_ell" type="ellipsoid" pos="0 0 0" size="0.0935 0.0935 0.0365" rgba="0.2779 0.4476 0.8406 1"/>
     </body>
@@ -158,11 +158,11 @@
       <geom name="ent18_box" type="box" pos="0 0 0" size="0.0495 0.0495 0.0545" rgba="0.9502 0.8753 0.886 1"/>
       <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.0495 0.0495 0.0545" rgba="0.9502 0.8753 0.886 1"/>
     </body>
-    <body name="ent19" mocap="true" pos="2.5533 1.7747 0.7695" euler="0 0 1.5708">
+    <body name="ent19" mocap="true" pos="2.5533 2.8253 0.7695" euler="0 0 1.5708">
       <geom name="ent19_box" type="box" pos="0 0 0" size="0.141 0.019 0.0095" rgba="0.6961 0.6369 0.7444 1"/>
       <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.141 0.019 0.0095" rgba="0.6961 0.6369 0.7444 1"/>
     </body>
-    <body name="ent20" mocap="true" pos="0.5175 3.7 0.955" euler="0 0 -1.5708">
+    <body name="ent20" mocap="true" pos="0.5175 4.3173 0.955" euler="0 0 -1.5708">
       <geom name="ent20_box" type="box" pos="0 0 -50" size="0.0505 0.035 0.035" rgba="0.5568 0.5298 0.2773 1"/>
       <geom name="ent20_ell" type="ellipsoid" pos="0 0 0" size="0.0505 0.035 0.035" rgba="0.5568 0.5298 0.2773 1"/>
     </body>
@@ -170,19 +170,19 @@
       <geom name="ent21_box" type="box" pos="0 0 -50" size="0.135 0.135 0.016" rgba="0.877 0.98 0.9392 1"/>
       <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.135 0.135 0.016" rgba="0.877 0.98 0.9392 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="3.1007 5.0523 0.062" euler="0 0 3.1416">
+    <body name="ent22" mocap="true" pos="2.5993 5.0523 0.882" euler="0 0 3.1416">
       <geom name="ent22_box" type="box" pos="0 0 -50" size="0.0265 0.0265 0.032" rgba="0.9202 0.9448 0.9024 1"/>
       <geom name="ent22_ell" type="ellipsoid" pos="0 0 0" size="0.0265 0.0265 0.032" rgba="0.9202 0.9448 0.9024 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="2.269 0.332 0.975" euler="0 0 0">
+    <body name="ent23" mocap="true" pos="1.915 0.332 0.975" euler="0 0 0">
       <geom name="ent23_box" type="box" pos="0 0 -50" size="0.0275 0.0275 0.055" rgba="0.98 0.9401 0.9628 1"/>
       <geom name="ent23_ell" type="ellipsoid" pos="0 0 0" size="0.0275 0.0275 0.055" rgba="0.98 0.9401 0.9628 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="0.5175 4.3173 1.013" euler="0 0 -1.5708">
+    <body name="ent24" mocap="true" pos="0.5175 3.7 1.013" euler="0 0 -1.5708">
       <geom name="ent24_box" type="box" pos="0 0 0" size="0.1345 0.1345 0.093" rgba="0.5343 0.5538 0.4549 1"/>
       <geom name="ent24_ell" type="ellipsoid" pos="0 0 -50" size="0.1345 0.1345 0.093" rgba="0.5343 0.5538 0.4549 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="2.0467 1.7747 0.8235" euler="0 0 1.5708">
+    <body name="ent25" mocap="true" pos="2.0467 2.8253 0.8235" euler="0 0 1.5708">
       <geom name="ent25_box" type="box" pos="0 0 0" size="0.1325 0.0635 0.0635" rgba="0.7713 0.6791 0.2704 1"/>
       <geom name="ent25_ell" type="ellipsoid" pos="0 0 -50" size="0.1325 0.0635 0.0635" rgba="0.7713 0.6791 0.2704 1"/>
     </body>
@@ -198,11 +198,11 @@
       <geom name="ent28_box" type="box" pos="0 0 -50" size="0.085 0.085 0.0745" rgba="0.4686 0.6991 0.2633 1"/>
       <geom name="ent28_ell" type="ellipsoid" pos="0 0 0" size="0.085 0.085 0.0745" rgba="0.4686 0.6991 0.2633 1"/>
     </body>
-    <body name="ent29" mocap="true" pos="2.5533 2.3 0.7695" euler="0 0 1.5708">
+    <body name="ent29" mocap="true" pos="2.5533 1.7747 0.7695" euler="0 0 1.5708">
       <geom name="ent29_box" type="box" pos="0 0 0" size="0.141 0.019 0.0095" rgba="0.6619 0.6942 0.7343 1"/>
       <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.141 0.019 0.0095" rgba="0.6619 0.6942 0.7343 1"/>
     </body>
-    <body name="ent30" mocap="true" pos="1.915 0.332 0.9695" euler="0 0 0">
+    <body name="ent30" mocap="true" pos="2.0467 1.7747 0.8095" euler="0 0 1.5708">
       <geom name="ent30_box" type="box" pos="0 0 -50" size="0.025 0.025 0.0495" rgba="0.106 0.0765 0.1365 1"/>
       <geom name="ent30_ell" type="ellipsoid" pos="0 0 0" size="0.025 0.025 0.0495" rgba="0.106 0.0765 0.1365 1"/>
     </body>
@@ -210,21 +210,21 @@
       <geom name="ent31_box" type="box" pos="0 0 0" size="0.1095 0.0165 0.008" rgba="0.8164 0.8373 0.7772 1"/>
       <geom name="ent31_ell" type="ellipsoid" pos="0 0 -50" size="0.1095 0.0165 0.008" rgba="0.8164 0.8373 0.7772 1"/>
     </body>
-    <body name="ent32" mocap="true" pos="0.1725 3.0827 1.0035" euler="0 0 -1.5708">
+    <body name="ent32" mocap="true" pos="2.269 0.332 1.0035" euler="0 0 0">
       <geom name="ent32_box" type="box" pos="0 0 -50" size="0.0325 0.0325 0.0835" rgba="0.4318 0.6549 0.3597 1"/>
       <geom name="ent32_ell" type="ellipsoid" pos="0 0 0" size="0.0325 0.0325 0.0835" rgba="0.4318 0.6549 0.3597 1"/>
     </body>
-    <body name="ent33" mocap="true" pos="3.1007 4.7167 0.071" euler="0 0 3.1416">
-      <geom name="ent33_box" type="box" pos="0 0 -50" size="0.041 0.041 0.041" rgba="0.797 0.0219 0.1332 1"/>
-      <geom name="ent33_ell" type="ellipsoid" pos="0 0 0" size="0.041 0.041 0.041" rgba="0.797 0.0219 0.1332 1"/>
+    <body name="ent33" mocap="true" pos="0.1725 3.0827 0.9475" euler="0 0 -1.5708">
+      <geom name="ent33_box" type="box" pos="0 0 0" size="0.1385 0.037 0.0275" rgba="0.3241 0.297 0.2219 1"/>
+      <geom name="ent33_ell" type="ellipsoid" pos="0 0 -50" size="0.1385 0.037 0.0275" rgba="0.3241 0.297 0.2219 1"/>
     </body>
-    <body name="ent34" mocap="true" pos="0.159 1.6223 1.0365" euler="0 0 -1.5708">
-      <geom name="ent34_box" type="box" pos="0 0 -50" size="0.106 0.085 0.1165" rgba="0.6361 0.5424 0.6227 1"/>
-      <geom name="ent34_ell" type="ellipsoid" pos="0 0 0" size="0.106 0.085 0.1165" rgba="0.6361 0.5424 0.6227 1"/>
+    <body name="ent34" mocap="true" pos="2.5993 4.7167 0.8915" euler="0 0 3.1416">
+      <geom name="ent34_box" type="box" pos="0 0 -50" size="0.0415 0.0415 0.0415" rgba="0.76 0.1361 0.0424 1"/>
+      <geom name="ent34_ell" type="ellipsoid" pos="0 0 0" size="0.0415 0.0415 0.0415" rgba="0.76 0.1361 0.0424 1"/>
     </body>
-    <body name="ent35" mocap="true" pos="0 0 -50" euler="0 0 0">
-      <geom name="ent35_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
-      <geom name="ent35_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+    <body name="ent35" mocap="true" pos="0.159 2.0777 1.026" euler="0 0 -1.5708">
+      <geom name="ent35_box" type="box" pos="0 0 -50" size="0.0965 0.0775 0.106" rgba="0.6086 0.5261 0.6685 1"/>
+      <geom name="ent35_ell" type="ellipsoid" pos="0 0 0" size="0.0965 0.0775 0.106" rgba="0.6086 0.5261 0.6685 1"/>
     </body>
     <body name="ent36" mocap="true" pos="0 0 -50" euler="0 0 0">
       <geom name="ent36_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
@@ -261,27 +261,28 @@
     <text name="lacma.ent12" data="Cabinet"/>
     <text name="lacma.ent13" data="Drawer"/>
     <text name="lacma.ent15" data="Faucet on=ent01 spot=1"/>
-    <text name="lacma.ent16" data="Apple on=ent04 spot=5"/>
-    <text name="lacma.ent17" data="Bowl on=ent04 spot=2"/>
+    <text name="lacma.ent16" data="Apple on=ent10 spot=1"/>
+    <text name="lacma.ent17" data="Bowl on=ent04 spot=3"/>
     <text name="lacma.ent18" data="Mug on=ent00 spot=4"/>
-    <text name="lacma.ent19" data="Knife on=ent04 spot=4"/>
-    <text name="lacma.ent20" data="Potato on=ent00 spot=0"/>
+    <text name="lacma.ent19" data="Knife on=ent04 spot=5"/>
+    <text name="lacma.ent20" data="Potato on=ent00 spot=1"/>
     <text name="lacma.ent21" data="Plate on=ent03 spot=0"/>
-    <text name="lacma.ent22" data="Egg on=ent10 spot=4"/>
-    <text name="lacma.ent23" data="SaltShaker on=ent03 spot=2"/>
-    <text name="lacma.ent24" data="Pot on=ent00 spot=1"/>
-    <text name="lacma.ent25" data="Bread on=ent04 spot=1"/>
+    <text name="lacma.ent22" data="Egg on=ent10 spot=5"/>
+    <text name="lacma.ent23" data="SaltShaker on=ent03 spot=4"/>
+    <text name="lacma.ent24" data="Pot on=ent00 spot=0"/>
+    <text name="lacma.ent25" data="Bread on=ent04 spot=2"/>
     <text name="lacma.ent26" data="Pot on=ent00 spot=2"/>
     <text name="lacma.ent27" data="Tomato on=ent04 spot=0"/>
     <text name="lacma.ent28" data="Lettuce on=ent00 spot=3"/>
-    <text name="lacma.ent29" data="Knife on=ent04 spot=3"/>
-    <text name="lacma.ent30" data="PepperShaker on=ent03 spot=4"/>
+    <text name="lacma.ent29" data="Knife on=ent04 spot=4"/>
+    <text name="lacma.ent30" data="PepperShaker on=ent04 spot=1"/>
     <text name="lacma.ent31" data="ButterKnife on=ent03 spot=1"/>
-    <text name="lacma.ent32" data="SoapBottle on=ent00 spot=5"/>
-    <text name="lacma.ent33" data="Apple on=ent10 spot=1"/>
-    <text name="lacma.ent34" data="Kettle on=ent02 spot=5"/>
+    <text name="lacma.ent32" data="SoapBottle on=ent03 spot=2"/>
+    <text name="lacma.ent33" data="Ladle on=ent00 spot=5"/>
+    <text name="lacma.ent34" data="Apple on=ent10 spot=2"/>
+    <text name="lacma.ent35" data="Kettle on=ent02 spot=4"/>
   </custom>
   <keyframe>
-    <key name="start" qpos="1.25 2.75 0 0 0 0 0 0"/>
+    <key name="start" qpos="1.5 3.25 4.7124 0 0 0 0 0"/>
   </keyframe>
 </mujoco>

@@ -85,7 +85,7 @@
       <geom name="ent10_left" type="box" pos="-0.356 0 0.9" size="0.015 0.334 0.9" rgba="0.9408 0.9068 0.8513 1"/>
       <geom name="ent10_right" type="box" pos="0.356 0 0.9" size="0.015 0.334 0.9" rgba="0.9408 0.9068 0.8513 1"/>
       <geom name="ent10_top" type="box" pos="0 0 1.785" size="0.341 0.304 0.015" rgba="0.9408 0.9068 0.8513 1"/>
-      <geom name="ent10_bottom" type="box" pos="0 0 0.015" size="0.341 0.304 0.015" rgba="0.9408 0.9068 0.8513 1"/>
+      <geom name="ent10_bottom" type="box" pos="0 0 0.835" size="0.341 0.304 0.015" rgba="0.9408 0.9068 0.8513 1"/>
       <geom name="ent10_col" type="box" pos="0 0 0.9" size="0.371 0.334 0.9" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent10_door" pos="-0.371 0.334 0">
         <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="43.52" armature="1.0"/>
@@ -146,7 +146,7 @@
       <geom name="ent15_box" type="box" pos="0 0 0" size="0.0395 0.0995 0.149" rgba="0.7364 0.7692 0.7478 1"/>
       <geom name="ent15_ell" type="ellipsoid" pos="0 0 -50" size="0.0395 0.0995 0.149" rgba="0.7364 0.7692 0.7478 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="3.0746 0.328 0.961" euler="0 0 0">
+    <body name="ent16" mocap="true" pos="2.9 3.3325 0.801" euler="0 0 0">
       <geom name="ent16_box" type="box" pos="0 0 -50" size="0.041 0.041 0.041" rgba="0.8146 0.103 0.0678 1"/>
       <geom name="ent16_ell" type="ellipsoid" pos="0 0 0" size="0.041 0.041 0.041" rgba="0.8146 0.103 0.0678 1"/>
     </body>
@@ -170,7 +170,7 @@
       <geom name="ent21_box" type="box" pos="0 0 -50" size="0.1265 0.1265 0.015" rgba="0.98 0.9698 0.9159 1"/>
       <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.1265 0.1265 0.015" rgba="0.98 0.9698 0.9159 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="1.5153 0.328 0.9495" euler="0 0 0">
+    <body name="ent22" mocap="true" pos="3.0746 0.328 0.9495" euler="0 0 0">
       <geom name="ent22_box" type="box" pos="0 0 -50" size="0.0245 0.0245 0.0295" rgba="0.9356 0.9627 0.8003 1"/>
       <geom name="ent22_ell" type="ellipsoid" pos="0 0 0" size="0.0245 0.0245 0.0295" rgba="0.9356 0.9627 0.8003 1"/>
     </body>
@@ -190,7 +190,7 @@
       <geom name="ent26_box" type="box" pos="0 0 0" size="0.084 0.02 0.01" rgba="0.777 0.7655 0.7817 1"/>
       <geom name="ent26_ell" type="ellipsoid" pos="0 0 -50" size="0.084 0.02 0.01" rgba="0.777 0.7655 0.7817 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="5.5793 1.648 1.032" euler="0 0 1.5708">
+    <body name="ent27" mocap="true" pos="2.2949 0.328 1.032" euler="0 0 0">
       <geom name="ent27_box" type="box" pos="0 0 -50" size="0.1015 0.0815 0.112" rgba="0.5354 0.5637 0.7277 1"/>
       <geom name="ent27_ell" type="ellipsoid" pos="0 0 0" size="0.1015 0.0815 0.112" rgba="0.5354 0.5637 0.7277 1"/>
     </body>
@@ -198,7 +198,7 @@
       <geom name="ent28_box" type="box" pos="0 0 -50" size="0.118 0.118 0.014" rgba="0.98 0.9101 0.98 1"/>
       <geom name="ent28_ell" type="ellipsoid" pos="0 0 0" size="0.118 0.118 0.014" rgba="0.98 0.9101 0.98 1"/>
     </body>
-    <body name="ent29" mocap="true" pos="2.9 3.3325 0.7705" euler="0 0 0">
+    <body name="ent29" mocap="true" pos="1.1254 0.328 0.9305" euler="0 0 0">
       <geom name="ent29_box" type="box" pos="0 0 0" size="0.09 0.021 0.0105" rgba="0.6978 0.7149 0.7631 1"/>
       <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.09 0.021 0.0105" rgba="0.6978 0.7149 0.7631 1"/>
     </body>
@@ -210,7 +210,7 @@
       <geom name="ent31_box" type="box" pos="0 0 0" size="0.142 0.038 0.0095" rgba="0.232 0.2592 0.2493 1"/>
       <geom name="ent31_ell" type="ellipsoid" pos="0 0 -50" size="0.142 0.038 0.0095" rgba="0.232 0.2592 0.2493 1"/>
     </body>
-    <body name="ent32" mocap="true" pos="0.0837 1.65 1.245" euler="0 0 -1.5708">
+    <body name="ent32" mocap="true" pos="0.0837 1.363 1.245" euler="0 0 -1.5708">
       <geom name="ent32_box" type="box" pos="0 0 -50" size="0.0225 0.0225 0.045" rgba="0.9672 0.9732 0.98 1"/>
       <geom name="ent32_ell" type="ellipsoid" pos="0 0 0" size="0.0225 0.0225 0.045" rgba="0.9672 0.9732 0.98 1"/>
     </body>
@@ -222,7 +222,7 @@
       <geom name="ent34_box" type="box" pos="0 0 0" size="0.162 0.0215 0.011" rgba="0.6564 0.6929 0.7494 1"/>
       <geom name="ent34_ell" type="ellipsoid" pos="0 0 -50" size="0.162 0.0215 0.011" rgba="0.6564 0.6929 0.7494 1"/>
     </body>
-    <body name="ent35" mocap="true" pos="2.2949 0.328 0.9495" euler="0 0 0">
+    <body name="ent35" mocap="true" pos="0.2513 1.937 1.2295" euler="0 0 -1.5708">
       <geom name="ent35_box" type="box" pos="0 0 -50" size="0.0245 0.0245 0.0295" rgba="0.8849 0.9748 0.8544 1"/>
       <geom name="ent35_ell" type="ellipsoid" pos="0 0 0" size="0.0245 0.0245 0.0295" rgba="0.8849 0.9748 0.8544 1"/>
     </body>
@@ -263,26 +263,26 @@
     <text name="lacma.ent13" data="Drawer"/>
     <text name="lacma.ent14" data="Drawer"/>
     <text name="lacma.ent15" data="Faucet on=ent01 spot=3"/>
-    <text name="lacma.ent16" data="Apple on=ent03 spot=5"/>
+    <text name="lacma.ent16" data="Apple on=ent04 spot=0"/>
     <text name="lacma.ent17" data="Bowl on=ent04 spot=2"/>
     <text name="lacma.ent18" data="Mug on=ent06 spot=2"/>
     <text name="lacma.ent19" data="Knife on=ent04 spot=5"/>
     <text name="lacma.ent20" data="Potato on=ent04 spot=1"/>
     <text name="lacma.ent21" data="Plate on=ent04 spot=4"/>
-    <text name="lacma.ent22" data="Egg on=ent03 spot=2"/>
+    <text name="lacma.ent22" data="Egg on=ent03 spot=5"/>
     <text name="lacma.ent23" data="PepperShaker on=ent06 spot=0"/>
     <text name="lacma.ent24" data="Cup on=ent03 spot=0"/>
     <text name="lacma.ent25" data="Plate on=ent00 spot=4"/>
     <text name="lacma.ent26" data="Spoon on=ent14 spot=0"/>
-    <text name="lacma.ent27" data="Kettle on=ent02 spot=5"/>
+    <text name="lacma.ent27" data="Kettle on=ent03 spot=1"/>
     <text name="lacma.ent28" data="Plate on=ent03 spot=3"/>
-    <text name="lacma.ent29" data="Spoon on=ent04 spot=0"/>
+    <text name="lacma.ent29" data="Spoon on=ent03 spot=4"/>
     <text name="lacma.ent30" data="SoapBottle on=ent00 spot=0"/>
     <text name="lacma.ent31" data="Spatula on=ent06 spot=4"/>
-    <text name="lacma.ent32" data="SaltShaker on=ent06 spot=3"/>
+    <text name="lacma.ent32" data="SaltShaker on=ent06 spot=5"/>
     <text name="lacma.ent33" data="Plate on=ent00 spot=1"/>
     <text name="lacma.ent34" data="Knife on=ent04 spot=3"/>
-    <text name="lacma.ent35" data="Egg on=ent03 spot=1"/>
+    <text name="lacma.ent35" data="Egg on=ent06 spot=1"/>
   </custom>
   <keyframe>
     <key name="start" qpos="4.75 1.25 0 0 0 0 0 0"/>

@@ -85,7 +85,7 @@
       <geom name="ent10_left" type="box" pos="-0.337 0 0.9" size="0.015 0.317 0.9" rgba="0.953 0.9335 0.98 1"/>
       <geom name="ent10_right" type="box" pos="0.337 0 0.9" size="0.015 0.317 0.9" rgba="0.953 0.9335 0.98 1"/>
       <geom name="ent10_top" type="box" pos="0 0 1.785" size="0.322 0.287 0.015" rgba="0.953 0.9335 0.98 1"/>
-      <geom name="ent10_bottom" type="box" pos="0 0 0.015" size="0.322 0.287 0.015" rgba="0.953 0.9335 0.98 1"/>
+      <geom name="ent10_bottom" type="box" pos="0 0 0.835" size="0.322 0.287 0.015" rgba="0.953 0.9335 0.98 1"/>
       <geom name="ent10_col" type="box" pos="0 0 0.9" size="0.352 0.317 0.9" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent10_door" pos="-0.352 0.317 0">
         <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="43.18" armature="1.0"/>
@@ -146,7 +146,7 @@
       <geom name="ent15_box" type="box" pos="0 0 0" size="0.043 0.108 0.1615" rgba="0.6711 0.6934 0.797 1"/>
       <geom name="ent15_ell" type="ellipsoid" pos="0 0 -50" size="0.043 0.108 0.1615" rgba="0.6711 0.6934 0.797 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="2.949 0.28 0.959" euler="0 0 0">
+    <body name="ent16" mocap="true" pos="2.5817 0.28 0.959" euler="0 0 0">
       <geom name="ent16_box" type="box" pos="0 0 -50" size="0.039 0.039 0.039" rgba="0.825 0.1764 0.1465 1"/>
       <geom name="ent16_ell" type="ellipsoid" pos="0 0 0" size="0.039 0.039 0.039" rgba="0.825 0.1764 0.1465 1"/>
     </body>
@@ -170,7 +170,7 @@
       <geom name="ent21_box" type="box" pos="0 0 -50" size="0.1375 0.1375 0.0165" rgba="0.8903 0.957 0.98 1"/>
       <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.1375 0.1375 0.0165" rgba="0.8903 0.957 0.98 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="3.6453 4.2625 0.9485" euler="0 0 3.1416">
+    <body name="ent22" mocap="true" pos="4.2 4.5875 0.9485" euler="0 0 3.1416">
       <geom name="ent22_box" type="box" pos="0 0 -50" size="0.0235 0.0235 0.0285" rgba="0.8987 0.8777 0.8644 1"/>
       <geom name="ent22_ell" type="ellipsoid" pos="0 0 0" size="0.0235 0.0235 0.0285" rgba="0.8987 0.8777 0.8644 1"/>
     </body>
@@ -262,13 +262,13 @@
     <text name="lacma.ent12" data="Cabinet"/>
     <text name="lacma.ent13" data="Drawer"/>
     <text name="lacma.ent15" data="Faucet on=ent01 spot=3"/>
-    <text name="lacma.ent16" data="Apple on=ent00 spot=2"/>
+    <text name="lacma.ent16" data="Apple on=ent00 spot=4"/>
     <text name="lacma.ent17" data="Bowl on=ent03 spot=0"/>
     <text name="lacma.ent18" data="Mug on=ent12 spot=5"/>
     <text name="lacma.ent19" data="Knife on=ent03 spot=1"/>
     <text name="lacma.ent20" data="Potato on=ent06 spot=4"/>
     <text name="lacma.ent21" data="Plate on=ent03 spot=5"/>
-    <text name="lacma.ent22" data="Egg on=ent03 spot=2"/>
+    <text name="lacma.ent22" data="Egg on=ent03 spot=3"/>
     <text name="lacma.ent23" data="Spoon on=ent06 spot=3"/>
     <text name="lacma.ent24" data="Mug on=ent04 spot=0"/>
     <text name="lacma.ent25" data="Kettle on=ent02 spot=4"/>

@@ -85,7 +85,7 @@
       <geom name="ent10_left" type="box" pos="-0.332 0 0.9" size="0.015 0.3125 0.9" rgba="0.9678 0.9364 0.901 1"/>
       <geom name="ent10_right" type="box" pos="0.332 0 0.9" size="0.015 0.3125 0.9" rgba="0.9678 0.9364 0.901 1"/>
       <geom name="ent10_top" type="box" pos="0 0 1.785" size="0.317 0.2825 0.015" rgba="0.9678 0.9364 0.901 1"/>
-      <geom name="ent10_bottom" type="box" pos="0 0 0.015" size="0.317 0.2825 0.015" rgba="0.9678 0.9364 0.901 1"/>
+      <geom name="ent10_bottom" type="box" pos="0 0 0.835" size="0.317 0.2825 0.015" rgba="0.9678 0.9364 0.901 1"/>
       <geom name="ent10_col" type="box" pos="0 0 0.9" size="0.347 0.3125 0.9" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent10_door" pos="-0.347 0.3125 0">
         <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="43.09" armature="1.0"/>
@@ -146,7 +146,7 @@
       <geom name="ent15_box" type="box" pos="0 0 0" size="0.041 0.102 0.153" rgba="0.8299 0.7375 0.8316 1"/>
       <geom name="ent15_ell" type="ellipsoid" pos="0 0 -50" size="0.041 0.102 0.153" rgba="0.8299 0.7375 0.8316 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="4.8317 3.7 0.9625" euler="0 0 1.5708">
+    <body name="ent16" mocap="true" pos="4.8317 3.1643 0.9625" euler="0 0 1.5708">
       <geom name="ent16_box" type="box" pos="0 0 -50" size="0.0425 0.0425 0.0425" rgba="0.7994 0.1007 0.0585 1"/>
       <geom name="ent16_ell" type="ellipsoid" pos="0 0 0" size="0.0425 0.0425 0.0425" rgba="0.7994 0.1007 0.0585 1"/>
     </body>
@@ -158,7 +158,7 @@
       <geom name="ent18_box" type="box" pos="0 0 0" size="0.0535 0.0535 0.059" rgba="0.8634 0.9233 0.8585 1"/>
       <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.0535 0.0535 0.059" rgba="0.8634 0.9233 0.8585 1"/>
     </body>
-    <body name="ent19" mocap="true" pos="4.8317 3.1643 0.931" euler="0 0 1.5708">
+    <body name="ent19" mocap="true" pos="4.4953 3.1643 0.931" euler="0 0 1.5708">
       <geom name="ent19_box" type="box" pos="0 0 0" size="0.165 0.022 0.011" rgba="0.6251 0.7227 0.7351 1"/>
       <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.165 0.022 0.011" rgba="0.6251 0.7227 0.7351 1"/>
     </body>
@@ -170,11 +170,11 @@
       <geom name="ent21_box" type="box" pos="0 0 -50" size="0.1245 0.1245 0.015" rgba="0.8828 0.8888 0.9112 1"/>
       <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.1245 0.1245 0.015" rgba="0.8828 0.8888 0.9112 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="2.3 2.965 0.787" euler="0 0 0">
+    <body name="ent22" mocap="true" pos="2.789 4.7712 1.227" euler="0 0 3.1416">
       <geom name="ent22_box" type="box" pos="0 0 -50" size="0.0225 0.0225 0.027" rgba="0.98 0.8492 0.9052 1"/>
       <geom name="ent22_ell" type="ellipsoid" pos="0 0 0" size="0.0225 0.0225 0.027" rgba="0.98 0.8492 0.9052 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="0.174 2.5313 0.9615" euler="0 0 -1.5708">
+    <body name="ent23" mocap="true" pos="0.174 1.3687 0.9615" euler="0 0 -1.5708">
       <geom name="ent23_box" type="box" pos="0 0 -50" size="0.0415 0.0415 0.0415" rgba="0.7548 0.115 0.1733 1"/>
       <geom name="ent23_ell" type="ellipsoid" pos="0 0 0" size="0.0415 0.0415 0.0415" rgba="0.7548 0.115 0.1733 1"/>
     </body>
@@ -182,7 +182,7 @@
       <geom name="ent24_box" type="box" pos="0 0 0" size="0.0945 0.014 0.007" rgba="0.7483 0.8795 0.8012 1"/>
       <geom name="ent24_ell" type="ellipsoid" pos="0 0 -50" size="0.0945 0.014 0.007" rgba="0.7483 0.8795 0.8012 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="2.789 4.9238 1.2365" euler="0 0 3.1416">
+    <body name="ent25" mocap="true" pos="2.9887 0.4537 0.8865" euler="0 0 0">
       <geom name="ent25_box" type="box" pos="0 0 -50" size="0.0365 0.0365 0.0365" rgba="0.7768 0.1562 0.0308 1"/>
       <geom name="ent25_ell" type="ellipsoid" pos="0 0 0" size="0.0365 0.0365 0.0365" rgba="0.7768 0.1562 0.0308 1"/>
     </body>
@@ -202,19 +202,19 @@
       <geom name="ent29_box" type="box" pos="0 0 -50" size="0.154 0.154 0.031" rgba="0.1295 0.1015 0.2028 1"/>
       <geom name="ent29_ell" type="ellipsoid" pos="0 0 0" size="0.154 0.154 0.031" rgba="0.1295 0.1015 0.2028 1"/>
     </body>
-    <body name="ent30" mocap="true" pos="2.7877 3.435 0.791" euler="0 0 0">
+    <body name="ent30" mocap="true" pos="3.311 4.7712 1.231" euler="0 0 3.1416">
       <geom name="ent30_box" type="box" pos="0 0 -50" size="0.0255 0.0255 0.031" rgba="0.908 0.9459 0.8781 1"/>
       <geom name="ent30_ell" type="ellipsoid" pos="0 0 0" size="0.0255 0.0255 0.031" rgba="0.908 0.9459 0.8781 1"/>
     </body>
-    <body name="ent31" mocap="true" pos="2.9887 0.4537 0.0665" euler="0 0 0">
+    <body name="ent31" mocap="true" pos="3.4113 0.4537 0.8865" euler="0 0 0">
       <geom name="ent31_box" type="box" pos="0 0 -50" size="0.042 0.042 0.0365" rgba="0.8723 0.1488 0.1297 1"/>
       <geom name="ent31_ell" type="ellipsoid" pos="0 0 0" size="0.042 0.042 0.0365" rgba="0.8723 0.1488 0.1297 1"/>
     </body>
-    <body name="ent32" mocap="true" pos="3.311 4.7712 1.208" euler="0 0 3.1416">
+    <body name="ent32" mocap="true" pos="2.7877 3.435 0.768" euler="0 0 0">
       <geom name="ent32_box" type="box" pos="0 0 0" size="0.1075 0.016 0.008" rgba="0.8065 0.8675 0.8154 1"/>
       <geom name="ent32_ell" type="ellipsoid" pos="0 0 -50" size="0.1075 0.016 0.008" rgba="0.8065 0.8675 0.8154 1"/>
     </body>
-    <body name="ent33" mocap="true" pos="2.789 4.7712 1.2525" euler="0 0 3.1416">
+    <body name="ent33" mocap="true" pos="3.311 4.9238 1.2525" euler="0 0 3.1416">
       <geom name="ent33_box" type="box" pos="0 0 -50" size="0.0265 0.0265 0.0525" rgba="0.934 0.9579 0.9454 1"/>
       <geom name="ent33_ell" type="ellipsoid" pos="0 0 0" size="0.0265 0.0265 0.0525" rgba="0.934 0.9579 0.9454 1"/>
     </body>
@@ -222,11 +222,11 @@
       <geom name="ent34_box" type="box" pos="0 0 -50" size="0.0965 0.077 0.106" rgba="0.6201 0.5298 0.7205 1"/>
       <geom name="ent34_ell" type="ellipsoid" pos="0 0 0" size="0.0965 0.077 0.106" rgba="0.6201 0.5298 0.7205 1"/>
     </body>
-    <body name="ent35" mocap="true" pos="4.4953 3.1643 0.95" euler="0 0 1.5708">
+    <body name="ent35" mocap="true" pos="0.174 2.5313 0.95" euler="0 0 -1.5708">
       <geom name="ent35_box" type="box" pos="0 0 -50" size="0.149 0.149 0.03" rgba="0.0771 0.162 0.1866 1"/>
       <geom name="ent35_ell" type="ellipsoid" pos="0 0 0" size="0.149 0.149 0.03" rgba="0.0771 0.162 0.1866 1"/>
     </body>
-    <body name="ent36" mocap="true" pos="0.174 1.3687 0.974" euler="0 0 -1.5708">
+    <body name="ent36" mocap="true" pos="4.8317 3.7 0.974" euler="0 0 1.5708">
       <geom name="ent36_box" type="box" pos="0 0 0" size="0.113 0.054 0.054" rgba="0.866 0.6729 0.3959 1"/>
       <geom name="ent36_ell" type="ellipsoid" pos="0 0 -50" size="0.113 0.054 0.054" rgba="0.866 0.6729 0.3959 1"/>
     </body>
@@ -262,27 +262,27 @@
     <text name="lacma.ent12" data="Cabinet"/>
     <text name="lacma.ent13" data="Drawer"/>
     <text name="lacma.ent15" data="Faucet on=ent01 spot=2"/>
-    <text name="lacma.ent16" data="Apple on=ent03 spot=3"/>
+    <text name="lacma.ent16" data="Apple on=ent03 spot=4"/>
     <text name="lacma.ent17" data="Bowl on=ent12 spot=0"/>
     <text name="lacma.ent18" data="Mug on=ent06 spot=0"/>
-    <text name="lacma.ent19" data="Knife on=ent03 spot=4"/>
+    <text name="lacma.ent19" data="Knife on=ent03 spot=1"/>
     <text name="lacma.ent20" data="Potato on=ent00 spot=3"/>
     <text name="lacma.ent21" data="Plate on=ent04 spot=5"/>
-    <text name="lacma.ent22" data="Egg on=ent04 spot=3"/>
-    <text name="lacma.ent23" data="Apple on=ent00 spot=4"/>
+    <text name="lacma.ent22" data="Egg on=ent06 spot=2"/>
+    <text name="lacma.ent23" data="Apple on=ent00 spot=5"/>
     <text name="lacma.ent24" data="ButterKnife on=ent04 spot=1"/>
-    <text name="lacma.ent25" data="Apple on=ent06 spot=5"/>
+    <text name="lacma.ent25" data="Apple on=ent10 spot=1"/>
     <text name="lacma.ent26" data="Apple on=ent00 spot=0"/>
     <text name="lacma.ent27" data="Ladle on=ent06 spot=3"/>
     <text name="lacma.ent28" data="Ladle on=ent04 spot=4"/>
     <text name="lacma.ent29" data="Pan on=ent00 spot=1"/>
-    <text name="lacma.ent30" data="Egg on=ent04 spot=2"/>
-    <text name="lacma.ent31" data="Tomato on=ent10 spot=1"/>
-    <text name="lacma.ent32" data="ButterKnife on=ent06 spot=1"/>
-    <text name="lacma.ent33" data="SaltShaker on=ent06 spot=2"/>
+    <text name="lacma.ent30" data="Egg on=ent06 spot=1"/>
+    <text name="lacma.ent31" data="Tomato on=ent10 spot=2"/>
+    <text name="lacma.ent32" data="ButterKnife on=ent04 spot=2"/>
+    <text name="lacma.ent33" data="SaltShaker on=ent06 spot=4"/>
     <text name="lacma.ent34" data="Kettle on=ent02 spot=2"/>
-    <text name="lacma.ent35" data="Pan on=ent03 spot=1"/>
-    <text name="lacma.ent36" data="Bread on=ent00 spot=5"/>
+    <text name="lacma.ent35" data="Pan on=ent00 spot=4"/>
+    <text name="lacma.ent36" data="Bread on=ent03 spot=3"/>
   </custom>
   <keyframe>
     <key name="start" qpos="0.5 3.5 3.1416 0 0 0 0 0"/>

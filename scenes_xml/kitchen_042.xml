@@ -85,7 +85,7 @@
       <geom name="ent10_left" type="box" pos="-0.392 0 0.9" size="0.015 0.3665 0.9" rgba="0.9121 0.896 0.9513 1"/>
       <geom name="ent10_right" type="box" pos="0.392 0 0.9" size="0.015 0.3665 0.9" rgba="0.9121 0.896 0.9513 1"/>
       <geom name="ent10_top" type="box" pos="0 0 1.785" size="0.377 0.3365 0.015" rgba="0.9121 0.896 0.9513 1"/>
-      <geom name="ent10_bottom" type="box" pos="0 0 0.015" size="0.377 0.3365 0.015" rgba="0.9121 0.896 0.9513 1"/>
+      <geom name="ent10_bottom" type="box" pos="0 0 0.835" size="0.377 0.3365 0.015" rgba="0.9121 0.896 0.9513 1"/>
       <geom name="ent10_col" type="box" pos="0 0 0.9" size="0.407 0.3665 0.9" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent10_door" pos="-0.407 0.3665 0">
         <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="44.2" armature="1.0"/>
@@ -146,7 +146,7 @@
       <geom name="ent15_box" type="box" pos="0 0 0" size="0.038 0.095 0.1425" rgba="0.8168 0.6885 0.7339 1"/>
       <geom name="ent15_ell" type="ellipsoid" pos="0 0 -50" size="0.038 0.095 0.1425" rgba="0.8168 0.6885 0.7339 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="3.7467 3.9135 1.236" euler="0 0 3.1416">
+    <body name="ent16" mocap="true" pos="6.2153 1.8 0.886" euler="0 0 1.5708">
       <geom name="ent16_box" type="box" pos="0 0 -50" size="0.036 0.036 0.036" rgba="0.877 0.0235 0.1507 1"/>
       <geom name="ent16_ell" type="ellipsoid" pos="0 0 0" size="0.036 0.036 0.036" rgba="0.877 0.0235 0.1507 1"/>
     </body>
@@ -162,7 +162,7 @@
       <geom name="ent19_box" type="box" pos="0 0 0" size="0.161 0.0215 0.0105" rgba="0.7013 0.7459 0.7357 1"/>
       <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.161 0.0215 0.0105" rgba="0.7013 0.7459 0.7357 1"/>
     </body>
-    <body name="ent20" mocap="true" pos="3.7467 3.7405 1.2375" euler="0 0 3.1416">
+    <body name="ent20" mocap="true" pos="3.1533 3.7405 1.2375" euler="0 0 3.1416">
       <geom name="ent20_box" type="box" pos="0 0 -50" size="0.054 0.0375 0.0375" rgba="0.6371 0.4117 0.2023 1"/>
       <geom name="ent20_ell" type="ellipsoid" pos="0 0 0" size="0.054 0.0375 0.0375" rgba="0.6371 0.4117 0.2023 1"/>
     </body>
@@ -170,11 +170,11 @@
       <geom name="ent21_box" type="box" pos="0 0 -50" size="0.1175 0.1175 0.014" rgba="0.98 0.9197 0.98 1"/>
       <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.1175 0.1175 0.014" rgba="0.98 0.9197 0.98 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="3.45 3.7405 1.2295" euler="0 0 3.1416">
+    <body name="ent22" mocap="true" pos="3.7467 3.7405 1.2295" euler="0 0 3.1416">
       <geom name="ent22_box" type="box" pos="0 0 -50" size="0.0245 0.0245 0.0295" rgba="0.9345 0.8403 0.8899 1"/>
       <geom name="ent22_ell" type="ellipsoid" pos="0 0 0" size="0.0245 0.0245 0.0295" rgba="0.9345 0.8403 0.8899 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="3.1979 0.3085 0.953" euler="0 0 0">
+    <body name="ent23" mocap="true" pos="4.0463 2.15 0.793" euler="0 0 1.5708">
       <geom name="ent23_box" type="box" pos="0 0 -50" size="0.0845 0.0845 0.033" rgba="0.2442 0.4236 0.8952 1"/>
       <geom name="ent23_ell" type="ellipsoid" pos="0 0 0" size="0.0845 0.0845 0.033" rgba="0.2442 0.4236 0.8952 1"/>
     </body>
@@ -194,7 +194,7 @@
       <geom name="ent27_box" type="box" pos="0 0 -50" size="0.023 0.023 0.0465" rgba="0.0957 0.1595 0.051 1"/>
       <geom name="ent27_ell" type="ellipsoid" pos="0 0 0" size="0.023 0.023 0.0465" rgba="0.0957 0.1595 0.051 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="4.0463 2.15 0.7695" euler="0 0 1.5708">
+    <body name="ent28" mocap="true" pos="3.1979 0.3085 0.9295" euler="0 0 0">
       <geom name="ent28_box" type="box" pos="0 0 0" size="0.14 0.0375 0.0095" rgba="0.1846 0.2209 0.2128 1"/>
       <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.14 0.0375 0.0095" rgba="0.1846 0.2209 0.2128 1"/>
     </body>
@@ -202,11 +202,11 @@
       <geom name="ent29_box" type="box" pos="0 0 0" size="0.0465 0.0325 0.0185" rgba="0.9005 0.9217 0.2338 1"/>
       <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.0465 0.0325 0.0185" rgba="0.9005 0.9217 0.2338 1"/>
     </body>
-    <body name="ent30" mocap="true" pos="1.8412 0.3085 0.9825" euler="0 0 0">
+    <body name="ent30" mocap="true" pos="4.0463 1.7277 0.8225" euler="0 0 1.5708">
       <geom name="ent30_box" type="box" pos="0 0 0" size="0.1305 0.0625 0.0625" rgba="0.8813 0.6395 0.284 1"/>
       <geom name="ent30_ell" type="ellipsoid" pos="0 0 -50" size="0.1305 0.0625 0.0625" rgba="0.8813 0.6395 0.284 1"/>
     </body>
-    <body name="ent31" mocap="true" pos="4.0463 1.7277 0.806" euler="0 0 1.5708">
+    <body name="ent31" mocap="true" pos="4.4537 2.15 0.806" euler="0 0 1.5708">
       <geom name="ent31_box" type="box" pos="0 0 -50" size="0.023 0.023 0.046" rgba="0.98 0.9404 0.8806 1"/>
       <geom name="ent31_ell" type="ellipsoid" pos="0 0 0" size="0.023 0.023 0.046" rgba="0.98 0.9404 0.8806 1"/>
     </body>
@@ -222,7 +222,7 @@
       <geom name="ent34_box" type="box" pos="0 0 -50" size="0.126 0.126 0.015" rgba="0.9128 0.98 0.98 1"/>
       <geom name="ent34_ell" type="ellipsoid" pos="0 0 0" size="0.126 0.126 0.015" rgba="0.9128 0.98 0.98 1"/>
     </body>
-    <body name="ent35" mocap="true" pos="0.263 0.1645 1.0275" euler="0 0 0">
+    <body name="ent35" mocap="true" pos="0.737 0.1645 1.0275" euler="0 0 0">
       <geom name="ent35_box" type="box" pos="0 0 -50" size="0.0975 0.078 0.1075" rgba="0.6337 0.5644 0.6934 1"/>
       <geom name="ent35_ell" type="ellipsoid" pos="0 0 0" size="0.0975 0.078 0.1075" rgba="0.6337 0.5644 0.6934 1"/>
     </body>
@@ -262,26 +262,26 @@
     <text name="lacma.ent12" data="Cabinet"/>
     <text name="lacma.ent13" data="Drawer"/>
     <text name="lacma.ent15" data="Faucet on=ent01 spot=2"/>
-    <text name="lacma.ent16" data="Apple on=ent06 spot=4"/>
+    <text name="lacma.ent16" data="Apple on=ent10 spot=0"/>
     <text name="lacma.ent17" data="Bowl on=ent04 spot=5"/>
     <text name="lacma.ent18" data="Mug on=ent12 spot=5"/>
     <text name="lacma.ent19" data="Knife on=ent04 spot=2"/>
-    <text name="lacma.ent20" data="Potato on=ent06 spot=1"/>
+    <text name="lacma.ent20" data="Potato on=ent06 spot=2"/>
     <text name="lacma.ent21" data="Plate on=ent03 spot=3"/>
-    <text name="lacma.ent22" data="Egg on=ent06 spot=0"/>
-    <text name="lacma.ent23" data="Bowl on=ent03 spot=5"/>
+    <text name="lacma.ent22" data="Egg on=ent06 spot=1"/>
+    <text name="lacma.ent23" data="Bowl on=ent04 spot=0"/>
     <text name="lacma.ent24" data="Potato on=ent00 spot=1"/>
     <text name="lacma.ent25" data="Potato on=ent03 spot=0"/>
     <text name="lacma.ent26" data="Spoon on=ent04 spot=4"/>
     <text name="lacma.ent27" data="PepperShaker on=ent03 spot=4"/>
-    <text name="lacma.ent28" data="Spatula on=ent04 spot=0"/>
+    <text name="lacma.ent28" data="Spatula on=ent03 spot=5"/>
     <text name="lacma.ent29" data="DishSponge on=ent01 spot=5"/>
-    <text name="lacma.ent30" data="Bread on=ent03 spot=2"/>
-    <text name="lacma.ent31" data="SaltShaker on=ent04 spot=1"/>
+    <text name="lacma.ent30" data="Bread on=ent04 spot=1"/>
+    <text name="lacma.ent31" data="SaltShaker on=ent04 spot=3"/>
     <text name="lacma.ent32" data="Knife on=ent00 spot=4"/>
     <text name="lacma.ent33" data="Mug on=ent06 spot=3"/>
     <text name="lacma.ent34" data="Plate on=ent00 spot=3"/>
-    <text name="lacma.ent35" data="Kettle on=ent02 spot=4"/>
+    <text name="lacma.ent35" data="Kettle on=ent02 spot=5"/>
   </custom>
   <keyframe>
     <key name="start" qpos="3.5 1.25 1.5708 0 0 0 0 0"/>

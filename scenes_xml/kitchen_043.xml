@@ -85,7 +85,7 @@
       <geom name="ent10_left" type="box" pos="-0.4265 0 0.9" size="0.015 0.3975 0.9" rgba="0.9451 0.8725 0.8691 1"/>
       <geom name="ent10_right" type="box" pos="0.4265 0 0.9" size="0.015 0.3975 0.9" rgba="0.9451 0.8725 0.8691 1"/>
       <geom name="ent10_top" type="box" pos="0 0 1.785" size="0.4115 0.3675 0.015" rgba="0.9451 0.8725 0.8691 1"/>
-      <geom name="ent10_bottom" type="box" pos="0 0 0.015" size="0.4115 0.3675 0.015" rgba="0.9451 0.8725 0.8691 1"/>
+      <geom name="ent10_bottom" type="box" pos="0 0 0.835" size="0.4115 0.3675 0.015" rgba="0.9451 0.8725 0.8691 1"/>
       <geom name="ent10_col" type="box" pos="0 0 0.9" size="0.4415 0.3975 0.9" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent10_door" pos="-0.4415 0.3975 0">
         <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="44.9" armature="1.0"/>
@@ -170,7 +170,7 @@
       <geom name="ent21_box" type="box" pos="0 0 -50" size="0.1275 0.1275 0.0155" rgba="0.98 0.9215 0.9774 1"/>
       <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.1275 0.1275 0.0155" rgba="0.98 0.9215 0.9774 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="2.8737 0.0942 1.2325" euler="0 0 0">
+    <body name="ent22" mocap="true" pos="3.0257 4.1687 0.8825" euler="0 0 3.1416">
       <geom name="ent22_box" type="box" pos="0 0 -50" size="0.027 0.027 0.0325" rgba="0.98 0.9715 0.7747 1"/>
       <geom name="ent22_ell" type="ellipsoid" pos="0 0 0" size="0.027 0.027 0.0325" rgba="0.98 0.9715 0.7747 1"/>
     </body>
@@ -178,11 +178,11 @@
       <geom name="ent23_box" type="box" pos="0 0 -50" size="0.0905 0.0725 0.0995" rgba="0.6205 0.5222 0.6317 1"/>
       <geom name="ent23_ell" type="ellipsoid" pos="0 0 0" size="0.0905 0.0725 0.0995" rgba="0.6205 0.5222 0.6317 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="2.1492 1.937 0.8135" euler="0 0 1.5708">
+    <body name="ent24" mocap="true" pos="2.1492 2.763 0.8135" euler="0 0 1.5708">
       <geom name="ent24_box" type="box" pos="0 0 -50" size="0.027 0.027 0.0535" rgba="0.98 0.8738 0.9085 1"/>
       <geom name="ent24_ell" type="ellipsoid" pos="0 0 0" size="0.027 0.027 0.0535" rgba="0.98 0.8738 0.9085 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="3.5743 4.5363 0.0625" euler="0 0 3.1416">
+    <body name="ent25" mocap="true" pos="3.5743 4.5363 0.8825" euler="0 0 3.1416">
       <geom name="ent25_box" type="box" pos="0 0 -50" size="0.037 0.037 0.0325" rgba="0.8804 0.1596 0.1295 1"/>
       <geom name="ent25_ell" type="ellipsoid" pos="0 0 0" size="0.037 0.037 0.0325" rgba="0.8804 0.1596 0.1295 1"/>
     </body>
@@ -194,7 +194,7 @@
       <geom name="ent27_box" type="box" pos="0 0 -50" size="0.086 0.086 0.0335" rgba="0.2289 0.5204 0.8389 1"/>
       <geom name="ent27_ell" type="ellipsoid" pos="0 0 0" size="0.086 0.086 0.0335" rgba="0.2289 0.5204 0.8389 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="0.3135 2.1618 0.9475" euler="0 0 -1.5708">
+    <body name="ent28" mocap="true" pos="1.7508 2.35 0.7875" euler="0 0 1.5708">
       <geom name="ent28_box" type="box" pos="0 0 -50" size="0.023 0.023 0.0275" rgba="0.98 0.919 0.8087 1"/>
       <geom name="ent28_ell" type="ellipsoid" pos="0 0 0" size="0.023 0.023 0.0275" rgba="0.98 0.919 0.8087 1"/>
     </body>
@@ -269,13 +269,13 @@
     <text name="lacma.ent19" data="Knife on=ent06 spot=1"/>
     <text name="lacma.ent20" data="Potato on=ent03 spot=1"/>
     <text name="lacma.ent21" data="Plate on=ent04 spot=3"/>
-    <text name="lacma.ent22" data="Egg on=ent06 spot=5"/>
+    <text name="lacma.ent22" data="Egg on=ent10 spot=2"/>
     <text name="lacma.ent23" data="Kettle on=ent00 spot=2"/>
-    <text name="lacma.ent24" data="SaltShaker on=ent04 spot=4"/>
+    <text name="lacma.ent24" data="SaltShaker on=ent04 spot=5"/>
     <text name="lacma.ent25" data="Tomato on=ent10 spot=4"/>
     <text name="lacma.ent26" data="Pot on=ent03 spot=4"/>
     <text name="lacma.ent27" data="Bowl on=ent06 spot=2"/>
-    <text name="lacma.ent28" data="Egg on=ent03 spot=3"/>
+    <text name="lacma.ent28" data="Egg on=ent04 spot=0"/>
   </custom>
   <keyframe>
     <key name="start" qpos="1.75 3.25 4.7124 0 0 0 0 0"/>

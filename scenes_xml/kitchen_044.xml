@@ -85,7 +85,7 @@
       <geom name="ent10_left" type="box" pos="-0.379 0 0.9" size="0.015 0.3545 0.9" rgba="0.8657 0.885 0.9074 1"/>
       <geom name="ent10_right" type="box" pos="0.379 0 0.9" size="0.015 0.3545 0.9" rgba="0.8657 0.885 0.9074 1"/>
       <geom name="ent10_top" type="box" pos="0 0 1.785" size="0.364 0.3245 0.015" rgba="0.8657 0.885 0.9074 1"/>
-      <geom name="ent10_bottom" type="box" pos="0 0 0.015" size="0.364 0.3245 0.015" rgba="0.8657 0.885 0.9074 1"/>
+      <geom name="ent10_bottom" type="box" pos="0 0 0.835" size="0.364 0.3245 0.015" rgba="0.8657 0.885 0.9074 1"/>
       <geom name="ent10_col" type="box" pos="0 0 0.9" size="0.394 0.3545 0.9" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent10_door" pos="-0.394 0.3545 0">
         <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="43.95" armature="1.0"/>
@@ -146,7 +146,7 @@
       <geom name="ent15_box" type="box" pos="0 0 0" size="0.0405 0.1015 0.1525" rgba="0.7432 0.7902 0.818 1"/>
       <geom name="ent15_ell" type="ellipsoid" pos="0 0 -50" size="0.0405 0.1015 0.1525" rgba="0.7432 0.7902 0.818 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="4.422 2.4017 0.797" euler="0 0 0">
+    <body name="ent16" mocap="true" pos="3.378 1.8983 0.797" euler="0 0 0">
       <geom name="ent16_box" type="box" pos="0 0 -50" size="0.037 0.037 0.037" rgba="0.7855 0.0559 0.0826 1"/>
       <geom name="ent16_ell" type="ellipsoid" pos="0 0 0" size="0.037 0.037 0.037" rgba="0.7855 0.0559 0.0826 1"/>
     </body>
@@ -170,11 +170,11 @@
       <geom name="ent21_box" type="box" pos="0 0 -50" size="0.1325 0.1325 0.016" rgba="0.8743 0.8987 0.8786 1"/>
       <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.1325 0.1325 0.016" rgba="0.8743 0.8987 0.8786 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="5.0427 0.5167 0.062" euler="0 0 0">
+    <body name="ent22" mocap="true" pos="4.5573 0.1923 0.882" euler="0 0 0">
       <geom name="ent22_box" type="box" pos="0 0 -50" size="0.027 0.027 0.032" rgba="0.8969 0.8928 0.8151 1"/>
       <geom name="ent22_ell" type="ellipsoid" pos="0 0 0" size="0.027 0.027 0.032" rgba="0.8969 0.8928 0.8151 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="3.9 1.8983 0.7755" euler="0 0 0">
+    <body name="ent23" mocap="true" pos="4.422 2.4017 0.7755" euler="0 0 0">
       <geom name="ent23_box" type="box" pos="0 0 -50" size="0.1285 0.1285 0.0155" rgba="0.9446 0.98 0.9603 1"/>
       <geom name="ent23_ell" type="ellipsoid" pos="0 0 0" size="0.1285 0.1285 0.0155" rgba="0.9446 0.98 0.9603 1"/>
     </body>
@@ -222,7 +222,7 @@
       <geom name="ent34_box" type="box" pos="0 0 -50" size="0.037 0.037 0.0955" rgba="0.3342 0.6866 0.3872 1"/>
       <geom name="ent34_ell" type="ellipsoid" pos="0 0 0" size="0.037 0.037 0.0955" rgba="0.3342 0.6866 0.3872 1"/>
     </body>
-    <body name="ent35" mocap="true" pos="5.0427 0.1923 0.0605" euler="0 0 0">
+    <body name="ent35" mocap="true" pos="4.8 0.1923 0.8805" euler="0 0 0">
       <geom name="ent35_box" type="box" pos="0 0 -50" size="0.0255 0.0255 0.0305" rgba="0.9611 0.9086 0.8061 1"/>
       <geom name="ent35_ell" type="ellipsoid" pos="0 0 0" size="0.0255 0.0255 0.0305" rgba="0.9611 0.9086 0.8061 1"/>
     </body>
@@ -261,14 +261,14 @@
     <text name="lacma.ent12" data="Cabinet"/>
     <text name="lacma.ent13" data="Drawer"/>
     <text name="lacma.ent15" data="Faucet on=ent01 spot=2"/>
-    <text name="lacma.ent16" data="Apple on=ent04 spot=2"/>
+    <text name="lacma.ent16" data="Apple on=ent04 spot=4"/>
     <text name="lacma.ent17" data="Bowl on=ent04 spot=5"/>
     <text name="lacma.ent18" data="Mug on=ent04 spot=0"/>
     <text name="lacma.ent19" data="Knife on=ent03 spot=1"/>
     <text name="lacma.ent20" data="Potato on=ent00 spot=2"/>
     <text name="lacma.ent21" data="Plate on=ent00 spot=3"/>
-    <text name="lacma.ent22" data="Egg on=ent10 spot=2"/>
-    <text name="lacma.ent23" data="Plate on=ent04 spot=3"/>
+    <text name="lacma.ent22" data="Egg on=ent10 spot=4"/>
+    <text name="lacma.ent23" data="Plate on=ent04 spot=2"/>
     <text name="lacma.ent24" data="Plate on=ent03 spot=4"/>
     <text name="lacma.ent25" data="SaltShaker on=ent00 spot=1"/>
     <text name="lacma.ent26" data="Fork on=ent13 spot=3"/>
@@ -280,7 +280,7 @@
     <text name="lacma.ent32" data="Bread on=ent04 spot=1"/>
     <text name="lacma.ent33" data="Cup on=ent00 spot=4"/>
     <text name="lacma.ent34" data="SoapBottle on=ent00 spot=5"/>
-    <text name="lacma.ent35" data="Egg on=ent10 spot=5"/>
+    <text name="lacma.ent35" data="Egg on=ent10 spot=3"/>
   </custom>
   <keyframe>
     <key name="start" qpos="0.5 3.25 4.7124 0 0 0 0 0"/>

@@ -85,7 +85,7 @@
       <geom name="ent10_left" type="box" pos="-0.378 0 0.9" size="0.015 0.3535 0.9" rgba="0.8365 0.9011 0.9085 1"/>
       <geom name="ent10_right" type="box" pos="0.378 0 0.9" size="0.015 0.3535 0.9" rgba="0.8365 0.9011 0.9085 1"/>
       <geom name="ent10_top" type="box" pos="0 0 1.785" size="0.363 0.3235 0.015" rgba="0.8365 0.9011 0.9085 1"/>
-      <geom name="ent10_bottom" type="box" pos="0 0 0.015" size="0.363 0.3235 0.015" rgba="0.8365 0.9011 0.9085 1"/>
+      <geom name="ent10_bottom" type="box" pos="0 0 0.835" size="0.363 0.3235 0.015" rgba="0.8365 0.9011 0.9085 1"/>
       <geom name="ent10_col" type="box" pos="0 0 0.9" size="0.393 0.3535 0.9" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent10_door" pos="-0.393 0.3535 0">
         <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="43.93" armature="1.0"/>
@@ -146,7 +146,7 @@
       <geom name="ent15_box" type="box" pos="0 0 0" size="0.037 0.0925 0.139" rgba="0.7546 0.7922 0.7737 1"/>
       <geom name="ent15_ell" type="ellipsoid" pos="0 0 -50" size="0.037 0.0925 0.139" rgba="0.7546 0.7922 0.7737 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="2.4453 0.323 0.957" euler="0 0 0">
+    <body name="ent16" mocap="true" pos="3.7547 0.323 0.957" euler="0 0 0">
       <geom name="ent16_box" type="box" pos="0 0 -50" size="0.037 0.037 0.037" rgba="0.7768 0.0346 0.0251 1"/>
       <geom name="ent16_ell" type="ellipsoid" pos="0 0 0" size="0.037 0.037 0.037" rgba="0.7768 0.0346 0.0251 1"/>
     </body>
@@ -154,7 +154,7 @@
       <geom name="ent17_box" type="box" pos="0 0 -50" size="0.0825 0.0825 0.032" rgba="0.2247 0.5471 0.8371 1"/>
       <geom name="ent17_ell" type="ellipsoid" pos="0 0 0" size="0.0825 0.0825 0.032" rgba="0.2247 0.5471 0.8371 1"/>
     </body>
-    <body name="ent18" mocap="true" pos="3.7547 0.323 0.972" euler="0 0 0">
+    <body name="ent18" mocap="true" pos="2.4453 0.323 0.972" euler="0 0 0">
       <geom name="ent18_box" type="box" pos="0 0 0" size="0.047 0.047 0.052" rgba="0.9155 0.8646 0.8944 1"/>
       <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.047 0.047 0.052" rgba="0.9155 0.8646 0.8944 1"/>
     </body>
@@ -170,7 +170,7 @@
       <geom name="ent21_box" type="box" pos="0 0 -50" size="0.1275 0.1275 0.0155" rgba="0.886 0.9477 0.9752 1"/>
       <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.1275 0.1275 0.0155" rgba="0.886 0.9477 0.9752 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="5.431 2.6733 0.9485" euler="0 0 1.5708">
+    <body name="ent22" mocap="true" pos="3.2 2.2465 0.7885" euler="0 0 0">
       <geom name="ent22_box" type="box" pos="0 0 -50" size="0.024 0.024 0.0285" rgba="0.8868 0.8666 0.7855 1"/>
       <geom name="ent22_ell" type="ellipsoid" pos="0 0 0" size="0.024 0.024 0.0285" rgba="0.8868 0.8666 0.7855 1"/>
     </body>
@@ -182,7 +182,7 @@
       <geom name="ent24_box" type="box" pos="0 0 0" size="0.1005 0.015 0.0075" rgba="0.8093 0.8461 0.7558 1"/>
       <geom name="ent24_ell" type="ellipsoid" pos="0 0 -50" size="0.1005 0.015 0.0075" rgba="0.8093 0.8461 0.7558 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="2.689 2.2465 0.795" euler="0 0 0">
+    <body name="ent25" mocap="true" pos="3.2 1.7535 0.795" euler="0 0 0">
       <geom name="ent25_box" type="box" pos="0 0 -50" size="0.04 0.04 0.035" rgba="0.9046 0.2604 0.0267 1"/>
       <geom name="ent25_ell" type="ellipsoid" pos="0 0 0" size="0.04 0.04 0.035" rgba="0.9046 0.2604 0.0267 1"/>
     </body>
@@ -194,13 +194,13 @@
       <geom name="ent27_box" type="box" pos="0 0 -50" size="0.104 0.083 0.1145" rgba="0.6783 0.6242 0.7232 1"/>
       <geom name="ent27_ell" type="ellipsoid" pos="0 0 0" size="0.104 0.083 0.1145" rgba="0.6783 0.6242 0.7232 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="5.431 1.9803 0.9505" euler="0 0 1.5708">
+    <body name="ent28" mocap="true" pos="5.431 2.6733 0.9505" euler="0 0 1.5708">
       <geom name="ent28_box" type="box" pos="0 0 0" size="0.1525 0.0405 0.0305" rgba="0.3138 0.2764 0.3417 1"/>
       <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.1525 0.0405 0.0305" rgba="0.3138 0.2764 0.3417 1"/>
     </body>
-    <body name="ent29" mocap="true" pos="0 0 -50" euler="0 0 0">
-      <geom name="ent29_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
-      <geom name="ent29_ell" type="ellipsoid" pos="0 0 -50" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
+    <body name="ent29" mocap="true" pos="5.431 1.9803 1.0155" euler="0 0 1.5708">
+      <geom name="ent29_box" type="box" pos="0 0 -50" size="0.037 0.037 0.0955" rgba="0.4111 0.7662 0.4179 1"/>
+      <geom name="ent29_ell" type="ellipsoid" pos="0 0 0" size="0.037 0.037 0.0955" rgba="0.4111 0.7662 0.4179 1"/>
     </body>
     <body name="ent30" mocap="true" pos="0 0 -50" euler="0 0 0">
       <geom name="ent30_box" type="box" pos="0 0 0" size="0.15 0.15 0.15" rgba="0.5 0.5 0.5 1"/>
@@ -262,21 +262,22 @@
     <text name="lacma.ent13" data="Drawer"/>
     <text name="lacma.ent14" data="Drawer"/>
     <text name="lacma.ent15" data="Faucet on=ent01 spot=1"/>
-    <text name="lacma.ent16" data="Apple on=ent00 spot=2"/>
+    <text name="lacma.ent16" data="Apple on=ent00 spot=3"/>
     <text name="lacma.ent17" data="Bowl on=ent00 spot=5"/>
-    <text name="lacma.ent18" data="Mug on=ent00 spot=3"/>
+    <text name="lacma.ent18" data="Mug on=ent00 spot=2"/>
     <text name="lacma.ent19" data="Knife on=ent03 spot=4"/>
     <text name="lacma.ent20" data="Potato on=ent00 spot=1"/>
     <text name="lacma.ent21" data="Plate on=ent04 spot=2"/>
-    <text name="lacma.ent22" data="Egg on=ent03 spot=1"/>
+    <text name="lacma.ent22" data="Egg on=ent04 spot=0"/>
     <text name="lacma.ent23" data="Ladle on=ent00 spot=0"/>
     <text name="lacma.ent24" data="ButterKnife on=ent03 spot=0"/>
-    <text name="lacma.ent25" data="Tomato on=ent04 spot=1"/>
+    <text name="lacma.ent25" data="Tomato on=ent04 spot=3"/>
     <text name="lacma.ent26" data="PepperShaker on=ent04 spot=5"/>
     <text name="lacma.ent27" data="Kettle on=ent00 spot=4"/>
-    <text name="lacma.ent28" data="Ladle on=ent03 spot=2"/>
+    <text name="lacma.ent28" data="Ladle on=ent03 spot=1"/>
+    <text name="lacma.ent29" data="SoapBottle on=ent03 spot=2"/>
   </custom>
   <keyframe>
-    <key name="start" qpos="3 3 3.1416 0 0 0 0 0"/>
+    <key name="start" qpos="2.25 3.75 4.7124 0 0 0 0 0"/>
   </keyframe>
 </mujoco>

@@ -85,7 +85,7 @@
       <geom name="ent10_left" type="box" pos="-0.351 0 0.9" size="0.015 0.3295 0.9" rgba="0.87 0.9007 0.8696 1"/>
       <geom name="ent10_right" type="box" pos="0.351 0 0.9" size="0.015 0.3295 0.9" rgba="0.87 0.9007 0.8696 1"/>
       <geom name="ent10_top" type="box" pos="0 0 1.785" size="0.336 0.2995 0.015" rgba="0.87 0.9007 0.8696 1"/>
-      <geom name="ent10_bottom" type="box" pos="0 0 0.015" size="0.336 0.2995 0.015" rgba="0.87 0.9007 0.8696 1"/>
+      <geom name="ent10_bottom" type="box" pos="0 0 0.835" size="0.336 0.2995 0.015" rgba="0.87 0.9007 0.8696 1"/>
       <geom name="ent10_col" type="box" pos="0 0 0.9" size="0.366 0.3295 0.9" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent10_door" pos="-0.366 0.3295 0">
         <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="43.43" armature="1.0"/>
@@ -146,15 +146,15 @@
       <geom name="ent15_box" type="box" pos="0 0 0" size="0.0375 0.094 0.141" rgba="0.6889 0.7507 0.7543 1"/>
       <geom name="ent15_ell" type="ellipsoid" pos="0 0 -50" size="0.0375 0.094 0.141" rgba="0.6889 0.7507 0.7543 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="3.293 3.1003 0.798" euler="0 0 1.5708">
+    <body name="ent16" mocap="true" pos="0.2408 4.2753 1.238" euler="0 0 -1.5708">
       <geom name="ent16_box" type="box" pos="0 0 -50" size="0.038 0.038 0.038" rgba="0.8239 0.081 0.0435 1"/>
       <geom name="ent16_ell" type="ellipsoid" pos="0 0 0" size="0.038 0.038 0.038" rgba="0.8239 0.081 0.0435 1"/>
     </body>
-    <body name="ent17" mocap="true" pos="2.907 3.1003 0.7965" euler="0 0 1.5708">
+    <body name="ent17" mocap="true" pos="3.293 2.7 0.7965" euler="0 0 1.5708">
       <geom name="ent17_box" type="box" pos="0 0 -50" size="0.094 0.094 0.0365" rgba="0.265 0.5003 0.7947 1"/>
       <geom name="ent17_ell" type="ellipsoid" pos="0 0 0" size="0.094 0.094 0.0365" rgba="0.265 0.5003 0.7947 1"/>
     </body>
-    <body name="ent18" mocap="true" pos="0.2408 4 1.258" euler="0 0 -1.5708">
+    <body name="ent18" mocap="true" pos="3.293 3.1003 0.818" euler="0 0 1.5708">
       <geom name="ent18_box" type="box" pos="0 0 0" size="0.0525 0.0525 0.058" rgba="0.8321 0.8497 0.8571 1"/>
       <geom name="ent18_ell" type="ellipsoid" pos="0 0 -50" size="0.0525 0.0525 0.058" rgba="0.8321 0.8497 0.8571 1"/>
     </body>
@@ -170,19 +170,19 @@
       <geom name="ent21_box" type="box" pos="0 0 -50" size="0.125 0.125 0.015" rgba="0.9455 0.8896 0.9366 1"/>
       <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.125 0.125 0.015" rgba="0.9455 0.8896 0.9366 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="0.161 3.073 0.9495" euler="0 0 -1.5708">
+    <body name="ent22" mocap="true" pos="2.05 4.5215 0.9495" euler="0 0 3.1416">
       <geom name="ent22_box" type="box" pos="0 0 -50" size="0.0245 0.0245 0.0295" rgba="0.8993 0.8945 0.7843 1"/>
       <geom name="ent22_ell" type="ellipsoid" pos="0 0 0" size="0.0245 0.0245 0.0295" rgba="0.8993 0.8945 0.7843 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="3.293 2.2997 0.7695" euler="0 0 1.5708">
+    <body name="ent23" mocap="true" pos="0.2408 4 1.2095" euler="0 0 -1.5708">
       <geom name="ent23_box" type="box" pos="0 0 0" size="0.142 0.019 0.0095" rgba="0.6709 0.7397 0.8235 1"/>
       <geom name="ent23_ell" type="ellipsoid" pos="0 0 -50" size="0.142 0.019 0.0095" rgba="0.6709 0.7397 0.8235 1"/>
     </body>
-    <body name="ent24" mocap="true" pos="3.293 2.7 0.7985" euler="0 0 1.5708">
+    <body name="ent24" mocap="true" pos="0.2408 3.7247 1.2385" euler="0 0 -1.5708">
       <geom name="ent24_box" type="box" pos="0 0 -50" size="0.0385 0.0385 0.0385" rgba="0.8357 0.0474 0.1682 1"/>
       <geom name="ent24_ell" type="ellipsoid" pos="0 0 0" size="0.0385 0.0385 0.0385" rgba="0.8357 0.0474 0.1682 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="2.05 4.5215 0.952" euler="0 0 3.1416">
+    <body name="ent25" mocap="true" pos="2.6263 4.5215 0.952" euler="0 0 3.1416">
       <geom name="ent25_box" type="box" pos="0 0 -50" size="0.082 0.082 0.032" rgba="0.358 0.57 0.7754 1"/>
       <geom name="ent25_ell" type="ellipsoid" pos="0 0 0" size="0.082 0.082 0.032" rgba="0.358 0.57 0.7754 1"/>
     </body>
@@ -262,16 +262,16 @@
     <text name="lacma.ent12" data="Cabinet"/>
     <text name="lacma.ent13" data="Drawer"/>
     <text name="lacma.ent15" data="Faucet on=ent01 spot=4"/>
-    <text name="lacma.ent16" data="Apple on=ent04 spot=5"/>
-    <text name="lacma.ent17" data="Bowl on=ent04 spot=2"/>
-    <text name="lacma.ent18" data="Mug on=ent06 spot=0"/>
+    <text name="lacma.ent16" data="Apple on=ent06 spot=1"/>
+    <text name="lacma.ent17" data="Bowl on=ent04 spot=3"/>
+    <text name="lacma.ent18" data="Mug on=ent04 spot=5"/>
     <text name="lacma.ent19" data="Knife on=ent04 spot=0"/>
     <text name="lacma.ent20" data="Potato on=ent00 spot=3"/>
     <text name="lacma.ent21" data="Plate on=ent03 spot=4"/>
-    <text name="lacma.ent22" data="Egg on=ent00 spot=4"/>
-    <text name="lacma.ent23" data="Knife on=ent04 spot=4"/>
-    <text name="lacma.ent24" data="Apple on=ent04 spot=3"/>
-    <text name="lacma.ent25" data="Bowl on=ent03 spot=0"/>
+    <text name="lacma.ent22" data="Egg on=ent03 spot=0"/>
+    <text name="lacma.ent23" data="Knife on=ent06 spot=0"/>
+    <text name="lacma.ent24" data="Apple on=ent06 spot=2"/>
+    <text name="lacma.ent25" data="Bowl on=ent03 spot=1"/>
     <text name="lacma.ent26" data="Cup on=ent12 spot=5"/>
     <text name="lacma.ent27" data="SoapBottle on=ent06 spot=4"/>
     <text name="lacma.ent28" data="Potato on=ent03 spot=5"/>

@@ -85,7 +85,7 @@
       <geom name="ent10_left" type="box" pos="-0.3375 0 0.9" size="0.015 0.317 0.9" rgba="0.8509 0.9774 0.98 1"/>
       <geom name="ent10_right" type="box" pos="0.3375 0 0.9" size="0.015 0.317 0.9" rgba="0.8509 0.9774 0.98 1"/>
       <geom name="ent10_top" type="box" pos="0 0 1.785" size="0.3225 0.287 0.015" rgba="0.8509 0.9774 0.98 1"/>
-      <geom name="ent10_bottom" type="box" pos="0 0 0.015" size="0.3225 0.287 0.015" rgba="0.8509 0.9774 0.98 1"/>
+      <geom name="ent10_bottom" type="box" pos="0 0 0.835" size="0.3225 0.287 0.015" rgba="0.8509 0.9774 0.98 1"/>
       <geom name="ent10_col" type="box" pos="0 0 0.9" size="0.3525 0.317 0.9" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent10_door" pos="-0.3525 0.317 0">
         <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="43.19" armature="1.0"/>
@@ -146,7 +146,7 @@
       <geom name="ent15_box" type="box" pos="0 0 0" size="0.0415 0.1035 0.1555" rgba="0.82 0.7549 0.8552 1"/>
       <geom name="ent15_ell" type="ellipsoid" pos="0 0 -50" size="0.0415 0.1035 0.1555" rgba="0.82 0.7549 0.8552 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="2.05 1.5775 0.802" euler="0 0 0">
+    <body name="ent16" mocap="true" pos="2.5117 1.5775 0.802" euler="0 0 0">
       <geom name="ent16_box" type="box" pos="0 0 -50" size="0.042 0.042 0.042" rgba="0.8089 0.0752 0.0923 1"/>
       <geom name="ent16_ell" type="ellipsoid" pos="0 0 0" size="0.042 0.042 0.042" rgba="0.8089 0.0752 0.0923 1"/>
     </body>
@@ -162,7 +162,7 @@
       <geom name="ent19_box" type="box" pos="0 0 0" size="0.1485 0.02 0.01" rgba="0.7695 0.6204 0.7659 1"/>
       <geom name="ent19_ell" type="ellipsoid" pos="0 0 -50" size="0.1485 0.02 0.01" rgba="0.7695 0.6204 0.7659 1"/>
     </body>
-    <body name="ent20" mocap="true" pos="1.5883 1.5775 0.7975" euler="0 0 0">
+    <body name="ent20" mocap="true" pos="2.05 1.5775 0.7975" euler="0 0 0">
       <geom name="ent20_box" type="box" pos="0 0 -50" size="0.0535 0.0375 0.0375" rgba="0.5726 0.4582 0.2223 1"/>
       <geom name="ent20_ell" type="ellipsoid" pos="0 0 0" size="0.0535 0.0375 0.0375" rgba="0.5726 0.4582 0.2223 1"/>
     </body>
@@ -170,11 +170,11 @@
       <geom name="ent21_box" type="box" pos="0 0 -50" size="0.1155 0.1155 0.014" rgba="0.9672 0.878 0.8742 1"/>
       <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.1155 0.1155 0.014" rgba="0.9672 0.878 0.8742 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="1.5883 2.0225 0.79" euler="0 0 0">
+    <body name="ent22" mocap="true" pos="0.2955 1.35 1.23" euler="0 0 -1.5708">
       <geom name="ent22_box" type="box" pos="0 0 -50" size="0.025 0.025 0.03" rgba="0.98 0.8892 0.8334 1"/>
       <geom name="ent22_ell" type="ellipsoid" pos="0 0 0" size="0.025 0.025 0.03" rgba="0.98 0.8892 0.8334 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="0.2955 1.35 1.2105" euler="0 0 -1.5708">
+    <body name="ent23" mocap="true" pos="1.5883 1.5775 0.7705" euler="0 0 0">
       <geom name="ent23_box" type="box" pos="0 0 0" size="0.1595 0.021 0.0105" rgba="0.6213 0.761 0.7586 1"/>
       <geom name="ent23_ell" type="ellipsoid" pos="0 0 -50" size="0.1595 0.021 0.0105" rgba="0.6213 0.761 0.7586 1"/>
     </body>
@@ -182,11 +182,11 @@
       <geom name="ent24_box" type="box" pos="0 0 -50" size="0.0405 0.0405 0.1525" rgba="0.2247 0.3466 0.2283 1"/>
       <geom name="ent24_ell" type="ellipsoid" pos="0 0 0" size="0.0405 0.0405 0.1525" rgba="0.2247 0.3466 0.2283 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="2.5117 1.5775 0.7695" euler="0 0 0">
+    <body name="ent25" mocap="true" pos="2.5117 2.0225 0.7695" euler="0 0 0">
       <geom name="ent25_box" type="box" pos="0 0 0" size="0.0795 0.0185 0.0095" rgba="0.6915 0.6803 0.7442 1"/>
       <geom name="ent25_ell" type="ellipsoid" pos="0 0 -50" size="0.0795 0.0185 0.0095" rgba="0.6915 0.6803 0.7442 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="0.0985 1.6873 1.244" euler="0 0 -1.5708">
+    <body name="ent26" mocap="true" pos="3.215 3.5395 0.894" euler="0 0 3.1416">
       <geom name="ent26_box" type="box" pos="0 0 -50" size="0.044 0.044 0.044" rgba="0.7732 0.091 0.0892 1"/>
       <geom name="ent26_ell" type="ellipsoid" pos="0 0 0" size="0.044 0.044 0.044" rgba="0.7732 0.091 0.0892 1"/>
     </body>
@@ -198,11 +198,11 @@
       <geom name="ent28_box" type="box" pos="0 0 -50" size="0.096 0.077 0.106" rgba="0.5685 0.6143 0.6387 1"/>
       <geom name="ent28_ell" type="ellipsoid" pos="0 0 0" size="0.096 0.077 0.106" rgba="0.5685 0.6143 0.6387 1"/>
     </body>
-    <body name="ent29" mocap="true" pos="0.0985 1.35 1.2325" euler="0 0 -1.5708">
+    <body name="ent29" mocap="true" pos="2.785 3.8265 0.8825" euler="0 0 3.1416">
       <geom name="ent29_box" type="box" pos="0 0 -50" size="0.037 0.037 0.0325" rgba="0.9299 0.1525 0.0294 1"/>
       <geom name="ent29_ell" type="ellipsoid" pos="0 0 0" size="0.037 0.037 0.0325" rgba="0.9299 0.1525 0.0294 1"/>
     </body>
-    <body name="ent30" mocap="true" pos="0.2955 1.0127 1.2355" euler="0 0 -1.5708">
+    <body name="ent30" mocap="true" pos="0.0985 1.6873 1.2355" euler="0 0 -1.5708">
       <geom name="ent30_box" type="box" pos="0 0 -50" size="0.091 0.091 0.0355" rgba="0.2319 0.574 0.8684 1"/>
       <geom name="ent30_ell" type="ellipsoid" pos="0 0 0" size="0.091 0.091 0.0355" rgba="0.2319 0.574 0.8684 1"/>
     </body>
@@ -263,21 +263,21 @@
     <text name="lacma.ent13" data="Drawer"/>
     <text name="lacma.ent14" data="Drawer"/>
     <text name="lacma.ent15" data="Faucet on=ent01 spot=3"/>
-    <text name="lacma.ent16" data="Apple on=ent04 spot=3"/>
+    <text name="lacma.ent16" data="Apple on=ent04 spot=5"/>
     <text name="lacma.ent17" data="Bowl on=ent03 spot=1"/>
     <text name="lacma.ent18" data="Mug on=ent12 spot=1"/>
     <text name="lacma.ent19" data="Knife on=ent06 spot=5"/>
-    <text name="lacma.ent20" data="Potato on=ent04 spot=4"/>
+    <text name="lacma.ent20" data="Potato on=ent04 spot=3"/>
     <text name="lacma.ent21" data="Plate on=ent00 spot=4"/>
-    <text name="lacma.ent22" data="Egg on=ent04 spot=1"/>
-    <text name="lacma.ent23" data="Knife on=ent06 spot=0"/>
+    <text name="lacma.ent22" data="Egg on=ent06 spot=0"/>
+    <text name="lacma.ent23" data="Knife on=ent04 spot=4"/>
     <text name="lacma.ent24" data="WineBottle on=ent03 spot=3"/>
-    <text name="lacma.ent25" data="Spoon on=ent04 spot=5"/>
-    <text name="lacma.ent26" data="Apple on=ent06 spot=4"/>
+    <text name="lacma.ent25" data="Spoon on=ent04 spot=2"/>
+    <text name="lacma.ent26" data="Apple on=ent10 spot=1"/>
     <text name="lacma.ent27" data="DishSponge on=ent03 spot=5"/>
     <text name="lacma.ent28" data="Kettle on=ent03 spot=4"/>
-    <text name="lacma.ent29" data="Tomato on=ent06 spot=3"/>
-    <text name="lacma.ent30" data="Bowl on=ent06 spot=2"/>
+    <text name="lacma.ent29" data="Tomato on=ent10 spot=5"/>
+    <text name="lacma.ent30" data="Bowl on=ent06 spot=4"/>
   </custom>
   <keyframe>
     <key name="start" qpos="3 2.75 3.1416 0 0 0 0 0"/>

@@ -85,7 +85,7 @@
       <geom name="ent10_left" type="box" pos="-0.4305 0 0.9" size="0.015 0.401 0.9" rgba="0.9139 0.9179 0.9286 1"/>
       <geom name="ent10_right" type="box" pos="0.4305 0 0.9" size="0.015 0.401 0.9" rgba="0.9139 0.9179 0.9286 1"/>
       <geom name="ent10_top" type="box" pos="0 0 1.785" size="0.4155 0.371 0.015" rgba="0.9139 0.9179 0.9286 1"/>
-      <geom name="ent10_bottom" type="box" pos="0 0 0.015" size="0.4155 0.371 0.015" rgba="0.9139 0.9179 0.9286 1"/>
+      <geom name="ent10_bottom" type="box" pos="0 0 0.835" size="0.4155 0.371 0.015" rgba="0.9139 0.9179 0.9286 1"/>
       <geom name="ent10_col" type="box" pos="0 0 0.9" size="0.4455 0.401 0.9" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent10_door" pos="-0.4455 0.401 0">
         <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="44.98" armature="1.0"/>
@@ -146,11 +146,11 @@
       <geom name="ent15_box" type="box" pos="0 0 0" size="0.042 0.105 0.157" rgba="0.7043 0.7515 0.7751 1"/>
       <geom name="ent15_ell" type="ellipsoid" pos="0 0 -50" size="0.042 0.105 0.157" rgba="0.7043 0.7515 0.7751 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="2.35 2.1545 0.8025" euler="0 0 0">
+    <body name="ent16" mocap="true" pos="3.6663 0.2483 1.2425" euler="0 0 0">
       <geom name="ent16_box" type="box" pos="0 0 -50" size="0.0425 0.0425 0.0425" rgba="0.8122 0.1135 0.1502 1"/>
       <geom name="ent16_ell" type="ellipsoid" pos="0 0 0" size="0.0425 0.0425 0.0425" rgba="0.8122 0.1135 0.1502 1"/>
     </body>
-    <body name="ent17" mocap="true" pos="0.334 1.7817 0.955" euler="0 0 -1.5708">
+    <body name="ent17" mocap="true" pos="0.334 1.4183 0.955" euler="0 0 -1.5708">
       <geom name="ent17_box" type="box" pos="0 0 -50" size="0.09 0.09 0.035" rgba="0.2329 0.4278 0.785 1"/>
       <geom name="ent17_ell" type="ellipsoid" pos="0 0 0" size="0.09 0.09 0.035" rgba="0.2329 0.4278 0.785 1"/>
     </body>
@@ -166,15 +166,15 @@
       <geom name="ent20_box" type="box" pos="0 0 -50" size="0.0535 0.0375 0.0375" rgba="0.595 0.4999 0.214 1"/>
       <geom name="ent20_ell" type="ellipsoid" pos="0 0 0" size="0.0535 0.0375 0.0375" rgba="0.595 0.4999 0.214 1"/>
     </body>
-    <body name="ent21" mocap="true" pos="2.7557 2.5455 0.7745" euler="0 0 0">
+    <body name="ent21" mocap="true" pos="2.35 2.1545 0.7745" euler="0 0 0">
       <geom name="ent21_box" type="box" pos="0 0 -50" size="0.12 0.12 0.0145" rgba="0.98 0.98 0.98 1"/>
       <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.12 0.12 0.0145" rgba="0.98 0.98 0.98 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="4.2337 0.0827 1.228" euler="0 0 0">
+    <body name="ent22" mocap="true" pos="0.2155 3.173 0.878" euler="0 0 -1.5708">
       <geom name="ent22_box" type="box" pos="0 0 -50" size="0.0235 0.0235 0.028" rgba="0.9207 0.8531 0.8086 1"/>
       <geom name="ent22_ell" type="ellipsoid" pos="0 0 0" size="0.0235 0.0235 0.028" rgba="0.9207 0.8531 0.8086 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="0.334 1.4183 1.0065" euler="0 0 -1.5708">
+    <body name="ent23" mocap="true" pos="0.334 1.7817 1.0065" euler="0 0 -1.5708">
       <geom name="ent23_box" type="box" pos="0 0 -50" size="0.0335 0.0335 0.0865" rgba="0.4362 0.7107 0.3598 1"/>
       <geom name="ent23_ell" type="ellipsoid" pos="0 0 0" size="0.0335 0.0335 0.0865" rgba="0.4362 0.7107 0.3598 1"/>
     </body>
@@ -182,19 +182,19 @@
       <geom name="ent24_box" type="box" pos="0 0 -50" size="0.035 0.035 0.0895" rgba="0.3507 0.6531 0.4359 1"/>
       <geom name="ent24_ell" type="ellipsoid" pos="0 0 0" size="0.035 0.035 0.0895" rgba="0.3507 0.6531 0.4359 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="3.6663 0.2483 1.207" euler="0 0 0">
+    <body name="ent25" mocap="true" pos="4.2337 0.2483 1.207" euler="0 0 0">
       <geom name="ent25_box" type="box" pos="0 0 0" size="0.094 0.014 0.007" rgba="0.8027 0.7648 0.8042 1"/>
       <geom name="ent25_ell" type="ellipsoid" pos="0 0 -50" size="0.094 0.014 0.007" rgba="0.8027 0.7648 0.8042 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="3.95 0.2483 1.2385" euler="0 0 0">
+    <body name="ent26" mocap="true" pos="4.2337 0.0827 1.2385" euler="0 0 0">
       <geom name="ent26_box" type="box" pos="0 0 -50" size="0.0385 0.0385 0.0385" rgba="0.7696 0.118 0.172 1"/>
       <geom name="ent26_ell" type="ellipsoid" pos="0 0 0" size="0.0385 0.0385 0.0385" rgba="0.7696 0.118 0.172 1"/>
     </body>
-    <body name="ent27" mocap="true" pos="1.9443 2.5455 0.7735" euler="0 0 0">
+    <body name="ent27" mocap="true" pos="2.7557 2.5455 0.7735" euler="0 0 0">
       <geom name="ent27_box" type="box" pos="0 0 -50" size="0.1135 0.1135 0.0135" rgba="0.8854 0.8993 0.98 1"/>
       <geom name="ent27_ell" type="ellipsoid" pos="0 0 0" size="0.1135 0.1135 0.0135" rgba="0.8854 0.8993 0.98 1"/>
     </body>
-    <body name="ent28" mocap="true" pos="4.2337 0.2483 1.227" euler="0 0 0">
+    <body name="ent28" mocap="true" pos="3.95 0.2483 1.227" euler="0 0 0">
       <geom name="ent28_box" type="box" pos="0 0 0" size="0.136 0.0365 0.027" rgba="0.3293 0.3149 0.3269 1"/>
       <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.136 0.0365 0.027" rgba="0.3293 0.3149 0.3269 1"/>
     </body>
@@ -206,7 +206,7 @@
       <geom name="ent30_box" type="box" pos="0 0 -50" size="0.026 0.026 0.052" rgba="0.1147 0.1947 0.0715 1"/>
       <geom name="ent30_ell" type="ellipsoid" pos="0 0 0" size="0.026 0.026 0.052" rgba="0.1147 0.1947 0.0715 1"/>
     </body>
-    <body name="ent31" mocap="true" pos="3.95 0.0827 1.2395" euler="0 0 0">
+    <body name="ent31" mocap="true" pos="0.5865 3.173 0.8895" euler="0 0 -1.5708">
       <geom name="ent31_box" type="box" pos="0 0 -50" size="0.0395 0.0395 0.0395" rgba="0.721 0.1473 0.0932 1"/>
       <geom name="ent31_ell" type="ellipsoid" pos="0 0 0" size="0.0395 0.0395 0.0395" rgba="0.721 0.1473 0.0932 1"/>
     </body>
@@ -262,22 +262,22 @@
     <text name="lacma.ent12" data="Cabinet"/>
     <text name="lacma.ent13" data="Drawer"/>
     <text name="lacma.ent15" data="Faucet on=ent01 spot=2"/>
-    <text name="lacma.ent16" data="Apple on=ent04 spot=3"/>
-    <text name="lacma.ent17" data="Bowl on=ent03 spot=0"/>
+    <text name="lacma.ent16" data="Apple on=ent06 spot=1"/>
+    <text name="lacma.ent17" data="Bowl on=ent03 spot=1"/>
     <text name="lacma.ent18" data="Mug on=ent03 spot=3"/>
     <text name="lacma.ent19" data="Knife on=ent00 spot=4"/>
     <text name="lacma.ent20" data="Potato on=ent03 spot=4"/>
-    <text name="lacma.ent21" data="Plate on=ent04 spot=2"/>
-    <text name="lacma.ent22" data="Egg on=ent06 spot=5"/>
-    <text name="lacma.ent23" data="SoapBottle on=ent03 spot=1"/>
+    <text name="lacma.ent21" data="Plate on=ent04 spot=3"/>
+    <text name="lacma.ent22" data="Egg on=ent10 spot=5"/>
+    <text name="lacma.ent23" data="SoapBottle on=ent03 spot=0"/>
     <text name="lacma.ent24" data="SoapBottle on=ent00 spot=3"/>
-    <text name="lacma.ent25" data="ButterKnife on=ent06 spot=1"/>
-    <text name="lacma.ent26" data="Apple on=ent06 spot=0"/>
-    <text name="lacma.ent27" data="Plate on=ent04 spot=1"/>
-    <text name="lacma.ent28" data="Ladle on=ent06 spot=2"/>
+    <text name="lacma.ent25" data="ButterKnife on=ent06 spot=2"/>
+    <text name="lacma.ent26" data="Apple on=ent06 spot=5"/>
+    <text name="lacma.ent27" data="Plate on=ent04 spot=2"/>
+    <text name="lacma.ent28" data="Ladle on=ent06 spot=0"/>
     <text name="lacma.ent29" data="Knife on=ent04 spot=0"/>
     <text name="lacma.ent30" data="PepperShaker on=ent03 spot=5"/>
-    <text name="lacma.ent31" data="Apple on=ent06 spot=3"/>
+    <text name="lacma.ent31" data="Apple on=ent10 spot=2"/>
   </custom>
   <keyframe>
     <key name="start" qpos="1.25 2.75 4.7124 0 0 0 0 0"/>

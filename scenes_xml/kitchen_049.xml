@@ -85,7 +85,7 @@
       <geom name="ent10_left" type="box" pos="-0.436 0 0.9" size="0.015 0.406 0.9" rgba="0.9391 0.8361 0.98 1"/>
       <geom name="ent10_right" type="box" pos="0.436 0 0.9" size="0.015 0.406 0.9" rgba="0.9391 0.8361 0.98 1"/>
       <geom name="ent10_top" type="box" pos="0 0 1.785" size="0.421 0.376 0.015" rgba="0.9391 0.8361 0.98 1"/>
-      <geom name="ent10_bottom" type="box" pos="0 0 0.015" size="0.421 0.376 0.015" rgba="0.9391 0.8361 0.98 1"/>
+      <geom name="ent10_bottom" type="box" pos="0 0 0.835" size="0.421 0.376 0.015" rgba="0.9391 0.8361 0.98 1"/>
       <geom name="ent10_col" type="box" pos="0 0 0.9" size="0.451 0.406 0.9" contype="0" conaffinity="1" group="3" rgba="0.9 0.2 0.2 0.3"/>
       <body name="ent10_door" pos="-0.451 0.406 0">
         <joint name="ent10_joint" type="hinge" axis="0 0 1" damping="45.1" armature="1.0"/>
@@ -146,7 +146,7 @@
       <geom name="ent15_box" type="box" pos="0 0 0" size="0.043 0.107 0.1605" rgba="0.7441 0.673 0.8281 1"/>
       <geom name="ent15_ell" type="ellipsoid" pos="0 0 -50" size="0.043 0.107 0.1605" rgba="0.7441 0.673 0.8281 1"/>
     </body>
-    <body name="ent16" mocap="true" pos="2.35 4.4575 1.242" euler="0 0 3.1416">
+    <body name="ent16" mocap="true" pos="2.016 4.4575 1.242" euler="0 0 3.1416">
       <geom name="ent16_box" type="box" pos="0 0 -50" size="0.042 0.042 0.042" rgba="0.8278 0.1138 0.1617 1"/>
       <geom name="ent16_ell" type="ellipsoid" pos="0 0 0" size="0.042 0.042 0.042" rgba="0.8278 0.1138 0.1617 1"/>
     </body>
@@ -170,11 +170,11 @@
       <geom name="ent21_box" type="box" pos="0 0 -50" size="0.124 0.124 0.015" rgba="0.98 0.98 0.98 1"/>
       <geom name="ent21_ell" type="ellipsoid" pos="0 0 0" size="0.124 0.124 0.015" rgba="0.98 0.98 0.98 1"/>
     </body>
-    <body name="ent22" mocap="true" pos="2.05 0.1545 0.949" euler="0 0 0">
+    <body name="ent22" mocap="true" pos="2.765 1.9123 0.789" euler="0 0 1.5708">
       <geom name="ent22_box" type="box" pos="0 0 -50" size="0.024 0.024 0.029" rgba="0.98 0.8651 0.9106 1"/>
       <geom name="ent22_ell" type="ellipsoid" pos="0 0 0" size="0.024 0.024 0.029" rgba="0.98 0.8651 0.9106 1"/>
     </body>
-    <body name="ent23" mocap="true" pos="4.55 0.5567 1.002" euler="0 0 1.5708">
+    <body name="ent23" mocap="true" pos="4.85 0.5567 1.002" euler="0 0 1.5708">
       <geom name="ent23_box" type="box" pos="0 0 0" size="0.1185 0.1185 0.082" rgba="0.4821 0.5213 0.5923 1"/>
       <geom name="ent23_ell" type="ellipsoid" pos="0 0 -50" size="0.1185 0.1185 0.082" rgba="0.4821 0.5213 0.5923 1"/>
     </body>
@@ -182,11 +182,11 @@
       <geom name="ent24_box" type="box" pos="0 0 0" size="0.048 0.048 0.053" rgba="0.9602 0.83 0.832 1"/>
       <geom name="ent24_ell" type="ellipsoid" pos="0 0 -50" size="0.048 0.048 0.053" rgba="0.9602 0.83 0.832 1"/>
     </body>
-    <body name="ent25" mocap="true" pos="2.765 2.4 0.788" euler="0 0 1.5708">
+    <body name="ent25" mocap="true" pos="1.518 0.1545 0.948" euler="0 0 0">
       <geom name="ent25_box" type="box" pos="0 0 0" size="0.1405 0.0375 0.028" rgba="0.3191 0.2219 0.3424 1"/>
       <geom name="ent25_ell" type="ellipsoid" pos="0 0 -50" size="0.1405 0.0375 0.028" rgba="0.3191 0.2219 0.3424 1"/>
     </body>
-    <body name="ent26" mocap="true" pos="2.016 4.4575 1.21" euler="0 0 3.1416">
+    <body name="ent26" mocap="true" pos="2.684 4.4575 1.21" euler="0 0 3.1416">
       <geom name="ent26_box" type="box" pos="0 0 0" size="0.1485 0.02 0.01" rgba="0.6529 0.7793 0.789 1"/>
       <geom name="ent26_ell" type="ellipsoid" pos="0 0 -50" size="0.1485 0.02 0.01" rgba="0.6529 0.7793 0.789 1"/>
     </body>
@@ -198,19 +198,19 @@
       <geom name="ent28_box" type="box" pos="0 0 0" size="0.136 0.018 0.009" rgba="0.6493 0.756 0.7065 1"/>
       <geom name="ent28_ell" type="ellipsoid" pos="0 0 -50" size="0.136 0.018 0.009" rgba="0.6493 0.756 0.7065 1"/>
     </body>
-    <body name="ent29" mocap="true" pos="4.85 0.5567 1.073" euler="0 0 1.5708">
+    <body name="ent29" mocap="true" pos="4.55 0.5567 1.073" euler="0 0 1.5708">
       <geom name="ent29_box" type="box" pos="0 0 -50" size="0.041 0.041 0.153" rgba="0.1533 0.4002 0.1522 1"/>
       <geom name="ent29_ell" type="ellipsoid" pos="0 0 0" size="0.041 0.041 0.153" rgba="0.1533 0.4002 0.1522 1"/>
     </body>
-    <body name="ent30" mocap="true" pos="0.594 1.8807 0.099" euler="0 0 -1.5708">
+    <body name="ent30" mocap="true" pos="0.594 1.3193 0.919" euler="0 0 -1.5708">
       <geom name="ent30_box" type="box" pos="0 0 -50" size="0.0785 0.0785 0.069" rgba="0.4341 0.7904 0.3695 1"/>
       <geom name="ent30_ell" type="ellipsoid" pos="0 0 0" size="0.0785 0.0785 0.069" rgba="0.4341 0.7904 0.3695 1"/>
     </body>
-    <body name="ent31" mocap="true" pos="2.684 4.4575 1.207" euler="0 0 3.1416">
+    <body name="ent31" mocap="true" pos="2.35 4.4575 1.207" euler="0 0 3.1416">
       <geom name="ent31_box" type="box" pos="0 0 0" size="0.094 0.014 0.007" rgba="0.8559 0.7774 0.8528 1"/>
       <geom name="ent31_ell" type="ellipsoid" pos="0 0 -50" size="0.094 0.014 0.007" rgba="0.8559 0.7774 0.8528 1"/>
     </body>
-    <body name="ent32" mocap="true" pos="0.594 1.6 0.1015" euler="0 0 -1.5708">
+    <body name="ent32" mocap="true" pos="0.218 1.6 0.9215" euler="0 0 -1.5708">
       <geom name="ent32_box" type="box" pos="0 0 -50" size="0.082 0.082 0.0715" rgba="0.3768 0.7201 0.3019 1"/>
       <geom name="ent32_ell" type="ellipsoid" pos="0 0 0" size="0.082 0.082 0.0715" rgba="0.3768 0.7201 0.3019 1"/>
     </body>
@@ -226,7 +226,7 @@
       <geom name="ent35_box" type="box" pos="0 0 0" size="0.049 0.0345 0.0195" rgba="0.9757 0.8721 0.1861 1"/>
       <geom name="ent35_ell" type="ellipsoid" pos="0 0 -50" size="0.049 0.0345 0.0195" rgba="0.9757 0.8721 0.1861 1"/>
     </body>
-    <body name="ent36" mocap="true" pos="1.518 0.1545 0.9955" euler="0 0 0">
+    <body name="ent36" mocap="true" pos="2.765 2.4 0.8355" euler="0 0 1.5708">
       <geom name="ent36_box" type="box" pos="0 0 -50" size="0.086 0.086 0.0755" rgba="0.3954 0.7919 0.2668 1"/>
       <geom name="ent36_ell" type="ellipsoid" pos="0 0 0" size="0.086 0.086 0.0755" rgba="0.3954 0.7919 0.2668 1"/>
     </body>
@@ -263,27 +263,27 @@
     <text name="lacma.ent13" data="Drawer"/>
     <text name="lacma.ent14" data="Drawer"/>
     <text name="lacma.ent15" data="Faucet on=ent01 spot=1"/>
-    <text name="lacma.ent16" data="Apple on=ent06 spot=0"/>
+    <text name="lacma.ent16" data="Apple on=ent06 spot=2"/>
     <text name="lacma.ent17" data="Bowl on=ent06 spot=3"/>
     <text name="lacma.ent18" data="Mug on=ent04 spot=5"/>
     <text name="lacma.ent19" data="Knife on=ent04 spot=4"/>
     <text name="lacma.ent20" data="Potato on=ent00 spot=2"/>
     <text name="lacma.ent21" data="Plate on=ent00 spot=3"/>
-    <text name="lacma.ent22" data="Egg on=ent03 spot=3"/>
-    <text name="lacma.ent23" data="Pot on=ent00 spot=1"/>
+    <text name="lacma.ent22" data="Egg on=ent04 spot=1"/>
+    <text name="lacma.ent23" data="Pot on=ent00 spot=4"/>
     <text name="lacma.ent24" data="Mug on=ent04 spot=3"/>
-    <text name="lacma.ent25" data="Ladle on=ent04 spot=0"/>
-    <text name="lacma.ent26" data="Knife on=ent06 spot=2"/>
+    <text name="lacma.ent25" data="Ladle on=ent03 spot=4"/>
+    <text name="lacma.ent26" data="Knife on=ent06 spot=1"/>
     <text name="lacma.ent27" data="Spatula on=ent00 spot=5"/>
     <text name="lacma.ent28" data="Knife on=ent06 spot=5"/>
-    <text name="lacma.ent29" data="WineBottle on=ent00 spot=4"/>
-    <text name="lacma.ent30" data="Lettuce on=ent10 spot=1"/>
-    <text name="lacma.ent31" data="ButterKnife on=ent06 spot=1"/>
-    <text name="lacma.ent32" data="Lettuce on=ent10 spot=0"/>
+    <text name="lacma.ent29" data="WineBottle on=ent00 spot=1"/>
+    <text name="lacma.ent30" data="Lettuce on=ent10 spot=2"/>
+    <text name="lacma.ent31" data="ButterKnife on=ent06 spot=0"/>
+    <text name="lacma.ent32" data="Lettuce on=ent10 spot=3"/>
     <text name="lacma.ent33" data="SoapBottle on=ent03 spot=0"/>
     <text name="lacma.ent34" data="Knife on=ent04 spot=2"/>
     <text name="lacma.ent35" data="DishSponge on=ent01 spot=5"/>
-    <text name="lacma.ent36" data="Lettuce on=ent03 spot=4"/>
+    <text name="lacma.ent36" data="Lettuce on=ent04 spot=0"/>
   </custom>
   <keyframe>
     <key name="start" qpos="0.5 3.25 4.7124 0 0 0 0 0"/>

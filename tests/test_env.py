@@ -445,17 +445,18 @@ def test_open_close(sim, scene_name, name):
     state = sim.step(state, act(A.OPEN, name))
     w = expect(sim, state, F.NONE)
     assert w.is_open[e] and w.last_target == e
-    assert 0.05 * target < sim.door(state, e) < target  # it swings, over a few steps
+    assert abs(sim.door(state, e) - target) < tol  # open at once, as AI2-THOR's doors
     state = sim.step(state, act(A.OPEN, name))
     w = expect(sim, state, F.ALREADY_OPEN)
     assert w.is_open[e]
-    state, hist = idle(sim, state, 6)  # near-critically damped: settled within a few steps
+    state, hist = idle(sim, state, 6)  # and its servo holds it there
     assert abs(sim.door(state, e) - target) < tol, sim.door(state, e)
     assert max(sim.door(h, e) for h in hist) < 1.1 * target
 
     state = sim.step(state, act(A.CLOSE, name))
     w = expect(sim, state, F.NONE)
     assert not w.is_open[e]
+    assert abs(sim.door(state, e)) < tol
     state = sim.step(state, act(A.CLOSE, name))
     expect(sim, state, F.ALREADY_CLOSED)
     state, _ = idle(sim, state, 6)

@@ -17,8 +17,8 @@ from lacma_mjx.scenes import topology as topo
 # Timestep of one physics substep. MoveAhead covers 0.25 m in the env's substeps per action.
 TIMESTEP = 0.05
 # Doors and drawers: position servos with stiffness DOOR_KP on a joint of armature DOOR_ARMATURE
-# carrying DOOR_MASS of panels, damped near-critically (c = 2 sqrt(kp * inertia)) so that they
-# swing open in a few env steps without overshoot.
+# carrying DOOR_MASS of panels, damped near-critically (c = 2 sqrt(kp * inertia)); the env snaps
+# a door to its new position at Open/Close and the servo holds it there without oscillation.
 DOOR_KP = 400.0
 DOOR_ARMATURE = 1.0
 DOOR_MASS = 1.0  # kg, split over the moving panels (geom masses, not density)

@@ -103,7 +103,7 @@ def surface_rect(e: EntitySpec) -> tuple[float, float, float, float, float]:
             return v1.pos[0], v1.pos[1], v1.half[0], v1.half[1], z  # the hot plate on top
         return 0.0, 0.0, w / 2, d / 2, z
     if cat.kind == catalog.KIND_HINGED:
-        return 0.0, 0.0, w / 2 - topo.PANEL, d / 2 - topo.PANEL, topo.interior_floor_z()
+        return 0.0, 0.0, w / 2 - topo.PANEL, d / 2 - topo.PANEL, topo.interior_floor_z(h)
     if cat.kind == catalog.KIND_DRAWER:
         return 0.0, 0.0, w / 2 - 2 * topo.PANEL, d / 2 - topo.PANEL, topo.drawer_floor_z()
     # movable receptacle objects: one spot on top of the object centre
@@ -122,7 +122,7 @@ def interior_height(e: EntitySpec) -> float:
     top panel, or (open surfaces) up to the ceiling."""
     kind = e.cat.kind
     if kind == catalog.KIND_HINGED:
-        return e.size[2] - 2 * topo.PANEL  # floor panel to top panel
+        return e.size[2] - topo.interior_floor_z(e.size[2]) - topo.PANEL  # floor to top panel
     if kind == catalog.KIND_DRAWER:
         return e.size[2] - topo.PANEL - topo.drawer_floor_z()  # tray to the carcass top panel
     return topo.WALL_HEIGHT - (e.pos[2] + surface_rect(e)[4])

@@ -159,13 +159,19 @@ def carcass_parts(size: tuple[float, float, float]) -> tuple[Box, ...]:
         Box((-hw + t, 0, hh), (t, hd, hh)),  # left
         Box((hw - t, 0, hh), (t, hd, hh)),  # right
         Box((0, 0, h - t), (hw - 2 * t, hd - 2 * t, t)),  # top
-        Box((0, 0, t), (hw - 2 * t, hd - 2 * t, t)),  # bottom
+        Box((0, 0, interior_floor_z(h) - t), (hw - 2 * t, hd - 2 * t, t)),  # bottom / shelf
     )
 
 
-def interior_floor_z() -> float:
-    """Height of an articulated receptacle's interior floor above its own origin."""
-    return PANEL
+TALL_CARCASS = 1.2  # carcasses taller than this (a fridge) hold objects on a raised shelf
+SHELF_HEIGHT = 0.85
+
+
+def interior_floor_z(height: float = 0.0) -> float:
+    """Height of an articulated receptacle's interior floor above its own origin: the bottom
+    panel, or for a tall carcass a shelf at SHELF_HEIGHT, so that what is put in a fridge stays
+    within the 1.5 m reach of a camera 1.5 m above the floor."""
+    return SHELF_HEIGHT if height > TALL_CARCASS else PANEL
 
 
 def door_parts(size: tuple[float, float, float]) -> tuple[Box, ...]:

@@ -25,7 +25,9 @@ Semantics follow ALFRED / AI2-THOR:
   switched-on Microwave, or on a StoveBurner that is on (directly or in a pan/pot); Cool = in
   a closed Fridge. The rules also hold at reset (an object starting in a fridge is cold).
 - Objects are kinematic (mocap bodies placed on receptacle spots or in the hand); doors and
-  drawers are driven by position actuators, so they swing open over a few steps. Neither
+  drawers are joints that snap to their new position at OpenObject / CloseObject (AI2-THOR's
+  doors open at once, and what is inside must be visible to the next action) and are held
+  there by damped position servos. Neither
   collides with the agent: an open door does not block it (a simplification), while a floor
   lamp does, through the same clearance guard as furniture.
 """
@@ -338,8 +340,14 @@ class HouseEnv(Env):
                                 topo.DRAWER_OPEN_FRACTION * tab.ent_size[topo.ARTICULATED_SLOTS.start:
                                                                          topo.OBJECT_SLOTS.start, 1])
         ctrl = jnp.where(world.is_open[topo.ARTICULATED_SLOTS.start:OBJ0], open_amount, 0.0)
+        # a door or drawer that was opened / closed snaps to its new position, as in AI2-THOR
+        # (what is inside must be visible for the next action); its servo then holds it there
+        moved_door = (world.is_open != sim.world.is_open)[topo.ARTICULATED_SLOTS.start:OBJ0]
+        qpos = data.qpos.at[2].set(yaw)
+        qpos = qpos.at[self._door_q].set(jnp.where(moved_door, ctrl, qpos[self._door_q]))
         qvel = data.qvel.at[0:2].set(jnp.where(move, self._speed, 0.0) * fwd).at[2].set(0.0)
-        data = data.replace(qpos=data.qpos.at[2].set(yaw), qvel=qvel, ctrl=ctrl)
+        qvel = qvel.at[self._door_q].set(jnp.where(moved_door, 0.0, qvel[self._door_q]))
+        data = data.replace(qpos=qpos, qvel=qvel, ctrl=ctrl)
 
         def substep(_, d):
             return mjx.step(model, d)

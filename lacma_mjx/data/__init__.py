@@ -1,0 +1,1 @@
+"""Meta-action labels, vocabulary and the episode store."""

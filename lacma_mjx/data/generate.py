@@ -1,0 +1,291 @@
+"""Builds expert demonstration sets: ``python -m lacma_mjx.data.generate``.
+
+For every split (train / valid_seen on the training floorplans, valid_unseen / test_unseen on
+held-out floorplans) it samples feasible tasks, runs the batched expert in the env, keeps the
+episodes whose goal is met, labels meta-actions (both sets), writes annotations (train
+templates, plus one from the held-out templates) and stores shards in an ``EpisodeStore``.
+Every expert failure is appended to ``failures.jsonl`` with its reason.
+
+A shard is one batch of ``batch`` attempts whose seeds follow from (seed, split, shard index),
+so an interrupted run resumes at the first missing shard and produces the same data; a run
+with another config on the same directory is refused by the store.
+
+The small default finishes in a few minutes on a CPU; ``--preset alfred`` mirrors ALFRED's
+size (21,000 train episodes, 800 per evaluation split) and wants a GPU.
+"""
+
+from __future__ import annotations
+
+import argparse
+import collections
+import dataclasses
+import hashlib
+import json
+import pathlib
+import sys
+import time
+from typing import Any
+
+import jax
+import jax.numpy as jnp
+import numpy as np
+
+from lacma_mjx.data import meta_actions as ma
+from lacma_mjx.data.store import EpisodeStore, StoreError
+from lacma_mjx.data.vocab import Vocab
+from lacma_mjx.scenes.loader import SceneBatch, load_splits, scene_paths
+from lacma_mjx.sim import raycast
+from lacma_mjx.sim.actions import ACTION_NAMES, Failure
+from lacma_mjx.sim.env import EnvConfig, HouseEnv
+from lacma_mjx.tasks import goals, language, sampler
+from lacma_mjx.tasks import plan as planning
+from lacma_mjx.tasks.expert import ERROR_NAMES, Expert, Program
+from lacma_mjx.tasks.spec import InfeasibleTask
+from lacma_mjx.utils import atomic_write_text
+
+SPLITS = ("train", "valid_seen", "valid_unseen", "test_unseen")
+SCENE_SPLIT = {"train": "train", "valid_seen": "train", "valid_unseen": "valid_unseen",
+               "test_unseen": "test_unseen"}
+PRESETS = {
+    "small": dict(episodes={"train": 48, "valid_seen": 8, "valid_unseen": 8, "test_unseen": 8},
+                  batch=8, scenes_per_split=8),
+    "alfred": dict(episodes={"train": 21000, "valid_seen": 820, "valid_unseen": 821,
+                             "test_unseen": 800}, batch=1024, scenes_per_split=0),
+}
+
+
+@dataclasses.dataclass
+class GenConfig:
+    """What a dataset is made from (saved in the manifest; resuming demands the same)."""
+
+    scene_dir: str = "scenes_xml"
+    episodes: dict = dataclasses.field(default_factory=lambda: dict(PRESETS["small"]["episodes"]))
+    batch: int = 8
+    scenes_per_split: int = 8  # 0: every scene of the split
+    seed: int = 0
+    camera: int = 64
+    annotations: int = 3
+    held_out_annotations: int = 1
+    hash_frames: bool = True
+
+    def env_config(self) -> EnvConfig:
+        return EnvConfig(camera=raycast.CameraConfig(width=self.camera, height=self.camera))
+
+
+def _split_scenes(cfg: GenConfig) -> dict[str, list[str]]:
+    splits = load_splits(cfg.scene_dir)
+    out = {}
+    for split in SPLITS:
+        names = list(splits[SCENE_SPLIT[split]])
+        if cfg.scenes_per_split:
+            # an even spread over room types (names sort by room type)
+            by_room = collections.defaultdict(list)
+            for n in names:
+                by_room[n.rsplit("_", 1)[0]].append(n)
+            per = max(1, cfg.scenes_per_split // len(by_room))
+            names = [n for room in sorted(by_room) for n in by_room[room][:per]]
+        out[split] = names
+    return out
+
+
+def _shard_seed(cfg: GenConfig, split: str, shard: int) -> int:
+    h = hashlib.sha256(f"{cfg.seed}/{split}/{shard}".encode()).digest()
+    return int.from_bytes(h[:4], "little")
+
+
+class Generator:
+    """Holds the env, the expert and their compiled steps for one scene set."""
+
+    def __init__(self, cfg: GenConfig):
+        self.cfg = cfg
+        self.split_scenes = _split_scenes(cfg)
+        names = sorted({n for v in self.split_scenes.values() for n in v})
+        paths = {p.stem: p for p in scene_paths(cfg.scene_dir)}
+        self.scenes = SceneBatch.from_files([paths[n] for n in names])
+        self.names = list(self.scenes.names)
+        self.specs = {s.name: s.spec for s in self.scenes.scenes}
+        self.env = HouseEnv(self.scenes, cfg.env_config())
+        self.expert = Expert(self.env)
+        self._reset = jax.jit(jax.vmap(self.env.reset_to))
+        self._goals = jax.jit(jax.vmap(
+            lambda t, w: goals.goal_conditions(t, w, self.scenes.tables.ent_class[w.scene])))
+
+    def attempt(self, split: str, shard: int) -> tuple[list[dict], list[dict]]:
+        """One shard: ``batch`` expert attempts; returns (episodes, failures)."""
+        cfg = self.cfg
+        rng = np.random.default_rng(_shard_seed(cfg, split, shard))
+        pool = self.split_scenes[split]
+        tasks, plans, scene_idx, seeds = [], [], [], []
+        while len(tasks) < cfg.batch:
+            name = pool[int(rng.integers(len(pool)))]
+            try:
+                task = sampler.sample_task(self.specs[name], rng)
+            except InfeasibleTask:
+                continue
+            subgoals, ops = planning.plan_task(self.specs[name], task)
+            tasks.append(task)
+            plans.append((subgoals, ops))
+            scene_idx.append(self.names.index(name))
+            seeds.append(int(rng.integers(2**31 - 1)))
+        keys = jnp.stack([jax.random.PRNGKey(s) for s in seeds])
+        state = self._reset(jnp.asarray(scene_idx, jnp.int32), keys)
+        start = np.asarray(state.pipeline_state.data.qpos[:, :3])
+        prog = Program.stack([planning.ops_array(ops) for _, ops in plans])
+        hashes = [hashlib.sha256() for _ in tasks]
+        if cfg.hash_frames:
+            _hash_frames(hashes, state.obs["rgb"], np.ones(len(tasks), bool))
+        out = self.expert.rollout(
+            state, prog, on_step=(lambda t, s, live: _hash_frames(hashes, s.obs["rgb"], live))
+            if cfg.hash_frames else None)
+        sat, tot = (np.asarray(x) for x in self._goals(goals.TaskArrays.stack(tasks),
+                                                        out["env_state"].pipeline_state.world))
+        es = out["expert"]
+        episodes, failures = [], []
+        for b, task in enumerate(tasks):
+            n = int(out["length"][b])
+            actions = [int(a) for a in out["actions"][b, :n]]
+            base = {"split": split, "scene": task.scene, "task": task.to_json(),
+                    "reset_seed": seeds[b], "shard": shard}
+            if sat[b] != tot[b]:
+                fo = int(es.fail_op[b])
+                reason = (ERROR_NAMES[int(es.error[b])] if es.error[b] else
+                          f"{Failure(int(es.fail_code[b])).name} at op {fo}" if fo >= 0 else
+                          "goal not met")
+                failures.append({**base, "reason": reason, "goal_conditions": [int(sat[b]),
+                                 int(tot[b])], "length": n})
+                continue
+            subgoals, _ = plans[b]
+            sg_index = [int(x) for x in out["subgoal_index"][b, :n]]
+            names = [ACTION_NAMES[a] for a in actions]
+            labels = {}
+            for set_name in ("paper", "lacma_code"):
+                lab = ma.label_trajectory(names, sg_index, set_name)
+                labels[set_name] = {"labels": lab.class_ids, "boundaries": lab.boundaries,
+                                    "count": lab.count}
+            nav = [[names[t] for t in range(n) if sg_index[t] == k] for k in range(len(subgoals))]
+            spec = self.specs[task.scene]
+            ann = language.annotate(spec, task, subgoals, nav, seeds[b], n=cfg.annotations)
+            if cfg.held_out_annotations:
+                ann += language.annotate(spec, task, subgoals, nav, seeds[b] + 1,
+                                         n=cfg.held_out_annotations, template_split="held_out")
+            ep = {**base, "episode_id": f"{split}-{shard:05d}-{b:04d}",
+                  "start_pose": [float(start[b, 0]), float(start[b, 1]),
+                                 float(np.degrees(start[b, 2]))],
+                  "actions": actions, "targets": [int(c) for c in out["targets"][b, :n]],
+                  "subgoal_index": sg_index, "subgoals": [s.to_json() for s in subgoals],
+                  "meta_actions": {k: {"labels": v["labels"], "boundaries": v["boundaries"]}
+                                   for k, v in labels.items()},
+                  "meta_action_counts": {k: v["count"] for k, v in labels.items()},
+                  "annotations": [a.to_json() for a in ann],
+                  "goal_conditions": [int(sat[b]), int(tot[b])], "success": True}
+            if cfg.hash_frames:
+                ep["frames_sha256"] = hashes[b].hexdigest()
+            episodes.append(ep)
+        return episodes, failures
+
+
+def _hash_frames(hashes, rgb, live) -> None:
+    frames = np.asarray(rgb)
+    for b, h in enumerate(hashes):
+        if live[b]:
+            h.update(frames[b].tobytes())
+
+
+def replay(gen: Generator, episode: dict) -> tuple[Any, str]:
+    """Re-runs a stored episode's actions in the env; returns (final state, frames sha256)."""
+    scene = gen.names.index(episode["scene"])
+    key = jax.random.PRNGKey(episode["reset_seed"])[None]
+    state = gen._reset(jnp.asarray([scene], jnp.int32), key,
+                       jnp.asarray([episode["start_pose"]], jnp.float32))
+    h = hashlib.sha256(np.asarray(state.obs["rgb"])[0].tobytes())
+    step = jax.jit(jax.vmap(gen.env._step))
+    for a, c in zip(episode["actions"], episode["targets"]):
+        state = step(state, jnp.asarray([[a, c]], jnp.int32))
+        h.update(np.asarray(state.obs["rgb"])[0].tobytes())
+    return state, h.hexdigest()
+
+
+def generate(cfg: GenConfig, out: str | pathlib.Path, progress: bool = True) -> dict:
+    """Builds (or resumes) the dataset at ``out``; returns per-split counts and failures."""
+    from tqdm import tqdm
+
+    vocab = Vocab.from_grammar()
+    store = EpisodeStore.create(out, dataclasses.asdict(cfg), vocab_fingerprint=vocab.fingerprint)
+    atomic_write_text(pathlib.Path(out) / "vocab.json", json.dumps(vocab.to_json()))
+    gen = Generator(cfg)
+    fail_path = pathlib.Path(out) / "failures.jsonl"
+    summary = {}
+    for split in SPLITS:
+        want = int(cfg.episodes.get(split, 0))
+        if want <= 0:
+            continue
+        have = sum(s["episodes"] for s in store.shards(split)
+                   if store.has_shard(split, s["index"])) if split in store.splits() else 0
+        attempts = fails = 0
+        bar = tqdm(total=want, initial=min(have, want), desc=split, disable=not progress,
+                   unit="ep")
+        shard = 0
+        t0 = time.time()
+        while have < want:
+            if store.has_shard(split, shard):
+                shard += 1
+                continue
+            episodes, failures = gen.attempt(split, shard)
+            episodes = episodes[: want - have]
+            store.write_shard(split, shard, episodes)
+            with open(fail_path, "a") as f:
+                f.writelines(json.dumps(fl) + "\n" for fl in failures)
+            attempts += cfg.batch
+            fails += len(failures)
+            have += len(episodes)
+            bar.update(len(episodes))
+            bar.set_postfix(fail=fails, eps=f"{have / max(time.time() - t0, 1e-9):.1f}/s")
+            shard += 1
+        bar.close()
+        summary[split] = {"episodes": have, "attempts_this_run": attempts,
+                          "failures_this_run": fails}
+    return summary
+
+
+def main(argv: list[str] | None = None) -> int:
+    p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0],
+                                formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("--out", default="data/episodes", help="dataset directory (resumed if present)")
+    p.add_argument("--preset", choices=sorted(PRESETS), default="small")
+    p.add_argument("--scene-dir", default="scenes_xml")
+    p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--batch", type=int, help="envs per expert rollout (= attempts per shard)")
+    p.add_argument("--camera", type=int, default=64, help="egocentric camera resolution")
+    p.add_argument("--train", type=int, help="train episodes (overrides the preset)")
+    p.add_argument("--eval", type=int, help="episodes per evaluation split (overrides)")
+    p.add_argument("--no-progress", action="store_true")
+    args = p.parse_args(argv)
+    preset = PRESETS[args.preset]
+    episodes = dict(preset["episodes"])
+    if args.train is not None:
+        episodes["train"] = args.train
+    if args.eval is not None:
+        for s in SPLITS[1:]:
+            episodes[s] = args.eval
+    if any(v < 0 for v in episodes.values()):
+        p.error("episode counts must be >= 0")
+    if args.camera < 8:
+        p.error(f"--camera {args.camera}: need at least 8 pixels")
+    cfg = GenConfig(scene_dir=args.scene_dir, episodes=episodes,
+                    batch=args.batch or preset["batch"],
+                    scenes_per_split=preset["scenes_per_split"], seed=args.seed,
+                    camera=args.camera)
+    if cfg.batch < 1:
+        p.error("--batch must be >= 1")
+    try:
+        summary = generate(cfg, args.out, progress=not args.no_progress)
+    except StoreError as e:
+        print(f"error: {e}", file=sys.stderr)
+        return 2
+    print(json.dumps(summary, indent=1))
+    print(f"dataset: {args.out} (manifest.json, failures.jsonl)")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

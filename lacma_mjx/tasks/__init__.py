@@ -1,0 +1,1 @@
+"""ALFRED tasks: specs, goal conditions, sampler, expert planner, language."""

@@ -1,0 +1,302 @@
+"""Feasible ALFRED tasks per scene: resolution of a task spec to instances, and a seeded sampler.
+
+``resolve_task`` takes a (possibly hand-written) ``TaskSpec`` naming only classes and fills in
+the instances the expert will use, or raises ``InfeasibleTask`` saying why the task cannot be
+posed in the scene (class absent, receptacle cannot hold the object, goal already satisfied at
+the start, ...). ``sample_task`` draws uniformly over the feasible (task type, object,
+receptacle, ...) class combinations of a scene with a seeded generator.
+
+Rules mirror the env's (``HouseEnv._interact``): a receptacle holds an object when it has a
+free usable spot and, for closed-interior receptacles, the object fits under the top panel and
+within the interior; a movable receptacle holds one object that is not itself a receptacle and
+whose footprint is at most 1.25 x its own. Object-receptacle compatibility (``accepts``), as
+ALFRED's receptacle-compatibility table: general furniture takes anything that fits; special
+receptacles take what the catalog lets start there (``spawn_on``), fridges what can be cooled,
+microwaves what can be heated, basins what can be cleaned.
+
+Simplifications (documented, enforced here so that the expert's plans are sound): objects to be
+sliced, the second object of a two-object task and movable receptacles must start on an open
+surface (not inside a fridge, drawer, ...); the knife is put back on the sliced object's own
+receptacle; sliced two-object tasks are not posed (slicing does not spawn slices).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import itertools
+
+import numpy as np
+
+from lacma_mjx.scenes import catalog
+from lacma_mjx.scenes import spec as sp
+from lacma_mjx.scenes import topology as topo
+from lacma_mjx.tasks.spec import NO_ENTITY, InfeasibleTask, TaskSpec
+
+OBJ0 = topo.OBJECT_SLOTS.start
+APPLIANCE = {"pick_clean_then_place_in_recep": "SinkBasin",
+             "pick_heat_then_place_in_recep": "Microwave",
+             "pick_cool_then_place_in_recep": "Fridge"}
+LAMPS = ("DeskLamp", "FloorLamp")
+SLICEABLE_TASKS = frozenset({
+    "pick_and_place_simple", "pick_clean_then_place_in_recep", "pick_heat_then_place_in_recep",
+    "pick_cool_then_place_in_recep", "pick_and_place_with_movable_recep"})
+
+
+# Receptacles that take any object that fits (ALFRED puts cloths in cabinets, pens in drawers,
+# credit cards on sofas); the others (appliances, basins, toilets, towel holders, stoves) take
+# what the catalog lets start on them, plus what their task type puts there.
+GENERAL_RECEPTACLES = frozenset({
+    "CounterTop", "DiningTable", "Shelf", "Cabinet", "Drawer", "Desk", "Dresser", "SideTable",
+    "CoffeeTable", "TVStand", "Bed", "Sofa", "ArmChair", "GarbageCan", "Safe", "Ottoman"})
+
+
+def accepts(receptacle: str, obj: catalog.Category) -> bool:
+    """Whether tasks may ask for ``obj`` to be put in/on ``receptacle`` (class-level rule)."""
+    if receptacle in GENERAL_RECEPTACLES or receptacle in obj.spawn_on:
+        return True
+    if receptacle == "Fridge":
+        return obj.coolable
+    if receptacle == "Microwave":
+        return obj.heatable
+    if receptacle in ("SinkBasin", "BathtubBasin"):
+        return obj.cleanable
+    return False
+
+
+def _ents(scene: sp.SceneSpec, name: str) -> list[sp.EntitySpec]:
+    return [scene.entities[i] for i in sorted(scene.entities) if scene.entities[i].category == name]
+
+
+def _parent(scene: sp.SceneSpec, e: sp.EntitySpec) -> sp.EntitySpec | None:
+    return scene.entities.get(e.parent) if e.parent >= 0 else None
+
+
+def _parent_name(scene: sp.SceneSpec, e: sp.EntitySpec) -> str:
+    p = _parent(scene, e)
+    return p.category if p is not None else "Floor"
+
+
+def _in_open_place(scene: sp.SceneSpec, e: sp.EntitySpec) -> bool:
+    p = _parent(scene, e)
+    return p is not None and not p.cat.openable
+
+
+def reachable_when_open(scene: sp.SceneSpec, e: sp.EntitySpec) -> bool:
+    """Whether an object can be seen and taken once its receptacle is open: not on a drawer
+    tray's rear part, which stays under the carcass top when the drawer slides out."""
+    p = _parent(scene, e)
+    if p is None or p.index not in topo.DRAWER_SLOTS:
+        return True
+    spot_y = float(sp.local_spots(p)[e.spot][1])
+    depth = p.size[1]
+    return spot_y - e.size[1] / 2 > depth / 2 - topo.DRAWER_OPEN_FRACTION * depth - 0.02
+
+
+def free_spots(scene: sp.SceneSpec, r: sp.EntitySpec, ignore: tuple[int, ...] = ()) -> int:
+    """Usable spots of receptacle ``r`` not taken at the start (objects in ``ignore`` leave)."""
+    used = {o.spot for o in scene.entities.values()
+            if o.index >= OBJ0 and o.parent == r.index and o.index not in ignore}
+    ok = sp.spot_valid(scene, r)
+    return sum(1 for s in range(len(ok)) if ok[s] and s not in used)
+
+
+def fits(r: sp.EntitySpec, obj_size, obj_category: str) -> bool:
+    """Whether an object of ``obj_size`` may be put in/on ``r`` (the env's rule)."""
+    size = np.asarray(obj_size)
+    if r.index >= OBJ0:  # a movable receptacle
+        return (obj_category not in catalog.MOVABLE_RECEPTACLES
+                and float(size[:2].max()) <= 1.25 * float(max(r.size[:2])))
+    if r.category in catalog.INTERIOR_RECEPTACLES:
+        _, _, hx, hy, _ = sp.surface_rect(r)
+        return float(size[2]) <= sp.interior_height(r) and float(size[:2].max()) <= 2 * min(hx, hy)
+    return True
+
+
+def _holders(scene, name: str, obj: sp.EntitySpec, n: int = 1, ignore=()) -> list[sp.EntitySpec]:
+    return [r for r in _ents(scene, name)
+            if r.index < OBJ0 and fits(r, obj.size, obj.category)
+            and free_spots(scene, r, ignore) >= n]
+
+
+def resolve_task(scene: sp.SceneSpec, task: TaskSpec) -> TaskSpec:
+    """The task with the instances the expert uses; ``InfeasibleTask`` says why it can't be."""
+    tt = task.task_type
+    if scene.room_type not in catalog.TASK_ROOMS[tt]:
+        raise InfeasibleTask(f"{tt} is not posed in {scene.room_type} scenes (ALFRED's rooms: "
+                             f"{', '.join(catalog.TASK_ROOMS[tt])})")
+    cat = catalog.category(task.object)
+    if not cat.pickupable:
+        raise InfeasibleTask(f"{task.object} is not pickupable")
+    if task.sliced and (tt not in SLICEABLE_TASKS or not cat.sliceable):
+        raise InfeasibleTask(f"sliced {task.object} is not posed for {tt}"
+                             + ("" if cat.sliceable else f": {task.object} is not sliceable"))
+    needs_parent = tt != "look_at_obj_in_light"
+    if needs_parent != (task.parent is not None):
+        raise InfeasibleTask(f"{tt} {'needs' if needs_parent else 'takes no'} parent receptacle")
+    if (tt == "look_at_obj_in_light") != (task.toggle is not None):
+        raise InfeasibleTask("look_at_obj_in_light needs a toggle target, other tasks none")
+    if (tt == "pick_and_place_with_movable_recep") != (task.mrecep is not None):
+        raise InfeasibleTask("only pick_and_place_with_movable_recep takes a movable receptacle")
+    if task.parent is not None:
+        pcat = catalog.category(task.parent)
+        if not pcat.receptacle or pcat.kind == catalog.KIND_OBJECT:
+            raise InfeasibleTask(f"{task.parent} is not a furniture receptacle")
+    objects = _ents(scene, task.object)
+    if not objects:
+        raise InfeasibleTask(f"no {task.object} in {scene.name}")
+    holder_name = task.mrecep or task.parent
+    if holder_name is not None and not accepts(holder_name, cat) and tt != (
+            "pick_and_place_with_movable_recep"):
+        raise InfeasibleTask(f"{task.object} does not go in/on {holder_name}")
+    if task.parent is not None and any(_parent_name(scene, o) == task.parent for o in objects):
+        raise InfeasibleTask(f"a {task.object} already starts in/on a {task.parent}")
+
+    def pick_objects(k: int) -> list[sp.EntitySpec]:
+        ok = [o for o in objects if _in_open_place(scene, o) or (
+            k == 1 and not task.sliced and reachable_when_open(scene, o))]
+        if len(ok) < k:
+            raise InfeasibleTask(f"fewer than {k} {task.object} on open surfaces")
+        return ok[:k]
+
+    fields: dict = {}
+    if tt == "pick_two_obj_and_place":
+        if task.sliced:
+            raise InfeasibleTask("sliced two-object tasks are not posed (no slices are spawned)")
+        objs = pick_objects(2)
+        rs = _holders(scene, task.parent, objs[0], 2)
+        rs = [r for r in rs if fits(r, objs[1].size, objs[1].category)]
+        if not rs:
+            raise InfeasibleTask(f"no {task.parent} can take two {task.object}")
+        fields.update(objects=tuple(o.index for o in objs), parent_entity=rs[0].index)
+    elif tt == "look_at_obj_in_light":
+        if task.toggle not in LAMPS:
+            raise InfeasibleTask(f"toggle target must be one of {LAMPS}, got {task.toggle!r}")
+        lamps = _ents(scene, task.toggle)
+        if not lamps:
+            raise InfeasibleTask(f"no {task.toggle} in {scene.name}")
+        obj = pick_objects(1)[0]
+        fields.update(objects=(obj.index,), toggle_entity=lamps[0].index)
+    elif tt == "pick_and_place_with_movable_recep":
+        if task.mrecep not in catalog.MOVABLE_RECEPTACLES:
+            raise InfeasibleTask(f"{task.mrecep} is not a movable receptacle")
+        if task.object in catalog.MOVABLE_RECEPTACLES:
+            raise InfeasibleTask(f"{task.object} is itself a movable receptacle")
+        ms = [m for m in _ents(scene, task.mrecep) if _in_open_place(scene, m)
+              and _parent_name(scene, m) != task.parent
+              and not any(o.parent == m.index for o in scene.entities.values())]
+        if not ms:
+            raise InfeasibleTask(f"no empty {task.mrecep} on an open surface away from the "
+                                 f"{task.parent}")
+        obj = pick_objects(1)[0]
+        ms = [m for m in ms if fits(m, obj.size, obj.category)]
+        if not ms:
+            raise InfeasibleTask(f"{task.object} does not fit in a {task.mrecep}")
+        if not accepts(task.parent, catalog.category(task.mrecep)):
+            raise InfeasibleTask(f"{task.mrecep} does not go in/on {task.parent}")
+        rs = _holders(scene, task.parent, ms[0])
+        if not rs:
+            raise InfeasibleTask(f"no {task.parent} can take the {task.mrecep}")
+        fields.update(objects=(obj.index,), mrecep_entity=ms[0].index, parent_entity=rs[0].index)
+    else:
+        obj = pick_objects(1)[0]
+        if tt in APPLIANCE:
+            app_name = APPLIANCE[tt]
+            if task.parent == app_name:
+                raise InfeasibleTask(f"{tt} into the {app_name} itself is trivial")
+            if app_name == "Microwave" and task.parent == "Fridge":
+                raise InfeasibleTask("the fridge would cool the heated object again")
+            flag = {"SinkBasin": cat.cleanable, "Microwave": cat.heatable,
+                    "Fridge": cat.coolable}[app_name]
+            if not flag:
+                raise InfeasibleTask(f"{task.object} cannot be {tt.split('_')[1]}ed")
+            apps = _holders(scene, app_name, obj)
+            if app_name == "SinkBasin":
+                apps = [a for a in apps if _faucet(scene, a) is not None]
+            if not apps:
+                raise InfeasibleTask(f"no {app_name} that can take the {task.object}")
+            if app_name == "Fridge" and any(_parent_name(scene, o) == "Fridge" for o in objects):
+                raise InfeasibleTask(f"a {task.object} starts in the fridge (already cold)")
+            fields.update(appliance_entity=apps[0].index)
+        rs = _holders(scene, task.parent, obj)
+        if not rs:
+            raise InfeasibleTask(f"no {task.parent} can take the {task.object}")
+        fields.update(objects=(obj.index,), parent_entity=rs[0].index)
+    if task.sliced:
+        obj = scene.entities[fields["objects"][0]]
+        knives = [k for name in sorted(catalog.SLICING_TOOLS) for k in _ents(scene, name)
+                  if reachable_when_open(scene, k)]
+        if not knives:
+            raise InfeasibleTask(f"no knife in {scene.name} to slice the {task.object}")
+        drop = _parent(scene, obj)
+        knife = knives[0]
+        if drop is None or drop.cat.openable or not fits(drop, knife.size, knife.category) or (
+                free_spots(scene, drop, ignore=(knife.index,)) < 1):
+            raise InfeasibleTask(f"no room for the knife beside the {task.object}")
+        fields.update(knife_entity=knife.index, knife_drop_entity=drop.index)
+    return dataclasses.replace(task, scene=scene.name, **fields)
+
+
+def _faucet(scene: sp.SceneSpec, basin: sp.EntitySpec) -> sp.EntitySpec | None:
+    for e in _ents(scene, "Faucet"):
+        if e.parent == basin.index:
+            return e
+    return None
+
+
+def faucet_of(scene: sp.SceneSpec, basin_index: int) -> int:
+    """The faucet entity standing on a sink basin (-1 if none)."""
+    f = _faucet(scene, scene.entities[basin_index])
+    return f.index if f is not None else NO_ENTITY
+
+
+def _class_combos(scene: sp.SceneSpec, tt: str) -> list[TaskSpec]:
+    names = sorted({e.category for e in scene.entities.values()})
+    pick = [n for n in names if catalog.category(n).pickupable]
+    recs = [n for n in names if catalog.category(n).receptacle
+            and catalog.category(n).kind != catalog.KIND_OBJECT]
+    out = []
+    sliced_opts = (False, True) if tt in SLICEABLE_TASKS else (False,)
+    if tt == "look_at_obj_in_light":
+        for o, lamp in itertools.product(pick, [n for n in names if n in LAMPS]):
+            out.append(TaskSpec(tt, scene.name, o, toggle=lamp))
+    elif tt == "pick_and_place_with_movable_recep":
+        movs = [n for n in pick if n in catalog.MOVABLE_RECEPTACLES]
+        for o, m, r, s in itertools.product(pick, movs, recs, sliced_opts):
+            out.append(TaskSpec(tt, scene.name, o, parent=r, mrecep=m, sliced=s))
+    else:
+        for o, r, s in itertools.product(pick, recs, sliced_opts):
+            out.append(TaskSpec(tt, scene.name, o, parent=r, sliced=s))
+    return out
+
+
+def feasible_tasks(scene: sp.SceneSpec, task_type: str | None = None) -> list[TaskSpec]:
+    """Every feasible class combination of the scene (one resolved spec each)."""
+    types = [task_type] if task_type else [t for t in catalog.TASK_TYPES
+                                          if scene.room_type in catalog.TASK_ROOMS[t]]
+    out = []
+    for tt in types:
+        for t in _class_combos(scene, tt):
+            try:
+                out.append(resolve_task(scene, t))
+            except InfeasibleTask:
+                pass
+    return out
+
+
+def sample_task(scene: sp.SceneSpec, rng: np.random.Generator,
+                task_type: str | None = None, sliced_prob: float = 0.25) -> TaskSpec:
+    """A feasible task: task type uniform over the room's types (or ``task_type``), then a
+    uniform class combination; sliced variants with probability ``sliced_prob`` when possible
+    (ALFRED: about 14% of trajectories are sliced tasks)."""
+    types = [task_type] if task_type else [t for t in catalog.TASK_TYPES
+                                          if scene.room_type in catalog.TASK_ROOMS[t]]
+    order = list(rng.permutation(len(types)))
+    for k in order:
+        cands = feasible_tasks(scene, types[k])
+        if not cands:
+            continue
+        sliced = [t for t in cands if t.sliced]
+        plain = [t for t in cands if not t.sliced]
+        pool = sliced if sliced and (not plain or rng.random() < sliced_prob) else plain
+        return pool[int(rng.integers(len(pool)))]
+    raise InfeasibleTask(f"no feasible task of type(s) {types} in {scene.name}")

@@ -1,0 +1,158 @@
+"""Expert demonstrations end to end: the batched expert, the store, replay, resume, bad config.
+
+One small generator (4 scenes, 32x32 camera, batches of 4) is compiled once for the module.
+"""
+
+from __future__ import annotations
+
+import json
+import pathlib
+
+import pytest
+
+from lacma_mjx.data import generate as gen_mod
+from lacma_mjx.data.store import EpisodeStore
+from lacma_mjx.scenes import catalog
+from lacma_mjx.tasks import goals, language
+from lacma_mjx.tasks import plan as planning
+from lacma_mjx.tasks.spec import TaskSpec
+
+ROOT = pathlib.Path(__file__).resolve().parents[1]
+CFG = gen_mod.GenConfig(scene_dir=str(ROOT / "scenes_xml"), batch=4, scenes_per_split=4,
+                        camera=32, episodes={"train": 4, "valid_seen": 0, "valid_unseen": 2,
+                                             "test_unseen": 0})
+
+
+@pytest.fixture(scope="module")
+def gen():
+    return gen_mod.Generator(CFG)
+
+
+@pytest.fixture(scope="module")
+def dataset(tmp_path_factory, gen, monkeypatch_module):
+    out = tmp_path_factory.mktemp("ds")
+    monkeypatch_module.setattr(gen_mod, "Generator", lambda cfg: gen)
+    summary = gen_mod.generate(CFG, out, progress=False)
+    return out, summary
+
+
+@pytest.fixture(scope="module")
+def monkeypatch_module():
+    mp = pytest.MonkeyPatch()
+    yield mp
+    mp.undo()
+
+
+HAND_TASKS = [("kitchen_000", "pick_heat_then_place_in_recep", False),
+              ("kitchen_000", "pick_cool_then_place_in_recep", True),
+              ("bathroom_000", "pick_clean_then_place_in_recep", False),
+              ("bedroom_000", "pick_and_place_with_movable_recep", False)]
+
+
+def test_expert_solves_hand_written_tasks(gen):
+    """Heat, sliced cool, clean and movable-receptacle tasks (the first feasible of each) in
+    one batch of different scenes, all solved."""
+    import jax
+    import jax.numpy as jnp
+
+    from lacma_mjx.tasks import sampler
+    from lacma_mjx.tasks.expert import Program
+
+    tasks, progs, idx = [], [], []
+    for name, task_type, sliced in HAND_TASKS:
+        spec = gen.specs[name]
+        t = next(t for t in sampler.feasible_tasks(spec, task_type) if t.sliced == sliced)
+        _, ops = planning.plan_task(spec, t)
+        tasks.append(t)
+        progs.append(planning.ops_array(ops))
+        idx.append(gen.names.index(name))
+    keys = jnp.stack([jax.random.PRNGKey(k) for k in range(len(tasks))])
+    state = gen._reset(jnp.asarray(idx, jnp.int32), keys)
+    out = gen.expert.rollout(state, Program.stack(progs))
+    sat, tot = gen._goals(goals.TaskArrays.stack(tasks), out["env_state"].pipeline_state.world)
+    es = out["expert"]
+    for b, t in enumerate(tasks):
+        assert int(sat[b]) == int(tot[b]), (t.task_type, int(es.error[b]), int(es.fail_op[b]),
+                                            int(es.fail_code[b]))
+        assert out["actions"][b, out["length"][b] - 1] == 12  # ends with Stop
+    assert int(tot[1]) == 4  # sliced cool: 3 + the slicing condition
+
+
+def test_dataset_episodes_are_complete(dataset):
+    out, summary = dataset
+    store = EpisodeStore.open(out)
+    assert store.verify() == {"train": 4, "valid_unseen": 2}
+    assert summary["train"]["episodes"] == 4
+    train = store.load_split("train")
+    for ep in train:
+        assert ep["success"] and ep["goal_conditions"][0] == ep["goal_conditions"][1]
+        n = len(ep["actions"])
+        assert len(ep["subgoal_index"]) == n and ep["actions"][-1] == 12
+        assert len(ep["annotations"]) == CFG.annotations + CFG.held_out_annotations
+        assert [a["held_out"] for a in ep["annotations"]] == [False] * 3 + [True]
+        for a in ep["annotations"]:
+            assert len(a["instructions"]) == len(ep["subgoals"])
+        for name in ("paper", "lacma_code"):
+            lab = ep["meta_actions"][name]
+            assert len(lab["labels"]) == n and lab["labels"][-1] == -1  # Stop: no MA
+            assert sum(lab["boundaries"]) == ep["meta_action_counts"][name]
+    # unseen floorplans only in the unseen split
+    train_scenes = {ep["scene"] for ep in train}
+    unseen = {ep["scene"] for ep in store.load_split("valid_unseen")}
+    assert not train_scenes & unseen
+    manifest = json.loads((out / "manifest.json").read_text())
+    assert manifest["config"]["camera"] == 32
+    assert (out / "vocab.json").exists()
+
+
+def test_replay_reproduces_frames(dataset, gen):
+    """Pixels are not stored: replaying the actions gives identical frames and outcome."""
+    out, _ = dataset
+    store = EpisodeStore.open(out)
+    ep = store.load_split("train")[0]
+    state, sha = gen_mod.replay(gen, ep)
+    assert sha == ep["frames_sha256"]
+    task = TaskSpec.from_json(ep["task"])
+    import jax
+
+    world = jax.tree_util.tree_map(lambda x: x[0], state.pipeline_state.world)
+    cls = gen.scenes.tables.ent_class[world.scene]
+    sat, tot = goals.goal_conditions(goals.TaskArrays.from_spec(task), world, cls)
+    assert int(sat) == int(tot) == ep["goal_conditions"][1]
+
+
+def test_resume_redoes_nothing_and_other_config_is_refused(dataset, gen, monkeypatch_module):
+    out, _ = dataset
+    before = {p: p.read_bytes() for p in out.rglob("*.jsonl.gz")}
+    summary = gen_mod.generate(CFG, out, progress=False)
+    assert summary["train"]["attempts_this_run"] == 0
+    assert {p: p.read_bytes() for p in out.rglob("*.jsonl.gz")} == before
+    # a missing shard (interrupted run) is redone, identically
+    shard = sorted(before)[0]
+    shard.unlink()
+    manifest = json.loads((out / "manifest.json").read_text())
+    gen_mod.generate(CFG, out, progress=False)
+    assert shard.read_bytes() == before[shard]
+    assert json.loads((out / "manifest.json").read_text())["splits"] == manifest["splits"]
+    # another config on the same directory: refused, nothing touched
+    rc = gen_mod.main(["--out", str(out), "--seed", "7", "--no-progress", "--camera", "32"])
+    assert rc == 2
+    assert {p: p.read_bytes() for p in out.rglob("*.jsonl.gz")} == before
+
+
+def test_cli_rejects_bad_flags(tmp_path):
+    with pytest.raises(SystemExit):
+        gen_mod.main(["--out", str(tmp_path), "--train", "-1"])
+    with pytest.raises(SystemExit):
+        gen_mod.main(["--out", str(tmp_path), "--preset", "huge"])
+    assert not any(tmp_path.iterdir())
+
+
+def test_language_uses_the_episode_plan(dataset):
+    out, _ = dataset
+    ep = EpisodeStore.open(out).load_split("train")[0]
+    task = TaskSpec.from_json(ep["task"])
+    ann = ep["annotations"][0]
+    obj_words = {w for s in language.synonyms(task.object) for w in s.split()}
+    assert any(w in ann["goal"].lower() for w in obj_words), (task.object, ann["goal"])
+    assert task.object in catalog.CATEGORY_NAMES
