@@ -394,10 +394,9 @@ def test_pruning_changes_nothing(letters, cs):
 # ----------------------------------------------------------------------------- CLI
 @pytest.fixture(scope="module")
 def alfred_lines() -> list[str]:
-    if not ALFRED.exists():
-        pytest.skip(f"{ALFRED} not available")
-    with gzip.open(ALFRED, "rt") as f:
-        return [next(f) for _ in range(8)]
+    # the first 8 lines of ../shared/alfred (ALFRED, MIT licence), committed so CI has them
+    sample = pathlib.Path(__file__).parent / "data" / "alfred_sample.jsonl"
+    return sample.read_text().splitlines(keepends=True)
 
 
 @pytest.mark.parametrize("ma_set", ["paper", "lacma_code"])
