@@ -36,7 +36,7 @@ from lacma_mjx.data.vocab import Vocab
 from lacma_mjx.scenes.loader import SceneBatch, load_splits, scene_paths
 from lacma_mjx.sim import raycast
 from lacma_mjx.sim.actions import ACTION_NAMES, Failure
-from lacma_mjx.sim.env import EnvConfig, HouseEnv
+from lacma_mjx.sim.env import EnvConfig, HouseEnv, make_batched
 from lacma_mjx.tasks import goals, language, sampler
 from lacma_mjx.tasks import plan as planning
 from lacma_mjx.tasks.expert import ERROR_NAMES, Expert, Program
@@ -106,7 +106,8 @@ class Generator:
         self.specs = {s.name: s.spec for s in self.scenes.scenes}
         self.env = HouseEnv(self.scenes, cfg.env_config())
         self.expert = Expert(self.env)
-        self._reset = jax.jit(jax.vmap(self.env.reset_to))
+        self._reset, self._step = make_batched(self.env)
+        self._feasible: dict[str, dict] = {}  # scene name -> sampler.feasible_by_type
         self._goals = jax.jit(jax.vmap(
             lambda t, w: goals.goal_conditions(t, w, self.scenes.tables.ent_class[w.scene])))
 
@@ -118,8 +119,10 @@ class Generator:
         tasks, plans, scene_idx, seeds = [], [], [], []
         while len(tasks) < cfg.batch:
             name = pool[int(rng.integers(len(pool)))]
+            if name not in self._feasible:
+                self._feasible[name] = sampler.feasible_by_type(self.specs[name])
             try:
-                task = sampler.sample_task(self.specs[name], rng)
+                task = sampler.sample_task(self.specs[name], rng, feasible=self._feasible[name])
             except InfeasibleTask:
                 continue
             subgoals, ops = planning.plan_task(self.specs[name], task)
@@ -198,9 +201,8 @@ def replay(gen: Generator, episode: dict) -> tuple[Any, str]:
     state = gen._reset(jnp.asarray([scene], jnp.int32), key,
                        jnp.asarray([episode["start_pose"]], jnp.float32))
     h = hashlib.sha256(np.asarray(state.obs["rgb"])[0].tobytes())
-    step = jax.jit(jax.vmap(gen.env._step))
     for a, c in zip(episode["actions"], episode["targets"]):
-        state = step(state, jnp.asarray([[a, c]], jnp.int32))
+        state = gen._step(state, jnp.asarray([[a, c]], jnp.int32))
         h.update(np.asarray(state.obs["rgb"])[0].tobytes())
     return state, h.hexdigest()
 

@@ -39,14 +39,15 @@ def dataset_stats(root: str | pathlib.Path, split: str = "train") -> dict:
     store = EpisodeStore.open(root)
     lengths, mas = [], []
     actions, subgoals = collections.Counter(), collections.Counter()
+    attempts = collections.Counter()  # stored (successful) episodes per task type
     for ep in store.iter_episodes(split):
         lengths.append(len(ep["actions"]))
         actions.update(ACTION_NAMES[a] for a in ep["actions"])
         subgoals.update(s["kind"] for s in ep["subgoals"])
         mas.append(ep.get("meta_action_counts", {}).get("paper", 0))
+        attempts[ep["task"]["task_type"]] += 1
     out = _summary(lengths, actions, subgoals, mas)
     fails = pathlib.Path(root) / "failures.jsonl"
-    attempts = collections.Counter(ep["task"]["task_type"] for ep in store.iter_episodes(split))
     failed = collections.Counter()
     reasons = collections.Counter()
     if fails.exists():

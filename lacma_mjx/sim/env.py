@@ -154,6 +154,11 @@ _CID = catalog.class_id
 SINKS = jnp.asarray([_CID("SinkBasin"), _CID("BathtubBasin")])
 
 
+def parent_classes(parent: jax.Array, ent_class: jax.Array) -> jax.Array:
+    """Class id of each entity's parent (0 for the floor, the hand and non-objects)."""
+    return jnp.where(parent >= 0, ent_class[jnp.maximum(parent, 0)], 0)
+
+
 def _is_class(cls: jax.Array, ids: jax.Array) -> jax.Array:
     return jnp.any(cls[..., None] == ids, axis=-1)
 
@@ -522,9 +527,9 @@ class HouseEnv(Env):
         """Clean / heat / cool objects by where they are (ALFRED / AI2-THOR rules)."""
         cls = tab.ent_class
         p = world.parent
-        pc = jnp.where(p >= 0, cls[jnp.maximum(p, 0)], 0)
+        pc = parent_classes(p, cls)
         gp = jnp.where((p >= OBJ0), world.parent[jnp.maximum(p, 0)], -1)
-        gpc = jnp.where(gp >= 0, cls[jnp.maximum(gp, 0)], 0)
+        gpc = parent_classes(gp, cls)
         container = jnp.where(p >= OBJ0, gp, p)  # the furniture/appliance it is in, via a dish
 
         def inside(cid):

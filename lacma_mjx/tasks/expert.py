@@ -24,7 +24,7 @@ from flax import struct
 
 from lacma_mjx.scenes import topology as topo
 from lacma_mjx.sim.actions import Action, Failure
-from lacma_mjx.sim.env import INTERIOR, HouseEnv
+from lacma_mjx.sim.env import INTERIOR, HouseEnv, _rot, camera_pose, parent_classes
 from lacma_mjx.tasks import navigation as nav
 from lacma_mjx.tasks.plan import ACT, NAV, STOP
 
@@ -75,6 +75,13 @@ class ExpertState:
     fail_code: jax.Array
 
 
+def _in_avoided(prog: "Program", ptr: jax.Array, world, cls: jax.Array) -> jax.Array:
+    """(E,) entities resting in a receptacle of the op's ``avoid_parent`` class (the object
+    already placed, in a two-object task)."""
+    avoid = prog.avoid_parent[ptr]
+    return (parent_classes(world.parent, cls) == avoid) & (avoid > 0)
+
+
 def _door_box(tab, e: jax.Array) -> tuple[jax.Array, jax.Array]:
     """World box of hinged entity ``e``'s door when open (a panel along its left side, standing
     out in front of it by the door's width)."""
@@ -116,10 +123,8 @@ class Expert:
         """The NAV op's entity, or another instance of its class if it already sits in a
         receptacle of class ``avoid_parent`` (the second object of a two-object task)."""
         e = prog.entity[ptr]
-        avoid = prog.avoid_parent[ptr]
         cls = tab.ent_class
-        pcls = jnp.where(world.parent >= 0, cls[jnp.maximum(world.parent, 0)], 0)
-        bad = ((pcls == avoid) & (avoid > 0)) | (jnp.arange(E) == world.held)
+        bad = _in_avoided(prog, ptr, world, cls) | (jnp.arange(E) == world.held)
         alt = (cls == cls[e]) & ~bad & (cls > 0)
         return jnp.where(bad[e] & jnp.any(alt), jnp.argmax(alt), e).astype(jnp.int32)
 
@@ -145,15 +150,13 @@ class Expert:
         interior = INTERIOR[tab.ent_class]
         # where Put leaves an object in a fridge / drawer: its first spot (front centre)
         frames, fyaw = env._frames(data, tab)
-        spot0 = jax.vmap(lambda fp, fy, sp: fp + jnp.concatenate([
-            jnp.stack([jnp.cos(fy) * sp[0] - jnp.sin(fy) * sp[1],
-                       jnp.sin(fy) * sp[0] + jnp.cos(fy) * sp[1]]), sp[2:] + 0.05]))(
+        spot0 = jax.vmap(lambda fp, fy, sp: fp + jnp.concatenate([_rot(fy) @ sp[:2],
+                                                                  sp[2:] + 0.05]))(
             frames, fyaw, tab.spots[:, 0])
         # the open door of the target's own fridge / cabinet hides what stands behind it
         container = jnp.where(interior[target], target, world.parent[target])
         dlo, dhi = _door_box(tab, jnp.maximum(container, 0))
-        has_door = (container >= 0) & (container < topo.HINGED_SLOTS.stop) & (
-            container >= topo.HINGED_SLOTS.start)
+        has_door = (container >= topo.HINGED_SLOTS.start) & (container < topo.HINGED_SLOTS.stop)
         lo = jnp.concatenate([lo, dlo[None]])
         hi = jnp.concatenate([hi, dhi[None]])
 
@@ -186,9 +189,7 @@ class Expert:
         ok = jnp.where((t2 >= 0) & jnp.any(both), both, ok)
         # the second object of a two-object task: keep the first, already placed, out of view
         cls = tab.ent_class
-        pcls = jnp.where(world.parent >= 0, cls[jnp.maximum(world.parent, 0)], 0)
-        avoid = prog.avoid_parent[es.ptr]
-        distractor = ((cls == cls[target]) & (pcls == avoid) & (avoid > 0)
+        distractor = ((cls == cls[target]) & _in_avoided(prog, es.ptr, world, cls)
                       & (jnp.arange(E) != target))
         d = jnp.argmax(distractor)
         _, loose_d, _ = view(d)
@@ -228,13 +229,11 @@ class Expert:
         # and (second object of a two-object task) the one already placed, within reach, does
         # not show more pixels: the env would take that one back
         lo, hi = self.env._entity_world_boxes(data, world, tab)
-        cam = jnp.stack([data.qpos[0], data.qpos[1], jnp.float32(topo.CAMERA_HEIGHT)])
+        cam, _ = camera_pose(data.qpos, world.pitch)
         dist = jnp.linalg.norm(jnp.maximum(jnp.maximum(lo - cam, 0.0), cam - hi), axis=-1)
         cls = tab.ent_class
-        avoid = prog.avoid_parent[es.ptr]
-        pcls = jnp.where(world.parent >= 0, cls[jnp.maximum(world.parent, 0)], 0)
         rival = ((cls == cls[tgt]) & (jnp.arange(E) != tgt) & (dist <= self.env.config.reach)
-                 & (pcls == avoid) & (avoid > 0))
+                 & _in_avoided(prog, es.ptr, world, cls))
         beaten = jnp.any(rival & (world.vis_pixels >= world.vis_pixels[tgt]))
         seen = (world.vis_pixels[tgt] > 0) & ~beaten & (
             (t2 < 0) | (world.vis_pixels[jnp.maximum(t2, 0)] > 0))

@@ -24,6 +24,7 @@ import jax.numpy as jnp
 from flax import struct
 
 from lacma_mjx.scenes import catalog
+from lacma_mjx.sim.env import parent_classes
 from lacma_mjx.tasks.spec import TaskSpec
 
 TASK_INDEX = {t: k for k, t in enumerate(catalog.TASK_TYPES)}
@@ -65,7 +66,7 @@ def goal_conditions(task: TaskArrays, world, ent_class: jax.Array) -> tuple[jax.
       ent_class: (E,) class id of every entity of the env's scene.
     """
     parent = world.parent
-    pcls = jnp.where(parent >= 0, ent_class[jnp.maximum(parent, 0)], 0)
+    pcls = parent_classes(parent, ent_class)
     is_obj = (ent_class == task.object) & (ent_class > 0)
     usable = is_obj & (world.is_sliced | ~task.sliced)
     in_recep = usable & (pcls == task.parent)

@@ -269,12 +269,15 @@ def _class_combos(scene: sp.SceneSpec, tt: str) -> list[TaskSpec]:
     return out
 
 
+def _types(scene: sp.SceneSpec, task_type: str | None) -> list[str]:
+    return [task_type] if task_type else [t for t in catalog.TASK_TYPES
+                                          if scene.room_type in catalog.TASK_ROOMS[t]]
+
+
 def feasible_tasks(scene: sp.SceneSpec, task_type: str | None = None) -> list[TaskSpec]:
     """Every feasible class combination of the scene (one resolved spec each)."""
-    types = [task_type] if task_type else [t for t in catalog.TASK_TYPES
-                                          if scene.room_type in catalog.TASK_ROOMS[t]]
     out = []
-    for tt in types:
+    for tt in _types(scene, task_type):
         for t in _class_combos(scene, tt):
             try:
                 out.append(resolve_task(scene, t))
@@ -283,16 +286,23 @@ def feasible_tasks(scene: sp.SceneSpec, task_type: str | None = None) -> list[Ta
     return out
 
 
+def feasible_by_type(scene: sp.SceneSpec) -> dict[str, list[TaskSpec]]:
+    """``feasible_tasks`` of every task type of the room, computed once (it resolves every
+    class combination, tens of milliseconds per scene: callers sampling many tasks keep it)."""
+    return {tt: feasible_tasks(scene, tt) for tt in _types(scene, None)}
+
+
 def sample_task(scene: sp.SceneSpec, rng: np.random.Generator,
-                task_type: str | None = None, sliced_prob: float = 0.25) -> TaskSpec:
+                task_type: str | None = None, sliced_prob: float = 0.25,
+                feasible: dict[str, list[TaskSpec]] | None = None) -> TaskSpec:
     """A feasible task: task type uniform over the room's types (or ``task_type``), then a
     uniform class combination; sliced variants with probability ``sliced_prob`` when possible
-    (ALFRED: about 14% of trajectories are sliced tasks)."""
-    types = [task_type] if task_type else [t for t in catalog.TASK_TYPES
-                                          if scene.room_type in catalog.TASK_ROOMS[t]]
+    (ALFRED: about 14% of trajectories are sliced tasks). ``feasible``: the scene's
+    ``feasible_by_type``, if the caller keeps it."""
+    types = _types(scene, task_type)
     order = list(rng.permutation(len(types)))
     for k in order:
-        cands = feasible_tasks(scene, types[k])
+        cands = feasible[types[k]] if feasible is not None else feasible_tasks(scene, types[k])
         if not cands:
             continue
         sliced = [t for t in cands if t.sliced]
