@@ -28,3 +28,21 @@ def atomic_write_bytes(path: str | os.PathLike, data: bytes) -> None:
 def atomic_write_text(path: str | os.PathLike, text: str) -> None:
     """``atomic_write_bytes`` for UTF-8 text."""
     atomic_write_bytes(path, text.encode("utf-8"))
+
+
+def config_diff(old: object, new: object, *, old_name: str = "had", new_name: str = "now",
+                prefix: str = "") -> list[str]:
+    """Human-readable differences between two JSON-like configs, one entry per differing
+    leaf (``"lr: had 0.001, now 0.5"``): what a refused resume tells the user."""
+    if isinstance(old, dict) and isinstance(new, dict):
+        out: list[str] = []
+        for k in sorted(set(old) | set(new)):
+            out += config_diff(old.get(k), new.get(k), old_name=old_name, new_name=new_name,
+                               prefix=f"{prefix}{k}.")
+        return out
+    if isinstance(old, (list, tuple)) and isinstance(new, (list, tuple)) and len(old) == len(new):
+        out = []
+        for i, (x, y) in enumerate(zip(old, new)):
+            out += config_diff(x, y, old_name=old_name, new_name=new_name, prefix=f"{prefix}{i}.")
+        return out
+    return [] if old == new else [f"{prefix[:-1]}: {old_name} {old!r}, {new_name} {new!r}"]

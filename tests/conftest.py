@@ -287,3 +287,33 @@ def env(scenes) -> HouseEnv:
 @pytest.fixture(scope="session")
 def sim(env) -> Sim:
     return Sim(env)
+
+
+# ----------------------------------------------------------------- the tiny expert dataset
+# One generator (4 scenes per split, 32x32 camera, batches of 4) and one store made with it
+# (4 train + 2 valid_unseen episodes), shared by the generation, batch and training tests.
+TINY_GEN_CONFIG = dict(scene_dir=str(ROOT / "scenes_xml"), batch=4, scenes_per_split=4,
+                       camera=32, episodes={"train": 4, "valid_seen": 0, "valid_unseen": 2,
+                                            "test_unseen": 0})
+
+
+@pytest.fixture(scope="session")
+def tiny_generator():
+    from lacma_mjx.data import generate as gen_mod
+
+    return gen_mod.Generator(gen_mod.GenConfig(**TINY_GEN_CONFIG))
+
+
+@pytest.fixture(scope="session")
+def tiny_store(tmp_path_factory, tiny_generator):
+    """Path of the tiny store (read-only for tests: copy it before writing into it)."""
+    from lacma_mjx.data import generate as gen_mod
+
+    out = tmp_path_factory.mktemp("tiny_store")
+    mp = pytest.MonkeyPatch()
+    mp.setattr(gen_mod, "Generator", lambda cfg: tiny_generator)
+    try:
+        gen_mod.generate(gen_mod.GenConfig(**TINY_GEN_CONFIG), out, progress=False)
+    finally:
+        mp.undo()
+    return out

@@ -78,6 +78,43 @@ def test_expert_solves_hand_written_tasks(gen):
     assert int(tot[1]) == 4  # sliced cool: 3 + the slicing condition
 
 
+# Tasks the expert used to give up on ("no view pose of the target": every pose it planned left
+# the target out of the 64x64 frame) in the small default dataset's failures.jsonl, with their
+# reset seeds; it now pre-renders candidate poses with the env's own ray-caster.
+USED_TO_FAIL = [
+    (dict(task_type="pick_and_place_simple", scene="bedroom_000", object="Laptop",
+          parent="Desk"), 1077516375),
+    (dict(task_type="pick_heat_then_place_in_recep", scene="kitchen_000", object="Cup",
+          parent="GarbageCan"), 812459001),
+    (dict(task_type="pick_two_obj_and_place", scene="bathroom_000", object="Cloth",
+          parent="SinkBasin"), 1839696731),
+    (dict(task_type="pick_cool_then_place_in_recep", scene="kitchen_000", object="Cup",
+          parent="Drawer"), 1222402623),
+]
+
+
+def test_expert_solves_tasks_it_used_to_give_up_on(gen):
+    """Small or hidden targets (a laptop lying flat, cups in a cabinet, cloths put in a sink),
+    at the test's 32x32 camera."""
+    import jax
+    import jax.numpy as jnp
+
+    from lacma_mjx.tasks import sampler
+    from lacma_mjx.tasks.expert import Program
+
+    tasks = [sampler.resolve_task(gen.specs[t["scene"]], TaskSpec(**t)) for t, _ in USED_TO_FAIL]
+    progs = [planning.ops_array(planning.plan_task(gen.specs[t.scene], t)[1]) for t in tasks]
+    keys = jnp.stack([jax.random.PRNGKey(seed) for _, seed in USED_TO_FAIL])
+    state = gen._reset(jnp.asarray([gen.names.index(t.scene) for t in tasks], jnp.int32), keys)
+    out = gen.expert.rollout(state, Program.stack(progs))
+    sat, tot = gen._goals(goals.TaskArrays.stack(tasks), out["env_state"].pipeline_state.world)
+    es = out["expert"]
+    for b, t in enumerate(tasks):
+        assert int(sat[b]) == int(tot[b]), (t.scene, t.task_type, t.object, t.parent,
+                                            int(es.error[b]), int(es.fail_op[b]),
+                                            int(es.fail_code[b]))
+
+
 def test_dataset_episodes_are_complete(dataset):
     out, summary = dataset
     store = EpisodeStore.open(out)

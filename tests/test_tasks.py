@@ -223,3 +223,92 @@ def test_distance_field_matches_bfs(sim):
             path = sim.path(s, (start[0], start[1], h), goal)
             assert path is not None
             assert d[start[0] - 1, start[1] - 1, h] == len(path)
+
+
+def test_actions_from_matches_bfs(sim):
+    """Actions from one pose to every other (the distance field run backwards) equal BFS."""
+    s = sim.scene("kitchen_000")
+    free = jnp.asarray(navigation.free_grid(sim.env.scenes)[s])
+    cells = sorted(sim.cells(s))
+    start = (cells[len(cells) // 3][0], cells[len(cells) // 3][1], 2)
+    d = np.asarray(navigation.actions_from(free, start[0] - 1, start[1] - 1, start[2]))
+    for goal in cells[:: max(1, len(cells) // 10)]:
+        for h in range(4):
+            path = sim.path(s, start, (goal[0], goal[1], h))
+            assert d[goal[0] - 1, goal[1] - 1, h] == len(path)
+
+
+def test_window_render_is_the_env_frame(sim):
+    """The expert's pre-render of a window of the frame shows exactly the env's own pixels,
+    and ``project_box`` bounds every pixel of an entity."""
+    from conftest import B, lane
+
+    from lacma_mjx.sim.env import camera_pose
+
+    env = sim.env
+    cfg = env.config.camera
+    ids = env._render_ids
+    win = 8
+
+    @jax.jit
+    def window(data, world, r0, c0):
+        model = env.scenes.model_for(world.scene)
+        cam, mat = camera_pose(data.qpos, world.pitch)
+        return navigation.window_entities(
+            env._render_kind, data.geom_xpos[ids], data.geom_xmat[ids], model.geom_size[ids],
+            env._render_entity, cam, mat, jnp.int32(r0), jnp.int32(c0), cfg, win)
+
+    @jax.jit
+    def rects(data, world):
+        tab = env.scenes.tables.take(world.scene)
+        lo, hi = env._entity_world_boxes(data, world, tab)
+        cam, mat = camera_pose(data.qpos, world.pitch)
+        return jax.vmap(lambda a, b: navigation.project_box(cam, mat, a, b, cfg))(lo, hi)
+
+    state = sim.reset(range(B), range(B))
+    shown = 0
+    for b in range(B):
+        data = lane(state.pipeline_state.data, b)
+        world = lane(state.pipeline_state.world, b)
+        inst = np.asarray(state.obs["instance"])[b].astype(int) - 1
+        for r0, c0 in [(0, 0), (cfg.height - win, cfg.width - win), (5, 11), (12, 3)]:
+            got = np.asarray(window(data, world, r0, c0)).reshape(win, win)
+            np.testing.assert_array_equal(got, inst[r0:r0 + win, c0:c0 + win])
+        (rect, meets) = (np.asarray(x) for x in rects(data, world))
+        for e in np.unique(inst[inst >= 0]):
+            rows, cols = np.nonzero(inst == e)
+            assert meets[e]
+            assert rect[e, 0] - 1 <= rows.min() and rows.max() <= rect[e, 2] + 1, e
+            assert rect[e, 1] - 1 <= cols.min() and cols.max() <= rect[e, 3] + 1, e
+            shown += 1
+    assert shown >= 8
+
+
+def test_objects_out_of_sight_in_their_receptacle_are_not_posed():
+    """A cup at the back of a cabinet's bottom shelf is within reach only from cells whose
+    sight line crosses the cabinet's top panel: tasks with it are rejected, with the reason
+    (the expert used to give up on them, "no view pose of the target"). Where another
+    instance stands in the open, that one is used; a cup in a cabinet that can be seen once
+    it is open is still posed."""
+    def spec(name):
+        return load_scene(ROOT / "scenes_xml" / f"{name}.xml").spec
+
+    hidden = spec("kitchen_017")
+    cup = hidden.entities[32]
+    assert cup.category == "Cup" and hidden.entities[cup.parent].category == "Cabinet"
+    assert not sampler.seen_when_open(hidden, cup)
+    with pytest.raises(InfeasibleTask, match="no Cup in sight and reach once its receptacle"):
+        sampler.resolve_task(hidden, TaskSpec("pick_and_place_simple", "kitchen_017", "Cup",
+                                              parent="CounterTop"))
+    two = spec("kitchen_042")  # one mug hidden in a cabinet, one on a shelf
+    assert not sampler.seen_when_open(two, two.entities[18])
+    t = sampler.resolve_task(two, TaskSpec("pick_and_place_simple", "kitchen_042", "Mug",
+                                           parent="Drawer"))
+    assert t.objects == (33,)
+    seen = spec("kitchen_032")
+    cup = seen.entities[32]
+    assert seen.entities[cup.parent].category == "Cabinet"
+    assert sampler.seen_when_open(seen, cup)
+    t = sampler.resolve_task(seen, TaskSpec("pick_and_place_simple", "kitchen_032", "Cup",
+                                            parent="Drawer"))
+    assert t.objects == (32,)

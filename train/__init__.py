@@ -1,1 +1,1 @@
-"""Entry points (``python -m train.<name>``): imitation, PPO fine-tuning and evaluation land here."""
+"""Entry points (``python -m train.<name>``): imitate, evaluate (PPO fine-tuning lands here)."""

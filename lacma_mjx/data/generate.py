@@ -40,7 +40,7 @@ from lacma_mjx.sim.env import EnvConfig, HouseEnv, make_batched
 from lacma_mjx.tasks import goals, language, sampler
 from lacma_mjx.tasks import plan as planning
 from lacma_mjx.tasks.expert import ERROR_NAMES, Expert, Program
-from lacma_mjx.tasks.spec import InfeasibleTask
+from lacma_mjx.tasks.spec import InfeasibleTask, TaskSpec
 from lacma_mjx.utils import atomic_write_text
 
 SPLITS = ("train", "valid_seen", "valid_unseen", "test_unseen")
@@ -88,6 +88,33 @@ def _split_scenes(cfg: GenConfig) -> dict[str, list[str]]:
     return out
 
 
+def generation_scenes(cfg: GenConfig) -> tuple[dict[str, list[str]], SceneBatch]:
+    """The scenes a generation run loads: (scene names per split, one ``SceneBatch`` of their
+    sorted union). Scene indices of a run refer to this batch, so a replay of the run's
+    episodes (``lacma_mjx.data.frames``) loads the same one."""
+    split_scenes = _split_scenes(cfg)
+    names = sorted({n for v in split_scenes.values() for n in v})
+    paths = {p.stem: p for p in scene_paths(cfg.scene_dir)}
+    missing = [n for n in names if n not in paths]
+    if missing:
+        raise FileNotFoundError(f"{cfg.scene_dir}: no scene file for {missing[:5]}")
+    return split_scenes, SceneBatch.from_files([paths[n] for n in names])
+
+
+def goal_checker(scenes: SceneBatch) -> Any:
+    """Jitted ``(TaskArrays [B], WorldState [B]) -> (satisfied [B], total [B])`` over a batch
+    of envs of ``scenes``: what the generator keeps an episode by, and what evaluation
+    (``lacma_mjx.eval``) scores an agent's final state with."""
+    return jax.jit(jax.vmap(
+        lambda t, w: goals.goal_conditions(t, w, scenes.tables.ent_class[w.scene])))
+
+
+def episode_tasks(episodes: list[dict]) -> goals.TaskArrays:
+    """The stacked ``TaskArrays`` of stored episodes (their ``task`` field), for
+    ``goal_checker``."""
+    return goals.TaskArrays.stack([TaskSpec.from_json(ep["task"]) for ep in episodes])
+
+
 def _shard_seed(cfg: GenConfig, split: str, shard: int) -> int:
     h = hashlib.sha256(f"{cfg.seed}/{split}/{shard}".encode()).digest()
     return int.from_bytes(h[:4], "little")
@@ -98,18 +125,14 @@ class Generator:
 
     def __init__(self, cfg: GenConfig):
         self.cfg = cfg
-        self.split_scenes = _split_scenes(cfg)
-        names = sorted({n for v in self.split_scenes.values() for n in v})
-        paths = {p.stem: p for p in scene_paths(cfg.scene_dir)}
-        self.scenes = SceneBatch.from_files([paths[n] for n in names])
+        self.split_scenes, self.scenes = generation_scenes(cfg)
         self.names = list(self.scenes.names)
         self.specs = {s.name: s.spec for s in self.scenes.scenes}
         self.env = HouseEnv(self.scenes, cfg.env_config())
         self.expert = Expert(self.env)
         self._reset, self._step = make_batched(self.env)
         self._feasible: dict[str, dict] = {}  # scene name -> sampler.feasible_by_type
-        self._goals = jax.jit(jax.vmap(
-            lambda t, w: goals.goal_conditions(t, w, self.scenes.tables.ent_class[w.scene])))
+        self._goals = goal_checker(self.scenes)
 
     def attempt(self, split: str, shard: int) -> tuple[list[dict], list[dict]]:
         """One shard: ``batch`` expert attempts; returns (episodes, failures)."""

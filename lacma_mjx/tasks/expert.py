@@ -3,8 +3,20 @@
 Every env runs its own program (``plan.ops_array``), all envs in one jitted step. A NAV op
 computes, once when it starts, the view poses of its entity from the *current* world state and a
 distance field to them (``navigation``), then descends it and sets the camera pitch; ACT ops
-emit their (action, class) pair; STOP ends the episode. The distance fields are computed under a
-batch-level ``lax.cond``, so steps where no env starts a navigation pay nothing for them.
+emit their (action, class) pair; STOP ends the episode.
+
+View poses: grid poses are ranked by analytic tests (in reach, target in the view frustum at an
+ALFRED pitch, not hidden behind another box; then without the occlusion test; then only some of
+the target's box in the image) and by the actions needed to get there, and the best few are
+pre-rendered with the env's own ray-caster in a small window of the frame around the target
+(``navigation.window_entities``: exactly the env's pixels there, a sixteenth of a frame's
+cost). Poses whose window shows the target (the closed container it is in, the faucet with its
+basin), with no other instance of its class taking more pixels within reach (the env acts on
+the one with most pixels), are the goals. On arrival the expert checks the env's real frame;
+a pose that still fails is excluded and the op is planned again.
+
+Plans run only for the envs that need one, ``plan_chunk`` of them at a time gathered into a
+smaller batch, so steps where no env starts a navigation pay nothing for them.
 
 What the expert records is what the simulator did: actions go through ``HouseEnv.step`` like
 any agent's, so demonstrations replay exactly. Failures are kept with their reason: the env's
@@ -21,10 +33,11 @@ import jax
 import jax.numpy as jnp
 import numpy as np
 from flax import struct
+from mujoco import mjx
 
 from lacma_mjx.scenes import topology as topo
 from lacma_mjx.sim.actions import Action, Failure
-from lacma_mjx.sim.env import INTERIOR, HouseEnv, _rot, camera_pose, parent_classes
+from lacma_mjx.sim.env import INTERIOR, OPENABLE, HouseEnv, _rot, camera_pose, parent_classes
 from lacma_mjx.tasks import navigation as nav
 from lacma_mjx.tasks.plan import ACT, NAV, STOP
 
@@ -36,6 +49,11 @@ OK, NO_VIEW_POSE, UNREACHABLE, NAV_TIMEOUT = 0, 1, 2, 3
 ERROR_NAMES = ("ok", "no view pose of the target", "no path to a view pose",
                "navigation took too long")
 MAX_NAV_STEPS = 250
+WIN = 16  # side (pixels) of the window a candidate view pose is pre-rendered in
+WIN_AFTER = 24  # ... and the window of the world after the next Put (rivals show more)
+CANDIDATES = 16  # view poses pre-rendered per round
+ROUNDS = 6  # rounds of candidates per plan
+REACH_EPS = 1e-3  # pre-rendered poses: within reach by this much (the env's own distance)
 
 
 @struct.dataclass
@@ -49,6 +67,8 @@ class Program:
     entity: jax.Array
     entity2: jax.Array
     avoid_parent: jax.Array
+    put_into: jax.Array
+    pick_after: jax.Array
 
     @classmethod
     def stack(cls, arrays: list[dict[str, np.ndarray]]) -> Program:
@@ -70,6 +90,7 @@ class ExpertState:
     target: jax.Array
     excluded: jax.Array
     excl_op: jax.Array
+    sole: jax.Array
     error: jax.Array
     fail_op: jax.Array
     fail_code: jax.Array
@@ -98,8 +119,9 @@ def _door_box(tab, e: jax.Array) -> tuple[jax.Array, jax.Array]:
 class Expert:
     """The batched expert policy over a ``HouseEnv``'s scenes."""
 
-    def __init__(self, env: HouseEnv):
+    def __init__(self, env: HouseEnv, plan_chunk: int | None = None):
         self.env = env
+        self.plan_chunk = plan_chunk  # envs planned together (default: an eighth of the batch)
         self.free = jnp.asarray(nav.free_grid(env.scenes))
         cam = env.config.camera
         self.vfov = cam.fovy_deg
@@ -115,7 +137,7 @@ class Expert:
                            goal=jnp.zeros((n, gx, gy, 4), bool),
                            pitch=jnp.zeros((n, gx, gy), jnp.float32), nav_steps=z,
                            target=z - 1, excluded=jnp.zeros((n, gx, gy, 4), bool),
-                           excl_op=z - 1, error=z,
+                           excl_op=z - 1, sole=jnp.zeros(n, bool), error=z,
                            fail_op=z - 1, fail_code=z)
 
     # ------------------------------------------------------------------ one env
@@ -199,17 +221,210 @@ class Expert:
         excluded = jnp.where(es.excl_op == es.ptr, es.excluded, False)
         ok &= ~excluded
         loose &= ~excluded
-        goal = jnp.where(jnp.any(ok), ok, loose)
+        if env.config.render:
+            # rank poses (the analytic tests passed: all; all but occlusion; only the reach of
+            # the target, or of the closed container it is in, and some of its box in the
+            # image), then pre-render the best ones in the env's own camera and keep those
+            # whose frame shows what the next interactions need
+            p = world.parent[target]
+            pp = jnp.maximum(p, 0)
+            boxed = (p >= 0) & INTERIOR[tab.ent_class[pp]] & ~world.is_open[pp]
+            # (what is taken after the next Put / Open: where it will be then)
+            after = self._after_put(world, data, tab, prog, es.ptr, boxed, pp)
+            fe = jnp.where(prog.pick_after[es.ptr] >= 0, prog.pick_after[es.ptr],
+                           jnp.where(boxed, target, -1))
+            lo_f, hi_f = env._entity_world_boxes(after[1], after[0], tab)
+            rt = jnp.where(boxed, pp, target)
+            blo = jnp.where(fe >= 0, lo_f[jnp.maximum(fe, 0)], lo[rt])
+            bhi = jnp.where(fe >= 0, hi_f[jnp.maximum(fe, 0)], hi[rt])
+            near = jnp.linalg.norm(cam - jnp.clip(cam, blo, bhi), axis=-1)
+            wide = self._in_image(blo, bhi, pitch, free.shape)
+            wide &= (free & (near <= env.config.reach - REACH_EPS))[..., None] & ~excluded
+            rank = jnp.where(ok, 0, jnp.where(loose, 1, jnp.where(wide, 2, 3)))
+            goal, sole = self._prerender(rank, pitch, world, data, tab, target, t2, prog,
+                                         es.ptr, free, after, fe)
+            found = jnp.any(goal)
+            goal = jnp.where(found, goal, jnp.where(jnp.any(ok), ok, loose))
+            sole &= found
+        else:
+            goal = jnp.where(jnp.any(ok), ok, loose)
+            sole = jnp.bool_(False)
         cost = jnp.where(goal, jnp.round(jnp.abs(pitch - world.pitch) / 15.0)[..., None]
                          .astype(jnp.int32), nav.INF)
         dist = nav.distance_field(free, cost)
         i, j, h = nav.grid_pose(data.qpos)
         err = jnp.where(~jnp.any(goal), NO_VIEW_POSE,
                         jnp.where(dist[i, j, h] >= nav.INF, UNREACHABLE, OK))
-        return es.replace(planned=es.ptr, dist=dist, goal=goal, pitch=pitch,
+        return es.replace(planned=es.ptr, dist=dist, goal=goal, pitch=pitch, sole=sole,
                           nav_steps=jnp.where(es.excl_op == es.ptr, es.nav_steps, 0),
                           target=target, excluded=excluded, excl_op=es.ptr,
                           error=jnp.where(es.error == OK, err, es.error))
+
+    def _in_image(self, lo, hi, pitch, shape) -> jax.Array:
+        """(GX, GY, 4): whether some of box [lo, hi] is in the image of each cell's camera at
+        heading h and the cell's pitch."""
+        gx, gy = shape
+        cfg = self.env.config.camera
+
+        def one(i, j, h):
+            q = jnp.stack([topo.GRID * (i + 1.0), topo.GRID * (j + 1.0), h * (math.pi / 2)])
+            cam, mat = camera_pose(q, pitch[i, j])
+            return nav.project_box(cam, mat, lo, hi, cfg)[1]
+
+        i, j, h = jnp.meshgrid(jnp.arange(gx), jnp.arange(gy), jnp.arange(4), indexing="ij")
+        return jax.vmap(one)(i.reshape(-1), j.reshape(-1), h.reshape(-1)).reshape(gx, gy, 4)
+
+    def _after_put(self, world, data, tab, prog, ptr, boxed, container):
+        """The world as it will be when ``pick_after`` is taken: the held object put into
+        ``put_into`` (at the spot the env's Put takes) and that opened, or the closed container
+        of the target opened. Returns (world, data) with objects and doors placed."""
+        env = self.env
+        ar = jnp.arange(E)
+        put = prog.put_into[ptr]
+        held = world.held
+        has_put = (put >= 0) & (held >= 0)
+        pi, hh = jnp.maximum(put, 0), jnp.maximum(held, 0)
+        occupied = jnp.any((world.parent[:, None] == pi) & (world.spot[:, None] == jnp.arange(
+            topo.N_SPOTS)[None, :]) & (ar[:, None] != held), axis=0)
+        spot = jnp.argmax(tab.spot_ok[pi] & ~occupied).astype(jnp.int32)
+        opened = jnp.where(has_put, jnp.where(OPENABLE[tab.ent_class[pi]], pi, -1),
+                           jnp.where(boxed, container, -1))
+        op = jnp.maximum(opened, 0)
+        world_f = world.replace(
+            parent=jnp.where(has_put, world.parent.at[hh].set(pi), world.parent),
+            spot=jnp.where(has_put, world.spot.at[hh].set(spot), world.spot),
+            held=jnp.where(has_put, -1, held).astype(jnp.int32),
+            is_open=world.is_open.at[op].set(world.is_open[op] | (opened >= 0)))
+        art = topo.ARTICULATED_SLOTS.start
+        k = jnp.clip(opened - art, 0, topo.N_ARTICULATED - 1)
+        amount = jnp.where(k < topo.N_HINGED, topo.HINGE_OPEN_RAD,
+                           topo.DRAWER_OPEN_FRACTION * tab.ent_size[art + k, 1])
+        is_door = (opened >= art) & (opened < OBJ0)
+        qpos = jnp.where(is_door, data.qpos.at[env._door_q[k]].set(amount), data.qpos)
+        data_f = env._place_objects(data.replace(qpos=qpos), world_f, tab)
+        data_f = mjx.kinematics(env.scenes.model_for(world.scene), data_f)
+        return world_f, data_f
+
+    def _prerender(self, rank, pitch, world, data, tab, target, t2, prog, ptr, free, after,
+                   fe) -> tuple[jax.Array, jax.Array]:
+        """(GX, GY, 4) view poses whose frame, pre-rendered, shows the target; and whether at
+        those the target is the instance of its class the env would act on.
+
+        Up to ROUNDS rounds: the CANDIDATES poses of lowest (rank, actions to get there) not yet
+        tried are rendered in a WIN x WIN window of the env's frame around the target
+        (``nav.window_entities``: the env's own pixels), with the held object where the hand
+        would hold it there. A pose passes when the target (the closed container it is in)
+        shows, the second entity too, and no instance of the class already placed shows as
+        much within reach; and, where the ops that follow put the held object somewhere and
+        then pick something up (or open the target's container), when that thing shows in
+        reach in the world after those ops (``_after_put``), with no other instance of its
+        class showing as much. The first round with a pass ends the search; the poses kept are
+        its passes of the best rank among them, those where no other instance of the target's
+        class shows as much within reach first (the env acts on the one with most pixels)."""
+        env = self.env
+        cfg = env.config.camera
+        reach = env.config.reach
+        gx, gy = free.shape
+        win = min(WIN, cfg.height, cfg.width)
+        win_after = min(WIN_AFTER, cfg.height, cfg.width)
+        # actions to get there: walk and turn, then look up / down
+        travel = nav.actions_from(free, *nav.grid_pose(data.qpos)) + jnp.round(
+            jnp.abs(pitch - world.pitch) / 15.0)[..., None].astype(jnp.int32)
+        score = jnp.where((rank < 3) & (travel < nav.INF), rank * nav.INF + travel,
+                          4 * nav.INF).reshape(-1)
+        rank_flat = rank.reshape(-1)
+        p = world.parent[target]
+        pp = jnp.maximum(p, 0)
+        boxed = (p >= 0) & INTERIOR[tab.ent_class[pp]] & ~world.is_open[pp]
+        tgt = jnp.where(boxed, pp, target)
+        aim = jnp.where(t2 >= 0, jnp.maximum(t2, 0), tgt)
+        cls = tab.ent_class
+        ar = jnp.arange(E)
+
+        def carried_of(w):
+            return (w.held >= 0) & ((ar == w.held) | (w.parent == w.held))
+
+        def scene_of(w, d):
+            """What the window renderer needs of a world: boxes, the rendered geoms, which of
+            them move with the hand, the hand's position."""
+            lo, hi = env._entity_world_boxes(d, w, tab)
+            ids = env._render_ids
+            ent = env._render_entity
+            moves = (ent >= 0) & carried_of(w)[jnp.maximum(ent, 0)]
+            return (lo, hi, d.geom_xpos[ids], d.geom_xmat[ids].reshape(-1, 3, 3), moves,
+                    env._hand_position(d, w))
+
+        gsize = env.scenes.model_for(world.scene).geom_size[env._render_ids]
+        now = scene_of(world, data)
+        # instances the env could take instead (it takes the one with most pixels in reach)
+        other = (cls == cls[tgt]) & (ar != tgt) & (cls > 0) & ~carried_of(world)
+        placed = other & _in_avoided(prog, ptr, world, cls)
+        world_f, data_f = after
+        later = scene_of(world_f, data_f)
+        fe_ = jnp.maximum(fe, 0)
+        other_f = (cls == cls[fe_]) & (ar != fe_) & (cls > 0) & ~carried_of(world_f)
+
+        def pixels(q, pt, scn, e, win):
+            """Pixels of every entity in the win x win window around entity e's box, and the
+            distance of every entity from the camera at pose q, pitch pt."""
+            lo, hi, gpos, gmat, moves, hand0 = scn
+            cam, mat = camera_pose(q, pt)
+            # the held object (and what is in it) stays in the hand
+            hand = cam - 0.5 * mat[:, 2] - 0.2 * mat[:, 1]
+            rz = jnp.eye(3).at[:2, :2].set(_rot(q[2] - data.qpos[2]))
+            pos = jnp.where(moves[:, None], hand + (gpos - hand0) @ rz.T, gpos)
+            rot = jnp.where(moves[:, None, None], rz @ gmat, gmat)
+            rect, _ = nav.project_box(cam, mat, lo[e], hi[e], cfg)
+            r0 = jnp.clip(jnp.round((rect[0] + rect[2]) / 2 - (win - 1) / 2), 0,
+                          cfg.height - win).astype(jnp.int32)
+            c0 = jnp.clip(jnp.round((rect[1] + rect[3]) / 2 - (win - 1) / 2), 0,
+                          cfg.width - win).astype(jnp.int32)
+            seen = nav.window_entities(env._render_kind, pos, rot, gsize, env._render_entity,
+                                       cam, mat, r0, c0, cfg, win)
+            px = jnp.sum(seen[:, None] == ar, axis=0)
+            dist = jnp.linalg.norm(jnp.maximum(jnp.maximum(lo - cam, 0.0), cam - hi), axis=-1)
+            return px, dist
+
+        def shows(k):
+            i, j, h = k // (gy * 4), (k // 4) % gy, k % 4
+            q = jnp.stack([topo.GRID * (i + 1.0), topo.GRID * (j + 1.0), h * (math.pi / 2)])
+            px, dist = pixels(q, pitch[i, j], now, aim, win)
+            beats = (dist <= reach) & (px >= px[tgt])
+            e2 = jnp.maximum(t2, 0)
+            second = (px[e2] > 0) & (dist[e2] <= reach - REACH_EPS)
+            # what the next Put goes into must be the instance the env takes (a movable
+            # receptacle among others of its class)
+            rivals = jnp.where(prog.put_into[ptr] == tgt, other, placed)
+            passed = (px[tgt] > 0) & ((t2 < 0) | second) & ~jnp.any(rivals & beats)
+            pf, df = pixels(q, pitch[i, j], later, fe_, win_after)
+            then = (pf[fe_] > 0) & (df[fe_] <= reach - REACH_EPS) & ~jnp.any(
+                other_f & (df <= reach) & (pf >= pf[fe_]))
+            return passed & ((fe < 0) | then), ~jnp.any(other & beats)
+
+        def cond(c):
+            tried, goal, r, _ = c
+            left = jnp.min(jnp.where(tried, 4 * nav.INF, score)) < 4 * nav.INF
+            return (r < ROUNDS) & ~jnp.any(goal) & left
+
+        def body(c):
+            tried, goal, r, _ = c
+            s = jnp.where(tried, 4 * nav.INF, score)
+            neg, k = jax.lax.top_k(-s, CANDIDATES)
+            valid = -neg < 4 * nav.INF
+            good, sole = jax.vmap(shows)(k)
+            good &= valid
+            # only the best key that passed (a loose pose may be nearer than a sound one; a
+            # pose where the target is the instance the env would take beats one where not)
+            key = 2 * rank_flat[k] + (~sole).astype(jnp.int32)
+            best = jnp.min(jnp.where(good, key, 9))
+            goal = goal.at[k].max(good & (key == best))
+            tried = tried.at[k].max(valid)
+            return tried, goal, r + 1, (best % 2 == 0) & (best < 9)
+
+        n = gx * gy * 4
+        _, goal, _, sole = jax.lax.while_loop(
+            cond, body, (jnp.zeros(n, bool), jnp.zeros(n, bool), jnp.int32(0), jnp.bool_(False)))
+        return goal.reshape(gx, gy, 4), sole
 
     def _check_arrival(self, es: ExpertState, prog: Program, sim) -> ExpertState:
         """At a planned view pose with the right pitch: done if the env's frame shows the
@@ -226,17 +441,20 @@ class Expert:
         boxed = (p >= 0) & INTERIOR[tab.ent_class[jnp.maximum(p, 0)]] & ~world.is_open[
             jnp.maximum(p, 0)]
         tgt = jnp.where(boxed, p, tgt)
-        # and (second object of a two-object task) the one already placed, within reach, does
-        # not show more pixels: the env would take that one back
+        # and no other instance of its class within reach shows as many pixels (the env would
+        # act on that one): the one already placed (second object of a two-object task)
+        # always, any other where the plan found poses without one
         lo, hi = self.env._entity_world_boxes(data, world, tab)
         cam, _ = camera_pose(data.qpos, world.pitch)
         dist = jnp.linalg.norm(jnp.maximum(jnp.maximum(lo - cam, 0.0), cam - hi), axis=-1)
         cls = tab.ent_class
+        carried = (world.held >= 0) & ((jnp.arange(E) == world.held) | (world.parent == world.held))
         rival = ((cls == cls[tgt]) & (jnp.arange(E) != tgt) & (dist <= self.env.config.reach)
-                 & _in_avoided(prog, es.ptr, world, cls))
+                 & ~carried & (_in_avoided(prog, es.ptr, world, cls) | es.sole))
         beaten = jnp.any(rival & (world.vis_pixels >= world.vis_pixels[tgt]))
+        e2 = jnp.maximum(t2, 0)
         seen = (world.vis_pixels[tgt] > 0) & ~beaten & (
-            (t2 < 0) | (world.vis_pixels[jnp.maximum(t2, 0)] > 0))
+            (t2 < 0) | ((world.vis_pixels[e2] > 0) & (dist[e2] <= self.env.config.reach)))
         if not self.env.config.render:
             seen = jnp.bool_(True)
         done = arrived & seen
@@ -288,15 +506,29 @@ class Expert:
         return env_state, es, action, subgoal
 
     def _plan_where_needed(self, es: ExpertState, prog: Program, sim, done) -> ExpertState:
+        """Plans the NAV op of every env that starts one, ``plan_chunk`` envs at a time (the
+        envs that need it gathered first), so a step pays for the plans it needs only."""
         kind = jnp.take_along_axis(prog.kind, es.ptr[:, None], 1)[:, 0]
         need = (kind == NAV) & (es.planned != es.ptr) & (done == 0)
+        n = need.shape[0]
+        m = min(n, self.plan_chunk or max(1, n // 8))
 
-        def plan():
-            new = jax.vmap(self._plan_one)(es, prog, sim)
-            return jax.tree_util.tree_map(
-                lambda a, b: jnp.where(need.reshape((-1,) + (1,) * (a.ndim - 1)), a, b), new, es)
+        def body(c):
+            es, need = c
+            idx = jnp.argsort(~need, stable=True)[:m]
+            sel = need[idx]
 
-        return jax.lax.cond(jnp.any(need), plan, lambda: es)
+            def take(tree):
+                return jax.tree_util.tree_map(lambda a: a[idx], tree)
+
+            new = jax.vmap(self._plan_one)(take(es), take(prog), take(sim))
+            es = jax.tree_util.tree_map(
+                lambda a, b: a.at[idx].set(
+                    jnp.where(sel.reshape((-1,) + (1,) * (b.ndim - 1)), b, a[idx])), es, new)
+            return es, need.at[idx].set(False)
+
+        es, _ = jax.lax.while_loop(lambda c: jnp.any(c[1]), body, (es, need))
+        return es
 
     def rollout(self, env_state, prog: Program, max_steps: int | None = None,
                 on_step=None) -> dict[str, Any]:

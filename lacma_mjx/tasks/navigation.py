@@ -10,6 +10,11 @@ LookDown steps still needed there) gives every pose its number of actions to go,
 descends it. Everything is jnp over fixed-size grids, so it runs under ``vmap`` for thousands of
 envs of different scenes.
 
+The analytic tests only rank poses: ``project_box`` (where a box lands in the image) and
+``window_entities`` (the env camera's own pixel rays, hit-tested like ``raycast.render``, in a
+small window of the frame) let the expert check candidates in the env's real image, and
+``actions_from`` orders them by the actions needed to get there.
+
 Grid convention: cell (i, j) is the point (GRID * (i + 1), GRID * (j + 1)); heading h has yaw
 h * 90 degrees (0: +x, 1: +y, 2: -x, 3: -y); RotateLeft is h + 1.
 """
@@ -24,6 +29,7 @@ import numpy as np
 
 from lacma_mjx.scenes import topology as topo
 from lacma_mjx.scenes.loader import SceneBatch
+from lacma_mjx.sim import raycast
 from lacma_mjx.sim.actions import Action
 
 INF = 10_000  # distance of poses that cannot reach the goal
@@ -93,6 +99,17 @@ def distance_field(free: jax.Array, goal_cost: jax.Array) -> jax.Array:
     return d
 
 
+def actions_from(free: jax.Array, i, j, h) -> jax.Array:
+    """Actions (GX, GY, 4) from pose (i, j, h) to every pose (INF: unreachable).
+
+    Paths reverse in this graph with the heading turned around (MoveAhead at heading h from c to
+    c' is MoveAhead at h + 2 from c' to c; a left turn reversed is a right turn), so this is the
+    distance field to the pose turned around, read at every pose turned around."""
+    gx, gy = free.shape
+    back = jnp.full((gx, gy, 4), INF, jnp.int32).at[i, j, (h + 2) % 4].set(0)
+    return jnp.roll(distance_field(free, back), 2, axis=-1)
+
+
 def _segment_hits_box(p: jax.Array, q: jax.Array, lo: jax.Array, hi: jax.Array) -> jax.Array:
     """Whether the open segment p -> q (..., 3) crosses the boxes [lo, hi] (B, 3): (..., B)."""
     v = (q - p)[..., None, :]
@@ -155,6 +172,81 @@ def view_poses(
     hidden = jnp.any(_segment_hits_box(cam, aim, lo, hi) & occluders, -1)
     loose = free[..., None] & in_reach[..., None] & in_width & in_height[..., None]
     return loose & (strict_reach & ~hidden)[..., None], loose, pitch
+
+
+def project_box(cam_pos: jax.Array, cam_mat: jax.Array, lo: jax.Array, hi: jax.Array,
+                cfg: raycast.CameraConfig) -> tuple[jax.Array, jax.Array]:
+    """Pixel rectangle of box [lo, hi] in the image of a camera (``camera_pose`` frame).
+
+    Returns (rect, overlaps): rect = (row0, col0, row1, col1) float pixel coordinates bounding
+    the projected corners, clipped to the image (the whole image for a box reaching behind the
+    camera); ``overlaps``: whether the box may show in the image (a corner in front of the
+    camera and the rectangle meeting the image, or the box straddling the camera plane).
+    """
+    corners = jnp.stack([jnp.where(jnp.asarray([(k >> a) & 1 for a in range(3)], bool), hi, lo)
+                         for k in range(8)])  # (8, 3)
+    q = (corners - cam_pos) @ cam_mat  # camera frame: x right, y up, z backwards
+    front = q[:, 2] < -0.02
+    depth = jnp.maximum(-q[:, 2], 0.02)
+    tan_half = math.tan(math.radians(cfg.fovy_deg) / 2)
+    h, w = cfg.height, cfg.width
+    col = (q[:, 0] / depth / (tan_half * w / h) + 1.0) / 2.0 * w - 0.5
+    row = (1.0 - q[:, 1] / depth / tan_half) / 2.0 * h - 0.5
+    big = 1e6
+    r0 = jnp.min(jnp.where(front, row, big))
+    r1 = jnp.max(jnp.where(front, row, -big))
+    c0 = jnp.min(jnp.where(front, col, big))
+    c1 = jnp.max(jnp.where(front, col, -big))
+    straddle = jnp.any(front) & ~jnp.all(front)
+    meets = (r1 >= -0.5) & (r0 <= h - 0.5) & (c1 >= -0.5) & (c0 <= w - 0.5)
+    rect = jnp.stack([jnp.clip(r0, 0, h - 1), jnp.clip(c0, 0, w - 1),
+                      jnp.clip(r1, 0, h - 1), jnp.clip(c1, 0, w - 1)])
+    # a box reaching behind the camera may cover any part of the image
+    rect = jnp.where(straddle, jnp.asarray([0.0, 0.0, h - 1.0, w - 1.0]), rect)
+    return rect, jnp.any(front) & (meets | straddle)
+
+
+def window_entities(
+    kind: np.ndarray, geom_pos: jax.Array, geom_mat: jax.Array, geom_size: jax.Array,
+    geom_entity: jax.Array, cam_pos: jax.Array, cam_mat: jax.Array, row0: jax.Array,
+    col0: jax.Array, cfg: raycast.CameraConfig, win: int,
+) -> jax.Array:
+    """Entity index seen at every pixel of a ``win`` x ``win`` window of the env's frame.
+
+    The window's top-left pixel is (row0, col0). Rays are the env camera's own pixel rays
+    (``raycast.camera_rays``) and the hit test is the ray-caster's, so a pixel here shows what
+    the same pixel of ``raycast.render`` shows (-1: background), at 1 / (H * W / win^2) of the
+    cost of a frame. ``geom_*``: the rendered geoms (``HouseEnv._render_ids``) as placed.
+    """
+    g = kind.shape[0]
+    w = cfg.width
+    rays = raycast.camera_rays(cfg)
+    rays_z1 = jnp.asarray(rays / (-rays[:, 2:3]))
+    dr, dc = np.meshgrid(np.arange(win), np.arange(win), indexing="ij")
+    idx = (row0 + jnp.asarray(dr.reshape(-1))) * w + col0 + jnp.asarray(dc.reshape(-1))
+    d = rays_z1[idx] @ cam_mat.T
+    mat = geom_mat.reshape(g, 3, 3)
+    size = jnp.where(jnp.asarray(kind == raycast.GEOM_PLANE)[:, None], 1.0, geom_size)
+    a_all, o_all = raycast._local_scaled(mat, geom_pos, size, cam_pos)
+    visible = jnp.ones(g, bool)
+    best_t = jnp.full((d.shape[0],), jnp.inf, jnp.float32)
+    best_g = jnp.zeros((d.shape[0],), jnp.int32)
+    for code in (raycast.GEOM_PLANE, raycast.GEOM_BOX, raycast.GEOM_ELLIPSOID):
+        ids = np.nonzero(kind == code)[0]
+        if ids.size == 0:
+            continue
+        if code == raycast.GEOM_PLANE:
+            t = raycast._plane_t(d, mat[ids], geom_pos[ids], cam_pos, visible[ids])
+        elif code == raycast.GEOM_BOX:
+            t = raycast._box_t(d, a_all[ids], o_all[ids], visible[ids])
+        else:
+            t = raycast._ellipsoid_t(d, a_all[ids], o_all[ids], visible[ids])
+        tg, ig = raycast._min_argmin(t)
+        closer = tg < best_t
+        best_t = jnp.where(closer, tg, best_t)
+        best_g = jnp.where(closer, jnp.asarray(ids, jnp.int32)[ig], best_g)
+    hit = best_t <= cfg.max_depth
+    return jnp.where(hit, geom_entity[best_g], -1)
 
 
 def next_action(dist: jax.Array, free: jax.Array, i, j, h) -> jax.Array:

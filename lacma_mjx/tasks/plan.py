@@ -44,6 +44,11 @@ class Op:
     entity: int = NO_ENTITY  # NAV: entity to get in view
     entity2: int = NO_ENTITY  # NAV: a second entity that must be in view too (the faucet)
     avoid_parent: int = 0  # NAV: class id; re-aim at another instance if the entity is in one
+    # NAV: the ops that follow at the same pose put the held object into ``put_into`` and then
+    # pick up ``pick_after`` (heat / cool / clean, a movable receptacle, the knife after
+    # slicing): the view pose must show ``pick_after`` once that is done
+    put_into: int = NO_ENTITY
+    pick_after: int = NO_ENTITY
 
 
 class _Builder:
@@ -71,18 +76,20 @@ class _Builder:
         for op in ops:
             self.ops.append(Op(op[0], k, *op[1:]))
 
-    def goto_object(self, e: int, avoid_parent: int = 0) -> None:
+    def goto_object(self, e: int, avoid_parent: int = 0, put_into: int = NO_ENTITY,
+                    pick_after: int = NO_ENTITY) -> None:
         """Walk to where object ``e`` is (ALFRED names the receptacle it stands on)."""
         place = self.scene.entities[e].parent
         if place < 0:  # on the floor: go to the object itself
             place = e
         # aim at the object even inside a closed fridge: it must be in view once that is open
         self.subgoal(Subgoal("GotoLocation", self.name(place), entity=place),
-                     [(NAV, -1, 0, e, NO_ENTITY, avoid_parent)])
+                     [(NAV, -1, 0, e, NO_ENTITY, avoid_parent, put_into, pick_after)])
 
-    def goto(self, e: int, also: int = NO_ENTITY) -> None:
+    def goto(self, e: int, also: int = NO_ENTITY, put_into: int = NO_ENTITY,
+             pick_after: int = NO_ENTITY) -> None:
         self.subgoal(Subgoal("GotoLocation", self.name(e), entity=e),
-                     [(NAV, -1, 0, e, also, 0)])
+                     [(NAV, -1, 0, e, also, 0, put_into, pick_after)])
 
     def pickup(self, e: int) -> None:
         holder = self.container(e)
@@ -117,7 +124,7 @@ def plan_task(scene: sp.SceneSpec, task: TaskSpec) -> tuple[list[Subgoal], list[
         knife = task.knife_entity
         b.goto_object(knife)
         b.pickup(knife)
-        b.goto_object(obj)
+        b.goto_object(obj, put_into=task.knife_drop_entity, pick_after=obj)
         b.interaction("SliceObject", obj, obj, [Action.SLICE])
         b.put(knife, task.knife_drop_entity)
         b.pickup(obj)
@@ -140,7 +147,7 @@ def plan_task(scene: sp.SceneSpec, task: TaskSpec) -> tuple[list[Subgoal], list[
         b.interaction("ToggleObject", task.toggle_entity, task.toggle_entity, [Action.TOGGLE_ON])
     elif tt == "pick_and_place_with_movable_recep":
         m = task.mrecep_entity
-        b.goto(m)
+        b.goto(m, put_into=m, pick_after=m)
         b.put(obj, m)
         b.pickup(m)
         b.goto(task.parent_entity)
@@ -150,21 +157,21 @@ def plan_task(scene: sp.SceneSpec, task: TaskSpec) -> tuple[list[Subgoal], list[
         A = Action
         if tt == "pick_clean_then_place_in_recep":
             faucet = faucet_of(scene, app)
-            b.goto(app, also=faucet)
+            b.goto(app, also=faucet, put_into=app, pick_after=obj)
             fc = b.cls(faucet)
             sink = b.cls(app)
             b.subgoal(Subgoal("CleanObject", b.name(obj), entity=obj),
                       [(ACT, A.PUT, sink), (ACT, A.TOGGLE_ON, fc), (ACT, A.TOGGLE_OFF, fc),
                        (ACT, A.PICKUP, oc)])
         elif tt == "pick_heat_then_place_in_recep":
-            b.goto(app)
+            b.goto(app, put_into=app, pick_after=obj)
             mc = b.cls(app)
             b.subgoal(Subgoal("HeatObject", b.name(obj), entity=obj),
                       [(ACT, A.OPEN, mc), (ACT, A.PUT, mc), (ACT, A.CLOSE, mc),
                        (ACT, A.TOGGLE_ON, mc), (ACT, A.TOGGLE_OFF, mc), (ACT, A.OPEN, mc),
                        (ACT, A.PICKUP, oc), (ACT, A.CLOSE, mc)])
         else:
-            b.goto(app)
+            b.goto(app, put_into=app, pick_after=obj)
             fc = b.cls(app)
             b.subgoal(Subgoal("CoolObject", b.name(obj), entity=obj),
                       [(ACT, A.OPEN, fc), (ACT, A.PUT, fc), (ACT, A.CLOSE, fc),
@@ -181,10 +188,11 @@ def ops_array(ops: list[Op]) -> dict[str, np.ndarray]:
     """The program as fixed-length int32 arrays (padded with END), for the batched expert."""
     n = MAX_OPS
     out = {k: np.zeros(n, np.int32) for k in ("kind", "subgoal", "action", "target_class",
-                                              "entity", "entity2", "avoid_parent")}
+                                              "entity", "entity2", "avoid_parent", "put_into",
+                                              "pick_after")}
     out["kind"][:] = END
-    out["entity"][:] = NO_ENTITY
-    out["entity2"][:] = NO_ENTITY
+    for k in ("entity", "entity2", "put_into", "pick_after"):
+        out[k][:] = NO_ENTITY
     for k, op in enumerate(ops):
         for f in out:
             out[f][k] = getattr(op, f)

@@ -92,6 +92,77 @@ def reachable_when_open(scene: sp.SceneSpec, e: sp.EntitySpec) -> bool:
     return spot_y - e.size[1] / 2 > depth / 2 - topo.DRAWER_OPEN_FRACTION * depth - 0.02
 
 
+_SEEN_CACHE: dict[tuple, bool] = {}
+HALF_HFOV_DEG = 30.0  # the env camera's (square image, 60 degree field of view)
+
+
+def _segments_hit_boxes(p: np.ndarray, q: np.ndarray, lo: np.ndarray, hi: np.ndarray) -> np.ndarray:
+    """(P, B): whether the open segment p[k] -> q[k] crosses box [lo[b], hi[b]]."""
+    v = (q - p)[:, None, :]
+    v = np.where(np.abs(v) < 1e-9, 1e-9, v)
+    t0 = (lo[None] - p[:, None]) / v
+    t1 = (hi[None] - p[:, None]) / v
+    tmin = np.minimum(t0, t1).max(-1)
+    tmax = np.maximum(t0, t1).min(-1)
+    return (tmax >= tmin) & (tmax > 1e-3) & (tmin < 1.0 - 1e-3)
+
+
+def seen_when_open(scene: sp.SceneSpec, e: sp.EntitySpec) -> bool:
+    """Whether an object inside a closed receptacle can be seen and taken once that is open:
+    from some free grid cell's camera within reach (1.5 m) of the object, a sight line to a
+    point of its top face within the camera's horizontal field of view at one of the four
+    headings misses the receptacle's own panels (carcass, open door, drawer front). A low
+    object at the back of a cabinet, under the top panel, is out of sight from where it is in
+    reach. Objects in the open, or in a movable receptacle, pass."""
+    p = _parent(scene, e)
+    if p is None or not p.cat.openable or p.index >= OBJ0:
+        return True
+    key = (scene.name, scene.seed, e.index, e.parent, e.spot)
+    if key in _SEEN_CACHE:
+        return _SEEN_CACHE[key]
+    from lacma_mjx.scenes import navgrid
+
+    w, d, h = p.size
+    boxes = [(b.pos, b.half) for b in topo.carcass_parts(p.size)]
+    shift = np.zeros(3)
+    if p.index in topo.DRAWER_SLOTS:  # the drawer slides out with what is on it
+        shift[1] = topo.DRAWER_OPEN_FRACTION * d
+        front, _ = topo.drawer_parts(p.size)
+        boxes.append((tuple(np.asarray(front.pos) + shift), front.half))
+    else:  # the open door stands out in front of the left side
+        boxes.append(((-w / 2 - topo.PANEL / 2, d / 2 + w / 2, h / 2),
+                      (topo.PANEL / 2, w / 2, h / 2)))
+    lo_b = np.array([np.subtract(c, hv) for c, hv in boxes])
+    hi_b = np.array([np.add(c, hv) for c, hv in boxes])
+    # the object in the receptacle's frame (objects keep their receptacle's yaw or a quarter turn)
+    rot = sp.rot_z(p.yaw_deg)
+    centre = np.concatenate([rot.T @ (np.asarray(e.pos[:2]) - np.asarray(p.pos[:2])),
+                             [e.pos[2] - p.pos[2]]]) + shift
+    ex, ey, ez = (np.asarray(e.size) if round(e.yaw_deg - p.yaw_deg) % 180 == 0
+                  else np.asarray(e.size)[[1, 0, 2]]) / 2
+    olo, ohi = centre - [ex, ey, ez], centre + [ex, ey, ez]
+    top = np.array([[centre[0] + fx * ex, centre[1] + fy * ey, centre[2] + ez]
+                    for fx, fy in ((0, 0), (-0.8, -0.8), (0.8, -0.8), (-0.8, 0.8), (0.8, 0.8))])
+    comp = navgrid.largest_component(navgrid.free_cells(scene.width, scene.depth,
+                                                        sp.floor_rects(scene)))
+    cams = navgrid.component_cameras(comp, scene.width, scene.depth)
+    local = np.concatenate([(cams[:, :2] - np.asarray(p.pos[:2])) @ rot,
+                            cams[:, 2:] - p.pos[2]], -1)
+    near = navgrid.aabb_distance(local, olo, ohi) <= navgrid.REACH - 0.005
+    ok = False
+    for c, cw in zip(local[near], cams[near]):
+        tw = np.concatenate([(top[:, :2] @ rot.T) + np.asarray(p.pos[:2]), top[:, 2:]], -1)
+        dx, dy = tw[:, 0] - cw[0], tw[:, 1] - cw[1]
+        yaw = np.degrees(np.arctan2(dy, dx))
+        off = np.abs((yaw + 45.0) % 90.0 - 45.0)  # to the nearest of the four headings
+        clear = ~_segments_hit_boxes(np.repeat(c[None], len(top), 0), top, lo_b, hi_b).any(-1)
+        if np.any(clear & (off <= HALF_HFOV_DEG - 1.0)):
+            ok = True
+            break
+    _SEEN_CACHE[key] = ok
+    return ok
+
+
 def free_spots(scene: sp.SceneSpec, r: sp.EntitySpec, ignore: tuple[int, ...] = ()) -> int:
     """Usable spots of receptacle ``r`` not taken at the start (objects in ``ignore`` leave)."""
     used = {o.spot for o in scene.entities.values()
@@ -153,8 +224,13 @@ def resolve_task(scene: sp.SceneSpec, task: TaskSpec) -> TaskSpec:
 
     def pick_objects(k: int) -> list[sp.EntitySpec]:
         ok = [o for o in objects if _in_open_place(scene, o) or (
-            k == 1 and not task.sliced and reachable_when_open(scene, o))]
+            k == 1 and not task.sliced and reachable_when_open(scene, o)
+            and seen_when_open(scene, o))]
         if len(ok) < k:
+            hidden = [o for o in objects if not seen_when_open(scene, o)]
+            if k == 1 and not task.sliced and hidden:
+                raise InfeasibleTask(f"no {task.object} in sight and reach once its receptacle "
+                                     f"is open ({_parent_name(scene, hidden[0])})")
             raise InfeasibleTask(f"fewer than {k} {task.object} on open surfaces")
         return ok[:k]
 
@@ -224,7 +300,7 @@ def resolve_task(scene: sp.SceneSpec, task: TaskSpec) -> TaskSpec:
     if task.sliced:
         obj = scene.entities[fields["objects"][0]]
         knives = [k for name in sorted(catalog.SLICING_TOOLS) for k in _ents(scene, name)
-                  if reachable_when_open(scene, k)]
+                  if reachable_when_open(scene, k) and seen_when_open(scene, k)]
         if not knives:
             raise InfeasibleTask(f"no knife in {scene.name} to slice the {task.object}")
         drop = _parent(scene, obj)

@@ -1,0 +1,368 @@
+"""Episodes + cached frames -> padded numpy training batches (imitation learning).
+
+The batch layout is the contract shared with ``lacma_mjx/model/`` (documented in
+``docs/TRAINING_DATA.md``; this module is its source of truth, see ``BATCH_KEYS``). A sample
+is one (episode, annotation) pair: the language comes from the annotation, everything else
+(frames, actions, meta-action labels, progress) from the episode, so two samples of one
+episode share ``task_index``.
+
+Annotation modes (``annotations=``):
+
+* ``"train"``: every non-held-out annotation of every episode is its own sample, as E.T.
+  counts each ALFRED annotation a sample; an epoch visits each pair once.
+* ``"held_out"``: the annotations from held-out templates (unseen phrasing evaluation);
+  episodes without one are skipped (``skipped`` lists them).
+* ``"first"``: annotation 0 of each episode, one sample per episode.
+
+Batches are deterministic for (seed, epoch); padded sizes are rounded up to buckets (L and T
+to multiples of 16, S to a multiple of 4) so a jitted model retraces rarely.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import os
+import pathlib
+import warnings
+from collections.abc import Iterator, Mapping, Sequence
+
+import numpy as np
+
+from lacma_mjx.data import meta_actions as ma
+from lacma_mjx.data.frames import FrameCache, FrameError, cache_key, ensure_frames
+from lacma_mjx.data.store import EpisodeStore
+from lacma_mjx.data.vocab import INSTR, Vocab, encode_language
+from lacma_mjx.scenes import catalog
+from lacma_mjx.sim.actions import INTERACTIONS, NUM_ACTIONS
+
+ANNOTATION_MODES = ("train", "held_out", "first")
+L_BUCKET, T_BUCKET, S_BUCKET = 16, 16, 4
+# key -> (dtype, dims); dims name the padded axes (H, W: camera)
+BATCH_KEYS: dict[str, tuple[np.dtype, tuple[str, ...]]] = {
+    "lang": (np.dtype(np.int32), ("B", "L")),
+    "lang_mask": (np.dtype(bool), ("B", "L")),
+    "instr_index": (np.dtype(np.int32), ("B", "S")),
+    "instr_mask": (np.dtype(bool), ("B", "S")),
+    "rgb": (np.dtype(np.uint8), ("B", "T", "H", "W", "3")),
+    "depth": (np.dtype(np.float16), ("B", "T", "H", "W")),
+    "seg": (np.dtype(np.uint8), ("B", "T", "H", "W")),
+    "actions": (np.dtype(np.int32), ("B", "T")),
+    "step_mask": (np.dtype(bool), ("B", "T")),
+    "targets": (np.dtype(np.int32), ("B", "T")),
+    "interact": (np.dtype(bool), ("B", "T")),
+    "ma_labels": (np.dtype(np.int32), ("B", "T")),
+    "ma_boundary": (np.dtype(np.float32), ("B", "T")),
+    "subgoal": (np.dtype(np.int32), ("B", "T")),
+    "progress": (np.dtype(np.float32), ("B", "T")),
+    "subgoal_progress": (np.dtype(np.float32), ("B", "T")),
+    "length": (np.dtype(np.int32), ("B",)),
+    "num_subgoals": (np.dtype(np.int32), ("B",)),
+    "task_index": (np.dtype(np.int32), ("B",)),
+}
+# value of padded entries (everything else pads with 0 / False)
+PAD_VALUES = {"ma_labels": -1}
+_STEP_KEYS = ("actions", "targets", "interact", "ma_labels", "ma_boundary", "subgoal",
+              "progress", "subgoal_progress")
+
+
+class BatchError(ValueError):
+    """An episode, annotation, vocabulary or cache that cannot make a batch; the message
+    names the episode (and annotation) and what is wrong."""
+
+
+def bucket(n: int, multiple: int) -> int:
+    """``n`` rounded up to a multiple of ``multiple`` (at least one multiple)."""
+    return max(multiple, -(-int(n) // multiple) * multiple)
+
+
+def store_vocab(store: EpisodeStore) -> tuple[Vocab | None, str | None]:
+    """(vocabulary saved beside the store or None, the fingerprint the store records)."""
+    fp = store.manifest.get("vocab_fingerprint")
+    path = pathlib.Path(store.root) / "vocab.json"
+    if not path.is_file():
+        return None, fp
+    try:
+        vocab = Vocab.from_json(json.loads(path.read_text(encoding="utf-8")))
+    except (OSError, ValueError, KeyError, TypeError) as err:
+        raise BatchError(f"{path}: unreadable vocabulary: {err}") from None
+    if fp is not None and vocab.fingerprint != fp:
+        raise BatchError(f"{path}: vocabulary fingerprint {vocab.fingerprint[:12]} differs "
+                         f"from the manifest's vocab_fingerprint {fp[:12]}")
+    return vocab, fp or vocab.fingerprint
+
+
+def check_vocab(store: EpisodeStore, vocab: Vocab | None) -> Vocab:
+    """The vocabulary to encode ``store``'s language with: ``vocab`` if the store was made
+    with the same one (else ``BatchError``), the store's own ``vocab.json`` if None."""
+    saved, fp = store_vocab(store)
+    if vocab is None:
+        if saved is None:
+            raise BatchError(f"{store.root}: no vocab.json beside the store; pass a Vocab")
+        return saved
+    if fp is None:
+        warnings.warn(f"{store.root}: the store records no vocabulary fingerprint; cannot "
+                      f"check that {vocab.fingerprint[:12]} is the one it was made with",
+                      stacklevel=3)
+        return vocab
+    try:
+        vocab.check_fingerprint(fp)
+    except ValueError as err:
+        raise BatchError(f"{store.root}: {err}") from None
+    return vocab
+
+
+class _Episode:
+    """Per-step arrays of one episode (unpadded), checked."""
+
+    def __init__(self, ep: Mapping, index: int, ma_set: str, num_ma: int | None,
+                 frames: FrameCache):
+        eid = ep.get("episode_id", f"#{index}")
+
+        def fail(problem: str) -> BatchError:
+            return BatchError(f"episode {eid!r}: {problem}")
+
+        self.episode_id = eid
+        actions = np.asarray(ep["actions"], np.int64)
+        n = len(actions)
+        if n < 1:
+            raise fail("no actions")
+        if actions.min() < 0 or actions.max() >= NUM_ACTIONS:
+            raise fail(f"action id out of range 0..{NUM_ACTIONS - 1}")
+        targets = np.asarray(ep["targets"], np.int64)
+        if targets.shape != (n,) or targets.min() < 0 or targets.max() >= catalog.NUM_CLASSES:
+            raise fail(f"targets must be {n} class ids in 0..{catalog.NUM_CLASSES - 1}")
+        s = len(ep["subgoals"])
+        if s < 1:
+            raise fail("no subgoals")
+        sub = np.asarray(ep["subgoal_index"], np.int64)
+        if sub.shape != (n,):
+            raise fail(f"subgoal_index has {sub.size} entries for {n} actions")
+        bad = np.nonzero((sub < 0) | (sub >= s))[0]
+        if bad.size:
+            raise fail(f"subgoal_index out of range at step {int(bad[0])}: {int(sub[bad[0]])} "
+                       f"not in 0..{s - 1}")
+        if np.any(np.diff(sub) < 0):
+            raise fail("subgoal_index decreases")
+        sets = ep.get("meta_actions") or {}
+        if ma_set not in sets:
+            raise fail(f"no meta-action labels of set {ma_set!r} (the episode has: "
+                       f"{sorted(sets) or 'none'})")
+        labels = np.asarray(sets[ma_set].get("labels", []), np.int64)
+        bounds = np.asarray(sets[ma_set].get("boundaries", []), np.int64)
+        if labels.shape != (n,) or bounds.shape != (n,):
+            raise fail(f"meta-action set {ma_set!r}: {labels.size} labels / {bounds.size} "
+                       f"boundaries for {n} actions")
+        hi = num_ma - 1 if num_ma is not None else None
+        if labels.min() < -1 or (hi is not None and labels.max() > hi):
+            raise fail(f"meta-action set {ma_set!r}: label out of range -1..{hi}")
+        if not np.isin(bounds, (0, 1)).all():
+            raise fail(f"meta-action set {ma_set!r}: boundaries must be 0/1")
+        try:
+            self.offset, length = frames.span(eid)
+        except FrameError as err:
+            raise fail(f"{err} (cache of another split or store?)") from None
+        if length != n:
+            raise fail(f"the frame cache holds {length} frames for {n} actions (stale cache?)")
+        t = np.arange(n)
+        self.length, self.num_subgoals = n, s
+        self.steps = {
+            "actions": actions.astype(np.int32), "targets": targets.astype(np.int32),
+            "interact": np.isin(actions, sorted(INTERACTIONS)),
+            "ma_labels": labels.astype(np.int32), "ma_boundary": bounds.astype(np.float32),
+            "subgoal": sub.astype(np.int32),
+            "progress": ((t + 1) / n).astype(np.float32),
+            "subgoal_progress": ((sub + 1) / s).astype(np.float32),
+        }
+
+
+class ImitationDataset:
+    """Samples (episode, annotation) of one split, with their frames, as padded batches.
+
+    Args:
+      store: the episode store (or its path).
+      split: which split.
+      vocab: the vocabulary to encode with; must be the store's (fingerprint), None takes the
+        store's ``vocab.json``.
+      ma_set: meta-action label set (``episode["meta_actions"][ma_set]``).
+      annotations: "train" | "held_out" | "first" (module docstring).
+      frames: the split's ``FrameCache``; None opens or builds it (``ensure_frames``).
+      progress: progress bar if the frames must be rendered.
+    """
+
+    def __init__(self, store: EpisodeStore | str | os.PathLike, split: str,
+                 vocab: Vocab | None = None, *, ma_set: str = ma.DEFAULT_SET,
+                 annotations: str = "train", frames: FrameCache | None = None,
+                 progress: bool = True):
+        if not isinstance(store, EpisodeStore):
+            store = EpisodeStore.open(store)
+        vocab = check_vocab(store, vocab)
+        episodes = store.load_split(split)
+        if frames is None:
+            frames = ensure_frames(store, split, progress=progress)
+        elif frames.key != cache_key(store, split, frames.camera):
+            raise BatchError(f"frame cache {frames.path} was not built for {store.root} split "
+                             f"{split!r} as it is now (stale or another store's)")
+        self.store, self.split = store, split
+        self._setup(episodes, frames, vocab, ma_set, annotations, f"{store.root}:{split}")
+
+    @classmethod
+    def from_episodes(cls, episodes: Sequence[Mapping], frames: FrameCache, vocab: Vocab, *,
+                      ma_set: str = ma.DEFAULT_SET, annotations: str = "train",
+                      name: str = "episodes") -> ImitationDataset:
+        """A dataset of episodes already in memory (no store, no vocabulary check)."""
+        self = cls.__new__(cls)
+        self.store, self.split = None, None
+        self._setup(list(episodes), frames, vocab, ma_set, annotations, name)
+        return self
+
+    def _setup(self, episodes: list, frames: FrameCache, vocab: Vocab, ma_set: str,
+               annotations: str, name: str) -> None:
+        if annotations not in ANNOTATION_MODES:
+            raise ValueError(f"annotations must be one of {ANNOTATION_MODES}, got "
+                             f"{annotations!r}")
+        try:
+            num_ma = len(ma.get_ma_set(ma_set).actions)
+        except ValueError:
+            num_ma = None  # a set this code does not define: labels are taken as they are
+        self.name, self.vocab, self.frames = name, vocab, frames
+        self.ma_set, self.num_meta_actions, self.annotations = ma_set, num_ma, annotations
+        self.episodes = [_Episode(ep, i, ma_set, num_ma, frames) for i, ep in enumerate(episodes)]
+        self.raw_episodes = episodes
+        instr = vocab.id(INSTR)
+        self.samples: list[tuple[int, int]] = []  # (episode index, annotation index)
+        self._lang: list[np.ndarray] = []
+        self._instr: list[np.ndarray] = []
+        self.skipped: list[str] = []
+        for i, ep in enumerate(episodes):
+            e = self.episodes[i]
+            anns = ep.get("annotations") or []
+            if not anns:
+                raise BatchError(f"episode {e.episode_id!r}: no annotations")
+            if annotations == "first":
+                chosen = [0]
+            else:
+                held = annotations == "held_out"
+                chosen = [k for k, a in enumerate(anns) if bool(a.get("held_out")) == held]
+            if not chosen:
+                if annotations == "train":
+                    raise BatchError(f"episode {e.episode_id!r}: no training annotation (all "
+                                     f"{len(anns)} are held out)")
+                self.skipped.append(e.episode_id)
+                continue
+            for k in chosen:
+                ann = anns[k]
+                ins = ann.get("instructions")
+                if not isinstance(ins, list) or len(ins) != e.num_subgoals:
+                    got = len(ins) if isinstance(ins, list) else type(ins).__name__
+                    raise BatchError(f"episode {e.episode_id!r} annotation {k}: {got} "
+                                     f"instructions for {e.num_subgoals} subgoals")
+                if not isinstance(ann.get("goal"), str) or not all(isinstance(x, str)
+                                                                   for x in ins):
+                    raise BatchError(f"episode {e.episode_id!r} annotation {k}: goal and "
+                                     f"instructions must be strings")
+                ids, sub = encode_language(vocab, ann["goal"], ins)
+                ids, sub = np.asarray(ids, np.int32), np.asarray(sub)
+                pos = np.nonzero(ids == instr)[0]
+                if len(pos) != e.num_subgoals or list(sub[pos]) != list(range(e.num_subgoals)):
+                    raise BatchError(f"episode {e.episode_id!r} annotation {k}: <<instr>> "
+                                     f"markers at sub-goals {list(sub[pos])}, expected one per "
+                                     f"sub-goal 0..{e.num_subgoals - 1} (marker in the text?)")
+                self.samples.append((i, k))
+                self._lang.append(ids)
+                self._instr.append(pos.astype(np.int32))
+        if not self.samples:
+            raise BatchError(f"{name}: no samples in annotation mode {annotations!r}")
+        if self.skipped:
+            warnings.warn(f"{name}: {len(self.skipped)} episode(s) have no {annotations!r} "
+                          f"annotation and are skipped", stacklevel=3)
+        self.max_sizes = {
+            "L": bucket(max(len(x) for x in self._lang), L_BUCKET),
+            "T": bucket(max(e.length for e in self.episodes), T_BUCKET),
+            "S": bucket(max(e.num_subgoals for e in self.episodes), S_BUCKET)}
+
+    # ------------------------------------------------------------------ sizes
+    def __len__(self) -> int:
+        """Number of samples (one epoch)."""
+        return len(self.samples)
+
+    def num_batches(self, batch_size: int, drop_last: bool = False) -> int:
+        """Batches per epoch."""
+        _check_batch_size(batch_size)
+        n = len(self.samples)
+        return n // batch_size if drop_last else math.ceil(n / batch_size)
+
+    @property
+    def sizes(self) -> dict[str, int]:
+        """Output sizes a model needs: actions, classes, meta-actions, vocabulary."""
+        return {"actions": NUM_ACTIONS, "classes": catalog.NUM_CLASSES,
+                "meta_actions": self.num_meta_actions or 0, "vocab": len(self.vocab)}
+
+    # ------------------------------------------------------------------ batching
+    def epoch_order(self, *, seed: int, epoch: int, shuffle: bool = True) -> np.ndarray:
+        """Sample indices of one epoch: a permutation fixed by (seed, epoch)."""
+        if shuffle:
+            if seed < 0 or epoch < 0:
+                raise ValueError(f"seed and epoch must be >= 0, got {seed}, {epoch}")
+            return np.random.default_rng([seed, epoch]).permutation(len(self.samples))
+        return np.arange(len(self.samples))
+
+    def batch_indices(self, batch_size: int, *, seed: int, epoch: int, shuffle: bool = True,
+                      drop_last: bool = False) -> list[np.ndarray]:
+        """The sample indices of each batch of the epoch (what ``iter_batches`` collates)."""
+        n = self.num_batches(batch_size, drop_last)
+        order = self.epoch_order(seed=seed, epoch=epoch, shuffle=shuffle)
+        return [order[i * batch_size: (i + 1) * batch_size] for i in range(n)]
+
+    def iter_batches(self, batch_size: int, *, seed: int, epoch: int, shuffle: bool = True,
+                     drop_last: bool = False, fixed_shape: bool = False
+                     ) -> Iterator[dict[str, np.ndarray]]:
+        """Batches of one epoch, deterministic for (seed, epoch). ``fixed_shape`` pads L, T, S
+        to the dataset's (bucketed) maxima, so every batch of full size has one shape."""
+        for idx in self.batch_indices(batch_size, seed=seed, epoch=epoch, shuffle=shuffle,
+                                      drop_last=drop_last):
+            yield self.collate(idx, sizes=self.max_sizes if fixed_shape else None)
+
+    def collate(self, indices: Sequence[int],
+                sizes: Mapping[str, int] | None = None) -> dict[str, np.ndarray]:
+        """The batch of samples ``indices`` (the contract's keys, dtypes and padding).
+        ``sizes``: padded L / T / S (default: this batch's maxima, bucketed)."""
+        indices = [int(i) for i in indices]
+        if not indices:
+            raise ValueError("an empty batch")
+        eps = [self.episodes[self.samples[i][0]] for i in indices]
+        langs = [self._lang[i] for i in indices]
+        want = {"L": bucket(max(len(x) for x in langs), L_BUCKET),
+                "T": bucket(max(e.length for e in eps), T_BUCKET),
+                "S": bucket(max(e.num_subgoals for e in eps), S_BUCKET)}
+        if sizes is not None:
+            for k, v in want.items():
+                if sizes[k] < v:
+                    raise ValueError(f"sizes[{k!r}] = {sizes[k]} < {v} needed by this batch")
+            want = {k: int(sizes[k]) for k in want}
+        h, w = self.frames.camera
+        dims = {"B": len(indices), "H": h, "W": w, "3": 3, **want}
+        out = {k: np.full([dims[d] for d in shape], PAD_VALUES.get(k, 0), dtype)
+               for k, (dtype, shape) in BATCH_KEYS.items()}
+        for b, (i, e, lang) in enumerate(zip(indices, eps, langs)):
+            n, s = e.length, e.num_subgoals
+            out["lang"][b, : len(lang)] = lang
+            out["lang_mask"][b, : len(lang)] = True
+            out["instr_index"][b, :s] = self._instr[i]
+            out["instr_mask"][b, :s] = True
+            for k in _STEP_KEYS:
+                out[k][b, :n] = e.steps[k]
+            out["step_mask"][b, :n] = True
+            sl = slice(e.offset, e.offset + n)
+            out["rgb"][b, :n] = self.frames.rgb[sl]
+            out["depth"][b, :n] = self.frames.depth[sl]
+            out["seg"][b, :n] = self.frames.seg[sl]
+            out["length"][b] = n
+            out["num_subgoals"][b] = s
+            out["task_index"][b] = self.samples[i][0]
+        return out
+
+
+def _check_batch_size(batch_size: int) -> None:
+    if not isinstance(batch_size, (int, np.integer)) or batch_size < 1:
+        raise ValueError(f"batch_size must be an int >= 1, got {batch_size!r}")

@@ -1,0 +1,1 @@
+"""Closed-loop evaluation: batched rollouts of agents in the env, ALFRED metrics."""

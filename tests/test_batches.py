@@ -1,0 +1,430 @@
+"""Training batches from an episode store: frame replay and cache, batch contents, errors.
+
+Uses the session's tiny store (``conftest.tiny_store``: 12 scenes, 32x32 camera, batches of
+4, 4 train episodes), copied once for the module because the frame cache is written beside
+the store. The cache replays with the generator's own compiled functions
+(``Replayer.from_generator``), always in batches of 4, so the env's reset and step compile
+once.
+"""
+
+from __future__ import annotations
+
+import copy
+import json
+import pathlib
+import shutil
+import warnings
+
+import jax
+import jax.numpy as jnp
+import numpy as np
+import pytest
+
+from lacma_mjx.data import batches as bt
+from lacma_mjx.data import frames as fr
+from lacma_mjx.data.store import EpisodeStore
+from lacma_mjx.data.vocab import GOAL, INSTR, STOP, Vocab, normalize
+from lacma_mjx.sim.actions import INTERACTIONS
+
+ROOT = pathlib.Path(__file__).resolve().parents[1]
+BS = 4  # replay batch size everywhere (= the tiny generator's batch: one compile)
+
+
+@pytest.fixture(scope="module")
+def gen(tiny_generator):
+    assert tiny_generator.cfg.batch == BS
+    return tiny_generator
+
+
+@pytest.fixture(scope="module")
+def replayer(gen):
+    return fr.Replayer.from_generator(gen)
+
+
+@pytest.fixture(scope="module")
+def store_dir(tmp_path_factory, tiny_store):
+    return _copy_store(tiny_store, tmp_path_factory.mktemp("batches") / "ds")
+
+
+@pytest.fixture(scope="module")
+def cache(store_dir, replayer):
+    return fr.ensure_frames(store_dir, "train", batch_size=BS, progress=False, replayer=replayer)
+
+
+@pytest.fixture(scope="module")
+def vocab():
+    return Vocab.from_grammar()
+
+
+@pytest.fixture(scope="module")
+def ds(store_dir, vocab, cache):
+    return bt.ImitationDataset(store_dir, "train", vocab, frames=cache)
+
+
+def _copy_store(src: pathlib.Path, dst: pathlib.Path, frames: bool = True) -> pathlib.Path:
+    shutil.copytree(src, dst, ignore=None if frames else shutil.ignore_patterns("frames"))
+    return dst
+
+
+def _ensure(path, replayer, **kw):
+    return fr.ensure_frames(path, "train", batch_size=BS, progress=False, replayer=replayer, **kw)
+
+
+def _env_frames(gen, ep):
+    """Frames of ``ep`` straight from the env (lane 0 of a batch of copies): before every
+    step, plus the sha256 the generator records (T + 1 frames)."""
+    import hashlib
+
+    n = BS
+    key = jnp.stack([jax.random.PRNGKey(ep["reset_seed"])] * n)
+    scene = jnp.full((n,), gen.names.index(ep["scene"]), jnp.int32)
+    state = gen._reset(scene, key, jnp.asarray([ep["start_pose"]] * n, jnp.float32))
+    out = {"rgb": [], "depth": [], "seg": []}
+    h = hashlib.sha256()
+    for a, c in zip(ep["actions"] + [None], ep["targets"] + [None]):
+        rgb = np.asarray(state.obs["rgb"])[0]
+        h.update(rgb.tobytes())
+        if a is None:
+            break
+        out["rgb"].append(rgb)
+        out["depth"].append(np.asarray(state.obs["depth"])[0].astype(np.float16))
+        out["seg"].append(np.asarray(state.obs["class"])[0])
+        state = gen._step(state, jnp.asarray([[a, c]] * n, jnp.int32))
+    return {k: np.stack(v) for k, v in out.items()}, h.hexdigest()
+
+
+# ------------------------------------------------------------------------------ frames
+
+
+def test_cache_layout_and_frames_equal_the_env(store_dir, cache, gen):
+    store = EpisodeStore.open(store_dir)
+    episodes = store.load_split("train")
+    assert len(cache) == 4 and cache.episode_ids == [ep["episode_id"] for ep in episodes]
+    total = sum(len(ep["actions"]) for ep in episodes)
+    assert cache.rgb.shape == (total, 32, 32, 3) and cache.rgb.dtype == np.uint8
+    assert cache.depth.shape == (total, 32, 32) and cache.depth.dtype == np.float16
+    assert cache.seg.shape == (total, 32, 32) and cache.seg.dtype == np.uint8
+    assert isinstance(cache.rgb, np.memmap)
+    index = json.loads((store_dir / "frames" / "train" / "index.json").read_text())
+    assert index["key"] == fr.cache_key(store, "train", (32, 32))
+    assert index["replay_check"]["mismatched"] == []
+    # the longest episode: frame t is what the env shows after t actions
+    ep = max(episodes, key=lambda e: len(e["actions"]))
+    want, sha = _env_frames(gen, ep)
+    assert sha == ep["frames_sha256"]
+    got = cache.episode(ep["episode_id"])
+    for k in ("rgb", "depth", "seg"):
+        np.testing.assert_array_equal(got[k], want[k], err_msg=k)
+    assert got["seg"].max() > 0 and len(np.unique(got["rgb"][0].reshape(-1, 3), axis=0)) > 3
+    assert not np.array_equal(got["rgb"][0], got["rgb"][-1])
+    cache.verify()
+    # in-memory render of a single episode (lane padding) agrees too
+    rp = fr.Replayer.from_generator(gen)
+    assert rp.camera == (32, 32)
+    one = rp.render([ep], BS)[0]
+    np.testing.assert_array_equal(one["rgb"], want["rgb"])
+
+
+def test_stale_cache_is_rebuilt_or_refused(store_dir, cache, replayer, tmp_path):
+    path = _copy_store(store_dir, tmp_path / "s")
+    ipath = path / "frames" / "train" / "index.json"
+    index = json.loads(ipath.read_text())
+    index["key"]["shards"][0] = "0" * 64  # as if built from another version of the split
+    ipath.write_text(json.dumps(index))
+    store = EpisodeStore.open(path)
+    with pytest.raises(fr.FrameCacheError, match="another store config") as err:
+        fr.FrameCache.open(ipath.parent, fr.cache_key(store, "train", (32, 32)))
+    assert err.value.reason == "stale" and "shards" in str(err.value)
+    with pytest.raises(fr.FrameCacheError, match="another store config"):
+        _ensure(path, replayer, on_stale="error")
+    with pytest.warns(UserWarning, match="rebuilding"):
+        new = _ensure(path, replayer)
+    np.testing.assert_array_equal(new.rgb, cache.rgb)
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        _ensure(path, replayer)  # valid now: opened, not rebuilt
+
+
+def test_corrupt_cache_is_detected(store_dir, cache, replayer, tmp_path):
+    path = _copy_store(store_dir, tmp_path / "s")
+    fdir = path / "frames" / "train"
+    rgb = fdir / "rgb.npy"
+    rgb.write_bytes(rgb.read_bytes()[:-100])  # truncated
+    with pytest.raises(fr.FrameCacheError, match="rgb.npy.*truncated") as err:
+        _ensure(path, replayer, on_stale="error")
+    assert err.value.reason == "corrupt"
+    with pytest.warns(UserWarning, match="truncated.*rebuilding"):
+        new = _ensure(path, replayer)
+    np.testing.assert_array_equal(new.rgb, cache.rgb)
+    # a shape that does not fit the index, an unreadable index
+    np.save(fdir / "seg.npy", np.zeros((3, 32, 32), np.uint8))
+    with pytest.raises(fr.FrameCacheError, match="seg.npy"):
+        _ensure(path, replayer, on_stale="error")
+    (fdir / "index.json").write_text("{not json")
+    with pytest.raises(fr.FrameCacheError, match="unreadable index.json"):
+        _ensure(path, replayer, on_stale="error")
+    # same-size bit rot: only the full checksum sees it
+    with pytest.warns(UserWarning):
+        new = _ensure(path, replayer)
+    data = bytearray(rgb.read_bytes())
+    data[-1] ^= 0xFF
+    rgb.write_bytes(bytes(data))
+    with pytest.raises(fr.FrameCacheError, match="checksum"):
+        fr.FrameCache.open(fdir).verify()
+
+
+def test_replay_hash_mismatch_names_the_episode(store_dir, replayer, tmp_path):
+    path = _copy_store(store_dir, tmp_path / "s", frames=False)
+    store = EpisodeStore.open(path)
+    shard = store.shards("train")[0]
+    eps = [e for e in store.load_split("train") if e["shard"] == shard["index"]]
+    eps[0]["frames_sha256"] = "0" * 64
+    store.write_shard("train", shard["index"], eps)
+    eid = eps[0]["episode_id"]
+    with pytest.raises(fr.ReplayMismatchError, match=f"{eid}.*generator's batch size 4") as err:
+        _ensure(path, replayer)
+    assert err.value.episode_ids == [eid]
+    fdir = path / "frames" / "train"
+    assert not (fdir / "index.json").exists() and not list(fdir.glob(".*.tmp"))
+    with pytest.warns(UserWarning, match=eid):
+        c = _ensure(path, replayer, check_hash="warn")
+    assert c.index["replay_check"]["mismatched"] == [eid]
+
+
+def test_mismatch_is_retried_at_the_generator_batch(store_dir, cache, replayer, tmp_path,
+                                                    monkeypatch):
+    """A digest that differs at one batch size (XLA rounding) is replayed again at the
+    generator's; the retry's frames are kept and the index says which were retried."""
+    path = _copy_store(store_dir, tmp_path / "s", frames=False)
+    real = replayer.replay
+
+    def flaky(chunk, bs, write):
+        digests = real(chunk, BS, write)  # same compiled shape; "bs" only tags the pass
+        return ["bad" + d[3:] for d in digests[:1]] + digests[1:] if bs == 2 else digests
+
+    monkeypatch.setattr(replayer, "replay", flaky)
+    c = fr.build_frames(EpisodeStore.open(path), "train", batch_size=2, retry_batch_size=BS,
+                        progress=False, replayer=replayer)
+    check = c.index["replay_check"]
+    assert len(check["retried"]) == 2 and check["mismatched"] == []
+    np.testing.assert_array_equal(c.rgb, cache.rgb)
+    assert fr.generation_batch(EpisodeStore.open(path)) == BS
+
+
+def test_interrupted_build_leaves_no_cache(store_dir, cache, replayer, tmp_path, monkeypatch):
+    path = _copy_store(store_dir, tmp_path / "s")
+    fdir = path / "frames" / "train"
+    junk = fdir / ".rgb.npy.abc123.tmp"
+    junk.write_bytes(b"half a file")
+    assert len(_ensure(path, replayer, on_stale="error")) == 4  # leftovers are ignored
+
+    def boom(*a, **k):
+        raise KeyboardInterrupt
+
+    monkeypatch.setattr(replayer, "replay", boom)
+    with pytest.raises(KeyboardInterrupt):
+        fr.build_frames(EpisodeStore.open(path), "train", batch_size=BS, progress=False,
+                        replayer=replayer)
+    monkeypatch.undo()
+    assert not list(fdir.glob(".*.tmp"))  # its own temp files and the old leftover are gone
+    with pytest.raises(fr.FrameCacheError, match="no index.json") as err:
+        fr.FrameCache.open(fdir)
+    assert err.value.reason == "missing"
+    np.testing.assert_array_equal(_ensure(path, replayer, on_stale="error").rgb, cache.rgb)
+
+
+# ------------------------------------------------------------------------------ batches
+
+
+def test_batch_contents_match_a_hand_checked_episode(ds, vocab, gen, store_dir):
+    episodes = EpisodeStore.open(store_dir).load_split("train")
+    longest = max(range(4), key=lambda i: len(episodes[i]["actions"]))
+    short = min(range(4), key=lambda i: len(episodes[i]["actions"]))
+    i0 = ds.samples.index((short, 0))
+    i1 = ds.samples.index((longest, 1))
+    batch = ds.collate([i0, i1])
+    assert set(batch) == set(bt.BATCH_KEYS)
+    for k, (dtype, _) in bt.BATCH_KEYS.items():
+        assert batch[k].dtype == dtype, k
+    B, L = batch["lang"].shape
+    T, S = batch["actions"].shape[1], batch["instr_index"].shape[1]
+    assert B == 2 and L % 16 == 0 and T % 16 == 0 and S % 4 == 0
+    assert batch["rgb"].shape == (2, T, 32, 32, 3) and batch["seg"].shape == (2, T, 32, 32)
+    for b, (e, k) in enumerate([(short, 0), (longest, 1)]):
+        ep, ann = episodes[e], episodes[e]["annotations"][k]
+        n, s = len(ep["actions"]), len(ep["subgoals"])
+        # language: goal, <<goal>>, each instruction then <<instr>>, <<stop>>; pad after
+        m = int(batch["lang_mask"][b].sum())
+        assert batch["lang_mask"][b, :m].all() and (batch["lang"][b, m:] == vocab.pad_id).all()
+        text = " ".join(vocab.decode(batch["lang"][b, :m]))
+        want = " ".join(normalize(ann["goal"]) + [GOAL]
+                        + [w for ins in ann["instructions"] for w in normalize(ins) + [INSTR]]
+                        + [STOP])
+        assert text == want
+        assert text.startswith(" ".join(normalize(ann["goal"])) + " <<goal>> ")
+        assert "<<unk>>" not in text
+        # <<instr>> of sub-goal j closes instruction j's words
+        idx = batch["instr_index"][b]
+        assert batch["instr_mask"][b].tolist() == [True] * s + [False] * (S - s)
+        assert (idx[s:] == 0).all()
+        prev = vocab.decode(batch["lang"][b, :m]).index(GOAL)
+        for j in range(s):
+            assert vocab.decode([batch["lang"][b, idx[j]]]) == [INSTR]
+            seg = vocab.decode(batch["lang"][b, prev + 1: idx[j]])
+            assert seg == normalize(ann["instructions"][j]), j
+            prev = idx[j]
+        assert vocab.decode([batch["lang"][b, m - 1]]) == [STOP] and idx[s - 1] == m - 2
+        # per-step fields
+        assert batch["length"][b] == n and batch["num_subgoals"][b] == s
+        assert batch["task_index"][b] == e
+        assert batch["step_mask"][b].tolist() == [True] * n + [False] * (T - n)
+        assert batch["actions"][b, :n].tolist() == ep["actions"]
+        assert batch["actions"][b, n - 1] == 12
+        assert batch["targets"][b, :n].tolist() == ep["targets"]
+        assert batch["interact"][b, :n].tolist() == [a in INTERACTIONS for a in ep["actions"]]
+        assert batch["interact"][b].sum() == sum(5 <= a <= 11 for a in ep["actions"]) > 0
+        lab = ep["meta_actions"]["paper"]
+        assert batch["ma_labels"][b, :n].tolist() == lab["labels"]
+        assert batch["ma_labels"][b, n - 1] == -1 and 0 <= batch["ma_labels"][b, :n - 1].min()
+        assert batch["ma_labels"][b, :n - 1].max() < 10
+        assert batch["ma_boundary"][b, :n].tolist() == [float(x) for x in lab["boundaries"]]
+        assert batch["ma_boundary"][b, 0] == 1.0
+        assert batch["subgoal"][b, :n].tolist() == ep["subgoal_index"]
+        assert batch["subgoal"][b, n - 1] == s - 1  # the final Stop: the last sub-goal
+        np.testing.assert_allclose(batch["progress"][b, :n], np.arange(1, n + 1) / n, rtol=1e-6)
+        assert batch["progress"][b, n - 1] == 1.0
+        assert batch["progress"][b, 0] == np.float32(1 / n)
+        np.testing.assert_allclose(batch["subgoal_progress"][b, :n],
+                                   (np.asarray(ep["subgoal_index"]) + 1) / s, rtol=1e-6)
+        assert batch["subgoal_progress"][b, n - 1] == 1.0
+        # padding
+        for key, pad in [("actions", 0), ("targets", 0), ("interact", 0), ("ma_labels", -1),
+                         ("ma_boundary", 0), ("subgoal", 0), ("progress", 0),
+                         ("subgoal_progress", 0)]:
+            assert (batch[key][b, n:] == pad).all(), key
+        for key in ("rgb", "depth", "seg"):
+            assert not batch[key][b, n:].any(), key
+    # frames: frame t of the batch is the env's after replaying t actions
+    want, _ = _env_frames(gen, episodes[longest])
+    n = len(episodes[longest]["actions"])
+    for key in ("rgb", "depth", "seg"):
+        np.testing.assert_array_equal(batch[key][1, :n], want[key], err_msg=key)
+
+
+def test_batches_are_deterministic_and_cover_each_sample_once(ds):
+    assert len(ds) == 12  # 4 episodes x 3 training annotations
+    assert ds.num_batches(5) == 3 and ds.num_batches(5, drop_last=True) == 2
+    a = list(ds.iter_batches(5, seed=3, epoch=0))
+    b = list(ds.iter_batches(5, seed=3, epoch=0))
+    assert len(a) == 3 and [x["lang"].shape[0] for x in a] == [5, 5, 2]
+    for x, y in zip(a, b):
+        assert x.keys() == y.keys()
+        for k in x:
+            np.testing.assert_array_equal(x[k], y[k], err_msg=k)
+    idx = ds.batch_indices(5, seed=3, epoch=0)
+    assert sorted(np.concatenate(idx).tolist()) == list(range(12))
+    assert [ds.samples[i][0] for i in idx[0]] == a[0]["task_index"].tolist()
+    assert len(ds.batch_indices(5, seed=3, epoch=0, drop_last=True)) == 2
+    e1 = np.concatenate(ds.batch_indices(5, seed=3, epoch=1))
+    assert sorted(e1.tolist()) == list(range(12))
+    assert e1.tolist() != np.concatenate(idx).tolist()
+    seed4 = np.concatenate(ds.batch_indices(5, seed=4, epoch=0))
+    assert seed4.tolist() != np.concatenate(idx).tolist()
+    plain = np.concatenate(ds.batch_indices(5, seed=3, epoch=0, shuffle=False))
+    assert plain.tolist() == list(range(12))
+    # one shape for the whole epoch with fixed_shape
+    shapes = {x["rgb"].shape[1:] + x["lang"].shape[1:] + x["instr_index"].shape[1:]
+              for x in ds.iter_batches(5, seed=0, epoch=0, fixed_shape=True)}
+    assert len(shapes) == 1
+    with pytest.raises(ValueError, match="batch_size"):
+        ds.num_batches(0)
+
+
+def test_annotation_modes(store_dir, vocab, cache):
+    episodes = EpisodeStore.open(store_dir).load_split("train")
+    held = bt.ImitationDataset(store_dir, "train", vocab, annotations="held_out", frames=cache)
+    assert len(held) == 4
+    for e, k in held.samples:
+        assert episodes[e]["annotations"][k]["held_out"]
+    first = bt.ImitationDataset(store_dir, "train", None, annotations="first", frames=cache)
+    assert first.samples == [(i, 0) for i in range(4)]
+    train = bt.ImitationDataset(store_dir, "train", vocab, frames=cache)
+    assert all(not episodes[e]["annotations"][k]["held_out"] for e, k in train.samples)
+    with pytest.raises(ValueError, match="annotations must be one of"):
+        bt.ImitationDataset(store_dir, "train", vocab, annotations="all", frames=cache)
+
+
+def test_vocab_mismatch_is_refused(store_dir, cache):
+    other = Vocab.from_words(["apple", "pick", "up"])
+    with pytest.raises(bt.BatchError, match="vocabulary"):
+        bt.ImitationDataset(store_dir, "train", other, frames=cache)
+
+
+def test_bad_episodes_are_named(store_dir, vocab, cache):
+    episodes = EpisodeStore.open(store_dir).load_split("train")
+    eid = episodes[1]["episode_id"]
+
+    def make(tamper=None, **kw):
+        eps = copy.deepcopy(episodes)
+        if tamper:
+            tamper(eps[1])
+        return bt.ImitationDataset.from_episodes(eps, cache, vocab, **kw)
+
+    assert len(make()) == 12
+    first_id = episodes[0]["episode_id"]
+    with pytest.raises(bt.BatchError, match=f"{first_id}.*'nope'.*lacma_code"):
+        make(ma_set="nope")
+    assert len(make(ma_set="lacma_code")) == 12
+
+    def drop_set(ep):
+        del ep["meta_actions"]["paper"]
+
+    with pytest.raises(bt.BatchError, match=f"{eid}.*no meta-action labels of set 'paper'"):
+        make(drop_set)
+
+    def bad_subgoal(ep):
+        ep["subgoal_index"][-1] = len(ep["subgoals"])
+
+    with pytest.raises(bt.BatchError, match=f"{eid}.*subgoal_index out of range"):
+        make(bad_subgoal)
+
+    def fewer_instructions(ep):
+        ep["annotations"][2]["instructions"].pop()
+
+    with pytest.raises(bt.BatchError, match=f"{eid}' annotation 2: .* instructions for"):
+        make(fewer_instructions)
+
+    def renamed(ep):
+        ep["episode_id"] = "not-in-cache"
+
+    with pytest.raises(bt.BatchError, match="not-in-cache.*no frames"):
+        make(renamed)
+
+    def longer(ep):
+        for key in ("actions", "targets", "subgoal_index"):
+            ep[key].insert(0, ep[key][0] if key == "subgoal_index" else 0)
+        for lab in ep["meta_actions"].values():
+            lab["labels"].insert(0, 0)
+            lab["boundaries"].insert(0, 1)
+
+    with pytest.raises(bt.BatchError, match=f"{eid}.*frame cache holds"):
+        make(longer)
+
+    def all_held_out(ep):
+        for a in ep["annotations"]:
+            a["held_out"] = True
+
+    with pytest.raises(bt.BatchError, match=f"{eid}.*no training annotation"):
+        make(all_held_out)
+
+
+def test_docs_table_matches_the_code():
+    """docs/TRAINING_DATA.md's batch table lists exactly BATCH_KEYS (dtype and shape)."""
+    import re
+
+    text = (ROOT / "docs" / "TRAINING_DATA.md").read_text()
+    section = text.split("## Training batches", 1)[1]
+    rows = re.findall(r"^\| `(\w+)` \| (\w+) \| \[([^\]]*)\] \|", section, re.M)
+    doc = {k: (dt, tuple(d.strip() for d in dims.split(","))) for k, dt, dims in rows}
+    code = {k: (dt.name, dims) for k, (dt, dims) in bt.BATCH_KEYS.items()}
+    assert doc == code

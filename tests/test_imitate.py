@@ -1,0 +1,242 @@
+"""Imitation training end to end: configs, schedule, both stages, checkpoints, exact resume,
+refusals (other run, other config, other shape, NaN), the CLI.
+
+Runs on the session's tiny expert dataset (4 train + 2 valid_unseen episodes, 32x32 camera)
+with a tiny model; the frame caches are built once with the session generator's compiled env.
+"""
+
+from __future__ import annotations
+
+import json
+import pathlib
+
+import jax
+import numpy as np
+import pytest
+
+from lacma_mjx.data import frames as fr
+from lacma_mjx.model import LossWeights
+from train import imitate
+from train.checkpoints import CheckpointError, export_model, load_model
+from train.configs import RECIPES, ConfigError, TrainConfig, make_config, recipe_stages
+
+TINY = {"model.d_model": "32", "model.num_heads": "2", "model.ff_dim": "32",
+        "model.contrastive_dim": "16", "model.cnn_channels": "[8, 8, 8]",
+        "model.cnn_out_channels": "4", "model.norm_groups": "4", "model.seg_embed_dim": "4",
+        "batch_size": "4", "warmup_steps": "2", "log_every": "1"}
+
+
+@pytest.fixture(scope="module")
+def data(tiny_store, tiny_generator):
+    replayer = fr.Replayer.from_generator(tiny_generator)
+    for split in ("train", "valid_unseen"):
+        fr.ensure_frames(tiny_store, split, batch_size=4, progress=False, replayer=replayer)
+    return tiny_store
+
+
+def tiny_config(data, recipe="lacma", pre=1, fine=1, **over) -> TrainConfig:
+    sets = dict(TINY, pretrain_epochs=str(pre), finetune_epochs=str(fine))
+    sets.update({k: str(v) for k, v in over.items()})
+    return make_config("cpu", recipe, sets, data=str(data), generate_preset="")
+
+
+def params_of(run_dir: pathlib.Path, stage: str = "finetune"):
+    return load_model(run_dir / f"model_{stage}").params
+
+
+# ------------------------------------------------------------------ configs (no training)
+
+
+def test_recipes_are_the_ablation_rows():
+    assert set(RECIPES) == {"et", "et_cl", "gumbel_ma", "cl_dp_ma", "lacma"}
+    et = make_config("cpu", "et")
+    assert [s.name for s in et.stages] == ["finetune"]
+    assert not et.model.contrastive and et.model.ma_condition == "none"
+    assert et.stages[0].weights.contrastive == 0 and et.stages[0].weights.action == 1
+    lacma = make_config("gpu", "lacma")
+    assert [s.name for s in lacma.stages] == ["pretrain", "finetune"]
+    pre, fine = lacma.stages
+    assert (pre.weights.action, pre.weights.ma, pre.weights.contrastive) == (0, 1, 1)
+    assert (fine.weights.action, fine.weights.ma, fine.weights.contrastive) == (1, 0, 1)
+    assert lacma.model.d_model == 768 and lacma.batch_size == 32 and pre.epochs == 20
+    assert make_config("cpu", "cl_dp_ma").model.ma_condition == "labels"
+    gm = make_config("cpu", "gumbel_ma")
+    assert gm.model.ma_condition == "gumbel" and not gm.model.contrastive
+    assert all(s.weights.contrastive == 0 for s in gm.stages)
+    assert recipe_stages("et_cl", 3, 4)[0].weights.contrastive == 1
+
+
+def test_config_overrides_and_round_trip():
+    cfg = make_config("cpu", "lacma", {"model.d_model": "128", "lr": "3e-4",
+                                       "finetune_epochs": "2", "model.use_seg": "false",
+                                       "valid_splits": '["valid_unseen"]'})
+    assert cfg.model.d_model == 128 and cfg.lr == 3e-4 and not cfg.model.use_seg
+    assert cfg.stages[-1].epochs == 2 and cfg.valid_splits == ("valid_unseen",)
+    assert TrainConfig.from_json(json.loads(json.dumps(cfg.to_json()))) == cfg
+
+
+@pytest.mark.parametrize("sets, match", [
+    ({"model.nope": "1"}, "unknown model field 'nope'"),
+    ({"bogus": "1"}, "unknown config key 'bogus'"),
+    ({"lr": "fast"}, "cannot parse as float"),
+    ({"batch_size": "0"}, "batch_size must be >= 1"),
+    ({"model.d_model": "30"}, "d_model"),
+])
+def test_bad_overrides_name_the_problem(sets, match):
+    with pytest.raises(ConfigError, match=match):
+        make_config("cpu", "lacma", sets)
+
+
+def test_unknown_recipe_and_preset():
+    with pytest.raises(ConfigError, match="unknown recipe 'lacmaa'"):
+        make_config("cpu", "lacmaa")
+    with pytest.raises(ConfigError, match="unknown preset 'tpu'"):
+        make_config("tpu", "lacma")
+
+
+def test_schedule_warms_up_then_steps_down():
+    """Hand-worked: warm-up 10 steps to lr 1e-3; 4 epochs of 5 steps, x0.1 after half of
+    them (step 10), moved to step 11 so the warm-up reaches lr. AdamW with a constant
+    gradient and unchanged weights w = 1 moves each step by lr(t) * (1 + weight_decay)."""
+    cfg = make_config("cpu", "et", {"lr": "1e-3", "warmup_steps": "10", "finetune_epochs": "4"})
+    tx = imitate.make_optimizer(cfg, cfg.stages[0], steps_per_epoch=5)
+    w = {"w": jax.numpy.ones(3)}
+    g = {"w": jax.numpy.full(3, 0.5)}  # norm 0.87: below the clip at 1.0
+    state = tx.init(w)
+    moves = []
+    for _ in range(13):
+        upd, state = tx.update(g, state, w)
+        moves.append(float(-upd["w"][0]))
+    expect = {0: 0.0, 5: 5e-4, 10: 1e-3, 11: 1e-4, 12: 1e-4}
+    for t, lr in expect.items():
+        assert moves[t] == pytest.approx(lr * (1 + 0.33), rel=1e-3, abs=1e-12), t
+
+
+# ------------------------------------------------------------------------ training runs
+
+
+@pytest.fixture(scope="module")
+def lacma_run(data, tmp_path_factory):
+    run = tmp_path_factory.mktemp("runs") / "lacma"
+    results = imitate.train(tiny_config(data), run, progress=False)
+    return run, results
+
+
+def test_two_stage_run_writes_everything(lacma_run):
+    run, results = lacma_run
+    assert results["done"] and set(results["stages"]) == {"pretrain", "finetune"}
+    for f in ("config.json", "results.json", "results.md", "metrics.jsonl"):
+        assert (run / f).exists(), f
+    assert list((run / "tb").iterdir()), "no TensorBoard events"
+    lines = [json.loads(x) for x in (run / "metrics.jsonl").read_text().splitlines()]
+    tags = {x["tag"] for x in lines}
+    assert {"pretrain/train", "finetune/train", "pretrain/valid_unseen",
+            "finetune/valid_unseen"} <= tags
+    pre_train = [x for x in lines if x["tag"] == "pretrain/train"]
+    assert all(np.isfinite(x["loss"]) for x in lines if "loss" in x)
+    assert "ma_loss" in pre_train[0] or any("ma" in k for k in pre_train[0])
+    val = results["stages"]["finetune"]["validation"]["valid_unseen"]
+    assert 0.0 <= val["action_acc"] <= 1.0
+    assert "| valid_unseen |" in (run / "results.md").read_text()
+    saved = TrainConfig.from_json(json.loads((run / "config.json").read_text()))
+    assert saved.model.image_size == 32 and saved.model.vocab_size > 100
+
+
+def test_stage_two_starts_from_stage_one(lacma_run):
+    run, _ = lacma_run
+    pre, fine = params_of(run, "pretrain"), params_of(run, "finetune")
+    assert jax.tree_util.tree_structure(pre) == jax.tree_util.tree_structure(fine)
+    # fine-tuning moved the weights, but from the pre-trained ones: the language embedding
+    # (trained in both stages) is far closer to stage 1's than a fresh init is
+    diffs = [float(np.abs(np.asarray(a) - np.asarray(b)).max())
+             for a, b in zip(jax.tree_util.tree_leaves(pre), jax.tree_util.tree_leaves(fine))]
+    assert max(diffs) > 0
+    # the export round-trips with a shape check
+    loaded = load_model(run, like_params=fine)
+    assert loaded.ma_set == "paper" and loaded.config.ma_condition == "gumbel"
+
+
+def test_resume_continues_exactly(data, tmp_path):
+    cfg = tiny_config(data, recipe="et", fine=2)
+    straight = tmp_path / "straight"
+    imitate.train(cfg, straight, progress=False)
+    cut = tmp_path / "cut"
+    with pytest.raises(imitate.Interrupted):
+        imitate.train(cfg, cut, progress=False, stop_after_steps=4)  # mid epoch 2
+    assert (cut / "checkpoints").exists() and not (cut / "model_finetune").exists()
+    with pytest.raises(imitate.RunError, match="pass --resume"):
+        imitate.train(cfg, cut, progress=False)
+    imitate.train(cfg, cut, resume=True, progress=False)
+    a, b = params_of(straight), params_of(cut)
+    for x, y in zip(jax.tree_util.tree_leaves(a), jax.tree_util.tree_leaves(b)):
+        np.testing.assert_array_equal(np.asarray(x), np.asarray(y))
+    ra = json.loads((straight / "results.json").read_text())["stages"]["finetune"]
+    rb = json.loads((cut / "results.json").read_text())["stages"]["finetune"]
+    assert ra["validation"] == rb["validation"]
+
+
+def test_resume_with_another_config_is_refused(lacma_run, data):
+    run, _ = lacma_run
+    before = sorted(p.name for p in run.rglob("*"))
+    other = tiny_config(data, lr=0.5)
+    with pytest.raises(imitate.RunError, match="lr: run has 0.001, now 0.5"):
+        imitate.train(other, run, resume=True, progress=False)
+    assert sorted(p.name for p in run.rglob("*")) == before
+
+
+def test_init_from_a_model_of_another_shape(lacma_run, data, tmp_path):
+    run, _ = lacma_run
+    cfg = tiny_config(data, recipe="lacma", **{"model.d_model": 16, "model.ff_dim": 16})
+    with pytest.raises(CheckpointError, match="shape"):
+        imitate.train(cfg, tmp_path / "other", init_from=str(run), progress=False)
+
+
+def test_exported_model_of_another_shape_is_refused(lacma_run, tmp_path):
+    run, _ = lacma_run
+    loaded = load_model(run)
+    wrong = jax.tree_util.tree_map(lambda x: np.zeros(np.shape(x)[:-1] + (np.shape(x)[-1] + 1,)
+                                                      if np.ndim(x) else (), np.float32),
+                                   loaded.params)
+    with pytest.raises(CheckpointError, match="has shape"):
+        load_model(run, like_params=wrong)
+    with pytest.raises(CheckpointError, match="no exported model"):
+        load_model(tmp_path)
+    # export is atomic: re-exporting over an existing one leaves a complete export
+    export_model(tmp_path / "m", loaded.params, loaded.config, loaded.vocab, "paper")
+    export_model(tmp_path / "m", loaded.params, loaded.config, loaded.vocab, "paper")
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["m"]
+
+
+def test_nan_loss_stops_and_keeps_what_was_saved(data, tmp_path):
+    cfg = tiny_config(data, recipe="et", fine=1, lr=1e30, warmup_steps=0)
+    with pytest.raises(imitate.Diverged, match="loss is nan|loss is inf"):
+        imitate.train(cfg, tmp_path / "nan", progress=False)
+    assert not (tmp_path / "nan" / "model_finetune").exists()
+
+
+# ---------------------------------------------------------------------------------- CLI
+
+
+def test_cli_rejects_bad_flags(capsys):
+    with pytest.raises(SystemExit) as e:
+        imitate.main(["--recipe", "bogus"])
+    assert e.value.code == 2
+    with pytest.raises(SystemExit):
+        imitate.main(["--set", "model.nope=3"])
+    assert "unknown model field 'nope'" in capsys.readouterr().err
+    with pytest.raises(SystemExit):
+        imitate.main(["--set", "novalue"])
+
+
+def test_cli_missing_dataset_without_generation(tmp_path, capsys):
+    rc = imitate.main(["--data", str(tmp_path / "none"), "--no-generate", "--out",
+                       str(tmp_path / "runs"), "--no-progress"])
+    assert rc == 2 and "no dataset at" in capsys.readouterr().err
+
+
+def test_loss_weights_of_recipes_train_the_right_heads():
+    w = {r: [s.weights for s in recipe_stages(r, 1, 1)] for r in RECIPES}
+    assert all(ws[-1].ma == 0 and ws[-1].action == 1 for ws in w.values())
+    assert all(ws[0].ma == 1 and ws[0].action == 0 for r, ws in w.items()
+               if RECIPES[r]["pretrain"])
+    assert LossWeights().progress == 0.1

@@ -1,0 +1,551 @@
+"""Two-stage imitation training of the LACMA transformer: ``python -m train.imitate``.
+
+With no arguments this is the project's main job on a small CPU default: it generates the
+small expert dataset if ``data/episodes`` does not exist, renders its frames by replay,
+pre-trains on meta-actions + the contrastive loss, fine-tunes on actions conditioned on
+Gumbel-sampled meta-actions, validates on valid_seen / valid_unseen after every epoch and
+prints where the checkpoints, logs and results are.
+
+    python -m train.imitate                               # LACMA, cpu preset (minutes)
+    python -m train.imitate --recipe et                   # the E.T. baseline
+    python -m train.imitate --preset gpu --data data/alfred --recipe lacma
+    python -m train.imitate --set model.d_model=128 --set finetune_epochs=4
+    python -m train.imitate --resume                      # continue a killed run exactly
+
+A run directory (``--out``/``--name``, default ``runs/imitate/<recipe>_<preset>``) holds
+``config.json`` (the resolved config), ``checkpoints/`` (orbax, every epoch and on
+interrupt), ``model_pretrain/`` and ``model_finetune/`` (exported models), ``tb/``
+(TensorBoard), ``metrics.jsonl`` (one line per log point and validation) and
+``results.json`` / ``results.md``. A run directory of another config is never overwritten.
+
+Exit codes: 0 done, 2 bad input (config, data, checkpoint), 3 the loss became NaN/inf,
+130 interrupted (a checkpoint was saved; ``--resume`` continues).
+"""
+
+from __future__ import annotations
+
+import argparse
+import dataclasses
+import json
+import math
+import pathlib
+import signal
+import sys
+import time
+from collections.abc import Callable, Iterator
+from typing import Any
+
+import jax
+import jax.numpy as jnp
+import numpy as np
+import optax
+
+from lacma_mjx.data import meta_actions
+from lacma_mjx.data.batches import ImitationDataset
+from lacma_mjx.data.frames import ensure_frames
+from lacma_mjx.data.store import EpisodeStore, StoreError
+from lacma_mjx.data.vocab import Vocab
+from lacma_mjx.model.config import ModelConfig
+from lacma_mjx.model.losses import LossWeights, compute_losses
+from lacma_mjx.model.transformer import LacmaModel
+from lacma_mjx.utils import atomic_write_text, config_diff
+from train.checkpoints import CheckpointError, RunCheckpoints, export_model, load_model
+from train.configs import ConfigError, StageConfig, TrainConfig, make_config
+
+DEFAULT_OUT = "runs/imitate"
+
+
+class RunError(RuntimeError):
+    """A run that must not start: its directory belongs to another config, data missing."""
+
+
+class Diverged(RuntimeError):
+    """The training loss became NaN or infinite."""
+
+
+class Interrupted(RuntimeError):
+    """SIGINT / SIGTERM during training; a checkpoint was saved."""
+
+
+# ----------------------------------------------------------------------------- data
+
+
+def prepare_data(cfg: TrainConfig, progress: bool = True) -> tuple[EpisodeStore, Vocab]:
+    """Opens the dataset, generating the ``generate_preset`` set first if it is missing."""
+    root = pathlib.Path(cfg.data)
+    if not (root / "manifest.json").exists():
+        if not cfg.generate_preset:
+            raise RunError(f"no dataset at {root} (manifest.json missing); build one with "
+                           f"python -m lacma_mjx.data.generate --out {root}")
+        from lacma_mjx.data import generate as gen
+
+        print(f"no dataset at {root}: generating the {cfg.generate_preset!r} set "
+              f"(python -m lacma_mjx.data.generate --preset {cfg.generate_preset})")
+        preset = gen.PRESETS[cfg.generate_preset]
+        gen.generate(gen.GenConfig(episodes=dict(preset["episodes"]), batch=preset["batch"],
+                                   scenes_per_split=preset["scenes_per_split"]),
+                     root, progress=progress)
+    store = EpisodeStore.open(root)
+    vocab_path = root / "vocab.json"
+    if not vocab_path.exists():
+        raise RunError(f"{vocab_path} is missing: the dataset has no vocabulary")
+    vocab = Vocab.from_json(json.loads(vocab_path.read_text()))
+    if "train" not in store.splits() or store.num_episodes("train") == 0:
+        raise RunError(f"dataset {root} has no train episodes")
+    return store, vocab
+
+
+def load_datasets(cfg: TrainConfig, store: EpisodeStore, vocab: Vocab,
+                  progress: bool = True) -> dict[str, ImitationDataset]:
+    """The train split and every validation split present in the store, with frames."""
+    out = {}
+    for split in ("train", *cfg.valid_splits):
+        if split not in store.splits() or store.num_episodes(split) == 0:
+            if split != "train":
+                print(f"note: dataset has no {split} split; skipping its validation")
+            continue
+        frames = ensure_frames(store, split, progress=progress)
+        out[split] = ImitationDataset(store, split, vocab, frames=frames, ma_set=cfg.ma_set,
+                                      annotations=cfg.annotations if split == "train"
+                                      else "first")
+    return out
+
+
+# ---------------------------------------------------------------------------- state
+
+
+@dataclasses.dataclass
+class Position:
+    """Where training is: ``stage`` index, ``epoch`` within it, next ``batch`` of the epoch."""
+
+    stage: int = 0
+    epoch: int = 0
+    batch: int = 0
+    global_step: int = 0
+
+    def to_json(self) -> dict:
+        return dataclasses.asdict(self)
+
+
+def make_optimizer(cfg: TrainConfig, stage: StageConfig, steps_per_epoch: int
+                   ) -> optax.GradientTransformation:
+    """AdamW with the paper's schedule: linear warm-up to ``lr``, then x``decay_factor``
+    after ``decay_fraction`` of the stage's epochs; global-norm gradient clipping."""
+    warm = max(cfg.warmup_steps, 0)
+    decay_at = max(int(round(cfg.decay_fraction * stage.epochs)) * steps_per_epoch, warm + 1)
+    schedule = optax.join_schedules(
+        [optax.linear_schedule(0.0, cfg.lr, max(warm, 1)),
+         optax.piecewise_constant_schedule(cfg.lr, {decay_at - warm: cfg.decay_factor})],
+        [warm])
+    return optax.chain(optax.clip_by_global_norm(cfg.grad_clip),
+                       optax.adamw(schedule, weight_decay=cfg.weight_decay))
+
+
+def _step_rngs(seed: int, stage: int, step: int) -> dict[str, jax.Array]:
+    key = jax.random.fold_in(jax.random.fold_in(jax.random.PRNGKey(seed), stage), step)
+    k1, k2 = jax.random.split(key)
+    return {"dropout": k1, "gumbel": k2}
+
+
+def _data_seed(seed: int, stage: int) -> int:
+    return seed * 1009 + stage
+
+
+def build_train_step(model: LacmaModel, tx: optax.GradientTransformation,
+                     weights: LossWeights) -> Callable:
+    """Jitted ``train_step(state, batch, rngs) -> (state, metrics)`` of one stage."""
+
+    def loss_fn(params, batch, rngs):
+        out = model.apply({"params": params}, batch, train=True, rngs=rngs)
+        return compute_losses(out, batch, weights)
+
+    @jax.jit
+    def train_step(state, batch, rngs):
+        (loss, metrics), grads = jax.value_and_grad(loss_fn, has_aux=True)(
+            state["params"], batch, rngs)
+        updates, opt_state = tx.update(grads, state["opt_state"], state["params"])
+        params = optax.apply_updates(state["params"], updates)
+        metrics = dict(metrics, loss=loss, grad_norm=optax.tree.norm(grads))
+        return {"params": params, "opt_state": opt_state, "step": state["step"] + 1}, metrics
+
+    return train_step
+
+
+def eval_weights(cfg: ModelConfig) -> LossWeights:
+    """Every term the model has an output for: validation reports all heads in every stage
+    (and one compiled evaluation step serves every stage)."""
+    return LossWeights(action=1.0, object=1.0, ma=float(cfg.ma_head),
+                       boundary=float(cfg.ma_head), progress=0.1,
+                       contrastive=float(cfg.contrastive))
+
+
+def build_eval_step(model: LacmaModel) -> Callable:
+    """Jitted ``eval_step(params, batch) -> (metrics, counts)`` (teacher-forced, no dropout)."""
+    weights = eval_weights(model.cfg)
+
+    @jax.jit
+    def eval_step(params, batch):
+        out = model.apply({"params": params}, batch, train=False)
+        loss, metrics = compute_losses(out, batch, weights)
+        counts = {"steps": batch["step_mask"].sum(),
+                  "interact": (batch["interact"] & batch["step_mask"]).sum(),
+                  "ma": ((batch["ma_labels"] >= 0) & batch["step_mask"]).sum()}
+        return dict(metrics, loss=loss), counts
+
+    return eval_step
+
+
+def _count_for(name: str, counts: dict) -> float:
+    if "object" in name:
+        return float(counts["interact"])
+    if name.startswith("ma") or "meta" in name:
+        return float(counts["ma"])
+    return float(counts["steps"])
+
+
+def fixed_batches(ds: ImitationDataset, batch_size: int, sizes: dict[str, int], *,
+                  seed: int, epoch: int, shuffle: bool) -> Iterator[dict[str, np.ndarray]]:
+    """Batches of one shape (B = ``batch_size``, L / T / S = ``sizes``) so one compiled step
+    serves the whole run: a short last batch is filled with masked copies of its first row
+    (no step, instruction or label of a filler row counts)."""
+    for idx in ds.batch_indices(batch_size, seed=seed, epoch=epoch, shuffle=shuffle):
+        n = len(idx)
+        idx = np.concatenate([idx, np.full(batch_size - n, idx[0])])
+        batch = ds.collate(idx, sizes=sizes)
+        if n < batch_size:
+            for k in ("step_mask", "instr_mask", "interact"):
+                batch[k][n:] = False
+            batch["ma_labels"][n:] = -1
+            batch["ma_boundary"][n:] = 0.0
+        yield batch
+
+
+def validate(eval_step: Callable, params: Any, ds: ImitationDataset, batch_size: int,
+             sizes: dict[str, int]) -> dict[str, float]:
+    """Teacher-forced metrics over a whole split, each averaged over the steps it covers."""
+    sums: dict[str, float] = {}
+    weights: dict[str, float] = {}
+    for batch in fixed_batches(ds, batch_size, sizes, seed=0, epoch=0, shuffle=False):
+        metrics, counts = eval_step(params, _device(batch))
+        counts = jax.device_get(counts)
+        for k, v in jax.device_get(metrics).items():
+            w = _count_for(k, counts)
+            if w > 0 and np.isfinite(v):
+                sums[k] = sums.get(k, 0.0) + float(v) * w
+                weights[k] = weights.get(k, 0.0) + w
+    return {k: sums[k] / weights[k] for k in sorted(sums)}
+
+
+def _device(batch: dict) -> dict:
+    return {k: jnp.asarray(v) for k, v in batch.items()}
+
+
+# ------------------------------------------------------------------------------ run
+
+
+class _Logger:
+    """TensorBoard scalars + ``metrics.jsonl``."""
+
+    def __init__(self, run_dir: pathlib.Path):
+        from tensorboardX import SummaryWriter
+
+        self.tb = SummaryWriter(str(run_dir / "tb"))
+        self.jsonl = open(run_dir / "metrics.jsonl", "a")
+
+    def log(self, tag: str, step: int, values: dict[str, float], **extra: Any) -> None:
+        for k, v in values.items():
+            self.tb.add_scalar(f"{tag}/{k}", float(v), step)
+        self.jsonl.write(json.dumps({"tag": tag, "step": step, **extra,
+                                     **{k: float(v) for k, v in values.items()}}) + "\n")
+        self.jsonl.flush()
+
+    def close(self) -> None:
+        self.tb.close()
+        self.jsonl.close()
+
+
+class _InterruptFlag:
+    """First SIGINT/SIGTERM asks for a clean stop after the current step; a second one
+    interrupts at once."""
+
+    def __init__(self):
+        self.set = False
+        self._old: dict = {}
+
+    def __enter__(self):
+        for sig in (signal.SIGINT, signal.SIGTERM):
+            try:
+                self._old[sig] = signal.signal(sig, self._handler)
+            except ValueError:  # not the main thread
+                pass
+        return self
+
+    def _handler(self, signum, frame):
+        if self.set:
+            raise KeyboardInterrupt
+        self.set = True
+
+    def __exit__(self, *exc):
+        for sig, old in self._old.items():
+            signal.signal(sig, old)
+        return False
+
+
+def _check_run_dir(run_dir: pathlib.Path, cfg: TrainConfig, resume: bool) -> bool:
+    """Returns whether to resume; refuses a directory that holds another run."""
+    cfg_path = run_dir / "config.json"
+    if not cfg_path.exists():
+        if (run_dir / "checkpoints").exists() and any((run_dir / "checkpoints").iterdir()):
+            raise RunError(f"{run_dir} holds checkpoints but no config.json; refusing to touch it")
+        return False
+    if not resume:
+        raise RunError(f"{run_dir} already holds a run; pass --resume to continue it, or "
+                       f"--name / --out for a new one (nothing was changed)")
+    saved = json.loads(cfg_path.read_text())
+    now = cfg.to_json()
+    diff = config_diff(saved, now, old_name="run has")
+    if diff:
+        raise RunError(f"--resume with another config than the run at {run_dir}: "
+                       + "; ".join(diff) + " (nothing was changed)")
+    return True
+
+
+def train(cfg: TrainConfig, run_dir: str | pathlib.Path, *, resume: bool = False,
+          init_from: str | None = None, progress: bool = True,
+          stop_after_steps: int | None = None) -> dict:
+    """Runs (or resumes) every stage of ``cfg`` in ``run_dir``; returns the results dict.
+
+    ``stop_after_steps`` behaves like an interrupt after that many optimizer steps of this
+    call (checkpoint, then ``Interrupted``): it is how tests and preemptible jobs cut a run.
+    """
+    from tqdm import tqdm
+
+    run_dir = pathlib.Path(run_dir)
+    store, vocab = prepare_data(cfg, progress)
+    n_ma = len(meta_actions.get_ma_set(cfg.ma_set).actions)
+    camera = int(store.config.get("camera", cfg.model.image_size))
+    cfg = dataclasses.replace(cfg, model=dataclasses.replace(
+        cfg.model, vocab_size=len(vocab), num_meta_actions=n_ma, image_size=camera))
+    resuming = _check_run_dir(run_dir, cfg, resume)
+    datasets = load_datasets(cfg, store, vocab, progress)
+    train_ds = datasets["train"]
+    run_dir.mkdir(parents=True, exist_ok=True)
+    if not resuming:
+        atomic_write_text(run_dir / "config.json", json.dumps(cfg.to_json(), indent=1))
+
+    sizes = {k: max(ds.max_sizes[k] for ds in datasets.values()) for k in ("L", "T", "S")}
+    model = LacmaModel(cfg.model)
+    first = _device(next(fixed_batches(train_ds, cfg.batch_size, sizes, seed=0, epoch=0,
+                                       shuffle=False)))
+    params = model.init({"params": jax.random.PRNGKey(cfg.seed), **_step_rngs(cfg.seed, 0, 0)},
+                        first, train=False)["params"]
+    if init_from and not resuming:
+        loaded = load_model(init_from, like_params=params)
+        params = loaded.params
+        print(f"initialised from {init_from}")
+    eval_step = build_eval_step(model)
+    ckpts = RunCheckpoints(run_dir)
+    pos = Position()
+    if resuming and ckpts.latest_step() is not None:
+        pos = Position(**ckpts.meta(ckpts.latest_step())["position"])
+    logger = _Logger(run_dir)
+    results: dict[str, Any] = {"run_dir": str(run_dir), "recipe": cfg.recipe,
+                               "preset": cfg.preset, "stages": {}}
+    if (run_dir / "results.json").exists():
+        results = json.loads((run_dir / "results.json").read_text())
+    steps_this_call = 0
+    try:
+        with _InterruptFlag() as interrupt:
+            for si, stage in enumerate(cfg.stages):
+                if si < pos.stage:
+                    continue
+                steps_per_epoch = train_ds.num_batches(cfg.batch_size)
+                tx = make_optimizer(cfg, stage, steps_per_epoch)
+                state = {"params": params, "opt_state": tx.init(params),
+                         "step": jnp.zeros((), jnp.int32)}
+                if resuming and ckpts.latest_step() is not None and si == pos.stage:
+                    state, _ = ckpts.restore(ckpts.latest_step(), state)
+                    print(f"resumed {run_dir} at stage {stage.name}, epoch {pos.epoch + 1}, "
+                          f"batch {pos.batch}")
+                train_step = build_train_step(model, tx, stage.weights)
+                for epoch in range(pos.epoch if si == pos.stage else 0, stage.epochs):
+                    start_batch = pos.batch if (si == pos.stage and epoch == pos.epoch) else 0
+                    bar = tqdm(total=steps_per_epoch, initial=start_batch, disable=not progress,
+                               desc=f"{stage.name} {epoch + 1}/{stage.epochs}", unit="batch")
+                    t0, frames, episodes = time.time(), 0, 0
+                    batches = fixed_batches(train_ds, cfg.batch_size, sizes, shuffle=True,
+                                            seed=_data_seed(cfg.seed, si), epoch=epoch)
+                    for bi, batch in enumerate(batches):
+                        if bi < start_batch:
+                            continue
+                        step = int(state["step"])
+                        state, metrics = train_step(state, _device(batch),
+                                                    _step_rngs(cfg.seed, si, step))
+                        steps_this_call += 1
+                        frames += int(batch["step_mask"].sum())
+                        episodes += len(batch["length"])
+                        gstep = pos.global_step + 1
+                        pos = Position(si, epoch, bi + 1, gstep)
+                        if step % cfg.log_every == 0 or bi == steps_per_epoch - 1:
+                            m = jax.device_get(metrics)
+                            if not np.isfinite(m["loss"]):
+                                raise Diverged(
+                                    f"loss is {m['loss']} at stage {stage.name}, epoch "
+                                    f"{epoch + 1}, step {step}; the last checkpoint in "
+                                    f"{ckpts.dir} is kept (lower --set lr=..?)")
+                            dt = max(time.time() - t0, 1e-9)
+                            rates = {"frames_per_s": frames / dt, "episodes_per_s": episodes / dt}
+                            logger.log(f"{stage.name}/train", gstep, {**m, **rates})
+                            bar.set_postfix(loss=f"{float(m['loss']):.3f}",
+                                            fps=f"{rates['frames_per_s']:.0f}")
+                        bar.update(1)
+                        if interrupt.set or (stop_after_steps is not None
+                                             and steps_this_call >= stop_after_steps):
+                            bar.close()
+                            ckpts.save(gstep, state, {"position": pos.to_json()})
+                            raise Interrupted(f"stopped at stage {stage.name}, epoch "
+                                              f"{epoch + 1}, batch {bi + 1}")
+                    bar.close()
+                    train_rate = {"frames_per_s": frames / max(time.time() - t0, 1e-9),
+                                  "episodes_per_s": episodes / max(time.time() - t0, 1e-9)}
+                    val = {}
+                    for split, ds in datasets.items():
+                        if split == "train":
+                            continue
+                        val[split] = validate(eval_step, state["params"], ds, cfg.batch_size, sizes)
+                        logger.log(f"{stage.name}/{split}", pos.global_step, val[split],
+                                   epoch=epoch + 1)
+                    pos = Position(si, epoch + 1, 0, pos.global_step)
+                    ckpts.save(pos.global_step, state, {"position": pos.to_json()})
+                    results["stages"][stage.name] = {"epochs_done": epoch + 1,
+                                                     "validation": val, "train": train_rate}
+                    atomic_write_text(run_dir / "results.json", json.dumps(results, indent=1))
+                    if progress:
+                        print(_val_line(stage.name, epoch + 1, val))
+                params = state["params"]
+                export_model(run_dir / f"model_{stage.name}", params, cfg.model, vocab,
+                             cfg.ma_set, {"stage": stage.name, "recipe": cfg.recipe,
+                                          "epochs": stage.epochs})
+                pos = Position(si + 1, 0, 0, pos.global_step)
+    except KeyboardInterrupt:
+        raise Interrupted("interrupted twice; the last epoch checkpoint is kept") from None
+    finally:
+        logger.close()
+        ckpts.close()
+    results["done"] = True
+    atomic_write_text(run_dir / "results.json", json.dumps(results, indent=1))
+    atomic_write_text(run_dir / "results.md", results_table(results))
+    return results
+
+
+def _val_line(stage: str, epoch: int, val: dict) -> str:
+    parts = []
+    for split, m in val.items():
+        keys = [k for k in ("action_acc", "object_acc", "ma_acc", "retrieval_acc") if k in m]
+        parts.append(f"{split}: " + " ".join(f"{k} {m[k]:.3f}" for k in keys))
+    return f"[{stage} epoch {epoch}] " + " | ".join(parts)
+
+
+def results_table(results: dict) -> str:
+    """Markdown: the last validation of every stage, one row per split."""
+    lines = [f"# Imitation run `{results['run_dir']}` ({results['recipe']}, "
+             f"{results['preset']} preset)", ""]
+    for stage, r in results["stages"].items():
+        lines += [f"## {stage} (epochs {r['epochs_done']}; train "
+                  f"{r['train']['frames_per_s']:.0f} frames/s, "
+                  f"{r['train']['episodes_per_s']:.1f} episodes/s)", ""]
+        keys = sorted({k for m in r["validation"].values() for k in m})
+        if not keys:
+            lines += ["(no validation split)", ""]
+            continue
+        lines.append("| split | " + " | ".join(keys) + " |")
+        lines.append("|---|" + "---|" * len(keys))
+        for split, m in r["validation"].items():
+            lines.append(f"| {split} | " + " | ".join(
+                f"{m[k]:.3f}" if k in m and math.isfinite(m[k]) else "-" for k in keys) + " |")
+        lines.append("")
+    return "\n".join(lines)
+
+
+# ------------------------------------------------------------------------------ CLI
+
+
+def _parse_sets(items: list[str], p: argparse.ArgumentParser) -> dict[str, str]:
+    out = {}
+    for item in items:
+        if "=" not in item:
+            p.error(f"--set {item!r}: expected key=value")
+        k, v = item.split("=", 1)
+        out[k.strip()] = v.strip()
+    return out
+
+
+def build_parser() -> argparse.ArgumentParser:
+    from train.configs import PRESETS, RECIPES
+
+    p = argparse.ArgumentParser(prog="python -m train.imitate",
+                                description=__doc__.split("\n\n")[0],
+                                formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("--preset", choices=sorted(PRESETS), default="cpu",
+                   help="sizes and schedule: cpu (small, minutes) or gpu (the paper's)")
+    p.add_argument("--recipe", choices=sorted(RECIPES), default="lacma",
+                   help="losses and MA conditioning: one row of the paper's ablation table")
+    p.add_argument("--data", default="data/episodes",
+                   help="episode store (the small set is generated here if missing)")
+    p.add_argument("--out", default=DEFAULT_OUT, help="parent directory of runs")
+    p.add_argument("--name", help="run directory name (default <recipe>_<preset>)")
+    p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--resume", action="store_true", help="continue the run in the directory")
+    p.add_argument("--init-from", help="exported model (or run directory) to start from")
+    p.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
+                   help="override a config key, e.g. model.d_model=128, finetune_epochs=2")
+    p.add_argument("--no-generate", action="store_true",
+                   help="fail instead of generating the dataset when it is missing")
+    p.add_argument("--compile-cache", default="~/.cache/lacma_mjx/jax",
+                   help="JAX persistent compilation cache ('' = off): a rerun skips compiling")
+    p.add_argument("--no-progress", action="store_true")
+    return p
+
+
+def enable_compile_cache(path: str) -> None:
+    """Persists compiled programs across processes (compiling is most of a short CPU run)."""
+    if path and not jax.config.jax_compilation_cache_dir:
+        jax.config.update("jax_compilation_cache_dir", str(pathlib.Path(path).expanduser()))
+        jax.config.update("jax_persistent_cache_min_compile_time_secs", 1.0)
+
+
+def main(argv: list[str] | None = None) -> int:
+    p = build_parser()
+    args = p.parse_args(argv)
+    try:
+        cfg = make_config(args.preset, args.recipe, _parse_sets(args.set, p), data=args.data,
+                          seed=args.seed, generate_preset="" if args.no_generate else "small")
+    except ConfigError as e:
+        p.error(str(e))
+    run_dir = pathlib.Path(args.out) / (args.name or f"{cfg.recipe}_{cfg.preset}")
+    enable_compile_cache(args.compile_cache)
+    try:
+        results = train(cfg, run_dir, resume=args.resume, init_from=args.init_from,
+                        progress=not args.no_progress)
+    except (RunError, StoreError, CheckpointError, ConfigError) as e:
+        print(f"error: {e}", file=sys.stderr)
+        return 2
+    except Diverged as e:
+        print(f"error: {e}", file=sys.stderr)
+        return 3
+    except Interrupted as e:
+        print(f"{e}; checkpoint in {run_dir / 'checkpoints'}. Continue with: "
+              f"python -m train.imitate {' '.join(argv if argv is not None else sys.argv[1:])}"
+              f"{'' if args.resume else ' --resume'}", file=sys.stderr)
+        return 130
+    print(results_table(results))
+    print(f"run: {run_dir}\n  config      {run_dir / 'config.json'}\n"
+          f"  checkpoints {run_dir / 'checkpoints'}\n  model       {run_dir / 'model_finetune'}\n"
+          f"  tensorboard {run_dir / 'tb'} (tensorboard --logdir {run_dir / 'tb'})\n"
+          f"  results     {run_dir / 'results.json'}, {run_dir / 'results.md'}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
+
