@@ -81,10 +81,36 @@ def test_config_overrides_and_round_trip():
     ({"lr": "fast"}, "cannot parse as float"),
     ({"batch_size": "0"}, "batch_size must be >= 1"),
     ({"model.d_model": "30"}, "d_model"),
+    ({"lang_init": "glove"}, "lang_init must be one of"),
 ])
 def test_bad_overrides_name_the_problem(sets, match):
     with pytest.raises(ConfigError, match=match):
         make_config("cpu", "lacma", sets)
+
+
+def test_minilm_init_carries_word_similarity_into_the_table():
+    from lacma_mjx.data.vocab import SPECIAL, Vocab
+    from lacma_mjx.model import pretrained_text
+
+    vocab = Vocab.from_grammar()
+    cfg = make_config("cpu", "et", {"lang_init": "minilm", "seed": "3"})
+    d = cfg.model.d_model
+    rand = np.random.default_rng(0).normal(size=(len(vocab), d)).astype(np.float32)
+    params = {"lang_enc": {"embed": {"embedding": rand}, "ln_in": {"scale": 1}}, "other": 2}
+    out = imitate.apply_minilm_init(cfg, params, vocab)
+    table = np.asarray(out["lang_enc"]["embed"]["embedding"])
+    assert out["other"] == 2 and out["lang_enc"]["ln_in"] == {"scale": 1}
+    np.testing.assert_allclose(table, pretrained_text.embedding_table(
+        vocab.words, d, seed=3, skip=SPECIAL), atol=1e-6)
+    assert table.shape == rand.shape and abs(table.var() - 1 / d) < 0.2 / d
+
+    def cos(a, b):
+        u, v = table[vocab.id(a)], table[vocab.id(b)]
+        return float(u @ v / np.linalg.norm(u) / np.linalg.norm(v))
+
+    # MiniLM's neighbourhoods survive the projection to d_model; noise has none
+    assert cos("apple", "tomato") > cos("apple", "drawer") + 0.1
+    assert cos("fridge", "refrigerator") > cos("fridge", "walk") + 0.1
 
 
 def test_unknown_recipe_and_preset():

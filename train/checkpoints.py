@@ -42,14 +42,14 @@ def _path(keys: Any) -> str:
     return "/".join(re.findall(r"\w+", jax.tree_util.keystr(keys)))
 
 
-def _shapes(tree: Any) -> dict[str, tuple]:
+def tree_shapes(tree: Any) -> dict[str, tuple]:
     flat = jax.tree_util.tree_flatten_with_path(tree)[0]
     return {_path(k): tuple(np.shape(v)) for k, v in flat}
 
 
 def check_same_shapes(expected: Any, found: dict[str, tuple], what: str) -> None:
     """Raises ``CheckpointError`` if ``found`` (path -> shape) does not match ``expected``."""
-    want = _shapes(expected)
+    want = tree_shapes(expected)
     missing = sorted(set(want) - set(found))
     extra = sorted(set(found) - set(want))
     if missing or extra:
@@ -125,10 +125,10 @@ class LoadedModel:
     info: dict
 
 
-def export_model(path: str | pathlib.Path, params: Any, config: ModelConfig, vocab: Vocab,
-                 ma_set: str, info: dict | None = None) -> pathlib.Path:
-    """Writes ``path/params`` (orbax) and ``path/model.json``; replaces an older export
-    only once the new one is complete."""
+def save_params_dir(path: str | pathlib.Path, params: Any, meta_name: str,
+                    meta: dict) -> pathlib.Path:
+    """Writes ``path/params`` (orbax) and ``path/<meta_name>`` (JSON); replaces an older
+    directory only once the new one is complete."""
     path = pathlib.Path(path).absolute()
     tmp = path.with_name(f".{path.name}.tmp")
     shutil.rmtree(tmp, ignore_errors=True)
@@ -137,10 +137,7 @@ def export_model(path: str | pathlib.Path, params: Any, config: ModelConfig, voc
     ckptr.save(tmp / "params", params)
     ckptr.wait_until_finished()
     ckptr.close()
-    atomic_write_text(tmp / "model.json", json.dumps({
-        "model": config.to_json(), "vocab": vocab.to_json(),
-        "vocab_fingerprint": vocab.fingerprint, "ma_set": ma_set, "info": info or {}},
-        indent=1))
+    atomic_write_text(tmp / meta_name, json.dumps(meta, indent=1))
     old = path.with_name(f".{path.name}.old")
     shutil.rmtree(old, ignore_errors=True)
     if path.exists():
@@ -148,6 +145,35 @@ def export_model(path: str | pathlib.Path, params: Any, config: ModelConfig, voc
     tmp.rename(path)
     shutil.rmtree(old, ignore_errors=True)
     return path
+
+
+def restore_params_dir(path: pathlib.Path, like_params: Any = None) -> Any:
+    """The ``params`` of a ``save_params_dir`` directory; with ``like_params`` the stored
+    arrays must have its structure and shapes (``CheckpointError`` names the first that
+    differs)."""
+    ckptr = ocp.StandardCheckpointer()
+    try:
+        if like_params is not None:
+            check_same_shapes(like_params, _stored_shapes(ckptr.metadata(path / "params")),
+                              f"{path}")
+            abstract = jax.tree_util.tree_map(ocp.utils.to_shape_dtype_struct, like_params)
+            return ckptr.restore(path / "params", abstract)
+        return ckptr.restore(path / "params")
+    except CheckpointError:
+        raise
+    except Exception as e:  # noqa: BLE001
+        raise CheckpointError(f"{path / 'params'} cannot be restored: {e}") from e
+    finally:
+        ckptr.close()
+
+
+def export_model(path: str | pathlib.Path, params: Any, config: ModelConfig, vocab: Vocab,
+                 ma_set: str, info: dict | None = None) -> pathlib.Path:
+    """Writes ``path/params`` (orbax) and ``path/model.json``; replaces an older export
+    only once the new one is complete."""
+    return save_params_dir(path, params, "model.json", {
+        "model": config.to_json(), "vocab": vocab.to_json(),
+        "vocab_fingerprint": vocab.fingerprint, "ma_set": ma_set, "info": info or {}})
 
 
 def load_model(path: str | pathlib.Path, like_params: Any = None) -> LoadedModel:
@@ -170,19 +196,39 @@ def load_model(path: str | pathlib.Path, like_params: Any = None) -> LoadedModel
         vocab = Vocab.from_json(meta["vocab"])
     except (OSError, ValueError, KeyError, TypeError) as e:
         raise CheckpointError(f"{path / 'model.json'} is unreadable or incomplete: {e}") from e
-    ckptr = ocp.StandardCheckpointer()
-    try:
-        if like_params is not None:
-            check_same_shapes(like_params, _stored_shapes(ckptr.metadata(path / "params")),
-                              f"model {path}")
-            abstract = jax.tree_util.tree_map(ocp.utils.to_shape_dtype_struct, like_params)
-            params = ckptr.restore(path / "params", abstract)
-        else:
-            params = ckptr.restore(path / "params")
-    except CheckpointError:
-        raise
-    except Exception as e:  # noqa: BLE001
-        raise CheckpointError(f"{path / 'params'} cannot be restored: {e}") from e
-    finally:
-        ckptr.close()
+    params = restore_params_dir(path, like_params)
     return LoadedModel(config, params, vocab, meta["ma_set"], meta.get("info", {}))
+
+
+@dataclasses.dataclass
+class LoadedVision:
+    """A pre-trained CNN trunk (``train.pretrain_vision``): its parameters (the
+    ``TRUNK_PARAMS`` of ``vis_enc``), the model config it was trained in, its metrics."""
+
+    params: Any
+    config: ModelConfig
+    info: dict
+
+
+def export_vision(path: str | pathlib.Path, trunk_params: Any, config: ModelConfig,
+                  info: dict | None = None) -> pathlib.Path:
+    """Writes a pre-trained trunk: ``path/params`` (orbax) + ``path/vision.json``."""
+    return save_params_dir(path, trunk_params, "vision.json",
+                           {"model": config.to_json(), "info": info or {}})
+
+
+def load_vision(path: str | pathlib.Path, like_params: Any = None) -> LoadedVision:
+    """Loads an ``export_vision`` directory, or a ``train.pretrain_vision`` run directory
+    (its ``vision/``)."""
+    path = pathlib.Path(path).absolute()
+    if not (path / "vision.json").exists() and (path / "vision" / "vision.json").exists():
+        path = path / "vision"
+    if not (path / "vision.json").exists():
+        raise CheckpointError(f"{path}: no pre-trained vision trunk (vision.json) here, nor a "
+                              f"vision/ of a train.pretrain_vision run")
+    try:
+        meta = json.loads((path / "vision.json").read_text())
+        config = ModelConfig.from_json(meta["model"])
+    except (OSError, ValueError, KeyError, TypeError) as e:
+        raise CheckpointError(f"{path / 'vision.json'} is unreadable or incomplete: {e}") from e
+    return LoadedVision(restore_params_dir(path, like_params), config, meta.get("info", {}))

@@ -29,7 +29,6 @@ import dataclasses
 import json
 import math
 import pathlib
-import signal
 import sys
 import time
 from collections.abc import Callable
@@ -44,44 +43,42 @@ from lacma_mjx.data import meta_actions
 from lacma_mjx.data.batches import ImitationDataset
 from lacma_mjx.data.frames import ensure_frames
 from lacma_mjx.data.store import EpisodeStore, StoreError
-from lacma_mjx.data.vocab import Vocab
+from lacma_mjx.data.vocab import SPECIAL, Vocab
 from lacma_mjx.model.config import ModelConfig
 from lacma_mjx.model.losses import LossWeights, compute_losses, metric_counts
-from lacma_mjx.model.transformer import LacmaModel
-from lacma_mjx.utils import atomic_write_text, config_diff
-from train.checkpoints import CheckpointError, RunCheckpoints, export_model, load_model
+from lacma_mjx.model.seg_pretrain import TRUNK_FIELDS
+from lacma_mjx.model.transformer import TRUNK_PARAMS, LacmaModel
+from lacma_mjx.utils import atomic_write_text
+from train.checkpoints import (CheckpointError, RunCheckpoints, check_same_shapes, export_model,
+                               load_model, load_vision, tree_shapes)
 from train.configs import ConfigError, StageConfig, TrainConfig, make_config
+from train.runs import (Interrupted, InterruptFlag, RunError, RunLogger, check_run_dir,
+                        enable_compile_cache, parse_sets)
 
 DEFAULT_OUT = "runs/imitate"
-
-
-class RunError(RuntimeError):
-    """A run that must not start: its directory belongs to another config, data missing."""
 
 
 class Diverged(RuntimeError):
     """The training loss became NaN or infinite."""
 
 
-class Interrupted(RuntimeError):
-    """SIGINT / SIGTERM during training; a checkpoint was saved."""
-
-
 # ----------------------------------------------------------------------------- data
 
 
-def prepare_data(cfg: TrainConfig, progress: bool = True) -> tuple[EpisodeStore, Vocab]:
-    """Opens the dataset, generating the ``generate_preset`` set first if it is missing."""
-    root = pathlib.Path(cfg.data)
+def prepare_data(data: str | pathlib.Path, generate_preset: str = "small",
+                 progress: bool = True) -> tuple[EpisodeStore, Vocab]:
+    """Opens the dataset at ``data``, generating the ``generate_preset`` set first if it is
+    missing ('' = refuse instead)."""
+    root = pathlib.Path(data)
     if not (root / "manifest.json").exists():
-        if not cfg.generate_preset:
+        if not generate_preset:
             raise RunError(f"no dataset at {root} (manifest.json missing); build one with "
                            f"python -m lacma_mjx.data.generate --out {root}")
         from lacma_mjx.data import generate as gen
 
-        print(f"no dataset at {root}: generating the {cfg.generate_preset!r} set "
-              f"(python -m lacma_mjx.data.generate --preset {cfg.generate_preset})")
-        preset = gen.PRESETS[cfg.generate_preset]
+        print(f"no dataset at {root}: generating the {generate_preset!r} set "
+              f"(python -m lacma_mjx.data.generate --preset {generate_preset})")
+        preset = gen.PRESETS[generate_preset]
         gen.generate(gen.GenConfig(episodes=dict(preset["episodes"]), batch=preset["batch"],
                                    scenes_per_split=preset["scenes_per_split"]),
                      root, progress=progress)
@@ -137,8 +134,54 @@ def make_optimizer(cfg: TrainConfig, stage: StageConfig, steps_per_epoch: int
         [optax.linear_schedule(0.0, cfg.lr, max(warm, 1)),
          optax.piecewise_constant_schedule(cfg.lr, {decay_at - warm: cfg.decay_factor})],
         [warm])
-    return optax.chain(optax.clip_by_global_norm(cfg.grad_clip),
-                       optax.adamw(schedule, weight_decay=cfg.weight_decay))
+    tx = optax.chain(optax.clip_by_global_norm(cfg.grad_clip),
+                     optax.adamw(schedule, weight_decay=cfg.weight_decay))
+    if cfg.vision_init and cfg.freeze_vision:
+        # the pre-trained trunk gets no update (nor weight decay); clipping sees the rest only
+        tx = optax.multi_transform({"train": tx, "frozen": optax.set_to_zero()},
+                                   frozen_trunk_labels)
+    return tx
+
+
+def frozen_trunk_labels(params: Any) -> Any:
+    """"frozen" for the CNN trunk's leaves (``vis_enc/TRUNK_PARAMS``), "train" elsewhere."""
+    def label(path, _):
+        keys = [getattr(k, "key", None) for k in path]
+        return "frozen" if keys[:1] == ["vis_enc"] and keys[1:2] and keys[1] in TRUNK_PARAMS \
+            else "train"
+    return jax.tree_util.tree_map_with_path(label, params)
+
+
+def apply_minilm_init(cfg: TrainConfig, params: Any, vocab: Vocab) -> Any:
+    """``params`` with the word-embedding table built from MiniLM vectors of the vocabulary
+    (``pretrained_text.embedding_table``; special tokens keep a random row)."""
+    from lacma_mjx.model import pretrained_text
+
+    try:
+        table = pretrained_text.embedding_table(vocab.words, cfg.model.d_model, seed=cfg.seed,
+                                                skip=SPECIAL)
+    except pretrained_text.PretrainedTextError as e:
+        raise ConfigError(f"lang_init=minilm: {e}") from e
+    embed = params["lang_enc"]["embed"]
+    return {**params, "lang_enc": {**params["lang_enc"], "embed": {
+        **embed, "embedding": jnp.asarray(table, embed["embedding"].dtype)}}}
+
+
+def apply_vision_init(cfg: TrainConfig, params: Any) -> Any:
+    """``params`` with the frame encoder's trunk replaced by the pre-trained one of
+    ``cfg.vision_init``, after checking that it was trained for this trunk."""
+    vision = load_vision(cfg.vision_init)
+    differ = [f"{f}: trunk has {getattr(vision.config, f)!r}, model has "
+              f"{getattr(cfg.model, f)!r}" for f in TRUNK_FIELDS
+              if getattr(vision.config, f) != getattr(cfg.model, f)]
+    if differ:
+        raise ConfigError(f"vision_init {cfg.vision_init} was pre-trained for another trunk: "
+                          + "; ".join(differ))
+    trunk_like = {k: params["vis_enc"][k] for k in TRUNK_PARAMS}
+    check_same_shapes(trunk_like, tree_shapes(vision.params), f"vision_init {cfg.vision_init}")
+    trunk = jax.tree_util.tree_map(lambda a, like: jnp.asarray(a, like.dtype),
+                                   vision.params, trunk_like)
+    return {**params, "vis_enc": {**params["vis_enc"], **trunk}}
 
 
 def _step_rngs(seed: int, stage: int, step: int) -> dict[str, jax.Array]:
@@ -215,73 +258,6 @@ def _device(batch: dict) -> dict:
 # ------------------------------------------------------------------------------ run
 
 
-class _Logger:
-    """TensorBoard scalars + ``metrics.jsonl``."""
-
-    def __init__(self, run_dir: pathlib.Path):
-        from tensorboardX import SummaryWriter
-
-        self.tb = SummaryWriter(str(run_dir / "tb"))
-        self.jsonl = open(run_dir / "metrics.jsonl", "a")
-
-    def log(self, tag: str, step: int, values: dict[str, float], **extra: Any) -> None:
-        for k, v in values.items():
-            self.tb.add_scalar(f"{tag}/{k}", float(v), step)
-        self.jsonl.write(json.dumps({"tag": tag, "step": step, **extra,
-                                     **{k: float(v) for k, v in values.items()}}) + "\n")
-        self.jsonl.flush()
-
-    def close(self) -> None:
-        self.tb.close()
-        self.jsonl.close()
-
-
-class _InterruptFlag:
-    """First SIGINT/SIGTERM asks for a clean stop after the current step; a second one
-    interrupts at once."""
-
-    def __init__(self):
-        self.set = False
-        self._old: dict = {}
-
-    def __enter__(self):
-        for sig in (signal.SIGINT, signal.SIGTERM):
-            try:
-                self._old[sig] = signal.signal(sig, self._handler)
-            except ValueError:  # not the main thread
-                pass
-        return self
-
-    def _handler(self, signum, frame):
-        if self.set:
-            raise KeyboardInterrupt
-        self.set = True
-
-    def __exit__(self, *exc):
-        for sig, old in self._old.items():
-            signal.signal(sig, old)
-        return False
-
-
-def _check_run_dir(run_dir: pathlib.Path, cfg: TrainConfig, resume: bool) -> bool:
-    """Returns whether to resume; refuses a directory that holds another run."""
-    cfg_path = run_dir / "config.json"
-    if not cfg_path.exists():
-        if (run_dir / "checkpoints").exists() and any((run_dir / "checkpoints").iterdir()):
-            raise RunError(f"{run_dir} holds checkpoints but no config.json; refusing to touch it")
-        return False
-    if not resume:
-        raise RunError(f"{run_dir} already holds a run; pass --resume to continue it, or "
-                       f"--name / --out for a new one (nothing was changed)")
-    saved = json.loads(cfg_path.read_text())
-    now = cfg.to_json()
-    diff = config_diff(saved, now, old_name="run has")
-    if diff:
-        raise RunError(f"--resume with another config than the run at {run_dir}: "
-                       + "; ".join(diff) + " (nothing was changed)")
-    return True
-
-
 def train(cfg: TrainConfig, run_dir: str | pathlib.Path, *, resume: bool = False,
           init_from: str | None = None, progress: bool = True,
           stop_after_steps: int | None = None) -> dict:
@@ -293,12 +269,12 @@ def train(cfg: TrainConfig, run_dir: str | pathlib.Path, *, resume: bool = False
     from tqdm import tqdm
 
     run_dir = pathlib.Path(run_dir)
-    store, vocab = prepare_data(cfg, progress)
+    store, vocab = prepare_data(cfg.data, cfg.generate_preset, progress)
     n_ma = len(meta_actions.get_ma_set(cfg.ma_set).actions)
     camera = int(store.config.get("camera", cfg.model.image_size))
     cfg = dataclasses.replace(cfg, model=dataclasses.replace(
         cfg.model, vocab_size=len(vocab), num_meta_actions=n_ma, image_size=camera))
-    resuming = _check_run_dir(run_dir, cfg, resume)
+    resuming = check_run_dir(run_dir, cfg.to_json(), resume)
     datasets = load_datasets(cfg, store, vocab, progress)
     train_ds = datasets["train"]
     run_dir.mkdir(parents=True, exist_ok=True)
@@ -311,6 +287,13 @@ def train(cfg: TrainConfig, run_dir: str | pathlib.Path, *, resume: bool = False
                                                  shuffle=False)))
     params = model.init({"params": jax.random.PRNGKey(cfg.seed), **_step_rngs(cfg.seed, 0, 0)},
                         first, train=False)["params"]
+    if cfg.lang_init == "minilm" and not resuming:
+        params = apply_minilm_init(cfg, params, vocab)
+        print("word embeddings from MiniLM (all-MiniLM-L6-v2)")
+    if cfg.vision_init and not resuming:
+        params = apply_vision_init(cfg, params)
+        print(f"frame encoder trunk from {cfg.vision_init}"
+              f"{' (frozen)' if cfg.freeze_vision else ''}")
     if init_from and not resuming:
         loaded = load_model(init_from, like_params=params)
         params = loaded.params
@@ -320,14 +303,14 @@ def train(cfg: TrainConfig, run_dir: str | pathlib.Path, *, resume: bool = False
     pos = Position()
     if resuming and ckpts.latest_step() is not None:
         pos = Position(**ckpts.meta(ckpts.latest_step())["position"])
-    logger = _Logger(run_dir)
+    logger = RunLogger(run_dir)
     results: dict[str, Any] = {"run_dir": str(run_dir), "recipe": cfg.recipe,
                                "preset": cfg.preset, "stages": {}}
     if (run_dir / "results.json").exists():
         results = json.loads((run_dir / "results.json").read_text())
     steps_this_call = 0
     try:
-        with _InterruptFlag() as interrupt:
+        with InterruptFlag() as interrupt:
             for si, stage in enumerate(cfg.stages):
                 if si < pos.stage:
                     continue
@@ -443,16 +426,6 @@ def results_table(results: dict) -> str:
 # ------------------------------------------------------------------------------ CLI
 
 
-def _parse_sets(items: list[str], p: argparse.ArgumentParser) -> dict[str, str]:
-    out = {}
-    for item in items:
-        if "=" not in item:
-            p.error(f"--set {item!r}: expected key=value")
-        k, v = item.split("=", 1)
-        out[k.strip()] = v.strip()
-    return out
-
-
 def build_parser() -> argparse.ArgumentParser:
     from train.configs import PRESETS, RECIPES
 
@@ -480,18 +453,11 @@ def build_parser() -> argparse.ArgumentParser:
     return p
 
 
-def enable_compile_cache(path: str) -> None:
-    """Persists compiled programs across processes (compiling is most of a short CPU run)."""
-    if path and not jax.config.jax_compilation_cache_dir:
-        jax.config.update("jax_compilation_cache_dir", str(pathlib.Path(path).expanduser()))
-        jax.config.update("jax_persistent_cache_min_compile_time_secs", 1.0)
-
-
 def main(argv: list[str] | None = None) -> int:
     p = build_parser()
     args = p.parse_args(argv)
     try:
-        cfg = make_config(args.preset, args.recipe, _parse_sets(args.set, p), data=args.data,
+        cfg = make_config(args.preset, args.recipe, parse_sets(args.set, p), data=args.data,
                           seed=args.seed, generate_preset="" if args.no_generate else "small")
     except ConfigError as e:
         p.error(str(e))

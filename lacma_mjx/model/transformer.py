@@ -139,7 +139,8 @@ class VisualEncoder(nn.Module):
     mutable batch statistics and frames stay independent -- then flatten -> Dense(d_model)
     -> visual dropout (``vis_dropout``, on the frame embedding). ``input_pool`` > 1 average-
     pools the input channels first (the cpu preset: a quarter of the work). Works for any
-    image size divisible by 8 x input_pool.
+    image size divisible by 8 x input_pool. The three convs are ``cnn_trunk``, which
+    segmentation pre-training (``seg_pretrain``) can train beforehand (``vision_init``).
     """
 
     cfg: ModelConfig
@@ -147,26 +148,52 @@ class VisualEncoder(nn.Module):
     @nn.compact
     def __call__(self, rgb: Array, depth: Array, seg: Array, train: bool) -> Array:
         c = self.cfg
-        lead, (h, w) = rgb.shape[:-3], rgb.shape[-3:-1]
-        chans = [rgb.astype(jnp.float32) / 255.0]
-        d = jnp.nan_to_num(depth.astype(jnp.float32), nan=0.0, posinf=c.max_depth_m)
-        chans.append(jnp.clip(d / c.max_depth_m, 0.0, 1.0)[..., None])
+        lead = rgb.shape[:-3]
+        seg_features = None
         if c.use_seg:
             cls = jnp.clip(seg.astype(jnp.int32), 0, c.num_classes - 1)
-            chans.append(nn.Embed(c.num_classes, c.seg_embed_dim, name="seg_embed")(cls))
-        x = jnp.concatenate(chans, axis=-1)
-        x = x.reshape((-1, h, w, x.shape[-1]))
-        if c.input_pool > 1:
-            k = (c.input_pool, c.input_pool)
-            x = nn.avg_pool(x, k, strides=k)
-        for i, ch in enumerate(c.cnn_channels):
-            x = nn.Conv(ch, (3, 3), strides=(2, 2), padding="SAME", name=f"conv_{i}")(x)
-            x = nn.relu(nn.GroupNorm(num_groups=c.norm_groups, name=f"gn_{i}")(x))
+            seg_features = nn.Embed(c.num_classes, c.seg_embed_dim, name="seg_embed")(cls)
+        x = cnn_trunk(c, frame_input(c, rgb, depth, seg_features))
         x = nn.Conv(c.cnn_out_channels, (1, 1), name="conv_squeeze")(x)
         x = nn.relu(nn.GroupNorm(num_groups=c.norm_groups, name="gn_squeeze")(x))
         x = nn.Dense(c.d_model, name="proj")(x.reshape((x.shape[0], -1)))
         x = nn.Dropout(c.vis_dropout)(x, deterministic=not train)
         return x.reshape(lead + (c.d_model,))
+
+
+# The parameters of ``cnn_trunk`` inside ``vis_enc``: what segmentation pre-training trains
+# (``model/seg_pretrain.py``) and what ``freeze_vision`` freezes -- E.T.'s split between its
+# frozen pre-trained backbone and its learned 1x1 squeeze + projection.
+TRUNK_PARAMS = ("conv_0", "gn_0", "conv_1", "gn_1", "conv_2", "gn_2")
+
+
+def frame_input(cfg: ModelConfig, rgb: Array, depth: Array,
+                seg_features: Array | None = None) -> Array:
+    """The CNN's input [N, h, w, C] from frames [..., H, W, *]: rgb / 255,
+    clip(depth / max_depth_m, 0, 1), optionally ``seg_features`` [..., H, W, E], all frames
+    flattened into N and average-pooled by ``input_pool``."""
+    h, w = rgb.shape[-3:-1]
+    chans = [rgb.astype(jnp.float32) / 255.0]
+    d = jnp.nan_to_num(depth.astype(jnp.float32), nan=0.0, posinf=cfg.max_depth_m)
+    chans.append(jnp.clip(d / cfg.max_depth_m, 0.0, 1.0)[..., None])
+    if seg_features is not None:
+        chans.append(seg_features.astype(jnp.float32))
+    x = jnp.concatenate(chans, axis=-1)
+    x = x.reshape((-1, h, w, x.shape[-1]))
+    if cfg.input_pool > 1:
+        k = (cfg.input_pool, cfg.input_pool)
+        x = nn.avg_pool(x, k, strides=k)
+    return x
+
+
+def cnn_trunk(cfg: ModelConfig, x: Array) -> Array:
+    """Three 3x3 stride-2 convs, each + GroupNorm + ReLU, created in the calling module's
+    scope (names ``TRUNK_PARAMS``) so the frame encoder and the segmentation pre-trainer
+    hold the same parameter tree for them."""
+    for i, ch in enumerate(cfg.cnn_channels):
+        x = nn.Conv(ch, (3, 3), strides=(2, 2), padding="SAME", name=f"conv_{i}")(x)
+        x = nn.relu(nn.GroupNorm(num_groups=cfg.norm_groups, name=f"gn_{i}")(x))
+    return x
 
 
 # ---------------------------------------------------------------------------- the model

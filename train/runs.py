@@ -1,0 +1,112 @@
+"""Run-directory plumbing shared by the trainers (``train.imitate``, ``train.pretrain_vision``).
+
+A run directory holds ``config.json`` (the resolved config), ``checkpoints/`` (orbax),
+``tb/`` (TensorBoard) and ``metrics.jsonl``. ``check_run_dir`` refuses to touch a directory
+of another run, ``InterruptFlag`` turns the first SIGINT / SIGTERM into a clean stop after
+the current step (the trainer then checkpoints), ``RunLogger`` writes the scalars.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import pathlib
+import signal
+from typing import Any
+
+import jax
+
+from lacma_mjx.utils import config_diff
+
+
+class RunError(RuntimeError):
+    """A run that must not start: its directory belongs to another config, data missing."""
+
+
+class Interrupted(RuntimeError):
+    """SIGINT / SIGTERM during training; a checkpoint was saved."""
+
+
+class RunLogger:
+    """TensorBoard scalars + ``metrics.jsonl``."""
+
+    def __init__(self, run_dir: pathlib.Path):
+        from tensorboardX import SummaryWriter
+
+        self.tb = SummaryWriter(str(run_dir / "tb"))
+        self.jsonl = open(run_dir / "metrics.jsonl", "a")
+
+    def log(self, tag: str, step: int, values: dict[str, float], **extra: Any) -> None:
+        for k, v in values.items():
+            self.tb.add_scalar(f"{tag}/{k}", float(v), step)
+        self.jsonl.write(json.dumps({"tag": tag, "step": step, **extra,
+                                     **{k: float(v) for k, v in values.items()}}) + "\n")
+        self.jsonl.flush()
+
+    def close(self) -> None:
+        self.tb.close()
+        self.jsonl.close()
+
+
+class InterruptFlag:
+    """First SIGINT/SIGTERM asks for a clean stop after the current step; a second one
+    interrupts at once."""
+
+    def __init__(self):
+        self.set = False
+        self._old: dict = {}
+
+    def __enter__(self):
+        for sig in (signal.SIGINT, signal.SIGTERM):
+            try:
+                self._old[sig] = signal.signal(sig, self._handler)
+            except ValueError:  # not the main thread
+                pass
+        return self
+
+    def _handler(self, signum, frame):
+        if self.set:
+            raise KeyboardInterrupt
+        self.set = True
+
+    def __exit__(self, *exc):
+        for sig, old in self._old.items():
+            signal.signal(sig, old)
+        return False
+
+
+def check_run_dir(run_dir: pathlib.Path, config_json: dict, resume: bool) -> bool:
+    """Returns whether to resume; refuses a directory that holds another run (or, with
+    ``resume``, a run of another config: the differing keys are named)."""
+    cfg_path = run_dir / "config.json"
+    if not cfg_path.exists():
+        if (run_dir / "checkpoints").exists() and any((run_dir / "checkpoints").iterdir()):
+            raise RunError(f"{run_dir} holds checkpoints but no config.json; refusing to touch it")
+        return False
+    if not resume:
+        raise RunError(f"{run_dir} already holds a run; pass --resume to continue it, or "
+                       f"--name / --out for a new one (nothing was changed)")
+    saved = json.loads(cfg_path.read_text())
+    diff = config_diff(saved, config_json, old_name="run has")
+    if diff:
+        raise RunError(f"--resume with another config than the run at {run_dir}: "
+                       + "; ".join(diff) + " (nothing was changed)")
+    return True
+
+
+def parse_sets(items: list[str], p: argparse.ArgumentParser) -> dict[str, str]:
+    """``--set key=value`` items -> {key: value} (a parser error for an item without '=')."""
+    out = {}
+    for item in items:
+        if "=" not in item:
+            p.error(f"--set {item!r}: expected key=value")
+        k, v = item.split("=", 1)
+        out[k.strip()] = v.strip()
+    return out
+
+
+def enable_compile_cache(path: str) -> None:
+    """Persists compiled programs across processes (compiling is most of a short CPU run)."""
+    if path and not jax.config.jax_compilation_cache_dir:
+        jax.config.update("jax_compilation_cache_dir", str(pathlib.Path(path).expanduser()))
+        jax.config.update("jax_persistent_cache_min_compile_time_secs", 1.0)
