@@ -109,7 +109,7 @@ def test_pretrainer_and_frame_encoder_share_the_trunk_tree():
 # ------------------------------------------------------------------ the run
 
 
-def test_run_exports_the_trunk_and_learns(vision_run):
+def test_run_exports_the_trunk_and_learns(vision_run, data):
     run, results = vision_run
     assert results["done"] and [e["epoch"] for e in results["epochs"]] == [1, 2]
     val = results["epochs"][-1]["validation"]["valid_unseen"]
@@ -121,6 +121,13 @@ def test_run_exports_the_trunk_and_learns(vision_run):
               if json.loads(line)["tag"] == "vision/train"]
     assert losses[-1] < losses[0]  # per-pixel CE falls from its ~log(C) start
     assert "| 2 | valid_unseen |" in (run / "results.md").read_text()
+    from PIL import Image
+
+    png = np.asarray(Image.open(run / "predictions.png"))
+    n = min(8, len(fr.ensure_frames(data, "valid_unseen", progress=False).seg))
+    # the tiny store's 32x32 camera: rows RGB, target, prediction; one column per frame
+    assert png.shape == (3 * 32, n * 32, 3)
+    assert results["predictions"]["split"] == "valid_unseen"
 
 
 def test_interrupted_run_resumes_exactly(data, vision_run, tmp_path):

@@ -14,7 +14,8 @@ validation splits. The trunk is exported to ``<run>/vision/`` and used by imitat
 A run directory (``--out``/``--name``, default ``runs/vision/<preset>``) holds
 ``config.json``, ``checkpoints/`` (orbax, every epoch and on interrupt; ``--resume``
 continues), ``vision/`` (the exported trunk), ``tb/``, ``metrics.jsonl`` and
-``results.json`` / ``results.md``. Exit codes as ``train.imitate``: 0 done, 2 bad input,
+``results.json`` / ``results.md`` and ``predictions.png`` (frames of the last validation
+split: RGB, target and predicted class maps). Exit codes as ``train.imitate``: 0 done, 2 bad input,
 3 NaN loss, 130 interrupted.
 """
 
@@ -41,7 +42,7 @@ from lacma_mjx.model import seg_pretrain
 from lacma_mjx.model.config import ModelConfig, model_preset
 from lacma_mjx.model.transformer import TRUNK_PARAMS
 from lacma_mjx.scenes.catalog import NUM_CLASSES
-from lacma_mjx.utils import atomic_write_text
+from lacma_mjx.utils import atomic_write_bytes, atomic_write_text
 from train.checkpoints import CheckpointError, RunCheckpoints, export_vision
 from train.configs import ConfigError, parse_like
 from train.imitate import Diverged, prepare_data
@@ -173,6 +174,33 @@ def validate(eval_step: Callable, params: Any, cache: FrameCache, batch_size: in
     return out
 
 
+def write_predictions(path: pathlib.Path, net: seg_pretrain.SegPretrainNet, params: Any,
+                      cache: FrameCache, n: int = 8) -> None:
+    """A PNG to eyeball what the trunk sees: ``n`` frames spread over a split, one column
+    each; rows: RGB, target class map, predicted class map (one fixed colour per class)."""
+    import io
+
+    from PIL import Image
+
+    from lacma_mjx.tools.render_scene import instance_palette
+
+    idx = np.linspace(0, len(cache.seg) - 1, min(n, len(cache.seg))).astype(int)
+    rgb, depth, seg = _batch(cache, idx)
+    side = seg_pretrain.output_resolution(net.cfg)
+    pred = np.asarray(jnp.argmax(net.apply({"params": params}, rgb, depth), -1))
+    target = np.asarray(seg_pretrain.seg_targets(seg, side))
+    h = rgb.shape[1]
+
+    def up(m: np.ndarray) -> np.ndarray:  # class map -> colour image at frame size
+        return instance_palette(np.repeat(np.repeat(m, h // side, 0), h // side, 1))
+
+    columns = [np.concatenate([np.asarray(rgb[i]), up(target[i]), up(pred[i])], 0)
+               for i in range(len(idx))]
+    buf = io.BytesIO()
+    Image.fromarray(np.concatenate(columns, 1).astype(np.uint8)).save(buf, format="PNG")
+    atomic_write_bytes(path, buf.getvalue())
+
+
 def train(cfg: VisionConfig, run_dir: str | pathlib.Path, *, resume: bool = False,
           progress: bool = True, stop_after_steps: int | None = None) -> dict:
     """Runs (or resumes) the pre-training in ``run_dir``; exports ``run_dir/vision``."""
@@ -274,7 +302,10 @@ def train(cfg: VisionConfig, run_dir: str | pathlib.Path, *, resume: bool = Fals
     export_vision(run_dir / "vision", trunk_of(state["params"]), cfg.model,
                   {"epochs": cfg.epochs, "train_frames": n, "validation": last,
                    "data": str(cfg.data)})
+    shown = [s for s in caches if s != "train"][-1:] or ["train"]
+    write_predictions(run_dir / "predictions.png", net, state["params"], caches[shown[0]])
     results["done"] = True
+    results["predictions"] = {"split": shown[0], "png": str(run_dir / "predictions.png")}
     atomic_write_text(run_dir / "results.json", json.dumps(results, indent=1))
     atomic_write_text(run_dir / "results.md", results_table(results))
     return results
@@ -344,7 +375,8 @@ def main(argv: list[str] | None = None) -> int:
     print(results_table(results))
     print(f"run: {run_dir}\n  trunk       {run_dir / 'vision'}  (python -m train.imitate "
           f"--set vision_init={run_dir})\n  tensorboard {run_dir / 'tb'}\n"
-          f"  results     {run_dir / 'results.json'}, {run_dir / 'results.md'}")
+          f"  results     {run_dir / 'results.json'}, {run_dir / 'results.md'}, "
+          f"{run_dir / 'predictions.png'}")
     return 0
 
 
