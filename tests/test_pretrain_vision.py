@@ -98,8 +98,8 @@ def test_pretrainer_and_frame_encoder_share_the_trunk_tree():
     model_params = LacmaModel(cfg).init(jax.random.PRNGKey(0), batch, train=False)["params"]
     net = seg_pretrain.SegPretrainNet(cfg)
     net_params = net.init(jax.random.PRNGKey(1), batch["rgb"][0], batch["depth"][0])["params"]
-    trunk = {k: model_params["vis_enc"][k] for k in TRUNK_PARAMS}
-    assert tree_shapes(pretrain_vision.trunk_of(net_params)) == tree_shapes(trunk)
+    trunk = seg_pretrain.trunk_of(model_params["vis_enc"])
+    assert tree_shapes(seg_pretrain.trunk_of(net_params)) == tree_shapes(trunk)
     logits = net.apply({"params": net_params}, batch["rgb"][0], batch["depth"][0])
     side = seg_pretrain.output_resolution(cfg)
     assert side == 32 // 2 // 8 * seg_pretrain.UPSAMPLE
@@ -149,7 +149,7 @@ def test_imitation_keeps_the_pretrained_trunk_frozen(data, vision_run, tmp_path)
     imitate.train(cfg, tmp_path / "frozen", progress=False)
     trained = load_model(tmp_path / "frozen").params["vis_enc"]
     trunk = load_vision(run).params
-    assert leaves_equal({k: trained[k] for k in TRUNK_PARAMS}, trunk)
+    assert leaves_equal(seg_pretrain.trunk_of(trained), trunk)
     assert not leaves_equal(trained["proj"], jax.tree_util.tree_map(jnp.zeros_like,
                                                                       trained["proj"]))
 
@@ -158,7 +158,7 @@ def test_imitation_keeps_the_pretrained_trunk_frozen(data, vision_run, tmp_path)
                        data=str(data), generate_preset="")
     imitate.train(free, tmp_path / "free", progress=False)
     tuned = load_model(tmp_path / "free").params["vis_enc"]
-    assert not leaves_equal({k: tuned[k] for k in TRUNK_PARAMS}, trunk)
+    assert not leaves_equal(seg_pretrain.trunk_of(tuned), trunk)
 
 
 def test_frozen_labels_cover_exactly_the_trunk():

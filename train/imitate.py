@@ -46,7 +46,7 @@ from lacma_mjx.data.store import EpisodeStore, StoreError
 from lacma_mjx.data.vocab import SPECIAL, Vocab
 from lacma_mjx.model.config import ModelConfig
 from lacma_mjx.model.losses import LossWeights, compute_losses, metric_counts
-from lacma_mjx.model.seg_pretrain import TRUNK_FIELDS
+from lacma_mjx.model.seg_pretrain import TRUNK_FIELDS, trunk_of
 from lacma_mjx.model.transformer import TRUNK_PARAMS, LacmaModel
 from lacma_mjx.utils import atomic_write_text
 from train.checkpoints import (CheckpointError, RunCheckpoints, check_same_shapes, export_model,
@@ -177,7 +177,7 @@ def apply_vision_init(cfg: TrainConfig, params: Any) -> Any:
     if differ:
         raise ConfigError(f"vision_init {cfg.vision_init} was pre-trained for another trunk: "
                           + "; ".join(differ))
-    trunk_like = {k: params["vis_enc"][k] for k in TRUNK_PARAMS}
+    trunk_like = trunk_of(params["vis_enc"])
     check_same_shapes(trunk_like, tree_shapes(vision.params), f"vision_init {cfg.vision_init}")
     trunk = jax.tree_util.tree_map(lambda a, like: jnp.asarray(a, like.dtype),
                                    vision.params, trunk_like)

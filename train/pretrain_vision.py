@@ -40,7 +40,6 @@ from lacma_mjx.data.frames import FrameCache, ensure_frames
 from lacma_mjx.data.store import StoreError
 from lacma_mjx.model import seg_pretrain
 from lacma_mjx.model.config import ModelConfig, model_preset
-from lacma_mjx.model.transformer import TRUNK_PARAMS
 from lacma_mjx.scenes.catalog import NUM_CLASSES
 from lacma_mjx.utils import atomic_write_bytes, atomic_write_text
 from train.checkpoints import CheckpointError, RunCheckpoints, export_vision
@@ -116,11 +115,6 @@ def make_vision_config(preset: str = "cpu", overrides: dict[str, str] | None = N
     except (ValueError, TypeError) as e:
         raise ConfigError(f"bad model override: {e}") from e
     return VisionConfig(preset=preset, model=model, **flat)
-
-
-def trunk_of(params: Any) -> dict:
-    """The ``TRUNK_PARAMS`` of a ``SegPretrainNet`` (or ``vis_enc``) parameter tree."""
-    return {k: params[k] for k in TRUNK_PARAMS}
 
 
 def build_steps(net: seg_pretrain.SegPretrainNet, tx: optax.GradientTransformation
@@ -299,7 +293,7 @@ def train(cfg: VisionConfig, run_dir: str | pathlib.Path, *, resume: bool = Fals
         logger.close()
         ckpts.close()
     last = results["epochs"][-1]["validation"] if results["epochs"] else {}
-    export_vision(run_dir / "vision", trunk_of(state["params"]), cfg.model,
+    export_vision(run_dir / "vision", seg_pretrain.trunk_of(state["params"]), cfg.model,
                   {"epochs": cfg.epochs, "train_frames": n, "validation": last,
                    "data": str(cfg.data)})
     shown = [s for s in caches if s != "train"][-1:] or ["train"]

@@ -14,13 +14,15 @@ output cells (nearest, no averaging of class ids); the loss is per-pixel cross-e
 
 from __future__ import annotations
 
+from typing import Any
+
 import flax.linen as nn
 import jax
 import jax.numpy as jnp
 import numpy as np
 
 from lacma_mjx.model.config import ModelConfig
-from lacma_mjx.model.transformer import cnn_trunk, frame_input
+from lacma_mjx.model.transformer import TRUNK_PARAMS, cnn_trunk, frame_input
 
 Array = jnp.ndarray
 
@@ -29,6 +31,12 @@ UPSAMPLE = 4
 # ModelConfig fields the trunk depends on: a pre-trained trunk fits a model iff they agree
 TRUNK_FIELDS = ("image_size", "input_pool", "cnn_channels", "norm_groups", "max_depth_m",
                 "num_classes")
+
+
+def trunk_of(params: Any) -> dict:
+    """The ``TRUNK_PARAMS`` of a ``SegPretrainNet`` parameter tree or of ``LacmaModel``'s
+    ``vis_enc``: the part pre-training trains and imitation copies (and may freeze)."""
+    return {k: params[k] for k in TRUNK_PARAMS}
 
 
 def trunk_resolution(cfg: ModelConfig) -> int:
