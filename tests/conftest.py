@@ -320,6 +320,27 @@ def tiny_store(tmp_path_factory, tiny_generator):
 
 
 @pytest.fixture(scope="session")
+def tiny_data(tiny_store, tiny_generator):
+    """The tiny store with the frame caches of its train and valid_unseen splits built (by
+    replay in the session generator's compiled env): what training tests read."""
+    from lacma_mjx.data import frames as fr
+
+    replayer = fr.Replayer.from_generator(tiny_generator)
+    for split in ("train", "valid_unseen"):
+        fr.ensure_frames(tiny_store, split, batch_size=B, progress=False, replayer=replayer)
+    return tiny_store
+
+
+# ``--set`` overrides of a tiny model (cpu preset) for training on the tiny store
+TINY_TRUNK_SETS = {"model.cnn_channels": "[8, 8, 8]", "model.cnn_out_channels": "4",
+                   "model.norm_groups": "4"}
+TINY_MODEL_SETS = {**TINY_TRUNK_SETS, "model.d_model": "32", "model.num_heads": "2",
+                   "model.ff_dim": "32", "model.contrastive_dim": "16",
+                   "model.seg_embed_dim": "4", "batch_size": "4", "warmup_steps": "2",
+                   "log_every": "1"}
+
+
+@pytest.fixture(scope="session")
 def eval_ctx(tiny_generator):
     """The evaluation env of the tiny store: the session generator's env and compiled batched
     functions (``B`` envs per call), shared by the evaluation, video and analysis tests."""

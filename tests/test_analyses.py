@@ -17,7 +17,6 @@ import jax
 import numpy as np
 import pytest
 
-from lacma_mjx.data import frames as fr
 from lacma_mjx.data.batches import ImitationDataset
 from lacma_mjx.data.vocab import Vocab
 from lacma_mjx.eval import analyses as an
@@ -254,11 +253,8 @@ def test_output_changes_counts_hand_worked():
 
 
 @pytest.fixture(scope="module")
-def data(tiny_store, tiny_generator):
-    replayer = fr.Replayer.from_generator(tiny_generator)
-    for split in ("train", "valid_unseen"):
-        fr.ensure_frames(tiny_store, split, batch_size=B, progress=False, replayer=replayer)
-    return tiny_store
+def data(tiny_data):
+    return tiny_data
 
 
 @pytest.fixture(scope="module")

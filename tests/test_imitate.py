@@ -14,24 +14,19 @@ import jax
 import numpy as np
 import pytest
 
-from lacma_mjx.data import frames as fr
+from conftest import TINY_MODEL_SETS
+
 from lacma_mjx.model import LossWeights
 from train import imitate
 from train.checkpoints import CheckpointError, export_model, load_model
 from train.configs import RECIPES, ConfigError, TrainConfig, make_config, recipe_stages
 
-TINY = {"model.d_model": "32", "model.num_heads": "2", "model.ff_dim": "32",
-        "model.contrastive_dim": "16", "model.cnn_channels": "[8, 8, 8]",
-        "model.cnn_out_channels": "4", "model.norm_groups": "4", "model.seg_embed_dim": "4",
-        "batch_size": "4", "warmup_steps": "2", "log_every": "1"}
+TINY = TINY_MODEL_SETS
 
 
 @pytest.fixture(scope="module")
-def data(tiny_store, tiny_generator):
-    replayer = fr.Replayer.from_generator(tiny_generator)
-    for split in ("train", "valid_unseen"):
-        fr.ensure_frames(tiny_store, split, batch_size=4, progress=False, replayer=replayer)
-    return tiny_store
+def data(tiny_data):
+    return tiny_data
 
 
 def tiny_config(data, recipe="lacma", pre=1, fine=1, **over) -> TrainConfig:

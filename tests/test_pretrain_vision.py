@@ -14,6 +14,8 @@ import jax.numpy as jnp
 import numpy as np
 import pytest
 
+from conftest import TINY_MODEL_SETS, TINY_TRUNK_SETS
+
 from lacma_mjx.data import frames as fr
 from lacma_mjx.model import seg_pretrain
 from lacma_mjx.model.config import model_preset
@@ -23,19 +25,13 @@ from train import imitate, pretrain_vision
 from train.checkpoints import CheckpointError, load_model, load_vision, tree_shapes
 from train.configs import ConfigError, make_config
 
-TINY_TRUNK = {"model.cnn_channels": "[8, 8, 8]", "model.cnn_out_channels": "4",
-              "model.norm_groups": "4"}
-TINY_MODEL = {**TINY_TRUNK, "model.d_model": "32", "model.num_heads": "2",
-              "model.ff_dim": "32", "model.contrastive_dim": "16", "batch_size": "4",
-              "warmup_steps": "2", "log_every": "1"}
+TINY_TRUNK = TINY_TRUNK_SETS
+TINY_MODEL = TINY_MODEL_SETS
 
 
 @pytest.fixture(scope="module")
-def data(tiny_store, tiny_generator):
-    replayer = fr.Replayer.from_generator(tiny_generator)
-    for split in ("train", "valid_unseen"):
-        fr.ensure_frames(tiny_store, split, batch_size=4, progress=False, replayer=replayer)
-    return tiny_store
+def data(tiny_data):
+    return tiny_data
 
 
 def vision_config(data, **over):

@@ -166,10 +166,7 @@ def make_config(preset: str = "cpu", recipe: str = "lacma",
     model_over: dict[str, Any] = {}
     for key, text in (overrides or {}).items():
         if key.startswith("model."):
-            name = key[len("model."):]
-            if name not in {f.name for f in dataclasses.fields(ModelConfig)}:
-                raise ConfigError(f"unknown model field {name!r} in --set {key}={text}")
-            model_over[name] = parse_like(getattr(model, name), text, key)
+            name, model_over[name] = model_override(model, key, text)
         elif key in ("pretrain_epochs", "finetune_epochs"):
             flat[key] = parse_like(0, text, key)
         elif key in {f.name for f in dataclasses.fields(TrainConfig)} - {"model", "stages"}:
@@ -180,16 +177,30 @@ def make_config(preset: str = "cpu", recipe: str = "lacma",
                               f"{sorted(_settable_keys())}")
     if flat.get("vision_init") and "use_seg" not in model_over:
         model_over["use_seg"] = False  # the pre-trained trunk's input
-    try:
-        model = dataclasses.replace(model, **model_over)
-    except (ValueError, TypeError) as e:
-        raise ConfigError(f"bad model override: {e}") from e
+    model = replace_model(model, model_over)
     stages = recipe_stages(recipe, int(flat.pop("pretrain_epochs")),
                            int(flat.pop("finetune_epochs")))
     try:
         return TrainConfig(preset=preset, recipe=recipe, model=model, stages=stages, **flat)
     except TypeError as e:
         raise ConfigError(str(e)) from e
+
+
+def model_override(model: ModelConfig, key: str, text: str) -> tuple[str, Any]:
+    """``--set model.<field>=<text>`` -> (field, value parsed as the field's type in ``model``);
+    an unknown field is a ``ConfigError``."""
+    name = key[len("model."):]
+    if name not in {f.name for f in dataclasses.fields(ModelConfig)}:
+        raise ConfigError(f"unknown model field {name!r} in --set {key}={text}")
+    return name, parse_like(getattr(model, name), text, key)
+
+
+def replace_model(model: ModelConfig, overrides: dict[str, Any]) -> ModelConfig:
+    """``model`` with ``overrides`` applied; a value ModelConfig refuses is a ``ConfigError``."""
+    try:
+        return dataclasses.replace(model, **overrides)
+    except (ValueError, TypeError) as e:
+        raise ConfigError(f"bad model override: {e}") from e
 
 
 def _settable_keys() -> set[str]:

@@ -42,24 +42,20 @@ import optax
 from lacma_mjx.data import meta_actions
 from lacma_mjx.data.batches import ImitationDataset
 from lacma_mjx.data.frames import ensure_frames
-from lacma_mjx.data.store import EpisodeStore, StoreError
+from lacma_mjx.data.store import EpisodeStore
 from lacma_mjx.data.vocab import SPECIAL, Vocab
 from lacma_mjx.model.config import ModelConfig
 from lacma_mjx.model.losses import LossWeights, compute_losses, metric_counts
 from lacma_mjx.model.seg_pretrain import TRUNK_FIELDS, trunk_of
 from lacma_mjx.model.transformer import TRUNK_PARAMS, LacmaModel
 from lacma_mjx.utils import atomic_write_text
-from train.checkpoints import (CheckpointError, RunCheckpoints, check_same_shapes, export_model,
+from train.checkpoints import (RunCheckpoints, check_same_shapes, export_model,
                                load_model, load_vision, tree_shapes)
 from train.configs import ConfigError, StageConfig, TrainConfig, make_config
-from train.runs import (Interrupted, InterruptFlag, RunError, RunLogger, check_run_dir,
-                        enable_compile_cache, parse_sets)
+from train.runs import (Diverged, Interrupted, InterruptFlag, RunError, RunLogger,
+                        check_run_dir, enable_compile_cache, parse_sets, run_job)
 
 DEFAULT_OUT = "runs/imitate"
-
-
-class Diverged(RuntimeError):
-    """The training loss became NaN or infinite."""
 
 
 # ----------------------------------------------------------------------------- data
@@ -463,20 +459,12 @@ def main(argv: list[str] | None = None) -> int:
         p.error(str(e))
     run_dir = pathlib.Path(args.out) / (args.name or f"{cfg.recipe}_{cfg.preset}")
     enable_compile_cache(args.compile_cache)
-    try:
-        results = train(cfg, run_dir, resume=args.resume, init_from=args.init_from,
-                        progress=not args.no_progress)
-    except (RunError, StoreError, CheckpointError, ConfigError) as e:
-        print(f"error: {e}", file=sys.stderr)
-        return 2
-    except Diverged as e:
-        print(f"error: {e}", file=sys.stderr)
-        return 3
-    except Interrupted as e:
-        print(f"{e}; checkpoint in {run_dir / 'checkpoints'}. Continue with: "
-              f"python -m train.imitate {' '.join(argv if argv is not None else sys.argv[1:])}"
-              f"{'' if args.resume else ' --resume'}", file=sys.stderr)
-        return 130
+    code, results = run_job(lambda: train(cfg, run_dir, resume=args.resume,
+                                          init_from=args.init_from,
+                                          progress=not args.no_progress),
+                            "train.imitate", run_dir, argv, args.resume)
+    if code:
+        return code
     print(results_table(results))
     print(f"run: {run_dir}\n  config      {run_dir / 'config.json'}\n"
           f"  checkpoints {run_dir / 'checkpoints'}\n  model       {run_dir / 'model_finetune'}\n"

@@ -37,16 +37,15 @@ import numpy as np
 import optax
 
 from lacma_mjx.data.frames import FrameCache, ensure_frames
-from lacma_mjx.data.store import StoreError
 from lacma_mjx.model import seg_pretrain
 from lacma_mjx.model.config import ModelConfig, model_preset
 from lacma_mjx.scenes.catalog import NUM_CLASSES
 from lacma_mjx.utils import atomic_write_bytes, atomic_write_text
-from train.checkpoints import CheckpointError, RunCheckpoints, export_vision
-from train.configs import ConfigError, parse_like
-from train.imitate import Diverged, prepare_data
-from train.runs import (Interrupted, InterruptFlag, RunError, RunLogger, check_run_dir,
-                        enable_compile_cache, parse_sets)
+from train.checkpoints import RunCheckpoints, export_vision
+from train.configs import ConfigError, model_override, parse_like, replace_model
+from train.imitate import prepare_data
+from train.runs import (Diverged, Interrupted, InterruptFlag, RunError, RunLogger,
+                        check_run_dir, enable_compile_cache, parse_sets, run_job)
 
 DEFAULT_OUT = "runs/vision"
 
@@ -101,19 +100,13 @@ def make_vision_config(preset: str = "cpu", overrides: dict[str, str] | None = N
     defaults = {f.name: f.default for f in dataclasses.fields(VisionConfig)}
     for key, text in (overrides or {}).items():
         if key.startswith("model."):
-            name = key[len("model."):]
-            if name not in {f.name for f in dataclasses.fields(ModelConfig)}:
-                raise ConfigError(f"unknown model field {name!r} in --set {key}={text}")
-            model_over[name] = parse_like(getattr(model, name), text, key)
+            name, model_over[name] = model_override(model, key, text)
         elif key in defaults and key not in ("model", "preset"):
             flat[key] = parse_like(flat.get(key, defaults[key]), text, key)
         else:
             raise ConfigError(f"unknown config key {key!r} (in --set {key}={text}); keys are "
                               f"{sorted(set(defaults) - {'model', 'preset'})} and model.<field>")
-    try:
-        model = dataclasses.replace(model, **model_over)
-    except (ValueError, TypeError) as e:
-        raise ConfigError(f"bad model override: {e}") from e
+    model = replace_model(model, model_over)
     return VisionConfig(preset=preset, model=model, **flat)
 
 
@@ -352,20 +345,11 @@ def main(argv: list[str] | None = None) -> int:
         p.error(str(e))
     run_dir = pathlib.Path(args.out) / (args.name or cfg.preset)
     enable_compile_cache(args.compile_cache)
-    try:
-        results = train(cfg, run_dir, resume=args.resume, progress=not args.no_progress)
-    except (RunError, StoreError, CheckpointError, ConfigError) as e:
-        print(f"error: {e}", file=sys.stderr)
-        return 2
-    except Diverged as e:
-        print(f"error: {e}", file=sys.stderr)
-        return 3
-    except Interrupted as e:
-        print(f"{e}; checkpoint in {run_dir / 'checkpoints'}. Continue with: "
-              f"python -m train.pretrain_vision "
-              f"{' '.join(argv if argv is not None else sys.argv[1:])}"
-              f"{'' if args.resume else ' --resume'}", file=sys.stderr)
-        return 130
+    code, results = run_job(lambda: train(cfg, run_dir, resume=args.resume,
+                                          progress=not args.no_progress),
+                            "train.pretrain_vision", run_dir, argv, args.resume)
+    if code:
+        return code
     print(results_table(results))
     print(f"run: {run_dir}\n  trunk       {run_dir / 'vision'}  (python -m train.imitate "
           f"--set vision_init={run_dir})\n  tensorboard {run_dir / 'tb'}\n"

@@ -12,6 +12,8 @@ import argparse
 import json
 import pathlib
 import signal
+import sys
+from collections.abc import Callable
 from typing import Any
 
 import jax
@@ -25,6 +27,34 @@ class RunError(RuntimeError):
 
 class Interrupted(RuntimeError):
     """SIGINT / SIGTERM during training; a checkpoint was saved."""
+
+
+class Diverged(RuntimeError):
+    """The training loss became NaN or infinite."""
+
+
+def run_job(job: Callable[[], Any], prog: str, run_dir: pathlib.Path,
+            argv: list[str] | None, resume: bool) -> tuple[int, Any]:
+    """Runs a trainer's ``job`` for its CLI: (0, results), or the exit code after printing
+    the problem -- 2 bad input (config, data, checkpoint), 3 NaN / inf loss, 130 interrupted
+    (with the command that resumes)."""
+    from lacma_mjx.data.store import StoreError
+    from train.checkpoints import CheckpointError
+    from train.configs import ConfigError
+
+    try:
+        return 0, job()
+    except (RunError, StoreError, CheckpointError, ConfigError) as e:
+        print(f"error: {e}", file=sys.stderr)
+        return 2, None
+    except Diverged as e:
+        print(f"error: {e}", file=sys.stderr)
+        return 3, None
+    except Interrupted as e:
+        args = " ".join(argv if argv is not None else sys.argv[1:])
+        print(f"{e}; checkpoint in {run_dir / 'checkpoints'}. Continue with: python -m {prog} "
+              f"{args}{'' if resume else ' --resume'}", file=sys.stderr)
+        return 130, None
 
 
 class RunLogger:
