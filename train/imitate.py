@@ -53,7 +53,8 @@ from train.checkpoints import (RunCheckpoints, check_same_shapes, export_model,
                                load_model, load_vision, tree_shapes)
 from train.configs import ConfigError, StageConfig, TrainConfig, make_config
 from train.runs import (Diverged, Interrupted, InterruptFlag, RunError, RunLogger,
-                        check_run_dir, enable_compile_cache, parse_sets, run_job)
+                        check_run_dir, enable_compile_cache, parse_sets, run_job,
+                        trainer_parser)
 
 DEFAULT_OUT = "runs/imitate"
 
@@ -425,27 +426,13 @@ def results_table(results: dict) -> str:
 def build_parser() -> argparse.ArgumentParser:
     from train.configs import PRESETS, RECIPES
 
-    p = argparse.ArgumentParser(prog="python -m train.imitate",
-                                description=__doc__.split("\n\n")[0],
-                                formatter_class=argparse.RawDescriptionHelpFormatter)
+    p = trainer_parser("python -m train.imitate", __doc__, DEFAULT_OUT, "<recipe>_<preset>",
+                       "model.d_model=128, finetune_epochs=2")
     p.add_argument("--preset", choices=sorted(PRESETS), default="cpu",
                    help="sizes and schedule: cpu (small, minutes) or gpu (the paper's)")
     p.add_argument("--recipe", choices=sorted(RECIPES), default="lacma",
                    help="losses and MA conditioning: one row of the paper's ablation table")
-    p.add_argument("--data", default="data/episodes",
-                   help="episode store (the small set is generated here if missing)")
-    p.add_argument("--out", default=DEFAULT_OUT, help="parent directory of runs")
-    p.add_argument("--name", help="run directory name (default <recipe>_<preset>)")
-    p.add_argument("--seed", type=int, default=0)
-    p.add_argument("--resume", action="store_true", help="continue the run in the directory")
     p.add_argument("--init-from", help="exported model (or run directory) to start from")
-    p.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
-                   help="override a config key, e.g. model.d_model=128, finetune_epochs=2")
-    p.add_argument("--no-generate", action="store_true",
-                   help="fail instead of generating the dataset when it is missing")
-    p.add_argument("--compile-cache", default="~/.cache/lacma_mjx/jax",
-                   help="JAX persistent compilation cache ('' = off): a rerun skips compiling")
-    p.add_argument("--no-progress", action="store_true")
     return p
 
 

@@ -45,7 +45,8 @@ from train.checkpoints import RunCheckpoints, export_vision
 from train.configs import ConfigError, model_override, parse_like, replace_model
 from train.imitate import prepare_data
 from train.runs import (Diverged, Interrupted, InterruptFlag, RunError, RunLogger,
-                        check_run_dir, enable_compile_cache, parse_sets, run_job)
+                        check_run_dir, enable_compile_cache, parse_sets, run_job,
+                        trainer_parser)
 
 DEFAULT_OUT = "runs/vision"
 
@@ -313,24 +314,10 @@ def results_table(results: dict) -> str:
 
 
 def build_parser() -> argparse.ArgumentParser:
-    p = argparse.ArgumentParser(prog="python -m train.pretrain_vision",
-                                description=__doc__.split("\n\n")[0],
-                                formatter_class=argparse.RawDescriptionHelpFormatter)
+    p = trainer_parser("python -m train.pretrain_vision", __doc__, DEFAULT_OUT, "<preset>",
+                       "epochs=8, model.cnn_channels=[16,32,32]")
     p.add_argument("--preset", choices=sorted(PRESETS), default="cpu",
                    help="trunk sizes (the model preset of that name) and schedule")
-    p.add_argument("--data", default="data/episodes",
-                   help="episode store (the small set is generated here if missing)")
-    p.add_argument("--out", default=DEFAULT_OUT, help="parent directory of runs")
-    p.add_argument("--name", help="run directory name (default <preset>)")
-    p.add_argument("--seed", type=int, default=0)
-    p.add_argument("--resume", action="store_true", help="continue the run in the directory")
-    p.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
-                   help="override a config key, e.g. epochs=8, model.cnn_channels=[16,32,32]")
-    p.add_argument("--no-generate", action="store_true",
-                   help="fail instead of generating the dataset when it is missing")
-    p.add_argument("--compile-cache", default="~/.cache/lacma_mjx/jax",
-                   help="JAX persistent compilation cache ('' = off)")
-    p.add_argument("--no-progress", action="store_true")
     return p
 
 

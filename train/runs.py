@@ -124,6 +124,28 @@ def check_run_dir(run_dir: pathlib.Path, config_json: dict, resume: bool) -> boo
     return True
 
 
+def trainer_parser(prog: str, doc: str, default_out: str, name_help: str,
+                   set_help: str) -> argparse.ArgumentParser:
+    """The arguments every trainer CLI shares (data, run directory, resume, ``--set``,
+    compile cache, progress); the trainer adds its own (``--preset`` first)."""
+    p = argparse.ArgumentParser(prog=prog, description=doc.split("\n\n")[0],
+                                formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("--data", default="data/episodes",
+                   help="episode store (the small set is generated here if missing)")
+    p.add_argument("--out", default=default_out, help="parent directory of runs")
+    p.add_argument("--name", help=f"run directory name (default {name_help})")
+    p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--resume", action="store_true", help="continue the run in the directory")
+    p.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
+                   help=f"override a config key, e.g. {set_help}")
+    p.add_argument("--no-generate", action="store_true",
+                   help="fail instead of generating the dataset when it is missing")
+    p.add_argument("--compile-cache", default="~/.cache/lacma_mjx/jax",
+                   help="JAX persistent compilation cache ('' = off): a rerun skips compiling")
+    p.add_argument("--no-progress", action="store_true")
+    return p
+
+
 def parse_sets(items: list[str], p: argparse.ArgumentParser) -> dict[str, str]:
     """``--set key=value`` items -> {key: value} (a parser error for an item without '=')."""
     out = {}
