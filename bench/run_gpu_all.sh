@@ -5,11 +5,28 @@
 # three plus the closed-loop evaluation of 821 episodes (bench/run_gpu_eval.sh without its
 # generation part) in under 8 minutes. Results under $OUT: bench_env.{json,md},
 # bench_log.txt, bench_train.{json,md}, bench_train_log.txt (QUICK: also bench_eval.*).
+#
+# SHORT=1 (for a nearly spent device budget, about 6 minutes): the same three, most wanted
+# first -- the 821-episode evaluation, then the gpu-preset train step, then a two-batch env
+# table -- each with a smaller limit, so a cut still returns the earlier ones.
 set -uo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 OUT="${OUT:-./bench_out}"
 mkdir -p "$OUT"
 export OUT
+if [ -n "${SHORT:-}" ]; then
+  SKIP_GEN=1 EVAL_LIMIT_S=170 SPAN_STEPS=0 bash bench/run_gpu_eval.sh
+  eval_rc=$?
+  source bench/gpu_setup.sh
+  timeout -k 10 80 python3 bench/bench_train.py --presets gpu --steps 5 --out "$OUT" 2>&1 \
+    | tee "$OUT/bench_train_log.txt"
+  train_rc=${PIPESTATUS[0]}
+  BATCHES=1024,4096 TABLE_BUDGET_S=60 HARD_LIMIT_S=90 PROFILE_BATCH=1024 bash bench/run_gpu.sh
+  env_rc=$?
+  echo "== eval bench exit $eval_rc, train bench exit $train_rc, env bench exit $env_rc"
+  [ "$env_rc" -eq 0 ] && [ "$train_rc" -eq 0 ] && [ "$eval_rc" -eq 0 ]
+  exit
+fi
 if [ -n "${QUICK:-}" ]; then
   BATCHES=1024,4096,8192 TABLE_BUDGET_S=110 HARD_LIMIT_S=170 PROFILE_BATCH=4096 \
     bash bench/run_gpu.sh
