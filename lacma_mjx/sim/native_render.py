@@ -8,6 +8,7 @@ sets a default when nothing was chosen.
 from __future__ import annotations
 
 import math
+import os
 
 import mujoco
 import numpy as np
@@ -64,6 +65,12 @@ class NativeRenderer:
 
     def __init__(self, model: mujoco.MjModel, width: int = 320, height: int = 240):
         self.model = model
+        backend = os.environ.get("MUJOCO_GL", "")
+        if backend.lower() in ("disable", "disabled", "off", "false", "0"):
+            raise RuntimeError(
+                f"MuJoCo's renderer is off (MUJOCO_GL={backend}): no OSMesa or EGL library "
+                "was found when lacma_mjx was imported. Install one (apt-get install "
+                "libosmesa6) or set MUJOCO_GL=egl / osmesa before importing lacma_mjx")
         self._renderer = mujoco.Renderer(model, height, width)
 
     def close(self) -> None:
