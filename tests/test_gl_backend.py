@@ -39,3 +39,14 @@ def test_without_gl_the_package_imports_and_the_renderer_names_the_problem():
     assert out.returncode == 0, out.stderr
     assert "ERR MuJoCo's renderer is off (MUJOCO_GL=disable)" in out.stdout
     assert "libosmesa6" in out.stdout
+
+
+def test_evaluate_video_without_gl_is_refused_before_evaluating(tmp_path):
+    env = dict(os.environ, MUJOCO_GL="disable")
+    env.pop("PYOPENGL_PLATFORM", None)
+    out = subprocess.run([sys.executable, "-m", "train.evaluate", "--agent", "random",
+                          "--data", str(tmp_path / "none"), "--video", "2"],
+                         env=env, capture_output=True, text=True, timeout=120)
+    assert out.returncode == 2
+    assert "--video: MuJoCo's renderer is off (MUJOCO_GL=disable)" in out.stderr
+    assert not any(tmp_path.iterdir())  # refused before touching anything

@@ -17,6 +17,16 @@ from lacma_mjx.scenes import topology as topo
 from lacma_mjx.scenes.mjcf import AGENT_VISUAL_GROUP, CEILING_GROUP, COLLIDER_GROUP
 
 
+def renderer_unavailable() -> str | None:
+    """Why MuJoCo's renderer cannot run in this process (GL switched off), or None."""
+    backend = os.environ.get("MUJOCO_GL", "")
+    if backend.lower() in ("disable", "disabled", "off", "false", "0"):
+        return (f"MuJoCo's renderer is off (MUJOCO_GL={backend}): no OSMesa or EGL library "
+                "was found when lacma_mjx was imported. Install one (apt-get install "
+                "libosmesa6) or set MUJOCO_GL=egl / osmesa before importing lacma_mjx")
+    return None
+
+
 def _option(show_ceiling: bool, show_agent: bool) -> mujoco.MjvOption:
     opt = mujoco.MjvOption()
     opt.geomgroup[:] = 1
@@ -65,12 +75,9 @@ class NativeRenderer:
 
     def __init__(self, model: mujoco.MjModel, width: int = 320, height: int = 240):
         self.model = model
-        backend = os.environ.get("MUJOCO_GL", "")
-        if backend.lower() in ("disable", "disabled", "off", "false", "0"):
-            raise RuntimeError(
-                f"MuJoCo's renderer is off (MUJOCO_GL={backend}): no OSMesa or EGL library "
-                "was found when lacma_mjx was imported. Install one (apt-get install "
-                "libosmesa6) or set MUJOCO_GL=egl / osmesa before importing lacma_mjx")
+        reason = renderer_unavailable()
+        if reason:
+            raise RuntimeError(reason)
         self._renderer = mujoco.Renderer(model, height, width)
 
     def close(self) -> None:
