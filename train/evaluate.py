@@ -47,8 +47,8 @@ from lacma_mjx.eval.rollout import (LANGUAGE_MODES, MAX_STEPS, Agent, EvalEnv, E
                                     ExpertAgent, ModelAgent, RandomAgent, ReplayAgent,
                                     evaluate_episodes)
 from lacma_mjx.eval.video import VideoError, render_episode_videos
-from lacma_mjx.sim.native_render import renderer_unavailable
 from lacma_mjx.sim.env import TARGET_RULES
+from lacma_mjx.sim.native_render import renderer_unavailable
 from lacma_mjx.utils import atomic_write_text, config_diff
 from train.checkpoints import CheckpointError, LoadedModel, load_model
 
@@ -336,8 +336,8 @@ def main(argv: list[str] | None = None) -> int:
         p.error(f"--temperature must be > 0, got {args.temperature}")
     if not args.video_fps > 0:
         p.error(f"--video-fps must be > 0, got {args.video_fps}")
-    if args.video and renderer_unavailable():
-        p.error(f"--video: {renderer_unavailable()}")
+    if args.video and (why := renderer_unavailable()):
+        p.error(f"--video: {why}")
     try:
         doc = evaluate(args)
     except (EvaluateError, EvalError, StoreError, CheckpointError) as e:
