@@ -6,6 +6,8 @@
 # generation part) in under 8 minutes. Results under $OUT: bench_env.{json,md},
 # bench_log.txt, bench_train.{json,md}, bench_train_log.txt (QUICK: also bench_eval.*).
 #
+# PENDING=1 (about 8 minutes): the gpu-preset train step, then the env table up to batch 8192.
+#
 # SHORT=1 (for a nearly spent device budget, about 6 minutes): the same three, most wanted
 # first -- the 821-episode evaluation, then the gpu-preset train step, then a two-batch env
 # table -- each with a smaller limit, so a cut still returns the earlier ones.
@@ -14,6 +16,20 @@ cd "$(dirname "${BASH_SOURCE[0]}")/.."
 OUT="${OUT:-./bench_out}"
 mkdir -p "$OUT"
 export OUT
+if [ -n "${PENDING:-}" ]; then
+  # PENDING=1 (about 8 minutes): the two figures still unmeasured after the evaluation landed,
+  # the gpu-preset train step (its compile alone passed 50 s) and then the env table.
+  source bench/gpu_setup.sh
+  timeout -k 10 "${TRAIN_LIMIT_S:-200}" python3 bench/bench_train.py --presets gpu --steps 10 \
+    --out "$OUT" 2>&1 | tee "$OUT/bench_train_log.txt"
+  train_rc=${PIPESTATUS[0]}
+  BATCHES=1024,4096,8192 TABLE_BUDGET_S=150 HARD_LIMIT_S=230 PROFILE_BATCH=4096 \
+    bash bench/run_gpu.sh
+  env_rc=$?
+  echo "== train bench exit $train_rc, env bench exit $env_rc"
+  [ "$env_rc" -eq 0 ] && [ "$train_rc" -eq 0 ]
+  exit
+fi
 if [ -n "${SHORT:-}" ]; then
   SKIP_GEN=1 EVAL_LIMIT_S=170 SPAN_STEPS=0 bash bench/run_gpu_eval.sh
   eval_rc=$?
