@@ -311,7 +311,7 @@ def tiny_store(tmp_path_factory, tiny_generator):
 
     out = tmp_path_factory.mktemp("tiny_store")
     mp = pytest.MonkeyPatch()
-    mp.setattr(gen_mod, "Generator", lambda cfg: tiny_generator)
+    mp.setattr(gen_mod, "Generator", lambda cfg, workers=0: tiny_generator)
     try:
         gen_mod.generate(gen_mod.GenConfig(**TINY_GEN_CONFIG), out, progress=False)
     finally:

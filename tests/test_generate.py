@@ -33,7 +33,7 @@ def dataset(tmp_path_factory, tiny_store, gen, monkeypatch_module):
     generator) and the summary of generating it again (a resume that redoes nothing)."""
     out = tmp_path_factory.mktemp("ds") / "store"
     shutil.copytree(tiny_store, out)
-    monkeypatch_module.setattr(gen_mod, "Generator", lambda cfg: gen)
+    monkeypatch_module.setattr(gen_mod, "Generator", lambda cfg, workers=0: gen)
     summary = gen_mod.generate(CFG, out, progress=False)
     return out, summary
 
@@ -195,3 +195,25 @@ def test_language_uses_the_episode_plan(dataset):
     obj_words = {w for s in language.synonyms(task.object) for w in s.split()}
     assert any(w in ann["goal"].lower() for w in obj_words), (task.object, ann["goal"])
     assert task.object in catalog.CATEGORY_NAMES
+
+
+def test_episode_records_rebuild_identically_in_worker_processes(dataset, gen):
+    """The host part of a shard (meta-action labels, annotations) gives the stored record
+    again from the rollout's fields, in this process and in spawned workers alike."""
+    out, _ = dataset
+    stored = EpisodeStore.open(out).load_split("train")
+    rollout_keys = ("split", "scene", "task", "reset_seed", "shard", "episode_id",
+                    "start_pose", "actions", "targets", "subgoal_index")
+    jobs = [({k: ep[k] for k in rollout_keys}, TaskSpec.from_json(ep["task"]),
+             planning.plan_task(gen.specs[ep["scene"]], TaskSpec.from_json(ep["task"]))[0],
+             ep["goal_conditions"], ep["frames_sha256"]) for ep in stored]
+    assert gen.workers == 0
+    assert gen._episode_records(jobs) == stored
+    gen.workers = 2
+    try:
+        assert gen._episode_records(jobs) == stored  # 4 jobs >= 2 x 2 workers: the pool runs
+        assert gen._pool is not None
+    finally:
+        gen.close()
+        gen.workers = 0
+    assert gen._pool is None

@@ -22,8 +22,11 @@ import dataclasses
 import hashlib
 import json
 import pathlib
+import multiprocessing
+import os
 import sys
 import time
+from concurrent.futures import ProcessPoolExecutor, ThreadPoolExecutor
 from typing import Any
 
 import jax
@@ -123,8 +126,12 @@ def _shard_seed(cfg: GenConfig, split: str, shard: int) -> int:
 class Generator:
     """Holds the env, the expert and their compiled steps for one scene set."""
 
-    def __init__(self, cfg: GenConfig):
+    def __init__(self, cfg: GenConfig, workers: int = 0):
+        """``workers`` > 1: the host part of each shard (labels, annotations) runs in that
+        many worker processes (spawned on first use; ``close`` ends them)."""
         self.cfg = cfg
+        self.workers = workers
+        self._pool: ProcessPoolExecutor | None = None
         self.split_scenes, self.scenes = generation_scenes(cfg)
         self.names = list(self.scenes.names)
         self.specs = {s.name: s.spec for s in self.scenes.scenes}
@@ -133,10 +140,36 @@ class Generator:
         self._reset, self._step = make_batched(self.env)
         self._feasible: dict[str, dict] = {}  # scene name -> sampler.feasible_by_type
         self._goals = goal_checker(self.scenes)
+        self.timing: collections.Counter = collections.Counter()  # seconds per phase
+
+    def _episode_records(self, jobs: list[tuple]) -> list[dict]:
+        cfg = self.cfg
+        if self.workers <= 1 or len(jobs) < 2 * self.workers:
+            return [_episode_record(self.specs[job[1].scene], job, cfg.annotations,
+                                    cfg.held_out_annotations) for job in jobs]
+        if self._pool is None:
+            self._pool = ProcessPoolExecutor(
+                self.workers, mp_context=multiprocessing.get_context("spawn"),
+                initializer=_init_worker,
+                initargs=(self.specs, cfg.annotations, cfg.held_out_annotations))
+        step = -(-len(jobs) // (4 * self.workers))  # 4 chunks a worker evens out the load
+        chunks = [jobs[i:i + step] for i in range(0, len(jobs), step)]
+        return [ep for part in self._pool.map(_worker_records, chunks) for ep in part]
+
+    def close(self) -> None:
+        """Ends the worker processes, if any."""
+        if self._pool is not None:
+            self._pool.shutdown()
+            self._pool = None
 
     def attempt(self, split: str, shard: int) -> tuple[list[dict], list[dict]]:
-        """One shard: ``batch`` expert attempts; returns (episodes, failures)."""
+        """One shard: ``batch`` expert attempts; returns (episodes, failures). The seconds
+        spent in each phase accumulate in ``self.timing`` (tasks: sampling and planning on
+        the host; rollout: the batched expert on the device; hash_wait: the part of the
+        frame hashing not hidden behind the rollout; finish: goal check, meta-action labels
+        and annotations on the host)."""
         cfg = self.cfg
+        t0 = time.perf_counter()
         rng = np.random.default_rng(_shard_seed(cfg, split, shard))
         pool = self.split_scenes[split]
         tasks, plans, scene_idx, seeds = [], [], [], []
@@ -153,23 +186,29 @@ class Generator:
             plans.append((subgoals, ops))
             scene_idx.append(self.names.index(name))
             seeds.append(int(rng.integers(2**31 - 1)))
+        t1 = time.perf_counter()
         keys = jnp.stack([jax.random.PRNGKey(s) for s in seeds])
         state = self._reset(jnp.asarray(scene_idx, jnp.int32), keys)
         start = np.asarray(state.pipeline_state.data.qpos[:, :3])
         prog = Program.stack([planning.ops_array(ops) for _, ops in plans])
         hashes = [hashlib.sha256() for _ in tasks]
-        if cfg.hash_frames:
-            _hash_frames(hashes, state.obs["rgb"], np.ones(len(tasks), bool))
-        out = self.expert.rollout(
-            state, prog, on_step=(lambda t, s, live: _hash_frames(hashes, s.obs["rgb"], live))
-            if cfg.hash_frames else None)
+        # Frames are hashed by one worker thread in step order while the device runs the
+        # next step (hashlib and the device-to-host copy release the GIL).
+        with ThreadPoolExecutor(max_workers=1) as hasher:
+            def on_step(t, s, live):
+                hasher.submit(_hash_frames, hashes, s.obs["rgb"], live)
+
+            if cfg.hash_frames:
+                on_step(-1, state, np.ones(len(tasks), bool))
+            out = self.expert.rollout(state, prog, on_step=on_step if cfg.hash_frames else None)
+            t2 = time.perf_counter()
+        t3 = time.perf_counter()
         sat, tot = (np.asarray(x) for x in self._goals(goals.TaskArrays.stack(tasks),
                                                         out["env_state"].pipeline_state.world))
         es = out["expert"]
-        episodes, failures = [], []
+        jobs, failures = [], []
         for b, task in enumerate(tasks):
             n = int(out["length"][b])
-            actions = [int(a) for a in out["actions"][b, :n]]
             base = {"split": split, "scene": task.scene, "task": task.to_json(),
                     "reset_seed": seeds[b], "shard": shard}
             if sat[b] != tot[b]:
@@ -180,34 +219,63 @@ class Generator:
                 failures.append({**base, "reason": reason, "goal_conditions": [int(sat[b]),
                                  int(tot[b])], "length": n})
                 continue
-            subgoals, _ = plans[b]
-            sg_index = [int(x) for x in out["subgoal_index"][b, :n]]
-            names = [ACTION_NAMES[a] for a in actions]
-            labels = {}
-            for set_name in ("paper", "lacma_code"):
-                lab = ma.label_trajectory(names, sg_index, set_name)
-                labels[set_name] = {"labels": lab.class_ids, "boundaries": lab.boundaries,
-                                    "count": lab.count}
-            nav = [[names[t] for t in range(n) if sg_index[t] == k] for k in range(len(subgoals))]
-            spec = self.specs[task.scene]
-            ann = language.annotate(spec, task, subgoals, nav, seeds[b], n=cfg.annotations)
-            if cfg.held_out_annotations:
-                ann += language.annotate(spec, task, subgoals, nav, seeds[b] + 1,
-                                         n=cfg.held_out_annotations, template_split="held_out")
-            ep = {**base, "episode_id": f"{split}-{shard:05d}-{b:04d}",
-                  "start_pose": [float(start[b, 0]), float(start[b, 1]),
-                                 float(np.degrees(start[b, 2]))],
-                  "actions": actions, "targets": [int(c) for c in out["targets"][b, :n]],
-                  "subgoal_index": sg_index, "subgoals": [s.to_json() for s in subgoals],
-                  "meta_actions": {k: {"labels": v["labels"], "boundaries": v["boundaries"]}
-                                   for k, v in labels.items()},
-                  "meta_action_counts": {k: v["count"] for k, v in labels.items()},
-                  "annotations": [a.to_json() for a in ann],
-                  "goal_conditions": [int(sat[b]), int(tot[b])], "success": True}
-            if cfg.hash_frames:
-                ep["frames_sha256"] = hashes[b].hexdigest()
-            episodes.append(ep)
+            base.update(episode_id=f"{split}-{shard:05d}-{b:04d}",
+                        start_pose=[float(start[b, 0]), float(start[b, 1]),
+                                    float(np.degrees(start[b, 2]))],
+                        actions=[int(a) for a in out["actions"][b, :n]],
+                        targets=[int(c) for c in out["targets"][b, :n]],
+                        subgoal_index=[int(x) for x in out["subgoal_index"][b, :n]])
+            jobs.append((base, task, plans[b][0], [int(sat[b]), int(tot[b])],
+                         hashes[b].hexdigest() if cfg.hash_frames else None))
+        episodes = self._episode_records(jobs)
+        t4 = time.perf_counter()
+        for k, v in (("tasks", t1 - t0), ("rollout", t2 - t1), ("hash_wait", t3 - t2),
+                     ("finish", t4 - t3)):
+            self.timing[k] += v
         return episodes, failures
+
+
+def _episode_record(spec: Any, job: tuple, annotations: int, held_out: int) -> dict:
+    """The stored record of one successful expert attempt: meta-action labels of both sets,
+    the annotations (``annotations`` from the train templates, ``held_out`` from the
+    held-out ones) and the rest of ``job`` (see ``Generator.attempt``). Pure host work, so
+    it may run in a worker process."""
+    base, task, subgoals, goal_conditions, frames_sha = job
+    actions, sg_index = base["actions"], base["subgoal_index"]
+    names = [ACTION_NAMES[a] for a in actions]
+    labels = {}
+    for set_name in ("paper", "lacma_code"):
+        lab = ma.label_trajectory(names, sg_index, set_name)
+        labels[set_name] = {"labels": lab.class_ids, "boundaries": lab.boundaries,
+                            "count": lab.count}
+    nav = [[nm for nm, k in zip(names, sg_index) if k == j] for j in range(len(subgoals))]
+    seed = base["reset_seed"]
+    ann = language.annotate(spec, task, subgoals, nav, seed, n=annotations)
+    if held_out:
+        ann += language.annotate(spec, task, subgoals, nav, seed + 1, n=held_out,
+                                 template_split="held_out")
+    ep = {**base, "subgoals": [s.to_json() for s in subgoals],
+          "meta_actions": {k: {"labels": v["labels"], "boundaries": v["boundaries"]}
+                           for k, v in labels.items()},
+          "meta_action_counts": {k: v["count"] for k, v in labels.items()},
+          "annotations": [a.to_json() for a in ann],
+          "goal_conditions": goal_conditions, "success": True}
+    if frames_sha is not None:
+        ep["frames_sha256"] = frames_sha
+    return ep
+
+
+_WORKER: dict = {}  # in a worker process: the scene specs and annotation counts
+
+
+def _init_worker(specs: dict, annotations: int, held_out: int) -> None:
+    _WORKER.update(specs=specs, annotations=annotations, held_out=held_out)
+
+
+def _worker_records(jobs: list[tuple]) -> list[dict]:
+    w = _WORKER
+    return [_episode_record(w["specs"][job[1].scene], job, w["annotations"], w["held_out"])
+            for job in jobs]
 
 
 def _hash_frames(hashes, rgb, live) -> None:
@@ -230,14 +298,30 @@ def replay(gen: Generator, episode: dict) -> tuple[Any, str]:
     return state, h.hexdigest()
 
 
-def generate(cfg: GenConfig, out: str | pathlib.Path, progress: bool = True) -> dict:
-    """Builds (or resumes) the dataset at ``out``; returns per-split counts and failures."""
-    from tqdm import tqdm
+def default_workers(batch: int) -> int:
+    """Worker processes for the host part of a shard: none for small batches (the spawn
+    costs more than it saves), else one per core but one, at most 8."""
+    return 0 if batch < 64 else max(0, min(8, (os.cpu_count() or 1) - 1))
 
+
+def generate(cfg: GenConfig, out: str | pathlib.Path, progress: bool = True,
+             workers: int | None = None) -> dict:
+    """Builds (or resumes) the dataset at ``out``; returns per-split counts, failures and
+    seconds per phase. ``workers``: see ``Generator`` (default ``default_workers``)."""
     vocab = Vocab.from_grammar()
     store = EpisodeStore.create(out, dataclasses.asdict(cfg), vocab_fingerprint=vocab.fingerprint)
     atomic_write_text(pathlib.Path(out) / "vocab.json", json.dumps(vocab.to_json()))
-    gen = Generator(cfg)
+    gen = Generator(cfg, default_workers(cfg.batch) if workers is None else workers)
+    try:
+        return _generate_splits(gen, store, out, progress)
+    finally:
+        gen.close()
+
+
+def _generate_splits(gen: Generator, store: EpisodeStore, out, progress: bool) -> dict:
+    from tqdm import tqdm
+
+    cfg = gen.cfg
     fail_path = pathlib.Path(out) / "failures.jsonl"
     summary = {}
     for split in SPLITS:
@@ -246,11 +330,12 @@ def generate(cfg: GenConfig, out: str | pathlib.Path, progress: bool = True) -> 
             continue
         have = sum(s["episodes"] for s in store.shards(split)
                    if store.has_shard(split, s["index"])) if split in store.splits() else 0
-        attempts = fails = 0
+        attempts = fails = made = 0
         bar = tqdm(total=want, initial=min(have, want), desc=split, disable=not progress,
                    unit="ep")
         shard = 0
         t0 = time.time()
+        timing0 = dict(gen.timing)
         while have < want:
             if store.has_shard(split, shard):
                 shard += 1
@@ -263,12 +348,16 @@ def generate(cfg: GenConfig, out: str | pathlib.Path, progress: bool = True) -> 
             attempts += cfg.batch
             fails += len(failures)
             have += len(episodes)
+            made += len(episodes)
             bar.update(len(episodes))
-            bar.set_postfix(fail=fails, eps=f"{have / max(time.time() - t0, 1e-9):.1f}/s")
+            bar.set_postfix(fail=fails, eps=f"{made / max(time.time() - t0, 1e-9):.1f}/s")
             shard += 1
         bar.close()
+        wall = time.time() - t0
         summary[split] = {"episodes": have, "attempts_this_run": attempts,
-                          "failures_this_run": fails}
+                          "failures_this_run": fails, "seconds": round(wall, 2),
+                          "phase_seconds": {k: round(v - timing0.get(k, 0.0), 2)
+                                            for k, v in gen.timing.items()}}
     return summary
 
 
@@ -283,8 +372,13 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--camera", type=int, default=64, help="egocentric camera resolution")
     p.add_argument("--train", type=int, help="train episodes (overrides the preset)")
     p.add_argument("--eval", type=int, help="episodes per evaluation split (overrides)")
+    p.add_argument("--workers", type=int,
+                   help="processes for labels and annotations (default: cores - 1, at most "
+                        "8, for batches of 64 or more; 0: in this process)")
     p.add_argument("--no-progress", action="store_true")
     args = p.parse_args(argv)
+    if args.workers is not None and args.workers < 0:
+        p.error(f"--workers {args.workers}: must be >= 0")
     preset = PRESETS[args.preset]
     episodes = dict(preset["episodes"])
     if args.train is not None:
@@ -303,7 +397,7 @@ def main(argv: list[str] | None = None) -> int:
     if cfg.batch < 1:
         p.error("--batch must be >= 1")
     try:
-        summary = generate(cfg, args.out, progress=not args.no_progress)
+        summary = generate(cfg, args.out, progress=not args.no_progress, workers=args.workers)
     except StoreError as e:
         print(f"error: {e}", file=sys.stderr)
         return 2

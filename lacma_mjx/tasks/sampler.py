@@ -163,11 +163,18 @@ def seen_when_open(scene: sp.SceneSpec, e: sp.EntitySpec) -> bool:
     return ok
 
 
-def free_spots(scene: sp.SceneSpec, r: sp.EntitySpec, ignore: tuple[int, ...] = ()) -> int:
-    """Usable spots of receptacle ``r`` not taken at the start (objects in ``ignore`` leave)."""
+def free_spots(scene: sp.SceneSpec, r: sp.EntitySpec, ignore: tuple[int, ...] = (),
+               spot_ok: dict[int, np.ndarray] | None = None) -> int:
+    """Usable spots of receptacle ``r`` not taken at the start (objects in ``ignore`` leave).
+    ``spot_ok``: a per-scene memo of ``spot_valid`` (entity index -> mask), filled on use; the
+    callers resolving many tasks of one scene share one (the mask is most of the cost)."""
     used = {o.spot for o in scene.entities.values()
             if o.index >= OBJ0 and o.parent == r.index and o.index not in ignore}
-    ok = sp.spot_valid(scene, r)
+    ok = spot_ok.get(r.index) if spot_ok is not None else None
+    if ok is None:
+        ok = sp.spot_valid(scene, r)
+        if spot_ok is not None:
+            spot_ok[r.index] = ok
     return sum(1 for s in range(len(ok)) if ok[s] and s not in used)
 
 
@@ -183,14 +190,17 @@ def fits(r: sp.EntitySpec, obj_size, obj_category: str) -> bool:
     return True
 
 
-def _holders(scene, name: str, obj: sp.EntitySpec, n: int = 1, ignore=()) -> list[sp.EntitySpec]:
+def _holders(scene, name: str, obj: sp.EntitySpec, n: int = 1, ignore=(),
+             spot_ok=None) -> list[sp.EntitySpec]:
     return [r for r in _ents(scene, name)
             if r.index < OBJ0 and fits(r, obj.size, obj.category)
-            and free_spots(scene, r, ignore) >= n]
+            and free_spots(scene, r, ignore, spot_ok) >= n]
 
 
-def resolve_task(scene: sp.SceneSpec, task: TaskSpec) -> TaskSpec:
-    """The task with the instances the expert uses; ``InfeasibleTask`` says why it can't be."""
+def resolve_task(scene: sp.SceneSpec, task: TaskSpec,
+                 spot_ok: dict[int, np.ndarray] | None = None) -> TaskSpec:
+    """The task with the instances the expert uses; ``InfeasibleTask`` says why it can't be.
+    ``spot_ok``: see ``free_spots`` (one dict per scene when resolving many tasks)."""
     tt = task.task_type
     if scene.room_type not in catalog.TASK_ROOMS[tt]:
         raise InfeasibleTask(f"{tt} is not posed in {scene.room_type} scenes (ALFRED's rooms: "
@@ -239,7 +249,7 @@ def resolve_task(scene: sp.SceneSpec, task: TaskSpec) -> TaskSpec:
         if task.sliced:
             raise InfeasibleTask("sliced two-object tasks are not posed (no slices are spawned)")
         objs = pick_objects(2)
-        rs = _holders(scene, task.parent, objs[0], 2)
+        rs = _holders(scene, task.parent, objs[0], 2, spot_ok=spot_ok)
         rs = [r for r in rs if fits(r, objs[1].size, objs[1].category)]
         if not rs:
             raise InfeasibleTask(f"no {task.parent} can take two {task.object}")
@@ -269,7 +279,7 @@ def resolve_task(scene: sp.SceneSpec, task: TaskSpec) -> TaskSpec:
             raise InfeasibleTask(f"{task.object} does not fit in a {task.mrecep}")
         if not accepts(task.parent, catalog.category(task.mrecep)):
             raise InfeasibleTask(f"{task.mrecep} does not go in/on {task.parent}")
-        rs = _holders(scene, task.parent, ms[0])
+        rs = _holders(scene, task.parent, ms[0], spot_ok=spot_ok)
         if not rs:
             raise InfeasibleTask(f"no {task.parent} can take the {task.mrecep}")
         fields.update(objects=(obj.index,), mrecep_entity=ms[0].index, parent_entity=rs[0].index)
@@ -285,7 +295,7 @@ def resolve_task(scene: sp.SceneSpec, task: TaskSpec) -> TaskSpec:
                     "Fridge": cat.coolable}[app_name]
             if not flag:
                 raise InfeasibleTask(f"{task.object} cannot be {tt.split('_')[1]}ed")
-            apps = _holders(scene, app_name, obj)
+            apps = _holders(scene, app_name, obj, spot_ok=spot_ok)
             if app_name == "SinkBasin":
                 apps = [a for a in apps if _faucet(scene, a) is not None]
             if not apps:
@@ -293,7 +303,7 @@ def resolve_task(scene: sp.SceneSpec, task: TaskSpec) -> TaskSpec:
             if app_name == "Fridge" and any(_parent_name(scene, o) == "Fridge" for o in objects):
                 raise InfeasibleTask(f"a {task.object} starts in the fridge (already cold)")
             fields.update(appliance_entity=apps[0].index)
-        rs = _holders(scene, task.parent, obj)
+        rs = _holders(scene, task.parent, obj, spot_ok=spot_ok)
         if not rs:
             raise InfeasibleTask(f"no {task.parent} can take the {task.object}")
         fields.update(objects=(obj.index,), parent_entity=rs[0].index)
@@ -306,7 +316,7 @@ def resolve_task(scene: sp.SceneSpec, task: TaskSpec) -> TaskSpec:
         drop = _parent(scene, obj)
         knife = knives[0]
         if drop is None or drop.cat.openable or not fits(drop, knife.size, knife.category) or (
-                free_spots(scene, drop, ignore=(knife.index,)) < 1):
+                free_spots(scene, drop, (knife.index,), spot_ok) < 1):
             raise InfeasibleTask(f"no room for the knife beside the {task.object}")
         fields.update(knife_entity=knife.index, knife_drop_entity=drop.index)
     return dataclasses.replace(task, scene=scene.name, **fields)
@@ -352,11 +362,11 @@ def _types(scene: sp.SceneSpec, task_type: str | None) -> list[str]:
 
 def feasible_tasks(scene: sp.SceneSpec, task_type: str | None = None) -> list[TaskSpec]:
     """Every feasible class combination of the scene (one resolved spec each)."""
-    out = []
+    out, spot_ok = [], {}
     for tt in _types(scene, task_type):
         for t in _class_combos(scene, tt):
             try:
-                out.append(resolve_task(scene, t))
+                out.append(resolve_task(scene, t, spot_ok))
             except InfeasibleTask:
                 pass
     return out
@@ -364,7 +374,7 @@ def feasible_tasks(scene: sp.SceneSpec, task_type: str | None = None) -> list[Ta
 
 def feasible_by_type(scene: sp.SceneSpec) -> dict[str, list[TaskSpec]]:
     """``feasible_tasks`` of every task type of the room, computed once (it resolves every
-    class combination, tens of milliseconds per scene: callers sampling many tasks keep it)."""
+    class combination, about 0.1 s per scene: callers sampling many tasks keep it)."""
     return {tt: feasible_tasks(scene, tt) for tt in _types(scene, None)}
 
 
