@@ -299,9 +299,10 @@ def replay(gen: Generator, episode: dict) -> tuple[Any, str]:
 
 
 def default_workers(batch: int) -> int:
-    """Worker processes for the host part of a shard: none for small batches (the spawn
-    costs more than it saves), else one per core but one, at most 8."""
-    return 0 if batch < 64 else max(0, min(8, (os.cpu_count() or 1) - 1))
+    """Worker processes for the host part of a shard: none for small batches (spawning one
+    imports jax and mujoco, about 8 s on a 2-core CPU, while 64 episodes take 0.3 s in
+    process), else one per core but one, at most 8."""
+    return 0 if batch < 256 else max(0, min(8, (os.cpu_count() or 1) - 1))
 
 
 def generate(cfg: GenConfig, out: str | pathlib.Path, progress: bool = True,
@@ -374,7 +375,7 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--eval", type=int, help="episodes per evaluation split (overrides)")
     p.add_argument("--workers", type=int,
                    help="processes for labels and annotations (default: cores - 1, at most "
-                        "8, for batches of 64 or more; 0: in this process)")
+                        "8, for batches of 256 or more; 0: in this process)")
     p.add_argument("--no-progress", action="store_true")
     args = p.parse_args(argv)
     if args.workers is not None and args.workers < 0:
