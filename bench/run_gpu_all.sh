@@ -7,6 +7,7 @@
 # bench_log.txt, bench_train.{json,md}, bench_train_log.txt (QUICK: also bench_eval.*).
 #
 # PENDING=1 (about 8 minutes): the gpu-preset train step, then the env table up to batch 8192.
+# ONECALL=1 (at most 9.5 minutes): env table (2 batches), train step, then generation.
 #
 # SHORT=1 (for a nearly spent device budget, about 6 minutes): the same three, most wanted
 # first -- the 821-episode evaluation, then the gpu-preset train step, then a two-batch env
@@ -16,6 +17,22 @@ cd "$(dirname "${BASH_SOURCE[0]}")/.."
 OUT="${OUT:-./bench_out}"
 mkdir -p "$OUT"
 export OUT
+if [ -n "${ONECALL:-}" ]; then
+  # ONECALL=1 (at most 9.5 minutes): the three unmeasured figures in one call, each cut to
+  # its own limit so a slow one cannot eat the others: a two-batch env table, the gpu-preset
+  # train step, then ALFRED-size generation (its rate survives a cut: see run_gpu_gen.sh).
+  BATCHES=1024,4096 TABLE_BUDGET_S=80 HARD_LIMIT_S=130 PROFILE_BATCH=4096 bash bench/run_gpu.sh
+  env_rc=$?
+  source bench/gpu_setup.sh
+  timeout -k 10 130 python3 bench/bench_train.py --presets gpu --steps 5 --out "$OUT" 2>&1 \
+    | tee "$OUT/bench_train_log.txt"
+  train_rc=${PIPESTATUS[0]}
+  GEN_LIMIT_S="${GEN_LIMIT_S:-250}" bash bench/run_gpu_gen.sh
+  gen_rc=$?
+  echo "== env bench exit $env_rc, train bench exit $train_rc, generation exit $gen_rc"
+  [ "$env_rc" -eq 0 ] && [ "$train_rc" -eq 0 ] && [ "$gen_rc" -eq 0 ]
+  exit
+fi
 if [ -n "${PENDING:-}" ]; then
   # PENDING=1 (about 8 minutes): the two figures still unmeasured after the evaluation landed,
   # the gpu-preset train step (its compile alone passed 50 s) and then the env table.
