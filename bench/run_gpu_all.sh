@@ -21,10 +21,14 @@ if [ -n "${ONECALL:-}" ]; then
   # ONECALL=1 (at most 9.5 minutes): the three unmeasured figures in one call, each cut to
   # its own limit so a slow one cannot eat the others: a two-batch env table, the gpu-preset
   # train step, then ALFRED-size generation (its rate survives a cut: see run_gpu_gen.sh).
-  BATCHES=1024,4096 TABLE_BUDGET_S=80 HARD_LIMIT_S=130 PROFILE_BATCH=4096 bash bench/run_gpu.sh
+  # (limits: ENV_LIMIT_S, TRAIN_LIMIT_S, GEN_LIMIT_S, in seconds)
+  env_s="${ENV_LIMIT_S:-130}"
+  BATCHES=1024,4096 TABLE_BUDGET_S=$(( env_s * 6 / 10 )) HARD_LIMIT_S="$env_s" \
+    PROFILE_BATCH=4096 bash bench/run_gpu.sh
   env_rc=$?
   source bench/gpu_setup.sh
-  timeout -k 10 130 python3 bench/bench_train.py --presets gpu --steps 5 --out "$OUT" 2>&1 \
+  timeout -k 10 "${TRAIN_LIMIT_S:-130}" python3 bench/bench_train.py --presets gpu --steps 5 \
+    --out "$OUT" 2>&1 \
     | tee "$OUT/bench_train_log.txt"
   train_rc=${PIPESTATUS[0]}
   GEN_LIMIT_S="${GEN_LIMIT_S:-250}" bash bench/run_gpu_gen.sh
