@@ -21,9 +21,9 @@ import collections
 import dataclasses
 import hashlib
 import json
-import pathlib
 import multiprocessing
 import os
+import pathlib
 import sys
 import time
 from concurrent.futures import ProcessPoolExecutor, ThreadPoolExecutor
@@ -194,14 +194,17 @@ class Generator:
         hashes = [hashlib.sha256() for _ in tasks]
         # Frames are hashed by one worker thread in step order while the device runs the
         # next step (hashlib and the device-to-host copy release the GIL).
+        hashed = []
         with ThreadPoolExecutor(max_workers=1) as hasher:
             def on_step(t, s, live):
-                hasher.submit(_hash_frames, hashes, s.obs["rgb"], live)
+                hashed.append(hasher.submit(_hash_frames, hashes, s.obs["rgb"], live))
 
             if cfg.hash_frames:
                 on_step(-1, state, np.ones(len(tasks), bool))
             out = self.expert.rollout(state, prog, on_step=on_step if cfg.hash_frames else None)
             t2 = time.perf_counter()
+        for f in hashed:
+            f.result()  # a failed hash raises here rather than storing a wrong sha256
         t3 = time.perf_counter()
         sat, tot = (np.asarray(x) for x in self._goals(goals.TaskArrays.stack(tasks),
                                                         out["env_state"].pipeline_state.world))

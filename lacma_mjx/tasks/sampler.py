@@ -360,9 +360,11 @@ def _types(scene: sp.SceneSpec, task_type: str | None) -> list[str]:
                                           if scene.room_type in catalog.TASK_ROOMS[t]]
 
 
-def feasible_tasks(scene: sp.SceneSpec, task_type: str | None = None) -> list[TaskSpec]:
-    """Every feasible class combination of the scene (one resolved spec each)."""
-    out, spot_ok = [], {}
+def feasible_tasks(scene: sp.SceneSpec, task_type: str | None = None,
+                   spot_ok: dict[int, np.ndarray] | None = None) -> list[TaskSpec]:
+    """Every feasible class combination of the scene (one resolved spec each); ``spot_ok``:
+    see ``free_spots``."""
+    out, spot_ok = [], {} if spot_ok is None else spot_ok
     for tt in _types(scene, task_type):
         for t in _class_combos(scene, tt):
             try:
@@ -375,7 +377,8 @@ def feasible_tasks(scene: sp.SceneSpec, task_type: str | None = None) -> list[Ta
 def feasible_by_type(scene: sp.SceneSpec) -> dict[str, list[TaskSpec]]:
     """``feasible_tasks`` of every task type of the room, computed once (it resolves every
     class combination, about 0.1 s per scene: callers sampling many tasks keep it)."""
-    return {tt: feasible_tasks(scene, tt) for tt in _types(scene, None)}
+    spot_ok: dict[int, np.ndarray] = {}
+    return {tt: feasible_tasks(scene, tt, spot_ok) for tt in _types(scene, None)}
 
 
 def sample_task(scene: sp.SceneSpec, rng: np.random.Generator,
