@@ -17,6 +17,16 @@ cd "$(dirname "${BASH_SOURCE[0]}")/.."
 OUT="${OUT:-./bench_out}"
 mkdir -p "$OUT"
 export OUT
+
+# The imitation train step (bench/bench_train.py) cut at $1 seconds: presets $2, $3 timed
+# steps; sets train_rc. (gpu_setup.sh installs the wheels once per machine.)
+train_bench() {
+  source bench/gpu_setup.sh
+  timeout -k 10 "$1" python3 bench/bench_train.py --presets "$2" --steps "$3" --out "$OUT" \
+    2>&1 | tee "$OUT/bench_train_log.txt"
+  train_rc=${PIPESTATUS[0]}
+}
+
 if [ -n "${ONECALL:-}" ]; then
   # ONECALL=1 (at most 9.5 minutes): the three unmeasured figures in one call, each cut to
   # its own limit so a slow one cannot eat the others: a two-batch env table, the gpu-preset
@@ -26,11 +36,7 @@ if [ -n "${ONECALL:-}" ]; then
   BATCHES=1024,4096 TABLE_BUDGET_S=$(( env_s * 6 / 10 )) HARD_LIMIT_S="$env_s" \
     PROFILE_BATCH=4096 bash bench/run_gpu.sh
   env_rc=$?
-  source bench/gpu_setup.sh
-  timeout -k 10 "${TRAIN_LIMIT_S:-130}" python3 bench/bench_train.py --presets gpu --steps 5 \
-    --out "$OUT" 2>&1 \
-    | tee "$OUT/bench_train_log.txt"
-  train_rc=${PIPESTATUS[0]}
+  train_bench "${TRAIN_LIMIT_S:-130}" gpu 5
   GEN_LIMIT_S="${GEN_LIMIT_S:-250}" bash bench/run_gpu_gen.sh
   gen_rc=$?
   echo "== env bench exit $env_rc, train bench exit $train_rc, generation exit $gen_rc"
@@ -40,10 +46,7 @@ fi
 if [ -n "${PENDING:-}" ]; then
   # PENDING=1 (about 8 minutes): the two figures still unmeasured after the evaluation landed,
   # the gpu-preset train step (its compile alone passed 50 s) and then the env table.
-  source bench/gpu_setup.sh
-  timeout -k 10 "${TRAIN_LIMIT_S:-200}" python3 bench/bench_train.py --presets gpu --steps 10 \
-    --out "$OUT" 2>&1 | tee "$OUT/bench_train_log.txt"
-  train_rc=${PIPESTATUS[0]}
+  train_bench "${TRAIN_LIMIT_S:-200}" gpu 10
   BATCHES=1024,4096,8192 TABLE_BUDGET_S=150 HARD_LIMIT_S=230 PROFILE_BATCH=4096 \
     bash bench/run_gpu.sh
   env_rc=$?
@@ -54,10 +57,7 @@ fi
 if [ -n "${SHORT:-}" ]; then
   SKIP_GEN=1 EVAL_LIMIT_S=170 SPAN_STEPS=0 bash bench/run_gpu_eval.sh
   eval_rc=$?
-  source bench/gpu_setup.sh
-  timeout -k 10 80 python3 bench/bench_train.py --presets gpu --steps 5 --out "$OUT" 2>&1 \
-    | tee "$OUT/bench_train_log.txt"
-  train_rc=${PIPESTATUS[0]}
+  train_bench 80 gpu 5
   BATCHES=1024,4096 TABLE_BUDGET_S=60 HARD_LIMIT_S=90 PROFILE_BATCH=1024 bash bench/run_gpu.sh
   env_rc=$?
   echo "== eval bench exit $eval_rc, train bench exit $train_rc, env bench exit $env_rc"
@@ -68,16 +68,12 @@ if [ -n "${QUICK:-}" ]; then
   BATCHES=1024,4096,8192 TABLE_BUDGET_S=110 HARD_LIMIT_S=170 PROFILE_BATCH=4096 \
     bash bench/run_gpu.sh
   env_rc=$?
-  presets=gpu steps=10 train_limit=100
+  train_bench 100 gpu 10
 else
   TABLE_BUDGET_S="${TABLE_BUDGET_S:-240}" HARD_LIMIT_S="${HARD_LIMIT_S:-320}" bash bench/run_gpu.sh
   env_rc=$?
-  presets=cpu,gpu steps=20 train_limit=150
+  train_bench 150 cpu,gpu 20
 fi
-source bench/gpu_setup.sh
-timeout -k 10 "$train_limit" python3 bench/bench_train.py --presets "$presets" --steps "$steps" \
-  --out "$OUT" 2>&1 | tee "$OUT/bench_train_log.txt"
-train_rc=${PIPESTATUS[0]}
 eval_rc=0
 if [ -n "${QUICK:-}" ]; then
   SKIP_GEN=1 EVAL_LIMIT_S=190 SPAN_STEPS=0 bash bench/run_gpu_eval.sh
