@@ -145,8 +145,7 @@ class Generator:
     def _episode_records(self, jobs: list[tuple]) -> list[dict]:
         cfg = self.cfg
         if self.workers <= 1 or len(jobs) < 2 * self.workers:
-            return [_episode_record(self.specs[job[1].scene], job, cfg.annotations,
-                                    cfg.held_out_annotations) for job in jobs]
+            return _records(self.specs, cfg.annotations, cfg.held_out_annotations, jobs)
         if self._pool is None:
             self._pool = ProcessPoolExecutor(
                 self.workers, mp_context=multiprocessing.get_context("spawn"),
@@ -275,10 +274,12 @@ def _init_worker(specs: dict, annotations: int, held_out: int) -> None:
     _WORKER.update(specs=specs, annotations=annotations, held_out=held_out)
 
 
+def _records(specs: dict, annotations: int, held_out: int, jobs: list[tuple]) -> list[dict]:
+    return [_episode_record(specs[job[1].scene], job, annotations, held_out) for job in jobs]
+
+
 def _worker_records(jobs: list[tuple]) -> list[dict]:
-    w = _WORKER
-    return [_episode_record(w["specs"][job[1].scene], job, w["annotations"], w["held_out"])
-            for job in jobs]
+    return _records(_WORKER["specs"], _WORKER["annotations"], _WORKER["held_out"], jobs)
 
 
 def _hash_frames(hashes, rgb, live) -> None:
