@@ -376,7 +376,8 @@ def feasible_tasks(scene: sp.SceneSpec, task_type: str | None = None,
 
 def feasible_by_type(scene: sp.SceneSpec) -> dict[str, list[TaskSpec]]:
     """``feasible_tasks`` of every task type of the room, computed once (it resolves every
-    class combination, about 0.1 s per scene: callers sampling many tasks keep it)."""
+    class combination, about 50 ms per scene on the dev CPU: callers sampling many tasks keep
+    it)."""
     spot_ok: dict[int, np.ndarray] = {}
     return {tt: feasible_tasks(scene, tt, spot_ok) for tt in _types(scene, None)}
 
