@@ -7,6 +7,7 @@ store serve every test here, so nothing compiles twice.
 from __future__ import annotations
 
 import json
+import os
 import shutil
 
 import pytest
@@ -210,10 +211,29 @@ def test_episode_records_rebuild_identically_in_worker_processes(dataset, gen):
     assert gen.workers == 0
     assert gen._episode_records(jobs) == stored
     gen.workers = 2
+    before = os.environ.get("JAX_PLATFORMS")
     try:
         assert gen._episode_records(jobs) == stored  # 4 jobs >= 2 x 2 workers: the pool runs
         assert gen._pool is not None
+        # the workers run jax on the CPU (on a GPU machine they would fight this process for
+        # the GPU's memory); this process's environment is as it was
+        assert gen._pool.submit(os.getenv, "JAX_PLATFORMS").result() == "cpu"
+        assert os.environ.get("JAX_PLATFORMS") == before
     finally:
         gen.close()
         gen.workers = 0
     assert gen._pool is None
+
+
+@pytest.mark.parametrize("before", [None, "cuda"])
+def test_cpu_only_children_sets_then_restores_jax_platforms(monkeypatch, before):
+    if before is None:
+        monkeypatch.delenv("JAX_PLATFORMS", raising=False)
+    else:
+        monkeypatch.setenv("JAX_PLATFORMS", before)
+    with gen_mod.cpu_only_children():
+        assert os.environ["JAX_PLATFORMS"] == "cpu"
+    assert os.environ.get("JAX_PLATFORMS") == before
+    with pytest.raises(RuntimeError), gen_mod.cpu_only_children():
+        raise RuntimeError("a failing submit still restores the environment")
+    assert os.environ.get("JAX_PLATFORMS") == before

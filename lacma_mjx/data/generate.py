@@ -18,6 +18,7 @@ from __future__ import annotations
 
 import argparse
 import collections
+import contextlib
 import dataclasses
 import hashlib
 import json
@@ -27,7 +28,7 @@ import pathlib
 import sys
 import time
 from concurrent.futures import ProcessPoolExecutor, ThreadPoolExecutor
-from typing import Any
+from typing import Any, Iterator
 
 import jax
 import jax.numpy as jnp
@@ -153,7 +154,9 @@ class Generator:
                 initargs=(self.specs, cfg.annotations, cfg.held_out_annotations))
         step = -(-len(jobs) // (4 * self.workers))  # 4 chunks a worker evens out the load
         chunks = [jobs[i:i + step] for i in range(0, len(jobs), step)]
-        return [ep for part in self._pool.map(_worker_records, chunks) for ep in part]
+        with cpu_only_children():  # the pool spawns its workers on the first submit
+            futures = [self._pool.submit(_worker_records, chunk) for chunk in chunks]
+        return [ep for future in futures for ep in future.result()]
 
     def close(self) -> None:
         """Ends the worker processes, if any."""
@@ -268,6 +271,26 @@ def _episode_record(spec: Any, job: tuple, annotations: int, held_out: int) -> d
 
 
 _WORKER: dict = {}  # in a worker process: the scene specs and annotation counts
+
+
+@contextlib.contextmanager
+def cpu_only_children() -> Iterator[None]:
+    """Processes started inside see ``JAX_PLATFORMS=cpu``; this process is unaffected.
+
+    Why: a spawned worker re-imports this module, and importing the env builds jax arrays, so
+    on a GPU machine each worker would open the GPU, where this process already holds most of
+    the memory (XLA preallocates it): the workers died with CUDA_ERROR_OUT_OF_MEMORY on an
+    H100. They only label and annotate on the host, so the CPU backend is what they need.
+    """
+    saved = os.environ.get("JAX_PLATFORMS")
+    os.environ["JAX_PLATFORMS"] = "cpu"
+    try:
+        yield
+    finally:
+        if saved is None:
+            os.environ.pop("JAX_PLATFORMS", None)
+        else:
+            os.environ["JAX_PLATFORMS"] = saved
 
 
 def _init_worker(specs: dict, annotations: int, held_out: int) -> None:
