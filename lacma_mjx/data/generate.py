@@ -275,7 +275,8 @@ _WORKER: dict = {}  # in a worker process: the scene specs and annotation counts
 
 @contextlib.contextmanager
 def cpu_only_children() -> Iterator[None]:
-    """Processes started inside see ``JAX_PLATFORMS=cpu``; this process is unaffected.
+    """Processes started inside see ``JAX_PLATFORMS=cpu``; this process keeps the backend it
+    has already initialised (the rollout ran before any worker starts).
 
     Why: a spawned worker re-imports this module, and importing the env builds jax arrays, so
     on a GPU machine each worker would open the GPU, where this process already holds most of
