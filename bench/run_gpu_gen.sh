@@ -7,13 +7,26 @@
 #
 #   run(command="export OUT; bash bench/run_gpu_gen.sh", carry=[".whl"])
 #
-# Results under $OUT: gen_log.txt, gen_summary.json (the generator's summary, manifest).
+# Results under $OUT: gen_log.txt, gen_manifest.json.
+#
+# WARM=1: first a one-shard run (gen_cold_log.txt) that compiles into the generator's
+# persistent compilation cache (~/.cache/lacma_mjx/jax), then the full run, which loads the
+# compiled programs from it: the time of a second run on the same machine.
 set -uo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 OUT="${OUT:-./bench_out}"
 mkdir -p "$OUT"
 source bench/gpu_setup.sh
 nvidia-smi --query-gpu=name,memory.total --format=csv || true
+if [ -n "${WARM:-}" ]; then
+  rm -rf /tmp/gen_gpu_cold
+  t0=$(date +%s)
+  timeout -k 10 "${COLD_LIMIT_S:-240}" python3 -m lacma_mjx.data.generate --preset alfred \
+    --train $(( ${GEN_BATCH:-1024} * 9 / 10 )) --eval 0 --batch "${GEN_BATCH:-1024}" --camera 64 \
+    --out /tmp/gen_gpu_cold 2>&1 | tee "$OUT/gen_cold_log.txt"
+  echo "== cold one-shard run exit ${PIPESTATUS[0]} after $(( $(date +%s) - t0 ))s" \
+    | tee -a "$OUT/gen_cold_log.txt"
+fi
 rm -rf /tmp/gen_gpu
 t0=$(date +%s)
 timeout -k 10 "${GEN_LIMIT_S:-540}" python3 -m lacma_mjx.data.generate --preset alfred \

@@ -63,3 +63,14 @@ def config_diff(old: object, new: object, *, old_name: str = "had", new_name: st
             out += config_diff(x, y, old_name=old_name, new_name=new_name, prefix=f"{prefix}{i}.")
         return out
     return [] if old == new else [f"{prefix[:-1]}: {old_name} {old!r}, {new_name} {new!r}"]
+
+
+def enable_compile_cache(path: str) -> None:
+    """Persists compiled programs across processes under ``path`` ('' : off; a cache already
+    configured is kept): compiling is most of a short CPU run, and about 80 s of a GPU
+    generation run. (jax keys entries by program and backend, so a stale one is never used.)"""
+    import jax
+
+    if path and not jax.config.jax_compilation_cache_dir:
+        jax.config.update("jax_compilation_cache_dir", str(pathlib.Path(path).expanduser()))
+        jax.config.update("jax_persistent_cache_min_compile_time_secs", 1.0)

@@ -237,3 +237,66 @@ def test_cpu_only_children_sets_then_restores_jax_platforms(monkeypatch, before)
     with pytest.raises(RuntimeError), gen_mod.cpu_only_children():
         raise RuntimeError("a failing submit still restores the environment")
     assert os.environ.get("JAX_PLATFORMS") == before
+
+
+def test_frame_hasher_gives_each_env_the_sha256_of_its_live_frames_in_order():
+    """Sliced over threads, each env's digest is still the sha256 of its own frames of the
+    steps it was live in, in step order (hand-computed sequentially here)."""
+    import hashlib
+
+    import numpy as np
+
+    rng = np.random.default_rng(0)
+    frames = [rng.integers(0, 256, (5, 4, 4, 3), dtype=np.uint8) for _ in range(4)]
+    lives = [np.ones(5, bool), np.array([1, 0, 1, 1, 0], bool), np.array([1, 0, 0, 1, 0], bool),
+             np.zeros(5, bool)]
+    with gen_mod.FrameHasher(5, threads=2) as hasher:
+        for f, live in zip(frames, lives):
+            hasher.add(f, live)
+    want = []
+    for b in range(5):
+        h = hashlib.sha256()
+        for f, live in zip(frames, lives):
+            if live[b]:
+                h.update(f[b].tobytes())
+        want.append(h.hexdigest())
+    assert hasher.hexdigests() == want
+    assert len(set(want)) == 5
+
+
+def test_frame_hasher_reraises_a_failed_hash():
+    import numpy as np
+
+    with pytest.raises(IndexError), gen_mod.FrameHasher(3, threads=3) as hasher:
+        hasher.add(np.zeros((2, 4, 4, 3), np.uint8), np.ones(3, bool))  # one env short
+
+
+def test_a_failed_shard_keeps_the_earlier_ones_and_a_rerun_resumes(tmp_path, gen,
+                                                                    monkeypatch):
+    """Shard k's host part runs beside shard k+1's rollout: when it fails, the shards already
+    finished stay stored, the error reaches the caller, and a rerun completes the split."""
+    import dataclasses
+
+    cfg = dataclasses.replace(CFG, episodes={"train": 2 * CFG.batch, "valid_seen": 0,
+                                             "valid_unseen": 0, "test_unseen": 0})
+    monkeypatch.setattr(gen_mod, "Generator", lambda cfg, workers=0: gen)
+    monkeypatch.setattr(gen, "cfg", cfg)  # the session generator, asked for two shards
+    finish = gen.finish
+
+    def failing_finish(r):
+        if r.shard == 1:
+            raise RuntimeError("labelling shard 1 failed")
+        return finish(r)
+
+    out = tmp_path / "store"
+    monkeypatch.setattr(gen, "finish", failing_finish)
+    with pytest.raises(RuntimeError, match="shard 1"):
+        gen_mod.generate(cfg, out, progress=False)
+    store = EpisodeStore.open(out)
+    assert store.has_shard("train", 0) and not store.has_shard("train", 1)
+    first = (out / "train" / "shard_00000.jsonl.gz").read_bytes()
+    monkeypatch.setattr(gen, "finish", finish)
+    summary = gen_mod.generate(cfg, out, progress=False)
+    assert summary["train"]["episodes"] == 2 * CFG.batch
+    assert (out / "train" / "shard_00000.jsonl.gz").read_bytes() == first
+    assert len(EpisodeStore.open(out).load_split("train")) == 2 * CFG.batch

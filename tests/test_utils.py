@@ -41,3 +41,18 @@ def test_config_diff_names_every_differing_leaf():
         "lr: run has 0.001, now 0.5", "model.heads.1: run has 2, now 3"]
     assert config_diff(old, old) == []
     assert config_diff({"a": [1, 2]}, {"a": [1]}) == ["a: had [1, 2], now [1]"]
+
+
+def test_enable_compile_cache_keeps_a_configured_cache(tmp_path):
+    """A cache already configured (here the suite's own, conftest.py) is not redirected, and
+    '' changes nothing."""
+    import jax
+
+    from lacma_mjx.utils import enable_compile_cache
+
+    before = jax.config.jax_compilation_cache_dir
+    assert before
+    enable_compile_cache(str(tmp_path / "other"))
+    enable_compile_cache("")
+    assert jax.config.jax_compilation_cache_dir == before
+    assert not (tmp_path / "other").exists()

@@ -48,12 +48,12 @@ from lacma_mjx.model.config import ModelConfig
 from lacma_mjx.model.losses import LossWeights, compute_losses, metric_counts
 from lacma_mjx.model.seg_pretrain import TRUNK_FIELDS, trunk_of
 from lacma_mjx.model.transformer import TRUNK_PARAMS, LacmaModel
-from lacma_mjx.utils import atomic_write_text
+from lacma_mjx.utils import atomic_write_text, enable_compile_cache
 from train.checkpoints import (RunCheckpoints, check_same_shapes, export_model,
                                load_model, load_vision, tree_shapes)
 from train.configs import ConfigError, StageConfig, TrainConfig, make_config
 from train.runs import (Diverged, Interrupted, InterruptFlag, RunError, RunLogger,
-                        check_run_dir, enable_compile_cache, parse_sets, run_job,
+                        check_run_dir, parse_sets, run_job,
                         trainer_parser)
 
 DEFAULT_OUT = "runs/imitate"

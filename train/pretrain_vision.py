@@ -40,12 +40,12 @@ from lacma_mjx.data.frames import FrameCache, ensure_frames
 from lacma_mjx.model import seg_pretrain
 from lacma_mjx.model.config import ModelConfig, model_preset
 from lacma_mjx.scenes.catalog import NUM_CLASSES
-from lacma_mjx.utils import atomic_write_bytes, atomic_write_text
+from lacma_mjx.utils import atomic_write_bytes, atomic_write_text, enable_compile_cache
 from train.checkpoints import RunCheckpoints, export_vision
 from train.configs import ConfigError, model_override, parse_like, replace_model
 from train.imitate import prepare_data
 from train.runs import (Diverged, Interrupted, InterruptFlag, RunError, RunLogger,
-                        check_run_dir, enable_compile_cache, parse_sets, run_job,
+                        check_run_dir, parse_sets, run_job,
                         trainer_parser)
 
 DEFAULT_OUT = "runs/vision"

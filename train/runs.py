@@ -16,8 +16,6 @@ import sys
 from collections.abc import Callable
 from typing import Any
 
-import jax
-
 from lacma_mjx.utils import config_diff
 
 
@@ -157,8 +155,3 @@ def parse_sets(items: list[str], p: argparse.ArgumentParser) -> dict[str, str]:
     return out
 
 
-def enable_compile_cache(path: str) -> None:
-    """Persists compiled programs across processes (compiling is most of a short CPU run)."""
-    if path and not jax.config.jax_compilation_cache_dir:
-        jax.config.update("jax_compilation_cache_dir", str(pathlib.Path(path).expanduser()))
-        jax.config.update("jax_persistent_cache_min_compile_time_secs", 1.0)

@@ -45,7 +45,7 @@ from lacma_mjx.tasks import goals, language, sampler
 from lacma_mjx.tasks import plan as planning
 from lacma_mjx.tasks.expert import ERROR_NAMES, Expert, Program
 from lacma_mjx.tasks.spec import InfeasibleTask, TaskSpec
-from lacma_mjx.utils import atomic_write_text
+from lacma_mjx.utils import atomic_write_text, enable_compile_cache
 
 SPLITS = ("train", "valid_seen", "valid_unseen", "test_unseen")
 SCENE_SPLIT = {"train": "train", "valid_seen": "train", "valid_unseen": "valid_unseen",
@@ -165,11 +165,15 @@ class Generator:
             self._pool = None
 
     def attempt(self, split: str, shard: int) -> tuple[list[dict], list[dict]]:
-        """One shard: ``batch`` expert attempts; returns (episodes, failures). The seconds
-        spent in each phase accumulate in ``self.timing`` (tasks: sampling and planning on
-        the host; rollout: the batched expert on the device; hash_wait: the part of the
-        frame hashing not hidden behind the rollout; finish: goal check, meta-action labels
-        and annotations on the host)."""
+        """One shard: ``batch`` expert attempts; returns (episodes, failures). ``start`` then
+        ``finish``; the generator runs a shard's ``finish`` beside the next one's ``start``."""
+        return self.finish(self.start(split, shard))
+
+    def start(self, split: str, shard: int) -> "ShardRollout":
+        """The device part of a shard: samples and plans its tasks on the host, runs the
+        batched expert and hashes every frame. Seconds accumulate in ``self.timing`` (tasks:
+        sampling and planning; rollout: the batched expert on the device; hash_wait: the part
+        of the frame hashing not hidden behind the rollout)."""
         cfg = self.cfg
         t0 = time.perf_counter()
         rng = np.random.default_rng(_shard_seed(cfg, split, shard))
@@ -193,21 +197,30 @@ class Generator:
         state = self._reset(jnp.asarray(scene_idx, jnp.int32), keys)
         start = np.asarray(state.pipeline_state.data.qpos[:, :3])
         prog = Program.stack([planning.ops_array(ops) for _, ops in plans])
-        hashes = [hashlib.sha256() for _ in tasks]
-        # Frames are hashed by one worker thread in step order while the device runs the
-        # next step (hashlib and the device-to-host copy release the GIL).
-        hashed = []
-        with ThreadPoolExecutor(max_workers=1) as hasher:
-            def on_step(t, s, live):
-                hashed.append(hasher.submit(_hash_frames, hashes, s.obs["rgb"], live))
+        hasher = FrameHasher(len(tasks)) if cfg.hash_frames else None
+        with contextlib.ExitStack() as stack:
+            on_step = None
+            if hasher is not None:
+                stack.enter_context(hasher)
+                hasher.add(state.obs["rgb"], np.ones(len(tasks), bool))
 
-            if cfg.hash_frames:
-                on_step(-1, state, np.ones(len(tasks), bool))
-            out = self.expert.rollout(state, prog, on_step=on_step if cfg.hash_frames else None)
+                def on_step(t, s, live):
+                    hasher.add(s.obs["rgb"], live)
+
+            out = self.expert.rollout(state, prog, on_step=on_step)
             t2 = time.perf_counter()
-        for f in hashed:
-            f.result()  # a failed hash raises here rather than storing a wrong sha256
+        t3 = time.perf_counter()  # (leaving the hasher waits for its last frames)
+        for k, v in (("tasks", t1 - t0), ("rollout", t2 - t1), ("hash_wait", t3 - t2)):
+            self.timing[k] += v
+        return ShardRollout(split, shard, tasks, plans, seeds, start, out,
+                            hasher.hexdigests() if hasher is not None else None)
+
+    def finish(self, r: "ShardRollout") -> tuple[list[dict], list[dict]]:
+        """The host part of a shard: goal check, failures with their reason, meta-action
+        labels and annotations of the episodes kept; returns (episodes, failures). Its
+        seconds accumulate in ``self.timing["finish"]``."""
         t3 = time.perf_counter()
+        out, tasks, split, shard = r.out, r.tasks, r.split, r.shard
         sat, tot = (np.asarray(x) for x in self._goals(goals.TaskArrays.stack(tasks),
                                                         out["env_state"].pipeline_state.world))
         es = out["expert"]
@@ -215,7 +228,7 @@ class Generator:
         for b, task in enumerate(tasks):
             n = int(out["length"][b])
             base = {"split": split, "scene": task.scene, "task": task.to_json(),
-                    "reset_seed": seeds[b], "shard": shard}
+                    "reset_seed": r.seeds[b], "shard": shard}
             if sat[b] != tot[b]:
                 fo = int(es.fail_op[b])
                 reason = (ERROR_NAMES[int(es.error[b])] if es.error[b] else
@@ -225,19 +238,78 @@ class Generator:
                                  int(tot[b])], "length": n})
                 continue
             base.update(episode_id=f"{split}-{shard:05d}-{b:04d}",
-                        start_pose=[float(start[b, 0]), float(start[b, 1]),
-                                    float(np.degrees(start[b, 2]))],
+                        start_pose=[float(r.start[b, 0]), float(r.start[b, 1]),
+                                    float(np.degrees(r.start[b, 2]))],
                         actions=[int(a) for a in out["actions"][b, :n]],
                         targets=[int(c) for c in out["targets"][b, :n]],
                         subgoal_index=[int(x) for x in out["subgoal_index"][b, :n]])
-            jobs.append((base, task, plans[b][0], [int(sat[b]), int(tot[b])],
-                         hashes[b].hexdigest() if cfg.hash_frames else None))
+            jobs.append((base, task, r.plans[b][0], [int(sat[b]), int(tot[b])],
+                         r.frames_sha256[b] if r.frames_sha256 is not None else None))
         episodes = self._episode_records(jobs)
-        t4 = time.perf_counter()
-        for k, v in (("tasks", t1 - t0), ("rollout", t2 - t1), ("hash_wait", t3 - t2),
-                     ("finish", t4 - t3)):
-            self.timing[k] += v
+        self.timing["finish"] += time.perf_counter() - t3
         return episodes, failures
+
+
+@dataclasses.dataclass
+class ShardRollout:
+    """What ``Generator.start`` hands to ``Generator.finish``: the shard's tasks, plans and
+    reset seeds, the agent's start poses, the rollout's arrays and the frames' sha256."""
+
+    split: str
+    shard: int
+    tasks: list
+    plans: list
+    seeds: list[int]
+    start: np.ndarray
+    out: dict
+    frames_sha256: list[str] | None
+
+
+class FrameHasher:
+    """sha256 of every env's frames in step order, on worker threads while the device runs
+    the next step (hashlib and the device-to-host copy release the GIL): one thread copies a
+    step's frames to the host, ``threads`` threads hash a slice of the envs each (one slice
+    per thread keeps each env's frames in order). At batch 1024, 64x64, one thread hashed a
+    step in about 14 ms on the development CPU; larger batches need the slices.
+
+    Use as a context manager: leaving it waits for every frame and re-raises a failed hash
+    (rather than storing a wrong sha256)."""
+
+    def __init__(self, n: int, threads: int | None = None):
+        threads = threads or max(1, min(4, (os.cpu_count() or 1) - 1))
+        self._hashes = [hashlib.sha256() for _ in range(n)]
+        step = -(-n // threads)
+        self._slices = [slice(i, min(n, i + step)) for i in range(0, n, step)]
+        self._copier = ThreadPoolExecutor(max_workers=1)
+        self._workers = [ThreadPoolExecutor(max_workers=1) for _ in self._slices]
+        self._futures: list = []
+
+    def add(self, rgb: Any, live: np.ndarray) -> None:
+        """Queues one step's frames ``rgb`` [n, H, W, 3] (a device array) of the envs
+        ``live`` [n]."""
+        frames = self._copier.submit(np.asarray, rgb)
+        self._futures += [w.submit(self._hash, frames, live, sl)
+                          for w, sl in zip(self._workers, self._slices)]
+        # drop finished hashes (``result`` re-raises a failed one here already)
+        self._futures = [f for f in self._futures if not f.done() or f.result() is not None]
+
+    def _hash(self, frames, live, sl: slice) -> None:
+        arr = frames.result()
+        for b in range(sl.start, sl.stop):
+            if live[b]:
+                self._hashes[b].update(arr[b].tobytes())
+
+    def hexdigests(self) -> list[str]:
+        return [h.hexdigest() for h in self._hashes]
+
+    def __enter__(self) -> "FrameHasher":
+        return self
+
+    def __exit__(self, *exc) -> None:
+        for f in self._futures:
+            f.result()
+        for w in (self._copier, *self._workers):
+            w.shutdown()
 
 
 def _episode_record(spec: Any, job: tuple, annotations: int, held_out: int) -> dict:
@@ -306,13 +378,6 @@ def _worker_records(jobs: list[tuple]) -> list[dict]:
     return _records(_WORKER["specs"], _WORKER["annotations"], _WORKER["held_out"], jobs)
 
 
-def _hash_frames(hashes, rgb, live) -> None:
-    frames = np.asarray(rgb)
-    for b, h in enumerate(hashes):
-        if live[b]:
-            h.update(frames[b].tobytes())
-
-
 def replay(gen: Generator, episode: dict) -> tuple[Any, str]:
     """Re-runs a stored episode's actions in the env; returns (final state, frames sha256)."""
     scene = gen.names.index(episode["scene"])
@@ -348,6 +413,10 @@ def generate(cfg: GenConfig, out: str | pathlib.Path, progress: bool = True,
 
 
 def _generate_splits(gen: Generator, store: EpisodeStore, out, progress: bool) -> dict:
+    """Shards in order, two at a time: shard k's ``finish`` (labels, annotations, the store
+    write) runs on a thread beside shard k+1's rollout, which the device runs meanwhile. A new
+    shard starts only while the stored episodes plus a full batch for the shard in flight fall
+    short of the split's count, so at most the last shard is partly kept."""
     from tqdm import tqdm
 
     cfg = gen.cfg
@@ -359,32 +428,56 @@ def _generate_splits(gen: Generator, store: EpisodeStore, out, progress: bool) -
             continue
         have = sum(s["episodes"] for s in store.shards(split)
                    if store.has_shard(split, s["index"])) if split in store.splits() else 0
-        attempts = fails = made = 0
+        count = {"have": have, "attempts": 0, "fails": 0, "made": 0, "ticks": 0,
+                 "env_steps": 0}
         bar = tqdm(total=want, initial=min(have, want), desc=split, disable=not progress,
                    unit="ep")
-        shard = 0
         t0 = time.time()
         timing0 = dict(gen.timing)
-        while have < want:
-            if store.has_shard(split, shard):
-                shard += 1
-                continue
-            episodes, failures = gen.attempt(split, shard)
-            episodes = episodes[: want - have]
-            store.write_shard(split, shard, episodes)
+
+        def finish_and_store(r: ShardRollout) -> None:
+            episodes, failures = gen.finish(r)
+            episodes = episodes[: want - count["have"]]
+            store.write_shard(r.split, r.shard, episodes)
             with open(fail_path, "a") as f:
                 f.writelines(json.dumps(fl) + "\n" for fl in failures)
-            attempts += cfg.batch
-            fails += len(failures)
-            have += len(episodes)
-            made += len(episodes)
+            count["attempts"] += cfg.batch
+            count["ticks"] += r.out["actions"].shape[1]
+            count["env_steps"] += int(r.out["length"].sum())
+            count["fails"] += len(failures)
+            count["have"] += len(episodes)
+            count["made"] += len(episodes)
             bar.update(len(episodes))
-            bar.set_postfix(fail=fails, eps=f"{made / max(time.time() - t0, 1e-9):.1f}/s")
-            shard += 1
+            bar.set_postfix(fail=count["fails"],
+                            eps=f"{count['made'] / max(time.time() - t0, 1e-9):.1f}/s")
+
+        shard = 0
+        pending = None  # the future of the shard being finished
+        with ThreadPoolExecutor(max_workers=1) as finisher:
+            while True:
+                rollout = None
+                if count["have"] + (cfg.batch if pending else 0) < want:
+                    while store.has_shard(split, shard):
+                        shard += 1
+                    rollout = gen.start(split, shard)
+                    shard += 1
+                if pending is not None:
+                    tw = time.perf_counter()
+                    pending.result()  # re-raises what failed in finish or in the write
+                    gen.timing["finish_wait"] += time.perf_counter() - tw
+                    pending = None
+                if rollout is not None:
+                    pending = finisher.submit(finish_and_store, rollout)
+                elif count["have"] >= want:
+                    break
         bar.close()
         wall = time.time() - t0
-        summary[split] = {"episodes": have, "attempts_this_run": attempts,
-                          "failures_this_run": fails, "seconds": round(wall, 2),
+        summary[split] = {"episodes": count["have"], "attempts_this_run": count["attempts"],
+                          "failures_this_run": count["fails"], "seconds": round(wall, 2),
+                          # batched steps, and the share of their env slots still acting
+                          "rollout_ticks": count["ticks"],
+                          "batch_utilisation": round(count["env_steps"] / max(
+                              1, count["ticks"] * cfg.batch), 3),
                           "phase_seconds": {k: round(v - timing0.get(k, 0.0), 2)
                                             for k, v in gen.timing.items()}}
     return summary
@@ -404,6 +497,9 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--workers", type=int,
                    help="processes for labels and annotations (default: cores - 1, at most "
                         "8, for batches of 256 or more; 0: in this process)")
+    p.add_argument("--compile-cache", default="~/.cache/lacma_mjx/jax",
+                   help="persistent jax compilation cache ('' : off); a later run on the "
+                        "machine skips most of the compile (about 80 s on an H100)")
     p.add_argument("--no-progress", action="store_true")
     args = p.parse_args(argv)
     if args.workers is not None and args.workers < 0:
@@ -425,6 +521,7 @@ def main(argv: list[str] | None = None) -> int:
                     camera=args.camera)
     if cfg.batch < 1:
         p.error("--batch must be >= 1")
+    enable_compile_cache(args.compile_cache)
     try:
         summary = generate(cfg, args.out, progress=not args.no_progress, workers=args.workers)
     except StoreError as e:

@@ -1,0 +1,118 @@
+"""Where a generation shard's device time goes (the profile behind docs/BENCHMARKS.md).
+
+Runs ``--shards`` shards of ``--batch`` expert attempts of the ALFRED preset's train split, as
+``lacma_mjx.data.generate`` does but timing every expert tick (blocked, so the numbers are the
+device's), and prints per shard: steps until the last env is done, mean / max episode length,
+the mean fraction of envs still live per step (the batch's utilisation), ticks with and without
+any navigation plan, seconds per tick of each kind; plus one bare env step (physics and
+render) at the same batch for comparison. The first shard includes compilation.
+
+  PYTHONPATH=. python bench/bench_gen.py --batch 64 --shards 2        # a CPU smoke run
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import pathlib
+import time
+
+import jax
+import jax.numpy as jnp
+import numpy as np
+
+from lacma_mjx.data import generate as G
+from lacma_mjx.tasks import plan as planning
+from lacma_mjx.tasks import sampler
+from lacma_mjx.tasks.expert import Program
+from lacma_mjx.tasks.spec import InfeasibleTask
+
+
+def shard_inputs(gen: G.Generator, shard: int):
+    """The shard's (reset state, program), drawn as ``Generator.attempt`` draws them."""
+    cfg = gen.cfg
+    rng = np.random.default_rng(G._shard_seed(cfg, "train", shard))
+    pool = gen.split_scenes["train"]
+    plans, scene_idx, seeds = [], [], []
+    while len(plans) < cfg.batch:
+        name = pool[int(rng.integers(len(pool)))]
+        if name not in gen._feasible:
+            gen._feasible[name] = sampler.feasible_by_type(gen.specs[name])
+        try:
+            task = sampler.sample_task(gen.specs[name], rng, feasible=gen._feasible[name])
+        except InfeasibleTask:
+            continue
+        plans.append(planning.plan_task(gen.specs[name], task)[1])
+        scene_idx.append(gen.names.index(name))
+        seeds.append(int(rng.integers(2**31 - 1)))
+    keys = jnp.stack([jax.random.PRNGKey(s) for s in seeds])
+    state = gen._reset(jnp.asarray(scene_idx, jnp.int32), keys)
+    return state, Program.stack([planning.ops_array(o) for o in plans])
+
+
+def profile_shard(gen: G.Generator, shard: int) -> dict:
+    state, prog = shard_inputs(gen, shard)
+    expert = gen.expert
+    es = expert.init(prog.kind.shape[0])
+    t_plan, t_free, live_frac, lengths = [], [], [], np.zeros(prog.kind.shape[0], int)
+    t0 = time.perf_counter()
+    for _ in range(gen.env.config.max_steps):
+        was_done = np.asarray(state.done) > 0
+        if was_done.all():
+            break
+        planned0 = np.asarray(es.planned)
+        ts = time.perf_counter()
+        state, es, action, _ = expert._tick(state, es, prog)
+        jax.block_until_ready(action)
+        dt = time.perf_counter() - ts
+        (t_plan if np.any(np.asarray(es.planned) != planned0) else t_free).append(dt)
+        live_frac.append(1.0 - was_done.mean())
+        lengths += ~was_done
+    wall = time.perf_counter() - t0
+    steps = len(live_frac)
+    return {"shard": shard, "seconds": round(wall, 2), "steps": steps,
+            "mean_len": round(float(lengths.mean()), 1), "max_len": int(lengths.max()),
+            "live": round(float(np.mean(live_frac)), 3),
+            "plan_ticks": len(t_plan), "free_ticks": len(t_free),
+            "ms_plan_tick": round(1e3 * float(np.median(t_plan)), 2) if t_plan else None,
+            "ms_free_tick": round(1e3 * float(np.median(t_free)), 2) if t_free else None,
+            "s_in_plan_ticks": round(float(np.sum(t_plan)), 2)}
+
+
+def bare_step_ms(gen: G.Generator, reps: int = 20) -> float:
+    state, _ = shard_inputs(gen, 0)
+    action = jnp.zeros((gen.cfg.batch, 2), jnp.int32)
+    s = gen._step(state, action)
+    jax.block_until_ready(s.obs["rgb"])
+    t0 = time.perf_counter()
+    for _ in range(reps):
+        s = gen._step(s, action)
+    jax.block_until_ready(s.obs["rgb"])
+    return 1e3 * (time.perf_counter() - t0) / reps
+
+
+def main() -> None:
+    p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    p.add_argument("--batch", type=int, default=1024)
+    p.add_argument("--shards", type=int, default=3)
+    p.add_argument("--scenes", type=int, default=0, help="scenes per split (0: all)")
+    p.add_argument("--out", help="directory for bench_gen.json")
+    a = p.parse_args()
+    gen = G.Generator(G.GenConfig(batch=a.batch, scenes_per_split=a.scenes), workers=0)
+    rows = [profile_shard(gen, k) for k in range(a.shards)]
+    step_ms = bare_step_ms(gen)
+    dev = jax.devices()[0].device_kind
+    keys = list(rows[0])
+    print(f"device {dev}, batch {a.batch}, bare env step {step_ms:.2f} ms")
+    print("| " + " | ".join(keys) + " |")
+    print("|" + "---|" * len(keys))
+    for r in rows:
+        print("| " + " | ".join(str(r[k]) for k in keys) + " |")
+    if a.out:
+        pathlib.Path(a.out).mkdir(parents=True, exist_ok=True)
+        (pathlib.Path(a.out) / "bench_gen.json").write_text(json.dumps(
+            {"device": dev, "batch": a.batch, "bare_step_ms": step_ms, "shards": rows}, indent=1))
+
+
+if __name__ == "__main__":
+    main()
