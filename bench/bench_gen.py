@@ -8,11 +8,13 @@ any navigation plan, seconds per tick of each kind; plus one bare env step (phys
 render) at the same batch for comparison. The first shard includes compilation.
 
   PYTHONPATH=. python bench/bench_gen.py --batch 64 --shards 2        # a CPU smoke run
+  PYTHONPATH=. python bench/bench_gen.py --batch 16 --scenes 8 --shards 0 --plan-parts
 """
 
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import json
 import pathlib
 import time
@@ -22,9 +24,11 @@ import jax.numpy as jnp
 import numpy as np
 
 from lacma_mjx.data import generate as G
+from lacma_mjx.sim.env import HouseEnv
+from lacma_mjx.tasks import navigation as nav
 from lacma_mjx.tasks import plan as planning
 from lacma_mjx.tasks import sampler
-from lacma_mjx.tasks.expert import Program
+from lacma_mjx.tasks.expert import Expert, Program
 from lacma_mjx.tasks.spec import InfeasibleTask
 
 
@@ -91,27 +95,59 @@ def bare_step_ms(gen: G.Generator, reps: int = 20) -> float:
     return 1e3 * (time.perf_counter() - t0) / reps
 
 
+def plan_parts(gen: G.Generator, reps: int = 3) -> dict[str, float]:
+    """ms per call of one batched navigation plan (every env of shard 0 planning its first
+    NAV op) with and without the pre-rendered candidate windows, and of the distance field
+    alone: which part of planning costs."""
+    state, prog = shard_inputs(gen, 0)
+    sim = state.pipeline_state
+    es = gen.expert.init(prog.kind.shape[0])
+
+    def ms(f, *args):
+        out = jax.block_until_ready(f(*args))  # compiles
+        t0 = time.perf_counter()
+        for _ in range(reps):
+            out = f(*args)
+        jax.block_until_ready(out)
+        return out, round(1e3 * (time.perf_counter() - t0) / reps, 2)
+
+    planned, with_render = ms(jax.jit(jax.vmap(gen.expert._plan_one)), es, prog, sim)
+    blind = Expert(HouseEnv(gen.scenes, dataclasses.replace(gen.env.config, render=False)))
+    _, without = ms(jax.jit(jax.vmap(blind._plan_one)), es, prog, sim)
+    cost = jnp.where(planned.goal, 0, nav.INF).astype(jnp.int32)
+    _, field = ms(jax.jit(jax.vmap(nav.distance_field)), gen.expert.free[sim.world.scene], cost)
+    return {"ms_plan": with_render, "ms_plan_without_prerender": without,
+            "ms_distance_field": field}
+
+
 def main() -> None:
     p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     p.add_argument("--batch", type=int, default=1024)
     p.add_argument("--shards", type=int, default=3)
     p.add_argument("--scenes", type=int, default=0, help="scenes per split (0: all)")
+    p.add_argument("--plan-parts", action="store_true",
+                   help="also time one batched plan with / without its pre-render")
     p.add_argument("--out", help="directory for bench_gen.json")
     a = p.parse_args()
     gen = G.Generator(G.GenConfig(batch=a.batch, scenes_per_split=a.scenes), workers=0)
     rows = [profile_shard(gen, k) for k in range(a.shards)]
     step_ms = bare_step_ms(gen)
     dev = jax.devices()[0].device_kind
-    keys = list(rows[0])
     print(f"device {dev}, batch {a.batch}, bare env step {step_ms:.2f} ms")
-    print("| " + " | ".join(keys) + " |")
-    print("|" + "---|" * len(keys))
-    for r in rows:
-        print("| " + " | ".join(str(r[k]) for k in keys) + " |")
+    if rows:
+        keys = list(rows[0])
+        print("| " + " | ".join(keys) + " |")
+        print("|" + "---|" * len(keys))
+        for r in rows:
+            print("| " + " | ".join(str(r[k]) for k in keys) + " |")
+    parts = plan_parts(gen) if a.plan_parts else None
+    if parts:
+        print(f"one plan of {a.batch} envs: " + ", ".join(f"{k} {v}" for k, v in parts.items()))
     if a.out:
         pathlib.Path(a.out).mkdir(parents=True, exist_ok=True)
         (pathlib.Path(a.out) / "bench_gen.json").write_text(json.dumps(
-            {"device": dev, "batch": a.batch, "bare_step_ms": step_ms, "shards": rows}, indent=1))
+            {"device": dev, "batch": a.batch, "bare_step_ms": step_ms, "shards": rows,
+             "plan_parts": parts}, indent=1))
 
 
 if __name__ == "__main__":
