@@ -27,31 +27,15 @@ from lacma_mjx.data import generate as G
 from lacma_mjx.sim.env import HouseEnv
 from lacma_mjx.tasks import navigation as nav
 from lacma_mjx.tasks import plan as planning
-from lacma_mjx.tasks import sampler
 from lacma_mjx.tasks.expert import Expert, Program
-from lacma_mjx.tasks.spec import InfeasibleTask
 
 
 def shard_inputs(gen: G.Generator, shard: int):
-    """The shard's (reset state, program), drawn as ``Generator.attempt`` draws them."""
-    cfg = gen.cfg
-    rng = np.random.default_rng(G._shard_seed(cfg, "train", shard))
-    pool = gen.split_scenes["train"]
-    plans, scene_idx, seeds = [], [], []
-    while len(plans) < cfg.batch:
-        name = pool[int(rng.integers(len(pool)))]
-        if name not in gen._feasible:
-            gen._feasible[name] = sampler.feasible_by_type(gen.specs[name])
-        try:
-            task = sampler.sample_task(gen.specs[name], rng, feasible=gen._feasible[name])
-        except InfeasibleTask:
-            continue
-        plans.append(planning.plan_task(gen.specs[name], task)[1])
-        scene_idx.append(gen.names.index(name))
-        seeds.append(int(rng.integers(2**31 - 1)))
+    """The shard's (reset state, program), drawn as ``Generator.start`` draws them."""
+    _, plans, scene_idx, seeds = gen.sample_shard("train", shard)
     keys = jnp.stack([jax.random.PRNGKey(s) for s in seeds])
     state = gen._reset(jnp.asarray(scene_idx, jnp.int32), keys)
-    return state, Program.stack([planning.ops_array(o) for o in plans])
+    return state, Program.stack([planning.ops_array(ops) for _, ops in plans])
 
 
 def profile_shard(gen: G.Generator, shard: int) -> dict:

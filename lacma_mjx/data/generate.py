@@ -169,17 +169,13 @@ class Generator:
         ``finish``; the generator runs a shard's ``finish`` beside the next one's ``start``."""
         return self.finish(self.start(split, shard))
 
-    def start(self, split: str, shard: int) -> "ShardRollout":
-        """The device part of a shard: samples and plans its tasks on the host, runs the
-        batched expert and hashes every frame. Seconds accumulate in ``self.timing`` (tasks:
-        sampling and planning; rollout: the batched expert on the device; hash_wait: the part
-        of the frame hashing not hidden behind the rollout)."""
-        cfg = self.cfg
-        t0 = time.perf_counter()
-        rng = np.random.default_rng(_shard_seed(cfg, split, shard))
+    def sample_shard(self, split: str, shard: int) -> tuple[list, list, list[int], list[int]]:
+        """The shard's ``batch`` feasible tasks, drawn from its seed: (tasks, (sub-goals, ops)
+        per task, scene index per task, reset seed per task)."""
+        rng = np.random.default_rng(_shard_seed(self.cfg, split, shard))
         pool = self.split_scenes[split]
         tasks, plans, scene_idx, seeds = [], [], [], []
-        while len(tasks) < cfg.batch:
+        while len(tasks) < self.cfg.batch:
             name = pool[int(rng.integers(len(pool)))]
             if name not in self._feasible:
                 self._feasible[name] = sampler.feasible_by_type(self.specs[name])
@@ -187,11 +183,20 @@ class Generator:
                 task = sampler.sample_task(self.specs[name], rng, feasible=self._feasible[name])
             except InfeasibleTask:
                 continue
-            subgoals, ops = planning.plan_task(self.specs[name], task)
             tasks.append(task)
-            plans.append((subgoals, ops))
+            plans.append(planning.plan_task(self.specs[name], task))
             scene_idx.append(self.names.index(name))
             seeds.append(int(rng.integers(2**31 - 1)))
+        return tasks, plans, scene_idx, seeds
+
+    def start(self, split: str, shard: int) -> "ShardRollout":
+        """The device part of a shard: samples and plans its tasks on the host, runs the
+        batched expert and hashes every frame. Seconds accumulate in ``self.timing`` (tasks:
+        sampling and planning; rollout: the batched expert on the device; hash_wait: the part
+        of the frame hashing not hidden behind the rollout)."""
+        cfg = self.cfg
+        t0 = time.perf_counter()
+        tasks, plans, scene_idx, seeds = self.sample_shard(split, shard)
         t1 = time.perf_counter()
         keys = jnp.stack([jax.random.PRNGKey(s) for s in seeds])
         state = self._reset(jnp.asarray(scene_idx, jnp.int32), keys)
