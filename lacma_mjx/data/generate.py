@@ -164,11 +164,6 @@ class Generator:
             self._pool.shutdown()
             self._pool = None
 
-    def attempt(self, split: str, shard: int) -> tuple[list[dict], list[dict]]:
-        """One shard: ``batch`` expert attempts; returns (episodes, failures). ``start`` then
-        ``finish``; the generator runs a shard's ``finish`` beside the next one's ``start``."""
-        return self.finish(self.start(split, shard))
-
     def sample_shard(self, split: str, shard: int) -> tuple[list, list, list[int], list[int]]:
         """The shard's ``batch`` feasible tasks, drawn from its seed: (tasks, (sub-goals, ops)
         per task, scene index per task, reset seed per task)."""
@@ -190,10 +185,12 @@ class Generator:
         return tasks, plans, scene_idx, seeds
 
     def start(self, split: str, shard: int) -> "ShardRollout":
-        """The device part of a shard: samples and plans its tasks on the host, runs the
-        batched expert and hashes every frame. Seconds accumulate in ``self.timing`` (tasks:
-        sampling and planning; rollout: the batched expert on the device; hash_wait: the part
-        of the frame hashing not hidden behind the rollout)."""
+        """The device part of a shard of ``batch`` expert attempts (``finish`` is the host
+        part; the generator runs shard k's finish beside shard k+1's start): samples and
+        plans its tasks on the host, runs the batched expert and hashes every frame. Seconds
+        accumulate in ``self.timing`` (tasks: sampling and planning; rollout: the batched
+        expert on the device; hash_wait: the part of the frame hashing not hidden behind the
+        rollout)."""
         cfg = self.cfg
         t0 = time.perf_counter()
         tasks, plans, scene_idx, seeds = self.sample_shard(split, shard)
@@ -320,7 +317,7 @@ class FrameHasher:
 def _episode_record(spec: Any, job: tuple, annotations: int, held_out: int) -> dict:
     """The stored record of one successful expert attempt: meta-action labels of both sets,
     the annotations (``annotations`` from the train templates, ``held_out`` from the
-    held-out ones) and the rest of ``job`` (see ``Generator.attempt``). Pure host work, so
+    held-out ones) and the rest of ``job`` (see ``Generator.finish``). Pure host work, so
     it may run in a worker process."""
     base, task, subgoals, goal_conditions, frames_sha = job
     actions, sg_index = base["actions"], base["subgoal_index"]
