@@ -26,16 +26,12 @@ import numpy as np
 from lacma_mjx.data import generate as G
 from lacma_mjx.sim.env import HouseEnv
 from lacma_mjx.tasks import navigation as nav
-from lacma_mjx.tasks import plan as planning
-from lacma_mjx.tasks.expert import Expert, Program
+from lacma_mjx.tasks.expert import Expert
 
 
 def shard_inputs(gen: G.Generator, shard: int):
     """The shard's (reset state, program), drawn as ``Generator.start`` draws them."""
-    _, plans, scene_idx, seeds = gen.sample_shard("train", shard)
-    keys = jnp.stack([jax.random.PRNGKey(s) for s in seeds])
-    state = gen._reset(jnp.asarray(scene_idx, jnp.int32), keys)
-    return state, Program.stack([planning.ops_array(ops) for _, ops in plans])
+    return gen.reset_shard(*gen.sample_shard("train", shard)[1:])
 
 
 def profile_shard(gen: G.Generator, shard: int) -> dict:

@@ -184,6 +184,13 @@ class Generator:
             seeds.append(int(rng.integers(2**31 - 1)))
         return tasks, plans, scene_idx, seeds
 
+    def reset_shard(self, plans: list, scene_idx: list[int], seeds: list[int]
+                    ) -> tuple[Any, Program]:
+        """The batched env reset and the expert programs of ``sample_shard``'s draw."""
+        keys = jnp.stack([jax.random.PRNGKey(s) for s in seeds])
+        state = self._reset(jnp.asarray(scene_idx, jnp.int32), keys)
+        return state, Program.stack([planning.ops_array(ops) for _, ops in plans])
+
     def start(self, split: str, shard: int) -> "ShardRollout":
         """The device part of a shard of ``batch`` expert attempts (``finish`` is the host
         part; the generator runs shard k's finish beside shard k+1's start): samples and
@@ -195,26 +202,23 @@ class Generator:
         t0 = time.perf_counter()
         tasks, plans, scene_idx, seeds = self.sample_shard(split, shard)
         t1 = time.perf_counter()
-        keys = jnp.stack([jax.random.PRNGKey(s) for s in seeds])
-        state = self._reset(jnp.asarray(scene_idx, jnp.int32), keys)
-        start = np.asarray(state.pipeline_state.data.qpos[:, :3])
-        prog = Program.stack([planning.ops_array(ops) for _, ops in plans])
+        state, prog = self.reset_shard(plans, scene_idx, seeds)
+        start_poses = np.asarray(state.pipeline_state.data.qpos[:, :3])
         hasher = FrameHasher(len(tasks)) if cfg.hash_frames else None
-        with contextlib.ExitStack() as stack:
-            on_step = None
-            if hasher is not None:
-                stack.enter_context(hasher)
-                hasher.add(state.obs["rgb"], np.ones(len(tasks), bool))
+        on_step = None
+        if hasher is not None:
+            hasher.add(state.obs["rgb"], np.ones(len(tasks), bool))
 
-                def on_step(t, s, live):
-                    hasher.add(s.obs["rgb"], live)
+            def on_step(t, s, live):
+                hasher.add(s.obs["rgb"], live)
 
+        with hasher or contextlib.nullcontext():
             out = self.expert.rollout(state, prog, on_step=on_step)
             t2 = time.perf_counter()
         t3 = time.perf_counter()  # (leaving the hasher waits for its last frames)
         for k, v in (("tasks", t1 - t0), ("rollout", t2 - t1), ("hash_wait", t3 - t2)):
             self.timing[k] += v
-        return ShardRollout(split, shard, tasks, plans, seeds, start, out,
+        return ShardRollout(split, shard, tasks, plans, seeds, start_poses, out,
                             hasher.hexdigests() if hasher is not None else None)
 
     def finish(self, r: "ShardRollout") -> tuple[list[dict], list[dict]]:
@@ -240,8 +244,8 @@ class Generator:
                                  int(tot[b])], "length": n})
                 continue
             base.update(episode_id=f"{split}-{shard:05d}-{b:04d}",
-                        start_pose=[float(r.start[b, 0]), float(r.start[b, 1]),
-                                    float(np.degrees(r.start[b, 2]))],
+                        start_pose=[float(r.start_poses[b, 0]), float(r.start_poses[b, 1]),
+                                    float(np.degrees(r.start_poses[b, 2]))],
                         actions=[int(a) for a in out["actions"][b, :n]],
                         targets=[int(c) for c in out["targets"][b, :n]],
                         subgoal_index=[int(x) for x in out["subgoal_index"][b, :n]])
@@ -262,7 +266,7 @@ class ShardRollout:
     tasks: list
     plans: list
     seeds: list[int]
-    start: np.ndarray
+    start_poses: np.ndarray
     out: dict
     frames_sha256: list[str] | None
 
@@ -430,8 +434,7 @@ def _generate_splits(gen: Generator, store: EpisodeStore, out, progress: bool) -
             continue
         have = sum(s["episodes"] for s in store.shards(split)
                    if store.has_shard(split, s["index"])) if split in store.splits() else 0
-        count = {"have": have, "attempts": 0, "fails": 0, "made": 0, "ticks": 0,
-                 "env_steps": 0}
+        count = {"have": have, "attempts": 0, "fails": 0, "ticks": 0, "env_steps": 0}
         bar = tqdm(total=want, initial=min(have, want), desc=split, disable=not progress,
                    unit="ep")
         t0 = time.time()
@@ -448,10 +451,9 @@ def _generate_splits(gen: Generator, store: EpisodeStore, out, progress: bool) -
             count["env_steps"] += int(r.out["length"].sum())
             count["fails"] += len(failures)
             count["have"] += len(episodes)
-            count["made"] += len(episodes)
             bar.update(len(episodes))
             bar.set_postfix(fail=count["fails"],
-                            eps=f"{count['made'] / max(time.time() - t0, 1e-9):.1f}/s")
+                            eps=f"{(count['have'] - have) / max(time.time() - t0, 1e-9):.1f}/s")
 
         shard = 0
         pending = None  # the future of the shard being finished
