@@ -30,7 +30,7 @@ from lacma_mjx.tasks.expert import Expert
 
 
 def shard_inputs(gen: G.Generator, shard: int):
-    """The shard's (reset state, program), drawn as ``Generator.start`` draws them."""
+    """The shard's (reset state, program), drawn as ``Generator.load_shard`` draws them."""
     return gen.reset_shard(*gen.sample_shard("train", shard)[1:])
 
 
@@ -105,15 +105,19 @@ def main() -> None:
     p.add_argument("--batch", type=int, default=1024)
     p.add_argument("--shards", type=int, default=3)
     p.add_argument("--scenes", type=int, default=0, help="scenes per split (0: all)")
+    p.add_argument("--plan-chunk", type=int, default=0,
+                   help="envs planned together (0: the expert's default, an eighth of the batch)")
     p.add_argument("--plan-parts", action="store_true",
                    help="also time one batched plan with / without its pre-render")
     p.add_argument("--out", help="directory for bench_gen.json")
     a = p.parse_args()
     gen = G.Generator(G.GenConfig(batch=a.batch, scenes_per_split=a.scenes), workers=0)
+    gen.expert.plan_chunk = a.plan_chunk or None  # read when the tick is first traced
     rows = [profile_shard(gen, k) for k in range(a.shards)]
     step_ms = bare_step_ms(gen)
     dev = jax.devices()[0].device_kind
-    print(f"device {dev}, batch {a.batch}, bare env step {step_ms:.2f} ms")
+    chunk = a.plan_chunk or max(1, a.batch // 8)
+    print(f"device {dev}, batch {a.batch}, plan chunk {chunk}, bare env step {step_ms:.2f} ms")
     if rows:
         keys = list(rows[0])
         print("| " + " | ".join(keys) + " |")
@@ -126,8 +130,8 @@ def main() -> None:
     if a.out:
         pathlib.Path(a.out).mkdir(parents=True, exist_ok=True)
         (pathlib.Path(a.out) / "bench_gen.json").write_text(json.dumps(
-            {"device": dev, "batch": a.batch, "bare_step_ms": step_ms, "shards": rows,
-             "plan_parts": parts}, indent=1))
+            {"device": dev, "batch": a.batch, "plan_chunk": chunk, "bare_step_ms": step_ms,
+             "shards": rows, "plan_parts": parts}, indent=1))
 
 
 if __name__ == "__main__":

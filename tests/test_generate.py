@@ -239,36 +239,89 @@ def test_cpu_only_children_sets_then_restores_jax_platforms(monkeypatch, before)
     assert os.environ.get("JAX_PLATFORMS") == before
 
 
-def test_frame_hasher_gives_each_env_the_sha256_of_its_live_frames_in_order():
-    """Sliced over threads, each env's digest is still the sha256 of its own frames of the
-    steps it was live in, in step order (hand-computed sequentially here)."""
+def test_frame_hasher_gives_each_episode_the_sha256_of_its_frames_in_order():
+    """Sliced over threads by episode key, each episode's digest is still the sha256 of its own
+    frames in step order, also when episodes move between batch rows (a slot reused for the
+    next attempt) and with rows of no episode (-1); hand-computed sequentially here."""
     import hashlib
 
     import numpy as np
 
     rng = np.random.default_rng(0)
-    frames = [rng.integers(0, 256, (5, 4, 4, 3), dtype=np.uint8) for _ in range(4)]
-    lives = [np.ones(5, bool), np.array([1, 0, 1, 1, 0], bool), np.array([1, 0, 0, 1, 0], bool),
-             np.zeros(5, bool)]
-    with gen_mod.FrameHasher(5, threads=2) as hasher:
-        for f, live in zip(frames, lives):
-            hasher.add(f, live)
-    want = []
-    for b in range(5):
+    frames = [rng.integers(0, 256, (3, 4, 4, 3), dtype=np.uint8) for _ in range(5)]
+    keys = [np.array([0, 1, 2]), np.array([0, 3, 2]), np.array([4, 3, -1]),
+            np.array([4, -1, 5]), np.array([-1, 6, 5])]
+    with gen_mod.FrameHasher(threads=2) as hasher:
+        for f, k in zip(frames, keys):
+            hasher.add(f, k)
+        got = hasher.digests([3, 0, 6])
+        rest = hasher.digests([1, 2, 4, 5])
+        with pytest.raises(KeyError, match="no frames"):
+            hasher.digests([0])  # already handed out, so forgotten
+    want = {}
+    for e in range(7):
         h = hashlib.sha256()
-        for f, live in zip(frames, lives):
-            if live[b]:
-                h.update(f[b].tobytes())
-        want.append(h.hexdigest())
-    assert hasher.hexdigests() == want
-    assert len(set(want)) == 5
+        for f, k in zip(frames, keys):
+            for row in np.nonzero(k == e)[0]:
+                h.update(f[row].tobytes())
+        want[e] = h.hexdigest()
+    assert got == [want[3], want[0], want[6]]
+    assert rest == [want[1], want[2], want[4], want[5]]
+    assert len(set(want.values())) == 7
 
 
-def test_frame_hasher_reraises_a_failed_hash():
+def test_frame_hasher_rejects_mismatched_keys_and_reraises_a_failed_hash():
     import numpy as np
 
-    with pytest.raises(IndexError), gen_mod.FrameHasher(3, threads=3) as hasher:
-        hasher.add(np.zeros((2, 4, 4, 3), np.uint8), np.ones(3, bool))  # one env short
+    class Broken:
+        shape = (2, 4, 4, 3)
+
+        def __array__(self, *args, **kwargs):
+            raise RuntimeError("device copy failed")
+
+    with gen_mod.FrameHasher(threads=2) as hasher:
+        with pytest.raises(ValueError, match="2 frames but keys"):
+            hasher.add(np.zeros((2, 4, 4, 3), np.uint8), np.zeros(3, int))
+    with pytest.raises(RuntimeError, match="device copy failed"), \
+            gen_mod.FrameHasher(threads=2) as hasher:
+        hasher.add(Broken(), np.arange(2))
+
+
+def test_streamed_shards_equal_one_batched_rollout_per_shard(gen):
+    """A slot starts the next attempt (of the next shard) as soon as its episode ends; each
+    attempt's episode is still the one a plain batched rollout of its shard gives (actions,
+    targets, sub-goal indices, goal conditions), and its frames digest the replay's."""
+    import numpy as np
+
+    queue = iter([0, 1, 2])
+    ticks0 = gen.counts["ticks"]
+    rolls = list(gen.stream("train", lambda in_flight: next(queue, None)))
+    assert [r.shard for r in rolls] == [0, 1, 2]
+    longest = []
+    for r in rolls:
+        tasks, plans, scene_idx, seeds = gen.sample_shard("train", r.shard)
+        assert r.seeds == seeds and [t.to_json() for t in r.tasks] == [
+            t.to_json() for t in tasks]
+        ref = gen.expert.rollout(*gen.reset_shard(plans, scene_idx, seeds))
+        longest.append(int(ref["length"].max()))
+        np.testing.assert_array_equal(r.length, ref["length"])
+        for b in range(CFG.batch):
+            n = ref["length"][b]
+            np.testing.assert_array_equal(r.actions[b], ref["actions"][b, :n])
+            np.testing.assert_array_equal(r.targets[b], ref["targets"][b, :n])
+            np.testing.assert_array_equal(r.subgoal_index[b], ref["subgoal_index"][b, :n])
+        sat, tot = gen._goals(goals.TaskArrays.stack(tasks),
+                              ref["env_state"].pipeline_state.world)
+        np.testing.assert_array_equal(r.goal_conditions, np.stack([sat, tot], 1))
+    # the shards overlapped: fewer ticks than one rollout after another
+    assert gen.counts["ticks"] - ticks0 < sum(longest)
+    last = rolls[-1]
+    ep = {"scene": last.tasks[0].scene, "reset_seed": last.seeds[0],
+          "start_pose": [float(last.start_poses[0, 0]), float(last.start_poses[0, 1]),
+                         float(np.degrees(last.start_poses[0, 2]))],
+          "actions": last.actions[0].tolist(), "targets": last.targets[0].tolist()}
+    _, sha = gen_mod.replay(gen, ep)
+    assert sha == last.frames_sha256[0]
 
 
 def test_a_failed_shard_keeps_the_earlier_ones_and_a_rerun_resumes(tmp_path, gen,
@@ -300,3 +353,35 @@ def test_a_failed_shard_keeps_the_earlier_ones_and_a_rerun_resumes(tmp_path, gen
     assert summary["train"]["episodes"] == 2 * CFG.batch
     assert (out / "train" / "shard_00000.jsonl.gz").read_bytes() == first
     assert len(EpisodeStore.open(out).load_split("train")) == 2 * CFG.batch
+
+
+def test_a_plan_without_the_world_after_is_the_same_where_none_is_needed(gen):
+    """A chunk of envs none of which picks something up after its next Put / Open skips the
+    pre-render of the world after them (``_plan_one(with_after=False)``): the plan of such an
+    env (view poses, pitches, distance field, sole flag) is the full plan, bit for bit. Inputs:
+    the envs of two shards at every fourth tick of their rollouts."""
+    import jax
+    import numpy as np
+
+    expert = gen.expert
+    full = jax.jit(jax.vmap(expert._plan_one))
+    before = jax.jit(jax.vmap(lambda e, p, s: expert._plan_one(e, p, s, with_after=False)))
+    needs = jax.jit(jax.vmap(expert._needs_after))
+    compared = needed = 0
+    for shard in (0, 1):
+        state, prog = gen.reset_shard(*gen.sample_shard("train", shard)[1:])
+        es = expert.init(CFG.batch)
+        for t in range(200):
+            if t % 4 == 0:
+                sim = state.pipeline_state
+                need = np.asarray(needs(prog, es.ptr, sim))
+                a, b = full(es, prog, sim), before(es, prog, sim)
+                for f in ("goal", "dist", "pitch", "sole", "error"):
+                    x, y = np.asarray(getattr(a, f)), np.asarray(getattr(b, f))
+                    np.testing.assert_array_equal(x[~need], y[~need], err_msg=f)
+                compared += int((~need & np.asarray(a.goal).any((1, 2, 3))).sum())
+                needed += int(need.sum())
+            if bool(np.all(np.asarray(state.done) > 0)):
+                break
+            state, es, _, _ = expert._tick(state, es, prog)
+    assert compared >= 10 and needed >= 1, (compared, needed)

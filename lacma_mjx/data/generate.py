@@ -28,7 +28,7 @@ import pathlib
 import sys
 import time
 from concurrent.futures import ProcessPoolExecutor, ThreadPoolExecutor
-from typing import Any, Iterator
+from typing import Any, Callable, Iterator
 
 import jax
 import jax.numpy as jnp
@@ -141,7 +141,9 @@ class Generator:
         self._reset, self._step = make_batched(self.env)
         self._feasible: dict[str, dict] = {}  # scene name -> sampler.feasible_by_type
         self._goals = goal_checker(self.scenes)
+        self._refill = jax.jit(self._refill_slots)
         self.timing: collections.Counter = collections.Counter()  # seconds per phase
+        self.counts: collections.Counter = collections.Counter()  # ticks, slot / env steps
 
     def _episode_records(self, jobs: list[tuple]) -> list[dict]:
         cfg = self.cfg
@@ -191,65 +193,171 @@ class Generator:
         state = self._reset(jnp.asarray(scene_idx, jnp.int32), keys)
         return state, Program.stack([planning.ops_array(ops) for _, ops in plans])
 
-    def start(self, split: str, shard: int) -> "ShardRollout":
-        """The device part of a shard of ``batch`` expert attempts (``finish`` is the host
-        part; the generator runs shard k's finish beside shard k+1's start): samples and
-        plans its tasks on the host, runs the batched expert and hashes every frame. Seconds
-        accumulate in ``self.timing`` (tasks: sampling and planning; rollout: the batched
-        expert on the device; hash_wait: the part of the frame hashing not hidden behind the
-        rollout)."""
-        cfg = self.cfg
+    def load_shard(self, split: str, shard: int, drawn: Any = None) -> "LoadedShard":
+        """Samples and plans a shard's tasks (host; ``drawn``: a future of ``sample_shard``'s
+        result, drawn ahead) and resets its envs (device): the queue of attempts ``stream``
+        feeds into free env slots. Seconds (the wait for ``drawn``) go to
+        ``timing["tasks"]``."""
         t0 = time.perf_counter()
-        tasks, plans, scene_idx, seeds = self.sample_shard(split, shard)
-        t1 = time.perf_counter()
+        tasks, plans, scene_idx, seeds = (self.sample_shard(split, shard) if drawn is None
+                                          else drawn.result())
         state, prog = self.reset_shard(plans, scene_idx, seeds)
-        start_poses = np.asarray(state.pipeline_state.data.qpos[:, :3])
-        hasher = FrameHasher(len(tasks)) if cfg.hash_frames else None
-        on_step = None
-        if hasher is not None:
-            hasher.add(state.obs["rgb"], np.ones(len(tasks), bool))
+        loaded = LoadedShard(split, shard, tasks, plans, seeds,
+                             np.asarray(state.pipeline_state.data.qpos[:, :3]), state, prog,
+                             goals.TaskArrays.stack(tasks))
+        self.timing["tasks"] += time.perf_counter() - t0
+        return loaded
 
-            def on_step(t, s, live):
-                hasher.add(s.obs["rgb"], live)
+    def _refill_slots(self, slots, queue, src, mask):
+        """Slots ``mask`` start the queue's attempts ``src``: env state, expert program,
+        task and a fresh expert state (jitted)."""
 
-        with hasher or contextlib.nullcontext():
-            out = self.expert.rollout(state, prog, on_step=on_step)
-            t2 = time.perf_counter()
-        t3 = time.perf_counter()  # (leaving the hasher waits for its last frames)
-        for k, v in (("tasks", t1 - t0), ("rollout", t2 - t1), ("hash_wait", t3 - t2)):
-            self.timing[k] += v
-        return ShardRollout(split, shard, tasks, plans, seeds, start_poses, out,
-                            hasher.hexdigests() if hasher is not None else None)
+        def put(cur, new):
+            return jnp.where(mask.reshape((-1,) + (1,) * (cur.ndim - 1)), new[src], cur)
+
+        state, es, prog, task = slots
+        q_state, q_prog, q_task = queue
+        fresh = self.expert.init(mask.shape[0])
+        es = jax.tree_util.tree_map(
+            lambda cur, new: jnp.where(mask.reshape((-1,) + (1,) * (cur.ndim - 1)), new, cur),
+            es, fresh)
+        tm = jax.tree_util.tree_map
+        return tm(put, state, q_state), es, tm(put, prog, q_prog), tm(put, task, q_task)
+
+    def stream(self, split: str, next_shard: Callable[[int], int | None],
+               slots: int | None = None) -> Iterator["ShardRollout"]:
+        """The device part of generation: shards of ``batch`` expert attempts run through
+        ``slots`` env slots (default ``batch``), a slot starting the next queued attempt as soon
+        as its episode ends, so the batch is not held up by each shard's longest episode.
+
+        ``next_shard(in_flight)`` gives the shard to queue next (None: no more), asked whenever
+        a slot is free and the queue is empty; ``in_flight``: shards queued and not yet yielded.
+        Yields each shard's ``ShardRollout`` once all its attempts ended, in the order queued.
+        An attempt's episode does not depend on its slot or on the other slots (every env and
+        expert computation is per env), so the data equal one batched rollout per shard.
+
+        The next shard's tasks are drawn on a thread while the device runs (a guess: the shard
+        after the last queued). Seconds accumulate in ``self.timing`` (tasks: resets and the
+        part of the sampling and planning not drawn ahead; rollout:
+        the expert ticks; hash_wait: waiting for a shard's frame hashes); ``self.counts`` gets
+        ``ticks`` and ``slot_steps`` (slots x ticks) and ``env_steps`` (slots acting)."""
+        cfg = self.cfg
+        n = slots or cfg.batch
+        t_max = self.env.config.max_steps
+        owner = np.full(n, -1, np.int64)  # attempt key (load index x batch + index) per slot
+        steps = np.zeros(n, np.int64)  # steps of the slot's episode so far
+        record = np.full((3, n, t_max), -1, np.int32)  # action, target class, sub-goal index
+        loaded: dict[int, LoadedShard] = {}  # load index -> shard, until yielded
+        feed: collections.deque = collections.deque()  # load indices with attempts to place
+        n_loaded = 0
+        slots_state = None
+        hasher = FrameHasher() if cfg.hash_frames else None
+        ahead: dict = {}  # shard -> future of its sample_shard, drawn while the device runs
+        with hasher or contextlib.nullcontext(), ThreadPoolExecutor(max_workers=1) as drawer:
+            while True:
+                free = np.nonzero(owner < 0)[0]
+                while free.size:
+                    while feed and loaded[feed[0]].placed == cfg.batch:
+                        feed.popleft()
+                    if not feed:
+                        shard = next_shard(len(loaded))
+                        if shard is None:
+                            break
+                        ld = self.load_shard(split, shard, ahead.pop(shard, None))
+                        ahead = {shard + 1: drawer.submit(self.sample_shard, split, shard + 1)}
+                        loaded[n_loaded] = ld
+                        feed.append(n_loaded)
+                        if hasher is not None:  # each attempt's first frame: its reset
+                            hasher.add(ld.state.obs["rgb"],
+                                       n_loaded * cfg.batch + np.arange(cfg.batch))
+                        n_loaded += 1
+                        if slots_state is None:  # every slot idle (done) until it is filled
+                            tile = np.arange(n) % cfg.batch
+                            state = jax.tree_util.tree_map(lambda a: a[tile], ld.state)
+                            slots_state = (state.replace(done=jnp.ones_like(state.done)),
+                                           self.expert.init(n),
+                                           jax.tree_util.tree_map(lambda a: a[tile], ld.prog),
+                                           jax.tree_util.tree_map(lambda a: a[tile], ld.task))
+                        continue
+                    key0 = feed[0]
+                    ld = loaded[key0]
+                    k = min(free.size, cfg.batch - ld.placed)
+                    src = np.zeros(n, np.int32)
+                    mask = np.zeros(n, bool)
+                    src[free[:k]] = np.arange(ld.placed, ld.placed + k)
+                    mask[free[:k]] = True
+                    slots_state = self._refill(slots_state, (ld.state, ld.prog, ld.task),
+                                               jnp.asarray(src), jnp.asarray(mask))
+                    owner[free[:k]] = key0 * cfg.batch + src[free[:k]]
+                    steps[free[:k]] = 0
+                    ld.placed += k
+                    free = free[k:]
+                live = owner >= 0
+                if not live.any():
+                    break
+                t0 = time.perf_counter()
+                state, es, prog, task = slots_state
+                state, es, action, subgoal = self.expert._tick(state, es, prog)
+                slots_state = (state, es, prog, task)
+                a, sg = np.asarray(action), np.asarray(subgoal)
+                li = np.nonzero(live)[0]
+                record[0, li, steps[li]] = a[li, 0]
+                record[1, li, steps[li]] = a[li, 1]
+                record[2, li, steps[li]] = sg[li]
+                steps[li] += 1
+                if hasher is not None:
+                    hasher.add(state.obs["rgb"], np.where(live, owner, -1))
+                ended = live & ((np.asarray(state.done) > 0) | (steps >= t_max))
+                if ended.any():
+                    sat, tot = (np.asarray(x) for x in self._goals(
+                        task, state.pipeline_state.world))
+                    err, fop, fcode = (np.asarray(x) for x in (es.error, es.fail_op,
+                                                               es.fail_code))
+                    for s in np.nonzero(ended)[0]:
+                        ld = loaded[int(owner[s]) // cfg.batch]
+                        ld.end(int(owner[s]) % cfg.batch, record[:, s, :steps[s]],
+                               (sat[s], tot[s]), (err[s], fop[s], fcode[s]))
+                    owner[ended] = -1
+                self.counts["ticks"] += 1
+                self.counts["slot_steps"] += n
+                self.counts["env_steps"] += li.size
+                self.timing["rollout"] += time.perf_counter() - t0
+                while loaded and loaded[min(loaded)].ended == cfg.batch:
+                    key = min(loaded)
+                    ld = loaded.pop(key)
+                    digests = None
+                    if hasher is not None:
+                        tw = time.perf_counter()
+                        digests = hasher.digests(key * cfg.batch + np.arange(cfg.batch))
+                        self.timing["hash_wait"] += time.perf_counter() - tw
+                    yield ld.rollout(digests)
 
     def finish(self, r: "ShardRollout") -> tuple[list[dict], list[dict]]:
-        """The host part of a shard: goal check, failures with their reason, meta-action
-        labels and annotations of the episodes kept; returns (episodes, failures). Its
-        seconds accumulate in ``self.timing["finish"]``."""
+        """The host part of a shard: failures with their reason, meta-action labels and
+        annotations of the episodes kept (goal met); returns (episodes, failures). Its seconds
+        accumulate in ``self.timing["finish"]``."""
         t3 = time.perf_counter()
-        out, tasks, split, shard = r.out, r.tasks, r.split, r.shard
-        sat, tot = (np.asarray(x) for x in self._goals(goals.TaskArrays.stack(tasks),
-                                                        out["env_state"].pipeline_state.world))
-        es = out["expert"]
+        tasks, split, shard = r.tasks, r.split, r.shard
         jobs, failures = [], []
         for b, task in enumerate(tasks):
-            n = int(out["length"][b])
+            n = int(r.length[b])
+            sat, tot = (int(x) for x in r.goal_conditions[b])
             base = {"split": split, "scene": task.scene, "task": task.to_json(),
                     "reset_seed": r.seeds[b], "shard": shard}
-            if sat[b] != tot[b]:
-                fo = int(es.fail_op[b])
-                reason = (ERROR_NAMES[int(es.error[b])] if es.error[b] else
-                          f"{Failure(int(es.fail_code[b])).name} at op {fo}" if fo >= 0 else
-                          "goal not met")
-                failures.append({**base, "reason": reason, "goal_conditions": [int(sat[b]),
-                                 int(tot[b])], "length": n})
+            if sat != tot:
+                error, fo, code = (int(x) for x in r.expert_failure[b])
+                reason = (ERROR_NAMES[error] if error else
+                          f"{Failure(code).name} at op {fo}" if fo >= 0 else "goal not met")
+                failures.append({**base, "reason": reason, "goal_conditions": [sat, tot],
+                                 "length": n})
                 continue
             base.update(episode_id=f"{split}-{shard:05d}-{b:04d}",
                         start_pose=[float(r.start_poses[b, 0]), float(r.start_poses[b, 1]),
                                     float(np.degrees(r.start_poses[b, 2]))],
-                        actions=[int(a) for a in out["actions"][b, :n]],
-                        targets=[int(c) for c in out["targets"][b, :n]],
-                        subgoal_index=[int(x) for x in out["subgoal_index"][b, :n]])
-            jobs.append((base, task, r.plans[b][0], [int(sat[b]), int(tot[b])],
+                        actions=[int(a) for a in r.actions[b]],
+                        targets=[int(c) for c in r.targets[b]],
+                        subgoal_index=[int(x) for x in r.subgoal_index[b]])
+            jobs.append((base, task, r.plans[b][0], [sat, tot],
                          r.frames_sha256[b] if r.frames_sha256 is not None else None))
         episodes = self._episode_records(jobs)
         self.timing["finish"] += time.perf_counter() - t3
@@ -257,9 +365,9 @@ class Generator:
 
 
 @dataclasses.dataclass
-class ShardRollout:
-    """What ``Generator.start`` hands to ``Generator.finish``: the shard's tasks, plans and
-    reset seeds, the agent's start poses, the rollout's arrays and the frames' sha256."""
+class LoadedShard:
+    """A shard queued in ``Generator.stream``: its tasks and reset envs, and the outcome of
+    each attempt as it ends."""
 
     split: str
     shard: int
@@ -267,55 +375,110 @@ class ShardRollout:
     plans: list
     seeds: list[int]
     start_poses: np.ndarray
-    out: dict
+    state: Any  # the reset envs (device, batch)
+    prog: Program
+    task: goals.TaskArrays
+    placed: int = 0  # attempts given a slot
+    ended: int = 0
+    outcome: dict = dataclasses.field(default_factory=dict)  # index -> (record, goal, expert)
+
+    def end(self, b: int, record: np.ndarray, goal: tuple, expert: tuple) -> None:
+        self.outcome[b] = (record.copy(), goal, expert)
+        self.ended += 1
+
+    def rollout(self, digests: list[str] | None) -> "ShardRollout":
+        rec = [self.outcome[b][0] for b in range(len(self.tasks))]
+        return ShardRollout(
+            self.split, self.shard, self.tasks, self.plans, self.seeds, self.start_poses,
+            length=np.asarray([r.shape[1] for r in rec]), actions=[r[0] for r in rec],
+            targets=[r[1] for r in rec], subgoal_index=[r[2] for r in rec],
+            goal_conditions=np.asarray([self.outcome[b][1] for b in range(len(rec))]),
+            expert_failure=np.asarray([self.outcome[b][2] for b in range(len(rec))]),
+            frames_sha256=digests)
+
+
+@dataclasses.dataclass
+class ShardRollout:
+    """What ``Generator.stream`` hands to ``Generator.finish``, per attempt of the shard:
+    task, plan, reset seed, start pose, the episode's actions / target classes / sub-goal
+    indices, (satisfied, total) goal conditions at its end, the expert's (error, failed op,
+    env failure code), and the sha256 of its frames."""
+
+    split: str
+    shard: int
+    tasks: list
+    plans: list
+    seeds: list[int]
+    start_poses: np.ndarray
+    length: np.ndarray
+    actions: list[np.ndarray]
+    targets: list[np.ndarray]
+    subgoal_index: list[np.ndarray]
+    goal_conditions: np.ndarray
+    expert_failure: np.ndarray
     frames_sha256: list[str] | None
 
 
 class FrameHasher:
-    """sha256 of every env's frames in step order, on worker threads while the device runs
+    """sha256 of every episode's frames in step order, on worker threads while the device runs
     the next step (hashlib and the device-to-host copy release the GIL): one thread copies a
-    step's frames to the host, ``threads`` threads hash a slice of the envs each (one slice
-    per thread keeps each env's frames in order). At batch 1024, 64x64, one thread hashed a
-    step in about 14 ms on the development CPU; larger batches need the slices.
+    step's frames to the host, ``threads`` threads hash them, each the episodes whose key
+    falls to it (key modulo threads), so each episode's frames are hashed in order even
+    though its slot in the batch changes from one episode to the next. At batch 1024, 64x64,
+    one thread hashed a step in about 14 ms on the development CPU.
 
     Use as a context manager: leaving it waits for every frame and re-raises a failed hash
     (rather than storing a wrong sha256)."""
 
-    def __init__(self, n: int, threads: int | None = None):
-        threads = threads or max(1, min(4, (os.cpu_count() or 1) - 1))
-        self._hashes = [hashlib.sha256() for _ in range(n)]
-        step = -(-n // threads)
-        self._slices = [slice(i, min(n, i + step)) for i in range(0, n, step)]
+    def __init__(self, threads: int | None = None):
+        self._threads = threads or max(1, min(4, (os.cpu_count() or 1) - 1))
+        self._hashes: dict[int, Any] = {}
         self._copier = ThreadPoolExecutor(max_workers=1)
-        self._workers = [ThreadPoolExecutor(max_workers=1) for _ in self._slices]
+        self._workers = [ThreadPoolExecutor(max_workers=1) for _ in range(self._threads)]
         self._futures: list = []
 
-    def add(self, rgb: Any, live: np.ndarray) -> None:
-        """Queues one step's frames ``rgb`` [n, H, W, 3] (a device array) of the envs
-        ``live`` [n]."""
+    def add(self, rgb: Any, keys: np.ndarray) -> None:
+        """Queues the frames ``rgb`` [n, H, W, 3] (a device array) as the next frame of the
+        episodes ``keys`` [n] (int; -1: a frame of no episode, skipped)."""
+        keys = np.asarray(keys, np.int64).copy()
+        if keys.shape != (rgb.shape[0],):
+            raise ValueError(f"FrameHasher.add: {rgb.shape[0]} frames but keys of shape "
+                             f"{keys.shape}")
         frames = self._copier.submit(np.asarray, rgb)
-        self._futures += [w.submit(self._hash, frames, live, sl)
-                          for w, sl in zip(self._workers, self._slices)]
+        self._futures += [w.submit(self._hash, frames, keys, t)
+                          for t, w in enumerate(self._workers)]
         # drop finished hashes (``result`` re-raises a failed one here already)
         self._futures = [f for f in self._futures if not f.done() or f.result() is not None]
 
-    def _hash(self, frames, live, sl: slice) -> None:
+    def _hash(self, frames, keys: np.ndarray, thread: int) -> None:
         arr = frames.result()
-        for b in range(sl.start, sl.stop):
-            if live[b]:
-                self._hashes[b].update(arr[b].tobytes())
+        for i in np.nonzero((keys >= 0) & (keys % self._threads == thread))[0]:
+            h = self._hashes.get(int(keys[i]))
+            if h is None:
+                h = self._hashes[int(keys[i])] = hashlib.sha256()
+            h.update(arr[i].tobytes())
 
-    def hexdigests(self) -> list[str]:
-        return [h.hexdigest() for h in self._hashes]
+    def digests(self, keys: Any) -> list[str]:
+        """The hex digests of episodes ``keys`` once every frame queued so far is hashed;
+        those episodes are forgotten (a key never given a frame is an error)."""
+        for f in self._futures:
+            f.result()
+        self._futures = []
+        missing = [int(k) for k in keys if int(k) not in self._hashes]
+        if missing:
+            raise KeyError(f"FrameHasher: no frames for episodes {missing[:5]}")
+        return [self._hashes.pop(int(k)).hexdigest() for k in keys]
 
     def __enter__(self) -> "FrameHasher":
         return self
 
     def __exit__(self, *exc) -> None:
-        for f in self._futures:
-            f.result()
-        for w in (self._copier, *self._workers):
-            w.shutdown()
+        try:
+            for f in self._futures:
+                f.result()
+        finally:
+            for w in (self._copier, *self._workers):
+                w.shutdown()
 
 
 def _episode_record(spec: Any, job: tuple, annotations: int, held_out: int) -> dict:
@@ -405,24 +568,30 @@ def default_workers(batch: int) -> int:
 
 
 def generate(cfg: GenConfig, out: str | pathlib.Path, progress: bool = True,
-             workers: int | None = None) -> dict:
+             workers: int | None = None, slots: int | None = None) -> dict:
     """Builds (or resumes) the dataset at ``out``; returns per-split counts, failures and
-    seconds per phase. ``workers``: see ``Generator`` (default ``default_workers``)."""
+    seconds per phase. ``workers``: see ``Generator`` (default ``default_workers``);
+    ``slots``: envs stepped together (default ``cfg.batch``; the data do not depend on it)."""
+    if slots is not None and slots < 1:
+        raise ValueError(f"slots must be >= 1, got {slots}")
     vocab = Vocab.from_grammar()
     store = EpisodeStore.create(out, dataclasses.asdict(cfg), vocab_fingerprint=vocab.fingerprint)
     atomic_write_text(pathlib.Path(out) / "vocab.json", json.dumps(vocab.to_json()))
     gen = Generator(cfg, default_workers(cfg.batch) if workers is None else workers)
     try:
-        return _generate_splits(gen, store, out, progress)
+        return _generate_splits(gen, store, out, progress, slots)
     finally:
         gen.close()
 
 
-def _generate_splits(gen: Generator, store: EpisodeStore, out, progress: bool) -> dict:
-    """Shards in order, two at a time: shard k's ``finish`` (labels, annotations, the store
-    write) runs on a thread beside shard k+1's rollout, which the device runs meanwhile. A new
-    shard starts only while the stored episodes plus a full batch for the shard in flight fall
-    short of the split's count, so at most the last shard is partly kept."""
+def _generate_splits(gen: Generator, store: EpisodeStore, out, progress: bool,
+                     slots: int | None = None) -> dict:
+    """Each split's shards streamed through the env slots (``Generator.stream``); each
+    shard's ``finish`` (labels, annotations, the store write) runs on a thread, in shard
+    order, while the device goes on. A shard is queued only while the stored episodes plus a
+    full batch per shard in flight fall short of the split's count; shards that end once the
+    count is reached are dropped, so only the last stored shard is partly kept and what is
+    stored does not depend on timing."""
     from tqdm import tqdm
 
     cfg = gen.cfg
@@ -434,21 +603,21 @@ def _generate_splits(gen: Generator, store: EpisodeStore, out, progress: bool) -
             continue
         have = sum(s["episodes"] for s in store.shards(split)
                    if store.has_shard(split, s["index"])) if split in store.splits() else 0
-        count = {"have": have, "attempts": 0, "fails": 0, "ticks": 0, "env_steps": 0}
+        count = {"have": have, "attempts": 0, "fails": 0}
         bar = tqdm(total=want, initial=min(have, want), desc=split, disable=not progress,
                    unit="ep")
         t0 = time.time()
-        timing0 = dict(gen.timing)
+        timing0, counts0 = dict(gen.timing), dict(gen.counts)
 
         def finish_and_store(r: ShardRollout) -> None:
+            if count["have"] >= want:
+                return  # queued before the count was reached, ended after
             episodes, failures = gen.finish(r)
             episodes = episodes[: want - count["have"]]
             store.write_shard(r.split, r.shard, episodes)
             with open(fail_path, "a") as f:
                 f.writelines(json.dumps(fl) + "\n" for fl in failures)
             count["attempts"] += cfg.batch
-            count["ticks"] += r.out["actions"].shape[1]
-            count["env_steps"] += int(r.out["length"].sum())
             count["fails"] += len(failures)
             count["have"] += len(episodes)
             bar.update(len(episodes))
@@ -456,32 +625,41 @@ def _generate_splits(gen: Generator, store: EpisodeStore, out, progress: bool) -
                             eps=f"{(count['have'] - have) / max(time.time() - t0, 1e-9):.1f}/s")
 
         shard = 0
-        pending = None  # the future of the shard being finished
+        pending: list = []  # futures of the shards being finished
+
+        def next_shard(in_flight: int) -> int | None:
+            nonlocal shard
+            busy = sum(not f.done() for f in pending)  # (read before the count it updates)
+            if count["have"] + cfg.batch * (in_flight + busy) >= want:
+                return None
+            while store.has_shard(split, shard):
+                shard += 1
+            shard += 1
+            return shard - 1
+
         with ThreadPoolExecutor(max_workers=1) as finisher:
-            while True:
-                rollout = None
-                if count["have"] + (cfg.batch if pending else 0) < want:
-                    while store.has_shard(split, shard):
-                        shard += 1
-                    rollout = gen.start(split, shard)
-                    shard += 1
-                if pending is not None:
-                    tw = time.perf_counter()
-                    pending.result()  # re-raises what failed in finish or in the write
-                    gen.timing["finish_wait"] += time.perf_counter() - tw
-                    pending = None
-                if rollout is not None:
-                    pending = finisher.submit(finish_and_store, rollout)
-                elif count["have"] >= want:
-                    break
+            while count["have"] < want:
+                for rollout in gen.stream(split, next_shard, slots):
+                    for f in [f for f in pending if f.done()]:
+                        f.result()  # re-raises what failed in finish or in the write
+                        pending.remove(f)
+                    pending.append(finisher.submit(finish_and_store, rollout))
+                tw = time.perf_counter()
+                for f in pending:
+                    f.result()
+                pending = []
+                gen.timing["finish_wait"] += time.perf_counter() - tw
         bar.close()
         wall = time.time() - t0
+        ticks = gen.counts["ticks"] - counts0.get("ticks", 0)
         summary[split] = {"episodes": count["have"], "attempts_this_run": count["attempts"],
                           "failures_this_run": count["fails"], "seconds": round(wall, 2),
-                          # batched steps, and the share of their env slots still acting
-                          "rollout_ticks": count["ticks"],
-                          "batch_utilisation": round(count["env_steps"] / max(
-                              1, count["ticks"] * cfg.batch), 3),
+                          # batched steps, and the share of their env slots acting
+                          "rollout_ticks": ticks,
+                          "batch_utilisation": round(
+                              (gen.counts["env_steps"] - counts0.get("env_steps", 0))
+                              / max(1, gen.counts["slot_steps"] - counts0.get("slot_steps", 0)),
+                              3),
                           "phase_seconds": {k: round(v - timing0.get(k, 0.0), 2)
                                             for k, v in gen.timing.items()}}
     return summary
@@ -495,6 +673,9 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--scene-dir", default="scenes_xml")
     p.add_argument("--seed", type=int, default=0)
     p.add_argument("--batch", type=int, help="envs per expert rollout (= attempts per shard)")
+    p.add_argument("--slots", type=int,
+                   help="envs stepped together (default: --batch); a slot takes the next "
+                        "attempt when its episode ends. The data do not depend on it")
     p.add_argument("--camera", type=int, default=64, help="egocentric camera resolution")
     p.add_argument("--train", type=int, help="train episodes (overrides the preset)")
     p.add_argument("--eval", type=int, help="episodes per evaluation split (overrides)")
@@ -525,9 +706,12 @@ def main(argv: list[str] | None = None) -> int:
                     camera=args.camera)
     if cfg.batch < 1:
         p.error("--batch must be >= 1")
+    if args.slots is not None and args.slots < 1:
+        p.error(f"--slots {args.slots}: must be >= 1")
     enable_compile_cache(args.compile_cache)
     try:
-        summary = generate(cfg, args.out, progress=not args.no_progress, workers=args.workers)
+        summary = generate(cfg, args.out, progress=not args.no_progress, workers=args.workers,
+                           slots=args.slots)
     except StoreError as e:
         print(f"error: {e}", file=sys.stderr)
         return 2

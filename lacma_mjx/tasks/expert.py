@@ -155,7 +155,35 @@ class Expert:
         alt = (cls == cls[e]) & ~bad & (cls > 0)
         return jnp.where(bad[e] & jnp.any(alt), jnp.argmax(alt), e).astype(jnp.int32)
 
-    def _plan_one(self, es: ExpertState, prog: Program, sim) -> ExpertState:
+    def _after_entity(self, prog: Program, ptr, world, tab, target) -> jax.Array:
+        """What is picked up after the next Put / Open, which the view pose must also show in
+        reach in the world after them (-1: nothing): ``pick_after`` (the object in the hand
+        if it is of that class: the env may have picked another instance), or the target
+        itself when it is in a closed container."""
+        p = world.parent[target]
+        pp = jnp.maximum(p, 0)
+        boxed = (p >= 0) & INTERIOR[tab.ent_class[pp]] & ~world.is_open[pp]
+        cls = tab.ent_class
+        pa = prog.pick_after[ptr]
+        held = world.held
+        pa = jnp.where((pa >= 0) & (held >= 0) & (cls[jnp.maximum(pa, 0)]
+                                                  == cls[jnp.maximum(held, 0)]), held, pa)
+        return jnp.where(pa >= 0, pa, jnp.where(boxed, target, -1))
+
+    def _needs_after(self, prog: Program, ptr, sim) -> jax.Array:
+        """Whether planning this env's NAV op pre-renders the world after the next Put / Open
+        (``_after_entity`` >= 0)."""
+        world = sim.world
+        tab = self.env.scenes.tables.take(world.scene)
+        return self._after_entity(prog, ptr, world, tab,
+                                  self._nav_target(prog, ptr, world, tab)) >= 0
+
+    def _plan_one(self, es: ExpertState, prog: Program, sim,
+                  with_after: bool = True) -> ExpertState:
+        """Plans the NAV op at ``es.ptr``: view poses of its target and the distance field to
+        them. ``with_after=False`` leaves out the pre-render of the world after the next Put /
+        Open: the same plan for an env that needs none (``_needs_after`` false), for a third
+        of the rays."""
         env = self.env
         world, data = sim.world, sim.data
         tab = env.scenes.tables.take(world.scene)
@@ -234,19 +262,16 @@ class Expert:
             p = world.parent[target]
             pp = jnp.maximum(p, 0)
             boxed = (p >= 0) & INTERIOR[tab.ent_class[pp]] & ~world.is_open[pp]
-            # (what is taken after the next Put / Open: where it will be then)
-            after = self._after_put(world, data, tab, prog, es.ptr, boxed, pp)
-            # the object a Put leaves to be picked up again (heat / cool / clean) is the one in
-            # the hand: the env may have picked another instance of the planned one's class
-            pa = prog.pick_after[es.ptr]
-            held = world.held
-            pa = jnp.where((pa >= 0) & (held >= 0) & (cls[jnp.maximum(pa, 0)]
-                                                      == cls[jnp.maximum(held, 0)]), held, pa)
-            fe = jnp.where(pa >= 0, pa, jnp.where(boxed, target, -1))
-            lo_f, hi_f = env._entity_world_boxes(after[1], after[0], tab)
+            # what is taken after the next Put / Open, and the world then
+            fe = self._after_entity(prog, es.ptr, world, tab, target)
             rt = jnp.where(boxed, pp, target)
-            blo = jnp.where(fe >= 0, lo_f[jnp.maximum(fe, 0)], lo[rt])
-            bhi = jnp.where(fe >= 0, hi_f[jnp.maximum(fe, 0)], hi[rt])
+            blo, bhi = lo[rt], hi[rt]
+            after = None
+            if with_after:
+                after = self._after_put(world, data, tab, prog, es.ptr, boxed, pp)
+                lo_f, hi_f = env._entity_world_boxes(after[1], after[0], tab)
+                blo = jnp.where(fe >= 0, lo_f[jnp.maximum(fe, 0)], blo)
+                bhi = jnp.where(fe >= 0, hi_f[jnp.maximum(fe, 0)], bhi)
             near = jnp.linalg.norm(cam - jnp.clip(cam, blo, bhi), axis=-1)
             reachable = (free & (near <= env.config.reach - REACH_EPS))[..., None] & ~excluded
 
@@ -346,7 +371,8 @@ class Expert:
         reach in the world after those ops (``_after_put``), with no other instance of its
         class showing as much. The first round with a pass ends the search; the poses kept are
         its passes of the best rank among them, those where no other instance of the target's
-        class shows as much within reach first (the env acts on the one with most pixels)."""
+        class shows as much within reach first (the env acts on the one with most pixels).
+        ``after`` None: no env of the batch needs the world after (the ``fe`` < 0 case)."""
         env = self.env
         cfg = env.config.camera
         reach = env.config.reach
@@ -385,10 +411,11 @@ class Expert:
         # instances the env could take instead (it takes the one with most pixels in reach)
         other = (cls == cls[tgt]) & (ar != tgt) & (cls > 0) & ~carried_of(world)
         placed = other & _in_avoided(prog, ptr, world, cls)
-        world_f, data_f = after
-        later = scene_of(world_f, data_f)
         fe_ = jnp.maximum(fe, 0)
-        other_f = (cls == cls[fe_]) & (ar != fe_) & (cls > 0) & ~carried_of(world_f)
+        if after is not None:
+            world_f, data_f = after
+            later = scene_of(world_f, data_f)
+            other_f = (cls == cls[fe_]) & (ar != fe_) & (cls > 0) & ~carried_of(world_f)
 
         def pixels(q, pt, scn, e, win, rivals, others):
             """Pixels of every entity in the win x win window around entity e's box, and the
@@ -433,6 +460,8 @@ class Expert:
             e2 = jnp.maximum(t2, 0)
             second = (px[e2] > 0) & (dist[e2] <= reach - REACH_EPS)
             passed = (px[tgt] > 0) & ((t2 < 0) | second) & ~jnp.any(rivals & beats)
+            if after is None:
+                return passed, ~jnp.any(other & beats)
             pf, df = pixels(q, pitch[i, j], later, fe_, win_after, other_f, other_f)
             then = (pf[fe_] > 0) & (df[fe_] <= reach - REACH_EPS) & ~jnp.any(
                 other_f & (df <= reach) & (pf >= pf[fe_]))
@@ -544,21 +573,31 @@ class Expert:
 
     def _plan_where_needed(self, es: ExpertState, prog: Program, sim, done) -> ExpertState:
         """Plans the NAV op of every env that starts one, ``plan_chunk`` envs at a time (the
-        envs that need it gathered first), so a step pays for the plans it needs only."""
+        envs that need it gathered first, those that need the world after the next Put /
+        Open before the rest), so a step pays for the plans it needs only, and a chunk with
+        no env needing the world after skips its pre-render."""
         kind = jnp.take_along_axis(prog.kind, es.ptr[:, None], 1)[:, 0]
         need = (kind == NAV) & (es.planned != es.ptr) & (done == 0)
+        after = need & jax.vmap(self._needs_after)(prog, es.ptr, sim)
         n = need.shape[0]
         m = min(n, self.plan_chunk or max(1, n // 8))
+        plan = jax.vmap(self._plan_one)
+        plan_before = jax.vmap(lambda e, p, s: self._plan_one(e, p, s, with_after=False))
 
         def body(c):
             es, need = c
-            idx = jnp.argsort(~need, stable=True)[:m]
+            order = jnp.where(need, jnp.where(after, 0, 1), 2)
+            idx = jnp.argsort(order, stable=True)[:m]
             sel = need[idx]
 
             def take(tree):
                 return jax.tree_util.tree_map(lambda a: a[idx], tree)
 
-            new = jax.vmap(self._plan_one)(take(es), take(prog), take(sim))
+            args = (take(es), take(prog), take(sim))
+            if self.env.config.render:
+                new = jax.lax.cond(jnp.any(sel & after[idx]), plan, plan_before, *args)
+            else:
+                new = plan(*args)
             es = jax.tree_util.tree_map(
                 lambda a, b: a.at[idx].set(
                     jnp.where(sel.reshape((-1,) + (1,) * (b.ndim - 1)), b, a[idx])), es, new)
