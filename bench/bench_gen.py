@@ -77,8 +77,9 @@ def bare_step_ms(gen: G.Generator, reps: int = 20) -> float:
 
 def plan_parts(gen: G.Generator, reps: int = 3) -> dict[str, float]:
     """ms per call of one batched navigation plan (every env of shard 0 planning its first
-    NAV op) with and without the pre-rendered candidate windows, and of the distance field
-    alone: which part of planning costs."""
+    NAV op): whole, without the after-world windows (what a chunk of envs that need none
+    runs), without any pre-rendered candidate windows, and the distance field alone: which
+    part of planning costs."""
     state, prog = shard_inputs(gen, 0)
     sim = state.pipeline_state
     es = gen.expert.init(prog.kind.shape[0])
@@ -92,11 +93,15 @@ def plan_parts(gen: G.Generator, reps: int = 3) -> dict[str, float]:
         return out, round(1e3 * (time.perf_counter() - t0) / reps, 2)
 
     planned, with_render = ms(jax.jit(jax.vmap(gen.expert._plan_one)), es, prog, sim)
+    _, before = ms(jax.jit(jax.vmap(lambda e, p, s: gen.expert._plan_one(
+        e, p, s, with_after=False))), es, prog, sim)
+    needs = int(np.sum(np.asarray(jax.vmap(gen.expert._needs_after)(prog, es.ptr, sim))))
     blind = Expert(HouseEnv(gen.scenes, dataclasses.replace(gen.env.config, render=False)))
     _, without = ms(jax.jit(jax.vmap(blind._plan_one)), es, prog, sim)
     cost = jnp.where(planned.goal, 0, nav.INF).astype(jnp.int32)
     _, field = ms(jax.jit(jax.vmap(nav.distance_field)), gen.expert.free[sim.world.scene], cost)
-    return {"ms_plan": with_render, "ms_plan_without_prerender": without,
+    return {"ms_plan": with_render, "ms_plan_without_after_world": before,
+            "envs_needing_after_world": needs, "ms_plan_without_prerender": without,
             "ms_distance_field": field}
 
 
