@@ -238,9 +238,9 @@ class Generator:
 
         The next shard's tasks are drawn on a thread while the device runs (a guess: the shard
         after the last queued). Seconds accumulate in ``self.timing`` (tasks: resets and the
-        part of the sampling and planning not drawn ahead; rollout:
-        the expert ticks; hash_wait: waiting for a shard's frame hashes); ``self.counts`` gets
-        ``ticks`` and ``slot_steps`` (slots x ticks) and ``env_steps`` (slots acting)."""
+        part of the sampling and planning not drawn ahead; rollout: the expert ticks;
+        hash_wait: waiting for a shard's frame hashes); ``self.counts`` gets ``ticks``,
+        ``slot_steps`` (slots x ticks) and ``env_steps`` (slots acting)."""
         cfg = self.cfg
         n = slots or cfg.batch
         t_max = self.env.config.max_steps
@@ -365,9 +365,9 @@ class Generator:
 
 
 @dataclasses.dataclass
-class LoadedShard:
-    """A shard queued in ``Generator.stream``: its tasks and reset envs, and the outcome of
-    each attempt as it ends."""
+class ShardDraw:
+    """A shard's attempts as drawn: split, shard index, and per attempt its task, (sub-goals,
+    ops), reset seed and the agent's start pose."""
 
     split: str
     shard: int
@@ -375,6 +375,13 @@ class LoadedShard:
     plans: list
     seeds: list[int]
     start_poses: np.ndarray
+
+
+@dataclasses.dataclass
+class LoadedShard(ShardDraw):
+    """A shard queued in ``Generator.stream``: its draw, its reset envs, and the outcome of
+    each attempt as it ends."""
+
     state: Any  # the reset envs (device, batch)
     prog: Program
     task: goals.TaskArrays
@@ -389,7 +396,7 @@ class LoadedShard:
     def rollout(self, digests: list[str] | None) -> "ShardRollout":
         rec = [self.outcome[b][0] for b in range(len(self.tasks))]
         return ShardRollout(
-            self.split, self.shard, self.tasks, self.plans, self.seeds, self.start_poses,
+            **{f.name: getattr(self, f.name) for f in dataclasses.fields(ShardDraw)},
             length=np.asarray([r.shape[1] for r in rec]), actions=[r[0] for r in rec],
             targets=[r[1] for r in rec], subgoal_index=[r[2] for r in rec],
             goal_conditions=np.asarray([self.outcome[b][1] for b in range(len(rec))]),
@@ -398,18 +405,12 @@ class LoadedShard:
 
 
 @dataclasses.dataclass
-class ShardRollout:
-    """What ``Generator.stream`` hands to ``Generator.finish``, per attempt of the shard:
-    task, plan, reset seed, start pose, the episode's actions / target classes / sub-goal
-    indices, (satisfied, total) goal conditions at its end, the expert's (error, failed op,
-    env failure code), and the sha256 of its frames."""
+class ShardRollout(ShardDraw):
+    """What ``Generator.stream`` hands to ``Generator.finish``: the draw and, per attempt,
+    the episode's actions / target classes / sub-goal indices, (satisfied, total) goal
+    conditions at its end, the expert's (error, failed op, env failure code), and the sha256
+    of its frames."""
 
-    split: str
-    shard: int
-    tasks: list
-    plans: list
-    seeds: list[int]
-    start_poses: np.ndarray
     length: np.ndarray
     actions: list[np.ndarray]
     targets: list[np.ndarray]
