@@ -211,18 +211,16 @@ class Generator:
     def _refill_slots(self, slots, queue, src, mask):
         """Slots ``mask`` start the queue's attempts ``src``: env state, expert program,
         task and a fresh expert state (jitted)."""
+        tm = jax.tree_util.tree_map
 
-        def put(cur, new):
-            return jnp.where(mask.reshape((-1,) + (1,) * (cur.ndim - 1)), new[src], cur)
+        def pick(cur, new):
+            return tm(lambda c, n: jnp.where(mask.reshape((-1,) + (1,) * (c.ndim - 1)), n, c),
+                      cur, new)
 
         state, es, prog, task = slots
-        q_state, q_prog, q_task = queue
-        fresh = self.expert.init(mask.shape[0])
-        es = jax.tree_util.tree_map(
-            lambda cur, new: jnp.where(mask.reshape((-1,) + (1,) * (cur.ndim - 1)), new, cur),
-            es, fresh)
-        tm = jax.tree_util.tree_map
-        return tm(put, state, q_state), es, tm(put, prog, q_prog), tm(put, task, q_task)
+        q_state, q_prog, q_task = (tm(lambda a: a[src], q) for q in queue)
+        return (pick(state, q_state), pick(es, self.expert.init(mask.shape[0])),
+                pick(prog, q_prog), pick(task, q_task))
 
     def stream(self, split: str, next_shard: Callable[[int], int | None],
                slots: int | None = None) -> Iterator["ShardRollout"]:
@@ -272,12 +270,11 @@ class Generator:
                                        n_loaded * cfg.batch + np.arange(cfg.batch))
                         n_loaded += 1
                         if slots_state is None:  # every slot idle (done) until it is filled
-                            tile = np.arange(n) % cfg.batch
-                            state = jax.tree_util.tree_map(lambda a: a[tile], ld.state)
+                            state, prog, task = jax.tree_util.tree_map(
+                                lambda a: a[np.arange(n) % cfg.batch], (ld.state, ld.prog,
+                                                                         ld.task))
                             slots_state = (state.replace(done=jnp.ones_like(state.done)),
-                                           self.expert.init(n),
-                                           jax.tree_util.tree_map(lambda a: a[tile], ld.prog),
-                                           jax.tree_util.tree_map(lambda a: a[tile], ld.task))
+                                           self.expert.init(n), prog, task)
                         continue
                     key0 = feed[0]
                     ld = loaded[key0]

@@ -108,6 +108,14 @@ def _in_avoided(prog: "Program", ptr: jax.Array, world, cls: jax.Array) -> jax.A
     return (parent_classes(world.parent, cls) == avoid) & (avoid > 0)
 
 
+def _closed_container(world, tab, e: jax.Array) -> tuple[jax.Array, jax.Array]:
+    """Whether entity ``e`` rests in a closed fridge / drawer / cabinet (it shows only once
+    that is open), and that container (0 where none)."""
+    p = world.parent[e]
+    pp = jnp.maximum(p, 0)
+    return (p >= 0) & INTERIOR[tab.ent_class[pp]] & ~world.is_open[pp], pp
+
+
 def _door_box(tab, e: jax.Array) -> tuple[jax.Array, jax.Array]:
     """World box of hinged entity ``e``'s door when open (a panel along its left side, standing
     out in front of it by the door's width)."""
@@ -160,9 +168,7 @@ class Expert:
         reach in the world after them (-1: nothing): ``pick_after`` (the object in the hand
         if it is of that class: the env may have picked another instance), or the target
         itself when it is in a closed container."""
-        p = world.parent[target]
-        pp = jnp.maximum(p, 0)
-        boxed = (p >= 0) & INTERIOR[tab.ent_class[pp]] & ~world.is_open[pp]
+        boxed, _ = _closed_container(world, tab, target)
         cls = tab.ent_class
         pa = prog.pick_after[ptr]
         held = world.held
@@ -259,9 +265,7 @@ class Expert:
             # the target, or of the closed container it is in, and some of its box in the
             # image), then pre-render the best ones in the env's own camera and keep those
             # whose frame shows what the next interactions need
-            p = world.parent[target]
-            pp = jnp.maximum(p, 0)
-            boxed = (p >= 0) & INTERIOR[tab.ent_class[pp]] & ~world.is_open[pp]
+            boxed, pp = _closed_container(world, tab, target)
             # what is taken after the next Put / Open, and the world then
             fe = self._after_entity(prog, es.ptr, world, tab, target)
             rt = jnp.where(boxed, pp, target)
@@ -385,9 +389,7 @@ class Expert:
         score = jnp.where((rank < 3) & (travel < nav.INF), rank * nav.INF + travel,
                           4 * nav.INF).reshape(-1)
         rank_flat = rank.reshape(-1)
-        p = world.parent[target]
-        pp = jnp.maximum(p, 0)
-        boxed = (p >= 0) & INTERIOR[tab.ent_class[pp]] & ~world.is_open[pp]
+        boxed, pp = _closed_container(world, tab, target)
         tgt = jnp.where(boxed, pp, target)
         aim = jnp.where(t2 >= 0, jnp.maximum(t2, 0), tgt)
         cls = tab.ent_class
@@ -502,11 +504,9 @@ class Expert:
         t2 = prog.entity2[es.ptr]
         tgt = jnp.maximum(es.target, 0)
         # an object in a closed fridge / drawer shows once that is open: check the container
-        p = world.parent[tgt]
         tab = self.env.scenes.tables.take(world.scene)
-        boxed = (p >= 0) & INTERIOR[tab.ent_class[jnp.maximum(p, 0)]] & ~world.is_open[
-            jnp.maximum(p, 0)]
-        tgt = jnp.where(boxed, p, tgt)
+        boxed, container = _closed_container(world, tab, tgt)
+        tgt = jnp.where(boxed, container, tgt)
         # and no other instance of its class within reach shows as many pixels (the env would
         # act on that one): the one already placed (second object of a two-object task)
         # always, any other where the plan found poses without one
