@@ -606,20 +606,19 @@ class Expert:
         es, _ = jax.lax.while_loop(lambda c: jnp.any(c[1]), body, (es, need))
         return es
 
-    def rollout(self, env_state, prog: Program, max_steps: int | None = None,
-                on_step=None) -> dict[str, Any]:
-        """Runs the expert until every env is done; returns numpy arrays.
+    def rollout(self, env_state, prog: Program, max_steps: int | None = None
+                ) -> dict[str, Any]:
+        """Runs the expert until every env is done; returns numpy arrays. (Generation streams
+        attempts through slots instead: ``generate.Generator.stream``.)
 
         Returns a dict with ``actions`` / ``targets`` / ``subgoal_index`` (B, T) (-1 after an
         env's end), ``length`` (B,), the final ``env_state`` and ``expert`` state.
-        ``on_step(t, env_state, live)`` is called after every step (e.g. to record frames;
-        ``live``: the envs that acted in it).
         """
         n = prog.kind.shape[0]
         es = self.init(n)
         max_steps = max_steps or self.env.config.max_steps
         acts, tgts, sgs, live = [], [], [], []
-        for t in range(max_steps):
+        for _ in range(max_steps):
             was_done = np.asarray(env_state.done) > 0
             if was_done.all():
                 break
@@ -629,8 +628,6 @@ class Expert:
             tgts.append(np.where(was_done, -1, a[:, 1]))
             sgs.append(np.where(was_done, -1, np.asarray(subgoal)))
             live.append(~was_done)
-            if on_step is not None:
-                on_step(t, env_state, ~was_done)
         live_arr = np.stack(live, 1) if live else np.zeros((n, 0), bool)
         return {"actions": np.stack(acts, 1), "targets": np.stack(tgts, 1),
                 "subgoal_index": np.stack(sgs, 1), "length": live_arr.sum(1),
