@@ -574,14 +574,12 @@ def run_profile(bench: Bench, args: argparse.Namespace) -> None:
 def main(argv: list[str] | None = None) -> None:
     args = parse_args(argv)
     _set_env(args)
-    import jax  # pylint: disable=import-outside-toplevel
+    from lacma_mjx.utils import enable_compile_cache  # pylint: disable=import-outside-toplevel
     cache_entries = None
     if args.compile_cache:
         os.makedirs(args.compile_cache, exist_ok=True)
         cache_entries = len(os.listdir(args.compile_cache))
-        jax.config.update("jax_compilation_cache_dir", args.compile_cache)
-        jax.config.update("jax_persistent_cache_min_compile_time_secs", 1.0)
-        jax.config.update("jax_persistent_cache_min_entry_size_bytes", -1)
+        enable_compile_cache(args.compile_cache)
 
     bench = Bench(args)
     bench.meta["compile_cache_entries_at_start"] = cache_entries

@@ -31,6 +31,7 @@ from lacma_mjx.tasks import goals, sampler
 from lacma_mjx.tasks import plan as planning
 from lacma_mjx.tasks.expert import ERROR_NAMES, Program
 from lacma_mjx.tasks.spec import InfeasibleTask, TaskSpec
+from lacma_mjx.utils import enable_compile_cache
 
 
 def main() -> None:
@@ -45,9 +46,7 @@ def main() -> None:
     p.add_argument("--tasks", help="JSON lines with task and reset_seed to rerun instead")
     p.add_argument("--cache", default=".cache/jax", help="JAX compilation cache ('' : none)")
     a = p.parse_args()
-    if a.cache:
-        jax.config.update("jax_compilation_cache_dir", a.cache)
-        jax.config.update("jax_persistent_cache_min_compile_time_secs", 0.5)
+    enable_compile_cache(a.cache)
 
     t0 = time.time()
     gen = G.Generator(G.GenConfig(scenes_per_split=a.scenes, batch=a.batch))

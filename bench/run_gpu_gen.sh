@@ -8,7 +8,8 @@
 #
 #   run(command="export OUT; bash bench/run_gpu_gen.sh", carry=[".whl"])
 #
-# Results under $OUT: gen_log.txt, gen_manifest.json.
+# Results under $OUT: gen_log.txt (with failures per task type and reason), gen_manifest.json,
+# gen_failures.jsonl.
 #
 # WARM=1: first a one-shard run (gen_cold_log.txt) that compiles into the generator's
 # persistent compilation cache (~/.cache/lacma_mjx/jax), then the full run, which loads the
@@ -36,5 +37,15 @@ timeout -k 10 "${GEN_LIMIT_S:-540}" python3 -m lacma_mjx.data.generate --preset 
 rc=${PIPESTATUS[0]}
 echo "== generate exit $rc after $(( $(date +%s) - t0 ))s" | tee -a "$OUT/gen_log.txt"
 cp /tmp/gen_gpu/manifest.json "$OUT/gen_manifest.json" 2>/dev/null || true
+cp /tmp/gen_gpu/failures.jsonl "$OUT/gen_failures.jsonl" 2>/dev/null || true
+# failures per task type and reason (the task JSON names its type)
+python3 - <<'PY' 2>&1 | tee -a "$OUT/gen_log.txt"
+import collections, json, pathlib
+p = pathlib.Path("/tmp/gen_gpu/failures.jsonl")
+rows = [json.loads(x) for x in p.read_text().splitlines()] if p.exists() else []
+c = collections.Counter((r["task"]["task_type"], r["reason"]) for r in rows)
+for (t, why), n in sorted(c.items()):
+    print(f"failures {t:40s} {n:4d}  {why}")
+PY
 ls -l --time-style=+%s /tmp/gen_gpu/train/ 2>/dev/null | tee -a "$OUT/gen_log.txt"
 exit "$rc"
