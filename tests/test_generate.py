@@ -351,6 +351,9 @@ def test_a_failed_shard_keeps_the_earlier_ones_and_a_rerun_resumes(tmp_path, gen
     monkeypatch.setattr(gen, "finish", finish)
     summary = gen_mod.generate(cfg, out, progress=False)
     assert summary["train"]["episodes"] == 2 * CFG.batch
+    # the resumed run finished and wrote one shard: its seconds per phase say so
+    phases = summary["train"]["phase_seconds"]
+    assert 0 < phases["finish_records"] <= phases["finish"] and phases["write"] > 0
     assert (out / "train" / "shard_00000.jsonl.gz").read_bytes() == first
     assert len(EpisodeStore.open(out).load_split("train")) == 2 * CFG.batch
 

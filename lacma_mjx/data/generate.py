@@ -332,7 +332,8 @@ class Generator:
     def finish(self, r: "ShardRollout") -> tuple[list[dict], list[dict]]:
         """The host part of a shard: failures with their reason, meta-action labels and
         annotations of the episodes kept (goal met); returns (episodes, failures). Its seconds
-        accumulate in ``self.timing["finish"]``."""
+        accumulate in ``self.timing["finish"]``, those of the labels and annotations alone
+        in ``self.timing["finish_records"]``."""
         t3 = time.perf_counter()
         tasks, split, shard = r.tasks, r.split, r.shard
         jobs, failures = [], []
@@ -356,8 +357,11 @@ class Generator:
                         subgoal_index=[int(x) for x in r.subgoal_index[b]])
             jobs.append((base, task, r.plans[b][0], [sat, tot],
                          r.frames_sha256[b] if r.frames_sha256 is not None else None))
+        t4 = time.perf_counter()
         episodes = self._episode_records(jobs)
-        self.timing["finish"] += time.perf_counter() - t3
+        t5 = time.perf_counter()
+        self.timing["finish_records"] += t5 - t4  # the labels and annotations (workers)
+        self.timing["finish"] += t5 - t3
         return episodes, failures
 
 
@@ -612,9 +616,11 @@ def _generate_splits(gen: Generator, store: EpisodeStore, out, progress: bool,
                 return  # queued before the count was reached, ended after
             episodes, failures = gen.finish(r)
             episodes = episodes[: want - count["have"]]
+            tw = time.perf_counter()
             store.write_shard(r.split, r.shard, episodes)
             with open(fail_path, "a") as f:
                 f.writelines(json.dumps(fl) + "\n" for fl in failures)
+            gen.timing["write"] += time.perf_counter() - tw
             count["attempts"] += cfg.batch
             count["fails"] += len(failures)
             count["have"] += len(episodes)
