@@ -2,9 +2,11 @@
 
 from __future__ import annotations
 
+import ast
 import json
 import pathlib
 import random
+import subprocess
 import sys
 
 import pytest
@@ -159,3 +161,30 @@ def test_generated_language_has_no_unknown_words(voc):
                 assert max(sub) == len(plan)
                 n_tokens += len(ids)
     assert n_tokens > 1000
+
+
+def test_language_never_imports_vocab():
+    """The layers run one way: data.vocab imports the grammar's tokenizer and word list from
+    tasks.language.words; nothing in tasks.language imports data.vocab, not even lazily."""
+    code = (
+        "import sys\n"
+        "from lacma_mjx.tasks import language\n"
+        "language.all_words()\n"
+        "print('lacma_mjx.data.vocab' in sys.modules)\n"
+    )
+    root = pathlib.Path(__file__).resolve().parents[1]
+    out = subprocess.run(
+        [sys.executable, "-c", code], cwd=root, capture_output=True, text=True, check=True
+    )
+    assert out.stdout.split()[-1] == "False", out.stdout + out.stderr
+    path = pathlib.Path(lang.__file__)
+    files = sorted(path.parent.glob("*.py")) if path.name == "__init__.py" else [path]
+    for f in files:
+        for node in ast.walk(ast.parse(f.read_text())):
+            if isinstance(node, ast.Import):
+                mods = [a.name for a in node.names]
+            elif isinstance(node, ast.ImportFrom):
+                mods = [f"{node.module}.{a.name}" for a in node.names] + [node.module or ""]
+            else:
+                continue
+            assert not any(m.startswith("lacma_mjx.data.vocab") for m in mods), (f.name, mods)

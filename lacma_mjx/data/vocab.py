@@ -1,9 +1,9 @@
-"""Tokenizer and word vocabulary for the language part of E.T./LACMA inputs.
+"""Word vocabulary for the language part of E.T./LACMA inputs.
 
-Tokenisation follows E.T.'s (ALFRED's revtok, lower-cased) closely enough for generated and
-for human text: lower case, words are runs of letters and digits (an apostrophe inside a word
-is kept: "don't"), and sentence punctuation becomes two tokens only: "," (also for ; : and
-dashes between words) and "." (also for ! and ?). Everything else is dropped.
+The tokenizer (``normalize``: E.T.'s lower-cased revtok, with "," and "." as the only
+punctuation tokens) lives beside the grammar, in ``lacma_mjx.tasks.language.words``, and is
+re-exported here. The layers run one way: this module imports the grammar's word list, and
+``lacma_mjx.tasks.language`` never imports this module.
 
 The vocabulary is built from the grammar (``language.all_words``), not from a dataset, so that
 every generated instruction encodes without unknown words and the ids do not depend on which
@@ -14,30 +14,17 @@ beside a dataset so that loading it with another vocabulary fails loudly.
 from __future__ import annotations
 
 import hashlib
-import re
 from collections.abc import Iterable, Mapping, Sequence
+
+from lacma_mjx.tasks.language.words import PUNCT, all_words, normalize
 
 PAD, UNK, GOAL, INSTR, STOP = "<<pad>>", "<<unk>>", "<<goal>>", "<<instr>>", "<<stop>>"
 SPECIAL = (PAD, UNK, GOAL, INSTR, STOP)  # ids 0..4; pad is 0
-PUNCT = (",", ".")
 
-_TOKEN = re.compile(r"[a-z0-9]+(?:'[a-z]+)?|[,;:]|(?<=\s)-+(?=\s)|[.!?]+")
-_PUNCT_MAP = {";": ",", ":": ",", "!": ".", "?": "."}
-
-
-def normalize(text: str) -> list[str]:
-    """Lower-cased word and punctuation tokens of ``text`` ("Turn left, then go." ->
-    ["turn", "left", ",", "then", "go", "."])."""
-    out = []
-    for tok in _TOKEN.findall(text.lower()):
-        if tok[0] in "-":
-            tok = ","
-        elif tok[0] in ".!?":
-            tok = "."
-        else:
-            tok = _PUNCT_MAP.get(tok, tok)
-        out.append(tok)
-    return out
+__all__ = [
+    "PAD", "UNK", "GOAL", "INSTR", "STOP", "SPECIAL", "PUNCT", "normalize", "Vocab",
+    "encode_language",
+]
 
 
 class Vocab:
@@ -65,9 +52,7 @@ class Vocab:
     @classmethod
     def from_grammar(cls) -> Vocab:
         """Every token the instruction grammar can write."""
-        from lacma_mjx.tasks import language
-
-        return cls.from_words(language.all_words())
+        return cls.from_words(all_words())
 
     def __len__(self) -> int:
         return len(self.words)
