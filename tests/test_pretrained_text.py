@@ -1,5 +1,6 @@
-"""Tests of ``lacma_mjx.model.pretrained_text``: the MiniLM reader/tokenizer/encoder and the
-``nn.Embed`` init built from it.
+"""Tests of ``lacma_mjx.model.pretrained_text``: loading MiniLM (weights through safetensors,
+tokenizer.json through tokenizers), our BERT forward pass and the ``nn.Embed`` init built from
+it.
 
 Reference values (ids, embeddings, safetensors bytes) were computed once, outside the project,
 with the Hugging Face stack installed into a scratch directory only for that purpose::
@@ -15,7 +16,8 @@ every string below -- and ``transformers.BertModel.from_pretrained(dir).eval()``
 batch, then mean pooling with the attention mask and ``torch.nn.functional.normalize`` (what
 sentence-transformers' modules.json for all-MiniLM-L6-v2 does: Transformer -> Pooling(mean)
 -> Normalize). The safetensors bytes are ``safetensors.numpy.save`` / ``safetensors.torch.save``
-output. Nothing of the scratch directory is imported here.
+output (the valid file that the corruption tests spoil). Nothing of the scratch directory is
+imported here; safetensors and tokenizers themselves are dependencies of the project.
 """
 
 from __future__ import annotations
@@ -28,6 +30,9 @@ import struct
 
 import numpy as np
 import pytest
+import torch
+from safetensors.numpy import save_file
+from tokenizers.implementations import BertWordPieceTokenizer
 
 from lacma_mjx.data.vocab import SPECIAL, Vocab
 from lacma_mjx.model import pretrained_text as pt
@@ -86,9 +91,6 @@ ST_NUMPY = (
     "ZmZzZXRzIjpbMTYsMjRdfSwiaTMyIjp7ImR0eXBlIjoiSTMyIiwic2hhcGUiOlszXSwiZGF0YV9vZmZzZXRzIjpbMjQs"
     "MzZdfSwiZjE2Ijp7ImR0eXBlIjoiRjE2Iiwic2hhcGUiOlsyLDNdLCJkYXRhX29mZnNldHMiOlszNiw0OF19fSAAAAAA"
     "AP///wUAAAAAAAAAzczMPQAAQMADAAAA+f///////38APoDA/3sAABkUAIA=")
-# safetensors.torch.save({"bf16": torch.tensor([1.0, -2.5, 3.140625, 1e-2], bfloat16)})
-ST_BF16 = ("QAAAAAAAAAB7ImJmMTYiOnsiZHR5cGUiOiJCRjE2Iiwic2hhcGUiOls0XSwiZGF0YV9vZmZzZXRzIjpb"
-           "MCw4XX19ICAgICAggD8gwElAJDw=")
 
 
 # ----------------------------------------------------------------------------- fixtures
@@ -123,33 +125,19 @@ def vocab_words() -> tuple[str, ...]:
     return Vocab.from_grammar().words
 
 
-def _write_safetensors(path, arrays: dict[str, np.ndarray]) -> None:
-    """Minimal writer for the tests' own fixtures (the reader is checked against the real
-    library's bytes above, so this is not the only evidence of the format)."""
-    names = {np.dtype("<f4"): "F32", np.dtype("<i8"): "I64"}
-    header, blobs, off = {"__metadata__": {"format": "pt"}}, [], 0
-    for k, a in arrays.items():
-        b = np.ascontiguousarray(a).tobytes()
-        header[k] = {"dtype": names[a.dtype], "shape": list(a.shape),
-                     "data_offsets": [off, off + len(b)]}
-        blobs.append(b)
-        off += len(b)
-    h = json.dumps(header).encode()
-    path.write_bytes(struct.pack("<Q", len(h)) + h + b"".join(blobs))
-
-
 TINY_CFG = dict(hidden_size=8, num_hidden_layers=1, num_attention_heads=2, intermediate_size=16,
                 vocab_size=8, max_position_embeddings=16, type_vocab_size=2, hidden_act="gelu",
                 layer_norm_eps=1e-12, position_embedding_type="absolute")
 TINY_VOCAB = ["[PAD]", "[UNK]", "[CLS]", "[SEP]", "a", "b", "##b", "."]
 
 
-def _tiny_model(tmp_path, drop: str | None = None, reshape: str | None = None):
+def _tiny_model(tmp_path, drop: str | None = None, reshape: str | None = None,
+                vocab: list[str] = TINY_VOCAB):
     """A 1-layer BERT directory (random weights) for the weight-validation errors."""
     d = tmp_path / "tiny"
     (d / "1_Pooling").mkdir(parents=True)
     (d / "config.json").write_text(json.dumps(TINY_CFG))
-    (d / "vocab.txt").write_text("\n".join(TINY_VOCAB) + "\n")
+    BertWordPieceTokenizer({w: i for i, w in enumerate(vocab)}).save(str(d / "tokenizer.json"))
     (d / "1_Pooling" / "config.json").write_text(json.dumps({"pooling_mode_mean_tokens": True}))
     rng = np.random.default_rng(0)
     arrays = {k: rng.normal(size=s).astype(np.float32)
@@ -157,33 +145,16 @@ def _tiny_model(tmp_path, drop: str | None = None, reshape: str | None = None):
     if reshape:
         arrays[reshape] = arrays[reshape][..., :-1].copy()
     arrays["embeddings.position_ids"] = np.arange(16, dtype=np.int64)[None]
-    _write_safetensors(d / "model.safetensors", arrays)
+    save_file(arrays, d / "model.safetensors", metadata={"format": "pt"})
     return d
 
 
 # ----------------------------------------------------------------------------- safetensors
-def test_read_safetensors_matches_the_library_bytes(tmp_path):
-    p = tmp_path / "ref.safetensors"
-    p.write_bytes(base64.b64decode(ST_NUMPY))
-    t = pt.read_safetensors(p)
-    assert set(t) == {"f16", "i32", "i64", "f32"}  # __metadata__ skipped
-    assert t["f16"].dtype == np.float32 and t["f16"].shape == (2, 3)
-    np.testing.assert_array_equal(
-        t["f16"], np.array([[1.5, -2.25, 65504.0], [0.0, 1e-3, -0.0]], np.float16).astype(
-            np.float32))
-    assert t["i32"].dtype == np.int32 and t["i32"].tolist() == [3, -7, 2**31 - 1]
-    assert t["i64"].dtype == np.int64 and t["i64"].tolist() == [[-(2**40)], [5]]
-    np.testing.assert_array_equal(t["f32"], np.array([0.1, -3.0], np.float32))
-    p.write_bytes(base64.b64decode(ST_BF16))
-    bf = pt.read_safetensors(p)["bf16"]
-    assert bf.dtype == np.float32 and bf.tolist() == [1.0, -2.5, 3.140625, 0.010009765625]
-
-
 def test_read_safetensors_model_file(encoder):
     t = pt.read_safetensors(encoder.model_dir / "model.safetensors")
     assert t["embeddings.position_ids"].tolist() == [list(range(512))]
     assert t["embeddings.word_embeddings.weight"].shape == (30522, 384)
-    assert t["embeddings.word_embeddings.weight"].dtype == np.float32
+    assert t["embeddings.word_embeddings.weight"].dtype == torch.float32
     assert t["encoder.layer.5.output.dense.weight"].shape == (384, 1536)
 
 
@@ -212,8 +183,20 @@ def _corruptions(good: bytes) -> dict[str, bytes]:
         "bad dtype": with_header(f32={**f32, "dtype": "Q7"}),
         "negative shape": with_header(f32={**f32, "shape": [-2]}),
         "overlap": with_header(f32={**f32, "data_offsets": [8, 16]}),
+        # consistent with F32 [2], but past the 48-byte data section
+        "offsets past the data": with_header(f32={**f32, "data_offsets": [48, 56]}),
         "no offsets": with_header(f32={"dtype": "F32", "shape": [2]}),
+        "trailing bytes": good + b"\0\0\0\0",
     }
+
+
+def test_read_safetensors_of_the_unspoiled_file(tmp_path):
+    """The control of the corruption cases below: the library's own bytes read fine."""
+    p = tmp_path / "ref.safetensors"
+    p.write_bytes(base64.b64decode(ST_NUMPY))
+    t = pt.read_safetensors(p)
+    assert set(t) == {"f16", "i32", "i64", "f32"}  # __metadata__ is not a tensor
+    assert t["i32"].tolist() == [3, -7, 2**31 - 1] and t["i64"].tolist() == [[-(2**40)], [5]]
 
 
 @pytest.mark.parametrize("kind", list(_corruptions(base64.b64decode(ST_NUMPY))))
@@ -225,22 +208,25 @@ def test_corrupt_safetensors_names_the_path(tmp_path, kind):
     assert str(p) in str(e.value)
 
 
-def test_offsets_are_checked_against_the_file_size(tmp_path):
-    good = base64.b64decode(ST_NUMPY)
-    n = struct.unpack("<Q", good[:8])[0]
-    header = json.loads(good[8: 8 + n])
-    header["f32"]["data_offsets"] = [48, 56]  # consistent with F32 [2], but past the data
-    raw = json.dumps(header).encode()
-    p = tmp_path / "past_end.safetensors"
-    p.write_bytes(struct.pack("<Q", len(raw)) + raw + good[8 + n:])
-    with pytest.raises(pt.PretrainedTextError, match="'f32'.*outside the 48-byte data"):
-        pt.read_safetensors(p)
-
-
 def test_missing_safetensors_file(tmp_path):
     with pytest.raises(pt.PretrainedTextError, match="missing") as e:
         pt.read_safetensors(tmp_path / "nope.safetensors")
     assert "nope.safetensors" in str(e.value)
+
+
+@pytest.mark.parametrize("module, pip_name", [
+    ("safetensors.torch", "safetensors"), ("tokenizers", "tokenizers")])
+def test_missing_reader_library_gives_the_pip_command(monkeypatch, tmp_path, module, pip_name):
+    real = pt.importlib.import_module
+
+    def fake(name, *a):
+        if name == module:
+            raise ImportError(f"No module named {name!r}")
+        return real(name, *a)
+
+    monkeypatch.setattr(pt.importlib, "import_module", fake)
+    with pytest.raises(pt.PretrainedTextError, match=f"pip install {pip_name}"):
+        pt.MiniLMEncoder(_tiny_model(tmp_path))
 
 
 # ----------------------------------------------------------------------------- package/files
@@ -272,8 +258,7 @@ def test_minilm_dir_has_the_model_files():
 def _linked_copy(src, dst, without=()):
     dst.mkdir()
     (dst / "1_Pooling").mkdir()
-    for name in ("config.json", "model.safetensors", "vocab.txt", "tokenizer_config.json",
-                 "1_Pooling/config.json"):
+    for name in ("config.json", "model.safetensors", "tokenizer.json", "1_Pooling/config.json"):
         if name not in without:
             (dst / name).symlink_to(src / name)
     return dst
@@ -295,6 +280,21 @@ def test_truncated_model_file_is_named(tmp_path):
     with pytest.raises(pt.PretrainedTextError, match="corrupt or truncated") as e:
         pt.MiniLMEncoder(d)
     assert str(d / "model.safetensors") in str(e.value)
+
+
+@pytest.mark.parametrize("content", [b"", b"{not json", b'{"version": "1.0"}', b"[]"])
+def test_corrupt_tokenizer_file_is_named(tmp_path, content):
+    d = _linked_copy(pt.minilm_dir(), tmp_path / "m", without=("tokenizer.json",))
+    (d / "tokenizer.json").write_bytes(content)
+    with pytest.raises(pt.PretrainedTextError, match="corrupt tokenizer file") as e:
+        pt.MiniLMEncoder(d)
+    assert str(d / "tokenizer.json") in str(e.value)
+
+
+def test_tokenizer_without_pad_is_an_error(tmp_path):
+    vocab = [w for w in TINY_VOCAB if w != "[PAD]"]
+    with pytest.raises(pt.PretrainedTextError, match=r"tokenizer\.json.*\[PAD\]"):
+        pt.MiniLMEncoder(_tiny_model(tmp_path, vocab=vocab))
 
 
 def test_missing_tensor_is_named(tmp_path):
@@ -320,29 +320,23 @@ def test_tiny_model_loads_and_pools(tmp_path):
 # ----------------------------------------------------------------------------- tokenizer
 @pytest.mark.parametrize("text", list(HF_IDS))
 def test_tokenizer_matches_hf_ids(encoder, text):
-    assert encoder.tokenizer.encode(text) == HF_IDS[text]
+    assert encoder.tokenizer.encode(text).ids == HF_IDS[text]
 
 
 @pytest.mark.parametrize("text", list(HF_TOKENS))
 def test_tokenizer_matches_hf_tokens(encoder, text):
-    assert encoder.tokenizer.tokenize(text) == HF_TOKENS[text]
+    assert encoder.tokenizer.encode(text, add_special_tokens=False).tokens == HF_TOKENS[text]
 
 
-def test_wordpiece_rules():
-    tok = pt.WordPieceTokenizer(["[PAD]", "[UNK]", "[CLS]", "[SEP]", "un", "unaff", "##aff",
-                                 "##able", "##a", "##ble", "x", ","], max_chars=10)
-    # longest match first: "unaff" beats "un" + "##aff"; "##able" beats "##a" + "##ble"
-    assert tok.tokenize("Unaffable") == ["unaff", "##able"]
-    assert tok.tokenize("unaffz") == ["[UNK]"]  # one unmatched stretch: the whole word
-    assert tok.tokenize("unx") == ["[UNK]"]  # "x" exists but not as a continuation "##x"
-    assert tok.tokenize("x,x") == ["x", ",", "x"]
-    assert tok.tokenize("x" * 11) == ["[UNK]"]  # over max_chars
-    assert tok.encode("x x x x", max_len=4) == [2, 10, 10, 3]  # content cut to max_len - 2
-    assert tok.encode("") == [2, 3]
-    with pytest.raises(ValueError):
-        tok.encode("x", max_len=1)
-    with pytest.raises(pt.PretrainedTextError, match="UNK"):
-        pt.WordPieceTokenizer(["[PAD]", "[CLS]", "[SEP]"])
+def test_tokenizer_truncates_to_max_seq_length_and_never_pads(encoder):
+    """tokenizer.json asks for fixed padding to 128 and truncation at 128; the encoder uses
+    sentence_bert_config.json's max_seq_length (256) and pads its own batches."""
+    assert encoder.max_len == 256
+    assert encoder.tokenizer.encode("apple").ids == [101, 6207, 102]  # no [PAD]s
+    ids = encoder.tokenizer.encode(" ".join(["apple"] * 300)).ids
+    assert len(ids) == 256 and ids[0] == 101 and ids[-1] == 102 and set(ids[1:-1]) == {6207}
+    long = encoder.encode([" ".join(["apple"] * 300), " ".join(["apple"] * 254)])
+    np.testing.assert_allclose(long[0], long[1], atol=1e-5)  # the same 256 tokens after the cut
 
 
 # ----------------------------------------------------------------------------- encoder
