@@ -100,7 +100,8 @@ def test_config_validation():
              (dict(dropout=1.0), "dropout"),
              (dict(gumbel_tau=0.0), "gumbel_tau"),
              (dict(vocab_size=0), "vocab_size"),
-             (dict(norm_groups=3), "norm_groups")]
+             (dict(norm_groups=3), "norm_groups"),
+             (dict(action_attention="last"), "action_attention")]
     for kw, field in cases:
         with pytest.raises(ValueError, match=field):
             model_preset("cpu", **kw)
@@ -123,25 +124,72 @@ def test_config_json_round_trip():
         ModelConfig.from_json({**gpu.to_json(), "n_layers": 3})
 
 
+def test_config_action_attention_default_and_legacy_json():
+    # a fresh config has E.T.'s mask; the wide one is an option that round-trips
+    assert ModelConfig().action_attention == "previous"
+    assert model_preset("cpu").action_attention == "previous"
+    wide = model_preset("cpu", action_attention="all")
+    assert ModelConfig.from_json(json.dumps(wide.to_json())) == wide
+    fresh = model_preset("cpu")
+    assert ModelConfig.from_json(fresh.to_json()) == fresh
+    # a config exported before the field existed was trained with the wide mask: it loads
+    # as "all", everything else as written
+    old = {k: v for k, v in fresh.to_json().items() if k != "action_attention"}
+    loaded = ModelConfig.from_json(old)
+    assert loaded.action_attention == "all"
+    assert loaded == dataclasses.replace(fresh, action_attention="all")
+    assert ModelConfig.from_json(json.dumps(old)).action_attention == "all"
+
+
 # ---------------------------------------------------------------------------- masks
-def test_attention_mask_truth_table():
+def test_attention_mask_previous_action_hand_worked():
+    # L=2, T=3, all real: l0 l1 | f0 f1 f2 | a0 a1 a2, a_t = the action of step t-1 (a0: start)
+    # E.T. (the default): frame t and action row t see language, frames <= t, action token t
+    expected = np.array([
+        # l0 l1 f0 f1 f2 a0 a1 a2
+        [1, 1, 0, 0, 0, 0, 0, 0],  # l0: language only
+        [1, 1, 0, 0, 0, 0, 0, 0],  # l1
+        [1, 1, 1, 0, 0, 1, 0, 0],  # f0: language, f0, a0 (the start token)
+        [1, 1, 1, 1, 0, 0, 1, 0],  # f1: language, f0-1, a1 (= action 0) only
+        [1, 1, 1, 1, 1, 0, 0, 1],  # f2: language, f0-2, a2 (= action 1) only
+        [1, 1, 1, 0, 0, 1, 0, 0],  # a0 mirrors f0
+        [1, 1, 1, 1, 0, 0, 1, 0],  # a1 mirrors f1
+        [1, 1, 1, 1, 1, 0, 0, 1],  # a2 mirrors f2
+    ], bool)
+    wide = expected.copy()  # "all": action tokens <= t
+    wide[[3, 6], 5] = True
+    wide[[4, 7], 5:7] = True
+    lm, sm = np.ones((1, 2), bool), np.ones((1, 3), bool)
+    masks = jit(lambda lm, sm: (attention_mask(lm, sm), attention_mask(lm, sm, "previous"),
+                                attention_mask(lm, sm, "all")))
+    default, previous, all_ = jax.device_get(masks(lm, sm))
+    np.testing.assert_array_equal(previous[0, 0], expected)
+    np.testing.assert_array_equal(default[0, 0], expected)  # E.T.'s is the default
+    np.testing.assert_array_equal(all_[0, 0], wide)
+    with pytest.raises(ValueError, match="action_attention"):
+        attention_mask(lm, sm, "last")
+
+
+@pytest.mark.parametrize("action_attention", ["previous", "all"])
+def test_attention_mask_truth_table(action_attention):
     # one episode: 2 real tokens + 1 pad, 2 real steps + 1 pad
     # order: l0 l1 l2* | f0 f1 f2* | a0 a1 a2*   (a_t holds the action of step t-1)
+    wide = action_attention == "all"
     expected = np.array([
         # l0 l1 l2 f0 f1 f2 a0 a1 a2
         [1, 1, 0, 0, 0, 0, 0, 0, 0],  # l0: language only
         [1, 1, 0, 0, 0, 0, 0, 0, 0],  # l1
         [0, 0, 1, 0, 0, 0, 0, 0, 0],  # l2 (pad): itself only (no NaN row)
         [1, 1, 0, 1, 0, 0, 1, 0, 0],  # f0: language, f0, a0 (= start token)
-        [1, 1, 0, 1, 1, 0, 1, 1, 0],  # f1: language, f0-1, a0-1 (a1 holds action 0)
+        [1, 1, 0, 1, 1, 0, wide, 1, 0],  # f1: language, f0-1, a1 (action 0) [and a0]
         [0, 0, 0, 0, 0, 1, 0, 0, 0],  # f2 (pad)
         [1, 1, 0, 1, 0, 0, 1, 0, 0],  # a0 mirrors f0
-        [1, 1, 0, 1, 1, 0, 1, 1, 0],  # a1 mirrors f1
+        [1, 1, 0, 1, 1, 0, wide, 1, 0],  # a1 mirrors f1
         [0, 0, 0, 0, 0, 0, 0, 0, 1],  # a2 (pad)
     ], bool)
     lang_mask = np.array([[1, 1, 0], [1, 1, 1]], bool)
     step_mask = np.array([[1, 1, 0], [1, 1, 1]], bool)
-    masks = jit(lambda lm, sm, a: (attention_mask(lm, sm), language_mask(lm),
+    masks = jit(lambda lm, sm, a: (attention_mask(lm, sm, action_attention), language_mask(lm),
                                    shift_actions(a, 13)))
     m, lm, shifted = jax.device_get(masks(lang_mask, step_mask, np.array([[4, 7, 12]])))
     assert m.shape == (2, 1, 9, 9) and m.dtype == bool
@@ -151,7 +199,12 @@ def test_attention_mask_truth_table():
     step = [-1] * 3 + [0, 1, 2] * 2
     for q in range(9):
         for k in range(9):
-            rule = kind[k] == "l" if kind[q] == "l" else (kind[k] == "l" or step[k] <= step[q])
+            if kind[q] == "l":
+                rule = kind[k] == "l"
+            elif kind[k] == "a" and not wide:
+                rule = step[k] == step[q]
+            else:
+                rule = kind[k] == "l" or step[k] <= step[q]
             assert m[1, 0, q, k] == rule, (q, k)
     np.testing.assert_array_equal(lm[0, 0], expected[:3, :3])
     assert lm.shape == (2, 1, 3, 3) and lm[1, 0].all()
@@ -203,10 +256,25 @@ def _close_before(a, b, k, atol=1e-4):
         np.testing.assert_allclose(a[name][:, :k], b[name][:, :k], atol=atol, err_msg=name)
 
 
-def test_causality(cfg, forward, params, batch, outputs):
+@pytest.fixture(scope="module")
+def wide_forward(cfg):
+    """``forward`` with the wider action mask ("all"; same parameter tree)."""
+    model = LacmaModel(dataclasses.replace(cfg, action_attention="all"))
+    return jit(lambda p, b: model.apply({"params": p}, b, train=False))
+
+
+@pytest.mark.parametrize("action_attention", ["previous", "all"])
+def test_causality(cfg, forward, wide_forward, params, batch, outputs, action_attention):
+    """Closed-loop evaluation runs the model on prefixes padded to a window: under either
+    action mask, outputs at step t depend on nothing after t and on no padding."""
+    assert cfg.action_attention == "previous" and cfg.mm_layers == 1
+    if action_attention == "all":
+        forward = wide_forward
+        outputs = jax.device_get(forward(params, batch))
     rng = np.random.default_rng(1)
     k = 4
     assert batch["step_mask"][:, k].any()
+    real = batch["step_mask"][:, k]
     # 1. change every frame and action from step k on
     changed = {n: v.copy() for n, v in batch.items()}
     changed["rgb"][:, k:] = rng.integers(0, 256, changed["rgb"][:, k:].shape)
@@ -215,7 +283,6 @@ def test_causality(cfg, forward, params, batch, outputs):
     changed["actions"][:, k:] = (changed["actions"][:, k:] + 1) % 13
     out = jax.device_get(forward(params, changed))
     _close_before(out, outputs, k)
-    real = batch["step_mask"][:, k]
     assert not np.allclose(out["z_v"][real, k], outputs["z_v"][real, k], atol=1e-3)
     # 2. change only a_{k-1}: action token k holds it, so step k sees it and step k-1 not
     changed = {n: v.copy() for n, v in batch.items()}
@@ -223,7 +290,30 @@ def test_causality(cfg, forward, params, batch, outputs):
     out = jax.device_get(forward(params, changed))
     _close_before(out, outputs, k)
     assert not np.allclose(out["z_v"][real, k], outputs["z_v"][real, k], atol=1e-3)
-    # 3. remove the steps from k on and pad the language further (positions use the real
+    # 3. change only a_{k-2} (action token k-1): step k-1 sees it; with one layer, E.T.'s
+    # mask hides it from step k (and every other step), the wide mask shows it to steps >= k-1
+    changed = {n: v.copy() for n, v in batch.items()}
+    changed["actions"][:, k - 2] = (changed["actions"][:, k - 2] + 5) % 13
+    out = jax.device_get(forward(params, changed))
+    _close_before(out, outputs, k - 1)
+    prev = batch["step_mask"][:, k - 1]
+    assert not np.allclose(out["z_v"][prev, k - 1], outputs["z_v"][prev, k - 1], atol=1e-3)
+    if action_attention == "previous":
+        for name in T_KEYS:
+            np.testing.assert_allclose(out[name][:, k:], outputs[name][:, k:], atol=1e-4,
+                                       err_msg=name)
+    else:
+        assert not np.allclose(out["z_v"][real, k], outputs["z_v"][real, k], atol=1e-3)
+    # 4. steps from k on turned into padding holding garbage: steps < k unchanged
+    padded = {n: v.copy() for n, v in batch.items()}
+    padded["step_mask"][:, k:] = False
+    padded["rgb"][:, k:] = rng.integers(0, 256, padded["rgb"][:, k:].shape)
+    padded["depth"][:, k:] = rng.uniform(0, 6, padded["depth"][:, k:].shape)
+    padded["seg"][:, k:] = rng.integers(0, cfg.num_classes, padded["seg"][:, k:].shape)
+    padded["actions"][:, k:] = rng.integers(0, 13, padded["actions"][:, k:].shape)
+    out = jax.device_get(forward(params, padded))
+    _close_before(out, outputs, k)
+    # 5. remove the steps from k on and pad the language further (positions use the real
     # language length, so neither changes steps < k)
     cut = {n: (v[:, :k] if v.ndim >= 2 and v.shape[1] == T and n not in ("lang", "lang_mask")
                else v) for n, v in batch.items()}

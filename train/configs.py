@@ -14,12 +14,18 @@ recipe         L_CL    MA conditioning    stages
 ``et``         no      none               finetune (L_A + object)
 ``et_cl``      yes     none               finetune (L_A + L_CL + object)
 ``gumbel_ma``  no      Gumbel (own MA)    pretrain (L_MA + bnd + object), finetune (L_A + object)
-``cl_dp_ma``   yes     DP labels          pretrain (L_MA + L_CL + ...), finetune (L_A + L_CL + ...)
+``cl_dp_ma``   yes     DP labels          pretrain (L_MA + L_CL + ...), finetune (L_A + L_CL + L_MA
+                                          + bnd + object)
 ``lacma``      yes     Gumbel (own MA)    pretrain (L_MA + L_CL + ...), finetune (L_A + L_CL + ...)
 =============  ======  =================  ==============================================
 
 The progress heads (weight 0.1, as E.T.) train in every stage. With ``cl_dp_ma`` the action
-head sees the DP-labelled meta-action at training and the model's own argmax at evaluation.
+head sees the DP-labelled meta-action at training and the model's own argmax at evaluation
+("in testing, [...] MAs are predicted rather than being explicitly labeled", the paper). The
+labels pass no gradient into the MA head, so unlike the Gumbel recipes (whose MA head learns
+through the action loss in fine-tuning) its MA and boundary losses stay on (weight 1) in the
+fine-tune stage: the head evaluation conditions on is trained on the fine-tuned trunk it
+reads, not left as pre-training left it while the trunk moves on.
 """
 
 from __future__ import annotations
@@ -140,12 +146,16 @@ def recipe_stages(recipe: str, pretrain_epochs: int,
     """The stages and loss weights of a recipe."""
     r = RECIPES[recipe]
     cl = 1.0 if r["contrastive"] else 0.0
+    # DP-label conditioning passes no gradient into the MA head, yet evaluation conditions on
+    # that head's argmax: keep L_MA (and the boundary loss) in fine-tuning so the head follows
+    # the trunk. Gumbel recipes train it through the action loss (LACMA's L_f = L_CL + L_A).
+    ma_fine = 1.0 if r["ma_condition"] == "labels" else 0.0
     stages = []
     if r["pretrain"]:
         stages.append(StageConfig("pretrain", pretrain_epochs, LossWeights(
             action=0.0, object=1.0, ma=1.0, boundary=1.0, progress=0.1, contrastive=cl)))
     stages.append(StageConfig("finetune", finetune_epochs, LossWeights(
-        action=1.0, object=1.0, ma=0.0, boundary=0.0, progress=0.1, contrastive=cl)))
+        action=1.0, object=1.0, ma=ma_fine, boundary=ma_fine, progress=0.1, contrastive=cl)))
     return tuple(stages)
 
 

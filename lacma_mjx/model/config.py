@@ -16,6 +16,12 @@ from typing import Any
 from lacma_mjx.scenes.catalog import NUM_CLASSES
 
 MA_CONDITIONS = ("none", "gumbel", "labels")
+# which previous-action tokens the multimodal encoder's step rows see (masks.attention_mask):
+# "previous" = E.T.'s (num_input_actions=1: frame t sees a_{t-1} only), "all" = a_0..a_{t-1}
+ACTION_ATTENTIONS = ("previous", "all")
+# what a serialised config without ``action_attention`` gets: it was written before the
+# field existed, when every model was trained with the wide mask
+LEGACY_ACTION_ATTENTION = "all"
 # 420 = len(lacma_mjx.data.vocab.Vocab.from_grammar()); trainers pass len(vocab) explicitly.
 DEFAULT_VOCAB_SIZE = 420
 
@@ -58,6 +64,9 @@ class ModelConfig:
     ma_condition: str = "gumbel"
     gumbel_tau: float = 1.0
     max_len: int = 2048  # largest L + T (positions of the multimodal sequence)
+    # action tokens a step's rows attend to (ACTION_ATTENTIONS): "previous" = E.T.'s mask
+    # (frame t sees the previous action a_{t-1} only), "all" = every previous action
+    action_attention: str = "previous"
 
     def __post_init__(self) -> None:
         def positive(*names: str) -> None:
@@ -105,6 +114,9 @@ class ModelConfig:
                              "meta-action head: set ma_head=True (or ma_condition='none')")
         if not self.gumbel_tau > 0:
             raise ValueError(f"ModelConfig.gumbel_tau must be > 0, got {self.gumbel_tau!r}")
+        if self.action_attention not in ACTION_ATTENTIONS:
+            raise ValueError(f"ModelConfig.action_attention must be one of {ACTION_ATTENTIONS}, "
+                             f"got {self.action_attention!r}")
 
     # ------------------------------------------------------------------ serialisation
     def to_json(self) -> dict[str, Any]:
@@ -116,7 +128,10 @@ class ModelConfig:
     @classmethod
     def from_json(cls, d: Mapping[str, Any] | str) -> ModelConfig:
         """From ``to_json``'s dict or its JSON text; unknown keys are an error (a config
-        written by another version of the model), missing keys take the defaults."""
+        written by another version of the model), missing keys take the defaults -- except
+        ``action_attention``: a config without it was written before the field existed, by a
+        model trained with the wide mask, so it gets ``LEGACY_ACTION_ATTENTION`` ("all"), not
+        the default "previous", and the model behaves as trained."""
         if isinstance(d, str):
             d = json.loads(d)
         names = {f.name for f in dataclasses.fields(cls)}
@@ -124,6 +139,7 @@ class ModelConfig:
         if unknown:
             raise ValueError(f"ModelConfig.from_json: unknown fields {unknown}")
         kw = dict(d)
+        kw.setdefault("action_attention", LEGACY_ACTION_ATTENTION)
         if "cnn_channels" in kw:
             kw["cnn_channels"] = tuple(kw["cnn_channels"])
         return cls(**kw)

@@ -1,13 +1,15 @@
 """The LACMA transformer (E.T. backbone + contrastive projection + meta-action head), Flax linen.
 
-Data flow for a batch (``/tmp/notes/contract.md`` keys)::
+Data flow for a batch (``docs/TRAINING_DATA.md`` keys)::
 
     lang [B,L] -> LanguageEncoder (embed + sinusoid + LN, lang_layers, language-only mask)
                -> lang_out [B,L,d]
     rgb/depth/seg [B,T,H,W] -> VisualEncoder (CNN, GroupNorm) -> frames [B,T,d]
     actions [B,T] -> shift right (start token) -> action embeddings [B,T,d]
     [lang_out, frames, prev actions] + sinusoid positions -> LN -> mm_layers (mask of
-        ``masks.attention_mask``) -> z_v = outputs at the frame positions [B,T,d]
+        ``masks.attention_mask``; by default E.T.'s: frame t sees the previous action
+        a_{t-1} only, ``ModelConfig.action_attention``) -> z_v = outputs at the frame
+        positions [B,T,d]
     z_v -> heads: action (tied, optionally conditioned on a meta-action), object class,
         meta-action + boundary, progress; contrastive projections of z_v and of lang_out
         at the ``<<instr>>`` positions.
@@ -258,7 +260,8 @@ class LacmaModel(nn.Module):
         x = nn.LayerNorm(name="mm_ln_in")(x)
         x = nn.Dropout(c.dropout)(x, deterministic=not train)
         x = Encoder(c.mm_layers, c.d_model, c.num_heads, c.ff_dim, c.dropout,
-                    name="mm_enc")(x, attention_mask(lang_mask, step_mask), train)
+                    name="mm_enc")(x, attention_mask(lang_mask, step_mask, c.action_attention),
+                                   train)
         z_v = x[:, n_lang:n_lang + n_steps]
 
         out: dict[str, Array] = {"z_v": z_v}
