@@ -89,8 +89,8 @@ def main() -> None:
                                keys)
             t1 = time.time()
             out = gen.expert.rollout(state, prog)
-            world = out["env_state"].pipeline_state.world
-            sat, tot = (np.asarray(x) for x in gen._goals(goals.TaskArrays.stack(tasks), world))
+            sat, tot = (np.asarray(x) for x in gen._goals(goals.TaskArrays.stack(tasks),
+                                                          out["env_state"].pipeline_state))
             es = out["expert"]
             for b, (split, task, sd) in enumerate(chunk):
                 ok = bool(sat[b] == tot[b])

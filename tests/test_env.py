@@ -931,3 +931,152 @@ def test_alfred_target_rule_prefers_the_instance_nearest_the_last_interaction(si
     with pytest.raises(ValueError, match="target_rule"):
         HouseEnv(env.scenes, dataclasses.replace(env.config, target_rule="nearest"))
 
+
+
+# =============================================================== room on a receptacle, closed ones
+def _spot_box(sim, s, r, spot, e, size=None):
+    """Centre and half extents, in receptacle ``r``'s frame, of object ``e`` resting on spot
+    ``spot`` of ``r`` (what rests on ``r`` turns with it); ``size``: (E, 3) extents (default the
+    scene's)."""
+    size = sim.tab.ent_size[s] if size is None else size
+    half = np.asarray(size[e], np.float64) / 2
+    c = sim.tab.spots[s, r, spot].astype(np.float64).copy()
+    c[2] += half[2]
+    return c, half
+
+
+def _first_spot_with_room(sim, s, w, r, size=None):
+    """The spot the rule gives the held object on ``r`` (None: no room): the first usable spot
+    no object takes where its box overlaps none of those on ``r`` (by 1 mm or more)."""
+    from lacma_mjx.sim.env import PUT_CLEARANCE
+
+    held = int(w.held)
+    objs = [o for o in range(OBJ0, topo.N_ENTITIES) if sim.tab.ent_class[s, o]]
+    on = [o for o in objs if int(w.parent[o]) == r]
+    assert not any(int(w.parent[o]) in on + [held] for o in objs), "no dish contents here"
+    taken = {int(w.spot[o]) for o in on}
+    for k in range(topo.N_SPOTS):
+        if not sim.tab.spot_ok[s, r, k] or k in taken:
+            continue
+        c, h = _spot_box(sim, s, r, k, held, size)
+        if all(np.any(np.abs(c - c2) >= h + h2 - PUT_CLEARANCE)
+               for c2, h2 in (_spot_box(sim, s, r, int(w.spot[o]), o, size) for o in on)):
+            return k
+    return None
+
+
+def test_put_takes_the_first_spot_with_room_and_fails_when_none_has(sim):
+    """bathroom_000's towel holder: its hand towel (spot 1) covers most of the rail, so a Put
+    must skip the spots whose box would overlap it (the env used to take spot 0, inside the
+    towel) and, once no spot has room, fails with RECEPTACLE_FULL, leaving the object in
+    hand (AI2-THOR fails a placement where nothing fits)."""
+    s = sim.scene("bathroom_000")
+    holder, towel = sim.entity(s, "HandTowelHolder"), sim.entity(s, "HandTowel")
+    assert sim.tab.obj_parent0[s, towel] == holder
+    small = sorted((e for e in pickable_on_surface(sim, s, surfaces=None) if e != towel),
+                   key=lambda e: float(sim.tab.ent_size[s, e][:2].max()))
+    e, state = start_at_object(sim, s, small)
+    outcomes = []
+    for k in range(2):
+        state = sim.step(state, act(A.PICKUP, sim.class_of(s, e)))
+        expect(sim, state, F.NONE)
+        at = sim.go_to(state, s, holder)
+        assert at is not None, "no view of the towel holder"
+        before = sim.world(at)
+        want = _first_spot_with_room(sim, s, before, holder)
+        state = sim.step(at, act(A.PUT, "HandTowelHolder"))
+        w = sim.world(state)
+        if want is None:
+            expect(sim, state, F.RECEPTACLE_FULL)
+            assert w.held == e and w.parent[e] == HAND
+            np.testing.assert_array_equal(w.parent, before.parent)
+        else:
+            expect(sim, state, F.NONE)
+            assert w.parent[e] == holder and w.spot[e] == want and w.held == -1
+        outcomes.append(want)
+        if k == 0:  # on to the next small object
+            nxt = next(((o, st) for o in small if o != e and w.parent[o] != holder
+                        for st in [sim.go_to(state, s, o)] if st is not None), None)
+            assert nxt is not None, "no second object to carry"
+            e, state = nxt
+    # the first object found room beside the towel, none was left for the second
+    assert outcomes[0] not in (None, 0) and outcomes[1] is None, outcomes
+
+
+def test_put_spot_clears_the_neighbours_and_what_the_held_dish_carries(sim):
+    """``HouseEnv.put_spot`` (unjitted) on a constructed world, a counter with one neighbour
+    on spot 1 and sizes set by hand: the held object takes the first free spot clear of the
+    neighbour (spot 0 beside a small one, the next clear spot when it reaches over spot 0),
+    the contents of a held dish count with it, and a neighbour over the whole counter leaves
+    no room."""
+    from lacma_mjx.sim.env import WORLD
+
+    env = sim.env
+    s = sim.scene("bathroom_000")
+    counter = sim.entity(s, "CounterTop")
+    assert sim.tab.spot_ok[s, counter].all()
+    state = sim.place(s, (1.0, 1.0, 0.0))
+    world = jax.tree_util.tree_map(jnp.asarray, lane(state.pipeline_state.world))
+    tab = env.scenes.tables.take(jnp.int32(s))
+    objs = [o for o in range(OBJ0, topo.N_ENTITIES) if sim.tab.ent_class[s, o]]
+    nb, held, inside = objs[:3]
+    parent = world.parent.at[jnp.asarray(objs)].set(WORLD).at[nb].set(counter)
+    world = world.replace(parent=parent.at[held].set(HAND), spot=world.spot.at[nb].set(1),
+                          held=jnp.int32(held))
+    spots = sim.tab.spots[s, counter]
+    assert abs(spots[0, 1] - spots[1, 1]) < 1e-6  # spots 0 and 1: neighbours in one row
+    over_0 = 2 * abs(float(spots[1, 0] - spots[0, 0]))  # this long on spot 1 reaches spot 0
+
+    def put(sizes, w=world):
+        size = tab.ent_size
+        for e, v in sizes.items():
+            size = size.at[e].set(jnp.asarray(v, jnp.float32))
+        k, room = env.put_spot(w, tab.replace(ent_size=size), counter)
+        return (int(k) if bool(room) else None), np.asarray(size)
+
+    cube = [0.06, 0.06, 0.06]
+    wn = jax.tree_util.tree_map(np.asarray, world)
+    k, size = put({nb: [0.05, 0.05, 0.1], held: cube})
+    assert k == 0 == _first_spot_with_room(sim, s, wn, counter, size)
+    k, size = put({nb: [over_0, 0.05, 0.1], held: cube})
+    assert k not in (0, None) and k == _first_spot_with_room(sim, s, wn, counter, size), k
+    # the held object carries something wide (a dish's contents ride on its centre)
+    carrying = world.replace(parent=world.parent.at[inside].set(held))
+    k, _ = put({nb: [0.05, 0.05, 0.1], held: cube, inside: [over_0, 0.05, 0.05]}, carrying)
+    assert k not in (0, None), k
+    k, _ = put({nb: [10.0, 10.0, 1.0], held: cube})
+    assert k is None
+
+
+def test_closed_receptacles_hide_their_contents_without_rendering(sim, scenes):
+    """With ``EnvConfig(render=False)`` visibility is a view-cone test without occlusion: a CD
+    in a closed drawer (bedroom_000), in the cone and in reach, must be neither visible nor a
+    target (the env used to pick it up through the drawer); with the drawer open it is both.
+    Called unjitted, so the render-free env needs no compile."""
+    import dataclasses
+
+    from lacma_mjx.sim.env import HouseEnv
+
+    blind = HouseEnv(scenes, dataclasses.replace(sim.env.config, render=False))
+    s = sim.scene("bedroom_000")
+    cd = next(e for e in sim.entities(s, "CD")
+              if catalog.category(sim.class_of(s, int(sim.tab.obj_parent0[s, e]))).openable)
+    drawer = int(sim.tab.obj_parent0[s, cd])
+    tab = blind.scenes.tables.take(jnp.int32(s))
+    for i, j, h, pitch in sim.view_poses(s, cd):
+        state = sim.place(s, (i * topo.GRID, j * topo.GRID, 90.0 * h))
+        data = jax.tree_util.tree_map(lambda x: x[0], state.pipeline_state.data)
+        world = jax.tree_util.tree_map(jnp.asarray, lane(state.pipeline_state.world))
+        world = world.replace(pitch=jnp.float32(pitch),
+                              vis_pixels=jnp.zeros_like(world.vis_pixels))
+        opened = world.replace(is_open=world.is_open.at[drawer].set(True))
+        t, f = blind._choose_target(data, opened, tab, cid("CD"))
+        if int(f) == F.NONE and int(t) == cd:
+            break
+    else:
+        pytest.fail("no pose with the CD in the view cone")
+    assert not bool(world.is_open[drawer])
+    t, f = blind._choose_target(data, world, tab, cid("CD"))
+    assert int(t) != cd or int(f) != F.NONE
+    assert bool(blind.visible_in_reach(data, opened, tab)[cd])
+    assert not bool(blind.visible_in_reach(data, world, tab)[cd])

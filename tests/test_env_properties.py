@@ -2,8 +2,10 @@
 
 Actions are random but biased towards interactions with classes in view (and present in the
 scene), so that objects actually get picked up, put, opened and switched; finished episodes are
-reset in place. After every step every env is checked against the invariants below, and each
-run must have had successful interactions to count.
+reset in place. After every step every env is checked against the invariants below (among
+them: no two objects on one receptacle overlap, nothing is taken out of a closed receptacle,
+interactions act only on what ``HouseEnv.visible_in_reach`` shows), and each run must have had
+successful interactions to count.
 """
 
 from __future__ import annotations
@@ -22,7 +24,7 @@ from lacma_mjx.scenes import catalog
 from lacma_mjx.scenes import topology as topo
 from lacma_mjx.sim.actions import Action as A
 from lacma_mjx.sim.actions import Failure as F
-from lacma_mjx.sim.env import HAND, WORLD
+from lacma_mjx.sim.env import HAND, PUT_CLEARANCE, WORLD
 
 OBJ0 = topo.OBJECT_SLOTS.start
 INTERACTIONS = [A.PICKUP, A.PUT, A.OPEN, A.CLOSE, A.TOGGLE_ON, A.TOGGLE_OFF, A.SLICE]
@@ -49,6 +51,53 @@ def in_reach(sim, s, w, q, pos):
     cam = np.array([q[0], q[1], topo.CAMERA_HEIGHT])
     dist = np.linalg.norm(np.maximum(np.maximum(lo - cam, 0), cam - hi), axis=-1)
     return (w.vis_pixels > 0) & (dist <= sim.cfg.reach) & (np.arange(len(cls)) != w.held)
+
+
+def enclosed(sim, s, w) -> np.ndarray:
+    """(E,) objects shut in a closed receptacle: directly, or in a dish that is."""
+    cls = sim.tab.ent_class[s]
+    shut = AFF["openable"][cls] & ~w.is_open
+    out = np.zeros(len(cls), bool)
+    for e in range(OBJ0, len(cls)):
+        p = int(w.parent[e])
+        while p >= 0 and not out[e]:
+            out[e] = shut[p]
+            p = int(w.parent[p]) if p >= OBJ0 else -1
+    return out
+
+
+_VISIBLE = {}
+
+
+def visible_in_reach(sim, state) -> np.ndarray:
+    """(B, E) ``HouseEnv.visible_in_reach`` of every env of a batched state (jitted once)."""
+    env = sim.env
+    if env not in _VISIBLE:
+        _VISIBLE[env] = jax.jit(jax.vmap(lambda p: env.visible_in_reach(
+            p.data, p.world, env.scenes.tables.take(p.world.scene))))
+    return np.asarray(_VISIBLE[env](state.pipeline_state))
+
+
+def check_room(sim, s, w, pos, where):
+    """No two objects resting on one receptacle overlap (by PUT_CLEARANCE or more): their
+    world boxes, the extents turned with the receptacle (a multiple of 90 degrees)."""
+    cls = sim.tab.ent_class[s]
+    for p in np.unique(w.parent[OBJ0:][cls[OBJ0:] > 0]):
+        if p < 0:
+            continue
+        on = [e for e in range(OBJ0, len(cls)) if cls[e] and w.parent[e] == p]
+        yaw = float(sim.tab.ent_yaw[s, p]) if p < OBJ0 else 0.0
+        quarter = yaw / (math.pi / 2)
+        assert abs(quarter - round(quarter)) < 1e-4, where
+        half = {e: sim.tab.ent_size[s, e].astype(np.float64) / 2 for e in on}
+        if round(quarter) % 2:
+            half = {e: h[[1, 0, 2]] for e, h in half.items()}
+        for i, a in enumerate(on):
+            for b in on[i + 1:]:
+                depth = half[a] + half[b] - np.abs(pos[a] - pos[b])
+                assert depth.min() < PUT_CLEARANCE + 1e-4, (
+                    f"{where}: {sim.class_of(s, a)} and {sim.class_of(s, b)} on "
+                    f"{sim.class_of(s, p)} overlap by {np.round(depth * 100, 1)} cm")
 
 
 def promising(sim, s, w, near):
@@ -176,6 +225,7 @@ def check_invariants(sim, state, pos, s_lane, counts):
                 f"{where}: {sim.class_of(s, e)} bottom {pos[e, 2] - half[2]} not within the "
                 f"height of {sim.class_of(s, p)} [{lo[2]}, {hi[2]}]")
     assert np.all(pos[(ar >= OBJ0) & (cls == 0), 2] == topo.HIDDEN_Z)
+    check_room(sim, s, w, pos, where)
 
     # ---- the agent: heading a multiple of 90, pitch in range, never in furniture; on a grid
     # cell it keeps its contact clearance (off the grid only where contact stopped a move)
@@ -218,6 +268,24 @@ def to_host(state):
         done=done, obs={"instance": inst})
 
 
+def check_visible(sim, host, seen, pos, s_lane):
+    """``visible_in_reach`` of env ``s_lane`` is what its last frame shows within reach, less
+    what is shut in a closed receptacle (distances within 0.1 mm of the reach not judged)."""
+    w = sim.world(host, s_lane)
+    s = int(w.scene)
+    q = sim.qpos(host, s_lane)
+    cls = sim.tab.ent_class[s]
+    half = sim.tab.ent_size[s] / 2
+    is_obj = np.arange(len(cls)) >= OBJ0
+    lo = np.where(is_obj[:, None], pos - half, sim.tab.ent_lo[s])
+    hi = np.where(is_obj[:, None], pos + half, sim.tab.ent_hi[s])
+    cam = np.array([q[0], q[1], topo.CAMERA_HEIGHT])
+    dist = np.linalg.norm(np.maximum(np.maximum(lo - cam, 0), cam - hi), axis=-1)
+    want = (w.vis_pixels > 0) & (dist <= sim.cfg.reach) & ~enclosed(sim, s, w) & (cls > 0)
+    sure = np.abs(dist - sim.cfg.reach) > 1e-4
+    np.testing.assert_array_equal(seen[s_lane][sure], want[sure])
+
+
 def random_run(sim, seed: int, n_steps: int) -> dict:
     """Runs biased random actions with auto-reset and checks the invariants after each step."""
     rng = np.random.default_rng(seed)
@@ -232,7 +300,9 @@ def random_run(sim, seed: int, n_steps: int) -> dict:
     host = to_host(state)
     for _ in range(n_steps):
         acts = choose_actions(rng, sim, host, pos)
-        before = host
+        before, seen = host, visible_in_reach(sim, state)
+        for s in range(B):
+            check_visible(sim, before, seen, pos[s], s)
         state = sim.step(state, acts)
         host = to_host(state)
         pos = sim.positions(state)
@@ -246,8 +316,12 @@ def random_run(sim, seed: int, n_steps: int) -> dict:
                 successes[a] += 1
                 t = int(w.last_target)
                 assert sim.tab.ent_class[int(w.scene), t] == acts[s, 1]
+                assert seen[s, t], "an interaction on what was not visible within reach"
             if fail == F.NONE and a == A.PICKUP:
                 assert w.held == w.last_target
+                was = sim.world(before, s)
+                assert not enclosed(sim, int(w.scene), was)[w.held], (
+                    f"{sim.names[int(w.scene)]}: picked up out of a closed receptacle")
             if fail == F.NONE and a == A.PUT:
                 held = int(sim.world(before, s).held)
                 assert w.parent[held] == w.last_target and w.held == -1

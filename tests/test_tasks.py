@@ -193,6 +193,50 @@ def test_goal_conditions_look_and_movable(sim):
     assert [int(x) for x in goals.goal_conditions(mov, world.replace(parent=p), cls)] == [3, 3]
 
 
+def test_look_at_needs_the_lamp_visible_within_reach(sim):
+    """ALFRED checks the lamp of look_at_obj_in_light as ``isToggled and visible``, and
+    AI2-THOR's ``visible`` means in view within 1.5 m: through the goal checker
+    (``generate.goal_checker``, the env's ``visible_in_reach`` in the agent's current frame), a
+    lamp that is on counts only when the frame shows it within reach. The book is held
+    throughout (set by hand, as the lamp's switch)."""
+    from conftest import B, lane
+
+    from lacma_mjx.data.generate import goal_checker
+    from lacma_mjx.sim.env import HAND
+
+    check = goal_checker(sim.env)
+    s = sim.scene("bedroom_000")
+    book, lamp = sim.entity(s, "Book"), sim.entity(s, "DeskLamp")
+    spec = TaskSpec("look_at_obj_in_light", "bedroom_000", "Book", toggle="DeskLamp")
+    look = goals.TaskArrays.stack([spec] * B)
+
+    def gc(state, on=True):
+        p = state.pipeline_state
+        w = p.world
+        w = w.replace(is_on=w.is_on.at[:, lamp].set(on), held=jnp.full_like(w.held, book),
+                      parent=w.parent.at[:, book].set(HAND))
+        sat, tot = check(look, p.replace(world=w))
+        return [int(sat[0]), int(tot[0])]
+
+    near = sim.start_at(s, lamp)
+    assert near is not None
+    assert gc(near) == [2, 2]
+    assert gc(near, on=False) == [1, 2]
+    away, _ = sim.run(near, [(int(Action.ROTATE_LEFT), 0)] * 2)  # the lamp behind the agent
+    assert sim.world(away).vis_pixels[lamp] == 0
+    assert gc(away) == [1, 2]
+    far = sim.start_at(s, lamp, reach=4.0, min_dist=sim.cfg.reach + 0.3)  # in view, too far
+    assert far is not None and sim.world(far).vis_pixels[lamp] > 0
+    assert gc(far) == [1, 2]
+    # a caller without the agent's view (visible=None) counts a lamp that is on anywhere
+    w = jax.tree_util.tree_map(jnp.asarray, lane(away.pipeline_state.world))
+    w = w.replace(is_on=w.is_on.at[lamp].set(True), held=jnp.int32(book),
+                  parent=w.parent.at[book].set(HAND))
+    cls = jnp.asarray(sim.tab.ent_class[s])
+    assert [int(x) for x in goals.goal_conditions(goals.TaskArrays.from_spec(spec), w, cls)] == [
+        2, 2]
+
+
 def test_distance_field_hand_worked():
     """A 3x1 corridor: from (0, 0) facing +x, the goal (2, 0, +x) is 2 moves away."""
     free = jnp.asarray([[True], [True], [True]])

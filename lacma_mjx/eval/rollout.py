@@ -4,10 +4,10 @@ Every env of a chunk is reset to its episode's start state (the scene, ``reset_s
 ``start_pose`` the expert started from, so the world is the demonstration's) and stepped until
 the env says done: the agent issued Stop, took ``max_steps`` actions, or failed 10 actions
 (E.T./ALFRED's protocol; failures are counted by the env). Then the goal conditions of the
-episode's task are computed from the final world state in jit (``generate.goal_checker``, the
-same function the generator kept its episodes by). A chunk always has ``batch_size`` envs, so
-one compile serves a whole split: the last chunk is padded with copies of its first episode,
-whose results are dropped.
+episode's task are computed from the final world state and what the agent sees then, in jit
+(``generate.goal_checker``, the same function the generator kept its episodes by). A chunk
+always has ``batch_size`` envs, so one compile serves a whole split: the last chunk is padded
+with copies of its first episode, whose results are dropped.
 
 Agents (all step every env of the chunk at once):
 
@@ -82,7 +82,7 @@ class EvalEnv:
         self.names = list(env.scenes.names)
         self.specs = {s.name: s.spec for s in env.scenes.scenes}
         self.reset, self.step = reset, step
-        self.goals = goals if goals is not None else gen_mod.goal_checker(env.scenes)
+        self.goals = goals if goals is not None else gen_mod.goal_checker(env)
         self._expert = expert
 
     @classmethod
@@ -578,7 +578,8 @@ def run_chunk(ctx: EvalEnv, agent: Agent, episodes: Sequence[Mapping], batch_siz
             for k, v in info.items():
                 traces[b].setdefault(k, []).append(int(v[b]))
     world = state.pipeline_state.world
-    sat, tot = (np.asarray(x) for x in ctx.goals(gen_mod.episode_tasks(lanes), world))
+    sat, tot = (np.asarray(x) for x in ctx.goals(gen_mod.episode_tasks(lanes),
+                                                 state.pipeline_state))
     steps, fails = np.asarray(world.steps), np.asarray(world.failures)
     stopped = np.asarray(world.stopped)
     max_failures = ctx.env.config.max_failures

@@ -7,19 +7,26 @@ envs of different houses. Everything (physics, interaction rules, rendering) is 
 JAX function.
 
 Semantics follow ALFRED / AI2-THOR:
-- MoveAhead moves 0.25 m by MJX physics: the agent's planar joints get a velocity for
-  ``substeps`` physics steps (each shorter than the contact margin, so contacts engage before
-  the sphere touches); furniture and walls stop it by contact. A move that falls short fails
-  (``BLOCKED``) and, by default, leaves the agent where physics stopped it along its heading
-  (``blocked_move="physics"``), or where it was as in ALFRED (``"revert"``). The agent never
-  ends inside furniture: a goal within the contact clearance of a collider also fails (a guard
-  against contact softness), and a physics stop that left the sphere overlapping a collider
-  reverts.
-  A full move is snapped to the exact grid target (removing float drift).
+- MoveAhead moves 0.25 m. Whether it succeeds is decided by the clearance test
+  ``_agent_fits``: the goal must keep ``AGENT_CLEARANCE`` (sphere radius + contact margin)
+  from the walls, the floor-standing colliders and fixed floor objects, as AI2-THOR decides a
+  move by its own movement check rather than by its physics. A move that passes lands exactly
+  on the grid target; one that fails is ``BLOCKED``. The agent's planar joints also get a
+  velocity for ``substeps`` MJX physics steps, and a move that contact cuts short fails too,
+  but that adds nothing in practice (over 1,864 MoveAheads from every cell and heading of
+  three scenes, the blocked set is the clearance test's alone). Physics only sets where a
+  blocked agent stops: with ``blocked_move="physics"`` (the default) where contact stopped
+  it along its heading, or at its start if contact did not stop it short or the stop
+  overlaps a collider; with ``"revert"`` always at its start, as in ALFRED.
 - RotateLeft / RotateRight turn by 90 degrees; LookUp / LookDown change the camera pitch by 15
   degrees within ALFRED's horizon range [-30, 60] (positive looks down).
 - Interaction actions carry a target class; the env picks the visible instance of that class
   (most pixels in the current frame) within 1.5 m of the camera, as ALFRED/E.T. do with masks.
+  What is inside a closed receptacle (or in a dish inside one) is never visible, also with
+  ``render=False``, whose geometric view-cone test has no occlusion (``visible_in_reach``).
+- PutObject takes the first free usable spot of the receptacle where the object (with what it
+  carries) does not overlap the objects already there (``put_spot``); when no spot has room
+  the Put fails with ``RECEPTACLE_FULL``, as AI2-THOR's placement fails when nothing fits.
 - Object states (held, parent receptacle, sliced, clean/dirty, hot, cold, toggled, open) live
   in ``WorldState``. Clean = in a SinkBasin whose Faucet runs; Heat = in a closed,
   switched-on Microwave, or on a StoveBurner that is on (directly or in a pan/pot); Cool = in
@@ -59,6 +66,9 @@ DRAWER0 = topo.DRAWER_SLOTS.start
 
 
 TARGET_RULES = ("pixels", "alfred")
+# objects on a receptacle that overlap by less than this (m) still fit side by side: neighbours
+# sized to their spot cells touch
+PUT_CLEARANCE = 1e-3
 
 
 @dataclasses.dataclass(frozen=True)
@@ -447,24 +457,56 @@ class HouseEnv(Env):
         hi = jnp.where(is_obj[:, None], obj_pos + half, tab.ent_hi)
         return lo, hi
 
-    def _choose_target(self, data, world: WorldState, tab, target_cls):
-        """The instance an interaction acts on: visible, in reach, most pixels (or, with
-        ``target_rule="alfred"`` and the class of the last successful interaction's entity,
-        the candidate nearest to that entity)."""
-        cam, _ = camera_pose(data.qpos, world.pitch)
+    @staticmethod
+    def _enclosed(world: WorldState, tab) -> jax.Array:
+        """(E,) objects inside a closed receptacle: their parent, or for an object in a dish
+        the dish's parent, is an openable receptacle that is shut."""
+        p = world.parent
+        pp = jnp.maximum(p, 0)
+        shut = OPENABLE[tab.ent_class] & ~world.is_open
+        gp = jnp.where(p >= OBJ0, world.parent[pp], -1)
+        inside = ((p >= 0) & shut[pp]) | ((gp >= 0) & shut[jnp.maximum(gp, 0)])
+        return inside & (jnp.arange(E) >= OBJ0)
+
+    def _visibility(self, data, world: WorldState, tab):
+        """(visible, score, dist, lo, hi) of every entity as the agent sees it now: whether it
+        shows in the last frame (``vis_pixels`` > 0; with ``render=False`` whether its centre
+        is inside the view cone) and is not shut inside a closed receptacle, how prominent it
+        is (pixels, or the cosine to the view axis), the camera's distance to its box, and the
+        boxes."""
+        cam, mat = camera_pose(data.qpos, world.pitch)
         lo, hi = self._entity_world_boxes(data, world, tab)
         dist = jnp.linalg.norm(jnp.maximum(jnp.maximum(lo - cam, 0.0), cam - hi), axis=-1)
-        in_hand = (jnp.arange(E) == world.held) | self._carried(world)
         if self.config.render:
             visible = world.vis_pixels > 0
             score = world.vis_pixels.astype(jnp.float32)
-        else:  # geometric fallback: centre inside the view cone
-            _, mat = camera_pose(data.qpos, world.pitch)
+        else:  # geometric fallback: centre inside the view cone (no occlusion)
             centre = (lo + hi) / 2 - cam
             fwd = -mat[:, 2]
             cosang = centre @ fwd / (jnp.linalg.norm(centre, axis=-1) + 1e-6)
             visible = cosang > math.cos(math.radians(self.config.camera.fovy_deg / 2))
             score = cosang
+        # a closed fridge / drawer hides what is in it (the renderer occludes it anyway; the
+        # geometric fallback would not)
+        visible = visible & ~self._enclosed(world, tab) & (tab.ent_class > 0)
+        return visible, score, dist, lo, hi
+
+    def visible_in_reach(self, data: mjx.Data, world: WorldState, tab) -> jax.Array:
+        """(E,) bool: entities visible to the agent now and within ``config.reach`` of the
+        camera: AI2-THOR's ``visible`` flag (in view within the 1.5 m visibility distance),
+        which interactions (``_choose_target``) and ALFRED's goal checks
+        (``tasks.goals.goal_conditions``) read. Visible as in ``_visibility``: in the last
+        frame (``vis_pixels``), or the view-cone test with ``render=False``; never inside a
+        closed receptacle. ``tab``: the scene's tables (``scenes.tables.take(world.scene)``)."""
+        visible, _, dist, _, _ = self._visibility(data, world, tab)
+        return visible & (dist <= self.config.reach)
+
+    def _choose_target(self, data, world: WorldState, tab, target_cls):
+        """The instance an interaction acts on: visible, in reach, most pixels (or, with
+        ``target_rule="alfred"`` and the class of the last successful interaction's entity,
+        the candidate nearest to that entity)."""
+        visible, score, dist, lo, hi = self._visibility(data, world, tab)
+        in_hand = (jnp.arange(E) == world.held) | self._carried(world)
         cand = (tab.ent_class == target_cls) & visible & ~in_hand & (tab.ent_class > 0)
         near = cand & (dist <= self.config.reach)
         if self.config.target_rule == "alfred":
@@ -483,6 +525,49 @@ class HouseEnv(Env):
         held = world.held
         return (held >= 0) & (world.parent == held)
 
+    def put_spot(self, world: WorldState, tab, t) -> tuple[jax.Array, jax.Array]:
+        """Where PutObject leaves the held object on receptacle ``t``: (spot, room).
+
+        The spot is the first usable spot of ``t`` (``tab.spot_ok``) that no other object
+        takes and where the held object's box, and those of what it carries (the contents of a
+        held dish), overlap none of the boxes of the objects already on ``t`` or in a dish on
+        ``t``; ``room`` says whether there is one (else the Put fails, ``RECEPTACLE_FULL``).
+        Boxes are where ``_object_positions`` puts things (centre over the spot, bottom on the
+        surface; a dish's contents with their bottom at the dish's centre), of extents
+        ``tab.ent_size``, compared in ``t``'s frame: whatever rests on ``t`` turns with it, so
+        the test is exact for the rotated boxes. Boxes that overlap by less than
+        ``PUT_CLEARANCE`` (touching neighbours on adjacent spots) count as clear.
+        """
+        ar = jnp.arange(E)
+        held = world.held
+        p = world.parent
+        pp = jnp.maximum(p, 0)
+        half = tab.ent_size / 2
+        spots = tab.spots[t]  # (N_SPOTS, 3), t's frame
+        used = tab.ent_class > 0
+        # what rests on t now: objects on it, and the contents of dishes on it
+        direct = used & (p == t) & (ar != held)
+        in_dish = used & (p >= OBJ0) & (world.parent[pp] == t)
+        root = jnp.where(direct, ar, pp)
+        base = spots[world.spot[root]]
+        z = base[:, 2] + half[root, 2] + jnp.where(in_dish, half[:, 2], 0.0)
+        there = jnp.concatenate([base[:, :2], z[:, None]], -1)  # (E, 3)
+        # the held object over each spot, with what it carries
+        hh = jnp.maximum(held, 0)
+        moving = (held >= 0) & used & ((ar == held) | (p == held))
+        zc = spots[:, 2:3] + half[hh, 2] + jnp.where(ar == held, 0.0, half[:, 2])[None, :]
+        xy = jnp.broadcast_to(spots[:, None, :2], (topo.N_SPOTS, E, 2))
+        put = jnp.concatenate([xy, zc[..., None]], -1)  # (N_SPOTS, E, 3)
+        gap = jnp.abs(put[:, :, None, :] - there[None, None, :, :])
+        apart = (half[:, None, :] + half[None, :, :]) - PUT_CLEARANCE
+        hit = (jnp.all(gap < apart[None], -1) & moving[None, :, None]
+               & (direct | in_dish)[None, None, :])
+        blocked = jnp.any(hit, axis=(1, 2))
+        occupied = jnp.any((p[:, None] == t) & (world.spot[:, None] == jnp.arange(
+            topo.N_SPOTS)[None, :]) & (ar[:, None] != held), axis=0)
+        free = tab.spot_ok[t] & ~occupied & ~blocked
+        return jnp.argmax(free).astype(jnp.int32), jnp.any(free)
+
     def _interact(self, world: WorldState, tab, act, t) -> tuple[WorldState, jax.Array]:
         """Outcome of an interaction on entity ``t`` (assumed visible and in reach)."""
         cls = tab.ent_class
@@ -495,11 +580,8 @@ class HouseEnv(Env):
 
         # Pickup
         f_pick = jnp.where(has, F.HANDS_FULL, jnp.where(~PICKUPABLE[c], F.NOT_PICKUPABLE, F.NONE))
-        # Put: first free usable spot of the receptacle
-        occupied = jnp.any((world.parent[:, None] == t) & (world.spot[:, None] == jnp.arange(
-            topo.N_SPOTS)[None, :]) & (ar[:, None] != held), axis=0)
-        free = tab.spot_ok[t] & ~occupied
-        spot = jnp.argmax(free).astype(jnp.int32)
+        # Put: first free usable spot of the receptacle where the object has room
+        spot, room = self.put_spot(world, tab, t)
         hsize = tab.ent_size[jnp.maximum(held, 0)]
         tsize = tab.ent_size[t]
         is_obj_target = t >= OBJ0
@@ -513,7 +595,7 @@ class HouseEnv(Env):
             jnp.where(~RECEPTACLE[c], F.NOT_RECEPTACLE,
                       jnp.where(OPENABLE[c] & ~world.is_open[t], F.RECEPTACLE_CLOSED,
                                 jnp.where(~fits, F.DOES_NOT_FIT,
-                                          jnp.where(~jnp.any(free), F.RECEPTACLE_FULL,
+                                          jnp.where(~room, F.RECEPTACLE_FULL,
                                                     F.NONE)))))
         f_open = jnp.where(~OPENABLE[c], F.NOT_OPENABLE,
                            jnp.where(world.is_open[t], F.ALREADY_OPEN, F.NONE))

@@ -334,14 +334,11 @@ class Expert:
         ``put_into`` (at the spot the env's Put takes) and that opened, or the closed container
         of the target opened. Returns (world, data) with objects and doors placed."""
         env = self.env
-        ar = jnp.arange(E)
         put = prog.put_into[ptr]
         held = world.held
         has_put = (put >= 0) & (held >= 0)
         pi, hh = jnp.maximum(put, 0), jnp.maximum(held, 0)
-        occupied = jnp.any((world.parent[:, None] == pi) & (world.spot[:, None] == jnp.arange(
-            topo.N_SPOTS)[None, :]) & (ar[:, None] != held), axis=0)
-        spot = jnp.argmax(tab.spot_ok[pi] & ~occupied).astype(jnp.int32)
+        spot, _ = env.put_spot(world, tab, pi)
         opened = jnp.where(has_put, jnp.where(OPENABLE[tab.ent_class[pi]], pi, -1),
                            jnp.where(boxed, container, -1))
         op = jnp.maximum(opened, 0)

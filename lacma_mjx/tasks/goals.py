@@ -6,7 +6,12 @@ task needs the object sliced:
 
 - pick_and_place_simple: the object is in the receptacle (1).
 - pick_two_obj_and_place: two objects in the receptacle (2; one counts 1).
-- look_at_obj_in_light: the object is held; the lamp is on (2).
+- look_at_obj_in_light: the object is held; a lamp of the class is on and visible (2).
+  ALFRED's checker asks for a lamp with ``isToggled and visible``; AI2-THOR's ``visible`` flag
+  means in view within its visibility distance (1.5 m), so "visible" here is the env's
+  ``HouseEnv.visible_in_reach`` in the agent's final frame: shown in the frame (or, with
+  ``render=False``, inside the view cone and not shut in a closed receptacle) and within
+  ``EnvConfig.reach`` (1.5 m) of the camera, the rule interactions target by.
 - pick_{clean,heat,cool}_then_place_in_recep: an object in the receptacle; an object cleaned
   (heated, cooled); one object both (3).
 - pick_and_place_with_movable_recep: an object in the movable receptacle; the movable
@@ -57,13 +62,18 @@ class TaskArrays:
         return jax.tree_util.tree_map(lambda *x: jnp.stack(x), *arrays)
 
 
-def goal_conditions(task: TaskArrays, world, ent_class: jax.Array) -> tuple[jax.Array, jax.Array]:
+def goal_conditions(task: TaskArrays, world, ent_class: jax.Array,
+                    visible: jax.Array | None = None) -> tuple[jax.Array, jax.Array]:
     """(satisfied, total) goal conditions of one env's task in its current world state.
 
     Args:
       task: the env's task.
       world: the env's ``WorldState``.
       ent_class: (E,) class id of every entity of the env's scene.
+      visible: (E,) bool, what the agent sees within reach now
+        (``HouseEnv.visible_in_reach(data, world, tab)``): the lamp of look_at_obj_in_light
+        must be among it. None (a caller without the agent's view) counts a switched-on lamp
+        anywhere in the room, which is looser than ALFRED.
     """
     parent = world.parent
     pcls = parent_classes(parent, ent_class)
@@ -74,7 +84,8 @@ def goal_conditions(task: TaskArrays, world, ent_class: jax.Array) -> tuple[jax.
     sliced_ok = jnp.any(is_obj & world.is_sliced)
 
     held = jnp.any(usable & (jnp.arange(ent_class.shape[0]) == world.held))
-    lamp_on = jnp.any((ent_class == task.toggle) & (ent_class > 0) & world.is_on)
+    seen = jnp.ones_like(world.is_on) if visible is None else visible
+    lamp_on = jnp.any((ent_class == task.toggle) & (ent_class > 0) & world.is_on & seen)
 
     changed = jnp.where(task.task_type == CLEAN, world.is_clean,
                         jnp.where(task.task_type == HEAT, world.is_hot, world.is_cold))

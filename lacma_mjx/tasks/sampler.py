@@ -7,9 +7,10 @@ the start, ...). ``sample_task`` draws uniformly over the feasible (task type, o
 receptacle, ...) class combinations of a scene with a seeded generator.
 
 Rules mirror the env's (``HouseEnv._interact``): a receptacle holds an object when it has a
-free usable spot and, for closed-interior receptacles, the object fits under the top panel and
-within the interior; a movable receptacle holds one object that is not itself a receptacle and
-whose footprint is at most 1.25 x its own. Object-receptacle compatibility (``accepts``), as
+free usable spot where the object's box clears the objects there (``room_for``, as
+``HouseEnv.put_spot``) and, for closed-interior receptacles, the object fits under the top
+panel and within the interior; a movable receptacle holds one object that is not itself a
+receptacle and whose footprint is at most 1.25 x its own. Object-receptacle compatibility (``accepts``), as
 ALFRED's receptacle-compatibility table: general furniture takes anything that fits; special
 receptacles take what the catalog lets start there (``spawn_on``), fridges what can be cooled,
 microwaves what can be heated, basins what can be cleaned.
@@ -163,19 +164,58 @@ def seen_when_open(scene: sp.SceneSpec, e: sp.EntitySpec) -> bool:
     return ok
 
 
-def free_spots(scene: sp.SceneSpec, r: sp.EntitySpec, ignore: tuple[int, ...] = (),
-               spot_ok: dict[int, np.ndarray] | None = None) -> int:
-    """Usable spots of receptacle ``r`` not taken at the start (objects in ``ignore`` leave).
-    ``spot_ok``: a per-scene memo of ``spot_valid`` (entity index -> mask), filled on use; the
-    callers resolving many tasks of one scene share one (the mask is most of the cost)."""
-    used = {o.spot for o in scene.entities.values()
-            if o.index >= OBJ0 and o.parent == r.index and o.index not in ignore}
+PUT_CLEARANCE = 1e-3  # as the env's (``lacma_mjx.sim.env.PUT_CLEARANCE``)
+
+
+def room_for(scene: sp.SceneSpec, r: sp.EntitySpec, loads, ignore: tuple[int, ...] = (),
+             spot_ok: dict[int, np.ndarray] | None = None) -> bool:
+    """Whether the env's Put (``HouseEnv.put_spot``) finds room on receptacle ``r`` for each of
+    ``loads``, put one after the other onto ``r`` as it is at the start (objects in ``ignore``
+    leave it first). A load is a sequence of sizes: the object put, then what it carries (the
+    contents of a dish, resting on the dish's centre). Each Put takes the first usable spot
+    that no object takes and where the load's boxes overlap none of those already on ``r``
+    (or in a dish on ``r``) by ``PUT_CLEARANCE`` or more; sizes are in ``r``'s frame, as
+    objects resting on ``r`` turn with it. ``spot_ok``: a per-scene memo of ``spot_valid``
+    (entity index -> mask), filled on use; the callers resolving many tasks of one scene share
+    one (the mask is most of the cost)."""
     ok = spot_ok.get(r.index) if spot_ok is not None else None
     if ok is None:
         ok = sp.spot_valid(scene, r)
         if spot_ok is not None:
             spot_ok[r.index] = ok
-    return sum(1 for s in range(len(ok)) if ok[s] and s not in used)
+    spots = sp.local_spots(r).astype(np.float64)
+
+    def boxes(spot: int, sizes) -> list[tuple[np.ndarray, np.ndarray]]:
+        """(centre, half) in r's frame of an object of sizes[0] on ``spot`` and of what it
+        carries (sizes[1:])."""
+        base = spots[spot]
+        h0 = float(sizes[0][2])
+        out = [(np.array([base[0], base[1], base[2] + h0 / 2]), np.asarray(sizes[0]) / 2)]
+        for c in sizes[1:]:
+            out.append((np.array([base[0], base[1], base[2] + h0 / 2 + float(c[2]) / 2]),
+                        np.asarray(c) / 2))
+        return out
+
+    taken, there = set(), []
+    for o in scene.entities.values():
+        if o.index >= OBJ0 and o.parent == r.index and o.index not in ignore:
+            taken.add(o.spot)
+            inside = [c.size for c in scene.entities.values()
+                      if c.index >= OBJ0 and c.parent == o.index and c.index not in ignore]
+            there += boxes(o.spot, [o.size, *inside])
+    for load in loads:
+        for k in range(len(ok)):
+            if not ok[k] or k in taken:
+                continue
+            new = boxes(k, load)
+            if not any(np.all(np.abs(c - c2) < h + h2 - PUT_CLEARANCE)
+                       for c, h in new for c2, h2 in there):
+                taken.add(k)
+                there += new
+                break
+        else:
+            return False
+    return True
 
 
 def fits(r: sp.EntitySpec, obj_size, obj_category: str) -> bool:
@@ -190,17 +230,21 @@ def fits(r: sp.EntitySpec, obj_size, obj_category: str) -> bool:
     return True
 
 
-def _holders(scene, name: str, obj: sp.EntitySpec, n: int = 1, ignore=(),
-             spot_ok=None) -> list[sp.EntitySpec]:
+def _holders(scene, name: str, objs: list[sp.EntitySpec], ignore=(), spot_ok=None,
+             carried=()) -> list[sp.EntitySpec]:
+    """Receptacles of class ``name`` that take ``objs`` put one after the other (the first
+    carrying objects of sizes ``carried``)."""
+    loads = [[o.size] for o in objs]
+    loads[0] += list(carried)
     return [r for r in _ents(scene, name)
-            if r.index < OBJ0 and fits(r, obj.size, obj.category)
-            and free_spots(scene, r, ignore, spot_ok) >= n]
+            if r.index < OBJ0 and all(fits(r, o.size, o.category) for o in objs)
+            and room_for(scene, r, loads, ignore, spot_ok)]
 
 
 def resolve_task(scene: sp.SceneSpec, task: TaskSpec,
                  spot_ok: dict[int, np.ndarray] | None = None) -> TaskSpec:
     """The task with the instances the expert uses; ``InfeasibleTask`` says why it can't be.
-    ``spot_ok``: see ``free_spots`` (one dict per scene when resolving many tasks)."""
+    ``spot_ok``: see ``room_for`` (one dict per scene when resolving many tasks)."""
     tt = task.task_type
     if scene.room_type not in catalog.TASK_ROOMS[tt]:
         raise InfeasibleTask(f"{tt} is not posed in {scene.room_type} scenes (ALFRED's rooms: "
@@ -249,8 +293,7 @@ def resolve_task(scene: sp.SceneSpec, task: TaskSpec,
         if task.sliced:
             raise InfeasibleTask("sliced two-object tasks are not posed (no slices are spawned)")
         objs = pick_objects(2)
-        rs = _holders(scene, task.parent, objs[0], 2, spot_ok=spot_ok)
-        rs = [r for r in rs if fits(r, objs[1].size, objs[1].category)]
+        rs = _holders(scene, task.parent, objs, spot_ok=spot_ok)
         if not rs:
             raise InfeasibleTask(f"no {task.parent} can take two {task.object}")
         fields.update(objects=tuple(o.index for o in objs), parent_entity=rs[0].index)
@@ -279,7 +322,7 @@ def resolve_task(scene: sp.SceneSpec, task: TaskSpec,
             raise InfeasibleTask(f"{task.object} does not fit in a {task.mrecep}")
         if not accepts(task.parent, catalog.category(task.mrecep)):
             raise InfeasibleTask(f"{task.mrecep} does not go in/on {task.parent}")
-        rs = _holders(scene, task.parent, ms[0], spot_ok=spot_ok)
+        rs = _holders(scene, task.parent, [ms[0]], spot_ok=spot_ok, carried=[obj.size])
         if not rs:
             raise InfeasibleTask(f"no {task.parent} can take the {task.mrecep}")
         fields.update(objects=(obj.index,), mrecep_entity=ms[0].index, parent_entity=rs[0].index)
@@ -295,7 +338,7 @@ def resolve_task(scene: sp.SceneSpec, task: TaskSpec,
                     "Fridge": cat.coolable}[app_name]
             if not flag:
                 raise InfeasibleTask(f"{task.object} cannot be {tt.split('_')[1]}ed")
-            apps = _holders(scene, app_name, obj, spot_ok=spot_ok)
+            apps = _holders(scene, app_name, [obj], spot_ok=spot_ok)
             if app_name == "SinkBasin":
                 apps = [a for a in apps if _faucet(scene, a) is not None]
             if not apps:
@@ -303,7 +346,7 @@ def resolve_task(scene: sp.SceneSpec, task: TaskSpec,
             if app_name == "Fridge" and any(_parent_name(scene, o) == "Fridge" for o in objects):
                 raise InfeasibleTask(f"a {task.object} starts in the fridge (already cold)")
             fields.update(appliance_entity=apps[0].index)
-        rs = _holders(scene, task.parent, obj, spot_ok=spot_ok)
+        rs = _holders(scene, task.parent, [obj], spot_ok=spot_ok)
         if not rs:
             raise InfeasibleTask(f"no {task.parent} can take the {task.object}")
         fields.update(objects=(obj.index,), parent_entity=rs[0].index)
@@ -316,7 +359,7 @@ def resolve_task(scene: sp.SceneSpec, task: TaskSpec,
         drop = _parent(scene, obj)
         knife = knives[0]
         if drop is None or drop.cat.openable or not fits(drop, knife.size, knife.category) or (
-                free_spots(scene, drop, (knife.index,), spot_ok) < 1):
+                not room_for(scene, drop, [[knife.size]], (knife.index,), spot_ok)):
             raise InfeasibleTask(f"no room for the knife beside the {task.object}")
         fields.update(knife_entity=knife.index, knife_drop_entity=drop.index)
     return dataclasses.replace(task, scene=scene.name, **fields)
@@ -363,7 +406,7 @@ def _types(scene: sp.SceneSpec, task_type: str | None) -> list[str]:
 def feasible_tasks(scene: sp.SceneSpec, task_type: str | None = None,
                    spot_ok: dict[int, np.ndarray] | None = None) -> list[TaskSpec]:
     """Every feasible class combination of the scene (one resolved spec each); ``spot_ok``:
-    see ``free_spots``."""
+    see ``room_for``."""
     out, spot_ok = [], {} if spot_ok is None else spot_ok
     for tt in _types(scene, task_type):
         for t in _class_combos(scene, tt):
