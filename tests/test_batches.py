@@ -22,6 +22,7 @@ import pytest
 
 from lacma_mjx.data import batches as bt
 from lacma_mjx.data import frames as fr
+from lacma_mjx.data import generate as gen_mod
 from lacma_mjx.data.store import EpisodeStore
 from lacma_mjx.data.vocab import GOAL, INSTR, STOP, Vocab, normalize
 from lacma_mjx.sim.actions import INTERACTIONS
@@ -72,7 +73,9 @@ def _ensure(path, replayer, **kw):
 
 def _env_frames(gen, ep):
     """Frames of ``ep`` straight from the env (lane 0 of a batch of copies): before every
-    step, plus the sha256 the generator records (T + 1 frames)."""
+    step, plus the digests the generator records over T + 1 frames, by hand:
+    ``frames_sha256`` over the rgb bytes, ``frames_sha256_all`` over each frame's rgb,
+    depth as float16 and class ids as uint8."""
     import hashlib
 
     n = BS
@@ -80,17 +83,22 @@ def _env_frames(gen, ep):
     scene = jnp.full((n,), gen.names.index(ep["scene"]), jnp.int32)
     state = gen._reset(scene, key, jnp.asarray([ep["start_pose"]] * n, jnp.float32))
     out = {"rgb": [], "depth": [], "seg": []}
-    h = hashlib.sha256()
+    h, h_all = hashlib.sha256(), hashlib.sha256()
     for a, c in zip(ep["actions"] + [None], ep["targets"] + [None]):
         rgb = np.asarray(state.obs["rgb"])[0]
+        depth = np.asarray(state.obs["depth"])[0].astype(np.float16)
+        seg = np.asarray(state.obs["class"])[0].astype(np.uint8)
         h.update(rgb.tobytes())
+        for arr in (rgb, depth, seg):
+            h_all.update(arr.tobytes())
         if a is None:
             break
         out["rgb"].append(rgb)
-        out["depth"].append(np.asarray(state.obs["depth"])[0].astype(np.float16))
-        out["seg"].append(np.asarray(state.obs["class"])[0])
+        out["depth"].append(depth)
+        out["seg"].append(seg)
         state = gen._step(state, jnp.asarray([[a, c]] * n, jnp.int32))
-    return {k: np.stack(v) for k, v in out.items()}, h.hexdigest()
+    return ({k: np.stack(v) for k, v in out.items()},
+            {"frames_sha256": h.hexdigest(), "frames_sha256_all": h_all.hexdigest()})
 
 
 # ------------------------------------------------------------------------------ frames
@@ -110,8 +118,8 @@ def test_cache_layout_and_frames_equal_the_env(store_dir, cache, gen):
     assert index["replay_check"]["mismatched"] == []
     # the longest episode: frame t is what the env shows after t actions
     ep = max(episodes, key=lambda e: len(e["actions"]))
-    want, sha = _env_frames(gen, ep)
-    assert sha == ep["frames_sha256"]
+    want, digests = _env_frames(gen, ep)
+    assert digests == {f: ep[f] for f in gen_mod.DIGEST_FIELDS}
     got = cache.episode(ep["episode_id"])
     for k in ("rgb", "depth", "seg"):
         np.testing.assert_array_equal(got[k], want[k], err_msg=k)
@@ -191,6 +199,94 @@ def test_replay_hash_mismatch_names_the_episode(store_dir, replayer, tmp_path):
     assert c.index["replay_check"]["mismatched"] == [eid]
 
 
+def _perturbing_replayer(gen, monkeypatch, episode_id: str, obs_key: str):
+    """A replayer whose env renders ``obs_key`` (depth or class) differently for one episode
+    from its first step on: +1 (a metre; the next class id) in the lane replaying it, the
+    rest of the observation (rgb) untouched. The env steps on from the true state."""
+    rp = fr.Replayer.from_generator(gen)
+    real_replay, real_step = rp.replay, rp._step
+    lane = {"i": -1}
+    true_state = {}  # id of a perturbed state -> the env's own
+
+    def replay(chunk, bs, write):
+        ids = [ep["episode_id"] for ep in chunk]
+        lane["i"] = ids.index(episode_id) if episode_id in ids else -1
+        return real_replay(chunk, bs, write)
+
+    def step(state, action):
+        state = real_step(true_state.pop(id(state), state), action)
+        if lane["i"] < 0:
+            return state
+        bumped = state.replace(obs={**state.obs, obs_key: state.obs[obs_key].at[
+            lane["i"]].add(1)})
+        true_state[id(bumped)] = state
+        return bumped
+
+    monkeypatch.setattr(rp, "replay", replay)
+    monkeypatch.setattr(rp, "_step", step)
+    return rp
+
+
+@pytest.mark.parametrize("obs_key", ["depth", "class"])
+def test_replay_with_other_depth_or_seg_but_the_same_rgb_is_refused(store_dir, gen, cache,
+                                                                    tmp_path, monkeypatch,
+                                                                    obs_key):
+    """The model reads depth and segmentation too: a replay that renders the same rgb but
+    other depth (or classes) for one episode is refused, naming that episode and saying that
+    its rgb is the same; nothing is cached."""
+    path = _copy_store(store_dir, tmp_path / "s", frames=False)
+    episodes = EpisodeStore.open(path).load_split("train")
+    ep = max(episodes, key=lambda e: len(e["actions"]))  # T >= 2: its frame 1 is bumped
+    eid = ep["episode_id"]
+    rp = _perturbing_replayer(gen, monkeypatch, eid, obs_key)
+    with pytest.raises(fr.ReplayMismatchError, match=f"{eid}.*depth or seg differs, rgb is "
+                                                     f"the same") as err:
+        _ensure(path, rp)
+    assert err.value.episode_ids == [eid]
+    assert err.value.differs == {eid: ["frames_sha256_all"]}
+    fdir = path / "frames" / "train"
+    assert not (fdir / "index.json").exists()
+    # kept with "warn": rgb as the generator saw it, the other array not
+    with pytest.warns(UserWarning, match=eid):
+        c = _ensure(path, rp, check_hash="warn")
+    assert c.index["replay_check"]["mismatched"] == [eid]
+    np.testing.assert_array_equal(c.rgb, cache.rgb)
+    name = "depth" if obs_key == "depth" else "seg"
+    assert not np.array_equal(getattr(c, name), getattr(cache, name))
+
+
+def test_a_store_with_rgb_only_digests_is_checked_on_rgb_with_a_warning(store_dir, gen, cache,
+                                                                         tmp_path,
+                                                                         monkeypatch):
+    """Stores made before depth and seg were hashed have ``frames_sha256`` (rgb) only: they
+    still build, checked on rgb, with a warning that depth and seg are not checked; the
+    index lists them. A replay with other rgb is still refused."""
+    path = _copy_store(store_dir, tmp_path / "s", frames=False)
+    store = EpisodeStore.open(path)
+    for shard in store.shards("train"):
+        eps = [e for e in store.load_split("train") if e["shard"] == shard["index"]]
+        for e in eps:
+            del e["frames_sha256_all"]
+        store.write_shard("train", shard["index"], eps)
+    ids = [e["episode_id"] for e in store.load_split("train")]
+    rp = _perturbing_replayer(gen, monkeypatch, ids[0], "depth")
+    with pytest.warns(UserWarning, match="only the rgb digest frames_sha256"):
+        c = _ensure(path, rp)
+    assert c.index["replay_check"]["rgb_only"] == ids
+    assert c.index["replay_check"]["mismatched"] == []
+    np.testing.assert_array_equal(c.rgb, cache.rgb)
+    eps = store.load_split("train")
+    shard = store.shards("train")[0]
+    eps = [e for e in eps if e["shard"] == shard["index"]]
+    eps[0]["frames_sha256"] = "0" * 64
+    store.write_shard("train", shard["index"], eps)
+    shutil.rmtree(path / "frames")
+    with pytest.warns(UserWarning, match="only the rgb digest"), \
+            pytest.raises(fr.ReplayMismatchError, match="rgb differs") as err:
+        _ensure(path, rp)
+    assert err.value.episode_ids == [eps[0]["episode_id"]]
+
+
 def test_mismatch_is_retried_at_the_generator_batch(store_dir, cache, replayer, tmp_path,
                                                     monkeypatch):
     """A digest that differs at one batch size (XLA rounding) is replayed again at the
@@ -200,7 +296,9 @@ def test_mismatch_is_retried_at_the_generator_batch(store_dir, cache, replayer, 
 
     def flaky(chunk, bs, write):
         digests = real(chunk, BS, write)  # same compiled shape; "bs" only tags the pass
-        return ["bad" + d[3:] for d in digests[:1]] + digests[1:] if bs == 2 else digests
+        if bs != 2:
+            return digests
+        return [{k: "bad" + v[3:] for k, v in digests[0].items()}] + digests[1:]
 
     monkeypatch.setattr(replayer, "replay", flaky)
     c = fr.build_frames(EpisodeStore.open(path), "train", batch_size=2, retry_batch_size=BS,

@@ -72,7 +72,7 @@ def test_expert_solves_hand_written_tasks(gen):
     keys = jnp.stack([jax.random.PRNGKey(k) for k in range(len(tasks))])
     state = gen._reset(jnp.asarray(idx, jnp.int32), keys)
     out = gen.expert.rollout(state, Program.stack(progs))
-    sat, tot = gen._goals(goals.TaskArrays.stack(tasks), out["env_state"].pipeline_state.world)
+    sat, tot = gen._goals(goals.TaskArrays.stack(tasks), out["env_state"].pipeline_state)
     es = out["expert"]
     for b, t in enumerate(tasks):
         assert int(sat[b]) == int(tot[b]), (t.task_type, int(es.error[b]), int(es.fail_op[b]),
@@ -110,12 +110,40 @@ def test_expert_solves_tasks_it_used_to_give_up_on(gen):
     keys = jnp.stack([jax.random.PRNGKey(seed) for _, seed in USED_TO_FAIL])
     state = gen._reset(jnp.asarray([gen.names.index(t.scene) for t in tasks], jnp.int32), keys)
     out = gen.expert.rollout(state, Program.stack(progs))
-    sat, tot = gen._goals(goals.TaskArrays.stack(tasks), out["env_state"].pipeline_state.world)
+    sat, tot = gen._goals(goals.TaskArrays.stack(tasks), out["env_state"].pipeline_state)
     es = out["expert"]
     for b, t in enumerate(tasks):
         assert int(sat[b]) == int(tot[b]), (t.scene, t.task_type, t.object, t.parent,
                                             int(es.error[b]), int(es.fail_op[b]),
                                             int(es.fail_code[b]))
+
+
+def test_expert_solves_look_at_tasks_with_the_lamp_in_view(gen):
+    """look_at_obj_in_light holds only with the lamp on and visible within reach in the final
+    frame (ALFRED's ``isToggled and visible``): the expert ends with ToggleOn facing the lamp,
+    then Stop, so its last frame shows the lamp within 1.5 m."""
+    import jax
+    import jax.numpy as jnp
+
+    from lacma_mjx.tasks import sampler
+    from lacma_mjx.tasks.expert import Program
+
+    per_scene = [sampler.feasible_tasks(gen.specs[n], "look_at_obj_in_light") for n in gen.names]
+    pool = [ts for ts in per_scene if ts]
+    assert pool, "no scene of the generator poses look_at_obj_in_light"
+    tasks = [pool[k % len(pool)][k // len(pool)] for k in range(CFG.batch)]
+    progs = [planning.ops_array(planning.plan_task(gen.specs[t.scene], t)[1]) for t in tasks]
+    keys = jnp.stack([jax.random.PRNGKey(100 + k) for k in range(len(tasks))])
+    state = gen._reset(jnp.asarray([gen.names.index(t.scene) for t in tasks], jnp.int32), keys)
+    out = gen.expert.rollout(state, Program.stack(progs))
+    final = out["env_state"].pipeline_state
+    sat, tot = gen._goals(goals.TaskArrays.stack(tasks), final)
+    for b, t in enumerate(tasks):
+        assert (int(sat[b]), int(tot[b])) == (2, 2), (t.scene, t.object, t.toggle)
+        sim = jax.tree_util.tree_map(lambda x, b=b: x[b], final)
+        seen = gen.env.visible_in_reach(sim.data, sim.world,
+                                        gen.scenes.tables.take(sim.world.scene))
+        assert bool(seen[t.toggle_entity]) and bool(sim.world.is_on[t.toggle_entity])
 
 
 def test_dataset_episodes_are_complete(dataset):
@@ -146,18 +174,23 @@ def test_dataset_episodes_are_complete(dataset):
 
 
 def test_replay_reproduces_frames(dataset, gen):
-    """Pixels are not stored: replaying the actions gives identical frames and outcome."""
+    """Pixels are not stored: replaying the actions gives identical frames (rgb, and rgb +
+    depth + seg) and outcome."""
     out, _ = dataset
     store = EpisodeStore.open(out)
     ep = store.load_split("train")[0]
-    state, sha = gen_mod.replay(gen, ep)
-    assert sha == ep["frames_sha256"]
+    state, digests = gen_mod.replay(gen, ep)
+    assert set(gen_mod.DIGEST_FIELDS) == {"frames_sha256", "frames_sha256_all"}
+    assert digests == {f: ep[f] for f in gen_mod.DIGEST_FIELDS}
+    assert ep["frames_sha256"] != ep["frames_sha256_all"]
     task = TaskSpec.from_json(ep["task"])
     import jax
 
-    world = jax.tree_util.tree_map(lambda x: x[0], state.pipeline_state.world)
-    cls = gen.scenes.tables.ent_class[world.scene]
-    sat, tot = goals.goal_conditions(goals.TaskArrays.from_spec(task), world, cls)
+    sim = jax.tree_util.tree_map(lambda x: x[0], state.pipeline_state)
+    tab = gen.scenes.tables.take(sim.world.scene)
+    seen = gen.env.visible_in_reach(sim.data, sim.world, tab)
+    sat, tot = goals.goal_conditions(goals.TaskArrays.from_spec(task), sim.world, tab.ent_class,
+                                     seen)
     assert int(sat) == int(tot) == ep["goal_conditions"][1]
 
 
@@ -207,7 +240,8 @@ def test_episode_records_rebuild_identically_in_worker_processes(dataset, gen):
                     "start_pose", "actions", "targets", "subgoal_index")
     jobs = [({k: ep[k] for k in rollout_keys}, TaskSpec.from_json(ep["task"]),
              planning.plan_task(gen.specs[ep["scene"]], TaskSpec.from_json(ep["task"]))[0],
-             ep["goal_conditions"], ep["frames_sha256"]) for ep in stored]
+             ep["goal_conditions"], {f: ep[f] for f in gen_mod.DIGEST_FIELDS})
+            for ep in stored]
     assert gen.workers == 0
     assert gen._episode_records(jobs) == stored
     gen.workers = 2
@@ -239,16 +273,28 @@ def test_cpu_only_children_sets_then_restores_jax_platforms(monkeypatch, before)
     assert os.environ.get("JAX_PLATFORMS") == before
 
 
+def _obs(rng, n: int, classes: int = 76) -> dict:
+    """A random batch of env observations (rgb uint8, depth float32 metres, class ids)."""
+    import numpy as np
+
+    return {"rgb": rng.integers(0, 256, (n, 4, 4, 3), dtype=np.uint8),
+            "depth": rng.uniform(0.1, 20.0, (n, 4, 4)).astype(np.float32),
+            "class": rng.integers(0, classes, (n, 4, 4), dtype=np.uint8),
+            "instance": rng.integers(0, 9, (n, 4, 4), dtype=np.uint8)}
+
+
 def test_frame_hasher_gives_each_episode_the_sha256_of_its_frames_in_order():
-    """Sliced over threads by episode key, each episode's digest is still the sha256 of its own
-    frames in step order, also when episodes move between batch rows (a slot reused for the
-    next attempt) and with rows of no episode (-1); hand-computed sequentially here."""
+    """Sliced over threads by episode key, each episode's digests are still the sha256s of
+    its own frames in step order -- ``frames_sha256`` over rgb, ``frames_sha256_all`` over
+    rgb, depth as float16 (what the frame cache stores) and class ids per frame -- also when
+    episodes move between batch rows (a slot reused for the next attempt) and with rows of no
+    episode (-1); hand-computed sequentially here."""
     import hashlib
 
     import numpy as np
 
     rng = np.random.default_rng(0)
-    frames = [rng.integers(0, 256, (3, 4, 4, 3), dtype=np.uint8) for _ in range(5)]
+    frames = [_obs(rng, 3) for _ in range(5)]
     keys = [np.array([0, 1, 2]), np.array([0, 3, 2]), np.array([4, 3, -1]),
             np.array([4, -1, 5]), np.array([-1, 6, 5])]
     with gen_mod.FrameHasher(threads=2) as hasher:
@@ -260,14 +306,41 @@ def test_frame_hasher_gives_each_episode_the_sha256_of_its_frames_in_order():
             hasher.digests([0])  # already handed out, so forgotten
     want = {}
     for e in range(7):
-        h = hashlib.sha256()
+        h, h_all = hashlib.sha256(), hashlib.sha256()
         for f, k in zip(frames, keys):
             for row in np.nonzero(k == e)[0]:
-                h.update(f[row].tobytes())
-        want[e] = h.hexdigest()
+                h.update(f["rgb"][row].tobytes())
+                h_all.update(f["rgb"][row].tobytes())
+                h_all.update(f["depth"][row].astype(np.float16).tobytes())
+                h_all.update(f["class"][row].tobytes())
+        want[e] = {"frames_sha256": h.hexdigest(), "frames_sha256_all": h_all.hexdigest()}
     assert got == [want[3], want[0], want[6]]
     assert rest == [want[1], want[2], want[4], want[5]]
-    assert len(set(want.values())) == 7
+    assert len({w["frames_sha256_all"] for w in want.values()}) == 7
+
+
+@pytest.mark.parametrize("key", ["depth", "class"])
+def test_frame_digests_see_depth_and_classes_that_differ_under_the_same_rgb(key):
+    """Depth and segmentation are read by the model too: frames with the same rgb but other
+    depth (beyond float16 rounding) or class ids have another ``frames_sha256_all`` (and the
+    same ``frames_sha256``); depth differences that float16 rounds away are not seen, as the
+    frame cache would not see them either."""
+    import numpy as np
+
+    obs = _obs(np.random.default_rng(1), 2)
+    other = {k: v.copy() for k, v in obs.items()}
+    other[key][1, 2, 3] += 1
+    rounded = {k: v.copy() for k, v in obs.items()}
+    rounded["depth"][1] = np.nextafter(rounded["depth"][1], np.float32(np.inf))
+    out = []
+    for o in (obs, other, rounded):
+        with gen_mod.FrameHasher(threads=2) as hasher:
+            hasher.add(o, np.array([0, 1]))
+            out.append(hasher.digests([0, 1]))
+    base, changed, same = out
+    assert changed[0] == base[0] and same == base
+    assert changed[1]["frames_sha256"] == base[1]["frames_sha256"]
+    assert changed[1]["frames_sha256_all"] != base[1]["frames_sha256_all"]
 
 
 def test_frame_hasher_rejects_mismatched_keys_and_reraises_a_failed_hash():
@@ -281,10 +354,10 @@ def test_frame_hasher_rejects_mismatched_keys_and_reraises_a_failed_hash():
 
     with gen_mod.FrameHasher(threads=2) as hasher:
         with pytest.raises(ValueError, match="2 frames but keys"):
-            hasher.add(np.zeros((2, 4, 4, 3), np.uint8), np.zeros(3, int))
+            hasher.add(_obs(np.random.default_rng(0), 2), np.zeros(3, int))
     with pytest.raises(RuntimeError, match="device copy failed"), \
             gen_mod.FrameHasher(threads=2) as hasher:
-        hasher.add(Broken(), np.arange(2))
+        hasher.add({**_obs(np.random.default_rng(0), 2), "depth": Broken()}, np.arange(2))
 
 
 def test_streamed_shards_equal_one_batched_rollout_per_shard(gen):
@@ -310,8 +383,7 @@ def test_streamed_shards_equal_one_batched_rollout_per_shard(gen):
             np.testing.assert_array_equal(r.actions[b], ref["actions"][b, :n])
             np.testing.assert_array_equal(r.targets[b], ref["targets"][b, :n])
             np.testing.assert_array_equal(r.subgoal_index[b], ref["subgoal_index"][b, :n])
-        sat, tot = gen._goals(goals.TaskArrays.stack(tasks),
-                              ref["env_state"].pipeline_state.world)
+        sat, tot = gen._goals(goals.TaskArrays.stack(tasks), ref["env_state"].pipeline_state)
         np.testing.assert_array_equal(r.goal_conditions, np.stack([sat, tot], 1))
     # the shards overlapped: fewer ticks than one rollout after another
     assert gen.counts["ticks"] - ticks0 < sum(longest)
@@ -320,8 +392,8 @@ def test_streamed_shards_equal_one_batched_rollout_per_shard(gen):
           "start_pose": [float(last.start_poses[0, 0]), float(last.start_poses[0, 1]),
                          float(np.degrees(last.start_poses[0, 2]))],
           "actions": last.actions[0].tolist(), "targets": last.targets[0].tolist()}
-    _, sha = gen_mod.replay(gen, ep)
-    assert sha == last.frames_sha256[0]
+    _, digests = gen_mod.replay(gen, ep)
+    assert digests == last.frame_digests[0]
 
 
 def test_a_failed_shard_keeps_the_earlier_ones_and_a_rerun_resumes(tmp_path, gen,

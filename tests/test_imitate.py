@@ -255,9 +255,119 @@ def test_cli_missing_dataset_without_generation(tmp_path, capsys):
     assert rc == 2 and "no dataset at" in capsys.readouterr().err
 
 
+def _store_with_corrupt_shard(tiny_store, tmp_path, split="valid_unseen"):
+    """A copy of the tiny store (without its frame caches) whose first ``split`` shard has
+    one byte flipped; returns (store dir, the shard's path)."""
+    import shutil
+
+    path = tmp_path / "ds"
+    shutil.copytree(tiny_store, path, ignore=shutil.ignore_patterns("frames"))
+    manifest = json.loads((path / "manifest.json").read_text())
+    shard = path / manifest["splits"][split]["shards"][0]["file"]
+    data = bytearray(shard.read_bytes())
+    data[len(data) // 2] ^= 0xFF
+    shard.write_bytes(bytes(data))
+    return path, shard
+
+
+def test_a_corrupt_shard_of_a_later_split_stops_training_before_anything_is_rendered(
+        tiny_store, tiny_generator, tmp_path, monkeypatch, capsys):
+    """A corrupt valid_unseen shard is found before the train split's frames are rendered
+    (minutes on a real store): the error names the file, the CLI exits 2, and neither a frame
+    cache nor a run directory was made."""
+    from lacma_mjx.data import frames as fr
+    from lacma_mjx.data.store import StoreError
+
+    # were anything rendered, it would be in the session's compiled env (no second compile)
+    monkeypatch.setattr(fr, "replayer_for", lambda store, scene_dir=None:
+                        fr.Replayer.from_generator(tiny_generator))
+    path, shard = _store_with_corrupt_shard(tiny_store, tmp_path)
+    with pytest.raises(StoreError) as err:
+        imitate.train(tiny_config(path, recipe="et"), tmp_path / "run", progress=False)
+    assert str(shard) in str(err.value) and "checksum mismatch" in str(err.value)
+    assert not (path / "frames").exists() and not (tmp_path / "run").exists()
+    argv = ["--data", str(path), "--no-generate", "--out", str(tmp_path / "runs"),
+            "--recipe", "et", "--no-progress"]
+    for k, v in TINY.items():
+        argv += ["--set", f"{k}={v}"]
+    assert imitate.main(argv) == 2
+    assert str(shard) in capsys.readouterr().err
+    assert not (path / "frames").exists() and not (tmp_path / "runs").exists()
+
+
+def test_evaluate_refuses_a_corrupt_shard_of_its_split_before_building_an_env(
+        tiny_store, tmp_path, monkeypatch, capsys):
+    """``python -m train.evaluate`` reads one split and checks its shards (it loads them)
+    before building the env or writing an output."""
+    from train import evaluate
+
+    def no_env(*args, **kwargs):
+        raise AssertionError("built the evaluation env before checking the split's shards")
+
+    monkeypatch.setattr(evaluate, "build_eval_env", no_env)
+    path, shard = _store_with_corrupt_shard(tiny_store, tmp_path)
+    rc = evaluate.main(["--data", str(path), "--split", "valid_unseen", "--agent", "expert",
+                        "--no-progress", "--out", str(tmp_path / "eval")])
+    assert rc == 2 and str(shard) in capsys.readouterr().err
+    assert not (tmp_path / "eval").exists()
+
+
 def test_loss_weights_of_recipes_train_the_right_heads():
     w = {r: [s.weights for s in recipe_stages(r, 1, 1)] for r in RECIPES}
-    assert all(ws[-1].ma == 0 and ws[-1].action == 1 for ws in w.values())
+    assert all(ws[-1].action == 1 for ws in w.values())
+    # fine-tuning keeps L_MA (+ boundary) only where the action head is conditioned on DP
+    # labels (no gradient into the MA head); the Gumbel recipes train it through L_A
+    assert {r: (ws[-1].ma, ws[-1].boundary) for r, ws in w.items()} == {
+        "et": (0, 0), "et_cl": (0, 0), "gumbel_ma": (0, 0), "cl_dp_ma": (1, 1), "lacma": (0, 0)}
     assert all(ws[0].ma == 1 and ws[0].action == 0 for r, ws in w.items()
                if RECIPES[r]["pretrain"])
     assert LossWeights().progress == 0.1
+
+
+_OPTS = {"xla_backend_optimization_level": 0, "xla_cpu_use_fusion_emitters": False}
+_ACTION_ONLY = LossWeights(action=1.0, object=0.0, ma=0.0, boundary=0.0, progress=0.0,
+                           contrastive=0.0)
+
+
+def _max_abs(tree) -> float:
+    return max(float(np.abs(x).max()) for x in jax.tree_util.tree_leaves(tree))
+
+
+@pytest.mark.parametrize("recipe", sorted(RECIPES))
+def test_finetune_trains_the_ma_head_evaluation_reads(recipe):
+    """Evaluation conditions the action head on the argmax of the model's own MA head
+    (``ma_proj`` . ``ma_embed``), in every recipe with MA conditioning: the fine-tune stage,
+    whose trunk that head reads, must train the head. One tiny model, one synthetic batch."""
+    from lacma_mjx.model import (LacmaModel, compute_losses, init_params, make_dummy_batch,
+                                 make_rngs)
+
+    cfg = make_config("cpu", recipe, {**TINY, "model.image_size": "16"})
+    stage = cfg.stages[-1]
+    assert stage.name == "finetune"
+    if RECIPES[recipe]["ma_condition"] == "none":
+        assert not cfg.model.ma_head  # E.T. rows: no MA head, nothing conditions on one
+        return
+    model = LacmaModel(cfg.model)
+    batch = make_dummy_batch(cfg.model, 2, 6, 12, 2, np.random.default_rng(0))
+    params = init_params(cfg.model, jax.random.key(0), batch, compiler_options=_OPTS)
+
+    def grads(p, b, rng):
+        def loss(p, weights):
+            out = model.apply({"params": p}, b, train=True, rngs=make_rngs(rng))
+            return compute_losses(out, b, weights)[0]
+        return jax.grad(loss)(p, stage.weights), jax.grad(loss)(p, _ACTION_ONLY)
+
+    g_stage, g_action = jax.device_get(
+        jax.jit(grads, compiler_options=_OPTS)(params, batch, jax.random.key(1)))
+    # the head evaluation reads gets a gradient in fine-tuning
+    assert _max_abs(g_stage["ma_proj"]) > 0 and _max_abs(g_stage["ma_embed"]) > 0
+    if recipe == "cl_dp_ma":
+        # DP-label conditioning passes exactly nothing into the MA projection, so without
+        # L_MA in fine-tuning the head evaluation conditions on would be pre-training's
+        assert _max_abs(g_action["ma_proj"]) == 0.0
+        assert _max_abs(g_stage["boundary_head"]) > 0
+    else:
+        # Gumbel: the action loss trains the MA head (the paper's L_f = L_CL + L_A), and the
+        # boundary head, which evaluation never reads, is left alone
+        assert _max_abs(g_action["ma_proj"]) > 0
+        assert _max_abs(g_stage["boundary_head"]) == 0.0

@@ -342,6 +342,25 @@ def test_missing_shard_file(filled):
         filled.verify()
 
 
+def test_check_shards_names_a_corrupt_or_missing_shard_of_any_split(filled):
+    """The cheap check a job runs before any work: every shard of the splits it will read
+    against its manifest sha256, naming the file; other splits are not looked at."""
+    assert filled.check_shards() == {"train": 2, "valid_seen": 2}
+    path = filled.root / "valid_seen" / "shard_00001.jsonl.gz"
+    path.write_bytes(_flip(path.read_bytes()))
+    st = EpisodeStore.open(filled.root)
+    assert st.check_shards(["train"]) == {"train": 2}
+    for splits in (None, ["train", "valid_seen"]):
+        with pytest.raises(StoreError) as err:
+            st.check_shards(splits)
+        assert str(path) in str(err.value) and "checksum mismatch" in str(err.value)
+    path.unlink()
+    with pytest.raises(StoreError, match="shard_00001.jsonl.gz: shard file is missing"):
+        st.check_shards(["valid_seen"])
+    with pytest.raises(StoreError, match="unknown split 'nope'"):
+        st.check_shards(["train", "nope"])
+
+
 def test_duplicate_ids_across_shards_caught_on_read(filled):
     # Write the duplicate with a fresh store object that never read shard 0 (as a second
     # generator process might), bypassing the write-time check.
@@ -484,6 +503,8 @@ INVALID = {
     "goal_conditions": (_set(["goal_conditions"], [2, 1]), "goal_conditions"),
     "success_not_bool": (_set(["success"], "yes"), "success: must be a bool"),
     "frames_sha_not_str": (_set(["frames_sha256"], 1), "frames_sha256: must be a str"),
+    "frames_sha_all_not_str": (_set(["frames_sha256_all"], ["ab"]),
+                               "frames_sha256_all: must be a str"),
 }
 
 

@@ -91,13 +91,22 @@ def prepare_data(data: str | pathlib.Path, generate_preset: str = "small",
 
 def load_datasets(cfg: TrainConfig, store: EpisodeStore, vocab: Vocab,
                   progress: bool = True) -> dict[str, ImitationDataset]:
-    """The train split and every validation split present in the store, with frames."""
-    out = {}
+    """The train split and every validation split present in the store, with frames.
+
+    Every shard of every split read is checked against the manifest first
+    (``EpisodeStore.check_shards``), so a corrupt shard of a validation split stops the run
+    at once (``StoreError`` naming the file) rather than after the train frames were
+    rendered."""
+    splits = []
     for split in ("train", *cfg.valid_splits):
         if split not in store.splits() or store.num_episodes(split) == 0:
             if split != "train":
                 print(f"note: dataset has no {split} split; skipping its validation")
             continue
+        splits.append(split)
+    store.check_shards(splits)
+    out = {}
+    for split in splits:
         frames = ensure_frames(store, split, progress=progress)
         out[split] = ImitationDataset(store, split, vocab, frames=frames, ma_set=cfg.ma_set,
                                       annotations=cfg.annotations if split == "train"

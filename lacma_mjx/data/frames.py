@@ -11,9 +11,12 @@ through ``mmap``::
     <store_root>/frames/<split>/index.json  key + episode_id -> (offset, length) + file info
 
 Frame ``t`` of an episode (row ``offset + t``) is the observation *before* step ``t`` (t = 0:
-the reset frame), so an episode of T actions has T frames. While replaying, the sha256 over
-the rgb of the reset frame and of the frame after every action (T + 1 frames, what the
-generator recorded as ``frames_sha256``) is recomputed and compared.
+the reset frame), so an episode of T actions has T frames. While replaying, the digests the
+generator recorded over the reset frame and the frame after every action (T + 1 frames,
+``generate.DIGEST_FIELDS``) are recomputed and compared: ``frames_sha256_all`` over rgb,
+depth (float16) and seg, and ``frames_sha256`` over rgb alone. A store made before depth and
+seg were hashed has only ``frames_sha256``: its episodes are checked on rgb alone, with a
+warning, and the index lists them under ``replay_check.rgb_only``.
 
 The cache is keyed by the store's ``config_hash``, the split's shard sha256s and the camera
 size; ``FrameCache.open`` refuses a cache of another key (stale) or with missing / truncated
@@ -72,11 +75,14 @@ class FrameError(Exception):
 
 
 class ReplayMismatchError(FrameError):
-    """A replay rendered other frames than the generator saw (``frames_sha256`` differs)."""
+    """A replay rendered other frames than the generator saw (a digest of
+    ``generate.DIGEST_FIELDS`` differs); ``differs`` maps each episode id to those fields."""
 
-    def __init__(self, message: str, episode_ids: Sequence[str]):
+    def __init__(self, message: str, episode_ids: Sequence[str],
+                 differs: Mapping[str, Sequence[str]] | None = None):
         super().__init__(message)
         self.episode_ids = list(episode_ids)
+        self.differs = {k: list(v) for k, v in (differs or {}).items()}
 
 
 class FrameCacheError(FrameError):
@@ -149,9 +155,10 @@ class Replayer:
 
     def replay(self, episodes: Sequence[Mapping], batch_size: int,
                write: Callable[[np.ndarray, np.ndarray, dict[str, np.ndarray]], None],
-               ) -> list[str]:
+               ) -> list[dict[str, str]]:
         """Replays ``episodes`` (at most ``batch_size``) in one batched env and returns the
-        sha256 of each one's T + 1 rgb frames.
+        digests of each one's T + 1 frames (``{field: sha256}``, ``generate.DIGEST_FIELDS``:
+        rgb / depth / seg as the cache stores them, and rgb alone).
 
         ``write(lanes, t, frames)`` receives, before every step t, the frames of the episodes
         still running (``lanes`` index ``episodes``; ``frames`` maps rgb / depth / seg to
@@ -180,22 +187,21 @@ class Replayer:
         keys = jnp.stack([jax.random.PRNGKey(int(ep["reset_seed"])) for ep in lanes])
         poses = jnp.asarray([ep["start_pose"] for ep in lanes], jnp.float32)
         state = self._reset(jnp.asarray(scene_idx, jnp.int32), keys, poses)
-        hashes = [hashlib.sha256() for _ in range(n)]
+        hashes = [gen_mod.FrameDigests() for _ in range(n)]
         real = np.arange(batch_size) < n
         for t in range(horizon + 1):
-            rgb = np.asarray(state.obs["rgb"])
+            obs = gen_mod.host_frames(state.obs)
+            frames = {name: obs[name].astype(dtype, copy=False)
+                      for name, (_, dtype, _) in ARRAYS.items()}
             for b in range(n):
                 if t <= lengths[b]:  # the reset frame and the frame after every action
-                    hashes[b].update(rgb[b].tobytes())
+                    hashes[b].update({name: arr[b] for name, arr in frames.items()})
             live = np.nonzero(real & (t < lengths))[0]
             if live.size:
-                write(live, np.full(live.shape, t), {
-                    "rgb": rgb[live],
-                    "depth": np.asarray(state.obs["depth"])[live].astype(np.float16),
-                    "seg": np.asarray(state.obs["class"])[live].astype(np.uint8)})
+                write(live, np.full(live.shape, t), {k: v[live] for k, v in frames.items()})
             if t < horizon:
                 state = self._step(state, jnp.asarray(acts[:, t]))
-        return [h.hexdigest() for h in hashes]
+        return [h.hexdigests() for h in hashes]
 
     def render(self, episodes: Sequence[Mapping], batch_size: int | None = None,
                check_hash: str = "error") -> list[dict[str, np.ndarray]]:
@@ -214,32 +220,55 @@ class Replayer:
                         out[_i + b][k][tt] = v[j]
 
             digests = self.replay(chunk, batch_size, write)
-            _check_hashes(chunk, digests, check_hash)
+            if check_hash != "off":
+                _check_hashes(chunk, [_differing(ep, d) for ep, d in zip(chunk, digests)],
+                              check_hash)
         return out
 
 
-def _mismatched(episodes: Sequence[Mapping], digests: Sequence[str]) -> list[int]:
-    """Indices of the episodes whose replay digest differs from their ``frames_sha256``."""
-    return [i for i, (ep, d) in enumerate(zip(episodes, digests))
-            if ep.get("frames_sha256") is not None and ep["frames_sha256"] != d]
+def _differing(episode: Mapping, digests: Mapping[str, str]) -> list[str]:
+    """The digest fields (``generate.DIGEST_FIELDS``) the episode records and the replay's
+    ``digests`` differ in (empty: the same frames, as far as the episode's digests tell)."""
+    return [field for field in gen_mod.DIGEST_FIELDS
+            if episode.get(field) is not None and episode[field] != digests.get(field)]
 
 
-def _check_hashes(episodes: Sequence[Mapping], digests: Sequence[str], mode: str,
+def _describe(episode: Mapping, fields: Sequence[str]) -> str:
+    eid = episode["episode_id"]
+    if "frames_sha256" in fields:
+        return f"{eid!r} (rgb differs: frames_sha256)"
+    if episode.get("frames_sha256") is not None:
+        return f"{eid!r} (depth or seg differs, rgb is the same: frames_sha256_all)"
+    return f"{eid!r} ({', '.join(fields)})"
+
+
+def rgb_only(episodes: Sequence[Mapping]) -> list[str]:
+    """Ids of the episodes with the rgb digest ``frames_sha256`` but no
+    ``frames_sha256_all`` (made before depth and seg were hashed): a replay can check their
+    rgb only."""
+    return [ep["episode_id"] for ep in episodes
+            if ep.get("frames_sha256") is not None and ep.get("frames_sha256_all") is None]
+
+
+def _check_hashes(episodes: Sequence[Mapping], differs: Sequence[Sequence[str]], mode: str,
                   note: str = "") -> list[str]:
-    """Compares replay digests with the stored ``frames_sha256`` per ``mode``: raises
-    ``ReplayMismatchError`` ("error"), warns ("warn"); returns the mismatched ids."""
+    """Reports the episodes whose replay differs (``differs``: per episode, the digest fields
+    that differ, ``_differing``) per ``mode``: raises ``ReplayMismatchError`` naming them
+    ("error"), warns ("warn"); returns the mismatched ids."""
     if mode == "off":
         return []
-    bad = [episodes[i]["episode_id"] for i in _mismatched(episodes, digests)]
+    bad = [(ep, list(f)) for ep, f in zip(episodes, differs) if f]
     if not bad:
         return []
-    msg = (f"replay renders other frames than the generator saw (frames_sha256 differs) for "
-           f"episode(s) {bad}: the simulator, the scenes or package versions changed since "
-           f"the store was made{note}")
+    ids = [ep["episode_id"] for ep, _ in bad]
+    msg = (f"replay renders other frames than the generator saw for episode(s) "
+           f"{', '.join(_describe(ep, f) for ep, f in bad)}: the simulator, the scenes or "
+           f"package versions changed since the store was made{note}")
     if mode == "error":
-        raise ReplayMismatchError(msg + " (check_hash='warn' keeps the frames)", bad)
+        raise ReplayMismatchError(msg + " (check_hash='warn' keeps the frames)", ids,
+                                  {ep["episode_id"]: f for ep, f in bad})
     warnings.warn(msg, stacklevel=3)
-    return bad
+    return ids
 
 
 _REPLAYERS: dict[tuple[str, str | None], Replayer] = {}
@@ -425,11 +454,13 @@ def build_frames(store: EpisodeStore, split: str, *, batch_size: int | None = No
     store order. XLA may round a shading value differently at another batch size (seen on a
     CPU: one colour step of one pixel in one frame of one episode at batch 32, where the
     generator ran batch 8; no state diverged), so episodes
-    whose ``frames_sha256`` differs are replayed again at ``retry_batch_size`` (default the
-    generator's batch; skipped when it equals ``batch_size``) and their rows rewritten.
-    ``check_hash`` then decides about what still differs: "error" raises
-    ``ReplayMismatchError`` naming the episodes (nothing is cached), "warn" warns and keeps
-    their frames (listed in the index), "off" skips the check and the retry.
+    whose digests (``frames_sha256_all``: rgb, depth, seg; ``frames_sha256``: rgb) differ are
+    replayed again at ``retry_batch_size`` (default the generator's batch; skipped when it
+    equals ``batch_size``) and their rows rewritten. ``check_hash`` then decides about what
+    still differs: "error" raises ``ReplayMismatchError`` naming the episodes (nothing is
+    cached), "warn" warns and keeps their frames (listed in the index), "off" skips the check
+    and the retry. Episodes with the rgb digest only (a store made before depth and seg were
+    hashed) are checked on rgb, with a warning; the index lists them as ``rgb_only``.
     """
     from tqdm import tqdm
 
@@ -475,11 +506,21 @@ def build_frames(store: EpisodeStore, split: str, *, batch_size: int | None = No
                     with open(tmp[name], "wb") as f:
                         np.save(f, np.zeros(full, dtype))
             order = sorted(range(len(episodes)), key=lambda i: (lengths[i], i))
-            unchecked = [ep["episode_id"] for ep in episodes if not ep.get("frames_sha256")]
+            unchecked = [ep["episode_id"] for ep in episodes
+                         if not any(ep.get(f) for f in gen_mod.DIGEST_FIELDS)]
+            partial = rgb_only(episodes)
+            if partial and check_hash != "off":
+                warnings.warn(
+                    f"{store.root} split {split!r}: {len(partial)} of {len(episodes)} "
+                    f"episodes have only the rgb digest frames_sha256 (made before depth and "
+                    f"seg were hashed, e.g. {partial[0]!r}): their replayed depth and seg are "
+                    f"not checked against the generator's; regenerate the store (into a new "
+                    f"directory) for the full check", stacklevel=2)
 
-            def run(order: list[int], bs: int, bar) -> list[int]:
-                """Replays episodes ``order`` into their rows; returns the mismatched."""
-                bad = []
+            def run(order: list[int], bs: int, bar) -> dict[int, list[str]]:
+                """Replays episodes ``order`` into their rows; returns the mismatched (index
+                -> the digest fields that differ)."""
+                bad: dict[int, list[str]] = {}
                 t0 = time.time()
                 for i in range(0, len(order), bs):
                     idx = order[i: i + bs]
@@ -493,7 +534,9 @@ def build_frames(store: EpisodeStore, split: str, *, batch_size: int | None = No
 
                     digests = rp.replay(chunk, bs, write)
                     if check_hash != "off":
-                        bad += [idx[k] for k in _mismatched(chunk, digests)]
+                        for j, ep, d in zip(idx, chunk, digests):
+                            if fields := _differing(ep, d):
+                                bad[j] = fields
                     bar.update(sum(lengths[j] for j in idx))
                     bar.set_postfix(fps=f"{bar.n / max(time.time() - t0, 1e-9):.0f}",
                                     mismatched=len(bad))
@@ -505,13 +548,13 @@ def build_frames(store: EpisodeStore, split: str, *, batch_size: int | None = No
             retried = [episodes[j]["episode_id"] for j in bad]
             note = ""
             if bad and retry_batch_size != batch_size:
-                bad = run(bad, retry_batch_size, tqdm(
+                bad = run(list(bad), retry_batch_size, tqdm(
                     total=sum(lengths[j] for j in bad), desc=f"frames {split} (retry at "
                     f"batch {retry_batch_size})", unit="frame", disable=not progress))
                 note = f" (also when replayed again at batch {retry_batch_size})"
             elif bad:
                 note = f" (replayed at the generator's batch size {batch_size})"
-            mismatched = _check_hashes([episodes[j] for j in bad], [""] * len(bad),
+            mismatched = _check_hashes([episodes[j] for j in bad], list(bad.values()),
                                        check_hash, note)
             files = {}
             for arr in arrays.values():
@@ -532,7 +575,7 @@ def build_frames(store: EpisodeStore, split: str, *, batch_size: int | None = No
                      "files": files,
                      "replay_check": {"mode": check_hash, "batch_size": batch_size,
                                       "retried": retried, "mismatched": mismatched,
-                                      "without_hash": unchecked},
+                                      "without_hash": unchecked, "rgb_only": partial},
                      "versions": package_versions(),
                      "created": datetime.datetime.now(datetime.timezone.utc).isoformat(
                          timespec="seconds")}

@@ -105,18 +105,73 @@ def generation_scenes(cfg: GenConfig) -> tuple[dict[str, list[str]], SceneBatch]
     return split_scenes, SceneBatch.from_files([paths[n] for n in names])
 
 
-def goal_checker(scenes: SceneBatch) -> Any:
-    """Jitted ``(TaskArrays [B], WorldState [B]) -> (satisfied [B], total [B])`` over a batch
-    of envs of ``scenes``: what the generator keeps an episode by, and what evaluation
-    (``lacma_mjx.eval``) scores an agent's final state with."""
-    return jax.jit(jax.vmap(
-        lambda t, w: goals.goal_conditions(t, w, scenes.tables.ent_class[w.scene])))
+def goal_checker(env: HouseEnv) -> Any:
+    """Jitted ``(TaskArrays [B], SimState [B]) -> (satisfied [B], total [B])`` over a batch
+    of envs of ``env`` (the ``SimState`` is ``state.pipeline_state``: the world and the agent's
+    pose, for what it sees within reach, ``HouseEnv.visible_in_reach``): what the generator
+    keeps an episode by, and what evaluation (``lacma_mjx.eval``) scores an agent's final
+    state with."""
+    tables = env.scenes.tables
+
+    def check(task, sim):
+        world = sim.world
+        tab = tables.take(world.scene)
+        seen = env.visible_in_reach(sim.data, world, tab)
+        return goals.goal_conditions(task, world, tab.ent_class, seen)
+
+    return jax.jit(jax.vmap(check))
 
 
 def episode_tasks(episodes: list[dict]) -> goals.TaskArrays:
     """The stacked ``TaskArrays`` of stored episodes (their ``task`` field), for
     ``goal_checker``."""
     return goals.TaskArrays.stack([TaskSpec.from_json(ep["task"]) for ep in episodes])
+
+
+# What the frame digests of an episode cover: the arrays the model reads, as the frame cache
+# stores them (``lacma_mjx.data.frames.ARRAYS``): name -> (obs key, dtype hashed).
+HASHED_ARRAYS: dict[str, tuple[str, np.dtype]] = {
+    "rgb": ("rgb", np.dtype(np.uint8)),
+    "depth": ("depth", np.dtype("<f2")),  # float16, as the cache stores it (not the env's f32)
+    "seg": ("class", np.dtype(np.uint8)),
+}
+# episode field -> the arrays its sha256 covers, each frame's in this order, frames in step
+# order (the reset frame and the frame after every action). ``frames_sha256`` (rgb only) is
+# what stores made before depth and seg were hashed have; ``frames_sha256_all`` covers every
+# array the model consumes (docs/EPISODE_FORMAT.md).
+DIGEST_FIELDS: dict[str, tuple[str, ...]] = {
+    "frames_sha256": ("rgb",),
+    "frames_sha256_all": ("rgb", "depth", "seg"),
+}
+
+
+class FrameDigests:
+    """The running ``DIGEST_FIELDS`` sha256s of one episode's frames, fed a frame at a time."""
+
+    __slots__ = ("_h",)
+
+    def __init__(self):
+        self._h = {field: hashlib.sha256() for field in DIGEST_FIELDS}
+
+    def update(self, frame: Any) -> None:
+        """Adds one frame: ``frame`` maps rgb [H, W, 3], depth [H, W] and seg [H, W] (numpy;
+        converted to the ``HASHED_ARRAYS`` dtypes, so depth may be the env's float32)."""
+        data = {name: np.ascontiguousarray(frame[name], dtype).tobytes()
+                for name, (_, dtype) in HASHED_ARRAYS.items()}
+        for field, names in DIGEST_FIELDS.items():
+            h = self._h[field]
+            for name in names:
+                h.update(data[name])
+
+    def hexdigests(self) -> dict[str, str]:
+        """``{field: hex digest}`` of the frames so far, per ``DIGEST_FIELDS``."""
+        return {field: h.hexdigest() for field, h in self._h.items()}
+
+
+def host_frames(obs: Any) -> dict[str, np.ndarray]:
+    """The hashed arrays of an env observation (batched or not) as numpy, by
+    ``HASHED_ARRAYS`` name (rgb / depth / seg), in the env's dtypes."""
+    return {name: np.asarray(obs[key]) for name, (key, _) in HASHED_ARRAYS.items()}
 
 
 def _shard_seed(cfg: GenConfig, split: str, shard: int) -> int:
@@ -140,7 +195,7 @@ class Generator:
         self.expert = Expert(self.env)
         self._reset, self._step = make_batched(self.env)
         self._feasible: dict[str, dict] = {}  # scene name -> sampler.feasible_by_type
-        self._goals = goal_checker(self.scenes)
+        self._goals = goal_checker(self.env)
         self._refill = jax.jit(self._refill_slots)
         self.timing: collections.Counter = collections.Counter()  # seconds per phase
         self.counts: collections.Counter = collections.Counter()  # ticks, slot / env steps
@@ -237,7 +292,7 @@ class Generator:
         The next shard's tasks are drawn on a thread while the device runs (a guess: the shard
         after the last queued). Seconds accumulate in ``self.timing`` (tasks: resets and the
         part of the sampling and planning not drawn ahead; rollout: the expert ticks;
-        hash_wait: waiting for a shard's frame hashes); ``self.counts`` gets ``ticks``,
+        hash_wait: waiting for a shard's frame digests); ``self.counts`` gets ``ticks``,
         ``slot_steps`` (slots x ticks) and ``env_steps`` (slots acting)."""
         cfg = self.cfg
         n = slots or cfg.batch
@@ -266,7 +321,7 @@ class Generator:
                         loaded[n_loaded] = ld
                         feed.append(n_loaded)
                         if hasher is not None:  # each attempt's first frame: its reset
-                            hasher.add(ld.state.obs["rgb"],
+                            hasher.add(ld.state.obs,
                                        n_loaded * cfg.batch + np.arange(cfg.batch))
                         n_loaded += 1
                         if slots_state is None:  # every slot idle (done) until it is filled
@@ -303,11 +358,11 @@ class Generator:
                 record[2, li, steps[li]] = sg[li]
                 steps[li] += 1
                 if hasher is not None:
-                    hasher.add(state.obs["rgb"], np.where(live, owner, -1))
+                    hasher.add(state.obs, np.where(live, owner, -1))
                 ended = live & ((np.asarray(state.done) > 0) | (steps >= t_max))
                 if ended.any():
                     sat, tot = (np.asarray(x) for x in self._goals(
-                        task, state.pipeline_state.world))
+                        task, state.pipeline_state))
                     err, fop, fcode = (np.asarray(x) for x in (es.error, es.fail_op,
                                                                es.fail_code))
                     for s in np.nonzero(ended)[0]:
@@ -356,7 +411,7 @@ class Generator:
                         targets=[int(c) for c in r.targets[b]],
                         subgoal_index=[int(x) for x in r.subgoal_index[b]])
             jobs.append((base, task, r.plans[b][0], [sat, tot],
-                         r.frames_sha256[b] if r.frames_sha256 is not None else None))
+                         r.frame_digests[b] if r.frame_digests is not None else None))
         t4 = time.perf_counter()
         episodes = self._episode_records(jobs)
         t5 = time.perf_counter()
@@ -394,7 +449,7 @@ class LoadedShard(ShardDraw):
         self.outcome[b] = (record.copy(), goal, expert)
         self.ended += 1
 
-    def rollout(self, digests: list[str] | None) -> "ShardRollout":
+    def rollout(self, digests: list[dict[str, str]] | None) -> "ShardRollout":
         rec = [self.outcome[b][0] for b in range(len(self.tasks))]
         return ShardRollout(
             **{f.name: getattr(self, f.name) for f in dataclasses.fields(ShardDraw)},
@@ -402,15 +457,15 @@ class LoadedShard(ShardDraw):
             targets=[r[1] for r in rec], subgoal_index=[r[2] for r in rec],
             goal_conditions=np.asarray([self.outcome[b][1] for b in range(len(rec))]),
             expert_failure=np.asarray([self.outcome[b][2] for b in range(len(rec))]),
-            frames_sha256=digests)
+            frame_digests=digests)
 
 
 @dataclasses.dataclass
 class ShardRollout(ShardDraw):
     """What ``Generator.stream`` hands to ``Generator.finish``: the draw and, per attempt,
     the episode's actions / target classes / sub-goal indices, (satisfied, total) goal
-    conditions at its end, the expert's (error, failed op, env failure code), and the sha256
-    of its frames."""
+    conditions at its end, the expert's (error, failed op, env failure code), and the
+    digests of its frames (``{field: sha256}``, see ``DIGEST_FIELDS``; None: not hashed)."""
 
     length: np.ndarray
     actions: list[np.ndarray]
@@ -418,58 +473,64 @@ class ShardRollout(ShardDraw):
     subgoal_index: list[np.ndarray]
     goal_conditions: np.ndarray
     expert_failure: np.ndarray
-    frames_sha256: list[str] | None
+    frame_digests: list[dict[str, str]] | None
 
 
 class FrameHasher:
-    """sha256 of every episode's frames in step order, on worker threads while the device runs
-    the next step (hashlib and the device-to-host copy release the GIL): one thread copies a
-    step's frames to the host, ``threads`` threads hash them, each the episodes whose key
-    falls to it (key modulo threads), so each episode's frames are hashed in order even
-    though its slot in the batch changes from one episode to the next. At batch 1024, 64x64,
-    one thread hashed a step in about 14 ms on the development CPU.
+    """The ``DIGEST_FIELDS`` sha256s of every episode's frames in step order, on worker
+    threads while the device runs the next step (hashlib and the device-to-host copy release
+    the GIL): one thread copies a step's rgb / depth / seg to the host, ``threads`` threads
+    hash them (``FrameDigests``), each the episodes whose key falls to it (key modulo
+    threads), so each episode's frames are hashed in order even though its slot in the batch
+    changes from one episode to the next. At batch 1024, 64x64, one thread hashed a step's
+    rgb alone in about 14 ms on the development CPU; both digests (rgb twice, depth converted
+    to float16 as the frame cache does, seg) take about 5x as long (10 vs 47 ms measured on
+    one core of a shared 2-core CPU), a third of it the float16 conversion.
 
     Use as a context manager: leaving it waits for every frame and re-raises a failed hash
     (rather than storing a wrong sha256)."""
 
     def __init__(self, threads: int | None = None):
         self._threads = threads or max(1, min(4, (os.cpu_count() or 1) - 1))
-        self._hashes: dict[int, Any] = {}
+        self._hashes: dict[int, FrameDigests] = {}
         self._copier = ThreadPoolExecutor(max_workers=1)
         self._workers = [ThreadPoolExecutor(max_workers=1) for _ in range(self._threads)]
         self._futures: list = []
 
-    def add(self, rgb: Any, keys: np.ndarray) -> None:
-        """Queues the frames ``rgb`` [n, H, W, 3] (a device array) as the next frame of the
-        episodes ``keys`` [n] (int; -1: a frame of no episode, skipped)."""
+    def add(self, obs: Any, keys: np.ndarray) -> None:
+        """Queues the observation ``obs`` (the env's: ``rgb`` [n, H, W, 3], ``depth`` [n, H, W],
+        ``class`` [n, H, W], device arrays) as the next frame of the episodes ``keys`` [n]
+        (int; -1: a frame of no episode, skipped)."""
         keys = np.asarray(keys, np.int64).copy()
-        if keys.shape != (rgb.shape[0],):
-            raise ValueError(f"FrameHasher.add: {rgb.shape[0]} frames but keys of shape "
-                             f"{keys.shape}")
-        frames = self._copier.submit(np.asarray, rgb)
+        n = obs["rgb"].shape[0]
+        if keys.shape != (n,):
+            raise ValueError(f"FrameHasher.add: {n} frames but keys of shape {keys.shape}")
+        arrays = {key: obs[key] for key, _ in HASHED_ARRAYS.values()}
+        frames = self._copier.submit(host_frames, arrays)
         self._futures += [w.submit(self._hash, frames, keys, t)
                           for t, w in enumerate(self._workers)]
         # drop finished hashes (``result`` re-raises a failed one here already)
         self._futures = [f for f in self._futures if not f.done() or f.result() is not None]
 
     def _hash(self, frames, keys: np.ndarray, thread: int) -> None:
-        arr = frames.result()
+        arrays = frames.result()
         for i in np.nonzero((keys >= 0) & (keys % self._threads == thread))[0]:
             h = self._hashes.get(int(keys[i]))
             if h is None:
-                h = self._hashes[int(keys[i])] = hashlib.sha256()
-            h.update(arr[i].tobytes())
+                h = self._hashes[int(keys[i])] = FrameDigests()
+            h.update({name: arr[i] for name, arr in arrays.items()})
 
-    def digests(self, keys: Any) -> list[str]:
-        """The hex digests of episodes ``keys`` once every frame queued so far is hashed;
-        those episodes are forgotten (a key never given a frame is an error)."""
+    def digests(self, keys: Any) -> list[dict[str, str]]:
+        """The digests (``{field: hex}``, ``DIGEST_FIELDS``) of episodes ``keys`` once every
+        frame queued so far is hashed; those episodes are forgotten (a key never given a
+        frame is an error)."""
         for f in self._futures:
             f.result()
         self._futures = []
         missing = [int(k) for k in keys if int(k) not in self._hashes]
         if missing:
             raise KeyError(f"FrameHasher: no frames for episodes {missing[:5]}")
-        return [self._hashes.pop(int(k)).hexdigest() for k in keys]
+        return [self._hashes.pop(int(k)).hexdigests() for k in keys]
 
     def __enter__(self) -> "FrameHasher":
         return self
@@ -488,7 +549,7 @@ def _episode_record(spec: Any, job: tuple, annotations: int, held_out: int) -> d
     the annotations (``annotations`` from the train templates, ``held_out`` from the
     held-out ones) and the rest of ``job`` (see ``Generator.finish``). Pure host work, so
     it may run in a worker process."""
-    base, task, subgoals, goal_conditions, frames_sha = job
+    base, task, subgoals, goal_conditions, frame_digests = job
     actions, sg_index = base["actions"], base["subgoal_index"]
     names = [ACTION_NAMES[a] for a in actions]
     labels = {}
@@ -508,8 +569,8 @@ def _episode_record(spec: Any, job: tuple, annotations: int, held_out: int) -> d
           "meta_action_counts": {k: v["count"] for k, v in labels.items()},
           "annotations": [a.to_json() for a in ann],
           "goal_conditions": goal_conditions, "success": True}
-    if frames_sha is not None:
-        ep["frames_sha256"] = frames_sha
+    if frame_digests is not None:
+        ep.update(frame_digests)  # frames_sha256 (rgb) and frames_sha256_all
     return ep
 
 
@@ -549,17 +610,19 @@ def _worker_records(jobs: list[tuple]) -> list[dict]:
     return _records(_WORKER["specs"], _WORKER["annotations"], _WORKER["held_out"], jobs)
 
 
-def replay(gen: Generator, episode: dict) -> tuple[Any, str]:
-    """Re-runs a stored episode's actions in the env; returns (final state, frames sha256)."""
+def replay(gen: Generator, episode: dict) -> tuple[Any, dict[str, str]]:
+    """Re-runs a stored episode's actions in the env; returns (final state, the digests of
+    its frames: ``{field: sha256}`` per ``DIGEST_FIELDS``, to compare with the episode's)."""
     scene = gen.names.index(episode["scene"])
     key = jax.random.PRNGKey(episode["reset_seed"])[None]
     state = gen._reset(jnp.asarray([scene], jnp.int32), key,
                        jnp.asarray([episode["start_pose"]], jnp.float32))
-    h = hashlib.sha256(np.asarray(state.obs["rgb"])[0].tobytes())
+    digests = FrameDigests()
+    digests.update({k: v[0] for k, v in host_frames(state.obs).items()})
     for a, c in zip(episode["actions"], episode["targets"]):
         state = gen._step(state, jnp.asarray([[a, c]], jnp.int32))
-        h.update(np.asarray(state.obs["rgb"])[0].tobytes())
-    return state, h.hexdigest()
+        digests.update({k: v[0] for k, v in host_frames(state.obs).items()})
+    return state, digests.hexdigests()
 
 
 def default_workers(batch: int) -> int:

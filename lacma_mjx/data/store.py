@@ -36,7 +36,7 @@ import platform
 import re
 import warnings
 import zlib
-from collections.abc import Iterator, Mapping, Sequence
+from collections.abc import Iterable, Iterator, Mapping, Sequence
 from typing import Any, NoReturn
 
 import lacma_mjx
@@ -294,8 +294,9 @@ def validate_episode(ep: Mapping) -> None:
             )
     if "success" in ep and not isinstance(ep["success"], bool):
         fail("success", "must be a bool")
-    if "frames_sha256" in ep and not isinstance(ep["frames_sha256"], str):
-        fail("frames_sha256", "must be a str")
+    for key in ("frames_sha256", "frames_sha256_all"):
+        if key in ep and not isinstance(ep[key], str):
+            fail(key, "must be a str")
 
 
 # -------------------------------------------------------------------------------- store
@@ -533,6 +534,23 @@ class EpisodeStore:
         """All episodes of ``split`` in memory (the dataset is megabytes)."""
         return list(self.iter_episodes(split))
 
+    def check_shards(self, splits: Iterable[str] | None = None) -> dict[str, int]:
+        """Checks that every shard file of ``splits`` (default: all) exists and matches its
+        manifest sha256, without decoding it; returns the shard count per split.
+
+        Cheap (the store is megabytes), so a job that reads several splits runs it before
+        any work: a corrupt shard of the last split it reads then stops it at once rather
+        than after the earlier splits were rendered. Raises ``StoreError`` naming the file
+        (``shard file is missing``, ``checksum mismatch``) or an unknown split.
+        """
+        counts = {}
+        for split in self.splits() if splits is None else splits:
+            entries = self._split(split)["shards"]
+            for entry in entries:
+                self._shard_bytes(entry)
+            counts[split] = len(entries)
+        return counts
+
     def verify(self) -> dict[str, int]:
         """Reads and checks every shard of every split; returns the episode count per split."""
         counts = {}
@@ -553,21 +571,28 @@ class EpisodeStore:
             raise StoreError(f"{self.root}: unknown split {split!r}; known splits: {known}")
         return info
 
+    def _shard_bytes(self, entry: Mapping) -> bytes:
+        """The bytes of a shard, checked against the manifest's sha256."""
+        path = self.root / entry["file"]
+        try:
+            data = path.read_bytes()
+        except FileNotFoundError:
+            raise StoreError(f"{path}: shard file is missing") from None
+        except OSError as err:
+            raise StoreError(f"{path}: unreadable: {err}") from None
+        digest = _sha256(data)
+        if digest != entry["sha256"]:
+            raise StoreError(f"{path}: checksum mismatch (manifest {entry['sha256'][:12]}..., "
+                             f"file {digest[:12]}...)")
+        return data
+
     def _read_shard(self, split: str, entry: Mapping) -> list[dict]:
         path = self.root / entry["file"]
 
         def fail(problem: str) -> NoReturn:
             raise StoreError(f"{path}: {problem}")
 
-        try:
-            data = path.read_bytes()
-        except FileNotFoundError:
-            fail("shard file is missing")
-        except OSError as err:
-            fail(f"unreadable: {err}")
-        digest = _sha256(data)
-        if digest != entry["sha256"]:
-            fail(f"checksum mismatch (manifest {entry['sha256'][:12]}..., file {digest[:12]}...)")
+        data = self._shard_bytes(entry)
         try:
             text = gzip.decompress(data).decode("utf-8")
         except (OSError, EOFError, zlib.error) as err:
