@@ -177,19 +177,20 @@ def export_model(path: str | pathlib.Path, params: Any, config: ModelConfig, voc
 
 
 def load_model(path: str | pathlib.Path, like_params: Any = None) -> LoadedModel:
-    """Loads an ``export_model`` directory (or a run directory: its ``model_finetune``).
+    """Loads an ``export_model`` directory (or a run directory: its ``model_ppo`` of a PPO
+    run, else ``model_finetune`` / ``model_pretrain`` of an imitation run).
 
     ``like_params``: if given, the stored arrays must have its structure and shapes.
     """
     path = pathlib.Path(path).absolute()
     if not (path / "model.json").exists():
-        for name in ("model_finetune", "model_pretrain"):
+        for name in ("model_ppo", "model_finetune", "model_pretrain"):
             if (path / name / "model.json").exists():
                 path = path / name
                 break
         else:
             raise CheckpointError(f"{path}: no exported model (model.json) here, nor a "
-                                  f"model_finetune/ or model_pretrain/ of a run")
+                                  f"model_ppo/, model_finetune/ or model_pretrain/ of a run")
     try:
         meta = json.loads((path / "model.json").read_text())
         config = ModelConfig.from_json(meta["model"])
