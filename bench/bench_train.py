@@ -8,6 +8,17 @@ conditioned on Gumbel-sampled meta-actions: the most expensive stage) on synthet
 in the training-batch contract (``lacma_mjx.model.make_dummy_batch``), every episode T steps
 long (ALFRED's mean is about 50) with L language tokens. Frames/s counts real steps; the
 data loader is not included (frames come from the memory-mapped cache).
+
+    python bench/bench_train.py --padding data/episodes    # padded share, no model, no GPU
+
+``--padding STORE`` instead counts, over the epochs of a store's splits (as ``train.imitate``
+batches them: B fixed, a short batch filled with masked rows), how much of the padded batch
+is real with one shape for the run (every batch padded to the longest sample of any split)
+and with length buckets (``ImitationDataset.bucketed_batches``): real frames / padded frames
+(the CNN's work), real tokens / padded tokens (L + 2T rows of the multimodal encoder) and the
+attention work, the sum of (L + 2T)^2 per row, bucketed against one shape. It reads the
+store's frame caches (built by a training run or ``python -m lacma_mjx.data.frames``) and
+writes nothing there.
 """
 
 from __future__ import annotations
@@ -27,6 +38,7 @@ sys.path.insert(0, str(pathlib.Path(__file__).resolve().parents[1]))
 
 from lacma_mjx.model import (LacmaModel, LossWeights, compute_losses, make_dummy_batch,  # noqa: E402
                              make_rngs, model_preset)
+from train.configs import DEFAULT_LENGTH_BUCKETS  # noqa: E402
 
 BATCH = {"cpu": 8, "gpu": 32}
 
@@ -67,6 +79,88 @@ def bench(preset: str, batch_size: int, T: int, L: int, S: int, steps: int) -> d
             "loss": float(loss)}
 
 
+def padding_report(store_path: str, batch_size: int, epochs: int,
+                   max_shapes: int | None = DEFAULT_LENGTH_BUCKETS,
+                   splits: tuple[str, ...] = ("train", "valid_seen", "valid_unseen")
+                   ) -> list[dict]:
+    """Per split: real / padded frames and tokens of ``epochs`` epochs, one shape against
+    length buckets (the ladder of at most ``max_shapes`` shapes, None = one per multiple of
+    16, over every split read, as ``train.imitate`` makes it)."""
+    from lacma_mjx.data.batches import ImitationDataset, bucket_shapes
+    from lacma_mjx.data.frames import FrameCache, cache_dir, cache_key, store_camera
+    from lacma_mjx.data.store import EpisodeStore
+
+    store = EpisodeStore.open(store_path)
+    sets = {}
+    for split in splits:
+        if split not in store.splits() or store.num_episodes(split) == 0:
+            continue
+        frames = FrameCache.open(cache_dir(store, split),
+                                 cache_key(store, split, store_camera(store)))
+        sets[split] = ImitationDataset(store, split, None, frames=frames,
+                                       annotations="train" if split == "train" else "first")
+    sizes = {k: max(ds.max_sizes[k] for ds in sets.values()) for k in ("L", "T", "S")}
+    shapes = bucket_shapes(list(sets.values()), max_shapes=max_shapes)
+    rows = []
+    for split, ds in sets.items():
+        real = ds.sample_sizes()
+        rungs = ds.sample_rungs(shapes)
+        shuffle = split == "train"  # validation batches in store order, as validate() does
+        acc = {k: 0.0 for k in ("real_frames", "real_tokens", "fixed_frames", "fixed_tokens",
+                                "fixed_attn", "bucket_frames", "bucket_tokens", "bucket_attn",
+                                "batches")}
+        used = set()
+        per_rung: dict[int, int] = {}
+        for epoch in range(epochs):
+            for ix in ds.batch_indices(batch_size, seed=0, epoch=epoch, shuffle=shuffle):
+                acc["fixed_frames"] += batch_size * sizes["T"]
+                acc["fixed_tokens"] += batch_size * (sizes["L"] + 2 * sizes["T"])
+                acc["fixed_attn"] += batch_size * (sizes["L"] + 2 * sizes["T"]) ** 2
+                acc["batches"] += 1
+            for ix in ds.bucketed_batch_indices(batch_size, shapes, seed=0, epoch=epoch,
+                                                shuffle=shuffle):
+                r = int(rungs[ix].max())
+                used.add(r)
+                per_rung[r] = per_rung.get(r, 0) + 1
+                t, ll = shapes[r]["T"], shapes[r]["L"]
+                acc["bucket_frames"] += batch_size * t
+                acc["bucket_tokens"] += batch_size * (ll + 2 * t)
+                acc["bucket_attn"] += batch_size * (ll + 2 * t) ** 2
+            acc["real_frames"] += int(real["T"].sum())
+            acc["real_tokens"] += int((real["L"] + 2 * real["T"]).sum())
+        rows.append({
+            "split": split, "samples": len(ds), "batch": batch_size, "epochs": epochs,
+            "mean_T": float(real["T"].mean()), "mean_L": float(real["L"].mean()),
+            "one_shape": f"{sizes['T']}/{sizes['L']}/{sizes['S']}",
+            "bucket_shapes_used": len(used), "ladder_shapes": len(shapes),
+            "batches_per_rung_T": {str(shapes[r]["T"]): n for r, n in sorted(per_rung.items())},
+            "frames_real_share_fixed": acc["real_frames"] / acc["fixed_frames"],
+            "frames_real_share_buckets": acc["real_frames"] / acc["bucket_frames"],
+            "tokens_real_share_fixed": acc["real_tokens"] / acc["fixed_tokens"],
+            "tokens_real_share_buckets": acc["real_tokens"] / acc["bucket_tokens"],
+            "frames_buckets_over_fixed": acc["bucket_frames"] / acc["fixed_frames"],
+            "attention_buckets_over_fixed": acc["bucket_attn"] / acc["fixed_attn"]})
+    ladder = ", ".join(f"{x['T']}/{x['L']}/{x['S']}" for x in shapes)
+    print(f"{store_path}: batch {batch_size}, {epochs} epoch(s) per split; length-bucket "
+          f"ladder (T/L/S) {ladder}; one shape {sizes['T']}/{sizes['L']}/{sizes['S']}")
+    return rows
+
+
+def padding_table(rows: list[dict]) -> str:
+    lines = ["| split | samples | mean T | mean L | real frames, one shape | real frames, "
+             "buckets | real tokens, one shape | real tokens, buckets | shapes used | padded "
+             "frames, buckets / one shape | attention, buckets / one shape |",
+             "|" + "---|" * 11]
+    for r in rows:
+        lines.append(
+            f"| {r['split']} | {r['samples']} | {r['mean_T']:.1f} | {r['mean_L']:.1f} | "
+            f"{r['frames_real_share_fixed']:.1%} | {r['frames_real_share_buckets']:.1%} | "
+            f"{r['tokens_real_share_fixed']:.1%} | {r['tokens_real_share_buckets']:.1%} | "
+            f"{r['bucket_shapes_used']} | {r['frames_buckets_over_fixed']:.2f} | "
+            f"{r['attention_buckets_over_fixed']:.2f} |")
+    return "\n".join(lines)
+
+
 def main(argv: list[str] | None = None) -> int:
     p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     p.add_argument("--presets", default=None, help="comma list (default: cpu, plus gpu on a GPU)")
@@ -75,7 +169,26 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--L", type=int, default=80)
     p.add_argument("--S", type=int, default=8)
     p.add_argument("--out", help="directory for bench_train.json / bench_train.md")
+    p.add_argument("--padding", metavar="STORE",
+                   help="report the padded share of a store's epochs, one shape against "
+                        "length buckets (no model is run)")
+    p.add_argument("--batch", type=int, default=BATCH["cpu"],
+                   help="batch size of --padding (default: the cpu preset's)")
+    p.add_argument("--epochs", type=int, default=5, help="epochs counted by --padding")
+    p.add_argument("--buckets", type=int, default=DEFAULT_LENGTH_BUCKETS,
+                   help="--padding: the most shapes of the ladder (train.imitate's "
+                        "length_buckets; default its default, 4; 0 = one per multiple of 16)")
     args = p.parse_args(argv)
+    if args.padding:
+        rows = padding_report(args.padding, args.batch, args.epochs, args.buckets or None)
+        table = padding_table(rows)
+        print(table)
+        if args.out:
+            out = pathlib.Path(args.out)
+            out.mkdir(parents=True, exist_ok=True)
+            (out / "bench_padding.json").write_text(json.dumps({"rows": rows}, indent=1))
+            (out / "bench_padding.md").write_text(table + "\n")
+        return 0
     backend = jax.default_backend()
     presets = args.presets.split(",") if args.presets else (
         ["cpu", "gpu"] if backend == "gpu" else ["cpu"])

@@ -438,6 +438,220 @@ def test_batches_are_deterministic_and_cover_each_sample_once(ds):
         ds.num_batches(0)
 
 
+# ------------------------------------------------------------------------ length buckets
+
+
+def _ladders(ds):
+    """The default ladder (T multiples of 16) and one rung per distinct episode length (the
+    tiny store's episodes may share a T bucket; this one always has several rungs)."""
+    lengths = sorted(set(ds.sample_sizes()["T"].tolist()))
+    return {"default": bt.bucket_shapes([ds]), "per_length": bt.bucket_shapes([ds],
+                                                                               t_sizes=lengths)}
+
+
+def test_bucket_ladder_grows_and_tops_out_at_the_one_shape_size(ds):
+    sizes = ds.sample_sizes()
+    assert {k: v.shape for k, v in sizes.items()} == {k: (len(ds),) for k in "TLS"}
+    for name, shapes in _ladders(ds).items():
+        arr = np.asarray([[x["T"], x["L"], x["S"]] for x in shapes])
+        assert (np.diff(arr, axis=0) >= 0).all() and (np.diff(arr[:, 0]) > 0).all(), name
+        assert shapes[-1]["L"] == ds.max_sizes["L"] and shapes[-1]["S"] == ds.max_sizes["S"]
+        assert shapes[-1]["T"] == (ds.max_sizes["T"] if name == "default" else sizes["T"].max())
+        # every rung is some sample's smallest, and every sample fits its rung
+        rungs = ds.sample_rungs(shapes)
+        assert sorted(set(rungs.tolist())) == list(range(len(shapes)))
+        for i, r in enumerate(rungs):
+            assert all(shapes[r][k] >= sizes[k][i] for k in "TLS")
+            assert r == 0 or shapes[r - 1]["T"] < sizes["T"][i]
+    assert len(_ladders(ds)["per_length"]) == len(set(sizes["T"].tolist())) > 1
+    assert [x["T"] for x in _ladders(ds)["default"]] == sorted(
+        {bt.bucket(t, bt.T_BUCKET) for t in sizes["T"].tolist()})
+    with pytest.raises(ValueError, match="below the longest episode"):
+        bt.bucket_shapes([ds], t_sizes=[int(sizes["T"].max()) - 1])
+    with pytest.raises(ValueError, match="grow in T, L and S"):
+        ds.sample_rungs([{"T": 96, "L": 64, "S": 8}, {"T": 112, "L": 48, "S": 8}])
+    with pytest.raises(bt.BatchError, match="fits no batch shape"):
+        ds.sample_rungs([{"T": 16, "L": 16, "S": 4}])
+
+
+def test_a_capped_ladder_keeps_the_sizes_that_pad_least(ds):
+    """``max_shapes`` keeps the k candidate T sizes (the largest always) that pad the fewest
+    steps in all: checked against every subset."""
+    import itertools
+
+    t = ds.sample_sizes()["T"]
+    lengths = sorted(set(t.tolist()))
+    full = bt.bucket_shapes([ds], t_sizes=lengths)
+    assert bt.bucket_shapes([ds], t_sizes=lengths, max_shapes=len(lengths)) == full
+    for k in range(1, len(lengths)):
+        capped = bt.bucket_shapes([ds], t_sizes=lengths, max_shapes=k)
+        assert len(capped) == k and capped[-1] == full[-1]
+        sizes = [x["T"] for x in capped]
+
+        def cost(ladder):
+            return int(np.asarray(ladder)[np.searchsorted(ladder, t)].sum())
+
+        best = min(cost(sorted(sub) + [lengths[-1]])
+                   for sub in itertools.combinations(lengths[:-1], k - 1))
+        assert cost(sizes) == best, (k, sizes)
+        for i, r in enumerate(ds.sample_rungs(capped)):  # each sample: the smallest that fits
+            assert capped[r]["T"] == min(x for x in sizes if x >= t[i])
+    assert bt.bucket_shapes([ds], max_shapes=1) == [dict(ds.max_sizes)]  # one shape
+    with pytest.raises(ValueError, match="max_shapes"):
+        bt.bucket_shapes([ds], max_shapes=0)
+
+
+@pytest.mark.parametrize("ladder", ["default", "per_length"])
+@pytest.mark.parametrize("pool_batches", [bt.POOL_BATCHES, 1])
+def test_length_buckets_visit_every_sample_once_in_a_seeded_order(ds, ladder, pool_batches):
+    shapes = _ladders(ds)[ladder]
+    kw = dict(pool_batches=pool_batches)
+
+    def order(seed, epoch, **more):
+        return ds.bucketed_batch_indices(5, shapes, seed=seed, epoch=epoch, **kw, **more)
+
+    a = order(3, 0)
+    assert len(a) == ds.num_batches(5) == 3 and sorted(len(x) for x in a) == [2, 5, 5]
+    assert sorted(np.concatenate(a).tolist()) == list(range(len(ds)))
+    assert [x.tolist() for x in order(3, 0)] == [x.tolist() for x in a]  # pure (seed, epoch)
+    for other in (order(3, 1), order(4, 0)):
+        assert sorted(np.concatenate(other).tolist()) == list(range(len(ds)))
+        assert np.concatenate(other).tolist() != np.concatenate(a).tolist()
+    plain = order(3, 0, shuffle=False)
+    assert sorted(np.concatenate(plain).tolist()) == list(range(len(ds)))
+    assert [x.tolist() for x in plain] == [x.tolist() for x in order(9, 5, shuffle=False)]
+    rungs = ds.sample_rungs(shapes)
+    if pool_batches == 1:
+        # a pool of one batch: the batches are fixed_batches' (each sorted by rung), reordered
+        fixed = ds.batch_indices(5, seed=3, epoch=0)
+        assert sorted(sorted(x.tolist()) for x in a) == sorted(sorted(x.tolist()) for x in fixed)
+    else:
+        # one pool holds the epoch: sorted by rung, so at most (rungs - 1) batches straddle two
+        # rungs, and the store-order epoch reads as a non-decreasing rung sequence
+        mixed = sum(len(set(rungs[x].tolist())) > 1 for x in a)
+        assert mixed <= len(shapes) - 1
+        assert (np.diff(rungs[np.concatenate(plain)]) >= 0).all()
+    # the batches over several epochs differ in composition, not only in order
+    comps = {tuple(sorted(tuple(sorted(x.tolist())) for x in order(3, e))) for e in range(6)}
+    assert len(comps) > 1
+
+
+@pytest.mark.parametrize("ladder", ["default", "per_length"])
+def test_each_bucketed_batch_has_the_smallest_shape_that_holds_it(ds, ladder):
+    shapes = _ladders(ds)[ladder]
+    sizes = ds.sample_sizes()
+    idx = ds.bucketed_batch_indices(5, shapes, seed=1, epoch=2)
+    batches = list(ds.bucketed_batches(5, shapes, seed=1, epoch=2))
+    seen = set()
+    for ix, batch in zip(idx, batches, strict=True):
+        n = len(ix)
+        B, T = batch["actions"].shape
+        L, S = batch["lang"].shape[1], batch["instr_index"].shape[1]
+        seen.add((T, L, S))
+        assert B == 5 and batch["rgb"].shape[:2] == (5, T)
+        assert {"T": T, "L": L, "S": S} in shapes
+        longest = int(sizes["T"][ix].max())
+        assert T == min(x["T"] for x in shapes if x["T"] >= longest)
+        assert L >= sizes["L"][ix].max() and S >= sizes["S"][ix].max()
+        # no real step, token or sub-goal is cut: each row is the sample's own batch, padded
+        assert batch["step_mask"][:n].sum(1).tolist() == sizes["T"][ix].tolist()
+        assert batch["lang_mask"][:n].sum(1).tolist() == sizes["L"][ix].tolist()
+        assert batch["instr_mask"][:n].sum(1).tolist() == sizes["S"][ix].tolist()
+        for b, i in enumerate(ix):
+            one = ds.collate([i])
+            t, ll, ss = int(sizes["T"][i]), int(sizes["L"][i]), int(sizes["S"][i])
+            for k, (_, dims) in bt.BATCH_KEYS.items():
+                cut = tuple(slice(None, {"T": t, "L": ll, "S": ss}.get(d)) for d in dims[1:])
+                np.testing.assert_array_equal(batch[k][b][cut], one[k][0][cut], err_msg=k)
+        assert not batch["step_mask"][n:].any() and not batch["instr_mask"][n:].any()
+    if ladder == "per_length":
+        assert len(seen) > 1  # the epoch really used several shapes
+    # start= skips batches without changing the rest (what a resumed epoch reads)
+    tail = list(ds.bucketed_batches(5, shapes, seed=1, epoch=2, start=1))
+    assert len(tail) == 2
+    for x, y in zip(tail, batches[1:]):
+        for k in x:
+            np.testing.assert_array_equal(x[k], y[k], err_msg=k)
+    fixed = list(ds.fixed_batches(5, ds.max_sizes, seed=1, epoch=2))
+    for x, y in zip(list(ds.fixed_batches(5, ds.max_sizes, seed=1, epoch=2, start=2)),
+                    fixed[2:], strict=True):
+        np.testing.assert_array_equal(x["rgb"], y["rgb"])
+
+
+def _tiny_model(vocab):
+    """A tiny LACMA model (contrastive + MA head + Gumbel conditioning) for the 32x32 store."""
+    import dataclasses
+
+    from conftest import TINY_MODEL_SETS
+    from train.configs import make_config
+
+    cfg = make_config("cpu", "lacma", dict(TINY_MODEL_SETS))
+    return dataclasses.replace(cfg.model, vocab_size=len(vocab), image_size=32)
+
+
+def test_a_sample_gives_the_same_outputs_loss_and_gradients_in_any_padding(ds, vocab):
+    """The padding invariance length buckets rely on: a sample padded to its bucket and the
+    same sample padded to the one-shape maximum give the same per-step outputs, loss, metrics
+    and parameter gradients (float tolerance); so does a bucketed batch (with its masked
+    filler rows) against the same rows padded to the maximum. Deterministic mode (no dropout,
+    the argmax meta-action): at training the dropout and Gumbel draws take the padded shape,
+    so they differ between paddings as they differ between steps."""
+    from lacma_mjx.model import LacmaModel, LossWeights, compute_losses, init_params
+
+    opts = {"xla_backend_optimization_level": 0, "xla_cpu_use_fusion_emitters": False}
+    model = LacmaModel(_tiny_model(vocab))
+    weights = LossWeights(action=1.0, object=1.0, ma=1.0, boundary=1.0, progress=0.1,
+                          contrastive=1.0)
+
+    @jax.jit
+    def run(params, batch):
+        def loss(p):
+            out = model.apply({"params": p}, batch, train=False)
+            total, metrics = compute_losses(out, batch, weights)
+            return total, (out, metrics)
+        return jax.value_and_grad(loss, has_aux=True)(params)
+
+    sizes = ds.sample_sizes()
+    short = int(np.argmin(sizes["T"]))
+    own = ds.collate([short])  # padded to its own bucket
+    big = ds.collate([short], sizes=ds.max_sizes)
+    assert own["actions"].shape[1] < big["actions"].shape[1]
+    params = init_params(model.cfg, jax.random.PRNGKey(0), own, compiler_options=opts)
+    shapes = bt.bucket_shapes([ds])
+    idx = ds.bucketed_batch_indices(4, shapes, seed=0, epoch=0)
+    pick = min(range(len(idx)), key=lambda j: (sizes["T"][idx[j]].max(), len(idx[j])))
+    bucketed = next(ds.bucketed_batches(4, shapes, seed=0, epoch=0, start=pick))
+    padded = ds._full_batch(idx[pick], 4, ds.max_sizes)
+    assert bucketed["actions"].shape[1] < padded["actions"].shape[1]
+    for a, b in [(own, big), (bucketed, padded)]:
+        (la, (oa, ma)), ga = jax.device_get(run(params, a))
+        (lb, (ob, mb)), gb = jax.device_get(run(params, b))
+        np.testing.assert_allclose(la, lb, rtol=1e-5)
+        assert ma.keys() == mb.keys() and float(la) > 0
+        for k in ma:
+            np.testing.assert_allclose(ma[k], mb[k], rtol=1e-5, atol=1e-6, err_msg=k)
+        mask = a["step_mask"]
+        t = mask.shape[1]
+        for k, v in oa.items():
+            if k == "instr_proj":
+                np.testing.assert_allclose(v[a["instr_mask"]], ob[k][:, :v.shape[1]][
+                    a["instr_mask"]], rtol=1e-4, atol=1e-5, err_msg=k)
+            elif np.ndim(v) >= 2 and v.shape[1] == t:  # per-step outputs, on real steps
+                np.testing.assert_allclose(v[mask], ob[k][:, :t][mask], rtol=1e-4, atol=1e-5,
+                                           err_msg=k)
+            else:
+                np.testing.assert_allclose(v, ob[k], rtol=1e-5, err_msg=k)
+        flat_a = jax.tree_util.tree_leaves_with_path(ga)
+        flat_b = jax.tree_util.tree_leaves(gb)
+        # absolute slack relative to the largest gradient: leaves whose true gradient is 0
+        # (attention key biases: softmax ignores them) hold float noise of either sign
+        scale = max(float(np.abs(x).max()) for _, x in flat_a)
+        assert scale > 0
+        for (path, x), y in zip(flat_a, flat_b, strict=True):
+            np.testing.assert_allclose(x, y, rtol=1e-4, atol=1e-6 * scale,
+                                       err_msg=jax.tree_util.keystr(path))
+
+
 def test_annotation_modes(store_dir, vocab, cache):
     episodes = EpisodeStore.open(store_dir).load_split("train")
     held = bt.ImitationDataset(store_dir, "train", vocab, annotations="held_out", frames=cache)

@@ -68,6 +68,10 @@ def test_config_overrides_and_round_trip():
     assert cfg.model.d_model == 128 and cfg.lr == 3e-4 and not cfg.model.use_seg
     assert cfg.stages[-1].epochs == 2 and cfg.valid_splits == ("valid_unseen",)
     assert TrainConfig.from_json(json.loads(json.dumps(cfg.to_json()))) == cfg
+    # length buckets: unset (None) until a run resolves it; --set takes the most shapes
+    assert cfg.length_buckets is None
+    assert make_config("cpu", "et", {"length_buckets": "0"}).length_buckets == 0
+    assert make_config("cpu", "et", {"length_buckets": "6"}).length_buckets == 6
 
 
 @pytest.mark.parametrize("sets, match", [
@@ -77,6 +81,8 @@ def test_config_overrides_and_round_trip():
     ({"batch_size": "0"}, "batch_size must be >= 1"),
     ({"model.d_model": "30"}, "d_model"),
     ({"lang_init": "glove"}, "lang_init must be one of"),
+    ({"length_buckets": "maybe"}, "cannot parse as int"),
+    ({"length_buckets": "1"}, "0 \\(off, one shape\\) or >= 2"),
 ])
 def test_bad_overrides_name_the_problem(sets, match):
     with pytest.raises(ConfigError, match=match):
@@ -161,6 +167,7 @@ def test_two_stage_run_writes_everything(lacma_run):
     assert "| valid_unseen |" in (run / "results.md").read_text()
     saved = TrainConfig.from_json(json.loads((run / "config.json").read_text()))
     assert saved.model.image_size == 32 and saved.model.vocab_size > 100
+    assert saved.length_buckets == imitate.DEFAULT_LENGTH_BUCKETS["cpu"]  # resolved, recorded
 
 
 def test_stage_two_starts_from_stage_one(lacma_run):
@@ -177,16 +184,39 @@ def test_stage_two_starts_from_stage_one(lacma_run):
     assert loaded.ma_set == "paper" and loaded.config.ma_condition == "gumbel"
 
 
-def test_resume_continues_exactly(data, tmp_path):
-    cfg = tiny_config(data, recipe="et", fine=2)
+@pytest.mark.parametrize("buckets", [0, 4], ids=["one_shape", "length_buckets"])
+def test_resume_continues_exactly(data, tmp_path, buckets):
+    """A run cut mid-epoch and resumed ends with the uninterrupted run's weights bit for bit,
+    with one batch shape and with length buckets (several shapes on the tiny store: the
+    epoch's batch order is a function of (seed, stage, epoch) and the position indexes it).
+    The one-shape cut run is made to look like a run from before the switch existed (no
+    ``length_buckets`` in its config.json): resumed with the default config, it continues
+    with one shape; asking it for buckets is refused."""
+    from lacma_mjx.data.batches import ImitationDataset
+
+    cfg = tiny_config(data, recipe="et", fine=2, length_buckets=buckets)
+    sets = {s: ImitationDataset(data, s, annotations="train" if s == "train" else "first",
+                                progress=False) for s in ("train", "valid_unseen")}
+    _, shapes = imitate.batch_shapes(cfg, sets)
+    assert (shapes is None) if not buckets else (1 < len(shapes) <= buckets)
     straight = tmp_path / "straight"
     imitate.train(cfg, straight, progress=False)
     cut = tmp_path / "cut"
     with pytest.raises(imitate.Interrupted):
         imitate.train(cfg, cut, progress=False, stop_after_steps=4)  # mid epoch 2
     assert (cut / "checkpoints").exists() and not (cut / "model_finetune").exists()
+    assert json.loads((cut / "config.json").read_text())["length_buckets"] == buckets
     with pytest.raises(imitate.RunError, match="pass --resume"):
         imitate.train(cfg, cut, progress=False)
+    if not buckets:
+        saved = json.loads((cut / "config.json").read_text())
+        del saved["length_buckets"]
+        (cut / "config.json").write_text(json.dumps(saved, indent=1))
+        with pytest.raises(imitate.RunError, match="length_buckets: run has 0, now 4"):
+            imitate.train(tiny_config(data, recipe="et", fine=2, length_buckets=4), cut,
+                          resume=True, progress=False)
+        cfg = tiny_config(data, recipe="et", fine=2)  # the default: the run's own choice
+        assert cfg.length_buckets is None
     imitate.train(cfg, cut, resume=True, progress=False)
     a, b = params_of(straight), params_of(cut)
     for x, y in zip(jax.tree_util.tree_leaves(a), jax.tree_util.tree_leaves(b)):

@@ -11,6 +11,7 @@ prints where the checkpoints, logs and results are.
     python -m train.imitate --preset gpu --data data/alfred --recipe lacma
     python -m train.imitate --set model.d_model=128 --set finetune_epochs=4
     python -m train.imitate --resume                      # continue a killed run exactly
+    python -m train.imitate --set length_buckets=0        # one batch shape, no length buckets
 
 A run directory (``--out``/``--name``, default ``runs/imitate/<recipe>_<preset>``) holds
 ``config.json`` (the resolved config), ``checkpoints/`` (orbax, every epoch and on
@@ -40,7 +41,7 @@ import numpy as np
 import optax
 
 from lacma_mjx.data import meta_actions
-from lacma_mjx.data.batches import ImitationDataset
+from lacma_mjx.data.batches import ImitationDataset, bucket_shapes
 from lacma_mjx.data.frames import ensure_frames
 from lacma_mjx.data.store import EpisodeStore
 from lacma_mjx.data.vocab import SPECIAL, Vocab
@@ -51,7 +52,8 @@ from lacma_mjx.model.transformer import TRUNK_PARAMS, LacmaModel
 from lacma_mjx.utils import atomic_write_text, enable_compile_cache
 from train.checkpoints import (RunCheckpoints, check_same_shapes, export_model,
                                load_model, load_vision, tree_shapes)
-from train.configs import ConfigError, StageConfig, TrainConfig, make_config
+from train.configs import (DEFAULT_LENGTH_BUCKETS, LEGACY_KEYS, ConfigError, StageConfig,
+                           TrainConfig, make_config)
 from train.runs import (Diverged, Interrupted, InterruptFlag, RunError, RunLogger,
                         check_run_dir, parse_sets, run_job,
                         trainer_parser)
@@ -242,11 +244,17 @@ def build_eval_step(model: LacmaModel) -> Callable:
 
 
 def validate(eval_step: Callable, params: Any, ds: ImitationDataset, batch_size: int,
-             sizes: dict[str, int]) -> dict[str, float]:
-    """Teacher-forced metrics over a whole split, each averaged over the steps it covers."""
+             sizes: dict[str, int], shapes: list[dict[str, int]] | None = None
+             ) -> dict[str, float]:
+    """Teacher-forced metrics over a whole split, each averaged over the steps it covers.
+    ``shapes``: length-bucketed batches of that ladder (store order sorted by length within
+    a pool) instead of one shape ``sizes``."""
     sums: dict[str, float] = {}
     weights: dict[str, float] = {}
-    for batch in ds.fixed_batches(batch_size, sizes, seed=0, epoch=0, shuffle=False):
+    batches = (ds.bucketed_batches(batch_size, shapes, seed=0, epoch=0, shuffle=False)
+               if shapes else ds.fixed_batches(batch_size, sizes, seed=0, epoch=0,
+                                               shuffle=False))
+    for batch in batches:
         metrics, counts = eval_step(params, _device(batch))
         counts = jax.device_get(counts)
         for k, v in jax.device_get(metrics).items():
@@ -262,6 +270,37 @@ def _device(batch: dict) -> dict:
 
 
 # ------------------------------------------------------------------------------ run
+
+
+def resolve_length_buckets(cfg: TrainConfig, run_dir: pathlib.Path,
+                           resume: bool) -> TrainConfig:
+    """``cfg`` with ``length_buckets`` decided: as set, else (None, the default) the run's
+    own value when resuming a run directory (``LEGACY_KEYS``' value, 0 = one shape, for a
+    config.json written before the switch existed), else ``DEFAULT_LENGTH_BUCKETS`` of the
+    preset."""
+    if cfg.length_buckets is not None:
+        return cfg
+    value = DEFAULT_LENGTH_BUCKETS.get(cfg.preset, DEFAULT_LENGTH_BUCKETS["gpu"])
+    path = run_dir / "config.json"
+    if resume and path.is_file():
+        try:
+            saved = json.loads(path.read_text())
+        except (OSError, ValueError):
+            saved = {}  # check_run_dir reports an unreadable config.json
+        if isinstance(saved, dict):
+            value = saved.get("length_buckets", LEGACY_KEYS["length_buckets"])
+    return dataclasses.replace(cfg, length_buckets=value)
+
+
+def batch_shapes(cfg: TrainConfig, datasets: dict[str, ImitationDataset]
+                 ) -> tuple[dict[str, int], list[dict[str, int]] | None]:
+    """(the one-shape sizes: L / T / S of the longest sample of every split, the
+    length-bucket ladder over every split, at most ``cfg.length_buckets`` shapes, or None
+    when it is 0: one shape)."""
+    sizes = {k: max(ds.max_sizes[k] for ds in datasets.values()) for k in ("L", "T", "S")}
+    shapes = (bucket_shapes(list(datasets.values()), max_shapes=cfg.length_buckets)
+              if cfg.length_buckets else None)
+    return sizes, shapes
 
 
 def train(cfg: TrainConfig, run_dir: str | pathlib.Path, *, resume: bool = False,
@@ -280,14 +319,21 @@ def train(cfg: TrainConfig, run_dir: str | pathlib.Path, *, resume: bool = False
     camera = int(store.config.get("camera", cfg.model.image_size))
     cfg = dataclasses.replace(cfg, model=dataclasses.replace(
         cfg.model, vocab_size=len(vocab), num_meta_actions=n_ma, image_size=camera))
-    resuming = check_run_dir(run_dir, cfg.to_json(), resume)
+    cfg = resolve_length_buckets(cfg, run_dir, resume)
+    resuming = check_run_dir(run_dir, cfg.to_json(), resume, legacy=LEGACY_KEYS)
     datasets = load_datasets(cfg, store, vocab, progress)
     train_ds = datasets["train"]
     run_dir.mkdir(parents=True, exist_ok=True)
     if not resuming:
         atomic_write_text(run_dir / "config.json", json.dumps(cfg.to_json(), indent=1))
 
-    sizes = {k: max(ds.max_sizes[k] for ds in datasets.values()) for k in ("L", "T", "S")}
+    sizes, shapes = batch_shapes(cfg, datasets)
+    if progress:
+        print("batch shapes (T/L/S): " + (
+            f"{len(shapes)} length buckets " + ", ".join(f"{x['T']}/{x['L']}/{x['S']}"
+                                                         for x in shapes)
+            if shapes else f"one, {sizes['T']}/{sizes['L']}/{sizes['S']}")
+            + " (a train and an eval step compile per shape)")
     model = LacmaModel(cfg.model)
     first = _device(next(train_ds.fixed_batches(cfg.batch_size, sizes, seed=0, epoch=0,
                                                  shuffle=False)))
@@ -334,12 +380,14 @@ def train(cfg: TrainConfig, run_dir: str | pathlib.Path, *, resume: bool = False
                     bar = tqdm(total=steps_per_epoch, initial=start_batch, disable=not progress,
                                desc=f"{stage.name} {epoch + 1}/{stage.epochs}", unit="batch")
                     t0, frames, episodes = time.time(), 0, 0
-                    batches = train_ds.fixed_batches(cfg.batch_size, sizes, shuffle=True,
-                                                     seed=_data_seed(cfg.seed, si),
-                                                     epoch=epoch)
-                    for bi, batch in enumerate(batches):
-                        if bi < start_batch:
-                            continue
+                    # the epoch's batches: a pure function of (seed, stage, epoch)
+                    data_seed = _data_seed(cfg.seed, si)
+                    batches = (train_ds.bucketed_batches(cfg.batch_size, shapes, seed=data_seed,
+                                                         epoch=epoch, start=start_batch)
+                               if shapes else
+                               train_ds.fixed_batches(cfg.batch_size, sizes, seed=data_seed,
+                                                      epoch=epoch, start=start_batch))
+                    for bi, batch in enumerate(batches, start_batch):
                         step = int(state["step"])
                         state, metrics = train_step(state, _device(batch),
                                                     _step_rngs(cfg.seed, si, step))
@@ -374,7 +422,8 @@ def train(cfg: TrainConfig, run_dir: str | pathlib.Path, *, resume: bool = False
                     for split, ds in datasets.items():
                         if split == "train":
                             continue
-                        val[split] = validate(eval_step, state["params"], ds, cfg.batch_size, sizes)
+                        val[split] = validate(eval_step, state["params"], ds, cfg.batch_size,
+                                              sizes, shapes)
                         logger.log(f"{stage.name}/{split}", pos.global_step, val[split],
                                    epoch=epoch + 1)
                     pos = Position(si, epoch + 1, 0, pos.global_step)

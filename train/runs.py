@@ -103,9 +103,12 @@ class InterruptFlag:
         return False
 
 
-def check_run_dir(run_dir: pathlib.Path, config_json: dict, resume: bool) -> bool:
+def check_run_dir(run_dir: pathlib.Path, config_json: dict, resume: bool,
+                  legacy: dict | None = None) -> bool:
     """Returns whether to resume; refuses a directory that holds another run (or, with
-    ``resume``, a run of another config: the differing keys are named)."""
+    ``resume``, a run of another config: the differing keys are named). ``legacy``: top-level
+    keys a saved config may lack because it predates them, with the value such a run had
+    (compared as if the saved config held it)."""
     cfg_path = run_dir / "config.json"
     if not cfg_path.exists():
         if (run_dir / "checkpoints").exists() and any((run_dir / "checkpoints").iterdir()):
@@ -115,6 +118,8 @@ def check_run_dir(run_dir: pathlib.Path, config_json: dict, resume: bool) -> boo
         raise RunError(f"{run_dir} already holds a run; pass --resume to continue it, or "
                        f"--name / --out for a new one (nothing was changed)")
     saved = json.loads(cfg_path.read_text())
+    if legacy and isinstance(saved, dict):
+        saved = {**legacy, **saved}
     diff = config_diff(saved, config_json, old_name="run has")
     if diff:
         raise RunError(f"--resume with another config than the run at {run_dir}: "

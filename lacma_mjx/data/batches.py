@@ -16,6 +16,20 @@ Annotation modes (``annotations=``):
 
 Batches are deterministic for (seed, epoch); padded sizes are rounded up to buckets (L and T
 to multiples of 16, S to a multiple of 4) so a jitted model retraces rarely.
+
+Batch shapes for a jitted trainer (B fixed, a short last batch filled with masked rows):
+
+* ``fixed_batches``: one shape for the whole run (L / T / S of the longest sample of every
+  split), the batches cut from the seeded permutation in order.
+* ``bucketed_batches`` (length buckets): a short ladder of shapes (``bucket_shapes``: one
+  rung per T bucket, T a multiple of 16, at most ``max_shapes`` of them, L / S the most any
+  sample of that rung or a lower one needs); each batch is padded to the smallest rung that
+  holds all its samples. So that a batch's samples share a rung the sampler groups samples
+  of similar length: the seeded permutation is cut into pools of ``POOL_BATCHES`` batches,
+  each pool is sorted (stably) by rung and cut into batches, and the order of all batches is
+  shuffled again. Every sample is still seen exactly once per epoch and the order is a pure
+  function of (seed, epoch); only which samples share a batch differs from
+  ``fixed_batches``.
 """
 
 from __future__ import annotations
@@ -38,6 +52,9 @@ from lacma_mjx.sim.actions import INTERACTIONS, NUM_ACTIONS
 
 ANNOTATION_MODES = ("train", "held_out", "first")
 L_BUCKET, T_BUCKET, S_BUCKET = 16, 16, 4
+# length buckets: the sampler sorts pools of this many batches by rung (bucketed_batch_indices).
+# Changing it (or the ladder) changes the batch order of an epoch: not under a run to resume.
+POOL_BATCHES = 100
 # key -> (dtype, dims); dims name the padded axes (H, W: camera)
 BATCH_KEYS: dict[str, tuple[np.dtype, tuple[str, ...]]] = {
     "lang": (np.dtype(np.int32), ("B", "L")),
@@ -74,6 +91,90 @@ class BatchError(ValueError):
 def bucket(n: int, multiple: int) -> int:
     """``n`` rounded up to a multiple of ``multiple`` (at least one multiple)."""
     return max(multiple, -(-int(n) // multiple) * multiple)
+
+
+def bucket_shapes(datasets: Sequence[ImitationDataset], *,
+                  t_sizes: Sequence[int] | None = None,
+                  max_shapes: int | None = None) -> list[dict[str, int]]:
+    """The shape ladder of length-bucketed batches over every sample of ``datasets``.
+
+    Candidate T sizes: each episode length rounded up to a multiple of ``T_BUCKET`` (or to the
+    smallest of ``t_sizes``, an explicit ladder such as a geometric one, that holds it); only
+    sizes some sample needs are kept. With more candidates than ``max_shapes`` the ladder keeps
+    the ``max_shapes`` of them (always the largest) that pad the fewest steps in all, each
+    sample padded to the smallest kept size that holds it (an exact dynamic programme over the
+    candidates). Each rung's L and S are the (bucketed) most that any sample of this rung or a
+    lower one needs. Rungs grow in T, L and S, so a batch padded to the rung of its
+    longest-T sample holds every sample of it, and the top rung is the one-shape size
+    (``fixed_batches``' maxima). Returns ``[{"T", "L", "S"}, ...]`` ascending: the set of
+    shapes a trainer compiles (one step per rung; warm them by running each once).
+    """
+    sizes = [ds.sample_sizes() for ds in datasets]
+    if not sizes:
+        raise ValueError("bucket_shapes needs at least one dataset")
+    if max_shapes is not None and (not isinstance(max_shapes, (int, np.integer))
+                                   or isinstance(max_shapes, bool) or max_shapes < 1):
+        raise ValueError(f"max_shapes must be an int >= 1, got {max_shapes!r}")
+    t, l, s = (np.concatenate([x[k] for x in sizes]) for k in ("T", "L", "S"))
+    if t_sizes is None:
+        ladder = np.unique(-(-t // T_BUCKET) * T_BUCKET)
+    else:
+        ladder = np.unique(np.asarray([int(x) for x in t_sizes], np.int64))
+        if ladder.size == 0 or ladder[0] < 1:
+            raise ValueError(f"t_sizes must be positive step counts, got {list(t_sizes)}")
+        if ladder[-1] < t.max():
+            raise ValueError(f"t_sizes {ladder.tolist()}: the largest is below the longest "
+                             f"episode ({int(t.max())} steps)")
+        ladder = ladder[np.unique(np.searchsorted(ladder, t, side="left"))]  # the sizes used
+    if max_shapes is not None and len(ladder) > max_shapes:
+        ladder = _fewest_padded_steps(ladder, np.searchsorted(ladder, t, side="left"),
+                                      int(max_shapes))
+    rung = np.searchsorted(ladder, t, side="left")  # the smallest T size >= the length
+    shapes = []
+    for r in np.unique(rung):
+        below = rung <= r
+        shapes.append({"T": int(ladder[r]), "L": bucket(l[below].max(), L_BUCKET),
+                       "S": bucket(s[below].max(), S_BUCKET)})
+    return shapes
+
+
+def _fewest_padded_steps(sizes: np.ndarray, rung: np.ndarray, k: int) -> np.ndarray:
+    """The ``k`` of ascending ``sizes`` (the largest always among them) that minimise the
+    summed size each sample is padded to, a sample of candidate ``rung[i]`` going to the
+    smallest kept size >= ``sizes[rung[i]]``."""
+    m = len(sizes)
+    count = np.bincount(rung, minlength=m).astype(np.int64)
+    cum = np.concatenate([[0], np.cumsum(count)])  # samples of candidates < j: cum[j]
+    inf = np.iinfo(np.int64).max
+    # best[j][q]: least cost of candidates 0..j covered by q kept sizes, the last being j
+    best = np.full((m, k + 1), inf, np.int64)
+    back = np.full((m, k + 1), -1, np.int64)
+    for j in range(m):
+        best[j, 1] = cum[j + 1] * sizes[j]
+        for q in range(2, k + 1):
+            for i in range(q - 2, j):
+                if best[i, q - 1] == inf:
+                    continue
+                c = best[i, q - 1] + (cum[j + 1] - cum[i + 1]) * sizes[j]
+                if c < best[j, q]:
+                    best[j, q], back[j, q] = c, i
+    q = int(np.argmin(best[m - 1, 1:])) + 1  # fewer than k can be as good (never better)
+    keep, j = [], m - 1
+    while j >= 0 and q >= 1:
+        keep.append(j)
+        j, q = int(back[j, q]), q - 1
+    return sizes[np.asarray(sorted(keep))]
+
+
+def _check_shapes(shapes: Sequence[Mapping[str, int]]) -> np.ndarray:
+    """``shapes`` as an int array [rungs, (T, L, S)], checked: non-empty, non-decreasing."""
+    if not shapes:
+        raise ValueError("no batch shapes")
+    arr = np.asarray([[int(x["T"]), int(x["L"]), int(x["S"])] for x in shapes], np.int64)
+    if (np.diff(arr, axis=0) < 0).any():
+        raise ValueError(f"batch shapes must grow in T, L and S rung by rung (bucket_shapes), "
+                         f"got {[dict(x) for x in shapes]}")
+    return arr
 
 
 def store_vocab(store: EpisodeStore) -> tuple[Vocab | None, str | None]:
@@ -276,6 +377,11 @@ class ImitationDataset:
         if self.skipped:
             warnings.warn(f"{name}: {len(self.skipped)} episode(s) have no {annotations!r} "
                           f"annotation and are skipped", stacklevel=3)
+        # real (unpadded) T / L / S of every sample
+        self._sizes = {
+            "T": np.asarray([self.episodes[e].length for e, _ in self.samples], np.int64),
+            "L": np.asarray([len(x) for x in self._lang], np.int64),
+            "S": np.asarray([self.episodes[e].num_subgoals for e, _ in self.samples], np.int64)}
         self.max_sizes = {
             "L": bucket(max(len(x) for x in self._lang), L_BUCKET),
             "T": bucket(max(e.length for e in self.episodes), T_BUCKET),
@@ -291,6 +397,26 @@ class ImitationDataset:
         _check_batch_size(batch_size)
         n = len(self.samples)
         return n // batch_size if drop_last else math.ceil(n / batch_size)
+
+    def sample_sizes(self) -> dict[str, np.ndarray]:
+        """Real (unpadded) sizes of every sample: ``{"T": steps, "L": language tokens,
+        "S": sub-goals}``, each an int array of ``len(self)``."""
+        return {k: v.copy() for k, v in self._sizes.items()}
+
+    def sample_rungs(self, shapes: Sequence[Mapping[str, int]]) -> np.ndarray:
+        """Per sample, the index of the smallest of ``shapes`` (a ``bucket_shapes`` ladder)
+        that holds it; ``BatchError`` naming the episode if none does."""
+        arr = _check_shapes(shapes)
+        need = np.stack([self._sizes["T"], self._sizes["L"], self._sizes["S"]], axis=1)
+        fits = (arr[None, :, :] >= need[:, None, :]).all(axis=2)  # [samples, rungs]
+        bad = np.nonzero(~fits.any(axis=1))[0]
+        if bad.size:
+            i = int(bad[0])
+            eid = self.episodes[self.samples[i][0]].episode_id
+            raise BatchError(f"episode {eid!r} (T {need[i, 0]}, L {need[i, 1]}, S {need[i, 2]}) "
+                             f"fits no batch shape; the largest is {dict(shapes[-1])} (a ladder "
+                             f"of other splits?)")
+        return np.argmax(fits, axis=1)
 
     @property
     def sizes(self) -> dict[str, int]:
@@ -324,20 +450,73 @@ class ImitationDataset:
             yield self.collate(idx, sizes=self.max_sizes if fixed_shape else None)
 
     def fixed_batches(self, batch_size: int, sizes: Mapping[str, int], *, seed: int,
-                      epoch: int, shuffle: bool = True) -> Iterator[dict[str, np.ndarray]]:
+                      epoch: int, shuffle: bool = True, start: int = 0
+                      ) -> Iterator[dict[str, np.ndarray]]:
         """Batches of one shape (B = ``batch_size``, L / T / S = ``sizes``) so one compiled
         step serves a whole run: a short last batch is filled with masked copies of its first
-        row (no step, instruction or label of a filler row counts)."""
-        for idx in self.batch_indices(batch_size, seed=seed, epoch=epoch, shuffle=shuffle):
-            n = len(idx)
-            idx = np.concatenate([idx, np.full(batch_size - n, idx[0])])
-            batch = self.collate(idx, sizes=sizes)
-            if n < batch_size:
-                for k in ("step_mask", "instr_mask", "interact"):
-                    batch[k][n:] = False
-                batch["ma_labels"][n:] = -1
-                batch["ma_boundary"][n:] = 0.0
-            yield batch
+        row (no step, instruction or label of a filler row counts). ``start``: skip (without
+        collating) the epoch's first ``start`` batches, as a resumed run does."""
+        for idx in self.batch_indices(batch_size, seed=seed, epoch=epoch,
+                                      shuffle=shuffle)[start:]:
+            yield self._full_batch(idx, batch_size, sizes)
+
+    def bucketed_batch_indices(self, batch_size: int, shapes: Sequence[Mapping[str, int]], *,
+                               seed: int, epoch: int, shuffle: bool = True,
+                               pool_batches: int = POOL_BATCHES) -> list[np.ndarray]:
+        """The sample indices of each batch of a length-bucketed epoch (``bucketed_batches``).
+
+        The epoch's permutation (``epoch_order``) is cut into pools of ``pool_batches``
+        batches; each pool is sorted stably by rung (``sample_rungs``: within a rung the
+        permuted order stays) and cut into batches of ``batch_size``; with ``shuffle`` the
+        order of the batches is then permuted (``default_rng([seed, epoch, 1])``). Every
+        sample appears exactly once, there are ``num_batches(batch_size)`` batches (only the
+        last one of the last pool can be short, wherever it lands), and all of it is a pure
+        function of (seed, epoch) and the dataset. ``shuffle=False``: store order, sorted by
+        rung within each pool, batches in that order.
+        """
+        _check_batch_size(batch_size)
+        if not isinstance(pool_batches, (int, np.integer)) or pool_batches < 1:
+            raise ValueError(f"pool_batches must be an int >= 1, got {pool_batches!r}")
+        rungs = self.sample_rungs(shapes)
+        order = self.epoch_order(seed=seed, epoch=epoch, shuffle=shuffle)
+        pool = batch_size * int(pool_batches)
+        out: list[np.ndarray] = []
+        for p in range(0, len(order), pool):
+            chunk = order[p: p + pool]
+            chunk = chunk[np.argsort(rungs[chunk], kind="stable")]
+            out += [chunk[i: i + batch_size] for i in range(0, len(chunk), batch_size)]
+        if shuffle:
+            perm = np.random.default_rng([seed, epoch, 1]).permutation(len(out))
+            out = [out[i] for i in perm]
+        return out
+
+    def bucketed_batches(self, batch_size: int, shapes: Sequence[Mapping[str, int]], *,
+                         seed: int, epoch: int, shuffle: bool = True, start: int = 0,
+                         pool_batches: int = POOL_BATCHES) -> Iterator[dict[str, np.ndarray]]:
+        """Length-bucketed batches of one epoch: B = ``batch_size`` always (a short batch is
+        filled with masked rows as in ``fixed_batches``), L / T / S = the smallest of
+        ``shapes`` (``bucket_shapes``) that holds every sample of the batch, so a jitted step
+        compiles once per rung. Order and composition: ``bucketed_batch_indices``. ``start``:
+        skip (without collating) the first ``start`` batches (resume)."""
+        rungs = self.sample_rungs(shapes)
+        for idx in self.bucketed_batch_indices(batch_size, shapes, seed=seed, epoch=epoch,
+                                               shuffle=shuffle,
+                                               pool_batches=pool_batches)[start:]:
+            yield self._full_batch(idx, batch_size, shapes[int(rungs[idx].max())])
+
+    def _full_batch(self, idx: np.ndarray, batch_size: int,
+                    sizes: Mapping[str, int]) -> dict[str, np.ndarray]:
+        """``collate(idx, sizes)`` with rows past ``len(idx)`` filled by fully masked copies
+        of the first row, so B = ``batch_size``."""
+        n = len(idx)
+        idx = np.concatenate([idx, np.full(batch_size - n, idx[0])])
+        batch = self.collate(idx, sizes=sizes)
+        if n < batch_size:
+            for k in ("step_mask", "instr_mask", "interact"):
+                batch[k][n:] = False
+            batch["ma_labels"][n:] = -1
+            batch["ma_boundary"][n:] = 0.0
+        return batch
 
     def language(self, index: int) -> np.ndarray:
         """The token ids of sample ``index`` (its annotation's goal and instructions)."""
@@ -346,20 +525,23 @@ class ImitationDataset:
     def collate(self, indices: Sequence[int],
                 sizes: Mapping[str, int] | None = None) -> dict[str, np.ndarray]:
         """The batch of samples ``indices`` (the contract's keys, dtypes and padding).
-        ``sizes``: padded L / T / S (default: this batch's maxima, bucketed)."""
+        ``sizes``: padded L / T / S, at least the batch's real maxima (default: those maxima,
+        bucketed)."""
         indices = [int(i) for i in indices]
         if not indices:
             raise ValueError("an empty batch")
         eps = [self.episodes[self.samples[i][0]] for i in indices]
         langs = [self._lang[i] for i in indices]
-        want = {"L": bucket(max(len(x) for x in langs), L_BUCKET),
-                "T": bucket(max(e.length for e in eps), T_BUCKET),
-                "S": bucket(max(e.num_subgoals for e in eps), S_BUCKET)}
-        if sizes is not None:
-            for k, v in want.items():
+        need = {"L": max(len(x) for x in langs), "T": max(e.length for e in eps),
+                "S": max(e.num_subgoals for e in eps)}
+        if sizes is None:
+            want = {"L": bucket(need["L"], L_BUCKET), "T": bucket(need["T"], T_BUCKET),
+                    "S": bucket(need["S"], S_BUCKET)}
+        else:
+            for k, v in need.items():
                 if sizes[k] < v:
                     raise ValueError(f"sizes[{k!r}] = {sizes[k]} < {v} needed by this batch")
-            want = {k: int(sizes[k]) for k in want}
+            want = {k: int(sizes[k]) for k in need}
         h, w = self.frames.camera
         dims = {"B": len(indices), "H": h, "W": w, "3": 3, **want}
         out = {k: np.full([dims[d] for d in shape], PAD_VALUES.get(k, 0), dtype)
