@@ -4,7 +4,9 @@ It builds a batch of scenes, steps random low-level actions in the jit-compiled 
 (MJX physics plus the in-graph ray-cast camera), and writes to ``--out``:
   ego_frames.png     egocentric RGB / instance frames of a few envs over the first steps
   ego_env0.gif       env 0's egocentric RGB over the run
-  native_env0.png    MuJoCo's own renderer: top-down view and agent view of env 0 at the end
+  native_view.png    MuJoCo's own renderer: top-down view and agent view at the end, of the env
+                     whose last frame shows the most object classes (a random walk often
+                     ends facing a bare wall)
   summary.json       steps/s, action outcomes by failure reason (and summary.md, a table)
   tb/                TensorBoard scalars (success rate and failures per step)
 
@@ -130,17 +132,23 @@ def main(argv: list[str] | None = None) -> dict:
                                  append_images=[Image.fromarray(f) for f in big[1:]], duration=150)
     atomic_write_bytes(out / "ego_env0.gif", buf.getvalue())
 
+    # the agent view of the env that shows most: distinct classes in its last frame, then
+    # the spread of its depth (a bare wall has neither)
+    n_classes = [len({int(c) for c in np.unique(obs["class"][b]) if c}) for b in range(args.envs)]
+    depth_std = [float(np.std(obs["depth"][b])) for b in range(args.envs)]
+    view = max(range(args.envs), key=lambda b: (n_classes[b], depth_std[b]))
     d = jax.device_get(state.pipeline_state.data)
-    scene0 = batch.scenes[int(scene_idx[0])]
-    data0 = mjdata_from_state(scene0.model, d.qpos[0], d.mocap_pos[0], d.mocap_quat[0])
-    renderer = NativeRenderer(scene0.model, 480, 360)
+    scene_v = batch.scenes[int(scene_idx[view])]
+    data_v = mjdata_from_state(scene_v.model, d.qpos[view], d.mocap_pos[view],
+                               d.mocap_quat[view])
+    renderer = NativeRenderer(scene_v.model, 480, 360)
     try:
-        pitch = float(state.pipeline_state.world.pitch[0])
-        native = np.concatenate([renderer.topdown(data0, scene0.spec.width, scene0.spec.depth),
-                                 renderer.ego(data0, pitch)], 1)
+        pitch = float(state.pipeline_state.world.pitch[view])
+        native = np.concatenate([renderer.topdown(data_v, scene_v.spec.width, scene_v.spec.depth),
+                                 renderer.ego(data_v, pitch)], 1)
     finally:
         renderer.close()
-    atomic_write_bytes(out / "native_env0.png", _png(native))
+    atomic_write_bytes(out / "native_view.png", _png(native))
 
     steps_per_s = args.envs * (args.steps - 1) / max(t_run, 1e-9) if args.steps > 1 else 0.0
     by_action = {ACTION_NAMES[a]: {FAILURE_NAMES[f]: int(outcome[a, f])
@@ -151,8 +159,10 @@ def main(argv: list[str] | None = None) -> dict:
         "resolution": args.resolution, "device": jax.devices()[0].device_kind,
         "reset_compile_s": round(t_reset, 2), "step_compile_s": round(t_compile or 0.0, 2),
         "env_steps_per_s": round(steps_per_s, 1), "outcomes": by_action,
-        "classes_in_view_env0": sorted({catalog.class_name(int(c))
-                                        for c in np.unique(obs["class"][0]) if c}),
+        "native_view_env": view, "native_view_scene": scene_v.name,
+        "classes_in_view": sorted({catalog.class_name(int(c))
+                                   for c in np.unique(obs["class"][view]) if c}),
+        "classes_in_view_per_env": n_classes,
     }
     atomic_write_text(out / "summary.json", json.dumps(summary, indent=1) + "\n")
     table = Table(title=f"{args.envs} envs x {args.steps} random steps, {summary['device']}")

@@ -206,3 +206,15 @@ def test_cli(data, tmp_path, capsys):
     assert "pass --resume" in capsys.readouterr().err
     with pytest.raises(SystemExit):
         pretrain_vision.main(["--set", "model.nope=1"])
+
+
+def test_a_corrupt_validation_shard_stops_pretraining_before_anything_is_rendered(
+        tiny_store, tmp_path):
+    from lacma_mjx.data.store import StoreError
+    from test_imitate import _store_with_corrupt_shard
+
+    path, shard = _store_with_corrupt_shard(tiny_store, tmp_path)
+    with pytest.raises(StoreError, match="checksum mismatch") as err:
+        pretrain_vision.train(vision_config(path), tmp_path / "run", progress=False)
+    assert str(shard) in str(err.value)
+    assert not (path / "frames").exists()

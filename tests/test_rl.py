@@ -25,7 +25,7 @@ from lacma_mjx.rl.policy import FactoredCategorical, left_align
 from lacma_mjx.rl.ppo import advantages
 from lacma_mjx.scenes import catalog
 from lacma_mjx.sim.actions import Action
-from tests.conftest import B, TINY_MODEL_SETS
+from conftest import B, TINY_MODEL_SETS
 
 N_CLASSES = 5  # classes of the categorical tests (0 = background)
 
@@ -134,11 +134,12 @@ def rl_store(tiny_store):
 
 @pytest.fixture(scope="session")
 def task_env(rl_store, tiny_generator):
-    """A TaskEnv of ``B`` envs over the tiny store's train tasks, jitted reset / step."""
+    """A TaskEnv of ``B`` envs over the tiny store's train tasks (one reset slot a step, the
+    default cap), jitted reset / step."""
     _, vocab, episodes = rl_store
     pool = T.build_pool(episodes, tiny_generator.scenes, vocab)
     env = TaskEnv(tiny_generator.env, pool, TaskEnvConfig(num_envs=B, max_steps=150,
-                                                          window=4, reset_slots=B))
+                                                          window=4))
     return env, jax.jit(env.reset), jax.jit(env.step), episodes
 
 
@@ -189,7 +190,7 @@ def _replay(task_env, scripts: list[list[tuple[int, int]]]):
         state = step(state, jnp.asarray(act))
         terms = jax.device_get(state.info["terms"])
         infos.append(jax.device_get({k: state.info[k] for k in (
-            "task", "ep_success", "ep_return", "valid", "tracker", "draws")}))
+            "task", "ep_success", "ep_return", "valid", "tracker", "draws", "waiting")}))
         done = np.asarray(state.done)
         for b in range(B):
             if ended[b] is None:
@@ -223,10 +224,11 @@ def test_expert_earns_the_documented_reward(task_env):
         assert 0 < tot["nav_progress"] <= cfg.nav_progress * sum(
             ep["actions"].count(a) for a in (0, 1, 2)) + 1e-6
         assert infos[ended[b]]["ep_return"][b] == pytest.approx(sum(tot.values()), abs=1e-4)
-        # every sub-goal was tracked to its end before the Stop (at the Stop the env was
-        # already reset onto its next task: a fresh tracker)
+        # every sub-goal was tracked to its end before the Stop; at the Stop the env was reset
+        # onto its next task (a fresh tracker) unless it waits for a reset slot
         assert infos[ended[b] - 1]["tracker"].subgoal[b] == len(kinds)
-        assert infos[ended[b]]["tracker"].subgoal[b] == 0
+        after = infos[ended[b]]
+        assert after["tracker"].subgoal[b] == (len(kinds) if after["waiting"][b] else 0)
 
 
 def test_failed_pickup_step_cost_and_goal_once(task_env):
@@ -261,39 +263,36 @@ def test_failed_pickup_step_cost_and_goal_once(task_env):
     assert ended[2] == 0 and totals[2]["goal"] == 0.0
 
 
-def test_auto_reset_draws_the_next_tasks(task_env):
+def test_auto_reset_draws_the_next_tasks_one_slot_a_step(task_env):
+    """Every env stops at once; with one reset slot a step (the default cap for 4 envs) the
+    envs reset one per step, lowest index first, onto the next tasks of the order, and the
+    ones still waiting are frozen: their transitions are invalid and pay nothing."""
     env, reset, step, _ = task_env
+    assert env.config.slots() == 1
     state = reset(jax.random.PRNGKey(3))
     order = np.asarray(state.info["order"])
     n = env.pool.size
-    seen = [np.asarray(state.info["task"]).tolist()]
-    assert len(set(seen[0])) == B and seen[0] == order[:B].tolist()
+    first = np.asarray(state.info["task"]).tolist()
+    assert len(set(first)) == B and first == order[:B].tolist()
     stop = jnp.tile(jnp.asarray([[Action.STOP, 0]], jnp.int32), (B, 1))
-    for _ in range(2):  # every env stops: all reset onto the next B tasks of the order
-        state = step(state, stop)
-        assert np.all(np.asarray(state.done) == 1)
-        seen.append(np.asarray(state.info["task"]).tolist())
-        assert np.all(np.asarray(state.obs["count"]) == 0)
-    drawn = list(itertools.chain(*seen))
-    assert drawn == [int(order[i % n]) for i in range(3 * B)]
-    assert all(len(set(s)) == B for s in seen)
-
-
-def test_reset_slots_cap_leaves_envs_waiting(task_env):
-    env, _, _, _ = task_env
-    capped = TaskEnv(env.house, env.pool, TaskEnvConfig(num_envs=B, max_steps=150, window=4,
-                                                        reset_slots=1))
-    state = jax.jit(capped.reset)(jax.random.PRNGKey(0))
-    step = jax.jit(capped.step)
-    stop = jnp.tile(jnp.asarray([[Action.STOP, 0]], jnp.int32), (B, 1))
+    look = jnp.tile(jnp.asarray([[Action.ROTATE_LEFT, 0]], jnp.int32), (B, 1))
     state = step(state, stop)
+    assert np.all(np.asarray(state.done) == 1)
     waiting = np.asarray(state.info["waiting"])
-    assert waiting.sum() == B - 1  # one slot: one env reset, the rest wait
-    look = jnp.tile(jnp.asarray([[Action.LOOK_UP, 0]], jnp.int32), (B, 1))
-    state = step(state, look)
-    valid = np.asarray(state.info["valid"])
-    np.testing.assert_array_equal(valid, (~waiting).astype(np.float32))
-    assert np.all(np.asarray(state.reward)[waiting] == 0.0)
+    np.testing.assert_array_equal(waiting, [False] + [True] * (B - 1))
+    assert np.asarray(state.info["task"])[0] == order[B % n]
+    assert int(state.obs["count"][0]) == 0
+    for k in range(1, B):
+        state = step(state, look)
+        valid = np.asarray(state.info["valid"])
+        np.testing.assert_array_equal(valid, (~waiting).astype(np.float32))
+        assert np.all(np.asarray(state.reward)[waiting] == 0.0)
+        assert np.all(np.asarray(state.done)[waiting] == 0.0)  # no second episode end
+        waiting = np.asarray(state.info["waiting"])
+        assert waiting.sum() == B - 1 - k
+        assert np.asarray(state.info["task"])[k] == order[(B + k) % n]
+    tasks = np.asarray(state.info["task"]).tolist()
+    assert tasks == [int(order[(B + i) % n]) for i in range(B)] and len(set(tasks)) == B
 
 
 # ---------------------------------------------------------------- the optimiser options
@@ -473,3 +472,28 @@ def test_cli_errors_are_named(tiny_store, tiny_init, tmp_path, capsys):
     assert main(base + ["--init", str(tiny_init), "--set", "env.num_envs=3",
                         "--set", "ppo.minibatches=2"]) == 2
     assert "divisible" in capsys.readouterr().err
+
+
+def test_bad_init_model_and_dataset_without_tasks(tiny_store, tiny_init, tmp_path, capsys):
+    import shutil
+
+    from train.checkpoints import export_model, load_model
+    from train.finetune_ppo import main
+
+    base = ["--out", str(tmp_path / "runs"), "--no-progress", "--compile-cache", ""]
+    # an export whose arrays do not match its own model.json (another model's parameters)
+    good = load_model(tiny_init)
+    wide = dict(good.params)
+    wide["value_of_another_model"] = {"w": np.zeros(3, np.float32)}
+    bad = tmp_path / "bad_model"
+    export_model(bad, wide, good.config, good.vocab, good.ma_set)
+    assert main(base + ["--data", str(tiny_store), "--init", str(bad)]) == 2
+    assert "another model structure" in capsys.readouterr().err
+    # a store with no train split: no tasks to train on
+    store = tmp_path / "store"
+    shutil.copytree(tiny_store, store)
+    manifest = json.loads((store / "manifest.json").read_text())
+    del manifest["splits"]["train"]
+    (store / "manifest.json").write_text(json.dumps(manifest))
+    assert main(base + ["--data", str(store), "--init", str(tiny_init)]) == 2
+    assert "no train episodes" in capsys.readouterr().err

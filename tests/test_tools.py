@@ -37,12 +37,16 @@ def test_render_scene_reports_a_bad_scene_file(tmp_path, capsys):
 def test_demo_runs_a_small_batch_and_writes_its_outputs(tmp_path):
     summary = demo.main(["--scenes", "2", "--envs", "2", "--steps", "3", "--resolution", "16",
                          "--out", str(tmp_path)])
-    for name in ("ego_frames.png", "ego_env0.gif", "native_env0.png", "summary.json",
+    for name in ("ego_frames.png", "ego_env0.gif", "native_view.png", "summary.json",
                  "summary.md"):
         assert (tmp_path / name).stat().st_size > 0, name
     assert any((tmp_path / "tb").iterdir())
     saved = json.loads((tmp_path / "summary.json").read_text())
     assert saved == summary
     assert sum(sum(v.values()) for v in summary["outcomes"].values()) == 2 * 3
+    # the agent view shows the env whose last frame has the most object classes
+    counts = summary["classes_in_view_per_env"]
+    assert counts[summary["native_view_env"]] == max(counts)
+    assert len(summary["classes_in_view"]) == max(counts)
     frames = np.asarray(Image.open(tmp_path / "ego_frames.png"))
     assert frames.shape[:2] == (2 * 2 * 16, 3 * 16)  # rgb + instance rows of 2 envs, 3 steps

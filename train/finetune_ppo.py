@@ -191,11 +191,25 @@ def load_init(cfg: FinetuneConfig, store: Any) -> Any:
         raise RunError(str(e)) from None
     except CheckpointError:
         raise
+    check_model_shapes(loaded, cfg.init)
     if cfg.ppo_config().cl_coef > 0 and not loaded.config.contrastive:
         raise RunError(f"recipe {cfg.recipe} keeps the contrastive loss, but the model at "
                        f"{cfg.init} has no contrastive head (trained with recipe "
                        f"{loaded.info.get('recipe', '?')}): use --recipe ppo or ppo_bc")
     return loaded
+
+
+def check_model_shapes(loaded: Any, path: str) -> None:
+    """``CheckpointError`` naming the first array of the exported parameters whose shape is
+    not what the export's own model config builds (a corrupt or mixed-up export)."""
+    from lacma_mjx.model import dummy
+    from lacma_mjx.model.transformer import init_params
+    from train.checkpoints import check_same_shapes, tree_shapes
+
+    cfg = loaded.config
+    batch = dummy.make_dummy_batch(cfg, 1, 4, 16, 4, np.random.default_rng(0))
+    like = jax.eval_shape(lambda k: init_params(cfg, k, batch), jax.random.PRNGKey(0))
+    check_same_shapes(like, tree_shapes(loaded.params), f"init model {path}")
 
 
 def build(cfg: FinetuneConfig, store: Any, loaded: Any, house: Any = None) -> tuple[Any, Any]:
@@ -439,13 +453,13 @@ def write_curve(history: list[dict], path: pathlib.Path) -> None:
     x0, x1 = min(xs), max(max(xs), min(xs) + 1)
     d.rectangle([pad, pad // 2, w - pad // 2, h - pad], outline="black")
     for k, (name, ys, colour) in enumerate(series):
-        lo, hi = min(ys), max(ys)
-        hi = hi if hi > lo else lo + 1.0
+        lo, top = min(ys), max(ys)
+        hi = top if top > lo else lo + 1.0  # a flat series is drawn at the bottom
         pts = [(pad + (x - x0) / (x1 - x0) * (w - 1.5 * pad),
                 h - pad - (y - lo) / (hi - lo) * (h - 1.5 * pad)) for x, y in zip(xs, ys)]
         if len(pts) > 1:
             d.line(pts, fill=colour, width=2)
-        d.text((pad + 4, pad // 2 + 4 + 14 * k), f"{name}: {lo:.3f} .. {hi:.3f}", fill=colour)
+        d.text((pad + 4, pad // 2 + 4 + 14 * k), f"{name}: {lo:.3f} .. {top:.3f}", fill=colour)
     d.text((pad, h - pad + 6), f"env steps {x0} .. {x1}", fill="black")
     path.parent.mkdir(parents=True, exist_ok=True)
     tmp = path.with_name(f".{path.name}.tmp")

@@ -200,9 +200,10 @@ def train(cfg: VisionConfig, run_dir: str | pathlib.Path, *, resume: bool = Fals
     cfg = dataclasses.replace(cfg, model=dataclasses.replace(
         cfg.model, image_size=camera, num_classes=NUM_CLASSES))
     resuming = check_run_dir(run_dir, cfg.to_json(), resume)
-    caches = {split: ensure_frames(store, split, progress=progress)
-              for split in ("train", *cfg.valid_splits)
-              if split in store.splits() and store.num_episodes(split) > 0}
+    splits = [split for split in ("train", *cfg.valid_splits)
+              if split in store.splits() and store.num_episodes(split) > 0]
+    store.check_shards(splits)  # a corrupt shard stops the run before anything is rendered
+    caches = {split: ensure_frames(store, split, progress=progress) for split in splits}
     train_frames = caches["train"]
     n = len(train_frames.seg)
     steps_per_epoch = n // cfg.batch_size

@@ -97,7 +97,15 @@ class TaskEnv(Env):
         """``num_envs`` episodes on the first tasks of a pool order drawn from ``rng``."""
         b, n = self.config.num_envs, self.pool.size
         order = jax.random.permutation(rng, n).astype(jnp.int32)
-        rows = order[jnp.arange(b) % n]
+        return self.reset_rows(order[jnp.arange(b) % n], order)
+
+    def reset_rows(self, rows: jax.Array, order: jax.Array | None = None) -> State:
+        """``num_envs`` episodes on the pool tasks ``rows`` [B]; later resets continue with
+        ``order`` (default the pool's own order) after its first B entries."""
+        b = self.config.num_envs
+        if order is None:
+            order = jnp.arange(self.pool.size, dtype=jnp.int32)
+        rows = jnp.asarray(rows, jnp.int32)
         inner, obs, tracker = jax.vmap(self._start)(rows)
         zeros = jnp.zeros(b, jnp.float32)
         terms = {t: zeros for t in R.TERMS}

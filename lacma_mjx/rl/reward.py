@@ -11,7 +11,9 @@ term                          when
 ``nav_reached``               +4 when a GotoLocation ends: an instance of the class the next
                               interaction acts on is visible within reach (the env would find a
                               target for it)
-``interact_in_nav``           -0.5 for an interaction action during a GotoLocation
+``interact_in_nav``           -0.5 for an interaction action during a GotoLocation (except a
+                              successful CloseObject: the expert closes the fridge it just took
+                              something from, or put something into, after that sub-goal ended)
 ``subgoal``                   an interaction sub-goal done: PickupObject +2, PutObject +2,
                               ToggleObject +1, SliceObject +1, Clean / Heat / CoolObject +2
 ``failed_interaction``        a failed interaction action during an interaction sub-goal, by the
@@ -179,7 +181,10 @@ def transition_reward(cfg: RewardConfig, pool: T.TaskPool, task: T.TaskPool, tr:
     values = cfg.subgoal_values()
     reached = jnp.where(sub_done & in_nav, values[T.GOTO], 0.0)
     subgoal = jnp.where(sub_done & ~in_nav, values[jnp.clip(kind, 0, 9)], 0.0)
-    interact_in_nav = jnp.where(in_nav & is_interaction, cfg.interact_in_nav, 0.0)
+    # a successful CloseObject in a walk closes what the last sub-goal opened (ALFRED's expert
+    # picks up / puts into a fridge as Open, Pickup / Put, Close): not charged
+    closing = ok & (act == Action.CLOSE)
+    interact_in_nav = jnp.where(in_nav & is_interaction & ~closing, cfg.interact_in_nav, 0.0)
     failed = ~ok & (failure != Failure.EPISODE_OVER)
     failed_interaction = jnp.where(
         failed & is_interaction & ~in_nav,
