@@ -165,13 +165,18 @@ class TaskEnv(Env):
         obs.update(actions=jnp.zeros(k, jnp.int32), count=jnp.int32(0), lang=t.lang,
                    lang_mask=t.lang_mask, instr_index=t.instr_index, instr_mask=t.instr_mask,
                    subgoal=jnp.int32(0), task_index=t.task_index)
-        tracker = R.start_tracker(self.pool, t, inner.pipeline_state.data.qpos)
+        sim = inner.pipeline_state
+        tab = self.house.scenes.tables.take(t.scene)
+        _, why = self.house._choose_target(sim.data, sim.world, tab, t.sg_class[0])
+        tracker = R.start_tracker(self.pool, t, sim.data.qpos, why == Failure.NONE)
         return inner, obs, tracker
 
     def _reward(self, task: TaskPool, tracker: R.Tracker, prev, sim, action):
         world = sim.world
         ent_class = self.ent_class[world.scene]
         tab = self.house.scenes.tables.take(world.scene)
+        tracker, settled = R.settle_start(self.config.reward, self.pool, task, tracker,
+                                          prev.data.qpos)
         k = jnp.clip(tracker.subgoal, 0, task.sg_class.shape[0] - 1)
         _, why = self.house._choose_target(sim.data, world, tab, task.sg_class[k])
         sat, tot = goals.goal_conditions(task.task, world, ent_class,
@@ -179,6 +184,7 @@ class TaskEnv(Env):
         tracker, terms = R.transition_reward(
             self.config.reward, self.pool, task, tracker, prev.world, world, sim.data.qpos,
             ent_class, action, why == Failure.NONE, sat == tot)
+        terms["nav_reached"] = terms["nav_reached"] + settled
         return tracker, terms, (sat, tot)
 
     def _push(self, obs: dict, inner_obs: dict, action: jax.Array, valid: jax.Array,

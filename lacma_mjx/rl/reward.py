@@ -27,7 +27,8 @@ term                          when
 
 When a sub-goal is done (checked on the world after each action; one sub-goal per step):
 
-- GotoLocation: ``nav_reached``'s condition above;
+- GotoLocation: ``nav_reached``'s condition above; an episode that starts with its first
+  target already in view within reach settles that walk before its first action;
 - PickupObject: an object of the class is held; Clean / Heat / CoolObject: the held object is of
   the class and clean / hot / cold;
 - PutObject: a successful PutObject of a held object of the class into a receptacle of the
@@ -104,11 +105,14 @@ class RewardConfig:
 @struct.dataclass
 class Tracker:
     """Per-env progress through the task: current sub-goal, the walk's last distance, whether
-    the goal bonus was paid."""
+    the goal bonus was paid, and ``at_target``: the episode's first sub-goal is a
+    GotoLocation whose target was already in view within reach at the start (the expert then
+    interacts at once), which the first transition settles."""
 
     subgoal: jax.Array
     distance: jax.Array
     goal_paid: jax.Array
+    at_target: jax.Array
 
 
 def distance_to_go(pool: T.TaskPool, task: T.TaskPool, k: jax.Array, qpos: jax.Array
@@ -126,11 +130,28 @@ def distance_to_go(pool: T.TaskPool, task: T.TaskPool, k: jax.Array, qpos: jax.A
     return jnp.where(row >= 0, d, 0)
 
 
-def start_tracker(pool: T.TaskPool, task: T.TaskPool, qpos: jax.Array) -> Tracker:
-    """The tracker at an episode's start: sub-goal 0, its distance from the start pose."""
+def start_tracker(pool: T.TaskPool, task: T.TaskPool, qpos: jax.Array,
+                  reachable: jax.Array) -> Tracker:
+    """The tracker at an episode's start: sub-goal 0, its distance from the start pose;
+    ``reachable``: sub-goal 0's class is visible within reach in the first frame."""
     k = jnp.int32(0)
     return Tracker(subgoal=k, distance=distance_to_go(pool, task, k, qpos),
-                   goal_paid=jnp.bool_(False))
+                   goal_paid=jnp.bool_(False),
+                   at_target=reachable & (task.sg_kind[0] == T.GOTO))
+
+
+def settle_start(cfg: RewardConfig, pool: T.TaskPool, task: T.TaskPool, tr: Tracker,
+                 qpos: jax.Array) -> tuple[Tracker, jax.Array]:
+    """Before an episode's first action: a GotoLocation already done at the start
+    (``Tracker.at_target``) ends here, paying ``nav_reached``, so the action is judged
+    against the next sub-goal. Returns (tracker, that reward); ``qpos``: the pose before
+    the action."""
+    done = tr.at_target & (tr.subgoal == 0)
+    k = tr.subgoal + done.astype(jnp.int32)
+    return tr.replace(subgoal=k, at_target=jnp.bool_(False),
+                      distance=jnp.where(done, distance_to_go(pool, task, k, qpos),
+                                         tr.distance)), \
+        jnp.where(done, cfg.nav_reached, 0.0)
 
 
 def transition_reward(cfg: RewardConfig, pool: T.TaskPool, task: T.TaskPool, tr: Tracker,
@@ -198,7 +219,7 @@ def transition_reward(cfg: RewardConfig, pool: T.TaskPool, task: T.TaskPool, tr:
     tracker = Tracker(subgoal=nxt,
                       distance=jnp.where(sub_done, distance_to_go(pool, task, nxt, qpos),
                                          dist_now),
-                      goal_paid=tr.goal_paid | goal_met)
+                      goal_paid=tr.goal_paid | goal_met, at_target=jnp.bool_(False))
     terms = {"nav_progress": nav_progress, "nav_reached": reached,
              "interact_in_nav": interact_in_nav, "subgoal": subgoal,
              "failed_interaction": failed_interaction, "invalid": invalid, "goal": goal,
