@@ -41,16 +41,22 @@ MOVABLE = np.array([c > 0 and catalog.class_name(c) in catalog.MOVABLE_RECEPTACL
                     for c in range(catalog.NUM_CLASSES)])
 
 
-def in_reach(sim, s, w, q, pos):
-    """Entities seen in the last frame whose box is within reach of the camera."""
+def camera_distance(sim, s, q, pos):
+    """(E,) distance from the camera of an agent at ``q`` to every entity's box (objects
+    where ``pos`` puts them)."""
     cls = sim.tab.ent_class[s]
     half = sim.tab.ent_size[s] / 2
     is_obj = np.arange(len(cls)) >= OBJ0
     lo = np.where(is_obj[:, None], pos - half, sim.tab.ent_lo[s])
     hi = np.where(is_obj[:, None], pos + half, sim.tab.ent_hi[s])
     cam = np.array([q[0], q[1], topo.CAMERA_HEIGHT])
-    dist = np.linalg.norm(np.maximum(np.maximum(lo - cam, 0), cam - hi), axis=-1)
-    return (w.vis_pixels > 0) & (dist <= sim.cfg.reach) & (np.arange(len(cls)) != w.held)
+    return np.linalg.norm(np.maximum(np.maximum(lo - cam, 0), cam - hi), axis=-1)
+
+
+def in_reach(sim, s, w, q, pos):
+    """Entities seen in the last frame whose box is within reach of the camera."""
+    dist = camera_distance(sim, s, q, pos)
+    return (w.vis_pixels > 0) & (dist <= sim.cfg.reach) & (np.arange(len(dist)) != w.held)
 
 
 def enclosed(sim, s, w) -> np.ndarray:
@@ -275,12 +281,7 @@ def check_visible(sim, host, seen, pos, s_lane):
     s = int(w.scene)
     q = sim.qpos(host, s_lane)
     cls = sim.tab.ent_class[s]
-    half = sim.tab.ent_size[s] / 2
-    is_obj = np.arange(len(cls)) >= OBJ0
-    lo = np.where(is_obj[:, None], pos - half, sim.tab.ent_lo[s])
-    hi = np.where(is_obj[:, None], pos + half, sim.tab.ent_hi[s])
-    cam = np.array([q[0], q[1], topo.CAMERA_HEIGHT])
-    dist = np.linalg.norm(np.maximum(np.maximum(lo - cam, 0), cam - hi), axis=-1)
+    dist = camera_distance(sim, s, q, pos)
     want = (w.vis_pixels > 0) & (dist <= sim.cfg.reach) & ~enclosed(sim, s, w) & (cls > 0)
     sure = np.abs(dist - sim.cfg.reach) > 1e-4
     np.testing.assert_array_equal(seen[s_lane][sure], want[sure])

@@ -401,3 +401,35 @@ def test_finetune_trains_the_ma_head_evaluation_reads(recipe):
         # boundary head, which evaluation never reads, is left alone
         assert _max_abs(g_action["ma_proj"]) > 0
         assert _max_abs(g_stage["boundary_head"]) == 0.0
+
+
+def test_a_store_the_simulator_no_longer_replays_is_a_named_error(
+        tiny_store, tiny_generator, tmp_path, monkeypatch, capsys):
+    """A store whose recorded frame digests the replay does not reproduce (made by another
+    version of the simulator) stops the CLI with exit code 2 and the episode named."""
+    import shutil
+
+    from lacma_mjx.data import frames as fr
+    from lacma_mjx.data.store import EpisodeStore
+
+    monkeypatch.setattr(fr, "replayer_for", lambda store, scene_dir=None:
+                        fr.Replayer.from_generator(tiny_generator))
+    src = EpisodeStore.open(tiny_store)
+    path = tmp_path / "ds"
+    store = EpisodeStore.create(path, src.config,
+                                vocab_fingerprint=src.manifest.get("vocab_fingerprint"))
+    shutil.copy(pathlib.Path(tiny_store) / "vocab.json", path / "vocab.json")
+    for split in src.splits():
+        eps = src.load_split(split)
+        if not eps:
+            continue
+        if split == "train":
+            eps[0] = dict(eps[0], frames_sha256="0" * 64, frames_sha256_all="0" * 64)
+        store.write_shard(split, 0, eps)
+    argv = ["--data", str(path), "--no-generate", "--out", str(tmp_path / "runs"),
+            "--recipe", "et", "--no-progress"]
+    for k, v in TINY.items():
+        argv += ["--set", f"{k}={v}"]
+    assert imitate.main(argv) == 2
+    err = capsys.readouterr().err
+    assert "replay renders other frames" in err and src.load_split("train")[0]["episode_id"] in err

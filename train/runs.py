@@ -36,13 +36,15 @@ def run_job(job: Callable[[], Any], prog: str, run_dir: pathlib.Path,
     """Runs a trainer's ``job`` for its CLI: (0, results), or the exit code after printing
     the problem -- 2 bad input (config, data, checkpoint), 3 NaN / inf loss, 130 interrupted
     (with the command that resumes)."""
+    from lacma_mjx.data.batches import BatchError
+    from lacma_mjx.data.frames import FrameError
     from lacma_mjx.data.store import StoreError
     from train.checkpoints import CheckpointError
     from train.configs import ConfigError
 
     try:
         return 0, job()
-    except (RunError, StoreError, CheckpointError, ConfigError) as e:
+    except (RunError, StoreError, CheckpointError, ConfigError, FrameError, BatchError) as e:
         print(f"error: {e}", file=sys.stderr)
         return 2, None
     except Diverged as e:
