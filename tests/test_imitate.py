@@ -200,11 +200,23 @@ def test_resume_continues_exactly(data, tmp_path, buckets):
     _, shapes = imitate.batch_shapes(cfg, sets)
     assert (shapes is None) if not buckets else (1 < len(shapes) <= buckets)
     straight = tmp_path / "straight"
-    imitate.train(cfg, straight, progress=False)
+    imitate.train(cfg, straight, progress=False, frames="host")
     cut = tmp_path / "cut"
+    # with buckets the cut run also takes its frames from the device cache, gathered inside
+    # the step, and checkpoints after every step: its last checkpoint (the interrupt's) is
+    # then deleted, as if the job had been killed, and the resume starts from the timed one
+    # before it
     with pytest.raises(imitate.Interrupted):
-        imitate.train(cfg, cut, progress=False, stop_after_steps=4)  # mid epoch 2
+        imitate.train(cfg, cut, progress=False, stop_after_steps=4,  # mid epoch 2
+                      frames="device" if buckets else "host",
+                      checkpoint_every_s=1e-9 if buckets else 0)
     assert (cut / "checkpoints").exists() and not (cut / "model_finetune").exists()
+    kept = sorted(int(d.name) for d in (cut / "checkpoints").iterdir() if d.name.isdigit())
+    if buckets:
+        assert kept[-2:] == [kept[-1] - 1, kept[-1]]  # a timed checkpoint the step before
+        import shutil
+
+        shutil.rmtree(cut / "checkpoints" / str(kept[-1]))
     assert json.loads((cut / "config.json").read_text())["length_buckets"] == buckets
     with pytest.raises(imitate.RunError, match="pass --resume"):
         imitate.train(cfg, cut, progress=False)

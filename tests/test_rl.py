@@ -161,6 +161,14 @@ def test_pool_rows(rl_store, tiny_generator):
     # a distance field is 0 exactly at its goal pose and grows by one action a step
     f = np.asarray(pool.fields[0])
     assert (f == 0).sum() == 1 and f[f < T.FIELD_INF].max() > 0
+    # each field's largest finite distance, the price of an unreachable pose, is stored
+    for k, field in enumerate(np.asarray(pool.fields)):
+        assert int(pool.field_max[k]) == field[field < T.FIELD_INF].max()
+    # the expert's dead-reckoned poses start at the grid cell of its start pose
+    ep = episodes[0]
+    x, y, yaw = ep["start_pose"]
+    first = T.expert_poses(np.asarray(pool.free[int(pool.scene[0])]), ep["start_pose"], [])[0]
+    assert first == (round(x / 0.25) - 1, round(y / 0.25) - 1, round(yaw / 90.0) % 4)
     with pytest.raises(T.TaskPoolError, match="no episodes"):
         T.build_pool([], tiny_generator.scenes, vocab)
     bad = dict(episodes[0], scene="kitchen_999", episode_id="bad")

@@ -44,7 +44,7 @@ import numpy as np
 from lacma_mjx.utils import atomic_write_text, enable_compile_cache
 from train.configs import ConfigError, parse_like
 from train.runs import (Diverged, Interrupted, InterruptFlag, RunError, RunLogger,
-                        check_run_dir, parse_sets, run_job, trainer_parser)
+                        check_run_dir, parse_sets, run_job, run_paths, trainer_parser)
 
 DEFAULT_OUT = "runs/ppo"
 EVAL_NAMES = ("before", "after")
@@ -501,11 +501,7 @@ def main(argv: list[str] | None = None) -> int:
     if code:
         return code
     print(results_table(results))
-    print(f"run: {run_dir}\n  config      {run_dir / 'config.json'}\n"
-          f"  checkpoints {run_dir / 'checkpoints'}\n  model       {run_dir / 'model_ppo'}\n"
-          f"  tensorboard {run_dir / 'tb'} (tensorboard --logdir {run_dir / 'tb'})\n"
-          f"  results     {run_dir / 'results.json'}, {run_dir / 'results.md'}, "
-          f"{run_dir / 'curve.png'}")
+    print(run_paths(run_dir, "model_ppo", ["curve.png"]))
     return 0
 
 

@@ -42,6 +42,7 @@ import optax
 
 from lacma_mjx.data import meta_actions
 from lacma_mjx.data.batches import ImitationDataset, bucket_shapes
+from lacma_mjx.data.feed import DeviceFrames, frame_source, gather_frames, prefetch
 from lacma_mjx.data.frames import ensure_frames
 from lacma_mjx.data.store import EpisodeStore
 from lacma_mjx.data.vocab import SPECIAL, Vocab
@@ -55,10 +56,11 @@ from train.checkpoints import (RunCheckpoints, check_same_shapes, export_model,
 from train.configs import (DEFAULT_LENGTH_BUCKETS, LEGACY_KEYS, ConfigError, StageConfig,
                            TrainConfig, make_config)
 from train.runs import (Diverged, Interrupted, InterruptFlag, RunError, RunLogger,
-                        check_run_dir, parse_sets, run_job,
+                        check_run_dir, parse_sets, run_job, run_paths,
                         trainer_parser)
 
 DEFAULT_OUT = "runs/imitate"
+CHECKPOINT_EVERY_S = 300.0  # a mid-epoch checkpoint at least this often (pre-emptible jobs)
 
 
 # ----------------------------------------------------------------------------- data
@@ -192,9 +194,15 @@ def apply_vision_init(cfg: TrainConfig, params: Any) -> Any:
     return {**params, "vis_enc": {**params["vis_enc"], **trunk}}
 
 
-def _step_rngs(seed: int, stage: int, step: int) -> dict[str, jax.Array]:
-    key = jax.random.fold_in(jax.random.fold_in(jax.random.PRNGKey(seed), stage), step)
-    k1, k2 = jax.random.split(key)
+def stage_key(seed: int, stage: int) -> jax.Array:
+    """The key a stage's per-step noise (dropout, Gumbel) is folded from."""
+    return jax.random.fold_in(jax.random.PRNGKey(seed), stage)
+
+
+def step_rngs(key: jax.Array, step: jax.Array | int) -> dict[str, jax.Array]:
+    """Dropout and Gumbel keys of optimizer step ``step`` of the stage of ``key``
+    (traceable: the train step derives them from its own counter, with no host sync)."""
+    k1, k2 = jax.random.split(jax.random.fold_in(key, step))
     return {"dropout": k1, "gumbel": k2}
 
 
@@ -204,16 +212,21 @@ def _data_seed(seed: int, stage: int) -> int:
 
 def build_train_step(model: LacmaModel, tx: optax.GradientTransformation,
                      weights: LossWeights) -> Callable:
-    """Jitted ``train_step(state, batch, rngs) -> (state, metrics)`` of one stage."""
+    """Jitted ``train_step(state, batch, key, frames=None) -> (state, metrics)`` of one
+    stage: ``key`` is the stage's (``stage_key``), the step's noise is folded from it and
+    ``state["step"]`` inside; ``frames``: the split's ``DeviceFrames.arrays`` for a batch
+    collated with ``frames="index"`` (None: the batch holds its frames)."""
 
     def loss_fn(params, batch, rngs):
         out = model.apply({"params": params}, batch, train=True, rngs=rngs)
         return compute_losses(out, batch, weights)
 
     @jax.jit
-    def train_step(state, batch, rngs):
+    def train_step(state, batch, key, frames=None):
+        if frames is not None:
+            batch = gather_frames(frames, batch)
         (loss, metrics), grads = jax.value_and_grad(loss_fn, has_aux=True)(
-            state["params"], batch, rngs)
+            state["params"], batch, step_rngs(key, state["step"]))
         updates, opt_state = tx.update(grads, state["opt_state"], state["params"])
         params = optax.apply_updates(state["params"], updates)
         metrics = dict(metrics, loss=loss, grad_norm=optax.tree.norm(grads))
@@ -231,11 +244,14 @@ def eval_weights(cfg: ModelConfig) -> LossWeights:
 
 
 def build_eval_step(model: LacmaModel) -> Callable:
-    """Jitted ``eval_step(params, batch) -> (metrics, counts)`` (teacher-forced, no dropout)."""
+    """Jitted ``eval_step(params, batch, frames=None) -> (metrics, counts)`` (teacher-forced,
+    no dropout; ``frames`` as in ``build_train_step``)."""
     weights = eval_weights(model.cfg)
 
     @jax.jit
-    def eval_step(params, batch):
+    def eval_step(params, batch, frames=None):
+        if frames is not None:
+            batch = gather_frames(frames, batch)
         out = model.apply({"params": params}, batch, train=False)
         loss, metrics = compute_losses(out, batch, weights)
         return dict(metrics, loss=loss), metric_counts(batch)
@@ -244,18 +260,21 @@ def build_eval_step(model: LacmaModel) -> Callable:
 
 
 def validate(eval_step: Callable, params: Any, ds: ImitationDataset, batch_size: int,
-             sizes: dict[str, int], shapes: list[dict[str, int]] | None = None
-             ) -> dict[str, float]:
+             sizes: dict[str, int], shapes: list[dict[str, int]] | None = None,
+             frames: DeviceFrames | None = None) -> dict[str, float]:
     """Teacher-forced metrics over a whole split, each averaged over the steps it covers.
     ``shapes``: length-bucketed batches of that ladder (store order sorted by length within
-    a pool) instead of one shape ``sizes``."""
+    a pool) instead of one shape ``sizes``; ``frames``: the split's frames on the device."""
     sums: dict[str, float] = {}
     weights: dict[str, float] = {}
-    batches = (ds.bucketed_batches(batch_size, shapes, seed=0, epoch=0, shuffle=False)
+    mode = "host" if frames is None else "index"
+    batches = (ds.bucketed_batches(batch_size, shapes, seed=0, epoch=0, shuffle=False,
+                                   frames=mode)
                if shapes else ds.fixed_batches(batch_size, sizes, seed=0, epoch=0,
-                                               shuffle=False))
-    for batch in batches:
-        metrics, counts = eval_step(params, _device(batch))
+                                               shuffle=False, frames=mode))
+    arrays = None if frames is None else frames.arrays
+    for batch in prefetch(batches, transfer=_device):
+        metrics, counts = eval_step(params, batch, arrays)
         counts = jax.device_get(counts)
         for k, v in jax.device_get(metrics).items():
             w = float(counts[k])
@@ -267,6 +286,12 @@ def validate(eval_step: Callable, params: Any, ds: ImitationDataset, batch_size:
 
 def _device(batch: dict) -> dict:
     return {k: jnp.asarray(v) for k, v in batch.items()}
+
+
+def _counted(batch: dict) -> tuple[dict, int]:
+    """(the batch on the device, its real steps): the count is taken on the host before the
+    transfer (the prefetch thread's work)."""
+    return _device(batch), int(batch["step_mask"].sum())
 
 
 # ------------------------------------------------------------------------------ run
@@ -305,14 +330,20 @@ def batch_shapes(cfg: TrainConfig, datasets: dict[str, ImitationDataset]
 
 def train(cfg: TrainConfig, run_dir: str | pathlib.Path, *, resume: bool = False,
           init_from: str | None = None, progress: bool = True,
-          stop_after_steps: int | None = None) -> dict:
+          stop_after_steps: int | None = None, frames: str = "auto",
+          checkpoint_every_s: float = CHECKPOINT_EVERY_S) -> dict:
     """Runs (or resumes) every stage of ``cfg`` in ``run_dir``; returns the results dict.
 
     ``stop_after_steps`` behaves like an interrupt after that many optimizer steps of this
     call (checkpoint, then ``Interrupted``): it is how tests and preemptible jobs cut a run.
+    ``frames``: where batches take their frames from (``lacma_mjx.data.feed``: "auto",
+    "host" or "device"); the run's numbers do not depend on it. ``checkpoint_every_s``: a
+    checkpoint also lands within an epoch once this many seconds passed since the last one
+    (a pre-empted job loses at most that much; 0 = only at the end of each epoch).
     """
     from tqdm import tqdm
 
+    t_start = time.time()
     run_dir = pathlib.Path(run_dir)
     store, vocab = prepare_data(cfg.data, cfg.generate_preset, progress)
     n_ma = len(meta_actions.get_ma_set(cfg.ma_set).actions)
@@ -323,6 +354,14 @@ def train(cfg: TrainConfig, run_dir: str | pathlib.Path, *, resume: bool = False
     resuming = check_run_dir(run_dir, cfg.to_json(), resume, legacy=LEGACY_KEYS)
     datasets = load_datasets(cfg, store, vocab, progress)
     train_ds = datasets["train"]
+    source = frame_source(frames, [ds.frames for ds in datasets.values()])
+    device_frames = ({split: DeviceFrames.upload(ds.frames) for split, ds in datasets.items()}
+                     if source == "device" else {})
+    mode = "index" if device_frames else "host"
+    if progress and device_frames:
+        print(f"frames on the device: "
+              f"{sum(f.nbytes for f in device_frames.values()) / 2**30:.2f} GiB "
+              f"({time.time() - t_start:.1f} s after the start)")
     run_dir.mkdir(parents=True, exist_ok=True)
     if not resuming:
         atomic_write_text(run_dir / "config.json", json.dumps(cfg.to_json(), indent=1))
@@ -337,8 +376,8 @@ def train(cfg: TrainConfig, run_dir: str | pathlib.Path, *, resume: bool = False
     model = LacmaModel(cfg.model)
     first = _device(next(train_ds.fixed_batches(cfg.batch_size, sizes, seed=0, epoch=0,
                                                  shuffle=False)))
-    params = model.init({"params": jax.random.PRNGKey(cfg.seed), **_step_rngs(cfg.seed, 0, 0)},
-                        first, train=False)["params"]
+    params = model.init({"params": jax.random.PRNGKey(cfg.seed),
+                         **step_rngs(stage_key(cfg.seed, 0), 0)}, first, train=False)["params"]
     if cfg.lang_init == "minilm" and not resuming:
         params = apply_minilm_init(cfg, params, vocab)
         print("word embeddings from MiniLM (all-MiniLM-L6-v2)")
@@ -361,6 +400,8 @@ def train(cfg: TrainConfig, run_dir: str | pathlib.Path, *, resume: bool = False
     if (run_dir / "results.json").exists():
         results = json.loads((run_dir / "results.json").read_text())
     steps_this_call = 0
+    first_step_s = None
+    last_save = time.time()
     try:
         with InterruptFlag() as interrupt:
             for si, stage in enumerate(cfg.stages):
@@ -375,25 +416,37 @@ def train(cfg: TrainConfig, run_dir: str | pathlib.Path, *, resume: bool = False
                     print(f"resumed {run_dir} at stage {stage.name}, epoch {pos.epoch + 1}, "
                           f"batch {pos.batch}")
                 train_step = build_train_step(model, tx, stage.weights)
+                key = stage_key(cfg.seed, si)
+                step = int(state["step"])  # the host's copy: no device sync per step
+                train_frames = (device_frames["train"].arrays if device_frames else None)
                 for epoch in range(pos.epoch if si == pos.stage else 0, stage.epochs):
                     start_batch = pos.batch if (si == pos.stage and epoch == pos.epoch) else 0
                     bar = tqdm(total=steps_per_epoch, initial=start_batch, disable=not progress,
                                desc=f"{stage.name} {epoch + 1}/{stage.epochs}", unit="batch")
                     t0, frames, episodes = time.time(), 0, 0
+                    mark = (t0, 0, 0)  # (time, frames, episodes) at the last log point
                     # the epoch's batches: a pure function of (seed, stage, epoch)
                     data_seed = _data_seed(cfg.seed, si)
                     batches = (train_ds.bucketed_batches(cfg.batch_size, shapes, seed=data_seed,
-                                                         epoch=epoch, start=start_batch)
+                                                         epoch=epoch, start=start_batch,
+                                                         frames=mode)
                                if shapes else
                                train_ds.fixed_batches(cfg.batch_size, sizes, seed=data_seed,
-                                                      epoch=epoch, start=start_batch))
-                    for bi, batch in enumerate(batches, start_batch):
-                        step = int(state["step"])
-                        state, metrics = train_step(state, _device(batch),
-                                                    _step_rngs(cfg.seed, si, step))
+                                                      epoch=epoch, start=start_batch,
+                                                      frames=mode))
+                    for bi, batch in enumerate(prefetch(batches, transfer=_counted),
+                                               start_batch):
+                        batch, real = batch
+                        state, metrics = train_step(state, batch, key, train_frames)
+                        if first_step_s is None:
+                            jax.block_until_ready(metrics["loss"])
+                            first_step_s = time.time() - t_start
+                            logger.log("setup", pos.global_step + 1,
+                                       {"first_step_s": first_step_s,
+                                        "frames_on_device": float(bool(device_frames))})
                         steps_this_call += 1
-                        frames += int(batch["step_mask"].sum())
-                        episodes += len(batch["length"])
+                        frames += real
+                        episodes += cfg.batch_size
                         gstep = pos.global_step + 1
                         pos = Position(si, epoch, bi + 1, gstep)
                         if step % cfg.log_every == 0 or bi == steps_per_epoch - 1:
@@ -403,11 +456,16 @@ def train(cfg: TrainConfig, run_dir: str | pathlib.Path, *, resume: bool = False
                                     f"loss is {m['loss']} at stage {stage.name}, epoch "
                                     f"{epoch + 1}, step {step}; the last checkpoint in "
                                     f"{ckpts.dir} is kept (lower --set lr=..?)")
-                            dt = max(time.time() - t0, 1e-9)
-                            rates = {"frames_per_s": frames / dt, "episodes_per_s": episodes / dt}
+                            # since the last log point (the epoch's mean is in results.json)
+                            now = time.time()
+                            dt = max(now - mark[0], 1e-9)
+                            rates = {"frames_per_s": (frames - mark[1]) / dt,
+                                     "episodes_per_s": (episodes - mark[2]) / dt}
+                            mark = (now, frames, episodes)
                             logger.log(f"{stage.name}/train", gstep, {**m, **rates})
                             bar.set_postfix(loss=f"{float(m['loss']):.3f}",
                                             fps=f"{rates['frames_per_s']:.0f}")
+                        step += 1
                         bar.update(1)
                         if interrupt.set or (stop_after_steps is not None
                                              and steps_this_call >= stop_after_steps):
@@ -415,6 +473,10 @@ def train(cfg: TrainConfig, run_dir: str | pathlib.Path, *, resume: bool = False
                             ckpts.save(gstep, state, {"position": pos.to_json()})
                             raise Interrupted(f"stopped at stage {stage.name}, epoch "
                                               f"{epoch + 1}, batch {bi + 1}")
+                        if (checkpoint_every_s and bi < steps_per_epoch - 1
+                                and time.time() - last_save >= checkpoint_every_s):
+                            ckpts.save(gstep, state, {"position": pos.to_json()})
+                            last_save = time.time()
                     bar.close()
                     train_rate = {"frames_per_s": frames / max(time.time() - t0, 1e-9),
                                   "episodes_per_s": episodes / max(time.time() - t0, 1e-9)}
@@ -423,11 +485,12 @@ def train(cfg: TrainConfig, run_dir: str | pathlib.Path, *, resume: bool = False
                         if split == "train":
                             continue
                         val[split] = validate(eval_step, state["params"], ds, cfg.batch_size,
-                                              sizes, shapes)
+                                              sizes, shapes, device_frames.get(split))
                         logger.log(f"{stage.name}/{split}", pos.global_step, val[split],
                                    epoch=epoch + 1)
                     pos = Position(si, epoch + 1, 0, pos.global_step)
                     ckpts.save(pos.global_step, state, {"position": pos.to_json()})
+                    last_save = time.time()
                     results["stages"][stage.name] = {"epochs_done": epoch + 1,
                                                      "validation": val, "train": train_rate}
                     atomic_write_text(run_dir / "results.json", json.dumps(results, indent=1))
@@ -491,6 +554,14 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--recipe", choices=sorted(RECIPES), default="lacma",
                    help="losses and MA conditioning: one row of the paper's ablation table")
     p.add_argument("--init-from", help="exported model (or run directory) to start from")
+    p.add_argument("--frames", choices=("auto", "host", "device"), default="auto",
+                   help="where batches take their frames from: the frame caches in device "
+                        "memory, gathered inside the step, or copied from the host's "
+                        "memory-mapped cache; auto: device on a GPU they fit (the results "
+                        "do not depend on it)")
+    p.add_argument("--checkpoint-every", type=float, default=CHECKPOINT_EVERY_S / 60,
+                   metavar="MIN", help="minutes between mid-epoch checkpoints (0: only at "
+                                       "each epoch's end; default %(default)s)")
     return p
 
 
@@ -506,15 +577,14 @@ def main(argv: list[str] | None = None) -> int:
     enable_compile_cache(args.compile_cache)
     code, results = run_job(lambda: train(cfg, run_dir, resume=args.resume,
                                           init_from=args.init_from,
-                                          progress=not args.no_progress),
+                                          progress=not args.no_progress,
+                                          frames=args.frames,
+                                          checkpoint_every_s=60 * args.checkpoint_every),
                             "train.imitate", run_dir, argv, args.resume)
     if code:
         return code
     print(results_table(results))
-    print(f"run: {run_dir}\n  config      {run_dir / 'config.json'}\n"
-          f"  checkpoints {run_dir / 'checkpoints'}\n  model       {run_dir / 'model_finetune'}\n"
-          f"  tensorboard {run_dir / 'tb'} (tensorboard --logdir {run_dir / 'tb'})\n"
-          f"  results     {run_dir / 'results.json'}, {run_dir / 'results.md'}")
+    print(run_paths(run_dir, "model_finetune"))
     return 0
 
 

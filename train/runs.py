@@ -13,7 +13,7 @@ import json
 import pathlib
 import signal
 import sys
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from typing import Any
 
 from lacma_mjx.utils import config_diff
@@ -31,12 +31,24 @@ class Diverged(RuntimeError):
     """The training loss became NaN or infinite."""
 
 
+def run_paths(run_dir: pathlib.Path, model: str, more_results: Sequence[str] = ()) -> str:
+    """What a finished trainer prints: where its config, checkpoints, exported ``model``,
+    TensorBoard logs and results (``results.json`` / ``.md`` and ``more_results``) are."""
+    results = ", ".join(str(run_dir / f) for f in ("results.json", "results.md",
+                                                   *more_results))
+    return (f"run: {run_dir}\n  config      {run_dir / 'config.json'}\n"
+            f"  checkpoints {run_dir / 'checkpoints'}\n  model       {run_dir / model}\n"
+            f"  tensorboard {run_dir / 'tb'} (tensorboard --logdir {run_dir / 'tb'})\n"
+            f"  results     {results}")
+
+
 def run_job(job: Callable[[], Any], prog: str, run_dir: pathlib.Path,
             argv: list[str] | None, resume: bool) -> tuple[int, Any]:
     """Runs a trainer's ``job`` for its CLI: (0, results), or the exit code after printing
     the problem -- 2 bad input (config, data, checkpoint), 3 NaN / inf loss, 130 interrupted
     (with the command that resumes)."""
     from lacma_mjx.data.batches import BatchError
+    from lacma_mjx.data.feed import FeedError
     from lacma_mjx.data.frames import FrameError
     from lacma_mjx.data.store import StoreError
     from train.checkpoints import CheckpointError
@@ -44,7 +56,8 @@ def run_job(job: Callable[[], Any], prog: str, run_dir: pathlib.Path,
 
     try:
         return 0, job()
-    except (RunError, StoreError, CheckpointError, ConfigError, FrameError, BatchError) as e:
+    except (RunError, StoreError, CheckpointError, ConfigError, FrameError, BatchError,
+            FeedError) as e:
         print(f"error: {e}", file=sys.stderr)
         return 2, None
     except Diverged as e:

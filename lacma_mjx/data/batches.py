@@ -81,6 +81,11 @@ BATCH_KEYS: dict[str, tuple[np.dtype, tuple[str, ...]]] = {
 PAD_VALUES = {"ma_labels": -1}
 _STEP_KEYS = ("actions", "targets", "interact", "ma_labels", "ma_boundary", "subgoal",
               "progress", "subgoal_progress")
+FRAME_KEYS = ("rgb", "depth", "seg")
+# where a batch's frames come from: "host" (rgb / depth / seg copied from the memory-mapped
+# cache into the batch) or "index" (``frame_index`` [B, T] int32 rows of the split's cache,
+# -1 on padded steps, for ``DeviceFrames.gather`` inside a jitted step)
+FRAME_MODES = ("host", "index")
 
 
 class BatchError(ValueError):
@@ -450,15 +455,16 @@ class ImitationDataset:
             yield self.collate(idx, sizes=self.max_sizes if fixed_shape else None)
 
     def fixed_batches(self, batch_size: int, sizes: Mapping[str, int], *, seed: int,
-                      epoch: int, shuffle: bool = True, start: int = 0
+                      epoch: int, shuffle: bool = True, start: int = 0, frames: str = "host"
                       ) -> Iterator[dict[str, np.ndarray]]:
         """Batches of one shape (B = ``batch_size``, L / T / S = ``sizes``) so one compiled
         step serves a whole run: a short last batch is filled with masked copies of its first
         row (no step, instruction or label of a filler row counts). ``start``: skip (without
-        collating) the epoch's first ``start`` batches, as a resumed run does."""
+        collating) the epoch's first ``start`` batches, as a resumed run does. ``frames``:
+        see ``collate``."""
         for idx in self.batch_indices(batch_size, seed=seed, epoch=epoch,
                                       shuffle=shuffle)[start:]:
-            yield self._full_batch(idx, batch_size, sizes)
+            yield self._full_batch(idx, batch_size, sizes, frames)
 
     def bucketed_batch_indices(self, batch_size: int, shapes: Sequence[Mapping[str, int]], *,
                                seed: int, epoch: int, shuffle: bool = True,
@@ -492,25 +498,27 @@ class ImitationDataset:
 
     def bucketed_batches(self, batch_size: int, shapes: Sequence[Mapping[str, int]], *,
                          seed: int, epoch: int, shuffle: bool = True, start: int = 0,
-                         pool_batches: int = POOL_BATCHES) -> Iterator[dict[str, np.ndarray]]:
+                         pool_batches: int = POOL_BATCHES, frames: str = "host"
+                         ) -> Iterator[dict[str, np.ndarray]]:
         """Length-bucketed batches of one epoch: B = ``batch_size`` always (a short batch is
         filled with masked rows as in ``fixed_batches``), L / T / S = the smallest of
         ``shapes`` (``bucket_shapes``) that holds every sample of the batch, so a jitted step
         compiles once per rung. Order and composition: ``bucketed_batch_indices``. ``start``:
-        skip (without collating) the first ``start`` batches (resume)."""
+        skip (without collating) the first ``start`` batches (resume). ``frames``: see
+        ``collate``."""
         rungs = self.sample_rungs(shapes)
         for idx in self.bucketed_batch_indices(batch_size, shapes, seed=seed, epoch=epoch,
                                                shuffle=shuffle,
                                                pool_batches=pool_batches)[start:]:
-            yield self._full_batch(idx, batch_size, shapes[int(rungs[idx].max())])
+            yield self._full_batch(idx, batch_size, shapes[int(rungs[idx].max())], frames)
 
-    def _full_batch(self, idx: np.ndarray, batch_size: int,
-                    sizes: Mapping[str, int]) -> dict[str, np.ndarray]:
-        """``collate(idx, sizes)`` with rows past ``len(idx)`` filled by fully masked copies
-        of the first row, so B = ``batch_size``."""
+    def _full_batch(self, idx: np.ndarray, batch_size: int, sizes: Mapping[str, int],
+                    frames: str = "host") -> dict[str, np.ndarray]:
+        """``collate(idx, sizes, frames)`` with rows past ``len(idx)`` filled by fully masked
+        copies of the first row, so B = ``batch_size``."""
         n = len(idx)
         idx = np.concatenate([idx, np.full(batch_size - n, idx[0])])
-        batch = self.collate(idx, sizes=sizes)
+        batch = self.collate(idx, sizes=sizes, frames=frames)
         if n < batch_size:
             for k in ("step_mask", "instr_mask", "interact"):
                 batch[k][n:] = False
@@ -522,11 +530,15 @@ class ImitationDataset:
         """The token ids of sample ``index`` (its annotation's goal and instructions)."""
         return self._lang[int(index)]
 
-    def collate(self, indices: Sequence[int],
-                sizes: Mapping[str, int] | None = None) -> dict[str, np.ndarray]:
+    def collate(self, indices: Sequence[int], sizes: Mapping[str, int] | None = None,
+                frames: str = "host") -> dict[str, np.ndarray]:
         """The batch of samples ``indices`` (the contract's keys, dtypes and padding).
         ``sizes``: padded L / T / S, at least the batch's real maxima (default: those maxima,
-        bucketed)."""
+        bucketed). ``frames="index"``: instead of rgb / depth / seg the batch holds
+        ``frame_index`` (each step's row in this split's frame cache, -1 on padding), and
+        ``DeviceFrames.gather`` turns it into exactly the frames ``"host"`` copies."""
+        if frames not in FRAME_MODES:
+            raise ValueError(f"frames must be one of {FRAME_MODES}, got {frames!r}")
         indices = [int(i) for i in indices]
         if not indices:
             raise ValueError("an empty batch")
@@ -544,8 +556,11 @@ class ImitationDataset:
             want = {k: int(sizes[k]) for k in need}
         h, w = self.frames.camera
         dims = {"B": len(indices), "H": h, "W": w, "3": 3, **want}
+        host = frames == "host"
         out = {k: np.full([dims[d] for d in shape], PAD_VALUES.get(k, 0), dtype)
-               for k, (dtype, shape) in BATCH_KEYS.items()}
+               for k, (dtype, shape) in BATCH_KEYS.items() if host or k not in FRAME_KEYS}
+        if not host:
+            out["frame_index"] = np.full((dims["B"], dims["T"]), -1, np.int32)
         for b, (i, e, lang) in enumerate(zip(indices, eps, langs)):
             n, s = e.length, e.num_subgoals
             out["lang"][b, : len(lang)] = lang
@@ -555,10 +570,13 @@ class ImitationDataset:
             for k in _STEP_KEYS:
                 out[k][b, :n] = e.steps[k]
             out["step_mask"][b, :n] = True
-            sl = slice(e.offset, e.offset + n)
-            out["rgb"][b, :n] = self.frames.rgb[sl]
-            out["depth"][b, :n] = self.frames.depth[sl]
-            out["seg"][b, :n] = self.frames.seg[sl]
+            if host:
+                sl = slice(e.offset, e.offset + n)
+                out["rgb"][b, :n] = self.frames.rgb[sl]
+                out["depth"][b, :n] = self.frames.depth[sl]
+                out["seg"][b, :n] = self.frames.seg[sl]
+            else:
+                out["frame_index"][b, :n] = np.arange(e.offset, e.offset + n, dtype=np.int32)
             out["length"][b] = n
             out["num_subgoals"][b] = s
             out["task_index"][b] = self.samples[i][0]

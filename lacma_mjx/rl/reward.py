@@ -125,8 +125,7 @@ def distance_to_go(pool: T.TaskPool, task: T.TaskPool, k: jax.Array, qpos: jax.A
     gx, gy = field.shape[:2]
     i, j, h = (jnp.clip(x, 0, n - 1) for x, n in zip(grid_pose(qpos), (gx, gy, 4)))
     d = field[i, j, h].astype(jnp.int32)
-    finite = jnp.where(field < T.FIELD_INF, field, 0).astype(jnp.int32)
-    d = jnp.where(d >= T.FIELD_INF, jnp.max(finite), d)
+    d = jnp.where(d >= T.FIELD_INF, pool.field_max[jnp.maximum(row, 0)], d)
     return jnp.where(row >= 0, d, 0)
 
 

@@ -69,7 +69,9 @@ class TaskPool:
     interaction, whose visibility within reach ends the walk), ``sg_recep`` (PutObject's
     receptacle class), ``sg_field`` (row of ``fields`` for a GotoLocation, else -1),
     ``num_subgoals``. ``fields`` [F, GX, GY, 4] int16: actions to go to the expert's end pose
-    of each GotoLocation (``FIELD_INF`` where unreachable); ``free`` [scenes, GX, GY] the grid.
+    of each GotoLocation (``FIELD_INF`` where unreachable), ``field_max`` [F] int32 each
+    field's largest finite value (the distance the reward prices an unreachable pose at);
+    ``free`` [scenes, GX, GY] the grid.
     """
 
     scene: jax.Array
@@ -88,6 +90,7 @@ class TaskPool:
     sg_field: jax.Array
     num_subgoals: jax.Array
     fields: jax.Array
+    field_max: jax.Array
     free: jax.Array
     episode_ids: tuple = struct.field(pytree_node=False, default=())
 
@@ -96,19 +99,13 @@ class TaskPool:
         return int(self.scene.shape[0])
 
     def take(self, idx: jax.Array) -> TaskPool:
-        """The tasks ``idx`` (any shape) without the shared ``fields`` / ``free`` (None), so
-        the result maps over its leading axes (``jax.vmap``); read fields from the pool."""
-        per_task = {f.name for f in dataclasses.fields(self)} - {"fields", "free",
+        """The tasks ``idx`` (any shape) without the shared ``fields`` / ``field_max`` /
+        ``free`` (None), so the result maps over its leading axes (``jax.vmap``); read fields
+        from the pool."""
+        per_task = {f.name for f in dataclasses.fields(self)} - {"fields", "field_max", "free",
                                                                   "episode_ids"}
-        return self.replace(fields=None, free=None, **{
+        return self.replace(fields=None, field_max=None, free=None, **{
             k: jax.tree_util.tree_map(lambda x: x[idx], getattr(self, k)) for k in per_task})
-
-
-def _grid_pose(pose: Sequence[float]) -> tuple[int, int, int]:
-    i = int(round(pose[0] / 0.25)) - 1
-    j = int(round(pose[1] / 0.25)) - 1
-    h = int(round(pose[2] / 90.0)) % 4
-    return i, j, h
 
 
 def expert_poses(free: np.ndarray, start_pose: Sequence[float],
@@ -116,7 +113,8 @@ def expert_poses(free: np.ndarray, start_pose: Sequence[float],
     """Grid poses (i, j, heading) before every action and after the last (T + 1), by dead
     reckoning: MoveAhead into a free cell moves one cell, otherwise it stays (a failed move);
     RotateLeft / RotateRight turn by one heading."""
-    i, j, h = _grid_pose(start_pose)
+    i, j, h = (int(x) for x in nav.grid_pose(
+        np.asarray([start_pose[0], start_pose[1], math.radians(start_pose[2])]), xp=np))
     out = [(i, j, h)]
     gx, gy = free.shape
     dirs = ((1, 0), (0, 1), (-1, 0), (0, -1))
@@ -250,7 +248,7 @@ def build_pool(episodes: Sequence[Mapping], scenes: SceneBatch, vocab: Vocab, *,
     fields = _distance_fields(free_all, goals_at, field_chunk)
     dev = {k: jnp.asarray(v) for k, v in arr.items()}
     return TaskPool(task=goals.TaskArrays.stack(specs), fields=fields,
-                    free=jnp.asarray(free_all),
+                    field_max=_finite_max(fields), free=jnp.asarray(free_all),
                     episode_ids=tuple(ep["episode_id"] for _, ep in entries), **dev)
 
 
@@ -277,6 +275,12 @@ def _distance_fields(free: np.ndarray, goals_at: list[tuple[int, tuple[int, int,
     return jnp.asarray(np.where(d >= nav.INF, FIELD_INF, d).astype(np.int16))
 
 
+def _finite_max(fields: jax.Array) -> jax.Array:
+    """(F,) int32: each field's largest value below ``FIELD_INF`` (0 if it has none)."""
+    finite = jnp.where(fields < FIELD_INF, fields, 0).astype(jnp.int32)
+    return finite.reshape(fields.shape[0], -1).max(axis=1)
+
+
 def pool_summary(pool: TaskPool) -> dict[str, Any]:
     """Counts for logs and results: tasks, episodes, sub-goals, navigation fields."""
     kinds = np.asarray(pool.sg_kind)
@@ -286,6 +290,4 @@ def pool_summary(pool: TaskPool) -> dict[str, Any]:
             "expert_length_mean": float(np.mean(np.asarray(pool.expert_length))),
             "distance_fields": int(pool.fields.shape[0]),
             "grid": list(map(int, pool.fields.shape[1:3])),
-            "max_field": int(np.max(np.where(np.asarray(pool.fields) < FIELD_INF,
-                                             np.asarray(pool.fields), 0))) if math.prod(
-                pool.fields.shape) else 0}
+            "max_field": int(np.max(np.asarray(pool.field_max), initial=0))}

@@ -22,6 +22,7 @@ h * 90 degrees (0: +x, 1: +y, 2: -x, 3: -y); RotateLeft is h + 1.
 from __future__ import annotations
 
 import math
+from typing import Any
 
 import jax
 import jax.numpy as jnp
@@ -54,11 +55,12 @@ def free_grid(scenes: SceneBatch) -> np.ndarray:
     return free
 
 
-def grid_pose(qpos: jax.Array) -> tuple[jax.Array, jax.Array, jax.Array]:
-    """Cell (i, j) and heading of the agent's planar pose (x, y, yaw)."""
-    i = jnp.round(qpos[0] / topo.GRID).astype(jnp.int32) - 1
-    j = jnp.round(qpos[1] / topo.GRID).astype(jnp.int32) - 1
-    h = jnp.mod(jnp.round(qpos[2] / (math.pi / 2)).astype(jnp.int32), 4)
+def grid_pose(qpos: jax.Array, xp: Any = jnp) -> tuple[jax.Array, jax.Array, jax.Array]:
+    """Cell (i, j) and heading of the agent's planar pose (x, y, yaw in radians): the one
+    grid convention, in jit (``xp=jnp``) or on the host (``xp=np``)."""
+    i = xp.round(qpos[0] / topo.GRID).astype(xp.int32) - 1
+    j = xp.round(qpos[1] / topo.GRID).astype(xp.int32) - 1
+    h = xp.mod(xp.round(qpos[2] / (math.pi / 2)).astype(xp.int32), 4)
     return i, j, h
 
 
