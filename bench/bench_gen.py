@@ -9,6 +9,12 @@ render) at the same batch for comparison. The first shard includes compilation.
 
   PYTHONPATH=. python bench/bench_gen.py --batch 64 --shards 2        # a CPU smoke run
   PYTHONPATH=. python bench/bench_gen.py --batch 16 --scenes 8 --shards 0 --plan-parts
+
+``generate`` instead runs ``lacma_mjx.data.generate`` itself (its flags; ``--out DIR``: the
+store goes to DIR/store, made afresh, and the figures to DIR/bench_gen_run.json) and prints
+each split's seconds per phase and episodes/s, and the run's wall time:
+
+  PYTHONPATH=. python bench/bench_gen.py generate --preset small --out /tmp/gen_run
 """
 
 from __future__ import annotations
@@ -16,8 +22,13 @@ from __future__ import annotations
 import argparse
 import dataclasses
 import json
+import os
 import pathlib
+import shutil
+import sys
 import time
+
+T_START = time.perf_counter()  # (imports of jax and the package included in the run's wall)
 
 import jax
 import jax.numpy as jnp
@@ -27,6 +38,12 @@ from lacma_mjx.data import generate as G
 from lacma_mjx.sim.env import HouseEnv
 from lacma_mjx.tasks import navigation as nav
 from lacma_mjx.tasks.expert import Expert
+from lacma_mjx.utils import enable_compile_cache
+
+# The phases of a split's summary, in the order they happen (docs/BENCHMARKS.md says what each
+# covers; rollout includes tick_wait, finish runs beside the rollout on a thread).
+PHASES = ("warm_up", "tasks", "rollout", "tick_wait", "hash_wait", "finish", "write",
+          "finish_wait")
 
 
 def shard_inputs(gen: G.Generator, shard: int):
@@ -105,7 +122,55 @@ def plan_parts(gen: G.Generator, reps: int = 3) -> dict[str, float]:
             "ms_distance_field": field}
 
 
+def run_generate(argv: list[str]) -> dict:
+    """``generate`` mode: one generation run with ``lacma_mjx.data.generate``'s flags."""
+    p = G.build_parser()
+    p.prog = "bench_gen.py generate"
+    p.set_defaults(out="bench_out/gen_run")  # never the default dataset directory
+    args = p.parse_args(argv)
+    cfg = G.config_from_args(p, args)
+    out = pathlib.Path(args.out)
+    store = out / "store"
+    shutil.rmtree(store, ignore_errors=True)
+    enable_compile_cache(args.compile_cache)
+    t0 = time.perf_counter()
+    summary = G.generate(cfg, store, progress=not args.no_progress, workers=args.workers,
+                         slots=args.slots, draw_ahead=args.draw_ahead)
+    wall = time.perf_counter() - t0
+    workers = G.default_workers(cfg.batch) if args.workers is None else args.workers
+    dev = jax.devices()[0].device_kind
+    print(f"device {dev}, {os.cpu_count()} CPU cores, batch {cfg.batch}, slots "
+          f"{args.slots or cfg.batch}, workers {workers}, draw ahead "
+          f"{args.draw_ahead if args.draw_ahead is not None else 'default'}, compile cache "
+          f"{args.compile_cache or 'off'}")
+    cols = ["split", "episodes", "seconds", "episodes/s", "ticks", "utilisation", *PHASES]
+    print("| " + " | ".join(cols) + " |")
+    print("|" + "---|" * len(cols))
+    for split, r in summary.items():
+        ph = r["phase_seconds"]
+        print("| " + " | ".join(str(x) for x in (
+            split, r["episodes"], r["seconds"],
+            round(r["episodes"] / max(r["seconds"], 1e-9), 2),
+            r["rollout_ticks"], r["batch_utilisation"], *(ph.get(k, 0.0) for k in PHASES)))
+            + " |")
+    episodes = sum(r["episodes"] for r in summary.values())
+    since_start = time.perf_counter() - T_START
+    print(f"{episodes} episodes: generate() {wall:.1f} s ({episodes / wall:.1f} episodes/s), "
+          f"{since_start:.1f} s since the process started")
+    result = {"device": dev, "cpu_cores": os.cpu_count(), "argv": argv, "config":
+              dataclasses.asdict(cfg), "workers": workers, "slots": args.slots or cfg.batch,
+              "draw_ahead": args.draw_ahead, "generate_seconds": round(wall, 2),
+              "seconds_since_start": round(since_start, 2), "episodes": episodes,
+              "episodes_per_second": round(episodes / wall, 2), "splits": summary}
+    out.mkdir(parents=True, exist_ok=True)
+    (out / "bench_gen_run.json").write_text(json.dumps(result, indent=1))
+    return result
+
+
 def main() -> None:
+    if sys.argv[1:2] == ["generate"]:
+        run_generate(sys.argv[2:])
+        return
     p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     p.add_argument("--batch", type=int, default=1024)
     p.add_argument("--shards", type=int, default=3)

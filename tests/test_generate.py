@@ -218,6 +218,8 @@ def test_cli_rejects_bad_flags(tmp_path):
         gen_mod.main(["--out", str(tmp_path), "--train", "-1"])
     with pytest.raises(SystemExit):
         gen_mod.main(["--out", str(tmp_path), "--preset", "huge"])
+    with pytest.raises(SystemExit):
+        gen_mod.main(["--out", str(tmp_path), "--draw-ahead", "-1"])
     assert not any(tmp_path.iterdir())
 
 
@@ -229,34 +231,6 @@ def test_language_uses_the_episode_plan(dataset):
     obj_words = {w for s in language.synonyms(task.object) for w in s.split()}
     assert any(w in ann["goal"].lower() for w in obj_words), (task.object, ann["goal"])
     assert task.object in catalog.CATEGORY_NAMES
-
-
-def test_episode_records_rebuild_identically_in_worker_processes(dataset, gen):
-    """The host part of a shard (meta-action labels, annotations) gives the stored record
-    again from the rollout's fields, in this process and in spawned workers alike."""
-    out, _ = dataset
-    stored = EpisodeStore.open(out).load_split("train")
-    rollout_keys = ("split", "scene", "task", "reset_seed", "shard", "episode_id",
-                    "start_pose", "actions", "targets", "subgoal_index")
-    jobs = [({k: ep[k] for k in rollout_keys}, TaskSpec.from_json(ep["task"]),
-             planning.plan_task(gen.specs[ep["scene"]], TaskSpec.from_json(ep["task"]))[0],
-             ep["goal_conditions"], {f: ep[f] for f in gen_mod.DIGEST_FIELDS})
-            for ep in stored]
-    assert gen.workers == 0
-    assert gen._episode_records(jobs) == stored
-    gen.workers = 2
-    before = os.environ.get("JAX_PLATFORMS")
-    try:
-        assert gen._episode_records(jobs) == stored  # 4 jobs >= 2 x 2 workers: the pool runs
-        assert gen._pool is not None
-        # the workers run jax on the CPU (on a GPU machine they would fight this process for
-        # the GPU's memory); this process's environment is as it was
-        assert gen._pool.submit(os.getenv, "JAX_PLATFORMS").result() == "cpu"
-        assert os.environ.get("JAX_PLATFORMS") == before
-    finally:
-        gen.close()
-        gen.workers = 0
-    assert gen._pool is None
 
 
 @pytest.mark.parametrize("before", [None, "cuda"])
@@ -425,7 +399,7 @@ def test_a_failed_shard_keeps_the_earlier_ones_and_a_rerun_resumes(tmp_path, gen
     assert summary["train"]["episodes"] == 2 * CFG.batch
     # the resumed run finished and wrote one shard: its seconds per phase say so
     phases = summary["train"]["phase_seconds"]
-    assert 0 < phases["finish_records"] <= phases["finish"] and phases["write"] > 0
+    assert phases["finish"] > 0 and phases["write"] > 0
     assert (out / "train" / "shard_00000.jsonl.gz").read_bytes() == first
     assert len(EpisodeStore.open(out).load_split("train")) == 2 * CFG.batch
 
@@ -460,3 +434,37 @@ def test_a_plan_without_the_world_after_is_the_same_where_none_is_needed(gen):
                 break
             state, es, _, _ = expert._tick(state, es, prog)
     assert compared >= 10 and needed >= 1, (compared, needed)
+
+
+def _stored(out) -> tuple:
+    """What a store holds for its config: the manifest's shard entries (checksums), the
+    failure records, every shard's bytes."""
+    manifest = json.loads((out / "manifest.json").read_text())
+    fails = out / "failures.jsonl"
+    return (manifest["splits"], fails.read_bytes() if fails.exists() else b"",
+            {p.relative_to(out): p.read_bytes() for p in out.rglob("*.jsonl.gz")})
+
+
+def test_stored_data_do_not_depend_on_workers_draw_ahead_or_slots(tmp_path, tiny_store, gen,
+                                                                  monkeypatch):
+    """What a seed stores (every shard's bytes, the manifest's checksums, failures.jsonl) is
+    the same whether shards are drawn one ahead on a thread and finished in this process
+    through as many env slots as a shard has attempts (the session's tiny store), or drawn 3
+    ahead and finished in 2 worker processes, after a compile warm-up, through 6 slots (two
+    splits, one shard each). The workers run jax on the CPU (on a GPU machine they would
+    fight this process for the GPU's memory); this process's environment is as it was."""
+    monkeypatch.setattr(gen_mod, "Generator", lambda cfg, workers=0: gen)
+    monkeypatch.setattr(gen, "close", lambda: None)  # keeps the pool to look into it
+    monkeypatch.setattr(gen, "workers", 2)
+    before = os.environ.get("JAX_PLATFORMS")
+    out = tmp_path / "store"
+    try:
+        summary = gen_mod.generate(CFG, out, progress=False, draw_ahead=3, slots=6)
+        assert gen._pool is not None
+        assert gen._submit(os.getenv, "JAX_PLATFORMS").result() == "cpu"
+    finally:
+        type(gen).close(gen)
+    assert gen._pool is None and os.environ.get("JAX_PLATFORMS") == before
+    assert summary["train"]["phase_seconds"]["warm_up"] > 0
+    assert _stored(out) == _stored(tiny_store)
+    assert len(_stored(out)[2]) == 2

@@ -10,6 +10,12 @@ A shard is one batch of ``batch`` attempts whose seeds follow from (seed, split,
 so an interrupted run resumes at the first missing shard and produces the same data; a run
 with another config on the same directory is refused by the store.
 
+The device steps every attempt's env and expert (``Generator.stream``); the host work of a
+shard, drawing its tasks before it runs and labelling and annotating its episodes after, runs
+beside it, for big batches in worker processes (``--workers``) that draw several shards
+ahead, so the device waits for neither. Where a shard is drawn, finished or stepped changes
+nothing stored.
+
 The small default finishes in a few minutes on a CPU; ``--preset alfred`` mirrors ALFRED's
 size (21,000 train episodes, 800 per evaluation split) and wants a GPU.
 """
@@ -20,14 +26,16 @@ import argparse
 import collections
 import contextlib
 import dataclasses
+import functools
 import hashlib
 import json
 import multiprocessing
 import os
 import pathlib
 import sys
+import threading
 import time
-from concurrent.futures import ProcessPoolExecutor, ThreadPoolExecutor
+from concurrent.futures import Future, ProcessPoolExecutor, ThreadPoolExecutor
 from typing import Any, Callable, Iterator
 
 import jax
@@ -179,15 +187,85 @@ def _shard_seed(cfg: GenConfig, split: str, shard: int) -> int:
     return int.from_bytes(h[:4], "little")
 
 
+@dataclasses.dataclass
+class HostContext:
+    """What the host part of generation reads, picklable so that worker processes get a copy:
+    the config, the scene names per split, the scene order of the run's ``SceneBatch``, the
+    specs, and ``feasible``, a cache of ``sampler.feasible_by_type`` per scene name (filled on
+    first use, about 80 ms a floorplan)."""
+
+    cfg: GenConfig
+    split_scenes: dict[str, list[str]]
+    names: list[str]
+    specs: dict
+    feasible: dict
+
+
+@dataclasses.dataclass
+class DrawnShard:
+    """A shard's attempts as drawn from its seed, with the device's inputs already built on
+    the host (numpy), so the main process only copies them: tasks, (sub-goals, ops) and scene
+    index and reset seed per task, the reset PRNG keys [B, 2], the expert programs
+    (``Program`` fields, [B, MAX_OPS]) and the stacked ``TaskArrays``."""
+
+    tasks: list
+    plans: list
+    scene_idx: np.ndarray
+    seeds: list[int]
+    keys: np.ndarray
+    prog: dict[str, np.ndarray]
+    task: goals.TaskArrays
+
+
+def reset_keys(seeds: list[int]) -> np.ndarray:
+    """[B, 2] uint32: ``jax.random.PRNGKey`` of each reset seed (integer arithmetic, so any
+    process and backend gives the same keys)."""
+    return np.stack([np.asarray(jax.random.PRNGKey(s)) for s in seeds])
+
+
+def program_arrays(plans: list) -> dict[str, np.ndarray]:
+    """The expert programs of ``plans`` ((sub-goals, ops) per task) as stacked
+    ``Program`` fields."""
+    arrays = [planning.ops_array(ops) for _, ops in plans]
+    return {k: np.stack([a[k] for a in arrays]) for k in arrays[0]}
+
+
+def draw_shard(host: HostContext, split: str, shard: int) -> DrawnShard:
+    """The shard's ``batch`` feasible tasks, drawn from its seed alone (sampling, planning):
+    pure host work, the same in any process, so shards are drawn ahead in worker processes."""
+    cfg = host.cfg
+    rng = np.random.default_rng(_shard_seed(cfg, split, shard))
+    pool = host.split_scenes[split]
+    tasks, plans, scene_idx, seeds = [], [], [], []
+    while len(tasks) < cfg.batch:
+        name = pool[int(rng.integers(len(pool)))]
+        if name not in host.feasible:
+            host.feasible[name] = sampler.feasible_by_type(host.specs[name])
+        try:
+            task = sampler.sample_task(host.specs[name], rng, feasible=host.feasible[name])
+        except InfeasibleTask:
+            continue
+        tasks.append(task)
+        plans.append(planning.plan_task(host.specs[name], task))
+        scene_idx.append(host.names.index(name))
+        seeds.append(int(rng.integers(2**31 - 1)))
+    return DrawnShard(tasks, plans, np.asarray(scene_idx, np.int32), seeds, reset_keys(seeds),
+                      program_arrays(plans),
+                      jax.tree_util.tree_map(np.asarray, goals.TaskArrays.stack(tasks)))
+
+
 class Generator:
     """Holds the env, the expert and their compiled steps for one scene set."""
 
     def __init__(self, cfg: GenConfig, workers: int = 0):
-        """``workers`` > 1: the host part of each shard (labels, annotations) runs in that
-        many worker processes (spawned on first use; ``close`` ends them)."""
+        """``workers`` > 1: the host part of generation -- drawing shards ahead (sampling,
+        planning) and each shard's labels and annotations -- runs in that many worker
+        processes (spawned on first use; ``close`` ends them); else here, the draw on a
+        thread."""
         self.cfg = cfg
         self.workers = workers
         self._pool: ProcessPoolExecutor | None = None
+        self._pool_lock = threading.Lock()
         self.split_scenes, self.scenes = generation_scenes(cfg)
         self.names = list(self.scenes.names)
         self.specs = {s.name: s.spec for s in self.scenes.scenes}
@@ -197,69 +275,57 @@ class Generator:
         self._feasible: dict[str, dict] = {}  # scene name -> sampler.feasible_by_type
         self._goals = goal_checker(self.env)
         self._refill = jax.jit(self._refill_slots)
+        self._warm: set[int] = set()  # slot counts whose stream programs are compiled
         self.timing: collections.Counter = collections.Counter()  # seconds per phase
         self.counts: collections.Counter = collections.Counter()  # ticks, slot / env steps
 
-    def _episode_records(self, jobs: list[tuple]) -> list[dict]:
-        cfg = self.cfg
-        if self.workers <= 1 or len(jobs) < 2 * self.workers:
-            return _records(self.specs, cfg.annotations, cfg.held_out_annotations, jobs)
-        if self._pool is None:
-            self._pool = ProcessPoolExecutor(
-                self.workers, mp_context=multiprocessing.get_context("spawn"),
-                initializer=_init_worker,
-                initargs=(self.specs, cfg.annotations, cfg.held_out_annotations))
-        step = -(-len(jobs) // (4 * self.workers))  # 4 chunks a worker evens out the load
-        chunks = [jobs[i:i + step] for i in range(0, len(jobs), step)]
-        with cpu_only_children():  # the pool spawns its workers on the first submit
-            futures = [self._pool.submit(_worker_records, chunk) for chunk in chunks]
-        return [ep for future in futures for ep in future.result()]
+    def _host(self) -> HostContext:
+        return HostContext(self.cfg, self.split_scenes, self.names, self.specs, self._feasible)
+
+    def _submit(self, fn: Callable, *args: Any) -> Future:
+        """``fn(*args)`` in a worker process. The pool starts on the first call; its workers
+        run jax on the CPU (``cpu_only_children``; the lock keeps two threads from
+        interleaving that environment change)."""
+        with self._pool_lock, cpu_only_children():
+            if self._pool is None:
+                self._pool = ProcessPoolExecutor(
+                    self.workers, mp_context=multiprocessing.get_context("spawn"),
+                    initializer=_init_worker, initargs=(self._host(),))
+            return self._pool.submit(fn, *args)
 
     def close(self) -> None:
         """Ends the worker processes, if any."""
         if self._pool is not None:
-            self._pool.shutdown()
+            self._pool.shutdown(cancel_futures=True)
             self._pool = None
 
     def sample_shard(self, split: str, shard: int) -> tuple[list, list, list[int], list[int]]:
-        """The shard's ``batch`` feasible tasks, drawn from its seed: (tasks, (sub-goals, ops)
-        per task, scene index per task, reset seed per task)."""
-        rng = np.random.default_rng(_shard_seed(self.cfg, split, shard))
-        pool = self.split_scenes[split]
-        tasks, plans, scene_idx, seeds = [], [], [], []
-        while len(tasks) < self.cfg.batch:
-            name = pool[int(rng.integers(len(pool)))]
-            if name not in self._feasible:
-                self._feasible[name] = sampler.feasible_by_type(self.specs[name])
-            try:
-                task = sampler.sample_task(self.specs[name], rng, feasible=self._feasible[name])
-            except InfeasibleTask:
-                continue
-            tasks.append(task)
-            plans.append(planning.plan_task(self.specs[name], task))
-            scene_idx.append(self.names.index(name))
-            seeds.append(int(rng.integers(2**31 - 1)))
-        return tasks, plans, scene_idx, seeds
+        """The shard's ``batch`` feasible tasks, drawn from its seed (``draw_shard``): (tasks,
+        (sub-goals, ops) per task, scene index per task, reset seed per task)."""
+        d = draw_shard(self._host(), split, shard)
+        return d.tasks, d.plans, [int(i) for i in d.scene_idx], d.seeds
 
     def reset_shard(self, plans: list, scene_idx: list[int], seeds: list[int]
                     ) -> tuple[Any, Program]:
         """The batched env reset and the expert programs of ``sample_shard``'s draw."""
-        keys = jnp.stack([jax.random.PRNGKey(s) for s in seeds])
-        state = self._reset(jnp.asarray(scene_idx, jnp.int32), keys)
-        return state, Program.stack([planning.ops_array(ops) for _, ops in plans])
+        return self._reset_arrays(scene_idx, reset_keys(seeds), program_arrays(plans))
 
-    def load_shard(self, split: str, shard: int, drawn: Any = None) -> "LoadedShard":
-        """Samples and plans a shard's tasks (host; ``drawn``: a future of ``sample_shard``'s
-        result, drawn ahead) and resets its envs (device): the queue of attempts ``stream``
-        feeds into free env slots. Seconds (the wait for ``drawn``) go to
+    def _reset_arrays(self, scene_idx: Any, keys: np.ndarray, prog: dict[str, np.ndarray]
+                      ) -> tuple[Any, Program]:
+        state = self._reset(jnp.asarray(scene_idx, jnp.int32), jnp.asarray(keys))
+        return state, Program(**{k: jnp.asarray(v) for k, v in prog.items()})
+
+    def load_shard(self, split: str, shard: int, drawn: Future | None = None) -> "LoadedShard":
+        """A shard's draw (``drawn``: a future of its ``DrawnShard``, drawn ahead; None: drawn
+        here) and its env resets (device): the queue of attempts ``stream`` feeds into free
+        env slots. Seconds (the wait for ``drawn`` and the reset's dispatch) go to
         ``timing["tasks"]``."""
         t0 = time.perf_counter()
-        tasks, plans, scene_idx, seeds = (self.sample_shard(split, shard) if drawn is None
-                                          else drawn.result())
-        state, prog = self.reset_shard(plans, scene_idx, seeds)
-        loaded = LoadedShard(split, shard, tasks, plans, seeds,
-                             np.asarray(state.pipeline_state.data.qpos[:, :3]), state, prog,
-                             goals.TaskArrays.stack(tasks))
+        d = draw_shard(self._host(), split, shard) if drawn is None else drawn.result()
+        state, prog = self._reset_arrays(d.scene_idx, d.keys, d.prog)
+        loaded = LoadedShard(split, shard, d.tasks, d.plans, d.seeds,
+                             state.pipeline_state.data.qpos[:, :3], state, prog,
+                             jax.tree_util.tree_map(jnp.asarray, d.task))
         self.timing["tasks"] += time.perf_counter() - t0
         return loaded
 
@@ -277,8 +343,38 @@ class Generator:
         return (pick(state, q_state), pick(es, self.expert.init(mask.shape[0])),
                 pick(prog, q_prog), pick(task, q_task))
 
+    def _idle_slots(self, queue: tuple, n: int) -> tuple:
+        """``n`` env slots shaped after a queue of attempts (env state, program, task), every
+        slot idle (done) until it is filled: (env state, expert state, program, task)."""
+        state, prog, task = jax.tree_util.tree_map(
+            lambda a: a[np.arange(n) % self.cfg.batch], queue)
+        return state.replace(done=jnp.ones_like(state.done)), self.expert.init(n), prog, task
+
+    def _warm_up(self, split: str, n: int) -> None:
+        """Compiles the reset, the refill, the tick and the goal check at the shapes of a
+        stream of ``n`` slots, on a stand-in shard (one task of the split, repeated; every
+        slot idle, so the tick plans nothing), while the workers draw the first real shards:
+        the first draw (workers starting, every floorplan's feasible tasks) then hides behind
+        the compile instead of coming before it. Seconds go to ``timing["warm_up"]``."""
+        t0 = time.perf_counter()
+        self._warm.add(n)
+        b = self.cfg.batch
+        one = draw_shard(dataclasses.replace(self._host(), cfg=dataclasses.replace(
+            self.cfg, batch=1)), split, 0)
+        rep = functools.partial(jax.tree_util.tree_map, lambda x: np.repeat(x, b, 0))
+        state, prog = self._reset_arrays(rep(one.scene_idx), rep(one.keys), rep(one.prog))
+        queue = (state, prog, jax.tree_util.tree_map(jnp.asarray, rep(one.task)))
+        slots = self._refill(self._idle_slots(queue, n), queue,
+                             jnp.asarray(np.zeros(n, np.int32)), jnp.asarray(np.zeros(n, bool)))
+        state, es, prog, task = slots
+        state, es, action, _ = self.expert._tick(state, es, prog)
+        jax.block_until_ready((action, self._goals(task, state.pipeline_state)))
+        self.timing["warm_up"] += time.perf_counter() - t0
+
     def stream(self, split: str, next_shard: Callable[[int], int | None],
-               slots: int | None = None) -> Iterator["ShardRollout"]:
+               slots: int | None = None, draw_ahead: int | None = None,
+               upcoming: Callable[[int, int, int], list[int]] | None = None
+               ) -> Iterator["ShardRollout"]:
         """The device part of generation: shards of ``batch`` expert attempts run through
         ``slots`` env slots (default ``batch``), a slot starting the next queued attempt as soon
         as its episode ends, so the batch is not held up by each shard's longest episode.
@@ -289,13 +385,21 @@ class Generator:
         An attempt's episode does not depend on its slot or on the other slots (every env and
         expert computation is per env), so the data equal one batched rollout per shard.
 
-        The next shard's tasks are drawn on a thread while the device runs (a guess: the shard
-        after the last queued). Seconds accumulate in ``self.timing`` (tasks: resets and the
-        part of the sampling and planning not drawn ahead; rollout: the expert ticks;
-        hash_wait: waiting for a shard's frame digests); ``self.counts`` gets ``ticks``,
-        ``slot_steps`` (slots x ticks) and ``env_steps`` (slots acting)."""
+        While the device runs, up to ``draw_ahead`` shards are drawn ahead (default: one per
+        worker process, in the pool; without workers one, on a thread; 0: none):
+        ``upcoming(shard, in_flight, k)`` guesses the at most ``k`` shards ``next_shard`` will
+        give after ``shard`` (default: the ``k`` after it); a wrong guess is drawn for
+        nothing. Seconds accumulate in ``self.timing`` (tasks: waiting for a shard's draw,
+        and its reset; rollout: the expert ticks, of which tick_wait is waiting for a tick's
+        result, the rest host work; hash_wait: waiting for a shard's frame digests);
+        ``self.counts`` gets ``ticks``, ``slot_steps`` (slots x ticks) and ``env_steps``
+        (slots acting)."""
         cfg = self.cfg
         n = slots or cfg.batch
+        pooled = self.workers > 1
+        depth = (self.workers if pooled else 1) if draw_ahead is None else draw_ahead
+        upcoming = upcoming or (lambda shard, in_flight, k: list(range(shard + 1,
+                                                                       shard + 1 + k)))
         t_max = self.env.config.max_steps
         owner = np.full(n, -1, np.int64)  # attempt key (load index x batch + index) per slot
         steps = np.zeros(n, np.int64)  # steps of the slot's episode so far
@@ -305,132 +409,135 @@ class Generator:
         n_loaded = 0
         slots_state = None
         hasher = FrameHasher() if cfg.hash_frames else None
-        ahead: dict = {}  # shard -> future of its sample_shard, drawn while the device runs
-        with hasher or contextlib.nullcontext(), ThreadPoolExecutor(max_workers=1) as drawer:
-            while True:
-                free = np.nonzero(owner < 0)[0]
-                while free.size:
-                    while feed and loaded[feed[0]].placed == cfg.batch:
-                        feed.popleft()
-                    if not feed:
-                        shard = next_shard(len(loaded))
-                        if shard is None:
-                            break
-                        ld = self.load_shard(split, shard, ahead.pop(shard, None))
-                        ahead = {shard + 1: drawer.submit(self.sample_shard, split, shard + 1)}
-                        loaded[n_loaded] = ld
-                        feed.append(n_loaded)
-                        if hasher is not None:  # each attempt's first frame: its reset
-                            hasher.add(ld.state.obs,
-                                       n_loaded * cfg.batch + np.arange(cfg.batch))
-                        n_loaded += 1
-                        if slots_state is None:  # every slot idle (done) until it is filled
-                            state, prog, task = jax.tree_util.tree_map(
-                                lambda a: a[np.arange(n) % cfg.batch], (ld.state, ld.prog,
-                                                                         ld.task))
-                            slots_state = (state.replace(done=jnp.ones_like(state.done)),
-                                           self.expert.init(n), prog, task)
-                        continue
-                    key0 = feed[0]
-                    ld = loaded[key0]
-                    k = min(free.size, cfg.batch - ld.placed)
-                    src = np.zeros(n, np.int32)
-                    mask = np.zeros(n, bool)
-                    src[free[:k]] = np.arange(ld.placed, ld.placed + k)
-                    mask[free[:k]] = True
-                    slots_state = self._refill(slots_state, (ld.state, ld.prog, ld.task),
-                                               jnp.asarray(src), jnp.asarray(mask))
-                    owner[free[:k]] = key0 * cfg.batch + src[free[:k]]
-                    steps[free[:k]] = 0
-                    ld.placed += k
-                    free = free[k:]
-                live = owner >= 0
-                if not live.any():
-                    break
-                t0 = time.perf_counter()
-                state, es, prog, task = slots_state
-                state, es, action, subgoal = self.expert._tick(state, es, prog)
-                slots_state = (state, es, prog, task)
-                a, sg = np.asarray(action), np.asarray(subgoal)
-                li = np.nonzero(live)[0]
-                record[0, li, steps[li]] = a[li, 0]
-                record[1, li, steps[li]] = a[li, 1]
-                record[2, li, steps[li]] = sg[li]
-                steps[li] += 1
-                if hasher is not None:
-                    hasher.add(state.obs, np.where(live, owner, -1))
-                ended = live & ((np.asarray(state.done) > 0) | (steps >= t_max))
-                if ended.any():
-                    sat, tot = (np.asarray(x) for x in self._goals(
-                        task, state.pipeline_state))
-                    err, fop, fcode = (np.asarray(x) for x in (es.error, es.fail_op,
-                                                               es.fail_code))
-                    for s in np.nonzero(ended)[0]:
-                        ld = loaded[int(owner[s]) // cfg.batch]
-                        ld.end(int(owner[s]) % cfg.batch, record[:, s, :steps[s]],
-                               (sat[s], tot[s]), (err[s], fop[s], fcode[s]))
-                    owner[ended] = -1
-                self.counts["ticks"] += 1
-                self.counts["slot_steps"] += n
-                self.counts["env_steps"] += li.size
-                self.timing["rollout"] += time.perf_counter() - t0
-                while loaded and loaded[min(loaded)].ended == cfg.batch:
-                    key = min(loaded)
-                    ld = loaded.pop(key)
-                    digests = None
+        ahead: dict[int, Future] = {}  # shard -> its draw, under way while the device runs
+        with hasher or contextlib.nullcontext(), ThreadPoolExecutor(max_workers=1) as thread:
+
+            def draw(k: int) -> Future:
+                return (self._submit(_worker_draw, split, k) if pooled
+                        else thread.submit(draw_shard, self._host(), split, k))
+
+            try:
+                while True:
+                    free = np.nonzero(owner < 0)[0]
+                    while free.size:
+                        while feed and loaded[feed[0]].placed == cfg.batch:
+                            feed.popleft()
+                        if not feed:
+                            shard = next_shard(len(loaded))
+                            if shard is None:
+                                break
+                            drawn = ahead.pop(shard, None)
+                            if drawn is None and depth:
+                                drawn = draw(shard)
+                            guess = upcoming(shard, len(loaded) + 1, depth) if depth else []
+                            for k in [k for k in ahead if k not in guess]:
+                                ahead.pop(k).cancel()
+                            for k in guess:
+                                if k not in ahead:
+                                    ahead[k] = draw(k)
+                            if pooled and n not in self._warm:
+                                self._warm_up(split, n)
+                            ld = self.load_shard(split, shard, drawn)
+                            loaded[n_loaded] = ld
+                            feed.append(n_loaded)
+                            if hasher is not None:  # each attempt's first frame: its reset
+                                hasher.add(ld.state.obs,
+                                           n_loaded * cfg.batch + np.arange(cfg.batch))
+                            n_loaded += 1
+                            if slots_state is None:
+                                slots_state = self._idle_slots((ld.state, ld.prog, ld.task), n)
+                            continue
+                        key0 = feed[0]
+                        ld = loaded[key0]
+                        k = min(free.size, cfg.batch - ld.placed)
+                        src = np.zeros(n, np.int32)
+                        mask = np.zeros(n, bool)
+                        src[free[:k]] = np.arange(ld.placed, ld.placed + k)
+                        mask[free[:k]] = True
+                        slots_state = self._refill(slots_state, (ld.state, ld.prog, ld.task),
+                                                   jnp.asarray(src), jnp.asarray(mask))
+                        owner[free[:k]] = key0 * cfg.batch + src[free[:k]]
+                        steps[free[:k]] = 0
+                        ld.placed += k
+                        free = free[k:]
+                    live = owner >= 0
+                    if not live.any():
+                        break
+                    t0 = time.perf_counter()
+                    state, es, prog, task = slots_state
+                    state, es, action, subgoal = self.expert._tick(state, es, prog)
+                    slots_state = (state, es, prog, task)
+                    tw = time.perf_counter()
+                    a = np.asarray(action)
+                    self.timing["tick_wait"] += time.perf_counter() - tw
+                    sg = np.asarray(subgoal)
+                    li = np.nonzero(live)[0]
+                    record[0, li, steps[li]] = a[li, 0]
+                    record[1, li, steps[li]] = a[li, 1]
+                    record[2, li, steps[li]] = sg[li]
+                    steps[li] += 1
                     if hasher is not None:
-                        tw = time.perf_counter()
-                        digests = hasher.digests(key * cfg.batch + np.arange(cfg.batch))
-                        self.timing["hash_wait"] += time.perf_counter() - tw
-                    yield ld.rollout(digests)
+                        hasher.add(state.obs, np.where(live, owner, -1))
+                    ended = live & ((np.asarray(state.done) > 0) | (steps >= t_max))
+                    if ended.any():
+                        sat, tot = (np.asarray(x) for x in self._goals(
+                            task, state.pipeline_state))
+                        err, fop, fcode = (np.asarray(x) for x in (es.error, es.fail_op,
+                                                                   es.fail_code))
+                        for s in np.nonzero(ended)[0]:
+                            ld = loaded[int(owner[s]) // cfg.batch]
+                            ld.end(int(owner[s]) % cfg.batch, record[:, s, :steps[s]],
+                                   (sat[s], tot[s]), (err[s], fop[s], fcode[s]))
+                        owner[ended] = -1
+                    self.counts["ticks"] += 1
+                    self.counts["slot_steps"] += n
+                    self.counts["env_steps"] += li.size
+                    self.timing["rollout"] += time.perf_counter() - t0
+                    while loaded and loaded[min(loaded)].ended == cfg.batch:
+                        key = min(loaded)
+                        ld = loaded.pop(key)
+                        digests = None
+                        if hasher is not None:
+                            tw = time.perf_counter()
+                            digests = hasher.digests(key * cfg.batch + np.arange(cfg.batch))
+                            self.timing["hash_wait"] += time.perf_counter() - tw
+                        yield ld.rollout(digests)
+            finally:
+                for f in ahead.values():
+                    f.cancel()
 
     def finish(self, r: "ShardRollout") -> tuple[list[dict], list[dict]]:
-        """The host part of a shard: failures with their reason, meta-action labels and
-        annotations of the episodes kept (goal met); returns (episodes, failures). Its seconds
-        accumulate in ``self.timing["finish"]``, those of the labels and annotations alone
-        in ``self.timing["finish_records"]``."""
-        t3 = time.perf_counter()
-        tasks, split, shard = r.tasks, r.split, r.shard
-        jobs, failures = [], []
-        for b, task in enumerate(tasks):
-            n = int(r.length[b])
-            sat, tot = (int(x) for x in r.goal_conditions[b])
-            base = {"split": split, "scene": task.scene, "task": task.to_json(),
-                    "reset_seed": r.seeds[b], "shard": shard}
-            if sat != tot:
-                error, fo, code = (int(x) for x in r.expert_failure[b])
-                reason = (ERROR_NAMES[error] if error else
-                          f"{Failure(code).name} at op {fo}" if fo >= 0 else "goal not met")
-                failures.append({**base, "reason": reason, "goal_conditions": [sat, tot],
-                                 "length": n})
-                continue
-            base.update(episode_id=f"{split}-{shard:05d}-{b:04d}",
-                        start_pose=[float(r.start_poses[b, 0]), float(r.start_poses[b, 1]),
-                                    float(np.degrees(r.start_poses[b, 2]))],
-                        actions=[int(a) for a in r.actions[b]],
-                        targets=[int(c) for c in r.targets[b]],
-                        subgoal_index=[int(x) for x in r.subgoal_index[b]])
-            jobs.append((base, task, r.plans[b][0], [sat, tot],
-                         r.frame_digests[b] if r.frame_digests is not None else None))
-        t4 = time.perf_counter()
-        episodes = self._episode_records(jobs)
-        t5 = time.perf_counter()
-        self.timing["finish_records"] += t5 - t4  # the labels and annotations (workers)
-        self.timing["finish"] += t5 - t3
-        return episodes, failures
-
+        """The host part of a shard (``finish_attempts``): failures with their reason,
+        meta-action labels and annotations of the episodes kept (goal met); returns (episodes,
+        failures). In the worker processes, if any (4 chunks a worker even out the load),
+        else here. Its seconds accumulate in ``self.timing["finish"]``."""
+        t0 = time.perf_counter()
+        attempts = [(b, task, r.plans[b][0], r.seeds[b], r.start_poses[b], r.actions[b],
+                     r.targets[b], r.subgoal_index[b], r.goal_conditions[b],
+                     r.expert_failure[b], None if r.frame_digests is None
+                     else r.frame_digests[b]) for b, task in enumerate(r.tasks)]
+        if self.workers > 1 and len(attempts) >= 2 * self.workers:
+            step = -(-len(attempts) // (4 * self.workers))
+            futures = [self._submit(_worker_finish, r.split, r.shard, attempts[i:i + step])
+                       for i in range(0, len(attempts), step)]
+            parts = [f.result() for f in futures]
+        else:
+            parts = [finish_attempts(self._host(), r.split, r.shard, attempts)]
+        self.timing["finish"] += time.perf_counter() - t0
+        return [e for eps, _ in parts for e in eps], [f for _, fls in parts for f in fls]
 
 @dataclasses.dataclass
 class ShardDraw:
     """A shard's attempts as drawn: split, shard index, and per attempt its task, (sub-goals,
-    ops), reset seed and the agent's start pose."""
+    ops), reset seed and the agent's start pose (x, y, yaw in radians; in a ``LoadedShard``
+    the device array, fetched when the shard ends)."""
 
     split: str
     shard: int
     tasks: list
     plans: list
     seeds: list[int]
-    start_poses: np.ndarray
+    start_poses: Any
 
 
 @dataclasses.dataclass
@@ -452,7 +559,8 @@ class LoadedShard(ShardDraw):
     def rollout(self, digests: list[dict[str, str]] | None) -> "ShardRollout":
         rec = [self.outcome[b][0] for b in range(len(self.tasks))]
         return ShardRollout(
-            **{f.name: getattr(self, f.name) for f in dataclasses.fields(ShardDraw)},
+            **{f.name: getattr(self, f.name) for f in dataclasses.fields(ShardDraw)
+               if f.name != "start_poses"}, start_poses=np.asarray(self.start_poses),
             length=np.asarray([r.shape[1] for r in rec]), actions=[r[0] for r in rec],
             targets=[r[1] for r in rec], subgoal_index=[r[2] for r in rec],
             goal_conditions=np.asarray([self.outcome[b][1] for b in range(len(rec))]),
@@ -574,18 +682,49 @@ def _episode_record(spec: Any, job: tuple, annotations: int, held_out: int) -> d
     return ep
 
 
-_WORKER: dict = {}  # in a worker process: the scene specs and annotation counts
+def finish_attempts(host: HostContext, split: str, shard: int, attempts: list[tuple]
+                    ) -> tuple[list[dict], list[dict]]:
+    """The stored records of a shard's ``attempts`` (see ``Generator.finish``): (episodes of
+    the attempts whose goal was met, ``_episode_record``; failures with their reason). Pure
+    host work, so it may run in a worker process."""
+    cfg = host.cfg
+    episodes, failures = [], []
+    for b, task, subgoals, seed, pose, actions, targets, sg, goal, expert, digests in attempts:
+        n = len(actions)
+        sat, tot = (int(x) for x in goal)
+        base = {"split": split, "scene": task.scene, "task": task.to_json(),
+                "reset_seed": seed, "shard": shard}
+        if sat != tot:
+            error, fo, code = (int(x) for x in expert)
+            reason = (ERROR_NAMES[error] if error else
+                      f"{Failure(code).name} at op {fo}" if fo >= 0 else "goal not met")
+            failures.append({**base, "reason": reason, "goal_conditions": [sat, tot],
+                             "length": n})
+            continue
+        base.update(episode_id=f"{split}-{shard:05d}-{b:04d}",
+                    start_pose=[float(pose[0]), float(pose[1]), float(np.degrees(pose[2]))],
+                    actions=[int(a) for a in actions], targets=[int(c) for c in targets],
+                    subgoal_index=[int(x) for x in sg])
+        episodes.append(_episode_record(host.specs[task.scene],
+                                        (base, task, subgoals, [sat, tot], digests),
+                                        cfg.annotations, cfg.held_out_annotations))
+    return episodes, failures
+
+
+_WORKER: dict = {}  # in a worker process: its HostContext
 
 
 @contextlib.contextmanager
 def cpu_only_children() -> Iterator[None]:
     """Processes started inside see ``JAX_PLATFORMS=cpu``; this process keeps the backend it
-    has already initialised (the rollout ran before any worker starts).
+    has already initialised (building the generator's env made its arrays before any worker
+    starts).
 
     Why: a spawned worker re-imports this module, and importing the env builds jax arrays, so
     on a GPU machine each worker would open the GPU, where this process already holds most of
     the memory (XLA preallocates it): the workers died with CUDA_ERROR_OUT_OF_MEMORY on an
-    H100. They only label and annotate on the host, so the CPU backend is what they need.
+    H100. They only draw, label and annotate on the host, so the CPU backend is what they
+    need.
     """
     saved = os.environ.get("JAX_PLATFORMS")
     os.environ["JAX_PLATFORMS"] = "cpu"
@@ -598,16 +737,17 @@ def cpu_only_children() -> Iterator[None]:
             os.environ["JAX_PLATFORMS"] = saved
 
 
-def _init_worker(specs: dict, annotations: int, held_out: int) -> None:
-    _WORKER.update(specs=specs, annotations=annotations, held_out=held_out)
+def _init_worker(host: HostContext) -> None:
+    _WORKER["host"] = host
 
 
-def _records(specs: dict, annotations: int, held_out: int, jobs: list[tuple]) -> list[dict]:
-    return [_episode_record(specs[job[1].scene], job, annotations, held_out) for job in jobs]
+def _worker_draw(split: str, shard: int) -> DrawnShard:
+    return draw_shard(_WORKER["host"], split, shard)
 
 
-def _worker_records(jobs: list[tuple]) -> list[dict]:
-    return _records(_WORKER["specs"], _WORKER["annotations"], _WORKER["held_out"], jobs)
+def _worker_finish(split: str, shard: int, attempts: list[tuple]
+                   ) -> tuple[list[dict], list[dict]]:
+    return finish_attempts(_WORKER["host"], split, shard, attempts)
 
 
 def replay(gen: Generator, episode: dict) -> tuple[Any, dict[str, str]]:
@@ -626,37 +766,43 @@ def replay(gen: Generator, episode: dict) -> tuple[Any, dict[str, str]]:
 
 
 def default_workers(batch: int) -> int:
-    """Worker processes for the host part of a shard: none for small batches (spawning one
-    imports jax and mujoco, about 8 s on a 2-core CPU, while 64 episodes take 0.3 s in
-    process), else one per core but one, at most 8."""
+    """Worker processes for the host part of shards (draws, labels, annotations): none for
+    small batches (spawning one imports jax and mujoco, about 8 s on a 2-core CPU, while 64
+    episodes take 0.3 s in process), else one per core but one, at most 8 (the main process
+    and the frame hashing threads keep the rest)."""
     return 0 if batch < 256 else max(0, min(8, (os.cpu_count() or 1) - 1))
 
 
 def generate(cfg: GenConfig, out: str | pathlib.Path, progress: bool = True,
-             workers: int | None = None, slots: int | None = None) -> dict:
+             workers: int | None = None, slots: int | None = None,
+             draw_ahead: int | None = None) -> dict:
     """Builds (or resumes) the dataset at ``out``; returns per-split counts, failures and
     seconds per phase. ``workers``: see ``Generator`` (default ``default_workers``);
-    ``slots``: envs stepped together (default ``cfg.batch``; the data do not depend on it)."""
+    ``slots``: envs stepped together (default ``cfg.batch``), ``draw_ahead``: shards drawn
+    while the device runs (``Generator.stream``); the data depend on neither."""
     if slots is not None and slots < 1:
         raise ValueError(f"slots must be >= 1, got {slots}")
+    if draw_ahead is not None and draw_ahead < 0:
+        raise ValueError(f"draw_ahead must be >= 0, got {draw_ahead}")
     vocab = Vocab.from_grammar()
     store = EpisodeStore.create(out, dataclasses.asdict(cfg), vocab_fingerprint=vocab.fingerprint)
     atomic_write_text(pathlib.Path(out) / "vocab.json", json.dumps(vocab.to_json()))
     gen = Generator(cfg, default_workers(cfg.batch) if workers is None else workers)
     try:
-        return _generate_splits(gen, store, out, progress, slots)
+        return _generate_splits(gen, store, out, progress, slots, draw_ahead)
     finally:
         gen.close()
 
 
 def _generate_splits(gen: Generator, store: EpisodeStore, out, progress: bool,
-                     slots: int | None = None) -> dict:
+                     slots: int | None = None, draw_ahead: int | None = None) -> dict:
     """Each split's shards streamed through the env slots (``Generator.stream``); each
     shard's ``finish`` (labels, annotations, the store write) runs on a thread, in shard
     order, while the device goes on. A shard is queued only while the stored episodes plus a
     full batch per shard in flight fall short of the split's count; shards that end once the
     count is reached are dropped, so only the last stored shard is partly kept and what is
-    stored does not depend on timing."""
+    stored does not depend on timing. Shards are drawn ahead only as far as that count
+    reaches."""
     from tqdm import tqdm
 
     cfg = gen.cfg
@@ -694,19 +840,36 @@ def _generate_splits(gen: Generator, store: EpisodeStore, out, progress: bool,
         shard = 0
         pending: list = []  # futures of the shards being finished
 
+        stored = {s["index"] for s in store.shards(split)} if split in store.splits() else set()
+
+        def left(in_flight: int) -> int:
+            """Shards still to queue if every attempt succeeds."""
+            busy = sum(not f.done() for f in pending)  # (read before the count it updates)
+            return -(-(want - count["have"] - cfg.batch * (in_flight + busy)) // cfg.batch)
+
         def next_shard(in_flight: int) -> int | None:
             nonlocal shard
-            busy = sum(not f.done() for f in pending)  # (read before the count it updates)
-            if count["have"] + cfg.batch * (in_flight + busy) >= want:
+            if left(in_flight) <= 0:
                 return None
             while store.has_shard(split, shard):
                 shard += 1
             shard += 1
             return shard - 1
 
+        def upcoming(last: int, in_flight: int, k: int) -> list[int]:
+            """The shards ``next_shard`` gives after ``last`` (a guess: the count may grow
+            with failures, and a stored shard may not check)."""
+            k = min(k, left(in_flight))
+            out = []
+            while len(out) < k:
+                last += 1
+                if last not in stored:
+                    out.append(last)
+            return out
+
         with ThreadPoolExecutor(max_workers=1) as finisher:
             while count["have"] < want:
-                for rollout in gen.stream(split, next_shard, slots):
+                for rollout in gen.stream(split, next_shard, slots, draw_ahead, upcoming):
                     for f in [f for f in pending if f.done()]:
                         f.result()  # re-raises what failed in finish or in the write
                         pending.remove(f)
@@ -732,7 +895,8 @@ def _generate_splits(gen: Generator, store: EpisodeStore, out, progress: bool,
     return summary
 
 
-def main(argv: list[str] | None = None) -> int:
+def build_parser() -> argparse.ArgumentParser:
+    """The command line of ``main`` (``bench/bench_gen.py generate`` takes the same)."""
     p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0],
                                 formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--out", default="data/episodes", help="dataset directory (resumed if present)")
@@ -747,13 +911,22 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--train", type=int, help="train episodes (overrides the preset)")
     p.add_argument("--eval", type=int, help="episodes per evaluation split (overrides)")
     p.add_argument("--workers", type=int,
-                   help="processes for labels and annotations (default: cores - 1, at most "
-                        "8, for batches of 256 or more; 0: in this process)")
+                   help="processes for drawing shards ahead and for labels and annotations "
+                        "(default: cores - 1, at most 8, for batches of 256 or more; 0: in "
+                        "this process)")
+    p.add_argument("--draw-ahead", type=int,
+                   help="shards drawn while the device runs (default: one per worker, else "
+                        "1; 0: none). The data do not depend on it")
     p.add_argument("--compile-cache", default="~/.cache/lacma_mjx/jax",
                    help="persistent jax compilation cache ('' : off); a later run on the "
                         "machine skips most of the compile (about 80 s on an H100)")
     p.add_argument("--no-progress", action="store_true")
-    args = p.parse_args(argv)
+    return p
+
+
+def config_from_args(p: argparse.ArgumentParser, args: argparse.Namespace) -> GenConfig:
+    """The ``GenConfig`` of parsed ``build_parser`` arguments; bad values end in
+    ``p.error``."""
     if args.workers is not None and args.workers < 0:
         p.error(f"--workers {args.workers}: must be >= 0")
     preset = PRESETS[args.preset]
@@ -775,10 +948,19 @@ def main(argv: list[str] | None = None) -> int:
         p.error("--batch must be >= 1")
     if args.slots is not None and args.slots < 1:
         p.error(f"--slots {args.slots}: must be >= 1")
+    if args.draw_ahead is not None and args.draw_ahead < 0:
+        p.error(f"--draw-ahead {args.draw_ahead}: must be >= 0")
+    return cfg
+
+
+def main(argv: list[str] | None = None) -> int:
+    p = build_parser()
+    args = p.parse_args(argv)
+    cfg = config_from_args(p, args)
     enable_compile_cache(args.compile_cache)
     try:
         summary = generate(cfg, args.out, progress=not args.no_progress, workers=args.workers,
-                           slots=args.slots)
+                           slots=args.slots, draw_ahead=args.draw_ahead)
     except StoreError as e:
         print(f"error: {e}", file=sys.stderr)
         return 2
