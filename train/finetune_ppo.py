@@ -41,6 +41,8 @@ import jax
 import jax.numpy as jnp
 import numpy as np
 
+from lacma_mjx.parallel import (check_divisible, data_mesh, initialize_distributed,
+                                replicate, shard_leading)
 from lacma_mjx.utils import atomic_write_text, enable_compile_cache
 from train.configs import ConfigError, parse_like
 from train.runs import (Diverged, Interrupted, InterruptFlag, RunError, RunLogger,
@@ -328,16 +330,26 @@ def finetune(cfg: FinetuneConfig, run_dir: str | pathlib.Path, *, resume: bool =
     # every input of the jitted rollout / update as a jit output (committed device arrays
     # of the dtypes the update returns), so the second call reuses the first call's program
     committed = jax.jit(lambda tree: tree)
-    train = committed(init_train_state(ppo, loaded.params, jax.random.PRNGKey(cfg.seed + 1)))
-    init_params = committed({"model": loaded.params, "value": train["params"]["value"]})
-    env_state = jax.jit(ppo.env.reset)(jax.random.PRNGKey(cfg.seed))
+    # several devices: env slots split over them, parameters replicated (lacma_mjx.parallel)
+    mesh = data_mesh()
+    n_envs = ppo.env.config.num_envs
+    check_divisible(n_envs, mesh, "env.num_envs")
+    if progress and mesh is not None:
+        print(f"data parallel over {mesh.size} devices: {n_envs // mesh.size} env slots each")
+    train = replicate(committed(init_train_state(ppo, loaded.params,
+                                                 jax.random.PRNGKey(cfg.seed + 1))), mesh)
+    init_params = replicate(committed({"model": loaded.params,
+                                       "value": train["params"]["value"]}), mesh)
+    env_state = shard_leading(jax.jit(ppo.env.reset)(jax.random.PRNGKey(cfg.seed)), mesh,
+                              n_envs)
     ckpts = RunCheckpoints(run_dir)
     start = 0
     if resuming and ckpts.latest_step() is not None:
         like = {"train": train, "env": env_state}
         restored, meta = ckpts.restore(ckpts.latest_step(), pack_state(like))
         restored = committed(unpack_state(like, restored))
-        train, env_state = restored["train"], restored["env"]
+        train = replicate(restored["train"], mesh)
+        env_state = shard_leading(restored["env"], mesh, n_envs)
         start = int(meta["update"])
         print(f"resumed {run_dir} at update {start}")
     logger = RunLogger(run_dir)
@@ -494,6 +506,7 @@ def main(argv: list[str] | None = None) -> int:
         print(f"error: {e}", file=sys.stderr)
         return 2
     run_dir = pathlib.Path(args.out) / (args.name or f"{cfg.recipe}_{cfg.preset}")
+    initialize_distributed()  # a multi-host job: JAX_COORDINATOR_ADDRESS etc. (parallel.py)
     enable_compile_cache(args.compile_cache)
     code, results = run_job(lambda: finetune(cfg, run_dir, resume=args.resume,
                                              progress=not args.no_progress),

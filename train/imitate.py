@@ -27,6 +27,7 @@ from __future__ import annotations
 
 import argparse
 import dataclasses
+import functools
 import json
 import math
 import pathlib
@@ -39,12 +40,15 @@ import jax
 import jax.numpy as jnp
 import numpy as np
 import optax
+from jax.sharding import Mesh
 
 from lacma_mjx.data import meta_actions
 from lacma_mjx.data.batches import ImitationDataset, bucket_shapes
 from lacma_mjx.data.feed import DeviceFrames, frame_source, gather_frames, prefetch
 from lacma_mjx.data.frames import ensure_frames
 from lacma_mjx.data.store import EpisodeStore
+from lacma_mjx.parallel import (check_divisible, data_mesh, initialize_distributed,
+                                process_rows, replicate, shard_batch)
 from lacma_mjx.data.vocab import SPECIAL, Vocab
 from lacma_mjx.model.config import ModelConfig
 from lacma_mjx.model.losses import LossWeights, compute_losses, metric_counts
@@ -261,10 +265,12 @@ def build_eval_step(model: LacmaModel) -> Callable:
 
 def validate(eval_step: Callable, params: Any, ds: ImitationDataset, batch_size: int,
              sizes: dict[str, int], shapes: list[dict[str, int]] | None = None,
-             frames: DeviceFrames | None = None) -> dict[str, float]:
+             frames: DeviceFrames | None = None, mesh: Mesh | None = None
+             ) -> dict[str, float]:
     """Teacher-forced metrics over a whole split, each averaged over the steps it covers.
     ``shapes``: length-bucketed batches of that ladder (store order sorted by length within
-    a pool) instead of one shape ``sizes``; ``frames``: the split's frames on the device."""
+    a pool) instead of one shape ``sizes``; ``frames``: the split's frames on the device;
+    ``mesh``: batches split over its devices (``lacma_mjx.parallel``)."""
     sums: dict[str, float] = {}
     weights: dict[str, float] = {}
     mode = "host" if frames is None else "index"
@@ -273,7 +279,7 @@ def validate(eval_step: Callable, params: Any, ds: ImitationDataset, batch_size:
                if shapes else ds.fixed_batches(batch_size, sizes, seed=0, epoch=0,
                                                shuffle=False, frames=mode))
     arrays = None if frames is None else frames.arrays
-    for batch in prefetch(batches, transfer=_device):
+    for batch in prefetch(batches, transfer=functools.partial(_device, mesh=mesh)):
         metrics, counts = eval_step(params, batch, arrays)
         counts = jax.device_get(counts)
         for k, v in jax.device_get(metrics).items():
@@ -284,14 +290,17 @@ def validate(eval_step: Callable, params: Any, ds: ImitationDataset, batch_size:
     return {k: sums[k] / weights[k] for k in sorted(sums)}
 
 
-def _device(batch: dict) -> dict:
-    return {k: jnp.asarray(v) for k, v in batch.items()}
+def _device(batch: dict, mesh: Mesh | None = None) -> dict:
+    """A host batch on the device, or split along B over the mesh's devices (on several
+    hosts each process sends its own rows, ``parallel.process_rows``)."""
+    rows = process_rows(len(batch["length"]), mesh)
+    return shard_batch({k: v[rows] for k, v in batch.items()}, mesh)
 
 
-def _counted(batch: dict) -> tuple[dict, int]:
-    """(the batch on the device, its real steps): the count is taken on the host before the
-    transfer (the prefetch thread's work)."""
-    return _device(batch), int(batch["step_mask"].sum())
+def _counted(batch: dict, mesh: Mesh | None = None) -> tuple[dict, int]:
+    """(the batch on the device(s), its real steps): the count is taken on the host before
+    the transfer (the prefetch thread's work)."""
+    return _device(batch, mesh), int(batch["step_mask"].sum())
 
 
 # ------------------------------------------------------------------------------ run
@@ -355,8 +364,14 @@ def train(cfg: TrainConfig, run_dir: str | pathlib.Path, *, resume: bool = False
     datasets = load_datasets(cfg, store, vocab, progress)
     train_ds = datasets["train"]
     source = frame_source(frames, [ds.frames for ds in datasets.values()])
-    device_frames = ({split: DeviceFrames.upload(ds.frames) for split, ds in datasets.items()}
-                     if source == "device" else {})
+    mesh = data_mesh()
+    check_divisible(cfg.batch_size, mesh)
+    if progress and mesh is not None:
+        print(f"data parallel over {mesh.size} devices ({jax.process_count()} processes): "
+              f"{cfg.batch_size // mesh.size} samples per device and step")
+    device_frames = ({split: DeviceFrames(replicate(DeviceFrames.upload(ds.frames).arrays,
+                                                     mesh))
+                      for split, ds in datasets.items()} if source == "device" else {})
     mode = "index" if device_frames else "host"
     if progress and device_frames:
         print(f"frames on the device: "
@@ -409,10 +424,11 @@ def train(cfg: TrainConfig, run_dir: str | pathlib.Path, *, resume: bool = False
                     continue
                 steps_per_epoch = train_ds.num_batches(cfg.batch_size)
                 tx = make_optimizer(cfg, stage, steps_per_epoch)
-                state = {"params": params, "opt_state": tx.init(params),
-                         "step": jnp.zeros((), jnp.int32)}
+                state = replicate({"params": params, "opt_state": tx.init(params),
+                                   "step": jnp.zeros((), jnp.int32)}, mesh)
                 if resuming and ckpts.latest_step() is not None and si == pos.stage:
                     state, _ = ckpts.restore(ckpts.latest_step(), state)
+                    state = replicate(state, mesh)
                     print(f"resumed {run_dir} at stage {stage.name}, epoch {pos.epoch + 1}, "
                           f"batch {pos.batch}")
                 train_step = build_train_step(model, tx, stage.weights)
@@ -434,7 +450,8 @@ def train(cfg: TrainConfig, run_dir: str | pathlib.Path, *, resume: bool = False
                                train_ds.fixed_batches(cfg.batch_size, sizes, seed=data_seed,
                                                       epoch=epoch, start=start_batch,
                                                       frames=mode))
-                    for bi, batch in enumerate(prefetch(batches, transfer=_counted),
+                    for bi, batch in enumerate(prefetch(batches, transfer=functools.partial(
+                            _counted, mesh=mesh)),
                                                start_batch):
                         batch, real = batch
                         state, metrics = train_step(state, batch, key, train_frames)
@@ -485,7 +502,7 @@ def train(cfg: TrainConfig, run_dir: str | pathlib.Path, *, resume: bool = False
                         if split == "train":
                             continue
                         val[split] = validate(eval_step, state["params"], ds, cfg.batch_size,
-                                              sizes, shapes, device_frames.get(split))
+                                              sizes, shapes, device_frames.get(split), mesh)
                         logger.log(f"{stage.name}/{split}", pos.global_step, val[split],
                                    epoch=epoch + 1)
                     pos = Position(si, epoch + 1, 0, pos.global_step)
@@ -574,6 +591,7 @@ def main(argv: list[str] | None = None) -> int:
     except ConfigError as e:
         p.error(str(e))
     run_dir = pathlib.Path(args.out) / (args.name or f"{cfg.recipe}_{cfg.preset}")
+    initialize_distributed()  # a multi-host job: JAX_COORDINATOR_ADDRESS etc. (parallel.py)
     enable_compile_cache(args.compile_cache)
     code, results = run_job(lambda: train(cfg, run_dir, resume=args.resume,
                                           init_from=args.init_from,

@@ -51,13 +51,14 @@ def run_job(job: Callable[[], Any], prog: str, run_dir: pathlib.Path,
     from lacma_mjx.data.feed import FeedError
     from lacma_mjx.data.frames import FrameError
     from lacma_mjx.data.store import StoreError
+    from lacma_mjx.parallel import ParallelError
     from train.checkpoints import CheckpointError
     from train.configs import ConfigError
 
     try:
         return 0, job()
     except (RunError, StoreError, CheckpointError, ConfigError, FrameError, BatchError,
-            FeedError) as e:
+            FeedError, ParallelError) as e:
         print(f"error: {e}", file=sys.stderr)
         return 2, None
     except Diverged as e:

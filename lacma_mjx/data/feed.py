@@ -14,7 +14,8 @@ that work off the step's critical path:
   same with or without it.
 
 ``frame_source`` decides per run: ``"device"`` on an accelerator when the caches fit in
-``DEVICE_FRACTION`` of its free memory, else ``"host"`` (the CPU path, unchanged).
+``DEVICE_FRACTION`` of its free memory, else ``"host"`` (the CPU path, unchanged, and every
+multi-host run).
 """
 
 from __future__ import annotations
@@ -118,6 +119,11 @@ def frame_source(requested: str, caches: Sequence[FrameCache]) -> str:
     if requested not in FRAME_SOURCES:
         raise FeedError(f"frame source must be one of {FRAME_SOURCES}, got {requested!r}")
     if requested == "host":
+        return "host"
+    if jax.process_count() > 1:  # each process would upload to devices it cannot address
+        if requested == "device":
+            raise FeedError("frames=device is for one host; a multi-host run takes its "
+                            "frames from the host (frames=host or auto)")
         return "host"
     need = cache_bytes(caches)
     free = device_memory_free()
