@@ -118,6 +118,12 @@ class TaskEnv(Env):
                      metrics={}, info=info)
 
     def step(self, state: State, action: jax.Array) -> State:
+        return self._auto_reset(*self.transition(state, action))
+
+    def transition(self, state: State, action: jax.Array) -> tuple[State, jax.Array]:
+        """``step`` before its auto-reset: (the state after the action, whose obs still show
+        the frame it led to, even where the episode ended; the envs that are finished or
+        waiting). ``step`` is ``_auto_reset`` of this."""
         cfg = self.config
         info = state.info
         action = jnp.asarray(action, jnp.int32)
@@ -149,7 +155,7 @@ class TaskEnv(Env):
                         ep_gc=sat.astype(jnp.float32) / jnp.maximum(tot, 1))
         out = State(pipeline_state=nxt.pipeline_state, obs=obs, reward=reward,
                     done=done.astype(jnp.float32), metrics={}, info=out_info)
-        return self._auto_reset(out, waiting | done)
+        return out, waiting | done
 
     # ------------------------------------------------------------------ pieces
     def _start(self, row: jax.Array) -> tuple[State, dict, R.Tracker]:

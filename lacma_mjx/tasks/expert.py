@@ -129,6 +129,20 @@ def _door_box(tab, e: jax.Array) -> tuple[jax.Array, jax.Array]:
     return (jnp.stack([wx.min(), wy.min(), z0]), jnp.stack([wx.max(), wy.max(), z0 + h]))
 
 
+def resume_op(prog: Program, subgoal: jax.Array) -> jax.Array:
+    """The op one env's expert restarts at when the world shows sub-goal ``subgoal`` as
+    current: that sub-goal's first op, or, for an interaction sub-goal, the NAV op of the
+    GotoLocation before it (re-planned from the current pose, it walks back to a view pose,
+    or arrives at once where the target is already in view); past the last sub-goal, the
+    final STOP."""
+    live = (prog.kind == NAV) | (prog.kind == ACT) | (prog.kind == STOP)
+    mine = live & (prog.subgoal == subgoal)
+    stop = jnp.argmax(prog.kind == STOP)
+    first = jnp.where(jnp.any(mine), jnp.argmax(mine), stop)
+    back = (first > 0) & (prog.kind[first] == ACT) & (prog.kind[jnp.maximum(first - 1, 0)] == NAV)
+    return jnp.where(back, first - 1, first).astype(jnp.int32)
+
+
 class Expert:
     """The batched expert policy over a ``HouseEnv``'s scenes."""
 
@@ -552,7 +566,15 @@ class Expert:
     # ------------------------------------------------------------------ the batch
     def _tick_batch(self, env_state, es: ExpertState, prog: Program):
         """Expert action for every env, then one env step: (env_state, es, action, subgoal)."""
-        sim = env_state.pipeline_state
+        es, action, subgoal = self.act(env_state.pipeline_state, es, prog, env_state.done)
+        env_state = jax.vmap(self.env._step)(env_state, action)
+        return env_state, es, action, subgoal
+
+    def act(self, sim, es: ExpertState, prog: Program, done: jax.Array
+            ) -> tuple[ExpertState, jax.Array, jax.Array]:
+        """The expert's (action, class) [B, 2] and sub-goal index [B] for every env in the
+        batched sim state ``sim`` without stepping it (envs with ``done`` plan nothing): what
+        ``_tick_batch`` executes, and what DAgger labels a learner's state with."""
         world = sim.world
         # outcome of what was emitted last step
         failed = es.issued & (world.last_failure != Failure.NONE) & (es.fail_op < 0)
@@ -561,12 +583,21 @@ class Expert:
         last = prog.kind.shape[1] - 1
         es = es.replace(ptr=jnp.minimum(es.ptr + es.issued, last), issued=jnp.zeros_like(es.issued))
         check = jax.vmap(self._check_arrival)
-        es = self._plan_where_needed(check(es, prog, sim), prog, sim, env_state.done)
-        es = self._plan_where_needed(check(es, prog, sim), prog, sim, env_state.done)
+        es = self._plan_where_needed(check(es, prog, sim), prog, sim, done)
+        es = self._plan_where_needed(check(es, prog, sim), prog, sim, done)
         es = check(es, prog, sim)
-        es, action, subgoal = jax.vmap(self._act_one)(es, prog, sim)
-        env_state = jax.vmap(self.env._step)(env_state, action)
-        return env_state, es, action, subgoal
+        return jax.vmap(self._act_one)(es, prog, sim)
+
+    def restart(self, es: ExpertState, prog: Program, op: jax.Array, mask: jax.Array
+                ) -> ExpertState:
+        """``es`` with the envs of ``mask`` [B] starting afresh at op ``op`` [B] of their
+        program: nothing planned, no pose excluded, no error, so the next ``act`` plans from
+        the world and pose as they are (``resume_op`` picks the op from a tracked
+        sub-goal)."""
+        fresh = self.init(mask.shape[0]).replace(ptr=jnp.asarray(op, jnp.int32))
+        return jax.tree_util.tree_map(
+            lambda f, old: jnp.where(mask.reshape((-1,) + (1,) * (old.ndim - 1)), f, old),
+            fresh, es)
 
     def _plan_where_needed(self, es: ExpertState, prog: Program, sim, done) -> ExpertState:
         """Plans the NAV op of every env that starts one, ``plan_chunk`` envs at a time (the
