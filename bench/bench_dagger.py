@@ -66,7 +66,7 @@ def build(args, n_envs: int):
                        num_meta_actions=len(meta_actions.get_ma_set("paper").actions))
     ac = ActorCritic(cfg)
     col = DaggerCollector(env, ac, episodes, unroll=args.unroll or preset["unroll"],
-                          hash_frames=not args.no_hash)
+                          hash_frames=not args.no_hash, plan_chunk=args.plan_chunk or None)
     batch = dummy.make_dummy_batch(cfg, 2, 8, 16, 4, np.random.default_rng(0))
     params = {"model": init_params(cfg, jax.random.PRNGKey(0), batch),
               "value": ac.init_value(jax.random.PRNGKey(1))}
@@ -97,6 +97,7 @@ def measure(args, n_envs: int) -> dict:
     t3 = time.perf_counter()
     s = round_summary(raws, records, counts, args.beta)
     return {"envs": n_envs, "episodes": len(raws), "preset": args.preset, "beta": args.beta,
+            "plan_chunk": col.expert.plan_chunk or max(1, n_envs // 8),
             "max_steps": col.env.config.max_steps, "unroll": col.unroll,
             "frame_digests": col.hash_frames, "round_s": round(t3 - t0, 2),
             "rollout_s": round(t1 - t0, 2), "records_s": round(t2 - t1, 2),
@@ -127,6 +128,8 @@ def main(argv=None) -> int:
     p.add_argument("--max-steps", type=int, default=0, help="episode limit (default: preset's)")
     p.add_argument("--unroll", type=int, default=0, help="env steps per device call")
     p.add_argument("--no-hash", action="store_true", help="no frame digests (no frames to host)")
+    p.add_argument("--plan-chunk", type=int, default=0,
+                   help="envs the expert plans together (0: its default, an eighth)")
     p.add_argument("--compile-cache", default="~/.cache/lacma_mjx/jax")
     p.add_argument("--out", default="bench_out/dagger")
     args = p.parse_args(argv)

@@ -55,7 +55,9 @@ SPLIT = "dagger_{:03d}"
 @dataclasses.dataclass(frozen=True)
 class DaggerConfig:
     """Everything a DAgger run depends on (saved as ``config.json``; ``--set key=value``
-    keys are its fields and ``env.<field>`` of ``TaskEnvConfig``)."""
+    keys are its fields and ``env.<field>`` of ``TaskEnvConfig``). ``plan_chunk``: envs the
+    expert plans together (0: its default, an eighth of the batch); ``sample``: the learner
+    samples its action (else argmax); ``hash_frames``: frame digests for the replay check."""
 
     preset: str = "cpu"
     init: str = ""
@@ -67,6 +69,7 @@ class DaggerConfig:
     sample: bool = True
     unroll: int = 8
     hash_frames: bool = True
+    plan_chunk: int = 0
     env: dict = dataclasses.field(default_factory=dict)
     epochs: int = 2
     batch_size: int = 8
@@ -88,8 +91,8 @@ class DaggerConfig:
         if not 0.0 <= self.beta <= 1.0 or not 0.0 <= self.beta_decay <= 1.0:
             raise ConfigError(f"beta ({self.beta}) and beta_decay ({self.beta_decay}) must be "
                               "in [0, 1]")
-        if self.lr <= 0 or self.warmup_steps < 0 or self.eval_limit < 0:
-            raise ConfigError("lr must be > 0, warmup_steps and eval_limit >= 0")
+        if self.lr <= 0 or min(self.warmup_steps, self.eval_limit, self.plan_chunk) < 0:
+            raise ConfigError("lr must be > 0, warmup_steps, eval_limit and plan_chunk >= 0")
         if self.annotations not in ("train", "first"):
             raise ConfigError(f"annotations must be train or first, got {self.annotations!r}")
         try:
@@ -211,7 +214,8 @@ def build_parts(cfg: DaggerConfig, *, collector: Any = None, replayer: Any = Non
         try:
             collector = DaggerCollector(env, ActorCritic(loaded.config), episodes,
                                         sample=cfg.sample, unroll=cfg.unroll,
-                                        hash_frames=cfg.hash_frames)
+                                        hash_frames=cfg.hash_frames,
+                                        plan_chunk=cfg.plan_chunk or None)
         except DaggerError as e:
             raise RunError(f"dataset {root}: {e}") from None
     return Parts(store, loaded.vocab, loaded, replayer, collector, eval_ctx)
