@@ -104,14 +104,15 @@ def shard_batch(batch: Mapping[str, Any], mesh: Mesh | None) -> dict[str, jax.Ar
     return {k: jax.device_put(v, sharding) for k, v in batch.items()}
 
 
-def shard_leading(tree: Any, mesh: Mesh | None, n: int) -> Any:
+def shard_leading(tree: Any, mesh: Mesh | None, n: int, what: str = "env slots") -> Any:
     """``tree`` with every array whose leading axis has ``n`` rows (a batched env state:
     one row per env slot) split along it over the mesh, and every other array replicated.
     Sharding decides only where rows live: a jitted function of the tree computes the same
-    values either way (to float reordering)."""
+    values either way (to float reordering). ``what`` names ``n`` in the error when it does
+    not split."""
     if mesh is None:
         return tree
-    check_divisible(n, mesh, "num_envs")
+    check_divisible(n, mesh, what)
     split, whole = batch_sharding(mesh), replicated(mesh)
 
     def put(x: Any) -> Any:

@@ -8,6 +8,7 @@ or another ``EnvConfig`` would be another compile.
 from __future__ import annotations
 
 import collections
+import json
 import math
 import pathlib
 
@@ -362,3 +363,12 @@ def evaluate_cli(monkeypatch, eval_ctx, tiny_store):
                               "--no-progress", *map(str, argv)])
 
     return run
+
+
+def store_contents(out: pathlib.Path) -> tuple:
+    """What a store holds for its config: the manifest's shard entries (checksums), the
+    failure records, every shard's bytes (what "the same data" means between two runs)."""
+    manifest = json.loads((out / "manifest.json").read_text())
+    fails = out / "failures.jsonl"
+    return (manifest["splits"], fails.read_bytes() if fails.exists() else b"",
+            {p.relative_to(out): p.read_bytes() for p in out.rglob("*.jsonl.gz")})

@@ -11,7 +11,7 @@ import os
 import shutil
 
 import pytest
-from conftest import TINY_GEN_CONFIG
+from conftest import TINY_GEN_CONFIG, store_contents
 
 from lacma_mjx.data import generate as gen_mod
 from lacma_mjx.data.store import EpisodeStore
@@ -436,14 +436,6 @@ def test_a_plan_without_the_world_after_is_the_same_where_none_is_needed(gen):
     assert compared >= 10 and needed >= 1, (compared, needed)
 
 
-def _stored(out) -> tuple:
-    """What a store holds for its config: the manifest's shard entries (checksums), the
-    failure records, every shard's bytes."""
-    manifest = json.loads((out / "manifest.json").read_text())
-    fails = out / "failures.jsonl"
-    return (manifest["splits"], fails.read_bytes() if fails.exists() else b"",
-            {p.relative_to(out): p.read_bytes() for p in out.rglob("*.jsonl.gz")})
-
 
 def test_stored_data_do_not_depend_on_workers_draw_ahead_or_slots(tmp_path, tiny_store, gen,
                                                                   monkeypatch):
@@ -466,5 +458,5 @@ def test_stored_data_do_not_depend_on_workers_draw_ahead_or_slots(tmp_path, tiny
         type(gen).close(gen)
     assert gen._pool is None and os.environ.get("JAX_PLATFORMS") == before
     assert summary["train"]["phase_seconds"]["warm_up"] > 0
-    assert _stored(out) == _stored(tiny_store)
-    assert len(_stored(out)[2]) == 2
+    assert store_contents(out) == store_contents(tiny_store)
+    assert len(store_contents(out)[2]) == 2

@@ -16,9 +16,12 @@ import textwrap
 import numpy as np
 import pytest
 
+from conftest import TINY_GEN_CONFIG, store_contents
+
 from lacma_mjx import parallel
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
+FOUR_CPUS = {"XLA_FLAGS": "--xla_force_host_platform_device_count=4", "JAX_PLATFORMS": "cpu"}
 
 CHILD = textwrap.dedent('''
     import json, sys
@@ -79,14 +82,18 @@ CHILD = textwrap.dedent('''
 ''')
 
 
+def run_on_four_devices(code: str, *args: str, timeout: int = 900) -> str:
+    """Runs ``code`` in a child Python that sees 4 CPU devices; returns its stdout."""
+    env = dict(os.environ, PYTHONPATH=str(ROOT), **FOUR_CPUS)
+    out = subprocess.run([sys.executable, "-c", code, *args], cwd=ROOT, env=env,
+                         capture_output=True, text=True, timeout=timeout)
+    assert out.returncode == 0, out.stderr[-3000:]
+    return out.stdout
+
+
 @pytest.fixture(scope="module")
 def four_devices() -> dict:
-    env = dict(os.environ, XLA_FLAGS="--xla_force_host_platform_device_count=4",
-               JAX_PLATFORMS="cpu", PYTHONPATH=str(ROOT))
-    out = subprocess.run([sys.executable, "-c", CHILD], cwd=ROOT, env=env,
-                         capture_output=True, text=True, timeout=900)
-    assert out.returncode == 0, out.stderr[-3000:]
-    return json.loads(out.stdout.strip().splitlines()[-1])
+    return json.loads(run_on_four_devices(CHILD).strip().splitlines()[-1])
 
 
 def test_four_device_step_equals_the_one_device_step(four_devices):
@@ -130,3 +137,35 @@ def test_multi_host_variables_must_come_together(monkeypatch):
         parallel.initialize_distributed()
     monkeypatch.delenv("JAX_COORDINATOR_ADDRESS")
     assert parallel.initialize_distributed() is False  # a one-host run
+
+
+GENERATE = textwrap.dedent('''
+    import json, sys
+    from lacma_mjx import parallel
+    from lacma_mjx.data import generate as gen
+    print("devices", parallel.data_mesh().size)
+    cfg = json.loads(sys.argv[1])
+    gen.generate(gen.GenConfig(**cfg), sys.argv[2], progress=False, workers=0)
+    try:
+        gen.generate(gen.GenConfig(**dict(cfg, batch=6)), sys.argv[3], progress=False,
+                     workers=0)
+        print("not refused")
+    except parallel.ParallelError as e:
+        print(e)
+''')
+
+
+def test_generation_on_four_devices_stores_the_one_device_episodes(tiny_store, tmp_path):
+    """The tiny store generated with its env slots split over 4 devices holds exactly the
+    bytes of the one-device store of the same seed (every env's computation is its own);
+    a batch that does not split is refused before anything is written."""
+    import dataclasses
+
+    from lacma_mjx.data import generate as gen
+
+    cfg = dataclasses.asdict(gen.GenConfig(**TINY_GEN_CONFIG))
+    out, bad = tmp_path / "four", tmp_path / "bad"
+    said = run_on_four_devices(GENERATE, json.dumps(cfg), str(out), str(bad), timeout=1500)
+    assert "devices 4" in said and "batch 6 does not split over 4 devices" in said
+    assert not bad.exists()
+    assert store_contents(out) == store_contents(tiny_store)

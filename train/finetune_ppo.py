@@ -341,7 +341,7 @@ def finetune(cfg: FinetuneConfig, run_dir: str | pathlib.Path, *, resume: bool =
     init_params = replicate(committed({"model": loaded.params,
                                        "value": train["params"]["value"]}), mesh)
     env_state = shard_leading(jax.jit(ppo.env.reset)(jax.random.PRNGKey(cfg.seed)), mesh,
-                              n_envs)
+                              n_envs, "env.num_envs")
     ckpts = RunCheckpoints(run_dir)
     start = 0
     if resuming and ckpts.latest_step() is not None:
@@ -349,7 +349,7 @@ def finetune(cfg: FinetuneConfig, run_dir: str | pathlib.Path, *, resume: bool =
         restored, meta = ckpts.restore(ckpts.latest_step(), pack_state(like))
         restored = committed(unpack_state(like, restored))
         train = replicate(restored["train"], mesh)
-        env_state = shard_leading(restored["env"], mesh, n_envs)
+        env_state = shard_leading(restored["env"], mesh, n_envs, "env.num_envs")
         start = int(meta["update"])
         print(f"resumed {run_dir} at update {start}")
     logger = RunLogger(run_dir)

@@ -45,6 +45,7 @@ import numpy as np
 from lacma_mjx.data import meta_actions as ma
 from lacma_mjx.data.store import EpisodeStore, StoreError
 from lacma_mjx.data.vocab import Vocab
+from lacma_mjx.parallel import ParallelError, check_divisible, data_mesh, shard_leading
 from lacma_mjx.scenes.loader import SceneBatch, load_splits, scene_paths
 from lacma_mjx.sim import raycast
 from lacma_mjx.sim.actions import ACTION_NAMES, Failure
@@ -275,6 +276,9 @@ class Generator:
         self._feasible: dict[str, dict] = {}  # scene name -> sampler.feasible_by_type
         self._goals = goal_checker(self.env)
         self._refill = jax.jit(self._refill_slots)
+        # several devices: env slots and each shard's queued attempts split over them
+        # (lacma_mjx.parallel); every env's computation is its own, so the data do not change
+        self.mesh = data_mesh()
         self._warm: set[int] = set()  # slot counts whose stream programs are compiled
         self.timing: collections.Counter = collections.Counter()  # seconds per phase
         self.counts: collections.Counter = collections.Counter()  # ticks, slot / env steps
@@ -323,9 +327,11 @@ class Generator:
         t0 = time.perf_counter()
         d = draw_shard(self._host(), split, shard) if drawn is None else drawn.result()
         state, prog = self._reset_arrays(d.scene_idx, d.keys, d.prog)
-        loaded = LoadedShard(split, shard, d.tasks, d.plans, d.seeds,
-                             state.pipeline_state.data.qpos[:, :3], state, prog,
-                             jax.tree_util.tree_map(jnp.asarray, d.task))
+        poses = state.pipeline_state.data.qpos[:, :3]
+        state, prog, task = shard_leading(
+            (state, prog, jax.tree_util.tree_map(jnp.asarray, d.task)), self.mesh,
+            self.cfg.batch)
+        loaded = LoadedShard(split, shard, d.tasks, d.plans, d.seeds, poses, state, prog, task)
         self.timing["tasks"] += time.perf_counter() - t0
         return loaded
 
@@ -348,7 +354,8 @@ class Generator:
         slot idle (done) until it is filled: (env state, expert state, program, task)."""
         state, prog, task = jax.tree_util.tree_map(
             lambda a: a[np.arange(n) % self.cfg.batch], queue)
-        return state.replace(done=jnp.ones_like(state.done)), self.expert.init(n), prog, task
+        return shard_leading((state.replace(done=jnp.ones_like(state.done)),
+                              self.expert.init(n), prog, task), self.mesh, n)
 
     def _warm_up(self, split: str, n: int) -> None:
         """Compiles the reset, the refill, the tick and the goal check at the shapes of a
@@ -363,7 +370,8 @@ class Generator:
             self.cfg, batch=1)), split, 0)
         rep = functools.partial(jax.tree_util.tree_map, lambda x: np.repeat(x, b, 0))
         state, prog = self._reset_arrays(rep(one.scene_idx), rep(one.keys), rep(one.prog))
-        queue = (state, prog, jax.tree_util.tree_map(jnp.asarray, rep(one.task)))
+        queue = shard_leading((state, prog, jax.tree_util.tree_map(jnp.asarray, rep(one.task))),
+                              self.mesh, b)
         slots = self._refill(self._idle_slots(queue, n), queue,
                              jnp.asarray(np.zeros(n, np.int32)), jnp.asarray(np.zeros(n, bool)))
         state, es, prog, task = slots
@@ -784,6 +792,9 @@ def generate(cfg: GenConfig, out: str | pathlib.Path, progress: bool = True,
         raise ValueError(f"slots must be >= 1, got {slots}")
     if draw_ahead is not None and draw_ahead < 0:
         raise ValueError(f"draw_ahead must be >= 0, got {draw_ahead}")
+    mesh = data_mesh()  # several devices: the batch and the slots must split over them
+    check_divisible(cfg.batch, mesh, "batch")
+    check_divisible(slots or cfg.batch, mesh, "slots")
     vocab = Vocab.from_grammar()
     store = EpisodeStore.create(out, dataclasses.asdict(cfg), vocab_fingerprint=vocab.fingerprint)
     atomic_write_text(pathlib.Path(out) / "vocab.json", json.dumps(vocab.to_json()))
@@ -961,7 +972,7 @@ def main(argv: list[str] | None = None) -> int:
     try:
         summary = generate(cfg, args.out, progress=not args.no_progress, workers=args.workers,
                            slots=args.slots, draw_ahead=args.draw_ahead)
-    except StoreError as e:
+    except (StoreError, ParallelError) as e:
         print(f"error: {e}", file=sys.stderr)
         return 2
     print(json.dumps(summary, indent=1))
