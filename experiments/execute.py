@@ -79,7 +79,7 @@ def _strip_eval(doc: dict) -> dict:
             "timing": doc.get("timing"),
             "config": {k: cfg.get(k) for k in ("split", "max_steps", "batch_size",
                                                "target_rule", "limit")} | {"agent": agent},
-            "mean_end": _ends(doc.get("records", []))}
+            "ends": _ends(doc.get("records", []))}
 
 
 def _ends(records: Sequence[dict]) -> dict[str, int]:
@@ -246,8 +246,9 @@ def execute(runs: Sequence[Run], paths: Paths, budget_s: float, *,
             if rc == 0:
                 try:
                     finish(run, paths, mach, timing)
-                except ExperimentError as e:
-                    _write_json(err, {"run_id": run.run_id, "rc": rc, "error": str(e),
+                except (ExperimentError, KeyError, TypeError, OSError) as e:
+                    _write_json(err, {"run_id": run.run_id, "rc": rc,
+                                      "error": f"collecting its outputs: {e!r}",
                                       "command": run.command(), "when": _now()})
                     log(f"[failed] {run.run_id}: {e}")
                     out["failed"].append(run.run_id)

@@ -33,6 +33,9 @@ PPO_RUNS = (("et", "ppo"), ("lacma", "ppo"), ("lacma", "ppo_cl"))
 ANALYSES = ("probe", "perturb", "fidelity")
 
 
+REDO = "; a result file: delete it to redo its run"
+
+
 class ExperimentError(ValueError):
     """Bad input to the experiments: an unknown scale or stage, an unreadable result file."""
 
@@ -162,13 +165,12 @@ def model_id(recipe: str, seed: int) -> str:
     return f"{recipe}_s{seed}"
 
 
-def read_json(path: pathlib.Path) -> Any:
-    """A JSON file, or ``ExperimentError`` naming the file."""
+def read_json(path: pathlib.Path, hint: str = "") -> Any:
+    """A JSON file, or ``ExperimentError`` naming the file (and ``hint``)."""
     try:
-        return json.loads(path.read_text(encoding="utf-8"))
+        return json.loads(pathlib.Path(path).read_text(encoding="utf-8"))
     except (OSError, ValueError) as e:
-        raise ExperimentError(f"{path}: unreadable result file ({e}); delete it to redo the "
-                              f"run") from None
+        raise ExperimentError(f"{path}: cannot read it as JSON ({e}){hint}") from None
 
 
 def best_seed(recipe: str, seeds: Sequence[int], paths: Paths) -> tuple[int | None, str]:
@@ -182,7 +184,7 @@ def best_seed(recipe: str, seeds: Sequence[int], paths: Paths) -> tuple[int | No
                       + ", ".join(model_id(recipe, s) for s in missing) + ")")
     scores = []
     for s in seeds:
-        doc = read_json(paths.results / "train" / f"{model_id(recipe, s)}.json")
+        doc = read_json(paths.results / "train" / f"{model_id(recipe, s)}.json", REDO)
         try:
             last = doc["data"]["stages"]["finetune"]  # every recipe's last stage
             scores.append((float(last["validation"]["valid_seen"]["action_acc"]), -s))

@@ -7,7 +7,7 @@ import math
 import pathlib
 from collections.abc import Iterable
 
-from experiments.plan import ExperimentError, read_json
+from experiments.plan import REDO, ExperimentError, read_json
 
 REQUIRED = ("run_id", "stage", "kind", "group", "data")
 
@@ -40,7 +40,7 @@ def load_results(results_dir: pathlib.Path) -> dict[str, dict]:
     for p in sorted(results_dir.rglob("*.json")):
         if p.name.endswith(".error.json"):
             continue
-        doc = read_json(p)
+        doc = read_json(p, REDO)
         if not isinstance(doc, dict) or any(k not in doc for k in REQUIRED):
             raise ExperimentError(f"{p}: not a result file (needs keys {', '.join(REQUIRED)}); "
                                   f"delete it to redo the run")

@@ -144,6 +144,9 @@ def test_bad_input_is_named(paths):
     assert e.value.code == 2
     with pytest.raises(SystemExit):
         cli.main(["--scale", "small", "--stage", "deploy"])
+    assert cli.main(["--scale", "small", "--stage", "train", "--only", "nothing*",
+                     "--dry-run"]) == 2
+    assert cli.main(["--scale", "small", "--stage", "train", "--budget-minutes", "0"]) == 2
 
 
 def test_mean_std_hand_worked():
@@ -157,8 +160,10 @@ def test_mean_std_hand_worked():
 
 def test_report_cells_paper_numbers_and_missing_commands(paths):
     plan = _by_id(build_plan("alfred", paths))
-    _result(paths, plan["et_s0__valid_seen"], _eval_data(0.1))
-    _result(paths, plan["et_s1__valid_seen"], _eval_data(0.3))
+    _result(paths, plan["et_s0__valid_seen"], {**_eval_data(0.1), "ends": {
+        "max_failures": 6, "stop": 2}})
+    _result(paths, plan["et_s1__valid_seen"], {**_eval_data(0.3), "ends": {
+        "max_failures": 8}})
     _result(paths, plan["et_s0__valid_seen__goal_only"], _eval_data(0.0))
     _result(paths, plan["lacma_s0__probe"], {"recall": {"valid_unseen": {"5000": {
         "r@1": 0.25, "r@5": 0.5, "effective_mean": 40}}}})
@@ -180,6 +185,7 @@ def test_report_cells_paper_numbers_and_missing_commands(paths):
     for paper in ("34.7", "36.9", "8.2", "18.0", "46.4", "97.3", "79.7", "48.2", "65.4",
                   "24.7", "5.1", "table:main", "table:ablation", "table:retrieval"):
         assert paper in md
+    assert "max_failures 14 (88%), stop 2 (12%) of 16" in md
     # stages: wall-clock summed from the result files
     assert "| evaluate | 3 / 53 | 3.0 min | test box |" in md
 
@@ -218,7 +224,7 @@ def test_execute_skips_finishes_and_stops_within_budget(paths):
     assert not never.result.exists()  # nothing starts after a stop
     doc = json.loads(ok.result.read_text())
     assert doc["data"]["summary"]["overall"]["sr"] == 0.5
-    assert doc["data"]["mean_end"] == {"stop": 1, "max_failures": 1}
+    assert doc["data"]["ends"] == {"stop": 1, "max_failures": 1}
     assert doc["wall_s"] > 0 and doc["calls"] == 1 and doc["machine"]["cpu_cores"]
     assert doc["command"].startswith("python -c")
     assert not slow.result.exists()
@@ -226,9 +232,12 @@ def test_execute_skips_finishes_and_stops_within_budget(paths):
     assert timing["calls"][0]["rc"] != 0
     # again: the finished run is skipped; a failing one leaves an error record, not a result
     fail = _fake_eval_run(paths, "fail", "raise SystemExit(3)")
-    out = ex.execute([ok, fail], paths, budget_s=30.0, grace_s=1.0, min_start_s=0.5,
+    silent = _fake_eval_run(paths, "silent", "pass")  # exits 0 without its output
+    out = ex.execute([ok, fail, silent], paths, budget_s=30.0, grace_s=1.0, min_start_s=0.5,
                      log=logs.append)
-    assert out["skipped"] == ["ok"] and out["failed"] == ["fail"]
-    assert not fail.result.exists()
+    assert out["skipped"] == ["ok"] and out["failed"] == ["fail", "silent"]
+    assert not fail.result.exists() and not silent.result.exists()
     assert "exit code 3" in fail.result.with_suffix(".error.json").read_text()
+    assert "silent.json" in silent.result.with_suffix(".error.json").read_text()
+    assert "fail" in report.load_errors(paths.results)
     assert sys.executable  # the child ran under this interpreter
