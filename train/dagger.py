@@ -46,7 +46,8 @@ import numpy as np
 from lacma_mjx.utils import atomic_write_text, enable_compile_cache
 from train.configs import ConfigError, parse_like
 from train.runs import (Diverged, Interrupted, InterruptFlag, RunError, RunLogger,
-                        check_run_dir, parse_sets, run_job, trainer_parser)
+                        check_run_dir, init_fields, parse_sets, run_job, run_paths,
+                        trainer_parser)
 
 DEFAULT_OUT = "runs/dagger"
 SPLIT = "dagger_{:03d}"
@@ -561,9 +562,7 @@ def main(argv: list[str] | None = None) -> int:
     p = build_parser()
     args = p.parse_args(argv)
     try:
-        fields: dict[str, Any] = {"seed": args.seed, "init": args.init or ""}
-        if args.data != "data/episodes" or args.preset == "cpu":
-            fields["data"] = args.data
+        fields = init_fields(args)
         cfg = make_config(args.preset, parse_sets(args.set, p), **fields)
     except ConfigError as e:
         print(f"error: {e}", file=sys.stderr)
@@ -576,11 +575,8 @@ def main(argv: list[str] | None = None) -> int:
     if code:
         return code
     print(results_table(results))
-    print(f"run: {run_dir}\n  config      {run_dir / 'config.json'}\n"
-          f"  checkpoints {run_dir / 'checkpoints'}\n  store       {run_dir / 'store'} "
-          f"(splits dagger_000 ...)\n  model       {run_dir / 'model_dagger'}\n"
-          f"  tensorboard {run_dir / 'tb'} (tensorboard --logdir {run_dir / 'tb'})\n"
-          f"  results     {run_dir / 'results.json'}, {run_dir / 'results.md'}")
+    print(run_paths(run_dir, "model_dagger")
+          + f"\n  store       {run_dir / 'store'} (splits dagger_000 ...)")
     return 0
 
 

@@ -46,7 +46,8 @@ from lacma_mjx.parallel import (check_divisible, data_mesh, initialize_distribut
 from lacma_mjx.utils import atomic_write_text, enable_compile_cache
 from train.configs import ConfigError, parse_like
 from train.runs import (Diverged, Interrupted, InterruptFlag, RunError, RunLogger,
-                        check_run_dir, parse_sets, run_job, run_paths, trainer_parser)
+                        check_run_dir, init_fields, parse_sets, run_job, run_paths,
+                        trainer_parser)
 
 DEFAULT_OUT = "runs/ppo"
 EVAL_NAMES = ("before", "after")
@@ -498,9 +499,7 @@ def main(argv: list[str] | None = None) -> int:
     p = build_parser()
     args = p.parse_args(argv)
     try:
-        fields: dict[str, Any] = {"seed": args.seed, "init": args.init or ""}
-        if args.data != "data/episodes" or args.preset == "cpu":
-            fields["data"] = args.data
+        fields = init_fields(args)
         cfg = make_config(args.preset, args.recipe, parse_sets(args.set, p), **fields)
     except ConfigError as e:
         print(f"error: {e}", file=sys.stderr)

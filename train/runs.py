@@ -31,6 +31,16 @@ class Diverged(RuntimeError):
     """The training loss became NaN or infinite."""
 
 
+def init_fields(args: argparse.Namespace) -> dict[str, Any]:
+    """The config fields of a trainer that starts from a model (``--init``): seed, init, and
+    the store, which the gpu preset takes from its own default unless ``--data`` names
+    another (the parser's default is the cpu preset's store)."""
+    fields: dict[str, Any] = {"seed": args.seed, "init": args.init or ""}
+    if args.data != "data/episodes" or args.preset == "cpu":
+        fields["data"] = args.data
+    return fields
+
+
 def run_paths(run_dir: pathlib.Path, model: str, more_results: Sequence[str] = ()) -> str:
     """What a finished trainer prints: where its config, checkpoints, exported ``model``,
     TensorBoard logs and results (``results.json`` / ``.md`` and ``more_results``) are."""
