@@ -71,7 +71,7 @@ SCALES: dict[str, Scale] = {
         ppo_sets=("eval_splits=[]",),
         max_steps=1000, eval_batch=128, window=256, video_episodes=8,
         generate_args=("--preset", "alfred"),
-        note="gpu presets (the paper's model and schedule), the ALFRED-size store "
+        note="The gpu presets (the paper's model and schedule), the ALFRED-size store "
              "(21,000 train episodes; 820 / 821 / 800 valid_seen / valid_unseen / test_unseen)"),
     "small": Scale(
         name="small", data="data/episodes", preset="cpu",
@@ -81,7 +81,7 @@ SCALES: dict[str, Scale] = {
         ppo_sets=("eval_splits=[]", "updates=4", "env.num_envs=8", "ppo.critic_warmup=1",
                   "ppo.actor_ramp=1"),
         max_steps=100, eval_batch=8, window=None, video_episodes=4,
-        note="the CPU default store (48 train episodes, 8 per evaluation split), cpu presets "
+        note="The CPU default store (48 train episodes, 8 per evaluation split), cpu presets "
              "with short schedules: a smoke test of the pipeline, not of the method"),
 }
 

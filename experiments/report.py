@@ -332,6 +332,14 @@ def section(scale_name: str, paths: Paths | None = None) -> str:
     L += _table(["stage", "runs done", "wall-clock (done runs, summed)", "machine",
                  "command (one job; rerun until done)"], rows)
 
+    done = [r for r in plan if r.run_id in c.results]
+    if done:
+        L += ["<details><summary>The command behind each present result "
+              f"({len(done)} runs)</summary>", "", "```"]
+        L += [f"{c.results[r.run_id].get('command', r.command())}   # {r.run_id}, "
+              f"{float(c.results[r.run_id].get('wall_s', 0.0)):.0f} s" for r in done]
+        L += ["```", "", "</details>", ""]
+
     L += ["### Reading", "", *reading(c, scale_name), ""]
 
     # missing runs
@@ -386,7 +394,8 @@ def reading(c: Cells, scale: str) -> list[str]:
             sa, sb = mean_std(a), mean_std(b)
             d = 100 * (sb.mean - sa.mean)
             noise = [x for x in (sa.std, sb.std) if x is not None]
-            verdict = ("fewer than 2 seeds on a side: no spread to judge the gap by"
+            verdict = ("both are 0 on every seed" if sa.mean == sb.mean == 0 else
+                       "fewer than 2 seeds on a side: no spread to judge the gap by"
                        if len(noise) < 2 else
                        ("within the seeds' spread" if abs(d) <= 100 * max(noise)
                         else "larger than either recipe's seed spread"))
