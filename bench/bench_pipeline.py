@@ -108,12 +108,11 @@ def table(res: dict) -> str:
     lines += ["| frames | first step (s) | steady real frames/s | bare step frames/s | ratio |",
               "|---|---|---|---|---|"]
     for r in res.get("train", []):
-        ratio = (f"{r['steady_frames_per_s'] / bare['frames_per_s']:.2f}" if bare else "-")
+        bare_fps, ratio = ((f"{bare['frames_per_s']:.0f}",
+                            f"{r['steady_frames_per_s'] / bare['frames_per_s']:.2f}")
+                           if bare else ("-", "-"))
         lines.append(f"| {r['source']} | {r['first_step_s']:.1f} | "
-                     f"{r['steady_frames_per_s']:.0f} | "
-                     f"{bare['frames_per_s']:.0f} | {ratio} |" if bare else
-                     f"| {r['source']} | {r['first_step_s']:.1f} | "
-                     f"{r['steady_frames_per_s']:.0f} | - | - |")
+                     f"{r['steady_frames_per_s']:.0f} | {bare_fps} | {ratio} |")
     return "\n".join(lines)
 
 

@@ -44,7 +44,8 @@ from jax.sharding import Mesh
 
 from lacma_mjx.data import meta_actions
 from lacma_mjx.data.batches import ImitationDataset, bucket_shapes
-from lacma_mjx.data.feed import DeviceFrames, frame_source, gather_frames, prefetch
+from lacma_mjx.data.feed import (FRAME_SOURCES, DeviceFrames, frame_source, gather_frames,
+                                 prefetch)
 from lacma_mjx.data.frames import ensure_frames
 from lacma_mjx.data.store import EpisodeStore
 from lacma_mjx.parallel import (check_divisible, data_mesh, initialize_distributed,
@@ -571,7 +572,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--recipe", choices=sorted(RECIPES), default="lacma",
                    help="losses and MA conditioning: one row of the paper's ablation table")
     p.add_argument("--init-from", help="exported model (or run directory) to start from")
-    p.add_argument("--frames", choices=("auto", "host", "device"), default="auto",
+    p.add_argument("--frames", choices=FRAME_SOURCES, default="auto",
                    help="where batches take their frames from: the frame caches in device "
                         "memory, gathered inside the step, or copied from the host's "
                         "memory-mapped cache; auto: device on a GPU they fit (the results "
