@@ -27,6 +27,28 @@ from experiments.plan import ROOT, ExperimentError, Paths, Run, read_json
 
 GRACE_S = 180.0      # time a stopped child gets to checkpoint before it is killed
 MIN_START_S = 120.0  # no new run starts with less budget left than this
+_CHILD_JAX_PLATFORMS = os.environ.get("JAX_PLATFORMS")  # as the job was started
+
+
+def planner_on_cpu() -> None:
+    """Keeps this process's jax off the accelerator; the runs (child processes) get the
+    platforms the job was started with (``child_env``).
+
+    Why: building the plan imports the CLIs, whose modules make jax arrays, and on a GPU the
+    first process to touch it preallocates most of its memory (XLA). Held by this process for
+    the whole job, that left each run a few GiB: a paper-size train step ran out of memory at
+    its first convolution on an H100. Call it before jax is imported."""
+    os.environ["JAX_PLATFORMS"] = "cpu"
+
+
+def child_env() -> dict[str, str]:
+    """This process's environment with ``JAX_PLATFORMS`` as the job was started."""
+    env = dict(os.environ)
+    if _CHILD_JAX_PLATFORMS is None:
+        env.pop("JAX_PLATFORMS", None)
+    else:
+        env["JAX_PLATFORMS"] = _CHILD_JAX_PLATFORMS
+    return env
 
 
 def machine() -> dict[str, Any]:
@@ -189,7 +211,7 @@ def run_child(argv: Sequence[str], deadline: float, stopper: Stopper,
               grace_s: float = GRACE_S) -> tuple[int, bool]:
     """Runs ``python <argv>`` from the repository root until it exits; at ``deadline`` it is
     sent SIGINT, and killed ``grace_s`` later. Returns (exit code, whether it was stopped)."""
-    child = subprocess.Popen([sys.executable, *argv], cwd=ROOT)
+    child = subprocess.Popen([sys.executable, *argv], cwd=ROOT, env=child_env())
     stopper.child = child
     stopped, kill_at = False, None
     try:

@@ -73,6 +73,19 @@ SCALES: dict[str, Scale] = {
         generate_args=("--preset", "alfred"),
         note="The gpu presets (the paper's model and schedule), the ALFRED-size store "
              "(21,000 train episodes; 820 / 821 / 800 valid_seen / valid_unseen / test_unseen)"),
+    # a fifth of ALFRED: the paper's model and a short schedule, about an hour of one GPU
+    # for its two models (trainer setup alone is minutes there: docs/BENCHMARKS.md)
+    "pilot": Scale(
+        name="pilot", data="data/pilot", preset="gpu",
+        seeds={"et": (0,), "lacma": (0,)},
+        imitate_sets=("pretrain_epochs=10", "finetune_epochs=10", "warmup_steps=300"),
+        ppo_preset="gpu", ppo_sets=("eval_splits=[]", "updates=20"),
+        max_steps=1000, eval_batch=200, window=256, video_episodes=8,
+        generate_args=("--preset", "alfred", "--train", "4000", "--eval", "200"),
+        note="The paper's model (gpu preset) on a fifth of ALFRED's train size (4,000 "
+             "episodes over the 160 training floorplans, 200 per evaluation split), 10 + 10 "
+             "epochs with 300 warm-up steps: a first look at the method at scale before "
+             "the paper's schedule, not the paper's numbers"),
     "small": Scale(
         name="small", data="data/episodes", preset="cpu",
         seeds={"et": (0, 1), "et_cl": (0,), "gumbel_ma": (0,), "cl_dp_ma": (0,),

@@ -19,6 +19,7 @@ import sys
 
 from experiments.plan import (ROOT, SCALES, STAGES, ExperimentError, Paths, build_plan,
                               select)
+from experiments.execute import GRACE_S, MIN_START_S, planner_on_cpu
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -31,6 +32,10 @@ def build_parser() -> argparse.ArgumentParser:
                    help="run ids to run (fnmatch patterns, e.g. 'lacma_s*'); default all")
     p.add_argument("--budget-minutes", type=float, default=28.0,
                    help="stop cleanly within this wall-clock (default %(default)s: a 30-min job)")
+    p.add_argument("--grace-seconds", type=float, default=GRACE_S,
+                   help="how long before the budget's end the run in flight is asked to stop "
+                        "(and then killed at the end; default %(default)s s: time for a "
+                        "trainer's checkpoint)")
     p.add_argument("--dry-run", action="store_true", help="print the plan with each run's state")
     return p
 
@@ -40,7 +45,13 @@ def main(argv: list[str] | None = None) -> int:
     if args.budget_minutes <= 0:
         print("error: --budget-minutes must be > 0", file=sys.stderr)
         return 2
+    if not 0 <= args.grace_seconds < 60 * args.budget_minutes:
+        print(f"error: --grace-seconds must be in [0, the budget), got {args.grace_seconds}",
+              file=sys.stderr)
+        return 2
     os.chdir(ROOT)  # the plan's paths and the CLIs are relative to the repository root
+    if "jax" not in sys.modules:  # (in-process callers, the tests, have their jax already)
+        planner_on_cpu()
     try:
         paths = Paths.of(args.scale)
         runs = select(build_plan(args.scale, paths), args.stage, args.only)
@@ -54,7 +65,8 @@ def main(argv: list[str] | None = None) -> int:
             return 0
         from experiments.execute import execute
 
-        out = execute(runs, paths, 60.0 * args.budget_minutes)
+        out = execute(runs, paths, 60.0 * args.budget_minutes, grace_s=args.grace_seconds,
+                      min_start_s=min(MIN_START_S, args.grace_seconds + 60.0))
     except ExperimentError as e:
         print(f"error: {e}", file=sys.stderr)
         return 2

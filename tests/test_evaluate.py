@@ -296,6 +296,37 @@ def test_resume_skips_finished_episodes(cli, tmp_path, monkeypatch):
     assert cli(*args, "--resume") == 0 and ran == []
 
 
+def test_sigterm_keeps_the_finished_chunks_for_resume(cli, tmp_path, monkeypatch, capsys):
+    """A job stopped by SIGTERM after its first chunk exits 130 with that chunk saved, and
+    ``--resume`` finishes it with the records of an uninterrupted run."""
+    import os
+    import signal
+
+    args = ("--agent", "random", "--split", "valid_unseen", "--max-steps", 8, "--seed", 5,
+            "--batch-size", 1)
+    assert cli(*args, "--out", tmp_path / "straight") == 0
+    full = json.loads((tmp_path / "straight" / "valid_unseen_random.json").read_text())
+    assert len(full["records"]) >= 2
+    real, calls = ro.run_chunk, []
+
+    def stopped_after_the_first(*a, **k):
+        if calls:
+            os.kill(os.getpid(), signal.SIGTERM)
+        calls.append(1)
+        return real(*a, **k)
+
+    monkeypatch.setattr(ro, "run_chunk", stopped_after_the_first)
+    assert cli(*args, "--out", tmp_path / "cut") == 130
+    assert "--resume" in capsys.readouterr().err
+    partial = tmp_path / "cut" / "valid_unseen_random.partial.jsonl"
+    assert len(partial.read_text().splitlines()) == 2  # the config and the first episode
+    assert signal.getsignal(signal.SIGTERM) is not signal.default_int_handler
+    monkeypatch.setattr(ro, "run_chunk", real)
+    assert cli(*args, "--out", tmp_path / "cut", "--resume") == 0
+    resumed = json.loads((tmp_path / "cut" / "valid_unseen_random.json").read_text())
+    assert resumed["records"] == full["records"]
+
+
 def test_resume_refuses_another_config(cli, tmp_path, capsys):
     args = ("--agent", "random", "--split", "valid_unseen", "--max-steps", 5, "--out", tmp_path)
     assert cli(*args, "--seed", 1) == 0

@@ -72,6 +72,16 @@ def test_plan_runs_per_recipe_seed_and_stage(paths):
     small = build_plan("small", paths)
     assert sum(r.stage == "train" for r in small) == 7
     assert "finetune_epochs=2" in _by_id(small)["et_s0"].argv
+    # the pilot: E.T. and LACMA only, the paper's model on a fifth of ALFRED's size
+    pilot = _by_id(build_plan("pilot", paths))
+    assert sorted(r.run_id for r in pilot.values() if r.stage == "train") == ["et_s0",
+                                                                             "lacma_s0"]
+    argv = pilot["lacma_s0"].argv
+    assert argv[argv.index("--preset") + 1] == "gpu" and "finetune_epochs=10" in argv
+    gen = pilot["store"].argv
+    assert gen[gen.index("--train") + 1] == "4000" and gen[gen.index("--eval") + 1] == "200"
+    ev = pilot["lacma_s0__valid_unseen"].argv
+    assert ev[ev.index("--batch-size") + 1] == "200" and ev[ev.index("--window") + 1] == "256"
 
 
 def test_states_skip_resume_block_from_files(paths):
@@ -147,6 +157,8 @@ def test_bad_input_is_named(paths):
     assert cli.main(["--scale", "small", "--stage", "train", "--only", "nothing*",
                      "--dry-run"]) == 2
     assert cli.main(["--scale", "small", "--stage", "train", "--budget-minutes", "0"]) == 2
+    assert cli.main(["--scale", "small", "--stage", "train", "--budget-minutes", "1",
+                     "--grace-seconds", "60"]) == 2
 
 
 def test_mean_std_hand_worked():
@@ -241,3 +253,28 @@ def test_execute_skips_finishes_and_stops_within_budget(paths):
     assert "silent.json" in silent.result.with_suffix(".error.json").read_text()
     assert "fail" in report.load_errors(paths.results)
     assert sys.executable  # the child ran under this interpreter
+
+
+def test_the_planner_leaves_the_accelerator_to_the_runs():
+    """``experiments.run`` imports jax (through the plan) on the CPU backend, so it holds no
+    accelerator memory, while its runs get the platforms the job was started with."""
+    import os
+    import subprocess
+
+    from experiments import plan
+
+    code = ("import json, sys\n"
+            "from experiments import run, execute\n"
+            "rc = run.main(['--scale', 'small', '--stage', 'evaluate', '--dry-run'])\n"
+            "import jax\n"
+            "print(json.dumps([rc, jax.config.jax_platforms, 'jax' in sys.modules,\n"
+            "                  execute.child_env().get('JAX_PLATFORMS')]))\n")
+    for started_with in (None, "cuda,cpu"):
+        env = {k: v for k, v in os.environ.items() if k != "JAX_PLATFORMS"}
+        if started_with:
+            env["JAX_PLATFORMS"] = started_with
+        out = subprocess.run([sys.executable, "-c", code], cwd=plan.ROOT, env=env, text=True,
+                             capture_output=True, timeout=300)
+        assert out.returncode == 0, out.stderr[-2000:]
+        rc, planner, imported, child = json.loads(out.stdout.strip().splitlines()[-1])
+        assert (rc, planner, imported, child) == (0, "cpu", True, started_with)

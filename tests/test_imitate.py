@@ -238,6 +238,60 @@ def test_resume_continues_exactly(data, tmp_path, buckets):
     assert ra["validation"] == rb["validation"]
 
 
+def test_time_limit_ends_each_stage_after_the_step_its_share_runs_out(data, tmp_path,
+                                                                      lacma_run):
+    """A limit already spent gives every stage exactly one step (the one in flight when its
+    share ran out), then the usual validation, checkpoint and export; a resume has nothing
+    left to train. An ample limit changes nothing: the weights equal the unlimited run's."""
+    from lacma_mjx.data.batches import ImitationDataset
+
+    cfg = tiny_config(data, recipe="lacma", pre=2, fine=3, batch_size=2)
+    per_epoch = ImitationDataset(data, "train", annotations=cfg.annotations,
+                                 progress=False).num_batches(2)
+    assert per_epoch > 1
+    run = tmp_path / "limited"
+    results = imitate.train(cfg, run, progress=False, time_limit_s=1e-9)
+    assert results["done"]
+    for name, epochs in (("pretrain", 2), ("finetune", 3)):
+        st = results["stages"][name]
+        assert st["epochs_done"] == round(1 / per_epoch, 4), name
+        assert st["time_limited"] == {"of_epochs": epochs, "steps": 1,
+                                      "of_steps": per_epoch * epochs,
+                                      "time_limit_s": 1e-9}, name
+        assert set(st["validation"]) == {"valid_unseen"}
+        assert json.loads((run / f"model_{name}" / "model.json").read_text())[
+            "info"]["epochs_done"] == st["epochs_done"]
+    steps = [json.loads(x)["step"] for x in (run / "metrics.jsonl").read_text().splitlines()
+             if json.loads(x)["tag"].endswith("/train")]
+    assert steps == [1, 2]  # one optimizer step per stage
+    before = params_of(run)
+    again = imitate.train(cfg, run, resume=True, progress=False)
+    assert again["stages"] == results["stages"]
+    for x, y in zip(jax.tree_util.tree_leaves(before), jax.tree_util.tree_leaves(params_of(run))):
+        np.testing.assert_array_equal(np.asarray(x), np.asarray(y))
+
+    ample = imitate.train(tiny_config(data), tmp_path / "ample", progress=False,
+                          time_limit_s=1e6)
+    assert not any("time_limited" in st for st in ample["stages"].values())
+    for x, y in zip(jax.tree_util.tree_leaves(params_of(lacma_run[0])),
+                    jax.tree_util.tree_leaves(params_of(tmp_path / "ample"))):
+        np.testing.assert_array_equal(np.asarray(x), np.asarray(y))
+
+
+def test_stage_deadline_shares_the_time_left_by_epochs_left():
+    stages = recipe_stages("lacma", 2, 6)
+    now = __import__("time").time()
+    # at the start: pretrain gets 2 / 8 of the time left
+    d = imitate.stage_deadline(stages, imitate.Position(0, 0, 0, 0), 0, now + 800.0)
+    assert d - now == pytest.approx(200.0, abs=1.0)
+    # resumed at finetune epoch 2 (4 epochs left of it): all of the time left
+    d = imitate.stage_deadline(stages, imitate.Position(1, 2, 5, 40), 1, now + 300.0)
+    assert d - now == pytest.approx(300.0, abs=1.0)
+    # a deadline already past: now
+    d = imitate.stage_deadline(stages, imitate.Position(0, 0, 0, 0), 0, now - 5.0)
+    assert d - now == pytest.approx(0.0, abs=1.0)
+
+
 def test_resume_with_another_config_is_refused(lacma_run, data):
     run, _ = lacma_run
     before = sorted(p.name for p in run.rglob("*"))
@@ -289,6 +343,9 @@ def test_cli_rejects_bad_flags(capsys):
     assert "unknown model field 'nope'" in capsys.readouterr().err
     with pytest.raises(SystemExit):
         imitate.main(["--set", "novalue"])
+    with pytest.raises(SystemExit):
+        imitate.main(["--time-limit", "0"])
+    assert "--time-limit must be > 0 minutes, got 0.0" in capsys.readouterr().err
 
 
 def test_cli_missing_dataset_without_generation(tmp_path, capsys):

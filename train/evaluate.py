@@ -26,7 +26,7 @@ Outputs in ``--out`` (default ``<model>/eval`` for a model, ``runs/eval`` otherw
 
 Exit codes: 0 done, 2 bad input (unknown split, missing dataset or model export, vocabulary or
 image size of the model differing from the dataset's, an output of another config), 130
-interrupted (finished chunks are saved: rerun with ``--resume``).
+interrupted by Ctrl-C or SIGTERM (finished chunks are saved: rerun with ``--resume``).
 """
 
 from __future__ import annotations
@@ -51,6 +51,7 @@ from lacma_mjx.sim.env import TARGET_RULES
 from lacma_mjx.sim.native_render import renderer_unavailable
 from lacma_mjx.utils import atomic_write_text, config_diff
 from train.checkpoints import CheckpointError, LoadedModel, load_model
+from train.runs import sigterm_as_interrupt
 
 FORMAT = "lacma_mjx.eval"
 FORMAT_VERSION = 1
@@ -339,7 +340,8 @@ def main(argv: list[str] | None = None) -> int:
     if args.video and (why := renderer_unavailable()):
         p.error(f"--video: {why}")
     try:
-        doc = evaluate(args)
+        with sigterm_as_interrupt():
+            doc = evaluate(args)
     except (EvaluateError, EvalError, StoreError, CheckpointError) as e:
         print(f"error: {e}", file=sys.stderr)
         return 2

@@ -12,12 +12,18 @@ prints where the checkpoints, logs and results are.
     python -m train.imitate --set model.d_model=128 --set finetune_epochs=4
     python -m train.imitate --resume                      # continue a killed run exactly
     python -m train.imitate --set length_buckets=0        # one batch shape, no length buckets
+    python -m train.imitate --preset gpu --time-limit 20  # end every stage in time for a job
 
 A run directory (``--out``/``--name``, default ``runs/imitate/<recipe>_<preset>``) holds
 ``config.json`` (the resolved config), ``checkpoints/`` (orbax, every epoch and on
 interrupt), ``model_pretrain/`` and ``model_finetune/`` (exported models), ``tb/``
 (TensorBoard), ``metrics.jsonl`` (one line per log point and validation) and
 ``results.json`` / ``results.md``. A run directory of another config is never overwritten.
+
+``--time-limit MIN`` fits the run into a job of that length: each stage still to run gets a
+share of the time left in proportion to its epochs left, and a stage whose share is spent
+ends after the step in flight (validated, checkpointed and exported as usual; ``results.json``
+records ``time_limited`` with the epochs and steps it got). A resumed run gets a new limit.
 
 Exit codes: 0 done, 2 bad input (config, data, checkpoint), 3 the loss became NaN/inf,
 130 interrupted (a checkpoint was saved; ``--resume`` continues).
@@ -33,7 +39,7 @@ import math
 import pathlib
 import sys
 import time
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from typing import Any
 
 import jax
@@ -341,7 +347,8 @@ def batch_shapes(cfg: TrainConfig, datasets: dict[str, ImitationDataset]
 def train(cfg: TrainConfig, run_dir: str | pathlib.Path, *, resume: bool = False,
           init_from: str | None = None, progress: bool = True,
           stop_after_steps: int | None = None, frames: str = "auto",
-          checkpoint_every_s: float = CHECKPOINT_EVERY_S) -> dict:
+          checkpoint_every_s: float = CHECKPOINT_EVERY_S,
+          time_limit_s: float | None = None) -> dict:
     """Runs (or resumes) every stage of ``cfg`` in ``run_dir``; returns the results dict.
 
     ``stop_after_steps`` behaves like an interrupt after that many optimizer steps of this
@@ -350,6 +357,8 @@ def train(cfg: TrainConfig, run_dir: str | pathlib.Path, *, resume: bool = False
     "host" or "device"); the run's numbers do not depend on it. ``checkpoint_every_s``: a
     checkpoint also lands within an epoch once this many seconds passed since the last one
     (a pre-empted job loses at most that much; 0 = only at the end of each epoch).
+    ``time_limit_s``: this call's wall-clock from its start (setup included); each stage
+    left ends early once its share of it is spent (``stage_deadline``).
     """
     from tqdm import tqdm
 
@@ -433,6 +442,8 @@ def train(cfg: TrainConfig, run_dir: str | pathlib.Path, *, resume: bool = False
                     print(f"resumed {run_dir} at stage {stage.name}, epoch {pos.epoch + 1}, "
                           f"batch {pos.batch}")
                 train_step = build_train_step(model, tx, stage.weights)
+                deadline = (stage_deadline(cfg.stages, pos, si, t_start + time_limit_s)
+                            if time_limit_s is not None else None)
                 key = stage_key(cfg.seed, si)
                 step = int(state["step"])  # the host's copy: no device sync per step
                 train_frames = (device_frames["train"].arrays if device_frames else None)
@@ -442,6 +453,7 @@ def train(cfg: TrainConfig, run_dir: str | pathlib.Path, *, resume: bool = False
                                desc=f"{stage.name} {epoch + 1}/{stage.epochs}", unit="batch")
                     t0, frames, episodes = time.time(), 0, 0
                     mark = (t0, 0, 0)  # (time, frames, episodes) at the last log point
+                    cut = None  # the batch after which the stage's time share ran out
                     # the epoch's batches: a pure function of (seed, stage, epoch)
                     data_seed = _data_seed(cfg.seed, si)
                     batches = (train_ds.bucketed_batches(cfg.batch_size, shapes, seed=data_seed,
@@ -491,6 +503,10 @@ def train(cfg: TrainConfig, run_dir: str | pathlib.Path, *, resume: bool = False
                             ckpts.save(gstep, state, {"position": pos.to_json()})
                             raise Interrupted(f"stopped at stage {stage.name}, epoch "
                                               f"{epoch + 1}, batch {bi + 1}")
+                        if (deadline is not None and bi < steps_per_epoch - 1
+                                and time.time() >= deadline):
+                            cut = bi + 1
+                            break
                         if (checkpoint_every_s and bi < steps_per_epoch - 1
                                 and time.time() - last_save >= checkpoint_every_s):
                             ckpts.save(gstep, state, {"position": pos.to_json()})
@@ -506,18 +522,35 @@ def train(cfg: TrainConfig, run_dir: str | pathlib.Path, *, resume: bool = False
                                               sizes, shapes, device_frames.get(split), mesh)
                         logger.log(f"{stage.name}/{split}", pos.global_step, val[split],
                                    epoch=epoch + 1)
-                    pos = Position(si, epoch + 1, 0, pos.global_step)
+                    stopped = cut is not None or (deadline is not None and time.time()
+                                                  >= deadline and epoch + 1 < stage.epochs)
+                    # a stage cut by its time share is over: its position says every epoch
+                    pos = Position(si, stage.epochs if stopped else epoch + 1, 0,
+                                   pos.global_step)
                     ckpts.save(pos.global_step, state, {"position": pos.to_json()})
                     last_save = time.time()
-                    results["stages"][stage.name] = {"epochs_done": epoch + 1,
+                    done = epoch + (cut / steps_per_epoch if cut is not None else 1)
+                    results["stages"][stage.name] = {"epochs_done": round(done, 4),
                                                      "validation": val, "train": train_rate}
+                    if stopped:
+                        results["stages"][stage.name]["time_limited"] = {
+                            "of_epochs": stage.epochs, "steps": int(state["step"]),
+                            "of_steps": stage.epochs * steps_per_epoch,
+                            "time_limit_s": time_limit_s}
                     atomic_write_text(run_dir / "results.json", json.dumps(results, indent=1))
                     if progress:
                         print(_val_line(stage.name, epoch + 1, val))
+                        if stopped:
+                            print(f"[{stage.name}] its share of --time-limit is spent: ended "
+                                  f"after {done:.2f} of {stage.epochs} epochs")
+                    if stopped:
+                        break
                 params = state["params"]
+                ran = results["stages"].get(stage.name, {})
                 export_model(run_dir / f"model_{stage.name}", params, cfg.model, vocab,
                              cfg.ma_set, {"stage": stage.name, "recipe": cfg.recipe,
-                                          "epochs": stage.epochs})
+                                          "epochs": stage.epochs,
+                                          "epochs_done": ran.get("epochs_done", stage.epochs)})
                 pos = Position(si + 1, 0, 0, pos.global_step)
     except KeyboardInterrupt:
         raise Interrupted("interrupted twice; the last epoch checkpoint is kept") from None
@@ -528,6 +561,17 @@ def train(cfg: TrainConfig, run_dir: str | pathlib.Path, *, resume: bool = False
     atomic_write_text(run_dir / "results.json", json.dumps(results, indent=1))
     atomic_write_text(run_dir / "results.md", results_table(results))
     return results
+
+
+def stage_deadline(stages: Sequence[StageConfig], pos: Position, si: int,
+                   deadline: float) -> float:
+    """When stage ``si`` must end for every stage left to fit before ``deadline``: its share
+    of the time left is its epochs left over all stages' epochs left (``pos``: where the run
+    is)."""
+    left = [s.epochs - (pos.epoch if j == pos.stage else 0)
+            for j, s in enumerate(stages) if j >= si]
+    now = time.time()
+    return now + max(deadline - now, 0.0) * max(left[0], 0) / max(sum(left), 1)
 
 
 def _val_line(stage: str, epoch: int, val: dict) -> str:
@@ -577,6 +621,10 @@ def build_parser() -> argparse.ArgumentParser:
                         "memory, gathered inside the step, or copied from the host's "
                         "memory-mapped cache; auto: device on a GPU they fit (the results "
                         "do not depend on it)")
+    p.add_argument("--time-limit", type=float, metavar="MIN",
+                   help="end within about this many minutes (setup included): each stage "
+                        "left gets a share in proportion to its epochs and ends early once "
+                        "it is spent, validated and exported (results.json: time_limited)")
     p.add_argument("--checkpoint-every", type=float, default=CHECKPOINT_EVERY_S / 60,
                    metavar="MIN", help="minutes between mid-epoch checkpoints (0: only at "
                                        "each epoch's end; default %(default)s)")
@@ -591,6 +639,8 @@ def main(argv: list[str] | None = None) -> int:
                           seed=args.seed, generate_preset="" if args.no_generate else "small")
     except ConfigError as e:
         p.error(str(e))
+    if args.time_limit is not None and not args.time_limit > 0:
+        p.error(f"--time-limit must be > 0 minutes, got {args.time_limit}")
     run_dir = pathlib.Path(args.out) / (args.name or f"{cfg.recipe}_{cfg.preset}")
     initialize_distributed()  # a multi-host job: JAX_COORDINATOR_ADDRESS etc. (parallel.py)
     enable_compile_cache(args.compile_cache)
@@ -598,7 +648,9 @@ def main(argv: list[str] | None = None) -> int:
                                           init_from=args.init_from,
                                           progress=not args.no_progress,
                                           frames=args.frames,
-                                          checkpoint_every_s=60 * args.checkpoint_every),
+                                          checkpoint_every_s=60 * args.checkpoint_every,
+                                          time_limit_s=(60 * args.time_limit
+                                                        if args.time_limit else None)),
                             "train.imitate", run_dir, argv, args.resume)
     if code:
         return code

@@ -9,6 +9,7 @@ the current step (the trainer then checkpoints), ``RunLogger`` writes the scalar
 from __future__ import annotations
 
 import argparse
+import contextlib
 import json
 import pathlib
 import signal
@@ -127,6 +128,21 @@ class InterruptFlag:
         for sig, old in self._old.items():
             signal.signal(sig, old)
         return False
+
+
+@contextlib.contextmanager
+def sigterm_as_interrupt():
+    """SIGTERM (a scheduler stopping a job) raises ``KeyboardInterrupt`` as Ctrl-C does, so a
+    CLI that keeps its finished work on Ctrl-C keeps it when it is stopped, too."""
+    try:
+        old = signal.signal(signal.SIGTERM, signal.default_int_handler)
+    except ValueError:  # not the main thread: leave the handlers alone
+        yield
+        return
+    try:
+        yield
+    finally:
+        signal.signal(signal.SIGTERM, old)
 
 
 def check_run_dir(run_dir: pathlib.Path, config_json: dict, resume: bool,
