@@ -137,6 +137,12 @@ def test_schedule_warms_up_then_steps_down():
     expect = {0: 0.0, 5: 5e-4, 10: 1e-3, 11: 1e-4, 12: 1e-4}
     for t, lr in expect.items():
         assert moves[t] == pytest.approx(lr * (1 + 0.33), rel=1e-3, abs=1e-12), t
+    # the staged step's schedule (an argument of the one compiled step) is the same one
+    h = imitate.stage_hparams(cfg, cfg.stages[0], steps_per_epoch=5)
+    staged = [float(imitate.learning_rate(jax.numpy.int32(t), h)) for t in range(13)]
+    for t, lr in expect.items():
+        assert staged[t] == pytest.approx(lr, rel=1e-6, abs=1e-12), t
+    np.testing.assert_allclose(np.array(staged) * (1 + 0.33), moves, rtol=1e-5, atol=1e-12)
 
 
 # ------------------------------------------------------------------------ training runs
@@ -470,6 +476,65 @@ def test_finetune_trains_the_ma_head_evaluation_reads(recipe):
         # boundary head, which evaluation never reads, is left alone
         assert _max_abs(g_action["ma_proj"]) > 0
         assert _max_abs(g_stage["boundary_head"]) == 0.0
+
+
+def test_the_staged_step_trains_each_stage_as_its_own_optimizer_would():
+    """One compiled step with the stage's weights and schedule as arguments moves the
+    weights as a step built for that stage alone (its weights and schedule as constants)."""
+    from lacma_mjx.model import LacmaModel, init_params, make_dummy_batch
+
+    cfg = make_config("cpu", "lacma", {**TINY, "model.image_size": "16", "warmup_steps": "2",
+                                        "pretrain_epochs": "1", "finetune_epochs": "2"})
+    model = LacmaModel(cfg.model)
+    batch = make_dummy_batch(cfg.model, 2, 6, 12, 2, np.random.default_rng(0))
+    params = init_params(cfg.model, jax.random.key(0), batch, compiler_options=_OPTS)
+    staged_tx = imitate.make_stage_optimizer(cfg)
+    staged = imitate.build_train_step(model, staged_tx, imitate.union_weights(cfg.stages),
+                                      staged=True)
+    for si, stage in enumerate(cfg.stages):
+        own_tx = imitate.make_optimizer(cfg, stage, steps_per_epoch=2)
+        own = imitate.build_train_step(model, own_tx, stage.weights)
+        h = imitate.stage_hparams(cfg, stage, steps_per_epoch=2)
+        key = imitate.stage_key(0, si)
+        a = {"params": params, "opt_state": own_tx.init(params),
+             "step": jax.numpy.zeros((), jax.numpy.int32)}
+        b = {"params": params, "opt_state": staged_tx.init(params), "step": a["step"]}
+        for _ in range(4):  # warm-up, lr, then the step-down (at step 2 of 4: epoch 1 of 2)
+            a, ma = own(a, batch, key)
+            b, mb = staged(b, batch, key, hparams=h)
+            assert float(ma["loss"]) == pytest.approx(float(mb["loss"]), rel=1e-5), stage.name
+        for x, y in zip(jax.tree_util.tree_leaves(a["params"]),
+                        jax.tree_util.tree_leaves(b["params"])):
+            np.testing.assert_allclose(np.asarray(x), np.asarray(y), rtol=1e-5, atol=1e-6)
+    with pytest.raises(ValueError, match="needs the stage's hparams"):
+        staged(b, batch, key)
+
+
+def test_every_stage_shares_one_compile_per_batch_shape(data, tmp_path, monkeypatch):
+    """A two-stage run with length buckets builds one train step and compiles it once per
+    batch shape, not once per shape and stage."""
+    from lacma_mjx.data.batches import ImitationDataset
+
+    made = []
+    real = imitate.build_train_step
+
+    def counted(*a, **k):
+        made.append(real(*a, **k))
+        return made[-1]
+
+    monkeypatch.setattr(imitate, "build_train_step", counted)
+    cfg = tiny_config(data, recipe="lacma", pre=1, fine=1, length_buckets=4)
+    sets = {s: ImitationDataset(data, s, annotations="train" if s == "train" else "first",
+                                progress=False) for s in ("train", "valid_unseen")}
+    _, shapes = imitate.batch_shapes(cfg, sets)
+    train_shapes = {tuple(sorted((k, np.shape(v)) for k, v in b.items()))
+                    for si in range(len(cfg.stages))
+                    for b in sets["train"].bucketed_batches(
+                        cfg.batch_size, shapes, seed=imitate._data_seed(cfg.seed, si), epoch=0)}
+    assert len(train_shapes) > 1 and len(cfg.stages) == 2
+    imitate.train(cfg, tmp_path / "run", progress=False, frames="host")
+    assert len(made) == 1
+    assert made[0]._cache_size() == len(train_shapes)
 
 
 def test_a_store_the_simulator_no_longer_replays_is_a_named_error(

@@ -145,23 +145,74 @@ class Position:
         return dataclasses.asdict(self)
 
 
-def make_optimizer(cfg: TrainConfig, stage: StageConfig, steps_per_epoch: int
-                   ) -> optax.GradientTransformation:
-    """AdamW with the paper's schedule: linear warm-up to ``lr``, then x``decay_factor``
-    after ``decay_fraction`` of the stage's epochs; global-norm gradient clipping."""
+def _schedule_points(cfg: TrainConfig, stage: StageConfig, steps_per_epoch: int
+                     ) -> tuple[int, int]:
+    """(warm-up steps, the step the lr steps down at) of a stage."""
     warm = max(cfg.warmup_steps, 0)
-    decay_at = max(int(round(cfg.decay_fraction * stage.epochs)) * steps_per_epoch, warm + 1)
-    schedule = optax.join_schedules(
-        [optax.linear_schedule(0.0, cfg.lr, max(warm, 1)),
-         optax.piecewise_constant_schedule(cfg.lr, {decay_at - warm: cfg.decay_factor})],
-        [warm])
+    return warm, max(int(round(cfg.decay_fraction * stage.epochs)) * steps_per_epoch, warm + 1)
+
+
+def _adamw(cfg: TrainConfig, learning_rate: float | optax.Schedule
+           ) -> optax.GradientTransformation:
+    """Global-norm clipping, then AdamW; a frozen vision trunk gets no update."""
     tx = optax.chain(optax.clip_by_global_norm(cfg.grad_clip),
-                     optax.adamw(schedule, weight_decay=cfg.weight_decay))
+                     optax.adamw(learning_rate, weight_decay=cfg.weight_decay))
     if cfg.vision_init and cfg.freeze_vision:
         # the pre-trained trunk gets no update (nor weight decay); clipping sees the rest only
         tx = optax.multi_transform({"train": tx, "frozen": optax.set_to_zero()},
                                    frozen_trunk_labels)
     return tx
+
+
+def make_optimizer(cfg: TrainConfig, stage: StageConfig, steps_per_epoch: int
+                   ) -> optax.GradientTransformation:
+    """AdamW with the paper's schedule: linear warm-up to ``lr``, then x``decay_factor``
+    after ``decay_fraction`` of the stage's epochs; global-norm gradient clipping."""
+    warm, decay_at = _schedule_points(cfg, stage, steps_per_epoch)
+    schedule = optax.join_schedules(
+        [optax.linear_schedule(0.0, cfg.lr, max(warm, 1)),
+         optax.piecewise_constant_schedule(cfg.lr, {decay_at - warm: cfg.decay_factor})],
+        [warm])
+    return _adamw(cfg, schedule)
+
+
+def make_stage_optimizer(cfg: TrainConfig) -> optax.GradientTransformation:
+    """``make_optimizer`` without its schedule (lr 1): the staged train step scales the
+    updates by ``learning_rate`` of the stage's ``stage_hparams``, so every stage shares one
+    optimizer and one compiled step."""
+    return _adamw(cfg, 1.0)
+
+
+def stage_hparams(cfg: TrainConfig, stage: StageConfig, steps_per_epoch: int
+                  ) -> dict[str, Any]:
+    """What differs between stages, as arrays for the staged train step: the loss weights
+    and the learning-rate schedule's numbers."""
+    warm, decay_at = _schedule_points(cfg, stage, steps_per_epoch)
+    return {"lr": np.float32(cfg.lr), "warmup": np.int32(warm),
+            "ramp": np.int32(max(warm, 1)), "decay_at": np.int32(decay_at),
+            "decay_factor": np.float32(cfg.decay_factor),
+            "weights": {f.name: np.float32(getattr(stage.weights, f.name))
+                        for f in dataclasses.fields(LossWeights)}}
+
+
+def learning_rate(step: jax.Array, h: dict[str, Any]) -> jax.Array:
+    """``make_optimizer``'s schedule at optimizer step ``step`` of a stage, from its
+    ``stage_hparams`` ``h`` (traceable): linear warm-up from 0 over ``warmup`` steps, then
+    ``lr``, x``decay_factor`` from ``decay_at`` on."""
+    t = jnp.asarray(step, jnp.float32)
+    ramp = jnp.asarray(h["ramp"], jnp.float32)
+    frac = 1.0 - jnp.clip(t, 0.0, ramp) / ramp
+    warming = (0.0 - h["lr"]) * frac + h["lr"]
+    after = jnp.where(step >= h["decay_at"], h["lr"] * h["decay_factor"], h["lr"])
+    return jnp.where(step < h["warmup"], warming, after)
+
+
+def union_weights(stages: Sequence[StageConfig]) -> LossWeights:
+    """Every term some stage with epochs trains, at its largest weight: the terms the
+    staged step computes (each stage's ``stage_hparams`` weighs them, 0 leaving one out)."""
+    training = [s for s in stages if s.epochs > 0] or list(stages)
+    return LossWeights(**{f.name: max(getattr(s.weights, f.name) for s in training)
+                          for f in dataclasses.fields(LossWeights)})
 
 
 def frozen_trunk_labels(params: Any) -> Any:
@@ -222,23 +273,35 @@ def _data_seed(seed: int, stage: int) -> int:
 
 
 def build_train_step(model: LacmaModel, tx: optax.GradientTransformation,
-                     weights: LossWeights) -> Callable:
-    """Jitted ``train_step(state, batch, key, frames=None) -> (state, metrics)`` of one
-    stage: ``key`` is the stage's (``stage_key``), the step's noise is folded from it and
-    ``state["step"]`` inside; ``frames``: the split's ``DeviceFrames.arrays`` for a batch
-    collated with ``frames="index"`` (None: the batch holds its frames)."""
+                     weights: LossWeights, staged: bool = False) -> Callable:
+    """Jitted ``train_step(state, batch, key, frames=None, hparams=None) -> (state,
+    metrics)``: ``key`` is the stage's (``stage_key``), the step's noise is folded from it
+    and ``state["step"]`` inside; ``frames``: the split's ``DeviceFrames.arrays`` for a
+    batch collated with ``frames="index"`` (None: the batch holds its frames).
 
-    def loss_fn(params, batch, rngs):
+    ``staged``: ``hparams`` is the stage's ``stage_hparams`` (its loss weights and
+    schedule, traced), ``weights`` the ``union_weights`` of the stages and ``tx`` a
+    ``make_stage_optimizer``: one compile per batch shape serves every stage (on a GPU a
+    shape of the paper's model compiles in about a minute). Otherwise ``weights`` and
+    ``tx`` (``make_optimizer``) are the stage's own, and ``hparams`` is unused."""
+
+    def loss_fn(params, batch, rngs, scale):
         out = model.apply({"params": params}, batch, train=True, rngs=rngs)
-        return compute_losses(out, batch, weights)
+        return compute_losses(out, batch, weights, scale)
 
     @jax.jit
-    def train_step(state, batch, key, frames=None):
+    def train_step(state, batch, key, frames=None, hparams=None):
+        if staged and hparams is None:
+            raise ValueError("a staged train step needs the stage's hparams")
         if frames is not None:
             batch = gather_frames(frames, batch)
         (loss, metrics), grads = jax.value_and_grad(loss_fn, has_aux=True)(
-            state["params"], batch, step_rngs(key, state["step"]))
+            state["params"], batch, step_rngs(key, state["step"]),
+            hparams["weights"] if staged else None)
         updates, opt_state = tx.update(grads, state["opt_state"], state["params"])
+        if staged:
+            lr = learning_rate(state["step"], hparams)
+            updates = jax.tree_util.tree_map(lambda u: (lr * u).astype(u.dtype), updates)
         params = optax.apply_updates(state["params"], updates)
         metrics = dict(metrics, loss=loss, grad_norm=optax.tree.norm(grads))
         return {"params": params, "opt_state": opt_state, "step": state["step"] + 1}, metrics
@@ -415,6 +478,9 @@ def train(cfg: TrainConfig, run_dir: str | pathlib.Path, *, resume: bool = False
         params = loaded.params
         print(f"initialised from {init_from}")
     eval_step = build_eval_step(model)
+    # one optimizer and one compiled step for every stage (each stage's numbers are arguments)
+    tx = make_stage_optimizer(cfg)
+    train_step = build_train_step(model, tx, union_weights(cfg.stages), staged=True)
     ckpts = RunCheckpoints(run_dir)
     pos = Position()
     if resuming and ckpts.latest_step() is not None:
@@ -433,7 +499,7 @@ def train(cfg: TrainConfig, run_dir: str | pathlib.Path, *, resume: bool = False
                 if si < pos.stage:
                     continue
                 steps_per_epoch = train_ds.num_batches(cfg.batch_size)
-                tx = make_optimizer(cfg, stage, steps_per_epoch)
+                hparams = stage_hparams(cfg, stage, steps_per_epoch)
                 state = replicate({"params": params, "opt_state": tx.init(params),
                                    "step": jnp.zeros((), jnp.int32)}, mesh)
                 if resuming and ckpts.latest_step() is not None and si == pos.stage:
@@ -441,7 +507,6 @@ def train(cfg: TrainConfig, run_dir: str | pathlib.Path, *, resume: bool = False
                     state = replicate(state, mesh)
                     print(f"resumed {run_dir} at stage {stage.name}, epoch {pos.epoch + 1}, "
                           f"batch {pos.batch}")
-                train_step = build_train_step(model, tx, stage.weights)
                 deadline = (stage_deadline(cfg.stages, pos, si, t_start + time_limit_s)
                             if time_limit_s is not None else None)
                 key = stage_key(cfg.seed, si)
@@ -467,7 +532,8 @@ def train(cfg: TrainConfig, run_dir: str | pathlib.Path, *, resume: bool = False
                             _counted, mesh=mesh)),
                                                start_batch):
                         batch, real = batch
-                        state, metrics = train_step(state, batch, key, train_frames)
+                        state, metrics = train_step(state, batch, key, train_frames,
+                                                    hparams)
                         if first_step_s is None:
                             jax.block_until_ready(metrics["loss"])
                             first_step_s = time.time() - t_start

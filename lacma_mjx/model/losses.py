@@ -101,8 +101,14 @@ class LossWeights:
 
 
 def compute_losses(outputs: Mapping[str, Array], batch: Mapping[str, Array],
-                   weights: LossWeights = LossWeights()) -> tuple[Array, dict[str, Array]]:
+                   weights: LossWeights = LossWeights(),
+                   scale: Mapping[str, Array] | None = None) -> tuple[Array, dict[str, Array]]:
     """Weighted total loss and metrics (scalar arrays; ``float()`` them on the host).
+
+    ``scale``: per-term weights as arrays (``LossWeights`` field -> scalar), traced where
+    ``weights`` is static: ``weights`` then says which terms may enter the total (a positive
+    weight) and ``scale`` what each weighs in this call, so one compiled step serves stages
+    with different weights (a term whose scale is 0 adds exactly 0).
 
     Terms: action CE over real steps; object CE over real interaction steps; MA CE over
     steps with ``ma_labels >= 0``; boundary BCE and progress MSE (mean of progress and
@@ -126,7 +132,11 @@ def compute_losses(outputs: Mapping[str, Array], batch: Mapping[str, Array],
         nonlocal total
         metrics[f"{name}_loss"] = value
         if weight > 0:  # a 0-weight term never enters the total (no NaN * 0)
-            total = total + weight * value
+            if scale is None:
+                total = total + weight * value
+            else:
+                w = jnp.asarray(scale[name], jnp.float32)
+                total = total + jnp.where(w > 0, w * value, 0.0)
 
     def acc(logits: Array, labels: Array, w: Array) -> Array:
         return _masked_mean((jnp.argmax(logits, -1) == labels).astype(jnp.float32), w)
