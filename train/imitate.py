@@ -55,7 +55,7 @@ from lacma_mjx.data.feed import (FRAME_SOURCES, DeviceFrames, frame_source, gath
 from lacma_mjx.data.frames import ensure_frames
 from lacma_mjx.data.store import EpisodeStore
 from lacma_mjx.parallel import (check_divisible, data_mesh, initialize_distributed,
-                                process_rows, replicate, shard_batch)
+                                process_rows, replicate, replicated, shard_batch)
 from lacma_mjx.data.vocab import SPECIAL, Vocab
 from lacma_mjx.model.config import ModelConfig
 from lacma_mjx.model.losses import LossWeights, compute_losses, metric_counts
@@ -499,7 +499,9 @@ def train(cfg: TrainConfig, run_dir: str | pathlib.Path, *, resume: bool = False
                 if si < pos.stage:
                     continue
                 steps_per_epoch = train_ds.num_batches(cfg.batch_size)
-                hparams = stage_hparams(cfg, stage, steps_per_epoch)
+                # on the device once per stage, not copied from the host at every step
+                hparams = jax.device_put(stage_hparams(cfg, stage, steps_per_epoch),
+                                         replicated(mesh))
                 state = replicate({"params": params, "opt_state": tx.init(params),
                                    "step": jnp.zeros((), jnp.int32)}, mesh)
                 if resuming and ckpts.latest_step() is not None and si == pos.stage:
